@@ -1,0 +1,44 @@
+# Quick start:  make demo   (render the demo scene)
+#               make test   (install POV-Ray if needed, run the whole suite)
+PYTHON ?= python3
+VENV   := .venv
+BIN    := $(VENV)/bin
+STAMP  := $(VENV)/.installed
+
+.PHONY: demo test venv povray suite bench clean
+
+venv: $(STAMP)
+
+$(STAMP): pyproject.toml
+	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install -q --upgrade pip
+	$(BIN)/pip install -q -e '.[test]'
+	touch $(STAMP)
+
+demo: venv
+	$(BIN)/povc render scenes/demo.pov +W640 +H480 -o out/demo.png
+	@echo "demo image: $(CURDIR)/out/demo.png"
+
+# POV-Ray 3.7 is the reference renderer the tests compare against.
+povray:
+	@if command -v povray >/dev/null 2>&1 && [ -d /usr/share/povray-3.7/scenes ]; then \
+	  echo "povray: $$(command -v povray)"; \
+	elif [ "$$(id -u)" = 0 ]; then \
+	  (apt-get install -y -q povray povray-includes povray-examples >/dev/null 2>&1 || \
+	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q povray povray-includes povray-examples >/dev/null)) \
+	  && echo "installed povray: $$(command -v povray)"; \
+	else \
+	  echo "POV-Ray 3.7 is missing: install it with 'sudo apt-get install povray povray-includes povray-examples'"; exit 1; \
+	fi
+
+test: venv povray
+	$(BIN)/python -m pytest
+
+suite: venv povray
+	$(BIN)/povc suite scenes --report out/report
+
+bench: venv povray
+	$(BIN)/povc bench scenes --out out/bench --quick
+
+clean:
+	rm -rf out .cache .pytest_cache

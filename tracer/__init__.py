@@ -1,0 +1,18 @@
+"""povc's ray tracer: a scene model and a batched (wavefront) renderer in numpy.
+
+It knows nothing of POV-Ray's language; ``sdl`` compiles scenes into it.
+"""
+from .transform import Transform, IDENTITY
+from .camera import Camera
+from .patterns import Pigment, Solid, Checker
+from .scene import Scene, Texture, Finish, PointLight, Settings
+from .node import Node
+
+__all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "Scene",
+           "Texture", "Finish", "PointLight", "Settings", "Node", "render"]
+
+
+def render(*args, **kwargs):
+    """Render a scene to a linear float image (H, W, 3); see ``tracer.render``."""
+    from .render import render_image
+    return render_image(*args, **kwargs)

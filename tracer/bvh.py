@@ -1,0 +1,94 @@
+"""A bounding volume hierarchy over the children of a group, traversed by ray subsets.
+
+Each BVH node holds a box; a batch of rays visits a node, the slab test keeps
+the rays whose box interval starts before their best hit so far, and only
+those go on to the node's children.  The work per batch follows the rays
+that can still hit something, so cost grows with depth (about log N), not N.
+Unbounded children (planes) sit beside the tree and see every ray.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .hit import Hit
+
+LEAF_SIZE = 4
+
+
+def slab_entry(o, inv_d, lo, hi):
+    """(t_enter, t_exit) of rays against one box; t_enter > t_exit means a miss."""
+    with np.errstate(invalid="ignore"):
+        ta = (lo - o) * inv_d
+        tb = (hi - o) * inv_d
+    # 0 * inf gives nan when the origin lies on a slab plane with a zero direction
+    ta = np.where(np.isnan(ta), -np.inf, ta)
+    tb = np.where(np.isnan(tb), np.inf, tb)
+    return np.minimum(ta, tb).max(axis=1), np.maximum(ta, tb).min(axis=1)
+
+
+class _Box:
+    __slots__ = ("lo", "hi", "left", "right", "items", "axis")
+
+    def __init__(self, lo, hi, items=None, left=None, right=None, axis=0):
+        self.lo, self.hi, self.items, self.left, self.right, self.axis = lo, hi, items, left, right, axis
+
+
+class BVH:
+    def __init__(self, nodes):
+        self.unbounded = []
+        bounded = []
+        for n in nodes:
+            b = n.bounds()
+            (self.unbounded if b is None else bounded).append((n, b))
+        self.root = self._build(bounded) if bounded else None
+
+    def _build(self, entries):
+        lo = np.min([b[0] for _, b in entries], axis=0)
+        hi = np.max([b[1] for _, b in entries], axis=0)
+        if len(entries) <= LEAF_SIZE:
+            return _Box(lo, hi, items=[n for n, _ in entries])
+        centers = np.array([(b[0] + b[1]) * 0.5 for _, b in entries])
+        axis = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
+        order = np.argsort(centers[:, axis], kind="stable")
+        half = len(entries) // 2
+        left = self._build([entries[i] for i in order[:half]])
+        right = self._build([entries[i] for i in order[half:]])
+        return _Box(lo, hi, left=left, right=right, axis=axis)
+
+    def closest(self, o, d, tmin, tmax) -> Hit:
+        """Closest hit of each ray among all nodes, in (tmin, tmax)."""
+        n = len(o)
+        best = Hit.miss(n)
+        best.t[:] = np.inf
+        limit = np.broadcast_to(np.asarray(tmax, dtype=np.float64), (n,)).copy()
+        tmin = np.broadcast_to(np.asarray(tmin, dtype=np.float64), (n,))
+        rows = np.arange(n)
+        for node in self.unbounded:
+            self._visit_leaf(node, o, d, tmin, limit, rows, best)
+        if self.root is not None:
+            with np.errstate(divide="ignore"):
+                inv_d = 1.0 / d
+            self._traverse(self.root, o, d, inv_d, tmin, limit, rows, best)
+        return best
+
+    def _visit_leaf(self, node, o, d, tmin, limit, rows, best):
+        h = node.hit(o[rows], d[rows], tmin[rows], limit[rows])
+        best.update(rows, h)
+        limit[rows] = np.minimum(limit[rows], h.t)
+
+    def _traverse(self, box, o, d, inv_d, tmin, limit, rows, best):
+        t0, t1 = slab_entry(o[rows], inv_d[rows], box.lo, box.hi)
+        keep = (t0 <= t1) & (t1 > tmin[rows]) & (t0 < limit[rows])
+        if not keep.any():
+            return
+        rows = rows[keep]
+        if box.items is not None:
+            for node in box.items:
+                self._visit_leaf(node, o, d, tmin, limit, rows, best)
+            return
+        # visit the nearer child first so the farther one is culled more often
+        first, second = box.left, box.right
+        if d[rows, box.axis].mean() < 0:
+            first, second = second, first
+        self._traverse(first, o, d, inv_d, tmin, limit, rows, best)
+        self._traverse(second, o, d, inv_d, tmin, limit, rows, best)

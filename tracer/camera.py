@@ -1,0 +1,47 @@
+"""The perspective camera: one primary ray through the centre of every pixel.
+
+POV-Ray's camera is four vectors: ``location``, ``direction`` (to the centre
+of the image plane), and ``right`` and ``up`` (the full width and height of
+the image plane).  The ray through image coordinates (u, v) in [-1/2, 1/2]
+is ``direction + u * right + v * up``, not normalised.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+
+def _v(x):
+    return np.asarray(x, dtype=np.float64)
+
+
+@dataclass
+class Camera:
+    location: np.ndarray = field(default_factory=lambda: _v((0, 0, 0)))
+    direction: np.ndarray = field(default_factory=lambda: _v((0, 0, 1)))
+    up: np.ndarray = field(default_factory=lambda: _v((0, 1, 0)))
+    right: np.ndarray = field(default_factory=lambda: _v((1.33, 0, 0)))
+
+    @classmethod
+    def look_at(cls, location, look_at, *, angle=None, sky=(0, 1, 0), aspect=4 / 3):
+        """A camera at ``location`` aimed at ``look_at`` (POV-Ray's conventions)."""
+        loc = _v(location)
+        right_len = aspect
+        dir_len = 1.0 if angle is None else 0.5 * right_len / np.tan(np.radians(angle) / 2)
+        d = _v(look_at) - loc
+        d = d / np.linalg.norm(d)
+        r = np.cross(_v(sky), d)
+        r = r / np.linalg.norm(r)
+        u = np.cross(d, r)
+        return cls(loc, d * dir_len, u, r * right_len)
+
+    def primary_rays(self, width: int, height: int, rows=None):
+        """Origins and directions (N, 3) of the rays of pixel rows ``rows`` (all by default), row-major."""
+        rows = np.arange(height) if rows is None else np.asarray(rows)
+        u = (np.arange(width) + 0.5) / width - 0.5
+        v = 0.5 - (rows + 0.5) / height
+        uu, vv = np.meshgrid(u, v)
+        d = self.direction + uu.reshape(-1, 1) * self.right + vv.reshape(-1, 1) * self.up
+        o = np.broadcast_to(self.location, d.shape).copy()
+        return o, d

@@ -1,0 +1,168 @@
+"""Interval lists along rays, for whole batches at once.
+
+Along one ray a solid is a set of intervals of t where the ray is inside it.
+We store that set by its boundaries: the sorted crossing parameters ``t``
+(padded with +inf) and whether the ray is inside at t = -inf
+(``inside_at_start``).  Each crossing toggles inside/outside, so
+
+    intervals = [(-inf, t0), (t1, t2), ...]  if inside_at_start
+              = [(t0, t1), (t2, t3), ...]    otherwise.
+
+This makes ``inverse`` a flag flip, lets a plane be a half-line, and lets
+union, intersection and difference work on any mix of them.  Every crossing
+carries what shading needs later: the normal (outward for the primitive it
+came from), the texture id and pattern point once resolved, and the id of the
+leaf shape (for ``povc ray``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+INF = np.inf
+
+
+@dataclass
+class Intervals:
+    t: np.ndarray                # (N, B) sorted crossings, +inf padding
+    inside_at_start: np.ndarray  # (N,) bool
+    normal: np.ndarray           # (N, B, 3) in the caller's space
+    texture: np.ndarray          # (N, B) int, -1 while no texture owns it
+    ppoint: np.ndarray           # (N, B, 3) point in the texture owner's parent space
+    leaf: np.ndarray             # (N, B) int, the shape that made the crossing
+
+    @property
+    def count(self) -> int:
+        return self.t.shape[1]
+
+    @classmethod
+    def empty(cls, n: int) -> "Intervals":
+        return cls(np.full((n, 0), INF), np.zeros(n, bool), np.zeros((n, 0, 3)),
+                   np.zeros((n, 0), np.int32), np.zeros((n, 0, 3)), np.zeros((n, 0), np.int32))
+
+    def take(self, rows) -> "Intervals":
+        return Intervals(self.t[rows], self.inside_at_start[rows], self.normal[rows],
+                         self.texture[rows], self.ppoint[rows], self.leaf[rows])
+
+    def inverted(self) -> "Intervals":
+        return Intervals(self.t, ~self.inside_at_start, self.normal, self.texture, self.ppoint, self.leaf)
+
+    def pairs(self, row: int):
+        """The intervals of one ray as (enter, exit, enter_index, exit_index); for display."""
+        ts = self.t[row]
+        idx = [i for i in range(len(ts)) if np.isfinite(ts[i])]
+        bounds = ([None] if self.inside_at_start[row] else []) + idx
+        if len(bounds) % 2:
+            bounds.append(None)
+        out = []
+        for a, b in zip(bounds[0::2], bounds[1::2]):
+            out.append((-INF if a is None else ts[a], INF if b is None else ts[b], a, b))
+        return out
+
+
+def first_crossing(t: np.ndarray, tmin, tmax) -> tuple[np.ndarray, np.ndarray]:
+    """Index and value of the first crossing in (tmin, tmax) per ray; inf where none."""
+    if t.shape[1] == 0:
+        n = t.shape[0]
+        return np.zeros(n, np.intp), np.full(n, INF)
+    tmin = np.asarray(tmin)[..., None] if np.ndim(tmin) else tmin
+    tmax = np.asarray(tmax)[..., None] if np.ndim(tmax) else tmax
+    valid = np.where((t > tmin) & (t < tmax), t, INF)
+    k = np.argmin(valid, axis=1)
+    return k, np.take_along_axis(valid, k[:, None], axis=1)[:, 0]
+
+
+# -- set operations ----------------------------------------------------------
+
+def _op(name, a, b):
+    if name == "union":
+        return a | b
+    if name == "intersection":
+        return a & b
+    if name == "difference":
+        return a & ~b
+    raise ValueError(name)
+
+
+def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Intervals:
+    """The set operation ``op`` ('union', 'intersection', 'difference') of two interval lists.
+
+    All crossings of both operands are merged in order of t; the parity of
+    each operand's crossings so far says whether the ray is inside it; the
+    result's crossings are where op(inside A, inside B) changes.  Intervals
+    (or gaps) shorter than ``tolerance`` are removed afterwards.
+    """
+    n = a.t.shape[0]
+    t = np.concatenate([a.t, b.t], axis=1)
+    from_a = np.concatenate([np.ones(a.t.shape, bool), np.zeros(b.t.shape, bool)], axis=1)
+    order = np.argsort(t, axis=1, kind="stable")
+    t = np.take_along_axis(t, order, axis=1)
+    from_a = np.take_along_axis(from_a, order, axis=1)
+    finite = np.isfinite(t)
+    in_a = a.inside_at_start[:, None] ^ (np.cumsum(from_a & finite, axis=1) % 2 == 1)
+    in_b = b.inside_at_start[:, None] ^ (np.cumsum(~from_a & finite, axis=1) % 2 == 1)
+    start = _op(op, a.inside_at_start, b.inside_at_start)
+    state = _op(op, in_a, in_b)
+    before = np.concatenate([start[:, None], state[:, :-1]], axis=1)
+    keep = (state != before) & finite
+    if tolerance > 0:
+        keep = _drop_slivers(t, keep, tolerance)
+
+    def gather(xa, xb):
+        x = np.concatenate([xa, xb], axis=1)
+        idx = order if x.ndim == 2 else order[..., None]
+        return np.take_along_axis(x, idx, axis=1)
+
+    normal = gather(a.normal, b.normal)
+    texture = gather(a.texture, b.texture)
+    ppoint = gather(a.ppoint, b.ppoint)
+    leaf = gather(a.leaf, b.leaf)
+    return _compact(Intervals(t, start, normal, texture, ppoint, leaf), keep)
+
+
+def _drop_slivers(t, keep, tolerance):
+    """Remove pairs of consecutive kept crossings closer than ``tolerance``."""
+    n, m = t.shape
+    # Work on the kept crossings in order; a pair closer than tolerance cancels.
+    rank = np.cumsum(keep, axis=1) - 1
+    kt = np.full((n, m), INF)
+    rows, cols = np.nonzero(keep)
+    kt[rows, rank[rows, cols]] = t[rows, cols]
+    gap = np.diff(kt, axis=1)
+    close = gap < tolerance
+    # greedy: a crossing starts a cancelled pair when it is close to the next
+    # and was not itself cancelled by the previous one
+    drop = np.zeros((n, m), bool)
+    prev = np.zeros(n, bool)
+    if m > 1:
+        for j in range(m - 1):      # loop over crossing slots, not rays
+            c = close[:, j] & ~prev
+            drop[:, j] |= c
+            drop[:, j + 1] |= c
+            prev = c
+    out = keep.copy()
+    out[rows, cols] = ~drop[rows, rank[rows, cols]]
+    return out
+
+
+def _compact(iv: Intervals, keep: np.ndarray) -> Intervals:
+    """Move the kept crossings to the front of each row, trimming the padding."""
+    width = int(keep.sum(axis=1).max()) if keep.size else 0
+    order = np.argsort(~keep, axis=1, kind="stable")[:, :width]
+    t = np.take_along_axis(np.where(keep, iv.t, INF), order, axis=1)
+    return Intervals(
+        t, iv.inside_at_start,
+        np.take_along_axis(iv.normal, order[..., None], axis=1),
+        np.take_along_axis(iv.texture, order, axis=1),
+        np.take_along_axis(iv.ppoint, order[..., None], axis=1),
+        np.take_along_axis(iv.leaf, order, axis=1),
+    )
+
+
+def combine_all(op: str, operands: list[Intervals], tolerance: float = 0.0) -> Intervals:
+    """Fold a list of operands: union/intersection of all, or the first minus the rest."""
+    result = operands[0]
+    for other in operands[1:]:
+        result = combine(op, result, other, tolerance)
+    return result

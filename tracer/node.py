@@ -1,0 +1,111 @@
+"""What every object in the scene tree is: a shape, a CSG node or an instance.
+
+A node maps its own space to its parent's by ``transform``.  Callers hand it
+rays in the parent's space; the node carries them into its own space by the
+inverse transform (the direction is not renormalised, so t is unchanged),
+answers there, and brings normals back by the inverse transpose.
+
+Two questions are asked of a node, and both rest on the same crossings:
+``intervals`` (every crossing, for CSG) and ``hit`` (the first crossing in
+(tmin, tmax), for rendering).
+"""
+from __future__ import annotations
+
+import itertools
+
+import numpy as np
+
+from .hit import Hit
+from .intervals import Intervals, first_crossing
+from .transform import IDENTITY, Transform
+
+_leaf_ids = itertools.count()
+
+
+class Node:
+    def __init__(self, *, transform: Transform = IDENTITY, texture=None,
+                 no_shadow: bool = False, inverse: bool = False, origin: str = ""):
+        self.transform = transform
+        self.texture = texture        # tracer.scene.Texture or None (inherited)
+        self.texture_id = -1          # assigned when the scene is prepared
+        self.no_shadow = no_shadow
+        self.inverse = inverse
+        self.origin = origin          # where it was made, e.g. "scene.pov:12:3"
+        self.leaf_id = next(_leaf_ids)
+
+    # -- building ------------------------------------------------------------
+    def transformed(self, t: Transform) -> "Node":
+        """Apply ``t`` after the current transform (and to the texture, as POV-Ray does)."""
+        self.transform = self.transform.then(t)
+        if self.texture is not None:
+            self.texture = self.texture.transformed(t)
+        return self
+
+    def children(self) -> list["Node"]:
+        return []
+
+    @property
+    def name(self) -> str:
+        return type(self).__name__.lower()
+
+    # -- bounds ----------------------------------------------------------------
+    def local_bounds(self):
+        """(lo, hi) in object space, or None when unbounded."""
+        return None
+
+    def bounds(self):
+        """(lo, hi) in the parent's space, or None when unbounded."""
+        b = self.local_bounds()
+        if b is None:
+            return None
+        if self.inverse:
+            return None
+        lo, hi = b
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        p = self.transform.point(corners)
+        return p.min(axis=0), p.max(axis=0)
+
+    # -- ray queries ------------------------------------------------------------
+    def to_local(self, o, d):
+        if self.transform is IDENTITY:
+            return o, d
+        return self.transform.inverse_point(o), self.transform.inverse_vector(d)
+
+    def normal_to_parent(self, n):
+        return n if self.transform is IDENTITY else self.transform.normal(n)
+
+    def local_intervals(self, o, d) -> Intervals:
+        raise NotImplementedError
+
+    def intervals(self, o, d) -> Intervals:
+        """Every crossing of the rays (parent space) with this solid."""
+        lo, ld = self.to_local(o, d)
+        iv = self.local_intervals(lo, ld)
+        if self.transform is not IDENTITY:
+            iv.normal = self.normal_to_parent(iv.normal)
+        self.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
+        return iv.inverted() if self.inverse else iv
+
+    def hit(self, o, d, tmin, tmax) -> Hit:
+        """The first crossing in (tmin, tmax) of each ray (parent space)."""
+        iv = self.intervals(o, d)
+        k, t = first_crossing(iv.t, tmin, tmax)
+        rows = np.arange(len(t))
+        if iv.count == 0:
+            return Hit.miss(len(t))
+        return Hit(t, iv.normal[rows, k], np.where(np.isfinite(t), iv.texture[rows, k], -1),
+                   iv.ppoint[rows, k], np.where(np.isfinite(t), iv.leaf[rows, k], -1))
+
+    def resolve_texture(self, texture, ppoint, o, d, t):
+        """Give this node's texture to crossings that have none yet (in place)."""
+        if self.texture_id < 0:
+            return
+        free = (texture == -1) & np.isfinite(t)
+        if not free.any():
+            return
+        texture[free] = self.texture_id
+        if t.ndim == 1:
+            ppoint[free] = o[free] + t[free, None] * d[free]
+        else:
+            rows = np.nonzero(free)[0]
+            ppoint[free] = o[rows] + t[free][:, None] * d[rows]

@@ -1,0 +1,100 @@
+"""The tracer's scene model: what a scene is, independent of any file format.
+
+Everything here can be built from Python directly::
+
+    from tracer import Scene, Camera, PointLight, Texture, Finish, Solid
+    from tracer.shapes import Sphere
+    scene = Scene(camera=Camera.look_at(location=(0, 1, -3), look_at=(0, 0, 0)))
+    scene.add(Sphere((0, 0, 0), 1, texture=Texture(Solid((1, 0, 0)))))
+    scene.lights.append(PointLight((5, 5, -5), (1, 1, 1)))
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .transform import IDENTITY, Transform
+from .camera import Camera
+from .patterns import Pigment, Solid
+
+
+def rgb(c) -> np.ndarray:
+    """A colour as three floats (a scalar means grey)."""
+    return np.broadcast_to(np.asarray(c, dtype=np.float64), (3,)).copy()
+
+
+@dataclass
+class Finish:
+    """The classic finish: ambient, diffuse, highlights, reflection (POV-Ray's defaults)."""
+    ambient: np.ndarray = field(default_factory=lambda: rgb(0.1))
+    emission: np.ndarray = field(default_factory=lambda: rgb(0.0))
+    diffuse: float = 0.6
+    brilliance: float = 1.0
+    phong: float = 0.0
+    phong_size: float = 40.0
+    specular: float = 0.0
+    roughness: float = 0.05
+    metallic: float = 0.0
+    reflection: np.ndarray = field(default_factory=lambda: rgb(0.0))
+
+    def copy(self) -> "Finish":
+        return copy.deepcopy(self)
+
+    @property
+    def reflects(self) -> bool:
+        return bool(np.any(self.reflection > 0))
+
+
+@dataclass
+class Texture:
+    """A pigment and a finish, with the transform from texture space to the owner's parent space."""
+    pigment: Pigment = field(default_factory=lambda: Solid((0, 0, 0)))
+    finish: Finish = field(default_factory=Finish)
+    transform: Transform = IDENTITY
+
+    def copy(self) -> "Texture":
+        return Texture(self.pigment.copy(), self.finish.copy(), self.transform)
+
+    def transformed(self, t: Transform) -> "Texture":
+        out = self.copy()
+        out.transform = self.transform.then(t)
+        return out
+
+
+@dataclass
+class PointLight:
+    location: np.ndarray
+    color: np.ndarray = field(default_factory=lambda: rgb(1.0))
+    shadowless: bool = False
+
+    def __post_init__(self):
+        self.location = np.asarray(self.location, dtype=np.float64)
+        self.color = rgb(self.color)
+
+    def transformed(self, t: Transform) -> "PointLight":
+        return PointLight(t.point(self.location), self.color, self.shadowless)
+
+
+@dataclass
+class Settings:
+    """global_settings that change the image."""
+    assumed_gamma: float = 1.0
+    max_trace_level: int = 5
+    adc_bailout: float = 1.0 / 255.0
+    ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))
+
+
+@dataclass
+class Scene:
+    camera: Camera = field(default_factory=Camera)
+    lights: list = field(default_factory=list)
+    objects: list = field(default_factory=list)
+    background: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    settings: Settings = field(default_factory=Settings)
+    default_texture: Texture = field(default_factory=Texture)
+
+    def add(self, node):
+        self.objects.append(node)
+        return node

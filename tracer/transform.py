@@ -1,0 +1,112 @@
+"""Affine transforms as 4x4 matrices, with their inverses kept alongside.
+
+A node's ``transform`` maps its own (object) space to its parent's space.
+Rays are carried into object space by the inverse; normals come back by
+the inverse transpose.  Directions are never renormalised, so the ray
+parameter ``t`` means the same point in every space.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+class SingularTransformError(ValueError):
+    """A transform that cannot be inverted (a zero scale, a degenerate matrix)."""
+
+
+class Transform:
+    __slots__ = ("matrix", "inverse")
+
+    def __init__(self, matrix=None, inverse=None):
+        m = np.eye(4) if matrix is None else np.asarray(matrix, dtype=np.float64)
+        if inverse is None:
+            det = np.linalg.det(m[:3, :3])
+            scale = max(np.abs(m[:3, :3]).max(), 1e-300) ** 3
+            if not np.isfinite(det) or abs(det) <= 1e-14 * scale:
+                raise SingularTransformError("transform is singular (zero scale or degenerate matrix)")
+            inverse = np.linalg.inv(m)
+        self.matrix = m
+        self.inverse = np.asarray(inverse, dtype=np.float64)
+
+    # -- constructors -------------------------------------------------------
+    @classmethod
+    def identity(cls) -> "Transform":
+        return cls(np.eye(4), np.eye(4))
+
+    @classmethod
+    def translate(cls, v) -> "Transform":
+        v = np.asarray(v, dtype=np.float64)
+        m = np.eye(4); m[:3, 3] = v
+        i = np.eye(4); i[:3, 3] = -v
+        return cls(m, i)
+
+    @classmethod
+    def scale(cls, v) -> "Transform":
+        v = np.broadcast_to(np.asarray(v, dtype=np.float64), (3,))
+        if np.any(v == 0):
+            raise SingularTransformError("scale by zero")
+        return cls(np.diag([*v, 1.0]), np.diag([*(1.0 / v), 1.0]))
+
+    @classmethod
+    def rotate(cls, degrees) -> "Transform":
+        """POV-Ray's rotate <a,b,c>: about x by a, then y by b, then z by c (left-handed)."""
+        ax, ay, az = np.radians(np.broadcast_to(np.asarray(degrees, dtype=np.float64), (3,)))
+        def rx(a):
+            c, s = np.cos(a), np.sin(a)
+            return np.array([[1, 0, 0], [0, c, -s], [0, s, c]])
+        def ry(a):
+            c, s = np.cos(a), np.sin(a)
+            return np.array([[c, 0, s], [0, 1, 0], [-s, 0, c]])
+        def rz(a):
+            c, s = np.cos(a), np.sin(a)
+            return np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
+        r = rz(az) @ ry(ay) @ rx(ax)
+        m = np.eye(4); m[:3, :3] = r
+        i = np.eye(4); i[:3, :3] = r.T
+        return cls(m, i)
+
+    @classmethod
+    def from_pov_matrix(cls, values) -> "Transform":
+        """POV-Ray's ``matrix <v00..v32>``: 12 numbers, rows of a row-vector matrix."""
+        v = np.asarray(values, dtype=np.float64).reshape(4, 3)
+        m = np.eye(4)
+        m[:3, :3] = v[:3].T
+        m[:3, 3] = v[3]
+        return cls(m)
+
+    # -- algebra --------------------------------------------------------------
+    def then(self, other: "Transform") -> "Transform":
+        """This transform followed by ``other``."""
+        return Transform(other.matrix @ self.matrix, self.inverse @ other.inverse)
+
+    def inverted(self) -> "Transform":
+        return Transform(self.inverse, self.matrix)
+
+    @property
+    def is_identity(self) -> bool:
+        return bool(np.array_equal(self.matrix, np.eye(4)))
+
+    # -- application (arrays of shape (..., 3)) --------------------------------
+    def point(self, p):
+        m = self.matrix
+        return p @ m[:3, :3].T + m[:3, 3]
+
+    def vector(self, v):
+        return v @ self.matrix[:3, :3].T
+
+    def inverse_point(self, p):
+        i = self.inverse
+        return p @ i[:3, :3].T + i[:3, 3]
+
+    def inverse_vector(self, v):
+        return v @ self.inverse[:3, :3].T
+
+    def normal(self, n):
+        """Object-space normal to parent space: the inverse transpose (not renormalised)."""
+        return n @ self.inverse[:3, :3]
+
+    def __repr__(self):
+        return f"Transform({self.matrix.tolist()})"
+
+
+IDENTITY = Transform.identity()
