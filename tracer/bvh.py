@@ -39,7 +39,10 @@ class BVH:
         bounded = []
         for n in nodes:
             b = n.bounds()
-            (self.unbounded if b is None else bounded).append((n, b))
+            if b is None:
+                self.unbounded.append(n)
+            else:
+                bounded.append((n, b))
         self.root = self._build(bounded) if bounded else None
 
     def _build(self, entries):

@@ -59,8 +59,9 @@ class Cone(Shape):
             s1 = np.where(ok, (-b + root) / a, np.inf)
         cols, parts = [], []
         for s in (s0, s1):
-            z = o[:, 2] + s * d[:, 2]
-            r = self.r0 + k * z
+            with np.errstate(invalid="ignore"):
+                z = o[:, 2] + s * d[:, 2]
+                r = self.r0 + k * z
             good = np.isfinite(s) & (z >= 0) & (z <= self.length) & (r >= 0)
             cols.append(np.where(good, s, np.inf)); parts.append(np.zeros(n, np.int8))
         if not self.open:

@@ -1,0 +1,94 @@
+"""Writing images the way POV-Ray writes them, through OpenImageIO.
+
+The tracer works in linear light (``assumed_gamma 1``).  8- and 16-bit
+files get the sRGB transfer curve and are rounded to the nearest code;
+EXR and other float formats keep the linear values.  Files are written to a
+temporary name first and renamed, so a failed write never destroys an
+existing image.
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+
+import numpy as np
+
+FLOAT_FORMATS = {".exr", ".hdr"}
+
+
+def srgb_encode(linear: np.ndarray) -> np.ndarray:
+    """The sRGB transfer curve, applied to values clipped to [0, 1]."""
+    c = np.clip(linear, 0.0, 1.0)
+    return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
+
+
+def gamma_encode(linear: np.ndarray, gamma="srgb") -> np.ndarray:
+    if gamma == "srgb":
+        return srgb_encode(linear)
+    return np.power(np.clip(linear, 0.0, 1.0), 1.0 / float(gamma))
+
+
+def quantize(encoded: np.ndarray, bits: int = 8) -> np.ndarray:
+    """Encoded [0, 1] values to integer codes, rounding to the nearest."""
+    top = (1 << bits) - 1
+    codes = np.floor(np.clip(encoded, 0.0, 1.0) * top + 0.5)
+    return codes.astype(np.uint8 if bits == 8 else np.uint16)
+
+
+def to_uint8(linear: np.ndarray, gamma="srgb") -> np.ndarray:
+    return quantize(gamma_encode(linear, gamma), 8)
+
+
+def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
+    """Write a linear (H, W, 3) image; the format follows the extension."""
+    import OpenImageIO as oiio
+
+    path = os.fspath(path)
+    ext = os.path.splitext(path)[1].lower() or ".png"
+    if ext in FLOAT_FORMATS:
+        pixels, fmt = np.ascontiguousarray(linear_rgb, dtype=np.float32), oiio.FLOAT
+    elif ext in (".tif", ".tiff"):
+        pixels, fmt = quantize(gamma_encode(linear_rgb, gamma), 16), oiio.UINT16
+    else:
+        pixels, fmt = to_uint8(linear_rgb, gamma), oiio.UINT8
+    folder = os.path.dirname(os.path.abspath(path))
+    os.makedirs(folder, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=".povc-", suffix=ext, dir=folder)
+    os.close(fd)
+    try:
+        out = oiio.ImageOutput.create(tmp)
+        if out is None:
+            raise OSError(f"cannot write {path}: {oiio.geterror()}")
+        h, w = pixels.shape[:2]
+        spec = oiio.ImageSpec(w, h, 3, fmt)
+        if fmt != oiio.FLOAT:
+            spec.attribute("oiio:ColorSpace", "sRGB" if gamma == "srgb" else "linear")
+        if not out.open(tmp, spec) or not out.write_image(pixels):
+            err = out.geterror()
+            out.close()
+            raise OSError(f"cannot write {path}: {err}")
+        out.close()
+        os.replace(tmp, path)
+    finally:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+
+
+def read_image(path) -> np.ndarray:
+    """An image file as an array (uint8 for 8-bit files, float32 otherwise), channels RGB."""
+    import OpenImageIO as oiio
+
+    inp = oiio.ImageInput.open(os.fspath(path))
+    if inp is None:
+        raise OSError(f"cannot read {path}: {oiio.geterror()}")
+    try:
+        spec = inp.spec()
+        fmt = oiio.UINT8 if spec.format == oiio.UINT8 else oiio.FLOAT
+        pixels = inp.read_image(0, 0, 0, min(3, spec.nchannels), fmt)
+    finally:
+        inp.close()
+    if pixels.ndim == 2:
+        pixels = pixels[..., None]
+    if pixels.shape[2] == 1:
+        pixels = np.repeat(pixels, 3, axis=2)
+    return pixels
