@@ -15,7 +15,8 @@ def inside_box(p):
 
 
 def inside_plane(p):
-    return p @ (np.array([1.0, 2, 0]) / np.sqrt(5)) < 0.5 / np.sqrt(5)
+    # POV-Ray normalises the normal but not the distance
+    return p @ (np.array([1.0, 2, 0]) / np.sqrt(5)) < 0.5
 
 
 def inside_cylinder(p):

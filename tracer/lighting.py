@@ -1,6 +1,6 @@
 """POV-Ray's classic local illumination, for a batch of surface points.
 
-    colour = pigment * ambient * ambient_light + emission
+    colour = pigment * (ambient * ambient_light + emission)
            + sum over lights that see the point of
                  light * ( pigment * diffuse * (N.L)^brilliance
                          + phong * (R.L)^phong_size
@@ -8,11 +8,16 @@
 
 N faces the viewer, L points to the light, R is the view ray reflected about
 N, H is the half vector between L and the direction back to the viewer.
-Highlights take the pigment's colour in proportion to ``metallic``.
+A light with N.L below 1e-10 adds nothing.  Highlights take the pigment's
+colour in proportion to ``metallic``, less so at grazing light (a
+Fresnel-like falloff); ``shadowless`` lights give no highlights.
 """
 from __future__ import annotations
 
 import numpy as np
+
+# Lights this close to the horizon of a surface do not light it.
+HORIZON = 1e-10
 
 
 def dot(a, b):
@@ -29,8 +34,13 @@ def face_forward(n, d):
     return np.where((dot(n, d) > 0)[:, None], -n, n)
 
 
-def highlight_tint(pigment, metallic):
-    return 1.0 + metallic[:, None] * (pigment - 1.0)
+def highlight_tint(n, l, pigment, metallic):
+    """Colour of highlights: the light's, moved towards the pigment's by ``metallic``."""
+    if not np.any(metallic):
+        return np.ones_like(pigment)
+    x = np.arccos(np.clip(dot(n, l), -1.0, 1.0)) / (np.pi / 2)
+    fresnel = np.clip(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0, 1.0)
+    return 1.0 + (metallic * (1.0 - fresnel))[:, None] * (pigment - 1.0)
 
 
 def diffuse_term(n, l, diffuse, brilliance):

@@ -70,5 +70,5 @@ class Checker(Pigment):
 
     def pattern_colors(self, p):
         # POV-Ray nudges the point a little so faces lying on integers are stable
-        cell = np.floor(p + 1e-8).astype(np.int64).sum(axis=1) & 1
+        cell = np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
         return np.where((cell == 0)[:, None], self.color1, self.color2)

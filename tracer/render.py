@@ -75,7 +75,9 @@ class PreparedScene:
         self.shadow_root = Union([o for o in scene.objects if not o.no_shadow])
         self.lights = scene.lights
         self.settings = scene.settings
-        self.background = np.asarray(scene.background, dtype=np.float64)[:3]
+        bg = np.asarray(scene.background, dtype=np.float64).ravel()
+        # without an alpha channel, a background's transmit only darkens it
+        self.background = bg[:3] * (1.0 - (bg[4] if bg.size >= 5 else 0.0))
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.rays = 0
 
@@ -96,11 +98,11 @@ def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     pigment = pigment_colors(ps, tex, ppoint)
-    color[rows] = shade(ps, p, normal, d, tex, pigment)
+    color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4])
     if ps.any_reflection and level < ps.settings.max_trace_level:
         refl = ps.table.reflection[tex]
         w = weight[rows] * refl.max(axis=1)
-        go = w > ps.settings.adc_bailout
+        go = w >= ps.settings.adc_bailout
         if go.any():
             g = np.nonzero(go)[0]
             dd = d[g]
@@ -111,34 +113,36 @@ def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
 
 
 def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
-    """Pigment colour (N, 3) of each hit, evaluated per texture in texture space."""
-    out = np.empty((len(tex), 3))
+    """Pigment colour (N, 5) of each hit, evaluated per texture in texture space."""
+    out = np.empty((len(tex), 5))
     for tid in np.unique(tex):
         sel = tex == tid
         texture = ps.table.textures[tid]
         q = ppoint[sel]
         if texture.pigment.is_constant:
-            out[sel] = texture.pigment.color[:3]
+            out[sel] = texture.pigment.color
             continue
         q = texture.transform.inverse_point(q)
-        out[sel] = texture.pigment.colors(q)[:, :3]
+        out[sel] = texture.pigment.colors(q)
     return out
 
 
-def shade(ps: PreparedScene, p, n, d, tex, pigment) -> np.ndarray:
+def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
+    """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
-    color = pigment * tb.ambient[tex] * ps.settings.ambient_light + tb.emission[tex]
+    # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
+    body = pigment * opacity[:, None]
+    color = body * (tb.ambient[tex] * ps.settings.ambient_light + tb.emission[tex])
     view = -d
     reflected = d - 2.0 * L.dot(d, n)[:, None] * n
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
-    tint = L.highlight_tint(pigment, tb.metallic[tex])
     for light in ps.lights:
         to_light = light.location - p
         dist = np.sqrt(L.dot(to_light, to_light))
         l = to_light / np.where(dist > 0, dist, 1.0)[:, None]
-        lit = L.dot(n, l) > 0
+        lit = L.dot(n, l) >= L.HORIZON
         if not light.shadowless and lit.any():
             rows = np.nonzero(lit)[0]
             ps.rays += len(rows)
@@ -149,26 +153,76 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment) -> np.ndarray:
         r = np.nonzero(lit)[0]
         nl, ll = n[r], l[r]
         k_diffuse = L.diffuse_term(nl, ll, diffuse[r], brilliance[r])
+        color[r] += light.color * body[r] * k_diffuse[:, None]
+        if light.shadowless:
+            continue
         k_high = (L.phong_term(reflected[r], ll, phong[r], phong_size[r])
                   + L.specular_term(nl, ll, view[r], specular[r], roughness[r]))
-        color[r] += light.color * (pigment[r] * k_diffuse[:, None] + tint[r] * k_high[:, None])
+        tint = L.highlight_tint(nl, ll, pigment[r], tb.metallic[tex[r]])
+        color[r] += light.color * tint * k_high[:, None]
     return color
 
 
-def render_image(scene: Scene, width: int, height: int, *, progress=None, rows_per_batch=None):
-    """Render ``scene``; returns (linear image (H, W, 3), stats)."""
+def _render_rows(ps: PreparedScene, width: int, height: int, rows) -> np.ndarray:
+    o, d = ps.scene.camera.primary_rays(width, height, rows)
+    c = trace(ps, o, L.normalize(d), 1, np.ones(len(o)))
+    return c.reshape(len(rows), width, 3)
+
+
+_WORKER_SCENE = None   # the prepared scene a forked worker inherited
+
+
+def _worker(args):
+    width, height, rows = args
+    ps = _WORKER_SCENE
+    ps.rays = 0
+    return rows[0], _render_rows(ps, width, height, rows), ps.rays
+
+
+def default_workers(pixels: int) -> int:
+    """Both cores for images big enough to repay starting a second process."""
+    if pixels < 40000 or not hasattr(os, "fork"):
+        return 1
+    return max(1, min(os.cpu_count() or 1, 8))
+
+
+def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
+                 rows_per_batch=None):
+    """Render ``scene``; returns (linear image (H, W, 3), stats).
+
+    Rows are traced in batches of about 32k rays.  With ``workers`` > 1 the
+    batches are shared among forked processes (each inherits the prepared
+    scene, nothing is pickled but the finished rows).
+    """
+    global _WORKER_SCENE
     start = time.perf_counter()
     ps = PreparedScene(scene)
     image = np.zeros((height, width, 3))
     if rows_per_batch is None:
         rows_per_batch = max(1, 32768 // max(width, 1))
-    for y0 in range(0, height, rows_per_batch):
-        rows = np.arange(y0, min(height, y0 + rows_per_batch))
-        o, d = scene.camera.primary_rays(width, height, rows)
-        d = L.normalize(d)
-        c = trace(ps, o, d, 1, np.ones(len(o)))
-        image[rows[0]:rows[-1] + 1] = c.reshape(len(rows), width, 3)
-        if progress is not None:
-            progress((rows[-1] + 1) / height)
-    stats = {"rays": ps.rays, "seconds": time.perf_counter() - start, "width": width, "height": height}
+    batches = [np.arange(y, min(height, y + rows_per_batch)) for y in range(0, height, rows_per_batch)]
+    workers = default_workers(width * height) if workers is None else workers
+    done = 0
+    if workers > 1 and len(batches) > 1:
+        import multiprocessing as mp
+        _WORKER_SCENE = ps
+        try:
+            with mp.get_context("fork").Pool(workers) as pool:
+                jobs = [(width, height, rows) for rows in batches]
+                for y0, block, rays in pool.imap_unordered(_worker, jobs):
+                    image[y0:y0 + len(block)] = block
+                    ps.rays += rays
+                    done += len(block)
+                    if progress is not None:
+                        progress(done / height)
+        finally:
+            _WORKER_SCENE = None
+    else:
+        for rows in batches:
+            image[rows[0]:rows[-1] + 1] = _render_rows(ps, width, height, rows)
+            done += len(rows)
+            if progress is not None:
+                progress(done / height)
+    stats = {"rays": ps.rays, "seconds": time.perf_counter() - start, "width": width,
+             "height": height, "workers": workers}
     return image, stats

@@ -14,7 +14,8 @@ class Plane(Shape):
         if length == 0:
             raise ValueError("plane normal has zero length")
         self.normal = n / length
-        self.distance = float(distance) / length
+        # POV-Ray normalises the normal but keeps the distance as written
+        self.distance = float(distance)
 
     def crossings(self, o, d):
         dn = d @ self.normal
