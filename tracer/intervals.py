@@ -129,7 +129,8 @@ def _drop_slivers(t, keep, tolerance):
     kt = np.full((n, m), INF)
     rows, cols = np.nonzero(keep)
     kt[rows, rank[rows, cols]] = t[rows, cols]
-    gap = np.diff(kt, axis=1)
+    with np.errstate(invalid="ignore"):
+        gap = np.diff(kt, axis=1)
     close = gap < tolerance
     # greedy: a crossing starts a cancelled pair when it is close to the next
     # and was not itself cancelled by the previous one
