@@ -36,10 +36,11 @@ class Camera:
         u = np.cross(d, r)
         return cls(loc, d * dir_len, u, r * right_len)
 
-    def primary_rays(self, width: int, height: int, rows=None):
-        """Origins and directions (N, 3) of the rays of pixel rows ``rows`` (all by default), row-major."""
+    def primary_rays(self, width: int, height: int, rows=None, cols=None):
+        """Origins and directions (N, 3) through the centres of pixels ``rows`` x ``cols``, row-major."""
         rows = np.arange(height) if rows is None else np.asarray(rows)
-        u = (np.arange(width) + 0.5) / width - 0.5
+        cols = np.arange(width) if cols is None else np.asarray(cols)
+        u = (cols + 0.5) / width - 0.5
         v = 0.5 - (rows + 0.5) / height
         uu, vv = np.meshgrid(u, v)
         d = self.direction + uu.reshape(-1, 1) * self.right + vv.reshape(-1, 1) * self.up

@@ -32,6 +32,12 @@ class CSG(Node):
         return self.items
 
     def local_bounds(self):
+        # children are fixed once the node is built, so the box is computed once
+        if not hasattr(self, "_local_bounds"):
+            self._local_bounds = self._combined_bounds()
+        return self._local_bounds
+
+    def _combined_bounds(self):
         boxes = [c.bounds() for c in self.items]
         if self.operation == "intersection":
             finite = [b for b in boxes if b is not None]

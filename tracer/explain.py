@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .render import MAX_DISTANCE, MIN_HIT_DISTANCE, PreparedScene
+from .wavefront import MAX_DISTANCE, MIN_HIT_DISTANCE, PreparedScene
 from .lighting import face_forward, normalize
 
 

@@ -24,6 +24,8 @@ MIN_HIT_DISTANCE = 1e-4
 SHADOW_TOLERANCE = 1e-3
 # POV-Ray does not see beyond this distance.
 MAX_DISTANCE = 1e7
+# Pixels per side of the square batches of primary rays.
+TILE_SIZE = 64
 
 
 @dataclass
@@ -163,20 +165,21 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
     return color
 
 
-def _render_rows(ps: PreparedScene, width: int, height: int, rows) -> np.ndarray:
-    o, d = ps.scene.camera.primary_rays(width, height, rows)
+def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
+    rows, cols = tile
+    o, d = ps.scene.camera.primary_rays(width, height, rows, cols)
     c = trace(ps, o, L.normalize(d), 1, np.ones(len(o)))
-    return c.reshape(len(rows), width, 3)
+    return c.reshape(len(rows), len(cols), 3)
 
 
 _WORKER_SCENE = None   # the prepared scene a forked worker inherited
 
 
 def _worker(args):
-    width, height, rows = args
+    width, height, tile = args
     ps = _WORKER_SCENE
     ps.rays = 0
-    return rows[0], _render_rows(ps, width, height, rows), ps.rays
+    return tile, _render_tile(ps, width, height, tile), ps.rays
 
 
 def default_workers(pixels: int) -> int:
@@ -186,43 +189,50 @@ def default_workers(pixels: int) -> int:
     return max(1, min(os.cpu_count() or 1, 8))
 
 
+def tiles(width: int, height: int, size: int):
+    """Square tiles of pixels, row by row: neighbouring rays find the same objects."""
+    return [(np.arange(y, min(height, y + size)), np.arange(x, min(width, x + size)))
+            for y in range(0, height, size) for x in range(0, width, size)]
+
+
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
-                 rows_per_batch=None):
+                 tile_size=TILE_SIZE):
     """Render ``scene``; returns (linear image (H, W, 3), stats).
 
-    Rows are traced in batches of about 32k rays.  With ``workers`` > 1 the
-    batches are shared among forked processes (each inherits the prepared
-    scene, nothing is pickled but the finished rows).
+    The image is traced in square tiles (coherent batches of rays cull the
+    bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
+    forked processes: each inherits the prepared scene, and only finished
+    tiles travel back.
     """
     global _WORKER_SCENE
     start = time.perf_counter()
     ps = PreparedScene(scene)
     image = np.zeros((height, width, 3))
-    if rows_per_batch is None:
-        rows_per_batch = max(1, 32768 // max(width, 1))
-    batches = [np.arange(y, min(height, y + rows_per_batch)) for y in range(0, height, rows_per_batch)]
+    jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
     done = 0
-    if workers > 1 and len(batches) > 1:
+
+    def place(tile, block):
+        nonlocal done
+        rows, cols = tile
+        image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
+        done += block.shape[0] * block.shape[1]
+        if progress is not None:
+            progress(done / (width * height))
+
+    if workers > 1 and len(jobs) > 1:
         import multiprocessing as mp
         _WORKER_SCENE = ps
         try:
             with mp.get_context("fork").Pool(workers) as pool:
-                jobs = [(width, height, rows) for rows in batches]
-                for y0, block, rays in pool.imap_unordered(_worker, jobs):
-                    image[y0:y0 + len(block)] = block
+                for tile, block, rays in pool.imap_unordered(_worker, [(width, height, t) for t in jobs]):
+                    place(tile, block)
                     ps.rays += rays
-                    done += len(block)
-                    if progress is not None:
-                        progress(done / height)
         finally:
             _WORKER_SCENE = None
     else:
-        for rows in batches:
-            image[rows[0]:rows[-1] + 1] = _render_rows(ps, width, height, rows)
-            done += len(rows)
-            if progress is not None:
-                progress(done / height)
+        for tile in jobs:
+            place(tile, _render_tile(ps, width, height, tile))
     stats = {"rays": ps.rays, "seconds": time.perf_counter() - start, "width": width,
              "height": height, "workers": workers}
     return image, stats

@@ -1,0 +1,62 @@
+"""The povc side of a comparison: compile a scene with ``sdl``, trace it with ``tracer``.
+
+The counterpart of :mod:`compare.povray`; both sides see the same size and
+library paths (the ``+L`` folders, then POV-Ray's include folder).
+"""
+from __future__ import annotations
+
+import os
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+from .options import RenderOptions
+
+
+def library_paths(options: RenderOptions) -> list[str]:
+    """The ``+L`` folders, then POV-Ray's include folder when it is installed."""
+    from .povray import include_dir
+
+    system = include_dir()
+    return list(options.library_paths) + ([str(system)] if system else [])
+
+
+def load(scene, options: RenderOptions):
+    """Compile ``scene`` into a ``tracer.Scene``; raises ``sdl.SceneError``."""
+    import sdl
+
+    return sdl.load_scene(scene, width=options.width, height=options.height,
+                          library_paths=library_paths(options))
+
+
+def trace(model, options: RenderOptions, *, progress=None):
+    """Trace a compiled scene: (linear float (H, W, 3) image, stats dict)."""
+    import tracer
+
+    render = tracer.render
+    if not callable(render):
+        # Importing the submodule tracer.render rebinds the package attribute
+        # from the function to the module (reported to the tracer's owner).
+        render = render.render_image
+    return render(model, options.width, options.height, progress=progress)
+
+
+def encode_uint8(linear: np.ndarray) -> np.ndarray:
+    """The 8-bit pixels a PNG written by ``tracer.image.write_image`` holds."""
+    from tracer.image import write_image
+    from .images import read_image
+
+    fd, tmp = tempfile.mkstemp(prefix="povc-", suffix=".png")
+    os.close(fd)
+    try:
+        write_image(tmp, linear)
+        return read_image(tmp)
+    finally:
+        os.unlink(tmp)
+
+
+def render_uint8(scene, options: RenderOptions) -> tuple[np.ndarray, dict]:
+    """Compile, trace and encode ``scene``: (uint8 (H, W, 3), stats)."""
+    image, stats = trace(load(Path(scene), options), options)
+    return encode_uint8(image), stats

@@ -1,0 +1,100 @@
+"""Shared fixtures: the POV-Ray reference, and side-by-side renders that leave
+evidence behind when a comparison fails.
+
+``render_both(scene, width, height)`` returns (POV-Ray uint8, povc uint8);
+when the test then fails, both images, the difference amplified x16 and the
+metrics go to ``out/test-failures/<test-name>/`` (or ``$POVC_TEST_FAILURES``).
+"""
+from __future__ import annotations
+
+import json
+import os
+import re
+from dataclasses import dataclass
+from pathlib import Path
+
+import pytest
+
+pytest_plugins = ["pytester"]
+
+ROOT = Path(__file__).resolve().parent.parent
+FAILURES = Path(os.environ.get("POVC_TEST_FAILURES", ROOT / "out" / "test-failures"))
+
+
+@dataclass(frozen=True)
+class Povray:
+    exe: str
+    version: str
+    include_dir: Path | None
+
+
+@pytest.hookimpl(hookwrapper=True, tryfirst=True)
+def pytest_runtest_makereport(item, call):
+    """Keep each phase's report on the item, for fixtures to see how the test went."""
+    outcome = yield
+    report = outcome.get_result()
+    setattr(item, "rep_" + report.when, report)
+
+
+@pytest.fixture(scope="session")
+def povray() -> Povray:
+    """POV-Ray 3.7; missing it is a failure (the suite is meaningless without it)."""
+    from compare.povray import PovrayError, find_povray, include_dir, povray_version
+
+    try:
+        exe = find_povray()
+        version = povray_version(exe)
+    except PovrayError as e:
+        problem = str(e)
+    else:
+        return Povray(exe, version, include_dir(exe))
+    pytest.fail(f"{problem}\nThe tests compare against POV-Ray 3.7: run 'make test' as root "
+                "(it installs POV-Ray), or install povray and povray-includes.", pytrace=False)
+
+
+def _folder_name(name: str) -> str:
+    return re.sub(r"[^\w.-]+", "_", name).strip("_") or "test"
+
+
+@pytest.fixture
+def render_both(povray, request):
+    """A function ``(scene_path, width, height, *, library_paths=()) -> (povray, povc)``.
+
+    Both images are uint8 (H, W, 3); the POV-Ray one comes from the cache
+    when the scene and everything it includes are unchanged.
+    """
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+    from compare.povray import render_reference
+
+    shots = []
+
+    def render(scene_path, width, height, *, library_paths=()):
+        opts = RenderOptions(width=width, height=height,
+                             library_paths=tuple(str(p) for p in library_paths))
+        reference = render_reference(scene_path, opts).image
+        ours, _ = render_uint8(scene_path, opts)
+        shots.append((Path(scene_path).stem, reference, ours))
+        return reference, ours
+
+    yield render
+
+    report = getattr(request.node, "rep_call", None)
+    if report is not None and report.failed and shots:
+        _save_evidence(FAILURES / _folder_name(request.node.name), shots)
+
+
+def _save_evidence(folder: Path, shots) -> None:
+    from compare.images import amplified_difference, write_uint8
+    from compare.metrics import difference_metrics
+
+    for i, (stem, reference, ours) in enumerate(shots):
+        where = folder if len(shots) == 1 else folder / f"{i}-{_folder_name(stem)}"
+        where.mkdir(parents=True, exist_ok=True)
+        write_uint8(where / "povray.png", reference)
+        write_uint8(where / "povc.png", ours)
+        if reference.shape == ours.shape:
+            write_uint8(where / "diff.png", amplified_difference(reference, ours))
+            m = difference_metrics(reference, ours)
+            m["psnr"] = None if m["psnr"] == float("inf") else m["psnr"]
+            (where / "metrics.json").write_text(json.dumps(m, indent=2) + "\n")
