@@ -1,12 +1,17 @@
 """POV-Ray's internal functions (``functions.inc`` declares them as ``internal(N)``).
 
-Each is a numpy function of (x, y, z, parameters...) on whole arrays.
+Each is a numpy function of (x, y, z, parameters...) on whole arrays, and,
+where it is plain arithmetic, also a formula (a function tree) so that
+interval arithmetic can bound it.
 """
 from __future__ import annotations
 
+import ast
 from dataclasses import dataclass
 
 import numpy as np
+
+from .expr import Call, Num, Op, Var
 
 
 @dataclass(frozen=True)
@@ -15,6 +20,7 @@ class Internal:
     number: int
     arity: int
     implementation: object
+    tree: tuple | None = None    # (parameter names, body) when the formula is arithmetic
 
     @property
     def python_name(self) -> str:
@@ -25,9 +31,35 @@ REGISTRY: dict[str, Internal] = {}
 BY_NUMBER: dict[int, Internal] = {}
 
 
-def internal(number: int, arity: int):
+def formula(text: str):
+    """A function tree from a Python-style formula ("sqrt(x*x + y*y) - P0")."""
+    ops = {ast.Add: "+", ast.Sub: "-", ast.Mult: "*", ast.Div: "/", ast.Pow: "^"}
+
+    def build(n):
+        if isinstance(n, ast.Expression):
+            return build(n.body)
+        if isinstance(n, ast.BinOp):
+            return Op(ops[type(n.op)], (build(n.left), build(n.right)))
+        if isinstance(n, ast.UnaryOp) and isinstance(n.op, ast.USub):
+            return Op("neg", (build(n.operand),))
+        if isinstance(n, ast.Call):
+            return Call(n.func.id, tuple(build(a) for a in n.args))
+        if isinstance(n, ast.Name):
+            return Var(n.id)
+        if isinstance(n, ast.Constant):
+            return Num(float(n.value))
+        raise ValueError(f"unsupported formula element {ast.dump(n)}")
+
+    return build(ast.parse(text.replace("^", "**"), mode="eval"))
+
+
+def internal(number: int, params: str, text: str | None = None):
+    """Register an internal function; ``params`` names its extra parameters (after x, y, z)."""
+    names = ("x", "y", "z") + tuple(params.split())
+
     def register(fn):
-        entry = Internal(fn.__name__, number, arity, fn)
+        tree = (names, formula(text)) if text else None
+        entry = Internal(fn.__name__, number, len(names), fn, tree)
         REGISTRY[fn.__name__] = entry
         BY_NUMBER[number] = entry
         return fn
@@ -38,25 +70,78 @@ def lookup(name: str):
     return REGISTRY.get(name)
 
 
-@internal(61, 4)
+@internal(61, "P0", "sqrt(x*x + y*y + z*z) - P0")
 def f_sphere(x, y, z, radius):
     return np.sqrt(x * x + y * y + z * z) - radius
 
 
-@internal(70, 5)
+@internal(70, "P0 P1", "sqrt((sqrt(x*x + z*z) - P0)^2 + y*y) - P1")
 def f_torus(x, y, z, major, minor):
     return np.sqrt((np.sqrt(x * x + z * z) - major) ** 2 + y * y) - minor
 
 
-@internal(60, 7)
+@internal(60, "P0 P1 P2 P3",
+          "sqrt(max(abs(x) - (P1 - P0), 0)^2 + max(abs(y) - (P2 - P0), 0)^2"
+          " + max(abs(z) - (P3 - P0), 0)^2) - P0 - 0.000001")
 def f_rounded_box(x, y, z, radius, sx, sy, sz):
     qx = np.maximum(np.abs(x) - (sx - radius), 0.0)
     qy = np.maximum(np.abs(y) - (sy - radius), 0.0)
     qz = np.maximum(np.abs(z) - (sz - radius), 0.0)
-    return np.sqrt(qx * qx + qy * qy + qz * qz) - radius
+    return np.sqrt(qx * qx + qy * qy + qz * qz) - radius - 1e-6
 
 
-@internal(66, 5)
-def f_superellipsoid(x, y, z, ew, ns):
-    xz = np.power(np.power(np.abs(x), 2.0 / ew) + np.power(np.abs(z), 2.0 / ew), ew / ns)
-    return 1.0 - np.power(xz + np.power(np.abs(y), 2.0 / ns), ns / 2.0)
+@internal(68, "P0 P1", "1 - ((abs(x)^(2/P0) + abs(y)^(2/P0))^(P0/P1) + abs(z)^(2/P1))^(P1/2)")
+def f_superellipsoid(x, y, z, e, n):
+    """Positive inside (1 at the centre): scenes negate it or use a threshold."""
+    xy = np.power(np.power(np.abs(x), 2.0 / e) + np.power(np.abs(y), 2.0 / e), e / n)
+    return 1.0 - np.power(xy + np.power(np.abs(z), 2.0 / n), n / 2.0)
+
+
+@internal(17, "P0 P1 P2", "sqrt(P0*P0*x*x + P1*P1*y*y + P2*P2*z*z)")
+def f_ellipsoid(x, y, z, a, b, c):
+    return np.sqrt(a * a * x * x + b * b * y * y + c * c * z * z)
+
+
+@internal(57, "", "sqrt(x*x + y*y + z*z)")
+def f_r(x, y, z):
+    return np.sqrt(x * x + y * y + z * z)
+
+
+@internal(69, "")
+def f_th(x, y, z):
+    return np.arctan2(x, z)
+
+
+@internal(47, "")
+def f_ph(x, y, z):
+    return np.arctan2(np.sqrt(x * x + z * z), y)
+
+
+@internal(45, "P0")
+def f_paraboloid(x, y, z, strength):
+    return np.clip(strength * (y - x * x - z * z), -10.0, 10.0)
+
+
+@internal(23, "P0")
+def f_heart(x, y, z, strength):
+    q = 2 * x * x + y * y + z * z - 1
+    return np.clip(strength * -(q ** 3 - 0.1 * x * x * z ** 3 - y * y * z ** 3), -10.0, 10.0)
+
+
+@internal(10, "P0 P1 P2 P3")
+def f_cross_ellipsoids(x, y, z, ecc, inv_size, diameter, threshold):
+    e1 = np.exp(-inv_size * (ecc * x * x + ecc * y * y + z * z))
+    e2 = np.exp(-inv_size * (ecc * x * x + y * y + ecc * z * z))
+    e3 = np.exp(-inv_size * (x * x + ecc * y * y + ecc * z * z))
+    return threshold - diameter * np.maximum(np.maximum(e1, e2), e3)
+
+
+@internal(7, "P0 P1 P2 P3")
+def f_blob2(x, y, z, sep, inv_size, strength, threshold):
+    return threshold - strength * (np.exp(-inv_size * (x * x + y * y + z * z))
+                                   + np.exp(-inv_size * ((x - sep) ** 2 + y * y + z * z)))
+
+
+@internal(63, "P0 P1 P2 P3")
+def f_spikes_2d(x, y, z, height, fx, fz, decay):
+    return y - height * np.cos(fx * x) * np.cos(fz * z) * np.exp(-decay * (x * x + z * z))

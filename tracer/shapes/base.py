@@ -26,8 +26,12 @@ class Shape(Node):
         """Outward normals (N,3) at object-space points ``p`` on surface part ``part``."""
         raise NotImplementedError
 
+    def solid_crossings(self, o, d):
+        """The crossings that bound the solid, for CSG (the same as ``crossings`` for most shapes)."""
+        return self.crossings(o, d)
+
     def local_intervals(self, o, d) -> Intervals:
-        t, start, part = self.crossings(o, d)
+        t, start, part = self.solid_crossings(o, d)
         n, b = t.shape
         finite = np.isfinite(t)
         p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
