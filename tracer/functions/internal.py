@@ -145,3 +145,35 @@ def f_blob2(x, y, z, sep, inv_size, strength, threshold):
 @internal(63, "P0 P1 P2 P3")
 def f_spikes_2d(x, y, z, height, fx, fz, decay):
     return y - height * np.cos(fx * x) * np.cos(fz * z) * np.exp(-decay * (x * x + z * z))
+
+
+# -- noise-based functions ---------------------------------------------------------
+
+def _scalar(v) -> float:
+    """A parameter that must be one number (octave counts, generator numbers)."""
+    a = np.asarray(v, dtype=np.float64)
+    return float(a.flat[0]) if a.size else 0.0
+
+
+@internal(76, "")
+def f_noise3d(x, y, z):
+    from .. import noise
+    return noise.noise(x, y, z, noise.settings.generator)
+
+
+@internal(78, "P0")
+def f_noise_generator(x, y, z, generator):
+    from .. import noise
+    return noise.noise(x, y, z, int(_scalar(generator)))
+
+
+@internal(59, "P0 P1 P2 P3 P4 P5")
+def f_ridged_mf(x, y, z, h, lacunarity, octaves, offset, gain, generator):
+    from .. import noise
+    return noise.ridged_multifractal(x, y, z, *(_scalar(v) for v in (h, lacunarity, octaves, offset, gain, generator)))
+
+
+@internal(29, "P0 P1 P2 P3 P4 P5")
+def f_hetero_mf(x, y, z, h, lacunarity, octaves, offset, t, generator):
+    from .. import noise
+    return noise.hetero_multifractal(x, y, z, *(_scalar(v) for v in (h, lacunarity, octaves, offset, t, generator)))

@@ -7,5 +7,6 @@ from .cylinder import Cylinder
 from .cone import Cone
 from .disc import Disc
 from .torus import Torus
+from .isosurface import Isosurface
 
-__all__ = ["Shape", "Sphere", "Box", "Plane", "Cylinder", "Cone", "Disc", "Torus"]
+__all__ = ["Shape", "Sphere", "Box", "Plane", "Cylinder", "Cone", "Disc", "Torus", "Isosurface"]

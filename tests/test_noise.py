@@ -1,0 +1,55 @@
+"""POV-Ray's noise, checked against values POV-Ray 3.7.0.10 printed itself.
+
+tests/data/povray_noise_samples.txt was made by rendering scenes that
+``#debug str(F(x, y, z), 0, 9)`` for each function and point listed, with the
+noise generator named in each section header.
+"""
+import re
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from tracer import noise
+
+SAMPLES = Path(__file__).with_name("data") / "povray_noise_samples.txt"
+
+
+def sections():
+    out, name = {}, None
+    for line in SAMPLES.read_text().splitlines():
+        if line.startswith("## "):
+            name = line[3:]
+            out[name] = []
+        elif line and not line.startswith("#") and name:
+            out[name].append([float(v) for v in line.split()])
+    return {k: np.array(v) for k, v in out.items()}
+
+
+def evaluate(name, p):
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    gen = re.search(r"noise_generator (\d)", name)
+    if name.startswith("f_noise3d"):
+        return noise.noise(x, y, z, int(gen.group(1)))
+    args = [float(v) for v in re.search(r"\(x,y,z, ([^)]*)\)", name).group(1).split(",")]
+    if name.startswith("f_ridged_mf"):
+        return noise.ridged_multifractal(x, y, z, *args)
+    if name.startswith("f_hetero_mf"):
+        return noise.hetero_multifractal(x, y, z, *args)
+    raise KeyError(name)
+
+
+SECTIONS = sections()
+
+
+@pytest.mark.parametrize("name", sorted(SECTIONS))
+def test_matches_povray(name):
+    rows = SECTIONS[name]
+    got = evaluate(name, rows[:, :3])
+    np.testing.assert_allclose(got, rows[:, 3], atol=2e-9)
+
+
+def test_sections_cover_the_generators_and_the_wrap():
+    assert len(SECTIONS) >= 6
+    gen2 = SECTIONS[[k for k in SECTIONS if "noise_generator 2" in k and k.startswith("f_noise3d")][0]]
+    assert (gen2[:, :3] < 0).any() and (np.abs(gen2[:, :3]) > 4096).any()
