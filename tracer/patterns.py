@@ -47,6 +47,14 @@ class Pigment:
     def is_constant(self) -> bool:
         return False
 
+    def colours(self):
+        """Every colour the pigment can produce (for deciding what a scene needs)."""
+        return []
+
+    @property
+    def may_be_transparent(self) -> bool:
+        return any(c[3] != 0 or c[4] != 0 for c in self.colours())
+
 
 class Solid(Pigment):
     def __init__(self, color=(0, 0, 0), **kw):
@@ -60,6 +68,9 @@ class Solid(Pigment):
     def is_constant(self) -> bool:
         return True
 
+    def colours(self):
+        return [self.color]
+
 
 class Checker(Pigment):
     """Unit cubes alternating between two colours; the cube at the origin's +x+y+z side is the first."""
@@ -67,6 +78,9 @@ class Checker(Pigment):
     def __init__(self, color1=(0, 0, 1), color2=(0, 1, 0), **kw):
         super().__init__(**kw)
         self.color1, self.color2 = rgbft(color1), rgbft(color2)
+
+    def colours(self):
+        return [self.color1, self.color2]
 
     def pattern_colors(self, p):
         # POV-Ray nudges the point a little so faces lying on integers are stable

@@ -81,6 +81,7 @@ class PreparedScene:
         # without an alpha channel, a background's transmit only darkens it
         self.background = bg[:3] * (1.0 - (bg[4] if bg.size >= 5 else 0.0))
         self.any_reflection = bool(np.any(self.table.reflection > 0))
+        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         self.rays = 0
 
 
@@ -101,6 +102,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     pigment = pigment_colors(ps, tex, ppoint)
     color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4])
+    if ps.any_transparency and level < ps.settings.max_trace_level:
+        # light passing through: filtered by the pigment, straight on (no refraction)
+        filt = transmitted_filter(pigment)
+        w = weight[rows] * np.abs(filt).max(axis=1)
+        go = (np.minimum(1.0, np.abs(filt @ GREY)) > ps.settings.adc_bailout)
+        if go.any():
+            g = np.nonzero(go)[0]
+            seen = trace(ps, p[g], d[g], level + 1, w[g])
+            color[rows[g]] += filt[g] * seen
     if ps.any_reflection and level < ps.settings.max_trace_level:
         refl = ps.table.reflection[tex]
         w = weight[rows] * refl.max(axis=1)
@@ -112,6 +122,46 @@ def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
             seen = trace(ps, p[g], L.normalize(r), level + 1, w[g])
             color[rows[g]] += refl[g] * seen
     return color
+
+
+# POV-Ray's weights for the brightness of a colour.
+GREY = np.array([0.297, 0.589, 0.114])
+
+
+def transmitted_filter(pigment):
+    """The colour light keeps passing through a surface: filter * rgb + transmit."""
+    return pigment[:, :3] * pigment[:, 3:4] + pigment[:, 4:5]
+
+
+def shadow_filter(ps: PreparedScene, p, l, dist):
+    """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
+
+    Opaque blockers stop it; transparent ones filter it, and the shadow ray
+    goes on from each blocker to the light.
+    """
+    n = len(p)
+    light = np.ones((n, 3))
+    origin = p.copy()
+    remaining = dist.copy()
+    rows = np.arange(n)
+    while len(rows):
+        ps.rays += len(rows)
+        block = ps.shadow_root.hit(origin[rows], l[rows], SHADOW_TOLERANCE, remaining[rows] - SHADOW_TOLERANCE)
+        hit = block.found
+        rows, block_t = rows[hit], block.t[hit]
+        if not len(rows) or not ps.any_transparency:
+            light[rows] = 0.0
+            break
+        tex = np.where(block.texture[hit] < 0, 0, block.texture[hit])
+        q = origin[rows] + block_t[:, None] * l[rows]
+        ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
+        pig = pigment_colors(ps, tex, ppoint)
+        opaque = np.abs(pig[:, 3]) + np.abs(pig[:, 4]) < ps.settings.adc_bailout
+        light[rows] *= np.where(opaque[:, None], 0.0, transmitted_filter(pig))
+        rows = rows[~opaque]
+        origin[rows] = q[~opaque]
+        remaining[rows] -= block_t[~opaque]
+    return light
 
 
 def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
@@ -145,23 +195,25 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
         dist = np.sqrt(L.dot(to_light, to_light))
         l = to_light / np.where(dist > 0, dist, 1.0)[:, None]
         lit = L.dot(n, l) >= L.HORIZON
+        reach = np.broadcast_to(light.color, (len(p), 3))
         if not light.shadowless and lit.any():
             rows = np.nonzero(lit)[0]
-            ps.rays += len(rows)
-            block = ps.shadow_root.hit(p[rows], l[rows], SHADOW_TOLERANCE, dist[rows] - SHADOW_TOLERANCE)
-            lit[rows[block.found]] = False
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows])
+            reach = reach.copy()
+            reach[rows] = reach[rows] * passed
+            lit[rows[~passed.any(axis=1)]] = False
         if not lit.any():
             continue
         r = np.nonzero(lit)[0]
         nl, ll = n[r], l[r]
         k_diffuse = L.diffuse_term(nl, ll, diffuse[r], brilliance[r])
-        color[r] += light.color * body[r] * k_diffuse[:, None]
+        color[r] += reach[r] * body[r] * k_diffuse[:, None]
         if light.shadowless:
             continue
         k_high = (L.phong_term(reflected[r], ll, phong[r], phong_size[r])
                   + L.specular_term(nl, ll, view[r], specular[r], roughness[r]))
         tint = L.highlight_tint(nl, ll, pigment[r], tb.metallic[tex[r]])
-        color[r] += light.color * tint * k_high[:, None]
+        color[r] += reach[r] * tint * k_high[:, None]
     return color
 
 
