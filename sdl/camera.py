@@ -1,0 +1,66 @@
+"""POV-Ray's perspective camera semantics (3.5+ syntax).
+
+The camera keywords only record vectors; POV-Ray then applies them in a
+fixed order whatever order they were written in: right, direction, angle,
+up, sky, location, look_at, and the transforms last.  ``angle`` rescales
+``direction`` from the length of ``right``; ``look_at`` rebuilds the basis
+from ``sky`` keeping the current lengths and the handedness.
+"""
+from __future__ import annotations
+
+import copy
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tracer import IDENTITY, Camera, Transform
+
+EPSILON = 1e-10
+
+
+def _v(x):
+    return np.asarray(x, dtype=np.float64)
+
+
+@dataclass
+class CameraSpec:
+    """A camera as written: the values given, and the transforms."""
+    location: np.ndarray = field(default_factory=lambda: _v((0, 0, 0)))
+    direction: np.ndarray = field(default_factory=lambda: _v((0, 0, 1)))
+    up: np.ndarray = field(default_factory=lambda: _v((0, 1, 0)))
+    right: np.ndarray = field(default_factory=lambda: _v((1.33, 0, 0)))
+    sky: np.ndarray = field(default_factory=lambda: _v((0, 1, 0)))
+    look_at: np.ndarray | None = None
+    angle: float | None = None
+    transform: Transform = IDENTITY
+    kind = "camera"
+
+    def copy(self) -> "CameraSpec":
+        return copy.deepcopy(self)
+
+    def build(self) -> Camera:
+        """The final camera vectors; ValueError for an impossible camera."""
+        location, direction = self.location.copy(), self.direction.copy()
+        up, right, sky = self.up.copy(), self.right.copy(), self.sky.copy()
+        if self.angle is not None:
+            if not 0 <= self.angle < 180:
+                raise ValueError("camera angle must be between 0 and 180 degrees")
+            if self.angle > 0:
+                direction = direction / np.linalg.norm(direction)
+                direction *= 0.5 * np.linalg.norm(right) / np.tan(np.radians(self.angle) / 2)
+        if self.look_at is not None:
+            d_len, u_len, r_len = (np.linalg.norm(v) for v in (direction, up, right))
+            handedness = np.dot(np.cross(up, direction), right)
+            d = self.look_at - location
+            if np.dot(d, d) < EPSILON:
+                raise ValueError("camera location and look_at point must be different")
+            d = d / np.linalg.norm(d)
+            r = np.cross(sky, d)
+            if np.all(np.abs(r) < EPSILON):
+                r = right                       # sky along the view: keep the given right
+            r = r / np.linalg.norm(r)
+            up = np.cross(d, r) * u_len
+            direction = d * d_len
+            right = r * (r_len if handedness > 0 else -r_len)
+        t = self.transform
+        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right))

@@ -1,0 +1,538 @@
+"""Parse trees to values and tracer model objects: one method per grammar rule.
+
+``Compiler.transform`` walks a tree bottom-up like Lark's Transformer, but
+remembers the tree being reduced so that a method can report an error at
+the first token of any of its children (``self.fail(i, message)``).  Value
+errors from ``values`` (wrong types, division by zero, singular transforms)
+are reported at the rule's first token.  ``ternary`` is lazy: only the
+chosen branch is evaluated, so ``(N = 0 ? 0 : 1 / N)`` works.
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+from lark import Token, Transformer, Tree
+
+import tracer.node
+from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Texture, Transform
+from tracer.csg import Difference, Intersection, Merge, Union
+from tracer.instance import Instance
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Sphere, Torus
+
+from . import values
+from .camera import CameraSpec
+from .errors import SceneError
+from .materials import (FinishEdit, PigmentEdit, TextureEdit, checker, finish_item, flatten,
+                        solid)
+from .values import Color, Vector, to_color, to_float, to_vector
+
+_CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
+
+_CONSTANTS = {
+    "x": Vector((1, 0, 0)), "y": Vector((0, 1, 0)), "z": Vector((0, 0, 1)),
+    "t": Vector((0, 0, 0, 1)), "u": Vector((1, 0)), "v": Vector((0, 1)),
+    "pi": float(np.pi), "true": 1.0, "yes": 1.0, "on": 1.0, "false": 0.0, "no": 0.0, "off": 0.0,
+    "clock": 0.0, "clock_delta": 1.0, "clock_on": 0.0,
+}
+
+
+class Flag(str):
+    """An object modifier without a value: no_shadow, inverse, open, hollow."""
+
+
+class Light:
+    """A light_source as a value: it can be declared and placed with ``object { L ... }``."""
+    kind = "light_source"
+
+    def __init__(self, light: PointLight, origin: str):
+        self.light, self.origin = light, origin
+
+    def transformed(self, t: Transform) -> "Light":
+        return Light(self.light.transformed(t), self.origin)
+
+
+def first_token(tree):
+    """The first token under a tree (or the token itself)."""
+    if isinstance(tree, Token):
+        return tree
+    if isinstance(tree, Tree):
+        for c in tree.children:
+            t = first_token(c)
+            if t is not None:
+                return t
+    return None
+
+
+def _fresh_copy(node: Node) -> Node:
+    """A shallow copy of a node that counts as a separate leaf."""
+    clone = copy.copy(node)
+    clone.leaf_id = next(tracer.node._leaf_ids)
+    return clone
+
+
+class Compiler(Transformer):
+    """Evaluates parse trees; holds the state statements change (#default texture)."""
+
+    def __init__(self, *, width: int, height: int, version=lambda: 3.7):
+        super().__init__(visit_tokens=False)
+        self.width, self.height = width, height
+        self.version = version
+        self.default_texture = Texture()
+        self._tree = None
+
+    # ------------------------------------------------------------ machinery
+    def transform(self, tree):
+        if not isinstance(tree, Tree):
+            return tree
+        method = getattr(self, tree.data)
+        if getattr(method, "lazy", False):
+            self._tree = tree
+            return self._call(method, tree, tree.children)
+        children = [self.transform(c) if isinstance(c, Tree) else c for c in tree.children]
+        self._tree = tree
+        return self._call(method, tree, children)
+
+    def _call(self, method, tree, children):
+        try:
+            return method(children)
+        except SceneError:
+            raise
+        except ValueError as e:      # includes the tracer's SingularTransformError
+            raise SceneError.at(first_token(tree), str(e)) from None
+        finally:
+            self._tree = tree
+
+    def token(self, i=None):
+        """The first token of child ``i`` of the rule being reduced (or of the rule)."""
+        tree = self._tree
+        if i is None:
+            return first_token(tree)
+        return first_token(tree.children[i]) or first_token(tree)
+
+    def fail(self, i, message):
+        raise SceneError.at(self.token(i), message)
+
+    def convert(self, i, value, conv, *args):
+        """``conv(value)``; a ValueError is reported at child ``i``."""
+        try:
+            return conv(value, *args)
+        except ValueError as e:
+            raise SceneError.at(self.token(i), str(e)) from None
+
+    def origin(self, token=None) -> str:
+        t = token if token is not None else self.token()
+        return f"{t.filename}:{t.line}:{t.column}"
+
+    def vec3(self, children, i, what="a vector"):
+        return np.asarray(self.convert(i, children[i], to_vector, 3, what))
+
+    def num(self, children, i, what="a float"):
+        return self.convert(i, children[i], to_float, what)
+
+    # ---------------------------------------------------------- expressions
+    def number(self, c):
+        return c[0].data
+
+    def ident(self, c):
+        return c[0].data
+
+    def constant(self, c):
+        name = str(c[0])
+        if name == "image_width":
+            return float(self.width)
+        if name == "image_height":
+            return float(self.height)
+        if name == "version":
+            return float(self.version())
+        return _CONSTANTS[name]
+
+    def vector(self, c):
+        return Vector(self.convert(i, v, to_float, "a float vector component") for i, v in enumerate(c))
+
+    def neg(self, c):
+        return values.negate(c[0])
+
+    def not_op(self, c):
+        return values.logical_not(c[0])
+
+    def ternary(self, trees):
+        cond = self.transform(trees[0])
+        self._tree = Tree("ternary", trees)
+        if not isinstance(cond, float):
+            self.fail(0, "a conditional (?:) must evaluate to a float")
+        return self.transform(trees[1] if values.truth(cond) else trees[2])
+    ternary.lazy = True
+
+    def dot(self, c):
+        return values.dot(c[0], c[1])
+
+    def dot_name(self, c):
+        return str(c[0])
+
+    func_name = string_func = dot_name
+
+    def call(self, c):
+        return values.call(c[0], c[1] or [])
+
+    def call_args(self, c):
+        return list(c)
+
+    # colours: parts set channels of a colour that starts black
+    def color_of(self, c):
+        color = list(self.convert(0, c[0], to_color))
+        return self._set_channels(color, c[1:])
+
+    def color_parts(self, c):
+        return self._set_channels([0.0] * 5, c)
+
+    @staticmethod
+    def _set_channels(color, parts):
+        for channels in parts:
+            for index, value in channels.items():
+                color[index] = value
+        return Color(color)
+
+    def _channels(self, value, indices, srgb=False):
+        comps = (value,) * len(indices) if isinstance(value, float) else values.promote(value, len(indices))
+        if not isinstance(value, (float, Vector, Color)):
+            self.fail(0, f"expected a colour vector but found {values.type_name(value)}")
+        out = {i: float(v) for i, v in zip(indices, comps)}
+        if srgb:
+            for i in indices[:3]:
+                out[i] = values.srgb_to_linear(out[i])
+        return out
+
+    def rgb(self, c): return self._channels(c[0], (0, 1, 2))
+    def rgbf(self, c): return self._channels(c[0], (0, 1, 2, 3))
+    def rgbt(self, c): return self._channels(c[0], (0, 1, 2, 4))
+    def rgbft(self, c): return self._channels(c[0], (0, 1, 2, 3, 4))
+    def srgb(self, c): return self._channels(c[0], (0, 1, 2), True)
+    def srgbf(self, c): return self._channels(c[0], (0, 1, 2, 3), True)
+    def srgbt(self, c): return self._channels(c[0], (0, 1, 2, 4), True)
+    def srgbft(self, c): return self._channels(c[0], (0, 1, 2, 3, 4), True)
+
+    def _one_channel(index):
+        def channel(self, c):
+            return {index: self.num(c, 0, "a float colour component")}
+        return channel
+
+    red, green, blue = _one_channel(0), _one_channel(1), _one_channel(2)
+    filter, transmit = _one_channel(3), _one_channel(4)
+
+    # strings
+    def string_literal(self, c):
+        return c[0].data
+
+    def string_id(self, c):
+        return c[0].data
+
+    def string_call(self, c):
+        return values.string_call(c[0], c[1] or [])
+
+    # ------------------------------------------------------------- values
+    def id_value(self, c):
+        return c[0].data
+
+    def arguments(self, c):
+        return [] if c == [None] else list(c)
+
+    def macro_params(self, c):
+        return [] if c == [None] else [str(t) for t in c]
+
+    # ----------------------------------------------------------- transforms
+    def translate(self, c):
+        return Transform.translate(self.vec3(c, 0))
+
+    def rotate(self, c):
+        return Transform.rotate(self.vec3(c, 0))
+
+    def scale(self, c):
+        return Transform.scale(self.vec3(c, 0))
+
+    def matrix(self, c):
+        if len(c) != 12:
+            self.fail(0, f"matrix needs 12 numbers, found {len(c)}")
+        return Transform.from_pov_matrix([self.num(c, i) for i in range(12)])
+
+    def transform_ref(self, c):
+        return c[0].data
+
+    def transform_inverse(self, c):
+        return Flag("inverse")
+
+    def transform_block(self, c):
+        result, inverse = IDENTITY, False
+        for item in c:
+            if isinstance(item, Flag):
+                inverse = not inverse
+            else:
+                result = result.then(item)
+        return result.inverted() if inverse else result
+
+    # ------------------------------------------------------------- textures
+    def pigment(self, c):
+        body, transforms = c[0], c[1:]
+        return PigmentEdit(body, list(transforms))
+
+    def pigment_ref(self, c):
+        return c[0].data
+
+    def pigment_color(self, c):
+        return self.convert(0, c[0], solid)
+
+    def pigment_checker(self, c):
+        return self.convert(0, list(c), checker)
+
+    def finish(self, c):
+        base = c[0].data if c[0] is not None else None
+        return FinishEdit(base, list(c[1:]))
+
+    def _finish_rule(name):
+        def rule(self, c):
+            return self.convert(0, c[0], lambda v: finish_item(name, v))
+        return rule
+
+    ambient, diffuse, brilliance = _finish_rule("ambient"), _finish_rule("diffuse"), _finish_rule("brilliance")
+    phong, phong_size, specular = _finish_rule("phong"), _finish_rule("phong_size"), _finish_rule("specular")
+    roughness, reflection = _finish_rule("roughness"), _finish_rule("reflection")
+    metallic, emission = _finish_rule("metallic"), _finish_rule("emission")
+
+    def texture(self, c):
+        base = c[0].data if c[0] is not None else None
+        return TextureEdit(base, list(c[1:]))
+
+    # resolving edits outside objects (#declare, #default): against the default texture
+    def resolve(self, value):
+        """A block value as the thing it declares: edits become pigments, finishes, textures."""
+        d = self.default_texture
+        if isinstance(value, PigmentEdit):
+            return value.apply(d.pigment)
+        if isinstance(value, FinishEdit):
+            return value.apply(d.finish)
+        if isinstance(value, TextureEdit):
+            return value.build(d)
+        return value
+
+    # --------------------------------------------------------------- camera
+    def camera(self, c):
+        keyword, declared, items = c[0], c[1], c[2:]
+        if declared is not None:
+            spec = declared.data.copy()
+            for i, item in enumerate(items, 2):
+                if not isinstance(item, Transform):
+                    self.fail(i, "only transforms may modify a declared camera")
+                spec.transform = spec.transform.then(item)
+        else:
+            spec = CameraSpec()
+            for item in items:
+                if isinstance(item, Transform):
+                    spec.transform = spec.transform.then(item)
+                elif item is not None:
+                    name, value = item
+                    setattr(spec, name, value)
+        try:
+            spec.build()                    # report an impossible camera here, at its keyword
+        except ValueError as e:
+            raise SceneError.at(keyword, str(e)) from None
+        return spec
+
+    def cam_perspective(self, c):
+        return None
+
+    def _cam_vector(name):
+        def rule(self, c):
+            return name, self.vec3(c, 0, f"a vector for {name}")
+        return rule
+
+    cam_location, cam_look_at = _cam_vector("location"), _cam_vector("look_at")
+    cam_right, cam_up = _cam_vector("right"), _cam_vector("up")
+    cam_sky, cam_direction = _cam_vector("sky"), _cam_vector("direction")
+
+    def cam_angle(self, c):
+        return "angle", self.num(c, 0, "a float angle")
+
+    # -------------------------------------------------------------- objects
+    def _shape(self, c, make, nargs, convs):
+        keyword = c[0]
+        args = [conv(self, c, i + 1) for i, conv in enumerate(convs)]
+        node = make(*args, origin=self.origin(keyword))
+        return self.apply_mods(node, c[1 + nargs:], 1 + nargs)
+
+    _V = staticmethod(lambda self, c, i: self.vec3(c, i, "a vector"))
+    _F = staticmethod(lambda self, c, i: self.num(c, i, "a float"))
+
+    def sphere(self, c):
+        return self._shape(c, Sphere, 2, [self._V, self._F])
+
+    def box(self, c):
+        return self._shape(c, Box, 2, [self._V, self._V])
+
+    def plane(self, c):
+        return self._shape(c, Plane, 2, [self._V, self._F])
+
+    def cylinder(self, c):
+        return self._shape(c, Cylinder, 3, [self._V, self._V, self._F])
+
+    def cone(self, c):
+        return self._shape(c, Cone, 4, [self._V, self._F, self._V, self._F])
+
+    def disc(self, c):
+        hole = 0.0 if c[4] is None else self.num(c, 4)
+        node = Disc(self.vec3(c, 1), self.vec3(c, 2), self.num(c, 3), hole, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[5:], 5)
+
+    def torus(self, c):
+        return self._shape(c, Torus, 2, [self._F, self._F])
+
+    def object_ref(self, c):
+        return self._instance(c[0].data, c[0])
+
+    def _instance(self, target, token):
+        if isinstance(target, Light):
+            return target.transformed(IDENTITY)
+        if not isinstance(target, Node):
+            raise SceneError.at(token, f"expected an object but found {values.type_name(target)}")
+        return Instance(target, origin=self.origin(token))
+
+    def object_stmt(self, c):
+        target = c[1]
+        if isinstance(target, Token):
+            target = self._instance(target.data, target)
+        return self.apply_mods(target, c[2:], 2)
+
+    def csg(self, c):
+        kind = str(c[0])
+        children, i = [], 1
+        while i < len(c) and isinstance(c[i], (Node, Light)):
+            if isinstance(c[i], Light):
+                self.fail(i, f"a light_source inside {kind} is not supported yet")
+            children.append(c[i])
+            i += 1
+        node = _CSG[kind](children, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[i:], i)
+
+    def light_source(self, c):
+        location = self.vec3(c, 1, "a vector location")
+        color = self.convert(2, c[2], to_color)
+        light = PointLight(location, np.asarray(color[:3]))
+        value = Light(light, self.origin(c[0]))
+        for i, mod in enumerate(c[3:], 3):
+            if isinstance(mod, Transform):
+                value = value.transformed(mod)
+            elif mod == "shadowless":
+                value.light.shadowless = True
+        return value
+
+    def flag(self, c):
+        return Flag(c[0])
+
+    # modifiers, in order
+    def apply_mods(self, node, mods, first_index):
+        if isinstance(node, Light):
+            for i, mod in enumerate(mods, first_index):
+                if not isinstance(mod, Transform):
+                    self.fail(i, "only transforms may modify a light_source here")
+                node = node.transformed(mod)
+            return node
+        for i, mod in enumerate(mods, first_index):
+            if isinstance(mod, Transform):
+                node.transformed(mod)
+            elif isinstance(mod, Flag):
+                self._flag(node, mod, i)
+            elif isinstance(mod, TextureEdit):
+                node.texture = mod.build(self.default_texture)
+            elif isinstance(mod, PigmentEdit):
+                texture = self._own_texture(node)
+                texture.pigment = mod.apply(texture.pigment)
+            elif isinstance(mod, FinishEdit):
+                texture = self._own_texture(node)
+                texture.finish = mod.apply(texture.finish)
+            else:
+                self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
+        return node
+
+    def _flag(self, node, flag, i):
+        if flag == "no_shadow":
+            node.no_shadow = True
+        elif flag == "inverse":
+            node.inverse = not node.inverse
+        elif flag == "open":
+            if not isinstance(node, Cone):          # Cylinder is a Cone
+                self.fail(i, "'open' applies only to cylinder and cone")
+            node.open = True
+        # hollow only matters for media and fog, which povc does not render
+
+    def _own_texture(self, node) -> Texture:
+        """The node's texture, ready to be modified in place (made from the default if none).
+
+        An instance of a textured object gets a copy of that texture, moved
+        up onto the instance, and the target's root is copied without it
+        (the root's own texture would otherwise win at render time).
+        """
+        if node.texture is None:
+            target = node.target if isinstance(node, Instance) else None
+            if target is not None and target.texture is not None:
+                node.texture = target.texture.transformed(node.transform)
+                node.target = _fresh_copy(target)
+                node.target.texture = None
+            else:
+                node.texture = self.default_texture.copy()
+        node.texture = flatten(node.texture.copy())
+        return node.texture
+
+    # ------------------------------------------------------------ statements
+    def statement(self, c):
+        return c[0]
+
+    def empty_statement(self, c):
+        return None
+
+    def background(self, c):
+        return ("background", self.convert(0, c[0], to_color))
+
+    def default_stmt(self, c):
+        texture = self.default_texture.copy()
+        for item in c[1:]:
+            if isinstance(item, TextureEdit):
+                texture = item.build(texture)
+            elif isinstance(item, PigmentEdit):
+                texture.pigment = item.apply(texture.pigment)
+            else:
+                texture.finish = item.apply(texture.finish)
+        self.default_texture = texture
+        return None
+
+    def global_settings(self, c):
+        return ("global_settings", list(c))
+
+    def assumed_gamma(self, c):
+        return "assumed_gamma", self.num(c, 0)
+
+    def max_trace_level(self, c):
+        return "max_trace_level", int(self.num(c, 0))
+
+    def adc_bailout(self, c):
+        return "adc_bailout", self.num(c, 0)
+
+    def ambient_light(self, c):
+        v = c[0]
+        rgb = np.full(3, v) if isinstance(v, float) else np.asarray(self.convert(0, v, to_color)[:3])
+        return "ambient_light", rgb
+
+
+def _binary_rule(op):
+    def rule(self, c):
+        return values.binary(op, c[0], c[1])
+    rule.__name__ = op
+    return rule
+
+
+for _op in values.BINARY:
+    setattr(Compiler, _op, _binary_rule(_op))
+
+
+def settings_from(items, settings: Settings) -> Settings:
+    for name, value in items:
+        setattr(settings, name, value)
+    return settings

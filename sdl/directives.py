@@ -1,0 +1,629 @@
+"""The token stream: reads tokens from a stack of frames and evaluates directives.
+
+POV-Ray's language is a macro language evaluated as it is read.  The
+stream hands out *scene* tokens only: directives (#declare, #if, #while,
+#macro, #include, ...) are carried out as they are met, identifiers are
+replaced by typed value tokens (FLOAT_ID, OBJECT_ID, ...) and macro calls
+are expanded in place.
+
+Frames are token index ranges: a file, an included file, a macro body.
+Loops don't copy tokens; a #while or #for remembers where it started in
+its frame and jumps back.  Macro calls push a frame instead of recursing
+per token, so deep macro recursion costs a few Python calls per level
+(for the directive being evaluated when the call was made).
+"""
+from __future__ import annotations
+
+import os
+import sys
+from dataclasses import dataclass, field
+
+from .errors import SceneError
+from .keywords import DIRECTIVES, POVRAY_KEYWORDS
+from .lexer import PovToken, lex_file
+from .values import Color, Vector
+
+_VALUE_TYPES: list = []
+
+
+def value_token_type(value) -> str:
+    """The token type the parser knows a value by (FLOAT_ID, OBJECT_ID, ...)."""
+    if isinstance(value, float):
+        return "FLOAT_ID"
+    if not _VALUE_TYPES:
+        from tracer import Finish, Node, Pigment, Texture, Transform
+        from .camera import CameraSpec
+        from .compiler import Light
+        _VALUE_TYPES.extend([
+            (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
+            (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Texture, "TEXTURE_ID"),
+            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID")])
+    for cls, name in _VALUE_TYPES:
+        if isinstance(value, cls):
+            return name
+    raise TypeError(f"no token type for {type(value).__name__}")
+
+
+# Directives that open a block closed by #end.
+_OPENERS = {"if", "ifdef", "ifndef", "while", "for", "switch", "macro"}
+
+# Tokens that can end an expression: a directive after one of these ends a
+# #declare that has no semicolon.
+_OPERAND_END = {
+    "NUMBER", "STRING", "FLOAT_ID", "VECTOR_ID", "COLOR_ID", "STRING_ID", "OBJECT_ID",
+    "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
+    "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
+    "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION",
+    "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY",
+}
+
+# Keywords that start a block value or a statement.
+BLOCK_STARTS = {
+    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
+    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "PIGMENT", "FINISH", "TEXTURE",
+    "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS",
+}
+
+MAX_FRAMES = 1000
+
+
+@dataclass
+class Macro:
+    name: str
+    params: list
+    tokens: list
+    start: int
+    end: int
+    token: PovToken
+    kind = "macro"
+
+
+@dataclass
+class Control:
+    """An open #if/#while/#for/#switch in a frame."""
+    kind: str
+    token: PovToken
+    resume: int = 0          # #while: index of its condition; #for: index of its body
+    var: str = ""            # #for
+    stop: float = 0.0
+    step: float = 1.0
+
+
+@dataclass
+class Frame:
+    tokens: list
+    pos: int
+    end: int
+    scope: dict | None = None        # a new symbol table (include, macro call)
+    controls: list = field(default_factory=list)
+    kind: str = "file"
+    folder: str = "."
+
+
+class TokenStream:
+    """Scene tokens of a file with all directives evaluated.
+
+    ``evaluate(tokens, start)`` parses and evaluates a token list from a
+    grammar start symbol; the stream uses it for directive expressions.
+    """
+
+    def __init__(self, path: str, evaluate, *, library_paths=(), include_dirs=(),
+                 declares=None, display_name=None):
+        self.evaluate = evaluate
+        self.library_paths = list(library_paths)
+        self.include_dirs = list(include_dirs)
+        self.globals: dict = dict(declares or {})
+        self.version = 3.7
+        self.pushback: list = []
+        self.last: PovToken | None = None
+        tokens = lex_file(path, display_name)
+        self.frames = [Frame(tokens, 0, len(tokens), folder=os.path.dirname(os.path.abspath(path)))]
+        self.main_name = display_name or path
+
+    @classmethod
+    def from_tokens(cls, tokens, folder, evaluate, **kw):
+        self = cls.__new__(cls)
+        self.evaluate = evaluate
+        self.library_paths = list(kw.get("library_paths", ()))
+        self.include_dirs = list(kw.get("include_dirs", ()))
+        self.globals = dict(kw.get("declares") or {})
+        self.version = 3.7
+        self.pushback = []
+        self.last = None
+        self.frames = [Frame(tokens, 0, len(tokens), folder=folder)]
+        return self
+
+    # --------------------------------------------------------------- reading
+    def next(self) -> PovToken | None:
+        """The next scene token, or None at the end of the scene."""
+        if self.pushback:
+            return self.pushback.pop()
+        while True:
+            tok = self._raw()
+            if tok is None:
+                return None
+            self.last = tok
+            if tok.type == "HASH":
+                out = self._directive(tok)
+                if out is not None:
+                    return out
+            elif tok.type == "IDENTIFIER":
+                out = self._identifier(tok)
+                if out is not None:
+                    return out
+            elif tok.type == "BAD_CHARACTER":
+                raise SceneError.at(tok, f"unexpected character {str(tok)!r}")
+            else:
+                return tok
+
+    def unread(self, tok):
+        self.pushback.append(tok)
+
+    def _raw(self) -> PovToken | None:
+        """The next raw token, leaving finished frames (checking their #ends)."""
+        while self.frames:
+            f = self.frames[-1]
+            if f.pos < f.end:
+                tok = f.tokens[f.pos]
+                f.pos += 1
+                return tok
+            self._pop_frame()
+        return None
+
+    def _pop_frame(self):
+        f = self.frames[-1]
+        if f.controls:
+            c = f.controls[-1]
+            raise SceneError.at(c.token, f"#{c.kind} has no matching #end")
+        self.frames.pop()
+
+    def _peek(self, k=0) -> PovToken | None:
+        """The raw token k places ahead in the current frame (None past its end)."""
+        if self.pushback:
+            return self.pushback[-1] if k == 0 else None
+        for f in reversed(self.frames):
+            if f.pos < f.end:
+                i = f.pos + k
+                return f.tokens[i] if i < f.end else None
+        return None
+
+    def _next_frame(self) -> Frame:
+        """The frame the next raw token will come from."""
+        for f in reversed(self.frames):
+            if f.pos < f.end:
+                return f
+        return self.frames[-1]
+
+    def _current(self) -> Frame:
+        """The frame the last raw token came from (the directive being evaluated)."""
+        return self.frames[-1]
+
+    def _expect_raw(self, type_, after: PovToken, what: str) -> PovToken:
+        tok = self._raw()
+        if tok is None or tok.type != type_:
+            raise SceneError.at(tok or after, f"expected {what} but found "
+                                f"{'end of file' if tok is None else repr(str(tok))}")
+        return tok
+
+    # ----------------------------------------------------------- identifiers
+    def lookup(self, name):
+        for f in reversed(self.frames):
+            if f.scope is not None and name in f.scope:
+                return f.scope[name]
+        return self.globals.get(name, _MISSING)
+
+    def _identifier(self, tok):
+        name = str(tok)
+        if name == "defined":
+            return self._defined(tok)
+        value = self.lookup(name)
+        if value is _MISSING:
+            if name in POVRAY_KEYWORDS:
+                raise SceneError.at(tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
+            raise SceneError.at(tok, f"unknown identifier '{name}'")
+        if isinstance(value, Macro):
+            self._call_macro(value, tok)
+            return None
+        return tok.retyped(value_token_type(value), value)
+
+    def _defined(self, tok):
+        self._expect_raw("LPAR", tok, "'(' after defined")
+        name = self._expect_raw("IDENTIFIER", tok, "an identifier")
+        self._expect_raw("RPAR", name, "')'")
+        value = 0.0 if self.lookup(str(name)) is _MISSING else 1.0
+        return PovToken("NUMBER", str(int(value)), tok.line, tok.column, tok.filename, value)
+
+    # ---------------------------------------------------------------- macros
+    def _call_macro(self, macro: Macro, tok):
+        opener = self.next()
+        if opener is None or opener.type != "LPAR":
+            raise SceneError.at(opener or tok, f"expected '(' after macro name '{macro.name}'")
+        tokens = self._collect_balanced(opener, "LPAR", "RPAR")
+        args = self.evaluate(tokens, "arguments")
+        if len(args) != len(macro.params):
+            raise SceneError.at(tok, f"macro '{macro.name}' takes {len(macro.params)} "
+                                f"argument{'s' if len(macro.params) != 1 else ''} but was given {len(args)}")
+        if len(self.frames) >= MAX_FRAMES:
+            raise SceneError.at(tok, f"macro '{macro.name}' nests too deeply (more than {MAX_FRAMES} calls)")
+        scope = dict(zip(macro.params, args))
+        self.frames.append(Frame(macro.tokens, macro.start, macro.end, scope, kind="macro",
+                                 folder=self._current().folder))
+
+    # ----------------------------------------------------------- collecting
+    def _collect_balanced(self, opener, open_type, close_type) -> list:
+        """Tokens from ``opener`` through its matching closer, read through the stream."""
+        out, depth = [opener], 1
+        while depth:
+            tok = self.next()
+            if tok is None:
+                raise SceneError.at(opener, f"'{opener}' is never closed")
+            out.append(tok)
+            if tok.type == open_type:
+                depth += 1
+            elif tok.type == close_type:
+                depth -= 1
+        return out
+
+    def _collect_parens(self, after, what) -> list:
+        tok = self.next()
+        if tok is None or tok.type != "LPAR":
+            raise SceneError.at(tok or after, f"expected '(' after {what}")
+        return self._collect_balanced(tok, "LPAR", "RPAR")
+
+    def collect_value(self, after) -> list:
+        """The tokens of a #declare's right-hand side (the ';' is consumed, not returned).
+
+        A block (sphere {...}, pigment {...}) ends at its closing brace; an
+        expression ends at ';', at a directive after a complete operand, or
+        at a '}' or statement keyword that cannot continue it.
+        """
+        start_frame = self._next_frame()
+        start_depth = len(start_frame.controls)
+        out, depth = [], 0
+        while True:
+            peek = self._peek()
+            if peek is None:
+                break
+            if peek.type == "HASH" and depth == 0 and out and self._next_frame() is start_frame:
+                following = self._peek(1)
+                name = str(following) if following is not None else ""
+                inner = name in ("else", "elseif", "end", "break") and len(start_frame.controls) > start_depth
+                if out[-1].type in _OPERAND_END and not inner:
+                    break
+            tok = self.next()
+            if tok is None:
+                break
+            if depth == 0 and tok.type == "SEMICOLON":
+                if not out:
+                    raise SceneError.at(tok, "expected a value before ';'")
+                return out
+            if depth == 0 and out and (tok.type == "RBRACE" or
+                                       (tok.type in BLOCK_STARTS and out[-1].type in _OPERAND_END)):
+                self.unread(tok)
+                break
+            out.append(tok)
+            if tok.type in ("LBRACE", "LPAR"):
+                depth += 1
+            elif tok.type in ("RBRACE", "RPAR"):
+                depth -= 1
+                if depth == 0 and tok.type == "RBRACE" and out[0].type in BLOCK_STARTS:
+                    nxt = self._peek()
+                    if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+                        self._raw()
+                    return out
+        if not out:
+            raise SceneError.at(after, "expected a value after '='")
+        return out
+
+    def collect_string(self, after, what) -> str:
+        tok = self.next()
+        if tok is None:
+            raise SceneError.at(after, f"expected a string after {what}")
+        tokens = [tok]
+        if tok.type not in ("STRING", "STRING_ID"):
+            nxt = self.next()
+            if nxt is None or nxt.type != "LPAR":
+                raise SceneError.at(tok, f"expected a string after {what} but found '{tok}'")
+            tokens += self._collect_balanced(nxt, "LPAR", "RPAR")
+        return self.evaluate(tokens, "string")
+
+    def _condition(self, after, what) -> bool:
+        from .values import truth
+        tokens = self._collect_parens(after, what)
+        value = self.evaluate(tokens, "expression")
+        try:
+            return truth(value)
+        except ValueError as e:
+            raise SceneError.at(tokens[1] if len(tokens) > 1 else tokens[0], str(e)) from None
+
+    # -------------------------------------------------------------- skipping
+    def _skip(self, opener, stop_at=()) -> tuple:
+        """Skip raw tokens to the #end closing the current block (or to a #else etc. at depth 0).
+
+        Returns (directive name, its token); the stream is left just after the name.
+        """
+        f = self._current()
+        depth = 0
+        tokens, i, end = f.tokens, f.pos, f.end
+        while i < end:
+            if tokens[i].type == "HASH" and i + 1 < end:
+                name = str(tokens[i + 1])
+                if name in _OPENERS:
+                    depth += 1
+                elif name == "end":
+                    if depth == 0:
+                        f.pos = i + 2
+                        return name, tokens[i + 1]
+                    depth -= 1
+                elif depth == 0 and name in stop_at:
+                    f.pos = i + 2
+                    return name, tokens[i + 1]
+                i += 2
+                continue
+            i += 1
+        raise SceneError.at(opener, f"#{opener} has no matching #end")
+
+    # ------------------------------------------------------------ directives
+    def _directive(self, hash_tok):
+        name_tok = self._raw()
+        if name_tok is None:
+            raise SceneError.at(hash_tok, "expected a directive after '#'")
+        name = str(name_tok)
+        handler = getattr(self, f"_d_{name}", None)
+        if handler is None:
+            if name in POVRAY_KEYWORDS:
+                raise SceneError.at(name_tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
+            raise SceneError.at(name_tok, f"unknown directive '#{name}'")
+        return handler(name_tok, hash_tok)
+
+    def _d_default(self, tok, hash_tok):
+        self.unread(tok)             # '#default { ... }' is a statement for the parser
+        return hash_tok
+
+    def _d_version(self, tok, hash_tok):
+        tokens = self.collect_value(tok)
+        value = self.evaluate(tokens, "expression")
+        if not isinstance(value, float):
+            raise SceneError.at(tokens[0], "#version needs a float")
+        self.version = value
+
+    def _declare(self, tok, local):
+        name_tok = self._raw()
+        if name_tok is None or name_tok.type != "IDENTIFIER":
+            if name_tok is not None and str(name_tok).isidentifier():
+                raise SceneError.at(name_tok, f"cannot #{tok} '{name_tok}': it is a POV-Ray keyword")
+            raise SceneError.at(name_tok or tok, f"expected an identifier after #{tok}")
+        nxt = self._raw()
+        if nxt is None or nxt.type != "EQUAL":
+            if nxt is not None and nxt.type == "LSQB":
+                raise SceneError.at(nxt, "'array' is a POV-Ray keyword povc does not support yet")
+            raise SceneError.at(nxt or name_tok, f"expected '=' after '{name_tok}'")
+        tokens = self.collect_value(nxt)
+        value = self.evaluate(tokens, "value")
+        name = str(name_tok)
+        if isinstance(self.lookup(name), Macro):
+            raise SceneError.at(name_tok, f"'{name}' is a macro")
+        self._scope(local)[name] = value
+
+    def _scope(self, local) -> dict:
+        if local:
+            for f in reversed(self.frames):
+                if f.scope is not None:
+                    return f.scope
+        return self.globals
+
+    def _d_declare(self, tok, hash_tok):
+        self._declare(tok, local=False)
+
+    def _d_local(self, tok, hash_tok):
+        self._declare(tok, local=True)
+
+    def _d_undef(self, tok, hash_tok):
+        name = self._expect_raw("IDENTIFIER", tok, "an identifier after #undef")
+        for f in reversed(self.frames):
+            if f.scope is not None and str(name) in f.scope:
+                del f.scope[str(name)]
+                return
+        self.globals.pop(str(name), None)
+
+    def _d_include(self, tok, hash_tok):
+        filename = self.collect_string(tok, "#include")
+        path = self._find_include(filename, tok)
+        if len(self.frames) >= MAX_FRAMES:
+            raise SceneError.at(tok, "includes nest too deeply")
+        tokens = lex_file(path, self._display(path))
+        self.frames.append(Frame(tokens, 0, len(tokens), {}, kind="include",
+                                 folder=os.path.dirname(os.path.abspath(path))))
+
+    @staticmethod
+    def _display(path):
+        rel = os.path.relpath(path)
+        return path if rel.startswith("..") else rel
+
+    def _find_include(self, filename, tok):
+        folders = [self._current().folder, *self.library_paths, *self.include_dirs]
+        if os.path.isabs(filename):
+            folders = [""]
+        for folder in folders:
+            candidate = os.path.join(folder, filename)
+            if os.path.isfile(candidate):
+                return candidate
+        raise SceneError.at(tok, f"cannot find include file '{filename}'")
+
+    def _d_debug(self, tok, hash_tok):
+        sys.stderr.write(self.collect_string(tok, "#debug"))
+
+    def _d_warning(self, tok, hash_tok):
+        sys.stderr.write(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
+                         f"{self.collect_string(tok, '#warning')}\n")
+
+    def _d_error(self, tok, hash_tok):
+        raise SceneError.at(tok, self.collect_string(tok, "#error"))
+
+    # conditionals
+    def _d_if(self, tok, hash_tok):
+        self._branch(tok, self._condition(tok, "#if"))
+
+    def _d_ifdef(self, tok, hash_tok):
+        self._branch(tok, self._defined_test(tok))
+
+    def _d_ifndef(self, tok, hash_tok):
+        self._branch(tok, not self._defined_test(tok))
+
+    def _defined_test(self, tok) -> bool:
+        self._expect_raw("LPAR", tok, f"'(' after #{tok}")
+        name = self._raw()
+        if name is None or name.type == "RPAR":
+            raise SceneError.at(name or tok, f"expected an identifier in #{tok}")
+        self._expect_raw("RPAR", name, "')'")
+        return name.type == "IDENTIFIER" and self.lookup(str(name)) is not _MISSING
+
+    def _branch(self, tok, taken):
+        """Enter the first true branch of an #if chain, or skip the whole chain."""
+        while not taken:
+            name, at = self._skip(tok, stop_at=("else", "elseif"))
+            if name == "end":
+                return
+            taken = name == "else" or self._condition(at, "#elseif")
+        self._current().controls.append(Control("if", tok))
+
+    def _d_else(self, tok, hash_tok):
+        f = self._current()
+        control = f.controls[-1] if f.controls else None
+        if control is None or control.kind not in ("if", "switch"):
+            raise SceneError.at(tok, "#else without #if")
+        if control.kind == "switch":
+            return                      # falling through into the default case
+        self._skip(tok)
+        f.controls.pop()
+
+    def _d_elseif(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls or f.controls[-1].kind != "if":
+            raise SceneError.at(tok, "#elseif without #if")
+        self._skip(tok)
+        f.controls.pop()
+
+    # loops
+    def _d_while(self, tok, hash_tok):
+        f = self._current()
+        resume = f.pos
+        if self._condition(tok, "#while"):
+            f.controls.append(Control("while", tok, resume))
+        else:
+            self._skip(tok)
+
+    def _d_for(self, tok, hash_tok):
+        opener = self._expect_raw("LPAR", tok, "'(' after #for")
+        var = self._expect_raw("IDENTIFIER", opener, "a loop variable")
+        comma = self._expect_raw("COMMA", var, "','")
+        rest = self._collect_balanced(comma.retyped("LPAR", None), "LPAR", "RPAR")
+        bounds = self.evaluate(rest, "arguments")
+        if len(bounds) not in (2, 3) or not all(isinstance(b, float) for b in bounds):
+            raise SceneError.at(tok, "#for needs (variable, start, end [, step]) with float bounds")
+        start, stop = bounds[0], bounds[1]
+        step = bounds[2] if len(bounds) == 3 else 1.0
+        if step == 0:
+            raise SceneError.at(tok, "#for step must not be zero")
+        self._scope(local=True)[str(var)] = start
+        f = self._current()
+        if self._for_continues(start, stop, step):
+            f.controls.append(Control("for", tok, f.pos, str(var), stop, step))
+        else:
+            self._skip(tok)
+
+    @staticmethod
+    def _for_continues(value, stop, step):
+        return value <= stop + 1e-10 if step > 0 else value >= stop - 1e-10
+
+    def _d_end(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls:
+            raise SceneError.at(tok, "#end without an open #if, #while, #for or #switch")
+        control = f.controls[-1]
+        if control.kind == "while":
+            f.pos = control.resume
+            if not self._condition(control.token, "#while"):
+                f.controls.pop()
+                self._skip(control.token)
+        elif control.kind == "for":
+            value = self.lookup(control.var)
+            if not isinstance(value, float):
+                raise SceneError.at(control.token, f"#for variable '{control.var}' is no longer a float")
+            value += control.step
+            self._scope(local=True)[control.var] = value
+            if self._for_continues(value, control.stop, control.step):
+                f.pos = control.resume
+            else:
+                f.controls.pop()
+        else:
+            f.controls.pop()
+
+    def _d_break(self, tok, hash_tok):
+        f = self._current()
+        for depth, control in enumerate(reversed(f.controls)):
+            if control.kind in ("switch", "while", "for"):
+                for _ in range(depth + 1):
+                    self._skip(tok)
+                del f.controls[len(f.controls) - depth - 1:]
+                return
+        raise SceneError.at(tok, "#break outside #switch, #while or #for")
+
+    # switch
+    def _d_switch(self, tok, hash_tok):
+        tokens = self._collect_parens(tok, "#switch")
+        value = self.evaluate(tokens, "expression")
+        if not isinstance(value, float):
+            raise SceneError.at(tokens[1], "#switch needs a float")
+        while True:
+            name, at = self._skip(tok, stop_at=("case", "range", "else"))
+            if name == "end":
+                return
+            if name == "else" or self._case_matches(at, name, value):
+                self._current().controls.append(Control("switch", tok))
+                return
+
+    def _case_matches(self, at, name, value) -> bool:
+        tokens = self._collect_parens(at, f"#{name}")
+        args = self.evaluate(tokens, "arguments")
+        if not all(isinstance(a, float) for a in args) or len(args) != (1 if name == "case" else 2):
+            raise SceneError.at(at, f"#{name} needs {'a float' if name == 'case' else 'two floats'}")
+        if name == "case":
+            return abs(args[0] - value) <= 1e-10
+        return args[0] <= value <= args[1]
+
+    def _fall_through(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls or f.controls[-1].kind != "switch":
+            raise SceneError.at(tok, f"#{tok} outside #switch")
+        self._collect_parens(tok, f"#{tok}")      # the next case runs too (no #break)
+
+    _d_case = _d_range = _fall_through
+
+    # macros
+    def _d_macro(self, tok, hash_tok):
+        name = self._expect_raw("IDENTIFIER", tok, "a macro name")
+        opener = self._expect_raw("LPAR", name, "'(' after the macro name")
+        params, depth = [opener], 1
+        while depth:
+            t = self._raw()
+            if t is None:
+                raise SceneError.at(opener, "macro parameter list is never closed")
+            params.append(t)
+            depth += {"LPAR": 1, "RPAR": -1}.get(t.type, 0)
+        names = self.evaluate(params, "macro_params")
+        f = self._current()
+        start = f.pos
+        self._skip(tok)
+        end = f.pos - 2                     # the '#' of the closing #end
+        self.globals[str(name)] = Macro(str(name), names, f.tokens, start, end, name)
+
+
+class _Missing:
+    def __repr__(self):
+        return "<missing>"
+
+
+_MISSING = _Missing()
+
+assert all(d in POVRAY_KEYWORDS for d in DIRECTIVES)

@@ -1,0 +1,184 @@
+"""Files to tokens: one Lark grammar, two Lark instances.
+
+``lex_file`` lexes a file once with the grammar's basic lexer and caches the
+token list, so loops and macros re-read index ranges instead of re-lexing.
+``parse_tokens`` parses a list of tokens with the same grammar's LALR parser.
+Tokens are ``PovToken``: Lark tokens that also know their file and carry a
+value (a number's float, a string's text, a typed identifier's value).
+"""
+from __future__ import annotations
+
+import functools
+import os
+from pathlib import Path
+
+from lark import Lark, Token
+from lark.exceptions import UnexpectedCharacters, UnexpectedToken
+from lark.lexer import Lexer, PatternStr
+
+from .errors import EXAMPLES, SceneError, parse_error_message
+
+GRAMMAR = Path(__file__).with_name("grammar.lark")
+STARTS = ["statement", "value", "expression", "arguments", "macro_params", "string"]
+
+
+class PovToken(Token):
+    """A Lark token that knows its file and may carry a value."""
+    __slots__ = ("filename", "data")
+
+    def __new__(cls, type_, value, line, column, filename, data=None, start_pos=0):
+        self = super().__new__(cls, type_, value, start_pos, line, column)
+        self.filename = filename
+        self.data = data
+        return self
+
+    def retyped(self, type_, data) -> "PovToken":
+        """The same token as another type with a value (identifier -> FLOAT_ID ...)."""
+        return PovToken(type_, str(self), self.line, self.column, self.filename, data)
+
+    @property
+    def where(self) -> str:
+        return f"{self.filename}:{self.line}:{self.column}"
+
+
+class _ListLexer(Lexer):
+    """Hands the parser a ready-made token list."""
+
+    def __init__(self, lexer_conf):
+        pass
+
+    def lex(self, data):
+        return iter(data)
+
+
+@functools.lru_cache(maxsize=None)
+def _grammar_text() -> str:
+    return GRAMMAR.read_text()
+
+
+@functools.lru_cache(maxsize=None)
+def file_lexer() -> Lark:
+    return Lark(_grammar_text(), parser="lalr", lexer="basic", start=STARTS, cache=True)
+
+
+@functools.lru_cache(maxsize=None)
+def token_parser() -> Lark:
+    return Lark(_grammar_text(), parser="lalr", lexer=_ListLexer, start=STARTS,
+                maybe_placeholders=True, cache=True)
+
+
+@functools.lru_cache(maxsize=None)
+def terminal_text() -> dict:
+    """Terminal name -> its literal text ('RBRACE' -> '}'), for messages."""
+    out = {}
+    for t in file_lexer().terminals:
+        if isinstance(t.pattern, PatternStr):
+            out[t.name] = t.pattern.value
+    return out
+
+
+def _unescape(body: str) -> str:
+    escapes = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'", "a": "\a",
+               "b": "\b", "f": "\f", "v": "\v"}
+    out, i = [], 0
+    while i < len(body):
+        c = body[i]
+        if c == "\\" and i + 1 < len(body):
+            out.append(escapes.get(body[i + 1], "\\" + body[i + 1]))
+            i += 2
+        else:
+            out.append(c)
+            i += 1
+    return "".join(out)
+
+
+def lex_text(text: str, filename: str) -> list[PovToken]:
+    """All tokens of a text; comments and whitespace dropped.
+
+    A character no terminal matches becomes a BAD_CHARACTER token, so that
+    it is an error only where it is read (not in a skipped #if branch).
+    """
+    out: list[PovToken] = []
+    offset, line0, col0 = 0, 0, 0      # where the text being lexed starts
+    while True:
+        try:
+            for t in file_lexer().lex(text[offset:]):
+                line = t.line + line0
+                column = t.column + (col0 if t.line == 1 else 0)
+                data = None
+                if t.type == "NUMBER":
+                    data = float(t)
+                elif t.type == "STRING":
+                    data = _unescape(t[1:-1])
+                elif t.type == "STAR" and out and out[-1].type == "SLASH" \
+                        and out[-1].start_pos == t.start_pos + offset - 1:
+                    raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")
+                out.append(PovToken(t.type, str(t), line, column, filename, data, t.start_pos + offset))
+            return out
+        except UnexpectedCharacters as e:
+            pos = offset + e.pos_in_stream
+            line = e.line + line0
+            column = e.column + (col0 if e.line == 1 else 0)
+            if text.startswith("/*", pos):
+                raise SceneError(filename, line, column, "unterminated comment") from None
+            if text.startswith('"', pos):
+                raise SceneError(filename, line, column, "unterminated string") from None
+            out.append(PovToken("BAD_CHARACTER", text[pos], line, column, filename, None, pos))
+            offset, line0, col0 = pos + 1, line - 1, column
+
+
+_file_cache: dict[str, tuple[float, list[PovToken]]] = {}
+
+
+def lex_file(path: str, display_name: str | None = None) -> list[PovToken]:
+    """The tokens of a file, lexed once per file (and again only if it changed)."""
+    key = os.path.abspath(path)
+    mtime = os.path.getmtime(key)
+    cached = _file_cache.get(key)
+    if cached is None or cached[0] != mtime:
+        with open(key, encoding="utf-8", errors="replace") as f:
+            text = f.read()
+        cached = (mtime, lex_text(text, display_name or path))
+        _file_cache[key] = cached
+    return cached[1]
+
+
+def parse_tokens(tokens: list, start: str):
+    """Parse a token list from rule ``start`` into a Lark tree; errors become SceneError."""
+    try:
+        return token_parser().parse(tokens, start=start)
+    except UnexpectedToken as e:
+        token = e.token
+        if not isinstance(token, PovToken):        # $END: report after the last token
+            token = tokens[-1] if tokens else None
+            e.token = Token("$END", "")
+        raise SceneError.at(token, parse_error_message(e, terminal_text(), _match_example(e, start))) from None
+
+
+def _match_example(error, start):
+    """The message of a malformed snippet that fails in the same parser state, if any."""
+    state = getattr(error.state, "position", None)
+    if state is None:
+        return None
+    fallback = None
+    for message, snippets in _example_states(start):
+        for snippet_state, token_type in snippets:
+            if snippet_state == state:
+                if token_type == error.token.type:
+                    return message
+                fallback = fallback or message
+    return fallback
+
+
+@functools.lru_cache(maxsize=None)
+def _example_states(start):
+    table = []
+    for message, snippets in EXAMPLES:
+        states = []
+        for snippet in snippets:
+            try:
+                token_parser().parse(lex_text(snippet, "<example>"), start=start)
+            except UnexpectedToken as e:
+                states.append((e.state.position, e.token.type))
+        table.append((message, tuple(states)))
+    return tuple(table)

@@ -1,0 +1,188 @@
+"""Scene files to ``tracer.Scene``: the top-level statement loop.
+
+The loop takes one statement's tokens at a time from the directive stream
+(a keyword and its balanced braces), parses them from the grammar's
+``statement`` rule and lets the compiler build the model objects, which
+are added to the scene in order.
+"""
+from __future__ import annotations
+
+import os
+import sys
+import threading
+
+import numpy as np
+
+from tracer import Node, Scene
+
+from .camera import CameraSpec
+from .compiler import Compiler, Light, settings_from
+from .directives import TokenStream
+from .errors import SceneError
+from .lexer import lex_text, parse_tokens
+
+_CANDIDATE_INCLUDE_DIRS = ["/usr/share/povray-3.7/include", "/usr/share/povray/include",
+                           "/usr/local/share/povray-3.7/include"]
+POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
+
+# Keywords a statement may start with; anything else is reported at once.
+_STATEMENT_STARTS = {
+    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
+    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
+    "HASH",
+}
+
+# Lone tokens whose value is their data, by start symbol.
+_NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
+_SIMPLE = {
+    "expression": _NUMERIC,
+    "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
+                         "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID"),
+    "string": ("STRING", "STRING_ID"),
+}
+
+# Deep macro recursion needs a deeper Python stack than the default.
+_RECURSION_LIMIT = 20000
+_STACK_SIZE = 512 * 1024 * 1024
+
+
+class _Builder:
+    """One scene being read: the stream, the compiler and the scene."""
+
+    def __init__(self, make_stream, width, height):
+        self.scene = Scene()
+        self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version)
+        self.stream = make_stream(self.evaluate)
+
+    def evaluate(self, tokens, start):
+        if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):
+            return tokens[0].data          # a lone number or identifier: no parse needed
+        value = self.compiler.transform(parse_tokens(tokens, start))
+        return self.compiler.resolve(value) if start == "value" else value
+
+    def run(self) -> Scene:
+        while True:
+            tokens = self._statement_tokens()
+            if tokens is None:
+                break
+            self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
+        self.scene.default_texture = self.compiler.default_texture
+        return self.scene
+
+    def _statement_tokens(self):
+        first = self.stream.next()
+        if first is None:
+            return None
+        tokens = [first]
+        if first.type not in _STATEMENT_STARTS:
+            return tokens                      # a single token: the parser reports it
+        depth, opened = 0, False
+        while not (opened and depth == 0):
+            tok = self.stream.next()
+            if tok is None:
+                break
+            tokens.append(tok)
+            if tok.type == "LBRACE":
+                depth, opened = depth + 1, True
+            elif tok.type == "RBRACE":
+                depth -= 1
+        return tokens
+
+    def _add(self, result):
+        if result is None:
+            return
+        if isinstance(result, Node):
+            self.scene.add(result)
+        elif isinstance(result, Light):
+            self.scene.lights.append(result.light)
+        elif isinstance(result, CameraSpec):
+            self.scene.camera = result.build()
+        elif result[0] == "background":
+            color = np.asarray(result[1], dtype=np.float64)
+            self.scene.background = color[:3] * (1.0 - color[4])
+        elif result[0] == "global_settings":
+            settings_from(result[1], self.scene.settings)
+
+
+def _build(make_stream, width, height, result=lambda builder, scene: scene):
+    builder = None
+
+    def work():
+        nonlocal builder
+        builder = _Builder(make_stream, width, height)
+        return result(builder, builder.run())
+
+    try:
+        return _in_big_stack(work)
+    except RecursionError:
+        last = builder.stream.last if builder is not None else None
+        raise SceneError.at(last, "recursion too deep (a macro or include calls itself without end?)") from None
+    except SceneError:
+        raise
+    except ValueError as e:                  # e.g. a camera that cannot be built
+        last = builder.stream.last if builder is not None else None
+        raise SceneError.at(last, str(e)) from None
+
+
+def _in_big_stack(fn):
+    """Run ``fn`` in a thread with a large stack and a raised recursion limit."""
+    result, error = [], []
+
+    def target():
+        old = sys.getrecursionlimit()
+        sys.setrecursionlimit(max(old, _RECURSION_LIMIT))
+        try:
+            result.append(fn())
+        except BaseException as e:          # handed back to the caller's thread
+            error.append(e)
+        finally:
+            sys.setrecursionlimit(old)
+
+    old_size = threading.stack_size()
+    try:
+        threading.stack_size(_STACK_SIZE)
+        thread = threading.Thread(target=target, name="sdl-parse")
+    finally:
+        threading.stack_size(old_size)
+    thread.start()
+    thread.join()
+    if error:
+        raise error[0]
+    return result[0]
+
+
+def load_scene(path, *, width=160, height=120, library_paths=(), declares=None) -> Scene:
+    """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError."""
+    path = os.fspath(path)
+    if not os.path.isfile(path):
+        raise SceneError(path, 0, 0, "cannot open scene file")
+    library_paths = [os.fspath(p) for p in library_paths]
+    declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
+
+    def make_stream(evaluate):
+        return TokenStream(path, evaluate, library_paths=library_paths,
+                           include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+
+    return _build(make_stream, width, height)
+
+
+def _text_stream(text, filename, library_paths):
+    library_paths = [os.fspath(p) for p in library_paths]
+
+    def make_stream(evaluate):
+        tokens = lex_text(text, filename)
+        folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
+        return TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
+                                       include_dirs=POVRAY_INCLUDE_DIRS)
+    return make_stream
+
+
+def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=()) -> Scene:
+    """Like ``load_scene`` for scene text held in memory."""
+    return _build(_text_stream(text, filename, library_paths), width, height)
+
+
+def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:
+    """The global identifiers a scene text declares (for tests and debugging)."""
+    return _build(_text_stream(text, filename, library_paths), width, height,
+                  lambda builder, scene: dict(builder.stream.globals))

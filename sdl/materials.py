@@ -1,0 +1,116 @@
+"""Pigment, finish and texture blocks as edits of a base.
+
+In POV-Ray a block modifies something that already exists: ``finish { phong
+1 }`` changes a copy of the default finish in ``#declare`` and ``texture{}``
+but the object's own finish when it is an object modifier, and ``pigment {
+scale 2 }`` rescales the object's current pigment.  So a parsed block is an
+edit, applied to whatever base its context provides.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
+
+from .values import to_color, to_float
+
+
+def _rgb(v, what):
+    """A finish colour (``ambient 0.2`` or ``ambient rgb <..>``) as three floats."""
+    if isinstance(v, float):
+        return np.full(3, v)
+    return np.asarray(to_color(v)[:3], dtype=np.float64)
+
+
+@dataclass
+class PigmentEdit:
+    """``pigment { [body] transforms }``; ``body`` is a ready pigment or None (keep the base's)."""
+    body: object = None
+    transforms: list = field(default_factory=list)
+    kind = "pigment"
+
+    def apply(self, base):
+        pigment = self.body.copy() if self.body is not None else base.copy()
+        for t in self.transforms:
+            pigment = pigment.transformed(t)
+        return pigment
+
+
+# finish keyword -> (attribute, converter)
+_FINISH_ITEMS = {
+    "ambient": ("ambient", _rgb), "emission": ("emission", _rgb), "reflection": ("reflection", _rgb),
+    "diffuse": ("diffuse", to_float), "brilliance": ("brilliance", to_float),
+    "phong": ("phong", to_float), "phong_size": ("phong_size", to_float),
+    "specular": ("specular", to_float), "roughness": ("roughness", to_float),
+    "metallic": ("metallic", to_float),
+}
+
+
+@dataclass
+class FinishEdit:
+    """``finish { [Name] items }``: items are (keyword, value) already checked."""
+    base: Finish | None = None
+    items: list = field(default_factory=list)
+    kind = "finish"
+
+    def apply(self, base: Finish) -> Finish:
+        finish = (self.base if self.base is not None else base).copy()
+        for name, value in self.items:
+            setattr(finish, name, value)
+        return finish
+
+
+def finish_item(name: str, value):
+    """Check and convert one finish item; ValueError on a wrong type."""
+    attribute, convert = _FINISH_ITEMS[name]
+    if name == "metallic" and value is None:
+        return attribute, 1.0
+    return attribute, convert(value, name) if convert is _rgb else convert(value, f"a float for {name}")
+
+
+@dataclass
+class TextureEdit:
+    """``texture { [Name] pigment{} finish{} transforms }``, in order."""
+    base: Texture | None = None
+    items: list = field(default_factory=list)
+    kind = "texture"
+
+    def build(self, default: Texture) -> Texture:
+        texture = (self.base if self.base is not None else default).copy()
+        for item in self.items:
+            texture = modify_texture(texture, item)
+        return texture
+
+
+def flatten(texture: Texture) -> Texture:
+    """The same texture with its transform moved into the pigment (finishes are not spatial)."""
+    if texture.transform is IDENTITY or texture.transform.is_identity:
+        return texture
+    return Texture(texture.pigment.transformed(texture.transform), texture.finish, IDENTITY)
+
+
+def modify_texture(texture: Texture, item) -> Texture:
+    """A copy of ``texture`` with one pigment/finish edit or transform applied."""
+    if isinstance(item, Transform):
+        return texture.transformed(item)
+    texture = flatten(texture.copy())
+    if isinstance(item, PigmentEdit):
+        texture.pigment = item.apply(texture.pigment)
+    elif isinstance(item, FinishEdit):
+        texture.finish = item.apply(texture.finish)
+    else:
+        raise TypeError(item)
+    return texture
+
+
+def solid(color) -> Solid:
+    return Solid(np.asarray(to_color(color), dtype=np.float64))
+
+
+def checker(colors) -> Checker:
+    defaults = [(0, 0, 1, 0, 0), (0, 1, 0, 0, 0)]   # blue and green, as POV-Ray
+    given = [np.asarray(to_color(c), dtype=np.float64) for c in colors]
+    c1, c2 = (given + defaults[len(given):])[:2]
+    return Checker(c1, c2)

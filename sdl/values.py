@@ -1,0 +1,407 @@
+"""POV-Ray's value semantics: floats, vectors, colours, and their arithmetic.
+
+POV-Ray evaluates every numeric expression as 1 to 5 components.  When two
+operands differ in size the smaller one is promoted: a float fills every
+component, a shorter vector is padded with zeros.  Colours are five
+channels (red, green, blue, filter, transmit).  Truth is ``|x| > 1e-10``.
+
+Values are plain Python floats, ``Vector`` (a tuple of 2-5 floats),
+``Color`` (a tuple of 5 floats) and ``str``.  Errors are ``ValueError``
+with a message; the compiler adds the location.
+"""
+from __future__ import annotations
+
+import math
+
+EPSILON = 1e-10
+
+
+class Vector(tuple):
+    """A vector of 2 to 5 floats."""
+
+    def __new__(cls, items):
+        return super().__new__(cls, (float(v) for v in items))
+
+    def __repr__(self):
+        return f"<{', '.join(f'{v:g}' for v in self)}>"
+
+
+class Color(tuple):
+    """A colour: red, green, blue, filter, transmit."""
+
+    def __new__(cls, items=(0, 0, 0, 0, 0)):
+        items = [float(v) for v in items]
+        items += [0.0] * (5 - len(items))
+        return super().__new__(cls, items[:5])
+
+    @property
+    def rgb(self):
+        return tuple(self[:3])
+
+    def __repr__(self):
+        return f"rgbft <{', '.join(f'{v:g}' for v in self)}>"
+
+
+def is_number(v) -> bool:
+    return isinstance(v, float) and not isinstance(v, bool)
+
+
+def is_numeric(v) -> bool:
+    return isinstance(v, (float, Vector, Color))
+
+
+def type_name(v) -> str:
+    if isinstance(v, float):
+        return "a float"
+    if isinstance(v, Color):
+        return "a colour"
+    if isinstance(v, Vector):
+        return "a vector"
+    if isinstance(v, str):
+        return "a string"
+    kind = getattr(v, "kind", None) or _TRACER_KINDS.get(type(v).__name__)
+    if kind is None:
+        from tracer import Node
+        kind = "object" if isinstance(v, Node) else type(v).__name__.lower()
+    return f"an {kind}" if kind[0] in "aeiou" else f"a {kind}"
+
+
+# Names of the tracer's model types, as POV-Ray calls them.
+_TRACER_KINDS = {"Transform": "transform", "Texture": "texture", "Finish": "finish",
+                 "PointLight": "light_source", "Solid": "pigment", "Checker": "pigment"}
+
+
+def components(v) -> tuple:
+    return (v,) if isinstance(v, float) else tuple(v)
+
+
+def promote(v, n: int) -> tuple:
+    """``v`` as ``n`` components: a float fills them all, a vector is padded with zeros."""
+    if isinstance(v, float):
+        return (v,) * n
+    c = tuple(v)
+    return c + (0.0,) * (n - len(c)) if len(c) < n else c
+
+
+def _require_numeric(v, what="a numeric expression"):
+    if not is_numeric(v):
+        raise ValueError(f"expected {what} but found {type_name(v)}")
+
+
+def _combine(a, b, f):
+    """Apply ``f`` component-wise with POV-Ray's promotion; keeps the richer type."""
+    _require_numeric(a)
+    _require_numeric(b)
+    if isinstance(a, float) and isinstance(b, float):
+        return float(f(a, b))
+    n = max(len(components(a)), len(components(b)))
+    if isinstance(a, Color) or isinstance(b, Color):
+        n = 5
+    values = [f(x, y) for x, y in zip(promote(a, n), promote(b, n))]
+    if isinstance(a, Color) or isinstance(b, Color):
+        return Color(values)
+    return Vector(values)
+
+
+def _map(a, f):
+    _require_numeric(a)
+    if isinstance(a, float):
+        return float(f(a))
+    return type(a)(f(x) for x in a)
+
+
+def truth(v) -> bool:
+    if not isinstance(v, float):
+        raise ValueError(f"expected a float condition but found {type_name(v)}")
+    return abs(v) > EPSILON
+
+
+def _div(x, y):
+    if y == 0.0:
+        raise ValueError("division by zero")
+    return x / y
+
+
+BINARY = {
+    "add": lambda x, y: x + y,
+    "sub": lambda x, y: x - y,
+    "mul": lambda x, y: x * y,
+    "div": _div,
+    "lt": lambda x, y: float(x < y),
+    "le": lambda x, y: float(x <= y or abs(x - y) <= EPSILON),
+    "eq": lambda x, y: float(abs(x - y) <= EPSILON),
+    "ne": lambda x, y: float(abs(x - y) > EPSILON),
+    "ge": lambda x, y: float(x >= y or abs(x - y) <= EPSILON),
+    "gt": lambda x, y: float(x > y),
+    "and_op": lambda x, y: float(abs(x) > EPSILON and abs(y) > EPSILON),
+    "or_op": lambda x, y: float(abs(x) > EPSILON or abs(y) > EPSILON),
+}
+
+
+def binary(op: str, a, b):
+    return _combine(a, b, BINARY[op])
+
+
+def negate(a):
+    return _map(a, lambda x: -x)
+
+
+def logical_not(a):
+    return _map(a, lambda x: 0.0 if abs(x) > EPSILON else 1.0)
+
+
+# --------------------------------------------------------------- conversions
+def to_float(v, what="a float") -> float:
+    if isinstance(v, float):
+        return v
+    raise ValueError(f"expected {what} but found {type_name(v)}")
+
+
+def to_vector(v, n: int = 3, what="a vector") -> tuple:
+    """A float or vector as ``n`` floats (a float fills them all, as POV-Ray promotes)."""
+    if isinstance(v, float):
+        return (v,) * n
+    if isinstance(v, Vector) and not isinstance(v, Color):
+        return promote(v, n)[:n]
+    raise ValueError(f"expected {what} but found {type_name(v)}")
+
+
+def to_color(v) -> Color:
+    """A colour from a colour, vector (padded with zeros) or float (fills all five channels)."""
+    if isinstance(v, Color):
+        return v
+    if isinstance(v, float):
+        return Color((v,) * 5)
+    if isinstance(v, Vector):
+        return Color(v)
+    raise ValueError(f"expected a colour but found {type_name(v)}")
+
+
+def srgb_to_linear(c: float) -> float:
+    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+
+
+_CHANNEL = {"red": 0, "green": 1, "blue": 2, "filter": 3, "transmit": 4}
+_AXIS = {"x": 0, "y": 1, "z": 2, "t": 3, "u": 0, "v": 1}
+
+
+def dot(v, name: str) -> float:
+    """``v.x``, ``c.red``, ``c.gray`` ..."""
+    if not isinstance(v, (Vector, Color)):
+        raise ValueError(f"'.{name}' needs a vector or colour but found {type_name(v)}")
+    if name in ("gray", "grey"):
+        c = promote(v, 3)
+        return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]
+    index = _CHANNEL.get(name, _AXIS.get(name))
+    if index >= len(v):
+        raise ValueError(f"'.{name}' is out of range for a {len(v)}-component vector")
+    return float(v[index])
+
+
+# ----------------------------------------------------------------- built-ins
+def _f(args, n, name):
+    if len(args) != n:
+        raise ValueError(f"{name}() takes {n} argument{'s' if n != 1 else ''}, got {len(args)}")
+    return [to_float(a, f"a float argument to {name}()") for a in args]
+
+
+def _v3(a, name):
+    return to_vector(a, 3, f"a vector argument to {name}()")
+
+
+def _math1(fn):
+    def call(args, name):
+        (x,) = _f(args, 1, name)
+        try:
+            return float(fn(x))
+        except (ValueError, OverflowError):
+            raise ValueError(f"{name}({x:g}) is outside its domain") from None
+    return call
+
+
+def _math2(fn):
+    def call(args, name):
+        x, y = _f(args, 2, name)
+        try:
+            return float(fn(x, y))
+        except (ValueError, OverflowError, ZeroDivisionError):
+            raise ValueError(f"{name}({x:g}, {y:g}) is outside its domain") from None
+    return call
+
+
+def _log(base):
+    def fn(x):
+        if x <= 0:
+            raise ValueError
+        return math.log(x) if base is None else math.log10(x)
+    return fn
+
+
+def _minmax(fn):
+    def call(args, name):
+        if len(args) < 1:
+            raise ValueError(f"{name}() needs at least one argument")
+        return float(fn(to_float(a, f"a float argument to {name}()") for a in args))
+    return call
+
+
+def _select(args, name):
+    if len(args) not in (3, 4):
+        raise ValueError("select() takes 3 or 4 arguments")
+    a = _f(args[:1], 1, name)[0]
+    rest = args[1:]
+    if len(rest) == 2:
+        return rest[0] if a < 0 else rest[1]
+    return rest[0] if a < 0 else (rest[1] if a == 0 else rest[2])
+
+
+def _vlength(args, name):
+    if len(args) != 1:
+        raise ValueError("vlength() takes 1 argument")
+    return math.sqrt(sum(c * c for c in _v3(args[0], name)))
+
+
+def _vnormalize(args, name):
+    if len(args) != 1:
+        raise ValueError("vnormalize() takes 1 argument")
+    v = _v3(args[0], name)
+    n = math.sqrt(sum(c * c for c in v))
+    if n == 0:
+        raise ValueError("vnormalize() of a zero-length vector")
+    return Vector(c / n for c in v)
+
+
+def _vdot(args, name):
+    if len(args) != 2:
+        raise ValueError("vdot() takes 2 arguments")
+    a, b = _v3(args[0], name), _v3(args[1], name)
+    return float(sum(x * y for x, y in zip(a, b)))
+
+
+def _vcross(args, name):
+    if len(args) != 2:
+        raise ValueError("vcross() takes 2 arguments")
+    a, b = _v3(args[0], name), _v3(args[1], name)
+    return Vector((a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]))
+
+
+def _vrotate(args, name):
+    import numpy as np
+    from tracer import Transform
+    if len(args) != 2:
+        raise ValueError("vrotate() takes 2 arguments")
+    v, r = _v3(args[0], name), _v3(args[1], name)
+    return Vector(Transform.rotate(r).vector(np.asarray(v)))
+
+
+def _vaxis_rotate(args, name):
+    if len(args) != 3:
+        raise ValueError("vaxis_rotate() takes 3 arguments")
+    v, axis = _v3(args[0], name), _v3(args[1], name)
+    angle = math.radians(to_float(args[2], "an angle"))
+    n = math.sqrt(sum(c * c for c in axis))
+    if n == 0:
+        raise ValueError("vaxis_rotate() about a zero-length axis")
+    k = [c / n for c in axis]
+    c, s = math.cos(angle), math.sin(angle)
+    kv = sum(a * b for a, b in zip(k, v))
+    kxv = (k[1] * v[2] - k[2] * v[1], k[2] * v[0] - k[0] * v[2], k[0] * v[1] - k[1] * v[0])
+    # Rodrigues' formula (x about z by 90 degrees gives y, as POV-Ray)
+    return Vector(v[i] * c + kxv[i] * s + k[i] * kv * (1 - c) for i in range(3))
+
+
+def _string_args(args, n, name):
+    if len(args) != n or not all(isinstance(a, str) for a in args):
+        raise ValueError(f"{name}() takes {n} string argument{'s' if n != 1 else ''}")
+    return args
+
+
+def _val(args, name):
+    (s,) = _string_args(args, 1, name)
+    import re
+    m = re.match(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", s)
+    return float(m.group(0)) if m else 0.0
+
+
+def _bitwise(fn):
+    def call(args, name):
+        vals = [int(x) for x in _f(args, len(args), name)]
+        out = vals[0]
+        for v in vals[1:]:
+            out = fn(out, v)
+        return float(out)
+    return call
+
+
+FUNCTIONS = {
+    "abs": _math1(abs), "acos": _math1(math.acos), "acosh": _math1(math.acosh),
+    "asin": _math1(math.asin), "asinh": _math1(math.asinh), "atan": _math1(math.atan),
+    "atanh": _math1(math.atanh), "ceil": _math1(math.ceil), "cos": _math1(math.cos),
+    "cosh": _math1(math.cosh), "degrees": _math1(math.degrees), "exp": _math1(math.exp),
+    "floor": _math1(math.floor), "int": _math1(lambda x: float(int(x))),
+    "ln": _math1(_log(None)), "log": _math1(_log(10)), "radians": _math1(math.radians),
+    "sin": _math1(math.sin), "sinh": _math1(math.sinh), "sqrt": _math1(math.sqrt),
+    "tan": _math1(math.tan), "tanh": _math1(math.tanh),
+    "atan2": _math2(math.atan2), "pow": _math2(math.pow), "mod": _math2(math.fmod),
+    "div": _math2(lambda a, b: float(int(a / b))),
+    "min": _minmax(min), "max": _minmax(max), "select": _select,
+    "vlength": _vlength, "vnormalize": _vnormalize, "vdot": _vdot, "vcross": _vcross,
+    "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate,
+    "strlen": lambda a, n: float(len(_string_args(a, 1, n)[0])),
+    "asc": lambda a, n: float(ord(_string_args(a, 1, n)[0][:1] or "\0")),
+    "strcmp": lambda a, n: float((lambda s, t: (s > t) - (s < t))(*_string_args(a, 2, n))),
+    "val": _val,
+    "bitwise_and": _bitwise(lambda a, b: a & b), "bitwise_or": _bitwise(lambda a, b: a | b),
+    "bitwise_xor": _bitwise(lambda a, b: a ^ b),
+}
+
+
+def call(name: str, args: list):
+    return FUNCTIONS[name](args, name)
+
+
+# ------------------------------------------------------------------- strings
+def format_str(value: float, width: int, precision: int) -> str:
+    """POV-Ray's str(): printf %f with a width (negative: zero-padded) and precision."""
+    spec = "%"
+    if width > 0:
+        spec += str(width)
+    elif width < 0:
+        spec += "0" + str(-width)
+    if precision >= 0:
+        spec += f".{precision}"
+    return (spec + "f") % value
+
+
+def string_call(name: str, args: list) -> str:
+    if name == "str":
+        if len(args) != 3:
+            raise ValueError("str() takes 3 arguments")
+        v, w, p = (to_float(a, "a float argument to str()") for a in args)
+        return format_str(v, int(w), int(p))
+    if name == "vstr":
+        if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
+            raise ValueError("vstr() takes (components, vector, separator, width, precision)")
+        n = int(to_float(args[0]))
+        v = promote(args[1], n)[:n]
+        w, p = int(to_float(args[3])), int(to_float(args[4]))
+        return args[2].join(format_str(c, w, p) for c in v)
+    if name == "concat":
+        if not all(isinstance(a, str) for a in args):
+            raise ValueError("concat() takes string arguments")
+        return "".join(args)
+    if name == "chr":
+        (n,) = _f(args, 1, name)
+        return chr(int(n))
+    if name == "substr":
+        if len(args) != 3 or not isinstance(args[0], str):
+            raise ValueError("substr(string, start, length)")
+        s = args[0]
+        start, length = int(to_float(args[1])), int(to_float(args[2]))
+        if start < 1 or length < 0 or start - 1 + length > len(s):
+            raise ValueError("substr() range is outside the string")
+        return s[start - 1:start - 1 + length]
+    if name in ("strupr", "strlwr"):
+        (s,) = _string_args(args, 1, name)
+        return s.upper() if name == "strupr" else s.lower()
+    raise ValueError(f"unknown string function {name}()")
