@@ -9,7 +9,6 @@ chosen branch is evaluated, so ``(N = 0 ? 0 : 1 / N)`` works.
 """
 from __future__ import annotations
 
-import copy
 
 import numpy as np
 from lark import Token, Transformer, Tree
@@ -66,9 +65,7 @@ def first_token(tree):
 
 def _fresh_copy(node: Node) -> Node:
     """A shallow copy of a node that counts as a separate leaf."""
-    clone = copy.copy(node)
-    clone.leaf_id = next(tracer.node._leaf_ids)
-    return clone
+    return node.clone()
 
 
 class Compiler(Transformer):

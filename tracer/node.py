@@ -41,6 +41,14 @@ class Node:
             self.texture = self.texture.transformed(t)
         return self
 
+    def clone(self) -> "Node":
+        """A shallow copy that is a separate object of the scene (its own id, same geometry)."""
+        import copy
+        out = copy.copy(self)
+        out.leaf_id = next(_leaf_ids)
+        out.texture_id = -1
+        return out
+
     def children(self) -> list["Node"]:
         return []
 

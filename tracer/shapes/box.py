@@ -32,7 +32,7 @@ class Box(Shape):
         rows = np.arange(len(o))
         t0 = near[rows, near_axis]
         t1 = far[rows, far_axis]
-        hit = t0 < t1
+        hit = t0 <= t1          # a ray exactly along an edge touches the box, as in POV-Ray
         t0 = np.where(hit, t0, np.inf)
         t1 = np.where(hit, t1, np.inf)
         # part: axis*2 + (1 if the face is the 'hi' side)
