@@ -84,6 +84,7 @@ class Settings:
     max_trace_level: int = 5
     adc_bailout: float = 1.0 / 255.0
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))
+    noise_generator: int = 2
 
 
 @dataclass

@@ -83,6 +83,8 @@ class PreparedScene:
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         self.rays = 0
+        from . import noise
+        noise.settings.generator = int(scene.settings.noise_generator)
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
