@@ -109,16 +109,19 @@ def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Inte
     if tolerance > 0:
         keep = _drop_slivers(t, keep, tolerance)
 
+    # one gather per field, straight from the operands to the kept slots
+    width = int(keep.sum(axis=1).max()) if keep.size else 0
+    slots = np.argsort(~keep, axis=1, kind="stable")[:, :width]
+    source = np.take_along_axis(order, slots, axis=1)
+    flat = (np.arange(n)[:, None] * t.shape[1] + source).ravel()
+
     def gather(xa, xb):
         x = np.concatenate([xa, xb], axis=1)
-        idx = order if x.ndim == 2 else order[..., None]
-        return np.take_along_axis(x, idx, axis=1)
+        return x.reshape((-1,) + x.shape[2:])[flat].reshape((n, width) + x.shape[2:])
 
-    normal = gather(a.normal, b.normal)
-    texture = gather(a.texture, b.texture)
-    ppoint = gather(a.ppoint, b.ppoint)
-    leaf = gather(a.leaf, b.leaf)
-    return _compact(Intervals(t, start, normal, texture, ppoint, leaf), keep)
+    return Intervals(np.take_along_axis(np.where(keep, t, INF), slots, axis=1), start,
+                     gather(a.normal, b.normal), gather(a.texture, b.texture),
+                     gather(a.ppoint, b.ppoint), gather(a.leaf, b.leaf))
 
 
 def _drop_slivers(t, keep, tolerance):
@@ -145,20 +148,6 @@ def _drop_slivers(t, keep, tolerance):
     out = keep.copy()
     out[rows, cols] = ~drop[rows, rank[rows, cols]]
     return out
-
-
-def _compact(iv: Intervals, keep: np.ndarray) -> Intervals:
-    """Move the kept crossings to the front of each row, trimming the padding."""
-    width = int(keep.sum(axis=1).max()) if keep.size else 0
-    order = np.argsort(~keep, axis=1, kind="stable")[:, :width]
-    t = np.take_along_axis(np.where(keep, iv.t, INF), order, axis=1)
-    return Intervals(
-        t, iv.inside_at_start,
-        np.take_along_axis(iv.normal, order[..., None], axis=1),
-        np.take_along_axis(iv.texture, order, axis=1),
-        np.take_along_axis(iv.ppoint, order[..., None], axis=1),
-        np.take_along_axis(iv.leaf, order, axis=1),
-    )
 
 
 def combine_all(op: str, operands: list[Intervals], tolerance: float = 0.0) -> Intervals:
