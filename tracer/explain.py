@@ -82,7 +82,10 @@ def format_report(report: RayReport) -> str:
         for t_in, t_out, a, b in row.intervals:
             def side(v, leaf):
                 who = report.leaves.get(leaf)
-                return t(v) + (f" [{who.name}{'@' + who.origin if who.origin else ''}]" if who is not None else "")
+                if who is None:
+                    return t(v)
+                where = ":".join(who.origin.rsplit(":", 2)[-2:]) if who.origin else ""
+                return f"{t(v)} {who.name}" + (f"@{where}" if where else "")
             parts.append(f"({side(t_in, a)} .. {side(t_out, b)})")
         lines.append(f"{pad}{_label(row.node)}: " + " ".join(parts))
     if report.hit is None:

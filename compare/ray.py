@@ -1,0 +1,25 @@
+"""``povc ray``: trace the primary ray through one pixel and show every node's intervals.
+
+    povc ray scenes/11_csg_classic.pov 80 60 +W160 +H120
+
+prints, for each node of the scene tree that the ray meets, the interval
+list it produced (entry t, exit t, and which leaf surface made each end),
+then the final hit: t, point, normal and object.
+"""
+from __future__ import annotations
+
+from pathlib import Path
+
+from .options import RenderOptions
+
+
+def explain_pixel(scene_path, x: int, y: int, options: RenderOptions) -> str:
+    from tracer.explain import explain_ray, format_report
+    from .povc import load
+
+    model = load(Path(scene_path), options)
+    if not (0 <= x < options.width and 0 <= y < options.height):
+        raise ValueError(f"pixel ({x}, {y}) is outside the {options.width}x{options.height} image")
+    o, d = model.camera.primary_rays(options.width, options.height, [y], [x])
+    report = explain_ray(model, o[0], d[0])
+    return f"pixel ({x}, {y}) of {options.width}x{options.height}\n" + format_report(report)
