@@ -36,6 +36,21 @@ class RenderOptions:
     display: bool = False
     extra: tuple[str, ...] = field(default=())  # PASS_THROUGH switches, verbatim
 
+    def antialias_settings(self):
+        """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
+        if self.antialias is None:
+            return None
+        from tracer.antialias import Antialias
+
+        depth, jitter = 3, 1.0
+        for token in self.extra:
+            letter, value = token[1].upper(), token[2:]
+            if letter == "R" and token[0] == "+" and value:
+                depth = max(1, min(9, int(float(value))))
+            elif letter == "J":
+                jitter = 0.0 if token[0] == "-" else (float(value) if value else 1.0)
+        return Antialias(self.antialias, depth, jitter)
+
     def povray_args(self) -> list[str]:
         """The switches that reproduce these options (without +I, +O and display)."""
         args = [f"+W{self.width}", f"+H{self.height}"]

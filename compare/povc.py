@@ -39,7 +39,8 @@ def trace(model, options: RenderOptions, *, progress=None):
         # Importing the submodule tracer.render rebinds the package attribute
         # from the function to the module (reported to the tracer's owner).
         render = render.render_image
-    return render(model, options.width, options.height, progress=progress)
+    return render(model, options.width, options.height, progress=progress,
+                  antialias=options.antialias_settings())
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:

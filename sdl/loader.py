@@ -29,7 +29,7 @@ POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
 _STATEMENT_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH",
+    "HASH", "ISOSURFACE",
 }
 
 # Lone tokens whose value is their data, by start symbol.
@@ -37,7 +37,7 @@ _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
 _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
-                         "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID"),
+                         "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -49,9 +49,10 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False):
         self.scene = Scene()
-        self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version)
+        self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
+                                 robust_isosurfaces=robust_isosurfaces)
         self.stream = make_stream(self.evaluate)
 
     def evaluate(self, tokens, start):
@@ -99,17 +100,17 @@ class _Builder:
             self.scene.camera = result.build()
         elif result[0] == "background":
             color = np.asarray(result[1], dtype=np.float64)
-            self.scene.background = color[:3] * (1.0 - color[4])
+            self.scene.background = np.asarray(color, dtype=float)
         elif result[0] == "global_settings":
             settings_from(result[1], self.scene.settings)
 
 
-def _build(make_stream, width, height, result=lambda builder, scene: scene):
+def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):
     builder = None
 
     def work():
         nonlocal builder
-        builder = _Builder(make_stream, width, height)
+        builder = _Builder(make_stream, width, height, robust_isosurfaces)
         return result(builder, builder.run())
 
     try:
@@ -151,8 +152,12 @@ def _in_big_stack(fn):
     return result[0]
 
 
-def load_scene(path, *, width=160, height=120, library_paths=(), declares=None) -> Scene:
-    """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError."""
+def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
+               robust_isosurfaces=False) -> Scene:
+    """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
+
+    ``robust_isosurfaces`` makes every isosurface use the robust root search.
+    """
     path = os.fspath(path)
     if not os.path.isfile(path):
         raise SceneError(path, 0, 0, "cannot open scene file")
@@ -163,7 +168,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None) 
         return TokenStream(path, evaluate, library_paths=library_paths,
                            include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
 
-    return _build(make_stream, width, height)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
 
 
 def _text_stream(text, filename, library_paths):
@@ -177,9 +182,11 @@ def _text_stream(text, filename, library_paths):
     return make_stream
 
 
-def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=()) -> Scene:
+def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
+               robust_isosurfaces=False) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
-    return _build(_text_stream(text, filename, library_paths), width, height)
+    return _build(_text_stream(text, filename, library_paths), width, height,
+                  robust_isosurfaces=robust_isosurfaces)
 
 
 def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:

@@ -36,6 +36,13 @@ class Camera:
         u = np.cross(d, r)
         return cls(loc, d * dir_len, u, r * right_len)
 
+    def rays_through(self, width: int, height: int, px, py):
+        """Rays through image points given in pixel units (pixel (i, j) spans [i, i+1) x [j, j+1))."""
+        u = (np.asarray(px, float) + 0.5) / width - 0.5
+        v = 0.5 - (np.asarray(py, float) + 0.5) / height
+        d = self.direction + u.reshape(-1, 1) * self.right + v.reshape(-1, 1) * self.up
+        return np.broadcast_to(self.location, d.shape).copy(), d
+
     def primary_rays(self, width: int, height: int, rows=None, cols=None):
         """Origins and directions (N, 3) through the centres of pixels ``rows`` x ``cols``, row-major."""
         rows = np.arange(height) if rows is None else np.asarray(rows)

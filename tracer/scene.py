@@ -92,7 +92,8 @@ class Scene:
     camera: Camera = field(default_factory=Camera)
     lights: list = field(default_factory=list)
     objects: list = field(default_factory=list)
-    background: np.ndarray = field(default_factory=lambda: np.zeros(3))
+    # rgbft; POV-Ray's default background is black and fully transmitting
+    background: np.ndarray = field(default_factory=lambda: np.array([0.0, 0, 0, 0, 1]))
     settings: Settings = field(default_factory=Settings)
     default_texture: Texture = field(default_factory=Texture)
 

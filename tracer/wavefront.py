@@ -59,11 +59,13 @@ class PreparedScene:
         self.scene = scene
         textures = [scene.default_texture]
         seen = set()
+        nodes = []
 
         def visit(node: Node):
             if id(node) in seen:
                 return
             seen.add(id(node))
+            nodes.append(node)
             if node.texture is not None:
                 node.texture_id = len(textures)
                 textures.append(node.texture)
@@ -72,6 +74,7 @@ class PreparedScene:
 
         for obj in scene.objects:
             visit(obj)
+        self.nodes = nodes
         self.table = TextureTable.build(textures)
         self.root = Union(scene.objects)
         self.shadow_root = Union([o for o in scene.objects if not o.no_shadow])
@@ -79,20 +82,30 @@ class PreparedScene:
         self.settings = scene.settings
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it
-        self.background = bg[:3] * (1.0 - (bg[4] if bg.size >= 5 else 0.0))
+        self.background_transmit = bg[4] if bg.size >= 5 else 0.0
+        self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         self.rays = 0
+        self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
+        for iso in self.isosurfaces:
+            iso.gradient_found = 0.0
         from . import noise
         noise.settings.generator = int(scene.settings.noise_generator)
 
 
-def trace(ps: PreparedScene, o, d, level: int, weight) -> np.ndarray:
-    """Colours (N, 3) seen along rays with unit directions ``d``."""
+def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None) -> np.ndarray:
+    """Colours (N, 3) seen along rays with unit directions ``d``.
+
+    ``transmit``, when given, receives each ray's transmittance (the
+    background's where the ray escapes): antialiasing compares it too.
+    """
     n = len(o)
     ps.rays += n
     color = np.broadcast_to(ps.background, (n, 3)).copy()
     hit = ps.root.hit(o, d, MIN_HIT_DISTANCE, MAX_DISTANCE)
+    if transmit is not None:
+        transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     if len(rows) == 0:
         return color
@@ -219,11 +232,19 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
     return color
 
 
+def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
+    """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
+    o, d = ps.scene.camera.rays_through(width, height, px, py)
+    out = np.empty((len(o), 4))
+    out[:, :3] = trace(ps, o, L.normalize(d), 1, np.ones(len(o)), out[:, 3])
+    return out
+
+
 def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
     rows, cols = tile
-    o, d = ps.scene.camera.primary_rays(width, height, rows, cols)
-    c = trace(ps, o, L.normalize(d), 1, np.ones(len(o)))
-    return c.reshape(len(rows), len(cols), 3)
+    px, py = np.meshgrid(cols.astype(float), rows.astype(float))
+    c = trace_pixels(ps, width, height, px.ravel(), py.ravel())
+    return c.reshape(len(rows), len(cols), 4)
 
 
 _WORKER_SCENE = None   # the prepared scene a forked worker inherited
@@ -233,7 +254,8 @@ def _worker(args):
     width, height, tile = args
     ps = _WORKER_SCENE
     ps.rays = 0
-    return tile, _render_tile(ps, width, height, tile), ps.rays
+    block = _render_tile(ps, width, height, tile)
+    return tile, block, ps.rays, [iso.gradient_found for iso in ps.isosurfaces]
 
 
 def default_workers(pixels: int) -> int:
@@ -250,7 +272,7 @@ def tiles(width: int, height: int, size: int):
 
 
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
-                 tile_size=TILE_SIZE):
+                 tile_size=TILE_SIZE, antialias=None):
     """Render ``scene``; returns (linear image (H, W, 3), stats).
 
     The image is traced in square tiles (coherent batches of rays cull the
@@ -261,7 +283,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     global _WORKER_SCENE
     start = time.perf_counter()
     ps = PreparedScene(scene)
-    image = np.zeros((height, width, 3))
+    image = np.zeros((height, width, 4))
     jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
     done = 0
@@ -279,14 +301,22 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         _WORKER_SCENE = ps
         try:
             with mp.get_context("fork").Pool(workers) as pool:
-                for tile, block, rays in pool.imap_unordered(_worker, [(width, height, t) for t in jobs]):
+                for tile, block, rays, gradients in pool.imap_unordered(
+                        _worker, [(width, height, t) for t in jobs]):
                     place(tile, block)
                     ps.rays += rays
+                    for iso, g in zip(ps.isosurfaces, gradients):
+                        iso.gradient_found = max(iso.gradient_found, g)
         finally:
             _WORKER_SCENE = None
     else:
         for tile in jobs:
             place(tile, _render_tile(ps, width, height, tile))
-    stats = {"rays": ps.rays, "seconds": time.perf_counter() - start, "width": width,
-             "height": height, "workers": workers}
-    return image, stats
+    stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers}
+    if antialias is not None:
+        from .antialias import supersample
+        stats["supersampled_pixels"] = supersample(ps, image, antialias)
+    stats["seconds"] = time.perf_counter() - start
+    stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
+                             "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
+    return image[..., :3], stats

@@ -1,0 +1,162 @@
+"""POV-Ray's adaptive antialiasing, method 1 (``+A0.3 +R3``, jitter on by default).
+
+The image is split into 32x32 blocks, each handled on its own, in raster
+order.  Every pixel's centre sample is compared with its left and top
+neighbours' current colours (the row above and the column left of a block
+are traced as plain centre samples and never refined from this block).  The
+distance is the sum over red, green, blue of |g(a) - g(b)| with
+g(v) = max(v, 0)^(1/2.5), plus the difference in transmittance.  When it
+reaches the threshold, the neighbour (unless already refined) and the pixel
+are supersampled: R x R jittered samples, averaged with the centre sample.
+
+The decisions depend on each other only through "was this pixel refined
+yet", so the raster scan runs once per pixel position of a block, for all
+blocks at once; supersamples are traced in batches, those the scan will
+need first and any others as it finds them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from functools import lru_cache
+from pathlib import Path
+
+import numpy as np
+
+BLOCK = 32
+ANTIALIAS_GAMMA = 2.5
+
+
+@dataclass(frozen=True)
+class Antialias:
+    threshold: float = 0.3
+    depth: int = 3            # +R: samples per side of a refined pixel
+    jitter: float = 1.0       # 0 turns jitter off (-J)
+
+
+@lru_cache(maxsize=None)
+def jitter_table() -> np.ndarray:
+    path = Path(__file__).with_name("data") / "jitter_table.txt"
+    lines = path.read_text().splitlines()
+    return np.array([float(v) for v in lines if v.strip() and not v.startswith("#")])
+
+
+def jitter2d(x, y):
+    """POV-Ray's deterministic jitter offsets for sample points (x, y)."""
+    from .noise import tables
+    _, h = tables()
+    table = jitter_table()
+    hashed = lambda v, k: np.trunc(v * k).astype(np.int64)
+    jx = table[h[(h[hashed(x, 1021.0) & 0xFFF] ^ hashed(y, 1019.0)) & 0xFFF] & 0xFF]
+    jy = table[h[(h[hashed(x, 1019.0) & 0xFFF] ^ hashed(y, 1021.0)) & 0xFFF] & 0xFF]
+    return jx, jy
+
+
+def sample_offsets(depth: int):
+    """Sub-pixel offsets of the R x R grid, accumulated as POV-Ray steps through it."""
+    step = 1.0 / depth
+    extent = 0.5 - step / 2
+    values = []
+    v = -extent
+    while v <= extent + 1e-10:
+        values.append(v)
+        v += step
+    return values
+
+
+def supersampled(ps, width, height, px, py, centre, aa: Antialias):
+    """Refined colours (N, 4) of pixels (px, py) whose centre samples are ``centre``."""
+    from .wavefront import trace_pixels
+    offsets = sample_offsets(aa.depth)
+    js = aa.jitter / aa.depth
+    xs, ys = [], []
+    for yy in offsets:
+        for xx in offsets:
+            sx, sy = px + xx, py + yy
+            if aa.jitter:
+                jx, jy = jitter2d(sx, sy)
+                sx, sy = sx + jx * js, sy + jy * js
+            xs.append(sx)
+            ys.append(sy)
+    k = len(xs)
+    samples = trace_pixels(ps, width, height, np.concatenate(xs), np.concatenate(ys))
+    total = centre + samples.reshape(k, len(px), 4).sum(axis=0)
+    return total / (k + 1)
+
+
+def _distance(a, b):
+    g = lambda v: np.power(np.maximum(v, 0.0), 1.0 / ANTIALIAS_GAMMA)
+    return np.abs(g(a[..., :3]) - g(b[..., :3])).sum(axis=-1) + np.abs(a[..., 3] - b[..., 3])
+
+
+def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
+    """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined."""
+    from .wavefront import trace_pixels
+    height, width = image.shape[:2]
+    # the row above and the column left of the image are traced like any block's borders
+    top = trace_pixels(ps, width, height, np.arange(width, dtype=float), np.full(width, -1.0))
+    left = trace_pixels(ps, width, height, np.full(height, -1.0), np.arange(height, dtype=float))
+    centre = np.zeros((height + 1, width + 1, 4))
+    centre[1:, 1:] = image
+    centre[0, 1:] = top
+    centre[1:, 0] = left
+    by, bx = np.meshgrid(np.arange(0, height, BLOCK), np.arange(0, width, BLOCK), indexing="ij")
+    by, bx = by.ravel(), bx.ravel()
+    nb = len(by)
+    # each block's working copy: colours with its border row and column, and "refined" flags
+    cur = np.zeros((nb, BLOCK + 1, BLOCK + 1, 4))
+    done = np.ones((nb, BLOCK + 1, BLOCK + 1), bool)
+    jj, ii = np.meshgrid(np.arange(BLOCK + 1), np.arange(BLOCK + 1), indexing="ij")
+    gy = np.clip(by[:, None, None] + jj[None] - 1, -1, height - 1)   # image row of each slot
+    gx = np.clip(bx[:, None, None] + ii[None] - 1, -1, width - 1)
+    cur[:] = centre[gy + 1, gx + 1]
+    inside = (by[:, None, None] + jj[None] - 1 < height) & (bx[:, None, None] + ii[None] - 1 < width)
+    done[:, 1:, 1:] = False
+    refined = {}                      # flat pixel index -> refined colour
+
+    def refine(pixels):
+        """Make sure refined colours exist for flat pixel indices ``pixels``."""
+        missing = np.array([p for p in np.unique(pixels) if p not in refined], dtype=np.int64)
+        if len(missing):
+            py, px = np.divmod(missing, width)
+            values = supersampled(ps, width, height, px.astype(float), py.astype(float),
+                                  image.reshape(-1, 4)[missing], aa)
+            refined.update(zip(missing.tolist(), values))
+
+    # first batch: every pixel that differs from a neighbour by centre samples alone, and those neighbours
+    d_left = _distance(centre[1:, 1:], centre[1:, :-1]) >= aa.threshold
+    d_top = _distance(centre[1:, 1:], centre[:-1, 1:]) >= aa.threshold
+    flagged = d_left | d_top
+    guess = np.zeros((height, width), bool)
+    guess |= flagged
+    guess[:, :-1] |= d_left[:, 1:]
+    guess[:-1, :] |= d_top[1:, :]
+    refine(np.flatnonzero(guess))
+
+    rows = np.arange(nb)
+    for j in range(1, BLOCK + 1):
+        for i in range(1, BLOCK + 1):
+            live = inside[:, j, i]
+            if not live.any():
+                continue
+            b = rows[live]
+            here = cur[b, j, i]
+            differs_left = _distance(cur[b, j, i - 1], here) >= aa.threshold
+            differs_top = _distance(cur[b, j - 1, i], here) >= aa.threshold
+            targets = []
+            for dj, di, differs in ((0, -1, differs_left), (-1, 0, differs_top)):
+                sel = b[differs & ~done[b, j + dj, i + di]]
+                targets.append((sel, j + dj, i + di))
+            targets.append((b[differs_left | differs_top], j, i))
+            flat = [(gy[sel, jj_, ii_] * width + gx[sel, jj_, ii_]) for sel, jj_, ii_ in targets]
+            if any(len(f) for f in flat):
+                refine(np.concatenate(flat))
+            for (sel, jj_, ii_), f in zip(targets, flat):
+                if len(sel):
+                    cur[sel, jj_, ii_] = np.array([refined[p] for p in f.tolist()])
+                    done[sel, jj_, ii_] = True
+    # each pixel takes its own block's final colour
+    own = inside.copy()
+    own[:, 0, :] = False
+    own[:, :, 0] = False
+    image[gy[own], gx[own]] = cur[own]
+    return len(refined)
