@@ -247,15 +247,41 @@ def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray
     return c.reshape(len(rows), len(cols), 4)
 
 
-_WORKER_SCENE = None   # the prepared scene a forked worker inherited
+def _render_share(ps: PreparedScene, width: int, height: int, share) -> list:
+    """Trace a list of tiles; returns [(tile, block)]."""
+    return [(tile, _render_tile(ps, width, height, tile)) for tile in share]
 
 
-def _worker(args):
-    width, height, tile = args
-    ps = _WORKER_SCENE
-    ps.rays = 0
-    block = _render_tile(ps, width, height, tile)
-    return tile, block, ps.rays, [iso.gradient_found for iso in ps.isosurfaces]
+def _forked(ps: PreparedScene, width: int, height: int, share):
+    """Render ``share`` in a forked child; returns a function that collects its results.
+
+    The child inherits the prepared scene (nothing is pickled on the way in)
+    and sends back its finished tiles, ray count and isosurface statistics.
+    """
+    import pickle
+    read_fd, write_fd = os.pipe()
+    pid = os.fork()
+    if pid == 0:                                   # the child
+        try:
+            os.close(read_fd)
+            ps.rays = 0
+            result = (_render_share(ps, width, height, share), ps.rays,
+                      [iso.gradient_found for iso in ps.isosurfaces])
+            with os.fdopen(write_fd, "wb") as out:
+                pickle.dump(result, out, protocol=pickle.HIGHEST_PROTOCOL)
+        finally:
+            os._exit(0)
+    os.close(write_fd)
+
+    def collect():
+        with os.fdopen(read_fd, "rb") as inp:
+            data = inp.read()
+        os.waitpid(pid, 0)
+        if not data:
+            raise RuntimeError("a render worker died")
+        return pickle.loads(data)
+
+    return collect
 
 
 def default_workers(pixels: int) -> int:
@@ -280,7 +306,6 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     forked processes: each inherits the prepared scene, and only finished
     tiles travel back.
     """
-    global _WORKER_SCENE
     start = time.perf_counter()
     ps = PreparedScene(scene)
     image = np.zeros((height, width, 4))
@@ -297,18 +322,18 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
             progress(done / (width * height))
 
     if workers > 1 and len(jobs) > 1:
-        import multiprocessing as mp
-        _WORKER_SCENE = ps
-        try:
-            with mp.get_context("fork").Pool(workers) as pool:
-                for tile, block, rays, gradients in pool.imap_unordered(
-                        _worker, [(width, height, t) for t in jobs]):
-                    place(tile, block)
-                    ps.rays += rays
-                    for iso, g in zip(ps.isosurfaces, gradients):
-                        iso.gradient_found = max(iso.gradient_found, g)
-        finally:
-            _WORKER_SCENE = None
+        # tiles are dealt round-robin: neighbouring tiles cost alike, so shares balance
+        shares = [jobs[k::workers] for k in range(workers)]
+        children = [_forked(ps, width, height, share) for share in shares[1:]]
+        for tile, block in _render_share(ps, width, height, shares[0]):
+            place(tile, block)
+        for collect in children:
+            blocks, rays, gradients = collect()
+            for tile, block in blocks:
+                place(tile, block)
+            ps.rays += rays
+            for iso, g in zip(ps.isosurfaces, gradients):
+                iso.gradient_found = max(iso.gradient_found, g)
     else:
         for tile in jobs:
             place(tile, _render_tile(ps, width, height, tile))
