@@ -79,8 +79,10 @@ def _lattice(c):
     return (n.astype(np.int64) + 10000) & 0xFFF, c - n
 
 
-def _lattice_sum(x, y, z):
+def _lattice_sum(x, y, z, offset=0):
+    """The blended lattice sum; ``offset`` picks another slice of the table (vector noise)."""
     values, h = tables()
+    values = values[offset:]
     ix, fx = _lattice(x)
     iy, fy = _lattice(y)
     iz, fz = _lattice(z)
@@ -131,6 +133,25 @@ def noise(x, y, z, generator: int = 2):
     else:
         v = _lattice_sum(x, y, z) + 0.5
     return np.clip(v, 0.0, 1.0)
+
+
+def dnoise(x, y, z):
+    """POV-Ray's vector noise (3 components), the same for every noise generator."""
+    x, y, z = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in (x, y, z)))
+    return np.stack([_lattice_sum(x, y, z, k) for k in (0, 4, 8)], axis=-1)
+
+
+def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
+    """Points (N, 3) displaced by ``amount`` times the fractal sum of vector noise."""
+    octaves = int(min(max(octaves, 1), 10))
+    total = dnoise(p[:, 0], p[:, 1], p[:, 2])
+    weight, scale = 1.0, 1.0
+    for _ in range(2, octaves + 1):
+        weight *= omega
+        scale *= lam
+        q = p * scale
+        total = total + weight * dnoise(q[:, 0], q[:, 1], q[:, 2])
+    return p + np.asarray(amount, dtype=np.float64) * total
 
 
 def ridged_multifractal(x, y, z, h, lacunarity, octaves, offset, gain, generator):

@@ -86,3 +86,120 @@ class Checker(Pigment):
         # POV-Ray nudges the point a little so faces lying on integers are stable
         cell = np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
         return np.where((cell == 0)[:, None], self.color1, self.color2)
+
+
+# -- patterns with colour maps ------------------------------------------------------
+
+class ColorMap:
+    """Colours at pattern values, blended linearly in between (POV-Ray's colour_map).
+
+    Below the first entry the first colour holds, above the last the last;
+    two entries at the same value make a sharp step.
+    """
+
+    def __init__(self, entries):
+        entries = sorted(((float(v), rgbft(c)) for v, c in entries), key=lambda e: e[0])
+        self.values = np.array([v for v, _ in entries])
+        self.colors = np.array([c for _, c in entries])
+
+    def __call__(self, value):
+        v, c = self.values, self.colors
+        # the first entry strictly above the value ("Cur") and the one before it ("Prev")
+        cur = np.searchsorted(v, value, side="left")
+        cur = np.clip(cur, 0, len(v) - 1)
+        exact = v[cur] == value
+        prev = np.where(exact | (cur == 0), cur, cur - 1)
+        above = value >= v[-1]
+        cur = np.where(above, len(v) - 1, cur)
+        prev = np.where(above, len(v) - 1, prev)
+        span = v[cur] - v[prev]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            frac = np.where(span > 0, (value - v[prev]) / span, 0.0)
+        return c[prev] + frac[:, None] * (c[cur] - c[prev])
+
+
+GRAY_MAP = [(0.0, (0, 0, 0)), (1.0, (1, 1, 1))]
+BOZO_MAP = [(0.4, (1, 1, 1)), (0.4, (0, 1, 0)), (0.6, (0, 1, 0)), (0.6, (0, 0, 1)),
+            (0.8, (0, 0, 1)), (0.8, (1, 0, 0))]
+
+
+def _granite(p, gen):
+    from .noise import noise
+    total = np.zeros(len(p))
+    freq = 1.0
+    for _ in range(6):
+        q = 4.0 * p * freq
+        n = noise(q[:, 0], q[:, 1], q[:, 2], gen)
+        t = np.abs(0.5 - n) if gen == 1 else np.minimum(np.abs(1 - 2 * n), 0.5)
+        total += t / freq
+        freq *= 2.0
+    return total
+
+
+def _wrinkles(p, gen):
+    from .noise import noise
+    f = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
+    if gen == 1:
+        total = f(p)
+        for i in range(1, 10):
+            total = total + 0.5 ** i * f(p * 2.0 ** i)
+    else:
+        g = lambda q: np.clip(2 * f(q) - 0.5, 0.0, 1.0)
+        total = g(p)
+        for i in range(1, 10):
+            total = total + 0.5 ** i * g(p * 2.0 ** i)
+    return total / 2.0
+
+
+def pattern_value(name, p, gen, vector=None):
+    """The value of a named POV-Ray pattern at points ``p`` (N, 3)."""
+    from .noise import noise
+    if name in ("bozo", "spotted", "bumps"):
+        return noise(p[:, 0], p[:, 1], p[:, 2], gen)
+    if name == "dents":
+        return noise(p[:, 0], p[:, 1], p[:, 2], gen) ** 3
+    if name == "granite":
+        return _granite(p, gen)
+    if name == "wrinkles":
+        return _wrinkles(p, gen)
+    if name == "gradient":
+        v = p @ np.asarray(vector, dtype=np.float64)
+        return np.where(v > 1.0, np.fmod(v, 1.0), v)
+    if name == "onion":
+        return np.fmod(np.linalg.norm(p, axis=1), 1.0)
+    raise ValueError(f"unknown pattern {name!r}")
+
+
+PATTERNS = ("bozo", "spotted", "bumps", "dents", "granite", "wrinkles", "gradient", "onion")
+
+
+class PatternPigment(Pigment):
+    """A pattern's value, through the wave shaping, looked up in a colour map."""
+
+    def __init__(self, pattern: str, color_map=None, *, vector=None, frequency=1.0, phase=0.0,
+                 turbulence=None, octaves=6, omega=0.5, lam=2.0, noise_generator=None, **kw):
+        super().__init__(**kw)
+        if pattern not in PATTERNS:
+            raise ValueError(f"unknown pattern {pattern!r}")
+        self.pattern = pattern
+        default = BOZO_MAP if pattern == "bozo" else GRAY_MAP
+        self.color_map = color_map if isinstance(color_map, ColorMap) else ColorMap(color_map or default)
+        self.vector = vector
+        self.frequency, self.phase = float(frequency), float(phase)
+        self.turbulence = None if turbulence is None else np.broadcast_to(np.asarray(turbulence, float), (3,))
+        self.octaves, self.omega, self.lam = octaves, omega, lam
+        self.noise_generator = noise_generator
+
+    def colours(self):
+        return list(self.color_map.colors)
+
+    def pattern_colors(self, p):
+        from .noise import settings, turbulence_warp
+        if self.turbulence is not None and np.any(self.turbulence != 0):
+            p = turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
+        gen = settings.generator if self.noise_generator is None else int(self.noise_generator)
+        value = pattern_value(self.pattern, p, gen, self.vector)
+        if self.frequency != 0.0:
+            value = np.fmod(value * self.frequency + self.phase, 1.00001)
+        value = np.where(value < 0.0, value - np.floor(value), value)
+        return self.color_map(value)
