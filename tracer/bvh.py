@@ -16,14 +16,21 @@ LEAF_SIZE = 4
 
 
 def slab_entry(o, inv_d, lo, hi):
-    """(t_enter, t_exit) of rays against one box; t_enter > t_exit means a miss."""
+    """(t_enter, t_exit) of rays against one box; t_enter > t_exit means a miss.
+
+    ``o`` and ``inv_d`` are given by axis, (3, N), so each slab is one
+    vector operation (reductions over a length-3 axis are slow in numpy).
+    """
+    enter, leave = None, None
     with np.errstate(invalid="ignore"):
-        ta = (lo - o) * inv_d
-        tb = (hi - o) * inv_d
-    # 0 * inf gives nan when the origin lies on a slab plane with a zero direction
-    ta = np.where(np.isnan(ta), -np.inf, ta)
-    tb = np.where(np.isnan(tb), np.inf, tb)
-    return np.minimum(ta, tb).max(axis=1), np.maximum(ta, tb).min(axis=1)
+        for k in range(3):
+            ta = (lo[k] - o[k]) * inv_d[k]
+            tb = (hi[k] - o[k]) * inv_d[k]
+            near, far = np.fmin(ta, tb), np.fmax(ta, tb)
+            # 0 * inf is nan (origin on a slab plane, zero direction): fmin/fmax skip it
+            enter = near if enter is None else np.fmax(enter, near)
+            leave = far if leave is None else np.fmin(leave, far)
+    return np.nan_to_num(enter, nan=-np.inf), np.nan_to_num(leave, nan=np.inf)
 
 
 class _Box:
@@ -70,8 +77,8 @@ class BVH:
             self._visit_leaf(node, o, d, tmin, limit, rows, best)
         if self.root is not None:
             with np.errstate(divide="ignore"):
-                inv_d = 1.0 / d
-            self._traverse(self.root, o, d, inv_d, tmin, limit, rows, best)
+                inv_d = np.ascontiguousarray((1.0 / d).T)
+            self._traverse(self.root, o, d, np.ascontiguousarray(o.T), inv_d, tmin, limit, rows, best)
         return best
 
     def _visit_leaf(self, node, o, d, tmin, limit, rows, best):
@@ -79,8 +86,8 @@ class BVH:
         best.update(rows, h)
         limit[rows] = np.minimum(limit[rows], h.t)
 
-    def _traverse(self, box, o, d, inv_d, tmin, limit, rows, best):
-        t0, t1 = slab_entry(o[rows], inv_d[rows], box.lo, box.hi)
+    def _traverse(self, box, o, d, o_axes, inv_d, tmin, limit, rows, best):
+        t0, t1 = slab_entry(o_axes[:, rows], inv_d[:, rows], box.lo, box.hi)
         keep = (t0 <= t1) & (t1 > tmin[rows]) & (t0 < limit[rows])
         if not keep.any():
             return
@@ -93,5 +100,5 @@ class BVH:
         first, second = box.left, box.right
         if d[rows, box.axis].mean() < 0:
             first, second = second, first
-        self._traverse(first, o, d, inv_d, tmin, limit, rows, best)
-        self._traverse(second, o, d, inv_d, tmin, limit, rows, best)
+        self._traverse(first, o, d, o_axes, inv_d, tmin, limit, rows, best)
+        self._traverse(second, o, d, o_axes, inv_d, tmin, limit, rows, best)
