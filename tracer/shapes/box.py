@@ -16,31 +16,33 @@ class Box(Shape):
         return self.lo, self.hi
 
     def crossings(self, o, d):
+        n = len(o)
+        t0 = np.full(n, -np.inf)
+        t1 = np.full(n, np.inf)
+        p0 = np.zeros(n, np.int8)
+        p1 = np.zeros(n, np.int8)
         with np.errstate(divide="ignore", invalid="ignore"):
-            inv = 1.0 / d
-            ta = (self.lo - o) * inv
-            tb = (self.hi - o) * inv
-        # a zero direction component: inside the slab means (-inf, inf), outside means empty
-        zero = d == 0
-        inside = (o >= self.lo) & (o <= self.hi)
-        ta = np.where(zero, np.where(inside, -np.inf, np.inf), ta)
-        tb = np.where(zero, np.where(inside, np.inf, np.inf), tb)
-        near = np.minimum(ta, tb)
-        far = np.maximum(ta, tb)
-        near_axis = np.argmax(near, axis=1)
-        far_axis = np.argmin(far, axis=1)
-        rows = np.arange(len(o))
-        t0 = near[rows, near_axis]
-        t1 = far[rows, far_axis]
+            for k in range(3):
+                dk, ok = d[:, k], o[:, k]
+                ta = (self.lo[k] - ok) / dk
+                tb = (self.hi[k] - ok) / dk
+                # a zero direction component: inside the slab means (-inf, inf), outside empty
+                parallel = dk == 0
+                inside = (ok >= self.lo[k]) & (ok <= self.hi[k])
+                ta = np.where(parallel, np.where(inside, -np.inf, np.inf), ta)
+                tb = np.where(parallel, np.inf, tb)
+                near, far = np.minimum(ta, tb), np.maximum(ta, tb)
+                # part: axis * 2, plus 1 for the face on the 'hi' side
+                later = near > t0
+                t0 = np.where(later, near, t0)
+                p0 = np.where(later, 2 * k + (ta > tb), p0).astype(np.int8)
+                sooner = far < t1
+                t1 = np.where(sooner, far, t1)
+                p1 = np.where(sooner, 2 * k + (ta < tb), p1).astype(np.int8)
         hit = t0 <= t1          # a ray exactly along an edge touches the box, as in POV-Ray
         t0 = np.where(hit, t0, np.inf)
         t1 = np.where(hit, t1, np.inf)
-        # part: axis*2 + (1 if the face is the 'hi' side)
-        side0 = ((ta[rows, near_axis] > tb[rows, near_axis])).astype(np.int8)
-        side1 = ((ta[rows, far_axis] < tb[rows, far_axis])).astype(np.int8)
-        p0 = (near_axis * 2 + side0).astype(np.int8)
-        p1 = (far_axis * 2 + side1).astype(np.int8)
-        return stack(t0, t1), np.zeros(len(o), bool), stack(p0, p1)
+        return stack(t0, t1), np.zeros(n, bool), stack(p0, p1)
 
     def local_normal(self, p, part):
         n = np.zeros((len(part), 3))
