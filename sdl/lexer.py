@@ -8,6 +8,7 @@ value (a number's float, a string's text, a typed identifier's value).
 """
 from __future__ import annotations
 
+import copy
 import functools
 import os
 from pathlib import Path
@@ -19,7 +20,7 @@ from lark.lexer import Lexer, PatternStr
 from .errors import EXAMPLES, SceneError, parse_error_message
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
-STARTS = ["statement", "value", "expression", "arguments", "macro_params", "string"]
+STARTS = ["statement", "value", "expression", "arguments", "macro_params", "string", "fn_body"]
 
 
 class PovToken(Token):
@@ -56,9 +57,26 @@ def _grammar_text() -> str:
     return GRAMMAR.read_text()
 
 
+class _FileLexer:
+    """Lexes file text with the terminals of the parser's own grammar.
+
+    Built from the parser's lexer configuration, so the grammar's tables are
+    loaded once, not twice.
+    """
+
+    def __init__(self, parser: Lark):
+        from lark.lexer import BasicLexer, LexerThread
+        self.terminals = parser.terminals
+        self._lexer = BasicLexer(copy.copy(parser.lexer_conf))
+        self._thread = LexerThread
+
+    def lex(self, text):
+        return self._thread.from_text(self._lexer, text).lex(None)
+
+
 @functools.lru_cache(maxsize=None)
-def file_lexer() -> Lark:
-    return Lark(_grammar_text(), parser="lalr", lexer="basic", start=STARTS, cache=True)
+def file_lexer() -> _FileLexer:
+    return _FileLexer(token_parser())
 
 
 @functools.lru_cache(maxsize=None)

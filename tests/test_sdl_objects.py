@@ -103,7 +103,7 @@ global_settings { assumed_gamma 1.0 max_trace_level 7 adc_bailout 0.01 ambient_l
     l1, l2 = scene.lights
     assert list(l1.location) == [2, 2, 3] and l1.shadowless and list(l1.color) == [1, 0.5, 0]
     assert not l2.shadowless
-    assert np.allclose(scene.background, [0.1, 0.2, 0.3])
+    assert np.allclose(scene.background, [0.1, 0.2, 0.3, 0, 0])  # rgbft, nothing transmitted
     s = scene.settings
     assert (s.assumed_gamma, s.max_trace_level, s.adc_bailout) == (1.0, 7, 0.01)
     assert np.allclose(s.ambient_light, 0.5)
