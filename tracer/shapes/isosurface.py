@@ -150,15 +150,23 @@ class Isosurface(Shape):
             push(rows_all[wall], t1[wall], CONTAINER + face1[wall])
             sign[wall] = -1.0
             started = ~entering
-            inside0 = started & (g1 < 0)
             near = started & (g1 < 4 * mg * acc)
             t1 = np.where(near, 5 * acc, t1)
             r = rows_all[near]
             if len(r):
                 sign[r[g(t1[r], r) < 0]] = -1.0
+            # a ray leaving from the surface starts where the search does, 5 accuracy out
+            inside0 = started & np.where(near, sign < 0, g1 < 0)
             far_wall = started & (g(t2, rows_all) < 0)
         tmax = np.minimum(t2, 2e10)
         tmin = np.minimum(t1, tmax)
+        if self.open:
+            # an open surface's ray origin lying on the surface: step off it first
+            r = rows_all[(tmin < acc) & (sign > 0)]
+            if len(r):
+                r = r[np.abs(g(tmin[r], r)) < 4 * mg * acc]
+                tmin[r] = 5 * acc
+                sign[r[g(tmin[r], r) < 0]] = -1.0
         searching = (tmax - tmin >= acc) & (count < self.max_trace)
         while searching.any():
             rows = rows_all[searching]
