@@ -1,12 +1,17 @@
-"""The ``povc`` command: render a scene with povc, or compare povc with POV-Ray.
+"""The ``povc`` command: render a scene, compare it with POV-Ray, diff images, run suites.
 
     povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...]
     povc compare SCENE.pov [--out DIR] [--fail-pct P] [--warn-pct P] [+W...]
+    povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
+                 [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
+    povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
+    povc suite   --povray-scenes [--limit N] [--coverage-md FILE] [+W80 +H60]
 
 POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter) may go
-anywhere on the line.  Exit status: 0 success (compare: pass), 1 error
-(compare: warning), 2 compare failure.  Heavy modules (matplotlib,
-scikit-image, FLIP) are never imported by ``povc render``.
+anywhere on the line.  Exit status: 0 success (compare, diff, suite: pass),
+1 error (compare, diff, suite: warning), 2 failure; ``diff`` also 3 (sizes
+differ) and 4 (a file cannot be read), as OpenImageIO's ``idiff``.  Heavy
+modules (matplotlib, scikit-image, FLIP) are never imported by ``povc render``.
 """
 from __future__ import annotations
 
@@ -38,6 +43,10 @@ class _Parser(argparse.ArgumentParser):
         self.exit(EXIT_ERROR, f"{self.prog}: error: {message}\n")
 
 
+# Subcommands with their own argument parsers.
+DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench")}
+
+
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="povc", allow_abbrev=False,
                      description="A POV-Ray compatible renderer and its verifier.",
@@ -48,32 +57,92 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("scene", nargs="?", help="the .pov scene (or +I<file>)")
     render.add_argument("-o", "--output", help="image to write (.png, .exr, .tif); "
                                                "default: the scene's name with .png")
+    render.add_argument("--robust-isosurfaces", action="store_true",
+                        help="find isosurface roots by interval arithmetic (no holes, "
+                             "whatever max_gradient says)")
+
+    ray = sub.add_parser("ray", allow_abbrev=False,
+                         help="trace one pixel's primary ray and show every node's intervals")
+    ray.add_argument("scene", help="the .pov scene")
+    ray.add_argument("x", type=int, help="pixel column (0 is the left)")
+    ray.add_argument("y", type=int, help="pixel row (0 is the top)")
+    for name, what in (("check", "parse and compile a scene, warn about what may differ from "
+                                 "POV-Ray or render badly (no render)"),
+                       ("bench", "benchmark povc against POV-Ray: time against error, plots")):
+        sub.add_parser(name, add_help=False, help=what)
     compare = sub.add_parser("compare", allow_abbrev=False,
                              help="render with POV-Ray and povc, and diff the images")
     compare.add_argument("scene", nargs="?", help="the .pov scene (or +I<file>)")
-    compare.add_argument("--out", help="folder for povray.png, povc.png, diff.png and "
+    compare.add_argument("--out", help="folder for povray.png, povc.png, diff.png (x16), "
+                                       "flip.png (the FLIP error map) and "
                                        "metrics.json (default: out/compare/SCENE)")
     compare.add_argument("--fail-pct", type=float, default=99.5, metavar="P",
                          help="fail when under P%% of pixels are within 2/255 (99.5)")
     compare.add_argument("--warn-pct", type=float, default=99.9, metavar="P",
                          help="warn when under P%% of pixels are within 2/255 (99.9)")
-    compare.add_argument("--flip", action="store_true",
-                         help="also compute the mean FLIP error (slower)")
+    compare.add_argument("--flip", action="store_true", help=argparse.SUPPRESS)  # always now
     compare.add_argument("--no-cache", action="store_true",
                          help="re-run POV-Ray even when a cached reference exists")
+
+    diff = sub.add_parser("diff", allow_abbrev=False,
+                          help="compare two images as OpenImageIO's idiff does")
+    diff.add_argument("images", nargs=2, metavar="IMAGE", help="reference, then test image")
+    for name, default, what in (
+            ("fail", 1e-6, "failure threshold: a channel difference above it fails a pixel"),
+            ("failpercent", 0.0, "allow this percentage of failed pixels"),
+            ("hardfail", math.inf, "fail if any one channel differs by more than this"),
+            ("warn", 1e-6, "warning threshold difference"),
+            ("warnpercent", 0.0, "allow this percentage of pixels over --warn"),
+            ("hardwarn", math.inf, "warn if any one channel differs by more than this")):
+        diff.add_argument(f"--{name}", type=float, default=default, metavar="V",
+                          help=f"{what} (default {default:g}); values in [0,1] units")
+    diff.add_argument("--out", metavar="DIR",
+                      help="write diff.png and diff_x16.png (the difference amplified 16x)")
+
+    suite = sub.add_parser("suite", allow_abbrev=False,
+                           help="render many scenes with both, write an HTML report")
+    suite.add_argument("targets", nargs="*", metavar="SCENE_OR_FOLDER",
+                       help=".pov files, or folders searched for them (default: scenes)")
+    suite.add_argument("--report", metavar="DIR", default=None,
+                       help="folder for index.html, summary.json and the images "
+                            "(default: out/report, or out/povray-scenes)")
+    suite.add_argument("--jobs", type=int, default=1, metavar="N",
+                       help="scenes rendered at once (default 1; POV-Ray uses both cores)")
+    suite.add_argument("--povray-scenes", action="store_true",
+                       help="run POV-Ray's own distribution scenes")
+    suite.add_argument("--limit", type=int, default=None, metavar="N",
+                       help="with --povray-scenes: only N of them, spread over all folders")
+    suite.add_argument("--coverage-md", metavar="FILE",
+                       help="also write the coverage table as Markdown")
+    suite.add_argument("--timeout", type=float, default=60.0, metavar="S",
+                       help="povc's time limit per scene, parse and render each (default 60)")
+    suite.add_argument("--povray-timeout", type=float, default=300.0, metavar="S",
+                       help="POV-Ray's time limit per scene (default 300)")
+    suite.add_argument("--no-cache", action="store_true",
+                       help="re-run POV-Ray even when a cached reference exists")
     return parser
 
 
 def main(argv=None) -> int:
     """Run the ``povc`` command on ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if argv and argv[0] in DELEGATED:
+        module, function = DELEGATED[argv[0]]
+        import importlib
+        return getattr(importlib.import_module(module, __package__), function)(argv[1:])
     pov_args, rest = pov_options.split_args(argv)
     args = build_parser().parse_args(rest)
     try:
+        if args.command == "diff":
+            if pov_args:
+                raise CliError("povc diff takes no POV-Ray options: " + " ".join(pov_args))
+            return cmd_diff(args)
         opts = pov_options.parse(pov_args)
+        if args.command == "suite":
+            return cmd_suite(args, pov_args, opts)
         scene = _scene_path(args.scene, opts)
-        if opts.antialias is not None:
-            raise CliError("antialiasing (+A) is not supported by povc yet; use -A")
+        if args.command == "ray":
+            return cmd_ray(scene, opts, args)
         if args.command == "render":
             return cmd_render(scene, opts, args)
         return cmd_compare(scene, opts, args)
@@ -99,7 +168,7 @@ def _scene_path(given: str | None, opts) -> Path:
     return path
 
 
-def _load_povc(scene: Path, opts):
+def _load_povc(scene: Path, opts, *, robust: bool = False):
     """Parse the scene with povc's compiler (SceneError -> a one-line CliError)."""
     import sdl
 
@@ -107,7 +176,7 @@ def _load_povc(scene: Path, opts):
         if not Path(lib).is_dir():
             raise CliError(f"library path not found: {lib}")
     try:
-        return povc.load(scene, opts)
+        return povc.load(scene, opts, robust_isosurfaces=robust)
     except sdl.SceneError as e:
         raise LocatedError(str(e)) from None
     except OSError as e:  # an unreadable scene or include sdl did not wrap
@@ -152,10 +221,23 @@ def _write_linear(path: Path, image) -> None:
 
 def cmd_render(scene: Path, opts, args) -> int:
     output = Path(args.output or opts.output or scene.with_suffix(".png"))
-    image, stats = _trace(_load_povc(scene, opts), opts)
+    image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts)
     _write_linear(output, image)
+    for warning in povc.gradient_warnings(stats):
+        print(warning, file=sys.stderr)
     print(f"{opts.width}x{opts.height}, {stats['seconds']:.2f}s, "
           f"{stats['rays']} rays -> {output}")
+    return 0
+
+
+def cmd_ray(scene: Path, opts, args) -> int:
+    from .ray import explain_pixel
+
+    _load_povc(scene, opts)          # scene errors reported as for render
+    try:
+        print(explain_pixel(scene, args.x, args.y, opts))
+    except ValueError as e:
+        raise CliError(str(e)) from None
     return 0
 
 
@@ -179,8 +261,10 @@ def cmd_compare(scene: Path, opts, args) -> int:
     write_uint8(out / "diff.png", amplified_difference(ref.image, ours))
 
     m = M.difference_metrics(ref.image, ours)
-    if args.flip:
-        m["flip_mean"] = M.flip_error(ref.image, ours)
+    perceptual, flip_map = M.perceptual_metrics(ref.image, ours)
+    m.update(perceptual)
+    if flip_map is not None:
+        write_uint8(out / "flip.png", flip_map)
     code, text = M.verdict(m, fail_pct_within=args.fail_pct, warn_pct_within=args.warn_pct)
     record = {
         "scene": str(scene), "width": opts.width, "height": opts.height,
@@ -194,8 +278,64 @@ def cmd_compare(scene: Path, opts, args) -> int:
         "povc": {"seconds": stats["seconds"], "rays": stats["rays"]},
     }
     (out / "metrics.json").write_text(json.dumps(record, indent=2) + "\n")
-    print(f"{scene.name} {opts.width}x{opts.height}: {text} -> {out}")
+    print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
     return code
+
+
+def _perceptual_text(m: dict) -> str:
+    parts = []
+    if m.get("flip_mean") is not None:
+        parts.append(f"FLIP {m['flip_mean']:.4f}")
+    if m.get("ssim_mean") is not None:
+        parts.append(f"SSIM {m['ssim_mean']:.4f} (min 8x8 {m['ssim_min_8x8']:.4f})")
+    return "".join(", " + p for p in parts)
+
+
+def cmd_diff(args) -> int:
+    from .diff import Thresholds, diff_files
+
+    t = Thresholds(fail=args.fail, failpercent=args.failpercent, hardfail=args.hardfail,
+                   warn=args.warn, warnpercent=args.warnpercent, hardwarn=args.hardwarn)
+    return diff_files(args.images[0], args.images[1], t, out=args.out)
+
+
+def cmd_suite(args, pov_args, opts) -> int:
+    from .discover import distribution_root, distribution_scenes, find_scenes
+    from .report import coverage_markdown, write_report
+    from .suite import SuiteSettings, one_line, run_suite
+
+    if opts.output or opts.input:
+        raise CliError("povc suite names its own output files; drop +O/+I")
+    if args.jobs < 1:
+        raise CliError("--jobs needs at least 1")
+    skipped = []
+    if args.povray_scenes:
+        root = distribution_root()
+        if root is None:
+            raise CliError("POV-Ray's example scenes are not installed "
+                           "(Debian: apt-get install povray-examples)")
+        entries, skipped = distribution_scenes(root, args.limit)
+        entries = entries + (find_scenes(args.targets) if args.targets else [])
+    else:
+        if args.limit is not None:
+            raise CliError("--limit goes with --povray-scenes")
+        try:
+            entries = find_scenes(args.targets or ["scenes"])
+        except FileNotFoundError as e:
+            raise CliError(str(e)) from None
+    if not entries:
+        raise CliError("no scenes to run")
+    report = Path(args.report or ("out/povray-scenes" if args.povray_scenes else "out/report"))
+    settings = SuiteSettings(report=report, pov_args=tuple(pov_args), jobs=args.jobs,
+                             povc_timeout=args.timeout or None,
+                             povray_timeout=args.povray_timeout or None,
+                             use_cache=not args.no_cache, progress=True)
+    summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
+    page = write_report(summary, report)
+    if args.coverage_md:
+        Path(args.coverage_md).write_text(coverage_markdown(summary))
+    print(f"suite: {one_line(summary)} -> {page}")
+    return summary["exit_status"]
 
 
 if __name__ == "__main__":

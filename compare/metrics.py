@@ -68,19 +68,74 @@ def difference_metrics(a: np.ndarray, b: np.ndarray) -> dict:
     }
 
 
-def flip_error(a: np.ndarray, b: np.ndarray) -> float:
-    """Mean NVIDIA FLIP error (0 equal .. 1) of two 8-bit sRGB images, ``a`` the reference.
+class MetricError(ValueError):
+    """A perceptual metric that could not be computed on these images."""
 
-    Imports ``flip_evaluator`` on first use, which is slow; call it only
-    when a perceptual score is wanted.
+
+def flip(a: np.ndarray, b: np.ndarray) -> tuple[float, np.ndarray]:
+    """NVIDIA FLIP of two 8-bit sRGB images, ``a`` the reference.
+
+    Returns the mean error (0 equal .. 1) and the error map coloured with
+    the magma colour map, as uint8 (H, W, 3).  ``flip_evaluator`` is
+    imported on first use; it may abort (``SystemExit``) on input it
+    dislikes, which is turned into :class:`MetricError`.
     """
     _check_pair(a, b)
-    import flip_evaluator as flip
+    import flip_evaluator
 
     ref = a.astype(np.float32) / 255.0
     test = b.astype(np.float32) / 255.0
-    _, mean, _ = flip.evaluate(ref, test, "LDR", inputsRGB=True, applyMagma=False)
-    return float(mean)
+    try:
+        error_map, mean, _ = flip_evaluator.evaluate(ref, test, "LDR", inputsRGB=True,
+                                                     applyMagma=True)
+    except (SystemExit, RuntimeError, ValueError) as e:
+        raise MetricError(f"FLIP failed: {e}") from None
+    pixels = np.clip(np.rint(np.asarray(error_map, dtype=np.float64) * 255.0), 0, 255)
+    return float(mean), pixels.astype(np.uint8)
+
+
+def flip_error(a: np.ndarray, b: np.ndarray) -> float:
+    """Mean NVIDIA FLIP error (0 equal .. 1) of two 8-bit sRGB images, ``a`` the reference."""
+    return flip(a, b)[0]
+
+
+SSIM_BLOCK = 8
+
+
+def ssim(a: np.ndarray, b: np.ndarray) -> dict:
+    """Structural similarity of two 8-bit RGB images (scikit-image, 7x7 windows).
+
+    Returns ``ssim_mean`` (over all pixels and channels) and
+    ``ssim_min_8x8``: the SSIM map averaged over channels and over each
+    whole 8x8 block of pixels, and the smallest of those block means -- a
+    local defect shows there even when the mean is high.  Images under
+    7 pixels on a side get None for both.
+    """
+    _check_pair(a, b)
+    h, w = a.shape[:2]
+    if min(h, w) < 7:
+        return {"ssim_mean": None, "ssim_min_8x8": None}
+    from skimage.metrics import structural_similarity
+
+    mean, full = structural_similarity(a, b, channel_axis=2, data_range=255, full=True)
+    per_pixel = full.mean(axis=2)
+    bh, bw = max(1, h // SSIM_BLOCK), max(1, w // SSIM_BLOCK)
+    by, bx = min(SSIM_BLOCK, h), min(SSIM_BLOCK, w)
+    blocks = per_pixel[:bh * by, :bw * bx].reshape(bh, by, bw, bx).mean(axis=(1, 3))
+    return {"ssim_mean": float(mean), "ssim_min_8x8": float(blocks.min())}
+
+
+def perceptual_metrics(a: np.ndarray, b: np.ndarray) -> tuple[dict, np.ndarray | None]:
+    """FLIP and SSIM together: (``flip_mean``, ``ssim_mean``, ``ssim_min_8x8``; FLIP map).
+
+    A metric that cannot be computed is None (and the map is None when FLIP is).
+    """
+    out = ssim(a, b)
+    try:
+        out["flip_mean"], flip_map = flip(a, b)
+    except MetricError:
+        out["flip_mean"], flip_map = None, None
+    return out, flip_map
 
 
 def verdict(metrics: dict, *, fail_pct_within: float = 99.5, warn_pct_within: float = 99.9,

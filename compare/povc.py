@@ -22,12 +22,32 @@ def library_paths(options: RenderOptions) -> list[str]:
     return list(options.library_paths) + ([str(system)] if system else [])
 
 
-def load(scene, options: RenderOptions):
+def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
     """Compile ``scene`` into a ``tracer.Scene``; raises ``sdl.SceneError``."""
     import sdl
 
     return sdl.load_scene(scene, width=options.width, height=options.height,
-                          library_paths=library_paths(options))
+                          library_paths=library_paths(options),
+                          robust_isosurfaces=robust_isosurfaces)
+
+
+def gradient_warnings(stats) -> list[str]:
+    """POV-Ray's end-of-render isosurface warnings, from the gradients the searches measured."""
+    out = []
+    for iso in stats.get("isosurfaces", []):
+        found, given = iso["gradient_found"], iso["max_gradient"]
+        if found <= 1e-10 or given <= 1e-10:
+            continue
+        diff, ratio = given - found, given / found
+        where = f"{iso['origin']}: " if iso["origin"] else ""
+        if (ratio <= 0.9 and diff <= -0.5) or ((ratio <= 0.95 or diff <= -0.1) and given < 10):
+            out.append(f"{where}warning: the maximum gradient found was {found:.3f}, but max_gradient "
+                       f"of the isosurface was set to {given:.3f}; the isosurface may contain holes "
+                       "(raise max_gradient, or render with --robust-isosurfaces)")
+        elif diff >= 10 or (ratio >= 1.1 and diff >= 0.5):
+            out.append(f"{where}warning: the maximum gradient found was {found:.3f}, but max_gradient "
+                       f"of the isosurface was set to {given:.3f}; a lower max_gradient renders faster")
+    return out
 
 
 def trace(model, options: RenderOptions, *, progress=None):

@@ -56,9 +56,9 @@ def test_unknown_povray_option_is_named(tiny):
     assert code == 1 and "+Zap" in err and "Traceback" not in err
 
 
-def test_antialiasing_is_refused(tiny):
-    code, _, err = povc("render", tiny, "+A0.3")
-    assert code == 1 and "antialiasing" in err.lower()
+def test_antialiasing_is_accepted(tiny):
+    code, _, err = povc("render", tiny, "+W8", "+H6", "+A0.3")
+    assert code == 0 and "Traceback" not in err, err
 
 
 def test_usage_errors_exit_1():
@@ -68,7 +68,8 @@ def test_usage_errors_exit_1():
 
 def test_cli_modules_do_not_import_heavy_libraries():
     code = ("import sys, compare.cli, compare.povray, compare.povc, compare.options, "
-            "compare.images; print([m for m in %r if m in sys.modules])" % (HEAVY,))
+            "compare.images, compare.diff, compare.suite, compare.report, compare.discover, "
+            "compare.expectations, compare.worker; print([m for m in %r if m in sys.modules])" % (HEAVY,))
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True,
                          env=_env(), check=True).stdout
     assert out.strip() == "[]"
@@ -126,11 +127,13 @@ def test_compare_writes_images_and_metrics(povray, tiny, tmp_path, monkeypatch):
     code, out, err = povc("compare", tiny, "+W32", "+H24", "--out", out_dir)
     assert code in (0, 1, 2), err
     assert "Traceback" not in err
-    for name in ("povray.png", "povc.png", "diff.png", "metrics.json"):
+    for name in ("povray.png", "povc.png", "diff.png", "flip.png", "metrics.json"):
         assert (out_dir / name).is_file(), name
     record = json.loads((out_dir / "metrics.json").read_text())
     assert record["verdict"]["code"] == code
-    assert {"max_abs", "pct_within_2_255", "psnr"} <= set(record["metrics"])
+    assert {"max_abs", "pct_within_2_255", "psnr", "flip_mean", "ssim_mean",
+            "ssim_min_8x8"} <= set(record["metrics"])
+    assert 0 <= record["metrics"]["flip_mean"] <= 1
     assert len(out.strip().splitlines()) == 1
     assert out.split(": ", 1)[1].startswith(("PASS", "WARNING", "FAILURE"))
 
@@ -138,3 +141,20 @@ def test_compare_writes_images_and_metrics(povray, tiny, tmp_path, monkeypatch):
 def test_compare_rejects_inverted_thresholds(tiny):
     code, _, err = povc("compare", tiny, "--fail-pct", "99.9", "--warn-pct", "99")
     assert code == 1 and "--fail-pct" in err and "Traceback" not in err
+
+
+def test_diff_runs_as_a_command(tmp_path):
+    import numpy as np
+    from compare.images import write_uint8
+    write_uint8(tmp_path / "a.png", np.zeros((4, 4, 3), np.uint8))
+    code, out, err = povc("diff", tmp_path / "a.png", tmp_path / "a.png")
+    assert code == 0 and out.strip().endswith("PASS"), err
+    code, out, err = povc("diff", tmp_path / "a.png", tmp_path / "none.png")
+    assert code == 4 and "Traceback" not in err
+
+
+def test_suite_usage_errors(tmp_path):
+    code, _, err = povc("suite", tmp_path / "absent", "--report", tmp_path / "r")
+    assert code == 1 and "absent" in err and "Traceback" not in err
+    code, _, err = povc("suite", "--limit", "3", "--report", tmp_path / "r")
+    assert code == 1 and "--povray-scenes" in err

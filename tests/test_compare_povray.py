@@ -157,3 +157,11 @@ def test_wrapped_messages_are_rejoined():
            + " something.\nRender failed\n")
     text = error_text(log)
     assert f"File '{long_path}/a.pov' line 2: Parse Error: Expected something." in text
+
+
+def test_isosurface_gradient_warnings_are_collected():
+    log = ("==== [Parsing...] ====\n"
+           "Shutdown Warning: the isosurface's max_gradient (1.1) was lower than the\n"
+           " gradient found (8.2); it may have holes.\nPOV-Ray finished\n")
+    assert warnings(log) == ["Shutdown Warning: the isosurface's max_gradient (1.1) was lower "
+                             "than the gradient found (8.2); it may have holes."]

@@ -1,0 +1,329 @@
+"""``povc suite``: every scene rendered by POV-Ray and by povc, judged, one row each.
+
+A run has two phases.  First every scene is parsed by povc alone (cheap):
+a scene ``sdl`` rejects is a row with verdict ``unsupported`` and the
+feature that stopped it.  Then the scenes that parse are rendered by both:
+POV-Ray through the cached runner (:mod:`compare.povray`), povc in a child
+process with a time limit (:mod:`compare.worker`).  ``jobs`` scenes are in
+flight at once.
+
+Verdicts: ``pass``, ``warning``, ``fail`` (the metrics against the scene's
+:mod:`expectations <compare.expectations>`), ``unsupported`` (povc cannot
+parse it), ``error`` (povc crashed, or the scene's header is malformed),
+``reference-error`` (POV-Ray failed), ``timeout`` (povc ran past its limit).
+All but pass and warning count as failures.
+
+The result is a summary dict (see :func:`run_suite`), the data both
+``summary.json`` and ``index.html`` are written from (:mod:`compare.report`).
+"""
+from __future__ import annotations
+
+import math
+import re
+import sys
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor, as_completed
+from dataclasses import dataclass, field, replace
+from datetime import datetime, timezone
+from pathlib import Path
+
+from . import options as pov_options
+from .discover import SceneEntry, Skipped
+from .expectations import ExpectationError, Expectations, read_expectations
+from .worker import Worker, WorkerCrash, WorkerTimeout
+
+VERDICTS = ("pass", "warning", "fail", "unsupported", "error", "reference-error", "timeout")
+PASSING = ("pass", "warning")
+SCHEMA = 1
+
+# The metrics every rendered row carries, in report order.
+METRICS = ("pct_within_2_255", "max_abs", "mean_abs", "rmse", "psnr", "flip_mean",
+           "ssim_mean", "ssim_min_8x8")
+
+_KEYWORD = re.compile(r"'([^']+)' is a POV-Ray keyword povc does not support")
+_LOCATION = re.compile(r"^.*?:\d+:\d+: ")
+
+
+@dataclass(frozen=True)
+class SuiteSettings:
+    """How a suite runs."""
+
+    report: Path
+    pov_args: tuple[str, ...] = ()  # command-line POV-Ray switches; they win over headers
+    jobs: int = 1
+    povc_timeout: float | None = 60.0  # seconds, per scene and phase
+    povray_timeout: float | None = 300.0
+    use_cache: bool = True
+    cache_dir: Path | None = None
+    progress: bool = False  # a tqdm bar on stderr
+
+
+@dataclass
+class _Scene:
+    """One scene on its way through the suite."""
+
+    entry: SceneEntry
+    slug: str
+    expectations: Expectations = field(default_factory=Expectations)
+    options: pov_options.RenderOptions | None = None
+    row: dict = field(default_factory=dict)
+
+
+def blocking_feature(message: str) -> tuple[str, str]:
+    """The feature a SceneError message says stopped the parse, and its kind.
+
+    Kinds: ``keyword`` (the message names an unsupported POV-Ray keyword),
+    ``unsupported`` (another construct povc says it does not support) and
+    ``parse error`` (anything else; the feature is the message without its
+    location).
+    """
+    m = _KEYWORD.search(message)
+    if m:
+        return m.group(1), "keyword"
+    text = _LOCATION.sub("", message.strip().splitlines()[0] if message.strip() else "", 1)
+    return text, "unsupported" if "support" in text else "parse error"
+
+
+def coverage(rows: list[dict]) -> list[dict]:
+    """What blocks the unsupported scenes: one entry per feature, most scenes first."""
+    table: dict[tuple, list] = {}
+    for row in rows:
+        if row["verdict"] == "unsupported":
+            table.setdefault((row["feature"], row["feature_kind"]), []).append(row["scene"])
+    entries = [{"feature": f, "kind": k, "scenes": len(names), "examples": names[:5]}
+               for (f, k), names in table.items()]
+    return sorted(entries, key=lambda e: (-e["scenes"], e["feature"]))
+
+
+def exit_status(rows: list[dict]) -> int:
+    """2 when any scene failed, 1 when any passed only with a warning, else 0."""
+    if any(r["verdict"] not in PASSING for r in rows):
+        return 2
+    return 1 if any(r["verdict"] == "warning" for r in rows) else 0
+
+
+def _slug(name: str, taken: set) -> str:
+    base = re.sub(r"[^\w.-]+", "_", name.removesuffix(".pov")).strip("_.") or "scene"
+    slug, n = base, 2
+    while slug in taken:
+        slug, n = f"{base}-{n}", n + 1
+    taken.add(slug)
+    return slug
+
+
+def _absolute_libs(switches, folder: Path) -> list[str]:
+    """Header switches with ``+L`` folders made absolute against the scene's folder."""
+    out = []
+    for s in switches:
+        if s[:2].upper() == "+L" and len(s) > 2 and not Path(s[2:]).is_absolute():
+            s = "+L" + str((folder / s[2:]).resolve())
+        out.append(s)
+    return out
+
+
+def _plan(scene: _Scene, settings: SuiteSettings) -> None:
+    """Read the header and settle the options; a problem makes the row an error."""
+    path = scene.entry.path
+    scene.row = {"scene": scene.entry.name, "path": str(path), "slug": scene.slug,
+                 "verdict": None, "message": "", "reason": "", "feature": None,
+                 "feature_kind": None, "width": None, "height": None, "options": [],
+                 "thresholds": {}, "metrics": {}, "times": {}, "povray_warnings": [],
+                 "povc_log": "", "images": {}}
+    try:
+        scene.expectations = read_expectations(path)
+        folder = path.parent.resolve()
+        base = pov_options.RenderOptions(library_paths=(str(folder),))
+        header = pov_options.parse(_absolute_libs(scene.expectations.options, folder),
+                                   defaults=base)
+        scene.options = pov_options.parse(settings.pov_args, defaults=header)
+    except (ExpectationError, pov_options.OptionsError, OSError) as e:
+        scene.row.update(verdict="error", message=str(e))
+        return
+    opts = scene.options
+    scene.row.update(reason=scene.expectations.reason, width=opts.width, height=opts.height,
+                     options=opts.povray_args(), thresholds=scene.expectations.thresholds())
+
+
+def _request(scene: _Scene, output: Path | None) -> dict:
+    opts = scene.options
+    return {"scene": str(scene.entry.path.resolve()), "width": opts.width,
+            "height": opts.height, "library_paths": list(opts.library_paths),
+            "output": str(output) if output else None}
+
+
+def _povc_side(scene: _Scene, worker: Worker, timeout, output: Path | None) -> bool:
+    """Run povc (parse, or parse and render); False when that already decided the row."""
+    row = scene.row
+    try:
+        answer = worker.request(_request(scene, output), timeout)
+    except WorkerTimeout as e:
+        what = "render" if output else "parse"
+        row.update(verdict="timeout", message=f"{e} to {what} the scene; skipped")
+        return False
+    except WorkerCrash as e:
+        row.update(verdict="error", message=str(e))
+        return False
+    row["povc_log"] = answer.get("log", "")
+    row["times"]["povc_parse_s"] = answer.get("parse_seconds")
+    if output:
+        row["times"]["povc_render_s"] = answer.get("render_seconds")
+    if answer["status"] == "unsupported":
+        feature, kind = blocking_feature(answer["message"])
+        row.update(verdict="unsupported", message=answer["message"], feature=feature,
+                   feature_kind=kind)
+        return False
+    if answer["status"] == "error":
+        row.update(verdict="error", message=answer["message"],
+                   traceback=answer.get("traceback", ""))
+        return False
+    return True
+
+
+def _finite(value):
+    return None if isinstance(value, float) and not math.isfinite(value) else value
+
+
+def _render_and_judge(scene: _Scene, worker: Worker, settings: SuiteSettings) -> None:
+    """Render with both, write the images, compute the metrics and the verdict."""
+    from . import metrics as M
+    from .images import amplified_difference, read_image, write_uint8
+    from .povray import PovrayError, render_reference
+
+    row, exp = scene.row, scene.expectations
+    folder = settings.report / "scenes" / scene.slug
+    folder.mkdir(parents=True, exist_ok=True)
+    try:
+        ref = render_reference(scene.entry.path, scene.options, cache_dir=settings.cache_dir,
+                               use_cache=settings.use_cache, timeout=settings.povray_timeout)
+    except (PovrayError, OSError) as e:
+        row.update(verdict="reference-error", message=str(e))
+        return
+    row["povray_warnings"] = list(ref.warnings)
+    row["times"].update(povray_trace_s=ref.trace_seconds, povray_wall_s=ref.wall_seconds,
+                        povray_cached=ref.cache_hit)
+    row["povray_version"] = ref.version
+    write_uint8(folder / "povray.png", ref.image)
+    row["images"]["povray"] = f"scenes/{scene.slug}/povray.png"
+    if not _povc_side(scene, worker, settings.povc_timeout, folder / "povc.png"):
+        return
+    ours = read_image(folder / "povc.png")
+    row["images"]["povc"] = f"scenes/{scene.slug}/povc.png"
+    write_uint8(folder / "diff.png", amplified_difference(ref.image, ours))
+    row["images"]["diff"] = f"scenes/{scene.slug}/diff.png"
+    m = M.difference_metrics(ref.image, ours)
+    perceptual, flip_map = M.perceptual_metrics(ref.image, ours)
+    if flip_map is not None:
+        write_uint8(folder / "flip.png", flip_map)
+        row["images"]["flip"] = f"scenes/{scene.slug}/flip.png"
+    code, text = M.verdict(m, fail_pct_within=exp.fail_pct, warn_pct_within=exp.warn_pct,
+                           fail_max_abs=exp.max_diff)
+    all_metrics = {**m, **perceptual}
+    row["metrics"] = {k: _finite(all_metrics.get(k)) for k in METRICS}
+    row["metrics"]["pct_over_1_255"] = m["pct_over_1_255"]
+    row["reference_flat"] = bool((ref.image == ref.image[:1, :1]).all())
+    if row["reference_flat"]:
+        text += " (POV-Ray's image is one flat colour: a weak test)"
+    row.update(verdict=("pass", "warning", "fail")[code], message=text)
+
+
+class _Bar:
+    """A tqdm bar on stderr when asked for and stderr is a terminal; else nothing."""
+
+    def __init__(self, enabled: bool, total: int, desc: str):
+        self.bar = None
+        if enabled and total and hasattr(sys.stderr, "isatty") and sys.stderr.isatty():
+            from tqdm import tqdm
+            self.bar = tqdm(total=total, desc=desc, file=sys.stderr, unit="scene", leave=False)
+
+    def step(self, note: str = "") -> None:
+        if self.bar is not None:
+            self.bar.set_postfix_str(note, refresh=False)
+            self.bar.update(1)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar) -> None:
+    """``work(scene, worker)`` for every scene, ``jobs`` at a time, one worker per thread."""
+    local, workers, lock = threading.local(), [], threading.Lock()
+
+    def run(scene):
+        if not hasattr(local, "worker"):
+            local.worker = Worker()
+            with lock:
+                workers.append(local.worker)
+        try:
+            work(scene, local.worker)
+        except Exception as e:  # a bug in the suite itself must not lose the other rows
+            scene.row.update(verdict="error", message=f"suite: {type(e).__name__}: {e}")
+        return scene
+
+    try:
+        with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
+            for done in as_completed([pool.submit(run, s) for s in scenes]):
+                s = done.result()
+                bar.step(f"{s.entry.name}: {s.row['verdict'] or 'parsed'}")
+    finally:
+        for w in workers:
+            w.close()
+
+
+def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
+              skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
+    """Run every scene; returns the summary (also what the report is made from).
+
+    The summary holds ``scenes`` (one row per scene, in the given order:
+    name, verdict, message, metrics, times, thresholds, warnings, images),
+    ``counts`` per verdict, ``coverage`` (see :func:`coverage`), ``skipped``,
+    ``exit_status`` and the run's settings.
+    """
+    start = time.perf_counter()
+    settings = replace(settings, report=Path(settings.report))
+    taken: set = set()
+    scenes = [_Scene(e, _slug(e.name, taken)) for e in entries]
+    for s in scenes:
+        _plan(s, settings)
+
+    todo = [s for s in scenes if s.row["verdict"] is None]
+    bar = _Bar(settings.progress, len(todo), "parse")
+    _in_parallel(todo, lambda s, w: _povc_side(s, w, settings.povc_timeout, None),
+                 settings.jobs, bar)
+    bar.close()
+
+    todo = [s for s in scenes if s.row["verdict"] is None]
+    bar = _Bar(settings.progress, len(todo), "render")
+    _in_parallel(todo, lambda s, w: _render_and_judge(s, w, settings), settings.jobs, bar)
+    bar.close()
+
+    rows = [s.row for s in scenes]
+    counts = {v: sum(r["verdict"] == v for r in rows) for v in VERDICTS}
+    versions = {r.get("povray_version") for r in rows} - {None}
+    return {
+        "schema": SCHEMA,
+        "tool": "povc suite",
+        "created": datetime.now(timezone.utc).isoformat(timespec="seconds"),
+        "command": list(command or []),
+        "povray_version": sorted(versions)[0] if versions else None,
+        "settings": {"pov_args": list(settings.pov_args), "jobs": settings.jobs,
+                     "povc_timeout_s": settings.povc_timeout,
+                     "povray_timeout_s": settings.povray_timeout},
+        "total": len(rows),
+        "counts": counts,
+        "exit_status": exit_status(rows),
+        "seconds": time.perf_counter() - start,
+        "metrics": list(METRICS),
+        "scenes": rows,
+        "coverage": coverage(rows),
+        "skipped": [{"scene": s.name, "why": s.why} for s in skipped],
+    }
+
+
+def one_line(summary: dict) -> str:
+    """The run in one line: how many scenes had each verdict, and how long it took."""
+    parts = [f"{n} {v}" for v, n in summary["counts"].items() if n]
+    skipped = f", {len(summary['skipped'])} skipped" if summary["skipped"] else ""
+    return (f"{summary['total']} scenes: " + (", ".join(parts) or "none") + skipped
+            + f" in {summary['seconds']:.1f}s")
