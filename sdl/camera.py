@@ -33,6 +33,8 @@ class CameraSpec:
     look_at: np.ndarray | None = None
     angle: float | None = None
     transform: Transform = IDENTITY
+    orthographic: bool = False
+    given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
 
     def copy(self) -> "CameraSpec":
@@ -62,5 +64,12 @@ class CameraSpec:
             up = np.cross(d, r) * u_len
             direction = d * d_len
             right = r * (r_len if handedness > 0 else -r_len)
+        if self.orthographic and (not ({"up", "right"} & self.given) or self.angle is not None):
+            # the same image area as the perspective camera would show at the look_at distance
+            target = self.look_at if self.look_at is not None else _v((0, 0, 1))
+            k1, k2 = np.linalg.norm(target - location), np.linalg.norm(direction)
+            if k1 > EPSILON and k2 > EPSILON:
+                right, up = right * (k1 / k2), up * (k1 / k2)
         t = self.transform
-        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right))
+        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right),
+                      orthographic=self.orthographic)

@@ -17,13 +17,17 @@ import tracer.node
 from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Texture, Transform
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Sphere, Torus
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
+from tracer.shapes.isosurface import Isosurface
 
 from . import values
 from .camera import CameraSpec
 from .errors import SceneError
-from .materials import (FinishEdit, PigmentEdit, TextureEdit, checker, finish_item, flatten,
-                        solid)
+from .functions import FunctionRules, call_numeric
+from .isosurface import IsosurfaceRules
+from .heightfield import HeightFieldRules
+from .materials import (FinishEdit, PatternMod, PigmentEdit, TextureEdit, checker, color_map,
+                        finish_item, flatten, pattern_pigment, solid)
 from .values import Color, Vector, to_color, to_float, to_vector
 
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
@@ -68,11 +72,16 @@ def _fresh_copy(node: Node) -> Node:
     return node.clone()
 
 
-class Compiler(Transformer):
-    """Evaluates parse trees; holds the state statements change (#default texture)."""
+class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
+    """Evaluates parse trees; holds the state statements change (#default texture).
 
-    def __init__(self, *, width: int, height: int, version=lambda: 3.7):
+    The rules of the function language and of isosurface are in
+    sdl/functions.py and sdl/isosurface.py.
+    """
+
+    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
         super().__init__(visit_tokens=False)
+        self.robust_isosurfaces = robust_isosurfaces
         self.width, self.height = width, height
         self.version = version
         self.default_texture = Texture()
@@ -174,6 +183,9 @@ class Compiler(Transformer):
 
     def call_args(self, c):
         return list(c)
+
+    def function_call(self, c):
+        return call_numeric(c[0].data, c[1] or [], c[0])
 
     # colours: parts set channels of a colour that starts black
     def color_of(self, c):
@@ -281,6 +293,45 @@ class Compiler(Transformer):
     def pigment_checker(self, c):
         return self.convert(0, list(c), checker)
 
+    # pattern pigments and their modifiers
+    def pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_pattern(self, c):
+        return pattern_pigment(c[0])
+
+    def pigment_gradient(self, c):
+        return self.convert(0, c[0], lambda v: pattern_pigment("gradient", v))
+
+    def color_map(self, c):
+        if len(c) == 1 and isinstance(c[0], Token):
+            return c[0].data
+        return color_map(c)
+
+    def color_map_entry(self, c):
+        return list(c)
+
+    def _pattern_float(name, convert=float, check=None):
+        def rule(self, c):
+            v = self.num(c, 0, f"a float {name}")
+            if check is not None:
+                v = check(v)
+            return PatternMod(name, convert(v))
+        return rule
+
+    pat_octaves = _pattern_float("octaves", int, lambda v: min(max(int(v), 1), 10))
+    pat_omega, pat_lambda = _pattern_float("omega"), _pattern_float("lambda")
+    pat_frequency, pat_phase = _pattern_float("frequency"), _pattern_float("phase")
+
+    def pat_noise_generator(self, c):
+        n = self.num(c, 0, "a float noise_generator")
+        if int(n) not in (1, 2, 3):
+            self.fail(0, "noise_generator must be 1, 2 or 3")
+        return PatternMod("noise_generator", int(n))
+
+    def pat_turbulence(self, c):
+        return PatternMod("turbulence", self.vec3(c, 0, "a float or vector turbulence"))
+
     def finish(self, c):
         base = c[0].data if c[0] is not None else None
         return FinishEdit(base, list(c[1:]))
@@ -328,6 +379,7 @@ class Compiler(Transformer):
                 elif item is not None:
                     name, value = item
                     setattr(spec, name, value)
+                    spec.given.add(name)
         try:
             spec.build()                    # report an impossible camera here, at its keyword
         except ValueError as e:
@@ -335,7 +387,10 @@ class Compiler(Transformer):
         return spec
 
     def cam_perspective(self, c):
-        return None
+        return "orthographic", False
+
+    def cam_orthographic(self, c):
+        return "orthographic", True
 
     def _cam_vector(name):
         def rule(self, c):
@@ -381,6 +436,9 @@ class Compiler(Transformer):
 
     def torus(self, c):
         return self._shape(c, Torus, 2, [self._F, self._F])
+
+    def quadric(self, c):
+        return self._shape(c, Quadric, 4, [self._V, self._V, self._V, self._F])
 
     def object_ref(self, c):
         return self._instance(c[0].data, c[0])
@@ -455,7 +513,8 @@ class Compiler(Transformer):
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":
-            if not isinstance(node, Cone):          # Cylinder is a Cone
+            if not isinstance(node, (Cone, Isosurface)):          # Cylinder is a Cone
+                # (the message predates isosurface; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         # hollow only matters for media and fog, which povc does not render
@@ -511,6 +570,12 @@ class Compiler(Transformer):
 
     def adc_bailout(self, c):
         return "adc_bailout", self.num(c, 0)
+
+    def noise_generator(self, c):
+        n = self.num(c, 0, "a float noise_generator")
+        if int(n) not in (1, 2, 3):
+            self.fail(0, "noise_generator must be 1, 2 or 3")
+        return "noise_generator", int(n)
 
     def ambient_light(self, c):
         v = c[0]

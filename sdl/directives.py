@@ -32,12 +32,15 @@ def value_token_type(value) -> str:
         return "FLOAT_ID"
     if not _VALUE_TYPES:
         from tracer import Finish, Node, Pigment, Texture, Transform
+        from tracer.functions import Function
+        from tracer.patterns import ColorMap
         from .camera import CameraSpec
         from .compiler import Light
-        _VALUE_TYPES.extend([
+        from .functions import UnsupportedFunction
+        _VALUE_TYPES.extend([((Function, UnsupportedFunction), "FUNCTION_ID"),
             (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
             (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Texture, "TEXTURE_ID"),
-            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID")])
+            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (ColorMap, "COLOR_MAP_ID")])
     for cls, name in _VALUE_TYPES:
         if isinstance(value, cls):
             return name
@@ -54,17 +57,33 @@ _OPERAND_END = {
     "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
     "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
     "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION",
-    "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY",
+    "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
+    "COLOR_MAP_ID",
 }
 
 # Keywords that start a block value or a statement.
 BLOCK_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "PIGMENT", "FINISH", "TEXTURE",
-    "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS",
+    "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS", "ISOSURFACE", "COLOR_MAP", "COLOUR_MAP", "HEIGHT_FIELD", "JULIA_FRACTAL",
 }
 
 MAX_FRAMES = 1000
+
+# The identifier every povc stream predefines (povc's version), so that
+# scenes can write povc-only things under #ifdef (povc).
+POVC_VERSION = 0.1
+
+# povc's extension words (inside isosurface): handed to the parser as
+# POVC_WORD where no identifier of that name is declared.
+POVC_WORDS = {"robust", "normal_method"}
+
+# A function { ... } whose body starts with one of these is a kind povc
+# cannot evaluate: declaring it is fine (functions.inc does), using it is not.
+_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
+
+# Function parameters may be named by these keywords as well as identifiers.
+_AXIS_TOKENS = {"X", "Y", "Z", "U", "V", "T"}
 
 
 @dataclass
@@ -112,10 +131,12 @@ class TokenStream:
         self.evaluate = evaluate
         self.library_paths = list(library_paths)
         self.include_dirs = list(include_dirs)
-        self.globals: dict = dict(declares or {})
+        self.globals: dict = {"povc": POVC_VERSION, **(declares or {})}
         self.version = 3.7
         self.pushback: list = []
         self.last: PovToken | None = None
+        self.fn_params: dict | None = None     # inside a function body: parameter names
+        self.declaring: str | None = None      # the name a #declare/#local is reading a value for
         tokens = lex_file(path, display_name)
         self.frames = [Frame(tokens, 0, len(tokens), folder=os.path.dirname(os.path.abspath(path)))]
         self.main_name = display_name or path
@@ -126,19 +147,21 @@ class TokenStream:
         self.evaluate = evaluate
         self.library_paths = list(kw.get("library_paths", ()))
         self.include_dirs = list(kw.get("include_dirs", ()))
-        self.globals = dict(kw.get("declares") or {})
+        self.globals = {"povc": POVC_VERSION, **(kw.get("declares") or {})}
         self.version = 3.7
         self.pushback = []
         self.last = None
+        self.fn_params = None
+        self.declaring = None
         self.frames = [Frame(tokens, 0, len(tokens), folder=folder)]
         return self
 
     # --------------------------------------------------------------- reading
     def next(self) -> PovToken | None:
         """The next scene token, or None at the end of the scene."""
-        if self.pushback:
-            return self.pushback.pop()
         while True:
+            if self.pushback:                   # also a token a directive handed back
+                return self.pushback.pop()
             tok = self._raw()
             if tok is None:
                 return None
@@ -152,7 +175,11 @@ class TokenStream:
                 if out is not None:
                     return out
             elif tok.type == "BAD_CHARACTER":
+                if str(tok) == "^" and self.fn_params is not None:
+                    raise SceneError.at(tok, "POV-Ray functions have no '^' operator: use pow(a, b)")
                 raise SceneError.at(tok, f"unexpected character {str(tok)!r}")
+            elif tok.type == "FUNCTION":
+                return self.read_function(tok)
             else:
                 return tok
 
@@ -214,10 +241,16 @@ class TokenStream:
 
     def _identifier(self, tok):
         name = str(tok)
+        if self.fn_params is not None and name in self.fn_params:
+            return tok.retyped("FN_PARAM", self.fn_params[name])
         if name == "defined":
             return self._defined(tok)
         value = self.lookup(name)
         if value is _MISSING:
+            if self.fn_params is not None:
+                self._unknown_in_function(tok)
+            if name in POVC_WORDS:
+                return tok.retyped("POVC_WORD", name)
             if name in POVRAY_KEYWORDS:
                 raise SceneError.at(tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
             raise SceneError.at(tok, f"unknown identifier '{name}'")
@@ -232,6 +265,125 @@ class TokenStream:
         self._expect_raw("RPAR", name, "')'")
         value = 0.0 if self.lookup(str(name)) is _MISSING else 1.0
         return PovToken("NUMBER", str(int(value)), tok.line, tok.column, tok.filename, value)
+
+    # ------------------------------------------------------------- functions
+    def read_function(self, tok):
+        """``function [(params)] { body }`` as one FUNCTION_LIT token carrying the function."""
+        from .functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, UnsupportedFunction,
+                                internal_function, make_function)
+        params, explicit = list(DEFAULT_PARAMS), False
+        peek = self._peek()
+        if peek is not None and peek.type not in ("LPAR", "LBRACE"):
+            return self._sized_function(tok)
+        if peek is not None and peek.type == "LPAR":
+            params, explicit = self._function_params(self.next()), True
+        opener = self.next()
+        if opener is None or opener.type != "LBRACE":
+            raise SceneError.at(opener or tok, f"expected '{{' after 'function' but found "
+                                f"{'end of file' if opener is None else repr(str(opener))}")
+        first = self._peek()
+        if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
+            self._skip_block(opener)
+            value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
+                                        origin=tok.where)
+            return tok.retyped("FUNCTION_LIT", value)
+        names = dict(DEFAULT_ALIASES) if not explicit else {p: p for p in params}
+        body = self._function_body(opener, names)
+        tree = self.evaluate(body, "fn_body")
+        if isinstance(tree, InternalRef):
+            value = internal_function(tree, params, explicit, tok.where)
+        else:
+            value = make_function(params, tree, tok, tok.where)
+        return tok.retyped("FUNCTION_LIT", value)
+
+    def _sized_function(self, tok):
+        """``function W, H { body }`` (height_field): FUNCTION, the size tokens, then FUNCTION_LIT."""
+        sizes, depth = [], 0
+        while True:
+            peek = self._peek()
+            if peek is None:
+                raise SceneError.at(tok, "expected '{' after the function's size")
+            if peek.type == "LBRACE" and depth == 0:
+                break
+            t = self.next()
+            depth += {"LPAR": 1, "RPAR": -1}.get(t.type, 0)
+            sizes.append(t)
+        body = self.read_function(tok)
+        for t in [body, *reversed(sizes)]:
+            self.unread(t)
+        return tok
+
+    def _function_params(self, opener) -> list:
+        """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
+        names = []
+        while True:
+            t = self._raw()
+            if t is None:
+                raise SceneError.at(opener, "the function's parameter list is never closed")
+            if t.type == "RPAR" and not names:
+                return names
+            if t.type != "IDENTIFIER" and t.type not in _AXIS_TOKENS:
+                raise SceneError.at(t, f"expected a parameter name but found '{t}'")
+            if str(t) in names:
+                raise SceneError.at(t, f"parameter '{t}' appears twice")
+            names.append(str(t))
+            sep = self._raw()
+            if sep is not None and sep.type == "RPAR":
+                return names
+            if sep is None or sep.type != "COMMA":
+                raise SceneError.at(sep or t, "expected ',' or ')' in the function's parameter list")
+
+    def _function_body(self, opener, names) -> list:
+        """The body's tokens (without its braces), parameters as FN_PARAM tokens."""
+        saved, self.fn_params = self.fn_params, names
+        out, depth = [], 0
+        try:
+            while True:
+                t = self.next()
+                if t is None:
+                    raise SceneError.at(opener, "'{' of the function is never closed")
+                if t.type == "RBRACE" and depth == 0:
+                    break
+                depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+                if t.type in _AXIS_TOKENS and not (out and out[-1].type == "DOT"):
+                    if str(t) not in names:
+                        raise SceneError.at(t, f"'{t}' is not a parameter of this function")
+                    t = t.retyped("FN_PARAM", names[str(t)])
+                elif t.type == "QMARK":
+                    raise SceneError.at(t, "POV-Ray functions have no '?:' operator: use select()")
+                elif t.type == "BANG":
+                    raise SceneError.at(t, "POV-Ray functions have no '!' operator")
+                elif t.type == "__ANON_1":          # '=='
+                    raise SceneError.at(t, "POV-Ray functions compare with '=', not '=='")
+                out.append(t)
+        finally:
+            self.fn_params = saved
+        if not out:
+            raise SceneError.at(opener, "the function has an empty body")
+        return out
+
+    def _skip_block(self, opener):
+        depth = 1
+        while depth:
+            t = self._raw()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+
+    def _unknown_in_function(self, tok):
+        from tracer.functions import internal
+        from .functions import functions_inc_names
+        name = str(tok)
+        nxt = self._peek()
+        if nxt is not None and nxt.type == "LPAR":
+            if name == self.declaring:
+                raise SceneError.at(tok, f"function '{name}' calls itself (recursion is not allowed)")
+            hint = ""
+            if name in internal.REGISTRY or name in functions_inc_names().values():
+                hint = ' (#include "functions.inc" declares it)'
+            raise SceneError.at(tok, f"unknown function '{name}'{hint}")
+        raise SceneError.at(tok, f"unknown identifier '{name}' in function: "
+                            "not a parameter or a declared float")
 
     # ---------------------------------------------------------------- macros
     def _call_macro(self, macro: Macro, tok):
@@ -302,6 +454,12 @@ class TokenStream:
                 self.unread(tok)
                 break
             out.append(tok)
+            if tok.type == "FUNCTION_LIT" and len(out) == 1:
+                # a function ends at its '}' (what follows is not read: it may use the name)
+                nxt = self._peek()
+                if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+                    self._raw()
+                return out
             if tok.type in ("LBRACE", "LPAR"):
                 depth += 1
             elif tok.type in ("RBRACE", "RPAR"):
@@ -398,11 +556,17 @@ class TokenStream:
             if nxt is not None and nxt.type == "LSQB":
                 raise SceneError.at(nxt, "'array' is a POV-Ray keyword povc does not support yet")
             raise SceneError.at(nxt or name_tok, f"expected '=' after '{name_tok}'")
-        tokens = self.collect_value(nxt)
+        saved, self.declaring = self.declaring, str(name_tok)
+        try:
+            tokens = self.collect_value(nxt)
+        finally:
+            self.declaring = saved
         value = self.evaluate(tokens, "value")
         name = str(name_tok)
         if isinstance(self.lookup(name), Macro):
             raise SceneError.at(name_tok, f"'{name}' is a macro")
+        if getattr(value, "name", None) == "function" and tokens[0].type == "FUNCTION_LIT":
+            value.name = name                   # an anonymous function gets its declared name
         self._scope(local)[name] = value
 
     def _scope(self, local) -> dict:

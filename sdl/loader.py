@@ -29,7 +29,7 @@ POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
 _STATEMENT_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH", "ISOSURFACE",
+    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL",
 }
 
 # Lone tokens whose value is their data, by start symbol.
@@ -37,7 +37,8 @@ _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
 _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
-                         "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT"),
+                         "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
+                         "COLOR_MAP_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -54,6 +55,19 @@ class _Builder:
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces)
         self.stream = make_stream(self.evaluate)
+        self.compiler.find_file = self.find_file
+
+    def find_file(self, name):
+        """A data file (height field image) as POV-Ray finds it: the scene's folder, then +L paths."""
+        s = self.stream
+        folders = [s._current().folder if s.frames else ".", *s.library_paths, *s.include_dirs]
+        if os.path.isabs(name):
+            folders = [""]
+        for folder in folders:
+            candidate = os.path.join(folder, name)
+            if os.path.isfile(candidate):
+                return candidate
+        return None
 
     def evaluate(self, tokens, start):
         if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):

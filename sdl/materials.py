@@ -13,8 +13,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
+from tracer.patterns import ColorMap, PatternPigment
 
-from .values import to_color, to_float
+from .values import to_color, to_float, to_vector
 
 
 def _rgb(v, what):
@@ -34,8 +35,60 @@ class PigmentEdit:
     def apply(self, base):
         pigment = self.body.copy() if self.body is not None else base.copy()
         for t in self.transforms:
-            pigment = pigment.transformed(t)
+            if isinstance(t, PatternMod):
+                pigment = t.apply(pigment)
+            elif isinstance(t, ColorMap):
+                pigment = PatternMod("color_map", t).apply(pigment)
+            else:
+                pigment = pigment.transformed(t)
         return pigment
+
+
+@dataclass
+class PatternMod:
+    """One pattern modifier (turbulence, octaves, ..., color_map) for a pattern pigment.
+
+    POV-Ray keeps the pigment's transforms ahead of its turbulence whatever
+    their order in the block, as ``PatternPigment`` does; a plain colour
+    ignores these modifiers, a checker does not take them.
+    """
+    name: str
+    value: object
+
+    def apply(self, pigment):
+        if isinstance(pigment, Solid):
+            return pigment
+        if not isinstance(pigment, PatternPigment):
+            raise ValueError(f"'{self.name}' is not supported on a {type(pigment).__name__.lower()} pigment")
+        pigment = pigment.copy()
+        if self.name == "turbulence":
+            pigment.turbulence = np.broadcast_to(np.asarray(self.value, float), (3,)).copy()
+        else:
+            setattr(pigment, {"lambda": "lam"}.get(self.name, self.name), self.value)
+        return pigment
+
+
+def color_map(entries) -> ColorMap:
+    """``color_map { [v C] ... }`` (or the old ``[v1, v2 C1 C2]``) as a ColorMap."""
+    out = []
+    for items in entries:
+        if len(items) == 2:
+            out.append((to_float(items[0], "a float colour map value"), to_color(items[1])))
+        elif len(items) == 4:
+            out.append((to_float(items[0], "a float colour map value"), to_color(items[2])))
+            out.append((to_float(items[1], "a float colour map value"), to_color(items[3])))
+        else:
+            raise ValueError("a colour map entry is [value colour] or [value1, value2 colour1 colour2]")
+    if not out:
+        raise ValueError("a colour map needs at least one entry")
+    return ColorMap(out)
+
+
+def pattern_pigment(name, vector=None) -> PatternPigment:
+    if name == "gradient":
+        v = np.asarray(to_vector(vector, 3, "a gradient vector"), dtype=np.float64)
+        return PatternPigment("gradient", vector=v)
+    return PatternPigment(name)
 
 
 # finish keyword -> (attribute, converter)

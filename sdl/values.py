@@ -67,7 +67,7 @@ def type_name(v) -> str:
 
 
 # Names of the tracer's model types, as POV-Ray calls them.
-_TRACER_KINDS = {"Transform": "transform", "Texture": "texture", "Finish": "finish",
+_TRACER_KINDS = {"Function": "function", "Transform": "transform", "Texture": "texture", "Finish": "finish",
                  "PointLight": "light_source", "Solid": "pigment", "Checker": "pigment"}
 
 

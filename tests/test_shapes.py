@@ -3,7 +3,7 @@ import numpy as np
 import pytest
 
 from tracer import Transform
-from tracer.shapes import Box, Cone, Cylinder, Plane, Sphere, Torus, Disc
+from tracer.shapes import Box, Cone, Cylinder, Plane, Quadric, Sphere, Torus, Disc
 
 
 def inside_sphere(p):
@@ -35,7 +35,18 @@ def inside_torus(p):
     return q ** 2 + p[..., 1] ** 2 < 0.3 ** 2
 
 
+def inside_ellipsoid(p):
+    return (p[..., 0] / 1.5) ** 2 + p[..., 1] ** 2 + (p[..., 2] / 0.7) ** 2 < 1
+
+
+def inside_paraboloid(p):
+    # y > x^2 + z^2 - 1: unbounded, so many rays start inside
+    return p[..., 0] ** 2 + p[..., 2] ** 2 - p[..., 1] - 1 < 0
+
+
 SHAPES = {
+    "quadric_ellipsoid": (lambda: Quadric((1 / 2.25, 1, 1 / 0.49), (0, 0, 0), (0, 0, 0), -1), inside_ellipsoid),
+    "quadric_paraboloid": (lambda: Quadric((1, 0, 1), (0, 0, 0), (0, -1, 0), -1), inside_paraboloid),
     "sphere": (lambda: Sphere((0.3, -0.2, 0.1), 1.2), inside_sphere),
     "box": (lambda: Box((-1, -0.5, -0.7), (1, 0.5, 0.9)), inside_box),
     "plane": (lambda: Plane((1, 2, 0), 0.5), inside_plane),

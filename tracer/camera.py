@@ -22,6 +22,8 @@ class Camera:
     direction: np.ndarray = field(default_factory=lambda: _v((0, 0, 1)))
     up: np.ndarray = field(default_factory=lambda: _v((0, 1, 0)))
     right: np.ndarray = field(default_factory=lambda: _v((1.33, 0, 0)))
+    # orthographic: parallel rays along direction, from points spread over right x up
+    orthographic: bool = False
 
     @classmethod
     def look_at(cls, location, look_at, *, angle=None, sky=(0, 1, 0), aspect=4 / 3):
@@ -40,16 +42,15 @@ class Camera:
         """Rays through image points given in pixel units (pixel (i, j) spans [i, i+1) x [j, j+1))."""
         u = (np.asarray(px, float) + 0.5) / width - 0.5
         v = 0.5 - (np.asarray(py, float) + 0.5) / height
-        d = self.direction + u.reshape(-1, 1) * self.right + v.reshape(-1, 1) * self.up
+        offset = u.reshape(-1, 1) * self.right + v.reshape(-1, 1) * self.up
+        if self.orthographic:
+            return self.location + offset, np.broadcast_to(self.direction, offset.shape).copy()
+        d = self.direction + offset
         return np.broadcast_to(self.location, d.shape).copy(), d
 
     def primary_rays(self, width: int, height: int, rows=None, cols=None):
         """Origins and directions (N, 3) through the centres of pixels ``rows`` x ``cols``, row-major."""
         rows = np.arange(height) if rows is None else np.asarray(rows)
         cols = np.arange(width) if cols is None else np.asarray(cols)
-        u = (cols + 0.5) / width - 0.5
-        v = 0.5 - (rows + 0.5) / height
-        uu, vv = np.meshgrid(u, v)
-        d = self.direction + uu.reshape(-1, 1) * self.right + vv.reshape(-1, 1) * self.up
-        o = np.broadcast_to(self.location, d.shape).copy()
-        return o, d
+        px, py = np.meshgrid(cols.astype(float), rows.astype(float))
+        return self.rays_through(width, height, px.ravel(), py.ravel())

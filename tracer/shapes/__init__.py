@@ -7,6 +7,9 @@ from .cylinder import Cylinder
 from .cone import Cone
 from .disc import Disc
 from .torus import Torus
+from .quadric import Quadric
 from .isosurface import Isosurface
+from .height_field import HeightField
+from .julia import JuliaFractal
 
-__all__ = ["Shape", "Sphere", "Box", "Plane", "Cylinder", "Cone", "Disc", "Torus", "Isosurface"]
+__all__ = ["Shape", "Sphere", "Box", "Plane", "Cylinder", "Cone", "Disc", "Torus", "Quadric", "Isosurface", "HeightField", "JuliaFractal"]

@@ -1,0 +1,15 @@
+// A too-low max_gradient: POV-Ray's root search skips parts of the surface (holes) and warns.
+// povc: fail-pct=94 warn-pct=97 reason="POV-Ray's holes here come mostly from its per-thread root cache (skips rays next to a failed search); povc reproduces the per-ray search and the warning, not the cache"
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -4.5> look_at <0, 0, 0> angle 45 }
+light_source { <-4, 7, -5> color rgb 1 }
+plane { y, -1.3 pigment { color rgb 0.75 } }
+isosurface {
+  // the true gradient reaches about 4 here
+  function { (sqrt(x*x + y*y + z*z) - 1) * 2 + 0.3 * sin(6*x) * sin(6*y) * sin(6*z) }
+  contained_by { box { -1.2, 1.2 } }
+  accuracy 0.002
+  max_gradient 1.2
+  pigment { color rgb <0.4, 0.8, 0.5> } finish { phong 0.5 }
+}

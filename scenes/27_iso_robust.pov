@@ -1,0 +1,15 @@
+// The surface of 26 with povc's robust root search: no holes at the same low max_gradient (POV-Ray gets a correct max_gradient instead).
+#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -4.5> look_at <0, 0, 0> angle 45 }
+light_source { <-4, 7, -5> color rgb 1 }
+plane { y, -1.3 pigment { color rgb 0.75 } }
+isosurface {
+  // the true gradient reaches about 4 here
+  function { (sqrt(x*x + y*y + z*z) - 1) * 2 + 0.3 * sin(6*x) * sin(6*y) * sin(6*z) }
+  contained_by { box { -1.2, 1.2 } }
+  accuracy 0.002
+  #ifndef (povc) max_gradient 5 #end
+  #ifdef (povc) max_gradient 1.2 robust #end
+  pigment { color rgb <0.4, 0.8, 0.5> } finish { phong 0.5 }
+}

@@ -1,0 +1,197 @@
+"""POV-Ray's function language: ``function { ... }`` to a tracer Function.
+
+The directive evaluator (``TokenStream.read_function``) reads a whole
+``function [(params)] { body }`` while it streams tokens: the parameter
+names come back as FN_PARAM tokens (``x``, ``y``, ``z`` and ``u``, ``v`` as
+aliases of x and y when no list is given), declared floats as FLOAT_ID, so
+that outside values are captured by value when the function is declared.
+The body is parsed from the grammar's ``fn_body`` rule and the compiler's
+``FunctionRules`` build the tracer's function tree from it.  The function is
+compiled at once so that its errors are reported where it is declared.
+
+``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
+tracer's internal function number N with the declared function's
+parameters.  An internal function the tracer lacks, and the pattern and
+pigment functions functions.inc also declares, become ``UnsupportedFunction``
+values: declaring them is fine, using them is an error.
+"""
+from __future__ import annotations
+
+import functools
+import os
+import re
+
+import numpy as np
+
+from tracer.functions import Apply, Call, Function, FunctionError, Num, Op, Var
+from tracer.functions import compile as fn_compile
+from tracer.functions import internal as fn_internal
+
+from .errors import SceneError
+
+DEFAULT_PARAMS = ("x", "y", "z")
+# With the default parameters u and v are x and y, as in POV-Ray.
+DEFAULT_ALIASES = {"x": "x", "y": "y", "z": "z", "u": "x", "v": "y"}
+
+
+class UnsupportedFunction:
+    """A declared function povc cannot evaluate (yet): an error where it is used."""
+    kind = "function"
+
+    def __init__(self, reason: str, name: str = "function", origin: str = ""):
+        self.reason, self.name, self.origin = reason, name, origin
+
+    def message(self) -> str:
+        return self.reason.replace("{name}", self.name)
+
+    def __repr__(self):
+        return f"UnsupportedFunction({self.message()!r})"
+
+
+class InternalRef:
+    """The body ``internal(N)``: which function it is depends on the parameters."""
+
+    def __init__(self, number: int, token):
+        self.number, self.token = number, token
+
+
+@functools.lru_cache(maxsize=None)
+def functions_inc_names() -> dict:
+    """internal number -> the name functions.inc declares it as (empty if not installed)."""
+    from .loader import POVRAY_INCLUDE_DIRS
+    for folder in POVRAY_INCLUDE_DIRS:
+        path = os.path.join(folder, "functions.inc")
+        if os.path.isfile(path):
+            with open(path, encoding="utf-8", errors="replace") as f:
+                text = f.read()
+            found = re.findall(r"#declare\s+(\w+)\s*=\s*function\s*\{\s*internal\s*\(\s*(\d+)\s*\)", text)
+            return {int(n): name for name, n in found}
+    return {}
+
+
+def is_function(value) -> bool:
+    return isinstance(value, (Function, UnsupportedFunction))
+
+
+def internal_function(ref: InternalRef, params, explicit: bool, origin: str):
+    """The Function (or UnsupportedFunction) of ``function [(params)] { internal(N) }``."""
+    entry = fn_internal.BY_NUMBER.get(ref.number)
+    if entry is None:
+        name = functions_inc_names().get(ref.number)
+        label = f"{ref.number} ({name})" if name else str(ref.number)
+        return UnsupportedFunction(f"internal function {label} is not supported yet", origin=origin)
+    if explicit:
+        if len(params) != entry.arity:
+            raise SceneError.at(ref.token, f"internal({ref.number}) ({entry.name}) takes {entry.arity} "
+                                f"parameters but the function declares {len(params)}")
+        names = tuple(params)
+    elif entry.tree is not None:
+        names = tuple(entry.tree[0])
+    else:
+        names = DEFAULT_PARAMS + tuple(f"P{i}" for i in range(entry.arity - 3))
+    body = Call(entry.name, tuple(Var(n) for n in names))
+    return Function(names, body, entry.name, origin)
+
+
+def make_function(params, body, token, origin: str):
+    """A compiled Function; compile errors are reported at ``token`` (the 'function' keyword)."""
+    fn = Function(tuple(params), body, "function", origin)
+    try:
+        fn._compiled = fn_compile.compile_function(fn)
+    except FunctionError as e:
+        raise SceneError.at(token, str(e)) from None
+    return fn
+
+
+def call_numeric(fn, args, token) -> float:
+    """``F(1, 2, 3)`` in an ordinary expression: the function's value at those floats."""
+    if isinstance(fn, UnsupportedFunction):
+        raise SceneError.at(token, fn.message())
+    if len(args) != len(fn.params):
+        raise SceneError.at(token, _arity_message(fn.name, len(fn.params), len(args)))
+    for a in args:
+        if not isinstance(a, float):
+            from .values import type_name
+            raise SceneError.at(token, f"function '{fn.name}' takes float arguments but was given "
+                                f"{type_name(a)}")
+    try:
+        value = fn(*(np.float64(a) for a in args))
+    except FunctionError as e:
+        raise SceneError.at(token, str(e)) from None
+    return float(np.asarray(value))
+
+
+def _arity_message(name, want, got):
+    return (f"function '{name}' takes {want} argument{'s' if want != 1 else ''} "
+            f"but was given {got}")
+
+
+# name -> the tracer's op
+_BINARY = {"fn_or": "|", "fn_and": "&", "fn_eq": "==", "fn_ne": "!=", "fn_lt": "<", "fn_le": "<=",
+           "fn_gt": ">", "fn_ge": ">=", "fn_add": "+", "fn_sub": "-", "fn_mul": "*", "fn_div": "/"}
+
+
+class FunctionRules:
+    """Compiler rules for the fn_body grammar: parse trees to tracer function trees."""
+
+    def fn_body(self, c):
+        return c[0]
+
+    def fn_internal(self, c):
+        token = c[0]
+        if token.type == "FUNCTION":
+            self.fail(0, "a function cannot contain another function")
+        return InternalRef(int(token.data), token)
+
+    def fn_number(self, c):
+        return Num(float(c[0].data))
+
+    def fn_var(self, c):
+        return Var(c[0].data)
+
+    def fn_pi(self, c):
+        return Num(float(np.pi))
+
+    def fn_clock(self, c):
+        return Num(0.0)
+
+    def fn_neg(self, c):
+        return Op("neg", (c[0],))
+
+    def fn_member(self, c):
+        from . import values
+        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, c[1])))
+
+    def fn_args(self, c):
+        return tuple(c)
+
+    def fn_call(self, c):
+        name, args = str(c[0]), c[1]
+        spec = fn_compile.BUILTINS.get(name)
+        if spec is None:
+            self.fail(0, f"'{name}' cannot be used in a function")
+        if len(args) not in spec[0]:
+            counts = spec[0]
+            want = f"{counts[0]} to {counts[-1]}" if len(counts) > 1 else str(counts[0])
+            self.fail(0, f"{name}() takes {want} argument{'s' if counts[-1] != 1 else ''} "
+                      f"but was given {len(args)}")
+        return Call(name, args)
+
+    def fn_apply(self, c):
+        token, args = c[0], c[1]
+        fn = token.data
+        if isinstance(fn, UnsupportedFunction):
+            self.fail(0, fn.message())
+        if len(args) != len(fn.params):
+            self.fail(0, _arity_message(fn.name, len(fn.params), len(args)))
+        return Apply(fn, args)
+
+
+def _fn_binary(op):
+    def rule(self, c):
+        return Op(op, (c[0], c[1]))
+    return rule
+
+
+for _name, _op in _BINARY.items():
+    setattr(FunctionRules, _name, _fn_binary(_op))
