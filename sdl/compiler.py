@@ -10,11 +10,14 @@ chosen branch is evaluated, so ``(N = 0 ? 0 : 1 / N)`` works.
 from __future__ import annotations
 
 
+import copy
+
 import numpy as np
 from lark import Token, Transformer, Tree
 
 import tracer.node
 from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Texture, Transform
+from tracer.scene import Interior
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
@@ -246,6 +249,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
     def arguments(self, c):
         return [] if c == [None] else list(c)
 
+    def value_list(self, c):
+        return list(c)
+
     def macro_params(self, c):
         return [] if c == [None] else [str(t) for t in c]
 
@@ -335,6 +341,24 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
     def finish(self, c):
         base = c[0].data if c[0] is not None else None
         return FinishEdit(base, list(c[1:]))
+
+    def interior(self, c):
+        out = copy.copy(c[0].data) if c[0] is not None else Interior()
+        for name, value in c[1:]:
+            setattr(out, name, value)
+        return out
+
+    def interior_ior(self, c):
+        return "ior", self.num(c, 0, "a float index of refraction")
+
+    def interior_fade_distance(self, c):
+        return "fade_distance", self.num(c, 0, "a float distance")
+
+    def interior_fade_power(self, c):
+        return "fade_power", self.num(c, 0, "a float power")
+
+    def interior_fade_color(self, c):
+        return "fade_color", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3]
 
     def _finish_rule(name):
         def rule(self, c):
@@ -503,6 +527,8 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             elif isinstance(mod, FinishEdit):
                 texture = self._own_texture(node)
                 texture.finish = mod.apply(texture.finish)
+            elif isinstance(mod, Interior):
+                self._set_interior(node, mod)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
         return node
@@ -518,6 +544,23 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         # hollow only matters for media and fog, which povc does not render
+
+    def _set_interior(self, node, interior):
+        """Give the object (and the textured parts of a CSG) this interior.
+
+        The tracer keeps interiors with textures, so textures are copied
+        (declared ones stay as they were); instances' shared targets are
+        not touched.
+        """
+        self._own_texture(node).interior = interior
+        stack = list(node.children()) if not isinstance(node, Instance) else []
+        while stack:
+            child = stack.pop()
+            if child.texture is not None:
+                child.texture = child.texture.copy()
+                child.texture.interior = interior
+            if not isinstance(child, Instance):
+                stack.extend(child.children())
 
     def _own_texture(self, node) -> Texture:
         """The node's texture, ready to be modified in place (made from the default if none).

@@ -14,10 +14,12 @@ per token, so deep macro recursion costs a few Python calls per level
 """
 from __future__ import annotations
 
+import math
 import os
 import sys
 from dataclasses import dataclass, field
 
+from .arrays import MAX_DIMENSIONS, ElementRef, NameRef, PovArray, Ref
 from .errors import SceneError
 from .keywords import DIRECTIVES, POVRAY_KEYWORDS
 from .lexer import PovToken, lex_file
@@ -32,6 +34,7 @@ def value_token_type(value) -> str:
         return "FLOAT_ID"
     if not _VALUE_TYPES:
         from tracer import Finish, Node, Pigment, Texture, Transform
+        from tracer.scene import Interior
         from tracer.functions import Function
         from tracer.patterns import ColorMap
         from .camera import CameraSpec
@@ -40,7 +43,8 @@ def value_token_type(value) -> str:
         _VALUE_TYPES.extend([((Function, UnsupportedFunction), "FUNCTION_ID"),
             (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
             (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Texture, "TEXTURE_ID"),
-            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (ColorMap, "COLOR_MAP_ID")])
+            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (Interior, "INTERIOR_ID"), (ColorMap, "COLOR_MAP_ID"),
+            (PovArray, "ARRAY_ID")])
     for cls, name in _VALUE_TYPES:
         if isinstance(value, cls):
             return name
@@ -58,7 +62,7 @@ _OPERAND_END = {
     "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
     "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION",
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
-    "COLOR_MAP_ID",
+    "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID",
 }
 
 # Keywords that start a block value or a statement.
@@ -81,6 +85,9 @@ POVC_WORDS = {"robust", "normal_method"}
 # A function { ... } whose body starts with one of these is a kind povc
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
 _UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
+
+# Array words the evaluator reads itself (method _<word>).
+_ARRAY_WORDS = {"array", "dimensions", "dimension_size"}
 
 # Function parameters may be named by these keywords as well as identifiers.
 _AXIS_TOKENS = {"X", "Y", "Z", "U", "V", "T"}
@@ -234,10 +241,18 @@ class TokenStream:
 
     # ----------------------------------------------------------- identifiers
     def lookup(self, name):
+        value = self._find(name)[1]
+        return value
+
+    def _find(self, name):
+        """(binding, value) of a name: binding is the symbol table holding it, or a Ref."""
         for f in reversed(self.frames):
             if f.scope is not None and name in f.scope:
-                return f.scope[name]
-        return self.globals.get(name, _MISSING)
+                value = f.scope[name]
+                if isinstance(value, Ref):
+                    return value, value.get(_MISSING)
+                return f.scope, value
+        return self.globals, self.globals.get(name, _MISSING)
 
     def _identifier(self, tok):
         name = str(tok)
@@ -245,7 +260,9 @@ class TokenStream:
             return tok.retyped("FN_PARAM", self.fn_params[name])
         if name == "defined":
             return self._defined(tok)
-        value = self.lookup(name)
+        binding, value = self._find(name)
+        if value is _MISSING and name in _ARRAY_WORDS:
+            return getattr(self, f"_{name}")(tok)
         if value is _MISSING:
             if self.fn_params is not None:
                 self._unknown_in_function(tok)
@@ -257,14 +274,153 @@ class TokenStream:
         if isinstance(value, Macro):
             self._call_macro(value, tok)
             return None
-        return tok.retyped(value_token_type(value), value)
+        if isinstance(value, PovArray):
+            peek = self._peek()
+            if peek is not None and peek.type == "LSQB":
+                return self._element_token(tok, value)
+        out = tok.retyped(value_token_type(value), value)
+        out.binding = binding               # a symbol table or a Ref (macro arguments by reference)
+        return out
+
+    # ---------------------------------------------------------------- arrays
+    def _subscripts(self, tok, dims, what) -> list:
+        """``[i][j]...``: one float per dimension, each read through the stream."""
+        out = []
+        for k, size in enumerate(dims, 1):
+            opener = self.next()
+            if opener is None or opener.type != "LSQB":
+                raise SceneError.at(opener or tok, f"expected '[' ({what} has {len(dims)} "
+                                    f"dimension{'s' if len(dims) != 1 else ''}) but found "
+                                    f"{'end of file' if opener is None else repr(str(opener))}")
+            tokens = self._collect_balanced(opener, "LSQB", "RSQB")
+            if len(tokens) == 2:
+                raise SceneError.at(opener, "expected an expression between '[' and ']'")
+            value = self.evaluate(tokens[1:-1], "expression")
+            out.append((value, tokens[1], size, k))
+        return out
+
+    def _element_index(self, tok, array: PovArray) -> int:
+        indices = []
+        for value, at, size, k in self._subscripts(tok, array.dims, f"array '{tok}'"):
+            try:
+                indices.append(PovArray.subscript(value, size, k))
+            except ValueError as e:
+                raise SceneError.at(at, f"array '{tok}': {e}") from None
+        return array.flat_index(indices)
+
+    def _element_token(self, tok, array: PovArray):
+        """``A[i]...``: the element's value as a typed token bound to the element."""
+        index = self._element_index(tok, array)
+        value = array.items[index]
+        if value is None:
+            raise SceneError.at(tok, f"attempt to access uninitialized array element "
+                                f"{tok}{array.subscripts_text(index)}")
+        out = tok.retyped(value_token_type(value), value)
+        out.binding = ElementRef(array, index)
+        return out
+
+    def _array(self, tok):
+        """``array[N]...[M] [{ initialisers }]`` as one ARRAY_ID token."""
+        dims = []
+        while True:
+            peek = self._peek()
+            if peek is None or peek.type != "LSQB":
+                break
+            if len(dims) == MAX_DIMENSIONS:
+                raise SceneError.at(peek, f"an array has at most {MAX_DIMENSIONS} dimensions")
+            ((value, at, _, _),) = self._subscripts(tok, (0,), "'array'")
+            if not isinstance(value, float) or int(value) < 1:
+                raise SceneError.at(at, "an array dimension's size must be a float of at least 1")
+            dims.append(int(value))
+        if not dims:
+            raise SceneError.at(tok, "expected '[' and a size after 'array'")
+        array = PovArray(dims)
+        peek = self._peek()
+        if peek is not None and peek.type == "LBRACE":
+            items = self._initialisers(self.next(), dims)
+            for i, item in enumerate(items):
+                try:
+                    array.set(i, item[0])
+                except ValueError as e:
+                    raise SceneError.at(item[1], str(e)) from None
+        return tok.retyped("ARRAY_ID", array)
+
+    def _initialisers(self, opener, dims) -> list:
+        """The (value, token) pairs of ``{ ... }`` for an array of sizes ``dims``, in order."""
+        if len(dims) > 1:
+            out = []
+            while True:
+                t = self.next()
+                if t is None:
+                    raise SceneError.at(opener, "'{' of the array initialiser is never closed")
+                if t.type == "RBRACE":
+                    break
+                if t.type != "LBRACE":
+                    raise SceneError.at(t, f"expected '{{' (an initialiser of {dims[1]} elements "
+                                        f"for the next dimension) but found '{t}'")
+                out += self._initialisers(t, dims[1:])
+                sep = self.next()
+                if sep is not None and sep.type == "RBRACE":
+                    break
+                if sep is None or sep.type != "COMMA":
+                    raise SceneError.at(sep or t, "expected ',' or '}' in the array initialiser")
+            found = len(out) // math.prod(dims[1:])
+        else:
+            tokens = self._collect_balanced(opener, "LBRACE", "RBRACE")[1:-1]
+            if not tokens:
+                out, found = [], 0
+            else:
+                values = self.evaluate(tokens, "value_list")
+                starts = [tokens[0]] + [t for t in tokens[1:] if t.type == "COMMA"]
+                out = [(v, starts[i] if i < len(starts) else opener) for i, v in enumerate(values)]
+                found = len(out)
+        if found != dims[0]:
+            raise SceneError.at(opener, f"the array initialiser has {found} element"
+                                f"{'s' if found != 1 else ''} but the dimension has size {dims[0]}")
+        return out
+
+    def _array_argument(self, tok, what):
+        """``(A ...)`` of dimensions()/dimension_size(): the array and the tokens after it."""
+        tokens = self._collect_parens(tok, what)
+        if len(tokens) < 3 or tokens[1].type != "ARRAY_ID":
+            at = tokens[1] if len(tokens) > 2 else tokens[0]
+            raise SceneError.at(at, f"{what}() needs an array identifier")
+        return tokens[1].data, tokens[2:-1]
+
+    def _number(self, tok, value):
+        return PovToken("NUMBER", f"{value:g}", tok.line, tok.column, tok.filename, float(value))
+
+    def _dimensions(self, tok):
+        array, rest = self._array_argument(tok, "dimensions")
+        if rest:
+            raise SceneError.at(rest[0], "dimensions() takes one array")
+        return self._number(tok, len(array.dims))
+
+    def _dimension_size(self, tok):
+        array, rest = self._array_argument(tok, "dimension_size")
+        if not rest or rest[0].type != "COMMA" or len(rest) < 2:
+            raise SceneError.at(rest[0] if rest else tok, "dimension_size() takes (array, dimension)")
+        k = self.evaluate(rest[1:], "expression")
+        if not isinstance(k, float):
+            raise SceneError.at(rest[1], "dimension_size()'s dimension must be a float")
+        k = int(k)
+        return self._number(tok, array.dims[k - 1] if 1 <= k <= len(array.dims) else 0)
 
     def _defined(self, tok):
         self._expect_raw("LPAR", tok, "'(' after defined")
         name = self._expect_raw("IDENTIFIER", tok, "an identifier")
+        found = self._is_defined(name)
         self._expect_raw("RPAR", name, "')'")
-        value = 0.0 if self.lookup(str(name)) is _MISSING else 1.0
+        value = 1.0 if found else 0.0
         return PovToken("NUMBER", str(int(value)), tok.line, tok.column, tok.filename, value)
+
+    def _is_defined(self, name) -> bool:
+        """Whether an identifier (or, with subscripts after it, an array element) has a value."""
+        value = self.lookup(str(name))
+        peek = self._peek()
+        if isinstance(value, PovArray) and peek is not None and peek.type == "LSQB":
+            return value.items[self._element_index(name, value)] is not None
+        return value is not _MISSING
 
     # ------------------------------------------------------------- functions
     def read_function(self, tok):
@@ -398,8 +554,47 @@ class TokenStream:
         if len(self.frames) >= MAX_FRAMES:
             raise SceneError.at(tok, f"macro '{macro.name}' nests too deeply (more than {MAX_FRAMES} calls)")
         scope = dict(zip(macro.params, args))
+        for i, ref in self._references(tokens, len(args)):
+            scope[macro.params[i]] = ref
         self.frames.append(Frame(macro.tokens, macro.start, macro.end, scope, kind="macro",
                                  folder=self._current().folder))
+
+    @staticmethod
+    def _references(tokens, count):
+        """(argument number, Ref) for each argument that is a bare identifier or array element.
+
+        As in POV-Ray, such an argument is passed by reference; anything
+        else (``A + 0``, ``(A)``) is a value.  ``tokens`` are the call's
+        parenthesised arguments, already read through the stream.
+        """
+        out, depth, arg = [], 0, 0
+        candidates = []
+        for i, t in enumerate(tokens):
+            kind = t.type
+            if kind in ("LPAR", "LBRACE", "LSQB"):
+                depth += 1
+            elif kind in ("RPAR", "RBRACE", "RSQB"):
+                depth -= 1
+            elif depth == 1 and kind == "COMMA":
+                arg += 1
+            elif depth == 1 and getattr(t, "binding", None) is not None \
+                    and tokens[i - 1].type in ("LPAR", "COMMA") and tokens[i + 1].type in ("RPAR", "COMMA") \
+                    and (tokens[i - 1].type == "COMMA" or i == 1) \
+                    and (tokens[i + 1].type == "COMMA" or i == len(tokens) - 2):
+                candidates.append((arg, t))
+        if not candidates:
+            return out
+        if arg + 1 != count:
+            # commas inside vectors: find the arguments in the parse tree instead
+            from .lexer import parse_tokens
+            tree = parse_tokens(tokens, "arguments")
+            place = {id(c.children[0]): n for n, c in enumerate(tree.children)
+                     if getattr(c, "children", None) and len(c.children) == 1}
+            candidates = [(place[id(t)], t) for _, t in candidates if id(t) in place]
+        for n, t in candidates:
+            b = t.binding
+            out.append((n, b if isinstance(b, Ref) else NameRef(b, str(t))))
+        return out
 
     # ----------------------------------------------------------- collecting
     def _collect_balanced(self, opener, open_type, close_type) -> list:
@@ -454,7 +649,7 @@ class TokenStream:
                 self.unread(tok)
                 break
             out.append(tok)
-            if tok.type == "FUNCTION_LIT" and len(out) == 1:
+            if tok.type in ("FUNCTION_LIT", "ARRAY_ID") and len(out) == 1:
                 # a function ends at its '}' (what follows is not read: it may use the name)
                 nxt = self._peek()
                 if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
@@ -551,10 +746,15 @@ class TokenStream:
             if name_tok is not None and str(name_tok).isidentifier():
                 raise SceneError.at(name_tok, f"cannot #{tok} '{name_tok}': it is a POV-Ray keyword")
             raise SceneError.at(name_tok or tok, f"expected an identifier after #{tok}")
+        element = None
+        peek = self._peek()
+        if peek is not None and peek.type == "LSQB":       # #declare A[i]... = value
+            array = self.lookup(str(name_tok))
+            if not isinstance(array, PovArray):
+                raise SceneError.at(peek, f"'{name_tok}' is not an array: it cannot take a subscript")
+            element = ElementRef(array, self._element_index(name_tok, array))
         nxt = self._raw()
         if nxt is None or nxt.type != "EQUAL":
-            if nxt is not None and nxt.type == "LSQB":
-                raise SceneError.at(nxt, "'array' is a POV-Ray keyword povc does not support yet")
             raise SceneError.at(nxt or name_tok, f"expected '=' after '{name_tok}'")
         saved, self.declaring = self.declaring, str(name_tok)
         try:
@@ -563,11 +763,36 @@ class TokenStream:
             self.declaring = saved
         value = self.evaluate(tokens, "value")
         name = str(name_tok)
+        if isinstance(value, PovArray):
+            value = value.copy()                # as in POV-Ray, arrays are copied by #declare
+        if element is not None:
+            try:
+                element.set(value)
+            except ValueError as e:
+                raise SceneError.at(tokens[0], f"array '{name}': {e}") from None
+            return
         if isinstance(self.lookup(name), Macro):
             raise SceneError.at(name_tok, f"'{name}' is a macro")
         if getattr(value, "name", None) == "function" and tokens[0].type == "FUNCTION_LIT":
             value.name = name                   # an anonymous function gets its declared name
-        self._scope(local)[name] = value
+        self.assign(name, value, local)
+
+    def assign(self, name, value, local):
+        """``#local``: the innermost symbol table.  ``#declare``: as POV-Ray 3.7 does, the
+        nearest table already holding the name, else the global one.  A by-reference
+        macro parameter assigns the caller's identifier."""
+        scope = self._scope(True) if local else self._owner(name)
+        old = scope.get(name)
+        if isinstance(old, Ref):
+            old.set(value)
+        else:
+            scope[name] = value
+
+    def _owner(self, name) -> dict:
+        for f in reversed(self.frames):
+            if f.scope is not None and name in f.scope:
+                return f.scope
+        return self.globals
 
     def _scope(self, local) -> dict:
         if local:
@@ -639,8 +864,12 @@ class TokenStream:
         name = self._raw()
         if name is None or name.type == "RPAR":
             raise SceneError.at(name or tok, f"expected an identifier in #{tok}")
+        if name.type != "IDENTIFIER":
+            self._expect_raw("RPAR", name, "')'")
+            return False
+        found = self._is_defined(name)
         self._expect_raw("RPAR", name, "')'")
-        return name.type == "IDENTIFIER" and self.lookup(str(name)) is not _MISSING
+        return found
 
     def _branch(self, tok, taken):
         """Enter the first true branch of an #if chain, or skip the whole chain."""

@@ -20,12 +20,13 @@ from lark.lexer import Lexer, PatternStr
 from .errors import EXAMPLES, SceneError, parse_error_message
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
-STARTS = ["statement", "value", "expression", "arguments", "macro_params", "string", "fn_body"]
+STARTS = ["statement", "value", "expression", "arguments", "value_list", "macro_params", "string",
+          "fn_body"]
 
 
 class PovToken(Token):
     """A Lark token that knows its file and may carry a value."""
-    __slots__ = ("filename", "data")
+    __slots__ = ("filename", "data", "binding")   # binding: where an identifier's value lives
 
     def __new__(cls, type_, value, line, column, filename, data=None, start_pos=0):
         self = super().__new__(cls, type_, value, start_pos, line, column)

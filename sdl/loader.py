@@ -38,7 +38,7 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -73,6 +73,8 @@ class _Builder:
         if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):
             return tokens[0].data          # a lone number or identifier: no parse needed
         value = self.compiler.transform(parse_tokens(tokens, start))
+        if start in ("arguments", "value_list"):     # macro arguments, array initialisers
+            return [self.compiler.resolve(v) for v in value]
         return self.compiler.resolve(value) if start == "value" else value
 
     def run(self) -> Scene:

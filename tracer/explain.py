@@ -10,7 +10,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .wavefront import MAX_DISTANCE, MIN_HIT_DISTANCE, PreparedScene
+from .wavefront import MAX_DISTANCE, PreparedScene
 from .lighting import face_forward, normalize
 
 
@@ -56,7 +56,7 @@ def explain_ray(scene, origin, direction) -> RayReport:
 
     for obj in scene.objects:
         visit(obj, o, d, 0)
-    hit = ps.root.hit(o, d, MIN_HIT_DISTANCE, MAX_DISTANCE)
+    hit = ps.root.hit(o, d, ps.min_hit, MAX_DISTANCE)
     if hit.found[0]:
         t = float(hit.t[0])
         report.hit = {

@@ -47,15 +47,37 @@ class Finish:
         return bool(np.any(self.reflection > 0))
 
 
+@dataclass(eq=False)
+class Interior:
+    """What is inside a surface: its index of refraction, and how light fades through it."""
+    ior: float = 1.0
+    fade_distance: float = 0.0
+    fade_power: float = 0.0
+    fade_color: np.ndarray = field(default_factory=lambda: rgb(0.0))
+
+    @property
+    def refracts(self) -> bool:
+        return abs(self.ior - 1.0) >= 1e-10
+
+    @property
+    def fades(self) -> bool:
+        return abs(self.fade_distance) > 1e-10 and self.fade_power > 0
+
+
 @dataclass
 class Texture:
-    """A pigment and a finish, with the transform from texture space to the owner's parent space."""
+    """A pigment and a finish, with the transform from texture space to the owner's parent space.
+
+    ``interior`` belongs to the object, not the texture, in POV-Ray; it
+    travels with the texture here so that every hit knows it.
+    """
     pigment: Pigment = field(default_factory=lambda: Solid((0, 0, 0)))
     finish: Finish = field(default_factory=Finish)
     transform: Transform = IDENTITY
+    interior: Interior | None = None
 
     def copy(self) -> "Texture":
-        return Texture(self.pigment.copy(), self.finish.copy(), self.transform)
+        return Texture(self.pigment.copy(), self.finish.copy(), self.transform, self.interior)
 
     def transformed(self, t: Transform) -> "Texture":
         out = self.copy()

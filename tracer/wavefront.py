@@ -22,6 +22,9 @@ from .scene import Scene
 MIN_HIT_DISTANCE = 1e-4
 # Shadow rays ignore occluders this close to either end.
 SHADOW_TOLERANCE = 1e-3
+# POV-Ray's two tolerances are absolute; povc keeps them for scenes of a
+# unit or more (so images match) and shrinks them with scenes smaller than
+# that, which POV-Ray renders without shadows.
 # POV-Ray does not see beyond this distance.
 MAX_DISTANCE = 1e7
 # Pixels per side of the square batches of primary rays.
@@ -42,14 +45,24 @@ class TextureTable:
     roughness: np.ndarray
     metallic: np.ndarray
     reflection: np.ndarray
+    interior: np.ndarray       # index into ``interiors``, -1 for none
+    interiors: list
 
     @classmethod
     def build(cls, textures):
         f = [t.finish for t in textures]
         col = lambda name: np.array([getattr(x, name) for x in f], dtype=np.float64)
+        interiors, index = [], []
+        for t in textures:
+            if t.interior is None:
+                index.append(-1)
+                continue
+            if not any(t.interior is i for i in interiors):
+                interiors.append(t.interior)
+            index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
         return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
                    col("phong"), col("phong_size"), col("specular"), col("roughness"),
-                   col("metallic"), col("reflection"))
+                   col("metallic"), col("reflection"), np.array(index, dtype=np.int64), interiors)
 
 
 class PreparedScene:
@@ -77,6 +90,9 @@ class PreparedScene:
         self.nodes = nodes
         self.table = TextureTable.build(textures)
         self.root = Union(scene.objects)
+        self.scale = scene_scale(self.root)
+        self.min_hit = MIN_HIT_DISTANCE * self.scale
+        self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.shadow_root = Union([o for o in scene.objects if not o.no_shadow])
         self.lights = scene.lights
         self.settings = scene.settings
@@ -94,16 +110,27 @@ class PreparedScene:
         noise.settings.generator = int(scene.settings.noise_generator)
 
 
-def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None) -> np.ndarray:
+def scene_scale(root) -> float:
+    """The size of the scene's bounded objects, capped at 1 (unbounded scenes count as 1)."""
+    box = root.bvh.root
+    if box is None:
+        return 1.0
+    size = float(np.linalg.norm(box.hi - box.lo))
+    return min(1.0, size) if size > 0 and np.isfinite(size) else 1.0
+
+
+def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
     background's where the ray escapes): antialiasing compares it too.
+    ``medium`` is the interior each ray travels through (-1: the air).
     """
     n = len(o)
+    medium = np.full(n, -1, np.int64) if medium is None else medium
     ps.rays += n
     color = np.broadcast_to(ps.background, (n, 3)).copy()
-    hit = ps.root.hit(o, d, MIN_HIT_DISTANCE, MAX_DISTANCE)
+    hit = ps.root.hit(o, d, ps.min_hit, MAX_DISTANCE)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
@@ -116,16 +143,17 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None) -> np.ndar
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     pigment = pigment_colors(ps, tex, ppoint)
-    color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4])
+    color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
+                        medium[rows])
     if ps.any_transparency and level < ps.settings.max_trace_level:
-        # light passing through: filtered by the pigment, straight on (no refraction)
+        # light passing through: filtered by the pigment, refracted by the interior
         filt = transmitted_filter(pigment)
         w = weight[rows] * np.abs(filt).max(axis=1)
-        go = (np.minimum(1.0, np.abs(filt @ GREY)) > ps.settings.adc_bailout)
+        go = (np.minimum(1.0, np.abs(filt @ GREY)) > ps.settings.adc_bailout) & (w >= ps.settings.adc_bailout)
         if go.any():
             g = np.nonzero(go)[0]
-            seen = trace(ps, p[g], d[g], level + 1, w[g])
-            color[rows[g]] += filt[g] * seen
+            color[rows[g]] += transmitted(ps, p[g], d[g], normal[g], t[g], tex[g], filt[g],
+                                          medium[rows[g]], level, w[g])
     if ps.any_reflection and level < ps.settings.max_trace_level:
         refl = ps.table.reflection[tex]
         w = weight[rows] * refl.max(axis=1)
@@ -134,9 +162,59 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None) -> np.ndar
             g = np.nonzero(go)[0]
             dd = d[g]
             r = dd - 2.0 * L.dot(dd, normal[g])[:, None] * normal[g]
-            seen = trace(ps, p[g], L.normalize(r), level + 1, w[g])
+            seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]])
             color[rows[g]] += refl[g] * seen
     return color
+
+
+def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight):
+    """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
+
+    The ray's medium changes as POV-Ray tracks it: from the air into the hit
+    object's interior, back out when it hits the interior it is in, or from
+    one interior into another.  Total internal reflection sends it back
+    unfiltered.  Light that crossed a fading interior is attenuated by the
+    distance it travelled inside.
+    """
+    table = ps.table
+    hit_interior = table.interior[tex]
+    leaving = (medium >= 0) & (medium == hit_interior)
+    new_medium = np.where(leaving, -1, hit_interior)
+    iors = np.array([i.ior for i in table.interiors] + [1.0])     # index -1 is the air
+    ratio = iors[medium] / iors[hit_interior]
+    ratio = np.where(leaving, iors[hit_interior], ratio)
+    direction = d.copy()
+    cos = -L.dot(d, n)                       # n faces the incoming ray
+    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
+    bends = np.abs(ratio - 1.0) >= 1e-10
+    total = bends & (k < 0)
+    ok = bends & ~total
+    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
+                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
+    out = np.zeros((len(p), 3))
+    through = ~total
+    if through.any():
+        r = np.nonzero(through)[0]
+        out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r])
+    if total.any():
+        r = np.nonzero(total)[0]
+        mirror = d[r] + 2.0 * cos[r, None] * n[r]
+        out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r])
+    if table.interiors:
+        out *= fade(table, np.where(leaving, medium, -1), depth)
+    return out
+
+
+def fade(table: TextureTable, medium, depth):
+    """Attenuation (N, 3) of light that travelled ``depth`` through each ray's medium."""
+    att = np.ones((len(medium), 3))
+    for k, interior in enumerate(table.interiors):
+        sel = (medium == k)
+        if not interior.fades or not sel.any():
+            continue
+        a = 1.0 + np.power(depth[sel] / interior.fade_distance, interior.fade_power)
+        att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
+    return att
 
 
 # POV-Ray's weights for the brightness of a colour.
@@ -148,20 +226,24 @@ def transmitted_filter(pigment):
     return pigment[:, :3] * pigment[:, 3:4] + pigment[:, 4:5]
 
 
-def shadow_filter(ps: PreparedScene, p, l, dist):
+def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
-    goes on from each blocker to the light.
+    goes on from each blocker to the light (fading through the interiors it
+    crosses, as the light does).
     """
     n = len(p)
     light = np.ones((n, 3))
     origin = p.copy()
     remaining = dist.copy()
+    # a shadow ray starts in the interiors its eye ray was in
+    inside = np.full(n, -1, np.int64) if medium is None else medium.copy()
     rows = np.arange(n)
     while len(rows):
         ps.rays += len(rows)
-        block = ps.shadow_root.hit(origin[rows], l[rows], SHADOW_TOLERANCE, remaining[rows] - SHADOW_TOLERANCE)
+        tol = ps.shadow_tolerance
+        block = ps.shadow_root.hit(origin[rows], l[rows], tol, remaining[rows] - tol)
         hit = block.found
         rows, block_t = rows[hit], block.t[hit]
         if not len(rows) or not ps.any_transparency:
@@ -173,6 +255,11 @@ def shadow_filter(ps: PreparedScene, p, l, dist):
         pig = pigment_colors(ps, tex, ppoint)
         opaque = np.abs(pig[:, 3]) + np.abs(pig[:, 4]) < ps.settings.adc_bailout
         light[rows] *= np.where(opaque[:, None], 0.0, transmitted_filter(pig))
+        if ps.table.interiors:
+            hit_interior = ps.table.interior[tex]
+            leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
+            light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t)
+            inside[rows] = np.where(leaving, -1, hit_interior)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
@@ -194,7 +281,7 @@ def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
     return out
 
 
-def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
+def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.ndarray:
     """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
@@ -213,7 +300,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity) -> np.ndarray:
         reach = np.broadcast_to(light.color, (len(p), 3))
         if not light.shadowless and lit.any():
             rows = np.nonzero(lit)[0]
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows])
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows],
+                                   None if medium is None else medium[rows])
             reach = reach.copy()
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False

@@ -1,0 +1,132 @@
+"""POV-Ray arrays, and the references macro parameters bind to.
+
+``#declare A = array[2][3] { {1, 2, 3}, {4, 5, 6} }`` makes a ``PovArray``:
+its sizes and its elements in row-major order, ``None`` for one never
+assigned.  As in POV-Ray 3.7 an array's elements are all of one kind (the
+kind of the first element assigned), ``#declare B = A`` copies the array,
+and reading an element never assigned is an error.
+
+A macro parameter given a bare identifier (``M(A)``, ``M(A[2])``) is bound
+by reference: the macro's symbol table holds a ``NameRef`` or
+``ElementRef`` instead of a value, reads go through it, and ``#declare P``
+or ``#local P`` inside the macro assign the caller's identifier.
+"""
+from __future__ import annotations
+
+import math
+
+from .values import Color, Vector, type_name
+
+MAX_DIMENSIONS = 5
+
+
+def element_kind(value) -> str:
+    """What an array holds: floats, vectors (colours too) or one kind of block."""
+    if isinstance(value, float):
+        return "float"
+    if isinstance(value, (Vector, Color)):
+        return "vector"
+    return type_name(value)
+
+
+class PovArray:
+    """An array of 1 to 5 dimensions."""
+    kind = "array"
+
+    def __init__(self, dims, items=None, element=None):
+        self.dims = tuple(dims)
+        self.items = list(items) if items is not None else [None] * math.prod(self.dims)
+        self.element = element          # the kind of its elements, once one is assigned
+
+    def copy(self) -> "PovArray":
+        return PovArray(self.dims, self.items, self.element)
+
+    def __repr__(self):
+        return f"array{''.join(f'[{d}]' for d in self.dims)}"
+
+    def flat_index(self, indices) -> int:
+        """The element's place in ``items``; ValueError for a bad subscript."""
+        flat = 0
+        for index, size in zip(indices, self.dims):
+            flat = flat * size + index
+        return flat
+
+    @staticmethod
+    def subscript(value, size, dimension) -> int:
+        """One subscript (a float, truncated) checked against its dimension's size."""
+        if not isinstance(value, float):
+            raise ValueError(f"an array subscript must be a float, not {type_name(value)}")
+        if value < 0:
+            raise ValueError(f"negative array subscript {value:g}")
+        index = int(value)
+        if index >= size:
+            raise ValueError(f"array subscript {index} is out of range: dimension {dimension} "
+                             f"has size {size} (subscripts 0 to {size - 1})")
+        return index
+
+    def subscripts_text(self, flat) -> str:
+        """``[i][j]`` of the element at ``flat``."""
+        out = []
+        for size in reversed(self.dims):
+            flat, i = divmod(flat, size)
+            out.append(f"[{i}]")
+        return "".join(reversed(out))
+
+    def get(self, flat):
+        return self.items[flat]
+
+    def set(self, flat, value):
+        kind = element_kind(value)
+        if self.element is None:
+            self.element = kind
+        elif kind != self.element:
+            raise ValueError(f"this array holds {_plural(self.element)}: "
+                             f"cannot assign {type_name(value)} to one of its elements")
+        if isinstance(value, PovArray):
+            raise ValueError("an array element cannot be an array")
+        self.items[flat] = value
+
+
+def _plural(kind: str) -> str:
+    if kind in ("float", "vector"):
+        return kind + "s"
+    word = kind.split(" ", 1)[1] if " " in kind else kind
+    return word + "s"
+
+
+class Ref:
+    """Where a by-reference macro parameter points."""
+
+
+class NameRef(Ref):
+    """An identifier in one symbol table."""
+    __slots__ = ("scope", "name")
+
+    def __init__(self, scope: dict, name: str):
+        self.scope, self.name = scope, name
+
+    def get(self, missing=None):
+        value = self.scope.get(self.name, missing)
+        return value.get(missing) if isinstance(value, Ref) else value
+
+    def set(self, value):
+        old = self.scope.get(self.name)
+        if isinstance(old, Ref):
+            old.set(value)
+        else:
+            self.scope[self.name] = value
+
+
+class ElementRef(Ref):
+    """One element of an array."""
+    __slots__ = ("array", "index")
+
+    def __init__(self, array: PovArray, index: int):
+        self.array, self.index = array, index
+
+    def get(self, missing=None):
+        value = self.array.items[self.index]
+        return missing if value is None else value
+
+    def set(self, value):
+        self.array.set(self.index, value)
