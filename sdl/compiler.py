@@ -39,7 +39,9 @@ _CONSTANTS = {
     "x": Vector((1, 0, 0)), "y": Vector((0, 1, 0)), "z": Vector((0, 0, 1)),
     "t": Vector((0, 0, 0, 1)), "u": Vector((1, 0)), "v": Vector((0, 1)),
     "pi": float(np.pi), "true": 1.0, "yes": 1.0, "on": 1.0, "false": 0.0, "no": 0.0, "off": 0.0,
-    "clock": 0.0, "clock_delta": 1.0, "clock_on": 0.0,
+    # a still image, as POV-Ray renders one without animation options
+    "clock": 0.0, "clock_delta": 0.0, "clock_on": 0.0, "frame_number": 0.0, "initial_frame": 0.0,
+    "final_frame": 0.0, "initial_clock": 0.0, "final_clock": 0.0,
 }
 
 
@@ -370,6 +372,31 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
     roughness, reflection = _finish_rule("roughness"), _finish_rule("reflection")
     metallic, emission = _finish_rule("metallic"), _finish_rule("emission")
 
+    def reflection_block(self, c):
+        """``reflection { [min,] max ... }``: povc's finish has one reflection colour."""
+        low = self.convert(0, c[0], lambda v: finish_item("reflection", v))
+        if c[1] is not None:
+            high = self.convert(1, c[1], lambda v: finish_item("reflection", v))
+            if not np.allclose(low[1], high[1]):
+                self.fail(1, "variable reflection (reflection { min, max }) is not supported yet")
+            low = high
+        for i, (token, value) in enumerate(c[2:], 2):
+            name = str(token)
+            # no-ops accepted: fresnel off, metallic 0, exponent 1, falloff (min = max)
+            harmless = {"fresnel": value is not None and not values.truth(value),
+                        "metallic": value is not None and value == 0.0,
+                        "exponent": value == 1.0, "falloff": True}[name]
+            if not harmless:
+                raise SceneError.at(token, f"'{name}' is a POV-Ray keyword povc does not support yet "
+                                    "(in reflection { ... })")
+        return low
+
+    def reflection_mod(self, c):
+        value = c[1]
+        if value is not None and not isinstance(value, float):
+            self.fail(1, f"expected a float after '{c[0]}' but found {values.type_name(value)}")
+        return c[0], value
+
     def texture(self, c):
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
@@ -424,6 +451,10 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
     cam_location, cam_look_at = _cam_vector("location"), _cam_vector("look_at")
     cam_right, cam_up = _cam_vector("right"), _cam_vector("up")
     cam_sky, cam_direction = _cam_vector("sky"), _cam_vector("direction")
+
+    def cam_cylinder(self, c):
+        raise SceneError.at(c[0], f"the cylinder camera ('cylinder {self.num(c, 1):g}') is not "
+                            "supported yet: povc renders perspective and orthographic cameras")
 
     def cam_angle(self, c):
         return "angle", self.num(c, 0, "a float angle")
@@ -514,7 +545,12 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                     self.fail(i, "only transforms may modify a light_source here")
                 node = node.transformed(mod)
             return node
+        textures = 0
         for i, mod in enumerate(mods, first_index):
+            if isinstance(mod, TextureEdit):
+                textures += 1
+                if textures == 2:
+                    self.fail(i, "layered textures (texture { ... } texture { ... }) are not supported yet")
             if isinstance(mod, Transform):
                 node.transformed(mod)
             elif isinstance(mod, Flag):
@@ -592,7 +628,7 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
 
     def default_stmt(self, c):
         texture = self.default_texture.copy()
-        for item in c[1:]:
+        for item in c[2:]:                      # after [#] default
             if isinstance(item, TextureEdit):
                 texture = item.build(texture)
             elif isinstance(item, PigmentEdit):

@@ -24,6 +24,7 @@ from .errors import SceneError
 from .keywords import DIRECTIVES, POVRAY_KEYWORDS
 from .lexer import PovToken, lex_file
 from .values import Color, Vector
+from .values import type_name as values_type_name
 
 _VALUE_TYPES: list = []
 
@@ -60,7 +61,8 @@ _OPERAND_END = {
     "NUMBER", "STRING", "FLOAT_ID", "VECTOR_ID", "COLOR_ID", "STRING_ID", "OBJECT_ID",
     "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
     "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
-    "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION",
+    "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION", "FRAME_NUMBER",
+    "INITIAL_FRAME", "FINAL_FRAME", "INITIAL_CLOCK", "FINAL_CLOCK",
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
     "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID",
 }
@@ -86,8 +88,8 @@ POVC_WORDS = {"robust", "normal_method"}
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
 _UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
 
-# Array words the evaluator reads itself (method _<word>).
-_ARRAY_WORDS = {"array", "dimensions", "dimension_size"}
+# Words the evaluator reads itself (method _<word>): arrays, random streams.
+_ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand"}
 
 # Function parameters may be named by these keywords as well as identifiers.
 _AXIS_TOKENS = {"X", "Y", "Z", "U", "V", "T"}
@@ -143,6 +145,7 @@ class TokenStream:
         self.pushback: list = []
         self.last: PovToken | None = None
         self.fn_params: dict | None = None     # inside a function body: parameter names
+        self.random_streams: list = []         # seed(): the state of each random stream
         self.declaring: str | None = None      # the name a #declare/#local is reading a value for
         tokens = lex_file(path, display_name)
         self.frames = [Frame(tokens, 0, len(tokens), folder=os.path.dirname(os.path.abspath(path)))]
@@ -160,6 +163,7 @@ class TokenStream:
         self.last = None
         self.fn_params = None
         self.declaring = None
+        self.random_streams = []
         self.frames = [Frame(tokens, 0, len(tokens), folder=folder)]
         return self
 
@@ -387,8 +391,34 @@ class TokenStream:
             raise SceneError.at(at, f"{what}() needs an array identifier")
         return tokens[1].data, tokens[2:-1]
 
-    def _number(self, tok, value):
+    @staticmethod
+    def _number(tok, value):
         return PovToken("NUMBER", f"{value:g}", tok.line, tok.column, tok.filename, float(value))
+
+    # -------------------------------------------------------- random streams
+    def _float_argument(self, tok, what) -> tuple:
+        tokens = self._collect_parens(tok, what)
+        value = self.evaluate(tokens, "expression")
+        if not isinstance(value, float):
+            raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
+                                f"{what}() needs a float but found {values_type_name(value)}")
+        return value, tokens
+
+    def _seed(self, tok):
+        """``seed(n)``: a new random stream; its value is the stream's number."""
+        value, _ = self._float_argument(tok, "seed")
+        self.random_streams.append(int(value) & 0xFFFFFFFF)
+        return self._number(tok, len(self.random_streams) - 1)
+
+    def _rand(self, tok):
+        """``rand(S)``: the stream's next number in [0, 1], the same sequence as POV-Ray 3.7's."""
+        value, tokens = self._float_argument(tok, "rand")
+        index = int(value)
+        if not 0 <= index < len(self.random_streams) or index != value:
+            raise SceneError.at(tokens[1], "rand() needs a random stream made by seed()")
+        state = (self.random_streams[index] * 1812433253 + 12345) & 0xFFFFFFFF
+        self.random_streams[index] = state
+        return self._number(tok, state / 4294967295.0)
 
     def _dimensions(self, tok):
         array, rest = self._array_argument(tok, "dimensions")
@@ -661,6 +691,9 @@ class TokenStream:
                 depth -= 1
                 if depth == 0 and tok.type == "RBRACE" and out[0].type in BLOCK_STARTS:
                     nxt = self._peek()
+                    if out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
+                        raise SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
+                                            "are not supported yet")
                     if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
                         self._raw()
                     return out
@@ -723,6 +756,11 @@ class TokenStream:
             raise SceneError.at(hash_tok, "expected a directive after '#'")
         name = str(name_tok)
         handler = getattr(self, f"_d_{name}", None)
+        if handler is None and name not in DIRECTIVES and (
+                name_tok.type != "IDENTIFIER" or name in POVRAY_KEYWORDS or self.lookup(name) is not _MISSING):
+            # as in POV-Ray, a '#' before anything but a directive ('#}', '#sphere') is ignored
+            self._current().pos -= 1
+            return None
         if handler is None:
             if name in POVRAY_KEYWORDS:
                 raise SceneError.at(name_tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
@@ -742,6 +780,14 @@ class TokenStream:
 
     def _declare(self, tok, local):
         name_tok = self._raw()
+        if name_tok is not None and name_tok.type == "IDENTIFIER" and str(name_tok) == "deprecated":
+            # '#declare deprecated [once] "message" Name = ...': povc gives no warning on use
+            name_tok = self._raw()
+            if name_tok is not None and str(name_tok) == "once":
+                name_tok = self._raw()
+            if name_tok is None or name_tok.type != "STRING":
+                raise SceneError.at(name_tok or tok, "expected the message string after 'deprecated'")
+            name_tok = self._raw()
         if name_tok is None or name_tok.type != "IDENTIFIER":
             if name_tok is not None and str(name_tok).isidentifier():
                 raise SceneError.at(name_tok, f"cannot #{tok} '{name_tok}': it is a POV-Ray keyword")

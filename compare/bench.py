@@ -1,0 +1,895 @@
+"""``povc bench``: time povc against POV-Ray on the same machine, in the same run.
+
+    povc bench [SCENES or FOLDERS ...] [--out DIR] [--quick] [--reps N]
+               [--declare NAME=v1,v2,...] [--timeout S] [--no-cache] [--no-flip]
+
+Each scene is rendered by POV-Ray and by povc, alternately (POV-Ray, povc,
+POV-Ray, povc, ...) ``--reps`` times (3; ``--quick``: 1) at every setting,
+and the medians are reported.  A *setting* is
+
+* a resolution: 160x120, 320x240, 640x480, 1280x960 (``--quick``: 160x120
+  and 640x480), with the scene as written;
+* one value of a declared identifier, at the first resolution: for each
+  ``--declare NAME=v1,v2,...`` that the scene mentions (a scene opts in by
+  writing ``#ifndef (NAME) #declare NAME = default; #end`` and using NAME),
+  the scene is rendered through a two-line wrapper (``#declare NAME = v;``
+  then ``#include`` the scene), the same file for both renderers.  Without
+  ``--declare`` the defaults vary ``Accuracy`` (isosurface accuracy) and
+  ``Max_Trace_Level``.  List the values from cheapest to best: the *last*
+  value is the quality the reference is rendered at.
+
+Every run is a fresh process, cold, as a user runs it: ``povray`` with the
+neutral configuration :mod:`compare.povray` uses for references (its own
+command building, ``compare.povray._run``), and ``povc render`` (the
+``povc`` script next to this Python).  Nothing is cached between timed
+runs.  Each process is started through ``/usr/bin/time -f %M`` (else a tiny
+Python wrapper reading its one child's ``ru_maxrss``) and ``timeout``, for
+both renderers alike; per run we record
+
+* ``wall_s``: the whole process, as measured around it here (the wrapper's
+  few milliseconds included, the same for both);
+* ``render_s``: POV-Ray's own "Trace Time" / povc's own render seconds (the
+  ``WxH, S.SSs, N rays`` line of ``povc render``: tracing, after parsing);
+* ``rays``: POV-Ray's "Rays:" plus its "Shadow Ray Tests:" (``rays_total``;
+  both kept) / povc's ray count (every ray it traced, shadow rays included);
+* ``peak_rss_kb``: the largest resident set of any one process of the run
+  (POV-Ray is one process with threads; povc forks workers for big images,
+  and the figure is the largest of them, not their sum).
+
+The error of each setting is measured on the first repetition's images:
+
+* ``povc_vs_povray``: povc against POV-Ray's own timed -A image (what
+  ``povc compare`` checks);
+* ``povc_vs_reference`` and ``povray_vs_reference``: both renderers against a
+  high-quality reference, POV-Ray with ``+A0.1`` at the same resolution
+  (and the best value of a varied identifier).  References are not timed
+  and come from POV-Ray's cache when unchanged (``--no-cache`` re-renders).
+
+Each comparison gives the percentage of pixels off by more than 2/255, the
+mean absolute difference (in 1/255) and the mean FLIP error.
+
+Scene size sweeps, at 160x120: N random spheres (N = 10 ... 100000;
+``--quick``: to 1000) and K uses of a declared union of 250 spheres (K = 1
+... 10000; ``--quick``: to 100), generated in a temporary folder.
+
+Output in ``--out`` (``out/bench``): ``bench.json`` (the machine, every run,
+every setting's medians and errors), ``bench.csv`` (one row per setting),
+``bench_runs.csv`` (one row per process run), ``bench.md`` (the summary
+table, also printed) and plots: ``pareto.png`` (time against error per
+scene, with each renderer's Pareto front), ``ratio.png`` (povc/POV-Ray time
+ratio per scene, wall and render), ``resolution.png`` (time against pixel
+count), ``scaling.png`` (time and memory against scene size).
+
+:func:`main_bench` is the entry point (``povc bench`` is wired to it).
+"""
+from __future__ import annotations
+
+import argparse
+import csv
+import datetime
+import json
+import math
+import os
+import platform
+import re
+import shutil
+import statistics
+import subprocess
+import sys
+import tempfile
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .options import RenderOptions
+
+RESOLUTIONS = [(160, 120), (320, 240), (640, 480), (1280, 960)]
+QUICK_RESOLUTIONS = [(160, 120), (640, 480)]
+DECLARES = {"Accuracy": ["0.01", "0.003", "0.001", "0.0003"],
+            "Max_Trace_Level": ["1", "2", "3", "5", "10"]}
+QUICK_DECLARES = {"Accuracy": ["0.01", "0.001"], "Max_Trace_Level": ["1", "3", "10"]}
+SPHERES = [10, 100, 1000, 10000, 100000]
+QUICK_SPHERES = [10, 100, 1000]
+INSTANCES = [1, 10, 100, 1000, 10000]
+QUICK_INSTANCES = [1, 10, 100]
+SCALING_RESOLUTION = (160, 120)
+REFERENCE_AA = 0.1
+HEADLINE_RESOLUTION = (640, 480)
+RENDERERS = ("povray", "povc")
+
+_RSS_MARK = "@@povc-bench peak_rss_kb="
+_RSS = re.compile(re.escape(_RSS_MARK) + r"(\d+)@@")
+_POVC_LINE = re.compile(r"(\d+)x(\d+),\s*([\d.]+)s,\s*(\d+)\s+rays")
+_IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+
+
+class BenchError(Exception):
+    """A problem with the command line or the machine (exit 1)."""
+
+
+# ---- the command line -------------------------------------------------------
+
+def _resolution(text: str) -> tuple[int, int]:
+    m = re.fullmatch(r"\s*(\d+)\s*[xX]\s*(\d+)\s*", text)
+    if not m or int(m.group(1)) <= 0 or int(m.group(2)) <= 0:
+        raise argparse.ArgumentTypeError(f"not a WIDTHxHEIGHT size: {text!r}")
+    return int(m.group(1)), int(m.group(2))
+
+
+def _resolutions(text: str) -> list[tuple[int, int]]:
+    return [_resolution(t) for t in text.split(",") if t.strip()]
+
+
+def _counts(text: str) -> list[int]:
+    try:
+        values = [int(t) for t in text.split(",") if t.strip()]
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"not a list of whole numbers: {text!r}") from None
+    if any(v <= 0 for v in values):
+        raise argparse.ArgumentTypeError(f"counts must be positive: {text!r}")
+    return values
+
+
+def _declare(text: str) -> tuple[str, list[str]]:
+    name, eq, values = text.partition("=")
+    name = name.strip()
+    if not eq or not _IDENT.match(name):
+        raise argparse.ArgumentTypeError(f"expected NAME=v1,v2,...: {text!r}")
+    out = []
+    for v in values.split(","):
+        v = v.strip()
+        try:
+            float(v)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"{name}: not a number: {v!r}") from None
+        out.append(v)
+    if not out:
+        raise argparse.ArgumentTypeError(f"{name}: no values")
+    return name, out
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message):
+        self.print_usage(sys.stderr)
+        raise BenchError(message)
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = _Parser(prog="povc bench", allow_abbrev=False,
+                description="Time povc against POV-Ray (alternating runs, medians) at "
+                            "several settings, with the error of each against a "
+                            "high-quality POV-Ray reference.")
+    p.add_argument("scenes", nargs="*", metavar="SCENE_OR_FOLDER",
+                   help=".pov files, or folders whose .pov files are taken")
+    p.add_argument("--out", default="out/bench", metavar="DIR",
+                   help="output folder (out/bench)")
+    p.add_argument("--quick", action="store_true",
+                   help="1 repetition, 160x120 and 640x480, smaller size sweeps")
+    p.add_argument("--reps", type=int, metavar="N",
+                   help="repetitions of each run (3; --quick: 1)")
+    p.add_argument("--declare", action="append", type=_declare, metavar="NAME=v1,v2,...",
+                   help="vary a declared identifier in the scenes that use it (repeatable; "
+                        "last value = reference quality); default: Accuracy and "
+                        "Max_Trace_Level")
+    p.add_argument("--timeout", type=float, default=600.0, metavar="S",
+                   help="give up on one render after S seconds (600)")
+    p.add_argument("--no-cache", action="store_true",
+                   help="re-render the (untimed) +A references instead of using POV-Ray's cache")
+    p.add_argument("--no-flip", action="store_true", help="skip the FLIP metric")
+    # hidden knobs, for tests and quick looks
+    p.add_argument("--resolutions", type=_resolutions, help=argparse.SUPPRESS)
+    p.add_argument("--spheres", type=_counts, help=argparse.SUPPRESS)
+    p.add_argument("--instances", type=_counts, help=argparse.SUPPRESS)
+    p.add_argument("--scaling-resolution", type=_resolution, help=argparse.SUPPRESS)
+    p.add_argument("--no-generated", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--no-scaling", action="store_true", help=argparse.SUPPRESS)
+    p.add_argument("--no-plots", action="store_true", help=argparse.SUPPRESS)
+    return p
+
+
+@dataclass
+class Config:
+    scenes: list  # [(name, Path)]
+    out: Path
+    reps: int
+    resolutions: list
+    declares: dict
+    spheres: list
+    instances: list
+    scaling_resolution: tuple
+    timeout: float
+    use_cache: bool
+    flip: bool
+    generated: bool
+    plots: bool
+    quick: bool
+
+
+def _config(args) -> Config:
+    quick = args.quick
+    reps = args.reps if args.reps is not None else (1 if quick else 3)
+    if reps < 1:
+        raise BenchError("--reps must be at least 1")
+    if args.declare:
+        declares = {}
+        for name, values in args.declare:
+            declares[name] = values
+    else:
+        declares = dict(QUICK_DECLARES if quick else DECLARES)
+    scenes = _find_scenes(args.scenes)
+    spheres = args.spheres if args.spheres is not None else (QUICK_SPHERES if quick else SPHERES)
+    instances = (args.instances if args.instances is not None
+                 else (QUICK_INSTANCES if quick else INSTANCES))
+    if args.no_scaling:
+        spheres, instances = [], []
+    if not scenes and not spheres and not instances and args.no_generated:
+        raise BenchError("nothing to benchmark (no scenes given or found)")
+    return Config(scenes=scenes, out=Path(args.out), reps=reps,
+                  resolutions=args.resolutions or (QUICK_RESOLUTIONS if quick else RESOLUTIONS),
+                  declares=declares, spheres=spheres, instances=instances,
+                  scaling_resolution=args.scaling_resolution or SCALING_RESOLUTION,
+                  timeout=args.timeout, use_cache=not args.no_cache, flip=not args.no_flip,
+                  generated=not args.no_generated, plots=not args.no_plots, quick=quick)
+
+
+def _find_scenes(given) -> list:
+    """(name, path) for each .pov named or found directly in a named folder."""
+    out, seen = [], set()
+    for item in given:
+        path = Path(item)
+        if path.is_dir():
+            found = sorted(p for p in path.glob("*.pov") if p.is_file())
+            if not found:
+                raise BenchError(f"no .pov scenes in {item}")
+        elif path.is_file():
+            found = [path]
+        else:
+            raise BenchError(f"scene not found: {item}")
+        for p in found:
+            r = p.resolve()
+            if r not in seen:
+                seen.add(r)
+                out.append((p.stem, r))
+    names = [n for n, _ in out]
+    if len(set(names)) != len(names):  # same stem in two folders: qualify by folder
+        out = [(f"{p.parent.name}/{p.stem}", p) for _, p in out]
+    return out
+
+
+# ---- running the renderers ----------------------------------------------------
+
+def _which(name: str, *fallbacks: str) -> str | None:
+    found = shutil.which(name)
+    if found:
+        return found
+    return next((f for f in fallbacks if os.access(f, os.X_OK)), None)
+
+
+def povc_command() -> list[str]:
+    """How a user runs povc: the ``povc`` script next to this Python, else ``-m compare.cli``."""
+    script = Path(sys.executable).parent / "povc"
+    if script.is_file() and os.access(script, os.X_OK):
+        return [str(script)]
+    return [sys.executable, "-m", "compare.cli"]
+
+
+def make_wrapper(folder: Path, name: str, target: list[str], timeout: float) -> Path:
+    """An executable that runs ``target "$@"`` under a timeout and reports its peak RSS.
+
+    The report is one line on stderr, ``@@povc-bench peak_rss_kb=N@@``.
+    """
+    folder.mkdir(parents=True, exist_ok=True)
+    path = folder / name
+    gnu_time = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
+    limiter = _which("timeout", "/usr/bin/timeout")
+    if gnu_time:
+        limit = f"{limiter} -k 5 {timeout:g} " if limiter else ""
+        quoted = " ".join(_sh_quote(t) for t in target)
+        path.write_text("#!/bin/sh\n"
+                        f"exec {gnu_time} -f '\\n{_RSS_MARK}%M@@' {limit}{quoted} \"$@\"\n")
+    else:
+        path.write_text(f"""#!{sys.executable}
+import resource, subprocess, sys
+proc = subprocess.Popen({target!r} + sys.argv[1:])
+try:
+    code = proc.wait(timeout={timeout!r})
+except subprocess.TimeoutExpired:
+    proc.kill()
+    proc.wait()
+    code = 124
+sys.stdout.flush()
+sys.stderr.write("\\n{_RSS_MARK}%d@@\\n" % resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
+sys.exit(code)
+""")
+    path.chmod(0o755)
+    return path
+
+
+def _sh_quote(s: str) -> str:
+    return "'" + s.replace("'", "'\"'\"'") + "'"
+
+
+def peak_rss_kb(log: str) -> int | None:
+    found = _RSS.findall(log)
+    return int(found[-1]) if found else None
+
+
+def _last_number(pattern: str, log: str) -> float | None:
+    found = re.findall(pattern, log, re.MULTILINE)
+    return float(found[-1]) if found else None
+
+
+def parse_povray_log(log: str) -> dict:
+    """Trace and parse seconds and ray counts from POV-Ray's statistics."""
+    from .povray import trace_seconds
+
+    rays = _last_number(r"^\s*Rays:\s+(\d+)", log)
+    shadow = _last_number(r"Shadow Ray Tests:\s+(\d+)", log)
+    total = None if rays is None else int(rays) + int(shadow or 0)
+    return {"render_s": trace_seconds(log),
+            "parse_s": _last_number(r"Parse Time:.*?\(\s*([\d.]+)\s*seconds\)", log),
+            "rays": total, "primary_and_secondary_rays": None if rays is None else int(rays),
+            "shadow_rays": None if shadow is None else int(shadow),
+            "peak_rss_kb": peak_rss_kb(log)}
+
+
+def parse_povc_output(text: str) -> dict:
+    """povc render's ``WxH, S.SSs, N rays -> OUT`` line: render seconds and rays."""
+    m = None
+    for m in _POVC_LINE.finditer(text):
+        pass
+    if m is None:
+        return {"render_s": None, "rays": None}
+    return {"render_s": float(m.group(3)), "rays": int(m.group(4))}
+
+
+class Runner:
+    """Runs single renders of either renderer through the measuring wrappers."""
+
+    def __init__(self, work: Path, timeout: float):
+        from .povray import find_povray, include_dir, povray_version
+
+        self.work = work
+        self.timeout = timeout
+        self.povray_exe = find_povray()
+        self.povray_version = povray_version(self.povray_exe)
+        self.include_dir = include_dir(self.povray_exe)
+        wrappers = work / "wrappers"
+        self.povray_wrapper = make_wrapper(wrappers, "povray", [self.povray_exe], timeout)
+        self.povc_wrapper = make_wrapper(wrappers, "povc", povc_command(), timeout)
+        root = Path(__file__).resolve().parent.parent
+        self.env = dict(os.environ)
+        self.env["PYTHONPATH"] = os.pathsep.join(
+            filter(None, [str(root), os.environ.get("PYTHONPATH")]))
+
+    def povray(self, scene: Path, width: int, height: int, libs=()) -> dict:
+        """One POV-Ray render (-A), timed; the record and the image (or None)."""
+        from . import povray as P
+
+        opts = RenderOptions(width=width, height=height,
+                             library_paths=tuple(str(p) for p in libs))
+        with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
+            try:
+                res = P._run(str(self.povray_wrapper), scene, opts,
+                             [Path(p).resolve() for p in libs], self.include_dir,
+                             self.timeout + 30, Path(work))
+            except P.PovrayError as e:
+                return {"ok": False, "error": _short(str(e)), "wall_s": None}, None
+        record = {"ok": True, "wall_s": res.wall_seconds, **parse_povray_log(res.log),
+                  "warnings": len(res.warnings)}
+        return record, res.image
+
+    def povc(self, scene: Path, width: int, height: int, libs=()) -> dict:
+        """One ``povc render``, timed; the record and the image (or None)."""
+        from .images import read_image
+
+        with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
+            out = Path(work) / "povc.png"
+            command = [str(self.povc_wrapper), "render", str(scene), "-o", str(out),
+                       f"+W{width}", f"+H{height}", "-A", *[f"+L{p}" for p in libs]]
+            start = time.perf_counter()
+            try:
+                proc = subprocess.run(command, cwd=scene.parent, capture_output=True, text=True,
+                                      errors="replace", timeout=self.timeout + 30, env=self.env)
+            except subprocess.TimeoutExpired:
+                return {"ok": False, "error": f"timed out after {self.timeout:g}s",
+                        "wall_s": None}, None
+            wall = time.perf_counter() - start
+            log = (proc.stdout or "") + (proc.stderr or "")
+            if proc.returncode != 0 or not out.is_file():
+                reason = ("timed out" if proc.returncode in (124, 137)
+                          else f"exit {proc.returncode}")
+                text = _RSS.sub("", log).strip()
+                return {"ok": False, "error": _short(f"povc failed ({reason}): {text}"),
+                        "wall_s": wall}, None
+            image = read_image(out)
+        record = {"ok": True, "wall_s": wall, **parse_povc_output(proc.stdout or ""),
+                  "peak_rss_kb": peak_rss_kb(log)}
+        return record, image
+
+    def reference(self, scene: Path, width: int, height: int, libs, use_cache: bool):
+        """POV-Ray's +A0.1 render (untimed; cached unless ``use_cache`` is False)."""
+        from .povray import PovrayError, render_reference
+
+        opts = RenderOptions(width=width, height=height, antialias=REFERENCE_AA,
+                             library_paths=tuple(str(p) for p in libs))
+        try:
+            res = render_reference(scene, opts, use_cache=use_cache, timeout=self.timeout)
+        except PovrayError as e:
+            return None, _short(str(e))
+        return res, None
+
+
+def _short(text: str, limit: int = 1500) -> str:
+    text = text.strip()
+    return text if len(text) <= limit else text[:limit] + " ..."
+
+
+# ---- error metrics ----------------------------------------------------------
+
+def image_error(reference, image, *, flip: bool = True) -> dict | None:
+    """% pixels beyond 2/255, mean absolute difference (1/255) and mean FLIP of ``image``."""
+    from . import metrics as M
+
+    if reference is None or image is None:
+        return None
+    if reference.shape != image.shape:
+        return {"error": f"sizes differ: {reference.shape} vs {image.shape}"}
+    m = M.difference_metrics(reference, image)
+    out = {"pct_over_2_255": m["pct_over_2_255"], "mean_abs": m["mean_abs"],
+           "max_abs": m["max_abs"], "psnr": None if math.isinf(m["psnr"]) else m["psnr"],
+           "flip_mean": None}
+    if flip:
+        try:
+            out["flip_mean"] = M.flip_error(reference, image)
+        except (M.MetricError, SystemExit, Exception):  # FLIP may sys.exit on odd input
+            out["flip_mean"] = None
+    return out
+
+
+# ---- settings -----------------------------------------------------------------
+
+@dataclass
+class Setting:
+    width: int
+    height: int
+    varied: str = "resolution"               # or the declared identifier varied
+    declares: dict = field(default_factory=dict)
+    reference_declares: dict = field(default_factory=dict)
+
+    @property
+    def label(self) -> str:
+        size = f"{self.width}x{self.height}"
+        if self.varied == "resolution":
+            return size
+        return f"{size} " + " ".join(f"{k}={v}" for k, v in self.declares.items())
+
+
+def scene_identifiers_used(scene: Path, names) -> list[str]:
+    """Which of ``names`` the scene's text (or a local include's) mentions."""
+    from .depends import resolve, strip_comments
+
+    texts, todo, seen = [], [scene], set()
+    while todo:
+        path = todo.pop()
+        if path in seen or len(seen) > 50:
+            continue
+        seen.add(path)
+        try:
+            text = strip_comments(path.read_text(encoding="latin-1"))
+        except OSError:
+            continue
+        texts.append(text)
+        for m in re.finditer(r'#\s*include\s*"([^"]+)"', text):
+            target = resolve(m.group(1), [scene.parent], ("", ".inc"))
+            if target is not None:
+                todo.append(Path(target))
+    joined = "\n".join(texts)
+    return [n for n in names if re.search(rf"\b{re.escape(n)}\b", joined)]
+
+
+def settings_for(scene: Path, cfg: Config) -> list[Setting]:
+    out = [Setting(w, h) for w, h in cfg.resolutions]
+    w, h = cfg.resolutions[0]
+    for name in scene_identifiers_used(scene, list(cfg.declares)):
+        values = cfg.declares[name]
+        for v in values:
+            out.append(Setting(w, h, name, {name: v}, {name: values[-1]}))
+    return out
+
+
+def declare_wrapper(folder: Path, scene: Path, declares: dict) -> Path:
+    """A scene that declares ``declares`` and then includes ``scene`` (by absolute path)."""
+    folder.mkdir(parents=True, exist_ok=True)
+    tag = "-".join(f"{k}_{v}" for k, v in declares.items())
+    tag = re.sub(r"[^\w.-]", "_", tag)
+    path = folder / f"{scene.stem}--{tag}.pov"
+    lines = [f"// povc bench: {scene.name} with " + ", ".join(f"{k} = {v}"
+                                                               for k, v in declares.items())]
+    lines += [f"#declare {k} = {v};" for k, v in declares.items()]
+    lines.append(f'#include "{scene}"')
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+# ---- the benchmark ----------------------------------------------------------
+
+def _median(values):
+    values = [v for v in values if v is not None]
+    return statistics.median(values) if values else None
+
+
+def _ratio(a, b):
+    return a / b if a is not None and b and b > 0 else None
+
+
+def summarize(records: list[dict]) -> dict:
+    ok = [r for r in records if r.get("ok")]
+    out = {"runs": len(records), "ok_runs": len(ok),
+           "error": next((r["error"] for r in records if not r.get("ok")), None)}
+    for key in ("wall_s", "render_s", "rays", "peak_rss_kb", "parse_s"):
+        if any(key in r for r in ok):
+            out[key] = _median([r.get(key) for r in ok])
+    if ok:
+        out["wall_s_min"] = min(r["wall_s"] for r in ok)
+        out["wall_s_max"] = max(r["wall_s"] for r in ok)
+    return out
+
+
+def measure(runner: Runner, cfg: Config, name: str, scene: Path, setting: Setting,
+            group: str, size: int | None, folder: Path, runs_log: list,
+            reference: bool = True) -> dict:
+    """Alternate POV-Ray and povc ``cfg.reps`` times at one setting; medians and errors."""
+    libs: list = []
+    target = scene
+    if setting.declares:
+        target = declare_wrapper(folder, scene, setting.declares)
+        libs = [scene.parent]
+    records = {r: [] for r in RENDERERS}
+    images = {}
+    for rep in range(cfg.reps):
+        for renderer in RENDERERS:
+            run = getattr(runner, renderer)
+            load = _load1()
+            record, image = run(target, setting.width, setting.height, libs)
+            record["load1_before"] = load
+            if rep == 0:
+                images[renderer] = image
+            record.update(scene=name, setting=setting.label, renderer=renderer, rep=rep,
+                          width=setting.width, height=setting.height)
+            records[renderer].append(record)
+            runs_log.append(record)
+    row = {"scene": name, "path": str(scene), "group": group, "size": size,
+           "setting": setting.label, "width": setting.width, "height": setting.height,
+           "pixels": setting.width * setting.height, "varied": setting.varied,
+           "declares": setting.declares}
+    for r in RENDERERS:
+        row[r] = summarize(records[r])
+    row["ratio_wall"] = _ratio(row["povc"].get("wall_s"), row["povray"].get("wall_s"))
+    row["ratio_render"] = _ratio(row["povc"].get("render_s"), row["povray"].get("render_s"))
+    errors = {"povc_vs_povray": image_error(images.get("povray"), images.get("povc"),
+                                            flip=cfg.flip),
+              "povc_vs_reference": None, "povray_vs_reference": None}
+    row["reference"] = None
+    if reference:
+        ref_scene = scene
+        if setting.reference_declares:
+            ref_scene = declare_wrapper(folder, scene, setting.reference_declares)
+        ref, problem = runner.reference(ref_scene, setting.width, setting.height, libs,
+                                        cfg.use_cache)
+        row["reference"] = {"antialias": REFERENCE_AA, "declares": setting.reference_declares,
+                            "error": problem,
+                            "trace_s": ref.trace_seconds if ref else None,
+                            "cache_hit": ref.cache_hit if ref else None}
+        if ref is not None:
+            errors["povc_vs_reference"] = image_error(ref.image, images.get("povc"),
+                                                      flip=cfg.flip)
+            errors["povray_vs_reference"] = image_error(ref.image, images.get("povray"),
+                                                        flip=cfg.flip)
+    row["errors"] = errors
+    return row
+
+
+def machine_info(runner: Runner | None = None) -> dict:
+    cpu = None
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.lower().startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    ram = None
+    try:
+        m = re.search(r"MemTotal:\s+(\d+)\s+kB", Path("/proc/meminfo").read_text())
+        ram = int(m.group(1)) * 1024 if m else None
+    except OSError:
+        pass
+    try:
+        usable = len(os.sched_getaffinity(0))
+    except (AttributeError, OSError):
+        usable = os.cpu_count()
+    import numpy
+    info = {"cpu": cpu or platform.processor() or platform.machine(),
+            "cores": os.cpu_count(), "usable_cores": usable,
+            "ram_bytes": ram, "ram_gib": round(ram / 2 ** 30, 1) if ram else None,
+            "platform": platform.platform(), "python": platform.python_version(),
+            "numpy": numpy.__version__, "hostname": platform.node()}
+    if runner is not None:
+        info["povray"] = runner.povray_exe
+        info["povray_version"] = runner.povray_version
+        info["povc"] = povc_command()
+    return info
+
+
+def _load1() -> float | None:
+    """The 1-minute load average (other work on the machine skews timings)."""
+    try:
+        return round(os.getloadavg()[0], 2)
+    except (AttributeError, OSError):
+        return None
+
+
+def _progress(text: str) -> None:
+    print(text, file=sys.stderr, flush=True)
+
+
+def _fmt_s(v) -> str:
+    return "-" if v is None else f"{v:.3f}"
+
+
+def run_benchmark(cfg: Config) -> dict:
+    from . import bench_scenes as G
+
+    cfg.out.mkdir(parents=True, exist_ok=True)
+    started = time.perf_counter()
+    result = {"schema": 1, "started": datetime.datetime.now().isoformat(timespec="seconds"),
+              "complete": False}
+    with tempfile.TemporaryDirectory(prefix="povc-bench-") as tmp:
+        tmp = Path(tmp)
+        runner = Runner(tmp, cfg.timeout)
+        result["machine"] = machine_info(runner)
+        result["machine"]["load1_start"] = _load1()
+        result["config"] = {"reps": cfg.reps, "quick": cfg.quick,
+                            "resolutions": [f"{w}x{h}" for w, h in cfg.resolutions],
+                            "declares": cfg.declares, "spheres": cfg.spheres,
+                            "instances": cfg.instances,
+                            "scaling_resolution": "%dx%d" % cfg.scaling_resolution,
+                            "reference_antialias": REFERENCE_AA, "timeout_s": cfg.timeout,
+                            "order": "alternating povray, povc per repetition"}
+        rows, runs = [], []
+        result["rows"], result["runs"] = rows, runs
+
+        scenes = list(cfg.scenes)
+        generated = tmp / "generated"
+        if cfg.generated:
+            scenes.append(("gen_mirrors", G.write(generated, "gen_mirrors", G.mirrors_scene())))
+            scenes.append(("gen_isosurface",
+                           G.write(generated, "gen_isosurface", G.isosurface_scene())))
+        for name, scene in scenes:
+            for setting in settings_for(scene, cfg):
+                row = measure(runner, cfg, name, scene, setting, "scenes", None,
+                              tmp / "declares", runs)
+                rows.append(row)
+                _progress(_row_line(row))
+            _write_json(cfg.out / "bench.json", result)
+
+        w, h = cfg.scaling_resolution
+        sweeps = [("spheres", n, G.spheres_scene) for n in cfg.spheres]
+        sweeps += [("instances", k, G.instances_scene) for k in cfg.instances]
+        for group, n, make in sweeps:
+            name = f"{group}_{n}"
+            scene = G.write(generated, name, make(n))
+            row = measure(runner, cfg, name, scene, Setting(w, h), group, n,
+                          tmp / "declares", runs, reference=False)
+            rows.append(row)
+            _progress(_row_line(row))
+            _write_json(cfg.out / "bench.json", result)
+
+    result["seconds"] = time.perf_counter() - started
+    result["machine"]["load1_end"] = _load1()
+    result["complete"] = True
+    return result
+
+
+def _row_line(row) -> str:
+    pe = (row["errors"].get("povc_vs_povray") or {}).get("pct_over_2_255")
+    line = (f"{row['scene']} {row['setting']}: POV-Ray {_fmt_s(row['povray'].get('wall_s'))}s "
+            f"(trace {_fmt_s(row['povray'].get('render_s'))}s), povc "
+            f"{_fmt_s(row['povc'].get('wall_s'))}s (render {_fmt_s(row['povc'].get('render_s'))}s)"
+            + ("" if pe is None else f", {pe:.2f}% px > 2/255"))
+    for r in RENDERERS:
+        if row[r].get("error"):
+            line += f"\n  {r} failed: {row[r]['error'].splitlines()[0][:200]}"
+    return line
+
+
+# ---- writing the results ----------------------------------------------------------
+
+def _clean(value):
+    """JSON-safe: non-finite floats become None."""
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    return value
+
+
+def _write_json(path: Path, data) -> None:
+    tmp = path.with_suffix(".json.tmp")
+    tmp.write_text(json.dumps(_clean(data), indent=1) + "\n")
+    os.replace(tmp, path)
+
+
+CSV_FIELDS = ["scene", "group", "size", "setting", "width", "height", "pixels", "varied",
+              "declares",
+              "povray_wall_s", "povc_wall_s", "ratio_wall",
+              "povray_render_s", "povc_render_s", "ratio_render",
+              "povray_rays", "povc_rays", "povray_peak_rss_kb", "povc_peak_rss_kb",
+              "povray_ok_runs", "povc_ok_runs", "povray_error", "povc_error",
+              "povc_vs_povray_pct_over_2_255", "povc_vs_povray_mean_abs",
+              "povc_vs_povray_flip_mean",
+              "povc_vs_reference_pct_over_2_255", "povc_vs_reference_mean_abs",
+              "povc_vs_reference_flip_mean",
+              "povray_vs_reference_pct_over_2_255", "povray_vs_reference_mean_abs",
+              "povray_vs_reference_flip_mean"]
+RUN_FIELDS = ["scene", "setting", "width", "height", "renderer", "rep", "ok", "wall_s",
+              "render_s", "rays", "peak_rss_kb", "load1_before", "error"]
+
+
+def csv_row(row: dict) -> dict:
+    out = {k: row.get(k) for k in ("scene", "group", "size", "setting", "width", "height",
+                                   "pixels", "varied", "ratio_wall", "ratio_render")}
+    out["declares"] = " ".join(f"{k}={v}" for k, v in row.get("declares", {}).items())
+    for r in RENDERERS:
+        s = row[r]
+        out[f"{r}_wall_s"], out[f"{r}_render_s"] = s.get("wall_s"), s.get("render_s")
+        out[f"{r}_rays"], out[f"{r}_peak_rss_kb"] = s.get("rays"), s.get("peak_rss_kb")
+        out[f"{r}_ok_runs"] = s.get("ok_runs")
+        out[f"{r}_error"] = (s.get("error") or "").splitlines()[0][:200] if s.get("error") else ""
+    for which in ("povc_vs_povray", "povc_vs_reference", "povray_vs_reference"):
+        e = row["errors"].get(which) or {}
+        for m in ("pct_over_2_255", "mean_abs", "flip_mean"):
+            out[f"{which}_{m}"] = e.get(m)
+    return out
+
+
+def write_csv(path: Path, rows, fields) -> None:
+    with open(path, "w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
+        w.writeheader()
+        for r in rows:
+            w.writerow({k: ("" if v is None else v) for k, v in _clean(r).items()})
+
+
+def _n(v, digits=3) -> str:
+    return "–" if v is None else f"{v:.{digits}f}"
+
+
+def _x(v) -> str:
+    return "–" if v is None else f"{v:.1f}×"
+
+
+def _geomean(values):
+    values = [v for v in values if v is not None and v > 0]
+    return math.exp(sum(map(math.log, values)) / len(values)) if values else None
+
+
+TABLE_HEADER = ("| scene | povc wall s | POV-Ray wall s | ratio | povc render s "
+                "| POV-Ray trace s | ratio | % px > 2/255 |")
+
+
+def headline_resolution(rows) -> tuple[int, int] | None:
+    sizes = {(r["width"], r["height"]) for r in rows
+             if r["group"] == "scenes" and r["varied"] == "resolution"}
+    if not sizes:
+        return None
+    return HEADLINE_RESOLUTION if HEADLINE_RESOLUTION in sizes else max(sizes, key=lambda s: s[0] * s[1])
+
+
+def _table(rows) -> list[str]:
+    lines = [TABLE_HEADER, "|---|---:|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        e = r["errors"].get("povc_vs_povray") or {}
+        pc, pr = r["povc"], r["povray"]
+        failed = " (povc failed)" if pc.get("error") else (" (POV-Ray failed)"
+                                                            if pr.get("error") else "")
+        lines.append(f"| {r['scene']}{failed} | {_n(pc.get('wall_s'), 2)} | "
+                     f"{_n(pr.get('wall_s'), 2)} | {_x(r['ratio_wall'])} | "
+                     f"{_n(pc.get('render_s'), 2)} | {_n(pr.get('render_s'), 3)} | "
+                     f"{_x(r['ratio_render'])} | {_n(e.get('pct_over_2_255'), 2)} |")
+    lines.append(f"| **geometric mean** | | | **{_x(_geomean([r['ratio_wall'] for r in rows]))}** "
+                 f"| | | **{_x(_geomean([r['ratio_render'] for r in rows]))}** | |")
+    return lines
+
+
+def markdown(result: dict) -> tuple[str, str]:
+    """(the headline table, the whole bench.md)."""
+    rows = result["rows"]
+    m = result["machine"]
+    cfg = result["config"]
+    res = headline_resolution(rows)
+    head = [r for r in rows if r["group"] == "scenes" and r["varied"] == "resolution"
+            and (r["width"], r["height"]) == res]
+    table = "\n".join(_table(head)) if head else "(no scenes)"
+    machine = (f"{m.get('cpu')}, {m.get('cores')} cores ({m.get('usable_cores')} usable), "
+               f"{m.get('ram_gib')} GiB RAM; {m.get('platform')}; Python {m.get('python')}, "
+               f"numpy {m.get('numpy')}; POV-Ray {m.get('povray_version')}; 1-minute load "
+               f"average {m.get('load1_start')} at the start, {m.get('load1_end')} at the end")
+    parts = ["# povc vs POV-Ray benchmark", "",
+             f"Machine: {machine}.  Run {result.get('started')}, "
+             f"{cfg['reps']} repetition(s), alternating POV-Ray and povc, medians; "
+             f"every run a fresh process.", ""]
+    if res:
+        parts += [f"## {res[0]}x{res[1]}, no antialiasing", "",
+                  "Wall: the whole process (start-up and parsing included).  Render: "
+                  "POV-Ray's own Trace Time, povc's own render seconds.  Ratio: povc / "
+                  "POV-Ray.  Last column: povc's pixels off by more than 2/255 from "
+                  "POV-Ray's -A render.", "", table, ""]
+    others = [r for r in rows if r not in head]
+    if others:
+        parts += ["## Every setting", "", TABLE_HEADER.replace("| scene |", "| scene | setting |"),
+                  "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in others:
+            line = _table([r])[2]
+            parts.append(line.replace(f"| {r['scene']}", f"| {r['scene']} | {r['setting']}", 1))
+        parts.append("")
+    scal = [r for r in rows if r["group"] in ("spheres", "instances")]
+    if scal:
+        parts += ["## Scene size (%s)" % cfg["scaling_resolution"], "",
+                  "| scene | objects | povc wall s | POV-Ray wall s | povc render s "
+                  "| POV-Ray trace s | povc peak MiB | POV-Ray peak MiB |",
+                  "|---|---:|---:|---:|---:|---:|---:|---:|"]
+        for r in scal:
+            count = r["size"] * (250 if r["group"] == "instances" else 1)
+            mib = lambda s: None if s.get("peak_rss_kb") is None else s["peak_rss_kb"] / 1024
+            parts.append(f"| {r['scene']} | {count} | {_n(r['povc'].get('wall_s'), 2)} | "
+                         f"{_n(r['povray'].get('wall_s'), 2)} | {_n(r['povc'].get('render_s'), 2)} | "
+                         f"{_n(r['povray'].get('render_s'), 3)} | {_n(mib(r['povc']), 0)} | "
+                         f"{_n(mib(r['povray']), 0)} |")
+        parts.append("")
+    return table, "\n".join(parts)
+
+
+def write_outputs(result: dict, cfg: Config) -> str:
+    out = cfg.out
+    _write_json(out / "bench.json", result)
+    write_csv(out / "bench.csv", [csv_row(r) for r in result["rows"]], CSV_FIELDS)
+    write_csv(out / "bench_runs.csv", result["runs"], RUN_FIELDS)
+    table, md = markdown(result)
+    (out / "bench.md").write_text(md)
+    if cfg.plots:
+        from .bench_plots import write_plots
+        result["plots"] = write_plots(result, out)
+        _write_json(out / "bench.json", result)
+    return table
+
+
+def main_bench(argv=None) -> int:
+    """``povc bench``: returns the exit status (0 done, 1 error)."""
+    argv = list(sys.argv[1:] if argv is None else argv)
+    from .povray import PovrayError
+    try:
+        cfg = _config(build_parser().parse_args(argv))
+        result = run_benchmark(cfg)
+        table = write_outputs(result, cfg)
+    except BenchError as e:
+        print(f"povc bench: {e}", file=sys.stderr)
+        return 1
+    except PovrayError as e:
+        print(f"povc bench: {e}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print("povc bench: interrupted", file=sys.stderr)
+        return 130
+    print(table)
+    print(f"\n{len(result['rows'])} settings, {len(result['runs'])} runs in "
+          f"{result['seconds']:.0f}s -> {cfg.out}")
+    ok = sum(1 for r in result["runs"] if r.get("ok"))
+    return 0 if ok else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main_bench())

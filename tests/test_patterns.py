@@ -1,0 +1,91 @@
+"""Pattern pigments: bozo & co. with colour maps, turbulence and their SDL, against POV-Ray."""
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+
+# negative integers (lattice corners), far-away points, and points in between
+POINTS = [(-1, -1, -1), (-2, 0, 3), (-3, -7, -11), (0, 0, 0), (1, 2, 3), (-0.5, -0.25, -4.75),
+          (0.3, 0.7, 0.1), (4095.5, 1, 2), (-4096.25, 3, 1), (10000.3, -20000.7, 30000.1),
+          (-123456.789, 98765.4321, -5555.5), (1e6 + 0.37, -1e6 - 0.61, 2.5), (7.77, -8.88, 9.99)]
+
+
+def _povray_values(povray, tmp_path, pattern_block, points):
+    lines = ["#version 3.7;", f"#declare F = function {{ pattern {{ {pattern_block} }} }}"]
+    for p in points:
+        lines.append(f'#debug concat("V ", str(F({p[0]!r}, {p[1]!r}, {p[2]!r}), 0, 10), "\\n")')
+    lines.append("camera { location -5 look_at 0 }")
+    scene = tmp_path / "values.pov"
+    scene.write_text("\n".join(lines) + "\n")
+    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", f"+O{tmp_path / 'x.png'}", str(scene)],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    values = [float(line.split()[1]) for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("V ")]
+    assert len(values) == len(points), proc.stdout + proc.stderr
+    return np.array(values)
+
+
+def _ours(pattern, points, **kw):
+    from tracer.patterns import PatternPigment
+    pig = PatternPigment(pattern, [(0, (0, 0, 0)), (1, (1, 1, 1))], **kw)
+    return pig.colors(np.array(points, dtype=np.float64))[:, 0]
+
+
+@pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents"])
+def test_pattern_values_match_povray(povray, tmp_path, pattern):
+    expected = _povray_values(povray, tmp_path, pattern, POINTS)
+    np.testing.assert_allclose(_ours(pattern, POINTS), expected, atol=2e-6)
+
+
+def test_bozo_with_turbulence_matches_povray(povray, tmp_path):
+    expected = _povray_values(povray, tmp_path, "bozo turbulence <0.6, 0.3, 0.2> octaves 4 omega 0.6 lambda 2.5",
+                              POINTS)
+    ours = _ours("bozo", POINTS, turbulence=(0.6, 0.3, 0.2), octaves=4, omega=0.6, lam=2.5)
+    np.testing.assert_allclose(ours, expected, atol=2e-6)
+
+
+def test_patterns_scene_matches_povray(render_both):
+    reference, ours = render_both(SCENES / "35_patterns.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+def _load(tmp_path, body):
+    from sdl.loader import load_scene
+    path = tmp_path / "s.pov"
+    path.write_text("#version 3.7;\ncamera { location -5 look_at 0 }\n" + body)
+    return load_scene(str(path), width=8, height=6)
+
+
+def test_colour_maps_declared_referenced_and_old_form(tmp_path):
+    from tracer.patterns import PatternPigment
+    scene = _load(tmp_path, """
+        #declare M = colour_map { [0 rgb 0] [0.5, 1 color rgb 0.5 color rgb <1, 0, 0>] }
+        #declare M2 = M;
+        sphere { 0, 1 pigment { granite color_map { M2 } turbulence 0.5 frequency 2 phase 0.1
+                                noise_generator 1 scale 2 } }
+    """)
+    pig = scene.objects[0].texture.pigment
+    assert isinstance(pig, PatternPigment) and pig.pattern == "granite"
+    assert pig.color_map.values.tolist() == [0, 0.5, 1]
+    assert pig.color_map.colors[2][:3].tolist() == [1, 0, 0]
+    assert pig.turbulence.tolist() == [0.5] * 3 and pig.frequency == 2 and pig.phase == pytest.approx(0.1)
+    assert pig.noise_generator == 1
+
+
+def test_gradient_takes_a_vector(tmp_path):
+    scene = _load(tmp_path, "plane { y, 0 pigment { gradient <1, 0, 1> color_map { [0 rgb 1] [1 rgb 0] } } }")
+    assert scene.objects[0].texture.pigment.vector.tolist() == [1, 0, 1]
+
+
+def test_turbulence_on_a_checker_is_reported(tmp_path):
+    from sdl.errors import SceneError
+    with pytest.raises(SceneError, match="turbulence"):
+        _load(tmp_path, "plane { y, 0 pigment { checker turbulence 0.3 } }")
