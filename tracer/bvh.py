@@ -11,8 +11,11 @@ from __future__ import annotations
 import numpy as np
 
 from .hit import Hit
+from .shapes.sphere_packet import SpherePacket, packable
 
 LEAF_SIZE = 4
+# Leaves made only of spheres may hold this many, intersected as one packet.
+PACKET_SIZE = 32
 
 
 def slab_entry(o, inv_d, lo, hi):
@@ -33,6 +36,14 @@ def slab_entry(o, inv_d, lo, hi):
     return np.nan_to_num(enter, nan=-np.inf), np.nan_to_num(leave, nan=np.inf)
 
 
+def _leaf_items(nodes):
+    """A leaf's nodes, with its plain spheres gathered into one packet."""
+    spheres = [n for n in nodes if packable(n)]
+    if len(spheres) < 2:
+        return nodes
+    return [n for n in nodes if not packable(n)] + [SpherePacket(spheres)]
+
+
 class _Box:
     __slots__ = ("lo", "hi", "left", "right", "items", "axis")
 
@@ -43,27 +54,33 @@ class _Box:
 class BVH:
     def __init__(self, nodes):
         self.unbounded = []
-        bounded = []
+        bounded, boxes = [], []
         for n in nodes:
             b = n.bounds()
             if b is None:
                 self.unbounded.append(n)
             else:
-                bounded.append((n, b))
-        self.root = self._build(bounded) if bounded else None
+                bounded.append(n)
+                boxes.append(b)
+        self.root = None
+        if bounded:
+            self._nodes = bounded
+            self._lo = np.array([b[0] for b in boxes])
+            self._hi = np.array([b[1] for b in boxes])
+            self._packable = np.array([packable(n) for n in bounded])
+            self.root = self._build(np.arange(len(bounded)))
+            del self._nodes, self._lo, self._hi, self._packable
 
-    def _build(self, entries):
-        lo = np.min([b[0] for _, b in entries], axis=0)
-        hi = np.max([b[1] for _, b in entries], axis=0)
-        if len(entries) <= LEAF_SIZE:
-            return _Box(lo, hi, items=[n for n, _ in entries])
-        centers = np.array([(b[0] + b[1]) * 0.5 for _, b in entries])
+    def _build(self, idx):
+        """Median split on the longest axis of the boxes' centres, down to small leaves."""
+        lo, hi = self._lo[idx].min(axis=0), self._hi[idx].max(axis=0)
+        if len(idx) <= LEAF_SIZE or (len(idx) <= PACKET_SIZE and self._packable[idx].all()):
+            return _Box(lo, hi, items=_leaf_items([self._nodes[i] for i in idx]))
+        centers = (self._lo[idx] + self._hi[idx]) * 0.5
         axis = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
-        order = np.argsort(centers[:, axis], kind="stable")
-        half = len(entries) // 2
-        left = self._build([entries[i] for i in order[:half]])
-        right = self._build([entries[i] for i in order[half:]])
-        return _Box(lo, hi, left=left, right=right, axis=axis)
+        order = idx[np.argsort(centers[:, axis], kind="stable")]
+        half = len(idx) // 2
+        return _Box(lo, hi, left=self._build(order[:half]), right=self._build(order[half:]), axis=axis)
 
     def closest(self, o, d, tmin, tmax) -> Hit:
         """Closest hit of each ray among all nodes, in (tmin, tmax)."""
