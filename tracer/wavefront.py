@@ -28,7 +28,7 @@ SHADOW_TOLERANCE = 1e-3
 # POV-Ray does not see beyond this distance.
 MAX_DISTANCE = 1e7
 # Pixels per side of the square batches of primary rays.
-TILE_SIZE = 64
+TILE_SIZE = 128
 
 
 @dataclass
