@@ -27,8 +27,11 @@ SHADOW_TOLERANCE = 1e-3
 # that, which POV-Ray renders without shadows.
 # POV-Ray does not see beyond this distance.
 MAX_DISTANCE = 1e7
-# Pixels per side of the square batches of primary rays.
+# Pixels per side of the square batches of primary rays: big batches spend
+# less time per numpy call, small ones cull a crowded scene's hierarchy better.
 TILE_SIZE = 128
+CROWDED_TILE_SIZE = 64
+CROWDED = 100          # top-level objects
 
 
 @dataclass
@@ -386,7 +389,7 @@ def tiles(width: int, height: int, size: int):
 
 
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
-                 tile_size=TILE_SIZE, antialias=None):
+                 tile_size=None, antialias=None):
     """Render ``scene``; returns (linear image (H, W, 3), stats).
 
     The image is traced in square tiles (coherent batches of rays cull the
@@ -397,6 +400,8 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     start = time.perf_counter()
     ps = PreparedScene(scene)
     image = np.zeros((height, width, 4))
+    if tile_size is None:
+        tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
     jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
     done = 0
