@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray suite bench clean
+.PHONY: demo test venv povray suite stress coverage bench clean
 
 venv: $(STAMP)
 
@@ -35,7 +35,14 @@ test: venv povray
 	$(BIN)/python -m pytest
 
 suite: venv povray
-	$(BIN)/povc suite scenes --report out/report
+	$(BIN)/povc suite scenes/*.pov --report out/report
+
+stress: venv povray
+	$(BIN)/python -m compare.stress
+
+coverage: venv povray
+	$(BIN)/povc suite --povray-scenes +W80 +H60 --jobs 2 --report out/povray-scenes \
+	  --coverage-md out/povray-scenes/coverage.md || true
 
 bench: venv povray
 	$(BIN)/povc bench scenes --out out/bench --quick
