@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import math
 import sys
 from pathlib import Path
@@ -155,6 +156,12 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("povc: interrupted", file=sys.stderr)
         return 130
+    except Exception as e:            # a bug in povc: one line, no traceback (POVC_DEBUG=1 shows it)
+        if os.environ.get("POVC_DEBUG"):
+            raise
+        print(f"povc: internal error ({type(e).__name__}: {e}); rerun with POVC_DEBUG=1 "
+              "for the traceback", file=sys.stderr)
+        return EXIT_ERROR
 
 
 def _scene_path(given: str | None, opts) -> Path:

@@ -337,6 +337,15 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             self.fail(0, "noise_generator must be 1, 2 or 3")
         return PatternMod("noise_generator", int(n))
 
+    def wave_type(self, c):
+        return str(c[0])
+
+    def pat_wave(self, c):
+        return PatternMod("wave", c[0][:-len("_wave")])
+
+    def pat_poly_wave(self, c):
+        return PatternMod("wave", ("poly", 1.0 if c[0] is None else self.num(c, 0, "a float exponent")))
+
     def pat_turbulence(self, c):
         return PatternMod("turbulence", self.vec3(c, 0, "a float or vector turbulence"))
 
@@ -656,6 +665,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             self.fail(0, "noise_generator must be 1, 2 or 3")
         return "noise_generator", int(n)
 
+    def charset(self, c):
+        return "charset", None          # povc reads every file as UTF-8 (ASCII is a subset)
+
     def ambient_light(self, c):
         v = c[0]
         rgb = np.full(3, v) if isinstance(v, float) else np.asarray(self.convert(0, v, to_color)[:3])
@@ -675,5 +687,6 @@ for _op in values.BINARY:
 
 def settings_from(items, settings: Settings) -> Settings:
     for name, value in items:
-        setattr(settings, name, value)
+        if value is not None:
+            setattr(settings, name, value)
     return settings

@@ -88,8 +88,11 @@ POVC_WORDS = {"robust", "normal_method"}
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
 _UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
 
-# Words the evaluator reads itself (method _<word>): arrays, random streams.
-_ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand"}
+# Words the evaluator reads itself (method _<word>): arrays, random streams, extents.
+_ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_extent", "max_extent"}
+
+# min_extent()/max_extent() of an unbounded object, as POV-Ray reports it.
+_HUGE_EXTENT = 1e10
 
 # Function parameters may be named by these keywords as well as identifiers.
 _AXIS_TOKENS = {"X", "Y", "Z", "U", "V", "T"}
@@ -375,7 +378,8 @@ class TokenStream:
                 out, found = [], 0
             else:
                 values = self.evaluate(tokens, "value_list")
-                starts = [tokens[0]] + [t for t in tokens[1:] if t.type == "COMMA"]
+                # where each element starts, for messages (commas inside vectors may shift it)
+                starts = [tokens[0]] + [tokens[j + 1] for j, t in enumerate(tokens[:-1]) if t.type == "COMMA"]
                 out = [(v, starts[i] if i < len(starts) else opener) for i, v in enumerate(values)]
                 found = len(out)
         if found != dims[0]:
@@ -419,6 +423,26 @@ class TokenStream:
         state = (self.random_streams[index] * 1812433253 + 12345) & 0xFFFFFFFF
         self.random_streams[index] = state
         return self._number(tok, state / 4294967295.0)
+
+    # ---------------------------------------------------------------- extents
+    def _extent(self, tok, what, pick):
+        from tracer import Node
+        tokens = self._collect_parens(tok, what)
+        value = self.evaluate(tokens[1:-1], "value") if len(tokens) > 2 else None
+        if not isinstance(value, Node):
+            raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
+                                f"{what}() needs an object but found {values_type_name(value)}")
+        box = value.bounds()
+        if box is None:
+            box = ((-_HUGE_EXTENT,) * 3, (_HUGE_EXTENT,) * 3)
+        corner = [min(max(float(c), -_HUGE_EXTENT), _HUGE_EXTENT) for c in box[pick]]
+        return tok.retyped("VECTOR_ID", Vector(corner))
+
+    def _min_extent(self, tok):
+        return self._extent(tok, "min_extent", 0)
+
+    def _max_extent(self, tok):
+        return self._extent(tok, "max_extent", 1)
 
     def _dimensions(self, tok):
         array, rest = self._array_argument(tok, "dimensions")

@@ -63,6 +63,8 @@ class PatternMod:
         pigment = pigment.copy()
         if self.name == "turbulence":
             pigment.turbulence = np.broadcast_to(np.asarray(self.value, float), (3,)).copy()
+        elif self.name == "wave" and isinstance(self.value, tuple):
+            pigment.wave, pigment.wave_exponent = self.value
         else:
             setattr(pigment, {"lambda": "lam"}.get(self.name, self.name), self.value)
         return pigment

@@ -141,6 +141,21 @@ def dnoise(x, y, z):
     return np.stack([_lattice_sum(x, y, z, k) for k in (0, 4, 8)], axis=-1)
 
 
+def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
+    """POV-Ray's scalar turbulence (the marble and wood kind): a fractal sum of noise."""
+    gen = int(generator) & 3
+    n = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
+    value = np.clip(2.0 * n(p) - 0.5, 0.0, 1.0) if gen > 1 else n(p)
+    scale, weight = lam, omega
+    for i in range(2, int(octaves) + 1):
+        term = n(p * scale)
+        value = value + weight * ((2.0 * term - 0.5) if gen > 1 else term)
+        if i < octaves:
+            scale *= lam
+            weight *= omega
+    return value
+
+
 def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
     """Points (N, 3) displaced by ``amount`` times the fractal sum of vector noise."""
     octaves = int(min(max(octaves, 1), 10))

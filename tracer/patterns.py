@@ -151,6 +151,44 @@ def _wrinkles(p, gen):
     return total / 2.0
 
 
+def cycloidal(v):
+    """sin(2 pi v) on the fraction of v, as POV-Ray computes it (odd in v)."""
+    frac = lambda a: np.floor((a - np.floor(a)) * 50000.0) / 50000.0
+    return np.where(v >= 0, np.sin(frac(v) * 2 * np.pi), -np.sin(frac(-v) * 2 * np.pi))
+
+
+def triangle_wave(v):
+    offset = np.where(v >= 0, v - np.floor(v), v + 1.0 + np.floor(np.abs(v)))
+    return np.where(offset >= 0.5, 2.0 * (1.0 - offset), 2.0 * offset)
+
+
+WAVES = {
+    "ramp": lambda v, e: v,
+    "triangle": lambda v, e: triangle_wave(v),
+    "sine": lambda v, e: (1.0 + cycloidal(v)) * 0.5,
+    "scallop": lambda v, e: np.abs(cycloidal(v * 0.5)),
+    "cubic": lambda v, e: v * v * (-2.0 * v + 3.0),
+    "poly": lambda v, e: np.power(v, e),
+}
+
+
+def _marble(p, pig, gen):
+    from .noise import turbulence
+    if pig.turbulence is None:
+        return p[:, 0]
+    return p[:, 0] + pig.turbulence[0] * turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
+
+
+def _wood(p, pig, gen):
+    from .noise import turbulence_warp
+    x, y = p[:, 0], p[:, 1]
+    if pig.turbulence is not None:
+        warped = turbulence_warp(p, 1.0, pig.octaves, pig.omega, pig.lam) - p
+        x = x + cycloidal((x + warped[:, 0]) * pig.turbulence[0])
+        y = y + cycloidal((y + warped[:, 1]) * pig.turbulence[1])
+    return np.sqrt(x * x + y * y)
+
+
 def pattern_value(name, p, gen, vector=None):
     """The value of a named POV-Ray pattern at points ``p`` (N, 3)."""
     from .noise import noise
@@ -170,7 +208,12 @@ def pattern_value(name, p, gen, vector=None):
     raise ValueError(f"unknown pattern {name!r}")
 
 
-PATTERNS = ("bozo", "spotted", "bumps", "dents", "granite", "wrinkles", "gradient", "onion")
+PATTERNS = ("bozo", "spotted", "bumps", "dents", "granite", "wrinkles", "gradient", "onion",
+            "marble", "wood")
+# Patterns that use their turbulence themselves instead of warping the point.
+CLASSIC_TURBULENCE = {"marble": _marble, "wood": _wood}
+MARBLE_MAP = [(0.0, (0.9, 0.8, 0.8)), (0.9, (0.9, 0.08, 0.08)), (0.9, (0, 0, 0))]
+WOOD_MAP = [(0.6, (0.666, 0.312, 0.2)), (0.6, (0.4, 0.1333, 0.066))]
 
 
 class PatternPigment(Pigment):
@@ -182,7 +225,9 @@ class PatternPigment(Pigment):
         if pattern not in PATTERNS:
             raise ValueError(f"unknown pattern {pattern!r}")
         self.pattern = pattern
-        default = BOZO_MAP if pattern == "bozo" else GRAY_MAP
+        default = {"bozo": BOZO_MAP, "marble": MARBLE_MAP, "wood": WOOD_MAP}.get(pattern, GRAY_MAP)
+        self.wave = "triangle" if pattern in CLASSIC_TURBULENCE else "ramp"
+        self.wave_exponent = 1.0
         self.color_map = color_map if isinstance(color_map, ColorMap) else ColorMap(color_map or default)
         self.vector = vector
         self.frequency, self.phase = float(frequency), float(phase)
@@ -195,11 +240,16 @@ class PatternPigment(Pigment):
 
     def pattern_colors(self, p):
         from .noise import settings, turbulence_warp
-        if self.turbulence is not None and np.any(self.turbulence != 0):
-            p = turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
         gen = settings.generator if self.noise_generator is None else int(self.noise_generator)
-        value = pattern_value(self.pattern, p, gen, self.vector)
+        classic = CLASSIC_TURBULENCE.get(self.pattern)
+        if classic is not None:
+            value = classic(p, self, gen)
+        else:
+            if self.turbulence is not None and np.any(self.turbulence != 0):
+                p = turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
+            value = pattern_value(self.pattern, p, gen, self.vector)
         if self.frequency != 0.0:
             value = np.fmod(value * self.frequency + self.phase, 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
+        value = WAVES[self.wave](value, self.wave_exponent)
         return self.color_map(value)

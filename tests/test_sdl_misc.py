@@ -1,0 +1,188 @@
+"""Smaller SDL features found by the distribution-scene coverage run.
+
+Expected values and accepted/rejected forms were checked against POV-Ray
+3.7.0.10 (#debug output, or whether it parses the scene).
+"""
+import numpy as np
+import pytest
+
+from sdl import SceneError, parse_text
+from sdl.loader import parse_declarations as declared
+
+
+def reflection_of(finish_text):
+    scene = parse_text(f"sphere {{ 0, 1 finish {{ {finish_text} }} }}")
+    return tuple(scene.objects[0].texture.finish.reflection)
+
+
+# ------------------------------------------------------------ object flags
+def test_hollow_takes_an_optional_boolean():
+    scene = parse_text("""
+        sphere { 0, 1 hollow }
+        sphere { 0, 1 hollow on translate x }
+        sphere { 0, 1 hollow off }
+        sphere { 0, 1 hollow (1 = 1) }
+    """)
+    assert len(scene.objects) == 4
+
+
+@pytest.mark.parametrize("text", ["sphere { 0, 1 no_shadow on }", "sphere { 0, 1 inverse on }",
+                                  "cylinder { 0, y, 1 open off }"])
+def test_other_flags_take_no_boolean(text):
+    with pytest.raises(SceneError):         # POV-Ray: "No matching } in ..., 'on' found instead"
+        parse_text(text)
+
+
+# ------------------------------------------------------------- reflection
+def test_reflection_block_forms():
+    assert reflection_of("reflection { 0.5 }") == (0.5, 0.5, 0.5)
+    assert reflection_of("reflection { rgb <0.1, 0.2, 0.3> }") == (0.1, 0.2, 0.3)
+    # min = max, and modifiers that then change nothing
+    assert reflection_of("reflection { 0.3, 0.3 falloff 2 metallic 0 fresnel off exponent 1 }") \
+        == (0.3, 0.3, 0.3)
+    assert reflection_of("metallic reflection 0.25") == (0.25, 0.25, 0.25)
+
+
+@pytest.mark.parametrize("text, message", [
+    ("reflection { 0.1, 0.5 }", "variable reflection"),
+    ("reflection { 0.1, 0.5 falloff 2 }", "variable reflection"),
+    ("reflection { 0.5 fresnel on }", "'fresnel' is a POV-Ray keyword povc does not support yet"),
+    ("reflection { 0.5 fresnel }", "'fresnel'"),
+    ("reflection { 0.5 exponent 0.5 }", "'exponent'"),
+    ("reflection { 0.5 metallic }", "'metallic'"),
+])
+def test_reflection_block_unsupported(text, message):
+    with pytest.raises(SceneError, match=message):
+        reflection_of(text)
+
+
+# ------------------------------------------------------------------ camera
+def test_declared_camera():
+    scene = parse_text("#declare C = camera { location <0, 1, -5> look_at 0 }\ncamera { C }")
+    assert np.allclose(scene.camera.location, (0, 1, -5))
+
+
+@pytest.mark.parametrize("text, message", [
+    ("camera { cylinder 1 location -z }", r"t.pov:1:10: the cylinder camera \('cylinder 1'\) is not supported"),
+    ("camera { fisheye }", "t.pov:1:10: 'fisheye' is a POV-Ray keyword povc does not support yet"),
+    ("camera { spherical }", "'spherical' is a POV-Ray keyword"),
+    ("camera { panoramic }", "'panoramic' is a POV-Ray keyword"),
+    ("camera { ultra_wide_angle }", "'ultra_wide_angle' is a POV-Ray keyword"),
+])
+def test_other_camera_types(text, message):
+    with pytest.raises(SceneError, match=message):
+        parse_text(text, "t.pov")
+
+
+# -------------------------------------------------------- #default, textures
+@pytest.mark.parametrize("text", ["#default { finish { reflection 0.25 } }",
+                                  "default { finish { reflection 0.25 } }",      # POV-Ray accepts it
+                                  "#default { texture { finish { reflection 0.25 } } }"])
+def test_default(text):
+    scene = parse_text(text + "\nsphere { 0, 1 }")
+    assert tuple(scene.default_texture.finish.reflection) == (0.25, 0.25, 0.25)
+
+
+def test_lone_texture_statement_is_an_error():
+    # POV-Ray: "Expected 'object or directive', texture found instead"
+    with pytest.raises(SceneError, match="t.pov:1:1: expected an object"):
+        parse_text("texture { pigment { rgb 1 } }", "t.pov")
+
+
+@pytest.mark.parametrize("text", [
+    "#declare T = texture { pigment { rgb 1 } }\ntexture { pigment { rgb 0 } }",
+    "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
+])
+def test_layered_textures_are_reported(text):
+    with pytest.raises(SceneError, match="layered textures .* are not supported yet"):
+        parse_text(text)
+
+
+# ---------------------------------------------------------- '#' and tokens
+def test_hash_before_a_non_directive_is_ignored():
+    # language/image_size.pov ends its camera with '#}'; POV-Ray also accepts '#sphere'
+    scene = parse_text("camera { location -z #}\n#sphere { 0, 1 }\nsphere { 0, 2 }")
+    assert len(scene.objects) == 2
+    with pytest.raises(SceneError, match="unknown directive '#foo'"):
+        parse_text("#foo")
+
+
+def test_deprecated_declarations():
+    # glass_old.inc: #declare deprecated once "message" T_Glass1 = texture { ... }
+    d = declared("""
+        #declare deprecated once "old, use B" A = 1;
+        #local deprecated "old" B = 2;
+    """)
+    assert (d["A"], d["B"]) == (1.0, 2.0)
+
+
+def test_comparisons_need_parentheses():
+    # POV-Ray: outside parentheses '<' ends an expression, so two vectors
+    # may follow each other without a comma ...
+    scene = parse_text("box { <-1, -1, -1><1, 1, 1> }")
+    lo, hi = scene.objects[0].bounds()
+    assert np.allclose(lo, -1) and np.allclose(hi, 1)
+    # ... and a comparison outside parentheses is an error
+    for text in ("#declare A = 1 < 2;", "#declare A = 1 ? 2 : 3;", "#declare A = 1 & 0;"):
+        with pytest.raises(SceneError):
+            declared(text)
+    d = declared("#declare A = (1 < 2 ? 5 : 6); #declare B = -(1 = 1); #declare C = 2 + !0;")
+    assert (d["A"], d["B"], d["C"]) == (5.0, -1.0, 3.0)
+
+
+# ------------------------------------------------------------ random streams
+def test_seed_and_rand_match_povray():
+    d = declared("""
+        #declare S = seed(0);
+        #declare A = rand(S); #declare B = rand(S); #declare C = rand(S);
+        #declare T = seed(123);
+        #declare D = rand(T);
+        #declare U = seed(-5.7);
+        #declare E = rand(U);
+        #declare W = seed(574647);
+        #declare F1 = rand(W); #declare F2 = rand(W);
+        #declare Copy = W;              // the same stream: they share its state
+        #declare G1 = rand(Copy); #declare G2 = rand(W);
+    """)
+    # POV-Ray 3.7 #debug str(..., 0, 10)
+    expected = {"A": 0.0000028743, "B": 0.4665636845, "C": 0.2490702288, "D": 0.9047729822,
+                "E": 0.8900528701, "F1": 0.2880360736, "F2": 0.7801350257, "G1": 0.0518494998,
+                "G2": 0.6079467692, "W": 3.0}
+    for name, value in expected.items():
+        assert d[name] == pytest.approx(value, abs=1e-10), name
+
+
+def test_rand_needs_a_stream():
+    with pytest.raises(SceneError, match="rand\\(\\) needs a random stream"):
+        declared("#declare X = rand(7);")
+
+
+# --------------------------------------------------------------- extents
+@pytest.mark.parametrize("obj, lo, hi", [              # POV-Ray's min_extent / max_extent
+    ("sphere { <1, 2, 3>, 2 }", (-1, 0, 1), (3, 4, 5)),
+    ("sphere { 0, 1 scale <2, 1, 1> rotate 45 * z }", (-2.1213, -2.1213, -1), (2.1213, 2.1213, 1)),
+    ("box { <-1, 0, 0>, <1, 2, 3> translate x }", (0, 0, 0), (2, 2, 3)),
+    ("plane { y, 0 }", (-1e10,) * 3, (1e10,) * 3),
+    ("torus { 2, 0.5 }", (-2.5, -0.5, -2.5), (2.5, 0.5, 2.5)),
+    ("union { sphere { 0, 1 } box { <2, 2, 2>, <3, 3, 3> } }", (-1, -1, -1), (3, 3, 3)),
+    ("intersection { sphere { 0, 1 } box { <0, 0, 0>, <3, 3, 3> } }", (0, 0, 0), (1, 1, 1)),
+    ("difference { sphere { 0, 1 } box { <0, 0, 0>, <3, 3, 3> } }", (-1, -1, -1), (1, 1, 1)),
+    ("object { S translate 5 * x }", (4, -1, -1), (6, 1, 1)),
+])
+def test_min_and_max_extent(obj, lo, hi):
+    d = declared(f"#declare S = sphere {{ 0, 1 }}\n#declare A = min_extent({obj});\n"
+                 f"#declare B = max_extent({obj});")
+    assert np.allclose(d["A"], lo, atol=1e-4) and np.allclose(d["B"], hi, atol=1e-4)
+
+
+# ------------------------------------------------------------- constants
+def test_animation_constants_of_a_still_image():
+    # POV-Ray without animation options: all 0, clock_on 0
+    d = declared("""#declare A = frame_number + initial_frame + final_frame + initial_clock
+                    + final_clock + clock_delta + clock_on + clock;""")
+    assert d["A"] == 0.0
+
+
+def test_charset_is_accepted():
+    scene = parse_text("global_settings { charset utf8 assumed_gamma 1 }\nsphere { 0, 1 }")
+    assert len(scene.objects) == 1
