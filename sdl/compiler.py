@@ -16,7 +16,7 @@ import numpy as np
 from lark import Token, Transformer, Tree
 
 import tracer.node
-from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Texture, Transform
+from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Solid, Texture, Transform
 from tracer.scene import Interior
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
@@ -631,6 +631,21 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
 
     def empty_statement(self, c):
         return None
+
+    def sky_sphere(self, c):
+        from tracer.scene import SkySphere
+        sky = SkySphere()
+        for i, item in enumerate(c):
+            if isinstance(item, Transform):
+                sky.transform = sky.transform.then(item)
+            elif isinstance(item, tuple) and item[0] == "emission":
+                sky.emission = item[1]
+            else:
+                sky.pigments.append(item.apply(Solid((0, 0, 0))))
+        return ("sky_sphere", sky)
+
+    def sky_emission(self, c):
+        return ("emission", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3])
 
     def background(self, c):
         return ("background", self.convert(0, c[0], to_color))

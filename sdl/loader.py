@@ -29,7 +29,7 @@ POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
 _STATEMENT_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT",
+    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT", "QUADRIC", "SKY_SPHERE",
 }
 
 # Lone tokens whose value is their data, by start symbol.
@@ -117,6 +117,8 @@ class _Builder:
         elif result[0] == "background":
             color = np.asarray(result[1], dtype=np.float64)
             self.scene.background = np.asarray(color, dtype=float)
+        elif result[0] == "sky_sphere":
+            self.scene.sky_sphere = result[1]
         elif result[0] == "global_settings":
             settings_from(result[1], self.scene.settings)
 

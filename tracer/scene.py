@@ -110,6 +110,19 @@ class Settings:
 
 
 @dataclass
+class SkySphere:
+    """Pigments painted on an infinitely distant sphere, seen by rays that escape.
+
+    Pigments are evaluated at the ray's direction (a point on the unit
+    sphere) moved by the inverse of ``transform``; later pigments lie under
+    earlier ones, showing through their filter and transmit.
+    """
+    pigments: list = field(default_factory=list)
+    transform: Transform = IDENTITY
+    emission: np.ndarray = field(default_factory=lambda: rgb(1.0))
+
+
+@dataclass
 class Scene:
     camera: Camera = field(default_factory=Camera)
     lights: list = field(default_factory=list)
@@ -118,6 +131,7 @@ class Scene:
     background: np.ndarray = field(default_factory=lambda: np.array([0.0, 0, 0, 0, 1]))
     settings: Settings = field(default_factory=Settings)
     default_texture: Texture = field(default_factory=Texture)
+    sky_sphere: SkySphere | None = None
 
     def add(self, node):
         self.objects.append(node)

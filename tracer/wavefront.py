@@ -132,8 +132,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     ps.rays += n
-    color = np.broadcast_to(ps.background, (n, 3)).copy()
     hit = ps.root.hit(o, d, ps.min_hit, MAX_DISTANCE)
+    color = sky(ps, d, ~hit.found)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
@@ -167,6 +167,26 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
             r = dd - 2.0 * L.dot(dd, normal[g])[:, None] * normal[g]
             seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]])
             color[rows[g]] += refl[g] * seen
+    return color
+
+
+def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
+    """What rays that hit nothing see: the sky sphere's pigments over the background."""
+    n = len(d)
+    color = np.broadcast_to(ps.background, (n, 3)).copy()
+    sphere = ps.scene.sky_sphere
+    if sphere is None or not sphere.pigments or not escaped.any():
+        return color
+    rows = np.nonzero(escaped)[0]
+    p = sphere.transform.inverse_point(d[rows])
+    total = np.zeros((len(rows), 3))
+    passed = np.ones((len(rows), 3))
+    for pigment in reversed(sphere.pigments):
+        c = pigment.colors(p)
+        opacity = 1.0 - c[:, 3] - c[:, 4]
+        total += c[:, :3] * opacity[:, None] * passed * sphere.emission
+        passed *= transmitted_filter(c)
+    color[rows] = total + color[rows] * passed
     return color
 
 
