@@ -29,6 +29,21 @@ from .values import type_name as values_type_name
 _VALUE_TYPES: list = []
 
 
+class Unsupported:
+    """A declared value povc cannot build yet; using it reports why, at the use."""
+
+    def __init__(self, error: SceneError):
+        self.error = error
+
+    @staticmethod
+    def covers(error: SceneError) -> bool:
+        return "not support" in error.message or "not supported" in error.message
+
+    def used_at(self, tok, name) -> SceneError:
+        e = self.error
+        return SceneError.at(tok, f"{e.message} (in '{name}', declared at {e.filename}:{e.line}:{e.column})")
+
+
 def value_token_type(value) -> str:
     """The token type the parser knows a value by (FLOAT_ID, OBJECT_ID, ...)."""
     if isinstance(value, float):
@@ -276,8 +291,15 @@ class TokenStream:
             if name in POVC_WORDS:
                 return tok.retyped("POVC_WORD", name)
             if name in POVRAY_KEYWORDS:
-                raise SceneError.at(tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
+                error = SceneError.at(tok, f"'{name}' is a POV-Ray keyword povc does not support yet")
+                if self.declaring is not None:
+                    return tok.retyped("UNSUPPORTED", error)     # the declaration fails, not the scene
+                raise error
             raise SceneError.at(tok, f"unknown identifier '{name}'")
+        if isinstance(value, Unsupported):
+            if self.declaring is not None:
+                return tok.retyped("UNSUPPORTED", value.error)
+            raise value.used_at(tok, name)
         if isinstance(value, Macro):
             self._call_macro(value, tok)
             return None
@@ -716,14 +738,37 @@ class TokenStream:
                 if depth == 0 and tok.type == "RBRACE" and out[0].type in BLOCK_STARTS:
                     nxt = self._peek()
                     if out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
-                        raise SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
-                                            "are not supported yet")
+                        error = SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
+                                              "are not supported yet")
+                        self._skip_layers()
+                        return out + [nxt.retyped("UNSUPPORTED", error)]
                     if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
                         self._raw()
                     return out
         if not out:
             raise SceneError.at(after, "expected a value after '='")
         return out
+
+    def _skip_layers(self):
+        """Read past the further texture { ... } blocks of a layered texture."""
+        while True:
+            nxt = self._peek()
+            if nxt is None or nxt.type != "TEXTURE":
+                break
+            depth = 0
+            while True:
+                tok = self.next()
+                if tok is None:
+                    return
+                if tok.type == "LBRACE":
+                    depth += 1
+                elif tok.type == "RBRACE":
+                    depth -= 1
+                    if depth == 0:
+                        break
+        nxt = self._peek()
+        if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+            self._raw()
 
     def collect_string(self, after, what) -> str:
         tok = self.next()
@@ -831,8 +876,20 @@ class TokenStream:
             tokens = self.collect_value(nxt)
         finally:
             self.declaring = saved
-        value = self.evaluate(tokens, "value")
         name = str(name_tok)
+        missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+        if missing is not None and element is None:
+            # as include files declare far more than a scene uses, a declaration povc
+            # cannot build is an error only where it is used
+            self.assign(name, Unsupported(missing.data), local)
+            return
+        try:
+            value = self.evaluate(tokens, "value")
+        except SceneError as e:
+            if element is not None or not Unsupported.covers(e):
+                raise
+            self.assign(name, Unsupported(e), local)
+            return
         if isinstance(value, PovArray):
             value = value.copy()                # as in POV-Ray, arrays are copied by #declare
         if element is not None:

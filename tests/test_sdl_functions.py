@@ -142,8 +142,9 @@ ERRORS = [
     ("#declare F = function { x == 1 }", "t.pov:1:27: POV-Ray functions compare with '=', not '=='"),
     ("#declare F = function(a) { a + x }", "t.pov:1:32: 'x' is not a parameter of this function"),
     ("#declare F = function(a, a) { a }", "t.pov:1:26: parameter 'a' appears twice"),
-    ("#declare F = function { internal(0) }\n#declare A = F(1, 2, 3);",
-     "t.pov:2:14: internal function 0 (f_algbr_cyl1) is not supported yet"),
+    # a declaration povc cannot build fails where it is used, naming where it was declared
+    ("#declare F = function { internal(0) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
+     "t.pov:3:13: internal function 0 (f_algbr_cyl1) is not supported yet (in 'A', declared at t.pov:2:14)"),
     ('#include "functions.inc"\n#declare F = function { f_agate(x, y, z) }',
      "t.pov:2:25: pattern functions ('f_agate') are not supported yet"),
     ('#include "functions.inc"\n#declare F = function { f_algbr_cyl1(x, y, z) }',
