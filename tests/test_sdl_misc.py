@@ -90,7 +90,8 @@ def test_lone_texture_statement_is_an_error():
 
 
 @pytest.mark.parametrize("text", [
-    "#declare T = texture { pigment { rgb 1 } }\ntexture { pigment { rgb 0 } }",
+    # a declared layered texture is reported where it is used (tests/test_sdl_unsupported.py)
+    "#declare T = texture { pigment { rgb 1 } }\ntexture { pigment { rgb 0 } }\nsphere { 0, 1 texture { T } }",
     "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
 ])
 def test_layered_textures_are_reported(text):
