@@ -840,12 +840,15 @@ class TokenStream:
         self.unread(tok)             # '#default { ... }' is a statement for the parser
         return hash_tok
 
+    version_given = False
+
     def _d_version(self, tok, hash_tok):
         tokens = self.collect_value(tok)
         value = self.evaluate(tokens, "expression")
         if not isinstance(value, float):
             raise SceneError.at(tokens[0], "#version needs a float")
         self.version = value
+        self.version_given = True
 
     def _declare(self, tok, local):
         name_tok = self._raw()

@@ -84,6 +84,12 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
+        # a scene with neither is rendered as 3.6 did, its values going to the file as they are
+        stream = self.stream
+        self.scene.settings.gamma_correction = bool(
+            getattr(self, "assumed_gamma_given", False)
+            or (getattr(stream, "version_given", False) and stream.version >= 3.7))
         return self.scene
 
     def _statement_tokens(self):
@@ -121,6 +127,8 @@ class _Builder:
             self.scene.sky_sphere = result[1]
         elif result[0] == "global_settings":
             settings_from(result[1], self.scene.settings)
+            if any(name == "assumed_gamma" for name, _ in result[1]):
+                self.assumed_gamma_given = True
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):

@@ -83,8 +83,8 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias):
     return total / (k + 1)
 
 
-def _distance(a, b):
-    g = lambda v: np.power(np.maximum(v, 0.0), 1.0 / ANTIALIAS_GAMMA)
+def _distance(a, b, working_gamma=1.0):
+    g = lambda v: np.power(np.maximum(v, 0.0) ** working_gamma, 1.0 / ANTIALIAS_GAMMA)
     return np.abs(g(a[..., :3]) - g(b[..., :3])).sum(axis=-1) + np.abs(a[..., 3] - b[..., 3])
 
 
@@ -92,6 +92,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
     """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined."""
     from .wavefront import trace_pixels
     height, width = image.shape[:2]
+    # colours are compared as light: a scene's assumed_gamma is undone first
+    wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
     # the row above and the column left of the image are traced like any block's borders
     top = trace_pixels(ps, width, height, np.arange(width, dtype=float), np.full(width, -1.0))
     left = trace_pixels(ps, width, height, np.full(height, -1.0), np.arange(height, dtype=float))
@@ -123,8 +125,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
             refined.update(zip(missing.tolist(), values))
 
     # first batch: every pixel that differs from a neighbour by centre samples alone, and those neighbours
-    d_left = _distance(centre[1:, 1:], centre[1:, :-1]) >= aa.threshold
-    d_top = _distance(centre[1:, 1:], centre[:-1, 1:]) >= aa.threshold
+    d_left = _distance(centre[1:, 1:], centre[1:, :-1], wg) >= aa.threshold
+    d_top = _distance(centre[1:, 1:], centre[:-1, 1:], wg) >= aa.threshold
     flagged = d_left | d_top
     guess = np.zeros((height, width), bool)
     guess |= flagged
@@ -140,8 +142,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
                 continue
             b = rows[live]
             here = cur[b, j, i]
-            differs_left = _distance(cur[b, j, i - 1], here) >= aa.threshold
-            differs_top = _distance(cur[b, j - 1, i], here) >= aa.threshold
+            differs_left = _distance(cur[b, j, i - 1], here, wg) >= aa.threshold
+            differs_top = _distance(cur[b, j - 1, i], here, wg) >= aa.threshold
             targets = []
             for dj, di, differs in ((0, -1, differs_left), (-1, 0, differs_top)):
                 sel = b[differs & ~done[b, j + dj, i + di]]

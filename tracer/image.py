@@ -22,6 +22,26 @@ def srgb_encode(linear: np.ndarray) -> np.ndarray:
     return np.where(c <= 0.0031308, 12.92 * c, 1.055 * np.power(c, 1 / 2.4) - 0.055)
 
 
+def srgb_decode(encoded: np.ndarray) -> np.ndarray:
+    c = np.clip(encoded, 0.0, 1.0)
+    return np.where(c <= 0.04045, c / 12.92, np.power((c + 0.055) / 1.055, 2.4))
+
+
+def display_linear(working: np.ndarray, settings) -> np.ndarray:
+    """A render in the scene's working space as linear light for the file writers.
+
+    With ``assumed_gamma G`` the scene's values are light raised to 1/G, so
+    light is value^G; without gamma correction (POV-Ray's legacy scenes) the
+    values go into the file unchanged, which is what the sRGB decode makes
+    the sRGB encode give back.
+    """
+    if not settings.gamma_correction:
+        return srgb_decode(working)
+    if settings.assumed_gamma == 1.0:
+        return working
+    return np.power(np.clip(working, 0.0, None), settings.assumed_gamma)
+
+
 def gamma_encode(linear: np.ndarray, gamma="srgb") -> np.ndarray:
     if gamma == "srgb":
         return srgb_encode(linear)

@@ -103,6 +103,8 @@ class PointLight:
 class Settings:
     """global_settings that change the image."""
     assumed_gamma: float = 1.0
+    # False: POV-Ray's legacy mode (no #version 3.7, no assumed_gamma): values go to the file as they are
+    gamma_correction: bool = True
     max_trace_level: int = 5
     adc_bailout: float = 1.0 / 255.0
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))

@@ -454,6 +454,9 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     if antialias is not None:
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)
+    from .image import display_linear
+    image = image.copy()
+    image[..., :3] = display_linear(image[..., :3], scene.settings)
     stats["seconds"] = time.perf_counter() - start
     stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
                              "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
