@@ -17,6 +17,7 @@ from lark import Token, Transformer, Tree
 
 import tracer.node
 from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Solid, Texture, Transform
+from tracer.clip import Clipped
 from tracer.scene import Interior
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
@@ -58,6 +59,13 @@ class Light:
 
     def transformed(self, t: Transform) -> "Light":
         return Light(self.light.transformed(t), self.origin)
+
+
+class ClipBy:
+    """The objects of a clipped_by { ... } modifier."""
+
+    def __init__(self, objects):
+        self.objects = objects
 
 
 def first_token(tree):
@@ -353,6 +361,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
         base = c[0].data if c[0] is not None else None
         return FinishEdit(base, list(c[1:]))
 
+    def clipped_by(self, c):
+        return ClipBy([self._instance(o.data, o) if isinstance(o, Token) else o for o in c])
+
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()
         for name, value in c[1:]:
@@ -574,6 +585,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                 texture.finish = mod.apply(texture.finish)
             elif isinstance(mod, Interior):
                 self._set_interior(node, mod)
+            elif isinstance(mod, ClipBy):
+                # later modifiers (transforms, textures) act on the clipped whole
+                node = Clipped(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
         return node
