@@ -9,7 +9,7 @@ def test_sphere_clipped_by_a_half_space_box_is_open():
     """A ray through the kept half sees both walls; one through the cut half sees the far wall only."""
     clipped = Clipped(Sphere((0, 0, 0), 1), [Box((-2, -2, -2), (2, 0, 2))])
     o = np.array([[0.0, -0.5, -5], [0.0, 0.5, -5]])
-    d = np.array([[0.0, 0, 1], [0.0, -0.2, 1]])
+    d = np.array([[0.0, 0, 1], [0.0, -0.1, 1]])
     iv = clipped.intervals(o, d)
     kept = [row[np.isfinite(row)] for row in iv.t]
     assert len(kept[0]) == 2
