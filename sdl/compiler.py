@@ -648,15 +648,16 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
 
     def sky_sphere(self, c):
         from tracer.scene import SkySphere
-        sky = SkySphere()
-        for i, item in enumerate(c):
+        base = c[0].data if c[0] is not None else None
+        sky = SkySphere() if base is None else SkySphere(list(base.pigments), base.transform, base.emission)
+        for i, item in enumerate(c[1:]):
             if isinstance(item, Transform):
                 sky.transform = sky.transform.then(item)
             elif isinstance(item, tuple) and item[0] == "emission":
                 sky.emission = item[1]
             else:
                 sky.pigments.append(item.apply(Solid((0, 0, 0))))
-        return ("sky_sphere", sky)
+        return sky
 
     def sky_emission(self, c):
         return ("emission", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3])

@@ -14,6 +14,7 @@ import threading
 import numpy as np
 
 from tracer import Node, Scene
+from tracer.scene import SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, Light, settings_from
@@ -38,7 +39,7 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -120,11 +121,11 @@ class _Builder:
             self.scene.lights.append(result.light)
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
+        elif isinstance(result, SkySphere):
+            self.scene.sky_sphere = result
         elif result[0] == "background":
             color = np.asarray(result[1], dtype=np.float64)
             self.scene.background = np.asarray(color, dtype=float)
-        elif result[0] == "sky_sphere":
-            self.scene.sky_sphere = result[1]
         elif result[0] == "global_settings":
             settings_from(result[1], self.scene.settings)
             if any(name == "assumed_gamma" for name, _ in result[1]):
