@@ -18,7 +18,8 @@ from lark import Token, Transformer, Tree
 import tracer.node
 from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Solid, Texture, Transform
 from tracer.clip import Clipped
-from tracer.scene import Interior
+from tracer.fog import Fog
+from tracer.scene import LIGHT_DEFAULTS, Interior
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
@@ -551,11 +552,68 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             if isinstance(mod, Transform):
                 value = value.transformed(mod)
             elif mod == "shadowless":
+                # as in POV-Ray, shadowless is a kind of light: it undoes spotlight and cylinder
                 value.light.shadowless = True
+                value.light.kind = "point"
+            else:
+                self._light_mod(value.light, mod, i)
         return value
 
+    def _light_mod(self, light, mod, i):
+        """One light_source modifier, in order (POV-Ray's rules for which kind allows what)."""
+        name, v = mod
+        if name in ("spotlight", "cylinder"):
+            light.kind = "spot" if name == "spotlight" else "cylinder"
+            light.shadowless = False
+            light.radius, light.falloff = LIGHT_DEFAULTS[light.kind]
+            light.tightness = 0.0
+            light.parallel = light.parallel or name == "cylinder"
+        elif name == "parallel":
+            light.parallel = True
+        elif name in ("point_at", "radius", "falloff", "tightness"):
+            if light.kind == "point" and not (name == "point_at" and light.parallel):
+                self.fail(i, f"'{name}' needs a spotlight or cylinder light"
+                          + (" (or a parallel one)" if name == "point_at" else ""))
+            if name == "point_at":
+                light.point_at = self.vec3([v], 0, "a vector point_at")
+            else:
+                setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+        else:
+            setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+
+    def light_spotlight(self, c):
+        return ("spotlight", None)
+
+    def light_cylinder(self, c):
+        return ("cylinder", None)
+
+    def light_parallel(self, c):
+        return ("parallel", None)
+
+    def light_point_at(self, c):
+        return ("point_at", c[0])
+
+    def light_radius(self, c):
+        return ("radius", c[0])
+
+    def light_falloff(self, c):
+        return ("falloff", c[1])             # after the FALLOFF token
+
+    def light_tightness(self, c):
+        return ("tightness", c[0])
+
+    def light_fade_distance(self, c):
+        return ("fade_distance", c[0])
+
+    def light_fade_power(self, c):
+        return ("fade_power", c[0])
+
     def flag(self, c):
-        return Flag(c[0])
+        flag = Flag(c[0])
+        if str(c[0]) == "hollow":
+            # hollow [on|off]: the value travels with the flag
+            flag.on = True if len(c) < 2 or c[1] is None else values.truth(c[1])
+        return flag
 
     # modifiers, in order
     def apply_mods(self, node, mods, first_index):
@@ -602,7 +660,10 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                 # (the message predates isosurface; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
-        # hollow only matters for media and fog, which povc does not render
+        elif flag == "hollow":
+            # fog reaches inside hollow objects only (and tracer.wavefront hands the
+            # flag down to CSG members that do not set their own, as POV-Ray does)
+            node.hollow = getattr(flag, "on", True)
 
     def _set_interior(self, node, interior):
         """Give the object (and the textured parts of a CSG) this interior.
@@ -658,6 +719,76 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             else:
                 sky.pigments.append(item.apply(Solid((0, 0, 0))))
         return sky
+
+    def fog(self, c):
+        """fog { [F] items }: its items in order, on a copy of F (or on POV-Ray's defaults)."""
+        fog = Fog() if c[0] is None else c[0].data.copy()
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, Transform):
+                # only the up vector turns (POV-Ray warns that translating it does nothing)
+                fog.up = item.vector(fog.up)
+                continue
+            name, v = item
+            if name == "value":
+                if isinstance(v, Color):
+                    fog.color = np.asarray(v, dtype=float)
+                elif isinstance(v, float):
+                    fog.distance = v        # POV-Ray: "Should use distance keyword."
+                else:
+                    self.fail(i, f"expected a colour or a float distance in fog but found {values.type_name(v)}")
+            elif name == "color":
+                fog.color = np.asarray(self.convert(i, v, to_color), dtype=float)
+            elif name == "up":
+                fog.up = self.vec3([v], 0, "a vector up")
+            elif name == "turbulence":
+                fog.turbulence = self.vec3([v], 0, "a float or vector turbulence")
+            elif name in ("octaves", "omega", "lam"):
+                if fog.turbulence is None:
+                    fog.turbulence = np.zeros(3)          # as in POV-Ray: these make a turbulence
+                value = self.convert(i, v, to_float, f"a float {name}")
+                setattr(fog, name, min(max(int(value), 1), 10) if name == "octaves" else value)
+            elif name == "type":
+                fog.type = int(self.convert(i, v, to_float, "a float fog_type"))
+                if fog.type not in (1, 2):
+                    self.fail(i, "unknown fog_type (1: constant fog, 2: ground fog)")
+            else:
+                setattr(fog, name, self.convert(i, v, to_float, f"a float {name}"))
+        length = float(np.sqrt(fog.up @ fog.up))
+        fog.up = fog.up / length if length > 0 else fog.up
+        return fog
+
+    def fog_value(self, c):
+        return ("value", c[0])
+
+    def fog_distance(self, c):
+        return ("distance", c[0])
+
+    def fog_type(self, c):
+        return ("type", c[0])
+
+    def fog_offset(self, c):
+        return ("offset", c[0])
+
+    def fog_alt(self, c):
+        return ("alt", c[0])
+
+    def fog_turb_depth(self, c):
+        return ("turb_depth", c[0])
+
+    def fog_up(self, c):
+        return ("up", c[0])
+
+    def fog_turbulence(self, c):
+        return ("turbulence", c[0])
+
+    def fog_octaves(self, c):
+        return ("octaves", c[0])
+
+    def fog_omega(self, c):
+        return ("omega", c[0])
+
+    def fog_lambda(self, c):
+        return ("lam", c[0])
 
     def sky_emission(self, c):
         return ("emission", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3])

@@ -50,6 +50,7 @@ def value_token_type(value) -> str:
         return "FLOAT_ID"
     if not _VALUE_TYPES:
         from tracer import Finish, Node, Pigment, Texture, Transform
+        from tracer.fog import Fog
         from tracer.scene import Interior, SkySphere
         from tracer.functions import Function
         from tracer.patterns import ColorMap
@@ -59,7 +60,7 @@ def value_token_type(value) -> str:
         _VALUE_TYPES.extend([((Function, UnsupportedFunction), "FUNCTION_ID"),
             (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
             (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Texture, "TEXTURE_ID"),
-            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (ColorMap, "COLOR_MAP_ID"),
+            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
             (PovArray, "ARRAY_ID")])
     for cls, name in _VALUE_TYPES:
         if isinstance(value, cls):
@@ -79,7 +80,7 @@ _OPERAND_END = {
     "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION", "FRAME_NUMBER",
     "INITIAL_FRAME", "FINAL_FRAME", "INITIAL_CLOCK", "FINAL_CLOCK",
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
-    "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID",
+    "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID",
 }
 
 # Keywords that start a block value or a statement.
@@ -87,7 +88,7 @@ BLOCK_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "PIGMENT", "FINISH", "TEXTURE",
     "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS", "ISOSURFACE", "COLOR_MAP", "COLOUR_MAP", "HEIGHT_FIELD", "JULIA_FRACTAL",
-    "INTERIOR", "QUADRIC", "SKY_SPHERE",
+    "INTERIOR", "QUADRIC", "SKY_SPHERE", "FOG",
 }
 
 MAX_FRAMES = 1000

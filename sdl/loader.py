@@ -14,6 +14,7 @@ import threading
 import numpy as np
 
 from tracer import Node, Scene
+from tracer.fog import Fog
 from tracer.scene import SkySphere
 
 from .camera import CameraSpec
@@ -30,7 +31,7 @@ POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
 _STATEMENT_STARTS = {
     "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
     "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT", "QUADRIC", "SKY_SPHERE",
+    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT", "QUADRIC", "SKY_SPHERE", "FOG",
 }
 
 # Lone tokens whose value is their data, by start symbol.
@@ -39,7 +40,7 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -123,6 +124,8 @@ class _Builder:
             self.scene.camera = result.build()
         elif isinstance(result, SkySphere):
             self.scene.sky_sphere = result
+        elif isinstance(result, Fog):
+            self.scene.fogs.append(result)
         elif result[0] == "background":
             color = np.asarray(result[1], dtype=np.float64)
             self.scene.background = np.asarray(color, dtype=float)

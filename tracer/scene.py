@@ -11,6 +11,7 @@ Everything here can be built from Python directly::
 from __future__ import annotations
 
 import copy
+import dataclasses
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -85,18 +86,61 @@ class Texture:
         return out
 
 
+# Spot and cylinder lights' radius and falloff when not given: a spotlight's
+# are angles in degrees, a cylinder light's distances from its axis.
+LIGHT_DEFAULTS = {"point": (0.0, 0.0), "spot": (30.0, 45.0), "cylinder": (0.75, 1.0)}
+
+
 @dataclass
 class PointLight:
+    """A light source: a point, a spotlight or a cylinder light (POV-Ray's kinds).
+
+    ``kind`` "spot" lights a cone from ``location`` towards ``point_at``: full
+    within ``radius`` degrees of the axis, fading smoothly to nothing at
+    ``falloff`` degrees, and by cos(angle)^``tightness`` throughout.  A
+    "cylinder" light shines along the axis (from ``location`` towards
+    ``point_at``) in parallel rays, within ``radius`` (full) and ``falloff``
+    (nothing) of it.  ``parallel`` lights send parallel rays along
+    ``point_at - location``.  ``fade_distance`` and ``fade_power`` (when
+    both are set) scale light at distance d by 2 / (1 + (d / fade_distance)^fade_power).
+    """
     location: np.ndarray
     color: np.ndarray = field(default_factory=lambda: rgb(1.0))
     shadowless: bool = False
+    kind: str = "point"
+    point_at: np.ndarray = field(default_factory=lambda: np.array([0.0, 0.0, 1.0]))
+    radius: float | None = None
+    falloff: float | None = None
+    tightness: float = 0.0
+    parallel: bool = False
+    fade_distance: float = 0.0
+    fade_power: float = 0.0
 
     def __post_init__(self):
+        if self.kind not in LIGHT_DEFAULTS:
+            raise ValueError(f"unknown light kind {self.kind!r}")
         self.location = np.asarray(self.location, dtype=np.float64)
+        self.point_at = np.asarray(self.point_at, dtype=np.float64)
         self.color = rgb(self.color)
+        radius, falloff = LIGHT_DEFAULTS[self.kind]
+        self.radius = radius if self.radius is None else float(self.radius)
+        self.falloff = falloff if self.falloff is None else float(self.falloff)
+
+    @property
+    def direction(self) -> np.ndarray:
+        """From the light towards point_at, of unit length (unless the two coincide)."""
+        v = self.point_at - self.location
+        length = float(np.sqrt(v @ v))
+        return v / length if length > 1e-10 else v
+
+    @property
+    def plain(self) -> bool:
+        """A point light whose light is the same everywhere (nothing to attenuate)."""
+        return (self.kind == "point" and not self.parallel
+                and not (self.fade_power > 0 and abs(self.fade_distance) > 1e-10))
 
     def transformed(self, t: Transform) -> "PointLight":
-        return PointLight(t.point(self.location), self.color, self.shadowless)
+        return dataclasses.replace(self, location=t.point(self.location), point_at=t.point(self.point_at))
 
 
 @dataclass
@@ -134,6 +178,8 @@ class Scene:
     settings: Settings = field(default_factory=Settings)
     default_texture: Texture = field(default_factory=Texture)
     sky_sphere: SkySphere | None = None
+    # fog { ... } statements (tracer.fog.Fog), all applied to every ray
+    fogs: list = field(default_factory=list)
 
     def add(self, node):
         self.objects.append(node)

@@ -14,6 +14,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from . import lighting as L
+from . import fog
 from .csg import Union
 from .node import Node
 from .scene import Scene
@@ -99,6 +100,9 @@ class PreparedScene:
         self.shadow_root = Union([o for o in scene.objects if not o.no_shadow])
         self.lights = scene.lights
         self.settings = scene.settings
+        self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
+        if self.fogs:
+            self.solid, self.solid_objects = solid_textures(scene.objects, len(textures))
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0
@@ -113,6 +117,63 @@ class PreparedScene:
         noise.settings.generator = int(scene.settings.noise_generator)
 
 
+def solid_textures(objects, count):
+    """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
+    and the same for each top-level object.
+
+    An object's ``hollow`` (absent: not set) is handed down to the members of
+    a CSG that do not set their own, as POV-Ray does.  The members share one
+    interior, so, as in POV-Ray, the last member's setting holds for them all.
+    """
+    solid = np.ones(count, dtype=bool)
+
+    def walk(node, inherited, seen, ids):
+        """The effective hollow of the last node met, depth first (each node before its members)."""
+        hollow = getattr(node, "hollow", None)
+        last = inherited if hollow is None else bool(hollow)
+        if node.texture_id >= 0:
+            ids.append(node.texture_id)
+        if id(node) not in seen:
+            seen.add(id(node))
+            for child in node.children():
+                last = walk(child, inherited if hollow is None else bool(hollow), seen, ids)
+        return last
+
+    top = []
+    for obj in objects:
+        ids = []
+        top.append(not walk(obj, False, set(), ids))
+        solid[ids] = top[-1]
+    solid[0] = True                       # the default texture: objects are solid by default
+    return solid, top
+
+
+def camera_solids(ps: PreparedScene, o, d) -> np.ndarray:
+    """How many solid (not hollow) top-level objects contain each ray's origin."""
+    count = np.zeros(len(o), dtype=np.int64)
+    if not len(o):
+        return count
+    same = bool(np.all(o == o[0]))
+    for obj, solid in zip(ps.scene.objects, ps.solid_objects):
+        if not solid:
+            continue
+        rows = np.arange(1) if same else np.arange(len(o))
+        box = obj.bounds()
+        if box is not None:
+            lo, hi = box
+            rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
+        if not len(rows):
+            continue
+        iv = obj.intervals(o[rows], d[rows])
+        # inside at t = -inf, toggled by each crossing before the origin
+        inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
+        if same:
+            count += int(inside[0])
+        else:
+            count[rows] += inside
+    return count
+
+
 def scene_scale(root) -> float:
     """The size of the scene's bounded objects, capped at 1 (unbounded scenes count as 1)."""
     box = root.bvh.root
@@ -122,12 +183,14 @@ def scene_scale(root) -> float:
     return min(1.0, size) if size > 0 and np.isfinite(size) else 1.0
 
 
-def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None) -> np.ndarray:
+def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
     background's where the ray escapes): antialiasing compares it too.
     ``medium`` is the interior each ray travels through (-1: the air).
+    ``solid`` counts the solid (not hollow) objects each ray is inside: fog
+    acts only on rays outside them all, as in POV-Ray.
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
@@ -137,11 +200,25 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
+    solid = np.zeros(n, np.int64) if solid is None else solid
+    if ps.fogs:
+        # every ray outside solid objects is fogged over the distance it went, after
+        # all it saw was added up
+        fogged = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
+    else:
+        fogged = lambda c: c
     if len(rows) == 0:
-        return color
+        return fogged(color)
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
+    if ps.fogs:
+        # crossing a solid object's surface: into it where the surface faces the ray
+        into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
+        tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
+        beyond = np.maximum(solid[rows] + np.where(tex_solid, into, 0), 0)
+    else:
+        beyond = solid[rows]
     normal = L.face_forward(L.normalize(hit.normal[rows]), d)
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
@@ -156,7 +233,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         if go.any():
             g = np.nonzero(go)[0]
             color[rows[g]] += transmitted(ps, p[g], d[g], normal[g], t[g], tex[g], filt[g],
-                                          medium[rows[g]], level, w[g])
+                                          medium[rows[g]], level, w[g], solid[rows[g]], beyond[g])
     if ps.any_reflection and level < ps.settings.max_trace_level:
         refl = ps.table.reflection[tex]
         w = weight[rows] * refl.max(axis=1)
@@ -165,9 +242,27 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
             g = np.nonzero(go)[0]
             dd = d[g]
             r = dd - 2.0 * L.dot(dd, normal[g])[:, None] * normal[g]
-            seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]])
+            seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]],
+                         solid=solid[rows[g]])
             color[rows[g]] += refl[g] * seen
-    return color
+    return fogged(color)
+
+
+def _fogger(ps: PreparedScene, o, d, depth, transmit, outside):
+    """A function fogging rays' colours (N, 3) over ``depth``, where ``outside`` solids."""
+    if outside.all():
+        return lambda c: fog.apply(ps.fogs, o, d, depth, c, transmit, ps.settings.noise_generator)
+    rows = np.nonzero(outside)[0]
+
+    def fogged(c):
+        if len(rows):
+            part = None if transmit is None else transmit[rows]
+            c[rows] = fog.apply(ps.fogs, o[rows], d[rows], depth[rows], c[rows], part,
+                                ps.settings.noise_generator)
+            if transmit is not None:
+                transmit[rows] = part
+        return c
+    return fogged
 
 
 def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
@@ -190,7 +285,7 @@ def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
     return color
 
 
-def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight):
+def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
@@ -218,11 +313,13 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     through = ~total
     if through.any():
         r = np.nonzero(through)[0]
-        out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r])
+        out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r],
+                                 solid=None if beyond is None else beyond[r])
     if total.any():
         r = np.nonzero(total)[0]
         mirror = d[r] + 2.0 * cos[r, None] * n[r]
-        out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r])
+        out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
+                       solid=None if solid is None else solid[r])
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out
@@ -316,13 +413,16 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
     for light in ps.lights:
-        to_light = light.location - p
-        dist = np.sqrt(L.dot(to_light, to_light))
-        l = to_light / np.where(dist > 0, dist, 1.0)[:, None]
+        l, dist = L.light_rays(light, p)
         lit = L.dot(n, l) >= L.HORIZON
         reach = np.broadcast_to(light.color, (len(p), 3))
+        if not light.plain:
+            # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
+            reach = reach * L.light_attenuation(light, p, l, dist)[:, None]
+            lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
         if not light.shadowless and lit.any():
-            rows = np.nonzero(lit)[0]
+            # nothing can block a light closer than twice the tolerance (or behind a parallel light)
+            rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
             passed = shadow_filter(ps, p[rows], l[rows], dist[rows],
                                    None if medium is None else medium[rows])
             reach = reach.copy()
@@ -347,7 +447,9 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
     o, d = ps.scene.camera.rays_through(width, height, px, py)
     out = np.empty((len(o), 4))
-    out[:, :3] = trace(ps, o, L.normalize(d), 1, np.ones(len(o)), out[:, 3])
+    d = L.normalize(d)
+    solid = camera_solids(ps, o, d) if ps.fogs else None
+    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
     return out
 
 
