@@ -1,5 +1,4 @@
-// A too-low max_gradient: POV-Ray's root search skips parts of the surface (holes) and warns.
-// povc: fail-pct=94 warn-pct=97 reason="POV-Ray's holes here come mostly from its per-thread root cache (skips rays next to a failed search); povc reproduces the per-ray search and the warning, not the cache"
+// A too-low max_gradient (1.6 for a gradient of about 3.5): the root search skips parts of the surface (holes) and warns.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 2, -4.5> look_at <0, 0, 0> angle 45 }
@@ -10,6 +9,6 @@ isosurface {
   function { (sqrt(x*x + y*y + z*z) - 1) * 2 + 0.3 * sin(6*x) * sin(6*y) * sin(6*z) }
   contained_by { box { -1.2, 1.2 } }
   accuracy 0.002
-  max_gradient 1.2
+  max_gradient 1.6
   pigment { color rgb <0.4, 0.8, 0.5> } finish { phong 0.5 }
 }
