@@ -59,8 +59,36 @@ class RenderOptions:
         return args + list(self.extra)
 
 
+# POV-Ray's INI-style spellings on the command line, as the switch they mean.
+_INI_OPTIONS = {"width": "W", "height": "H", "library_path": "L", "output_file_name": "O",
+                "input_file_name": "I", "antialias_threshold": "A", "antialias_depth": "R"}
+_INI = re.compile(r"^([A-Za-z_]+)=(.*)$", re.DOTALL)
+_ON = {"on", "true", "yes", "1"}
+_OFF = {"off", "false", "no", "0"}
+
+
+def ini_to_switch(token: str):
+    """``Width=640`` -> ``+W640``, ``Antialias=off`` -> ``-A``; None for anything else."""
+    m = _INI.match(token)
+    if not m:
+        return None
+    key, value = m.group(1).lower(), m.group(2)
+    if key in _INI_OPTIONS:
+        return f"+{_INI_OPTIONS[key]}{value}"
+    if key in ("antialias", "jitter", "display"):
+        letter = {"antialias": "A", "jitter": "J", "display": "D"}[key]
+        if value.lower() in _ON:
+            return f"+{letter}"
+        if value.lower() in _OFF:
+            return f"-{letter}"
+    return None
+
+
 def is_povray_switch(token: str) -> bool:
-    """Whether a command-line token is spelled like a POV-Ray switch (``+X...``/``-X...``)."""
+    """Whether a command-line token is spelled like a POV-Ray switch (``+X...``/``-X...``)
+    or one of POV-Ray's INI-style options (``Width=640``, ``Library_Path=dir``)."""
+    if ini_to_switch(token) is not None:
+        return True
     m = _SWITCH.match(token)
     return bool(m) and (m.group(1) == "+" or m.group(2).isupper())
 
@@ -103,6 +131,7 @@ def parse(argv, *, defaults: RenderOptions | None = None) -> RenderOptions:
     libs, aa, display, extra = list(o.library_paths), o.antialias, o.display, list(o.extra)
     unknown = []
     for token in argv:
+        token = ini_to_switch(token) or token
         m = _SWITCH.match(token)
         if not m:
             unknown.append(token)

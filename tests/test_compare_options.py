@@ -53,8 +53,8 @@ def test_unknown_switches_are_all_named():
 
 
 def test_non_switch_token_is_unknown():
-    with pytest.raises(OptionsError, match="Width=3"):
-        parse(["Width=3"])
+    with pytest.raises(OptionsError, match="Quality_Level=3"):
+        parse(["Quality_Level=3"])
 
 
 @pytest.mark.parametrize("bad", ["+W", "+W0", "+Wabc", "+H-3", "+Afoo", "+O", "+L"])
@@ -80,3 +80,14 @@ def test_povray_args_round_trip():
     assert o.povray_args() == ["+W64", "+H48", "+Linc", "+A0.2", "+Q9"]
     assert parse(o.povray_args()) == o
     assert "-A" in parse([]).povray_args()
+
+
+def test_ini_style_options_on_the_command_line():
+    """POV-Ray also takes Width=, Height=, Library_Path=, Antialias= on its command line."""
+    from compare.options import parse, split_args
+    pov, rest = split_args(["scene.pov", "Width=64", "Height=48", "Library_Path=inc", "Antialias=on",
+                            "Antialias_Threshold=0.2", "Jitter=off"])
+    assert rest == ["scene.pov"]
+    o = parse(pov)
+    assert (o.width, o.height, o.library_paths, o.antialias) == (64, 48, ("inc",), 0.2)
+    assert o.antialias_settings().jitter == 0.0
