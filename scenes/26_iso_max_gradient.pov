@@ -1,4 +1,5 @@
 // A too-low max_gradient (1.6 for a gradient of about 3.5): the root search skips parts of the surface (holes) and warns.
+// povc: warn-pct=99.5 reason="where max_gradient is too low, a few pixels at the holes' edges differ from POV-Ray (its per-thread root cache)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 2, -4.5> look_at <0, 0, 0> angle 45 }

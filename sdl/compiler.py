@@ -22,6 +22,7 @@ from tracer.fog import Fog
 from tracer.scene import LIGHT_DEFAULTS, Interior
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
+from tracer.normals import KINDS as NORMAL_KINDS, Normal
 from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
 from tracer.shapes.isosurface import Isosurface
 
@@ -31,7 +32,7 @@ from .errors import SceneError
 from .functions import FunctionRules, call_numeric
 from .isosurface import IsosurfaceRules
 from .heightfield import HeightFieldRules
-from .materials import (FinishEdit, PatternMod, PigmentEdit, TextureEdit, checker, color_map,
+from .materials import (FinishEdit, NormalEdit, PatternMod, PigmentEdit, TextureEdit, checker, color_map,
                         finish_item, flatten, pattern_pigment, solid)
 from .values import Color, Vector, to_color, to_float, to_vector
 
@@ -362,6 +363,32 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
         base = c[0].data if c[0] is not None else None
         return FinishEdit(base, list(c[1:]))
 
+    # normal { [Id] [bumps|dents|wrinkles [amount]] modifiers }
+    def normal(self, c):
+        base = c[0].data.copy() if c[0] is not None else None
+        body = c[1] if c[1] is not None else base
+        return NormalEdit(body, list(c[2:]))
+
+    def normal_body(self, c):
+        name = str(c[0])
+        if name not in NORMAL_KINDS:
+            self.fail(0, f"the '{name}' normal pattern is not supported yet "
+                      f"(povc has {', '.join(NORMAL_KINDS)})")
+        amount = 0.5 if c[1] is None else self.num(c, 1, "a float amount")
+        return Normal(name, amount)
+
+    def nrm_bump_size(self, c):
+        return ("amount", self.num(c, 0, "a float bump_size"))
+
+    def nrm_noise_generator(self, c):
+        return ("noise_generator", int(self.num(c, 0, "a float noise_generator")))
+
+    def normal_unsupported_word(self, c):
+        return c[0]
+
+    def nrm_unsupported(self, c):
+        self.fail(0, f"'{c[0]}' in a normal is not supported yet")
+
     def clipped_by(self, c):
         return ClipBy([self._instance(o.data, o) if isinstance(o, Token) else o for o in c])
 
@@ -430,6 +457,11 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             return value.apply(d.pigment)
         if isinstance(value, FinishEdit):
             return value.apply(d.finish)
+        if isinstance(value, NormalEdit):
+            normal = value.apply(d.normal)
+            if normal is None:
+                raise ValueError("a declared normal needs a pattern (bumps, dents or wrinkles)")
+            return normal
         if isinstance(value, TextureEdit):
             return value.build(d)
         return value
@@ -641,6 +673,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             elif isinstance(mod, FinishEdit):
                 texture = self._own_texture(node)
                 texture.finish = mod.apply(texture.finish)
+            elif isinstance(mod, NormalEdit):
+                texture = self._own_texture(node)
+                texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
                 self._set_interior(node, mod)
             elif isinstance(mod, ClipBy):
@@ -803,6 +838,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                 texture = item.build(texture)
             elif isinstance(item, PigmentEdit):
                 texture.pigment = item.apply(texture.pigment)
+            elif isinstance(item, NormalEdit):
+                texture = flatten(texture)
+                texture.normal = item.apply(texture.normal)
             else:
                 texture.finish = item.apply(texture.finish)
         self.default_texture = texture

@@ -54,12 +54,13 @@ def value_token_type(value) -> str:
         from tracer.scene import Interior, SkySphere
         from tracer.functions import Function
         from tracer.patterns import ColorMap
+        from tracer.normals import Normal
         from .camera import CameraSpec
         from .compiler import Light
         from .functions import UnsupportedFunction
         _VALUE_TYPES.extend([((Function, UnsupportedFunction), "FUNCTION_ID"),
             (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
-            (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Texture, "TEXTURE_ID"),
+            (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Normal, "NORMAL_ID"), (Texture, "TEXTURE_ID"),
             (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
             (PovArray, "ARRAY_ID")])
     for cls, name in _VALUE_TYPES:
@@ -75,7 +76,7 @@ _OPENERS = {"if", "ifdef", "ifndef", "while", "for", "switch", "macro"}
 # #declare that has no semicolon.
 _OPERAND_END = {
     "NUMBER", "STRING", "FLOAT_ID", "VECTOR_ID", "COLOR_ID", "STRING_ID", "OBJECT_ID",
-    "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
+    "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
     "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
     "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION", "FRAME_NUMBER",
     "INITIAL_FRAME", "FINAL_FRAME", "INITIAL_CLOCK", "FINAL_CLOCK",

@@ -38,7 +38,7 @@ _STATEMENT_STARTS = {
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
 _SIMPLE = {
     "expression": _NUMERIC,
-    "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "TEXTURE_ID",
+    "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
                          "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID"),
     "string": ("STRING", "STRING_ID"),
@@ -86,6 +86,9 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
+            from tracer.normals import normal_frames
+            normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream
@@ -133,6 +136,18 @@ class _Builder:
             settings_from(result[1], self.scene.settings)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
+
+
+def _textured(objects):
+    """Every node of the object trees (each once)."""
+    seen, stack = set(), list(objects)
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        yield node
+        stack.extend(node.children())
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):

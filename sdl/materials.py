@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
+from tracer.normals import Normal
 from tracer.patterns import ColorMap, PatternPigment
 
 from .values import to_color, to_float, to_vector
@@ -42,6 +43,30 @@ class PigmentEdit:
             else:
                 pigment = pigment.transformed(t)
         return pigment
+
+
+@dataclass
+class NormalEdit:
+    """``normal { [Id] [pattern [amount]] modifiers }``: ``body`` a ready Normal or None (the base's).
+
+    ``mods`` are transforms and ("amount" | "noise_generator", value) pairs, in order.
+    A block with neither a pattern nor a base normal changes nothing.
+    """
+    body: object = None
+    mods: list = field(default_factory=list)
+    kind = "normal"
+
+    def apply(self, base):
+        normal = self.body if self.body is not None else base
+        if normal is None:
+            return None
+        normal = normal.copy()
+        for m in self.mods:
+            if isinstance(m, Transform):
+                normal = normal.transformed(m)
+            else:
+                setattr(normal, m[0], m[1])
+        return normal
 
 
 @dataclass
@@ -127,7 +152,7 @@ def finish_item(name: str, value):
 
 @dataclass
 class TextureEdit:
-    """``texture { [Name] pigment{} finish{} transforms }``, in order."""
+    """``texture { [Name] pigment{} normal{} finish{} transforms }``, in order."""
     base: Texture | None = None
     items: list = field(default_factory=list)
     kind = "texture"
@@ -143,7 +168,9 @@ def flatten(texture: Texture) -> Texture:
     """The same texture with its transform moved into the pigment (finishes are not spatial)."""
     if texture.transform is IDENTITY or texture.transform.is_identity:
         return texture
-    return Texture(texture.pigment.transformed(texture.transform), texture.finish, IDENTITY)
+    normal = None if texture.normal is None else texture.normal.transformed(texture.transform)
+    return Texture(texture.pigment.transformed(texture.transform), texture.finish, IDENTITY,
+                   normal=normal)
 
 
 def modify_texture(texture: Texture, item) -> Texture:
@@ -155,6 +182,8 @@ def modify_texture(texture: Texture, item) -> Texture:
         texture.pigment = item.apply(texture.pigment)
     elif isinstance(item, FinishEdit):
         texture.finish = item.apply(texture.finish)
+    elif isinstance(item, NormalEdit):
+        texture.normal = item.apply(texture.normal)
     else:
         raise TypeError(item)
     return texture

@@ -19,6 +19,7 @@ import numpy as np
 from .transform import IDENTITY, Transform
 from .camera import Camera
 from .patterns import Pigment, Solid
+from .normals import Normal
 
 
 def rgb(c) -> np.ndarray:
@@ -67,7 +68,8 @@ class Interior:
 
 @dataclass
 class Texture:
-    """A pigment and a finish, with the transform from texture space to the owner's parent space.
+    """A pigment, a finish and perhaps a normal, with the transform from texture space to the
+    owner's parent space.
 
     ``interior`` belongs to the object, not the texture, in POV-Ray; it
     travels with the texture here so that every hit knows it.
@@ -76,9 +78,12 @@ class Texture:
     finish: Finish = field(default_factory=Finish)
     transform: Transform = IDENTITY
     interior: Interior | None = None
+    # a normal pattern (tracer.normals.Normal) tilting the shading normal, or None
+    normal: Normal | None = None
 
     def copy(self) -> "Texture":
-        return Texture(self.pigment.copy(), self.finish.copy(), self.transform, self.interior)
+        return Texture(self.pigment.copy(), self.finish.copy(), self.transform, self.interior,
+                       None if self.normal is None else self.normal.copy())
 
     def transformed(self, t: Transform) -> "Texture":
         out = self.copy()

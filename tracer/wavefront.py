@@ -109,6 +109,17 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        # normal patterns: texture id -> transform from the frame of its points to world space
+        self.normal_frames = {}
+        if any(t.normal is not None for t in textures):
+            from .normals import normal_frames
+            frames = normal_frames(scene.objects)
+            for node in nodes:
+                if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
+                    self.normal_frames[node.texture_id] = frames[id(node)]
+            if scene.default_texture.normal is not None:
+                from .transform import IDENTITY
+                self.normal_frames[0] = IDENTITY
         self.rays = 0
         self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
         for iso in self.isosurfaces:
@@ -223,6 +234,10 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     pigment = pigment_colors(ps, tex, ppoint)
+    # the raw normal (facing the ray) and the one normal patterns tilt, used for shading
+    raw = normal
+    if ps.normal_frames:
+        normal = perturbed_normals(ps, tex, ppoint, raw)
     color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
                         medium[rows])
     if ps.any_transparency and level < ps.settings.max_trace_level:
@@ -233,15 +248,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         if go.any():
             g = np.nonzero(go)[0]
             color[rows[g]] += transmitted(ps, p[g], d[g], normal[g], t[g], tex[g], filt[g],
-                                          medium[rows[g]], level, w[g], solid[rows[g]], beyond[g])
+                                          medium[rows[g]], level, w[g], solid[rows[g]], beyond[g],
+                                          raw=raw[g] if ps.normal_frames else None)
     if ps.any_reflection and level < ps.settings.max_trace_level:
         refl = ps.table.reflection[tex]
         w = weight[rows] * refl.max(axis=1)
         go = w >= ps.settings.adc_bailout
         if go.any():
             g = np.nonzero(go)[0]
-            dd = d[g]
-            r = dd - 2.0 * L.dot(dd, normal[g])[:, None] * normal[g]
+            r = reflect(d[g], normal[g], raw[g] if ps.normal_frames else None)
             seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]],
                          solid=solid[rows[g]])
             color[rows[g]] += refl[g] * seen
@@ -285,7 +300,48 @@ def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
     return color
 
 
-def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None):
+def reflect(d, n, raw=None):
+    """Mirror directions of ``d`` about normals ``n`` (not normalised).
+
+    With a tilted normal ``n`` and the surface's own ``raw`` normal (both
+    facing the ray), a reflection that would go below the surface is fixed
+    as POV-Ray does: mirrored about the raw normal instead when the tilted
+    normal faces away from the ray, else mirrored once more about the raw normal.
+    """
+    r = d - 2.0 * L.dot(d, n)[:, None] * n
+    if raw is None:
+        return r
+    below = L.dot(r, raw)
+    bad = below < 0.0
+    if bad.any():
+        b = np.nonzero(bad)[0]
+        rb, nb, db, wb = r[b], n[b], d[b], raw[b]
+        inside = L.dot(rb, nb) < 0.0
+        again = rb - 2.0 * below[b][:, None] * wb
+        plain = db - 2.0 * L.dot(db, wb)[:, None] * wb
+        r[b] = np.where(inside[:, None], plain, again)
+    return r
+
+
+def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
+    """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are)."""
+    from .normals import perturb
+    out = normal.copy()
+    for tid in np.unique(tex):
+        frame = ps.normal_frames.get(int(tid))
+        if frame is None:
+            continue
+        sel = tex == tid
+        texture = ps.table.textures[tid]
+        pattern = texture.normal
+        to_texture = pattern.transform.then(texture.transform)
+        q = to_texture.inverse_point(ppoint[sel])
+        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator)
+    return out
+
+
+def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
+                raw=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
@@ -317,7 +373,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                                  solid=None if beyond is None else beyond[r])
     if total.any():
         r = np.nonzero(total)[0]
-        mirror = d[r] + 2.0 * cos[r, None] * n[r]
+        mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
                        solid=None if solid is None else solid[r])
     if table.interiors:
