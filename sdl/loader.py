@@ -92,6 +92,8 @@ class _Builder:
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream
+        self.scene.settings.language_version = float(stream.version) if getattr(
+            stream, "version_given", False) else 3.62
         self.scene.settings.gamma_correction = bool(
             getattr(self, "assumed_gamma_given", False)
             or (getattr(stream, "version_given", False) and stream.version >= 3.7))

@@ -154,6 +154,8 @@ class Settings:
     assumed_gamma: float = 1.0
     # False: POV-Ray's legacy mode (no #version 3.7, no assumed_gamma): values go to the file as they are
     gamma_correction: bool = True
+    # the scene's #version: a few POV-Ray rules (the sky sphere's layering) changed in 3.7
+    language_version: float = 3.7
     max_trace_level: int = 5
     adc_bailout: float = 1.0 / 255.0
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))

@@ -290,6 +290,17 @@ def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
     rows = np.nonzero(escaped)[0]
     p = sphere.transform.inverse_point(d[rows])
     total = np.zeros((len(rows), 3))
+    if ps.settings.language_version < 3.7:
+        # 3.6's layering: each layer's opacity is scaled by what the layers above let through
+        filt = np.ones((len(rows), 5))
+        through = np.ones(len(rows))
+        for pigment in reversed(sphere.pigments):
+            c = pigment.colors(p)
+            total += c[:, :3] * (through * (1.0 - c[:, 3] - c[:, 4]))[:, None]
+            filt *= c
+            through = np.abs(filt[:, 3]) + np.abs(filt[:, 4])
+        color[rows] = total * sphere.emission + color[rows] * transmitted_filter(filt)
+        return color
     passed = np.ones((len(rows), 3))
     for pigment in reversed(sphere.pigments):
         c = pigment.colors(p)
