@@ -572,8 +572,24 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
                 self.fail(i, f"a light_source inside {kind} is not supported yet")
             children.append(c[i])
             i += 1
+        if kind != "union":
+            for k, child in enumerate(children, 1):
+                self._refuse_open_solids(child, k, f"inside {kind}")
         node = _CSG[kind](children, origin=self.origin(c[0]))
         return self.apply_mods(node, c[i:], i)
+
+    def _refuse_open_solids(self, node, i, where):
+        """Height fields and julia fractals report only their first crossing: not yet CSG-able."""
+        from tracer.shapes.height_field import HeightField
+        from tracer.shapes.julia import JuliaFractal
+        stack = [node]
+        while stack:
+            n = stack.pop()
+            if isinstance(n, (HeightField, JuliaFractal)):
+                name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
+                self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
+                             f"crossing, not its inside)")
+            stack.extend(n.children())
 
     def light_source(self, c):
         location = self.vec3(c, 1, "a vector location")
@@ -679,6 +695,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
             elif isinstance(mod, Interior):
                 self._set_interior(node, mod)
             elif isinstance(mod, ClipBy):
+                self._refuse_open_solids(node, i, "clipped by another object")
+                for obj in mod.objects:
+                    self._refuse_open_solids(obj, i, "used in clipped_by")
                 # later modifiers (transforms, textures) act on the clipped whole
                 node = Clipped(node, mod.objects, origin=node.origin)
             else:
