@@ -61,10 +61,6 @@ class Interior:
     def refracts(self) -> bool:
         return abs(self.ior - 1.0) >= 1e-10
 
-    @property
-    def fades(self) -> bool:
-        return abs(self.fade_distance) > 1e-10 and self.fade_power > 0
-
 
 @dataclass
 class Texture:

@@ -392,15 +392,26 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     return out
 
 
-def fade(table: TextureTable, medium, depth):
-    """Attenuation (N, 3) of light that travelled ``depth`` through each ray's medium."""
+def fade(table: TextureTable, medium, depth, *, shadow=False):
+    """Attenuation (N, 3) of light that travelled ``depth`` through each ray's medium.
+
+    POV-Ray fades seen light whenever fade_distance is set (fade_power 0 still
+    halves the fading part), shadow rays only when fade_power is positive; a
+    fade_power of 1000 or more means exponential absorption.
+    """
     att = np.ones((len(medium), 3))
     for k, interior in enumerate(table.interiors):
         sel = (medium == k)
-        if not interior.fades or not sel.any():
+        if abs(interior.fade_distance) <= 1e-10 or not sel.any():
             continue
-        a = 1.0 + np.power(depth[sel] / interior.fade_distance, interior.fade_power)
-        att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
+        if shadow and interior.fade_power <= 0:
+            continue
+        x = depth[sel] / interior.fade_distance
+        if interior.fade_power >= 1000:
+            att[sel] = np.exp(-(1.0 - interior.fade_color) * x[:, None])
+        else:
+            a = 1.0 + np.power(x, interior.fade_power)
+            att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
     return att
 
 
@@ -445,7 +456,7 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
-            light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t)
+            light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
             inside[rows] = np.where(leaving, -1, hit_interior)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
