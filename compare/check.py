@@ -423,6 +423,13 @@ def main_check(argv=None) -> int:
     from . import options as pov_options
 
     argv = list(sys.argv[1:] if argv is None else argv)
+    if any(a in ("-h", "--help") for a in argv):
+        print("usage: povc check SCENE.pov [+W<n> +H<n> +L<dir>]\n\n"
+              "Parse and compile the scene without rendering, and warn about what may render\n"
+              "badly or differ from POV-Ray: coincident CSG faces, isosurfaces whose sampled\n"
+              "gradient exceeds max_gradient, geometry beyond POV-Ray's 1e7 limit or under its\n"
+              "tolerances, near-singular transforms.  Exit 0 (even with warnings), 1 for an error.")
+        return 0
     try:
         pov_args, rest = pov_options.split_args(argv)
         opts = pov_options.parse(pov_args)

@@ -339,7 +339,9 @@ def test_combine_agrees_with_pointwise_membership(op, a, b):
     assert np.array_equal(membership_from(out, ts), expected)
     assert np.array_equal(out.inside_at_start, OPS[op](a.inside_at_start, b.inside_at_start))
     # the result's crossings are sorted and are crossings of the operands
-    assert np.all(np.diff(out.t, axis=1)[np.isfinite(out.t[:, 1:])] >= 0)
+    with np.errstate(invalid="ignore"):             # inf - inf in the padding
+        steps = np.diff(out.t, axis=1)
+    assert np.all(steps[np.isfinite(out.t[:, 1:])] >= 0)
     both = np.concatenate([a.t, b.t], axis=1)
     for i in range(len(out.t)):
         assert set(out.t[i][np.isfinite(out.t[i])]) <= set(both[i][np.isfinite(both[i])])

@@ -93,7 +93,7 @@ class BVH:
         for node in self.unbounded:
             self._visit_leaf(node, o, d, tmin, limit, rows, best)
         if self.root is not None:
-            with np.errstate(divide="ignore"):
+            with np.errstate(divide="ignore", over="ignore"):
                 inv_d = np.ascontiguousarray((1.0 / d).T)
             self._traverse(self.root, o, d, np.ascontiguousarray(o.T), inv_d, tmin, limit, rows, best)
         return best

@@ -21,7 +21,7 @@ class Box(Shape):
         t1 = np.full(n, np.inf)
         p0 = np.zeros(n, np.int8)
         p1 = np.zeros(n, np.int8)
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             for k in range(3):
                 dk, ok = d[:, k], o[:, k]
                 ta = (self.lo[k] - ok) / dk

@@ -20,11 +20,11 @@ class Disc(Shape):
         return np.array([-r, -r, -1e-9]), np.array([r, r, 1e-9])
 
     def crossings(self, o, d):
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(all="ignore"):        # rays parallel to the disc: t is inf or nan
             t = -o[:, 2] / d[:, 2]
-        x = o[:, 0] + t * d[:, 0]
-        y = o[:, 1] + t * d[:, 1]
-        r2 = x * x + y * y
+            x = o[:, 0] + t * d[:, 0]
+            y = o[:, 1] + t * d[:, 1]
+            r2 = x * x + y * y
         good = np.isfinite(t) & (r2 <= self.radius ** 2) & (r2 >= self.hole ** 2)
         t = np.where(good, t, np.inf)
         n = len(o)

@@ -20,7 +20,7 @@ class Plane(Shape):
     def crossings(self, o, d):
         dn = d @ self.normal
         height = o @ self.normal - self.distance      # > 0: outside
-        with np.errstate(divide="ignore", invalid="ignore"):
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
             t = np.where(dn != 0, -height / dn, np.inf)
         # inside at t = -inf: coming from below the plane, or running parallel inside it
         start = np.where(dn != 0, dn > 0, height <= 0)
