@@ -4,12 +4,13 @@ It knows nothing of POV-Ray's language; ``sdl`` compiles scenes into it.
 """
 from .transform import Transform, IDENTITY
 from .camera import Camera
-from .patterns import Pigment, Solid, Checker
-from .scene import Scene, Texture, Finish, PointLight, Settings
+from .patterns import Pigment, Solid, Checker, PatternPigment, ColorMap
+from .scene import Scene, Texture, Finish, PointLight, Settings, Interior, SkySphere
 from .node import Node
 
-__all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "Scene",
-           "Texture", "Finish", "PointLight", "Settings", "Node", "render"]
+__all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "PatternPigment",
+           "ColorMap", "Scene", "Texture", "Finish", "PointLight", "Settings", "Interior",
+           "SkySphere", "Node", "render"]
 
 
 def render(*args, **kwargs):
