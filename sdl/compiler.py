@@ -302,6 +302,17 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
         body, transforms = c[0], c[1:]
         return PigmentEdit(body, list(transforms))
 
+    def pigment_map(self, c):
+        from tracer.patterns import PigmentMap
+        if not c:
+            raise SceneError.at(None, "a pigment_map needs at least one entry")
+        return PatternMod("color_map", PigmentMap(c))
+
+    def pigment_map_entry(self, c):
+        value = self.num(c, 0, "a float pigment_map value")
+        pigment = PigmentEdit(c[1], list(c[2:])).apply(Solid((0, 0, 0)))
+        return value, pigment
+
     def pigment_ref(self, c):
         return c[0].data
 

@@ -102,20 +102,57 @@ class ColorMap:
         self.values = np.array([v for v, _ in entries])
         self.colors = np.array([c for _, c in entries])
 
-    def __call__(self, value):
-        v, c = self.values, self.colors
-        # the first entry strictly above the value ("Cur") and the one before it ("Prev")
-        cur = np.searchsorted(v, value, side="left")
-        cur = np.clip(cur, 0, len(v) - 1)
-        exact = v[cur] == value
-        prev = np.where(exact | (cur == 0), cur, cur - 1)
-        above = value >= v[-1]
-        cur = np.where(above, len(v) - 1, cur)
-        prev = np.where(above, len(v) - 1, prev)
-        span = v[cur] - v[prev]
-        with np.errstate(divide="ignore", invalid="ignore"):
-            frac = np.where(span > 0, (value - v[prev]) / span, 0.0)
+    def __call__(self, value, points=None):
+        prev, cur, frac = blend_entries(self.values, value)
+        c = self.colors
         return c[prev] + frac[:, None] * (c[cur] - c[prev])
+
+
+def blend_entries(v, value):
+    """For each pattern value, the map entries around it (POV-Ray's Prev and Cur) and the blend."""
+    # the first entry at or above the value ("Cur") and the one before it ("Prev")
+    cur = np.searchsorted(v, value, side="left")
+    cur = np.clip(cur, 0, len(v) - 1)
+    exact = v[cur] == value
+    prev = np.where(exact | (cur == 0), cur, cur - 1)
+    above = value >= v[-1]
+    cur = np.where(above, len(v) - 1, cur)
+    prev = np.where(above, len(v) - 1, prev)
+    span = v[cur] - v[prev]
+    with np.errstate(divide="ignore", invalid="ignore"):
+        frac = np.where(span > 0, (value - v[prev]) / span, 0.0)
+    return prev, cur, frac
+
+
+class PigmentMap:
+    """Whole pigments at pattern values, blended in between (POV-Ray's pigment_map).
+
+    Each entry's pigment is evaluated (with its own transforms) at the point
+    the outer pattern saw, after its transforms and turbulence.
+    """
+
+    def __init__(self, entries):
+        entries = sorted(((float(v), p) for v, p in entries), key=lambda e: e[0])
+        self.values = np.array([v for v, _ in entries])
+        self.pigments = [p for _, p in entries]
+
+    @property
+    def colors(self):
+        return [c for p in self.pigments for c in p.colours()]
+
+    def __call__(self, value, points):
+        prev, cur, frac = blend_entries(self.values, value)
+        out = np.zeros((len(value), 5))
+        for k, pigment in enumerate(self.pigments):
+            a, b = prev == k, cur == k
+            need = a | b
+            if not need.any():
+                continue
+            c = np.zeros((len(value), 5))
+            c[need] = pigment.colors(points[need])
+            out += np.where(a[:, None], c * (1.0 - frac)[:, None], 0.0)
+            out += np.where(b[:, None], c * frac[:, None], 0.0)
+        return out
 
 
 GRAY_MAP = [(0.0, (0, 0, 0)), (1.0, (1, 1, 1))]
@@ -228,7 +265,7 @@ class PatternPigment(Pigment):
         default = {"bozo": BOZO_MAP, "marble": MARBLE_MAP, "wood": WOOD_MAP}.get(pattern, GRAY_MAP)
         self.wave = "triangle" if pattern in CLASSIC_TURBULENCE else "ramp"
         self.wave_exponent = 1.0
-        self.color_map = color_map if isinstance(color_map, ColorMap) else ColorMap(color_map or default)
+        self.color_map = color_map if isinstance(color_map, (ColorMap, PigmentMap)) else ColorMap(color_map or default)
         self.vector = vector
         self.frequency, self.phase = float(frequency), float(phase)
         self.turbulence = None if turbulence is None else np.broadcast_to(np.asarray(turbulence, float), (3,))
@@ -252,4 +289,4 @@ class PatternPigment(Pigment):
             value = np.fmod(value * self.frequency + self.phase, 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
         value = WAVES[self.wave](value, self.wave_exponent)
-        return self.color_map(value)
+        return self.color_map(value, p)
