@@ -95,7 +95,8 @@ def test_warnings_are_collected(povray, tmp_path):
     (tmp_path / "w.pov").write_text(  # no assumed_gamma: POV-Ray 3.7 warns
         "#version 3.7;\ncamera { location -4*z look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } }\n")
     result = render_reference(tmp_path / "w.pov", SMALL, cache_dir=tmp_path / "cache")
-    assert any("assumed_gamma" in w for w in result.warnings)
+    # POV-Ray wraps its console at 80 columns, sometimes inside a word: compare without spaces
+    assert any("assumed_gamma" in w.replace(" ", "") for w in result.warnings), result.warnings
     again = render_reference(tmp_path / "w.pov", SMALL, cache_dir=tmp_path / "cache")
     assert again.cache_hit and again.warnings == result.warnings
 
