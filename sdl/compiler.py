@@ -361,6 +361,9 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
     def wave_type(self, c):
         return str(c[0])
 
+    def pat_agate_turb(self, c):
+        return PatternMod("agate_turb", self.num(c, 0, "a float agate_turb"))
+
     def pat_wave(self, c):
         return PatternMod("wave", c[0][:-len("_wave")])
 

@@ -226,6 +226,14 @@ def _wood(p, pig, gen):
     return np.sqrt(x * x + y * y)
 
 
+def _agate(p, pig, gen):
+    """Agate: bands from the scalar turbulence (scaled by agate_turb) and z, sharpened."""
+    from .noise import turbulence
+    turb = pig.agate_turb * turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
+    value = 0.5 * (cycloidal(1.3 * turb + 1.1 * p[:, 2]) + 1.0)
+    return np.where(value < 0.0, 0.0, np.power(np.minimum(value, 1.0), 0.77))
+
+
 def pattern_value(name, p, gen, vector=None):
     """The value of a named POV-Ray pattern at points ``p`` (N, 3)."""
     from .noise import noise
@@ -246,9 +254,13 @@ def pattern_value(name, p, gen, vector=None):
 
 
 PATTERNS = ("bozo", "spotted", "bumps", "dents", "granite", "wrinkles", "gradient", "onion",
-            "marble", "wood")
+            "marble", "wood", "agate")
 # Patterns that use their turbulence themselves instead of warping the point.
 CLASSIC_TURBULENCE = {"marble": _marble, "wood": _wood}
+# Patterns that use the pigment's turbulence settings after the point was warped.
+TURBULENT = {"agate": _agate}
+AGATE_MAP = [(0.0, (1, 1, 1)), (0.5, (0.95, 0.75, 0.5)), (0.5, (0.9, 0.7, 0.5)), (0.6, (0.9, 0.7, 0.4)),
+             (0.6, (1.0, 0.7, 0.4)), (1.0, (0.6, 0.3, 0.0))]
 MARBLE_MAP = [(0.0, (0.9, 0.8, 0.8)), (0.9, (0.9, 0.08, 0.08)), (0.9, (0, 0, 0))]
 WOOD_MAP = [(0.6, (0.666, 0.312, 0.2)), (0.6, (0.4, 0.1333, 0.066))]
 
@@ -262,7 +274,9 @@ class PatternPigment(Pigment):
         if pattern not in PATTERNS:
             raise ValueError(f"unknown pattern {pattern!r}")
         self.pattern = pattern
-        default = {"bozo": BOZO_MAP, "marble": MARBLE_MAP, "wood": WOOD_MAP}.get(pattern, GRAY_MAP)
+        default = {"bozo": BOZO_MAP, "marble": MARBLE_MAP, "wood": WOOD_MAP,
+                   "agate": AGATE_MAP}.get(pattern, GRAY_MAP)
+        self.agate_turb = 1.0
         self.wave = "triangle" if pattern in CLASSIC_TURBULENCE else "ramp"
         self.wave_exponent = 1.0
         self.color_map = color_map if isinstance(color_map, (ColorMap, PigmentMap)) else ColorMap(color_map or default)
@@ -284,7 +298,10 @@ class PatternPigment(Pigment):
         else:
             if self.turbulence is not None and np.any(self.turbulence != 0):
                 p = turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
-            value = pattern_value(self.pattern, p, gen, self.vector)
+            if self.pattern in TURBULENT:
+                value = TURBULENT[self.pattern](p, self, gen)
+            else:
+                value = pattern_value(self.pattern, p, gen, self.vector)
         if self.frequency != 0.0:
             value = np.fmod(value * self.frequency + self.phase, 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
