@@ -11,29 +11,8 @@ import tempfile
 import numpy as np
 
 
-def read_image(path) -> np.ndarray:
-    """Read an image as (H, W, 3): uint8 for 8-bit files, float32 otherwise.
-
-    Grey images are repeated to three channels; alpha is dropped.
-    """
-    import OpenImageIO as oiio
-
-    inp = oiio.ImageInput.open(os.fspath(path))
-    if inp is None:
-        raise OSError(f"cannot read image {path}: {oiio.geterror()}")
-    try:
-        spec = inp.spec()
-        fmt = oiio.UINT8 if spec.format == oiio.UINT8 else oiio.FLOAT
-        pixels = inp.read_image(0, 0, 0, min(3, spec.nchannels), fmt)
-    finally:
-        inp.close()
-    if pixels is None:
-        raise OSError(f"cannot read image {path}")
-    if pixels.ndim == 2:
-        pixels = pixels[..., None]
-    if pixels.shape[2] < 3:
-        pixels = np.repeat(pixels[..., :1], 3, axis=2)
-    return np.ascontiguousarray(pixels)
+# Reading is shared with the tracer (which reads height-field images too).
+from tracer.image import read_image  # noqa: E402,F401  (re-exported)
 
 
 def write_uint8(path, pixels: np.ndarray) -> None:

@@ -95,20 +95,25 @@ def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
 
 
 def read_image(path) -> np.ndarray:
-    """An image file as an array (uint8 for 8-bit files, float32 otherwise), channels RGB."""
+    """Read an image as (H, W, 3): uint8 for 8-bit files, float32 otherwise.
+
+    Grey images are repeated to three channels; alpha is dropped.
+    """
     import OpenImageIO as oiio
 
     inp = oiio.ImageInput.open(os.fspath(path))
     if inp is None:
-        raise OSError(f"cannot read {path}: {oiio.geterror()}")
+        raise OSError(f"cannot read image {path}: {oiio.geterror()}")
     try:
         spec = inp.spec()
         fmt = oiio.UINT8 if spec.format == oiio.UINT8 else oiio.FLOAT
         pixels = inp.read_image(0, 0, 0, min(3, spec.nchannels), fmt)
     finally:
         inp.close()
+    if pixels is None:
+        raise OSError(f"cannot read image {path}")
     if pixels.ndim == 2:
         pixels = pixels[..., None]
-    if pixels.shape[2] == 1:
-        pixels = np.repeat(pixels, 3, axis=2)
-    return pixels
+    if pixels.shape[2] < 3:
+        pixels = np.repeat(pixels[..., :1], 3, axis=2)
+    return np.ascontiguousarray(pixels)
