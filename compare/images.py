@@ -5,41 +5,19 @@ this module only moves finished pixels between files and arrays.
 """
 from __future__ import annotations
 
-import os
-import tempfile
 
 import numpy as np
 
 
 # Reading is shared with the tracer (which reads height-field images too).
-from tracer.image import read_image  # noqa: E402,F401  (re-exported)
+from tracer.image import read_image, write_pixels  # noqa: E402,F401  (read_image re-exported)
 
 
 def write_uint8(path, pixels: np.ndarray) -> None:
     """Write an (H, W, 3) uint8 image as is, atomically (temp file + rename)."""
     import OpenImageIO as oiio
 
-    pixels = np.ascontiguousarray(pixels, dtype=np.uint8)
-    path = os.fspath(path)
-    folder = os.path.dirname(os.path.abspath(path))
-    os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".povc-", suffix=os.path.splitext(path)[1], dir=folder)
-    os.close(fd)
-    try:
-        out = oiio.ImageOutput.create(tmp)
-        if out is None:
-            raise OSError(f"cannot write {path}: {oiio.geterror()}")
-        h, w = pixels.shape[:2]
-        ok = out.open(tmp, oiio.ImageSpec(w, h, pixels.shape[2], oiio.UINT8))
-        ok = ok and out.write_image(pixels)
-        err = out.geterror()
-        out.close()
-        if not ok:
-            raise OSError(f"cannot write {path}: {err}")
-        os.replace(tmp, path)
-    finally:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
+    write_pixels(path, np.ascontiguousarray(pixels, dtype=np.uint8), oiio.UINT8)
 
 
 def amplified_difference(a: np.ndarray, b: np.ndarray, *, gain: int = 16) -> np.ndarray:

@@ -5,8 +5,6 @@ library paths (the ``+L`` folders, then POV-Ray's include folder).
 """
 from __future__ import annotations
 
-import os
-import tempfile
 from pathlib import Path
 
 import numpy as np
@@ -64,17 +62,10 @@ def trace(model, options: RenderOptions, *, progress=None):
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:
-    """The 8-bit pixels a PNG written by ``tracer.image.write_image`` holds."""
-    from tracer.image import write_image
-    from .images import read_image
+    """The 8-bit pixels a PNG written by ``tracer.image.write_image`` holds (no file needed)."""
+    from tracer.image import to_uint8
 
-    fd, tmp = tempfile.mkstemp(prefix="povc-", suffix=".png")
-    os.close(fd)
-    try:
-        write_image(tmp, linear)
-        return read_image(tmp)
-    finally:
-        os.unlink(tmp)
+    return to_uint8(linear)
 
 
 def render_uint8(scene, options: RenderOptions) -> tuple[np.ndarray, dict]:

@@ -71,18 +71,27 @@ def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
         pixels, fmt = quantize(gamma_encode(linear_rgb, gamma), 16), oiio.UINT16
     else:
         pixels, fmt = to_uint8(linear_rgb, gamma), oiio.UINT8
+    colorspace = None if fmt == oiio.FLOAT else ("sRGB" if gamma == "srgb" else "linear")
+    write_pixels(path, pixels, fmt, colorspace=colorspace)
+
+
+def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None) -> None:
+    """Write ready pixels (H, W, C) through OpenImageIO, atomically (temp file + rename)."""
+    import OpenImageIO as oiio
+
+    path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
     os.makedirs(folder, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=".povc-", suffix=ext, dir=folder)
+    fd, tmp = tempfile.mkstemp(prefix=".povc-", suffix=os.path.splitext(path)[1] or ".png", dir=folder)
     os.close(fd)
     try:
         out = oiio.ImageOutput.create(tmp)
         if out is None:
             raise OSError(f"cannot write {path}: {oiio.geterror()}")
         h, w = pixels.shape[:2]
-        spec = oiio.ImageSpec(w, h, 3, fmt)
-        if fmt != oiio.FLOAT:
-            spec.attribute("oiio:ColorSpace", "sRGB" if gamma == "srgb" else "linear")
+        spec = oiio.ImageSpec(w, h, pixels.shape[2], fmt)
+        if colorspace:
+            spec.attribute("oiio:ColorSpace", colorspace)
         if not out.open(tmp, spec) or not out.write_image(pixels):
             err = out.geterror()
             out.close()
