@@ -5,12 +5,11 @@ this module only moves finished pixels between files and arrays.
 """
 from __future__ import annotations
 
-
 import numpy as np
 
-
-# Reading is shared with the tracer (which reads height-field images too).
-from tracer.image import read_image, write_pixels  # noqa: E402,F401  (read_image re-exported)
+# Reading and atomic writing are the tracer's (it reads height-field images too);
+# read_image is re-exported for compare's callers.
+from tracer.image import read_image, write_pixels  # noqa: F401
 
 
 def write_uint8(path, pixels: np.ndarray) -> None:
