@@ -9,10 +9,12 @@ STAMP  := $(VENV)/.installed
 
 venv: $(STAMP)
 
-$(STAMP): pyproject.toml
+$(STAMP): pyproject.toml tracer/compiled/kernels.py
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[test]'
+	$(BIN)/python -m tracer.compiled.build
+	$(BIN)/python -m compileall -q tracer sdl compare >/dev/null
 	touch $(STAMP)
 
 demo: venv

@@ -13,9 +13,12 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import compiled
 from . import lighting as L
 from . import fog
 from .csg import Union
+from .flat import FlatPrimitives, split_flat
+from .hit import Hit
 from .node import Node
 from .scene import Scene
 
@@ -94,10 +97,18 @@ class PreparedScene:
         self.nodes = nodes
         self.table = TextureTable.build(textures)
         self.root = Union(scene.objects)
-        self.scale = scene_scale(self.root)
+        self.scale = scene_scale(scene.objects)
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
-        self.shadow_root = Union([o for o in scene.objects if not o.no_shadow])
+        # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
+        self.flat, general = None, scene.objects
+        kernels = compiled.load()
+        if kernels is not None:
+            rows, rest = split_flat(scene.objects)
+            if rows:
+                self.flat, general = FlatPrimitives(rows, kernels), rest
+        self.general_root = Union(general)
+        self.shadow_root = Union([o for o in general if not o.no_shadow])
         self.lights = scene.lights
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
@@ -185,12 +196,14 @@ def camera_solids(ps: PreparedScene, o, d) -> np.ndarray:
     return count
 
 
-def scene_scale(root) -> float:
+def scene_scale(objects) -> float:
     """The size of the scene's bounded objects, capped at 1 (unbounded scenes count as 1)."""
-    box = root.bvh.root
-    if box is None:
+    boxes = [b for b in (o.bounds() for o in objects) if b is not None]
+    if not boxes:
         return 1.0
-    size = float(np.linalg.norm(box.hi - box.lo))
+    lo = np.min([b[0] for b in boxes], axis=0)
+    hi = np.max([b[1] for b in boxes], axis=0)
+    size = float(np.linalg.norm(hi - lo))
     return min(1.0, size) if size > 0 and np.isfinite(size) else 1.0
 
 
@@ -206,7 +219,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     ps.rays += n
-    hit = ps.root.hit(o, d, ps.min_hit, MAX_DISTANCE)
+    hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE)
     color = sky(ps, d, ~hit.found)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
@@ -261,6 +274,39 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
                          solid=solid[rows[g]])
             color[rows[g]] += refl[g] * seen
     return fogged(color)
+
+
+def closest_hit(ps: PreparedScene, o, d, tmin, tmax) -> Hit:
+    """The nearest surface along each ray: the compiled primitives' and the numpy nodes'."""
+    if ps.flat is None:
+        return ps.general_root.hit(o, d, tmin, tmax)
+    h = ps.flat.hit(o, d, tmin, tmax)
+    if ps.general_root.items:
+        # the numpy nodes need only look nearer than what the kernel found
+        h.update(np.arange(len(o)), ps.general_root.hit(o, d, tmin, np.minimum(tmax, h.t)))
+    return h
+
+
+def shadow_hit(ps: PreparedScene, o, d, tmin, tmax) -> Hit:
+    """The nearest shadow caster along each ray (for filtering by transparent blockers)."""
+    if ps.flat is None:
+        return ps.shadow_root.hit(o, d, tmin, tmax)
+    h = ps.flat.hit(o, d, tmin, tmax, casters=True)
+    if ps.shadow_root.items:
+        h.update(np.arange(len(o)), ps.shadow_root.hit(o, d, tmin, np.minimum(tmax, h.t)))
+    return h
+
+
+def shadow_blocked(ps: PreparedScene, o, d, tmin, tmax) -> np.ndarray:
+    """Whether any shadow caster lies along each ray in (tmin, tmax)."""
+    if ps.flat is None:
+        return ps.shadow_root.hit(o, d, tmin, tmax).found
+    blocked = ps.flat.blocked(o, d, tmin, tmax)
+    if ps.shadow_root.items and not blocked.all():
+        rows = np.nonzero(~blocked)[0]
+        tmax = np.broadcast_to(np.asarray(tmax, np.float64), (len(o),))
+        blocked[rows] = ps.shadow_root.hit(o[rows], d[rows], tmin, tmax[rows]).found
+    return blocked
 
 
 def _fogger(ps: PreparedScene, o, d, depth, transmit, outside):
@@ -441,7 +487,10 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     while len(rows):
         ps.rays += len(rows)
         tol = ps.shadow_tolerance
-        block = ps.shadow_root.hit(origin[rows], l[rows], tol, remaining[rows] - tol)
+        if not ps.any_transparency:
+            light[rows[shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)]] = 0.0
+            break
+        block = shadow_hit(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
         hit = block.found
         rows, block_t = rows[hit], block.t[hit]
         if not len(rows) or not ps.any_transparency:
@@ -630,7 +679,8 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     else:
         for tile in jobs:
             place(tile, _render_tile(ps, width, height, tile))
-    stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers}
+    stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
+             "compiled_primitives": 0 if ps.flat is None else ps.flat.count}
     if antialias is not None:
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)

@@ -1,0 +1,151 @@
+"""The compiled closest-hit kernel answers as the numpy shapes do.
+
+The kernel (``tracer/compiled/kernels.py``, built at install time) and the
+numpy nodes must agree ray for ray: same nearest t, same surface normal
+direction, same texture; the shadow query must block exactly the rays the
+numpy query finds a hit on.  Whole renders with and without the kernel must
+agree to rounding.
+"""
+import numpy as np
+import pytest
+
+from tracer import Camera, Checker, Finish, PointLight, Scene, Solid, Texture, Transform, compiled, render
+from tracer.csg import Difference, Union
+from tracer.flat import FlatPrimitives, split_flat
+from tracer.instance import Instance
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Sphere, Torus
+from tracer.transform import IDENTITY
+
+
+def test_the_kernel_is_built_and_matches_its_source():
+    kernels = compiled.load()
+    assert kernels is not None, "run 'make venv' (python -m tracer.compiled.build)"
+    assert kernels.__name__.endswith(compiled.module_name())
+
+
+def _placed(shape, seed):
+    rng = np.random.default_rng(seed)
+    t = (Transform.scale(rng.uniform(0.5, 2.0, 3))
+         .then(Transform.rotate(rng.uniform(-180, 180, 3)))
+         .then(Transform.translate(rng.uniform(-0.5, 0.5, 3))))
+    return shape.transformed(t)
+
+
+SHAPES = {
+    "sphere": lambda: Sphere((0.2, 0, 0), 0.8),
+    "box": lambda: Box((-1, -0.5, -0.2), (0.6, 1, 0.9)),
+    "plane": lambda: Plane((0.3, 1, -0.2), 0.1),
+    "cone": lambda: Cone((0, -1, 0), 0.9, (0, 1, 0.2), 0.3),
+    "open cone": lambda: Cone((0, -1, 0), 0.9, (0, 1, 0), 0.0, open=True),
+    "cylinder": lambda: Cylinder((0, -1, 0), (0.3, 1, 0), 0.6),
+    "disc": lambda: Disc((0, 0.1, 0), (0.2, 1, 0.1), 1.0, 0.3),
+}
+
+
+def _rays(n, seed):
+    rng = np.random.default_rng(seed)
+    o = rng.normal(size=(n, 3)) * 3.0
+    target = rng.normal(size=(n, 3)) * 0.7
+    d = target - o
+    d /= np.linalg.norm(d, axis=1)[:, None]
+    # some rays along the axes, where slabs and caps meet zero components
+    d[: n // 10] = np.eye(3)[rng.integers(0, 3, n // 10)] * rng.choice([-1, 1], (n // 10, 1))
+    return o, d
+
+
+@pytest.mark.parametrize("name", sorted(SHAPES))
+def test_kernel_hits_equal_numpy_hits(name):
+    shape = _placed(SHAPES[name](), seed=len(name))
+    shape.texture_id = 3
+    flat = FlatPrimitives(split_flat([shape])[0], compiled.load())
+    o, d = _rays(4000, seed=7)
+    tmin, tmax = 1e-4, 1e7
+    want = shape.hit(o, d, tmin, tmax)
+    got = flat.hit(o, d, tmin, tmax)
+    assert want.found.sum() > 400, "the rays should hit the shape often"
+    assert np.array_equal(got.found, want.found)
+    f = want.found
+    assert np.allclose(got.t[f], want.t[f], rtol=1e-10, atol=1e-12)
+    gn = got.normal[f] / np.linalg.norm(got.normal[f], axis=1)[:, None]
+    wn = want.normal[f] / np.linalg.norm(want.normal[f], axis=1)[:, None]
+    assert np.allclose(gn, wn, atol=1e-9)
+    assert (got.texture[f] == 3).all() and (got.leaf[f] == shape.leaf_id).all()
+    # the shadow query: blocked exactly where something lies between the ends
+    limit = np.full(len(o), 4.0)
+    blocked = flat.blocked(o, d, np.full(len(o), tmin), limit)
+    assert np.array_equal(blocked, shape.hit(o, d, tmin, limit).found)
+
+
+def test_hierarchy_finds_the_nearest_of_many():
+    rng = np.random.default_rng(3)
+    spheres = [Sphere(c, r) for c, r in zip(rng.uniform(-5, 5, (300, 3)), rng.uniform(0.1, 0.6, 300))]
+    boxes = [Box(c - 0.3, c + 0.3) for c in rng.uniform(-5, 5, (100, 3))]
+    group = Union(spheres + boxes)
+    flat = FlatPrimitives(split_flat([group])[0], compiled.load())
+    assert flat.count == 400 and len(flat.node_lo) > 100
+    o, d = _rays(3000, seed=11)
+    o *= 3
+    want, got = group.hit(o, d, 1e-4, 1e7), flat.hit(o, d, 1e-4, 1e7)
+    assert want.found.sum() > 1000
+    assert np.array_equal(got.found, want.found)
+    assert np.allclose(got.t[want.found], want.t[want.found], rtol=1e-10)
+    assert np.array_equal(got.leaf, want.leaf)
+
+
+def test_only_plain_primitives_are_flattened():
+    csg = Difference([Box(), Sphere((0, 0, 0), 1.2)])
+    torus = Torus(1, 0.2)
+    shared = Union([Sphere((0, 0, 0), 1), Box((0, 0, 0), (1, 1, 1))])
+    placed = [Instance(shared, transform=Transform.translate((k, 0, 0))) for k in range(3)]
+    plain = Union([Sphere(), Plane((0, 1, 0), -1)])
+    rows, rest = split_flat([csg, torus, plain, *placed])
+    assert rest == [csg, torus]
+    assert len(rows) == 2 + 2 * 3
+    # each instance's rows carry its own placement into the shared shapes
+    assert sorted(r.world.matrix[0, 3] for r in rows if r.shape is shared.items[0]) == [0, 1, 2]
+
+
+def test_nested_textures_take_their_points_in_the_owners_frame():
+    inner = Sphere((0, 0, 0), 1)
+    group = Union([inner], transform=Transform.translate((2, 0, 0)))
+    outer = Union([group], transform=Transform.scale(2))
+    group.texture_id = 5
+    rows, _ = split_flat([outer])
+    flat = FlatPrimitives(rows, compiled.load())
+    o = np.array([[4.0, 0.0, -10.0]])
+    d = np.array([[0.0, 0.0, 1.0]])
+    h = flat.hit(o, d, 1e-4, 1e7)
+    # the hit (4, 0, -2) in world space is (2, 0, -1) in the group's parent (outer's) space
+    assert h.texture[0] == 5 and np.allclose(h.ppoint[0], (2, 0, -1))
+    want = outer.hit(o, d, 1e-4, 1e7)
+    assert np.allclose(want.ppoint[0], h.ppoint[0])
+
+
+def _mixed_scene():
+    scene = Scene(camera=Camera.look_at(location=(3, 3, -6), look_at=(0, 0.5, 0), angle=50))
+    scene.add(Plane((0, 1, 0), 0, texture=Texture(Checker((1, 1, 1), (0.1, 0.1, 0.1)))))
+    scene.add(Difference([Box((-1, 0, -1), (1, 2, 1)), Sphere((0, 1, 0), 1.3)],
+                         texture=Texture(Solid((1, 0.4, 0.2)), Finish(phong=0.6))))
+    ring = Union([Sphere((np.cos(a) * 2.5, 0.5, np.sin(a) * 2.5), 0.4) for a in np.linspace(0, 6, 9)],
+                 texture=Texture(Solid((0.2, 0.5, 1)), Finish(reflection=np.full(3, 0.3), specular=0.4)))
+    scene.add(ring)
+    scene.add(Cylinder((-3, 0, 2), (-3, 2, 2), 0.5, texture=Texture(Checker((1, 0, 0), (0, 1, 0)))
+                       .transformed(Transform.scale(0.25))))
+    scene.add(Torus(1.5, 0.2).transformed(Transform.translate((0, 2.5, 0))))
+    scene.lights.append(PointLight((5, 8, -6), (1, 1, 1)))
+    scene.lights.append(PointLight((-5, 4, -3), (0.4, 0.4, 0.5)))
+    return scene
+
+
+def test_render_with_and_without_the_kernel_agree(monkeypatch):
+    with_kernel, stats = render(_mixed_scene(), 96, 72, workers=1)
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        numpy_only, _ = render(_mixed_scene(), 96, 72, workers=1)
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 9 + 1
+    assert np.abs(with_kernel - numpy_only).max() < 1e-6
+    assert with_kernel.std() > 0.05         # a real picture, not a blank one

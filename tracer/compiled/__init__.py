@@ -1,0 +1,35 @@
+"""Compiled kernels for the tracer's hot loops, built ahead of time.
+
+``kernels.py`` is plain numba-compatible Python; ``build.py`` compiles it
+into an extension module named after a hash of its source, so a stale build
+is never loaded.  Nothing needs numba at run time: when the extension is
+missing (numba or a C compiler was not there at install time), or when
+``POVC_KERNELS=numpy`` is set, :func:`load` returns None and the tracer
+answers every ray with its numpy shapes instead.
+"""
+from __future__ import annotations
+
+import functools
+import hashlib
+import importlib
+import os
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+
+
+def module_name() -> str:
+    """The extension's name: ``_kernels_`` and the first hex digits of the source's hash."""
+    digest = hashlib.sha1((HERE / "kernels.py").read_bytes()).hexdigest()
+    return f"_kernels_{digest[:12]}"
+
+
+@functools.lru_cache(maxsize=None)
+def load():
+    """The compiled extension module, or None (the tracer then stays on numpy)."""
+    if os.environ.get("POVC_KERNELS", "").lower() in ("numpy", "off", "0"):
+        return None
+    try:
+        return importlib.import_module(f"{__name__}.{module_name()}")
+    except ImportError:
+        return None

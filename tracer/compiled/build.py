@@ -1,0 +1,45 @@
+"""Compile ``kernels.py`` ahead of time: ``python -m tracer.compiled.build``.
+
+Run once at install time (``make venv``).  It needs numba and a C compiler;
+the result is an ordinary extension module beside this file, loaded in well
+under a millisecond, with no numba import at run time.
+"""
+from __future__ import annotations
+
+import sys
+
+from . import HERE, module_name
+
+F = "f8[:,::1]"
+ARGS = ", ".join([
+    F, F, "f8[::1]", "f8[::1]", "i8",                       # o, d, tmin, tmax, mode
+    "i8[::1]", "f8[:,:,::1]", F, "i8[::1]", "i8[::1]",      # kind, inv, par, casts, unbounded
+    F, F, "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]",   # the hierarchy
+    "f8[::1]", "i8[::1]", F,                                # out_t, out_prim, out_normal
+])
+
+
+def main() -> int:
+    import warnings
+
+    from numba.pycc import CC
+
+    from . import kernels
+
+    name = module_name()
+    for old in HERE.glob("_kernels_*"):
+        if not old.name.startswith(name):
+            old.unlink()
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")          # pycc announces its own deprecation
+        cc = CC(name)
+        cc.output_dir = str(HERE)
+        cc.verbose = False
+        cc.export("closest", f"void({ARGS})")(kernels.closest)
+        cc.compile()
+    print(f"built {name} in {HERE}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,205 @@
+"""The scene's plain primitives flattened into arrays, for the compiled kernels.
+
+Spheres, boxes, planes, cones, cylinders and discs reached from the top
+through plain unions and instances become rows of arrays: a kind, the
+inverse of the whole transform from world to object space (so a ray is
+carried down in one step, as instancing by inverse ray transformation does
+level by level), the shape's parameters, and what shading needs (texture id,
+the frame its texture point lives in, whether it casts shadows).  A bounding
+hierarchy over the rows' world boxes lets the kernel skip most of them.
+Everything else (CSG, isosurfaces, clipped and inverse objects ...) stays a
+numpy node; the scene's closest hit is the nearer of the two answers.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .csg import Union
+from .hit import Hit
+from .instance import Instance
+from .shapes.box import Box
+from .shapes.cone import Cone
+from .shapes.cylinder import Cylinder
+from .shapes.disc import Disc
+from .shapes.plane import Plane
+from .shapes.sphere import Sphere
+from .transform import IDENTITY
+
+SPHERE, BOX, PLANE, CONE, DISC = 0, 1, 2, 3, 4
+LEAF_SIZE = 4
+# Instances are flattened (one row per placed primitive) up to this many rows.
+MAX_ROWS = 200_000
+
+
+def _parameters(shape) -> tuple[int, list]:
+    t = type(shape)
+    if t is Sphere:
+        return SPHERE, []
+    if t is Box:
+        return BOX, [*shape.lo, *shape.hi]
+    if t is Plane:
+        return PLANE, [*shape.normal, shape.distance]
+    if t in (Cone, Cylinder):
+        return CONE, [shape.r0, shape.r1, shape.length, float(shape.open)]
+    if t is Disc:
+        return DISC, [shape.radius, shape.hole]
+    return -1, []
+
+
+def _is_flat_shape(node) -> bool:
+    return _parameters(node)[0] >= 0 and not node.inverse
+
+
+class _Row:
+    __slots__ = ("shape", "world", "texture", "frame", "casts")
+
+    def __init__(self, shape, world, texture, frame, casts):
+        self.shape, self.world, self.texture, self.frame, self.casts = shape, world, texture, frame, casts
+
+
+def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
+    """Rows for ``node`` placed by ``parent``; False when part of it is not flat."""
+    world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+    if node.texture_id >= 0:
+        # the texture point of everything below is taken in this node's parent space
+        texture, frame = node.texture_id, parent
+    if _is_flat_shape(node):
+        if len(rows) >= budget:
+            return False
+        rows.append(_Row(node, world, texture, frame, casts))
+        return True
+    if node.inverse:
+        return False
+    if type(node) is Union:
+        return all(_collect(c, world, texture, frame, casts, rows, budget) for c in node.items)
+    if type(node) is Instance:
+        return _collect(node.target, world, texture, frame, casts, rows, budget)
+    return False
+
+
+def split_flat(objects):
+    """(rows of flat primitives, the objects that stay numpy nodes)."""
+    rows, rest = [], []
+    for obj in objects:
+        mine = []
+        if _collect(obj, IDENTITY, -1, IDENTITY, not obj.no_shadow, mine, MAX_ROWS - len(rows)):
+            rows.extend(mine)
+        else:
+            rest.append(obj)
+    return rows, rest
+
+
+def _world_box(row):
+    b = row.shape.local_bounds()
+    if b is None:
+        return None
+    lo, hi = b
+    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+    p = row.world.point(corners)
+    return p.min(axis=0), p.max(axis=0)
+
+
+class FlatPrimitives:
+    """Rows of plain primitives and their hierarchy, answered by the compiled kernel."""
+
+    def __init__(self, rows, kernels):
+        self.kernels = kernels
+        n = len(rows)
+        self.count = n
+        kinds, params = zip(*[_parameters(r.shape) for r in rows]) if rows else ((), ())
+        self.kind = np.array(kinds, dtype=np.int64)
+        self.par = np.zeros((n, 8))
+        for i, p in enumerate(params):
+            self.par[i, :len(p)] = p
+        self.inv = np.ascontiguousarray(np.array([r.world.inverse[:3, :4] for r in rows]).reshape(n, 3, 4))
+        self.casts = np.array([int(r.casts) for r in rows], dtype=np.int64)
+        self.texture = np.array([r.texture for r in rows], dtype=np.int32)
+        self.leaf = np.array([r.shape.leaf_id for r in rows], dtype=np.int32)
+        # texture points: world points carried into each row's texture frame
+        frames = np.array([r.frame.inverse[:3, :4] for r in rows]).reshape(n, 3, 4)
+        self.plain_frame = np.array([r.frame is IDENTITY or r.frame.is_identity for r in rows], dtype=bool)
+        self.frame = frames
+        self.all_plain_frames = bool(self.plain_frame.all())
+        boxes = [_world_box(r) for r in rows]
+        self.unbounded = np.array([i for i, b in enumerate(boxes) if b is None], dtype=np.int64)
+        bounded = np.array([i for i, b in enumerate(boxes) if b is not None], dtype=np.int64)
+        lo = np.array([boxes[i][0] for i in bounded]).reshape(-1, 3)
+        hi = np.array([boxes[i][1] for i in bounded]).reshape(-1, 3)
+        self._build_hierarchy(bounded, lo, hi)
+
+    # -- the bounding hierarchy, as arrays --------------------------------------
+    def _build_hierarchy(self, prims, lo, hi):
+        node_lo, node_hi, left, right, first, count, axis, order = [], [], [], [], [], [], [], []
+
+        def build(idx):
+            j = len(node_lo)
+            node_lo.append(lo[idx].min(axis=0)); node_hi.append(hi[idx].max(axis=0))
+            left.append(-1); right.append(-1); first.append(0); count.append(0); axis.append(0)
+            if len(idx) <= LEAF_SIZE:
+                first[j], count[j] = len(order), len(idx)
+                order.extend(prims[idx])
+                return j
+            centers = (lo[idx] + hi[idx]) * 0.5
+            ax = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
+            sorted_idx = idx[np.argsort(centers[:, ax], kind="stable")]
+            half = len(idx) // 2
+            axis[j] = ax
+            left[j] = build(sorted_idx[:half])
+            right[j] = build(sorted_idx[half:])
+            return j
+
+        if len(prims):
+            build(np.arange(len(prims)))
+        i8 = lambda v: np.array(v, dtype=np.int64)
+        self.node_lo = np.ascontiguousarray(np.array(node_lo).reshape(-1, 3))
+        self.node_hi = np.ascontiguousarray(np.array(node_hi).reshape(-1, 3))
+        self.node_left, self.node_right = i8(left), i8(right)
+        self.node_first, self.node_count, self.node_axis, self.order = i8(first), i8(count), i8(axis), i8(order)
+
+    def bounds(self):
+        """World box of the bounded rows, or None."""
+        if len(self.node_lo) == 0:
+            return None
+        return self.node_lo[0], self.node_hi[0]
+
+    # -- queries ------------------------------------------------------------------
+    def _run(self, o, d, tmin, tmax, mode):
+        n = len(o)
+        o = np.ascontiguousarray(o, dtype=np.float64)
+        d = np.ascontiguousarray(d, dtype=np.float64)
+        tmin = np.ascontiguousarray(np.broadcast_to(np.asarray(tmin, np.float64), (n,)))
+        tmax = np.ascontiguousarray(np.broadcast_to(np.asarray(tmax, np.float64), (n,)))
+        t = np.empty(n)
+        prim = np.empty(n, np.int64)
+        normal = np.zeros((n, 3))
+        self.kernels.closest(o, d, tmin, tmax, mode, self.kind, self.inv, self.par, self.casts,
+                             self.unbounded, self.node_lo, self.node_hi, self.node_left, self.node_right,
+                             self.node_first, self.node_count, self.node_axis, self.order,
+                             t, prim, normal)
+        return t, prim, normal
+
+    def hit(self, o, d, tmin, tmax, *, casters=False) -> Hit:
+        """Closest hit of each ray among the rows (world space), as the numpy nodes report it.
+
+        With ``casters`` only shadow casters count, and no normal is computed.
+        """
+        t, prim, normal = self._run(o, d, tmin, tmax, 2 if casters else 0)
+        found = prim >= 0
+        safe = np.where(found, prim, 0)
+        texture = np.where(found, self.texture[safe], -1).astype(np.int32)
+        leaf = np.where(found, self.leaf[safe], -1).astype(np.int32)
+        with np.errstate(invalid="ignore"):
+            p = o + np.where(found, t, 0.0)[:, None] * d
+        ppoint = p
+        if not self.all_plain_frames:
+            framed = np.nonzero(found & ~self.plain_frame[safe])[0]
+            if len(framed):
+                m = self.frame[prim[framed]]
+                ppoint = p.copy()
+                ppoint[framed] = np.einsum("nij,nj->ni", m[:, :, :3], p[framed]) + m[:, :, 3]
+        return Hit(t, normal, texture, ppoint, leaf)
+
+    def blocked(self, o, d, tmin, tmax) -> np.ndarray:
+        """Whether anything that casts shadows lies on each ray in (tmin, tmax)."""
+        _, prim, _ = self._run(o, d, tmin, tmax, 1)
+        return prim >= 0
