@@ -15,6 +15,8 @@ from pathlib import Path
 
 import numpy as np
 
+from . import compiled
+
 TABLE_FILE = Path(__file__).with_name("data") / "noise_rtable.txt"
 
 
@@ -82,6 +84,13 @@ def _lattice(c):
 def _lattice_sum(x, y, z, offset=0):
     """The blended lattice sum; ``offset`` picks another slice of the table (vector noise)."""
     values, h = tables()
+    kernels = compiled.load()
+    if kernels is not None:
+        shape = np.shape(x)
+        flat = [np.ascontiguousarray(np.broadcast_to(c, shape), dtype=np.float64).ravel() for c in (x, y, z)]
+        out = np.empty(flat[0].shape)
+        kernels.lattice_sum(*flat, int(offset), values, h, out)
+        return out.reshape(shape)
     values = values[offset:]
     ix, fx = _lattice(x)
     iy, fy = _lattice(y)

@@ -36,6 +36,8 @@ def main() -> int:
         cc.output_dir = str(HERE)
         cc.verbose = False
         cc.export("closest", f"void({ARGS})")(kernels.closest)
+        cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(
+            kernels.lattice_sum)
         cc.compile()
     print(f"built {name} in {HERE}")
     return 0

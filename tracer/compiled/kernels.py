@@ -301,3 +301,41 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
         # object normal to world: the inverse transpose
         for k in range(3):
             out_normal[r, k] = inv[i, 0, k] * nx + inv[i, 1, k] * ny + inv[i, 2, k] * nz
+
+
+# -- solid noise (tracer/noise.py's lattice sum, point by point) ------------------
+
+@njit
+def _cell(c):
+    """Cell index (wrapped to 4096) and fraction of one coordinate."""
+    n = math.trunc(c) if c >= 0 else math.trunc(c - (1.0 - 1e-10))
+    return (np.int64(n) + 10000) & 0xFFF, c - n
+
+
+@njit
+def _smooth(u):
+    return u * u * (3.0 - 2.0 * u)
+
+
+def lattice_sum(x, y, z, offset, values, h, out):
+    """The blended lattice noise sum at points (x, y, z) into ``out``."""
+    for i in range(x.shape[0]):
+        ix, fx = _cell(x[i])
+        iy, fy = _cell(y[i])
+        iz, fz = _cell(z[i])
+        sx, sy, sz = _smooth(fx), _smooth(fy), _smooth(fz)
+        total = 0.0
+        for a in range(2):
+            wx = 1 - sx if a == 0 else sx
+            ux = fx if a == 0 else fx - 1
+            for b in range(2):
+                wy = 1 - sy if b == 0 else sy
+                uy = fy if b == 0 else fy - 1
+                hxy = h[h[ix + a] ^ (iy + b)]
+                for c in range(2):
+                    wz = 1 - sz if c == 0 else sz
+                    uz = fz if c == 0 else fz - 1
+                    k = (h[hxy ^ (iz + c)] & 0xFF) + offset
+                    total += wx * wy * wz * (values[k] * 0.5 + values[k + 1] * ux
+                                             + values[k + 2] * uy + values[k + 3] * uz)
+        out[i] = total
