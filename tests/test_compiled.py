@@ -10,10 +10,10 @@ import numpy as np
 import pytest
 
 from tracer import Camera, Checker, Finish, PointLight, Scene, Solid, Texture, Transform, compiled, render
-from tracer.csg import Difference, Union
+from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Sphere, Torus
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
 from tracer.transform import IDENTITY
 
 
@@ -39,6 +39,8 @@ SHAPES = {
     "open cone": lambda: Cone((0, -1, 0), 0.9, (0, 1, 0), 0.0, open=True),
     "cylinder": lambda: Cylinder((0, -1, 0), (0.3, 1, 0), 0.6),
     "disc": lambda: Disc((0, 0.1, 0), (0.2, 1, 0.1), 1.0, 0.3),
+    "quadric": lambda: Quadric((1, -0.5, 0.8), (0.2, 0.1, -0.3), (0.1, 0, 0.2), -0.6),
+    "paraboloid": lambda: Quadric((1, 0, 1), (0, 0, 0), (0, -1, 0), 0.0),
 }
 
 
@@ -95,14 +97,53 @@ def test_hierarchy_finds_the_nearest_of_many():
 def test_only_plain_primitives_are_flattened():
     csg = Difference([Box(), Sphere((0, 0, 0), 1.2)])
     torus = Torus(1, 0.2)
+    torus_csg = Intersection([Torus(1, 0.2), Box()])
     shared = Union([Sphere((0, 0, 0), 1), Box((0, 0, 0), (1, 1, 1))])
     placed = [Instance(shared, transform=Transform.translate((k, 0, 0))) for k in range(3)]
     plain = Union([Sphere(), Plane((0, 1, 0), -1)])
-    rows, rest = split_flat([csg, torus, plain, *placed])
-    assert rest == [csg, torus]
-    assert len(rows) == 2 + 2 * 3
+    rows, rest = split_flat([csg, torus, torus_csg, plain, *placed])
+    assert rest == [torus, torus_csg]
+    # the difference: one program row and its two leaves; then the union's two, the instances' six
+    assert [r.program is not None for r in rows[:3]] == [True, False, False]
+    assert [op for op, _, _ in rows[0].program] == [0, 0, 3] and len(rows) == 3 + 2 + 2 * 3
     # each instance's rows carry its own placement into the shared shapes
     assert sorted(r.world.matrix[0, 3] for r in rows if r.shape is shared.items[0]) == [0, 1, 2]
+
+
+def _csg_trees():
+    """CSG of every kind over the plain primitives, nested, inverted, with half-spaces."""
+    ball, cube = lambda: Sphere((0, 0, 0), 1.1), lambda: Box((-1, -1, -1), (1, 1, 1))
+    rod = lambda axis: Cylinder(-1.5 * np.eye(3)[axis], 1.5 * np.eye(3)[axis], 0.45)
+    yield "classic", Difference([Intersection([cube(), ball()]), Union([rod(0), rod(1), rod(2)])])
+    yield "merge", Merge([ball(), Box((0, -0.5, -0.5), (1.8, 0.5, 0.5)), Cone((0, 0, 0), 0.8, (0, 2, 0), 0)])
+    yield "half-space", Intersection([ball(), Plane((1, 1, 0), 0.2), Quadric((1, 0, 1), (0, 0, 0), (0, 0, 0), -0.5)])
+    inv = Sphere((0, 0, 0), 0.7)
+    inv.inverse = True
+    yield "inverse", Intersection([cube(), inv])
+    slabs = [Box((-1, -1, z), (1, 1, z + 0.3)) for z in np.linspace(-1, 0.8, 6)]
+    yield "stacked", Difference([Union(slabs), Cylinder((0, 0, -2), (0, 0, 2), 0.5)])
+    # coincident faces: the tolerance removes the sliver, in both paths alike
+    yield "coincident", Difference([cube(), Box((-1, -0.5, -0.5), (0, 0.5, 0.5))])
+
+
+@pytest.mark.parametrize("name", [n for n, _ in _csg_trees()])
+def test_kernel_csg_equals_numpy_csg(name):
+    tree = _placed(dict(_csg_trees())[name], seed=len(name))
+    tree.texture_id = 2
+    rows, rest = split_flat([tree])
+    assert rest == [] and rows[0].program
+    flat = FlatPrimitives(rows, compiled.load())
+    o, d = _rays(6000, seed=5)
+    want, got = tree.hit(o, d, 1e-4, 1e7), flat.hit(o, d, 1e-4, 1e7)
+    assert want.found.sum() > 500
+    assert np.array_equal(got.found, want.found)
+    f = want.found
+    assert np.allclose(got.t[f], want.t[f], rtol=1e-10, atol=1e-12)
+    assert np.array_equal(got.leaf, want.leaf)
+    gn = got.normal[f] / np.linalg.norm(got.normal[f], axis=1)[:, None]
+    wn = want.normal[f] / np.linalg.norm(want.normal[f], axis=1)[:, None]
+    assert np.allclose(gn, wn, atol=1e-9)
+    assert (got.texture[f] == 2).all()
 
 
 def test_nested_textures_take_their_points_in_the_owners_frame():
@@ -146,6 +187,6 @@ def test_render_with_and_without_the_kernel_agree(monkeypatch):
     finally:
         monkeypatch.delenv("POVC_KERNELS")
         compiled.load.cache_clear()
-    assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 9 + 1
+    assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 3 + 9 + 1
     assert np.abs(with_kernel - numpy_only).max() < 1e-6
     assert with_kernel.std() > 0.05         # a real picture, not a blank one

@@ -1,6 +1,6 @@
 """The scene's plain primitives flattened into arrays, for the compiled kernels.
 
-Spheres, boxes, planes, cones, cylinders and discs reached from the top
+Spheres, boxes, planes, cones, cylinders, discs and quadrics reached from the top
 through plain unions and instances become rows of arrays: a kind, the
 inverse of the whole transform from world to object space (so a ray is
 carried down in one step, as instancing by inverse ray transformation does
@@ -14,7 +14,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .csg import Union
+from .csg import Difference, Intersection, Merge, Union
 from .hit import Hit
 from .instance import Instance
 from .shapes.box import Box
@@ -22,10 +22,18 @@ from .shapes.cone import Cone
 from .shapes.cylinder import Cylinder
 from .shapes.disc import Disc
 from .shapes.plane import Plane
+from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC = 0, 1, 2, 3, 4
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG = 0, 1, 2, 3, 4, 5, 6
+# CSG program operations (tracer/compiled/kernels.py reads them)
+LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
+CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
+# the kernel's fixed buffers: crossings per interval list, lists on its stack
+MAX_CROSSINGS, MAX_DEPTH = 32, 16
+# the most crossings each primitive reports
+CROSSINGS = {SPHERE: 2, BOX: 2, PLANE: 1, CONE: 4, DISC: 2, QUADRIC: 2}
 LEAF_SIZE = 4
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
@@ -43,6 +51,9 @@ def _parameters(shape) -> tuple[int, list]:
         return CONE, [shape.r0, shape.r1, shape.length, float(shape.open)]
     if t is Disc:
         return DISC, [shape.radius, shape.hole]
+    if t is Quadric:
+        q = shape.q
+        return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]
     return -1, []
 
 
@@ -51,10 +62,64 @@ def _is_flat_shape(node) -> bool:
 
 
 class _Row:
-    __slots__ = ("shape", "world", "texture", "frame", "casts")
+    __slots__ = ("shape", "world", "texture", "frame", "casts", "program", "in_tree")
 
-    def __init__(self, shape, world, texture, frame, casts):
+    def __init__(self, shape, world, texture, frame, casts, program=None, in_tree=True):
         self.shape, self.world, self.texture, self.frame, self.casts = shape, world, texture, frame, casts
+        self.program = program      # a CSG row's operations [(op, arg, tolerance)]
+        self.in_tree = in_tree      # False for a CSG program's leaves
+
+
+def _program(node, parent, texture, frame, casts, rows, program, budget):
+    """Append ``node``'s post-order CSG program; returns its most crossings, or None."""
+    world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+    if node.texture_id >= 0:
+        texture, frame = node.texture_id, parent
+    if _is_flat_shape(node) or (_parameters(node)[0] >= 0 and node.inverse):
+        if len(rows) >= budget:
+            return None
+        program.append((LEAF, len(rows), 0.0))
+        rows.append(_Row(node, world, texture, frame, casts, in_tree=False))
+        most = CROSSINGS[_parameters(node)[0]]
+    elif type(node) in CSG_OPERATIONS and node.items:
+        op, most = CSG_OPERATIONS[type(node)], 0
+        for k, child in enumerate(node.items):
+            got = _program(child, world, texture, frame, casts, rows, program, budget)
+            if got is None:
+                return None
+            most += got
+            if k:
+                program.append((op, 0, node.tolerance()))
+    elif type(node) is Instance:
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+    else:
+        return None
+    if most is None or most > MAX_CROSSINGS:
+        return None
+    if node.inverse:
+        program.append((INVERT, 0, 0.0))
+    return most
+
+
+def _stack_depth(program) -> int:
+    depth = top = 0
+    for op, _, _ in program:
+        top += 1 if op == LEAF else (0 if op == INVERT else -1)
+        depth = max(depth, top)
+    return depth
+
+
+def _csg_row(node, parent, texture, frame, casts, rows, budget) -> bool:
+    """A CSG node of plain primitives as one row (its program) and its leaves' rows."""
+    start, program = len(rows), []
+    rows.append(None)               # the CSG row itself, filled in below
+    world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+    if (_program(node, parent, texture, frame, casts, rows, program, budget) is None
+            or _stack_depth(program) > MAX_DEPTH):
+        del rows[start:]
+        return False
+    rows[start] = _Row(node, world, texture, frame, casts, program=program)
+    return True
 
 
 def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
@@ -68,6 +133,8 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
             return False
         rows.append(_Row(node, world, texture, frame, casts))
         return True
+    if type(node) in (Merge, Intersection, Difference):
+        return _csg_row(node, parent, texture, frame, casts, rows, budget)
     if node.inverse:
         return False
     if type(node) is Union:
@@ -83,6 +150,11 @@ def split_flat(objects):
     for obj in objects:
         mine = []
         if _collect(obj, IDENTITY, -1, IDENTITY, not obj.no_shadow, mine, MAX_ROWS - len(rows)):
+            # programs name their leaves by row: shift them to where the rows land
+            for row in mine:
+                if row.program:
+                    row.program = [(op, arg + len(rows) if op == LEAF else arg, tol)
+                                   for op, arg, tol in row.program]
             rows.extend(mine)
         else:
             rest.append(obj)
@@ -90,6 +162,8 @@ def split_flat(objects):
 
 
 def _world_box(row):
+    if row.shape.inverse:
+        return None
     b = row.shape.local_bounds()
     if b is None:
         return None
@@ -106,9 +180,10 @@ class FlatPrimitives:
         self.kernels = kernels
         n = len(rows)
         self.count = n
-        kinds, params = zip(*[_parameters(r.shape) for r in rows]) if rows else ((), ())
+        kinds, params = zip(*[(CSG, []) if r.program else _parameters(r.shape) for r in rows]) \
+            if rows else ((), ())
         self.kind = np.array(kinds, dtype=np.int64)
-        self.par = np.zeros((n, 8))
+        self.par = np.zeros((n, 12))
         for i, p in enumerate(params):
             self.par[i, :len(p)] = p
         self.inv = np.ascontiguousarray(np.array([r.world.inverse[:3, :4] for r in rows]).reshape(n, 3, 4))
@@ -120,12 +195,25 @@ class FlatPrimitives:
         self.plain_frame = np.array([r.frame is IDENTITY or r.frame.is_identity for r in rows], dtype=bool)
         self.frame = frames
         self.all_plain_frames = bool(self.plain_frame.all())
-        boxes = [_world_box(r) for r in rows]
-        self.unbounded = np.array([i for i, b in enumerate(boxes) if b is None], dtype=np.int64)
+        self._build_programs(rows)
+        boxes = [_world_box(r) if r.in_tree else None for r in rows]
+        self.unbounded = np.array([i for i, b in enumerate(boxes) if b is None and rows[i].in_tree],
+                                  dtype=np.int64)
         bounded = np.array([i for i, b in enumerate(boxes) if b is not None], dtype=np.int64)
         lo = np.array([boxes[i][0] for i in bounded]).reshape(-1, 3)
         hi = np.array([boxes[i][1] for i in bounded]).reshape(-1, 3)
         self._build_hierarchy(bounded, lo, hi)
+
+    def _build_programs(self, rows):
+        first, count, ops = np.zeros(len(rows), np.int64), np.zeros(len(rows), np.int64), []
+        for i, r in enumerate(rows):
+            if r.program:
+                first[i], count[i] = len(ops), len(r.program)
+                ops.extend(r.program)
+        self.prog_first, self.prog_count = first, count
+        self.prog_op = np.array([op for op, _, _ in ops], dtype=np.int64)
+        self.prog_arg = np.array([arg for _, arg, _ in ops], dtype=np.int64)
+        self.prog_tol = np.array([tol for _, _, tol in ops], dtype=np.float64)
 
     # -- the bounding hierarchy, as arrays --------------------------------------
     def _build_hierarchy(self, prims, lo, hi):
@@ -175,6 +263,7 @@ class FlatPrimitives:
         self.kernels.closest(o, d, tmin, tmax, mode, self.kind, self.inv, self.par, self.casts,
                              self.unbounded, self.node_lo, self.node_hi, self.node_left, self.node_right,
                              self.node_first, self.node_count, self.node_axis, self.order,
+                             self.prog_first, self.prog_count, self.prog_op, self.prog_arg, self.prog_tol,
                              t, prim, normal)
         return t, prim, normal
 

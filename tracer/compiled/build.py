@@ -15,6 +15,7 @@ ARGS = ", ".join([
     F, F, "f8[::1]", "f8[::1]", "i8",                       # o, d, tmin, tmax, mode
     "i8[::1]", "f8[:,:,::1]", F, "i8[::1]", "i8[::1]",      # kind, inv, par, casts, unbounded
     F, F, "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]",   # the hierarchy
+    "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "f8[::1]",  # CSG programs
     "f8[::1]", "i8[::1]", F,                                # out_t, out_prim, out_normal
 ])
 

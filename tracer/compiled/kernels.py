@@ -3,7 +3,7 @@
 The numpy tracer answers a batch of rays one array operation at a time; that
 is clear, and fast for big batches, but every operation walks the whole batch
 again.  For the common primitives (spheres, boxes, planes, cones, cylinders,
-discs) placed by unions, these kernels do the same work ray by ray in
+discs, quadrics) placed by unions, these kernels do the same work ray by ray in
 compiled code: carry the ray into the primitive's space by its inverse
 transform, solve, keep the nearest crossing in (tmin, tmax).  A bounding
 volume hierarchy over the primitives' world boxes is walked with a stack,
@@ -19,7 +19,12 @@ import math
 import numpy as np
 from numba import njit
 
-SPHERE, BOX, PLANE, CONE, DISC = 0, 1, 2, 3, 4
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG = 0, 1, 2, 3, 4, 5, 6
+# CSG programs (post-order): a leaf pushes a primitive's crossings, an
+# operator combines the two lists on top, INVERT turns the top one inside out.
+LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
+MAX_CROSSINGS = 32      # per interval list
+MAX_DEPTH = 16          # interval lists on the stack
 INF = math.inf
 
 
@@ -138,6 +143,39 @@ def _disc(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
 
 
 @njit
+def _quadric_form(par, ax, ay, az, bx, by, bz):
+    """a^T M b for the symmetric 3x3 part M = (xx yy zz xy xz yz) of a quadric."""
+    return (ax * (par[0] * bx + par[3] * by + par[4] * bz)
+            + ay * (par[3] * bx + par[1] * by + par[5] * bz)
+            + az * (par[4] * bx + par[5] * by + par[2] * bz))
+
+
+@njit
+def _quadric(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
+    # par: M (6), the linear half-coefficients (3), the constant
+    a = _quadric_form(par, dx, dy, dz, dx, dy, dz)
+    b = _quadric_form(par, ox, oy, oz, dx, dy, dz) + (dx * par[6] + dy * par[7] + dz * par[8])
+    c = (_quadric_form(par, ox, oy, oz, ox, oy, oz)
+         + 2 * (ox * par[6] + oy * par[7] + oz * par[8]) + par[9])
+    t0, t1 = INF, INF
+    if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
+        disc = b * b - a * c
+        if disc > 0:
+            root = math.sqrt(disc)
+            qq = -(b + math.copysign(root, b))
+            r0 = qq / a if a != 0 else qq
+            r1 = c / qq if qq != 0 else INF
+            t0, t1 = min(r0, r1), max(r0, r1)
+    elif b != 0:
+        t0 = -c / (2 * b)
+    if t0 > tmin and t0 < tmax:
+        return t0, 0
+    if t1 > tmin and t1 < tmax:
+        return t1, 0
+    return INF, 0
+
+
+@njit
 def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
     lox = inv[i, 0, 0] * ox + inv[i, 0, 1] * oy + inv[i, 0, 2] * oz + inv[i, 0, 3]
     loy = inv[i, 1, 0] * ox + inv[i, 1, 1] * oy + inv[i, 1, 2] * oz + inv[i, 1, 3]
@@ -161,6 +199,8 @@ def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax):
         return _plane(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
     if kd == CONE:
         return _cone(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
+    if kd == QUADRIC:
+        return _quadric(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
     return _disc(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
 
 
@@ -184,7 +224,207 @@ def _local_normal(kind, par, i, px, py, pz, part):
         r = math.sqrt(px * px + py * py)
         safe = r if r > 0 else 1.0
         return px / safe, py / safe, -k
+    if kd == QUADRIC:
+        q = par[i]
+        return (2 * (px * q[0] + py * q[3] + pz * q[4] + q[6]),
+                2 * (px * q[3] + py * q[1] + pz * q[5] + q[7]),
+                2 * (px * q[4] + py * q[5] + pz * q[2] + q[8]))
     return 0.0, 0.0, 1.0
+
+
+# -- every crossing, for CSG (the numpy shapes' ``crossings``) ----------------------
+
+@njit
+def _put(ts, parts, n, t, part):
+    """Insert crossing (t, part) into the sorted list of ``n``; equal ones keep their order."""
+    k = n
+    while k > 0 and ts[k - 1] > t:
+        ts[k] = ts[k - 1]
+        parts[k] = parts[k - 1]
+        k -= 1
+    ts[k] = t
+    parts[k] = part
+    return n + 1
+
+
+@njit
+def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    """Sorted finite crossings of primitive ``i`` into ``ts``/``parts``: (count, inside at -inf)."""
+    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
+    kd = kind[i]
+    q = par[i]
+    n = 0
+    start = False
+    if kd == SPHERE:
+        a = ldx * ldx + ldy * ldy + ldz * ldz
+        b = lox * ldx + loy * ldy + loz * ldz
+        c = lox * lox + loy * loy + loz * loz - 1.0
+        disc = b * b - a * c
+        if disc > 0:
+            root = math.sqrt(disc)
+            qq = -(b + math.copysign(root, b))
+            t0 = qq / a
+            t1 = c / qq if qq != 0 else 0.0
+            n = _put(ts, parts, n, min(t0, t1), 0)
+            n = _put(ts, parts, n, max(t0, t1), 0)
+    elif kd == BOX:
+        t0, t1 = -INF, INF
+        p0, p1 = 0, 0
+        for k in range(3):
+            ok = lox if k == 0 else (loy if k == 1 else loz)
+            dk = ldx if k == 0 else (ldy if k == 1 else ldz)
+            lo, hi = q[k], q[3 + k]
+            if dk == 0:
+                ta = -INF if (ok >= lo and ok <= hi) else INF
+                tb = INF
+            else:
+                ta = (lo - ok) / dk
+                tb = (hi - ok) / dk
+            near, far = min(ta, tb), max(ta, tb)
+            if near > t0:
+                t0 = near
+                p0 = 2 * k + (1 if ta > tb else 0)
+            if far < t1:
+                t1 = far
+                p1 = 2 * k + (1 if ta < tb else 0)
+        if t0 <= t1:
+            if math.isfinite(t0):
+                n = _put(ts, parts, n, t0, p0)
+            if math.isfinite(t1):
+                n = _put(ts, parts, n, t1, p1)
+    elif kd == PLANE:
+        dn = ldx * q[0] + ldy * q[1] + ldz * q[2]
+        height = lox * q[0] + loy * q[1] + loz * q[2] - q[3]
+        if dn != 0:
+            start = dn > 0
+            t = -height / dn
+            if math.isfinite(t):
+                n = _put(ts, parts, n, t, 0)
+        else:
+            start = height <= 0
+    elif kd == CONE:
+        r0, r1, length = q[0], q[1], q[2]
+        k = (r1 - r0) / length
+        rz0 = r0 + k * loz
+        a = ldx * ldx + ldy * ldy - (k * ldz) * (k * ldz)
+        b = lox * ldx + loy * ldy - k * ldz * rz0
+        c = lox * lox + loy * loy - rz0 * rz0
+        disc = b * b - a * c
+        if disc >= 0 and a != 0:
+            root = math.sqrt(disc)
+            for s in ((-b - root) / a, (-b + root) / a):
+                z = loz + s * ldz
+                if math.isfinite(s) and z >= 0 and z <= length and r0 + k * z >= 0:
+                    n = _put(ts, parts, n, s, 0)
+        if q[3] == 0 and ldz != 0:
+            for cap in range(2):
+                z_cap = 0.0 if cap == 0 else length
+                radius = r0 if cap == 0 else r1
+                s = (z_cap - loz) / ldz
+                x = lox + s * ldx
+                y = loy + s * ldy
+                if math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0:
+                    n = _put(ts, parts, n, s, 1 + cap)
+    elif kd == DISC:
+        t, _ = _disc(lox, loy, loz, ldx, ldy, ldz, q, -INF, INF)
+        if t < INF:
+            n = _put(ts, parts, n, t, 0)
+            n = _put(ts, parts, n, t, 0)
+    elif kd == QUADRIC:
+        a = _quadric_form(q, ldx, ldy, ldz, ldx, ldy, ldz)
+        b = _quadric_form(q, lox, loy, loz, ldx, ldy, ldz) + (ldx * q[6] + ldy * q[7] + ldz * q[8])
+        c = (_quadric_form(q, lox, loy, loz, lox, loy, loz)
+             + 2 * (lox * q[6] + loy * q[7] + loz * q[8]) + q[9])
+        if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
+            start = a < 0
+            disc = b * b - a * c
+            if disc > 0:
+                root = math.sqrt(disc)
+                qq = -(b + math.copysign(root, b))
+                r0 = qq / a if a != 0 else qq
+                r1 = c / qq if qq != 0 else INF
+                for t in (min(r0, r1), max(r0, r1)):
+                    if math.isfinite(t):
+                        n = _put(ts, parts, n, t, 0)
+        elif b != 0:
+            start = b > 0
+            t = -c / (2 * b)
+            if math.isfinite(t):
+                n = _put(ts, parts, n, t, 0)
+        else:
+            start = c < 0
+    return n, start
+
+
+@njit
+def _inside(op, a, b):
+    if op == UNION:
+        return a or b
+    if op == INTERSECTION:
+        return a and b
+    return a and not b
+
+
+@njit
+def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
+    """List ``x`` := op(list x, list y) on the stack (tracer/intervals.py's ``combine``)."""
+    i, j, m = 0, 0, 0
+    in_a, in_b = sstart[x], sstart[y]
+    before = _inside(op, in_a, in_b)
+    start = before
+    while i < sn[x] or j < sn[y]:
+        if j >= sn[y] or (i < sn[x] and st[x, i] <= st[y, j]):
+            t, p, part = st[x, i], sp[x, i], spart[x, i]
+            in_a = not in_a
+            i += 1
+        else:
+            t, p, part = st[y, j], sp[y, j], spart[y, j]
+            in_b = not in_b
+            j += 1
+        state = _inside(op, in_a, in_b)
+        if state != before:
+            tt[m], tp[m], tpart[m] = t, p, part
+            m += 1
+        before = state
+    # slivers: two consecutive crossings closer than the tolerance cancel (greedily)
+    n = 0
+    k = 0
+    while k < m:
+        if tol > 0 and k + 1 < m and tt[k + 1] - tt[k] < tol:
+            k += 2
+            continue
+        st[x, n], sp[x, n], spart[x, n] = tt[k], tp[k], tpart[k]
+        n += 1
+        k += 1
+    sn[x] = n
+    sstart[x] = start
+
+
+@njit
+def _csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, dx, dy, dz,
+         tmin, tmax, st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part):
+    """First crossing in (tmin, tmax) of a CSG program's result: (t, leaf primitive, part)."""
+    top = 0
+    for pc in range(first, first + count):
+        op = prog_op[pc]
+        if op == LEAF:
+            leaf = prog_arg[pc]
+            n, start = _all_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part)
+            for k in range(n):
+                st[top, k], sp[top, k], spart[top, k] = scratch_t[k], leaf, scratch_part[k]
+            sn[top] = n
+            sstart[top] = start
+            top += 1
+        elif op == INVERT:
+            sstart[top - 1] = not sstart[top - 1]
+        else:
+            _combine(op, prog_tol[pc], st, sp, spart, sn, sstart, top - 2, top - 1, tt, tp, tpart)
+            top -= 1
+    for k in range(sn[0]):
+        t = st[0, k]
+        if t > tmin and t < tmax:
+            return t, sp[0, k], spart[0, k]
+    return INF, -1, 0
 
 
 @njit
@@ -215,9 +455,22 @@ def _slab(ox, oy, oz, ix, iy, iz, lo, hi, j):
 
 
 @njit
+def _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, tmax):
+    """(t, primitive, part) of row ``i``: a primitive, or a CSG program over leaf primitives."""
+    if kind[i] == CSG:
+        first, count, prog_op, prog_arg, prog_tol = csg
+        st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part = scratch
+        return _csg(kind, inv, par, first[i], count[i], prog_op, prog_arg, prog_tol,
+                    ox, oy, oz, dx, dy, dz, tmin, tmax,
+                    st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part)
+    t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax)
+    return t, i, p
+
+
+@njit
 def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbounded,
                node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-               stack):
+               stack, csg, scratch):
     """Nearest (t, primitive, part) of ray ``r``.
 
     ``casters``: only primitives that cast shadows count; ``first``: the
@@ -230,9 +483,9 @@ def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbou
         i = unbounded[u]
         if casters and casts[i] == 0:
             continue
-        t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best)
+        t, hit, p = _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, best)
         if t < best:
-            best, prim, part = t, i, p
+            best, prim, part = t, hit, p
             if first:
                 return best, prim, part
     if node_lo.shape[0] == 0:
@@ -254,9 +507,10 @@ def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbou
                 i = order[q]
                 if casters and casts[i] == 0:
                     continue
-                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best)
+                t, hit, p = _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz,
+                                       tmin, best)
                 if t < best:
-                    best, prim, part = t, i, p
+                    best, prim, part = t, hit, p
                     if first:
                         return best, prim, part
             continue
@@ -275,6 +529,7 @@ def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbou
 
 def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
             node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+            prog_first, prog_count, prog_op, prog_arg, prog_tol,
             out_t, out_prim, out_normal):
     """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
 
@@ -283,10 +538,15 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
     the nearest (for transparent blockers), no normal.
     """
     stack = np.empty(128, np.int64)
+    csg = (prog_first, prog_count, prog_op, prog_arg, prog_tol)
+    scratch = (np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64),
+               np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64),
+               np.zeros(MAX_DEPTH, np.bool_), np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64),
+               np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(8), np.empty(8, np.int64))
     for r in range(o.shape[0]):
         t, i, part = _trace_one(r, o, d, tmin[r], tmax[r], mode != 0, mode == 1, kind, inv, par, casts,
                                 unbounded, node_lo, node_hi, node_left, node_right, node_first,
-                                node_count, node_axis, order, stack)
+                                node_count, node_axis, order, stack, csg, scratch)
         if i < 0:
             out_t[r] = INF
             out_prim[r] = -1
