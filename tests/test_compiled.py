@@ -41,6 +41,8 @@ SHAPES = {
     "disc": lambda: Disc((0, 0.1, 0), (0.2, 1, 0.1), 1.0, 0.3),
     "quadric": lambda: Quadric((1, -0.5, 0.8), (0.2, 0.1, -0.3), (0.1, 0, 0.2), -0.6),
     "paraboloid": lambda: Quadric((1, 0, 1), (0, 0, 0), (0, -1, 0), 0.0),
+    "torus": lambda: Torus(0.9, 0.3),
+    "thin torus": lambda: Torus(1.0, 0.02),
 }
 
 
@@ -64,7 +66,7 @@ def test_kernel_hits_equal_numpy_hits(name):
     tmin, tmax = 1e-4, 1e7
     want = shape.hit(o, d, tmin, tmax)
     got = flat.hit(o, d, tmin, tmax)
-    assert want.found.sum() > 400, "the rays should hit the shape often"
+    assert want.found.sum() > 50, "the rays should hit the shape often"
     assert np.array_equal(got.found, want.found)
     f = want.found
     assert np.allclose(got.t[f], want.t[f], rtol=1e-10, atol=1e-12)
@@ -97,15 +99,17 @@ def test_hierarchy_finds_the_nearest_of_many():
 def test_only_plain_primitives_are_flattened():
     csg = Difference([Box(), Sphere((0, 0, 0), 1.2)])
     torus = Torus(1, 0.2)
+    torus.inverse = True             # an inverse primitive alone stays a numpy node
     torus_csg = Intersection([Torus(1, 0.2), Box()])
     shared = Union([Sphere((0, 0, 0), 1), Box((0, 0, 0), (1, 1, 1))])
     placed = [Instance(shared, transform=Transform.translate((k, 0, 0))) for k in range(3)]
     plain = Union([Sphere(), Plane((0, 1, 0), -1)])
     rows, rest = split_flat([csg, torus, torus_csg, plain, *placed])
-    assert rest == [torus, torus_csg]
-    # the difference: one program row and its two leaves; then the union's two, the instances' six
-    assert [r.program is not None for r in rows[:3]] == [True, False, False]
-    assert [op for op, _, _ in rows[0].program] == [0, 0, 3] and len(rows) == 3 + 2 + 2 * 3
+    assert rest == [torus]
+    # the difference: one program row and its two leaves; the same for the intersection;
+    # then the union's two rows and the instances' six
+    assert [r.program is not None for r in rows[:6]] == [True, False, False, True, False, False]
+    assert [op for op, _, _ in rows[0].program] == [0, 0, 3] and len(rows) == 6 + 2 + 2 * 3
     # each instance's rows carry its own placement into the shared shapes
     assert sorted(r.world.matrix[0, 3] for r in rows if r.shape is shared.items[0]) == [0, 1, 2]
 
@@ -124,6 +128,7 @@ def _csg_trees():
     yield "stacked", Difference([Union(slabs), Cylinder((0, 0, -2), (0, 0, 2), 0.5)])
     # coincident faces: the tolerance removes the sliver, in both paths alike
     yield "coincident", Difference([cube(), Box((-1, -0.5, -0.5), (0, 0.5, 0.5))])
+    yield "tori", Union([Difference([Torus(1, 0.35), ball()]), Intersection([Torus(0.8, 0.3), cube()])])
 
 
 @pytest.mark.parametrize("name", [n for n, _ in _csg_trees()])
@@ -173,6 +178,9 @@ def _mixed_scene():
     scene.add(Cylinder((-3, 0, 2), (-3, 2, 2), 0.5, texture=Texture(Checker((1, 0, 0), (0, 1, 0)))
                        .transformed(Transform.scale(0.25))))
     scene.add(Torus(1.5, 0.2).transformed(Transform.translate((0, 2.5, 0))))
+    glow = Sphere((0, 3, 0), 0.3)
+    glow.inverse = True              # stays a numpy node: both paths meet in one picture
+    scene.add(glow)
     scene.lights.append(PointLight((5, 8, -6), (1, 1, 1)))
     scene.lights.append(PointLight((-5, 4, -3), (0.4, 0.4, 0.5)))
     return scene
@@ -187,6 +195,6 @@ def test_render_with_and_without_the_kernel_agree(monkeypatch):
     finally:
         monkeypatch.delenv("POVC_KERNELS")
         compiled.load.cache_clear()
-    assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 3 + 9 + 1
+    assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 3 + 9 + 1 + 1
     assert np.abs(with_kernel - numpy_only).max() < 1e-6
     assert with_kernel.std() > 0.05         # a real picture, not a blank one

@@ -1,6 +1,6 @@
 """The scene's plain primitives flattened into arrays, for the compiled kernels.
 
-Spheres, boxes, planes, cones, cylinders, discs and quadrics reached from the top
+Spheres, boxes, planes, cones, cylinders, discs, quadrics and tori reached from the top
 through plain unions and instances become rows of arrays: a kind, the
 inverse of the whole transform from world to object space (so a ray is
 carried down in one step, as instancing by inverse ray transformation does
@@ -24,16 +24,17 @@ from .shapes.disc import Disc
 from .shapes.plane import Plane
 from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
+from .shapes.torus import Torus
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG = 0, 1, 2, 3, 4, 5, 6
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS = 0, 1, 2, 3, 4, 5, 6, 7
 # CSG program operations (tracer/compiled/kernels.py reads them)
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 # the kernel's fixed buffers: crossings per interval list, lists on its stack
 MAX_CROSSINGS, MAX_DEPTH = 32, 16
 # the most crossings each primitive reports
-CROSSINGS = {SPHERE: 2, BOX: 2, PLANE: 1, CONE: 4, DISC: 2, QUADRIC: 2}
+CROSSINGS = {SPHERE: 2, BOX: 2, PLANE: 1, CONE: 4, DISC: 2, QUADRIC: 2, TORUS: 4}
 LEAF_SIZE = 4
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
@@ -51,6 +52,8 @@ def _parameters(shape) -> tuple[int, list]:
         return CONE, [shape.r0, shape.r1, shape.length, float(shape.open)]
     if t is Disc:
         return DISC, [shape.radius, shape.hole]
+    if t is Torus:
+        return TORUS, [shape.major, shape.minor]
     if t is Quadric:
         q = shape.q
         return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]

@@ -3,7 +3,7 @@
 The numpy tracer answers a batch of rays one array operation at a time; that
 is clear, and fast for big batches, but every operation walks the whole batch
 again.  For the common primitives (spheres, boxes, planes, cones, cylinders,
-discs, quadrics) placed by unions, these kernels do the same work ray by ray in
+discs, quadrics, tori) placed by unions, these kernels do the same work ray by ray in
 compiled code: carry the ray into the primitive's space by its inverse
 transform, solve, keep the nearest crossing in (tmin, tmax).  A bounding
 volume hierarchy over the primitives' world boxes is walked with a stack,
@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG = 0, 1, 2, 3, 4, 5, 6
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS = 0, 1, 2, 3, 4, 5, 6, 7
 # CSG programs (post-order): a leaf pushes a primitive's crossings, an
 # operator combines the two lists on top, INVERT turns the top one inside out.
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
@@ -28,7 +28,7 @@ MAX_DEPTH = 16          # interval lists on the stack
 INF = math.inf
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _sphere(ox, oy, oz, dx, dy, dz, tmin, tmax):
     a = dx * dx + dy * dy + dz * dz
     b = ox * dx + oy * dy + oz * dz
@@ -48,8 +48,8 @@ def _sphere(ox, oy, oz, dx, dy, dz, tmin, tmax):
     return INF, 0
 
 
-@njit
-def _box(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
+@njit(error_model="numpy", inline="always")
+def _box(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
     t0, t1 = -INF, INF
     p0, p1 = 0, 0
     for k in range(3):
@@ -59,7 +59,7 @@ def _box(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
             ok, dk = oy, dy
         else:
             ok, dk = oz, dz
-        lo, hi = par[k], par[3 + k]
+        lo, hi = par[i, k], par[i, 3 + k]
         if dk == 0:
             ta = -INF if (ok >= lo and ok <= hi) else INF
             tb = INF
@@ -82,21 +82,21 @@ def _box(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
     return INF, 0
 
 
-@njit
-def _plane(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
-    dn = dx * par[0] + dy * par[1] + dz * par[2]
+@njit(error_model="numpy", inline="always")
+def _plane(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+    dn = dx * par[i, 0] + dy * par[i, 1] + dz * par[i, 2]
     if dn == 0:
         return INF, 0
-    height = ox * par[0] + oy * par[1] + oz * par[2] - par[3]
+    height = ox * par[i, 0] + oy * par[i, 1] + oz * par[i, 2] - par[i, 3]
     t = -height / dn
     if t > tmin and t < tmax and t < INF:
         return t, 0
     return INF, 0
 
 
-@njit
-def _cone(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
-    r0, r1, length, is_open = par[0], par[1], par[2], par[3]
+@njit(error_model="numpy", inline="always")
+def _cone(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+    r0, r1, length, is_open = par[i, 0], par[i, 1], par[i, 2], par[i, 3]
     k = (r1 - r0) / length
     rz0 = r0 + k * oz
     a = dx * dx + dy * dy - (k * dz) * (k * dz)
@@ -128,35 +128,35 @@ def _cone(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
     return best, part
 
 
-@njit
-def _disc(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
+@njit(error_model="numpy", inline="always")
+def _disc(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
     if dz == 0:
         return INF, 0
     t = -oz / dz
     x = ox + t * dx
     y = oy + t * dy
     r2 = x * x + y * y
-    if (math.isfinite(t) and r2 <= par[0] * par[0] and r2 >= par[1] * par[1]
+    if (math.isfinite(t) and r2 <= par[i, 0] * par[i, 0] and r2 >= par[i, 1] * par[i, 1]
             and t > tmin and t < tmax):
         return t, 0
     return INF, 0
 
 
-@njit
-def _quadric_form(par, ax, ay, az, bx, by, bz):
+@njit(error_model="numpy", inline="always")
+def _quadric_form(par, i, ax, ay, az, bx, by, bz):
     """a^T M b for the symmetric 3x3 part M = (xx yy zz xy xz yz) of a quadric."""
-    return (ax * (par[0] * bx + par[3] * by + par[4] * bz)
-            + ay * (par[3] * bx + par[1] * by + par[5] * bz)
-            + az * (par[4] * bx + par[5] * by + par[2] * bz))
+    return (ax * (par[i, 0] * bx + par[i, 3] * by + par[i, 4] * bz)
+            + ay * (par[i, 3] * bx + par[i, 1] * by + par[i, 5] * bz)
+            + az * (par[i, 4] * bx + par[i, 5] * by + par[i, 2] * bz))
 
 
-@njit
-def _quadric(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
+@njit(error_model="numpy", inline="always")
+def _quadric(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
     # par: M (6), the linear half-coefficients (3), the constant
-    a = _quadric_form(par, dx, dy, dz, dx, dy, dz)
-    b = _quadric_form(par, ox, oy, oz, dx, dy, dz) + (dx * par[6] + dy * par[7] + dz * par[8])
-    c = (_quadric_form(par, ox, oy, oz, ox, oy, oz)
-         + 2 * (ox * par[6] + oy * par[7] + oz * par[8]) + par[9])
+    a = _quadric_form(par, i, dx, dy, dz, dx, dy, dz)
+    b = _quadric_form(par, i, ox, oy, oz, dx, dy, dz) + (dx * par[i, 6] + dy * par[i, 7] + dz * par[i, 8])
+    c = (_quadric_form(par, i, ox, oy, oz, ox, oy, oz)
+         + 2 * (ox * par[i, 6] + oy * par[i, 7] + oz * par[i, 8]) + par[i, 9])
     t0, t1 = INF, INF
     if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
         disc = b * b - a * c
@@ -175,7 +175,116 @@ def _quadric(ox, oy, oz, dx, dy, dz, par, tmin, tmax):
     return INF, 0
 
 
-@njit
+# -- the torus: tracer/roots.py's Ferrari quartic, one ray at a time ------------------
+
+@njit(error_model="numpy", inline="always")
+def _largest_cubic_root(a, b, c):
+    """The largest real root of m^3 + a m^2 + b m + c, by Cardano or Viete, polished."""
+    p = b - a * a / 3.0
+    q = 2.0 * a ** 3 / 27.0 - a * b / 3.0 + c
+    disc = (q / 2.0) ** 2 + (p / 3.0) ** 3
+    if disc > 0:
+        sq = math.sqrt(disc)
+        w = np.cbrt(-q / 2.0 + sq) + np.cbrt(-q / 2.0 - sq)
+    else:
+        rad = math.sqrt(max(-p / 3.0, 0.0))
+        cos_arg = (-q / 2.0) / rad ** 3 if rad > 0 else 0.0
+        w = 2.0 * rad * math.cos(math.acos(min(max(cos_arg, -1.0), 1.0)) / 3.0)
+    m = w - a / 3.0
+    for _ in range(2):
+        f = ((m + a) * m + b) * m + c
+        df = (3.0 * m + 2.0 * a) * m + b
+        if df != 0:
+            m = m - f / df
+    return m
+
+
+@njit(error_model="numpy")
+def _quartic_roots(c3, c2, c1, c0, out):
+    """Real roots of s^4 + c3 s^3 + c2 s^2 + c1 s + c0 into ``out`` (4), sorted, inf if complex."""
+    a = c3
+    p = c2 - 3.0 * a * a / 8.0
+    q = c1 - a * c2 / 2.0 + a ** 3 / 8.0
+    r = c0 - a * c1 / 4.0 + a * a * c2 / 16.0 - 3.0 * a ** 4 / 256.0
+    m = max(_largest_cubic_root(p, p * p / 4.0 - r, -q * q / 8.0), 0.0)
+    s2m = math.sqrt(2.0 * m)
+    if s2m <= 1e-12 * (1.0 + abs(p)):
+        # biquadratic: u^2 = (-p +- sqrt(p^2 - 4r)) / 2
+        dq = p * p - 4.0 * r
+        sdq = math.sqrt(dq) if dq >= 0 else math.nan
+        k = 0
+        for u2 in ((-p - sdq) / 2.0, (-p + sdq) / 2.0):
+            su = math.sqrt(u2) if u2 >= 0 else math.nan
+            out[k], out[k + 1] = -su, su
+            k += 2
+    else:
+        half = q / (2.0 * s2m)
+        k = 0
+        for sign in (1.0, -1.0):
+            bq = sign * s2m
+            cq = p / 2.0 + m - sign * half
+            disc = bq * bq - 4.0 * cq
+            sq = math.sqrt(disc) if disc >= 0 else math.nan
+            out[k], out[k + 1] = (-bq - sq) / 2.0, (-bq + sq) / 2.0
+            k += 2
+    for k in range(4):
+        x = out[k] - a / 4.0
+        if not math.isfinite(x):
+            out[k] = INF
+            continue
+        for _ in range(2):
+            f = (((x + c3) * x + c2) * x + c1) * x + c0
+            df = ((4.0 * x + 3.0 * c3) * x + 2.0 * c2) * x + c1
+            step = f / df if df != 0 else 0.0
+            limit = 0.1 * (1.0 + abs(x))
+            x = x - min(max(step, -limit), limit)
+        out[k] = x
+    for k in range(1, 4):           # sort the four in place
+        x = out[k]
+        j = k
+        while j > 0 and out[j - 1] > x:
+            out[j] = out[j - 1]
+            j -= 1
+        out[j] = x
+
+
+@njit(error_model="numpy")
+def _torus_crossings(ox, oy, oz, dx, dy, dz, par, i, out):
+    """The torus's crossings (4, sorted, inf padded; an odd last one dropped); their count."""
+    R, r = par[i, 0], par[i, 1]
+    for k in range(4):
+        out[k] = INF
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    scale = length if length > 0 else 1.0
+    ux, uy, uz = dx / scale, dy / scale, dz / scale
+    bound = R + r
+    b = ox * ux + oy * uy + oz * uz
+    c = ox * ox + oy * oy + oz * oz - bound * bound
+    disc = b * b - c
+    if not disc > 0:
+        return 0
+    # start where the ray enters the bounding sphere: the quartic is well conditioned there
+    shift = max(-b - math.sqrt(disc), 0.0)
+    px, py, pz = ox + shift * ux, oy + shift * uy, oz + shift * uz
+    a_ = px * ux + py * uy + pz * uz
+    b_ = px * px + py * py + pz * pz + R * R - r * r
+    dxz = ux * ux + uz * uz
+    pdxz = px * ux + pz * uz
+    pxz = px * px + pz * pz
+    _quartic_roots(4 * a_, 4 * a_ * a_ + 2 * b_ - 4 * R * R * dxz, 4 * a_ * b_ - 8 * R * R * pdxz,
+                   b_ * b_ - 4 * R * R * pxz, out)
+    n = 0
+    for k in range(4):
+        out[k] = (out[k] + shift) / length
+        if math.isfinite(out[k]):
+            n += 1
+    if n % 2 == 1:
+        out[n - 1] = INF
+        n -= 1
+    return n
+
+
+@njit(error_model="numpy", inline="always")
 def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
     lox = inv[i, 0, 0] * ox + inv[i, 0, 1] * oy + inv[i, 0, 2] * oz + inv[i, 0, 3]
     loy = inv[i, 1, 0] * ox + inv[i, 1, 1] * oy + inv[i, 1, 2] * oz + inv[i, 1, 3]
@@ -186,25 +295,31 @@ def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
     return lox, loy, loz, ldx, ldy, ldz
 
 
-@njit
-def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax):
+@njit(error_model="numpy", inline="always")
+def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
     """(t, part) of the first crossing of primitive ``i`` in (tmin, tmax); inf when none."""
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     kd = kind[i]
     if kd == SPHERE:
         return _sphere(lox, loy, loz, ldx, ldy, ldz, tmin, tmax)
     if kd == BOX:
-        return _box(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
+        return _box(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
     if kd == PLANE:
-        return _plane(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
+        return _plane(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
     if kd == CONE:
-        return _cone(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
+        return _cone(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
     if kd == QUADRIC:
-        return _quadric(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
-    return _disc(lox, loy, loz, ldx, ldy, ldz, par[i], tmin, tmax)
+        return _quadric(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+    if kd == TORUS:
+        n = _torus_crossings(lox, loy, loz, ldx, ldy, ldz, par, i, roots)
+        for k in range(n):
+            if roots[k] > tmin and roots[k] < tmax:
+                return roots[k], 0
+        return INF, 0
+    return _disc(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _local_normal(kind, par, i, px, py, pz, part):
     kd = kind[i]
     if kd == SPHERE:
@@ -224,17 +339,20 @@ def _local_normal(kind, par, i, px, py, pz, part):
         r = math.sqrt(px * px + py * py)
         safe = r if r > 0 else 1.0
         return px / safe, py / safe, -k
+    if kd == TORUS:
+        R, r = par[i, 0], par[i, 1]
+        k = px * px + py * py + pz * pz + R * R - r * r
+        return 4 * k * px - 8 * R * R * px, 4 * k * py, 4 * k * pz - 8 * R * R * pz
     if kd == QUADRIC:
-        q = par[i]
-        return (2 * (px * q[0] + py * q[3] + pz * q[4] + q[6]),
-                2 * (px * q[3] + py * q[1] + pz * q[5] + q[7]),
-                2 * (px * q[4] + py * q[5] + pz * q[2] + q[8]))
+        return (2 * (px * par[i, 0] + py * par[i, 3] + pz * par[i, 4] + par[i, 6]),
+                2 * (px * par[i, 3] + py * par[i, 1] + pz * par[i, 5] + par[i, 7]),
+                2 * (px * par[i, 4] + py * par[i, 5] + pz * par[i, 2] + par[i, 8]))
     return 0.0, 0.0, 1.0
 
 
 # -- every crossing, for CSG (the numpy shapes' ``crossings``) ----------------------
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _put(ts, parts, n, t, part):
     """Insert crossing (t, part) into the sorted list of ``n``; equal ones keep their order."""
     k = n
@@ -247,12 +365,11 @@ def _put(ts, parts, n, t, part):
     return n + 1
 
 
-@njit
+@njit(error_model="numpy")
 def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     """Sorted finite crossings of primitive ``i`` into ``ts``/``parts``: (count, inside at -inf)."""
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     kd = kind[i]
-    q = par[i]
     n = 0
     start = False
     if kd == SPHERE:
@@ -273,7 +390,7 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
         for k in range(3):
             ok = lox if k == 0 else (loy if k == 1 else loz)
             dk = ldx if k == 0 else (ldy if k == 1 else ldz)
-            lo, hi = q[k], q[3 + k]
+            lo, hi = par[i, k], par[i, 3 + k]
             if dk == 0:
                 ta = -INF if (ok >= lo and ok <= hi) else INF
                 tb = INF
@@ -293,8 +410,8 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
             if math.isfinite(t1):
                 n = _put(ts, parts, n, t1, p1)
     elif kd == PLANE:
-        dn = ldx * q[0] + ldy * q[1] + ldz * q[2]
-        height = lox * q[0] + loy * q[1] + loz * q[2] - q[3]
+        dn = ldx * par[i, 0] + ldy * par[i, 1] + ldz * par[i, 2]
+        height = lox * par[i, 0] + loy * par[i, 1] + loz * par[i, 2] - par[i, 3]
         if dn != 0:
             start = dn > 0
             t = -height / dn
@@ -303,7 +420,7 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
         else:
             start = height <= 0
     elif kd == CONE:
-        r0, r1, length = q[0], q[1], q[2]
+        r0, r1, length = par[i, 0], par[i, 1], par[i, 2]
         k = (r1 - r0) / length
         rz0 = r0 + k * loz
         a = ldx * ldx + ldy * ldy - (k * ldz) * (k * ldz)
@@ -316,7 +433,7 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
                 z = loz + s * ldz
                 if math.isfinite(s) and z >= 0 and z <= length and r0 + k * z >= 0:
                     n = _put(ts, parts, n, s, 0)
-        if q[3] == 0 and ldz != 0:
+        if par[i, 3] == 0 and ldz != 0:
             for cap in range(2):
                 z_cap = 0.0 if cap == 0 else length
                 radius = r0 if cap == 0 else r1
@@ -326,15 +443,20 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
                 if math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0:
                     n = _put(ts, parts, n, s, 1 + cap)
     elif kd == DISC:
-        t, _ = _disc(lox, loy, loz, ldx, ldy, ldz, q, -INF, INF)
+        t, _ = _disc(lox, loy, loz, ldx, ldy, ldz, par, i, -INF, INF)
         if t < INF:
             n = _put(ts, parts, n, t, 0)
             n = _put(ts, parts, n, t, 0)
+    elif kd == TORUS:
+        count = _torus_crossings(lox, loy, loz, ldx, ldy, ldz, par, i, ts)
+        for k in range(count):
+            parts[k] = 0
+        n = count
     elif kd == QUADRIC:
-        a = _quadric_form(q, ldx, ldy, ldz, ldx, ldy, ldz)
-        b = _quadric_form(q, lox, loy, loz, ldx, ldy, ldz) + (ldx * q[6] + ldy * q[7] + ldz * q[8])
-        c = (_quadric_form(q, lox, loy, loz, lox, loy, loz)
-             + 2 * (lox * q[6] + loy * q[7] + loz * q[8]) + q[9])
+        a = _quadric_form(par, i, ldx, ldy, ldz, ldx, ldy, ldz)
+        b = _quadric_form(par, i, lox, loy, loz, ldx, ldy, ldz) + (ldx * par[i, 6] + ldy * par[i, 7] + ldz * par[i, 8])
+        c = (_quadric_form(par, i, lox, loy, loz, lox, loy, loz)
+             + 2 * (lox * par[i, 6] + loy * par[i, 7] + loz * par[i, 8]) + par[i, 9])
         if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
             start = a < 0
             disc = b * b - a * c
@@ -356,7 +478,7 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     return n, start
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _inside(op, a, b):
     if op == UNION:
         return a or b
@@ -365,7 +487,7 @@ def _inside(op, a, b):
     return a and not b
 
 
-@njit
+@njit(error_model="numpy")
 def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
     """List ``x`` := op(list x, list y) on the stack (tracer/intervals.py's ``combine``)."""
     i, j, m = 0, 0, 0
@@ -400,7 +522,7 @@ def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
     sstart[x] = start
 
 
-@njit
+@njit(error_model="numpy")
 def _csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, dx, dy, dz,
          tmin, tmax, st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part):
     """First crossing in (tmin, tmax) of a CSG program's result: (t, leaf primitive, part)."""
@@ -427,7 +549,7 @@ def _csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, 
     return INF, -1, 0
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _slab(ox, oy, oz, ix, iy, iz, lo, hi, j):
     """Entry and exit of a ray against box ``j`` (fmin/fmax semantics: nan is skipped)."""
     enter, leave = -INF, INF
@@ -454,20 +576,17 @@ def _slab(ox, oy, oz, ix, iy, iz, lo, hi, j):
     return enter, leave
 
 
-@njit
-def _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, tmax):
-    """(t, primitive, part) of row ``i``: a primitive, or a CSG program over leaf primitives."""
-    if kind[i] == CSG:
-        first, count, prog_op, prog_arg, prog_tol = csg
-        st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part = scratch
-        return _csg(kind, inv, par, first[i], count[i], prog_op, prog_arg, prog_tol,
-                    ox, oy, oz, dx, dy, dz, tmin, tmax,
-                    st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part)
-    t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax)
-    return t, i, p
+@njit(error_model="numpy")
+def _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, tmax):
+    """(t, leaf primitive, part) of CSG row ``i``: its program run over its leaves."""
+    first, count, prog_op, prog_arg, prog_tol = csg
+    st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part, _ = scratch
+    return _csg(kind, inv, par, first[i], count[i], prog_op, prog_arg, prog_tol,
+                ox, oy, oz, dx, dy, dz, tmin, tmax,
+                st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part)
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbounded,
                node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                stack, csg, scratch):
@@ -483,7 +602,11 @@ def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbou
         i = unbounded[u]
         if casters and casts[i] == 0:
             continue
-        t, hit, p = _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, best)
+        if kind[i] == CSG:
+            t, hit, p = _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, best)
+        else:
+            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best, scratch[10])
+            hit = i
         if t < best:
             best, prim, part = t, hit, p
             if first:
@@ -507,8 +630,12 @@ def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbou
                 i = order[q]
                 if casters and casts[i] == 0:
                     continue
-                t, hit, p = _candidate(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz,
-                                       tmin, best)
+                if kind[i] == CSG:
+                    t, hit, p = _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz,
+                                         tmin, best)
+                else:
+                    t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best, scratch[10])
+                    hit = i
                 if t < best:
                     best, prim, part = t, hit, p
                     if first:
@@ -542,7 +669,7 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
     scratch = (np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64),
                np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64),
                np.zeros(MAX_DEPTH, np.bool_), np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64),
-               np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(8), np.empty(8, np.int64))
+               np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(8), np.empty(8, np.int64), np.empty(4))
     for r in range(o.shape[0]):
         t, i, part = _trace_one(r, o, d, tmin[r], tmax[r], mode != 0, mode == 1, kind, inv, par, casts,
                                 unbounded, node_lo, node_hi, node_left, node_right, node_first,
@@ -565,14 +692,14 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
 
 # -- solid noise (tracer/noise.py's lattice sum, point by point) ------------------
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _cell(c):
     """Cell index (wrapped to 4096) and fraction of one coordinate."""
     n = math.trunc(c) if c >= 0 else math.trunc(c - (1.0 - 1e-10))
     return (np.int64(n) + 10000) & 0xFFF, c - n
 
 
-@njit
+@njit(error_model="numpy", inline="always")
 def _smooth(u):
     return u * u * (3.0 - 2.0 * u)
 
