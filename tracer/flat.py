@@ -27,7 +27,7 @@ from .shapes.sphere import Sphere
 from .shapes.torus import Torus
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS = 0, 1, 2, 3, 4, 5, 6, 7
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE = 0, 1, 2, 3, 4, 5, 6, 7, 8
 # CSG program operations (tracer/compiled/kernels.py reads them)
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
@@ -36,6 +36,7 @@ MAX_CROSSINGS, MAX_DEPTH = 32, 16
 # the most crossings each primitive reports
 CROSSINGS = {SPHERE: 2, BOX: 2, PLANE: 1, CONE: 4, DISC: 2, QUADRIC: 2, TORUS: 4}
 LEAF_SIZE = 4
+SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
 
@@ -58,6 +59,20 @@ def _parameters(shape) -> tuple[int, list]:
         q = shape.q
         return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]
     return -1, []
+
+
+def _round_spheres(m):
+    """World (centres, radii) of unit spheres placed by matrices ``m`` (k, 4, 4).
+
+    A radius is nan where the transform does not leave the sphere round
+    (M^T M is not a multiple of the identity).
+    """
+    lin = m[:, :3, :3]
+    g = np.einsum("kji,kjl->kil", lin, lin)
+    s2 = np.trace(g, axis1=1, axis2=2) / 3.0
+    off = np.abs(g - s2[:, None, None] * np.eye(3)).max(axis=(1, 2))
+    radius = np.where((s2 > 0) & (off <= 1e-12 * s2), np.sqrt(np.maximum(s2, 0.0)), np.nan)
+    return m[:, :3, 3], radius
 
 
 def _is_flat_shape(node) -> bool:
@@ -164,16 +179,56 @@ def split_flat(objects):
     return rows, rest
 
 
-def _world_box(row):
-    if row.shape.inverse:
-        return None
-    b = row.shape.local_bounds()
-    if b is None:
-        return None
-    lo, hi = b
-    corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-    p = row.world.point(corners)
-    return p.min(axis=0), p.max(axis=0)
+def _world_boxes(rows):
+    """World boxes (lo (n, 3), hi (n, 3)) of the rows; nan rows for the unbounded."""
+    n = len(rows)
+    local = np.full((n, 2, 3), np.nan)
+    for i, r in enumerate(rows):
+        b = None if (r.shape.inverse or not r.in_tree) else r.shape.local_bounds()
+        if b is not None:
+            local[i] = b
+    corners = np.stack([local[:, [x, y, z], [0, 1, 2]] for x in (0, 1) for y in (0, 1) for z in (0, 1)], axis=1)
+    m = np.array([r.world.matrix for r in rows]).reshape(n, 4, 4)
+    world = np.einsum("nij,nkj->nki", m[:, :3, :3], corners) + m[:, None, :3, 3]
+    return world.min(axis=1), world.max(axis=1)
+
+
+def _surface_area(lo, hi):
+    e = np.maximum(hi - lo, 0.0)
+    return e[:, 0] * e[:, 1] + e[:, 1] * e[:, 2] + e[:, 2] * e[:, 0]
+
+
+def _split(idx, lo, hi):
+    """(axis, below, above): where to split boxes ``idx`` into two children.
+
+    The surface area heuristic: a ray that hits a box hits a child with
+    probability area(child) / area(box), so the split minimising
+    area(left) * count(left) + area(right) * count(right) (tried at every
+    position of the boxes sorted by centre, on each axis) costs the fewest
+    primitive tests.  Above SAH_LIMIT boxes, and for a few boxes, the median
+    of the widest axis (cheaper to find, and there it matters least).
+    """
+    centers = (lo[idx] + hi[idx]) * 0.5
+    if len(idx) > SAH_LIMIT or len(idx) <= 4 * LEAF_SIZE:
+        ax = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
+        order = idx[np.argsort(centers[:, ax], kind="stable")]
+        half = len(idx) // 2
+        return ax, order[:half], order[half:]
+    best = (np.inf, 0, None, 0)
+    n = len(idx)
+    for ax in range(3):
+        order = np.argsort(centers[:, ax], kind="stable")
+        l, h = lo[idx][order], hi[idx][order]
+        left = _surface_area(np.minimum.accumulate(l, axis=0), np.maximum.accumulate(h, axis=0))[:-1]
+        right = _surface_area(np.minimum.accumulate(l[::-1], axis=0),
+                              np.maximum.accumulate(h[::-1], axis=0))[::-1][1:]
+        k = np.arange(1, n)
+        cost = left * k + right * (n - k)
+        j = int(np.argmin(cost))
+        if cost[j] < best[0]:
+            best = (cost[j], ax, order, j + 1)
+    _, ax, order, cut = best
+    return ax, idx[order[:cut]], idx[order[cut:]]
 
 
 class FlatPrimitives:
@@ -189,6 +244,15 @@ class FlatPrimitives:
         self.par = np.zeros((n, 12))
         for i, p in enumerate(params):
             self.par[i, :len(p)] = p
+        # spheres left round by their transforms are crossed in world space, untransformed
+        spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == SPHERE and r.in_tree], dtype=np.int64)
+        if len(spheres):
+            m = np.array([rows[i].world.matrix for i in spheres])
+            centre, radius = _round_spheres(m)
+            round_ = np.isfinite(radius)
+            self.kind[spheres[round_]] = ROUND_SPHERE
+            self.par[spheres[round_], :3] = centre[round_]
+            self.par[spheres[round_], 3] = radius[round_]
         self.inv = np.ascontiguousarray(np.array([r.world.inverse[:3, :4] for r in rows]).reshape(n, 3, 4))
         self.casts = np.array([int(r.casts) for r in rows], dtype=np.int64)
         self.texture = np.array([r.texture for r in rows], dtype=np.int32)
@@ -199,13 +263,12 @@ class FlatPrimitives:
         self.frame = frames
         self.all_plain_frames = bool(self.plain_frame.all())
         self._build_programs(rows)
-        boxes = [_world_box(r) if r.in_tree else None for r in rows]
-        self.unbounded = np.array([i for i, b in enumerate(boxes) if b is None and rows[i].in_tree],
-                                  dtype=np.int64)
-        bounded = np.array([i for i, b in enumerate(boxes) if b is not None], dtype=np.int64)
-        lo = np.array([boxes[i][0] for i in bounded]).reshape(-1, 3)
-        hi = np.array([boxes[i][1] for i in bounded]).reshape(-1, 3)
-        self._build_hierarchy(bounded, lo, hi)
+        lo, hi = _world_boxes(rows) if rows else (np.zeros((0, 3)), np.zeros((0, 3)))
+        in_tree = np.array([r.in_tree for r in rows], dtype=bool)
+        finite = np.isfinite(lo).all(axis=1) & np.isfinite(hi).all(axis=1)
+        self.unbounded = np.nonzero(in_tree & ~finite)[0].astype(np.int64)
+        bounded = np.nonzero(in_tree & finite)[0].astype(np.int64)
+        self._build_hierarchy(bounded, lo[bounded], hi[bounded])
 
     def _build_programs(self, rows):
         first, count, ops = np.zeros(len(rows), np.int64), np.zeros(len(rows), np.int64), []
@@ -230,13 +293,10 @@ class FlatPrimitives:
                 first[j], count[j] = len(order), len(idx)
                 order.extend(prims[idx])
                 return j
-            centers = (lo[idx] + hi[idx]) * 0.5
-            ax = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
-            sorted_idx = idx[np.argsort(centers[:, ax], kind="stable")]
-            half = len(idx) // 2
+            ax, below, above = _split(idx, lo, hi)
             axis[j] = ax
-            left[j] = build(sorted_idx[:half])
-            right[j] = build(sorted_idx[half:])
+            left[j] = build(below)
+            right[j] = build(above)
             return j
 
         if len(prims):

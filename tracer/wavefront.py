@@ -97,9 +97,6 @@ class PreparedScene:
         self.nodes = nodes
         self.table = TextureTable.build(textures)
         self.root = Union(scene.objects)
-        self.scale = scene_scale(scene.objects)
-        self.min_hit = MIN_HIT_DISTANCE * self.scale
-        self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
         self.flat, general = None, scene.objects
         kernels = compiled.load()
@@ -109,6 +106,9 @@ class PreparedScene:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
         self.shadow_root = Union([o for o in general if not o.no_shadow])
+        self.scale = scene_scale([o.bounds() for o in scene.objects])
+        self.min_hit = MIN_HIT_DISTANCE * self.scale
+        self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
@@ -196,9 +196,9 @@ def camera_solids(ps: PreparedScene, o, d) -> np.ndarray:
     return count
 
 
-def scene_scale(objects) -> float:
-    """The size of the scene's bounded objects, capped at 1 (unbounded scenes count as 1)."""
-    boxes = [b for b in (o.bounds() for o in objects) if b is not None]
+def scene_scale(boxes) -> float:
+    """The size of the scene's bounded objects' boxes, capped at 1 (unbounded scenes count as 1)."""
+    boxes = [b for b in boxes if b is not None]
     if not boxes:
         return 1.0
     lo = np.min([b[0] for b in boxes], axis=0)

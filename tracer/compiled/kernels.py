@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS = 0, 1, 2, 3, 4, 5, 6, 7
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE = 0, 1, 2, 3, 4, 5, 6, 7, 8
 # CSG programs (post-order): a leaf pushes a primitive's crossings, an
 # operator combines the two lists on top, INVERT turns the top one inside out.
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
@@ -33,6 +33,28 @@ def _sphere(ox, oy, oz, dx, dy, dz, tmin, tmax):
     a = dx * dx + dy * dy + dz * dz
     b = ox * dx + oy * dy + oz * dz
     c = ox * ox + oy * oy + oz * oz - 1.0
+    disc = b * b - a * c
+    if not disc > 0:
+        return INF, 0
+    root = math.sqrt(disc)
+    q = -(b + math.copysign(root, b))
+    t0 = q / a
+    t1 = c / q if q != 0 else 0.0
+    lo, hi = min(t0, t1), max(t0, t1)
+    if lo > tmin and lo < tmax:
+        return lo, 0
+    if hi > tmin and hi < tmax:
+        return hi, 0
+    return INF, 0
+
+
+@njit(error_model="numpy", inline="always")
+def _round_sphere(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+    """A sphere that its transform left round, crossed in world space (no ray transform)."""
+    cx, cy, cz = ox - par[i, 0], oy - par[i, 1], oz - par[i, 2]
+    a = dx * dx + dy * dy + dz * dz
+    b = cx * dx + cy * dy + cz * dz
+    c = cx * cx + cy * cy + cz * cz - par[i, 3] * par[i, 3]
     disc = b * b - a * c
     if not disc > 0:
         return INF, 0
@@ -298,8 +320,10 @@ def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
 @njit(error_model="numpy", inline="always")
 def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
     """(t, part) of the first crossing of primitive ``i`` in (tmin, tmax); inf when none."""
-    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     kd = kind[i]
+    if kd == ROUND_SPHERE:
+        return _round_sphere(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax)
+    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     if kd == SPHERE:
         return _sphere(lox, loy, loz, ldx, ldy, ldz, tmin, tmax)
     if kd == BOX:
@@ -322,7 +346,7 @@ def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
 @njit(error_model="numpy", inline="always")
 def _local_normal(kind, par, i, px, py, pz, part):
     kd = kind[i]
-    if kd == SPHERE:
+    if kd == SPHERE or kd == ROUND_SPHERE:
         return px, py, pz
     if kd == BOX:
         s = 1.0 if part % 2 == 1 else -1.0
