@@ -17,6 +17,8 @@ million), so the reported mean is the time per million:
 * ``test_shape_crossings[...]``: the crossings alone, in object space;
 * ``test_function_eval``: a compiled ``tracer.functions.Function`` (sqrt,
   sin, products) on that many points, and ``test_function_compile``;
+* ``test_compiled_hit[...]``: the compiled kernel's closest hit (``tracer/flat.py``) on the
+  same rays, and on a classic CSG tree (box ∩ sphere − three rods);
 * ``test_csg_combine[...]``: ``tracer.intervals.combine`` (union,
   intersection, difference) of two random interval lists of 2 and 4
   crossings per ray.
@@ -122,3 +124,27 @@ def test_csg_combine(benchmark, interval_lists, op):
     out = benchmark.pedantic(combine, args=(op, a, b), rounds=3, iterations=1,
                              warmup_rounds=1)
     assert out.t.shape[0] == N
+
+
+# -- the compiled kernel on the same shapes (tracer/compiled, tracer/flat.py) ---------
+
+@pytest.mark.parametrize("name", ["sphere", "box", "torus", "cone", "classic csg"])
+def test_compiled_hit(benchmark, rays, name):
+    """The compiled closest hit on the rays of ``test_shape_hit`` (compare the two means)."""
+    from tracer import compiled
+    from tracer.csg import Difference, Intersection, Union
+    from tracer.flat import FlatPrimitives, split_flat
+
+    kernels = compiled.load()
+    assert kernels is not None, "build the kernels first: python -m tracer.compiled.build"
+    if name == "classic csg":
+        rods = [Cone(-1.5 * np.eye(3)[k], 0.4, 1.5 * np.eye(3)[k], 0.4) for k in range(3)]
+        shape = Difference([Intersection([Box((-1, -1, -1), (1, 1, 1)), Sphere((0, 0, 0), 1.3)]),
+                            Union(rods)])
+    else:
+        shape = SHAPES[name]()
+    flat = FlatPrimitives(split_flat([shape])[0], kernels)
+    o, d = rays
+    benchmark.extra_info["rays"] = N
+    h = benchmark.pedantic(flat.hit, args=(o, d, 1e-4, 1e7), rounds=3, iterations=1, warmup_rounds=1)
+    assert np.isfinite(h.t).mean() > 0.1

@@ -13,7 +13,7 @@ import functools
 import os
 from pathlib import Path
 
-from lark import Lark, Token
+from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedToken
 from lark.lexer import Lexer, PatternStr
 
@@ -162,10 +162,53 @@ def lex_file(path: str, display_name: str | None = None) -> list[PovToken]:
     return cached[1]
 
 
+# Parse trees by the sequence of token types they were parsed from.  An LALR
+# parser looks at nothing but the types, so the same sequence (a macro body,
+# a loop's expressions, evaluated again and again with other values) always
+# gives a tree of the same shape: it is parsed once and rebuilt around the
+# new tokens, which carry the values.
+_shapes: dict = {}
+
+
+def _shape_of(tree, position):
+    """The tree with each token leaf replaced by its index in the token list (None: not cacheable)."""
+    children = []
+    for c in tree.children:
+        if isinstance(c, Tree):
+            shape = _shape_of(c, position)
+            if shape is None:
+                return None
+            children.append(shape)
+        elif c is None:
+            children.append(None)
+        else:
+            index = position.get(id(c))
+            if index is None:
+                return None
+            children.append(index)
+    return (tree.data, children)
+
+
+def _rebuild(shape, tokens):
+    data, children = shape
+    return Tree(data, [tokens[c] if type(c) is int else (None if c is None else _rebuild(c, tokens))
+                       for c in children])
+
+
 def parse_tokens(tokens: list, start: str):
     """Parse a token list from rule ``start`` into a Lark tree; errors become SceneError."""
+    key = (start, tuple(t.type for t in tokens))
+    shape = _shapes.get(key)
+    if shape is not None:
+        return _rebuild(shape, tokens)
     try:
-        return token_parser().parse(tokens, start=start)
+        tree = token_parser().parse(tokens, start=start)
+        position = {id(t): i for i, t in enumerate(tokens)}
+        # a token object listed twice could not tell its places apart in a rebuilt tree
+        shape = _shape_of(tree, position) if len(position) == len(tokens) else None
+        if shape is not None:
+            _shapes[key] = shape
+        return tree
     except UnexpectedToken as e:
         token = e.token
         if not isinstance(token, PovToken):        # $END: report after the last token
