@@ -82,8 +82,8 @@ def file_lexer() -> _FileLexer:
 
 @functools.lru_cache(maxsize=None)
 def token_parser() -> Lark:
-    return Lark(_grammar_text(), parser="lalr", lexer=_ListLexer, start=STARTS,
-                maybe_placeholders=True, cache=True)
+    from . import parser_cache
+    return parser_cache.load(_grammar_text(), lexer=_ListLexer, start=STARTS, maybe_placeholders=True)
 
 
 @functools.lru_cache(maxsize=None)
