@@ -12,7 +12,7 @@ venv: $(STAMP)
 $(STAMP): pyproject.toml tracer/compiled/kernels.py
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test]'
+	$(BIN)/pip install -q -e '.[test]' --config-settings editable_mode=compat
 	$(BIN)/python -m tracer.compiled.build
 	$(BIN)/python -m compileall -q tracer sdl compare >/dev/null
 	touch $(STAMP)

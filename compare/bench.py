@@ -802,6 +802,13 @@ def _table(rows) -> list[str]:
                      f"{_x(r['ratio_render'])} | {_n(e.get('pct_over_2_255'), 2)} |")
     lines.append(f"| **geometric mean** | | | **{_x(_geomean([r['ratio_wall'] for r in rows]))}** "
                  f"| | | **{_x(_geomean([r['ratio_render'] for r in rows]))}** | |")
+    walls = [r["ratio_wall"] for r in rows if r["ratio_wall"]]
+    renders = [r["ratio_render"] for r in rows if r["ratio_render"]]
+    if walls and renders:
+        lines.append(f"| **median** | | | **{statistics.median(walls):.2f}×** | | | "
+                     f"**{statistics.median(renders):.2f}×** | |")
+        lines.append(f"| **scenes at ≤ 1.0×** | | | **{sum(w <= 1.0 for w in walls)} of {len(walls)}** | | | "
+                     f"**{sum(v <= 1.0 for v in renders)} of {len(renders)}** | |")
     return lines
 
 

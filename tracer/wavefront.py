@@ -384,7 +384,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
     """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are)."""
     from .normals import perturb
     out = normal.copy()
-    for tid in np.unique(tex):
+    for tid in texture_ids(tex):
         frame = ps.normal_frames.get(int(tid))
         if frame is None:
             continue
@@ -513,10 +513,15 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     return light
 
 
+def texture_ids(tex) -> np.ndarray:
+    """The distinct texture ids in ``tex`` (small non-negative ints), sorted."""
+    return np.flatnonzero(np.bincount(tex)) if len(tex) else np.zeros(0, np.int64)
+
+
 def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
     """Pigment colour (N, 5) of each hit, evaluated per texture in texture space."""
     out = np.empty((len(tex), 5))
-    for tid in np.unique(tex):
+    for tid in texture_ids(tex):
         sel = tex == tid
         texture = ps.table.textures[tid]
         q = ppoint[sel]
