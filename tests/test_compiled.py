@@ -171,7 +171,7 @@ def _mixed_scene():
     scene = Scene(camera=Camera.look_at(location=(3, 3, -6), look_at=(0, 0.5, 0), angle=50))
     scene.add(Plane((0, 1, 0), 0, texture=Texture(Checker((1, 1, 1), (0.1, 0.1, 0.1)))))
     scene.add(Difference([Box((-1, 0, -1), (1, 2, 1)), Sphere((0, 1, 0), 1.3)],
-                         texture=Texture(Solid((1, 0.4, 0.2)), Finish(phong=0.6))))
+                         texture=Texture(Solid((1, 0.4, 0.2)), Finish(phong=0.6, metallic=0.8))))
     ring = Union([Sphere((np.cos(a) * 2.5, 0.5, np.sin(a) * 2.5), 0.4) for a in np.linspace(0, 6, 9)],
                  texture=Texture(Solid((0.2, 0.5, 1)), Finish(reflection=np.full(3, 0.3), specular=0.4)))
     scene.add(ring)
@@ -183,6 +183,7 @@ def _mixed_scene():
     scene.add(glow)
     scene.lights.append(PointLight((5, 8, -6), (1, 1, 1)))
     scene.lights.append(PointLight((-5, 4, -3), (0.4, 0.4, 0.5)))
+    scene.lights.append(PointLight((0, 3, -8), (0.2, 0.1, 0.1), shadowless=True))
     return scene
 
 

@@ -533,33 +533,47 @@ def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
     return out
 
 
+def _light_reaching(ps: PreparedScene, light, p, n, medium):
+    """(unit directions to ``light``, the light arriving (N, 3), where it arrives at all)."""
+    l, dist = L.light_rays(light, p)
+    lit = L.dot(n, l) >= L.HORIZON
+    reach = np.broadcast_to(light.color, (len(p), 3))
+    if not light.plain:
+        # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
+        reach = reach * L.light_attenuation(light, p, l, dist)[:, None]
+        lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
+    reach = np.array(reach, dtype=np.float64, order="C")
+    if not light.shadowless and lit.any():
+        # nothing can block a light closer than twice the tolerance (or behind a parallel light)
+        rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
+        passed = shadow_filter(ps, p[rows], l[rows], dist[rows], None if medium is None else medium[rows])
+        reach[rows] = reach[rows] * passed
+        lit[rows[~passed.any(axis=1)]] = False
+    return np.ascontiguousarray(l), reach, lit
+
+
 def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.ndarray:
     """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
     body = pigment * opacity[:, None]
     color = body * (tb.ambient[tex] * ps.settings.ambient_light + tb.emission[tex])
-    view = -d
-    reflected = d - 2.0 * L.dot(d, n)[:, None] * n
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
-    for light in ps.lights:
-        l, dist = L.light_rays(light, p)
-        lit = L.dot(n, l) >= L.HORIZON
-        reach = np.broadcast_to(light.color, (len(p), 3))
-        if not light.plain:
-            # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
-            reach = reach * L.light_attenuation(light, p, l, dist)[:, None]
-            lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
-        if not light.shadowless and lit.any():
-            # nothing can block a light closer than twice the tolerance (or behind a parallel light)
-            rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows],
-                                   None if medium is None else medium[rows])
-            reach = reach.copy()
-            reach[rows] = reach[rows] * passed
-            lit[rows[~passed.any(axis=1)]] = False
+    seen = [(light, *_light_reaching(ps, light, p, n, medium)) for light in ps.lights]
+    kernels = compiled.load()
+    if kernels is not None and seen:
+        c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
+        kernels.illuminate(c(n), c(d), c(body), c(pigment), c(diffuse), c(brilliance), c(phong),
+                           c(phong_size), c(specular), c(roughness), c(tb.metallic[tex]),
+                           c(np.stack([s[1] for s in seen])), c(np.stack([s[2] for s in seen])),
+                           c(np.stack([s[3] for s in seen]), dtype=np.int64),
+                           np.array([not s[0].shadowless for s in seen], dtype=np.int64), color)
+        return color
+    view = -d
+    reflected = d - 2.0 * L.dot(d, n)[:, None] * n
+    for light, l, reach, lit in seen:
         if not lit.any():
             continue
         r = np.nonzero(lit)[0]

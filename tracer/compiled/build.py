@@ -37,6 +37,8 @@ def main() -> int:
         cc.output_dir = str(HERE)
         cc.verbose = False
         cc.export("closest", f"void({ARGS})")(kernels.closest)
+        cc.export("illuminate", "void(f8[:,::1], f8[:,::1], f8[:,::1], f8[:,::1], " + ", ".join(["f8[::1]"] * 7)
+                  + ", f8[:,:,::1], f8[:,:,::1], i8[:,::1], i8[::1], f8[:,::1])")(kernels.illuminate)
         cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(
             kernels.lattice_sum)
         cc.compile()

@@ -750,3 +750,49 @@ def lattice_sum(x, y, z, offset, values, h, out):
                     total += wx * wy * wz * (values[k] * 0.5 + values[k + 1] * ux
                                              + values[k + 2] * uy + values[k + 3] * uz)
         out[i] = total
+
+
+# -- local illumination (tracer/lighting.py's terms, hit by hit) ----------------------
+
+def illuminate(n, d, body, pigment, diffuse, brilliance, phong, phong_size, specular, roughness,
+               metallic, l, reach, lit, highlights, color):
+    """Add each light's diffuse light and highlights to ``color`` at the hits it reaches.
+
+    ``l`` (lights, N, 3) are unit directions to the lights, ``reach`` the light
+    arriving (colour, attenuation and shadows already applied), ``lit`` where
+    it arrives at all; ``highlights`` is 0 for shadowless lights (no highlights).
+    """
+    for k in range(l.shape[0]):
+        for i in range(n.shape[0]):
+            if lit[k, i] == 0:
+                continue
+            nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
+            lx, ly, lz = l[k, i, 0], l[k, i, 1], l[k, i, 2]
+            cos = nx * lx + ny * ly + nz * lz
+            c = cos if cos > 0 else 0.0
+            k_diffuse = diffuse[i] * (c ** brilliance[i] if c > 0 else 0.0)
+            for a in range(3):
+                color[i, a] += reach[k, i, a] * body[i, a] * k_diffuse
+            if highlights[k] == 0:
+                continue
+            dx, dy, dz = d[i, 0], d[i, 1], d[i, 2]
+            dn = dx * nx + dy * ny + dz * nz
+            rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+            cr = rx * lx + ry * ly + rz * lz
+            k_phong = phong[i] * (max(cr, 0.0) ** phong_size[i]) if (cr > 0 and phong[i] > 0) else 0.0
+            hx, hy, hz = lx - dx, ly - dy, lz - dz
+            length = math.sqrt(hx * hx + hy * hy + hz * hz)
+            if length > 0:
+                hx, hy, hz = hx / length, hy / length, hz / length
+            ch = nx * hx + ny * hy + nz * hz
+            k_specular = (specular[i] * (max(ch, 0.0) ** (1.0 / roughness[i]))
+                          if (ch > 0 and specular[i] > 0) else 0.0)
+            k_high = k_phong + k_specular
+            m = 0.0
+            if metallic[i] != 0:
+                x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
+                fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
+                m = metallic[i] * (1.0 - fresnel)
+            for a in range(3):
+                tint = 1.0 + m * (pigment[i, a] - 1.0) if m != 0 else 1.0
+                color[i, a] += reach[k, i, a] * tint * k_high
