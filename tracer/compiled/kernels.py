@@ -221,7 +221,7 @@ def _largest_cubic_root(a, b, c):
     return m
 
 
-@njit(error_model="numpy")
+@njit(error_model="numpy", inline="always")
 def _quartic_roots(c3, c2, c1, c0, out):
     """Real roots of s^4 + c3 s^3 + c2 s^2 + c1 s + c0 into ``out`` (4), sorted, inf if complex."""
     a = c3
@@ -270,7 +270,7 @@ def _quartic_roots(c3, c2, c1, c0, out):
         out[j] = x
 
 
-@njit(error_model="numpy")
+@njit(error_model="numpy", inline="always")
 def _torus_crossings(ox, oy, oz, dx, dy, dz, par, i, out):
     """The torus's crossings (4, sorted, inf padded; an odd last one dropped); their count."""
     R, r = par[i, 0], par[i, 1]
@@ -389,7 +389,7 @@ def _put(ts, parts, n, t, part):
     return n + 1
 
 
-@njit(error_model="numpy")
+@njit(error_model="numpy", inline="always")
 def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     """Sorted finite crossings of primitive ``i`` into ``ts``/``parts``: (count, inside at -inf)."""
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
@@ -511,7 +511,7 @@ def _inside(op, a, b):
     return a and not b
 
 
-@njit(error_model="numpy")
+@njit(error_model="numpy", inline="always")
 def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
     """List ``x`` := op(list x, list y) on the stack (tracer/intervals.py's ``combine``)."""
     i, j, m = 0, 0, 0
@@ -600,82 +600,9 @@ def _slab(ox, oy, oz, ix, iy, iz, lo, hi, j):
     return enter, leave
 
 
-@njit(error_model="numpy")
-def _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, tmax):
-    """(t, leaf primitive, part) of CSG row ``i``: its program run over its leaves."""
-    first, count, prog_op, prog_arg, prog_tol = csg
-    st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part, _ = scratch
-    return _csg(kind, inv, par, first[i], count[i], prog_op, prog_arg, prog_tol,
-                ox, oy, oz, dx, dy, dz, tmin, tmax,
-                st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part)
-
-
 @njit(error_model="numpy", inline="always")
-def _trace_one(r, o, d, tmin, tmax, casters, first, kind, inv, par, casts, unbounded,
-               node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-               stack, csg, scratch):
-    """Nearest (t, primitive, part) of ray ``r``.
-
-    ``casters``: only primitives that cast shadows count; ``first``: the
-    first one found will do (a shadow ray needs no more).
-    """
-    ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
-    dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
-    best, prim, part = tmax, -1, 0
-    for u in range(unbounded.shape[0]):
-        i = unbounded[u]
-        if casters and casts[i] == 0:
-            continue
-        if kind[i] == CSG:
-            t, hit, p = _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz, tmin, best)
-        else:
-            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best, scratch[10])
-            hit = i
-        if t < best:
-            best, prim, part = t, hit, p
-            if first:
-                return best, prim, part
-    if node_lo.shape[0] == 0:
-        return best, prim, part
-    ix = 1.0 / dx if dx != 0 else math.copysign(INF, dx)
-    iy = 1.0 / dy if dy != 0 else math.copysign(INF, dy)
-    iz = 1.0 / dz if dz != 0 else math.copysign(INF, dz)
-    top = 0
-    stack[0] = 0
-    top = 1
-    while top > 0:
-        top -= 1
-        j = stack[top]
-        enter, leave = _slab(ox, oy, oz, ix, iy, iz, node_lo, node_hi, j)
-        if not (enter <= leave and leave > tmin and enter < best):
-            continue
-        if node_count[j] > 0:
-            for q in range(node_first[j], node_first[j] + node_count[j]):
-                i = order[q]
-                if casters and casts[i] == 0:
-                    continue
-                if kind[i] == CSG:
-                    t, hit, p = _csg_row(i, kind, inv, par, csg, scratch, ox, oy, oz, dx, dy, dz,
-                                         tmin, best)
-                else:
-                    t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, best, scratch[10])
-                    hit = i
-                if t < best:
-                    best, prim, part = t, hit, p
-                    if first:
-                        return best, prim, part
-            continue
-        # push the farther child first, so the nearer one is visited next
-        ax = node_axis[j]
-        dir_ax = dx if ax == 0 else (dy if ax == 1 else dz)
-        if dir_ax < 0:
-            stack[top] = node_left[j]
-            stack[top + 1] = node_right[j]
-        else:
-            stack[top] = node_right[j]
-            stack[top + 1] = node_left[j]
-        top += 2
-    return best, prim, part
+def _dir_inverse(v):
+    return 1.0 / v if v != 0 else math.copysign(INF, v)
 
 
 def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
@@ -686,32 +613,92 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
 
     ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
     casters only, the first blocker found (any hit); 2: shadow casters only,
-    the nearest (for transparent blockers), no normal.
+    the nearest (for transparent blockers), no normal.  The hierarchy is
+    walked with a stack, nearer child first; a CSG row runs its program.
+    Every array is passed once, here: the loop over rays calls only small
+    inlined helpers, so no array changes hands (and reference counts) per ray.
     """
+    casters, first = mode != 0, mode == 1
     stack = np.empty(128, np.int64)
-    csg = (prog_first, prog_count, prog_op, prog_arg, prog_tol)
-    scratch = (np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64),
-               np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64),
-               np.zeros(MAX_DEPTH, np.bool_), np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64),
-               np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(8), np.empty(8, np.int64), np.empty(4))
+    roots = np.empty(4)
+    st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
+    spart, sn = np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64)
+    sstart = np.zeros(MAX_DEPTH, np.bool_)
+    tt, tp, tpart = np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(2 * MAX_CROSSINGS, np.int64)
+    scratch_t, scratch_part = np.empty(8), np.empty(8, np.int64)
     for r in range(o.shape[0]):
-        t, i, part = _trace_one(r, o, d, tmin[r], tmax[r], mode != 0, mode == 1, kind, inv, par, casts,
-                                unbounded, node_lo, node_hi, node_left, node_right, node_first,
-                                node_count, node_axis, order, stack, csg, scratch)
-        if i < 0:
+        ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
+        dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
+        near = tmin[r]
+        best, prim, part = tmax[r], -1, 0
+        done = False
+        for u in range(unbounded.shape[0]):
+            i = unbounded[u]
+            if casters and casts[i] == 0:
+                continue
+            if kind[i] == CSG:
+                t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg, prog_tol,
+                                 ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn, sstart, tt, tp, tpart,
+                                 scratch_t, scratch_part)
+            else:
+                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                hit = i
+            if t < best:
+                best, prim, part = t, hit, p
+                if first:
+                    done = True
+                    break
+        if not done and node_lo.shape[0] > 0:
+            ix, iy, iz = _dir_inverse(dx), _dir_inverse(dy), _dir_inverse(dz)
+            stack[0] = 0
+            top = 1
+            while top > 0 and not done:
+                top -= 1
+                j = stack[top]
+                enter, leave = _slab(ox, oy, oz, ix, iy, iz, node_lo, node_hi, j)
+                if not (enter <= leave and leave > near and enter < best):
+                    continue
+                if node_count[j] > 0:
+                    for q in range(node_first[j], node_first[j] + node_count[j]):
+                        i = order[q]
+                        if casters and casts[i] == 0:
+                            continue
+                        if kind[i] == CSG:
+                            t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg,
+                                             prog_tol, ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn,
+                                             sstart, tt, tp, tpart, scratch_t, scratch_part)
+                        else:
+                            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                            hit = i
+                        if t < best:
+                            best, prim, part = t, hit, p
+                            if first:
+                                done = True
+                                break
+                    continue
+                # push the farther child first, so the nearer one is visited next
+                ax = node_axis[j]
+                dir_ax = dx if ax == 0 else (dy if ax == 1 else dz)
+                if dir_ax < 0:
+                    stack[top] = node_left[j]
+                    stack[top + 1] = node_right[j]
+                else:
+                    stack[top] = node_right[j]
+                    stack[top + 1] = node_left[j]
+                top += 2
+        if prim < 0:
             out_t[r] = INF
             out_prim[r] = -1
             continue
-        out_t[r] = t
-        out_prim[r] = i
+        out_t[r] = best
+        out_prim[r] = prim
         if mode != 0:
             continue
-        lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, o[r, 0], o[r, 1], o[r, 2],
-                                                  d[r, 0], d[r, 1], d[r, 2])
-        nx, ny, nz = _local_normal(kind, par, i, lox + t * ldx, loy + t * ldy, loz + t * ldz, part)
+        lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, ox, oy, oz, dx, dy, dz)
+        nx, ny, nz = _local_normal(kind, par, prim, lox + best * ldx, loy + best * ldy, loz + best * ldz, part)
         # object normal to world: the inverse transpose
         for k in range(3):
-            out_normal[r, k] = inv[i, 0, k] * nx + inv[i, 1, k] * ny + inv[i, 2, k] * nz
+            out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
 
 
 # -- solid noise (tracer/noise.py's lattice sum, point by point) ------------------
