@@ -58,6 +58,19 @@ def _grammar_text() -> str:
     return GRAMMAR.read_text()
 
 
+class _KeywordCallback:
+    """Retype a token whose text is a keyword (Lark's UnlessCallback, by dict lookup)."""
+
+    def __init__(self, keywords: dict):
+        self.keywords = keywords
+
+    def __call__(self, token):
+        keyword = self.keywords.get(token.value)
+        if keyword is not None:
+            token.type = keyword
+        return token
+
+
 class _FileLexer:
     """Lexes file text with the terminals of the parser's own grammar.
 
@@ -66,10 +79,19 @@ class _FileLexer:
     """
 
     def __init__(self, parser: Lark):
-        from lark.lexer import BasicLexer, LexerThread
+        from lark.lexer import BasicLexer, LexerThread, UnlessCallback
         self.terminals = parser.terminals
         self._lexer = BasicLexer(copy.copy(parser.lexer_conf))
         self._thread = LexerThread
+        # A name that is also a keyword is retyped by Lark with a regular expression
+        # of all keywords, matched against every name (most of the lexing time);
+        # plain keywords are looked up in a dict instead.
+        self._lexer.scanner
+        for name, callback in list(self._lexer.callback.items()):
+            if isinstance(callback, UnlessCallback):
+                keywords = callback.scanner.terminals
+                if all(isinstance(k.pattern, PatternStr) and not k.pattern.flags for k in keywords):
+                    self._lexer.callback[name] = _KeywordCallback({k.pattern.value: k.name for k in keywords})
 
     def lex(self, text):
         return self._thread.from_text(self._lexer, text).lex(None)

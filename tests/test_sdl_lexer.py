@@ -46,3 +46,25 @@ def test_files_are_lexed_once(tmp_path):
 def test_comments_inside_a_scene():
     scene = parse_text("/* a /* nested */ comment */ sphere { 0, 1 } // trailing\n")
     assert len(scene.objects) == 1
+
+
+def test_keyword_lookup_lexes_as_larks_own_lexer():
+    """The dict lookup that retypes keywords gives Lark's tokens exactly (on POV-Ray's includes)."""
+    import copy
+    import glob
+
+    from lark.lexer import BasicLexer, LexerThread
+
+    from sdl import lexer as lx
+
+    larks_own = BasicLexer(copy.copy(lx.token_parser().lexer_conf))
+    files = sorted(glob.glob("/usr/share/povray-3.7/include/*.inc"))[:12]
+    assert files, "POV-Ray's include files are needed (make povray)"
+    kinds = set()
+    for f in files:
+        text = open(f, errors="replace").read()
+        want = [(t.type, str(t)) for t in LexerThread.from_text(larks_own, text).lex(None)]
+        got = [(t.type, str(t)) for t in lx.file_lexer().lex(text)]
+        assert got == want, f
+        kinds |= {t for t, _ in got}
+    assert {"IDENTIFIER", "BOX", "CYLINDER", "PIGMENT", "FINISH", "MERGE"} <= kinds

@@ -6,6 +6,11 @@ is never loaded.  Nothing needs numba at run time: when the extension is
 missing (numba or a C compiler was not there at install time), or when
 ``POVC_KERNELS=numpy`` is set, :func:`load` returns None and the tracer
 answers every ray with its numpy shapes instead.
+
+The extension's functions take their arrays exactly as declared in
+``build.py`` (float64/int64, C order) and do not check the layout of what
+they are given: callers pass ``np.ascontiguousarray`` of anything that may
+be a view.
 """
 from __future__ import annotations
 
