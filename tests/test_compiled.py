@@ -199,3 +199,34 @@ def test_render_with_and_without_the_kernel_agree(monkeypatch):
     assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 3 + 9 + 1 + 1
     assert np.abs(with_kernel - numpy_only).max() < 1e-6
     assert with_kernel.std() > 0.05         # a real picture, not a blank one
+
+
+BUMPY = "sqrt(x*x + y*y + z*z) - 0.8 + 0.1 * sin(8*x) * sin(8*y) * sin(8*z)"
+
+
+@pytest.mark.parametrize("options", [dict(max_gradient=2.0), dict(max_gradient=1.0, max_trace=3),
+                                     dict(max_gradient=2.0, open=True, max_trace=2)])
+def test_compiled_root_search_equals_numpy_search(monkeypatch, options):
+    """The isosurface search's bookkeeping, compiled: the same roots, the same steepest slope."""
+    from tracer.functions import Function
+    from tracer.functions.internal import formula
+    from tracer.shapes import Isosurface
+
+    def search():
+        iso = Isosurface(Function(("x", "y", "z"), formula(BUMPY)), corner1=(-1, -1, -1),
+                         corner2=(1, 1, 1), **options)
+        o, d = _rays(3000, seed=9)
+        t, start, part = iso.crossings(o, d)
+        return t, part, iso.gradient_found
+
+    compiled_t, compiled_part, compiled_slope = search()
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        numpy_t, numpy_part, numpy_slope = search()
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    assert np.isfinite(numpy_t).sum() > 1000
+    assert np.array_equal(compiled_t, numpy_t) and np.array_equal(compiled_part, numpy_part)
+    assert compiled_slope == numpy_slope > 0

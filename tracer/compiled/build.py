@@ -39,6 +39,8 @@ def main() -> int:
         cc.export("closest", f"void({ARGS})")(kernels.closest)
         cc.export("illuminate", "void(f8[:,::1], f8[:,::1], f8[:,::1], f8[:,::1], " + ", ".join(["f8[::1]"] * 7)
                   + ", f8[:,:,::1], f8[:,:,::1], i8[:,::1], i8[::1], f8[:,::1])")(kernels.illuminate)
+        cc.export("iso_advance", "void(f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, "
+                  "f8[:,::1], i8[::1], f8[::1], i8[::1], f8[::1], f8[::1])")(kernels.iso_advance)
         cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(
             kernels.lattice_sum)
         cc.compile()

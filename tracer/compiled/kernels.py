@@ -783,3 +783,59 @@ def illuminate(n, d, body, pigment, diffuse, brilliance, phong, phong_size, spec
             for a in range(3):
                 tint = 1.0 + m * (pigment[i, a] - 1.0) if m != 0 else 1.0
                 color[i, a] += reach[k, i, a] * tint * k_high
+
+
+# -- the isosurface root search's bookkeeping (tracer/shapes/isosurface.py) -----------
+
+def iso_advance(stack, sp, found, result, length, accuracy, max_gradient,
+                pending, waiting, fm, out_rows, out_t, info):
+    """Run each ray's halving search until it needs the function at a new midpoint.
+
+    Per ray, as ``Isosurface._find_root`` does: first push the two halves of
+    the piece waiting for its midpoint value ``fm``; then pop pieces: a piece
+    shorter than the accuracy is a root when its far end is below zero (the
+    search ends) and is dropped otherwise; a longer one that max_gradient
+    cannot rule out is split: its midpoint goes to ``out_rows``/``out_t`` and
+    the ray waits.  Writes (number waiting, the steepest slope seen) to ``info``.
+    """
+    count = 0
+    steepest = info[1]
+    for r in range(sp.shape[0]):
+        if found[r] != 0:
+            continue
+        if waiting[r] != 0:
+            ta, fa, tb, fb, half, tm = (pending[r, 0], pending[r, 1], pending[r, 2], pending[r, 3],
+                                        pending[r, 4], pending[r, 5])
+            f_m = fm[r]
+            top = sp[r]
+            stack[r, top, 0], stack[r, top, 1], stack[r, top, 2] = tm, f_m, tb
+            stack[r, top, 3], stack[r, top, 4] = fb, half
+            stack[r, top + 1, 0], stack[r, top + 1, 1], stack[r, top + 1, 2] = ta, fa, tm
+            stack[r, top + 1, 3], stack[r, top + 1, 4] = f_m, half
+            sp[r] = top + 2
+            waiting[r] = 0
+        while sp[r] > 0:
+            sp[r] -= 1
+            top = sp[r]
+            ta, fa, tb, fb, L = stack[r, top, 0], stack[r, top, 1], stack[r, top, 2], stack[r, top, 3], stack[r, top, 4]
+            slope = abs(fb - fa) / (length[r] * L)
+            if math.isfinite(slope) and slope > steepest:
+                steepest = slope
+            if L < accuracy:
+                if fb < 0:
+                    found[r] = 1
+                    result[r] = tb
+                    break
+                continue
+            if fa + fb - max_gradient * length[r] * L < 0:
+                half = L / 2
+                tm = ta + half
+                pending[r, 0], pending[r, 1], pending[r, 2] = ta, fa, tb
+                pending[r, 3], pending[r, 4], pending[r, 5] = fb, half, tm
+                waiting[r] = 1
+                out_rows[count] = r
+                out_t[count] = tm
+                count += 1
+                break
+    info[0] = count
+    info[1] = steepest

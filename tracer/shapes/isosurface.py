@@ -23,6 +23,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
+
 from .base import Shape
 
 # Parts of the surface a crossing can lie on.
@@ -206,12 +208,28 @@ class Isosurface(Shape):
         span = t2 - t1
         depth = int(np.ceil(np.log2(max(float(span.max()), acc) / acc))) + 3
         # stack of pieces per ray: (ta, fa, tb, fb, L); top at sp - 1
-        stack = np.empty((n, depth + 1, 5))
+        stack = np.zeros((n, depth + 1, 5))
         stack[:, 0] = np.stack([t1, f1, t2, f2, span], axis=1)
         sp = np.ones(n, np.int64)
         found = np.zeros(n, bool)
         result = np.full(n, np.inf)
         gradient = 0.0
+        kernels = None if self.robust else compiled.load()
+        if kernels is not None:
+            # the same search, its bookkeeping compiled: numpy only evaluates the function
+            found_i = np.zeros(n, np.int64)
+            pending, waiting, fm = np.zeros((n, 6)), np.zeros(n, np.int64), np.zeros(n)
+            out_rows, out_t, info = np.zeros(n, np.int64), np.zeros(n), np.zeros(2)
+            while True:
+                kernels.iso_advance(stack, sp, found_i, result, np.ascontiguousarray(length), float(acc),
+                                    float(mg), pending, waiting, fm, out_rows, out_t, info)
+                k = int(info[0])
+                if k == 0:
+                    break
+                rows = out_rows[:k]
+                fm[rows] = h(out_t[:k], rows, sign[rows])
+            self.gradient_found = max(self.gradient_found, float(info[1]))
+            return found_i.astype(bool), result
         active = sp > 0
         while True:
             rows = np.nonzero(active)[0]
