@@ -230,3 +230,30 @@ def test_compiled_root_search_equals_numpy_search(monkeypatch, options):
     assert np.isfinite(numpy_t).sum() > 1000
     assert np.array_equal(compiled_t, numpy_t) and np.array_equal(compiled_part, numpy_part)
     assert compiled_slope == numpy_slope > 0
+
+
+@pytest.mark.parametrize("function", ["sqr", "cube"])
+def test_compiled_julia_search_equals_numpy_search(monkeypatch, function):
+    """The quaternion julia march and bisection, compiled: the same depths, starts and normals."""
+    from tracer.shapes.julia import JuliaFractal
+
+    def search():
+        julia = JuliaFractal((-0.083, 0.0, -0.83, -0.025), function=function, max_iteration=8,
+                             precision=15)
+        o, d = _rays(2000, seed=4)
+        return julia._search(o * 0.8, d)
+
+    got = search()
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        want = search()
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    # numpy's vectorised log may differ from the C library's in the last bit: t to 1e-12
+    (gt, gs, gn), (wt, ws, wn) = got, want
+    assert np.isfinite(wt).sum() > 100
+    assert np.array_equal(np.isfinite(gt), np.isfinite(wt)) and np.array_equal(gs, ws)
+    f = np.isfinite(wt)
+    assert np.allclose(gt[f], wt[f], rtol=1e-12, atol=0) and np.allclose(gn, wn, atol=1e-9)

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
 from ..hit import Hit
 from ..intervals import Intervals, first_crossing
 from .base import Shape
@@ -257,6 +258,21 @@ class JuliaFractal(Shape):
         dmax = depth_max[rows]
         m = len(rows)
         stack = np.zeros((m, 4, self.iterations + 1))
+        kernels = compiled.load() if self.algebra == "quaternion" else None
+        if kernels is not None:
+            # the same march and bisection, ray by ray in compiled code
+            inside, crossed = np.zeros(m, np.int64), np.zeros(m, np.int64)
+            depth = np.ascontiguousarray(depth)
+            kernels.julia_search(np.ascontiguousarray(o), np.ascontiguousarray(D), depth,
+                                 np.ascontiguousarray(dmax), self.c, self.slice, self.slice_distance,
+                                 self.iterations, self.precision, self.exit_value,
+                                 int(self.function == "cube"), TOLERANCE, inside, crossed, stack)
+            start_inside[rows] = inside.astype(bool)
+            hit = np.nonzero(crossed)[0]
+            if len(hit):
+                t_out[rows[hit]] = depth[hit] / length[rows[hit]]
+                normal_out[rows[hit]] = self._normal(stack[hit])
+            return t_out, start_inside, normal_out
         pt = o + D * depth[:, None]
         cur, dist = self._d_iterate(pt, D, stack)
         start_inside[rows] = cur
