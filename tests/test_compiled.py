@@ -257,3 +257,31 @@ def test_compiled_julia_search_equals_numpy_search(monkeypatch, function):
     assert np.array_equal(np.isfinite(gt), np.isfinite(wt)) and np.array_equal(gs, ws)
     f = np.isfinite(wt)
     assert np.allclose(gt[f], wt[f], rtol=1e-12, atol=0) and np.allclose(gn, wn, atol=1e-9)
+
+
+def test_compiled_height_field_walk_equals_numpy_walk(monkeypatch):
+    """The pyramid walk over a height field, compiled: the same triangle hits."""
+    from tracer.shapes.height_field import HeightField
+
+    rng = np.random.default_rng(2)
+    x, z = np.meshgrid(np.linspace(0, 6, 65), np.linspace(0, 6, 49))
+    heights = (32768 + 20000 * np.sin(x) * np.cos(z) + rng.integers(0, 3000, x.shape)).astype(np.int64)
+
+    def crossings():
+        field = HeightField(heights)
+        o = rng.uniform(-0.1, 1.1, (3000, 3)) * (1, 0, 1) + (0, 2.0, 0)
+        d = np.column_stack([rng.normal(0, 0.3, 3000), -np.ones(3000), rng.normal(0, 0.3, 3000)])
+        return field.crossings(o, d / np.linalg.norm(d, axis=1)[:, None])[0]
+
+    state = rng.bit_generator.state
+    got = crossings()
+    rng.bit_generator.state = state
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        want = crossings()
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    assert np.isfinite(want[:, 0]).sum() > 1000
+    assert np.array_equal(got, want)

@@ -959,3 +959,68 @@ def julia_search(o, D, depth, dmax, c, s, slice_distance, iterations, precision,
         if (not cur) or last != cur:
             _julia_iterate(ix, iy, iz, c, s, slice_distance, iterations, exit_value, cube, hist)
         crossed[r] = 1
+
+
+# -- height fields (tracer/shapes/height_field.py's walk down the min/max pyramid) ----
+
+@njit(error_model="numpy", inline="always")
+def _hf_triangle(ox, oy, oz, dx, dy, dz, px, py, pz, nx, nz, fx, fz, upper, tmin, tmax):
+    dot = nx * dx + dy + nz * dz
+    if not abs(dot) > 1e-10:      # EPS: almost parallel rays miss
+        return INF
+    depth = (nx * (px - ox) + (py - oy) + nz * (pz - oz)) / dot
+    if not (depth >= tmin and depth <= tmax):
+        return INF
+    s = ox + depth * dx - fx
+    t = oz + depth * dz - fz
+    if upper:
+        ok = s <= 1.0001 and t <= 1.0001 and s + t >= 0.9999
+    else:
+        ok = s >= -0.0001 and t >= -0.0001 and s + t <= 1.0001
+    return depth if ok else INF
+
+
+def hf_walk(o, d, tstart, tend, h, lo_all, hi_all, offsets, widths, top, result):
+    """The two triangle hits (inf if missed) of the first cell along each ray that has any (grid space)."""
+    nz_cells, nx_cells = h.shape[0] - 1, h.shape[1] - 1
+    for r in range(o.shape[0]):
+        result[r, 0], result[r, 1] = INF, INF
+        ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
+        dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
+        adx, adz = abs(dx), abs(dz)
+        step = 1e-7 / max(max(adx, adz), 1e-300)
+        invx = 1.0 / dx if adx > 0 else INF
+        invz = 1.0 / dz if adz > 0 else INF
+        vertical = adx < 1e-10 and adz < 1e-10
+        level = top
+        t = tstart[r]
+        for _ in range(100000):
+            cx = min(max(np.int64(math.floor(ox + t * dx)), 0), nx_cells - 1)
+            cz = min(max(np.int64(math.floor(oz + t * dz)), 0), nz_cells - 1)
+            size = np.int64(1) << level
+            nxi, nzi = cx >> level, cz >> level
+            x0, z0 = float(nxi * size), float(nzi * size)
+            x1, z1 = min(x0 + size, nx_cells), min(z0 + size, nz_cells)
+            tx = (x1 - ox) * invx if dx > 0 else ((x0 - ox) * invx if dx < 0 else INF)
+            tz = (z1 - oz) * invz if dz > 0 else ((z0 - oz) * invz if dz < 0 else INF)
+            texit = tend[r] if vertical else min(min(tx, tz), tend[r])
+            ya, yb = oy + t * dy, oy + texit * dy
+            ylo, yhi = min(ya, yb), max(ya, yb)
+            k = offsets[level] + nzi * widths[level] + nxi
+            if yhi >= lo_all[k] - 1e-9 and ylo <= hi_all[k] + 1e-9:
+                if level > 0:
+                    level -= 1
+                    continue
+                y1, y2, y3, y4 = h[cz, cx], h[cz, cx + 1], h[cz + 1, cx], h[cz + 1, cx + 1]
+                fx, fz = float(cx), float(cz)
+                a = _hf_triangle(ox, oy, oz, dx, dy, dz, fx, y1, fz, y1 - y2, y1 - y3, fx, fz, False,
+                                 tstart[r], tend[r])
+                b = _hf_triangle(ox, oy, oz, dx, dy, dz, fx + 1, y4, fz + 1, y3 - y4, y2 - y4, fx, fz, True,
+                                 tstart[r], tend[r])
+                if a < INF or b < INF:
+                    result[r, 0], result[r, 1] = a, b
+                    break
+            t = texit + step
+            level = min(level + 1, top)
+            if t > tend[r] or vertical:
+                break

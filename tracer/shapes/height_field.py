@@ -28,6 +28,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
+
 from .base import Shape
 
 OFFSET = 0.001        # the bounding box's margin above and below (raw height units)
@@ -183,6 +185,11 @@ class HeightField(Shape):
             self.levels.append((lo, hi))
         # flat copies for fancy indexing: level -> (flat lo, flat hi, width)
         self._flat = [(a.ravel(), b.ravel(), a.shape[1]) for a, b in self.levels]
+        # and all levels end to end, for the compiled walk
+        self._lo_all = np.concatenate([f[0] for f in self._flat])
+        self._hi_all = np.concatenate([f[1] for f in self._flat])
+        self._offsets = np.cumsum([0] + [len(f[0]) for f in self._flat[:-1]]).astype(np.int64)
+        self._widths = np.array([f[2] for f in self._flat], dtype=np.int64)
 
     # -- smooth normals ----------------------------------------------------
     def _vertex_normals(self):
@@ -264,6 +271,13 @@ class HeightField(Shape):
         """The hits of the first cell along each ray that has any (grid space)."""
         m = len(o)
         result = np.full((m, 2), np.inf)
+        kernels = compiled.load()
+        if kernels is not None:
+            # the same walk, ray by ray in compiled code
+            c = np.ascontiguousarray
+            kernels.hf_walk(c(o), c(d), c(tstart), c(tend), c(self.h), self._lo_all, self._hi_all,
+                            self._offsets, self._widths, len(self.levels) - 1, result)
+            return result
         top = len(self.levels) - 1
         level = np.full(m, top, np.int64)
         t = tstart.copy()
