@@ -21,7 +21,8 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parent.parent
 DEFAULT = ["01_sphere", "02_primitives", "11_csg_classic", "13_merge", "14_csg_tori",
-           "16_instances", "31_sphereflake", "35_patterns", "demo"]
+           "16_instances", "20_iso_sphere_torus", "30_julia", "31_sphereflake", "32_height_field_image",
+           "35_patterns", "demo"]
 
 
 def run(scene: Path, size: str, kernels: bool) -> tuple[float, float]:
