@@ -110,6 +110,11 @@ class PreparedScene:
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
+        # plain point lights over opaque pigments: shaded all at once (``_plain_lights_reaching``)
+        self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)
+        self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
+        self.light_casts_shadows = np.array([not li.shadowless for li in self.lights], dtype=bool)
+        self.light_highlights = self.light_casts_shadows.astype(np.int64)
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
         if self.fogs:
@@ -120,6 +125,7 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
         # normal patterns: texture id -> transform from the frame of its points to world space
         self.normal_frames = {}
         if any(t.normal is not None for t in textures):
@@ -533,6 +539,25 @@ def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
     return out
 
 
+def _plain_lights_reaching(ps: PreparedScene, p, n):
+    """``_light_reaching`` for every light at once, when all are plain point lights and
+    every blocker is opaque: (directions (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
+    to_light = ps.light_positions[:, None, :] - p[None, :, :]
+    dist = np.sqrt(np.einsum("lij,lij->li", to_light, to_light))
+    l = to_light / np.where(dist > 0, dist, 1.0)[..., None]
+    lit = np.einsum("ij,lij->li", n, l) >= L.HORIZON
+    casting = lit & ps.light_casts_shadows[:, None] & (dist > 2.0 * ps.shadow_tolerance)
+    k, rows = np.nonzero(casting)
+    if len(rows):
+        # one batch of shadow rays for all the lights
+        ps.rays += len(rows)
+        tol = ps.shadow_tolerance
+        blocked = shadow_blocked(ps, p[rows], l[k, rows], tol, dist[k, rows] - tol)
+        lit[k[blocked], rows[blocked]] = False
+    reach = np.ascontiguousarray(np.broadcast_to(ps.light_colors[:, None, :], l.shape))
+    return np.ascontiguousarray(l), reach, lit.astype(np.int64)
+
+
 def _light_reaching(ps: PreparedScene, light, p, n, medium):
     """(unit directions to ``light``, the light arriving (N, 3), where it arrives at all)."""
     l, dist = L.light_rays(light, p)
@@ -561,8 +586,14 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
-    seen = [(light, *_light_reaching(ps, light, p, n, medium)) for light in ps.lights]
     kernels = compiled.load()
+    if kernels is not None and ps.lights and ps.plain_opaque_lights:
+        l, reach, lit = _plain_lights_reaching(ps, p, n)
+        kernels.illuminate(np.ascontiguousarray(n), np.ascontiguousarray(d), body, np.ascontiguousarray(pigment),
+                           diffuse, brilliance, phong, phong_size, specular, roughness, tb.metallic[tex],
+                           l, reach, lit, ps.light_highlights, color)
+        return color
+    seen = [(light, *_light_reaching(ps, light, p, n, medium)) for light in ps.lights]
     if kernels is not None and seen:
         c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
         kernels.illuminate(c(n), c(d), c(body), c(pigment), c(diffuse), c(brilliance), c(phong),
