@@ -13,7 +13,12 @@ $(STAMP): pyproject.toml tracer/compiled/kernels.py
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[test]' --config-settings editable_mode=compat
-	$(BIN)/python -m tracer.compiled.build
+	@# the compiled kernels need a C compiler (Debian's gcc; installed here when root)
+	@command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
+	  (apt-get install -y -q gcc >/dev/null 2>&1 || \
+	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q gcc >/dev/null))
+	$(BIN)/python -m tracer.compiled.build || \
+	  echo "warning: the compiled kernels were not built (numba and a C compiler are needed); povc runs on numpy alone"
 	$(BIN)/python -m compileall -q tracer sdl compare >/dev/null
 	touch $(STAMP)
 
