@@ -637,16 +637,25 @@ def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray
     return c.reshape(len(rows), len(cols), 4)
 
 
-def _render_share(ps: PreparedScene, width: int, height: int, share) -> list:
-    """Trace a list of tiles; returns [(tile, block)]."""
-    return [(tile, _render_tile(ps, width, height, tile)) for tile in share]
+def _shared_image(height: int, width: int) -> np.ndarray:
+    """A zeroed (H, W, 4) image in memory shared with forked children, which write their tiles into it."""
+    import mmap
+    count = height * width * 4
+    return np.frombuffer(mmap.mmap(-1, count * 8), dtype=np.float64, count=count).reshape(height, width, 4)
 
 
-def _forked(ps: PreparedScene, width: int, height: int, share):
-    """Render ``share`` in a forked child; returns a function that collects its results.
+def _place(image, tile, block) -> int:
+    rows, cols = tile
+    image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
+    return block.shape[0] * block.shape[1]
 
-    The child inherits the prepared scene (nothing is pickled on the way in)
-    and sends back its finished tiles, ray count and isosurface statistics.
+
+def _forked(ps: PreparedScene, width: int, height: int, share, image):
+    """Render ``share`` in a forked child, into the shared ``image``; returns a function
+    that waits for the child and gives its ray count and isosurface statistics.
+
+    The child inherits the prepared scene (nothing is pickled on the way in) and
+    writes its tiles straight into the image (nothing but two numbers on the way out).
     """
     import pickle
     read_fd, write_fd = os.pipe()
@@ -655,8 +664,9 @@ def _forked(ps: PreparedScene, width: int, height: int, share):
         try:
             os.close(read_fd)
             ps.rays = 0
-            result = (_render_share(ps, width, height, share), ps.rays,
-                      [iso.gradient_found for iso in ps.isosurfaces])
+            for tile in share:
+                _place(image, tile, _render_tile(ps, width, height, tile))
+            result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
             with os.fdopen(write_fd, "wb") as out:
                 pickle.dump(result, out, protocol=pickle.HIGHEST_PROTOCOL)
         finally:
@@ -693,42 +703,40 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
 
     The image is traced in square tiles (coherent batches of rays cull the
     bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
-    forked processes: each inherits the prepared scene, and only finished
-    tiles travel back.
+    forked processes: each inherits the prepared scene and writes its tiles
+    into an image in shared memory.
     """
     start = time.perf_counter()
     ps = PreparedScene(scene)
-    image = np.zeros((height, width, 4))
     if tile_size is None:
         tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
     jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
+    forking = workers > 1 and len(jobs) > 1
+    image = _shared_image(height, width) if forking else np.zeros((height, width, 4))
     done = 0
 
-    def place(tile, block):
+    def count(pixels):
         nonlocal done
-        rows, cols = tile
-        image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
-        done += block.shape[0] * block.shape[1]
+        done += pixels
         if progress is not None:
             progress(done / (width * height))
 
-    if workers > 1 and len(jobs) > 1:
+    if forking:
         # tiles are dealt round-robin: neighbouring tiles cost alike, so shares balance
         shares = [jobs[k::workers] for k in range(workers)]
-        children = [_forked(ps, width, height, share) for share in shares[1:]]
-        for tile, block in _render_share(ps, width, height, shares[0]):
-            place(tile, block)
-        for collect in children:
-            blocks, rays, gradients = collect()
-            for tile, block in blocks:
-                place(tile, block)
+        children = [_forked(ps, width, height, share, image) for share in shares[1:]]
+        for tile in shares[0]:
+            count(_place(image, tile, _render_tile(ps, width, height, tile)))
+        for collect, share in zip(children, shares[1:]):
+            rays, gradients = collect()
+            count(sum(len(r) * len(c) for r, c in share))
             ps.rays += rays
             for iso, g in zip(ps.isosurfaces, gradients):
                 iso.gradient_found = max(iso.gradient_found, g)
     else:
         for tile in jobs:
-            place(tile, _render_tile(ps, width, height, tile))
+            count(_place(image, tile, _render_tile(ps, width, height, tile)))
     stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
              "compiled_primitives": 0 if ps.flat is None else ps.flat.count}
     if antialias is not None:
