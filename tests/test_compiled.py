@@ -17,6 +17,17 @@ from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Tor
 from tracer.transform import IDENTITY
 
 
+def on_numpy_alone(monkeypatch, fn, *args, **kwargs):
+    """``fn(*args, **kwargs)`` with the compiled kernels switched off (``POVC_KERNELS=numpy``)."""
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        return fn(*args, **kwargs)
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+
+
 def test_the_kernel_is_built_and_matches_its_source():
     kernels = compiled.load()
     assert kernels is not None, "run 'make venv' (python -m tracer.compiled.build)"
@@ -189,14 +200,9 @@ def _mixed_scene():
 
 def test_render_with_and_without_the_kernel_agree(monkeypatch):
     with_kernel, stats = render(_mixed_scene(), 96, 72, workers=1)
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
-    try:
-        numpy_only, _ = render(_mixed_scene(), 96, 72, workers=1)
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
+    numpy_only, numpy_stats = on_numpy_alone(monkeypatch, render, _mixed_scene(), 96, 72, workers=1)
     assert compiled.load() is not None and stats["compiled_primitives"] == 1 + 3 + 9 + 1 + 1
+    assert numpy_stats["compiled_primitives"] == 0
     assert np.abs(with_kernel - numpy_only).max() < 1e-6
     assert with_kernel.std() > 0.05         # a real picture, not a blank one
 
@@ -220,13 +226,7 @@ def test_compiled_root_search_equals_numpy_search(monkeypatch, options):
         return t, part, iso.gradient_found
 
     compiled_t, compiled_part, compiled_slope = search()
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
-    try:
-        numpy_t, numpy_part, numpy_slope = search()
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
+    numpy_t, numpy_part, numpy_slope = on_numpy_alone(monkeypatch, search)
     assert np.isfinite(numpy_t).sum() > 1000
     assert np.array_equal(compiled_t, numpy_t) and np.array_equal(compiled_part, numpy_part)
     assert compiled_slope == numpy_slope > 0
@@ -244,13 +244,7 @@ def test_compiled_julia_search_equals_numpy_search(monkeypatch, function):
         return julia._search(o * 0.8, d)
 
     got = search()
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
-    try:
-        want = search()
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
+    want = on_numpy_alone(monkeypatch, search)
     # numpy's vectorised log may differ from the C library's in the last bit: t to 1e-12
     (gt, gs, gn), (wt, ws, wn) = got, want
     assert np.isfinite(wt).sum() > 100
@@ -276,12 +270,6 @@ def test_compiled_height_field_walk_equals_numpy_walk(monkeypatch):
     state = rng.bit_generator.state
     got = crossings()
     rng.bit_generator.state = state
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
-    try:
-        want = crossings()
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
+    want = on_numpy_alone(monkeypatch, crossings)
     assert np.isfinite(want[:, 0]).sum() > 1000
     assert np.array_equal(got, want)

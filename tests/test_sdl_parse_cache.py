@@ -19,7 +19,7 @@ def test_same_token_types_new_values():
     leaves = lambda tree: [str(t) for t in tree.scan_values(lambda v: True)]
     assert leaves(a) == ["1", "2", "x"] and leaves(b) == ["4", "5", "y"]
     key = ("expression", tuple(t.type for t in lexer.lex_text("4 + 5 * y", "<b>")))
-    assert key in lexer._shapes           # the second tree was rebuilt, not parsed
+    assert key in lexer._shapes           # the shape is kept: the next such list is rebuilt, not parsed
 
 
 def test_a_token_listed_twice_is_not_cached():

@@ -93,12 +93,13 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
-    if _is_flat_shape(node) or (_parameters(node)[0] >= 0 and node.inverse):
+    kind = _parameters(node)[0]
+    if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
         if len(rows) >= budget:
             return None
         program.append((LEAF, len(rows), 0.0))
         rows.append(_Row(node, world, texture, frame, casts, in_tree=False))
-        most = CROSSINGS[_parameters(node)[0]]
+        most = CROSSINGS[kind]
     elif type(node) in CSG_OPERATIONS and node.items:
         op, most = CSG_OPERATIONS[type(node)], 0
         for k, child in enumerate(node.items):
@@ -306,12 +307,6 @@ class FlatPrimitives:
         self.node_hi = np.ascontiguousarray(np.array(node_hi).reshape(-1, 3))
         self.node_left, self.node_right = i8(left), i8(right)
         self.node_first, self.node_count, self.node_axis, self.order = i8(first), i8(count), i8(axis), i8(order)
-
-    def bounds(self):
-        """World box of the bounded rows, or None."""
-        if len(self.node_lo) == 0:
-            return None
-        return self.node_lo[0], self.node_hi[0]
 
     # -- queries ------------------------------------------------------------------
     def _run(self, o, d, tmin, tmax, mode):

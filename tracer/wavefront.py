@@ -110,7 +110,8 @@ class PreparedScene:
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
-        # plain point lights over opaque pigments: shaded all at once (``_plain_lights_reaching``)
+        # plain point lights over opaque pigments: shaded all at once (``_plain_lights_reaching``);
+        # highlights from every light but the shadowless
         self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)
         self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
         self.light_casts_shadows = np.array([not li.shadowless for li in self.lights], dtype=bool)
@@ -554,8 +555,7 @@ def _plain_lights_reaching(ps: PreparedScene, p, n):
         tol = ps.shadow_tolerance
         blocked = shadow_blocked(ps, p[rows], l[k, rows], tol, dist[k, rows] - tol)
         lit[k[blocked], rows[blocked]] = False
-    reach = np.ascontiguousarray(np.broadcast_to(ps.light_colors[:, None, :], l.shape))
-    return np.ascontiguousarray(l), reach, lit.astype(np.int64)
+    return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
 def _light_reaching(ps: PreparedScene, light, p, n, medium):
@@ -567,14 +567,14 @@ def _light_reaching(ps: PreparedScene, light, p, n, medium):
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
         reach = reach * L.light_attenuation(light, p, l, dist)[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
-    reach = np.array(reach, dtype=np.float64, order="C")
+    reach = np.array(reach, dtype=np.float64)          # a copy to write shadows into
     if not light.shadowless and lit.any():
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         passed = shadow_filter(ps, p[rows], l[rows], dist[rows], None if medium is None else medium[rows])
         reach[rows] = reach[rows] * passed
         lit[rows[~passed.any(axis=1)]] = False
-    return np.ascontiguousarray(l), reach, lit
+    return l, reach, lit
 
 
 def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.ndarray:
@@ -587,21 +587,18 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
     kernels = compiled.load()
-    if kernels is not None and ps.lights and ps.plain_opaque_lights:
-        l, reach, lit = _plain_lights_reaching(ps, p, n)
-        kernels.illuminate(np.ascontiguousarray(n), np.ascontiguousarray(d), body, np.ascontiguousarray(pigment),
-                           diffuse, brilliance, phong, phong_size, specular, roughness, tb.metallic[tex],
-                           l, reach, lit, ps.light_highlights, color)
+    if kernels is not None and ps.lights:
+        if ps.plain_opaque_lights:
+            l, reach, lit = _plain_lights_reaching(ps, p, n)
+        else:
+            l, reach, lit = (np.stack(x) for x in zip(*(_light_reaching(ps, light, p, n, medium)
+                                                       for light in ps.lights)))
+        c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
+        kernels.illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
+                           roughness, tb.metallic[tex], c(l), c(reach), c(lit, dtype=np.int64),
+                           ps.light_highlights, color)
         return color
     seen = [(light, *_light_reaching(ps, light, p, n, medium)) for light in ps.lights]
-    if kernels is not None and seen:
-        c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
-        kernels.illuminate(c(n), c(d), c(body), c(pigment), c(diffuse), c(brilliance), c(phong),
-                           c(phong_size), c(specular), c(roughness), c(tb.metallic[tex]),
-                           c(np.stack([s[1] for s in seen])), c(np.stack([s[2] for s in seen])),
-                           c(np.stack([s[3] for s in seen]), dtype=np.int64),
-                           np.array([not s[0].shadowless for s in seen], dtype=np.int64), color)
-        return color
     view = -d
     reflected = d - 2.0 * L.dot(d, n)[:, None] * n
     for light, l, reach, lit in seen:

@@ -28,59 +28,34 @@ MAX_DEPTH = 16          # interval lists on the stack
 INF = math.inf
 
 
+# -- each primitive's crossings, in its own space (the numpy shapes' formulas) -------
+# One piece per primitive, shared by the closest-hit query (first crossing in
+# range) and the CSG query (every crossing, ``_all_crossings``).
+
 @njit(error_model="numpy", inline="always")
-def _sphere(ox, oy, oz, dx, dy, dz, tmin, tmax):
+def _sphere_roots(ox, oy, oz, dx, dy, dz, r2):
+    """Both crossings (lo, hi) of the sphere |p|^2 = r2, in the numerically stable form; inf, inf if none."""
     a = dx * dx + dy * dy + dz * dz
     b = ox * dx + oy * dy + oz * dz
-    c = ox * ox + oy * oy + oz * oz - 1.0
+    c = ox * ox + oy * oy + oz * oz - r2
     disc = b * b - a * c
     if not disc > 0:
-        return INF, 0
+        return INF, INF
     root = math.sqrt(disc)
     q = -(b + math.copysign(root, b))
     t0 = q / a
     t1 = c / q if q != 0 else 0.0
-    lo, hi = min(t0, t1), max(t0, t1)
-    if lo > tmin and lo < tmax:
-        return lo, 0
-    if hi > tmin and hi < tmax:
-        return hi, 0
-    return INF, 0
+    return min(t0, t1), max(t0, t1)
 
 
 @njit(error_model="numpy", inline="always")
-def _round_sphere(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
-    """A sphere that its transform left round, crossed in world space (no ray transform)."""
-    cx, cy, cz = ox - par[i, 0], oy - par[i, 1], oz - par[i, 2]
-    a = dx * dx + dy * dy + dz * dz
-    b = cx * dx + cy * dy + cz * dz
-    c = cx * cx + cy * cy + cz * cz - par[i, 3] * par[i, 3]
-    disc = b * b - a * c
-    if not disc > 0:
-        return INF, 0
-    root = math.sqrt(disc)
-    q = -(b + math.copysign(root, b))
-    t0 = q / a
-    t1 = c / q if q != 0 else 0.0
-    lo, hi = min(t0, t1), max(t0, t1)
-    if lo > tmin and lo < tmax:
-        return lo, 0
-    if hi > tmin and hi < tmax:
-        return hi, 0
-    return INF, 0
-
-
-@njit(error_model="numpy", inline="always")
-def _box(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+def _box_span(ox, oy, oz, dx, dy, dz, par, i):
+    """(t0, part0, t1, part1) where the ray enters and leaves the box; inf, 0, inf, 0 if it misses."""
     t0, t1 = -INF, INF
     p0, p1 = 0, 0
     for k in range(3):
-        if k == 0:
-            ok, dk = ox, dx
-        elif k == 1:
-            ok, dk = oy, dy
-        else:
-            ok, dk = oz, dz
+        ok = ox if k == 0 else (oy if k == 1 else oz)
+        dk = dx if k == 0 else (dy if k == 1 else dz)
         lo, hi = par[i, k], par[i, 3 + k]
         if dk == 0:
             ta = -INF if (ok >= lo and ok <= hi) else INF
@@ -96,72 +71,68 @@ def _box(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
             t1 = far
             p1 = 2 * k + (1 if ta < tb else 0)
     if not t0 <= t1:
-        return INF, 0
-    if t0 > tmin and t0 < tmax:
-        return t0, p0
-    if t1 > tmin and t1 < tmax:
-        return t1, p1
-    return INF, 0
+        return INF, 0, INF, 0
+    return t0, p0, t1, p1
 
 
 @njit(error_model="numpy", inline="always")
-def _plane(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+def _plane_crossing(ox, oy, oz, dx, dy, dz, par, i):
+    """(t or inf, inside at t = -inf) for the half-space below the plane."""
     dn = dx * par[i, 0] + dy * par[i, 1] + dz * par[i, 2]
-    if dn == 0:
-        return INF, 0
     height = ox * par[i, 0] + oy * par[i, 1] + oz * par[i, 2] - par[i, 3]
+    if dn == 0:
+        return INF, height <= 0
     t = -height / dn
-    if t > tmin and t < tmax and t < INF:
-        return t, 0
-    return INF, 0
+    return (t if math.isfinite(t) else INF), dn > 0
 
 
 @njit(error_model="numpy", inline="always")
-def _cone(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
-    r0, r1, length, is_open = par[i, 0], par[i, 1], par[i, 2], par[i, 3]
+def _cone_side(ox, oy, oz, dx, dy, dz, par, i):
+    """The two side crossings of a cone (inf where not on the side between its caps)."""
+    r0, r1, length = par[i, 0], par[i, 1], par[i, 2]
     k = (r1 - r0) / length
     rz0 = r0 + k * oz
     a = dx * dx + dy * dy - (k * dz) * (k * dz)
     b = ox * dx + oy * dy - k * dz * rz0
     c = ox * ox + oy * oy - rz0 * rz0
     disc = b * b - a * c
-    best, part = INF, 0
-    # the candidates in the numpy shape's column order; the first of equal ones wins
-    if disc >= 0 and a != 0:
-        root = math.sqrt(disc)
-        for s in ((-b - root) / a, (-b + root) / a):
-            z = oz + s * dz
-            r = r0 + k * z
-            if (math.isfinite(s) and z >= 0 and z <= length and r >= 0
-                    and s > tmin and s < tmax and s < best):
-                best, part = s, 0
-    if is_open == 0:
-        for cap in range(2):
-            z_cap = 0.0 if cap == 0 else length
-            radius = r0 if cap == 0 else r1
-            if dz == 0:
-                continue
-            s = (z_cap - oz) / dz
-            x = ox + s * dx
-            y = oy + s * dy
-            if (math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0
-                    and s > tmin and s < tmax and s < best):
-                best, part = s, 1 + cap
-    return best, part
+    if not (disc >= 0 and a != 0):
+        return INF, INF
+    root = math.sqrt(disc)
+    s0, s1 = (-b - root) / a, (-b + root) / a
+    z0, z1 = oz + s0 * dz, oz + s1 * dz
+    ok0 = math.isfinite(s0) and z0 >= 0 and z0 <= length and r0 + k * z0 >= 0
+    ok1 = math.isfinite(s1) and z1 >= 0 and z1 <= length and r0 + k * z1 >= 0
+    return (s0 if ok0 else INF), (s1 if ok1 else INF)
 
 
 @njit(error_model="numpy", inline="always")
-def _disc(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
+def _cone_cap(ox, oy, oz, dx, dy, dz, par, i, cap):
+    """The crossing of cap 0 (base) or 1 (top) of a closed cone; inf if none."""
+    if par[i, 3] != 0 or dz == 0:
+        return INF
+    z_cap = 0.0 if cap == 0 else par[i, 2]
+    radius = par[i, 0] if cap == 0 else par[i, 1]
+    s = (z_cap - oz) / dz
+    x = ox + s * dx
+    y = oy + s * dy
+    if math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0:
+        return s
+    return INF
+
+
+@njit(error_model="numpy", inline="always")
+def _disc_crossing(ox, oy, oz, dx, dy, dz, par, i):
+    """Where the ray crosses the annulus; inf if it does not."""
     if dz == 0:
-        return INF, 0
+        return INF
     t = -oz / dz
     x = ox + t * dx
     y = oy + t * dy
     r2 = x * x + y * y
-    if (math.isfinite(t) and r2 <= par[i, 0] * par[i, 0] and r2 >= par[i, 1] * par[i, 1]
-            and t > tmin and t < tmax):
-        return t, 0
-    return INF, 0
+    if math.isfinite(t) and r2 <= par[i, 0] * par[i, 0] and r2 >= par[i, 1] * par[i, 1]:
+        return t
+    return INF
 
 
 @njit(error_model="numpy", inline="always")
@@ -173,27 +144,38 @@ def _quadric_form(par, i, ax, ay, az, bx, by, bz):
 
 
 @njit(error_model="numpy", inline="always")
-def _quadric(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax):
-    # par: M (6), the linear half-coefficients (3), the constant
+def _quadric_roots(ox, oy, oz, dx, dy, dz, par, i):
+    """(t0, t1, inside at t = -inf): sorted crossings, inf padded.
+
+    par: M (6), the linear half-coefficients (3), the constant.
+    """
     a = _quadric_form(par, i, dx, dy, dz, dx, dy, dz)
     b = _quadric_form(par, i, ox, oy, oz, dx, dy, dz) + (dx * par[i, 6] + dy * par[i, 7] + dz * par[i, 8])
     c = (_quadric_form(par, i, ox, oy, oz, ox, oy, oz)
          + 2 * (ox * par[i, 6] + oy * par[i, 7] + oz * par[i, 8]) + par[i, 9])
-    t0, t1 = INF, INF
     if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
         disc = b * b - a * c
-        if disc > 0:
-            root = math.sqrt(disc)
-            qq = -(b + math.copysign(root, b))
-            r0 = qq / a if a != 0 else qq
-            r1 = c / qq if qq != 0 else INF
-            t0, t1 = min(r0, r1), max(r0, r1)
-    elif b != 0:
-        t0 = -c / (2 * b)
+        if not disc > 0:
+            return INF, INF, a < 0
+        root = math.sqrt(disc)
+        qq = -(b + math.copysign(root, b))
+        r0 = qq / a if a != 0 else qq
+        r1 = c / qq if qq != 0 else INF
+        lo, hi = min(r0, r1), max(r0, r1)
+        return (lo if math.isfinite(lo) else INF), (hi if math.isfinite(hi) else INF), a < 0
+    if b != 0:
+        t = -c / (2 * b)
+        return (t if math.isfinite(t) else INF), INF, b > 0
+    return INF, INF, c < 0
+
+
+@njit(error_model="numpy", inline="always")
+def _first(t0, p0, t1, p1, tmin, tmax):
+    """The first of two sorted crossings in (tmin, tmax): (t, part), inf if neither."""
     if t0 > tmin and t0 < tmax:
-        return t0, 0
+        return t0, p0
     if t1 > tmin and t1 < tmax:
-        return t1, 0
+        return t1, p1
     return INF, 0
 
 
@@ -322,25 +304,39 @@ def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
     """(t, part) of the first crossing of primitive ``i`` in (tmin, tmax); inf when none."""
     kd = kind[i]
     if kd == ROUND_SPHERE:
-        return _round_sphere(ox, oy, oz, dx, dy, dz, par, i, tmin, tmax)
+        lo, hi = _sphere_roots(ox - par[i, 0], oy - par[i, 1], oz - par[i, 2], dx, dy, dz,
+                               par[i, 3] * par[i, 3])
+        return _first(lo, 0, hi, 0, tmin, tmax)
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     if kd == SPHERE:
-        return _sphere(lox, loy, loz, ldx, ldy, ldz, tmin, tmax)
+        lo, hi = _sphere_roots(lox, loy, loz, ldx, ldy, ldz, 1.0)
+        return _first(lo, 0, hi, 0, tmin, tmax)
     if kd == BOX:
-        return _box(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+        t0, p0, t1, p1 = _box_span(lox, loy, loz, ldx, ldy, ldz, par, i)
+        return _first(t0, p0, t1, p1, tmin, tmax)
     if kd == PLANE:
-        return _plane(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+        t, _ = _plane_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
+        return _first(t, 0, INF, 0, tmin, tmax)
     if kd == CONE:
-        return _cone(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+        # the candidates in the numpy shape's column order; the first of equal ones wins
+        best, part = INF, 0
+        s0, s1 = _cone_side(lox, loy, loz, ldx, ldy, ldz, par, i)
+        for s, p in ((s0, 0), (s1, 0), (_cone_cap(lox, loy, loz, ldx, ldy, ldz, par, i, 0), 1),
+                     (_cone_cap(lox, loy, loz, ldx, ldy, ldz, par, i, 1), 2)):
+            if s > tmin and s < tmax and s < best:
+                best, part = s, p
+        return best, part
     if kd == QUADRIC:
-        return _quadric(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+        t0, t1, _ = _quadric_roots(lox, loy, loz, ldx, ldy, ldz, par, i)
+        return _first(t0, 0, t1, 0, tmin, tmax)
     if kd == TORUS:
         n = _torus_crossings(lox, loy, loz, ldx, ldy, ldz, par, i, roots)
         for k in range(n):
             if roots[k] > tmin and roots[k] < tmax:
                 return roots[k], 0
         return INF, 0
-    return _disc(lox, loy, loz, ldx, ldy, ldz, par, i, tmin, tmax)
+    t = _disc_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
+    return _first(t, 0, INF, 0, tmin, tmax)
 
 
 @njit(error_model="numpy", inline="always")
@@ -396,109 +392,33 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     kd = kind[i]
     n = 0
     start = False
-    if kd == SPHERE:
-        a = ldx * ldx + ldy * ldy + ldz * ldz
-        b = lox * ldx + loy * ldy + loz * ldz
-        c = lox * lox + loy * loy + loz * loz - 1.0
-        disc = b * b - a * c
-        if disc > 0:
-            root = math.sqrt(disc)
-            qq = -(b + math.copysign(root, b))
-            t0 = qq / a
-            t1 = c / qq if qq != 0 else 0.0
-            n = _put(ts, parts, n, min(t0, t1), 0)
-            n = _put(ts, parts, n, max(t0, t1), 0)
-    elif kd == BOX:
-        t0, t1 = -INF, INF
-        p0, p1 = 0, 0
-        for k in range(3):
-            ok = lox if k == 0 else (loy if k == 1 else loz)
-            dk = ldx if k == 0 else (ldy if k == 1 else ldz)
-            lo, hi = par[i, k], par[i, 3 + k]
-            if dk == 0:
-                ta = -INF if (ok >= lo and ok <= hi) else INF
-                tb = INF
-            else:
-                ta = (lo - ok) / dk
-                tb = (hi - ok) / dk
-            near, far = min(ta, tb), max(ta, tb)
-            if near > t0:
-                t0 = near
-                p0 = 2 * k + (1 if ta > tb else 0)
-            if far < t1:
-                t1 = far
-                p1 = 2 * k + (1 if ta < tb else 0)
-        if t0 <= t1:
-            if math.isfinite(t0):
-                n = _put(ts, parts, n, t0, p0)
-            if math.isfinite(t1):
-                n = _put(ts, parts, n, t1, p1)
-    elif kd == PLANE:
-        dn = ldx * par[i, 0] + ldy * par[i, 1] + ldz * par[i, 2]
-        height = lox * par[i, 0] + loy * par[i, 1] + loz * par[i, 2] - par[i, 3]
-        if dn != 0:
-            start = dn > 0
-            t = -height / dn
-            if math.isfinite(t):
-                n = _put(ts, parts, n, t, 0)
-        else:
-            start = height <= 0
-    elif kd == CONE:
-        r0, r1, length = par[i, 0], par[i, 1], par[i, 2]
-        k = (r1 - r0) / length
-        rz0 = r0 + k * loz
-        a = ldx * ldx + ldy * ldy - (k * ldz) * (k * ldz)
-        b = lox * ldx + loy * ldy - k * ldz * rz0
-        c = lox * lox + loy * loy - rz0 * rz0
-        disc = b * b - a * c
-        if disc >= 0 and a != 0:
-            root = math.sqrt(disc)
-            for s in ((-b - root) / a, (-b + root) / a):
-                z = loz + s * ldz
-                if math.isfinite(s) and z >= 0 and z <= length and r0 + k * z >= 0:
-                    n = _put(ts, parts, n, s, 0)
-        if par[i, 3] == 0 and ldz != 0:
-            for cap in range(2):
-                z_cap = 0.0 if cap == 0 else length
-                radius = r0 if cap == 0 else r1
-                s = (z_cap - loz) / ldz
-                x = lox + s * ldx
-                y = loy + s * ldy
-                if math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0:
-                    n = _put(ts, parts, n, s, 1 + cap)
-    elif kd == DISC:
-        t, _ = _disc(lox, loy, loz, ldx, ldy, ldz, par, i, -INF, INF)
-        if t < INF:
-            n = _put(ts, parts, n, t, 0)
-            n = _put(ts, parts, n, t, 0)
-    elif kd == TORUS:
-        count = _torus_crossings(lox, loy, loz, ldx, ldy, ldz, par, i, ts)
-        for k in range(count):
+    if kd == TORUS:
+        n = _torus_crossings(lox, loy, loz, ldx, ldy, ldz, par, i, ts)
+        for k in range(n):
             parts[k] = 0
-        n = count
+        return n, start
+    # up to four candidates (inf: none), put in order
+    c0, c1, c2, c3 = INF, INF, INF, INF
+    q0, q1, q2, q3 = 0, 0, 0, 0
+    if kd == SPHERE:
+        c0, c1 = _sphere_roots(lox, loy, loz, ldx, ldy, ldz, 1.0)
+    elif kd == BOX:
+        c0, q0, c1, q1 = _box_span(lox, loy, loz, ldx, ldy, ldz, par, i)
+        c0 = c0 if math.isfinite(c0) else INF
+    elif kd == PLANE:
+        c0, start = _plane_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
+    elif kd == CONE:
+        c0, c1 = _cone_side(lox, loy, loz, ldx, ldy, ldz, par, i)
+        c2, q2 = _cone_cap(lox, loy, loz, ldx, ldy, ldz, par, i, 0), 1
+        c3, q3 = _cone_cap(lox, loy, loz, ldx, ldy, ldz, par, i, 1), 2
+    elif kd == DISC:
+        c0 = _disc_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
+        c1 = c0             # entering and leaving at once: a surface with no volume
     elif kd == QUADRIC:
-        a = _quadric_form(par, i, ldx, ldy, ldz, ldx, ldy, ldz)
-        b = _quadric_form(par, i, lox, loy, loz, ldx, ldy, ldz) + (ldx * par[i, 6] + ldy * par[i, 7] + ldz * par[i, 8])
-        c = (_quadric_form(par, i, lox, loy, loz, lox, loy, loz)
-             + 2 * (lox * par[i, 6] + loy * par[i, 7] + loz * par[i, 8]) + par[i, 9])
-        if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
-            start = a < 0
-            disc = b * b - a * c
-            if disc > 0:
-                root = math.sqrt(disc)
-                qq = -(b + math.copysign(root, b))
-                r0 = qq / a if a != 0 else qq
-                r1 = c / qq if qq != 0 else INF
-                for t in (min(r0, r1), max(r0, r1)):
-                    if math.isfinite(t):
-                        n = _put(ts, parts, n, t, 0)
-        elif b != 0:
-            start = b > 0
-            t = -c / (2 * b)
-            if math.isfinite(t):
-                n = _put(ts, parts, n, t, 0)
-        else:
-            start = c < 0
+        c0, c1, start = _quadric_roots(lox, loy, loz, ldx, ldy, ldz, par, i)
+    for t, p in ((c0, q0), (c1, q1), (c2, q2), (c3, q3)):
+        if t < INF:
+            n = _put(ts, parts, n, t, p)
     return n, start
 
 

@@ -220,9 +220,10 @@ class Isosurface(Shape):
             found_i = np.zeros(n, np.int64)
             pending, waiting, fm = np.zeros((n, 6)), np.zeros(n, np.int64), np.zeros(n)
             out_rows, out_t, info = np.zeros(n, np.int64), np.zeros(n), np.zeros(2)
+            length = np.ascontiguousarray(length)
             while True:
-                kernels.iso_advance(stack, sp, found_i, result, np.ascontiguousarray(length), float(acc),
-                                    float(mg), pending, waiting, fm, out_rows, out_t, info)
+                kernels.iso_advance(stack, sp, found_i, result, length, float(acc), float(mg),
+                                    pending, waiting, fm, out_rows, out_t, info)
                 k = int(info[0])
                 if k == 0:
                     break
