@@ -207,6 +207,48 @@ def test_render_with_and_without_the_kernel_agree(monkeypatch):
     assert with_kernel.std() > 0.05         # a real picture, not a blank one
 
 
+def _flat_scene():
+    """Only flat primitives and point lights: the kernel traces whole ray trees (``tracer/paths.py``)."""
+    from tracer import PatternPigment, SkySphere
+    scene = _mixed_scene()
+    scene.objects.pop()                       # the inverse sphere
+    scene.settings.max_trace_level = 4
+    scene.add(Sphere((2, 1.5, 1), 0.8, texture=Texture(
+        PatternPigment("bozo", [(0, (1, 1, 0)), (1, (0, 0, 1))], transform=Transform.scale(0.3)),
+        Finish(reflection=np.array([0.6, 0.7, 0.8]), metallic=0.5, phong=0.5))))
+    scene.add(Plane((1, 0, 0), -4, texture=Texture(Solid((0.9, 0.9, 0.9)), Finish(reflection=np.full(3, 0.8)))))
+    scene.sky_sphere = SkySphere([PatternPigment("gradient", [(0, (0.2, 0.3, 0.9)), (1, (1, 1, 1))],
+                                                 vector=(0, 1, 0))])
+    return scene
+
+
+def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch):
+    """Mirrors four deep, pattern pigments (left to numpy), a sky sphere, metallic highlights,
+    shadowless lights: the kernel's ray trees give the stage-by-stage pictures."""
+    from tracer import paths
+    whole, stats = render(_flat_scene(), 96, 72, workers=1)
+    assert stats["compiled_paths"]
+    monkeypatch.setattr(paths, "supports", lambda ps: False)
+    staged, staged_stats = render(_flat_scene(), 96, 72, workers=1)
+    monkeypatch.undo()
+    numpy_only, _ = on_numpy_alone(monkeypatch, render, _flat_scene(), 96, 72, workers=1)
+    assert not staged_stats["compiled_paths"] and staged_stats["compiled_primitives"] > 0
+    assert np.abs(whole - staged).max() < 1e-9
+    assert np.abs(whole - numpy_only).max() < 1e-6
+    assert stats["rays"] == staged_stats["rays"]
+    assert whole.std() > 0.05
+
+
+def test_ray_trees_beyond_the_first_guess_of_records_are_traced_again(monkeypatch):
+    """More hits of patterns than the first guess of records holds: traced again, with room for all."""
+    from tracer import paths
+    enough, _ = render(_flat_scene(), 48, 36, workers=1)
+    monkeypatch.setattr(paths, "RECORDS_PER_RAY", 0.01)
+    cramped, stats = render(_flat_scene(), 48, 36, workers=1)
+    assert stats["compiled_paths"]
+    assert np.array_equal(cramped, enough)
+
+
 BUMPY = "sqrt(x*x + y*y + z*z) - 0.8 + 0.1 * sin(8*x) * sin(8*y) * sin(8*z)"
 
 

@@ -19,6 +19,7 @@ from . import fog
 from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .hit import Hit
+from .memory import keep_freed_memory
 from .node import Node
 from .scene import Scene
 
@@ -144,6 +145,9 @@ class PreparedScene:
             iso.gradient_found = 0.0
         from . import noise
         noise.settings.generator = int(scene.settings.noise_generator)
+        # scenes the kernel can trace whole (``tracer/paths.py``)
+        from . import paths
+        self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 
 
 def solid_textures(objects, count):
@@ -622,6 +626,11 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     o, d = ps.scene.camera.rays_through(width, height, px, py)
     out = np.empty((len(o), 4))
     d = L.normalize(d)
+    if ps.path_tables is not None:
+        from .paths import trace_paths
+        out[:, :3], found = trace_paths(ps, o, d)
+        out[:, 3] = np.where(found, 0.0, ps.background_transmit)
+        return out
     solid = camera_solids(ps, o, d) if ps.fogs else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
     return out
@@ -704,6 +713,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     into an image in shared memory.
     """
     start = time.perf_counter()
+    keep_freed_memory()
     ps = PreparedScene(scene)
     if tile_size is None:
         tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
@@ -735,7 +745,8 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         for tile in jobs:
             count(_place(image, tile, _render_tile(ps, width, height, tile)))
     stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
-             "compiled_primitives": 0 if ps.flat is None else ps.flat.count}
+             "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
+             "compiled_paths": ps.path_tables is not None}
     if antialias is not None:
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)

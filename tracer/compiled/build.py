@@ -11,13 +11,20 @@ import sys
 from . import HERE, module_name
 
 F = "f8[:,::1]"
-ARGS = ", ".join([
-    F, F, "f8[::1]", "f8[::1]", "i8",                       # o, d, tmin, tmax, mode
-    "i8[::1]", "f8[:,:,::1]", F, "i8[::1]", "i8[::1]",      # kind, inv, par, casts, unbounded
-    F, F, "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]",   # the hierarchy
-    "i8[::1]", "i8[::1]", "i8[::1]", "i8[::1]", "f8[::1]",  # CSG programs
-    "f8[::1]", "i8[::1]", F,                                # out_t, out_prim, out_normal
-])
+I, V = "i8[::1]", "f8[::1]"
+GEOMETRY = [
+    I, "f8[:,:,::1]", F, I, I,                              # kind, inv, par, casts, unbounded
+    F, F, I, I, I, I, I, I,                                 # the hierarchy
+    I, I, I, I, V,                                          # CSG programs
+]
+CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
+                    + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal
+TRACE_PATHS = ", ".join(
+    [F, F] + GEOMETRY
+    + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
+    + [I, F, F] + [V] * 7 + [F]                             # the textures
+    + [F, F, I, V, V]                                       # lights, settings, background
+    + [F, I, I, I, F, F, I])                                # colour, found, the records, counts
 
 
 def main() -> int:
@@ -36,7 +43,8 @@ def main() -> int:
         cc = CC(name)
         cc.output_dir = str(HERE)
         cc.verbose = False
-        cc.export("closest", f"void({ARGS})")(kernels.closest)
+        cc.export("closest", f"void({CLOSEST})")(kernels.closest)
+        cc.export("trace_paths", f"void({TRACE_PATHS})")(kernels.trace_paths)
         cc.export("illuminate", "void(f8[:,::1], f8[:,::1], f8[:,::1], f8[:,::1], " + ", ".join(["f8[::1]"] * 7)
                   + ", f8[:,:,::1], f8[:,:,::1], i8[:,::1], i8[::1], f8[:,::1])")(kernels.illuminate)
         cc.export("iso_advance", "void(f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, "

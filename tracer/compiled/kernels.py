@@ -525,10 +525,11 @@ def _dir_inverse(v):
     return 1.0 / v if v != 0 else math.copysign(INF, v)
 
 
-def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
-            node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-            prog_first, prog_count, prog_op, prog_arg, prog_tol,
-            out_t, out_prim, out_normal):
+@njit(error_model="numpy")
+def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
+             node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+             prog_first, prog_count, prog_op, prog_arg, prog_tol,
+             out_t, out_prim, out_normal):
     """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
 
     ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
@@ -619,6 +620,218 @@ def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
         # object normal to world: the inverse transpose
         for k in range(3):
             out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
+
+
+def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
+            node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+            prog_first, prog_count, prog_op, prog_arg, prog_tol,
+            out_t, out_prim, out_normal):
+    """``_closest``, exported."""
+    _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
+             node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
+             prog_arg, prog_tol, out_t, out_prim, out_normal)
+
+
+# -- whole ray trees: hits, lights, shadows and mirrors in one kernel ------------------
+
+HORIZON = 1e-10         # lights this close to a surface's horizon do not light it
+
+
+@njit(error_model="numpy", inline="always")
+def _lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong, phong_size, specular,
+            roughness, metallic, highlights):
+    """(diffuse part, highlight part scaled by the pigment, highlight part not) of one light's
+    contribution at a hit, per unit of its colour (``illuminate``'s terms)."""
+    c = cos if cos > 0 else 0.0
+    k_diffuse = diffuse * (c ** brilliance if c > 0 else 0.0)
+    if not highlights:
+        return k_diffuse, 0.0, 0.0
+    dn = dx * nx + dy * ny + dz * nz
+    rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+    cr = rx * l0 + ry * l1 + rz * l2
+    k_phong = phong * (max(cr, 0.0) ** phong_size) if (cr > 0 and phong > 0) else 0.0
+    hx, hy, hz = l0 - dx, l1 - dy, l2 - dz
+    length = math.sqrt(hx * hx + hy * hy + hz * hz)
+    if length > 0:
+        hx, hy, hz = hx / length, hy / length, hz / length
+    ch = nx * hx + ny * hy + nz * hz
+    k_specular = specular * (max(ch, 0.0) ** (1.0 / roughness)) if (ch > 0 and specular > 0) else 0.0
+    k_high = k_phong + k_specular
+    m = 0.0
+    if metallic != 0:
+        x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
+        fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
+        m = metallic * (1.0 - fresnel)
+    return k_diffuse, k_high * m, k_high * (1.0 - m)
+
+
+def trace_paths(o, d, kind, inv, par, casts, unbounded,
+                node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                prog_first, prog_count, prog_op, prog_arg, prog_tol,
+                row_texture, row_frame, row_framed,
+                constant, constant_color, base, diffuse, brilliance, phong, phong_size, specular, roughness,
+                metallic, reflection, light_position, light_color, light_casts, settings, background,
+                color, found, rec_ray, rec_texture, rec_point, rec_factor, counts):
+    """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives and point lights.
+
+    A wavefront inside the kernel: the nearest hits of every live ray, the
+    shadow rays of all their lights in one query, the lighting, and the
+    mirrored rays that carry enough weight on to the next level, until none
+    is left or ``max_trace_level`` is reached.  Lighting is linear in the
+    pigment, so a hit whose pigment is a pattern leaves a record (ray,
+    texture, texture point, the factor its pigment multiplies) for numpy to
+    finish; so does a ray that escapes to a sky sphere (its direction).
+    ``settings``: min hit distance, shadow tolerance, max distance, adc
+    bailout, max trace level, whether a sky sphere takes the escaped rays.
+    ``counts`` receives the records written (or needed, if more than
+    ``rec_ray`` holds) and the rays traced.
+    """
+    min_hit, tolerance, max_distance = settings[0], settings[1], settings[2]
+    bailout, max_level, has_sky = settings[3], int(settings[4]), settings[5] != 0
+    n_lights = light_position.shape[0]
+    capacity = rec_ray.shape[0]
+    n = o.shape[0]
+    ro, rd = o.copy(), d.copy()
+    owner = np.arange(n)
+    weight, tint = np.ones(n), np.ones((n, 3))
+    records, rays, level = 0, 0, 1
+    for i in range(n):
+        color[i, 0] = color[i, 1] = color[i, 2] = 0.0
+    while n > 0:
+        rays += n
+        t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
+        _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
+                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                 prog_first, prog_count, prog_op, prog_arg, prog_tol, t, prim, normal)
+        # the points, their normals facing the ray, and a shadow ray per light that may reach them
+        point = np.empty((n, 3))
+        to_light = np.empty((n, max(n_lights, 1), 3))
+        state = np.zeros((n, max(n_lights, 1)), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
+        s_o, s_d = np.empty((n * n_lights, 3)), np.empty((n * n_lights, 3))
+        s_max = np.empty(n * n_lights)
+        shadows = 0
+        for i in range(n):
+            if level == 1:
+                found[i] = 1 if prim[i] >= 0 else 0
+            if prim[i] < 0:
+                continue
+            for a in range(3):
+                point[i, a] = ro[i, a] + t[i] * rd[i, a]
+            nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
+            length = math.sqrt(nx * nx + ny * ny + nz * nz)
+            if length > 0:
+                nx, ny, nz = nx / length, ny / length, nz / length
+            if nx * rd[i, 0] + ny * rd[i, 1] + nz * rd[i, 2] > 0:
+                nx, ny, nz = -nx, -ny, -nz
+            normal[i, 0], normal[i, 1], normal[i, 2] = nx, ny, nz
+            for k in range(n_lights):
+                lx = light_position[k, 0] - point[i, 0]
+                ly = light_position[k, 1] - point[i, 1]
+                lz = light_position[k, 2] - point[i, 2]
+                dist = math.sqrt(lx * lx + ly * ly + lz * lz)
+                if dist > 0:
+                    lx, ly, lz = lx / dist, ly / dist, lz / dist
+                to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2] = lx, ly, lz
+                if nx * lx + ny * ly + nz * lz < HORIZON:
+                    continue
+                if light_casts[k] == 0 or dist <= 2.0 * tolerance:
+                    state[i, k] = 1
+                    continue
+                for a in range(3):
+                    s_o[shadows, a] = point[i, a]
+                s_d[shadows, 0], s_d[shadows, 1], s_d[shadows, 2] = lx, ly, lz
+                s_max[shadows] = dist - tolerance
+                state[i, k] = 2 + shadows
+                shadows += 1
+        blocker = np.empty(shadows, np.int64)
+        if shadows > 0:
+            rays += shadows
+            _closest(s_o[:shadows].copy(), s_d[:shadows].copy(), np.full(shadows, tolerance), s_max[:shadows].copy(),
+                     1, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left, node_right, node_first,
+                     node_count, node_axis, order, prog_first, prog_count, prog_op, prog_arg, prog_tol,
+                     np.empty(shadows), blocker, np.empty((shadows, 3)))
+        # lighting, and the rays going on
+        live = 0
+        for i in range(n):
+            r = owner[i]
+            if prim[i] < 0:
+                if has_sky:
+                    if records < capacity:
+                        rec_ray[records], rec_texture[records] = r, -1
+                        for a in range(3):
+                            rec_point[records, a] = rd[i, a]
+                            rec_factor[records, a] = tint[i, a]
+                    records += 1
+                else:
+                    for a in range(3):
+                        color[r, a] += tint[i, a] * background[a]
+                continue
+            tex = row_texture[prim[i]]
+            if tex < 0:
+                tex = 0
+            nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
+            dx, dy, dz = rd[i, 0], rd[i, 1], rd[i, 2]
+            f0, f1, f2 = base[tex, 0], base[tex, 1], base[tex, 2]
+            h0, h1, h2 = 0.0, 0.0, 0.0
+            for k in range(n_lights):
+                s = state[i, k]
+                if s == 0 or (s >= 2 and blocker[s - 2] >= 0):
+                    continue
+                l0, l1, l2 = to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2]
+                kd, kp, kw = _lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
+                                     diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],
+                                     roughness[tex], metallic[tex], light_casts[k] != 0)
+                f0 += light_color[k, 0] * (kd + kp)
+                f1 += light_color[k, 1] * (kd + kp)
+                f2 += light_color[k, 2] * (kd + kp)
+                h0 += light_color[k, 0] * kw
+                h1 += light_color[k, 1] * kw
+                h2 += light_color[k, 2] * kw
+            color[r, 0] += tint[i, 0] * h0
+            color[r, 1] += tint[i, 1] * h1
+            color[r, 2] += tint[i, 2] * h2
+            if constant[tex]:
+                color[r, 0] += tint[i, 0] * f0 * constant_color[tex, 0]
+                color[r, 1] += tint[i, 1] * f1 * constant_color[tex, 1]
+                color[r, 2] += tint[i, 2] * f2 * constant_color[tex, 2]
+            else:
+                if records < capacity:
+                    rec_ray[records], rec_texture[records] = r, tex
+                    q = prim[i]
+                    px, py, pz = point[i, 0], point[i, 1], point[i, 2]
+                    if row_texture[q] >= 0 and row_framed[q]:
+                        for a in range(3):
+                            rec_point[records, a] = (row_frame[q, a, 0] * px + row_frame[q, a, 1] * py
+                                                     + row_frame[q, a, 2] * pz + row_frame[q, a, 3])
+                    else:
+                        rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = px, py, pz
+                    rec_factor[records, 0] = tint[i, 0] * f0
+                    rec_factor[records, 1] = tint[i, 1] * f1
+                    rec_factor[records, 2] = tint[i, 2] * f2
+                records += 1
+            # the mirrored ray, when it still matters
+            if level >= max_level:
+                continue
+            m = max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
+            w = weight[i] * m
+            if not w >= bailout:
+                continue
+            dn = dx * nx + dy * ny + dz * nz
+            mx, my, mz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+            length = math.sqrt(mx * mx + my * my + mz * mz)
+            if length > 0:
+                mx, my, mz = mx / length, my / length, mz / length
+            for a in range(3):
+                ro[live, a] = point[i, a]
+                tint[live, a] = tint[i, a] * reflection[tex, a]
+            rd[live, 0], rd[live, 1], rd[live, 2] = mx, my, mz
+            weight[live], owner[live] = w, r
+            live += 1
+        n = live
+        ro, rd = ro[:n].copy(), rd[:n].copy()
+        tint, weight, owner = tint[:n].copy(), weight[:n].copy(), owner[:n].copy()
+        level += 1
+    counts[0], counts[1] = records, rays
 
 
 # -- solid noise (tracer/noise.py's lattice sum, point by point) ------------------

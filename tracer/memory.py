@@ -1,0 +1,29 @@
+"""Keep freed memory in the process, so big temporary arrays cost no page faults.
+
+A render allocates and frees arrays of a few megabytes per tile.  glibc's
+malloc hands blocks that big straight back to the system when freed, and
+every new one is then faulted in and zeroed page by page again: a cold
+render spent about as long on that as on tracing.  Raising the thresholds
+for mapping and trimming keeps those blocks in the heap for reuse.
+"""
+from __future__ import annotations
+
+import ctypes
+import functools
+
+# mallopt's parameters (malloc.h)
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+# The most glibc accepts for the mapping threshold on 64-bit systems.
+MMAP_THRESHOLD = 32 << 20
+TRIM_THRESHOLD = 256 << 20
+
+
+@functools.lru_cache(maxsize=None)
+def keep_freed_memory() -> bool:
+    """Tell glibc's malloc to keep big freed blocks; False where there is no glibc."""
+    try:
+        libc = ctypes.CDLL(None)          # the process itself: libc is loaded already
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):
+        return False
+    return bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))

@@ -1,0 +1,96 @@
+"""Whole ray trees in the compiled kernel, for scenes that need nothing else.
+
+``wavefront.trace`` takes each stage of a ray tree as numpy operations on
+a batch: clear, and general, but each operation walks the batch again.
+When a scene is only flat primitives (``tracer/flat.py``), opaque
+pigments and plain point lights, with no fog and no normal patterns, the
+kernel ``trace_paths`` does all of it instead: nearest hits, every
+light's shadow rays, the lighting, and the mirrored rays level by level.
+
+Pigments stay numpy's: lighting is linear in the pigment, so the kernel
+finishes hits of constant pigments itself and leaves, for the others, a
+record of the texture point and the factor the pigment's colour is
+multiplied by; rays escaping to a sky sphere leave their direction.  Both
+are evaluated here in one batch and added to their pixels.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import compiled
+
+# Room for records at first, per ray (a tile needing more is traced again with room for all).
+RECORDS_PER_RAY = 4
+
+
+def supports(ps) -> bool:
+    """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
+    return (ps.flat is not None and not ps.general_root.items and ps.plain_opaque_lights
+            and not ps.fogs and not ps.normal_frames)
+
+
+class PathTables:
+    """The textures and lights of a prepared scene as the kernel's arrays."""
+
+    def __init__(self, ps):
+        from .wavefront import MAX_DISTANCE
+        tb, flat = ps.table, ps.flat
+        self.constant = np.array([int(t.pigment.is_constant) for t in tb.textures], dtype=np.int64)
+        self.constant_color = np.array([np.asarray(t.pigment.color, np.float64)[:3] if t.pigment.is_constant
+                                        else np.zeros(3) for t in tb.textures]).reshape(-1, 3)
+        c = lambda a, dtype=np.float64: np.ascontiguousarray(a, dtype=dtype)
+        self.base = c(np.broadcast_to(tb.ambient * ps.settings.ambient_light + tb.emission, (len(tb.textures), 3)))
+        self.finish = tuple(c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular,
+                                           tb.roughness, tb.metallic))
+        self.reflection = c(np.broadcast_to(tb.reflection, (len(tb.textures), 3)))
+        self.row_texture = c(flat.texture, np.int64)
+        self.row_frame = c(flat.frame)
+        self.row_framed = c(~flat.plain_frame, np.int64)
+        self.lights = (c(ps.light_positions), c(ps.light_colors), c(ps.light_casts_shadows, np.int64))
+        sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
+        self.settings = np.array([ps.min_hit, ps.shadow_tolerance, MAX_DISTANCE, ps.settings.adc_bailout,
+                                  ps.settings.max_trace_level, float(sky)])
+        self.background = c(ps.background)
+        self.levels = int(ps.settings.max_trace_level) if ps.any_reflection else 1
+
+
+def trace_paths(ps, o, d):
+    """(colours (N, 3), whether each ray hit anything) of rays with unit directions ``d``."""
+    from .wavefront import pigment_colors, sky
+    tables = ps.path_tables
+    flat = ps.flat
+    n = len(o)
+    color, found = np.empty((n, 3)), np.empty(n, np.int64)
+    counts = np.zeros(2, np.int64)
+    capacity = max(1, int(n * min(tables.levels, RECORDS_PER_RAY)))
+    while True:
+        rec_ray, rec_texture = np.empty(capacity, np.int64), np.empty(capacity, np.int64)
+        rec_point, rec_factor = np.empty((capacity, 3)), np.empty((capacity, 3))
+        compiled.load().trace_paths(
+            np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64),
+            flat.kind, flat.inv, flat.par, flat.casts, flat.unbounded, flat.node_lo, flat.node_hi,
+            flat.node_left, flat.node_right, flat.node_first, flat.node_count, flat.node_axis, flat.order,
+            flat.prog_first, flat.prog_count, flat.prog_op, flat.prog_arg, flat.prog_tol,
+            tables.row_texture, tables.row_frame, tables.row_framed,
+            tables.constant, tables.constant_color, tables.base, *tables.finish, tables.reflection,
+            *tables.lights, tables.settings, tables.background,
+            color, found, rec_ray, rec_texture, rec_point, rec_factor, counts)
+        if counts[0] <= capacity:
+            break
+        capacity = int(counts[0])             # rare: more records than guessed; trace again
+    ps.rays += int(counts[1])
+    records = int(counts[0])
+    if records:
+        ray, tex = rec_ray[:records], rec_texture[:records]
+        point, factor = rec_point[:records], rec_factor[:records]
+        seen = np.empty((records, 3))
+        sky_rows = tex < 0
+        if sky_rows.any():
+            seen[sky_rows] = sky(ps, point[sky_rows], np.ones(int(sky_rows.sum()), bool))
+        surface = ~sky_rows
+        if surface.any():
+            seen[surface] = pigment_colors(ps, tex[surface], point[surface])[:, :3]
+        seen *= factor
+        for a in range(3):
+            color[:, a] += np.bincount(ray, weights=seen[:, a], minlength=n)
+    return color, found.astype(bool)
