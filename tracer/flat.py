@@ -1,6 +1,6 @@
 """The scene's plain primitives flattened into arrays, for the compiled kernels.
 
-Spheres, boxes, planes, cones, cylinders, discs, quadrics and tori reached from the top
+Spheres, boxes, planes, cones, cylinders, discs, quadrics, tori and isosurfaces reached from the top
 through plain unions and instances become rows of arrays: a kind, the
 inverse of the whole transform from world to object space (so a ray is
 carried down in one step, as instancing by inverse ray transformation does
@@ -21,13 +21,14 @@ from .shapes.box import Box
 from .shapes.cone import Cone
 from .shapes.cylinder import Cylinder
 from .shapes.disc import Disc
+from .shapes.isosurface import Isosurface
 from .shapes.plane import Plane
 from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
 from .shapes.torus import Torus
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE = 0, 1, 2, 3, 4, 5, 6, 7, 8
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 # CSG program operations (tracer/compiled/kernels.py reads them)
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
@@ -39,6 +40,25 @@ LEAF_SIZE = 4
 SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
+# An isosurface's row in the kernel's table (tracer/compiled/kernels.py's ISO_FIELDS), and the
+# most crossings (max_trace) the kernel keeps for one.
+ISO_FIELDS = 19
+ISO_MAX_TRACE = 16
+ISO_NORMALS = {"forward": 0, "central": 1}
+
+
+def _iso_program(shape):
+    """The isosurface's function as a stack-machine program, or None when the kernel cannot search it
+    (interval arithmetic, exact gradients, a function only numpy computes)."""
+    from . import noise
+    from .functions.program import program
+    if shape.robust or shape.normal_method not in ISO_NORMALS or shape.max_trace > ISO_MAX_TRACE:
+        return None
+    generator = noise.settings.generator
+    cached = getattr(shape, "_program", None)
+    if cached is None or cached[0] != generator:
+        shape._program = cached = (generator, program(shape.function, generator))
+    return cached[1]
 
 
 def _parameters(shape) -> tuple[int, list]:
@@ -55,6 +75,8 @@ def _parameters(shape) -> tuple[int, list]:
         return DISC, [shape.radius, shape.hole]
     if t is Torus:
         return TORUS, [shape.major, shape.minor]
+    if t is Isosurface:
+        return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
     if t is Quadric:
         q = shape.q
         return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]
@@ -94,6 +116,8 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _parameters(node)[0]
+    if kind == ISOSURFACE:          # the kernel searches isosurfaces for their first crossing only
+        return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
         if len(rows) >= budget:
             return None
@@ -264,6 +288,7 @@ class FlatPrimitives:
         self.frame = frames
         self.all_plain_frames = bool(self.plain_frame.all())
         self._build_programs(rows)
+        self._build_isosurfaces(rows)
         lo, hi = _world_boxes(rows) if rows else (np.zeros((0, 3)), np.zeros((0, 3)))
         in_tree = np.array([r.in_tree for r in rows], dtype=bool)
         finite = np.isfinite(lo).all(axis=1) & np.isfinite(hi).all(axis=1)
@@ -281,6 +306,45 @@ class FlatPrimitives:
         self.prog_op = np.array([op for op, _, _ in ops], dtype=np.int64)
         self.prog_arg = np.array([arg for _, arg, _ in ops], dtype=np.int64)
         self.prog_tol = np.array([tol for _, _, tol in ops], dtype=np.float64)
+
+    def _build_isosurfaces(self, rows):
+        """The isosurfaces' table, their programs end to end, and a steepest slope per isosurface."""
+        from . import noise
+        from .functions.program import OP
+        shapes, table, code, constants = [], [], [], []
+        for i in np.nonzero(self.kind == ISOSURFACE)[0]:
+            shape = rows[i].shape
+            if not any(shape is s for s in shapes):
+                prog = _iso_program(shape)
+                c = prog.code.copy()
+                c[c[:, 0] == OP["CONST"], 1] += sum(len(k) for k in constants)   # into all constants
+                table.append([float(shape.container == "sphere"), *shape.lo, *shape.hi, *shape.center,
+                              shape.radius, shape.threshold, shape.accuracy, shape.max_gradient,
+                              shape.max_trace, float(shape.open), ISO_NORMALS[shape.normal_method],
+                              sum(len(k) for k in code), len(c)])
+                shapes.append(shape)
+                code.append(c)
+                constants.append(prog.constants)
+            self.par[i, 0] = next(k for k, s in enumerate(shapes) if s is shape)
+        self.isosurfaces = shapes
+        self.iso = np.array(table, dtype=np.float64).reshape(-1, ISO_FIELDS)
+        self.fn_code = np.ascontiguousarray(np.concatenate(code) if code else np.zeros((0, 2), np.int64))
+        self.fn_constants = np.concatenate(constants) if constants else np.zeros(1)
+        self.noise_values, self.noise_hash = noise.tables()
+        self.iso_gradient = np.zeros(len(shapes))
+
+    @property
+    def geometry(self) -> tuple:
+        """The kernels' arguments that describe the rows (``closest`` and ``trace_paths`` take them)."""
+        return (self.kind, self.inv, self.par, self.casts, self.unbounded, self.node_lo, self.node_hi,
+                self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis, self.order,
+                self.prog_first, self.prog_count, self.prog_op, self.prog_arg, self.prog_tol,
+                self.iso, self.fn_code, self.fn_constants, self.noise_values, self.noise_hash, self.iso_gradient)
+
+    def report_slopes(self):
+        """Hand the steepest slopes the kernel's searches met to the isosurfaces (POV-Ray's warning)."""
+        for shape, slope in zip(self.isosurfaces, self.iso_gradient):
+            shape.gradient_found = max(shape.gradient_found, float(slope))
 
     # -- the bounding hierarchy, as arrays --------------------------------------
     def _build_hierarchy(self, prims, lo, hi):
@@ -318,11 +382,9 @@ class FlatPrimitives:
         t = np.empty(n)
         prim = np.empty(n, np.int64)
         normal = np.zeros((n, 3))
-        self.kernels.closest(o, d, tmin, tmax, mode, self.kind, self.inv, self.par, self.casts,
-                             self.unbounded, self.node_lo, self.node_hi, self.node_left, self.node_right,
-                             self.node_first, self.node_count, self.node_axis, self.order,
-                             self.prog_first, self.prog_count, self.prog_op, self.prog_arg, self.prog_tol,
-                             t, prim, normal)
+        self.kernels.closest(o, d, tmin, tmax, mode, *self.geometry, t, prim, normal)
+        if self.isosurfaces:
+            self.report_slopes()
         return t, prim, normal
 
     def hit(self, o, d, tmin, tmax, *, casters=False) -> Hit:

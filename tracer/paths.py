@@ -68,10 +68,7 @@ def trace_paths(ps, o, d):
         rec_point, rec_factor = np.empty((capacity, 3)), np.empty((capacity, 3))
         compiled.load().trace_paths(
             np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64),
-            flat.kind, flat.inv, flat.par, flat.casts, flat.unbounded, flat.node_lo, flat.node_hi,
-            flat.node_left, flat.node_right, flat.node_first, flat.node_count, flat.node_axis, flat.order,
-            flat.prog_first, flat.prog_count, flat.prog_op, flat.prog_arg, flat.prog_tol,
-            tables.row_texture, tables.row_frame, tables.row_framed,
+            *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
             tables.constant, tables.constant_color, tables.base, *tables.finish, tables.reflection,
             *tables.lights, tables.settings, tables.background,
             color, found, rec_ray, rec_texture, rec_point, rec_factor, counts)
@@ -79,6 +76,8 @@ def trace_paths(ps, o, d):
             break
         capacity = int(counts[0])             # rare: more records than guessed; trace again
     ps.rays += int(counts[1])
+    if flat.isosurfaces:
+        flat.report_slopes()
     records = int(counts[0])
     if records:
         ray, tex = rec_ray[:records], rec_texture[:records]

@@ -99,6 +99,8 @@ class PreparedScene:
         self.table = TextureTable.build(textures)
         self.root = Union(scene.objects)
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
+        from . import noise
+        noise.settings.generator = int(scene.settings.noise_generator)
         self.flat, general = None, scene.objects
         kernels = compiled.load()
         if kernels is not None:
@@ -143,8 +145,6 @@ class PreparedScene:
         self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
         for iso in self.isosurfaces:
             iso.gradient_found = 0.0
-        from . import noise
-        noise.settings.generator = int(scene.settings.noise_generator)
         # scenes the kernel can trace whole (``tracer/paths.py``)
         from . import paths
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None

@@ -16,6 +16,7 @@ GEOMETRY = [
     I, "f8[:,:,::1]", F, I, I,                              # kind, inv, par, casts, unbounded
     F, F, I, I, I, I, I, I,                                 # the hierarchy
     I, I, I, I, V,                                          # CSG programs
+    F, "i8[:,::1]", V, V, I, V,                             # isosurfaces, functions, noise, slopes
 ]
 CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
                     + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal

@@ -19,7 +19,7 @@ import math
 import numpy as np
 from numba import njit
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE = 0, 1, 2, 3, 4, 5, 6, 7, 8
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 # CSG programs (post-order): a leaf pushes a primitive's crossings, an
 # operator combines the two lists on top, INVERT turns the top one inside out.
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
@@ -288,6 +288,447 @@ def _torus_crossings(ox, oy, oz, dx, dy, dz, par, i, out):
     return n
 
 
+# -- functions: tracer/functions/program.py's stack machine -------------------------
+
+(LOAD, STORE, CONST, ADD, SUB, MUL, DIV, POW, LT, LE, EQ, NE, GT, GE, AND, OR, ATAN2, FMOD, MIN, MAX,
+ NEG, NOT, ABS, SQRT, EXP, LOG10, LN, SIN, COS, TAN, ASIN, ACOS, ATAN, SINH, COSH, TANH, ASINH, ACOSH,
+ ATANH, FLOOR, CEIL, TRUNC, RADIANS, DEGREES, SQR, WHERE, SELECT3, SELECT4, NOISE, RIDGED_MF,
+ HETERO_MF) = range(51)
+MAX_STACK, MAX_SLOTS = 64, 64
+# an isosurface's working space in ``scratch``: the machine's stack and slots, the halving
+# search's stack of pieces, the crossings found
+ISO_PIECES = MAX_STACK + MAX_SLOTS
+MAX_PIECES = 128
+ISO_CROSSINGS = ISO_PIECES + 5 * MAX_PIECES
+MAX_ISO_CROSSINGS = 18
+SCRATCH = ISO_CROSSINGS + 2 * MAX_ISO_CROSSINGS
+
+
+@njit(error_model="numpy", inline="always")
+def _cell(c):
+    """Cell index (wrapped to 4096) and fraction of one coordinate."""
+    n = math.trunc(c) if c >= 0 else math.trunc(c - (1.0 - 1e-10))
+    return (np.int64(n) + 10000) & 0xFFF, c - n
+
+
+@njit(error_model="numpy", inline="always")
+def _smooth(u):
+    return u * u * (3.0 - 2.0 * u)
+
+
+@njit(error_model="numpy", inline="always")
+def _lattice_point(x, y, z, offset, values, h):
+    """tracer/noise.py's blended lattice sum at one point."""
+    ix, fx = _cell(x)
+    iy, fy = _cell(y)
+    iz, fz = _cell(z)
+    sx, sy, sz = _smooth(fx), _smooth(fy), _smooth(fz)
+    total = 0.0
+    for a in range(2):
+        wx = 1 - sx if a == 0 else sx
+        ux = fx if a == 0 else fx - 1
+        for b in range(2):
+            wy = 1 - sy if b == 0 else sy
+            uy = fy if b == 0 else fy - 1
+            hxy = h[h[ix + a] ^ (iy + b)]
+            for c in range(2):
+                wz = 1 - sz if c == 0 else sz
+                uz = fz if c == 0 else fz - 1
+                k = (h[hxy ^ (iz + c)] & 0xFF) + offset
+                total += wx * wy * wz * (values[k] * 0.5 + values[k + 1] * ux
+                                         + values[k + 2] * uy + values[k + 3] * uz)
+    return total
+
+
+@njit(error_model="numpy", inline="always")
+def _noise(x, y, z, generator, values, h):
+    """POV-Ray's Noise() of generators 1 and 2 (tracer/noise.py's ``noise``)."""
+    if generator == 2:
+        v = (_lattice_point(x, y, z, 0, values, h) + 1.05242) * 0.48985582
+    else:
+        v = _lattice_point(x, y, z, 0, values, h) + 0.5
+    return min(max(v, 0.0), 1.0)
+
+
+@njit(error_model="numpy")
+def _ridged_mf(x, y, z, h, lacunarity, octaves, offset, gain, generator, values, table):
+    """tracer/noise.py's ``ridged_multifractal`` at one point."""
+    v = _noise(x, y, z, generator, values, table) * 2 - 1
+    signal = (offset - abs(v)) * (offset - abs(v))
+    result = signal
+    f = lacunarity
+    i = 1
+    while i < octaves:
+        x, y, z = x * lacunarity, y * lacunarity, z * lacunarity
+        w = min(max(signal * gain, 0.0), 1.0)
+        v = _noise(x, y, z, generator, values, table) * 2 - 1
+        signal = (offset - abs(v)) * (offset - abs(v)) * w
+        result = result + signal * f ** (-h)
+        f *= lacunarity
+        i += 1
+    return result
+
+
+@njit(error_model="numpy")
+def _hetero_mf(x, y, z, h, lacunarity, octaves, offset, t, generator, values, table):
+    """tracer/noise.py's ``hetero_multifractal`` at one point."""
+    value = _noise(x, y, z, generator, values, table) * 2 - 1 + offset
+    x, y, z = x * lacunarity, y * lacunarity, z * lacunarity
+    k = lacunarity ** (-h)
+    e = k
+    i = 1
+    while i < octaves:
+        inc = (_noise(x, y, z, generator, values, table) * 2 - 1 + offset) * e
+        for _ in range(int(t)):
+            inc = inc * value
+        value = value + inc
+        x, y, z = x * lacunarity, y * lacunarity, z * lacunarity
+        e *= k
+        i += 1
+    rest = octaves - int(octaves)
+    if rest != 0:
+        inc = (_noise(x, y, z, generator, values, table) * 2 - 1 + offset) * e
+        value = value + rest * inc * value
+    return value
+
+
+@njit(error_model="numpy", inline="always")
+def _nan_min(a, b):
+    """numpy's minimum: nan when either is."""
+    if a != a or b != b:
+        return math.nan
+    return a if a < b else b
+
+
+@njit(error_model="numpy", inline="always")
+def _nan_max(a, b):
+    if a != a or b != b:
+        return math.nan
+    return a if a > b else b
+
+
+@njit(error_model="numpy")
+def _evaluate(code, constants, first, count, x, y, z, scratch, values, table):
+    """Run ``count`` instructions of ``code`` from ``first`` at the point (x, y, z)."""
+    s = 0
+    scratch[MAX_STACK], scratch[MAX_STACK + 1], scratch[MAX_STACK + 2] = x, y, z
+    for pc in range(first, first + count):
+        op, arg = code[pc, 0], code[pc, 1]
+        if op == LOAD:
+            scratch[s] = scratch[MAX_STACK + arg]
+            s += 1
+            continue
+        if op == CONST:
+            scratch[s] = constants[arg]
+            s += 1
+            continue
+        if op == STORE:
+            s -= 1
+            scratch[MAX_STACK + arg] = scratch[s]
+            continue
+        if op <= MAX:                       # two operands
+            s -= 1
+            a, b = scratch[s - 1], scratch[s]
+            if op == ADD:
+                v = a + b
+            elif op == SUB:
+                v = a - b
+            elif op == MUL:
+                v = a * b
+            elif op == DIV:
+                v = a / b
+            elif op == POW:
+                v = a ** b
+            elif op == LT:
+                v = 1.0 if a < b else 0.0
+            elif op == LE:
+                v = 1.0 if a <= b else 0.0
+            elif op == EQ:
+                v = 1.0 if a == b else 0.0
+            elif op == NE:
+                v = 1.0 if a != b else 0.0
+            elif op == GT:
+                v = 1.0 if a > b else 0.0
+            elif op == GE:
+                v = 1.0 if a >= b else 0.0
+            elif op == AND:
+                v = 1.0 if (a != 0 and b != 0) else 0.0
+            elif op == OR:
+                v = 1.0 if (a != 0 or b != 0) else 0.0
+            elif op == ATAN2:
+                v = math.atan2(a, b)
+            elif op == FMOD:
+                v = np.fmod(a, b)
+            elif op == MIN:
+                v = _nan_min(a, b)
+            else:
+                v = _nan_max(a, b)
+            scratch[s - 1] = v
+            continue
+        if op <= SQR:                       # one operand
+            a = scratch[s - 1]
+            if op == NEG:
+                v = -a
+            elif op == NOT:
+                v = 1.0 if a == 0 else 0.0
+            elif op == ABS:
+                v = abs(a)
+            elif op == SQRT:
+                v = math.sqrt(a) if a >= 0 else math.nan
+            elif op == EXP:
+                v = math.exp(a)
+            elif op == LOG10:
+                v = math.log10(a) if a > 0 else (-math.inf if a == 0 else math.nan)
+            elif op == LN:
+                v = math.log(a) if a > 0 else (-math.inf if a == 0 else math.nan)
+            elif op == SIN:
+                v = math.sin(a)
+            elif op == COS:
+                v = math.cos(a)
+            elif op == TAN:
+                v = math.tan(a)
+            elif op == ASIN:
+                v = math.asin(a) if abs(a) <= 1 else math.nan
+            elif op == ACOS:
+                v = math.acos(a) if abs(a) <= 1 else math.nan
+            elif op == ATAN:
+                v = math.atan(a)
+            elif op == SINH:
+                v = math.sinh(a)
+            elif op == COSH:
+                v = math.cosh(a)
+            elif op == TANH:
+                v = math.tanh(a)
+            elif op == ASINH:
+                v = math.asinh(a)
+            elif op == ACOSH:
+                v = math.acosh(a) if a >= 1 else math.nan
+            elif op == ATANH:
+                v = math.atanh(a) if abs(a) < 1 else (math.copysign(math.inf, a) if abs(a) == 1 else math.nan)
+            elif op == FLOOR:
+                v = np.floor(a)
+            elif op == CEIL:
+                v = np.ceil(a)
+            elif op == TRUNC:
+                v = np.trunc(a)
+            elif op == RADIANS:
+                v = a * (math.pi / 180.0)
+            elif op == DEGREES:
+                v = a * (180.0 / math.pi)
+            else:
+                v = a * a
+            scratch[s - 1] = v
+            continue
+        if op == WHERE:
+            s -= 2
+            scratch[s - 1] = scratch[s] if scratch[s - 1] != 0 else scratch[s + 1]
+        elif op == SELECT3:
+            s -= 2
+            scratch[s - 1] = scratch[s] if scratch[s - 1] < 0 else scratch[s + 1]
+        elif op == SELECT4:
+            s -= 3
+            a = scratch[s - 1]
+            scratch[s - 1] = scratch[s] if a < 0 else (scratch[s + 1] if a == 0 else scratch[s + 2])
+        elif op == NOISE:                   # x, y, z (the generator is the argument)
+            s -= 2
+            scratch[s - 1] = _noise(scratch[s - 1], scratch[s], scratch[s + 1], arg, values, table)
+        else:                               # the multifractals: x, y, z and six parameters
+            s -= 8
+            b = s - 1
+            if op == RIDGED_MF:
+                scratch[b] = _ridged_mf(scratch[b], scratch[b + 1], scratch[b + 2], scratch[b + 3], scratch[b + 4],
+                                        scratch[b + 5], scratch[b + 6], scratch[b + 7], arg, values, table)
+            else:
+                scratch[b] = _hetero_mf(scratch[b], scratch[b + 1], scratch[b + 2], scratch[b + 3], scratch[b + 4],
+                                        scratch[b + 5], scratch[b + 6], scratch[b + 7], arg, values, table)
+    return scratch[0]
+
+
+# -- isosurfaces (tracer/shapes/isosurface.py's search, ray by ray) -----------------
+# an isosurface's row of ``iso``: container (0 box, 1 sphere), box corners (3 + 3), sphere
+# centre (3) and radius, threshold, accuracy, max_gradient, max_trace, open, normal method
+# (0 forward, 1 central differences), its program's first instruction and length
+ISO_FIELDS = 19
+CONTAINER = 1           # crossing parts: 0 the function's surface, 1 + face the container's
+
+
+@njit(error_model="numpy", inline="always")
+def _iso_f(iso, k, code, constants, x, y, z, scratch, values, table):
+    return _evaluate(code, constants, np.int64(iso[k, 17]), np.int64(iso[k, 18]), x, y, z, scratch,
+                     values, table)
+
+
+@njit(error_model="numpy", inline="always")
+def _container_span(iso, k, ox, oy, oz, dx, dy, dz):
+    """(t enter clamped to 0, t exit, enter face (-1 when the ray starts inside), exit face); inf: none."""
+    if iso[k, 0] == 1:
+        length = math.sqrt(dx * dx + dy * dy + dz * dz)
+        safe = length if length > 0 else 1.0
+        ux, uy, uz = dx / safe, dy / safe, dz / safe
+        cx, cy, cz = ox - iso[k, 7], oy - iso[k, 8], oz - iso[k, 9]
+        b = cx * ux + cy * uy + cz * uz
+        c = cx * cx + cy * cy + cz * cz - iso[k, 10] ** 2
+        disc = b * b - c
+        if not disc > 1e-10:
+            return INF, INF, 0, 0
+        root = math.sqrt(disc)
+        t0, t1 = (-b - root) / length, (-b + root) / length
+        if not t1 > 0:
+            return INF, INF, 0, 0
+        return max(t0, 0.0), t1, 0, 0
+    near, far = -INF, INF
+    enter_face, exit_face = 0, 0
+    for a in range(3):
+        o = ox if a == 0 else (oy if a == 1 else oz)
+        v = dx if a == 0 else (dy if a == 1 else dz)
+        lo, hi = iso[k, 1 + a], iso[k, 4 + a]
+        if abs(v) < 1e-10:
+            if o < lo or o > hi:
+                return INF, INF, 0, 0          # parallel to these faces, outside them
+            ta, tb = -INF, INF
+        else:
+            inv_v = 1.0 / v
+            ta, tb = (lo - o) * inv_v, (hi - o) * inv_v
+        if min(ta, tb) > near:
+            near, enter_face = min(ta, tb), 2 * a + (1 if ta > tb else 0)
+        if max(ta, tb) < far:
+            far, exit_face = max(ta, tb), 2 * a + (1 if ta < tb else 0)
+    if not (near <= far and far > 1e-6):
+        return INF, INF, 0, 0
+    if not near > 0:
+        return 0.0, far, -1, exit_face
+    return near, far, enter_face, exit_face
+
+
+@njit(error_model="numpy", inline="always")
+def _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t, scratch, values, table):
+    """f - threshold at ray parameter ``t``."""
+    return _iso_f(iso, k, code, constants, ox + t * dx, oy + t * dy, oz + t * dz, scratch, values,
+                  table) - iso[k, 11]
+
+
+@njit(error_model="numpy")
+def _iso_root(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, t2, sign, scratch, values, table,
+              gradient):
+    """POV-Ray's recursive halving on (t1, t2), left half first: (found, t).  An open surface
+    seen from its positive side at t1 is searched with the sign flipped (for this search only)."""
+    acc, mg = iso[k, 12], iso[k, 13]
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    f1 = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table)
+    if iso[k, 15] != 0 and f1 < 0:
+        sign, f1 = -sign, -f1
+    f2 = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t2, scratch, values, table)
+    b = ISO_PIECES
+    scratch[b], scratch[b + 1], scratch[b + 2], scratch[b + 3], scratch[b + 4] = t1, f1, t2, f2, t2 - t1
+    sp = 1
+    while sp > 0:
+        sp -= 1
+        j = ISO_PIECES + 5 * sp
+        ta, fa, tb, fb, L = scratch[j], scratch[j + 1], scratch[j + 2], scratch[j + 3], scratch[j + 4]
+        slope = abs(fb - fa) / (length * L)
+        if math.isfinite(slope) and slope > gradient[k]:
+            gradient[k] = slope
+        if L < acc:
+            if fb < 0:
+                return True, tb
+            continue
+        if fa + fb - mg * length * L < 0 and sp + 2 <= MAX_PIECES:
+            half = L / 2
+            tm = ta + half
+            fm = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tm, scratch, values, table)
+            j = ISO_PIECES + 5 * sp
+            scratch[j], scratch[j + 1], scratch[j + 2], scratch[j + 3], scratch[j + 4] = tm, fm, tb, fb, half
+            scratch[j + 5], scratch[j + 6], scratch[j + 7], scratch[j + 8], scratch[j + 9] = ta, fa, tm, fm, half
+            sp += 2
+    return False, INF
+
+
+@njit(error_model="numpy", inline="always")
+def _iso_push(scratch, n, t, part):
+    scratch[ISO_CROSSINGS + 2 * n], scratch[ISO_CROSSINGS + 2 * n + 1] = t, part
+    return n + 1
+
+
+@njit(error_model="numpy")
+def _iso_first(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch, values, table,
+               gradient):
+    """(t, part) of an isosurface's first crossing in (tmin, tmax), as ``Isosurface.crossings``
+    reports them: the container's walls where the inside shows, and up to max_trace roots."""
+    t1, t2, face1, face2 = _container_span(iso, k, ox, oy, oz, dx, dy, dz)
+    if not t1 < INF:
+        return INF, 0
+    acc, mg, max_trace, is_open = iso[k, 12], iso[k, 13], np.int64(iso[k, 14]), iso[k, 15] != 0
+    sign, n = 1.0, 0
+    far_wall = False
+    if not is_open:
+        g1 = _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table)
+        if t1 > acc:
+            if g1 < 0:
+                n = _iso_push(scratch, n, t1, CONTAINER + face1)
+                sign = -1.0
+        else:
+            if g1 < 4 * mg * acc:
+                t1 = 5 * acc
+                if _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table) < 0:
+                    sign = -1.0
+            far_wall = _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t2, scratch, values, table) < 0
+    top = min(t2, 2e10)
+    low = min(t1, top)
+    if is_open and low < acc and sign > 0:
+        if abs(_iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, low, scratch, values, table)) < 4 * mg * acc:
+            low = 5 * acc
+            if _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, low, scratch, values, table) < 0:
+                sign = -1.0
+    # max_trace counts every crossing kept, the entry wall too
+    while top - low >= acc and n < max_trace:
+        found, t = _iso_root(iso, k, code, constants, ox, oy, oz, dx, dy, dz, low, top, sign, scratch,
+                             values, table, gradient)
+        if not found:
+            break
+        n = _iso_push(scratch, n, t, 0)
+        low = t + 5 * acc
+        sign = -sign
+    if far_wall:
+        n = _iso_push(scratch, n, t2, CONTAINER + min(max(face2, 0), 5))
+    best, part = INF, 0
+    for j in range(n):
+        t = scratch[ISO_CROSSINGS + 2 * j]
+        if t > tmin and t < tmax and t < best:
+            best, part = t, np.int64(scratch[ISO_CROSSINGS + 2 * j + 1])
+    return best, part
+
+
+@njit(error_model="numpy")
+def _iso_normal(iso, k, code, constants, px, py, pz, part, scratch, values, table):
+    """The unit normal at a local point: the function's gradient by differences, or a wall's."""
+    if part >= CONTAINER:
+        face = part - CONTAINER
+        if iso[k, 0] == 1:
+            r = iso[k, 10]
+            return (px - iso[k, 7]) / r, (py - iso[k, 8]) / r, (pz - iso[k, 9]) / r
+        face = min(max(face, 0), 5)
+        s = 1.0 if face % 2 == 1 else -1.0
+        axis = face // 2
+        return (s if axis == 0 else 0.0), (s if axis == 1 else 0.0), (s if axis == 2 else 0.0)
+    e = iso[k, 12]
+    if iso[k, 16] == 1:
+        gx = (_iso_f(iso, k, code, constants, px + e, py, pz, scratch, values, table)
+              - _iso_f(iso, k, code, constants, px - e, py, pz, scratch, values, table))
+        gy = (_iso_f(iso, k, code, constants, px, py + e, pz, scratch, values, table)
+              - _iso_f(iso, k, code, constants, px, py - e, pz, scratch, values, table))
+        gz = (_iso_f(iso, k, code, constants, px, py, pz + e, scratch, values, table)
+              - _iso_f(iso, k, code, constants, px, py, pz - e, scratch, values, table))
+    else:
+        f0 = _iso_f(iso, k, code, constants, px, py, pz, scratch, values, table)
+        gx = _iso_f(iso, k, code, constants, px + e, py, pz, scratch, values, table) - f0
+        gy = _iso_f(iso, k, code, constants, px, py + e, pz, scratch, values, table) - f0
+        gz = _iso_f(iso, k, code, constants, px, py, pz + e, scratch, values, table) - f0
+    if gx == 0 and gy == 0 and gz == 0:
+        return 1.0, 0.0, 0.0
+    length = math.sqrt(gx * gx + gy * gy + gz * gz)
+    return gx / length, gy / length, gz / length
+
+
 @njit(error_model="numpy", inline="always")
 def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
     lox = inv[i, 0, 0] * ox + inv[i, 0, 1] * oy + inv[i, 0, 2] * oz + inv[i, 0, 3]
@@ -300,7 +741,7 @@ def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
 
 
 @njit(error_model="numpy", inline="always")
-def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
+def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch):
     """(t, part) of the first crossing of primitive ``i`` in (tmin, tmax); inf when none."""
     kd = kind[i]
     if kd == ROUND_SPHERE:
@@ -335,6 +776,9 @@ def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
             if roots[k] > tmin and roots[k] < tmax:
                 return roots[k], 0
         return INF, 0
+    if kd == ISOSURFACE:
+        return _iso_first(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz,
+                          tmin, tmax, scratch, noise_values, noise_hash, iso_gradient)
     t = _disc_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
     return _first(t, 0, INF, 0, tmin, tmax)
 
@@ -528,7 +972,7 @@ def _dir_inverse(v):
 @njit(error_model="numpy")
 def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
              node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-             prog_first, prog_count, prog_op, prog_arg, prog_tol,
+             prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
              out_t, out_prim, out_normal):
     """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
 
@@ -547,6 +991,7 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
     sstart = np.zeros(MAX_DEPTH, np.bool_)
     tt, tp, tpart = np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(2 * MAX_CROSSINGS, np.int64)
     scratch_t, scratch_part = np.empty(8), np.empty(8, np.int64)
+    scratch = np.empty(SCRATCH)
     for r in range(o.shape[0]):
         ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
         dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
@@ -562,7 +1007,8 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
                                  ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn, sstart, tt, tp, tpart,
                                  scratch_t, scratch_part)
             else:
-                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots,
+                                              iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
                 hit = i
             if t < best:
                 best, prim, part = t, hit, p
@@ -589,7 +1035,8 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
                                              prog_tol, ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn,
                                              sstart, tt, tp, tpart, scratch_t, scratch_part)
                         else:
-                            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots,
+                                              iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
                             hit = i
                         if t < best:
                             best, prim, part = t, hit, p
@@ -616,7 +1063,12 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
         if mode != 0:
             continue
         lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, ox, oy, oz, dx, dy, dz)
-        nx, ny, nz = _local_normal(kind, par, prim, lox + best * ldx, loy + best * ldy, loz + best * ldz, part)
+        if kind[prim] == ISOSURFACE:
+            nx, ny, nz = _iso_normal(iso, np.int64(par[prim, 0]), fn_code, fn_constants, lox + best * ldx,
+                                     loy + best * ldy, loz + best * ldz, part, scratch, noise_values, noise_hash)
+        else:
+            nx, ny, nz = _local_normal(kind, par, prim, lox + best * ldx, loy + best * ldy, loz + best * ldz,
+                                       part)
         # object normal to world: the inverse transpose
         for k in range(3):
             out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
@@ -624,12 +1076,12 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
 
 def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
             node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-            prog_first, prog_count, prog_op, prog_arg, prog_tol,
+            prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
             out_t, out_prim, out_normal):
     """``_closest``, exported."""
     _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
              node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
-             prog_arg, prog_tol, out_t, out_prim, out_normal)
+             prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, out_t, out_prim, out_normal)
 
 
 # -- whole ray trees: hits, lights, shadows and mirrors in one kernel ------------------
@@ -667,7 +1119,7 @@ def _lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong,
 
 def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                prog_first, prog_count, prog_op, prog_arg, prog_tol,
+                prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
                 row_texture, row_frame, row_framed,
                 constant, constant_color, base, diffuse, brilliance, phong, phong_size, specular, roughness,
                 metallic, reflection, light_position, light_color, light_casts, settings, background,
@@ -702,7 +1154,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
         _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
                  node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                 prog_first, prog_count, prog_op, prog_arg, prog_tol, t, prim, normal)
+                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
+                 t, prim, normal)
         # the points, their normals facing the ray, and a shadow ray per light that may reach them
         point = np.empty((n, 3))
         to_light = np.empty((n, max(n_lights, 1), 3))
@@ -749,7 +1202,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             _closest(s_o[:shadows].copy(), s_d[:shadows].copy(), np.full(shadows, tolerance), s_max[:shadows].copy(),
                      1, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left, node_right, node_first,
                      node_count, node_axis, order, prog_first, prog_count, prog_op, prog_arg, prog_tol,
-                     np.empty(shadows), blocker, np.empty((shadows, 3)))
+                     iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, np.empty(shadows), blocker, np.empty((shadows, 3)))
         # lighting, and the rays going on
         live = 0
         for i in range(n):
@@ -836,40 +1289,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
 
 # -- solid noise (tracer/noise.py's lattice sum, point by point) ------------------
 
-@njit(error_model="numpy", inline="always")
-def _cell(c):
-    """Cell index (wrapped to 4096) and fraction of one coordinate."""
-    n = math.trunc(c) if c >= 0 else math.trunc(c - (1.0 - 1e-10))
-    return (np.int64(n) + 10000) & 0xFFF, c - n
-
-
-@njit(error_model="numpy", inline="always")
-def _smooth(u):
-    return u * u * (3.0 - 2.0 * u)
-
-
 def lattice_sum(x, y, z, offset, values, h, out):
     """The blended lattice noise sum at points (x, y, z) into ``out``."""
     for i in range(x.shape[0]):
-        ix, fx = _cell(x[i])
-        iy, fy = _cell(y[i])
-        iz, fz = _cell(z[i])
-        sx, sy, sz = _smooth(fx), _smooth(fy), _smooth(fz)
-        total = 0.0
-        for a in range(2):
-            wx = 1 - sx if a == 0 else sx
-            ux = fx if a == 0 else fx - 1
-            for b in range(2):
-                wy = 1 - sy if b == 0 else sy
-                uy = fy if b == 0 else fy - 1
-                hxy = h[h[ix + a] ^ (iy + b)]
-                for c in range(2):
-                    wz = 1 - sz if c == 0 else sz
-                    uz = fz if c == 0 else fz - 1
-                    k = (h[hxy ^ (iz + c)] & 0xFF) + offset
-                    total += wx * wy * wz * (values[k] * 0.5 + values[k + 1] * ux
-                                             + values[k + 2] * uy + values[k + 3] * uz)
-        out[i] = total
+        out[i] = _lattice_point(x[i], y[i], z[i], offset, values, h)
 
 
 # -- local illumination (tracer/lighting.py's terms, hit by hit) ----------------------

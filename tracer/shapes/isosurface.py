@@ -91,7 +91,8 @@ class Isosurface(Shape):
         na, fa = np.argmax(near, axis=1), np.argmin(far, axis=1)
         rows = np.arange(n)
         t0, t1 = near[rows, na], far[rows, fa]
-        ok = (t0 <= t1) & (t1 > 1e-6)
+        # a ray parallel to a pair of faces and outside them misses the box
+        ok = (t0 <= t1) & (t1 > 1e-6) & ~np.any(parallel & ~inside, axis=1)
         enter_face = (na * 2 + (ta[rows, na] > tb[rows, na])).astype(np.int8)
         exit_face = (fa * 2 + (ta[rows, fa] < tb[rows, fa])).astype(np.int8)
         entered = t0 > 0
