@@ -54,7 +54,21 @@ SHAPES = {
     "paraboloid": lambda: Quadric((1, 0, 1), (0, 0, 0), (0, -1, 0), 0.0),
     "torus": lambda: Torus(0.9, 0.3),
     "thin torus": lambda: Torus(1.0, 0.02),
+    "isosurface": lambda: _isosurface(BUMPY, max_gradient=2.0),
+    "isosurface in a sphere": lambda: _isosurface("f_torus(x, y, z, 0.6, 0.25)", container="sphere",
+                                                  radius=1.0, threshold=0.05, normal="central"),
+    "open isosurface": lambda: _isosurface("y - 0.3 * sin(3*x) * cos(2*z)", corner1=(-1, -0.5, -1),
+                                           corner2=(1, 0.5, 1), open=True, max_trace=3, max_gradient=1.5),
+    "noise isosurface": lambda: _isosurface("y - 0.5 * f_noise3d(2*x, 0, 2*z)", corner1=(-1, -0.2, -1),
+                                            corner2=(1, 0.6, 1), max_gradient=3.0, accuracy=0.002),
 }
+
+
+def _isosurface(text, **options):
+    from tracer.functions import Function
+    from tracer.functions.internal import formula
+    from tracer.shapes import Isosurface
+    return Isosurface(Function(("x", "y", "z"), formula(text)), **options)
 
 
 def _rays(n, seed):
@@ -69,14 +83,21 @@ def _rays(n, seed):
 
 
 @pytest.mark.parametrize("name", sorted(SHAPES))
-def test_kernel_hits_equal_numpy_hits(name):
+def test_kernel_hits_equal_numpy_hits(monkeypatch, name):
     shape = _placed(SHAPES[name](), seed=len(name))
     shape.texture_id = 3
     flat = FlatPrimitives(split_flat([shape])[0], compiled.load())
+    assert flat.count == 1
     o, d = _rays(4000, seed=7)
     tmin, tmax = 1e-4, 1e7
-    want = shape.hit(o, d, tmin, tmax)
-    got = flat.hit(o, d, tmin, tmax)
+    want = on_numpy_alone(monkeypatch, shape.hit, o, d, tmin, tmax)
+    if "isosurface" in name:
+        # the search measures the same steepest slope (POV-Ray's max_gradient warning)
+        numpy_slope, shape.gradient_found = shape.gradient_found, 0.0
+        got = flat.hit(o, d, tmin, tmax)
+        assert numpy_slope > 0 and shape.gradient_found == pytest.approx(numpy_slope, rel=1e-9)
+    else:
+        got = flat.hit(o, d, tmin, tmax)
     assert want.found.sum() > 50, "the rays should hit the shape often"
     assert np.array_equal(got.found, want.found)
     f = want.found

@@ -54,6 +54,8 @@ def main() -> int:
                   "f8, f8, i8, f8, i8[::1], i8[::1], f8[:,:,::1])")(kernels.julia_search)
         cc.export("hf_walk", "void(f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], "
                   "i8[::1], i8[::1], i8, f8[:,::1])")(kernels.hf_walk)
+        cc.export("evaluate", "void(i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1])")(
+            kernels.evaluate)
         cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(
             kernels.lattice_sum)
         cc.compile()

@@ -544,6 +544,13 @@ def _evaluate(code, constants, first, count, x, y, z, scratch, values, table):
     return scratch[0]
 
 
+def evaluate(code, constants, x, y, z, values, table, out):
+    """A program's value at points (x, y, z) into ``out`` (for tests and benchmarks)."""
+    scratch = np.empty(SCRATCH)
+    for i in range(x.shape[0]):
+        out[i] = _evaluate(code, constants, 0, code.shape[0], x[i], y[i], z[i], scratch, values, table)
+
+
 # -- isosurfaces (tracer/shapes/isosurface.py's search, ray by ray) -----------------
 # an isosurface's row of ``iso``: container (0 box, 1 sphere), box corners (3 + 3), sphere
 # centre (3) and radius, threshold, accuracy, max_gradient, max_trace, open, normal method
