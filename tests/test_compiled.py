@@ -240,12 +240,20 @@ def _flat_scene():
     scene.add(Plane((1, 0, 0), -4, texture=Texture(Solid((0.9, 0.9, 0.9)), Finish(reflection=np.full(3, 0.8)))))
     scene.sky_sphere = SkySphere([PatternPigment("gradient", [(0, (0.2, 0.3, 0.9)), (1, (1, 1, 1))],
                                                  vector=(0, 1, 0))])
+    # every kind of light the kernel attenuates itself
+    scene.lights += [PointLight((2, 6, -2), (0.6, 0.5, 0.3), kind="spot", point_at=(0, 0, 0), radius=12,
+                                falloff=20, tightness=5),
+                     PointLight((-2, 5, 1), (0.3, 0.6, 0.3), kind="cylinder", point_at=(-1, 0, 0), radius=0.8,
+                                falloff=1.5, tightness=2),
+                     PointLight((1, 4, -4), (0.2, 0.2, 0.3), parallel=True, point_at=(0, 0, 0)),
+                     PointLight((0, 2, -3), (0.8, 0.2, 0.2), fade_distance=2.0, fade_power=2.0)]
     return scene
 
 
 def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch):
     """Mirrors four deep, pattern pigments (left to numpy), a sky sphere, metallic highlights,
-    shadowless lights: the kernel's ray trees give the stage-by-stage pictures."""
+    shadowless, spot, cylinder, parallel and fading lights: the kernel's ray trees give the
+    stage-by-stage pictures."""
     from tracer import paths
     whole, stats = render(_flat_scene(), 96, 72, workers=1)
     assert stats["compiled_paths"]

@@ -2,8 +2,8 @@
 
 ``wavefront.trace`` takes each stage of a ray tree as numpy operations on
 a batch: clear, and general, but each operation walks the batch again.
-When a scene is only flat primitives (``tracer/flat.py``), opaque
-pigments and plain point lights, with no fog and no normal patterns, the
+When a scene is only flat primitives (``tracer/flat.py``, isosurfaces
+included) and opaque pigments, with no fog and no normal patterns, the
 kernel ``trace_paths`` does all of it instead: nearest hits, every
 light's shadow rays, the lighting, and the mirrored rays level by level.
 
@@ -25,7 +25,7 @@ RECORDS_PER_RAY = 4
 
 def supports(ps) -> bool:
     """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
-    return (ps.flat is not None and not ps.general_root.items and ps.plain_opaque_lights
+    return (ps.flat is not None and not ps.general_root.items and not ps.any_transparency
             and not ps.fogs and not ps.normal_frames)
 
 
@@ -46,12 +46,34 @@ class PathTables:
         self.row_texture = c(flat.texture, np.int64)
         self.row_frame = c(flat.frame)
         self.row_framed = c(~flat.plain_frame, np.int64)
-        self.lights = (c(ps.light_positions), c(ps.light_colors), c(ps.light_casts_shadows, np.int64))
+        self.lights = (c(ps.light_positions), c(ps.light_colors), c(ps.light_casts_shadows, np.int64),
+                       light_specs(ps.lights))
         sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
         self.settings = np.array([ps.min_hit, ps.shadow_tolerance, MAX_DISTANCE, ps.settings.adc_bailout,
                                   ps.settings.max_trace_level, float(sky)])
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection else 1
+
+
+LIGHT_KINDS = {"point": 0, "spot": 1, "cylinder": 2}
+
+
+def light_specs(lights) -> np.ndarray:
+    """Each light's kind and shape as the kernel reads them (``kernels._toward_light``), with the
+    numbers computed as ``tracer/lighting.py`` computes them."""
+    spec = np.zeros((len(lights), 16))
+    for k, light in enumerate(lights):
+        axis = light.location - light.point_at
+        length = float(np.sqrt(axis @ axis))
+        spec[k, :2] = LIGHT_KINDS[light.kind], float(light.parallel)
+        spec[k, 2:5] = light.direction
+        spec[k, 5:8] = axis / length if length > 0 else axis
+        spec[k, 8] = light.tightness
+        spec[k, 9] = np.cos(np.radians(light.radius))
+        spec[k, 10] = np.cos(np.radians(light.falloff))
+        spec[k, 11:15] = light.radius, light.falloff, light.fade_distance, light.fade_power
+        spec[k, 15] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
+    return spec
 
 
 def trace_paths(ps, o, d):

@@ -24,7 +24,7 @@ TRACE_PATHS = ", ".join(
     [F, F] + GEOMETRY
     + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
     + [I, F, F] + [V] * 7 + [F]                             # the textures
-    + [F, F, I, V, V]                                       # lights, settings, background
+    + [F, F, I, F, V, V]                                    # lights, settings, background
     + [F, I, I, I, F, F, I])                                # colour, found, the records, counts
 
 

@@ -1124,12 +1124,72 @@ def _lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong,
     return k_diffuse, k_high * m, k_high * (1.0 - m)
 
 
+POINT_LIGHT, SPOT_LIGHT, CYLINDER_LIGHT = 0, 1, 2
+
+
+@njit(error_model="numpy", inline="always")
+def _smooth_step(low, high, x):
+    if x < low:
+        return 0.0
+    if x >= high:
+        return 1.0
+    t = (x - low) / (high - low)
+    return (3.0 - 2.0 * t) * t * t
+
+
+@njit(error_model="numpy", inline="always")
+def _toward_light(position, spec, k, px, py, pz):
+    """(unit direction to light ``k``, distance along it, attenuation) at a point (tracer/lighting.py).
+
+    ``spec[k]``: kind, parallel, unit direction (3), a cylinder light's unit axis
+    towards its location (3), tightness, cos(radius), cos(falloff), radius,
+    falloff, fade_distance, fade_power, whether it fades.
+    """
+    kind = spec[k, 0]
+    if kind == CYLINDER_LIGHT:
+        lx, ly, lz = spec[k, 5], spec[k, 6], spec[k, 7]
+        depth = (position[k, 0] - px) * lx + (position[k, 1] - py) * ly + (position[k, 2] - pz) * lz
+    else:
+        lx, ly, lz = position[k, 0] - px, position[k, 1] - py, position[k, 2] - pz
+        depth = math.sqrt(lx * lx + ly * ly + lz * lz)
+        if depth > 0:
+            lx, ly, lz = lx / depth, ly / depth, lz / depth
+    ax, ay, az = spec[k, 2], spec[k, 3], spec[k, 4]
+    if spec[k, 1] != 0:                       # parallel: along the axis, over the distance to its plane
+        depth = depth * -(lx * ax + ly * ay + lz * az)
+        lx, ly, lz = -ax, -ay, -az
+    att = 1.0
+    tightness = spec[k, 8]
+    if kind == SPOT_LIGHT:
+        cos = lx * ax + ly * ay + lz * az
+        if depth > 0:
+            cos = -cos
+        att = cos ** tightness if cos > 0 else 0.0
+        inner, outer = spec[k, 9], spec[k, 10]
+        if inner > 0 and cos > 0 and cos < inner:
+            att = att * _smooth_step(outer, inner, cos)
+    elif kind == CYLINDER_LIGHT:
+        vx, vy, vz = px - position[k, 0], py - position[k, 1], pz - position[k, 2]
+        along = vx * ax + vy * ay + vz * az
+        wx, wy, wz = vx - along * ax, vy - along * ay, vz - along * az
+        r = math.sqrt(wx * wx + wy * wy + wz * wz)
+        radius, falloff = spec[k, 11], spec[k, 12]
+        inside = along > 0 and r < falloff
+        x = 1.0 - r / falloff
+        att = x ** tightness if inside else 0.0
+        if radius > 0 and inside and r > radius:
+            att = att * _smooth_step(0.0, 1.0 - radius / falloff, x)
+    if spec[k, 15] != 0 and att > 0:
+        att = att * (2.0 / (1.0 + (depth / spec[k, 13]) ** spec[k, 14]))
+    return lx, ly, lz, depth, att
+
+
 def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
                 row_texture, row_frame, row_framed,
                 constant, constant_color, base, diffuse, brilliance, phong, phong_size, specular, roughness,
-                metallic, reflection, light_position, light_color, light_casts, settings, background,
+                metallic, reflection, light_position, light_color, light_casts, light_spec, settings, background,
                 color, found, rec_ray, rec_texture, rec_point, rec_factor, counts):
     """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives and point lights.
 
@@ -1167,6 +1227,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         point = np.empty((n, 3))
         to_light = np.empty((n, max(n_lights, 1), 3))
         state = np.zeros((n, max(n_lights, 1)), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
+        strength = np.ones((n, max(n_lights, 1)))
         s_o, s_d = np.empty((n * n_lights, 3)), np.empty((n * n_lights, 3))
         s_max = np.empty(n * n_lights)
         shadows = 0
@@ -1185,15 +1246,17 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 nx, ny, nz = -nx, -ny, -nz
             normal[i, 0], normal[i, 1], normal[i, 2] = nx, ny, nz
             for k in range(n_lights):
-                lx = light_position[k, 0] - point[i, 0]
-                ly = light_position[k, 1] - point[i, 1]
-                lz = light_position[k, 2] - point[i, 2]
-                dist = math.sqrt(lx * lx + ly * ly + lz * lz)
-                if dist > 0:
-                    lx, ly, lz = lx / dist, ly / dist, lz / dist
+                lx, ly, lz, dist, att = _toward_light(light_position, light_spec, k, point[i, 0], point[i, 1],
+                                                      point[i, 2])
                 to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2] = lx, ly, lz
+                strength[i, k] = att
                 if nx * lx + ny * ly + nz * lz < HORIZON:
                     continue
+                if light_spec[k, 0] != POINT_LIGHT or light_spec[k, 1] != 0 or light_spec[k, 15] != 0:
+                    # attenuated lights: points they leave dark are skipped
+                    if not (abs(att * light_color[k, 0]) >= HORIZON or abs(att * light_color[k, 1]) >= HORIZON
+                            or abs(att * light_color[k, 2]) >= HORIZON):
+                        continue
                 if light_casts[k] == 0 or dist <= 2.0 * tolerance:
                     state[i, k] = 1
                     continue
@@ -1241,12 +1304,14 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 kd, kp, kw = _lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
                                      diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],
                                      roughness[tex], metallic[tex], light_casts[k] != 0)
-                f0 += light_color[k, 0] * (kd + kp)
-                f1 += light_color[k, 1] * (kd + kp)
-                f2 += light_color[k, 2] * (kd + kp)
-                h0 += light_color[k, 0] * kw
-                h1 += light_color[k, 1] * kw
-                h2 += light_color[k, 2] * kw
+                att = strength[i, k]
+                r0, r1, r2 = light_color[k, 0] * att, light_color[k, 1] * att, light_color[k, 2] * att
+                f0 += r0 * (kd + kp)
+                f1 += r1 * (kd + kp)
+                f2 += r2 * (kd + kp)
+                h0 += r0 * kw
+                h1 += r1 * kw
+                h2 += r2 * kw
             color[r, 0] += tint[i, 0] * h0
             color[r, 1] += tint[i, 1] * h1
             color[r, 2] += tint[i, 2] * h2
