@@ -2,10 +2,12 @@
 
     .venv/bin/python benchmarks/kernels_ablation.py [SCENES...] [--reps 3] [--size 640x480]
 
-Each scene is rendered alternately with the kernels and with ``POVC_KERNELS=numpy``
-(every ray through the numpy shapes), ``--reps`` times, each run a fresh process;
-the medians of povc's own render time and of the whole process's wall time are
-printed as a markdown table, with the ratio.
+Each scene is rendered in turn with ``POVC_KERNELS=numpy`` (every ray through
+the numpy shapes), ``POVC_KERNELS=hits`` (the kernels find the hits, numpy
+shades stage by stage) and the kernels in full (whole ray trees where the
+scene allows), ``--reps`` times, each run a fresh process; the medians of
+povc's own render time and of the whole process's wall time are printed as a
+markdown table, with the ratios to the numpy run.
 """
 from __future__ import annotations
 
@@ -25,10 +27,12 @@ DEFAULT = ["01_sphere", "02_primitives", "11_csg_classic", "13_merge", "14_csg_t
            "35_patterns", "demo"]
 
 
-def run(scene: Path, size: str, kernels: bool) -> tuple[float, float]:
+MODES = ("numpy", "hits", "")          # POVC_KERNELS for each column ("": the kernels in full)
+
+
+def run(scene: Path, size: str, mode: str) -> tuple[float, float]:
     env = dict(os.environ)
-    if not kernels:
-        env["POVC_KERNELS"] = "numpy"
+    env["POVC_KERNELS"] = mode
     w, h = size.split("x")
     with tempfile.TemporaryDirectory() as tmp:
         command = [str(Path(sys.executable).parent / "povc"), "render", str(scene),
@@ -49,17 +53,22 @@ def main() -> int:
     p.add_argument("--size", default="640x480")
     args = p.parse_args()
     scenes = [Path(s) for s in args.scenes] or [ROOT / "scenes" / f"{n}.pov" for n in DEFAULT]
-    print(f"| scene ({args.size}) | numpy render s | compiled render s | ratio | numpy wall s | compiled wall s | ratio |")
-    print("|---|---:|---:|---:|---:|---:|---:|")
+    print(f"| scene ({args.size}) | numpy render s | hits compiled | ratio | all compiled | ratio "
+          f"| numpy wall s | hits compiled | ratio | all compiled | ratio |")
+    print("|---|" + "---:|" * 10)
     for scene in scenes:
-        with_k, without = [], []
+        runs = {mode: [] for mode in MODES}
         for _ in range(args.reps):
-            without.append(run(scene, args.size, False))
-            with_k.append(run(scene, args.size, True))
-        med = lambda runs, k: statistics.median(r[k] for r in runs)
-        print(f"| {scene.stem} | {med(without, 1):.2f} | {med(with_k, 1):.2f} | "
-              f"{med(with_k, 1) / med(without, 1):.2f}× | {med(without, 0):.2f} | {med(with_k, 0):.2f} | "
-              f"{med(with_k, 0) / med(without, 0):.2f}× |", flush=True)
+            for mode in MODES:
+                runs[mode].append(run(scene, args.size, mode))
+        cells = []
+        for k in (1, 0):                       # render, then wall
+            base = statistics.median(r[k] for r in runs["numpy"])
+            cells.append(f"{base:.2f}")
+            for mode in MODES[1:]:
+                m = statistics.median(r[k] for r in runs[mode])
+                cells += [f"{m:.2f}", f"{m / base:.2f}×"]
+        print(f"| {scene.stem} | " + " | ".join(cells) + " |", flush=True)
     return 0
 
 

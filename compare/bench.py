@@ -29,7 +29,7 @@ both renderers alike; per run we record
 * ``wall_s``: the whole process, as measured around it here (the wrapper's
   few milliseconds included, the same for both);
 * ``render_s``: POV-Ray's own "Trace Time" / povc's own render seconds (the
-  ``WxH, S.SSs, N rays`` line of ``povc render``: tracing, after parsing);
+  ``WxH, S.SSSs, N rays`` line of ``povc render``: tracing, after parsing);
 * ``rays``: POV-Ray's "Rays:" plus its "Shadow Ray Tests:" (``rays_total``;
   both kept) / povc's ray count (every ray it traced, shadow rays included);
 * ``peak_rss_kb``: the largest resident set of any one process of the run
@@ -334,7 +334,7 @@ def parse_povray_log(log: str) -> dict:
 
 
 def parse_povc_output(text: str) -> dict:
-    """povc render's ``WxH, S.SSs, N rays -> OUT`` line: render seconds and rays."""
+    """povc render's ``WxH, S.SSSs, N rays -> OUT`` line: render seconds and rays."""
     m = None
     for m in _POVC_LINE.finditer(text):
         pass

@@ -232,7 +232,7 @@ def cmd_render(scene: Path, opts, args) -> int:
     _write_linear(output, image)
     for warning in povc.gradient_warnings(stats):
         print(warning, file=sys.stderr)
-    print(f"{opts.width}x{opts.height}, {stats['seconds']:.2f}s, "
+    print(f"{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
           f"{stats['rays']} rays -> {output}")
     return 0
 

@@ -161,6 +161,12 @@ def _csg_trees():
     # coincident faces: the tolerance removes the sliver, in both paths alike
     yield "coincident", Difference([cube(), Box((-1, -0.5, -0.5), (0, 0.5, 0.5))])
     yield "tori", Union([Difference([Torus(1, 0.35), ball()]), Intersection([Torus(0.8, 0.3), cube()])])
+    # isosurfaces: every root (all_intersections), closed by the container where the ray leaves it
+    bumpy = "sqrt(x*x + y*y + z*z) - 0.8 + 0.1 * sin(8*x) * sin(8*y) * sin(8*z)"
+    yield "isosurfaces", Union([
+        Difference([_isosurface(bumpy, max_gradient=2.0, max_trace=10), Box((0, 0, -2), (2, 2, 0)), rod(0)]),
+        Intersection([_isosurface("f_torus(x, y, z, 0.6, 0.25)", container="sphere", radius=0.9, max_trace=4,
+                                  normal="central"), Plane((0, 1, 0.3), 0.1)])])
 
 
 @pytest.mark.parametrize("name", [n for n, _ in _csg_trees()])

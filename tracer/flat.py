@@ -116,14 +116,13 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _parameters(node)[0]
-    if kind == ISOSURFACE:          # the kernel searches isosurfaces for their first crossing only
-        return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
         if len(rows) >= budget:
             return None
         program.append((LEAF, len(rows), 0.0))
         rows.append(_Row(node, world, texture, frame, casts, in_tree=False))
-        most = CROSSINGS[kind]
+        # an isosurface: its roots, an entry and an exit wall
+        most = node.max_trace + 2 if kind == ISOSURFACE else CROSSINGS[kind]
     elif type(node) in CSG_OPERATIONS and node.items:
         op, most = CSG_OPERATIONS[type(node)], 0
         for k, child in enumerate(node.items):

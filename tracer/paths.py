@@ -25,7 +25,7 @@ RECORDS_PER_RAY = 4
 
 def supports(ps) -> bool:
     """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
-    return (ps.flat is not None and not ps.general_root.items and not ps.any_transparency
+    return (compiled.whole_paths() and ps.flat is not None and not ps.general_root.items and not ps.any_transparency
             and not ps.fogs and not ps.normal_frames)
 
 

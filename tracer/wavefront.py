@@ -656,12 +656,42 @@ def _place(image, tile, block) -> int:
     return block.shape[0] * block.shape[1]
 
 
-def _forked(ps: PreparedScene, width: int, height: int, share, image):
-    """Render ``share`` in a forked child, into the shared ``image``; returns a function
-    that waits for the child and gives its ray count and isosurface statistics.
+class TileQueue:
+    """Tile numbers in a pipe, each claimed by whichever process reads it first.
+
+    Reads of a few bytes from a pipe are atomic, so forked workers share the
+    queue without a lock, and a worker that drew cheap tiles simply takes more.
+    """
+    SIZE = 4
+
+    def __init__(self, count: int):
+        self.read_fd, write_fd = os.pipe()
+        data = b"".join(k.to_bytes(self.SIZE, "little") for k in range(count))
+        if len(data) > 65536:                  # more than a pipe holds by default
+            import fcntl
+            fcntl.fcntl(write_fd, fcntl.F_SETPIPE_SZ, len(data))
+        os.write(write_fd, data)               # all of it at once: no reader is waiting yet
+        os.close(write_fd)
+
+    def claimed(self):
+        """The tile numbers this process claims, until none is left."""
+        while True:
+            data = os.read(self.read_fd, self.SIZE)
+            if len(data) < self.SIZE:
+                return
+            yield int.from_bytes(data, "little")
+
+    def close(self):
+        os.close(self.read_fd)
+
+
+def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue, image):
+    """Render tiles claimed from ``queue`` in a forked child, into the shared ``image``;
+    returns a function that waits for the child and gives its ray count, pixels and
+    isosurface statistics.
 
     The child inherits the prepared scene (nothing is pickled on the way in) and
-    writes its tiles straight into the image (nothing but two numbers on the way out).
+    writes its tiles straight into the image (nothing but a few numbers on the way out).
     """
     import pickle
     read_fd, write_fd = os.pipe()
@@ -669,10 +699,10 @@ def _forked(ps: PreparedScene, width: int, height: int, share, image):
     if pid == 0:                                   # the child
         try:
             os.close(read_fd)
-            ps.rays = 0
-            for tile in share:
-                _place(image, tile, _render_tile(ps, width, height, tile))
-            result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
+            ps.rays, pixels = 0, 0
+            for k in queue.claimed():
+                pixels += _place(image, jobs[k], _render_tile(ps, width, height, jobs[k]))
+            result = (ps.rays, pixels, [iso.gradient_found for iso in ps.isosurfaces])
             with os.fdopen(write_fd, "wb") as out:
                 pickle.dump(result, out, protocol=pickle.HIGHEST_PROTOCOL)
         finally:
@@ -730,14 +760,15 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
             progress(done / (width * height))
 
     if forking:
-        # tiles are dealt round-robin: neighbouring tiles cost alike, so shares balance
-        shares = [jobs[k::workers] for k in range(workers)]
-        children = [_forked(ps, width, height, share, image) for share in shares[1:]]
-        for tile in shares[0]:
-            count(_place(image, tile, _render_tile(ps, width, height, tile)))
-        for collect, share in zip(children, shares[1:]):
-            rays, gradients = collect()
-            count(sum(len(r) * len(c) for r, c in share))
+        # every process claims the next tile when it is free: the costly ones spread out
+        queue = TileQueue(len(jobs))
+        children = [_forked(ps, width, height, jobs, queue, image) for _ in range(workers - 1)]
+        for k in queue.claimed():
+            count(_place(image, jobs[k], _render_tile(ps, width, height, jobs[k])))
+        queue.close()
+        for collect in children:
+            rays, pixels, gradients = collect()
+            count(pixels)
             ps.rays += rays
             for iso, g in zip(ps.isosurfaces, gradients):
                 iso.gradient_found = max(iso.gradient_found, g)

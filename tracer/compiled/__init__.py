@@ -5,7 +5,9 @@ into an extension module named after a hash of its source, so a stale build
 is never loaded.  Nothing needs numba at run time: when the extension is
 missing (numba or a C compiler was not there at install time), or when
 ``POVC_KERNELS=numpy`` is set, :func:`load` returns None and the tracer
-answers every ray with its numpy shapes instead.
+answers every ray with its numpy shapes instead.  ``POVC_KERNELS=hits``
+keeps the kernels for hits but shades in numpy stage by stage (no whole
+ray trees in the kernel, ``tracer/paths.py``): for comparing the two.
 
 The extension's functions take their arrays exactly as declared in
 ``build.py`` (float64/int64, C order) and do not check the layout of what
@@ -38,3 +40,8 @@ def load():
         return importlib.import_module(f"{__name__}.{module_name()}")
     except ImportError:
         return None
+
+
+def whole_paths() -> bool:
+    """Whether scenes the kernel can trace whole are traced so (not with ``POVC_KERNELS=hits``)."""
+    return os.environ.get("POVC_KERNELS", "").lower() != "hits"

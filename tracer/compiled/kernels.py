@@ -657,28 +657,33 @@ def _iso_push(scratch, n, t, part):
 
 
 @njit(error_model="numpy")
-def _iso_first(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch, values, table,
-               gradient):
-    """(t, part) of an isosurface's first crossing in (tmin, tmax), as ``Isosurface.crossings``
-    reports them: the container's walls where the inside shows, and up to max_trace roots."""
+def _iso_search(iso, k, code, constants, ox, oy, oz, dx, dy, dz, solid, scratch, values, table, gradient):
+    """An isosurface's crossings into ``scratch`` (unsorted), as ``Isosurface._search`` finds them:
+    (how many, whether the ray starts inside).
+
+    The container's walls where the inside shows and up to max_trace roots;
+    for CSG (``solid``) the solid is also closed where the ray leaves the container.
+    """
     t1, t2, face1, face2 = _container_span(iso, k, ox, oy, oz, dx, dy, dz)
     if not t1 < INF:
-        return INF, 0
+        return 0, False
     acc, mg, max_trace, is_open = iso[k, 12], iso[k, 13], np.int64(iso[k, 14]), iso[k, 15] != 0
     sign, n = 1.0, 0
-    far_wall = False
+    inside = False
+    started = not t1 > acc                     # the ray starts inside the container
     if not is_open:
         g1 = _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table)
-        if t1 > acc:
+        if not started:
             if g1 < 0:
                 n = _iso_push(scratch, n, t1, CONTAINER + face1)
                 sign = -1.0
         else:
+            inside = g1 < 0
             if g1 < 4 * mg * acc:
                 t1 = 5 * acc
                 if _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table) < 0:
                     sign = -1.0
-            far_wall = _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t2, scratch, values, table) < 0
+                inside = sign < 0
     top = min(t2, 2e10)
     low = min(t1, top)
     if is_open and low < acc and sign > 0:
@@ -695,8 +700,21 @@ def _iso_first(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tmin, tmax, scra
         n = _iso_push(scratch, n, t, 0)
         low = t + 5 * acc
         sign = -sign
-    if far_wall:
+    if solid:
+        close = not is_open and (inside != (n % 2 == 1))
+    else:
+        close = (not is_open and started
+                 and _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t2, scratch, values, table) < 0)
+    if close:
         n = _iso_push(scratch, n, t2, CONTAINER + min(max(face2, 0), 5))
+    return n, inside
+
+
+@njit(error_model="numpy")
+def _iso_first(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch, values, table,
+               gradient):
+    """(t, part) of an isosurface's first crossing in (tmin, tmax) (``Isosurface.crossings``)."""
+    n, _ = _iso_search(iso, k, code, constants, ox, oy, oz, dx, dy, dz, False, scratch, values, table, gradient)
     best, part = INF, 0
     for j in range(n):
         t = scratch[ISO_CROSSINGS + 2 * j]
@@ -748,7 +766,7 @@ def _local_ray(inv, i, ox, oy, oz, dx, dy, dz):
 
 
 @njit(error_model="numpy", inline="always")
-def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch):
+def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots):
     """(t, part) of the first crossing of primitive ``i`` in (tmin, tmax); inf when none."""
     kd = kind[i]
     if kd == ROUND_SPHERE:
@@ -783,9 +801,6 @@ def _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots, iso
             if roots[k] > tmin and roots[k] < tmax:
                 return roots[k], 0
         return INF, 0
-    if kd == ISOSURFACE:
-        return _iso_first(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz,
-                          tmin, tmax, scratch, noise_values, noise_hash, iso_gradient)
     t = _disc_crossing(lox, loy, loz, ldx, ldy, ldz, par, i)
     return _first(t, 0, INF, 0, tmin, tmax)
 
@@ -873,6 +888,50 @@ def _all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     return n, start
 
 
+@njit(error_model="numpy")
+def _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, functions):
+    """(t, part) of isosurface row ``i``'s first crossing in (tmin, tmax), the ray carried into its space.
+
+    ``functions`` holds the isosurfaces' table, their programs, the noise tables,
+    the steepest slopes and a scratch array: one argument, so that the loops over
+    rays pass it around for nothing (numba counts references per argument per call).
+    """
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
+    return _iso_first(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz, tmin, tmax,
+                      scratch, noise_values, noise_hash, iso_gradient)
+
+
+@njit(error_model="numpy")
+def _iso_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal):
+    """World normals of the rays that hit isosurfaces (a loop of its own: a call in the loop over
+    every ray would slow all of them)."""
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+    for r in range(o.shape[0]):
+        prim = out_prim[r]
+        if prim < 0 or kind[prim] != ISOSURFACE:
+            continue
+        lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, o[r, 0], o[r, 1], o[r, 2], d[r, 0], d[r, 1], d[r, 2])
+        t = out_t[r]
+        nx, ny, nz = _iso_normal(iso, np.int64(par[prim, 0]), fn_code, fn_constants, lox + t * ldx, loy + t * ldy,
+                                 loz + t * ldz, iso_parts[r], scratch, noise_values, noise_hash)
+        for k in range(3):
+            out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
+
+
+@njit(error_model="numpy")
+def _iso_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts, functions):
+    """Isosurface leaf ``i``'s crossings of a CSG ray, sorted into ``ts``/``parts``: (count, inside at -inf)."""
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
+    m, start = _iso_search(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz,
+                           True, scratch, noise_values, noise_hash, iso_gradient)
+    n = 0
+    for k in range(m):
+        n = _put(ts, parts, n, scratch[ISO_CROSSINGS + 2 * k], np.int64(scratch[ISO_CROSSINGS + 2 * k + 1]))
+    return n, start
+
+
 @njit(error_model="numpy", inline="always")
 def _inside(op, a, b):
     if op == UNION:
@@ -919,14 +978,18 @@ def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
 
 @njit(error_model="numpy")
 def _csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, dx, dy, dz,
-         tmin, tmax, st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part):
+         tmin, tmax, st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part, functions):
     """First crossing in (tmin, tmax) of a CSG program's result: (t, leaf primitive, part)."""
     top = 0
     for pc in range(first, first + count):
         op = prog_op[pc]
         if op == LEAF:
             leaf = prog_arg[pc]
-            n, start = _all_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part)
+            if kind[leaf] == ISOSURFACE:
+                n, start = _iso_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part,
+                                          functions)
+            else:
+                n, start = _all_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part)
             for k in range(n):
                 st[top, k], sp[top, k], spart[top, k] = scratch_t[k], leaf, scratch_part[k]
             sn[top] = n
@@ -976,109 +1039,142 @@ def _dir_inverse(v):
     return 1.0 / v if v != 0 else math.copysign(INF, v)
 
 
+def _closest_kernel(with_isosurfaces):
+    """The closest-hit loop, with or without isosurface rows: a call to their search anywhere in
+    the loop over rays slows every ray (numba keeps its arguments' references), so scenes
+    without isosurfaces get a loop without it."""
+
+    @njit(error_model="numpy")
+    def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
+                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
+                 out_t, out_prim, out_normal):
+        """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
+
+        ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
+        casters only, the first blocker found (any hit); 2: shadow casters only,
+        the nearest (for transparent blockers), no normal.  The hierarchy is
+        walked with a stack, nearer child first; a CSG row runs its program.
+        Every array is passed once, here: the loop over rays calls only small
+        inlined helpers, so no array changes hands (and reference counts) per ray.
+        """
+        casters, first = mode != 0, mode == 1
+        stack = np.empty(128, np.int64)
+        roots = np.empty(4)
+        st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
+        spart, sn = np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64)
+        sstart = np.zeros(MAX_DEPTH, np.bool_)
+        tt, tp, tpart = np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(2 * MAX_CROSSINGS, np.int64)
+        scratch_t, scratch_part = np.empty(MAX_CROSSINGS), np.empty(MAX_CROSSINGS, np.int64)
+        scratch = np.empty(SCRATCH)
+        iso_parts = np.zeros(o.shape[0] if iso.shape[0] > 0 else 0, np.int64)
+        functions = (iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
+        for r in range(o.shape[0]):
+            ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
+            dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
+            near = tmin[r]
+            best, prim, part = tmax[r], -1, 0
+            done = False
+            for u in range(unbounded.shape[0]):
+                i = unbounded[u]
+                if casters and casts[i] == 0:
+                    continue
+                if kind[i] == CSG:
+                    t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg, prog_tol,
+                                     ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn, sstart, tt, tp, tpart,
+                                     scratch_t, scratch_part, functions)
+                elif with_isosurfaces and kind[i] == ISOSURFACE:
+                    t, p = _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, near, best, functions)
+                    hit = i
+                else:
+                    t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                    hit = i
+                if t < best:
+                    best, prim, part = t, hit, p
+                    if first:
+                        done = True
+                        break
+            if not done and node_lo.shape[0] > 0:
+                ix, iy, iz = _dir_inverse(dx), _dir_inverse(dy), _dir_inverse(dz)
+                stack[0] = 0
+                top = 1
+                while top > 0 and not done:
+                    top -= 1
+                    j = stack[top]
+                    enter, leave = _slab(ox, oy, oz, ix, iy, iz, node_lo, node_hi, j)
+                    if not (enter <= leave and leave > near and enter < best):
+                        continue
+                    if node_count[j] > 0:
+                        for q in range(node_first[j], node_first[j] + node_count[j]):
+                            i = order[q]
+                            if casters and casts[i] == 0:
+                                continue
+                            if kind[i] == CSG:
+                                t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg,
+                                                 prog_tol, ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn,
+                                                 sstart, tt, tp, tpart, scratch_t, scratch_part, functions)
+                            elif with_isosurfaces and kind[i] == ISOSURFACE:
+                                t, p = _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, near, best, functions)
+                                hit = i
+                            else:
+                                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
+                                hit = i
+                            if t < best:
+                                best, prim, part = t, hit, p
+                                if first:
+                                    done = True
+                                    break
+                        continue
+                    # push the farther child first, so the nearer one is visited next
+                    ax = node_axis[j]
+                    dir_ax = dx if ax == 0 else (dy if ax == 1 else dz)
+                    if dir_ax < 0:
+                        stack[top] = node_left[j]
+                        stack[top + 1] = node_right[j]
+                    else:
+                        stack[top] = node_right[j]
+                        stack[top + 1] = node_left[j]
+                    top += 2
+            if prim < 0:
+                out_t[r] = INF
+                out_prim[r] = -1
+                continue
+            out_t[r] = best
+            out_prim[r] = prim
+            if mode != 0:
+                continue
+            if with_isosurfaces and kind[prim] == ISOSURFACE:
+                iso_parts[r] = part            # its normal comes below, out of this loop
+                continue
+            lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, ox, oy, oz, dx, dy, dz)
+            nx, ny, nz = _local_normal(kind, par, prim, lox + best * ldx, loy + best * ldy, loz + best * ldz, part)
+            # object normal to world: the inverse transpose
+            for k in range(3):
+                out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
+        if with_isosurfaces and mode == 0:
+            _iso_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal)
+
+    return _closest
+
+
+_closest_plain, _closest_isosurfaces = _closest_kernel(False), _closest_kernel(True)
+
+
 @njit(error_model="numpy")
 def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
              node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-             prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-             out_t, out_prim, out_normal):
-    """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
-
-    ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
-    casters only, the first blocker found (any hit); 2: shadow casters only,
-    the nearest (for transparent blockers), no normal.  The hierarchy is
-    walked with a stack, nearer child first; a CSG row runs its program.
-    Every array is passed once, here: the loop over rays calls only small
-    inlined helpers, so no array changes hands (and reference counts) per ray.
-    """
-    casters, first = mode != 0, mode == 1
-    stack = np.empty(128, np.int64)
-    roots = np.empty(4)
-    st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
-    spart, sn = np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64)
-    sstart = np.zeros(MAX_DEPTH, np.bool_)
-    tt, tp, tpart = np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(2 * MAX_CROSSINGS, np.int64)
-    scratch_t, scratch_part = np.empty(8), np.empty(8, np.int64)
-    scratch = np.empty(SCRATCH)
-    for r in range(o.shape[0]):
-        ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
-        dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
-        near = tmin[r]
-        best, prim, part = tmax[r], -1, 0
-        done = False
-        for u in range(unbounded.shape[0]):
-            i = unbounded[u]
-            if casters and casts[i] == 0:
-                continue
-            if kind[i] == CSG:
-                t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg, prog_tol,
-                                 ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn, sstart, tt, tp, tpart,
-                                 scratch_t, scratch_part)
-            else:
-                t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots,
-                                              iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
-                hit = i
-            if t < best:
-                best, prim, part = t, hit, p
-                if first:
-                    done = True
-                    break
-        if not done and node_lo.shape[0] > 0:
-            ix, iy, iz = _dir_inverse(dx), _dir_inverse(dy), _dir_inverse(dz)
-            stack[0] = 0
-            top = 1
-            while top > 0 and not done:
-                top -= 1
-                j = stack[top]
-                enter, leave = _slab(ox, oy, oz, ix, iy, iz, node_lo, node_hi, j)
-                if not (enter <= leave and leave > near and enter < best):
-                    continue
-                if node_count[j] > 0:
-                    for q in range(node_first[j], node_first[j] + node_count[j]):
-                        i = order[q]
-                        if casters and casts[i] == 0:
-                            continue
-                        if kind[i] == CSG:
-                            t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg,
-                                             prog_tol, ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn,
-                                             sstart, tt, tp, tpart, scratch_t, scratch_part)
-                        else:
-                            t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots,
-                                              iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
-                            hit = i
-                        if t < best:
-                            best, prim, part = t, hit, p
-                            if first:
-                                done = True
-                                break
-                    continue
-                # push the farther child first, so the nearer one is visited next
-                ax = node_axis[j]
-                dir_ax = dx if ax == 0 else (dy if ax == 1 else dz)
-                if dir_ax < 0:
-                    stack[top] = node_left[j]
-                    stack[top + 1] = node_right[j]
-                else:
-                    stack[top] = node_right[j]
-                    stack[top + 1] = node_left[j]
-                top += 2
-        if prim < 0:
-            out_t[r] = INF
-            out_prim[r] = -1
-            continue
-        out_t[r] = best
-        out_prim[r] = prim
-        if mode != 0:
-            continue
-        lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, ox, oy, oz, dx, dy, dz)
-        if kind[prim] == ISOSURFACE:
-            nx, ny, nz = _iso_normal(iso, np.int64(par[prim, 0]), fn_code, fn_constants, lox + best * ldx,
-                                     loy + best * ldy, loz + best * ldz, part, scratch, noise_values, noise_hash)
-        else:
-            nx, ny, nz = _local_normal(kind, par, prim, lox + best * ldx, loy + best * ldy, loz + best * ldz,
-                                       part)
-        # object normal to world: the inverse transpose
-        for k in range(3):
-            out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
+             prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+             noise_hash, iso_gradient, out_t, out_prim, out_normal):
+    if iso.shape[0] > 0:
+        _closest_isosurfaces(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
+                             node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
+                             prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
+                             out_t, out_prim, out_normal)
+    else:
+        _closest_plain(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
+                       node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
+                       prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
+                       out_t, out_prim, out_normal)
 
 
 def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
