@@ -97,7 +97,7 @@ def test_render_writes_the_image_and_one_summary_line(tiny):
     assert "Traceback" not in err
     lines = out.strip().splitlines()
     assert len(lines) == 1
-    m = re.fullmatch(r"32x24, \d+\.\d\ds, (\d+) rays -> (.+)", lines[0])
+    m = re.fullmatch(r"32x24, \d+\.\d\d\ds, (\d+) rays -> (.+)", lines[0])
     assert m, lines[0]
     assert int(m.group(1)) >= 32 * 24
     assert Path(m.group(2)) == tiny.with_suffix(".png")
