@@ -246,6 +246,13 @@ def _flat_scene():
     scene.add(Plane((1, 0, 0), -4, texture=Texture(Solid((0.9, 0.9, 0.9)), Finish(reflection=np.full(3, 0.8)))))
     scene.sky_sphere = SkySphere([PatternPigment("gradient", [(0, (0.2, 0.3, 0.9)), (1, (1, 1, 1))],
                                                  vector=(0, 1, 0))])
+    # glass: refracted, totally reflected inside, faded; transparent shadows filtered
+    from tracer import Interior
+    glass = Interior(ior=1.5, fade_distance=1.0, fade_power=2.0, fade_color=np.array([0.2, 0.6, 0.3]))
+    scene.add(Sphere((-1.5, 1.2, -1.5), 0.7, texture=Texture(Solid((1, 1, 1, 0.8, 0.1)), Finish(phong=0.8),
+                                                            interior=glass)))
+    scene.add(Box((0.5, 0, -2.5), (1.5, 0.6, -1.5), texture=Texture(Solid((0.8, 1, 0.8, 0, 0.6)),
+                                                                   interior=Interior(ior=1.33))))
     # every kind of light the kernel attenuates itself
     scene.lights += [PointLight((2, 6, -2), (0.6, 0.5, 0.3), kind="spot", point_at=(0, 0, 0), radius=12,
                                 falloff=20, tightness=5),
@@ -257,9 +264,9 @@ def _flat_scene():
 
 
 def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch):
-    """Mirrors four deep, pattern pigments (left to numpy), a sky sphere, metallic highlights,
-    shadowless, spot, cylinder, parallel and fading lights: the kernel's ray trees give the
-    stage-by-stage pictures."""
+    """Mirrors four deep, glass and filtered shadows, pattern pigments (left to numpy), a sky
+    sphere, metallic highlights, shadowless, spot, cylinder, parallel and fading lights: the
+    kernel's ray trees give the stage-by-stage pictures."""
     from tracer import paths
     whole, stats = render(_flat_scene(), 96, 72, workers=1)
     assert stats["compiled_paths"]
@@ -272,6 +279,16 @@ def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch):
     assert np.abs(whole - numpy_only).max() < 1e-6
     assert stats["rays"] == staged_stats["rays"]
     assert whole.std() > 0.05
+
+
+def test_patterns_that_let_light_through_keep_a_scene_out_of_the_kernel():
+    """Only constant pigments' filter and transmit are known to the kernel."""
+    from tracer import PatternPigment
+    scene = _flat_scene()
+    scene.add(Sphere((0, 4, 0), 0.5, texture=Texture(PatternPigment("bozo", [(0, (1, 1, 1, 0, 0.5)),
+                                                                            (1, (0, 0, 0, 0, 0))]))))
+    _, stats = render(scene, 24, 18, workers=1)
+    assert not stats["compiled_paths"] and stats["compiled_primitives"] > 0
 
 
 def test_ray_trees_beyond_the_first_guess_of_records_are_traced_again(monkeypatch):

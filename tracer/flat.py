@@ -1,14 +1,18 @@
 """The scene's plain primitives flattened into arrays, for the compiled kernels.
 
-Spheres, boxes, planes, cones, cylinders, discs, quadrics, tori and isosurfaces reached from the top
-through plain unions and instances become rows of arrays: a kind, the
-inverse of the whole transform from world to object space (so a ray is
-carried down in one step, as instancing by inverse ray transformation does
-level by level), the shape's parameters, and what shading needs (texture id,
-the frame its texture point lives in, whether it casts shadows).  A bounding
-hierarchy over the rows' world boxes lets the kernel skip most of them.
-Everything else (CSG, isosurfaces, clipped and inverse objects ...) stays a
-numpy node; the scene's closest hit is the nearer of the two answers.
+Spheres, boxes, planes, cones, cylinders, discs, quadrics, tori and
+isosurfaces reached from the top through plain unions and instances become
+rows of arrays: a kind, the inverse of the whole transform from world to
+object space (so a ray is carried down in one step, as instancing by inverse
+ray transformation does level by level), the shape's parameters, and what
+shading needs (texture id, the frame its texture point lives in, whether it
+casts shadows).  CSG of them becomes a row holding a post-order program of
+interval-list operations over its leaves' rows; an isosurface's function
+becomes a stack-machine program (``tracer/functions/program.py``).  A
+bounding hierarchy over the rows' world boxes lets the kernel skip most of
+them.  Everything else (height fields, julia fractals, clipped objects, robust
+isosurfaces ...) stays a numpy node; the scene's closest hit is the nearer
+of the two answers.
 """
 from __future__ import annotations
 

@@ -3,9 +3,10 @@
 ``wavefront.trace`` takes each stage of a ray tree as numpy operations on
 a batch: clear, and general, but each operation walks the batch again.
 When a scene is only flat primitives (``tracer/flat.py``, isosurfaces
-included) and opaque pigments, with no fog and no normal patterns, the
-kernel ``trace_paths`` does all of it instead: nearest hits, every
-light's shadow rays, the lighting, and the mirrored rays level by level.
+included), with no fog and no normal patterns, and light passes only
+through constant pigments, the kernel ``trace_paths`` does all of it
+instead: nearest hits, every light's shadow rays (filtered by transparent
+blockers), the lighting, and the mirrored and refracted rays level by level.
 
 Pigments stay numpy's: lighting is linear in the pigment, so the kernel
 finishes hits of constant pigments itself and leaves, for the others, a
@@ -25,7 +26,9 @@ RECORDS_PER_RAY = 4
 
 def supports(ps) -> bool:
     """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
-    return (compiled.whole_paths() and ps.flat is not None and not ps.general_root.items and not ps.any_transparency
+    # light passes only through constant pigments (the kernel knows their filter and transmit)
+    clear = all(t.pigment.is_constant for t in ps.table.textures if t.pigment.may_be_transparent)
+    return (compiled.whole_paths() and ps.flat is not None and not ps.general_root.items and clear
             and not ps.fogs and not ps.normal_frames)
 
 
@@ -36,13 +39,16 @@ class PathTables:
         from .wavefront import MAX_DISTANCE
         tb, flat = ps.table, ps.flat
         self.constant = np.array([int(t.pigment.is_constant) for t in tb.textures], dtype=np.int64)
-        self.constant_color = np.array([np.asarray(t.pigment.color, np.float64)[:3] if t.pigment.is_constant
-                                        else np.zeros(3) for t in tb.textures]).reshape(-1, 3)
+        self.constant_color = np.array([np.asarray(t.pigment.color, np.float64)[:5] if t.pigment.is_constant
+                                        else np.zeros(5) for t in tb.textures]).reshape(-1, 5)
         c = lambda a, dtype=np.float64: np.ascontiguousarray(a, dtype=dtype)
         self.base = c(np.broadcast_to(tb.ambient * ps.settings.ambient_light + tb.emission, (len(tb.textures), 3)))
         self.finish = tuple(c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular,
                                            tb.roughness, tb.metallic))
         self.reflection = c(np.broadcast_to(tb.reflection, (len(tb.textures), 3)))
+        self.texture_interior = c(tb.interior, np.int64)
+        self.interiors = np.array([[i.ior, i.fade_distance, i.fade_power, *np.broadcast_to(i.fade_color, 3)]
+                                   for i in tb.interiors], dtype=np.float64).reshape(-1, 6)
         self.row_texture = c(flat.texture, np.int64)
         self.row_frame = c(flat.frame)
         self.row_framed = c(~flat.plain_frame, np.int64)
@@ -50,9 +56,9 @@ class PathTables:
                        light_specs(ps.lights))
         sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
         self.settings = np.array([ps.min_hit, ps.shadow_tolerance, MAX_DISTANCE, ps.settings.adc_bailout,
-                                  ps.settings.max_trace_level, float(sky)])
+                                  ps.settings.max_trace_level, float(sky), float(ps.any_transparency)])
         self.background = c(ps.background)
-        self.levels = int(ps.settings.max_trace_level) if ps.any_reflection else 1
+        self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
 
 
 LIGHT_KINDS = {"point": 0, "spot": 1, "cylinder": 2}
@@ -92,6 +98,7 @@ def trace_paths(ps, o, d):
             np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64),
             *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
             tables.constant, tables.constant_color, tables.base, *tables.finish, tables.reflection,
+            tables.texture_interior, tables.interiors,
             *tables.lights, tables.settings, tables.background,
             color, found, rec_ray, rec_texture, rec_point, rec_factor, counts)
         if counts[0] <= capacity:

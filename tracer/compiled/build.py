@@ -23,7 +23,7 @@ CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, 
 TRACE_PATHS = ", ".join(
     [F, F] + GEOMETRY
     + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
-    + [I, F, F] + [V] * 7 + [F]                             # the textures
+    + [I, F, F] + [V] * 7 + [F, I, F]                       # the textures, their interiors
     + [F, F, I, F, V, V]                                    # lights, settings, background
     + [F, I, I, I, F, F, I])                                # colour, found, the records, counts
 

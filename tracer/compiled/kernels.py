@@ -3,11 +3,14 @@
 The numpy tracer answers a batch of rays one array operation at a time; that
 is clear, and fast for big batches, but every operation walks the whole batch
 again.  For the common primitives (spheres, boxes, planes, cones, cylinders,
-discs, quadrics, tori) placed by unions, these kernels do the same work ray by ray in
-compiled code: carry the ray into the primitive's space by its inverse
-transform, solve, keep the nearest crossing in (tmin, tmax).  A bounding
-volume hierarchy over the primitives' world boxes is walked with a stack,
-nearer child first; a shadow query stops at the first blocker.
+discs, quadrics, tori, isosurfaces) placed by unions, and CSG of them, these
+kernels do the same work ray by ray in compiled code: carry the ray into the
+primitive's space by its inverse transform, solve, keep the nearest crossing
+in (tmin, tmax).  A bounding volume hierarchy over the primitives' world
+boxes is walked with a stack, nearer child first; a shadow query stops at
+the first blocker.  Isosurface functions run on a small stack machine, as
+POV-Ray's own functions do; ``trace_paths`` traces whole ray trees (hits,
+lights, shadows, mirrors) for scenes that need nothing else.
 
 The formulas are the numpy shapes' own (``tracer/shapes``), in the same
 order, so both paths give the same crossings.  This module is compiled ahead
@@ -1280,34 +1283,61 @@ def _toward_light(position, spec, k, px, py, pz):
     return lx, ly, lz, depth, att
 
 
+# POV-Ray's weights for the brightness of a colour (tracer/wavefront.py's GREY).
+GREY_R, GREY_G, GREY_B = 0.297, 0.589, 0.114
+
+
+@njit(error_model="numpy", inline="always")
+def _fade(interiors, k, depth, shadow):
+    """(r, g, b) left of light that went ``depth`` through interior ``k`` (-1: the air), as
+    ``wavefront.fade`` computes it; shadow rays fade only with a positive fade_power."""
+    if k < 0 or not abs(interiors[k, 1]) > 1e-10 or (shadow and not interiors[k, 2] > 0):
+        return 1.0, 1.0, 1.0
+    x = depth / interiors[k, 1]
+    power = interiors[k, 2]
+    if power >= 1000:
+        return (math.exp(-(1.0 - interiors[k, 3]) * x), math.exp(-(1.0 - interiors[k, 4]) * x),
+                math.exp(-(1.0 - interiors[k, 5]) * x))
+    a = 1.0 + x ** power
+    return (interiors[k, 3] + (1.0 - interiors[k, 3]) / a, interiors[k, 4] + (1.0 - interiors[k, 4]) / a,
+            interiors[k, 5] + (1.0 - interiors[k, 5]) / a)
+
+
 def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-                row_texture, row_frame, row_framed,
+                prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                noise_hash, iso_gradient, row_texture, row_frame, row_framed,
                 constant, constant_color, base, diffuse, brilliance, phong, phong_size, specular, roughness,
-                metallic, reflection, light_position, light_color, light_casts, light_spec, settings, background,
+                metallic, reflection, texture_interior, interiors,
+                light_position, light_color, light_casts, light_spec, settings, background,
                 color, found, rec_ray, rec_texture, rec_point, rec_factor, counts):
-    """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives and point lights.
+    """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives.
 
     A wavefront inside the kernel: the nearest hits of every live ray, the
-    shadow rays of all their lights in one query, the lighting, and the
-    mirrored rays that carry enough weight on to the next level, until none
-    is left or ``max_trace_level`` is reached.  Lighting is linear in the
-    pigment, so a hit whose pigment is a pattern leaves a record (ray,
-    texture, texture point, the factor its pigment multiplies) for numpy to
-    finish; so does a ray that escapes to a sky sphere (its direction).
+    shadow rays of all their lights in one query (continued through
+    transparent blockers, filtered and faded), the lighting, and the mirrored
+    and transmitted rays that carry enough weight on to the next level, until
+    none is left or ``max_trace_level`` is reached.  Lighting is linear in the
+    pigment, so a hit whose pigment is a pattern (always opaque here) leaves
+    a record (ray, texture, texture point, the factor its pigment multiplies)
+    for numpy to finish; so does a ray that escapes to a sky sphere (its
+    direction).  ``constant_color`` is the rgbft of constant pigments.
     ``settings``: min hit distance, shadow tolerance, max distance, adc
-    bailout, max trace level, whether a sky sphere takes the escaped rays.
-    ``counts`` receives the records written (or needed, if more than
-    ``rec_ray`` holds) and the rays traced.
+    bailout, max trace level, whether a sky sphere takes the escaped rays,
+    whether any pigment lets light through.  ``counts`` receives the records
+    written (or needed, if more than ``rec_ray`` holds) and the rays traced.
     """
     min_hit, tolerance, max_distance = settings[0], settings[1], settings[2]
     bailout, max_level, has_sky = settings[3], int(settings[4]), settings[5] != 0
+    transparency = settings[6] != 0
+    shadow_mode = 2 if transparency else 1      # the nearest caster (to filter by), or any
     n_lights = light_position.shape[0]
+    lights = max(n_lights, 1)
     capacity = rec_ray.shape[0]
     n = o.shape[0]
     ro, rd = o.copy(), d.copy()
     owner = np.arange(n)
+    medium = np.full(n, -1, np.int64)
     weight, tint = np.ones(n), np.ones((n, 3))
     records, rays, level = 0, 0, 1
     for i in range(n):
@@ -1317,15 +1347,17 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
         _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
                  node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-                 t, prim, normal)
+                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                 noise_hash, iso_gradient, t, prim, normal)
         # the points, their normals facing the ray, and a shadow ray per light that may reach them
         point = np.empty((n, 3))
-        to_light = np.empty((n, max(n_lights, 1), 3))
-        state = np.zeros((n, max(n_lights, 1)), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
-        strength = np.ones((n, max(n_lights, 1)))
+        to_light = np.empty((n, lights, 3))
+        state = np.zeros((n, lights), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
+        strength = np.ones((n, lights))
         s_o, s_d = np.empty((n * n_lights, 3)), np.empty((n * n_lights, 3))
-        s_max = np.empty(n * n_lights)
+        s_left = np.empty(n * n_lights)               # the distance still to go to the light
+        s_inside = np.empty(n * n_lights, np.int64)   # the interior the shadow ray is in
+        s_passed = np.ones((n * n_lights, 3))         # the light that gets through
         shadows = 0
         for i in range(n):
             if level == 1:
@@ -1359,18 +1391,61 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 for a in range(3):
                     s_o[shadows, a] = point[i, a]
                 s_d[shadows, 0], s_d[shadows, 1], s_d[shadows, 2] = lx, ly, lz
-                s_max[shadows] = dist - tolerance
+                s_left[shadows] = dist
+                s_inside[shadows] = medium[i]
                 state[i, k] = 2 + shadows
                 shadows += 1
-        blocker = np.empty(shadows, np.int64)
-        if shadows > 0:
-            rays += shadows
-            _closest(s_o[:shadows].copy(), s_d[:shadows].copy(), np.full(shadows, tolerance), s_max[:shadows].copy(),
-                     1, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left, node_right, node_first,
-                     node_count, node_axis, order, prog_first, prog_count, prog_op, prog_arg, prog_tol,
-                     iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, np.empty(shadows), blocker, np.empty((shadows, 3)))
-        # lighting, and the rays going on
+        # shadow rays: the first blocker stops an opaque scene's; a transparent blocker filters the
+        # light and the ray goes on from it
+        going = np.arange(shadows)
+        while going.shape[0] > 0:
+            m = going.shape[0]
+            rays += m
+            q_o, q_d, q_max = np.empty((m, 3)), np.empty((m, 3)), np.empty(m)
+            for j in range(m):
+                g = going[j]
+                for a in range(3):
+                    q_o[j, a], q_d[j, a] = s_o[g, a], s_d[g, a]
+                q_max[j] = s_left[g] - tolerance
+            q_t, blocker = np.empty(m), np.empty(m, np.int64)
+            _closest(q_o, q_d, np.full(m, tolerance), q_max, shadow_mode, kind, inv, par, casts,
+                     unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                     prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                     noise_hash, iso_gradient, q_t, blocker, np.empty((m, 3)))
+            on = 0
+            for j in range(m):
+                g = going[j]
+                if blocker[j] < 0:
+                    continue
+                tb = row_texture[blocker[j]]
+                if tb < 0:
+                    tb = 0
+                # patterns are opaque here: only constant pigments let light through
+                clear = transparency and constant[tb] != 0 and (
+                    abs(constant_color[tb, 3]) + abs(constant_color[tb, 4]) >= bailout)
+                if not clear:
+                    s_passed[g, 0] = s_passed[g, 1] = s_passed[g, 2] = 0.0
+                    continue
+                for a in range(3):
+                    s_passed[g, a] *= constant_color[tb, a] * constant_color[tb, 3] + constant_color[tb, 4]
+                if interiors.shape[0] > 0:
+                    hit_interior = texture_interior[tb]
+                    leaving = s_inside[g] >= 0 and s_inside[g] == hit_interior
+                    e0, e1, e2 = _fade(interiors, s_inside[g] if leaving else -1, q_t[j], True)
+                    s_passed[g, 0] *= e0
+                    s_passed[g, 1] *= e1
+                    s_passed[g, 2] *= e2
+                    s_inside[g] = -1 if leaving else hit_interior
+                for a in range(3):
+                    s_o[g, a] = q_o[j, a] + q_t[j] * q_d[j, a]
+                s_left[g] -= q_t[j]
+                going[on] = g
+                on += 1
+            going = going[:on].copy()
+        # lighting, and the rays going on (each may mirror and pass through)
         live = 0
+        nro, nrd, ntint = np.empty((2 * n, 3)), np.empty((2 * n, 3)), np.empty((2 * n, 3))
+        nweight, nowner, nmedium = np.empty(2 * n), np.empty(2 * n, np.int64), np.empty(2 * n, np.int64)
         for i in range(n):
             r = owner[i]
             if prim[i] < 0:
@@ -1390,31 +1465,37 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 tex = 0
             nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
             dx, dy, dz = rd[i, 0], rd[i, 1], rd[i, 2]
+            # light on the body (scaled by its opacity), on metallic highlights (by the pigment), on the rest
             f0, f1, f2 = base[tex, 0], base[tex, 1], base[tex, 2]
+            p0, p1, p2 = 0.0, 0.0, 0.0
             h0, h1, h2 = 0.0, 0.0, 0.0
             for k in range(n_lights):
                 s = state[i, k]
-                if s == 0 or (s >= 2 and blocker[s - 2] >= 0):
+                if s == 0:
                     continue
+                att = strength[i, k]
+                r0, r1, r2 = light_color[k, 0] * att, light_color[k, 1] * att, light_color[k, 2] * att
+                if s >= 2:
+                    g = s - 2
+                    if s_passed[g, 0] == 0 and s_passed[g, 1] == 0 and s_passed[g, 2] == 0:
+                        continue
+                    r0, r1, r2 = r0 * s_passed[g, 0], r1 * s_passed[g, 1], r2 * s_passed[g, 2]
                 l0, l1, l2 = to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2]
                 kd, kp, kw = _lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
                                      diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],
                                      roughness[tex], metallic[tex], light_casts[k] != 0)
-                att = strength[i, k]
-                r0, r1, r2 = light_color[k, 0] * att, light_color[k, 1] * att, light_color[k, 2] * att
-                f0 += r0 * (kd + kp)
-                f1 += r1 * (kd + kp)
-                f2 += r2 * (kd + kp)
-                h0 += r0 * kw
-                h1 += r1 * kw
-                h2 += r2 * kw
+                f0, f1, f2 = f0 + r0 * kd, f1 + r1 * kd, f2 + r2 * kd
+                p0, p1, p2 = p0 + r0 * kp, p1 + r1 * kp, p2 + r2 * kp
+                h0, h1, h2 = h0 + r0 * kw, h1 + r1 * kw, h2 + r2 * kw
             color[r, 0] += tint[i, 0] * h0
             color[r, 1] += tint[i, 1] * h1
             color[r, 2] += tint[i, 2] * h2
             if constant[tex]:
-                color[r, 0] += tint[i, 0] * f0 * constant_color[tex, 0]
-                color[r, 1] += tint[i, 1] * f1 * constant_color[tex, 1]
-                color[r, 2] += tint[i, 2] * f2 * constant_color[tex, 2]
+                c0, c1, c2 = constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2]
+                opacity = 1.0 - constant_color[tex, 3] - constant_color[tex, 4]
+                color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * p0)
+                color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * p1)
+                color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * p2)
             else:
                 if records < capacity:
                     rec_ray[records], rec_texture[records] = r, tex
@@ -1426,31 +1507,69 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                                                      + row_frame[q, a, 2] * pz + row_frame[q, a, 3])
                     else:
                         rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = px, py, pz
-                    rec_factor[records, 0] = tint[i, 0] * f0
-                    rec_factor[records, 1] = tint[i, 1] * f1
-                    rec_factor[records, 2] = tint[i, 2] * f2
+                    rec_factor[records, 0] = tint[i, 0] * (f0 + p0)
+                    rec_factor[records, 1] = tint[i, 1] * (f1 + p1)
+                    rec_factor[records, 2] = tint[i, 2] * (f2 + p2)
                 records += 1
-            # the mirrored ray, when it still matters
             if level >= max_level:
                 continue
-            m = max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
-            w = weight[i] * m
+            dn = dx * nx + dy * ny + dz * nz
+            # light passing through: filtered by the pigment, bent by the interior, faded inside it
+            if transparency and constant[tex]:
+                c0, c1, c2 = constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2]
+                fl, tr = constant_color[tex, 3], constant_color[tex, 4]
+                t0, t1, t2 = c0 * fl + tr, c1 * fl + tr, c2 * fl + tr
+                w = weight[i] * max(abs(t0), abs(t1), abs(t2))
+                if min(1.0, abs(t0 * GREY_R + t1 * GREY_G + t2 * GREY_B)) > bailout and w >= bailout:
+                    hit_interior = texture_interior[tex]
+                    leaving = medium[i] >= 0 and medium[i] == hit_interior
+                    ior_here = interiors[medium[i], 0] if medium[i] >= 0 else 1.0
+                    ior_hit = interiors[hit_interior, 0] if hit_interior >= 0 else 1.0
+                    ratio = ior_hit if leaving else ior_here / ior_hit
+                    cos = -dn
+                    kk = 1.0 + ratio * ratio * (cos * cos - 1.0)
+                    bends = abs(ratio - 1.0) >= 1e-10
+                    total = bends and kk < 0
+                    e0, e1, e2 = 1.0, 1.0, 1.0
+                    if interiors.shape[0] > 0:
+                        e0, e1, e2 = _fade(interiors, medium[i] if leaving else -1, t[i], False)
+                    if total:             # total internal reflection: mirrored, unfiltered
+                        vx, vy, vz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+                        k0, k1, k2, into = e0, e1, e2, medium[i]
+                    else:
+                        vx, vy, vz = dx, dy, dz
+                        if bends:
+                            b = ratio * cos - math.sqrt(kk)
+                            vx, vy, vz = ratio * dx + b * nx, ratio * dy + b * ny, ratio * dz + b * nz
+                        k0, k1, k2 = t0 * e0, t1 * e1, t2 * e2
+                        into = -1 if leaving else hit_interior
+                    if total or bends:
+                        length = math.sqrt(vx * vx + vy * vy + vz * vz)
+                        if length > 0:
+                            vx, vy, vz = vx / length, vy / length, vz / length
+                    for a in range(3):
+                        nro[live, a] = point[i, a]
+                    nrd[live, 0], nrd[live, 1], nrd[live, 2] = vx, vy, vz
+                    ntint[live, 0], ntint[live, 1], ntint[live, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
+                    nweight[live], nowner[live], nmedium[live] = w, r, into
+                    live += 1
+            # the mirrored ray, when it still matters
+            w = weight[i] * max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
             if not w >= bailout:
                 continue
-            dn = dx * nx + dy * ny + dz * nz
             mx, my, mz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
             length = math.sqrt(mx * mx + my * my + mz * mz)
             if length > 0:
                 mx, my, mz = mx / length, my / length, mz / length
             for a in range(3):
-                ro[live, a] = point[i, a]
-                tint[live, a] = tint[i, a] * reflection[tex, a]
-            rd[live, 0], rd[live, 1], rd[live, 2] = mx, my, mz
-            weight[live], owner[live] = w, r
+                nro[live, a] = point[i, a]
+                ntint[live, a] = tint[i, a] * reflection[tex, a]
+            nrd[live, 0], nrd[live, 1], nrd[live, 2] = mx, my, mz
+            nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
             live += 1
         n = live
-        ro, rd = ro[:n].copy(), rd[:n].copy()
-        tint, weight, owner = tint[:n].copy(), weight[:n].copy(), owner[:n].copy()
+        ro, rd, tint = nro[:n].copy(), nrd[:n].copy(), ntint[:n].copy()
+        weight, owner, medium = nweight[:n].copy(), nowner[:n].copy(), nmedium[:n].copy()
         level += 1
     counts[0], counts[1] = records, rays
 
