@@ -253,6 +253,9 @@ def _flat_scene():
                                                             interior=glass)))
     scene.add(Box((0.5, 0, -2.5), (1.5, 0.6, -1.5), texture=Texture(Solid((0.8, 1, 0.8, 0, 0.6)),
                                                                    interior=Interior(ior=1.33))))
+    # a checker letting some light through, with a transform of its own
+    scene.add(Box((-3, 0, -3), (-2.2, 1.5, -2.2), texture=Texture(
+        Checker((1, 1, 1, 0, 0.5), (0.2, 0.2, 1, 0.4, 0), transform=Transform.scale(0.3)))))
     # every kind of light the kernel attenuates itself
     scene.lights += [PointLight((2, 6, -2), (0.6, 0.5, 0.3), kind="spot", point_at=(0, 0, 0), radius=12,
                                 falloff=20, tightness=5),
@@ -263,17 +266,25 @@ def _flat_scene():
     return scene
 
 
-def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch):
+@pytest.mark.parametrize("orthographic", [False, True])
+def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch, orthographic):
     """Mirrors four deep, glass and filtered shadows, pattern pigments (left to numpy), a sky
     sphere, metallic highlights, shadowless, spot, cylinder, parallel and fading lights: the
     kernel's ray trees give the stage-by-stage pictures."""
     from tracer import paths
-    whole, stats = render(_flat_scene(), 96, 72, workers=1)
+
+    def scene():
+        s = _flat_scene()
+        if orthographic:
+            s.camera.orthographic, s.camera.right, s.camera.up = True, s.camera.right * 8, s.camera.up * 8
+        return s
+
+    whole, stats = render(scene(), 96, 72, workers=1)
     assert stats["compiled_paths"]
     monkeypatch.setattr(paths, "supports", lambda ps: False)
-    staged, staged_stats = render(_flat_scene(), 96, 72, workers=1)
+    staged, staged_stats = render(scene(), 96, 72, workers=1)
     monkeypatch.undo()
-    numpy_only, _ = on_numpy_alone(monkeypatch, render, _flat_scene(), 96, 72, workers=1)
+    numpy_only, _ = on_numpy_alone(monkeypatch, render, scene(), 96, 72, workers=1)
     assert not staged_stats["compiled_paths"] and staged_stats["compiled_primitives"] > 0
     assert np.abs(whole - staged).max() < 1e-9
     assert np.abs(whole - numpy_only).max() < 1e-6

@@ -4,13 +4,13 @@
 a batch: clear, and general, but each operation walks the batch again.
 When a scene is only flat primitives (``tracer/flat.py``, isosurfaces
 included), with no fog and no normal patterns, and light passes only
-through constant pigments, the kernel ``trace_paths`` does all of it
+through pigments the kernel colours itself, ``trace_paths`` does all of it
 instead: nearest hits, every light's shadow rays (filtered by transparent
 blockers), the lighting, and the mirrored and refracted rays level by level.
 
-Pigments stay numpy's: lighting is linear in the pigment, so the kernel
-finishes hits of constant pigments itself and leaves, for the others, a
-record of the texture point and the factor the pigment's colour is
+The kernel colours solid and checker pigments itself; the other patterns
+stay numpy's: lighting is linear in the pigment, so for them the kernel
+leaves a record of the texture point and the factor the pigment's colour is
 multiplied by; rays escaping to a sky sphere leave their direction.  Both
 are evaluated here in one batch and added to their pixels.
 """
@@ -26,10 +26,21 @@ RECORDS_PER_RAY = 4
 
 def supports(ps) -> bool:
     """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
-    # light passes only through constant pigments (the kernel knows their filter and transmit)
-    clear = all(t.pigment.is_constant for t in ps.table.textures if t.pigment.may_be_transparent)
+    # light passes only through the pigments the kernel colours itself (it knows their filter and transmit)
+    clear = all(_kernel_pigment(t.pigment) for t in ps.table.textures if t.pigment.may_be_transparent)
     return (compiled.whole_paths() and ps.flat is not None and not ps.general_root.items and clear
             and not ps.fogs and not ps.normal_frames)
+
+
+SOLID, CHECKER = 1, 2        # kernels.py's pigment kinds (0: a pattern numpy colours from a record)
+
+
+def _kernel_pigment(pigment) -> int:
+    """The kind of pigment the kernel colours itself, or 0."""
+    from .patterns import Checker
+    if pigment.is_constant:
+        return SOLID
+    return CHECKER if type(pigment) is Checker else 0
 
 
 class PathTables:
@@ -38,9 +49,18 @@ class PathTables:
     def __init__(self, ps):
         from .wavefront import MAX_DISTANCE
         tb, flat = ps.table, ps.flat
-        self.constant = np.array([int(t.pigment.is_constant) for t in tb.textures], dtype=np.int64)
-        self.constant_color = np.array([np.asarray(t.pigment.color, np.float64)[:5] if t.pigment.is_constant
-                                        else np.zeros(5) for t in tb.textures]).reshape(-1, 5)
+        from .transform import IDENTITY
+        pigments = [t.pigment for t in tb.textures]
+        self.constant = np.array([_kernel_pigment(p) for p in pigments], dtype=np.int64)
+        self.constant_color = np.array([np.asarray(p.color, np.float64)[:5] if k == SOLID else np.zeros(5)
+                                        for p, k in zip(pigments, self.constant)]).reshape(-1, 5)
+        self.checker_color = np.array([[p.color1, p.color2] if k == CHECKER else np.zeros((2, 5))
+                                       for p, k in zip(pigments, self.constant)], dtype=np.float64).reshape(-1, 2, 5)
+        # a checker's point: by the texture's inverse transform, then (when it has one) the pigment's
+        self.pigment_frame = np.ascontiguousarray(np.array(
+            [[t.transform.inverse[:3, :4], t.pigment.transform.inverse[:3, :4]] for t in tb.textures],
+            dtype=np.float64).reshape(-1, 2, 3, 4))
+        self.pigment_framed = np.array([int(p.transform is not IDENTITY) for p in pigments], dtype=np.int64)
         c = lambda a, dtype=np.float64: np.ascontiguousarray(a, dtype=dtype)
         self.base = c(np.broadcast_to(tb.ambient * ps.settings.ambient_light + tb.emission, (len(tb.textures), 3)))
         self.finish = tuple(c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular,
@@ -97,7 +117,8 @@ def trace_paths(ps, o, d):
         compiled.load().trace_paths(
             np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64),
             *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
-            tables.constant, tables.constant_color, tables.base, *tables.finish, tables.reflection,
+            tables.constant, tables.constant_color, tables.checker_color, tables.pigment_frame,
+            tables.pigment_framed, tables.base, *tables.finish, tables.reflection,
             tables.texture_interior, tables.interiors,
             *tables.lights, tables.settings, tables.background,
             color, found, rec_ray, rec_texture, rec_point, rec_factor, counts)
@@ -122,3 +143,18 @@ def trace_paths(ps, o, d):
         for a in range(3):
             color[:, a] += np.bincount(ray, weights=seen[:, a], minlength=n)
     return color, found.astype(bool)
+
+
+def trace_tile(ps, width: int, height: int, tile) -> np.ndarray:
+    """Colour and transmittance (rows, columns, 4) of a tile of pixels, its rays made in the kernel."""
+    rows, cols = tile
+    n = len(rows) * len(cols)
+    camera = ps.scene.camera
+    spec = np.concatenate([camera.location, camera.direction, camera.right, camera.up,
+                           [float(camera.orthographic)]]).astype(np.float64)
+    o, d = np.empty((n, 3)), np.empty((n, 3))
+    compiled.load().camera_rays(spec, width, height, int(cols[0]), int(rows[0]), len(cols), len(rows), o, d)
+    out = np.empty((n, 4))
+    out[:, :3], found = trace_paths(ps, o, d)
+    out[:, 3] = np.where(found, 0.0, ps.background_transmit)
+    return out.reshape(len(rows), len(cols), 4)

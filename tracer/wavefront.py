@@ -638,6 +638,9 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
 
 def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
     rows, cols = tile
+    if ps.path_tables is not None:
+        from .paths import trace_tile
+        return trace_tile(ps, width, height, tile)
     px, py = np.meshgrid(cols.astype(float), rows.astype(float))
     c = trace_pixels(ps, width, height, px.ravel(), py.ravel())
     return c.reshape(len(rows), len(cols), 4)
@@ -647,7 +650,9 @@ def _shared_image(height: int, width: int) -> np.ndarray:
     """A zeroed (H, W, 4) image in memory shared with forked children, which write their tiles into it."""
     import mmap
     count = height * width * 4
-    return np.frombuffer(mmap.mmap(-1, count * 8), dtype=np.float64, count=count).reshape(height, width, 4)
+    # mapped in at once (MAP_POPULATE), not page by page as the tiles first touch it
+    flags = mmap.MAP_SHARED | mmap.MAP_ANONYMOUS | getattr(mmap, "MAP_POPULATE", 0)
+    return np.frombuffer(mmap.mmap(-1, count * 8, flags=flags), dtype=np.float64, count=count).reshape(height, width, 4)
 
 
 def _place(image, tile, block) -> int:
@@ -782,9 +787,9 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)
     from .image import display_linear
-    image = image.copy()
-    image[..., :3] = display_linear(image[..., :3], scene.settings)
+    # the colour channels in memory of their own (one copy, or none when gamma made a new array)
+    linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
     stats["seconds"] = time.perf_counter() - start
     stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
                              "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
-    return image[..., :3], stats
+    return linear, stats

@@ -23,7 +23,8 @@ CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, 
 TRACE_PATHS = ", ".join(
     [F, F] + GEOMETRY
     + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
-    + [I, F, F] + [V] * 7 + [F, I, F]                       # the textures, their interiors
+    + [I, F, "f8[:,:,::1]", "f8[:,:,:,::1]", I, F]          # the pigments
+    + [V] * 7 + [F, I, F]                                   # the finishes, the interiors
     + [F, F, I, F, V, V]                                    # lights, settings, background
     + [F, I, I, I, F, F, I])                                # colour, found, the records, counts
 
@@ -54,6 +55,7 @@ def main() -> int:
                   "f8, f8, i8, f8, i8[::1], i8[::1], f8[:,:,::1])")(kernels.julia_search)
         cc.export("hf_walk", "void(f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], "
                   "i8[::1], i8[::1], i8, f8[:,::1])")(kernels.hf_walk)
+        cc.export("camera_rays", f"void({V}, i8, i8, i8, i8, i8, i8, {F}, {F})")(kernels.camera_rays)
         cc.export("evaluate", "void(i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1])")(
             kernels.evaluate)
         cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(

@@ -1303,12 +1303,70 @@ def _fade(interiors, k, depth, shadow):
             interiors[k, 5] + (1.0 - interiors[k, 5]) / a)
 
 
+SOLID, CHECKER = 1, 2        # pigments the kernel colours itself (0: a pattern left to numpy)
+
+
+@njit(error_model="numpy", inline="always")
+def _norm2(x, y, z):
+    """x^2 + y^2 + z^2 added in the order numpy's einsum adds a row of three (``lighting.dot``), so
+    rays and normals normalised here are the numpy path's to the last bit."""
+    return (x * x + z * z) + y * y
+
+
+@njit(error_model="numpy", inline="always")
+def _pigment_at(tex, prim, px, py, pz, constant, constant_color, checker_color, pigment_frame, pigment_framed,
+                row_texture, row_frame, row_framed):
+    """The rgbft of a solid or checker pigment at world point p on row ``prim`` (tracer/patterns.py).
+
+    The point goes to the texture owner's frame, then by the texture's and the
+    pigment's inverse transforms, each as ``Transform.inverse_point`` applies it.
+    """
+    if constant[tex] == SOLID:
+        return (constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2], constant_color[tex, 3],
+                constant_color[tex, 4])
+    if row_texture[prim] >= 0 and row_framed[prim]:
+        m = row_frame
+        px, py, pz = (m[prim, 0, 0] * px + m[prim, 0, 1] * py + m[prim, 0, 2] * pz + m[prim, 0, 3],
+                      m[prim, 1, 0] * px + m[prim, 1, 1] * py + m[prim, 1, 2] * pz + m[prim, 1, 3],
+                      m[prim, 2, 0] * px + m[prim, 2, 1] * py + m[prim, 2, 2] * pz + m[prim, 2, 3])
+    for k in range(2 if pigment_framed[tex] else 1):
+        f = pigment_frame
+        px, py, pz = (f[tex, k, 0, 0] * px + f[tex, k, 0, 1] * py + f[tex, k, 0, 2] * pz + f[tex, k, 0, 3],
+                      f[tex, k, 1, 0] * px + f[tex, k, 1, 1] * py + f[tex, k, 1, 2] * pz + f[tex, k, 1, 3],
+                      f[tex, k, 2, 0] * px + f[tex, k, 2, 1] * py + f[tex, k, 2, 2] * pz + f[tex, k, 2, 3])
+    # POV-Ray nudges the point a little so faces lying on integers are stable
+    cell = (np.int64(np.floor(px + 1e-10)) + np.int64(np.floor(py + 1e-10)) + np.int64(np.floor(pz + 1e-10))) & 1
+    return (checker_color[tex, cell, 0], checker_color[tex, cell, 1], checker_color[tex, cell, 2],
+            checker_color[tex, cell, 3], checker_color[tex, cell, 4])
+
+
+def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
+    """Primary rays (unit directions) through the centres of a tile's pixels, row by row, as
+    ``Camera.rays_through`` and ``lighting.normalize`` make them.  ``camera``: location,
+    direction, right, up (3 each) and whether it is orthographic."""
+    i = 0
+    for y in range(y0, y0 + rows):
+        v = 0.5 - (y + 0.5) / height
+        for x in range(x0, x0 + columns):
+            u = (x + 0.5) / width - 0.5
+            for a in range(3):
+                offset = u * camera[6 + a] + v * camera[9 + a]
+                if camera[12] != 0:
+                    o[i, a], d[i, a] = camera[a] + offset, camera[3 + a]
+                else:
+                    o[i, a], d[i, a] = camera[a], camera[3 + a] + offset
+            length = math.sqrt(_norm2(d[i, 0], d[i, 1], d[i, 2]))
+            if length > 0:
+                d[i, 0], d[i, 1], d[i, 2] = d[i, 0] / length, d[i, 1] / length, d[i, 2] / length
+            i += 1
+
+
 def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
                 noise_hash, iso_gradient, row_texture, row_frame, row_framed,
-                constant, constant_color, base, diffuse, brilliance, phong, phong_size, specular, roughness,
-                metallic, reflection, texture_interior, interiors,
+                constant, constant_color, checker_color, pigment_frame, pigment_framed, base, diffuse, brilliance,
+                phong, phong_size, specular, roughness, metallic, reflection, texture_interior, interiors,
                 light_position, light_color, light_casts, light_spec, settings, background,
                 color, found, rec_ray, rec_texture, rec_point, rec_factor, counts):
     """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives.
@@ -1367,7 +1425,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             for a in range(3):
                 point[i, a] = ro[i, a] + t[i] * rd[i, a]
             nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
-            length = math.sqrt(nx * nx + ny * ny + nz * nz)
+            length = math.sqrt(_norm2(nx, ny, nz))
             if length > 0:
                 nx, ny, nz = nx / length, ny / length, nz / length
             if nx * rd[i, 0] + ny * rd[i, 1] + nz * rd[i, 2] > 0:
@@ -1420,14 +1478,20 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 tb = row_texture[blocker[j]]
                 if tb < 0:
                     tb = 0
-                # patterns are opaque here: only constant pigments let light through
-                clear = transparency and constant[tb] != 0 and (
-                    abs(constant_color[tb, 3]) + abs(constant_color[tb, 4]) >= bailout)
+                # patterns left to numpy are opaque here: only the kernel's own pigments let light through
+                clear = transparency and constant[tb] != 0
+                if clear:
+                    b0, b1, b2, bf, bt = _pigment_at(tb, blocker[j], q_o[j, 0] + q_t[j] * q_d[j, 0],
+                                                     q_o[j, 1] + q_t[j] * q_d[j, 1], q_o[j, 2] + q_t[j] * q_d[j, 2],
+                                                     constant, constant_color, checker_color, pigment_frame,
+                                                     pigment_framed, row_texture, row_frame, row_framed)
+                    clear = abs(bf) + abs(bt) >= bailout
                 if not clear:
                     s_passed[g, 0] = s_passed[g, 1] = s_passed[g, 2] = 0.0
                     continue
-                for a in range(3):
-                    s_passed[g, a] *= constant_color[tb, a] * constant_color[tb, 3] + constant_color[tb, 4]
+                s_passed[g, 0] *= b0 * bf + bt
+                s_passed[g, 1] *= b1 * bf + bt
+                s_passed[g, 2] *= b2 * bf + bt
                 if interiors.shape[0] > 0:
                     hit_interior = texture_interior[tb]
                     leaving = s_inside[g] >= 0 and s_inside[g] == hit_interior
@@ -1490,9 +1554,12 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             color[r, 0] += tint[i, 0] * h0
             color[r, 1] += tint[i, 1] * h1
             color[r, 2] += tint[i, 2] * h2
-            if constant[tex]:
-                c0, c1, c2 = constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2]
-                opacity = 1.0 - constant_color[tex, 3] - constant_color[tex, 4]
+            c0, c1, c2, fl, tr = 0.0, 0.0, 0.0, 0.0, 0.0
+            if constant[tex] != 0:
+                c0, c1, c2, fl, tr = _pigment_at(tex, prim[i], point[i, 0], point[i, 1], point[i, 2], constant,
+                                                 constant_color, checker_color, pigment_frame, pigment_framed,
+                                                 row_texture, row_frame, row_framed)
+                opacity = 1.0 - fl - tr
                 color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * p0)
                 color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * p1)
                 color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * p2)
@@ -1515,9 +1582,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 continue
             dn = dx * nx + dy * ny + dz * nz
             # light passing through: filtered by the pigment, bent by the interior, faded inside it
-            if transparency and constant[tex]:
-                c0, c1, c2 = constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2]
-                fl, tr = constant_color[tex, 3], constant_color[tex, 4]
+            if transparency and constant[tex] != 0:
                 t0, t1, t2 = c0 * fl + tr, c1 * fl + tr, c2 * fl + tr
                 w = weight[i] * max(abs(t0), abs(t1), abs(t2))
                 if min(1.0, abs(t0 * GREY_R + t1 * GREY_G + t2 * GREY_B)) > bailout and w >= bailout:
@@ -1544,7 +1609,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                         k0, k1, k2 = t0 * e0, t1 * e1, t2 * e2
                         into = -1 if leaving else hit_interior
                     if total or bends:
-                        length = math.sqrt(vx * vx + vy * vy + vz * vz)
+                        length = math.sqrt(_norm2(vx, vy, vz))
                         if length > 0:
                             vx, vy, vz = vx / length, vy / length, vz / length
                     for a in range(3):
@@ -1558,7 +1623,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             if not w >= bailout:
                 continue
             mx, my, mz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
-            length = math.sqrt(mx * mx + my * my + mz * mz)
+            length = math.sqrt(_norm2(mx, my, mz))
             if length > 0:
                 mx, my, mz = mx / length, my / length, mz / length
             for a in range(3):
