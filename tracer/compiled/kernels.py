@@ -410,8 +410,7 @@ def _nan_max(a, b):
     return a if a > b else b
 
 
-@njit(error_model="numpy")
-def _evaluate(code, constants, first, count, x, y, z, scratch, values, table):
+def _run_program(code, constants, first, count, x, y, z, scratch, values, table):
     """Run ``count`` instructions of ``code`` from ``first`` at the point (x, y, z)."""
     s = 0
     scratch[MAX_STACK], scratch[MAX_STACK + 1], scratch[MAX_STACK + 2] = x, y, z
@@ -547,6 +546,11 @@ def _evaluate(code, constants, first, count, x, y, z, scratch, values, table):
     return scratch[0]
 
 
+# the machine as a function of its own, and inlined into the search's innermost step
+_evaluate = njit(error_model="numpy")(_run_program)
+_evaluate_inlined = njit(error_model="numpy", inline="always")(_run_program)
+
+
 def evaluate(code, constants, x, y, z, values, table, out):
     """A program's value at points (x, y, z) into ``out`` (for tests and benchmarks)."""
     scratch = np.empty(SCRATCH)
@@ -645,7 +649,8 @@ def _iso_root(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, t2, sign, scr
         if fa + fb - mg * length * L < 0 and sp + 2 <= MAX_PIECES:
             half = L / 2
             tm = ta + half
-            fm = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, tm, scratch, values, table)
+            fm = sign * (_evaluate_inlined(code, constants, np.int64(iso[k, 17]), np.int64(iso[k, 18]), ox + tm * dx,
+                                           oy + tm * dy, oz + tm * dz, scratch, values, table) - iso[k, 11])
             j = ISO_PIECES + 5 * sp
             scratch[j], scratch[j + 1], scratch[j + 2], scratch[j + 3], scratch[j + 4] = tm, fm, tb, fb, half
             scratch[j + 5], scratch[j + 6], scratch[j + 7], scratch[j + 8], scratch[j + 9] = ta, fa, tm, fm, half
