@@ -86,3 +86,25 @@ def test_intervals_in_csg_close_inside_the_container():
     iv = iso.intervals(o, d)
     t = iv.t[0][np.isfinite(iv.t[0])]
     assert len(t) == 2 and o[0, 0] + t[0] == pytest.approx(-0.5, abs=2e-3) and o[0, 0] + t[1] == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize("kernels", [True, False])
+def test_rays_parallel_to_the_container_faces_outside_them_miss(monkeypatch, kernels):
+    """A ray along x above the box sees no surface, though the function (a half-space) is negative
+    there: the container bounds it (once a slab with zero direction was taken as all of space)."""
+    from tracer import compiled
+    from tracer.flat import FlatPrimitives, split_flat
+    iso = Isosurface(Function(("x", "y", "z"), formula("y - 5")), corner1=(-1, -1, -1), corner2=(1, 1, 1))
+    o = np.array([[-3.0, 2.0, 0.0], [-3.0, 0.0, 0.0]])
+    d = np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]])
+    if kernels:
+        hit = FlatPrimitives(split_flat([iso])[0], compiled.load()).hit(o, d, 1e-4, 1e7)
+    else:
+        monkeypatch.setenv("POVC_KERNELS", "numpy")
+        compiled.load.cache_clear()
+        hit = iso.hit(o, d, 1e-4, 1e7)
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    # above the box: nothing; through it: the wall where the function is negative, at x = -1
+    assert not hit.found[0]
+    assert hit.found[1] and hit.t[1] == pytest.approx(2.0)

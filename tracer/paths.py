@@ -47,9 +47,9 @@ class PathTables:
     """The textures and lights of a prepared scene as the kernel's arrays."""
 
     def __init__(self, ps):
+        from .transform import IDENTITY
         from .wavefront import MAX_DISTANCE
         tb, flat = ps.table, ps.flat
-        from .transform import IDENTITY
         pigments = [t.pigment for t in tb.textures]
         self.constant = np.array([_kernel_pigment(p) for p in pigments], dtype=np.int64)
         self.constant_color = np.array([np.asarray(p.color, np.float64)[:5] if k == SOLID else np.zeros(5)
@@ -79,6 +79,9 @@ class PathTables:
                                   ps.settings.max_trace_level, float(sky), float(ps.any_transparency)])
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
+        camera = ps.scene.camera
+        self.camera = np.concatenate([camera.location, camera.direction, camera.right, camera.up,
+                                      [float(camera.orthographic)]]).astype(np.float64)
 
 
 LIGHT_KINDS = {"point": 0, "spot": 1, "cylinder": 2}
@@ -145,16 +148,19 @@ def trace_paths(ps, o, d):
     return color, found.astype(bool)
 
 
+def trace_rays(ps, o, d) -> np.ndarray:
+    """Colour and transmittance (N, 4) seen along rays with unit directions ``d``."""
+    out = np.empty((len(o), 4))
+    out[:, :3], found = trace_paths(ps, o, d)
+    out[:, 3] = np.where(found, 0.0, ps.background_transmit)
+    return out
+
+
 def trace_tile(ps, width: int, height: int, tile) -> np.ndarray:
     """Colour and transmittance (rows, columns, 4) of a tile of pixels, its rays made in the kernel."""
     rows, cols = tile
     n = len(rows) * len(cols)
-    camera = ps.scene.camera
-    spec = np.concatenate([camera.location, camera.direction, camera.right, camera.up,
-                           [float(camera.orthographic)]]).astype(np.float64)
     o, d = np.empty((n, 3)), np.empty((n, 3))
-    compiled.load().camera_rays(spec, width, height, int(cols[0]), int(rows[0]), len(cols), len(rows), o, d)
-    out = np.empty((n, 4))
-    out[:, :3], found = trace_paths(ps, o, d)
-    out[:, 3] = np.where(found, 0.0, ps.background_transmit)
-    return out.reshape(len(rows), len(cols), 4)
+    compiled.load().camera_rays(ps.path_tables.camera, width, height, int(cols[0]), int(rows[0]), len(cols),
+                                len(rows), o, d)
+    return trace_rays(ps, o, d).reshape(len(rows), len(cols), 4)

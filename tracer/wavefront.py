@@ -624,13 +624,11 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
     o, d = ps.scene.camera.rays_through(width, height, px, py)
-    out = np.empty((len(o), 4))
     d = L.normalize(d)
     if ps.path_tables is not None:
-        from .paths import trace_paths
-        out[:, :3], found = trace_paths(ps, o, d)
-        out[:, 3] = np.where(found, 0.0, ps.background_transmit)
-        return out
+        from .paths import trace_rays
+        return trace_rays(ps, o, d)
+    out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
     return out
