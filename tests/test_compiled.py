@@ -292,6 +292,61 @@ def test_whole_ray_trees_in_the_kernel_equal_the_numpy_stages(monkeypatch, ortho
     assert whole.std() > 0.05
 
 
+def _foggy_bumpy_scene():
+    """``_flat_scene`` in two fogs (one a turbulent ground fog), with normal patterns of every kind
+    (on a mirror, on glass, scaled and rotated) and a hollow box the fog fills."""
+    from tracer.fog import GROUND, Fog
+    from tracer.normals import Normal
+    scene = _flat_scene()
+    scene.fogs = [Fog(distance=9.0, color=(0.7, 0.75, 0.8, 0.3, 0.1)),
+                  Fog(distance=3.0, color=(0.9, 0.6, 0.5), type=GROUND, offset=0.3, alt=0.8,
+                      turbulence=np.array([0.6, 0.4, 0.5]), turb_depth=0.4, octaves=4)]
+    tilted = {0: Normal("bumps", 0.7, transform=Transform.scale(0.2)),                  # the floor
+              2: Normal("wrinkles", 0.9, transform=Transform.rotate((20, 40, 0))),      # the ring
+              6: Normal("dents", 1.5, transform=Transform.scale((0.3, 0.5, 0.3))),      # the mirror
+              7: Normal("bumps", 0.3, transform=Transform.scale(0.1))}                  # the glass
+    for index, normal in tilted.items():
+        obj = scene.objects[index]
+        obj.texture = obj.texture.copy()
+        obj.texture.normal = normal
+    assert scene.objects[7].texture.interior is not None
+    hollow = Box((1.8, 0, -3), (2.6, 0.8, -2.2), texture=Texture(Solid((0.9, 0.9, 1, 0, 0.7))))
+    hollow.hollow = True
+    scene.add(hollow)
+    return scene
+
+
+def test_fog_and_normal_patterns_in_the_kernel_equal_the_numpy_stages(monkeypatch):
+    """Fog (constant and turbulent ground fog, kept out of solid glass, filling a hollow box) and
+    bumps, dents and wrinkles tilting normals on mirrors and glass: the kernel's ray trees give
+    the stage-by-stage pictures and transmittance."""
+    from tracer import paths
+    whole, stats = render(_foggy_bumpy_scene(), 96, 72, workers=1)
+    assert stats["compiled_paths"]
+    monkeypatch.setattr(paths, "supports", lambda ps: False)
+    staged, staged_stats = render(_foggy_bumpy_scene(), 96, 72, workers=1)
+    monkeypatch.undo()
+    plain, _ = render(_flat_scene(), 96, 72, workers=1)
+    assert not staged_stats["compiled_paths"]
+    assert np.abs(whole - staged).max() < 1e-8
+    assert stats["rays"] == staged_stats["rays"]
+    # the fog and the normals changed the picture (this is not the plain scene again)
+    assert np.abs(whole - plain).max(axis=2).mean() > 0.02
+
+
+def test_perlin_turbulence_in_a_fog_keeps_a_scene_out_of_the_kernel():
+    """Generator 3 (Perlin) noise is numpy's alone: its turbulent fogs are traced in stages."""
+    from tracer.fog import Fog
+    scene = _flat_scene()
+    scene.settings.noise_generator = 3
+    scene.fogs = [Fog(distance=5.0, color=(0.5, 0.5, 0.5), turbulence=np.array([1.0, 1.0, 1.0]))]
+    _, stats = render(scene, 24, 18, workers=1)
+    assert not stats["compiled_paths"] and stats["compiled_primitives"] > 0
+    scene.fogs[0].turbulence = None
+    _, stats = render(scene, 24, 18, workers=1)
+    assert stats["compiled_paths"]
+
+
 def test_patterns_that_let_light_through_keep_a_scene_out_of_the_kernel():
     """Only constant pigments' filter and transmit are known to the kernel."""
     from tracer import PatternPigment

@@ -333,8 +333,8 @@ class FlatPrimitives:
         self.iso = np.array(table, dtype=np.float64).reshape(-1, ISO_FIELDS)
         self.fn_code = np.ascontiguousarray(np.concatenate(code) if code else np.zeros((0, 2), np.int64))
         self.fn_constants = np.concatenate(constants) if constants else np.zeros(1)
-        # the noise tables only where a program may need them
-        self.noise_values, self.noise_hash = noise.tables() if shapes else (np.zeros(1), np.zeros(1, np.int64))
+        # the noise tables (functions, normal patterns and fog turbulence in the kernel use them)
+        self.noise_values, self.noise_hash = noise.tables()
         self.iso_gradient = np.zeros(len(shapes))
 
     @property

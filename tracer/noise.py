@@ -144,15 +144,32 @@ def noise(x, y, z, generator: int = 2):
     return np.clip(v, 0.0, 1.0)
 
 
+def _points(p) -> np.ndarray:
+    """Points (N, 3) as the kernels read them."""
+    return np.ascontiguousarray(p, dtype=np.float64).reshape(-1, 3)
+
+
 def dnoise(x, y, z):
     """POV-Ray's vector noise (3 components), the same for every noise generator."""
     x, y, z = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in (x, y, z)))
+    kernels = compiled.load()
+    if kernels is not None:
+        values, h = tables()
+        out = np.empty(x.shape + (3,))
+        kernels.dnoise(_points(np.stack([x, y, z], axis=-1)), values, h, out.reshape(-1, 3))
+        return out
     return np.stack([_lattice_sum(x, y, z, k) for k in (0, 4, 8)], axis=-1)
 
 
 def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
     """POV-Ray's scalar turbulence (the marble and wood kind): a fractal sum of noise."""
     gen = int(generator) & 3
+    kernels = compiled.load()
+    if kernels is not None and gen != 3:
+        values, h = tables()
+        out = np.empty(len(p))
+        kernels.turbulence(_points(p), int(octaves), float(omega), float(lam), gen, values, h, out)
+        return out
     n = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
     value = np.clip(2.0 * n(p) - 0.5, 0.0, 1.0) if gen > 1 else n(p)
     scale, weight = lam, omega
@@ -168,6 +185,13 @@ def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
 def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
     """Points (N, 3) displaced by ``amount`` times the fractal sum of vector noise."""
     octaves = int(min(max(octaves, 1), 10))
+    kernels = compiled.load()
+    if kernels is not None:
+        values, h = tables()
+        out = np.empty((len(p), 3))
+        amount = np.ascontiguousarray(np.broadcast_to(np.asarray(amount, dtype=np.float64), (3,)))
+        kernels.turbulence_warp(_points(p), amount, octaves, float(omega), float(lam), values, h, out)
+        return out
     total = dnoise(p[:, 0], p[:, 1], p[:, 2])
     weight, scale = 1.0, 1.0
     for _ in range(2, octaves + 1):

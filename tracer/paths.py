@@ -3,10 +3,10 @@
 ``wavefront.trace`` takes each stage of a ray tree as numpy operations on
 a batch: clear, and general, but each operation walks the batch again.
 When a scene is only flat primitives (``tracer/flat.py``, isosurfaces
-included), with no fog and no normal patterns, and light passes only
-through pigments the kernel colours itself, ``trace_paths`` does all of it
-instead: nearest hits, every light's shadow rays (filtered by transparent
-blockers), the lighting, and the mirrored and refracted rays level by level.
+included), and light passes only through pigments the kernel colours
+itself, ``trace_paths`` does all of it instead: nearest hits, every light's
+shadow rays (filtered by transparent blockers), normal patterns, the
+lighting, fog, and the mirrored and refracted rays level by level.
 
 The kernel colours solid and checker pigments itself; the other patterns
 stay numpy's: lighting is linear in the pigment, so for them the kernel
@@ -28,8 +28,18 @@ def supports(ps) -> bool:
     """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
     # light passes only through the pigments the kernel colours itself (it knows their filter and transmit)
     clear = all(_kernel_pigment(t.pigment) for t in ps.table.textures if t.pigment.may_be_transparent)
+    perlin = int(ps.settings.noise_generator) & 3 == 3       # generator 3 (Perlin) noise is numpy's alone
+    fogs = all(f.turbulence is None or not perlin for f in ps.fogs)
+    normals = all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
+                  if ps.table.textures[tid].normal.kind == "dents")
     return (compiled.whole_paths() and ps.flat is not None and not ps.general_root.items and clear
-            and not ps.fogs and not ps.normal_frames)
+            and fogs and normals)
+
+
+def _normal_generator(ps, pattern) -> int:
+    """The noise generator a normal pattern uses (its own, else the scene's)."""
+    gen = ps.settings.noise_generator if pattern.noise_generator is None else pattern.noise_generator
+    return int(gen) & 3
 
 
 SOLID, CHECKER = 1, 2        # kernels.py's pigment kinds (0: a pattern numpy colours from a record)
@@ -76,12 +86,50 @@ class PathTables:
                        light_specs(ps.lights))
         sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
         self.settings = np.array([ps.min_hit, ps.shadow_tolerance, MAX_DISTANCE, ps.settings.adc_bailout,
-                                  ps.settings.max_trace_level, float(sky), float(ps.any_transparency)])
+                                  ps.settings.max_trace_level, float(sky), float(ps.any_transparency),
+                                  int(ps.settings.noise_generator) & 3])
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
         camera = ps.scene.camera
+        self.fogs = fog_table(ps.fogs)
+        self.solid_texture = c(ps.solid if ps.fogs else np.ones(len(tb.textures)), np.int64)
+        self.normals = normal_tables(ps)
         self.camera = np.concatenate([camera.location, camera.direction, camera.right, camera.up,
                                       [float(camera.orthographic)]]).astype(np.float64)
+
+
+def fog_table(fogs) -> np.ndarray:
+    """Each fog as a row of the kernel's table (``kernels.FOG_FIELDS``)."""
+    rows = np.zeros((len(fogs), 20))
+    for k, f in enumerate(fogs):
+        rows[k, :6] = f.distance, *f.color
+        rows[k, 6:12] = f.type, f.offset, f.alt, *f.up
+        if f.turbulence is not None:
+            rows[k, 12:16] = 1.0, *np.broadcast_to(f.turbulence, 3)
+        rows[k, 16:] = f.turb_depth, int(min(max(f.octaves, 1), 10)), f.omega, f.lam
+    return rows
+
+
+NORMAL_KINDS = {"bumps": 1, "dents": 2, "wrinkles": 3}
+
+
+def normal_tables(ps) -> tuple:
+    """Per texture: (normal pattern kind (0: none), amount, noise generator, the texture point's
+    transform into pattern space (3, 4), the linear part of pattern space -> world and its
+    inverse (3, 3)), as ``wavefront.perturbed_normals`` uses them."""
+    count = len(ps.table.textures)
+    kind, amount, generator = np.zeros(count, np.int64), np.zeros(count), np.zeros(count, np.int64)
+    point, linear, inverse = np.zeros((count, 3, 4)), np.zeros((count, 3, 3)), np.zeros((count, 3, 3))
+    for tid, frame in ps.normal_frames.items():
+        texture = ps.table.textures[tid]
+        pattern = texture.normal
+        to_texture = pattern.transform.then(texture.transform)
+        chain = to_texture.then(frame)
+        kind[tid], amount[tid] = NORMAL_KINDS[pattern.kind], pattern.amount
+        generator[tid] = _normal_generator(ps, pattern)
+        point[tid] = to_texture.inverse[:3, :4]
+        linear[tid], inverse[tid] = chain.matrix[:3, :3], chain.inverse[:3, :3]
+    return kind, amount, generator, point, linear, inverse
 
 
 LIGHT_KINDS = {"point": 0, "spot": 1, "cylinder": 2}
@@ -106,25 +154,28 @@ def light_specs(lights) -> np.ndarray:
 
 
 def trace_paths(ps, o, d):
-    """(colours (N, 3), whether each ray hit anything) of rays with unit directions ``d``."""
-    from .wavefront import pigment_colors, sky
+    """(colours (N, 3), whether each ray hit anything, what each keeps through the fog (grey))
+    of rays with unit directions ``d``."""
+    from .wavefront import camera_solids, pigment_colors, sky
     tables = ps.path_tables
     flat = ps.flat
     n = len(o)
-    color, found = np.empty((n, 3)), np.empty(n, np.int64)
+    o, d = np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64)
+    solid = camera_solids(ps, o, d) if ps.fogs else np.zeros(n, np.int64)
+    color, found, transmit = np.empty((n, 3)), np.empty(n, np.int64), np.empty(n)
     counts = np.zeros(2, np.int64)
     capacity = max(1, int(n * min(tables.levels, RECORDS_PER_RAY)))
     while True:
         rec_ray, rec_texture = np.empty(capacity, np.int64), np.empty(capacity, np.int64)
         rec_point, rec_factor = np.empty((capacity, 3)), np.empty((capacity, 3))
         compiled.load().trace_paths(
-            np.ascontiguousarray(o, dtype=np.float64), np.ascontiguousarray(d, dtype=np.float64),
-            *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
+            o, d, *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
             tables.constant, tables.constant_color, tables.checker_color, tables.pigment_frame,
             tables.pigment_framed, tables.base, *tables.finish, tables.reflection,
             tables.texture_interior, tables.interiors,
             *tables.lights, tables.settings, tables.background,
-            color, found, rec_ray, rec_texture, rec_point, rec_factor, counts)
+            tables.fogs, tables.solid_texture, solid, *tables.normals,
+            color, found, transmit, rec_ray, rec_texture, rec_point, rec_factor, counts)
         if counts[0] <= capacity:
             break
         capacity = int(counts[0])             # rare: more records than guessed; trace again
@@ -145,14 +196,14 @@ def trace_paths(ps, o, d):
         seen *= factor
         for a in range(3):
             color[:, a] += np.bincount(ray, weights=seen[:, a], minlength=n)
-    return color, found.astype(bool)
+    return color, found.astype(bool), transmit
 
 
 def trace_rays(ps, o, d) -> np.ndarray:
     """Colour and transmittance (N, 4) seen along rays with unit directions ``d``."""
     out = np.empty((len(o), 4))
-    out[:, :3], found = trace_paths(ps, o, d)
-    out[:, 3] = np.where(found, 0.0, ps.background_transmit)
+    out[:, :3], found, kept = trace_paths(ps, o, d)
+    out[:, 3] = np.where(found, 0.0, ps.background_transmit) * kept
     return out
 
 

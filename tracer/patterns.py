@@ -103,6 +103,12 @@ class ColorMap:
         self.colors = np.array([c for _, c in entries])
 
     def __call__(self, value, points=None):
+        from . import compiled
+        kernels = compiled.load()
+        if kernels is not None:
+            out = np.empty((len(value), 5))
+            kernels.color_map(np.ascontiguousarray(value, dtype=np.float64), self.values, self.colors, out)
+            return out
         prev, cur, frac = blend_entries(self.values, value)
         c = self.colors
         return c[prev] + frac[:, None] * (c[cur] - c[prev])
@@ -144,14 +150,12 @@ class PigmentMap:
         prev, cur, frac = blend_entries(self.values, value)
         out = np.zeros((len(value), 5))
         for k, pigment in enumerate(self.pigments):
-            a, b = prev == k, cur == k
-            need = a | b
-            if not need.any():
+            rows = np.nonzero((prev == k) | (cur == k))[0]
+            if not len(rows):
                 continue
-            c = np.zeros((len(value), 5))
-            c[need] = pigment.colors(points[need])
-            out += np.where(a[:, None], c * (1.0 - frac)[:, None], 0.0)
-            out += np.where(b[:, None], c * frac[:, None], 0.0)
+            # each point's share of this entry: 1 - frac as the entry below it, frac as the one above
+            share = np.where(prev[rows] == k, 1.0 - frac[rows], 0.0) + np.where(cur[rows] == k, frac[rows], 0.0)
+            out[rows] += pigment.colors(points[rows]) * share[:, None]
         return out
 
 

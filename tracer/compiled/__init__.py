@@ -8,6 +8,9 @@ missing (numba or a C compiler was not there at install time), or when
 answers every ray with its numpy shapes instead.  ``POVC_KERNELS=hits``
 keeps the kernels for hits but shades in numpy stage by stage (no whole
 ray trees in the kernel, ``tracer/paths.py``): for comparing the two.
+``POVC_KERNELS=jit`` compiles ``kernels.py`` with numba just in time instead
+of loading the extension (slow to start; for working on the kernels without
+rebuilding them).
 
 The extension's functions take their arrays exactly as declared in
 ``build.py`` (float64/int64, C order) and do not check the layout of what
@@ -34,12 +37,26 @@ def module_name() -> str:
 @functools.lru_cache(maxsize=None)
 def load():
     """The compiled extension module, or None (the tracer then stays on numpy)."""
-    if os.environ.get("POVC_KERNELS", "").lower() in ("numpy", "off", "0"):
+    mode = os.environ.get("POVC_KERNELS", "").lower()
+    if mode in ("numpy", "off", "0"):
         return None
+    if mode == "jit":
+        return _just_in_time()
     try:
         return importlib.import_module(f"{__name__}.{module_name()}")
     except ImportError:
         return None
+
+
+def _just_in_time():
+    """The exported kernels, compiled by numba on their first call."""
+    from types import SimpleNamespace
+
+    from numba import njit
+
+    from . import kernels
+    from .build import EXPORTS
+    return SimpleNamespace(**{name: njit(error_model="numpy", cache=True)(getattr(kernels, name)) for name in EXPORTS})
 
 
 def whole_paths() -> bool:

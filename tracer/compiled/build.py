@@ -20,13 +20,36 @@ GEOMETRY = [
 ]
 CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
                     + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal
+FOG_INPUTS = [F, I, I]                                      # the fogs, solid textures, solid count
+NORMAL_INPUTS = [I, V, I, "f8[:,:,::1]", "f8[:,:,::1]", "f8[:,:,::1]"]     # the normal patterns
 TRACE_PATHS = ", ".join(
     [F, F] + GEOMETRY
     + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
     + [I, F, "f8[:,:,::1]", "f8[:,:,:,::1]", I, F]          # the pigments
     + [V] * 7 + [F, I, F]                                   # the finishes, the interiors
     + [F, F, I, F, V, V]                                    # lights, settings, background
-    + [F, I, I, I, F, F, I])                                # colour, found, the records, counts
+    + FOG_INPUTS + NORMAL_INPUTS
+    + [F, I, V, I, I, F, F, I])                             # colour, found, transmit, the records, counts
+
+# every kernel the tracer calls, with its arguments' types
+EXPORTS = {
+    "closest": CLOSEST,
+    "trace_paths": TRACE_PATHS,
+    "illuminate": ", ".join([F, F, F, F] + [V] * 7 + ["f8[:,:,::1]", "f8[:,:,::1]", "i8[:,::1]", I, F]),
+    "iso_advance": "f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, f8[:,::1], i8[::1], f8[::1], "
+                   "i8[::1], f8[::1], f8[::1]",
+    "julia_search": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8, i8, f8, f8, i8, f8, "
+                    "i8[::1], i8[::1], f8[:,:,::1]",
+    "hf_walk": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], i8[::1], i8[::1], i8, "
+               "f8[:,::1]",
+    "camera_rays": f"{V}, i8, i8, i8, i8, i8, i8, {F}, {F}",
+    "evaluate": "i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1]",
+    "lattice_sum": "f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1]",
+    "dnoise": f"{F}, {V}, {I}, {F}",
+    "turbulence": f"{F}, i8, f8, f8, i8, {V}, {I}, {V}",
+    "turbulence_warp": f"{F}, {V}, i8, f8, f8, {V}, {I}, {F}",
+    "color_map": f"{V}, {V}, {F}, {F}",
+}
 
 
 def main() -> int:
@@ -45,21 +68,8 @@ def main() -> int:
         cc = CC(name)
         cc.output_dir = str(HERE)
         cc.verbose = False
-        cc.export("closest", f"void({CLOSEST})")(kernels.closest)
-        cc.export("trace_paths", f"void({TRACE_PATHS})")(kernels.trace_paths)
-        cc.export("illuminate", "void(f8[:,::1], f8[:,::1], f8[:,::1], f8[:,::1], " + ", ".join(["f8[::1]"] * 7)
-                  + ", f8[:,:,::1], f8[:,:,::1], i8[:,::1], i8[::1], f8[:,::1])")(kernels.illuminate)
-        cc.export("iso_advance", "void(f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, "
-                  "f8[:,::1], i8[::1], f8[::1], i8[::1], f8[::1], f8[::1])")(kernels.iso_advance)
-        cc.export("julia_search", "void(f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8, i8, "
-                  "f8, f8, i8, f8, i8[::1], i8[::1], f8[:,:,::1])")(kernels.julia_search)
-        cc.export("hf_walk", "void(f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], "
-                  "i8[::1], i8[::1], i8, f8[:,::1])")(kernels.hf_walk)
-        cc.export("camera_rays", f"void({V}, i8, i8, i8, i8, i8, i8, {F}, {F})")(kernels.camera_rays)
-        cc.export("evaluate", "void(i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1])")(
-            kernels.evaluate)
-        cc.export("lattice_sum", "void(f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1])")(
-            kernels.lattice_sum)
+        for export, signature in EXPORTS.items():
+            cc.export(export, f"void({signature})")(getattr(kernels, export))
         cc.compile()
     print(f"built {name} in {HERE}")
     return 0

@@ -344,6 +344,32 @@ def _lattice_point(x, y, z, offset, values, h):
 
 
 @njit(error_model="numpy", inline="always")
+def _dnoise_point(x, y, z, values, h):
+    """tracer/noise.py's vector noise at one point: three lattice sums sharing their corners."""
+    ix, fx = _cell(x)
+    iy, fy = _cell(y)
+    iz, fz = _cell(z)
+    sx, sy, sz = _smooth(fx), _smooth(fy), _smooth(fz)
+    t0, t1, t2 = 0.0, 0.0, 0.0
+    for a in range(2):
+        wx = 1 - sx if a == 0 else sx
+        ux = fx if a == 0 else fx - 1
+        for b in range(2):
+            wy = 1 - sy if b == 0 else sy
+            uy = fy if b == 0 else fy - 1
+            hxy = h[h[ix + a] ^ (iy + b)]
+            for c in range(2):
+                wz = 1 - sz if c == 0 else sz
+                uz = fz if c == 0 else fz - 1
+                k = h[hxy ^ (iz + c)] & 0xFF
+                w = wx * wy * wz
+                t0 += w * (values[k] * 0.5 + values[k + 1] * ux + values[k + 2] * uy + values[k + 3] * uz)
+                t1 += w * (values[k + 4] * 0.5 + values[k + 5] * ux + values[k + 6] * uy + values[k + 7] * uz)
+                t2 += w * (values[k + 8] * 0.5 + values[k + 9] * ux + values[k + 10] * uy + values[k + 11] * uz)
+    return t0, t1, t2
+
+
+@njit(error_model="numpy", inline="always")
 def _noise(x, y, z, generator, values, h):
     """POV-Ray's Noise() of generators 1 and 2 (tracer/noise.py's ``noise``)."""
     if generator == 2:
@@ -351,6 +377,21 @@ def _noise(x, y, z, generator, values, h):
     else:
         v = _lattice_point(x, y, z, 0, values, h) + 0.5
     return min(max(v, 0.0), 1.0)
+
+
+@njit(error_model="numpy")
+def _turbulence_point(x, y, z, octaves, omega, lam, generator, values, h):
+    """tracer/noise.py's scalar ``turbulence`` at one point (generators 1 and 2)."""
+    v = _noise(x, y, z, generator, values, h)
+    value = min(max(2.0 * v - 0.5, 0.0), 1.0) if generator > 1 else v
+    scale, weight = lam, omega
+    for i in range(2, octaves + 1):
+        term = _noise(x * scale, y * scale, z * scale, generator, values, h)
+        value = value + weight * ((2.0 * term - 0.5) if generator > 1 else term)
+        if i < octaves:
+            scale *= lam
+            weight *= omega
+    return value
 
 
 @njit(error_model="numpy")
@@ -1319,6 +1360,17 @@ def _norm2(x, y, z):
 
 
 @njit(error_model="numpy", inline="always")
+def _texture_point(prim, px, py, pz, row_texture, row_frame, row_framed):
+    """World point p on row ``prim`` in the frame its texture is resolved in (its owner's)."""
+    if row_texture[prim] >= 0 and row_framed[prim]:
+        m = row_frame
+        return (m[prim, 0, 0] * px + m[prim, 0, 1] * py + m[prim, 0, 2] * pz + m[prim, 0, 3],
+                m[prim, 1, 0] * px + m[prim, 1, 1] * py + m[prim, 1, 2] * pz + m[prim, 1, 3],
+                m[prim, 2, 0] * px + m[prim, 2, 1] * py + m[prim, 2, 2] * pz + m[prim, 2, 3])
+    return px, py, pz
+
+
+@njit(error_model="numpy", inline="always")
 def _pigment_at(tex, prim, px, py, pz, constant, constant_color, checker_color, pigment_frame, pigment_framed,
                 row_texture, row_frame, row_framed):
     """The rgbft of a solid or checker pigment at world point p on row ``prim`` (tracer/patterns.py).
@@ -1329,11 +1381,7 @@ def _pigment_at(tex, prim, px, py, pz, constant, constant_color, checker_color, 
     if constant[tex] == SOLID:
         return (constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2], constant_color[tex, 3],
                 constant_color[tex, 4])
-    if row_texture[prim] >= 0 and row_framed[prim]:
-        m = row_frame
-        px, py, pz = (m[prim, 0, 0] * px + m[prim, 0, 1] * py + m[prim, 0, 2] * pz + m[prim, 0, 3],
-                      m[prim, 1, 0] * px + m[prim, 1, 1] * py + m[prim, 1, 2] * pz + m[prim, 1, 3],
-                      m[prim, 2, 0] * px + m[prim, 2, 1] * py + m[prim, 2, 2] * pz + m[prim, 2, 3])
+    px, py, pz = _texture_point(prim, px, py, pz, row_texture, row_frame, row_framed)
     for k in range(2 if pigment_framed[tex] else 1):
         f = pigment_frame
         px, py, pz = (f[tex, k, 0, 0] * px + f[tex, k, 0, 1] * py + f[tex, k, 0, 2] * pz + f[tex, k, 0, 3],
@@ -1343,6 +1391,127 @@ def _pigment_at(tex, prim, px, py, pz, constant, constant_color, checker_color, 
     cell = (np.int64(np.floor(px + 1e-10)) + np.int64(np.floor(py + 1e-10)) + np.int64(np.floor(pz + 1e-10))) & 1
     return (checker_color[tex, cell, 0], checker_color[tex, cell, 1], checker_color[tex, cell, 2],
             checker_color[tex, cell, 3], checker_color[tex, cell, 4])
+
+
+# -- fog (tracer/fog.py) ------------------------------------------------------------
+BOUND_HUGE = 2.0e10     # the depth of rays that escape
+GROUND_FOG = 2
+# a row of the fog table: distance, rgbft, type, offset, alt, up (3), turbulent, turbulence (3),
+# turb_depth, octaves, omega, lambda
+FOG_FIELDS = 20
+
+
+@njit(error_model="numpy")
+def _ground_density(fog, ox, oy, oz, dx, dy, dz, width):
+    """The mean density of a ground fog along the ray over ``width``."""
+    ux, uy, uz, offset, alt = fog[9], fog[10], fog[11], fog[7], fog[8]
+    start = ((ox * ux + oy * uy + oz * uz) - offset) / alt
+    ex, ey, ez = ox + width * dx, oy + width * dy, oz + width * dz
+    end = ((ex * ux + ey * uy + ez * uz) - offset) / alt
+    if start <= 0.0:
+        return 1.0 if end <= 0.0 else (math.atan(end) - start) / (end - start)
+    if end <= 0.0:
+        return (math.atan(start) - end) / (start - end)
+    delta = start - end
+    if abs(delta) > 1e-10:
+        return (math.atan(start) - math.atan(end)) / delta
+    return 1.0 / (start * start + 1.0)
+
+
+@njit(error_model="numpy")
+def _fog_along(fogs, ox, oy, oz, dx, dy, dz, depth, generator, values, h):
+    """(what the ray keeps of what it saw (rgb), the fog colour it gains (rgb)) over ``depth``."""
+    k0, k1, k2 = 1.0, 1.0, 1.0
+    a0, a1, a2 = 0.0, 0.0, 0.0
+    for f in range(fogs.shape[0]):
+        fog = fogs[f]
+        distance = fog[0]
+        width, density = depth, 1.0
+        if fog[6] == GROUND_FOG:
+            density = _ground_density(fog, ox, oy, oz, dx, dy, dz, width)
+        if fog[12] != 0:
+            # turbulence thins the fog at the ray's midpoint
+            k = math.exp(-width / distance)
+            if k > 0:
+                half = width / 2.0
+                turb = _turbulence_point((ox + half * dx) * fog[13], (oy + half * dy) * fog[14],
+                                         (oz + half * dz) * fog[15], int(fog[17]), fog[18], fog[19], generator,
+                                         values, h)
+                width = width * (1.0 - k * min(1.0, turb * fog[16]))
+        a = max(math.exp(-width * density / distance), fog[5])
+        r, g, b, filt = fog[1], fog[2], fog[3], fog[4]
+        k0 *= a * ((1.0 - filt) + filt * r)
+        k1 *= a * ((1.0 - filt) + filt * g)
+        k2 *= a * ((1.0 - filt) + filt * b)
+        a0 += (1.0 - a) * r
+        a1 += (1.0 - a) * g
+        a2 += (1.0 - a) * b
+    return k0, k1, k2, a0, a1, a2
+
+
+# -- normal patterns (tracer/normals.py) ----------------------------------------------
+BUMPS, DENTS, WRINKLES = 1, 2, 3
+
+
+@njit(error_model="numpy", inline="always")
+def _unit(x, y, z):
+    length = math.sqrt(_norm2(x, y, z))
+    if length > 0:
+        return x / length, y / length, z / length
+    return x, y, z
+
+
+@njit(error_model="numpy")
+def _tilted(tex, px, py, pz, nx, ny, nz, kind, amount, generator, point, linear, inverse, values, h):
+    """The unit normal n (facing the ray) tilted by texture ``tex``'s normal pattern at texture point p."""
+    f = point
+    qx = f[tex, 0, 0] * px + f[tex, 0, 1] * py + f[tex, 0, 2] * pz + f[tex, 0, 3]
+    qy = f[tex, 1, 0] * px + f[tex, 1, 1] * py + f[tex, 1, 2] * pz + f[tex, 1, 3]
+    qz = f[tex, 2, 0] * px + f[tex, 2, 1] * py + f[tex, 2, 2] * pz + f[tex, 2, 3]
+    # into pattern space by the chain's transpose
+    nx, ny, nz = _unit(nx, ny, nz)
+    m = linear
+    mx, my, mz = _unit(nx * m[tex, 0, 0] + ny * m[tex, 1, 0] + nz * m[tex, 2, 0],
+                       nx * m[tex, 0, 1] + ny * m[tex, 1, 1] + nz * m[tex, 2, 1],
+                       nx * m[tex, 0, 2] + ny * m[tex, 1, 2] + nz * m[tex, 2, 2])
+    a = amount[tex]
+    if kind[tex] == BUMPS:
+        v0, v1, v2 = _dnoise_point(qx, qy, qz, values, h)
+        v0, v1, v2 = a * v0, a * v1, a * v2
+    elif kind[tex] == DENTS:
+        s = _noise(qx, qy, qz, generator[tex], values, h)
+        w = s * s * s * a
+        v0, v1, v2 = _dnoise_point(qx, qy, qz, values, h)
+        v0, v1, v2 = w * v0, w * v1, w * v2
+    else:
+        v0, v1, v2 = 0.0, 0.0, 0.0
+        scale = 1.0
+        for _ in range(10):
+            u0, u1, u2 = _dnoise_point(qx * scale, qy * scale, qz * scale, values, h)
+            v0, v1, v2 = v0 + abs(u0 / scale), v1 + abs(u1 / scale), v2 + abs(u2 / scale)
+            scale *= 2.0
+        v0, v1, v2 = a * v0, a * v1, a * v2
+    mx, my, mz = _unit(mx + v0, my + v1, mz + v2)
+    m = inverse
+    return _unit(mx * m[tex, 0, 0] + my * m[tex, 1, 0] + mz * m[tex, 2, 0],
+                 mx * m[tex, 0, 1] + my * m[tex, 1, 1] + mz * m[tex, 2, 1],
+                 mx * m[tex, 0, 2] + my * m[tex, 1, 2] + mz * m[tex, 2, 2])
+
+
+@njit(error_model="numpy", inline="always")
+def _mirror(dx, dy, dz, nx, ny, nz, wx, wy, wz, tilted):
+    """d mirrored about n (not normalised); about a ``tilted`` normal, kept above the surface's
+    own normal w as tracer/wavefront.py's ``reflect`` does."""
+    dn = dx * nx + dy * ny + dz * nz
+    rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+    if tilted:
+        below = rx * wx + ry * wy + rz * wz
+        if below < 0.0:
+            if rx * nx + ry * ny + rz * nz < 0.0:
+                dw = dx * wx + dy * wy + dz * wz
+                return dx - 2.0 * dw * wx, dy - 2.0 * dw * wy, dz - 2.0 * dw * wz
+            return rx - 2.0 * below * wx, ry - 2.0 * below * wy, rz - 2.0 * below * wz
+    return rx, ry, rz
 
 
 def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
@@ -1373,7 +1542,9 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 constant, constant_color, checker_color, pigment_frame, pigment_framed, base, diffuse, brilliance,
                 phong, phong_size, specular, roughness, metallic, reflection, texture_interior, interiors,
                 light_position, light_color, light_casts, light_spec, settings, background,
-                color, found, rec_ray, rec_texture, rec_point, rec_factor, counts):
+                fogs, solid_texture, solid, normal_kind, normal_amount, normal_generator, normal_point,
+                normal_linear, normal_inverse,
+                color, found, transmit, rec_ray, rec_texture, rec_point, rec_factor, counts):
     """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives.
 
     A wavefront inside the kernel: the nearest hits of every live ray, the
@@ -1387,12 +1558,25 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     direction).  ``constant_color`` is the rgbft of constant pigments.
     ``settings``: min hit distance, shadow tolerance, max distance, adc
     bailout, max trace level, whether a sky sphere takes the escaped rays,
-    whether any pigment lets light through.  ``counts`` receives the records
-    written (or needed, if more than ``rec_ray`` holds) and the rays traced.
+    whether any pigment lets light through, the noise generator.
+
+    Fog (``fogs``, FOG_FIELDS per fog) is linear too: a ray outside every
+    solid object adds the fog colour it gains and passes on what it keeps to
+    all it sees; ``solid`` counts the solid objects each ray starts in,
+    ``solid_texture`` says which textures' objects are solid.  Normal
+    patterns (``normal_kind`` per texture, 0: none) tilt the shading normal.
+    ``transmit`` receives what each ray keeps (grey) through the fog, for
+    antialiasing.  ``counts`` receives the records written (or needed, if
+    more than ``rec_ray`` holds) and the rays traced.
     """
     min_hit, tolerance, max_distance = settings[0], settings[1], settings[2]
     bailout, max_level, has_sky = settings[3], int(settings[4]), settings[5] != 0
     transparency = settings[6] != 0
+    generator = int(settings[7])
+    n_fogs = fogs.shape[0]
+    tilts = False
+    for k in range(normal_kind.shape[0]):
+        tilts = tilts or normal_kind[k] != 0
     shadow_mode = 2 if transparency else 1      # the nearest caster (to filter by), or any
     n_lights = light_position.shape[0]
     lights = max(n_lights, 1)
@@ -1401,10 +1585,12 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     ro, rd = o.copy(), d.copy()
     owner = np.arange(n)
     medium = np.full(n, -1, np.int64)
+    within = solid.copy()              # how many solid objects each ray is in (fog stays outside them)
     weight, tint = np.ones(n), np.ones((n, 3))
     records, rays, level = 0, 0, 1
     for i in range(n):
         color[i, 0] = color[i, 1] = color[i, 2] = 0.0
+        transmit[i] = 1.0
     while n > 0:
         rays += n
         t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
@@ -1417,6 +1603,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         to_light = np.empty((n, lights, 3))
         state = np.zeros((n, lights), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
         strength = np.ones((n, lights))
+        raw = np.empty((n, 3))                        # the surface's own normal, facing the ray
+        entering = np.empty(n, np.int64)              # 1 where the surface faced the ray, else -1
         s_o, s_d = np.empty((n * n_lights, 3)), np.empty((n * n_lights, 3))
         s_left = np.empty(n * n_lights)               # the distance still to go to the light
         s_inside = np.empty(n * n_lights, np.int64)   # the interior the shadow ray is in
@@ -1433,8 +1621,21 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             length = math.sqrt(_norm2(nx, ny, nz))
             if length > 0:
                 nx, ny, nz = nx / length, ny / length, nz / length
-            if nx * rd[i, 0] + ny * rd[i, 1] + nz * rd[i, 2] > 0:
+            facing = nx * rd[i, 0] + ny * rd[i, 1] + nz * rd[i, 2]
+            entering[i] = 1 if facing < 0 else -1
+            if facing > 0:
                 nx, ny, nz = -nx, -ny, -nz
+            raw[i, 0], raw[i, 1], raw[i, 2] = nx, ny, nz
+            if tilts:
+                tex = row_texture[prim[i]]
+                if tex < 0:
+                    tex = 0
+                if normal_kind[tex] != 0:
+                    px, py, pz = _texture_point(prim[i], point[i, 0], point[i, 1], point[i, 2], row_texture,
+                                                row_frame, row_framed)
+                    nx, ny, nz = _tilted(tex, px, py, pz, nx, ny, nz, normal_kind, normal_amount,
+                                         normal_generator, normal_point, normal_linear, normal_inverse,
+                                         noise_values, noise_hash)
             normal[i, 0], normal[i, 1], normal[i, 2] = nx, ny, nz
             for k in range(n_lights):
                 lx, ly, lz, dist, att = _toward_light(light_position, light_spec, k, point[i, 0], point[i, 1],
@@ -1515,8 +1716,20 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         live = 0
         nro, nrd, ntint = np.empty((2 * n, 3)), np.empty((2 * n, 3)), np.empty((2 * n, 3))
         nweight, nowner, nmedium = np.empty(2 * n), np.empty(2 * n, np.int64), np.empty(2 * n, np.int64)
+        nwithin = np.empty(2 * n, np.int64)
         for i in range(n):
             r = owner[i]
+            if n_fogs > 0 and within[i] == 0:
+                # the fog between the ray's origin and what it meets (or the far distance)
+                depth = t[i] if prim[i] >= 0 else BOUND_HUGE
+                k0, k1, k2, a0, a1, a2 = _fog_along(fogs, ro[i, 0], ro[i, 1], ro[i, 2], rd[i, 0], rd[i, 1],
+                                                    rd[i, 2], depth, generator, noise_values, noise_hash)
+                color[r, 0] += tint[i, 0] * a0
+                color[r, 1] += tint[i, 1] * a1
+                color[r, 2] += tint[i, 2] * a2
+                tint[i, 0], tint[i, 1], tint[i, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
+                if level == 1:
+                    transmit[i] = k0 * GREY_R + k1 * GREY_G + k2 * GREY_B
             if prim[i] < 0:
                 if has_sky:
                     if records < capacity:
@@ -1571,14 +1784,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             else:
                 if records < capacity:
                     rec_ray[records], rec_texture[records] = r, tex
-                    q = prim[i]
-                    px, py, pz = point[i, 0], point[i, 1], point[i, 2]
-                    if row_texture[q] >= 0 and row_framed[q]:
-                        for a in range(3):
-                            rec_point[records, a] = (row_frame[q, a, 0] * px + row_frame[q, a, 1] * py
-                                                     + row_frame[q, a, 2] * pz + row_frame[q, a, 3])
-                    else:
-                        rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = px, py, pz
+                    rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = _texture_point(
+                        prim[i], point[i, 0], point[i, 1], point[i, 2], row_texture, row_frame, row_framed)
                     rec_factor[records, 0] = tint[i, 0] * (f0 + p0)
                     rec_factor[records, 1] = tint[i, 1] * (f1 + p1)
                     rec_factor[records, 2] = tint[i, 2] * (f2 + p2)
@@ -1603,10 +1810,13 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     e0, e1, e2 = 1.0, 1.0, 1.0
                     if interiors.shape[0] > 0:
                         e0, e1, e2 = _fade(interiors, medium[i] if leaving else -1, t[i], False)
+                    beyond = within[i]
                     if total:             # total internal reflection: mirrored, unfiltered
-                        vx, vy, vz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+                        vx, vy, vz = _mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
                         k0, k1, k2, into = e0, e1, e2, medium[i]
                     else:
+                        if solid_texture[tex] != 0:
+                            beyond = max(beyond + entering[i], 0)
                         vx, vy, vz = dx, dy, dz
                         if bends:
                             b = ratio * cos - math.sqrt(kk)
@@ -1622,12 +1832,13 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     nrd[live, 0], nrd[live, 1], nrd[live, 2] = vx, vy, vz
                     ntint[live, 0], ntint[live, 1], ntint[live, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
                     nweight[live], nowner[live], nmedium[live] = w, r, into
+                    nwithin[live] = beyond
                     live += 1
             # the mirrored ray, when it still matters
             w = weight[i] * max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
             if not w >= bailout:
                 continue
-            mx, my, mz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+            mx, my, mz = _mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
             length = math.sqrt(_norm2(mx, my, mz))
             if length > 0:
                 mx, my, mz = mx / length, my / length, mz / length
@@ -1636,10 +1847,12 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 ntint[live, a] = tint[i, a] * reflection[tex, a]
             nrd[live, 0], nrd[live, 1], nrd[live, 2] = mx, my, mz
             nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
+            nwithin[live] = within[i]
             live += 1
         n = live
         ro, rd, tint = nro[:n].copy(), nrd[:n].copy(), ntint[:n].copy()
         weight, owner, medium = nweight[:n].copy(), nowner[:n].copy(), nmedium[:n].copy()
+        within = nwithin[:n].copy()
         level += 1
     counts[0], counts[1] = records, rays
 
@@ -1650,6 +1863,55 @@ def lattice_sum(x, y, z, offset, values, h, out):
     """The blended lattice noise sum at points (x, y, z) into ``out``."""
     for i in range(x.shape[0]):
         out[i] = _lattice_point(x[i], y[i], z[i], offset, values, h)
+
+
+def dnoise(p, values, h, out):
+    """tracer/noise.py's vector noise at points ``p`` (N, 3) into ``out`` (N, 3)."""
+    for i in range(p.shape[0]):
+        out[i, 0], out[i, 1], out[i, 2] = _dnoise_point(p[i, 0], p[i, 1], p[i, 2], values, h)
+
+
+def turbulence(p, octaves, omega, lam, generator, values, h, out):
+    """tracer/noise.py's scalar turbulence at points ``p`` (N, 3) into ``out`` (N,)."""
+    for i in range(p.shape[0]):
+        out[i] = _turbulence_point(p[i, 0], p[i, 1], p[i, 2], octaves, omega, lam, generator, values, h)
+
+
+def turbulence_warp(p, amount, octaves, omega, lam, values, h, out):
+    """tracer/noise.py's ``turbulence_warp``: points ``p`` (N, 3) displaced by ``amount`` (3,) times
+    the fractal sum of vector noise, into ``out``."""
+    for i in range(p.shape[0]):
+        x, y, z = p[i, 0], p[i, 1], p[i, 2]
+        t0, t1, t2 = _dnoise_point(x, y, z, values, h)
+        weight, scale = 1.0, 1.0
+        for _ in range(2, octaves + 1):
+            weight *= omega
+            scale *= lam
+            a, b, c = _dnoise_point(x * scale, y * scale, z * scale, values, h)
+            t0, t1, t2 = t0 + weight * a, t1 + weight * b, t2 + weight * c
+        out[i, 0], out[i, 1], out[i, 2] = x + amount[0] * t0, y + amount[1] * t1, z + amount[2] * t2
+
+
+# -- colour maps (tracer/patterns.py's ColorMap) ---------------------------------------
+
+def color_map(value, v, c, out):
+    """The colours (N, 5) of pattern values through the map with entries at ``v`` (sorted) of
+    colours ``c``: ``blend_entries`` and the blend, value by value."""
+    m = v.shape[0]
+    last = m - 1
+    for i in range(value.shape[0]):
+        x = value[i]
+        cur = 0
+        while cur < m and not v[cur] >= x:      # the first entry at or above x (NaN: none)
+            cur += 1
+        cur = min(cur, last)
+        prev = cur if (v[cur] == x or cur == 0) else cur - 1
+        if x >= v[last]:
+            cur = prev = last
+        span = v[cur] - v[prev]
+        frac = (x - v[prev]) / span if span > 0 else 0.0
+        for a in range(5):
+            out[i, a] = c[prev, a] + frac * (c[cur, a] - c[prev, a])
 
 
 # -- local illumination (tracer/lighting.py's terms, hit by hit) ----------------------
