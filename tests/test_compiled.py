@@ -128,6 +128,30 @@ def test_hierarchy_finds_the_nearest_of_many():
     assert np.array_equal(got.leaf, want.leaf)
 
 
+def test_the_compiled_hierarchy_is_the_numpy_one():
+    """The kernel builds the same bounding hierarchy as tracer/flat.py's numpy build, node for
+    node: the surface area heuristic on a few hundred boxes, the median split above SAH_LIMIT."""
+    from tracer import flat as flat_module
+    rng = np.random.default_rng(8)
+    spheres = [Sphere(c, r) for c, r in zip(rng.uniform(-5, 5, (600, 3)) ** 3, rng.uniform(0.1, 0.6, 600))]
+    rows = split_flat([Union(spheres + [Plane((0, 1, 0), -3)])])[0]
+    for limit in (flat_module.SAH_LIMIT, 100):
+        flat_module_limit = flat_module.SAH_LIMIT
+        flat_module.SAH_LIMIT = limit
+        try:
+            compiled_tree = FlatPrimitives(rows, compiled.load())
+            numpy_tree = FlatPrimitives(rows, compiled.load())
+            numpy_tree.kernels = None
+            bounded = np.setdiff1d(np.arange(len(rows)), numpy_tree.unbounded)
+            numpy_tree._build_hierarchy(bounded, *(b[bounded] for b in flat_module._world_boxes(rows)))
+        finally:
+            flat_module.SAH_LIMIT = flat_module_limit
+        assert len(compiled_tree.node_lo) > 300
+        for name in ("node_lo", "node_hi", "node_left", "node_right", "node_first", "node_count", "node_axis",
+                     "order"):
+            assert np.array_equal(getattr(compiled_tree, name), getattr(numpy_tree, name)), name
+
+
 def test_only_plain_primitives_are_flattened():
     csg = Difference([Box(), Sphere((0, 0, 0), 1.2)])
     torus = Torus(1, 0.2)
@@ -161,6 +185,12 @@ def _csg_trees():
     # coincident faces: the tolerance removes the sliver, in both paths alike
     yield "coincident", Difference([cube(), Box((-1, -0.5, -0.5), (0, 0.5, 0.5))])
     yield "tori", Union([Difference([Torus(1, 0.35), ball()]), Intersection([Torus(0.8, 0.3), cube()])])
+    # clipped_by: the crossings inside every clipping solid, no surfaces of the clips
+    from tracer.clip import Clipped
+    yield "clipped", Clipped(ball(), [Box((-2, -0.4, -2), (2, 2, 2)), Plane((1, 0, 0.4), 0.3)])
+    yield "clipped csg", Union([Clipped(Difference([cube(), ball()]), [Sphere((0.5, 0.5, 0), 1.4)]),
+                                Clipped(Torus(1.2, 0.2), [inv])])
+    yield "csg of clipped", Difference([Clipped(ball(), [Box((-2, -2, -2), (2, 0.5, 2))]), rod(1)])
     # isosurfaces: every root (all_intersections), closed by the container where the ray leaves it
     bumpy = "sqrt(x*x + y*y + z*z) - 0.8 + 0.1 * sin(8*x) * sin(8*y) * sin(8*z)"
     yield "isosurfaces", Union([

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .clip import Clipped
 from .csg import Difference, Intersection, Merge, Union
 from .hit import Hit
 from .instance import Instance
@@ -34,7 +35,7 @@ from .transform import IDENTITY
 
 SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
 # CSG program operations (tracer/compiled/kernels.py reads them)
-LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT = 0, 1, 2, 3, 4
+LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP = 0, 1, 2, 3, 4, 5
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 # the kernel's fixed buffers: crossings per interval list, lists on its stack
 MAX_CROSSINGS, MAX_DEPTH = 32, 16
@@ -136,6 +137,13 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
             most += got
             if k:
                 program.append((op, 0, node.tolerance()))
+    elif type(node) is Clipped:
+        # the target's crossings, kept where they lie inside every clipping solid
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        for clip in node.clips:
+            if most is None or _program(clip, world, texture, frame, casts, rows, program, budget) is None:
+                return None
+            program.append((CLIP, 0, 0.0))
     elif type(node) is Instance:
         most = _program(node.target, world, texture, frame, casts, rows, program, budget)
     else:
@@ -179,7 +187,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
             return False
         rows.append(_Row(node, world, texture, frame, casts))
         return True
-    if type(node) in (Merge, Intersection, Difference):
+    if type(node) in (Merge, Intersection, Difference, Clipped):
         return _csg_row(node, parent, texture, frame, casts, rows, budget)
     if node.inverse:
         return False
@@ -352,6 +360,8 @@ class FlatPrimitives:
 
     # -- the bounding hierarchy, as arrays --------------------------------------
     def _build_hierarchy(self, prims, lo, hi):
+        if self.kernels is not None and len(prims):
+            return self._build_hierarchy_compiled(prims, lo, hi)
         node_lo, node_hi, left, right, first, count, axis, order = [], [], [], [], [], [], [], []
 
         def build(idx):
@@ -375,6 +385,22 @@ class FlatPrimitives:
         self.node_hi = np.ascontiguousarray(np.array(node_hi).reshape(-1, 3))
         self.node_left, self.node_right = i8(left), i8(right)
         self.node_first, self.node_count, self.node_axis, self.order = i8(first), i8(count), i8(axis), i8(order)
+
+    def _build_hierarchy_compiled(self, prims, lo, hi):
+        """The same hierarchy, built by the kernel (``kernels.build_hierarchy``)."""
+        n = len(prims)
+        most = 2 * n
+        node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
+        links = [np.empty(most, np.int64) for _ in range(5)]
+        order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
+        self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
+                                     np.ascontiguousarray(hi, dtype=np.float64), LEAF_SIZE, SAH_LIMIT,
+                                     node_lo, node_hi, *links, order, sizes)
+        k = int(sizes[0])
+        self.node_lo, self.node_hi = node_lo[:k].copy(), node_hi[:k].copy()
+        self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis = (
+            a[:k].copy() for a in links)
+        self.order = np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[order])
 
     # -- queries ------------------------------------------------------------------
     def _run(self, o, d, tmin, tmax, mode):
