@@ -1,5 +1,7 @@
-"""Forked workers claiming tiles from a shared queue render what one process renders."""
+"""Workers claiming tiles from a shared queue render what one process renders: threads for
+scenes the kernel traces whole, forked processes for scenes with numpy nodes."""
 import numpy as np
+import pytest
 
 from tracer import Camera, Checker, Finish, PointLight, Scene, Solid, Texture, render
 from tracer.functions import Function
@@ -9,7 +11,7 @@ from tracer.transform import Transform
 from tracer.wavefront import TileQueue
 
 
-def _scene():
+def _scene(numpy_node=False):
     scene = Scene(camera=Camera.look_at(location=(0, 2, -5), look_at=(0, 0.5, 0), angle=50))
     scene.add(Plane((0, 1, 0), 0, texture=Texture(Checker((1, 1, 1), (0.2, 0.2, 0.2)))))
     scene.add(Sphere((1.5, 1, 0), 0.7, texture=Texture(Solid((0.9, 0.3, 0.2)), Finish(reflection=np.full(3, 0.3)))))
@@ -17,13 +19,19 @@ def _scene():
     scene.add(Isosurface(bumps, max_gradient=3.0, texture=Texture(Solid((0.3, 0.6, 1.0))))
               .transformed(Transform.translate((-1, 1, 0))))
     scene.lights.append(PointLight((4, 6, -5), (1, 1, 1)))
+    if numpy_node:
+        glow = Sphere((0, 2.5, 1), 0.4, texture=Texture(Solid((1, 1, 0.5))))
+        glow.inverse = True               # an inverse primitive alone stays a numpy node
+        scene.add(glow)
     return scene
 
 
-def test_workers_share_the_tiles_and_render_the_same_image():
-    alone, alone_stats = render(_scene(), 90, 60, workers=1, tile_size=16)
-    shared, shared_stats = render(_scene(), 90, 60, workers=3, tile_size=16)
+@pytest.mark.parametrize("numpy_node", [False, True], ids=["threads", "processes"])
+def test_workers_share_the_tiles_and_render_the_same_image(numpy_node):
+    alone, alone_stats = render(_scene(numpy_node), 90, 60, workers=1, tile_size=16)
+    shared, shared_stats = render(_scene(numpy_node), 90, 60, workers=3, tile_size=16)
     assert shared_stats["workers"] == 3
+    assert shared_stats["compiled_paths"] is not numpy_node
     assert np.array_equal(shared, alone)
     assert shared_stats["rays"] == alone_stats["rays"]
     # the steepest slope the isosurface searches met, gathered from every worker

@@ -179,9 +179,7 @@ def trace_paths(ps, o, d):
         if counts[0] <= capacity:
             break
         capacity = int(counts[0])             # rare: more records than guessed; trace again
-    ps.rays += int(counts[1])
-    if flat.isosurfaces:
-        flat.report_slopes()
+    ps.rays += int(counts[1])      # the isosurfaces' slopes gather in flat.iso_gradient (reported at the end)
     records = int(counts[0])
     if records:
         ray, tex = rec_ray[:records], rec_texture[:records]

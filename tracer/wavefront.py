@@ -644,15 +644,6 @@ def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray
     return c.reshape(len(rows), len(cols), 4)
 
 
-def _shared_image(height: int, width: int) -> np.ndarray:
-    """A zeroed (H, W, 4) image in memory shared with forked children, which write their tiles into it."""
-    import mmap
-    count = height * width * 4
-    # mapped in at once (MAP_POPULATE), not page by page as the tiles first touch it
-    flags = mmap.MAP_SHARED | mmap.MAP_ANONYMOUS | getattr(mmap, "MAP_POPULATE", 0)
-    return np.frombuffer(mmap.mmap(-1, count * 8, flags=flags), dtype=np.float64, count=count).reshape(height, width, 4)
-
-
 def _place(image, tile, block) -> int:
     rows, cols = tile
     image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
@@ -688,39 +679,147 @@ class TileQueue:
         os.close(self.read_fd)
 
 
-def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue, image):
-    """Render tiles claimed from ``queue`` in a forked child, into the shared ``image``;
-    returns a function that waits for the child and gives its ray count, pixels and
-    isosurface statistics.
+class TileStream:
+    """A forked worker's finished tiles, coming back through a pipe while the parent renders.
 
-    The child inherits the prepared scene (nothing is pickled on the way in) and
-    writes its tiles straight into the image (nothing but a few numbers on the way out).
+    Each tile is a record: its number and size (two int64), then its pixels
+    (rows, columns, 4 float64); a last record numbered -1 carries the
+    worker's statistics (pickled).  A pipe costs a copy of the pixels, but
+    memory shared with children is mapped in 4 KiB pages one fault at a time
+    (shared memory gets no huge pages here), which costs more.
+    """
+    HEADER = 16
+
+    def __init__(self, read_fd: int):
+        self.fd = read_fd
+        os.set_blocking(read_fd, False)
+        self.pending = bytearray()
+        self.result = None
+
+    def drain(self, image, jobs, block: bool = False) -> int:
+        """Place the tiles that have arrived (all of them, to the end, when ``block``); pixels placed."""
+        if block:
+            os.set_blocking(self.fd, True)
+        placed = 0
+        while True:
+            try:
+                data = os.read(self.fd, 1 << 20)
+            except BlockingIOError:
+                data = None
+            if data:
+                self.pending += data
+            placed += self._place_complete(image, jobs)
+            if data is None or (not data and not block):
+                return placed
+            if not data:                       # the end of the stream
+                os.close(self.fd)
+                if self.result is None:
+                    raise RuntimeError("a render worker died")
+                return placed
+
+    def _place_complete(self, image, jobs) -> int:
+        placed, at = 0, 0
+        with memoryview(self.pending) as view:
+            while len(view) - at >= self.HEADER:
+                k, size = (int(v) for v in np.frombuffer(view, dtype=np.int64, count=2, offset=at))
+                if len(view) - at - self.HEADER < size:
+                    break
+                with view[at + self.HEADER:at + self.HEADER + size] as body:
+                    if k < 0:
+                        import pickle
+                        self.result = pickle.loads(body)
+                    else:
+                        rows, cols = jobs[k]
+                        tile = np.frombuffer(body, dtype=np.float64).reshape(len(rows), len(cols), 4)
+                        placed += _place(image, jobs[k], tile)
+                        del tile
+                at += self.HEADER + size
+        del self.pending[:at]
+        return placed
+
+
+def _widen(fd: int):
+    """Let the pipe hold as much as the system allows (a few tiles), so a worker rarely waits for
+    the parent to take them."""
+    import fcntl
+    try:
+        with open("/proc/sys/fs/pipe-max-size") as f:
+            most = int(f.read())
+        fcntl.fcntl(fd, fcntl.F_SETPIPE_SZ, most)
+    except (OSError, ValueError):
+        pass
+
+
+def _send(fd: int, number: int, payload: bytes):
+    record = memoryview(np.array([number, len(payload)], dtype=np.int64).tobytes() + payload)
+    while len(record):
+        record = record[os.write(fd, record):]
+
+
+def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue) -> TileStream:
+    """Render tiles claimed from ``queue`` in a forked child; returns the stream its tiles,
+    ray count and isosurface statistics come back by.
+
+    The child inherits the prepared scene: nothing is pickled on the way in.
     """
     import pickle
     read_fd, write_fd = os.pipe()
+    _widen(write_fd)
     pid = os.fork()
     if pid == 0:                                   # the child
         try:
             os.close(read_fd)
-            ps.rays, pixels = 0, 0
+            ps.rays = 0
             for k in queue.claimed():
-                pixels += _place(image, jobs[k], _render_tile(ps, width, height, jobs[k]))
-            result = (ps.rays, pixels, [iso.gradient_found for iso in ps.isosurfaces])
-            with os.fdopen(write_fd, "wb") as out:
-                pickle.dump(result, out, protocol=pickle.HIGHEST_PROTOCOL)
+                _send(write_fd, k, np.ascontiguousarray(_render_tile(ps, width, height, jobs[k])).tobytes())
+            if ps.flat is not None and ps.flat.isosurfaces:
+                ps.flat.report_slopes()
+            result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
+            _send(write_fd, -1, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
+            os.close(write_fd)
         finally:
             os._exit(0)
     os.close(write_fd)
+    stream = TileStream(read_fd)
+    stream.pid = pid
+    return stream
 
-    def collect():
-        with os.fdopen(read_fd, "rb") as inp:
-            data = inp.read()
-        os.waitpid(pid, 0)
-        if not data:
-            raise RuntimeError("a render worker died")
-        return pickle.loads(data)
 
-    return collect
+def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: int, image, count):
+    """Render the tiles in ``workers`` threads, each claiming the next tile when it is free.
+
+    Each thread traces with its own view of the prepared scene (its own ray
+    count and isosurface slopes), added up when all are done.
+    """
+    import copy
+    import threading
+    from concurrent.futures import ThreadPoolExecutor
+    claim, done = threading.Lock(), threading.Lock()
+    tickets = iter(range(len(jobs)))
+    views = []
+    for _ in range(workers):
+        view = copy.copy(ps)
+        view.rays = 0
+        view.flat = copy.copy(ps.flat)
+        view.flat.iso_gradient = np.zeros_like(ps.flat.iso_gradient)
+        views.append(view)
+
+    def work(view):
+        while True:
+            with claim:
+                k = next(tickets, None)
+            if k is None:
+                return
+            pixels = _place(image, jobs[k], _render_tile(view, width, height, jobs[k]))
+            with done:
+                count(pixels)
+
+    with ThreadPoolExecutor(workers) as pool:
+        for future in [pool.submit(work, view) for view in views]:
+            future.result()
+    for view in views:
+        ps.rays += view.rays
+        np.maximum(ps.flat.iso_gradient, view.flat.iso_gradient, out=ps.flat.iso_gradient)
 
 
 def default_workers(pixels: int) -> int:
@@ -742,8 +841,8 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
 
     The image is traced in square tiles (coherent batches of rays cull the
     bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
-    forked processes: each inherits the prepared scene and writes its tiles
-    into an image in shared memory.
+    forked processes: each inherits the prepared scene and sends its tiles
+    back through a pipe (``TileStream``).
     """
     start = time.perf_counter()
     keep_freed_memory()
@@ -753,7 +852,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
     forking = workers > 1 and len(jobs) > 1
-    image = _shared_image(height, width) if forking else np.zeros((height, width, 4))
+    image = np.zeros((height, width, 4))
     done = 0
 
     def count(pixels):
@@ -762,28 +861,40 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         if progress is not None:
             progress(done / (width * height))
 
-    if forking:
+    if forking and ps.path_tables is not None:
+        # the kernel traces whole tiles and lets go of the GIL meanwhile: threads share the work
+        # without a second process (no fork, no copy-on-write faults, no pipe)
+        _render_threaded(ps, width, height, jobs, workers, image, count)
+    elif forking:
         # every process claims the next tile when it is free: the costly ones spread out
         queue = TileQueue(len(jobs))
-        children = [_forked(ps, width, height, jobs, queue, image) for _ in range(workers - 1)]
+        children = [_forked(ps, width, height, jobs, queue) for _ in range(workers - 1)]
         for k in queue.claimed():
             count(_place(image, jobs[k], _render_tile(ps, width, height, jobs[k])))
+            for child in children:
+                count(child.drain(image, jobs))
         queue.close()
-        for collect in children:
-            rays, pixels, gradients = collect()
-            count(pixels)
+        for child in children:
+            count(child.drain(image, jobs, block=True))
+            os.waitpid(child.pid, 0)
+            rays, gradients = child.result
             ps.rays += rays
             for iso, g in zip(ps.isosurfaces, gradients):
                 iso.gradient_found = max(iso.gradient_found, g)
     else:
         for tile in jobs:
             count(_place(image, tile, _render_tile(ps, width, height, tile)))
+    if ps.flat is not None and ps.flat.isosurfaces:
+        ps.flat.report_slopes()
     stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
              "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
              "compiled_paths": ps.path_tables is not None}
     if antialias is not None:
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)
+        stats["rays"] = ps.rays
+        if ps.flat is not None and ps.flat.isosurfaces:
+            ps.flat.report_slopes()
     from .image import display_linear
     # the colour channels in memory of their own (one copy, or none when gamma made a new array)
     linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))

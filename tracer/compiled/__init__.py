@@ -1,7 +1,7 @@
 """Compiled kernels for the tracer's hot loops, built ahead of time.
 
 ``kernels.py`` is plain numba-compatible Python; ``build.py`` compiles it
-into an extension module named after a hash of its source, so a stale build
+into an extension module named after a hash of both files, so a stale build
 is never loaded.  Nothing needs numba at run time: when the extension is
 missing (numba or a C compiler was not there at install time), or when
 ``POVC_KERNELS=numpy`` is set, :func:`load` returns None and the tracer
@@ -29,8 +29,9 @@ HERE = Path(__file__).resolve().parent
 
 
 def module_name() -> str:
-    """The extension's name: ``_kernels_`` and the first hex digits of the source's hash."""
-    digest = hashlib.sha1((HERE / "kernels.py").read_bytes()).hexdigest()
+    """The extension's name: ``_kernels_`` and the first hex digits of the hash of its source
+    and of how it is built."""
+    digest = hashlib.sha1((HERE / "kernels.py").read_bytes() + (HERE / "build.py").read_bytes()).hexdigest()
     return f"_kernels_{digest[:12]}"
 
 

@@ -53,6 +53,20 @@ EXPORTS = {
 }
 
 
+def _releasing_the_gil():
+    """Make pycc's exported wrappers release the GIL while a kernel runs (as ``nogil=True`` does
+    for jitted functions), so threads can run kernels side by side.  pycc has no option for it;
+    its compiler takes a fresh ``Flags`` per module, which this subclass sets."""
+    from numba.pycc import compiler
+
+    class Flags(compiler.Flags):
+        def __init__(self, *args, **kwargs):
+            super().__init__(*args, **kwargs)
+            self.release_gil = True
+
+    compiler.Flags = Flags
+
+
 def main() -> int:
     import warnings
 
@@ -64,6 +78,7 @@ def main() -> int:
     for old in HERE.glob("_kernels_*"):
         if not old.name.startswith(name):
             old.unlink()
+    _releasing_the_gil()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")          # pycc announces its own deprecation
         cc = CC(name)
