@@ -13,7 +13,7 @@ import numpy as np
 from .bvh import BVH
 from .hit import Hit
 from .intervals import combine_all
-from .node import Node
+from .node import Node, parent_boxes
 
 # Intervals and gaps shorter than this (relative to the node's size) are
 # numerical slivers, e.g. from coincident faces.
@@ -38,17 +38,21 @@ class CSG(Node):
         return self._local_bounds
 
     def _combined_bounds(self):
-        boxes = [c.bounds() for c in self.items]
-        if self.operation == "intersection":
-            finite = [b for b in boxes if b is not None]
-            if not finite:
-                return None
-            return np.max([b[0] for b in finite], axis=0), np.min([b[1] for b in finite], axis=0)
-        if self.operation == "difference":
-            return boxes[0] if boxes else None
-        if any(b is None for b in boxes) or not boxes:
+        """The box of the members' boxes: all of them for a union, their overlap for an
+        intersection (the unbounded ones left out), the first member's for a difference."""
+        if not self.items:
             return None
-        return np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+        lo, hi = parent_boxes(self.items)
+        bounded = ~(np.isnan(lo).any(axis=1) | np.isnan(hi).any(axis=1))
+        if self.operation == "intersection":
+            if not bounded.any():
+                return None
+            return lo[bounded].max(axis=0), hi[bounded].min(axis=0)
+        if self.operation == "difference":
+            return (lo[0], hi[0]) if bounded[0] else None
+        if not bounded.all():
+            return None
+        return lo.min(axis=0), hi.max(axis=0)
 
     def tolerance(self):
         b = self.local_bounds()

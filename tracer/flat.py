@@ -22,6 +22,7 @@ from .clip import Clipped
 from .csg import Difference, Intersection, Merge, Union
 from .hit import Hit
 from .instance import Instance
+from .node import transformed_boxes
 from .shapes.box import Box
 from .shapes.cone import Cone
 from .shapes.cylinder import Cylinder
@@ -223,10 +224,7 @@ def _world_boxes(rows):
         b = None if (r.shape.inverse or not r.in_tree) else r.shape.local_bounds()
         if b is not None:
             local[i] = b
-    corners = np.stack([local[:, [x, y, z], [0, 1, 2]] for x in (0, 1) for y in (0, 1) for z in (0, 1)], axis=1)
-    m = np.array([r.world.matrix for r in rows]).reshape(n, 4, 4)
-    world = np.einsum("nij,nkj->nki", m[:, :3, :3], corners) + m[:, None, :3, 3]
-    return world.min(axis=1), world.max(axis=1)
+    return transformed_boxes(local, np.array([r.world.matrix for r in rows]).reshape(n, 4, 4))
 
 
 def _surface_area(lo, hi):

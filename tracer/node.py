@@ -117,3 +117,22 @@ class Node:
         else:
             rows = np.nonzero(free)[0]
             ppoint[free] = o[rows] + t[free][:, None] * d[rows]
+
+
+def transformed_boxes(local, matrices):
+    """Boxes ``local`` (n, 2, 3) carried by ``matrices`` (n, 4, 4), all at once: the (lo, hi) (n, 3)
+    of each box's eight corners; rows of nan stay nan (unbounded)."""
+    corners = np.stack([local[:, [x, y, z], [0, 1, 2]] for x in (0, 1) for y in (0, 1) for z in (0, 1)], axis=1)
+    placed = np.einsum("nij,nkj->nki", matrices[:, :3, :3], corners) + matrices[:, None, :3, 3]
+    return placed.min(axis=1), placed.max(axis=1)
+
+
+def parent_boxes(nodes):
+    """``Node.bounds`` of many nodes at once: (lo, hi) (n, 3), nan rows for the unbounded."""
+    n = len(nodes)
+    local = np.full((n, 2, 3), np.nan)
+    for i, node in enumerate(nodes):
+        b = None if node.inverse else node.local_bounds()
+        if b is not None:
+            local[i] = b
+    return transformed_boxes(local, np.array([node.transform.matrix for node in nodes]).reshape(n, 4, 4))

@@ -7,6 +7,11 @@ from ..transform import Transform
 from .base import Shape, stack
 
 
+# the unit sphere's box, shared by every sphere (read-only)
+UNIT_LO, UNIT_HI = -np.ones(3), np.ones(3)
+UNIT_LO.flags.writeable = UNIT_HI.flags.writeable = False
+
+
 class Sphere(Shape):
     def __init__(self, center=(0, 0, 0), radius=1.0, **kw):
         super().__init__(**kw)
@@ -16,7 +21,7 @@ class Sphere(Shape):
         self.transform = placement.then(self.transform)
 
     def local_bounds(self):
-        return -np.ones(3), np.ones(3)
+        return UNIT_LO, UNIT_HI
 
     def crossings(self, o, d):
         # |o + t d|^2 = 1, solved in the numerically stable form
