@@ -134,7 +134,8 @@ def test_the_compiled_hierarchy_is_the_numpy_one():
     from tracer import flat as flat_module
     rng = np.random.default_rng(8)
     spheres = [Sphere(c, r) for c, r in zip(rng.uniform(-5, 5, (600, 3)) ** 3, rng.uniform(0.1, 0.6, 600))]
-    rows = split_flat([Union(spheres + [Plane((0, 1, 0), -3)])])[0]
+    carved = [Difference([Box(c - 0.5, c + 0.5), Sphere(c, 0.6)]) for c in rng.uniform(-5, 5, (20, 3))]
+    rows = split_flat([Union(spheres + carved + [Plane((0, 1, 0), -3)])])[0]
     for limit in (flat_module.SAH_LIMIT, 100):
         flat_module_limit = flat_module.SAH_LIMIT
         flat_module.SAH_LIMIT = limit
@@ -142,14 +143,22 @@ def test_the_compiled_hierarchy_is_the_numpy_one():
             compiled_tree = FlatPrimitives(rows, compiled.load())
             numpy_tree = FlatPrimitives(rows, compiled.load())
             numpy_tree.kernels = None
-            bounded = np.setdiff1d(np.arange(len(rows)), numpy_tree.unbounded)
-            numpy_tree._build_hierarchy(bounded, *(b[bounded] for b in flat_module._world_boxes(rows)))
+            in_tree = np.array([r.in_tree for r in rows])
+            bounded = np.setdiff1d(np.nonzero(in_tree)[0], numpy_tree.unbounded)
+            alone = numpy_tree.kind[bounded] == flat_module.CSG
+            numpy_tree._build_hierarchy(bounded, *(b[bounded] for b in flat_module._world_boxes(rows)), alone)
         finally:
             flat_module.SAH_LIMIT = flat_module_limit
         assert len(compiled_tree.node_lo) > 300
         for name in ("node_lo", "node_hi", "node_left", "node_right", "node_first", "node_count", "node_axis",
                      "order"):
             assert np.array_equal(getattr(compiled_tree, name), getattr(numpy_tree, name)), name
+        # each CSG row sits in a leaf of its own: its box is tested before its crossings are computed
+        leaves = compiled_tree.node_count > 0
+        for first, count in zip(compiled_tree.node_first[leaves], compiled_tree.node_count[leaves]):
+            kinds = compiled_tree.kind[compiled_tree.order[first:first + count]]
+            assert count == 1 or not (kinds == flat_module.CSG).any()
+        assert (compiled_tree.kind[compiled_tree.order] == flat_module.CSG).sum() == 20
 
 
 def test_only_plain_primitives_are_flattened():

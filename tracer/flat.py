@@ -303,7 +303,9 @@ class FlatPrimitives:
         finite = np.isfinite(lo).all(axis=1) & np.isfinite(hi).all(axis=1)
         self.unbounded = np.nonzero(in_tree & ~finite)[0].astype(np.int64)
         bounded = np.nonzero(in_tree & finite)[0].astype(np.int64)
-        self._build_hierarchy(bounded, lo[bounded], hi[bounded])
+        # CSG rows cost many primitives' work: each gets a leaf (and so a box test) of its own
+        alone = np.isin(self.kind[bounded], (CSG,))
+        self._build_hierarchy(bounded, lo[bounded], hi[bounded], alone)
 
     def _build_programs(self, rows):
         first, count, ops = np.zeros(len(rows), np.int64), np.zeros(len(rows), np.int64), []
@@ -357,16 +359,18 @@ class FlatPrimitives:
             shape.gradient_found = max(shape.gradient_found, float(slope))
 
     # -- the bounding hierarchy, as arrays --------------------------------------
-    def _build_hierarchy(self, prims, lo, hi):
+    def _build_hierarchy(self, prims, lo, hi, alone):
+        """The hierarchy over boxes lo, hi of rows ``prims``; rows marked ``alone`` get leaves of
+        their own."""
         if self.kernels is not None and len(prims):
-            return self._build_hierarchy_compiled(prims, lo, hi)
+            return self._build_hierarchy_compiled(prims, lo, hi, alone)
         node_lo, node_hi, left, right, first, count, axis, order = [], [], [], [], [], [], [], []
 
         def build(idx):
             j = len(node_lo)
             node_lo.append(lo[idx].min(axis=0)); node_hi.append(hi[idx].max(axis=0))
             left.append(-1); right.append(-1); first.append(0); count.append(0); axis.append(0)
-            if len(idx) <= LEAF_SIZE:
+            if len(idx) <= LEAF_SIZE and (len(idx) == 1 or not alone[idx].any()):
                 first[j], count[j] = len(order), len(idx)
                 order.extend(prims[idx])
                 return j
@@ -384,7 +388,7 @@ class FlatPrimitives:
         self.node_left, self.node_right = i8(left), i8(right)
         self.node_first, self.node_count, self.node_axis, self.order = i8(first), i8(count), i8(axis), i8(order)
 
-    def _build_hierarchy_compiled(self, prims, lo, hi):
+    def _build_hierarchy_compiled(self, prims, lo, hi, alone):
         """The same hierarchy, built by the kernel (``kernels.build_hierarchy``)."""
         n = len(prims)
         most = 2 * n
@@ -392,7 +396,8 @@ class FlatPrimitives:
         links = [np.empty(most, np.int64) for _ in range(5)]
         order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
         self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
-                                     np.ascontiguousarray(hi, dtype=np.float64), LEAF_SIZE, SAH_LIMIT,
+                                     np.ascontiguousarray(hi, dtype=np.float64),
+                                     np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, SAH_LIMIT,
                                      node_lo, node_hi, *links, order, sizes)
         k = int(sizes[0])
         self.node_lo, self.node_hi = node_lo[:k].copy(), node_hi[:k].copy()

@@ -49,7 +49,7 @@ EXPORTS = {
     "turbulence": f"{F}, i8, f8, f8, i8, {V}, {I}, {V}",
     "turbulence_warp": f"{F}, {V}, i8, f8, f8, {V}, {I}, {F}",
     "color_map": f"{V}, {V}, {F}, {F}",
-    "build_hierarchy": f"{F}, {F}, i8, i8, {F}, {F}, {I}, {I}, {I}, {I}, {I}, {I}, {I}",
+    "build_hierarchy": f"{F}, {F}, {I}, i8, i8, {F}, {F}, {I}, {I}, {I}, {I}, {I}, {I}, {I}",
 }
 
 

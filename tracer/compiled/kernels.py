@@ -1955,11 +1955,12 @@ def _best_cut(part, lo, hi):
     return best, cut
 
 
-def build_hierarchy(lo, hi, leaf_size, sah_limit, node_lo, node_hi, left, right, first, count, axis,
+def build_hierarchy(lo, hi, alone, leaf_size, sah_limit, node_lo, node_hi, left, right, first, count, axis,
                     order, sizes):
     """The bounding hierarchy over boxes lo, hi (n, 3), as tracer/flat.py's ``_build_hierarchy``
     builds it: nodes in depth-first order, split by the surface area heuristic (the median of the
-    widest axis above ``sah_limit`` boxes and for a few), leaves of at most ``leaf_size`` boxes.
+    widest axis above ``sah_limit`` boxes and for a few), leaves of at most ``leaf_size`` boxes,
+    a leaf of its own for each box marked ``alone``.
     ``order`` receives the boxes of the leaves in turn, ``sizes`` the number of nodes."""
     n = lo.shape[0]
     centers = (lo + hi) * 0.5
@@ -1988,7 +1989,10 @@ def build_hierarchy(lo, hi, leaf_size, sah_limit, node_lo, node_hi, left, right,
         left[j] = right[j] = -1
         first[j] = count[j] = axis[j] = 0
         m = end - start
-        if m <= leaf_size:
+        crowded = False
+        for k in range(start, end):
+            crowded = crowded or alone[perm[k]] != 0
+        if m <= leaf_size and (m == 1 or not crowded):
             first[j], count[j] = leaves, m
             for k in range(start, end):
                 order[leaves] = perm[k]
