@@ -4,7 +4,9 @@ A render allocates and frees arrays of a few megabytes per tile.  glibc's
 malloc hands blocks that big straight back to the system when freed, and
 every new one is then faulted in and zeroed page by page again: a cold
 render spent about as long on that as on tracing.  Raising the thresholds
-for mapping and trimming keeps those blocks in the heap for reuse.
+for mapping and trimming keeps those blocks in the heap for reuse.  One
+arena for every thread: a render's worker thread reuses the blocks the main
+thread freed, instead of faulting in an arena of its own.
 """
 from __future__ import annotations
 
@@ -12,7 +14,7 @@ import ctypes
 import functools
 
 # mallopt's parameters (malloc.h)
-M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+M_TRIM_THRESHOLD, M_MMAP_THRESHOLD, M_ARENA_MAX = -1, -3, -8
 # The most glibc accepts for the mapping threshold on 64-bit systems.
 MMAP_THRESHOLD = 32 << 20
 TRIM_THRESHOLD = 256 << 20
@@ -26,4 +28,5 @@ def keep_freed_memory() -> bool:
         mallopt = libc.mallopt
     except (OSError, AttributeError):
         return False
-    return bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))
+    return (bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))
+            and bool(mallopt(M_ARENA_MAX, 1)))

@@ -814,8 +814,11 @@ def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: 
             with done:
                 count(pixels)
 
-    with ThreadPoolExecutor(workers) as pool:
-        for future in [pool.submit(work, view) for view in views]:
+    # this thread is one of the workers (its memory is warm)
+    with ThreadPoolExecutor(workers - 1) as pool:
+        helpers = [pool.submit(work, view) for view in views[1:]]
+        work(views[0])
+        for future in helpers:
             future.result()
     for view in views:
         ps.rays += view.rays
