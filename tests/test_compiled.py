@@ -61,7 +61,17 @@ SHAPES = {
                                            corner2=(1, 0.5, 1), open=True, max_trace=3, max_gradient=1.5),
     "noise isosurface": lambda: _isosurface("y - 0.5 * f_noise3d(2*x, 0, 2*z)", corner1=(-1, -0.2, -1),
                                             corner2=(1, 0.6, 1), max_gradient=3.0, accuracy=0.002),
+    "height field": lambda: _height_field(smooth=False),
+    "smooth height field": lambda: _height_field(smooth=True, water_level=0.3),
 }
+
+
+def _height_field(**options):
+    from tracer.shapes.height_field import HeightField
+    z, x = np.mgrid[0:37, 0:45]
+    heights = (np.sin(x / 5.0) * np.cos(z / 4.0) + 1.2) * 25000 + (x * 7 + z * 13) % 900
+    shape = HeightField(heights.astype(np.int64), **options)
+    return shape.transformed(Transform.translate((-0.5, -0.5, -0.5)).then(Transform.scale((2.0, 1.5, 2.0))))
 
 
 def _isosurface(text, **options):

@@ -27,6 +27,7 @@ from .shapes.box import Box
 from .shapes.cone import Cone
 from .shapes.cylinder import Cylinder
 from .shapes.disc import Disc
+from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
 from .shapes.plane import Plane
 from .shapes.quadric import Quadric
@@ -34,7 +35,7 @@ from .shapes.sphere import Sphere
 from .shapes.torus import Torus
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE, HEIGHT_FIELD = range(11)
 # CSG program operations (tracer/compiled/kernels.py reads them)
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP = 0, 1, 2, 3, 4, 5
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
@@ -49,6 +50,7 @@ MAX_ROWS = 200_000
 # An isosurface's row in the kernel's table (tracer/compiled/kernels.py's ISO_FIELDS), and the
 # most crossings (max_trace) the kernel keeps for one.
 ISO_FIELDS = 19
+HF_FIELDS = 33      # a height field's row in the kernel's table (kernels.HF_FIELDS)
 ISO_MAX_TRACE = 16
 ISO_NORMALS = {"forward": 0, "central": 1}
 
@@ -83,6 +85,8 @@ def _parameters(shape) -> tuple[int, list]:
         return TORUS, [shape.major, shape.minor]
     if t is Isosurface:
         return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
+    if t is HeightField:
+        return HEIGHT_FIELD, []
     if t is Quadric:
         q = shape.q
         return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]
@@ -122,6 +126,8 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _parameters(node)[0]
+    if kind == HEIGHT_FIELD:        # the kernel walks height fields for their first cell only
+        return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
         if len(rows) >= budget:
             return None
@@ -298,6 +304,7 @@ class FlatPrimitives:
         self.all_plain_frames = bool(self.plain_frame.all())
         self._build_programs(rows)
         self._build_isosurfaces(rows)
+        self._build_height_fields(rows)
         lo, hi = _world_boxes(rows) if rows else (np.zeros((0, 3)), np.zeros((0, 3)))
         in_tree = np.array([r.in_tree for r in rows], dtype=bool)
         finite = np.isfinite(lo).all(axis=1) & np.isfinite(hi).all(axis=1)
@@ -345,13 +352,38 @@ class FlatPrimitives:
         self.noise_values, self.noise_hash = noise.tables()
         self.iso_gradient = np.zeros(len(shapes))
 
+    def _build_height_fields(self, rows):
+        """The height fields' table (``kernels.HF_FIELDS`` per shape) and their arrays end to end in
+        ``hf_data``: heights, the pyramid's minima and maxima, its levels' offsets and widths, and
+        the smooth normals."""
+        shapes, table, parts = [], [], []
+        size = lambda: sum(len(a) for a in parts)
+        for i in np.nonzero(self.kind == HEIGHT_FIELD)[0]:
+            shape = rows[i].shape
+            if not any(shape is s for s in shapes):
+                row = [shape.nx, shape.nz]
+                for a in (shape.h.ravel(), shape._lo_all, shape._hi_all, shape._offsets, shape._widths):
+                    row.append(size())
+                    parts.append(np.asarray(a, dtype=np.float64))
+                row += [len(shape.levels) - 1, shape.ymin, shape.ymax, float(shape.smooth)]
+                row.append(size())
+                if shape.smooth:
+                    parts.append(np.asarray(shape.normals, dtype=np.float64).ravel())
+                row += [*shape.scale, *shape.transform.inverse[:3, :3].ravel(), *shape.transform.matrix[:3, :3].ravel()]
+                table.append(row)
+                shapes.append(shape)
+            self.par[i, 0] = next(k for k, s in enumerate(shapes) if s is shape)
+        self.hf = np.array(table, dtype=np.float64).reshape(-1, HF_FIELDS)
+        self.hf_data = np.concatenate(parts) if parts else np.zeros(1)
+
     @property
     def geometry(self) -> tuple:
         """The kernels' arguments that describe the rows (``closest`` and ``trace_paths`` take them)."""
         return (self.kind, self.inv, self.par, self.casts, self.unbounded, self.node_lo, self.node_hi,
                 self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis, self.order,
                 self.prog_first, self.prog_count, self.prog_op, self.prog_arg, self.prog_tol,
-                self.iso, self.fn_code, self.fn_constants, self.noise_values, self.noise_hash, self.iso_gradient)
+                self.iso, self.fn_code, self.fn_constants, self.noise_values, self.noise_hash, self.iso_gradient,
+                self.hf, self.hf_data)
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's searches met to the isosurfaces (POV-Ray's warning)."""

@@ -17,6 +17,7 @@ GEOMETRY = [
     F, F, I, I, I, I, I, I,                                 # the hierarchy
     I, I, I, I, V,                                          # CSG programs
     F, "i8[:,::1]", V, V, I, V,                             # isosurfaces, functions, noise, slopes
+    F, V,                                                   # height fields
 ]
 CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
                     + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal

@@ -3,7 +3,7 @@
 The numpy tracer answers a batch of rays one array operation at a time; that
 is clear, and fast for big batches, but every operation walks the whole batch
 again.  For the common primitives (spheres, boxes, planes, cones, cylinders,
-discs, quadrics, tori, isosurfaces) placed by unions, and CSG of them, these
+discs, quadrics, tori, isosurfaces, height fields) placed by unions, and CSG of them, these
 kernels do the same work ray by ray in compiled code: carry the ray into the
 primitive's space by its inverse transform, solve, keep the nearest crossing
 in (tmin, tmax).  A bounding volume hierarchy over the primitives' world
@@ -22,7 +22,7 @@ import math
 import numpy as np
 from numba import njit
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE = 0, 1, 2, 3, 4, 5, 6, 7, 8, 9
+SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE, HEIGHT_FIELD = range(11)
 # CSG programs (post-order): a leaf pushes a primitive's crossings, an
 # operator combines the two lists on top, INVERT turns the top one inside out,
 # CLIP keeps the crossings of the list below that lie inside the top one (clipped_by).
@@ -946,25 +946,38 @@ def _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, functions):
     the steepest slopes and a scratch array: one argument, so that the loops over
     rays pass it around for nothing (numba counts references per argument per call).
     """
-    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch, hf, hf_data = functions
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     return _iso_first(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz, tmin, tmax,
                       scratch, noise_values, noise_hash, iso_gradient)
 
 
 @njit(error_model="numpy")
-def _iso_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal):
-    """World normals of the rays that hit isosurfaces (a loop of its own: a call in the loop over
-    every ray would slow all of them)."""
-    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+def _special_row(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, functions):
+    """(t, part) of an isosurface's or a height field's first crossing in (tmin, tmax)."""
+    if kind[i] == ISOSURFACE:
+        return _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, functions)
+    hf, hf_data = functions[7], functions[8]
+    lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
+    return _hf_first(hf, hf_data, np.int64(par[i, 0]), lox, loy, loz, ldx, ldy, ldz, tmin, tmax)
+
+
+@njit(error_model="numpy")
+def _special_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal):
+    """World normals of the rays that hit isosurfaces or height fields (a loop of its own: a call in
+    the loop over every ray would slow all of them)."""
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch, hf, hf_data = functions
     for r in range(o.shape[0]):
         prim = out_prim[r]
-        if prim < 0 or kind[prim] != ISOSURFACE:
+        if prim < 0 or kind[prim] < ISOSURFACE:
             continue
         lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, o[r, 0], o[r, 1], o[r, 2], d[r, 0], d[r, 1], d[r, 2])
         t = out_t[r]
-        nx, ny, nz = _iso_normal(iso, np.int64(par[prim, 0]), fn_code, fn_constants, lox + t * ldx, loy + t * ldy,
-                                 loz + t * ldz, iso_parts[r], scratch, noise_values, noise_hash)
+        if kind[prim] == ISOSURFACE:
+            nx, ny, nz = _iso_normal(iso, np.int64(par[prim, 0]), fn_code, fn_constants, lox + t * ldx,
+                                     loy + t * ldy, loz + t * ldz, iso_parts[r], scratch, noise_values, noise_hash)
+        else:
+            nx, ny, nz = _hf_normal(hf, hf_data, np.int64(par[prim, 0]), lox + t * ldx, loy + t * ldy, loz + t * ldz)
         for k in range(3):
             out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
 
@@ -972,7 +985,7 @@ def _iso_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, ou
 @njit(error_model="numpy")
 def _iso_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts, functions):
     """Isosurface leaf ``i``'s crossings of a CSG ray, sorted into ``ts``/``parts``: (count, inside at -inf)."""
-    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch = functions
+    iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch, hf, hf_data = functions
     lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, i, ox, oy, oz, dx, dy, dz)
     m, start = _iso_search(iso, np.int64(par[i, 0]), fn_code, fn_constants, lox, loy, loz, ldx, ldy, ldz,
                            True, scratch, noise_values, noise_hash, iso_gradient)
@@ -1116,7 +1129,7 @@ def _closest_kernel(with_isosurfaces):
     def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
                  node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                  prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-                 out_t, out_prim, out_normal):
+                 hf, hf_data, out_t, out_prim, out_normal):
         """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
 
         ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
@@ -1135,8 +1148,8 @@ def _closest_kernel(with_isosurfaces):
         tt, tp, tpart = np.empty(2 * MAX_CROSSINGS), np.empty(2 * MAX_CROSSINGS, np.int64), np.empty(2 * MAX_CROSSINGS, np.int64)
         scratch_t, scratch_part = np.empty(MAX_CROSSINGS), np.empty(MAX_CROSSINGS, np.int64)
         scratch = np.empty(SCRATCH)
-        iso_parts = np.zeros(o.shape[0] if iso.shape[0] > 0 else 0, np.int64)
-        functions = (iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch)
+        iso_parts = np.zeros(o.shape[0] if with_isosurfaces else 0, np.int64)
+        functions = (iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, scratch, hf, hf_data)
         for r in range(o.shape[0]):
             ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
             dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
@@ -1151,8 +1164,8 @@ def _closest_kernel(with_isosurfaces):
                     t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg, prog_tol,
                                      ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn, sstart, tt, tp, tpart,
                                      scratch_t, scratch_part, functions)
-                elif with_isosurfaces and kind[i] == ISOSURFACE:
-                    t, p = _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, near, best, functions)
+                elif with_isosurfaces and kind[i] >= ISOSURFACE:
+                    t, p = _special_row(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, functions)
                     hit = i
                 else:
                     t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
@@ -1181,8 +1194,9 @@ def _closest_kernel(with_isosurfaces):
                                 t, hit, p = _csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg,
                                                  prog_tol, ox, oy, oz, dx, dy, dz, near, best, st, sp, spart, sn,
                                                  sstart, tt, tp, tpart, scratch_t, scratch_part, functions)
-                            elif with_isosurfaces and kind[i] == ISOSURFACE:
-                                t, p = _iso_row(inv, par, i, ox, oy, oz, dx, dy, dz, near, best, functions)
+                            elif with_isosurfaces and kind[i] >= ISOSURFACE:
+                                t, p = _special_row(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best,
+                                                    functions)
                                 hit = i
                             else:
                                 t, p = _primitive(kind, inv, par, i, ox, oy, oz, dx, dy, dz, near, best, roots)
@@ -1211,7 +1225,7 @@ def _closest_kernel(with_isosurfaces):
             out_prim[r] = prim
             if mode != 0:
                 continue
-            if with_isosurfaces and kind[prim] == ISOSURFACE:
+            if with_isosurfaces and kind[prim] >= ISOSURFACE:
                 iso_parts[r] = part            # its normal comes below, out of this loop
                 continue
             lox, loy, loz, ldx, ldy, ldz = _local_ray(inv, prim, ox, oy, oz, dx, dy, dz)
@@ -1220,11 +1234,12 @@ def _closest_kernel(with_isosurfaces):
             for k in range(3):
                 out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
         if with_isosurfaces and mode == 0:
-            _iso_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal)
+            _special_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal)
 
     return _closest
 
 
+# the loop for scenes with isosurfaces or height fields, and the one for scenes with neither
 _closest_plain, _closest_isosurfaces = _closest_kernel(False), _closest_kernel(True)
 
 
@@ -1232,27 +1247,28 @@ _closest_plain, _closest_isosurfaces = _closest_kernel(False), _closest_kernel(T
 def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
              node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
              prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-             noise_hash, iso_gradient, out_t, out_prim, out_normal):
-    if iso.shape[0] > 0:
+             noise_hash, iso_gradient, hf, hf_data, out_t, out_prim, out_normal):
+    if iso.shape[0] > 0 or hf.shape[0] > 0:
         _closest_isosurfaces(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
                              node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
                              prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-                             out_t, out_prim, out_normal)
+                             hf, hf_data, out_t, out_prim, out_normal)
     else:
         _closest_plain(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
                        node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
                        prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-                       out_t, out_prim, out_normal)
+                       hf, hf_data, out_t, out_prim, out_normal)
 
 
 def closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
             node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
             prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,
-            out_t, out_prim, out_normal):
+            hf, hf_data, out_t, out_prim, out_normal):
     """``_closest``, exported."""
     _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
              node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
-             prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, out_t, out_prim, out_normal)
+             prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, hf, hf_data,
+             out_t, out_prim, out_normal)
 
 
 # -- whole ray trees: hits, lights, shadows and mirrors in one kernel ------------------
@@ -1557,7 +1573,7 @@ def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
 def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-                noise_hash, iso_gradient, row_texture, row_frame, row_framed,
+                noise_hash, iso_gradient, hf, hf_data, row_texture, row_frame, row_framed,
                 constant, constant_color, checker_color, pigment_frame, pigment_framed, base, diffuse, brilliance,
                 phong, phong_size, specular, roughness, metallic, reflection, texture_interior, interiors,
                 light_position, light_color, light_casts, light_spec, settings, background,
@@ -1616,7 +1632,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
                  node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                  prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-                 noise_hash, iso_gradient, t, prim, normal)
+                 noise_hash, iso_gradient, hf, hf_data, t, prim, normal)
         # the points, their normals facing the ray, and a shadow ray per light that may reach them
         point = np.empty((n, 3))
         to_light = np.empty((n, lights, 3))
@@ -1694,7 +1710,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             _closest(q_o, q_d, np.full(m, tolerance), q_max, shadow_mode, kind, inv, par, casts,
                      unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
                      prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-                     noise_hash, iso_gradient, q_t, blocker, np.empty((m, 3)))
+                     noise_hash, iso_gradient, hf, hf_data, q_t, blocker, np.empty((m, 3)))
             on = 0
             for j in range(m):
                 g = going[j]
@@ -2287,47 +2303,147 @@ def _hf_triangle(ox, oy, oz, dx, dy, dz, px, py, pz, nx, nz, fx, fz, upper, tmin
     return depth if ok else INF
 
 
+@njit(error_model="numpy", inline="always")
+def _hf_walk_ray(ox, oy, oz, dx, dy, dz, tstart, tend, h, h0, nx, nz, lo_all, lo0, hi_all, hi0, offsets, o0,
+                 widths, w0, top):
+    """The two triangle hits (inf if missed) of the first cell along one ray that has any (grid space).
+
+    The heights are ``h[h0 + z * nx + x]``; level ``k`` of the min/max pyramid is
+    ``widths[w0 + k]`` nodes wide and starts ``offsets[o0 + k]`` after ``lo0`` in ``lo_all``
+    (``hi0`` in ``hi_all``).
+    """
+    nz_cells, nx_cells = nz - 1, nx - 1
+    adx, adz = abs(dx), abs(dz)
+    step = 1e-7 / max(max(adx, adz), 1e-300)
+    invx = 1.0 / dx if adx > 0 else INF
+    invz = 1.0 / dz if adz > 0 else INF
+    vertical = adx < 1e-10 and adz < 1e-10
+    level = top
+    t = tstart
+    for _ in range(100000):
+        cx = min(max(np.int64(math.floor(ox + t * dx)), 0), nx_cells - 1)
+        cz = min(max(np.int64(math.floor(oz + t * dz)), 0), nz_cells - 1)
+        size = np.int64(1) << level
+        nxi, nzi = cx >> level, cz >> level
+        x0, z0 = float(nxi * size), float(nzi * size)
+        x1, z1 = min(x0 + size, nx_cells), min(z0 + size, nz_cells)
+        tx = (x1 - ox) * invx if dx > 0 else ((x0 - ox) * invx if dx < 0 else INF)
+        tz = (z1 - oz) * invz if dz > 0 else ((z0 - oz) * invz if dz < 0 else INF)
+        texit = tend if vertical else min(min(tx, tz), tend)
+        ya, yb = oy + t * dy, oy + texit * dy
+        ylo, yhi = min(ya, yb), max(ya, yb)
+        k = np.int64(offsets[o0 + level]) + nzi * np.int64(widths[w0 + level]) + nxi
+        if yhi >= lo_all[lo0 + k] - 1e-9 and ylo <= hi_all[hi0 + k] + 1e-9:
+            if level > 0:
+                level -= 1
+                continue
+            row, up = h0 + cz * nx, h0 + (cz + 1) * nx
+            y1, y2, y3, y4 = h[row + cx], h[row + cx + 1], h[up + cx], h[up + cx + 1]
+            fx, fz = float(cx), float(cz)
+            a = _hf_triangle(ox, oy, oz, dx, dy, dz, fx, y1, fz, y1 - y2, y1 - y3, fx, fz, False, tstart, tend)
+            b = _hf_triangle(ox, oy, oz, dx, dy, dz, fx + 1, y4, fz + 1, y3 - y4, y2 - y4, fx, fz, True,
+                             tstart, tend)
+            if a < INF or b < INF:
+                return a, b
+        t = texit + step
+        level = min(level + 1, top)
+        if t > tend or vertical:
+            break
+    return INF, INF
+
+
 def hf_walk(o, d, tstart, tend, h, lo_all, hi_all, offsets, widths, top, result):
     """The two triangle hits (inf if missed) of the first cell along each ray that has any (grid space)."""
-    nz_cells, nx_cells = h.shape[0] - 1, h.shape[1] - 1
+    heights = h.reshape(-1)
     for r in range(o.shape[0]):
-        result[r, 0], result[r, 1] = INF, INF
-        ox, oy, oz = o[r, 0], o[r, 1], o[r, 2]
-        dx, dy, dz = d[r, 0], d[r, 1], d[r, 2]
-        adx, adz = abs(dx), abs(dz)
-        step = 1e-7 / max(max(adx, adz), 1e-300)
-        invx = 1.0 / dx if adx > 0 else INF
-        invz = 1.0 / dz if adz > 0 else INF
-        vertical = adx < 1e-10 and adz < 1e-10
-        level = top
-        t = tstart[r]
-        for _ in range(100000):
-            cx = min(max(np.int64(math.floor(ox + t * dx)), 0), nx_cells - 1)
-            cz = min(max(np.int64(math.floor(oz + t * dz)), 0), nz_cells - 1)
-            size = np.int64(1) << level
-            nxi, nzi = cx >> level, cz >> level
-            x0, z0 = float(nxi * size), float(nzi * size)
-            x1, z1 = min(x0 + size, nx_cells), min(z0 + size, nz_cells)
-            tx = (x1 - ox) * invx if dx > 0 else ((x0 - ox) * invx if dx < 0 else INF)
-            tz = (z1 - oz) * invz if dz > 0 else ((z0 - oz) * invz if dz < 0 else INF)
-            texit = tend[r] if vertical else min(min(tx, tz), tend[r])
-            ya, yb = oy + t * dy, oy + texit * dy
-            ylo, yhi = min(ya, yb), max(ya, yb)
-            k = offsets[level] + nzi * widths[level] + nxi
-            if yhi >= lo_all[k] - 1e-9 and ylo <= hi_all[k] + 1e-9:
-                if level > 0:
-                    level -= 1
-                    continue
-                y1, y2, y3, y4 = h[cz, cx], h[cz, cx + 1], h[cz + 1, cx], h[cz + 1, cx + 1]
-                fx, fz = float(cx), float(cz)
-                a = _hf_triangle(ox, oy, oz, dx, dy, dz, fx, y1, fz, y1 - y2, y1 - y3, fx, fz, False,
-                                 tstart[r], tend[r])
-                b = _hf_triangle(ox, oy, oz, dx, dy, dz, fx + 1, y4, fz + 1, y3 - y4, y2 - y4, fx, fz, True,
-                                 tstart[r], tend[r])
-                if a < INF or b < INF:
-                    result[r, 0], result[r, 1] = a, b
-                    break
-            t = texit + step
-            level = min(level + 1, top)
-            if t > tend[r] or vertical:
-                break
+        result[r, 0], result[r, 1] = _hf_walk_ray(o[r, 0], o[r, 1], o[r, 2], d[r, 0], d[r, 1], d[r, 2], tstart[r],
+                                                  tend[r], heights, 0, h.shape[1], h.shape[0], lo_all, 0, hi_all,
+                                                  0, offsets, 0, widths, 0, top)
+
+
+# -- height fields as rows of the closest-hit loop (tracer/shapes/height_field.py) ---------
+# A row of the height fields' table: samples across (x) and along (z), where in ``hf_data``
+# the heights, the pyramid's minima and maxima, its levels' offsets and widths and the smooth
+# normals start, the top level, the box's floor and ceiling, smooth, the grid scale (3), the
+# shape's own transform's inverse and linear part (3 x 3 each, row by row).
+HF_FIELDS = 33
+HF_TOLERANCE = 1e-6
+
+
+@njit(error_model="numpy", inline="always")
+def _hf_slab(o, d, lo, hi):
+    """One axis of the height field's box test, as ``HeightField._box`` takes it: (near, far)."""
+    inv = 1.0 / d if d != 0 else (INF if math.copysign(1.0, d) > 0 else -INF)
+    if not math.isfinite(inv) or abs(d) < 1e-300:
+        inside = o >= lo and o <= hi
+        ta, tb = (-INF, INF) if inside else (INF, -INF)
+    else:
+        ta, tb = (lo - o) * inv, (hi - o) * inv
+    if ta != ta or tb != tb:
+        return -INF, INF
+    return min(ta, tb), max(ta, tb)
+
+
+@njit(error_model="numpy")
+def _hf_first(hf, data, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
+    """(t, 0) of height field ``k``'s first crossing in (tmin, tmax), the ray in its object space."""
+    sx, sy, sz = hf[k, 12], hf[k, 13], hf[k, 14]
+    ox, oy, oz, dx, dy, dz = ox * sx, oy * sy, oz * sz, dx * sx, dy * sy, dz * sz        # into grid space
+    nx, nz = np.int64(hf[k, 0]), np.int64(hf[k, 1])
+    a0, b0 = _hf_slab(ox, dx, 0.0, nx - 1.0)
+    a1, b1 = _hf_slab(oy, dy, hf[k, 8], hf[k, 9])
+    a2, b2 = _hf_slab(oz, dz, 0.0, nz - 1.0)
+    near = max(max(max(a0, a1), a2), HF_TOLERANCE)
+    far = min(min(b0, b1), b2)
+    if not far > near:
+        return INF, 0
+    h0, lo0, hi0, o0, w0, top = (np.int64(hf[k, 2]), np.int64(hf[k, 3]), np.int64(hf[k, 4]), np.int64(hf[k, 5]),
+                                 np.int64(hf[k, 6]), np.int64(hf[k, 7]))
+    a, b = _hf_walk_ray(ox, oy, oz, dx, dy, dz, near, far, data, h0, nx, nz, data, lo0, data, hi0, data, o0, data, w0,
+                        top)
+    return _first(min(a, b), 0, max(a, b), 0, tmin, tmax)
+
+
+@njit(error_model="numpy")
+def _hf_normal(hf, data, k, px, py, pz):
+    """Height field ``k``'s object-space normal at object point p (``HeightField.local_normal``)."""
+    sx, sy, sz = hf[k, 12], hf[k, 13], hf[k, 14]
+    nx, nz, h0 = np.int64(hf[k, 0]), np.int64(hf[k, 1]), np.int64(hf[k, 2])
+    gx, gz = px * sx, pz * sz
+    cx = max(min(np.int64(math.trunc(gx)), nx - 2), 0)
+    cz = max(min(np.int64(math.trunc(gz)), nz - 2), 0)
+    x, z = gx - cx, gz - cz
+    if hf[k, 10] == 0:
+        row, up = h0 + cz * nx, h0 + (cz + 1) * nx
+        if x + z <= 1.0:
+            y1, y2, y3 = data[row + cx], data[row + cx + 1], data[up + cx]
+            return (y1 - y2) * sx, 1.0 * sy, (y1 - y3) * sz
+        y1, y2, y3 = data[up + cx + 1], data[up + cx], data[row + cx + 1]
+        return (y2 - y1) * sx, 1.0 * sy, (y3 - y1) * sz
+    # smooth: the corner normals into the parent's frame, normalised, blended, and back
+    n0 = np.int64(hf[k, 11])
+    a0, a1, a2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx), sx, sy, sz)
+    b0, b1, b2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx + 1), sx, sy, sz)
+    c0, c1, c2 = _hf_corner(hf, data, k, n0 + 3 * ((cz + 1) * nx + cx), sx, sy, sz)
+    d0, d1, d2 = _hf_corner(hf, data, k, n0 + 3 * ((cz + 1) * nx + cx + 1), sx, sy, sz)
+    u, v = 1.0 - x, 1.0 - z
+    wx = v * (u * a0 + x * b0) + z * (u * c0 + x * d0)
+    wy = v * (u * a1 + x * b1) + z * (u * c1 + x * d1)
+    wz = v * (u * a2 + x * b2) + z * (u * c2 + x * d2)
+    return (wx * hf[k, 24] + wy * hf[k, 27] + wz * hf[k, 30],
+            wx * hf[k, 25] + wy * hf[k, 28] + wz * hf[k, 31],
+            wx * hf[k, 26] + wy * hf[k, 29] + wz * hf[k, 32])
+
+
+@njit(error_model="numpy", inline="always")
+def _hf_corner(hf, data, k, q, sx, sy, sz):
+    """A smooth height field's stored normal at ``data[q:q + 3]``, scaled out of grid space, carried by
+    the inverse transpose of the shape's own transform and normalised."""
+    ax, ay, az = data[q] * sx, data[q + 1] * sy, data[q + 2] * sz
+    mx = ax * hf[k, 15] + ay * hf[k, 18] + az * hf[k, 21]
+    my = ax * hf[k, 16] + ay * hf[k, 19] + az * hf[k, 22]
+    mz = ax * hf[k, 17] + ay * hf[k, 20] + az * hf[k, 23]
+    length = math.sqrt(mx * mx + my * my + mz * mz)
+    if length > 0:
+        return mx / length, my / length, mz / length
+    return mx, my, mz
