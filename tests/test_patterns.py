@@ -89,3 +89,23 @@ def test_turbulence_on_a_checker_is_reported(tmp_path):
     from sdl.errors import SceneError
     with pytest.raises(SceneError, match="turbulence"):
         _load(tmp_path, "plane { y, 0 pigment { checker turbulence 0.3 } }")
+
+
+def test_compiled_colour_map_equals_numpy(monkeypatch):
+    """The kernel's colour-map lookup blends as numpy's does: below, above, at and between the
+    entries, across a sharp step (two entries at one value), and for nan."""
+    from tracer import compiled
+    from tracer.patterns import ColorMap
+    cmap = ColorMap([(0.2, (1, 0, 0)), (0.5, (0, 1, 0, 0.5)), (0.5, (0, 0, 1)), (0.9, (1, 1, 1, 0, 0.3))])
+    value = np.concatenate([np.linspace(-0.5, 1.5, 401), [0.2, 0.5, 0.9, np.nan]])
+    assert compiled.load() is not None
+    got = cmap(value)
+    monkeypatch.setenv("POVC_KERNELS", "numpy")
+    compiled.load.cache_clear()
+    try:
+        want = cmap(value)
+    finally:
+        monkeypatch.delenv("POVC_KERNELS")
+        compiled.load.cache_clear()
+    assert np.array_equal(got, want, equal_nan=True)
+    assert np.isnan(got[-1]).all() and not np.isnan(got[:-1]).any()

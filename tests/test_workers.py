@@ -43,3 +43,20 @@ def test_each_tile_is_claimed_once():
     claimed = list(queue.claimed())
     queue.close()
     assert claimed == list(range(20000))
+
+
+def test_a_worker_that_dies_is_reported(monkeypatch):
+    """A forked worker that fails before sending its statistics makes the render fail loudly."""
+    import os
+
+    import tracer.wavefront as wavefront
+    parent, real = os.getpid(), wavefront._render_tile
+
+    def failing_in_children(ps, width, height, tile):
+        if os.getpid() != parent:
+            raise MemoryError("a worker gave out")
+        return real(ps, width, height, tile)
+
+    monkeypatch.setattr(wavefront, "_render_tile", failing_in_children)
+    with pytest.raises(RuntimeError, match="worker died"):
+        render(_scene(numpy_node=True), 90, 60, workers=2, tile_size=16)

@@ -60,6 +60,11 @@ class Fog:
                    None if self.turbulence is None else self.turbulence.copy(), self.turb_depth,
                    self.octaves, self.omega, self.lam)
 
+    @property
+    def octave_count(self) -> int:
+        """The octaves of turbulence used: ``octaves`` clamped to 1..10, as POV-Ray clamps them."""
+        return int(min(max(self.octaves, 1), 10))
+
     def kept(self, o, d, depth, generator=2) -> np.ndarray:
         """The fraction (N,) of light that passes this fog along rays o + t d, t in [0, depth]."""
         width = np.asarray(depth, dtype=np.float64)
@@ -89,7 +94,7 @@ class Fog:
         rows = np.nonzero(k > 0)[0]          # far rays: no turbulence left to apply
         if len(rows):
             mid = o[rows] + (width[rows] / 2.0)[:, None] * d[rows]
-            turb = noise.turbulence(mid * self.turbulence, int(min(max(self.octaves, 1), 10)),
+            turb = noise.turbulence(mid * self.turbulence, self.octave_count,
                                     self.omega, self.lam, generator)
             out[rows] = width[rows] * (1.0 - k[rows] * np.minimum(1.0, turb * self.turb_depth))
         return out

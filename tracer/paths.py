@@ -98,15 +98,18 @@ class PathTables:
                                       [float(camera.orthographic)]]).astype(np.float64)
 
 
+FOG_FIELDS = 20       # a fog's row in the kernel's table (kernels.FOG_FIELDS)
+
+
 def fog_table(fogs) -> np.ndarray:
-    """Each fog as a row of the kernel's table (``kernels.FOG_FIELDS``)."""
-    rows = np.zeros((len(fogs), 20))
+    """Each fog as a row of the kernel's table."""
+    rows = np.zeros((len(fogs), FOG_FIELDS))
     for k, f in enumerate(fogs):
         rows[k, :6] = f.distance, *f.color
         rows[k, 6:12] = f.type, f.offset, f.alt, *f.up
         if f.turbulence is not None:
             rows[k, 12:16] = 1.0, *np.broadcast_to(f.turbulence, 3)
-        rows[k, 16:] = f.turb_depth, int(min(max(f.octaves, 1), 10)), f.omega, f.lam
+        rows[k, 16:] = f.turb_depth, f.octave_count, f.omega, f.lam
     return rows
 
 

@@ -149,6 +149,11 @@ class PreparedScene:
         from . import paths
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 
+    def report_slopes(self):
+        """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""
+        if self.flat is not None:
+            self.flat.report_slopes()
+
 
 def solid_textures(objects, count):
     """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
@@ -690,32 +695,32 @@ class TileStream:
     """
     HEADER = 16
 
-    def __init__(self, read_fd: int):
-        self.fd = read_fd
+    def __init__(self, read_fd: int, pid: int):
+        self.fd, self.pid = read_fd, pid
         os.set_blocking(read_fd, False)
         self.pending = bytearray()
         self.result = None
 
     def drain(self, image, jobs, block: bool = False) -> int:
         """Place the tiles that have arrived (all of them, to the end, when ``block``); pixels placed."""
-        if block:
-            os.set_blocking(self.fd, True)
         placed = 0
+        if self.fd is None:                    # the stream has ended already
+            return placed
+        os.set_blocking(self.fd, not block)
         while True:
             try:
                 data = os.read(self.fd, 1 << 20)
-            except BlockingIOError:
-                data = None
-            if data:
-                self.pending += data
-            placed += self._place_complete(image, jobs)
-            if data is None or (not data and not block):
+            except BlockingIOError:            # nothing more for now
                 return placed
             if not data:                       # the end of the stream
                 os.close(self.fd)
+                self.fd = None
                 if self.result is None:
+                    os.waitpid(self.pid, 0)
                     raise RuntimeError("a render worker died")
                 return placed
+            self.pending += data
+            placed += self._place_complete(image, jobs)
 
     def _place_complete(self, image, jobs) -> int:
         placed, at = 0, 0
@@ -772,17 +777,14 @@ def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue) 
             ps.rays = 0
             for k in queue.claimed():
                 _send(write_fd, k, np.ascontiguousarray(_render_tile(ps, width, height, jobs[k])).tobytes())
-            if ps.flat is not None and ps.flat.isosurfaces:
-                ps.flat.report_slopes()
+            ps.report_slopes()
             result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
             _send(write_fd, -1, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
             os.close(write_fd)
         finally:
             os._exit(0)
     os.close(write_fd)
-    stream = TileStream(read_fd)
-    stream.pid = pid
-    return stream
+    return TileStream(read_fd, pid)
 
 
 def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: int, image, count):
@@ -887,8 +889,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     else:
         for tile in jobs:
             count(_place(image, tile, _render_tile(ps, width, height, tile)))
-    if ps.flat is not None and ps.flat.isosurfaces:
-        ps.flat.report_slopes()
+    ps.report_slopes()
     stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
              "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
              "compiled_paths": ps.path_tables is not None}
@@ -896,8 +897,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         from .antialias import supersample
         stats["supersampled_pixels"] = supersample(ps, image, antialias)
         stats["rays"] = ps.rays
-        if ps.flat is not None and ps.flat.isosurfaces:
-            ps.flat.report_slopes()
+        ps.report_slopes()
     from .image import display_linear
     # the colour channels in memory of their own (one copy, or none when gamma made a new array)
     linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
