@@ -1,6 +1,6 @@
-"""Compile a function tree into one vectorized numpy function.
+"""A declared function, and how its tree is compiled into one vectorized numpy function.
 
-The tree is folded (constant sub-expressions are evaluated once), then
+A ``Function`` compiles itself on its first call.  The tree is folded (constant sub-expressions are evaluated once), then
 printed as the source of a Python function whose body is a single numpy
 expression over whole arrays of points, and that source is compiled with
 ``exec``.  Declared functions that call each other are compiled once each
@@ -9,15 +9,31 @@ and called by name.
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass, field
 
 import numpy as np
 
-from .expr import Apply, Call, Function, Num, Op, Var
+from .expr import Apply, Call, Num, Op, Var
 from . import internal
 
 
 class FunctionError(ValueError):
     """A function that cannot be compiled (unknown name, wrong arity, recursion)."""
+
+
+@dataclass(eq=False)
+class Function:
+    """A declared function: parameter names and a body; calling it compiles it once."""
+    params: tuple = ("x", "y", "z")
+    body: object = Num(0.0)
+    name: str = "function"
+    origin: str = ""
+    _compiled: object = field(default=None, repr=False)
+
+    def __call__(self, *args):
+        if self._compiled is None:
+            self._compiled = compile_function(self)
+        return self._compiled(*args)
 
 
 # name -> (allowed argument counts, numpy source template)

@@ -2,11 +2,13 @@
 
 The tree is small on purpose: numbers, variables (x, y, z and declared
 parameters), operators, calls of built-ins and of other declared functions.
-``tracer.functions.compile`` turns it into one vectorized numpy function.
+A declared function itself (``Function``, the tree's root with its parameter
+names) lives with its compiler, ``tracer.functions.compile``, which turns it
+into one vectorized numpy function on its first call.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 
 
 @dataclass(frozen=True)
@@ -33,24 +35,8 @@ class Call:
     args: tuple
 
 
-@dataclass(eq=False)
-class Function:
-    """A declared function: parameter names and a body."""
-    params: tuple = ("x", "y", "z")
-    body: object = Num(0.0)
-    name: str = "function"
-    origin: str = ""
-    _compiled: object = field(default=None, repr=False)
-
-    def __call__(self, *args):
-        from .compile import compile_function
-        if self._compiled is None:
-            self._compiled = compile_function(self)
-        return self._compiled(*args)
-
-
 @dataclass(frozen=True)
 class Apply:
-    """A call of a declared function with argument expressions."""
-    function: Function
+    """A call of a declared function (a ``compile.Function``) with argument expressions."""
+    function: object
     args: tuple

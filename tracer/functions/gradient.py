@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import math
 
-from .compile import fold
-from .expr import Apply, Call, Function, Num, Op, Var
+from .compile import Function, fold
+from .expr import Apply, Call, Num, Op, Var
 
 ZERO, ONE = Num(0.0), Num(1.0)
 

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .. import noise
 from .expr import Call, Num, Op, Var
 
 
@@ -157,23 +158,19 @@ def _scalar(v) -> float:
 
 @internal(76, "")
 def f_noise3d(x, y, z):
-    from .. import noise
     return noise.noise(x, y, z, noise.settings.generator)
 
 
 @internal(78, "P0")
 def f_noise_generator(x, y, z, generator):
-    from .. import noise
     return noise.noise(x, y, z, int(_scalar(generator)))
 
 
 @internal(59, "P0 P1 P2 P3 P4 P5")
 def f_ridged_mf(x, y, z, h, lacunarity, octaves, offset, gain, generator):
-    from .. import noise
     return noise.ridged_multifractal(x, y, z, *(_scalar(v) for v in (h, lacunarity, octaves, offset, gain, generator)))
 
 
 @internal(29, "P0 P1 P2 P3 P4 P5")
 def f_hetero_mf(x, y, z, h, lacunarity, octaves, offset, t, generator):
-    from .. import noise
     return noise.hetero_multifractal(x, y, z, *(_scalar(v) for v in (h, lacunarity, octaves, offset, t, generator)))

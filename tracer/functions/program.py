@@ -18,8 +18,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .compile import fold
-from .expr import Apply, Call, Function, Num, Op, Var
+from .compile import Function, fold
+from .expr import Apply, Call, Num, Op, Var
 from . import internal
 
 # the machine's opcodes (tracer/compiled/kernels.py's ``_evaluate`` reads them)
