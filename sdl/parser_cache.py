@@ -6,7 +6,15 @@ of the LALR parse table one by one in Python: for POV-Ray's grammar about
 Here the table is pickled as the objects Lark uses (states, actions, rules)
 beside the rest of Lark's own serialized parser, in one file keyed by the
 grammar and Lark's version; ``load`` hands the table back to Lark while it
-loads the rest.  A missing or unreadable file costs one ordinary build.
+loads the rest.  A missing, damaged or foreign file costs one ordinary build.
+
+Unpickling runs code, so the file is read only from a directory no one
+else can write to: ``$XDG_CACHE_HOME/povc`` (or ``~/.cache/povc``), made
+owner-only (0o700), owned by this user and writable by no group or other
+user; the file itself must be this user's and writable by no one else.
+Where that does not hold, the parser is built in memory and nothing is
+saved.  Files are written to a temporary file in the same directory and
+renamed into place (0o600), so a reader never sees half a file.
 """
 from __future__ import annotations
 
@@ -14,6 +22,8 @@ import copyreg
 import hashlib
 import os
 import pickle
+import stat
+import sys
 import tempfile
 
 import lark
@@ -21,6 +31,9 @@ from lark import Lark
 from lark.grammar import Rule
 from lark.lexer import TerminalDef
 from lark.parsers import lalr_analysis, lalr_parser
+
+# Bumped when what is saved changes shape, so that old files are not read.
+FORMAT = 2
 
 
 def _action(name):
@@ -33,22 +46,72 @@ copyreg.pickle(lalr_analysis.Action, lambda action: (_action, (action.name,)))
 copyreg.pickle(Rule, lambda r: (Rule, (r.origin, r.expansion, r.order, r.alias, r.options)))
 
 
+def cache_key(grammar: str) -> str:
+    """A hash of everything the saved parser depends on: the grammar, Lark, Python, the format."""
+    text = f"{FORMAT}\n{lark.__version__}\n{sys.implementation.cache_tag}\n{grammar}"
+    return hashlib.sha256(text.encode()).hexdigest()[:32]
+
+
+def cache_dir() -> str:
+    """``$XDG_CACHE_HOME/povc``, or ``~/.cache/povc`` where that is unset or not absolute."""
+    base = os.environ.get("XDG_CACHE_HOME", "")
+    if not os.path.isabs(base):
+        base = os.path.join(os.path.expanduser("~"), ".cache")
+    return os.path.join(base, "povc")
+
+
 def cache_path(grammar: str) -> str:
-    key = hashlib.sha256(f"{lark.__version__}\n{grammar}".encode()).hexdigest()[:24]
-    return os.path.join(tempfile.gettempdir(), f".povc_parser_{key}.pickle")
+    return os.path.join(cache_dir(), f"parser-{cache_key(grammar)}.pickle")
+
+
+def _private(st: os.stat_result) -> bool:
+    """Owned by this user and writable by no one else."""
+    return st.st_uid == os.geteuid() and not st.st_mode & (stat.S_IWGRP | stat.S_IWOTH)
+
+
+def _usable_dir(path: str) -> bool:
+    """Make the cache directory (0o700) if it is missing; whether it is a private directory."""
+    try:
+        os.makedirs(path, mode=0o700, exist_ok=True)
+        st = os.lstat(path)                       # a symbolic link is refused, not followed
+    except OSError:
+        return False
+    return stat.S_ISDIR(st.st_mode) and _private(st)
 
 
 def load(grammar: str, **options) -> Lark:
-    """``Lark(grammar, parser="lalr", **options)``, from the cache when it is there."""
-    path = cache_path(grammar)
+    """``Lark(grammar, parser="lalr", **options)``, from the cache when it is there and safe."""
+    folder = cache_dir()
+    if not _usable_dir(folder):
+        return Lark(grammar, parser="lalr", **options)
+    key = cache_key(grammar)
+    path = os.path.join(folder, f"parser-{key}.pickle")
+    saved = _read(path)
+    if saved is not None and saved.get("key") == key:
+        try:
+            return _from_saved(saved)
+        except Exception:                   # a file of another shape: build and replace it
+            pass
+    parser = Lark(grammar, parser="lalr", **options)
+    _save(folder, path, key, parser)
+    return parser
+
+
+def _read(path: str):
+    """The unpickled dict in ``path``, or None: missing, not this user's, writable by others, damaged."""
     try:
-        with open(path, "rb") as f:
+        fd = os.open(path, os.O_RDONLY | getattr(os, "O_NOFOLLOW", 0))
+    except OSError:
+        return None
+    with os.fdopen(fd, "rb") as f:
+        st = os.fstat(f.fileno())                # the file that was opened, not the name again
+        if not stat.S_ISREG(st.st_mode) or not _private(st):
+            return None
+        try:
             saved = pickle.load(f)
-        return _from_saved(saved)
-    except Exception:                       # missing, stale or damaged: build and save
-        parser = Lark(grammar, parser="lalr", **options)
-        _save(path, parser)
-        return parser
+        except Exception:                       # truncated or not a pickle at all
+            return None
+    return saved if isinstance(saved, dict) else None
 
 
 def _from_saved(saved) -> Lark:
@@ -64,17 +127,25 @@ def _from_saved(saved) -> Lark:
     return parser
 
 
-def _save(path: str, parser: Lark) -> None:
+def _save(folder: str, path: str, key: str, parser: Lark) -> None:
     data, memo = parser.memo_serialize([TerminalDef, Rule])
     data["parser"]["parser"] = None          # the table goes in as objects instead
     table = parser.parser.parser._parse_table
     rules = list({arg for actions in table.states.values() for action, arg in actions.values()
                   if action is lalr_analysis.Reduce})
-    saved = {"data": data, "memo": memo, "table": table, "rules": rules}
+    saved = {"key": key, "data": data, "memo": memo, "table": table, "rules": rules}
+    tmp = None
     try:
-        fd, tmp = tempfile.mkstemp(prefix=".povc_parser_", dir=os.path.dirname(path))
+        fd, tmp = tempfile.mkstemp(prefix=".parser-", suffix=".tmp", dir=folder)   # mode 0o600
         with os.fdopen(fd, "wb") as f:
             pickle.dump(saved, f, protocol=pickle.HIGHEST_PROTOCOL)
         os.replace(tmp, path)
+        tmp = None
     except (OSError, pickle.PicklingError, TypeError, AttributeError):
-        pass
+        pass                                 # no cache this time: the parser still works
+    finally:
+        if tmp is not None:
+            try:
+                os.unlink(tmp)
+            except OSError:
+                pass

@@ -2,13 +2,22 @@
 
 A macro or loop body is parsed once and its tree rebuilt around new tokens;
 the values must still be the new ones.  The pickled parser must parse alike
-in a process with other string hashes (rules cache their hashes).
+in a process with other string hashes (rules cache their hashes).  The
+parser's cache is read only from this user's private cache directory.
 """
+import hashlib
 import os
+import pickle
+import stat
 import subprocess
 import sys
+import tempfile
+from pathlib import Path
 
-from sdl import lexer
+import lark
+import pytest
+
+from sdl import lexer, parser_cache
 from sdl.loader import parse_declarations
 
 
@@ -52,5 +61,131 @@ def test_pickled_parser_parses_alike_under_other_string_hashes(tmp_path):
         assert run.returncode == 0, run.stderr
         outs.append(run.stdout)
     assert outs[0] == outs[1] == outs[2] and "sphere" in outs[0]
-    from sdl import parser_cache
     assert os.path.exists(parser_cache.cache_path(lexer._grammar_text()))
+
+
+# ------------------------------------------------------------------ the cache's safety
+# A tiny grammar builds in milliseconds; the cache treats it as it treats POV-Ray's.
+TINY = 'start: WORD+\n%import common.WORD\n%ignore " "\n'
+
+
+class _Plant:
+    """A pickle that, when loaded, makes the folder ``marker``: proof that a file was unpickled."""
+
+    def __init__(self, marker):
+        self.marker = marker
+
+    def __reduce__(self):
+        return (os.mkdir, (str(self.marker),))
+
+
+@pytest.fixture
+def cache_home(tmp_path, monkeypatch):
+    home = tmp_path / "xdg"
+    monkeypatch.setenv("XDG_CACHE_HOME", str(home))
+    return home
+
+
+def _plant(path, marker, mode=0o600):
+    path.parent.mkdir(mode=0o700, parents=True, exist_ok=True)
+    path.write_bytes(pickle.dumps(_Plant(marker)))
+    os.chmod(path, mode)
+
+
+def _parses(parser):
+    return parser.parse("two words").children == ["two", "words"]
+
+
+def test_cache_directory_is_made_owner_only(cache_home):
+    """The per-user cache directory is created 0o700 and the file 0o600."""
+    assert _parses(parser_cache.load(TINY))
+    folder = cache_home / "povc"
+    assert stat.S_IMODE(folder.stat().st_mode) == 0o700
+    path = Path(parser_cache.cache_path(TINY))
+    assert path.parent == folder and stat.S_IMODE(path.stat().st_mode) == 0o600
+    assert not [p for p in folder.iterdir() if p.name.endswith(".tmp")]
+    assert _parses(parser_cache.load(TINY))          # and loads back from the file
+
+
+def test_file_planted_in_the_old_shared_location_is_never_loaded(cache_home, tmp_path, monkeypatch):
+    """The shared temporary directory is not read, whatever is planted there."""
+    shared = tmp_path / "shared-tmp"
+    shared.mkdir()
+    monkeypatch.setattr(tempfile, "tempdir", str(shared))
+    marker = tmp_path / "ran"
+    for grammar in (TINY, lexer._grammar_text()):
+        old_key = hashlib.sha256(f"{lark.__version__}\n{grammar}".encode()).hexdigest()[:24]
+        _plant(shared / f".povc_parser_{old_key}.pickle", marker, mode=0o644)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+
+
+@pytest.mark.parametrize("damage", [b"", b"not a pickle", None, "other"])
+def test_corrupt_truncated_or_foreign_cache_file_is_rebuilt(cache_home, damage):
+    """A damaged file is ignored, the parser built anew, and the file replaced by a good one."""
+    path = Path(parser_cache.cache_path(TINY))
+    parser_cache.load(TINY)
+    good = path.read_bytes()
+    if damage is None:
+        damage = good[: len(good) // 2]                  # truncated
+    elif damage == "other":
+        damage = pickle.dumps({"key": "someone else's", "table": None})
+    path.write_bytes(damage)
+    assert _parses(parser_cache.load(TINY))
+    assert pickle.loads(path.read_bytes())["key"] == parser_cache.cache_key(TINY)
+
+
+@pytest.mark.parametrize("mode", [0o620, 0o602, 0o666])
+def test_cache_file_writable_by_others_is_not_loaded(cache_home, tmp_path, mode):
+    marker = tmp_path / "ran"
+    _plant(Path(parser_cache.cache_path(TINY)), marker, mode)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+
+
+@pytest.mark.skipif(os.geteuid() != 0, reason="only root can give a file to another user")
+def test_cache_file_of_another_user_is_not_loaded(cache_home, tmp_path):
+    marker = tmp_path / "ran"
+    path = Path(parser_cache.cache_path(TINY))
+    _plant(path, marker)
+    os.chown(path, 65534, 65534)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+
+
+def test_cache_file_not_owned_by_this_user_is_not_loaded(cache_home, tmp_path, monkeypatch):
+    """(Without root: this process pretends to be another user; the directory is refused too.)"""
+    marker = tmp_path / "ran"
+    _plant(Path(parser_cache.cache_path(TINY)), marker)
+    monkeypatch.setattr(os, "geteuid", lambda: os.getuid() + 1)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+
+
+@pytest.mark.parametrize("mode", [0o770, 0o777, 0o1777])
+def test_cache_directory_writable_by_others_is_not_used(cache_home, tmp_path, mode):
+    """Others could swap the file there: nothing is loaded from it and nothing saved in it."""
+    marker = tmp_path / "ran"
+    path = Path(parser_cache.cache_path(TINY))
+    _plant(path, marker)
+    os.chmod(path.parent, mode)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+    path.unlink()
+    parser_cache.load(TINY)
+    assert not path.exists()
+
+
+def test_cache_directory_that_is_a_link_is_not_used(cache_home, tmp_path):
+    marker = tmp_path / "ran"
+    elsewhere = tmp_path / "elsewhere"
+    _plant(elsewhere / Path(parser_cache.cache_path(TINY)).name, marker)
+    cache_home.mkdir()
+    (cache_home / "povc").symlink_to(elsewhere)
+    assert _parses(parser_cache.load(TINY))
+    assert not marker.exists()
+
+
+def test_relative_xdg_cache_home_is_ignored(monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", "relative/cache")
+    assert parser_cache.cache_dir() == os.path.join(os.path.expanduser("~"), ".cache", "povc")
