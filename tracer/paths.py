@@ -1,6 +1,6 @@
 """Whole ray trees in the compiled kernel, for scenes that need nothing else.
 
-``wavefront.trace`` takes each stage of a ray tree as numpy operations on
+``integrator.trace`` takes each stage of a ray tree as numpy operations on
 a batch: clear, and general, but each operation walks the batch again.
 When a scene is only flat primitives (``tracer/flat.py``, isosurfaces
 included), and light passes only through pigments the kernel colours
@@ -19,13 +19,18 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
+from .patterns import Checker
+from .pigments import pigment_colors, sky
+from .solids import camera_solids
+from .tolerances import MAX_DISTANCE
+from .transform import IDENTITY
 
 # Room for records at first, per ray (a tile needing more is traced again with room for all).
 RECORDS_PER_RAY = 4
 
 
 def supports(ps) -> bool:
-    """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``wavefront.trace`` does."""
+    """Whether ``trace_paths`` renders the prepared scene ``ps`` exactly as ``integrator.trace`` does."""
     # light passes only through the pigments the kernel colours itself (it knows their filter and transmit)
     clear = all(_kernel_pigment(t.pigment) for t in ps.table.textures if t.pigment.may_be_transparent)
     perlin = int(ps.settings.noise_generator) & 3 == 3       # generator 3 (Perlin) noise is numpy's alone
@@ -47,7 +52,6 @@ SOLID, CHECKER = 1, 2        # kernels.py's pigment kinds (0: a pattern numpy co
 
 def _kernel_pigment(pigment) -> int:
     """The kind of pigment the kernel colours itself, or 0."""
-    from .patterns import Checker
     if pigment.is_constant:
         return SOLID
     return CHECKER if type(pigment) is Checker else 0
@@ -57,8 +61,6 @@ class PathTables:
     """The textures and lights of a prepared scene as the kernel's arrays."""
 
     def __init__(self, ps):
-        from .transform import IDENTITY
-        from .wavefront import MAX_DISTANCE
         tb, flat = ps.table, ps.flat
         pigments = [t.pigment for t in tb.textures]
         self.constant = np.array([_kernel_pigment(p) for p in pigments], dtype=np.int64)
@@ -119,7 +121,7 @@ NORMAL_KINDS = {"bumps": 1, "dents": 2, "wrinkles": 3}
 def normal_tables(ps) -> tuple:
     """Per texture: (normal pattern kind (0: none), amount, noise generator, the texture point's
     transform into pattern space (3, 4), the linear part of pattern space -> world and its
-    inverse (3, 3)), as ``wavefront.perturbed_normals`` uses them."""
+    inverse (3, 3)), as ``integrator.perturbed_normals`` uses them."""
     count = len(ps.table.textures)
     kind, amount, generator = np.zeros(count, np.int64), np.zeros(count), np.zeros(count, np.int64)
     point, linear, inverse = np.zeros((count, 3, 4)), np.zeros((count, 3, 3)), np.zeros((count, 3, 3))
@@ -159,7 +161,6 @@ def light_specs(lights) -> np.ndarray:
 def trace_paths(ps, o, d):
     """(colours (N, 3), whether each ray hit anything, what each keeps through the fog (grey))
     of rays with unit directions ``d``."""
-    from .wavefront import camera_solids, pigment_colors, sky
     tables = ps.path_tables
     flat = ps.flat
     n = len(o)

@@ -21,17 +21,10 @@ from .flat import FlatPrimitives, split_flat
 from .hit import Hit
 from .memory import keep_freed_memory
 from .node import Node
+from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .scene import Scene
-
-# Hits closer than this to a ray's origin are the surface the ray left.
-MIN_HIT_DISTANCE = 1e-4
-# Shadow rays ignore occluders this close to either end.
-SHADOW_TOLERANCE = 1e-3
-# POV-Ray's two tolerances are absolute; povc keeps them for scenes of a
-# unit or more (so images match) and shrinks them with scenes smaller than
-# that, which POV-Ray renders without shadows.
-# POV-Ray does not see beyond this distance.
-MAX_DISTANCE = 1e7
+from .solids import camera_solids, solid_textures
+from .tolerances import MAX_DISTANCE, MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 # Pixels per side of the square batches of primary rays: big batches spend
 # less time per numpy call, small ones cull a crowded scene's hierarchy better.
 TILE_SIZE = 128
@@ -155,74 +148,6 @@ class PreparedScene:
             self.flat.report_slopes()
 
 
-def solid_textures(objects, count):
-    """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
-    and the same for each top-level object.
-
-    An object's ``hollow`` (absent: not set) is handed down to the members of
-    a CSG that do not set their own, as POV-Ray does.  The members share one
-    interior, so, as in POV-Ray, the last member's setting holds for them all.
-    """
-    solid = np.ones(count, dtype=bool)
-
-    def walk(node, inherited, seen, ids):
-        """The effective hollow of the last node met, depth first (each node before its members)."""
-        hollow = getattr(node, "hollow", None)
-        last = inherited if hollow is None else bool(hollow)
-        if node.texture_id >= 0:
-            ids.append(node.texture_id)
-        if id(node) not in seen:
-            seen.add(id(node))
-            for child in node.children():
-                last = walk(child, inherited if hollow is None else bool(hollow), seen, ids)
-        return last
-
-    top = []
-    for obj in objects:
-        ids = []
-        top.append(not walk(obj, False, set(), ids))
-        solid[ids] = top[-1]
-    solid[0] = True                       # the default texture: objects are solid by default
-    return solid, top
-
-
-def camera_solids(ps: PreparedScene, o, d) -> np.ndarray:
-    """How many solid (not hollow) top-level objects contain each ray's origin."""
-    count = np.zeros(len(o), dtype=np.int64)
-    if not len(o):
-        return count
-    same = bool(np.all(o == o[0]))
-    for obj, solid in zip(ps.scene.objects, ps.solid_objects):
-        if not solid:
-            continue
-        rows = np.arange(1) if same else np.arange(len(o))
-        box = obj.bounds()
-        if box is not None:
-            lo, hi = box
-            rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
-        if not len(rows):
-            continue
-        iv = obj.intervals(o[rows], d[rows])
-        # inside at t = -inf, toggled by each crossing before the origin
-        inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
-        if same:
-            count += int(inside[0])
-        else:
-            count[rows] += inside
-    return count
-
-
-def scene_scale(boxes) -> float:
-    """The size of the scene's bounded objects' boxes, capped at 1 (unbounded scenes count as 1)."""
-    boxes = [b for b in boxes if b is not None]
-    if not boxes:
-        return 1.0
-    lo = np.min([b[0] for b in boxes], axis=0)
-    hi = np.max([b[1] for b in boxes], axis=0)
-    size = float(np.linalg.norm(hi - lo))
-    return min(1.0, size) if size > 0 and np.isfinite(size) else 1.0
-
-
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
@@ -342,37 +267,6 @@ def _fogger(ps: PreparedScene, o, d, depth, transmit, outside):
     return fogged
 
 
-def sky(ps: PreparedScene, d, escaped) -> np.ndarray:
-    """What rays that hit nothing see: the sky sphere's pigments over the background."""
-    n = len(d)
-    color = np.broadcast_to(ps.background, (n, 3)).copy()
-    sphere = ps.scene.sky_sphere
-    if sphere is None or not sphere.pigments or not escaped.any():
-        return color
-    rows = np.nonzero(escaped)[0]
-    p = sphere.transform.inverse_point(d[rows])
-    total = np.zeros((len(rows), 3))
-    if ps.settings.language_version < 3.7:
-        # 3.6's layering: each layer's opacity is scaled by what the layers above let through
-        filt = np.ones((len(rows), 5))
-        through = np.ones(len(rows))
-        for pigment in reversed(sphere.pigments):
-            c = pigment.colors(p)
-            total += c[:, :3] * (through * (1.0 - c[:, 3] - c[:, 4]))[:, None]
-            filt *= c
-            through = np.abs(filt[:, 3]) + np.abs(filt[:, 4])
-        color[rows] = total * sphere.emission + color[rows] * transmitted_filter(filt)
-        return color
-    passed = np.ones((len(rows), 3))
-    for pigment in reversed(sphere.pigments):
-        c = pigment.colors(p)
-        opacity = 1.0 - c[:, 3] - c[:, 4]
-        total += c[:, :3] * opacity[:, None] * passed * sphere.emission
-        passed *= transmitted_filter(c)
-    color[rows] = total + color[rows] * passed
-    return color
-
-
 def reflect(d, n, raw=None):
     """Mirror directions of ``d`` about normals ``n`` (not normalised).
 
@@ -481,11 +375,6 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
 GREY = np.array([0.297, 0.589, 0.114])
 
 
-def transmitted_filter(pigment):
-    """The colour light keeps passing through a surface: filter * rgb + transmit."""
-    return pigment[:, :3] * pigment[:, 3:4] + pigment[:, 4:5]
-
-
 def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
@@ -527,26 +416,6 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
     return light
-
-
-def texture_ids(tex) -> np.ndarray:
-    """The distinct texture ids in ``tex`` (small non-negative ints), sorted."""
-    return np.flatnonzero(np.bincount(tex)) if len(tex) else np.zeros(0, np.int64)
-
-
-def pigment_colors(ps: PreparedScene, tex, ppoint) -> np.ndarray:
-    """Pigment colour (N, 5) of each hit, evaluated per texture in texture space."""
-    out = np.empty((len(tex), 5))
-    for tid in texture_ids(tex):
-        sel = tex == tid
-        texture = ps.table.textures[tid]
-        q = ppoint[sel]
-        if texture.pigment.is_constant:
-            out[sel] = texture.pigment.color
-            continue
-        q = texture.transform.inverse_point(q)
-        out[sel] = texture.pigment.colors(q)
-    return out
 
 
 def _plain_lights_reaching(ps: PreparedScene, p, n):

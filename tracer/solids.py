@@ -1,0 +1,67 @@
+"""Solid (not hollow) objects, which fog does not enter.
+
+Per texture and per top-level object: whether it is solid; per ray: how
+many solid objects contain its origin.  Fog acts only on rays outside them
+all, as in POV-Ray.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+
+def solid_textures(objects, count):
+    """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
+    and the same for each top-level object.
+
+    An object's ``hollow`` (absent: not set) is handed down to the members of
+    a CSG that do not set their own, as POV-Ray does.  The members share one
+    interior, so, as in POV-Ray, the last member's setting holds for them all.
+    """
+    solid = np.ones(count, dtype=bool)
+
+    def walk(node, inherited, seen, ids):
+        """The effective hollow of the last node met, depth first (each node before its members)."""
+        hollow = getattr(node, "hollow", None)
+        last = inherited if hollow is None else bool(hollow)
+        if node.texture_id >= 0:
+            ids.append(node.texture_id)
+        if id(node) not in seen:
+            seen.add(id(node))
+            for child in node.children():
+                last = walk(child, inherited if hollow is None else bool(hollow), seen, ids)
+        return last
+
+    top = []
+    for obj in objects:
+        ids = []
+        top.append(not walk(obj, False, set(), ids))
+        solid[ids] = top[-1]
+    solid[0] = True                       # the default texture: objects are solid by default
+    return solid, top
+
+
+def camera_solids(ps, o, d) -> np.ndarray:
+    """How many solid (not hollow) top-level objects of the prepared scene ``ps`` contain each
+    ray's origin."""
+    count = np.zeros(len(o), dtype=np.int64)
+    if not len(o):
+        return count
+    same = bool(np.all(o == o[0]))
+    for obj, solid in zip(ps.scene.objects, ps.solid_objects):
+        if not solid:
+            continue
+        rows = np.arange(1) if same else np.arange(len(o))
+        box = obj.bounds()
+        if box is not None:
+            lo, hi = box
+            rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
+        if not len(rows):
+            continue
+        iv = obj.intervals(o[rows], d[rows])
+        # inside at t = -inf, toggled by each crossing before the origin
+        inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
+        if same:
+            count += int(inside[0])
+        else:
+            count[rows] += inside
+    return count
