@@ -11,21 +11,22 @@ import pytest
 
 from tracer import Camera, Checker, Finish, PointLight, Scene, Solid, Texture, Transform, compiled, render
 from tracer.csg import Difference, Intersection, Merge, Union
+from tracer.compiled.layout import CSG
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.instance import Instance
 from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
 from tracer.transform import IDENTITY
 
+from oracles import hierarchy as oracle_hierarchy
+
 
 def on_numpy_alone(monkeypatch, fn, *args, **kwargs):
     """``fn(*args, **kwargs)`` with the compiled kernels switched off (``POVC_KERNELS=numpy``)."""
     monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
     try:
         return fn(*args, **kwargs)
     finally:
         monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
 
 
 def test_the_kernel_is_built_and_matches_its_source():
@@ -139,7 +140,7 @@ def test_hierarchy_finds_the_nearest_of_many():
 
 
 def test_the_compiled_hierarchy_is_the_numpy_one():
-    """The kernel builds the same bounding hierarchy as tracer/flat.py's numpy build, node for
+    """The kernel builds the same bounding hierarchy as the numpy oracle (tests/oracles), node for
     node: the surface area heuristic on a few hundred boxes, the median split above SAH_LIMIT."""
     from tracer import flat as flat_module
     rng = np.random.default_rng(8)
@@ -151,24 +152,22 @@ def test_the_compiled_hierarchy_is_the_numpy_one():
         flat_module.SAH_LIMIT = limit
         try:
             compiled_tree = FlatPrimitives(rows, compiled.load())
-            numpy_tree = FlatPrimitives(rows, compiled.load())
-            numpy_tree.kernels = None
-            in_tree = np.array([r.in_tree for r in rows])
-            bounded = np.setdiff1d(np.nonzero(in_tree)[0], numpy_tree.unbounded)
-            alone = numpy_tree.kind[bounded] == flat_module.CSG
-            numpy_tree._build_hierarchy(bounded, *(b[bounded] for b in flat_module._world_boxes(rows)), alone)
         finally:
             flat_module.SAH_LIMIT = flat_module_limit
+        in_tree = np.array([r.in_tree for r in rows])
+        bounded = np.setdiff1d(np.nonzero(in_tree)[0], compiled_tree.unbounded)
+        alone = compiled_tree.kind[bounded] == CSG
+        want = oracle_hierarchy.build_hierarchy(bounded, *(b[bounded] for b in flat_module._world_boxes(rows)), alone,
+                                                flat_module.LEAF_SIZE, limit)
         assert len(compiled_tree.node_lo) > 300
-        for name in ("node_lo", "node_hi", "node_left", "node_right", "node_first", "node_count", "node_axis",
-                     "order"):
-            assert np.array_equal(getattr(compiled_tree, name), getattr(numpy_tree, name)), name
+        for name, value in want.items():
+            assert np.array_equal(getattr(compiled_tree, name), value), name
         # each CSG row sits in a leaf of its own: its box is tested before its crossings are computed
         leaves = compiled_tree.node_count > 0
         for first, count in zip(compiled_tree.node_first[leaves], compiled_tree.node_count[leaves]):
             kinds = compiled_tree.kind[compiled_tree.order[first:first + count]]
-            assert count == 1 or not (kinds == flat_module.CSG).any()
-        assert (compiled_tree.kind[compiled_tree.order] == flat_module.CSG).sum() == 20
+            assert count == 1 or not (kinds == CSG).any()
+        assert (compiled_tree.kind[compiled_tree.order] == CSG).sum() == 20
 
 
 def test_only_plain_primitives_are_flattened():

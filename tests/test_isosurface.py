@@ -101,10 +101,8 @@ def test_rays_parallel_to_the_container_faces_outside_them_miss(monkeypatch, ker
         hit = FlatPrimitives(split_flat([iso])[0], compiled.load()).hit(o, d, 1e-4, 1e7)
     else:
         monkeypatch.setenv("POVC_KERNELS", "numpy")
-        compiled.load.cache_clear()
         hit = iso.hit(o, d, 1e-4, 1e7)
         monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
     # above the box: nothing; through it: the wall where the function is negative, at x = -1
     assert not hit.found[0]
     assert hit.found[1] and hit.t[1] == pytest.approx(2.0)

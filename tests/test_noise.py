@@ -69,12 +69,10 @@ def test_compiled_noise_equals_numpy(monkeypatch):
     assert compiled.load() is not None
     with_kernels = values()
     monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
     try:
         numpy_alone = values()
     finally:
         monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
     for got, want in zip(with_kernels, numpy_alone):
         assert got.shape == want.shape and np.array_equal(got, want)
     assert with_kernels[0].std() > 0.05      # real noise, not a constant

@@ -101,11 +101,9 @@ def test_compiled_colour_map_equals_numpy(monkeypatch):
     assert compiled.load() is not None
     got = cmap(value)
     monkeypatch.setenv("POVC_KERNELS", "numpy")
-    compiled.load.cache_clear()
     try:
         want = cmap(value)
     finally:
         monkeypatch.delenv("POVC_KERNELS")
-        compiled.load.cache_clear()
     assert np.array_equal(got, want, equal_nan=True)
     assert np.isnan(got[-1]).all() and not np.isnan(got[:-1]).any()

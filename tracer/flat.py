@@ -18,48 +18,33 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import noise
 from .clip import Clipped
+from .compiled.layout import (CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, INTERSECTION, INVERT, ISO_FIELDS, ISO_NORMALS,
+                              ISOSURFACE, HF_FIELDS, LEAF, MAX_CROSSINGS, MAX_DEPTH, PARAMETERS, ROUND_SPHERE, UNION)
 from .csg import Difference, Intersection, Merge, Union
+from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
 from .node import transformed_boxes
-from .shapes.box import Box
-from .shapes.cone import Cone
-from .shapes.cylinder import Cylinder
-from .shapes.disc import Disc
+from .shapes.base import Primitive
 from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
-from .shapes.plane import Plane
-from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
-from .shapes.torus import Torus
 from .transform import IDENTITY
 
-SPHERE, BOX, PLANE, CONE, DISC, QUADRIC, CSG, TORUS, ROUND_SPHERE, ISOSURFACE, HEIGHT_FIELD = range(11)
-# CSG program operations (tracer/compiled/kernels.py reads them)
-LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP = 0, 1, 2, 3, 4, 5
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
-# the kernel's fixed buffers: crossings per interval list, lists on its stack
-MAX_CROSSINGS, MAX_DEPTH = 32, 16
-# the most crossings each primitive reports
-CROSSINGS = {SPHERE: 2, BOX: 2, PLANE: 1, CONE: 4, DISC: 2, QUADRIC: 2, TORUS: 4}
 LEAF_SIZE = 4
 SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
-# An isosurface's row in the kernel's table (tracer/compiled/kernels.py's ISO_FIELDS), and the
-# most crossings (max_trace) the kernel keeps for one.
-ISO_FIELDS = 19
-HF_FIELDS = 33      # a height field's row in the kernel's table (kernels.HF_FIELDS)
+# the most crossings (max_trace) the kernel keeps for an isosurface
 ISO_MAX_TRACE = 16
-ISO_NORMALS = {"forward": 0, "central": 1}
 
 
 def _iso_program(shape):
     """The isosurface's function as a stack-machine program, or None when the kernel cannot search it
     (interval arithmetic, exact gradients, a function only numpy computes)."""
-    from . import noise
-    from .functions.program import program
     if shape.robust or shape.normal_method not in ISO_NORMALS or shape.max_trace > ISO_MAX_TRACE:
         return None
     generator = noise.settings.generator
@@ -70,26 +55,14 @@ def _iso_program(shape):
 
 
 def _parameters(shape) -> tuple[int, list]:
+    """(row kind, the row's own numbers) of a shape the kernels trace; kind -1 for the others."""
+    if isinstance(shape, Primitive) and shape.kernels is not None:
+        return shape.kind, shape.parameters()
     t = type(shape)
-    if t is Sphere:
-        return SPHERE, []
-    if t is Box:
-        return BOX, [*shape.lo, *shape.hi]
-    if t is Plane:
-        return PLANE, [*shape.normal, shape.distance]
-    if t in (Cone, Cylinder):
-        return CONE, [shape.r0, shape.r1, shape.length, float(shape.open)]
-    if t is Disc:
-        return DISC, [shape.radius, shape.hole]
-    if t is Torus:
-        return TORUS, [shape.major, shape.minor]
     if t is Isosurface:
         return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
     if t is HeightField:
         return HEIGHT_FIELD, []
-    if t is Quadric:
-        q = shape.q
-        return QUADRIC, [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]
     return -1, []
 
 
@@ -134,7 +107,7 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
         program.append((LEAF, len(rows), 0.0))
         rows.append(_Row(node, world, texture, frame, casts, in_tree=False))
         # an isosurface: its roots, an entry and an exit wall
-        most = node.max_trace + 2 if kind == ISOSURFACE else CROSSINGS[kind]
+        most = node.max_trace + 2 if kind == ISOSURFACE else node.most_crossings
     elif type(node) in CSG_OPERATIONS and node.items:
         op, most = CSG_OPERATIONS[type(node)], 0
         for k, child in enumerate(node.items):
@@ -233,44 +206,6 @@ def _world_boxes(rows):
     return transformed_boxes(local, np.array([r.world.matrix for r in rows]).reshape(n, 4, 4))
 
 
-def _surface_area(lo, hi):
-    e = np.maximum(hi - lo, 0.0)
-    return e[:, 0] * e[:, 1] + e[:, 1] * e[:, 2] + e[:, 2] * e[:, 0]
-
-
-def _split(idx, lo, hi):
-    """(axis, below, above): where to split boxes ``idx`` into two children.
-
-    The surface area heuristic: a ray that hits a box hits a child with
-    probability area(child) / area(box), so the split minimising
-    area(left) * count(left) + area(right) * count(right) (tried at every
-    position of the boxes sorted by centre, on each axis) costs the fewest
-    primitive tests.  Above SAH_LIMIT boxes, and for a few boxes, the median
-    of the widest axis (cheaper to find, and there it matters least).
-    """
-    centers = (lo[idx] + hi[idx]) * 0.5
-    if len(idx) > SAH_LIMIT or len(idx) <= 4 * LEAF_SIZE:
-        ax = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
-        order = idx[np.argsort(centers[:, ax], kind="stable")]
-        half = len(idx) // 2
-        return ax, order[:half], order[half:]
-    best = (np.inf, 0, None, 0)
-    n = len(idx)
-    for ax in range(3):
-        order = np.argsort(centers[:, ax], kind="stable")
-        l, h = lo[idx][order], hi[idx][order]
-        left = _surface_area(np.minimum.accumulate(l, axis=0), np.maximum.accumulate(h, axis=0))[:-1]
-        right = _surface_area(np.minimum.accumulate(l[::-1], axis=0),
-                              np.maximum.accumulate(h[::-1], axis=0))[::-1][1:]
-        k = np.arange(1, n)
-        cost = left * k + right * (n - k)
-        j = int(np.argmin(cost))
-        if cost[j] < best[0]:
-            best = (cost[j], ax, order, j + 1)
-    _, ax, order, cut = best
-    return ax, idx[order[:cut]], idx[order[cut:]]
-
-
 class FlatPrimitives:
     """Rows of plain primitives and their hierarchy, answered by the compiled kernel."""
 
@@ -281,11 +216,11 @@ class FlatPrimitives:
         kinds, params = zip(*[(CSG, []) if r.program else _parameters(r.shape) for r in rows]) \
             if rows else ((), ())
         self.kind = np.array(kinds, dtype=np.int64)
-        self.par = np.zeros((n, 12))
+        self.par = np.zeros((n, PARAMETERS))
         for i, p in enumerate(params):
             self.par[i, :len(p)] = p
         # spheres left round by their transforms are crossed in world space, untransformed
-        spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == SPHERE and r.in_tree], dtype=np.int64)
+        spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == Sphere.kind and r.in_tree], dtype=np.int64)
         if len(spheres):
             m = np.array([rows[i].world.matrix for i in spheres])
             centre, radius = _round_spheres(m)
@@ -327,8 +262,6 @@ class FlatPrimitives:
 
     def _build_isosurfaces(self, rows):
         """The isosurfaces' table, their programs end to end, and a steepest slope per isosurface."""
-        from . import noise
-        from .functions.program import OP
         shapes, table, code, constants = [], [], [], []
         for i in np.nonzero(self.kind == ISOSURFACE)[0]:
             shape = rows[i].shape
@@ -392,37 +325,15 @@ class FlatPrimitives:
 
     # -- the bounding hierarchy, as arrays --------------------------------------
     def _build_hierarchy(self, prims, lo, hi, alone):
-        """The hierarchy over boxes lo, hi of rows ``prims``; rows marked ``alone`` get leaves of
-        their own."""
-        if self.kernels is not None and len(prims):
-            return self._build_hierarchy_compiled(prims, lo, hi, alone)
-        node_lo, node_hi, left, right, first, count, axis, order = [], [], [], [], [], [], [], []
-
-        def build(idx):
-            j = len(node_lo)
-            node_lo.append(lo[idx].min(axis=0)); node_hi.append(hi[idx].max(axis=0))
-            left.append(-1); right.append(-1); first.append(0); count.append(0); axis.append(0)
-            if len(idx) <= LEAF_SIZE and (len(idx) == 1 or not alone[idx].any()):
-                first[j], count[j] = len(order), len(idx)
-                order.extend(prims[idx])
-                return j
-            ax, below, above = _split(idx, lo, hi)
-            axis[j] = ax
-            left[j] = build(below)
-            right[j] = build(above)
-            return j
-
-        if len(prims):
-            build(np.arange(len(prims)))
-        i8 = lambda v: np.array(v, dtype=np.int64)
-        self.node_lo = np.ascontiguousarray(np.array(node_lo).reshape(-1, 3))
-        self.node_hi = np.ascontiguousarray(np.array(node_hi).reshape(-1, 3))
-        self.node_left, self.node_right = i8(left), i8(right)
-        self.node_first, self.node_count, self.node_axis, self.order = i8(first), i8(count), i8(axis), i8(order)
-
-    def _build_hierarchy_compiled(self, prims, lo, hi, alone):
-        """The same hierarchy, built by the kernel (``kernels.build_hierarchy``)."""
+        """The hierarchy over boxes lo, hi of rows ``prims``, built by the kernel
+        (``kernels.build_hierarchy``: split by the surface area heuristic, the median of the
+        widest axis above SAH_LIMIT boxes); rows marked ``alone`` get leaves of their own."""
         n = len(prims)
+        if n == 0:
+            self.node_lo, self.node_hi = np.zeros((0, 3)), np.zeros((0, 3))
+            self.node_left = self.node_right = self.node_first = self.node_count = self.node_axis = \
+                self.order = np.zeros(0, np.int64)
+            return
         most = 2 * n
         node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
         links = [np.empty(most, np.int64) for _ in range(5)]

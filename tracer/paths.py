@@ -19,6 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
+from .compiled.layout import (BUMPS, CHECKER, CYLINDER_LIGHT, DENTS, FOG, FOG_FIELDS, LIGHT, LIGHT_FIELDS, POINT_LIGHT,
+                              SOLID, SPOT_LIGHT, WRINKLES)
 from .patterns import Checker
 from .pigments import pigment_colors, sky
 from .solids import camera_solids
@@ -45,9 +47,6 @@ def _normal_generator(ps, pattern) -> int:
     """The noise generator a normal pattern uses (its own, else the scene's)."""
     gen = ps.settings.noise_generator if pattern.noise_generator is None else pattern.noise_generator
     return int(gen) & 3
-
-
-SOLID, CHECKER = 1, 2        # kernels.py's pigment kinds (0: a pattern numpy colours from a record)
 
 
 def _kernel_pigment(pigment) -> int:
@@ -100,22 +99,23 @@ class PathTables:
                                       [float(camera.orthographic)]]).astype(np.float64)
 
 
-FOG_FIELDS = 20       # a fog's row in the kernel's table (kernels.FOG_FIELDS)
-
-
 def fog_table(fogs) -> np.ndarray:
-    """Each fog as a row of the kernel's table."""
+    """Each fog as a row of the kernel's table (``layout.FOG``)."""
     rows = np.zeros((len(fogs), FOG_FIELDS))
     for k, f in enumerate(fogs):
-        rows[k, :6] = f.distance, *f.color
-        rows[k, 6:12] = f.type, f.offset, f.alt, *f.up
+        rows[k, FOG.DISTANCE] = f.distance
+        rows[k, FOG.COLOR:FOG.COLOR + 5] = f.color
+        rows[k, FOG.TYPE], rows[k, FOG.OFFSET], rows[k, FOG.ALT] = f.type, f.offset, f.alt
+        rows[k, FOG.UP:FOG.UP + 3] = f.up
         if f.turbulence is not None:
-            rows[k, 12:16] = 1.0, *np.broadcast_to(f.turbulence, 3)
-        rows[k, 16:] = f.turb_depth, f.octave_count, f.omega, f.lam
+            rows[k, FOG.TURBULENT] = 1.0
+            rows[k, FOG.TURBULENCE:FOG.TURBULENCE + 3] = np.broadcast_to(f.turbulence, 3)
+        rows[k, FOG.TURB_DEPTH], rows[k, FOG.OCTAVES] = f.turb_depth, f.octave_count
+        rows[k, FOG.OMEGA], rows[k, FOG.LAMBDA] = f.omega, f.lam
     return rows
 
 
-NORMAL_KINDS = {"bumps": 1, "dents": 2, "wrinkles": 3}
+NORMAL_KINDS = {"bumps": BUMPS, "dents": DENTS, "wrinkles": WRINKLES}
 
 
 def normal_tables(ps) -> tuple:
@@ -137,24 +137,25 @@ def normal_tables(ps) -> tuple:
     return kind, amount, generator, point, linear, inverse
 
 
-LIGHT_KINDS = {"point": 0, "spot": 1, "cylinder": 2}
+LIGHT_KINDS = {"point": POINT_LIGHT, "spot": SPOT_LIGHT, "cylinder": CYLINDER_LIGHT}
 
 
 def light_specs(lights) -> np.ndarray:
-    """Each light's kind and shape as the kernel reads them (``kernels._toward_light``), with the
-    numbers computed as ``tracer/lighting.py`` computes them."""
-    spec = np.zeros((len(lights), 16))
+    """Each light's kind and shape as the kernel reads them (``layout.LIGHT``; ``shading.toward_light``),
+    with the numbers computed as ``tracer/lighting.py`` computes them."""
+    spec = np.zeros((len(lights), LIGHT_FIELDS))
     for k, light in enumerate(lights):
         axis = light.location - light.point_at
         length = float(np.sqrt(axis @ axis))
-        spec[k, :2] = LIGHT_KINDS[light.kind], float(light.parallel)
-        spec[k, 2:5] = light.direction
-        spec[k, 5:8] = axis / length if length > 0 else axis
-        spec[k, 8] = light.tightness
-        spec[k, 9] = np.cos(np.radians(light.radius))
-        spec[k, 10] = np.cos(np.radians(light.falloff))
-        spec[k, 11:15] = light.radius, light.falloff, light.fade_distance, light.fade_power
-        spec[k, 15] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
+        spec[k, LIGHT.KIND], spec[k, LIGHT.PARALLEL] = LIGHT_KINDS[light.kind], float(light.parallel)
+        spec[k, LIGHT.DIRECTION:LIGHT.DIRECTION + 3] = light.direction
+        spec[k, LIGHT.AXIS:LIGHT.AXIS + 3] = axis / length if length > 0 else axis
+        spec[k, LIGHT.TIGHTNESS] = light.tightness
+        spec[k, LIGHT.COS_RADIUS] = np.cos(np.radians(light.radius))
+        spec[k, LIGHT.COS_FALLOFF] = np.cos(np.radians(light.falloff))
+        spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF] = light.radius, light.falloff
+        spec[k, LIGHT.FADE_DISTANCE], spec[k, LIGHT.FADE_POWER] = light.fade_distance, light.fade_power
+        spec[k, LIGHT.FADES] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
     return spec
 
 

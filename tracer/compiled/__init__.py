@@ -1,16 +1,26 @@
-"""Compiled kernels for the tracer's hot loops, built ahead of time.
+"""Compiled kernels for the tracer's hot loops: built ahead of time, or just in time.
 
-``kernels.py`` is plain numba-compatible Python; ``build.py`` compiles it
-into an extension module named after a hash of both files, so a stale build
-is never loaded.  Nothing needs numba at run time: when the extension is
-missing (numba or a C compiler was not there at install time), or when
-``POVC_KERNELS=numpy`` is set, :func:`load` returns None and the tracer
-answers every ray with its numpy shapes instead.  ``POVC_KERNELS=hits``
-keeps the kernels for hits but shades in numpy stage by stage (no whole
-ray trees in the kernel, ``tracer/paths.py``): for comparing the two.
-``POVC_KERNELS=jit`` compiles ``kernels.py`` with numba just in time instead
-of loading the extension (slow to start; for working on the kernels without
-rebuilding them).
+The kernels are plain numba-compatible Python marked ``@kernel``
+(``tracer/compiled/jit.py``): the concepts in ``kernels/`` and each shape's own
+math in ``tracer/shapes/``.  ``build.py`` compiles them at install time
+(``make venv``) into an extension named after a hash of every source it is
+built from (:data:`SOURCES`), so a stale build is never loaded and nothing
+imports numba at run time.
+
+When that extension is missing or stale, :func:`load` says so once, loudly,
+with the command that fixes it, and compiles the same kernels with numba's
+just-in-time compiler instead, keeping the machine code in a per-user cache
+(``~/.cache/povc/numba/<hash>``): the first such run compiles for minutes, later
+ones load from the cache.  This is also the plan for numba's removal of
+``pycc`` (the ahead-of-time compiler): the build step would then fill that
+cache at install time (see the README).
+
+``POVC_KERNELS=numpy`` runs the stages that still have a numpy twin in numpy
+(:func:`load` returns None; the primitives' math is compiled either way).
+``POVC_KERNELS=hits`` keeps the kernels for hits but shades in numpy stage by
+stage (no whole ray trees in the kernel, ``tracer/paths.py``): for comparing
+the two.  ``POVC_KERNELS=jit`` uses the just-in-time kernels even when the
+extension is there (for working on the kernels without the 3-minute build).
 
 The extension's functions take their arrays exactly as declared in
 ``build.py`` (float64/int64, C order) and do not check the layout of what
@@ -23,41 +33,75 @@ import functools
 import hashlib
 import importlib
 import os
+import sys
 from pathlib import Path
+from types import SimpleNamespace
 
 HERE = Path(__file__).resolve().parent
+TRACER = HERE.parent
+BUILD_COMMAND = "make venv   (or: python -m tracer.compiled.build)"
 
 
-def module_name() -> str:
-    """The extension's name: ``_kernels_`` and the first hex digits of the hash of its source
-    and of how it is built."""
-    digest = hashlib.sha1((HERE / "kernels.py").read_bytes() + (HERE / "build.py").read_bytes()).hexdigest()
-    return f"_kernels_{digest[:12]}"
+def sources() -> list[Path]:
+    """Every file the kernels are compiled from: this package, the shapes' modules, the roots."""
+    files = [*HERE.glob("*.py"), *HERE.glob("kernels/*.py"), *(TRACER / "shapes").glob("*.py"),
+             TRACER / "roots.py"]
+    return sorted(files, key=lambda p: p.relative_to(TRACER).as_posix())
 
 
 @functools.lru_cache(maxsize=None)
+def source_hash() -> str:
+    digest = hashlib.sha1()
+    for path in sources():
+        digest.update(path.relative_to(TRACER).as_posix().encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()[:12]
+
+
+def module_name() -> str:
+    """The extension's name: ``_kernels_`` and the first hex digits of the hash of its sources."""
+    return f"_kernels_{source_hash()}"
+
+
+def cache_dir() -> Path:
+    """The per-user directory of povc's caches (created owner-only)."""
+    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "povc"
+    base.mkdir(mode=0o700, parents=True, exist_ok=True)
+    return base
+
+
 def load():
-    """The compiled extension module, or None (the tracer then stays on numpy)."""
-    mode = os.environ.get("POVC_KERNELS", "").lower()
-    if mode in ("numpy", "off", "0"):
+    """The compiled kernels for the stages that still have a numpy twin (noise, patterns, the
+    isosurface, julia and height-field searches, the flat table): None with ``POVC_KERNELS=numpy``,
+    which runs those stages in numpy (the primitives' own math always runs compiled)."""
+    if os.environ.get("POVC_KERNELS", "").lower() in ("numpy", "off", "0"):
         return None
-    if mode == "jit":
-        return _just_in_time()
+    return get()
+
+
+@functools.lru_cache(maxsize=None)
+def get():
+    """The compiled kernels: the extension, or the same kernels compiled just in time."""
+    if os.environ.get("POVC_KERNELS", "").lower() == "jit":
+        return just_in_time()
     try:
         return importlib.import_module(f"{__name__}.{module_name()}")
     except ImportError:
-        return None
+        print(f"povc: warning: the compiled kernels are not built for this source ({module_name()}); "
+              f"run `{BUILD_COMMAND}`. Compiling them just in time meanwhile "
+              f"(minutes on the first run, cached in {cache_dir() / 'numba'}).", file=sys.stderr)
+        return just_in_time()
 
 
-def _just_in_time():
-    """The exported kernels, compiled by numba on their first call."""
-    from types import SimpleNamespace
+def just_in_time():
+    """The exported kernels, compiled by numba's JIT with an on-disk cache keyed by the sources."""
+    os.environ.setdefault("NUMBA_CACHE_DIR", str(cache_dir() / "numba" / source_hash()))
+    from numba import config, njit     # only the just-in-time path imports numba
 
-    from numba import njit
-
-    from . import kernels
-    from .build import EXPORTS
-    return SimpleNamespace(**{name: njit(error_model="numpy", cache=True)(getattr(kernels, name)) for name in EXPORTS})
+    from . import jit, kernels
+    config.CACHE_DIR = os.environ["NUMBA_CACHE_DIR"]
+    jit.compile_marked(cache=True)
+    return SimpleNamespace(**{name: njit(error_model="numpy", cache=True, nogil=True)(f)
+                              for name, f in kernels.EXPORTS.items()})
 
 
 def whole_paths() -> bool:

@@ -1,4 +1,4 @@
-"""Compile ``kernels.py`` ahead of time: ``python -m tracer.compiled.build``.
+"""Compile the kernels ahead of time: ``python -m tracer.compiled.build``.
 
 Run once at install time (``make venv``).  It needs numba and a C compiler;
 the result is an ordinary extension module beside this file, loaded in well
@@ -51,6 +51,8 @@ EXPORTS = {
     "turbulence_warp": f"{F}, {V}, i8, f8, f8, {V}, {I}, {F}",
     "color_map": f"{V}, {V}, {F}, {F}",
     "build_hierarchy": f"{F}, {F}, {I}, i8, i8, {F}, {F}, {I}, {I}, {I}, {I}, {I}, {I}, {I}",
+    "primitive_crossings": f"i8, {F}, {F}, {F}, {F}, i8[:,::1], {I}",
+    "primitive_normals": f"i8, {F}, {F}, {I}, {F}",
 }
 
 
@@ -73,12 +75,13 @@ def main() -> int:
 
     from numba.pycc import CC
 
-    from . import kernels
+    from . import jit, kernels
 
     name = module_name()
     for old in HERE.glob("_kernels_*"):
         if not old.name.startswith(name):
             old.unlink()
+    jit.compile_marked()
     _releasing_the_gil()
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")          # pycc announces its own deprecation
@@ -86,7 +89,7 @@ def main() -> int:
         cc.output_dir = str(HERE)
         cc.verbose = False
         for export, signature in EXPORTS.items():
-            cc.export(export, f"void({signature})")(getattr(kernels, export))
+            cc.export(export, f"void({signature})")(kernels.EXPORTS[export])
         cc.compile()
     print(f"built {name} in {HERE}")
     return 0

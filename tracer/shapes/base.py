@@ -1,20 +1,43 @@
-"""The interface every primitive implements, and the queries built on it.
+"""The interface every shape implements, and what plain primitives share.
 
-A primitive answers one question in its own space: where does each ray
-cross my surface?  ``crossings`` returns the sorted crossing parameters
-(+inf padding), whether the ray starts inside (at t = -inf), and a small
-integer per crossing saying which part of the surface it is (a box face, a
-cylinder cap).  ``local_normal`` turns a point and that part into a normal.
-Both the CSG query (every crossing, with normals) and the closest-hit query
-(only the first crossing's normal) rest on these two, so they cannot drift.
+A shape answers one question in its own space: where does each ray cross my
+surface?  ``crossings`` returns the sorted crossing parameters (+inf
+padding), whether the ray starts inside (at t = -inf), and a small integer
+per crossing saying which part of the surface it is (a box face, a cylinder
+cap).  ``local_normal`` turns a point and that part into a normal.  Both the
+CSG query (every crossing, with normals) and the closest-hit query (only the
+first crossing's normal) rest on these two, so they cannot drift.
+
+A **primitive** (:class:`Primitive`) writes that math once, as kernel code
+in its own module (``tracer/compiled/jit.py``), one ray at a time:
+
+* ``first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, roots)``: (t, part) of the
+  first crossing in (tmin, tmax), inf when none;
+* ``crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts)``: every crossing, sorted
+  into ``ts``/``parts``; returns (count, inside at t = -inf);
+* ``normal(par, i, px, py, pz, part)``: the outward normal (any length);
+
+where ``par[i]`` is the row of the primitive's own numbers (:meth:`Primitive.parameters`)
+and the ray is in the primitive's space.  The compiled kernels call these
+for the rows of the flat table; the batch path here calls the same
+functions, compiled, for arrays of rays.  Nothing else names a primitive:
+``tracer/shapes/__init__.py`` finds them, and the kinds, the kernel dispatch
+and the flattening follow.
 """
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
+from .. import compiled
+from ..compiled.jit import kernel
 from ..hit import Hit
 from ..intervals import Intervals, first_crossing
 from ..node import Node
+
+INF = np.inf
+PARAMETERS = 12         # the most numbers of a primitive's own (its row of the kernels' ``par``)
 
 
 class Shape(Node):
@@ -57,12 +80,79 @@ class Shape(Node):
         return h
 
 
-def sort_pair(t0, t1, p0, p1):
-    """Order two crossing columns (and their parts) so that t0 <= t1."""
-    swap = t1 < t0
-    return (np.where(swap, t1, t0), np.where(swap, t0, t1),
-            np.where(swap, p1, p0), np.where(swap, p0, p1))
+class Primitive(Shape):
+    """A shape whose math is kernel code in its own module (see the module docstring).
+
+    Subclasses say ``keyword`` (its SDL name), ``most_crossings`` (the most crossings a
+    ray can have with it) and :meth:`parameters`.  A subclass in a module without kernel
+    functions (a cylinder is a cone) shares its parent's.
+    """
+    keyword = ""
+    most_crossings = 2
+    kernels = None          # the module holding first, crossings and normal
+    kind = -1               # the row kind, given by the registry (tracer/shapes/__init__.py)
+
+    def __init_subclass__(cls, **kw):
+        super().__init_subclass__(**kw)
+        module = sys.modules[cls.__module__]
+        if all(callable(getattr(module, f, None)) for f in ("first", "crossings", "normal")):
+            cls.kernels = module
+
+    def parameters(self) -> list:
+        """The primitive's own numbers, its row of the kernels' ``par`` table."""
+        return []
+
+    def parameter_row(self) -> np.ndarray:
+        row = np.zeros((1, PARAMETERS))
+        p = self.parameters()
+        row[0, :len(p)] = p
+        return row
+
+    def crossings(self, o, d):
+        n = len(o)
+        t = np.empty((n, self.most_crossings))
+        part = np.empty((n, self.most_crossings), np.int64)
+        start = np.empty(n, np.int64)
+        compiled.get().primitive_crossings(self.kind, self.parameter_row(), np.ascontiguousarray(o, np.float64),
+                                            np.ascontiguousarray(d, np.float64), t, part, start)
+        return t, start.astype(bool), part
+
+    def local_normal(self, p, part):
+        out = np.empty((len(p), 3))
+        compiled.get().primitive_normals(self.kind, self.parameter_row(), np.ascontiguousarray(p, np.float64),
+                                          np.ascontiguousarray(part, np.int64), out)
+        return out
 
 
-def stack(*cols):
-    return np.stack(cols, axis=1)
+# -- kernel helpers every primitive may use ------------------------------------------
+
+@kernel(inline=True)
+def first_of_two(t0, p0, t1, p1, tmin, tmax):
+    """The first of two sorted crossings in (tmin, tmax): (t, part), inf if neither."""
+    if t0 > tmin and t0 < tmax:
+        return t0, p0
+    if t1 > tmin and t1 < tmax:
+        return t1, p1
+    return INF, 0
+
+
+@kernel(inline=True)
+def insert_sorted(ts, parts, n, t, part):
+    """Insert crossing (t, part) into the sorted list of ``n``; equal ones keep their order."""
+    k = n
+    while k > 0 and ts[k - 1] > t:
+        ts[k] = ts[k - 1]
+        parts[k] = parts[k - 1]
+        k -= 1
+    ts[k] = t
+    parts[k] = part
+    return n + 1
+
+
+@kernel(inline=True)
+def first_listed(ts, parts, n, tmin, tmax):
+    """The first of ``n`` sorted crossings in (tmin, tmax): (t, part), inf if none."""
+    for k in range(n):
+        if ts[k] > tmin and ts[k] < tmax:
+            return ts[k], parts[k]
+    return INF, 0

@@ -1,12 +1,74 @@
-"""box { corner1, corner2 }: an axis-aligned box, crossed by the slab test."""
+"""box { corner1, corner2 }: an axis-aligned box, crossed by the slab test.
+
+Parts: 2 * axis, plus 1 for the face on the high side.
+"""
 from __future__ import annotations
 
 import numpy as np
 
-from .base import Shape, stack
+from ..compiled.jit import kernel
+from .base import INF, Primitive, first_of_two, insert_sorted
 
 
-class Box(Shape):
+@kernel(inline=True)
+def span(par, i, ox, oy, oz, dx, dy, dz):
+    """(t0, part0, t1, part1) where the ray enters and leaves the box; inf, 0, inf, 0 if it misses.
+
+    A zero direction component inside its slab says (-inf, inf), outside it empty.  A ray
+    exactly along an edge touches the box, as in POV-Ray.
+    """
+    t0, t1 = -INF, INF
+    p0, p1 = 0, 0
+    for k in range(3):
+        ok = ox if k == 0 else (oy if k == 1 else oz)
+        dk = dx if k == 0 else (dy if k == 1 else dz)
+        lo, hi = par[i, k], par[i, 3 + k]
+        if dk == 0:
+            ta = -INF if (ok >= lo and ok <= hi) else INF
+            tb = INF
+        else:
+            ta = (lo - ok) / dk
+            tb = (hi - ok) / dk
+        near, far = min(ta, tb), max(ta, tb)
+        if near > t0:
+            t0 = near
+            p0 = 2 * k + (1 if ta > tb else 0)
+        if far < t1:
+            t1 = far
+            p1 = 2 * k + (1 if ta < tb else 0)
+    if not t0 <= t1:
+        return INF, 0, INF, 0
+    return t0, p0, t1, p1
+
+
+@kernel(inline=True)
+def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    t0, p0, t1, p1 = span(par, i, ox, oy, oz, dx, dy, dz)
+    return first_of_two(t0, p0, t1, p1, tmin, tmax)
+
+
+@kernel(inline=True)
+def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    t0, p0, t1, p1 = span(par, i, ox, oy, oz, dx, dy, dz)
+    n = 0
+    if t0 > -INF and t0 < INF:
+        n = insert_sorted(ts, parts, n, t0, p0)
+    if t1 < INF:
+        n = insert_sorted(ts, parts, n, t1, p1)
+    return n, False
+
+
+@kernel(inline=True)
+def normal(par, i, px, py, pz, part):
+    s = 1.0 if part % 2 == 1 else -1.0
+    axis = part // 2
+    return (s if axis == 0 else 0.0), (s if axis == 1 else 0.0), (s if axis == 2 else 0.0)
+
+
+class Box(Primitive):
+    keyword = "box"
+    most_crossings = 2
+
     def __init__(self, corner1=(-1, -1, -1), corner2=(1, 1, 1), **kw):
         super().__init__(**kw)
         c1, c2 = np.asarray(corner1, float), np.asarray(corner2, float)
@@ -15,37 +77,5 @@ class Box(Shape):
     def local_bounds(self):
         return self.lo, self.hi
 
-    def crossings(self, o, d):
-        n = len(o)
-        t0 = np.full(n, -np.inf)
-        t1 = np.full(n, np.inf)
-        p0 = np.zeros(n, np.int8)
-        p1 = np.zeros(n, np.int8)
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            for k in range(3):
-                dk, ok = d[:, k], o[:, k]
-                ta = (self.lo[k] - ok) / dk
-                tb = (self.hi[k] - ok) / dk
-                # a zero direction component: inside the slab means (-inf, inf), outside empty
-                parallel = dk == 0
-                inside = (ok >= self.lo[k]) & (ok <= self.hi[k])
-                ta = np.where(parallel, np.where(inside, -np.inf, np.inf), ta)
-                tb = np.where(parallel, np.inf, tb)
-                near, far = np.minimum(ta, tb), np.maximum(ta, tb)
-                # part: axis * 2, plus 1 for the face on the 'hi' side
-                later = near > t0
-                t0 = np.where(later, near, t0)
-                p0 = np.where(later, 2 * k + (ta > tb), p0).astype(np.int8)
-                sooner = far < t1
-                t1 = np.where(sooner, far, t1)
-                p1 = np.where(sooner, 2 * k + (ta < tb), p1).astype(np.int8)
-        hit = t0 <= t1          # a ray exactly along an edge touches the box, as in POV-Ray
-        t0 = np.where(hit, t0, np.inf)
-        t1 = np.where(hit, t1, np.inf)
-        return stack(t0, t1), np.zeros(n, bool), stack(p0, p1)
-
-    def local_normal(self, p, part):
-        n = np.zeros((len(part), 3))
-        axis = part // 2
-        n[np.arange(len(part)), axis] = np.where(part % 2 == 1, 1.0, -1.0)
-        return n
+    def parameters(self):
+        return [*self.lo, *self.hi]

@@ -2,14 +2,17 @@
 
 In object space the axis is z, from 0 (base) to ``length`` (cap), and the
 radius grows linearly from r0 to r1.  A cylinder is the case r0 == r1.
-Parts: 0 the side, 1 the base cap, 2 the top cap.
+Parts: 0 the side, 1 the base cap, 2 the top cap.  par: r0, r1, length, open.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
+from ..compiled.jit import kernel
 from ..transform import Transform
-from .base import Shape
+from .base import INF, Primitive, insert_sorted
 
 
 def axis_frame(base, cap) -> tuple[Transform, float]:
@@ -31,7 +34,80 @@ def axis_frame(base, cap) -> tuple[Transform, float]:
     return Transform(m, inv), length
 
 
-class Cone(Shape):
+@kernel(inline=True)
+def side(par, i, ox, oy, oz, dx, dy, dz):
+    """The two side crossings of a cone (inf where not on the side between its caps)."""
+    r0, r1, length = par[i, 0], par[i, 1], par[i, 2]
+    k = (r1 - r0) / length
+    rz0 = r0 + k * oz
+    a = dx * dx + dy * dy - (k * dz) * (k * dz)
+    b = ox * dx + oy * dy - k * dz * rz0
+    c = ox * ox + oy * oy - rz0 * rz0
+    disc = b * b - a * c
+    if not (disc >= 0 and a != 0):
+        return INF, INF
+    root = math.sqrt(disc)
+    s0, s1 = (-b - root) / a, (-b + root) / a
+    z0, z1 = oz + s0 * dz, oz + s1 * dz
+    ok0 = math.isfinite(s0) and z0 >= 0 and z0 <= length and r0 + k * z0 >= 0
+    ok1 = math.isfinite(s1) and z1 >= 0 and z1 <= length and r0 + k * z1 >= 0
+    return (s0 if ok0 else INF), (s1 if ok1 else INF)
+
+
+@kernel(inline=True)
+def cap(par, i, ox, oy, oz, dx, dy, dz, which):
+    """The crossing of cap ``which``, 0 (base) or 1 (top), of a closed cone; inf if none."""
+    if par[i, 3] != 0 or dz == 0:
+        return INF
+    z_cap = 0.0 if which == 0 else par[i, 2]
+    radius = par[i, 0] if which == 0 else par[i, 1]
+    s = (z_cap - oz) / dz
+    x = ox + s * dx
+    y = oy + s * dy
+    if math.isfinite(s) and x * x + y * y <= radius * radius and radius > 0:
+        return s
+    return INF
+
+
+@kernel(inline=True)
+def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    # the candidates in the order of crossings'; the first of equal ones wins
+    best, part = INF, 0
+    s0, s1 = side(par, i, ox, oy, oz, dx, dy, dz)
+    for s, p in ((s0, 0), (s1, 0), (cap(par, i, ox, oy, oz, dx, dy, dz, 0), 1),
+                 (cap(par, i, ox, oy, oz, dx, dy, dz, 1), 2)):
+        if s > tmin and s < tmax and s < best:
+            best, part = s, p
+    return best, part
+
+
+@kernel(inline=True)
+def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    s0, s1 = side(par, i, ox, oy, oz, dx, dy, dz)
+    n = 0
+    for t, p in ((s0, 0), (s1, 0), (cap(par, i, ox, oy, oz, dx, dy, dz, 0), 1),
+                 (cap(par, i, ox, oy, oz, dx, dy, dz, 1), 2)):
+        if t < INF:
+            n = insert_sorted(ts, parts, n, t, p)
+    return n, False
+
+
+@kernel(inline=True)
+def normal(par, i, px, py, pz, part):
+    if part == 1:
+        return 0.0, 0.0, -1.0
+    if part == 2:
+        return 0.0, 0.0, 1.0
+    k = (par[i, 1] - par[i, 0]) / par[i, 2]
+    r = math.sqrt(px * px + py * py)
+    safe = r if r > 0 else 1.0
+    return px / safe, py / safe, -k
+
+
+class Cone(Primitive):
+    keyword = "cone"
+    most_crossings = 4
+
     def __init__(self, base=(0, 0, 0), base_radius=1.0, cap=(0, 1, 0), cap_radius=0.0, open=False, **kw):
         super().__init__(**kw)
         frame, self.length = axis_frame(base, cap)
@@ -43,49 +119,5 @@ class Cone(Shape):
         r = max(abs(self.r0), abs(self.r1))
         return np.array([-r, -r, 0.0]), np.array([r, r, self.length])
 
-    def crossings(self, o, d):
-        n = len(o)
-        k = (self.r1 - self.r0) / self.length
-        # x^2 + y^2 = (r0 + k z)^2
-        rz0 = self.r0 + k * o[:, 2]
-        a = d[:, 0] ** 2 + d[:, 1] ** 2 - (k * d[:, 2]) ** 2
-        b = o[:, 0] * d[:, 0] + o[:, 1] * d[:, 1] - k * d[:, 2] * rz0
-        c = o[:, 0] ** 2 + o[:, 1] ** 2 - rz0 ** 2
-        disc = b * b - a * c
-        ok = (disc >= 0) & (a != 0)
-        root = np.sqrt(np.where(ok, disc, 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            s0 = np.where(ok, (-b - root) / a, np.inf)
-            s1 = np.where(ok, (-b + root) / a, np.inf)
-        cols, parts = [], []
-        for s in (s0, s1):
-            with np.errstate(invalid="ignore"):
-                z = o[:, 2] + s * d[:, 2]
-                r = self.r0 + k * z
-            good = np.isfinite(s) & (z >= 0) & (z <= self.length) & (r >= 0)
-            cols.append(np.where(good, s, np.inf)); parts.append(np.zeros(n, np.int8))
-        if not self.open:
-            with np.errstate(divide="ignore", invalid="ignore"):
-                for z_cap, radius, part in ((0.0, self.r0, 1), (self.length, self.r1, 2)):
-                    s = (z_cap - o[:, 2]) / d[:, 2]
-                    x = o[:, 0] + s * d[:, 0]
-                    y = o[:, 1] + s * d[:, 1]
-                    good = np.isfinite(s) & (x * x + y * y <= radius * radius) & (radius > 0)
-                    cols.append(np.where(good, s, np.inf)); parts.append(np.full(n, part, np.int8))
-        t = np.stack(cols, axis=1)
-        part = np.stack(parts, axis=1)
-        order = np.argsort(t, axis=1)
-        t = np.take_along_axis(t, order, axis=1)
-        part = np.take_along_axis(part, order, axis=1)
-        # a closed cone gives an even number of crossings; open ones are surfaces only
-        return t, np.zeros(n, bool), part
-
-    def local_normal(self, p, part):
-        k = (self.r1 - self.r0) / self.length
-        r = np.sqrt(p[:, 0] ** 2 + p[:, 1] ** 2)
-        safe = np.where(r > 0, r, 1.0)
-        side = np.stack([p[:, 0] / safe, p[:, 1] / safe, np.full(len(p), -k)], axis=1)
-        n = np.where((part == 0)[:, None], side, 0.0)
-        n[part == 1] = (0, 0, -1)
-        n[part == 2] = (0, 0, 1)
-        return n
+    def parameters(self):
+        return [self.r0, self.r1, self.length, float(self.open)]

@@ -1,13 +1,54 @@
 """disc { center, normal, radius [, hole_radius] }: a flat annulus, infinitely thin."""
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .base import Shape, stack
+from ..compiled.jit import kernel
+from .base import INF, Primitive, first_of_two, insert_sorted
 from .cone import axis_frame
 
 
-class Disc(Shape):
+@kernel(inline=True)
+def crossing(par, i, ox, oy, oz, dx, dy, dz):
+    """Where the ray crosses the annulus (radius par[i, 0], hole par[i, 1]); inf if it does not."""
+    if dz == 0:
+        return INF
+    t = -oz / dz
+    x = ox + t * dx
+    y = oy + t * dy
+    r2 = x * x + y * y
+    if math.isfinite(t) and r2 <= par[i, 0] * par[i, 0] and r2 >= par[i, 1] * par[i, 1]:
+        return t
+    return INF
+
+
+@kernel(inline=True)
+def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    return first_of_two(crossing(par, i, ox, oy, oz, dx, dy, dz), 0, INF, 0, tmin, tmax)
+
+
+@kernel(inline=True)
+def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    # entering and leaving at once: a surface with no volume
+    t = crossing(par, i, ox, oy, oz, dx, dy, dz)
+    n = 0
+    if t < INF:
+        n = insert_sorted(ts, parts, n, t, 0)
+        n = insert_sorted(ts, parts, n, t, 0)
+    return n, False
+
+
+@kernel(inline=True)
+def normal(par, i, px, py, pz, part):
+    return 0.0, 0.0, 1.0
+
+
+class Disc(Primitive):
+    keyword = "disc"
+    most_crossings = 2
+
     def __init__(self, center=(0, 0, 0), normal=(0, 1, 0), radius=1.0, hole_radius=0.0, **kw):
         super().__init__(**kw)
         center = np.asarray(center, float)
@@ -19,18 +60,5 @@ class Disc(Shape):
         r = self.radius
         return np.array([-r, -r, -1e-9]), np.array([r, r, 1e-9])
 
-    def crossings(self, o, d):
-        with np.errstate(all="ignore"):        # rays parallel to the disc: t is inf or nan
-            t = -o[:, 2] / d[:, 2]
-            x = o[:, 0] + t * d[:, 0]
-            y = o[:, 1] + t * d[:, 1]
-            r2 = x * x + y * y
-        good = np.isfinite(t) & (r2 <= self.radius ** 2) & (r2 >= self.hole ** 2)
-        t = np.where(good, t, np.inf)
-        n = len(o)
-        # entering and leaving at the same t: a surface with no volume
-        return stack(t, t), np.zeros(n, bool), np.zeros((n, 2), np.int8)
-
-    def local_normal(self, p, part):
-        n = np.zeros_like(p); n[:, 2] = 1.0
-        return n
+    def parameters(self):
+        return [self.radius, self.hole]

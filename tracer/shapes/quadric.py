@@ -7,12 +7,75 @@ paraboloid) can start inside, or be entered and never left.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from .base import Shape
+from ..compiled.jit import kernel
+from .base import INF, Primitive, first_of_two, insert_sorted
 
 
-class Quadric(Shape):
+@kernel(inline=True)
+def form(par, i, ax, ay, az, bx, by, bz):
+    """a^T M b for the symmetric 3x3 part M = (xx yy zz xy xz yz) of a quadric."""
+    return (ax * (par[i, 0] * bx + par[i, 3] * by + par[i, 4] * bz)
+            + ay * (par[i, 3] * bx + par[i, 1] * by + par[i, 5] * bz)
+            + az * (par[i, 4] * bx + par[i, 5] * by + par[i, 2] * bz))
+
+
+@kernel(inline=True)
+def roots(par, i, ox, oy, oz, dx, dy, dz):
+    """(t0, t1, inside at t = -inf): sorted crossings, inf padded.
+
+    par: M (6), the linear half-coefficients (3), the constant.
+    """
+    a = form(par, i, dx, dy, dz, dx, dy, dz)
+    b = form(par, i, ox, oy, oz, dx, dy, dz) + (dx * par[i, 6] + dy * par[i, 7] + dz * par[i, 8])
+    c = (form(par, i, ox, oy, oz, ox, oy, oz)
+         + 2 * (ox * par[i, 6] + oy * par[i, 7] + oz * par[i, 8]) + par[i, 9])
+    if abs(a) > 1e-12 * (abs(b) + abs(c) + 1e-300):
+        disc = b * b - a * c
+        if not disc > 0:
+            return INF, INF, a < 0
+        root = math.sqrt(disc)
+        qq = -(b + math.copysign(root, b))
+        r0 = qq / a if a != 0 else qq
+        r1 = c / qq if qq != 0 else INF
+        lo, hi = min(r0, r1), max(r0, r1)
+        return (lo if math.isfinite(lo) else INF), (hi if math.isfinite(hi) else INF), a < 0
+    if b != 0:
+        t = -c / (2 * b)
+        return (t if math.isfinite(t) else INF), INF, b > 0
+    return INF, INF, c < 0
+
+
+@kernel(inline=True)
+def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    t0, t1, _ = roots(par, i, ox, oy, oz, dx, dy, dz)
+    return first_of_two(t0, 0, t1, 0, tmin, tmax)
+
+
+@kernel(inline=True)
+def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    t0, t1, start = roots(par, i, ox, oy, oz, dx, dy, dz)
+    n = 0
+    for t in (t0, t1):
+        if t < INF:
+            n = insert_sorted(ts, parts, n, t, 0)
+    return n, start
+
+
+@kernel(inline=True)
+def normal(par, i, px, py, pz, part):
+    return (2 * (px * par[i, 0] + py * par[i, 3] + pz * par[i, 4] + par[i, 6]),
+            2 * (px * par[i, 3] + py * par[i, 1] + pz * par[i, 5] + par[i, 7]),
+            2 * (px * par[i, 4] + py * par[i, 5] + pz * par[i, 2] + par[i, 8]))
+
+
+class Quadric(Primitive):
+    keyword = "quadric"
+    most_crossings = 2
+
     def __init__(self, squares=(1, 1, 1), mixed=(0, 0, 0), linear=(0, 0, 0), constant=-1.0, **kw):
         super().__init__(**kw)
         a, b, c = np.asarray(squares, float)
@@ -25,36 +88,6 @@ class Quadric(Shape):
                            [e / 2, f / 2, c, i / 2],
                            [g / 2, h / 2, i / 2, j]])
 
-    def _value(self, p):
+    def parameters(self):
         q = self.q
-        return (np.einsum("ij,jk,ik->i", p, q[:3, :3], p) + 2 * p @ q[:3, 3] + q[3, 3])
-
-    def crossings(self, o, d):
-        q = self.q
-        m = q[:3, :3]
-        a = np.einsum("ij,jk,ik->i", d, m, d)
-        b = np.einsum("ij,jk,ik->i", o, m, d) + d @ q[:3, 3]
-        c = self._value(o)
-        n = len(o)
-        t = np.full((n, 2), np.inf)
-        quadratic = np.abs(a) > 1e-12 * (np.abs(b) + np.abs(c) + 1e-300)
-        disc = b * b - a * c
-        two = quadratic & (disc > 0)
-        root = np.sqrt(np.where(two, disc, 0.0))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            qq = -(b + np.copysign(root, b))
-            r0 = np.where(two, qq / np.where(a != 0, a, 1.0), np.inf)
-            r1 = np.where(two, c / np.where(qq != 0, qq, np.nan), np.inf)
-            r1 = np.where(np.isnan(r1), np.inf, r1)
-            t[:, 0], t[:, 1] = np.minimum(r0, r1), np.maximum(r0, r1)
-            # degenerate to linear: 2 b t + c = 0
-            lin = ~quadratic & (b != 0)
-            t[lin, 0] = -c[lin] / (2 * b[lin])
-        t.sort(axis=1)
-        # inside at t = -inf: the leading coefficient's sign (or the linear / constant term's)
-        start = np.where(quadratic, a < 0, np.where(b != 0, b > 0, c < 0))
-        return t, start, np.zeros((n, 2), np.int8)
-
-    def local_normal(self, p, part):
-        q = self.q
-        return 2 * (p @ q[:3, :3] + q[:3, 3])
+        return [q[0, 0], q[1, 1], q[2, 2], q[0, 1], q[0, 2], q[1, 2], q[0, 3], q[1, 3], q[2, 3], q[3, 3]]

@@ -8,13 +8,80 @@ direction is normalised; roots found there are polished and shifted back.
 """
 from __future__ import annotations
 
+import math
+
 import numpy as np
 
-from ..roots import quartic_real_roots
-from .base import Shape
+from ..compiled.jit import kernel
+from ..roots import quartic_roots
+from .base import INF, Primitive
 
 
-class Torus(Shape):
+@kernel(inline=True)
+def roots(par, i, ox, oy, oz, dx, dy, dz, out):
+    """The torus's crossings (4, sorted, inf padded; an odd last one dropped); their count."""
+    R, r = par[i, 0], par[i, 1]
+    for k in range(4):
+        out[k] = INF
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    scale = length if length > 0 else 1.0
+    ux, uy, uz = dx / scale, dy / scale, dz / scale
+    bound = R + r
+    b = ox * ux + oy * uy + oz * uz
+    c = ox * ox + oy * oy + oz * oz - bound * bound
+    disc = b * b - c
+    if not disc > 0:
+        return 0
+    # start where the ray enters the bounding sphere: the quartic is well conditioned there
+    shift = max(-b - math.sqrt(disc), 0.0)
+    px, py, pz = ox + shift * ux, oy + shift * uy, oz + shift * uz
+    a_ = px * ux + py * uy + pz * uz
+    b_ = px * px + py * py + pz * pz + R * R - r * r
+    dxz = ux * ux + uz * uz
+    pdxz = px * ux + pz * uz
+    pxz = px * px + pz * pz
+    quartic_roots(4 * a_, 4 * a_ * a_ + 2 * b_ - 4 * R * R * dxz, 4 * a_ * b_ - 8 * R * R * pdxz,
+                   b_ * b_ - 4 * R * R * pxz, out)
+    n = 0
+    for k in range(4):
+        out[k] = (out[k] + shift) / length
+        if math.isfinite(out[k]):
+            n += 1
+    if n % 2 == 1:
+        out[n - 1] = INF
+        n -= 1
+    return n
+
+
+@kernel(inline=True)
+def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    n = roots(par, i, ox, oy, oz, dx, dy, dz, scratch)
+    for k in range(n):
+        if scratch[k] > tmin and scratch[k] < tmax:
+            return scratch[k], 0
+    return INF, 0
+
+
+@kernel(inline=True)
+def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    n = roots(par, i, ox, oy, oz, dx, dy, dz, ts)
+    for k in range(n):
+        parts[k] = 0
+    return n, False
+
+
+@kernel(inline=True)
+def normal(par, i, px, py, pz, part):
+    """The gradient of the quartic."""
+    R, r = par[i, 0], par[i, 1]
+    k = px * px + py * py + pz * pz + R * R - r * r
+    return 4 * k * px - 8 * R * R * px, 4 * k * py, 4 * k * pz - 8 * R * R * pz
+
+
+class Torus(Primitive):
+    keyword = "torus"
+    most_crossings = 4
+
     def __init__(self, major=1.0, minor=0.25, **kw):
         super().__init__(**kw)
         self.major, self.minor = float(major), float(minor)
@@ -23,46 +90,5 @@ class Torus(Shape):
         R, r = self.major, self.minor
         return np.array([-R - r, -r, -R - r]), np.array([R + r, r, R + r])
 
-    def crossings(self, o, d):
-        n = len(o)
-        R, r = self.major, self.minor
-        t = np.full((n, 4), np.inf)
-        length = np.linalg.norm(d, axis=1)
-        u = d / np.where(length > 0, length, 1.0)[:, None]
-        # enter the bounding sphere (radius R + r) first
-        bound = R + r
-        b = np.einsum("ij,ij->i", o, u)
-        c = np.einsum("ij,ij->i", o, o) - bound * bound
-        disc = b * b - c
-        near = disc > 0
-        if not near.any():
-            return t, np.zeros(n, bool), np.zeros((n, 4), np.int8)
-        rows = np.nonzero(near)[0]
-        shift = np.maximum(-b[rows] - np.sqrt(disc[rows]), 0.0)
-        p = o[rows] + shift[:, None] * u[rows]
-        v = u[rows]
-        a_ = np.einsum("ij,ij->i", p, v)
-        b_ = np.einsum("ij,ij->i", p, p) + R * R - r * r
-        dxz = v[:, 0] ** 2 + v[:, 2] ** 2
-        pdxz = p[:, 0] * v[:, 0] + p[:, 2] * v[:, 2]
-        pxz = p[:, 0] ** 2 + p[:, 2] ** 2
-        s = quartic_real_roots(
-            4 * a_,
-            4 * a_ * a_ + 2 * b_ - 4 * R * R * dxz,
-            4 * a_ * b_ - 8 * R * R * pdxz,
-            b_ * b_ - 4 * R * R * pxz,
-        )
-        t[rows] = (s + shift[:, None]) / length[rows, None]
-        # a tangent ray can leave an odd count; drop the last lone crossing
-        count = np.isfinite(t).sum(axis=1)
-        odd = count % 2 == 1
-        t[odd, np.maximum(count[odd] - 1, 0)] = np.inf
-        return t, np.zeros(n, bool), np.zeros((n, 4), np.int8)
-
-    def local_normal(self, p, part):
-        R, r = self.major, self.minor
-        k = np.einsum("ij,ij->i", p, p) + R * R - r * r
-        g = 4 * k[:, None] * p
-        g[:, 0] -= 8 * R * R * p[:, 0]
-        g[:, 2] -= 8 * R * R * p[:, 2]
-        return g
+    def parameters(self):
+        return [self.major, self.minor]

@@ -1,0 +1,1 @@
+"""Second implementations kept only to check the product against (test oracles)."""

@@ -1,0 +1,32 @@
+"""The compiled kernels: the tracer's hot loops, one ray at a time, by concept.
+
+* ``vector``: small helpers on scalar components; a ray carried into a row's space.
+* ``primitives``: the dispatch on a row's kind to its primitive's own kernels (``tracer/shapes``);
+  ``batch``: the same kernels over arrays of rays, for the numpy path.
+* ``noise``, ``function_vm``: POV-Ray's noise and the stack machine that runs functions.
+* ``isosurface``, ``height_field``, ``julia``: the shapes searched with tables of their own.
+* ``rows``: the rows that need those tables; ``csg``: programs on interval lists.
+* ``closest``: the hierarchy walk (closest hit, shadows); ``hierarchy``: its build.
+* ``shading``, ``fog``, ``paths``: local illumination, fog, and whole ray trees.
+
+The tracer never calls these Python functions: ``tracer.compiled.build`` compiles the
+ones in :data:`EXPORTS` (and all they call) into an extension, or ``tracer.compiled``
+compiles them just in time when that extension is missing.
+"""
+
+from .batch import primitive_crossings, primitive_normals
+from .closest import closest
+from .function_vm import evaluate
+from .height_field import hf_walk
+from .hierarchy import build_hierarchy
+from .isosurface import iso_advance
+from .julia import julia_search
+from .noise import dnoise, lattice_sum, turbulence, turbulence_warp
+from .paths import camera_rays, trace_paths
+from .shading import color_map, illuminate
+
+
+# every kernel the tracer calls (their argument types are in tracer/compiled/build.py)
+EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
+                                   camera_rays, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
+                                   color_map, build_hierarchy, primitive_crossings, primitive_normals)}

@@ -1,0 +1,353 @@
+"""Whole ray trees in one kernel: camera rays, hits, lights, shadows, fog, mirrors and refraction level by level."""
+
+import math
+import numpy as np
+from ..layout import BOUND_HUGE, POINT_LIGHT
+from ..jit import kernel
+from .closest import _closest
+from .fog import fog_along
+from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
+from .vector import norm2
+
+
+def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
+    """Primary rays (unit directions) through the centres of a tile's pixels, row by row, as
+    ``Camera.rays_through`` and ``lighting.normalize`` make them.  ``camera``: location,
+    direction, right, up (3 each) and whether it is orthographic."""
+    i = 0
+    for y in range(y0, y0 + rows):
+        v = 0.5 - (y + 0.5) / height
+        for x in range(x0, x0 + columns):
+            u = (x + 0.5) / width - 0.5
+            for a in range(3):
+                offset = u * camera[6 + a] + v * camera[9 + a]
+                if camera[12] != 0:
+                    o[i, a], d[i, a] = camera[a] + offset, camera[3 + a]
+                else:
+                    o[i, a], d[i, a] = camera[a], camera[3 + a] + offset
+            length = math.sqrt(norm2(d[i, 0], d[i, 1], d[i, 2]))
+            if length > 0:
+                d[i, 0], d[i, 1], d[i, 2] = d[i, 0] / length, d[i, 1] / length, d[i, 2] / length
+            i += 1
+
+
+def trace_paths(o, d, kind, inv, par, casts, unbounded,
+                node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                noise_hash, iso_gradient, hf, hf_data, row_texture, row_frame, row_framed,
+                constant, constant_color, checker_color, pigment_frame, pigment_framed, base, diffuse, brilliance,
+                phong, phong_size, specular, roughness, metallic, reflection, texture_interior, interiors,
+                light_position, light_color, light_casts, light_spec, settings, background,
+                fogs, solid_texture, solid, normal_kind, normal_amount, normal_generator, normal_point,
+                normal_linear, normal_inverse,
+                color, found, transmit, rec_ray, rec_texture, rec_point, rec_factor, counts):
+    """Colours of rays ``o`` + t ``d`` (unit) through scenes of flat primitives.
+
+    A wavefront inside the kernel: the nearest hits of every live ray, the
+    shadow rays of all their lights in one query (continued through
+    transparent blockers, filtered and faded), the lighting, and the mirrored
+    and transmitted rays that carry enough weight on to the next level, until
+    none is left or ``max_trace_level`` is reached.  Lighting is linear in the
+    pigment, so a hit whose pigment is a pattern (always opaque here) leaves
+    a record (ray, texture, texture point, the factor its pigment multiplies)
+    for numpy to finish; so does a ray that escapes to a sky sphere (its
+    direction).  ``constant_color`` is the rgbft of constant pigments.
+    ``settings``: min hit distance, shadow tolerance, max distance, adc
+    bailout, max trace level, whether a sky sphere takes the escaped rays,
+    whether any pigment lets light through, the noise generator.
+
+    Fog (``fogs``, FOG_FIELDS per fog) is linear too: a ray outside every
+    solid object adds the fog colour it gains and passes on what it keeps to
+    all it sees; ``solid`` counts the solid objects each ray starts in,
+    ``solid_texture`` says which textures' objects are solid.  Normal
+    patterns (``normal_kind`` per texture, 0: none) tilt the shading normal.
+    ``transmit`` receives what each ray keeps (grey) through the fog, for
+    antialiasing.  ``counts`` receives the records written (or needed, if
+    more than ``rec_ray`` holds) and the rays traced.
+    """
+    min_hit, tolerance, max_distance = settings[0], settings[1], settings[2]
+    bailout, max_level, has_sky = settings[3], int(settings[4]), settings[5] != 0
+    transparency = settings[6] != 0
+    generator = int(settings[7])
+    n_fogs = fogs.shape[0]
+    tilts = False
+    for k in range(normal_kind.shape[0]):
+        tilts = tilts or normal_kind[k] != 0
+    shadow_mode = 2 if transparency else 1      # the nearest caster (to filter by), or any
+    n_lights = light_position.shape[0]
+    lights = max(n_lights, 1)
+    capacity = rec_ray.shape[0]
+    n = o.shape[0]
+    ro, rd = o.copy(), d.copy()
+    owner = np.arange(n)
+    medium = np.full(n, -1, np.int64)
+    within = solid.copy()              # how many solid objects each ray is in (fog stays outside them)
+    weight, tint = np.ones(n), np.ones((n, 3))
+    records, rays, level = 0, 0, 1
+    for i in range(n):
+        color[i, 0] = color[i, 1] = color[i, 2] = 0.0
+        transmit[i] = 1.0
+    while n > 0:
+        rays += n
+        t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
+        _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
+                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                 noise_hash, iso_gradient, hf, hf_data, t, prim, normal)
+        # the points, their normals facing the ray, and a shadow ray per light that may reach them
+        point = np.empty((n, 3))
+        to_light = np.empty((n, lights, 3))
+        state = np.zeros((n, lights), np.int64)     # 0 unlit, 1 lit, 2 + k: shadow ray k
+        strength = np.ones((n, lights))
+        raw = np.empty((n, 3))                        # the surface's own normal, facing the ray
+        entering = np.empty(n, np.int64)              # 1 where the surface faced the ray, else -1
+        s_o, s_d = np.empty((n * n_lights, 3)), np.empty((n * n_lights, 3))
+        s_left = np.empty(n * n_lights)               # the distance still to go to the light
+        s_inside = np.empty(n * n_lights, np.int64)   # the interior the shadow ray is in
+        s_passed = np.ones((n * n_lights, 3))         # the light that gets through
+        shadows = 0
+        for i in range(n):
+            if level == 1:
+                found[i] = 1 if prim[i] >= 0 else 0
+            if prim[i] < 0:
+                continue
+            for a in range(3):
+                point[i, a] = ro[i, a] + t[i] * rd[i, a]
+            nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
+            length = math.sqrt(norm2(nx, ny, nz))
+            if length > 0:
+                nx, ny, nz = nx / length, ny / length, nz / length
+            facing = nx * rd[i, 0] + ny * rd[i, 1] + nz * rd[i, 2]
+            entering[i] = 1 if facing < 0 else -1
+            if facing > 0:
+                nx, ny, nz = -nx, -ny, -nz
+            raw[i, 0], raw[i, 1], raw[i, 2] = nx, ny, nz
+            if tilts:
+                tex = row_texture[prim[i]]
+                if tex < 0:
+                    tex = 0
+                if normal_kind[tex] != 0:
+                    px, py, pz = texture_point(prim[i], point[i, 0], point[i, 1], point[i, 2], row_texture,
+                                                row_frame, row_framed)
+                    nx, ny, nz = _tilted(tex, px, py, pz, nx, ny, nz, normal_kind, normal_amount,
+                                         normal_generator, normal_point, normal_linear, normal_inverse,
+                                         noise_values, noise_hash)
+            normal[i, 0], normal[i, 1], normal[i, 2] = nx, ny, nz
+            for k in range(n_lights):
+                lx, ly, lz, dist, att = toward_light(light_position, light_spec, k, point[i, 0], point[i, 1],
+                                                      point[i, 2])
+                to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2] = lx, ly, lz
+                strength[i, k] = att
+                if nx * lx + ny * ly + nz * lz < HORIZON:
+                    continue
+                if light_spec[k, 0] != POINT_LIGHT or light_spec[k, 1] != 0 or light_spec[k, 15] != 0:
+                    # attenuated lights: points they leave dark are skipped
+                    if not (abs(att * light_color[k, 0]) >= HORIZON or abs(att * light_color[k, 1]) >= HORIZON
+                            or abs(att * light_color[k, 2]) >= HORIZON):
+                        continue
+                if light_casts[k] == 0 or dist <= 2.0 * tolerance:
+                    state[i, k] = 1
+                    continue
+                for a in range(3):
+                    s_o[shadows, a] = point[i, a]
+                s_d[shadows, 0], s_d[shadows, 1], s_d[shadows, 2] = lx, ly, lz
+                s_left[shadows] = dist
+                s_inside[shadows] = medium[i]
+                state[i, k] = 2 + shadows
+                shadows += 1
+        # shadow rays: the first blocker stops an opaque scene's; a transparent blocker filters the
+        # light and the ray goes on from it
+        going = np.arange(shadows)
+        while going.shape[0] > 0:
+            m = going.shape[0]
+            rays += m
+            q_o, q_d, q_max = np.empty((m, 3)), np.empty((m, 3)), np.empty(m)
+            for j in range(m):
+                g = going[j]
+                for a in range(3):
+                    q_o[j, a], q_d[j, a] = s_o[g, a], s_d[g, a]
+                q_max[j] = s_left[g] - tolerance
+            q_t, blocker = np.empty(m), np.empty(m, np.int64)
+            _closest(q_o, q_d, np.full(m, tolerance), q_max, shadow_mode, kind, inv, par, casts,
+                     unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
+                     prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
+                     noise_hash, iso_gradient, hf, hf_data, q_t, blocker, np.empty((m, 3)))
+            on = 0
+            for j in range(m):
+                g = going[j]
+                if blocker[j] < 0:
+                    continue
+                tb = row_texture[blocker[j]]
+                if tb < 0:
+                    tb = 0
+                # patterns left to numpy are opaque here: only the kernel's own pigments let light through
+                clear = transparency and constant[tb] != 0
+                if clear:
+                    b0, b1, b2, bf, bt = pigment_at(tb, blocker[j], q_o[j, 0] + q_t[j] * q_d[j, 0],
+                                                     q_o[j, 1] + q_t[j] * q_d[j, 1], q_o[j, 2] + q_t[j] * q_d[j, 2],
+                                                     constant, constant_color, checker_color, pigment_frame,
+                                                     pigment_framed, row_texture, row_frame, row_framed)
+                    clear = abs(bf) + abs(bt) >= bailout
+                if not clear:
+                    s_passed[g, 0] = s_passed[g, 1] = s_passed[g, 2] = 0.0
+                    continue
+                s_passed[g, 0] *= b0 * bf + bt
+                s_passed[g, 1] *= b1 * bf + bt
+                s_passed[g, 2] *= b2 * bf + bt
+                if interiors.shape[0] > 0:
+                    hit_interior = texture_interior[tb]
+                    leaving = s_inside[g] >= 0 and s_inside[g] == hit_interior
+                    e0, e1, e2 = fade(interiors, s_inside[g] if leaving else -1, q_t[j], True)
+                    s_passed[g, 0] *= e0
+                    s_passed[g, 1] *= e1
+                    s_passed[g, 2] *= e2
+                    s_inside[g] = -1 if leaving else hit_interior
+                for a in range(3):
+                    s_o[g, a] = q_o[j, a] + q_t[j] * q_d[j, a]
+                s_left[g] -= q_t[j]
+                going[on] = g
+                on += 1
+            going = going[:on].copy()
+        # lighting, and the rays going on (each may mirror and pass through)
+        live = 0
+        nro, nrd, ntint = np.empty((2 * n, 3)), np.empty((2 * n, 3)), np.empty((2 * n, 3))
+        nweight, nowner, nmedium = np.empty(2 * n), np.empty(2 * n, np.int64), np.empty(2 * n, np.int64)
+        nwithin = np.empty(2 * n, np.int64)
+        for i in range(n):
+            r = owner[i]
+            if n_fogs > 0 and within[i] == 0:
+                # the fog between the ray's origin and what it meets (or the far distance)
+                depth = t[i] if prim[i] >= 0 else BOUND_HUGE
+                k0, k1, k2, a0, a1, a2 = fog_along(fogs, ro[i, 0], ro[i, 1], ro[i, 2], rd[i, 0], rd[i, 1],
+                                                    rd[i, 2], depth, generator, noise_values, noise_hash)
+                color[r, 0] += tint[i, 0] * a0
+                color[r, 1] += tint[i, 1] * a1
+                color[r, 2] += tint[i, 2] * a2
+                tint[i, 0], tint[i, 1], tint[i, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
+                if level == 1:
+                    transmit[i] = k0 * GREY_R + k1 * GREY_G + k2 * GREY_B
+            if prim[i] < 0:
+                if has_sky:
+                    if records < capacity:
+                        rec_ray[records], rec_texture[records] = r, -1
+                        for a in range(3):
+                            rec_point[records, a] = rd[i, a]
+                            rec_factor[records, a] = tint[i, a]
+                    records += 1
+                else:
+                    for a in range(3):
+                        color[r, a] += tint[i, a] * background[a]
+                continue
+            tex = row_texture[prim[i]]
+            if tex < 0:
+                tex = 0
+            nx, ny, nz = normal[i, 0], normal[i, 1], normal[i, 2]
+            dx, dy, dz = rd[i, 0], rd[i, 1], rd[i, 2]
+            # light on the body (scaled by its opacity), on metallic highlights (by the pigment), on the rest
+            f0, f1, f2 = base[tex, 0], base[tex, 1], base[tex, 2]
+            p0, p1, p2 = 0.0, 0.0, 0.0
+            h0, h1, h2 = 0.0, 0.0, 0.0
+            for k in range(n_lights):
+                s = state[i, k]
+                if s == 0:
+                    continue
+                att = strength[i, k]
+                r0, r1, r2 = light_color[k, 0] * att, light_color[k, 1] * att, light_color[k, 2] * att
+                if s >= 2:
+                    g = s - 2
+                    if s_passed[g, 0] == 0 and s_passed[g, 1] == 0 and s_passed[g, 2] == 0:
+                        continue
+                    r0, r1, r2 = r0 * s_passed[g, 0], r1 * s_passed[g, 1], r2 * s_passed[g, 2]
+                l0, l1, l2 = to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2]
+                kd, kp, kw = lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
+                                     diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],
+                                     roughness[tex], metallic[tex], light_casts[k] != 0)
+                f0, f1, f2 = f0 + r0 * kd, f1 + r1 * kd, f2 + r2 * kd
+                p0, p1, p2 = p0 + r0 * kp, p1 + r1 * kp, p2 + r2 * kp
+                h0, h1, h2 = h0 + r0 * kw, h1 + r1 * kw, h2 + r2 * kw
+            color[r, 0] += tint[i, 0] * h0
+            color[r, 1] += tint[i, 1] * h1
+            color[r, 2] += tint[i, 2] * h2
+            c0, c1, c2, fl, tr = 0.0, 0.0, 0.0, 0.0, 0.0
+            if constant[tex] != 0:
+                c0, c1, c2, fl, tr = pigment_at(tex, prim[i], point[i, 0], point[i, 1], point[i, 2], constant,
+                                                 constant_color, checker_color, pigment_frame, pigment_framed,
+                                                 row_texture, row_frame, row_framed)
+                opacity = 1.0 - fl - tr
+                color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * p0)
+                color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * p1)
+                color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * p2)
+            else:
+                if records < capacity:
+                    rec_ray[records], rec_texture[records] = r, tex
+                    rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = texture_point(
+                        prim[i], point[i, 0], point[i, 1], point[i, 2], row_texture, row_frame, row_framed)
+                    rec_factor[records, 0] = tint[i, 0] * (f0 + p0)
+                    rec_factor[records, 1] = tint[i, 1] * (f1 + p1)
+                    rec_factor[records, 2] = tint[i, 2] * (f2 + p2)
+                records += 1
+            if level >= max_level:
+                continue
+            dn = dx * nx + dy * ny + dz * nz
+            # light passing through: filtered by the pigment, bent by the interior, faded inside it
+            if transparency and constant[tex] != 0:
+                t0, t1, t2 = c0 * fl + tr, c1 * fl + tr, c2 * fl + tr
+                w = weight[i] * max(abs(t0), abs(t1), abs(t2))
+                if min(1.0, abs(t0 * GREY_R + t1 * GREY_G + t2 * GREY_B)) > bailout and w >= bailout:
+                    hit_interior = texture_interior[tex]
+                    leaving = medium[i] >= 0 and medium[i] == hit_interior
+                    ior_here = interiors[medium[i], 0] if medium[i] >= 0 else 1.0
+                    ior_hit = interiors[hit_interior, 0] if hit_interior >= 0 else 1.0
+                    ratio = ior_hit if leaving else ior_here / ior_hit
+                    cos = -dn
+                    kk = 1.0 + ratio * ratio * (cos * cos - 1.0)
+                    bends = abs(ratio - 1.0) >= 1e-10
+                    total = bends and kk < 0
+                    e0, e1, e2 = 1.0, 1.0, 1.0
+                    if interiors.shape[0] > 0:
+                        e0, e1, e2 = fade(interiors, medium[i] if leaving else -1, t[i], False)
+                    beyond = within[i]
+                    if total:             # total internal reflection: mirrored, unfiltered
+                        vx, vy, vz = mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
+                        k0, k1, k2, into = e0, e1, e2, medium[i]
+                    else:
+                        if solid_texture[tex] != 0:
+                            beyond = max(beyond + entering[i], 0)
+                        vx, vy, vz = dx, dy, dz
+                        if bends:
+                            b = ratio * cos - math.sqrt(kk)
+                            vx, vy, vz = ratio * dx + b * nx, ratio * dy + b * ny, ratio * dz + b * nz
+                        k0, k1, k2 = t0 * e0, t1 * e1, t2 * e2
+                        into = -1 if leaving else hit_interior
+                    if total or bends:
+                        length = math.sqrt(norm2(vx, vy, vz))
+                        if length > 0:
+                            vx, vy, vz = vx / length, vy / length, vz / length
+                    for a in range(3):
+                        nro[live, a] = point[i, a]
+                    nrd[live, 0], nrd[live, 1], nrd[live, 2] = vx, vy, vz
+                    ntint[live, 0], ntint[live, 1], ntint[live, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
+                    nweight[live], nowner[live], nmedium[live] = w, r, into
+                    nwithin[live] = beyond
+                    live += 1
+            # the mirrored ray, when it still matters
+            w = weight[i] * max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
+            if not w >= bailout:
+                continue
+            mx, my, mz = mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
+            length = math.sqrt(norm2(mx, my, mz))
+            if length > 0:
+                mx, my, mz = mx / length, my / length, mz / length
+            for a in range(3):
+                nro[live, a] = point[i, a]
+                ntint[live, a] = tint[i, a] * reflection[tex, a]
+            nrd[live, 0], nrd[live, 1], nrd[live, 2] = mx, my, mz
+            nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
+            nwithin[live] = within[i]
+            live += 1
+        n = live
+        ro, rd, tint = nro[:n].copy(), nrd[:n].copy(), ntint[:n].copy()
+        weight, owner, medium = nweight[:n].copy(), nowner[:n].copy(), nmedium[:n].copy()
+        within = nwithin[:n].copy()
+        level += 1
+    counts[0], counts[1] = records, rays

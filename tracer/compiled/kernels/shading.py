@@ -1,0 +1,266 @@
+"""Local illumination, lights' attenuation, pigments the kernel colours itself, normal patterns and mirrors."""
+
+import math
+import numpy as np
+from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, SOLID, SPOT_LIGHT
+from ..jit import kernel
+from .noise import dnoise_point, noise
+from .vector import unit
+
+HORIZON = 1e-10         # lights this close to a surface's horizon do not light it
+
+
+@kernel(inline=True)
+def lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong, phong_size, specular,
+            roughness, metallic, highlights):
+    """(diffuse part, highlight part scaled by the pigment, highlight part not) of one light's
+    contribution at a hit, per unit of its colour (``illuminate``'s terms)."""
+    c = cos if cos > 0 else 0.0
+    k_diffuse = diffuse * (c ** brilliance if c > 0 else 0.0)
+    if not highlights:
+        return k_diffuse, 0.0, 0.0
+    dn = dx * nx + dy * ny + dz * nz
+    rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+    cr = rx * l0 + ry * l1 + rz * l2
+    k_phong = phong * (max(cr, 0.0) ** phong_size) if (cr > 0 and phong > 0) else 0.0
+    hx, hy, hz = l0 - dx, l1 - dy, l2 - dz
+    length = math.sqrt(hx * hx + hy * hy + hz * hz)
+    if length > 0:
+        hx, hy, hz = hx / length, hy / length, hz / length
+    ch = nx * hx + ny * hy + nz * hz
+    k_specular = specular * (max(ch, 0.0) ** (1.0 / roughness)) if (ch > 0 and specular > 0) else 0.0
+    k_high = k_phong + k_specular
+    m = 0.0
+    if metallic != 0:
+        x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
+        fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
+        m = metallic * (1.0 - fresnel)
+    return k_diffuse, k_high * m, k_high * (1.0 - m)
+
+
+@kernel(inline=True)
+def _smooth_step(low, high, x):
+    if x < low:
+        return 0.0
+    if x >= high:
+        return 1.0
+    t = (x - low) / (high - low)
+    return (3.0 - 2.0 * t) * t * t
+
+
+@kernel(inline=True)
+def toward_light(position, spec, k, px, py, pz):
+    """(unit direction to light ``k``, distance along it, attenuation) at a point (tracer/lighting.py).
+
+    ``spec[k]``: kind, parallel, unit direction (3), a cylinder light's unit axis
+    towards its location (3), tightness, cos(radius), cos(falloff), radius,
+    falloff, fade_distance, fade_power, whether it fades.
+    """
+    kind = spec[k, 0]
+    if kind == CYLINDER_LIGHT:
+        lx, ly, lz = spec[k, 5], spec[k, 6], spec[k, 7]
+        depth = (position[k, 0] - px) * lx + (position[k, 1] - py) * ly + (position[k, 2] - pz) * lz
+    else:
+        lx, ly, lz = position[k, 0] - px, position[k, 1] - py, position[k, 2] - pz
+        depth = math.sqrt(lx * lx + ly * ly + lz * lz)
+        if depth > 0:
+            lx, ly, lz = lx / depth, ly / depth, lz / depth
+    ax, ay, az = spec[k, 2], spec[k, 3], spec[k, 4]
+    if spec[k, 1] != 0:                       # parallel: along the axis, over the distance to its plane
+        depth = depth * -(lx * ax + ly * ay + lz * az)
+        lx, ly, lz = -ax, -ay, -az
+    att = 1.0
+    tightness = spec[k, 8]
+    if kind == SPOT_LIGHT:
+        cos = lx * ax + ly * ay + lz * az
+        if depth > 0:
+            cos = -cos
+        att = cos ** tightness if cos > 0 else 0.0
+        inner, outer = spec[k, 9], spec[k, 10]
+        if inner > 0 and cos > 0 and cos < inner:
+            att = att * _smooth_step(outer, inner, cos)
+    elif kind == CYLINDER_LIGHT:
+        vx, vy, vz = px - position[k, 0], py - position[k, 1], pz - position[k, 2]
+        along = vx * ax + vy * ay + vz * az
+        wx, wy, wz = vx - along * ax, vy - along * ay, vz - along * az
+        r = math.sqrt(wx * wx + wy * wy + wz * wz)
+        radius, falloff = spec[k, 11], spec[k, 12]
+        inside = along > 0 and r < falloff
+        x = 1.0 - r / falloff
+        att = x ** tightness if inside else 0.0
+        if radius > 0 and inside and r > radius:
+            att = att * _smooth_step(0.0, 1.0 - radius / falloff, x)
+    if spec[k, 15] != 0 and att > 0:
+        att = att * (2.0 / (1.0 + (depth / spec[k, 13]) ** spec[k, 14]))
+    return lx, ly, lz, depth, att
+
+
+# POV-Ray's weights for the brightness of a colour (tracer/wavefront.py's GREY).
+GREY_R, GREY_G, GREY_B = 0.297, 0.589, 0.114
+
+
+@kernel(inline=True)
+def fade(interiors, k, depth, shadow):
+    """(r, g, b) left of light that went ``depth`` through interior ``k`` (-1: the air), as
+    ``wavefront.fade`` computes it; shadow rays fade only with a positive fade_power."""
+    if k < 0 or not abs(interiors[k, 1]) > 1e-10 or (shadow and not interiors[k, 2] > 0):
+        return 1.0, 1.0, 1.0
+    x = depth / interiors[k, 1]
+    power = interiors[k, 2]
+    if power >= 1000:
+        return (math.exp(-(1.0 - interiors[k, 3]) * x), math.exp(-(1.0 - interiors[k, 4]) * x),
+                math.exp(-(1.0 - interiors[k, 5]) * x))
+    a = 1.0 + x ** power
+    return (interiors[k, 3] + (1.0 - interiors[k, 3]) / a, interiors[k, 4] + (1.0 - interiors[k, 4]) / a,
+            interiors[k, 5] + (1.0 - interiors[k, 5]) / a)
+
+
+@kernel(inline=True)
+def texture_point(prim, px, py, pz, row_texture, row_frame, row_framed):
+    """World point p on row ``prim`` in the frame its texture is resolved in (its owner's)."""
+    if row_texture[prim] >= 0 and row_framed[prim]:
+        m = row_frame
+        return (m[prim, 0, 0] * px + m[prim, 0, 1] * py + m[prim, 0, 2] * pz + m[prim, 0, 3],
+                m[prim, 1, 0] * px + m[prim, 1, 1] * py + m[prim, 1, 2] * pz + m[prim, 1, 3],
+                m[prim, 2, 0] * px + m[prim, 2, 1] * py + m[prim, 2, 2] * pz + m[prim, 2, 3])
+    return px, py, pz
+
+
+@kernel(inline=True)
+def pigment_at(tex, prim, px, py, pz, constant, constant_color, checker_color, pigment_frame, pigment_framed,
+                row_texture, row_frame, row_framed):
+    """The rgbft of a solid or checker pigment at world point p on row ``prim`` (tracer/patterns.py).
+
+    The point goes to the texture owner's frame, then by the texture's and the
+    pigment's inverse transforms, each as ``Transform.inverse_point`` applies it.
+    """
+    if constant[tex] == SOLID:
+        return (constant_color[tex, 0], constant_color[tex, 1], constant_color[tex, 2], constant_color[tex, 3],
+                constant_color[tex, 4])
+    px, py, pz = texture_point(prim, px, py, pz, row_texture, row_frame, row_framed)
+    for k in range(2 if pigment_framed[tex] else 1):
+        f = pigment_frame
+        px, py, pz = (f[tex, k, 0, 0] * px + f[tex, k, 0, 1] * py + f[tex, k, 0, 2] * pz + f[tex, k, 0, 3],
+                      f[tex, k, 1, 0] * px + f[tex, k, 1, 1] * py + f[tex, k, 1, 2] * pz + f[tex, k, 1, 3],
+                      f[tex, k, 2, 0] * px + f[tex, k, 2, 1] * py + f[tex, k, 2, 2] * pz + f[tex, k, 2, 3])
+    # POV-Ray nudges the point a little so faces lying on integers are stable
+    cell = (np.int64(np.floor(px + 1e-10)) + np.int64(np.floor(py + 1e-10)) + np.int64(np.floor(pz + 1e-10))) & 1
+    return (checker_color[tex, cell, 0], checker_color[tex, cell, 1], checker_color[tex, cell, 2],
+            checker_color[tex, cell, 3], checker_color[tex, cell, 4])
+
+
+@kernel
+def _tilted(tex, px, py, pz, nx, ny, nz, kind, amount, generator, point, linear, inverse, values, h):
+    """The unit normal n (facing the ray) tilted by texture ``tex``'s normal pattern at texture point p."""
+    f = point
+    qx = f[tex, 0, 0] * px + f[tex, 0, 1] * py + f[tex, 0, 2] * pz + f[tex, 0, 3]
+    qy = f[tex, 1, 0] * px + f[tex, 1, 1] * py + f[tex, 1, 2] * pz + f[tex, 1, 3]
+    qz = f[tex, 2, 0] * px + f[tex, 2, 1] * py + f[tex, 2, 2] * pz + f[tex, 2, 3]
+    # into pattern space by the chain's transpose
+    nx, ny, nz = unit(nx, ny, nz)
+    m = linear
+    mx, my, mz = unit(nx * m[tex, 0, 0] + ny * m[tex, 1, 0] + nz * m[tex, 2, 0],
+                       nx * m[tex, 0, 1] + ny * m[tex, 1, 1] + nz * m[tex, 2, 1],
+                       nx * m[tex, 0, 2] + ny * m[tex, 1, 2] + nz * m[tex, 2, 2])
+    a = amount[tex]
+    if kind[tex] == BUMPS:
+        v0, v1, v2 = dnoise_point(qx, qy, qz, values, h)
+        v0, v1, v2 = a * v0, a * v1, a * v2
+    elif kind[tex] == DENTS:
+        s = noise(qx, qy, qz, generator[tex], values, h)
+        w = s * s * s * a
+        v0, v1, v2 = dnoise_point(qx, qy, qz, values, h)
+        v0, v1, v2 = w * v0, w * v1, w * v2
+    else:
+        v0, v1, v2 = 0.0, 0.0, 0.0
+        scale = 1.0
+        for _ in range(10):
+            u0, u1, u2 = dnoise_point(qx * scale, qy * scale, qz * scale, values, h)
+            v0, v1, v2 = v0 + abs(u0 / scale), v1 + abs(u1 / scale), v2 + abs(u2 / scale)
+            scale *= 2.0
+        v0, v1, v2 = a * v0, a * v1, a * v2
+    mx, my, mz = unit(mx + v0, my + v1, mz + v2)
+    m = inverse
+    return unit(mx * m[tex, 0, 0] + my * m[tex, 1, 0] + mz * m[tex, 2, 0],
+                 mx * m[tex, 0, 1] + my * m[tex, 1, 1] + mz * m[tex, 2, 1],
+                 mx * m[tex, 0, 2] + my * m[tex, 1, 2] + mz * m[tex, 2, 2])
+
+
+@kernel(inline=True)
+def mirror(dx, dy, dz, nx, ny, nz, wx, wy, wz, tilted):
+    """d mirrored about n (not normalised); about a ``tilted`` normal, kept above the surface's
+    own normal w as tracer/wavefront.py's ``reflect`` does."""
+    dn = dx * nx + dy * ny + dz * nz
+    rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+    if tilted:
+        below = rx * wx + ry * wy + rz * wz
+        if below < 0.0:
+            if rx * nx + ry * ny + rz * nz < 0.0:
+                dw = dx * wx + dy * wy + dz * wz
+                return dx - 2.0 * dw * wx, dy - 2.0 * dw * wy, dz - 2.0 * dw * wz
+            return rx - 2.0 * below * wx, ry - 2.0 * below * wy, rz - 2.0 * below * wz
+    return rx, ry, rz
+
+
+def color_map(value, v, c, out):
+    """The colours (N, 5) of pattern values through the map with entries at ``v`` (sorted) of
+    colours ``c``: ``blend_entries`` and the blend, value by value."""
+    m = v.shape[0]
+    last = m - 1
+    for i in range(value.shape[0]):
+        x = value[i]
+        cur = 0
+        while cur < m and not v[cur] >= x:      # the first entry at or above x (NaN: none)
+            cur += 1
+        cur = min(cur, last)
+        prev = cur if (v[cur] == x or cur == 0) else cur - 1
+        if x >= v[last]:
+            cur = prev = last
+        span = v[cur] - v[prev]
+        frac = (x - v[prev]) / span if span > 0 else 0.0
+        for a in range(5):
+            out[i, a] = c[prev, a] + frac * (c[cur, a] - c[prev, a])
+
+
+def illuminate(n, d, body, pigment, diffuse, brilliance, phong, phong_size, specular, roughness,
+               metallic, l, reach, lit, highlights, color):
+    """Add each light's diffuse light and highlights to ``color`` at the hits it reaches.
+
+    ``l`` (lights, N, 3) are unit directions to the lights, ``reach`` the light
+    arriving (colour, attenuation and shadows already applied), ``lit`` where
+    it arrives at all; ``highlights`` is 0 for shadowless lights (no highlights).
+    """
+    for k in range(l.shape[0]):
+        for i in range(n.shape[0]):
+            if lit[k, i] == 0:
+                continue
+            nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
+            lx, ly, lz = l[k, i, 0], l[k, i, 1], l[k, i, 2]
+            cos = nx * lx + ny * ly + nz * lz
+            c = cos if cos > 0 else 0.0
+            k_diffuse = diffuse[i] * (c ** brilliance[i] if c > 0 else 0.0)
+            for a in range(3):
+                color[i, a] += reach[k, i, a] * body[i, a] * k_diffuse
+            if highlights[k] == 0:
+                continue
+            dx, dy, dz = d[i, 0], d[i, 1], d[i, 2]
+            dn = dx * nx + dy * ny + dz * nz
+            rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
+            cr = rx * lx + ry * ly + rz * lz
+            k_phong = phong[i] * (max(cr, 0.0) ** phong_size[i]) if (cr > 0 and phong[i] > 0) else 0.0
+            hx, hy, hz = lx - dx, ly - dy, lz - dz
+            length = math.sqrt(hx * hx + hy * hy + hz * hz)
+            if length > 0:
+                hx, hy, hz = hx / length, hy / length, hz / length
+            ch = nx * hx + ny * hy + nz * hz
+            k_specular = (specular[i] * (max(ch, 0.0) ** (1.0 / roughness[i]))
+                          if (ch > 0 and specular[i] > 0) else 0.0)
+            k_high = k_phong + k_specular
+            m = 0.0
+            if metallic[i] != 0:
+                x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
+                fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
+                m = metallic[i] * (1.0 - fresnel)
+            for a in range(3):
+                tint = 1.0 + m * (pigment[i, a] - 1.0) if m != 0 else 1.0
+                color[i, a] += reach[k, i, a] * tint * k_high

@@ -1,0 +1,101 @@
+"""The compiled kernels' data layout, declared once.
+
+Everything the Python side and the kernels must agree on lives here: the
+kind code of each row of the flat table, the CSG program's operations, the
+function machine's opcodes, the fixed buffer sizes, and the fields of every
+table handed to the kernels (by name; a table's width is its number of
+fields).  ``tracer/flat.py``, ``tracer/paths.py``, ``tracer/functions/program.py``
+and the kernels all import these names; ``tests/test_layout.py`` checks that
+they agree.
+
+Row kinds: the plain primitives come first, one code each (``cls.kind``, in
+the order of the shape registry, ``tracer/shapes``); the kinds with tables of
+their own follow, isosurfaces and height fields last (the closest-hit loop tests
+``kind >= ISOSURFACE`` to send a row to their searches).
+"""
+import math
+from collections import namedtuple
+
+from ..shapes import PRIMITIVES
+from ..shapes.base import PARAMETERS
+
+INF = math.inf
+
+# -- row kinds ------------------------------------------------------------------------
+(CSG,                   # a CSG program over leaf rows
+ ROUND_SPHERE,          # a sphere its transform leaves round: crossed in world space
+ ISOSURFACE,            # a function searched on the stack machine (table ``iso``)
+ HEIGHT_FIELD) = range(len(PRIMITIVES), len(PRIMITIVES) + 4)     # a grid of heights (table ``hf``)
+# a primitive's own numbers: its row of ``par`` (isosurfaces and height fields keep their table's row there)
+
+# -- CSG programs (post-order) ------------------------------------------------------------
+# A leaf pushes a primitive's crossings, an operator combines the two lists on top, INVERT
+# turns the top one inside out, CLIP keeps the crossings of the list below that lie inside
+# the top one (clipped_by).
+LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP = range(6)
+MAX_CROSSINGS = 32      # per interval list
+MAX_DEPTH = 16          # interval lists on the stack
+
+# -- the function machine (tracer/functions/program.py writes its programs) -----------------
+FUNCTION_OPCODES = """LOAD STORE CONST
+    ADD SUB MUL DIV POW LT LE EQ NE GT GE AND OR ATAN2 FMOD MIN MAX
+    NEG NOT ABS SQRT EXP LOG10 LN SIN COS TAN ASIN ACOS ATAN SINH COSH TANH ASINH ACOSH ATANH
+    FLOOR CEIL TRUNC RADIANS DEGREES SQR
+    WHERE SELECT3 SELECT4 NOISE RIDGED_MF HETERO_MF""".split()
+(LOAD, STORE, CONST, ADD, SUB, MUL, DIV, POW, LT, LE, EQ, NE, GT, GE, AND, OR, ATAN2, FMOD, MIN, MAX,
+ NEG, NOT, ABS, SQRT, EXP, LOG10, LN, SIN, COS, TAN, ASIN, ACOS, ATAN, SINH, COSH, TANH, ASINH, ACOSH,
+ ATANH, FLOOR, CEIL, TRUNC, RADIANS, DEGREES, SQR, WHERE, SELECT3, SELECT4, NOISE, RIDGED_MF,
+ HETERO_MF) = range(len(FUNCTION_OPCODES))
+MAX_STACK, MAX_SLOTS = 64, 64       # the machine's stack entries and slots
+
+# an isosurface's working space in ``scratch``: the machine's stack and slots, the halving
+# search's stack of pieces, the crossings found
+ISO_PIECES = MAX_STACK + MAX_SLOTS
+MAX_PIECES = 128
+ISO_CROSSINGS = ISO_PIECES + 5 * MAX_PIECES
+MAX_ISO_CROSSINGS = 18
+SCRATCH = ISO_CROSSINGS + 2 * MAX_ISO_CROSSINGS
+CONTAINER = 1           # isosurface crossing parts: 0 the function's surface, 1 + face the container's
+
+
+def _fields(table: str, *names):
+    """The columns of a table's row, by name (a name ``x:n`` takes n columns), and its WIDTH.
+
+    A named tuple, so that the kernels read ``FOG.TYPE`` as a constant too."""
+    columns, k = [], 0
+    for name in names:
+        name, _, width = name.partition(":")
+        columns.append((name, k))
+        k += int(width or 1)
+    columns.append(("WIDTH", k))
+    return namedtuple(table, [n for n, _ in columns])(*[c for _, c in columns])
+
+
+# An isosurface's row of ``iso``.
+ISO = _fields("IsoRow", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "THRESHOLD", "ACCURACY",
+              "MAX_GRADIENT", "MAX_TRACE", "OPEN", "NORMAL_METHOD", "FIRST", "LENGTH")
+ISO_FIELDS = ISO.WIDTH
+ISO_NORMALS = {"forward": 0, "central": 1}
+
+# A height field's row of ``hf``: samples across (x) and along (z), where in ``hf_data`` its
+# heights, the pyramid's minima and maxima, its levels' offsets and widths start, the top
+# level, the box's floor and ceiling, smooth, where its smooth normals start, the grid scale,
+# the shape's own transform's inverse and linear part (3 x 3 each, row by row).
+HF = _fields("HeightFieldRow", "NX", "NZ", "HEIGHTS", "LO_ALL", "HI_ALL", "OFFSETS", "WIDTHS", "TOP", "YMIN", "YMAX",
+             "SMOOTH", "NORMALS", "SCALE:3", "INVERSE:9", "LINEAR:9")
+HF_FIELDS = HF.WIDTH
+
+# -- lights, pigments, normal patterns, fog (tracer/paths.py fills their tables) -----------
+POINT_LIGHT, SPOT_LIGHT, CYLINDER_LIGHT = range(3)
+# A light's row of ``light_spec``.
+LIGHT = _fields("LightRow", "KIND", "PARALLEL", "DIRECTION:3", "AXIS:3", "TIGHTNESS", "COS_RADIUS", "COS_FALLOFF",
+                "RADIUS", "FALLOFF", "FADE_DISTANCE", "FADE_POWER", "FADES")
+LIGHT_FIELDS = LIGHT.WIDTH
+SOLID, CHECKER = 1, 2           # pigments the kernel colours itself (0: a pattern left to numpy)
+BUMPS, DENTS, WRINKLES = 1, 2, 3
+GROUND_FOG = 2
+BOUND_HUGE = 2.0e10             # the depth of rays that escape
+# A fog's row of ``fogs``.
+FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
+              "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")
+FOG_FIELDS = FOG.WIDTH
