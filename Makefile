@@ -9,7 +9,10 @@ STAMP  := $(VENV)/.installed
 
 venv: $(STAMP)
 
-$(STAMP): pyproject.toml tracer/compiled/kernels.py
+# the compiled kernels' sources (tracer.compiled.sources() hashes the same files)
+KERNEL_SOURCES := $(wildcard tracer/compiled/*.py tracer/compiled/kernels/*.py tracer/shapes/*.py) tracer/roots.py
+
+$(STAMP): pyproject.toml $(KERNEL_SOURCES)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
 	$(BIN)/pip install -q -e '.[test]' --config-settings editable_mode=compat
@@ -18,7 +21,7 @@ $(STAMP): pyproject.toml tracer/compiled/kernels.py
 	  (apt-get install -y -q gcc >/dev/null 2>&1 || \
 	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q gcc >/dev/null))
 	$(BIN)/python -m tracer.compiled.build || \
-	  echo "warning: the compiled kernels were not built (numba and a C compiler are needed); povc runs on numpy alone"
+	  echo "warning: the compiled kernels were not built (a C compiler is needed); povc compiles them just in time instead (minutes on the first run)"
 	$(BIN)/python -m compileall -q tracer sdl compare >/dev/null
 	touch $(STAMP)
 

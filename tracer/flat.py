@@ -20,8 +20,9 @@ import numpy as np
 
 from . import noise
 from .clip import Clipped
-from .compiled.layout import (CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, INTERSECTION, INVERT, ISO_FIELDS, ISO_NORMALS,
-                              ISOSURFACE, HF_FIELDS, LEAF, MAX_CROSSINGS, MAX_DEPTH, PARAMETERS, ROUND_SPHERE, UNION)
+from .compiled.layout import (CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS, INTERSECTION, INVERT, ISO, ISO_FIELDS,
+                              ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, PARAMETERS, ROUND_SPHERE, UNION,
+                              Geometry, table_row)
 from .csg import Difference, Intersection, Merge, Union
 from .functions.program import OP, program
 from .hit import Hit
@@ -269,10 +270,12 @@ class FlatPrimitives:
                 prog = _iso_program(shape)
                 c = prog.code.copy()
                 c[c[:, 0] == OP["CONST"], 1] += sum(len(k) for k in constants)   # into all constants
-                table.append([float(shape.container == "sphere"), *shape.lo, *shape.hi, *shape.center,
-                              shape.radius, shape.threshold, shape.accuracy, shape.max_gradient,
-                              shape.max_trace, float(shape.open), ISO_NORMALS[shape.normal_method],
-                              sum(len(k) for k in code), len(c)])
+                table.append(table_row(
+                    ISO, SPHERE_CONTAINER=float(shape.container == "sphere"), LO=shape.lo, HI=shape.hi,
+                    CENTER=shape.center, RADIUS=shape.radius, THRESHOLD=shape.threshold, ACCURACY=shape.accuracy,
+                    MAX_GRADIENT=shape.max_gradient, MAX_TRACE=shape.max_trace, OPEN=float(shape.open),
+                    NORMAL_METHOD=ISO_NORMALS[shape.normal_method], FIRST=sum(len(k) for k in code),
+                    LENGTH=len(c)))
                 shapes.append(shape)
                 code.append(c)
                 constants.append(prog.constants)
@@ -294,29 +297,26 @@ class FlatPrimitives:
         for i in np.nonzero(self.kind == HEIGHT_FIELD)[0]:
             shape = rows[i].shape
             if not any(shape is s for s in shapes):
-                row = [shape.nx, shape.nz]
-                for a in (shape.h.ravel(), shape._lo_all, shape._hi_all, shape._offsets, shape._widths):
-                    row.append(size())
-                    parts.append(np.asarray(a, dtype=np.float64))
-                row += [len(shape.levels) - 1, shape.ymin, shape.ymax, float(shape.smooth)]
-                row.append(size())
-                if shape.smooth:
-                    parts.append(np.asarray(shape.normals, dtype=np.float64).ravel())
-                row += [*shape.scale, *shape.transform.inverse[:3, :3].ravel(), *shape.transform.matrix[:3, :3].ravel()]
-                table.append(row)
+                starts = {}
+                for name, a in (("HEIGHTS", shape.h.ravel()), ("LO_ALL", shape._lo_all), ("HI_ALL", shape._hi_all),
+                                ("OFFSETS", shape._offsets), ("WIDTHS", shape._widths),
+                                ("NORMALS", shape.normals.ravel() if shape.smooth else ())):
+                    starts[name] = size()
+                    if len(a):
+                        parts.append(np.asarray(a, dtype=np.float64))
+                table.append(table_row(
+                    HF, NX=shape.nx, NZ=shape.nz, **starts, TOP=len(shape.levels) - 1, YMIN=shape.ymin,
+                    YMAX=shape.ymax, SMOOTH=float(shape.smooth), SCALE=shape.scale,
+                    INVERSE=shape.transform.inverse[:3, :3].ravel(), LINEAR=shape.transform.matrix[:3, :3].ravel()))
                 shapes.append(shape)
             self.par[i, 0] = next(k for k, s in enumerate(shapes) if s is shape)
         self.hf = np.array(table, dtype=np.float64).reshape(-1, HF_FIELDS)
         self.hf_data = np.concatenate(parts) if parts else np.zeros(1)
 
     @property
-    def geometry(self) -> tuple:
-        """The kernels' arguments that describe the rows (``closest`` and ``trace_paths`` take them)."""
-        return (self.kind, self.inv, self.par, self.casts, self.unbounded, self.node_lo, self.node_hi,
-                self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis, self.order,
-                self.prog_first, self.prog_count, self.prog_op, self.prog_arg, self.prog_tol,
-                self.iso, self.fn_code, self.fn_constants, self.noise_values, self.noise_hash, self.iso_gradient,
-                self.hf, self.hf_data)
+    def geometry(self) -> Geometry:
+        """The arrays ``closest`` and ``trace_paths`` take for the rows (``layout.GEOMETRY``)."""
+        return Geometry(**{name: getattr(self, name) for name in Geometry._fields})
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's searches met to the isosurfaces (POV-Ray's warning)."""

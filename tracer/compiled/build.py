@@ -8,17 +8,11 @@ from __future__ import annotations
 
 import sys
 
-from . import HERE, module_name
+from . import HERE, layout, module_name
 
 F = "f8[:,::1]"
 I, V = "i8[::1]", "f8[::1]"
-GEOMETRY = [
-    I, "f8[:,:,::1]", F, I, I,                              # kind, inv, par, casts, unbounded
-    F, F, I, I, I, I, I, I,                                 # the hierarchy
-    I, I, I, I, V,                                          # CSG programs
-    F, "i8[:,::1]", V, V, I, V,                             # isosurfaces, functions, noise, slopes
-    F, V,                                                   # height fields
-]
+GEOMETRY = list(layout.GEOMETRY.values())                  # the flat table and its hierarchy
 CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
                     + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal
 FOG_INPUTS = [F, I, I]                                      # the fogs, solid textures, solid count

@@ -16,6 +16,8 @@ their own follow, isosurfaces and height fields last (the closest-hit loop tests
 import math
 from collections import namedtuple
 
+import numpy as np
+
 from ..shapes import PRIMITIVES
 from ..shapes.base import PARAMETERS
 
@@ -71,6 +73,18 @@ def _fields(table: str, *names):
     return namedtuple(table, [n for n, _ in columns])(*[c for _, c in columns])
 
 
+def table_row(fields, **values) -> np.ndarray:
+    """One row of a table, every field given by name (a vector fills its columns in order)."""
+    names = fields._fields[:-1]
+    if set(values) != set(names):
+        raise ValueError(f"{type(fields).__name__}: fields {sorted(set(names) ^ set(values))} missing or unknown")
+    row = np.zeros(fields.WIDTH)
+    for k, name in enumerate(names):
+        end = fields[k + 1]
+        row[fields[k]:end] = values[name]
+    return row
+
+
 # An isosurface's row of ``iso``.
 ISO = _fields("IsoRow", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "THRESHOLD", "ACCURACY",
               "MAX_GRADIENT", "MAX_TRACE", "OPEN", "NORMAL_METHOD", "FIRST", "LENGTH")
@@ -99,3 +113,24 @@ BOUND_HUGE = 2.0e10             # the depth of rays that escape
 FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
               "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")
 FOG_FIELDS = FOG.WIDTH
+
+
+# -- the flat table and its hierarchy, as the kernels take them ------------------------------
+# ``closest`` and ``trace_paths`` take these arrays first (after the rays), in this order, with
+# these types (numba's spelling; build.py compiles them so): tracer/flat.py hands them over
+# as one ``Geometry``.
+GEOMETRY = {
+    "kind": "i8[::1]", "inv": "f8[:,:,::1]", "par": "f8[:,::1]", "casts": "i8[::1]", "unbounded": "i8[::1]",
+    # the bounding hierarchy
+    "node_lo": "f8[:,::1]", "node_hi": "f8[:,::1]", "node_left": "i8[::1]", "node_right": "i8[::1]",
+    "node_first": "i8[::1]", "node_count": "i8[::1]", "node_axis": "i8[::1]", "order": "i8[::1]",
+    # CSG programs
+    "prog_first": "i8[::1]", "prog_count": "i8[::1]", "prog_op": "i8[::1]", "prog_arg": "i8[::1]",
+    "prog_tol": "f8[::1]",
+    # isosurfaces: their table, the function programs, the noise tables, the steepest slopes met
+    "iso": "f8[:,::1]", "fn_code": "i8[:,::1]", "fn_constants": "f8[::1]", "noise_values": "f8[::1]",
+    "noise_hash": "i8[::1]", "iso_gradient": "f8[::1]",
+    # height fields: their table and their arrays end to end
+    "hf": "f8[:,::1]", "hf_data": "f8[::1]",
+}
+Geometry = namedtuple("Geometry", list(GEOMETRY))

@@ -21,14 +21,10 @@ import numpy as np
 from .compile import Function, fold
 from .expr import Apply, Call, Num, Op, Var
 from . import internal
+from ..compiled.layout import FUNCTION_OPCODES, MAX_SLOTS, MAX_STACK
 
-# the machine's opcodes (tracer/compiled/kernels.py's ``_evaluate`` reads them)
-OPCODES = """LOAD STORE CONST
-    ADD SUB MUL DIV POW LT LE EQ NE GT GE AND OR ATAN2 FMOD MIN MAX
-    NEG NOT ABS SQRT EXP LOG10 LN SIN COS TAN ASIN ACOS ATAN SINH COSH TANH ASINH ACOSH ATANH
-    FLOOR CEIL TRUNC RADIANS DEGREES SQR
-    WHERE SELECT3 SELECT4 NOISE RIDGED_MF HETERO_MF""".split()
-OP = {name: code for code, name in enumerate(OPCODES)}
+# the machine's opcodes (declared with the kernels' data layout; kernels/function_vm.py runs them)
+OP = {name: code for code, name in enumerate(FUNCTION_OPCODES)}
 
 BINARY = {"+": "ADD", "-": "SUB", "*": "MUL", "/": "DIV", "^": "POW", "<": "LT", "<=": "LE", "==": "EQ",
           "!=": "NE", ">": "GT", ">=": "GE", "&": "AND", "|": "OR"}
@@ -41,8 +37,6 @@ CALLS = {"abs": "ABS", "sqrt": "SQRT", "exp": "EXP", "log": "LOG10", "ln": "LN",
 # internal functions the machine computes itself (noise), by their arguments after x, y, z
 NOISE_FUNCTIONS = {"f_noise3d": ("NOISE", 0), "f_noise_generator": ("NOISE", 1),
                    "f_ridged_mf": ("RIDGED_MF", 6), "f_hetero_mf": ("HETERO_MF", 6)}
-# The most stack entries and slots a program may use (the kernel's fixed buffers).
-MAX_STACK, MAX_SLOTS = 64, 64
 
 
 class Unsupported(Exception):

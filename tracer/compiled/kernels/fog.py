@@ -1,7 +1,7 @@
 """Fog along a ray: constant and ground fog, with turbulence."""
 
 import math
-from ..layout import GROUND_FOG
+from ..layout import FOG, GROUND_FOG
 from ..jit import kernel
 from .noise import turbulence_point
 
@@ -9,7 +9,7 @@ from .noise import turbulence_point
 @kernel
 def _ground_density(fog, ox, oy, oz, dx, dy, dz, width):
     """The mean density of a ground fog along the ray over ``width``."""
-    ux, uy, uz, offset, alt = fog[9], fog[10], fog[11], fog[7], fog[8]
+    ux, uy, uz, offset, alt = fog[FOG.UP], fog[FOG.UP + 1], fog[FOG.UP + 2], fog[FOG.OFFSET], fog[FOG.ALT]
     start = ((ox * ux + oy * uy + oz * uz) - offset) / alt
     ex, ey, ez = ox + width * dx, oy + width * dy, oz + width * dz
     end = ((ex * ux + ey * uy + ez * uz) - offset) / alt
@@ -30,21 +30,21 @@ def fog_along(fogs, ox, oy, oz, dx, dy, dz, depth, generator, values, h):
     a0, a1, a2 = 0.0, 0.0, 0.0
     for f in range(fogs.shape[0]):
         fog = fogs[f]
-        distance = fog[0]
+        distance = fog[FOG.DISTANCE]
         width, density = depth, 1.0
-        if fog[6] == GROUND_FOG:
+        if fog[FOG.TYPE] == GROUND_FOG:
             density = _ground_density(fog, ox, oy, oz, dx, dy, dz, width)
-        if fog[12] != 0:
+        if fog[FOG.TURBULENT] != 0:
             # turbulence thins the fog at the ray's midpoint
             k = math.exp(-width / distance)
             if k > 0:
                 half = width / 2.0
-                turb = turbulence_point((ox + half * dx) * fog[13], (oy + half * dy) * fog[14],
-                                         (oz + half * dz) * fog[15], int(fog[17]), fog[18], fog[19], generator,
+                turb = turbulence_point((ox + half * dx) * fog[FOG.TURBULENCE], (oy + half * dy) * fog[FOG.TURBULENCE + 1],
+                                         (oz + half * dz) * fog[FOG.TURBULENCE + 2], int(fog[FOG.OCTAVES]), fog[FOG.OMEGA], fog[FOG.LAMBDA], generator,
                                          values, h)
-                width = width * (1.0 - k * min(1.0, turb * fog[16]))
-        a = max(math.exp(-width * density / distance), fog[5])
-        r, g, b, filt = fog[1], fog[2], fog[3], fog[4]
+                width = width * (1.0 - k * min(1.0, turb * fog[FOG.TURB_DEPTH]))
+        a = max(math.exp(-width * density / distance), fog[FOG.COLOR + 4])
+        r, g, b, filt = fog[FOG.COLOR], fog[FOG.COLOR + 1], fog[FOG.COLOR + 2], fog[FOG.COLOR + 3]
         k0 *= a * ((1.0 - filt) + filt * r)
         k1 *= a * ((1.0 - filt) + filt * g)
         k2 *= a * ((1.0 - filt) + filt * b)

@@ -1,16 +1,16 @@
 """The stack machine that runs function programs (``tracer/functions/program.py``), as POV-Ray runs its functions."""
 
 import math
+
 import numpy as np
+
+from ..layout import (LOAD, STORE, CONST, ADD, SUB, MUL, DIV, POW, LT, LE, EQ, NE, GT, GE, AND, OR, ATAN2, FMOD, MIN, MAX,
+ NEG, NOT, ABS, SQRT, EXP, LOG10, LN, SIN, COS, TAN, ASIN, ACOS, ATAN, SINH, COSH, TANH, ASINH, ACOSH,
+ ATANH, FLOOR, CEIL, TRUNC, RADIANS, DEGREES, SQR, WHERE, SELECT3, SELECT4, NOISE, RIDGED_MF,
+ HETERO_MF)
 from ..layout import MAX_STACK, SCRATCH
 from ..jit import kernel, variant
 from .noise import hetero_mf, noise, ridged_mf
-
-(LOAD, STORE, CONST, ADD, SUB, MUL, DIV, POW, LT, LE, EQ, NE, GT, GE, AND, OR, ATAN2, FMOD, MIN, MAX,
- NEG, NOT, ABS, SQRT, EXP, LOG10, LN, SIN, COS, TAN, ASIN, ACOS, ATAN, SINH, COSH, TANH, ASINH, ACOSH,
- ATANH, FLOOR, CEIL, TRUNC, RADIANS, DEGREES, SQR, WHERE, SELECT3, SELECT4, NOISE, RIDGED_MF,
- HETERO_MF) = range(51)
-
 
 @kernel(inline=True)
 def _nan_min(a, b):

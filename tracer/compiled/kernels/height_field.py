@@ -2,7 +2,7 @@
 
 import math
 import numpy as np
-from ..layout import INF
+from ..layout import HF, INF
 from ..jit import kernel
 from ...shapes.base import first_of_two
 
@@ -102,18 +102,18 @@ def _hf_slab(o, d, lo, hi):
 @kernel
 def hf_first(hf, data, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """(t, 0) of height field ``k``'s first crossing in (tmin, tmax), the ray in its object space."""
-    sx, sy, sz = hf[k, 12], hf[k, 13], hf[k, 14]
+    sx, sy, sz = hf[k, HF.SCALE], hf[k, HF.SCALE + 1], hf[k, HF.SCALE + 2]
     ox, oy, oz, dx, dy, dz = ox * sx, oy * sy, oz * sz, dx * sx, dy * sy, dz * sz        # into grid space
-    nx, nz = np.int64(hf[k, 0]), np.int64(hf[k, 1])
+    nx, nz = np.int64(hf[k, HF.NX]), np.int64(hf[k, HF.NZ])
     a0, b0 = _hf_slab(ox, dx, 0.0, nx - 1.0)
-    a1, b1 = _hf_slab(oy, dy, hf[k, 8], hf[k, 9])
+    a1, b1 = _hf_slab(oy, dy, hf[k, HF.YMIN], hf[k, HF.YMAX])
     a2, b2 = _hf_slab(oz, dz, 0.0, nz - 1.0)
     near = max(max(max(a0, a1), a2), HF_TOLERANCE)
     far = min(min(b0, b1), b2)
     if not far > near:
         return INF, 0
-    h0, lo0, hi0, o0, w0, top = (np.int64(hf[k, 2]), np.int64(hf[k, 3]), np.int64(hf[k, 4]), np.int64(hf[k, 5]),
-                                 np.int64(hf[k, 6]), np.int64(hf[k, 7]))
+    h0, lo0, hi0, o0, w0, top = (np.int64(hf[k, HF.HEIGHTS]), np.int64(hf[k, HF.LO_ALL]), np.int64(hf[k, HF.HI_ALL]), np.int64(hf[k, HF.OFFSETS]),
+                                 np.int64(hf[k, HF.WIDTHS]), np.int64(hf[k, HF.TOP]))
     a, b = _hf_walk_ray(ox, oy, oz, dx, dy, dz, near, far, data, h0, nx, nz, data, lo0, data, hi0, data, o0, data, w0,
                         top)
     return first_of_two(min(a, b), 0, max(a, b), 0, tmin, tmax)
@@ -122,13 +122,13 @@ def hf_first(hf, data, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
 @kernel
 def hf_normal(hf, data, k, px, py, pz):
     """Height field ``k``'s object-space normal at object point p (``HeightField.local_normal``)."""
-    sx, sy, sz = hf[k, 12], hf[k, 13], hf[k, 14]
-    nx, nz, h0 = np.int64(hf[k, 0]), np.int64(hf[k, 1]), np.int64(hf[k, 2])
+    sx, sy, sz = hf[k, HF.SCALE], hf[k, HF.SCALE + 1], hf[k, HF.SCALE + 2]
+    nx, nz, h0 = np.int64(hf[k, HF.NX]), np.int64(hf[k, HF.NZ]), np.int64(hf[k, HF.HEIGHTS])
     gx, gz = px * sx, pz * sz
     cx = max(min(np.int64(math.trunc(gx)), nx - 2), 0)
     cz = max(min(np.int64(math.trunc(gz)), nz - 2), 0)
     x, z = gx - cx, gz - cz
-    if hf[k, 10] == 0:
+    if hf[k, HF.SMOOTH] == 0:
         row, up = h0 + cz * nx, h0 + (cz + 1) * nx
         if x + z <= 1.0:
             y1, y2, y3 = data[row + cx], data[row + cx + 1], data[up + cx]
@@ -136,7 +136,7 @@ def hf_normal(hf, data, k, px, py, pz):
         y1, y2, y3 = data[up + cx + 1], data[up + cx], data[row + cx + 1]
         return (y2 - y1) * sx, 1.0 * sy, (y3 - y1) * sz
     # smooth: the corner normals into the parent's frame, normalised, blended, and back
-    n0 = np.int64(hf[k, 11])
+    n0 = np.int64(hf[k, HF.NORMALS])
     a0, a1, a2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx), sx, sy, sz)
     b0, b1, b2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx + 1), sx, sy, sz)
     c0, c1, c2 = _hf_corner(hf, data, k, n0 + 3 * ((cz + 1) * nx + cx), sx, sy, sz)
@@ -145,9 +145,9 @@ def hf_normal(hf, data, k, px, py, pz):
     wx = v * (u * a0 + x * b0) + z * (u * c0 + x * d0)
     wy = v * (u * a1 + x * b1) + z * (u * c1 + x * d1)
     wz = v * (u * a2 + x * b2) + z * (u * c2 + x * d2)
-    return (wx * hf[k, 24] + wy * hf[k, 27] + wz * hf[k, 30],
-            wx * hf[k, 25] + wy * hf[k, 28] + wz * hf[k, 31],
-            wx * hf[k, 26] + wy * hf[k, 29] + wz * hf[k, 32])
+    return (wx * hf[k, HF.LINEAR] + wy * hf[k, HF.LINEAR + 3] + wz * hf[k, HF.LINEAR + 6],
+            wx * hf[k, HF.LINEAR + 1] + wy * hf[k, HF.LINEAR + 4] + wz * hf[k, HF.LINEAR + 7],
+            wx * hf[k, HF.LINEAR + 2] + wy * hf[k, HF.LINEAR + 5] + wz * hf[k, HF.LINEAR + 8])
 
 
 @kernel(inline=True)
@@ -155,9 +155,9 @@ def _hf_corner(hf, data, k, q, sx, sy, sz):
     """A smooth height field's stored normal at ``data[q:q + 3]``, scaled out of grid space, carried by
     the inverse transpose of the shape's own transform and normalised."""
     ax, ay, az = data[q] * sx, data[q + 1] * sy, data[q + 2] * sz
-    mx = ax * hf[k, 15] + ay * hf[k, 18] + az * hf[k, 21]
-    my = ax * hf[k, 16] + ay * hf[k, 19] + az * hf[k, 22]
-    mz = ax * hf[k, 17] + ay * hf[k, 20] + az * hf[k, 23]
+    mx = ax * hf[k, HF.INVERSE] + ay * hf[k, HF.INVERSE + 3] + az * hf[k, HF.INVERSE + 6]
+    my = ax * hf[k, HF.INVERSE + 1] + ay * hf[k, HF.INVERSE + 4] + az * hf[k, HF.INVERSE + 7]
+    mz = ax * hf[k, HF.INVERSE + 2] + ay * hf[k, HF.INVERSE + 5] + az * hf[k, HF.INVERSE + 8]
     length = math.sqrt(mx * mx + my * my + mz * mz)
     if length > 0:
         return mx / length, my / length, mz / length

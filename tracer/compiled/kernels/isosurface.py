@@ -2,27 +2,27 @@
 
 import math
 import numpy as np
-from ..layout import CONTAINER, INF, ISO_CROSSINGS, ISO_PIECES, MAX_PIECES
+from ..layout import CONTAINER, INF, ISO, ISO_CROSSINGS, ISO_PIECES, MAX_PIECES
 from ..jit import kernel
 from .function_vm import run_program, run_program_inlined
 
 
 @kernel(inline=True)
 def _iso_f(iso, k, code, constants, x, y, z, scratch, values, table):
-    return run_program(code, constants, np.int64(iso[k, 17]), np.int64(iso[k, 18]), x, y, z, scratch,
+    return run_program(code, constants, np.int64(iso[k, ISO.FIRST]), np.int64(iso[k, ISO.LENGTH]), x, y, z, scratch,
                      values, table)
 
 
 @kernel(inline=True)
 def _container_span(iso, k, ox, oy, oz, dx, dy, dz):
     """(t enter clamped to 0, t exit, enter face (-1 when the ray starts inside), exit face); inf: none."""
-    if iso[k, 0] == 1:
+    if iso[k, ISO.SPHERE_CONTAINER] == 1:
         length = math.sqrt(dx * dx + dy * dy + dz * dz)
         safe = length if length > 0 else 1.0
         ux, uy, uz = dx / safe, dy / safe, dz / safe
-        cx, cy, cz = ox - iso[k, 7], oy - iso[k, 8], oz - iso[k, 9]
+        cx, cy, cz = ox - iso[k, ISO.CENTER], oy - iso[k, ISO.CENTER + 1], oz - iso[k, ISO.CENTER + 2]
         b = cx * ux + cy * uy + cz * uz
-        c = cx * cx + cy * cy + cz * cz - iso[k, 10] ** 2
+        c = cx * cx + cy * cy + cz * cz - iso[k, ISO.RADIUS] ** 2
         disc = b * b - c
         if not disc > 1e-10:
             return INF, INF, 0, 0
@@ -36,7 +36,7 @@ def _container_span(iso, k, ox, oy, oz, dx, dy, dz):
     for a in range(3):
         o = ox if a == 0 else (oy if a == 1 else oz)
         v = dx if a == 0 else (dy if a == 1 else dz)
-        lo, hi = iso[k, 1 + a], iso[k, 4 + a]
+        lo, hi = iso[k, ISO.LO + a], iso[k, ISO.HI + a]
         if abs(v) < 1e-10:
             if o < lo or o > hi:
                 return INF, INF, 0, 0          # parallel to these faces, outside them
@@ -59,7 +59,7 @@ def _container_span(iso, k, ox, oy, oz, dx, dy, dz):
 def _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t, scratch, values, table):
     """f - threshold at ray parameter ``t``."""
     return _iso_f(iso, k, code, constants, ox + t * dx, oy + t * dy, oz + t * dz, scratch, values,
-                  table) - iso[k, 11]
+                  table) - iso[k, ISO.THRESHOLD]
 
 
 @kernel
@@ -67,10 +67,10 @@ def _iso_root(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, t2, sign, scr
               gradient):
     """POV-Ray's recursive halving on (t1, t2), left half first: (found, t).  An open surface
     seen from its positive side at t1 is searched with the sign flipped (for this search only)."""
-    acc, mg = iso[k, 12], iso[k, 13]
+    acc, mg = iso[k, ISO.ACCURACY], iso[k, ISO.MAX_GRADIENT]
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
     f1 = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, scratch, values, table)
-    if iso[k, 15] != 0 and f1 < 0:
+    if iso[k, ISO.OPEN] != 0 and f1 < 0:
         sign, f1 = -sign, -f1
     f2 = sign * _iso_g(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t2, scratch, values, table)
     b = ISO_PIECES
@@ -90,8 +90,8 @@ def _iso_root(iso, k, code, constants, ox, oy, oz, dx, dy, dz, t1, t2, sign, scr
         if fa + fb - mg * length * L < 0 and sp + 2 <= MAX_PIECES:
             half = L / 2
             tm = ta + half
-            fm = sign * (run_program_inlined(code, constants, np.int64(iso[k, 17]), np.int64(iso[k, 18]), ox + tm * dx,
-                                           oy + tm * dy, oz + tm * dz, scratch, values, table) - iso[k, 11])
+            fm = sign * (run_program_inlined(code, constants, np.int64(iso[k, ISO.FIRST]), np.int64(iso[k, ISO.LENGTH]), ox + tm * dx,
+                                           oy + tm * dy, oz + tm * dz, scratch, values, table) - iso[k, ISO.THRESHOLD])
             j = ISO_PIECES + 5 * sp
             scratch[j], scratch[j + 1], scratch[j + 2], scratch[j + 3], scratch[j + 4] = tm, fm, tb, fb, half
             scratch[j + 5], scratch[j + 6], scratch[j + 7], scratch[j + 8], scratch[j + 9] = ta, fa, tm, fm, half
@@ -116,7 +116,7 @@ def iso_search(iso, k, code, constants, ox, oy, oz, dx, dy, dz, solid, scratch, 
     t1, t2, face1, face2 = _container_span(iso, k, ox, oy, oz, dx, dy, dz)
     if not t1 < INF:
         return 0, False
-    acc, mg, max_trace, is_open = iso[k, 12], iso[k, 13], np.int64(iso[k, 14]), iso[k, 15] != 0
+    acc, mg, max_trace, is_open = iso[k, ISO.ACCURACY], iso[k, ISO.MAX_GRADIENT], np.int64(iso[k, ISO.MAX_TRACE]), iso[k, ISO.OPEN] != 0
     sign, n = 1.0, 0
     inside = False
     started = not t1 > acc                     # the ray starts inside the container
@@ -177,15 +177,15 @@ def iso_normal(iso, k, code, constants, px, py, pz, part, scratch, values, table
     """The unit normal at a local point: the function's gradient by differences, or a wall's."""
     if part >= CONTAINER:
         face = part - CONTAINER
-        if iso[k, 0] == 1:
-            r = iso[k, 10]
-            return (px - iso[k, 7]) / r, (py - iso[k, 8]) / r, (pz - iso[k, 9]) / r
+        if iso[k, ISO.SPHERE_CONTAINER] == 1:
+            r = iso[k, ISO.RADIUS]
+            return (px - iso[k, ISO.CENTER]) / r, (py - iso[k, ISO.CENTER + 1]) / r, (pz - iso[k, ISO.CENTER + 2]) / r
         face = min(max(face, 0), 5)
         s = 1.0 if face % 2 == 1 else -1.0
         axis = face // 2
         return (s if axis == 0 else 0.0), (s if axis == 1 else 0.0), (s if axis == 2 else 0.0)
-    e = iso[k, 12]
-    if iso[k, 16] == 1:
+    e = iso[k, ISO.ACCURACY]
+    if iso[k, ISO.NORMAL_METHOD] == 1:
         gx = (_iso_f(iso, k, code, constants, px + e, py, pz, scratch, values, table)
               - _iso_f(iso, k, code, constants, px - e, py, pz, scratch, values, table))
         gy = (_iso_f(iso, k, code, constants, px, py + e, pz, scratch, values, table)

@@ -2,7 +2,7 @@
 
 import math
 import numpy as np
-from ..layout import BOUND_HUGE, POINT_LIGHT
+from ..layout import BOUND_HUGE, LIGHT, POINT_LIGHT
 from ..jit import kernel
 from .closest import _closest
 from .fog import fog_along
@@ -140,7 +140,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 strength[i, k] = att
                 if nx * lx + ny * ly + nz * lz < HORIZON:
                     continue
-                if light_spec[k, 0] != POINT_LIGHT or light_spec[k, 1] != 0 or light_spec[k, 15] != 0:
+                if light_spec[k, LIGHT.KIND] != POINT_LIGHT or light_spec[k, LIGHT.PARALLEL] != 0 or light_spec[k, LIGHT.FADES] != 0:
                     # attenuated lights: points they leave dark are skipped
                     if not (abs(att * light_color[k, 0]) >= HORIZON or abs(att * light_color[k, 1]) >= HORIZON
                             or abs(att * light_color[k, 2]) >= HORIZON):

@@ -51,19 +51,23 @@ def local_normal(kd, par, i, px, py, pz, part):
 
 @kernel(inline=True)
 def first_crossing(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    """``local_first`` of row ``i``, the ray in world space."""
+    """``local_first`` of row ``i``, the ray in world space (its branches repeated here: numba
+    cannot inline a function whose arguments are computed in an inlined caller's body)."""
     kd = kind[i]
     if kd == ROUND_SPHERE:
         return sphere.first_round(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax)
     lox, loy, loz, ldx, ldy, ldz = local_ray(inv, i, ox, oy, oz, dx, dy, dz)
-    return local_first(kd, par, i, lox, loy, loz, ldx, ldy, ldz, tmin, tmax, scratch)
+{first_world}
+    return INF, 0
 
 
 @kernel(inline=True)
 def all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    """``local_crossings`` of row ``i``, the ray in world space."""
+    """``local_crossings`` of row ``i``, the ray in world space (branches repeated, as above)."""
+    kd = kind[i]
     lox, loy, loz, ldx, ldy, ldz = local_ray(inv, i, ox, oy, oz, dx, dy, dz)
-    return local_crossings(kind[i], par, i, lox, loy, loz, ldx, ldy, ldz, ts, parts)
+{crossings_world}
+    return 0, False
 '''
 
 
@@ -81,9 +85,11 @@ def dispatch_source() -> str:
 
     return TEMPLATE.format(
         imports="\n".join(f"from tracer.shapes import {name}" for name in sorted(set(names) | {"sphere"})),
-        first=branches("first(par, i, lox, loy, loz, ldx, ldy, ldz, tmin, tmax, scratch)"),
-        crossings=branches("crossings(par, i, lox, loy, loz, ldx, ldy, ldz, ts, parts)"),
-        normal=branches("normal(par, i, px, py, pz, part)"))
+        first=branches("first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch)"),
+        crossings=branches("crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts)"),
+        normal=branches("normal(par, i, px, py, pz, part)"),
+        first_world=branches("first(par, i, lox, loy, loz, ldx, ldy, ldz, tmin, tmax, scratch)"),
+        crossings_world=branches("crossings(par, i, lox, loy, loz, ldx, ldy, ldz, ts, parts)"))
 
 
 def _load():

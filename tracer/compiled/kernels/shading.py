@@ -2,7 +2,7 @@
 
 import math
 import numpy as np
-from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, SOLID, SPOT_LIGHT
+from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, LIGHT, SOLID, SPOT_LIGHT
 from ..jit import kernel
 from .noise import dnoise_point, noise
 from .vector import unit
@@ -56,27 +56,27 @@ def toward_light(position, spec, k, px, py, pz):
     towards its location (3), tightness, cos(radius), cos(falloff), radius,
     falloff, fade_distance, fade_power, whether it fades.
     """
-    kind = spec[k, 0]
+    kind = spec[k, LIGHT.KIND]
     if kind == CYLINDER_LIGHT:
-        lx, ly, lz = spec[k, 5], spec[k, 6], spec[k, 7]
+        lx, ly, lz = spec[k, LIGHT.AXIS], spec[k, LIGHT.AXIS + 1], spec[k, LIGHT.AXIS + 2]
         depth = (position[k, 0] - px) * lx + (position[k, 1] - py) * ly + (position[k, 2] - pz) * lz
     else:
         lx, ly, lz = position[k, 0] - px, position[k, 1] - py, position[k, 2] - pz
         depth = math.sqrt(lx * lx + ly * ly + lz * lz)
         if depth > 0:
             lx, ly, lz = lx / depth, ly / depth, lz / depth
-    ax, ay, az = spec[k, 2], spec[k, 3], spec[k, 4]
-    if spec[k, 1] != 0:                       # parallel: along the axis, over the distance to its plane
+    ax, ay, az = spec[k, LIGHT.DIRECTION], spec[k, LIGHT.DIRECTION + 1], spec[k, LIGHT.DIRECTION + 2]
+    if spec[k, LIGHT.PARALLEL] != 0:                       # parallel: along the axis, over the distance to its plane
         depth = depth * -(lx * ax + ly * ay + lz * az)
         lx, ly, lz = -ax, -ay, -az
     att = 1.0
-    tightness = spec[k, 8]
+    tightness = spec[k, LIGHT.TIGHTNESS]
     if kind == SPOT_LIGHT:
         cos = lx * ax + ly * ay + lz * az
         if depth > 0:
             cos = -cos
         att = cos ** tightness if cos > 0 else 0.0
-        inner, outer = spec[k, 9], spec[k, 10]
+        inner, outer = spec[k, LIGHT.COS_RADIUS], spec[k, LIGHT.COS_FALLOFF]
         if inner > 0 and cos > 0 and cos < inner:
             att = att * _smooth_step(outer, inner, cos)
     elif kind == CYLINDER_LIGHT:
@@ -84,14 +84,14 @@ def toward_light(position, spec, k, px, py, pz):
         along = vx * ax + vy * ay + vz * az
         wx, wy, wz = vx - along * ax, vy - along * ay, vz - along * az
         r = math.sqrt(wx * wx + wy * wy + wz * wz)
-        radius, falloff = spec[k, 11], spec[k, 12]
+        radius, falloff = spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF]
         inside = along > 0 and r < falloff
         x = 1.0 - r / falloff
         att = x ** tightness if inside else 0.0
         if radius > 0 and inside and r > radius:
             att = att * _smooth_step(0.0, 1.0 - radius / falloff, x)
-    if spec[k, 15] != 0 and att > 0:
-        att = att * (2.0 / (1.0 + (depth / spec[k, 13]) ** spec[k, 14]))
+    if spec[k, LIGHT.FADES] != 0 and att > 0:
+        att = att * (2.0 / (1.0 + (depth / spec[k, LIGHT.FADE_DISTANCE]) ** spec[k, LIGHT.FADE_POWER]))
     return lx, ly, lz, depth, att
 
 

@@ -1,0 +1,57 @@
+"""How the compiled kernels are found: the extension built for these very sources, or a loud
+fallback to numba's just-in-time compiler with a per-user cache, never a silent slow path."""
+import importlib
+
+import numpy as np
+import pytest
+
+from tracer import compiled
+from tracer.shapes import Sphere
+
+
+def test_the_extension_is_named_after_every_kernel_source():
+    names = {p.relative_to(compiled.TRACER).as_posix() for p in compiled.sources()}
+    assert {"shapes/sphere.py", "shapes/base.py", "compiled/layout.py", "compiled/kernels/closest.py",
+            "roots.py"} <= names
+    assert compiled.module_name() == f"_kernels_{compiled.source_hash()}"
+
+
+def test_a_missing_extension_warns_once_with_the_command_that_fixes_it(monkeypatch, capsys):
+    real = importlib.import_module
+
+    def no_extension(name, *args):
+        if name.startswith("tracer.compiled._kernels_"):
+            raise ImportError(name)
+        return real(name, *args)
+
+    monkeypatch.setattr(importlib, "import_module", no_extension)
+    monkeypatch.setattr(compiled, "just_in_time", lambda: "jit kernels")
+    compiled.get.cache_clear()
+    try:
+        assert compiled.get() == "jit kernels" and compiled.get() == "jit kernels"
+    finally:
+        compiled.get.cache_clear()
+    err = capsys.readouterr().err
+    assert err.count("warning: the compiled kernels are not built") == 1
+    assert "python -m tracer.compiled.build" in err
+
+
+def test_the_cache_directory_is_private(tmp_path, monkeypatch):
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    path = compiled.cache_dir()
+    assert path == tmp_path / "povc" and (path.stat().st_mode & 0o777) == 0o700
+
+
+def test_the_just_in_time_kernels_are_the_same_functions(tmp_path, monkeypatch):
+    """The fallback compiles the very kernel functions the extension is built from: a primitive's
+    crossings agree with the extension's to the bit."""
+    monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
+    monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
+    jit = compiled.just_in_time()
+    sphere = Sphere((0, 0, 0), 1)
+    rng = np.random.default_rng(3)
+    o, d = rng.normal(0, 2, (200, 3)), rng.normal(0, 1, (200, 3))
+    want = sphere.crossings(o, d)
+    t, part, start = np.empty((200, 2)), np.empty((200, 2), np.int64), np.empty(200, np.int64)
+    jit.primitive_crossings(sphere.kind, sphere.parameter_row(), o, d, t, part, start)
+    assert np.array_equal(t, want[0]) and np.array_equal(start.astype(bool), want[1])
