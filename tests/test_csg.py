@@ -34,7 +34,7 @@ def test_csg_texture_reaches_children_without_one():
     red, blue = Texture(Solid((1, 0, 0))), Texture(Solid((0, 0, 1)))
     own = Sphere((0.5, 0, 0), 1, texture=blue)
     node = Union([Sphere((-0.5, 0, 0), 1), own], texture=red)
-    from tracer.wavefront import PreparedScene
+    from tracer.prepared_scene import PreparedScene
     from tracer import Scene
     ps = PreparedScene(Scene(objects=[node]))
     o = np.array([[-5.0, 0, 0], [5.0, 0, 0]])

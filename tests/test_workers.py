@@ -8,7 +8,7 @@ from tracer.functions import Function
 from tracer.functions.internal import formula
 from tracer.shapes import Isosurface, Plane, Sphere
 from tracer.transform import Transform
-from tracer.wavefront import TileQueue
+from tracer.scheduler import TileQueue
 
 
 def _scene(numpy_node=False):
@@ -49,14 +49,14 @@ def test_a_worker_that_dies_is_reported(monkeypatch):
     """A forked worker that fails before sending its statistics makes the render fail loudly."""
     import os
 
-    import tracer.wavefront as wavefront
-    parent, real = os.getpid(), wavefront._render_tile
+    import tracer.scheduler as scheduler
+    parent, real = os.getpid(), scheduler.render_tile
 
     def failing_in_children(ps, width, height, tile):
         if os.getpid() != parent:
             raise MemoryError("a worker gave out")
         return real(ps, width, height, tile)
 
-    monkeypatch.setattr(wavefront, "_render_tile", failing_in_children)
+    monkeypatch.setattr(scheduler, "render_tile", failing_in_children)
     with pytest.raises(RuntimeError, match="worker died"):
         render(_scene(numpy_node=True), 90, 60, workers=2, tile_size=16)

@@ -14,6 +14,6 @@ __all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "Pa
 
 
 def render(*args, **kwargs):
-    """Render a scene to a linear float image (H, W, 3); see ``tracer.wavefront``."""
-    from .wavefront import render_image
+    """Render a scene to a linear float image (H, W, 3); see ``tracer.scheduler``."""
+    from .scheduler import render_image
     return render_image(*args, **kwargs)

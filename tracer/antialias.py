@@ -22,6 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
+from . import noise
+from .integrator import trace_pixels
+
 BLOCK = 32
 ANTIALIAS_GAMMA = 2.5
 
@@ -42,8 +45,7 @@ def jitter_table() -> np.ndarray:
 
 def jitter2d(x, y):
     """POV-Ray's deterministic jitter offsets for sample points (x, y)."""
-    from .noise import tables
-    _, h = tables()
+    _, h = noise.tables()
     table = jitter_table()
     hashed = lambda v, k: np.trunc(v * k).astype(np.int64)
     jx = table[h[(h[hashed(x, 1021.0) & 0xFFF] ^ hashed(y, 1019.0)) & 0xFFF] & 0xFF]
@@ -65,7 +67,6 @@ def sample_offsets(depth: int):
 
 def supersampled(ps, width, height, px, py, centre, aa: Antialias):
     """Refined colours (N, 4) of pixels (px, py) whose centre samples are ``centre``."""
-    from .wavefront import trace_pixels
     offsets = sample_offsets(aa.depth)
     js = aa.jitter / aa.depth
     xs, ys = [], []
@@ -90,7 +91,6 @@ def _distance(a, b, working_gamma=1.0):
 
 def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
     """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined."""
-    from .wavefront import trace_pixels
     height, width = image.shape[:2]
     # colours are compared as light: a scene's assumed_gamma is undone first
     wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0

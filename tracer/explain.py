@@ -10,8 +10,9 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .wavefront import MAX_DISTANCE, PreparedScene
 from .lighting import face_forward, normalize
+from .prepared_scene import PreparedScene
+from .tolerances import MAX_DISTANCE
 
 
 @dataclass

@@ -1,151 +1,26 @@
-"""The wavefront renderer: every stage runs on a whole batch of rays.
+"""The integrator: every stage of a ray tree runs on a whole batch of rays.
 
     primary rays -> closest hit -> shading (ambient, lights with shadow rays)
-                 -> reflected rays (recursively, on the rays that still matter)
+                 -> reflected and transmitted rays (recursively, on the rays that still matter)
 
 Misses are inf; each stage works on the compacted subset of rays it concerns.
+Scenes the compiled kernel traces whole go to ``tracer/paths.py`` instead,
+tile by tile (``render_tile``).
 """
 from __future__ import annotations
-
-import os
-import time
-from dataclasses import dataclass
 
 import numpy as np
 
 from . import compiled
 from . import lighting as L
 from . import fog
-from .csg import Union
-from .flat import FlatPrimitives, split_flat
 from .hit import Hit
-from .memory import keep_freed_memory
-from .node import Node
+from .normals import perturb
+from .paths import trace_rays, trace_tile
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
-from .scene import Scene
-from .solids import camera_solids, solid_textures
-from .tolerances import MAX_DISTANCE, MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
-# Pixels per side of the square batches of primary rays: big batches spend
-# less time per numpy call, small ones cull a crowded scene's hierarchy better.
-TILE_SIZE = 128
-CROWDED_TILE_SIZE = 64
-CROWDED = 100          # top-level objects
-
-
-@dataclass
-class TextureTable:
-    """Texture parameters as arrays indexed by texture id, for gathering per hit."""
-    textures: list
-    ambient: np.ndarray
-    emission: np.ndarray
-    diffuse: np.ndarray
-    brilliance: np.ndarray
-    phong: np.ndarray
-    phong_size: np.ndarray
-    specular: np.ndarray
-    roughness: np.ndarray
-    metallic: np.ndarray
-    reflection: np.ndarray
-    interior: np.ndarray       # index into ``interiors``, -1 for none
-    interiors: list
-
-    @classmethod
-    def build(cls, textures):
-        f = [t.finish for t in textures]
-        col = lambda name: np.array([getattr(x, name) for x in f], dtype=np.float64)
-        interiors, index = [], []
-        for t in textures:
-            if t.interior is None:
-                index.append(-1)
-                continue
-            if not any(t.interior is i for i in interiors):
-                interiors.append(t.interior)
-            index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
-        return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
-                   col("phong"), col("phong_size"), col("specular"), col("roughness"),
-                   col("metallic"), col("reflection"), np.array(index, dtype=np.int64), interiors)
-
-
-class PreparedScene:
-    """A scene made ready to trace: texture ids assigned, the object tree bounded."""
-
-    def __init__(self, scene: Scene):
-        self.scene = scene
-        textures = [scene.default_texture]
-        seen = set()
-        nodes = []
-
-        def visit(node: Node):
-            if id(node) in seen:
-                return
-            seen.add(id(node))
-            nodes.append(node)
-            if node.texture is not None:
-                node.texture_id = len(textures)
-                textures.append(node.texture)
-            for child in node.children():
-                visit(child)
-
-        for obj in scene.objects:
-            visit(obj)
-        self.nodes = nodes
-        self.table = TextureTable.build(textures)
-        self.root = Union(scene.objects)
-        # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
-        from . import noise
-        noise.settings.generator = int(scene.settings.noise_generator)
-        self.flat, general = None, scene.objects
-        kernels = compiled.load()
-        if kernels is not None:
-            rows, rest = split_flat(scene.objects)
-            if rows:
-                self.flat, general = FlatPrimitives(rows, kernels), rest
-        self.general_root = Union(general)
-        self.shadow_root = Union([o for o in general if not o.no_shadow])
-        self.scale = scene_scale([o.bounds() for o in scene.objects])
-        self.min_hit = MIN_HIT_DISTANCE * self.scale
-        self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
-        self.lights = scene.lights
-        # plain point lights over opaque pigments: shaded all at once (``_plain_lights_reaching``);
-        # highlights from every light but the shadowless
-        self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)
-        self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
-        self.light_casts_shadows = np.array([not li.shadowless for li in self.lights], dtype=bool)
-        self.light_highlights = self.light_casts_shadows.astype(np.int64)
-        self.settings = scene.settings
-        self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
-        if self.fogs:
-            self.solid, self.solid_objects = solid_textures(scene.objects, len(textures))
-        bg = np.asarray(scene.background, dtype=np.float64).ravel()
-        # without an alpha channel, a background's transmit only darkens it
-        self.background_transmit = bg[4] if bg.size >= 5 else 0.0
-        self.background = bg[:3] * (1.0 - self.background_transmit)
-        self.any_reflection = bool(np.any(self.table.reflection > 0))
-        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
-        self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
-        # normal patterns: texture id -> transform from the frame of its points to world space
-        self.normal_frames = {}
-        if any(t.normal is not None for t in textures):
-            from .normals import normal_frames
-            frames = normal_frames(scene.objects)
-            for node in nodes:
-                if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
-                    self.normal_frames[node.texture_id] = frames[id(node)]
-            if scene.default_texture.normal is not None:
-                from .transform import IDENTITY
-                self.normal_frames[0] = IDENTITY
-        self.rays = 0
-        self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
-        for iso in self.isosurfaces:
-            iso.gradient_found = 0.0
-        # scenes the kernel can trace whole (``tracer/paths.py``)
-        from . import paths
-        self.path_tables = paths.PathTables(self) if paths.supports(self) else None
-
-    def report_slopes(self):
-        """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""
-        if self.flat is not None:
-            self.flat.report_slopes()
+from .prepared_scene import PreparedScene, TextureTable
+from .solids import camera_solids
+from .tolerances import MAX_DISTANCE
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None) -> np.ndarray:
@@ -292,7 +167,6 @@ def reflect(d, n, raw=None):
 
 def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
     """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are)."""
-    from .normals import perturb
     out = normal.copy()
     for tid in texture_ids(tex):
         frame = ps.normal_frames.get(int(tid))
@@ -500,7 +374,6 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     o, d = ps.scene.camera.rays_through(width, height, px, py)
     d = L.normalize(d)
     if ps.path_tables is not None:
-        from .paths import trace_rays
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs else None
@@ -508,269 +381,11 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     return out
 
 
-def _render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
+def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
+    """Colour and transmittance (rows, columns, 4) of a tile: its pixels' row and column numbers."""
     rows, cols = tile
     if ps.path_tables is not None:
-        from .paths import trace_tile
         return trace_tile(ps, width, height, tile)
     px, py = np.meshgrid(cols.astype(float), rows.astype(float))
     c = trace_pixels(ps, width, height, px.ravel(), py.ravel())
     return c.reshape(len(rows), len(cols), 4)
-
-
-def _place(image, tile, block) -> int:
-    rows, cols = tile
-    image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
-    return block.shape[0] * block.shape[1]
-
-
-class TileQueue:
-    """Tile numbers in a pipe, each claimed by whichever process reads it first.
-
-    Reads of a few bytes from a pipe are atomic, so forked workers share the
-    queue without a lock, and a worker that drew cheap tiles simply takes more.
-    """
-    SIZE = 4
-
-    def __init__(self, count: int):
-        self.read_fd, write_fd = os.pipe()
-        data = b"".join(k.to_bytes(self.SIZE, "little") for k in range(count))
-        if len(data) > 65536:                  # more than a pipe holds by default
-            import fcntl
-            fcntl.fcntl(write_fd, fcntl.F_SETPIPE_SZ, len(data))
-        os.write(write_fd, data)               # all of it at once: no reader is waiting yet
-        os.close(write_fd)
-
-    def claimed(self):
-        """The tile numbers this process claims, until none is left."""
-        while True:
-            data = os.read(self.read_fd, self.SIZE)
-            if len(data) < self.SIZE:
-                return
-            yield int.from_bytes(data, "little")
-
-    def close(self):
-        os.close(self.read_fd)
-
-
-class TileStream:
-    """A forked worker's finished tiles, coming back through a pipe while the parent renders.
-
-    Each tile is a record: its number and size (two int64), then its pixels
-    (rows, columns, 4 float64); a last record numbered -1 carries the
-    worker's statistics (pickled).  A pipe costs a copy of the pixels, but
-    memory shared with children is mapped in 4 KiB pages one fault at a time
-    (shared memory gets no huge pages here), which costs more.
-    """
-    HEADER = 16
-
-    def __init__(self, read_fd: int, pid: int):
-        self.fd, self.pid = read_fd, pid
-        os.set_blocking(read_fd, False)
-        self.pending = bytearray()
-        self.result = None
-
-    def drain(self, image, jobs, block: bool = False) -> int:
-        """Place the tiles that have arrived (all of them, to the end, when ``block``); pixels placed."""
-        placed = 0
-        if self.fd is None:                    # the stream has ended already
-            return placed
-        os.set_blocking(self.fd, not block)
-        while True:
-            try:
-                data = os.read(self.fd, 1 << 20)
-            except BlockingIOError:            # nothing more for now
-                return placed
-            if not data:                       # the end of the stream
-                os.close(self.fd)
-                self.fd = None
-                if self.result is None:
-                    os.waitpid(self.pid, 0)
-                    raise RuntimeError("a render worker died")
-                return placed
-            self.pending += data
-            placed += self._place_complete(image, jobs)
-
-    def _place_complete(self, image, jobs) -> int:
-        placed, at = 0, 0
-        with memoryview(self.pending) as view:
-            while len(view) - at >= self.HEADER:
-                k, size = (int(v) for v in np.frombuffer(view, dtype=np.int64, count=2, offset=at))
-                if len(view) - at - self.HEADER < size:
-                    break
-                with view[at + self.HEADER:at + self.HEADER + size] as body:
-                    if k < 0:
-                        import pickle
-                        self.result = pickle.loads(body)
-                    else:
-                        rows, cols = jobs[k]
-                        tile = np.frombuffer(body, dtype=np.float64).reshape(len(rows), len(cols), 4)
-                        placed += _place(image, jobs[k], tile)
-                        del tile
-                at += self.HEADER + size
-        del self.pending[:at]
-        return placed
-
-
-def _widen(fd: int):
-    """Let the pipe hold as much as the system allows (a few tiles), so a worker rarely waits for
-    the parent to take them."""
-    import fcntl
-    try:
-        with open("/proc/sys/fs/pipe-max-size") as f:
-            most = int(f.read())
-        fcntl.fcntl(fd, fcntl.F_SETPIPE_SZ, most)
-    except (OSError, ValueError):
-        pass
-
-
-def _send(fd: int, number: int, payload: bytes):
-    record = memoryview(np.array([number, len(payload)], dtype=np.int64).tobytes() + payload)
-    while len(record):
-        record = record[os.write(fd, record):]
-
-
-def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue) -> TileStream:
-    """Render tiles claimed from ``queue`` in a forked child; returns the stream its tiles,
-    ray count and isosurface statistics come back by.
-
-    The child inherits the prepared scene: nothing is pickled on the way in.
-    """
-    import pickle
-    read_fd, write_fd = os.pipe()
-    _widen(write_fd)
-    pid = os.fork()
-    if pid == 0:                                   # the child
-        try:
-            os.close(read_fd)
-            ps.rays = 0
-            for k in queue.claimed():
-                _send(write_fd, k, np.ascontiguousarray(_render_tile(ps, width, height, jobs[k])).tobytes())
-            ps.report_slopes()
-            result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
-            _send(write_fd, -1, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
-            os.close(write_fd)
-        finally:
-            os._exit(0)
-    os.close(write_fd)
-    return TileStream(read_fd, pid)
-
-
-def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: int, image, count):
-    """Render the tiles in ``workers`` threads, each claiming the next tile when it is free.
-
-    Each thread traces with its own view of the prepared scene (its own ray
-    count and isosurface slopes), added up when all are done.
-    """
-    import copy
-    import threading
-    from concurrent.futures import ThreadPoolExecutor
-    claim, done = threading.Lock(), threading.Lock()
-    tickets = iter(range(len(jobs)))
-    views = []
-    for _ in range(workers):
-        view = copy.copy(ps)
-        view.rays = 0
-        view.flat = copy.copy(ps.flat)
-        view.flat.iso_gradient = np.zeros_like(ps.flat.iso_gradient)
-        views.append(view)
-
-    def work(view):
-        while True:
-            with claim:
-                k = next(tickets, None)
-            if k is None:
-                return
-            pixels = _place(image, jobs[k], _render_tile(view, width, height, jobs[k]))
-            with done:
-                count(pixels)
-
-    # this thread is one of the workers (its memory is warm)
-    with ThreadPoolExecutor(workers - 1) as pool:
-        helpers = [pool.submit(work, view) for view in views[1:]]
-        work(views[0])
-        for future in helpers:
-            future.result()
-    for view in views:
-        ps.rays += view.rays
-        np.maximum(ps.flat.iso_gradient, view.flat.iso_gradient, out=ps.flat.iso_gradient)
-
-
-def default_workers(pixels: int) -> int:
-    """Both cores for images big enough to repay starting a second process."""
-    if pixels < 40000 or not hasattr(os, "fork"):
-        return 1
-    return max(1, min(os.cpu_count() or 1, 8))
-
-
-def tiles(width: int, height: int, size: int):
-    """Square tiles of pixels, row by row: neighbouring rays find the same objects."""
-    return [(np.arange(y, min(height, y + size)), np.arange(x, min(width, x + size)))
-            for y in range(0, height, size) for x in range(0, width, size)]
-
-
-def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
-                 tile_size=None, antialias=None):
-    """Render ``scene``; returns (linear image (H, W, 3), stats).
-
-    The image is traced in square tiles (coherent batches of rays cull the
-    bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
-    forked processes: each inherits the prepared scene and sends its tiles
-    back through a pipe (``TileStream``).
-    """
-    start = time.perf_counter()
-    keep_freed_memory()
-    ps = PreparedScene(scene)
-    if tile_size is None:
-        tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
-    jobs = tiles(width, height, tile_size)
-    workers = default_workers(width * height) if workers is None else workers
-    forking = workers > 1 and len(jobs) > 1
-    image = np.zeros((height, width, 4))
-    done = 0
-
-    def count(pixels):
-        nonlocal done
-        done += pixels
-        if progress is not None:
-            progress(done / (width * height))
-
-    if forking and ps.path_tables is not None:
-        # the kernel traces whole tiles and lets go of the GIL meanwhile: threads share the work
-        # without a second process (no fork, no copy-on-write faults, no pipe)
-        _render_threaded(ps, width, height, jobs, workers, image, count)
-    elif forking:
-        # every process claims the next tile when it is free: the costly ones spread out
-        queue = TileQueue(len(jobs))
-        children = [_forked(ps, width, height, jobs, queue) for _ in range(workers - 1)]
-        for k in queue.claimed():
-            count(_place(image, jobs[k], _render_tile(ps, width, height, jobs[k])))
-            for child in children:
-                count(child.drain(image, jobs))
-        queue.close()
-        for child in children:
-            count(child.drain(image, jobs, block=True))
-            os.waitpid(child.pid, 0)
-            rays, gradients = child.result
-            ps.rays += rays
-            for iso, g in zip(ps.isosurfaces, gradients):
-                iso.gradient_found = max(iso.gradient_found, g)
-    else:
-        for tile in jobs:
-            count(_place(image, tile, _render_tile(ps, width, height, tile)))
-    ps.report_slopes()
-    stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
-             "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
-             "compiled_paths": ps.path_tables is not None}
-    if antialias is not None:
-        from .antialias import supersample
-        stats["supersampled_pixels"] = supersample(ps, image, antialias)
-        stats["rays"] = ps.rays
-        ps.report_slopes()
-    from .image import display_linear
-    # the colour channels in memory of their own (one copy, or none when gamma made a new array)
-    linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
-    stats["seconds"] = time.perf_counter() - start
-    stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
-                             "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
-    return linear, stats

@@ -1,0 +1,138 @@
+"""A scene made ready to trace, once per render.
+
+Texture ids assigned and their parameters gathered into arrays
+(``TextureTable``), the plain primitives flattened for the compiled kernels
+(``tracer/flat.py``) and the rest kept as numpy nodes, the tolerances scaled
+to the scene, the lights as arrays, which objects keep fog out, the frames
+of the normal patterns, and the kernel's tables when it traces the scene's
+ray trees whole (``tracer/paths.py``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from . import compiled
+from . import noise
+from . import paths
+from .csg import Union
+from .flat import FlatPrimitives, split_flat
+from .node import Node
+from .normals import normal_frames
+from .scene import Scene
+from .solids import solid_textures
+from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
+from .transform import IDENTITY
+
+
+@dataclass
+class TextureTable:
+    """Texture parameters as arrays indexed by texture id, for gathering per hit."""
+    textures: list
+    ambient: np.ndarray
+    emission: np.ndarray
+    diffuse: np.ndarray
+    brilliance: np.ndarray
+    phong: np.ndarray
+    phong_size: np.ndarray
+    specular: np.ndarray
+    roughness: np.ndarray
+    metallic: np.ndarray
+    reflection: np.ndarray
+    interior: np.ndarray       # index into ``interiors``, -1 for none
+    interiors: list
+
+    @classmethod
+    def build(cls, textures):
+        f = [t.finish for t in textures]
+        col = lambda name: np.array([getattr(x, name) for x in f], dtype=np.float64)
+        interiors, index = [], []
+        for t in textures:
+            if t.interior is None:
+                index.append(-1)
+                continue
+            if not any(t.interior is i for i in interiors):
+                interiors.append(t.interior)
+            index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
+        return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
+                   col("phong"), col("phong_size"), col("specular"), col("roughness"),
+                   col("metallic"), col("reflection"), np.array(index, dtype=np.int64), interiors)
+
+
+class PreparedScene:
+    """A scene made ready to trace: texture ids assigned, the object tree bounded."""
+
+    def __init__(self, scene: Scene):
+        self.scene = scene
+        textures = [scene.default_texture]
+        seen = set()
+        nodes = []
+
+        def visit(node: Node):
+            if id(node) in seen:
+                return
+            seen.add(id(node))
+            nodes.append(node)
+            if node.texture is not None:
+                node.texture_id = len(textures)
+                textures.append(node.texture)
+            for child in node.children():
+                visit(child)
+
+        for obj in scene.objects:
+            visit(obj)
+        self.nodes = nodes
+        self.table = TextureTable.build(textures)
+        self.root = Union(scene.objects)
+        # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
+        noise.settings.generator = int(scene.settings.noise_generator)
+        self.flat, general = None, scene.objects
+        kernels = compiled.load()
+        if kernels is not None:
+            rows, rest = split_flat(scene.objects)
+            if rows:
+                self.flat, general = FlatPrimitives(rows, kernels), rest
+        self.general_root = Union(general)
+        self.shadow_root = Union([o for o in general if not o.no_shadow])
+        self.scale = scene_scale([o.bounds() for o in scene.objects])
+        self.min_hit = MIN_HIT_DISTANCE * self.scale
+        self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
+        self.lights = scene.lights
+        # plain point lights over opaque pigments: shaded all at once (``integrator._plain_lights_reaching``);
+        # highlights from every light but the shadowless
+        self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)
+        self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
+        self.light_casts_shadows = np.array([not li.shadowless for li in self.lights], dtype=bool)
+        self.light_highlights = self.light_casts_shadows.astype(np.int64)
+        self.settings = scene.settings
+        self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
+        if self.fogs:
+            self.solid, self.solid_objects = solid_textures(scene.objects, len(textures))
+        bg = np.asarray(scene.background, dtype=np.float64).ravel()
+        # without an alpha channel, a background's transmit only darkens it
+        self.background_transmit = bg[4] if bg.size >= 5 else 0.0
+        self.background = bg[:3] * (1.0 - self.background_transmit)
+        self.any_reflection = bool(np.any(self.table.reflection > 0))
+        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
+        # normal patterns: texture id -> transform from the frame of its points to world space
+        self.normal_frames = {}
+        if any(t.normal is not None for t in textures):
+            frames = normal_frames(scene.objects)
+            for node in nodes:
+                if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
+                    self.normal_frames[node.texture_id] = frames[id(node)]
+            if scene.default_texture.normal is not None:
+                self.normal_frames[0] = IDENTITY
+        self.rays = 0
+        self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
+        for iso in self.isosurfaces:
+            iso.gradient_found = 0.0
+        # scenes the kernel can trace whole (``tracer/paths.py``)
+        self.path_tables = paths.PathTables(self) if paths.supports(self) else None
+
+    def report_slopes(self):
+        """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""
+        if self.flat is not None:
+            self.flat.report_slopes()

@@ -1,0 +1,284 @@
+"""The parallel scheduler: an image's tiles shared among workers.
+
+The image is traced in square tiles (``tiles``), each by the integrator's
+``render_tile``.  Workers claim the next tile when they are free, so the
+costly tiles spread out: threads for scenes the compiled kernel traces whole
+(it lets go of the GIL while it runs), else forked processes that inherit
+the prepared scene, claim tile numbers from a pipe (``TileQueue``) and send
+their tiles back through another (``TileStream``).  ``render_image`` is a
+whole render: the scene prepared, its tiles traced, antialiased, made linear.
+"""
+from __future__ import annotations
+
+import copy
+import os
+import pickle
+import threading
+import time
+from concurrent.futures import ThreadPoolExecutor
+
+import numpy as np
+
+from .antialias import supersample
+from .image import display_linear
+from .integrator import render_tile
+from .memory import keep_freed_memory
+from .prepared_scene import PreparedScene
+from .scene import Scene
+
+# Pixels per side of the square batches of primary rays: big batches spend
+# less time per numpy call, small ones cull a crowded scene's hierarchy better.
+TILE_SIZE = 128
+CROWDED_TILE_SIZE = 64
+CROWDED = 100          # top-level objects
+
+
+def _place(image, tile, block) -> int:
+    rows, cols = tile
+    image[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = block
+    return block.shape[0] * block.shape[1]
+
+
+class TileQueue:
+    """Tile numbers in a pipe, each claimed by whichever process reads it first.
+
+    Reads of a few bytes from a pipe are atomic, so forked workers share the
+    queue without a lock, and a worker that drew cheap tiles simply takes more.
+    """
+    SIZE = 4
+
+    def __init__(self, count: int):
+        self.read_fd, write_fd = os.pipe()
+        data = b"".join(k.to_bytes(self.SIZE, "little") for k in range(count))
+        if len(data) > 65536:                  # more than a pipe holds by default
+            import fcntl
+            fcntl.fcntl(write_fd, fcntl.F_SETPIPE_SZ, len(data))
+        os.write(write_fd, data)               # all of it at once: no reader is waiting yet
+        os.close(write_fd)
+
+    def claimed(self):
+        """The tile numbers this process claims, until none is left."""
+        while True:
+            data = os.read(self.read_fd, self.SIZE)
+            if len(data) < self.SIZE:
+                return
+            yield int.from_bytes(data, "little")
+
+    def close(self):
+        os.close(self.read_fd)
+
+
+class TileStream:
+    """A forked worker's finished tiles, coming back through a pipe while the parent renders.
+
+    Each tile is a record: its number and size (two int64), then its pixels
+    (rows, columns, 4 float64); a last record numbered -1 carries the
+    worker's statistics (pickled).  A pipe costs a copy of the pixels, but
+    memory shared with children is mapped in 4 KiB pages one fault at a time
+    (shared memory gets no huge pages here), which costs more.
+    """
+    HEADER = 16
+
+    def __init__(self, read_fd: int, pid: int):
+        self.fd, self.pid = read_fd, pid
+        os.set_blocking(read_fd, False)
+        self.pending = bytearray()
+        self.result = None
+
+    def drain(self, image, jobs, block: bool = False) -> int:
+        """Place the tiles that have arrived (all of them, to the end, when ``block``); pixels placed."""
+        placed = 0
+        if self.fd is None:                    # the stream has ended already
+            return placed
+        os.set_blocking(self.fd, not block)
+        while True:
+            try:
+                data = os.read(self.fd, 1 << 20)
+            except BlockingIOError:            # nothing more for now
+                return placed
+            if not data:                       # the end of the stream
+                os.close(self.fd)
+                self.fd = None
+                if self.result is None:
+                    os.waitpid(self.pid, 0)
+                    raise RuntimeError("a render worker died")
+                return placed
+            self.pending += data
+            placed += self._place_complete(image, jobs)
+
+    def _place_complete(self, image, jobs) -> int:
+        placed, at = 0, 0
+        with memoryview(self.pending) as view:
+            while len(view) - at >= self.HEADER:
+                k, size = (int(v) for v in np.frombuffer(view, dtype=np.int64, count=2, offset=at))
+                if len(view) - at - self.HEADER < size:
+                    break
+                with view[at + self.HEADER:at + self.HEADER + size] as body:
+                    if k < 0:
+                        self.result = pickle.loads(body)
+                    else:
+                        rows, cols = jobs[k]
+                        tile = np.frombuffer(body, dtype=np.float64).reshape(len(rows), len(cols), 4)
+                        placed += _place(image, jobs[k], tile)
+                        del tile
+                at += self.HEADER + size
+        del self.pending[:at]
+        return placed
+
+
+def _widen(fd: int):
+    """Let the pipe hold as much as the system allows (a few tiles), so a worker rarely waits for
+    the parent to take them."""
+    import fcntl
+    try:
+        with open("/proc/sys/fs/pipe-max-size") as f:
+            most = int(f.read())
+        fcntl.fcntl(fd, fcntl.F_SETPIPE_SZ, most)
+    except (OSError, ValueError):
+        pass
+
+
+def _send(fd: int, number: int, payload: bytes):
+    record = memoryview(np.array([number, len(payload)], dtype=np.int64).tobytes() + payload)
+    while len(record):
+        record = record[os.write(fd, record):]
+
+
+def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue) -> TileStream:
+    """Render tiles claimed from ``queue`` in a forked child; returns the stream its tiles,
+    ray count and isosurface statistics come back by.
+
+    The child inherits the prepared scene: nothing is pickled on the way in.
+    """
+    read_fd, write_fd = os.pipe()
+    _widen(write_fd)
+    pid = os.fork()
+    if pid == 0:                                   # the child
+        try:
+            os.close(read_fd)
+            ps.rays = 0
+            for k in queue.claimed():
+                _send(write_fd, k, np.ascontiguousarray(render_tile(ps, width, height, jobs[k])).tobytes())
+            ps.report_slopes()
+            result = (ps.rays, [iso.gradient_found for iso in ps.isosurfaces])
+            _send(write_fd, -1, pickle.dumps(result, protocol=pickle.HIGHEST_PROTOCOL))
+            os.close(write_fd)
+        finally:
+            os._exit(0)
+    os.close(write_fd)
+    return TileStream(read_fd, pid)
+
+
+def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: int, image, count):
+    """Render the tiles in ``workers`` threads, each claiming the next tile when it is free.
+
+    Each thread traces with its own view of the prepared scene (its own ray
+    count and isosurface slopes), added up when all are done.
+    """
+    claim, done = threading.Lock(), threading.Lock()
+    tickets = iter(range(len(jobs)))
+    views = []
+    for _ in range(workers):
+        view = copy.copy(ps)
+        view.rays = 0
+        view.flat = copy.copy(ps.flat)
+        view.flat.iso_gradient = np.zeros_like(ps.flat.iso_gradient)
+        views.append(view)
+
+    def work(view):
+        while True:
+            with claim:
+                k = next(tickets, None)
+            if k is None:
+                return
+            pixels = _place(image, jobs[k], render_tile(view, width, height, jobs[k]))
+            with done:
+                count(pixels)
+
+    # this thread is one of the workers (its memory is warm)
+    with ThreadPoolExecutor(workers - 1) as pool:
+        helpers = [pool.submit(work, view) for view in views[1:]]
+        work(views[0])
+        for future in helpers:
+            future.result()
+    for view in views:
+        ps.rays += view.rays
+        np.maximum(ps.flat.iso_gradient, view.flat.iso_gradient, out=ps.flat.iso_gradient)
+
+
+def default_workers(pixels: int) -> int:
+    """Both cores for images big enough to repay starting a second process."""
+    if pixels < 40000 or not hasattr(os, "fork"):
+        return 1
+    return max(1, min(os.cpu_count() or 1, 8))
+
+
+def tiles(width: int, height: int, size: int):
+    """Square tiles of pixels, row by row: neighbouring rays find the same objects."""
+    return [(np.arange(y, min(height, y + size)), np.arange(x, min(width, x + size)))
+            for y in range(0, height, size) for x in range(0, width, size)]
+
+
+def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
+                 tile_size=None, antialias=None):
+    """Render ``scene``; returns (linear image (H, W, 3), stats).
+
+    The image is traced in square tiles (coherent batches of rays cull the
+    bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
+    forked processes: each inherits the prepared scene and sends its tiles
+    back through a pipe (``TileStream``).
+    """
+    start = time.perf_counter()
+    keep_freed_memory()
+    ps = PreparedScene(scene)
+    if tile_size is None:
+        tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
+    jobs = tiles(width, height, tile_size)
+    workers = default_workers(width * height) if workers is None else workers
+    forking = workers > 1 and len(jobs) > 1
+    image = np.zeros((height, width, 4))
+    done = 0
+
+    def count(pixels):
+        nonlocal done
+        done += pixels
+        if progress is not None:
+            progress(done / (width * height))
+
+    if forking and ps.path_tables is not None:
+        # the kernel traces whole tiles and lets go of the GIL meanwhile: threads share the work
+        # without a second process (no fork, no copy-on-write faults, no pipe)
+        _render_threaded(ps, width, height, jobs, workers, image, count)
+    elif forking:
+        # every process claims the next tile when it is free: the costly ones spread out
+        queue = TileQueue(len(jobs))
+        children = [_forked(ps, width, height, jobs, queue) for _ in range(workers - 1)]
+        for k in queue.claimed():
+            count(_place(image, jobs[k], render_tile(ps, width, height, jobs[k])))
+            for child in children:
+                count(child.drain(image, jobs))
+        queue.close()
+        for child in children:
+            count(child.drain(image, jobs, block=True))
+            os.waitpid(child.pid, 0)
+            rays, gradients = child.result
+            ps.rays += rays
+            for iso, g in zip(ps.isosurfaces, gradients):
+                iso.gradient_found = max(iso.gradient_found, g)
+    else:
+        for tile in jobs:
+            count(_place(image, tile, render_tile(ps, width, height, tile)))
+    ps.report_slopes()
+    stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
+             "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
+             "compiled_paths": ps.path_tables is not None}
+    if antialias is not None:
+        stats["supersampled_pixels"] = supersample(ps, image, antialias)
+        stats["rays"] = ps.rays
+        ps.report_slopes()
+    # the colour channels in memory of their own (one copy, or none when gamma made a new array)
+    linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
+    stats["seconds"] = time.perf_counter() - start
+    stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
+                             "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
+    return linear, stats
