@@ -4,6 +4,7 @@ Pipeline: tokens (``lexer``) -> directive evaluation (``directives``) ->
 one statement at a time parsed by the grammar and built by ``compiler``.
 """
 from .errors import SceneError
-from .loader import POVRAY_INCLUDE_DIRS, load_scene, parse_text
+from .loader import load_scene, parse_text
+from .paths import POVRAY_INCLUDE_DIRS
 
 __all__ = ["SceneError", "POVRAY_INCLUDE_DIRS", "load_scene", "parse_text"]

@@ -19,12 +19,15 @@ import tracer.node
 from tracer import IDENTITY, Node, Pigment, PointLight, Settings, Solid, Texture, Transform
 from tracer.clip import Clipped
 from tracer.fog import Fog
-from tracer.scene import LIGHT_DEFAULTS, Interior
+from tracer.patterns import PigmentMap
+from tracer.scene import LIGHT_DEFAULTS, Interior, SkySphere
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.normals import KINDS as NORMAL_KINDS, Normal
 from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
+from tracer.shapes.height_field import HeightField
 from tracer.shapes.isosurface import Isosurface
+from tracer.shapes.julia import JuliaFractal
 
 from . import values
 from .camera import CameraSpec
@@ -32,6 +35,7 @@ from .errors import SceneError
 from .functions import FunctionRules, call_numeric
 from .isosurface import IsosurfaceRules
 from .heightfield import HeightFieldRules
+from .light import Light
 from .materials import (FinishEdit, NormalEdit, PatternMod, PigmentEdit, TextureEdit, checker, color_map,
                         finish_item, flatten, pattern_pigment, solid)
 from .values import Color, Vector, to_color, to_float, to_vector
@@ -50,17 +54,6 @@ _CONSTANTS = {
 
 class Flag(str):
     """An object modifier without a value: no_shadow, inverse, open, hollow."""
-
-
-class Light:
-    """A light_source as a value: it can be declared and placed with ``object { L ... }``."""
-    kind = "light_source"
-
-    def __init__(self, light: PointLight, origin: str):
-        self.light, self.origin = light, origin
-
-    def transformed(self, t: Transform) -> "Light":
-        return Light(self.light.transformed(t), self.origin)
 
 
 class ClipBy:
@@ -303,7 +296,6 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
         return PigmentEdit(body, list(transforms))
 
     def pigment_map(self, c):
-        from tracer.patterns import PigmentMap
         if not c:
             raise SceneError.at(None, "a pigment_map needs at least one entry")
         return PatternMod("color_map", PigmentMap(c))
@@ -594,8 +586,6 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
 
     def _refuse_open_solids(self, node, i, where):
         """Height fields and julia fractals report only their first crossing: not yet CSG-able."""
-        from tracer.shapes.height_field import HeightField
-        from tracer.shapes.julia import JuliaFractal
         stack = [node]
         while stack:
             n = stack.pop()
@@ -776,7 +766,6 @@ class Compiler(FunctionRules, IsosurfaceRules, HeightFieldRules, Transformer):
         return None
 
     def sky_sphere(self, c):
-        from tracer.scene import SkySphere
         base = c[0].data if c[0] is not None else None
         sky = SkySphere() if base is None else SkySphere(list(base.pigments), base.transform, base.emission)
         for i, item in enumerate(c[1:]):

@@ -19,14 +19,32 @@ import os
 import sys
 from dataclasses import dataclass, field
 
+from tracer import Finish, Node, Pigment, Texture, Transform
+from tracer.fog import Fog
+from tracer.functions import Function
+from tracer.normals import Normal
+from tracer.patterns import ColorMap
+from tracer.scene import Interior, SkySphere
+
 from .arrays import MAX_DIMENSIONS, ElementRef, NameRef, PovArray, Ref
-from .errors import SceneError
+from .camera import CameraSpec
+from .errors import SceneError, UnsupportedFunction
+from .functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
+                        internal_function, make_function)
 from .keywords import DIRECTIVES, POVRAY_KEYWORDS
-from .lexer import PovToken, lex_file
-from .values import Color, Vector
+from .lexer import PovToken, lex_file, parse_tokens
+from .light import Light
+from .values import Color, Vector, truth
 from .values import type_name as values_type_name
 
-_VALUE_TYPES: list = []
+# The token type of a value, by its class (the first that matches).
+_VALUE_TYPES = [
+    ((Function, UnsupportedFunction), "FUNCTION_ID"), (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
+    (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
+    (Normal, "NORMAL_ID"), (Texture, "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
+    (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
+    (PovArray, "ARRAY_ID"),
+]
 
 
 class Unsupported:
@@ -48,21 +66,6 @@ def value_token_type(value) -> str:
     """The token type the parser knows a value by (FLOAT_ID, OBJECT_ID, ...)."""
     if isinstance(value, float):
         return "FLOAT_ID"
-    if not _VALUE_TYPES:
-        from tracer import Finish, Node, Pigment, Texture, Transform
-        from tracer.fog import Fog
-        from tracer.scene import Interior, SkySphere
-        from tracer.functions import Function
-        from tracer.patterns import ColorMap
-        from tracer.normals import Normal
-        from .camera import CameraSpec
-        from .compiler import Light
-        from .functions import UnsupportedFunction
-        _VALUE_TYPES.extend([((Function, UnsupportedFunction), "FUNCTION_ID"),
-            (Color, "COLOR_ID"), (Vector, "VECTOR_ID"), (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"),
-            (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"), (Normal, "NORMAL_ID"), (Texture, "TEXTURE_ID"),
-            (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"), (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
-            (PovArray, "ARRAY_ID")])
     for cls, name in _VALUE_TYPES:
         if isinstance(value, cls):
             return name
@@ -451,7 +454,6 @@ class TokenStream:
 
     # ---------------------------------------------------------------- extents
     def _extent(self, tok, what, pick):
-        from tracer import Node
         tokens = self._collect_parens(tok, what)
         value = self.evaluate(tokens[1:-1], "value") if len(tokens) > 2 else None
         if not isinstance(value, Node):
@@ -504,8 +506,6 @@ class TokenStream:
     # ------------------------------------------------------------- functions
     def read_function(self, tok):
         """``function [(params)] { body }`` as one FUNCTION_LIT token carrying the function."""
-        from .functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, UnsupportedFunction,
-                                internal_function, make_function)
         params, explicit = list(DEFAULT_PARAMS), False
         peek = self._peek()
         if peek is not None and peek.type not in ("LPAR", "LBRACE"):
@@ -606,15 +606,13 @@ class TokenStream:
             depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
 
     def _unknown_in_function(self, tok):
-        from tracer.functions import internal
-        from .functions import functions_inc_names
         name = str(tok)
         nxt = self._peek()
         if nxt is not None and nxt.type == "LPAR":
             if name == self.declaring:
                 raise SceneError.at(tok, f"function '{name}' calls itself (recursion is not allowed)")
             hint = ""
-            if name in internal.REGISTRY or name in functions_inc_names().values():
+            if declared_by_functions_inc(name):
                 hint = ' (#include "functions.inc" declares it)'
             raise SceneError.at(tok, f"unknown function '{name}'{hint}")
         raise SceneError.at(tok, f"unknown identifier '{name}' in function: "
@@ -665,7 +663,6 @@ class TokenStream:
             return out
         if arg + 1 != count:
             # commas inside vectors: find the arguments in the parse tree instead
-            from .lexer import parse_tokens
             tree = parse_tokens(tokens, "arguments")
             place = {id(c.children[0]): n for n, c in enumerate(tree.children)
                      if getattr(c, "children", None) and len(c.children) == 1}
@@ -786,7 +783,6 @@ class TokenStream:
         return self.evaluate(tokens, "string")
 
     def _condition(self, after, what) -> bool:
-        from .values import truth
         tokens = self._collect_parens(after, what)
         value = self.evaluate(tokens, "expression")
         try:

@@ -1,4 +1,4 @@
-"""SceneError, and turning Lark's parse errors into POV-Ray-style messages.
+"""SceneError, UnsupportedFunction, and Lark's parse errors as POV-Ray-style messages.
 
 Every problem in a scene is reported as ``FILE:LINE:COL: message`` at the
 token where it was found.  Lark reports *which* terminals it expected; that
@@ -22,6 +22,25 @@ class SceneError(Exception):
         if token is None:
             return cls("<unknown>", 0, 0, message)
         return cls(getattr(token, "filename", "<unknown>"), token.line or 0, token.column or 0, message)
+
+
+class UnsupportedFunction:
+    """A declared function povc cannot evaluate (yet): an error where it is used.
+
+    functions.inc declares far more than a scene uses (pattern and pigment
+    functions, internal functions the tracer lacks), so declaring one is
+    fine; calling it reports ``message()``.
+    """
+    kind = "function"
+
+    def __init__(self, reason: str, name: str = "function", origin: str = ""):
+        self.reason, self.name, self.origin = reason, name, origin
+
+    def message(self) -> str:
+        return self.reason.replace("{name}", self.name)
+
+    def __repr__(self):
+        return f"UnsupportedFunction({self.message()!r})"
 
 
 # Punctuation worth naming when the parser wants it, most telling first.

@@ -27,25 +27,13 @@ from tracer.functions import Apply, Call, Function, FunctionError, Num, Op, Var
 from tracer.functions import compile as fn_compile
 from tracer.functions import internal as fn_internal
 
-from .errors import SceneError
+from . import values
+from .errors import SceneError, UnsupportedFunction
+from .paths import POVRAY_INCLUDE_DIRS
 
 DEFAULT_PARAMS = ("x", "y", "z")
 # With the default parameters u and v are x and y, as in POV-Ray.
 DEFAULT_ALIASES = {"x": "x", "y": "y", "z": "z", "u": "x", "v": "y"}
-
-
-class UnsupportedFunction:
-    """A declared function povc cannot evaluate (yet): an error where it is used."""
-    kind = "function"
-
-    def __init__(self, reason: str, name: str = "function", origin: str = ""):
-        self.reason, self.name, self.origin = reason, name, origin
-
-    def message(self) -> str:
-        return self.reason.replace("{name}", self.name)
-
-    def __repr__(self):
-        return f"UnsupportedFunction({self.message()!r})"
 
 
 class InternalRef:
@@ -58,7 +46,6 @@ class InternalRef:
 @functools.lru_cache(maxsize=None)
 def functions_inc_names() -> dict:
     """internal number -> the name functions.inc declares it as (empty if not installed)."""
-    from .loader import POVRAY_INCLUDE_DIRS
     for folder in POVRAY_INCLUDE_DIRS:
         path = os.path.join(folder, "functions.inc")
         if os.path.isfile(path):
@@ -69,8 +56,9 @@ def functions_inc_names() -> dict:
     return {}
 
 
-def is_function(value) -> bool:
-    return isinstance(value, (Function, UnsupportedFunction))
+def declared_by_functions_inc(name: str) -> bool:
+    """Whether ``name`` is one of the functions ``#include "functions.inc"`` declares."""
+    return name in fn_internal.REGISTRY or name in functions_inc_names().values()
 
 
 def internal_function(ref: InternalRef, params, explicit: bool, origin: str):
@@ -111,9 +99,8 @@ def call_numeric(fn, args, token) -> float:
         raise SceneError.at(token, _arity_message(fn.name, len(fn.params), len(args)))
     for a in args:
         if not isinstance(a, float):
-            from .values import type_name
             raise SceneError.at(token, f"function '{fn.name}' takes float arguments but was given "
-                                f"{type_name(a)}")
+                                f"{values.type_name(a)}")
     try:
         value = fn(*(np.float64(a) for a in args))
     except FunctionError as e:
@@ -159,7 +146,6 @@ class FunctionRules:
         return Op("neg", (c[0],))
 
     def fn_member(self, c):
-        from . import values
         return Num(self.convert(0, c[0].data, lambda v: values.dot(v, c[1])))
 
     def fn_args(self, c):

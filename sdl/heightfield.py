@@ -18,7 +18,7 @@ from lark import Token
 from tracer.shapes.height_field import HeightField, heights_from_function, heights_from_image
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
-from .functions import UnsupportedFunction
+from .errors import UnsupportedFunction
 from .values import to_float, to_vector
 
 

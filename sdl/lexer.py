@@ -15,8 +15,9 @@ from pathlib import Path
 
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedToken
-from lark.lexer import Lexer, PatternStr
+from lark.lexer import BasicLexer, Lexer, LexerThread, PatternStr, UnlessCallback
 
+from . import parser_cache
 from .errors import EXAMPLES, SceneError, parse_error_message
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
@@ -79,7 +80,6 @@ class _FileLexer:
     """
 
     def __init__(self, parser: Lark):
-        from lark.lexer import BasicLexer, LexerThread, UnlessCallback
         self.terminals = parser.terminals
         self._lexer = BasicLexer(copy.copy(parser.lexer_conf))
         self._thread = LexerThread
@@ -104,7 +104,6 @@ def file_lexer() -> _FileLexer:
 
 @functools.lru_cache(maxsize=None)
 def token_parser() -> Lark:
-    from . import parser_cache
     return parser_cache.load(_grammar_text(), lexer=_ListLexer, start=STARTS, maybe_placeholders=True)
 
 

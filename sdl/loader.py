@@ -15,17 +15,16 @@ import numpy as np
 
 from tracer import Node, Scene
 from tracer.fog import Fog
+from tracer.normals import normal_frames
 from tracer.scene import SkySphere
 
 from .camera import CameraSpec
-from .compiler import Compiler, Light, settings_from
+from .compiler import Compiler, settings_from
 from .directives import TokenStream
 from .errors import SceneError
 from .lexer import lex_text, parse_tokens
-
-_CANDIDATE_INCLUDE_DIRS = ["/usr/share/povray-3.7/include", "/usr/share/povray/include",
-                           "/usr/local/share/povray-3.7/include"]
-POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
+from .light import Light
+from .paths import POVRAY_INCLUDE_DIRS
 
 # Keywords a statement may start with; anything else is reported at once.
 _STATEMENT_STARTS = {
@@ -87,7 +86,6 @@ class _Builder:
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
-            from tracer.normals import normal_frames
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are

@@ -12,6 +12,11 @@ with a message; the compiler adds the location.
 from __future__ import annotations
 
 import math
+import re
+
+import numpy as np
+
+from tracer import Node, Transform
 
 EPSILON = 1e-10
 
@@ -61,7 +66,6 @@ def type_name(v) -> str:
         return "a string"
     kind = getattr(v, "kind", None) or _TRACER_KINDS.get(type(v).__name__)
     if kind is None:
-        from tracer import Node
         kind = "object" if isinstance(v, Node) else type(v).__name__.lower()
     return f"an {kind}" if kind[0] in "aeiou" else f"a {kind}"
 
@@ -286,8 +290,6 @@ def _vcross(args, name):
 
 
 def _vrotate(args, name):
-    import numpy as np
-    from tracer import Transform
     if len(args) != 2:
         raise ValueError("vrotate() takes 2 arguments")
     v, r = _v3(args[0], name), _v3(args[1], name)
@@ -318,7 +320,6 @@ def _string_args(args, n, name):
 
 def _val(args, name):
     (s,) = _string_args(args, 1, name)
-    import re
     m = re.match(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", s)
     return float(m.group(0)) if m else 0.0
 
