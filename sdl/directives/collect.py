@@ -1,0 +1,143 @@
+"""Collecting evaluated tokens: bracketed groups, a #declare's value, a string argument.
+
+A block value (``sphere {...}``, ``pigment {...}``) ends at its closing
+brace; an expression ends at ';', at a directive after a complete operand,
+or at a '}' or block keyword that cannot continue it.
+"""
+from __future__ import annotations
+
+from ..errors import SceneError
+
+
+# Tokens that can end an expression: a directive after one of these ends a
+# #declare that has no semicolon.
+_OPERAND_END = {
+    "NUMBER", "STRING", "FLOAT_ID", "VECTOR_ID", "COLOR_ID", "STRING_ID", "OBJECT_ID",
+    "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
+    "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
+    "CLOCK", "CLOCK_DELTA", "CLOCK_ON", "IMAGE_WIDTH", "IMAGE_HEIGHT", "VERSION", "FRAME_NUMBER",
+    "INITIAL_FRAME", "FINAL_FRAME", "INITIAL_CLOCK", "FINAL_CLOCK",
+    "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
+    "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID",
+}
+
+# Keywords that start a block value or a statement.
+BLOCK_STARTS = {
+    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
+    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "PIGMENT", "FINISH", "TEXTURE",
+    "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS", "ISOSURFACE", "COLOR_MAP", "COLOUR_MAP", "HEIGHT_FIELD", "JULIA_FRACTAL",
+    "INTERIOR", "QUADRIC", "SKY_SPHERE", "FOG",
+}
+
+
+class Collector:
+    """Reads groups of evaluated tokens (through ``next``): brackets, values, strings."""
+
+    def _collect_balanced(self, opener, open_type, close_type) -> list:
+        """Tokens from ``opener`` through its matching closer, read through the stream."""
+        out, depth = [opener], 1
+        while depth:
+            tok = self.next()
+            if tok is None:
+                raise SceneError.at(opener, f"'{opener}' is never closed")
+            out.append(tok)
+            if tok.type == open_type:
+                depth += 1
+            elif tok.type == close_type:
+                depth -= 1
+        return out
+
+    def _collect_parens(self, after, what) -> list:
+        tok = self.next()
+        if tok is None or tok.type != "LPAR":
+            raise SceneError.at(tok or after, f"expected '(' after {what}")
+        return self._collect_balanced(tok, "LPAR", "RPAR")
+
+    def collect_value(self, after) -> list:
+        """The tokens of a #declare's right-hand side (the ';' is consumed, not returned).
+
+        A block (sphere {...}, pigment {...}) ends at its closing brace; an
+        expression ends at ';', at a directive after a complete operand, or
+        at a '}' or statement keyword that cannot continue it.
+        """
+        start_frame = self._next_frame()
+        start_depth = len(start_frame.controls)
+        out, depth = [], 0
+        while True:
+            peek = self._peek()
+            if peek is None:
+                break
+            if peek.type == "HASH" and depth == 0 and out and self._next_frame() is start_frame:
+                following = self._peek(1)
+                name = str(following) if following is not None else ""
+                inner = name in ("else", "elseif", "end", "break") and len(start_frame.controls) > start_depth
+                if out[-1].type in _OPERAND_END and not inner:
+                    break
+            tok = self.next()
+            if tok is None:
+                break
+            if depth == 0 and tok.type == "SEMICOLON":
+                if not out:
+                    raise SceneError.at(tok, "expected a value before ';'")
+                return out
+            if depth == 0 and out and (tok.type == "RBRACE" or
+                                       (tok.type in BLOCK_STARTS and out[-1].type in _OPERAND_END)):
+                self.unread(tok)
+                break
+            out.append(tok)
+            if tok.type in ("FUNCTION_LIT", "ARRAY_ID") and len(out) == 1:
+                # a function ends at its '}' (what follows is not read: it may use the name)
+                nxt = self._peek()
+                if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+                    self._raw()
+                return out
+            if tok.type in ("LBRACE", "LPAR"):
+                depth += 1
+            elif tok.type in ("RBRACE", "RPAR"):
+                depth -= 1
+                if depth == 0 and tok.type == "RBRACE" and out[0].type in BLOCK_STARTS:
+                    nxt = self._peek()
+                    if out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
+                        error = SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
+                                              "are not supported yet")
+                        self._skip_layers()
+                        return out + [nxt.retyped("UNSUPPORTED", error)]
+                    if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+                        self._raw()
+                    return out
+        if not out:
+            raise SceneError.at(after, "expected a value after '='")
+        return out
+
+    def _skip_layers(self):
+        """Read past the further texture { ... } blocks of a layered texture."""
+        while True:
+            nxt = self._peek()
+            if nxt is None or nxt.type != "TEXTURE":
+                break
+            depth = 0
+            while True:
+                tok = self.next()
+                if tok is None:
+                    return
+                if tok.type == "LBRACE":
+                    depth += 1
+                elif tok.type == "RBRACE":
+                    depth -= 1
+                    if depth == 0:
+                        break
+        nxt = self._peek()
+        if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+            self._raw()
+
+    def collect_string(self, after, what) -> str:
+        tok = self.next()
+        if tok is None:
+            raise SceneError.at(after, f"expected a string after {what}")
+        tokens = [tok]
+        if tok.type not in ("STRING", "STRING_ID"):
+            nxt = self.next()
+            if nxt is None or nxt.type != "LPAR":
+                raise SceneError.at(tok, f"expected a string after {what} but found '{tok}'")
+            tokens += self._collect_balanced(nxt, "LPAR", "RPAR")
+        return self.evaluate(tokens, "string")

@@ -1,0 +1,179 @@
+"""#if, #ifdef, #ifndef, #else, #elseif, #while, #for, #switch, #case, #range, #break, #end.
+
+An open block is a ``Control`` on its frame; a false branch is skipped raw,
+a loop jumps back to the index its ``Control`` remembers.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from ..errors import SceneError
+from ..lexer import PovToken
+from ..values import truth
+
+
+@dataclass
+class Control:
+    """An open #if/#while/#for/#switch in a frame."""
+    kind: str
+    token: PovToken
+    resume: int = 0          # #while: index of its condition; #for: index of its body
+    var: str = ""            # #for
+    stop: float = 0.0
+    step: float = 1.0
+
+
+class Conditionals:
+    """The control-flow directives."""
+
+    def _condition(self, after, what) -> bool:
+        tokens = self._collect_parens(after, what)
+        value = self.evaluate(tokens, "expression")
+        try:
+            return truth(value)
+        except ValueError as e:
+            raise SceneError.at(tokens[1] if len(tokens) > 1 else tokens[0], str(e)) from None
+
+    # conditionals
+    def _d_if(self, tok, hash_tok):
+        self._branch(tok, self._condition(tok, "#if"))
+
+    def _d_ifdef(self, tok, hash_tok):
+        self._branch(tok, self._defined_test(tok))
+
+    def _d_ifndef(self, tok, hash_tok):
+        self._branch(tok, not self._defined_test(tok))
+
+    def _defined_test(self, tok) -> bool:
+        self._expect_raw("LPAR", tok, f"'(' after #{tok}")
+        name = self._raw()
+        if name is None or name.type == "RPAR":
+            raise SceneError.at(name or tok, f"expected an identifier in #{tok}")
+        if name.type != "IDENTIFIER":
+            self._expect_raw("RPAR", name, "')'")
+            return False
+        found = self._is_defined(name)
+        self._expect_raw("RPAR", name, "')'")
+        return found
+
+    def _branch(self, tok, taken):
+        """Enter the first true branch of an #if chain, or skip the whole chain."""
+        while not taken:
+            name, at = self._skip(tok, stop_at=("else", "elseif"))
+            if name == "end":
+                return
+            taken = name == "else" or self._condition(at, "#elseif")
+        self._current().controls.append(Control("if", tok))
+
+    def _d_else(self, tok, hash_tok):
+        f = self._current()
+        control = f.controls[-1] if f.controls else None
+        if control is None or control.kind not in ("if", "switch"):
+            raise SceneError.at(tok, "#else without #if")
+        if control.kind == "switch":
+            return                      # falling through into the default case
+        self._skip(tok)
+        f.controls.pop()
+
+    def _d_elseif(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls or f.controls[-1].kind != "if":
+            raise SceneError.at(tok, "#elseif without #if")
+        self._skip(tok)
+        f.controls.pop()
+
+    # loops
+    def _d_while(self, tok, hash_tok):
+        f = self._current()
+        resume = f.pos
+        if self._condition(tok, "#while"):
+            f.controls.append(Control("while", tok, resume))
+        else:
+            self._skip(tok)
+
+    def _d_for(self, tok, hash_tok):
+        opener = self._expect_raw("LPAR", tok, "'(' after #for")
+        var = self._expect_raw("IDENTIFIER", opener, "a loop variable")
+        comma = self._expect_raw("COMMA", var, "','")
+        rest = self._collect_balanced(comma.retyped("LPAR", None), "LPAR", "RPAR")
+        bounds = self.evaluate(rest, "arguments")
+        if len(bounds) not in (2, 3) or not all(isinstance(b, float) for b in bounds):
+            raise SceneError.at(tok, "#for needs (variable, start, end [, step]) with float bounds")
+        start, stop = bounds[0], bounds[1]
+        step = bounds[2] if len(bounds) == 3 else 1.0
+        if step == 0:
+            raise SceneError.at(tok, "#for step must not be zero")
+        self._scope(local=True)[str(var)] = start
+        f = self._current()
+        if self._for_continues(start, stop, step):
+            f.controls.append(Control("for", tok, f.pos, str(var), stop, step))
+        else:
+            self._skip(tok)
+
+    @staticmethod
+    def _for_continues(value, stop, step):
+        return value <= stop + 1e-10 if step > 0 else value >= stop - 1e-10
+
+    def _d_end(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls:
+            raise SceneError.at(tok, "#end without an open #if, #while, #for or #switch")
+        control = f.controls[-1]
+        if control.kind == "while":
+            f.pos = control.resume
+            if not self._condition(control.token, "#while"):
+                f.controls.pop()
+                self._skip(control.token)
+        elif control.kind == "for":
+            value = self.lookup(control.var)
+            if not isinstance(value, float):
+                raise SceneError.at(control.token, f"#for variable '{control.var}' is no longer a float")
+            value += control.step
+            self._scope(local=True)[control.var] = value
+            if self._for_continues(value, control.stop, control.step):
+                f.pos = control.resume
+            else:
+                f.controls.pop()
+        else:
+            f.controls.pop()
+
+    def _d_break(self, tok, hash_tok):
+        f = self._current()
+        for depth, control in enumerate(reversed(f.controls)):
+            if control.kind in ("switch", "while", "for"):
+                for _ in range(depth + 1):
+                    self._skip(tok)
+                del f.controls[len(f.controls) - depth - 1:]
+                return
+        raise SceneError.at(tok, "#break outside #switch, #while or #for")
+
+    # switch
+    def _d_switch(self, tok, hash_tok):
+        tokens = self._collect_parens(tok, "#switch")
+        value = self.evaluate(tokens, "expression")
+        if not isinstance(value, float):
+            raise SceneError.at(tokens[1], "#switch needs a float")
+        while True:
+            name, at = self._skip(tok, stop_at=("case", "range", "else"))
+            if name == "end":
+                return
+            if name == "else" or self._case_matches(at, name, value):
+                self._current().controls.append(Control("switch", tok))
+                return
+
+    def _case_matches(self, at, name, value) -> bool:
+        tokens = self._collect_parens(at, f"#{name}")
+        args = self.evaluate(tokens, "arguments")
+        if not all(isinstance(a, float) for a in args) or len(args) != (1 if name == "case" else 2):
+            raise SceneError.at(at, f"#{name} needs {'a float' if name == 'case' else 'two floats'}")
+        if name == "case":
+            return abs(args[0] - value) <= 1e-10
+        return args[0] <= value <= args[1]
+
+    def _fall_through(self, tok, hash_tok):
+        f = self._current()
+        if not f.controls or f.controls[-1].kind != "switch":
+            raise SceneError.at(tok, f"#{tok} outside #switch")
+        self._collect_parens(tok, f"#{tok}")      # the next case runs too (no #break)
+
+    _d_case = _d_range = _fall_through

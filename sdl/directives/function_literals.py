@@ -1,0 +1,139 @@
+"""``function [(params)] { body }`` read whole as one FUNCTION_LIT token.
+
+Parameters come back as FN_PARAM tokens and declared floats as FLOAT_ID,
+so outside values are captured when the function is declared; the body is
+parsed from the grammar's ``fn_body`` rule (``sdl.functions`` makes the
+function).  ``function W, H { ... }`` is height_field's sized form.
+"""
+from __future__ import annotations
+
+from ..errors import SceneError, UnsupportedFunction
+from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
+                         internal_function, make_function)
+
+
+# A function { ... } whose body starts with one of these is a kind povc
+# cannot evaluate: declaring it is fine (functions.inc does), using it is not.
+_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
+
+
+# Function parameters may be named by these keywords as well as identifiers.
+_AXIS_TOKENS = {"X", "Y", "Z", "U", "V", "T"}
+
+
+class FunctionLiterals:
+    """Reading function literals and their parameters."""
+
+    def read_function(self, tok):
+        """``function [(params)] { body }`` as one FUNCTION_LIT token carrying the function."""
+        params, explicit = list(DEFAULT_PARAMS), False
+        peek = self._peek()
+        if peek is not None and peek.type not in ("LPAR", "LBRACE"):
+            return self._sized_function(tok)
+        if peek is not None and peek.type == "LPAR":
+            params, explicit = self._function_params(self.next()), True
+        opener = self.next()
+        if opener is None or opener.type != "LBRACE":
+            raise SceneError.at(opener or tok, f"expected '{{' after 'function' but found "
+                                f"{'end of file' if opener is None else repr(str(opener))}")
+        first = self._peek()
+        if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
+            self._skip_block(opener)
+            value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
+                                        origin=tok.where)
+            return tok.retyped("FUNCTION_LIT", value)
+        names = dict(DEFAULT_ALIASES) if not explicit else {p: p for p in params}
+        body = self._function_body(opener, names)
+        tree = self.evaluate(body, "fn_body")
+        if isinstance(tree, InternalRef):
+            value = internal_function(tree, params, explicit, tok.where)
+        else:
+            value = make_function(params, tree, tok, tok.where)
+        return tok.retyped("FUNCTION_LIT", value)
+
+    def _sized_function(self, tok):
+        """``function W, H { body }`` (height_field): FUNCTION, the size tokens, then FUNCTION_LIT."""
+        sizes, depth = [], 0
+        while True:
+            peek = self._peek()
+            if peek is None:
+                raise SceneError.at(tok, "expected '{' after the function's size")
+            if peek.type == "LBRACE" and depth == 0:
+                break
+            t = self.next()
+            depth += {"LPAR": 1, "RPAR": -1}.get(t.type, 0)
+            sizes.append(t)
+        body = self.read_function(tok)
+        for t in [body, *reversed(sizes)]:
+            self.unread(t)
+        return tok
+
+    def _function_params(self, opener) -> list:
+        """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
+        names = []
+        while True:
+            t = self._raw()
+            if t is None:
+                raise SceneError.at(opener, "the function's parameter list is never closed")
+            if t.type == "RPAR" and not names:
+                return names
+            if t.type != "IDENTIFIER" and t.type not in _AXIS_TOKENS:
+                raise SceneError.at(t, f"expected a parameter name but found '{t}'")
+            if str(t) in names:
+                raise SceneError.at(t, f"parameter '{t}' appears twice")
+            names.append(str(t))
+            sep = self._raw()
+            if sep is not None and sep.type == "RPAR":
+                return names
+            if sep is None or sep.type != "COMMA":
+                raise SceneError.at(sep or t, "expected ',' or ')' in the function's parameter list")
+
+    def _function_body(self, opener, names) -> list:
+        """The body's tokens (without its braces), parameters as FN_PARAM tokens."""
+        saved, self.fn_params = self.fn_params, names
+        out, depth = [], 0
+        try:
+            while True:
+                t = self.next()
+                if t is None:
+                    raise SceneError.at(opener, "'{' of the function is never closed")
+                if t.type == "RBRACE" and depth == 0:
+                    break
+                depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+                if t.type in _AXIS_TOKENS and not (out and out[-1].type == "DOT"):
+                    if str(t) not in names:
+                        raise SceneError.at(t, f"'{t}' is not a parameter of this function")
+                    t = t.retyped("FN_PARAM", names[str(t)])
+                elif t.type == "QMARK":
+                    raise SceneError.at(t, "POV-Ray functions have no '?:' operator: use select()")
+                elif t.type == "BANG":
+                    raise SceneError.at(t, "POV-Ray functions have no '!' operator")
+                elif t.type == "__ANON_1":          # '=='
+                    raise SceneError.at(t, "POV-Ray functions compare with '=', not '=='")
+                out.append(t)
+        finally:
+            self.fn_params = saved
+        if not out:
+            raise SceneError.at(opener, "the function has an empty body")
+        return out
+
+    def _skip_block(self, opener):
+        depth = 1
+        while depth:
+            t = self._raw()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+
+    def _unknown_in_function(self, tok):
+        name = str(tok)
+        nxt = self._peek()
+        if nxt is not None and nxt.type == "LPAR":
+            if name == self.declaring:
+                raise SceneError.at(tok, f"function '{name}' calls itself (recursion is not allowed)")
+            hint = ""
+            if declared_by_functions_inc(name):
+                hint = ' (#include "functions.inc" declares it)'
+            raise SceneError.at(tok, f"unknown function '{name}'{hint}")
+        raise SceneError.at(tok, f"unknown identifier '{name}' in function: "
+                            "not a parameter or a declared float")

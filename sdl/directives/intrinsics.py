@@ -1,0 +1,60 @@
+"""Built-ins the stream evaluates as it reads: ``seed()``, ``rand()`` (POV-Ray 3.7's
+sequence), ``min_extent()`` and ``max_extent()``.
+"""
+from __future__ import annotations
+
+from tracer import Node
+
+from ..errors import SceneError
+from ..values import Vector
+from ..values import type_name as values_type_name
+
+
+# min_extent()/max_extent() of an unbounded object, as POV-Ray reports it.
+_HUGE_EXTENT = 1e10
+
+
+class Intrinsics:
+    """Random streams and object extents."""
+
+    def _float_argument(self, tok, what) -> tuple:
+        tokens = self._collect_parens(tok, what)
+        value = self.evaluate(tokens, "expression")
+        if not isinstance(value, float):
+            raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
+                                f"{what}() needs a float but found {values_type_name(value)}")
+        return value, tokens
+
+    def _seed(self, tok):
+        """``seed(n)``: a new random stream; its value is the stream's number."""
+        value, _ = self._float_argument(tok, "seed")
+        self.random_streams.append(int(value) & 0xFFFFFFFF)
+        return self._number(tok, len(self.random_streams) - 1)
+
+    def _rand(self, tok):
+        """``rand(S)``: the stream's next number in [0, 1], the same sequence as POV-Ray 3.7's."""
+        value, tokens = self._float_argument(tok, "rand")
+        index = int(value)
+        if not 0 <= index < len(self.random_streams) or index != value:
+            raise SceneError.at(tokens[1], "rand() needs a random stream made by seed()")
+        state = (self.random_streams[index] * 1812433253 + 12345) & 0xFFFFFFFF
+        self.random_streams[index] = state
+        return self._number(tok, state / 4294967295.0)
+
+    def _extent(self, tok, what, pick):
+        tokens = self._collect_parens(tok, what)
+        value = self.evaluate(tokens[1:-1], "value") if len(tokens) > 2 else None
+        if not isinstance(value, Node):
+            raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
+                                f"{what}() needs an object but found {values_type_name(value)}")
+        box = value.bounds()
+        if box is None:
+            box = ((-_HUGE_EXTENT,) * 3, (_HUGE_EXTENT,) * 3)
+        corner = [min(max(float(c), -_HUGE_EXTENT), _HUGE_EXTENT) for c in box[pick]]
+        return tok.retyped("VECTOR_ID", Vector(corner))
+
+    def _min_extent(self, tok):
+        return self._extent(tok, "min_extent", 0)
+
+    def _max_extent(self, tok):
+        return self._extent(tok, "max_extent", 1)
