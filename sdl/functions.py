@@ -6,7 +6,7 @@ names come back as FN_PARAM tokens (``x``, ``y``, ``z`` and ``u``, ``v`` as
 aliases of x and y when no list is given), declared floats as FLOAT_ID, so
 that outside values are captured by value when the function is declared.
 The body is parsed from the grammar's ``fn_body`` rule and the compiler's
-``FunctionRules`` build the tracer's function tree from it.  The function is
+``FunctionRules`` (sdl/compiler/functions.py) build the tracer's function tree from it.  The function is
 compiled at once so that its errors are reported where it is declared.
 
 ``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
@@ -23,7 +23,7 @@ import re
 
 import numpy as np
 
-from tracer.functions import Apply, Call, Function, FunctionError, Num, Op, Var
+from tracer.functions import Call, Function, FunctionError, Var
 from tracer.functions import compile as fn_compile
 from tracer.functions import internal as fn_internal
 
@@ -96,7 +96,7 @@ def call_numeric(fn, args, token) -> float:
     if isinstance(fn, UnsupportedFunction):
         raise SceneError.at(token, fn.message())
     if len(args) != len(fn.params):
-        raise SceneError.at(token, _arity_message(fn.name, len(fn.params), len(args)))
+        raise SceneError.at(token, arity_message(fn.name, len(fn.params), len(args)))
     for a in args:
         if not isinstance(a, float):
             raise SceneError.at(token, f"function '{fn.name}' takes float arguments but was given "
@@ -108,76 +108,6 @@ def call_numeric(fn, args, token) -> float:
     return float(np.asarray(value))
 
 
-def _arity_message(name, want, got):
+def arity_message(name, want, got):
     return (f"function '{name}' takes {want} argument{'s' if want != 1 else ''} "
             f"but was given {got}")
-
-
-# name -> the tracer's op
-_BINARY = {"fn_or": "|", "fn_and": "&", "fn_eq": "==", "fn_ne": "!=", "fn_lt": "<", "fn_le": "<=",
-           "fn_gt": ">", "fn_ge": ">=", "fn_add": "+", "fn_sub": "-", "fn_mul": "*", "fn_div": "/"}
-
-
-class FunctionRules:
-    """Compiler rules for the fn_body grammar: parse trees to tracer function trees."""
-
-    def fn_body(self, c):
-        return c[0]
-
-    def fn_internal(self, c):
-        token = c[0]
-        if token.type == "FUNCTION":
-            self.fail(0, "a function cannot contain another function")
-        return InternalRef(int(token.data), token)
-
-    def fn_number(self, c):
-        return Num(float(c[0].data))
-
-    def fn_var(self, c):
-        return Var(c[0].data)
-
-    def fn_pi(self, c):
-        return Num(float(np.pi))
-
-    def fn_clock(self, c):
-        return Num(0.0)
-
-    def fn_neg(self, c):
-        return Op("neg", (c[0],))
-
-    def fn_member(self, c):
-        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, c[1])))
-
-    def fn_args(self, c):
-        return tuple(c)
-
-    def fn_call(self, c):
-        name, args = str(c[0]), c[1]
-        spec = fn_compile.BUILTINS.get(name)
-        if spec is None:
-            self.fail(0, f"'{name}' cannot be used in a function")
-        if len(args) not in spec[0]:
-            counts = spec[0]
-            want = f"{counts[0]} to {counts[-1]}" if len(counts) > 1 else str(counts[0])
-            self.fail(0, f"{name}() takes {want} argument{'s' if counts[-1] != 1 else ''} "
-                      f"but was given {len(args)}")
-        return Call(name, args)
-
-    def fn_apply(self, c):
-        token, args = c[0], c[1]
-        fn = token.data
-        if isinstance(fn, UnsupportedFunction):
-            self.fail(0, fn.message())
-        if len(args) != len(fn.params):
-            self.fail(0, _arity_message(fn.name, len(fn.params), len(args)))
-        return Apply(fn, args)
-
-
-def _fn_binary(op):
-    def rule(self, c):
-        return Op(op, (c[0], c[1]))
-    return rule
-
-
-for _name, _op in _BINARY.items():
-    setattr(FunctionRules, _name, _fn_binary(_op))

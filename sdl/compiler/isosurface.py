@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from tracer.shapes.isosurface import Isosurface
 
-from .errors import UnsupportedFunction
+from ..errors import UnsupportedFunction
 
 ALL_INTERSECTIONS_MAX_TRACE = 10
 NORMAL_METHODS = ("forward", "central", "exact")

@@ -13,13 +13,11 @@ tracer.shapes.julia does not implement are reported at the keyword.
 """
 from __future__ import annotations
 
-from lark import Token
-
 from tracer.shapes.height_field import HeightField, heights_from_function, heights_from_image
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
-from .errors import UnsupportedFunction
-from .values import to_float, to_vector
+from ..errors import UnsupportedFunction
+from ..values import to_vector
 
 
 class ShapeItem(dict):

@@ -1,0 +1,161 @@
+"""Expressions: numbers, constants, vectors, colours, strings, calls, operators.
+
+Values are those of ``sdl.values`` (floats, Vector, Color, str), with
+POV-Ray's promotion rules.  ``ternary`` is lazy: only the chosen branch is
+evaluated, so ``(N = 0 ? 0 : 1 / N)`` works.
+"""
+from __future__ import annotations
+
+import numpy as np
+from lark import Tree
+
+from .. import values
+from ..functions import call_numeric
+from ..values import Color, Vector, to_color, to_float
+
+
+_CONSTANTS = {
+    "x": Vector((1, 0, 0)), "y": Vector((0, 1, 0)), "z": Vector((0, 0, 1)),
+    "t": Vector((0, 0, 0, 1)), "u": Vector((1, 0)), "v": Vector((0, 1)),
+    "pi": float(np.pi), "true": 1.0, "yes": 1.0, "on": 1.0, "false": 0.0, "no": 0.0, "off": 0.0,
+    # a still image, as POV-Ray renders one without animation options
+    "clock": 0.0, "clock_delta": 0.0, "clock_on": 0.0, "frame_number": 0.0, "initial_frame": 0.0,
+    "final_frame": 0.0, "initial_clock": 0.0, "final_clock": 0.0,
+}
+
+
+class ExpressionRules:
+    """The rules of the expression grammar, and of the values #declare reads."""
+
+    def number(self, c):
+        return c[0].data
+
+    def ident(self, c):
+        return c[0].data
+
+    def constant(self, c):
+        name = str(c[0])
+        if name == "image_width":
+            return float(self.width)
+        if name == "image_height":
+            return float(self.height)
+        if name == "version":
+            return float(self.version())
+        return _CONSTANTS[name]
+
+    def vector(self, c):
+        return Vector(self.convert(i, v, to_float, "a float vector component") for i, v in enumerate(c))
+
+    def neg(self, c):
+        return values.negate(c[0])
+
+    def not_op(self, c):
+        return values.logical_not(c[0])
+
+    def ternary(self, trees):
+        cond = self.transform(trees[0])
+        self._tree = Tree("ternary", trees)
+        if not isinstance(cond, float):
+            self.fail(0, "a conditional (?:) must evaluate to a float")
+        return self.transform(trees[1] if values.truth(cond) else trees[2])
+    ternary.lazy = True
+
+    def dot(self, c):
+        return values.dot(c[0], c[1])
+
+    def dot_name(self, c):
+        return str(c[0])
+
+    func_name = string_func = dot_name
+
+    def call(self, c):
+        return values.call(c[0], c[1] or [])
+
+    def call_args(self, c):
+        return list(c)
+
+    def function_call(self, c):
+        return call_numeric(c[0].data, c[1] or [], c[0])
+
+    # colours: parts set channels of a colour that starts black
+    def color_of(self, c):
+        color = list(self.convert(0, c[0], to_color))
+        return self._set_channels(color, c[1:])
+
+    def color_parts(self, c):
+        return self._set_channels([0.0] * 5, c)
+
+    @staticmethod
+    def _set_channels(color, parts):
+        for channels in parts:
+            for index, value in channels.items():
+                color[index] = value
+        return Color(color)
+
+    def _channels(self, value, indices, srgb=False):
+        comps = (value,) * len(indices) if isinstance(value, float) else values.promote(value, len(indices))
+        if not isinstance(value, (float, Vector, Color)):
+            self.fail(0, f"expected a colour vector but found {values.type_name(value)}")
+        out = {i: float(v) for i, v in zip(indices, comps)}
+        if srgb:
+            for i in indices[:3]:
+                out[i] = values.srgb_to_linear(out[i])
+        return out
+
+    def rgb(self, c): return self._channels(c[0], (0, 1, 2))
+
+    def rgbf(self, c): return self._channels(c[0], (0, 1, 2, 3))
+
+    def rgbt(self, c): return self._channels(c[0], (0, 1, 2, 4))
+
+    def rgbft(self, c): return self._channels(c[0], (0, 1, 2, 3, 4))
+
+    def srgb(self, c): return self._channels(c[0], (0, 1, 2), True)
+
+    def srgbf(self, c): return self._channels(c[0], (0, 1, 2, 3), True)
+
+    def srgbt(self, c): return self._channels(c[0], (0, 1, 2, 4), True)
+
+    def srgbft(self, c): return self._channels(c[0], (0, 1, 2, 3, 4), True)
+
+    def _one_channel(index):
+        def channel(self, c):
+            return {index: self.num(c, 0, "a float colour component")}
+        return channel
+
+    red, green, blue = _one_channel(0), _one_channel(1), _one_channel(2)
+
+    filter, transmit = _one_channel(3), _one_channel(4)
+
+    # strings
+    def string_literal(self, c):
+        return c[0].data
+
+    def string_id(self, c):
+        return c[0].data
+
+    def string_call(self, c):
+        return values.string_call(c[0], c[1] or [])
+
+    def id_value(self, c):
+        return c[0].data
+
+    def arguments(self, c):
+        return [] if c == [None] else list(c)
+
+    def value_list(self, c):
+        return list(c)
+
+    def macro_params(self, c):
+        return [] if c == [None] else [str(t) for t in c]
+
+
+def _binary_rule(op):
+    def rule(self, c):
+        return values.binary(op, c[0], c[1])
+    rule.__name__ = op
+    return rule
+
+
+for _op in values.BINARY:
+    setattr(ExpressionRules, _op, _binary_rule(_op))

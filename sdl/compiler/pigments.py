@@ -1,0 +1,94 @@
+"""pigment { ... }: colours, checker, pattern pigments, colour and pigment maps.
+
+A pigment block compiles to a ``PigmentEdit`` (``sdl.materials``): what it
+changes is applied to the pigment it modifies, or to the default one.
+"""
+from __future__ import annotations
+
+from lark import Token
+
+from tracer import Solid
+from tracer.patterns import PigmentMap
+
+from ..errors import SceneError
+from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid
+
+
+class PigmentRules:
+    """The rules of pigments and of their pattern modifiers."""
+
+    def pigment(self, c):
+        body, transforms = c[0], c[1:]
+        return PigmentEdit(body, list(transforms))
+
+    def pigment_map(self, c):
+        if not c:
+            raise SceneError.at(None, "a pigment_map needs at least one entry")
+        return PatternMod("color_map", PigmentMap(c))
+
+    def pigment_map_entry(self, c):
+        value = self.num(c, 0, "a float pigment_map value")
+        pigment = PigmentEdit(c[1], list(c[2:])).apply(Solid((0, 0, 0)))
+        return value, pigment
+
+    def pigment_ref(self, c):
+        return c[0].data
+
+    def pigment_color(self, c):
+        return self.convert(0, c[0], solid)
+
+    def pigment_checker(self, c):
+        return self.convert(0, list(c), checker)
+
+    # pattern pigments and their modifiers
+    def pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_pattern(self, c):
+        return pattern_pigment(c[0])
+
+    def pigment_gradient(self, c):
+        return self.convert(0, c[0], lambda v: pattern_pigment("gradient", v))
+
+    def color_map(self, c):
+        if len(c) == 1 and isinstance(c[0], Token):
+            return c[0].data
+        return color_map(c)
+
+    def color_map_entry(self, c):
+        return list(c)
+
+    def _pattern_float(name, convert=float, check=None):
+        def rule(self, c):
+            v = self.num(c, 0, f"a float {name}")
+            if check is not None:
+                v = check(v)
+            return PatternMod(name, convert(v))
+        return rule
+
+    pat_octaves = _pattern_float("octaves", int, lambda v: min(max(int(v), 1), 10))
+
+    pat_omega, pat_lambda = _pattern_float("omega"), _pattern_float("lambda")
+
+    pat_frequency, pat_phase = _pattern_float("frequency"), _pattern_float("phase")
+
+    def pat_noise_generator(self, c):
+        n = self.num(c, 0, "a float noise_generator")
+        if int(n) not in (1, 2, 3):
+            self.fail(0, "noise_generator must be 1, 2 or 3")
+        return PatternMod("noise_generator", int(n))
+
+    def wave_type(self, c):
+        return str(c[0])
+
+    def pat_agate_turb(self, c):
+        return PatternMod("agate_turb", self.num(c, 0, "a float agate_turb"))
+
+    def pat_wave(self, c):
+        return PatternMod("wave", c[0][:-len("_wave")])
+
+    def pat_poly_wave(self, c):
+        return PatternMod("wave", ("poly", 1.0 if c[0] is None else self.num(c, 0, "a float exponent")))
+
+    def pat_turbulence(self, c):
+        return PatternMod("turbulence", self.vec3(c, 0, "a float or vector turbulence"))

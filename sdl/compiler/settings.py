@@ -1,0 +1,61 @@
+"""global_settings { ... } and #default { ... }: settings for the whole scene."""
+from __future__ import annotations
+
+import numpy as np
+
+from tracer import Settings
+
+from ..materials import NormalEdit, PigmentEdit, TextureEdit, flatten
+from ..values import to_color
+
+
+class SettingsRules:
+    """The rules of global_settings and #default."""
+
+    def default_stmt(self, c):
+        texture = self.default_texture.copy()
+        for item in c[2:]:                      # after [#] default
+            if isinstance(item, TextureEdit):
+                texture = item.build(texture)
+            elif isinstance(item, PigmentEdit):
+                texture.pigment = item.apply(texture.pigment)
+            elif isinstance(item, NormalEdit):
+                texture = flatten(texture)
+                texture.normal = item.apply(texture.normal)
+            else:
+                texture.finish = item.apply(texture.finish)
+        self.default_texture = texture
+        return None
+
+    def global_settings(self, c):
+        return ("global_settings", list(c))
+
+    def assumed_gamma(self, c):
+        return "assumed_gamma", self.num(c, 0)
+
+    def max_trace_level(self, c):
+        return "max_trace_level", int(self.num(c, 0))
+
+    def adc_bailout(self, c):
+        return "adc_bailout", self.num(c, 0)
+
+    def noise_generator(self, c):
+        n = self.num(c, 0, "a float noise_generator")
+        if int(n) not in (1, 2, 3):
+            self.fail(0, "noise_generator must be 1, 2 or 3")
+        return "noise_generator", int(n)
+
+    def charset(self, c):
+        return "charset", None          # povc reads every file as UTF-8 (ASCII is a subset)
+
+    def ambient_light(self, c):
+        v = c[0]
+        rgb = np.full(3, v) if isinstance(v, float) else np.asarray(self.convert(0, v, to_color)[:3])
+        return "ambient_light", rgb
+
+
+def settings_from(items, settings: Settings) -> Settings:
+    for name, value in items:
+        if value is not None:
+            setattr(settings, name, value)
+    return settings

@@ -1,0 +1,111 @@
+"""The Compiler: parse trees to values and tracer model objects, one method per grammar rule.
+
+``Compiler.transform`` walks a tree bottom-up like Lark's Transformer, but
+remembers the tree being reduced so that a method can report an error at
+the first token of any of its children (``self.fail(i, message)``).  Value
+errors from ``values`` (wrong types, division by zero, singular transforms)
+are reported at the rule's first token.  The rules are mixins, one module
+per part of the language, beside this one.
+"""
+from __future__ import annotations
+
+import numpy as np
+from lark import Token, Transformer, Tree
+
+from tracer import Texture
+
+from ..errors import SceneError
+from ..values import to_float, to_vector
+from .camera import CameraRules
+from .environment import EnvironmentRules
+from .expressions import ExpressionRules
+from .functions import FunctionRules
+from .height_field import HeightFieldRules
+from .isosurface import IsosurfaceRules
+from .lights import LightRules
+from .modifiers import ModifierRules
+from .objects import ObjectRules
+from .pigments import PigmentRules
+from .settings import SettingsRules
+from .textures import TextureRules
+from .transforms import TransformRules
+
+
+def first_token(tree):
+    """The first token under a tree (or the token itself)."""
+    if isinstance(tree, Token):
+        return tree
+    if isinstance(tree, Tree):
+        for c in tree.children:
+            t = first_token(c)
+            if t is not None:
+                return t
+    return None
+
+
+class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
+               ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
+               HeightFieldRules, Transformer):
+    """Evaluates parse trees; holds the state statements change (#default texture)."""
+
+    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
+        super().__init__(visit_tokens=False)
+        self.robust_isosurfaces = robust_isosurfaces
+        self.width, self.height = width, height
+        self.version = version
+        self.default_texture = Texture()
+        self._tree = None
+
+    def transform(self, tree):
+        if not isinstance(tree, Tree):
+            return tree
+        method = getattr(self, tree.data)
+        if getattr(method, "lazy", False):
+            self._tree = tree
+            return self._call(method, tree, tree.children)
+        children = [self.transform(c) if isinstance(c, Tree) else c for c in tree.children]
+        self._tree = tree
+        return self._call(method, tree, children)
+
+    def _call(self, method, tree, children):
+        try:
+            return method(children)
+        except SceneError:
+            raise
+        except ValueError as e:      # includes the tracer's SingularTransformError
+            raise SceneError.at(first_token(tree), str(e)) from None
+        finally:
+            self._tree = tree
+
+    def token(self, i=None):
+        """The first token of child ``i`` of the rule being reduced (or of the rule)."""
+        tree = self._tree
+        if i is None:
+            return first_token(tree)
+        return first_token(tree.children[i]) or first_token(tree)
+
+    def fail(self, i, message):
+        raise SceneError.at(self.token(i), message)
+
+    def convert(self, i, value, conv, *args):
+        """``conv(value)``; a ValueError is reported at child ``i``."""
+        try:
+            return conv(value, *args)
+        except ValueError as e:
+            raise SceneError.at(self.token(i), str(e)) from None
+
+    def origin(self, token=None) -> str:
+        t = token if token is not None else self.token()
+        return f"{t.filename}:{t.line}:{t.column}"
+
+    def vec3(self, children, i, what="a vector"):
+        return np.asarray(self.convert(i, children[i], to_vector, 3, what))
+
+    def num(self, children, i, what="a float"):
+        return self.convert(i, children[i], to_float, what)
+
+    def statement(self, c):
+        return c[0]
+
+    def empty_statement(self, c):
+        return None

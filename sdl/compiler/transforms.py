@@ -1,0 +1,44 @@
+"""translate, rotate, scale, matrix and ``transform { ... }`` to ``tracer.Transform``."""
+from __future__ import annotations
+
+from tracer import IDENTITY, Transform
+
+
+class Inverse:
+    """``inverse`` inside ``transform { ... }``: the transform so far is inverted."""
+
+
+INVERSE = Inverse()
+
+
+class TransformRules:
+    """The transformation rules."""
+
+    def translate(self, c):
+        return Transform.translate(self.vec3(c, 0))
+
+    def rotate(self, c):
+        return Transform.rotate(self.vec3(c, 0))
+
+    def scale(self, c):
+        return Transform.scale(self.vec3(c, 0))
+
+    def matrix(self, c):
+        if len(c) != 12:
+            self.fail(0, f"matrix needs 12 numbers, found {len(c)}")
+        return Transform.from_pov_matrix([self.num(c, i) for i in range(12)])
+
+    def transform_ref(self, c):
+        return c[0].data
+
+    def transform_inverse(self, c):
+        return INVERSE
+
+    def transform_block(self, c):
+        result, inverse = IDENTITY, False
+        for item in c:
+            if item is INVERSE:
+                inverse = not inverse
+            else:
+                result = result.then(item)
+        return result.inverted() if inverse else result
