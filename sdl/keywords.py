@@ -1,10 +1,15 @@
-"""POV-Ray 3.7's reserved words, as data.
+"""POV-Ray 3.7's reserved words, as data, and the keyword sets of povc's grammar.
 
 A word here that povc's grammar does not use is a feature povc lacks: the
 directive evaluator reports it by name instead of as an unknown identifier.
 (The list holds the directive words without their '#', and the built-in
-constants such as pi and x.)
+constants such as pi and x.)  The keywords that start a statement or a
+block value are the grammar's object keywords, read from its ``object``
+rule, and a few listed here.
 """
+import functools
+
+from .lexer import token_parser
 
 POVRAY_KEYWORDS = frozenset("""
     aa_level aa_threshold abs absorption accuracy acos acosh adaptive adc_bailout agate
@@ -73,3 +78,63 @@ DIRECTIVES = frozenset("""
 
 def is_keyword(word: str) -> bool:
     return word in POVRAY_KEYWORDS
+
+
+# ------------------------------------------------ keyword sets read from povc's grammar
+# The statements and block values that are not objects.  The object keywords
+# (sphere, box, ..., union, light_source) are read from the grammar's
+# ``object`` rule, so that a new shape needs only its grammar rule and its
+# compile method.
+_OTHER_STATEMENT_STARTS = frozenset({"CAMERA", "BACKGROUND", "GLOBAL_SETTINGS", "HASH", "DEFAULT",
+                                     "SKY_SPHERE", "FOG"})
+_OTHER_BLOCK_STARTS = frozenset({"CAMERA", "PIGMENT", "FINISH", "TEXTURE", "TRANSFORM", "BACKGROUND",
+                                 "GLOBAL_SETTINGS", "COLOR_MAP", "COLOUR_MAP", "INTERIOR", "SKY_SPHERE", "FOG"})
+
+
+def first_terminals(rules, name: str) -> frozenset:
+    """The terminals that can start rule ``name``, from Lark's compiled ``rules`` (its FIRST set)."""
+    expansions: dict = {}
+    for rule in rules:
+        expansions.setdefault(rule.origin.name, []).append(rule.expansion)
+    nullable: set = set()
+    changed = True
+    while changed:                      # the rules that can match nothing
+        changed = False
+        for origin, options in expansions.items():
+            if origin not in nullable and any(all(not s.is_term and s.name in nullable for s in option)
+                                              for option in options):
+                nullable.add(origin)
+                changed = True
+    out, seen, todo = set(), set(), [name]
+    while todo:
+        rule = todo.pop()
+        if rule in seen:
+            continue
+        seen.add(rule)
+        for option in expansions.get(rule, ()):
+            for symbol in option:
+                if symbol.is_term:
+                    out.add(symbol.name)
+                    break
+                todo.append(symbol.name)
+                if symbol.name not in nullable:
+                    break
+    return frozenset(out)
+
+
+@functools.lru_cache(maxsize=None)
+def object_keywords() -> frozenset:
+    """The keywords that start an object: the first terminals of the ``object`` rule's alternatives."""
+    return first_terminals(token_parser().rules, "object")
+
+
+@functools.lru_cache(maxsize=None)
+def statement_starts() -> frozenset:
+    """Keywords a top-level statement may start with (a keyword and its balanced braces)."""
+    return object_keywords() | _OTHER_STATEMENT_STARTS
+
+
+@functools.lru_cache(maxsize=None)
+def block_starts() -> frozenset:
+    """Keywords that start a block value or a statement (a #declare's value ends at its '}')."""
+    return object_keywords() | _OTHER_BLOCK_STARTS

@@ -22,16 +22,10 @@ from .camera import CameraSpec
 from .compiler import Compiler, settings_from
 from .directives import TokenStream
 from .errors import SceneError
+from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light
 from .paths import POVRAY_INCLUDE_DIRS
-
-# Keywords a statement may start with; anything else is reported at once.
-_STATEMENT_STARTS = {
-    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
-    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT", "QUADRIC", "SKY_SPHERE", "FOG",
-}
 
 # Lone tokens whose value is their data, by start symbol.
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
@@ -102,8 +96,8 @@ class _Builder:
         if first is None:
             return None
         tokens = [first]
-        if first.type not in _STATEMENT_STARTS:
-            return tokens                      # a single token: the parser reports it
+        if first.type not in statement_starts():
+            return tokens                      # not a statement keyword: the parser reports it
         depth, opened = 0, False
         while not (opened and depth == 0):
             tok = self.stream.next()

@@ -7,6 +7,7 @@ or at a '}' or block keyword that cannot continue it.
 from __future__ import annotations
 
 from ..errors import SceneError
+from ..keywords import block_starts
 
 
 # Tokens that can end an expression: a directive after one of these ends a
@@ -20,15 +21,6 @@ _OPERAND_END = {
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
     "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID",
 }
-
-# Keywords that start a block value or a statement.
-BLOCK_STARTS = {
-    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
-    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "PIGMENT", "FINISH", "TEXTURE",
-    "TRANSFORM", "BACKGROUND", "GLOBAL_SETTINGS", "ISOSURFACE", "COLOR_MAP", "COLOUR_MAP", "HEIGHT_FIELD", "JULIA_FRACTAL",
-    "INTERIOR", "QUADRIC", "SKY_SPHERE", "FOG",
-}
-
 
 class Collector:
     """Reads groups of evaluated tokens (through ``next``): brackets, values, strings."""
@@ -60,6 +52,7 @@ class Collector:
         expression ends at ';', at a directive after a complete operand, or
         at a '}' or statement keyword that cannot continue it.
         """
+        starts = block_starts()
         start_frame = self._next_frame()
         start_depth = len(start_frame.controls)
         out, depth = [], 0
@@ -81,7 +74,7 @@ class Collector:
                     raise SceneError.at(tok, "expected a value before ';'")
                 return out
             if depth == 0 and out and (tok.type == "RBRACE" or
-                                       (tok.type in BLOCK_STARTS and out[-1].type in _OPERAND_END)):
+                                       (tok.type in starts and out[-1].type in _OPERAND_END)):
                 self.unread(tok)
                 break
             out.append(tok)
@@ -95,7 +88,7 @@ class Collector:
                 depth += 1
             elif tok.type in ("RBRACE", "RPAR"):
                 depth -= 1
-                if depth == 0 and tok.type == "RBRACE" and out[0].type in BLOCK_STARTS:
+                if depth == 0 and tok.type == "RBRACE" and out[0].type in starts:
                     nxt = self._peek()
                     if out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
                         error = SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
