@@ -13,7 +13,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
-from tracer.normals import Normal
 from tracer.patterns import ColorMap, PatternPigment
 
 from .values import to_color, to_float, to_vector
