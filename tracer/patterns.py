@@ -9,6 +9,8 @@ import copy
 
 import numpy as np
 
+from . import compiled
+from . import noise
 from .transform import IDENTITY, Transform
 
 
@@ -103,7 +105,6 @@ class ColorMap:
         self.colors = np.array([c for _, c in entries])
 
     def __call__(self, value, points=None):
-        from . import compiled
         kernels = compiled.load()
         if kernels is not None:
             out = np.empty((len(value), 5))
@@ -165,12 +166,11 @@ BOZO_MAP = [(0.4, (1, 1, 1)), (0.4, (0, 1, 0)), (0.6, (0, 1, 0)), (0.6, (0, 0, 1
 
 
 def _granite(p, gen):
-    from .noise import noise
     total = np.zeros(len(p))
     freq = 1.0
     for _ in range(6):
         q = 4.0 * p * freq
-        n = noise(q[:, 0], q[:, 1], q[:, 2], gen)
+        n = noise.noise(q[:, 0], q[:, 1], q[:, 2], gen)
         t = np.abs(0.5 - n) if gen == 1 else np.minimum(np.abs(1 - 2 * n), 0.5)
         total += t / freq
         freq *= 2.0
@@ -178,8 +178,7 @@ def _granite(p, gen):
 
 
 def _wrinkles(p, gen):
-    from .noise import noise
-    f = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
+    f = lambda q: noise.noise(q[:, 0], q[:, 1], q[:, 2], gen)
     if gen == 1:
         total = f(p)
         for i in range(1, 10):
@@ -214,17 +213,15 @@ WAVES = {
 
 
 def _marble(p, pig, gen):
-    from .noise import turbulence
     if pig.turbulence is None:
         return p[:, 0]
-    return p[:, 0] + pig.turbulence[0] * turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
+    return p[:, 0] + pig.turbulence[0] * noise.turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
 
 
 def _wood(p, pig, gen):
-    from .noise import turbulence_warp
     x, y = p[:, 0], p[:, 1]
     if pig.turbulence is not None:
-        warped = turbulence_warp(p, 1.0, pig.octaves, pig.omega, pig.lam) - p
+        warped = noise.turbulence_warp(p, 1.0, pig.octaves, pig.omega, pig.lam) - p
         x = x + cycloidal((x + warped[:, 0]) * pig.turbulence[0])
         y = y + cycloidal((y + warped[:, 1]) * pig.turbulence[1])
     return np.sqrt(x * x + y * y)
@@ -232,19 +229,17 @@ def _wood(p, pig, gen):
 
 def _agate(p, pig, gen):
     """Agate: bands from the scalar turbulence (scaled by agate_turb) and z, sharpened."""
-    from .noise import turbulence
-    turb = pig.agate_turb * turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
+    turb = pig.agate_turb * noise.turbulence(p, pig.octaves, pig.omega, pig.lam, gen)
     value = 0.5 * (cycloidal(1.3 * turb + 1.1 * p[:, 2]) + 1.0)
     return np.where(value < 0.0, 0.0, np.power(np.minimum(value, 1.0), 0.77))
 
 
 def pattern_value(name, p, gen, vector=None):
     """The value of a named POV-Ray pattern at points ``p`` (N, 3)."""
-    from .noise import noise
     if name in ("bozo", "spotted", "bumps"):
-        return noise(p[:, 0], p[:, 1], p[:, 2], gen)
+        return noise.noise(p[:, 0], p[:, 1], p[:, 2], gen)
     if name == "dents":
-        return noise(p[:, 0], p[:, 1], p[:, 2], gen) ** 3
+        return noise.noise(p[:, 0], p[:, 1], p[:, 2], gen) ** 3
     if name == "granite":
         return _granite(p, gen)
     if name == "wrinkles":
@@ -294,14 +289,13 @@ class PatternPigment(Pigment):
         return list(self.color_map.colors)
 
     def pattern_colors(self, p):
-        from .noise import settings, turbulence_warp
-        gen = settings.generator if self.noise_generator is None else int(self.noise_generator)
+        gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
         classic = CLASSIC_TURBULENCE.get(self.pattern)
         if classic is not None:
             value = classic(p, self, gen)
         else:
             if self.turbulence is not None and np.any(self.turbulence != 0):
-                p = turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
+                p = noise.turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
             if self.pattern in TURBULENT:
                 value = TURBULENT[self.pattern](p, self, gen)
             else:
