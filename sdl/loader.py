@@ -15,24 +15,17 @@ import numpy as np
 
 from tracer import Node, Scene
 from tracer.fog import Fog
+from tracer.normals import normal_frames
 from tracer.scene import SkySphere
 
 from .camera import CameraSpec
-from .compiler import Compiler, Light, settings_from
+from .compiler import Compiler, settings_from
 from .directives import TokenStream
 from .errors import SceneError
+from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
-
-_CANDIDATE_INCLUDE_DIRS = ["/usr/share/povray-3.7/include", "/usr/share/povray/include",
-                           "/usr/local/share/povray-3.7/include"]
-POVRAY_INCLUDE_DIRS = [d for d in _CANDIDATE_INCLUDE_DIRS if os.path.isdir(d)]
-
-# Keywords a statement may start with; anything else is reported at once.
-_STATEMENT_STARTS = {
-    "SPHERE", "BOX", "PLANE", "CYLINDER", "CONE", "DISC", "TORUS", "OBJECT", "LIGHT_SOURCE",
-    "UNION", "INTERSECTION", "DIFFERENCE", "MERGE", "CAMERA", "BACKGROUND", "GLOBAL_SETTINGS",
-    "HASH", "ISOSURFACE", "HEIGHT_FIELD", "JULIA_FRACTAL", "DEFAULT", "QUADRIC", "SKY_SPHERE", "FOG",
-}
+from .light import Light
+from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
@@ -87,7 +80,6 @@ class _Builder:
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
-            from tracer.normals import normal_frames
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
@@ -104,8 +96,8 @@ class _Builder:
         if first is None:
             return None
         tokens = [first]
-        if first.type not in _STATEMENT_STARTS:
-            return tokens                      # a single token: the parser reports it
+        if first.type not in statement_starts():
+            return tokens                      # not a statement keyword: the parser reports it
         depth, opened = 0, False
         while not (opened and depth == 0):
             tok = self.stream.next()
