@@ -12,6 +12,8 @@ import pytest
 
 from tracer import noise
 
+from oracles import noise as oracle_noise
+
 SAMPLES = Path(__file__).with_name("data") / "povray_noise_samples.txt"
 
 
@@ -55,24 +57,19 @@ def test_sections_cover_the_generators_and_the_wrap():
     assert (gen2[:, :3] < 0).any() and (np.abs(gen2[:, :3]) > 4096).any()
 
 
-def test_compiled_noise_equals_numpy(monkeypatch):
-    """The kernels' vector noise, turbulence and turbulence warp give numpy's values to the bit."""
-    from tracer import compiled
+def test_compiled_noise_equals_the_numpy_oracle():
+    """The kernels' vector noise, turbulence and turbulence warp give the numpy oracle's values to the bit."""
     rng = np.random.default_rng(4)
     p = rng.uniform(-5000, 5000, (3000, 3)) * rng.choice([1e-3, 1.0], (3000, 1))
 
-    def values():
-        return (noise.dnoise(p[:, 0], p[:, 1], p[:, 2]), noise.turbulence(p, 6, 0.5, 2.0, 2),
-                noise.turbulence(p, 4, 0.6, 2.1, 1), noise.turbulence_warp(p, np.array([0.3, 0.5, 0.7]), 6, 0.5, 2.0),
-                noise.turbulence_warp(p, 1.0, 3, 0.7, 1.9))
+    def values(module):
+        return (module.dnoise(p[:, 0], p[:, 1], p[:, 2]), module.turbulence(p, 6, 0.5, 2.0, 2),
+                module.turbulence(p, 4, 0.6, 2.1, 1),
+                module.turbulence_warp(p, np.array([0.3, 0.5, 0.7]), 6, 0.5, 2.0),
+                module.turbulence_warp(p, 1.0, 3, 0.7, 1.9))
 
-    assert compiled.load() is not None
-    with_kernels = values()
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    try:
-        numpy_alone = values()
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
+    with_kernels = values(noise)
+    numpy_alone = values(oracle_noise)
     for got, want in zip(with_kernels, numpy_alone):
         assert got.shape == want.shape and np.array_equal(got, want)
     assert with_kernels[0].std() > 0.05      # real noise, not a constant

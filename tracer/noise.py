@@ -82,29 +82,13 @@ def _lattice(c):
 
 
 def _lattice_sum(x, y, z, offset=0):
-    """The blended lattice sum; ``offset`` picks another slice of the table (vector noise)."""
+    """The blended lattice sum (``kernels/noise.py``); ``offset`` picks another slice of the table (vector noise)."""
     values, h = tables()
-    kernels = compiled.load()
-    if kernels is not None:
-        shape = np.shape(x)
-        flat = [np.ascontiguousarray(np.broadcast_to(c, shape), dtype=np.float64).ravel() for c in (x, y, z)]
-        out = np.empty(flat[0].shape)
-        kernels.lattice_sum(*flat, int(offset), values, h, out)
-        return out.reshape(shape)
-    values = values[offset:]
-    ix, fx = _lattice(x)
-    iy, fy = _lattice(y)
-    iz, fz = _lattice(z)
-    sx, sy, sz = _smooth(fx), _smooth(fy), _smooth(fz)
-    total = np.zeros(np.shape(x))
-    for dx, wx, ux in ((0, 1 - sx, fx), (1, sx, fx - 1)):
-        for dy, wy, uy in ((0, 1 - sy, fy), (1, sy, fy - 1)):
-            hxy = h[h[ix + dx] ^ (iy + dy)]
-            for dz, wz, uz in ((0, 1 - sz, fz), (1, sz, fz - 1)):
-                k = h[hxy ^ (iz + dz)] & 0xFF
-                total += wx * wy * wz * (values[k] * 0.5 + values[k + 1] * ux
-                                         + values[k + 2] * uy + values[k + 3] * uz)
-    return total
+    shape = np.shape(x)
+    flat = [np.ascontiguousarray(np.broadcast_to(c, shape), dtype=np.float64).ravel() for c in (x, y, z)]
+    out = np.empty(flat[0].shape)
+    compiled.get().lattice_sum(*flat, int(offset), values, h, out)
+    return out.reshape(shape)
 
 
 def _perlin(x, y, z):
@@ -152,24 +136,21 @@ def _points(p) -> np.ndarray:
 def dnoise(x, y, z):
     """POV-Ray's vector noise (3 components), the same for every noise generator."""
     x, y, z = np.broadcast_arrays(*(np.asarray(c, dtype=np.float64) for c in (x, y, z)))
-    kernels = compiled.load()
-    if kernels is not None:
-        values, h = tables()
-        out = np.empty(x.shape + (3,))
-        kernels.dnoise(_points(np.stack([x, y, z], axis=-1)), values, h, out.reshape(-1, 3))
-        return out
-    return np.stack([_lattice_sum(x, y, z, k) for k in (0, 4, 8)], axis=-1)
+    values, h = tables()
+    out = np.empty(x.shape + (3,))
+    compiled.get().dnoise(_points(np.stack([x, y, z], axis=-1)), values, h, out.reshape(-1, 3))
+    return out
 
 
 def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
     """POV-Ray's scalar turbulence (the marble and wood kind): a fractal sum of noise."""
     gen = int(generator) & 3
-    kernels = compiled.load()
-    if kernels is not None and gen != 3:
+    if gen != 3:
         values, h = tables()
         out = np.empty(len(p))
-        kernels.turbulence(_points(p), int(octaves), float(omega), float(lam), gen, values, h, out)
+        compiled.get().turbulence(_points(p), int(octaves), float(omega), float(lam), gen, values, h, out)
         return out
+    # generator 3 (Perlin's) is computed here alone
     n = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
     value = np.clip(2.0 * n(p) - 0.5, 0.0, 1.0) if gen > 1 else n(p)
     scale, weight = lam, omega
@@ -185,21 +166,11 @@ def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
 def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
     """Points (N, 3) displaced by ``amount`` times the fractal sum of vector noise."""
     octaves = int(min(max(octaves, 1), 10))
-    kernels = compiled.load()
-    if kernels is not None:
-        values, h = tables()
-        out = np.empty((len(p), 3))
-        amount = np.ascontiguousarray(np.broadcast_to(np.asarray(amount, dtype=np.float64), (3,)))
-        kernels.turbulence_warp(_points(p), amount, octaves, float(omega), float(lam), values, h, out)
-        return out
-    total = dnoise(p[:, 0], p[:, 1], p[:, 2])
-    weight, scale = 1.0, 1.0
-    for _ in range(2, octaves + 1):
-        weight *= omega
-        scale *= lam
-        q = p * scale
-        total = total + weight * dnoise(q[:, 0], q[:, 1], q[:, 2])
-    return p + np.asarray(amount, dtype=np.float64) * total
+    values, h = tables()
+    out = np.empty((len(p), 3))
+    amount = np.ascontiguousarray(np.broadcast_to(np.asarray(amount, dtype=np.float64), (3,)))
+    compiled.get().turbulence_warp(_points(p), amount, octaves, float(omega), float(lam), values, h, out)
+    return out
 
 
 def ridged_multifractal(x, y, z, h, lacunarity, octaves, offset, gain, generator):

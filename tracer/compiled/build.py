@@ -47,6 +47,7 @@ EXPORTS = {
     "build_hierarchy": f"{F}, {F}, {I}, i8, i8, {F}, {F}, {I}, {I}, {I}, {I}, {I}, {I}, {I}",
     "primitive_crossings": f"i8, {F}, {F}, {F}, {F}, i8[:,::1], {I}",
     "primitive_normals": f"i8, {F}, {F}, {I}, {F}",
+    "round_sphere_hits": f"{F}, {V}, {F}, {F}, {V}, {V}, {V}, {I}",
 }
 
 

@@ -1,9 +1,9 @@
 """Many spheres intersected at once: the leaves of a bounding hierarchy full of spheres.
 
 A scene of a thousand spheres visited one sphere at a time costs a thousand
-small numpy calls per batch of rays; a packet solves the quadratic for
-every (ray, sphere) pair of a leaf in one (N, K) array operation and keeps
-each ray's nearest root.  Only spheres whose transform is a similarity
+small calls per batch of rays; a packet solves the quadratic for every
+(ray, sphere) pair of a leaf in one compiled loop (the sphere's own
+``roots``, ``kernels/batch.py``) and keeps each ray's nearest root.  Only spheres whose transform is a similarity
 (rotation, uniform scale, translation) join a packet: for them the world
 centre and radius say everything.
 """
@@ -11,7 +11,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from .. import compiled
 from ..hit import Hit
+from .sphere import Sphere
 
 
 def packable(node) -> bool:
@@ -23,7 +25,6 @@ def packable(node) -> bool:
 
 
 def _is_similarity_sphere(node) -> bool:
-    from .sphere import Sphere
     if type(node) is not Sphere or node.inverse:
         return False
     m = node.transform.matrix[:3, :3]
@@ -46,30 +47,17 @@ class SpherePacket:
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         n = len(o)
-        a = np.einsum("ij,ij->i", d, d)[:, None]                      # (N, 1)
-        oc = o[:, None, :] - self.centers[None, :, :]                 # (N, K, 3)
-        b = np.einsum("ijk,ik->ij", oc, d)                            # (N, K)
-        c = np.einsum("ijk,ijk->ij", oc, oc) - self.radii[None, :] ** 2
-        disc = b * b - a * c
-        ok = disc > 0
-        root = np.sqrt(np.where(ok, disc, 0.0))
-        q = -(b + np.copysign(root, b))
-        with np.errstate(divide="ignore", invalid="ignore"):
-            t0 = q / a
-            t1 = c / np.where(q == 0, np.nan, q)
-        lo, hi = np.fmin(t0, t1), np.fmax(t0, t1)
-        tmin_ = np.asarray(tmin)[:, None] if np.ndim(tmin) else tmin
-        tmax_ = np.asarray(tmax)[:, None] if np.ndim(tmax) else tmax
-        first = np.where(ok & (lo > tmin_) & (lo < tmax_), lo,
-                         np.where(ok & (hi > tmin_) & (hi < tmax_), hi, np.inf))
-        k = np.argmin(first, axis=1)
-        rows = np.arange(n)
-        t = first[rows, k]
+        t, k = np.empty(n), np.empty(n, np.int64)
+        bound = lambda v: np.ascontiguousarray(np.broadcast_to(np.asarray(v, np.float64), (n,)))
+        compiled.get().round_sphere_hits(np.ascontiguousarray(self.centers, np.float64),
+                                         np.ascontiguousarray(self.radii, np.float64),
+                                         np.ascontiguousarray(o, np.float64), np.ascontiguousarray(d, np.float64),
+                                         bound(tmin), bound(tmax), t, k)
         h = Hit.miss(n)
         found = np.isfinite(t)
         if not found.any():
             return h
-        r, kk = rows[found], k[found]
+        r, kk = np.nonzero(found)[0], k[found]
         h.t[r] = t[found]
         p = o[r] + t[found][:, None] * d[r]
         h.normal[r] = (p - self.centers[kk]) / self.radii[kk, None]

@@ -14,7 +14,7 @@ ones in :data:`EXPORTS` (and all they call) into an extension, or ``tracer.compi
 compiles them just in time when that extension is missing.
 """
 
-from .batch import primitive_crossings, primitive_normals
+from .batch import primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
 from .function_vm import evaluate
 from .height_field import hf_walk
@@ -29,4 +29,5 @@ from .shading import color_map, illuminate
 # every kernel the tracer calls (their argument types are in tracer/compiled/build.py)
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
                                    camera_rays, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
-                                   color_map, build_hierarchy, primitive_crossings, primitive_normals)}
+                                   color_map, build_hierarchy, primitive_crossings, primitive_normals,
+                                   round_sphere_hits)}

@@ -7,6 +7,7 @@ very functions the compiled kernels use: one definition of each primitive.
 import numpy as np
 
 from ..layout import INF, MAX_CROSSINGS
+from ...shapes import sphere
 from .primitives import local_crossings, local_normal
 
 
@@ -28,3 +29,18 @@ def primitive_normals(kind, par, p, part, out):
     """The normal at each point ``p`` (the primitive's space) on surface ``part`` into ``out``."""
     for r in range(p.shape[0]):
         out[r, 0], out[r, 1], out[r, 2] = local_normal(kind, par, 0, p[r, 0], p[r, 1], p[r, 2], part[r])
+
+
+def round_sphere_hits(centers, radii, o, d, tmin, tmax, out_t, out_k):
+    """The nearest crossing in (tmin, tmax) of each ray (world space) with any of the round
+    spheres (``centers``, ``radii``): its t into ``out_t`` (inf: none) and which sphere into
+    ``out_k`` (-1), the sphere's own ``roots``; the first sphere wins a tie."""
+    for r in range(o.shape[0]):
+        best, which = INF, -1
+        for k in range(centers.shape[0]):
+            lo, hi = sphere.roots(o[r, 0] - centers[k, 0], o[r, 1] - centers[k, 1], o[r, 2] - centers[k, 2],
+                                  d[r, 0], d[r, 1], d[r, 2], radii[k] * radii[k])
+            t = lo if (lo > tmin[r] and lo < tmax[r]) else (hi if (hi > tmin[r] and hi < tmax[r]) else INF)
+            if t < best:
+                best, which = t, k
+        out_t[r], out_k[r] = best, which
