@@ -53,5 +53,5 @@ def test_the_just_in_time_kernels_are_the_same_functions(tmp_path, monkeypatch):
     o, d = rng.normal(0, 2, (200, 3)), rng.normal(0, 1, (200, 3))
     want = sphere.crossings(o, d)
     t, part, start = np.empty((200, 2)), np.empty((200, 2), np.int64), np.empty(200, np.int64)
-    jit.primitive_crossings(sphere.kind, sphere.parameter_row(), o, d, t, part, start)
+    jit.primitive_crossings(sphere.row_kind, sphere.parameter_row(), o, d, t, part, start)
     assert np.array_equal(t, want[0]) and np.array_equal(start.astype(bool), want[1])

@@ -36,12 +36,12 @@ def _top_level_split(signature: str) -> list[str]:
 
 
 def test_kinds_come_from_the_registry_and_do_not_collide():
-    kinds = [cls.kind for cls in shapes.PRIMITIVES]
+    kinds = [cls.row_kind for cls in shapes.PRIMITIVES]
     assert kinds == list(range(len(shapes.PRIMITIVES)))
     assert [layout.CSG, layout.ROUND_SPHERE, layout.ISOSURFACE, layout.HEIGHT_FIELD] == \
         list(range(len(kinds), len(kinds) + 4))
     # a subclass without kernels of its own shares its parent's kind (a cylinder is a cone)
-    assert shapes.Cylinder.kind == shapes.Cone.kind and shapes.Cylinder.kernels is shapes.Cone.kernels
+    assert shapes.Cylinder.row_kind == shapes.Cone.row_kind and shapes.Cylinder.kernels is shapes.Cone.kernels
 
 
 def test_the_dispatch_has_one_branch_per_primitive():
@@ -49,7 +49,7 @@ def test_the_dispatch_has_one_branch_per_primitive():
     for cls in shapes.PRIMITIVES:
         name = cls.kernels.__name__.rsplit(".", 1)[1]
         for fn in ("first", "crossings", "normal"):
-            assert f"if kd == {cls.kind}:        # {cls.keyword}\n        return {name}.{fn}(" in source
+            assert f"if kd == {cls.row_kind}:        # {cls.keyword}\n        return {name}.{fn}(" in source
     assert len(re.findall(r"if kd == \d+:", source)) == 5 * len(shapes.PRIMITIVES)
 
 

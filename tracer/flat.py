@@ -58,7 +58,7 @@ def _iso_program(shape):
 def _parameters(shape) -> tuple[int, list]:
     """(row kind, the row's own numbers) of a shape the kernels trace; kind -1 for the others."""
     if isinstance(shape, Primitive) and shape.kernels is not None:
-        return shape.kind, shape.parameters()
+        return shape.row_kind, shape.parameters()
     t = type(shape)
     if t is Isosurface:
         return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
@@ -221,7 +221,7 @@ class FlatPrimitives:
         for i, p in enumerate(params):
             self.par[i, :len(p)] = p
         # spheres left round by their transforms are crossed in world space, untransformed
-        spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == Sphere.kind and r.in_tree], dtype=np.int64)
+        spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == Sphere.row_kind and r.in_tree], dtype=np.int64)
         if len(spheres):
             m = np.array([rows[i].world.matrix for i in spheres])
             centre, radius = _round_spheres(m)

@@ -4,7 +4,7 @@ The registry: every module of this package is imported, and each class in it
 that is a :class:`~tracer.shapes.base.Primitive` with a ``keyword`` is a
 primitive of the tracer.  :data:`PRIMITIVES` lists the primitives that bring
 their own kernels, in the order of their modules' names; a primitive's
-``kind`` (its row code in the compiled kernels) is its kernels' place in that
+``row_kind`` (its row code in the compiled kernels) is its kernels' place in that
 list.  The kernels' dispatch on kind (``tracer/compiled/kernels/primitives.py``)
 and the flattening (``tracer/flat.py``) are derived from it, so adding a
 primitive is adding its module.
@@ -27,10 +27,10 @@ SHAPES = tuple(_found.values())
 PRIMITIVES = tuple(c for c in SHAPES if issubclass(c, Primitive) and c.keyword and c.kernels is not None
                    and (c.__base__.kernels is not c.kernels))
 for _kind, _cls in enumerate(PRIMITIVES):
-    _cls.kind = _kind
+    _cls.row_kind = _kind
 for _cls in SHAPES:
-    if issubclass(_cls, Primitive) and _cls.kind < 0 and _cls.kernels is not None:
-        _cls.kind = next(p.kind for p in PRIMITIVES if p.kernels is _cls.kernels)
+    if issubclass(_cls, Primitive) and _cls.row_kind < 0 and _cls.kernels is not None:
+        _cls.row_kind = next(p.row_kind for p in PRIMITIVES if p.kernels is _cls.kernels)
 KEYWORDS = {c.keyword: c for c in SHAPES if issubclass(c, Primitive) and c.keyword}
 
 __all__ = ["PRIMITIVES", "KEYWORDS", "SHAPES", *_found]

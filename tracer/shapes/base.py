@@ -90,7 +90,7 @@ class Primitive(Shape):
     keyword = ""
     most_crossings = 2
     kernels = None          # the module holding first, crossings and normal
-    kind = -1               # the row kind, given by the registry (tracer/shapes/__init__.py)
+    row_kind = -1           # the row kind, given by the registry (tracer/shapes/__init__.py)
 
     def __init_subclass__(cls, **kw):
         super().__init_subclass__(**kw)
@@ -113,13 +113,13 @@ class Primitive(Shape):
         t = np.empty((n, self.most_crossings))
         part = np.empty((n, self.most_crossings), np.int64)
         start = np.empty(n, np.int64)
-        compiled.get().primitive_crossings(self.kind, self.parameter_row(), np.ascontiguousarray(o, np.float64),
+        compiled.get().primitive_crossings(self.row_kind, self.parameter_row(), np.ascontiguousarray(o, np.float64),
                                             np.ascontiguousarray(d, np.float64), t, part, start)
         return t, start.astype(bool), part
 
     def local_normal(self, p, part):
         out = np.empty((len(p), 3))
-        compiled.get().primitive_normals(self.kind, self.parameter_row(), np.ascontiguousarray(p, np.float64),
+        compiled.get().primitive_normals(self.row_kind, self.parameter_row(), np.ascontiguousarray(p, np.float64),
                                           np.ascontiguousarray(part, np.int64), out)
         return out
 

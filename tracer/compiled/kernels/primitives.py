@@ -80,7 +80,7 @@ def dispatch_source() -> str:
     names = [_module_name(cls) for cls in shapes.PRIMITIVES]
 
     def branches(call):
-        return "\n".join(f"    if kd == {cls.kind}:        # {cls.keyword}\n        return {name}.{call}"
+        return "\n".join(f"    if kd == {cls.row_kind}:        # {cls.keyword}\n        return {name}.{call}"
                          for cls, name in zip(shapes.PRIMITIVES, names))
 
     return TEMPLATE.format(
