@@ -1,0 +1,119 @@
+"""Pigments: colour as a function of the point, in the pigment's own space.
+
+Colours have five channels as in POV-Ray (red, green, blue, filter,
+transmit); shading uses the first three.  A :class:`PatternPigment` is one
+registered pattern (``tracer/patterns/registry.py``) through a wave and a map.
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from .. import noise
+from ..transform import IDENTITY, Transform
+from .colors import rgbft
+from .maps import ColorMap, PigmentMap
+from .registry import WARP, lookup
+from .waves import WAVES
+
+
+class Pigment:
+    def __init__(self, transform: Transform = IDENTITY):
+        self.transform = transform     # pigment space -> texture space
+
+    def copy(self):
+        return copy.copy(self)
+
+    def transformed(self, t: Transform):
+        out = self.copy()
+        out.transform = self.transform.then(t)
+        return out
+
+    def colors(self, p) -> np.ndarray:
+        """(N, 5) colours at points (N, 3) given in texture space."""
+        if self.transform is not IDENTITY:
+            p = self.transform.inverse_point(p)
+        return self.pattern_colors(p)
+
+    def pattern_colors(self, p) -> np.ndarray:
+        raise NotImplementedError
+
+    @property
+    def is_constant(self) -> bool:
+        return False
+
+    def colours(self):
+        """Every colour the pigment can produce (for deciding what a scene needs)."""
+        return []
+
+    @property
+    def may_be_transparent(self) -> bool:
+        return any(c[3] != 0 or c[4] != 0 for c in self.colours())
+
+
+class Solid(Pigment):
+    def __init__(self, color=(0, 0, 0), **kw):
+        super().__init__(**kw)
+        self.color = rgbft(color)
+
+    def pattern_colors(self, p):
+        return np.broadcast_to(self.color, (len(p), 5))
+
+    @property
+    def is_constant(self) -> bool:
+        return True
+
+    def colours(self):
+        return [self.color]
+
+
+class Checker(Pigment):
+    """Unit cubes alternating between two colours; the cube at the origin's +x+y+z side is the first."""
+
+    def __init__(self, color1=(0, 0, 1), color2=(0, 1, 0), **kw):
+        super().__init__(**kw)
+        self.color1, self.color2 = rgbft(color1), rgbft(color2)
+
+    def colours(self):
+        return [self.color1, self.color2]
+
+    def pattern_colors(self, p):
+        # POV-Ray nudges the point a little so faces lying on integers are stable
+        cell = np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
+        return np.where((cell == 0)[:, None], self.color1, self.color2)
+
+
+class PatternPigment(Pigment):
+    """A pattern's value, through the wave shaping, looked up in a colour map."""
+
+    def __init__(self, pattern: str, color_map=None, *, vector=None, frequency=1.0, phase=0.0,
+                 turbulence=None, octaves=6, omega=0.5, lam=2.0, noise_generator=None, **kw):
+        super().__init__(**kw)
+        entry = lookup(pattern)
+        self.pattern = pattern
+        for name, value in entry.params.items():
+            setattr(self, name, value)
+        self.wave = entry.wave
+        self.wave_exponent = 1.0
+        self.color_map = color_map if isinstance(color_map, (ColorMap, PigmentMap)) else ColorMap(color_map or entry.default_map)
+        self.vector = vector
+        self.frequency, self.phase = float(frequency), float(phase)
+        self.turbulence = None if turbulence is None else np.broadcast_to(np.asarray(turbulence, float), (3,))
+        self.octaves, self.omega, self.lam = octaves, omega, lam
+        self.noise_generator = noise_generator
+
+    def colours(self):
+        return list(self.color_map.colors)
+
+    def pattern_colors(self, p):
+        gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
+        entry = lookup(self.pattern)
+        if entry.turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):
+            p = noise.turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
+        value = entry.value(p, self, gen)
+        if self.frequency != 0.0:
+            value = np.fmod(value * self.frequency + self.phase, 1.00001)
+        value = np.where(value < 0.0, value - np.floor(value), value)
+        value = WAVES[self.wave](value, self.wave_exponent)
+        return self.color_map(value, p)
