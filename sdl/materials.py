@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
-from tracer.patterns import ColorMap, PatternPigment
+from tracer.patterns import ColorMap, PatternPigment, lookup
 
 from .values import to_color, to_float, to_vector
 
@@ -111,9 +111,10 @@ def color_map(entries) -> ColorMap:
 
 
 def pattern_pigment(name, vector=None) -> PatternPigment:
-    if name == "gradient":
-        v = np.asarray(to_vector(vector, 3, "a gradient vector"), dtype=np.float64)
-        return PatternPigment("gradient", vector=v)
+    """A pigment of the registered pattern ``name``; ``vector`` the SDL's vector for one that takes it."""
+    if lookup(name).vector:
+        v = np.asarray(to_vector(vector, 3, f"a {name} vector"), dtype=np.float64)
+        return PatternPigment(name, vector=v)
     return PatternPigment(name)
 
 

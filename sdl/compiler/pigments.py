@@ -47,8 +47,11 @@ class PigmentRules:
     def pigment_pattern(self, c):
         return pattern_pigment(c[0])
 
-    def pigment_gradient(self, c):
-        return self.convert(0, c[0], lambda v: pattern_pigment("gradient", v))
+    def vector_pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_vector_pattern(self, c):
+        return self.convert(1, c[1], lambda v: pattern_pigment(c[0], v))
 
     def color_map(self, c):
         if len(c) == 1 and isinstance(c[0], Token):
