@@ -107,3 +107,68 @@ def test_compiled_colour_map_equals_numpy(monkeypatch):
         monkeypatch.delenv("POVC_KERNELS")
     assert np.array_equal(got, want, equal_nan=True)
     assert np.isnan(got[-1]).all() and not np.isnan(got[:-1]).any()
+
+
+def _grammar_words(rule):
+    """The keywords of a grammar rule whose alternatives are one keyword each (``pattern_name``)."""
+    from sdl.lexer import terminal_text, token_parser
+    text = terminal_text()
+    words = set()
+    for r in token_parser().rules:
+        if r.origin.name == rule:
+            assert len(r.expansion) == 1 and r.expansion[0].is_term, (rule, r.expansion)
+            words.add(text[r.expansion[0].name])
+    assert words, f"the grammar has no rule {rule!r}"
+    return words
+
+
+def test_grammar_pattern_names_are_the_registry():
+    """The grammar's pattern names are the registered patterns, both ways; those that take a vector
+    are exactly ``vector_pattern_name``'s."""
+    from tracer.patterns import PATTERNS
+    plain, vector = _grammar_words("pattern_name"), _grammar_words("vector_pattern_name")
+    assert not plain & vector
+    assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"
+    assert set(PATTERNS) - (plain | vector) == set(), "registered but not in sdl/grammar.lark"
+    assert vector == {name for name, p in PATTERNS.items() if p.vector}, "vector=True but not vector_pattern_name"
+
+
+@pytest.fixture
+def registered():
+    """Patterns registered by a test, removed after it."""
+    from tracer.patterns import PATTERNS
+    before = dict(PATTERNS)
+    yield
+    PATTERNS.clear()
+    PATTERNS.update(before)
+
+
+def test_a_registered_function_is_a_pattern(registered):
+    """One registered function is a pattern pigment: its default map, wave and params, and the warp."""
+    from tracer.patterns import PatternPigment, pattern
+
+    @pattern("povc_test_x", default_map=[(0, (0, 0, 0)), (2, (1, 1, 1))], wave="triangle", params={"k": 0.5})
+    def _x(p, pigment, gen):
+        return pigment.k * p[:, 0]
+
+    pig = PatternPigment("povc_test_x", frequency=0.0)
+    assert pig.k == 0.5 and pig.wave == "triangle"
+    got = pig.colors(np.array([[0.2, 0, 0], [0.6, 5, 5]]))
+    # values 0.1 and 0.3, through the triangle wave 0.2 and 0.6, half-way along the map from 0 to 2
+    assert np.allclose(got[:, 0], [0.1, 0.3])
+    warped = PatternPigment("povc_test_x", frequency=0.0, turbulence=0.5).colors(np.array([[0.2, 0, 0]]))
+    assert not np.allclose(warped, got[:1])
+
+
+def test_a_pattern_is_registered_once(registered):
+    from tracer.patterns import pattern
+    with pytest.raises(ValueError, match="registered twice"):
+        pattern("bozo")(lambda p, pigment, gen: p[:, 0])
+    with pytest.raises(ValueError, match="turbulence"):
+        pattern("povc_test_y", turbulence="sometimes")
+
+
+def test_an_unknown_pattern_lists_the_known_ones():
+    from tracer.patterns import PatternPigment
+    with pytest.raises(ValueError, match="unknown pattern 'plaid'.*granite"):
+        PatternPigment("plaid")
