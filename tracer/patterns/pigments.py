@@ -85,7 +85,12 @@ class Checker(Pigment):
 
 
 class PatternPigment(Pigment):
-    """A pattern's value, through the wave shaping, looked up in a colour map."""
+    """A registered pattern's value (``pattern`` its name), through the wave shaping, looked up in a map.
+
+    The pattern's entry (``registry.PATTERNS``) gives the default map and wave,
+    its own parameters (``agate_turb``) and whether the turbulence warps the
+    point first or is the pattern's own.
+    """
 
     def __init__(self, pattern: str, color_map=None, *, vector=None, frequency=1.0, phase=0.0,
                  turbulence=None, octaves=6, omega=0.5, lam=2.0, noise_generator=None, **kw):

@@ -4,8 +4,9 @@ A pattern function takes points ``p`` (N, 3) in pattern space, the
 :class:`~tracer.patterns.pigments.PatternPigment` being evaluated (for its
 settings: ``vector``, turbulence, octaves, omega, lambda and the pattern's own
 ``params``) and the noise generator (1, 2 or 3), and returns the pattern's
-values (N,), in [0, 1] for the map (frequency, phase and the wave are applied
-after it, by the pigment).  Everything that lists pattern names (the pigment's
+values (N,), most of them in [0, 1] (marble's and wood's are not); the
+pigment then applies frequency and phase modulo 1 and the wave, and looks the
+result up in its map.  Everything that lists pattern names (the pigment's
 checks and defaults, the SDL compiler, the grammar test) reads
 :data:`PATTERNS`.
 """
