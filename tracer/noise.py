@@ -150,7 +150,11 @@ def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
         out = np.empty(len(p))
         compiled.get().turbulence(_points(p), int(octaves), float(omega), float(lam), gen, values, h, out)
         return out
-    # generator 3 (Perlin's) is computed here alone
+    return fractal_sum(p, octaves, omega, lam, gen)     # generator 3 (Perlin's) is computed here alone
+
+
+def fractal_sum(p, octaves, omega, lam, gen):
+    """The turbulence's sum of noise octaves, in numpy (for Perlin's noise, which the kernels lack)."""
     n = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
     value = np.clip(2.0 * n(p) - 0.5, 0.0, 1.0) if gen > 1 else n(p)
     scale, weight = lam, omega

@@ -5,7 +5,7 @@ became the only one the tracer runs; tests/test_noise.py checks the kernels agai
 """
 import numpy as np
 
-from tracer.noise import _lattice, _smooth, noise, tables
+from tracer.noise import _lattice, _smooth, fractal_sum, tables
 
 
 def lattice_sum(x, y, z, offset=0):
@@ -33,17 +33,8 @@ def dnoise(x, y, z):
 
 
 def turbulence(p, octaves=6, omega=0.5, lam=2.0, generator=2):
-    gen = int(generator) & 3
-    n = lambda q: noise(q[:, 0], q[:, 1], q[:, 2], gen)
-    value = np.clip(2.0 * n(p) - 0.5, 0.0, 1.0) if gen > 1 else n(p)
-    scale, weight = lam, omega
-    for i in range(2, int(octaves) + 1):
-        term = n(p * scale)
-        value = value + weight * ((2.0 * term - 0.5) if gen > 1 else term)
-        if i < octaves:
-            scale *= lam
-            weight *= omega
-    return value
+    """The turbulence summed in numpy over the oracle's noise (tracer.noise.fractal_sum's reading)."""
+    return fractal_sum(p, octaves, omega, lam, int(generator) & 3)
 
 
 def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
