@@ -104,3 +104,24 @@ def test_no_kind_or_opcode_is_numbered_by_hand_outside_the_layout():
     offenders = [str(p.relative_to(root)) for p in root.rglob("*.py")
                  if p.name != "layout.py" and pattern.search(p.read_text())]
     assert offenders == []
+
+
+def test_trace_paths_takes_the_declared_tables_and_outputs_in_order():
+    parameters = list(inspect.signature(kernels.EXPORTS["trace_paths"]).parameters)
+    declared = ["o", "d", *layout.GEOMETRY, *layout.SCENE_TABLES, *layout.PATH_OUTPUTS]
+    assert parameters == declared
+
+
+def test_a_prepared_scene_hands_every_declared_table_with_its_type():
+    from tracer import Camera, PointLight, Scene
+    from tracer.prepared_scene import PreparedScene
+    scene = Scene(camera=Camera.look_at(location=(0, 1, -4), look_at=(0, 0, 0), angle=45))
+    scene.add(Sphere((0, 0, 0), 1))
+    scene.lights.append(PointLight((3, 4, -5), (1, 1, 1)))
+    ps = PreparedScene(scene)
+    assert ps.path_tables is not None
+    tables = ps.path_tables.scene_tables(np.zeros(4, np.int64))
+    for name, declared in layout.SCENE_TABLES.items():
+        value = getattr(tables, name)
+        kind = {"f8": np.float64, "i8": np.int64}[declared[:2]]
+        assert value.dtype == kind and value.ndim == declared.count(",") + 1, name

@@ -19,8 +19,9 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
-from .compiled.layout import (BUMPS, CHECKER, CYLINDER_LIGHT, DENTS, FOG, FOG_FIELDS, LIGHT, LIGHT_FIELDS, POINT_LIGHT,
-                              SOLID, SPOT_LIGHT, WRINKLES)
+from .compiled.layout import (BUMPS, CAMERA, CHECKER, CYLINDER_LIGHT, DENTS, FOG, FOG_FIELDS, LIGHT, LIGHT_FIELDS,
+                              POINT_LIGHT, SETTINGS, SOLID, SPOT_LIGHT, WRINKLES, PathOutputs, SceneTables,
+                              table_row)
 from .patterns import Checker
 from .pigments import pigment_colors, sky
 from .solids import camera_solids
@@ -74,8 +75,9 @@ class PathTables:
         self.pigment_framed = np.array([int(p.transform is not IDENTITY) for p in pigments], dtype=np.int64)
         c = lambda a, dtype=np.float64: np.ascontiguousarray(a, dtype=dtype)
         self.base = c(np.broadcast_to(tb.ambient * ps.settings.ambient_light + tb.emission, (len(tb.textures), 3)))
-        self.finish = tuple(c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular,
-                                           tb.roughness, tb.metallic))
+        self.diffuse, self.brilliance, self.phong, self.phong_size, self.specular, self.roughness, self.metallic = (
+            c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular, tb.roughness,
+                           tb.metallic))
         self.reflection = c(np.broadcast_to(tb.reflection, (len(tb.textures), 3)))
         self.texture_interior = c(tb.interior, np.int64)
         self.interiors = np.array([[i.ior, i.fade_distance, i.fade_power, *np.broadcast_to(i.fade_color, 3)]
@@ -83,20 +85,28 @@ class PathTables:
         self.row_texture = c(flat.texture, np.int64)
         self.row_frame = c(flat.frame)
         self.row_framed = c(~flat.plain_frame, np.int64)
-        self.lights = (c(ps.light_positions), c(ps.light_colors), c(ps.light_casts_shadows, np.int64),
-                       light_specs(ps.lights))
+        self.light_position, self.light_color = c(ps.light_positions), c(ps.light_colors)
+        self.light_casts, self.light_spec = c(ps.light_casts_shadows, np.int64), light_specs(ps.lights)
         sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
-        self.settings = np.array([ps.min_hit, ps.shadow_tolerance, MAX_DISTANCE, ps.settings.adc_bailout,
-                                  ps.settings.max_trace_level, float(sky), float(ps.any_transparency),
-                                  int(ps.settings.noise_generator) & 3])
+        self.settings = table_row(SETTINGS, MIN_HIT=ps.min_hit, SHADOW_TOLERANCE=ps.shadow_tolerance,
+                                  MAX_DISTANCE=MAX_DISTANCE, ADC_BAILOUT=ps.settings.adc_bailout,
+                                  MAX_TRACE_LEVEL=ps.settings.max_trace_level, SKY=float(sky),
+                                  ANY_TRANSPARENCY=float(ps.any_transparency),
+                                  NOISE_GENERATOR=int(ps.settings.noise_generator) & 3)
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
         camera = ps.scene.camera
         self.fogs = fog_table(ps.fogs)
         self.solid_texture = c(ps.solid if ps.fogs else np.ones(len(tb.textures)), np.int64)
-        self.normals = normal_tables(ps)
-        self.camera = np.concatenate([camera.location, camera.direction, camera.right, camera.up,
-                                      [float(camera.orthographic)]]).astype(np.float64)
+        (self.normal_kind, self.normal_amount, self.normal_generator, self.normal_point, self.normal_linear,
+         self.normal_inverse) = normal_tables(ps)
+        self.camera = table_row(CAMERA, LOCATION=camera.location, DIRECTION=camera.direction, RIGHT=camera.right,
+                                UP=camera.up, ORTHOGRAPHIC=float(camera.orthographic))
+
+    def scene_tables(self, solid) -> SceneTables:
+        """The tables ``trace_paths`` takes after the geometry (``layout.SCENE_TABLES``), with
+        ``solid``, the count of solid objects each ray starts in."""
+        return SceneTables(**{name: solid if name == "solid" else getattr(self, name) for name in SceneTables._fields})
 
 
 def fog_table(fogs) -> np.ndarray:
@@ -173,14 +183,9 @@ def trace_paths(ps, o, d):
     while True:
         rec_ray, rec_texture = np.empty(capacity, np.int64), np.empty(capacity, np.int64)
         rec_point, rec_factor = np.empty((capacity, 3)), np.empty((capacity, 3))
-        compiled.load().trace_paths(
-            o, d, *flat.geometry, tables.row_texture, tables.row_frame, tables.row_framed,
-            tables.constant, tables.constant_color, tables.checker_color, tables.pigment_frame,
-            tables.pigment_framed, tables.base, *tables.finish, tables.reflection,
-            tables.texture_interior, tables.interiors,
-            *tables.lights, tables.settings, tables.background,
-            tables.fogs, tables.solid_texture, solid, *tables.normals,
-            color, found, transmit, rec_ray, rec_texture, rec_point, rec_factor, counts)
+        outputs = PathOutputs(color=color, found=found, transmit=transmit, rec_ray=rec_ray, rec_texture=rec_texture,
+                              rec_point=rec_point, rec_factor=rec_factor, counts=counts)
+        compiled.load().trace_paths(o, d, *flat.geometry, *tables.scene_tables(solid), *outputs)
         if counts[0] <= capacity:
             break
         capacity = int(counts[0])             # rare: more records than guessed; trace again

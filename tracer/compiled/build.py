@@ -15,16 +15,7 @@ I, V = "i8[::1]", "f8[::1]"
 GEOMETRY = list(layout.GEOMETRY.values())                  # the flat table and its hierarchy
 CLOSEST = ", ".join([F, F, V, V, "i8"]                      # o, d, tmin, tmax, mode
                     + GEOMETRY + [V, I, F])                 # out_t, out_prim, out_normal
-FOG_INPUTS = [F, I, I]                                      # the fogs, solid textures, solid count
-NORMAL_INPUTS = [I, V, I, "f8[:,:,::1]", "f8[:,:,::1]", "f8[:,:,::1]"]     # the normal patterns
-TRACE_PATHS = ", ".join(
-    [F, F] + GEOMETRY
-    + [I, "f8[:,:,::1]", I]                                 # row texture, frame, framed
-    + [I, F, "f8[:,:,::1]", "f8[:,:,:,::1]", I, F]          # the pigments
-    + [V] * 7 + [F, I, F]                                   # the finishes, the interiors
-    + [F, F, I, F, V, V]                                    # lights, settings, background
-    + FOG_INPUTS + NORMAL_INPUTS
-    + [F, I, V, I, I, F, F, I])                             # colour, found, transmit, the records, counts
+TRACE_PATHS = ", ".join([F, F] + GEOMETRY + list(layout.SCENE_TABLES.values()) + list(layout.PATH_OUTPUTS.values()))
 
 # every kernel the tracer calls, with its arguments' types
 EXPORTS = {

@@ -109,6 +109,10 @@ SOLID, CHECKER = 1, 2           # pigments the kernel colours itself (0: a patte
 BUMPS, DENTS, WRINKLES = 1, 2, 3
 GROUND_FOG = 2
 BOUND_HUGE = 2.0e10             # the depth of rays that escape
+# ``trace_paths``'s ``settings`` and ``camera_rays``'s ``camera``.
+SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
+                   "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR")
+CAMERA = _fields("CameraRow", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ORTHOGRAPHIC")
 # A fog's row of ``fogs``.
 FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
               "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")
@@ -134,3 +138,27 @@ GEOMETRY = {
     "hf": "f8[:,::1]", "hf_data": "f8[::1]",
 }
 Geometry = namedtuple("Geometry", list(GEOMETRY))
+
+# ``trace_paths`` then takes the scene's textures, lights, fog and normal patterns (tracer/paths.py's
+# ``PathTables``) and the arrays it fills, in these orders.
+I, V, F, F3 = "i8[::1]", "f8[::1]", "f8[:,::1]", "f8[:,:,::1]"
+SCENE_TABLES = {
+    "row_texture": I, "row_frame": F3, "row_framed": I,                    # each row's texture and its frame
+    "constant": I, "constant_color": F, "checker_color": F3,               # the pigments the kernel colours
+    "pigment_frame": "f8[:,:,:,::1]", "pigment_framed": I,
+    "base": F, "diffuse": V, "brilliance": V, "phong": V, "phong_size": V,  # the finishes
+    "specular": V, "roughness": V, "metallic": V, "reflection": F,
+    "texture_interior": I, "interiors": F,                                 # interiors: ior, fading
+    "light_position": F, "light_color": F, "light_casts": I, "light_spec": F,   # lights (``LIGHT`` rows)
+    "settings": V, "background": V,                                       # ``SETTINGS``
+    "fogs": F, "solid_texture": I, "solid": I,                             # fog (``FOG`` rows)
+    "normal_kind": I, "normal_amount": V, "normal_generator": I,           # normal patterns
+    "normal_point": F3, "normal_linear": F3, "normal_inverse": F3,
+}
+SceneTables = namedtuple("SceneTables", list(SCENE_TABLES))
+PATH_OUTPUTS = {
+    "color": F, "found": I, "transmit": V,                                 # per ray
+    "rec_ray": I, "rec_texture": I, "rec_point": F, "rec_factor": F,       # records numpy finishes
+    "counts": I,                                                           # records written, rays traced
+}
+PathOutputs = namedtuple("PathOutputs", list(PATH_OUTPUTS))

@@ -2,7 +2,7 @@
 
 import math
 import numpy as np
-from ..layout import BOUND_HUGE, LIGHT, POINT_LIGHT
+from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
 from .closest import _closest
 from .fog import fog_along
@@ -20,11 +20,11 @@ def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
         for x in range(x0, x0 + columns):
             u = (x + 0.5) / width - 0.5
             for a in range(3):
-                offset = u * camera[6 + a] + v * camera[9 + a]
-                if camera[12] != 0:
-                    o[i, a], d[i, a] = camera[a] + offset, camera[3 + a]
+                offset = u * camera[CAMERA.RIGHT + a] + v * camera[CAMERA.UP + a]
+                if camera[CAMERA.ORTHOGRAPHIC] != 0:
+                    o[i, a], d[i, a] = camera[CAMERA.LOCATION + a] + offset, camera[CAMERA.DIRECTION + a]
                 else:
-                    o[i, a], d[i, a] = camera[a], camera[3 + a] + offset
+                    o[i, a], d[i, a] = camera[CAMERA.LOCATION + a], camera[CAMERA.DIRECTION + a] + offset
             length = math.sqrt(norm2(d[i, 0], d[i, 1], d[i, 2]))
             if length > 0:
                 d[i, 0], d[i, 1], d[i, 2] = d[i, 0] / length, d[i, 1] / length, d[i, 2] / length
@@ -65,10 +65,11 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     antialiasing.  ``counts`` receives the records written (or needed, if
     more than ``rec_ray`` holds) and the rays traced.
     """
-    min_hit, tolerance, max_distance = settings[0], settings[1], settings[2]
-    bailout, max_level, has_sky = settings[3], int(settings[4]), settings[5] != 0
-    transparency = settings[6] != 0
-    generator = int(settings[7])
+    min_hit, tolerance = settings[SETTINGS.MIN_HIT], settings[SETTINGS.SHADOW_TOLERANCE]
+    max_distance, bailout = settings[SETTINGS.MAX_DISTANCE], settings[SETTINGS.ADC_BAILOUT]
+    max_level, has_sky = int(settings[SETTINGS.MAX_TRACE_LEVEL]), settings[SETTINGS.SKY] != 0
+    transparency = settings[SETTINGS.ANY_TRANSPARENCY] != 0
+    generator = int(settings[SETTINGS.NOISE_GENERATOR])
     n_fogs = fogs.shape[0]
     tilts = False
     for k in range(normal_kind.shape[0]):
