@@ -1,7 +1,8 @@
-"""The compiled closest-hit kernel answers as the numpy shapes do.
+"""The compiled closest-hit kernel answers as the nodes' batch path does.
 
-The kernel (``tracer/compiled/kernels.py``, built at install time) and the
-numpy nodes must agree ray for ray: same nearest t, same surface normal
+The flat table's kernel (``tracer/compiled/kernels/closest.py``, built at install time)
+and the numpy nodes (whose primitives run the same kernel math over arrays) must agree
+ray for ray, through transforms, instances, CSG and the hierarchy: same nearest t, same surface normal
 direction, same texture; the shadow query must block exactly the rays the
 numpy query finds a hit on.  Whole renders with and without the kernel must
 agree to rounding.

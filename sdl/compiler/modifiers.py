@@ -98,7 +98,7 @@ class ModifierRules:
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         elif flag == "hollow":
-            # fog reaches inside hollow objects only (and tracer.wavefront hands the
+            # fog reaches inside hollow objects only (and tracer/solids.py hands the
             # flag down to CSG members that do not set their own, as POV-Ray does)
             node.hollow = getattr(flag, "on", True)
 
