@@ -11,13 +11,14 @@ from lark import Token
 from tracer import IDENTITY, Node
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Superellipsoid, Torus
 from tracer.shapes.height_field import HeightField
 from tracer.shapes.julia import JuliaFractal
 
 from .. import values
 from ..errors import SceneError
 from ..light import Light
+from ..values import to_vector
 
 
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
@@ -60,6 +61,10 @@ class ObjectRules:
 
     def quadric(self, c):
         return self._shape(c, Quadric, 4, [self._V, self._V, self._V, self._F])
+
+    def superellipsoid(self, c):
+        exponents = lambda self, c, i: self.convert(i, c[i], to_vector, 2, "a 2-vector <e, n>")
+        return self._shape(c, Superellipsoid, 1, [exponents])
 
     def object_ref(self, c):
         return self._instance(c[0].data, c[0])
