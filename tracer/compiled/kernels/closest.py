@@ -1,7 +1,9 @@
 """The closest-hit and shadow queries: the bounding hierarchy walked with a stack, nearer child first."""
 
 import math
+
 import numpy as np
+
 from ..layout import CSG, INF, ISOSURFACE, MAX_CROSSINGS, MAX_DEPTH, SCRATCH
 from ..jit import kernel
 from .csg import csg

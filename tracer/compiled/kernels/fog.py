@@ -1,6 +1,7 @@
 """Fog along a ray: constant and ground fog, with turbulence."""
 
 import math
+
 from ..layout import FOG, GROUND_FOG
 from ..jit import kernel
 from .noise import turbulence_point

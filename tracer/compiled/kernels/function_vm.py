@@ -4,13 +4,13 @@ import math
 
 import numpy as np
 
-from ..layout import (LOAD, STORE, CONST, ADD, SUB, MUL, DIV, POW, LT, LE, EQ, NE, GT, GE, AND, OR, ATAN2, FMOD, MIN, MAX,
- NEG, NOT, ABS, SQRT, EXP, LOG10, LN, SIN, COS, TAN, ASIN, ACOS, ATAN, SINH, COSH, TANH, ASINH, ACOSH,
- ATANH, FLOOR, CEIL, TRUNC, RADIANS, DEGREES, SQR, WHERE, SELECT3, SELECT4, NOISE, RIDGED_MF,
- HETERO_MF)
-from ..layout import MAX_STACK, SCRATCH
 from ..jit import kernel, variant
+from ..layout import (ABS, ACOS, ACOSH, ADD, AND, ASIN, ASINH, ATAN, ATAN2, ATANH, CEIL, CONST, COS, COSH, DEGREES,
+                      DIV, EQ, EXP, FLOOR, FMOD, GE, GT, HETERO_MF, LE, LN, LOAD, LOG10, LT, MAX, MAX_STACK, MIN, MUL,
+                      NE, NEG, NOISE, NOT, OR, POW, RADIANS, RIDGED_MF, SCRATCH, SELECT3, SELECT4, SIN, SINH, SQR,
+                      SQRT, STORE, SUB, TAN, TANH, TRUNC, WHERE)
 from .noise import hetero_mf, noise, ridged_mf
+
 
 @kernel(inline=True)
 def _nan_min(a, b):

@@ -1,7 +1,9 @@
 """Height fields: the walk down the min/max pyramid of cells, ray by ray, and their normals."""
 
 import math
+
 import numpy as np
+
 from ..layout import HF, INF
 from ..jit import kernel
 from ...shapes.base import first_of_two

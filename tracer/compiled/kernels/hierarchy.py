@@ -1,6 +1,7 @@
 """The bounding hierarchy's build: boxes split by the surface area heuristic."""
 
 import numpy as np
+
 from ..layout import INF
 from ..jit import kernel
 

@@ -1,7 +1,9 @@
 """The isosurface root search: POV-Ray's recursive halving of the span inside the container, and normals by differences."""
 
 import math
+
 import numpy as np
+
 from ..layout import CONTAINER, INF, ISO, ISO_CROSSINGS, ISO_PIECES, MAX_PIECES
 from ..jit import kernel
 from .function_vm import run_program, run_program_inlined

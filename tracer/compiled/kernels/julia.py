@@ -1,6 +1,7 @@
 """The quaternion julia fractal's distance-estimated march."""
 
 import math
+
 from ..jit import kernel
 
 

@@ -1,7 +1,9 @@
 """POV-Ray's solid noise, turbulence and multifractals, point by point (``tracer/noise.py``'s tables)."""
 
 import math
+
 import numpy as np
+
 from ..jit import kernel
 
 

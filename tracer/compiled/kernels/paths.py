@@ -1,7 +1,9 @@
 """Whole ray trees in one kernel: camera rays, hits, lights, shadows, fog, mirrors and refraction level by level."""
 
 import math
+
 import numpy as np
+
 from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
 from .closest import _closest

@@ -1,6 +1,7 @@
 """Rows of the flat table: a ray carried into a row's space, and the rows that need tables of their own (isosurfaces, height fields)."""
 
 import numpy as np
+
 from ..layout import ISOSURFACE, ISO_CROSSINGS
 from ..jit import kernel
 from .height_field import hf_first, hf_normal

@@ -1,7 +1,9 @@
 """Local illumination, lights' attenuation, pigments the kernel colours itself, normal patterns and mirrors."""
 
 import math
+
 import numpy as np
+
 from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, LIGHT, SOLID, SPOT_LIGHT
 from ..jit import kernel
 from .noise import dnoise_point, noise
@@ -95,14 +97,14 @@ def toward_light(position, spec, k, px, py, pz):
     return lx, ly, lz, depth, att
 
 
-# POV-Ray's weights for the brightness of a colour (tracer/wavefront.py's GREY).
+# POV-Ray's weights for the brightness of a colour (tracer/integrator.py's GREY).
 GREY_R, GREY_G, GREY_B = 0.297, 0.589, 0.114
 
 
 @kernel(inline=True)
 def fade(interiors, k, depth, shadow):
     """(r, g, b) left of light that went ``depth`` through interior ``k`` (-1: the air), as
-    ``wavefront.fade`` computes it; shadow rays fade only with a positive fade_power."""
+    ``integrator.fade`` computes it; shadow rays fade only with a positive fade_power."""
     if k < 0 or not abs(interiors[k, 1]) > 1e-10 or (shadow and not interiors[k, 2] > 0):
         return 1.0, 1.0, 1.0
     x = depth / interiors[k, 1]
@@ -189,7 +191,7 @@ def _tilted(tex, px, py, pz, nx, ny, nz, kind, amount, generator, point, linear,
 @kernel(inline=True)
 def mirror(dx, dy, dz, nx, ny, nz, wx, wy, wz, tilted):
     """d mirrored about n (not normalised); about a ``tilted`` normal, kept above the surface's
-    own normal w as tracer/wavefront.py's ``reflect`` does."""
+    own normal w as tracer/integrator.py's ``reflect`` does."""
     dn = dx * nx + dy * ny + dz * nz
     rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
     if tilted:

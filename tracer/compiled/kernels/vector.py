@@ -1,6 +1,7 @@
 """Small vector helpers on scalar components."""
 
 import math
+
 from ..jit import kernel
 
 
