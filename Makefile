@@ -20,8 +20,9 @@ $(STAMP): pyproject.toml $(KERNEL_SOURCES)
 	@command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
 	  (apt-get install -y -q gcc >/dev/null 2>&1 || \
 	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q gcc >/dev/null))
-	$(BIN)/python -m tracer.compiled.build || \
-	  echo "warning: the compiled kernels were not built (a C compiler is needed); povc compiles them just in time instead (minutes on the first run)"
+	@# the kernels ahead of time (numba's pycc); without pycc, numba's just-in-time cache filled instead
+	$(BIN)/python -m tracer.compiled.build || $(BIN)/python -m tracer.compiled.build --jit || \
+	  echo "warning: the compiled kernels were not built; povc compiles them just in time (minutes on the first run)"
 	$(BIN)/python -m compileall -q tracer sdl compare >/dev/null
 	touch $(STAMP)
 

@@ -100,7 +100,9 @@ def test_no_kind_or_opcode_is_numbered_by_hand_outside_the_layout():
     """Kinds, CSG opcodes and table widths are named in layout.py alone."""
     from pathlib import Path
     root = Path(layout.__file__).resolve().parents[1]
-    pattern = re.compile(r"^\s*(SPHERE|BOX|CSG|LEAF|ISO_FIELDS|HF_FIELDS|FOG_FIELDS|SOLID)\b[^=\n]*=\s*(range|\d)", re.M)
+    pattern = re.compile(r"^\s*\(?((SPHERE|BOX|CSG|LEAF|UNION|SOLID|POINT_LIGHT|BUMPS|LOAD)\s*,[^=\n]*=|"
+                         r"(ISO_FIELDS|HF_FIELDS|FOG_FIELDS|LIGHT_FIELDS|MAX_CROSSINGS|MAX_DEPTH|MAX_STACK)\b[^=\n]*=\s*\d)",
+                         re.M)
     offenders = [str(p.relative_to(root)) for p in root.rglob("*.py")
                  if p.name != "layout.py" and pattern.search(p.read_text())]
     assert offenders == []

@@ -2,7 +2,8 @@
 
 Run once at install time (``make venv``).  It needs numba and a C compiler;
 the result is an ordinary extension module beside this file, loaded in well
-under a millisecond, with no numba import at run time.
+under a millisecond, with no numba import at run time.  ``--jit`` instead fills
+the just-in-time kernels' per-user cache (for a numba without ``pycc``).
 """
 from __future__ import annotations
 
@@ -56,8 +57,24 @@ def _releasing_the_gil():
     compiler.Flags = Flags
 
 
+def fill_just_in_time_cache() -> int:
+    """``--jit``: compile every export just in time, for its declared types, into the per-user
+    cache (``tracer.compiled.just_in_time``), instead of building the extension: the install
+    step for a numba without ``pycc``."""
+    from . import just_in_time
+
+    exported = just_in_time()
+    for export, signature in EXPORTS.items():
+        getattr(exported, export).compile(f"void({signature})")
+    print(f"compiled {len(EXPORTS)} kernels just in time into the cache")
+    return 0
+
+
 def main() -> int:
     import warnings
+
+    if "--jit" in sys.argv[1:]:
+        return fill_just_in_time_cache()
 
     from numba.pycc import CC
 
