@@ -35,7 +35,8 @@ import importlib
 import os
 import sys
 from pathlib import Path
-from types import SimpleNamespace
+
+from .cache import cache_dir
 
 HERE = Path(__file__).resolve().parent
 TRACER = HERE.parent
@@ -62,13 +63,6 @@ def module_name() -> str:
     return f"_kernels_{source_hash()}"
 
 
-def cache_dir() -> Path:
-    """The per-user directory of povc's caches (created owner-only)."""
-    base = Path(os.environ.get("XDG_CACHE_HOME") or Path.home() / ".cache") / "povc"
-    base.mkdir(mode=0o700, parents=True, exist_ok=True)
-    return base
-
-
 def load():
     """The compiled kernels for the stages that still have a numpy twin (noise, patterns, the
     isosurface, julia and height-field searches, the flat table): None with ``POVC_KERNELS=numpy``,
@@ -93,15 +87,11 @@ def get():
 
 
 def just_in_time():
-    """The exported kernels, compiled by numba's JIT with an on-disk cache keyed by the sources."""
-    os.environ.setdefault("NUMBA_CACHE_DIR", str(cache_dir() / "numba" / source_hash()))
-    from numba import config, njit     # only the just-in-time path imports numba
-
-    from . import jit, kernels
-    config.CACHE_DIR = os.environ["NUMBA_CACHE_DIR"]
-    jit.compile_marked(cache=True)
-    return SimpleNamespace(**{name: njit(error_model="numpy", cache=True, nogil=True)(f)
-                              for name, f in kernels.EXPORTS.items()})
+    """The exported kernels compiled by numba's JIT, cached on disk under the sources' hash."""
+    # imported here alone: it imports numba and the kernel sources (half a second), which a
+    # process with the extension never needs
+    from .jitted import compile_kernels
+    return compile_kernels(source_hash())
 
 
 def whole_paths() -> bool:
