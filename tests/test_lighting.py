@@ -67,3 +67,33 @@ def test_normals_face_the_viewer():
     n = np.array([[0.0, 0, 1], [0, 0, -1]])
     d = np.array([[0.0, 0, 1], [0, 0, 1]])
     np.testing.assert_array_equal(L.face_forward(n, d), [[0, 0, -1], [0, 0, -1]])
+
+
+def test_the_kernels_illumination_equals_the_numpy_oracle():
+    """``illuminate`` (the only shading the tracer runs) against its numpy reading, for random
+    points, normals, finishes and three lights (one shadowless), metallic highlights too."""
+    from tracer import compiled
+
+    from oracles import lighting as oracle
+
+    rng = np.random.default_rng(11)
+    n_pts, n_lights = 500, 3
+    unit = lambda v: v / np.linalg.norm(v, axis=-1, keepdims=True)
+    n = unit(rng.normal(size=(n_pts, 3)))
+    d = unit(rng.normal(size=(n_pts, 3)))
+    d = np.where((np.einsum("ij,ij->i", n, d) > 0)[:, None], -d, d)        # n faces the ray
+    pigment = rng.uniform(0, 1, (n_pts, 3))
+    body = pigment * rng.uniform(0.5, 1, (n_pts, 1))
+    finish = [rng.uniform(0, 1, n_pts), rng.uniform(0.5, 3, n_pts), rng.uniform(0, 1, n_pts),
+              rng.uniform(1, 80, n_pts), rng.uniform(0, 1, n_pts), rng.uniform(0.01, 0.2, n_pts),
+              np.where(rng.random(n_pts) < 0.5, rng.uniform(0, 1, n_pts), 0.0)]
+    l = unit(rng.normal(size=(n_lights, n_pts, 3)))
+    reach = rng.uniform(0, 1, (n_lights, n_pts, 3))
+    lit = (np.einsum("kij,ij->ki", l, n) > 1e-10).astype(np.int64)
+    highlights = np.array([1, 0, 1], np.int64)
+    start = rng.uniform(0, 0.2, (n_pts, 3))
+    got = start.copy()
+    compiled.get().illuminate(n, d, body, pigment, *finish, l, reach, lit, highlights, got)
+    want = oracle.shade(n, d, body, pigment, *finish, l, reach, lit, highlights, start.copy())
+    assert lit.sum() > 500 and np.abs(got - start).max() > 0.1
+    np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)

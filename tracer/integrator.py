@@ -338,34 +338,17 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
-    kernels = compiled.load()
-    if kernels is not None and ps.lights:
-        if ps.plain_opaque_lights:
-            l, reach, lit = _plain_lights_reaching(ps, p, n)
-        else:
-            l, reach, lit = (np.stack(x) for x in zip(*(_light_reaching(ps, light, p, n, medium)
-                                                       for light in ps.lights)))
-        c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
-        kernels.illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
-                           roughness, tb.metallic[tex], c(l), c(reach), c(lit, dtype=np.int64),
-                           ps.light_highlights, color)
+    if not ps.lights:
         return color
-    seen = [(light, *_light_reaching(ps, light, p, n, medium)) for light in ps.lights]
-    view = -d
-    reflected = d - 2.0 * L.dot(d, n)[:, None] * n
-    for light, l, reach, lit in seen:
-        if not lit.any():
-            continue
-        r = np.nonzero(lit)[0]
-        nl, ll = n[r], l[r]
-        k_diffuse = L.diffuse_term(nl, ll, diffuse[r], brilliance[r])
-        color[r] += reach[r] * body[r] * k_diffuse[:, None]
-        if light.shadowless:
-            continue
-        k_high = (L.phong_term(reflected[r], ll, phong[r], phong_size[r])
-                  + L.specular_term(nl, ll, view[r], specular[r], roughness[r]))
-        tint = L.highlight_tint(nl, ll, pigment[r], tb.metallic[tex[r]])
-        color[r] += reach[r] * tint * k_high[:, None]
+    if ps.plain_opaque_lights:
+        l, reach, lit = _plain_lights_reaching(ps, p, n)
+    else:
+        l, reach, lit = (np.stack(x) for x in zip(*(_light_reaching(ps, light, p, n, medium)
+                                                   for light in ps.lights)))
+    c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
+    compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
+                              roughness, tb.metallic[tex], c(l), c(reach), c(lit, dtype=np.int64),
+                              ps.light_highlights, color)
     return color
 
 
