@@ -112,7 +112,8 @@ def test_parallel_light_direction_and_distance():
 def test_parallel_light_is_the_same_across_the_plane():
     p = np.array([[0.0, 0, 0], [5, 3, 0], [-7, 2, 0]])
     light = PointLight((0, 10, -10), parallel=True, point_at=(0, 0, 0))
-    l, depth = L.light_rays(light, p)
+    l, depth, _ = L.lights_toward(light.location[None], L.light_specs([light]), p)
+    l, depth = l[0], depth[0]
     np.testing.assert_allclose(l, np.broadcast_to([0, 1 / np.sqrt(2), -1 / np.sqrt(2)], (3, 3)))
     np.testing.assert_allclose(depth, (p - light.location) @ light.direction)
 
@@ -122,14 +123,41 @@ def test_nothing_shadows_points_behind_a_parallel_light():
     # so the sphere on the way back to it casts no shadow there, as in POV-Ray
     blocker = Sphere((0, 0.5, -0.5), 0.2, texture=Texture(Solid((1, 0, 0))))
     behind = PointLight((0, 1, 2), parallel=True, point_at=(0, 0, 3))
-    assert L.light_rays(behind, np.zeros((1, 3)))[1][0] < 0
+    assert L.lights_toward(behind.location[None], L.light_specs([behind]), np.zeros((1, 3)))[1][0, 0] < 0
     np.testing.assert_allclose(lit(behind, blocker=blocker), 1 / np.sqrt(2), rtol=1e-9)
     in_front = PointLight((0, 2, 1), parallel=True, point_at=(0, 1, 2))
     np.testing.assert_allclose(lit(in_front, blocker=blocker), 0.0)
 
 
 def test_smooth_step():
-    np.testing.assert_allclose(L.smooth_step(0.0, 1.0, np.array([-1, 0, 0.5, 1, 2])), [0, 0, 0.5, 1, 1])
+    """The kernels' smooth step, run as the plain Python it is written in, and the oracle's."""
+    from tracer.compiled.kernels.shading import smooth_step
+
+    from oracles.lighting import smooth_step as oracle_smooth_step
+    x = np.array([-1, 0, 0.5, 1, 2])
+    np.testing.assert_allclose([smooth_step(0.0, 1.0, v) for v in x], [0, 0, 0.5, 1, 1])
+    np.testing.assert_allclose(oracle_smooth_step(0.0, 1.0, x), [0, 0, 0.5, 1, 1])
+
+
+def test_the_kernels_lights_equal_the_numpy_oracle():
+    """Directions, distances and attenuation of point, spot, cylinder, parallel and fading
+    lights from the kernels' ``toward_light`` against the numpy oracle's reading."""
+    from oracles import lighting as oracle
+    rng = np.random.default_rng(5)
+    p = rng.uniform(-3, 3, (400, 3))
+    lights = [PointLight((1, 4, -3)), PointLight((0, 5, 0), fade_distance=2.0, fade_power=2.0),
+              PointLight((2, 6, -2), parallel=True, point_at=(0, 0, 0))]
+    lights += [PointLight((0, 6, 0), kind="spot", point_at=(0, 0, 0), radius=20, falloff=35, tightness=5),
+               PointLight((0, 6, 0), kind="cylinder", point_at=(0.5, 0, 0), radius=1, falloff=2.5, tightness=2)]
+    position = np.array([li.location for li in lights])
+    l, depth, att = L.lights_toward(position, L.light_specs(lights), p)
+    for k, light in enumerate(lights):
+        want_l, want_depth = oracle.light_rays(light, p)
+        np.testing.assert_allclose(l[k], want_l, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(depth[k], want_depth, rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(att[k], oracle.light_attenuation(light, p, want_l, want_depth),
+                                   rtol=1e-9, atol=1e-12)
+    assert (att[3] > 0).any() and (att[3] == 0).any() and (att[4] > 0).any() and (att[4] == 0).any()
 
 
 # ---------------------------------------------------------------- SDL

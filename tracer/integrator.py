@@ -292,12 +292,10 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     return light
 
 
-def _plain_lights_reaching(ps: PreparedScene, p, n):
-    """``_light_reaching`` for every light at once, when all are plain point lights and
-    every blocker is opaque: (directions (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
-    to_light = ps.light_positions[:, None, :] - p[None, :, :]
-    dist = np.sqrt(np.einsum("lij,lij->li", to_light, to_light))
-    l = to_light / np.where(dist > 0, dist, 1.0)[..., None]
+def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
+    """``_light_reaching`` for every light at once, when all are plain point lights and every
+    blocker is opaque (``l``, ``dist``: the directions to them and distances, L x N): (directions
+    (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
     lit = np.einsum("ij,lij->li", n, l) >= L.HORIZON
     casting = lit & ps.light_casts_shadows[:, None] & (dist > 2.0 * ps.shadow_tolerance)
     k, rows = np.nonzero(casting)
@@ -310,14 +308,14 @@ def _plain_lights_reaching(ps: PreparedScene, p, n):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, light, p, n, medium):
-    """(unit directions to ``light``, the light arriving (N, 3), where it arrives at all)."""
-    l, dist = L.light_rays(light, p)
+def _light_reaching(ps: PreparedScene, light, p, n, medium, l, dist, attenuation):
+    """(unit directions to ``light``, the light arriving (N, 3), where it arrives at all), given
+    the directions ``l`` to it, the distances and its attenuation (``lighting.lights_toward``)."""
     lit = L.dot(n, l) >= L.HORIZON
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
-        reach = reach * L.light_attenuation(light, p, l, dist)[:, None]
+        reach = reach * attenuation[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
     reach = np.array(reach, dtype=np.float64)          # a copy to write shadows into
     if not light.shadowless and lit.any():
@@ -340,11 +338,13 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
     specular, roughness = tb.specular[tex], tb.roughness[tex]
     if not ps.lights:
         return color
+    towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
     if ps.plain_opaque_lights:
-        l, reach, lit = _plain_lights_reaching(ps, p, n)
+        l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
-        l, reach, lit = (np.stack(x) for x in zip(*(_light_reaching(ps, light, p, n, medium)
-                                                   for light in ps.lights)))
+        l, reach, lit = (np.stack(x) for x in zip(*(
+            _light_reaching(ps, light, p, n, medium, towards[k], dist[k], attenuation[k])
+            for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
                               roughness, tb.metallic[tex], c(l), c(reach), c(lit, dtype=np.int64),

@@ -19,6 +19,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import compiled
+from .compiled.layout import CYLINDER_LIGHT, LIGHT, LIGHT_FIELDS, POINT_LIGHT, SPOT_LIGHT
+
 # Lights this close to the horizon of a surface do not light it.
 HORIZON = 1e-10
 
@@ -50,58 +53,34 @@ def face_forward(n, d):
 #     axis, smoothed beyond radius; nothing behind the light;
 #   fading (fade_power > 0 and fade_distance not 0): by 2 / (1 + (d/fade_distance)^fade_power).
 
-def smooth_step(low, high, x):
-    """0 below ``low``, 1 from ``high`` on, the cubic 3t^2 - 2t^3 between."""
-    with np.errstate(divide="ignore", invalid="ignore"):
-        t = (x - low) / (high - low)
-    return np.where(x < low, 0.0, np.where(x >= high, 1.0, (3.0 - 2.0 * t) * t * t))
+LIGHT_KINDS = {"point": POINT_LIGHT, "spot": SPOT_LIGHT, "cylinder": CYLINDER_LIGHT}
 
 
-def light_rays(light, p):
-    """Unit directions (N, 3) from points ``p`` to ``light`` and the distance along them."""
-    if light.kind == "cylinder":
+def light_specs(lights) -> np.ndarray:
+    """Each light's kind and shape as the kernel reads them (``layout.LIGHT``; ``shading.toward_light``),
+    with the numbers computed as ``tracer/lighting.py`` computes them."""
+    spec = np.zeros((len(lights), LIGHT_FIELDS))
+    for k, light in enumerate(lights):
         axis = light.location - light.point_at
         length = float(np.sqrt(axis @ axis))
-        axis = axis / length if length > 0 else axis
-        depth = (light.location - p) @ axis
-        l = np.broadcast_to(axis, p.shape).copy()
-    else:
-        to_light = light.location - p
-        depth = np.sqrt(dot(to_light, to_light))
-        l = to_light / np.where(depth > 0, depth, 1.0)[:, None]
-    if light.parallel:
-        axis = light.direction
-        depth = depth * -(l @ axis)
-        l = np.broadcast_to(-axis, p.shape).copy()
-    return l, depth
+        spec[k, LIGHT.KIND], spec[k, LIGHT.PARALLEL] = LIGHT_KINDS[light.kind], float(light.parallel)
+        spec[k, LIGHT.DIRECTION:LIGHT.DIRECTION + 3] = light.direction
+        spec[k, LIGHT.AXIS:LIGHT.AXIS + 3] = axis / length if length > 0 else axis
+        spec[k, LIGHT.TIGHTNESS] = light.tightness
+        spec[k, LIGHT.COS_RADIUS] = np.cos(np.radians(light.radius))
+        spec[k, LIGHT.COS_FALLOFF] = np.cos(np.radians(light.falloff))
+        spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF] = light.radius, light.falloff
+        spec[k, LIGHT.FADE_DISTANCE], spec[k, LIGHT.FADE_POWER] = light.fade_distance, light.fade_power
+        spec[k, LIGHT.FADES] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
+    return spec
 
 
-def light_attenuation(light, p, l, depth):
-    """The fraction (N,) of ``light``'s colour reaching points ``p`` along ``l`` over ``depth``."""
-    att = np.ones(len(p))
-    if light.kind == "spot":
-        cos = l @ light.direction
-        cos = np.where(depth > 0, -cos, cos)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            att = np.where(cos > 0, np.power(np.where(cos > 0, cos, 1.0), light.tightness), 0.0)
-        inner = np.cos(np.radians(light.radius))
-        if inner > 0:
-            outer = np.cos(np.radians(light.falloff))
-            att = np.where((cos > 0) & (cos < inner), att * smooth_step(outer, inner, cos), att)
-    elif light.kind == "cylinder":
-        axis = light.direction
-        v = p - light.location
-        k = v @ axis
-        r = np.sqrt(dot(v - k[:, None] * axis, v - k[:, None] * axis))
-        inside = (k > 0) & (r < light.falloff)
-        with np.errstate(invalid="ignore", divide="ignore"):
-            x = 1.0 - r / light.falloff
-            att = np.where(inside, np.power(np.where(inside, x, 1.0), light.tightness), 0.0)
-            if light.radius > 0:
-                edge = smooth_step(0.0, 1.0 - light.radius / light.falloff, x)
-                att = np.where(inside & (r > light.radius), att * edge, att)
-    if light.fade_power > 0 and abs(light.fade_distance) > HORIZON:
-        with np.errstate(invalid="ignore", divide="ignore", over="ignore"):
-            fade = 2.0 / (1.0 + np.power(depth / light.fade_distance, light.fade_power))
-        att = np.where(att > 0, att * fade, att)
-    return att
+def lights_toward(position, spec, p):
+    """For each light (rows of ``position`` and ``spec``) and point ``p`` (N, 3): unit directions
+    to the light (L, N, 3), the distance along them (L, N; negative behind a parallel light)
+    and the light's attenuation before shadows (L, N), by the kernels' ``toward_light``."""
+    count, n = len(position), len(p)
+    l, depth, att = np.empty((count, n, 3)), np.empty((count, n)), np.empty((count, n))
+    compiled.get().lights_reaching(np.ascontiguousarray(position, np.float64), spec,
+                                   np.ascontiguousarray(p, np.float64), l, depth, att)
+    return l, depth, att

@@ -19,9 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
-from .compiled.layout import (BUMPS, CAMERA, CHECKER, CYLINDER_LIGHT, DENTS, FOG, FOG_FIELDS, LIGHT, LIGHT_FIELDS,
-                              POINT_LIGHT, SETTINGS, SOLID, SPOT_LIGHT, WRINKLES, PathOutputs, SceneTables,
-                              table_row)
+from .compiled.layout import (BUMPS, CAMERA, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
+                              SceneTables, table_row)
 from .patterns import Checker
 from .pigments import pigment_colors, sky
 from .solids import camera_solids
@@ -86,7 +85,7 @@ class PathTables:
         self.row_frame = c(flat.frame)
         self.row_framed = c(~flat.plain_frame, np.int64)
         self.light_position, self.light_color = c(ps.light_positions), c(ps.light_colors)
-        self.light_casts, self.light_spec = c(ps.light_casts_shadows, np.int64), light_specs(ps.lights)
+        self.light_casts, self.light_spec = c(ps.light_casts_shadows, np.int64), ps.light_spec
         sky = ps.scene.sky_sphere is not None and bool(ps.scene.sky_sphere.pigments)
         self.settings = table_row(SETTINGS, MIN_HIT=ps.min_hit, SHADOW_TOLERANCE=ps.shadow_tolerance,
                                   MAX_DISTANCE=MAX_DISTANCE, ADC_BAILOUT=ps.settings.adc_bailout,
@@ -147,26 +146,6 @@ def normal_tables(ps) -> tuple:
     return kind, amount, generator, point, linear, inverse
 
 
-LIGHT_KINDS = {"point": POINT_LIGHT, "spot": SPOT_LIGHT, "cylinder": CYLINDER_LIGHT}
-
-
-def light_specs(lights) -> np.ndarray:
-    """Each light's kind and shape as the kernel reads them (``layout.LIGHT``; ``shading.toward_light``),
-    with the numbers computed as ``tracer/lighting.py`` computes them."""
-    spec = np.zeros((len(lights), LIGHT_FIELDS))
-    for k, light in enumerate(lights):
-        axis = light.location - light.point_at
-        length = float(np.sqrt(axis @ axis))
-        spec[k, LIGHT.KIND], spec[k, LIGHT.PARALLEL] = LIGHT_KINDS[light.kind], float(light.parallel)
-        spec[k, LIGHT.DIRECTION:LIGHT.DIRECTION + 3] = light.direction
-        spec[k, LIGHT.AXIS:LIGHT.AXIS + 3] = axis / length if length > 0 else axis
-        spec[k, LIGHT.TIGHTNESS] = light.tightness
-        spec[k, LIGHT.COS_RADIUS] = np.cos(np.radians(light.radius))
-        spec[k, LIGHT.COS_FALLOFF] = np.cos(np.radians(light.falloff))
-        spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF] = light.radius, light.falloff
-        spec[k, LIGHT.FADE_DISTANCE], spec[k, LIGHT.FADE_POWER] = light.fade_distance, light.fade_power
-        spec[k, LIGHT.FADES] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
-    return spec
 
 
 def trace_paths(ps, o, d):

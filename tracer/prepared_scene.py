@@ -21,6 +21,7 @@ from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import normal_frames
 from .scene import Scene
+from .lighting import light_specs
 from .solids import solid_textures
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
@@ -105,6 +106,7 @@ class PreparedScene:
         self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
         self.light_casts_shadows = np.array([not li.shadowless for li in self.lights], dtype=bool)
         self.light_highlights = self.light_casts_shadows.astype(np.int64)
+        self.light_spec = light_specs(self.lights)      # each light as the kernels read it
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
         if self.fogs:

@@ -40,6 +40,7 @@ EXPORTS = {
     "primitive_crossings": f"i8, {F}, {F}, {F}, {F}, i8[:,::1], {I}",
     "primitive_normals": f"i8, {F}, {F}, {I}, {F}",
     "round_sphere_hits": f"{F}, {V}, {F}, {F}, {V}, {V}, {V}, {I}",
+    "lights_reaching": f"{F}, {F}, {F}, f8[:,:,::1], {F}, {F}",
 }
 
 

@@ -14,7 +14,7 @@ ones in :data:`EXPORTS` (and all they call) into an extension, or ``tracer.compi
 compiles them just in time when that extension is missing.
 """
 
-from .batch import primitive_crossings, primitive_normals, round_sphere_hits
+from .batch import lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
 from .function_vm import evaluate
 from .height_field import hf_walk
@@ -30,4 +30,4 @@ from .shading import color_map, illuminate
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
                                    camera_rays, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
                                    color_map, build_hierarchy, primitive_crossings, primitive_normals,
-                                   round_sphere_hits)}
+                                   round_sphere_hits, lights_reaching)}

@@ -9,6 +9,7 @@ import numpy as np
 from ..layout import INF, MAX_CROSSINGS
 from ...shapes import sphere
 from .primitives import local_crossings, local_normal
+from .shading import toward_light
 
 
 def primitive_crossings(kind, par, o, d, out_t, out_part, out_start):
@@ -44,3 +45,15 @@ def round_sphere_hits(centers, radii, o, d, tmin, tmax, out_t, out_k):
             if t < best:
                 best, which = t, k
         out_t[r], out_k[r] = best, which
+
+
+def lights_reaching(position, spec, p, out_l, out_depth, out_att):
+    """For every light ``k`` (``position``, ``spec`` rows as ``layout.LIGHT``) and point ``p``: the unit
+    direction towards the light into ``out_l[k]``, the distance along it into ``out_depth[k]`` and
+    the light's attenuation (spot cone, cylinder beam, fading) into ``out_att[k]``: the kernels' own
+    ``toward_light``, for the stage-by-stage integrator."""
+    for k in range(position.shape[0]):
+        for r in range(p.shape[0]):
+            lx, ly, lz, depth, att = toward_light(position, spec, k, p[r, 0], p[r, 1], p[r, 2])
+            out_l[k, r, 0], out_l[k, r, 1], out_l[k, r, 2] = lx, ly, lz
+            out_depth[k, r], out_att[k, r] = depth, att

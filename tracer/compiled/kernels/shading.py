@@ -41,7 +41,7 @@ def lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong, 
 
 
 @kernel(inline=True)
-def _smooth_step(low, high, x):
+def smooth_step(low, high, x):
     if x < low:
         return 0.0
     if x >= high:
@@ -80,7 +80,7 @@ def toward_light(position, spec, k, px, py, pz):
         att = cos ** tightness if cos > 0 else 0.0
         inner, outer = spec[k, LIGHT.COS_RADIUS], spec[k, LIGHT.COS_FALLOFF]
         if inner > 0 and cos > 0 and cos < inner:
-            att = att * _smooth_step(outer, inner, cos)
+            att = att * smooth_step(outer, inner, cos)
     elif kind == CYLINDER_LIGHT:
         vx, vy, vz = px - position[k, 0], py - position[k, 1], pz - position[k, 2]
         along = vx * ax + vy * ay + vz * az
@@ -91,7 +91,7 @@ def toward_light(position, spec, k, px, py, pz):
         x = 1.0 - r / falloff
         att = x ** tightness if inside else 0.0
         if radius > 0 and inside and r > radius:
-            att = att * _smooth_step(0.0, 1.0 - radius / falloff, x)
+            att = att * smooth_step(0.0, 1.0 - radius / falloff, x)
     if spec[k, LIGHT.FADES] != 0 and att > 0:
         att = att * (2.0 / (1.0 + (depth / spec[k, LIGHT.FADE_DISTANCE]) ** spec[k, LIGHT.FADE_POWER]))
     return lx, ly, lz, depth, att
