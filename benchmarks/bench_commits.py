@@ -80,48 +80,34 @@ import tempfile
 import time
 from pathlib import Path
 
+from trees import describe_tree, tree_env
+
 _POVC_LINE = re.compile(r"(\d+)x(\d+),\s*([\d.]+)s,\s*(\d+)\s+rays")
 SIDES = ("old", "new")
 
 
 # ---- the trees -----------------------------------------------------------------
 
-def tree_env(tree: Path) -> dict:
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(tree), os.environ.get("PYTHONPATH")]))
-    env.pop("POVC_KERNELS", None)         # both trees as a user runs them
+def bench_env(tree: Path) -> dict:
+    """``tree_env`` without ``POVC_KERNELS``: both trees as a user runs them."""
+    env = tree_env(tree)
+    env.pop("POVC_KERNELS", None)
     return env
 
 
 def check_tree(python: str, tree: Path, allow_numpy: bool, compileall: bool) -> dict:
     """Where tracer comes from in ``tree``, whether its compiled kernels load, its commit."""
-    code = ("import json, tracer\n"
-            "try:\n"
-            "    import tracer.compiled as c\n"
-            "    k = c.load()\n"
-            "    kern = None if k is None else getattr(k, '__file__', None) or type(k).__name__\n"
-            "except Exception as e:\n"
-            "    kern = None\n"
-            "print(json.dumps({'tracer': tracer.__file__, 'kernels': kern}))\n")
-    proc = subprocess.run([python, "-c", code], cwd=tree, env=tree_env(tree),
-                          capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise SystemExit(f"cannot import tracer from {tree} with {python}:\n{proc.stderr}")
-    info = json.loads(proc.stdout.strip().splitlines()[-1])
+    info = describe_tree(python, tree)
     if not Path(info["tracer"]).resolve().is_relative_to(tree):
         raise SystemExit(f"{tree}: tracer is imported from {info['tracer']}, not from the tree")
     if info["kernels"] is None and not allow_numpy:
         raise SystemExit(f"{tree}: the compiled kernels do not load (povc would run on numpy, "
                          "several times slower); build them or pass --allow-numpy")
-    git = lambda *a: subprocess.run(["git", "-C", str(tree), *a], capture_output=True,
-                                    text=True).stdout.strip()
-    info["commit"] = git("rev-parse", "HEAD") or None
-    info["dirty"] = bool(git("status", "--porcelain", "--untracked-files=no"))
     info["python"] = python
     if compileall:
         folders = [f for f in ("tracer", "sdl", "compare") if (tree / f).is_dir()]
         subprocess.run([python, "-m", "compileall", "-q", *folders], cwd=tree,
-                       env=tree_env(tree), stdout=subprocess.DEVNULL)
+                       env=bench_env(tree), stdout=subprocess.DEVNULL)
     return info
 
 
@@ -193,7 +179,7 @@ def run_once(python: str, tree: Path, s: dict, work: Path, timeout: float) -> di
         load = _load1()
         start = time.perf_counter()
         try:
-            proc = subprocess.run(cmd, cwd=Path(s["path"]).parent, env=tree_env(tree),
+            proc = subprocess.run(cmd, cwd=Path(s["path"]).parent, env=bench_env(tree),
                                   capture_output=True, text=True, errors="replace",
                                   timeout=timeout)
         except subprocess.TimeoutExpired:

@@ -62,6 +62,8 @@ from pathlib import Path
 
 import numpy as np
 
+from trees import describe_tree, tree_env
+
 HERE_TREE = Path(__file__).resolve().parent.parent
 SETTINGS = {
     "160x120": ["+W160", "+H120", "-A"],
@@ -117,36 +119,6 @@ def difference(base: np.ndarray, new: np.ndarray) -> dict:
 
 
 # ---- rendering ------------------------------------------------------------------
-
-def tree_env(tree: Path) -> dict:
-    env = dict(os.environ)
-    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(tree), os.environ.get("PYTHONPATH")]))
-    return env
-
-
-def describe_tree(python: str, tree: Path) -> dict:
-    """Where ``tracer`` is imported from in that tree and whether its compiled kernels load."""
-    code = ("import json, tracer\n"
-            "try:\n"
-            "    import tracer.compiled as c\n"
-            "    k = c.load()\n"
-            "    kern = None if k is None else getattr(k, '__file__', None) or type(k).__name__\n"
-            "except Exception as e:\n"
-            "    kern = None\n"
-            "print(json.dumps({'tracer': tracer.__file__, 'kernels': kern}))\n")
-    proc = subprocess.run([python, "-c", code], cwd=tree, env=tree_env(tree),
-                          capture_output=True, text=True)
-    if proc.returncode != 0:
-        raise SystemExit(f"cannot import tracer from {tree}:\n{proc.stderr}")
-    info = json.loads(proc.stdout.strip().splitlines()[-1])
-    rev = subprocess.run(["git", "-C", str(tree), "rev-parse", "HEAD"],
-                         capture_output=True, text=True)
-    dirty = subprocess.run(["git", "-C", str(tree), "status", "--porcelain",
-                            "--untracked-files=no"], capture_output=True, text=True)
-    info["commit"] = rev.stdout.strip() or None
-    info["dirty"] = bool(dirty.stdout.strip())
-    return info
-
 
 def find_scenes(tree: Path) -> list[str]:
     """Scene names relative to ``scenes/`` without ``.pov`` (``01_sphere``, ``stress/thin_torus``)."""

@@ -50,7 +50,8 @@ def test_the_dispatch_has_one_branch_per_primitive():
         name = cls.kernels.__name__.rsplit(".", 1)[1]
         for fn in ("first", "crossings", "normal"):
             assert f"if kd == {cls.row_kind}:        # {cls.keyword}\n        return {name}.{fn}(" in source
-    assert len(re.findall(r"if kd == \d+:", source)) == 5 * len(shapes.PRIMITIVES)
+    # four dispatch functions (local_crossings, local_normal, first_crossing, all_crossings)
+    assert len(re.findall(r"if kd == \d+:", source)) == 4 * len(shapes.PRIMITIVES)
 
 
 def test_the_function_compiler_and_the_machine_share_their_opcodes():

@@ -75,12 +75,6 @@ def _smooth(u):
     return u * u * (3.0 - 2.0 * u)
 
 
-def _lattice(c):
-    """Cell index (wrapped to 4096) and fraction of one coordinate, as POV-Ray splits it."""
-    n = np.where(c >= 0, np.trunc(c), np.trunc(c - (1.0 - 1e-10)))
-    return (n.astype(np.int64) + 10000) & 0xFFF, c - n
-
-
 def _lattice_sum(x, y, z, offset=0):
     """The blended lattice sum (``kernels/noise.py``); ``offset`` picks another slice of the table (vector noise)."""
     values, h = tables()

@@ -5,7 +5,13 @@ became the only one the tracer runs; tests/test_noise.py checks the kernels agai
 """
 import numpy as np
 
-from tracer.noise import _lattice, _smooth, fractal_sum, tables
+from tracer.noise import _smooth, fractal_sum, tables
+
+
+def _lattice(c):
+    """Cell index (wrapped to 4096) and fraction of one coordinate, as POV-Ray splits it."""
+    n = np.where(c >= 0, np.trunc(c), np.trunc(c - (1.0 - 1e-10)))
+    return (n.astype(np.int64) + 10000) & 0xFFF, c - n
 
 
 def lattice_sum(x, y, z, offset=0):

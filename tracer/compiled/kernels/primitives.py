@@ -2,7 +2,8 @@
 
 Every primitive's module (``tracer/shapes``) holds its own ``first``,
 ``crossings`` and ``normal`` (see ``tracer/shapes/base.py``).  The kernels
-reach them through three functions that branch on the row's kind, one
+reach them through functions that branch on the row's kind (in the
+primitive's own space for the batch path, in world space for the flat table), one
 branch per primitive of :data:`tracer.shapes.PRIMITIVES`; their source is
 written from that list (:func:`dispatch_source`, ``python -m
 tracer.compiled.kernels.primitives`` prints it), so no list of kinds is kept
@@ -25,14 +26,6 @@ from tracer.compiled.layout import INF, ROUND_SPHERE
 
 
 @kernel(inline=True)
-def local_first(kd, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    """(t, part) of the first crossing in (tmin, tmax) of primitive row ``i`` of kind ``kd``, the ray
-    in its own space; inf when none."""
-{first}
-    return INF, 0
-
-
-@kernel(inline=True)
 def local_crossings(kd, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     """Every crossing of primitive row ``i`` of kind ``kd``, the ray in its own space, sorted into
     ``ts``/``parts``: (count, inside at t = -inf)."""
@@ -51,8 +44,9 @@ def local_normal(kd, par, i, px, py, pz, part):
 
 @kernel(inline=True)
 def first_crossing(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    """``local_first`` of row ``i``, the ray in world space (its branches repeated here: numba
-    cannot inline a function whose arguments are computed in an inlined caller's body)."""
+    """(t, part) of row ``i``'s first crossing in (tmin, tmax), the ray in world space; inf when
+    none.  (The branches are written here, not through a second inlined dispatch: numba does not
+    inline a function whose arguments an inlined caller computes.)"""
     kd = kind[i]
     if kd == ROUND_SPHERE:
         return sphere.first_round(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax)
@@ -63,7 +57,7 @@ def first_crossing(kind, inv, par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratc
 
 @kernel(inline=True)
 def all_crossings(kind, inv, par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    """``local_crossings`` of row ``i``, the ray in world space (branches repeated, as above)."""
+    """``local_crossings`` of row ``i``, the ray in world space (its branches written here, as above)."""
     kd = kind[i]
     lox, loy, loz, ldx, ldy, ldz = local_ray(inv, i, ox, oy, oz, dx, dy, dz)
 {crossings_world}
@@ -85,7 +79,6 @@ def dispatch_source() -> str:
 
     return TEMPLATE.format(
         imports="\n".join(f"from tracer.shapes import {name}" for name in sorted(set(names) | {"sphere"})),
-        first=branches("first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch)"),
         crossings=branches("crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts)"),
         normal=branches("normal(par, i, px, py, pz, part)"),
         first_world=branches("first(par, i, lox, loy, loz, ldx, ldy, ldz, tmin, tmax, scratch)"),
@@ -111,7 +104,6 @@ def _load():
 
 
 _dispatch = _load()
-local_first = _dispatch.local_first
 local_crossings = _dispatch.local_crossings
 local_normal = _dispatch.local_normal
 first_crossing = _dispatch.first_crossing
