@@ -10,7 +10,7 @@ STAMP  := $(VENV)/.installed
 venv: $(STAMP)
 
 # the compiled kernels' sources (tracer.compiled.sources() hashes the same files)
-KERNEL_SOURCES := $(wildcard tracer/compiled/*.py tracer/compiled/kernels/*.py tracer/shapes/*.py) tracer/roots.py
+KERNEL_SOURCES := $(wildcard tracer/compiled/*.py tracer/compiled/kernels/*.py tracer/shapes/*.py) tracer/roots.py tracer/polysolve.py
 
 $(STAMP): pyproject.toml $(KERNEL_SOURCES)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)

@@ -20,6 +20,7 @@ from tracer.scene import SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
+from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
 from .keywords import statement_starts
@@ -114,7 +115,7 @@ class _Builder:
         if result is None:
             return
         if isinstance(result, Node):
-            self.scene.add(result)
+            self.scene.add(at_top_level(result))
         elif isinstance(result, Light):
             self.scene.lights.append(result.light)
         elif isinstance(result, CameraSpec):

@@ -34,8 +34,14 @@ def _rays(seed, n=4000):
     return o, d
 
 
+# tested on their own: the superellipsoid against its implicit function
+# (test_superellipsoid.py), the polynomial surfaces against numpy's roots and the
+# primitives they can be written as (test_polynomial.py)
+OWN_TESTS = {"superellipsoid", "poly", "cubic", "quartic"}
+
+
 def test_every_registered_primitive_has_an_oracle():
-    assert set(KEYWORDS) - {"superellipsoid"} <= set(oracle.CROSSINGS)
+    assert set(KEYWORDS) - OWN_TESTS <= set(oracle.CROSSINGS)
 
 
 @pytest.mark.parametrize("name", sorted(SHAPES))

@@ -31,6 +31,11 @@ class CSG(Node):
     def children(self):
         return self.items
 
+    def forget_layout(self):
+        """Drop the box and hierarchy computed from the members (after the members changed)."""
+        self._bvh = None
+        self.__dict__.pop("_local_bounds", None)
+
     def local_bounds(self):
         # children are fixed once the node is built, so the box is computed once
         if not hasattr(self, "_local_bounds"):

@@ -28,7 +28,7 @@ from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
 from .node import transformed_boxes
-from .shapes.base import Primitive
+from .shapes.base import MORE, Primitive
 from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
 from .shapes.sphere import Sphere
@@ -207,6 +207,20 @@ def _world_boxes(rows):
     return transformed_boxes(local, np.array([r.world.matrix for r in rows]).reshape(n, 4, 4))
 
 
+def _with_overflow_rows(par, rows, kinds):
+    """The table ``par`` with the primitives' overflow rows below it, each row pointing at its own."""
+    blocks = [par]
+    at = len(par)
+    for i, r in enumerate(rows):
+        if kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program:
+            overflow = r.shape.overflow_rows()
+            if len(overflow):
+                par[i, MORE] = at
+                blocks.append(overflow)
+                at += len(overflow)
+    return np.ascontiguousarray(np.vstack(blocks)) if len(blocks) > 1 else par
+
+
 class FlatPrimitives:
     """Rows of plain primitives and their hierarchy, answered by the compiled kernel."""
 
@@ -220,6 +234,7 @@ class FlatPrimitives:
         self.par = np.zeros((n, PARAMETERS))
         for i, p in enumerate(params):
             self.par[i, :len(p)] = p
+        self.par = _with_overflow_rows(self.par, rows, self.kind)
         # spheres left round by their transforms are crossed in world space, untransformed
         spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == Sphere.row_kind and r.in_tree], dtype=np.int64)
         if len(spheres):

@@ -6,10 +6,11 @@ from __future__ import annotations
 from lark import Token
 
 from tracer import Node, Texture, Transform
-from tracer.clip import Clipped
+from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
 from tracer.scene import Interior
-from tracer.shapes import Cone
+from tracer.csg import CSG
+from tracer.shapes import Cone, Poly, Quadric, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -18,7 +19,7 @@ from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatte
 
 
 class Flag(str):
-    """An object modifier without a value: no_shadow, inverse, open, hollow."""
+    """An object modifier without a value: no_shadow, inverse, open, hollow, sturm."""
 
 
 class ClipBy:
@@ -26,6 +27,30 @@ class ClipBy:
 
     def __init__(self, objects):
         self.objects = objects
+
+
+class BoundBy:
+    """The objects of a bounded_by { ... } modifier."""
+
+    def __init__(self, objects):
+        self.objects = objects
+
+
+class Linked:
+    """``bounded_by { clipped_by }`` or ``clipped_by { bounded_by }``: the one's objects for the other."""
+
+    def __init__(self, make):
+        self.make = make        # BoundBy or ClipBy
+
+
+def at_top_level(node: Node) -> Node:
+    """A scene's top-level object as POV-Ray links it into the scene: the bounding solids of
+    one that is cheap to intersect (not CSG, a polynomial or a quadric) are dropped, its box
+    kept ("unnecessary bounding object removed")."""
+    bounded = node.target if isinstance(node, Clipped) else node
+    if isinstance(bounded, Bounded) and not isinstance(bounded.target, (CSG, Poly, Quadric)):
+        bounded.box_only()
+    return node
 
 
 def _fresh_copy(node: Node) -> Node:
@@ -39,10 +64,19 @@ class ModifierRules:
     def clipped_by(self, c):
         return ClipBy([self._instance(o.data, o) if isinstance(o, Token) else o for o in c])
 
+    def bounded_by(self, c):
+        return BoundBy([self._instance(o.data, o) if isinstance(o, Token) else o for o in c])
+
+    def clipped_by_bounds(self, c):
+        return Linked(ClipBy)
+
+    def bounded_by_clips(self, c):
+        return Linked(BoundBy)
+
     def flag(self, c):
         flag = Flag(c[0])
-        if str(c[0]) == "hollow":
-            # hollow [on|off]: the value travels with the flag
+        if str(c[0]) in ("hollow", "sturm"):
+            # hollow [on|off], sturm [on|off]: the value travels with the flag
             flag.on = True if len(c) < 2 or c[1] is None else values.truth(c[1])
         return flag
 
@@ -77,15 +111,34 @@ class ModifierRules:
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
                 self._set_interior(node, mod)
+            elif isinstance(mod, Linked):
+                node = self._linked(node, mod, i)
             elif isinstance(mod, ClipBy):
                 self._refuse_open_solids(node, i, "clipped by another object")
                 for obj in mod.objects:
                     self._refuse_open_solids(obj, i, "used in clipped_by")
                 # later modifiers (transforms, textures) act on the clipped whole
-                node = Clipped(node, mod.objects, origin=node.origin)
+                node = clipped(node, mod.objects, origin=node.origin)
+            elif isinstance(mod, BoundBy):
+                for obj in mod.objects:
+                    self._refuse_open_solids(obj, i, "used in bounded_by")
+                node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
         return node
+
+    def _linked(self, node, link, i):
+        """The bounds made the clips, or the clips the bounds, as POV-Ray links them."""
+        have = Clipped if link.make is BoundBy else Bounded
+        word, other = ("bounded_by", "clipped_by") if link.make is BoundBy else ("clipped_by", "bounded_by")
+        if not isinstance(node, have):
+            self.fail(i, f"'{word} {{ {other} }}' needs a {other} before it")
+        solids = node.clips if have is Clipped else node.solids
+        if link.make is BoundBy:
+            # a clipped object is seen only where it meets its clips: bounding by them changes no pixel
+            return node
+        self._refuse_open_solids(node.target, i, "clipped by another object")
+        return clipped(node, solids, origin=node.origin)
 
     def _flag(self, node, flag, i):
         if flag == "no_shadow":
@@ -101,6 +154,16 @@ class ModifierRules:
             # fog reaches inside hollow objects only (and tracer/solids.py hands the
             # flag down to CSG members that do not set their own, as POV-Ray does)
             node.hollow = getattr(flag, "on", True)
+        elif flag == "sturm":
+            # povc's torus solver is robust already (the origin moved to the bounding
+            # sphere, the roots polished): Sturm's method would find the same roots
+            shape = node.target if isinstance(node, Instance) else node
+            if not isinstance(shape, (Poly, Torus)):
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial and torus")
+            if isinstance(shape, Poly):
+                if shape is not node:           # object { Declared sturm }: this copy only
+                    node.target = shape = _fresh_copy(shape)
+                shape.sturm = getattr(flag, "on", True)
 
     def _set_interior(self, node, interior):
         """Give the object (and the textured parts of a CSG) this interior.

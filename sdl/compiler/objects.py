@@ -11,7 +11,9 @@ from lark import Token
 from tracer import IDENTITY, Node
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Superellipsoid, Torus
+from tracer.shapes import Box, Cone, Cubic, Cylinder, Disc, Plane, Poly, Quadric, Quartic, Sphere, Superellipsoid, Torus
+from tracer.polysolve import MAX_ORDER
+from tracer.shapes import polynomial
 from tracer.shapes.height_field import HeightField
 from tracer.shapes.julia import JuliaFractal
 
@@ -19,6 +21,14 @@ from .. import values
 from ..errors import SceneError
 from ..light import Light
 from ..values import to_vector
+
+
+class _Term:
+    """One ``xyz(i, j, k): value`` of a polynomial { }: its powers and its coefficient."""
+    __slots__ = ("powers", "value")
+
+    def __init__(self, powers, value):
+        self.powers, self.value = powers, value
 
 
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
@@ -65,6 +75,55 @@ class ObjectRules:
     def superellipsoid(self, c):
         exponents = lambda self, c, i: self.convert(i, c[i], to_vector, 2, "a 2-vector <e, n>")
         return self._shape(c, Superellipsoid, 1, [exponents])
+
+    def _coefficients(self, c, i, order):
+        """Child i as the term_count(order) coefficients of a polynomial surface."""
+        count = polynomial.term_count(order)
+        v = c[i]
+        items = list(v) if isinstance(v, tuple) else None
+        if items is None or len(items) != count:
+            found = "a float" if isinstance(v, float) else f"{len(items)} values" if items else values.type_name(v)
+            self.fail(i, f"a polynomial of order {order} needs <{count} coefficients>, found {found}")
+        return items
+
+    def _order(self, c, i):
+        order = self.num(c, i, "the order of the polynomial")
+        if order != int(order) or not 2 <= order <= MAX_ORDER:
+            self.fail(i, f"the order of a poly must be a whole number from 2 to {MAX_ORDER}, not {order:g}")
+        return int(order)
+
+    def poly(self, c):
+        order = self._order(c, 1)
+        node = Poly(order, self._coefficients(c, 2, order), origin=self.origin(c[0]))
+        return self.apply_mods(node, c[3:], 3)
+
+    def cubic(self, c):
+        node = Cubic(self._coefficients(c, 1, 3), origin=self.origin(c[0]))
+        return self.apply_mods(node, c[2:], 2)
+
+    def quartic(self, c):
+        node = Quartic(self._coefficients(c, 1, 4), origin=self.origin(c[0]))
+        return self.apply_mods(node, c[2:], 2)
+
+    def polynomial(self, c):
+        """polynomial { order, xyz(i, j, k): coefficient, ... }: the terms named by their powers."""
+        order = self._order(c, 1)
+        coefficients = [0.0] * polynomial.term_count(order)
+        k = 2
+        while k < len(c) and isinstance(c[k], _Term):
+            (i, j, l), value = c[k].powers, c[k].value
+            if min(i, j, l) < 0 or i + j + l > order:
+                self.fail(k, f"xyz({i}, {j}, {l}) is not a term of a polynomial of order {order}")
+            coefficients[polynomial.term_index(order, i, j, l)] = value
+            k += 1
+        node = Poly(order, coefficients, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[k:], k)
+
+    def poly_term(self, c):
+        powers = [self.num(c, n, "a power") for n in range(3)]
+        if any(p != int(p) for p in powers):
+            self.fail(0, "the powers of xyz( , , ) must be whole numbers")
+        return _Term(tuple(int(p) for p in powers), self.num(c, 3, "a coefficient"))
 
     def object_ref(self, c):
         return self._instance(c[0].data, c[0])

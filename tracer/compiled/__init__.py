@@ -44,9 +44,9 @@ BUILD_COMMAND = "make venv   (or: python -m tracer.compiled.build)"
 
 
 def sources() -> list[Path]:
-    """Every file the kernels are compiled from: this package, the shapes' modules, the roots."""
+    """Every file the kernels are compiled from: this package, the shapes' modules, the root solvers."""
     files = [*HERE.glob("*.py"), *HERE.glob("kernels/*.py"), *(TRACER / "shapes").glob("*.py"),
-             TRACER / "roots.py"]
+             TRACER / "roots.py", TRACER / "polysolve.py"]
     return sorted(files, key=lambda p: p.relative_to(TRACER).as_posix())
 
 

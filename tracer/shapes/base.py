@@ -18,8 +18,10 @@ in its own module (``tracer/compiled/jit.py``), one ray at a time:
 * ``normal(par, i, px, py, pz, part)``: the outward normal (any length);
 
 where ``par[i]`` is the row of the primitive's own numbers (:meth:`Primitive.parameters`)
-and the ray is in the primitive's space.  The compiled kernels call these
-for the rows of the flat table; the batch path here calls the same
+and the ray is in the primitive's space.  A primitive with more numbers than a row holds
+(a polynomial's coefficients) keeps the rest in overflow rows of ``par``, below the
+table's rows (:meth:`Primitive.more_parameters`, read with :func:`more`).  The compiled
+kernels call these for the rows of the flat table; the batch path here calls the same
 functions, compiled, for arrays of rays.  Nothing else names a primitive:
 ``tracer/shapes/__init__.py`` finds them, and the kinds, the kernel dispatch
 and the flattening follow.
@@ -38,6 +40,7 @@ from ..node import Node
 
 INF = np.inf
 PARAMETERS = 12         # the most numbers of a primitive's own (its row of the kernels' ``par``)
+MORE = PARAMETERS - 1   # where a row with overflow rows keeps the index of the first
 
 
 class Shape(Node):
@@ -102,10 +105,27 @@ class Primitive(Shape):
         """The primitive's own numbers, its row of the kernels' ``par`` table."""
         return []
 
+    def more_parameters(self) -> list:
+        """Numbers beyond the row's own, kept in overflow rows (column MORE of the row is then not
+        the primitive's: it points at them)."""
+        return []
+
+    def overflow_rows(self) -> np.ndarray:
+        """:meth:`more_parameters` as rows of ``par`` (PARAMETERS numbers each, zero padded)."""
+        more = self.more_parameters()
+        rows = np.zeros((-(-len(more) // PARAMETERS), PARAMETERS))
+        rows.reshape(-1)[:len(more)] = more
+        return rows
+
     def parameter_row(self) -> np.ndarray:
-        row = np.zeros((1, PARAMETERS))
+        """The primitive's row of ``par`` followed by its overflow rows (a table of one primitive)."""
+        overflow = self.overflow_rows()
+        row = np.zeros((1 + len(overflow), PARAMETERS))
         p = self.parameters()
         row[0, :len(p)] = p
+        if len(overflow):
+            row[0, MORE] = 1
+            row[1:] = overflow
         return row
 
     def crossings(self, o, d):
@@ -125,6 +145,12 @@ class Primitive(Shape):
 
 
 # -- kernel helpers every primitive may use ------------------------------------------
+
+@kernel(inline=True)
+def more(par, i, k):
+    """Number k of row i's overflow rows (:meth:`Primitive.more_parameters`)."""
+    return par[np.int64(par[i, MORE]) + k // PARAMETERS, k % PARAMETERS]
+
 
 @kernel(inline=True)
 def first_of_two(t0, p0, t1, p1, tmin, tmax):
