@@ -13,7 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
-from tracer.patterns import ColorMap, PatternPigment, lookup
+from tracer.patterns import PATTERNS, ColorMap, PatternPigment, lookup
 
 from .values import to_color, to_float, to_vector
 
@@ -74,7 +74,9 @@ class PatternMod:
 
     POV-Ray keeps the pigment's transforms ahead of its turbulence whatever
     their order in the block, as ``PatternPigment`` does; a plain colour
-    ignores these modifiers, a checker does not take them.
+    ignores these modifiers, a checker does not take them.  A pattern's own
+    modifier (agate_turb, crackle's form ...) on another pattern is an error,
+    as in POV-Ray.
     """
     name: str
     value: object
@@ -84,6 +86,7 @@ class PatternMod:
             return pigment
         if not isinstance(pigment, PatternPigment):
             raise ValueError(f"'{self.name}' is not supported on a {type(pigment).__name__.lower()} pigment")
+        self.check(pigment)
         pigment = pigment.copy()
         if self.name == "turbulence":
             pigment.turbulence = np.broadcast_to(np.asarray(self.value, float), (3,)).copy()
@@ -92,6 +95,15 @@ class PatternMod:
         else:
             setattr(pigment, {"lambda": "lam"}.get(self.name, self.name), self.value)
         return pigment
+
+    def check(self, pigment):
+        """A ValueError if this is another pattern's own modifier (``solid`` on bozo)."""
+        if not isinstance(pigment, PatternPigment):
+            return
+        owners = [p.name for p in PATTERNS.values() if self.name in p.params]
+        if owners and self.name not in lookup(pigment.pattern).params:
+            raise ValueError(f"'{self.name}' is a modifier of {' and '.join(owners)} only, "
+                             f"not of {pigment.pattern}")
 
 
 def color_map(entries) -> ColorMap:

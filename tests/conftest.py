@@ -10,6 +10,7 @@ from __future__ import annotations
 import json
 import os
 import re
+import subprocess
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -82,6 +83,32 @@ def render_both(povray, request):
     report = getattr(request.node, "rep_call", None)
     if report is not None and report.failed and shots:
         _save_evidence(FAILURES / _folder_name(request.node.name), shots)
+
+
+@pytest.fixture
+def povray_pattern_values(povray, tmp_path):
+    """A function ``(pattern_block, points) -> values``: POV-Ray's pattern values at the points.
+
+    POV-Ray evaluates ``function { pattern { BLOCK } }`` at each point while it
+    parses a tiny scene and prints the values (10 decimals) with #debug.
+    """
+    import numpy as np
+
+    def values(pattern_block, points):
+        lines = ["#version 3.7;", f"#declare F = function {{ pattern {{ {pattern_block} }} }}"]
+        for p in points:
+            x, y, z = (float(c) for c in p)
+            lines.append(f'#debug concat("V ", str(F({x!r}, {y!r}, {z!r}), 0, 10), "\\n")')
+        lines.append("camera { location -5 look_at 0 }")
+        scene = tmp_path / "values.pov"
+        scene.write_text("\n".join(lines) + "\n")
+        proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", f"+O{tmp_path / 'x.png'}", str(scene)],
+                              cwd=tmp_path, capture_output=True, text=True, timeout=120)
+        out = [float(line.split()[1]) for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("V ")]
+        assert len(out) == len(points), proc.stdout + proc.stderr
+        return np.array(out)
+
+    return values
 
 
 def _save_evidence(folder: Path, shots) -> None:

@@ -1,7 +1,6 @@
 """Pattern pigments: bozo & co. with colour maps, turbulence and their SDL, against POV-Ray."""
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -17,20 +16,6 @@ POINTS = [(-1, -1, -1), (-2, 0, 3), (-3, -7, -11), (0, 0, 0), (1, 2, 3), (-0.5, 
           (-123456.789, 98765.4321, -5555.5), (1e6 + 0.37, -1e6 - 0.61, 2.5), (7.77, -8.88, 9.99)]
 
 
-def _povray_values(povray, tmp_path, pattern_block, points):
-    lines = ["#version 3.7;", f"#declare F = function {{ pattern {{ {pattern_block} }} }}"]
-    for p in points:
-        lines.append(f'#debug concat("V ", str(F({p[0]!r}, {p[1]!r}, {p[2]!r}), 0, 10), "\\n")')
-    lines.append("camera { location -5 look_at 0 }")
-    scene = tmp_path / "values.pov"
-    scene.write_text("\n".join(lines) + "\n")
-    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", f"+O{tmp_path / 'x.png'}", str(scene)],
-                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    values = [float(line.split()[1]) for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("V ")]
-    assert len(values) == len(points), proc.stdout + proc.stderr
-    return np.array(values)
-
-
 def _ours(pattern, points, **kw):
     from tracer.patterns import PatternPigment
     pig = PatternPigment(pattern, [(0, (0, 0, 0)), (1, (1, 1, 1))], **kw)
@@ -38,14 +23,13 @@ def _ours(pattern, points, **kw):
 
 
 @pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents"])
-def test_pattern_values_match_povray(povray, tmp_path, pattern):
-    expected = _povray_values(povray, tmp_path, pattern, POINTS)
+def test_pattern_values_match_povray(povray_pattern_values, pattern):
+    expected = povray_pattern_values(pattern, POINTS)
     np.testing.assert_allclose(_ours(pattern, POINTS), expected, atol=2e-6)
 
 
-def test_bozo_with_turbulence_matches_povray(povray, tmp_path):
-    expected = _povray_values(povray, tmp_path, "bozo turbulence <0.6, 0.3, 0.2> octaves 4 omega 0.6 lambda 2.5",
-                              POINTS)
+def test_bozo_with_turbulence_matches_povray(povray_pattern_values):
+    expected = povray_pattern_values("bozo turbulence <0.6, 0.3, 0.2> octaves 4 omega 0.6 lambda 2.5", POINTS)
     ours = _ours("bozo", POINTS, turbulence=(0.6, 0.3, 0.2), octaves=4, omega=0.6, lam=2.5)
     np.testing.assert_allclose(ours, expected, atol=2e-6)
 

@@ -19,6 +19,9 @@ class PigmentRules:
 
     def pigment(self, c):
         body, transforms = c[0], c[1:]
+        for i, t in enumerate(transforms, start=1):
+            if isinstance(t, PatternMod):          # reported here, where the modifier is
+                self.convert(i, body, t.check)
         return PigmentEdit(body, list(transforms))
 
     def pigment_map(self, c):
@@ -86,6 +89,20 @@ class PigmentRules:
 
     def pat_agate_turb(self, c):
         return PatternMod("agate_turb", self.num(c, 0, "a float agate_turb"))
+
+    # crackle's own modifiers
+    def pat_form(self, c):
+        return PatternMod("form", tuple(float(v) for v in self.vec3(c, 0, "a vector form")))
+
+    def pat_metric(self, c):
+        # POV-Ray reads a vector (for old scenes) and keeps its x
+        return PatternMod("metric", float(self.vec3(c, 0, "a float metric")[0]))
+
+    def pat_offset(self, c):
+        return PatternMod("offset", self.num(c, 0, "a float offset"))
+
+    def pat_solid(self, c):
+        return PatternMod("solid", True)
 
     def pat_wave(self, c):
         return PatternMod("wave", c[0][:-len("_wave")])
