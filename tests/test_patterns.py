@@ -22,7 +22,7 @@ def _ours(pattern, points, **kw):
     return pig.colors(np.array(points, dtype=np.float64))[:, 0]
 
 
-@pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents"])
+@pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents", "leopard"])
 def test_pattern_values_match_povray(povray_pattern_values, pattern):
     expected = povray_pattern_values(pattern, POINTS)
     np.testing.assert_allclose(_ours(pattern, POINTS), expected, atol=2e-6)
@@ -156,3 +156,10 @@ def test_an_unknown_pattern_lists_the_known_ones():
     from tracer.patterns import PatternPigment
     with pytest.raises(ValueError, match="unknown pattern 'plaid'.*granite"):
         PatternPigment("plaid")
+
+
+def test_position_patterns_scene_matches_povray(render_both):
+    reference, ours = render_both(SCENES / "46_position_patterns.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10

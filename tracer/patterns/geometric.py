@@ -1,4 +1,4 @@
-"""Patterns of the point's position alone: gradient, onion."""
+"""Patterns of the point's position alone: gradient, onion, leopard."""
 from __future__ import annotations
 
 import numpy as np
@@ -15,3 +15,9 @@ def _gradient(p, pigment, gen):
 @pattern("onion")
 def _onion(p, pigment, gen):
     return np.fmod(np.linalg.norm(p, axis=1), 1.0)
+
+
+@pattern("leopard")
+def _leopard(p, pigment, gen):
+    """Spots on a cubic lattice of period 2 pi: the square of the mean of sin x, sin y and sin z."""
+    return ((np.sin(p[:, 0]) + np.sin(p[:, 1]) + np.sin(p[:, 2])) / 3.0) ** 2
