@@ -163,3 +163,10 @@ def test_position_patterns_scene_matches_povray(render_both):
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10
+
+
+def test_gradient_vector_is_normalised_as_in_povray(povray_pattern_values):
+    """POV-Ray normalises gradient's vector when it parses it: <1, 1, 1> is the unit diagonal."""
+    expected = povray_pattern_values("gradient <1, 1, 1>", POINTS)
+    got = _ours("gradient", POINTS, vector=np.array([1.0, 1.0, 1.0]))
+    np.testing.assert_allclose(got, expected, atol=2e-6)

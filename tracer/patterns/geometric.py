@@ -8,7 +8,10 @@ from .registry import pattern
 
 @pattern("gradient", vector=True)
 def _gradient(p, pigment, gen):
-    v = p @ np.asarray(pigment.vector, dtype=np.float64)
+    """The distance along the gradient's direction (POV-Ray normalises the vector when it parses it)."""
+    direction = np.asarray(pigment.vector, dtype=np.float64)
+    length = np.linalg.norm(direction)
+    v = p @ (direction / length if length > 0 else direction)
     return np.where(v > 1.0, np.fmod(v, 1.0), v)
 
 
