@@ -170,3 +170,26 @@ def test_gradient_vector_is_normalised_as_in_povray(povray_pattern_values):
     expected = povray_pattern_values("gradient <1, 1, 1>", POINTS)
     got = _ours("gradient", POINTS, vector=np.array([1.0, 1.0, 1.0]))
     np.testing.assert_allclose(got, expected, atol=2e-6)
+
+
+@pytest.mark.parametrize("block, name, settings", [
+    ("radial", "radial", {}),
+    ("radial frequency 3 phase 0.2", "radial", {"frequency": 3.0, "phase": 0.2}),
+    ("planar", "planar", {}), ("spherical", "spherical", {}), ("cylindrical", "cylindrical", {}),
+    ("boxed", "boxed", {}),
+    ("quilted", "quilted", {}),
+    ("quilted control0 0.3 control1 0.8", "quilted", {"control0": 0.3, "control1": 0.8}),
+])
+def test_position_pattern_values_match_povray(povray_pattern_values, block, name, settings):
+    """The position patterns' values, POV-Ray's default frequency (none for quilted) and single-precision
+    settings included, at points near the origin (where the density shapes are not 0)."""
+    points = [(0.1, 0.2, 0.3), (-0.4, 0.05, 0.6), (0.7, -0.2, -0.1), (0.0005, 0.9, -0.0002), (-0.3, -0.6, 0.2),
+              (2.5, -1.25, 3.75), (-2.0, 3.0, -1.0)] + POINTS
+    expected = povray_pattern_values(block, points)
+    from tracer.patterns import PatternPigment
+    pig = PatternPigment(name, [(0, (0, 0, 0)), (1, (1, 1, 1))])
+    for k, v in settings.items():
+        setattr(pig, k, v)
+    got = pig.colors(np.array(points, dtype=np.float64))[:, 0]
+    np.testing.assert_allclose(got, expected, atol=2e-10)
+    assert np.ptp(expected) > 0.3

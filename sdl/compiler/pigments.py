@@ -104,6 +104,9 @@ class PigmentRules:
     def pat_solid(self, c):
         return PatternMod("solid", True)
 
+    # quilted's
+    pat_control0, pat_control1 = _pattern_float("control0"), _pattern_float("control1")
+
     def pat_wave(self, c):
         return PatternMod("wave", c[0][:-len("_wave")])
 

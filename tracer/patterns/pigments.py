@@ -18,6 +18,11 @@ from .registry import WARP, lookup
 from .waves import WAVES
 
 
+def single(v) -> float:
+    """``v`` rounded to single precision, as POV-Ray 3.7 stores frequency, phase and a few pattern settings."""
+    return float(np.float32(v))
+
+
 class Pigment:
     def __init__(self, transform: Transform = IDENTITY):
         self.transform = transform     # pigment space -> texture space
@@ -92,7 +97,7 @@ class PatternPigment(Pigment):
     point first or is the pattern's own.
     """
 
-    def __init__(self, pattern: str, color_map=None, *, vector=None, frequency=1.0, phase=0.0,
+    def __init__(self, pattern: str, color_map=None, *, vector=None, frequency=None, phase=0.0,
                  turbulence=None, octaves=6, omega=0.5, lam=2.0, noise_generator=None, **kw):
         super().__init__(**kw)
         entry = lookup(pattern)
@@ -103,7 +108,9 @@ class PatternPigment(Pigment):
         self.wave_exponent = 1.0
         self.color_map = color_map if isinstance(color_map, (ColorMap, PigmentMap)) else ColorMap(color_map or entry.default_map)
         self.vector = vector
-        self.frequency, self.phase = float(frequency), float(phase)
+        # the pattern's default frequency unless given (0, no frequency, for the tilings)
+        self.frequency = entry.frequency if frequency is None else float(frequency)
+        self.phase = float(phase)
         self.turbulence = None if turbulence is None else np.broadcast_to(np.asarray(turbulence, float), (3,))
         self.octaves, self.omega, self.lam = octaves, omega, lam
         self.noise_generator = noise_generator
@@ -118,7 +125,7 @@ class PatternPigment(Pigment):
             p = noise.turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
         value = entry.value(p, self, gen)
         if self.frequency != 0.0:
-            value = np.fmod(value * self.frequency + self.phase, 1.00001)
+            value = np.fmod(value * single(self.frequency) + single(self.phase), 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
         value = WAVES[self.wave](value, self.wave_exponent)
         return self.color_map(value, p)

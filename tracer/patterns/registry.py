@@ -33,6 +33,7 @@ class Pattern:
     wave: str              # the default wave type ("ramp", "triangle", ...: tracer/patterns/waves.py)
     vector: bool           # the SDL gives it a vector (gradient <x, y, z>), kept as pigment.vector
     params: dict = field(default_factory=dict)   # its own modifiers and their defaults (agate_turb)
+    frequency: float = 1.0  # the default frequency: 0 (none) for the tilings and quilted, as in POV-Ray
 
 
 # name -> Pattern, in the order of registration (modules by name, then order in the module)
@@ -40,7 +41,7 @@ PATTERNS: dict[str, Pattern] = {}
 
 
 def pattern(name: str, *, default_map=GRAY_MAP, turbulence: str = WARP, wave: str = "ramp",
-            vector: bool = False, params: dict | None = None):
+            vector: bool = False, params: dict | None = None, frequency: float = 1.0):
     """Register the decorated function as the POV-Ray pattern ``name`` (stack it for aliases)."""
     if turbulence not in TURBULENCE_KINDS:
         raise ValueError(f"pattern {name!r}: turbulence is one of {TURBULENCE_KINDS}, not {turbulence!r}")
@@ -49,7 +50,8 @@ def pattern(name: str, *, default_map=GRAY_MAP, turbulence: str = WARP, wave: st
         if name in PATTERNS:
             raise ValueError(f"pattern {name!r} is registered twice "
                              f"({PATTERNS[name].value.__module__} and {fn.__module__})")
-        PATTERNS[name] = Pattern(name, fn, tuple(default_map), turbulence, wave, vector, dict(params or {}))
+        PATTERNS[name] = Pattern(name, fn, tuple(default_map), turbulence, wave, vector, dict(params or {}),
+                                 float(frequency))
         return fn
     return register
 
