@@ -205,6 +205,19 @@ def solid(color) -> Solid:
     return Solid(np.asarray(to_color(color), dtype=np.float64))
 
 
+def tiling(name, colors) -> PatternPigment:
+    """``brick|hexagon|square|triangular [colour, ...]``: colour i for the tiles of value i.
+
+    As in POV-Ray, the colours not given are the pattern's default ones.
+    """
+    defaults = [c for _, c in lookup(name).default_map]
+    if len(colors) > len(defaults):
+        raise ValueError(f"{name} takes at most {len(defaults)} colours, not {len(colors)}")
+    given = [to_color(c) for c in colors]
+    entries = [(float(i), c) for i, c in enumerate(given + defaults[len(given):])]
+    return PatternPigment(name, entries)
+
+
 def checker(colors) -> Checker:
     defaults = [(0, 0, 1, 0, 0), (0, 1, 0, 0, 0)]   # blue and green, as POV-Ray
     given = [np.asarray(to_color(c), dtype=np.float64) for c in colors]

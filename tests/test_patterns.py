@@ -110,7 +110,8 @@ def test_grammar_pattern_names_are_the_registry():
     """The grammar's pattern names are the registered patterns, both ways; those that take a vector
     are exactly ``vector_pattern_name``'s."""
     from tracer.patterns import PATTERNS
-    plain, vector = _grammar_words("pattern_name"), _grammar_words("vector_pattern_name")
+    plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name")
+    vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"
     assert set(PATTERNS) - (plain | vector) == set(), "registered but not in sdl/grammar.lark"

@@ -11,7 +11,7 @@ from tracer import Solid
 from tracer.patterns import PigmentMap
 
 from ..errors import SceneError
-from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid
+from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid, tiling
 
 
 class PigmentRules:
@@ -52,6 +52,12 @@ class PigmentRules:
 
     def vector_pattern_name(self, c):
         return str(c[0])
+
+    def tiling_pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_tiling(self, c):
+        return self.convert(0, list(c[1:]), lambda colors: tiling(c[0], colors))
 
     def pigment_vector_pattern(self, c):
         return self.convert(1, c[1], lambda v: pattern_pigment(c[0], v))
@@ -106,6 +112,13 @@ class PigmentRules:
 
     # quilted's
     pat_control0, pat_control1 = _pattern_float("control0"), _pattern_float("control1")
+
+    # brick's
+    def pat_brick_size(self, c):
+        return PatternMod("brick_size", tuple(float(v) for v in self.vec3(c, 0, "a vector brick_size")))
+
+    def pat_mortar(self, c):
+        return PatternMod("mortar", self.num(c, 0, "a float mortar") - 2e-10)   # as POV-Ray stores it
 
     def pat_wave(self, c):
         return PatternMod("wave", c[0][:-len("_wave")])
