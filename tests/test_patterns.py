@@ -110,7 +110,7 @@ def test_grammar_pattern_names_are_the_registry():
     """The grammar's pattern names are the registered patterns, both ways; those that take a vector
     are exactly ``vector_pattern_name``'s."""
     from tracer.patterns import PATTERNS
-    plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name")
+    plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name") | _grammar_words("arms_pattern_name")
     vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"
@@ -194,3 +194,28 @@ def test_position_pattern_values_match_povray(povray_pattern_values, block, name
     got = pig.colors(np.array(points, dtype=np.float64))[:, 0]
     np.testing.assert_allclose(got, expected, atol=2e-10)
     assert np.ptp(expected) > 0.3
+
+
+@pytest.mark.parametrize("block, name, settings", [
+    ("spiral1 3", "spiral1", {"arms": 3}),
+    ("spiral2 5", "spiral2", {"arms": 5}),
+    ("spiral1 2 turbulence 0.4 octaves 3", "spiral1", {"arms": 2, "turbulence": 0.4, "octaves": 3}),
+    ("spiral2 4 turbulence <0.3, 0.1, 0.2>", "spiral2", {"arms": 4, "turbulence": (0.3, 0.1, 0.2)}),
+])
+def test_spiral_values_match_povray(povray_pattern_values, block, name, settings):
+    """The spirals' values, with their default triangle wave and their turbulence taken twice."""
+    from tracer.patterns import PatternPigment
+    expected = povray_pattern_values(block, POINTS)
+    arms = settings.pop("arms")
+    pig = PatternPigment(name, [(0, (0, 0, 0)), (1, (1, 1, 1))], **settings)
+    pig.arms = arms
+    got = pig.colors(np.array(POINTS, dtype=np.float64))[:, 0]
+    np.testing.assert_allclose(got, expected, atol=2e-10)
+    assert np.ptp(expected) > 0.3
+
+
+def test_spirals_scene_matches_povray(render_both):
+    reference, ours = render_both(SCENES / "48_spirals.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10

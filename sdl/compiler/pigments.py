@@ -59,6 +59,13 @@ class PigmentRules:
     def pigment_tiling(self, c):
         return self.convert(0, list(c[1:]), lambda colors: tiling(c[0], colors))
 
+    def arms_pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_arms_pattern(self, c):
+        arms = int(self.num(c, 1, f"a float number of {c[0]} arms"))    # POV-Ray keeps a short
+        return PatternMod("arms", arms).apply(pattern_pigment(c[0]))
+
     def pigment_vector_pattern(self, c):
         return self.convert(1, c[1], lambda v: pattern_pigment(c[0], v))
 
