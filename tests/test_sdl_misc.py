@@ -65,7 +65,7 @@ def test_declared_camera():
 @pytest.mark.parametrize("text, message", [
     ("camera { cylinder 1 location -z }", r"t.pov:1:10: the cylinder camera \('cylinder 1'\) is not supported"),
     ("camera { fisheye }", "t.pov:1:10: 'fisheye' is a POV-Ray keyword povc does not support yet"),
-    ("camera { spherical }", "'spherical' is a POV-Ray keyword"),
+    ("camera { spherical }", "t.pov:1:10: the spherical camera is not supported yet"),
     ("camera { panoramic }", "'panoramic' is a POV-Ray keyword"),
     ("camera { ultra_wide_angle }", "'ultra_wide_angle' is a POV-Ray keyword"),
 ])

@@ -54,5 +54,9 @@ class CameraRules:
         raise SceneError.at(c[0], f"the cylinder camera ('cylinder {self.num(c, 1):g}') is not "
                             "supported yet: povc renders perspective and orthographic cameras")
 
+    def cam_spherical(self, c):
+        raise SceneError.at(c[0], "the spherical camera is not supported yet: povc renders perspective and "
+                            "orthographic cameras")
+
     def cam_angle(self, c):
         return "angle", self.num(c, 0, "a float angle")
