@@ -1,7 +1,6 @@
 """Pattern pigments: bozo & co. with colour maps, turbulence and their SDL, against POV-Ray."""
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import numpy as np
@@ -17,35 +16,20 @@ POINTS = [(-1, -1, -1), (-2, 0, 3), (-3, -7, -11), (0, 0, 0), (1, 2, 3), (-0.5, 
           (-123456.789, 98765.4321, -5555.5), (1e6 + 0.37, -1e6 - 0.61, 2.5), (7.77, -8.88, 9.99)]
 
 
-def _povray_values(povray, tmp_path, pattern_block, points):
-    lines = ["#version 3.7;", f"#declare F = function {{ pattern {{ {pattern_block} }} }}"]
-    for p in points:
-        lines.append(f'#debug concat("V ", str(F({p[0]!r}, {p[1]!r}, {p[2]!r}), 0, 10), "\\n")')
-    lines.append("camera { location -5 look_at 0 }")
-    scene = tmp_path / "values.pov"
-    scene.write_text("\n".join(lines) + "\n")
-    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", f"+O{tmp_path / 'x.png'}", str(scene)],
-                          cwd=tmp_path, capture_output=True, text=True, timeout=120)
-    values = [float(line.split()[1]) for line in (proc.stdout + proc.stderr).splitlines() if line.startswith("V ")]
-    assert len(values) == len(points), proc.stdout + proc.stderr
-    return np.array(values)
-
-
 def _ours(pattern, points, **kw):
     from tracer.patterns import PatternPigment
     pig = PatternPigment(pattern, [(0, (0, 0, 0)), (1, (1, 1, 1))], **kw)
     return pig.colors(np.array(points, dtype=np.float64))[:, 0]
 
 
-@pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents"])
-def test_pattern_values_match_povray(povray, tmp_path, pattern):
-    expected = _povray_values(povray, tmp_path, pattern, POINTS)
+@pytest.mark.parametrize("pattern", ["bozo", "granite", "wrinkles", "dents", "leopard"])
+def test_pattern_values_match_povray(povray_pattern_values, pattern):
+    expected = povray_pattern_values(pattern, POINTS)
     np.testing.assert_allclose(_ours(pattern, POINTS), expected, atol=2e-6)
 
 
-def test_bozo_with_turbulence_matches_povray(povray, tmp_path):
-    expected = _povray_values(povray, tmp_path, "bozo turbulence <0.6, 0.3, 0.2> octaves 4 omega 0.6 lambda 2.5",
-                              POINTS)
+def test_bozo_with_turbulence_matches_povray(povray_pattern_values):
+    expected = povray_pattern_values("bozo turbulence <0.6, 0.3, 0.2> octaves 4 omega 0.6 lambda 2.5", POINTS)
     ours = _ours("bozo", POINTS, turbulence=(0.6, 0.3, 0.2), octaves=4, omega=0.6, lam=2.5)
     np.testing.assert_allclose(ours, expected, atol=2e-6)
 
@@ -126,7 +110,8 @@ def test_grammar_pattern_names_are_the_registry():
     """The grammar's pattern names are the registered patterns, both ways; those that take a vector
     are exactly ``vector_pattern_name``'s."""
     from tracer.patterns import PATTERNS
-    plain, vector = _grammar_words("pattern_name"), _grammar_words("vector_pattern_name")
+    plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name") | _grammar_words("arms_pattern_name")
+    vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"
     assert set(PATTERNS) - (plain | vector) == set(), "registered but not in sdl/grammar.lark"
@@ -172,3 +157,65 @@ def test_an_unknown_pattern_lists_the_known_ones():
     from tracer.patterns import PatternPigment
     with pytest.raises(ValueError, match="unknown pattern 'plaid'.*granite"):
         PatternPigment("plaid")
+
+
+def test_position_patterns_scene_matches_povray(render_both):
+    reference, ours = render_both(SCENES / "46_position_patterns.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+def test_gradient_vector_is_normalised_as_in_povray(povray_pattern_values):
+    """POV-Ray normalises gradient's vector when it parses it: <1, 1, 1> is the unit diagonal."""
+    expected = povray_pattern_values("gradient <1, 1, 1>", POINTS)
+    got = _ours("gradient", POINTS, vector=np.array([1.0, 1.0, 1.0]))
+    np.testing.assert_allclose(got, expected, atol=2e-6)
+
+
+@pytest.mark.parametrize("block, name, settings", [
+    ("radial", "radial", {}),
+    ("radial frequency 3 phase 0.2", "radial", {"frequency": 3.0, "phase": 0.2}),
+    ("planar", "planar", {}), ("spherical", "spherical", {}), ("cylindrical", "cylindrical", {}),
+    ("boxed", "boxed", {}),
+    ("quilted", "quilted", {}),
+    ("quilted control0 0.3 control1 0.8", "quilted", {"control0": 0.3, "control1": 0.8}),
+])
+def test_position_pattern_values_match_povray(povray_pattern_values, block, name, settings):
+    """The position patterns' values, POV-Ray's default frequency (none for quilted) and single-precision
+    settings included, at points near the origin (where the density shapes are not 0)."""
+    points = [(0.1, 0.2, 0.3), (-0.4, 0.05, 0.6), (0.7, -0.2, -0.1), (0.0005, 0.9, -0.0002), (-0.3, -0.6, 0.2),
+              (2.5, -1.25, 3.75), (-2.0, 3.0, -1.0)] + POINTS
+    expected = povray_pattern_values(block, points)
+    from tracer.patterns import PatternPigment
+    pig = PatternPigment(name, [(0, (0, 0, 0)), (1, (1, 1, 1))])
+    for k, v in settings.items():
+        setattr(pig, k, v)
+    got = pig.colors(np.array(points, dtype=np.float64))[:, 0]
+    np.testing.assert_allclose(got, expected, atol=2e-10)
+    assert np.ptp(expected) > 0.3
+
+
+@pytest.mark.parametrize("block, name, settings", [
+    ("spiral1 3", "spiral1", {"arms": 3}),
+    ("spiral2 5", "spiral2", {"arms": 5}),
+    ("spiral1 2 turbulence 0.4 octaves 3", "spiral1", {"arms": 2, "turbulence": 0.4, "octaves": 3}),
+    ("spiral2 4 turbulence <0.3, 0.1, 0.2>", "spiral2", {"arms": 4, "turbulence": (0.3, 0.1, 0.2)}),
+])
+def test_spiral_values_match_povray(povray_pattern_values, block, name, settings):
+    """The spirals' values, with their default triangle wave and their turbulence taken twice."""
+    from tracer.patterns import PatternPigment
+    expected = povray_pattern_values(block, POINTS)
+    arms = settings.pop("arms")
+    pig = PatternPigment(name, [(0, (0, 0, 0)), (1, (1, 1, 1))], **settings)
+    pig.arms = arms
+    got = pig.colors(np.array(POINTS, dtype=np.float64))[:, 0]
+    np.testing.assert_allclose(got, expected, atol=2e-10)
+    assert np.ptp(expected) > 0.3
+
+
+def test_spirals_scene_matches_povray(render_both):
+    reference, ours = render_both(SCENES / "48_spirals.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10

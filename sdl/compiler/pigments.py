@@ -11,7 +11,7 @@ from tracer import Solid
 from tracer.patterns import PigmentMap
 
 from ..errors import SceneError
-from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid
+from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid, tiling
 
 
 class PigmentRules:
@@ -19,6 +19,9 @@ class PigmentRules:
 
     def pigment(self, c):
         body, transforms = c[0], c[1:]
+        for i, t in enumerate(transforms, start=1):
+            if isinstance(t, PatternMod):          # reported here, where the modifier is
+                self.convert(i, body, t.check)
         return PigmentEdit(body, list(transforms))
 
     def pigment_map(self, c):
@@ -49,6 +52,19 @@ class PigmentRules:
 
     def vector_pattern_name(self, c):
         return str(c[0])
+
+    def tiling_pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_tiling(self, c):
+        return self.convert(0, list(c[1:]), lambda colors: tiling(c[0], colors))
+
+    def arms_pattern_name(self, c):
+        return str(c[0])
+
+    def pigment_arms_pattern(self, c):
+        arms = int(self.num(c, 1, f"a float number of {c[0]} arms"))    # POV-Ray keeps a short
+        return PatternMod("arms", arms).apply(pattern_pigment(c[0]))
 
     def pigment_vector_pattern(self, c):
         return self.convert(1, c[1], lambda v: pattern_pigment(c[0], v))
@@ -86,6 +102,30 @@ class PigmentRules:
 
     def pat_agate_turb(self, c):
         return PatternMod("agate_turb", self.num(c, 0, "a float agate_turb"))
+
+    # crackle's own modifiers
+    def pat_form(self, c):
+        return PatternMod("form", tuple(float(v) for v in self.vec3(c, 0, "a vector form")))
+
+    def pat_metric(self, c):
+        # POV-Ray reads a vector (for old scenes) and keeps its x
+        return PatternMod("metric", float(self.vec3(c, 0, "a float metric")[0]))
+
+    def pat_offset(self, c):
+        return PatternMod("offset", self.num(c, 0, "a float offset"))
+
+    def pat_solid(self, c):
+        return PatternMod("solid", True)
+
+    # quilted's
+    pat_control0, pat_control1 = _pattern_float("control0"), _pattern_float("control1")
+
+    # brick's
+    def pat_brick_size(self, c):
+        return PatternMod("brick_size", tuple(float(v) for v in self.vec3(c, 0, "a vector brick_size")))
+
+    def pat_mortar(self, c):
+        return PatternMod("mortar", self.num(c, 0, "a float mortar") - 2e-10)   # as POV-Ray stores it
 
     def pat_wave(self, c):
         return PatternMod("wave", c[0][:-len("_wave")])
