@@ -15,10 +15,12 @@ from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.compiled.layout import CSG
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Sphere, Torus
+from tracer.clip import Bounded
+from tracer.shapes import Box, Cone, Cylinder, Disc, Plane, Quadric, Quartic, Sphere, Torus
 from tracer.transform import IDENTITY
 
 from oracles import hierarchy as oracle_hierarchy
+from oracles import shapes as oracle_shapes
 
 
 def on_numpy_alone(monkeypatch, fn, *args, **kwargs):
@@ -210,12 +212,22 @@ def _csg_trees():
     yield "clipped csg", Union([Clipped(Difference([cube(), ball()]), [Sphere((0.5, 0.5, 0), 1.4)]),
                                 Clipped(Torus(1.2, 0.2), [inv])])
     yield "csg of clipped", Difference([Clipped(ball(), [Box((-2, -2, -2), (2, 0.5, 2))]), rod(1)])
+    # bounded_by: only the rays that meet the bounds (and their box) ahead see the object
+    yield "bounded", Bounded(ball(), [Box((-2, -0.3, -2), (2, 0.3, 2)), Sphere((0.3, 0, 0), 1.0)])
+    yield "bounded union", Bounded(Union([ball(), Box((0, -0.5, -0.5), (1.8, 0.5, 0.5))]), [Sphere((0.6, 0, 0), 0.9)])
+    yield "bounded quartic", Difference([Bounded(Quartic(oracle_shapes.torus_quartic(1.0, 0.35)), [Sphere((0, 0, 0), 1.2)]),
+                                         rod(2)])
     # isosurfaces: every root (all_intersections), closed by the container where the ray leaves it
     bumpy = "sqrt(x*x + y*y + z*z) - 0.8 + 0.1 * sin(8*x) * sin(8*y) * sin(8*z)"
     yield "isosurfaces", Union([
         Difference([_isosurface(bumpy, max_gradient=2.0, max_trace=10), Box((0, 0, -2), (2, 2, 0)), rod(0)]),
         Intersection([_isosurface("f_torus(x, y, z, 0.6, 0.25)", container="sphere", radius=0.9, max_trace=4,
                                   normal="central"), Plane((0, 1, 0.3), 0.1)])])
+
+
+# POV-Ray's closed-form quartic magnifies the last-bit differences between the two paths'
+# ray transforms (measured: 2.3e-9 relative at most)
+RTOL = {"bounded quartic": 1e-8}
 
 
 @pytest.mark.parametrize("name", [n for n, _ in _csg_trees()])
@@ -230,7 +242,7 @@ def test_kernel_csg_equals_numpy_csg(name):
     assert want.found.sum() > 500
     assert np.array_equal(got.found, want.found)
     f = want.found
-    assert np.allclose(got.t[f], want.t[f], rtol=1e-10, atol=1e-12)
+    assert np.allclose(got.t[f], want.t[f], rtol=RTOL.get(name, 1e-10), atol=1e-12)
     assert np.array_equal(got.leaf, want.leaf)
     gn = got.normal[f] / np.linalg.norm(got.normal[f], axis=1)[:, None]
     wn = want.normal[f] / np.linalg.norm(want.normal[f], axis=1)[:, None]

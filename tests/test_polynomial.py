@@ -13,6 +13,8 @@ from tracer import polysolve
 from tracer.shapes import Poly, Quartic, Sphere, Torus
 from tracer.shapes.polynomial import BINOMIAL, term_count, term_index
 
+from oracles import shapes as oracle
+
 RNG = np.random.default_rng(7)
 
 
@@ -63,22 +65,11 @@ def _rays(n=400, spread=4.0):
     return o, target - o
 
 
-def _torus_quartic(R, r):
-    """(x^2 + y^2 + z^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) as POV-Ray's 35 coefficients."""
-    c = np.zeros(35)
-    k = R * R - r * r
-    for powers, value in {(4, 0, 0): 1, (0, 4, 0): 1, (0, 0, 4): 1, (2, 2, 0): 2, (2, 0, 2): 2, (0, 2, 2): 2,
-                          (2, 0, 0): 2 * k - 4 * R * R, (0, 2, 0): 2 * k, (0, 0, 2): 2 * k - 4 * R * R,
-                          (0, 0, 0): k * k}.items():
-        c[term_index(4, *powers)] = value
-    return c
-
-
 @pytest.mark.parametrize("sturm", [False, True])
 def test_quartic_torus_crosses_where_the_torus_does(sturm):
     o, d = _rays()
     torus_t, _, _ = Torus(3.0, 1.0).crossings(o, d)
-    quartic_t, start, _ = Quartic(_torus_quartic(3.0, 1.0), sturm=sturm).crossings(o, d)
+    quartic_t, start, _ = Quartic(oracle.torus_quartic(3.0, 1.0), sturm=sturm).crossings(o, d)
     hit = np.isfinite(torus_t[:, 0])
     assert hit.sum() > 50 and not start.any()
     assert np.array_equal(np.isfinite(quartic_t), np.isfinite(torus_t))

@@ -184,7 +184,8 @@ class Bounded(Limited):
         """The target's own nearest hit (a union's inner surfaces kept), for the rays that see it."""
         lo, ld = self.to_local(o, d)
         h = self.target.hit(lo, ld, tmin, tmax)
-        h.t[~self.seen_by(lo, ld)] = np.inf
+        unseen = ~self.seen_by(lo, ld)
+        h.t[unseen], h.leaf[unseen], h.texture[unseen], h.normal[unseen] = np.inf, -1, -1, 0.0
         if h.found.any():
             h.normal = self.normal_to_parent(h.normal)
         self.resolve_texture(h.texture, h.ppoint, o, d, h.t)

@@ -19,8 +19,8 @@ from __future__ import annotations
 import numpy as np
 
 from . import noise
-from .clip import Clipped
-from .compiled.layout import (CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS, INTERSECTION, INVERT, ISO, ISO_FIELDS,
+from .clip import Bounded, Clipped
+from .compiled.layout import (BOUND, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS, INTERSECTION, INVERT, ISO, ISO_FIELDS,
                               ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, PARAMETERS, ROUND_SPHERE, UNION,
                               Geometry, table_row)
 from .csg import Difference, Intersection, Merge, Union
@@ -125,6 +125,13 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
             if most is None or _program(clip, world, texture, frame, casts, rows, program, budget) is None:
                 return None
             program.append((CLIP, 0, 0.0))
+    elif type(node) is Bounded:
+        # the target's crossings, kept for the rays that meet every culling solid ahead
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        for solid in node.culling_solids():
+            if most is None or _program(solid, world, texture, frame, casts, rows, program, budget) is None:
+                return None
+            program.append((BOUND, 0, 0.0))
     elif type(node) is Instance:
         most = _program(node.target, world, texture, frame, casts, rows, program, budget)
     else:
@@ -157,6 +164,40 @@ def _csg_row(node, parent, texture, frame, casts, rows, budget) -> bool:
     return True
 
 
+def _bounded_member_row(member, bounded, parent, texture, frame, casts, rows, budget) -> bool:
+    """One member of a bounded union as a row of its own, culled by the union's bounds (so the
+    union keeps its members' surfaces): the member's program, then each culling solid's and BOUND."""
+    start, program = len(rows), []
+    rows.append(None)
+    world = bounded.transform.then(parent) if bounded.transform is not IDENTITY else parent
+    union = bounded.target
+    if bounded.texture_id >= 0:
+        texture, frame = bounded.texture_id, parent
+    union_world = union.transform.then(world) if union.transform is not IDENTITY else world
+    union_texture, union_frame = (union.texture_id, world) if union.texture_id >= 0 else (texture, frame)
+    ok = _program(member, union_world, union_texture, union_frame, casts, rows, program, budget) is not None
+    for solid in bounded.culling_solids():
+        ok = ok and _program(solid, world, texture, frame, casts, rows, program, budget) is not None
+        program.append((BOUND, 0, 0.0))
+    if not ok or _stack_depth(program) > MAX_DEPTH:
+        del rows[start:]
+        return False
+    member_world = member.transform.then(union_world) if member.transform is not IDENTITY else union_world
+    rows[start] = _Row(_BoundedMember(member, bounded), member_world, union_texture, union_frame, casts,
+                       program=program)
+    return True
+
+
+class _BoundedMember:
+    """The shape of a bounded union's member row: the member's box, the union's ids."""
+
+    def __init__(self, member, bounded):
+        self.member, self.inverse, self.leaf_id = member, False, member.leaf_id
+
+    def local_bounds(self):
+        return self.member.local_bounds()
+
+
 def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
     """Rows for ``node`` placed by ``parent``; False when part of it is not flat."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
@@ -168,7 +209,10 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
             return False
         rows.append(_Row(node, world, texture, frame, casts))
         return True
-    if type(node) in (Merge, Intersection, Difference, Clipped):
+    if type(node) is Bounded and type(node.target) is Union and not node.target.inverse:
+        return all(_bounded_member_row(m, node, parent, texture, frame, casts, rows, budget)
+                   for m in node.target.items)
+    if type(node) in (Merge, Intersection, Difference, Clipped, Bounded):
         return _csg_row(node, parent, texture, frame, casts, rows, budget)
     if node.inverse:
         return False

@@ -7,6 +7,8 @@ them ray for ray.  Each function takes the shape (for its numbers) and rays in i
 """
 import numpy as np
 
+from tracer.shapes.polynomial import term_index
+
 
 # -- real roots of many quartics at once (was tracer/roots.py) --
 
@@ -314,3 +316,16 @@ CROSSINGS = {"sphere": sphere_crossings, "box": box_crossings, "plane": plane_cr
 NORMALS = {"sphere": sphere_local_normal, "box": box_local_normal, "plane": plane_local_normal,
            "cone": cone_local_normal, "cylinder": cone_local_normal, "disc": disc_local_normal,
            "quadric": quadric_local_normal, "torus": torus_local_normal}
+
+
+# -- a torus written as a polynomial surface --
+
+def torus_quartic(R, r):
+    """(x^2 + y^2 + z^2 + R^2 - r^2)^2 - 4 R^2 (x^2 + z^2) as POV-Ray's 35 coefficients."""
+    c = np.zeros(35)
+    k = R * R - r * r
+    for powers, value in {(4, 0, 0): 1, (0, 4, 0): 1, (0, 0, 4): 1, (2, 2, 0): 2, (2, 0, 2): 2, (0, 2, 2): 2,
+                          (2, 0, 0): 2 * k - 4 * R * R, (0, 2, 0): 2 * k, (0, 0, 2): 2 * k - 4 * R * R,
+                          (0, 0, 0): k * k}.items():
+        c[term_index(4, *powers)] = value
+    return c

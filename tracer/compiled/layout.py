@@ -33,8 +33,9 @@ INF = math.inf
 # -- CSG programs (post-order) ------------------------------------------------------------
 # A leaf pushes a primitive's crossings, an operator combines the two lists on top, INVERT
 # turns the top one inside out, CLIP keeps the crossings of the list below that lie inside
-# the top one (clipped_by).
-LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP = range(6)
+# the top one (clipped_by), BOUND keeps the list below only if the ray meets the solid of the
+# top one ahead of its origin (bounded_by).
+LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP, BOUND = range(7)
 MAX_CROSSINGS = 32      # per interval list
 MAX_DEPTH = 16          # interval lists on the stack
 

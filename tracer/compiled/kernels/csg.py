@@ -1,6 +1,6 @@
 """CSG programs on interval lists: a leaf pushes a primitive's crossings, an operator merges the two lists on top."""
 
-from ..layout import CLIP, INF, INTERSECTION, INVERT, ISOSURFACE, LEAF, UNION
+from ..layout import BOUND, CLIP, INF, INTERSECTION, INVERT, ISOSURFACE, LEAF, UNION
 from ..jit import kernel
 from .primitives import all_crossings
 from .rows import iso_crossings
@@ -65,6 +65,20 @@ def _clip(st, sp, spart, sn, sstart, x, y):
     sn[x] = m
 
 
+@kernel(inline=True)
+def _bound(st, sn, sstart, x, y):
+    """List ``x`` := itself if the ray meets the solid of list ``y`` at t > 0 (starts inside it or
+    crosses it ahead: tracer/clip.py's ``meets_in_front``), else empty."""
+    inside = sstart[y]
+    for j in range(sn[y]):
+        if st[y, j] > 0.0:
+            return
+        inside = not inside
+    if not inside:
+        sn[x] = 0
+        sstart[x] = False
+
+
 @kernel
 def csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, dx, dy, dz,
          tmin, tmax, st, sp, spart, sn, sstart, tt, tp, tpart, scratch_t, scratch_part, functions):
@@ -88,6 +102,9 @@ def csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, d
             sstart[top - 1] = not sstart[top - 1]
         elif op == CLIP:
             _clip(st, sp, spart, sn, sstart, top - 2, top - 1)
+            top -= 1
+        elif op == BOUND:
+            _bound(st, sn, sstart, top - 2, top - 1)
             top -= 1
         else:
             _combine(op, prog_tol[pc], st, sp, spart, sn, sstart, top - 2, top - 1, tt, tp, tpart)
