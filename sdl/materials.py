@@ -13,7 +13,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
-from tracer.patterns import PATTERNS, ColorMap, PatternPigment, lookup
+from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
+from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
 
@@ -84,6 +85,12 @@ class PatternMod:
     def apply(self, pigment):
         if isinstance(pigment, Solid):
             return pigment
+        if isinstance(pigment, AveragePigment) and self.name == "color_map":
+            if not isinstance(self.value, PigmentMap):
+                raise ValueError("an average pigment takes a pigment_map, not a color_map")
+            out = pigment.copy()
+            out.pigment_map = self.value
+            return out
         if not isinstance(pigment, PatternPigment):
             raise ValueError(f"'{self.name}' is not supported on a {type(pigment).__name__.lower()} pigment")
         self.check(pigment)
@@ -176,8 +183,52 @@ class TextureEdit:
         return texture
 
 
+@dataclass
+class LayeredEdit(TextureEdit):
+    """``texture { ... } texture { ... } ...``: the layers' edits as written, the bottom one first."""
+    layers: list = field(default_factory=list)
+
+    def build(self, default: Texture) -> Layered:
+        return layered([edit.build(default) for edit in self.layers])
+
+
+def layered(textures) -> Layered:
+    """Textures as written (the bottom first; each may be layered itself) stacked into one,
+    the last on top; a patterned texture cannot be a layer (POV-Ray's errors)."""
+    top_first = []
+    for k, texture in enumerate(reversed(textures)):
+        if is_composite(texture) and not isinstance(texture, Layered):
+            raise ValueError("cannot layer over a patterned texture (texture_map, average)" if k
+                             else "cannot layer a patterned texture (texture_map, average) over another")
+        top_first += texture.plain()
+    return Layered(top_first)
+
+
+@dataclass
+class PatternedEdit(TextureEdit):
+    """``texture { PATTERN modifiers texture_map { [v T] ... } }`` or ``texture { average texture_map
+    { [weight T] ... } transforms }``: ``pattern`` the pattern pigment (None for average), ``mods`` its
+    modifiers and transforms in order, ``entries`` (value, TextureEdit) of the map."""
+    pattern: object = None
+    mods: list = field(default_factory=list)
+    entries: list = field(default_factory=list)
+
+    def build(self, default: Texture):
+        entries = [(v, edit.build(default)) for v, edit in self.entries]
+        if self.pattern is None:
+            transform = IDENTITY
+            for m in self.mods:
+                if not isinstance(m, Transform):
+                    raise ValueError(f"'{m.name}' on an average texture is not supported yet")
+                transform = transform.then(m)
+            return Average(entries, transform)
+        return TextureMap(PigmentEdit(self.pattern, list(self.mods)).apply(self.pattern), entries)
+
+
 def flatten(texture: Texture) -> Texture:
     """The same texture with its transform moved into the pigment (finishes are not spatial)."""
+    if is_composite(texture):
+        return texture
     if texture.transform is IDENTITY or texture.transform.is_identity:
         return texture
     normal = None if texture.normal is None else texture.normal.transformed(texture.transform)
@@ -189,6 +240,13 @@ def modify_texture(texture: Texture, item) -> Texture:
     """A copy of ``texture`` with one pigment/finish edit or transform applied."""
     if isinstance(item, Transform):
         return texture.transformed(item)
+    if isinstance(texture, Layered):
+        # a pigment, normal or finish changes the top layer
+        texture = texture.copy()
+        texture.layers[0] = modify_texture(texture.layers[0], item)
+        return texture
+    if is_composite(texture):
+        raise ValueError(f"a patterned texture (texture_map, average) takes only transforms, not a {item.kind}")
     texture = flatten(texture.copy())
     if isinstance(item, PigmentEdit):
         texture.pigment = item.apply(texture.pigment)

@@ -17,6 +17,7 @@ from . import fog
 from .hit import Hit
 from .normals import perturb
 from .paths import trace_rays, trace_tile
+from .layers import blocker_filters, entries, scatter
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
 from .solids import camera_solids
@@ -59,37 +60,63 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         beyond = np.maximum(solid[rows] + np.where(tex_solid, into, 0), 0)
     else:
         beyond = solid[rows]
-    normal = L.face_forward(L.normalize(hit.normal[rows]), d)
+    # the raw normal, facing the ray (normal patterns tilt it layer by layer)
+    raw = L.face_forward(L.normalize(hit.normal[rows]), d)
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
-    pigment = pigment_colors(ps, tex, ppoint)
-    # the raw normal (facing the ray) and the one normal patterns tilt, used for shading
-    raw = normal
-    if ps.normal_frames:
-        normal = perturbed_normals(ps, tex, ppoint, raw)
-    color[rows] = shade(ps, p, normal, d, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
-                        medium[rows])
-    if ps.any_transparency and level < ps.settings.max_trace_level:
-        # light passing through: filtered by the pigment, refracted by the interior
-        filt = transmitted_filter(pigment)
-        w = weight[rows] * np.abs(filt).max(axis=1)
-        go = (np.minimum(1.0, np.abs(filt @ GREY)) > ps.settings.adc_bailout) & (w >= ps.settings.adc_bailout)
-        if go.any():
-            g = np.nonzero(go)[0]
-            color[rows[g]] += transmitted(ps, p[g], d[g], normal[g], t[g], tex[g], filt[g],
-                                          medium[rows[g]], level, w[g], solid[rows[g]], beyond[g],
-                                          raw=raw[g] if ps.normal_frames else None)
-    if ps.any_reflection and level < ps.settings.max_trace_level:
-        refl = ps.table.reflection[tex]
-        w = weight[rows] * refl.max(axis=1)
-        go = w >= ps.settings.adc_bailout
-        if go.any():
-            g = np.nonzero(go)[0]
-            r = reflect(d[g], normal[g], raw[g] if ps.normal_frames else None)
-            seen = trace(ps, p[g], L.normalize(r), level + 1, w[g], medium=medium[rows[g]],
-                         solid=solid[rows[g]])
-            color[rows[g]] += refl[g] * seen
+    e = entries(ps, tex, ppoint)
+    r = e.row
+    seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
+                         solid[rows][r], beyond[r])
+    color[rows] = scatter(e, seen, len(rows))
     return fogged(color)
+
+
+def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond) -> np.ndarray:
+    """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
+    first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
+
+    Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
+    ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface.
+    """
+    count, bailout = len(p), ps.settings.adc_bailout
+    color = np.zeros((count, 3))
+    through = np.ones((count, 3))           # what the layers so far let through
+    trans = np.ones(count)                  # its brightness, at most 1
+    top = raw
+    mirrors = []
+    deeper = level < ps.settings.max_trace_level
+    for k in range(e.layers.shape[1]):
+        a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
+        if not len(a):
+            break
+        tex = e.layers[a, k]
+        pigment = pigment_colors(ps, tex, e.point[a])
+        normal = perturbed_normals(ps, tex, e.point[a], raw[a]) if ps.normal_frames else raw[a]
+        if k == 0:
+            top = normal
+        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a])
+        color[a] = lit if k == 0 else color[a] + lit * through[a]
+        if ps.any_reflection and deeper:
+            refl = ps.table.reflection[tex]
+            w = weight[a] * trans[a] * refl.max(axis=1)
+            go = np.nonzero(w >= bailout)[0]
+            if len(go):
+                mirrors.append((a[go], refl[go], normal[go], w[go]))
+        through[a] *= transmitted_filter(pigment)
+        trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
+    if ps.any_transparency and deeper:
+        # light passing through: filtered by every layer, refracted by the interior at the top layer's normal
+        w = weight * np.abs(through).max(axis=1)
+        go = (trans > bailout) & (w >= bailout)
+        if go.any():
+            g = np.nonzero(go)[0]
+            color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
+                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None)
+    for g, refl, normal, w in mirrors:
+        r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
+        color[g] += refl * trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g])
+    return color
 
 
 def closest_hit(ps: PreparedScene, o, d, tmin, tmax) -> Hit:
@@ -278,9 +305,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         tex = np.where(block.texture[hit] < 0, 0, block.texture[hit])
         q = origin[rows] + block_t[:, None] * l[rows]
         ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
-        pig = pigment_colors(ps, tex, ppoint)
-        opaque = np.abs(pig[:, 3]) + np.abs(pig[:, 4]) < ps.settings.adc_bailout
-        light[rows] *= np.where(opaque[:, None], 0.0, transmitted_filter(pig))
+        kept, opaque = blocker_filters(ps, tex, ppoint)
+        light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)

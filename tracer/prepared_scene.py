@@ -21,8 +21,10 @@ from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import normal_frames
 from .scene import Scene
+from .layers import CompositeTable
 from .lighting import light_specs
 from .solids import solid_textures
+from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
 
@@ -67,6 +69,7 @@ class PreparedScene:
     def __init__(self, scene: Scene):
         self.scene = scene
         textures = [scene.default_texture]
+        self.composites = CompositeTable()
         seen = set()
         nodes = []
 
@@ -75,7 +78,10 @@ class PreparedScene:
                 return
             seen.add(id(node))
             nodes.append(node)
-            if node.texture is not None:
+            if is_composite(node.texture):
+                # layered textures and maps: a stand-in, and each plain layer its own id
+                node.texture_id = self.composites.register(node.texture, textures)
+            elif node.texture is not None:
                 node.texture_id = len(textures)
                 textures.append(node.texture)
             for child in node.children():
@@ -125,6 +131,12 @@ class PreparedScene:
             for node in nodes:
                 if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
                     self.normal_frames[node.texture_id] = frames[id(node)]
+            for tid, owner in self.composites.owners.items():
+                # a layer of a composite: its point lives in the map's space, inside the owner's frame
+                if textures[tid].normal is not None and owner in self.normal_frames:
+                    self.normal_frames[tid] = self.composites.outer[tid].then(self.normal_frames[owner])
+            for owner in self.composites.trees:
+                self.normal_frames.pop(owner, None)     # the stand-in itself is never shaded
             if scene.default_texture.normal is not None:
                 self.normal_frames[0] = IDENTITY
         self.rays = 0

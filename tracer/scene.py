@@ -86,6 +86,10 @@ class Texture:
         out.transform = self.transform.then(t)
         return out
 
+    def plain(self) -> list:
+        """The plain textures it is made of: itself (``tracer/textures.py`` has the others)."""
+        return [self]
+
 
 # Spot and cylinder lights' radius and falloff when not given: a spotlight's
 # are angles in degrees, a cylinder light's distances from its axis.

@@ -9,13 +9,14 @@ from tracer import Node, Texture, Transform
 from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
 from tracer.scene import Interior
+from tracer.textures import Layered, is_composite
 from tracer.csg import CSG
 from tracer.shapes import Cone, Poly, Quadric, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light
-from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatten
+from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
 class Flag(str):
@@ -90,24 +91,23 @@ class ModifierRules:
             return node
         textures = 0
         for i, mod in enumerate(mods, first_index):
-            if isinstance(mod, TextureEdit):
-                textures += 1
-                if textures == 2:
-                    self.fail(i, "layered textures (texture { ... } texture { ... }) are not supported yet")
             if isinstance(mod, Transform):
                 node.transformed(mod)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
             elif isinstance(mod, TextureEdit):
-                node.texture = mod.build(self.default_texture)
+                texture = self.convert(i, mod, lambda m: m.build(self.default_texture))
+                textures += 1
+                # a second texture { } of the same object goes on top of the first (layers)
+                node.texture = texture if textures == 1 else self.convert(i, [node.texture, texture], layered)
             elif isinstance(mod, PigmentEdit):
-                texture = self._own_texture(node)
+                texture = self.convert(i, node, self._own_texture)
                 texture.pigment = mod.apply(texture.pigment)
             elif isinstance(mod, FinishEdit):
-                texture = self._own_texture(node)
+                texture = self.convert(i, node, self._own_texture)
                 texture.finish = mod.apply(texture.finish)
             elif isinstance(mod, NormalEdit):
-                texture = self._own_texture(node)
+                texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
                 self._set_interior(node, mod)
@@ -172,7 +172,11 @@ class ModifierRules:
         (declared ones stay as they were); instances' shared targets are
         not touched.
         """
-        self._own_texture(node).interior = interior
+        if is_composite(node.texture):
+            node.texture = node.texture.copy()
+            node.texture.interior = interior
+        else:
+            self._own_texture(node).interior = interior
         stack = list(node.children()) if not isinstance(node, Instance) else []
         while stack:
             child = stack.pop()
@@ -197,5 +201,12 @@ class ModifierRules:
                 node.target.texture = None
             else:
                 node.texture = self.default_texture.copy()
+        if is_composite(node.texture) and not isinstance(node.texture, Layered):
+            raise ValueError("cannot layer over a patterned texture (texture_map, average): "
+                             "a pigment, normal or finish after it")
         node.texture = flatten(node.texture.copy())
+        if isinstance(node.texture, Layered):
+            # a pigment, normal or finish after layers changes the top one
+            node.texture.layers[0] = flatten(node.texture.layers[0])
+            return node.texture.layers[0]
         return node.texture

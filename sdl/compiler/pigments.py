@@ -8,7 +8,7 @@ from __future__ import annotations
 from lark import Token
 
 from tracer import Solid
-from tracer.patterns import PigmentMap
+from tracer.patterns import AveragePigment, PigmentMap
 
 from ..errors import SceneError
 from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid, tiling
@@ -39,6 +39,9 @@ class PigmentRules:
 
     def pigment_color(self, c):
         return self.convert(0, c[0], solid)
+
+    def pigment_average(self, c):
+        return AveragePigment()
 
     def pigment_checker(self, c):
         return self.convert(0, list(c), checker)

@@ -7,6 +7,7 @@ from tracer import Settings
 
 from ..materials import NormalEdit, PigmentEdit, TextureEdit, flatten
 from ..values import to_color
+from tracer.textures import is_composite
 
 
 class SettingsRules:
@@ -17,6 +18,8 @@ class SettingsRules:
         for item in c[2:]:                      # after [#] default
             if isinstance(item, TextureEdit):
                 texture = item.build(texture)
+                if is_composite(texture):
+                    self.fail(2, "the default texture cannot be layered or patterned")
             elif isinstance(item, PigmentEdit):
                 texture.pigment = item.apply(texture.pigment)
             elif isinstance(item, NormalEdit):

@@ -15,7 +15,12 @@ from tracer.scene import Interior
 
 from .. import values
 from ..errors import SceneError
-from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, finish_item
+from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit, TextureEdit,
+                         finish_item)
+
+
+class TextureMapEntries(list):
+    """The (value, TextureEdit) entries of a texture_map { ... }."""
 from ..values import to_color
 
 
@@ -111,6 +116,36 @@ class TextureRules:
     def texture(self, c):
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
+
+    def layered_texture(self, c):
+        return LayeredEdit(layers=list(c))
+
+    # texture { PATTERN modifiers texture_map { ... } } and texture { average texture_map { ... } }
+    def patterned_texture(self, c):
+        maps = [k for k, m in enumerate(c) if isinstance(m, TextureMapEntries)]
+        if len(maps) != 1:
+            self.fail(0, "a patterned texture needs one texture_map" if not maps
+                      else "a patterned texture takes one texture_map")
+        mods = [m for m in c[1:] if not isinstance(m, TextureMapEntries)]
+        for i, m in enumerate(c[1:], 1):
+            if isinstance(m, PatternMod) and m.name == "color_map":
+                self.fail(i, "a texture pattern takes a texture_map, not a color_map or pigment_map")
+            if isinstance(m, PatternMod) and c[0] is not None:
+                self.convert(i, c[0], m.check)
+        return PatternedEdit(pattern=c[0], mods=mods, entries=list(c[maps[0]]))
+
+    def texture_average(self, c):
+        return None
+
+    def texture_map(self, c):
+        if not c:
+            self.fail(0, "a texture_map needs at least one entry")
+        return TextureMapEntries(c)
+
+    def texture_map_entry(self, c):
+        value = self.num(c, 0, "a float texture_map value")
+        base = c[1].data if c[1] is not None else None
+        return value, TextureEdit(base, list(c[2:]))
 
     # resolving edits outside objects (#declare, #default): against the default texture
     def resolve(self, value):

@@ -90,11 +90,10 @@ class Collector:
                 depth -= 1
                 if depth == 0 and tok.type == "RBRACE" and out[0].type in starts:
                     nxt = self._peek()
-                    if out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
-                        error = SceneError.at(nxt, "layered textures (texture { ... } texture { ... }) "
-                                              "are not supported yet")
-                        self._skip_layers()
-                        return out + [nxt.retyped("UNSUPPORTED", error)]
+                    while out[0].type == "TEXTURE" and nxt is not None and nxt.type == "TEXTURE":
+                        # a layered texture: texture { ... } texture { ... } ..., each one on top
+                        out += self._texture_layer()
+                        nxt = self._peek()
                     if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
                         self._raw()
                     return out
@@ -102,26 +101,13 @@ class Collector:
             raise SceneError.at(after, "expected a value after '='")
         return out
 
-    def _skip_layers(self):
-        """Read past the further texture { ... } blocks of a layered texture."""
-        while True:
-            nxt = self._peek()
-            if nxt is None or nxt.type != "TEXTURE":
-                break
-            depth = 0
-            while True:
-                tok = self.next()
-                if tok is None:
-                    return
-                if tok.type == "LBRACE":
-                    depth += 1
-                elif tok.type == "RBRACE":
-                    depth -= 1
-                    if depth == 0:
-                        break
-        nxt = self._peek()
-        if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
-            self._raw()
+    def _texture_layer(self) -> list:
+        """The tokens of the next texture { ... } block (a further layer of a declared texture)."""
+        word = self.next()
+        brace = self.next()
+        if brace is None or brace.type != "LBRACE":
+            raise SceneError.at(brace or word, "expected '{' after 'texture'")
+        return [word] + self._collect_balanced(brace, "LBRACE", "RBRACE")
 
     def collect_string(self, after, what) -> str:
         tok = self.next()

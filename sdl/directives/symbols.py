@@ -8,6 +8,7 @@ declared as ``Unsupported`` and reported where it is used.
 from __future__ import annotations
 
 from tracer import Finish, Node, Pigment, Texture, Transform
+from tracer.textures import COMPOSITES
 from tracer.fog import Fog
 from tracer.functions import Function
 from tracer.normals import Normal
@@ -42,7 +43,7 @@ class Unsupported:
 _VALUE_TYPES = [
     ((Function, UnsupportedFunction), "FUNCTION_ID"), (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
-    (Normal, "NORMAL_ID"), (Texture, "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
+    (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
     (PovArray, "ARRAY_ID"),
 ]

@@ -14,13 +14,13 @@ import pkgutil
 
 from .colors import rgbft
 from .maps import GRAY_MAP, ColorMap, PigmentMap, blend_entries
-from .pigments import Checker, PatternPigment, Pigment, Solid
+from .pigments import AveragePigment, Checker, PatternPigment, Pigment, Solid
 from .registry import OWN, PATTERNS, WARP, Pattern, lookup, pattern
 from .waves import WAVES, cycloidal, triangle_wave
 
 for _info in sorted(pkgutil.iter_modules(__path__), key=lambda m: m.name):
     importlib.import_module(f"{__name__}.{_info.name}")
 
-__all__ = ["Checker", "ColorMap", "GRAY_MAP", "OWN", "PATTERNS", "Pattern", "PatternPigment", "Pigment",
+__all__ = ["AveragePigment", "Checker", "ColorMap", "GRAY_MAP", "OWN", "PATTERNS", "Pattern", "PatternPigment", "Pigment",
            "PigmentMap", "Solid", "WARP", "WAVES", "blend_entries", "cycloidal", "lookup", "pattern", "rgbft",
            "triangle_wave"]

@@ -119,6 +119,11 @@ class PatternPigment(Pigment):
         return list(self.color_map.colors)
 
     def pattern_colors(self, p):
+        return self.color_map(*self.pattern_values(p))
+
+    def pattern_values(self, p):
+        """(the pattern's values (N,) after frequency, phase and wave, the point after the
+        turbulence warp (N, 3)) at points in pattern space: what a map is looked up with."""
         gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
         entry = lookup(self.pattern)
         if entry.turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):
@@ -127,5 +132,30 @@ class PatternPigment(Pigment):
         if self.frequency != 0.0:
             value = np.fmod(value * single(self.frequency) + single(self.phase), 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
-        value = WAVES[self.wave](value, self.wave_exponent)
-        return self.color_map(value, p)
+        return WAVES[self.wave](value, self.wave_exponent), p
+
+    def values_and_point(self, p):
+        """``pattern_values`` at points in texture space (the pigment's transforms undone first)."""
+        if self.transform is not IDENTITY:
+            p = self.transform.inverse_point(p)
+        return self.pattern_values(p)
+
+
+class AveragePigment(Pigment):
+    """``average pigment_map { [w P] ... }``: the pigments' colours weighted by w, at the same point."""
+
+    def __init__(self, pigment_map: PigmentMap | None = None, **kw):
+        super().__init__(**kw)
+        self.pigment_map = pigment_map
+
+    def colours(self):
+        return [] if self.pigment_map is None else self.pigment_map.colors
+
+    def pattern_colors(self, p):
+        if self.pigment_map is None:
+            raise ValueError("an average pigment needs a pigment_map")
+        weights = np.float32(self.pigment_map.values).astype(np.float64)    # POV-Ray keeps them in single precision
+        out = np.zeros((len(p), 5))
+        for w, pigment in zip(weights, self.pigment_map.pigments):
+            out += pigment.colors(p) * w
+        return out / weights.sum()
