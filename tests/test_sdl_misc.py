@@ -90,13 +90,13 @@ def test_lone_texture_statement_is_an_error():
 
 
 @pytest.mark.parametrize("text", [
-    # a declared layered texture is reported where it is used (tests/test_sdl_unsupported.py)
     "#declare T = texture { pigment { rgb 1 } }\ntexture { pigment { rgb 0 } }\nsphere { 0, 1 texture { T } }",
     "sphere { 0, 1 texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
 ])
-def test_layered_textures_are_reported(text):
-    with pytest.raises(SceneError, match="layered textures .* are not supported yet"):
-        parse_text(text)
+def test_layered_textures_put_the_last_written_on_top(text):
+    """texture { A } texture { B }: B is the top layer (POV-Ray links each new texture on top)."""
+    layers = parse_text(text).objects[0].texture.layers
+    assert [tuple(t.pigment.color[:3]) for t in layers] == [(0, 0, 0), (1, 1, 1)]
 
 
 # ---------------------------------------------------------- '#' and tokens

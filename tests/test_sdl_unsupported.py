@@ -23,14 +23,16 @@ def test_unused_unsupported_declarations_do_not_stop_the_scene():
 @pytest.mark.parametrize("use, expected", [
     ("sphere { 0, 1 texture { Fancy } }",
      "t.pov:5:25: 'pavement' is a POV-Ray keyword povc does not support yet (in 'Fancy', declared at t.pov:2:38)"),
-    ("sphere { 0, 1 texture { Layered } }",
-     "t.pov:5:25: layered textures (texture { ... } texture { ... }) are not supported yet "
-     "(in 'Layered', declared at t.pov:3:50)"),
 ])
 def test_using_one_reports_what_is_missing_and_where_it_was_declared(use, expected):
     with pytest.raises(SceneError) as e:
         parse_text(SCENE + use, "t.pov")
     assert str(e.value) == expected
+
+
+def test_a_declared_layered_texture_is_used_as_one():
+    scene = parse_text(SCENE + "sphere { 0, 1 texture { Layered } }", "t.pov")
+    assert len(scene.objects[0].texture.layers) == 2
 
 
 def test_textures_inc_loads_and_its_plain_textures_work():
