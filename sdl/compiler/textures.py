@@ -142,6 +142,10 @@ class TextureRules:
             self.fail(0, "a texture_map needs at least one entry")
         return TextureMapEntries(c)
 
+    def texture_map_patterned_entry(self, c):
+        value = self.num(c, 0, "a float texture_map value")
+        return value, self.patterned_texture(c[1:])
+
     def texture_map_entry(self, c):
         value = self.num(c, 0, "a float texture_map value")
         base = c[1].data if c[1] is not None else None
