@@ -53,3 +53,11 @@ sphere { <1.2, 0.7, -1.4>, 0.7
                   [0.5 pigment { rgb <0.9, 0.4, 0.1> }] } }
   interior { ior 1.3 }
 }
+
+// checker with two textures, and an average whose weights are left out (1 each)
+box { <-0.5, 0, -0.5>, <0.5, 0.6, 0.5>
+  texture { checker texture { Shiny } texture { Matte } scale 0.25 }
+  rotate y*25 translate <-2.3, 0, -2.8> }
+box { <-0.5, 0, -0.5>, <0.5, 0.6, 0.5>
+  texture { average texture_map { [Shiny] [pigment { rgb <0.1, 0.8, 0.3> }] } }
+  translate <0, 0, -2.6> }

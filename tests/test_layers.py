@@ -105,3 +105,12 @@ def test_average_pigment_weights_its_pigments():
 def test_what_povray_refuses_is_refused_where_it_is_written(text, message):
     with pytest.raises(SceneError, match=message):
         parse_text(text, "t.pov")
+
+
+def test_an_average_weight_left_out_is_one_and_a_checker_texture_alternates_its_two():
+    given = image(f"texture {{ average texture_map {{ [1 {RED[10:-2]}] [1 {BLUE[10:-2]}] }} }}")
+    assert np.allclose(image(f"texture {{ average texture_map {{ [{RED[10:-2]}] [{BLUE[10:-2]}] }} }}"), given)
+    checker = image(f"texture {{ checker {RED} {BLUE} scale 0.5 }}")
+    red, blue = image(RED), image(BLUE)
+    either = np.isclose(checker, red, atol=1e-9).all(axis=2) | np.isclose(checker, blue, atol=1e-9).all(axis=2)
+    assert either.all() and not np.allclose(checker, red) and not np.allclose(checker, blue)

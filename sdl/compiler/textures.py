@@ -10,6 +10,7 @@ import copy
 
 import numpy as np
 
+from tracer import Checker, Transform
 from tracer.normals import KINDS as NORMAL_KINDS, Normal
 from tracer.scene import Interior
 
@@ -127,12 +128,26 @@ class TextureRules:
             self.fail(0, "a patterned texture needs one texture_map" if not maps
                       else "a patterned texture takes one texture_map")
         mods = [m for m in c[1:] if not isinstance(m, TextureMapEntries)]
+        entries = list(c[maps[0]])
+        if c[0] is None:
+            entries = [(1.0 if v is None else v, t) for v, t in entries]     # average: weight 1 unless given
+        elif any(v is None for v, _ in entries):
+            self.fail(maps[0], "a texture_map entry needs a value (only an average's may be left out)")
         for i, m in enumerate(c[1:], 1):
             if isinstance(m, PatternMod) and m.name == "color_map":
                 self.fail(i, "a texture pattern takes a texture_map, not a color_map or pigment_map")
             if isinstance(m, PatternMod) and c[0] is not None:
                 self.convert(i, c[0], m.check)
-        return PatternedEdit(pattern=c[0], mods=mods, entries=list(c[maps[0]]))
+        return PatternedEdit(pattern=c[0], mods=mods, entries=entries)
+
+    def checker_texture(self, c):
+        """texture { checker texture { A } [texture { B }] modifiers }: A and B in alternate cubes."""
+        second = c[1] if isinstance(c[1], TextureEdit) else TextureEdit()
+        mods = [m for m in c[1:] if not isinstance(m, TextureEdit)]
+        for i, m in enumerate(mods, 1):
+            if not isinstance(m, Transform):
+                self.fail(i, "a checker texture takes only transforms")
+        return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
 
     def texture_average(self, c):
         return None
@@ -143,11 +158,11 @@ class TextureRules:
         return TextureMapEntries(c)
 
     def texture_map_patterned_entry(self, c):
-        value = self.num(c, 0, "a float texture_map value")
+        value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
         return value, self.patterned_texture(c[1:])
 
     def texture_map_entry(self, c):
-        value = self.num(c, 0, "a float texture_map value")
+        value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
         base = c[1].data if c[1] is not None else None
         return value, TextureEdit(base, list(c[2:]))
 

@@ -84,9 +84,19 @@ class Checker(Pigment):
         return [self.color1, self.color2]
 
     def pattern_colors(self, p):
+        return np.where((self.cells(p) == 0)[:, None], self.color1, self.color2)
+
+    @staticmethod
+    def cells(p):
+        """0 or 1 for the cube each point (pigment space) is in."""
         # POV-Ray nudges the point a little so faces lying on integers are stable
-        cell = np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
-        return np.where((cell == 0)[:, None], self.color1, self.color2)
+        return np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
+
+    def values_and_point(self, p):
+        """(0 or 1 per point, the point in pigment space) at texture-space points: a checker texture's entries."""
+        if self.transform is not IDENTITY:
+            p = self.transform.inverse_point(p)
+        return self.cells(p).astype(np.float64), p
 
 
 class PatternPigment(Pigment):
