@@ -187,14 +187,22 @@ class TextureEdit:
 class LayeredEdit(TextureEdit):
     """``texture { ... } texture { ... } ...``: the layers' edits as written, the bottom one first."""
     layers: list = field(default_factory=list)
+    legacy: bool = False            # written for POV-Ray 3.1 or older
 
     def build(self, default: Texture) -> Layered:
-        return layered([edit.build(default) for edit in self.layers])
+        return layered([edit.build(default) for edit in self.layers], self.legacy)
 
 
-def layered(textures) -> Layered:
+def layered(textures, legacy=False) -> Layered:
     """Textures as written (the bottom first; each may be layered itself) stacked into one,
-    the last on top; a patterned texture cannot be a layer (POV-Ray's errors)."""
+    the last on top; a patterned texture cannot be a layer (POV-Ray's errors).
+
+    POV-Ray turns filter into transmit in the upper layers of scenes written for 3.1 or
+    older; povc refuses those layers rather than render them otherwise.
+    """
+    if legacy and any(c[3] != 0 for t in textures[1:] for layer in t.plain() for c in layer.pigment.colours()):
+        raise ValueError("filter in an upper layer of a texture in a #version 3.1 (or older) scene "
+                         "(POV-Ray turns it into transmit) is not supported yet")
     top_first = []
     for k, texture in enumerate(reversed(textures)):
         if is_composite(texture) and not isinstance(texture, Layered):

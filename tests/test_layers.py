@@ -114,3 +114,12 @@ def test_an_average_weight_left_out_is_one_and_a_checker_texture_alternates_its_
     red, blue = image(RED), image(BLUE)
     either = np.isclose(checker, red, atol=1e-9).all(axis=2) | np.isclose(checker, blue, atol=1e-9).all(axis=2)
     assert either.all() and not np.allclose(checker, red) and not np.allclose(checker, blue)
+
+
+def test_filter_in_upper_layers_of_a_legacy_scene_is_refused():
+    """POV-Ray 3.1 and older turned filter into transmit in upper layers: povc says so instead."""
+    text = ("#version 3.1;\nsphere { 0, 1 texture { pigment { rgb 1 } } "
+            "texture { pigment { rgbf <1, 0, 0, 0.5> } } }")
+    with pytest.raises(SceneError, match="t.pov:2:.*#version 3.1"):
+        parse_text(text, "t.pov")
+    assert parse_text(text.replace("3.1", "3.5"), "t.pov").objects[0].texture.layers[0].pigment.color[3] == 0.5

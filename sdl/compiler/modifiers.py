@@ -99,7 +99,9 @@ class ModifierRules:
                 texture = self.convert(i, mod, lambda m: m.build(self.default_texture))
                 textures += 1
                 # a second texture { } of the same object goes on top of the first (layers)
-                node.texture = texture if textures == 1 else self.convert(i, [node.texture, texture], layered)
+                if textures > 1:
+                    texture = self.convert(i, [node.texture, texture], layered, float(self.version()) <= 3.1)
+                node.texture = texture
             elif isinstance(mod, PigmentEdit):
                 texture = self.convert(i, node, self._own_texture)
                 texture.pigment = mod.apply(texture.pigment)

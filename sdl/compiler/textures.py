@@ -119,7 +119,7 @@ class TextureRules:
         return TextureEdit(base, list(c[1:]))
 
     def layered_texture(self, c):
-        return LayeredEdit(layers=list(c))
+        return LayeredEdit(layers=list(c), legacy=float(self.version()) <= 3.1)
 
     # texture { PATTERN modifiers texture_map { ... } } and texture { average texture_map { ... } }
     def patterned_texture(self, c):
