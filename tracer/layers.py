@@ -30,7 +30,7 @@ from .patterns.maps import blend_entries
 from .pigments import pigment_colors, texture_ids, transmitted_filter
 from .scene import Finish, Texture
 from .patterns import Solid
-from .textures import Average, Layered, TextureMap, is_composite
+from .textures import Average, TextureMap
 from .transform import IDENTITY
 
 
