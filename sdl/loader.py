@@ -52,6 +52,14 @@ class _Builder:
                                  robust_isosurfaces=robust_isosurfaces)
         self.stream = make_stream(self.evaluate)
         self.compiler.find_file = self.find_file
+        self.compiler.gamma_mode = self.gamma_mode
+
+    def gamma_mode(self):
+        """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
+        s = self.stream
+        corrected = bool(getattr(s, "version_given", False) and s.version >= 3.7)
+        assumed = self.scene.settings.assumed_gamma if getattr(self, "assumed_gamma_given", False) else None
+        return corrected, assumed
 
     def find_file(self, name):
         """A data file (height field image) as POV-Ray finds it: the scene's folder, then +L paths."""

@@ -9,6 +9,7 @@ from lark import Token
 
 from tracer import Solid
 from tracer.patterns import AveragePigment, PigmentMap
+from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
 from ..errors import SceneError
 from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid, tiling
@@ -22,7 +23,11 @@ class PigmentRules:
         for i, t in enumerate(transforms, start=1):
             if isinstance(t, PatternMod):          # reported here, where the modifier is
                 self.convert(i, body, t.check)
-        return PigmentEdit(body, list(transforms))
+        return PigmentEdit(body, [t for t in transforms if t is not None])
+
+    def pat_quick_color(self, c):
+        """quick_color: the colour POV-Ray shows below quality 6; povc renders at full quality only."""
+        return None
 
     def pigment_map(self, c):
         if not c:
@@ -39,6 +44,78 @@ class PigmentRules:
 
     def pigment_color(self, c):
         return self.convert(0, c[0], solid)
+
+    # image_map { [type] "file" items }
+    gamma_mode = None       # set by the loader: () -> (POV-Ray 3.7 gamma handling, assumed_gamma or None)
+
+    def image_file(self, c):
+        name = c[-1]
+        if not isinstance(name, str):
+            self.fail(len(c) - 1, "expected the image's file name")
+        path = self.find_file(name) if self.find_file is not None else name
+        if path is None:
+            self.fail(len(c) - 1, f"cannot find image '{name}'")
+        return path
+
+    def pigment_image_map(self, c):
+        path, items = c[0], {}
+        for i, item in enumerate(c[1:], 1):
+            key, value = item
+            if key == "unsupported":
+                self.fail(i, f"'{value}' in an image_map is not supported yet")
+            if key == "index":
+                self.fail(i, "filter or transmit of one palette entry is not supported yet (only 'all')")
+            items[key] = value
+        corrected, assumed = self.gamma_mode() if self.gamma_mode is not None else (True, None)
+        decode = items.get("gamma")
+        if decode is None and (corrected or assumed is not None):
+            # POV-Ray 3.7 decodes a file by what it says of itself, sRGB when it says nothing
+            # (JPEG, GIF, ... are sRGB; a 3.6 scene decodes only files that say)
+            own = png_gamma(path)
+            decode = own if own is not None else ("srgb" if corrected and not path.lower().endswith(
+                (".exr", ".hdr")) else None)
+        encode = assumed if (assumed is not None and decode is not None) else 1.0
+        try:
+            pixels = image_pixels(path, decode, encode, items.get("filter_all", 0.0), items.get("transmit_all", 0.0))
+            return ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
+                            once=items.get("once", False))
+        except (ValueError, OSError) as e:
+            self.fail(0, str(e))
+
+    def im_map_type(self, c):
+        return "map_type", int(self.num(c, 0, "a float map_type"))
+
+    def im_interpolate(self, c):
+        return "interpolate", int(self.num(c, 0, "a float interpolate"))
+
+    def im_once(self, c):
+        return "once", True
+
+    def im_gamma(self, c):
+        g = self.num(c, 0, "a float gamma")
+        if g <= 0:
+            self.fail(0, "gamma value must be positive")
+        return "gamma", g
+
+    def im_filter_all(self, c):
+        return "filter_all", self.num(c, 0, "a float filter")
+
+    def im_transmit_all(self, c):
+        return "transmit_all", self.num(c, 0, "a float transmit")
+
+    def im_filter_index(self, c):
+        return "index", None
+
+    im_transmit_index = im_filter_index
+
+    def im_use_color(self, c):
+        return "use_color", True
+
+    def im_unsupported(self, c):
+        return "unsupported", str(c[0])
+
+    def im_unsupported_word(self, c):
+        return str(c[0])
 
     def pigment_average(self, c):
         return AveragePigment()
