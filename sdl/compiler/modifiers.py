@@ -11,7 +11,7 @@ from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
 from tracer.csg import CSG
-from tracer.shapes import Cone, Poly, Quadric, Torus
+from tracer.shapes import Blob, Cone, Poly, Quadric, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -160,9 +160,9 @@ class ModifierRules:
             # povc's torus solver is robust already (the origin moved to the bounding
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = node.target if isinstance(node, Instance) else node
-            if not isinstance(shape, (Poly, Torus)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial and torus")
-            if isinstance(shape, Poly):
+            if not isinstance(shape, (Poly, Blob, Torus)):
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob and torus")
+            if isinstance(shape, (Poly, Blob)):
                 if shape is not node:           # object { Declared sturm }: this copy only
                     node.target = shape = _fresh_copy(shape)
                 shape.sturm = getattr(flag, "on", True)

@@ -8,12 +8,13 @@ from __future__ import annotations
 
 from lark import Token
 
-from tracer import IDENTITY, Node
+from tracer import IDENTITY, Node, Transform
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import Box, Cone, Cubic, Cylinder, Disc, Plane, Poly, Quadric, Quartic, Sphere, Superellipsoid, Torus
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
+from tracer.shapes.blob import CYLINDER as CYLINDER_COMPONENT, SPHERE as SPHERE_COMPONENT, Blob, BlobComponent
 from tracer.shapes.height_field import HeightField
 from tracer.shapes.julia import JuliaFractal
 
@@ -118,6 +119,56 @@ class ObjectRules:
             k += 1
         node = Poly(order, coefficients, origin=self.origin(c[0]))
         return self.apply_mods(node, c[k:], k)
+
+    # blob { ... }: its components (in the order written), its own items, then object modifiers
+    def blob(self, c):
+        components, threshold, mods, first = [], 1.0, [], None
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, BlobComponent):
+                components.append(item)
+            elif isinstance(item, tuple) and item and item[0] == "threshold":
+                threshold = item[1]
+            elif isinstance(item, tuple) and item and item[0] == "hierarchy":
+                pass                    # POV-Ray's bounding of the components: nothing visible
+            elif item is not None:
+                mods.append(item)
+                first = i if first is None else first
+        if not components:
+            self.fail(0, "a blob needs at least one component")
+        node = Blob(components, threshold, origin=self.origin(c[0]))
+        for i, mod in enumerate(mods):
+            node = self.apply_mods(node, [mod], (first or 1) + i)
+        return node
+
+    def blob_threshold(self, c):
+        return "threshold", self.num(c, 0, "a float threshold")
+
+    def blob_hierarchy(self, c):
+        return "hierarchy", None
+
+    def blob_component(self, c):
+        strength, radius = self.num(c, 0, "a float strength"), self.num(c, 1, "a float radius")
+        return BlobComponent(SPHERE_COMPONENT, strength, radius, centre=self.vec3(c, 2))
+
+    def blob_sphere(self, c):
+        part = BlobComponent(SPHERE_COMPONENT, self.num(c, 3, "a float strength"), self.num(c, 2, "a float radius"),
+                             centre=self.vec3(c, 1))
+        return self._blob_component_mods(part, c, 4)
+
+    def blob_cylinder(self, c):
+        try:
+            part = BlobComponent(CYLINDER_COMPONENT, self.num(c, 4, "a float strength"),
+                                 self.num(c, 3, "a float radius"), base=self.vec3(c, 1), apex=self.vec3(c, 2))
+        except ValueError as e:
+            self.fail(0, str(e))
+        return self._blob_component_mods(part, c, 5)
+
+    def _blob_component_mods(self, part, c, first):
+        for i, mod in enumerate(c[first:], first):
+            if not isinstance(mod, Transform):
+                self.fail(i, "textures of single blob components are not supported yet")
+            part.transformed(mod.matrix)
+        return part
 
     def poly_term(self, c):
         powers = [self.num(c, n, "a power") for n in range(3)]
