@@ -45,8 +45,13 @@ class SettingsRules:
             self.fail(0, "noise_generator must be 1, 2 or 3")
         return "noise_generator", int(n)
 
+    def charset_name(self, c):
+        return str(c[0])
+
     def charset(self, c):
-        return "charset", None          # povc reads every file as UTF-8 (ASCII is a subset)
+        # povc reads every file as UTF-8; the charset says what text { } makes of its strings
+        self.text_charset = c[0]
+        return "charset", None
 
     def ambient_light(self, c):
         v = c[0]

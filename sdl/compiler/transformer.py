@@ -27,6 +27,7 @@ from .modifiers import ModifierRules
 from .objects import ObjectRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
+from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
 
@@ -45,7 +46,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
                ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, Transformer):
+               HeightFieldRules, TextRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):

@@ -1,0 +1,64 @@
+"""text { ttf "font.ttf" "string" thickness, offset } (or ``internal N``): the compiler's rule.
+
+The string becomes a union of glyphs (``tracer.shapes.text.Glyph``), each placed by
+a translation as ``tracer.fonts.Font.layout`` spaces them; the union is then turned
+by <0.001, 0.001, 0.001> degrees, as POV-Ray turns every text object ("to fix
+cracks in text that lies along an axis"), before the object's own modifiers.
+
+The font file is looked for like an include (the scene's folder, +L, POV-Ray's
+include folder); ``internal 1``/``2``/``3`` are POV-Ray's built-in timrom, cyrvetic
+and crystal (any other number its povlogo), read from the same files in its include
+folder.  A font is read once per scene, and its glyphs kept as POV-Ray keeps them.
+The string's characters follow ``global_settings { charset }`` as in POV-Ray:
+ascii (the default) makes each byte above 127 a space, utf8 keeps the code points.
+"""
+from __future__ import annotations
+
+from tracer import Transform
+from tracer.csg import Union
+from tracer.fonts import INTERNAL_DEFAULT, INTERNAL_FONTS, Font, FontError, characters
+from tracer.shapes.text import Glyph
+
+ANTI_CRACK_ROTATION = (0.001, 0.001, 0.001)     # degrees, POV-Ray's
+
+
+class TextRules:
+    find_file = None            # set by the loader: name -> path or None
+    text_charset = "ascii"      # global_settings { charset } read so far
+
+    def text_ttf(self, c):
+        if not isinstance(c[0], str):
+            self.fail(0, "expected the font's file name (a string) after ttf")
+        return ("ttf", c[0])
+
+    def text_internal(self, c):
+        return ("internal", self.num(c, 0, "the number of an internal font"))
+
+    def _font(self, spec, i) -> Font:
+        kind, value = spec
+        name = value if kind == "ttf" else INTERNAL_FONTS.get(int(value), INTERNAL_DEFAULT)
+        path = self.find_file(name) if self.find_file is not None else name
+        if path is None:
+            self.fail(i, f"cannot find font file '{name}'")
+        fonts = self.__dict__.setdefault("_fonts", {})
+        if path not in fonts:
+            try:
+                fonts[path] = Font(path, self.text_charset)
+            except FontError as e:
+                self.fail(i, str(e))
+        return fonts[path]
+
+    def text(self, c):
+        keyword, spec, string = c[0], c[1], c[2]
+        if not isinstance(string, str):
+            self.fail(2, "expected the text's string")
+        thickness = self.num(c, 3, "the text's thickness")
+        offset = self.vec3(c, 4, "the text's offset vector")
+        font = self._font(spec, 1)
+        glyphs = []
+        for outline, (x, y) in font.layout(characters(string, self.text_charset, self.version()), offset):
+            if len(outline.segments):
+                glyphs.append(Glyph(outline, thickness, origin=self.origin(keyword))
+                              .transformed(Transform.translate((x, y, 0.0))))
+        node = Union(glyphs, origin=self.origin(keyword)).transformed(Transform.rotate(ANTI_CRACK_ROTATION))
+        return self.apply_mods(node, c[5:], 5)
