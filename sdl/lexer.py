@@ -123,6 +123,13 @@ def _unescape(body: str) -> str:
     out, i = [], 0
     while i < len(body):
         c = body[i]
+        if c == "\\" and body[i + 1:i + 2] == "u" and len(body[i + 2:i + 6]) == 4:
+            try:                        # \uXXXX: the character of that hexadecimal code, as in POV-Ray
+                out.append(chr(int(body[i + 2:i + 6], 16)))
+                i += 6
+                continue
+            except ValueError:
+                pass
         if c == "\\" and i + 1 < len(body):
             out.append(escapes.get(body[i + 1], "\\" + body[i + 1]))
             i += 2

@@ -151,6 +151,13 @@ def test_sdl_text_is_a_union_of_placed_glyphs(tmp_path):
     assert second.items[0].outline.index == font(INTERNAL_FONTS[2]).glyph(ord("Z")).index
 
 
+def test_font_name_without_extension_and_unicode_escape(tmp_path):
+    scene = tmp_path / "t.pov"
+    scene.write_text('text { ttf "crystal" "\\u0041" 1, 0 }\n')
+    (node,) = load_scene(str(scene)).objects
+    assert node.items[0].outline.index == font("crystal.ttf").glyph(ord("A")).index
+
+
 def test_charset_utf8_keeps_code_points(tmp_path):
     scene = tmp_path / "t.pov"
     scene.write_text('global_settings { charset utf8 }\ntext { ttf "timrom.ttf" "é" 1, 0 }\n', encoding="utf-8")

@@ -2,13 +2,13 @@
 
 The string becomes a union of glyphs (``tracer.shapes.text.Glyph``), each placed by
 a translation as ``tracer.fonts.Font.layout`` spaces them; the union is then turned
-by <0.001, 0.001, 0.001> degrees, as POV-Ray turns every text object ("to fix
-cracks in text that lies along an axis"), before the object's own modifiers.
+by <0.001, 0.001, 0.001> degrees, as POV-Ray turns every text object (so that no
+face lies exactly along an axis), before the object's own modifiers.
 
 The font file is looked for like an include (the scene's folder, +L, POV-Ray's
-include folder); ``internal 1``/``2``/``3`` are POV-Ray's built-in timrom, cyrvetic
-and crystal (any other number its povlogo), read from the same files in its include
-folder.  A font is read once per scene, and its glyphs kept as POV-Ray keeps them.
+include folder; ``.ttf`` added when the name alone is not found); ``internal 1``/``2``/``3``
+are POV-Ray's built-in timrom, cyrvetic and crystal (any other number its povlogo),
+read from the same files in its include folder.  A font is read once per scene, and its glyphs kept as POV-Ray keeps them.
 The string's characters follow ``global_settings { charset }`` as in POV-Ray:
 ascii (the default) makes each byte above 127 a space, utf8 keeps the code points.
 """
@@ -37,7 +37,11 @@ class TextRules:
     def _font(self, spec, i) -> Font:
         kind, value = spec
         name = value if kind == "ttf" else INTERNAL_FONTS.get(int(value), INTERNAL_DEFAULT)
-        path = self.find_file(name) if self.find_file is not None else name
+        path = name
+        if self.find_file is not None:        # as POV-Ray, the name alone, then with .ttf added
+            path = self.find_file(name)
+            if path is None and not name.lower().endswith(".ttf"):
+                path = self.find_file(name + ".ttf")
         if path is None:
             self.fail(i, f"cannot find font file '{name}'")
         fonts = self.__dict__.setdefault("_fonts", {})
