@@ -65,7 +65,7 @@ def _closest_kernel(with_isosurfaces):
         """
         casters, first = mode != 0, mode == 1
         stack = np.empty(128, np.int64)
-        roots = np.empty(4)
+        roots = np.empty(MAX_CROSSINGS)         # a primitive's first() may list all its crossings here
         st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
         spart, sn = np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64)
         sstart = np.zeros(MAX_DEPTH, np.bool_)
