@@ -10,7 +10,7 @@ from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.csg import CSG
-from tracer.shapes import Cone, Poly, Quadric, Torus
+from tracer.shapes import Cone, Poly, Prism, Quadric, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -51,6 +51,12 @@ def at_top_level(node: Node) -> Node:
     if isinstance(bounded, Bounded) and not isinstance(bounded.target, (CSG, Poly, Quadric)):
         bounded.box_only()
     return node
+
+
+# the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
+STURM_SHAPES = (Poly, Prism)
+# the shapes with an own open (their caps left out)
+OPEN_SHAPES = (Cone, Isosurface, Prism)
 
 
 def _fresh_copy(node: Node) -> Node:
@@ -146,8 +152,8 @@ class ModifierRules:
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":
-            if not isinstance(node, (Cone, Isosurface)):          # Cylinder is a Cone
-                # (the message predates isosurface; tests pin its wording)
+            if not isinstance(node, OPEN_SHAPES):          # Cylinder is a Cone
+                # (the message predates isosurface and prism; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         elif flag == "hollow":
@@ -158,9 +164,9 @@ class ModifierRules:
             # povc's torus solver is robust already (the origin moved to the bounding
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = node.target if isinstance(node, Instance) else node
-            if not isinstance(shape, (Poly, Torus)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial and torus")
-            if isinstance(shape, Poly):
+            if not isinstance(shape, STURM_SHAPES + (Torus,)):
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, torus and prism")
+            if isinstance(shape, STURM_SHAPES):
                 if shape is not node:           # object { Declared sturm }: this copy only
                     node.target = shape = _fresh_copy(shape)
                 shape.sturm = getattr(flag, "on", True)

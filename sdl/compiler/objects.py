@@ -6,12 +6,15 @@ here named after it.
 """
 from __future__ import annotations
 
+import sys
+
 from lark import Token
 
 from tracer import IDENTITY, Node
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import Box, Cone, Cubic, Cylinder, Disc, Plane, Poly, Quadric, Quartic, Sphere, Superellipsoid, Torus
+from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Plane, Poly, Prism, Quadric, Quartic, Sphere,
+                           Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
 from tracer.shapes.height_field import HeightField
@@ -29,6 +32,15 @@ class _Term:
 
     def __init__(self, powers, value):
         self.powers, self.value = powers, value
+
+
+class _Word(str):
+    """A spline or sweep type word of prism, lathe: its name."""
+
+
+def _warn(token, message):
+    """A warning at the token's place, as POV-Ray gives it (the scene goes on)."""
+    sys.stderr.write(f"{token.filename}:{token.line}:{token.column}: warning: {message}\n")
 
 
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
@@ -125,6 +137,51 @@ class ObjectRules:
             self.fail(0, "the powers of xyz( , , ) must be whole numbers")
         return _Term(tuple(int(p) for p in powers), self.num(c, 3, "a coefficient"))
 
+    def spline_type(self, c):
+        return _Word(c[0])
+
+    sweep_type = spline_type
+
+    def _numbers(self, c, i):
+        """The index after the run of numbers and vectors from child i."""
+        while i < len(c) and isinstance(c[i], (float, values.Vector)):
+            i += 1
+        return i
+
+    def _points(self, c, first, count, what):
+        """``count`` 2-d points from child ``first`` on (floats promoted to <f, f>, as POV-Ray does)."""
+        end = self._numbers(c, first)
+        if end - first != count:
+            self.fail(first if end > first else first - 1,
+                      f"{what} has {count} points but {end - first} are given")
+        return [self.convert(k, c[k], to_vector, 2, "a 2-d point <x, y>") for k in range(first, end)], end
+
+    def prism(self, c):
+        """prism { [spline] [sweep] height1, height2, n, <points> ... }, as POV-Ray reads it."""
+        spline, sweep, i = "linear_spline", "linear_sweep", 1
+        while i < len(c) and isinstance(c[i], _Word):
+            if c[i].endswith("_spline"):
+                spline = str(c[i])
+            else:
+                sweep = str(c[i])
+            i += 1
+        if self._numbers(c, i) - i < 3:
+            self.fail(i, "a prism needs height1, height2 and the number of points")
+        h1, h2, count = (self.num(c, k) for k in (i, i + 1, i + 2))
+        count = int(count)
+        least = {"linear_spline": 3, "quadratic_spline": 5, "cubic_spline": 6}.get(spline)
+        if least is not None and count < least:
+            self.fail(i + 2, f"a prism with {spline} needs at least {least} points, not {count}")
+        if spline == "bezier_spline" and (count % 4 != 0 or count == 0):
+            self.fail(i + 2, "a prism with bezier_spline needs four points per segment")
+        points, end = self._points(c, i + 3, count, "the prism")
+        node = Prism(h1, h2, points, spline, sweep, origin=self.origin(c[0]))
+        if node.status == "closed by povc":
+            _warn(c[0], "linear prism not closed: closing it")
+        elif node.status == "open":
+            _warn(c[0], "prism not closed: ignoring it (as POV-Ray does)")
+        return self.apply_mods(node, c[end:], end)
+
     def object_ref(self, c):
         return self._instance(c[0].data, c[0])
 
@@ -156,10 +213,14 @@ class ObjectRules:
         return self.apply_mods(node, c[i:], i)
 
     def _refuse_open_solids(self, node, i, where):
-        """Height fields and julia fractals report only their first crossing: not yet CSG-able."""
+        """Height fields and julia fractals report only their first crossing: not yet CSG-able.
+        Nor are open prisms: their solid reaches beyond their surface (povc's CSG reads a solid's
+        inside from its crossings)."""
         stack = [node]
         while stack:
             n = stack.pop()
+            if isinstance(n, Prism) and n.open and where != "clipped by another object":
+                self.fail(i, f"an open {n.keyword} {where} is not supported yet (povc's CSG needs its caps)")
             if isinstance(n, (HeightField, JuliaFractal)):
                 name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "

@@ -182,3 +182,14 @@ def first_listed(ts, parts, n, tmin, tmax):
         if ts[k] > tmin and ts[k] < tmax:
             return ts[k], parts[k]
     return INF, 0
+
+
+@kernel(inline=True)
+def insert_nearest(ts, parts, n, t, part):
+    """Insert crossing (t, part) into the sorted list of ``n``, keeping the nearest ``len(ts)``
+    (a crossing beyond a full list is dropped, and a nearer one drops the farthest)."""
+    if n == ts.shape[0]:
+        if not t < ts[n - 1]:
+            return n
+        n -= 1
+    return insert_sorted(ts, parts, n, t, part)
