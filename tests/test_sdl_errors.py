@@ -10,7 +10,7 @@ CASES = [
     ("sphere { 0, 1\nsphere { 0, 1 } }", "t.pov:2:1: expected '}' but found 'sphere'"),
     ('sphere { "a", 1 }', 't.pov:1:10: expected a vector expression but found string "a"'),
     ("sphere { 0, Foo }", "t.pov:1:13: unknown identifier 'Foo'"),
-    ("\n  lathe { 1 }", "t.pov:2:3: 'lathe' is a POV-Ray keyword povc does not support yet"),
+    ("\n  parametric { 1 }", "t.pov:2:3: 'parametric' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 normal { ripples } }",
      "t.pov:1:24: 'ripples' is a POV-Ray keyword povc does not support yet"),
     ("global_settings { radiosity { } }",

@@ -55,8 +55,8 @@ def survey(tmp_path):
     (root / "good" / "good.pov").write_text(
         SPHERE.replace("color rgb <1, 0.5, 0.2>", "color Tint")
         .replace("global_settings", '#include "tint.inc"\nglobal_settings'))
-    (root / "bad" / "lathe.pov").write_text(
-        SPHERE + "lathe { linear_spline 3, <0, 0>, <1, 1>, <0, 2> }\n")
+    (root / "bad" / "parametric.pov").write_text(
+        SPHERE + "parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n")
     (root / "anim" / "anim.pov").write_text(SPHERE)
     (root / "anim" / "anim.ini").write_text("Initial_Frame=1\nFinal_Frame=10\n")
     (root / "parts" / "whole.pov").write_text(SPHERE + '#include "piece.pov"\n')
@@ -72,15 +72,15 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
     assert code == 2  # an unsupported scene counts as a failure
     summary = json.loads((report / "summary.json").read_text())
     verdicts = {r["scene"]: r["verdict"] for r in summary["scenes"]}
-    assert verdicts == {"bad/lathe.pov": "unsupported", "good/good.pov": "pass",
+    assert verdicts == {"bad/parametric.pov": "unsupported", "good/good.pov": "pass",
                         "parts/whole.pov": "pass"}
     assert {s["scene"] for s in summary["skipped"]} == {"anim/anim.pov", "parts/piece.pov"}
     bad = next(r for r in summary["scenes"] if r["verdict"] == "unsupported")
-    assert (bad["feature"], bad["feature_kind"]) == ("lathe", "keyword")
-    assert "lathe.pov:6:" in bad["message"] and not bad["images"]
-    assert summary["coverage"] == [{"feature": "lathe", "kind": "keyword", "scenes": 1,
-                                    "examples": ["bad/lathe.pov"]}]
-    assert "| `lathe` | keyword | 1 | bad/lathe.pov |" in md.read_text()
+    assert (bad["feature"], bad["feature_kind"]) == ("parametric", "keyword")
+    assert "parametric.pov:6:" in bad["message"] and not bad["images"]
+    assert summary["coverage"] == [{"feature": "parametric", "kind": "keyword", "scenes": 1,
+                                    "examples": ["bad/parametric.pov"]}]
+    assert "| `parametric` | keyword | 1 | bad/parametric.pov |" in md.read_text()
     check_page_matches(summary, (report / "index.html").read_text())
     assert "3 scenes: 2 pass, 1 unsupported, 2 skipped" in capsys.readouterr().out
 

@@ -10,7 +10,7 @@ from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.csg import CSG
-from tracer.shapes import Cone, Poly, Prism, Quadric, Torus
+from tracer.shapes import Cone, Lathe, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -54,9 +54,9 @@ def at_top_level(node: Node) -> Node:
 
 
 # the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
-STURM_SHAPES = (Poly, Prism)
+STURM_SHAPES = (Poly, Prism, Lathe, Sor)
 # the shapes with an own open (their caps left out)
-OPEN_SHAPES = (Cone, Isosurface, Prism)
+OPEN_SHAPES = (Cone, Isosurface, Prism, Sor)
 
 
 def _fresh_copy(node: Node) -> Node:
@@ -153,7 +153,7 @@ class ModifierRules:
             node.inverse = not node.inverse
         elif flag == "open":
             if not isinstance(node, OPEN_SHAPES):          # Cylinder is a Cone
-                # (the message predates isosurface and prism; tests pin its wording)
+                # (the message predates isosurface, prism and sor; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         elif flag == "hollow":
@@ -165,7 +165,7 @@ class ModifierRules:
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = node.target if isinstance(node, Instance) else node
             if not isinstance(shape, STURM_SHAPES + (Torus,)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, torus and prism")
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, torus, prism, lathe and sor")
             if isinstance(shape, STURM_SHAPES):
                 if shape is not node:           # object { Declared sturm }: this copy only
                     node.target = shape = _fresh_copy(shape)

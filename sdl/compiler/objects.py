@@ -13,8 +13,8 @@ from lark import Token
 from tracer import IDENTITY, Node
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Plane, Poly, Prism, Quadric, Quartic, Sphere,
-                           Superellipsoid, Torus)
+from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Prism, Quadric, Quartic, Sor,
+                           Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
 from tracer.shapes.height_field import HeightField
@@ -182,6 +182,41 @@ class ObjectRules:
             _warn(c[0], "prism not closed: ignoring it (as POV-Ray does)")
         return self.apply_mods(node, c[end:], end)
 
+    def lathe(self, c):
+        """lathe { [spline] n, <r, y> ... }, as POV-Ray reads it."""
+        spline, i = "linear_spline", 2
+        if c[1] is not None:
+            spline = str(c[1])
+        if self._numbers(c, i) == i:
+            self.fail(i, "a lathe needs the number of points")
+        count = int(self.num(c, i))
+        least = {"linear_spline": 2, "quadratic_spline": 3, "cubic_spline": 4}.get(spline)
+        if least is not None and count < least:
+            self.fail(i, f"a lathe with {spline} needs at least {least} points, not {count}")
+        if spline == "bezier_spline" and (count % 4 != 0 or count == 0):
+            self.fail(i, "a lathe with bezier_spline needs four points per segment")
+        points, end = self._points(c, i + 1, count, "the lathe")
+        for k, (r, _) in enumerate(points):
+            if 0 < k < count - 1 and r < 0:
+                self.fail(i + 1 + k, "incorrect point in lathe: a radius below zero")
+        node = Lathe(points, spline, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[end:], end)
+
+    def sor(self, c):
+        """sor { n, <r, y> ... }: at least four points, the radii not negative, the heights rising."""
+        if self._numbers(c, 1) == 1:
+            self.fail(1, "a sor needs the number of points")
+        count = int(self.num(c, 1))
+        if count < 4:
+            self.fail(1, f"a surface of revolution needs at least four points, not {count}")
+        points, end = self._points(c, 2, count, "the sor")
+        for k, (r, y) in enumerate(points):
+            if r < 0 or (1 < k < count - 1 and y <= points[k - 1][1]):
+                self.fail(2 + k, "incorrect point in surface of revolution: radii must not be negative "
+                                 "and heights must rise")
+        node = Sor(points, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[end:], end)
+
     def object_ref(self, c):
         return self._instance(c[0].data, c[0])
 
@@ -214,13 +249,17 @@ class ObjectRules:
 
     def _refuse_open_solids(self, node, i, where):
         """Height fields and julia fractals report only their first crossing: not yet CSG-able.
-        Nor are open prisms: their solid reaches beyond their surface (povc's CSG reads a solid's
+        Nor are open prisms and sors, and lathes of an open profile: their solid reaches beyond their surface (povc's CSG reads a solid's
         inside from its crossings)."""
         stack = [node]
         while stack:
             n = stack.pop()
-            if isinstance(n, Prism) and n.open and where != "clipped by another object":
-                self.fail(i, f"an open {n.keyword} {where} is not supported yet (povc's CSG needs its caps)")
+            if where != "clipped by another object":
+                if isinstance(n, (Prism, Sor)) and n.open:
+                    self.fail(i, f"an open {n.keyword} {where} is not supported yet (povc's CSG needs its caps)")
+                if isinstance(n, Lathe) and not n.closed:
+                    self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
+                                 f"CSG needs a closed profile)")
             if isinstance(n, (HeightField, JuliaFractal)):
                 name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "

@@ -33,7 +33,7 @@ start outside); POV-Ray's bounding-rectangle tests only skip work and are
 left out.
 
 Parts: 0 the base (y = height1), 1 the cap, 2 + the wall segment and its w
-packed into the integer (:func:`wall_part`), so the normal is POV-Ray's
+packed into the integer (``splines.pack``), so the normal is POV-Ray's
 (the spline's derivative at w).  Normals point out of the solid: each
 segment's side is found once, when the prism is made.
 """
@@ -47,7 +47,7 @@ from ..compiled.jit import kernel
 from ..polysolve import solve
 from . import splines
 from .base import INF, Primitive, insert_nearest, more
-from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, slope
+from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, pack, slope, unpack
 
 EPSILON = 1e-10             # a ray this nearly parallel to an axis is parallel to it (POV-Ray's)
 LINEAR_SWEEP, CONIC_SWEEP = 0, 1
@@ -58,21 +58,12 @@ SPLINE, SWEEP, HEIGHT1, HEIGHT2, COUNT, OPEN, STURM, U1, U2, V1, V2 = range(11)
 AX, AZ, BX, BZ, CX, CZ, DX, DZ, SEG_U2, SEG_V1, SEG_V2, SIDE = range(12)
 SEGMENT = 12
 BASE, CAP, WALL = 0, 1, 2
-W_STEPS = 1 << 30           # a wall crossing's w, to 1e-9, packed into its part
 
 
 @kernel(inline=True)
 def wall_part(j, w):
     """The part of a crossing of wall segment j at w (0 <= w <= 1)."""
-    return WALL + j * (W_STEPS + 1) + np.int64(w * W_STEPS + 0.5)
-
-
-@kernel(inline=True)
-def wall_of(part):
-    """(segment, w) of a wall crossing's part."""
-    q = part - WALL
-    j = q // (W_STEPS + 1)
-    return j, (q - j * (W_STEPS + 1)) / W_STEPS
+    return WALL + pack(j, w)
 
 
 @kernel(inline=True)
@@ -225,7 +216,7 @@ def normal(par, i, px, py, pz, part):
         return 0.0, -1.0, 0.0
     if part == CAP:
         return 0.0, 1.0, 0.0
-    j, w = wall_of(part)
+    j, w = unpack(part - WALL)
     nx = slope(seg(par, i, j, AZ), seg(par, i, j, BZ), seg(par, i, j, CZ), w)
     nz = -slope(seg(par, i, j, AX), seg(par, i, j, BX), seg(par, i, j, CX), w)
     side = seg(par, i, j, SIDE)

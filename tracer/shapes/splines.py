@@ -27,6 +27,20 @@ LINEAR, QUADRATIC, CUBIC, BEZIER = range(4)
 SPLINES = {"linear_spline": LINEAR, "quadratic_spline": QUADRATIC, "cubic_spline": CUBIC,
            "bezier_spline": BEZIER}
 WINDOW = {LINEAR: 2, QUADRATIC: 3, CUBIC: 4, BEZIER: 4}     # the control points one segment reads
+W_STEPS = 1 << 30           # a crossing's w, to 1e-9, packed with its segment into one integer (its part)
+
+
+@kernel(inline=True)
+def pack(j, w):
+    """One integer for segment j at w (0 <= w <= 1): a crossing's part, so the normal can use w."""
+    return j * (W_STEPS + 1) + np.int64(w * W_STEPS + 0.5)
+
+
+@kernel(inline=True)
+def unpack(q):
+    """(segment, w) of a packed crossing."""
+    j = q // (W_STEPS + 1)
+    return j, (q - j * (W_STEPS + 1)) / W_STEPS
 
 
 @kernel(inline=True)
