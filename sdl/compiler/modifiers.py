@@ -11,7 +11,7 @@ from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
 from tracer.csg import CSG
-from tracer.shapes import Blob, Cone, Poly, Quadric, Torus
+from tracer.shapes import Blob, Cone, Lathe, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -52,6 +52,12 @@ def at_top_level(node: Node) -> Node:
     if isinstance(bounded, Bounded) and not isinstance(bounded.target, (CSG, Poly, Quadric)):
         bounded.box_only()
     return node
+
+
+# the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
+STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor)
+# the shapes with an own open (their caps left out)
+OPEN_SHAPES = (Cone, Isosurface, Prism, Sor)
 
 
 def _fresh_copy(node: Node) -> Node:
@@ -148,8 +154,8 @@ class ModifierRules:
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":
-            if not isinstance(node, (Cone, Isosurface)):          # Cylinder is a Cone
-                # (the message predates isosurface; tests pin its wording)
+            if not isinstance(node, OPEN_SHAPES):          # Cylinder is a Cone
+                # (the message predates isosurface, prism and sor; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
         elif flag == "hollow":
@@ -160,9 +166,9 @@ class ModifierRules:
             # povc's torus solver is robust already (the origin moved to the bounding
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = node.target if isinstance(node, Instance) else node
-            if not isinstance(shape, (Poly, Blob, Torus)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob and torus")
-            if isinstance(shape, (Poly, Blob)):
+            if not isinstance(shape, STURM_SHAPES + (Torus,)):
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, prism, lathe and sor")
+            if isinstance(shape, STURM_SHAPES):
                 if shape is not node:           # object { Declared sturm }: this copy only
                     node.target = shape = _fresh_copy(shape)
                 shape.sturm = getattr(flag, "on", True)
