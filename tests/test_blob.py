@@ -10,17 +10,17 @@ import pytest
 
 from sdl import load_scene
 from sdl.errors import SceneError
-from tracer.shapes.blob import CYLINDER, ELLIPSOID, SPHERE, Blob, BlobComponent, field
+from tracer.shapes.blob import CYLINDER_COMPONENT, ELLIPSOID_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent, field
 
 RNG = np.random.default_rng(11)
 
 
 def _blob():
-    return Blob([BlobComponent(SPHERE, 1.0, 1.0, centre=(0, 0, 0)),
-                 BlobComponent(SPHERE, 1.0, 1.0, centre=(0.8, 0, 0)),
-                 BlobComponent(CYLINDER, 1.0, 0.5, base=(-1, -1, 0), apex=(1, 1, 0.5)).transformed(
+    return Blob([BlobComponent(SPHERE_COMPONENT, 1.0, 1.0, centre=(0, 0, 0)),
+                 BlobComponent(SPHERE_COMPONENT, 1.0, 1.0, centre=(0.8, 0, 0)),
+                 BlobComponent(CYLINDER_COMPONENT, 1.0, 0.5, base=(-1, -1, 0), apex=(1, 1, 0.5)).transformed(
                      np.diag([1.0, 2.0, 1.0, 1.0])),
-                 BlobComponent(SPHERE, -0.5, 0.6, centre=(0.3, 0.2, -0.6))], threshold=0.6)
+                 BlobComponent(SPHERE_COMPONENT, -0.5, 0.6, centre=(0.3, 0.2, -0.6))], threshold=0.6)
 
 
 def test_crossings_are_where_the_field_crosses_the_threshold():
@@ -56,11 +56,11 @@ def test_normal_is_the_outward_gradient():
 
 
 def test_a_sphere_component_stays_a_sphere_under_moves_and_uniform_scaling():
-    c = BlobComponent(SPHERE, 1.0, 2.0, centre=(1, 0, 0))
+    c = BlobComponent(SPHERE_COMPONENT, 1.0, 2.0, centre=(1, 0, 0))
     c.transformed(np.diag([3.0, 3.0, 3.0, 1.0]))
-    assert c.kind == SPHERE and np.allclose(c.centre, (3, 0, 0)) and c.radius2 == pytest.approx(36)
+    assert c.kind == SPHERE_COMPONENT and np.allclose(c.centre, (3, 0, 0)) and c.radius2 == pytest.approx(36)
     c.transformed(np.diag([1.0, 2.0, 1.0, 1.0]))
-    assert c.kind == ELLIPSOID
+    assert c.kind == ELLIPSOID_COMPONENT
 
 
 def _scene(tmp_path, text):

@@ -17,7 +17,7 @@ from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly,
                            Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
-from tracer.shapes.blob import CYLINDER as CYLINDER_COMPONENT, SPHERE as SPHERE_COMPONENT, Blob, BlobComponent
+from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
 from tracer.shapes.height_field import HeightField
 from tracer.shapes.julia import JuliaFractal
 

@@ -35,7 +35,7 @@ EPSILON = 1e-10             # stretch ends closer than this are taken together
 ROOT_TOLERANCE = 1e-11
 
 # the components' kinds, and their numbers (STRIDE each, in the overflow rows)
-SPHERE, ELLIPSOID, BASE_HEMISPHERE, APEX_HEMISPHERE, CYLINDER = range(5)
+SPHERE_COMPONENT, ELLIPSOID_COMPONENT, BASE_CAP, APEX_CAP, CYLINDER_COMPONENT = range(5)
 KIND, C0, C1, C2, RADIUS2, LENGTH, CENTRE, INVERSE = 0, 1, 2, 3, 4, 5, 6, 9
 STRIDE = INVERSE + 12      # the inverse transform: 3 rows of 4
 THRESHOLD, COUNT, STURM = 0, 1, 2          # the row's own numbers
@@ -63,7 +63,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
     kind = np.int64(number(par, i, e, KIND))
     r2 = number(par, i, e, RADIUS2)
     length = 1.0
-    if kind == SPHERE:
+    if kind == SPHERE_COMPONENT:
         qx, qy, qz = px, py, pz
         ux, uy, uz = dx, dy, dz
     else:
@@ -71,7 +71,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
         ux, uy, uz = into_component(par, i, e, dx, dy, dz, 0.0)
         length = math.sqrt(ux * ux + uy * uy + uz * uz)
         ux, uy, uz = ux * (1.0 / length), uy * (1.0 / length), uz * (1.0 / length)
-    if kind == SPHERE or kind == ELLIPSOID:
+    if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
         vx = qx - number(par, i, e, CENTRE)
         vy = qy - number(par, i, e, CENTRE + 1)
         vz = qz - number(par, i, e, CENTRE + 2)
@@ -90,7 +90,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
         if t1 < t0:
             t0, t1 = t1, t0
         return True, t0, t1
-    if kind == CYLINDER:
+    if kind == CYLINDER_COMPONENT:
         t0, t1 = INF, -INF
         axis = number(par, i, e, LENGTH)
         a = ux * ux + uy * uy
@@ -116,7 +116,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
             t1 = 0.0
         return t0 < t1, t0, t1
     # a hemisphere capping a cylinder: the base one below z = 0, the apex one above z = length
-    if kind == APEX_HEMISPHERE:
+    if kind == APEX_CAP:
         qz -= number(par, i, e, LENGTH)
     b = qx * ux + qy * uy + qz * uz
     d = b * b - (qx * qx + qy * qy + qz * qz) + r2
@@ -127,7 +127,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
     if t1 < t0:
         t0, t1 = t1, t0
     z0, z1 = qz + t0 * uz, qz + t1 * uz
-    below = kind == BASE_HEMISPHERE
+    below = kind == BASE_CAP
     in0 = z0 >= 0.0 if below else z0 <= 0.0        # on the cylinder's side of the cap plane
     in1 = z1 >= 0.0 if below else z1 <= 0.0
     if in0 and in1:
@@ -146,7 +146,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
 def field_along(par, i, e, px, py, pz, dx, dy, dz, scale, out):
     """out[0..4] := component e's field along p + t d as a quartic in t (highest power first)."""
     kind = np.int64(number(par, i, e, KIND))
-    if kind == SPHERE:
+    if kind == SPHERE_COMPONENT:
         vx = px - number(par, i, e, CENTRE)
         vy = py - number(par, i, e, CENTRE + 1)
         vz = pz - number(par, i, e, CENTRE + 2)
@@ -156,13 +156,13 @@ def field_along(par, i, e, px, py, pz, dx, dy, dz, scale, out):
     else:
         qx, qy, qz = into_component(par, i, e, px, py, pz, 1.0)
         ux, uy, uz = into_component(par, i, e, dx, dy, dz, 0.0)
-        if kind == ELLIPSOID:
+        if kind == ELLIPSOID_COMPONENT:
             qx -= number(par, i, e, CENTRE)
             qy -= number(par, i, e, CENTRE + 1)
             qz -= number(par, i, e, CENTRE + 2)
-        elif kind == APEX_HEMISPHERE:
+        elif kind == APEX_CAP:
             qz -= number(par, i, e, LENGTH)
-        if kind == CYLINDER:
+        if kind == CYLINDER_COMPONENT:
             t0 = qx * qx + qy * qy
             t1 = qx * ux + qy * uy
             t2 = ux * ux + uy * uy
@@ -280,24 +280,24 @@ def field(par, i, x, y, z):
     for e in range(np.int64(par[i, COUNT])):
         kind = np.int64(number(par, i, e, KIND))
         r2 = number(par, i, e, RADIUS2)
-        if kind == SPHERE:
+        if kind == SPHERE_COMPONENT:
             qx, qy, qz = x, y, z
         else:
             qx, qy, qz = into_component(par, i, e, x, y, z, 1.0)
-        if kind == SPHERE or kind == ELLIPSOID:
+        if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
             qx -= number(par, i, e, CENTRE)
             qy -= number(par, i, e, CENTRE + 1)
             qz -= number(par, i, e, CENTRE + 2)
             d2 = qx * qx + qy * qy + qz * qz
             near = d2 < r2
-        elif kind == CYLINDER:
+        elif kind == CYLINDER_COMPONENT:
             d2 = qx * qx + qy * qy
             near = qz >= 0.0 and qz <= number(par, i, e, LENGTH) and d2 <= r2
         else:
-            if kind == APEX_HEMISPHERE:
+            if kind == APEX_CAP:
                 qz -= number(par, i, e, LENGTH)
             d2 = qx * qx + qy * qy + qz * qz
-            near = (qz <= 0.0 if kind == BASE_HEMISPHERE else qz >= 0.0) and d2 <= r2
+            near = (qz <= 0.0 if kind == BASE_CAP else qz >= 0.0) and d2 <= r2
         if near:
             total += d2 * (d2 * number(par, i, e, C0) + number(par, i, e, C1)) + number(par, i, e, C2)
     return total
@@ -331,29 +331,29 @@ def gradient(par, i, x, y, z):
     for e in range(np.int64(par[i, COUNT])):
         kind = np.int64(number(par, i, e, KIND))
         r2 = number(par, i, e, RADIUS2)
-        if kind == SPHERE:
+        if kind == SPHERE_COMPONENT:
             qx, qy, qz = x, y, z
         else:
             qx, qy, qz = into_component(par, i, e, x, y, z, 1.0)
-        if kind == SPHERE or kind == ELLIPSOID:
+        if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
             qx -= number(par, i, e, CENTRE)
             qy -= number(par, i, e, CENTRE + 1)
             qz -= number(par, i, e, CENTRE + 2)
             d2 = qx * qx + qy * qy + qz * qz
             near = d2 <= r2
-        elif kind == CYLINDER:
+        elif kind == CYLINDER_COMPONENT:
             d2 = qx * qx + qy * qy
             near = qz >= 0.0 and qz <= number(par, i, e, LENGTH) and d2 <= r2
             qz = 0.0
         else:
-            if kind == APEX_HEMISPHERE:
+            if kind == APEX_CAP:
                 qz -= number(par, i, e, LENGTH)
             d2 = qx * qx + qy * qy + qz * qz
-            near = (qz <= 0.0 if kind == BASE_HEMISPHERE else qz >= 0.0) and d2 <= r2
+            near = (qz <= 0.0 if kind == BASE_CAP else qz >= 0.0) and d2 <= r2
         if not near:
             continue
         v = -2.0 * number(par, i, e, C0) * d2 - number(par, i, e, C1)
-        if kind != SPHERE:
+        if kind != SPHERE_COMPONENT:
             b = e * STRIDE + INVERSE
             qx, qy, qz = (more(par, i, b) * qx + more(par, i, b + 4) * qy + more(par, i, b + 8) * qz,
                           more(par, i, b + 1) * qx + more(par, i, b + 5) * qy + more(par, i, b + 9) * qz,
@@ -381,7 +381,7 @@ class BlobComponent:
         self.centre = np.asarray(centre, dtype=np.float64)
         self.length = 0.0
         self.matrix = None              # component space -> blob space (4x4), None for a plain sphere
-        if kind == CYLINDER:
+        if kind == CYLINDER_COMPONENT:
             base, apex = np.asarray(base, dtype=np.float64), np.asarray(apex, dtype=np.float64)
             axis = apex - base
             self.length = float(np.sqrt(axis @ axis))
@@ -399,13 +399,13 @@ class BlobComponent:
                 self.centre = lin @ self.centre + m[:3, 3]
                 self.radius2 *= s * s
                 return self
-            self.kind, self.matrix = ELLIPSOID, np.eye(4)
+            self.kind, self.matrix = ELLIPSOID_COMPONENT, np.eye(4)
         self.matrix = m @ self.matrix
         return self
 
     def elements(self):
         """The kernel's components: a cylinder brings its two capping hemispheres."""
-        kinds = [self.kind] + ([BASE_HEMISPHERE, APEX_HEMISPHERE] if self.kind == CYLINDER else [])
+        kinds = [self.kind] + ([BASE_CAP, APEX_CAP] if self.kind == CYLINDER_COMPONENT else [])
         return [(k, self) for k in kinds]
 
     def numbers(self, kind):
@@ -416,10 +416,10 @@ class BlobComponent:
     def box(self):
         """A box around the component's reach, in blob space."""
         r = np.sqrt(self.radius2)
-        if self.kind == SPHERE:
+        if self.kind == SPHERE_COMPONENT:
             return self.centre - r, self.centre + r
-        lo = np.array([-r, -r, -r]) + (self.centre if self.kind == ELLIPSOID else 0.0)
-        hi = np.array([r, r, r + self.length]) + (self.centre if self.kind == ELLIPSOID else 0.0)
+        lo = np.array([-r, -r, -r]) + (self.centre if self.kind == ELLIPSOID_COMPONENT else 0.0)
+        hi = np.array([r, r, r + self.length]) + (self.centre if self.kind == ELLIPSOID_COMPONENT else 0.0)
         corners = np.array([[x, y, z, 1.0] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
         placed = corners @ self.matrix.T
         return placed[:, :3].min(axis=0), placed[:, :3].max(axis=0)
