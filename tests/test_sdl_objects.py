@@ -2,7 +2,7 @@
 import numpy as np
 import pytest
 
-from sdl import parse_text
+from sdl import load_scene, parse_text
 from tracer import Checker, Solid, Transform
 from tracer.csg import Difference, Union
 from tracer.instance import Instance
@@ -147,3 +147,14 @@ def test_camera_sky_and_transforms():
 def test_declared_camera():
     c = camera("#declare C = camera { location <0, 0, -3> look_at 0 }\ncamera { C translate y }")
     assert np.allclose(c.location, [0, 1, -3])
+
+
+def test_a_top_level_union_of_no_shadow_members_casts_no_shadow(tmp_path):
+    """POV-Ray's union ignores its members' no_shadow for shadow rays, but a top-level union
+    whose members all have it gets it (incdemo/woods/woods1.pov: 75.8% -> 99.8%)."""
+    scene = tmp_path / "u.pov"
+    scene.write_text("""#declare Thing = box { -1, 1 no_shadow }
+        union { object { Thing } sphere { 0, 1 no_shadow } }
+        union { object { Thing } sphere { 0, 1 } }""")
+    quiet, casting = load_scene(str(scene)).objects
+    assert quiet.no_shadow and not casting.no_shadow

@@ -10,7 +10,7 @@ from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
-from tracer.csg import CSG
+from tracer.csg import CSG, Union
 from tracer.shapes import Blob, Cone, Lathe, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.isosurface import Isosurface
 
@@ -47,11 +47,19 @@ class Linked:
 def at_top_level(node: Node) -> Node:
     """A scene's top-level object as POV-Ray links it into the scene: the bounding solids of
     one that is cheap to intersect (not CSG, a polynomial or a quadric) are dropped, its box
-    kept ("unnecessary bounding object removed")."""
+    kept ("unnecessary bounding object removed"); a union whose members all cast no shadow
+    casts none (POV-Ray's union tests its members' no_shadow for photons only)."""
     bounded = node.target if isinstance(node, Clipped) else node
     if isinstance(bounded, Bounded) and not isinstance(bounded.target, (CSG, Poly, Quadric)):
         bounded.box_only()
+    if type(node) is Union and node.items and all(_no_shadow(m) for m in node.items):
+        node.no_shadow = True
     return node
+
+
+def _no_shadow(node: Node) -> bool:
+    """Whether the object was made no_shadow (an object { } copy keeps its target's flag)."""
+    return node.no_shadow or (isinstance(node, Instance) and _no_shadow(node.target))
 
 
 # the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
