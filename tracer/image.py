@@ -103,11 +103,9 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None) -> None:
             os.unlink(tmp)
 
 
-def read_image(path) -> np.ndarray:
-    """Read an image as (H, W, 3): uint8 for 8-bit files, float32 otherwise.
-
-    Grey images are repeated to three channels; alpha is dropped.
-    """
+def _read(path, channels: int, as_float: bool) -> np.ndarray:
+    """The first ``channels`` channels of an image file, (H, W, C): uint8 for 8-bit files unless
+    ``as_float`` (then values in [0, 1]), float32 otherwise."""
     import OpenImageIO as oiio
 
     inp = oiio.ImageInput.open(os.fspath(path))
@@ -115,14 +113,30 @@ def read_image(path) -> np.ndarray:
         raise OSError(f"cannot read image {path}: {oiio.geterror()}")
     try:
         spec = inp.spec()
-        fmt = oiio.UINT8 if spec.format == oiio.UINT8 else oiio.FLOAT
-        pixels = inp.read_image(0, 0, 0, min(3, spec.nchannels), fmt)
+        fmt = oiio.UINT8 if spec.format == oiio.UINT8 and not as_float else oiio.FLOAT
+        pixels = inp.read_image(0, 0, 0, min(channels, spec.nchannels), fmt)
     finally:
         inp.close()
     if pixels is None:
         raise OSError(f"cannot read image {path}")
-    if pixels.ndim == 2:
-        pixels = pixels[..., None]
+    return pixels[..., None] if pixels.ndim == 2 else pixels
+
+
+def read_image(path) -> np.ndarray:
+    """Read an image as (H, W, 3): uint8 for 8-bit files, float32 otherwise.
+
+    Grey images are repeated to three channels; alpha is dropped.
+    """
+    pixels = _read(path, 3, as_float=False)
     if pixels.shape[2] < 3:
         pixels = np.repeat(pixels[..., :1], 3, axis=2)
     return np.ascontiguousarray(pixels)
+
+
+def read_colour_alpha(path) -> tuple[np.ndarray, np.ndarray | None]:
+    """An image's colour (H, W, 3) and alpha (H, W) or None, as floats in [0, 1] (grey repeated)."""
+    values = np.asarray(_read(path, 4, as_float=True), dtype=np.float64)
+    channels = values.shape[2]
+    colour = values[..., :3] if channels >= 3 else np.repeat(values[..., :1], 3, axis=2)
+    alpha = values[..., 3] if channels == 4 else (values[..., 1] if channels == 2 else None)
+    return colour, alpha

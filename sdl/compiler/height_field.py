@@ -25,8 +25,6 @@ class ShapeItem(dict):
 
 
 class HeightFieldRules:
-    find_file = None           # set by the loader: name -> path or None
-
     # ------------------------------------------------------------ height_field
     def height_field(self, c):
         keyword, source, parts = c[0], c[1], c[2:]
@@ -48,12 +46,7 @@ class HeightFieldRules:
         return str(c[0])
 
     def hf_image(self, c):
-        name = c[-1]
-        if not isinstance(name, str):
-            self.fail(len(c) - 1, "expected the height field's file name")
-        path = self.find_file(name) if self.find_file is not None else name
-        if path is None:
-            self.fail(len(c) - 1, f"cannot find height field image '{name}'")
+        path = self.data_file(len(c) - 1, c[-1], "height field image")
         try:
             return heights_from_image(path)
         except (ValueError, OSError) as e:

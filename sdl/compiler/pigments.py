@@ -49,13 +49,7 @@ class PigmentRules:
     gamma_mode = None       # set by the loader: () -> (POV-Ray 3.7 gamma handling, assumed_gamma or None)
 
     def image_file(self, c):
-        name = c[-1]
-        if not isinstance(name, str):
-            self.fail(len(c) - 1, "expected the image's file name")
-        path = self.find_file(name) if self.find_file is not None else name
-        if path is None:
-            self.fail(len(c) - 1, f"cannot find image '{name}'")
-        return path
+        return self.data_file(len(c) - 1, c[-1], "image")
 
     def pigment_image_map(self, c):
         path, items = c[0], {}

@@ -23,7 +23,6 @@ ANTI_CRACK_ROTATION = (0.001, 0.001, 0.001)     # degrees, POV-Ray's
 
 
 class TextRules:
-    find_file = None            # set by the loader: name -> path or None
     text_charset = "ascii"      # global_settings { charset } read so far
 
     def text_ttf(self, c):
@@ -37,13 +36,8 @@ class TextRules:
     def _font(self, spec, i) -> Font:
         kind, value = spec
         name = value if kind == "ttf" else INTERNAL_FONTS.get(int(value), INTERNAL_DEFAULT)
-        path = name
-        if self.find_file is not None:        # as POV-Ray, the name alone, then with .ttf added
-            path = self.find_file(name)
-            if path is None and not name.lower().endswith(".ttf"):
-                path = self.find_file(name + ".ttf")
-        if path is None:
-            self.fail(i, f"cannot find font file '{name}'")
+        # as POV-Ray, the name alone, then with .ttf added
+        path = self.data_file(i, name, "font file", None if name.lower().endswith(".ttf") else name + ".ttf")
         fonts = self.__dict__.setdefault("_fonts", {})
         if path not in fonts:
             try:

@@ -95,6 +95,22 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, Came
         except ValueError as e:
             raise SceneError.at(self.token(i), str(e)) from None
 
+    find_file = None            # set by the loader: name -> path or None
+
+    def data_file(self, i, name, what, fallback=None):
+        """The path of the data file ``name`` (child ``i``) as the loader finds it (the scene's
+        folder, then the library paths), or ``fallback`` if that is missing; fails naming ``what``."""
+        if not isinstance(name, str):
+            self.fail(i, f"expected the {what}'s file name")
+        if self.find_file is None:
+            return name
+        path = self.find_file(name)
+        if path is None and fallback is not None:
+            path = self.find_file(fallback)
+        if path is None:
+            self.fail(i, f"cannot find {what} '{name}'")
+        return path
+
     def origin(self, token=None) -> str:
         t = token if token is not None else self.token()
         return f"{t.filename}:{t.line}:{t.column}"

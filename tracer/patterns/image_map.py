@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..image import read_colour_alpha, srgb_decode
 from .pigments import Pigment
 
 PLANAR, SPHERICAL, CYLINDRICAL, TORUS = 0, 1, 2, 5
@@ -163,10 +164,6 @@ def _cubic_weights(p):
 
 # -- reading an image as POV-Ray decodes it ---------------------------------------------------
 
-def srgb_decode(v):
-    return np.where(v <= 0.04045, v / 12.92, ((v + 0.055) / 1.055) ** 2.4)
-
-
 def png_gamma(path):
     """A PNG file's own statement of its encoding: "srgb", a decoding exponent (from gAMA), or
     None (no sRGB or gAMA chunk); None for other files."""
@@ -200,24 +197,7 @@ def image_pixels(path, decode=None, encode_gamma=1.0, filter_all=0.0, transmit_a
     ``decode`` ("srgb", an exponent, or None: as stored), raised to 1/``encode_gamma`` (the
     scene's working gamma), transmit 1 - alpha; ``filter all`` and ``transmit all`` added
     (replacing the palette's for a palette image, as POV-Ray writes them into its palette)."""
-    import OpenImageIO as oiio
-
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        raise OSError(f"cannot read image {path}: {oiio.geterror()}")
-    try:
-        spec = inp.spec()
-        values = inp.read_image(0, 0, 0, min(4, spec.nchannels), oiio.FLOAT)
-    finally:
-        inp.close()
-    if values is None:
-        raise OSError(f"cannot read image {path}")
-    values = np.asarray(values, dtype=np.float64)
-    if values.ndim == 2:
-        values = values[..., None]
-    channels = values.shape[2]
-    colour = values[..., :3] if channels >= 3 else np.repeat(values[..., :1], 3, axis=2)
-    alpha = values[..., 3] if channels == 4 else (values[..., 1] if channels == 2 else None)
+    colour, alpha = read_colour_alpha(path)
     if decode == "srgb":
         colour = srgb_decode(colour)
     elif decode is not None:
