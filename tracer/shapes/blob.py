@@ -273,32 +273,41 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
     return found
 
 
+@kernel(inline=True)
+def offset(par, i, e, x, y, z):
+    """(kind, q, d^2, beside) of the point p for component e: q is p in the component's own
+    space from its centre (sphere, ellipsoid, cap) or from its axis (cylinder, q's z then 0),
+    d^2 its squared length, ``beside`` whether p is on the component's side of its end planes
+    (a cylinder's between them, a cap's beyond its own; always for the others)."""
+    kind = np.int64(number(par, i, e, KIND))
+    if kind == SPHERE_COMPONENT:
+        qx, qy, qz = x, y, z
+    else:
+        qx, qy, qz = into_component(par, i, e, x, y, z, 1.0)
+    beside = True
+    if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
+        qx -= number(par, i, e, CENTRE)
+        qy -= number(par, i, e, CENTRE + 1)
+        qz -= number(par, i, e, CENTRE + 2)
+    elif kind == CYLINDER_COMPONENT:
+        beside = qz >= 0.0 and qz <= number(par, i, e, LENGTH)
+        qz = 0.0
+    else:
+        if kind == APEX_CAP:
+            qz -= number(par, i, e, LENGTH)
+        beside = qz <= 0.0 if kind == BASE_CAP else qz >= 0.0
+    return kind, qx, qy, qz, qx * qx + qy * qy + qz * qz, beside
+
+
 @kernel
 def field(par, i, x, y, z):
-    """The summed field at (x, y, z)."""
+    """The summed field at (x, y, z) (a sphere's reaches to just short of its radius, as POV-Ray's)."""
     total = 0.0
     for e in range(np.int64(par[i, COUNT])):
-        kind = np.int64(number(par, i, e, KIND))
+        kind, qx, qy, qz, d2, beside = offset(par, i, e, x, y, z)
         r2 = number(par, i, e, RADIUS2)
-        if kind == SPHERE_COMPONENT:
-            qx, qy, qz = x, y, z
-        else:
-            qx, qy, qz = into_component(par, i, e, x, y, z, 1.0)
-        if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
-            qx -= number(par, i, e, CENTRE)
-            qy -= number(par, i, e, CENTRE + 1)
-            qz -= number(par, i, e, CENTRE + 2)
-            d2 = qx * qx + qy * qy + qz * qz
-            near = d2 < r2
-        elif kind == CYLINDER_COMPONENT:
-            d2 = qx * qx + qy * qy
-            near = qz >= 0.0 and qz <= number(par, i, e, LENGTH) and d2 <= r2
-        else:
-            if kind == APEX_CAP:
-                qz -= number(par, i, e, LENGTH)
-            d2 = qx * qx + qy * qy + qz * qz
-            near = (qz <= 0.0 if kind == BASE_CAP else qz >= 0.0) and d2 <= r2
-        if near:
+        near = d2 < r2 if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT else d2 <= r2
+        if beside and near:
             total += d2 * (d2 * number(par, i, e, C0) + number(par, i, e, C1)) + number(par, i, e, C2)
     return total
 
@@ -329,28 +338,8 @@ def gradient(par, i, x, y, z):
     carried back by its transform's transpose)."""
     gx, gy, gz = 0.0, 0.0, 0.0
     for e in range(np.int64(par[i, COUNT])):
-        kind = np.int64(number(par, i, e, KIND))
-        r2 = number(par, i, e, RADIUS2)
-        if kind == SPHERE_COMPONENT:
-            qx, qy, qz = x, y, z
-        else:
-            qx, qy, qz = into_component(par, i, e, x, y, z, 1.0)
-        if kind == SPHERE_COMPONENT or kind == ELLIPSOID_COMPONENT:
-            qx -= number(par, i, e, CENTRE)
-            qy -= number(par, i, e, CENTRE + 1)
-            qz -= number(par, i, e, CENTRE + 2)
-            d2 = qx * qx + qy * qy + qz * qz
-            near = d2 <= r2
-        elif kind == CYLINDER_COMPONENT:
-            d2 = qx * qx + qy * qy
-            near = qz >= 0.0 and qz <= number(par, i, e, LENGTH) and d2 <= r2
-            qz = 0.0
-        else:
-            if kind == APEX_CAP:
-                qz -= number(par, i, e, LENGTH)
-            d2 = qx * qx + qy * qy + qz * qz
-            near = (qz <= 0.0 if kind == BASE_CAP else qz >= 0.0) and d2 <= r2
-        if not near:
+        kind, qx, qy, qz, d2, beside = offset(par, i, e, x, y, z)
+        if not (beside and d2 <= number(par, i, e, RADIUS2)):
             continue
         v = -2.0 * number(par, i, e, C0) * d2 - number(par, i, e, C1)
         if kind != SPHERE_COMPONENT:
