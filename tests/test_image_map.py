@@ -8,8 +8,8 @@ import pytest
 
 from sdl import load_scene
 from sdl.errors import SceneError
-from tracer.patterns.image_map import (BICUBIC, BILINEAR, CYLINDRICAL, NORMALIZED_DISTANCE, PLANAR, SPHERICAL,
-                                       ImageMap, _cubic_weights, image_pixels, png_gamma, wrap)
+from tracer.patterns.image_map import (BICUBIC, BILINEAR, CYLINDRICAL, NORMALIZED_DISTANCE, SPHERICAL, ImageMap,
+                                       _cubic_weights, image_pixels, png_gamma, wrap)
 
 TEST_PNG = "/usr/share/povray-3.7/include/test.png"
 
@@ -93,7 +93,6 @@ def test_sdl_image_map(tmp_path):
     assert pigment.once and pigment.size == (320, 200)
     # 3.7 decodes a file that says nothing of its gamma as sRGB
     assert np.allclose(pigment.pixels, image_pixels(TEST_PNG, "srgb"))
-    assert PLANAR == 0
 
 
 @pytest.mark.parametrize("item, message", [

@@ -32,13 +32,17 @@ def inside_at(clip: Intervals, t: np.ndarray) -> np.ndarray:
     return clip.inside_at_start[:, None] ^ (before % 2 == 1)
 
 
+def overlap(boxes, start=None):
+    """The overlap of ``start`` and the ``boxes`` (None: unbounded, left out); None if all are."""
+    for box in boxes:
+        if box is not None:
+            start = box if start is None else (np.maximum(start[0], box[0]), np.minimum(start[1], box[1]))
+    return start
+
+
 def narrowed(bounds, solids):
     """The box ``bounds`` (None: unbounded) cut down to the boxes of the (not inverted) ``solids``."""
-    for solid in solids:
-        box = None if solid.inverse else solid.bounds()
-        if box is not None:
-            bounds = box if bounds is None else (np.maximum(bounds[0], box[0]), np.minimum(bounds[1], box[1]))
-    return bounds
+    return overlap((None if solid.inverse else solid.bounds() for solid in solids), bounds)
 
 
 def meets_in_front(solid: Intervals) -> np.ndarray:
@@ -131,11 +135,7 @@ class Bounded(Limited):
     def _settle(self):
         if self._box is None:
             own = placed_box(self.target, self.transform)
-            box = None
-            for solid in self.solids:
-                b = placed_box(solid, self.transform)
-                if b is not None:
-                    box = b if box is None else (np.maximum(box[0], b[0]), np.minimum(box[1], b[1]))
+            box = overlap(placed_box(solid, self.transform) for solid in self.solids)
             if box is not None and (own is None or _volume(box) < _volume(own)):
                 self._box = (box, [Box(*box).transformed(self.transform.inverted())])
             else:
