@@ -11,8 +11,10 @@ from __future__ import annotations
 import copy
 import functools
 import os
+import re
 from pathlib import Path
 
+import numpy as np
 from lark import Lark, Token, Tree
 from lark.exceptions import UnexpectedCharacters, UnexpectedToken
 from lark.lexer import BasicLexer, Lexer, LexerThread, PatternStr, UnlessCallback
@@ -143,13 +145,30 @@ def lex_text(text: str, filename: str) -> list[PovToken]:
     """All tokens of a text; comments and whitespace dropped.
 
     A character no terminal matches becomes a BAD_CHARACTER token, so that
-    it is an error only where it is read (not in a skipped #if branch).
+    it is an error only where it is read (not in a skipped #if branch).  A mesh2 list
+    written as plain numbers and vectors becomes one MESH_LIST token (``mesh_lists``).
     """
     out: list[PovToken] = []
-    offset, line0, col0 = 0, 0, 0      # where the text being lexed starts
+    done, line = 0, 1
+    for start, end, token in mesh_lists(text, filename):
+        line = _lex_piece(text, done, start, line, filename, out)
+        token.line = line + text.count("\n", start, token.start_pos)
+        token.column = token.start_pos - text.rfind("\n", 0, token.start_pos)
+        out.append(token)
+        line = token.line + text.count("\n", token.start_pos, end)
+        done = end
+    _lex_piece(text, done, len(text), line, filename, out)
+    return out
+
+
+def _lex_piece(text, start, end, line, filename, out) -> int:
+    """Append the tokens of text[start:end] (its first line being ``line``); returns its last line."""
+    offset, line0 = start, line - 1
+    col0 = start - text.rfind("\n", 0, start) - 1
+    piece = text[:end]
     while True:
         try:
-            for t in file_lexer().lex(text[offset:]):
+            for t in file_lexer().lex(piece[offset:]):
                 line = t.line + line0
                 column = t.column + (col0 if t.line == 1 else 0)
                 data = None
@@ -161,17 +180,59 @@ def lex_text(text: str, filename: str) -> list[PovToken]:
                         and out[-1].start_pos == t.start_pos + offset - 1:
                     raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")
                 out.append(PovToken(t.type, str(t), line, column, filename, data, t.start_pos + offset))
-            return out
+            return line0 + 1 + piece.count("\n", offset)
         except UnexpectedCharacters as e:
             pos = offset + e.pos_in_stream
             line = e.line + line0
             column = e.column + (col0 if e.line == 1 else 0)
-            if text.startswith("/*", pos):
+            if piece.startswith("/*", pos):
                 raise SceneError(filename, line, column, "unterminated comment") from None
-            if text.startswith('"', pos):
+            if piece.startswith('"', pos):
                 raise SceneError(filename, line, column, "unterminated string") from None
-            out.append(PovToken("BAD_CHARACTER", text[pos], line, column, filename, None, pos))
+            out.append(PovToken("BAD_CHARACTER", piece[pos], line, column, filename, None, pos))
             offset, line0, col0 = pos + 1, line - 1, column
+
+
+# A mesh2 list of literal numbers: its keyword, its brace, then numbers, vectors, commas and
+# white space only, up to its closing brace (anything else, a directive, an identifier or a
+# comment, leaves the list to the parser, token by token).
+_MESH_LIST = re.compile(r"\b(?:vertex_vectors|normal_vectors|uv_vectors|face_indices|normal_indices|uv_indices)"
+                        r"\s*\{([-+0-9.eE,<>\s]*)\}")
+_NUMBER = re.compile(r"[-+]?(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?")
+_VECTOR = re.compile(r"<([^<>]*)>")
+LITERAL_LIST_MIN = 64       # shorter lists are left to the parser: no gain
+
+
+def _in_comment_or_string(text, pos) -> bool:
+    """Whether ``pos`` may lie in a comment or a string (then a list there is left to the lexer)."""
+    line = text[text.rfind("\n", 0, pos) + 1:pos]
+    return (text.rfind("/*", 0, pos) > text.rfind("*/", 0, pos) or "//" in line or line.count('"') % 2 == 1)
+
+
+def mesh_lists(text, filename):
+    """(start, end, MESH_LIST token) of each long mesh2 list of literals in the text: the token
+    stands for the list's contents, its data (count, entries (n, k)), as the parser would read
+    them (a list whose numbers do not fall into a count and vectors of one size is left alone)."""
+    for m in _MESH_LIST.finditer(text):
+        body = m.group(1)
+        if len(body) < LITERAL_LIST_MIN or _in_comment_or_string(text, m.start()):
+            continue
+        head, _, _ = body.partition("<")
+        count = _NUMBER.findall(head)
+        vectors = _VECTOR.findall(body)
+        if len(count) != 1 or not vectors or _VECTOR.sub("", body[len(head):]).strip(", \t\r\n"):
+            continue
+        numbers = _NUMBER.findall(",".join(vectors))
+        size = len(numbers) // len(vectors)
+        if size not in (2, 3) or len(numbers) != size * len(vectors) or \
+                any(v.count(",") != size - 1 for v in vectors[:: max(1, len(vectors) // 97)]):
+            continue
+        if any(_NUMBER.fullmatch(x.strip()) is None for v in vectors[:: max(1, len(vectors) // 97)]
+               for x in v.split(",")):
+            continue
+        entries = np.array(numbers, dtype=np.float64).reshape(-1, size)
+        token = PovToken("MESH_LIST", body, 0, 0, filename, (float(count[0]), entries), m.start(1))
+        yield m.start(1), m.end(1), token
 
 
 _file_cache: dict[str, tuple[float, list[PovToken]]] = {}

@@ -65,9 +65,21 @@ SHAPES = {
                                            corner2=(1, 0.5, 1), open=True, max_trace=3, max_gradient=1.5),
     "noise isosurface": lambda: _isosurface("y - 0.5 * f_noise3d(2*x, 0, 2*z)", corner1=(-1, -0.2, -1),
                                             corner2=(1, 0.6, 1), max_gradient=3.0, accuracy=0.002),
+    "smooth mesh": lambda: _ball_mesh(),
     "height field": lambda: _height_field(smooth=False),
     "smooth height field": lambda: _height_field(smooth=True, water_level=0.3),
 }
+
+
+def _ball_mesh():
+    """A sphere of 10 x 16 quads, its vertex normals the radius: smooth triangles over shared vertices."""
+    from tracer.shapes.mesh import SinglePrecisionMesh
+    theta, phi = np.meshgrid(np.linspace(0, np.pi, 11), np.linspace(0, 2 * np.pi, 16, endpoint=False), indexing="ij")
+    v = np.stack([np.sin(theta) * np.cos(phi), np.cos(theta), np.sin(theta) * np.sin(phi)], -1).reshape(-1, 3)
+    i, j = np.meshgrid(np.arange(10), np.arange(16), indexing="ij")
+    a, b = i * 16 + j, i * 16 + (j + 1) % 16
+    faces = np.concatenate([np.stack([a, b, b + 16], -1), np.stack([a, b + 16, a + 16], -1)]).reshape(-1, 3)
+    return SinglePrecisionMesh(v, faces, v, faces, inside=(0, 1, 0))
 
 
 def _height_field(**options):

@@ -17,7 +17,7 @@ from tracer.compiled import build, kernels, layout
 from tracer.compiled.kernels import primitives
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.functions import program
-from tracer.shapes import Box, Sphere, Torus
+from tracer.shapes import Box, Sphere, Torus, base
 from tracer import compiled
 
 
@@ -98,15 +98,20 @@ def test_table_rows_are_filled_by_name_and_checked():
 
 
 def test_no_kind_or_opcode_is_numbered_by_hand_outside_the_layout():
-    """Kinds, CSG opcodes and table widths are named in layout.py alone."""
+    """Kinds, CSG opcodes and table widths are named in layout.py alone (the numbers of a
+    primitive's row, PARAMETERS and MAX_CROSSINGS, in tracer/shapes/base.py, which the
+    primitives import and layout.py takes them from)."""
     from pathlib import Path
+    assert layout.MAX_CROSSINGS is base.MAX_CROSSINGS and layout.PARAMETERS is base.PARAMETERS
     root = Path(layout.__file__).resolve().parents[1]
     pattern = re.compile(r"^\s*\(?((SPHERE|BOX|CSG|LEAF|UNION|SOLID|POINT_LIGHT|BUMPS|LOAD)\s*,[^=\n]*=|"
                          r"(ISO_FIELDS|HF_FIELDS|FOG_FIELDS|LIGHT_FIELDS|MAX_CROSSINGS|MAX_DEPTH|MAX_STACK)\b[^=\n]*=\s*\d)",
                          re.M)
     offenders = [str(p.relative_to(root)) for p in root.rglob("*.py")
                  if p.name != "layout.py" and pattern.search(p.read_text())]
-    assert offenders == []
+    assert offenders == ["shapes/base.py"]
+    assert re.findall(r"^(\w+) = \d+", (root / "shapes" / "base.py").read_text(), re.M) == \
+        ["PARAMETERS", "MAX_CROSSINGS"]
 
 
 def test_trace_paths_takes_the_declared_tables_and_outputs_in_order():

@@ -252,14 +252,18 @@ def _world_boxes(rows):
 
 
 def _with_overflow_rows(par, rows, kinds):
-    """The table ``par`` with the primitives' overflow rows below it, each row pointing at its own."""
+    """The table ``par`` with the primitives' overflow rows below it, each row pointing at its own;
+    rows whose shape hands out the same rows (a declared mesh placed many times) share one copy."""
     blocks = [par]
     at = len(par)
+    placed = {}             # id(overflow rows) -> where they start (each kept alive in ``blocks``)
     for i, r in enumerate(rows):
         if kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program:
             overflow = r.shape.overflow_rows()
-            if len(overflow):
-                par[i, MORE] = at
+            if id(overflow) in placed:
+                par[i, MORE] = placed[id(overflow)]
+            elif len(overflow):
+                par[i, MORE] = placed[id(overflow)] = at
                 blocks.append(overflow)
                 at += len(overflow)
     return np.ascontiguousarray(np.vstack(blocks)) if len(blocks) > 1 else par

@@ -13,8 +13,8 @@ from lark import Token
 from tracer import IDENTITY, Node, Transform
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Prism, Quadric, Quartic, Sor,
-                           Sphere, Superellipsoid, Torus)
+from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Quartic,
+                           Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
@@ -266,6 +266,22 @@ class ObjectRules:
                 self.fail(2 + k, "incorrect point in surface of revolution: radii must not be negative "
                                  "and heights must rise")
         node = Sor(points, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[end:], end)
+
+    def polygon(self, c):
+        """polygon { n, <points> }: at least three points, closed as POV-Ray closes them."""
+        if self._numbers(c, 1) == 1:
+            self.fail(1, "a polygon needs the number of its points")
+        count = int(self.num(c, 1))
+        if count < 3:
+            self.fail(1, "a polygon needs at least three points")
+        end = self._numbers(c, 2)
+        if end - 2 != count:
+            self.fail(2 if end > 2 else 1, f"the polygon has {count} points but {end - 2} are given")
+        points = [self.vec3(c, k, "a point <x, y, z>") for k in range(2, end)]
+        node = Polygon(points, origin=self.origin(c[0]))
+        if node.closed_by_povc:
+            _warn(c[0], "Polygon not closed. Closing it.")
         return self.apply_mods(node, c[end:], end)
 
     def object_ref(self, c):

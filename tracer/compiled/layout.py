@@ -19,7 +19,7 @@ from collections import namedtuple
 import numpy as np
 
 from ..shapes import PRIMITIVES
-from ..shapes.base import PARAMETERS
+from ..shapes.base import MAX_CROSSINGS, PARAMETERS   # noqa: F401  (declared with the primitives' rows)
 
 INF = math.inf
 
@@ -36,7 +36,7 @@ INF = math.inf
 # the top one (clipped_by), BOUND keeps the list below only if the ray meets the solid of the
 # top one ahead of its origin (bounded_by).
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP, BOUND = range(7)
-MAX_CROSSINGS = 32      # per interval list
+# MAX_CROSSINGS (tracer/shapes/base.py): the most crossings per interval list
 MAX_DEPTH = 16          # interval lists on the stack
 
 # -- the function machine (tracer/functions/program.py writes its programs) -----------------

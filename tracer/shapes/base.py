@@ -28,6 +28,7 @@ and the flattening follow.
 """
 from __future__ import annotations
 
+import math
 import sys
 
 import numpy as np
@@ -41,6 +42,7 @@ from ..node import Node
 INF = np.inf
 PARAMETERS = 12         # the most numbers of a primitive's own (its row of the kernels' ``par``)
 MORE = PARAMETERS - 1   # where a row with overflow rows keeps the index of the first
+MAX_CROSSINGS = 32      # the most crossings of one interval list in the compiled CSG
 
 
 class Shape(Node):
@@ -193,3 +195,37 @@ def insert_nearest(ts, parts, n, t, part):
             return n
         n -= 1
     return insert_sorted(ts, parts, n, t, part)
+
+
+@kernel(inline=True)
+def inverse_direction(v):
+    """1 / v, an infinity of v's sign for 0 (the slab test's inverse direction)."""
+    return 1.0 / v if v != 0 else math.copysign(INF, v)
+
+
+@kernel(inline=True)
+def box_entry(ox, oy, oz, ix, iy, iz, lx, ly, lz, hx, hy, hz):
+    """(entry, exit) of the line o + t d through the box lo, hi, given d's inverse (the slab test;
+    a slab where 0 * inf makes nan says nothing)."""
+    enter, leave = -INF, INF
+    for k in range(3):
+        if k == 0:
+            o, inv_d, lo, hi = ox, ix, lx, hx
+        elif k == 1:
+            o, inv_d, lo, hi = oy, iy, ly, hy
+        else:
+            o, inv_d, lo, hi = oz, iz, lz, hz
+        ta = (lo - o) * inv_d
+        tb = (hi - o) * inv_d
+        if ta != ta and tb != tb:
+            continue
+        if ta != ta:
+            ta = tb
+        if tb != tb:
+            tb = ta
+        near, far = min(ta, tb), max(ta, tb)
+        if near > enter:
+            enter = near
+        if far < leave:
+            leave = far
+    return enter, leave

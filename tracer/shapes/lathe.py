@@ -31,7 +31,7 @@ from .. import polysolve
 from ..compiled.jit import kernel
 from ..polysolve import solve
 from . import splines
-from .base import INF, Primitive, insert_nearest, more
+from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more
 from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, pack, slope, unpack
 
 EPSILON = 1e-10             # POV-Ray's: a ray this nearly level runs in a plane y = const
@@ -187,7 +187,6 @@ class Lathe(Primitive):
         self.profile_box = (rects[:, 0].min(), rects[:, 1].max(), rects[:, 2].min(), rects[:, 3].max())
         self.sides = self._outward_sides()
         self.closed = self._closed()
-        from ..compiled.layout import MAX_CROSSINGS
         self.most_crossings = min(ORDER[self.spline] * len(self.segments), MAX_CROSSINGS)
 
     def _closed(self):

@@ -46,7 +46,7 @@ import numpy as np
 from ..compiled.jit import kernel
 from ..polysolve import solve
 from . import splines
-from .base import INF, Primitive, insert_nearest, more
+from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more
 from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, pack, slope, unpack
 
 EPSILON = 1e-10             # a ray this nearly parallel to an axis is parallel to it (POV-Ray's)
@@ -321,7 +321,6 @@ class Prism(Primitive):
             self.sides = self._outward_sides()
         # a linear outline of n segments has at most n + 2 crossings, a curved segment up to 3 walls;
         # beyond the kernels' list the farthest are dropped
-        from ..compiled.layout import MAX_CROSSINGS
         per = {LINEAR: 1, QUADRATIC: 2}.get(self.spline, 3)
         self.most_crossings = min(per * len(self.segments) + 2, MAX_CROSSINGS)
 

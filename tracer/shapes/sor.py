@@ -27,7 +27,7 @@ import numpy as np
 from .. import polysolve
 from ..compiled.jit import kernel
 from ..polysolve import solve
-from .base import INF, Primitive, insert_nearest, more
+from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more
 
 EPSILON = 1e-10             # POV-Ray's
 DEPTH_TOLERANCE = 1e-4      # crossings nearer than this along the ray are the surface it leaves
@@ -176,7 +176,6 @@ class Sor(Primitive):
         self.cap_r2 = max(top * (top * (a * top + b) + c) + d, 0.0)
         a, b, c, d, bottom, _, _, _ = self.segments[0]
         self.base_r2 = max(bottom * (bottom * (a * bottom + b) + c) + d, 0.0)
-        from ..compiled.layout import MAX_CROSSINGS
         self.most_crossings = min(3 * len(self.segments) + 2, MAX_CROSSINGS)
 
     def parameters(self):

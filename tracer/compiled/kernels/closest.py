@@ -1,6 +1,5 @@
 """The closest-hit and shadow queries: the bounding hierarchy walked with a stack, nearer child first."""
 
-import math
 
 import numpy as np
 
@@ -9,39 +8,14 @@ from ..jit import kernel
 from .csg import csg
 from .primitives import first_crossing, local_normal
 from .rows import special_normals, special_row
+from ...shapes.base import box_entry, inverse_direction
 from .vector import local_ray
 
 
 @kernel(inline=True)
 def _slab(ox, oy, oz, ix, iy, iz, lo, hi, j):
-    """Entry and exit of a ray against box ``j`` (fmin/fmax semantics: nan is skipped)."""
-    enter, leave = -INF, INF
-    for k in range(3):
-        if k == 0:
-            o, inv_d = ox, ix
-        elif k == 1:
-            o, inv_d = oy, iy
-        else:
-            o, inv_d = oz, iz
-        ta = (lo[j, k] - o) * inv_d
-        tb = (hi[j, k] - o) * inv_d
-        if ta != ta and tb != tb:      # 0 * inf: this slab says nothing
-            continue
-        if ta != ta:
-            ta = tb
-        if tb != tb:
-            tb = ta
-        near, far = min(ta, tb), max(ta, tb)
-        if near > enter:
-            enter = near
-        if far < leave:
-            leave = far
-    return enter, leave
-
-
-@kernel(inline=True)
-def _dir_inverse(v):
-    return 1.0 / v if v != 0 else math.copysign(INF, v)
+    """Entry and exit of a ray against node ``j``'s box."""
+    return box_entry(ox, oy, oz, ix, iy, iz, lo[j, 0], lo[j, 1], lo[j, 2], hi[j, 0], hi[j, 1], hi[j, 2])
 
 
 def _closest_kernel(with_isosurfaces):
@@ -100,7 +74,7 @@ def _closest_kernel(with_isosurfaces):
                         done = True
                         break
             if not done and node_lo.shape[0] > 0:
-                ix, iy, iz = _dir_inverse(dx), _dir_inverse(dy), _dir_inverse(dz)
+                ix, iy, iz = inverse_direction(dx), inverse_direction(dy), inverse_direction(dz)
                 stack[0] = 0
                 top = 1
                 while top > 0 and not done:

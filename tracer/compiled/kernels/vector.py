@@ -29,3 +29,4 @@ def unit(x, y, z):
     if length > 0:
         return x / length, y / length, z / length
     return x, y, z
+
