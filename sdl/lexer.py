@@ -12,6 +12,7 @@ import copy
 import functools
 import os
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -217,22 +218,34 @@ def mesh_lists(text, filename):
         body = m.group(1)
         if len(body) < LITERAL_LIST_MIN or _in_comment_or_string(text, m.start()):
             continue
-        head, _, _ = body.partition("<")
-        count = _NUMBER.findall(head)
-        vectors = _VECTOR.findall(body)
-        if len(count) != 1 or not vectors or _VECTOR.sub("", body[len(head):]).strip(", \t\r\n"):
+        vectors = body.count("<")
+        if vectors == 0 or body.count(">") != vectors or len(_NUMBER.findall(body[:body.index("<")])) != 1:
             continue
-        numbers = _NUMBER.findall(",".join(vectors))
-        size = len(numbers) // len(vectors)
-        if size not in (2, 3) or len(numbers) != size * len(vectors) or \
-                any(v.count(",") != size - 1 for v in vectors[:: max(1, len(vectors) // 97)]):
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")         # numpy warns where it stops early: then the counts differ
+            numbers = np.fromstring(body.translate(_BRACKETS), sep=",")
+        size = (len(numbers) - 1) // vectors
+        if size not in (2, 3) or len(numbers) != 1 + size * vectors or not _well_formed(body, size):
             continue
-        if any(_NUMBER.fullmatch(x.strip()) is None for v in vectors[:: max(1, len(vectors) // 97)]
-               for x in v.split(",")):
-            continue
-        entries = np.array(numbers, dtype=np.float64).reshape(-1, size)
-        token = PovToken("MESH_LIST", body, 0, 0, filename, (float(count[0]), entries), m.start(1))
+        token = PovToken("MESH_LIST", body, 0, 0, filename, (float(numbers[0]), numbers[1:].reshape(-1, size)),
+                         m.start(1))
         yield m.start(1), m.end(1), token
+
+
+_BRACKETS = str.maketrans("<>", "  ")
+
+
+def _well_formed(body, size) -> bool:
+    """Whether a sample of the list's vectors (its first and some along it) are vectors of ``size``
+    numbers, each number alone between its commas (the counts agree already)."""
+    step = max(1, len(body) // 64)
+    for at in range(0, len(body), step):
+        piece = body[at:at + 400]
+        for v in _VECTOR.findall(piece[piece.find("<"):] if "<" in piece else ""):
+            parts = v.split(",")
+            if len(parts) != size or any(_NUMBER.fullmatch(x.strip()) is None for x in parts):
+                return False
+    return True
 
 
 _file_cache: dict[str, tuple[float, list[PovToken]]] = {}

@@ -193,3 +193,21 @@ def test_a_degenerate_triangle_is_dropped_with_povrays_warning(tmp_path, capsys)
     scene = _load(tmp_path, "triangle { 0, x, 2*x }  smooth_triangle { 0, z, x, -z, y, z }")
     assert capsys.readouterr().err.count("Degenerate triangle") == 2
     assert all(isinstance(o, Union) and not o.items for o in scene.objects)
+
+
+def test_long_literal_lists_are_read_at_once_and_mean_what_the_parser_reads(tmp_path):
+    from sdl.lexer import lex_text
+    vertices = RNG.uniform(-1, 1, (60, 3)).round(4)
+    listed = ",\n".join(f"<{x}, {y}, {z}>" for x, y, z in vertices)
+    faces = ", ".join(f"<{k}, {k + 1}, {k + 2}>" for k in range(0, 57, 3))
+    literal = f"mesh2 {{ vertex_vectors {{ 60, {listed} }} face_indices {{ 19, {faces} }} }}\nsphere {{ 0, 1 }}"
+    tokens = lex_text(literal, "s.pov")
+    lists = [t for t in tokens if t.type == "MESH_LIST"]
+    assert len(lists) == 2 and np.array_equal(lists[0].data[1], vertices)
+    sphere = next(t for t in tokens if t.type == "SPHERE")
+    assert sphere.line == literal.count("\n") + 1 and sphere.column == 1
+    # an expression among the numbers: the list is left to the parser, and means the same
+    spelled = literal.replace("<0, 1, 2>", "<0, 0.5 * 2, 2>")
+    assert sum(t.type == "MESH_LIST" for t in lex_text(spelled, "s.pov")) == 1
+    a, b = (_load(tmp_path, text).objects[0] for text in (literal, spelled))
+    assert np.array_equal(a._table, b._table) and np.array_equal(a.vertices, b.vertices)

@@ -72,6 +72,13 @@ def light_specs(lights) -> np.ndarray:
         spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF] = light.radius, light.falloff
         spec[k, LIGHT.FADE_DISTANCE], spec[k, LIGHT.FADE_POWER] = light.fade_distance, light.fade_power
         spec[k, LIGHT.FADES] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
+        area = light.area
+        if area is not None and area.size1 * area.size2 > 1:
+            spec[k, LIGHT.AREA] = 1.0
+            spec[k, LIGHT.AXIS1:LIGHT.AXIS1 + 3], spec[k, LIGHT.AXIS2:LIGHT.AXIS2 + 3] = area.axis1, area.axis2
+            spec[k, LIGHT.SIZE1], spec[k, LIGHT.SIZE2], spec[k, LIGHT.ADAPTIVE] = area.size1, area.size2, area.adaptive
+            spec[k, LIGHT.JITTER], spec[k, LIGHT.CIRCULAR] = float(area.jitter), float(area.circular)
+            spec[k, LIGHT.ORIENT] = float(area.orient)
     return spec
 
 

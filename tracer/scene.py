@@ -22,6 +22,10 @@ from .patterns import Pigment, Solid
 from .normals import Normal
 
 
+class UnsupportedFeature(ValueError):
+    """A scene holds something the tracer cannot render yet (the message names it): never a wrong picture."""
+
+
 def rgb(c) -> np.ndarray:
     """A colour as three floats (a scalar means grey)."""
     return np.broadcast_to(np.asarray(c, dtype=np.float64), (3,)).copy()
@@ -120,6 +124,7 @@ class PointLight:
     parallel: bool = False
     fade_distance: float = 0.0
     fade_power: float = 0.0
+    area: "AreaLight | None" = None
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -145,7 +150,37 @@ class PointLight:
                 and not (self.fade_power > 0 and abs(self.fade_distance) > 1e-10))
 
     def transformed(self, t: Transform) -> "PointLight":
-        return dataclasses.replace(self, location=t.point(self.location), point_at=t.point(self.point_at))
+        area = self.area and dataclasses.replace(self.area, axis1=t.vector(self.area.axis1),
+                                                 axis2=t.vector(self.area.axis2))
+        return dataclasses.replace(self, location=t.point(self.location), point_at=t.point(self.point_at),
+                                   area=area)
+
+
+@dataclass
+class AreaLight:
+    """``area_light <axis1>, <axis2>, size1, size2``: a grid of size1 x size2 lights spanning the two
+    axes around the light's location, whose shadows are averaged (the light itself, its
+    direction and attenuation, are the centre's, as in POV-Ray).
+
+    The grid is sampled as POV-Ray samples it: its four corners, then each quarter again
+    while the quarter is wider than 2 x 2 and either its level is below ``adaptive`` (100
+    unless given: every point of the grid) or two neighbouring corners differ by more than
+    0.1 (the sum of the channels' differences).  ``jitter`` moves each sample randomly
+    within its cell, ``circular`` rounds the grid into a disc, ``orient`` turns it to face
+    each lit point (a disc of the first axis's radius).
+    """
+    axis1: np.ndarray
+    axis2: np.ndarray
+    size1: int
+    size2: int
+    adaptive: int = 100
+    jitter: bool = False
+    circular: bool = False
+    orient: bool = False
+
+    def __post_init__(self):
+        self.axis1 = np.asarray(self.axis1, dtype=np.float64)
+        self.axis2 = np.asarray(self.axis2, dtype=np.float64)
 
 
 @dataclass

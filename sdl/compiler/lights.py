@@ -3,11 +3,16 @@ from __future__ import annotations
 
 import numpy as np
 
-from tracer import PointLight, Transform
+from tracer import AreaLight, PointLight, Transform
 from tracer.scene import LIGHT_DEFAULTS
 
+from ..errors import SceneError
 from ..light import Light
 from ..values import to_color, to_float
+from .objects import _warn
+
+
+AREA_SWITCHES = ("adaptive", "jitter", "circular", "orient")
 
 
 class LightRules:
@@ -18,8 +23,11 @@ class LightRules:
         color = self.convert(2, c[2], to_color)
         light = PointLight(location, np.asarray(color[:3]))
         value = Light(light, self.origin(c[0]))
+        switches = {}           # adaptive, jitter, circular, orient: checked when the light is read
         for i, mod in enumerate(c[3:], 3):
-            if isinstance(mod, Transform):
+            if isinstance(mod, tuple) and mod[0] in AREA_SWITCHES:
+                switches[mod[0]] = True if mod[1] is None else self.convert(i, mod[1], to_float, "a float adaptive level")
+            elif isinstance(mod, Transform):
                 value = value.transformed(mod)
             elif mod == "shadowless":
                 # as in POV-Ray, shadowless is a kind of light: it undoes spotlight and cylinder
@@ -27,7 +35,32 @@ class LightRules:
                 value.light.kind = "point"
             else:
                 self._light_mod(value.light, mod, i)
+        self._check_area(value.light, switches, c[0])
         return value
+
+    def _check_area(self, light, switches, token):
+        """POV-Ray's rules for an area light's switches, with its warnings."""
+        area = light.area
+        if area is None:
+            for name in switches:
+                _warn(token, f"{name} only affects area_light")
+            return
+        if light.parallel or light.kind == "cylinder":
+            raise SceneError.at(token, "an area_light on a parallel or cylinder light is not supported yet")
+        area.jitter, area.circular, area.orient = (switches.get(k, False) for k in ("jitter", "circular", "orient"))
+        area.adaptive = int(switches.get("adaptive", area.adaptive))
+        if area.orient:
+            if not area.circular:
+                _warn(token, "Orient can only be used with circular area lights. This area light is now circular.")
+                area.circular = True
+            if abs(np.linalg.norm(area.axis1) - np.linalg.norm(area.axis2)) > 1e-10:
+                _warn(token, "When using orient, the two axes of the area light must be of equal length. "
+                             "Only the length of the first axis will be used.")
+            if area.size1 != area.size2:
+                _warn(token, "When using orient, the two sample sizes for the area light should be equal.")
+        if area.circular and (area.size1 <= 1 or area.size2 <= 1):
+            _warn(token, "Circular area lights must have more than one sample along each axis.")
+            area.circular = False
 
     def _light_mod(self, light, mod, i):
         """One light_source modifier, in order (POV-Ray's rules for which kind allows what)."""
@@ -48,8 +81,34 @@ class LightRules:
                 light.point_at = self.vec3([v], 0, "a vector point_at")
             else:
                 setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+        elif name == "area_light":
+            axis1, axis2 = (self.vec3([a], 0, "a vector axis") for a in v[:2])
+            sizes = [int(self.convert(i, n, to_float, "the number of lights along an axis")) for n in v[2:]]
+            if min(sizes) <= 0:
+                self.fail(i, "Area size must be greater than zero.")
+            light.area = AreaLight(axis1, axis2, *sizes)
+        elif name == "area_illumination":
+            self.fail(i, "area_illumination (full area lighting) is not supported yet")
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+
+    def light_area(self, c):
+        return ("area_light", c)
+
+    def light_adaptive(self, c):
+        return ("adaptive", c[0])
+
+    def light_jitter(self, c):
+        return ("jitter", None)
+
+    def light_circular(self, c):
+        return ("circular", None)
+
+    def light_orient(self, c):
+        return ("orient", None)
+
+    def light_area_illumination(self, c):
+        return ("area_illumination", None)
 
     def light_spotlight(self, c):
         return ("spotlight", None)

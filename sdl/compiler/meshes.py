@@ -125,6 +125,11 @@ class MeshRules:
     def triangle_textures(self, c):
         return _TriangleTextures()
 
+    def mesh_hierarchy(self, c):
+        """hierarchy on|off: POV-Ray's switch for the mesh's bounding tree, which only saves time
+        (povc's mesh always has its hierarchy)."""
+        return None
+
     def inside_vector(self, c):
         return _Inside(self.vec3(c, 0, "the inside vector"))
 

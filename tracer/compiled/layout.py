@@ -103,8 +103,11 @@ HF_FIELDS = HF.WIDTH
 # -- lights, pigments, normal patterns, fog (tracer/paths.py fills their tables) -----------
 POINT_LIGHT, SPOT_LIGHT, CYLINDER_LIGHT = range(3)
 # A light's row of ``light_spec``.
+# An area light adds its grid: the two axes, the samples along each, POV-Ray's adaptive level,
+# and its jitter, circular and orient switches (AREA 0: a point).
 LIGHT = _fields("LightRow", "KIND", "PARALLEL", "DIRECTION:3", "AXIS:3", "TIGHTNESS", "COS_RADIUS", "COS_FALLOFF",
-                "RADIUS", "FALLOFF", "FADE_DISTANCE", "FADE_POWER", "FADES")
+                "RADIUS", "FALLOFF", "FADE_DISTANCE", "FADE_POWER", "FADES", "AREA", "AXIS1:3", "AXIS2:3", "SIZE1",
+                "SIZE2", "ADAPTIVE", "JITTER", "CIRCULAR", "ORIENT")
 LIGHT_FIELDS = LIGHT.WIDTH
 SOLID, CHECKER = 1, 2           # pigments the kernel colours itself (0: a pattern left to numpy)
 BUMPS, DENTS, WRINKLES = 1, 2, 3

@@ -6,9 +6,11 @@ import numpy as np
 
 from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
+from .area_lights import area_shadows, oriented_axes
 from .closest import _closest
 from .fog import fog_along
 from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
+from .shadows import pass_through
 from .vector import norm2
 
 
@@ -47,7 +49,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
 
     A wavefront inside the kernel: the nearest hits of every live ray, the
     shadow rays of all their lights in one query (continued through
-    transparent blockers, filtered and faded), the lighting, and the mirrored
+    transparent blockers, filtered and faded: ``shadows.py``; an area light's
+    grid sampled level by level: ``area_lights.py``), the lighting, and the mirrored
     and transmitted rays that carry enough weight on to the next level, until
     none is left or ``max_trace_level`` is reached.  Lighting is linear in the
     pigment, so a hit whose pigment is a pattern (always opaque here) leaves
@@ -78,6 +81,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         tilts = tilts or normal_kind[k] != 0
     shadow_mode = 2 if transparency else 1      # the nearest caster (to filter by), or any
     n_lights = light_position.shape[0]
+    n_areas = 0
+    for k in range(n_lights):
+        if light_spec[k, LIGHT.AREA] != 0:
+            n_areas += 1
     lights = max(n_lights, 1)
     capacity = rec_ray.shape[0]
     n = o.shape[0]
@@ -109,6 +116,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         s_inside = np.empty(n * n_lights, np.int64)   # the interior the shadow ray is in
         s_passed = np.ones((n * n_lights, 3))         # the light that gets through
         shadows = 0
+        # an area light's shadow at a point is a task of its own (state -2 - task)
+        task_point, task_light = np.empty(n * n_areas, np.int64), np.empty(n * n_areas, np.int64)
+        task_color, task_axes = np.empty((n * n_areas, 3)), np.empty((n * n_areas, 6))
+        areas = 0
         for i in range(n):
             if level == 1:
                 found[i] = 1 if prim[i] >= 0 else 0
@@ -151,6 +162,18 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 if light_casts[k] == 0 or dist <= 2.0 * tolerance:
                     state[i, k] = 1
                     continue
+                if light_spec[k, LIGHT.AREA] != 0:
+                    task_point[areas], task_light[areas] = i, k
+                    for a in range(3):
+                        task_color[areas, a] = light_color[k, a] * att
+                        task_axes[areas, a] = light_spec[k, LIGHT.AXIS1 + a]
+                        task_axes[areas, 3 + a] = light_spec[k, LIGHT.AXIS2 + a]
+                    if light_spec[k, LIGHT.ORIENT] != 0:
+                        (task_axes[areas, 0], task_axes[areas, 1], task_axes[areas, 2], task_axes[areas, 3],
+                         task_axes[areas, 4], task_axes[areas, 5]) = oriented_axes(light_spec, k, lx, ly, lz)
+                    state[i, k] = -2 - areas
+                    areas += 1
+                    continue
                 for a in range(3):
                     s_o[shadows, a] = point[i, a]
                 s_d[shadows, 0], s_d[shadows, 1], s_d[shadows, 2] = lx, ly, lz
@@ -160,57 +183,22 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 shadows += 1
         # shadow rays: the first blocker stops an opaque scene's; a transparent blocker filters the
         # light and the ray goes on from it
-        going = np.arange(shadows)
-        while going.shape[0] > 0:
-            m = going.shape[0]
-            rays += m
-            q_o, q_d, q_max = np.empty((m, 3)), np.empty((m, 3)), np.empty(m)
-            for j in range(m):
-                g = going[j]
-                for a in range(3):
-                    q_o[j, a], q_d[j, a] = s_o[g, a], s_d[g, a]
-                q_max[j] = s_left[g] - tolerance
-            q_t, blocker = np.empty(m), np.empty(m, np.int64)
-            _closest(q_o, q_d, np.full(m, tolerance), q_max, shadow_mode, kind, inv, par, casts,
-                     unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                     prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-                     noise_hash, iso_gradient, hf, hf_data, q_t, blocker, np.empty((m, 3)))
-            on = 0
-            for j in range(m):
-                g = going[j]
-                if blocker[j] < 0:
-                    continue
-                tb = row_texture[blocker[j]]
-                if tb < 0:
-                    tb = 0
-                # patterns left to numpy are opaque here: only the kernel's own pigments let light through
-                clear = transparency and constant[tb] != 0
-                if clear:
-                    b0, b1, b2, bf, bt = pigment_at(tb, blocker[j], q_o[j, 0] + q_t[j] * q_d[j, 0],
-                                                     q_o[j, 1] + q_t[j] * q_d[j, 1], q_o[j, 2] + q_t[j] * q_d[j, 2],
-                                                     constant, constant_color, checker_color, pigment_frame,
-                                                     pigment_framed, row_texture, row_frame, row_framed)
-                    clear = abs(bf) + abs(bt) >= bailout
-                if not clear:
-                    s_passed[g, 0] = s_passed[g, 1] = s_passed[g, 2] = 0.0
-                    continue
-                s_passed[g, 0] *= b0 * bf + bt
-                s_passed[g, 1] *= b1 * bf + bt
-                s_passed[g, 2] *= b2 * bf + bt
-                if interiors.shape[0] > 0:
-                    hit_interior = texture_interior[tb]
-                    leaving = s_inside[g] >= 0 and s_inside[g] == hit_interior
-                    e0, e1, e2 = fade(interiors, s_inside[g] if leaving else -1, q_t[j], True)
-                    s_passed[g, 0] *= e0
-                    s_passed[g, 1] *= e1
-                    s_passed[g, 2] *= e2
-                    s_inside[g] = -1 if leaving else hit_interior
-                for a in range(3):
-                    s_o[g, a] = q_o[j, a] + q_t[j] * q_d[j, a]
-                s_left[g] -= q_t[j]
-                going[on] = g
-                on += 1
-            going = going[:on].copy()
+        rays += pass_through(s_o, s_d, s_left, s_inside, s_passed, shadows, shadow_mode, tolerance, transparency,
+                             bailout, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left, node_right,
+                             node_first, node_count, node_axis, order, prog_first, prog_count, prog_op, prog_arg,
+                             prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, hf,
+                             hf_data, row_texture, row_frame, row_framed, constant, constant_color, checker_color,
+                             pigment_frame, pigment_framed, texture_interior, interiors)
+        # area lights: their grids' shadows, sampled level by level
+        area_light = np.empty((areas, 3))
+        if areas > 0:
+            rays += area_shadows(task_point, task_light, task_color, task_axes, areas, point, medium, light_position,
+                                 light_spec, tolerance, shadow_mode, transparency, bailout, kind, inv, par, casts,
+                                 unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count,
+                                 node_axis, order, prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code,
+                                 fn_constants, noise_values, noise_hash, iso_gradient, hf, hf_data, row_texture,
+                                 row_frame, row_framed, constant, constant_color, checker_color, pigment_frame,
+                                 pigment_framed, texture_interior, interiors, area_light)
         # lighting, and the rays going on (each may mirror and pass through)
         live = 0
         nro, nrd, ntint = np.empty((2 * n, 3)), np.empty((2 * n, 3)), np.empty((2 * n, 3))
@@ -261,6 +249,11 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     if s_passed[g, 0] == 0 and s_passed[g, 1] == 0 and s_passed[g, 2] == 0:
                         continue
                     r0, r1, r2 = r0 * s_passed[g, 0], r1 * s_passed[g, 1], r2 * s_passed[g, 2]
+                elif s <= -2:
+                    g = -2 - s
+                    r0, r1, r2 = area_light[g, 0], area_light[g, 1], area_light[g, 2]
+                    if r0 == 0 and r1 == 0 and r2 == 0:
+                        continue
                 l0, l1, l2 = to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2]
                 kd, kp, kw = lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
                                      diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],

@@ -1,0 +1,188 @@
+"""Area lights: the shadow of a grid of lights, sampled as POV-Ray samples it (trace.cpp).
+
+An area light is lit like a point light at its centre (direction, attenuation,
+highlights); only its shadow is the grid's.  For each lit point the grid's four
+corners are sampled (a shadow ray to each), then each quarter of the grid in
+turn, its corners sampled too, while the quarter is wider than 2 x 2 and either
+its level is below the light's ``adaptive`` or two neighbouring corners differ
+by more than 0.1 (the sum of the channels' differences).  A region's light is
+the mean of its quarters', a quarter not split again the mean of its corners:
+so each corner of a region at level L weighs 1 / 4^(L+1).  A sample, once made,
+is kept for the neighbours that share it.
+
+The wavefront: all the points' regions of one level ask for their new corners
+at once, one batch of shadow rays (``shadows.pass_through``), then every region
+decides whether it splits.
+
+The grid point (u, v) lies at centre + axis1 (u / (size1 - 1) - 1/2) + axis2 (v /
+(size2 - 1) - 1/2); ``jitter`` adds a random number in [-1/2, 1/2) to u and v first,
+``circular`` pushes the square grid out onto a disc, ``orient`` turns the axes to
+face the point (``oriented_axes``).
+"""
+
+import math
+
+import numpy as np
+
+from ..jit import kernel
+from ..layout import LIGHT
+from .shadows import pass_through
+
+SPLIT_DIFFERENCE = 0.1          # corners differing by more than this split a region (POV-Ray's)
+CORNER_U = (0, 1, 0, 1)         # the corners of a region: (u1, v1), (u2, v1), (u1, v2), (u2, v2)
+CORNER_V = (0, 0, 1, 1)
+
+
+@kernel(inline=True)
+def oriented_axes(spec, k, dx, dy, dz):
+    """The axes of an oriented area light seen along the unit direction d from a point to it:
+    square to d, both as long as the light's first axis."""
+    length = math.sqrt(spec[k, LIGHT.AXIS1] ** 2 + spec[k, LIGHT.AXIS1 + 1] ** 2 + spec[k, LIGHT.AXIS1 + 2] ** 2)
+    tx, ty, tz = 0.0, 0.0, 1.0
+    if abs(abs(dz) - 1.0) < 0.01:         # too near the z axis: crossed with y instead
+        tx, ty, tz = 0.0, 1.0, 0.0
+    ax, ay, az = dy * tz - dz * ty, dz * tx - dx * tz, dx * ty - dy * tx
+    a = math.sqrt(ax * ax + ay * ay + az * az)
+    ax, ay, az = ax / a, ay / a, az / a
+    bx, by, bz = dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax
+    b = math.sqrt(bx * bx + by * by + bz * bz)
+    return ax * length, ay * length, az * length, bx / b * length, by / b * length, bz / b * length
+
+
+@kernel(inline=True)
+def grid_point(spec, k, u, v, axes, a):
+    """The offset from the light's centre of grid point (u, v) (jitter already added to them),
+    the axes ``axes[a]`` (axis1 then axis2)."""
+    n1, n2 = spec[k, LIGHT.SIZE1], spec[k, LIGHT.SIZE2]
+    if spec[k, LIGHT.CIRCULAR] != 0:
+        fu = u / (n1 - 1) - 0.5 + 0.001
+        fv = v / (n2 - 1) - 0.5 + 0.001
+        scale = max(abs(fu), abs(fv)) / math.sqrt(fu * fu + fv * fv)
+        fu, fv = fu * scale, fv * scale
+    else:
+        fu = u / (n1 - 1) - 0.5 if n1 > 1 else 0.0
+        fv = v / (n2 - 1) - 0.5 if n2 > 1 else 0.0
+    ox, oy, oz = axes[a, 0] * fu, axes[a, 1] * fu, axes[a, 2] * fu
+    return ox + axes[a, 3] * fv, oy + axes[a, 4] * fv, oz + axes[a, 5] * fv
+
+
+@kernel(inline=True)
+def next_random(state):
+    """(the next state, a number in [0, 1)) of a linear congruential generator."""
+    state = (state * 1103515245 + 12345) % 2147483648
+    return state, state / 2147483648.0
+
+
+@kernel(inline=True)
+def differ(gval, i, j):
+    """Whether two samples differ by more than SPLIT_DIFFERENCE."""
+    return (abs(gval[i, 0] - gval[j, 0]) + abs(gval[i, 1] - gval[j, 1]) + abs(gval[i, 2] - gval[j, 2])
+            > SPLIT_DIFFERENCE)
+
+
+@kernel
+def area_shadows(task_point, task_light, task_color, task_axes, count, point, medium, light_position, light_spec,
+                 tolerance, shadow_mode, transparency, bailout, kind, inv, par, casts, unbounded, node_lo, node_hi,
+                 node_left, node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
+                 prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, hf, hf_data,
+                 row_texture, row_frame, row_framed, constant, constant_color, checker_color, pigment_frame,
+                 pigment_framed, texture_interior, interiors, out):
+    """out[a] := the light of area task a (its light's colour and attenuation, ``task_color``) that
+    reaches ``point[task_point[a]]`` through the shadows of its light's grid (axes ``task_axes``).
+    Returns the number of shadow rays traced."""
+    # each task's samples: where they start in ``gval``, each known (1) or not (-1)
+    start = np.zeros(count + 1, np.int64)
+    for a in range(count):
+        k = task_light[a]
+        start[a + 1] = start[a] + np.int64(light_spec[k, LIGHT.SIZE1]) * np.int64(light_spec[k, LIGHT.SIZE2])
+    gval = np.zeros((start[count], 3))
+    known = np.full(start[count], -1, np.int64)
+    random = np.empty(count, np.int64)
+    # regions: task, u1, v1, u2, v2, level
+    regions = np.empty((count, 6), np.int64)
+    for a in range(count):
+        k, i = task_light[a], task_point[a]
+        regions[a, 0], regions[a, 1], regions[a, 2] = a, 0, 0
+        regions[a, 3] = np.int64(light_spec[k, LIGHT.SIZE1]) - 1
+        regions[a, 4] = np.int64(light_spec[k, LIGHT.SIZE2]) - 1
+        regions[a, 5] = 0
+        out[a, 0] = out[a, 1] = out[a, 2] = 0.0
+        random[a] = np.int64(abs(point[i, 0] * 73856093.0 + point[i, 1] * 19349663.0 + point[i, 2] * 83492791.0)
+                             % 2147483648.0)
+    rays, live = 0, count
+    while live > 0:
+        # the corners not sampled yet: one shadow ray each
+        s_o, s_d = np.empty((4 * live, 3)), np.empty((4 * live, 3))
+        s_left, s_inside = np.empty(4 * live), np.empty(4 * live, np.int64)
+        s_passed, s_sample, s_task = np.ones((4 * live, 3)), np.empty(4 * live, np.int64), np.empty(4 * live, np.int64)
+        asked = 0
+        for r in range(live):
+            a = regions[r, 0]
+            k, i = task_light[a], task_point[a]
+            n2 = np.int64(light_spec[k, LIGHT.SIZE2])
+            for c in range(4):
+                u = regions[r, 3] if CORNER_U[c] else regions[r, 1]
+                v = regions[r, 4] if CORNER_V[c] else regions[r, 2]
+                g = start[a] + u * n2 + v
+                if known[g] != -1:
+                    continue
+                known[g] = 0            # asked for in this round
+                fu, fv = float(u), float(v)
+                if light_spec[k, LIGHT.JITTER] != 0:
+                    state, ju = next_random(random[a])
+                    state, jv = next_random(state)
+                    random[a] = state
+                    fu, fv = fu + ju - 0.5, fv + jv - 0.5
+                ox, oy, oz = grid_point(light_spec, k, fu, fv, task_axes, a)
+                lx = light_position[k, 0] + ox - point[i, 0]
+                ly = light_position[k, 1] + oy - point[i, 1]
+                lz = light_position[k, 2] + oz - point[i, 2]
+                depth = math.sqrt(lx * lx + ly * ly + lz * lz)
+                for q in range(3):
+                    s_o[asked, q] = point[i, q]
+                s_d[asked, 0], s_d[asked, 1], s_d[asked, 2] = lx / depth, ly / depth, lz / depth
+                s_left[asked] = depth if depth > 2.0 * tolerance else 0.0
+                s_inside[asked] = medium[i]
+                s_sample[asked], s_task[asked] = g, a
+                asked += 1
+        rays += pass_through(s_o, s_d, s_left, s_inside, s_passed, asked, shadow_mode, tolerance, transparency,
+                             bailout, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left, node_right,
+                             node_first, node_count, node_axis, order, prog_first, prog_count, prog_op, prog_arg,
+                             prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient, hf,
+                             hf_data, row_texture, row_frame, row_framed, constant, constant_color, checker_color,
+                             pigment_frame, pigment_framed, texture_interior, interiors)
+        # each task's part of the round's samples
+        for j in range(asked):
+            g, a = s_sample[j], s_task[j]
+            for q in range(3):
+                gval[g, q] = task_color[a, q] * s_passed[j, q]
+            known[g] = 1
+        # split the regions that need it, add up the others
+        split = np.empty((4 * live, 6), np.int64)
+        parts = 0
+        for r in range(live):
+            a, u1, v1, u2, v2, level = (regions[r, 0], regions[r, 1], regions[r, 2], regions[r, 3], regions[r, 4],
+                                        regions[r, 5])
+            k = task_light[a]
+            n2 = np.int64(light_spec[k, LIGHT.SIZE2])
+            g0, g1 = start[a] + u1 * n2 + v1, start[a] + u2 * n2 + v1
+            g2, g3 = start[a] + u1 * n2 + v2, start[a] + u2 * n2 + v2
+            if (u2 - u1 > 1 or v2 - v1 > 1) and (level < light_spec[k, LIGHT.ADAPTIVE] or differ(gval, g0, g1)
+                                                 or differ(gval, g1, g3) or differ(gval, g3, g2)
+                                                 or differ(gval, g2, g0)):
+                low_u, high_u = (u1 + u2) // 2, (u1 + u2 + 1) // 2
+                low_v, high_v = (v1 + v2) // 2, (v1 + v2 + 1) // 2
+                for q in range(4):
+                    split[parts, 0], split[parts, 5] = a, level + 1
+                    split[parts, 1] = high_u if CORNER_U[q] else u1
+                    split[parts, 3] = u2 if CORNER_U[q] else low_u
+                    split[parts, 2] = high_v if CORNER_V[q] else v1
+                    split[parts, 4] = v2 if CORNER_V[q] else low_v
+                    parts += 1
+            else:
+                w = 0.25 ** (level + 1)
+                for q in range(3):
+                    out[a, q] += w * (gval[g0, q] + gval[g1, q] + gval[g2, q] + gval[g3, q])
+        regions = split[:parts].copy()
+        live = parts
+    return rays
