@@ -12,8 +12,10 @@ compiled at once so that its errors are reported where it is declared.
 ``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
 tracer's internal function number N with the declared function's
 parameters.  An internal function the tracer lacks, and the pattern and
-pigment functions functions.inc also declares, become ``UnsupportedFunction``
-values: declaring them is fine, using them is an error.
+pattern functions functions.inc also declares, become ``UnsupportedFunction``
+values: declaring them is fine, using them is an error.  A pigment function
+(``tracer.functions.pigment``) gives a colour: where a float of the point is
+needed (an isosurface, a height field, the function pattern) it is refused.
 """
 from __future__ import annotations
 
@@ -26,6 +28,7 @@ import numpy as np
 from tracer.functions import Call, Function, FunctionError, Var
 from tracer.functions import compile as fn_compile
 from tracer.functions import internal as fn_internal
+from tracer.functions.pigment import PigmentFunction
 
 from . import values
 from .errors import SceneError, UnsupportedFunction
@@ -91,8 +94,19 @@ def make_function(params, body, token, origin: str):
     return fn
 
 
-def call_numeric(fn, args, token) -> float:
-    """``F(1, 2, 3)`` in an ordinary expression: the function's value at those floats."""
+def float_function_problem(fn) -> str | None:
+    """Why ``fn`` cannot stand where a float function of the point is needed; None when it can."""
+    if isinstance(fn, UnsupportedFunction):
+        return fn.message()
+    if isinstance(fn, PigmentFunction):
+        return (f"pigment function '{fn.name}' gives a colour, not a float: use one number of it, "
+                f"as in function {{ {fn.name}(x, y, z).gray }}")
+    return None
+
+
+def call_numeric(fn, args, token):
+    """``F(1, 2, 3)`` in an ordinary expression: the function's value at those floats (a pigment
+    function's: its colour, as POV-Ray gives five numbers)."""
     if isinstance(fn, UnsupportedFunction):
         raise SceneError.at(token, fn.message())
     if len(args) != len(fn.params):
@@ -101,6 +115,8 @@ def call_numeric(fn, args, token) -> float:
         if not isinstance(a, float):
             raise SceneError.at(token, f"function '{fn.name}' takes float arguments but was given "
                                 f"{values.type_name(a)}")
+    if isinstance(fn, PigmentFunction):
+        return values.Color(fn.colors(*args))
     try:
         value = fn(*(np.float64(a) for a in args))
     except FunctionError as e:

@@ -85,6 +85,10 @@ class PatternMod:
     def apply(self, pigment):
         if isinstance(pigment, Solid):
             return pigment
+        if self.name == "unweighted_pigment_map":
+            if not isinstance(pigment, AveragePigment):
+                raise ValueError("a pigment_map entry needs a value (only an average's may be left out)")
+            return PatternMod("color_map", self.value).apply(pigment)
         if isinstance(pigment, AveragePigment) and self.name == "color_map":
             if not isinstance(self.value, PigmentMap):
                 raise ValueError("an average pigment takes a pigment_map, not a color_map")
@@ -127,6 +131,13 @@ def color_map(entries) -> ColorMap:
     if not out:
         raise ValueError("a colour map needs at least one entry")
     return ColorMap(out)
+
+
+def function_pigment(function) -> PatternPigment:
+    """The function pattern: ``function``'s value at the point (tracer/patterns/function.py)."""
+    pigment = PatternPigment("function")
+    pigment.function = function
+    return pigment
 
 
 def pattern_pigment(name, vector=None) -> PatternPigment:

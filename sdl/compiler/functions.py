@@ -1,7 +1,9 @@
 """The function language's rules: ``fn_body`` parse trees to tracer function trees.
 
 The directive stream reads a whole ``function { ... }`` (``sdl.directives``)
-and ``sdl.functions`` makes the function; these rules build its body.
+and ``sdl.functions`` makes the function; these rules build its body.  A
+call of a pigment function must name a member of its colour
+(``F(x, y, z).red``), a call of a float function must not: POV-Ray's rules.
 """
 from __future__ import annotations
 
@@ -9,11 +11,15 @@ import numpy as np
 
 from tracer.functions import Apply, Call, Num, Op, Var
 from tracer.functions import compile as fn_compile
+from tracer.functions.pigment import MEMBERS, PigmentCall, PigmentFunction
 
 from .. import values
 from ..errors import UnsupportedFunction
 from ..functions import InternalRef, arity_message
 
+
+# the members of a pigment function's colour, for messages
+MEMBER_LIST = "." + ", .".join(MEMBERS)
 
 # name -> the tracer's op
 _BINARY = {"fn_or": "|", "fn_and": "&", "fn_eq": "==", "fn_ne": "!=", "fn_lt": "<", "fn_le": "<=",
@@ -70,9 +76,29 @@ class FunctionRules:
         fn = token.data
         if isinstance(fn, UnsupportedFunction):
             self.fail(0, fn.message())
+        if isinstance(fn, PigmentFunction):
+            self.fail(0, f"pigment function '{fn.name}' gives a colour: name the number wanted, "
+                      f"as in {fn.name}(x, y, z).red ({MEMBER_LIST})")
         if len(args) != len(fn.params):
             self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
         return Apply(fn, args)
+
+    def fn_apply_member(self, c):
+        """``F(args).member``: one number of a pigment function's colour."""
+        token, args, member = c[0], c[1], str(c[2])
+        fn = token.data
+        if isinstance(fn, UnsupportedFunction):
+            self.fail(0, fn.message())
+        if not isinstance(fn, PigmentFunction):
+            self.fail(2, f"function '{fn.name}' gives a float: it has no member '.{member}'")
+        if member not in MEMBERS:
+            self.fail(2, f"'.{member}' is not a member of a colour: use {MEMBER_LIST}")
+        if len(args) != len(fn.params):
+            self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
+        return PigmentCall(fn, args, member)
+
+    def fn_member_name(self, c):
+        return c[0]
 
 
 def _fn_binary(op):

@@ -13,10 +13,11 @@ tracer.shapes.julia does not implement are reported at the keyword.
 """
 from __future__ import annotations
 
+from tracer.functions.pigment import PigmentFunction
 from tracer.shapes.height_field import HeightField, heights_from_function, heights_from_image
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
-from ..errors import UnsupportedFunction
+from ..functions import float_function_problem
 from ..values import to_vector
 
 
@@ -56,8 +57,11 @@ class HeightFieldRules:
         width = self.num(c, 1, "a float width")
         height = self.num(c, 2, "a float height")
         fn = c[3].data
-        if isinstance(fn, UnsupportedFunction):
-            self.fail(3, fn.message())
+        if isinstance(fn, PigmentFunction):      # POV-Ray makes a colour image of it, then heights
+            self.fail(3, "a height_field made from a pigment function is not supported yet")
+        problem = float_function_problem(fn)
+        if problem is not None:
+            self.fail(3, problem)
         return heights_from_function(fn, width, height)
 
     def hf_smooth(self, c):

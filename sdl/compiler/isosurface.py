@@ -9,9 +9,10 @@ root search) and ``normal_method "forward" | "central" | "exact"``.
 """
 from __future__ import annotations
 
+from tracer.functions.pigment import calls_pigment
 from tracer.shapes.isosurface import Isosurface
 
-from ..errors import UnsupportedFunction
+from ..functions import float_function_problem
 
 ALL_INTERSECTIONS_MAX_TRACE = 10
 NORMAL_METHODS = ("forward", "central", "exact")
@@ -27,8 +28,9 @@ class IsosurfaceRules:
     def isosurface(self, c):
         keyword, fn_token, parts = c[0], c[1], c[2:]
         fn = fn_token.data
-        if isinstance(fn, UnsupportedFunction):
-            self.fail(1, fn.message())
+        problem = float_function_problem(fn)
+        if problem is not None:
+            self.fail(1, problem)
         if len(fn.params) != 3:
             self.fail(1, f"an isosurface needs a function of (x, y, z), but '{fn.name}' takes "
                       f"{len(fn.params)} parameter{'s' if len(fn.params) != 1 else ''}")
@@ -40,6 +42,11 @@ class IsosurfaceRules:
                 mods.append((i, part))
         if self.robust_isosurfaces:
             settings["robust"] = True
+        if calls_pigment(fn.body) and (settings.get("robust") or settings.get("normal") == "exact"):
+            # interval arithmetic and exact derivatives need the function's formula, a pigment has none
+            what = "robust" if settings.get("robust") else 'normal_method "exact"'
+            self.fail(1, f"an isosurface whose function evaluates a pigment cannot be {what} "
+                      "(povc cannot bound or differentiate a pigment)")
         node = Isosurface(fn, origin=self.origin(keyword), **settings)
         for i, mod in mods:
             self.apply_mods(node, [mod], i)

@@ -12,7 +12,8 @@ from tracer.patterns import AveragePigment, PigmentMap
 from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
 from ..errors import SceneError
-from ..materials import PatternMod, PigmentEdit, checker, color_map, pattern_pigment, solid, tiling
+from ..functions import float_function_problem
+from ..materials import PatternMod, PigmentEdit, checker, color_map, function_pigment, pattern_pigment, solid, tiling
 
 
 class PigmentRules:
@@ -32,12 +33,18 @@ class PigmentRules:
     def pigment_map(self, c):
         if not c:
             raise SceneError.at(None, "a pigment_map needs at least one entry")
+        if any(value is None for value, _ in c):
+            # only an average's entries may leave their weight out (1); PatternMod refuses the others
+            return PatternMod("unweighted_pigment_map", PigmentMap([(1.0 if v is None else v, p) for v, p in c]))
         return PatternMod("color_map", PigmentMap(c))
 
     def pigment_map_entry(self, c):
         value = self.num(c, 0, "a float pigment_map value")
         pigment = PigmentEdit(c[1], list(c[2:])).apply(Solid((0, 0, 0)))
         return value, pigment
+
+    def pigment_map_unweighted_entry(self, c):
+        return None, PigmentEdit(c[0], list(c[1:])).apply(Solid((0, 0, 0)))
 
     def pigment_ref(self, c):
         return c[0].data
@@ -110,6 +117,17 @@ class PigmentRules:
 
     def im_unsupported_word(self, c):
         return str(c[0])
+
+    def pigment_function_pattern(self, c):
+        """function { EXPR } as a pattern: a float function of the point."""
+        fn = c[0].data
+        problem = float_function_problem(fn)
+        if problem is not None:
+            self.fail(0, problem)
+        if len(fn.params) != 3:
+            self.fail(0, f"a function pattern needs a function of (x, y, z), but '{fn.name}' takes "
+                      f"{len(fn.params)} parameter{'s' if len(fn.params) != 1 else ''}")
+        return function_pigment(fn)
 
     def pigment_average(self, c):
         return AveragePigment()

@@ -7,6 +7,9 @@ function).  ``function W, H { ... }`` is height_field's sized form.
 """
 from __future__ import annotations
 
+from tracer import Pigment
+from tracer.functions.pigment import PigmentFunction
+
 from ..errors import SceneError, UnsupportedFunction
 from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
                          internal_function, make_function)
@@ -14,7 +17,7 @@ from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_
 
 # A function { ... } whose body starts with one of these is a kind povc
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
-_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
+_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "spline", "transform"}
 
 
 # Function parameters may be named by these keywords as well as identifiers.
@@ -37,6 +40,10 @@ class FunctionLiterals:
             raise SceneError.at(opener or tok, f"expected '{{' after 'function' but found "
                                 f"{'end of file' if opener is None else repr(str(opener))}")
         first = self._peek()
+        if first is not None and first.type == "PIGMENT":
+            if explicit:
+                raise SceneError.at(tok, "a pigment function takes no parameter list (it is called with x, y, z)")
+            return tok.retyped("FUNCTION_LIT", self._pigment_function(opener, tok))
         if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
             self._skip_block(opener)
             value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
@@ -67,6 +74,23 @@ class FunctionLiterals:
         for t in [body, *reversed(sizes)]:
             self.unread(t)
         return tok
+
+    def _pigment_function(self, opener, tok) -> PigmentFunction:
+        """``pigment { ... } }`` after 'function {': the pigment, a declared value (made on the default
+        texture's pigment, where POV-Ray starts from black: they differ only after #default)."""
+        tokens, depth = [], 0
+        while True:
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            if t.type == "RBRACE" and depth == 0:
+                break
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+            tokens.append(t)
+        pigment = self.evaluate(tokens, "value")
+        if not isinstance(pigment, Pigment):
+            raise SceneError.at(tokens[0], "a pigment function holds one pigment { ... }")
+        return PigmentFunction(pigment, origin=tok.where)
 
     def _function_params(self, opener) -> list:
         """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
@@ -104,6 +128,9 @@ class FunctionLiterals:
                     if str(t) not in names:
                         raise SceneError.at(t, f"'{t}' is not a parameter of this function")
                     t = t.retyped("FN_PARAM", names[str(t)])
+                elif t.type == "DOT":
+                    out.append(t)
+                    t = self._member_name(t)
                 elif t.type == "QMARK":
                     raise SceneError.at(t, "POV-Ray functions have no '?:' operator: use select()")
                 elif t.type == "BANG":
@@ -116,6 +143,16 @@ class FunctionLiterals:
         if not out:
             raise SceneError.at(opener, "the function has an empty body")
         return out
+
+    def _member_name(self, dot):
+        """The token after a '.' in a function body: any name is a member name (FN_MEMBER), as POV-Ray
+        reads it; a keyword (x, red, gray ...) stays the keyword."""
+        t = self.pushback.pop() if self.pushback else self._raw()
+        if t is None:
+            raise SceneError.at(dot, "expected a member name after '.'")
+        if t.type == "IDENTIFIER":
+            return t.retyped("FN_MEMBER", str(t))
+        return t
 
     def _skip_block(self, opener):
         depth = 1

@@ -14,6 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .expr import Apply, Call, Num, Op, Var
+from .pigment import PigmentCall
 from . import internal
 
 
@@ -107,6 +108,8 @@ def fold(node):
             return node
     elif isinstance(node, Apply):
         return Apply(node.function, tuple(fold(a) for a in node.args))
+    elif isinstance(node, PigmentCall):     # a pigment is evaluated where it is used, never folded
+        return PigmentCall(node.function, tuple(fold(a) for a in node.args), node.member)
     if all(isinstance(a, Num) for a in node.args):
         with np.errstate(all="ignore"):
             return Num(_eval_const(node))
@@ -157,6 +160,13 @@ def _emit(node, env, deps) -> str:
         name = f"_fn{id(node.function):x}"
         deps.append((name, node.function))
         return f"{name}({', '.join(args)})"
+    if isinstance(node, PigmentCall):
+        if len(args) != len(node.function.params):
+            raise FunctionError(f"{node.function.name}() takes {len(node.function.params)} "
+                                f"arguments, got {len(args)}")
+        name = f"_pigment{id(node.function):x}"
+        deps.append((name, node.function))
+        return f"{name}.member({node.weights!r}, {', '.join(args)})"
     raise FunctionError(f"cannot compile {node!r}")
 
 
