@@ -86,8 +86,7 @@ class PatternMod:
         if isinstance(pigment, Solid):
             return pigment
         if self.name == "unweighted_pigment_map":
-            if not isinstance(pigment, AveragePigment):
-                raise ValueError("a pigment_map entry needs a value (only an average's may be left out)")
+            self.check(pigment)
             return PatternMod("color_map", self.value).apply(pigment)
         if isinstance(pigment, AveragePigment) and self.name == "color_map":
             if not isinstance(self.value, PigmentMap):
@@ -108,7 +107,10 @@ class PatternMod:
         return pigment
 
     def check(self, pigment):
-        """A ValueError if this is another pattern's own modifier (``solid`` on bozo)."""
+        """A ValueError if this is another pattern's own modifier (``solid`` on bozo), or a
+        pigment_map with entries without weight on anything but an average."""
+        if self.name == "unweighted_pigment_map" and not isinstance(pigment, AveragePigment):
+            raise ValueError("a pigment_map entry needs a value (only an average's may be left out)")
         if not isinstance(pigment, PatternPigment):
             return
         owners = [p.name for p in PATTERNS.values() if self.name in p.params]

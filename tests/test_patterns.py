@@ -109,8 +109,13 @@ def _grammar_words(rule):
 def test_grammar_pattern_names_are_the_registry():
     """The grammar's pattern names are the registered patterns, both ways; those that take a vector
     are exactly ``vector_pattern_name``'s."""
+    from sdl.lexer import token_parser
     from tracer.patterns import PATTERNS
     plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name") | _grammar_words("arms_pattern_name")
+    # the function pattern is a whole function { ... } (one FUNCTION_LIT token), not a keyword
+    assert any(r.alias == "pigment_function_pattern" and [t.name for t in r.expansion] == ["FUNCTION_LIT"]
+               for r in token_parser().rules)
+    plain |= {"function"}
     vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"
