@@ -43,7 +43,7 @@ class FunctionLiterals:
         if first is not None and first.type == "PIGMENT":
             if explicit:
                 raise SceneError.at(tok, "a pigment function takes no parameter list (it is called with x, y, z)")
-            return tok.retyped("FUNCTION_LIT", self._pigment_function(opener, tok))
+            return self._pigment_function(opener, tok)
         if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
             self._skip_block(opener)
             value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
@@ -75,9 +75,13 @@ class FunctionLiterals:
             self.unread(t)
         return tok
 
-    def _pigment_function(self, opener, tok) -> PigmentFunction:
-        """``pigment { ... } }`` after 'function {': the pigment, a declared value (made on the default
-        texture's pigment, where POV-Ray starts from black: they differ only after #default)."""
+    def _pigment_function(self, opener, tok):
+        """``pigment { ... } }`` after 'function {' as a FUNCTION_LIT token of a PigmentFunction.
+
+        The pigment is read as a declared value (made on the default texture's pigment, where
+        POV-Ray starts from black: they differ only after #default).  In a #declare, a pigment
+        povc cannot build makes an UnsupportedFunction: the declaration fails, not the scene.
+        """
         tokens, depth = [], 0
         while True:
             t = self.next()
@@ -87,10 +91,16 @@ class FunctionLiterals:
                 break
             depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
             tokens.append(t)
+        missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+        if missing is not None:
+            e = missing.data
+            value = UnsupportedFunction(f"{e.message} (in the pigment of function '{{name}}', at "
+                                        f"{e.filename}:{e.line}:{e.column})", origin=tok.where)
+            return tok.retyped("FUNCTION_LIT", value)
         pigment = self.evaluate(tokens, "value")
         if not isinstance(pigment, Pigment):
             raise SceneError.at(tokens[0], "a pigment function holds one pigment { ... }")
-        return PigmentFunction(pigment, origin=tok.where)
+        return tok.retyped("FUNCTION_LIT", PigmentFunction(pigment, origin=tok.where))
 
     def _function_params(self, opener) -> list:
         """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
