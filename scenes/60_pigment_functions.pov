@@ -1,5 +1,5 @@
 // Pigment functions and the function pattern: a pigment read as numbers (F(x, y, z).red, .gray,
-// .hf ...), float functions as patterns, and the woods scenes' gamma-correcting average.
+// .hf ...), float and pattern functions as patterns, and the woods scenes' gamma-correcting average.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 2.2, -6> look_at <0, 0.3, 0> }
@@ -43,6 +43,9 @@ sphere { <2.4, 0, 0>, 0.9
     }
     scale 0.8 }
 }
-// a pigment function's colour in an ordinary expression
+// a pigment function's colour in an ordinary expression, a pattern function's value as a pattern
 #declare C = Tint(0, 0.25, 0);
-box { <-3.2, -1, -2.1>, <3.2, -0.8, -1.8> pigment { rgb <C.red, C.green, C.blue> } }
+#declare Wavy = function { pattern { gradient x scale 0.5 turbulence 0.3 triangle_wave } }
+box { <-3.2, -1, -2.1>, <3.2, -0.8, -1.8>
+  pigment { function { Wavy(x, y, z) * 0.7 + 0.3 * Wavy(x * 3, y, z) } color_map { [0 rgb <C.red, C.green, C.blue>] [1 rgb 1] } }
+}

@@ -12,10 +12,11 @@ compiled at once so that its errors are reported where it is declared.
 ``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
 tracer's internal function number N with the declared function's
 parameters.  An internal function the tracer lacks, and the pattern and
-pattern functions functions.inc also declares, become ``UnsupportedFunction``
-values: declaring them is fine, using them is an error.  A pigment function
+spline and transform functions, become ``UnsupportedFunction`` values:
+declaring them is fine, using them is an error.  A pigment function
 (``tracer.functions.pigment``) gives a colour: where a float of the point is
-needed (an isosurface, a height field, the function pattern) it is refused.
+needed (an isosurface, a height field, the function pattern) it is refused;
+a pattern function there is wrapped in a Function that calls it.
 """
 from __future__ import annotations
 
@@ -28,7 +29,7 @@ import numpy as np
 from tracer.functions import Call, Function, FunctionError, Var
 from tracer.functions import compile as fn_compile
 from tracer.functions import internal as fn_internal
-from tracer.functions.pigment import PigmentFunction
+from tracer.functions.pigment import PatternCall, PatternFunction, PigmentFunction
 
 from . import values
 from .errors import SceneError, UnsupportedFunction
@@ -84,9 +85,9 @@ def internal_function(ref: InternalRef, params, explicit: bool, origin: str):
     return Function(names, body, entry.name, origin)
 
 
-def make_function(params, body, token, origin: str):
+def make_function(params, body, token, origin: str, name="function"):
     """A compiled Function; compile errors are reported at ``token`` (the 'function' keyword)."""
-    fn = Function(tuple(params), body, "function", origin)
+    fn = Function(tuple(params), body, name, origin)
     try:
         fn._compiled = fn_compile.compile_function(fn)
     except FunctionError as e:
@@ -94,14 +95,19 @@ def make_function(params, body, token, origin: str):
     return fn
 
 
-def float_function_problem(fn) -> str | None:
-    """Why ``fn`` cannot stand where a float function of the point is needed; None when it can."""
+def float_function(fn):
+    """``fn`` where a float function of the point is needed (an isosurface, a height field, the
+    function pattern): a Function (a pattern function becomes one calling it); a ValueError
+    says why a pigment function or one povc lacks cannot be."""
     if isinstance(fn, UnsupportedFunction):
-        return fn.message()
+        raise ValueError(fn.message())
     if isinstance(fn, PigmentFunction):
-        return (f"pigment function '{fn.name}' gives a colour, not a float: use one number of it, "
-                f"as in function {{ {fn.name}(x, y, z).gray }}")
-    return None
+        raise ValueError(f"pigment function '{fn.name}' gives a colour, not a float: use one number of it, "
+                         f"as in function {{ {fn.name}(x, y, z).gray }}")
+    if isinstance(fn, PatternFunction):
+        return make_function(fn.params, PatternCall(fn, tuple(Var(p) for p in fn.params)), None, fn.origin,
+                             name=fn.name)
+    return fn
 
 
 def call_numeric(fn, args, token):

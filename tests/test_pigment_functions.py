@@ -1,11 +1,12 @@
-"""Pigment functions (function { pigment { ... } }, F(x, y, z).member) and the function pattern."""
+"""Pigment functions (function { pigment { ... } }, F(x, y, z).member), pattern functions
+(function { pattern { ... } }) and the function pattern."""
 import numpy as np
 import pytest
 
 from sdl import SceneError, parse_text
 from sdl.loader import parse_declarations
 from sdl.values import Color
-from tracer.functions.pigment import PigmentFunction
+from tracer.functions.pigment import PatternFunction, PigmentFunction
 from tracer.functions.program import program
 from tracer.patterns import AveragePigment, PatternPigment
 
@@ -73,6 +74,38 @@ def test_a_function_calling_a_pigment_is_numpy_only():
     d = parse_declarations(PIGMENT + "#declare G = function { F(x, y, z).red - 0.5 }\n"
                            "#declare K = function { x - 0.5 }")
     assert program(d["G"]) is None and program(d["K"]) is not None
+
+
+def test_functions_inc_eval_pigment_gives_the_colour():
+    d = parse_declarations('#include "functions.inc"\n'
+                           "#declare C = eval_pigment(pigment { gradient x color_map { [0 rgb 0] "
+                           "[1 rgb <1, 0.5, 0.25>] } }, <0.4, 0, 0>);")
+    assert np.allclose(d["C"], [0.4, 0.2, 0.1, 0.0, 0.0])
+
+
+def test_pattern_functions_are_the_patterns_values():
+    """POV-Ray 3.7.0.10 printed 0.62135 for B(0.1, 0.2, 0.3) and 0.3 for f_gradientX(0.3, 0, 0)."""
+    d = parse_declarations('#include "functions.inc"\n'
+                           "#declare B = function { pattern { bozo scale 0.3 turbulence 0.2 } }\n"
+                           "#declare V = B(0.1, 0.2, 0.3); #declare W = f_gradientX(0.3, 0, 0);\n"
+                           "#declare G = function { B(x, y, z) * 2 + f_agate(x, y, z) }")
+    assert isinstance(d["B"], PatternFunction) and isinstance(d["f_agate"], PatternFunction)
+    assert round(d["V"], 5) == 0.62135 and d["W"] == pytest.approx(0.3)
+    want = 2 * d["B"].pattern.values_and_point(POINTS)[0] + d["f_agate"].pattern.values_and_point(POINTS)[0]
+    assert np.allclose(d["G"](POINTS[:, 0], POINTS[:, 1], POINTS[:, 2]), want)
+    assert program(d["G"]) is None
+
+
+def test_a_pattern_function_stands_for_a_float_function():
+    scene = parse_text('#include "functions.inc"\n'
+                       "isosurface { function { f_spherical(x, y, z) - 0.5 } }\n"
+                       "isosurface { f_spherical }\n"
+                       "sphere { 0, 1 pigment { function { f_spherical(x, y, z) } } }", "t.pov")
+    p = np.array([[0.25, 0.0, 0.0], [0.0, 0.5, 0.0]])
+    first, second = scene.objects[0].function, scene.objects[1].function
+    assert np.allclose(first(p[:, 0], p[:, 1], p[:, 2]), [0.25, 0.0])
+    assert np.allclose(second(p[:, 0], p[:, 1], p[:, 2]), [0.75, 0.5])
+    assert np.allclose(scene.objects[2].texture.pigment.values_and_point(p)[0], [0.75, 0.5])
 
 
 def function_pattern(body, prelude=""):
@@ -149,6 +182,10 @@ def test_average_entries_may_leave_out_their_weight():
      "isosurface { G #ifdef (povc) robust #end }",
      "t.pov:4:14: an isosurface whose function evaluates a pigment cannot be robust "
      "(povc cannot bound or differentiate a pigment)"),
+    ("#declare F = function(a) { pattern { bozo } }",
+     "t.pov:1:14: a pattern function takes no parameter list (it is called with x, y, z)"),
+    ("#declare F = function { pattern { rgb 1 } }",
+     "t.pov:1:25: a pattern function needs a pattern (bozo, gradient x, ...)"),
     ("sphere { 0, 1 pigment { bozo pigment_map { [function { x }] [1 rgb 1] } } }",
      "t.pov:1:45: a pigment_map entry needs a value (only an average's may be left out)"),
 ])

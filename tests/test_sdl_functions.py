@@ -6,6 +6,7 @@ from sdl import SceneError, parse_text
 from sdl.functions import UnsupportedFunction
 from sdl.loader import parse_declarations
 from tracer.functions import Apply, Call, Function, Num, Var
+from tracer.functions.pigment import PatternFunction
 
 
 def declared(src, name="F"):
@@ -112,7 +113,8 @@ def test_functions_inc_internal_functions():
 def test_functions_inc_unsupported_declarations_do_not_break_the_include():
     d = parse_declarations('#include "functions.inc"')
     assert isinstance(d["f_algbr_cyl1"], UnsupportedFunction)       # internal(0)
-    assert isinstance(d["f_agate"], UnsupportedFunction)            # pattern { agate }
+    assert isinstance(d["f_mandel"], UnsupportedFunction)           # pattern { mandel 25 }
+    assert isinstance(d["f_agate"], PatternFunction)                # pattern { agate }
     assert isinstance(d["f_snoise3d"], Function)                    # 2*f_noise3d(x, y, z) - 1
 
 
@@ -145,8 +147,8 @@ ERRORS = [
     # a declaration povc cannot build fails where it is used, naming where it was declared
     ("#declare F = function { internal(0) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
      "t.pov:3:13: internal function 0 (f_algbr_cyl1) is not supported yet (in 'A', declared at t.pov:2:14)"),
-    ('#include "functions.inc"\n#declare F = function { f_agate(x, y, z) }',
-     "t.pov:2:25: pattern functions ('f_agate') are not supported yet"),
+    ("#declare T = function { transform { scale 2 } }\n#declare F = function { T(x, y, z) }",
+     "t.pov:2:25: transform functions ('T') are not supported yet"),
     ('#include "functions.inc"\n#declare F = function { f_algbr_cyl1(x, y, z) }',
      "t.pov:2:25: internal function 0 (f_algbr_cyl1) is not supported yet"),
     ("#declare F = function(a, b) { internal(61) }",

@@ -11,7 +11,7 @@ import numpy as np
 
 from tracer.functions import Apply, Call, Num, Op, Var
 from tracer.functions import compile as fn_compile
-from tracer.functions.pigment import MEMBERS, PigmentCall, PigmentFunction
+from tracer.functions.pigment import MEMBERS, PatternCall, PatternFunction, PigmentCall, PigmentFunction
 
 from .. import values
 from ..errors import UnsupportedFunction
@@ -81,6 +81,8 @@ class FunctionRules:
                       f"as in {fn.name}(x, y, z).red ({MEMBER_LIST})")
         if len(args) != len(fn.params):
             self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
+        if isinstance(fn, PatternFunction):
+            return PatternCall(fn, args)
         return Apply(fn, args)
 
     def fn_apply_member(self, c):

@@ -17,7 +17,7 @@ from tracer.functions.pigment import PigmentFunction
 from tracer.shapes.height_field import HeightField, heights_from_function, heights_from_image
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
-from ..functions import float_function_problem
+from ..functions import float_function
 from ..values import to_vector
 
 
@@ -59,9 +59,7 @@ class HeightFieldRules:
         fn = c[3].data
         if isinstance(fn, PigmentFunction):      # POV-Ray makes a colour image of it, then heights
             self.fail(3, "a height_field made from a pigment function is not supported yet")
-        problem = float_function_problem(fn)
-        if problem is not None:
-            self.fail(3, problem)
+        fn = self.convert(3, fn, float_function)
         return heights_from_function(fn, width, height)
 
     def hf_smooth(self, c):

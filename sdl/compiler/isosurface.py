@@ -12,7 +12,7 @@ from __future__ import annotations
 from tracer.functions.pigment import calls_pigment
 from tracer.shapes.isosurface import Isosurface
 
-from ..functions import float_function_problem
+from ..functions import float_function
 
 ALL_INTERSECTIONS_MAX_TRACE = 10
 NORMAL_METHODS = ("forward", "central", "exact")
@@ -27,10 +27,7 @@ class IsosurfaceRules:
 
     def isosurface(self, c):
         keyword, fn_token, parts = c[0], c[1], c[2:]
-        fn = fn_token.data
-        problem = float_function_problem(fn)
-        if problem is not None:
-            self.fail(1, problem)
+        fn = self.convert(1, fn_token.data, float_function)
         if len(fn.params) != 3:
             self.fail(1, f"an isosurface needs a function of (x, y, z), but '{fn.name}' takes "
                       f"{len(fn.params)} parameter{'s' if len(fn.params) != 1 else ''}")

@@ -12,7 +12,7 @@ from tracer.patterns import AveragePigment, PigmentMap
 from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
 from ..errors import SceneError
-from ..functions import float_function_problem
+from ..functions import float_function
 from ..materials import PatternMod, PigmentEdit, checker, color_map, function_pigment, pattern_pigment, solid, tiling
 
 
@@ -120,10 +120,7 @@ class PigmentRules:
 
     def pigment_function_pattern(self, c):
         """function { EXPR } as a pattern: a float function of the point."""
-        fn = c[0].data
-        problem = float_function_problem(fn)
-        if problem is not None:
-            self.fail(0, problem)
+        fn = self.convert(0, c[0].data, float_function)
         if len(fn.params) != 3:
             self.fail(0, f"a function pattern needs a function of (x, y, z), but '{fn.name}' takes "
                       f"{len(fn.params)} parameter{'s' if len(fn.params) != 1 else ''}")

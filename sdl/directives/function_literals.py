@@ -7,8 +7,9 @@ function).  ``function W, H { ... }`` is height_field's sized form.
 """
 from __future__ import annotations
 
-from tracer import Pigment
-from tracer.functions.pigment import PigmentFunction
+from tracer import Checker, Pigment
+from tracer.functions.pigment import PatternFunction, PigmentFunction
+from tracer.patterns import PatternPigment
 
 from ..errors import SceneError, UnsupportedFunction
 from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
@@ -17,7 +18,7 @@ from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_
 
 # A function { ... } whose body starts with one of these is a kind povc
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
-_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "spline", "transform"}
+_UNSUPPORTED_FUNCTION_BODIES = {"spline", "transform"}
 
 
 # Function parameters may be named by these keywords as well as identifiers.
@@ -40,9 +41,9 @@ class FunctionLiterals:
             raise SceneError.at(opener or tok, f"expected '{{' after 'function' but found "
                                 f"{'end of file' if opener is None else repr(str(opener))}")
         first = self._peek()
-        if first is not None and first.type == "PIGMENT":
+        if first is not None and str(first) in ("pigment", "pattern"):
             if explicit:
-                raise SceneError.at(tok, "a pigment function takes no parameter list (it is called with x, y, z)")
+                raise SceneError.at(tok, f"a {first} function takes no parameter list (it is called with x, y, z)")
             return self._pigment_function(opener, tok)
         if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
             self._skip_block(opener)
@@ -76,12 +77,17 @@ class FunctionLiterals:
         return tok
 
     def _pigment_function(self, opener, tok):
-        """``pigment { ... } }`` after 'function {' as a FUNCTION_LIT token of a PigmentFunction.
+        """``pigment { ... } }`` or ``pattern { ... } }`` after 'function {' as a FUNCTION_LIT token
+        of a PigmentFunction or PatternFunction.
 
-        The pigment is read as a declared value (made on the default texture's pigment, where
-        POV-Ray starts from black: they differ only after #default).  In a #declare, a pigment
-        povc cannot build makes an UnsupportedFunction: the declaration fails, not the scene.
+        The block is read as a declared pigment (made on the default texture's pigment, where
+        POV-Ray starts from black: they differ only after #default); a pattern's block is read
+        the same way, its colour map unused.  In a #declare, a pigment povc cannot build makes
+        an UnsupportedFunction: the declaration fails, not the scene.
         """
+        keyword = self.pushback.pop() if self.pushback else self._raw()
+        kind = str(keyword)
+        self.unread(keyword.retyped("PIGMENT", None))       # 'pattern' is parsed as 'pigment'
         tokens, depth = [], 0
         while True:
             t = self.next()
@@ -94,13 +100,17 @@ class FunctionLiterals:
         missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
         if missing is not None:
             e = missing.data
-            value = UnsupportedFunction(f"{e.message} (in the pigment of function '{{name}}', at "
+            value = UnsupportedFunction(f"{e.message} (in the {kind} of function '{{name}}', at "
                                         f"{e.filename}:{e.line}:{e.column})", origin=tok.where)
             return tok.retyped("FUNCTION_LIT", value)
         pigment = self.evaluate(tokens, "value")
         if not isinstance(pigment, Pigment):
-            raise SceneError.at(tokens[0], "a pigment function holds one pigment { ... }")
-        return tok.retyped("FUNCTION_LIT", PigmentFunction(pigment, origin=tok.where))
+            raise SceneError.at(tokens[0], f"a {kind} function holds one {kind} {{ ... }}")
+        if kind == "pigment":
+            return tok.retyped("FUNCTION_LIT", PigmentFunction(pigment, origin=tok.where))
+        if not isinstance(pigment, (PatternPigment, Checker)):
+            raise SceneError.at(tokens[0], "a pattern function needs a pattern (bozo, gradient x, ...)")
+        return tok.retyped("FUNCTION_LIT", PatternFunction(pigment, origin=tok.where))
 
     def _function_params(self, opener) -> list:
         """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""

@@ -11,7 +11,7 @@ from tracer import Finish, Node, Pigment, Texture, Transform
 from tracer.textures import COMPOSITES
 from tracer.fog import Fog
 from tracer.functions import Function
-from tracer.functions.pigment import PigmentFunction
+from tracer.functions.pigment import PatternFunction, PigmentFunction
 from tracer.normals import Normal
 from tracer.patterns import ColorMap
 from tracer.scene import Interior, SkySphere
@@ -42,7 +42,7 @@ class Unsupported:
 
 # The token type of a value, by its class (the first that matches).
 _VALUE_TYPES = [
-    ((Function, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"), (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
+    ((Function, PatternFunction, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"), (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .expr import Apply, Call, Num, Op, Var
-from .pigment import PigmentCall
+from .pigment import PatternCall, PigmentCall
 from . import internal
 
 
@@ -110,6 +110,8 @@ def fold(node):
         return Apply(node.function, tuple(fold(a) for a in node.args))
     elif isinstance(node, PigmentCall):     # a pigment is evaluated where it is used, never folded
         return PigmentCall(node.function, tuple(fold(a) for a in node.args), node.member)
+    elif isinstance(node, PatternCall):     # so is a pattern
+        return PatternCall(node.function, tuple(fold(a) for a in node.args))
     if all(isinstance(a, Num) for a in node.args):
         with np.errstate(all="ignore"):
             return Num(_eval_const(node))
@@ -160,12 +162,14 @@ def _emit(node, env, deps) -> str:
         name = f"_fn{id(node.function):x}"
         deps.append((name, node.function))
         return f"{name}({', '.join(args)})"
-    if isinstance(node, PigmentCall):
+    if isinstance(node, (PigmentCall, PatternCall)):
         if len(args) != len(node.function.params):
             raise FunctionError(f"{node.function.name}() takes {len(node.function.params)} "
                                 f"arguments, got {len(args)}")
         name = f"_pigment{id(node.function):x}"
         deps.append((name, node.function))
+        if isinstance(node, PatternCall):
+            return f"{name}({', '.join(args)})"
         return f"{name}.member({node.weights!r}, {', '.join(args)})"
     raise FunctionError(f"cannot compile {node!r}")
 

@@ -1,4 +1,5 @@
-"""Pigment functions: ``function { pigment { ... } }``, a function whose value is a colour.
+"""Pigment and pattern functions: ``function { pigment { ... } }``, whose value is a colour, and
+``function { pattern { ... } }``, whose value is a pattern's.
 
 POV-Ray gives such a function five results (red, green, blue, filter,
 transmit): the pigment evaluated at the point, as the pigment's own
@@ -7,8 +8,13 @@ with a member that picks one number from the colour, ``F(x, y, z).red``;
 every member is a fixed weighting of the five channels (:data:`MEMBERS`),
 so one call node (``PigmentCall``) with the member's weights covers all.
 
-Only numpy evaluates pigments: a function that calls one cannot go to the
-kernels' stack machine (``program.py`` refuses any node it does not know).
+A pattern function is a float function: the pattern's value at the point
+(after its transforms, turbulence, frequency and wave: POV-Ray's f_pattern),
+without any colour map; a call of it is a ``PatternCall``.
+
+Only numpy evaluates pigments and patterns: a function that calls one cannot
+go to the kernels' stack machine (``program.py`` refuses any node it does
+not know).
 """
 from __future__ import annotations
 
@@ -45,14 +51,39 @@ class PigmentFunction:
 
     def colors(self, x, y, z) -> np.ndarray:
         """The colours (..., 5) at points given as broadcastable coordinate arrays."""
-        x, y, z = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64),
-                                      np.asarray(z, np.float64))
-        points = np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1)
-        return np.asarray(self.pigment.colors(points), np.float64).reshape(x.shape + (5,))
+        points, shape = _points(x, y, z)
+        return np.asarray(self.pigment.colors(points), np.float64).reshape(shape + (5,))
 
     def member(self, weights, x, y, z) -> np.ndarray:
         """One member (its channel weights) of the colours at the points."""
         return self.colors(x, y, z) @ np.asarray(weights, np.float64)
+
+
+def _points(x, y, z):
+    """Broadcastable coordinate arrays as (points (N, 3), their common shape)."""
+    x, y, z = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64),
+                                  np.asarray(z, np.float64))
+    return np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1), x.shape
+
+
+@dataclass(eq=False)
+class PatternFunction:
+    """A declared pattern function: called with a point (x, y, z), it gives the pattern's value there."""
+    pattern: object              # a pigment with ``values_and_point`` (PatternPigment, Checker)
+    name: str = "function"
+    origin: str = ""
+    params: tuple = ("x", "y", "z")
+
+    def __call__(self, x, y, z) -> np.ndarray:
+        points, shape = _points(x, y, z)
+        return np.asarray(self.pattern.values_and_point(points)[0], np.float64).reshape(shape)
+
+
+@dataclass(frozen=True)
+class PatternCall:
+    """``F(a, b, c)`` of a pattern function: the pattern's value at the arguments."""
+    function: PatternFunction
+    args: tuple
 
 
 @dataclass(frozen=True)
@@ -68,8 +99,8 @@ class PigmentCall:
 
 
 def calls_pigment(node, seen=()) -> bool:
-    """Whether a function tree (or a declared function it calls) evaluates a pigment."""
-    if isinstance(node, PigmentCall):
+    """Whether a function tree (or a declared function it calls) evaluates a pigment or a pattern."""
+    if isinstance(node, (PigmentCall, PatternCall)):
         return True
     if isinstance(node, Apply):
         fn = node.function
