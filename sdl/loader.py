@@ -13,10 +13,10 @@ import threading
 
 import numpy as np
 
-from tracer import Node, Scene
+from tracer import Node, Scene, noise
 from tracer.fog import Fog
 from tracer.normals import normal_frames
-from tracer.scene import SkySphere
+from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
@@ -137,6 +137,9 @@ class _Builder:
             self.scene.background = np.asarray(color, dtype=float)
         elif result[0] == "global_settings":
             settings_from(result[1], self.scene.settings)
+            # as in POV-Ray, the noise generator holds from here on for what the parse evaluates too
+            # (#debug of a pattern function, a macro sampling a pigment)
+            noise.settings.generator = int(self.scene.settings.noise_generator)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
 
@@ -158,8 +161,13 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
 
     def work():
         nonlocal builder
-        builder = _Builder(make_stream, width, height, robust_isosurfaces)
-        return result(builder, builder.run())
+        saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
+        noise.settings.generator = Settings().noise_generator
+        try:
+            builder = _Builder(make_stream, width, height, robust_isosurfaces)
+            return result(builder, builder.run())
+        finally:
+            noise.settings.generator = saved
 
     try:
         return _in_big_stack(work)

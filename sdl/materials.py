@@ -142,6 +142,13 @@ def function_pigment(function) -> PatternPigment:
     return pigment
 
 
+def pigment_pattern_pigment(pigment) -> PatternPigment:
+    """pigment_pattern: ``pigment``'s grey as the value (tracer/patterns/pigment_pattern.py)."""
+    out = PatternPigment("pigment_pattern")
+    out.pigment = pigment
+    return out
+
+
 def pattern_pigment(name, vector=None) -> PatternPigment:
     """A pigment of the registered pattern ``name``; ``vector`` the SDL's vector for one that takes it."""
     if lookup(name).vector:

@@ -112,10 +112,12 @@ def test_grammar_pattern_names_are_the_registry():
     from sdl.lexer import token_parser
     from tracer.patterns import PATTERNS
     plain = _grammar_words("pattern_name") | _grammar_words("tiling_pattern_name") | _grammar_words("arms_pattern_name")
-    # the function pattern is a whole function { ... } (one FUNCTION_LIT token), not a keyword
+    # the function pattern is a whole function { ... } (one FUNCTION_LIT token), pigment_pattern a block
+    rules = token_parser().rules
     assert any(r.alias == "pigment_function_pattern" and [t.name for t in r.expansion] == ["FUNCTION_LIT"]
-               for r in token_parser().rules)
-    plain |= {"function"}
+               for r in rules)
+    assert any(r.origin.name == "pigment_pattern_block" for r in rules)
+    plain |= {"function", "pigment_pattern"}
     vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"

@@ -13,7 +13,8 @@ from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
 from ..errors import SceneError
 from ..functions import float_function
-from ..materials import PatternMod, PigmentEdit, checker, color_map, function_pigment, pattern_pigment, solid, tiling
+from ..materials import (PatternMod, PigmentEdit, checker, color_map, function_pigment, pattern_pigment,
+                         pigment_pattern_pigment, solid, tiling)
 
 
 class PigmentRules:
@@ -125,6 +126,10 @@ class PigmentRules:
             self.fail(0, f"a function pattern needs a function of (x, y, z), but '{fn.name}' takes "
                       f"{len(fn.params)} parameter{'s' if len(fn.params) != 1 else ''}")
         return function_pigment(fn)
+
+    def pigment_pattern_block(self, c):
+        """pigment_pattern { pigment }: the pigment's grey as the value (its pigment starts black)."""
+        return pigment_pattern_pigment(PigmentEdit(c[0], list(c[1:])).apply(Solid((0, 0, 0))))
 
     def pigment_average(self, c):
         return AveragePigment()

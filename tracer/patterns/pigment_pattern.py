@@ -1,0 +1,20 @@
+"""The pigment_pattern pattern: ``pigment_pattern { PIGMENT }``, a pigment's brightness as a value.
+
+The value is the grey of the inner pigment's colour at the point (POV-Ray's
+weights 0.297, 0.589, 0.114 of red, green, blue); filter and transmit are
+dropped, as POV-Ray drops them.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .registry import pattern
+
+GRAY_WEIGHTS = np.array([0.297, 0.589, 0.114])
+
+
+@pattern("pigment_pattern", params={"pigment": None})
+def _pigment_pattern(p, pigment, gen):
+    if pigment.pigment is None:
+        raise ValueError("a pigment_pattern needs its pigment")
+    return pigment.pigment.colors(p)[:, :3] @ GRAY_WEIGHTS
