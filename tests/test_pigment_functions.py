@@ -108,6 +108,30 @@ def test_a_pattern_function_stands_for_a_float_function():
     assert np.allclose(scene.objects[2].texture.pigment.values_and_point(p)[0], [0.75, 0.5])
 
 
+def test_parse_time_patterns_use_the_scenes_noise_generator():
+    """POV-Ray 3.7.0.10 printed 0.27267 after noise_generator 1 (0.05462 with the default, 2)."""
+    src = ("#declare FP = function { pattern { agate scale 0.8 } }\n"
+           "#declare V = FP(-0.4, 0.2, 0);")
+    assert round(parse_declarations(src)["V"], 4) == 0.0546
+    d = parse_declarations("global_settings { noise_generator 1 }\n" + src)
+    assert round(d["V"], 4) == 0.2727
+
+
+def test_pigment_pattern_is_the_pigments_gray():
+    scene = parse_text("#declare P = pigment { gradient x color_map { [0 rgbt <0.2, 0.9, 0.1, 0.5>] "
+                       "[1 rgb <1, 0.4, 0.6>] } }\n"
+                       "sphere { 0, 1 pigment { pigment_pattern { P scale 2 } color_map { [0 rgb 0] [1 rgb 1] } } }\n"
+                       "sphere { 0, 1 texture { pigment_pattern { P } texture_map { [0 pigment { rgb 0 }] "
+                       "[1 pigment { rgb 1 }] } } }", "t.pov")
+    pigment = scene.objects[0].texture.pigment
+    assert pigment.pattern == "pigment_pattern"
+    c = parse_declarations("#declare P = pigment { gradient x color_map { [0 rgbt <0.2, 0.9, 0.1, 0.5>] "
+                           "[1 rgb <1, 0.4, 0.6>] } }")["P"].colors(POINTS / 2)
+    values, _ = pigment.values_and_point(POINTS)
+    assert np.allclose(values, c[:, :3] @ [0.297, 0.589, 0.114])
+    assert scene.objects[1].texture.pattern.pattern == "pigment_pattern"
+
+
 def function_pattern(body, prelude=""):
     scene = parse_text(f"{prelude}\nsphere {{ 0, 1 pigment {{ function {{ {body} }} }} }}", "t.pov")
     pigment = scene.objects[0].texture.pigment
