@@ -204,8 +204,12 @@ def test_average_entries_may_leave_out_their_weight():
      "t.pov:1:25: a function pattern needs a function of (x, y, z), but 'function' takes 2 parameters"),
     (PIGMENT + "#declare G = function { F(x, y, z).red }\n"
      "isosurface { G #ifdef (povc) robust #end }",
-     "t.pov:4:14: an isosurface whose function evaluates a pigment cannot be robust "
-     "(povc cannot bound or differentiate a pigment)"),
+     "t.pov:4:14: an isosurface whose function evaluates a pigment or pattern cannot be robust "
+     "(povc cannot bound or differentiate one)"),
+    ('#include "functions.inc"\nisosurface { function { f_agate(x, y, z) - 0.5 } '
+     '#ifdef (povc) normal_method "exact" #end }',
+     't.pov:2:14: an isosurface whose function evaluates a pigment or pattern cannot be normal_method "exact" '
+     "(povc cannot bound or differentiate one)"),
     ("#declare F = function(a) { pattern { bozo } }",
      "t.pov:1:14: a pattern function takes no parameter list (it is called with x, y, z)"),
     ("#declare F = function { pattern { rgb 1 } }",

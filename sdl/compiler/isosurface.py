@@ -40,10 +40,10 @@ class IsosurfaceRules:
         if self.robust_isosurfaces:
             settings["robust"] = True
         if calls_pigment(fn.body) and (settings.get("robust") or settings.get("normal") == "exact"):
-            # interval arithmetic and exact derivatives need the function's formula, a pigment has none
+            # interval arithmetic and exact derivatives need the function's formula: a pigment has none
             what = "robust" if settings.get("robust") else 'normal_method "exact"'
-            self.fail(1, f"an isosurface whose function evaluates a pigment cannot be {what} "
-                      "(povc cannot bound or differentiate a pigment)")
+            self.fail(1, f"an isosurface whose function evaluates a pigment or pattern cannot be {what} "
+                      "(povc cannot bound or differentiate one)")
         node = Isosurface(fn, origin=self.origin(keyword), **settings)
         for i, mod in mods:
             self.apply_mods(node, [mod], i)

@@ -42,7 +42,8 @@ class Unsupported:
 
 # The token type of a value, by its class (the first that matches).
 _VALUE_TYPES = [
-    ((Function, PatternFunction, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"), (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
+    ((Function, PatternFunction, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"),
+    (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),

@@ -41,6 +41,13 @@ MEMBERS = {
 }
 
 
+def _points(x, y, z):
+    """Broadcastable coordinate arrays as (points (N, 3), their common shape)."""
+    x, y, z = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64),
+                                  np.asarray(z, np.float64))
+    return np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1), x.shape
+
+
 @dataclass(eq=False)
 class PigmentFunction:
     """A declared pigment function: called with a point (x, y, z), it gives the pigment's colour there."""
@@ -59,11 +66,16 @@ class PigmentFunction:
         return self.colors(x, y, z) @ np.asarray(weights, np.float64)
 
 
-def _points(x, y, z):
-    """Broadcastable coordinate arrays as (points (N, 3), their common shape)."""
-    x, y, z = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64),
-                                  np.asarray(z, np.float64))
-    return np.stack([x.ravel(), y.ravel(), z.ravel()], axis=1), x.shape
+@dataclass(frozen=True)
+class PigmentCall:
+    """``F(a, b, c).member``: a pigment function's colour at the arguments, one member of it."""
+    function: PigmentFunction
+    args: tuple
+    member: str
+
+    @property
+    def weights(self) -> tuple:
+        return MEMBERS[self.member]
 
 
 @dataclass(eq=False)
@@ -84,18 +96,6 @@ class PatternCall:
     """``F(a, b, c)`` of a pattern function: the pattern's value at the arguments."""
     function: PatternFunction
     args: tuple
-
-
-@dataclass(frozen=True)
-class PigmentCall:
-    """``F(a, b, c).member``: a pigment function's colour at the arguments, one member of it."""
-    function: PigmentFunction
-    args: tuple
-    member: str
-
-    @property
-    def weights(self) -> tuple:
-        return MEMBERS[self.member]
 
 
 def calls_pigment(node, seen=()) -> bool:

@@ -9,8 +9,8 @@ function (or of an internal one that has a formula) evaluates its
 arguments into fresh slots and runs the callee's body on them.
 
 ``program`` returns None for anything the machine lacks (an unknown
-internal function, Perlin noise, noise parameters that vary): those
-functions stay numpy's.
+internal function, Perlin noise, noise parameters that vary, a pigment or
+pattern function's call): those functions stay numpy's.
 """
 from __future__ import annotations
 
@@ -20,6 +20,7 @@ import numpy as np
 
 from .compile import Function, fold
 from .expr import Apply, Call, Num, Op, Var
+from .pigment import PatternCall, PigmentCall
 from . import internal
 from ..compiled.layout import FUNCTION_OPCODES, MAX_SLOTS, MAX_STACK
 
@@ -88,6 +89,8 @@ class _Builder:
             return self.emit(table[node.op], pops=len(node.args))
         if isinstance(node, Call):
             return self.call(node, env, stack)
+        if isinstance(node, (PigmentCall, PatternCall)):
+            raise Unsupported("a pigment or pattern (only numpy evaluates them)")
         if isinstance(node, Apply):
             fn = node.function
             if fn in stack or len(node.args) != len(fn.params):
