@@ -186,11 +186,16 @@ def test_average_entries_may_leave_out_their_weight():
 
 @pytest.mark.parametrize("src, expected", [
     (PIGMENT + "#declare G = function { F(x, y, z).foo }",
-     "t.pov:3:36: '.foo' is not a member of a colour: use .x, .u, .red, .y, .v, .green, .z, .blue, "
-     ".t, .filter, .transmit, .gray, .grey, .hf"),
+     "t.pov:3:36: '.foo' is not a member of a colour: use .x, .y, .z, .t, .u, .v, .red, .green, .blue, "
+     ".filter, .transmit, .gray, .grey, .hf"),
+    (PIGMENT + "#declare G = function { F(x, y, z). }",
+     "t.pov:3:37: expected a member name after '.' (x, red, gray ...)"),
+    ("#declare V = <1, 2, 3>;\n#declare G = function { V.hf }",
+     "t.pov:2:27: '.hf' is not a member of a vector or colour: use .x, .y, .z, .t, .u, .v, .red, .green, "
+     ".blue, .filter, .transmit, .gray, .grey"),
     (PIGMENT + "#declare G = function { F(x, y, z) + 1 }",
      "t.pov:3:25: pigment function 'F' gives a colour: name the number wanted, as in F(x, y, z).red "
-     "(.x, .u, .red, .y, .v, .green, .z, .blue, .t, .filter, .transmit, .gray, .grey, .hf)"),
+     "(.x, .y, .z, .t, .u, .v, .red, .green, .blue, .filter, .transmit, .gray, .grey, .hf)"),
     ("#declare K = function { x }\n#declare G = function { K(x, y, z).red }",
      "t.pov:2:36: function 'K' gives a float: it has no member '.red'"),
     (PIGMENT + "#declare G = function { F(x, y).red }",

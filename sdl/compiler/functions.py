@@ -20,6 +20,8 @@ from ..functions import InternalRef, arity_message
 
 # the members of a pigment function's colour, for messages
 MEMBER_LIST = "." + ", .".join(MEMBERS)
+# the members of a declared vector or colour in a function body (as outside functions)
+VECTOR_MEMBERS = ("x", "y", "z", "t", "u", "v", "red", "green", "blue", "filter", "transmit", "gray", "grey")
 
 # name -> the tracer's op
 _BINARY = {"fn_or": "|", "fn_and": "&", "fn_eq": "==", "fn_ne": "!=", "fn_lt": "<", "fn_le": "<=",
@@ -54,7 +56,11 @@ class FunctionRules:
         return Op("neg", (c[0],))
 
     def fn_member(self, c):
-        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, c[1])))
+        """``V.x`` of a declared vector or colour: its number, captured now."""
+        name = str(c[1])
+        if name not in VECTOR_MEMBERS:
+            self.fail(1, f"'.{name}' is not a member of a vector or colour: use .{', .'.join(VECTOR_MEMBERS)}")
+        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, name)))
 
     def fn_args(self, c):
         return tuple(c)
@@ -98,9 +104,6 @@ class FunctionRules:
         if len(args) != len(fn.params):
             self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
         return PigmentCall(fn, args, member)
-
-    def fn_member_name(self, c):
-        return c[0]
 
 
 def _fn_binary(op):

@@ -144,7 +144,7 @@ class FunctionLiterals:
                 if t.type == "RBRACE" and depth == 0:
                     break
                 depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
-                if t.type in _AXIS_TOKENS and not (out and out[-1].type == "DOT"):
+                if t.type in _AXIS_TOKENS:
                     if str(t) not in names:
                         raise SceneError.at(t, f"'{t}' is not a parameter of this function")
                     t = t.retyped("FN_PARAM", names[str(t)])
@@ -165,14 +165,12 @@ class FunctionLiterals:
         return out
 
     def _member_name(self, dot):
-        """The token after a '.' in a function body: any name is a member name (FN_MEMBER), as POV-Ray
-        reads it; a keyword (x, red, gray ...) stays the keyword."""
+        """The word after a '.' in a function body as an FN_MEMBER token: as POV-Ray reads it, any
+        name (x, red, hf, a declared name ...) is a member name, for the compiler to check."""
         t = self.pushback.pop() if self.pushback else self._raw()
-        if t is None:
-            raise SceneError.at(dot, "expected a member name after '.'")
-        if t.type == "IDENTIFIER":
-            return t.retyped("FN_MEMBER", str(t))
-        return t
+        if t is None or not str(t).isidentifier():
+            raise SceneError.at(t or dot, "expected a member name after '.' (x, red, gray ...)")
+        return t.retyped("FN_MEMBER", str(t))
 
     def _skip_block(self, opener):
         depth = 1

@@ -31,12 +31,10 @@ HF = tuple(w * 0.996093 for w in (1.0, 1.0 / 255.0, 0.0, 0.0, 0.0))
 
 # member name -> its weights over (red, green, blue, filter, transmit), as POV-Ray's VM reads them;
 # x y z t are the colour's first four numbers, u v the first two
+RED, GREEN, BLUE, FILTER, TRANSMIT = (tuple(row) for row in np.eye(5).tolist())
 MEMBERS = {
-    "x": (1.0, 0.0, 0.0, 0.0, 0.0), "u": (1.0, 0.0, 0.0, 0.0, 0.0), "red": (1.0, 0.0, 0.0, 0.0, 0.0),
-    "y": (0.0, 1.0, 0.0, 0.0, 0.0), "v": (0.0, 1.0, 0.0, 0.0, 0.0), "green": (0.0, 1.0, 0.0, 0.0, 0.0),
-    "z": (0.0, 0.0, 1.0, 0.0, 0.0), "blue": (0.0, 0.0, 1.0, 0.0, 0.0),
-    "t": (0.0, 0.0, 0.0, 1.0, 0.0), "filter": (0.0, 0.0, 0.0, 1.0, 0.0),
-    "transmit": (0.0, 0.0, 0.0, 0.0, 1.0),
+    "x": RED, "y": GREEN, "z": BLUE, "t": FILTER, "u": RED, "v": GREEN,
+    "red": RED, "green": GREEN, "blue": BLUE, "filter": FILTER, "transmit": TRANSMIT,
     "gray": GRAY, "grey": GRAY, "hf": HF,
 }
 
