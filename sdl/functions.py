@@ -12,8 +12,11 @@ compiled at once so that its errors are reported where it is declared.
 ``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
 tracer's internal function number N with the declared function's
 parameters.  An internal function the tracer lacks, and the pattern and
-pigment functions functions.inc also declares, become ``UnsupportedFunction``
-values: declaring them is fine, using them is an error.
+spline and transform functions, become ``UnsupportedFunction`` values:
+declaring them is fine, using them is an error.  A pigment function
+(``tracer.functions.pigment``) gives a colour: where a float of the point is
+needed (an isosurface, a height field, the function pattern) it is refused;
+a pattern function there is wrapped in a Function that calls it.
 """
 from __future__ import annotations
 
@@ -26,6 +29,7 @@ import numpy as np
 from tracer.functions import Call, Function, FunctionError, Var
 from tracer.functions import compile as fn_compile
 from tracer.functions import internal as fn_internal
+from tracer.functions.pigment import PatternCall, PatternFunction, PigmentFunction
 
 from . import values
 from .errors import SceneError, UnsupportedFunction
@@ -81,9 +85,9 @@ def internal_function(ref: InternalRef, params, explicit: bool, origin: str):
     return Function(names, body, entry.name, origin)
 
 
-def make_function(params, body, token, origin: str):
+def make_function(params, body, token, origin: str, name="function"):
     """A compiled Function; compile errors are reported at ``token`` (the 'function' keyword)."""
-    fn = Function(tuple(params), body, "function", origin)
+    fn = Function(tuple(params), body, name, origin)
     try:
         fn._compiled = fn_compile.compile_function(fn)
     except FunctionError as e:
@@ -91,8 +95,24 @@ def make_function(params, body, token, origin: str):
     return fn
 
 
-def call_numeric(fn, args, token) -> float:
-    """``F(1, 2, 3)`` in an ordinary expression: the function's value at those floats."""
+def float_function(fn):
+    """``fn`` where a float function of the point is needed (an isosurface, a height field, the
+    function pattern): a Function (a pattern function becomes one calling it); a ValueError
+    says why a pigment function or one povc lacks cannot be."""
+    if isinstance(fn, UnsupportedFunction):
+        raise ValueError(fn.message())
+    if isinstance(fn, PigmentFunction):
+        raise ValueError(f"pigment function '{fn.name}' gives a colour, not a float: use one number of it, "
+                         f"as in function {{ {fn.name}(x, y, z).gray }}")
+    if isinstance(fn, PatternFunction):
+        return make_function(fn.params, PatternCall(fn, tuple(Var(p) for p in fn.params)), None, fn.origin,
+                             name=fn.name)
+    return fn
+
+
+def call_numeric(fn, args, token):
+    """``F(1, 2, 3)`` in an ordinary expression: the function's value at those floats (a pigment
+    function's: its colour, as POV-Ray gives five numbers)."""
     if isinstance(fn, UnsupportedFunction):
         raise SceneError.at(token, fn.message())
     if len(args) != len(fn.params):
@@ -101,6 +121,8 @@ def call_numeric(fn, args, token) -> float:
         if not isinstance(a, float):
             raise SceneError.at(token, f"function '{fn.name}' takes float arguments but was given "
                                 f"{values.type_name(a)}")
+    if isinstance(fn, PigmentFunction):
+        return values.Color(fn.colors(*args))
     try:
         value = fn(*(np.float64(a) for a in args))
     except FunctionError as e:

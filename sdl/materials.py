@@ -85,6 +85,9 @@ class PatternMod:
     def apply(self, pigment):
         if isinstance(pigment, Solid):
             return pigment
+        if self.name == "unweighted_pigment_map":
+            self.check(pigment)
+            return PatternMod("color_map", self.value).apply(pigment)
         if isinstance(pigment, AveragePigment) and self.name == "color_map":
             if not isinstance(self.value, PigmentMap):
                 raise ValueError("an average pigment takes a pigment_map, not a color_map")
@@ -104,7 +107,10 @@ class PatternMod:
         return pigment
 
     def check(self, pigment):
-        """A ValueError if this is another pattern's own modifier (``solid`` on bozo)."""
+        """A ValueError if this is another pattern's own modifier (``solid`` on bozo), or a
+        pigment_map with entries without weight on anything but an average."""
+        if self.name == "unweighted_pigment_map" and not isinstance(pigment, AveragePigment):
+            raise ValueError("a pigment_map entry needs a value (only an average's may be left out)")
         if not isinstance(pigment, PatternPigment):
             return
         owners = [p.name for p in PATTERNS.values() if self.name in p.params]
@@ -127,6 +133,20 @@ def color_map(entries) -> ColorMap:
     if not out:
         raise ValueError("a colour map needs at least one entry")
     return ColorMap(out)
+
+
+def function_pigment(function) -> PatternPigment:
+    """The function pattern: ``function``'s value at the point (tracer/patterns/function.py)."""
+    pigment = PatternPigment("function")
+    pigment.function = function
+    return pigment
+
+
+def pigment_pattern_pigment(pigment) -> PatternPigment:
+    """pigment_pattern: ``pigment``'s grey as the value (tracer/patterns/pigment_pattern.py)."""
+    out = PatternPigment("pigment_pattern")
+    out.pigment = pigment
+    return out
 
 
 def pattern_pigment(name, vector=None) -> PatternPigment:

@@ -1,7 +1,9 @@
 """The function language's rules: ``fn_body`` parse trees to tracer function trees.
 
 The directive stream reads a whole ``function { ... }`` (``sdl.directives``)
-and ``sdl.functions`` makes the function; these rules build its body.
+and ``sdl.functions`` makes the function; these rules build its body.  A
+call of a pigment function must name a member of its colour
+(``F(x, y, z).red``), a call of a float function must not: POV-Ray's rules.
 """
 from __future__ import annotations
 
@@ -9,11 +11,17 @@ import numpy as np
 
 from tracer.functions import Apply, Call, Num, Op, Var
 from tracer.functions import compile as fn_compile
+from tracer.functions.pigment import MEMBERS, PatternCall, PatternFunction, PigmentCall, PigmentFunction
 
 from .. import values
 from ..errors import UnsupportedFunction
 from ..functions import InternalRef, arity_message
 
+
+# the members of a pigment function's colour, for messages
+MEMBER_LIST = "." + ", .".join(MEMBERS)
+# the members of a declared vector or colour in a function body (as outside functions)
+VECTOR_MEMBERS = ("x", "y", "z", "t", "u", "v", "red", "green", "blue", "filter", "transmit", "gray", "grey")
 
 # name -> the tracer's op
 _BINARY = {"fn_or": "|", "fn_and": "&", "fn_eq": "==", "fn_ne": "!=", "fn_lt": "<", "fn_le": "<=",
@@ -48,7 +56,11 @@ class FunctionRules:
         return Op("neg", (c[0],))
 
     def fn_member(self, c):
-        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, c[1])))
+        """``V.x`` of a declared vector or colour: its number, captured now."""
+        name = str(c[1])
+        if name not in VECTOR_MEMBERS:
+            self.fail(1, f"'.{name}' is not a member of a vector or colour: use .{', .'.join(VECTOR_MEMBERS)}")
+        return Num(self.convert(0, c[0].data, lambda v: values.dot(v, name)))
 
     def fn_args(self, c):
         return tuple(c)
@@ -70,9 +82,28 @@ class FunctionRules:
         fn = token.data
         if isinstance(fn, UnsupportedFunction):
             self.fail(0, fn.message())
+        if isinstance(fn, PigmentFunction):
+            self.fail(0, f"pigment function '{fn.name}' gives a colour: name the number wanted, "
+                      f"as in {fn.name}(x, y, z).red ({MEMBER_LIST})")
         if len(args) != len(fn.params):
             self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
+        if isinstance(fn, PatternFunction):
+            return PatternCall(fn, args)
         return Apply(fn, args)
+
+    def fn_apply_member(self, c):
+        """``F(args).member``: one number of a pigment function's colour."""
+        token, args, member = c[0], c[1], str(c[2])
+        fn = token.data
+        if isinstance(fn, UnsupportedFunction):
+            self.fail(0, fn.message())
+        if not isinstance(fn, PigmentFunction):
+            self.fail(2, f"function '{fn.name}' gives a float: it has no member '.{member}'")
+        if member not in MEMBERS:
+            self.fail(2, f"'.{member}' is not a member of a colour: use {MEMBER_LIST}")
+        if len(args) != len(fn.params):
+            self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
+        return PigmentCall(fn, args, member)
 
 
 def _fn_binary(op):

@@ -7,6 +7,10 @@ function).  ``function W, H { ... }`` is height_field's sized form.
 """
 from __future__ import annotations
 
+from tracer import Checker, Pigment
+from tracer.functions.pigment import PatternFunction, PigmentFunction
+from tracer.patterns import PatternPigment
+
 from ..errors import SceneError, UnsupportedFunction
 from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
                          internal_function, make_function)
@@ -14,7 +18,7 @@ from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_
 
 # A function { ... } whose body starts with one of these is a kind povc
 # cannot evaluate: declaring it is fine (functions.inc does), using it is not.
-_UNSUPPORTED_FUNCTION_BODIES = {"pattern", "pigment", "spline", "transform"}
+_UNSUPPORTED_FUNCTION_BODIES = {"spline", "transform"}
 
 
 # Function parameters may be named by these keywords as well as identifiers.
@@ -37,6 +41,10 @@ class FunctionLiterals:
             raise SceneError.at(opener or tok, f"expected '{{' after 'function' but found "
                                 f"{'end of file' if opener is None else repr(str(opener))}")
         first = self._peek()
+        if first is not None and str(first) in ("pigment", "pattern"):
+            if explicit:
+                raise SceneError.at(tok, f"a {first} function takes no parameter list (it is called with x, y, z)")
+            return self._pigment_function(opener, tok)
         if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
             self._skip_block(opener)
             value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
@@ -67,6 +75,42 @@ class FunctionLiterals:
         for t in [body, *reversed(sizes)]:
             self.unread(t)
         return tok
+
+    def _pigment_function(self, opener, tok):
+        """``pigment { ... } }`` or ``pattern { ... } }`` after 'function {' as a FUNCTION_LIT token
+        of a PigmentFunction or PatternFunction.
+
+        The block is read as a declared pigment (made on the default texture's pigment, where
+        POV-Ray starts from black: they differ only after #default); a pattern's block is read
+        the same way, its colour map unused.  In a #declare, a pigment povc cannot build makes
+        an UnsupportedFunction: the declaration fails, not the scene.
+        """
+        keyword = self.pushback.pop() if self.pushback else self._raw()
+        kind = str(keyword)
+        self.unread(keyword.retyped("PIGMENT", None))       # 'pattern' is parsed as 'pigment'
+        tokens, depth = [], 0
+        while True:
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            if t.type == "RBRACE" and depth == 0:
+                break
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+            tokens.append(t)
+        missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+        if missing is not None:
+            e = missing.data
+            value = UnsupportedFunction(f"{e.message} (in the {kind} of function '{{name}}', at "
+                                        f"{e.filename}:{e.line}:{e.column})", origin=tok.where)
+            return tok.retyped("FUNCTION_LIT", value)
+        pigment = self.evaluate(tokens, "value")
+        if not isinstance(pigment, Pigment):
+            raise SceneError.at(tokens[0], f"a {kind} function holds one {kind} {{ ... }}")
+        if kind == "pigment":
+            return tok.retyped("FUNCTION_LIT", PigmentFunction(pigment, origin=tok.where))
+        if not isinstance(pigment, (PatternPigment, Checker)):
+            raise SceneError.at(tokens[0], "a pattern function needs a pattern (bozo, gradient x, ...)")
+        return tok.retyped("FUNCTION_LIT", PatternFunction(pigment, origin=tok.where))
 
     def _function_params(self, opener) -> list:
         """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
@@ -100,10 +144,13 @@ class FunctionLiterals:
                 if t.type == "RBRACE" and depth == 0:
                     break
                 depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
-                if t.type in _AXIS_TOKENS and not (out and out[-1].type == "DOT"):
+                if t.type in _AXIS_TOKENS:
                     if str(t) not in names:
                         raise SceneError.at(t, f"'{t}' is not a parameter of this function")
                     t = t.retyped("FN_PARAM", names[str(t)])
+                elif t.type == "DOT":
+                    out.append(t)
+                    t = self._member_name(t)
                 elif t.type == "QMARK":
                     raise SceneError.at(t, "POV-Ray functions have no '?:' operator: use select()")
                 elif t.type == "BANG":
@@ -116,6 +163,14 @@ class FunctionLiterals:
         if not out:
             raise SceneError.at(opener, "the function has an empty body")
         return out
+
+    def _member_name(self, dot):
+        """The word after a '.' in a function body as an FN_MEMBER token: as POV-Ray reads it, any
+        name (x, red, hf, a declared name ...) is a member name, for the compiler to check."""
+        t = self.pushback.pop() if self.pushback else self._raw()
+        if t is None or not str(t).isidentifier():
+            raise SceneError.at(t or dot, "expected a member name after '.' (x, red, gray ...)")
+        return t.retyped("FN_MEMBER", str(t))
 
     def _skip_block(self, opener):
         depth = 1
