@@ -117,3 +117,24 @@ def test_undeclared_identifier_as_argument():
     # POV-Ray: "Cannot pass uninitialized identifier as macro parameter"
     with pytest.raises(SceneError, match=r"t.pov:2:13: unknown identifier 'NewVar'"):
         declared("#macro Und(P) #declare P = 3; #end\n        Und(NewVar)", "t.pov")
+
+
+def test_commas_between_macro_arguments_may_be_left_out_as_in_povray():
+    # as shapes.inc's callers write it: an object argument, then the next without a comma
+    d = declared("""
+        #macro Pick(O, A, B) #declare Got = A + 2 * B; #end
+        Pick(sphere { 0, 1 } -y, <0, 1, 0>)
+        #declare G1 = Got;
+        Pick(sphere { 0, 1 }, 1 -2, 5)      // '1 -2' reads as one expression: -1
+        #declare G2 = Got;
+    """)
+    assert list(d["G1"]) == [0.0, 1.0, 0.0] and d["G2"] == 9.0
+
+
+def test_a_declared_string_ends_before_a_macro_call_on_the_next_line():
+    d = declared("""
+        #macro Show(S) #declare Shown = concat("[", S, "]"); #end
+        #declare Note = ""
+        Show(Note)
+    """)
+    assert d["Shown"] == "[]"

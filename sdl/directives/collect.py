@@ -49,7 +49,7 @@ class Collector:
         """The tokens of a #declare's right-hand side (the ';' is consumed, not returned).
 
         A block (sphere {...}, pigment {...}) ends at its closing brace; an
-        expression ends at ';', at a directive after a complete operand, or
+        expression ends at ';', at a directive or a name after a complete operand, or
         at a '}' or statement keyword that cannot continue it.
         """
         starts = block_starts()
@@ -66,6 +66,9 @@ class Collector:
                 inner = name in ("else", "elseif", "end", "break") and len(start_frame.controls) > start_depth
                 if out[-1].type in _OPERAND_END and not inner:
                     break
+            if (peek.type == "IDENTIFIER" and depth == 0 and out and out[-1].type in _OPERAND_END
+                    and self._next_frame() is start_frame):
+                break           # a name cannot continue a complete operand: a new statement (a macro call)
             tok = self.next()
             if tok is None:
                 break
