@@ -136,5 +136,8 @@ def test_a_declared_string_ends_before_a_macro_call_on_the_next_line():
         #macro Show(S) #declare Shown = concat("[", S, "]"); #end
         #declare Note = ""
         Show(Note)
+        #declare G = 0.25;
+        #declare Grey = color red G green G blue G      // a colour keyword takes the name after it
+        #declare Red = Grey.red
     """)
-    assert d["Shown"] == "[]"
+    assert d["Shown"] == "[]" and d["Red"] == 0.25

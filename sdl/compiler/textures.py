@@ -39,7 +39,7 @@ class TextureRules:
         return NormalEdit(body, list(c[2:]))
 
     def normal_body(self, c):
-        name = str(c[0])
+        name = str(c[0]) if isinstance(c[0], str) else "pigment_pattern"
         if name not in NORMAL_KINDS:
             self.fail(0, f"the '{name}' normal pattern is not supported yet "
                       f"(povc has {', '.join(NORMAL_KINDS)})")

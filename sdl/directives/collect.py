@@ -22,6 +22,18 @@ _OPERAND_END = {
     "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID",
 }
 
+# Colour keywords that take a value (color red 1), unless they follow a '.' (V.red)
+_TAKES_VALUE = {"RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY"}
+
+
+def _ends_operand(out) -> bool:
+    """Whether the tokens so far end with a complete operand."""
+    last = out[-1].type
+    if last in _TAKES_VALUE:
+        return len(out) > 1 and out[-2].type == "DOT"
+    return last in _OPERAND_END
+
+
 class Collector:
     """Reads groups of evaluated tokens (through ``next``): brackets, values, strings."""
 
@@ -66,7 +78,7 @@ class Collector:
                 inner = name in ("else", "elseif", "end", "break") and len(start_frame.controls) > start_depth
                 if out[-1].type in _OPERAND_END and not inner:
                     break
-            if (peek.type == "IDENTIFIER" and depth == 0 and out and out[-1].type in _OPERAND_END
+            if (peek.type == "IDENTIFIER" and depth == 0 and out and _ends_operand(out)
                     and self._next_frame() is start_frame):
                 break           # a name cannot continue a complete operand: a new statement (a macro call)
             tok = self.next()
