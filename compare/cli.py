@@ -22,8 +22,6 @@ import math
 import sys
 from pathlib import Path
 
-from tracer import UnsupportedFeature
-
 from . import options as pov_options
 from . import povc
 
@@ -152,7 +150,7 @@ def main(argv=None) -> int:
     except LocatedError as e:
         print(e, file=sys.stderr)
         return EXIT_ERROR
-    except (CliError, pov_options.OptionsError, UnsupportedFeature) as e:
+    except (CliError, pov_options.OptionsError) as e:
         print(f"povc: {e}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:

@@ -77,3 +77,14 @@ def test_a_transformed_area_light_turns_its_axes():
     light = PointLight((1, 2, 3), (1, 1, 1), area=AreaLight((1, 0, 0), (0, 0, 2), 3, 3))
     moved = light.transformed(Transform.rotate((0, 90, 0)).then(Transform.translate((5, 0, 0))))
     assert np.allclose(moved.area.axis1, (0, 0, -1)) and np.allclose(moved.area.axis2, (2, 0, 0))
+
+
+def test_the_numpy_stages_sample_area_lights_as_the_kernels_do(monkeypatch):
+    """The same rounds (the kernels' area_tasks, area_requests, area_regions) around each path's own
+    shadow rays: with and without ``trace_paths``, the same image."""
+    area = AreaLight((2.0, 0, 0.5), (0, 0.3, 1.5), 6, 5, adaptive=1, circular=True, orient=True)
+    scene = _scene(area)
+    whole, _ = render(scene, 32, 32)
+    monkeypatch.setenv("POVC_KERNELS", "hits")         # the numpy stages, the kernels for hits only
+    staged, _ = render(_scene(area), 32, 32)
+    assert np.allclose(whole, staged, atol=1e-12) and whole.std() > 0.05

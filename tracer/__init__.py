@@ -5,11 +5,11 @@ It knows nothing of POV-Ray's language; ``sdl`` compiles scenes into it.
 from .transform import Transform, IDENTITY
 from .camera import Camera
 from .patterns import Pigment, Solid, Checker, PatternPigment, ColorMap
-from .scene import AreaLight, Scene, Texture, Finish, PointLight, Settings, Interior, SkySphere, UnsupportedFeature
+from .scene import AreaLight, Scene, Texture, Finish, PointLight, Settings, Interior, SkySphere
 from .node import Node
 
 __all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "PatternPigment",
-           "ColorMap", "Scene", "Texture", "Finish", "PointLight", "AreaLight", "UnsupportedFeature", "Settings", "Interior",
+           "ColorMap", "Scene", "Texture", "Finish", "PointLight", "AreaLight", "Settings", "Interior",
            "SkySphere", "Node", "render"]
 
 

@@ -14,6 +14,7 @@ import numpy as np
 from . import compiled
 from . import lighting as L
 from . import fog
+from .compiled.layout import LIGHT
 from .hit import Hit
 from .normals import perturb
 from .paths import trace_rays, trace_tile
@@ -318,6 +319,35 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     return light
 
 
+def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
+    """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
+    ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
+    regions' new corners, then which regions split), each round's shadow rays traced by
+    ``shadow_filter``."""
+    kernels = compiled.get()
+    spec, positions = ps.light_spec, np.ascontiguousarray(ps.light_positions, np.float64)
+    n = len(p)
+    size = int(spec[k, LIGHT.SIZE1]) * int(spec[k, LIGHT.SIZE2])
+    points, light = np.ascontiguousarray(p, np.float64), np.ascontiguousarray(light, np.float64)
+    task_point, task_light = np.arange(n, dtype=np.int64), np.full(n, k, np.int64)
+    start, known, gval = np.empty(n + 1, np.int64), np.empty(n * size, np.int64), np.zeros((n * size, 3))
+    random, regions, axes = np.empty(n, np.int64), np.empty((n, 6), np.int64), np.empty((n, 6))
+    kernels.area_tasks(task_point, task_light, n, points, positions, spec, start, known, random, regions, axes)
+    out, asked, parts, live = np.zeros((n, 3)), np.zeros(1, np.int64), np.zeros(1, np.int64), n
+    while live:
+        s_o, s_d, s_left = np.empty((4 * live, 3)), np.empty((4 * live, 3)), np.empty(4 * live)
+        s_sample, s_task = np.empty(4 * live, np.int64), np.empty(4 * live, np.int64)
+        kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
+                              spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
+        m = int(asked[0])
+        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]])
+        split = np.empty((4 * live, 6), np.int64)
+        kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
+                             np.ascontiguousarray(passed), gval, out, split, parts)
+        regions, live = split[:parts[0]].copy(), int(parts[0])
+    return out
+
+
 def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     """``_light_reaching`` for every light at once, when all are plain point lights and every
     blocker is opaque (``l``, ``dist``: the directions to them and distances, L x N): (directions
@@ -334,9 +364,10 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, light, p, n, medium, l, dist, attenuation):
-    """(unit directions to ``light``, the light arriving (N, 3), where it arrives at all), given
-    the directions ``l`` to it, the distances and its attenuation (``lighting.lights_toward``)."""
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation):
+    """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
+    arrives at all), given the directions ``l`` to it, the distances and its attenuation
+    (``lighting.lights_toward``)."""
     lit = L.dot(n, l) >= L.HORIZON
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
@@ -347,9 +378,14 @@ def _light_reaching(ps: PreparedScene, light, p, n, medium, l, dist, attenuation
     if not light.shadowless and lit.any():
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
-        passed = shadow_filter(ps, p[rows], l[rows], dist[rows], None if medium is None else medium[rows])
-        reach[rows] = reach[rows] * passed
-        lit[rows[~passed.any(axis=1)]] = False
+        inside = None if medium is None else medium[rows]
+        if ps.light_spec[k, LIGHT.AREA] != 0:
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside)
+            lit[rows[~reach[rows].any(axis=1)]] = False
+        else:
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside)
+            reach[rows] = reach[rows] * passed
+            lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
 
 
@@ -369,7 +405,7 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, light, p, n, medium, towards[k], dist[k], attenuation[k])
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k])
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,

@@ -20,7 +20,7 @@ from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import normal_frames
-from .scene import Scene, UnsupportedFeature
+from .scene import Scene
 from .layers import CompositeTable
 from .lighting import light_specs
 from .solids import solid_textures
@@ -145,10 +145,6 @@ class PreparedScene:
             iso.gradient_found = 0.0
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
-        if self.path_tables is None and any(light.area is not None for light in self.lights):
-            raise UnsupportedFeature("area_light in a scene that povc renders in its numpy stages (layered "
-                                     "textures, texture maps, transparent patterns, objects the kernels cannot "
-                                     "trace) is not supported yet")
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""

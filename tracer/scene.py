@@ -22,10 +22,6 @@ from .patterns import Pigment, Solid
 from .normals import Normal
 
 
-class UnsupportedFeature(ValueError):
-    """A scene holds something the tracer cannot render yet (the message names it): never a wrong picture."""
-
-
 def rgb(c) -> np.ndarray:
     """A colour as three floats (a scalar means grey)."""
     return np.broadcast_to(np.asarray(c, dtype=np.float64), (3,)).copy()
@@ -146,7 +142,7 @@ class PointLight:
     @property
     def plain(self) -> bool:
         """A point light whose light is the same everywhere (nothing to attenuate)."""
-        return (self.kind == "point" and not self.parallel
+        return (self.kind == "point" and not self.parallel and self.area is None
                 and not (self.fade_power > 0 and abs(self.fade_distance) > 1e-10))
 
     def transformed(self, t: Transform) -> "PointLight":

@@ -6,7 +6,7 @@ import numpy as np
 
 from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
-from .area_lights import area_shadows, oriented_axes
+from .area_lights import area_shadows
 from .closest import _closest
 from .fog import fog_along
 from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
@@ -118,7 +118,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         shadows = 0
         # an area light's shadow at a point is a task of its own (state -2 - task)
         task_point, task_light = np.empty(n * n_areas, np.int64), np.empty(n * n_areas, np.int64)
-        task_color, task_axes = np.empty((n * n_areas, 3)), np.empty((n * n_areas, 6))
+        task_color = np.empty((n * n_areas, 3))
         areas = 0
         for i in range(n):
             if level == 1:
@@ -166,11 +166,6 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     task_point[areas], task_light[areas] = i, k
                     for a in range(3):
                         task_color[areas, a] = light_color[k, a] * att
-                        task_axes[areas, a] = light_spec[k, LIGHT.AXIS1 + a]
-                        task_axes[areas, 3 + a] = light_spec[k, LIGHT.AXIS2 + a]
-                    if light_spec[k, LIGHT.ORIENT] != 0:
-                        (task_axes[areas, 0], task_axes[areas, 1], task_axes[areas, 2], task_axes[areas, 3],
-                         task_axes[areas, 4], task_axes[areas, 5]) = oriented_axes(light_spec, k, lx, ly, lz)
                     state[i, k] = -2 - areas
                     areas += 1
                     continue
@@ -192,7 +187,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         # area lights: their grids' shadows, sampled level by level
         area_light = np.empty((areas, 3))
         if areas > 0:
-            rays += area_shadows(task_point, task_light, task_color, task_axes, areas, point, medium, light_position,
+            rays += area_shadows(task_point, task_light, task_color, areas, point, medium, light_position,
                                  light_spec, tolerance, shadow_mode, transparency, bailout, kind, inv, par, casts,
                                  unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count,
                                  node_axis, order, prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code,
