@@ -228,12 +228,28 @@ def _clean_env(home: Path, ini: Path | None = None) -> dict:
 
 # ---- reading POV-Ray's console output ------------------------------------
 
+def _is_banner(line: str) -> bool:
+    return line.startswith("====") and "Pars" in line
+
+
 def _body(log: str) -> list[str]:
-    """The lines after the banner and option listing (from "[Parsing...]" on)."""
+    """The lines after the banner and option listing (from "[Parsing...]" on, and a message about
+    the scene's file printed just before it: POV-Ray's threads sometimes print a parse error first)."""
     lines = log.replace("\r", "\n").split("\n")
     for i, line in enumerate(lines):
-        if line.startswith("====") and "Pars" in line:
-            return lines[i + 1:]
+        if _is_banner(line):
+            start = i
+            while True:     # messages (their wrapped lines start with one space, the options' with two)
+                k = start
+                while k > 0 and lines[k - 1].startswith(" ") and not lines[k - 1].startswith("  "):
+                    k -= 1
+                if k > 0 and (lines[k - 1].startswith("File '") or _WARNING.search(lines[k - 1])
+                              or _ERROR.search(lines[k - 1])) and not lines[k - 1].startswith(" ") \
+                        and "..." not in lines[k - 1]:          # not an option ("Warning Stream....On")
+                    start = k - 1
+                else:
+                    break
+            return [line for line in lines[start:] if not _is_banner(line)]
     return lines
 
 

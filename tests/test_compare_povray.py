@@ -166,3 +166,15 @@ def test_isosurface_gradient_warnings_are_collected():
            " gradient found (8.2); it may have holes.\nPOV-Ray finished\n")
     assert warnings(log) == ["Shutdown Warning: the isosurface's max_gradient (1.1) was lower "
                              "than the gradient found (8.2); it may have holes."]
+
+
+def test_messages_printed_before_the_banner_are_kept():
+    # POV-Ray's threads race: a parse error or warning may come out just before "[Parsing...]"
+    log = ("  Warning Stream to console.......On\n"
+           "File 'b.pov' line 2: Parse Error: No matching } in 'pigment', undeclared\n"
+           " identifier 'Nope' found instead\n"
+           "==== [Parsing...] ====\nFatal error in parser: Cannot parse input.\n")
+    assert "undeclared identifier 'Nope' found instead" in error_text(log)
+    log = ("  Warning Stream to console.......On\nPossible Parse Error: assumed_gamma not specified\n"
+           " in this scene.\n==== [Parsing...] ====\n")
+    assert warnings(log) == ["Possible Parse Error: assumed_gamma not specified in this scene."]
