@@ -166,10 +166,9 @@ def _lex_piece(text, start, end, line, filename, out) -> int:
     """Append the tokens of text[start:end] (its first line being ``line``); returns its last line."""
     offset, line0 = start, line - 1
     col0 = start - text.rfind("\n", 0, start) - 1
-    piece = text[:end]
     while True:
         try:
-            for t in file_lexer().lex(piece[offset:]):
+            for t in file_lexer().lex(text[offset:end]):
                 line = t.line + line0
                 column = t.column + (col0 if t.line == 1 else 0)
                 data = None
@@ -181,16 +180,16 @@ def _lex_piece(text, start, end, line, filename, out) -> int:
                         and out[-1].start_pos == t.start_pos + offset - 1:
                     raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")
                 out.append(PovToken(t.type, str(t), line, column, filename, data, t.start_pos + offset))
-            return line0 + 1 + piece.count("\n", offset)
+            return line0 + 1 + text.count("\n", offset, end)
         except UnexpectedCharacters as e:
             pos = offset + e.pos_in_stream
             line = e.line + line0
             column = e.column + (col0 if e.line == 1 else 0)
-            if piece.startswith("/*", pos):
+            if text.startswith("/*", pos):
                 raise SceneError(filename, line, column, "unterminated comment") from None
-            if piece.startswith('"', pos):
+            if text.startswith('"', pos):
                 raise SceneError(filename, line, column, "unterminated string") from None
-            out.append(PovToken("BAD_CHARACTER", piece[pos], line, column, filename, None, pos))
+            out.append(PovToken("BAD_CHARACTER", text[pos], line, column, filename, None, pos))
             offset, line0, col0 = pos + 1, line - 1, column
 
 

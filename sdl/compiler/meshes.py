@@ -49,6 +49,11 @@ class _Section:
         self.name, self.count, self.entries = name, count, entries
 
 
+def _section_rule(name):
+    """The rule of a mesh2 list: its name, its count and its entries (``mesh2_list``)."""
+    return lambda self, c: _Section(name, *c[0])
+
+
 class _TriangleTextures:
     """texture_list { T1 T2 T3 } on a mesh triangle: a texture per vertex, interpolated."""
 
@@ -212,23 +217,10 @@ class MeshRules:
             self.fail(0, "a mesh2 list needs the number of its entries first")
         return items[0], items[1:]
 
-    def vertex_vectors(self, c):
-        return _Section("vertex_vectors", *c[0])
-
-    def normal_vectors(self, c):
-        return _Section("normal_vectors", *c[0])
-
-    def uv_vectors(self, c):
-        return _Section("uv_vectors", *c[0])
-
-    def face_indices(self, c):
-        return _Section("face_indices", *c[0])
-
-    def normal_indices(self, c):
-        return _Section("normal_indices", *c[0])
-
-    def uv_indices(self, c):
-        return _Section("uv_indices", *c[0])
+    # vertex_vectors { ... }, face_indices { ... } ...: a list's count and entries, named
+    vertex_vectors, normal_vectors, uv_vectors, face_indices, normal_indices, uv_indices = (
+        _section_rule(name) for name in ("vertex_vectors", "normal_vectors", "uv_vectors", "face_indices",
+                                         "normal_indices", "uv_indices"))
 
     def texture_list(self, c):
         items = [v for v in c if v is not None]

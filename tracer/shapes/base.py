@@ -198,6 +198,14 @@ def insert_nearest(ts, parts, n, t, part):
 
 
 @kernel(inline=True)
+def thin_crossing(ts, parts, n, t, part):
+    """Add crossing (t, part) of a surface with no volume (a disc, a polygon, a mesh without an
+    inside): entering and leaving at once, two equal crossings (the nearest len(ts) kept)."""
+    n = insert_nearest(ts, parts, n, t, part)
+    return insert_nearest(ts, parts, n, t, part)
+
+
+@kernel(inline=True)
 def inverse_direction(v):
     """1 / v, an infinity of v's sign for 0 (the slab test's inverse direction)."""
     return 1.0 / v if v != 0 else math.copysign(INF, v)

@@ -6,7 +6,7 @@ import math
 import numpy as np
 
 from ..compiled.jit import kernel
-from .base import INF, Primitive, first_of_two, insert_sorted
+from .base import INF, Primitive, first_of_two, thin_crossing
 from .cone import axis_frame
 
 
@@ -31,13 +31,8 @@ def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
 
 @kernel(inline=True)
 def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    # entering and leaving at once: a surface with no volume
     t = crossing(par, i, ox, oy, oz, dx, dy, dz)
-    n = 0
-    if t < INF:
-        n = insert_sorted(ts, parts, n, t, 0)
-        n = insert_sorted(ts, parts, n, t, 0)
-    return n, False
+    return (thin_crossing(ts, parts, 0, t, 0) if t < INF else 0), False
 
 
 @kernel(inline=True)

@@ -40,7 +40,7 @@ import numpy as np
 
 from .. import compiled
 from ..compiled.jit import kernel
-from .base import INF, MAX_CROSSINGS, Primitive, box_entry, insert_nearest, inverse_direction, more
+from .base import INF, MAX_CROSSINGS, Primitive, box_entry, insert_nearest, inverse_direction, more, thin_crossing
 
 EPSILON = 1e-10             # parallel rays, and the smallest blend u (POV-Ray's)
 DEPTH_TOLERANCE = 1e-6      # the nearest hit, along the ray normalised in the mesh's space
@@ -122,14 +122,20 @@ def node_entry(par, i, j, ox, oy, oz, ix, iy, iz):
                      node(par, i, j, HI_X), node(par, i, j, HI_Y), node(par, i, j, HI_Z))
 
 
+@kernel(inline=True)
+def unit_ray(dx, dy, dz):
+    """(|d|, d / |d|, and the slab test's inverse of it): the ray as POV-Ray's mesh measures it."""
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    ux, uy, uz = dx / length, dy / length, dz / length
+    return length, ux, uy, uz, inverse_direction(ux), inverse_direction(uy), inverse_direction(uz)
+
+
 @kernel
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
     """The nearest crossing in (tmin, tmax) at least DEPTH_TOLERANCE along: (t, its triangle)."""
-    length = math.sqrt(dx * dx + dy * dy + dz * dz)
-    if length == 0.0:
+    if dx == 0.0 and dy == 0.0 and dz == 0.0:
         return INF, 0
-    ux, uy, uz = dx / length, dy / length, dz / length
-    ix, iy, iz = inverse_direction(ux), inverse_direction(uy), inverse_direction(uz)
+    length, ux, uy, uz, ix, iy, iz = unit_ray(dx, dy, dz)
     best, part = tmax, 0
     stack = np.empty(STACK, np.int64)
     stack[0], top = 0, 1
@@ -165,11 +171,9 @@ def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
 def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
     """Every crossing of the whole line (the nearest len(ts)), sorted; a mesh without an inside
     vector enters and leaves at each."""
-    length = math.sqrt(dx * dx + dy * dy + dz * dz)
-    if length == 0.0:
+    if dx == 0.0 and dy == 0.0 and dz == 0.0:
         return 0, False
-    ux, uy, uz = dx / length, dy / length, dz / length
-    ix, iy, iz = inverse_direction(ux), inverse_direction(uy), inverse_direction(uz)
+    length, ux, uy, uz, ix, iy, iz = unit_ray(dx, dy, dz)
     solid = par[i, INSIDE] != 0.0
     n = 0
     stack = np.empty(STACK, np.int64)
@@ -186,9 +190,10 @@ def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
             for k in range(start, start + count):
                 depth = triangle_depth(par, i, k, ox, oy, oz, ux, uy, uz)
                 if abs(depth) <= MAX_DISTANCE:
-                    n = insert_nearest(ts, parts, n, depth / length, k)
-                    if not solid:
+                    if solid:
                         n = insert_nearest(ts, parts, n, depth / length, k)
+                    else:
+                        n = thin_crossing(ts, parts, n, depth / length, k)
             continue
         stack[top], stack[top + 1] = np.int64(node(par, i, j, RIGHT)), np.int64(node(par, i, j, LEFT))
         top += 2
@@ -306,7 +311,7 @@ class Mesh(Primitive):
         self._table, self._nodes = self._hierarchy(table)
         solid_factor = 1 if self.inside is not None else 2
         self.most_crossings = int(min(solid_factor * self.count, MAX_CROSSINGS))
-        self._more = None
+        self._more = self._row = None
 
     def rounded_normals(self, plane):
         """The planes' normals as they are kept (a mesh keeps them in single precision)."""
@@ -348,9 +353,14 @@ class Mesh(Primitive):
                                self.normals.ravel()])
 
     def overflow_rows(self):
-        if self._more is None:
+        if self._more is None:      # made once: placements share these rows (flat.py keys them by identity)
             self._more = super().overflow_rows()
         return self._more
+
+    def parameter_row(self):
+        if self._row is None:       # the batch path asks for it per call: a mesh's is large
+            self._row = super().parameter_row()
+        return self._row
 
     def local_bounds(self):
         lo, hi = self._nodes[0, LO_X:LO_Z + 1], self._nodes[0, HI_X:HI_Z + 1]

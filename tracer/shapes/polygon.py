@@ -18,7 +18,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..transform import Transform
-from .base import INF, Primitive, first_of_two, insert_sorted, more
+from .base import INF, Primitive, first_of_two, thin_crossing, more
 
 EPSILON = 1e-10
 ZERO_TOLERANCE = 1e-10      # rays this nearly parallel to the plane miss it; points this far off it are not in it
@@ -86,13 +86,8 @@ def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
 
 @kernel(inline=True)
 def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    # entering and leaving at once: a surface with no volume
     t = crossing(par, i, ox, oy, oz, dx, dy, dz)
-    n = 0
-    if t < INF:
-        n = insert_sorted(ts, parts, n, t, 0)
-        n = insert_sorted(ts, parts, n, t, 0)
-    return n, False
+    return (thin_crossing(ts, parts, 0, t, 0) if t < INF else 0), False
 
 
 @kernel(inline=True)
