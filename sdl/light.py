@@ -2,14 +2,25 @@
 from __future__ import annotations
 
 from tracer import PointLight, Transform
+from tracer.instance import Instance
+from tracer.node import Node
 
 
 class Light:
-    """A ``light_source { ... }`` and where it was written (``FILE:LINE:COL``)."""
+    """A ``light_source { ... }`` and where it was written (``FILE:LINE:COL``).
+
+    ``looks_like`` is the object that shows where the light is (placed with it, casting no
+    shadow), or None."""
     kind = "light_source"
 
-    def __init__(self, light: PointLight, origin: str):
-        self.light, self.origin = light, origin
+    def __init__(self, light: PointLight, origin: str, looks_like: Node | None = None):
+        self.light, self.origin, self.looks_like = light, origin, looks_like
 
     def transformed(self, t: Transform) -> "Light":
-        return Light(self.light.transformed(t), self.origin)
+        looks_like = None
+        if self.looks_like is not None:
+            # a copy moves with the light: a declared light may be placed twice
+            looks_like = Instance(self.looks_like, origin=self.looks_like.origin)
+            looks_like.no_shadow = True
+            looks_like.transformed(t)
+        return Light(self.light.transformed(t), self.origin, looks_like)

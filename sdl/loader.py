@@ -126,6 +126,8 @@ class _Builder:
             self.scene.add(at_top_level(result))
         elif isinstance(result, Light):
             self.scene.lights.append(result.light)
+            if result.looks_like is not None:
+                self.scene.add(at_top_level(result.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
         elif isinstance(result, SkySphere):

@@ -163,7 +163,7 @@ _FINISH_ITEMS = {
     "diffuse": ("diffuse", to_float), "brilliance": ("brilliance", to_float),
     "phong": ("phong", to_float), "phong_size": ("phong_size", to_float),
     "specular": ("specular", to_float), "roughness": ("roughness", to_float),
-    "metallic": ("metallic", to_float),
+    "metallic": ("metallic", to_float), "crand": ("crand", to_float),
 }
 
 
@@ -176,8 +176,20 @@ class FinishEdit:
 
     def apply(self, base: Finish) -> Finish:
         finish = (self.base if self.base is not None else base).copy()
+        albedo = []
         for name, value in self.items:
-            setattr(finish, name, value)
+            if name == "albedo":
+                albedo.append(value)
+            else:
+                setattr(finish, name, value)
+        # POV-Ray rescales for albedo once the block is read, with its final settings
+        if "diffuse" in albedo:
+            finish.diffuse *= (finish.brilliance + 1.0) / 2.0
+        if "phong" in albedo:
+            finish.phong *= (finish.phong_size + 1.0) / 2.0
+        if "specular" in albedo:
+            r = 1.0 / finish.roughness
+            finish.specular *= (r + 2.0) / (4.0 * (2.0 - 2.0 ** (-r / 2.0)))
         return finish
 
 

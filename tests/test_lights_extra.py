@@ -219,5 +219,18 @@ def test_sdl_unsupported_light_keywords_are_named():
         light_of("area_light <1, 0, 0>, <0, 0, 1>, 2, 2 area_illumination")
     with pytest.raises(SceneError, match="area_light on a parallel or cylinder light"):
         light_of("parallel area_light <1, 0, 0>, <0, 0, 1>, 2, 2")
-    with pytest.raises(SceneError, match="looks_like"):
-        light_of("looks_like { sphere { 0, 1 } }")
+    with pytest.raises(SceneError, match="projected_through"):
+        light_of("projected_through { sphere { 0, 1 } }")
+
+
+def test_sdl_looks_like_is_placed_at_the_light_and_casts_no_shadow():
+    scene = parse_text("""
+        #declare L = light_source { <0, 0, 0>, 1 looks_like { sphere { 0, 0.5 } scale 2 } translate <1, 2, 3> }
+        object { L translate <0, 0, 10> }
+        light_source { <5, 0, 0>, 1 looks_like { box { -1, 1 } } }
+    """)
+    assert len(scene.objects) == 2 and all(o.no_shadow for o in scene.objects)
+    np.testing.assert_allclose(scene.objects[0].bounds()[0], [0, 1, 12], atol=1e-9)
+    np.testing.assert_allclose(scene.objects[1].bounds()[1], [6, 1, 1], atol=1e-9)
+    with pytest.raises(SceneError, match="only one looks_like"):
+        light_of("looks_like { sphere { 0, 1 } } looks_like { sphere { 0, 1 } }")

@@ -14,7 +14,8 @@ import numpy as np
 from . import compiled
 from . import lighting as L
 from . import fog
-from .compiled.layout import LIGHT
+from . import noise
+from .compiled.layout import FINISH, LIGHT
 from .hit import Hit
 from .normals import perturb
 from .paths import trace_rays, trace_tile
@@ -98,12 +99,16 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
-        if ps.any_reflection and deeper:
-            refl = ps.table.reflection[tex]
-            w = weight[a] * trans[a] * refl.max(axis=1)
-            go = np.nonzero(w >= bailout)[0]
-            if len(go):
-                mirrors.append((a[go], refl[go], normal[go], w[go]))
+        if ps.any_reflection:
+            refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
+            if ps.table.finish[tex, FINISH.CONSERVE_ENERGY].any():
+                conserve = ps.table.finish[tex, FINISH.CONSERVE_ENERGY] != 0
+                through[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
+            if deeper:
+                w = weight[a] * trans[a] * factor
+                go = np.nonzero((w >= bailout) & refl.any(axis=1))[0]
+                if len(go):
+                    mirrors.append((a[go], refl[go], normal[go], w[go], tex[go]))
         through[a] *= transmitted_filter(pigment)
         trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
     if ps.any_transparency and deeper:
@@ -114,10 +119,30 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             g = np.nonzero(go)[0]
             color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
                                     w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None)
-    for g, refl, normal, w in mirrors:
+    for g, refl, normal, w, tex in mirrors:
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
-        color[g] += refl * trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g])
+        seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g])
+        exponent = ps.table.finish[tex, FINISH.EXPONENT]
+        if np.any(exponent != 1.0):
+            seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
+        color[g] += refl * seen
     return color
+
+
+def reflectivity(ps: PreparedScene, tex, cos, medium, pigment):
+    """(the colour reflected (N, 3), the reflected ray's weight factor (N,)) at hits of textures
+    ``tex`` whose normals make cosine ``cos`` with the reversed rays (``kernels/finish.py``)."""
+    tb = ps.table
+    hit = tb.interior[tex]
+    ior = np.array([1.0] + [i.ior for i in tb.interiors])      # by interior index + 1 (0: the air)
+    leaving = (medium >= 0) & (medium == hit)
+    ratio = np.where(leaving, 1.0 / ior[hit + 1], ior[hit + 1] / ior[np.where(medium >= 0, medium, -1) + 1])
+    out = np.empty((len(tex), 4))
+    c = np.ascontiguousarray
+    compiled.get().reflectivities(c(tb.finish), c(np.broadcast_to(tb.reflection, (len(tb.textures), 3))),
+                                  c(tex, dtype=np.int64), c(cos, dtype=float), c(ratio, dtype=float),
+                                  c(pigment[:, :3], dtype=float), out)
+    return out[:, :3], out[:, 3]
 
 
 def closest_hit(ps: PreparedScene, o, d, tmin, tmax) -> Hit:
@@ -408,9 +433,11 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k])
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
-    compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
-                              roughness, tb.metallic[tex], c(l), c(reach), c(lit, dtype=np.int64),
-                              ps.light_highlights, color)
+    values, h = noise.tables()
+    compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(tb.finish[tex]), diffuse, brilliance, phong,
+                              phong_size, specular, roughness, tb.metallic[tex], c(l), c(reach),
+                              c(lit, dtype=np.int64), ps.light_highlights, c(ps.settings.irid_wavelength, dtype=float),
+                              int(ps.settings.noise_generator) & 3, values, h, color)
     return color
 
 

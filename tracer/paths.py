@@ -39,9 +39,13 @@ def supports(ps) -> bool:
     fogs = all(f.turbulence is None or not perlin for f in ps.fogs)
     normals = all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
                   if ps.table.textures[tid].normal.kind == "dents")
+    # a reflection exponent is not linear in what the mirrored ray sees; a metallic reflection
+    # is tinted by the pigment, which the kernel knows only for its own pigments
+    finishes = all(t.finish.reflection_exponent == 1.0 and (t.finish.reflection_metallic == 0 or _kernel_pigment(t.pigment))
+                   for t in ps.table.textures)
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals)
+            and fogs and normals and finishes)
 
 
 def _normal_generator(ps, pattern) -> int:
@@ -79,6 +83,7 @@ class PathTables:
             c(a) for a in (tb.diffuse, tb.brilliance, tb.phong, tb.phong_size, tb.specular, tb.roughness,
                            tb.metallic))
         self.reflection = c(np.broadcast_to(tb.reflection, (len(tb.textures), 3)))
+        self.finish = c(tb.finish)
         self.texture_interior = c(tb.interior, np.int64)
         self.interiors = np.array([[i.ior, i.fade_distance, i.fade_power, *np.broadcast_to(i.fade_color, 3)]
                                    for i in tb.interiors], dtype=np.float64).reshape(-1, 6)
@@ -92,7 +97,8 @@ class PathTables:
                                   MAX_DISTANCE=MAX_DISTANCE, ADC_BAILOUT=ps.settings.adc_bailout,
                                   MAX_TRACE_LEVEL=ps.settings.max_trace_level, SKY=float(sky),
                                   ANY_TRANSPARENCY=float(ps.any_transparency),
-                                  NOISE_GENERATOR=int(ps.settings.noise_generator) & 3)
+                                  NOISE_GENERATOR=int(ps.settings.noise_generator) & 3,
+                                  IRID_WAVELENGTH=ps.settings.irid_wavelength)
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
         camera = ps.scene.camera

@@ -16,6 +16,7 @@ import numpy as np
 from . import compiled
 from . import noise
 from . import paths
+from .compiled.layout import FINISH, table_row
 from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
@@ -42,7 +43,8 @@ class TextureTable:
     specular: np.ndarray
     roughness: np.ndarray
     metallic: np.ndarray
-    reflection: np.ndarray
+    reflection: np.ndarray     # facing away: POV-Ray's reflection max
+    finish: np.ndarray         # the rest of each finish, a row of ``layout.FINISH`` per texture
     interior: np.ndarray       # index into ``interiors``, -1 for none
     interiors: list
 
@@ -60,7 +62,17 @@ class TextureTable:
             index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
         return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
                    col("phong"), col("phong_size"), col("specular"), col("roughness"),
-                   col("metallic"), col("reflection"), np.array(index, dtype=np.int64), interiors)
+                   col("metallic"), col("reflection"), finish_rows(f), np.array(index, dtype=np.int64),
+                   interiors)
+
+
+def finish_rows(finishes) -> np.ndarray:
+    """Each finish's row of ``layout.FINISH`` (T, FINISH.WIDTH)."""
+    rows = [table_row(FINISH, REFLECTION_MIN=f.reflection_low, FALLOFF=f.reflection_falloff, FRESNEL=float(f.fresnel),
+                      EXPONENT=1.0 / f.reflection_exponent, METALLIC_REFLECTION=f.reflection_metallic,
+                      CONSERVE_ENERGY=float(f.conserve_energy), CRAND=f.crand, IRID=f.irid,
+                      IRID_THICKNESS=f.irid_thickness, IRID_TURBULENCE=f.irid_turbulence) for f in finishes]
+    return np.array(rows, dtype=np.float64).reshape(-1, FINISH.WIDTH)
 
 
 class PreparedScene:
@@ -121,7 +133,7 @@ class PreparedScene:
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0
         self.background = bg[:3] * (1.0 - self.background_transmit)
-        self.any_reflection = bool(np.any(self.table.reflection > 0))
+        self.any_reflection = any(t.finish.reflects for t in textures)
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
         # normal patterns: texture id -> transform from the frame of its points to world space

@@ -29,7 +29,16 @@ def rgb(c) -> np.ndarray:
 
 @dataclass
 class Finish:
-    """The classic finish: ambient, diffuse, highlights, reflection (POV-Ray's defaults)."""
+    """The classic finish: ambient, diffuse, highlights, reflection (POV-Ray's defaults).
+
+    Reflection is POV-Ray's ``reflection { min, max falloff fresnel exponent metallic }``:
+    ``reflection`` is the colour reflected facing the ray (the max), ``reflection_min`` the one
+    at normal incidence (None: the same), blended by ``(1 - cos) ** reflection_falloff`` or,
+    with ``fresnel``, by the Fresnel reflectance of the interior's index.  ``conserve_energy``
+    lets through only what is not reflected; ``crand`` darkens the diffuse light by a random
+    amount up to it; ``irid`` tints the light by thin-film interference (``irid_thickness``,
+    ``irid_turbulence``).
+    """
     ambient: np.ndarray = field(default_factory=lambda: rgb(0.1))
     emission: np.ndarray = field(default_factory=lambda: rgb(0.0))
     diffuse: float = 0.6
@@ -40,13 +49,28 @@ class Finish:
     roughness: float = 0.05
     metallic: float = 0.0
     reflection: np.ndarray = field(default_factory=lambda: rgb(0.0))
+    reflection_min: np.ndarray | None = None
+    reflection_falloff: float = 1.0
+    fresnel: bool = False
+    reflection_exponent: float = 1.0
+    reflection_metallic: float = 0.0
+    conserve_energy: bool = False
+    crand: float = 0.0
+    irid: float = 0.0
+    irid_thickness: float = 0.0
+    irid_turbulence: float = 0.0
 
     def copy(self) -> "Finish":
         return copy.deepcopy(self)
 
     @property
+    def reflection_low(self) -> np.ndarray:
+        """The colour reflected at normal incidence (``reflection_min``, else the max)."""
+        return self.reflection if self.reflection_min is None else rgb(self.reflection_min)
+
+    @property
     def reflects(self) -> bool:
-        return bool(np.any(self.reflection > 0))
+        return bool(np.any(self.reflection > 0) or np.any(self.reflection_low > 0))
 
 
 @dataclass(eq=False)
@@ -191,6 +215,7 @@ class Settings:
     adc_bailout: float = 1.0 / 255.0
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))
     noise_generator: int = 2
+    irid_wavelength: np.ndarray = field(default_factory=lambda: np.array([0.70, 0.52, 0.48]))
 
 
 @dataclass

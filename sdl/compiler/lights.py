@@ -1,9 +1,12 @@
 """light_source { ... } to a ``Light`` value (``sdl.light``) holding a ``tracer.PointLight``."""
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
 from tracer import AreaLight, PointLight, Transform
+from tracer.node import Node
 from tracer.scene import LIGHT_DEFAULTS
 
 from ..errors import SceneError
@@ -13,6 +16,13 @@ from .objects import _warn
 
 
 AREA_SWITCHES = ("adaptive", "jitter", "circular", "orient")
+
+
+@dataclass
+class LooksLike:
+    """``looks_like { OBJECT modifiers }`` of a light, as read."""
+    target: object
+    mods: list
 
 
 class LightRules:
@@ -29,6 +39,12 @@ class LightRules:
                 switches[mod[0]] = True if mod[1] is None else self.convert(i, mod[1], to_float, "a float adaptive level")
             elif isinstance(mod, Transform):
                 value = value.transformed(mod)
+            elif isinstance(mod, LooksLike):
+                if value.looks_like is not None:
+                    self.fail(i, "only one looks_like is allowed per light_source")
+                if not isinstance(mod.target, Node):
+                    self.fail(i, "looks_like needs an object")
+                value.looks_like = self._looks_like(value.light, mod)
             elif mod == "shadowless":
                 # as in POV-Ray, shadowless is a kind of light: it undoes spotlight and cylinder
                 value.light.shadowless = True
@@ -37,6 +53,18 @@ class LightRules:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
         return value
+
+    def light_looks_like(self, c):
+        return LooksLike(c[0], c[1:])
+
+    def _looks_like(self, light, mod):
+        """The object, at the light's location when looks_like is read, then its own modifiers;
+        it casts no shadow (POV-Ray's order)."""
+        node = mod.target
+        node.transformed(Transform.translate(light.location))
+        node = self.apply_mods(node, mod.mods, 1)
+        node.no_shadow = True
+        return node
 
     def _check_area(self, light, switches, token):
         """POV-Ray's rules for an area light's switches, with its warnings."""

@@ -48,6 +48,12 @@ class SettingsRules:
             self.fail(0, "noise_generator must be 1, 2 or 3")
         return "noise_generator", int(n)
 
+    def irid_wavelength(self, c):
+        """The wavelengths (red, green, blue) thin films interfere at (``irid`` finishes)."""
+        v = c[0]
+        rgb = np.full(3, v) if isinstance(v, float) else np.asarray(self.convert(0, v, to_color)[:3], dtype=float)
+        return "irid_wavelength", rgb
+
     def charset_name(self, c):
         return str(c[0])
 

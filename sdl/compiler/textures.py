@@ -22,7 +22,7 @@ from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, Pat
 
 class TextureMapEntries(list):
     """The (value, TextureEdit) entries of a texture_map { ... }."""
-from ..values import to_color
+from ..values import to_color, to_vector
 
 
 class TextureRules:
@@ -30,7 +30,10 @@ class TextureRules:
 
     def finish(self, c):
         base = c[0].data if c[0] is not None else None
-        return FinishEdit(base, list(c[1:]))
+        items = []
+        for item in c[1:]:
+            items.extend(item if isinstance(item, list) else [item])
+        return FinishEdit(base, items)
 
     # normal { [Id] [bumps|dents|wrinkles [amount]] modifiers }
     def normal(self, c):
@@ -81,32 +84,80 @@ class TextureRules:
             return self.convert(0, c[0], lambda v: finish_item(name, v))
         return rule
 
-    ambient, diffuse, brilliance = _finish_rule("ambient"), _finish_rule("diffuse"), _finish_rule("brilliance")
+    ambient, brilliance, phong_size = _finish_rule("ambient"), _finish_rule("brilliance"), _finish_rule("phong_size")
 
-    phong, phong_size, specular = _finish_rule("phong"), _finish_rule("phong_size"), _finish_rule("specular")
+    roughness, metallic, emission = _finish_rule("roughness"), _finish_rule("metallic"), _finish_rule("emission")
 
-    roughness, reflection = _finish_rule("roughness"), _finish_rule("reflection")
+    crand = _finish_rule("crand")
 
-    metallic, emission = _finish_rule("metallic"), _finish_rule("emission")
+    def _with_albedo(self, c, name):
+        """``diffuse|phong|specular [albedo] value``: albedo rescales the value once the finish is
+        read (``FinishEdit.apply``), so that 1 reflects all the light."""
+        item = self.convert(1, c[1], lambda v: finish_item(name, v))
+        return [item, ("albedo", name)] if c[0] is not None else item
+
+    def phong(self, c):
+        return self._with_albedo(c, "phong")
+
+    def specular(self, c):
+        return self._with_albedo(c, "specular")
+
+    def diffuse(self, c):
+        if c[2] is not None and self.num(c, 2, "a float backside diffuse") != 0.0:
+            self.fail(2, "backside illumination (a second diffuse value) is not supported yet")
+        return self._with_albedo(c, "diffuse")
+
+    def reflection(self, c):
+        """``reflection C`` (old syntax): the same colour at every angle."""
+        _, color = self.convert(0, c[0], lambda v: finish_item("reflection", v))
+        return [("reflection", color), ("reflection_min", None), ("reflection_falloff", 1.0), ("fresnel", False)]
 
     def reflection_block(self, c):
-        """``reflection { [min,] max ... }``: povc's finish has one reflection colour."""
-        low = self.convert(0, c[0], lambda v: finish_item("reflection", v))
-        if c[1] is not None:
-            high = self.convert(1, c[1], lambda v: finish_item("reflection", v))
-            if not np.allclose(low[1], high[1]):
-                self.fail(1, "variable reflection (reflection { min, max }) is not supported yet")
-            low = high
-        for i, (token, value) in enumerate(c[2:], 2):
+        """``reflection { min [, max] [fresnel [on]] [falloff f] [exponent e] [metallic [m]] }``."""
+        _, low = self.convert(0, c[0], lambda v: finish_item("reflection", v))
+        high = low if c[1] is None else self.convert(1, c[1], lambda v: finish_item("reflection", v))[1]
+        items = [("reflection", high), ("reflection_min", low)]
+        for token, value in c[2:]:
             name = str(token)
-            # no-ops accepted: fresnel off, metallic 0, exponent 1, falloff (min = max)
-            harmless = {"fresnel": value is not None and not values.truth(value),
-                        "metallic": value is not None and value == 0.0,
-                        "exponent": value == 1.0, "falloff": True}[name]
-            if not harmless:
-                raise SceneError.at(token, f"'{name}' is a POV-Ray keyword povc does not support yet "
-                                    "(in reflection { ... })")
-        return low
+            if name == "fresnel":
+                fresnel = 1.0 if value is None else value
+                if fresnel not in (0.0, 1.0):
+                    raise SceneError.at(token, "fresnel must be true or false")
+                items.append(("fresnel", bool(fresnel)))
+                if fresnel and c[1] is None:
+                    # with one colour, Fresnel reflection goes from none to it
+                    items.append(("reflection_min", np.zeros(3)))
+            elif name == "falloff":
+                items.append(("reflection_falloff", value))
+            elif name == "exponent":
+                items.append(("reflection_exponent", self._exponent(token, value)))
+            else:
+                items.append(("reflection_metallic", 1.0 if value is None else value))
+        return items
+
+    @staticmethod
+    def _exponent(token, value):
+        if value == 0.0:
+            raise SceneError.at(token, "a reflection exponent of 0 divides by zero (POV-Ray stores 1/exponent)")
+        return value
+
+    def reflection_exponent(self, c):
+        return "reflection_exponent", self._exponent(c[0], self.num(c, 0, "a float reflection_exponent"))
+
+    def conserve_energy(self, c):
+        return "conserve_energy", True
+
+    def irid(self, c):
+        """``irid { amount [thickness t] [turbulence v] }``: thin-film interference."""
+        items = [("irid", self.num(c, 0, "a float irid amount"))]
+        return items + list(c[1:])
+
+    def irid_thickness(self, c):
+        return "irid_thickness", self.num(c, 0, "a float film thickness")
+
+    def irid_turbulence(self, c):
+        """POV-Ray takes a vector and keeps its x."""
+        return "irid_turbulence", float(self.convert(0, c[0], lambda v: to_vector(v, 3, "a turbulence vector"))[0])
 
     def reflection_mod(self, c):
         value = c[1]

@@ -22,7 +22,8 @@ TRACE_PATHS = ", ".join([F, F] + GEOMETRY + list(layout.SCENE_TABLES.values()) +
 EXPORTS = {
     "closest": CLOSEST,
     "trace_paths": TRACE_PATHS,
-    "illuminate": ", ".join([F, F, F, F] + [V] * 7 + ["f8[:,:,::1]", "f8[:,:,::1]", "i8[:,::1]", I, F]),
+    "illuminate": ", ".join([F] * 6 + [V] * 7 + ["f8[:,:,::1]", "f8[:,:,::1]", "i8[:,::1]", I, V, "i8", V, I, F]),
+    "reflectivities": f"{F}, {F}, {I}, {V}, {V}, {F}, {F}",
     "iso_advance": "f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, f8[:,::1], i8[::1], f8[::1], "
                    "i8[::1], f8[::1], f8[::1]",
     "julia_search": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8, i8, f8, f8, i8, f8, "

@@ -115,7 +115,12 @@ GROUND_FOG = 2
 BOUND_HUGE = 2.0e10             # the depth of rays that escape
 # ``trace_paths``'s ``settings`` and ``camera_rays``'s ``camera``.
 SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
-                   "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR")
+                   "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR", "IRID_WAVELENGTH:3")
+# A texture's row of ``finish``: what the finish adds to the plain terms (tracer/scene.py's Finish):
+# the colour reflected at normal incidence, the falloff, Fresnel (1) or not, POV-Ray's reflection
+# exponent (1 / the exponent written), metallic reflection, conserve_energy, crand, and iridescence.
+FINISH = _fields("FinishRow", "REFLECTION_MIN:3", "FALLOFF", "FRESNEL", "EXPONENT", "METALLIC_REFLECTION",
+                 "CONSERVE_ENERGY", "CRAND", "IRID", "IRID_THICKNESS", "IRID_TURBULENCE")
 CAMERA = _fields("CameraRow", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ORTHOGRAPHIC")
 # A fog's row of ``fogs``.
 FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
@@ -151,7 +156,7 @@ SCENE_TABLES = {
     "constant": I, "constant_color": F, "checker_color": F3,               # the pigments the kernel colours
     "pigment_frame": "f8[:,:,:,::1]", "pigment_framed": I,
     "base": F, "diffuse": V, "brilliance": V, "phong": V, "phong_size": V,  # the finishes
-    "specular": V, "roughness": V, "metallic": V, "reflection": F,
+    "specular": V, "roughness": V, "metallic": V, "reflection": F, "finish": F,
     "texture_interior": I, "interiors": F,                                 # interiors: ior, fading
     "light_position": F, "light_color": F, "light_casts": I, "light_spec": F,   # lights (``LIGHT`` rows)
     "settings": V, "background": V,                                       # ``SETTINGS``

@@ -7,7 +7,8 @@
 * ``isosurface``, ``height_field``, ``julia``: the shapes searched with tables of their own.
 * ``rows``: the rows that need those tables; ``csg``: programs on interval lists.
 * ``closest``: the hierarchy walk (closest hit, shadows); ``hierarchy``: its build.
-* ``shading``, ``fog``, ``paths``: local illumination, fog, and whole ray trees; ``shadows``: shadow
+* ``shading``, ``fog``, ``paths``: local illumination, fog, and whole ray trees; ``finish``: what
+  a finish adds (variable reflection, iridescence, crand); ``shadows``: shadow
   rays through transparent blockers; ``area_lights``: the rounds that sample area lights' grids.
 
 The tracer never calls these Python functions: ``tracer.compiled.build`` compiles the
@@ -18,6 +19,7 @@ compiles them just in time when that extension is missing.
 from .area_lights import area_regions, area_requests, area_tasks
 from .batch import lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
+from .finish import reflectivities
 from .function_vm import evaluate
 from .height_field import hf_walk
 from .hierarchy import build_hierarchy
@@ -32,4 +34,5 @@ from .shading import color_map, illuminate
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
                                    camera_rays, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
                                    color_map, build_hierarchy, primitive_crossings, primitive_normals,
-                                   round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions)}
+                                   round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
+                                   reflectivities)}

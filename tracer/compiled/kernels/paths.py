@@ -4,10 +4,11 @@ import math
 
 import numpy as np
 
-from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
+from ..layout import BOUND_HUGE, CAMERA, FINISH, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
 from .area_lights import area_shadows
 from .closest import _closest
+from .finish import crand_random, irid_tint, metallic_reflection, reflectivity
 from .fog import fog_along
 from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
 from .shadows import pass_through
@@ -40,7 +41,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
                 noise_hash, iso_gradient, hf, hf_data, row_texture, row_frame, row_framed,
                 constant, constant_color, checker_color, pigment_frame, pigment_framed, base, diffuse, brilliance,
-                phong, phong_size, specular, roughness, metallic, reflection, texture_interior, interiors,
+                phong, phong_size, specular, roughness, metallic, reflection, finish, texture_interior, interiors,
                 light_position, light_color, light_casts, light_spec, settings, background,
                 fogs, solid_texture, solid, normal_kind, normal_amount, normal_generator, normal_point,
                 normal_linear, normal_inverse,
@@ -75,6 +76,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     max_level, has_sky = int(settings[SETTINGS.MAX_TRACE_LEVEL]), settings[SETTINGS.SKY] != 0
     transparency = settings[SETTINGS.ANY_TRANSPARENCY] != 0
     generator = int(settings[SETTINGS.NOISE_GENERATOR])
+    wavelength = settings[SETTINGS.IRID_WAVELENGTH:SETTINGS.IRID_WAVELENGTH + 3]
     n_fogs = fogs.shape[0]
     tilts = False
     for k in range(normal_kind.shape[0]):
@@ -233,6 +235,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             f0, f1, f2 = base[tex, 0], base[tex, 1], base[tex, 2]
             p0, p1, p2 = 0.0, 0.0, 0.0
             h0, h1, h2 = 0.0, 0.0, 0.0
+            q0, q1, q2 = 0.0, 0.0, 0.0            # crand's darkening, by the pigment alone
+            crand = finish[tex, FINISH.CRAND] if diffuse[tex] > 0 else 0.0
             for k in range(n_lights):
                 s = state[i, k]
                 if s == 0:
@@ -250,6 +254,13 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     if r0 == 0 and r1 == 0 and r2 == 0:
                         continue
                 l0, l1, l2 = to_light[i, k, 0], to_light[i, k, 1], to_light[i, k, 2]
+                if finish[tex, FINISH.IRID] > 0:
+                    g0, g1, g2 = irid_tint(finish, tex, wavelength, l0, l1, l2, dx, dy, dz, nx, ny, nz, point[i, 0],
+                                           point[i, 1], point[i, 2], generator, noise_values, noise_hash)
+                    r0, r1, r2 = r0 * g0, r1 * g1, r2 * g2
+                if crand > 0:
+                    q = crand * crand_random(point[i, 0], point[i, 1], point[i, 2], k)
+                    q0, q1, q2 = q0 + r0 * q, q1 + r1 * q, q2 + r2 * q
                 kd, kp, kw = lit_by(l0, l1, l2, nx * l0 + ny * l1 + nz * l2, dx, dy, dz, nx, ny, nz,
                                      diffuse[tex], brilliance[tex], phong[tex], phong_size[tex], specular[tex],
                                      roughness[tex], metallic[tex], light_casts[k] != 0)
@@ -265,30 +276,36 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                                                  constant_color, checker_color, pigment_frame, pigment_framed,
                                                  row_texture, row_frame, row_framed)
                 opacity = 1.0 - fl - tr
-                color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * p0)
-                color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * p1)
-                color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * p2)
+                color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * (p0 - q0))
+                color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * (p1 - q1))
+                color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * (p2 - q2))
             else:
                 if records < capacity:
                     rec_ray[records], rec_texture[records] = r, tex
                     rec_point[records, 0], rec_point[records, 1], rec_point[records, 2] = texture_point(
                         prim[i], point[i, 0], point[i, 1], point[i, 2], row_texture, row_frame, row_framed)
-                    rec_factor[records, 0] = tint[i, 0] * (f0 + p0)
-                    rec_factor[records, 1] = tint[i, 1] * (f1 + p1)
-                    rec_factor[records, 2] = tint[i, 2] * (f2 + p2)
+                    rec_factor[records, 0] = tint[i, 0] * (f0 + p0 - q0)
+                    rec_factor[records, 1] = tint[i, 1] * (f1 + p1 - q1)
+                    rec_factor[records, 2] = tint[i, 2] * (f2 + p2 - q2)
                 records += 1
             if level >= max_level:
                 continue
             dn = dx * nx + dy * ny + dz * nz
+            # what the surface reflects at this angle (``finish.py``), tinted by a metallic one's pigment
+            hit_interior = texture_interior[tex]
+            leaving = medium[i] >= 0 and medium[i] == hit_interior
+            ior_here = interiors[medium[i], 0] if medium[i] >= 0 else 1.0
+            ior_hit = interiors[hit_interior, 0] if hit_interior >= 0 else 1.0
+            m0, m1, m2, m_factor = reflectivity(finish, reflection, tex, -dn,
+                                                1.0 / ior_hit if leaving else ior_hit / ior_here)
+            m0, m1, m2 = metallic_reflection(finish, tex, -dn, c0, c1, c2, m0, m1, m2)
             # light passing through: filtered by the pigment, bent by the interior, faded inside it
             if transparency and constant[tex] != 0:
                 t0, t1, t2 = c0 * fl + tr, c1 * fl + tr, c2 * fl + tr
+                if finish[tex, FINISH.CONSERVE_ENERGY] != 0:
+                    t0, t1, t2 = t0 * min(1.0, 1.0 - m0), t1 * min(1.0, 1.0 - m1), t2 * min(1.0, 1.0 - m2)
                 w = weight[i] * max(abs(t0), abs(t1), abs(t2))
                 if min(1.0, abs(t0 * GREY_R + t1 * GREY_G + t2 * GREY_B)) > bailout and w >= bailout:
-                    hit_interior = texture_interior[tex]
-                    leaving = medium[i] >= 0 and medium[i] == hit_interior
-                    ior_here = interiors[medium[i], 0] if medium[i] >= 0 else 1.0
-                    ior_hit = interiors[hit_interior, 0] if hit_interior >= 0 else 1.0
                     ratio = ior_hit if leaving else ior_here / ior_hit
                     cos = -dn
                     kk = 1.0 + ratio * ratio * (cos * cos - 1.0)
@@ -322,8 +339,8 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     nwithin[live] = beyond
                     live += 1
             # the mirrored ray, when it still matters
-            w = weight[i] * max(reflection[tex, 0], reflection[tex, 1], reflection[tex, 2])
-            if not w >= bailout:
+            w = weight[i] * m_factor
+            if not w >= bailout or (m0 == 0 and m1 == 0 and m2 == 0):
                 continue
             mx, my, mz = mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
             length = math.sqrt(norm2(mx, my, mz))
@@ -331,7 +348,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 mx, my, mz = mx / length, my / length, mz / length
             for a in range(3):
                 nro[live, a] = point[i, a]
-                ntint[live, a] = tint[i, a] * reflection[tex, a]
+            ntint[live, 0], ntint[live, 1], ntint[live, 2] = tint[i, 0] * m0, tint[i, 1] * m1, tint[i, 2] * m2
             nrd[live, 0], nrd[live, 1], nrd[live, 2] = mx, my, mz
             nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
             nwithin[live] = within[i]

@@ -4,8 +4,9 @@ import math
 
 import numpy as np
 
-from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, LIGHT, SOLID, SPOT_LIGHT
+from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, FINISH, LIGHT, SOLID, SPOT_LIGHT
 from ..jit import kernel
+from .finish import crand_random, irid_tint, metallic_fresnel
 from .noise import dnoise_point, noise
 from .vector import unit
 
@@ -32,11 +33,7 @@ def lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong, 
     ch = nx * hx + ny * hy + nz * hz
     k_specular = specular * (max(ch, 0.0) ** (1.0 / roughness)) if (ch > 0 and specular > 0) else 0.0
     k_high = k_phong + k_specular
-    m = 0.0
-    if metallic != 0:
-        x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
-        fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
-        m = metallic * (1.0 - fresnel)
+    m = metallic * (1.0 - metallic_fresnel(cos)) if metallic != 0 else 0.0
     return k_diffuse, k_high * m, k_high * (1.0 - m)
 
 
@@ -224,13 +221,15 @@ def color_map(value, v, c, out):
             out[i, a] = c[prev, a] + frac * (c[cur, a] - c[prev, a])
 
 
-def illuminate(n, d, body, pigment, diffuse, brilliance, phong, phong_size, specular, roughness,
-               metallic, l, reach, lit, highlights, color):
-    """Add each light's diffuse light and highlights to ``color`` at the hits it reaches.
+def illuminate(n, d, p, body, pigment, finish, diffuse, brilliance, phong, phong_size, specular, roughness,
+               metallic, l, reach, lit, highlights, wavelength, generator, values, h, color):
+    """Add each light's diffuse light and highlights to ``color`` at the hits (world points ``p``)
+    it reaches.
 
     ``l`` (lights, N, 3) are unit directions to the lights, ``reach`` the light
     arriving (colour, attenuation and shadows already applied), ``lit`` where
     it arrives at all; ``highlights`` is 0 for shadowless lights (no highlights).
+    ``finish`` holds each hit's row of ``layout.FINISH`` (iridescence, crand).
     """
     for k in range(l.shape[0]):
         for i in range(n.shape[0]):
@@ -238,31 +237,18 @@ def illuminate(n, d, body, pigment, diffuse, brilliance, phong, phong_size, spec
                 continue
             nx, ny, nz = n[i, 0], n[i, 1], n[i, 2]
             lx, ly, lz = l[k, i, 0], l[k, i, 1], l[k, i, 2]
-            cos = nx * lx + ny * ly + nz * lz
-            c = cos if cos > 0 else 0.0
-            k_diffuse = diffuse[i] * (c ** brilliance[i] if c > 0 else 0.0)
-            for a in range(3):
-                color[i, a] += reach[k, i, a] * body[i, a] * k_diffuse
-            if highlights[k] == 0:
-                continue
             dx, dy, dz = d[i, 0], d[i, 1], d[i, 2]
-            dn = dx * nx + dy * ny + dz * nz
-            rx, ry, rz = dx - 2.0 * dn * nx, dy - 2.0 * dn * ny, dz - 2.0 * dn * nz
-            cr = rx * lx + ry * ly + rz * lz
-            k_phong = phong[i] * (max(cr, 0.0) ** phong_size[i]) if (cr > 0 and phong[i] > 0) else 0.0
-            hx, hy, hz = lx - dx, ly - dy, lz - dz
-            length = math.sqrt(hx * hx + hy * hy + hz * hz)
-            if length > 0:
-                hx, hy, hz = hx / length, hy / length, hz / length
-            ch = nx * hx + ny * hy + nz * hz
-            k_specular = (specular[i] * (max(ch, 0.0) ** (1.0 / roughness[i]))
-                          if (ch > 0 and specular[i] > 0) else 0.0)
-            k_high = k_phong + k_specular
-            m = 0.0
-            if metallic[i] != 0:
-                x = math.acos(min(max(cos, -1.0), 1.0)) / (math.pi / 2)
-                fresnel = min(max(0.014567225 / (x - 1.12) ** 2 - 0.011612903, 0.0), 1.0)
-                m = metallic[i] * (1.0 - fresnel)
-            for a in range(3):
-                tint = 1.0 + m * (pigment[i, a] - 1.0) if m != 0 else 1.0
-                color[i, a] += reach[k, i, a] * tint * k_high
+            r0, r1, r2 = reach[k, i, 0], reach[k, i, 1], reach[k, i, 2]
+            if finish[i, FINISH.IRID] > 0:
+                g0, g1, g2 = irid_tint(finish, i, wavelength, lx, ly, lz, dx, dy, dz, nx, ny, nz, p[i, 0], p[i, 1],
+                                       p[i, 2], generator, values, h)
+                r0, r1, r2 = r0 * g0, r1 * g1, r2 * g2
+            kd, kp, kw = lit_by(lx, ly, lz, nx * lx + ny * ly + nz * lz, dx, dy, dz, nx, ny, nz, diffuse[i],
+                                brilliance[i], phong[i], phong_size[i], specular[i], roughness[i], metallic[i],
+                                highlights[k] != 0)
+            q = 0.0
+            if finish[i, FINISH.CRAND] > 0 and diffuse[i] > 0:
+                q = finish[i, FINISH.CRAND] * crand_random(p[i, 0], p[i, 1], p[i, 2], k)
+            color[i, 0] += r0 * (body[i, 0] * kd + pigment[i, 0] * (kp - q) + kw)
+            color[i, 1] += r1 * (body[i, 1] * kd + pigment[i, 1] * (kp - q) + kw)
+            color[i, 2] += r2 * (body[i, 2] * kd + pigment[i, 2] * (kp - q) + kw)
