@@ -14,6 +14,7 @@ import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
+from tracer.patterns.warps import Warp
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
@@ -40,6 +41,8 @@ class PigmentEdit:
                 pigment = t.apply(pigment)
             elif isinstance(t, ColorMap):
                 pigment = PatternMod("color_map", t).apply(pigment)
+            elif isinstance(t, Warp):
+                pigment = pigment.warped(t)
             else:
                 pigment = pigment.transformed(t)
         return pigment
@@ -246,6 +249,8 @@ class PatternedEdit(TextureEdit):
         if self.pattern is None:
             transform = IDENTITY
             for m in self.mods:
+                if isinstance(m, Warp):
+                    raise ValueError("warp on an average texture is not supported yet")
                 if not isinstance(m, Transform):
                     raise ValueError(f"'{m.name}' on an average texture is not supported yet")
                 transform = transform.then(m)

@@ -76,7 +76,7 @@ class CompositeTable:
 
     def _tree(self, texture, textures, outer, owner):
         if isinstance(texture, TextureMap):
-            inner = texture.pattern.transform.then(outer)
+            inner = texture.pattern.linear_transform().then(outer)
             return ("map", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         if isinstance(texture, Average):
             inner = texture.transform.then(outer)

@@ -12,6 +12,7 @@ import numpy as np
 
 from tracer import Checker, Transform
 from tracer.normals import KINDS as NORMAL_KINDS, Normal
+from tracer.patterns.warps import Warp
 from tracer.scene import Interior
 
 from .. import values
@@ -145,8 +146,8 @@ class TextureRules:
         second = c[1] if isinstance(c[1], TextureEdit) else TextureEdit()
         mods = [m for m in c[1:] if not isinstance(m, TextureEdit)]
         for i, m in enumerate(mods, 1):
-            if not isinstance(m, Transform):
-                self.fail(i, "a checker texture takes only transforms")
+            if not isinstance(m, (Transform, Warp)):
+                self.fail(i, "a checker texture takes only transforms and warps")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
 
     def texture_average(self, c):

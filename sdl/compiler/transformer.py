@@ -31,6 +31,7 @@ from .settings import SettingsRules
 from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
+from .warps import WarpRules
 
 
 def first_token(tree):
@@ -47,7 +48,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
                ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, WarpRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):

@@ -15,6 +15,7 @@ from ..transform import IDENTITY, Transform
 from .colors import rgbft
 from .maps import ColorMap, PigmentMap
 from .registry import WARP, lookup
+from .warps import linear_part, warp_points
 from .waves import WAVES
 
 
@@ -24,8 +25,13 @@ def single(v) -> float:
 
 
 class Pigment:
+    """A colour at each point.  A texture-space point reaches the pattern through ``transform``'s
+    inverse, then through ``warps`` in order (``warps.warp_points``: warps and the transforms
+    written before them, as POV-Ray keeps them in one list)."""
+    warps: tuple = ()
+
     def __init__(self, transform: Transform = IDENTITY):
-        self.transform = transform     # pigment space -> texture space
+        self.transform = transform     # the transforms written after the last warp: pigment space -> texture space
 
     def copy(self):
         return copy.copy(self)
@@ -35,11 +41,30 @@ class Pigment:
         out.transform = self.transform.then(t)
         return out
 
-    def colors(self, p) -> np.ndarray:
-        """(N, 5) colours at points (N, 3) given in texture space."""
+    def warped(self, warp):
+        """A copy with ``warp`` written after everything so far: it acts on the point first."""
+        out = self.copy()
+        out.warps = (warp,) + ((self.transform,) if self.transform is not IDENTITY else ()) + self.warps
+        out.transform = IDENTITY
+        return out
+
+    def pattern_point(self, p):
+        """Texture-space points (N, 3) in pattern space: the transforms and warps undone in order."""
         if self.transform is not IDENTITY:
             p = self.transform.inverse_point(p)
-        return self.pattern_colors(p)
+        return warp_points(self.warps, p) if self.warps else p
+
+    def linear_transform(self) -> Transform:
+        """Pattern space -> texture space through the transforms alone, the warps skipped (what
+        POV-Ray turns a warped pattern's normals by)."""
+        out = self.transform
+        for t in linear_part(self.warps):
+            out = t.then(out)
+        return out
+
+    def colors(self, p) -> np.ndarray:
+        """(N, 5) colours at points (N, 3) given in texture space."""
+        return self.pattern_colors(self.pattern_point(p))
 
     def pattern_colors(self, p) -> np.ndarray:
         raise NotImplementedError
@@ -69,6 +94,9 @@ class Solid(Pigment):
     def is_constant(self) -> bool:
         return True
 
+    def warped(self, warp):
+        return self             # POV-Ray keeps a plain colour's warps but never uses them
+
     def colours(self):
         return [self.color]
 
@@ -94,8 +122,7 @@ class Checker(Pigment):
 
     def values_and_point(self, p):
         """(0 or 1 per point, the point in pigment space) at texture-space points: a checker texture's entries."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
+        p = self.pattern_point(p)
         return self.cells(p).astype(np.float64), p
 
 
@@ -145,10 +172,8 @@ class PatternPigment(Pigment):
         return WAVES[self.wave](value, self.wave_exponent), p
 
     def values_and_point(self, p):
-        """``pattern_values`` at points in texture space (the pigment's transforms undone first)."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
-        return self.pattern_values(p)
+        """``pattern_values`` at points in texture space (the pigment's transforms and warps undone first)."""
+        return self.pattern_values(self.pattern_point(p))
 
 
 class AveragePigment(Pigment):
