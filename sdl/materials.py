@@ -14,7 +14,8 @@ import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
-from tracer.patterns.warps import Warp
+from tracer.patterns.image_map import ImageMap
+from tracer.patterns.warps import TurbulenceWarp, Warp
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
@@ -97,6 +98,8 @@ class PatternMod:
             out = pigment.copy()
             out.pigment_map = self.value
             return out
+        if self.name in CLASSIC_TURBULENCE and isinstance(pigment, (Checker, ImageMap, AveragePigment)):
+            return with_classic_turbulence(pigment, self.name, self.value)
         if not isinstance(pigment, PatternPigment):
             raise ValueError(f"'{self.name}' is not supported on a {type(pigment).__name__.lower()} pigment")
         self.check(pigment)
@@ -120,6 +123,22 @@ class PatternMod:
         if owners and self.name not in lookup(pigment.pattern).params:
             raise ValueError(f"'{self.name}' is a modifier of {' and '.join(owners)} only, "
                              f"not of {pigment.pattern}")
+
+
+# the modifiers of a pigment's own turbulence
+CLASSIC_TURBULENCE = ("turbulence", "octaves", "omega", "lambda")
+
+
+def with_classic_turbulence(pigment, name, value):
+    """A copy of a checker, image_map or average pigment with one setting of its own turbulence
+    changed: POV-Ray warps their point by it after all their warps, as for a pattern."""
+    out = pigment.copy()
+    old = out.classic_turbulence or TurbulenceWarp(0.0)
+    settings = {"turbulence": old.turbulence, "octaves": old.octaves, "omega": old.omega, "lam": old.lam}
+    settings[{"lambda": "lam"}.get(name, name)] = value
+    settings["octaves"] = int(settings["octaves"])
+    out.classic_turbulence = TurbulenceWarp(**settings)
+    return out
 
 
 def color_map(entries) -> ColorMap:

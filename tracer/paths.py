@@ -54,7 +54,7 @@ def _kernel_pigment(pigment) -> int:
     """The kind of pigment the kernel colours itself, or 0."""
     if pigment.is_constant:
         return SOLID
-    return CHECKER if type(pigment) is Checker and not pigment.warps else 0
+    return CHECKER if type(pigment) is Checker and not pigment.is_warped else 0
 
 
 class PathTables:

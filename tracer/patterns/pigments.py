@@ -29,6 +29,9 @@ class Pigment:
     inverse, then through ``warps`` in order (``warps.warp_points``: warps and the transforms
     written before them, as POV-Ray keeps them in one list)."""
     warps: tuple = ()
+    # checker, image_map, average: their own (classic) turbulence, a warps.TurbulenceWarp after all the
+    # warps, as POV-Ray keeps it last in the list (a pattern pigment applies its own in pattern_values)
+    classic_turbulence = None
 
     def __init__(self, transform: Transform = IDENTITY):
         self.transform = transform     # the transforms written after the last warp: pigment space -> texture space
@@ -48,11 +51,17 @@ class Pigment:
         out.transform = IDENTITY
         return out
 
+    @property
+    def is_warped(self) -> bool:
+        """Whether anything but a transform moves the point before the pattern (warps, own turbulence)."""
+        return bool(self.warps) or self.classic_turbulence is not None
+
     def pattern_point(self, p):
         """Texture-space points (N, 3) in pattern space: the transforms and warps undone in order."""
         if self.transform is not IDENTITY:
             p = self.transform.inverse_point(p)
-        return warp_points(self.warps, p) if self.warps else p
+        steps = self.warps if self.classic_turbulence is None else self.warps + (self.classic_turbulence,)
+        return warp_points(steps, p) if steps else p
 
     def linear_transform(self) -> Transform:
         """Pattern space -> texture space through the transforms alone, the warps skipped (what
