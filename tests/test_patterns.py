@@ -69,12 +69,6 @@ def test_gradient_takes_a_vector(tmp_path):
     assert scene.objects[0].texture.pigment.vector.tolist() == [1, 0, 1]
 
 
-def test_turbulence_on_a_checker_is_reported(tmp_path):
-    from sdl.errors import SceneError
-    with pytest.raises(SceneError, match="turbulence"):
-        _load(tmp_path, "plane { y, 0 pigment { checker turbulence 0.3 } }")
-
-
 def test_compiled_colour_map_equals_numpy(monkeypatch):
     """The kernel's colour-map lookup blends as numpy's does: below, above, at and between the
     entries, across a sharp step (two entries at one value), and for nan."""

@@ -171,6 +171,16 @@ def test_checker_takes_its_own_turbulence_after_its_warps():
     np.testing.assert_allclose(pig.pattern_point(RNG_POINTS), expected)
 
 
+def test_checker_turbulence_and_warps_match_povray(povray_pattern_values):
+    """A checker's own turbulence (POV-Ray warps it like any pattern's: last) with warps and transforms."""
+    block = "checker turbulence 0.3 octaves 4 warp { repeat x * 1.3 flip y } scale 0.4 warp { spherical }"
+    points = [tuple(p) for p in RNG_POINTS]
+    expected = povray_pattern_values(block, points)
+    ours = _pigment(block).values_and_point(RNG_POINTS)[0]
+    np.testing.assert_array_equal(ours, expected)
+    assert 0 < expected.sum() < len(expected)
+
+
 def test_a_plain_colour_ignores_its_warps():
     pig = _pigment("rgb <1, 0, 0> warp { repeat x }")
     assert pig.is_constant and not pig.warps
