@@ -57,7 +57,7 @@ sphere { 0, 0.95
 }
 
 // bottom row: sequences with transforms between, a pigment_map entry, a texture_map pattern,
-// a checker texture and an image_map
+// a checker texture, an average texture and an image_map
 sphere { 0, 0.95
   pigment { marble turbulence 0.5 color_map { [0 color rgb 1] [1 color rgb <0.4, 0, 0>] } scale 0.5
             warp { repeat y * 0.4 flip y } rotate 45 * z warp { turbulence <0.2, 0.1, 0> octaves 2 } }
@@ -72,7 +72,8 @@ sphere { 0, 0.95
 sphere { 0, 0.95
   texture { bozo scale 0.3 warp { black_hole 0, 0.5 strength 2 }
             texture_map { [0.4 pigment { color rgb <1, 0.9, 0.2> } finish { phong 0.6 }]
-                          [0.6 pigment { checker color rgb 0 color rgb 1 scale 0.05 warp { cylindrical } }] }
+                          [0.6 pigment { checker color rgb 0 color rgb 1 scale 0.05 warp { cylindrical } }
+                               normal { bumps 0.5 scale 0.05 }] }
             rotate 20 * y }
   translate <1.1, -2.2, 0>
 }
@@ -90,4 +91,10 @@ sphere { 0, 0.6
   pigment { onion scale 0.2 warp { repeat z * 0.3 } warp { toroidal orientation <1, 0, 0> } rotate 10 * z
             warp { planar } translate 0.1 warp { repeat x * 0.2 flip <1, 1, 1> } }
   translate <5.3, -0.2, 0>
+}
+sphere { 0, 0.6
+  texture { average texture_map { [1 pigment { checker color rgb <1, 0.3, 0> color rgb 1 scale 0.1 }]
+                                  [1 pigment { gradient y scale 0.3 } normal { dents 0.8 scale 0.05 }] }
+            scale 0.5 warp { spherical } rotate 20 * x }
+  translate <5.3, 2.0, 0>
 }

@@ -266,14 +266,15 @@ class PatternedEdit(TextureEdit):
     def build(self, default: Texture):
         entries = [(v, edit.build(default)) for v, edit in self.entries]
         if self.pattern is None:
-            transform = IDENTITY
+            average = Average(entries)
             for m in self.mods:
                 if isinstance(m, Warp):
-                    raise ValueError("warp on an average texture is not supported yet")
-                if not isinstance(m, Transform):
+                    average = average.warped(m)
+                elif isinstance(m, Transform):
+                    average = average.transformed(m)
+                else:
                     raise ValueError(f"'{m.name}' on an average texture is not supported yet")
-                transform = transform.then(m)
-            return Average(entries, transform)
+            return average
         return TextureMap(PigmentEdit(self.pattern, list(self.mods)).apply(self.pattern), entries)
 
 

@@ -181,6 +181,16 @@ def test_checker_turbulence_and_warps_match_povray(povray_pattern_values):
     assert 0 < expected.sum() < len(expected)
 
 
+def test_an_average_texture_hands_its_entries_the_warped_point():
+    scene = parse_text("#version 3.7;\ncamera { location -5 look_at 0 }\n"
+                       "sphere { 0, 1 texture { average texture_map { [1 pigment { rgb 1 }] [1 pigment { rgb 0 }] }"
+                       " warp { repeat x } scale 2 } }\n")
+    average = scene.objects[0].texture
+    value, q = average.point_for_entries(RNG_POINTS)
+    np.testing.assert_allclose(q, RepeatWarp(0, 1.0).warp_points(RNG_POINTS / 2))
+    assert average.linear_transform().matrix[0, 0] == 2
+
+
 def test_a_plain_colour_ignores_its_warps():
     pig = _pigment("rgb <1, 0, 0> warp { repeat x }")
     assert pig.is_constant and not pig.warps
@@ -197,8 +207,6 @@ def test_a_plain_colour_ignores_its_warps():
     ("pigment { bozo warp { spherical orientation 0 } }", 47, "orientation cannot be the zero vector"),
     ("normal { bumps warp { repeat x } }", 44, "warp in a normal is not supported yet"),
     ("texture { pigment { bozo } warp { repeat x } }", 42, "found 'warp'"),
-    ("texture { average texture_map { [1 pigment { rgb 1 }] } warp { repeat x } }", 48,
-     "warp on an average texture is not supported yet"),
 ])
 def test_bad_warps_are_reported_at_their_place(body, column, message):
     with pytest.raises(SceneError) as e:

@@ -79,7 +79,7 @@ class CompositeTable:
             inner = texture.pattern.linear_transform().then(outer)
             return ("map", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         if isinstance(texture, Average):
-            inner = texture.transform.then(outer)
+            inner = texture.linear_transform().then(outer)
             return ("average", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():

@@ -13,8 +13,8 @@ Three kinds are built from others:
   lit colour, weighted by its w.
 
 The entries of a map (plain, layered or maps themselves) are evaluated at the
-point the map's pattern saw, after its transforms and turbulence, so a map's
-transforms move its entries too.
+point the map's pattern saw, after its transforms, warps and turbulence, so a
+map's transforms move its entries too.
 """
 from __future__ import annotations
 
@@ -22,6 +22,7 @@ import copy
 
 import numpy as np
 
+from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
 
 
@@ -98,11 +99,11 @@ class TextureMap:
         return [p for t in self.textures for p in t.plain()]
 
 
-class Average:
+class Average(WarpedSpace):
     """Textures averaged by weight (``average`` with a ``texture_map`` of [weight texture]).
 
-    ``transform`` maps the average's space to its parent's; the entries are
-    evaluated in the average's space.
+    ``transform`` (and ``warps``, as a pattern's: ``WarpedSpace``) map the average's space to
+    its parent's; the entries are evaluated in the average's space.
     """
 
     def __init__(self, entries, transform: Transform = IDENTITY, interior=None):
@@ -125,7 +126,9 @@ class Average:
         return [t for _, t in self.entries]
 
     def copy(self) -> "Average":
-        return Average([(w, t.copy()) for w, t in self.entries], self.transform, self.interior)
+        out = copy.copy(self)
+        out.entries = [(w, t.copy()) for w, t in self.entries]
+        return out
 
     def transformed(self, t: Transform) -> "Average":
         out = copy.copy(self)
@@ -133,7 +136,7 @@ class Average:
         return out
 
     def point_for_entries(self, p):
-        return None, (p if self.transform is IDENTITY else self.transform.inverse_point(p))
+        return None, self.warped_point(p)
 
     @property
     def normal(self):

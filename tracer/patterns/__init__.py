@@ -7,7 +7,7 @@ in :data:`PATTERNS`.  The patterns live by family: ``noisy.py`` (bozo,
 spotted, bumps, dents, granite, wrinkles), ``geometric.py`` (gradient,
 onion), ``turbulent.py`` (marble, wood, agate).  The pigments that use them
 are in ``pigments.py``, colour and pigment maps in ``maps.py``, wave types in
-``waves.py``.
+``waves.py``, the warps that move a pattern's point in ``warps.py``.
 """
 import importlib
 import pkgutil

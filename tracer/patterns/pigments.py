@@ -15,7 +15,7 @@ from ..transform import IDENTITY, Transform
 from .colors import rgbft
 from .maps import ColorMap, PigmentMap
 from .registry import WARP, lookup
-from .warps import linear_part, warp_points
+from .warps import WarpedSpace
 from .waves import WAVES
 
 
@@ -24,11 +24,10 @@ def single(v) -> float:
     return float(np.float32(v))
 
 
-class Pigment:
+class Pigment(WarpedSpace):
     """A colour at each point.  A texture-space point reaches the pattern through ``transform``'s
-    inverse, then through ``warps`` in order (``warps.warp_points``: warps and the transforms
+    inverse, then through ``warps`` in order (``warps.WarpedSpace``: warps and the transforms
     written before them, as POV-Ray keeps them in one list)."""
-    warps: tuple = ()
     # checker, image_map, average: their own (classic) turbulence, a warps.TurbulenceWarp after all the
     # warps, as POV-Ray keeps it last in the list (a pattern pigment applies its own in pattern_values)
     classic_turbulence = None
@@ -44,13 +43,6 @@ class Pigment:
         out.transform = self.transform.then(t)
         return out
 
-    def warped(self, warp):
-        """A copy with ``warp`` written after everything so far: it acts on the point first."""
-        out = self.copy()
-        out.warps = (warp,) + ((self.transform,) if self.transform is not IDENTITY else ()) + self.warps
-        out.transform = IDENTITY
-        return out
-
     @property
     def is_warped(self) -> bool:
         """Whether anything but a transform moves the point before the pattern (warps, own turbulence)."""
@@ -58,18 +50,7 @@ class Pigment:
 
     def pattern_point(self, p):
         """Texture-space points (N, 3) in pattern space: the transforms and warps undone in order."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
-        steps = self.warps if self.classic_turbulence is None else self.warps + (self.classic_turbulence,)
-        return warp_points(steps, p) if steps else p
-
-    def linear_transform(self) -> Transform:
-        """Pattern space -> texture space through the transforms alone, the warps skipped (what
-        POV-Ray turns a warped pattern's normals by)."""
-        out = self.transform
-        for t in linear_part(self.warps):
-            out = t.then(out)
-        return out
+        return self.warped_point(p, () if self.classic_turbulence is None else (self.classic_turbulence,))
 
     def colors(self, p) -> np.ndarray:
         """(N, 5) colours at points (N, 3) given in texture space."""

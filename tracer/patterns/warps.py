@@ -10,12 +10,13 @@ defaults (``sdl/compiler/warps.py`` reads them from the scene).
 """
 from __future__ import annotations
 
+import copy
 from functools import lru_cache
 
 import numpy as np
 
 from .. import noise
-from ..transform import Transform
+from ..transform import IDENTITY, Transform
 
 # POV-Ray clamps every coordinate of a warped point to this
 COORDINATE_LIMIT = 1.0e17
@@ -32,9 +33,36 @@ def warp_points(steps, p) -> np.ndarray:
     return np.clip(p, -COORDINATE_LIMIT, COORDINATE_LIMIT)
 
 
-def linear_part(steps) -> list:
-    """The transforms among ``steps`` (a warp's list), as POV-Ray undoes normals through them."""
-    return [s for s in steps if isinstance(s, Transform)]
+class WarpedSpace:
+    """Something a point reaches through a transform and a list of warps (a pigment, a texture
+    pattern): ``transform`` (its space -> the parent's) holds the transforms written after the last
+    warp and is undone first; ``warps`` follow in order (warps, and the transforms written before
+    them)."""
+    transform: Transform = IDENTITY
+    warps: tuple = ()
+
+    def warped(self, warp):
+        """A copy with ``warp`` written after everything so far: it acts on the point first."""
+        out = copy.copy(self)
+        out.warps = (warp,) + ((self.transform,) if self.transform is not IDENTITY else ()) + self.warps
+        out.transform = IDENTITY
+        return out
+
+    def warped_point(self, p, tail=()):
+        """Parent-space points (N, 3) in this space: the transform and warps undone in order, then ``tail``."""
+        if self.transform is not IDENTITY:
+            p = self.transform.inverse_point(p)
+        steps = self.warps + tuple(tail)
+        return warp_points(steps, p) if steps else p
+
+    def linear_transform(self) -> Transform:
+        """This space -> the parent's through the transforms alone, the warps skipped (what POV-Ray
+        turns a warped pattern's normals by)."""
+        out = self.transform
+        for t in self.warps:
+            if isinstance(t, Transform):
+                out = t.then(out)
+        return out
 
 
 class Warp:
