@@ -77,9 +77,10 @@ class NormalEdit:
 class PatternMod:
     """One pattern modifier (turbulence, octaves, ..., color_map) for a pattern pigment.
 
-    POV-Ray keeps the pigment's transforms ahead of its turbulence whatever
-    their order in the block, as ``PatternPigment`` does; a plain colour
-    ignores these modifiers, a checker does not take them.  A pattern's own
+    POV-Ray keeps the pigment's transforms and warps ahead of its turbulence
+    whatever their order in the block, as ``PatternPigment`` does; a plain
+    colour ignores these modifiers, a checker, image_map or average takes only
+    the turbulence and its octaves, omega and lambda.  A pattern's own
     modifier (agate_turb, crackle's form ...) on another pattern is an error,
     as in POV-Ray.
     """
