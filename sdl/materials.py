@@ -14,6 +14,8 @@ import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
+from tracer.patterns.image_map import ImageMap
+from tracer.patterns.warps import TurbulenceWarp, Warp
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
@@ -40,6 +42,8 @@ class PigmentEdit:
                 pigment = t.apply(pigment)
             elif isinstance(t, ColorMap):
                 pigment = PatternMod("color_map", t).apply(pigment)
+            elif isinstance(t, Warp):
+                pigment = pigment.warped(t)
             else:
                 pigment = pigment.transformed(t)
         return pigment
@@ -73,9 +77,10 @@ class NormalEdit:
 class PatternMod:
     """One pattern modifier (turbulence, octaves, ..., color_map) for a pattern pigment.
 
-    POV-Ray keeps the pigment's transforms ahead of its turbulence whatever
-    their order in the block, as ``PatternPigment`` does; a plain colour
-    ignores these modifiers, a checker does not take them.  A pattern's own
+    POV-Ray keeps the pigment's transforms and warps ahead of its turbulence
+    whatever their order in the block, as ``PatternPigment`` does; a plain
+    colour ignores these modifiers, a checker, image_map or average takes only
+    the turbulence and its octaves, omega and lambda.  A pattern's own
     modifier (agate_turb, crackle's form ...) on another pattern is an error,
     as in POV-Ray.
     """
@@ -94,6 +99,8 @@ class PatternMod:
             out = pigment.copy()
             out.pigment_map = self.value
             return out
+        if self.name in CLASSIC_TURBULENCE and isinstance(pigment, (Checker, ImageMap, AveragePigment)):
+            return with_classic_turbulence(pigment, self.name, self.value)
         if not isinstance(pigment, PatternPigment):
             raise ValueError(f"'{self.name}' is not supported on a {type(pigment).__name__.lower()} pigment")
         self.check(pigment)
@@ -117,6 +124,22 @@ class PatternMod:
         if owners and self.name not in lookup(pigment.pattern).params:
             raise ValueError(f"'{self.name}' is a modifier of {' and '.join(owners)} only, "
                              f"not of {pigment.pattern}")
+
+
+# the modifiers of a pigment's own turbulence
+CLASSIC_TURBULENCE = ("turbulence", "octaves", "omega", "lambda")
+
+
+def with_classic_turbulence(pigment, name, value):
+    """A copy of a checker, image_map or average pigment with one setting of its own turbulence
+    changed: POV-Ray warps their point by it after all their warps, as for a pattern."""
+    out = pigment.copy()
+    old = out.classic_turbulence or TurbulenceWarp(0.0)
+    settings = {"turbulence": old.turbulence, "octaves": old.octaves, "omega": old.omega, "lam": old.lam}
+    settings[{"lambda": "lam"}.get(name, name)] = value
+    settings["octaves"] = int(settings["octaves"])
+    out.classic_turbulence = TurbulenceWarp(**settings)
+    return out
 
 
 def color_map(entries) -> ColorMap:
@@ -256,12 +279,15 @@ class PatternedEdit(TextureEdit):
     def build(self, default: Texture):
         entries = [(v, edit.build(default)) for v, edit in self.entries]
         if self.pattern is None:
-            transform = IDENTITY
+            average = Average(entries)
             for m in self.mods:
-                if not isinstance(m, Transform):
+                if isinstance(m, Warp):
+                    average = average.warped(m)
+                elif isinstance(m, Transform):
+                    average = average.transformed(m)
+                else:
                     raise ValueError(f"'{m.name}' on an average texture is not supported yet")
-                transform = transform.then(m)
-            return Average(entries, transform)
+            return average
         return TextureMap(PigmentEdit(self.pattern, list(self.mods)).apply(self.pattern), entries)
 
 

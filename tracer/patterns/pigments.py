@@ -15,6 +15,7 @@ from ..transform import IDENTITY, Transform
 from .colors import rgbft
 from .maps import ColorMap, PigmentMap
 from .registry import WARP, lookup
+from .warps import WarpedSpace
 from .waves import WAVES
 
 
@@ -23,9 +24,16 @@ def single(v) -> float:
     return float(np.float32(v))
 
 
-class Pigment:
+class Pigment(WarpedSpace):
+    """A colour at each point.  A texture-space point reaches the pattern through ``transform``'s
+    inverse, then through ``warps`` in order (``warps.WarpedSpace``: warps and the transforms
+    written before them, as POV-Ray keeps them in one list)."""
+    # checker, image_map, average: their own (classic) turbulence, a warps.TurbulenceWarp after all the
+    # warps, as POV-Ray keeps it last in the list (a pattern pigment applies its own in pattern_values)
+    classic_turbulence = None
+
     def __init__(self, transform: Transform = IDENTITY):
-        self.transform = transform     # pigment space -> texture space
+        self.transform = transform     # the transforms written after the last warp: pigment space -> texture space
 
     def copy(self):
         return copy.copy(self)
@@ -35,11 +43,18 @@ class Pigment:
         out.transform = self.transform.then(t)
         return out
 
+    @property
+    def is_warped(self) -> bool:
+        """Whether anything but a transform moves the point before the pattern (warps, own turbulence)."""
+        return bool(self.warps) or self.classic_turbulence is not None
+
+    def pattern_point(self, p):
+        """Texture-space points (N, 3) in pattern space: the transforms and warps undone in order."""
+        return self.warped_point(p, () if self.classic_turbulence is None else (self.classic_turbulence,))
+
     def colors(self, p) -> np.ndarray:
         """(N, 5) colours at points (N, 3) given in texture space."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
-        return self.pattern_colors(p)
+        return self.pattern_colors(self.pattern_point(p))
 
     def pattern_colors(self, p) -> np.ndarray:
         raise NotImplementedError
@@ -69,6 +84,9 @@ class Solid(Pigment):
     def is_constant(self) -> bool:
         return True
 
+    def warped(self, warp):
+        return self             # POV-Ray keeps a plain colour's warps but never uses them
+
     def colours(self):
         return [self.color]
 
@@ -94,8 +112,7 @@ class Checker(Pigment):
 
     def values_and_point(self, p):
         """(0 or 1 per point, the point in pigment space) at texture-space points: a checker texture's entries."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
+        p = self.pattern_point(p)
         return self.cells(p).astype(np.float64), p
 
 
@@ -145,10 +162,8 @@ class PatternPigment(Pigment):
         return WAVES[self.wave](value, self.wave_exponent), p
 
     def values_and_point(self, p):
-        """``pattern_values`` at points in texture space (the pigment's transforms undone first)."""
-        if self.transform is not IDENTITY:
-            p = self.transform.inverse_point(p)
-        return self.pattern_values(p)
+        """``pattern_values`` at points in texture space (the pigment's transforms and warps undone first)."""
+        return self.pattern_values(self.pattern_point(p))
 
 
 class AveragePigment(Pigment):
