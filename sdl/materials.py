@@ -49,7 +49,7 @@ class PigmentEdit:
 class NormalEdit:
     """``normal { [Id] [pattern [amount]] modifiers }``: ``body`` a ready Normal or None (the base's).
 
-    ``mods`` are transforms and ("amount" | "noise_generator", value) pairs, in order.
+    ``mods`` are transforms, pattern modifiers and (setting, value) pairs, in order (``normal_modified``).
     A block with neither a pattern nor a base normal changes nothing.
     """
     body: object = None
@@ -62,11 +62,36 @@ class NormalEdit:
             return None
         normal = normal.copy()
         for m in self.mods:
-            if isinstance(m, Transform):
-                normal = normal.transformed(m)
-            else:
-                setattr(normal, m[0], m[1])
+            normal = normal_modified(normal, m)
         return normal
+
+
+def normal_modified(normal, mod):
+    """A copy of ``normal`` with one modifier applied: a transform, a pattern modifier (PatternMod:
+    turbulence, wave, frequency, a pattern's own) or a (setting, value) pair (``amount``,
+    ``normal_map`` ...); a ValueError names what does not fit."""
+    if isinstance(mod, Transform):
+        return normal.transformed(mod)
+    if isinstance(mod, PatternMod):
+        if normal.kind == "facets" and mod.name == "metric":
+            return normal.with_setting("metric", mod.value)
+        if normal.source is None:
+            raise ValueError(f"'{mod.name}' is not a modifier of the {normal.kind} normal")
+        out = normal.copy()
+        out.source = mod.apply(normal.source)
+        return out
+    name, value = mod
+    if name in ("size", "coords") and normal.kind != "facets":
+        raise ValueError(f"'{name}' is a modifier of facets only, not of {normal.kind}")
+    if name == "normal_map":
+        if normal.kind == "facets":
+            raise ValueError("a facets normal takes no normal_map")
+        if normal.kind != "average" and any(v is None for v, _ in value):
+            raise ValueError("a normal_map entry needs a value (only an average's may be left out)")
+        value = tuple((1.0 if v is None else v, n) for v, n in value)
+    if name == "slope_map" and normal.kind in ("facets", "average"):
+        raise ValueError(f"a {normal.kind} normal takes no slope_map")
+    return normal.with_setting(name, value)
 
 
 @dataclass

@@ -1,19 +1,29 @@
-"""Normal perturbation: ``normal { bumps | dents | wrinkles }`` as POV-Ray 3.7 does it.
+"""Normal perturbation: ``normal { PATTERN [bump_size] ... }`` as POV-Ray 3.7 does it (Perturb_Normal).
 
 A normal pattern tilts the surface normal used for lighting and reflection
 without moving the surface.  The work happens in pattern space: the hit
 point goes there by the inverse of the pattern's chain of transforms (as a
-pigment's point does), the normal by the transpose of the chain's linear part
-(the inverse of the inverse transpose that carries normals forward).  There
-the normal is made unit length, a noise vector is added to it, and it comes
-back by the inverse transpose and is made unit length again.
+pigment's point does), then through the turbulence warp; the normal goes by
+the transpose of the chain's linear part (the inverse of the inverse
+transpose that carries normals forward), made unit length before and after
+unless ``no_bump_scale``.  There the pattern changes it
+(``tracer/normal_patterns.py``), and it comes back by the inverse transpose,
+made unit length again.
 
-    bumps:     n += amount * DNoise(p)
-    dents:     n += amount * Noise(p)^3 * DNoise(p)
-    wrinkles:  n += amount * sum_{i<10} |DNoise(2^i p)| / 2^i
+Three ways to change it, chosen as POV-Ray chooses them:
+
+* a ``normal_map { [v normal { ... }] ... }`` (not on ``average``): the
+  pattern's value (through frequency, phase and wave) picks the two entries
+  around it; each perturbs the normal, at the same point, and the two are
+  blended linearly;
+* a pattern with a normal function of its own (bumps, dents, wrinkles,
+  ripples, waves, quilted, facets, and ``average``, which weights its
+  entries' normals);
+* any other pattern: its value (through its ``slope_map`` when given) at four
+  points around the hit, ``accuracy`` apart, tilts the normal down its slope.
 
 The normal perturbed is the raw one after it has been turned to face the
-ray; the result is not turned again.
+ray; the result is unit length and is not turned again.
 """
 from __future__ import annotations
 
@@ -22,29 +32,54 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .patterns import PATTERNS, PatternPigment
+from .patterns.maps import blend_entries
 from .transform import IDENTITY, Transform
-from . import noise as _noise
+from . import normal_patterns
 
-KINDS = ("bumps", "dents", "wrinkles")
+# the patterns with a normal function of their own (POV-Ray's norm-only patterns), and the
+# kinds only a normal has
+OWN_FUNCTIONS = tuple(normal_patterns.OWN)
+NORMAL_ONLY = ("facets", "average")
+# the kinds the compiled kernel perturbs itself (tracer/paths.py)
+COMPILED_KINDS = ("bumps", "dents", "wrinkles")
+KINDS = tuple(dict.fromkeys(COMPILED_KINDS + OWN_FUNCTIONS + NORMAL_ONLY + tuple(PATTERNS)))
 
 
 @dataclass
 class Normal:
-    """A normal pattern: ``kind`` with strength ``amount`` and its own ``transform``.
+    """A normal pattern: ``kind`` with strength ``amount`` (bump_size) and its own ``transform``.
 
     ``transform`` maps pattern space to the texture's space (the texture's
     own transform and the frame of the owner come after it).
-    ``noise_generator`` None means the scene's global one.
+    ``noise_generator`` None means the scene's global one.  ``source`` is the
+    registered pattern's pigment (no transform, no map) that holds its
+    wave, frequency, phase, turbulence and own modifiers and gives its
+    values; facets and average have none.  ``slope_map`` is ((value, height,
+    slope), ...), ``normal_map`` (and an average's entries) ((value, Normal), ...).
     """
     kind: str
     amount: float = 0.5
     transform: Transform = IDENTITY
     noise_generator: int | None = None
+    accuracy: float = 0.02
+    no_bump_scale: bool = False
+    source: PatternPigment | None = None
+    slope_map: tuple | None = None
+    normal_map: tuple | None = None
+    size: float = 0.1          # facets: the size of its facets
+    coords: float = 0.0        # facets: 0 facets by the normal's direction, else by the point (and its weight)
+    metric: float = 2.0        # facets: the distance's exponent
 
     def __post_init__(self):
         if self.kind not in KINDS:
             raise ValueError(f"the '{self.kind}' normal pattern is not supported yet")
         self.amount = float(self.amount)
+        if self.source is None and self.kind in PATTERNS:
+            self.source = PatternPigment(self.kind)
+        if self.source is not None and self.noise_generator is not None:
+            self.source = self.source.copy()
+            self.source.noise_generator = self.noise_generator
 
     def copy(self) -> "Normal":
         return copy.copy(self)
@@ -54,28 +89,48 @@ class Normal:
         out.transform = self.transform.then(t)
         return out
 
+    def with_setting(self, name: str, value) -> "Normal":
+        """A copy with one setting changed (``noise_generator`` reaches the pattern's pigment too)."""
+        out = self.copy()
+        setattr(out, name, value)
+        if name == "noise_generator" and out.source is not None:
+            out.source = out.source.copy()
+            out.source.noise_generator = value
+        return out
+
+    @property
+    def compiled(self) -> bool:
+        """Whether the compiled kernel perturbs with this normal itself (bumps, dents, wrinkles, plain)."""
+        turbulent = self.source is not None and self.source.turbulence is not None and np.any(self.source.turbulence)
+        return (self.kind in COMPILED_KINDS and self.normal_map is None and not self.no_bump_scale
+                and not turbulent)
+
+    def values(self, q) -> np.ndarray:
+        """The pattern's values (N,) at warped pattern-space points (frequency, phase, wave applied)."""
+        return self.source.shaped_values(q)
+
+    def warped(self, q) -> np.ndarray:
+        """Pattern-space points after the pattern's turbulence warp."""
+        return q if self.source is None else self.source.warped(q)
+
 
 def _unit(v):
     length = np.sqrt(np.einsum("ij,ij->i", v, v))
     return v / np.where(length > 0, length, 1.0)[:, None]
 
 
-def displacement(pattern: Normal, q, generator: int = 2) -> np.ndarray:
-    """What ``pattern`` adds (N, 3) to pattern-space unit normals at pattern-space points ``q``."""
-    q = np.asarray(q, dtype=np.float64)
-    x, y, z = q[:, 0], q[:, 1], q[:, 2]
-    if pattern.kind == "bumps":
-        return pattern.amount * _noise.dnoise(x, y, z)
-    if pattern.kind == "dents":
-        gen = generator if pattern.noise_generator is None else pattern.noise_generator
-        n = _noise.noise(x, y, z, gen)
-        return (n * n * n * pattern.amount)[:, None] * _noise.dnoise(x, y, z)
-    total = np.zeros_like(q)
-    scale = 1.0
-    for _ in range(10):
-        total += np.abs(_noise.dnoise(x * scale, y * scale, z * scale) / scale)
-        scale *= 2.0
-    return pattern.amount * total
+def _into(normal: Normal, n, linear, scale: bool):
+    """Normals into pattern space (POV-Ray's Warp_Normal): by the transpose of ``linear``."""
+    m = _unit(n) if scale else n
+    m = m @ linear
+    return _unit(m) if scale else m
+
+
+def _back(n, inverse, scale: bool):
+    """Normals out of pattern space (UnWarp_Normal): by the inverse transpose."""
+    m = _unit(n) if scale else n
+    m = m @ inverse
+    return _unit(m) if scale else m
 
 
 def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2) -> np.ndarray:
@@ -84,11 +139,57 @@ def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2) -> np.n
     ``chain`` maps pattern space to the frame of the normals ``n`` (N, 3);
     ``q`` are the hit points already in pattern space.
     """
-    linear = chain.matrix[:3, :3]
-    inverse = chain.inverse[:3, :3]
-    m = _unit(_unit(n) @ linear)               # into pattern space: chain^T n
-    m = m + displacement(pattern, q, generator)
-    return _unit(_unit(m) @ inverse)           # back: chain^-T m
+    out = _perturb(pattern, chain.matrix[:3, :3], chain.inverse[:3, :3], np.asarray(n, float),
+                   np.asarray(q, float), generator, pattern.no_bump_scale)
+    return _unit(out)
+
+
+def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
+    """``n`` perturbed by ``pattern`` whose transform's linear part (and inverse) are given; ``q`` in its space."""
+    scale = not no_bump_scale
+    m = _into(pattern, n, linear, scale)
+    q = pattern.warped(q)
+    if pattern.normal_map is not None and pattern.kind != "average":
+        m = _mapped(pattern, m, q, generator, no_bump_scale)
+    elif pattern.kind == "average":
+        m = _average(pattern, m, q, generator, no_bump_scale)
+    elif pattern.kind in normal_patterns.OWN:
+        m = normal_patterns.OWN[pattern.kind](pattern, m, q, generator)
+    else:
+        m = normal_patterns.sloped(pattern, m, q)
+    return _back(m, inverse, scale)
+
+
+def _entry(entry: Normal, m, q, generator, no_bump_scale):
+    """An entry's normal (of a normal_map or average) perturbing ``m`` at ``q``, both in the outer pattern's space."""
+    t = entry.transform
+    inner = q if t is IDENTITY else t.inverse_point(q)
+    return _perturb(entry, t.matrix[:3, :3], t.inverse[:3, :3], m, inner, generator,
+                    no_bump_scale or entry.no_bump_scale)
+
+
+def _mapped(pattern: Normal, m, q, generator, no_bump_scale):
+    """normal_map: the entries around the pattern's value, each perturbing ``m``, blended linearly."""
+    keys = np.float32([v for v, _ in pattern.normal_map]).astype(np.float64)
+    prev, cur, frac = blend_entries(keys, pattern.values(q))
+    out = np.zeros_like(m)
+    for k, (_, entry) in enumerate(pattern.normal_map):
+        share = np.where(cur == k, np.where(prev == cur, 1.0, frac), 0.0) + np.where(
+            (prev == k) & (prev != cur), 1.0 - frac, 0.0)
+        rows = np.nonzero(share)[0]
+        if len(rows):
+            out[rows] += share[rows, None] * _entry(entry, m[rows], q[rows], generator, no_bump_scale)
+    return out
+
+
+def _average(pattern: Normal, m, q, generator, no_bump_scale):
+    """average normal_map: the entries' normals weighted by their values (single precision, as POV-Ray keeps them)."""
+    weights = np.float32([v for v, _ in pattern.normal_map])
+    total = np.float32(weights.sum(dtype=np.float32))
+    out = np.zeros_like(m)
+    for w, (_, entry) in zip(weights.astype(np.float64), pattern.normal_map):
+        out += w * _entry(entry, m, q, generator, no_bump_scale)
+    return out / float(total)
 
 
 def normal_frames(objects) -> dict:

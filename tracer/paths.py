@@ -37,8 +37,11 @@ def supports(ps) -> bool:
     clear = all(_kernel_pigment(t.pigment) for t in ps.table.textures if t.pigment.may_be_transparent)
     perlin = int(ps.settings.noise_generator) & 3 == 3       # generator 3 (Perlin) noise is numpy's alone
     fogs = all(f.turbulence is None or not perlin for f in ps.fogs)
-    normals = all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
-                  if ps.table.textures[tid].normal.kind == "dents")
+    # the kernel perturbs with plain bumps, dents and wrinkles (not dents of Perlin noise); the
+    # other normal patterns are numpy's (tracer/normals.py)
+    normals = all(ps.table.textures[tid].normal.compiled for tid in ps.normal_frames)
+    normals = normals and all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
+                              if ps.table.textures[tid].normal.kind == "dents")
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
             and fogs and normals)

@@ -20,6 +20,7 @@ from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import normal_frames
+from .patterns import ripples
 from .scene import Scene
 from .layers import CompositeTable
 from .lighting import light_specs
@@ -94,6 +95,7 @@ class PreparedScene:
         self.root = Union(scene.objects)
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
         noise.settings.generator = int(scene.settings.noise_generator)
+        ripples.settings.count = int(scene.settings.number_of_waves)
         self.flat, general = None, scene.objects
         kernels = compiled.load()
         if kernels is not None:

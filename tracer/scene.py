@@ -191,6 +191,7 @@ class Settings:
     adc_bailout: float = 1.0 / 255.0
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))
     noise_generator: int = 2
+    number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
 
 
 @dataclass

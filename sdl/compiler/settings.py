@@ -48,6 +48,10 @@ class SettingsRules:
             self.fail(0, "noise_generator must be 1, 2 or 3")
         return "noise_generator", int(n)
 
+    def number_of_waves(self, c):
+        """number_of_waves: how many wave sources ripples and waves sum (at least 1, as POV-Ray makes it)."""
+        return "number_of_waves", max(1, int(self.num(c, 0, "a float number_of_waves")))
+
     def charset_name(self, c):
         return str(c[0])
 

@@ -11,18 +11,18 @@ import copy
 import numpy as np
 
 from tracer import Checker, Transform
-from tracer.normals import KINDS as NORMAL_KINDS, Normal
+from tracer.normals import Normal
 from tracer.scene import Interior
 
 from .. import values
 from ..errors import SceneError
 from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit, TextureEdit,
-                         finish_item)
+                         finish_item, normal_modified, pattern_pigment)
 
 
 class TextureMapEntries(list):
     """The (value, TextureEdit) entries of a texture_map { ... }."""
-from ..values import to_color
+from ..values import to_color, to_vector
 
 
 class TextureRules:
@@ -32,31 +32,99 @@ class TextureRules:
         base = c[0].data if c[0] is not None else None
         return FinishEdit(base, list(c[1:]))
 
-    # normal { [Id] [bumps|dents|wrinkles [amount]] modifiers }
+    # normal { [Id] [pattern [amount]] modifiers }
     def normal(self, c):
         base = c[0].data.copy() if c[0] is not None else None
         body = c[1] if c[1] is not None else base
-        return NormalEdit(body, list(c[2:]))
+        if body is None:
+            return NormalEdit(None, list(c[2:]))        # changes the normal it is applied to
+        return NormalEdit(self._normal_with(body, c, 2), [])
+
+    def _normal_with(self, normal, c, first):
+        """``normal`` with the modifiers c[first:] applied, each error reported where its modifier is."""
+        for i in range(first, len(c)):
+            normal = self.convert(i, normal, normal_modified, c[i])
+        if normal.kind == "average" and normal.normal_map is None:
+            self.fail(0, "an average normal needs a normal_map")
+        return normal
 
     def normal_body(self, c):
-        name = str(c[0]) if isinstance(c[0], str) else "pigment_pattern"
-        if name not in NORMAL_KINDS:
-            self.fail(0, f"the '{name}' normal pattern is not supported yet "
-                      f"(povc has {', '.join(NORMAL_KINDS)})")
-        amount = 0.5 if c[1] is None else self.num(c, 1, "a float amount")
-        return Normal(name, amount)
+        normal = c[0]
+        if c[1] is not None:
+            normal = normal.with_setting("amount", self.num(c, 1, "a float amount"))
+        return normal
+
+    def nrm_pattern(self, c):
+        return Normal(str(c[0]), source=pattern_pigment(str(c[0])))
+
+    def nrm_vector_pattern(self, c):
+        return Normal(str(c[0]), source=self.convert(1, c[1], lambda v: pattern_pigment(str(c[0]), v)))
+
+    def nrm_arms_pattern(self, c):
+        arms = int(self.num(c, 1, f"a float number of {c[0]} arms"))
+        return Normal(str(c[0]), source=PatternMod("arms", arms).apply(pattern_pigment(str(c[0]))))
+
+    def nrm_pigment_pattern(self, c):
+        return Normal("pigment_pattern", source=c[0])
+
+    def nrm_function_pattern(self, c):
+        return Normal("function", source=self.pigment_function_pattern(c))
+
+    def nrm_facets(self, c):
+        return Normal("facets")
+
+    def nrm_average(self, c):
+        return Normal("average")
+
+    def nrm_unsupported_pattern(self, c):
+        self.fail(None, "the 'checker' normal pattern is not supported yet")
+
+    def nrm_bump_map(self, c):
+        self.fail(None, "'bump_map' in a normal is not supported yet")
 
     def nrm_bump_size(self, c):
         return ("amount", self.num(c, 0, "a float bump_size"))
 
     def nrm_noise_generator(self, c):
-        return ("noise_generator", int(self.num(c, 0, "a float noise_generator")))
+        n = self.num(c, 0, "a float noise_generator")
+        if int(n) not in (1, 2, 3):
+            self.fail(0, "noise_generator must be 1, 2 or 3")
+        return ("noise_generator", int(n))
 
-    def normal_unsupported_word(self, c):
-        return c[0]
+    def nrm_accuracy(self, c):
+        return ("accuracy", self.num(c, 0, "a float accuracy"))
 
-    def nrm_unsupported(self, c):
-        self.fail(0, f"'{c[0]}' in a normal is not supported yet")
+    def nrm_no_bump_scale(self, c):
+        return ("no_bump_scale", True)
+
+    def nrm_size(self, c):
+        return ("size", self.num(c, 0, "a float facets size"))
+
+    def nrm_coords(self, c):
+        return ("coords", self.num(c, 0, "a float facets coords"))
+
+    def nrm_slope_map(self, c):
+        if not c:
+            self.fail(None, "a slope_map needs at least one entry")
+        return ("slope_map", tuple(c))
+
+    def slope_map_entry(self, c):
+        value = self.num(c, 0, "a float slope_map value")
+        point = self.convert(1, c[1], to_vector, 2, "a slope_map <height, slope>")
+        return (value, float(point[0]), float(point[1]))
+
+    def nrm_normal_map(self, c):
+        if not c:
+            self.fail(None, "a normal_map needs at least one entry")
+        return ("normal_map", tuple(c))
+
+    def normal_map_entry(self, c):
+        value = None if c[0] is None else self.num(c, 0, "a float normal_map value")
+        base = c[1].data.copy() if c[1] is not None else None
+        body = c[2] if c[2] is not None else base
+        if body is None:
+            self.fail(None, "a normal_map entry needs a normal pattern")
+        return value, self._normal_with(body, c, 3)
 
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()
@@ -177,7 +245,7 @@ class TextureRules:
         if isinstance(value, NormalEdit):
             normal = value.apply(d.normal)
             if normal is None:
-                raise ValueError("a declared normal needs a pattern (bumps, dents or wrinkles)")
+                raise ValueError("a declared normal needs a pattern")
             return normal
         if isinstance(value, TextureEdit):
             return value.build(d)

@@ -70,9 +70,17 @@ def _boxed(p, pigment, gen):
     return _clip_density(np.abs(p).max(axis=1))
 
 
-def _povray_floor(v):
+def povray_floor(v):
     """POV-Ray's FLOOR macro: floor, except that a negative integer n gives n - 1."""
     return np.where(v >= 0.0, np.floor(v), -np.floor(-v) - 1.0)
+
+
+def quilt_cubic(t, control0, control1):
+    """POV-Ray's quilt_cubic: the Bezier cubic with ends 0 and 1 and inner controls ``control0``,
+    ``control1`` (single precision, as POV-Ray keeps them) at t, over sqrt(3/4)."""
+    c0, c1 = single(control0), single(control1)
+    u = 1.0 - t
+    return (t ** 3 + 3.0 * t * u * u * c0 + 3.0 * t * t * u * c1) * 1.154700538   # ~ 1 / sqrt(3/4)
 
 
 @pattern("quilted", params={"control0": 1.0, "control1": 1.0}, frequency=0.0)
@@ -82,9 +90,6 @@ def _quilted(p, pig, gen):
     The cubic's inner control values are control0 and control1 (its ends are 0
     and 1); the value is the mean of the scaled offset's absolute coordinates.
     """
-    offset = p - _povray_floor(p) - 0.5
-    t = np.linalg.norm(offset, axis=1)
-    c0, c1 = single(pig.control0), single(pig.control1)
-    u = 1.0 - t
-    scale = (t ** 3 + 3.0 * t * u * u * c0 + 3.0 * t * t * u * c1) * 1.154700538   # ~ 1 / sqrt(3/4)
+    offset = p - povray_floor(p) - 0.5
+    scale = quilt_cubic(np.linalg.norm(offset, axis=1), pig.control0, pig.control1)
     return np.abs(offset * scale[:, None]).sum(axis=1) / 3.0

@@ -134,15 +134,25 @@ class PatternPigment(Pigment):
     def pattern_values(self, p):
         """(the pattern's values (N,) after frequency, phase and wave, the point after the
         turbulence warp (N, 3)) at points in pattern space: what a map is looked up with."""
-        gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
-        entry = lookup(self.pattern)
-        if entry.turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):
+        p = self.warped(p)
+        return self.shaped_values(p), p
+
+    def warped(self, p):
+        """Points (N, 3) in pattern space after the turbulence warp (the points themselves for a
+        pattern that takes its turbulence itself, or without turbulence)."""
+        if lookup(self.pattern).turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):
             p = noise.turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
-        value = entry.value(p, self, gen)
+        return p
+
+    def shaped_values(self, p):
+        """The pattern's values (N,) at already warped points: its function, then frequency and
+        phase modulo 1 and the wave (POV-Ray's Evaluate_TPat)."""
+        gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
+        value = lookup(self.pattern).value(p, self, gen)
         if self.frequency != 0.0:
             value = np.fmod(value * single(self.frequency) + single(self.phase), 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
-        return WAVES[self.wave](value, self.wave_exponent), p
+        return WAVES[self.wave](value, self.wave_exponent)
 
     def values_and_point(self, p):
         """``pattern_values`` at points in texture space (the pigment's transforms undone first)."""
