@@ -66,6 +66,10 @@ class NormalEdit:
         return normal
 
 
+# the normals that take neither a slope_map nor a normal_map (as in POV-Ray)
+_NO_MAPS = ("checker", "brick", "hexagon", "square", "triangular", "bump_map")
+
+
 def normal_modified(normal, mod):
     """A copy of ``normal`` with one modifier applied: a transform, a pattern modifier (PatternMod:
     turbulence, wave, frequency, a pattern's own) or a (setting, value) pair (``amount``,
@@ -84,12 +88,12 @@ def normal_modified(normal, mod):
     if name in ("size", "coords") and normal.kind != "facets":
         raise ValueError(f"'{name}' is a modifier of facets only, not of {normal.kind}")
     if name == "normal_map":
-        if normal.kind == "facets":
-            raise ValueError("a facets normal takes no normal_map")
+        if normal.kind in ("facets",) + _NO_MAPS:
+            raise ValueError(f"a {normal.kind} normal takes no normal_map")
         if normal.kind != "average" and any(v is None for v, _ in value):
             raise ValueError("a normal_map entry needs a value (only an average's may be left out)")
         value = tuple((1.0 if v is None else v, n) for v, n in value)
-    if name == "slope_map" and normal.kind in ("facets", "average"):
+    if name == "slope_map" and normal.kind in ("facets", "average") + _NO_MAPS:
         raise ValueError(f"a {normal.kind} normal takes no slope_map")
     return normal.with_setting(name, value)
 

@@ -12,6 +12,7 @@ normalises).
     waves:     as ripples, the source's frequency f_i times f, the term over f_i
     quilted:   m += amount * o * quilt_cubic(|o|), o the offset from the unit cube's centre
     facets:    the nearest of random points around the normal (or the point) / size
+    bump_map:  the slope of the image's heights (amount * grey) around the point's pixel
 
 Every other pattern takes POV-Ray's general method (:func:`sloped`): its
 value v, through the ``slope_map`` when given, at the four corners of a
@@ -39,6 +40,7 @@ SLOPE_FUDGE = -5.0          # POV-Ray's factor on bump_size in the general metho
 DEFAULT_ACCURACY = 0.02     # the spacing the fudge factor was made for
 EPSILON = 1e-10             # facets' cube of a point is floor(v - EPSILON)
 FACETS_CHUNK = 8192         # points searched at once by facets (work arrays CHUNK x 81 x 3)
+GREY = np.array([0.297, 0.589, 0.114])      # POV-Ray's weights of a colour's grey (types.h)
 
 
 def _generator(pattern, generator):
@@ -113,9 +115,60 @@ def facets(pattern, m, q, generator):
     return normal + pattern.coords * pert
 
 
+def _wrapped(v, limit):
+    """One step of POV-Ray's wrap of a pixel coordinate moved by at most one image."""
+    return np.where(v < 0.0, v + limit, np.where(v >= limit, v - limit, v))
+
+
+def _bump_heights(pattern, u, v):
+    """The bump map's heights at pixel coordinates: the colour's grey, or with ``use_index`` the
+    palette index (interpolated, then truncated, as POV-Ray does) of a palette image."""
+    if pattern.bump_indices is not None:
+        return np.trunc(pattern.bump_indices.sample(u, v)[:, 0])
+    return pattern.image.sample(u, v)[:, :3] @ GREY
+
+
+def bump_map(pattern, m, q, generator):
+    """The normal of the triangle through three heights of the image around the point (there,
+    one pixel left and up, one pixel right and up), turned into the frame of ``m``."""
+    image = pattern.image
+    width, height = image.size
+    u, v, inside = image.image_coordinates(q)
+    out = m.copy()
+    rows = np.nonzero(inside)[0]
+    if not len(rows):
+        return out
+    u, v = u[rows], v[rows]
+    h1 = _bump_heights(pattern, u, v)
+    u, v = _wrapped(u - 1.0, width), _wrapped(v + 1.0, height)
+    h2 = _bump_heights(pattern, u, v)
+    u = _wrapped(u + 2.0, width)
+    h3 = _bump_heights(pattern, u, v)
+    a = pattern.amount
+    zero, one = np.zeros(len(rows)), np.ones(len(rows))
+    side1 = np.stack([one, a * (h1 - h2), -one], axis=1)           # p1 - p2
+    side2 = np.stack([2.0 * one, a * (h3 - h2), zero], axis=1)      # p3 - p2
+    bump = np.cross(side2, side1)
+    bump /= np.linalg.norm(bump, axis=1)[:, None]
+    y_axis = m[rows].copy()
+    x_axis = np.cross(y_axis, np.array([0.0, 1.0, 0.0]))
+    length = np.linalg.norm(x_axis, axis=1)
+    flat = length < EPSILON
+    if flat.any():
+        up = np.abs(y_axis[flat, 1] - 1.0) < EPSILON
+        y_axis[flat] = np.where(up[:, None], [0.0, 1.0, 0.0], [0.0, -1.0, 0.0])
+        x_axis[flat] = [1.0, 0.0, 0.0]
+        length[flat] = 1.0
+    x_axis /= length[:, None]
+    z_axis = np.cross(x_axis, y_axis)
+    z_axis /= np.linalg.norm(z_axis, axis=1)[:, None]
+    out[rows] = x_axis * bump[:, :1] + y_axis * bump[:, 1:2] - z_axis * bump[:, 2:]
+    return out
+
+
 # name -> the normal function of a pattern that has its own
 OWN = {"bumps": bumps, "dents": dents, "wrinkles": wrinkles, "ripples": ripples, "waves": waves,
-       "quilted": quilted, "facets": facets}
+       "quilted": quilted, "facets": facets, "bump_map": bump_map}
 
 
 def hermite(t, a, b):

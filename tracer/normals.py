@@ -32,7 +32,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .patterns import PATTERNS, PatternPigment
+from .patterns import PATTERNS, Checker, PatternPigment
 from .patterns.maps import blend_entries
 from .transform import IDENTITY, Transform
 from . import normal_patterns
@@ -40,7 +40,7 @@ from . import normal_patterns
 # the patterns with a normal function of their own (POV-Ray's norm-only patterns), and the
 # kinds only a normal has
 OWN_FUNCTIONS = tuple(normal_patterns.OWN)
-NORMAL_ONLY = ("facets", "average")
+NORMAL_ONLY = ("facets", "average", "checker", "bump_map")
 # the kinds the compiled kernel perturbs itself (tracer/paths.py)
 COMPILED_KINDS = ("bumps", "dents", "wrinkles")
 KINDS = tuple(dict.fromkeys(COMPILED_KINDS + OWN_FUNCTIONS + NORMAL_ONLY + tuple(PATTERNS)))
@@ -70,6 +70,8 @@ class Normal:
     size: float = 0.1          # facets: the size of its facets
     coords: float = 0.0        # facets: 0 facets by the normal's direction, else by the point (and its weight)
     metric: float = 2.0        # facets: the distance's exponent
+    image: object = None       # bump_map: the image (tracer.patterns.image_map.ImageMap)
+    bump_indices: object = None  # bump_map with use_index on a palette image: its indices as an ImageMap
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -107,6 +109,8 @@ class Normal:
 
     def values(self, q) -> np.ndarray:
         """The pattern's values (N,) at warped pattern-space points (frequency, phase, wave applied)."""
+        if self.kind == "checker":
+            return Checker.cells(q).astype(np.float64)
         return self.source.shaped_values(q)
 
     def warped(self, q) -> np.ndarray:

@@ -12,6 +12,7 @@ import numpy as np
 
 from tracer import Checker, Transform
 from tracer.normals import Normal
+from tracer.patterns.image_map import ImageMap, image_pixels, palette_indices
 from tracer.scene import Interior
 
 from .. import values
@@ -45,7 +46,7 @@ class TextureRules:
         for i in range(first, len(c)):
             normal = self.convert(i, normal, normal_modified, c[i])
         if normal.kind == "average" and normal.normal_map is None:
-            self.fail(0, "an average normal needs a normal_map")
+            self.fail(None, "an average normal needs a normal_map")
         return normal
 
     def normal_body(self, c):
@@ -70,17 +71,39 @@ class TextureRules:
     def nrm_function_pattern(self, c):
         return Normal("function", source=self.pigment_function_pattern(c))
 
-    def nrm_facets(self, c):
-        return Normal("facets")
+    def normal_only_name(self, c):
+        return str(c[0])
 
-    def nrm_average(self, c):
-        return Normal("average")
-
-    def nrm_unsupported_pattern(self, c):
-        self.fail(None, "the 'checker' normal pattern is not supported yet")
+    def nrm_normal_only(self, c):
+        return Normal(c[0])
 
     def nrm_bump_map(self, c):
-        self.fail(None, "'bump_map' in a normal is not supported yet")
+        """bump_map { file items }: the image read as it is stored (POV-Ray does not gamma-decode it)."""
+        path, items, amount = c[0], {}, None
+        for i, item in enumerate(c[1:], 1):
+            key, value = item
+            if key == "amount":
+                amount = value
+            elif key == "unsupported" and value == "use_index":
+                items["use_index"] = True
+            elif key == "use_color":
+                items.pop("use_index", None)
+            elif key in ("unsupported", "index", "filter_all", "transmit_all"):
+                self.fail(i, f"'{value if key == 'unsupported' else key}' in a bump_map is not supported")
+            else:
+                items[key] = value
+        try:
+            image = ImageMap(image_pixels(path, items.get("gamma")), map_type=items.get("map_type", 0),
+                             interpolate=items.get("interpolate", 0), once=items.get("once", False))
+            indices = palette_indices(path) if items.get("use_index") else None
+        except (ValueError, OSError) as e:
+            self.fail(0, str(e))
+        if indices is not None:
+            planes = np.zeros(indices.shape + (5,))
+            planes[..., 0] = indices
+            indices = ImageMap(planes, map_type=image.map_type, interpolate=image.interpolate, once=image.once)
+        normal = Normal("bump_map", image=image, bump_indices=indices)
+        return normal if amount is None else normal.with_setting("amount", amount)
 
     def nrm_bump_size(self, c):
         return ("amount", self.num(c, 0, "a float bump_size"))

@@ -19,6 +19,7 @@ image (``once``) the pigment is clear: white with transmit 1.
 from __future__ import annotations
 
 import numpy as np
+import PIL.Image
 
 from ..image import read_colour_alpha, srgb_decode
 from .pigments import Pigment
@@ -217,3 +218,14 @@ def image_pixels(path, decode=None, encode_gamma=1.0, filter_all=0.0, transmit_a
         pixels[..., 3] += filter_all
         pixels[..., 4] += transmit_all
     return pixels
+
+
+
+def palette_indices(path) -> np.ndarray | None:
+    """The palette index (H, W) of each pixel of a palette PNG, None for other files: what
+    ``use_index`` reads.  (Pillow, which matplotlib brings, keeps the indices; OpenImageIO
+    gives only the colours.)"""
+    if not is_palette_png(path):
+        return None
+    with PIL.Image.open(path) as picture:
+        return np.asarray(picture, dtype=np.int64)
