@@ -15,7 +15,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.normals import normal_frames
+from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
@@ -90,6 +90,7 @@ class _Builder:
         self.scene.default_texture = self.compiler.default_texture
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
+        _check_normal_patterns(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream
@@ -142,6 +143,26 @@ class _Builder:
             noise.settings.generator = int(self.scene.settings.noise_generator)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
+
+
+def _check_normal_patterns(scene):
+    """POV-Ray's "No normal type given." for a shape whose normal has settings but no pattern
+    (``#default { normal { bump_size 1 } }`` is one, for the normals that copy it)."""
+    def patternless(texture):
+        normal = None if texture is None else texture.normal
+        return normal is not None and normal.kind == NO_PATTERN
+
+    stack, seen = [(obj, None) for obj in scene.objects], set()
+    while stack:
+        node, inherited = stack.pop()
+        if (id(node), id(inherited)) in seen:
+            continue
+        seen.add((id(node), id(inherited)))
+        texture = node.texture if node.texture is not None else inherited
+        children = list(node.children())
+        if not children and patternless(texture if texture is not None else scene.default_texture):
+            raise SceneError.at(None, "No normal type given (a normal needs a pattern)")
+        stack.extend((child, texture) for child in children)
 
 
 def _textured(objects):

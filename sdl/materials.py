@@ -14,6 +14,7 @@ import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
+from tracer.normals import NO_PATTERN, Normal
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
@@ -54,13 +55,19 @@ class NormalEdit:
     """
     body: object = None
     mods: list = field(default_factory=list)
+    # the body is a new pattern with no amount of its own: it takes the base's (POV-Ray copies the base first)
+    inherits_amount: bool = False
     kind = "normal"
 
     def apply(self, base):
         normal = self.body if self.body is not None else base
         if normal is None:
-            return None
+            if not self.mods:
+                return None
+            normal = Normal(NO_PATTERN)         # settings for the normals that copy it (#default)
         normal = normal.copy()
+        if self.inherits_amount and base is not None:
+            normal = normal.with_setting("amount", base.amount)
         for m in self.mods:
             normal = normal_modified(normal, m)
         return normal

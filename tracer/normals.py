@@ -41,9 +41,11 @@ from . import normal_patterns
 # kinds only a normal has
 OWN_FUNCTIONS = tuple(normal_patterns.OWN)
 NORMAL_ONLY = ("facets", "average", "checker", "bump_map")
+# a normal without a pattern: only the settings a #default normal { bump_size b } gives later ones
+NO_PATTERN = "none"
 # the kinds the compiled kernel perturbs itself (tracer/paths.py)
 COMPILED_KINDS = ("bumps", "dents", "wrinkles")
-KINDS = tuple(dict.fromkeys(COMPILED_KINDS + OWN_FUNCTIONS + NORMAL_ONLY + tuple(PATTERNS)))
+KINDS = tuple(dict.fromkeys(COMPILED_KINDS + OWN_FUNCTIONS + NORMAL_ONLY + tuple(PATTERNS) + (NO_PATTERN,)))
 
 
 @dataclass
@@ -150,6 +152,8 @@ def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2) -> np.n
 
 def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
     """``n`` perturbed by ``pattern`` whose transform's linear part (and inverse) are given; ``q`` in its space."""
+    if pattern.kind == NO_PATTERN:
+        raise ValueError("No normal type given.")
     scale = not no_bump_scale
     m = _into(pattern, n, linear, scale)
     q = pattern.warped(q)

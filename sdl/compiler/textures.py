@@ -11,7 +11,7 @@ import copy
 import numpy as np
 
 from tracer import Checker, Transform
-from tracer.normals import Normal
+from tracer.normals import NO_PATTERN, Normal
 from tracer.patterns.image_map import ImageMap, image_pixels, palette_indices
 from tracer.scene import Interior
 
@@ -36,10 +36,27 @@ class TextureRules:
     # normal { [Id] [pattern [amount]] modifiers }
     def normal(self, c):
         base = c[0].data.copy() if c[0] is not None else None
-        body = c[1] if c[1] is not None else base
-        if body is None:
-            return NormalEdit(None, list(c[2:]))        # changes the normal it is applied to
-        return NormalEdit(self._normal_with(body, c, 2), [])
+        if c[1] is None:
+            if base is None:
+                return NormalEdit(None, list(c[2:]))        # changes the normal it is applied to
+            return NormalEdit(self._normal_with(base, c, 2), [])
+        body, explicit = c[1]
+        explicit = explicit or self._sets_amount(c[2:])
+        if base is not None and not explicit:
+            body = body.with_setting("amount", base.amount)     # a new pattern keeps the copied normal's amount
+        return NormalEdit(self._normal_with(body, c, 2), [], inherits_amount=base is None and not explicit)
+
+    @staticmethod
+    def _sets_amount(mods):
+        return any(isinstance(m, tuple) and m[0] == "amount" for m in mods)
+
+    def _fresh_normal(self, body, explicit, mods):
+        """A normal of its own pattern in a map or list: POV-Ray starts it from a copy of the default
+        texture's normal, so it keeps that amount unless it gives one."""
+        default = self.default_texture.normal
+        if default is not None and not explicit and not self._sets_amount(mods):
+            body = body.with_setting("amount", default.amount)
+        return body
 
     def _normal_with(self, normal, c, first):
         """``normal`` with the modifiers c[first:] applied, each error reported where its modifier is."""
@@ -50,10 +67,11 @@ class TextureRules:
         return normal
 
     def normal_body(self, c):
+        """(the normal, whether it gave its amount)."""
         normal = c[0]
         if c[1] is not None:
             normal = normal.with_setting("amount", self.num(c, 1, "a float amount"))
-        return normal
+        return normal, c[1] is not None
 
     def nrm_pattern(self, c):
         return Normal(str(c[0]), source=pattern_pigment(str(c[0])))
@@ -70,6 +88,25 @@ class TextureRules:
 
     def nrm_function_pattern(self, c):
         return Normal("function", source=self.pigment_function_pattern(c))
+
+    # checker normal { A } normal { B }, hexagon N1 N2 N3 ...: a normal for each block value 0, 1, ...
+    def nrm_block_list(self, c):
+        return self._normal_list(Normal(str(c[0]), source=pattern_pigment(str(c[0]))), c[1:], 1)
+
+    def nrm_checker_list(self, c):
+        return self._normal_list(Normal("checker"), c, 0)
+
+    def _normal_list(self, normal, edits, first):
+        limit = {"checker": 2, "brick": 2, "hexagon": 3, "square": 4, "triangular": 6}[normal.kind]
+        if len(edits) > limit:
+            self.fail(first + limit, f"{normal.kind} takes at most {limit} normals")
+        entries = []
+        for i, edit in enumerate(edits):
+            entry = edit.apply(self.default_texture.normal if edit.inherits_amount else None)
+            if entry is None or entry.kind == NO_PATTERN:
+                self.fail(first + i, f"each normal of a {normal.kind} normal needs a pattern")
+            entries.append((float(i), entry))
+        return normal.with_setting("normal_map", tuple(entries))
 
     def normal_only_name(self, c):
         return str(c[0])
@@ -144,9 +181,15 @@ class TextureRules:
     def normal_map_entry(self, c):
         value = None if c[0] is None else self.num(c, 0, "a float normal_map value")
         base = c[1].data.copy() if c[1] is not None else None
-        body = c[2] if c[2] is not None else base
-        if body is None:
-            self.fail(None, "a normal_map entry needs a normal pattern")
+        if c[2] is None:
+            if base is None:
+                self.fail(None, "a normal_map entry needs a normal pattern")
+            return value, self._normal_with(base, c, 3)
+        body, explicit = c[2]
+        if base is not None:
+            body = body if explicit or self._sets_amount(c[3:]) else body.with_setting("amount", base.amount)
+        else:
+            body = self._fresh_normal(body, explicit, c[3:])
         return value, self._normal_with(body, c, 3)
 
     def interior(self, c):
@@ -267,7 +310,7 @@ class TextureRules:
             return value.apply(d.finish)
         if isinstance(value, NormalEdit):
             normal = value.apply(d.normal)
-            if normal is None:
+            if normal is None or normal.kind == NO_PATTERN:
                 raise ValueError("a declared normal needs a pattern")
             return normal
         if isinstance(value, TextureEdit):
