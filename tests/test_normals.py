@@ -1,4 +1,5 @@
-"""normal { bumps | dents | wrinkles }: the perturbation, the SDL that makes it, and its errors."""
+"""normal { bumps | dents | wrinkles }: the perturbation, the SDL that makes it, and its errors
+(the other normal patterns: test_normal_patterns.py)."""
 import numpy as np
 import pytest
 
@@ -93,9 +94,7 @@ def test_frames_of_transformed_csg_and_instances():
 
 
 @pytest.mark.parametrize("text, message", [
-    ("sphere { 0, 1 normal { granite 0.5 } }", "the 'granite' normal pattern is not supported yet"),
-    ("sphere { 0, 1 normal { ripples 0.5 } }", "'ripples' is a POV-Ray keyword povc does not support yet"),
-    ("sphere { 0, 1 normal { bumps turbulence 0.3 } }", "'turbulence' in a normal is not supported yet"),
+    ("sphere { 0, 1 normal { bumps warp { turbulence 0.3 } } }", "'warp' is a POV-Ray keyword povc does not support yet"),
     ("#declare S = sphere { 0, 1 normal { bumps } }\nobject { S translate x }\nobject { S }",
      "normal{} inside a transformed instance is not supported yet"),
 ])
