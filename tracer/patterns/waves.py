@@ -5,8 +5,10 @@ import numpy as np
 
 
 def cycloidal(v):
-    """sin(2 pi v) on the fraction of v, as POV-Ray computes it (odd in v)."""
-    frac = lambda a: np.floor((a - np.floor(a)) * 50000.0) / 50000.0
+    """sin(2 pi v) on the fraction of v, as POV-Ray computes it (odd in v).
+
+    POV-Ray writes the fraction times 50000 through a cast to double and back: no rounding."""
+    frac = lambda a: a - np.floor(a)
     return np.where(v >= 0, np.sin(frac(v) * 2 * np.pi), -np.sin(frac(-v) * 2 * np.pi))
 
 
