@@ -339,3 +339,11 @@ def test_distribution_normal_scenes_match_povray(render_both, name):
     reference, ours = render_both(scene, 120, 90)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_more_normal_patterns_match_povray(render_both):
+    """tests/data/normal_patterns_more.pov: the patterns 63_normals.pov leaves out."""
+    reference, ours = render_both(Path(__file__).parent / "data" / "normal_patterns_more.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
