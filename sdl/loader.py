@@ -161,7 +161,8 @@ def _check_normal_patterns(scene):
         texture = node.texture if node.texture is not None else inherited
         children = list(node.children())
         if not children and patternless(texture if texture is not None else scene.default_texture):
-            raise SceneError.at(None, "No normal type given (a normal needs a pattern)")
+            where = (node.origin or "<unknown>:0:0").rsplit(":", 2)
+            raise SceneError(where[0], int(where[1]), int(where[2]), "No normal type given (a normal needs a pattern)")
         stack.extend((child, texture) for child in children)
 
 

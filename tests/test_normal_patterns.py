@@ -291,7 +291,7 @@ def test_new_patterns_keep_the_default_normals_amount():
     mapped, own = (o.texture.normal for o in s.objects)
     assert mapped.amount == 1.5 and [e.amount for _, e in mapped.normal_map] == [1.5, 0.2]
     assert own.amount == 0.4
-    with pytest.raises(SceneError, match="No normal type given"):
+    with pytest.raises(SceneError, match="t.pov:3:1: No normal type given"):
         scene_of("#default { normal { bump_size 1.5 } }\nsphere { 0, 1 }")
 
 
