@@ -17,10 +17,15 @@ Three ways to change it, chosen as POV-Ray chooses them:
   around it; each perturbs the normal, at the same point, and the two are
   blended linearly;
 * a pattern with a normal function of its own (bumps, dents, wrinkles,
-  ripples, waves, quilted, facets, and ``average``, which weights its
-  entries' normals);
-* any other pattern: its value (through its ``slope_map`` when given) at four
-  points around the hit, ``accuracy`` apart, tilts the normal down its slope.
+  ripples, waves, quilted, facets, bump_map, and ``average``, which weights
+  its entries' normals);
+* any other pattern (checker too): its value (through its ``slope_map`` when
+  given) at four points around the hit, ``accuracy`` apart, tilts the normal
+  down its slope.
+
+A block pattern with a normal per block (``checker normal { A } normal { B }``,
+``hexagon N1 N2 N3``) is a normal_map at the block values 0, 1, 2, ...
+POV-Ray's ``warp { }`` in a normal is not supported (the SDL refuses it).
 
 The normal perturbed is the raw one after it has been turned to face the
 ray; the result is unit length and is not turned again.
@@ -125,7 +130,7 @@ def _unit(v):
     return v / np.where(length > 0, length, 1.0)[:, None]
 
 
-def _into(normal: Normal, n, linear, scale: bool):
+def _into(n, linear, scale: bool):
     """Normals into pattern space (POV-Ray's Warp_Normal): by the transpose of ``linear``."""
     m = _unit(n) if scale else n
     m = m @ linear
@@ -155,7 +160,7 @@ def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
     if pattern.kind == NO_PATTERN:
         raise ValueError("No normal type given.")
     scale = not no_bump_scale
-    m = _into(pattern, n, linear, scale)
+    m = _into(n, linear, scale)
     q = pattern.warped(q)
     if pattern.normal_map is not None and pattern.kind != "average":
         m = _mapped(pattern, m, q, generator, no_bump_scale)
