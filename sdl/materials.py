@@ -225,6 +225,17 @@ def finish_item(name: str, value):
     return attribute, convert(value, name) if convert is _rgb else convert(value, f"a float for {name}")
 
 
+class _NoBumpScale:
+    """``texture { no_bump_scale }``: an item of a texture edit (the one instance NO_BUMP_SCALE)."""
+    kind = "no_bump_scale"
+
+    def __repr__(self):
+        return "NO_BUMP_SCALE"
+
+
+NO_BUMP_SCALE = _NoBumpScale()
+
+
 @dataclass
 class TextureEdit:
     """``texture { [Name] pigment{} normal{} finish{} transforms }``, in order."""
@@ -235,7 +246,15 @@ class TextureEdit:
     def build(self, default: Texture) -> Texture:
         texture = (self.base if self.base is not None else default).copy()
         for item in self.items:
-            texture = modify_texture(texture, item)
+            if item is not NO_BUMP_SCALE:
+                texture = modify_texture(texture, item)
+        if any(item is NO_BUMP_SCALE for item in self.items):
+            # POV-Ray gives the texture's flag to its normal once the texture is read, wherever it stood
+            if is_composite(texture):
+                raise ValueError("no_bump_scale on a layered or patterned texture is not supported yet")
+            if texture.normal is not None:
+                texture = texture.copy()
+                texture.normal = texture.normal.with_setting("no_bump_scale", True)
         return texture
 
 

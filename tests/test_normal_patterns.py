@@ -347,3 +347,10 @@ def test_more_normal_patterns_match_povray(render_both):
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10
+
+
+def test_texture_no_bump_scale_reaches_its_normal_wherever_it_stands():
+    s = scene_of("sphere { 0, 1 texture { no_bump_scale normal { bozo } } }\n"
+                 "sphere { 0, 1 texture { normal { bozo } } }\nsphere { 0, 1 texture { no_bump_scale } }")
+    flagged, plain, bare = (o.texture for o in s.objects)
+    assert flagged.normal.no_bump_scale and not plain.normal.no_bump_scale and bare.normal is None

@@ -17,8 +17,8 @@ from tracer.scene import Interior
 
 from .. import values
 from ..errors import SceneError
-from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit, TextureEdit,
-                         finish_item, normal_modified, pattern_pigment)
+from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
+                         TextureEdit, finish_item, normal_modified, pattern_pigment)
 
 
 class TextureMapEntries(list):
@@ -251,6 +251,9 @@ class TextureRules:
     def texture(self, c):
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
+
+    def tex_no_bump_scale(self, c):
+        return NO_BUMP_SCALE
 
     def layered_texture(self, c):
         return LayeredEdit(layers=list(c), legacy=float(self.version()) <= 3.1)
