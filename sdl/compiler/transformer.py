@@ -25,6 +25,7 @@ from .isosurface import IsosurfaceRules
 from .lights import LightRules
 from .meshes import MeshRules
 from .modifiers import ModifierRules
+from .normals import NormalRules
 from .objects import ObjectRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
@@ -45,7 +46,7 @@ def first_token(tree):
     return None
 
 
-class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
+class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, NormalRules, CameraRules, ObjectRules,
                ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
