@@ -19,7 +19,7 @@ from . import paths
 from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
-from .normals import normal_frames
+from .normals import NO_PATTERN, normal_frames
 from .patterns import ripples
 from .scene import Scene
 from .layers import CompositeTable
@@ -139,8 +139,8 @@ class PreparedScene:
                     self.normal_frames[tid] = self.composites.outer[tid].then(self.normal_frames[owner])
             for owner in self.composites.trees:
                 self.normal_frames.pop(owner, None)     # the stand-in itself is never shaded
-            if scene.default_texture.normal is not None:
-                self.normal_frames[0] = IDENTITY
+            if scene.default_texture.normal is not None and scene.default_texture.normal.kind != NO_PATTERN:
+                self.normal_frames[0] = IDENTITY        # (a pattern-less default only gives later normals settings)
         self.rays = 0
         self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
         for iso in self.isosurfaces:
