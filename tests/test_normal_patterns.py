@@ -354,3 +354,22 @@ def test_texture_no_bump_scale_reaches_its_normal_wherever_it_stands():
                  "sphere { 0, 1 texture { normal { bozo } } }\nsphere { 0, 1 texture { no_bump_scale } }")
     flagged, plain, bare = (o.texture for o in s.objects)
     assert flagged.normal.no_bump_scale and not plain.normal.no_bump_scale and bare.normal is None
+
+
+def test_bump_map_tilts_by_the_triangle_of_three_pixel_heights():
+    """POV-Ray's bump_map: heights amount * grey at the point's pixel, one left and one right of the
+    pixel above it (image rows run down); the triangle's normal in the frame of the surface normal."""
+    from tracer.patterns.image_map import ImageMap
+    rng = np.random.default_rng(3)
+    pixels = np.zeros((4, 4, 5))
+    pixels[..., :3] = rng.uniform(0, 1, (4, 4, 3))
+    nrm = Normal("bump_map", 2.0, image=ImageMap(pixels))
+    got = perturb(nrm, IDENTITY, np.array([[0.0, 1.0, 0.0]]), np.array([[0.3, 0.6, 0.0]]))
+    grey = lambda row, col: pixels[row, col, :3] @ [0.297, 0.589, 0.114]
+    # u = 0.3 * 4 -> column 1; v = wrap(-0.6 * 4) = 1.6 -> row 1; the others one row further
+    h1, h2, h3 = grey(1, 1), grey(2, 0), grey(2, 2)
+    bump = unit(np.cross([2.0, 2.0 * (h3 - h2), 0.0], [1.0, 2.0 * (h1 - h2), -1.0]))
+    assert np.allclose(got[0], unit(bump * [1.0, 1.0, -1.0]))
+    # off a once-image the normal stays as it was
+    once = Normal("bump_map", 2.0, image=ImageMap(pixels, once=True))
+    assert np.allclose(perturb(once, IDENTITY, N[:1], np.array([[1.5, 0.5, 0.0]])), N[:1])
