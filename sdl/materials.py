@@ -16,6 +16,7 @@ from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
 from tracer.patterns.image_map import ImageMap
 from tracer.patterns.warps import TurbulenceWarp, Warp
+from tracer.normals import NO_PATTERN, Normal
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
 from .values import to_color, to_float, to_vector
@@ -53,24 +54,59 @@ class PigmentEdit:
 class NormalEdit:
     """``normal { [Id] [pattern [amount]] modifiers }``: ``body`` a ready Normal or None (the base's).
 
-    ``mods`` are transforms and ("amount" | "noise_generator", value) pairs, in order.
+    ``mods`` are transforms, pattern modifiers and (setting, value) pairs, in order (``normal_modified``).
     A block with neither a pattern nor a base normal changes nothing.
     """
     body: object = None
     mods: list = field(default_factory=list)
+    # the body is a new pattern with no amount of its own: it takes the base's (POV-Ray copies the base first)
+    inherits_amount: bool = False
     kind = "normal"
 
     def apply(self, base):
         normal = self.body if self.body is not None else base
         if normal is None:
-            return None
+            if not self.mods:
+                return None
+            normal = Normal(NO_PATTERN)         # settings for the normals that copy it (#default)
         normal = normal.copy()
+        if self.inherits_amount and base is not None:
+            normal = normal.with_setting("amount", base.amount)
         for m in self.mods:
-            if isinstance(m, Transform):
-                normal = normal.transformed(m)
-            else:
-                setattr(normal, m[0], m[1])
+            normal = normal_modified(normal, m)
         return normal
+
+
+# the normals that take neither a slope_map nor a normal_map (as in POV-Ray)
+_NO_MAPS = ("checker", "brick", "hexagon", "square", "triangular", "bump_map")
+
+
+def normal_modified(normal, mod):
+    """A copy of ``normal`` with one modifier applied: a transform, a pattern modifier (PatternMod:
+    turbulence, wave, frequency, a pattern's own) or a (setting, value) pair (``amount``,
+    ``normal_map`` ...); a ValueError names what does not fit."""
+    if isinstance(mod, Transform):
+        return normal.transformed(mod)
+    if isinstance(mod, PatternMod):
+        if normal.kind == "facets" and mod.name == "metric":
+            return normal.with_setting("metric", mod.value)
+        if normal.source is None:
+            raise ValueError(f"'{mod.name}' is not a modifier of the {normal.kind} normal")
+        out = normal.copy()
+        out.source = mod.apply(normal.source)
+        return out
+    name, value = mod
+    if name in ("size", "coords") and normal.kind != "facets":
+        raise ValueError(f"'{name}' is a modifier of facets only, not of {normal.kind}")
+    if name == "normal_map":
+        if normal.kind in ("facets",) + _NO_MAPS:
+            raise ValueError(f"a {normal.kind} normal takes no normal_map")
+        if normal.kind != "average" and any(v is None for v, _ in value):
+            raise ValueError("a normal_map entry needs a value (only an average's may be left out)")
+        value = tuple((1.0 if v is None else v, n) for v, n in value)
+    if name == "slope_map" and normal.kind in ("facets", "average") + _NO_MAPS:
+        raise ValueError(f"a {normal.kind} normal takes no slope_map")
+    return normal.with_setting(name, value)
 
 
 @dataclass
@@ -224,6 +260,17 @@ def finish_item(name: str, value):
     return attribute, convert(value, name) if convert is _rgb else convert(value, f"a float for {name}")
 
 
+class _NoBumpScale:
+    """``texture { no_bump_scale }``: an item of a texture edit (the one instance NO_BUMP_SCALE)."""
+    kind = "no_bump_scale"
+
+    def __repr__(self):
+        return "NO_BUMP_SCALE"
+
+
+NO_BUMP_SCALE = _NoBumpScale()
+
+
 @dataclass
 class TextureEdit:
     """``texture { [Name] pigment{} normal{} finish{} transforms }``, in order."""
@@ -234,7 +281,15 @@ class TextureEdit:
     def build(self, default: Texture) -> Texture:
         texture = (self.base if self.base is not None else default).copy()
         for item in self.items:
-            texture = modify_texture(texture, item)
+            if item is not NO_BUMP_SCALE:
+                texture = modify_texture(texture, item)
+        if any(item is NO_BUMP_SCALE for item in self.items):
+            # POV-Ray gives the texture's flag to its normal once the texture is read, wherever it stood
+            if is_composite(texture):
+                raise ValueError("no_bump_scale on a layered or patterned texture is not supported yet")
+            if texture.normal is not None:
+                texture = texture.copy()
+                texture.normal = texture.normal.with_setting("no_bump_scale", True)
         return texture
 
 

@@ -216,6 +216,7 @@ class Settings:
     ambient_light: np.ndarray = field(default_factory=lambda: rgb(1.0))
     noise_generator: int = 2
     irid_wavelength: np.ndarray = field(default_factory=lambda: np.array([0.70, 0.52, 0.48]))
+    number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
 
 
 @dataclass

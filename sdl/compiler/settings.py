@@ -54,6 +54,10 @@ class SettingsRules:
         rgb = np.full(3, v) if isinstance(v, float) else np.asarray(self.convert(0, v, to_color)[:3], dtype=float)
         return "irid_wavelength", rgb
 
+    def number_of_waves(self, c):
+        """number_of_waves: how many wave sources ripples and waves sum (at least 1, as POV-Ray makes it)."""
+        return "number_of_waves", max(1, int(self.num(c, 0, "a float number_of_waves")))
+
     def charset_name(self, c):
         return str(c[0])
 

@@ -1,4 +1,4 @@
-"""texture { ... }, finish { ... }, normal { ... } and interior { ... }.
+"""texture { ... }, finish { ... } and interior { ... } (normal { ... }: normals.py).
 
 Blocks compile to edits (``sdl.materials``) applied where they are used;
 ``resolve`` turns an edit that is declared or made the default into the
@@ -11,14 +11,14 @@ import copy
 import numpy as np
 
 from tracer import Checker, Transform
-from tracer.normals import KINDS as NORMAL_KINDS, Normal
+from tracer.normals import NO_PATTERN
 from tracer.patterns.warps import Warp
 from tracer.scene import Interior
 
 from .. import values
 from ..errors import SceneError
-from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit, TextureEdit,
-                         finish_item)
+from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
+                         TextureEdit, finish_item)
 
 
 class TextureMapEntries(list):
@@ -27,7 +27,7 @@ from ..values import to_color, to_vector
 
 
 class TextureRules:
-    """The rules of textures, finishes, normals and interiors."""
+    """The rules of textures, finishes and interiors."""
 
     def finish(self, c):
         base = c[0].data if c[0] is not None else None
@@ -35,32 +35,6 @@ class TextureRules:
         for item in c[1:]:
             items.extend(item if isinstance(item, list) else [item])
         return FinishEdit(base, items)
-
-    # normal { [Id] [bumps|dents|wrinkles [amount]] modifiers }
-    def normal(self, c):
-        base = c[0].data.copy() if c[0] is not None else None
-        body = c[1] if c[1] is not None else base
-        return NormalEdit(body, list(c[2:]))
-
-    def normal_body(self, c):
-        name = str(c[0]) if isinstance(c[0], str) else "pigment_pattern"
-        if name not in NORMAL_KINDS:
-            self.fail(0, f"the '{name}' normal pattern is not supported yet "
-                      f"(povc has {', '.join(NORMAL_KINDS)})")
-        amount = 0.5 if c[1] is None else self.num(c, 1, "a float amount")
-        return Normal(name, amount)
-
-    def nrm_bump_size(self, c):
-        return ("amount", self.num(c, 0, "a float bump_size"))
-
-    def nrm_noise_generator(self, c):
-        return ("noise_generator", int(self.num(c, 0, "a float noise_generator")))
-
-    def normal_unsupported_word(self, c):
-        return c[0]
-
-    def nrm_unsupported(self, c):
-        self.fail(0, f"'{c[0]}' in a normal is not supported yet")
 
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()
@@ -170,6 +144,9 @@ class TextureRules:
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
 
+    def tex_no_bump_scale(self, c):
+        return NO_BUMP_SCALE
+
     def layered_texture(self, c):
         return LayeredEdit(layers=list(c), legacy=float(self.version()) <= 3.1)
 
@@ -228,8 +205,8 @@ class TextureRules:
             return value.apply(d.finish)
         if isinstance(value, NormalEdit):
             normal = value.apply(d.normal)
-            if normal is None:
-                raise ValueError("a declared normal needs a pattern (bumps, dents or wrinkles)")
+            if normal is None or normal.kind == NO_PATTERN:
+                raise ValueError("a declared normal needs a pattern")
             return normal
         if isinstance(value, TextureEdit):
             return value.build(d)
