@@ -7,11 +7,14 @@ evaluated, so ``(N = 0 ? 0 : 1 / N)`` works.
 from __future__ import annotations
 
 import numpy as np
-from lark import Tree
+from lark import Token, Tree
+
+from tracer import Node
 
 from .. import values
 from ..functions import call_numeric
 from ..values import Color, Vector, to_color, to_float
+from . import scene_queries
 
 
 _CONSTANTS = {
@@ -76,6 +79,41 @@ class ExpressionRules:
 
     def function_call(self, c):
         return call_numeric(c[0].data, c[1] or [], c[0])
+
+    # trace() and inside(): questions to a declared object (scene_queries)
+    def _query_object(self, c, what):
+        target = c[0].data if isinstance(c[0], Token) else c[0]
+        if not isinstance(target, Node):
+            self.fail(0, f"{what}() needs an object identifier but found {values.type_name(target)}")
+        return target
+
+    def trace_call(self, c):
+        node = self._query_object(c, "trace")
+        point, normal = scene_queries.trace(node, self.vec3(c, 1, "trace()'s start"),
+                                            self.vec3(c, 2, "trace()'s direction"))
+        if c[3] is not None:
+            self._assign_identifier(c[3], Vector(normal))
+        return Vector(point)
+
+    def trace_normal(self, c):
+        if c[0].type != "VECTOR_ID" or getattr(c[0], "binding", None) is None:
+            self.fail(0, f"trace()'s fourth argument must be a declared vector identifier, "
+                         f"not {values.type_name(c[0].data)} '{c[0]}'")
+        return c[0]
+
+    @staticmethod
+    def _assign_identifier(token, value):
+        """Give the identifier ``token`` names a new value where it lives (its symbol table or
+        the caller's identifier a macro parameter refers to)."""
+        binding = token.binding
+        if isinstance(binding, dict):
+            binding[str(token)] = value
+        else:
+            binding.set(value)
+
+    def inside_call(self, c):
+        node = self._query_object(c, "inside")
+        return 1.0 if scene_queries.inside(node, self.vec3(c, 1, "inside()'s point")) else 0.0
 
     # colours: parts set channels of a colour that starts black
     def color_of(self, c):

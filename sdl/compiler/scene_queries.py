@@ -1,0 +1,86 @@
+"""Questions a scene asks of its declared objects while it is read: ``trace()`` and ``inside()``.
+
+POV-Ray answers them at parse time with its own intersection and inside tests;
+povc asks the tracer's model of the object (the numpy path: ``Node.hit`` for the
+first crossing, ``Node.intervals`` for inside), so no shape is written twice.
+What a declared object needs beyond the node itself (which of its shapes are
+inverted) is worked out once per object and kept while the object lives.
+"""
+from __future__ import annotations
+
+import weakref
+
+import numpy as np
+
+from tracer.clip import inside_at
+from tracer.csg import Difference
+from tracer.instance import Instance
+
+# POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
+TRACE_MIN_DISTANCE = 1e-6
+
+# inside() follows one ray through the point: a direction on no axis and in no
+# diagonal plane, so that it meets the edges and corners of boxes and meshes only by chance.
+_PROBE_DIRECTION = np.array([[0.5773, 0.4913, 0.6522]]) / np.linalg.norm([0.5773, 0.4913, 0.6522])
+
+# per declared object: leaf id -> -1 where the shape is inverted (its normal flipped), else 1
+_LEAF_SIGNS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _leaf_signs(node) -> dict:
+    """Whether each shape under ``node`` is inverted as POV-Ray inverts it: by ``inverse``
+    (on it or on a CSG above it) and by being subtracted in a ``difference``."""
+    signs = _LEAF_SIGNS.get(node)
+    if signs is None:
+        signs = {}
+        stack = [(node, False)]
+        while stack:
+            current, inverted = stack.pop()
+            inverted ^= bool(current.inverse)
+            signs.setdefault(current.leaf_id, -1 if inverted else 1)
+            members = current.children()
+            if isinstance(current, Instance):
+                members = [current.target]
+            for k, member in enumerate(members):
+                stack.append((member, inverted ^ (isinstance(current, Difference) and k > 0)))
+        _LEAF_SIGNS[node] = signs
+    return signs
+
+
+def trace(node, origin, direction):
+    """``trace(OBJECT, START, DIRECTION)``: (the first point where the ray meets the object, the
+    object's unit normal there), world space; both ``<0,0,0>`` on a miss or a zero direction.
+
+    As in POV-Ray the direction is normalised and the normal is the shape's own geometric
+    normal (no normal { } perturbation), flipped for an inverted shape.
+    """
+    o = np.asarray(origin, float).reshape(1, 3)
+    d = np.asarray(direction, float).reshape(1, 3)
+    length = float(np.linalg.norm(d))
+    zero = np.zeros(3)
+    if not length > 0:
+        return zero, zero
+    d = d / length
+    hit = node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
+    t = float(hit.t[0])
+    if not np.isfinite(t):
+        return zero, zero
+    normal = hit.normal[0].astype(float)
+    size = float(np.linalg.norm(normal))
+    if size > 0:
+        normal = normal / size
+    normal = normal * _leaf_signs(node).get(int(hit.leaf[0]), 1)
+    return o[0] + t * d[0], normal
+
+
+def inside(node, point) -> bool:
+    """``inside(OBJECT, POINT)``: whether the point lies inside the solid (world space).
+
+    The object's crossings along a line through the point say it: inside where an odd
+    number of them lie before the point (flipped where the line starts inside).  Shapes
+    without an inside (disc, triangle, a mesh without inside_vector) cross the line in
+    zero-length pairs, so no point is inside them, as in POV-Ray.
+    """
+    p = np.asarray(point, float).reshape(1, 3)
+    crossings = node.intervals(p, _PROBE_DIRECTION)
+    return bool(inside_at(crossings, np.zeros((1, 1)))[0, 0])
