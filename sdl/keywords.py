@@ -88,7 +88,8 @@ def is_keyword(word: str) -> bool:
 _OTHER_STATEMENT_STARTS = frozenset({"CAMERA", "BACKGROUND", "GLOBAL_SETTINGS", "HASH", "DEFAULT",
                                      "SKY_SPHERE", "FOG"})
 _OTHER_BLOCK_STARTS = frozenset({"CAMERA", "PIGMENT", "FINISH", "TEXTURE", "TRANSFORM", "BACKGROUND",
-                                 "GLOBAL_SETTINGS", "COLOR_MAP", "COLOUR_MAP", "INTERIOR", "SKY_SPHERE", "FOG"})
+                                 "GLOBAL_SETTINGS", "COLOR_MAP", "COLOUR_MAP", "INTERIOR", "SKY_SPHERE", "FOG",
+                                 "MATERIAL"})
 
 
 def first_terminals(rules, name: str) -> frozenset:

@@ -213,6 +213,42 @@ class LayeredEdit(TextureEdit):
         return layered([edit.build(default) for edit in self.layers], self.legacy)
 
 
+@dataclass
+class Material:
+    """``material { [M] texture {...} interior {...} transforms }``: what it gives the object it
+    modifies, in order: TextureEdits, an Interior and MaterialTransforms."""
+    items: list = field(default_factory=list)
+    kind = "material"
+
+    def declared(self) -> list:
+        """The items as a material { M ... } that names this one takes them: as in POV-Ray a
+        declared material's transforms moved its own textures only, so they are folded into them."""
+        out = []
+        for item in self.items:
+            if isinstance(item, MaterialTransform):
+                out = [MovedTexture(edit=x, transform=item.transform) if isinstance(x, TextureEdit) else x for x in out]
+            else:
+                out.append(item)
+        return out
+
+
+@dataclass
+class MaterialTransform:
+    """A transform inside a material: it moves the object's textures given so far (and the
+    interior, which has nothing to move in povc), not the object."""
+    transform: Transform
+
+
+@dataclass
+class MovedTexture(TextureEdit):
+    """A texture edit whose texture is then moved by ``transform`` (a declared material's transform)."""
+    edit: TextureEdit | None = None
+    transform: Transform = IDENTITY
+
+    def build(self, default: Texture):
+        return self.edit.build(default).transformed(self.transform)
+
+
 def layered(textures, legacy=False) -> Layered:
     """Textures as written (the bottom first; each may be layered itself) stacked into one,
     the last on top; a patterned texture cannot be a layer (POV-Ray's errors).

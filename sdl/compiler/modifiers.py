@@ -16,7 +16,7 @@ from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light
-from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
+from ..materials import FinishEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
 class Flag(str):
@@ -68,6 +68,16 @@ STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor)
 OPEN_SHAPES = (Cone, Isosurface, Prism, Sor)
 
 
+def _expanded(mods, first_index):
+    """(index, modifier) pairs in order, a material's items in its place (at its index)."""
+    for i, mod in enumerate(mods, first_index):
+        if isinstance(mod, Material):
+            for item in mod.items:
+                yield i, item
+        else:
+            yield i, mod
+
+
 def _fresh_copy(node: Node) -> Node:
     """A shallow copy of a node that counts as a separate leaf."""
     return node.clone()
@@ -104,9 +114,13 @@ class ModifierRules:
                 node = node.transformed(mod)
             return node
         textures = 0
-        for i, mod in enumerate(mods, first_index):
+        interior = None
+        for i, mod in _expanded(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
+            elif isinstance(mod, MaterialTransform):
+                if node.texture is not None:
+                    node.texture = node.texture.transformed(mod.transform)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
             elif isinstance(mod, TextureEdit):
@@ -116,6 +130,8 @@ class ModifierRules:
                 if textures > 1:
                     texture = self.convert(i, [node.texture, texture], layered, float(self.version()) <= 3.1)
                 node.texture = texture
+                if interior is not None:        # the interior is the object's, whatever comes after it
+                    self._set_interior(node, interior)
             elif isinstance(mod, PigmentEdit):
                 texture = self.convert(i, node, self._own_texture)
                 texture.pigment = mod.apply(texture.pigment)
@@ -126,6 +142,7 @@ class ModifierRules:
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
+                interior = mod
                 self._set_interior(node, mod)
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)

@@ -18,6 +18,7 @@ from .. import values
 from ..errors import SceneError
 from ..materials import (FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit, TextureEdit,
                          finish_item)
+from ..materials import Material, MaterialTransform
 
 
 class TextureMapEntries(list):
@@ -57,6 +58,10 @@ class TextureRules:
 
     def nrm_unsupported(self, c):
         self.fail(0, f"'{c[0]}' in a normal is not supported yet")
+
+    def material(self, c):
+        items = c[0].data.declared() if c[0] is not None else []
+        return Material(items + [MaterialTransform(m) if isinstance(m, Transform) else m for m in c[1:]])
 
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()

@@ -21,6 +21,7 @@ from ..camera import CameraSpec
 from ..errors import SceneError, UnsupportedFunction
 from ..lexer import PovToken
 from ..light import Light
+from ..materials import Material
 from ..values import Color, Vector
 from .macros import Macro
 
@@ -47,7 +48,7 @@ _VALUE_TYPES = [
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
-    (PovArray, "ARRAY_ID"),
+    (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"),
 ]
 
 
