@@ -14,7 +14,7 @@ import numpy as np
 
 from tracer.clip import inside_at
 from tracer.csg import Difference
-from tracer.instance import Instance
+from tracer.shapes import Disc
 
 # POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
 TRACE_MIN_DISTANCE = 1e-6
@@ -38,13 +38,19 @@ def _leaf_signs(node) -> dict:
             current, inverted = stack.pop()
             inverted ^= bool(current.inverse)
             signs.setdefault(current.leaf_id, -1 if inverted else 1)
-            members = current.children()
-            if isinstance(current, Instance):
-                members = [current.target]
-            for k, member in enumerate(members):
+            for k, member in enumerate(current.children()):
                 stack.append((member, inverted ^ (isinstance(current, Difference) and k > 0)))
         _LEAF_SIGNS[node] = signs
     return signs
+
+
+def _members(node):
+    """The node and every node under it."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        yield current
+        stack.extend(current.children())
 
 
 def trace(node, origin, direction):
@@ -81,6 +87,9 @@ def inside(node, point) -> bool:
     without an inside (disc, triangle, a mesh without inside_vector) cross the line in
     zero-length pairs, so no point is inside them, as in POV-Ray.
     """
+    if any(isinstance(member, Disc) for member in _members(node)):
+        # POV-Ray's disc has an inside of its own (the half-space behind it); povc's disc has none
+        raise ValueError("inside() of an object with a disc is not supported yet")
     p = np.asarray(point, float).reshape(1, 3)
     crossings = node.intervals(p, _PROBE_DIRECTION)
     return bool(inside_at(crossings, np.zeros((1, 1)))[0, 0])
