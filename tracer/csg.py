@@ -14,10 +14,33 @@ from .bvh import BVH
 from .hit import Hit
 from .intervals import combine_all
 from .node import Node, parent_boxes
+from .shapes.plane import Plane
 
 # Intervals and gaps shorter than this (relative to the node's size) are
 # numerical slivers, e.g. from coincident faces.
 SLIVER = 1e-9
+
+# A plane's normal is on an axis when its other components are below this (POV-Ray's EPSILON).
+_AXIS_EPSILON = 1e-10
+
+
+def half_space_box(plane: Plane):
+    """The box of a plane's inside (parent space) where its normal lies on an axis, as POV-Ray
+    bounds an intersection with it (Compute_Plane_Min_Max); None for a tilted or inverse plane."""
+    if plane.inverse:
+        return None
+    normal = plane.transform.normal(plane.normal)
+    normal = normal / np.linalg.norm(normal)
+    axis = int(np.argmax(np.abs(normal)))
+    if np.any(np.abs(np.delete(normal, axis)) >= _AXIS_EPSILON):
+        return None
+    offset = float(normal @ plane.transform.point(plane.normal * plane.distance))
+    lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
+    if normal[axis] > 0:
+        hi[axis] = offset
+    else:
+        lo[axis] = offset
+    return lo, hi
 
 
 class CSG(Node):
@@ -50,9 +73,13 @@ class CSG(Node):
         lo, hi = parent_boxes(self.items)
         bounded = ~(np.isnan(lo).any(axis=1) | np.isnan(hi).any(axis=1))
         if self.operation == "intersection":
+            halves = [h for h in (half_space_box(m) for m in self.items if isinstance(m, Plane)) if h is not None]
             if not bounded.any():
                 return None
-            return lo[bounded].max(axis=0), hi[bounded].min(axis=0)
+            lo, hi = lo[bounded].max(axis=0), hi[bounded].min(axis=0)
+            for half_lo, half_hi in halves:
+                lo, hi = np.maximum(lo, half_lo), np.minimum(hi, half_hi)
+            return (lo, hi) if np.all(lo <= hi) else None      # an empty box: POV-Ray keeps none
         if self.operation == "difference":
             return (lo[0], hi[0]) if bounded[0] else None
         if not bounded.all():

@@ -134,6 +134,8 @@ class Symbols:
             self.declaring = saved
         name = str(name_tok)
         missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+        if missing is not None and element is not None:
+            raise missing.data          # an array element cannot hold the refusal for later
         if missing is not None and element is None:
             # as include files declare far more than a scene uses, a declaration povc
             # cannot build is an error only where it is used
