@@ -141,3 +141,18 @@ def test_a_declared_string_ends_before_a_macro_call_on_the_next_line():
         #declare Red = Grey.red
     """)
     assert d["Shown"] == "[]" and d["Red"] == 0.25
+
+
+def test_a_local_whose_value_ends_inside_a_macro_body_is_the_callers():
+    # POV-Ray chooses the symbol table where #local starts (tracevines.pov's FindTmp returns 'Q;'
+    # from inside an #if); printed by POV-Ray 3.7: 2,4,6 and 0,0,0
+    d = declared("""
+        #macro F(A)
+          #local Q = <1, 2, 3> * A;
+          #if (A > 0) Q; #else <0, 0, 0>; #end
+        #end
+        #local V = F(2)
+        #declare W = F(0)
+        #declare Seen = vlength(V);
+    """)
+    assert list(d["V"]) == [2.0, 4.0, 6.0] and list(d["W"]) == [0.0, 0.0, 0.0] and d["Seen"] > 0

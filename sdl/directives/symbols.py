@@ -127,26 +127,29 @@ class Symbols:
         nxt = self._raw()
         if nxt is None or nxt.type != "EQUAL":
             raise SceneError.at(nxt or name_tok, f"expected '=' after '{name_tok}'")
-        saved, self.declaring = self.declaring, str(name_tok)
+        name = str(name_tok)
+        # as in POV-Ray the symbol table is chosen where the directive starts: a value that
+        # ends inside a macro's body (#local V = M() where M's body holds 'Q;') is not the macro's
+        scope = self._target_scope(name, local)
+        saved, self.declaring = self.declaring, name
         try:
             tokens = self.collect_value(nxt)
         finally:
             self.declaring = saved
-        name = str(name_tok)
         missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
         if missing is not None and element is not None:
             raise missing.data          # an array element cannot hold the refusal for later
         if missing is not None and element is None:
             # as include files declare far more than a scene uses, a declaration povc
             # cannot build is an error only where it is used
-            self.assign(name, Unsupported(missing.data), local)
+            self.assign(name, Unsupported(missing.data), local, scope)
             return
         try:
             value = self.evaluate(tokens, "value")
         except SceneError as e:
             if element is not None or not Unsupported.covers(e):
                 raise
-            self.assign(name, Unsupported(e), local)
+            self.assign(name, Unsupported(e), local, scope)
             return
         if isinstance(value, PovArray):
             value = value.copy()                # as in POV-Ray, arrays are copied by #declare
@@ -160,13 +163,18 @@ class Symbols:
             raise SceneError.at(name_tok, f"'{name}' is a macro")
         if getattr(value, "name", None) == "function" and tokens[0].type == "FUNCTION_LIT":
             value.name = name                   # an anonymous function gets its declared name
-        self.assign(name, value, local)
+        self.assign(name, value, local, scope)
 
-    def assign(self, name, value, local):
+    def _target_scope(self, name, local) -> dict:
         """``#local``: the innermost symbol table.  ``#declare``: as POV-Ray 3.7 does, the
-        nearest table already holding the name, else the global one.  A by-reference
-        macro parameter assigns the caller's identifier."""
-        scope = self._scope(True) if local else self._owner(name)
+        nearest table already holding the name, else the global one."""
+        return self._scope(True) if local else self._owner(name)
+
+    def assign(self, name, value, local, scope=None):
+        """Bind ``name`` in ``scope`` (by default the table ``_target_scope`` chooses now).
+        A by-reference macro parameter assigns the caller's identifier."""
+        if scope is None:
+            scope = self._target_scope(name, local)
         old = scope.get(name)
         if isinstance(old, Ref):
             old.set(value)
