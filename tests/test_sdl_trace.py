@@ -35,6 +35,28 @@ QUERIED = [
     ("missed", "sphere { <5, 0, 0>, 0.5 }", True),
 ]
 
+# more shapes whose boxes are POV-Ray's (povc's disc and polygon boxes are not: POV-Ray gives them a
+# thickness of 0.002, and povc's polygon box is padded; a tilted cylinder's or cone's box is turned
+# about its axis otherwise than POV-Ray's)
+EXTENTS = [
+    ("cylinder_y", "cylinder { <0, -1, 0>, <0, 1, 0>, 0.5 }"),
+    ("cylinder_x", "cylinder { <-1, 0.2, 0>, <2, 0.2, 0>, 0.5 }"),
+    ("cone_y", "cone { <0, -1, 0>, 1, <0, 1, 0>, 0.3 }"),
+    ("triangle", "triangle { <0, 0, 0>, <1, 0.5, 0>, <0.3, 1, 2> }"),
+    ("lathe", "lathe { linear_spline 3, <0, 0>, <1, 1>, <0.5, 2> }"),
+    ("sor", "sor { 4, <0, 0>, <1, 0.2>, <0.6, 1>, <0.2, 1.5> }"),
+    ("prism", "prism { linear_sweep linear_spline 0, 1, 4, <0, 0>, <1, 0>, <0.5, 1>, <0, 0> }"),
+    ("blob", "blob { threshold 0.5 sphere { 0, 1, 1 } sphere { x, 1, 1 } }"),
+    ("mesh", "mesh { triangle { <0, 0, 0>, <1, 0, 0>, <0, 1, 1> } triangle { <0, 0, 0>, <-1, 0, 0>, <0, 2, 0> } }"),
+    ("isosurface", "isosurface { function { x * x + y * y + z * z - 1 } contained_by { box { -2, 2 } } }"),
+    ("text", 'text { ttf "timrom.ttf" "Hi" 0.5, 0 }'),
+    ("bounded_by", "sphere { 0, 1 bounded_by { box { -0.5, 0.5 } } }"),
+    ("clipped_by", "sphere { 0, 1 clipped_by { box { -0.5, 0.5 } } }"),
+    ("torus_scaled", "torus { 1, 0.2 scale <1, 2, 1> rotate z * 45 }"),
+    ("union_rotated", "union { box { -1, 1 } sphere { 2 * x, 0.5 } rotate y * 45 }"),
+    ("difference_rotated", "difference { box { -1, 1 } sphere { x, 0.5 } rotate z * 30 }"),
+]
+
 INSIDE_POINTS = ["<0.1, 0.2, 0.05>", "<0.6, -0.3, 0.2>", "<2.5, 0.3, 0>"]
 
 
@@ -47,8 +69,11 @@ def _probe_scene() -> str:
              '  #debug concat("L ", Name, " ", vstr(3, min_extent(O), " ", 0, 4), "\\n")',
              '  #debug concat("H ", Name, " ", vstr(3, max_extent(O), " ", 0, 4), "\\n")',
              '  #debug concat("I ", Name' + "".join(f', " ", str(inside(O, {p}), 0, 0)' for p in INSIDE_POINTS)
-             + ', "\\n")', "#end"]
+             + ', "\\n")', "#end", "#macro E(Name, O)",
+             '  #debug concat("L ", Name, " ", vstr(3, min_extent(O), " ", 0, 4), "\\n")',
+             '  #debug concat("H ", Name, " ", vstr(3, max_extent(O), " ", 0, 4), "\\n")', "#end"]
     lines += [f'Q("{name}", {obj})' for name, obj, _ in QUERIED]
+    lines += [f'E("{name}", {obj})' for name, obj in EXTENTS]
     lines.append("camera { location -5 look_at 0 }")
     return "\n".join(lines) + "\n"
 
@@ -71,7 +96,7 @@ def povray_answers(povray, tmp_path_factory):
     proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", f"+O{folder / 'x.png'}", str(scene)],
                           cwd=folder, capture_output=True, text=True, timeout=120)
     answers = _answers(proc.stdout + proc.stderr)
-    assert len(answers) == 4 * len(QUERIED), proc.stdout + proc.stderr
+    assert len(answers) == 4 * len(QUERIED) + 2 * len(EXTENTS), proc.stdout + proc.stderr
     return answers
 
 
@@ -96,7 +121,7 @@ def test_inside_is_povrays(name, povray_answers, povc_answers):
     assert np.array_equal(povc_answers["I", name], povray_answers["I", name])
 
 
-@pytest.mark.parametrize("name", [q[0] for q in QUERIED if q[2]])
+@pytest.mark.parametrize("name", [q[0] for q in QUERIED if q[2]] + [e[0] for e in EXTENTS])
 def test_extents_are_povrays(name, povray_answers, povc_answers):
     for corner in ("L", "H"):
         assert np.allclose(povc_answers[corner, name], povray_answers[corner, name], atol=2e-4)
