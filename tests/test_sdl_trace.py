@@ -201,3 +201,10 @@ def test_a_declared_materials_transform_moves_its_own_texture_only():
 def test_material_does_not_move_the_object():
     scene = parse_text("sphere { 0, 1 material { texture { pigment { rgb 1 } } translate 5 * x } }")
     assert np.allclose(scene.objects[0].bounds()[0], (-1, -1, -1))
+
+
+def test_an_array_of_materials_and_one_povc_cannot_build_is_refused_by_name():
+    d = declared("#declare M = material { texture { pigment { rgb 1 } } }\n#declare A = array[2] { M, M }")
+    assert len(d["A"].items) == 2
+    with pytest.raises(SceneError, match="'ripples' is a POV-Ray keyword povc does not support yet"):
+        parse_text("#declare W = material { texture { normal { ripples 0.5 } } }\n#declare A = array[2] { W, W }")

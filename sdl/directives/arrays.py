@@ -97,6 +97,9 @@ class Arrays:
             found = len(out) // math.prod(dims[1:])
         else:
             tokens = self._collect_balanced(opener, "LBRACE", "RBRACE")[1:-1]
+            missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+            if missing is not None:
+                raise missing.data      # an element povc cannot build: the array is refused with it
             if not tokens:
                 out, found = [], 0
             else:
