@@ -1,10 +1,12 @@
 """Questions a scene asks of its declared objects while it is read: ``trace()`` and ``inside()``.
 
 POV-Ray answers them at parse time with its own intersection and inside tests;
-povc asks the tracer's model of the object (the numpy path: ``Node.hit`` for the
-first crossing, ``Node.intervals`` for inside), so no shape is written twice.
-What a declared object needs beyond the node itself (which of its shapes are
-inverted) is worked out once per object and kept while the object lives.
+povc asks the tracer's model of the object, so no shape is written twice: the
+first crossing from the compiled kernels where the object flattens into their
+rows (``tracer/flat.py``), else from the numpy path (``Node.hit``); inside from
+``Node.intervals``.  What a declared object needs beyond the node itself (its
+flattened rows, which of its shapes are inverted) is made once per object and
+kept while the object lives, as scenes call trace() thousands of times.
 """
 from __future__ import annotations
 
@@ -12,7 +14,9 @@ import weakref
 
 import numpy as np
 
+from tracer import compiled
 from tracer.clip import inside_at
+from tracer.flat import FlatPrimitives, split_flat
 from tracer.csg import Difference
 from tracer.shapes import Disc
 
@@ -44,6 +48,27 @@ def _leaf_signs(node) -> dict:
     return signs
 
 
+# per declared object: (the transform it had, its FlatPrimitives or None for the numpy path)
+_PREPARED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _first_hit(node, o, d):
+    """The object's first crossing of the rays (world space), from the compiled rows when the
+    whole object flattens into them.  A node moved since it was prepared is prepared again."""
+    prepared = _PREPARED.get(node)
+    if prepared is None or prepared[0] is not node.transform:
+        flat, kernels = None, compiled.load()
+        if kernels is not None:
+            rows, rest = split_flat([node])
+            if rows and not rest:
+                flat = FlatPrimitives(rows, kernels)
+        prepared = _PREPARED[node] = (node.transform, flat)
+    flat = prepared[1]
+    if flat is None:
+        return node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
+    return flat.hit(o, d, np.full(len(o), TRACE_MIN_DISTANCE), np.full(len(o), np.inf))
+
+
 def _members(node):
     """The node and every node under it."""
     stack = [node]
@@ -67,7 +92,7 @@ def trace(node, origin, direction):
     if not length > 0:
         return zero, zero
     d = d / length
-    hit = node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
+    hit = _first_hit(node, o, d)
     t = float(hit.t[0])
     if not np.isfinite(t):
         return zero, zero
