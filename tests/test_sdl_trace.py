@@ -36,7 +36,7 @@ QUERIED = [
     ("inverse_union", "union { sphere { 0, 0.8 } box { <0.5, -1, -1>, <1.5, 0.2, 1> } inverse }", False),
     ("nested_difference", "difference { box { -1.5, 1.5 } difference { sphere { 0, 4 } box { -0.5, 0.5 } } }", True),
     ("start_inside", "sphere { <0.3, 4, -3.3>, 0.5 }", True),
-    ("inverse_in_difference", "difference { sphere { 0, 1.1 } sphere { <0, 1, -1>, 0.9 inverse } }", False),
+    ("inverse_in_difference", "difference { sphere { 0, 1.1 } sphere { <0, 1, -1>, 0.9 inverse } }", True),
 ]
 
 # more shapes whose boxes are POV-Ray's (povc's disc and polygon boxes are not: POV-Ray gives them a

@@ -66,8 +66,9 @@ class CSG(Node):
         return self._local_bounds
 
     def _combined_bounds(self):
-        """The box of the members' boxes: all of them for a union, their overlap for an
-        intersection (the unbounded ones left out), the first member's for a difference."""
+        """The box of the members' boxes as POV-Ray bounds CSG: all of them for a union, their
+        overlap for an intersection (the unbounded ones left out, axis-aligned planes' half-spaces
+        in), the first member's for a difference (cut by any subtracted inverse member's)."""
         if not self.items:
             return None
         lo, hi = parent_boxes(self.items)
@@ -81,7 +82,14 @@ class CSG(Node):
                 lo, hi = np.maximum(lo, half_lo), np.minimum(hi, half_hi)
             return (lo, hi) if np.all(lo <= hi) else None      # an empty box: POV-Ray keeps none
         if self.operation == "difference":
-            return (lo[0], hi[0]) if bounded[0] else None
+            if not bounded[0]:
+                return None
+            # a subtracted inverse solid is intersected: its box bounds the result too
+            lo, hi = lo[0], hi[0]
+            for box in (m.outline_bounds() for m in self.items[1:] if m.inverse):
+                if box is not None:
+                    lo, hi = np.maximum(lo, box[0]), np.minimum(hi, box[1])
+            return (lo, hi) if np.all(lo <= hi) else None
         if not bounded.all():
             return None
         return lo.min(axis=0), hi.max(axis=0)

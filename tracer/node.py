@@ -62,11 +62,13 @@ class Node:
         return None
 
     def bounds(self):
-        """(lo, hi) in the parent's space, or None when unbounded."""
+        """(lo, hi) in the parent's space, or None when unbounded (an inverse solid is)."""
+        return None if self.inverse else self.outline_bounds()
+
+    def outline_bounds(self):
+        """(lo, hi) of the surface in the parent's space, inverse or not; None when unbounded."""
         b = self.local_bounds()
         if b is None:
-            return None
-        if self.inverse:
             return None
         lo, hi = b
         corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])

@@ -3,10 +3,7 @@ sequence), ``min_extent()`` and ``max_extent()``.
 """
 from __future__ import annotations
 
-import numpy as np
-
 from tracer import Node
-from tracer.node import transformed_boxes
 
 from ..errors import SceneError
 from ..values import Vector
@@ -52,11 +49,7 @@ class Intrinsics:
                                 f"{what}() needs an object but found {values_type_name(value)}")
         box = value.bounds()
         if box is None and value.inverse and not value.children():
-            # POV-Ray's inverse turns a shape inside out but leaves its box as it was
-            local = value.local_bounds()
-            if local is not None:
-                box = transformed_boxes(np.array([local]), value.transform.matrix[None])
-                box = (box[0][0], box[1][0])
+            box = value.outline_bounds()    # POV-Ray's inverse turns a shape inside out, its box kept
         if box is None:
             box = ((-_HUGE_EXTENT,) * 3, (_HUGE_EXTENT,) * 3)
         corner = [min(max(float(c), -_HUGE_EXTENT), _HUGE_EXTENT) for c in box[pick]]
