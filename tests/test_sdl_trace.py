@@ -36,6 +36,14 @@ QUERIED = [
     ("inverse_union", "union { sphere { 0, 0.8 } box { <0.5, -1, -1>, <1.5, 0.2, 1> } inverse }", False),
     ("nested_difference", "difference { box { -1.5, 1.5 } difference { sphere { 0, 4 } box { -0.5, 0.5 } } }", True),
     ("start_inside", "sphere { <0.3, 4, -3.3>, 0.5 }", True),
+    ("solid_mesh", "mesh { triangle { <-2, -1, -2>, <2, -1, -2>, <0, -1, 2> } triangle { <-2, -1, -2>, <2, -1, -2>, <0, 2, 0> } "
+     "triangle { <2, -1, -2>, <0, -1, 2>, <0, 2, 0> } triangle { <0, -1, 2>, <-2, -1, -2>, <0, 2, 0> } inside_vector y }", True),
+    ("solid_isosurface", "isosurface { function { x * x + y * y + z * z - 1 } contained_by { box { -2, 2 } } }", True),
+    ("solid_blob", "blob { threshold 0.5 sphere { 0, 1, 1 } sphere { <0.5, 0.3, 0>, 1, 1 } }", True),
+    ("solid_lathe", "lathe { linear_spline 3, <0, -1>, <1.2, 0.3>, <0.2, 1> }", True),
+    ("solid_sor", "sor { 4, <0, -1>, <1, -0.8>, <0.6, 0.5>, <0.2, 1.5> }", True),
+    ("solid_prism", "prism { linear_sweep linear_spline -1, 0.5, 4, <-1, -1>, <1.5, -1>, <0.5, 1>, <-1, -1> }", True),
+    ("solid_text", 'text { ttf "timrom.ttf" "W" 0.5, 0 scale 3 translate <-1, -1, -0.2> }', True),
     ("inverse_in_difference", "difference { sphere { 0, 1.1 } sphere { <0, 1, -1>, 0.9 inverse } }", True),
 ]
 
@@ -156,12 +164,11 @@ def test_trace_without_normal_and_in_a_macro_by_reference():
     assert np.allclose(d["Q"], (1, 0, 0))
 
 
-def test_inside_of_solids_and_of_shapes_without_an_inside():
+def test_inside_of_solids():
     d = declared("#declare S = sphere { 0, 1 }\n#declare I = sphere { 0, 1 inverse }\n#declare H = plane { y, 0 }\n"
-                 "#declare T = triangle { <-1, 0, -1>, <1, 0, -1>, <0, 0, 1> }\n#declare A = inside(S, <0.5, 0, 0>);\n"
-                 "#declare B = inside(I, <0.5, 0, 0>);\n#declare C = inside(H, <3, -1, 7>);\n"
-                 "#declare E = inside(T, <0, 0, 0>);")
-    assert (d["A"], d["B"], d["C"], d["E"]) == (1.0, 0.0, 1.0, 0.0)
+                 "#declare A = inside(S, <0.5, 0, 0>);\n"
+                 "#declare B = inside(I, <0.5, 0, 0>);\n#declare C = inside(H, <3, -1, 7>);")
+    assert (d["A"], d["B"], d["C"]) == (1.0, 0.0, 1.0)
 
 
 @pytest.mark.parametrize("src, expected", [
@@ -171,6 +178,8 @@ def test_inside_of_solids_and_of_shapes_without_an_inside():
      "t.pov:3:34: trace()'s fourth argument must be a declared vector identifier, not a float 'F'"),
     ("#declare D = disc { 0, y, 1 }\n#if (inside(D, 0)) #end",
      "t.pov:2:13: inside() of an object with a disc is not supported yet"),
+    ("#declare T = union { sphere { 0, 1 } triangle { 0, x, y } }\n#if (inside(T, 0)) #end",
+     "t.pov:2:13: inside() needs a solid object: a triangle, or a mesh without inside_vector, has no inside"),
     ("#declare P = trace(sphere { 0, 1 }, 0, y);", "t.pov:1:20: expected an expression but found 'sphere'"),
     ("sphere { 0, 1 interior_texture { pigment { rgb 1 } } }",
      "t.pov:1:15: 'interior_texture' is a POV-Ray keyword povc does not support yet"),

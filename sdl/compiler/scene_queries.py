@@ -19,6 +19,7 @@ from tracer.clip import inside_at
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.csg import Difference
 from tracer.shapes import Disc
+from tracer.shapes.mesh import Mesh
 
 # POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
 TRACE_MIN_DISTANCE = 1e-6
@@ -108,11 +109,15 @@ def inside(node, point) -> bool:
     """``inside(OBJECT, POINT)``: whether the point lies inside the solid (world space).
 
     The object's crossings along a line through the point say it: inside where an odd
-    number of them lie before the point (flipped where the line starts inside).  Shapes
-    without an inside (disc, triangle, a mesh without inside_vector) cross the line in
-    zero-length pairs, so no point is inside them, as in POV-Ray.
+    number of them lie before the point (flipped where the line starts inside).  As in
+    POV-Ray a triangle or a mesh without inside_vector (a patch) has no inside to ask about.
     """
-    if any(isinstance(member, Disc) for member in _members(node)):
+    members = list(_members(node))
+    if any(isinstance(member, Mesh) and member.inside is None for member in members):
+        # POV-Ray's patch objects, and CSG holding one: "Solid object identifier expected."
+        raise ValueError("inside() needs a solid object: a triangle, or a mesh without inside_vector, "
+                         "has no inside")
+    if any(isinstance(member, Disc) for member in members):
         # POV-Ray's disc has an inside of its own (the half-space behind it); povc's disc has none
         raise ValueError("inside() of an object with a disc is not supported yet")
     p = np.asarray(point, float).reshape(1, 3)
