@@ -221,3 +221,10 @@ def test_an_array_of_materials_and_one_povc_cannot_build_is_refused_by_name():
     assert len(d["A"].items) == 2
     with pytest.raises(SceneError, match="'ripples' is a POV-Ray keyword povc does not support yet"):
         parse_text("#declare W = material { texture { normal { ripples 0.5 } } }\n#declare A = array[2] { W, W }")
+
+
+def test_trace_normal_into_an_array_element():
+    # POV-Ray 3.7 prints 0.00,1.00,0.00 for A[1]
+    d = declared("#declare S = sphere { 0, 1 }\n#declare A = array[2] { x, x }\n"
+                 "#declare P = trace(S, <0, 5, 0>, -y, A[1]);")
+    assert list(d["A"].items[0]) == [1.0, 0.0, 0.0] and np.allclose(d["A"].items[1], (0, 1, 0))
