@@ -43,17 +43,10 @@ def test_reflection_block_forms():
     assert reflection_of("metallic reflection 0.25") == (0.25, 0.25, 0.25)
 
 
-@pytest.mark.parametrize("text, message", [
-    ("reflection { 0.1, 0.5 }", "variable reflection"),
-    ("reflection { 0.1, 0.5 falloff 2 }", "variable reflection"),
-    ("reflection { 0.5 fresnel on }", "'fresnel' is a POV-Ray keyword povc does not support yet"),
-    ("reflection { 0.5 fresnel }", "'fresnel'"),
-    ("reflection { 0.5 exponent 0.5 }", "'exponent'"),
-    ("reflection { 0.5 metallic }", "'metallic'"),
-])
-def test_reflection_block_unsupported(text, message):
-    with pytest.raises(SceneError, match=message):
-        reflection_of(text)
+def test_variable_reflection_is_read():
+    """Each form is checked in tests/test_finishes.py; the max is the colour facing away."""
+    assert reflection_of("reflection { 0.1, 0.5 falloff 2 }") == (0.5, 0.5, 0.5)
+    assert reflection_of("reflection { 0.5 fresnel on metallic exponent 0.5 }") == (0.5, 0.5, 0.5)
 
 
 # ------------------------------------------------------------------ camera

@@ -19,6 +19,7 @@ from .. import values
 from ..errors import SceneError
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
+from ..materials import Material, MaterialTransform
 
 
 class TextureMapEntries(list):
@@ -35,6 +36,10 @@ class TextureRules:
         for item in c[1:]:
             items.extend(item if isinstance(item, list) else [item])
         return FinishEdit(base, items)
+
+    def material(self, c):
+        items = c[0].data.declared() if c[0] is not None else []
+        return Material(items + [MaterialTransform(m) if isinstance(m, Transform) else m for m in c[1:]])
 
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()

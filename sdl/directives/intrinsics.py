@@ -48,6 +48,8 @@ class Intrinsics:
             raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
                                 f"{what}() needs an object but found {values_type_name(value)}")
         box = value.bounds()
+        if box is None and value.inverse and not value.children():
+            box = value.outline_bounds()    # POV-Ray's inverse turns a shape inside out, its box kept
         if box is None:
             box = ((-_HUGE_EXTENT,) * 3, (_HUGE_EXTENT,) * 3)
         corner = [min(max(float(c), -_HUGE_EXTENT), _HUGE_EXTENT) for c in box[pick]]

@@ -1,0 +1,125 @@
+"""Questions a scene asks of its declared objects while it is read: ``trace()`` and ``inside()``.
+
+POV-Ray answers them at parse time with its own intersection and inside tests;
+povc asks the tracer's model of the object, so no shape is written twice: the
+first crossing from the compiled kernels where the object flattens into their
+rows (``tracer/flat.py``), else from the numpy path (``Node.hit``); inside from
+``Node.intervals``.  What a declared object needs beyond the node itself (its
+flattened rows, which of its shapes are inverted) is made once per object and
+kept while the object lives, as scenes call trace() thousands of times.
+"""
+from __future__ import annotations
+
+import weakref
+
+import numpy as np
+
+from tracer import compiled
+from tracer.clip import inside_at
+from tracer.flat import FlatPrimitives, split_flat
+from tracer.csg import Difference
+from tracer.shapes import Disc
+from tracer.shapes.mesh import Mesh
+
+# POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
+TRACE_MIN_DISTANCE = 1e-6
+
+# inside() follows one ray through the point: a direction on no axis and in no
+# diagonal plane, so that it meets the edges and corners of boxes and meshes only by chance.
+_PROBE_DIRECTION = np.array([[0.5773, 0.4913, 0.6522]]) / np.linalg.norm([0.5773, 0.4913, 0.6522])
+
+# per declared object: leaf id -> -1 where the shape is inverted (its normal flipped), else 1
+_LEAF_SIGNS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _leaf_signs(node) -> dict:
+    """Whether each shape under ``node`` is inverted as POV-Ray inverts it: by ``inverse``
+    (on it or on a CSG above it) and by being subtracted in a ``difference``."""
+    signs = _LEAF_SIGNS.get(node)
+    if signs is None:
+        signs = {}
+        stack = [(node, False)]
+        while stack:
+            current, inverted = stack.pop()
+            inverted ^= bool(current.inverse)
+            signs.setdefault(current.leaf_id, -1 if inverted else 1)
+            for k, member in enumerate(current.children()):
+                stack.append((member, inverted ^ (isinstance(current, Difference) and k > 0)))
+        _LEAF_SIGNS[node] = signs
+    return signs
+
+
+# per declared object: (the transform it had, its FlatPrimitives or None for the numpy path)
+_PREPARED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+
+
+def _first_hit(node, o, d):
+    """The object's first crossing of the rays (world space), from the compiled rows when the
+    whole object flattens into them.  A node moved since it was prepared is prepared again."""
+    prepared = _PREPARED.get(node)
+    if prepared is None or prepared[0] is not node.transform:
+        flat, kernels = None, compiled.load()
+        if kernels is not None:
+            rows, rest = split_flat([node])
+            if rows and not rest:
+                flat = FlatPrimitives(rows, kernels)
+        prepared = _PREPARED[node] = (node.transform, flat)
+    flat = prepared[1]
+    if flat is None:
+        return node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
+    return flat.hit(o, d, np.full(len(o), TRACE_MIN_DISTANCE), np.full(len(o), np.inf))
+
+
+def _members(node):
+    """The node and every node under it."""
+    stack = [node]
+    while stack:
+        current = stack.pop()
+        yield current
+        stack.extend(current.children())
+
+
+def trace(node, origin, direction):
+    """``trace(OBJECT, START, DIRECTION)``: (the first point where the ray meets the object, the
+    object's unit normal there), world space; both ``<0,0,0>`` on a miss or a zero direction.
+
+    As in POV-Ray the direction is normalised and the normal is the shape's own geometric
+    normal (no normal { } perturbation), flipped for an inverted shape.
+    """
+    o = np.asarray(origin, float).reshape(1, 3)
+    d = np.asarray(direction, float).reshape(1, 3)
+    length = float(np.linalg.norm(d))
+    zero = np.zeros(3)
+    if not length > 0:
+        return zero, zero
+    d = d / length
+    hit = _first_hit(node, o, d)
+    t = float(hit.t[0])
+    if not np.isfinite(t):
+        return zero, zero
+    normal = hit.normal[0].astype(float)
+    size = float(np.linalg.norm(normal))
+    if size > 0:
+        normal = normal / size
+    normal = normal * _leaf_signs(node).get(int(hit.leaf[0]), 1)
+    return o[0] + t * d[0], normal
+
+
+def inside(node, point) -> bool:
+    """``inside(OBJECT, POINT)``: whether the point lies inside the solid (world space).
+
+    The object's crossings along a line through the point say it: inside where an odd
+    number of them lie before the point (flipped where the line starts inside).  As in
+    POV-Ray a triangle or a mesh without inside_vector (a patch) has no inside to ask about.
+    """
+    members = list(_members(node))
+    if any(isinstance(member, Mesh) and member.inside is None for member in members):
+        # POV-Ray's patch objects, and CSG holding one: "Solid object identifier expected."
+        raise ValueError("inside() needs a solid object: a triangle, or a mesh without inside_vector, "
+                         "has no inside")
+    if any(isinstance(member, Disc) for member in members):
+        # POV-Ray's disc has an inside of its own (the half-space behind it); povc's disc has none
+        raise ValueError("inside() of an object with a disc is not supported yet")
+    p = np.asarray(point, float).reshape(1, 3)
+    crossings = node.intervals(p, _PROBE_DIRECTION)
+    return bool(inside_at(crossings, np.zeros((1, 1)))[0, 0])
