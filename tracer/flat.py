@@ -20,9 +20,9 @@ import numpy as np
 
 from . import noise
 from .clip import Bounded, Clipped
-from .compiled.layout import (BOUND, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS, INTERSECTION, INVERT, ISO, ISO_FIELDS,
-                              ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, PARAMETERS, ROUND_SPHERE, UNION,
-                              Geometry, table_row)
+from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
+                              INTERSECTION, INVERT, ISO, ISO_FIELDS, ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS,
+                              MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, Geometry, table_row)
 from .csg import Difference, Intersection, Merge, Union
 from .functions.program import OP, program
 from .hit import Hit
@@ -33,6 +33,7 @@ from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
 from .shapes.sphere import Sphere
 from .transform import IDENTITY
+from .visibility import hidden_bits, subtree_hidden_bits
 
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 LEAF_SIZE = 4
@@ -199,8 +200,10 @@ class _BoundedMember:
 
 
 def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
-    """Rows for ``node`` placed by ``parent``; False when part of it is not flat."""
+    """Rows for ``node`` placed by ``parent``; False when part of it is not flat.  ``casts``: the
+    visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+    casts |= hidden_bits(node)
     if node.texture_id >= 0:
         # the texture point of everything below is taken in this node's parent space
         texture, frame = node.texture_id, parent
@@ -213,7 +216,8 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
         return all(_bounded_member_row(m, node, parent, texture, frame, casts, rows, budget)
                    for m in node.target.items)
     if type(node) in (Merge, Intersection, Difference, Clipped, Bounded):
-        return _csg_row(node, parent, texture, frame, casts, rows, budget)
+        # a flag inside a CSG hides the whole of it (the SDL allows flags inside clips and bounds only)
+        return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget)
     if node.inverse:
         return False
     if type(node) is Union:
@@ -228,7 +232,7 @@ def split_flat(objects):
     rows, rest = [], []
     for obj in objects:
         mine = []
-        if _collect(obj, IDENTITY, -1, IDENTITY, not obj.no_shadow, mine, MAX_ROWS - len(rows)):
+        if _collect(obj, IDENTITY, -1, IDENTITY, 0 if obj.no_shadow else CASTS_SHADOW, mine, MAX_ROWS - len(rows)):
             # programs name their leaves by row: shift them to where the rows land
             for row in mine:
                 if row.program:
@@ -426,12 +430,13 @@ class FlatPrimitives:
             self.report_slopes()
         return t, prim, normal
 
-    def hit(self, o, d, tmin, tmax, *, casters=False) -> Hit:
+    def hit(self, o, d, tmin, tmax, *, casters=False, mode=NEAREST) -> Hit:
         """Closest hit of each ray among the rows (world space), as the numpy nodes report it.
 
-        With ``casters`` only shadow casters count, and no normal is computed.
+        With ``casters`` only shadow casters count, and no normal is computed; ``mode``
+        NEAREST_IMAGE or NEAREST_REFLECTED: only the rows those rays see.
         """
-        t, prim, normal = self._run(o, d, tmin, tmax, 2 if casters else 0)
+        t, prim, normal = self._run(o, d, tmin, tmax, NEAREST_CASTER if casters else mode)
         found = prim >= 0
         safe = np.where(found, prim, 0)
         texture = np.where(found, self.texture[safe], -1).astype(np.int32)
@@ -449,5 +454,5 @@ class FlatPrimitives:
 
     def blocked(self, o, d, tmin, tmax) -> np.ndarray:
         """Whether anything that casts shadows lies on each ray in (tmin, tmax)."""
-        _, prim, _ = self._run(o, d, tmin, tmax, 1)
+        _, prim, _ = self._run(o, d, tmin, tmax, ANY_CASTER)
         return prim >= 0

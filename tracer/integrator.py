@@ -15,7 +15,7 @@ from . import compiled
 from . import lighting as L
 from . import fog
 from . import noise
-from .compiled.layout import FINISH, LIGHT
+from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .normals import perturb
 from .paths import trace_rays, trace_tile
@@ -26,19 +26,21 @@ from .solids import camera_solids
 from .tolerances import MAX_DISTANCE
 
 
-def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None) -> np.ndarray:
+def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
+          reflected=False) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
     background's where the ray escapes): antialiasing compares it too.
     ``medium`` is the interior each ray travels through (-1: the air).
     ``solid`` counts the solid (not hollow) objects each ray is inside: fog
-    acts only on rays outside them all, as in POV-Ray.
+    acts only on rays outside them all, as in POV-Ray.  ``reflected``: the rays were
+    mirrored on the way (``tracer/visibility.py``: they no longer see no_reflection objects).
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     ps.rays += n
-    hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE)
+    hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
     color = sky(ps, d, ~hit.found)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
@@ -69,12 +71,13 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     e = entries(ps, tex, ppoint)
     r = e.row
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r])
+                         solid[rows][r], beyond[r], reflected)
     color[rows] = scatter(e, seen, len(rows))
     return fogged(color)
 
 
-def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond) -> np.ndarray:
+def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
+                  reflected=False) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
@@ -118,10 +121,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if go.any():
             g = np.nonzero(go)[0]
             color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
-                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None)
+                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None,
+                                    reflected=reflected)
     for g, refl, normal, w, tex in mirrors:
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
-        seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g])
+        seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True)
         exponent = ps.table.finish[tex, FINISH.EXPONENT]
         if np.any(exponent != 1.0):
             seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
@@ -145,14 +149,17 @@ def reflectivity(ps: PreparedScene, tex, cos, medium, pigment):
     return out[:, :3], out[:, 3]
 
 
-def closest_hit(ps: PreparedScene, o, d, tmin, tmax) -> Hit:
-    """The nearest surface along each ray: the compiled primitives' and the numpy nodes'."""
+def closest_hit(ps: PreparedScene, o, d, tmin, tmax, reflected=False) -> Hit:
+    """The nearest surface along each ray that image rays (or ``reflected`` rays) see: the
+    compiled primitives' and the numpy nodes'."""
+    general = ps.general_seen[reflected] if ps.hidden else ps.general_root
     if ps.flat is None:
-        return ps.general_root.hit(o, d, tmin, tmax)
-    h = ps.flat.hit(o, d, tmin, tmax)
-    if ps.general_root.items:
+        return general.hit(o, d, tmin, tmax)
+    mode = (NEAREST_REFLECTED if reflected else NEAREST_IMAGE) if ps.hidden else NEAREST
+    h = ps.flat.hit(o, d, tmin, tmax, mode=mode)
+    if general.items:
         # the numpy nodes need only look nearer than what the kernel found
-        h.update(np.arange(len(o)), ps.general_root.hit(o, d, tmin, np.minimum(tmax, h.t)))
+        h.update(np.arange(len(o)), general.hit(o, d, tmin, np.minimum(tmax, h.t)))
     return h
 
 
@@ -235,7 +242,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None):
+                raw=None, reflected=False):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
@@ -264,12 +271,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     if through.any():
         r = np.nonzero(through)[0]
         out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r],
-                                 solid=None if beyond is None else beyond[r])
+                                 solid=None if beyond is None else beyond[r], reflected=reflected)
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
-                       solid=None if solid is None else solid[r])
+                       solid=None if solid is None else solid[r], reflected=True)
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out

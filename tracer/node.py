@@ -29,6 +29,7 @@ class Node:
         self.texture = texture        # tracer.scene.Texture or None (inherited)
         self.texture_id = -1          # assigned when the scene is prepared
         self.no_shadow = no_shadow
+        self.no_image = self.no_reflection = False    # which rays see it (tracer/visibility.py)
         self.inverse = inverse
         self.origin = origin          # where it was made, e.g. "scene.pov:12:3"
         self.leaf_id = next(_leaf_ids)

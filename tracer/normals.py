@@ -120,9 +120,9 @@ class Normal:
             return Checker.cells(q).astype(np.float64)
         return self.source.shaped_values(q)
 
-    def warped(self, q) -> np.ndarray:
+    def turbulent_points(self, q) -> np.ndarray:
         """Pattern-space points after the pattern's turbulence warp."""
-        return q if self.source is None else self.source.warped(q)
+        return q if self.source is None else self.source.turbulent_points(q)
 
 
 def _unit(v):
@@ -161,7 +161,7 @@ def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
         raise ValueError("No normal type given.")
     scale = not no_bump_scale
     m = _into(n, linear, scale)
-    q = pattern.warped(q)
+    q = pattern.turbulent_points(q)
     if pattern.normal_map is not None and pattern.kind != "average":
         m = _mapped(pattern, m, q, generator, no_bump_scale)
     elif pattern.kind == "average":

@@ -29,6 +29,7 @@ from .solids import solid_textures
 from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
+from .visibility import subtree_hidden_bits, visible_to
 
 
 @dataclass
@@ -115,6 +116,10 @@ class PreparedScene:
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
+        # no_image and no_reflection (tracer/visibility.py): what image and reflected rays see
+        self.hidden = any(subtree_hidden_bits(o) for o in scene.objects)
+        if self.hidden:
+            self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
         self.shadow_root = Union([o for o in general if not o.no_shadow])
         self.scale = scene_scale([o.bounds() for o in scene.objects])
         self.min_hit = MIN_HIT_DISTANCE * self.scale

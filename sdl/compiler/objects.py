@@ -16,6 +16,7 @@ from tracer.instance import Instance
 from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Quartic,
                            Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
+from tracer.visibility import subtree_hidden_bits
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
 from tracer.shapes.height_field import HeightField
@@ -311,6 +312,9 @@ class ObjectRules:
         if kind != "union":
             for k, child in enumerate(children, 1):
                 self._refuse_open_solids(child, k, f"inside {kind}")
+                if subtree_hidden_bits(child):
+                    self.fail(k, f"no_image or no_reflection on a member of {kind} is not supported yet "
+                                 "(on the whole object it is)")
         node = _CSG[kind](children, origin=self.origin(c[0]))
         return self.apply_mods(node, c[i:], i)
 

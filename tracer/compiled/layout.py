@@ -128,12 +128,23 @@ FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", 
 FOG_FIELDS = FOG.WIDTH
 
 
+# -- which rays see a row: its bits of ``casts``, and the closest-hit loop's modes -----------
+# An image ray is a camera ray, or one refracted from it with no reflection on the way; a
+# reflected ray has been mirrored somewhere on the way (POV-Ray's no_image, no_reflection).
+CASTS_SHADOW, NO_IMAGE, NO_REFLECTION = 1, 2, 4
+(NEAREST,               # every row, the nearest hit and its normal
+ ANY_CASTER,            # shadow casters only, the first blocker found
+ NEAREST_CASTER,        # shadow casters only, the nearest (transparent blockers), no normal
+ NEAREST_IMAGE,         # NEAREST for image rays: rows without NO_IMAGE
+ NEAREST_REFLECTED) = range(5)   # NEAREST for reflected rays: rows without NO_REFLECTION
+
+
 # -- the flat table and its hierarchy, as the kernels take them ------------------------------
 # ``closest`` and ``trace_paths`` take these arrays first (after the rays), in this order, with
 # these types (numba's spelling; build.py compiles them so): tracer/flat.py hands them over
 # as one ``Geometry``.
 GEOMETRY = {
-    "kind": "i8[::1]", "inv": "f8[:,:,::1]", "par": "f8[:,::1]", "casts": "i8[::1]", "unbounded": "i8[::1]",
+    "kind": "i8[::1]", "inv": "f8[:,:,::1]", "par": "f8[:,::1]", "casts": "i8[::1]", "unbounded": "i8[::1]",   # casts: visibility bits
     # the bounding hierarchy
     "node_lo": "f8[:,::1]", "node_hi": "f8[:,::1]", "node_left": "i8[::1]", "node_right": "i8[::1]",
     "node_first": "i8[::1]", "node_count": "i8[::1]", "node_axis": "i8[::1]", "order": "i8[::1]",

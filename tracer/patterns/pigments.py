@@ -151,10 +151,10 @@ class PatternPigment(Pigment):
     def pattern_values(self, p):
         """(the pattern's values (N,) after frequency, phase and wave, the point after the
         turbulence warp (N, 3)) at points in pattern space: what a map is looked up with."""
-        p = self.warped(p)
+        p = self.turbulent_points(p)
         return self.shaped_values(p), p
 
-    def warped(self, p):
+    def turbulent_points(self, p):
         """Points (N, 3) in pattern space after the turbulence warp (the points themselves for a
         pattern that takes its turbulence itself, or without turbulence)."""
         if lookup(self.pattern).turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):

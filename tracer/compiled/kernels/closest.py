@@ -3,7 +3,8 @@
 
 import numpy as np
 
-from ..layout import CSG, INF, ISOSURFACE, MAX_CROSSINGS, MAX_DEPTH, SCRATCH
+from ..layout import (ANY_CASTER, CASTS_SHADOW, CSG, INF, ISOSURFACE, MAX_CROSSINGS, MAX_DEPTH, NEAREST_CASTER,
+                      NEAREST_IMAGE, NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, SCRATCH)
 from ..jit import kernel
 from .csg import csg
 from .primitives import first_crossing, local_normal
@@ -30,14 +31,19 @@ def _closest_kernel(with_isosurfaces):
                  hf, hf_data, out_t, out_prim, out_normal):
         """Fill ``out_t`` (inf: no hit), ``out_prim`` (-1) and world ``out_normal`` per ray.
 
-        ``mode`` 0: every primitive, the nearest hit with its normal; 1: shadow
-        casters only, the first blocker found (any hit); 2: shadow casters only,
-        the nearest (for transparent blockers), no normal.  The hierarchy is
+        ``mode`` (``layout``): NEAREST, every primitive, the nearest hit with its normal;
+        ANY_CASTER, shadow casters only, the first blocker found (any hit); NEAREST_CASTER,
+        shadow casters only, the nearest (for transparent blockers), no normal;
+        NEAREST_IMAGE and NEAREST_REFLECTED, NEAREST among the rows image rays or
+        reflected rays see (the bits of ``casts``).  The hierarchy is
         walked with a stack, nearer child first; a CSG row runs its program.
         Every array is passed once, here: the loop over rays calls only small
         inlined helpers, so no array changes hands (and reference counts) per ray.
         """
-        casters, first = mode != 0, mode == 1
+        casters, first = mode == ANY_CASTER or mode == NEAREST_CASTER, mode == ANY_CASTER
+        shows = CASTS_SHADOW if casters else 0        # the bits a row needs, and those it must not have
+        hides = NO_IMAGE if mode == NEAREST_IMAGE else (NO_REFLECTION if mode == NEAREST_REFLECTED else 0)
+        normals = not casters
         stack = np.empty(128, np.int64)
         roots = np.empty(MAX_CROSSINGS)         # a primitive's first() may list all its crossings here
         st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
@@ -56,7 +62,7 @@ def _closest_kernel(with_isosurfaces):
             done = False
             for u in range(unbounded.shape[0]):
                 i = unbounded[u]
-                if casters and casts[i] == 0:
+                if (casts[i] & shows) != shows or (casts[i] & hides) != 0:
                     continue
                 if kind[i] == CSG:
                     t, hit, p = csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg, prog_tol,
@@ -86,7 +92,7 @@ def _closest_kernel(with_isosurfaces):
                     if node_count[j] > 0:
                         for q in range(node_first[j], node_first[j] + node_count[j]):
                             i = order[q]
-                            if casters and casts[i] == 0:
+                            if (casts[i] & shows) != shows or (casts[i] & hides) != 0:
                                 continue
                             if kind[i] == CSG:
                                 t, hit, p = csg(kind, inv, par, prog_first[i], prog_count[i], prog_op, prog_arg,
@@ -121,7 +127,7 @@ def _closest_kernel(with_isosurfaces):
                 continue
             out_t[r] = best
             out_prim[r] = prim
-            if mode != 0:
+            if not normals:
                 continue
             if with_isosurfaces and kind[prim] >= ISOSURFACE:
                 iso_parts[r] = part            # its normal comes below, out of this loop
@@ -131,7 +137,7 @@ def _closest_kernel(with_isosurfaces):
             # object normal to world: the inverse transpose
             for k in range(3):
                 out_normal[r, k] = inv[prim, 0, k] * nx + inv[prim, 1, k] * ny + inv[prim, 2, k] * nz
-        if with_isosurfaces and mode == 0:
+        if with_isosurfaces and normals:
             special_normals(o, d, inv, par, kind, out_t, out_prim, iso_parts, functions, out_normal)
 
     return _closest

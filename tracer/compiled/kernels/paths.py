@@ -4,7 +4,8 @@ import math
 
 import numpy as np
 
-from ..layout import BOUND_HUGE, CAMERA, FINISH, LIGHT, POINT_LIGHT, SETTINGS
+from ..layout import (ANY_CASTER, BOUND_HUGE, CAMERA, FINISH, LIGHT, NEAREST, NEAREST_CASTER, NEAREST_IMAGE,
+                      NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, POINT_LIGHT, SETTINGS)
 from ..jit import kernel
 from .area_lights import area_shadows
 from .closest import _closest
@@ -81,7 +82,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     tilts = False
     for k in range(normal_kind.shape[0]):
         tilts = tilts or normal_kind[k] != 0
-    shadow_mode = 2 if transparency else 1      # the nearest caster (to filter by), or any
+    shadow_mode = NEAREST_CASTER if transparency else ANY_CASTER   # the nearest caster (to filter by), or any
+    hidden = False          # whether some rows hide from image or reflected rays
+    for k in range(casts.shape[0]):
+        hidden = hidden or (casts[k] & (NO_IMAGE | NO_REFLECTION)) != 0
     n_lights = light_position.shape[0]
     n_areas = 0
     for k in range(n_lights):
@@ -95,6 +99,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     medium = np.full(n, -1, np.int64)
     within = solid.copy()              # how many solid objects each ray is in (fog stays outside them)
     weight, tint = np.ones(n), np.ones((n, 3))
+    reflected = np.zeros(n, np.int64)  # 1 for rays mirrored somewhere on the way (no longer image rays)
     records, rays, level = 0, 0, 1
     for i in range(n):
         color[i, 0] = color[i, 1] = color[i, 2] = 0.0
@@ -102,10 +107,23 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     while n > 0:
         rays += n
         t, prim, normal = np.empty(n), np.empty(n, np.int64), np.empty((n, 3))
-        _closest(ro, rd, np.full(n, min_hit), np.full(n, max_distance), 0, kind, inv, par, casts, unbounded,
-                 node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
-                 prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
-                 noise_hash, iso_gradient, hf, hf_data, t, prim, normal)
+        for group in range(2 if hidden else 1):
+            # image rays and reflected rays see different rows when some hide from either
+            mode, rows = NEAREST, np.arange(n)
+            if hidden:
+                mode = NEAREST_REFLECTED if group == 1 else NEAREST_IMAGE
+                rows = np.nonzero(reflected == group)[0]
+            m = rows.shape[0]
+            if m == 0:
+                continue
+            g_t, g_prim, g_normal = np.empty(m), np.empty(m, np.int64), np.empty((m, 3))
+            _closest(ro[rows], rd[rows], np.full(m, min_hit), np.full(m, max_distance), mode, kind, inv, par,
+                     casts, unbounded, node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis,
+                     order, prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants,
+                     noise_values, noise_hash, iso_gradient, hf, hf_data, g_t, g_prim, g_normal)
+            for j in range(m):
+                t[rows[j]], prim[rows[j]] = g_t[j], g_prim[j]
+                normal[rows[j], 0], normal[rows[j], 1], normal[rows[j], 2] = g_normal[j, 0], g_normal[j, 1], g_normal[j, 2]
         # the points, their normals facing the ray, and a shadow ray per light that may reach them
         point = np.empty((n, 3))
         to_light = np.empty((n, lights, 3))
@@ -201,6 +219,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         nro, nrd, ntint = np.empty((2 * n, 3)), np.empty((2 * n, 3)), np.empty((2 * n, 3))
         nweight, nowner, nmedium = np.empty(2 * n), np.empty(2 * n, np.int64), np.empty(2 * n, np.int64)
         nwithin = np.empty(2 * n, np.int64)
+        nreflected = np.empty(2 * n, np.int64)
         for i in range(n):
             r = owner[i]
             if n_fogs > 0 and within[i] == 0:
@@ -337,6 +356,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     ntint[live, 0], ntint[live, 1], ntint[live, 2] = tint[i, 0] * k0, tint[i, 1] * k1, tint[i, 2] * k2
                     nweight[live], nowner[live], nmedium[live] = w, r, into
                     nwithin[live] = beyond
+                    nreflected[live] = 1 if total else reflected[i]     # POV-Ray mirrors it as a reflection
                     live += 1
             # the mirrored ray, when it still matters
             w = weight[i] * m_factor
@@ -352,10 +372,11 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             nrd[live, 0], nrd[live, 1], nrd[live, 2] = mx, my, mz
             nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
             nwithin[live] = within[i]
+            nreflected[live] = 1
             live += 1
         n = live
         ro, rd, tint = nro[:n].copy(), nrd[:n].copy(), ntint[:n].copy()
         weight, owner, medium = nweight[:n].copy(), nowner[:n].copy(), nmedium[:n].copy()
-        within = nwithin[:n].copy()
+        within, reflected = nwithin[:n].copy(), nreflected[:n].copy()
         level += 1
     counts[0], counts[1] = records, rays

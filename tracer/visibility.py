@@ -1,0 +1,45 @@
+"""Which rays see an object: POV-Ray's ``no_image`` and ``no_reflection``.
+
+An image ray is a camera ray, or one refracted from it with no reflection on the way; a
+reflected ray has been mirrored somewhere on the way, refracted since or not (a total
+internal reflection counts as a mirror).  ``no_image`` hides an object from image rays,
+``no_reflection`` from reflected rays; shadow rays see both, so such an object still casts
+its shadow.  A flag on an object holds for everything in it.  The flags are bits of each
+row's ``casts`` in the compiled table (``layout.NO_IMAGE``, ``layout.NO_REFLECTION``).
+"""
+from __future__ import annotations
+
+from .compiled.layout import NO_IMAGE, NO_REFLECTION
+from .instance import Instance
+
+
+def hidden_bits(node) -> int:
+    """The node's own flags as bits (an ``object { }`` copy has its target's too)."""
+    bits = (NO_IMAGE if getattr(node, "no_image", False) else 0) | (
+        NO_REFLECTION if getattr(node, "no_reflection", False) else 0)
+    return bits | hidden_bits(node.target) if isinstance(node, Instance) else bits
+
+
+def subtree_hidden_bits(node) -> int:
+    """The flags of the node and of everything in it."""
+    bits, todo = 0, [node]
+    while todo:
+        n = todo.pop()
+        bits |= hidden_bits(n)
+        todo.extend(n.children())
+    return bits
+
+
+def visible_to(objects, reflected: bool) -> list:
+    """The top-level objects that image rays (``reflected`` False) or reflected rays see;
+    a ValueError for one that hides only part of itself (numpy nodes take flags whole)."""
+    hide = NO_REFLECTION if reflected else NO_IMAGE
+    seen = []
+    for obj in objects:
+        bits = subtree_hidden_bits(obj)
+        if bits & ~hidden_bits(obj):
+            raise ValueError(f"{obj.origin}: no_image or no_reflection on part of this object is not supported "
+                             "yet (only on the whole object)")
+        if not bits & hide:
+            seen.append(obj)
+    return seen
