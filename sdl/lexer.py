@@ -222,7 +222,10 @@ def mesh_lists(text, filename):
             continue
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")         # numpy warns where it stops early: then the counts differ
-            numbers = np.fromstring(body.translate(_BRACKETS), sep=",")
+            try:
+                numbers = np.fromstring(body.translate(_BRACKETS), sep=",")
+            except ValueError:                       # newer numpy: data it cannot read to the end
+                continue
         size = (len(numbers) - 1) // vectors
         if size not in (2, 3) or len(numbers) != 1 + size * vectors or not _well_formed(body, size):
             continue

@@ -72,6 +72,7 @@ def type_name(v) -> str:
 
 # Names of the tracer's model types, as POV-Ray calls them.
 _TRACER_KINDS = {"Function": "function", "Transform": "transform", "Texture": "texture", "Finish": "finish",
+                 "Layered": "texture", "TextureMap": "texture", "Average": "texture",
                  "PointLight": "light_source", "Solid": "pigment", "Checker": "pigment"}
 
 

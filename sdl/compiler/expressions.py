@@ -120,6 +120,10 @@ class ExpressionRules:
         color = list(self.convert(0, c[0], to_color))
         return self._set_channels(color, c[1:])
 
+    def color_id_modified(self, c):
+        """``Name filter f`` (no ``color`` keyword): a declared colour with channels changed."""
+        return self._set_channels(list(self.convert(0, c[0].data, to_color)), c[1:])
+
     def color_parts(self, c):
         return self._set_channels([0.0] * 5, c)
 
