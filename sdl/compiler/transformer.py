@@ -26,6 +26,7 @@ from .lights import LightRules
 from .meshes import MeshRules
 from .modifiers import ModifierRules
 from .objects import ObjectRules
+from .patterns import PatternRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
 from .text import TextRules
@@ -45,7 +46,7 @@ def first_token(tree):
     return None
 
 
-class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
+class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, CameraRules, ObjectRules,
                ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
