@@ -7,12 +7,26 @@ the pigment's block then applies its modifiers (``sdl/materials.py``).
 """
 from __future__ import annotations
 
-from tracer.patterns import PatternPigment
-from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MAX_EXPONENT
+from dataclasses import dataclass
+
+from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment
+from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 
 from ..materials import PatternMod
 from ..values import to_vector
 from .objects import _warn
+
+
+@dataclass
+class ExponentMod(PatternMod):
+    """``exponent n``: as in POV-Ray, a mandel of exponent other than 2 loses mandel's default
+    colour map (it is another pattern there, whose default is grey)."""
+
+    def apply(self, pigment):
+        out = super().apply(pigment)
+        if isinstance(out, PatternPigment) and out.color_map is MANDEL_COLOR_MAP and self.value != 2:
+            out.color_map = ColorMap(GRAY_MAP)
+        return out
 
 
 class PatternRules:
@@ -29,7 +43,7 @@ class PatternRules:
 
     def pigment_mandel(self, c):
         """mandel ITERATIONS."""
-        out = PatternPigment("mandel")
+        out = PatternPigment("mandel", MANDEL_COLOR_MAP)
         out.iterations = self._iterations(c, 0)
         return out
 
@@ -67,7 +81,7 @@ class PatternRules:
             _warn(self.token(0), f"Invalid fractal pattern exponent {n}. Supported exponents are 2 to "
                   f"{MAX_EXPONENT}. Using default exponent 2.")
             n = 2
-        return PatternMod("exponent", n)
+        return ExponentMod("exponent", n)
 
     def _colouring(self, c, name, types):
         kind = int(self.num(c, 0, f"a float {name} type"))

@@ -26,6 +26,7 @@ from math import comb
 
 import numpy as np
 
+from .maps import ColorMap
 from .registry import pattern
 
 MAX_EXPONENT = 33           # mandel and julia take exponents 2 .. 33 (others fall back to 2, as in POV-Ray)
@@ -33,6 +34,10 @@ EXTERIOR_TYPES = range(0, 9)
 INTERIOR_TYPES = range(0, 7)
 DEFAULT_EXTERIOR = (1, 1.0)
 DEFAULT_INTERIOR = (0, 1.0)
+
+# mandel's default colour map (POV-Ray's, for exponent 2 only: the others and julia and magnet are grey)
+MANDEL_MAP = ((0.001, (0, 0, 0)), (0.001, (0, 1, 1)), (0.012, (1, 1, 0)), (0.015, (1, 0, 1)), (0.1, (0, 1, 1)))
+MANDEL_COLOR_MAP = ColorMap(MANDEL_MAP)     # one object: an exponent other than 2 replaces it by grey
 
 
 def signed_binomials(exponent: int) -> np.ndarray:
@@ -173,7 +178,7 @@ def _settings(pig):
 FRACTAL_PARAMS = {"iterations": 0, "exterior": DEFAULT_EXTERIOR, "interior": DEFAULT_INTERIOR}
 
 
-@pattern("mandel", params={**FRACTAL_PARAMS, "exponent": 2})
+@pattern("mandel", default_map=MANDEL_MAP, params={**FRACTAL_PARAMS, "exponent": 2})
 def _mandel(p, pig, gen):
     """The Mandelbrot set: c the point, z from c."""
     iterations, exterior, interior = _settings(pig)
