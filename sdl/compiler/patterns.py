@@ -1,6 +1,6 @@
 """The compiler's rules for the patterns with a syntax of their own (grammar: ``special_pattern``)
 and for their modifiers: the fractals mandel, julia and magnet (``exponent``, ``exterior``,
-``interior``).
+``interior``), image_pattern, density_file (``interpolate``) and the object pattern.
 
 Each makes a ``PatternPigment`` of the registered pattern with its settings;
 the pigment's block then applies its modifiers (``sdl/materials.py``).
@@ -9,11 +9,17 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment
+from lark import Token
+
+from tracer.image import read_colour_alpha
+from tracer.node import Node
+from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, lookup
+from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
+from tracer.patterns.image_map import ImageMap, image_pixels, is_palette_png
 
 from ..materials import PatternMod
-from ..values import to_vector
+from ..values import to_color, to_vector
 from .objects import _warn
 
 
@@ -100,3 +106,61 @@ class PatternRules:
     def pat_interior(self, c):
         """interior TYPE, FACTOR of mandel, julia and magnet (0 .. 6)."""
         return self._colouring(c, "interior", INTERIOR_TYPES)
+
+    # -- image_pattern, density_file, object -----------------------------------------------------------
+
+    def pigment_image_pattern(self, c):
+        """image_pattern { [type] "file" items }: the picture's grey (or alpha) as the value."""
+        path, items = c[0], {}
+        for i, item in enumerate(c[1:], 1):
+            key, value = item
+            if key == "unsupported" and value == "use_alpha":
+                key, value = "use_alpha", True
+            elif key == "unsupported":
+                self.fail(i, f"'{value}' in an image_pattern is not supported yet")
+            elif key in ("index", "gamma", "filter_all", "transmit_all"):
+                self.fail(i, f"{key.replace('_all', ' all')} in an image_pattern is not supported yet")
+            items[key] = value
+        if is_palette_png(path):
+            self.fail(0, "an image_pattern of a palette image (its colour index as the value) is not supported yet")
+        try:
+            pixels = image_pixels(path)
+            image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
+                             once=items.get("once", False))
+        except (ValueError, OSError) as e:
+            self.fail(0, str(e))
+        out = PatternPigment("image_pattern")
+        out.image, out.use_alpha = image, bool(items.get("use_alpha", False))
+        out.has_alpha = read_colour_alpha(path)[1] is not None     # use_alpha reads red without it
+        return out
+
+    def pigment_density_file(self, c):
+        """density_file df3 "file": the grid's values in the unit cube."""
+        path = self.data_file(0, c[0], "density file")
+        out = PatternPigment("density_file")
+        try:
+            out.density = read_df3(path)
+        except (ValueError, OSError) as e:
+            self.fail(0, f"Cannot read media density file: {e}")
+        return out
+
+    def pat_interpolate(self, c):
+        """interpolate n of density_file: 0 (the cell) or 1 (trilinear)."""
+        n = int(self.num(c, 0, "a float interpolate"))
+        if n not in (0, 1):
+            self.fail(0, f"density_file interpolate {n} (tricubic and others) is not supported yet: only 0 and 1")
+        return PatternMod("interpolate", n)
+
+    def pigment_object_pattern(self, c):
+        """object { OBJ [colour0 [, colour1]] }: colour1 inside the object, colour0 outside."""
+        target = c[1]
+        if isinstance(target, Token):
+            target = self._instance(target.data, target)
+        if not isinstance(target, Node):
+            self.fail(1, "object or object identifier expected")
+        colours = [v for v in c[2:] if v is not None]
+        defaults = [colour for _, colour in lookup("object").default_map]
+        given = [self.convert(i, v, to_color) for i, v in enumerate(colours, 2)]
+        out = PatternPigment("object", [(float(k), colour) for k, colour in enumerate(given + defaults[len(given):])])
+        out.object = target
+        return out
