@@ -11,9 +11,9 @@ light_source { <-20, 30, -60> color rgb 0.6 }
   box { <-0.95, -0.95, 0>, <0.95, 0.95, 0.5> pigment { Pig } finish { Flat } translate <Column * 2 - 3, 2 - Row * 2, 0> }
 #end
 
-// row 0: the Mandelbrot set (its default colours), at exponent 3, at exponent 6 with interior type 1, magnet 1 mandel
+// row 0: the Mandelbrot set (its default colours), at exponent 3 with exterior type 8, at exponent 6 with interior type 1, magnet 1 mandel
 Tile(0, 0, pigment { mandel 60 scale 0.7 translate <0.3, 0, 0> })
-Tile(1, 0, pigment { mandel 40 exponent 3 color_map { Bands } scale 0.75 })
+Tile(1, 0, pigment { mandel 40 exponent 3 exterior 8, 3 color_map { Bands } scale 0.75 })
 Tile(2, 0, pigment { mandel 30 exponent 6 interior 1, 1 exterior 6, 0.2 color_map { Bands } scale 0.8 })
 Tile(3, 0, pigment { magnet 1 mandel 40 exterior 2, 0.4 color_map { Bands } scale 0.4 translate <0.3, 0, 0> })
 

@@ -118,6 +118,11 @@ def test_grammar_pattern_names_are_the_registry():
                for r in rules)
     assert any(r.origin.name == "pigment_pattern_block" for r in rules)
     plain |= {"function", "pigment_pattern"}
+    # the patterns with a syntax of their own (special_pattern: mandel <n>, object { ... }, ...) by their keyword
+    special = {r.alias: r.expansion[0].name for r in rules if r.origin.name == "special_pattern"}
+    from sdl.lexer import terminal_text
+    plain |= {terminal_text()[t] for t in special.values()}
+    assert len(special) >= 7
     vector = _grammar_words("vector_pattern_name")
     assert not plain & vector
     assert (plain | vector) - set(PATTERNS) == set(), "named in sdl/grammar.lark but not registered"

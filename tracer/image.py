@@ -103,12 +103,18 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None) -> None:
             os.unlink(tmp)
 
 
-def _read(path, channels: int, as_float: bool) -> np.ndarray:
+def _read(path, channels: int, as_float: bool, unassociated: bool = False) -> np.ndarray:
     """The first ``channels`` channels of an image file, (H, W, C): uint8 for 8-bit files unless
-    ``as_float`` (then values in [0, 1]), float32 otherwise."""
+    ``as_float`` (then values in [0, 1]), float32 otherwise; colours premultiplied by alpha
+    unless ``unassociated`` (the file's own values)."""
     import OpenImageIO as oiio
 
-    inp = oiio.ImageInput.open(os.fspath(path))
+    if unassociated:
+        config = oiio.ImageSpec()
+        config.attribute("oiio:UnassociatedAlpha", 1)
+        inp = oiio.ImageInput.open(os.fspath(path), config)
+    else:
+        inp = oiio.ImageInput.open(os.fspath(path))
     if inp is None:
         raise OSError(f"cannot read image {path}: {oiio.geterror()}")
     try:
@@ -133,9 +139,10 @@ def read_image(path) -> np.ndarray:
     return np.ascontiguousarray(pixels)
 
 
-def read_colour_alpha(path) -> tuple[np.ndarray, np.ndarray | None]:
-    """An image's colour (H, W, 3) and alpha (H, W) or None, as floats in [0, 1] (grey repeated)."""
-    values = np.asarray(_read(path, 4, as_float=True), dtype=np.float64)
+def read_colour_alpha(path, *, unassociated=False) -> tuple[np.ndarray, np.ndarray | None]:
+    """An image's colour (H, W, 3) and alpha (H, W) or None, as floats in [0, 1] (grey repeated);
+    the colour premultiplied by alpha unless ``unassociated``."""
+    values = np.asarray(_read(path, 4, as_float=True, unassociated=unassociated), dtype=np.float64)
     channels = values.shape[2]
     colour = values[..., :3] if channels >= 3 else np.repeat(values[..., :1], 3, axis=2)
     alpha = values[..., 3] if channels == 4 else (values[..., 1] if channels == 2 else None)

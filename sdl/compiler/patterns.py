@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import numpy as np
 from lark import Token
 
 from tracer.image import read_colour_alpha
@@ -16,7 +17,7 @@ from tracer.node import Node
 from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, lookup
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
-from tracer.patterns.image_map import ImageMap, image_pixels, is_palette_png
+from tracer.patterns.image_map import ImageMap, is_palette_png
 
 from ..materials import PatternMod
 from ..values import to_color, to_vector
@@ -124,14 +125,18 @@ class PatternRules:
         if is_palette_png(path):
             self.fail(0, "an image_pattern of a palette image (its colour index as the value) is not supported yet")
         try:
-            pixels = image_pixels(path)
+            colour, alpha = read_colour_alpha(path, unassociated=True)     # POV-Ray's values, as stored
+            pixels = np.zeros(colour.shape[:2] + (5,))
+            pixels[..., :3] = colour
+            if alpha is not None:
+                pixels[..., 4] = 1.0 - alpha
             image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
                              once=items.get("once", False))
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
         out = PatternPigment("image_pattern")
         out.image, out.use_alpha = image, bool(items.get("use_alpha", False))
-        out.has_alpha = read_colour_alpha(path)[1] is not None     # use_alpha reads red without it
+        out.has_alpha = alpha is not None          # use_alpha reads red without it
         return out
 
     def pigment_density_file(self, c):

@@ -1,0 +1,215 @@
+"""The fractal patterns (mandel, julia, magnet), image_pattern, density_file and the object pattern:
+values against POV-Ray's own (``function { pattern { ... } }``), the df3 reader, the SDL's errors."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+PLANE_POINTS = [tuple(p) for p in np.random.default_rng(17).uniform(-1.6, 1.6, (50, 2))] + [
+    (0.0, 0.0), (-0.75, 0.1), (0.25, 0.5), (-1.25, 0.02), (0.3, 0.6), (-0.1, 0.9), (1.0, 1.0), (0.37, -0.2)]
+POINTS = [(x, y, 0.0) for x, y in PLANE_POINTS]
+
+
+def _scene(body):
+    from sdl import parse_text
+    return parse_text("#version 3.7;\n" + body, "t.pov")
+
+
+def _pigment(block):
+    return _scene(f"sphere {{ 0, 1 pigment {{ {block} }} }}").objects[0].texture.pigment
+
+
+def _values(block, points=POINTS):
+    """povc's values of ``pigment { block }`` (its pattern's value, before frequency and map)."""
+    from tracer.patterns import PATTERNS
+    pig = _pigment(block)
+    return PATTERNS[pig.pattern].value(np.array(points, dtype=np.float64), pig, 2)
+
+
+def test_signed_binomials_are_the_expansion_of_a_complex_power():
+    """(a + ib)^e = sum coeff[k] a^(e-k) b^k: even k real, odd k imaginary; the table POV-Ray builds."""
+    from tracer.patterns.fractal import signed_binomials
+    assert signed_binomials(2).tolist() == [1, 2, -1]
+    assert signed_binomials(5).tolist() == [1, 5, -10, -10, 5, 1]
+    assert signed_binomials(33)[16] == 1166803110           # C(33, 16), the largest POV-Ray keeps in an int
+    z = 0.7 - 0.4j
+    for e in range(2, 12):
+        c = signed_binomials(e)
+        real = sum(c[k] * z.real ** (e - k) * z.imag ** k for k in range(0, e + 1, 2))
+        imag = sum(c[k] * z.real ** (e - k) * z.imag ** k for k in range(1, e + 1, 2))
+        assert complex(real, imag) == pytest.approx(z ** e)
+
+
+@pytest.mark.parametrize("exponent", [2, 3, 4, 5, 9])
+def test_each_power_step_is_z_to_the_exponent_plus_c(exponent):
+    from tracer.patterns.fractal import power_step
+    rng = np.random.default_rng(exponent)
+    a, b, cr, ci = rng.uniform(-1, 1, (4, 40))
+    na, nb = power_step(exponent)(a, b, cr, ci)
+    np.testing.assert_allclose(na + 1j * nb, (a + 1j * b) ** exponent + (cr + 1j * ci), rtol=1e-12, atol=1e-12)
+
+
+def test_escape_counts_and_colourings():
+    """The origin never escapes (interior 0: its factor); (1, 1) escapes at the first step (exterior 1: 0),
+    0.5 at the fourth (0.75, 1.06, 1.63, 3.15)."""
+    pts = np.array([(0.0, 0.0, 0.0), (1.0, 1.0, 0.0), (0.5, 0.0, 0.0)])
+    assert _values("mandel 20", pts).tolist() == [1.0, 0.0, pytest.approx(3 / 20)]
+    assert _values("mandel 20 interior 0, 0.3 exterior 0, 0.7", pts).tolist() == [0.3, 0.7, 0.7]
+    # exterior 2: the real part of the first z past |z| = 2: (1 + i)^2 + (1 + i) = 1 + 3i
+    assert _values("mandel 20 exterior 2, 0.5", pts)[1] == 0.5
+    assert _values("mandel 20 exterior 3, 0.5", pts)[1] == 1.5
+
+
+# (POV-Ray's pattern functions refuse exterior types 7 and 8: scenes/64_patterns_more.pov has them)
+@pytest.mark.parametrize("block", [
+    "mandel 30", "mandel 25 exponent 3", "mandel 20 exponent 4 interior 1, 1", "mandel 15 exponent 7 exterior 6, 0.3",
+    "mandel 40 interior 6, 0.5 exterior 5, 3", "mandel 40 interior 5, 2 exterior 4, 4",
+    "julia <0.353, 0.288>, 30 interior 2, 1", "julia <-0.8, 0.156>, 40 exponent 3 exterior 4, 0.1",
+    "julia <0.3, 0.5>, 20 exponent 6 interior 3, 1",
+    "magnet 1 mandel 30", "magnet 2 mandel 30 exterior 5, 0.01",
+    "magnet 1 julia <0.5, 0.3>, 25 interior 1, 1", "magnet 2 julia <0.2, 0.3>, 30 exterior 2, 0.2",
+])
+def test_fractal_values_match_povray(povray_pattern_values, block):
+    """POV-Ray's own pattern values, through its pattern function, at points of the x-y plane."""
+    expected = povray_pattern_values(block, POINTS)
+    # a pattern function's value is the pattern's after frequency (fmod 1.00001) and wave, as a pigment's
+    ours = _pigment(block).pattern_values(np.array(POINTS))[0]
+    np.testing.assert_allclose(ours, expected, atol=2e-10)
+    assert len(set(np.round(expected, 6))) > 2            # points inside and out, escaping at several steps
+
+
+def test_mandel_has_its_default_colours_only_at_exponent_2():
+    """POV-Ray gives mandel (exponent 2) its own colour map; mandel 3 .., julia and magnet are grey."""
+    from tracer.patterns.fractal import MANDEL_COLOR_MAP
+    assert _pigment("mandel 10").color_map is MANDEL_COLOR_MAP
+    grey = _pigment("mandel 10 exponent 3").color_map
+    assert grey.values.tolist() == [0, 1] and grey.colors[1, :3].tolist() == [1, 1, 1]
+    assert _pigment("julia <0, 0>, 10").color_map.values.tolist() == [0, 1]
+    mine = _pigment("mandel 10 color_map { [0 rgb 1] [1 rgb 0] } exponent 3").color_map
+    assert mine.colors[0, 0] == 1                          # a map of the scene's own stays
+
+
+@pytest.mark.parametrize("block, message", [
+    ("mandel 10 exterior 9, 1", "exterior type 9. Valid types are 0 to 8"),
+    ("mandel 10 interior 7, 1", "interior type 7. Valid types are 0 to 6"),
+    ("mandel 10 exterior 7, 0.5", "exterior type 7 needs a factor of at least 1"),
+    ("magnet 3 mandel 10", "Invalid magnet-mandel pattern type found"),
+    ("magnet 0 julia <0, 0>, 10", "Invalid magnet-julia pattern type found"),
+    ("magnet 1 mandel 10 exponent 3", "'exponent' is a modifier of mandel and julia only, not of magnet"),
+    ("bozo exterior 1, 1", "'exterior' is a modifier of"),
+    ("mandel 0", "at least 1 iteration"),
+    ("bozo interpolate 1", "'interpolate' is a modifier of density_file only"),
+    ('density_file df3 "spiral.df3" interpolate 2', r"density_file interpolate 2 \(tricubic and others\) is not supported"),
+    ('image_pattern { png "test.png" }', "image_pattern of a palette image"),
+    ('image_pattern { png "hf_test.png" use_index }', "'use_index' in an image_pattern is not supported yet"),
+    ("object { 3 }", "expected one of 'OBJECT_ID'"),
+])
+def test_bad_pattern_input_is_reported_where_it_is(block, message):
+    from sdl import SceneError, load_scene
+    scene = SCENES / "_bad_pattern_more.pov"
+    try:
+        scene.write_text(f"#version 3.7;\nsphere {{ 0, 1\n  pigment {{ {block} }} }}\n")
+        with pytest.raises(SceneError, match=message) as err:
+            load_scene(str(scene))
+        assert ":3:" in str(err.value)                       # FILE:LINE:COL of the offending line
+    finally:
+        scene.unlink()
+
+
+@pytest.mark.parametrize("keyword", ["pavement", "tiling", "slope", "aoi"])
+def test_patterns_not_done_stay_refused_by_name(keyword):
+    from sdl import SceneError
+    with pytest.raises(SceneError, match=f"'{keyword}' is a POV-Ray keyword povc does not support yet"):
+        _scene(f"sphere {{ 0, 1 pigment {{ {keyword} 1 }} }}")
+
+
+def _write_df3(path, values, dtype):
+    sz, sy, sx = values.shape
+    path.write_bytes(np.array([sx, sy, sz], ">u2").tobytes() + values.astype(dtype).tobytes())
+
+
+@pytest.mark.parametrize("dtype, top", [("u1", 255), (">u2", 65535), (">u4", 4294967295)])
+def test_df3_cells_and_trilinear_blend(tmp_path, dtype, top):
+    """The file's width per value is told by its length; 0 takes the cell, 1 blends (wrapping at the end)."""
+    from tracer.patterns import PatternPigment
+    from tracer.patterns.density_file import read_df3
+    raw = np.arange(24).reshape(2, 3, 4) * (top // 23)
+    _write_df3(tmp_path / "g.df3", raw, dtype)
+    grid = read_df3(tmp_path / "g.df3")
+    assert grid.shape == (2, 3, 4) and grid[1, 2, 3] == raw[1, 2, 3] / top
+    pig = PatternPigment("density_file")
+    pig.density = grid
+    value = lambda pts: pig_value(pig, pts)
+    # the cell (x 1, y 2, z 0) and outside the unit cube
+    assert value([(0.3, 0.7, 0.2), (1.0, 0.5, 0.5), (-0.01, 0.5, 0.5)]).tolist() == [grid[0, 2, 1], 0.0, 0.0]
+    pig.interpolate = 1
+    # halfway between cells 1 and 2 along x (cell coordinates 1.5, y 0, z 0)
+    assert value([(1.5 / 4, 0.0, 0.0)])[0] == pytest.approx((grid[0, 0, 1] + grid[0, 0, 2]) / 2)
+    # past the last cell along x the blend wraps to the first
+    assert value([(3.5 / 4, 0.0, 0.0)])[0] == pytest.approx((grid[0, 0, 3] + grid[0, 0, 0]) / 2)
+
+
+def pig_value(pig, points):
+    from tracer.patterns import PATTERNS
+    return PATTERNS[pig.pattern].value(np.array(points, dtype=np.float64), pig, 2)
+
+
+def test_df3_of_a_wrong_size_is_refused(tmp_path):
+    from tracer.patterns.density_file import read_df3
+    (tmp_path / "bad.df3").write_bytes(np.array([2, 2, 2], ">u2").tobytes() + b"\0" * 5)
+    with pytest.raises(ValueError, match="invalid density file size"):
+        read_df3(tmp_path / "bad.df3")
+
+
+def test_density_file_matches_povray(povray_pattern_values):
+    pts = [tuple(p) for p in np.random.default_rng(5).uniform(-0.1, 1.1, (40, 3))]
+    for block in ('density_file df3 "spiral.df3"', 'density_file df3 "spiral.df3" interpolate 1'):
+        np.testing.assert_allclose(_values(block, pts), povray_pattern_values(block, pts), atol=1e-9)
+
+
+def test_object_pattern_is_one_inside_the_object():
+    """Inside the object 1 (its second colour), outside 0; CSG and transforms as the object has them."""
+    pig = _pigment("object { difference { sphere { 0, 1 } sphere { <0.5, 0, 0>, 0.4 } translate x } }")
+    pts = [(1.0, 0.0, 0.0), (1.5, 0.0, 0.0), (2.5, 0.0, 0.0), (0.2, 0.0, 0.0), (1.0, 0.9, 0.0), (1.0, 0.0, -0.99)]
+    assert pig_value(pig, pts).tolist() == [1, 0, 0, 1, 1, 1]
+    assert pig.frequency == 0.0 and pig.color_map.colors[:, :3].tolist() == [[0, 0, 1], [0, 1, 0]]
+    coloured = _pigment("object { sphere { 0, 1 } rgb <1, 0, 0>, rgb <0, 0, 1> }")
+    assert coloured.color_map.colors[:, :3].tolist() == [[1, 0, 0], [0, 0, 1]]
+
+
+def test_object_pattern_matches_povray(povray_pattern_values):
+    block = "object { union { box { -0.5, 0.5 rotate <20, 30, 0> } sphere { <0.6, 0, 0>, 0.4 } } }"
+    pts = [tuple(p) for p in np.random.default_rng(9).uniform(-1, 1.1, (60, 3))]
+    expected = povray_pattern_values(block, pts)
+    np.testing.assert_array_equal(_values(block, pts), expected)
+    assert 0 < expected.sum() < len(pts)
+
+
+def test_image_pattern_is_the_grey_of_the_picture(tmp_path):
+    """Grey by POV-Ray's weights, values as stored (no gamma), 0 outside a once image; use_alpha: 1 - alpha."""
+    from PIL import Image
+    rgba = np.zeros((1, 2, 4), np.uint8)
+    rgba[0, 0] = (255, 0, 0, 255)
+    rgba[0, 1] = (0, 0, 255, 51)
+    Image.fromarray(rgba, "RGBA").save(tmp_path / "two.png")
+    scene = tmp_path / "s.pov"
+    for block, expected in (("", [0.297, 0.114, 0.0]), ("use_alpha", [0.0, 0.8, 0.0])):
+        scene.write_text(f'#version 3.7;\nsphere {{ 0, 1 pigment {{ image_pattern {{ png "two.png" once {block} }} }} }}')
+        from sdl import load_scene
+        pig = load_scene(str(scene)).objects[0].texture.pigment
+        got = pig_value(pig, [(0.25, 0.5, 0), (0.75, 0.5, 0), (1.5, 0.5, 0)])
+        np.testing.assert_allclose(got, expected, atol=1e-12)
+        assert pig.frequency == 0.0
+
+
+def test_fractal_in_a_texture_map_and_the_scene_at_320x240(render_both):
+    """The grid of new patterns (a texture_map of julia among them) at the size other scenes are checked at."""
+    reference, ours = render_both(SCENES / "64_patterns_more.pov", 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 20
