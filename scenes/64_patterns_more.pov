@@ -1,14 +1,15 @@
 // More of POV-Ray 3.7's patterns (issue 17): the fractals mandel, julia and magnet with their
 // exponents and exterior/interior colourings, image_pattern, density_file and the object pattern,
-// as pigments and in a texture_map.  A 4 x 3 grid of tiles, each one pattern.
+// slope and aoi (of the surface hit: on spheres, one with bumps, one clear and casting its shadow),
+// as pigments and in texture and pigment maps.  A 5 x 3 grid of tiles, each one pattern.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
-camera { orthographic location <0, 0, -10> look_at 0 right x * 8 up y * 6 }
+camera { orthographic location <0, 0, -10> look_at 0 right x * 10 up y * 7.5 }
 light_source { <-20, 30, -60> color rgb 0.6 }
 #declare Flat = finish { ambient 0.8 diffuse 0.3 }
 #declare Bands = color_map { [0 rgb <0.05, 0.05, 0.2>] [0.3 rgb <0.2, 0.6, 1>] [0.6 rgb <1, 0.9, 0.3>] [1 rgb <0.6, 0, 0.1>] }
 #macro Tile(Column, Row, Pig)
-  box { <-0.95, -0.95, 0>, <0.95, 0.95, 0.5> pigment { Pig } finish { Flat } translate <Column * 2 - 3, 2 - Row * 2, 0> }
+  box { <-0.95, -0.95, 0>, <0.95, 0.95, 0.5> pigment { Pig } finish { Flat } translate <Column * 2 - 4, 2 - Row * 2, 0> }
 #end
 
 // row 0: the Mandelbrot set (its default colours), at exponent 3 with exterior type 8, at exponent 6 with interior type 1, magnet 1 mandel
@@ -34,4 +35,17 @@ box { <-0.95, -0.95, 0>, <0.95, 0.95, 0.5>
   texture { julia <-0.8, 0.156>, 40 scale 0.9
     texture_map { [0 pigment { rgb <0, 0, 0.3> } finish { Flat }] [0.4 pigment { rgb <1, 1, 1> } finish { Flat }]
                   [1 pigment { rgb <1, 0.2, 0> } finish { phong 1 ambient 0.5 }] } }
-  translate <3, -2, 0> }
+  translate <2, -2, 0> }
+
+// column 4: slope towards y on a bumpy sphere, aoi choosing pigments, a clear slope { point_at } sphere
+// over a tile shaded by slope with altitude (its shadow coloured by the slope where light passes)
+#declare Ramp = color_map { [0 rgb <0.1, 0, 0.4>] [0.5 rgb <0, 0.8, 0.3>] [0.8 rgb <1, 0.9, 0>] [1 rgb <1, 0.1, 0>] }
+box { <-0.95, -0.95, 0.5>, <0.95, 0.95, 1> pigment { rgb 0.7 } finish { Flat } translate <4, 2, 0> }
+sphere { 0, 0.85 pigment { slope y color_map { Ramp } } normal { bumps 0.5 scale 0.15 } translate <4, 2, 0> }
+box { <-0.95, -0.95, 0.5>, <0.95, 0.95, 1> pigment { rgb 0.7 } finish { Flat } translate <4, 0, 0> }
+sphere { 0, 0.85 pigment { aoi pigment_map { [0.55 rgb <0.1, 0.1, 0.5>] [0.8 slope { <1, 1, 0>, 0.2, 0.9 } color_map { Ramp }]
+                                             [1 rgb 1] } } finish { phong 0.5 } translate <4, 0, 0> }
+box { <-0.95, -0.95, 0.5>, <0.95, 0.95, 1>
+  pigment { slope { z, 0, 1 altitude y, -3, -1 } color_map { Ramp } } finish { Flat } translate <4, -2, 0> }
+sphere { 0, 0.7 pigment { slope { point_at <6, 3, -8> } color_map { [0 rgbf <1, 0.2, 0, 0.9>] [1 rgbt <0.2, 0.4, 1, 0.6>] } }
+  translate <3.9, -1.9, 0> }

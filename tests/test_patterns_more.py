@@ -1,5 +1,6 @@
-"""The fractal patterns (mandel, julia, magnet), image_pattern, density_file and the object pattern:
-values against POV-Ray's own (``function { pattern { ... } }``), the df3 reader, the SDL's errors."""
+"""The fractal patterns (mandel, julia, magnet), image_pattern, density_file, the object pattern, slope
+and aoi: values against POV-Ray's own (``function { pattern { ... } }``) or renders, the df3 reader,
+the SDL's errors."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -121,7 +122,7 @@ def test_bad_pattern_input_is_reported_where_it_is(block, message):
         scene.unlink()
 
 
-@pytest.mark.parametrize("keyword", ["pavement", "tiling", "slope", "aoi"])
+@pytest.mark.parametrize("keyword", ["pavement", "tiling"])
 def test_patterns_not_done_stay_refused_by_name(keyword):
     from sdl import SceneError
     with pytest.raises(SceneError, match=f"'{keyword}' is a POV-Ray keyword povc does not support yet"):
@@ -210,6 +211,111 @@ def test_image_pattern_is_the_grey_of_the_picture(tmp_path):
 def test_fractal_in_a_texture_map_and_the_scene_at_320x240(render_both):
     """The grid of new patterns (a texture_map of julia among them) at the size other scenes are checked at."""
     reference, ours = render_both(SCENES / "64_patterns_more.pov", 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 20
+
+
+def _surface(normals, directions=None, points=None):
+    from tracer.patterns.surface import Surface
+    n = np.array(normals, dtype=np.float64)
+    n /= np.linalg.norm(n, axis=1)[:, None]
+    d = np.tile([0.0, 0.0, 1.0], (len(n), 1)) if directions is None else np.array(directions, np.float64)
+    p = np.zeros((len(n), 3)) if points is None else np.array(points, np.float64)
+    return Surface(p, n, d)
+
+
+def _surface_values(block, surface, points=None):
+    from tracer.patterns import PATTERNS
+    pig = _pigment(block)
+    p = np.zeros((len(surface.normal), 3)) if points is None else np.array(points, np.float64)
+    return PATTERNS[pig.pattern].value(p, pig, 2, surface)
+
+
+def test_slope_is_the_normal_s_elevation_towards_the_vector():
+    """0 facing away from the vector, 0.5 across it, 1 facing it (just below 1: POV-Ray keeps 1 off)."""
+    normals = [(0, -1, 0), (1, 0, 0), (0, 1, 0), (1, 1, 0)]
+    got = _surface_values("slope y", _surface(normals))
+    np.testing.assert_allclose(got, [0.0, 0.5, 1.0 - 1e-10, 0.75], atol=1e-12)
+    # the vector is normalised; a range [lo, hi] stretches to [0, 1] (and the fraction is kept)
+    np.testing.assert_allclose(_surface_values("slope { <0, 3, 0>, 0.5, 1 }", _surface(normals[1:3])),
+                               [0.0, 1.0 - 1e-10], atol=1e-12)
+
+
+def test_slope_with_altitude_mixes_the_height_by_the_vectors_lengths():
+    pig = _pigment("slope { <0, 3, 0> altitude <0, 1, 0>, 0, 10 }")
+    assert pig.slope_len == pytest.approx(0.75) and pig.altitude_len == pytest.approx(0.25)
+    assert pig.altitude_mod == (0.0, 10.0)
+    got = _surface_values("slope { <0, 3, 0> altitude <0, 1, 0>, 0, 10 }", _surface([(1, 0, 0)]), [(0, 4, 0)])
+    assert got[0] == pytest.approx(0.75 * 0.5 + 0.25 * 0.4)
+
+
+def test_slope_point_at_measures_towards_the_point():
+    s = _surface([(0, 1, 0), (0, 1, 0)], points=[(0, 0, 0), (5, 0, 0)])
+    got = _surface_values("slope { point_at <0, 5, 0> }", s)
+    assert got[0] == pytest.approx(1.0 - 1e-10) and got[1] == pytest.approx(0.75)
+
+
+def test_aoi_is_the_angle_between_the_normal_and_the_ray():
+    """1 head on (the normal faces the ray), 0.5 grazing, 0.75 at 45 degrees."""
+    s = _surface([(0, 0, -1), (1, 0, 0), (0, 1, -1)])
+    np.testing.assert_allclose(_surface_values("aoi", s), [1.0, 0.5, 0.75], atol=1e-12)
+
+
+def test_surface_patterns_without_a_surface_are_zero():
+    """Where there is no hit (a sky sphere, a pigment function) slope and aoi give 0, as in POV-Ray."""
+    pts = [(0.3, 0.2, 0.1), (1.0, -2.0, 3.0)]
+    for block in ("slope y", "aoi", "slope { x altitude y }"):
+        assert _pigment(block).pattern_values(np.array(pts))[0].tolist() == [0.0, 0.0]
+
+
+@pytest.mark.parametrize("block, message", [
+    ("slope y", "'slope' cannot be a pattern function's pattern"),
+    ("aoi", "'aoi' cannot be a pattern function's pattern"),
+    ("mandel 10 exterior 7, 2", "Valid types are 0 to 6"),
+])
+def test_pattern_functions_refuse_what_povray_s_refuse(block, message):
+    """POV-Ray's pattern functions do not parse slope or aoi, nor exterior types 7 and 8."""
+    from sdl import SceneError
+    with pytest.raises(SceneError, match=message):
+        _scene(f"#declare F = function {{ pattern {{ {block} }} }}\nsphere {{ 0, 1 }}")
+
+
+@pytest.mark.parametrize("block, message", [
+    ("slope { 0 }", "Zero length for both slope and gradient"),
+    ("slope { point_at <0, 1, 0> altitude y }", "expected"),
+])
+def test_bad_slope_is_reported(block, message):
+    from sdl import SceneError
+    with pytest.raises(SceneError, match=message):
+        _pigment(block)
+
+
+def test_surface_patterns_send_the_scene_to_numpy():
+    """The whole-tree kernel records the point only: scenes with slope or aoi are traced by numpy."""
+    from tracer.patterns import Solid
+    assert _pigment("slope y").needs_surface and _pigment("aoi").needs_surface
+    assert not _pigment("bozo").needs_surface and not Solid((1, 1, 1)).needs_surface
+    assert _pigment("bozo pigment_map { [0 rgb 1] [1 aoi] }").needs_surface
+    assert _pigment("pigment_pattern { slope x }").needs_surface
+
+
+def test_slope_and_aoi_render_as_povray(render_both, tmp_path):
+    """On curved surfaces, under a normal pattern, reflected, in maps, and in the shadow of a clear sphere."""
+    scene = tmp_path / "slope.pov"
+    scene.write_text("""#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 2, -6> look_at <0, 0, 0> }
+light_source { <4, 8, -6> color rgb 1 }
+#declare M = color_map { [0 rgb <0,0,0.5>] [0.5 rgb <0,1,0>] [0.8 rgb <1,1,0>] [1 rgb <1,0,0>] }
+sphere { <-2, 0, 0>, 0.9 pigment { slope y color_map { M } } normal { bumps 0.6 scale 0.2 } }
+sphere { <0, 0, 0>, 0.9 pigment { aoi color_map { M } } finish { reflection 0.5 } }
+sphere { <2, 0.3, 0>, 0.9 pigment { slope x color_map { [0 rgbf <1,0,0,0.9>] [1 rgbt <0,0,1,0.5>] } } }
+torus { 1.2, 0.3 rotate x*90 translate <0, 0.5, 3> pigment { slope { point_at <0, 3, -3> } color_map { M } } }
+plane { y, -1 texture { aoi texture_map { [0.6 pigment { rgb 1 } finish { reflection 0.3 }]
+                                          [1 pigment { slope { y, 0, 2 } color_map { M } }] } } }
+""")
+    reference, ours = render_both(scene, 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 20

@@ -113,7 +113,7 @@ def test_functions_inc_internal_functions():
 def test_functions_inc_unsupported_declarations_do_not_break_the_include():
     d = parse_declarations('#include "functions.inc"')
     assert isinstance(d["f_algbr_cyl1"], UnsupportedFunction)       # internal(0)
-    assert isinstance(d["f_mandel"], UnsupportedFunction)           # pattern { mandel 25 }
+    assert isinstance(d["f_mandel"], PatternFunction)               # pattern { mandel 25 }
     assert isinstance(d["f_agate"], PatternFunction)                # pattern { agate }
     assert isinstance(d["f_snoise3d"], Function)                    # 2*f_noise3d(x, y, z) - 1
 

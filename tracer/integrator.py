@@ -19,6 +19,7 @@ from .hit import Hit
 from .normals import perturb
 from .paths import trace_rays, trace_tile
 from .layers import blocker_filters, entries, scatter
+from .patterns.surface import Surface
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
 from .solids import camera_solids
@@ -65,7 +66,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     raw = L.face_forward(L.normalize(hit.normal[rows]), d)
     tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
-    e = entries(ps, tex, ppoint)
+    e = entries(ps, tex, ppoint, Surface(p, raw, d))
     r = e.row
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
                          solid[rows][r], beyond[r])
@@ -92,8 +93,9 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if not len(a):
             break
         tex = e.layers[a, k]
-        pigment = pigment_colors(ps, tex, e.point[a])
         normal = perturbed_normals(ps, tex, e.point[a], raw[a]) if ps.normal_frames else raw[a]
+        # the layer's pigment sees its own normal (POV-Ray tilts it first)
+        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a]))
         if k == 0:
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a])
@@ -306,7 +308,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         tex = np.where(block.texture[hit] < 0, 0, block.texture[hit])
         q = origin[rows] + block_t[:, None] * l[rows]
         ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
-        kept, opaque = blocker_filters(ps, tex, ppoint)
+        surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit]) if ps.surface_patterns else None
+        kept, opaque = blocker_filters(ps, tex, ppoint, surface)
         light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
@@ -317,6 +320,19 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
     return light
+
+
+def blocker_surface(ps: PreparedScene, o, d, t, normal) -> Surface:
+    """The blockers shadow rays (unit ``d``) meet at ``t``, for slope and aoi: the kernel finds shadow
+    casters without their normals, so those are found again, by the nearest hit around ``t``."""
+    normal = normal.copy()
+    missing = np.nonzero(~normal.any(axis=1))[0]
+    if len(missing) and ps.flat is not None:
+        tol = ps.shadow_tolerance
+        again = ps.flat.hit(o[missing], d[missing], t[missing] - tol, t[missing] + tol)
+        normal[missing[again.found]] = again.normal[again.found]
+    # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
+    return Surface(o + t[:, None] * d, L.face_forward(L.normalize(normal), d), d)
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):

@@ -27,6 +27,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .patterns.maps import blend_entries
+from .patterns.surface import rows_of
 from .pigments import pigment_colors, texture_ids, transmitted_filter
 from .scene import Finish, Texture
 from .patterns import Solid
@@ -89,8 +90,9 @@ class CompositeTable:
         return ("stack", ids)
 
 
-def entries(ps, tex, ppoint) -> Entries:
-    """The entries (``Entries``) hits with texture ids ``tex`` at texture points ``ppoint`` resolve to."""
+def entries(ps, tex, ppoint, surface=None) -> Entries:
+    """The entries (``Entries``) hits with texture ids ``tex`` at texture points ``ppoint`` resolve to
+    (``surface``: the hits, for texture maps of the patterns that need them)."""
     n = len(tex)
     table = ps.composites
     if not table or not any(int(t) in table.trees for t in texture_ids(tex)):
@@ -103,7 +105,7 @@ def entries(ps, tex, ppoint) -> Entries:
             continue
         rows = np.nonzero(tex == tid)[0]
         plain[rows] = False
-        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts)
+        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts, rows_of(surface, rows))
     rows = np.nonzero(plain)[0]
     parts.append((rows, np.ones(len(rows)), ppoint[rows], [tex[rows]]))
     depth = max(len(ids) for *_, ids in parts)
@@ -120,17 +122,18 @@ def _pad(ids, count, depth) -> np.ndarray:
     return out
 
 
-def _expand(tree, rows, points, weights, parts):
-    """Append (rows, weights, points, layer ids) for the stacks ``tree`` resolves to at ``points``."""
+def _expand(tree, rows, points, weights, parts, surface=None):
+    """Append (rows, weights, points, layer ids) for the stacks ``tree`` resolves to at ``points``
+    (``surface`` the hits of those rows, or None)."""
     kind = tree[0]
     if kind == "stack":
         parts.append((rows, weights, points, tree[1]))
         return
     texture, children = tree[1], tree[2]
-    value, q = texture.point_for_entries(points)
+    value, q = texture.point_for_entries(points, surface)
     if kind == "average":
         for share, child in zip(texture.weights, children):
-            _expand(child, rows, q, weights * share, parts)
+            _expand(child, rows, q, weights * share, parts, surface)
         return
     prev, cur, frac = blend_entries(texture.values, value)
     for k, child in enumerate(children):
@@ -139,22 +142,31 @@ def _expand(tree, rows, points, weights, parts):
         share = np.where((prev == cur) & (cur == k), 1.0, share)
         sel = np.nonzero(share > 0)[0]
         if len(sel):
-            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts)
+            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts, rows_of(surface, sel))
 
 
-def blocker_filters(ps, tex, ppoint):
+def tree_needs_surface(tree) -> bool:
+    """Whether a composite's tree has a texture map of a pattern that needs the hit (slope, aoi)."""
+    if tree[0] == "stack":
+        return False
+    texture, children = tree[1], tree[2]
+    return (isinstance(texture, TextureMap) and texture.pattern.needs_surface) or any(
+        tree_needs_surface(child) for child in children)
+
+
+def blocker_filters(ps, tex, ppoint, surface=None):
     """(the colour (N, 3) light keeps passing through each blocker's surface, whether it stops it
     altogether (N,)) for shadow rays: a stack keeps the product of its layers' filters, a map the
-    blend of its entries'."""
-    e = entries(ps, tex, ppoint)
+    blend of its entries'.  ``surface``: the blockers' hits as the shadow rays meet them."""
+    e = entries(ps, tex, ppoint, surface)
     if e.identity:
-        pig = pigment_colors(ps, tex, ppoint)
+        pig = pigment_colors(ps, tex, ppoint, surface)
         opaque = np.abs(pig[:, 3]) + np.abs(pig[:, 4]) < ps.settings.adc_bailout
         return np.where(opaque[:, None], 0.0, transmitted_filter(pig)), opaque
     kept = np.ones((len(e.row), 3))
     for k in range(e.layers.shape[1]):
         a = np.nonzero(e.layers[:, k] >= 0)[0]
-        kept[a] *= transmitted_filter(pigment_colors(ps, e.layers[a, k], e.point[a]))
+        kept[a] *= transmitted_filter(pigment_colors(ps, e.layers[a, k], e.point[a], rows_of(surface, e.row[a])))
     out = np.zeros((len(tex), 3))
     np.add.at(out, e.row, kept * e.weight[:, None])
     return out, ~np.any(out != 0.0, axis=1)

@@ -39,9 +39,11 @@ def supports(ps) -> bool:
     fogs = all(f.turbulence is None or not perlin for f in ps.fogs)
     normals = all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
                   if ps.table.textures[tid].normal.kind == "dents")
+    # the kernel's records keep the point only: slope and aoi, which need the hit, are numpy's
+    surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals)
+            and fogs and normals and surfaceless)
 
 
 def _normal_generator(ps, pattern) -> int:

@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .patterns.surface import rows_of
+
 
 def transmitted_filter(pigment):
     """The colour light keeps passing through a surface: filter * rgb + transmit."""
@@ -20,8 +22,9 @@ def texture_ids(tex) -> np.ndarray:
     return np.flatnonzero(np.bincount(tex)) if len(tex) else np.zeros(0, np.int64)
 
 
-def pigment_colors(ps, tex, ppoint) -> np.ndarray:
-    """Pigment colour (N, 5) of each hit, evaluated per texture in texture space."""
+def pigment_colors(ps, tex, ppoint, surface=None) -> np.ndarray:
+    """Pigment colour (N, 5) of each hit, evaluated per texture in texture space (``surface``: the
+    hits, for the patterns that need them: tracer/patterns/surface.py)."""
     out = np.empty((len(tex), 5))
     for tid in texture_ids(tex):
         sel = tex == tid
@@ -31,7 +34,7 @@ def pigment_colors(ps, tex, ppoint) -> np.ndarray:
             out[sel] = texture.pigment.color
             continue
         q = texture.transform.inverse_point(q)
-        out[sel] = texture.pigment.colors(q)
+        out[sel] = texture.pigment.colors(q, rows_of(surface, sel))
     return out
 
 

@@ -21,7 +21,7 @@ from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import normal_frames
 from .scene import Scene
-from .layers import CompositeTable
+from .layers import CompositeTable, tree_needs_surface
 from .lighting import light_specs
 from .solids import solid_textures
 from .textures import is_composite
@@ -123,6 +123,9 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        # slope or aoi somewhere: shadow rays need their blockers' normals (``integrator.blocker_surface``)
+        self.surface_patterns = any(t.pigment.needs_surface for t in textures) or any(
+            tree_needs_surface(tree) for tree in self.composites.trees.values())
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
         # normal patterns: texture id -> transform from the frame of its points to world space
         self.normal_frames = {}

@@ -86,9 +86,9 @@ class TextureMap:
         out.pattern = self.pattern.transformed(t)
         return out
 
-    def point_for_entries(self, p):
+    def point_for_entries(self, p, surface=None):
         """(the pattern's values (N,), the point its entries are evaluated at (N, 3)) at texture-space points."""
-        return self.pattern.values_and_point(p)
+        return self.pattern.values_and_point(p, surface)
 
     @property
     def normal(self):
@@ -132,7 +132,7 @@ class Average:
         out.transform = self.transform.then(t)
         return out
 
-    def point_for_entries(self, p):
+    def point_for_entries(self, p, surface=None):
         return None, (p if self.transform is IDENTITY else self.transform.inverse_point(p))
 
     @property

@@ -169,3 +169,52 @@ class PatternRules:
         out = PatternPigment("object", [(float(k), colour) for k, colour in enumerate(given + defaults[len(given):])])
         out.object = target
         return out
+
+    # -- slope and aoi ---------------------------------------------------------------------------------
+
+    def _slope_range(self, c, i, what):
+        """(lo, hi - lo) of an optional range at children i, i + 1; POV-Ray's warning for lo == hi != 0."""
+        lo = 0.0 if c[i] is None else self.num(c, i, f"a float low {what}")
+        hi = 0.0 if c[i + 1] is None else self.num(c, i + 1, f"a float high {what}")
+        if hi != 0.0 and hi == lo:
+            _warn(self.token(i), f"Zero {what} range, ignoring.")
+            return 0.0, 0.0
+        return lo, hi - lo
+
+    def _slope(self, c, point_at=False, altitude=None):
+        out = PatternPigment("slope")
+        direction = self.vec3(c, 0, "a slope vector")
+        out.point_at = point_at
+        out.slope_mod = self._slope_range(c, 1, "slope") if len(c) > 1 else (0.0, 0.0)
+        if point_at:
+            out.slope_vector, out.slope_len, out.altitude_len = tuple(float(v) for v in direction), 1.0, 0.0
+            return out
+        vector, (height, altitude_mod) = direction, altitude or (np.zeros(3), (0.0, 0.0))
+        slope_len, altitude_len = float(np.linalg.norm(vector)), float(np.linalg.norm(height))
+        if slope_len + altitude_len == 0.0:
+            self.fail(0, "Zero length for both slope and gradient.")
+        out.slope_vector = tuple(vector / slope_len) if slope_len else (0.0, 0.0, 0.0)
+        out.altitude_vector = tuple(height / altitude_len) if altitude_len else (0.0, 0.0, 0.0)
+        out.slope_len = slope_len / (slope_len + altitude_len)
+        out.altitude_len = 1.0 - out.slope_len
+        out.altitude_mod = altitude_mod
+        return out
+
+    def pigment_slope(self, c):
+        """slope <direction>."""
+        return self._slope([c[0]])
+
+    def pigment_slope_block(self, c):
+        """slope { <direction> [, lo, hi] [altitude <direction> [, lo, hi]] }."""
+        return self._slope(c[:3], altitude=c[3])
+
+    def pigment_slope_point_at(self, c):
+        """slope { point_at <point> [, lo, hi] }: towards a point."""
+        return self._slope(c[:3], point_at=True)
+
+    def slope_altitude(self, c):
+        return self.vec3(c, 0, "an altitude vector"), self._slope_range(c, 1, "gradient")
+
+    def pigment_aoi(self, c):
+        """aoi: the angle of incidence."""
+        return PatternPigment("aoi")

@@ -110,6 +110,7 @@ class FunctionLiterals:
             return tok.retyped("FUNCTION_LIT", PigmentFunction(pigment, origin=tok.where))
         if not isinstance(pigment, (PatternPigment, Checker)):
             raise SceneError.at(tokens[0], "a pattern function needs a pattern (bozo, gradient x, ...)")
+        _check_function_pattern(pigment, tokens[0])
         return tok.retyped("FUNCTION_LIT", PatternFunction(pigment, origin=tok.where))
 
     def _function_params(self, opener) -> list:
@@ -192,3 +193,15 @@ class FunctionLiterals:
             raise SceneError.at(tok, f"unknown function '{name}'{hint}")
         raise SceneError.at(tok, f"unknown identifier '{name}' in function: "
                             "not a parameter or a declared float")
+
+
+def _check_function_pattern(pigment, token):
+    """POV-Ray's pattern functions take neither slope nor aoi (they need a surface hit), and fractal
+    exterior types up to 6 only: its errors."""
+    name = getattr(pigment, "pattern", None)
+    if name in ("slope", "aoi"):
+        raise SceneError.at(token, f"'{name}' cannot be a pattern function's pattern (it needs a surface)")
+    exterior = getattr(pigment, "exterior", None) if name in ("mandel", "julia", "magnet") else None
+    if exterior is not None and exterior[0] > 6:
+        raise SceneError.at(token, "Invalid fractal pattern exterior type. Valid types are 0 to 6 "
+                            "(in a pattern function).")

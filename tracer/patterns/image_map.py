@@ -147,7 +147,7 @@ class ImageMap(Pigment):
             out += self._pixel(cu, cv) * w[:, None]
         return out
 
-    def pattern_colors(self, p):
+    def pattern_colors(self, p, surface=None):
         u, v, inside = self.image_coordinates(np.asarray(p, dtype=np.float64))
         out = np.empty((len(p), 5))
         out[:] = CLEAR

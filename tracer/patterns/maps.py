@@ -10,6 +10,7 @@ import numpy as np
 
 from .. import compiled
 from .colors import rgbft
+from .surface import rows_of
 
 # black at 0 to white at 1: POV-Ray's map for a pattern without a default of its own
 GRAY_MAP = ((0.0, (0, 0, 0)), (1.0, (1, 1, 1)))
@@ -27,7 +28,7 @@ class ColorMap:
         self.values = np.array([v for v, _ in entries])
         self.colors = np.array([c for _, c in entries])
 
-    def __call__(self, value, points=None):
+    def __call__(self, value, points=None, surface=None):
         kernels = compiled.load()
         if kernels is not None:
             out = np.empty((len(value), 5))
@@ -70,7 +71,7 @@ class PigmentMap:
     def colors(self):
         return [c for p in self.pigments for c in p.colours()]
 
-    def __call__(self, value, points):
+    def __call__(self, value, points, surface=None):
         prev, cur, frac = blend_entries(self.values, value)
         out = np.zeros((len(value), 5))
         for k, pigment in enumerate(self.pigments):
@@ -79,5 +80,5 @@ class PigmentMap:
                 continue
             # each point's share of this entry: 1 - frac as the entry below it, frac as the one above
             share = np.where(prev[rows] == k, 1.0 - frac[rows], 0.0) + np.where(cur[rows] == k, frac[rows], 0.0)
-            out[rows] += pigment.colors(points[rows]) * share[:, None]
+            out[rows] += pigment.colors(points[rows], rows_of(surface, rows)) * share[:, None]
         return out

@@ -35,13 +35,15 @@ class Pigment:
         out.transform = self.transform.then(t)
         return out
 
-    def colors(self, p) -> np.ndarray:
-        """(N, 5) colours at points (N, 3) given in texture space."""
+    def colors(self, p, surface=None) -> np.ndarray:
+        """(N, 5) colours at points (N, 3) given in texture space (``surface``: the hit there, if any,
+        for the patterns that need it: tracer/patterns/surface.py)."""
         if self.transform is not IDENTITY:
             p = self.transform.inverse_point(p)
-        return self.pattern_colors(p)
+        # (a pigment's own pattern_colors may not know surfaces: asked only when there is one)
+        return self.pattern_colors(p) if surface is None else self.pattern_colors(p, surface)
 
-    def pattern_colors(self, p) -> np.ndarray:
+    def pattern_colors(self, p, surface=None) -> np.ndarray:
         raise NotImplementedError
 
     @property
@@ -56,13 +58,18 @@ class Pigment:
     def may_be_transparent(self) -> bool:
         return any(c[3] != 0 or c[4] != 0 for c in self.colours())
 
+    @property
+    def needs_surface(self) -> bool:
+        """Whether a pattern in it needs the hit besides the point (slope, aoi: surface.py)."""
+        return False
+
 
 class Solid(Pigment):
     def __init__(self, color=(0, 0, 0), **kw):
         super().__init__(**kw)
         self.color = rgbft(color)
 
-    def pattern_colors(self, p):
+    def pattern_colors(self, p, surface=None):
         return np.broadcast_to(self.color, (len(p), 5))
 
     @property
@@ -83,7 +90,7 @@ class Checker(Pigment):
     def colours(self):
         return [self.color1, self.color2]
 
-    def pattern_colors(self, p):
+    def pattern_colors(self, p, surface=None):
         return np.where((self.cells(p) == 0)[:, None], self.color1, self.color2)
 
     @staticmethod
@@ -92,7 +99,7 @@ class Checker(Pigment):
         # POV-Ray nudges the point a little so faces lying on integers are stable
         return np.floor(p + 1e-10).astype(np.int64).sum(axis=1) & 1
 
-    def values_and_point(self, p):
+    def values_and_point(self, p, surface=None):
         """(0 or 1 per point, the point in pigment space) at texture-space points: a checker texture's entries."""
         if self.transform is not IDENTITY:
             p = self.transform.inverse_point(p)
@@ -128,27 +135,34 @@ class PatternPigment(Pigment):
     def colours(self):
         return list(self.color_map.colors)
 
-    def pattern_colors(self, p):
-        return self.color_map(*self.pattern_values(p))
+    @property
+    def needs_surface(self) -> bool:
+        inner = [getattr(self, "pigment", None)] + list(getattr(self.color_map, "pigments", []))
+        return (self.pattern != "pigment_pattern" and lookup(self.pattern).surface) or any(
+            p is not None and p.needs_surface for p in inner)
 
-    def pattern_values(self, p):
+    def pattern_colors(self, p, surface=None):
+        value, q = self.pattern_values(p, surface)
+        return self.color_map(value, q, surface)
+
+    def pattern_values(self, p, surface=None):
         """(the pattern's values (N,) after frequency, phase and wave, the point after the
         turbulence warp (N, 3)) at points in pattern space: what a map is looked up with."""
         gen = noise.settings.generator if self.noise_generator is None else int(self.noise_generator)
         entry = lookup(self.pattern)
         if entry.turbulence == WARP and self.turbulence is not None and np.any(self.turbulence != 0):
             p = noise.turbulence_warp(p, self.turbulence, self.octaves, self.omega, self.lam)
-        value = entry.value(p, self, gen)
+        value = entry.value(p, self, gen, surface) if entry.surface else entry.value(p, self, gen)
         if self.frequency != 0.0:
             value = np.fmod(value * single(self.frequency) + single(self.phase), 1.00001)
         value = np.where(value < 0.0, value - np.floor(value), value)
         return WAVES[self.wave](value, self.wave_exponent), p
 
-    def values_and_point(self, p):
+    def values_and_point(self, p, surface=None):
         """``pattern_values`` at points in texture space (the pigment's transforms undone first)."""
         if self.transform is not IDENTITY:
             p = self.transform.inverse_point(p)
-        return self.pattern_values(p)
+        return self.pattern_values(p, surface)
 
 
 class AveragePigment(Pigment):
@@ -161,11 +175,15 @@ class AveragePigment(Pigment):
     def colours(self):
         return [] if self.pigment_map is None else self.pigment_map.colors
 
-    def pattern_colors(self, p):
+    @property
+    def needs_surface(self) -> bool:
+        return self.pigment_map is not None and any(p.needs_surface for p in self.pigment_map.pigments)
+
+    def pattern_colors(self, p, surface=None):
         if self.pigment_map is None:
             raise ValueError("an average pigment needs a pigment_map")
         weights = np.float32(self.pigment_map.values).astype(np.float64)    # POV-Ray keeps them in single precision
         out = np.zeros((len(p), 5))
         for w, pigment in zip(weights, self.pigment_map.pigments):
-            out += pigment.colors(p) * w
+            out += pigment.colors(p, surface) * w
         return out / weights.sum()

@@ -34,6 +34,7 @@ class Pattern:
     vector: bool           # the SDL gives it a vector (gradient <x, y, z>), kept as pigment.vector
     params: dict = field(default_factory=dict)   # its own modifiers and their defaults (agate_turb)
     frequency: float = 1.0  # the default frequency: 0 (none) for the tilings and quilted, as in POV-Ray
+    surface: bool = False   # value(p, pigment, generator, surface) takes the hit (slope, aoi: surface.py)
 
 
 # name -> Pattern, in the order of registration (modules by name, then order in the module)
@@ -41,7 +42,7 @@ PATTERNS: dict[str, Pattern] = {}
 
 
 def pattern(name: str, *, default_map=GRAY_MAP, turbulence: str = WARP, wave: str = "ramp",
-            vector: bool = False, params: dict | None = None, frequency: float = 1.0):
+            vector: bool = False, params: dict | None = None, frequency: float = 1.0, surface: bool = False):
     """Register the decorated function as the POV-Ray pattern ``name`` (stack it for aliases)."""
     if turbulence not in TURBULENCE_KINDS:
         raise ValueError(f"pattern {name!r}: turbulence is one of {TURBULENCE_KINDS}, not {turbulence!r}")
@@ -51,7 +52,7 @@ def pattern(name: str, *, default_map=GRAY_MAP, turbulence: str = WARP, wave: st
             raise ValueError(f"pattern {name!r} is registered twice "
                              f"({PATTERNS[name].value.__module__} and {fn.__module__})")
         PATTERNS[name] = Pattern(name, fn, tuple(default_map), turbulence, wave, vector, dict(params or {}),
-                                 float(frequency))
+                                 float(frequency), bool(surface))
         return fn
     return register
 
