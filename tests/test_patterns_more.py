@@ -106,7 +106,6 @@ def test_mandel_has_its_default_colours_only_at_exponent_2():
     ("mandel 0", "at least 1 iteration"),
     ("bozo interpolate 1", "'interpolate' is a modifier of density_file only"),
     ('density_file df3 "spiral.df3" interpolate 2', r"density_file interpolate 2 \(tricubic and others\) is not supported"),
-    ('image_pattern { png "test.png" }', "image_pattern of a palette image"),
     ('image_pattern { png "hf_test.png" use_index }', "'use_index' in an image_pattern is not supported yet"),
     ("object { 3 }", "expected one of 'OBJECT_ID'"),
 ])
@@ -319,3 +318,17 @@ plane { y, -1 texture { aoi texture_map { [0.6 pigment { rgb 1 } finish { reflec
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 20
+
+
+def test_image_pattern_of_a_palette_png_is_its_colours_grey_and_gif_is_refused(tmp_path, povray_pattern_values):
+    """POV-Ray 3.7 reads a palette PNG as colours (the grey of the entry, not its index); a GIF it
+    keeps indexed, which povc refuses by name."""
+    block = 'image_pattern { png "mtmandj.png" }'
+    pts = [(0.001, 0.999, 0.0), (0.3, 0.6, 0.0), (0.71, 0.42, 0.0)]
+    np.testing.assert_allclose(_values(block, pts), povray_pattern_values(block, pts), atol=1e-6)
+    from PIL import Image
+    from sdl import SceneError, load_scene
+    Image.new("P", (4, 4)).save(tmp_path / "p.gif")
+    (tmp_path / "s.pov").write_text('#version 3.7;\nsphere { 0, 1 pigment { image_pattern { gif "p.gif" } } }')
+    with pytest.raises(SceneError, match="image_pattern of a GIF"):
+        load_scene(str(tmp_path / "s.pov"))

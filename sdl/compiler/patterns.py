@@ -17,7 +17,7 @@ from tracer.node import Node
 from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, lookup
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
-from tracer.patterns.image_map import ImageMap, is_palette_png
+from tracer.patterns.image_map import ImageMap
 
 from ..materials import PatternMod
 from ..values import to_color, to_vector
@@ -122,8 +122,9 @@ class PatternRules:
             elif key in ("index", "gamma", "filter_all", "transmit_all"):
                 self.fail(i, f"{key.replace('_all', ' all')} in an image_pattern is not supported yet")
             items[key] = value
-        if is_palette_png(path):
-            self.fail(0, "an image_pattern of a palette image (its colour index as the value) is not supported yet")
+        if path.lower().endswith(".gif"):
+            # POV-Ray keeps a GIF's palette indices, and an image_pattern takes those (index / 255)
+            self.fail(0, "an image_pattern of a GIF (its palette index as the value) is not supported yet")
         try:
             colour, alpha = read_colour_alpha(path, unassociated=True)     # POV-Ray's values, as stored
             pixels = np.zeros(colour.shape[:2] + (5,))

@@ -4,7 +4,8 @@ The picture is placed as an image_map places it (``image_map.py``: map
 types, ``once``, ``interpolate``); the value is the grey of its colour
 (POV-Ray's weights 0.297, 0.589, 0.114), or with ``use_alpha`` its
 transparency (1 - alpha; the red channel for a picture without alpha),
-clipped to [0, 1].  Outside a ``once`` picture the value is 0.  As in
+clipped to [0, 1] (a palette PNG by its colours too, as POV-Ray 3.7 reads
+it).  Outside a ``once`` picture the value is 0.  As in
 POV-Ray, the pattern has no frequency unless one is given and the file's
 values are taken as stored (no gamma decoding).
 """
