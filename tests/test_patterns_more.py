@@ -105,7 +105,7 @@ def test_mandel_has_its_default_colours_only_at_exponent_2():
     ("bozo exterior 1, 1", "'exterior' is a modifier of"),
     ("mandel 0", "at least 1 iteration"),
     ("bozo interpolate 1", "'interpolate' is a modifier of density_file only"),
-    ('density_file df3 "spiral.df3" interpolate 2', r"density_file interpolate 2 \(tricubic and others\) is not supported"),
+    ('density_file df3 "spiral.df3" interpolate 3', "density_file interpolate 3 is not supported yet"),
     ('image_pattern { png "hf_test.png" use_index }', "'use_index' in an image_pattern is not supported yet"),
     ("object { 3 }", "expected one of 'OBJECT_ID'"),
 ])
@@ -168,7 +168,8 @@ def test_df3_of_a_wrong_size_is_refused(tmp_path):
 
 def test_density_file_matches_povray(povray_pattern_values):
     pts = [tuple(p) for p in np.random.default_rng(5).uniform(-0.1, 1.1, (40, 3))]
-    for block in ('density_file df3 "spiral.df3"', 'density_file df3 "spiral.df3" interpolate 1'):
+    for block in ('density_file df3 "spiral.df3"', 'density_file df3 "spiral.df3" interpolate 1',
+                  'density_file df3 "spiral.df3" interpolate 2'):
         np.testing.assert_allclose(_values(block, pts), povray_pattern_values(block, pts), atol=1e-9)
 
 
@@ -332,3 +333,17 @@ def test_image_pattern_of_a_palette_png_is_its_colours_grey_and_gif_is_refused(t
     (tmp_path / "s.pov").write_text('#version 3.7;\nsphere { 0, 1 pigment { image_pattern { gif "p.gif" } } }')
     with pytest.raises(SceneError, match="image_pattern of a GIF"):
         load_scene(str(tmp_path / "s.pov"))
+
+
+def test_tricubic_density_wraps_as_povray_s_unsigned_cells(tmp_path, povray_pattern_values):
+    """Sizes not powers of two: one cell before the first is (2^64 - 1) mod size, as POV-Ray's size_t
+    arithmetic makes it; near that edge the blend matches POV-Ray's only so."""
+    raw = np.random.default_rng(2).integers(0, 256, (6, 3, 5))
+    _write_df3(tmp_path / "odd.df3", raw, "u1")
+    pts = [tuple(p) for p in np.random.default_rng(4).uniform(0.0, 1.0, (40, 3))] + [(0.01, 0.02, 0.03)]
+    from tracer.patterns import PatternPigment
+    from tracer.patterns.density_file import read_df3
+    pig = PatternPigment("density_file")
+    pig.density, pig.interpolate = read_df3(tmp_path / "odd.df3"), 2
+    expected = povray_pattern_values('density_file df3 "odd.df3" interpolate 2', pts)
+    np.testing.assert_allclose(pig.pattern_values(np.array(pts))[0], expected, atol=1e-6)

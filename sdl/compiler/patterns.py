@@ -15,6 +15,7 @@ from lark import Token
 from tracer.image import read_colour_alpha
 from tracer.node import Node
 from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, lookup
+from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATIONS
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 from tracer.patterns.image_map import ImageMap
@@ -151,10 +152,10 @@ class PatternRules:
         return out
 
     def pat_interpolate(self, c):
-        """interpolate n of density_file: 0 (the cell) or 1 (trilinear)."""
+        """interpolate n of density_file: 0 (the cell), 1 (trilinear) or 2 (tricubic)."""
         n = int(self.num(c, 0, "a float interpolate"))
-        if n not in (0, 1):
-            self.fail(0, f"density_file interpolate {n} (tricubic and others) is not supported yet: only 0 and 1")
+        if n not in DENSITY_INTERPOLATIONS:
+            self.fail(0, f"density_file interpolate {n} is not supported yet: only 0, 1 and 2")
         return PatternMod("interpolate", n)
 
     def pigment_object_pattern(self, c):

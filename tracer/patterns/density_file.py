@@ -5,7 +5,9 @@ cell, x fastest, of 8, 16 or 32 bits (big-endian) as the file's length
 says; a value is read as a fraction of its type's largest.  The grid fills
 the cube [0, 1)^3; outside it the value is 0.  ``interpolate 0`` takes the
 cell holding the point, ``1`` blends the eight cells around it (trilinearly,
-wrapping past the last cell to the first, as POV-Ray does).
+wrapping past the last cell to the first, as POV-Ray does), ``2`` the 64
+around it (Catmull-Rom cubics along z, then y, then x, in single precision
+as POV-Ray computes them).  Below 0 (a cubic's overshoot) the value is 0.
 """
 from __future__ import annotations
 
@@ -13,7 +15,9 @@ import numpy as np
 
 from .registry import pattern
 
-NO_INTERPOLATION, TRILINEAR = 0, 1
+NO_INTERPOLATION, TRILINEAR, TRICUBIC = 0, 1, 2
+INTERPOLATIONS = (NO_INTERPOLATION, TRILINEAR, TRICUBIC)
+SIZE_T = 1 << 64        # POV-Ray's cell indices are unsigned: one before 0 wraps modulo 2^64
 
 
 def read_df3(path) -> np.ndarray:
@@ -50,8 +54,11 @@ def _density_file(p, pig, gen):
         value[ok] = grid[low[ok, 2], low[ok, 1], low[ok, 0]]
         out[inside] = value
         return out
+    if int(pig.interpolate) == TRICUBIC:
+        out[inside] = np.maximum(_tricubic(grid, q, low), 0.0)
+        return out
     if int(pig.interpolate) != TRILINEAR:
-        raise ValueError(f"density_file interpolate {pig.interpolate} is not supported yet (only 0 and 1)")
+        raise ValueError(f"density_file interpolate {pig.interpolate} is not supported yet (only 0, 1 and 2)")
     x1, y1, z1 = low[:, 0], low[:, 1], low[:, 2]
     x2, y2, z2 = (x1 + 1) % sx, (y1 + 1) % sy, (z1 + 1) % sz
     xx, yy, zz = (q[:, i] - np.floor(q[:, i]) for i in range(3))
@@ -62,3 +69,36 @@ def _density_file(p, pig, gen):
                    + ((f(z2, y1, x1) * xi + f(z2, y1, x2) * xx) * yi + (f(z2, y2, x1) * xi + f(z2, y2, x2) * xx) * yy)
                    * zz)
     return out
+
+
+def _cell(index, size):
+    """A neighbour's cell along one axis as POV-Ray finds it: (index mod 2^64) mod size."""
+    wrapped = np.where(index < 0, (SIZE_T - 1) % size if size else 0, index % max(size, 1))
+    # -1 is the only negative index (one before the first cell); its unsigned value is 2^64 - 1
+    return wrapped.astype(np.int64)
+
+
+def _cubic(t, fa, fb, fc, fd):
+    """The Catmull-Rom cubic through fb (t = 0) and fc (t = 1), in POV-Ray's single precision."""
+    f32, f64 = np.float32, np.float64
+    b = f32(f64(fc - fa) * 0.5)
+    d = f32(f64(fd - fb) * 0.5)
+    e = f32(2.0 * f64(fb - fc) + f64(b) + f64(d))
+    f = f32(-3.0 * f64(fb - fc) - 2.0 * f64(b) - f64(d))
+    return ((e * t + f) * t + b) * t + fb
+
+
+def _tricubic(grid, q, low):
+    """The 4 x 4 x 4 cells around each point (cell coordinates q, their floor ``low``) blended."""
+    sz, sy, sx = grid.shape
+    frac = (q - np.floor(q)).astype(np.float32)
+    ks = [_cell(low[:, 2] + k, sz) for k in (-1, 0, 1, 2)]
+    along_z = np.empty((4, 4, len(q)), np.float32)
+    for i in range(4):
+        ii = _cell(low[:, 0] + i - 1, sx)
+        for j in range(4):
+            jj = _cell(low[:, 1] + j - 1, sy)
+            fa, fb, fc, fd = (grid[k, jj, ii].astype(np.float32) for k in ks)
+            along_z[i, j] = _cubic(frac[:, 2], fa, fb, fc, fd)
+    along_y = [_cubic(frac[:, 1], *along_z[i]) for i in range(4)]
+    return _cubic(frac[:, 0], *along_y).astype(np.float64)
