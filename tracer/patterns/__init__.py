@@ -5,7 +5,9 @@ their names), and each function in them decorated with
 ``@pattern(name, ...)`` (``registry.py``) is a pattern of the tracer, listed
 in :data:`PATTERNS`.  The patterns live by family: ``noisy.py`` (bozo,
 spotted, bumps, dents, granite, wrinkles), ``geometric.py`` (gradient,
-onion), ``turbulent.py`` (marble, wood, agate).  The pigments that use them
+onion), ``turbulent.py`` (marble, wood, agate), ``fractal.py`` (mandel, julia,
+magnet), ``image_pattern.py``, ``density_file.py``, ``object_pattern.py``, and
+``slope.py`` (slope, aoi: they take the surface hit too, ``surface.py``).  The pigments that use them
 are in ``pigments.py``, colour and pigment maps in ``maps.py``, wave types in
 ``waves.py``.
 """
