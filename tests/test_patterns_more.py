@@ -347,3 +347,21 @@ def test_tricubic_density_wraps_as_povray_s_unsigned_cells(tmp_path, povray_patt
     pig.density, pig.interpolate = read_df3(tmp_path / "odd.df3"), 2
     expected = povray_pattern_values('density_file df3 "odd.df3" interpolate 2', pts)
     np.testing.assert_allclose(pig.pattern_values(np.array(pts))[0], expected, atol=1e-6)
+
+
+def test_object_pattern_with_pigments_renders_as_povray(render_both, tmp_path):
+    """object { OBJ pigment { .. } pigment { .. } }, and with one pigment (the other the default's)."""
+    scene = tmp_path / "object.pov"
+    scene.write_text("""#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 3, -6> look_at 0 }
+light_source { <4, 8, -6> color rgb 1 }
+#declare S = union { sphere { <0.5, 0, 0>, 0.7 } box { <-1, -0.3, -0.3>, <0, 0.3, 0.3> } rotate y*30 }
+box { <-2, -0.1, -2>, <2, 0.1, 2> pigment { object { S color rgb <1, 0.8, 0.2> color rgb <0.2, 0.3, 1> } } }
+sphere { <0, 1.2, 0>, 0.8 pigment { object { S pigment { bozo scale 0.2 } pigment { checker rgb 1, rgb <1,0,0> scale 0.2 } }
+                                    scale 1.4 translate y } }
+sphere { <-1.5, 1.2, 0>, 0.5 pigment { object { S pigment { rgb <0.5,0,0.5> } } translate <-1.5, 1, 0> } }
+""")
+    reference, ours = render_both(scene, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

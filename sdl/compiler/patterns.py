@@ -14,7 +14,7 @@ from lark import Token
 
 from tracer.image import read_colour_alpha
 from tracer.node import Node
-from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, lookup
+from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, PigmentMap, lookup
 from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATIONS
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
@@ -158,17 +158,31 @@ class PatternRules:
             self.fail(0, f"density_file interpolate {n} is not supported yet: only 0, 1 and 2")
         return PatternMod("interpolate", n)
 
-    def pigment_object_pattern(self, c):
-        """object { OBJ [colour0 [, colour1]] }: colour1 inside the object, colour0 outside."""
+    def _pattern_object(self, c):
         target = c[1]
         if isinstance(target, Token):
             target = self._instance(target.data, target)
         if not isinstance(target, Node):
             self.fail(1, "object or object identifier expected")
+        return target
+
+    def pigment_object_pattern(self, c):
+        """object { OBJ [colour0 [, colour1]] }: colour1 inside the object, colour0 outside."""
+        target = self._pattern_object(c)
         colours = [v for v in c[2:] if v is not None]
         defaults = [colour for _, colour in lookup("object").default_map]
         given = [self.convert(i, v, to_color) for i, v in enumerate(colours, 2)]
         out = PatternPigment("object", [(float(k), colour) for k, colour in enumerate(given + defaults[len(given):])])
+        out.object = target
+        return out
+
+    def pigment_object_pigments(self, c):
+        """object { OBJ pigment { P0 } [, pigment { P1 }] }: P1 inside the object, P0 outside; each
+        made on the default texture's pigment, which a missing P1 is (POV-Ray's)."""
+        target = self._pattern_object(c)
+        base = self.default_texture.pigment
+        pigments = [edit.apply(base) for edit in c[2:] if edit is not None] + [base.copy()]
+        out = PatternPigment("object", PigmentMap(list(enumerate(pigments[:2]))))
         out.object = target
         return out
 
