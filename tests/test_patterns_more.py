@@ -121,11 +121,37 @@ def test_bad_pattern_input_is_reported_where_it_is(block, message):
         scene.unlink()
 
 
-@pytest.mark.parametrize("keyword", ["pavement", "tiling"])
-def test_patterns_not_done_stay_refused_by_name(keyword):
+def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
-    with pytest.raises(SceneError, match=f"'{keyword}' is a POV-Ray keyword povc does not support yet"):
-        _scene(f"sphere {{ 0, 1 pigment {{ {keyword} 1 }} }}")
+    with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
+        _scene("sphere { 0, 1 pigment { pavement } }")
+    for n in (6, 17, 27):
+        with pytest.raises(SceneError, match=f"tiling {n} is not supported yet"):
+            _scene(f"sphere {{ 0, 1 pigment {{ tiling {n} }} }}")
+
+
+def test_tiling_numbers_are_read_as_povray_reads_them():
+    """The integer part as a byte; 0 and above 27 are squares."""
+    from tracer.patterns.tiling import tiling_number
+    assert [tiling_number(v) for v in (1, 2.9, 0, 28, 255, 258, -254)] == [1, 2, 1, 1, 1, 2, 2]
+
+
+def test_tilings_render_as_povray(render_both, tmp_path):
+    """POV-Ray's pattern functions take no tiling: its values are compared through a render, each
+    tiling seen from above through a colour map of many bands (a value off by 1/50 shows)."""
+    bands = " ".join(f"[{k / 50} rgb <{k % 2}, {(k // 2) % 2}, {k / 50}>]" for k in range(51))
+    tiles = "\n".join(f"box {{ <{2 * n - 6.9}, -1, -2>, <{2 * n - 5.1}, 0, 2> pigment {{ tiling {n} scale 0.45 "
+                      f"color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}" for n in range(1, 6))
+    scene = tmp_path / "tilings.pov"
+    scene.write_text(f"""#version 3.7;
+global_settings {{ assumed_gamma 1.0 }}
+camera {{ orthographic location <0, 10, 0> look_at 0 right x * 10 up z * 7.5 }}
+{tiles}
+""")
+    reference, ours = render_both(scene, 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 20
 
 
 def _write_df3(path, values, dtype):
@@ -272,6 +298,7 @@ def test_surface_patterns_without_a_surface_are_zero():
 @pytest.mark.parametrize("block, message", [
     ("slope y", "'slope' cannot be a pattern function's pattern"),
     ("aoi", "'aoi' cannot be a pattern function's pattern"),
+    ("tiling 2", "'tiling' cannot be a pattern function's pattern"),
     ("mandel 10 exterior 7, 2", "Valid types are 0 to 6"),
 ])
 def test_pattern_functions_refuse_what_povray_s_refuse(block, message):

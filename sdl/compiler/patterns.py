@@ -1,6 +1,7 @@
 """The compiler's rules for the patterns with a syntax of their own (grammar: ``special_pattern``)
 and for their modifiers: the fractals mandel, julia and magnet (``exponent``, ``exterior``,
-``interior``), image_pattern, density_file (``interpolate``) and the object pattern.
+``interior``), image_pattern, density_file (``interpolate``), the object pattern, slope, aoi
+and tiling.
 
 Each makes a ``PatternPigment`` of the registered pattern with its settings;
 the pigment's block then applies its modifiers (``sdl/materials.py``).
@@ -19,6 +20,7 @@ from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATION
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 from tracer.patterns.image_map import ImageMap
+from tracer.patterns.tiling import TILINGS, tiling_number
 
 from ..materials import PatternMod
 from ..values import to_color, to_vector
@@ -234,3 +236,13 @@ class PatternRules:
     def pigment_aoi(self, c):
         """aoi: the angle of incidence."""
         return PatternPigment("aoi")
+
+    def pigment_tiling_number(self, c):
+        """tiling N: one of POV-Ray's 27 tilings (povc has the first five)."""
+        n = tiling_number(self.num(c, 0, "a float tiling number"))
+        if n not in TILINGS:
+            self.fail(0, f"tiling {n} is not supported yet (povc has tiling 1 to {max(TILINGS)}: "
+                      f"{', '.join(TILINGS.values())})")
+        out = PatternPigment("tiling")
+        out.tiling_type = n
+        return out

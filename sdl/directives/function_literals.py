@@ -196,11 +196,11 @@ class FunctionLiterals:
 
 
 def _check_function_pattern(pigment, token):
-    """POV-Ray's pattern functions take neither slope nor aoi (they need a surface hit), and fractal
-    exterior types up to 6 only: its errors."""
+    """POV-Ray's pattern functions take neither slope nor aoi (they need a surface hit) nor tiling,
+    and fractal exterior types up to 6 only: its errors."""
     name = getattr(pigment, "pattern", None)
-    if name in ("slope", "aoi"):
-        raise SceneError.at(token, f"'{name}' cannot be a pattern function's pattern (it needs a surface)")
+    if name in ("slope", "aoi", "tiling"):
+        raise SceneError.at(token, f"'{name}' cannot be a pattern function's pattern (POV-Ray's take no {name})")
     exterior = getattr(pigment, "exterior", None) if name in ("mandel", "julia", "magnet") else None
     if exterior is not None and exterior[0] > 6:
         raise SceneError.at(token, "Invalid fractal pattern exterior type. Valid types are 0 to 6 "
