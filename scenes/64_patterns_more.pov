@@ -1,10 +1,11 @@
 // More of POV-Ray 3.7's patterns (issue 17): the fractals mandel, julia and magnet with their
 // exponents and exterior/interior colourings, image_pattern, density_file and the object pattern,
 // slope and aoi (of the surface hit: on spheres, one with bumps, one clear and casting its shadow),
-// as pigments and in texture and pigment maps.  A 5 x 3 grid of tiles, each one pattern.
+// tiling 2, 3 and 5 (hexagons, triangles, rhombuses), as pigments and in texture and pigment maps.
+// A 6 x 3 grid of tiles, each one pattern.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
-camera { orthographic location <0, 0, -10> look_at 0 right x * 10 up y * 7.5 }
+camera { orthographic location <1, 0, -10> look_at <1, 0, 0> right x * 12 up y * 9 }
 light_source { <-20, 30, -60> color rgb 0.6 }
 #declare Flat = finish { ambient 0.8 diffuse 0.3 }
 #declare Bands = color_map { [0 rgb <0.05, 0.05, 0.2>] [0.3 rgb <0.2, 0.6, 1>] [0.6 rgb <1, 0.9, 0.3>] [1 rgb <0.6, 0, 0.1>] }
@@ -49,3 +50,8 @@ box { <-0.95, -0.95, 0.5>, <0.95, 0.95, 1>
   pigment { slope { z, 0, 1 altitude y, -3, -1 } color_map { Ramp } } finish { Flat } translate <4, -2, 0> }
 sphere { 0, 0.7 pigment { slope { point_at <6, 3, -8> } color_map { [0 rgbf <1, 0.2, 0, 0.9>] [1 rgbt <0.2, 0.4, 1, 0.6>] } }
   translate <3.9, -1.9, 0> }
+
+// column 5: tilings (in the x-z plane: turned to face the camera)
+Tile(5, 0, pigment { tiling 2 color_map { Bands } scale 0.3 rotate x * -90 })
+Tile(5, 1, pigment { tiling 3 color_map { Bands } scale 0.4 rotate x * -90 })
+Tile(5, 2, pigment { tiling 5 color_map { Bands } scale 0.35 rotate x * -90 })
