@@ -125,7 +125,7 @@ def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
     with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
         _scene("sphere { 0, 1 pigment { pavement } }")
-    for n in (6, 17, 27):
+    for n in (11, 17, 27):
         with pytest.raises(SceneError, match=f"tiling {n} is not supported yet"):
             _scene(f"sphere {{ 0, 1 pigment {{ tiling {n} }} }}")
 
@@ -140,8 +140,10 @@ def test_tilings_render_as_povray(render_both, tmp_path):
     """POV-Ray's pattern functions take no tiling: its values are compared through a render, each
     tiling seen from above through a colour map of many bands (a value off by 1/50 shows)."""
     bands = " ".join(f"[{k / 50} rgb <{k % 2}, {(k // 2) % 2}, {k / 50}>]" for k in range(51))
-    tiles = "\n".join(f"box {{ <{2 * n - 6.9}, -1, -2>, <{2 * n - 5.1}, 0, 2> pigment {{ tiling {n} scale 0.45 "
-                      f"color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}" for n in range(1, 6))
+    corner = lambda n: (2 * ((n - 1) % 5) - 4.9, 2 * ((n - 1) // 5) - 1.9)      # two rows of five
+    tiles = "\n".join(f"box {{ <{corner(n)[0]}, -1, {corner(n)[1]}>, <{corner(n)[0] + 1.8}, 0, {corner(n)[1] + 1.8}> "
+                      f"pigment {{ tiling {n} scale 0.4 color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}"
+                      for n in range(1, 11))
     scene = tmp_path / "tilings.pov"
     scene.write_text(f"""#version 3.7;
 global_settings {{ assumed_gamma 1.0 }}

@@ -1,9 +1,12 @@
 """POV-Ray 3.7's ``tiling N`` pattern: the plane x-z tiled with regular tiles, the value rising from
-the tiles' edges (0) to their middles (1).  povc has the first five of POV-Ray's 27 tilings:
+the tiles' edges (0) to their middles (1).  povc has the first ten of POV-Ray's 27 tilings:
 
 1. squares; 2. hexagons; 3. triangles (each triangle's value in one half of
 [0, 1]: the pointing-up ones below 0.5, the others above); 4. lozenges;
-5. rhombuses (three orientations, each a third of [0, 1]).
+5. rhombuses (three orientations, each a third of [0, 1]); 6. rectangles
+(lying ones in [0, 0.5], standing ones in [0.5, 1]); 7. octagons and squares;
+8. squares and triangles; 9. hexagons and triangles (each kind of tile its
+own third of [0, 1]); 10. squares in rows offset by half a square.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -16,7 +19,19 @@ from .registry import pattern
 
 SQRT3 = 1.7320508075688772935274463415059     # POV-Ray's constants, as written there
 SQRT3_2 = 0.86602540378443864676372317075294
-TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhombuses"}
+SQRT2 = 1.4142135623730950488016887242097
+SQRT2_2 = 0.70710678118654752440084436210485
+TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhombuses", 6: "rectangles",
+           7: "octagons and squares", 8: "squares and triangles", 9: "hexagons and triangles",
+           10: "offset squares"}
+
+# tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
+# at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
+# along x (1) or along z (0) -- POV-Ray's table
+RECTANGLE_CELLS = np.array([
+    (0, 1, 1), (2, 0, 0), (2, 0, 0), (3, 0, 1), (0, 1, 1), (1, 2, 1), (3, 1, 0), (3, 1, 0),
+    (0, 2, 0), (1, 2, 1), (2, 3, 1), (4, 2, 0), (1, 3, 0), (1, 3, 0), (2, 3, 1), (3, 4, 1),
+    (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1)], dtype=np.float64)
 
 
 def tiling_number(value: float) -> int:
@@ -113,12 +128,80 @@ def _rhombus(x, z):
     return np.clip(answer, 0.0, 1.0)
 
 
-_BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus}
+def _rectangle(x, z):
+    x = x - 4.0 * np.floor(x / 4.0)
+    z = z - 4.0 * np.floor(z / 4.0)
+    cell = RECTANGLE_CELLS[np.trunc(x).astype(np.int64) + 4 * np.trunc(z).astype(np.int64)]
+    x, z, along_x = x - cell[:, 0], z - cell[:, 1], cell[:, 2] == 1.0
+    across = np.where(along_x, 2 * np.abs(x - 0.5), 2 * (np.maximum(np.abs(x), 0.5) - 0.5))
+    lengthwise = np.where(along_x, 2 * (np.maximum(np.abs(z), 0.5) - 0.5), 2 * np.abs(z - 0.5))
+    return np.abs(np.maximum(across, lengthwise) / 2.0 + cell[:, 2] / 2)
+
+
+def _octa_square(x, z):
+    def folded(v):
+        v = v - (SQRT2 + 1.0) * np.floor(v / (SQRT2 + 1.0))
+        return np.abs(v - (SQRT2_2 + 0.5))
+    x, z = folded(x), folded(z)
+    x, z = np.maximum(x, z), np.minimum(x, z)
+    in_square = (x + z) < SQRT2_2
+    dist1 = 1.0 - z
+    dist2 = (SQRT2 + SQRT2_2 - (x + z)) / SQRT2
+    return np.where(in_square, (x + z) / SQRT2, np.maximum(0.500000000001, np.maximum(dist1, dist2)))
+
+
+def _square_triangle(x, z):
+    x = x - np.floor(x)
+    z = z - (2.0 + SQRT3) * np.floor(z / (SQRT3 + 2.0))
+    upper = z > SQRT3_2 + 1.0
+    z, x = np.where(upper, z - (SQRT3_2 + 1.0), z), np.where(upper, x + np.where(x > 0.5, -0.5, 0.5), x)
+    x = np.where(x > 0.5, 1.0 - x, x)
+    z = z - 1.0
+    # a triangle above z = 0 (the flipped ones, beyond the slanted edge or on the axis, count 1)
+    flip = _steep(x, z) | (x == 0.0)
+    tz, tx = np.where(flip, SQRT3_2 - z, z), np.where(flip, np.where(x == 0.0, 0.5, 0.5 - x), x)
+    triangle = (flip + np.maximum(1.0 - (2 * tz * SQRT3), 1.0 - ((SQRT3 * tx - tz) * SQRT3))) / 3.0
+    # a square below
+    sz = np.where(z < -0.5, -1.0 - z, z)
+    dist1 = np.minimum(2 + 2 * SQRT3 * np.abs(x), 3.0)
+    dist2 = np.minimum(2 + 2 * SQRT3 * np.abs(sz), 3.0)
+    square = (5.0000001 - np.minimum(dist1, dist2)) / 3.0
+    return np.where(z > 0.0, triangle, square)
+
+
+def _hexa_triangle(x, z):
+    x = x + 0.5
+    x = x - 2.0 * np.floor(x / 2.0)
+    z = z - 2.0 * SQRT3 * np.floor(z / (SQRT3 * 2.0))
+    upper = z > SQRT3
+    z, x = np.where(upper, z - SQRT3, z), np.where(upper, x + np.where(x < 1.0, 1.0, -1.0), x)
+    high = z > SQRT3_2
+    z, delta = np.where(high, SQRT3 - z, z), high.astype(np.float64)
+    x = np.where(x > 1.0, 2.0 - x, x)
+    in_triangle = (SQRT3 * x + z) < SQRT3_2
+    triangle = (delta + np.maximum(1.0 - (z * 2 * SQRT3), 1.0 + ((SQRT3 * x + z) - SQRT3_2) * SQRT3)) / 3.0
+    dist1 = 2 + 2 * (z * SQRT3)
+    dist2 = 2 + 2 * (SQRT3 * x + z - SQRT3_2) * SQRT3_2
+    hexagon = np.maximum(5.0 - np.minimum(dist1, dist2), 2.0000001) / 3.0
+    return np.where(in_triangle, triangle, hexagon)
+
+
+def _square_offset(x, z):
+    z = z - 2.0 * np.floor(z / 2.0)
+    odd = z > 1.0
+    x, z = np.where(odd, x + 0.5, x), np.where(odd, z - 1.0, z)
+    x = 2 * np.abs(x - np.floor(x) - 0.5)
+    z = 2 * np.abs(z - 0.5)
+    return np.maximum(x, z)
+
+
+_BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
+              8: _square_triangle, 9: _hexa_triangle, 10: _square_offset}
 
 
 @pattern("tiling", params={"tiling_type": 1})
 def _tiling(p, pig, gen):
     tile = _BY_NUMBER.get(int(pig.tiling_type))
     if tile is None:
-        raise ValueError(f"tiling {pig.tiling_type} is not supported yet (povc has tiling 1 to 5)")
+        raise ValueError(f"tiling {pig.tiling_type} is not supported yet (povc has tiling 1 to {max(TILINGS)})")
     return tile(p[:, 0], p[:, 2])
