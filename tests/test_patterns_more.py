@@ -125,7 +125,7 @@ def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
     with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
         _scene("sphere { 0, 1 pigment { pavement } }")
-    for n in (11, 17, 27):
+    for n in (15, 17, 27):
         with pytest.raises(SceneError, match=f"tiling {n} is not supported yet"):
             _scene(f"sphere {{ 0, 1 pigment {{ tiling {n} }} }}")
 
@@ -138,12 +138,14 @@ def test_tiling_numbers_are_read_as_povray_reads_them():
 
 def test_tilings_render_as_povray(render_both, tmp_path):
     """POV-Ray's pattern functions take no tiling: its values are compared through a render, each
-    tiling seen from above through a colour map of many bands (a value off by 1/50 shows)."""
+    tiling seen from above through a colour map of many bands (a value off by 1/50 shows); moved
+    off the pixel grid, so that no row of pixels runs exactly along a tile's diagonal edge."""
     bands = " ".join(f"[{k / 50} rgb <{k % 2}, {(k // 2) % 2}, {k / 50}>]" for k in range(51))
-    corner = lambda n: (2 * ((n - 1) % 5) - 4.9, 2 * ((n - 1) // 5) - 1.9)      # two rows of five
+    corner = lambda n: (2 * ((n - 1) % 5) - 4.9, 2 * ((n - 1) // 5) - 2.9)      # rows of five
     tiles = "\n".join(f"box {{ <{corner(n)[0]}, -1, {corner(n)[1]}>, <{corner(n)[0] + 1.8}, 0, {corner(n)[1] + 1.8}> "
-                      f"pigment {{ tiling {n} scale 0.4 color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}"
-                      for n in range(1, 11))
+                      f"pigment {{ tiling {n} scale 0.4 translate <0.0131, 0, 0.0077> color_map {{ {bands} }} }} "
+                      f"finish {{ ambient 1 diffuse 0 }} }}"
+                      for n in range(1, 15))
     scene = tmp_path / "tilings.pov"
     scene.write_text(f"""#version 3.7;
 global_settings {{ assumed_gamma 1.0 }}

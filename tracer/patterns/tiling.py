@@ -6,7 +6,9 @@ the tiles' edges (0) to their middles (1).  povc has the first ten of POV-Ray's 
 5. rhombuses (three orientations, each a third of [0, 1]); 6. rectangles
 (lying ones in [0, 0.5], standing ones in [0.5, 1]); 7. octagons and squares;
 8. squares and triangles; 9. hexagons and triangles (each kind of tile its
-own third of [0, 1]); 10. squares in rows offset by half a square.
+own third of [0, 1]); 10. squares in rows offset by half a square;
+11. squares and rectangles; 12. rectangles and squares (mirrored blocks);
+13. squares within squares; 14. the same in five kinds (each its fifth of [0, 1]).
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -23,7 +25,8 @@ SQRT2 = 1.4142135623730950488016887242097
 SQRT2_2 = 0.70710678118654752440084436210485
 TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhombuses", 6: "rectangles",
            7: "octagons and squares", 8: "squares and triangles", 9: "hexagons and triangles",
-           10: "offset squares"}
+           10: "offset squares", 11: "squares and rectangles", 12: "rectangles and squares",
+           13: "squares within squares", 14: "squares within squares, five kinds"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
 # at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
@@ -32,6 +35,12 @@ RECTANGLE_CELLS = np.array([
     (0, 1, 1), (2, 0, 0), (2, 0, 0), (3, 0, 1), (0, 1, 1), (1, 2, 1), (3, 1, 0), (3, 1, 0),
     (0, 2, 0), (1, 2, 1), (2, 3, 1), (4, 2, 0), (1, 3, 0), (1, 3, 0), (2, 3, 1), (3, 4, 1),
     (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1)], dtype=np.float64)
+
+# tilings 11 and 12: a 3 x 3 block, by cell x + 3 z (9..12 at the far edge): the shift and the
+# kind of tile: 0 a square, 1 a rectangle along z, 2 one along x -- POV-Ray's table
+SQUARE_RECTANGLE_CELLS = np.array([
+    (0, 1, 2), (2, 0, 1), (2, 0, 1), (0, 1, 2), (1, 1, 0), (2, 2, 2), (1, 2, 1), (1, 2, 1), (2, 2, 2),
+    (0, 0, 2), (0, 0, 2), (0, 0, 2), (0, 0, 2)], dtype=np.float64)
 
 
 def tiling_number(value: float) -> int:
@@ -195,8 +204,66 @@ def _square_offset(x, z):
     return np.maximum(x, z)
 
 
+def _square_rectangle_block(x, z):
+    """The value in a 3 x 3 block of one square and four rectangles (x, z in [0, 3])."""
+    cell = SQUARE_RECTANGLE_CELLS[np.trunc(x).astype(np.int64) + 3 * np.trunc(z).astype(np.int64)]
+    x, z, kind = x - cell[:, 0], z - cell[:, 1], cell[:, 2]
+    x = np.where(kind == 1.0, 2.0 * (np.maximum(np.abs(x), 0.5) - 0.5), 2.0 * np.abs(x - 0.5))
+    z = np.where(kind == 2.0, 2.0 * (np.maximum(np.abs(z), 0.5) - 0.5), 2.0 * np.abs(z - 0.5))
+    return (np.maximum(x, z) + kind) / 3.0
+
+
+def _square_rectangle(x, z):
+    return _square_rectangle_block(x - 3.0 * np.floor(x / 3.0), z - 3.0 * np.floor(z / 3.0))
+
+
+def _rectangle_square(x, z):
+    x = np.abs(x - 6.0 * np.floor(x / 6.0) - 3.0)
+    z = np.abs(z - 6.0 * np.floor(z / 6.0) - 3.0)
+    return _square_rectangle_block(x, z)
+
+
+def _internal_fold(v):
+    """A coordinate folded onto [0, 2] around the middle of its 4-wide cell (scaled by sqrt(2)),
+    and whether it lay below that middle."""
+    v = v * SQRT2
+    v = v - 4.0 * np.floor(v / 4.0) - 2.0
+    return np.abs(v), v < 0
+
+
+def _square_internal(x, z):
+    x, _ = _internal_fold(x)
+    z, _ = _internal_fold(z)
+    cell = np.trunc(x).astype(np.int64) + 2 * np.trunc(z).astype(np.int64)
+    middle = np.maximum(np.maximum(x - 0.5, 0.0) * 2.0, np.maximum(z - 0.5, 0.0) * 2.0) / 3.0
+    side_x = (2.0 + np.abs(1.5 - x) * 2.0) / 3.0
+    side_z = (1.0 + np.abs(1.5 - z) * 2.0) / 3.0
+    diagonal_x = (3.0 - SQRT2 * np.abs(x - z)) / 3.0
+    diagonal_z = (2.0 - SQRT2 * np.abs(x - z)) / 3.0
+    return np.select([cell == 0, cell == 1, cell == 2, (cell == 3) & (x > z), cell == 3],
+                     [middle, np.where(z > 0.5, np.maximum(side_x, diagonal_x), side_x),
+                      np.where(x > 0.5, np.maximum(side_z, diagonal_z), side_z),
+                      np.maximum(side_x, diagonal_x), np.maximum(side_z, diagonal_z)], 0.0)
+
+
+def _square_internal_5(x, z):
+    x, below_x = _internal_fold(x)
+    z, below_z = _internal_fold(z)
+    kind_x, kind_z = np.where(below_x, 1.0, 0.0), np.where(below_z, 2.0, 3.0)
+    cell = np.trunc(x).astype(np.int64) + 2 * np.trunc(z).astype(np.int64)
+    middle = (4.000001 + np.maximum(np.maximum(x - 0.5, 0.0) * 2.0, np.maximum(z - 0.5, 0.0) * 2.0)) / 5.0
+    side_x, side_z = np.abs(1.5 - x) * 2.0, np.abs(1.5 - z) * 2.0
+    diagonal = 1.0 - SQRT2 * np.abs(x - z)
+    return np.select([cell == 0, cell == 1, cell == 2, (cell == 3) & (x > z), cell == 3],
+                     [middle, (np.where(z > 0.5, np.maximum(side_x, diagonal), side_x) + kind_x) / 5.0,
+                      (np.where(x > 0.5, np.maximum(side_z, diagonal), side_z) + kind_z) / 5.0,
+                      (np.maximum(side_x, diagonal) + kind_x) / 5.0, (np.maximum(side_z, diagonal) + kind_z) / 5.0],
+                     0.0)
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
-              8: _square_triangle, 9: _hexa_triangle, 10: _square_offset}
+              8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
+              12: _rectangle_square, 13: _square_internal, 14: _square_internal_5}
 
 
 @pattern("tiling", params={"tiling_type": 1})
