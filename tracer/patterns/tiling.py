@@ -8,7 +8,8 @@ the tiles' edges (0) to their middles (1).  povc has the first ten of POV-Ray's 
 8. squares and triangles; 9. hexagons and triangles (each kind of tile its
 own third of [0, 1]); 10. squares in rows offset by half a square;
 11. squares and rectangles; 12. rectangles and squares (mirrored blocks);
-13. squares within squares; 14. the same in five kinds (each its fifth of [0, 1]).
+13. squares within squares; 14. the same in five kinds (each its fifth of [0, 1]);
+15. squares of two sizes; 16. hexagons, squares and triangles; 17. the same in six kinds.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -26,7 +27,8 @@ SQRT2_2 = 0.70710678118654752440084436210485
 TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhombuses", 6: "rectangles",
            7: "octagons and squares", 8: "squares and triangles", 9: "hexagons and triangles",
            10: "offset squares", 11: "squares and rectangles", 12: "rectangles and squares",
-           13: "squares within squares", 14: "squares within squares, five kinds"}
+           13: "squares within squares", 14: "squares within squares, five kinds", 15: "squares of two sizes",
+           16: "hexagons, squares and triangles", 17: "hexagons, squares and triangles, six kinds"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
 # at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
@@ -35,6 +37,17 @@ RECTANGLE_CELLS = np.array([
     (0, 1, 1), (2, 0, 0), (2, 0, 0), (3, 0, 1), (0, 1, 1), (1, 2, 1), (3, 1, 0), (3, 1, 0),
     (0, 2, 0), (1, 2, 1), (2, 3, 1), (4, 2, 0), (1, 3, 0), (1, 3, 0), (2, 3, 1), (3, 4, 1),
     (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1), (0, 0, 1)], dtype=np.float64)
+
+# tiling 15: a 5 x 5 block, by cell x + 5 z (25..30 at the far edge): the shift and whether the
+# cell is a small square (0) or part of a big one (POV-Ray's 0.50000001) -- POV-Ray's table
+_BIG = 0.50000001
+SQUARE_DOUBLE_CELLS = np.array([
+    (0, 0, 0), (2, 0, _BIG), (2, 0, _BIG), (4, 1, _BIG), (4, 1, _BIG),
+    (1, 2, _BIG), (1, 2, _BIG), (2, 1, 0), (4, 1, _BIG), (4, 1, _BIG),
+    (1, 2, _BIG), (1, 2, _BIG), (3, 3, _BIG), (3, 3, _BIG), (4, 2, 0),
+    (0, 4, _BIG), (1, 3, 0), (3, 3, _BIG), (3, 3, _BIG), (5, 4, _BIG),
+    (0, 4, _BIG), (2, 5, _BIG), (2, 5, _BIG), (3, 4, 0), (5, 4, _BIG)]
+    + [(0, 0, _BIG)] * 6, dtype=np.float64)
 
 # tilings 11 and 12: a 3 x 3 block, by cell x + 3 z (9..12 at the far edge): the shift and the
 # kind of tile: 0 a square, 1 a rectangle along z, 2 one along x -- POV-Ray's table
@@ -261,9 +274,65 @@ def _square_internal_5(x, z):
                      0.0)
 
 
+def _square_double(x, z):
+    x = x - 5.0 * np.floor(x / 5.0)
+    z = z - 5.0 * np.floor(z / 5.0)
+    cell = SQUARE_DOUBLE_CELLS[np.trunc(x).astype(np.int64) + 5 * np.trunc(z).astype(np.int64)]
+    x, z, big = x - cell[:, 0], z - cell[:, 1], cell[:, 2]
+    x = np.where(big != 0, 2 * (np.maximum(np.abs(x), 0.5) - 0.5), 2 * np.abs(x - 0.5))
+    z = np.where(big != 0, 2 * (np.maximum(np.abs(z), 0.5) - 0.5), 2 * np.abs(z - 0.5))
+    return np.abs(np.maximum(x, z) / 2.0 + big)
+
+
+def _hexa_square_triangle(x, z, six=False):
+    """Tilings 16 and (``six``) 17: the point folded into one twelfth of the pattern's cell, by
+    mirrors and one turn, then measured in the hexagon, a square or a triangle there."""
+    x = x + 0.5
+    x = x - (3.0 + SQRT3) * np.floor(x / (3.0 + SQRT3))
+    z = z - 2.0 * (1.0 + SQRT3) * np.floor(z / ((SQRT3 + 1.0) * 2.0))
+    shift = x > (SQRT3_2 + 1.5)
+    x = np.where(shift, x - (SQRT3_2 + 1.5), x)
+    z = np.where(shift, z + np.where(z < SQRT3 + 1.0, SQRT3_2 + 0.5, -1 * (SQRT3_2 + 0.5)), z)
+    z = np.where(z > (SQRT3 + 1.0), z - (SQRT3 + 1.0), z)
+    mirror_z = z > (0.5 + SQRT3_2)
+    z = np.where(mirror_z, SQRT3 + 1.0 - z, z)
+    mirror_x = x > (1.0 + SQRT3_2)
+    x = np.where(mirror_x, SQRT3 + 2.0 - x, x)
+    turn = ((SQRT3 * x + z) < (SQRT3_2 + 2.0)) & (x < 0.5 + SQRT3_2)
+    tz, tx = z - (0.5 + SQRT3_2), x - (1.0 + SQRT3_2)
+    tx, tz = (tx / 2.0) - (tz * SQRT3_2), (tz / 2.0) + (tx * SQRT3_2)
+    tz, tx = tz + (0.5 + SQRT3_2), tx + (1.0 + SQRT3_2)
+    tz = np.where(tz < 0, tz * -1, tz)
+    again = tx > (1.0 + SQRT3_2)
+    tx = np.where(again, SQRT3 + 2.0 - tx, tx)
+    x, z = np.where(turn, tx, x), np.where(turn, tz, z)
+    mirror_x = mirror_x ^ (turn & again)
+    mirror_z = mirror_z ^ (turn & again)
+    # the hexagon
+    hexagon = ~((SQRT3 * x + z) < (SQRT3_2 + 2.0)) & ~(z < 0.5)
+    hz, hx = np.abs(z - 0.5), np.abs(x - SQRT3_2)
+    near = np.minimum(2 * hz * SQRT3, ((SQRT3 * hx + hz)) * SQRT3 - 1.5)
+    hexagon_value = (np.maximum(6.0 - near, 5.000001) / 6.0 if six else np.maximum(3.0 - near, 2.0000001) / 3.0)
+    # below z = 0.5: a square beyond x = sqrt(3)/2 + 1/2, a triangle before it
+    in_square = x > SQRT3_2 + 0.5
+    sx, sz = x - (SQRT3_2 + 0.5), z - 0.5
+    square = np.maximum(np.maximum(1.0 + sz * 2 * SQRT3, 0.0), np.maximum(1.0 - sx * 2 * SQRT3, 0.0))
+    ax = np.abs(x - (SQRT3_2 + 0.5))
+    triangle = np.maximum(2.0 - (ax * 2.0 * SQRT3), ((SQRT3 * z + ax)) * SQRT3 + 0.5)
+    if six:
+        odd = (mirror_x.astype(np.int64) + mirror_z.astype(np.int64)) % 2
+        square = (square + turn * (1.000001 + odd)) / 6.0
+        triangle = (np.where((turn.astype(np.int64) + mirror_x.astype(np.int64)) % 2 == 1, 2.0, 3.0) + triangle) / 6.0
+    else:
+        square, triangle = square / 3.0, triangle / 3.0
+    low = np.where(in_square, square, triangle)
+    return np.where(hexagon, hexagon_value, np.where(z < 0.5, low, 0.0))
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
               8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
-              12: _rectangle_square, 13: _square_internal, 14: _square_internal_5}
+              12: _rectangle_square, 13: _square_internal, 14: _square_internal_5, 15: _square_double,
+              16: _hexa_square_triangle, 17: lambda x, z: _hexa_square_triangle(x, z, six=True)}
 
 
 @pattern("tiling", params={"tiling_type": 1})
