@@ -125,7 +125,7 @@ def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
     with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
         _scene("sphere { 0, 1 pigment { pavement } }")
-    for n in (18, 22, 27):
+    for n in (22, 24, 27):
         with pytest.raises(SceneError, match=f"tiling {n} is not supported yet"):
             _scene(f"sphere {{ 0, 1 pigment {{ tiling {n} }} }}")
 
@@ -141,15 +141,15 @@ def test_tilings_render_as_povray(render_both, tmp_path):
     tiling seen from above through a colour map of many bands (a value off by 1/50 shows); moved
     off the pixel grid, so that no row of pixels runs exactly along a tile's diagonal edge."""
     bands = " ".join(f"[{k / 50} rgb <{k % 2}, {(k // 2) % 2}, {k / 50}>]" for k in range(51))
-    corner = lambda n: (2 * ((n - 1) % 5) - 4.9, 2 * ((n - 1) // 5) - 3.7)      # rows of five
+    corner = lambda n: (2 * ((n - 1) % 6) - 5.9, 2 * ((n - 1) // 6) - 3.9)      # rows of six
     tiles = "\n".join(f"box {{ <{corner(n)[0]}, -1, {corner(n)[1]}>, <{corner(n)[0] + 1.8}, 0, {corner(n)[1] + 1.8}> "
                       f"pigment {{ tiling {n} scale 0.4 translate <0.0131, 0, 0.0077> color_map {{ {bands} }} }} "
                       f"finish {{ ambient 1 diffuse 0 }} }}"
-                      for n in range(1, 18))
+                      for n in range(1, 22))
     scene = tmp_path / "tilings.pov"
     scene.write_text(f"""#version 3.7;
 global_settings {{ assumed_gamma 1.0 }}
-camera {{ orthographic location <0, 10, 0.2> look_at <0, 0, 0.2> right x * 11 up z * 8.25 }}
+camera {{ orthographic location <0.1, 10, 0.1> look_at <0.1, 0, 0.1> right x * 12.4 up z * 9.3 }}
 {tiles}
 """)
     reference, ours = render_both(scene, 320, 240)

@@ -9,7 +9,9 @@ the tiles' edges (0) to their middles (1).  povc has the first ten of POV-Ray's 
 own third of [0, 1]); 10. squares in rows offset by half a square;
 11. squares and rectangles; 12. rectangles and squares (mirrored blocks);
 13. squares within squares; 14. the same in five kinds (each its fifth of [0, 1]);
-15. squares of two sizes; 16. hexagons, squares and triangles; 17. the same in six kinds.
+15. squares of two sizes; 16. hexagons, squares and triangles; 17. the same in six kinds;
+18. pairs of rectangles; 19. and 20. hexagons among triangles, turning right and left;
+21. squares and triangles in six kinds.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -28,7 +30,9 @@ TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhomb
            7: "octagons and squares", 8: "squares and triangles", 9: "hexagons and triangles",
            10: "offset squares", 11: "squares and rectangles", 12: "rectangles and squares",
            13: "squares within squares", 14: "squares within squares, five kinds", 15: "squares of two sizes",
-           16: "hexagons, squares and triangles", 17: "hexagons, squares and triangles, six kinds"}
+           16: "hexagons, squares and triangles", 17: "hexagons, squares and triangles, six kinds",
+           18: "pairs of rectangles", 19: "hexagons and triangles, right-handed",
+           20: "hexagons and triangles, left-handed", 21: "squares and triangles, six kinds"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
 # at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
@@ -48,6 +52,13 @@ SQUARE_DOUBLE_CELLS = np.array([
     (0, 4, _BIG), (1, 3, 0), (3, 3, _BIG), (3, 3, _BIG), (5, 4, _BIG),
     (0, 4, _BIG), (2, 5, _BIG), (2, 5, _BIG), (3, 4, 0), (5, 4, _BIG)]
     + [(0, 0, _BIG)] * 6, dtype=np.float64)
+
+# tiling 18: a 4 x 4 block, by cell x + 4 z (16..20 at the far edge): the shift and whether the
+# rectangle lies along x (1) or z (0) -- POV-Ray's table
+RECTANGLE_PAIR_CELLS = np.array([
+    (0, 1, 1), (1, 1, 1), (3, 0, 0), (3, 0, 0), (0, 1, 1), (1, 1, 1), (3, 1, 0), (3, 1, 0),
+    (1, 2, 0), (1, 2, 0), (2, 3, 1), (3, 3, 1), (1, 3, 0), (1, 3, 0), (2, 3, 1), (3, 3, 1)]
+    + [(0, 0, 1)] * 5, dtype=np.float64)
 
 # tilings 11 and 12: a 3 x 3 block, by cell x + 3 z (9..12 at the far edge): the shift and the
 # kind of tile: 0 a square, 1 a rectangle along z, 2 one along x -- POV-Ray's table
@@ -329,10 +340,86 @@ def _hexa_square_triangle(x, z, six=False):
     return np.where(hexagon, hexagon_value, np.where(z < 0.5, low, 0.0))
 
 
+def _rectangle_pair(x, z):
+    x = x - 4.0 * np.floor(x / 4.0)
+    z = z - 4.0 * np.floor(z / 4.0)
+    cell = RECTANGLE_PAIR_CELLS[np.trunc(x).astype(np.int64) + 4 * np.trunc(z).astype(np.int64)]
+    x, z, along_x = x - cell[:, 0], z - cell[:, 1], cell[:, 2] == 1.0
+    across = np.where(along_x, 2 * np.abs(x - 0.5), 2 * (np.maximum(np.abs(x), 0.5) - 0.5))
+    lengthwise = np.where(along_x, 2 * (np.maximum(np.abs(z), 0.5) - 0.5), 2 * np.abs(z - 0.5))
+    return np.abs((np.maximum(across, lengthwise) + cell[:, 2]) / 2.0)
+
+
+def _triangle_thirds(x, z, delta):
+    """The triangles' measure of tilings 19 and 20: in [0, 1/3] or [1/3, 2/3] by orientation."""
+    x = x - 1.0 * np.floor(x / 1.0)
+    z = z - SQRT3 * np.floor(z / SQRT3)
+    upper = z > SQRT3_2
+    z, delta = np.where(upper, SQRT3 - z, z), np.where(upper, 1 - delta, delta)
+    x = np.where(x > 0.5, 1.0 - x, x)
+    flip = _steep(x, z) | (x == 0.0)
+    z, x = np.where(flip, SQRT3_2 - z, z), np.where(flip, np.where(x == 0.0, 0.5, 0.5 - x), x)
+    delta = np.where(flip, 1 - delta, delta)
+    return (delta + np.maximum(1.0 - (z * 2 * SQRT3), 1.0 - ((SQRT3 * x - z) * SQRT3))) / 3.0
+
+
+def _hexa_tri(x, z, right):
+    """Tilings 19 (``right``) and 20: rows of hexagons shifted by half a unit every three rows of
+    triangles, to the right or to the left."""
+    rows = np.trunc(np.trunc(z / SQRT3_2) / 3)              # C's int conversion and int division
+    rows = np.where(z < 0, rows - 1, rows)
+    x = x + rows / 2.0 if right else x - rows / 2.0
+    z = z - 3 * SQRT3_2 * np.floor(z / (3 * SQRT3_2))
+    x = x + 7.0
+    x = x - 7.0 * np.floor(x / 7.0)
+    moves = ([((4.5, ">"), (SQRT3, ">"), -SQRT3_2), ((5.0, ">"), (SQRT3_2, "<"), SQRT3), ((2.5, ">"), (SQRT3, "<"), SQRT3_2)]
+             if right else
+             [((2.0, ">"), (SQRT3_2, "<"), SQRT3), ((4.5, ">"), (SQRT3, "<"), SQRT3_2), ((2.5, ">"), (SQRT3, ">"), -SQRT3_2)])
+    for (bx, _), (bz, side), dz in moves:
+        move = (x > bx) & ((z > bz) if side == ">" else (z < bz))
+        x, z = np.where(move, x - bx, x), np.where(move, z + dz, z)
+    band = np.trunc(z / SQRT3_2)
+    top = band == 2
+    band, z, delta = np.where(top, 1, band), np.where(top, 2 * SQRT3 - z, z), top.astype(np.int64)
+    in_triangles = (band == 0) | (x > 2.0) | ((z + SQRT3 * x < SQRT3) | (SQRT3 * x - z > SQRT3))
+    triangles = _triangle_thirds(x, z, delta)
+    hz = z - SQRT3_2
+    hx = np.where(x > 1.0, 2.0 - x, x)
+    near = np.minimum(2 + 2 * (hz * SQRT3), 2 + 2 * ((SQRT3 * hx + hz - SQRT3_2)) * SQRT3_2)
+    hexagon = np.maximum(5.0 - near, 2.000001) / 3.0
+    return np.where(in_triangles, triangles, hexagon)
+
+
+def _square_tri(x, z):
+    x = x - (1.0 + SQRT3) * np.floor(x / (1.0 + SQRT3))
+    z = z - (1.0 + SQRT3) * np.floor(z / (1.0 + SQRT3))
+    high_z = z > 0.5 + SQRT3_2
+    z, delta = np.where(high_z, 1.0 + SQRT3 - z, z), high_z.astype(np.int64)
+    beta = x > 0.5 + SQRT3_2
+    x, delta = np.where(beta, 1.0 + SQRT3 - x, x), np.where(beta, 1 - delta, delta)
+    xflop = (2.0 * x + (SQRT3 - 1.0) * 2.0 * z / (SQRT3 + 1.0)) > SQRT3
+    zflop = (2.0 * z * SQRT3 + (SQRT3 - 3.0) * 2.0 * x / (SQRT3 + 1.0)) > SQRT3
+    case = xflop.astype(np.int64) + 2 * zflop.astype(np.int64)
+    gamma = np.select([case == 0, case == 1, case == 2],
+                      [2 * beta, np.where(beta, 1 + 2 * delta, 3 - 2 * delta), np.where(beta, 3 - 2 * delta, 1 + 2 * delta)],
+                      np.where(beta, 0, 2))
+    turned_x = np.select([case == 1, case == 2, case == 3], [z, SQRT3_2 + 0.5 - z, SQRT3_2 + 0.5 - x], x)
+    turned_z = np.select([case == 1, case == 2, case == 3], [SQRT3_2 + 0.5 - x, x, SQRT3_2 + 0.5 - z], z)
+    x, z = turned_x, np.where(turned_x == 0.0, 0.0, turned_z)
+    slope = (z * 2 * SQRT3) - SQRT3 + x * 2
+    triangle = (gamma + 1.0 - np.minimum(-1.5 / SQRT3 * slope, 2.0 * x * SQRT3)) / 6.0
+    edge = np.minimum(slope * (1.5 / SQRT3), 1.0)
+    square = np.where(delta == 1, np.minimum(np.maximum((edge * -1 + 6.0) / 6.0, 5.000001 / 6.0), 1.0),
+                      np.maximum(np.minimum((edge * -1 + 5.0) / 6.0, 5.0 / 6.0), 4.000001 / 6.0))
+    return np.where(slope < 0, triangle, square)
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
               8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
               12: _rectangle_square, 13: _square_internal, 14: _square_internal_5, 15: _square_double,
-              16: _hexa_square_triangle, 17: lambda x, z: _hexa_square_triangle(x, z, six=True)}
+              16: _hexa_square_triangle, 17: lambda x, z: _hexa_square_triangle(x, z, six=True),
+              18: _rectangle_pair, 19: lambda x, z: _hexa_tri(x, z, right=True),
+              20: lambda x, z: _hexa_tri(x, z, right=False), 21: _square_tri}
 
 
 @pattern("tiling", params={"tiling_type": 1})
