@@ -125,7 +125,7 @@ def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
     with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
         _scene("sphere { 0, 1 pigment { pavement } }")
-    for n in (22, 24, 27):
+    for n in (25, 26, 27):
         with pytest.raises(SceneError, match=f"tiling {n} is not supported yet"):
             _scene(f"sphere {{ 0, 1 pigment {{ tiling {n} }} }}")
 
@@ -145,7 +145,7 @@ def test_tilings_render_as_povray(render_both, tmp_path):
     tiles = "\n".join(f"box {{ <{corner(n)[0]}, -1, {corner(n)[1]}>, <{corner(n)[0] + 1.8}, 0, {corner(n)[1] + 1.8}> "
                       f"pigment {{ tiling {n} scale 0.4 translate <0.0131, 0, 0.0077> color_map {{ {bands} }} }} "
                       f"finish {{ ambient 1 diffuse 0 }} }}"
-                      for n in range(1, 22))
+                      for n in range(1, 25))
     scene = tmp_path / "tilings.pov"
     scene.write_text(f"""#version 3.7;
 global_settings {{ assumed_gamma 1.0 }}

@@ -11,7 +11,8 @@ own third of [0, 1]); 10. squares in rows offset by half a square;
 13. squares within squares; 14. the same in five kinds (each its fifth of [0, 1]);
 15. squares of two sizes; 16. hexagons, squares and triangles; 17. the same in six kinds;
 18. pairs of rectangles; 19. and 20. hexagons among triangles, turning right and left;
-21. squares and triangles in six kinds.
+21. squares and triangles in six kinds; 22. dodecagons and triangles;
+23. dodecagons, hexagons and squares; 24. the same in five kinds.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -32,7 +33,9 @@ TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhomb
            13: "squares within squares", 14: "squares within squares, five kinds", 15: "squares of two sizes",
            16: "hexagons, squares and triangles", 17: "hexagons, squares and triangles, six kinds",
            18: "pairs of rectangles", 19: "hexagons and triangles, right-handed",
-           20: "hexagons and triangles, left-handed", 21: "squares and triangles, six kinds"}
+           20: "hexagons and triangles, left-handed", 21: "squares and triangles, six kinds",
+           22: "dodecagons and triangles", 23: "dodecagons, hexagons and squares",
+           24: "dodecagons, hexagons and squares, five kinds"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
 # at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
@@ -414,12 +417,72 @@ def _square_tri(x, z):
     return np.where(slope < 0, triangle, square)
 
 
+def _dodeca_tri(x, z):
+    x = x - (2.0 + SQRT3) * np.floor(x / (2.0 + SQRT3))
+    z = z - (3.0 + 2.0 * SQRT3) * np.floor(z / (3.0 + 2.0 * SQRT3))
+    shift = z > SQRT3 + 1.5
+    z = np.where(shift, z - (SQRT3 + 1.5), z)
+    x = np.where(shift, x + np.where(x < (1.0 + SQRT3_2), 1.0, -1.0) * (1.0 + SQRT3_2), x)
+    x = np.where(x > 1.0 + SQRT3_2, 2.0 + SQRT3 - x, x)
+    toggle = z > 1.0 + SQRT3_2
+    z = np.where(toggle, 2.0 + SQRT3 - z, z)
+    dist2 = x - SQRT3_2 - 0.5 + z * SQRT3
+    turn = dist2 < 0.0
+    tx = (1.0 + SQRT3) / 4.0 + 0.5 * x - SQRT3_2 * z
+    tz = (3.0 + SQRT3) / 4.0 - SQRT3_2 * x - 0.5 * z
+    x, z, dist2 = np.where(turn, tx, x), np.where(turn, tz, z), np.where(turn, dist2 * -1.0, dist2)
+    dist1 = z * 3.0
+    dist3 = (z - SQRT3_2 - 0.5 + x * SQRT3) * SQRT3
+    dist4 = x * 3.0
+    triangle = (np.maximum(dist3, -1.0) + (1 + toggle)) / 3.0
+    nearest = np.minimum(np.minimum(np.minimum(np.minimum(dist1, dist2 * SQRT3), dist3), dist4), 1.0)
+    return np.where(dist3 < 0.0, triangle, (3.0000001 - nearest) / 3.0)
+
+
+def _dodeca_hex(x, z, five=False):
+    """Tilings 23 and (``five``) 24: dodecagons with hexagons and squares between them."""
+    x = x - (3.0 + SQRT3) * np.floor(x / (3.0 + SQRT3))
+    z = z - (3.0 + 3.0 * SQRT3) * np.floor(z / (3.0 + 3.0 * SQRT3))
+    shift = z > 1.5 * SQRT3 + 1.5
+    z = np.where(shift, z - (1.5 * SQRT3 + 1.5), z)
+    x = np.where(shift, x + np.where(x < (1.5 + SQRT3_2), 1.0, -1.0) * (1.5 + SQRT3_2), x)
+    mirror_x = x > 1.5 + SQRT3_2
+    x = np.where(mirror_x, 3.0 + SQRT3 - x, x)
+    mirror_z = z > 1.0 + SQRT3
+    z = np.where(mirror_z, 2.0 + 2.0 * SQRT3 - z, z)
+    turn = (x - SQRT3_2 - 1.5 + z * SQRT3) < 0.0
+    tx = (3.0 + SQRT3) / 4.0 + 0.5 * x - SQRT3_2 * z
+    tz = (3.0 + 3.0 * SQRT3) / 4.0 - SQRT3_2 * x - 0.5 * z
+    x, z = np.where(turn, tx, x), np.where(turn, tz, z)
+    dist2 = x - SQRT3_2 - 2.5 + z * SQRT3
+    dist1 = (z * 2.0) - SQRT3
+    dist3 = z - 1.5 * SQRT3 - 0.5 + x * SQRT3
+    dist4 = (x - 0.5) * 2.0
+    in_dodecagon = (dist2 >= 0.0) & (dist1 >= 0.0) & (dist3 >= 0.0) & (dist4 >= 0.0)
+    dodecagon = (5.000001 if five else 3.000001) - np.minimum(
+        np.minimum(np.minimum(np.minimum(dist1, dist2), dist3), dist4), 1.0)
+    dist5 = 2 * z - 2 * SQRT3 - 1.0
+    upper_square = 2.0 - np.minimum(dist5, dist4 * -1.0)
+    dist6 = SQRT3 * x - z - SQRT3_2 + 0.5
+    dist7 = dist6 - 2.0
+    case = np.where(dist6 >= 0, 0, 1) + np.where(dist7 >= 0.0, 2, 0)
+    left_hexagon = 1.0 - np.minimum(np.minimum(np.minimum(dist6 * -1.0, dist3 * -1.0), dist5 * -1.0), 1.0)
+    bottom_hexagon = 1.0 - np.minimum(np.minimum(dist7, dist1 * -1.0), 1.0)
+    slanted = np.minimum(np.minimum(dist6, dist2 * -1.0), dist7 * -1.0)
+    slanted_square = ((mirror_z.astype(np.int64) + mirror_x.astype(np.int64)) % 2 + 3.0 - slanted if five
+                      else 2.0 - slanted)
+    rest = np.where(dist5 >= 0, upper_square,
+                    np.select([case == 1, case == 2], [left_hexagon, bottom_hexagon], slanted_square))
+    return np.where(in_dodecagon, dodecagon, rest) / (5.0 if five else 3.0)
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
               8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
               12: _rectangle_square, 13: _square_internal, 14: _square_internal_5, 15: _square_double,
               16: _hexa_square_triangle, 17: lambda x, z: _hexa_square_triangle(x, z, six=True),
               18: _rectangle_pair, 19: lambda x, z: _hexa_tri(x, z, right=True),
-              20: lambda x, z: _hexa_tri(x, z, right=False), 21: _square_tri}
+              20: lambda x, z: _hexa_tri(x, z, right=False), 21: _square_tri, 22: _dodeca_tri,
+              23: _dodeca_hex, 24: lambda x, z: _dodeca_hex(x, z, five=True)}
 
 
 @pattern("tiling", params={"tiling_type": 1})
