@@ -12,7 +12,9 @@ own third of [0, 1]); 10. squares in rows offset by half a square;
 15. squares of two sizes; 16. hexagons, squares and triangles; 17. the same in six kinds;
 18. pairs of rectangles; 19. and 20. hexagons among triangles, turning right and left;
 21. squares and triangles in six kinds; 22. dodecagons and triangles;
-23. dodecagons, hexagons and squares; 24. the same in five kinds.
+23. dodecagons, hexagons and squares; 24. the same in five kinds;
+26. Penrose's kites and darts; 27. Penrose's rhombs (each of two kinds in its half of [0, 1]),
+found by subdividing the tiles, from a size that holds the point, down to the unit tile.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -27,6 +29,17 @@ SQRT3 = 1.7320508075688772935274463415059     # POV-Ray's constants, as written 
 SQRT3_2 = 0.86602540378443864676372317075294
 SQRT2 = 1.4142135623730950488016887242097
 SQRT2_2 = 0.70710678118654752440084436210485
+# the Penrose tilings' constants, as POV-Ray writes them
+SIN18, SIN36, SIN54, SIN72 = (0.30901699437494742410229341718282, 0.58778525229247312916870595463907,
+                              0.80901699437494742410229341718282, 0.95105651629515357211643933337938)
+SIN108, SIN144, COS18, COS36, COS72 = SIN72, SIN36, SIN72, SIN54, SIN18
+COS108, COS144 = -COS72, -COS36
+TAN36, TAN72 = 0.72654252800536088589546675748062, 3.0776835371752534025702905760369
+TAN108, TAN144 = -TAN72, -TAN36
+PHI, INVPHI = 1.6180339887498948482045868343656, 0.61803398874989484820458683436564
+SQRPHI, INVSQRPHI = 2.6180339887498948482045868343656, 0.38196601125010515179541316563436
+TILING_EPSILON = 1e-6
+EPSILON = 1e-10
 TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhombuses", 6: "rectangles",
            7: "octagons and squares", 8: "squares and triangles", 9: "hexagons and triangles",
            10: "offset squares", 11: "squares and rectangles", 12: "rectangles and squares",
@@ -35,7 +48,8 @@ TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhomb
            18: "pairs of rectangles", 19: "hexagons and triangles, right-handed",
            20: "hexagons and triangles, left-handed", 21: "squares and triangles, six kinds",
            22: "dodecagons and triangles", 23: "dodecagons, hexagons and squares",
-           24: "dodecagons, hexagons and squares, five kinds"}
+           24: "dodecagons, hexagons and squares, five kinds", 26: "Penrose kites and darts",
+           27: "Penrose rhombs"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
 # at the block's far edge by rounding): the shift to the rectangle's own cell and whether it lies
@@ -476,13 +490,64 @@ def _dodeca_hex(x, z, five=False):
     return np.where(in_dodecagon, dodecagon, rest) / (5.0 if five else 3.0)
 
 
+def _penrose(x, z, rhombs):
+    """Tilings 26 and (``rhombs``) 27: the point turned into one tenth of the plane, scaled down by
+    the golden ratio squared until a half kite of the unit size holds it, then followed down the
+    subdivision, half kite into half kites and half darts and so on, as POV-Ray recurses."""
+    r = np.sqrt(x * x + z * z)
+    z = np.abs(z)
+    turn = x < r * COS36
+    far = x < r * COS108
+    rot_sin, rot_cos = np.where(far, SIN144, SIN72), np.where(far, COS144, COS72)
+    x, z = np.where(turn, x * rot_cos + z * rot_sin, x), np.where(turn, np.abs(z * rot_cos - x * rot_sin), z)
+    if rhombs:
+        x, z = x * INVPHI, z * INVPHI
+    dist = np.abs(SIN108 * x - COS108 * z) / COS18
+    with np.errstate(divide="ignore", invalid="ignore"):
+        levels = np.ceil(np.log(dist) / np.log(SQRPHI))
+    depth = np.where(np.isfinite(levels), np.maximum(0, levels), 0).astype(np.int64)
+    x, z = x * np.power(INVSQRPHI, depth), z * np.power(INVSQRPHI, depth)
+    odd = depth % 2 == 1
+    x, z = np.where(odd, x * COS36 + z * SIN36, x), np.where(odd, np.abs(z * COS36 - x * SIN36), z)
+    depth = depth * 2
+    dart = np.zeros(len(x), bool)                       # the tile each point is followed in: kite or dart
+    while (depth > 0).any():
+        going = depth > 0
+        z = np.where(going, np.abs(z), z)
+        kite_to_dart = ~dart & (z < (x - INVPHI) * TAN144)
+        kx, kz = x - COS36, z - SIN36
+        kite_x, kite_z = kx * COS108 - kz * SIN108, kz * COS108 + kx * SIN108
+        dart_to_kite = dart & (z < (x - INVPHI) * TAN108)
+        dx = x - 1
+        dart_x, dart_z = dx * COS144 + z * SIN144, z * COS144 - dx * SIN144
+        new_x = np.select([~dart & kite_to_dart, ~dart, dart_to_kite], [x, kite_x, x * COS36 + z * SIN36], dart_x)
+        new_z = np.select([~dart & kite_to_dart, ~dart, dart_to_kite], [z, kite_z, z * COS36 - x * SIN36], dart_z)
+        x, z = np.where(going, new_x * PHI, x), np.where(going, new_z * PHI, z)
+        dart = np.where(going, np.where(dart, ~dart_to_kite, kite_to_dart), dart)
+        depth = depth - going
+    z = np.abs(z)
+    low = lambda d1, d2: np.minimum(np.maximum(0.5 - d1 / 2, np.maximum(0.5 - d2 / 2, 0.0)), 0.5 - TILING_EPSILON)
+    high = lambda d1, d2: np.maximum(1.0 - d1 / 2, np.maximum(1.0 - d2 / 2, 0.5 + TILING_EPSILON))
+    if rhombs:
+        wide = z < (x - INVPHI) * TAN72
+        kite = np.where(wide, high(np.abs(SIN72 * (x - INVPHI) - COS72 * z) * 5.55,
+                                   np.abs(SIN108 * (x - 1) - COS108 * z) * 5.55),
+                        low(np.abs(z) * 5.55, np.abs(SIN72 * (x - INVPHI) - COS72 * z) * 5.55))
+        dart_value = low(np.abs(SIN36 * x - COS36 * z) * 5.55, np.abs(SIN144 * (x - 1) - COS144 * z) * 5.55)
+    else:
+        kite = low(np.abs(SIN36 * x - COS36 * z) * 4.46, np.abs(SIN108 * (x - 1) - COS108 * z) * 4.46)
+        dart_value = high(np.abs(z) * 4.46, np.abs(SIN144 * (x - 1) - COS144 * z) * 4.46)
+    return np.where(r <= EPSILON, 1.0, np.where(dart, dart_value, kite))
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
               8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
               12: _rectangle_square, 13: _square_internal, 14: _square_internal_5, 15: _square_double,
               16: _hexa_square_triangle, 17: lambda x, z: _hexa_square_triangle(x, z, six=True),
               18: _rectangle_pair, 19: lambda x, z: _hexa_tri(x, z, right=True),
               20: lambda x, z: _hexa_tri(x, z, right=False), 21: _square_tri, 22: _dodeca_tri,
-              23: _dodeca_hex, 24: lambda x, z: _dodeca_hex(x, z, five=True)}
+              23: _dodeca_hex, 24: lambda x, z: _dodeca_hex(x, z, five=True),
+              26: lambda x, z: _penrose(x, z, rhombs=False), 27: lambda x, z: _penrose(x, z, rhombs=True)}
 
 
 @pattern("tiling", params={"tiling_type": 1})
