@@ -125,8 +125,6 @@ def test_patterns_not_done_stay_refused_by_name():
     from sdl import SceneError
     with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
         _scene("sphere { 0, 1 pigment { pavement } }")
-    with pytest.raises(SceneError, match="tiling 25 is not supported yet"):
-        _scene("sphere { 0, 1 pigment { tiling 25 } }")
 
 
 def test_tiling_numbers_are_read_as_povray_reads_them():
@@ -398,11 +396,11 @@ sphere { <-1.5, 1.2, 0>, 0.5 pigment { object { S pigment { rgb <0.5,0,0.5> } } 
 
 
 def test_penrose_tilings_render_as_povray(render_both, tmp_path):
-    """tiling 26 (kites and darts) and 27 (rhombs), around their centres, through many bands."""
+    """tiling 25 (pentagons), 26 (kites and darts) and 27 (rhombs), around their centres, through many bands."""
     bands = " ".join(f"[{k / 50} rgb <{k % 2}, {(k // 2) % 2}, {k / 50}>]" for k in range(51))
-    tiles = "\n".join(f"box {{ <{5 * k - 5}, -1, -3.7>, <{5 * k - 0.1}, 0, 3.7> pigment {{ tiling {n} scale 0.5 "
-                      f"translate <{5 * k - 2.5}, 0, 0> color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}"
-                      for k, n in enumerate((26, 27)))
+    tiles = "\n".join(f"box {{ <{3.4 * k - 5}, -1, -3.7>, <{3.4 * k - 1.7}, 0, 3.7> pigment {{ tiling {n} scale 0.4 "
+                      f"translate <{3.4 * k - 3.35}, 0, 0> color_map {{ {bands} }} }} finish {{ ambient 1 diffuse 0 }} }}"
+                      for k, n in enumerate((25, 26, 27)))
     scene = tmp_path / "penrose.pov"
     scene.write_text(f"""#version 3.7;
 global_settings {{ assumed_gamma 1.0 }}

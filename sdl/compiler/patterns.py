@@ -20,7 +20,7 @@ from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATION
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 from tracer.patterns.image_map import ImageMap
-from tracer.patterns.tiling import TILINGS, tiling_number
+from tracer.patterns.tiling import tiling_number
 
 from ..materials import PatternMod
 from ..values import to_color, to_vector
@@ -238,11 +238,8 @@ class PatternRules:
         return PatternPigment("aoi")
 
     def pigment_tiling_number(self, c):
-        """tiling N: one of POV-Ray's 27 tilings (povc has the first five)."""
+        """tiling N: one of POV-Ray's 27 tilings (tracer/patterns/tiling.py)."""
         n = tiling_number(self.num(c, 0, "a float tiling number"))
-        if n not in TILINGS:
-            self.fail(0, f"tiling {n} is not supported yet (povc has tiling 1 to {max(TILINGS)}: "
-                      f"{', '.join(TILINGS.values())})")
         out = PatternPigment("tiling")
         out.tiling_type = n
         return out

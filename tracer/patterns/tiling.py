@@ -1,5 +1,5 @@
 """POV-Ray 3.7's ``tiling N`` pattern: the plane x-z tiled with regular tiles, the value rising from
-the tiles' edges (0) to their middles (1).  povc has the first ten of POV-Ray's 27 tilings:
+the tiles' edges (0) to their middles (1).  POV-Ray's 27 tilings:
 
 1. squares; 2. hexagons; 3. triangles (each triangle's value in one half of
 [0, 1]: the pointing-up ones below 0.5, the others above); 4. lozenges;
@@ -13,8 +13,9 @@ own third of [0, 1]); 10. squares in rows offset by half a square;
 18. pairs of rectangles; 19. and 20. hexagons among triangles, turning right and left;
 21. squares and triangles in six kinds; 22. dodecagons and triangles;
 23. dodecagons, hexagons and squares; 24. the same in five kinds;
-26. Penrose's kites and darts; 27. Penrose's rhombs (each of two kinds in its half of [0, 1]),
-found by subdividing the tiles, from a size that holds the point, down to the unit tile.
+25. Penrose's pentagons (with stars, boats and diamonds: six kinds, each its sixth of [0, 1]);
+26. Penrose's kites and darts; 27. Penrose's rhombs (each of two kinds in its half of [0, 1]);
+the Penrose tiles found by subdividing them, from a size that holds the point, down to the unit.
 
 Each folds the point into one fundamental piece of its tiling by the
 tiling's mirror symmetries and measures there, as POV-Ray does.
@@ -34,8 +35,10 @@ SIN18, SIN36, SIN54, SIN72 = (0.30901699437494742410229341718282, 0.587785252292
                               0.80901699437494742410229341718282, 0.95105651629515357211643933337938)
 SIN108, SIN144, COS18, COS36, COS72 = SIN72, SIN36, SIN72, SIN54, SIN18
 COS108, COS144 = -COS72, -COS36
-TAN36, TAN72 = 0.72654252800536088589546675748062, 3.0776835371752534025702905760369
-TAN108, TAN144 = -TAN72, -TAN36
+TAN18, TAN36 = 0.32491969623290632615587141221513, 0.72654252800536088589546675748062
+TAN54, TAN72 = 1.3763819204711735382072095819109, 3.0776835371752534025702905760369
+TAN108, TAN126, TAN144, TAN162 = -TAN72, -TAN54, -TAN36, -TAN18
+SIN162, COS162 = SIN18, -COS18
 PHI, INVPHI = 1.6180339887498948482045868343656, 0.61803398874989484820458683436564
 SQRPHI, INVSQRPHI = 2.6180339887498948482045868343656, 0.38196601125010515179541316563436
 TILING_EPSILON = 1e-6
@@ -48,7 +51,7 @@ TILINGS = {1: "squares", 2: "hexagons", 3: "triangles", 4: "lozenges", 5: "rhomb
            18: "pairs of rectangles", 19: "hexagons and triangles, right-handed",
            20: "hexagons and triangles, left-handed", 21: "squares and triangles, six kinds",
            22: "dodecagons and triangles", 23: "dodecagons, hexagons and squares",
-           24: "dodecagons, hexagons and squares, five kinds", 26: "Penrose kites and darts",
+           24: "dodecagons, hexagons and squares, five kinds", 25: "Penrose pentagons", 26: "Penrose kites and darts",
            27: "Penrose rhombs"}
 
 # tiling 6: the 4 x 4 block of unit cells, by cell index x + 4 z (x, z truncated; 16..20 can occur
@@ -540,6 +543,89 @@ def _penrose(x, z, rhombs):
     return np.where(r <= EPSILON, 1.0, np.where(dart, dart_value, kite))
 
 
+def _five_fold(x, z, r=None):
+    """The point turned (and mirrored) into the tenth of the plane about +x (POV-Ray's pentagon symmetry)."""
+    r = np.sqrt(x * x + z * z) if r is None else r
+    z = np.abs(z)
+    turn = x < r * COS36
+    far = x < r * COS108
+    rot_sin, rot_cos = np.where(far, SIN144, SIN72), np.where(far, COS144, COS72)
+    return np.where(turn, x * rot_cos + z * rot_sin, x), np.where(turn, np.abs(z * rot_cos - x * rot_sin), z)
+
+
+# the tiles of tiling 25 as it subdivides them (a pentagon of three kinds, some with a flag of their
+# own -- POV-Ray's insideQuad, insideWedge, sideA -- a star, a boat, a diamond)
+P1, P2, P2_QUAD, P3, P3_WEDGE, STAR, BOAT, BOAT_WEDGE, DIAMOND, DIAMOND_A = range(10)
+
+
+def _penrose_pentagons(x, z):
+    """Tiling 25: each point followed down the subdivision of the pentagon tiles, one level a step."""
+    r = np.sqrt(x * x + z * z)
+    x, z = _five_fold(x, z, r)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        levels = np.ceil(np.log(x * 2 * TAN36) / np.log(SQRPHI * SQRPHI))
+    depth = np.where(np.isfinite(levels), np.maximum(0, levels), 0).astype(np.int64)
+    x, z = x * np.power(INVSQRPHI * INVSQRPHI, depth), z * np.power(INVSQRPHI * INVSQRPHI, depth)
+    depth = depth * 4
+    kind = np.full(len(x), P1)
+    while (depth > 0).any():
+        going = depth > 0
+        z = np.where(going, np.abs(z), z)
+        fx, fz = _five_fold(x, z)
+        x, z = np.where(going & (kind == P1), fx, x), np.where(going & (kind == P1), fz, z)
+        k = kind
+        q = INVSQRPHI * 0.5 / SIN36
+        w = INVSQRPHI * 0.5 * COS72 / SIN36
+        rules = [   # (where, the tile it becomes, its x, its z), tried in order
+            ((k == P1) & (z < (x - 0.5 / TAN36) * TAN54 + 0.5), P2, x - 0.5 / TAN36 - INVPHI * 0.5 * COS72 / SIN36, z),
+            (k == P1, STAR, x * COS36 + z * SIN36, z * COS36 - x * SIN36),
+            ((k == P2) & (z < (x + 0.5 / SIN36) * TAN18), DIAMOND, x + 0.5 / SIN36 - INVSQRPHI * 0.5 / SIN36, z),
+            (k == P2, P3, -(x * COS36 + z * SIN36) - COS72 * 0.5 / SIN36, (z * COS36 - x * SIN36) - SIN72 * 0.5 / SIN36),
+            ((k == P2_QUAD) & (z < (x - q) * TAN54), P1, x - 0.5 / SIN36, z),
+            ((k == P2_QUAD) & (z < (x - q) * TAN162), DIAMOND_A, -x, z),
+            (k == P2_QUAD, P2_QUAD, x * COS108 - z * SIN108 + INVPHI * 0.5 / SIN36, z * COS108 + x * SIN108),
+            ((k == P3_WEDGE) & (x > w), P2_QUAD, -(x - w - INVPHI * 0.5 / TAN36), z),
+            ((k == P3) & (x < 0.5 * COS108 / SIN36), P2, x * COS144 + z * SIN144 - 0.5 / SIN36, z * COS144 - x * SIN144),
+            ((k == P3) & (z > (x - q) * TAN126), P3, -(x * COS36 - z * SIN36) - COS72 * 0.5 / SIN36,
+             (z * COS36 + x * SIN36) - SIN72 * 0.5 / SIN36),
+            (k == P3, BOAT, x, z),
+            (k == P3_WEDGE, BOAT_WEDGE, x, z),
+            ((k == STAR) & (x < INVPHI * 0.5 / TAN36), P1, x, z),
+            (k == STAR, P3_WEDGE, -(x - INVPHI / TAN36), z),
+            (k == BOAT, P3_WEDGE, x * COS72 - z * SIN72 + 0.5 / SIN36, z * COS72 + x * SIN72),
+            ((k == BOAT_WEDGE) & (x > PHI * 0.5 * COS108 / SIN36), P1, -x, z),
+            (k == BOAT_WEDGE, P3_WEDGE, x + 0.5 / SIN36, z),
+            (k == DIAMOND, P3_WEDGE, x, z),
+            (k == DIAMOND_A, P1, x, z),
+        ]
+        where = [rule[0] for rule in rules]
+        new_kind = np.select(where, [np.full(len(x), rule[1]) for rule in rules], kind)
+        new_x = np.select(where, [rule[2] for rule in rules], x)
+        new_z = np.select(where, [rule[3] for rule in rules], z)
+        kind = np.where(going, new_kind, kind)
+        x, z = np.where(going, new_x * PHI, x), np.where(going, new_z * PHI, z)
+        depth = depth - going
+    z = np.abs(z)
+    sx, sz = _five_fold(x, z)
+    pentagon_dist = np.abs(sx - 0.5 / TAN36) * 5.55 * INVPHI
+    star_dist = lambda x, z: np.abs(SIN162 * (x - PHI * 0.5 / SIN36) - COS162 * z) * 5.55 * INVPHI
+    bx, bz = _five_fold(-x, z)
+    boat = np.minimum(np.maximum(5.0 / 6 - (np.abs(x - INVPHI * 0.5 * COS72 / SIN36) * 5.55 * INVPHI) / 6,
+                                 np.maximum(5.0 / 6 - star_dist(bx, bz) / 6, 4.0 / 6 + TILING_EPSILON)),
+                      5.0 / 6 - TILING_EPSILON)
+    diamond_dist = np.abs(SIN18 * (x + INVPHI * 0.5 / SIN36) - COS18 * z) * 5.55 * INVPHI
+    value = np.select(
+        [kind == P1, (kind == P2) | (kind == P2_QUAD), (kind == P3) | (kind == P3_WEDGE), kind == STAR,
+         (kind == BOAT) | (kind == BOAT_WEDGE)],
+        [np.minimum(np.maximum(1.0 / 6 - pentagon_dist / 6, 0.0), 1.0 / 6 - TILING_EPSILON),
+         np.minimum(np.maximum(2.0 / 6 - pentagon_dist / 6, 1.0 / 6 + TILING_EPSILON), 2.0 / 6 - TILING_EPSILON),
+         np.minimum(np.maximum(3.0 / 6 - pentagon_dist / 6, 2.0 / 6 + TILING_EPSILON), 3.0 / 6 - TILING_EPSILON),
+         np.minimum(np.maximum(4.0 / 6 - star_dist(x, z) / 6, 3.0 / 6 + TILING_EPSILON), 4.0 / 6 - TILING_EPSILON),
+         boat],
+        np.minimum(np.maximum(6.0 / 6 - diamond_dist / 6, 5.0 / 6 + TILING_EPSILON), 6.0 / 6 - TILING_EPSILON))
+    return np.where(r <= EPSILON, 1.0, value)
+
+
 _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6: _rectangle, 7: _octa_square,
               8: _square_triangle, 9: _hexa_triangle, 10: _square_offset, 11: _square_rectangle,
               12: _rectangle_square, 13: _square_internal, 14: _square_internal_5, 15: _square_double,
@@ -547,12 +633,12 @@ _BY_NUMBER = {1: _square, 2: _hexagon, 3: _triangle, 4: _lozenge, 5: _rhombus, 6
               18: _rectangle_pair, 19: lambda x, z: _hexa_tri(x, z, right=True),
               20: lambda x, z: _hexa_tri(x, z, right=False), 21: _square_tri, 22: _dodeca_tri,
               23: _dodeca_hex, 24: lambda x, z: _dodeca_hex(x, z, five=True),
-              26: lambda x, z: _penrose(x, z, rhombs=False), 27: lambda x, z: _penrose(x, z, rhombs=True)}
+              25: _penrose_pentagons, 26: lambda x, z: _penrose(x, z, rhombs=False), 27: lambda x, z: _penrose(x, z, rhombs=True)}
 
 
 @pattern("tiling", params={"tiling_type": 1})
 def _tiling(p, pig, gen):
     tile = _BY_NUMBER.get(int(pig.tiling_type))
     if tile is None:
-        raise ValueError(f"tiling {pig.tiling_type} is not supported yet (povc has tiling 1 to {max(TILINGS)})")
+        raise ValueError(f"tiling {pig.tiling_type}: POV-Ray's tilings are 1 to {max(TILINGS)}")
     return tile(p[:, 0], p[:, 2])
