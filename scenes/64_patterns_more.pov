@@ -1,7 +1,8 @@
 // More of POV-Ray 3.7's patterns (issue 17): the fractals mandel, julia and magnet with their
 // exponents and exterior/interior colourings, image_pattern, density_file and the object pattern,
 // slope and aoi (of the surface hit: on spheres, one with bumps, one clear and casting its shadow),
-// tiling 2, 3 and 5 (hexagons, triangles, rhombuses), as pigments and in texture and pigment maps.
+// tiling 2, 16 and 25 (hexagons; hexagons, squares and triangles; Penrose pentagons),
+// as pigments and in texture and pigment maps.
 // A 6 x 3 grid of tiles, each one pattern.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
@@ -53,5 +54,5 @@ sphere { 0, 0.7 pigment { slope { point_at <6, 3, -8> } color_map { [0 rgbf <1, 
 
 // column 5: tilings (in the x-z plane: turned to face the camera)
 Tile(5, 0, pigment { tiling 2 color_map { Bands } scale 0.3 rotate x * -90 })
-Tile(5, 1, pigment { tiling 3 color_map { Bands } scale 0.4 rotate x * -90 })
-Tile(5, 2, pigment { tiling 5 color_map { Bands } scale 0.35 rotate x * -90 })
+Tile(5, 1, pigment { tiling 16 color_map { Bands } scale 0.3 rotate x * -90 })
+Tile(5, 2, pigment { tiling 25 color_map { Bands } scale 0.3 rotate x * -90 })
