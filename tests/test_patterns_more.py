@@ -121,10 +121,56 @@ def test_bad_pattern_input_is_reported_where_it_is(block, message):
         scene.unlink()
 
 
-def test_patterns_not_done_stay_refused_by_name():
+@pytest.mark.parametrize("block, message", [
+    ("pavement number_of_sides 3", "pavement number_of_sides 3 is not supported yet"),
+    ("pavement number_of_sides 6", "pavement number_of_sides 6 is not supported yet"),
+    ("pavement number_of_sides 5", "number_of_sides of pavement must be 3, 4 or 6"),
+    ("pavement number_of_sides 4 number_of_tiles 7", "number_of_tiles of pavement must be between 1 and 6"),
+    ("pavement number_of_sides 4 number_of_tiles 3 pattern 3", "pattern value for pavement is out of range"),
+    ("pavement number_of_sides 4 exterior 1, 0.5", "pavement's exterior is one number"),
+    ("mandel 10 exterior 1", "the fractal patterns' exterior is a type and a factor"),
+    ("bozo number_of_tiles 2", "'number_of_tiles' is a modifier of pavement only"),
+    ("bozo pattern 2", "'pavement_pattern' is a modifier of pavement only"),
+])
+def test_bad_pavement_is_reported(block, message):
     from sdl import SceneError
-    with pytest.raises(SceneError, match="'pavement' is a POV-Ray keyword povc does not support yet"):
-        _scene("sphere { 0, 1 pigment { pavement } }")
+    with pytest.raises(SceneError, match=message):
+        _scene(f"sphere {{ 0, 1 pigment {{ {block} }} }}")
+
+
+def test_pavement_tables_are_povray_s():
+    """The outline masks of each polyomino pavement, transcribed from POV-Ray: one row per pattern,
+    one entry per cell of the period (checked by size and by a few entries)."""
+    from tracer.patterns.pavement import DOMINO, HEXOMINOES, PENTOMINOES, SQUARE_PATTERNS, TETROMINOES, TROMINOES
+    assert [len(t) for t in (TROMINOES, TETROMINOES, PENTOMINOES, HEXOMINOES)] == list(SQUARE_PATTERNS[2:])
+    assert DOMINO == ((0x0E, 0x0B),) and TROMINOES[1] == (0x0E, 0x0D, 0x16, 0x49, 0x07, 0x0B)
+    assert {len(r) for r in TETROMINOES} == {16} and {len(r) for r in PENTOMINOES} == {10}
+    assert {len(r) for r in HEXOMINOES} == {12}
+    assert HEXOMINOES[34] == (0x0A, 0x0D, 0x05, 0x92, 0x68, 0x05, 0x07, 0x0A, 0x0B, 0x0E, 0x0E, 0x0B)
+    assert PENTOMINOES[11] == (0x0D, 0x34, 0x07, 0x0D, 0xC1, 0x07, 0x0A, 0x0B, 0x0E, 0x0A)
+    assert sum(map(sum, HEXOMINOES)) == 11889 and sum(map(sum, PENTOMINOES)) == 3203      # an edit shows
+
+
+def test_square_pavements_render_as_povray(render_both, tmp_path):
+    """Every square pavement (1 to 6 tiles, every pattern), the forms, exteriors and interiors in turn."""
+    combos = [(t, n) for t, most in zip(range(1, 7), (1, 1, 2, 5, 12, 35)) for n in range(1, most + 1)]
+    boxes = []
+    for i, (t, n) in enumerate(combos):
+        x0, z0 = -8 + (i % 8) * 2, -7 + (i // 8) * 2
+        boxes.append(f"box {{ <{x0 + 0.05}, -1, {z0 + 0.05}>, <{x0 + 1.95}, 0, {z0 + 1.95}> pigment {{ pavement "
+                     f"number_of_sides 4 number_of_tiles {t} pattern {n} form {i % 4} exterior {(i // 4) % 3} "
+                     f"interior {(i // 2) % 3} color_map {{ Bands }} scale 0.2 translate <{x0 + 0.013}, 0, {z0 + 0.007}> }} "
+                     "finish { ambient 1 diffuse 0 } }")
+    scene = tmp_path / "pavement.pov"
+    scene.write_text("""#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { orthographic location <0, 10, 0> look_at 0 right x * 16 up z * 14 }
+#declare Bands = color_map { [0 rgb <0,0,0.3>] [0.3 rgb <0.2,0.6,1>] [0.6 rgb <1,0.9,0.3>] [1 rgb <0.6,0,0.1>] }
+""" + "\n".join(boxes) + "\n")
+    reference, ours = render_both(scene, 640, 560)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.9, m
+    assert reference.std() > 20
 
 
 def test_tiling_numbers_are_read_as_povray_reads_them():

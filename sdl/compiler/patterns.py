@@ -20,6 +20,8 @@ from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATION
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 from tracer.patterns.image_map import ImageMap
+from tracer.patterns.pavement import SIDES as PAVEMENT_SIDES
+from tracer.patterns.pavement import SQUARE_PATTERNS
 from tracer.patterns.tiling import tiling_number
 
 from ..materials import PatternMod
@@ -36,6 +38,41 @@ class ExponentMod(PatternMod):
         out = super().apply(pigment)
         if isinstance(out, PatternPigment) and out.color_map is MANDEL_COLOR_MAP and self.value != 2:
             out.color_map = ColorMap(GRAY_MAP)
+        return out
+
+
+@dataclass
+class CornerMod(PatternMod):
+    """``exterior`` / ``interior``: a type and factor for the fractals, one number for pavement."""
+
+    def check(self, pigment):
+        super().check(pigment)
+        pavement = getattr(pigment, "pattern", None) == "pavement"
+        if pavement and isinstance(self.value, tuple):
+            raise ValueError(f"pavement's {self.name} is one number (0, 1 or 2), not a type and factor")
+        if not pavement and not isinstance(self.value, tuple):
+            raise ValueError(f"the fractal patterns' {self.name} is a type and a factor ({self.name} TYPE, FACTOR)")
+
+
+@dataclass
+class PavementMod(PatternMod):
+    """number_of_sides, number_of_tiles, pattern: checked as POV-Ray checks them (sides 4 only in povc)."""
+
+    def check(self, pigment):
+        super().check(pigment)
+        if self.name == "number_of_sides" and self.value not in PAVEMENT_SIDES:
+            raise ValueError("number_of_sides of pavement must be 3, 4 or 6." if self.value not in (3, 6) else
+                             f"pavement number_of_sides {self.value} is not supported yet (only 4)")
+        if self.name == "number_of_tiles" and not 1 <= self.value <= 6:
+            raise ValueError("number_of_tiles of pavement must be between 1 and 6.")
+
+    def apply(self, pigment):
+        out = super().apply(pigment)
+        # the pattern's range depends on the number of tiles, whichever comes first
+        if isinstance(out, PatternPigment) and out.pattern == "pavement" and self.name != "number_of_sides":
+            if not 1 <= int(out.pavement_pattern) <= SQUARE_PATTERNS[int(out.number_of_tiles) - 1] and (
+                    self.name == "pavement_pattern" or out.pavement_pattern != 1):
+                raise ValueError("pattern value for pavement is out of range. max per tile:(1,1,2,5,12,35)")
         return out
 
 
@@ -94,6 +131,9 @@ class PatternRules:
         return ExponentMod("exponent", n)
 
     def _colouring(self, c, name, types):
+        if c[1] is None:
+            # pavement's: one number (its exterior or interior corner form, modulo 3 as POV-Ray keeps it)
+            return CornerMod(name, int(self.num(c, 0, f"a float {name}")) % 256 % 3)
         kind = int(self.num(c, 0, f"a float {name} type"))
         if kind not in types:
             self.fail(0, f"Invalid fractal pattern {name} type {kind}. Valid types are {types[0]} to {types[-1]}.")
@@ -101,7 +141,7 @@ class PatternRules:
         # types 7 and 8 count steps modulo the factor (7: int(f), 8: int(1 + f)) and divide by it
         if name == "exterior" and ((kind == 7 and factor < 1) or (kind == 8 and factor <= 0)):
             self.fail(1, f"exterior type {kind} needs a factor {'of at least 1' if kind == 7 else 'above 0'}")
-        return PatternMod(name, (kind, factor))
+        return CornerMod(name, (kind, factor))
 
     def pat_exterior(self, c):
         """exterior TYPE, FACTOR of mandel, julia and magnet (0 .. 8)."""
@@ -243,3 +283,16 @@ class PatternRules:
         out = PatternPigment("tiling")
         out.tiling_type = n
         return out
+
+    def pigment_pavement(self, c):
+        """pavement: polyominoes with joints (its modifiers below)."""
+        return PatternPigment("pavement")
+
+    def _pavement_number(name, what):
+        def rule(self, c):
+            return PavementMod(name, int(self.num(c, 0, f"a float {what}")) % 256)    # POV-Ray keeps a byte
+        return rule
+
+    pat_number_of_sides = _pavement_number("number_of_sides", "number_of_sides")
+    pat_number_of_tiles = _pavement_number("number_of_tiles", "number_of_tiles")
+    pat_pavement_pattern = _pavement_number("pavement_pattern", "pavement pattern")
