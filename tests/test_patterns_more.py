@@ -122,11 +122,11 @@ def test_bad_pattern_input_is_reported_where_it_is(block, message):
 
 
 @pytest.mark.parametrize("block, message", [
-    ("pavement number_of_sides 3", "pavement number_of_sides 3 is not supported yet"),
     ("pavement number_of_sides 6", "pavement number_of_sides 6 is not supported yet"),
     ("pavement number_of_sides 5", "number_of_sides of pavement must be 3, 4 or 6"),
     ("pavement number_of_sides 4 number_of_tiles 7", "number_of_tiles of pavement must be between 1 and 6"),
     ("pavement number_of_sides 4 number_of_tiles 3 pattern 3", "pattern value for pavement is out of range"),
+    ("pavement number_of_sides 3 number_of_tiles 3 pattern 2", r"out of range. max per tile:\(1,1,1,3,4,12\)"),
     ("pavement number_of_sides 4 exterior 1, 0.5", "pavement's exterior is one number"),
     ("mandel 10 exterior 1", "the fractal patterns' exterior is a type and a factor"),
     ("bozo number_of_tiles 2", "'number_of_tiles' is a modifier of pavement only"),
@@ -456,4 +456,27 @@ camera {{ orthographic location <0, 10, 0> look_at 0 right x * 10 up z * 7.5 }}
     reference, ours = render_both(scene, 320, 240)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 20
+
+
+def test_triangle_pavements_render_as_povray(render_both, tmp_path):
+    """Every triangle pavement (1 to 6 triangles, every pattern), the forms, exteriors and interiors in turn
+    (boxes' edges between pixel centres: a ray along an edge may fall either way)."""
+    combos = [(t, n) for t, most in zip(range(1, 7), (1, 1, 1, 3, 4, 12)) for n in range(1, most + 1)]
+    boxes = []
+    for i, (t, n) in enumerate(combos):
+        x0, z0 = -6 + (i % 6) * 2, -4 + (i // 6) * 2
+        boxes.append(f"box {{ <{x0 + 0.05}, -1, {z0 + 0.05}>, <{x0 + 1.95}, 0, {z0 + 1.95}> pigment {{ pavement "
+                     f"number_of_sides 3 number_of_tiles {t} pattern {n} form {i % 3} exterior {(i // 3) % 3} "
+                     f"interior {(i // 2) % 3} color_map {{ Bands }} scale 0.25 translate <{x0 + 0.013}, 0, {z0 + 0.007}> }} "
+                     "finish { ambient 1 diffuse 0 } }")
+    scene = tmp_path / "triangles.pov"
+    scene.write_text("""#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { orthographic location <0, 10, 0> look_at 0 right x * 12 up z * 8 }
+#declare Bands = color_map { [0 rgb <0,0,0.3>] [0.3 rgb <0.2,0.6,1>] [0.6 rgb <1,0.9,0.3>] [1 rgb <0.6,0,0.1>] }
+""" + "\n".join(boxes) + "\n")
+    reference, ours = render_both(scene, 480, 320)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.9, m
     assert reference.std() > 20

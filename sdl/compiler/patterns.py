@@ -21,7 +21,7 @@ from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
 from tracer.patterns.image_map import ImageMap
 from tracer.patterns.pavement import SIDES as PAVEMENT_SIDES
-from tracer.patterns.pavement import SQUARE_PATTERNS
+from tracer.patterns.pavement import PATTERNS as PAVEMENT_PATTERNS
 from tracer.patterns.tiling import tiling_number
 
 from ..materials import PatternMod
@@ -56,13 +56,13 @@ class CornerMod(PatternMod):
 
 @dataclass
 class PavementMod(PatternMod):
-    """number_of_sides, number_of_tiles, pattern: checked as POV-Ray checks them (sides 4 only in povc)."""
+    """number_of_sides, number_of_tiles, pattern: checked as POV-Ray checks them (sides 3 and 4 in povc)."""
 
     def check(self, pigment):
         super().check(pigment)
         if self.name == "number_of_sides" and self.value not in PAVEMENT_SIDES:
-            raise ValueError("number_of_sides of pavement must be 3, 4 or 6." if self.value not in (3, 6) else
-                             f"pavement number_of_sides {self.value} is not supported yet (only 4)")
+            raise ValueError("number_of_sides of pavement must be 3, 4 or 6." if self.value != 6 else
+                             f"pavement number_of_sides {self.value} is not supported yet (povc has 3 and 4)")
         if self.name == "number_of_tiles" and not 1 <= self.value <= 6:
             raise ValueError("number_of_tiles of pavement must be between 1 and 6.")
 
@@ -70,9 +70,11 @@ class PavementMod(PatternMod):
         out = super().apply(pigment)
         # the pattern's range depends on the number of tiles, whichever comes first
         if isinstance(out, PatternPigment) and out.pattern == "pavement" and self.name != "number_of_sides":
-            if not 1 <= int(out.pavement_pattern) <= SQUARE_PATTERNS[int(out.number_of_tiles) - 1] and (
+            most = PAVEMENT_PATTERNS.get(int(out.number_of_sides), PAVEMENT_PATTERNS[4])
+            if not 1 <= int(out.pavement_pattern) <= most[int(out.number_of_tiles) - 1] and (
                     self.name == "pavement_pattern" or out.pavement_pattern != 1):
-                raise ValueError("pattern value for pavement is out of range. max per tile:(1,1,2,5,12,35)")
+                raise ValueError("pattern value for pavement is out of range. max per tile:"
+                                 f"({','.join(map(str, most))})")
         return out
 
 

@@ -1,14 +1,16 @@
-"""POV-Ray 3.7's ``pavement`` pattern: the plane x-z paved with polyominoes, each drawn with its
-joints (0 on a tile's outline rising to 1 inside a joint's width).  povc has the square pavements
-(``number_of_sides 4``), with all their ``number_of_tiles`` (1 to 6 squares a piece), ``pattern``
-(the ways to join them: 1, 1, 2, 5, 12, 35 of them), ``form`` (0 to 3: how a piece's inner
-corners are drawn), ``interior`` and ``exterior`` (0 to 2: its inner and outer corners).
+"""POV-Ray 3.7's ``pavement`` pattern: the plane x-z paved with polyominoes or polyiamonds, each
+drawn with its joints (0 on a tile's outline rising to 1 inside a joint's width).  povc has the
+square pavements (``number_of_sides 4``) and the triangle ones (``3``), with all their
+``number_of_tiles`` (1 to 6 cells a piece), ``pattern`` (the ways to join them: 1, 1, 2, 5, 12, 35
+of them for squares, 1, 1, 1, 3, 4, 12 for triangles), ``form`` (how a piece's inner turns are
+drawn), ``interior`` and ``exterior`` (0 to 2: its inner and outer corners); the hexagon
+pavements (``6``) are refused by name.
 
-Each unit cell of the plane belongs to a piece; which of its four sides and four corners are
-the piece's outline is a bit mask looked up in POV-Ray's tables (below), by the cell's place in
-the pavement's period.  Bits: 1 the side at z + 1, 2 the side at x + 1, 4 the side at z, 8 the
+Each cell of the plane belongs to a piece; which of its sides and corners are the piece's
+outline is a bit mask looked up in POV-Ray's tables (below), by the cell's place in the
+pavement's period.  Squares: 1 the side at z + 1, 2 the side at x + 1, 4 the side at z, 8 the
 side at x; 0x10 .. 0x80 the corners (x, z + 1), (x + 1, z + 1), (x + 1, z), (x, z) where the
-outline turns inwards.
+outline turns inwards.  Triangles: 1, 2, 4 their three sides, the higher bits their corners.
 """
 from __future__ import annotations
 
@@ -88,8 +90,46 @@ HEXOMINOES = (
     (0x0A, 0x0D, 0x05, 0x92, 0x68, 0x05, 0x07, 0x0A, 0x0B, 0x0E, 0x0E, 0x0B),
 )
 
+# the triangle pavements' masks (POV-Ray's tables, by number of triangles a piece, one row per pattern)
+TRIANGLE_TRIAMONDS = (
+    (0x215, 0x344, 0x126, 0x126, 0x344, 0x215),
+)
+
+TRIANGLE_TETRIAMONDS = (
+    (0x126, 0x126, 0x144, 0x144, 0x126, 0x126, 0x144, 0x144),
+    (0x611, 0x344, 0x126, 0x423, 0x611, 0x344, 0x126, 0x423),
+    (0x005, 0x000, 0x006, 0x003, 0x000, 0x005, 0x003, 0x006),
+)
+
+TRIANGLE_PENTIAMONDS = (
+    (0x215, 0x244, 0x004, 0x144, 0x126, 0x126, 0x144, 0x004, 0x244, 0x215),
+    (0x215, 0x244, 0x244, 0x611, 0x611, 0x244, 0x244, 0x215, 0x423, 0x423),
+    (0x146, 0x126, 0x344, 0x611, 0x611, 0x344, 0x126, 0x146, 0x522, 0x522),
+    (0x005, 0x000, 0x244, 0x215, 0x003, 0x003, 0x215, 0x244, 0x000, 0x005),
+)
+
+TRIANGLE_HEXIAMONDS = (
+    (0x215, 0x244, 0x004, 0x004, 0x244, 0x215, 0x215, 0x244, 0x004, 0x004, 0x244, 0x215),
+    (0x413, 0x522, 0x144, 0x004, 0x244, 0x215, 0x413, 0x522, 0x144, 0x004, 0x244, 0x215),
+    (0x003, 0x126, 0x144, 0x000, 0x244, 0x215, 0x003, 0x126, 0x144, 0x000, 0x244, 0x215),
+    (0x215, 0x244, 0x004, 0x000, 0x006, 0x003, 0x004, 0x244, 0x215, 0x003, 0x006, 0x000),
+    (0x005, 0x000, 0x244, 0x215, 0x245, 0x211, 0x005, 0x211, 0x245, 0x215, 0x244, 0x000),
+    (0x245, 0x211, 0x215, 0x244, 0x244, 0x211, 0x245, 0x211, 0x244, 0x244, 0x215, 0x211),
+    (0x215, 0x244, 0x244, 0x611, 0x522, 0x146, 0x146, 0x522, 0x611, 0x244, 0x244, 0x215),
+    (0x005, 0x000, 0x244, 0x215, 0x146, 0x122, 0x122, 0x146, 0x215, 0x244, 0x000, 0x005),
+    (0x005, 0x000, 0x006, 0x126, 0x344, 0x211, 0x005, 0x211, 0x344, 0x126, 0x006, 0x000),
+    (0x215, 0x344, 0x122, 0x122, 0x344, 0x215, 0x215, 0x344, 0x122, 0x122, 0x344, 0x215),
+    (0x005, 0x000, 0x006, 0x006, 0x000, 0x005, 0x006, 0x000, 0x005, 0x005, 0x000, 0x006),
+    (0x691, 0x3C4, 0x5A2, 0x5A2, 0x3C4, 0x691, 0x5A2, 0x3C4, 0x691, 0x691, 0x3C4, 0x5A2),
+)
+
 SQUARE_PATTERNS = (1, 1, 2, 5, 12, 35)      # the patterns of square pavements, by number of tiles
-SIDES, TILES, FORMS = (4,), (1, 2, 3, 4, 5, 6), 4
+TRIANGLE_PATTERNS = (1, 1, 1, 3, 4, 12)     # and of triangle pavements
+PATTERNS = {4: SQUARE_PATTERNS, 3: TRIANGLE_PATTERNS}
+SIDES = (3, 4)
+FORMS = {3: 3, 4: 4}                        # form is taken modulo these
+SQRT3 = 1.7320508075688772935274463415059   # POV-Ray's, as written there
+SQRT3_2 = 0.86602540378443864676372317075294
 
 # How a cell (x, z) of a hexomino pavement finds its entry, by pattern (0-based): the period's
 # shape and its shear -- POV-Ray's cases, as (kind, row length)
@@ -157,6 +197,124 @@ def square_cell_masks(xv, zv, tiles: int, number: int) -> np.ndarray:
     return np.full(len(xv), 0x0F, np.int64)
 
 
+def _triangle_index(xv, zv, tiles, n):
+    """The entry of triangle (xv, zv) in its pavement's table row, and the row."""
+    if tiles == 6:
+        if n in (0, 1, 9):
+            return (xv + 5 * zv) % 6, TRIANGLE_HEXIAMONDS[n]
+        if n in (2, 10, 11):
+            return (xv + 3 * (zv & 1)) % 6, TRIANGLE_HEXIAMONDS[n]
+        if n in (3, 4, 8):
+            return (xv + (14 if n == 3 else 8) * ((zv % 6) // 2)) % 6 + (zv & 1) * 6, TRIANGLE_HEXIAMONDS[n]
+        if n == 5:
+            return xv % 6 + (zv & 1) * 6, TRIANGLE_HEXIAMONDS[n]
+        return ((xv - (zv % 12) // 3) & 3) + (zv % 3) * 4, TRIANGLE_HEXIAMONDS[n]
+    if tiles == 5:
+        if n in (0, 1, 2):
+            return (xv + 5 * (zv & 1)) % 10, TRIANGLE_PENTIAMONDS[n]
+        return (xv + 3 * (zv % 10)) % 10, TRIANGLE_PENTIAMONDS[n]
+    if tiles == 4:
+        zv = zv & 3
+        return ((xv + zv) & 3) + (zv & 1) * 4, TRIANGLE_TETRIAMONDS[n]
+    return (xv + 3 * (zv & 1)) % 6, TRIANGLE_TRIAMONDS[n]
+
+
+def triangle_cell_masks(xv, zv, tiles: int, number: int) -> np.ndarray:
+    """The outline mask of each triangle (xv, zv) of a triangle pavement (``pattern`` 1-based)."""
+    if tiles == 2:
+        return np.full(len(xv), 0x166, np.int64)
+    if tiles == 1:
+        return np.full(len(xv), 0x07, np.int64)
+    index, row = _triangle_index(xv, zv, tiles, number - 1)
+    return np.asarray(row, np.int64)[index]
+
+
+def _triangle_pavement(x, z, how, form, interior, exterior):
+    """The value in triangles of outline masks ``how``, (x, z) folded into the unit triangle with
+    corners (0, 0), (1, 0), (1/2, sqrt(3)/2)."""
+    out = np.zeros(len(x))
+    for bit, value in ((0x01, 1.0 - (np.abs(SQRT3 * x - z) * SQRT3)),
+                       (0x02, 1.0 - (np.abs(SQRT3 * (1.0 - x) - z) * SQRT3)), (0x04, 1.0 - (z * 2.0 * SQRT3))):
+        out = np.where((how & bit) != 0, np.maximum(out, value), out)
+    dist1 = 1.0 - np.abs(SQRT3 * z + x)
+    dist2 = 1.0 - np.abs(SQRT3 * z - x + 1.0)
+    dist3 = 1.0 - (x * 2.0)
+    free = lambda bits: (how & bits) == 0x00
+    if interior == 1:
+        corners = ((free(0x83) & (dist1 < 0) & (dist2 < 0),
+                    np.minimum(3.0 / 2.0 * np.abs(SQRT3 * z + x) - 2.0, 3.0 / 2.0 * np.abs(SQRT3 * z - x + 1.0) - 2.0)),
+                   (free(0x85) & (dist1 > 0) & (dist3 > 0),
+                    np.minimum(1.0 - 3.0 / 2.0 * np.abs(SQRT3 * z + x), 1.0 - (x * 3.0))),
+                   (free(0x86) & (dist3 < 0) & (dist2 > 0),
+                    np.minimum(1.0 - 3.0 / 2.0 * np.abs(SQRT3 * z - x + 1.0), (x * 3.0) - 2.0)))
+    elif interior == 2:
+        corners = ((free(0x83), 1.0 - (np.sqrt((x - 0.5) * (x - 0.5) + (z - SQRT3_2) * (z - SQRT3_2)) * 3.0)),
+                   (free(0x85), 1.0 - (np.sqrt(x * x + z * z) * 3.0)),
+                   (free(0x86), 1.0 - (np.sqrt((x - 1.0) * (x - 1.0) + z * z) * 3.0)))
+    else:
+        corners = ((free(0x83), 1.0 - ((SQRT3_2 - z) * 2.0 * SQRT3)),
+                   (free(0x85), 1.0 - (np.abs(SQRT3 * x + z) * SQRT3)),
+                   (free(0x86), 1.0 - (np.abs(SQRT3 * (x - 1.0) - z) * SQRT3)))
+    for where, value in corners:
+        out = np.where(where, np.maximum(out, value), out)
+    # the outer corners replace the value
+    if exterior == 2:
+        rounded = ((((how & 0x03) == 0x03) & (dist1 <= 0.0) & (dist2 <= 0.0))
+                   | (((how & 0x06) == 0x06) & (dist2 >= 0.0) & (dist3 <= 0.0))
+                   | (((how & 0x05) == 0x05) & (dist1 >= 0.0) & (dist3 >= 0.0)))
+        u, v = x - 0.5, z - SQRT3_2 / 3.0
+        out = np.where(rounded, np.minimum(1.0, 2 * SQRT3 * np.sqrt(u * u + v * v)), out)
+    elif exterior == 1:
+        side1 = 1.0 - (np.abs(SQRT3 * x - z) * SQRT3)
+        side2 = 1.0 - (np.abs(SQRT3 * (1.0 - x) - z) * SQRT3)
+        side3 = 1.0 - (z * 2.0 * SQRT3)
+        u, v = x - 0.5, z - SQRT3_2 / 3.0
+        for bits, a, b, value in ((0x03, side1, side2, np.abs(v * 2.0 * SQRT3)),
+                                  (0x06, side2, side3, np.abs(SQRT3 * u - v) * SQRT3),
+                                  (0x05, side1, side3, np.abs(SQRT3 * u + v) * SQRT3)):
+            out = np.where(((how & bits) == bits) & (a >= 0.0) & (b >= 0.0), np.minimum(1.0, value), out)
+    # the form of the inner turns replaces it, the first that applies
+    turns = (((0x120, (dist1 < 0) & (dist2 < 0)), (0x140, (dist1 > 0) & (dist3 > 0)),
+              (0x210, (dist1 < 0) & (dist2 < 0)), (0x240, (dist3 < 0) & (dist2 > 0)),
+              (0x410, (dist1 > 0) & (dist3 > 0)), (0x420, (dist3 < 0) & (dist2 > 0))))
+    if form in (1, 2):
+        done = np.zeros(len(x), bool)
+        centres = ((0.0, 0.0), (0.5, SQRT3_2), (1.0, 0.0), (0.5, SQRT3_2), (1.0, 0.0), (0.0, 0.0))
+        bevels = (-dist1 * 2, dist1 * 2, -dist2 * 2, dist2 * 2, dist3 * 2, -dist3 * 2)
+        for k, (bits, where) in enumerate(turns):
+            hit = ~done & ((how & bits) == bits) & where
+            if form == 2:
+                u = x if centres[k][0] == 0.0 else x - centres[k][0]
+                v = z if centres[k][1] == 0.0 else z - centres[k][1]
+                value = np.minimum(np.maximum(2.0 * SQRT3 * (np.sqrt(u * u + v * v) - SQRT3 / 3.0), 0.0), 1.0)
+            else:
+                value = np.minimum(bevels[k], 1.0)
+            out, done = np.where(hit, value, out), done | hit
+    return out
+
+
+def _triangles(x, z, tiles, number, form, interior, exterior):
+    """A triangle pavement: the point's triangle (xv, zv) and its place in it, as POV-Ray folds it."""
+    xv = np.floor(x).astype(np.int64)
+    zv = np.floor(z / SQRT3).astype(np.int64)
+    x, z = x - xv, z - SQRT3 * zv
+    xv, zv = xv * 2, zv * 2
+    upper = z > SQRT3_2
+    right = x > 0.5
+    z = np.where(upper, z - SQRT3_2, z)
+    x = np.where(upper, np.where(right, x - 0.5, x + 0.5), x)
+    xv = np.where(upper, np.where(right, xv + 1, xv - 1), xv)
+    zv = np.where(upper, zv + 1, zv)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        left = (x == 0.0) | (np.where(x == 0.0, 0.0, z / np.where(x == 0.0, 1.0, x)) > SQRT3)
+    z, x, xv = np.where(left, SQRT3_2 - z, z), np.where(left, 0.5 - x, x), np.where(left, xv - 1, xv)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        beyond = (x == 1.0) | (np.where(x == 1.0, 0.0, z / np.where(x == 1.0, 1.0, 1.0 - x)) > SQRT3)
+    z, x, xv = np.where(beyond, SQRT3_2 - z, z), np.where(beyond, 1.5 - x, x), np.where(beyond, xv + 1, xv)
+    how = triangle_cell_masks(xv, zv, tiles, number)
+    return _triangle_pavement(x, z, how, form, interior, exterior)
+
+
 def _has(how, bits):
     return (how & bits) == bits
 
@@ -219,12 +377,13 @@ def _square_pavement(x, y, how, form, interior, exterior):
 def _pavement(p, pig, gen):
     sides, tiles, number = int(pig.number_of_sides), int(pig.number_of_tiles), int(pig.pavement_pattern)
     if sides not in SIDES:
-        raise ValueError(f"pavement number_of_sides {sides} is not supported yet (only 4; 3 is the default)")
-    if not 1 <= number <= SQUARE_PATTERNS[tiles - 1]:
-        raise ValueError("pattern value for pavement is out of range. max per tile:(1,1,2,5,12,35)")
-    form = pig.form[0] if isinstance(pig.form, tuple) else pig.form
+        raise ValueError(f"pavement number_of_sides {sides} is not supported yet (povc has 3 and 4)")
+    if not 1 <= number <= PATTERNS[sides][tiles - 1]:
+        raise ValueError(f"pattern value for pavement is out of range. max per tile:{PATTERNS[sides]}")
+    form = int(pig.form[0] if isinstance(pig.form, tuple) else pig.form) % 256 % FORMS[sides]
     x, z = p[:, 0], p[:, 2]
+    if sides == 3:
+        return _triangles(x, z, tiles, number, form, int(pig.interior), int(pig.exterior))
     xv, zv = np.floor(x).astype(np.int64), np.floor(z).astype(np.int64)
     how = square_cell_masks(xv, zv, tiles, number)
-    return _square_pavement(x - np.floor(x), z - np.floor(z), how, int(form) % 256 % FORMS,
-                            int(pig.interior), int(pig.exterior))
+    return _square_pavement(x - np.floor(x), z - np.floor(z), how, form, int(pig.interior), int(pig.exterior))
