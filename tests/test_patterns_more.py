@@ -122,11 +122,12 @@ def test_bad_pattern_input_is_reported_where_it_is(block, message):
 
 
 @pytest.mark.parametrize("block, message", [
-    ("pavement number_of_sides 6", "pavement number_of_sides 6 is not supported yet"),
+    ("pavement number_of_sides 6 number_of_tiles 6", "number_of_tiles of pavement must be between 1 and 5"),
     ("pavement number_of_sides 5", "number_of_sides of pavement must be 3, 4 or 6"),
     ("pavement number_of_sides 4 number_of_tiles 7", "number_of_tiles of pavement must be between 1 and 6"),
     ("pavement number_of_sides 4 number_of_tiles 3 pattern 3", "pattern value for pavement is out of range"),
     ("pavement number_of_sides 3 number_of_tiles 3 pattern 2", r"out of range. max per tile:\(1,1,1,3,4,12\)"),
+    ("pavement number_of_sides 6 number_of_tiles 5 pattern 23", r"out of range. max per tile:\(1,1,3,7,22\)"),
     ("pavement number_of_sides 4 exterior 1, 0.5", "pavement's exterior is one number"),
     ("mandel 10 exterior 1", "the fractal patterns' exterior is a type and a factor"),
     ("bozo number_of_tiles 2", "'number_of_tiles' is a modifier of pavement only"),
@@ -139,8 +140,8 @@ def test_bad_pavement_is_reported(block, message):
 
 
 def test_pavement_tables_are_povray_s():
-    """The outline masks of each polyomino pavement, transcribed from POV-Ray: one row per pattern,
-    one entry per cell of the period (checked by size and by a few entries)."""
+    """The outline masks of each pavement, transcribed from POV-Ray: one row per pattern, one entry
+    per cell of the period (checked by size and by a few entries)."""
     from tracer.patterns.pavement import DOMINO, HEXOMINOES, PENTOMINOES, SQUARE_PATTERNS, TETROMINOES, TROMINOES
     assert [len(t) for t in (TROMINOES, TETROMINOES, PENTOMINOES, HEXOMINOES)] == list(SQUARE_PATTERNS[2:])
     assert DOMINO == ((0x0E, 0x0B),) and TROMINOES[1] == (0x0E, 0x0D, 0x16, 0x49, 0x07, 0x0B)
@@ -149,6 +150,18 @@ def test_pavement_tables_are_povray_s():
     assert HEXOMINOES[34] == (0x0A, 0x0D, 0x05, 0x92, 0x68, 0x05, 0x07, 0x0A, 0x0B, 0x0E, 0x0E, 0x0B)
     assert PENTOMINOES[11] == (0x0D, 0x34, 0x07, 0x0D, 0xC1, 0x07, 0x0A, 0x0B, 0x0E, 0x0A)
     assert sum(map(sum, HEXOMINOES)) == 11889 and sum(map(sum, PENTOMINOES)) == 3203      # an edit shows
+    from tracer.patterns.pavement import (TRIANGLE_HEXIAMONDS, TRIANGLE_PATTERNS, TRIANGLE_PENTIAMONDS,
+                                          TRIANGLE_TETRIAMONDS, TRIANGLE_TRIAMONDS)
+    from tracer.patterns.pavement_hexagons import (HEXAGON_DIHEXES, HEXAGON_MONOHEXES, HEXAGON_PATTERNS,
+                                                   HEXAGON_PENTAHEXES, HEXAGON_TETRAHEXES, HEXAGON_TRIHEXES)
+    assert [len(t) for t in (TRIANGLE_TRIAMONDS, TRIANGLE_TETRIAMONDS, TRIANGLE_PENTIAMONDS,
+                             TRIANGLE_HEXIAMONDS)] == list(TRIANGLE_PATTERNS[2:])
+    assert [len(t) for t in (HEXAGON_MONOHEXES, HEXAGON_DIHEXES, HEXAGON_TRIHEXES, HEXAGON_TETRAHEXES,
+                             HEXAGON_PENTAHEXES)] == [1, 1, 3, 7, 22] == list(HEXAGON_PATTERNS)
+    assert [{len(r) for r in t} for t in (HEXAGON_TRIHEXES, HEXAGON_TETRAHEXES, HEXAGON_PENTAHEXES)] == [
+        {36}, {48}, {60}]
+    assert HEXAGON_DIHEXES[0] == (0x691, 0x3C4, 0x1A2, 0x1A2, 0x3C4, 0x691, 0x5A2, 0x1C4, 0x6080, 0x6080, 0x1C4, 0x5A2)
+    assert TRIANGLE_HEXIAMONDS[11] == (0x691, 0x3C4, 0x5A2, 0x5A2, 0x3C4, 0x691, 0x5A2, 0x3C4, 0x691, 0x691, 0x3C4, 0x5A2)
 
 
 def test_square_pavements_render_as_povray(render_both, tmp_path):
@@ -477,6 +490,28 @@ camera { orthographic location <0, 10, 0> look_at 0 right x * 12 up z * 8 }
 #declare Bands = color_map { [0 rgb <0,0,0.3>] [0.3 rgb <0.2,0.6,1>] [0.6 rgb <1,0.9,0.3>] [1 rgb <0.6,0,0.1>] }
 """ + "\n".join(boxes) + "\n")
     reference, ours = render_both(scene, 480, 320)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.9, m
+    assert reference.std() > 20
+
+
+def test_hexagon_pavements_render_as_povray(render_both, tmp_path):
+    """Every hexagon pavement (1 to 5 hexagons, every pattern), the forms and interiors in turn."""
+    combos = [(t, n) for t, most in zip(range(1, 6), (1, 1, 3, 7, 22)) for n in range(1, most + 1)]
+    boxes = []
+    for i, (t, n) in enumerate(combos):
+        x0, z0 = -9 + (i % 9) * 2, -4 + (i // 9) * 2
+        boxes.append(f"box {{ <{x0 + 0.05}, -1, {z0 + 0.05}>, <{x0 + 1.95}, 0, {z0 + 1.95}> pigment {{ pavement "
+                     f"number_of_sides 6 number_of_tiles {t} pattern {n} form {i % 3} exterior {(i // 3) % 3} "
+                     f"interior {(i // 2) % 3} color_map {{ Bands }} scale 0.15 translate <{x0 + 0.013}, 0, {z0 + 0.007}> }} "
+                     "finish { ambient 1 diffuse 0 } }")
+    scene = tmp_path / "hexagons.pov"
+    scene.write_text("""#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { orthographic location <0, 10, 0> look_at 0 right x * 18 up z * 8 }
+#declare Bands = color_map { [0 rgb <0,0,0.3>] [0.3 rgb <0.2,0.6,1>] [0.6 rgb <1,0.9,0.3>] [1 rgb <0.6,0,0.1>] }
+""" + "\n".join(boxes) + "\n")
+    reference, ours = render_both(scene, 720, 320)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.9, m
     assert reference.std() > 20

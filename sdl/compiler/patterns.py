@@ -56,21 +56,22 @@ class CornerMod(PatternMod):
 
 @dataclass
 class PavementMod(PatternMod):
-    """number_of_sides, number_of_tiles, pattern: checked as POV-Ray checks them (sides 3 and 4 in povc)."""
+    """number_of_sides, number_of_tiles, pattern: checked as POV-Ray checks them."""
 
     def check(self, pigment):
         super().check(pigment)
         if self.name == "number_of_sides" and self.value not in PAVEMENT_SIDES:
-            raise ValueError("number_of_sides of pavement must be 3, 4 or 6." if self.value != 6 else
-                             f"pavement number_of_sides {self.value} is not supported yet (povc has 3 and 4)")
+            raise ValueError("number_of_sides of pavement must be 3, 4 or 6.")
         if self.name == "number_of_tiles" and not 1 <= self.value <= 6:
             raise ValueError("number_of_tiles of pavement must be between 1 and 6.")
 
     def apply(self, pigment):
         out = super().apply(pigment)
         # the pattern's range depends on the number of tiles, whichever comes first
-        if isinstance(out, PatternPigment) and out.pattern == "pavement" and self.name != "number_of_sides":
+        if isinstance(out, PatternPigment) and out.pattern == "pavement":
             most = PAVEMENT_PATTERNS.get(int(out.number_of_sides), PAVEMENT_PATTERNS[4])
+            if int(out.number_of_tiles) > len(most):
+                raise ValueError(f"number_of_tiles of pavement must be between 1 and {len(most)}.")
             if not 1 <= int(out.pavement_pattern) <= most[int(out.number_of_tiles) - 1] and (
                     self.name == "pavement_pattern" or out.pavement_pattern != 1):
                 raise ValueError("pattern value for pavement is out of range. max per tile:"

@@ -3,8 +3,8 @@ drawn with its joints (0 on a tile's outline rising to 1 inside a joint's width)
 square pavements (``number_of_sides 4``) and the triangle ones (``3``), with all their
 ``number_of_tiles`` (1 to 6 cells a piece), ``pattern`` (the ways to join them: 1, 1, 2, 5, 12, 35
 of them for squares, 1, 1, 1, 3, 4, 12 for triangles), ``form`` (how a piece's inner turns are
-drawn), ``interior`` and ``exterior`` (0 to 2: its inner and outer corners); the hexagon
-pavements (``6``) are refused by name.
+drawn), ``interior`` and ``exterior`` (0 to 2: its inner and outer corners); and the hexagon
+ones (``6``: 1 to 5 hexagons a piece, 1, 1, 3, 7, 22 patterns), on the triangles' lattice.
 
 Each cell of the plane belongs to a piece; which of its sides and corners are the piece's
 outline is a bit mask looked up in POV-Ray's tables (below), by the cell's place in the
@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from .pavement_hexagons import HEXAGON_PATTERNS, hexagon_cell_index
 from .registry import pattern
 
 # the masks of the cells of each pavement period: POV-Ray's tables, by number of squares a piece
@@ -125,9 +126,9 @@ TRIANGLE_HEXIAMONDS = (
 
 SQUARE_PATTERNS = (1, 1, 2, 5, 12, 35)      # the patterns of square pavements, by number of tiles
 TRIANGLE_PATTERNS = (1, 1, 1, 3, 4, 12)     # and of triangle pavements
-PATTERNS = {4: SQUARE_PATTERNS, 3: TRIANGLE_PATTERNS}
-SIDES = (3, 4)
-FORMS = {3: 3, 4: 4}                        # form is taken modulo these
+PATTERNS = {4: SQUARE_PATTERNS, 3: TRIANGLE_PATTERNS, 6: HEXAGON_PATTERNS}
+SIDES = (3, 4, 6)
+FORMS = {3: 3, 4: 4, 6: 3}                  # form is taken modulo these
 SQRT3 = 1.7320508075688772935274463415059   # POV-Ray's, as written there
 SQRT3_2 = 0.86602540378443864676372317075294
 
@@ -219,8 +220,12 @@ def _triangle_index(xv, zv, tiles, n):
     return (xv + 3 * (zv & 1)) % 6, TRIANGLE_TRIAMONDS[n]
 
 
-def triangle_cell_masks(xv, zv, tiles: int, number: int) -> np.ndarray:
-    """The outline mask of each triangle (xv, zv) of a triangle pavement (``pattern`` 1-based)."""
+def triangle_cell_masks(xv, zv, tiles: int, number: int, hexagons=False) -> np.ndarray:
+    """The outline mask of each triangle (xv, zv) of a triangle pavement, or of a hexagon one
+    (``hexagons``), ``pattern`` 1-based."""
+    if hexagons:
+        index, row = hexagon_cell_index(xv, zv, tiles, number - 1)
+        return np.asarray(row, np.int64)[index]
     if tiles == 2:
         return np.full(len(xv), 0x166, np.int64)
     if tiles == 1:
@@ -229,9 +234,10 @@ def triangle_cell_masks(xv, zv, tiles: int, number: int) -> np.ndarray:
     return np.asarray(row, np.int64)[index]
 
 
-def _triangle_pavement(x, z, how, form, interior, exterior):
+def _triangle_pavement(x, z, how, form, interior, exterior, hexagons=False):
     """The value in triangles of outline masks ``how``, (x, z) folded into the unit triangle with
-    corners (0, 0), (1, 0), (1/2, sqrt(3)/2)."""
+    corners (0, 0), (1, 0), (1/2, sqrt(3)/2).  The hexagon pavements (``hexagons``) also round
+    the corners where three pieces meet, and have no exterior."""
     out = np.zeros(len(x))
     for bit, value in ((0x01, 1.0 - (np.abs(SQRT3 * x - z) * SQRT3)),
                        (0x02, 1.0 - (np.abs(SQRT3 * (1.0 - x) - z) * SQRT3)), (0x04, 1.0 - (z * 2.0 * SQRT3))):
@@ -239,7 +245,8 @@ def _triangle_pavement(x, z, how, form, interior, exterior):
     dist1 = 1.0 - np.abs(SQRT3 * z + x)
     dist2 = 1.0 - np.abs(SQRT3 * z - x + 1.0)
     dist3 = 1.0 - (x * 2.0)
-    free = lambda bits: (how & bits) == 0x00
+    meeting = {0x83: 0x4000, 0x85: 0x2000, 0x86: 0x1000}
+    free = lambda bits: ((how & bits) == 0x00) | (((how & meeting[bits]) == meeting[bits]) if hexagons else False)
     if interior == 1:
         corners = ((free(0x83) & (dist1 < 0) & (dist2 < 0),
                     np.minimum(3.0 / 2.0 * np.abs(SQRT3 * z + x) - 2.0, 3.0 / 2.0 * np.abs(SQRT3 * z - x + 1.0) - 2.0)),
@@ -258,7 +265,9 @@ def _triangle_pavement(x, z, how, form, interior, exterior):
     for where, value in corners:
         out = np.where(where, np.maximum(out, value), out)
     # the outer corners replace the value
-    if exterior == 2:
+    if hexagons:
+        pass
+    elif exterior == 2:
         rounded = ((((how & 0x03) == 0x03) & (dist1 <= 0.0) & (dist2 <= 0.0))
                    | (((how & 0x06) == 0x06) & (dist2 >= 0.0) & (dist3 <= 0.0))
                    | (((how & 0x05) == 0x05) & (dist1 >= 0.0) & (dist3 >= 0.0)))
@@ -293,8 +302,9 @@ def _triangle_pavement(x, z, how, form, interior, exterior):
     return out
 
 
-def _triangles(x, z, tiles, number, form, interior, exterior):
-    """A triangle pavement: the point's triangle (xv, zv) and its place in it, as POV-Ray folds it."""
+def _triangles(x, z, tiles, number, form, interior, exterior, hexagons=False):
+    """A triangle (or hexagon) pavement: the point's triangle (xv, zv) and its place in it, as
+    POV-Ray folds it."""
     xv = np.floor(x).astype(np.int64)
     zv = np.floor(z / SQRT3).astype(np.int64)
     x, z = x - xv, z - SQRT3 * zv
@@ -311,8 +321,8 @@ def _triangles(x, z, tiles, number, form, interior, exterior):
     with np.errstate(divide="ignore", invalid="ignore"):
         beyond = (x == 1.0) | (np.where(x == 1.0, 0.0, z / np.where(x == 1.0, 1.0, 1.0 - x)) > SQRT3)
     z, x, xv = np.where(beyond, SQRT3_2 - z, z), np.where(beyond, 1.5 - x, x), np.where(beyond, xv + 1, xv)
-    how = triangle_cell_masks(xv, zv, tiles, number)
-    return _triangle_pavement(x, z, how, form, interior, exterior)
+    how = triangle_cell_masks(xv, zv, tiles, number, hexagons)
+    return _triangle_pavement(x, z, how, form, interior, exterior, hexagons)
 
 
 def _has(how, bits):
@@ -377,13 +387,15 @@ def _square_pavement(x, y, how, form, interior, exterior):
 def _pavement(p, pig, gen):
     sides, tiles, number = int(pig.number_of_sides), int(pig.number_of_tiles), int(pig.pavement_pattern)
     if sides not in SIDES:
-        raise ValueError(f"pavement number_of_sides {sides} is not supported yet (povc has 3 and 4)")
+        raise ValueError("number_of_sides of pavement must be 3, 4 or 6.")
+    if not 1 <= tiles <= len(PATTERNS[sides]):
+        raise ValueError(f"number_of_tiles of pavement must be between 1 and {len(PATTERNS[sides])}.")
     if not 1 <= number <= PATTERNS[sides][tiles - 1]:
         raise ValueError(f"pattern value for pavement is out of range. max per tile:{PATTERNS[sides]}")
     form = int(pig.form[0] if isinstance(pig.form, tuple) else pig.form) % 256 % FORMS[sides]
     x, z = p[:, 0], p[:, 2]
-    if sides == 3:
-        return _triangles(x, z, tiles, number, form, int(pig.interior), int(pig.exterior))
+    if sides in (3, 6):
+        return _triangles(x, z, tiles, number, form, int(pig.interior), int(pig.exterior), hexagons=sides == 6)
     xv, zv = np.floor(x).astype(np.int64), np.floor(z).astype(np.int64)
     how = square_cell_masks(xv, zv, tiles, number)
     return _square_pavement(x - np.floor(x), z - np.floor(z), how, form, int(pig.interior), int(pig.exterior))
