@@ -2,11 +2,11 @@
 // exponents and exterior/interior colourings, image_pattern, density_file and the object pattern,
 // slope and aoi (of the surface hit: on spheres, one with bumps, one clear and casting its shadow),
 // tiling 2, 16 and 25 (hexagons; hexagons, squares and triangles; Penrose pentagons),
-// as pigments and in texture and pigment maps.
-// A 6 x 3 grid of tiles, each one pattern.
+// pavement of triangles, squares and hexagons, as pigments and in texture and pigment maps.
+// A 7 x 3 grid of tiles, each one pattern.
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
-camera { orthographic location <1, 0, -10> look_at <1, 0, 0> right x * 12 up y * 9 }
+camera { orthographic location <2, 0, -10> look_at <2, 0, 0> right x * 14 up y * 10.5 }
 light_source { <-20, 30, -60> color rgb 0.6 }
 #declare Flat = finish { ambient 0.8 diffuse 0.3 }
 #declare Bands = color_map { [0 rgb <0.05, 0.05, 0.2>] [0.3 rgb <0.2, 0.6, 1>] [0.6 rgb <1, 0.9, 0.3>] [1 rgb <0.6, 0, 0.1>] }
@@ -56,3 +56,11 @@ sphere { 0, 0.7 pigment { slope { point_at <6, 3, -8> } color_map { [0 rgbf <1, 
 Tile(5, 0, pigment { tiling 2 color_map { Bands } scale 0.3 rotate x * -90 })
 Tile(5, 1, pigment { tiling 16 color_map { Bands } scale 0.3 rotate x * -90 })
 Tile(5, 2, pigment { tiling 25 color_map { Bands } scale 0.3 rotate x * -90 })
+
+// column 6: pavements (in the x-z plane too)
+Tile(6, 0, pigment { pavement number_of_sides 3 number_of_tiles 6 pattern 5 form 1 interior 2 exterior 1
+                     color_map { Bands } scale 0.25 rotate x * -90 })
+Tile(6, 1, pigment { pavement number_of_sides 4 number_of_tiles 5 pattern 7 form 2 interior 1 exterior 2
+                     color_map { Bands } scale 0.2 rotate x * -90 })
+Tile(6, 2, pigment { pavement number_of_sides 6 number_of_tiles 4 pattern 3 form 2 interior 2
+                     color_map { Bands } scale 0.15 rotate x * -90 })
