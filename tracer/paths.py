@@ -46,9 +46,11 @@ def supports(ps) -> bool:
     # is tinted by the pigment, which the kernel knows only for its own pigments
     finishes = all(t.finish.reflection_exponent == 1.0 and (t.finish.reflection_metallic == 0 or _kernel_pigment(t.pigment))
                    for t in ps.table.textures)
+    # the kernel's records keep the point only: slope and aoi, which need the hit, are numpy's
+    surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals and finishes)
+            and fogs and normals and finishes and surfaceless)
 
 
 def _normal_generator(ps, pattern) -> int:

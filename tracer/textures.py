@@ -87,9 +87,9 @@ class TextureMap:
         out.pattern = self.pattern.transformed(t)
         return out
 
-    def point_for_entries(self, p):
+    def point_for_entries(self, p, surface=None):
         """(the pattern's values (N,), the point its entries are evaluated at (N, 3)) at texture-space points."""
-        return self.pattern.values_and_point(p)
+        return self.pattern.values_and_point(p, surface)
 
     @property
     def normal(self):
@@ -135,7 +135,7 @@ class Average(WarpedSpace):
         out.transform = self.transform.then(t)
         return out
 
-    def point_for_entries(self, p):
+    def point_for_entries(self, p, surface=None):
         return None, self.warped_point(p)
 
     @property

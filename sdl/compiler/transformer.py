@@ -27,6 +27,7 @@ from .meshes import MeshRules
 from .modifiers import ModifierRules
 from .normals import NormalRules
 from .objects import ObjectRules
+from .patterns import PatternRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
 from .text import TextRules
@@ -47,8 +48,8 @@ def first_token(tree):
     return None
 
 
-class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, NormalRules, CameraRules, ObjectRules,
-               ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
+class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
+               ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
