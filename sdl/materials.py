@@ -15,11 +15,12 @@ import numpy as np
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
 from tracer.patterns.image_map import ImageMap
+from tracer.patterns.pigments import PigmentChecker
 from tracer.patterns.warps import TurbulenceWarp, Warp
 from tracer.normals import NO_PATTERN, Normal
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
-from .values import to_color, to_float, to_vector
+from .values import Color, to_color, to_float, to_vector
 
 
 def _rgb(v, what):
@@ -431,6 +432,25 @@ def tiling(name, colors) -> PatternPigment:
     given = [to_color(c) for c in colors]
     entries = [(float(i), c) for i, c in enumerate(given + defaults[len(given):])]
     return PatternPigment(name, entries)
+
+
+def block_pigments(name, edits):
+    """``checker|brick|hexagon|… pigment { } pigment { } …``: whole pigments for the blocks (each
+    from black, as a pigment_map's entry); colours alone make the plain colour-list pigment."""
+    pigments = [edit.apply(Solid((0, 0, 0))) for edit in edits]
+    if all(p.is_constant for p in pigments):
+        colors = [Color(list(p.color)) for p in pigments]
+        return checker(colors) if name == "checker" else tiling(name, colors)
+    if name == "checker":
+        if len(pigments) > 2:
+            raise ValueError(f"checker takes at most 2 pigments, not {len(pigments)}")
+        defaults = [Solid((0, 0, 1)), Solid((0, 1, 0))]
+        return PigmentChecker(*(pigments + defaults[len(pigments):])[:2])
+    defaults = [Solid(c) for _, c in lookup(name).default_map]
+    if len(pigments) > len(defaults):
+        raise ValueError(f"{name} takes at most {len(defaults)} pigments, not {len(pigments)}")
+    entries = [(float(i), p) for i, p in enumerate(pigments + defaults[len(pigments):])]
+    return PatternPigment(name, PigmentMap(entries))
 
 
 def checker(colors) -> Checker:

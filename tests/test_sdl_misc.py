@@ -180,3 +180,33 @@ def test_animation_constants_of_a_still_image():
 def test_charset_is_accepted():
     scene = parse_text("global_settings { charset utf8 assumed_gamma 1 }\nsphere { 0, 1 }")
     assert len(scene.objects) == 1
+
+
+# ------------------------------------------------------------ language odds and ends
+def test_a_declared_colour_takes_channel_modifiers_without_the_color_keyword():
+    scene = parse_text("#declare White = rgb 1;\nsphere { 0, 1 pigment { White filter 0.25 } }\n"
+                       "#declare C = White transmit 0.5 red 0.2;\nsphere { 0, 1 pigment { C } }")
+    assert list(scene.objects[0].texture.pigment.color) == [1, 1, 1, 0.25, 0]
+    assert list(scene.objects[1].texture.pigment.color) == [0.2, 1, 1, 0, 0.5]
+
+
+def test_an_array_of_textures_holds_layered_ones():
+    scene = parse_text("#declare L = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }\n"
+                       "#declare A = array[2] { texture { pigment { rgb 0 } }, L }\n"
+                       "sphere { 0, 1 texture { A[1] } }")
+    assert type(scene.objects[0].texture).__name__ == "Layered"
+
+
+def test_block_patterns_take_a_pigment_per_block():
+    from tracer.patterns import Checker, PatternPigment
+    from tracer.patterns.pigments import PigmentChecker
+    kind = lambda body: type(parse_text(f"sphere {{ 0, 1 pigment {{ {body} }} }}").objects[0].texture.pigment)
+    assert kind("checker pigment { rgb 1 } pigment { rgb 0 }") is Checker      # colours alone: the plain checker
+    assert kind("checker pigment { rgb 1 } pigment { bozo }") is PigmentChecker
+    assert kind("hexagon pigment { rgb 1 } pigment { bozo } pigment { rgb 0.5 }") is PatternPigment
+    pigment = parse_text("sphere { 0, 1 pigment { checker pigment { rgb 1 } pigment { gradient x } } }"
+                         ).objects[0].texture.pigment
+    colors = pigment.colors(np.array([[0.5, 0.5, 0.5], [1.25, 0.5, 0.5]]))
+    assert np.allclose(colors[0, :3], 1.0) and np.allclose(colors[1, :3], 0.25)   # the gradient at x = 1.25
+    with pytest.raises(SceneError, match="at most 2 pigments"):
+        parse_text("sphere { 0, 1 pigment { checker pigment { bozo } pigment { rgb 0 } pigment { rgb 1 } } }")

@@ -13,7 +13,7 @@ from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
 from ..errors import SceneError
 from ..functions import float_function
-from ..materials import (PatternMod, PigmentEdit, checker, color_map, function_pigment, pattern_pigment,
+from ..materials import (PatternMod, PigmentEdit, block_pigments, checker, color_map, function_pigment, pattern_pigment,
                          pigment_pattern_pigment, solid, tiling)
 
 
@@ -136,6 +136,9 @@ class PigmentRules:
 
     def pigment_checker(self, c):
         return self.convert(0, list(c), checker)
+
+    def pigment_blocks(self, c):
+        return self.convert(0, list(c[1:]), lambda edits: block_pigments(str(c[0]), edits))
 
     # pattern pigments and their modifiers
     def pattern_name(self, c):

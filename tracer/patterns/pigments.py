@@ -15,6 +15,7 @@ from ..transform import IDENTITY, Transform
 from .colors import rgbft
 from .maps import ColorMap, PigmentMap
 from .registry import WARP, lookup
+from .surface import rows_of
 from .warps import WarpedSpace
 from .waves import WAVES
 
@@ -122,6 +123,27 @@ class Checker(Pigment):
         """(0 or 1 per point, the point in pigment space) at texture-space points: a checker texture's entries."""
         p = self.pattern_point(p)
         return self.cells(p).astype(np.float64), p
+
+
+class PigmentChecker(Checker):
+    """``checker pigment { A } pigment { B }``: whole pigments in alternate cubes, each evaluated at
+    the point the checker saw (numpy's: the kernel colours only a checker of two colours)."""
+
+    def __init__(self, pigment1, pigment2, **kw):
+        super().__init__(**kw)
+        self.pigments = (pigment1, pigment2)
+
+    def colours(self):
+        return [c for pigment in self.pigments for c in pigment.colours()]
+
+    def pattern_colors(self, p, surface=None):
+        cells = self.cells(p)
+        out = np.empty((len(p), 5))
+        for k, pigment in enumerate(self.pigments):
+            rows = np.nonzero(cells == k)[0]
+            if len(rows):
+                out[rows] = pigment.colors(p[rows], rows_of(surface, rows))
+        return out
 
 
 class PatternPigment(Pigment):
