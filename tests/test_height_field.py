@@ -105,7 +105,7 @@ def test_image_height_field_matches_povray(render_both, hf_scene, kind, pct):
 
 
 def test_heights_from_colour_image_are_red_high_byte_green_low_byte(tmp_path):
-    from tracer.shapes.height_field import heights_from_image
+    from tracer.height_images import heights_from_image
     rgb = np.array([[[1, 2, 200], [255, 255, 0]], [[0, 0, 0], [128, 7, 7]]], np.uint8)
     _write_oiio(tmp_path / "c.png", rgb, "uint8")
     h = heights_from_image(tmp_path / "c.png")
@@ -113,7 +113,7 @@ def test_heights_from_colour_image_are_red_high_byte_green_low_byte(tmp_path):
 
 
 def test_heights_from_palette_image_are_index_times_256(tmp_path):
-    from tracer.shapes.height_field import heights_from_image
+    from tracer.height_images import heights_from_image
     palette = np.array([[0, 0, 0], [255, 255, 255], [10, 20, 30]])
     _write_palette_png(tmp_path / "p.png", np.array([[0, 1], [2, 1]]), palette)
     assert heights_from_image(tmp_path / "p.png").tolist() == [[0, 256], [512, 256]]

@@ -1,6 +1,6 @@
 """height_field { ... } and julia_fractal { ... }: the compiler's rules for them.
 
-height_field: ``png|pgm|ppm|tga|exr "file"`` (or a bare file name, its type
+height_field: ``gif|tga|png|pgm|ppm|jpeg|tiff|bmp|exr|hdr "file"`` (or a bare file name, its type
 from the extension) or ``function W, H { f }``; ``smooth``,
 ``water_level w``, ``hierarchy [on|off]`` (accepted, it changes nothing
 visible), then the usual object modifiers.  The file is looked for in the
@@ -14,7 +14,8 @@ tracer.shapes.julia does not implement are reported at the keyword.
 from __future__ import annotations
 
 from tracer.functions.pigment import PigmentFunction
-from tracer.shapes.height_field import HeightField, heights_from_function, heights_from_image
+from tracer.height_images import REFUSED, heights_from_image
+from tracer.shapes.height_field import HeightField, heights_from_function
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
 from ..functions import float_function
@@ -47,9 +48,12 @@ class HeightFieldRules:
         return str(c[0])
 
     def hf_image(self, c):
+        keyword = str(c[0]) if len(c) > 1 else None
+        if keyword in REFUSED:
+            self.fail(0, REFUSED[keyword])
         path = self.data_file(len(c) - 1, c[-1], "height field image")
         try:
-            return heights_from_image(path)
+            return heights_from_image(path, keyword)
         except (ValueError, OSError) as e:
             self.fail(len(c) - 1, str(e))
 

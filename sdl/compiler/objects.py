@@ -13,8 +13,8 @@ from lark import Token
 from tracer import IDENTITY, Node, Transform
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import (Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Polygon, Prism, Quadric, Quartic,
-                           Sor, Sphere, Superellipsoid, Torus)
+from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Polygon, Prism,
+                           Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
@@ -37,6 +37,14 @@ class _Term:
 
 class _Word(str):
     """A spline or sweep type word of prism, lathe: its name."""
+
+
+class _PatchSetting:
+    """One setting of a bicubic_patch (type, u_steps, v_steps, flatness, accuracy, uv_vectors)."""
+    __slots__ = ("name", "value")
+
+    def __init__(self, name, value):
+        self.name, self.value = name, value
 
 
 def _warn(token, message):
@@ -332,3 +340,58 @@ class ObjectRules:
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
                              f"crossing, not its inside)")
             stack.extend(n.children())
+
+    # -- bicubic_patch ------------------------------------------------------------------
+    def _patch_setting(name):
+        def rule(self, c):
+            return _PatchSetting(name, self.num(c, 0, f"a float {name}"))
+        rule.__name__ = f"patch_{name}"
+        return rule
+
+    patch_type, patch_u_steps, patch_v_steps = _patch_setting("type"), _patch_setting("u_steps"), _patch_setting("v_steps")
+    patch_flatness, patch_accuracy = _patch_setting("flatness"), _patch_setting("accuracy")
+    del _patch_setting
+
+    def patch_uv_vectors(self, c):
+        return _PatchSetting("uv_vectors", [self.convert(k, c[k], to_vector, 2, "a uv vector <u, v>") for k in range(4)])
+
+    def bicubic_patch(self, c):
+        """bicubic_patch { type 0|1 [u_steps n] [v_steps m] [flatness f] 16 points }, as POV-Ray reads it
+        (its old form, bare floats type [flatness] u_steps v_steps before the points, too)."""
+        settings = {"type": -1, "u_steps": 0, "v_steps": 0, "flatness": 0.0}
+        i = 1
+        while i < len(c) and isinstance(c[i], _PatchSetting):
+            settings[c[i].name] = c[i].value
+            i += 1
+        end = self._numbers(c, i)
+        if i < end and isinstance(c[i], float) and i == 1:
+            # the old form: type, flatness (types 2 and 3), u_steps, v_steps
+            _warn(c[0], "Should use keywords for bicubic parameters.")
+            settings["type"] = int(c[i])
+            old = [c[i]] + [c[k] for k in range(i + 1, min(end, i + 4)) if isinstance(c[k], float)]
+            if settings["type"] in (2, 3):
+                if len(old) < 4:
+                    self.fail(i, "the old form of bicubic_patch needs type, flatness, u_steps and v_steps")
+                settings["flatness"], settings["u_steps"], settings["v_steps"] = old[1], old[2], old[3]
+                i += 4
+            else:
+                if len(old) < 3:
+                    self.fail(i, "the old form of bicubic_patch needs type, u_steps and v_steps")
+                settings["flatness"], settings["u_steps"], settings["v_steps"] = 0.1, old[1], old[2]
+                i += 3
+        kind = int(settings["type"])
+        if kind > 1:
+            _warn(c[0], "Patch type no longer supported. Using type 1.")
+            kind = 1
+        if kind < 0:
+            self.fail(0, "Undefined bicubic patch type: a bicubic_patch needs type 0 or 1")
+        if end - i != 16:
+            self.fail(end - 1 if end > i else 0, f"a bicubic_patch needs 16 control points, {end - i} are given")
+        points = [self.vec3(c, k, "a control point <x, y, z>") for k in range(i, end)]
+        try:
+            node = BicubicPatch(points, patch_type=kind, u_steps=int(settings["u_steps"]),
+                                v_steps=int(settings["v_steps"]), flatness=float(settings["flatness"]),
+                                origin=self.origin(c[0]))
+        except ValueError as e:
+            self.fail(0, str(e))
+        return self.apply_mods(node, c[end:], end)

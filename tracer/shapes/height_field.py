@@ -1,4 +1,4 @@
-"""height_field { png "file" | function W, H { f } [smooth] [water_level w] }: a terrain mesh.
+"""height_field { png "file" (tracer/height_images.py) | function W, H { f } [smooth] [water_level w] }: a terrain mesh.
 
 The object space is POV-Ray's: the W x H samples span x in [0, 1] and
 z in [0, 1] (the image's first row at z = 1), heights are 16-bit values
@@ -29,6 +29,7 @@ from __future__ import annotations
 import numpy as np
 
 from .. import compiled
+from ..height_images import float32, hf_value, wrapped_hf_value
 
 from .base import Shape
 
@@ -38,97 +39,6 @@ EPS = 1e-10           # rays almost parallel to a triangle miss it
 
 
 # ------------------------------------------------------------------ height data
-def _f32(x):
-    return np.asarray(x, dtype=np.float32)
-
-
-def _trunc_u16(x):
-    """C's (unsigned short) of a non-negative float, as POV-Ray's HF_VAL."""
-    return np.clip(np.trunc(np.asarray(x, dtype=np.float64)), 0, 65535).astype(np.int64)
-
-
-def _png_info(path):
-    """(colour type, PLTE entries or None) from a PNG's chunks, or (None, None)."""
-    import struct
-    import zlib  # noqa: F401  (the chunk layout only; pixels come from OpenImageIO)
-    with open(path, "rb") as f:
-        data = f.read()
-    if data[:8] != b"\x89PNG\r\n\x1a\n":
-        return None, None
-    pos, ctype, plte = 8, None, None
-    while pos + 8 <= len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            ctype = body[9]
-        elif kind == b"PLTE":
-            plte = np.frombuffer(body, np.uint8).reshape(-1, 3).astype(np.int64)
-        elif kind == b"IDAT":
-            break
-        pos += 12 + length
-    return ctype, plte
-
-
-def heights_from_image(path):
-    """The raw heights (rows, cols) of an image file as POV-Ray computes them, image row 0 first.
-
-    Palette images: index * 256.  Greyscale: the grey value * 65535 (8-bit
-    grey through POV-Ray's float steps).  Colour with more than 8 bits:
-    the weighted grey 0.297 r + 0.589 g + 0.114 b, * 65535.  8-bit colour:
-    red is the high byte and green the low byte (256 r + g).
-    """
-    import OpenImageIO as oiio
-    inp = oiio.ImageInput.open(str(path))
-    if inp is None:
-        raise ValueError(f"cannot read height field image {path!r}: {oiio.geterror()}")
-    try:
-        spec = inp.spec()
-        pixels = inp.read_image(spec.format)
-    finally:
-        inp.close()
-    if pixels is None:
-        raise ValueError(f"cannot read height field image {path!r}")
-    pixels = np.asarray(pixels)
-    if pixels.ndim == 2:
-        pixels = pixels[:, :, None]
-    fmt = str(spec.format)
-    ctype, plte = _png_info(path) if str(path).lower().endswith(".png") else (None, None)
-    nch = spec.nchannels
-    if ctype == 3 and plte is not None:
-        # OpenImageIO expands the palette: map the colours back to their indices
-        rgb = pixels[:, :, :3].astype(np.int64)
-        key = (rgb[..., 0] << 16) | (rgb[..., 1] << 8) | rgb[..., 2]
-        pkey = (plte[:, 0] << 16) | (plte[:, 1] << 8) | plte[:, 2]
-        lookup = {}
-        for i, k in enumerate(pkey.tolist()):
-            lookup.setdefault(k, i)
-        index = np.vectorize(lambda k: lookup.get(k, 0), otypes=[np.int64])(key)
-        return index * 256
-    grey = nch <= 2
-    if fmt in ("uint8", "int8"):
-        v = pixels.astype(np.int64)
-        if grey:
-            f = _f32(v[:, :, 0]) / np.float32(255)
-            g = f * np.float32(0.297) + f * np.float32(0.589) + f * np.float32(0.114)
-            stored = np.clip(np.trunc(g * np.float32(255)), 0, 255)
-            return _trunc_u16(_f32(stored) / np.float32(255) * np.float32(65535))
-        r = (_f32(v[:, :, 0]) / np.float32(255)).astype(np.float64)
-        g = (_f32(v[:, :, 1]) / np.float32(255)).astype(np.float64)
-        return _trunc_u16((r * 256.0 + g) * 255.0)
-    if fmt in ("uint16", "int16"):
-        v = pixels.astype(np.int64)
-        if grey:
-            return _trunc_u16(_f32(v[:, :, 0]) / np.float32(65535) * np.float32(65535))
-        r, g, b = (_f32(v[:, :, c]) / np.float32(65535) for c in range(3))
-        grey_value = 0.297 * r.astype(np.float64) + 0.589 * g.astype(np.float64) + 0.114 * b.astype(np.float64)
-        return _trunc_u16(grey_value * 65535.0)
-    # float images (exr, hdr): the grey value, clipped
-    v = np.clip(pixels.astype(np.float64), 0.0, 1.0)
-    if grey:
-        return _trunc_u16(v[:, :, 0] * 65535.0)
-    return _trunc_u16((0.297 * v[:, :, 0] + 0.589 * v[:, :, 1] + 0.114 * v[:, :, 2]) * 65535.0)
-
-
 def heights_from_function(fn, width, height):
     """``function W, H { f }``: f(u, v, 0) at u = i / (W - 1), v = j / (H - 1), stored as 16-bit grey."""
     w, h = int(width + 0.5), int(height + 0.5)
@@ -139,12 +49,8 @@ def heights_from_function(fn, width, height):
     uu, vv = np.meshgrid(u, v)
     values = np.asarray(fn(uu.ravel(), vv.ravel(), np.zeros(uu.size)), dtype=np.float64)
     values = np.broadcast_to(values, (uu.size,)).reshape(h, w)
-    scaled = _f32(values) * np.float32(65535)
-    # C's float -> unsigned short: through a 32-bit int, keeping the low 16 bits
-    with np.errstate(invalid="ignore"):
-        stored = np.trunc(np.nan_to_num(scaled.astype(np.float64), nan=0.0))
-    stored = np.clip(stored, -2 ** 31, 2 ** 31 - 1).astype(np.int64) & 0xFFFF
-    return _trunc_u16(_f32(stored) / np.float32(65535) * np.float32(65535))
+    stored = wrapped_hf_value(float32(values) * np.float32(65535))
+    return hf_value(float32(stored) / np.float32(65535) * np.float32(65535))
 
 
 # ------------------------------------------------------------------ the shape

@@ -279,6 +279,10 @@ class Mesh(Primitive):
 
     def __init__(self, vertices, faces, normals=None, normal_faces=None, *, exact=None, inside=None, **kw):
         super().__init__(**kw)
+        self.set_triangles(vertices, faces, normals, normal_faces, exact=exact, inside=inside)
+
+    def set_triangles(self, vertices, faces, normals=None, normal_faces=None, *, exact=None, inside=None):
+        """(Re)make the triangles' tables and hierarchy (a bicubic_patch remakes them when moved)."""
         vertices = np.asarray(vertices, np.float64).reshape(-1, 3)
         faces = np.asarray(faces, np.int64).reshape(-1, 3)
         exact = vertices if exact is None else np.asarray(exact, np.float64).reshape(-1, 3)
