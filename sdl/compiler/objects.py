@@ -356,29 +356,16 @@ class ObjectRules:
         return _PatchSetting("uv_vectors", [self.convert(k, c[k], to_vector, 2, "a uv vector <u, v>") for k in range(4)])
 
     def bicubic_patch(self, c):
-        """bicubic_patch { type 0|1 [u_steps n] [v_steps m] [flatness f] 16 points }, as POV-Ray reads it
-        (its old form, bare floats type [flatness] u_steps v_steps before the points, too)."""
+        """bicubic_patch { type 0|1 [u_steps n] [v_steps m] [flatness f] 16 points }, as POV-Ray reads it."""
         settings = {"type": -1, "u_steps": 0, "v_steps": 0, "flatness": 0.0}
         i = 1
         while i < len(c) and isinstance(c[i], _PatchSetting):
             settings[c[i].name] = c[i].value
             i += 1
         end = self._numbers(c, i)
-        if i < end and isinstance(c[i], float) and i == 1:
-            # the old form: type, flatness (types 2 and 3), u_steps, v_steps
-            _warn(c[0], "Should use keywords for bicubic parameters.")
-            settings["type"] = int(c[i])
-            old = [c[i]] + [c[k] for k in range(i + 1, min(end, i + 4)) if isinstance(c[k], float)]
-            if settings["type"] in (2, 3):
-                if len(old) < 4:
-                    self.fail(i, "the old form of bicubic_patch needs type, flatness, u_steps and v_steps")
-                settings["flatness"], settings["u_steps"], settings["v_steps"] = old[1], old[2], old[3]
-                i += 4
-            else:
-                if len(old) < 3:
-                    self.fail(i, "the old form of bicubic_patch needs type, u_steps and v_steps")
-                settings["flatness"], settings["u_steps"], settings["v_steps"] = 0.1, old[1], old[2]
-                i += 3
+        if i < end and isinstance(c[i], float):
+            self.fail(i, "the old form of bicubic_patch (bare floats before the points) is not supported: "
+                         "write type, u_steps, v_steps and flatness")
         kind = int(settings["type"])
         if kind > 1:
             _warn(c[0], "Patch type no longer supported. Using type 1.")
