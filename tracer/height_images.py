@@ -5,16 +5,21 @@ POV-Ray's own reader for the file type builds (a height field reads its
 file without gamma correction), because each kind turns into heights its
 own way (16-bit values, image row 0 first):
 
-* **indexed** (gif, png/bmp/tga with a palette): the palette index * 256;
+* **indexed** (png, bmp, tga with a palette): the palette index * 256;
 * **grey** (pgm, grey jpeg, 16-bit grey png): the grey value in [0, 1]
   (a 32-bit float) * 65535;
 * **8-bit grey png**: POV-Ray reads it through a grey palette whose
   entries are made from r, g, b by the grey formula and stored in 8 bits;
-* **8-bit colour** (ppm, tga, bmp, colour jpeg, png, tiff): red is the high
-  byte and green the low byte, (r * 256 + g) * 255 with r, g in [0, 1];
+* **8-bit colour** (ppm, tga (grey ones too), bmp, colour jpeg, png, tiff): red is
+  the high byte and green the low byte, (r * 256 + g) * 255 with r, g in [0, 1];
+  POV-Ray reads every TIFF but a palette one through libtiff's 8-bit RGBA;
 * **16-bit colour** (png, ppm): the grey 0.297 r + 0.589 g + 0.114 b, * 65535;
 * **float** (hdr, exr): POV-Ray treats these as 8-bit colour, (r * 256 + g) * 255,
-  cast to 16 bits as C does (through a 32-bit integer, so values wrap).
+  cast to 16 bits as C does (through a 32-bit integer, so values wrap); it decodes
+  an RGBE mantissa m as m + 1/2.
+
+gif (POV-Ray's decoder reads the files made here differently), pot, iff (POV-Ray
+refuses it for a height field), sys and palette TIFFs are refused by name.
 
 OpenImageIO expands palettes into colours; the palette is read from the
 file's header and each colour is mapped back to its first index.
@@ -25,15 +30,16 @@ import struct
 
 import numpy as np
 
-# the file types POV-Ray 3.7 reads for a height field, by keyword, and the extensions that imply them
-HEIGHT_FIELD_TYPES = ("gif", "tga", "png", "pgm", "ppm", "jpeg", "tiff", "bmp", "exr", "hdr")
-EXTENSIONS = {".gif": "gif", ".tga": "tga", ".png": "png", ".pgm": "pgm", ".ppm": "ppm", ".pnm": "ppm",
+# the extensions that imply a file type (POV-Ray's InferFileTypeFromExt)
+EXTENSIONS = {".tga": "tga", ".png": "png", ".pgm": "pgm", ".ppm": "ppm", ".pnm": "ppm",
               ".jpg": "jpeg", ".jpeg": "jpeg", ".tif": "tiff", ".tiff": "tiff", ".bmp": "bmp", ".exr": "exr",
               ".hdr": "hdr"}
 # the types POV-Ray knows but does not read for a height field, or povc does not
 REFUSED = {"iff": "an iff image cannot make a height_field (POV-Ray: 'File type not supported here')",
            "sys": "a height_field from a 'sys' image is not supported (name the file type)",
-           "pot": "a height_field from a pot image is not supported yet"}
+           "pot": "a height_field from a pot image is not supported yet",
+           "gif": "a height_field from a gif image is not supported yet (povc cannot yet reproduce how POV-Ray "
+                  "decodes GIF files)"}
 
 
 def float32(x):
@@ -69,15 +75,6 @@ def _png_palette(data):
             break
         pos += 12 + length
     return ctype, plte
-
-
-def _gif_palette(data):
-    """A GIF's global colour table (n, 3)."""
-    flags = data[10]
-    if not flags & 0x80:
-        raise ValueError("a GIF without a global colour table cannot make a height_field in povc")
-    n = 2 << (flags & 7)
-    return np.frombuffer(data[13:13 + 3 * n], np.uint8).reshape(-1, 3).astype(np.int64)
 
 
 def _bmp_palette(data):
@@ -122,6 +119,7 @@ def _indices(rgb, palette):
 # -- heights ------------------------------------------------------------------------------
 
 def _read(path):
+    """(pixels (h, w, channels), OpenImageIO's format name, its spec)."""
     import OpenImageIO as oiio
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
@@ -134,7 +132,27 @@ def _read(path):
     if pixels is None:
         raise ValueError(f"cannot read height field image {str(path)!r}")
     pixels = np.asarray(pixels)
-    return (pixels[:, :, None] if pixels.ndim == 2 else pixels), str(spec.format)
+    return (pixels[:, :, None] if pixels.ndim == 2 else pixels), str(spec.format), spec
+
+
+def _tiff_rgba8(pixels, fmt):
+    """What libtiff's TIFFReadRGBAImage (POV-Ray's TIFF reader) makes of the samples: 8 bits a channel,
+    16-bit samples by their high byte, as libtiff gives them."""
+    if fmt in ("uint16", "int16"):
+        return pixels.astype(np.int64) >> 8
+    if fmt in ("uint8", "int8"):
+        return pixels.astype(np.int64)
+    raise ValueError(f"a {fmt} TIFF cannot make a height_field in povc")
+
+
+def _rgbe_centres(pixels):
+    """Radiance RGBE pixels as POV-Ray decodes them: (mantissa + 1/2) * 2^(e - 136), where OpenImageIO
+    gives mantissa * 2^(e - 136) (the largest mantissa of a pixel is at least 128)."""
+    rgb = pixels[:, :, :3].astype(np.float64)
+    top = rgb.max(axis=2)
+    with np.errstate(divide="ignore"):
+        step = np.where(top > 0, np.exp2(np.floor(np.log2(np.where(top > 0, top, 1.0))) - 7.0), 0.0)
+    return float32(rgb + 0.5 * step[:, :, None])
 
 
 def file_type(path, keyword=None):
@@ -145,8 +163,8 @@ def file_type(path, keyword=None):
             raise ValueError(REFUSED[keyword])
         return keyword
     suffix = "." + str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
-    if suffix == ".iff":
-        raise ValueError(REFUSED["iff"])
+    if suffix in (".iff", ".gif"):
+        raise ValueError(REFUSED[suffix[1:]])
     if suffix not in EXTENSIONS:
         raise ValueError(f"could not determine a height field image type from the extension of {str(path)!r}")
     return EXTENSIONS[suffix]
@@ -157,14 +175,18 @@ def heights_from_image(path, keyword=None):
     kind = file_type(path, keyword)
     with open(path, "rb") as f:
         data = f.read()
-    pixels, fmt = _read(path)
-    palette, ctype = None, None
+    pixels, fmt, spec = _read(path)
+    palette = None
     if kind == "png" and data[:8] == b"\x89PNG\r\n\x1a\n":
         ctype, palette = _png_palette(data)
         if ctype != 3:
             palette = None
-    elif kind == "gif":
-        palette = _gif_palette(data)
+    elif kind == "tiff":
+        if spec.getattribute("tiff:PhotometricInterpretation") == 3:
+            raise ValueError("a height_field from a TIFF with a palette is not supported yet")
+        pixels, fmt = _tiff_rgba8(pixels, fmt), "uint8"
+    elif kind == "hdr":
+        pixels = _rgbe_centres(pixels)
     elif kind == "bmp":
         palette = _bmp_palette(data)
     elif kind == "tga":
