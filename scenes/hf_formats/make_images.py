@@ -50,8 +50,8 @@ def main():
             write(name, np.dstack([h * 0.9, noise / 255.0, h]).astype(np.float32),
                   oiio.FLOAT if kind == "f" else oiio.HALF)
     palette = (rng.random(768) * 255).astype(int).tolist()
-    for k, ext in enumerate(("png", "bmp", "tga"), 20):
-        index = Image.fromarray((relief(k) * 200).astype(np.uint8), mode="P")
+    for ext in ("png", "bmp", "tga"):          # the same indices in the three
+        index = Image.fromarray((relief(20) * 200).astype(np.uint8), mode="P")
         index.putpalette(palette)
         index.save(HERE / f"p.{ext}")
 
