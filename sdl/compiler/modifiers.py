@@ -11,7 +11,7 @@ from tracer.instance import Instance
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
 from tracer.csg import CSG, Union
-from tracer.shapes import Blob, Cone, Lathe, Poly, Prism, Quadric, Sor, Torus
+from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -63,7 +63,7 @@ def _no_shadow(node: Node) -> bool:
 
 
 # the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
-STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor)
+STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor, Ovus)
 # the shapes with an own open (their caps left out)
 OPEN_SHAPES = (Cone, Isosurface, Prism, Sor)
 
@@ -175,7 +175,7 @@ class ModifierRules:
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = node.target if isinstance(node, Instance) else node
             if not isinstance(shape, STURM_SHAPES + (Torus,)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, prism, lathe and sor")
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, ovus, prism, lathe and sor")
             if isinstance(shape, STURM_SHAPES):
                 if shape is not node:           # object { Declared sturm }: this copy only
                     node.target = shape = _fresh_copy(shape)

@@ -13,8 +13,8 @@ from lark import Token
 from tracer import IDENTITY, Node, Transform
 from tracer.csg import Difference, Intersection, Merge, Union
 from tracer.instance import Instance
-from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Plane, Poly, Polygon, Prism,
-                           Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
+from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Ovus, Plane, Poly, Polygon,
+                           Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
@@ -89,6 +89,20 @@ class ObjectRules:
 
     def torus(self, c):
         return self._shape(c, Torus, 2, [self._F, self._F])
+
+    def ovus(self, c):
+        """ovus { bottom_radius, top_radius }: a sphere (with POV-Ray's warning) when the top radius is
+        at least twice the bottom one."""
+        bottom, top = self.num(c, 1, "a float bottom radius"), self.num(c, 2, "a float top radius")
+        if bottom < 0 or top < 0:
+            self.fail(1, "Both Ovus radii must be positive")
+        if not top < 2.0 * bottom:
+            _warn(c[0], "Ovus second radius should be less than twice first radius; "
+                        "substituting a sphere to ovus as it would be identical & simpler")
+            node = Sphere((0.0, bottom, 0.0), top, origin=self.origin(c[0]))
+        else:
+            node = Ovus(bottom, top, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[3:], 3)
 
     def quadric(self, c):
         return self._shape(c, Quadric, 4, [self._V, self._V, self._V, self._F])
