@@ -1,5 +1,6 @@
 """The ``povc`` command: render a scene, compare it with POV-Ray, diff images, run suites.
 
+    povc SCENE.pov|FILE.ini[Section] ... [+W640 +H480 +FN16 Width=640 ...]   (as povray)
     povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...]
     povc compare SCENE.pov [--out DIR] [--fail-pct P] [--warn-pct P] [+W...]
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
@@ -7,8 +8,10 @@
     povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
     povc suite   --povray-scenes [--limit N] [--coverage-md FILE] [+W80 +H60]
 
-POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter) may go
-anywhere on the line.  Exit status: 0 success (compare, diff, suite: pass),
+POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter), INI
+options (``Width=640``) and INI files may go anywhere on the line and are
+read in order (:mod:`compare.options`); without a subcommand the line is
+read as ``povray`` reads it and the image is named as POV-Ray names it.  Exit status: 0 success (compare, diff, suite: pass),
 1 error (compare, diff, suite: warning), 2 failure; ``diff`` also 3 (sizes
 differ) and 4 (a file cannot be read), as OpenImageIO's ``idiff``.  Heavy
 modules (matplotlib, scikit-image, FLIP) are never imported by ``povc render``.
@@ -23,6 +26,7 @@ import sys
 from pathlib import Path
 
 from . import options as pov_options
+from . import outputs
 from . import povc
 
 EXIT_ERROR = 1
@@ -46,6 +50,7 @@ class _Parser(argparse.ArgumentParser):
 
 # Subcommands with their own argument parsers.
 DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench")}
+SUBCOMMANDS = {"render", "ray", "compare", "diff", "suite", *DELEGATED}
 
 
 def build_parser() -> argparse.ArgumentParser:
@@ -131,14 +136,21 @@ def main(argv=None) -> int:
         module, function = DELEGATED[argv[0]]
         import importlib
         return getattr(importlib.import_module(module, __package__), function)(argv[1:])
-    pov_args, rest = pov_options.split_args(argv)
-    args = build_parser().parse_args(rest)
+    povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
+    if povray_style:
+        pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
+                                                  robust_isosurfaces=False)
+    else:
+        pov_args, rest = pov_options.split_args(argv)
+        args = build_parser().parse_args(rest)
     try:
         if args.command == "diff":
             if pov_args:
                 raise CliError("povc diff takes no POV-Ray options: " + " ".join(pov_args))
             return cmd_diff(args)
         opts = pov_options.parse(pov_args)
+        for note in opts.notes:
+            print(f"povc: {note}", file=sys.stderr)
         if args.command == "suite":
             return cmd_suite(args, pov_args, opts)
         scene = _scene_path(args.scene, opts)
@@ -162,6 +174,12 @@ def main(argv=None) -> int:
         print(f"povc: internal error ({type(e).__name__}: {e}); rerun with POVC_DEBUG=1 "
               "for the traceback", file=sys.stderr)
         return EXIT_ERROR
+
+
+def _povray_word(token: str) -> bool:
+    """Whether a command line starting with ``token`` is POV-Ray's (``povc scene.pov +W64``)."""
+    return (pov_options.is_povray_switch(token) or token.lower().endswith(".pov")
+            or Path(token).is_file())
 
 
 def _scene_path(given: str | None, opts) -> Path:
@@ -227,13 +245,29 @@ def _write_linear(path: Path, image) -> None:
 
 
 def cmd_render(scene: Path, opts, args) -> int:
-    output = Path(args.output or opts.output or scene.with_suffix(".png"))
+    """Render; ``-o`` names the file and its format by extension, otherwise the file is
+    named and written as POV-Ray does (+O, +F; -F writes none)."""
+    output = None
+    if args.output:
+        output = Path(args.output)
+    elif opts.output_to_file:
+        output = outputs.output_path(opts, scene)
+        try:
+            outputs.check_writable(output)
+        except OSError as e:
+            raise CliError(str(e)) from None
     image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts)
-    _write_linear(output, image)
+    if args.output:
+        _write_linear(output, image)
+    elif output is not None:
+        try:
+            outputs.write_output(output, image, opts)
+        except OSError as e:
+            raise CliError(f"cannot write {output}: {e}") from None
     for warning in povc.gradient_warnings(stats):
         print(warning, file=sys.stderr)
     print(f"{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
-          f"{stats['rays']} rays -> {output}")
+          f"{stats['rays']} rays -> {output or 'no file (-F)'}")
     return 0
 
 

@@ -1,13 +1,21 @@
-"""POV-Ray's command-line option spelling: ``+W320 +H240 +Oout.png +Ldir -A``.
+"""POV-Ray's options, as switches (``+W320 -A``), INI keys (``Width=320``) and files, into
+:class:`RenderOptions`.
 
-Only the switches povc understands are accepted; anything else is an error
-that names the offending options, so a typo never silently changes a render.
-Switch letters are case-insensitive, as in POV-Ray.
+Everything is read in order and a later setting wins, as POV-Ray resolves
+them: ``povc a.ini +W64 b.ini[Fast]``.  A name ending in ``.pov`` is the
+scene, one ending in ``/`` a library folder, any other name an INI file
+(read where it stands, :mod:`compare.ini`).  Every switch and INI key of
+POV-Ray 3.7 is either honoured or refused by name with the reason (see
+:data:`REFUSED_SWITCHES`, :data:`REFUSED_KEYS`); nothing is accepted and
+ignored, so an option never silently changes a picture.  Switch letters
+and keys are case-insensitive, as in POV-Ray.
 """
 from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+
+from .ini import IniEntry, IniError, read_ini
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
 DEFAULT_AA_THRESHOLD = 0.3
@@ -15,8 +23,103 @@ DEFAULT_AA_THRESHOLD = 0.3
 # A POV-Ray switch: '+' or '-', one letter, an optional value glued on.
 _SWITCH = re.compile(r"^([+-])([A-Za-z])(.*)$", re.DOTALL)
 
-# Switches passed to POV-Ray verbatim; povc's tracer ignores them.
+# Output file types (+F letter): POV-Ray's letters, as data (see compare.outputs).
+FILE_TYPES = frozenset("NEHTCPBJ")
+
+# Switches passed to POV-Ray verbatim (canonical spelling); povc reads them too.
 PASS_THROUGH = {"Q", "R", "J"}
+
+# POV-Ray's quality flags (source/povrayold.h), and the set each level 0-9 has: data.
+QUALITY_FLAGS = {"full ambient": 0x001, "quick colours": 0x002, "shadows": 0x004,
+                 "area lights": 0x008, "refraction": 0x010, "reflection": 0x020,
+                 "normals": 0x040, "media": 0x080, "radiosity and photons": 0x100,
+                 "subsurface light transport": 0x200}
+QUALITY_LEVELS = (0x003, 0x003, 0x002, 0x002, 0x006, 0x00E, 0x01C, 0x01C, 0x07C, 0x3FC)
+
+_TRUE = {"on", "true", "yes", "1"}
+_FALSE = {"off", "false", "no", "0"}
+
+# Switches POV-Ray has that povc does not do: the prefix (longest first wins) and why.
+_ANIMATION = "animation is not implemented in povc"
+_BOUNDING = "POV-Ray's bounding and render-order controls are not implemented in povc"
+REFUSED_SWITCHES = {
+    "AG": "antialias gamma is not implemented", "AM": None,  # AM: see _sampling_method
+    "BM": _BOUNDING, "BS": _BOUNDING, "B": _BOUNDING, "MB": _BOUNDING, "RS": _BOUNDING,
+    "RP": _BOUNDING, "SU": _BOUNDING, "UR": _BOUNDING, "UL": _BOUNDING, "UV": _BOUNDING,
+    "UD": _BOUNDING, "HR": "high reproducibility mode is not implemented",
+    "C": "continuing an interrupted render is not implemented",
+    "SC": "partial renders are not implemented", "EC": "partial renders are not implemented",
+    "SR": "partial renders are not implemented", "ER": "partial renders are not implemented",
+    "SF": _ANIMATION, "EF": _ANIMATION, "KC": _ANIMATION, "KI": _ANIMATION, "KFF": _ANIMATION,
+    "KFI": _ANIMATION, "KF": _ANIMATION, "KLA": _ANIMATION, "K": _ANIMATION, "STP": _ANIMATION,
+    "SP": "the preview mosaic is not implemented", "EP": "the preview mosaic is not implemented",
+    "GI": "writing an INI file of the options is not implemented",
+    "GP": "console files are not implemented",
+    "HI": "a header include file is not implemented",
+    "MI": "POV-Ray's image buffer size does not apply to povc",
+    "MV": "language version emulation by switch is not implemented (use #version)",
+    "RFI": "radiosity is not implemented", "RFO": "radiosity is not implemented",
+    "RF": "radiosity is not implemented", "RVP": "radiosity is not implemented",
+    "RTR": "real-time ray tracing is not implemented",
+    "TH": "dithering is not implemented", "UF": "field rendering is not implemented",
+    "UO": "field rendering is not implemented", "UA": "alpha output is not implemented",
+    "X": "test-abort is not implemented", "WL": "warning levels are not implemented",
+    "V": "verbose messages are not implemented",
+}
+# Switches povc takes: their letters, longest first when matching.
+_KNOWN = ("WT", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
+_PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN), key=len, reverse=True)
+# Refused switches whose minus form (turning the feature off) is what povc does anyway.
+_OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP", "KC",
+                "KLA"}
+
+# INI keys povc takes, as the handler that reads their value (see _Resolver).
+_KEYS = {
+    "width": "width", "height": "height", "input_file_name": "input",
+    "output_file_name": "output", "library_path": "library_path", "antialias": "antialias",
+    "antialias_threshold": "aa_threshold", "antialias_depth": "aa_depth", "jitter": "jitter",
+    "jitter_amount": "jitter_amount", "quality": "quality", "declare": "declare",
+    "output_to_file": "output_to_file", "output_file_type": "output_file_type",
+    "bits_per_color": "bits_per_color", "bits_per_colour": "bits_per_color",
+    "output_alpha": "output_alpha", "display": "display", "include_ini": "include_ini",
+    "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
+    "work_threads": "work_threads", "verbose": "verbose",
+}
+# POV-Ray 3.7's other INI keys (processrenderoptions.cpp), refused with a reason.
+REFUSED_KEYS = {k.lower(): why for why, keys in {
+    "console and message files are not implemented": (
+        "All_Console All_File Append_File Debug_Console Debug_File Fatal_Console Fatal_File "
+        "Render_Console Render_File Statistic_Console Statistic_File Warning_Console "
+        "Warning_File Warning_Level Create_Ini Create_Histogram Histogram_Name "
+        "Histogram_Grid_Size Histogram_Type"),
+    "antialias gamma is not implemented": "Antialias_Gamma",
+    _BOUNDING: ("Bounding Bounding_Method Bounding_Threshold BSP_BaseAccessCost "
+                "BSP_ChildAccessCost BSP_ISectCost BSP_MaxDepth BSP_MissChance Light_Buffer "
+                "Remove_Bounds Render_Block_Size Render_Block_Step Render_Pattern Split_Unions "
+                "Vista_Buffer Draw_Vistas High_Reproducibility Max_Image_Buffer_Memory "
+                "Buffer_Output Buffer_Size"),
+    _ANIMATION: ("Clock Clockless_Animation Cyclic_Animation Final_Clock Final_Frame "
+                 "Frame_Step Initial_Clock Initial_Frame Subset_End_Frame Subset_Start_Frame"),
+    "partial renders are not implemented": "Start_Column Start_Row End_Column End_Row",
+    "continuing an interrupted render is not implemented": "Continue_Trace",
+    "output compression settings are not implemented": "Compression",
+    "gamma settings other than the scene's are not implemented": "Display_Gamma File_Gamma",
+    "dithering is not implemented": "Dither Dither_Method",
+    "field rendering is not implemented": "Field_Render Odd_Field",
+    "greyscale output is not implemented": "Grayscale_Output",
+    "a header include file is not implemented": "Include_Header",
+    "shell-out commands are not implemented": (
+        "Fatal_Error_Command Fatal_Error_Return Post_Frame_Command Post_Frame_Return "
+        "Post_Scene_Command Post_Scene_Return Pre_Frame_Command Pre_Frame_Return "
+        "Pre_Scene_Command Pre_Scene_Return User_Abort_Command User_Abort_Return"),
+    "the preview mosaic is not implemented": "Preview_Start_Size Preview_End_Size",
+    "radiosity is not implemented": ("Radiosity_File_Name Radiosity_From_File "
+                                     "Radiosity_To_File Radiosity_Vain_Pretrace"),
+    "real-time ray tracing is not implemented": "Real_Time_Raytracing",
+    "test-abort is not implemented": "Test_Abort Test_Abort_Count",
+    "language version emulation by option is not implemented (use #version)": "Version",
+    "display palettes and video modes do not apply (no display)": "Palette Video_Mode",
+}.items() for k in keys.split()}
 
 
 class OptionsError(ValueError):
@@ -25,7 +128,7 @@ class OptionsError(ValueError):
 
 @dataclass(frozen=True)
 class RenderOptions:
-    """The render settings a POV-Ray command line asks for."""
+    """The render settings a POV-Ray command line and its INI files ask for."""
 
     width: int = 320
     height: int = 240
@@ -34,7 +137,12 @@ class RenderOptions:
     library_paths: tuple[str, ...] = ()
     antialias: float | None = None  # threshold, or None when off
     display: bool = False
-    extra: tuple[str, ...] = field(default=())  # PASS_THROUGH switches, verbatim
+    extra: tuple[str, ...] = field(default=())  # PASS_THROUGH switches, canonical spelling
+    output_type: str = "N"               # POV-Ray's +F letter
+    bits_per_color: int | None = None     # None: the format's own (8)
+    output_to_file: bool = True
+    declares: tuple[tuple[str, float | str], ...] = ()  # Declare=NAME=VALUE, in order
+    notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -52,49 +160,53 @@ class RenderOptions:
         return Antialias(self.antialias, depth, jitter)
 
     def povray_args(self) -> list[str]:
-        """The switches that reproduce these options (without +I, +O and display)."""
+        """The switches that reproduce these options' picture (without +I, +O, +F, display and
+        declares: see :meth:`declare_lines`)."""
         args = [f"+W{self.width}", f"+H{self.height}"]
         args += [f"+L{p}" for p in self.library_paths]
         args.append("-A" if self.antialias is None else f"+A{self.antialias:g}")
         return args + list(self.extra)
 
-
-# POV-Ray's INI-style spellings on the command line, as the switch they mean.
-_INI_OPTIONS = {"width": "W", "height": "H", "library_path": "L", "output_file_name": "O",
-                "input_file_name": "I", "antialias_threshold": "A", "antialias_depth": "R"}
-_INI = re.compile(r"^([A-Za-z_]+)=(.*)$", re.DOTALL)
-_ON = {"on", "true", "yes", "1"}
-_OFF = {"off", "false", "no", "0"}
+    def declare_lines(self) -> list[str]:
+        """The ``Declare=NAME=VALUE`` INI lines of these options (POV-Ray's command line
+        does not take a quoted string value, an INI file does)."""
+        return [f'Declare={name}="{value}"' if isinstance(value, str)
+                else f"Declare={name}={value:.17g}" for name, value in self.declares]
 
 
-def ini_to_switch(token: str):
-    """``Width=640`` -> ``+W640``, ``Antialias=off`` -> ``-A``; None for anything else."""
-    m = _INI.match(token)
-    if not m:
+def quality_refusal(level: int) -> str | None:
+    """Why +Q``level`` is refused (what POV-Ray changes at that level), or None for 9 and up."""
+    if level >= 9:
         return None
-    key, value = m.group(1).lower(), m.group(2)
-    if key in _INI_OPTIONS:
-        return f"+{_INI_OPTIONS[key]}{value}"
-    if key in ("antialias", "jitter", "display"):
-        letter = {"antialias": "A", "jitter": "J", "display": "D"}[key]
-        if value.lower() in _ON:
-            return f"+{letter}"
-        if value.lower() in _OFF:
-            return f"-{letter}"
-    return None
+    flags = QUALITY_LEVELS[max(0, level)]
+    full = QUALITY_LEVELS[9]
+    dropped = [name for name, bit in QUALITY_FLAGS.items() if full & bit and not flags & bit]
+    added = [name for name, bit in QUALITY_FLAGS.items() if flags & bit and not full & bit]
+    what = "without " + ", ".join(dropped) + ("; with " + ", ".join(added) if added else "")
+    return (f"quality {level} is not implemented (POV-Ray renders it {what}); "
+            "povc renders quality 9-11 only")
+
+
+def _is_ini_option(token: str) -> bool:
+    return bool(re.match(r"^[A-Za-z_][A-Za-z0-9_]*=", token))
+
+
+def is_ini_name(token: str) -> bool:
+    """Whether a command-line word names an INI file (``x.ini``, ``x.ini[Section]``)."""
+    return bool(re.match(r"^.*\.ini(\[[^\]]*\])?$", token, re.IGNORECASE))
 
 
 def is_povray_switch(token: str) -> bool:
-    """Whether a command-line token is spelled like a POV-Ray switch (``+X...``/``-X...``)
-    or one of POV-Ray's INI-style options (``Width=640``, ``Library_Path=dir``)."""
-    if ini_to_switch(token) is not None:
+    """Whether a command-line token is POV-Ray's: a switch (``+X...``, ``-X...`` with an
+    upper-case letter), an INI-style option (``Width=640``) or an INI file name."""
+    if _is_ini_option(token) or is_ini_name(token):
         return True
     m = _SWITCH.match(token)
     return bool(m) and (m.group(1) == "+" or m.group(2).isupper())
 
 
 def split_args(argv) -> tuple[list[str], list[str]]:
-    """Split argv into POV-Ray switches and everything else (order kept).
+    """Split argv into POV-Ray's tokens and everything else (order kept).
 
     ``-o`` or ``--out`` stay with the rest; a dash switch belongs to POV-Ray
     only when its letter is upper case, as POV-Ray spells them.
@@ -105,67 +217,295 @@ def split_args(argv) -> tuple[list[str], list[str]]:
     return pov, rest
 
 
-def _positive_int(switch: str, value: str) -> int:
-    if not value.isdigit() or int(value) <= 0:
-        raise OptionsError(f"{switch} needs a positive whole number, got {value!r}")
-    return int(value)
-
-
 def parse(argv, *, defaults: RenderOptions | None = None) -> RenderOptions:
-    """Parse POV-Ray switches into :class:`RenderOptions`.
+    """Resolve POV-Ray tokens (switches, ``Key=Value``, scene, folder and INI names) in order.
 
     Parameters
     ----------
     argv : iterable of str
-        Tokens such as ``"+W640"``, ``"+Lincludes"``, ``"-A"``.
+        Tokens such as ``"+W640"``, ``"Width=640"``, ``"fast.ini[Draft]"``, ``"scene.pov"``.
     defaults : RenderOptions, optional
-        Values for switches not given (POV-Ray's 320x240 otherwise).
+        Values for what is not given (POV-Ray's 320x240 otherwise).
 
     Raises
     ------
     OptionsError
-        For malformed values, or unknown switches (all of them named).
+        For malformed values, unknown or refused switches (all of them named),
+        and INI files that cannot be read (``FILE:LINE: message``).
     """
-    o = defaults or RenderOptions()
-    width, height, output, inp = o.width, o.height, o.output, o.input
-    libs, aa, display, extra = list(o.library_paths), o.antialias, o.display, list(o.extra)
-    unknown = []
+    resolver = _Resolver(defaults or RenderOptions())
     for token in argv:
-        token = ini_to_switch(token) or token
-        m = _SWITCH.match(token)
-        if not m:
-            unknown.append(token)
-            continue
-        sign, letter, value = m.group(1), m.group(2).upper(), m.group(3)
-        on = sign == "+"
-        if letter == "W" and on:
-            width = _positive_int(token[:2], value)
-        elif letter == "H" and on:
-            height = _positive_int(token[:2], value)
-        elif letter in "OIL" and on:
-            if not value:
-                raise OptionsError(f"{token[:2]} needs a file or folder name")
-            if letter == "O":
-                output = value
-            elif letter == "I":
-                inp = value
-            else:
-                libs.append(value)
-        elif letter == "A":
-            if value:
-                try:
-                    threshold = float(value)
-                except ValueError:
-                    raise OptionsError(f"{token[:2]} needs a number, got {value!r}") from None
-            else:
-                threshold = DEFAULT_AA_THRESHOLD
-            aa = threshold if on else None
-        elif letter == "D":
-            display = on
-        elif letter in PASS_THROUGH:
-            extra.append(token)
+        resolver.token(token, None)
+    if resolver.unknown:
+        raise OptionsError("unknown POV-Ray option(s): " + " ".join(resolver.unknown))
+    return resolver.result()
+
+
+class _Resolver:
+    """The options as read so far; each token or INI entry updates them."""
+
+    def __init__(self, o: RenderOptions):
+        self.width, self.height, self.output, self.input = o.width, o.height, o.output, o.input
+        self.libs, self.display, self.extra = list(o.library_paths), o.display, list(o.extra)
+        self.aa_on = o.antialias is not None
+        self.aa_threshold = o.antialias if o.antialias is not None else DEFAULT_AA_THRESHOLD
+        self.jitter_on = not any(t[:2].upper() == "-J" for t in o.extra)
+        self.output_type, self.bits = o.output_type, o.bits_per_color
+        self.output_to_file, self.declares = o.output_to_file, list(o.declares)
+        self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
+
+    def result(self) -> RenderOptions:
+        if self.bits == 16 and self.output_type == "P":
+            raise OptionsError("16 bits per colour is implemented for PNG only (+FN16), not PPM")
+        return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
+                             self.aa_threshold if self.aa_on else None, self.display,
+                             tuple(self.extra), self.output_type, self.bits,
+                             self.output_to_file, tuple(self.declares), tuple(self.notes))
+
+    # ---- tokens -------------------------------------------------------------
+
+    def token(self, token: str, where: str | None) -> None:
+        if token[:1] in "+-" and len(token) > 1:
+            self.switch(token, where)
+        elif _is_ini_option(token):
+            key, value = token.split("=", 1)
+            self.option(key, value, where)
         else:
-            unknown.append(token)
-    if unknown:
-        raise OptionsError("unknown POV-Ray option(s): " + " ".join(unknown))
-    return RenderOptions(width, height, output, inp, tuple(libs), aa, display, tuple(extra))
+            self.name(token, where)
+
+    def name(self, name: str, where: str | None) -> None:
+        if name.lower().endswith(".pov"):
+            self.input = name
+        elif name.endswith("/"):
+            self.libs.append(name)
+        else:
+            self.include_ini(name, where)
+
+    def include_ini(self, spec: str, where: str | None) -> None:
+        if spec in self.ini_stack:
+            raise OptionsError(f"{_at(where)}INI file '{spec}' includes itself")
+        try:
+            _, entries = read_ini(spec)
+        except IniError as e:
+            raise OptionsError(f"{_at(where)}{e}") from None
+        self.ini_stack.append(spec)
+        for entry in entries:
+            self.entry(entry)
+        self.ini_stack.pop()
+
+    def entry(self, entry: IniEntry) -> None:
+        if entry.kind == "option":
+            self.option(entry.key, entry.value, entry.where)
+        elif entry.kind == "switch":
+            self.switch(entry.key, entry.where)
+            if self.unknown:
+                raise OptionsError(f"{entry.where}: unknown POV-Ray switch {self.unknown[0]}")
+        else:
+            self.name(entry.key, entry.where)
+
+    # ---- switches -----------------------------------------------------------
+
+    def switch(self, token: str, where: str | None) -> None:
+        on, body = token[0] == "+", token[1:]
+        prefix = next((p for p in _PREFIXES if body.upper().startswith(p)), None)
+        if prefix is None:
+            self.unknown.append(token)
+            return
+        value = body[len(prefix):]
+        at = f"{_at(where)}{token[:1 + len(prefix)]}"
+        if prefix == "AM":
+            self.sampling_method(value, f"{at}{value}")
+            return
+        if prefix in _OFF_IS_POVC and not on and not value:
+            return
+        if prefix in REFUSED_SWITCHES:
+            raise OptionsError(f"{_at(where)}{token}: {REFUSED_SWITCHES[prefix]}")
+        if prefix in ("W", "H") and on:
+            setattr(self, "width" if prefix == "W" else "height", _positive_int(at, value))
+        elif prefix in ("I", "O", "L") and on:
+            if not value:
+                raise OptionsError(f"{at} needs a file or folder name")
+            {"I": self.set_input, "O": self.set_output, "L": self.libs.append}[prefix](value)
+        elif prefix == "A":
+            if value:
+                self.aa_threshold = _number(at, value)
+            self.aa_on = on
+        elif prefix == "R" and on:
+            self.aa_depth(value, at)
+        elif prefix == "J":
+            if value:
+                _number(at, value)
+            self.jitter_on = on
+            self.extra.append(token[:2].upper() + value)
+        elif prefix == "Q" and on:
+            self.quality(value, at)
+        elif prefix == "D":
+            self.set_display(on, value, at)
+        elif prefix == "F":
+            self.output_to_file = on
+            if value:
+                self.file_type(value, at)
+        elif prefix == "P" and not on:
+            pass                                  # -P: don't pause, what povc always does
+        elif prefix == "P":
+            raise OptionsError(f"{at}: pausing when done is not implemented")
+        elif prefix == "G":
+            self.stream(on, value, at)
+        elif prefix == "WT" and on:
+            _positive_int(at, value)
+            self.notes.append(f"{at}{value}: povc chooses its own threads; the image is the same")
+        else:
+            self.unknown.append(token)
+
+    def set_input(self, value: str) -> None:
+        if value in ("-", "stdin"):
+            raise OptionsError("+I-: reading the scene from standard input is not implemented")
+        self.input = value
+
+    def set_output(self, value: str) -> None:
+        if value in ("-", "stdout", "stderr"):
+            raise OptionsError(f"+O{value}: writing the image to {value} is not implemented")
+        self.output = value
+
+    def aa_depth(self, value: str, at: str) -> None:
+        depth = _int(at, value)
+        self.extra.append(f"+R{depth}")
+
+    def quality(self, value: str, at: str) -> None:
+        level = _int(at, value)
+        why = quality_refusal(level)
+        if why:
+            raise OptionsError(f"{at}{value}: {why}")
+        self.extra.append(f"+Q{level}")
+
+    def sampling_method(self, value: str, at: str) -> None:
+        if value.strip() != "1":
+            raise OptionsError(f"{at}: only sampling method 1 (POV-Ray's default) is "
+                               "implemented; adaptive supersampling (+AM2) is not")
+
+    def set_display(self, on: bool, value: str, at: str) -> None:
+        if "=" in value:
+            raise OptionsError(f"{at}{value}: +D is the display in POV-Ray 3.7; "
+                               "declare a value with Declare=NAME=VALUE")
+        self.display = on
+        if on:
+            self.notes.append(f"{at}{value}: no display here; rendering to the file only")
+
+    def stream(self, on: bool, value: str, at: str) -> None:
+        kind = value[:1].upper()
+        if kind not in "ADFRSW" or not kind:
+            self.unknown.append(f"{at}{value}")
+            return
+        if on or value[1:]:
+            raise OptionsError(f"{at}{value}: POV-Ray's message streams are not implemented "
+                               "(only -G to turn one off)")
+
+    def file_type(self, value: str, at: str) -> None:
+        letter, rest = value[0].upper(), value[1:]
+        if letter not in FILE_TYPES:
+            raise OptionsError(f"{at}{value}: unrecognised output file format {value[0]!r}")
+        self.output_type = letter
+        if rest[:1].upper() == "G":
+            raise OptionsError(f"{at}{value}: greyscale output is not implemented")
+        if rest:
+            self.set_bits(_int(f"{at}{letter}", rest), f"{at}{value}")
+
+    def set_bits(self, bits: int, at: str) -> None:
+        if bits not in (8, 16):
+            raise OptionsError(f"{at}: {bits} bits per colour is not implemented (8 or 16)")
+        self.bits = bits
+
+    # ---- INI keys ------------------------------------------------------------
+
+    def option(self, key: str, value: str, where: str | None) -> None:
+        at = f"{_at(where)}{key}"
+        handler = _KEYS.get(key.lower())
+        if handler is None:
+            if key.lower() in REFUSED_KEYS:
+                raise OptionsError(f"{at}: {REFUSED_KEYS[key.lower()]}")
+            raise OptionsError(f"{at}: unknown POV-Ray INI option" if where
+                               else f"unknown POV-Ray option(s): {key}={value}")
+        if handler in ("width", "height"):
+            setattr(self, handler, _positive_int(at, value))
+        elif handler == "input":
+            self.set_input(value)
+        elif handler == "output":
+            self.set_output(value)
+        elif handler == "library_path":
+            self.libs.append(value)
+        elif handler == "antialias":
+            self.aa_on = _bool(at, value)
+        elif handler == "aa_threshold":
+            self.aa_threshold = _number(at, value)
+        elif handler == "aa_depth":
+            self.aa_depth(value, at)
+        elif handler == "jitter":
+            self.jitter_on = _bool(at, value)
+            self.extra.append("+J" if self.jitter_on else "-J")
+        elif handler == "jitter_amount":
+            amount = _number(at, value)
+            self.extra.append(("+J" if self.jitter_on else "-J") + f"{amount:g}")
+        elif handler == "quality":
+            self.quality(value, at + "=")
+        elif handler == "declare":
+            self.declare(value, at)
+        elif handler == "output_to_file":
+            self.output_to_file = _bool(at, value)
+        elif handler == "output_file_type":
+            self.file_type(value, at + "=")
+        elif handler == "bits_per_color":
+            self.set_bits(_int(at, value), f"{at}={value}")
+        elif handler == "include_ini":
+            self.include_ini(value, where)
+        elif handler == "display":
+            self.set_display(_bool(at, value), "", at)
+        elif handler == "work_threads":
+            _positive_int(at, value)
+            self.notes.append(f"{at}={value}: povc chooses its own threads; the image is the same")
+        elif handler == "sampling_method":
+            self.sampling_method(value, f"{at}={value}")
+        elif _bool(at, value):   # output_alpha, pause_when_done, verbose: off is povc's way
+            why = {"output_alpha": "alpha output", "pause_when_done": "pausing when done",
+                   "verbose": "verbose messages"}[handler]
+            raise OptionsError(f"{at}={value}: {why} is not implemented")
+
+    def declare(self, text: str, at: str) -> None:
+        name, eq, value = text.partition("=")
+        if not eq or not re.match(r"^[A-Za-z_][A-Za-z0-9_]*$", name):
+            raise OptionsError(f"{at}: expected Declare=NAME=VALUE, got {text!r}")
+        if '"' in value:
+            parsed = value.split('"')[1]
+        else:
+            parsed = _number(f"{at}={name}", value)
+        self.declares = [d for d in self.declares if d[0] != name] + [(name, parsed)]
+
+
+def _at(where: str | None) -> str:
+    return f"{where}: " if where else ""
+
+
+def _int(at: str, value: str) -> int:
+    if not re.fullmatch(r"[+-]?\d+", value.strip()):
+        raise OptionsError(f"{at} needs a whole number, got {value!r}")
+    return int(value)
+
+
+def _positive_int(at: str, value: str) -> int:
+    if not value.isdigit() or int(value) <= 0:
+        raise OptionsError(f"{at} needs a positive whole number, got {value!r}")
+    return int(value)
+
+
+def _number(at: str, value: str) -> float:
+    try:
+        return float(value)
+    except ValueError:
+        raise OptionsError(f"{at} needs a number, got {value!r}") from None
+
+
+def _bool(at: str, value: str) -> bool:
+    if value.lower() in _TRUE:
+        return True
+    if value.lower() in _FALSE:
+        return False
+    raise OptionsError(f"{at} needs on or off, got {value!r}")

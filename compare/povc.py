@@ -26,6 +26,7 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
 
     return sdl.load_scene(scene, width=options.width, height=options.height,
                           library_paths=library_paths(options),
+                          declares=dict(options.declares),
                           robust_isosurfaces=robust_isosurfaces)
 
 

@@ -135,6 +135,8 @@ def cache_key(scene: Path, options: RenderOptions, version: str,
         "extra": list(options.extra),
         "files": files,
     }
+    if options.declares:
+        payload["declares"] = [list(d) for d in options.declares]
     blob = json.dumps(payload, sort_keys=True).encode()
     return hashlib.sha256(blob).hexdigest()[:32], files
 
@@ -192,7 +194,8 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
     conf += [f'read* = "{d}"' for d in readable] + [f'read+write* = "{out_dir}"']
     (home / ".povray" / REQUIRED_VERSION / "povray.conf").write_text("\n".join(conf) + "\n")
     ini = work / "povc.ini"
-    ini.write_text(f'Library_Path="{incdir}"\n' if incdir else "\n")
+    lines = ([f'Library_Path="{incdir}"'] if incdir else []) + options.declare_lines()
+    ini.write_text("\n".join(lines) + "\n")
 
     out_png = out_dir / "povray.png"
     absolute = replace(options, library_paths=tuple(str(p) for p in libs))

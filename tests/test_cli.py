@@ -107,6 +107,7 @@ def test_render_writes_the_image_and_one_summary_line(tiny):
 
 def test_render_output_from_plus_o(tiny, tmp_path):
     target = tmp_path / "sub" / "x.png"
+    target.parent.mkdir()
     code, out, err = povc("render", tiny, "+W8", "+H6", f"+O{target}")
     assert code == 0, err
     assert target.is_file()

@@ -46,9 +46,9 @@ def test_pass_through_switches_are_kept_verbatim():
 
 def test_unknown_switches_are_all_named():
     with pytest.raises(OptionsError) as e:
-        parse(["+W10", "+Xfoo", "+Z", "-K"])
+        parse(["+W10", "+Yfoo", "+Z", "-N"])
     message = str(e.value)
-    assert "+Xfoo" in message and "+Z" in message and "-K" in message
+    assert "+Yfoo" in message and "+Z" in message and "-N" in message
     assert "+W10" not in message
 
 

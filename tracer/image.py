@@ -75,8 +75,19 @@ def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
     write_pixels(path, pixels, fmt, colorspace=colorspace)
 
 
-def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None) -> None:
-    """Write ready pixels (H, W, C) through OpenImageIO, atomically (temp file + rename)."""
+def _umask() -> int:
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
+def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=None,
+                 file_format=None) -> None:
+    """Write ready pixels (H, W, C) through OpenImageIO, atomically (temp file + rename).
+
+    ``attributes`` are extra OpenImageIO spec attributes (``{"compression": "rle"}``);
+    ``file_format`` names the OpenImageIO writer when the extension does not say it.
+    """
     import OpenImageIO as oiio
 
     path = os.fspath(path)
@@ -85,18 +96,21 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None) -> None:
     fd, tmp = tempfile.mkstemp(prefix=".povc-", suffix=os.path.splitext(path)[1] or ".png", dir=folder)
     os.close(fd)
     try:
-        out = oiio.ImageOutput.create(tmp)
+        out = oiio.ImageOutput.create(file_format or tmp)
         if out is None:
             raise OSError(f"cannot write {path}: {oiio.geterror()}")
         h, w = pixels.shape[:2]
         spec = oiio.ImageSpec(w, h, pixels.shape[2], fmt)
         if colorspace:
             spec.attribute("oiio:ColorSpace", colorspace)
+        for name, value in (attributes or {}).items():
+            spec.attribute(name, value)
         if not out.open(tmp, spec) or not out.write_image(pixels):
             err = out.geterror()
             out.close()
             raise OSError(f"cannot write {path}: {err}")
         out.close()
+        os.chmod(tmp, 0o666 & ~_umask())      # as a plain open() would make it, not mkstemp's 0600
         os.replace(tmp, path)
     finally:
         if os.path.exists(tmp):
