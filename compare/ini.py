@@ -107,7 +107,7 @@ def _words_line(line: str, where: str) -> list[IniEntry]:
             if word[:1] in "+-":
                 entries.append(IniEntry("switch", word, None, where))
             elif "=" in word:
-                raise IniError(f"{where}: expected 'Key=Value', got {word!r}")
+                raise IniError(f"{where}: expected 'Key=Value', got {line.strip()!r}")
             else:
                 entries.append(IniEntry("name", word, None, where))
     return entries
