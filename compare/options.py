@@ -14,8 +14,9 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass, field
+from pathlib import Path
 
-from .ini import IniEntry, IniError, read_ini
+from .ini import IniEntry, IniError, read_ini, split_spec
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
 DEFAULT_AA_THRESHOLD = 0.3
@@ -285,13 +286,23 @@ class _Resolver:
         if spec in self.ini_stack:
             raise OptionsError(f"{_at(where)}INI file '{spec}' includes itself")
         try:
-            _, entries = read_ini(spec)
+            _, entries = read_ini(self.find_ini(spec))
         except IniError as e:
             raise OptionsError(f"{_at(where)}{e}") from None
         self.ini_stack.append(spec)
         for entry in entries:
             self.entry(entry)
         self.ini_stack.pop()
+
+    def find_ini(self, spec: str) -> str:
+        """``spec``, or the first library folder holding it (POV-Ray looks there too)."""
+        name, section = split_spec(spec)
+        if Path(name).is_file() or Path(name).is_absolute():
+            return spec
+        for folder in self.libs:
+            if (Path(folder) / name).is_file():
+                return str(Path(folder) / name) + (f"[{section}]" if section is not None else "")
+        return spec
 
     def entry(self, entry: IniEntry) -> None:
         if entry.kind == "option":

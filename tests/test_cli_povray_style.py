@@ -139,7 +139,7 @@ def test_scene_then_switches_renders_as_povray(run_both):
 def test_output_file_types(run_both, file_type):
     """Each +F format: the same file name, channels, bit depth and picture."""
     ref, ours = run_both(["+W48", "+H36", "-D", f"+F{file_type}", "scene.pov"])
-    assert_same_output(ref, ours, pct=95.0 if file_type == "J" else MATCH_PCT)
+    assert_same_output(ref, ours)
 
 
 @pytest.mark.parametrize("output", ["foo", "out.", "sub/", "bar.xyz", "baz.png", "q.PNG",
@@ -189,6 +189,23 @@ def test_ini_files_resolve_as_povray(run_both, args):
              "input.ini": "Input_File_Name=scene.pov\nWidth=24\nHeight=18\n"
                           "Output_File_Name=renamed.png\nOutput_File_Type=N\n"}
     assert_same_output(*run_both(args, files=files))
+
+
+def test_povrays_own_quickres_ini_section_from_a_library_folder(run_both, povray):
+    """POV-Ray's quickres.ini, found in a +L folder, with a section named with spaces
+    (POV-Ray's command line splits such a name at the spaces; an INI file's quotes keep it)."""
+    if povray.include_dir is None or not (povray.include_dir.parent / "ini" / "quickres.ini").is_file():
+        pytest.skip("POV-Ray's ini folder is not installed")
+    folder = povray.include_dir.parent / "ini"
+    files = {"quick.ini": 'Include_Ini="quickres.ini[160x120, AA 0.3]"\n'}
+    assert_same_output(*run_both(["scene.pov", f"+L{folder}", "quick.ini", "-D"], files=files))
+
+
+def test_library_path_reaches_includes(run_both):
+    """Library_Path= and +L folders are searched for #include files, as POV-Ray does."""
+    files = {"inc/": "", "inc/size.inc": "#declare Radius = 0.5;\n",
+             "uses.pov": '#include "size.inc"\n' + SCENE, "lib.ini": "Library_Path=inc\n"}
+    assert_same_output(*run_both(["uses.pov", "lib.ini", "+W32", "+H24", "-D"], files=files))
 
 
 def test_declare_on_the_command_line_reaches_the_scene(run_both):
