@@ -17,6 +17,8 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .ini import IniEntry, IniError, read_ini, split_spec
+from .quality import FULL_QUALITY
+from .quality import refusal as quality_refusal
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
 DEFAULT_AA_THRESHOLD = 0.3
@@ -29,13 +31,6 @@ FILE_TYPES = frozenset("NEHTCPBJ")
 
 # Switches passed to POV-Ray verbatim (canonical spelling); povc reads them too.
 PASS_THROUGH = {"Q", "R", "J"}
-
-# POV-Ray's quality flags (source/povrayold.h), and the set each level 0-9 has: data.
-QUALITY_FLAGS = {"full ambient": 0x001, "quick colours": 0x002, "shadows": 0x004,
-                 "area lights": 0x008, "refraction": 0x010, "reflection": 0x020,
-                 "normals": 0x040, "media": 0x080, "radiosity and photons": 0x100,
-                 "subsurface light transport": 0x200}
-QUALITY_LEVELS = (0x003, 0x003, 0x002, 0x002, 0x006, 0x00E, 0x01C, 0x01C, 0x07C, 0x3FC)
 
 _TRUE = {"on", "true", "yes", "1"}
 _FALSE = {"off", "false", "no", "0"}
@@ -160,6 +155,12 @@ class RenderOptions:
                 jitter = 0.0 if token[0] == "-" else (float(value) if value else 1.0)
         return Antialias(self.antialias, depth, jitter)
 
+    @property
+    def quality(self) -> int:
+        """The +Q level asked for (the last one), POV-Ray's 9 by default."""
+        levels = [int(t[2:]) for t in self.extra if t[:2].upper() == "+Q"]
+        return levels[-1] if levels else FULL_QUALITY
+
     def povray_args(self) -> list[str]:
         """The switches that reproduce these options' picture (without +I, +O, +F, display and
         declares: see :meth:`declare_lines`)."""
@@ -173,19 +174,6 @@ class RenderOptions:
         does not take a quoted string value, an INI file does)."""
         return [f'Declare={name}="{value}"' if isinstance(value, str)
                 else f"Declare={name}={value:.17g}" for name, value in self.declares]
-
-
-def quality_refusal(level: int) -> str | None:
-    """Why +Q``level`` is refused (what POV-Ray changes at that level), or None for 9 and up."""
-    if level >= 9:
-        return None
-    flags = QUALITY_LEVELS[max(0, level)]
-    full = QUALITY_LEVELS[9]
-    dropped = [name for name, bit in QUALITY_FLAGS.items() if full & bit and not flags & bit]
-    added = [name for name, bit in QUALITY_FLAGS.items() if flags & bit and not full & bit]
-    what = "without " + ", ".join(dropped) + ("; with " + ", ".join(added) if added else "")
-    return (f"quality {level} is not implemented (POV-Ray renders it {what}); "
-            "povc renders quality 9-11 only")
 
 
 def _is_ini_option(token: str) -> bool:

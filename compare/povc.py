@@ -10,6 +10,7 @@ from pathlib import Path
 import numpy as np
 
 from .options import RenderOptions
+from .quality import at_quality
 
 
 def library_paths(options: RenderOptions) -> list[str]:
@@ -21,13 +22,15 @@ def library_paths(options: RenderOptions) -> list[str]:
 
 
 def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
-    """Compile ``scene`` into a ``tracer.Scene``; raises ``sdl.SceneError``."""
+    """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level;
+    raises ``sdl.SceneError``."""
     import sdl
 
-    return sdl.load_scene(scene, width=options.width, height=options.height,
-                          library_paths=library_paths(options),
-                          declares=dict(options.declares),
-                          robust_isosurfaces=robust_isosurfaces)
+    model = sdl.load_scene(scene, width=options.width, height=options.height,
+                           library_paths=library_paths(options),
+                           declares=dict(options.declares),
+                           robust_isosurfaces=robust_isosurfaces)
+    return at_quality(model, options.quality)
 
 
 def gradient_warnings(stats) -> list[str]:

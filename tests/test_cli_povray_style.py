@@ -16,7 +16,8 @@ import pytest
 
 from compare.ini import IniError, parse_ini, split_spec
 from compare.metrics import difference_metrics
-from compare.options import OptionsError, parse, quality_refusal
+from compare.options import OptionsError, parse
+from compare.quality import refusal as quality_refusal
 
 ROOT = Path(__file__).resolve().parent.parent
 MATCH_PCT = 99.5
@@ -157,6 +158,47 @@ def test_full_quality_levels_match(run_both, quality):
     assert_same_output(*run_both(["scene.pov", "+W64", "+H48", "-D", quality]))
 
 
+FOGGY = SCENE + "fog { distance 3 color rgb <0.6, 0.7, 0.9> }\n"
+
+
+@pytest.mark.parametrize("quality", ["+Q8", "+Q9"])
+def test_quality_8_drops_fog_as_povray_does(run_both, quality):
+    """+Q8 is +Q9 without fog (and media, radiosity, photons, subsurface: refused anyway)."""
+    ref, ours = run_both(["foggy.pov", "+W64", "+H48", "-D", quality], files={"foggy.pov": FOGGY})
+    assert_same_output(ref, ours)
+
+
+def test_quality_8_differs_from_9_when_there_is_fog(run_both):
+    """The +Q8 test above means something: POV-Ray's +Q8 picture and povc's +Q9 (with fog)
+    differ on most pixels."""
+    ref, _ = run_both(["foggy.pov", "+W32", "+H24", "-D", "+Q8", "+Ofoggy8.png"],
+                      files={"foggy.pov": FOGGY})
+    _, _, q8 = _read(ref.folder / "foggy8.png")
+    proc = subprocess.run([sys.executable, "-m", "compare.cli", "foggy.pov", "+W32", "+H24",
+                           "+Q9", "+Ofoggy9.png"], cwd=ref.folder, env=_povc_env(),
+                          capture_output=True, text=True)
+    assert proc.returncode == 0, proc.stderr
+    _, _, q9 = _read(ref.folder / "foggy9.png")
+    assert difference_metrics(q8, q9)["pct_within_2_255"] < 50
+
+
+@pytest.mark.parametrize("statement", [
+    "rainbow { angle 42 width 5 distance 1000 direction z color_map { [0 rgbf 1] [1 rgbf 1] } }",
+    "global_settings { radiosity { } }",
+    "global_settings { photons { count 100 } }",
+    "media { emission 0.1 }",
+    "sphere { 0, 1 pigment { rgbf 1 } hollow interior { media { emission 1 } } }",
+    "sphere { 0, 1 finish { subsurface { translucency 1 } } }",
+])
+def test_what_quality_8_drops_besides_fog_is_still_refused(statement):
+    """compare.quality draws +Q8 as the scene without fog: right only while these stay refused.
+    When one is implemented, compare.quality.at_quality must drop it at level 8 too."""
+    import sdl
+
+    with pytest.raises(sdl.SceneError):
+        sdl.parse_text("#version 3.7;\ncamera { location -4 look_at 0 }\n" + statement + "\n")
+
+
 INI = """; render settings
 Width=40   ; a comment after a value
 Height = 30
@@ -245,7 +287,7 @@ def _povc(folder: Path, *args):
     (["+Q5"], "+Q5: quality 5 is not implemented (POV-Ray renders it without refraction, "
               "reflection, normals"),
     (["+Q0"], "quality 0"),
-    (["Quality=8"], "Quality=8: quality 8"),
+    (["Quality=7"], "Quality=7: quality 7"),
     (["+AM2"], "+AM2"),
     (["+UA"], "+UA: alpha output"),
     (["+SC0.5"], "+SC0.5: partial renders"),
@@ -341,9 +383,9 @@ def test_antialias_threshold_alone_does_not_turn_it_on():
 
 
 def test_quality_table_levels():
-    """POV-Ray's levels: 9 and above are full; 8 lacks media and radiosity; 5 lacks more."""
-    assert quality_refusal(9) is None and quality_refusal(11) is None
-    assert "media" in quality_refusal(8) and "reflection" not in quality_refusal(8)
+    """POV-Ray's levels: 8 and above are drawn; 7 lacks reflection and normals; 3 shadows."""
+    assert quality_refusal(8) is None and quality_refusal(11) is None
+    assert "reflection" in quality_refusal(7) and "refraction" not in quality_refusal(7)
     assert "shadows" in quality_refusal(3) and "shadows" not in quality_refusal(4)
     with pytest.raises(OptionsError, match="quality 7"):
         parse(["+Q7"])
