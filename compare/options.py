@@ -67,7 +67,9 @@ _KNOWN = ("WT", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
 _PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN), key=len, reverse=True)
 # Refused switches whose minus form (turning the feature off) is what povc does anyway.
 _OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP", "KC",
-                "KLA"}
+                "KLA", "UV", "UL", "UD"}
+# Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
+_VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT"}
 
 # INI keys povc takes, as the handler that reads their value (see _Resolver).
 _KEYS = {
@@ -79,7 +81,8 @@ _KEYS = {
     "bits_per_color": "bits_per_color", "bits_per_colour": "bits_per_color",
     "output_alpha": "output_alpha", "display": "display", "include_ini": "include_ini",
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
-    "work_threads": "work_threads", "verbose": "verbose",
+    "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
+    "display_gamma": "display_gamma",
 }
 # POV-Ray 3.7's other INI keys (processrenderoptions.cpp), refused with a reason.
 REFUSED_KEYS = {k.lower(): why for why, keys in {
@@ -99,7 +102,6 @@ REFUSED_KEYS = {k.lower(): why for why, keys in {
     "partial renders are not implemented": "Start_Column Start_Row End_Column End_Row",
     "continuing an interrupted render is not implemented": "Continue_Trace",
     "output compression settings are not implemented": "Compression",
-    "gamma settings other than the scene's are not implemented": "Display_Gamma File_Gamma",
     "dithering is not implemented": "Dither Dither_Method",
     "field rendering is not implemented": "Field_Render Odd_Field",
     "greyscale output is not implemented": "Grayscale_Output",
@@ -186,19 +188,24 @@ def is_ini_name(token: str) -> bool:
 
 
 def is_povray_switch(token: str) -> bool:
-    """Whether a command-line token is POV-Ray's: a switch (``+X...``, ``-X...`` with an
-    upper-case letter), an INI-style option (``Width=640``) or an INI file name."""
+    """Whether a command-line token is POV-Ray's: a switch (``+X...``, ``-X...`` but for
+    povc's ``-o`` and ``-h``), an INI-style option (``Width=640``) or an INI file name."""
     if _is_ini_option(token) or is_ini_name(token):
         return True
     m = _SWITCH.match(token)
-    return bool(m) and (m.group(1) == "+" or m.group(2).isupper())
+    return bool(m) and (m.group(1) == "+" or m.group(2).isupper()
+                        or m.group(2) not in _POVC_SHORT_OPTIONS)
+
+
+# povc's own one-letter options (``-o out.png``, ``-h``): not POV-Ray's minus switches.
+_POVC_SHORT_OPTIONS = {"o", "h"}
 
 
 def split_args(argv) -> tuple[list[str], list[str]]:
     """Split argv into POV-Ray's tokens and everything else (order kept).
 
-    ``-o`` or ``--out`` stay with the rest; a dash switch belongs to POV-Ray
-    only when its letter is upper case, as POV-Ray spells them.
+    ``-o``, ``-h`` and ``--long`` options stay with the rest; any other dash
+    switch is POV-Ray's (``-d``, ``-A``).
     """
     pov, rest = [], []
     for token in argv:
@@ -319,6 +326,8 @@ class _Resolver:
             return
         if prefix in REFUSED_SWITCHES:
             raise OptionsError(f"{_at(where)}{token}: {REFUSED_SWITCHES[prefix]}")
+        if prefix in _VALUE_ONLY:
+            on = True                             # -W320 is +W320 (only a value, no on/off)
         if prefix in ("W", "H") and on:
             setattr(self, "width" if prefix == "W" else "height", _positive_int(at, value))
         elif prefix in ("I", "O", "L") and on:
@@ -461,6 +470,12 @@ class _Resolver:
         elif handler == "work_threads":
             _positive_int(at, value)
             self.notes.append(f"{at}={value}: povc chooses its own threads; the image is the same")
+        elif handler == "file_gamma":
+            if value.lower() != "srgb":
+                raise OptionsError(f"{at}={value}: only File_Gamma=sRGB (POV-Ray's default) is "
+                                   "implemented")
+        elif handler == "display_gamma":
+            self.notes.append(f"{at}={value}: no display here; the file is the same")
         elif handler == "sampling_method":
             self.sampling_method(value, f"{at}={value}")
         elif _bool(at, value):   # output_alpha, pause_when_done, verbose: off is povc's way
@@ -475,7 +490,7 @@ class _Resolver:
         if '"' in value:
             parsed = value.split('"')[1]
         else:
-            parsed = _number(f"{at}={name}", value)
+            parsed = _atof(value)
         self.declares = [d for d in self.declares if d[0] != name] + [(name, parsed)]
 
 
@@ -500,6 +515,13 @@ def _number(at: str, value: str) -> float:
         return float(value)
     except ValueError:
         raise OptionsError(f"{at} needs a number, got {value!r}") from None
+
+
+def _atof(text: str) -> float:
+    """C's atof, as POV-Ray reads a declared value: the leading number, else 0
+    (``Declare=Stripes=off`` declares 0)."""
+    m = re.match(r"\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?", text)
+    return float(m.group(0)) if m else 0.0
 
 
 def _bool(at: str, value: str) -> bool:

@@ -131,6 +131,11 @@ def assert_same_output(ref: Side, ours: Side, *, pct=MATCH_PCT):
 
 # ---- images and file names, against POV-Ray ---------------------------------
 
+def test_minus_value_switches_read_as_plus(run_both):
+    """``-w48 -h36`` (as POV-Ray's own scenes write it) sets the size, as in POV-Ray."""
+    assert_same_output(*run_both(["scene.pov", "-w48", "-h36", "-d"]))
+
+
 def test_scene_then_switches_renders_as_povray(run_both):
     """``povc scene.pov +W64 +H48`` writes scene.png as POV-Ray does, the same picture."""
     assert_same_output(*run_both(["scene.pov", "+W64", "+H48", "-D"]))

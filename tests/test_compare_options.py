@@ -73,6 +73,7 @@ def test_split_args_keeps_lowercase_dash_options_for_argparse():
     pov, rest = split_args(["render", "s.pov", "-o", "x.png", "+W8", "-A", "--out", "d", "-D"])
     assert pov == ["+W8", "-A", "-D"]
     assert rest == ["render", "s.pov", "-o", "x.png", "--out", "d"]
+    assert split_args(["-d", "+fN", "-h"]) == (["-d", "+fN"], ["-h"])
 
 
 def test_povray_args_round_trip():
