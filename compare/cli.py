@@ -56,8 +56,10 @@ SUBCOMMANDS = {"render", "ray", "compare", "diff", "suite", *DELEGATED}
 def build_parser() -> argparse.ArgumentParser:
     parser = _Parser(prog="povc", allow_abbrev=False,
                      description="A POV-Ray compatible renderer and its verifier.",
-                     epilog="POV-Ray switches: +W<n> +H<n> +O<file> +L<dir> (repeatable) "
-                            "+A[threshold]/-A +D/-D +I<file>")
+                     epilog="Rendering as povray does: povc SCENE.pov|FILE.ini[Section] "
+                            "[+W<n> +H<n> +O<file> +L<dir> +A[threshold] +R<n> +J +Q<n> "
+                            "+F<type>[bits] Width=<n> Declare=NAME=VALUE ...]; every POV-Ray "
+                            "switch povc does not do is refused by name.")
     sub = parser.add_subparsers(dest="command", required=True, parser_class=_Parser)
     render = sub.add_parser("render", allow_abbrev=False, help="render a scene with povc")
     render.add_argument("scene", nargs="?", help="the .pov scene (or +I<file>)")
@@ -187,6 +189,8 @@ def _scene_path(given: str | None, opts) -> Path:
     if not name:
         raise CliError("no scene given (povc render SCENE.pov)")
     path = Path(name)
+    if not path.exists() and not path.suffix and path.with_suffix(".pov").is_file():
+        path = path.with_suffix(".pov")      # +Iscene reads scene.pov, as POV-Ray does
     if not path.is_file():
         raise CliError(f"scene not found: {name}" if not path.exists()
                        else f"not a file: {name}")

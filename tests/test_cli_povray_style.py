@@ -131,6 +131,11 @@ def assert_same_output(ref: Side, ours: Side, *, pct=MATCH_PCT):
 
 # ---- images and file names, against POV-Ray ---------------------------------
 
+def test_input_name_without_extension(run_both):
+    """``+Iscene`` reads scene.pov and writes scene.png, as POV-Ray does."""
+    assert_same_output(*run_both(["+Iscene", "+W16", "+H12", "-D"]))
+
+
 def test_minus_value_switches_read_as_plus(run_both):
     """``-w48 -h36`` (as POV-Ray's own scenes write it) sets the size, as in POV-Ray."""
     assert_same_output(*run_both(["scene.pov", "-w48", "-h36", "-d"]))
