@@ -251,8 +251,6 @@ class _Resolver:
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
 
     def result(self) -> RenderOptions:
-        if self.bits == 16 and self.output_type == "P":
-            raise OptionsError("16 bits per colour is implemented for PNG only (+FN16), not PPM")
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,

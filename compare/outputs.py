@@ -74,7 +74,8 @@ def write_output(path, linear_rgb: np.ndarray, options: RenderOptions) -> None:
         fmt = oiio.HALF if options.output_type == "E" else oiio.FLOAT
         colorspace = None
     else:
-        bits = 16 if options.output_type == "N" and options.bits_per_color == 16 else 8
+        # POV-Ray's PNG and PPM writers take 16 bits; its others write 8 whatever is asked.
+        bits = 16 if options.output_type in "NP" and options.bits_per_color == 16 else 8
         pixels = quantize(gamma_encode(linear_rgb), bits)
         fmt, colorspace = (oiio.UINT16 if bits == 16 else oiio.UINT8), "sRGB"
     write_pixels(path, pixels, fmt, colorspace=colorspace, attributes=dict(kind.attributes),

@@ -146,7 +146,7 @@ def test_scene_then_switches_renders_as_povray(run_both):
     assert_same_output(*run_both(["scene.pov", "+W64", "+H48", "-D"]))
 
 
-@pytest.mark.parametrize("file_type", ["N", "N16", "E", "H", "T", "C", "P", "B", "J"])
+@pytest.mark.parametrize("file_type", ["N", "N16", "N8", "E", "H", "T", "T16", "C", "P", "P16", "B", "J"])
 def test_output_file_types(run_both, file_type):
     """Each +F format: the same file name, channels, bit depth and picture."""
     ref, ours = run_both(["+W48", "+H36", "-D", f"+F{file_type}", "scene.pov"])
