@@ -285,6 +285,17 @@ def test_unknown_ini_key_fails_in_both(run_both):
     assert ours.log.strip() == "povc: bad.ini:2: Widht: unknown POV-Ray INI option"
 
 
+@pytest.mark.parametrize("args", [["bad.ini"], ["+Onowhere/x.png"], ["+Imissing.pov"]])
+def test_bad_input_exit_status_matches_povray(run_both, args):
+    """A malformed INI line, an output folder that does not exist, a missing scene: exit 1
+    in both, nothing written; povc says it in one line."""
+    ref, ours = run_both(["+W16", "+H12", "-D", *args],
+                         files={"bad.ini": "Input_File_Name=scene.pov\nthis is = not an option\n"})
+    assert ref.code == ours.code == 1
+    assert ref.written == ours.written == []
+    assert ours.log.strip().count("\n") == 0 and "Traceback" not in ours.log
+
+
 # ---- povc's refusals (exit 1, one line, no file touched) -----------------------
 
 def _povc(folder: Path, *args):
