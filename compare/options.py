@@ -301,9 +301,10 @@ class _Resolver:
         if entry.kind == "option":
             self.option(entry.key, entry.value, entry.where)
         elif entry.kind == "switch":
+            known = len(self.unknown)
             self.switch(entry.key, entry.where)
-            if self.unknown:
-                raise OptionsError(f"{entry.where}: unknown POV-Ray switch {self.unknown[0]}")
+            if len(self.unknown) > known:
+                raise OptionsError(f"{entry.where}: unknown POV-Ray switch {self.unknown[-1]}")
         else:
             self.name(entry.key, entry.where)
 

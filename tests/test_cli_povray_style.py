@@ -397,6 +397,13 @@ def test_options_from_keys_match_switches():
     assert by_keys.declares == (("A", 2.0), ("S", "x y"))
 
 
+def test_unknown_switch_in_an_ini_file_names_its_line(tmp_path):
+    """The INI file's line is named, even after an unknown switch on the command line."""
+    (tmp_path / "s.ini").write_text("+W10\n+Zz\n")
+    with pytest.raises(OptionsError, match=r"s.ini:2: unknown POV-Ray switch \+Zz"):
+        parse(["+Yy", str(tmp_path / "s.ini")])
+
+
 def test_antialias_threshold_alone_does_not_turn_it_on():
     assert parse(["Antialias_Threshold=0.1"]).antialias is None
     assert parse(["Antialias_Threshold=0.1", "+A"]).antialias == 0.1
