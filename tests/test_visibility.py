@@ -27,6 +27,15 @@ def test_flags_are_read_and_a_declared_objects_copy_keeps_them():
     assert (hidden_bits(a), hidden_bits(b), hidden_bits(c)) == (NO_IMAGE, 0, NO_REFLECTION)
 
 
+def test_no_radiosity_changes_nothing_without_radiosity():
+    """povc refuses radiosity, so an object hidden from radiosity's rays looks as it did."""
+    text = "camera { location -4*z look_at 0 } light_source { <2, 5, -5> color rgb 1 }\n" \
+           "sphere { 0, 1 pigment { color rgb <1, 0.5, 0.2> } %s }"
+    plain, _ = render(parse_text(text % ""), 24, 18)
+    flagged, _ = render(parse_text(text % "no_radiosity"), 24, 18)
+    assert np.array_equal(plain, flagged) and plain.std() > 0.05
+
+
 def test_a_flag_on_a_member_of_a_difference_is_refused_by_name():
     with pytest.raises(SceneError, match="no_image or no_reflection on a member of difference") as info:
         parse_text("difference {\n  box { -1, 1 }\n  sphere { 0, 1.2 no_image }\n}")

@@ -103,7 +103,7 @@ class ModifierRules:
         if str(c[0]) in ("hollow", "sturm"):
             # hollow [on|off], sturm [on|off]: the value travels with the flag
             flag.on = True if len(c) < 2 or c[1] is None else values.truth(c[1])
-        elif str(c[0]) in ("no_image", "no_reflection"):
+        elif str(c[0]) in ("no_image", "no_reflection", "no_radiosity"):
             # POV-Ray: set when the optional value is above 0
             flag.on = True if len(c) < 2 or c[1] is None else self.num(c, 1, f"a float after {c[0]}") > 0.0
         return flag
@@ -181,6 +181,10 @@ class ModifierRules:
             node.no_shadow = True
         elif flag in ("no_image", "no_reflection"):
             setattr(node, flag, getattr(flag, "on", True))
+        elif flag == "no_radiosity":
+            # hides the object from radiosity's rays; povc refuses radiosity itself, so without it
+            # the flag changes no pixel (as in POV-Ray)
+            node.no_radiosity = getattr(flag, "on", True)
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":
