@@ -340,8 +340,11 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         tex = np.where(block.texture[hit] < 0, 0, block.texture[hit])
         q = origin[rows] + block_t[:, None] * l[rows]
         ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
-        surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit]) if ps.surface_patterns else None
-        kept, opaque = blocker_filters(ps, tex, ppoint, surface)
+        surface = None
+        if ps.surface_patterns or ps.any_caustics:
+            surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit])
+        caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
+        kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
@@ -352,6 +355,20 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
     return light
+
+
+def _caustics(ps: PreparedScene, tex, surface: Surface):
+    """POV-Ray's faked caustics of blockers of textures ``tex`` met as ``surface`` says: each layer
+    multiplies the light passing by 1 + |cos| ** caustics between its normal (tilted by its normal
+    pattern) and the shadow ray, where the object's interior has caustics."""
+    power = ps.caustics[tex]
+
+    def factor(layer_tex, points, hits):
+        normal = perturbed_normals(ps, layer_tex, points, surface.normal[hits]) if ps.normal_frames \
+            else surface.normal[hits]
+        c = power[hits]
+        return np.where(c != 0, 1.0 + np.abs(L.dot(normal, surface.direction[hits])) ** c, 1.0)
+    return factor
 
 
 def blocker_surface(ps: PreparedScene, o, d, t, normal) -> Surface:

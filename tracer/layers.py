@@ -154,19 +154,25 @@ def tree_needs_surface(tree) -> bool:
         tree_needs_surface(child) for child in children)
 
 
-def blocker_filters(ps, tex, ppoint, surface=None):
+def blocker_filters(ps, tex, ppoint, surface=None, layer_factor=None):
     """(the colour (N, 3) light keeps passing through each blocker's surface, whether it stops it
     altogether (N,)) for shadow rays: a stack keeps the product of its layers' filters, a map the
-    blend of its entries'.  ``surface``: the blockers' hits as the shadow rays meet them."""
+    blend of its entries'.  ``surface``: the blockers' hits as the shadow rays meet them;
+    ``layer_factor(layer textures, points, hits)``: a factor per layer besides its filter (caustics)."""
     e = entries(ps, tex, ppoint, surface)
     if e.identity:
         pig = pigment_colors(ps, tex, ppoint, surface)
         opaque = np.abs(pig[:, 3]) + np.abs(pig[:, 4]) < ps.settings.adc_bailout
-        return np.where(opaque[:, None], 0.0, transmitted_filter(pig)), opaque
+        kept = transmitted_filter(pig)
+        if layer_factor is not None:
+            kept = kept * layer_factor(tex, ppoint, np.arange(len(tex)))[:, None]
+        return np.where(opaque[:, None], 0.0, kept), opaque
     kept = np.ones((len(e.row), 3))
     for k in range(e.layers.shape[1]):
         a = np.nonzero(e.layers[:, k] >= 0)[0]
         kept[a] *= transmitted_filter(pigment_colors(ps, e.layers[a, k], e.point[a], rows_of(surface, e.row[a])))
+        if layer_factor is not None:
+            kept[a] *= layer_factor(e.layers[a, k], e.point[a], e.row[a])[:, None]
     out = np.zeros((len(tex), 3))
     np.add.at(out, e.row, kept * e.weight[:, None])
     return out, ~np.any(out != 0.0, axis=1)

@@ -48,6 +48,8 @@ def supports(ps) -> bool:
                    for t in ps.table.textures)
     # the kernel's records keep the point only: slope and aoi, which need the hit, are numpy's
     surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
+    # faked caustics need the blockers' normals, which the kernel's shadow rays do not find
+    surfaceless = surfaceless and not ps.any_caustics
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
             and fogs and normals and finishes and surfaceless)

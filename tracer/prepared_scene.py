@@ -143,6 +143,9 @@ class PreparedScene:
         self.any_reflection = any(t.finish.reflects for t in textures)
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         # slope or aoi somewhere: shadow rays need their blockers' normals (``integrator.blocker_surface``)
+        # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
+        self.caustics = np.array([0.0 if t.interior is None else t.interior.caustics for t in self.table.textures])
+        self.any_caustics = bool(np.any(self.caustics != 0))
         self.surface_patterns = any(t.pigment.needs_surface for t in textures) or any(
             tree_needs_surface(tree) for tree in self.composites.trees.values())
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)

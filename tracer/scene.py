@@ -80,6 +80,9 @@ class Interior:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     fade_color: np.ndarray = field(default_factory=lambda: rgb(0.0))
+    # POV-Ray's faked caustics: shadows through the surface brightened where it faces the light,
+    # by 1 + |cos| ** caustics (45 times the value written)
+    caustics: float = 0.0
 
     @property
     def refracts(self) -> bool:

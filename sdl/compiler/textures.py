@@ -56,6 +56,10 @@ class TextureRules:
     def interior_fade_power(self, c):
         return "fade_power", self.num(c, 0, "a float power")
 
+    def interior_caustics(self, c):
+        """POV-Ray keeps 45 times the value written (the exponent of its faked caustics)."""
+        return "caustics", 45.0 * self.num(c, 0, "a float caustics")
+
     def interior_fade_color(self, c):
         return "fade_color", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3]
 
