@@ -14,6 +14,7 @@ import numpy as np
 from . import compiled
 from . import lighting as L
 from . import fog
+from . import media as M
 from .compiled.layout import LIGHT
 from .hit import Hit
 from .normals import perturb
@@ -54,7 +55,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
-    if ps.fogs:
+    if ps.fogs or ps.table.any_media:
         # crossing a solid object's surface: into it where the surface faces the ray
         into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
         tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
@@ -70,7 +71,37 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
                          solid[rows][r], beyond[r])
     color[rows] = scatter(e, seen, len(rows))
+    if ps.table.any_media:
+        # rays inside a solid (not hollow) object see no media, as in POV-Ray
+        seen = np.where(solid[rows] == 0, medium[rows], -1)
+        color[rows] = seen_through_media(ps, o, d, t, seen, color[rows])
     return fogged(color)
+
+
+def seen_through_media(ps: PreparedScene, o, d, depth, medium, color) -> np.ndarray:
+    """Colours (N, 3) of rays that crossed a medium (from ``o`` along ``d`` for ``depth``)
+    before seeing ``color``: dimmed by it and lit by what it emits and scatters."""
+    out = color.copy()
+    for k, interior in enumerate(ps.table.interiors):
+        sel = np.nonzero(medium == k)[0]
+        if not interior.has_media or not len(sel):
+            continue
+        lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+
+        def light_at(j, points, rays, sel=sel, k=k, lights=lights):
+            return _light_for_media(ps, lights[j], points, np.full(len(points), k, np.int64))
+        through, added = M.integrate(interior.media, [ps.lights[i] for i in lights], o[sel], d[sel], depth[sel],
+                                     light_at)
+        out[sel] = color[sel] * through + added
+    return out
+
+
+def _light_for_media(ps: PreparedScene, k, p, medium):
+    """(unit directions to light k (N, 3), the light reaching points ``p`` in ``medium`` (N, 3),
+    its shadows and the media on the way included), for scattering in media."""
+    towards, dist, attenuation = L.lights_toward(ps.light_positions[k:k + 1], ps.light_spec[k:k + 1], p)
+    l, reach, lit = _light_reaching(ps, k, ps.lights[k], p, towards[0], medium, towards[0], dist[0], attenuation[0])
+    return l, np.where(lit[:, None], reach, 0.0)
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond) -> np.ndarray:
@@ -312,11 +343,23 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
             hit_interior = ps.table.interior[tex]
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
             light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
+            if ps.table.any_media:
+                light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, inside[rows])
             inside[rows] = np.where(leaving, -1, hit_interior)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
     return light
+
+
+def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, medium) -> np.ndarray:
+    """What (N, 3) the media of the interiors shadow rays are in let through over ``depth``."""
+    out = np.ones((len(o), 3))
+    for k, interior in enumerate(ps.table.interiors):
+        sel = np.nonzero(medium == k)[0]
+        if interior.has_media and len(sel):
+            out[sel] = M.integrate(interior.media, [], o[sel], d[sel], depth[sel], None, shadow=True)[0]
+    return out
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
@@ -421,7 +464,7 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
-    solid = camera_solids(ps, o, d) if ps.fogs else None
+    solid = camera_solids(ps, o, d) if ps.fogs or ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
     return out
 

@@ -46,6 +46,11 @@ class TextureTable:
     interior: np.ndarray       # index into ``interiors``, -1 for none
     interiors: list
 
+    @property
+    def any_media(self) -> bool:
+        """Whether some interior holds media that rays see (``tracer/media.py``)."""
+        return any(i.has_media for i in self.interiors)
+
     @classmethod
     def build(cls, textures):
         f = [t.finish for t in textures]
@@ -115,7 +120,8 @@ class PreparedScene:
         self.light_spec = light_specs(self.lights)      # each light as the kernels read it
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
-        if self.fogs:
+        if self.fogs or self.table.any_media:
+            # fog and media act only on rays outside every solid (not hollow) object
             self.solid, self.solid_objects = solid_textures(scene.objects, len(textures))
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it

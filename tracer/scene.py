@@ -51,11 +51,18 @@ class Finish:
 
 @dataclass(eq=False)
 class Interior:
-    """What is inside a surface: its index of refraction, and how light fades through it."""
+    """What is inside a surface: its index of refraction, how light fades through it, and its
+    media (``tracer/media.py``), which rays see only in hollow objects, as in POV-Ray."""
     ior: float = 1.0
     fade_distance: float = 0.0
     fade_power: float = 0.0
     fade_color: np.ndarray = field(default_factory=lambda: rgb(0.0))
+    media: tuple = ()
+    hollow: bool = False
+
+    @property
+    def has_media(self) -> bool:
+        return bool(self.media) and self.hollow
 
     @property
     def refracts(self) -> bool:
@@ -121,6 +128,8 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
+    # whether media scatter this light (media_interaction); media_attenuation acts on atmospheres only
+    media_interaction: bool = True
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:

@@ -89,8 +89,19 @@ class LightRules:
             light.area = AreaLight(axis1, axis2, *sizes)
         elif name == "area_illumination":
             self.fail(i, "area_illumination (full area lighting) is not supported yet")
+        elif name in ("media_interaction", "media_attenuation"):
+            # media_attenuation dims light through an atmosphere's media only (refused apart)
+            on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
+            if name == "media_interaction":
+                light.media_interaction = on
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+
+    def light_media_interaction(self, c):
+        return ("media_interaction", c[0])
+
+    def light_media_attenuation(self, c):
+        return ("media_attenuation", c[0])
 
     def light_area(self, c):
         return ("area_light", c)

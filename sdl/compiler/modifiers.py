@@ -3,6 +3,8 @@ pigments, finishes, normals, interiors, clipped_by.
 """
 from __future__ import annotations
 
+import copy
+
 from lark import Token
 
 from tracer import Node, Texture, Transform
@@ -16,6 +18,7 @@ from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light
+from .objects import _warn
 from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
@@ -104,9 +107,12 @@ class ModifierRules:
                 node = node.transformed(mod)
             return node
         textures = 0
+        media_interior = None       # this object's interior with media, which later transforms move
         for i, mod in enumerate(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
+                if media_interior is not None:
+                    media_interior.media = tuple(m.transformed(mod) for m in media_interior.media)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
             elif isinstance(mod, TextureEdit):
@@ -126,6 +132,9 @@ class ModifierRules:
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
+                if mod.media:
+                    mod = media_interior = copy.copy(mod)
+                    media_token = self.token(i)
                 self._set_interior(node, mod)
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
@@ -141,6 +150,12 @@ class ModifierRules:
                 node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
+        if media_interior is not None:
+            # rays see media only inside hollow objects, as in POV-Ray
+            media_interior.hollow = bool(getattr(node, "hollow", False))
+            if not media_interior.hollow:
+                _warn(media_token, "media in an object that is not hollow are not seen "
+                      "(as in POV-Ray): add 'hollow' to the object")
         return node
 
     def _linked(self, node, link, i):

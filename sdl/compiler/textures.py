@@ -61,6 +61,8 @@ class TextureRules:
     def interior(self, c):
         out = copy.copy(c[0].data) if c[0] is not None else Interior()
         for name, value in c[1:]:
+            if name == "media":           # several media add up (sdl/compiler/media.py)
+                value = out.media + (value,)
             setattr(out, name, value)
         return out
 

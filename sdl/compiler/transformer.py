@@ -23,6 +23,7 @@ from .functions import FunctionRules
 from .height_field import HeightFieldRules
 from .isosurface import IsosurfaceRules
 from .lights import LightRules
+from .media import MediaRules
 from .meshes import MeshRules
 from .modifiers import ModifierRules
 from .objects import ObjectRules
@@ -47,7 +48,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, TextureRules, CameraRules, ObjectRules,
                ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, MediaRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
