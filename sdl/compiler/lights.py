@@ -90,10 +90,12 @@ class LightRules:
         elif name == "area_illumination":
             self.fail(i, "area_illumination (full area lighting) is not supported yet")
         elif name in ("media_interaction", "media_attenuation"):
-            # media_attenuation dims light through an atmosphere's media only (refused apart)
             on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
             if name == "media_interaction":
                 light.media_interaction = on
+            elif on:
+                # it dims the light by the fog and atmospheric media its shadow rays cross
+                self.fail(i, "media_attenuation on (fog and atmospheric media dimming a light) is not supported yet")
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
 

@@ -113,10 +113,14 @@ class MediaRules:
         # photons are not traced: whether media collect them changes nothing
         return "collect", None
 
-    def media_density(self, c):
+    def density(self, c):
         # a density is a pigment whose red, green and blue scale the media (black unless given)
-        return "density", PigmentEdit(c[0], [m for m in c[1:] if m is not None]).apply(Solid((0, 0, 0)))
+        return PigmentEdit(c[0], [m for m in c[1:] if m is not None]).apply(Solid((0, 0, 0)))
+
+    def media_density(self, c):
+        return "density", c[0]
 
     def density_map(self, c):
-        return self.color_map(c)
+        # a map of densities, as a pigment_map is of pigments
+        return self.pigment_map(c)
 
