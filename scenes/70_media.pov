@@ -28,7 +28,7 @@ box { <0.35, -0.95, -0.6>, <2.9, 1.6, 1.5>
   interior { media { scattering { 1, 0.35 } intervals 2 } } }
 sphere { <1.5, 0.2, 0.5>, 0.3 pigment { rgb <0.9, 0.25, 0.2> } }
 
-cylinder { <-1.1, -0.9, 2.8>, <-1.1, 2.2, 2.8>, 0.7
+cylinder { <-1.1, -0.9, 3.0>, <-1.1, 2.2, 3.0>, 0.7
   pigment { rgbt 1 } hollow
   interior { media { absorption 1.1 emission <0.1, 0.3, 0.6>
     density { gradient y scale 3.1 translate -0.9 * y density_map { [0 rgb 1] [1 rgb 0.1] } } } } }

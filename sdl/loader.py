@@ -20,6 +20,7 @@ from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
+from .compiler.media import refuse_nested_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
@@ -34,7 +35,7 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MEDIA_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -90,6 +91,7 @@ class _Builder:
         self.scene.default_texture = self.compiler.default_texture
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
+        refuse_nested_media(self.scene.objects, _textured)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

@@ -63,6 +63,7 @@ class Media:
     variance: float = 1.0 / 128.0
     densities: tuple = ()
     transform: Transform = IDENTITY
+    origin: object = field(default=None, compare=False)     # where the scene gives it (for messages)
 
     @property
     def extinction_color(self) -> np.ndarray:

@@ -10,6 +10,7 @@ from __future__ import annotations
 from tracer import Finish, Node, Pigment, Texture, Transform
 from tracer.textures import COMPOSITES
 from tracer.fog import Fog
+from tracer.media import Media
 from tracer.functions import Function
 from tracer.functions.pigment import PatternFunction, PigmentFunction
 from tracer.normals import Normal
@@ -46,7 +47,7 @@ _VALUE_TYPES = [
     (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
-    (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (ColorMap, "COLOR_MAP_ID"),
+    (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Media, "MEDIA_ID"), (ColorMap, "COLOR_MAP_ID"),
     (PovArray, "ARRAY_ID"),
 ]
 
