@@ -41,6 +41,9 @@ class MediaRules:
                 setattr(media, item[0], item[1])
         return media
 
+    def atmosphere_media(self, c):
+        self.fail(None, "atmospheric media (media { } outside an interior) is not supported yet")
+
     def interior_media(self, c):
         return "media", c[0]
 
