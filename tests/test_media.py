@@ -1,0 +1,188 @@
+"""Participating media (tracer/media.py, sdl/compiler/media.py): the integration against sums
+worked out by hand, the SDL rules and POV-Ray's messages, and whole renders against POV-Ray."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sdl import SceneError, parse_text
+from tracer import Camera, Finish, Interior, Scene, Solid, Texture, render
+from tracer.media import HENYEY_GREENSTEIN, ISOTROPIC, MIE_HAZY, RAYLEIGH, Media, integrate, phase
+from tracer.shapes import Box, Plane
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+
+
+def along_z(depth):
+    n = len(depth)
+    return np.zeros((n, 3)), np.tile([0.0, 0.0, 1.0], (n, 1)), np.asarray(depth, float)
+
+
+def test_constant_absorption_is_beer_lambert():
+    """A constant absorbing medium lets exp(-absorption * depth) through and adds nothing."""
+    o, d, depth = along_z([0.5, 2.0, 7.0])
+    a = np.array([0.1, 0.5, 2.0])
+    through, added = integrate([Media(absorption=a)], [], o, d, depth, None)
+    np.testing.assert_allclose(through, np.exp(-a[None, :] * depth[:, None]), rtol=1e-12)
+    np.testing.assert_allclose(added, 0.0)
+
+
+def test_shadow_rays_see_extinction_only():
+    """Shadow rays through a constant medium: Beer-Lambert of absorption + extinction * scattering."""
+    o, d, depth = along_z([1.5])
+    m = Media(absorption=np.full(3, 0.2), emission=np.ones(3), scattering=np.full(3, 0.4), extinction=0.5)
+    through, added = integrate([m], [], o, d, depth, None, shadow=True)
+    np.testing.assert_allclose(through, np.exp(-(0.2 + 0.5 * 0.4) * 1.5), rtol=1e-12)
+    np.testing.assert_allclose(added, 0.0)
+
+
+def test_method_3_emission_is_povray_riemann_sum():
+    """Method 3 with samples 10 (6 sub-intervals, points at k/7 of the interval): the emission of
+    each sub-interval is dimmed by the optical depth of those before it, as POV-Ray sums it."""
+    o, d, depth = along_z([3.0])
+    e, a = np.array([0.3, 0.6, 0.9]), 0.4
+    through, added = integrate([Media(absorption=np.full(3, a), emission=e)], [], o, d, depth, None)
+    subs = 6
+    expected = sum(e * 3.0 * np.exp(-j * a * 3.0 / subs) for j in range(subs)) / subs
+    np.testing.assert_allclose(added[0], expected, rtol=1e-12)
+    np.testing.assert_allclose(through[0], np.exp(-a * 3.0), rtol=1e-12)
+
+
+def test_density_scales_the_media():
+    """A constant density of 0.25 is the medium with a quarter of its coefficients."""
+    o, d, depth = along_z([2.0])
+    thin = integrate([Media(absorption=np.ones(3), densities=(Solid((0.25, 0.25, 0.25)),))], [], o, d, depth, None)
+    np.testing.assert_allclose(thin[0], np.exp(-0.25 * 2.0), rtol=1e-12)
+
+
+def test_several_media_add_their_coefficients():
+    o, d, depth = along_z([1.0])
+    two = integrate([Media(absorption=np.full(3, 0.3)), Media(absorption=np.full(3, 0.5))], [], o, d, depth, None)
+    np.testing.assert_allclose(two[0], np.exp(-0.8), rtol=1e-12)
+
+
+def test_phase_functions():
+    """POV-Ray's phase functions: isotropic 1, Henyey-Greenstein with g = 0 isotropic, and the
+    forward peaks of Rayleigh and hazy Mie."""
+    alpha = np.array([-1.0, 0.0, 1.0])
+    np.testing.assert_allclose(phase([Media(scattering_type=ISOTROPIC)], alpha), 1.0)
+    np.testing.assert_allclose(phase([Media(scattering_type=HENYEY_GREENSTEIN)], alpha), 1.0)
+    g = 0.5
+    hg = phase([Media(scattering_type=HENYEY_GREENSTEIN, eccentricity=g)], alpha)
+    np.testing.assert_allclose(hg, (1 - g * g) / (1 + g * g - 2 * g * alpha) ** 1.5)
+    np.testing.assert_allclose(phase([Media(scattering_type=RAYLEIGH)], alpha), 0.799372013 * (1 + alpha ** 2))
+    np.testing.assert_allclose(phase([Media(scattering_type=MIE_HAZY)], np.array([1.0])), 0.576655375 * 10.0)
+
+
+def glowing_box(hollow, media=None):
+    """The centre pixel of a camera looking through a box -1..1 of media at a black wall."""
+    scene = Scene(camera=Camera(location=np.array([0.0, 0.0, -3.0])))
+    scene.add(Plane((0, 0, -1), -2, texture=Texture(Solid((0, 0, 0)), Finish(ambient=np.zeros(3), diffuse=0.0))))
+    interior = Interior(media=(media or Media(emission=np.full(3, 0.25)),), hollow=hollow)
+    box = Box((-1, -1, -1), (1, 1, 1), texture=Texture(Solid((1, 1, 1, 0, 1)), Finish(diffuse=0.0, ambient=np.zeros(3)),
+                                                       interior=interior))
+    box.hollow = hollow
+    scene.add(box)
+    image, _ = render(scene, 1, 1, workers=1)
+    return image[0, 0]
+
+
+def test_a_ray_through_a_hollow_box_sees_its_emission():
+    """Constant emission 0.25 over a depth of 2, nothing absorbed: 0.5 (in linear light)."""
+    np.testing.assert_allclose(glowing_box(True), 0.5, rtol=1e-9)
+
+
+def test_media_in_a_solid_object_are_not_seen():
+    """As in POV-Ray, rays inside a non-hollow object compute no media."""
+    np.testing.assert_allclose(glowing_box(False), 0.0, atol=1e-12)
+
+
+MEDIA_BOX = "box {{ -1, 1 pigment {{ rgbt 1 }} hollow interior {{ media {{ {} }} }} }}\n"
+
+
+def media_of(body):
+    scene = parse_text(MEDIA_BOX.format(body), "t.pov")
+    return scene.objects[0].texture.interior.media
+
+
+def test_defaults_are_povray_3_5s():
+    (m,) = media_of("emission 1")
+    assert (m.method, m.intervals, m.min_samples, m.max_samples, m.aa_level, m.aa_threshold, m.jitter) == \
+        (3, 1, 10, 10, 3, 0.1, 0.0)
+    assert (m.ratio, m.confidence, m.variance, m.extinction, m.scattering_type) == (0.9, 0.9, 1 / 128, 1.0, 1)
+
+
+def test_media_items_and_several_media():
+    scene = parse_text("box { -1, 1 pigment { rgbt 1 } hollow interior { media { absorption <1,2,3> "
+                       "scattering { 5, 0.5 eccentricity 0.3 extinction 0.2 } method 2 intervals 4 samples 2, 6 "
+                       "jitter 0.5 aa_level 2 aa_threshold 0.05 ratio 0.7 confidence 0.95 variance 0.01 } "
+                       "media { emission 1 density { bozo color_map { [0 rgb 0] [1 rgb 1] } } "
+                       "density { spherical } } } }", "t.pov")
+    first, second = scene.objects[0].texture.interior.media
+    np.testing.assert_allclose(first.absorption, [1, 2, 3])
+    assert (first.scattering_type, first.eccentricity, first.extinction) == (5, 0.3, 0.2)
+    assert (first.method, first.intervals, first.min_samples, first.max_samples) == (2, 4, 2, 6)
+    assert (first.jitter, first.aa_level, first.aa_threshold, first.ratio) == (0.5, 2, 0.05, 0.7)
+    assert (first.confidence, first.variance) == (0.95, 0.01)
+    assert len(second.densities) == 2
+
+
+def test_declared_media_and_density():
+    scene = parse_text("#declare D = density { spherical }\n#declare M = media { emission 1 density { D } }\n"
+                       "sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { M absorption 0.5 } } }",
+                       "t.pov")
+    (m,) = scene.objects[0].texture.interior.media
+    np.testing.assert_allclose(m.emission, 1.0)
+    np.testing.assert_allclose(m.absorption, 0.5)
+    assert len(m.densities) == 1
+
+
+def test_object_transforms_after_the_interior_move_the_density():
+    scene = parse_text("sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { emission 1 "
+                       "density { spherical } } } scale 2 translate x }", "t.pov")
+    (m,) = scene.objects[0].texture.interior.media
+    # the centre of the density moved with the sphere: full density there, none 2 units out
+    np.testing.assert_allclose(m.density(np.array([[1.0, 0, 0], [3.0, 0, 0]]))[:, 0], [1.0, 0.0], atol=1e-12)
+
+
+@pytest.mark.parametrize("body, expected", [
+    ("samples 0", "t.pov:1:66: At least one sample per interval is needed in media."),
+    ("samples 3, 2", "t.pov:1:69: Maximum number of samples per interval smaller than minimum number."),
+    ("method 4", "t.pov:1:65: Sample method choices are 1, 2, or 3."),
+    ("intervals 0", "t.pov:1:68: At least one interval is needed in media."),
+    ("aa_level 0", "t.pov:1:67: aa_level in media must be at least one."),
+    ("aa_threshold 0", "t.pov:1:71: aa_threshold in media must be greater than zero."),
+    ("confidence 1", "t.pov:1:69: Illegal confidence value in media."),
+    ("scattering { 1, 0.5 eccentricity 0.5 }", "t.pov:1:71: Eccentricity cannot be used with this scattering type."),
+])
+def test_bad_media_say_what_povray_says(body, expected):
+    with pytest.raises(SceneError) as e:
+        media_of(body)
+    assert str(e.value) == expected
+
+
+def test_refused_by_name():
+    with pytest.raises(SceneError, match=r"t.pov:1:\d+: atmospheric media \(media \{ \} outside an interior\)"):
+        parse_text("media { scattering { 1, 0.1 } }", "t.pov")
+    with pytest.raises(SceneError, match="media_attenuation on"):
+        parse_text("light_source { 0, 1 media_attenuation on }", "t.pov")
+    with pytest.raises(SceneError, match="overlaps another see-through object"):
+        parse_text("sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { emission 1 } } }\n"
+                   "sphere { 0, 0.5 pigment { rgbf 1 } }", "t.pov")
+
+
+def test_non_hollow_media_warn(capsys):
+    parse_text("box { -1, 1 pigment { rgbt 1 } interior { media { emission 1 } } }", "t.pov")
+    assert "t.pov:1:" in capsys.readouterr().err
+
+
+def test_media_interaction_off():
+    scene = parse_text("light_source { 0, 1 media_interaction off media_attenuation off }", "t.pov")
+    assert scene.lights[0].media_interaction is False
+
+
+def test_media_scene_matches_povray_at_320x240(render_both):
+    """scenes/70_media.pov (absorbing, emitting, scattering under a spotlight, density patterns)."""
+    reference, ours = render_both(SCENES / "70_media.pov", 320, 240)
+    close = np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2
+    assert close.mean() >= 0.995
