@@ -20,7 +20,6 @@ from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
-from .compiler.media import refuse_nested_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
@@ -91,7 +90,6 @@ class _Builder:
         self.scene.default_texture = self.compiler.default_texture
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
-        refuse_nested_media(self.scene.objects, _textured)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

@@ -74,17 +74,31 @@ def test_phase_functions():
     np.testing.assert_allclose(phase([Media(scattering_type=MIE_HAZY)], np.array([1.0])), 0.576655375 * 10.0)
 
 
-def glowing_box(hollow, media=None):
-    """The centre pixel of a camera looking through a box -1..1 of media at a black wall."""
-    scene = Scene(camera=Camera(location=np.array([0.0, 0.0, -3.0])))
+def glowing_box(hollow, camera_z=-3.0, boxes=((-1, -1, -1), (1, 1, 1)),):
+    """The centre pixel of a camera looking along +z through boxes of emitting media (0.25 per
+    unit) at a black wall at z = 2."""
+    scene = Scene(camera=Camera(location=np.array([0.0, 0.0, camera_z])))
     scene.add(Plane((0, 0, -1), -2, texture=Texture(Solid((0, 0, 0)), Finish(ambient=np.zeros(3), diffuse=0.0))))
-    interior = Interior(media=(media or Media(emission=np.full(3, 0.25)),), hollow=hollow)
-    box = Box((-1, -1, -1), (1, 1, 1), texture=Texture(Solid((1, 1, 1, 0, 1)), Finish(diffuse=0.0, ambient=np.zeros(3)),
-                                                       interior=interior))
-    box.hollow = hollow
-    scene.add(box)
+    for lo, hi in zip(boxes[::2], boxes[1::2]):
+        interior = Interior(media=(Media(emission=np.full(3, 0.25)),), hollow=hollow)
+        box = Box(lo, hi, texture=Texture(Solid((1, 1, 1, 0, 1)), Finish(diffuse=0.0, ambient=np.zeros(3)),
+                                          interior=interior))
+        box.hollow = hollow
+        scene.add(box)
     image, _ = render(scene, 1, 1, workers=1)
     return image[0, 0]
+
+
+def test_a_camera_inside_media_sees_them():
+    """From the box's centre to its far side: depth 1."""
+    np.testing.assert_allclose(glowing_box(True, camera_z=0.0), 0.25, rtol=1e-9)
+
+
+def test_overlapping_media_both_act():
+    """Box A (z -1..1) and box B (z 0..1.5, wider) overlap: 1 unit in A, 1 in both, 0.5 in B,
+    as POV-Ray keeps every interior a ray is in."""
+    boxes = ((-1, -1, -1), (1, 1, 1), (-2, -2, 0), (2, 2, 1.5))
+    np.testing.assert_allclose(glowing_box(True, boxes=boxes), 0.25 * 1 + 0.5 * 1 + 0.25 * 0.5, rtol=1e-9)
 
 
 def test_a_ray_through_a_hollow_box_sees_its_emission():
@@ -166,9 +180,6 @@ def test_refused_by_name():
         parse_text("media { scattering { 1, 0.1 } }", "t.pov")
     with pytest.raises(SceneError, match="media_attenuation on"):
         parse_text("light_source { 0, 1 media_attenuation on }", "t.pov")
-    with pytest.raises(SceneError, match="overlaps another see-through object"):
-        parse_text("sphere { 0, 1 pigment { rgbt 1 } hollow interior { media { emission 1 } } }\n"
-                   "sphere { 0, 0.5 pigment { rgbf 1 } }", "t.pov")
 
 
 def test_non_hollow_media_warn(capsys):

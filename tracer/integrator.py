@@ -22,21 +22,25 @@ from .paths import trace_rays, trace_tile
 from .layers import blocker_filters, entries, scatter
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
-from .solids import camera_solids
+from .solids import camera_media, camera_solids
 from .tolerances import MAX_DISTANCE
 
 
-def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None) -> np.ndarray:
+def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
+          media_in=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
     background's where the ray escapes): antialiasing compares it too.
     ``medium`` is the interior each ray travels through (-1: the air).
     ``solid`` counts the solid (not hollow) objects each ray is inside: fog
-    acts only on rays outside them all, as in POV-Ray.
+    acts only on rays outside them all, as in POV-Ray.  ``media_in`` holds, as
+    bits (``TextureTable.media_bits``), the interiors with media each ray is in:
+    several at once where such objects overlap, as POV-Ray keeps them.
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
+    media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE)
     color = sky(ps, d, ~hit.found)
@@ -69,48 +73,51 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     e = entries(ps, tex, ppoint)
     r = e.row
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r])
+                         solid[rows][r], beyond[r], media_in[rows][r])
     color[rows] = scatter(e, seen, len(rows))
     if ps.table.any_media:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
-        seen = np.where(solid[rows] == 0, medium[rows], -1)
-        color[rows] = seen_through_media(ps, o, d, t, seen, color[rows])
+        seen = np.where(solid[rows] == 0, media_in[rows], 0)
+        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows])
     return fogged(color)
 
 
-def seen_through_media(ps: PreparedScene, o, d, depth, medium, color) -> np.ndarray:
-    """Colours (N, 3) of rays that crossed a medium (from ``o`` along ``d`` for ``depth``)
-    before seeing ``color``: dimmed by it and lit by what it emits and scatters."""
+def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) -> np.ndarray:
+    """Colours (N, 3) of rays that crossed media (from ``o`` along ``d`` for ``depth``, in the
+    interiors whose bits ``media_in`` holds, ``medium`` their refracting interior) before seeing
+    ``color``: dimmed by them and lit by what they emit and scatter."""
     out = color.copy()
-    for k, interior in enumerate(ps.table.interiors):
-        sel = np.nonzero(medium == k)[0]
-        if not interior.has_media or not len(sel):
-            continue
-        lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+    for held in np.unique(media_in[media_in != 0]):
+        sel = np.nonzero(media_in == held)[0]
 
-        def light_at(j, points, rays, sel=sel, k=k, lights=lights):
-            return _light_for_media(ps, lights[j], points, np.full(len(points), k, np.int64))
-        through, added = M.integrate(interior.media, [ps.lights[i] for i in lights], o[sel], d[sel], depth[sel],
-                                     light_at)
+        def light_at(j, points, rays, sel=sel, held=held):
+            return _light_for_media(ps, lights[j], points, medium[sel][rays], np.full(len(points), held))
+        through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
+                                     depth[sel], light_at)
         out[sel] = color[sel] * through + added
     return out
 
 
-def _light_for_media(ps: PreparedScene, k, p, medium):
-    """(unit directions to light k (N, 3), the light reaching points ``p`` in ``medium`` (N, 3),
-    its shadows and the media on the way included), for scattering in media."""
+def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
+    """(unit directions to light k (N, 3), the light reaching points ``p`` in ``medium`` and the
+    media ``media_in`` (N, 3), its shadows and the media on the way included), for scattering."""
     towards, dist, attenuation = L.lights_toward(ps.light_positions[k:k + 1], ps.light_spec[k:k + 1], p)
-    l, reach, lit = _light_reaching(ps, k, ps.lights[k], p, towards[0], medium, towards[0], dist[0], attenuation[0])
+    l, reach, lit = _light_reaching(ps, k, ps.lights[k], p, towards[0], medium, towards[0], dist[0], attenuation[0],
+                                    media_in)
     return l, np.where(lit[:, None], reach, 0.0)
 
 
-def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond) -> np.ndarray:
+def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
+                  media_in=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
     Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
-    ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface.
+    ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
+    the media it is in.
     """
+    media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     count, bailout = len(p), ps.settings.adc_bailout
     color = np.zeros((count, 3))
     through = np.ones((count, 3))           # what the layers so far let through
@@ -127,7 +134,8 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         normal = perturbed_normals(ps, tex, e.point[a], raw[a]) if ps.normal_frames else raw[a]
         if k == 0:
             top = normal
-        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a])
+        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
+                    media_in[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection and deeper:
             refl = ps.table.reflection[tex]
@@ -144,10 +152,12 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if go.any():
             g = np.nonzero(go)[0]
             color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
-                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None)
+                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None,
+                                    media_in=media_in[g])
     for g, refl, normal, w in mirrors:
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
-        color[g] += refl * trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g])
+        color[g] += refl * trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g],
+                                 media_in=media_in[g])
     return color
 
 
@@ -241,7 +251,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None):
+                raw=None, media_in=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
@@ -254,6 +264,9 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     hit_interior = table.interior[tex]
     leaving = (medium >= 0) & (medium == hit_interior)
     new_medium = np.where(leaving, -1, hit_interior)
+    # crossing a surface takes the ray into its interior's media, or out of them
+    media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
+    new_media_in = media_in ^ table.media_bits[hit_interior]
     iors = np.array([i.ior for i in table.interiors] + [1.0])     # index -1 is the air
     ratio = iors[medium] / iors[hit_interior]
     ratio = np.where(leaving, iors[hit_interior], ratio)
@@ -270,12 +283,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     if through.any():
         r = np.nonzero(through)[0]
         out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r],
-                                 solid=None if beyond is None else beyond[r])
+                                 solid=None if beyond is None else beyond[r], media_in=new_media_in[r])
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
-                       solid=None if solid is None else solid[r])
+                       solid=None if solid is None else solid[r], media_in=media_in[r])
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out
@@ -308,7 +321,7 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
 GREY = np.array([0.297, 0.589, 0.114])
 
 
-def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
+def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
@@ -321,6 +334,7 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     remaining = dist.copy()
     # a shadow ray starts in the interiors its eye ray was in
     inside = np.full(n, -1, np.int64) if medium is None else medium.copy()
+    held = np.zeros(n, np.int64) if media_in is None else media_in.copy()      # and its media
     rows = np.arange(n)
     while len(rows):
         ps.rays += len(rows)
@@ -344,7 +358,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
             light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
             if ps.table.any_media:
-                light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, inside[rows])
+                light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
+                held[rows] ^= ps.table.media_bits[hit_interior]
             inside[rows] = np.where(leaving, -1, hit_interior)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
@@ -352,17 +367,16 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
     return light
 
 
-def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, medium) -> np.ndarray:
-    """What (N, 3) the media of the interiors shadow rays are in let through over ``depth``."""
+def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarray:
+    """What (N, 3) the media shadow rays are in (bits ``media_in``) let through over ``depth``."""
     out = np.ones((len(o), 3))
-    for k, interior in enumerate(ps.table.interiors):
-        sel = np.nonzero(medium == k)[0]
-        if interior.has_media and len(sel):
-            out[sel] = M.integrate(interior.media, [], o[sel], d[sel], depth[sel], None, shadow=True)[0]
+    for held in np.unique(media_in[media_in != 0]):
+        sel = np.nonzero(media_in == held)[0]
+        out[sel] = M.integrate(ps.table.media_within(held), [], o[sel], d[sel], depth[sel], None, shadow=True)[0]
     return out
 
 
-def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
+def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -383,7 +397,8 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
         kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
-        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]])
+        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
+                               None if media_in is None else media_in[s_task[:m]])
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -407,7 +422,7 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation):
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
     (``lighting.lights_toward``)."""
@@ -422,17 +437,18 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
+        held = None if media_in is None else media_in[rows]
         if ps.light_spec[k, LIGHT.AREA] != 0:
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held)
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
 
 
-def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.ndarray:
+def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_in=None) -> np.ndarray:
     """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
@@ -448,7 +464,7 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k])
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in)
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,
@@ -465,7 +481,8 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs or ps.table.any_media else None
-    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
+    held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
+    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
     return out
 
 

@@ -9,6 +9,8 @@ ray trees whole (``tracer/paths.py``).
 """
 from __future__ import annotations
 
+import functools
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -46,10 +48,27 @@ class TextureTable:
     interior: np.ndarray       # index into ``interiors``, -1 for none
     interiors: list
 
-    @property
+    @functools.cached_property
     def any_media(self) -> bool:
         """Whether some interior holds media that rays see (``tracer/media.py``)."""
         return any(i.has_media for i in self.interiors)
+
+    @functools.cached_property
+    def media_bits(self) -> np.ndarray:
+        """Per interior (and -1, none, last): the bit standing for its media in a ray's set of
+        media (0 for interiors without), so that crossing a surface toggles it."""
+        bits = np.zeros(len(self.interiors) + 1, dtype=np.int64)
+        with_media = [k for k, i in enumerate(self.interiors) if i.has_media]
+        if len(with_media) > 62:
+            raise ValueError("more than 62 interiors with media are not supported yet")
+        for j, k in enumerate(with_media):
+            bits[k] = 1 << j
+        return bits
+
+    def media_within(self, held) -> list:
+        """The media of the interiors whose bits ``held`` has, in interior order."""
+        bits = self.media_bits
+        return [m for k, i in enumerate(self.interiors) if bits[k] & int(held) for m in i.media]
 
     @classmethod
     def build(cls, textures):
@@ -122,7 +141,7 @@ class PreparedScene:
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
         if self.fogs or self.table.any_media:
             # fog and media act only on rays outside every solid (not hollow) object
-            self.solid, self.solid_objects = solid_textures(scene.objects, len(textures))
+            self.solid, self.solid_objects, self.object_textures = solid_textures(scene.objects, len(textures))
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0

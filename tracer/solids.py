@@ -31,37 +31,55 @@ def solid_textures(objects, count):
                 last = walk(child, inherited if hollow is None else bool(hollow), seen, ids)
         return last
 
-    top = []
+    top, object_ids = [], []
     for obj in objects:
         ids = []
         top.append(not walk(obj, False, set(), ids))
         solid[ids] = top[-1]
+        object_ids.append(np.array(ids, dtype=np.int64))
     solid[0] = True                       # the default texture: objects are solid by default
-    return solid, top
+    return solid, top, object_ids
 
 
 def camera_solids(ps, o, d) -> np.ndarray:
     """How many solid (not hollow) top-level objects of the prepared scene ``ps`` contain each
     ray's origin."""
     count = np.zeros(len(o), dtype=np.int64)
-    if not len(o):
-        return count
-    same = bool(np.all(o == o[0]))
     for obj, solid in zip(ps.scene.objects, ps.solid_objects):
-        if not solid:
-            continue
-        rows = np.arange(1) if same else np.arange(len(o))
-        box = obj.bounds()
-        if box is not None:
-            lo, hi = box
-            rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
-        if not len(rows):
-            continue
-        iv = obj.intervals(o[rows], d[rows])
-        # inside at t = -inf, toggled by each crossing before the origin
-        inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
-        if same:
-            count += int(inside[0])
-        else:
-            count[rows] += inside
+        if solid:
+            count += _contains(obj, o, d)
     return count
+
+
+def camera_media(ps, o, d, texture_ids) -> np.ndarray:
+    """The media (bits, ``TextureTable.media_bits``) of the top-level objects that contain each
+    ray's origin, ``texture_ids`` giving each object's texture ids."""
+    held = np.zeros(len(o), dtype=np.int64)
+    for obj, ids in zip(ps.scene.objects, texture_ids):
+        bits = np.bitwise_or.reduce(ps.table.media_bits[ps.table.interior[ids]]) if len(ids) else 0
+        if bits:
+            held |= np.where(_contains(obj, o, d), bits, 0)
+    return held
+
+
+def _contains(obj, o, d) -> np.ndarray:
+    """Whether the object contains each ray's origin (N,) bool."""
+    out = np.zeros(len(o), dtype=bool)
+    if not len(o):
+        return out
+    same = bool(np.all(o == o[0]))
+    rows = np.arange(1) if same else np.arange(len(o))
+    box = obj.bounds()
+    if box is not None:
+        lo, hi = box
+        rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
+    if not len(rows):
+        return out
+    iv = obj.intervals(o[rows], d[rows])
+    # inside at t = -inf, toggled by each crossing before the origin
+    inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
+    if same:
+        out[:] = inside[0]
+    else:
+        out[rows] = inside
+    return out

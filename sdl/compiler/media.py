@@ -9,7 +9,6 @@ import numpy as np
 from tracer import Solid, Transform
 from tracer.media import HENYEY_GREENSTEIN, Media
 
-from ..errors import SceneError
 from ..materials import PigmentEdit
 from ..values import to_color
 from .objects import _warn
@@ -132,29 +131,3 @@ class MediaRules:
         return self.pigment_map(c)
 
 
-
-def refuse_nested_media(objects, nodes):
-    """Refuse media whose object overlaps another see-through object: rays there would be in two
-    interiors at once, which povc does not track (POV-Ray keeps a list of them).
-    ``nodes(objects)`` gives every node of object trees."""
-    def see_through(obj):
-        return any(t.pigment.may_be_transparent for n in nodes([obj]) if n.texture is not None
-                   for t in n.texture.plain())
-
-    def media_of(obj):
-        return [n.texture.interior for n in nodes([obj]) if n.texture is not None
-                and getattr(n.texture, "interior", None) is not None and n.texture.interior.has_media]
-
-    def overlap(a, b):
-        return a is None or b is None or bool(np.all(a[0] <= b[1]) and np.all(b[0] <= a[1]))
-
-    for obj in objects:
-        interiors = media_of(obj)
-        if not interiors:
-            continue
-        box = obj.bounds()
-        for other in objects:
-            if other is not obj and see_through(other) and overlap(box, other.bounds()):
-                raise SceneError.at(interiors[0].media[0].origin,
-                                    "media in an object that overlaps another see-through object "
-                                    "(rays in two interiors at once) is not supported yet")
