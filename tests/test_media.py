@@ -176,7 +176,7 @@ def test_bad_media_say_what_povray_says(body, expected):
 
 
 def test_refused_by_name():
-    with pytest.raises(SceneError, match=r"t.pov:1:\d+: atmospheric media \(media \{ \} outside an interior\)"):
+    with pytest.raises(SceneError, match=r"t.pov:1:1: atmospheric media \(media \{ \} outside an interior\)"):
         parse_text("media { scattering { 1, 0.1 } }", "t.pov")
     with pytest.raises(SceneError, match="media_attenuation on"):
         parse_text("light_source { 0, 1 media_attenuation on }", "t.pov")

@@ -41,7 +41,7 @@ class MediaRules:
         return media
 
     def atmosphere_media(self, c):
-        self.fail(None, "atmospheric media (media { } outside an interior) is not supported yet")
+        self.fail(0, "atmospheric media (media { } outside an interior) is not supported yet")
 
     def interior_media(self, c):
         return "media", c[0]
