@@ -176,10 +176,26 @@ def test_bad_media_say_what_povray_says(body, expected):
 
 
 def test_refused_by_name():
-    with pytest.raises(SceneError, match=r"t.pov:1:1: atmospheric media \(media \{ \} outside an interior\)"):
-        parse_text("media { scattering { 1, 0.1 } }", "t.pov")
-    with pytest.raises(SceneError, match="media_attenuation on"):
-        parse_text("light_source { 0, 1 media_attenuation on }", "t.pov")
+    with pytest.raises(SceneError, match=r"t.pov:1:39: media_attenuation on with fog"):
+        parse_text("light_source { 0, 1 media_attenuation on }\nfog { distance 3 color 1 }", "t.pov")
+    with pytest.raises(SceneError, match=r"t.pov:1:30: 'density_file'"):
+        parse_text("media { emission 1 density { density_file df3 \"x.df3\" } }", "t.pov")
+
+
+def test_atmosphere_absorbs_and_dims_lights_that_ask():
+    """media { } as a statement: the camera ray to a glowing wall 2 units away through
+    absorption 0.5 keeps exp(-1); a light with media_attenuation is dimmed on its way too."""
+    wall = "plane { z, 0 pigment { rgb 1 } finish { ambient 1 diffuse 0 } hollow }\n"
+    cam = "global_settings { assumed_gamma 1 }\ncamera { location <0, 0, -2> look_at 0 }\n"
+    scene = parse_text(cam + wall + "media { absorption 0.5 }", "t.pov")
+    assert len(scene.atmosphere) == 1
+    image, _ = render(scene, 1, 1, workers=1)
+    np.testing.assert_allclose(image[0, 0], np.exp(-1.0), rtol=1e-9)
+    lit = cam + ("plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } hollow }\n"
+                 "light_source { <0, 0, -4>, 1 media_attenuation on }\nmedia { absorption 0.5 }")
+    image, _ = render(parse_text(lit, "t.pov"), 1, 1, workers=1)
+    # the light crosses 4 units, the view 2
+    np.testing.assert_allclose(image[0, 0], np.exp(-2.0) * np.exp(-1.0), rtol=1e-9)
 
 
 def test_non_hollow_media_warn(capsys):

@@ -23,6 +23,7 @@ from .layers import blocker_filters, entries, scatter
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
 from .solids import camera_media, camera_solids
+from .fog import BOUND_HUGE
 from .tolerances import MAX_DISTANCE
 
 
@@ -48,18 +49,22 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     solid = np.zeros(n, np.int64) if solid is None else solid
+    if ps.atmosphere:
+        # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid)
     if ps.fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
-        fogged = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
+        fog_only = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
     else:
-        fogged = lambda c: c
+        fog_only = lambda c: c
+    fogged = fogged(fog_only) if ps.atmosphere else fog_only
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
-    if ps.fogs or ps.table.any_media:
+    if ps.fogs or ps.any_media:
         # crossing a solid object's surface: into it where the surface faces the ray
         into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
         tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
@@ -80,6 +85,26 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
         color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows])
     return fogged(color)
+
+
+def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid):
+    """A function wrapping the fog step ``then`` so that rays' colours (N, 3) are first changed by
+    the atmosphere's media over ``depth`` (where rays are outside solid objects)."""
+    rows = np.nonzero(solid == 0)[0]
+    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+
+    def light_at(j, points, rays):
+        return _light_for_media(ps, lights[j], points, medium[rows][rays], media_in[rows][rays])
+
+    def wrap(then):
+        def apply(color):
+            if len(rows):
+                through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
+                                             depth[rows], light_at)
+                color[rows] = color[rows] * through + added
+            return then(color)
+        return apply
+    return wrap
 
 
 def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) -> np.ndarray:
@@ -321,12 +346,13 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
 GREY = np.array([0.297, 0.589, 0.114])
 
 
-def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None):
+def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
-    crosses, as the light does).
+    crosses, as the light does, and dimmed by their media; by the atmosphere's
+    too where ``atmosphere``: the light's media_attenuation).
     """
     n = len(p)
     light = np.ones((n, 3))
@@ -340,10 +366,18 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None):
         ps.rays += len(rows)
         tol = ps.shadow_tolerance
         if not ps.any_transparency:
-            light[rows[shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)]] = 0.0
+            blocked = shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
+            light[rows[blocked]] = 0.0
+            if atmosphere:
+                free = rows[~blocked]
+                light[free] *= _atmosphere_on_shadow_rays(ps, origin[free], l[free], remaining[free])
             break
         block = shadow_hit(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
         hit = block.found
+        if atmosphere:
+            # the stretch to the light, and to each blocker below
+            free = rows[~hit]
+            light[free] *= _atmosphere_on_shadow_rays(ps, origin[free], l[free], remaining[free])
         rows, block_t = rows[hit], block.t[hit]
         if not len(rows) or not ps.any_transparency:
             light[rows] = 0.0
@@ -360,11 +394,20 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None):
             if ps.table.any_media:
                 light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
                 held[rows] ^= ps.table.media_bits[hit_interior]
+        if atmosphere:
+            light[rows] *= _atmosphere_on_shadow_rays(ps, origin[rows], l[rows], block_t)
             inside[rows] = np.where(leaving, -1, hit_interior)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
     return light
+
+
+def _atmosphere_on_shadow_rays(ps: PreparedScene, o, d, depth) -> np.ndarray:
+    """What (N, 3) the atmosphere's media let through along shadow rays over ``depth``."""
+    if not len(o):
+        return np.ones((0, 3))
+    return M.integrate(ps.atmosphere, [], o, d, depth, None, shadow=True)[0]
 
 
 def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarray:
@@ -376,7 +419,7 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
     return out
 
 
-def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None):
+def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -398,7 +441,7 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
         passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
-                               None if media_in is None else media_in[s_task[:m]])
+                               None if media_in is None else media_in[s_task[:m]], atmosphere)
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -438,11 +481,12 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
         held = None if media_in is None else media_in[rows]
+        dims = bool(ps.atmosphere) and light.media_attenuation
         if ps.light_spec[k, LIGHT.AREA] != 0:
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims)
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
@@ -480,7 +524,7 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
-    solid = camera_solids(ps, o, d) if ps.fogs or ps.table.any_media else None
+    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
     return out

@@ -42,7 +42,7 @@ def supports(ps) -> bool:
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), and media
     # integrated there (``tracer/media.py``)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals and not ps.table.any_media)
+            and fogs and normals and not ps.any_media)
 
 
 def _normal_generator(ps, pattern) -> int:

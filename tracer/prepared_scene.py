@@ -139,7 +139,10 @@ class PreparedScene:
         self.light_spec = light_specs(self.lights)      # each light as the kernels read it
         self.settings = scene.settings
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
-        if self.fogs or self.table.any_media:
+        self.atmosphere = list(getattr(scene, "atmosphere", []))
+        # media anywhere: interiors' or the atmosphere's
+        self.any_media = self.table.any_media or bool(self.atmosphere)
+        if self.fogs or self.any_media:
             # fog and media act only on rays outside every solid (not hollow) object
             self.solid, self.solid_objects, self.object_textures = solid_textures(scene.objects, len(textures))
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
@@ -148,7 +151,8 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
-        self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights)
+        self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights) and not (
+            self.atmosphere and any(li.media_attenuation for li in self.lights))
         # normal patterns: texture id -> transform from the frame of its points to world space
         self.normal_frames = {}
         if any(t.normal is not None for t in textures):

@@ -128,8 +128,10 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
-    # whether media scatter this light (media_interaction); media_attenuation acts on atmospheres only
+    # whether media scatter this light (media_interaction), and whether the atmosphere's media dim
+    # it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
+    media_attenuation: bool = False
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -227,6 +229,8 @@ class Scene:
     sky_sphere: SkySphere | None = None
     # fog { ... } statements (tracer.fog.Fog), all applied to every ray
     fogs: list = field(default_factory=list)
+    # media { } outside any object (tracer/media.py): seen by rays outside solid objects
+    atmosphere: list = field(default_factory=list)
 
     def add(self, node):
         self.objects.append(node)

@@ -91,11 +91,10 @@ class LightRules:
             self.fail(i, "area_illumination (full area lighting) is not supported yet")
         elif name in ("media_interaction", "media_attenuation"):
             on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
-            if name == "media_interaction":
-                light.media_interaction = on
-            elif on:
-                # it dims the light by the fog and atmospheric media its shadow rays cross
-                self.fail(i, "media_attenuation on (fog and atmospheric media dimming a light) is not supported yet")
+            setattr(light, name, on)
+            if name == "media_attenuation" and on:
+                # it dims the light by the fog too (refused in scenes with fog: sdl/loader.py)
+                light.media_attenuation_origin = self.token(i)
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
 

@@ -41,7 +41,8 @@ class MediaRules:
         return media
 
     def atmosphere_media(self, c):
-        self.fail(0, "atmospheric media (media { } outside an interior) is not supported yet")
+        """media { } as a statement: the atmosphere's."""
+        return "atmosphere", self.media(c[1:])
 
     def interior_media(self, c):
         return "media", c[0]
