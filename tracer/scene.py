@@ -132,6 +132,7 @@ class PointLight:
     # it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
     media_attenuation: bool = False
+    media_attenuation_origin: object = field(default=None, compare=False, repr=False)    # for messages
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
