@@ -88,11 +88,6 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
-        if self.scene.fogs:
-            for light in self.scene.lights:
-                if light.media_attenuation:
-                    raise SceneError.at(getattr(light, "media_attenuation_origin", None),
-                                        "media_attenuation on with fog (the fog dimming a light) is not supported yet")
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;

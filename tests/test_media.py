@@ -176,8 +176,6 @@ def test_bad_media_say_what_povray_says(body, expected):
 
 
 def test_refused_by_name():
-    with pytest.raises(SceneError, match=r"t.pov:1:39: media_attenuation on with fog"):
-        parse_text("light_source { 0, 1 media_attenuation on }\nfog { distance 3 color 1 }", "t.pov")
     with pytest.raises(SceneError, match=r"t.pov:1:30: 'density_file'"):
         parse_text("media { emission 1 density { density_file df3 \"x.df3\" } }", "t.pov")
 
@@ -196,6 +194,19 @@ def test_atmosphere_absorbs_and_dims_lights_that_ask():
     image, _ = render(parse_text(lit, "t.pov"), 1, 1, workers=1)
     # the light crosses 4 units, the view 2
     np.testing.assert_allclose(image[0, 0], np.exp(-2.0) * np.exp(-1.0), rtol=1e-9)
+
+
+def test_fog_dims_lights_with_media_attenuation():
+    """With media_attenuation the fog attenuates the light on its way (adding no fog colour to it, as
+    POV-Ray's shadow rays do), then the view: exp(-4/8) of the light, exp(-2/8) of the wall plus fog."""
+    base = ("global_settings { assumed_gamma 1 }\ncamera { location <0, 0, -2> look_at 0 }\n"
+            "plane { z, 0 pigment { rgb 1 } finish { ambient 0 diffuse 1 } hollow }\n"
+            "fog { distance 8 color rgb 0.5 }\nlight_source { <0, 0, -4>, 1 %s }")
+    view = np.exp(-2 / 8)
+    plain, _ = render(parse_text(base % "", "t.pov"), 1, 1, workers=1)
+    dimmed, _ = render(parse_text(base % "media_attenuation on", "t.pov"), 1, 1, workers=1)
+    np.testing.assert_allclose(plain[0, 0], view * 1.0 + (1 - view) * 0.5, rtol=1e-9)
+    np.testing.assert_allclose(dimmed[0, 0], view * np.exp(-4 / 8) + (1 - view) * 0.5, rtol=1e-9)
 
 
 def test_non_hollow_media_warn(capsys):

@@ -105,9 +105,19 @@ def apply(fogs, o, d, depth, color, transmit=None, generator=2) -> np.ndarray:
 
     ``transmit``, when given, is scaled in place by the brightness of what passes.
     """
+    kept, added = kept_and_added(fogs, o, d, depth, generator)
+    if transmit is not None:
+        transmit *= kept @ GREY
+    return added + kept * color
+
+
+def kept_and_added(fogs, o, d, depth, generator=2):
+    """What of the light behind ``fogs`` passes along rays o + t d over ``depth`` (inf: escaped),
+    and the fogs' own colour seen instead: (kept (N, 3), added (N, 3)).  Shadow rays keep only
+    the first, as in POV-Ray."""
     depth = np.where(np.isfinite(depth), depth, BOUND_HUGE)
-    kept = np.ones((len(color), 3))
-    added = np.zeros((len(color), 3))
+    kept = np.ones((len(o), 3))
+    added = np.zeros((len(o), 3))
     for fog in fogs:
         if abs(fog.distance) <= 1e-10:
             continue
@@ -115,6 +125,4 @@ def apply(fogs, o, d, depth, color, transmit=None, generator=2) -> np.ndarray:
         rgb, filt = fog.color[:3], fog.color[3]
         kept *= a[:, None] * ((1.0 - filt) + filt * rgb)
         added += (1.0 - a)[:, None] * rgb
-    if transmit is not None:
-        transmit *= kept @ GREY
-    return added + kept * color
+    return kept, added

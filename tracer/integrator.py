@@ -160,7 +160,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if k == 0:
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
-                    media_in[a])
+                    media_in[a], solid[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection and deeper:
             refl = ps.table.reflection[tex]
@@ -346,16 +346,33 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
 GREY = np.array([0.297, 0.589, 0.114])
 
 
-def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False):
+def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,
+                  solid=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
     crosses, as the light does, and dimmed by their media; by the atmosphere's
-    too where ``atmosphere``: the light's media_attenuation).
+    too where ``atmosphere``, and by the fog where ``fogged``: the light's media_attenuation).
     """
     n = len(p)
     light = np.ones((n, 3))
+
+    # how many solid objects the shadow ray is in, starting in its eye ray's: no fog or atmosphere there.
+    # Shadow hits carry no normals: a solid surface met again (a bit per texture, modulo 62) is left;
+    # met first, it is left while the ray is in some solid, else entered (as POV-Ray's list of interiors)
+    solid = np.zeros(n, np.int64) if solid is None else solid.copy()
+    entered = np.zeros(n, np.int64)
+
+    def dim(sel, depth):
+        # the atmosphere's media, then the fog, over a stretch of the shadow rays (POV-Ray's ComputeShadowMedia)
+        outside = solid[sel] == 0
+        sel, depth = sel[outside], depth[outside]
+        if atmosphere and len(sel):
+            light[sel] *= _atmosphere_on_shadow_rays(ps, origin[sel], l[sel], depth)
+        if fogged and len(sel):
+            light[sel] *= fog.kept_and_added(ps.fogs, origin[sel], l[sel], depth, ps.settings.noise_generator)[0]
+
     origin = p.copy()
     remaining = dist.copy()
     # a shadow ray starts in the interiors its eye ray was in
@@ -368,16 +385,13 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
         if not ps.any_transparency:
             blocked = shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
             light[rows[blocked]] = 0.0
-            if atmosphere:
-                free = rows[~blocked]
-                light[free] *= _atmosphere_on_shadow_rays(ps, origin[free], l[free], remaining[free])
+            free = rows[~blocked]
+            dim(free, remaining[free])
             break
         block = shadow_hit(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
         hit = block.found
-        if atmosphere:
-            # the stretch to the light, and to each blocker below
-            free = rows[~hit]
-            light[free] *= _atmosphere_on_shadow_rays(ps, origin[free], l[free], remaining[free])
+        free = rows[~hit]
+        dim(free, remaining[free])          # the stretch to the light (and to each blocker below)
         rows, block_t = rows[hit], block.t[hit]
         if not len(rows) or not ps.any_transparency:
             light[rows] = 0.0
@@ -394,9 +408,14 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             if ps.table.any_media:
                 light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
                 held[rows] ^= ps.table.media_bits[hit_interior]
-        if atmosphere:
-            light[rows] *= _atmosphere_on_shadow_rays(ps, origin[rows], l[rows], block_t)
             inside[rows] = np.where(leaving, -1, hit_interior)
+        dim(rows[~opaque], block_t[~opaque])         # POV-Ray leaves a shadow alone
+        if atmosphere or fogged:
+            bit = np.where(ps.solid[tex], np.left_shift(1, tex % 62), 0)
+            again = (entered[rows] & bit) != 0
+            leave = (bit != 0) & (again | (solid[rows] > 0))
+            solid[rows] += np.where(leave, -1, np.where(bit != 0, 1, 0))
+            entered[rows] = np.where(leave, entered[rows] & ~bit, entered[rows] | bit)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
@@ -419,7 +438,8 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
     return out
 
 
-def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False):
+def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
+                       solid=None):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -441,7 +461,8 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
         passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
-                               None if media_in is None else media_in[s_task[:m]], atmosphere)
+                               None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
+                               None if solid is None else solid[s_task[:m]])
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -465,7 +486,7 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None):
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
     (``lighting.lights_toward``)."""
@@ -481,18 +502,20 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
         held = None if media_in is None else media_in[rows]
+        within = None if solid is None else solid[rows]
         dims = bool(ps.atmosphere) and light.media_attenuation
+        fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
         if ps.light_spec[k, LIGHT.AREA] != 0:
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within)
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
 
 
-def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_in=None) -> np.ndarray:
+def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_in=None, solid=None) -> np.ndarray:
     """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
@@ -508,7 +531,7 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in)
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid)
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     compiled.get().illuminate(c(n), c(d), body, c(pigment), diffuse, brilliance, phong, phong_size, specular,

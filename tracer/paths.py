@@ -39,10 +39,11 @@ def supports(ps) -> bool:
     fogs = all(f.turbulence is None or not perlin for f in ps.fogs)
     normals = all(_normal_generator(ps, ps.table.textures[tid].normal) != 3 for tid in ps.normal_frames
                   if ps.table.textures[tid].normal.kind == "dents")
-    # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), and media
-    # integrated there (``tracer/media.py``)
+    # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), media
+    # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
+    fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals and not ps.any_media)
+            and fogs and normals and not ps.any_media and not fog_on_lights)
 
 
 def _normal_generator(ps, pattern) -> int:

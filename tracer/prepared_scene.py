@@ -152,7 +152,7 @@ class PreparedScene:
         self.any_reflection = bool(np.any(self.table.reflection > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights) and not (
-            self.atmosphere and any(li.media_attenuation for li in self.lights))
+            (self.atmosphere or self.fogs) and any(li.media_attenuation for li in self.lights))
         # normal patterns: texture id -> transform from the frame of its points to world space
         self.normal_frames = {}
         if any(t.normal is not None for t in textures):

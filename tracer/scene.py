@@ -128,11 +128,10 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
-    # whether media scatter this light (media_interaction), and whether the atmosphere's media dim
-    # it on the way (media_attenuation; interiors' media always do)
+    # whether media scatter this light (media_interaction), and whether the atmosphere's media and
+    # the fog dim it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
     media_attenuation: bool = False
-    media_attenuation_origin: object = field(default=None, compare=False, repr=False)    # for messages
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:

@@ -92,9 +92,6 @@ class LightRules:
         elif name in ("media_interaction", "media_attenuation"):
             on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
             setattr(light, name, on)
-            if name == "media_attenuation" and on:
-                # it dims the light by the fog too (refused in scenes with fog: sdl/loader.py)
-                light.media_attenuation_origin = self.token(i)
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
 
