@@ -224,3 +224,23 @@ def test_media_scene_matches_povray_at_320x240(render_both):
     reference, ours = render_both(SCENES / "70_media.pov", 320, 240)
     close = np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2
     assert close.mean() >= 0.995
+
+
+def test_jittered_media_stay_within_povrays_own_spread(povray, tmp_path):
+    """With jitter POV-Ray is not deterministic (its threads draw the random numbers): povc differs
+    from it by no more than 1.5 times what it differs from itself between +WT1 and +WT2."""
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+    from compare.povray import render_reference
+
+    text = (SCENES / "70_media.pov").read_text()
+    text = text.replace("scattering { 1, 0.35 } intervals 2", "scattering { 1, 0.35 } intervals 2 jitter 0.6")
+    text = text.replace("emission <1.2, 0.6, 0.2>", "emission <1.2, 0.6, 0.2> jitter 0.8")
+    scene = tmp_path / "jittered_media.pov"
+    scene.write_text(text)
+    one, two = (render_reference(scene, RenderOptions(width=160, height=120, extra=(f"+WT{n}",))).image.astype(int)
+                for n in (1, 2))
+    ours = render_uint8(scene, RenderOptions(width=160, height=120))[0].astype(int)
+    off = lambda a, b: (np.abs(a - b).max(axis=2) > 2).mean()
+    spread = max(off(one, two), 1.0 / one[..., 0].size)
+    assert off(ours, one) <= 1.5 * spread and off(ours, two) <= 1.5 * spread
