@@ -244,3 +244,22 @@ def test_jittered_media_stay_within_povrays_own_spread(povray, tmp_path):
     off = lambda a, b: (np.abs(a - b).max(axis=2) > 2).mean()
     spread = max(off(one, two), 1.0 / one[..., 0].size)
     assert off(ours, one) <= 1.5 * spread and off(ours, two) <= 1.5 * spread
+
+
+@pytest.mark.parametrize("edits", [
+    # method 2 (stratified samples, no jitter: deterministic), more intervals
+    {"scattering { 1, 0.35 } intervals 2": "scattering { 1, 0.35 } intervals 3 method 2 samples 4",
+     "emission <1.2, 0.6, 0.2>": "emission <1.2, 0.6, 0.2> method 2 samples 3 intervals 4"},
+    # hazy Mie and Rayleigh phases, deeper adaptive refinement, two media in one interior
+    {"scattering { 1, 0.35 } intervals 2": "scattering { 2, 0.35 } intervals 3 aa_level 5 aa_threshold 0.02 samples 3",
+     "absorption <0.15, 0.6, 0.9>": "absorption <0.15, 0.6, 0.9> scattering { 4, 0.3 }"},
+], ids=["method2", "phases"])
+def test_media_settings_match_povray(render_both, tmp_path, edits):
+    text = (SCENES / "70_media.pov").read_text()
+    for old, new in edits.items():
+        assert old in text
+        text = text.replace(old, new)
+    scene = tmp_path / "media_settings.pov"
+    scene.write_text(text)
+    reference, ours = render_both(scene, 160, 120)
+    assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995
