@@ -263,3 +263,25 @@ def test_media_settings_match_povray(render_both, tmp_path, edits):
     scene.write_text(text)
     reference, ours = render_both(scene, 160, 120)
     assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995
+
+
+def test_moved_copies_of_a_declared_object_carry_their_densities(render_both, tmp_path):
+    """object { Declared translate ... } twice: each copy's density pattern moves with it."""
+    scene = tmp_path / "copies.pov"
+    scene.write_text("#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0,0,-6> look_at 0 }\n"
+                     "light_source { <5,5,-5> color 1 }\n#declare S = sphere { 0, 1 pigment { rgbt 1 } hollow "
+                     "interior { media { emission 1 density { spherical } } } }\n"
+                     "object { S translate x*1.2 }\nobject { S scale 0.8 translate -x*1.2 }\n")
+    reference, ours = render_both(scene, 80, 60)
+    assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995
+
+
+def test_moved_declared_csg_with_density_media(render_both, tmp_path):
+    """The same for a declared union whose interior is given to the whole."""
+    scene = tmp_path / "csg_copies.pov"
+    scene.write_text("#version 3.7;\nglobal_settings { assumed_gamma 1 }\ncamera { location <0,0,-6> look_at 0 }\n"
+                     "#declare U = union { sphere { 0, 0.8 } sphere { x * 0.9, 0.6 } pigment { rgbt 1 } hollow "
+                     "interior { media { emission 1 density { spherical scale 0.8 } } } }\n"
+                     "object { U translate <0.6, 0.9, 0> }\nobject { U rotate z * 40 translate <-1.5, -0.6, 0> }\n")
+    reference, ours = render_both(scene, 80, 60)
+    assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995

@@ -108,11 +108,14 @@ class ModifierRules:
             return node
         textures = 0
         media_interior = None       # this object's interior with media, which later transforms move
+        media_token = None          # where it was given (None: a declared object's, moved)
         for i, mod in enumerate(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
                 if media_interior is not None:
                     media_interior.media = tuple(m.transformed(mod) for m in media_interior.media)
+                elif isinstance(node, Instance):
+                    media_interior = self._instance_media(node, i)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
             elif isinstance(mod, TextureEdit):
@@ -150,7 +153,7 @@ class ModifierRules:
                 node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
-        if media_interior is not None:
+        if media_interior is not None and media_token is not None:
             # rays see media only inside hollow objects, as in POV-Ray
             media_interior.hollow = bool(getattr(node, "hollow", False))
             if not media_interior.hollow:
@@ -217,6 +220,25 @@ class ModifierRules:
             if not isinstance(child, Instance):
                 stack.extend(child.children())
 
+    def _instance_media(self, node, i):
+        """For a moved copy of a declared object whose media have density patterns: its own copy of
+        the interior, the densities carried by the copy's transform (None when there is none)."""
+        target = node.target
+        def patterned(texture):
+            interior = getattr(texture, "interior", None)
+            return interior is not None and any(m.densities for m in interior.media)
+        inner = [n for n in _nodes(target) if n is not target and n.texture is not None and patterned(n.texture)]
+        if inner:
+            self.fail(i, "media with density patterns inside a moved copy of a declared CSG object "
+                      "(object { Declared transform }) are not supported yet")
+        if node.texture is not None or target.texture is None or not patterned(target.texture):
+            return None
+        interior = copy.copy(target.texture.interior)
+        texture = self._own_texture(node)
+        interior.media = tuple(m.transformed(node.transform) for m in interior.media)
+        texture.interior = interior
+        return interior
+
     def _own_texture(self, node) -> Texture:
         """The node's texture, ready to be modified in place (made from the default if none).
 
@@ -241,3 +263,17 @@ class ModifierRules:
             node.texture.layers[0] = flatten(node.texture.layers[0])
             return node.texture.layers[0]
         return node.texture
+
+
+def _nodes(root):
+    """Every node of an object tree (each once), instances' targets included."""
+    seen, stack = set(), [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        yield node
+        stack.extend(node.children())
+        if isinstance(node, Instance):
+            stack.append(node.target)
