@@ -20,6 +20,7 @@ from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
+from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
@@ -88,6 +89,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;

@@ -132,3 +132,26 @@ class MediaRules:
         return self.pigment_map(c)
 
 
+def mark_hollow_media(objects):
+    """Mark each interior with media hollow or not as its object is (a CSG's hollow handed down to
+    members that set none, as POV-Ray does): rays see media only in hollow objects, and POV-Ray
+    says nothing of media in solid ones, so povc warns."""
+    def walk(node, inherited, seen):
+        own = getattr(node, "hollow", None)
+        target = getattr(node, "target", None)          # a copy of a declared object is as hollow as it
+        if own is None and target is not None:
+            own = getattr(target, "hollow", None)
+        hollow = inherited if own is None else bool(own)
+        interior = getattr(node.texture, "interior", None) if node.texture is not None else None
+        if interior is not None and interior.media:
+            interior.hollow = hollow
+            if not hollow and interior.media[0].origin is not None:
+                _warn(interior.media[0].origin, "media in an object that is not hollow are not seen "
+                      "(as in POV-Ray): add 'hollow' to the object")
+        if id(node) not in seen:
+            seen.add(id(node))
+            for child in node.children():
+                walk(child, hollow, seen)
+
+    for obj in objects:
+        walk(obj, False, set())

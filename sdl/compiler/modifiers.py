@@ -18,7 +18,6 @@ from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light
-from .objects import _warn
 from ..materials import FinishEdit, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
@@ -108,7 +107,6 @@ class ModifierRules:
             return node
         textures = 0
         media_interior = None       # this object's interior with media, which later transforms move
-        media_token = None          # where it was given (None: a declared object's, moved)
         for i, mod in enumerate(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
@@ -137,7 +135,6 @@ class ModifierRules:
             elif isinstance(mod, Interior):
                 if mod.media:
                     mod = media_interior = copy.copy(mod)
-                    media_token = self.token(i)
                 self._set_interior(node, mod)
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
@@ -153,12 +150,6 @@ class ModifierRules:
                 node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
-        if media_interior is not None and media_token is not None:
-            # rays see media only inside hollow objects, as in POV-Ray
-            media_interior.hollow = bool(getattr(node, "hollow", False))
-            if not media_interior.hollow:
-                _warn(media_token, "media in an object that is not hollow are not seen "
-                      "(as in POV-Ray): add 'hollow' to the object")
         return node
 
     def _linked(self, node, link, i):
