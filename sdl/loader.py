@@ -20,6 +20,7 @@ from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
+from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
@@ -34,7 +35,7 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -88,6 +89,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
@@ -135,6 +137,8 @@ class _Builder:
             self.scene.sky_sphere = result
         elif isinstance(result, Fog):
             self.scene.fogs.append(result)
+        elif result[0] == "atmosphere":
+            self.scene.atmosphere.append(result[1])
         elif result[0] == "background":
             color = np.asarray(result[1], dtype=np.float64)
             self.scene.background = np.asarray(color, dtype=float)

@@ -14,6 +14,7 @@ import numpy as np
 from . import compiled
 from . import lighting as L
 from . import fog
+from . import media as M
 from . import noise
 from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
@@ -23,12 +24,13 @@ from .layers import blocker_filters, entries, scatter
 from .patterns.surface import Surface
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
-from .solids import camera_solids
+from .solids import camera_media, camera_solids
+from .fog import BOUND_HUGE
 from .tolerances import MAX_DISTANCE
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False) -> np.ndarray:
+          reflected=False, media_in=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -37,9 +39,12 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     ``solid`` counts the solid (not hollow) objects each ray is inside: fog
     acts only on rays outside them all, as in POV-Ray.  ``reflected``: the rays were
     mirrored on the way (``tracer/visibility.py``: they no longer see no_reflection objects).
+    ``media_in`` holds, as bits (``TextureTable.media_bits``), the interiors with media each
+    ray is in: several at once where such objects overlap, as POV-Ray keeps them.
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
+    media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
     color = sky(ps, d, ~hit.found)
@@ -47,18 +52,22 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     solid = np.zeros(n, np.int64) if solid is None else solid
+    if ps.atmosphere:
+        # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid)
     if ps.fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
-        fogged = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
+        fog_only = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
     else:
-        fogged = lambda c: c
+        fog_only = lambda c: c
+    fogged = fogged(fog_only) if ps.atmosphere else fog_only
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
-    if ps.fogs:
+    if ps.fogs or ps.any_media:
         # crossing a solid object's surface: into it where the surface faces the ray
         into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
         tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
@@ -72,19 +81,71 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     e = entries(ps, tex, ppoint, Surface(p, raw, d))
     r = e.row
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r], reflected)
+                         solid[rows][r], beyond[r], reflected, media_in[rows][r])
     color[rows] = scatter(e, seen, len(rows))
+    if ps.table.any_media:
+        # rays inside a solid (not hollow) object see no media, as in POV-Ray
+        seen = np.where(solid[rows] == 0, media_in[rows], 0)
+        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows])
     return fogged(color)
 
 
+def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid):
+    """A function wrapping the fog step ``then`` so that rays' colours (N, 3) are first changed by
+    the atmosphere's media over ``depth`` (where rays are outside solid objects)."""
+    rows = np.nonzero(solid == 0)[0]
+    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+
+    def light_at(j, points, rays):
+        return _light_for_media(ps, lights[j], points, medium[rows][rays], media_in[rows][rays])
+
+    def wrap(then):
+        def apply(color):
+            if len(rows):
+                through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
+                                             depth[rows], light_at)
+                color[rows] = color[rows] * through + added
+            return then(color)
+        return apply
+    return wrap
+
+
+def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) -> np.ndarray:
+    """Colours (N, 3) of rays that crossed media (from ``o`` along ``d`` for ``depth``, in the
+    interiors whose bits ``media_in`` holds, ``medium`` their refracting interior) before seeing
+    ``color``: dimmed by them and lit by what they emit and scatter."""
+    out = color.copy()
+    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+    for held in np.unique(media_in[media_in != 0]):
+        sel = np.nonzero(media_in == held)[0]
+
+        def light_at(j, points, rays, sel=sel, held=held):
+            return _light_for_media(ps, lights[j], points, medium[sel][rays], np.full(len(points), held))
+        through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
+                                     depth[sel], light_at)
+        out[sel] = color[sel] * through + added
+    return out
+
+
+def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
+    """(unit directions to light k (N, 3), the light reaching points ``p`` in ``medium`` and the
+    media ``media_in`` (N, 3), its shadows and the media on the way included), for scattering."""
+    towards, dist, attenuation = L.lights_toward(ps.light_positions[k:k + 1], ps.light_spec[k:k + 1], p)
+    l, reach, lit = _light_reaching(ps, k, ps.lights[k], p, towards[0], medium, towards[0], dist[0], attenuation[0],
+                                    media_in)
+    return l, np.where(lit[:, None], reach, 0.0)
+
+
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False) -> np.ndarray:
+                  reflected=False, media_in=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
     Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
-    ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface.
+    ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
+    the media it is in.
     """
+    media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     count, bailout = len(p), ps.settings.adc_bailout
     color = np.zeros((count, 3))
     through = np.ones((count, 3))           # what the layers so far let through
@@ -102,7 +163,8 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a]))
         if k == 0:
             top = normal
-        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a])
+        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
+                    media_in[a], solid[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -124,10 +186,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             g = np.nonzero(go)[0]
             color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
                                     w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None,
-                                    reflected=reflected)
+                                    reflected=reflected, media_in=media_in[g])
     for g, refl, normal, w, tex in mirrors:
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
-        seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True)
+        seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True,
+                     media_in=media_in[g])
         exponent = ps.table.finish[tex, FINISH.EXPONENT]
         if np.any(exponent != 1.0):
             seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
@@ -244,7 +307,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None, reflected=False):
+                raw=None, reflected=False, media_in=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
@@ -257,6 +320,9 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     hit_interior = table.interior[tex]
     leaving = (medium >= 0) & (medium == hit_interior)
     new_medium = np.where(leaving, -1, hit_interior)
+    # crossing a surface takes the ray into its interior's media, or out of them
+    media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
+    new_media_in = media_in ^ table.media_bits[hit_interior]
     iors = np.array([i.ior for i in table.interiors] + [1.0])     # index -1 is the air
     ratio = iors[medium] / iors[hit_interior]
     ratio = np.where(leaving, iors[hit_interior], ratio)
@@ -273,12 +339,14 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     if through.any():
         r = np.nonzero(through)[0]
         out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r],
-                                 solid=None if beyond is None else beyond[r], reflected=reflected)
+                                 solid=None if beyond is None else beyond[r], reflected=reflected,
+                                 media_in=new_media_in[r])
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
-                       solid=None if solid is None else solid[r], reflected=True)
+                       solid=None if solid is None else solid[r], reflected=True,
+                       media_in=media_in[r])
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out
@@ -311,28 +379,52 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
 GREY = np.array([0.297, 0.589, 0.114])
 
 
-def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
+def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,
+                  solid=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
-    crosses, as the light does).
+    crosses, as the light does, and dimmed by their media; by the atmosphere's
+    too where ``atmosphere``, and by the fog where ``fogged``: the light's media_attenuation).
     """
     n = len(p)
     light = np.ones((n, 3))
+
+    # how many solid objects the shadow ray is in, starting in its eye ray's: no fog or atmosphere there.
+    # Shadow hits carry no normals: a solid surface met again (a bit per texture, modulo 62) is left;
+    # met first, it is left while the ray is in some solid, else entered (as POV-Ray's list of interiors)
+    solid = np.zeros(n, np.int64) if solid is None else solid.copy()
+    entered = np.zeros(n, np.int64)
+
+    def dim(sel, depth):
+        # the atmosphere's media, then the fog, over a stretch of the shadow rays (POV-Ray's ComputeShadowMedia)
+        outside = solid[sel] == 0
+        sel, depth = sel[outside], depth[outside]
+        if atmosphere and len(sel):
+            light[sel] *= _atmosphere_on_shadow_rays(ps, origin[sel], l[sel], depth)
+        if fogged and len(sel):
+            light[sel] *= fog.kept_and_added(ps.fogs, origin[sel], l[sel], depth, ps.settings.noise_generator)[0]
+
     origin = p.copy()
     remaining = dist.copy()
     # a shadow ray starts in the interiors its eye ray was in
     inside = np.full(n, -1, np.int64) if medium is None else medium.copy()
+    held = np.zeros(n, np.int64) if media_in is None else media_in.copy()      # and its media
     rows = np.arange(n)
     while len(rows):
         ps.rays += len(rows)
         tol = ps.shadow_tolerance
         if not ps.any_transparency:
-            light[rows[shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)]] = 0.0
+            blocked = shadow_blocked(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
+            light[rows[blocked]] = 0.0
+            free = rows[~blocked]
+            dim(free, remaining[free])
             break
         block = shadow_hit(ps, origin[rows], l[rows], tol, remaining[rows] - tol)
         hit = block.found
+        free = rows[~hit]
+        dim(free, remaining[free])          # the stretch to the light (and to each blocker below)
         rows, block_t = rows[hit], block.t[hit]
         if not len(rows) or not ps.any_transparency:
             light[rows] = 0.0
@@ -350,7 +442,17 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None):
             hit_interior = ps.table.interior[tex]
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
             light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
+            if ps.table.any_media:
+                light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
+                held[rows] ^= ps.table.media_bits[hit_interior]
             inside[rows] = np.where(leaving, -1, hit_interior)
+        dim(rows[~opaque], block_t[~opaque])         # POV-Ray leaves a shadow alone
+        if atmosphere or fogged:
+            bit = np.where(ps.solid[tex], np.left_shift(1, tex % 62), 0)
+            again = (entered[rows] & bit) != 0
+            leave = (bit != 0) & (again | (solid[rows] > 0))
+            solid[rows] += np.where(leave, -1, np.where(bit != 0, 1, 0))
+            entered[rows] = np.where(leave, entered[rows] & ~bit, entered[rows] | bit)
         rows = rows[~opaque]
         origin[rows] = q[~opaque]
         remaining[rows] -= block_t[~opaque]
@@ -384,7 +486,24 @@ def blocker_surface(ps: PreparedScene, o, d, t, normal) -> Surface:
     return Surface(o + t[:, None] * d, L.face_forward(L.normalize(normal), d), d)
 
 
-def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
+def _atmosphere_on_shadow_rays(ps: PreparedScene, o, d, depth) -> np.ndarray:
+    """What (N, 3) the atmosphere's media let through along shadow rays over ``depth``."""
+    if not len(o):
+        return np.ones((0, 3))
+    return M.integrate(ps.atmosphere, [], o, d, depth, None, shadow=True)[0]
+
+
+def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarray:
+    """What (N, 3) the media shadow rays are in (bits ``media_in``) let through over ``depth``."""
+    out = np.ones((len(o), 3))
+    for held in np.unique(media_in[media_in != 0]):
+        sel = np.nonzero(media_in == held)[0]
+        out[sel] = M.integrate(ps.table.media_within(held), [], o[sel], d[sel], depth[sel], None, shadow=True)[0]
+    return out
+
+
+def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
+                       solid=None):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -405,7 +524,9 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None):
         kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
-        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]])
+        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
+                               None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
+                               None if solid is None else solid[s_task[:m]])
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -429,7 +550,7 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation):
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
     (``lighting.lights_toward``)."""
@@ -444,17 +565,21 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
+        held = None if media_in is None else media_in[rows]
+        within = None if solid is None else solid[rows]
+        dims = bool(ps.atmosphere) and light.media_attenuation
+        fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
         if ps.light_spec[k, LIGHT.AREA] != 0:
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within)
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
 
 
-def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.ndarray:
+def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_in=None, solid=None) -> np.ndarray:
     """Local illumination of hits at ``p`` with unit normals ``n`` facing the rays ``d``."""
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
@@ -470,7 +595,7 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k])
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid)
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
@@ -488,8 +613,9 @@ def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarr
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
-    solid = camera_solids(ps, o, d) if ps.fogs else None
-    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
+    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
+    held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
+    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
     return out
 
 

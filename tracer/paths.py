@@ -50,9 +50,11 @@ def supports(ps) -> bool:
     surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
     # faked caustics need the blockers' normals, which the kernel's shadow rays do not find
     surfaceless = surfaceless and not ps.any_caustics
-    # layered textures and texture maps are composited by numpy (``integrator.shade_entries``)
+    # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), media
+    # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
+    fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals and finishes and surfaceless)
+            and fogs and normals and finishes and surfaceless and not ps.any_media and not fog_on_lights)
 
 
 def _normal_generator(ps, pattern) -> int:

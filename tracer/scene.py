@@ -75,7 +75,8 @@ class Finish:
 
 @dataclass(eq=False)
 class Interior:
-    """What is inside a surface: its index of refraction, and how light fades through it."""
+    """What is inside a surface: its index of refraction, how light fades through it, and its
+    media (``tracer/media.py``), which rays see only in hollow objects, as in POV-Ray."""
     ior: float = 1.0
     fade_distance: float = 0.0
     fade_power: float = 0.0
@@ -83,6 +84,12 @@ class Interior:
     # POV-Ray's faked caustics: shadows through the surface brightened where it faces the light,
     # by 1 + |cos| ** caustics (45 times the value written)
     caustics: float = 0.0
+    media: tuple = ()
+    hollow: bool = False
+
+    @property
+    def has_media(self) -> bool:
+        return bool(self.media) and self.hollow
 
     @property
     def refracts(self) -> bool:
@@ -148,6 +155,10 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
+    # whether media scatter this light (media_interaction), and whether the atmosphere's media and
+    # the fog dim it on the way (media_attenuation; interiors' media always do)
+    media_interaction: bool = True
+    media_attenuation: bool = False
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -247,6 +258,8 @@ class Scene:
     sky_sphere: SkySphere | None = None
     # fog { ... } statements (tracer.fog.Fog), all applied to every ray
     fogs: list = field(default_factory=list)
+    # media { } outside any object (tracer/media.py): seen by rays outside solid objects
+    atmosphere: list = field(default_factory=list)
 
     def add(self, node):
         self.objects.append(node)

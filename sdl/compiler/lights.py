@@ -117,8 +117,17 @@ class LightRules:
             light.area = AreaLight(axis1, axis2, *sizes)
         elif name == "area_illumination":
             self.fail(i, "area_illumination (full area lighting) is not supported yet")
+        elif name in ("media_interaction", "media_attenuation"):
+            on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
+            setattr(light, name, on)
         else:
             setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
+
+    def light_media_interaction(self, c):
+        return ("media_interaction", c[0])
+
+    def light_media_attenuation(self, c):
+        return ("media_attenuation", c[0])
 
     def light_area(self, c):
         return ("area_light", c)

@@ -3,6 +3,8 @@ pigments, finishes, normals, interiors, clipped_by.
 """
 from __future__ import annotations
 
+import copy
+
 from lark import Token
 
 from tracer import Node, Texture, Transform
@@ -118,9 +120,14 @@ class ModifierRules:
             return node
         textures = 0
         interior = None
+        media_interior = None       # this object's interior with media, which later transforms move
         for i, mod in _expanded(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
+                if media_interior is not None:
+                    media_interior.media = tuple(m.transformed(mod) for m in media_interior.media)
+                elif isinstance(node, Instance):
+                    media_interior = self._instance_media(node, i)
             elif isinstance(mod, MaterialTransform):
                 if node.texture is not None:
                     node.texture = node.texture.transformed(mod.transform)
@@ -145,6 +152,8 @@ class ModifierRules:
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, Interior):
+                if mod.media:
+                    mod = media_interior = copy.copy(mod)
                 interior = mod
                 self._set_interior(node, mod)
             elif isinstance(mod, Linked):
@@ -228,6 +237,25 @@ class ModifierRules:
             if not isinstance(child, Instance):
                 stack.extend(child.children())
 
+    def _instance_media(self, node, i):
+        """For a moved copy of a declared object whose media have density patterns: its own copy of
+        the interior, the densities carried by the copy's transform (None when there is none)."""
+        target = node.target
+        def patterned(texture):
+            interior = getattr(texture, "interior", None)
+            return interior is not None and any(m.densities for m in interior.media)
+        inner = [n for n in _nodes(target) if n is not target and n.texture is not None and patterned(n.texture)]
+        if inner:
+            self.fail(i, "media with density patterns inside a moved copy of a declared CSG object "
+                      "(object { Declared transform }) are not supported yet")
+        if node.texture is not None or target.texture is None or not patterned(target.texture):
+            return None
+        interior = copy.copy(target.texture.interior)
+        texture = self._own_texture(node)
+        interior.media = tuple(m.transformed(node.transform) for m in interior.media)
+        texture.interior = interior
+        return interior
+
     def _own_texture(self, node) -> Texture:
         """The node's texture, ready to be modified in place (made from the default if none).
 
@@ -252,3 +280,17 @@ class ModifierRules:
             node.texture.layers[0] = flatten(node.texture.layers[0])
             return node.texture.layers[0]
         return node.texture
+
+
+def _nodes(root):
+    """Every node of an object tree (each once), instances' targets included."""
+    seen, stack = set(), [root]
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        yield node
+        stack.extend(node.children())
+        if isinstance(node, Instance):
+            stack.append(node.target)

@@ -23,6 +23,7 @@ from .functions import FunctionRules
 from .height_field import HeightFieldRules
 from .isosurface import IsosurfaceRules
 from .lights import LightRules
+from .media import MediaRules
 from .meshes import MeshRules
 from .modifiers import ModifierRules
 from .normals import NormalRules
@@ -50,7 +51,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
