@@ -349,10 +349,21 @@ class ObjectRules:
                 if isinstance(n, Lathe) and not n.closed:
                     self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
                                  f"CSG needs a closed profile)")
+            self._refuse_ovus(n, i, where)
             if isinstance(n, (HeightField, JuliaFractal)):
                 name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
                              f"crossing, not its inside)")
+            stack.extend(n.children())
+
+    def _refuse_ovus(self, node, i, where):
+        """An ovus lists only its crossings ahead of the ray (and the origin's inside-ness), as POV-Ray
+        reports them: povc's CSG needs the whole line's, so an ovus is refused there for now."""
+        stack = [node]
+        while stack:
+            n = stack.pop()
+            if isinstance(n, Ovus):
+                self.fail(i, f"an ovus {where} is not supported yet (povc's CSG needs all of its crossings)")
             stack.extend(n.children())
 
     # -- bicubic_patch ------------------------------------------------------------------
