@@ -14,7 +14,7 @@ from sdl.errors import SceneError
 from tracer.shapes import Ovus, Sphere
 
 RNG = np.random.default_rng(68)
-SCENE = Path(__file__).resolve().parent.parent / "scenes" / "68_ovus.pov"
+SCENE = Path(__file__).resolve().parent.parent / "scenes" / "73_ovus.pov"
 
 
 def _inside(o, p):
