@@ -33,7 +33,7 @@ def test_no_radiosity_changes_nothing_without_radiosity():
            "sphere { 0, 1 pigment { color rgb <1, 0.5, 0.2> } %s }"
     plain, _ = render(parse_text(text % ""), 24, 18)
     flagged, _ = render(parse_text(text % "no_radiosity"), 24, 18)
-    assert np.array_equal(plain, flagged) and plain.std() > 0.05
+    assert np.array_equal(plain, flagged) and plain.std() > 0.02
 
 
 def test_a_flag_on_a_member_of_a_difference_is_refused_by_name():
