@@ -5,9 +5,9 @@ POV-Ray clips the level to 0..9 and turns it into a set of flags
 flag where the feature is computed (``backend/render/trace.cpp``).  Level 9
 (and 10, 11) is everything.  Level 8 drops the "volume" features (fog,
 rainbows, media), radiosity, photons and subsurface light: of those, povc
-draws only fog, so level 8 is the scene without its fogs (the others are
-refused when a scene uses them; ``tests/test_cli_povray_style.py`` checks
-that they still are).  Levels 0-7 drop reflection, normals, refraction,
+draws fog and media, so level 8 is the scene without its fogs and media (the
+others are refused when a scene uses them; ``tests/test_cli_povray_style.py``
+checks that they still are).  Levels 0-7 drop reflection, normals, refraction,
 area lights or shadows, or use quick colours, in ways spread through the
 shading; povc refuses them by name rather than draw something else.
 """
@@ -47,4 +47,25 @@ def at_quality(scene, level: int):
         raise ValueError(refusal(level))
     if not flags(level) & QUALITY_FLAGS["fog, rainbows and media"]:
         scene.fogs = []
+        scene.atmosphere = []
+        for interior in _interiors(scene):
+            interior.media = ()
     return scene
+
+
+def _interiors(scene):
+    """Every interior of the scene's objects (the scene is compiled for this render alone)."""
+    seen, todo, found = set(), list(scene.objects), []
+    while todo:
+        item = todo.pop()
+        if id(item) in seen or item is None:
+            continue
+        seen.add(id(item))
+        if getattr(item, "interior", None) is not None:
+            found.append(item.interior)
+        todo.append(getattr(item, "texture", None))
+        todo.extend(getattr(item, "layers", ()))
+        todo.extend(t for _, t in getattr(item, "entries", ()))
+        if hasattr(item, "children"):
+            todo.extend(item.children())
+    return [i for i in {id(i): i for i in found}.values()]

@@ -1,3 +1,4 @@
+// povc: warn-pct=99.5 reason="povc crosses the patch's triangles with its mesh test, not bezier.cpp's own: 0.1-0.2% of pixels, on triangle edges, differ (99.81% at 80x60, 99.91% at 320x240)"
 // Bicubic patches: a saddle of type 1 cut to flatness 0.02, the same control points as type 0
 // with no flatness (u_steps and v_steps alone), a coarse patch of one piece (u_steps 0), a patch
 // squashed by a non-uniform scale (POV-Ray measures flatness after moving the points), a

@@ -20,7 +20,7 @@ from tracer.patterns.warps import TurbulenceWarp, Warp
 from tracer.normals import NO_PATTERN, Normal
 from tracer.textures import Average, Layered, TextureMap, is_composite
 
-from .values import Color, to_color, to_float, to_vector
+from .values import to_color, to_float, to_vector
 
 
 def _rgb(v, what):
@@ -436,21 +436,20 @@ def tiling(name, colors) -> PatternPigment:
 
 def block_pigments(name, edits):
     """``checker|brick|hexagon|… pigment { } pigment { } …``: whole pigments for the blocks (each
-    from black, as a pigment_map's entry); colours alone make the plain colour-list pigment."""
+    from black, as a pigment_map's entry); the blocks not given are black (POV-Ray's empty entries,
+    not the pattern's default colours).  Plain colours make the colour pigment the kernel knows."""
     pigments = [edit.apply(Solid((0, 0, 0))) for edit in edits]
+    blocks = 2 if name == "checker" else len(lookup(name).default_map)
+    if len(pigments) > blocks:
+        raise ValueError(f"{name} takes at most {blocks} pigments, not {len(pigments)}")
+    pigments = pigments + [Solid((0, 0, 0)) for _ in range(blocks - len(pigments))]
     if all(p.is_constant for p in pigments):
-        colors = [Color(list(p.color)) for p in pigments]
-        return checker(colors) if name == "checker" else tiling(name, colors)
+        if name == "checker":
+            return Checker(pigments[0].color, pigments[1].color)
+        return PatternPigment(name, [(float(i), p.color) for i, p in enumerate(pigments)])
     if name == "checker":
-        if len(pigments) > 2:
-            raise ValueError(f"checker takes at most 2 pigments, not {len(pigments)}")
-        defaults = [Solid((0, 0, 1)), Solid((0, 1, 0))]
-        return PigmentChecker(*(pigments + defaults[len(pigments):])[:2])
-    defaults = [Solid(c) for _, c in lookup(name).default_map]
-    if len(pigments) > len(defaults):
-        raise ValueError(f"{name} takes at most {len(defaults)} pigments, not {len(pigments)}")
-    entries = [(float(i), p) for i, p in enumerate(pigments + defaults[len(pigments):])]
-    return PatternPigment(name, PigmentMap(entries))
+        return PigmentChecker(*pigments)
+    return PatternPigment(name, PigmentMap([(float(i), p) for i, p in enumerate(pigments)]))
 
 
 def checker(colors) -> Checker:

@@ -173,8 +173,19 @@ FOGGY = SCENE + "fog { distance 3 color rgb <0.6, 0.7, 0.9> }\n"
 
 @pytest.mark.parametrize("quality", ["+Q8", "+Q9"])
 def test_quality_8_drops_fog_as_povray_does(run_both, quality):
-    """+Q8 is +Q9 without fog (and media, radiosity, photons, subsurface: refused anyway)."""
+    """+Q8 is +Q9 without fog (and media; radiosity, photons, subsurface: refused anyway)."""
     ref, ours = run_both(["foggy.pov", "+W64", "+H48", "-D", quality], files={"foggy.pov": FOGGY})
+    assert_same_output(ref, ours)
+
+
+MISTY = SCENE + ("media { absorption 0.3 }\n"
+                 "box { <-3, -0.5, -3>, <3, 3, 3> pigment { rgbf 1 } hollow interior { media { emission 0.2 } } }\n")
+
+
+@pytest.mark.parametrize("quality", ["+Q8", "+Q9"])
+def test_quality_8_drops_media_as_povray_does(run_both, quality):
+    """+Q8 leaves out the atmosphere's and the objects' media too."""
+    ref, ours = run_both(["misty.pov", "+W48", "+H36", "-D", quality], files={"misty.pov": MISTY})
     assert_same_output(ref, ours)
 
 
@@ -196,12 +207,10 @@ def test_quality_8_differs_from_9_when_there_is_fog(run_both):
     "rainbow { angle 42 width 5 distance 1000 direction z color_map { [0 rgbf 1] [1 rgbf 1] } }",
     "global_settings { radiosity { } }",
     "global_settings { photons { count 100 } }",
-    "media { emission 0.1 }",
-    "sphere { 0, 1 pigment { rgbf 1 } hollow interior { media { emission 1 } } }",
     "sphere { 0, 1 finish { subsurface { translucency 1 } } }",
 ])
 def test_what_quality_8_drops_besides_fog_is_still_refused(statement):
-    """compare.quality draws +Q8 as the scene without fog: right only while these stay refused.
+    """compare.quality draws +Q8 as the scene without fog and media: right only while these stay refused.
     When one is implemented, compare.quality.at_quality must drop it at level 8 too."""
     import sdl
 

@@ -93,7 +93,13 @@ def test_the_kernels_illumination_equals_the_numpy_oracle():
     highlights = np.array([1, 0, 1], np.int64)
     start = rng.uniform(0, 0.2, (n_pts, 3))
     got = start.copy()
-    compiled.get().illuminate(n, d, body, pigment, *finish, l, reach, lit, highlights, got)
+    # no iridescence nor crand here (tests/test_finishes.py checks those): zero finish rows
+    from tracer import noise
+    from tracer.compiled.layout import FINISH
+    points = rng.normal(size=(n_pts, 3))
+    values, h = noise.tables()
+    compiled.get().illuminate(n, d, points, body, pigment, np.zeros((n_pts, FINISH.WIDTH)), *finish, l, reach, lit,
+                              highlights, np.array([0.7, 0.52, 0.48]), 2, values, h, got)
     want = oracle.shade(n, d, body, pigment, *finish, l, reach, lit, highlights, start.copy())
     assert lit.sum() > 500 and np.abs(got - start).max() > 0.1
     np.testing.assert_allclose(got, want, rtol=1e-12, atol=1e-12)

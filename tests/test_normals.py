@@ -94,7 +94,7 @@ def test_frames_of_transformed_csg_and_instances():
 
 
 @pytest.mark.parametrize("text, message", [
-    ("sphere { 0, 1 normal { bumps warp { turbulence 0.3 } } }", "'warp' is a POV-Ray keyword povc does not support yet"),
+    ("sphere { 0, 1 normal { bumps warp { turbulence 0.3 } } }", "warp in a normal is not supported yet"),
     ("#declare S = sphere { 0, 1 normal { bumps } }\nobject { S translate x }\nobject { S }",
      "normal{} inside a transformed instance is not supported yet"),
 ])

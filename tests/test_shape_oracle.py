@@ -37,9 +37,10 @@ def _rays(seed, n=4000):
 # tested on their own: the superellipsoid against its implicit function
 # (test_superellipsoid.py), the polynomial surfaces against numpy's roots and the
 # primitives they can be written as (test_polynomial.py), the blob against its sampled
-# field (test_blob.py), prism, lathe, sor, text glyphs, meshes and polygons in their own files
+# field (test_blob.py), prism, lathe, sor, text glyphs, meshes, polygons, bicubic patches
+# (test_bicubic_patch.py) and the ovus (test_ovus.py) in their own files
 OWN_TESTS = {"superellipsoid", "poly", "cubic", "quartic", "blob", "prism", "lathe", "sor", "glyph", "mesh",
-             "mesh2", "polygon"}
+             "mesh2", "polygon", "bicubic_patch", "ovus"}
 
 
 def test_every_registered_primitive_has_an_oracle():
