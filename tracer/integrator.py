@@ -335,10 +335,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     direction[ok] = L.normalize(ratio[ok, None] * d[ok]
                                 + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
     out = np.zeros((len(p), 3))
-    through = ~total
-    if through.any():
+    # POV-Ray traces a ray going straight on (no change of index) at its parent's trace level
+    for through, next_level in ((ok, level + 1), (~bends, level)):
+        if not through.any():
+            continue
         r = np.nonzero(through)[0]
-        out[r] = filt[r] * trace(ps, p[r], direction[r], level + 1, weight[r], medium=new_medium[r],
+        out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], medium=new_medium[r],
                                  solid=None if beyond is None else beyond[r], reflected=reflected,
                                  media_in=new_media_in[r])
     if total.any():
