@@ -20,6 +20,6 @@ def explain_pixel(scene_path, x: int, y: int, options: RenderOptions) -> str:
     model = load(Path(scene_path), options)
     if not (0 <= x < options.width and 0 <= y < options.height):
         raise ValueError(f"pixel ({x}, {y}) is outside the {options.width}x{options.height} image")
-    o, d = model.camera.primary_rays(options.width, options.height, [y], [x])
+    o, d, _ = model.camera.primary_rays(options.width, options.height, [y], [x])
     report = explain_ray(model, o[0], d[0])
     return f"pixel ({x}, {y}) of {options.width}x{options.height}\n" + format_report(report)

@@ -190,7 +190,7 @@ def acne_expectation(width: int, height: int):
     import sdl
 
     model = sdl.load_scene(scene_path("acne_sphere"), width=width, height=height)
-    o, d = model.camera.primary_rays(width, height)
+    o, d, _ = model.camera.primary_rays(width, height)
     c, r = np.asarray(ACNE_SPHERE["center"]), ACNE_SPHERE["radius"]
     oc = o - c
     a = np.einsum("ij,ij->i", d, d)

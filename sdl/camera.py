@@ -1,10 +1,12 @@
-"""POV-Ray's perspective camera semantics (3.5+ syntax).
+"""POV-Ray's camera semantics (3.5+ syntax), for every camera type.
 
 The camera keywords only record vectors; POV-Ray then applies them in a
 fixed order whatever order they were written in: right, direction, angle,
 up, sky, location, look_at, and the transforms last.  ``angle`` rescales
-``direction`` from the length of ``right``; ``look_at`` rebuilds the basis
-from ``sky`` keeping the current lengths and the handedness.
+``direction`` from the length of ``right`` (perspective and orthographic only; the other
+types take it as their field of view, a spherical camera takes two);
+``look_at`` rebuilds the basis from ``sky`` keeping the current lengths and
+the handedness.  Focal blur and a camera ``normal`` are refused by name.
 """
 from __future__ import annotations
 
@@ -32,8 +34,15 @@ class CameraSpec:
     sky: np.ndarray = field(default_factory=lambda: _v((0, 1, 0)))
     look_at: np.ndarray | None = None
     angle: float | None = None
+    angles: tuple | None = None                 # a spherical camera's angle H, V
     transform: Transform = IDENTITY
-    orthographic: bool = False
+    kind: str = "perspective"                   # a key of tracer.camera.KINDS
+    aperture: float = 0.0                       # focal blur (refused when it would blur)
+    blur_samples: float = 0.0
+    focal_point: np.ndarray | None = None
+    confidence: float = 0.9
+    variance: float = 1e-4
+    normal: object = None                       # a camera normal (refused)
     given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
 
@@ -44,7 +53,18 @@ class CameraSpec:
         """The final camera vectors; ValueError for an impossible camera."""
         location, direction = self.location.copy(), self.direction.copy()
         up, right, sky = self.up.copy(), self.right.copy(), self.sky.copy()
-        if self.angle is not None:
+        if self.normal is not None:
+            raise ValueError("a normal in a camera (perturbed camera rays) is not supported yet")
+        if self.aperture != 0 and self.blur_samples > 0:
+            raise ValueError("focal blur (camera aperture with blur_samples) is not supported yet")
+        planar = self.kind in ("perspective", "orthographic")
+        if self.angle is not None and self.angle < 0:
+            raise ValueError("Negative viewing angle.")
+        if self.angles is not None and self.kind != "spherical":
+            raise ValueError(f"only a spherical camera's angle takes two values, not the {self.kind} camera's")
+        if self.angles is not None and min(self.angles) < 0:
+            raise ValueError("Negative horizontal or vertical angle not allowed.")
+        if self.angle is not None and planar:
             if not 0 <= self.angle < 180:
                 raise ValueError("camera angle must be between 0 and 180 degrees")
             if self.angle > 0:
@@ -64,12 +84,16 @@ class CameraSpec:
             up = np.cross(d, r) * u_len
             direction = d * d_len
             right = r * (r_len if handedness > 0 else -r_len)
-        if self.orthographic and (not ({"up", "right"} & self.given) or self.angle is not None):
+        if self.kind == "orthographic" and (not ({"up", "right"} & self.given) or self.angle is not None):
             # the same image area as the perspective camera would show at the look_at distance
             target = self.look_at if self.look_at is not None else _v((0, 0, 1))
             k1, k2 = np.linalg.norm(target - location), np.linalg.norm(direction)
             if k1 > EPSILON and k2 > EPSILON:
                 right, up = right * (k1 / k2), up * (k1 / k2)
         t = self.transform
-        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right),
-                      orthographic=self.orthographic)
+        angle = 90.0 if self.angle is None or planar else self.angle
+        h_angle, v_angle = (360.0, 180.0) if self.angles is None else self.angles
+        if self.kind == "spherical" and self.angle is not None and self.angles is None:
+            h_angle, v_angle = self.angle, self.angle / 2      # 'angle H' alone: V is half of it
+        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right), kind=self.kind,
+                      angle=angle, h_angle=h_angle, v_angle=v_angle)

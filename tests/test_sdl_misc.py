@@ -62,16 +62,13 @@ def test_declared_camera():
     assert np.allclose(scene.camera.location, (0, 1, -5))
 
 
-@pytest.mark.parametrize("text, message", [
-    ("camera { cylinder 1 location -z }", r"t.pov:1:10: the cylinder camera \('cylinder 1'\) is not supported"),
-    ("camera { fisheye }", "t.pov:1:10: 'fisheye' is a POV-Ray keyword povc does not support yet"),
-    ("camera { spherical }", "t.pov:1:10: the spherical camera is not supported yet"),
-    ("camera { panoramic }", "'panoramic' is a POV-Ray keyword"),
-    ("camera { ultra_wide_angle }", "'ultra_wide_angle' is a POV-Ray keyword"),
+@pytest.mark.parametrize("text, kind", [
+    ("camera { cylinder 1 location -z }", "cylinder 1"), ("camera { fisheye }", "fisheye"),
+    ("camera { spherical }", "spherical"), ("camera { panoramic }", "panoramic"),
+    ("camera { ultra_wide_angle }", "ultra_wide_angle"), ("camera { omnimax }", "omnimax"),
 ])
-def test_other_camera_types(text, message):
-    with pytest.raises(SceneError, match=message):
-        parse_text(text, "t.pov")
+def test_other_camera_types(text, kind):
+    assert parse_text(text, "t.pov").camera.kind == kind     # tests/test_cameras.py renders them
 
 
 # -------------------------------------------------------- #default, textures

@@ -17,7 +17,7 @@ from . import fog
 from .compiled.layout import LIGHT
 from .hit import Hit
 from .normals import perturb
-from .paths import trace_rays, trace_tile
+from .paths import trace_rays, trace_tile, untraced_black
 from .layers import blocker_filters, entries, scatter
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
@@ -416,14 +416,13 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None) -> np.
 
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
-    o, d = ps.scene.camera.rays_through(width, height, px, py)
-    d = L.normalize(d)
+    o, d, traced = ps.scene.camera.rays_through(width, height, px, py)
     if ps.path_tables is not None:
-        return trace_rays(ps, o, d)
+        return untraced_black(trace_rays(ps, o, d), traced)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid)
-    return out
+    return untraced_black(out, traced)
 
 
 def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:

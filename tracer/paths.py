@@ -19,7 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
-from .compiled.layout import (BUMPS, CAMERA, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
+from .compiled.layout import (BUMPS, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
                               SceneTables, table_row)
 from .patterns import Checker
 from .pigments import pigment_colors, sky
@@ -100,8 +100,7 @@ class PathTables:
         self.solid_texture = c(ps.solid if ps.fogs else np.ones(len(tb.textures)), np.int64)
         (self.normal_kind, self.normal_amount, self.normal_generator, self.normal_point, self.normal_linear,
          self.normal_inverse) = normal_tables(ps)
-        self.camera = table_row(CAMERA, LOCATION=camera.location, DIRECTION=camera.direction, RIGHT=camera.right,
-                                UP=camera.up, ORTHOGRAPHIC=float(camera.orthographic))
+        self.camera = camera.row()
 
     def scene_tables(self, solid) -> SceneTables:
         """The tables ``trace_paths`` takes after the geometry (``layout.SCENE_TABLES``), with
@@ -199,7 +198,13 @@ def trace_tile(ps, width: int, height: int, tile) -> np.ndarray:
     """Colour and transmittance (rows, columns, 4) of a tile of pixels, its rays made in the kernel."""
     rows, cols = tile
     n = len(rows) * len(cols)
-    o, d = np.empty((n, 3)), np.empty((n, 3))
+    o, d, traced = np.empty((n, 3)), np.empty((n, 3)), np.empty(n, np.int64)
     compiled.load().camera_rays(ps.path_tables.camera, width, height, int(cols[0]), int(rows[0]), len(cols),
-                                len(rows), o, d)
-    return trace_rays(ps, o, d).reshape(len(rows), len(cols), 4)
+                                len(rows), o, d, traced)
+    return untraced_black(trace_rays(ps, o, d), traced != 0).reshape(len(rows), len(cols), 4)
+
+
+def untraced_black(colors, traced) -> np.ndarray:
+    """``colors`` (N, 4) with the pixels POV-Ray makes no camera ray for black and transparent."""
+    colors[~traced] = (0.0, 0.0, 0.0, 1.0)
+    return colors

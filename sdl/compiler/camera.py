@@ -33,11 +33,18 @@ class CameraRules:
             raise SceneError.at(keyword, str(e)) from None
         return spec
 
-    def cam_perspective(self, c):
-        return "orthographic", False
+    def _cam_kind(kind):
+        def rule(self, c):
+            return "kind", kind
+        return rule
 
-    def cam_orthographic(self, c):
-        return "orthographic", True
+    cam_perspective, cam_orthographic = _cam_kind("perspective"), _cam_kind("orthographic")
+
+    cam_fisheye, cam_ultra_wide_angle = _cam_kind("fisheye"), _cam_kind("ultra_wide_angle")
+
+    cam_omnimax, cam_panoramic = _cam_kind("omnimax"), _cam_kind("panoramic")
+
+    cam_spherical = _cam_kind("spherical")
 
     def _cam_vector(name):
         def rule(self, c):
@@ -50,13 +57,35 @@ class CameraRules:
 
     cam_sky, cam_direction = _cam_vector("sky"), _cam_vector("direction")
 
-    def cam_cylinder(self, c):
-        raise SceneError.at(c[0], f"the cylinder camera ('cylinder {self.num(c, 1):g}') is not "
-                            "supported yet: povc renders perspective and orthographic cameras")
+    cam_focal_point = _cam_vector("focal_point")
 
-    def cam_spherical(self, c):
-        raise SceneError.at(c[0], "the spherical camera is not supported yet: povc renders perspective and "
-                            "orthographic cameras")
+    def cam_cylinder(self, c):
+        number = int(self.num(c, 1, "a cylinder camera type"))
+        if number not in (1, 2, 3, 4):
+            raise SceneError.at(c[0], "Invalid cylinder camera type, valid are types 1 to 4.")
+        return "kind", f"cylinder {number}"
 
     def cam_angle(self, c):
         return "angle", self.num(c, 0, "a float angle")
+
+    def cam_angles(self, c):
+        """``angle H, V`` (a spherical camera's; V defaults to half of H)."""
+        h = self.num(c, 0, "a float angle")
+        return "angles", (h, h / 2 if c[1] is None else self.num(c, 1, "a float angle"))
+
+    def cam_aperture(self, c):
+        return "aperture", self.num(c, 0, "a float aperture")
+
+    def cam_blur_samples(self, c):
+        """``blur_samples [min,] max``: only the count that turns focal blur on is kept."""
+        first = self.num(c, 0, "a number of blur samples")
+        return "blur_samples", first if c[1] is None else self.num(c, 1, "a number of blur samples")
+
+    def cam_confidence(self, c):
+        return "confidence", self.num(c, 0, "a float confidence")
+
+    def cam_variance(self, c):
+        return "variance", self.num(c, 0, "a float variance")
+
+    def cam_normal(self, c):
+        return "normal", c[0]

@@ -116,7 +116,11 @@ BOUND_HUGE = 2.0e10             # the depth of rays that escape
 # ``trace_paths``'s ``settings`` and ``camera_rays``'s ``camera``.
 SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
                    "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR")
-CAMERA = _fields("CameraRow", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ORTHOGRAPHIC")
+# A camera: its type (below), its vectors after POV-Ray's rules (tracer/camera.py), its ``angle``
+# (degrees) and a spherical camera's two angles.
+CAMERA = _fields("CameraRow", "KIND", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ANGLE", "H_ANGLE", "V_ANGLE")
+(PERSPECTIVE, ORTHOGRAPHIC, FISHEYE, ULTRA_WIDE_ANGLE, OMNIMAX, PANORAMIC, CYLINDER_1, CYLINDER_2, CYLINDER_3,
+ CYLINDER_4, SPHERICAL) = range(11)
 # A fog's row of ``fogs``.
 FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
               "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")

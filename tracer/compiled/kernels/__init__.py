@@ -7,6 +7,7 @@
 * ``isosurface``, ``height_field``, ``julia``: the shapes searched with tables of their own.
 * ``rows``: the rows that need those tables; ``csg``: programs on interval lists.
 * ``closest``: the hierarchy walk (closest hit, shadows); ``hierarchy``: its build.
+* ``cameras``: every camera type's primary ray.
 * ``shading``, ``fog``, ``paths``: local illumination, fog, and whole ray trees; ``shadows``: shadow
   rays through transparent blockers; ``area_lights``: the rounds that sample area lights' grids.
 
@@ -16,6 +17,7 @@ compiles them just in time when that extension is missing.
 """
 
 from .area_lights import area_regions, area_requests, area_tasks
+from .cameras import camera_rays_at
 from .batch import lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
 from .function_vm import evaluate
@@ -30,6 +32,6 @@ from .shading import color_map, illuminate
 
 # every kernel the tracer calls (their argument types are in tracer/compiled/build.py)
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
-                                   camera_rays, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
+                                   camera_rays, camera_rays_at, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
                                    color_map, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions)}

@@ -4,9 +4,10 @@ import math
 
 import numpy as np
 
-from ..layout import BOUND_HUGE, CAMERA, LIGHT, POINT_LIGHT, SETTINGS
+from ..layout import BOUND_HUGE, LIGHT, POINT_LIGHT, SETTINGS
 from ..jit import kernel
 from .area_lights import area_shadows
+from .cameras import camera_ray, image_point
 from .closest import _closest
 from .fog import fog_along
 from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
@@ -14,24 +15,15 @@ from .shadows import pass_through
 from .vector import norm2
 
 
-def camera_rays(camera, width, height, x0, y0, columns, rows, o, d):
-    """Primary rays (unit directions) through the centres of a tile's pixels, row by row, as
-    ``Camera.rays_through`` and ``lighting.normalize`` make them.  ``camera``: location,
-    direction, right, up (3 each) and whether it is orthographic."""
+def camera_rays(camera, width, height, x0, y0, columns, rows, o, d, traced):
+    """Primary rays (unit directions) through the centres of a tile's pixels, row by row
+    (``cameras.camera_ray``); ``traced``: whether POV-Ray makes each ray."""
     i = 0
     for y in range(y0, y0 + rows):
-        v = 0.5 - (y + 0.5) / height
         for x in range(x0, x0 + columns):
-            u = (x + 0.5) / width - 0.5
-            for a in range(3):
-                offset = u * camera[CAMERA.RIGHT + a] + v * camera[CAMERA.UP + a]
-                if camera[CAMERA.ORTHOGRAPHIC] != 0:
-                    o[i, a], d[i, a] = camera[CAMERA.LOCATION + a] + offset, camera[CAMERA.DIRECTION + a]
-                else:
-                    o[i, a], d[i, a] = camera[CAMERA.LOCATION + a], camera[CAMERA.DIRECTION + a] + offset
-            length = math.sqrt(norm2(d[i, 0], d[i, 1], d[i, 2]))
-            if length > 0:
-                d[i, 0], d[i, 1], d[i, 2] = d[i, 0] / length, d[i, 1] / length, d[i, 2] / length
+            u, v = image_point(width, height, float(x), float(y))
+            t, o[i, 0], o[i, 1], o[i, 2], d[i, 0], d[i, 1], d[i, 2] = camera_ray(camera, u, v)
+            traced[i] = 1 if t else 0
             i += 1
 
 

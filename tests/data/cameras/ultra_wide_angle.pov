@@ -1,0 +1,3 @@
+// The ultra_wide_angle camera (tests/test_cameras.py compares it with POV-Ray).
+#include "_scene.inc"
+camera { ultra_wide_angle location <0, 1, -2> look_at <0, 0.5, 2> angle 120 }
