@@ -36,7 +36,7 @@ class CameraSpec:
     angle: float | None = None
     angles: tuple | None = None                 # a spherical camera's angle H, V
     transform: Transform = IDENTITY
-    kind: str = "perspective"                   # a key of tracer.camera.KINDS
+    camera_type: str = "perspective"            # a key of tracer.camera.KINDS
     aperture: float = 0.0                       # focal blur (refused when it would blur)
     blur_samples: float = 0.0
     focal_point: np.ndarray | None = None
@@ -57,11 +57,11 @@ class CameraSpec:
             raise ValueError("a normal in a camera (perturbed camera rays) is not supported yet")
         if self.aperture != 0 and self.blur_samples > 0:
             raise ValueError("focal blur (camera aperture with blur_samples) is not supported yet")
-        planar = self.kind in ("perspective", "orthographic")
+        planar = self.camera_type in ("perspective", "orthographic")
         if self.angle is not None and self.angle < 0:
             raise ValueError("Negative viewing angle.")
-        if self.angles is not None and self.kind != "spherical":
-            raise ValueError(f"only a spherical camera's angle takes two values, not the {self.kind} camera's")
+        if self.angles is not None and self.camera_type != "spherical":
+            raise ValueError(f"only a spherical camera's angle takes two values, not a {self.camera_type} camera's")
         if self.angles is not None and min(self.angles) < 0:
             raise ValueError("Negative horizontal or vertical angle not allowed.")
         if self.angle is not None and planar:
@@ -84,7 +84,7 @@ class CameraSpec:
             up = np.cross(d, r) * u_len
             direction = d * d_len
             right = r * (r_len if handedness > 0 else -r_len)
-        if self.kind == "orthographic" and (not ({"up", "right"} & self.given) or self.angle is not None):
+        if self.camera_type == "orthographic" and (not ({"up", "right"} & self.given) or self.angle is not None):
             # the same image area as the perspective camera would show at the look_at distance
             target = self.look_at if self.look_at is not None else _v((0, 0, 1))
             k1, k2 = np.linalg.norm(target - location), np.linalg.norm(direction)
@@ -93,7 +93,7 @@ class CameraSpec:
         t = self.transform
         angle = 90.0 if self.angle is None or planar else self.angle
         h_angle, v_angle = (360.0, 180.0) if self.angles is None else self.angles
-        if self.kind == "spherical" and self.angle is not None and self.angles is None:
+        if self.camera_type == "spherical" and self.angle is not None and self.angles is None:
             h_angle, v_angle = self.angle, self.angle / 2      # 'angle H' alone: V is half of it
-        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right), kind=self.kind,
+        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right), kind=self.camera_type,
                       angle=angle, h_angle=h_angle, v_angle=v_angle)

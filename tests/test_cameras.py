@@ -9,7 +9,8 @@ import numpy as np
 import pytest
 
 from compare.metrics import difference_metrics
-from sdl import SceneError, parse_text
+from sdl import SceneError, load_scene, parse_text
+from tracer import render
 from tracer.camera import Camera
 
 SCENES = Path(__file__).parent / "data" / "cameras"
@@ -76,9 +77,9 @@ def test_no_ray_outside_the_lens(kind, u, v):
     assert not ray(square(kind, angle=180), u, v)[2]
 
 
-def test_fisheye_corner_renders_black():
-    from sdl import load_scene
-    from tracer import render
+@pytest.mark.parametrize("kernels", ["", "hits"])      # the whole-path kernel, the numpy stages
+def test_fisheye_corner_renders_black(monkeypatch, kernels):
+    monkeypatch.setenv("POVC_KERNELS", kernels)
     scene = load_scene(SCENES / "fisheye.pov", width=40, height=30)
     image = render(scene, 40, 30)
     assert np.all(image[0, 0, :3] == 0) and image[15, 20, :3].max() > 0

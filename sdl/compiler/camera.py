@@ -35,7 +35,7 @@ class CameraRules:
 
     def _cam_kind(kind):
         def rule(self, c):
-            return "kind", kind
+            return "camera_type", kind
         return rule
 
     cam_perspective, cam_orthographic = _cam_kind("perspective"), _cam_kind("orthographic")
@@ -63,7 +63,7 @@ class CameraRules:
         number = int(self.num(c, 1, "a cylinder camera type"))
         if number not in (1, 2, 3, 4):
             raise SceneError.at(c[0], "Invalid cylinder camera type, valid are types 1 to 4.")
-        return "kind", f"cylinder {number}"
+        return "camera_type", f"cylinder {number}"
 
     def cam_angle(self, c):
         return "angle", self.num(c, 0, "a float angle")
