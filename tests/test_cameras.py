@@ -81,7 +81,7 @@ def test_no_ray_outside_the_lens(kind, u, v):
 def test_fisheye_corner_renders_black(monkeypatch, kernels):
     monkeypatch.setenv("POVC_KERNELS", kernels)
     scene = load_scene(SCENES / "fisheye.pov", width=40, height=30)
-    image = render(scene, 40, 30)
+    image, _ = render(scene, 40, 30, workers=1)
     assert np.all(image[0, 0, :3] == 0) and image[15, 20, :3].max() > 0
 
 
