@@ -19,7 +19,7 @@ from . import noise
 from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .normals import perturb
-from .paths import trace_rays, trace_tile
+from .paths import trace_rays, trace_tile, untraced_black
 from .layers import blocker_filters, entries, scatter
 from .patterns.surface import Surface
 from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
@@ -610,15 +610,14 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
 
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
-    o, d = ps.scene.camera.rays_through(width, height, px, py)
-    d = L.normalize(d)
+    o, d, traced = ps.scene.camera.rays_through(width, height, px, py)
     if ps.path_tables is not None:
-        return trace_rays(ps, o, d)
+        return untraced_black(trace_rays(ps, o, d), traced)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
-    return out
+    return untraced_black(out, traced)
 
 
 def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:

@@ -121,7 +121,11 @@ SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "A
 # exponent (1 / the exponent written), metallic reflection, conserve_energy, crand, and iridescence.
 FINISH = _fields("FinishRow", "REFLECTION_MIN:3", "FALLOFF", "FRESNEL", "EXPONENT", "METALLIC_REFLECTION",
                  "CONSERVE_ENERGY", "CRAND", "IRID", "IRID_THICKNESS", "IRID_TURBULENCE")
-CAMERA = _fields("CameraRow", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ORTHOGRAPHIC")
+# A camera: its type (below), its vectors after POV-Ray's rules (tracer/camera.py), its ``angle``
+# (degrees) and a spherical camera's two angles.
+CAMERA = _fields("CameraRow", "KIND", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ANGLE", "H_ANGLE", "V_ANGLE")
+(PERSPECTIVE, ORTHOGRAPHIC, FISHEYE, ULTRA_WIDE_ANGLE, OMNIMAX, PANORAMIC, CYLINDER_1, CYLINDER_2, CYLINDER_3,
+ CYLINDER_4, SPHERICAL) = range(11)
 # A fog's row of ``fogs``.
 FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
               "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")
