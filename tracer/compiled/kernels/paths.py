@@ -93,7 +93,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     within = solid.copy()              # how many solid objects each ray is in (fog stays outside them)
     weight, tint = np.ones(n), np.ones((n, 3))
     reflected = np.zeros(n, np.int64)  # 1 for rays mirrored somewhere on the way (no longer image rays)
-    depth = np.ones(n, np.int64)       # each ray's trace level (a ray going straight on keeps its parent's)
+    ray_level = np.ones(n, np.int64)   # each ray's trace level (a ray going straight on keeps its parent's)
     records, rays, level = 0, 0, 1
     for i in range(n):
         color[i, 0] = color[i, 1] = color[i, 2] = 0.0
@@ -214,7 +214,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
         nweight, nowner, nmedium = np.empty(2 * n), np.empty(2 * n, np.int64), np.empty(2 * n, np.int64)
         nwithin = np.empty(2 * n, np.int64)
         nreflected = np.empty(2 * n, np.int64)
-        ndepth = np.empty(2 * n, np.int64)
+        nlevel = np.empty(2 * n, np.int64)
         for i in range(n):
             r = owner[i]
             if n_fogs > 0 and within[i] == 0:
@@ -302,7 +302,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     rec_factor[records, 1] = tint[i, 1] * (f1 + p1 - q1)
                     rec_factor[records, 2] = tint[i, 2] * (f2 + p2 - q2)
                 records += 1
-            if depth[i] >= max_level:
+            if ray_level[i] >= max_level:
                 continue
             dn = dx * nx + dy * ny + dz * nz
             # what the surface reflects at this angle (``finish.py``), tinted by a metallic one's pigment
@@ -353,7 +353,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     nwithin[live] = beyond
                     nreflected[live] = 1 if total else reflected[i]     # POV-Ray mirrors it as a reflection
                     # POV-Ray traces a ray that goes straight on (no change of index) at its parent's level
-                    ndepth[live] = depth[i] + 1 if (total or bends) else depth[i]
+                    nlevel[live] = ray_level[i] + 1 if (total or bends) else ray_level[i]
                     live += 1
             # the mirrored ray, when it still matters
             w = weight[i] * m_factor
@@ -370,11 +370,11 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
             nweight[live], nowner[live], nmedium[live] = w, r, medium[i]
             nwithin[live] = within[i]
             nreflected[live] = 1
-            ndepth[live] = depth[i] + 1
+            nlevel[live] = ray_level[i] + 1
             live += 1
         n = live
         ro, rd, tint = nro[:n].copy(), nrd[:n].copy(), ntint[:n].copy()
         weight, owner, medium = nweight[:n].copy(), nowner[:n].copy(), nmedium[:n].copy()
-        within, reflected, depth = nwithin[:n].copy(), nreflected[:n].copy(), ndepth[:n].copy()
+        within, reflected, ray_level = nwithin[:n].copy(), nreflected[:n].copy(), nlevel[:n].copy()
         level += 1
     counts[0], counts[1] = records, rays
