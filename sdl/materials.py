@@ -391,7 +391,7 @@ def flatten(texture: Texture) -> Texture:
         return texture
     normal = None if texture.normal is None else texture.normal.transformed(texture.transform)
     return Texture(texture.pigment.transformed(texture.transform), texture.finish, IDENTITY,
-                   normal=normal)
+                   interior=texture.interior, normal=normal)
 
 
 def modify_texture(texture: Texture, item) -> Texture:

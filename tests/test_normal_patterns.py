@@ -111,7 +111,7 @@ def test_turbulence_warps_the_centre_once():
     """POV-Ray warps the hit point by the turbulence, then samples around the warped point."""
     source = PatternPigment("gradient", vector=np.array([0.0, 1.0, 0.0]))
     source.turbulence = np.array([0.4, 0.4, 0.4])
-    warped = source.warped(P)
+    warped = source.turbulent_points(P)
     assert not np.allclose(warped, P)
     got = perturb(Normal("gradient", source=source), IDENTITY, N, P)
     push = np.zeros_like(P)

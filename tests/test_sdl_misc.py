@@ -207,3 +207,10 @@ def test_block_patterns_take_a_pigment_per_block():
     assert np.allclose(colors[0, :3], 1.0) and np.allclose(colors[1, :3], 0.25)   # the gradient at x = 1.25
     with pytest.raises(SceneError, match="at most 2 pigments"):
         parse_text("sphere { 0, 1 pigment { checker pigment { bozo } pigment { rgb 0 } pigment { rgb 1 } } }")
+
+
+def test_an_interior_survives_a_normal_after_a_transform():
+    """A normal given after a transform flattens the texture: the interior stays the object's."""
+    scene = parse_text("plane { y, 10 interior { ior 1.1 caustics 1 } translate <5, 0, -10> normal { bumps 0.5 } }")
+    interior = scene.objects[0].texture.interior
+    assert interior is not None and interior.ior == 1.1 and interior.caustics == 45.0
