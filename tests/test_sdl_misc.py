@@ -214,3 +214,10 @@ def test_an_interior_survives_a_normal_after_a_transform():
     scene = parse_text("plane { y, 10 interior { ior 1.1 caustics 1 } translate <5, 0, -10> normal { bumps 0.5 } }")
     interior = scene.objects[0].texture.interior
     assert interior is not None and interior.ior == 1.1 and interior.caustics == 45.0
+
+
+def test_special_patterns_make_normals():
+    normal = parse_text("sphere { 0, 1 normal { mandel 50 bump_size 0.5 } }").objects[0].texture.normal
+    assert normal.kind == "mandel"
+    with pytest.raises(SceneError, match="'aoi' pattern in a normal"):
+        parse_text("sphere { 0, 1 normal { aoi } }")

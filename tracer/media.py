@@ -25,7 +25,6 @@ from __future__ import annotations
 from dataclasses import dataclass, field, replace
 
 import numpy as np
-from scipy.special import chdtri
 
 from .tolerances import MAX_DISTANCE
 from .transform import IDENTITY, Transform
@@ -95,6 +94,9 @@ class Media:
         chi-square confidence test."""
         if self.max_samples <= 1:
             return np.zeros(max(self.max_samples, 1))
+        # imported here, not at the top: scipy.special costs every povc process 0.3 s to start,
+        # and only media sampled by methods 1 and 2 need it
+        from scipy.special import chdtri
         t = chdtri(float(self.max_samples - 1), self.confidence)
         t = self.variance / t if t > 0.0 else self.variance * _EPSILON
         return t * chdtri(np.arange(1, self.max_samples + 1, dtype=float), self.confidence)

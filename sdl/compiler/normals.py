@@ -71,6 +71,14 @@ class NormalRules:
         arms = int(self.num(c, 1, f"a float number of {c[0]} arms"))
         return Normal(str(c[0]), source=PatternMod("arms", arms).apply(pattern_pigment(str(c[0]))))
 
+    def nrm_special_pattern(self, c):
+        """The fractals, image_pattern, density_file, tiling and pavement as normals (their values'
+        sampled gradient); slope, aoi and the object pattern need the hit, not a point."""
+        source = c[0]
+        if getattr(source, "needs_surface", False) or source.pattern == "object":
+            self.fail(0, f"the '{source.pattern}' pattern in a normal is not supported yet")
+        return Normal(source.pattern, source=source)
+
     def nrm_pigment_pattern(self, c):
         return Normal("pigment_pattern", source=c[0])
 
