@@ -13,6 +13,8 @@ shading; povc refuses them by name rather than draw something else.
 """
 from __future__ import annotations
 
+from tracer.node import walk
+
 # POV-Ray's quality flags and the set of them each level 0-9 has: data.
 QUALITY_FLAGS = {"full ambient": 0x001, "quick colours": 0x002, "shadows": 0x004,
                  "area lights": 0x008, "refraction": 0x010, "reflection": 0x020,
@@ -54,18 +56,17 @@ def at_quality(scene, level: int):
 
 
 def _interiors(scene):
-    """Every interior of the scene's objects (the scene is compiled for this render alone)."""
-    seen, todo, found = set(), list(scene.objects), []
-    while todo:
-        item = todo.pop()
-        if id(item) in seen or item is None:
-            continue
-        seen.add(id(item))
-        if getattr(item, "interior", None) is not None:
-            found.append(item.interior)
-        todo.append(getattr(item, "texture", None))
-        todo.extend(getattr(item, "layers", ()))
-        todo.extend(t for _, t in getattr(item, "entries", ()))
-        if hasattr(item, "children"):
-            todo.extend(item.children())
-    return [i for i in {id(i): i for i in found}.values()]
+    """Every interior of the scene's objects (the scene is compiled for this render alone): the
+    tracer keeps an object's interior with its texture (a composite's own, or a layer's)."""
+    found = {}
+    for node in walk(scene.objects):
+        todo = [node.texture]
+        while todo:
+            texture = todo.pop()
+            if texture is None:
+                continue
+            if getattr(texture, "interior", None) is not None:
+                found[id(texture.interior)] = texture.interior
+            todo.extend(getattr(texture, "layers", ()))
+            todo.extend(t for _, t in getattr(texture, "entries", ()))
+    return list(found.values())

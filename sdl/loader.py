@@ -15,6 +15,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
+from tracer.node import walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
@@ -90,7 +91,7 @@ class _Builder:
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
         mark_hollow_media(self.scene.objects)
-        if any(n.texture is not None and n.texture.normal is not None for n in _textured(self.scene.objects)):
+        if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
@@ -170,18 +171,6 @@ def _check_normal_patterns(scene):
             where = (node.origin or "<unknown>:0:0").rsplit(":", 2)
             raise SceneError(where[0], int(where[1]), int(where[2]), "No normal type given (a normal needs a pattern)")
         stack.extend((child, texture) for child in children)
-
-
-def _textured(objects):
-    """Every node of the object trees (each once)."""
-    seen, stack = set(), list(objects)
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        yield node
-        stack.extend(node.children())
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):

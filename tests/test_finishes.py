@@ -11,9 +11,10 @@ from compare.metrics import difference_metrics
 from compare.options import RenderOptions
 from compare.povc import render_uint8
 from compare.povray import render_reference
-from sdl import load_scene, parse_text
+from sdl import parse_text
 from sdl.errors import SceneError
-from tracer import render
+from tracer import paths, render
+from tracer.prepared_scene import PreparedScene
 from tracer.compiled.kernels.finish import metallic_fresnel, reflectivity
 from tracer.compiled.layout import FINISH, table_row
 
@@ -113,11 +114,13 @@ def test_bad_finishes_are_refused_with_their_place(block, message):
 
 
 def test_the_numpy_stages_shade_finishes_as_the_kernels_do(monkeypatch):
-    """Both paths run the same finish kernels: with and without ``trace_paths``, the same image."""
-    scene = SCENES / "68_finishes.pov"
-    whole, _ = render(load_scene(scene, width=48, height=36), 48, 36)
+    """Both paths run the same finish kernels: with and without ``trace_paths``, the same image
+    (scene 68 without its reflection exponents, which only numpy traces)."""
+    text = (SCENES / "68_finishes.pov").read_text().replace(" exponent 2", "").replace(" reflection_exponent 0.5", "")
+    assert paths.supports(PreparedScene(parse_text(text, width=48, height=36)))
+    whole, _ = render(parse_text(text, width=48, height=36), 48, 36)
     monkeypatch.setenv("POVC_KERNELS", "hits")         # the numpy stages, the kernels for hits only
-    staged, _ = render(load_scene(scene, width=48, height=36), 48, 36)
+    staged, _ = render(parse_text(text, width=48, height=36), 48, 36)
     assert np.allclose(whole, staged, atol=1e-9) and whole.std() > 0.05
 
 

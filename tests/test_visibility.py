@@ -8,7 +8,8 @@ import pytest
 
 from compare.metrics import difference_metrics
 from sdl import SceneError, load_scene, parse_text
-from tracer import render
+from tracer import paths, render
+from tracer.prepared_scene import PreparedScene
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 SCENE = SCENES / "71_no_image_reflection.pov"
@@ -58,6 +59,7 @@ sphere { <0, 1.2, 0>, 0.6 pigment { color rgb <1, 0, 0> } %s }"""
 
 
 def test_the_numpy_stages_hide_what_the_kernels_hide(monkeypatch):
+    assert paths.supports(PreparedScene(load_scene(SCENE, width=48, height=36)))     # the kernels trace it whole
     whole, _ = render(load_scene(SCENE, width=48, height=36), 48, 36)
     monkeypatch.setenv("POVC_KERNELS", "hits")         # the numpy stages, the kernels for hits only
     staged, _ = render(load_scene(SCENE, width=48, height=36), 48, 36)

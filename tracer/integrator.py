@@ -203,9 +203,8 @@ def reflectivity(ps: PreparedScene, tex, cos, medium, pigment):
     ``tex`` whose normals make cosine ``cos`` with the reversed rays (``kernels/finish.py``)."""
     tb = ps.table
     hit = tb.interior[tex]
-    ior = np.array([1.0] + [i.ior for i in tb.interiors])      # by interior index + 1 (0: the air)
     leaving = (medium >= 0) & (medium == hit)
-    ratio = np.where(leaving, 1.0 / ior[hit + 1], ior[hit + 1] / ior[np.where(medium >= 0, medium, -1) + 1])
+    ratio = np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
     out = np.empty((len(tex), 4))
     c = np.ascontiguousarray
     compiled.get().reflectivities(c(tb.finish), c(np.broadcast_to(tb.reflection, (len(tb.textures), 3))),
@@ -323,7 +322,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     # crossing a surface takes the ray into its interior's media, or out of them
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     new_media_in = media_in ^ table.media_bits[hit_interior]
-    iors = np.array([i.ior for i in table.interiors] + [1.0])     # index -1 is the air
+    iors = table.iors                                            # index -1 is the air
     ratio = iors[medium] / iors[hit_interior]
     ratio = np.where(leaving, iors[hit_interior], ratio)
     direction = d.copy()

@@ -19,6 +19,19 @@ from .hit import Hit
 from .intervals import Intervals, first_crossing
 from .transform import IDENTITY, Transform
 
+def walk(objects):
+    """Every node of the object trees (each once: a declared object placed twice is one node),
+    instances' targets included."""
+    seen, stack = set(), list(objects)
+    while stack:
+        node = stack.pop()
+        if id(node) in seen:
+            continue
+        seen.add(id(node))
+        yield node
+        stack.extend(node.children())
+
+
 _leaf_ids = itertools.count()
 
 

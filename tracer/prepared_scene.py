@@ -53,6 +53,11 @@ class TextureTable:
     interiors: list
 
     @functools.cached_property
+    def iors(self) -> np.ndarray:
+        """Each interior's index of refraction, and the air's (1) last: indexed by interior, -1 the air."""
+        return np.array([i.ior for i in self.interiors] + [1.0])
+
+    @functools.cached_property
     def any_media(self) -> bool:
         """Whether some interior holds media that rays see (``tracer/media.py``)."""
         return any(i.has_media for i in self.interiors)

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 from .compiled.layout import NO_IMAGE, NO_REFLECTION
 from .instance import Instance
+from .node import walk
 
 
 def hidden_bits(node) -> int:
@@ -22,11 +23,9 @@ def hidden_bits(node) -> int:
 
 def subtree_hidden_bits(node) -> int:
     """The flags of the node and of everything in it."""
-    bits, todo = 0, [node]
-    while todo:
-        n = todo.pop()
+    bits = 0
+    for n in walk([node]):
         bits |= hidden_bits(n)
-        todo.extend(n.children())
     return bits
 
 

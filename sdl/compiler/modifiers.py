@@ -10,6 +10,7 @@ from lark import Token
 from tracer import Node, Texture, Transform
 from tracer.clip import Bounded, Clipped, clipped
 from tracer.instance import Instance
+from tracer.node import walk
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
 from tracer.csg import CSG, Union
@@ -192,9 +193,9 @@ class ModifierRules:
         elif flag in ("no_image", "no_reflection"):
             setattr(node, flag, getattr(flag, "on", True))
         elif flag == "no_radiosity":
-            # hides the object from radiosity's rays; povc refuses radiosity itself, so without it
-            # the flag changes no pixel (as in POV-Ray)
-            node.no_radiosity = getattr(flag, "on", True)
+            # hides the object from radiosity's rays; povc refuses radiosity itself, and without
+            # it the flag changes no pixel (as in POV-Ray): nothing to keep
+            pass
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":
@@ -245,7 +246,7 @@ class ModifierRules:
         def patterned(texture):
             interior = getattr(texture, "interior", None)
             return interior is not None and any(m.densities for m in interior.media)
-        inner = [n for n in _nodes(target) if n is not target and n.texture is not None and patterned(n.texture)]
+        inner = [n for n in walk([target]) if n is not target and n.texture is not None and patterned(n.texture)]
         if inner:
             self.fail(i, "media with density patterns inside a moved copy of a declared CSG object "
                       "(object { Declared transform }) are not supported yet")
@@ -281,17 +282,3 @@ class ModifierRules:
             node.texture.layers[0] = flatten(node.texture.layers[0])
             return node.texture.layers[0]
         return node.texture
-
-
-def _nodes(root):
-    """Every node of an object tree (each once), instances' targets included."""
-    seen, stack = set(), [root]
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        yield node
-        stack.extend(node.children())
-        if isinstance(node, Instance):
-            stack.append(node.target)
