@@ -24,3 +24,15 @@ class Light:
             looks_like.no_shadow = True
             looks_like.transformed(t)
         return Light(self.light.transformed(t), self.origin, looks_like)
+
+
+class LightUnion:
+    """A union of light sources only (``union { light_source { … } light_source { … } rotate … }``):
+    no object, only lights that move together; POV-Ray ignores its textures."""
+    kind = "light_source"
+
+    def __init__(self, lights: list[Light], origin: str):
+        self.lights, self.origin = list(lights), origin
+
+    def transformed(self, t: Transform) -> "LightUnion":
+        return LightUnion([light.transformed(t) for light in self.lights], self.origin)

@@ -15,7 +15,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.node import walk
+from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
@@ -27,7 +27,7 @@ from .directives import TokenStream
 from .errors import SceneError
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
-from .light import Light
+from .light import Light, LightUnion
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -50,6 +50,7 @@ class _Builder:
 
     def __init__(self, make_stream, width, height, robust_isosurfaces=False):
         self.scene = Scene()
+        self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces)
         self.stream = make_stream(self.evaluate)
@@ -128,10 +129,12 @@ class _Builder:
             return
         if isinstance(result, Node):
             self.scene.add(at_top_level(result))
-        elif isinstance(result, Light):
-            self.scene.lights.append(result.light)
-            if result.looks_like is not None:
-                self.scene.add(at_top_level(result.looks_like))
+            self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
+        elif isinstance(result, (Light, LightUnion)):
+            for light in result.lights if isinstance(result, LightUnion) else [result]:
+                self.scene.lights.append(light.light)
+                if light.looks_like is not None:
+                    self.scene.add(at_top_level(light.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
         elif isinstance(result, SkySphere):

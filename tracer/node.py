@@ -32,10 +32,45 @@ def walk(objects):
         stack.extend(node.children())
 
 
+def carried_lights(root: "Node", known_dark: set) -> list:
+    """The lights placed inside ``root``'s tree (POV-Ray's light_source in a union), each moved
+    by every transform above it, in ``root``'s parent's space; once per placement of a declared
+    object.  ``known_dark`` holds the ids of subtrees found without lights (kept by the caller
+    across calls, so a declared object placed many times is searched once)."""
+    carrying = _subtrees_with_lights(root, known_dark)
+    lights, stack = [], [(root, IDENTITY)] if id(root) in carrying else []
+    while stack:
+        node, outer = stack.pop()
+        here = node.transform.then(outer)
+        lights.extend(light.transformed(here) for light in node.carried_lights)
+        stack.extend((child, here) for child in node.children() if id(child) in carrying)
+    return lights
+
+
+def _subtrees_with_lights(root, known_dark) -> set:
+    """The ids of the nodes under ``root`` whose subtree carries a light (children decided first)."""
+    carrying, stack = set(), [(root, False)]
+    while stack:
+        node, children_done = stack.pop()
+        key = id(node)
+        if key in known_dark or (key in carrying and not children_done):
+            continue
+        if not children_done:
+            stack.append((node, True))
+            stack.extend((child, False) for child in node.children())
+        elif node.carried_lights or any(id(child) in carrying for child in node.children()):
+            carrying.add(key)
+        else:
+            known_dark.add(key)
+    return carrying
+
+
 _leaf_ids = itertools.count()
 
 
 class Node:
+    carried_lights = ()               # lights placed with this object, in its own space (carried_lights())
+
     def __init__(self, *, transform: Transform = IDENTITY, texture=None,
                  no_shadow: bool = False, inverse: bool = False, origin: str = ""):
         self.transform = transform

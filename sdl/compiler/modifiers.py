@@ -18,7 +18,7 @@ from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, To
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
-from ..light import Light
+from ..light import Light, LightUnion
 from ..materials import FinishEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
@@ -118,6 +118,12 @@ class ModifierRules:
                 if not isinstance(mod, Transform):
                     self.fail(i, "only transforms may modify a light_source here")
                 node = node.transformed(mod)
+            return node
+        if isinstance(node, LightUnion):
+            # a union of lights only: its transforms move them; POV-Ray ignores its textures
+            for mod in mods:
+                if isinstance(mod, Transform):
+                    node = node.transformed(mod)
             return node
         textures = 0
         interior = None

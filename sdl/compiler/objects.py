@@ -24,7 +24,7 @@ from tracer.shapes.julia import JuliaFractal
 
 from .. import values
 from ..errors import SceneError
-from ..light import Light
+from ..light import Light, LightUnion
 from ..values import to_vector
 
 
@@ -311,7 +311,7 @@ class ObjectRules:
         return self._instance(c[0].data, c[0])
 
     def _instance(self, target, token):
-        if isinstance(target, Light):
+        if isinstance(target, (Light, LightUnion)):
             return target.transformed(IDENTITY)
         if not isinstance(target, Node):
             raise SceneError.at(token, f"expected an object but found {values.type_name(target)}")
@@ -325,19 +325,30 @@ class ObjectRules:
 
     def csg(self, c):
         kind = str(c[0])
-        children, i = [], 1
-        while i < len(c) and isinstance(c[i], (Node, Light)):
-            if isinstance(c[i], Light):
-                self.fail(i, f"a light_source inside {kind} is not supported yet")
-            children.append(c[i])
+        members, lights, i = [], [], 1          # members: (index, object)
+        while i < len(c) and isinstance(c[i], (Node, Light, LightUnion)):
+            if isinstance(c[i], Node):
+                members.append((i, c[i]))
+            else:
+                lights.extend(c[i].lights if isinstance(c[i], LightUnion) else [c[i]])
+                # POV-Ray's CSG passes over a light; its looks_like is an object of the union
+                for light in lights:
+                    if light.looks_like is not None and kind != "union":
+                        self.fail(i, f"a light_source with looks_like inside {kind} is not supported yet")
             i += 1
+        if not members and kind == "union":
+            return self.apply_mods(LightUnion(lights, self.origin(c[0])), c[i:], i)
+        if not members:
+            self.fail(0, f"a {kind} of light sources only is not supported (POV-Ray makes it a union)")
         if kind != "union":
-            for k, child in enumerate(children, 1):
+            for k, child in members:
                 self._refuse_open_solids(child, k, f"inside {kind}")
                 if subtree_hidden_bits(child):
                     self.fail(k, f"no_image or no_reflection on a member of {kind} is not supported yet "
                                  "(on the whole object it is)")
+        children = [child for _, child in members] + [l.looks_like for l in lights if l.looks_like is not None]
         node = _CSG[kind](children, origin=self.origin(c[0]))
+        node.carried_lights = tuple(light.light for light in lights)
         return self.apply_mods(node, c[i:], i)
 
     def _refuse_open_solids(self, node, i, where):

@@ -21,7 +21,7 @@ from ..arrays import ElementRef, PovArray, Ref
 from ..camera import CameraSpec
 from ..errors import SceneError, UnsupportedFunction
 from ..lexer import PovToken
-from ..light import Light
+from ..light import Light, LightUnion
 from ..materials import Material
 from ..values import Color, Vector
 from .macros import Macro
@@ -46,7 +46,7 @@ class Unsupported:
 _VALUE_TYPES = [
     ((Function, PatternFunction, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"),
     (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
-    (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
+    (str, "STRING_ID"), ((Node, Light, LightUnion), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Media, "MEDIA_ID"),
     (ColorMap, "COLOR_MAP_ID"), (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"),
