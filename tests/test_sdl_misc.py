@@ -221,3 +221,10 @@ def test_special_patterns_make_normals():
     assert normal.kind == "mandel"
     with pytest.raises(SceneError, match="'aoi' pattern in a normal"):
         parse_text("sphere { 0, 1 normal { aoi } }")
+
+
+def test_hf_gray_16_in_global_settings_is_ignored_with_povrays_warning(capfd):
+    """POV-Ray 3.7 ignores hf_gray_16 as a global setting (grey output is +FNg) and says so."""
+    scene = parse_text("global_settings { hf_gray_16 on assumed_gamma 2 }\nsphere { 0, 1 }", width=4, height=3)
+    assert scene.settings.assumed_gamma == 2
+    assert "1:19: warning: in POV-Ray 3.7 and later 'hf_gray_16' is an option" in capfd.readouterr().err

@@ -1,6 +1,8 @@
 """global_settings { ... } and #default { ... }: settings for the whole scene."""
 from __future__ import annotations
 
+import sys
+
 import numpy as np
 
 from tracer import Settings
@@ -57,6 +59,13 @@ class SettingsRules:
     def number_of_waves(self, c):
         """number_of_waves: how many wave sources ripples and waves sum (at least 1, as POV-Ray makes it)."""
         return "number_of_waves", max(1, int(self.num(c, 0, "a float number_of_waves")))
+
+    def hf_gray_16(self, c):
+        """Ignored since POV-Ray 3.7, with its warning: grey output is an option (+FNg), not the scene's."""
+        t = c[0]
+        sys.stderr.write(f"{t.filename}:{t.line}:{t.column}: warning: in POV-Ray 3.7 and later 'hf_gray_16' "
+                         "is an option (+FNg, Grayscale_Output=true), not a global setting; it is ignored here\n")
+        return "hf_gray_16", None
 
     def charset_name(self, c):
         return str(c[0])
