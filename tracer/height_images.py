@@ -170,6 +170,13 @@ def file_type(path, keyword=None):
     return EXTENSIONS[suffix]
 
 
+def heights_of_rgb16(rgb16):
+    """The heights of 16-bit colour pixels (..., 3): their grey 0.297 r + 0.589 g + 0.114 b, * 65535."""
+    r, g, b = (float32(rgb16[..., c]) / np.float32(65535) for c in range(3))
+    grey_value = 0.297 * r.astype(np.float64) + 0.589 * g.astype(np.float64) + 0.114 * b.astype(np.float64)
+    return hf_value(grey_value * 65535.0)
+
+
 def heights_from_image(path, keyword=None):
     """The raw heights (rows, cols) of an image file as POV-Ray computes them, image row 0 first."""
     kind = file_type(path, keyword)
@@ -216,7 +223,18 @@ def heights_from_image(path, keyword=None):
         v = pixels.astype(np.int64)
         if grey:
             return hf_value(float32(v[:, :, 0]) / np.float32(65535) * np.float32(65535))
-        r, g, b = (float32(v[:, :, c]) / np.float32(65535) for c in range(3))
-        grey_value = 0.297 * r.astype(np.float64) + 0.589 * g.astype(np.float64) + 0.114 * b.astype(np.float64)
-        return hf_value(grey_value * 65535.0)
+        return heights_of_rgb16(v[:, :, :3])
     raise ValueError(f"a {fmt} image cannot make a height_field in povc")
+
+
+def heights_from_colors(colors, width, height):
+    """``function W, H { pigment { … } }``: POV-Ray samples the pigment at (i / (W - 1), j / (H - 1), 0)
+    into a 16-bit colour image (each channel * 65535, cast to 16 bits as C does), then reads that
+    image's heights as it reads any 16-bit colour image.  ``colors(u, v, w)`` gives (n, >= 3) colours."""
+    w, h = int(width + 0.5), int(height + 0.5)
+    if w < 2 or h < 2:
+        raise ValueError("a height field function needs at least 2 x 2 samples")
+    uu, vv = np.meshgrid(np.arange(w) / (w - 1), np.arange(h) / (h - 1))
+    rgb = np.asarray(colors(uu.ravel(), vv.ravel(), np.zeros(uu.size)), dtype=np.float64)[:, :3]
+    stored = wrapped_hf_value(float32(rgb) * np.float32(65535))
+    return heights_of_rgb16(stored.reshape(h, w, 3))

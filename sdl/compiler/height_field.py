@@ -14,7 +14,7 @@ tracer.shapes.julia does not implement are reported at the keyword.
 from __future__ import annotations
 
 from tracer.functions.pigment import PigmentFunction
-from tracer.height_images import REFUSED, heights_from_image
+from tracer.height_images import REFUSED, heights_from_colors, heights_from_image
 from tracer.shapes.height_field import HeightField, heights_from_function
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
@@ -62,7 +62,10 @@ class HeightFieldRules:
         height = self.num(c, 2, "a float height")
         fn = c[3].data
         if isinstance(fn, PigmentFunction):      # POV-Ray makes a colour image of it, then heights
-            self.fail(3, "a height_field made from a pigment function is not supported yet")
+            try:
+                return heights_from_colors(fn.colors, width, height)
+            except ValueError as e:
+                self.fail(1, str(e))
         fn = self.convert(3, fn, float_function)
         return heights_from_function(fn, width, height)
 
