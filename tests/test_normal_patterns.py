@@ -373,3 +373,22 @@ def test_bump_map_tilts_by_the_triangle_of_three_pixel_heights():
     # off a once-image the normal stays as it was
     once = Normal("bump_map", 2.0, image=ImageMap(pixels, once=True))
     assert np.allclose(perturb(once, IDENTITY, N[:1], np.array([[1.5, 0.5, 0.0]])), N[:1])
+
+
+FRACTAL_NORMALS = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 0, -3> look_at 0 angle 40 }
+light_source { <-3, 4, -5> rgb 1 }
+plane { z, 0 pigment { rgb 0.8 }
+  normal { mandel 40 exterior 1, 3 interior 1, 1 bump_size 0.6 scale 0.6 translate 0.3*x } }
+"""
+
+
+def test_fractal_normal_with_interior_and_exterior_types_matches_povray(render_both, tmp_path):
+    """A fractal normal takes the fractal's ``exterior``/``interior`` types as its pigment does
+    (textures/patterns/fractals1.pov and fractals2.pov use them)."""
+    scene = tmp_path / "fractal_normal.pov"
+    scene.write_text(FRACTAL_NORMALS)
+    reference, ours = render_both(scene, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5
+    assert reference.std() > 5
