@@ -295,6 +295,13 @@ class TextureEdit:
 
 
 @dataclass
+class InteriorTextureEdit:
+    """``interior_texture { … }`` of an object: a texture's edit, for the inside of its surface."""
+    edit: TextureEdit
+    kind = "interior_texture"
+
+
+@dataclass
 class LayeredEdit(TextureEdit):
     """``texture { ... } texture { ... } ...``: the layers' edits as written, the bottom one first."""
     layers: list = field(default_factory=list)

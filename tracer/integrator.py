@@ -76,7 +76,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         beyond = solid[rows]
     # the raw normal, facing the ray (normal patterns tilt it layer by layer)
     raw = L.face_forward(L.normalize(hit.normal[rows]), d)
-    tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
+    tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     e = entries(ps, tex, ppoint, Surface(p, raw, d))
     r = e.row
@@ -434,8 +434,11 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
         q = origin[rows] + block_t[:, None] * l[rows]
         ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
         surface = None
-        if ps.surface_patterns or ps.any_caustics:
-            surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit])
+        if ps.surface_patterns or ps.any_caustics or ps.any_interior_texture:
+            raw = blocker_normals(ps, origin[rows], l[rows], block_t, block.normal[hit])
+            tex = ps.facing_textures(tex, raw, l[rows])
+            # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
+            surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows])
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         light[rows] *= kept
@@ -474,17 +477,17 @@ def _caustics(ps: PreparedScene, tex, surface: Surface):
     return factor
 
 
-def blocker_surface(ps: PreparedScene, o, d, t, normal) -> Surface:
-    """The blockers shadow rays (unit ``d``) meet at ``t``, for slope and aoi: the kernel finds shadow
-    casters without their normals, so those are found again, by the nearest hit around ``t``."""
+def blocker_normals(ps: PreparedScene, o, d, t, normal) -> np.ndarray:
+    """The raw normals (N, 3) of the blockers shadow rays (unit ``d``) meet at ``t`` (for slope, aoi,
+    caustics and interior_texture): the kernel finds shadow casters without their normals, so those
+    are found again, by the nearest hit around ``t``."""
     normal = normal.copy()
     missing = np.nonzero(~normal.any(axis=1))[0]
     if len(missing) and ps.flat is not None:
         tol = ps.shadow_tolerance
         again = ps.flat.hit(o[missing], d[missing], t[missing] - tol, t[missing] + tol)
         normal[missing[again.found]] = again.normal[again.found]
-    # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
-    return Surface(o + t[:, None] * d, L.face_forward(L.normalize(normal), d), d)
+    return normal
 
 
 def _atmosphere_on_shadow_rays(ps: PreparedScene, o, d, depth) -> np.ndarray:

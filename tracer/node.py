@@ -76,6 +76,9 @@ class Node:
         self.transform = transform
         self.texture = texture        # tracer.scene.Texture or None (inherited)
         self.texture_id = -1          # assigned when the scene is prepared
+        # the texture of the surface's inside (POV-Ray's interior_texture), seen where the
+        # surface faces away from the ray; None: the parent's, else the texture
+        self.interior_texture = None
         self.no_shadow = no_shadow
         self.no_image = self.no_reflection = False    # which rays see it (tracer/visibility.py)
         self.inverse = inverse
@@ -88,6 +91,8 @@ class Node:
         self.transform = self.transform.then(t)
         if self.texture is not None:
             self.texture = self.texture.transformed(t)
+        if self.interior_texture is not None:
+            self.interior_texture = self.interior_texture.transformed(t)
         return self
 
     def clone(self) -> "Node":

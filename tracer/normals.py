@@ -206,7 +206,7 @@ def _average(pattern: Normal, m, q, generator, no_bump_scale):
 
 
 def normal_frames(objects) -> dict:
-    """For each node whose own texture has a normal pattern: the transform (id(node) -> Transform)
+    """For each node whose own texture (or interior_texture) has a normal pattern: the transform (id(node) -> Transform)
     from the frame its texture's points are resolved in (its parent's space) to world space.
 
     povc resolves a texture's point in the space of the node's parent, while
@@ -222,8 +222,8 @@ def normal_frames(objects) -> dict:
         if key in seen:
             return
         seen.add(key)
-        texture = getattr(node, "texture", None)
-        if texture is not None and texture.normal is not None:
+        texture, inside = getattr(node, "texture", None), getattr(node, "interior_texture", None)
+        if any(t is not None and getattr(t, "normal", None) is not None for t in (texture, inside)):
             prev = frames.get(id(node))
             if prev is None:
                 frames[id(node)] = frame

@@ -53,7 +53,8 @@ def supports(ps) -> bool:
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), media
     # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
-    return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
+    # interior_texture: which texture a hit shows depends on the side it is seen from (numpy's)
+    return (compiled.whole_paths() and not ps.composites and not ps.any_interior_texture and ps.flat is not None and not ps.general_root.items and clear
             and fogs and normals and finishes and surfaceless and not ps.any_media and not fog_on_lights)
 
 

@@ -116,24 +116,41 @@ class PreparedScene:
         seen = set()
         nodes = []
 
-        def visit(node: Node):
+        inside = {}                 # texture id -> the id of the texture of its surface's inside
+
+        def register(texture) -> int:
+            if is_composite(texture):
+                # layered textures and maps: a stand-in, and each plain layer its own id
+                return self.composites.register(texture, textures)
+            textures.append(texture)
+            return len(textures) - 1
+
+        def visit(node: Node, inherited_inside: int):
             if id(node) in seen:
                 return
             seen.add(id(node))
             nodes.append(node)
-            if is_composite(node.texture):
-                # layered textures and maps: a stand-in, and each plain layer its own id
-                node.texture_id = self.composites.register(node.texture, textures)
-            elif node.texture is not None:
-                node.texture_id = len(textures)
-                textures.append(node.texture)
+            if node.texture is not None:
+                node.texture_id = register(node.texture)
+            if node.interior_texture is not None:
+                # the inside shares the object's interior (POV-Ray's belongs to the object)
+                inner = node.interior_texture.copy()
+                inner.interior = getattr(node.texture, "interior", None)
+                inherited_inside = register(inner)
+            if node.texture_id >= 0 and inherited_inside >= 0:
+                inside[node.texture_id] = inherited_inside
             for child in node.children():
-                visit(child)
+                visit(child, inherited_inside)
 
         for obj in scene.objects:
-            visit(obj)
+            visit(obj, -1)
         self.nodes = nodes
         self.table = TextureTable.build(textures)
+        # interior_texture: per texture id, the texture seen where its surface faces away from the ray
+        self.inside_texture = np.arange(len(textures))
+        for outer, inner in inside.items():
+            self.inside_texture[outer] = inner
+        self.any_interior_texture = bool(inside)
         self.root = Union(scene.objects)
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
         noise.settings.generator = int(scene.settings.noise_generator)
@@ -168,14 +185,14 @@ class PreparedScene:
         self.any_media = self.table.any_media or bool(self.atmosphere)
         if self.fogs or self.any_media:
             # fog and media act only on rays outside every solid (not hollow) object
-            self.solid, self.solid_objects, self.object_textures = solid_textures(scene.objects, len(textures))
+            self.solid, self.solid_objects, self.object_textures = solid_textures(scene.objects, len(textures), self.inside_texture)
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = any(t.finish.reflects for t in textures)
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
-        # slope or aoi somewhere: shadow rays need their blockers' normals (``integrator.blocker_surface``)
+        # slope or aoi somewhere: shadow rays need their blockers' normals (``integrator.blocker_normals``)
         # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
         self.caustics = np.array([0.0 if t.interior is None else t.interior.caustics for t in self.table.textures])
         self.any_caustics = bool(np.any(self.caustics != 0))
@@ -190,6 +207,9 @@ class PreparedScene:
             for node in nodes:
                 if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
                     self.normal_frames[node.texture_id] = frames[id(node)]
+                inner = self.inside_texture[max(node.texture_id, 0)]
+                if node.texture_id >= 0 and inner != node.texture_id and textures[inner].normal is not None:
+                    self.normal_frames[inner] = frames[id(node)]
             for tid, owner in self.composites.owners.items():
                 # a layer of a composite: its point lives in the map's space, inside the owner's frame
                 if textures[tid].normal is not None and owner in self.normal_frames:
@@ -204,6 +224,13 @@ class PreparedScene:
             iso.gradient_found = 0.0
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
+
+    def facing_textures(self, tex, normal, d) -> np.ndarray:
+        """The texture ids hits show: a surface facing away from the ray (its raw ``normal`` along
+        ``d``) shows its object's interior_texture, where it has one (POV-Ray's rule)."""
+        if not self.any_interior_texture:
+            return tex
+        return np.where(np.einsum("ij,ij->i", normal, d) > 0, self.inside_texture[tex], tex)
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""

@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 
 
-def solid_textures(objects, count):
+def solid_textures(objects, count, inside_texture=None):
     """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
     and the same for each top-level object.
 
@@ -25,6 +25,8 @@ def solid_textures(objects, count):
         last = inherited if hollow is None else bool(hollow)
         if node.texture_id >= 0:
             ids.append(node.texture_id)
+            if inside_texture is not None and inside_texture[node.texture_id] != node.texture_id:
+                ids.append(inside_texture[node.texture_id])
         if id(node) not in seen:
             seen.add(id(node))
             for child in node.children():

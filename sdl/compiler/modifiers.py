@@ -19,7 +19,8 @@ from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light, LightUnion
-from ..materials import FinishEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
+from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
+                         flatten, layered)
 
 
 class Flag(str):
@@ -128,6 +129,7 @@ class ModifierRules:
         textures = 0
         interior = None
         media_interior = None       # this object's interior with media, which later transforms move
+        inside_at = []              # (index, node) of each interior_texture given
         for i, mod in _expanded(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
@@ -158,6 +160,12 @@ class ModifierRules:
             elif isinstance(mod, NormalEdit):
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
+            elif isinstance(mod, InteriorTextureEdit):
+                inner = self.convert(i, mod.edit, lambda m: m.build(self.default_texture))
+                if is_composite(inner):
+                    self.fail(i, "a layered or patterned interior_texture is not supported yet")
+                node.interior_texture = inner
+                inside_at.append((i, node))
             elif isinstance(mod, Interior):
                 if mod.media:
                     mod = media_interior = copy.copy(mod)
@@ -178,6 +186,9 @@ class ModifierRules:
                 node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
+        for i, inner in inside_at:
+            if inner.texture is None:
+                self.fail(i, "an interior_texture on an object without a texture of its own is not supported yet")
         return node
 
     def _linked(self, node, link, i):

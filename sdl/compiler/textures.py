@@ -19,7 +19,7 @@ from .. import values
 from ..errors import SceneError
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
-from ..materials import Material, MaterialTransform
+from ..materials import InteriorTextureEdit, Material, MaterialTransform
 
 
 class TextureMapEntries(list):
@@ -154,6 +154,9 @@ class TextureRules:
     def texture(self, c):
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
+
+    def interior_texture(self, c):
+        return InteriorTextureEdit(self.texture(c))
 
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
