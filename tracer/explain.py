@@ -10,6 +10,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .csg import CSG
+from .intervals import combine_all
 from .lighting import face_forward, normalize
 from .prepared_scene import PreparedScene
 from .tolerances import MAX_DISTANCE
@@ -20,6 +22,10 @@ class NodeReport:
     depth: int
     node: object
     intervals: list            # [(t_in, t_out, leaf_in, leaf_out)]
+    local_origin: np.ndarray | None = None      # the ray in the node's own space (its inverse
+    local_direction: np.ndarray | None = None   # transform applied, not renormalised: same t)
+    untrimmed: list | None = None  # a CSG node's intervals before slivers were dropped
+    operands: list | None = None   # a CSG node's [(child, [(t_in, t_out)])], in its operation's order
 
 
 @dataclass
@@ -49,9 +55,16 @@ def explain_ray(scene, origin, direction) -> RayReport:
         for t_in, t_out, a, b in iv.pairs(0):
             pairs.append((t_in, t_out, None if a is None else int(iv.leaf[0, a]),
                           None if b is None else int(iv.leaf[0, b])))
-        if pairs or depth == 0:
-            report.nodes.append(NodeReport(depth, node, pairs))
         lo, ld = node.to_local(o, d)
+        if pairs or depth == 0:
+            row = NodeReport(depth, node, pairs, lo[0], ld[0])
+            if isinstance(node, CSG) and node.items:
+                # the same operation without its sliver tolerance: what the tolerance removed
+                parts = [c.intervals(lo, ld) for c in node.items]
+                row.operands = [(c, [(a, b) for a, b, _, _ in iv.pairs(0)]) for c, iv in zip(node.items, parts)]
+                whole = combine_all(node.operation, parts)
+                row.untrimmed = [(a, b) for a, b, _, _ in (whole.inverted() if node.inverse else whole).pairs(0)]
+            report.nodes.append(row)
         for child in node.children():
             visit(child, lo, ld, depth + 1)
 

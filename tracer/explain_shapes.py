@@ -1,0 +1,145 @@
+"""What one ray met inside an isosurface, a julia fractal or a height field, from the shapes' own code.
+
+Each function takes the shape and the ray in the shape's own space (as
+``tracer/explain.py`` reports it: the inverse transform applied, not
+renormalised, so t is the world ray's parameter) and asks the shape itself:
+
+* isosurface: its function along the ray, every evaluation its root search made
+  (in order), the max_gradient it used and the largest slope it met, and its
+  normal at the hit by each of its three methods;
+* julia fractal: the escape step of its own iteration at points along the ray;
+* height field: the cells its walk tested, in order (the walk's numpy twin, which
+  the shape keeps beside the compiled one, and whose answer is checked against it).
+"""
+from __future__ import annotations
+
+import types
+from dataclasses import dataclass
+
+import numpy as np
+
+from .shapes import height_field as height_field_module
+from .shapes.isosurface import Isosurface
+
+NORMAL_METHODS = ("forward", "central", "exact")
+SAMPLES = 400
+
+
+@dataclass
+class IsosurfaceView:
+    t: np.ndarray              # dense samples along the ray, inside the container
+    value: np.ndarray          # f - threshold there (the solid is where it is negative)
+    steps_t: np.ndarray        # every t the search evaluated, in order
+    steps_value: np.ndarray    # f - threshold there
+    roots: list                # the crossings the search reported (t)
+    max_gradient: float        # the bound the search used
+    gradient_found: float      # the largest slope it measured on this ray
+    direction_length: float    # |D| of the object-space ray: the bound is max_gradient * |D| per unit t
+    normals: dict              # method -> unit object-space normal at the first root
+    angles: dict               # (method, method) -> degrees between them
+
+
+def _along(o, d, t):
+    return o[None, :] + t[:, None] * d[None, :]
+
+
+def isosurface_view(iso: Isosurface, o, d) -> IsosurfaceView:
+    """The isosurface's search along the object-space ray o + t d, recorded."""
+    o, d = np.asarray(o, float), np.asarray(d, float)
+    evaluated = []
+    own = iso.f
+
+    def listening(p):
+        evaluated.append(np.array(p, float))
+        return own(p)
+
+    before = iso.gradient_found
+    iso.gradient_found = 0.0
+    iso.f = listening                          # the instance's f: what the search calls
+    try:
+        t_roots, _, part = iso.crossings(o[None, :], d[None, :])
+    finally:
+        del iso.f
+        found, iso.gradient_found = iso.gradient_found, max(before, iso.gradient_found)
+    length2 = float(d @ d)
+    steps_t = np.concatenate([(p - o) @ d / length2 for p in evaluated]) if evaluated else np.zeros(0)
+    steps_p = np.concatenate(evaluated) if evaluated else np.zeros((0, 3))
+    steps_value = iso.f(steps_p) - iso.threshold if len(steps_p) else np.zeros(0)
+    t1, t2, _, _ = iso.container_span(o[None, :], d[None, :])
+    lo, hi = float(t1[0]), float(t2[0])
+    t = np.linspace(lo, hi, SAMPLES) if np.isfinite(lo) and np.isfinite(hi) else np.zeros(0)
+    value = iso.f(_along(o, d, t)) - iso.threshold if len(t) else np.zeros(0)
+    roots = [float(x) for x, k in zip(t_roots[0], part[0]) if np.isfinite(x) and k == 0]
+    normals, angles = {}, {}
+    if roots:
+        p = _along(o, d, np.array(roots[:1]))
+        method = iso.normal_method
+        try:
+            for m in NORMAL_METHODS:
+                iso.normal_method = m
+                g = iso.gradient(p)[0]
+                normals[m] = g / np.linalg.norm(g) if np.linalg.norm(g) > 0 else g
+        finally:
+            iso.normal_method = method
+        for i, a in enumerate(NORMAL_METHODS):
+            for b in NORMAL_METHODS[i + 1:]:
+                c = float(np.clip(normals[a] @ normals[b], -1.0, 1.0))
+                angles[(a, b)] = float(np.degrees(np.arccos(c)))
+    return IsosurfaceView(t, value, steps_t, steps_value, roots, iso.max_gradient, found,
+                          float(np.sqrt(length2)), normals, angles)
+
+
+@dataclass
+class JuliaView:
+    t: np.ndarray              # samples along the ray, inside the bounding sphere
+    steps: np.ndarray          # the iteration's escape step there (max_iteration + 1: never escaped)
+    max_iteration: int
+    hit_t: float               # the crossing the search found (inf: none)
+
+
+def julia_view(julia, o, d) -> JuliaView:
+    """Escape steps of the fractal's own iteration along the object-space ray o + t d."""
+    o, d = np.asarray(o, float), np.asarray(d, float)
+    length = float(np.linalg.norm(d))
+    u = d / length
+    # the bounding sphere, centre 0, in the unit direction's parameter
+    b = float(o @ u)
+    disc = b * b - (float(o @ o) - julia.radius_squared)
+    t_hit = julia.crossings(o[None, :], d[None, :])[0][0, 0]
+    if disc <= 0:
+        return JuliaView(np.zeros(0), np.zeros(0, int), julia.iterations, float(t_hit))
+    near, far = max(-b - np.sqrt(disc), 0.0), -b + np.sqrt(disc)
+    s = np.linspace(near, far, SAMPLES)
+    stack = np.zeros((SAMPLES, 4, julia.iterations + 1))
+    _, step, _ = julia._iterate(_along(o, u, s), stack)
+    return JuliaView(s / length, step, julia.iterations, float(t_hit))
+
+
+@dataclass
+class HeightFieldView:
+    heights: np.ndarray        # the grid's heights (rows z, columns x), as the shape holds them
+    cells: list                # (column, row) of every cell the walk tested, in order
+    hit_t: float               # the walk's first crossing (inf: none), in the ray's parameter
+    compiled_t: float          # the compiled walk's answer for the same ray
+
+
+def height_field_view(field, o, d) -> HeightFieldView:
+    """The cells a height field's walk tests along the object-space ray o + t d."""
+    o, d = np.asarray(o, float)[None, :], np.asarray(d, float)[None, :]
+    compiled_t = float(field.crossings(o, d)[0][0, 0])
+    cells = []
+    own = field._cell_hits
+
+    def listening(go, gd, cx, cz, tmin, tmax):
+        cells.extend(zip(cx.tolist(), cz.tolist()))
+        return own(go, gd, cx, cz, tmin, tmax)
+
+    module_compiled = height_field_module.compiled
+    height_field_module.compiled = types.SimpleNamespace(load=lambda: None)   # the numpy walk, this once
+    field._cell_hits = listening
+    try:
+        walked = float(field.crossings(o, d)[0][0, 0])
+    finally:
+        height_field_module.compiled = module_compiled
+        del field._cell_hits
+    return HeightFieldView(np.asarray(field.h), cells, walked, compiled_t)
