@@ -49,7 +49,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 # Subcommands with their own argument parsers.
-DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench")}
+DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench"),
+             "explain": (".explain", "main_explain")}
 SUBCOMMANDS = {"render", "ray", "compare", "diff", "suite", *DELEGATED}
 
 
@@ -76,7 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
     ray.add_argument("y", type=int, help="pixel row (0 is the top)")
     for name, what in (("check", "parse and compile a scene, warn about what may differ from "
                                  "POV-Ray or render badly (no render)"),
-                       ("bench", "benchmark povc against POV-Ray: time against error, plots")):
+                       ("bench", "benchmark povc against POV-Ray: time against error, plots"),
+                       ("explain", "one pixel as pictures: ray tree, CSG intervals, instancing, "
+                                   "isosurface search (an HTML page)")):
         sub.add_parser(name, add_help=False, help=what)
     compare = sub.add_parser("compare", allow_abbrev=False,
                              help="render with POV-Ray and povc, and diff the images")

@@ -26,6 +26,8 @@ class NodeReport:
     local_direction: np.ndarray | None = None   # transform applied, not renormalised: same t)
     untrimmed: list | None = None  # a CSG node's intervals before slivers were dropped
     operands: list | None = None   # a CSG node's [(child, [(t_in, t_out)])], in its operation's order
+    placed_origin: np.ndarray | None = None     # the ray in the space the node is placed in (its
+    placed_direction: np.ndarray | None = None  # parent's node space; world space at depth 0)
 
 
 @dataclass
@@ -40,11 +42,11 @@ def _label(node) -> str:
     return f"{node.name} ({node.origin})" if node.origin else node.name
 
 
-def explain_ray(scene, origin, direction) -> RayReport:
+def explain_ray(scene, origin, direction, ps: PreparedScene | None = None) -> RayReport:
     """Trace one ray (world space) and record every node's intervals and the closest hit."""
     o = np.asarray(origin, dtype=np.float64).reshape(1, 3)
     d = normalize(np.asarray(direction, dtype=np.float64).reshape(1, 3))
-    ps = PreparedScene(scene)
+    ps = PreparedScene(scene) if ps is None else ps
     report = RayReport(o[0], d[0])
     leaves = {}
 
@@ -57,7 +59,7 @@ def explain_ray(scene, origin, direction) -> RayReport:
                           None if b is None else int(iv.leaf[0, b])))
         lo, ld = node.to_local(o, d)
         if pairs or depth == 0:
-            row = NodeReport(depth, node, pairs, lo[0], ld[0])
+            row = NodeReport(depth, node, pairs, lo[0], ld[0], placed_origin=o[0], placed_direction=d[0])
             if isinstance(node, CSG) and node.items:
                 # the same operation without its sliver tolerance: what the tolerance removed
                 parts = [c.intervals(lo, ld) for c in node.items]
