@@ -134,7 +134,7 @@ def ray_tree_table(tree, leaves) -> str:
         hit = _e(label(obj)) if np.isfinite(r.t) else "nothing: the background"
         colour = " ".join(f"{c:.4f}" for c in r.color) if r.color is not None else ""
         rows.append(f"<tr class='ray' data-index='{r.index}' data-kind='{_e(r.kind)}' data-t='{_r(r.t)}' "
-                    f"data-leaf='{r.leaf}' data-where='{_e(where(obj))}'><td>{r.index}</td>"
+                    f"data-level='{r.level}' data-weight='{_r(r.weight)}' data-parent='{r.parent}' data-leaf='{r.leaf}' data-where='{_e(where(obj))}'><td>{r.index}</td>"
                     f"<td>{'camera' if r.parent < 0 else f'ray {r.parent}'}</td><td>{_e(r.kind)}</td>"
                     f"<td>{r.level}</td><td>{r.weight:.4g}</td><td>{_num(r.t)}</td><td>{hit}</td>"
                     f"<td>{colour}</td></tr>")
@@ -212,11 +212,13 @@ def _removed(untrimmed, result):
 
 
 # -- instancing ------------------------------------------------------------------------------------------
-def _panel(title, o, d, t, box, axes):
-    """A 2D view (the two axes ``axes``) of a ray o + t d up to t, and the box ``box``."""
+def _panel(title, o, d, span, t, box):
+    """A 2D view of the ray o + t d over ``span`` (t0, t1), its point at ``t`` and the box ``box``,
+    on the two axes the direction moves along most."""
     size, pad = 260, 20
-    p = o + t * d if np.isfinite(t) else o + d
-    pts = [o[axes], p[axes]] + ([box[0][axes], box[1][axes]] if box is not None else [])
+    axes = [int(a) for a in sorted(np.argsort(-np.abs(d))[:2])]
+    a, p = o + span[0] * d, o + span[1] * d
+    pts = [a[axes], p[axes]] + ([box[0][axes], box[1][axes]] if box is not None else [])
     lo, hi = np.min(pts, axis=0), np.max(pts, axis=0)
     scale = (size - 2 * pad) / max(float(np.max(hi - lo)), 1e-9)
     xy = lambda q: (pad + (q[axes][0] - lo[0]) * scale, size - pad - (q[axes][1] - lo[1]) * scale)
@@ -226,10 +228,12 @@ def _panel(title, o, d, t, box, axes):
         (x0, y0), (x1, y1) = xy(box[0]), xy(box[1])
         out.append(f'<rect x="{min(x0, x1):.1f}" y="{min(y0, y1):.1f}" width="{abs(x1 - x0):.1f}" '
                    f'height="{abs(y1 - y0):.1f}" fill="#dde8f5" stroke="#4e79a7"/>')
-    (ax, ay), (bx, by) = xy(o), xy(p)
+    (ax, ay), (bx, by) = xy(a), xy(p)
+    (hx, hy) = xy(o + t * d) if np.isfinite(t) else (bx, by)
     out.append(f'<line x1="{ax:.1f}" y1="{ay:.1f}" x2="{bx:.1f}" y2="{by:.1f}" stroke="#e15759" stroke-width="1.5"/>'
-               f'<circle cx="{ax:.1f}" cy="{ay:.1f}" r="3" fill="#e15759"/>'
-               f'<circle cx="{bx:.1f}" cy="{by:.1f}" r="4" fill="none" stroke="#000"/>'
+               f'<text x="{ax:.1f}" y="{ay - 4:.1f}" font-size="9">t={span[0]:.3g}</text>'
+               f'<text x="{bx:.1f}" y="{by - 4:.1f}" font-size="9">t={span[1]:.3g}</text>'
+               f'<circle cx="{hx:.1f}" cy="{hy:.1f}" r="4" fill="none" stroke="#000"/>'
                f'<text x="4" y="{size + 14}" font-size="11">{_e(title)} ({"xyz"[axes[0]]} right, '
                f'{"xyz"[axes[1]]} up)</text></svg>')
     return "".join(out)
@@ -239,7 +243,10 @@ def instance_section(row, world_o, world_d, t) -> str:
     """The world ray and the instance's object-space ray (inverse transform, same t), side by side."""
     node = row.node
     lo, ld = row.local_origin, row.local_direction
-    axes = [int(a) for a in sorted(np.argsort(-np.abs(world_d))[:2])]
+    inside = [v for pair in row.intervals for v in pair[:2] if np.isfinite(v)] + ([t] if np.isfinite(t) else [])
+    first, last = (min(inside), max(inside)) if inside else (0.0, 1.0)
+    margin = 0.5 * max(last - first, 1e-3)
+    span = (max(first - margin, 0.0), last + margin)
     world_point = world_o + t * world_d if np.isfinite(t) else None
     local_point = lo + t * ld if np.isfinite(t) else None
     back = node.transform.point(local_point[None, :])[0] if local_point is not None else None
@@ -251,10 +258,10 @@ def instance_section(row, world_o, world_d, t) -> str:
     matrix = "<br>".join(" ".join(f"{v: .4g}" for v in m[r]) for r in range(3))
     return (f"<div class='instance' data-node='{_e(label(node))}' data-t='{_r(t)}'>"
             f"<h3>{_e(label(node))}</h3>"
-            f"<div class='side'>{_panel(outer, world_o, world_d, t, node.outline_bounds(), axes)}"
+            f"<div class='side'>{_panel(outer, world_o, world_d, span, t, node.outline_bounds())}"
             f"<p>o = {_vec(world_o)}<br>d = {_vec(world_d)}<br>"
             f"{'' if world_point is None else f'o + t d = {_vec(world_point)}'}</p></div>"
-            f"<div class='side'>{_panel('object space', lo, ld, t, node.local_bounds(), axes)}"
+            f"<div class='side'>{_panel('object space', lo, ld, span, t, node.local_bounds())}"
             f"<p>o' = M<sup>-1</sup> o = {_vec(lo)}<br>d' = M<sup>-1</sup> d = {_vec(ld)} (not renormalised)<br>"
             f"{'' if local_point is None else f'o&prime; + t d&prime; = {_vec(local_point)}'}</p></div>"
             f"<p>t = {_num(t)} on both rays. The transform M (rows, the last column the translation):<br>"

@@ -47,7 +47,7 @@ def isosurface_html(node, view) -> str:
     angles = "".join(f"<tr><td>{a} / {b}</td><td data-angle='{_r(deg)}'>{deg:.4g}&deg;</td></tr>"
                      for (a, b), deg in view.angles.items())
     return (f"<div class='isosurface' data-node='{_e(label(node))}' data-steps='{len(view.steps_t)}' "
-            f"data-max-gradient='{_r(view.max_gradient)}' data-gradient-found='{_r(view.gradient_found)}'>"
+            f"data-roots='{' '.join(_r(t) for t in view.roots)}' data-max-gradient='{_r(view.max_gradient)}' data-gradient-found='{_r(view.gradient_found)}'>"
             f"<h3>{_e(label(node))}</h3><img alt='function along the ray' src='{uri}'>"
             f"<p>The search halves the span inside the container, left half first, and drops a piece "
             f"[a, b] when h(a) + h(b) &ge; max_gradient &middot; |D| &middot; (b - a): with max_gradient "
