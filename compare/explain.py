@@ -18,6 +18,7 @@ import numpy as np
 
 import sdl
 from tracer.explain import explain_ray
+from tracer.explain_maps import MAPS, frame_map
 from tracer.explain_shapes import height_field_view, isosurface_view, julia_view
 from tracer.explain_tree import record_pixel
 from tracer.image import to_uint8
@@ -30,10 +31,10 @@ from tracer.shapes.julia import JuliaFractal
 from . import options as pov_options
 from . import povc
 from .explain_page import STYLE, _e, _num, _r, _vec, csg_and_instances, label, ray_tree_svg, ray_tree_table, where
-from .explain_plots import height_field_html, isosurface_html, julia_html
+from .explain_plots import height_field_html, isosurface_html, julia_html, map_png
 
 THUMBNAIL_WIDTH = 240
-MAPS = ("normals", "depth", "iterations", "gradient", "steps")
+MAP_NAMES = ("normals", "depth", "iterations", "gradient", "steps")      # the issue's; iterations not done
 USAGE = "usage: povc explain SCENE.pov X Y [+W<n> +H<n> +L<dir>] [--out DIR]"
 
 
@@ -58,7 +59,10 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("x", nargs="?", type=int, help="pixel column (0 is the left)")
     p.add_argument("y", nargs="?", type=int, help="pixel row (0 is the top)")
     p.add_argument("--out", metavar="DIR", help="folder for index.html (default: out/explain/SCENE-X-Y)")
-    p.add_argument("--map", choices=MAPS, help="a false-colour map of one quantity over the frame (not done yet)")
+    p.add_argument("--map", choices=MAP_NAMES,
+                   help="instead of a pixel's page, a false-colour map of one quantity over the whole frame, "
+                        "with a colour bar: " + "; ".join(f"{k}: {v}" for k, v in MAPS.items())
+                        + "; iterations: not done yet")
     return p
 
 
@@ -128,6 +132,23 @@ transform. The direction is not renormalised, so the same t names the same point
 """
 
 
+def write_map(scene_path: Path, kind: str, opts, out: Path) -> Path:
+    """DIR/map-KIND.png for the scene at the options' size; prints the map's range."""
+    model = povc.load(scene_path, opts)
+    m = frame_map(model, opts.width, opts.height, kind)
+    out.mkdir(parents=True, exist_ok=True)
+    path = out / f"map-{kind}.png"
+    path.write_bytes(map_png(m, scene_path.name))
+    known = m.values[np.isfinite(m.values)]
+    if known.size:
+        y, x = np.unravel_index(np.nanargmax(m.values), m.values.shape)
+        print(f"{kind}: {known.min():.4g} .. {known.max():.4g} (the largest at pixel ({x}, {y})) over "
+              f"{known.size} of {m.values.size} pixels")
+    else:
+        print(f"{kind}: applies to no pixel of this frame")
+    return path
+
+
 def main_explain(argv=None) -> int:
     """``povc explain``: write the page; 0, or 1 with a one-line message."""
     argv = list(sys.argv[1:] if argv is None else argv)
@@ -138,17 +159,22 @@ def main_explain(argv=None) -> int:
         pov_args, rest = pov_options.split_args(argv)
         opts = pov_options.parse(pov_args)
         args = _parser().parse_args(rest)
-        if args.map:
-            raise ExplainError(f"--map {args.map} is not done yet (only the one-pixel page is)")
-        if args.x is None or args.y is None:
+        if args.map == "iterations":
+            raise ExplainError("--map iterations is not done yet (maps: " + ", ".join(MAPS) + ")")
+        if not args.map and (args.x is None or args.y is None):
             raise ExplainError(USAGE)
         scene = Path(args.scene)
         if not scene.is_file():
             raise ExplainError(f"scene not found: {args.scene}")
-        page = explain_page(scene, args.x, args.y, opts)
-        out = Path(args.out) if args.out else Path("out", "explain", f"{scene.stem}-{args.x}-{args.y}")
-        out.mkdir(parents=True, exist_ok=True)
-        (out / "index.html").write_text(page, encoding="utf-8")
+        if args.map:
+            out = Path(args.out) if args.out else Path("out", "explain", scene.stem)
+            written = write_map(scene, args.map, opts, out)
+        else:
+            page = explain_page(scene, args.x, args.y, opts)
+            out = Path(args.out) if args.out else Path("out", "explain", f"{scene.stem}-{args.x}-{args.y}")
+            out.mkdir(parents=True, exist_ok=True)
+            written = out / "index.html"
+            written.write_text(page, encoding="utf-8")
     except sdl.SceneError as e:
         print(str(e), file=sys.stderr)
         return 1
@@ -164,7 +190,7 @@ def main_explain(argv=None) -> int:
         print(f"povc explain: internal error ({type(e).__name__}: {e}); rerun with POVC_DEBUG=1 "
               "for the traceback", file=sys.stderr)
         return 1
-    print(out / "index.html")
+    print(written)
     return 0
 
 

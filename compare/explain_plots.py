@@ -101,3 +101,35 @@ def height_field_html(node, view) -> str:
             f"<p>The walk descends the grid's pyramid of height ranges and tests the triangles of the "
             f"cells whose range the ray's height range meets. Its first crossing: t = {_num(view.hit_t)} "
             f"({agree} as the compiled walk's).</p></div>")
+
+
+def map_png(frame_map, title: str) -> bytes:
+    """A false-colour picture of a ``tracer.explain_maps.FrameMap`` with its colour bar, as PNG bytes;
+    for the gradient map each isosurface's max_gradient is marked on the bar."""
+    import io
+
+    plt = _pyplot()
+    h, w = frame_map.values.shape
+    fig, ax = plt.subplots(figsize=(max(4.0, w / 60), max(3.0, h / 60)))
+    cmap = plt.get_cmap("magma" if frame_map.kind != "depth" else "viridis").with_extremes(bad="#777777")
+    shown = np.ma.masked_invalid(frame_map.values)
+    # evaluations per pixel span orders of magnitude (the silhouette's searches are the long ones)
+    norm = None
+    if frame_map.kind == "steps" and shown.count():
+        from matplotlib.colors import LogNorm
+        norm = LogNorm(vmin=max(1.0, float(shown.min())), vmax=max(2.0, float(shown.max())))
+    image = ax.imshow(shown, cmap=cmap, interpolation="nearest", norm=norm)
+    bar = fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
+    bar.set_label(frame_map.label, fontsize=8)
+    if frame_map.kind == "gradient":
+        for origin, limit in frame_map.limits:
+            bar.ax.axhline(limit, color="#00ffff", lw=1.5)
+            bar.ax.text(-0.2, limit, f"max_gradient {limit:g}", fontsize=6, va="center", ha="right",
+                        color="#007777", transform=bar.ax.get_yaxis_transform())
+    ax.set_title(f"{title}: {frame_map.kind} (grey: does not apply)", fontsize=9)
+    ax.set_xticks([])
+    ax.set_yticks([])
+    buf = io.BytesIO()
+    fig.savefig(buf, format="png", dpi=110, bbox_inches="tight")
+    plt.close(fig)
+    return buf.getvalue()

@@ -14,6 +14,7 @@ from compare.povc import encode_uint8, load, trace
 from tracer import integrator
 from tracer import lighting as L
 from tracer.explain import explain_ray
+from tracer.explain_maps import frame_map
 from tracer.explain_tree import image_points, record_pixel
 from tracer.prepared_scene import PreparedScene
 
@@ -191,8 +192,6 @@ def test_bad_pixel_bad_scene_and_maps_are_one_line_errors(tmp_path, capsys):
     assert main(["explain", str(bad), "5", "5", *SIZE, "--out", str(tmp_path)]) == 1
     err = capsys.readouterr().err.strip()
     assert re.match(r"\S*bad\.pov:3:\d+: ", err) and len(err.splitlines()) == 1
-    assert main(["explain", str(SCENES / "01_sphere.pov"), "--map", "normals", *SIZE]) == 1
-    assert "--map normals is not done yet" in capsys.readouterr().err
     assert main(["explain", str(SCENES / "01_sphere.pov"), "5", *SIZE]) == 1
     assert "usage: povc explain" in capsys.readouterr().err
 
@@ -214,3 +213,32 @@ def test_page_opens_in_headless_chromium(tmp_path_factory):
     assert proc.returncode == 0, proc.stderr[-2000:]
     assert "CONSOLE" not in proc.stderr and "Uncaught" not in proc.stderr
     assert shot.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and shot.stat().st_size > 20000
+
+
+def test_maps_agree_with_the_page_and_the_render(tmp_path_factory):
+    """Each map's value at a pixel is that pixel's page's: depth the hit's t, normals the forward /
+    exact angle, steps the search's evaluations; the gradient map's largest slope is the one the
+    render reports against max_gradient."""
+    html = page("26_iso_max_gradient.pov", 80, 60, tmp_path_factory)
+    iso = attrs(html, "isosurface")[0]
+    model, opts, _, _ = model_and_ray("26_iso_max_gradient.pov", 80, 60)
+    w, h = opts.width, opts.height
+    assert frame_map(model, w, h, "depth").values[60, 80] == float(attrs(html, "ray")[0]["t"])
+    angles = dict(re.findall(r"<tr><td>(\w+ / \w+)</td><td data-angle='([^']+)'", html))
+    assert frame_map(model, w, h, "normals").values[60, 80] == pytest.approx(float(angles["forward / exact"]),
+                                                                             abs=1e-9)
+    assert frame_map(model, w, h, "steps").values[60, 80] == int(iso["steps"])
+    gradient = frame_map(model, w, h, "gradient").values
+    _, stats = trace(model, opts)
+    assert np.nanmax(gradient) == pytest.approx(stats["isosurfaces"][0]["gradient_found"], rel=1e-9)
+    assert np.nanmax(gradient) > stats["isosurfaces"][0]["max_gradient"]
+
+
+def test_map_is_written_with_its_range(tmp_path, capsys):
+    assert main(["explain", str(SCENES / "20_iso_sphere_torus.pov"), "--map", "steps", "+W80", "+H60",
+                 "--out", str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert re.search(r"steps: \d+ \.\. \d+ \(the largest at pixel", out)
+    assert (tmp_path / "map-steps.png").read_bytes()[:4] == b"\x89PNG"
+    assert main(["explain", str(SCENES / "20_iso_sphere_torus.pov"), "--map", "iterations", "+W80", "+H60"]) == 1
+    assert "--map iterations is not done yet" in capsys.readouterr().err
