@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray suite stress coverage bench clean
+.PHONY: demo test venv povray suite stress coverage bench teaching explain-demo clean
 
 venv: $(STAMP)
 
@@ -57,6 +57,14 @@ coverage: venv povray
 
 bench: venv povray
 	$(BIN)/povc bench scenes --out out/bench --quick
+
+# the course notes' topics as pictures (povc explain pages and maps), regenerated from the tracer
+teaching: venv
+	$(BIN)/python -m compare.teaching docs/teaching
+
+# one pixel's page: the hollow shell's two intervals, its shadow rays
+explain-demo: venv
+	$(BIN)/povc explain scenes/12_csg_noncontiguous.pov 80 60 +W160 +H120 --out out/explain-demo
 
 clean:
 	rm -rf out .cache .pytest_cache

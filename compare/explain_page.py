@@ -24,6 +24,7 @@ from tracer.instance import Instance
 RAY_COLOURS = {"primary": "#ffffff", "reflected": "#33ddff", "refracted": "#ff66ff",
                "total internal reflection": "#ff9933"}
 SHADOW_FREE, SHADOW_BLOCKED = "#ffee44", "#ff3333"
+MAX_LANES = 16                 # a CSG node with more operands shows only those the ray meets
 BAR_COLOURS = ["#4e79a7", "#59a14f", "#9c755f", "#b07aa1", "#76b7b2", "#edc948"]
 STYLE = """
 body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1100px; }
@@ -167,12 +168,17 @@ def _span(rows):
 
 
 def csg_bars_svg(row, hit_t) -> str:
-    """One CSG node: a bar per operand, the untrimmed and the final result along t."""
+    """One CSG node: a bar per operand (only those the ray meets, past MAX_LANES operands), the
+    untrimmed and the final result along t."""
     names = [f"{'minus ' if i and row.node.operation == 'difference' else ''}{label(c)}"
              for i, (c, _) in enumerate(row.operands)]
     result = [(a, b) for a, b, _, _ in row.intervals]
     lanes = [(n, pairs, BAR_COLOURS[i % len(BAR_COLOURS)], "operand")
              for i, (n, (_, pairs)) in enumerate(zip(names, row.operands))]
+    missed = 0
+    if len(lanes) > MAX_LANES:
+        kept = [lane for lane in lanes if lane[1]]
+        missed, lanes = len(lanes) - len(kept), kept
     lanes.append((f"{row.node.operation} (result)", result, "#e15759", "result"))
     lo, hi = _span([p for _, p, _, _ in lanes])
     left, lane_h, plot_w = 260, 22, 560
@@ -202,7 +208,8 @@ def csg_bars_svg(row, hit_t) -> str:
     for k in range(6):
         t = lo + (hi - lo) * k / 5
         out.append(f'<text x="{x(t):.1f}" y="{ty}" font-size="10" text-anchor="middle">{t:.3g}</text>')
-    out.append(f'<text x="4" y="{ty}" font-size="10">t along the ray</text></svg>')
+    out.append(f'<text x="4" y="{ty}" font-size="10">t along the ray'
+               + (f' ({missed} operands the ray misses not drawn)' if missed else '') + '</text></svg>')
     return "".join(out)
 
 
@@ -277,9 +284,10 @@ def csg_and_instances(report, hit_t) -> str:
     csg = "".join(parts) or "<p class='note'>The ray meets no CSG node.</p>"
     inst = []
     for row in report.nodes:
-        if isinstance(row.node, Instance) and row.intervals:
+        placed = isinstance(row.node, Instance) or (not row.node.children() and not row.node.transform.is_identity)
+        if placed and row.intervals:
             t = hit_t if hit_t is not None and row.intervals[0][0] <= hit_t <= row.intervals[-1][1] \
                 else row.intervals[0][0]
             inst.append(instance_section(row, row.placed_origin, row.placed_direction, t))
-    return csg, "".join(inst) or "<p class='note'>The ray meets no instanced object (object { Declared }).</p>"
+    return csg, "".join(inst) or "<p class='note'>The ray meets no instanced or transformed object.</p>"
 

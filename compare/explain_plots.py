@@ -20,10 +20,12 @@ def _pyplot():
 
 def isosurface_html(node, view) -> str:
     """The function along the ray, the search's evaluations in order, the bound, the three normals."""
+    if not len(view.t):
+        return (f"<div class='isosurface' data-node='{_e(label(node))}' data-steps='{len(view.steps_t)}'>"
+                f"<h3>{_e(label(node))}</h3><p>The ray misses its container: no search.</p></div>")
     plt = _pyplot()
     fig, ax = plt.subplots(figsize=(8, 3.4))
-    if len(view.t):
-        ax.plot(view.t, view.value, color="#4e79a7", lw=1.2, label="f(o + t d) - threshold (400 samples)")
+    ax.plot(view.t, view.value, color="#4e79a7", lw=1.2, label="f(o + t d) - threshold (400 samples)")
     ax.axhline(0.0, color="#888", lw=0.8)
     if len(view.steps_t):
         ax.scatter(view.steps_t, view.steps_value, s=14, color="#e15759", zorder=3,
@@ -120,12 +122,12 @@ def map_png(frame_map, title: str) -> bytes:
         norm = LogNorm(vmin=max(1.0, float(shown.min())), vmax=max(2.0, float(shown.max())))
     image = ax.imshow(shown, cmap=cmap, interpolation="nearest", norm=norm)
     bar = fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
-    bar.set_label(frame_map.label, fontsize=8)
-    if frame_map.kind == "gradient":
+    text = frame_map.label
+    if frame_map.kind == "gradient" and frame_map.limits:
         for origin, limit in frame_map.limits:
             bar.ax.axhline(limit, color="#00ffff", lw=1.5)
-            bar.ax.text(-0.2, limit, f"max_gradient {limit:g}", fontsize=6, va="center", ha="right",
-                        color="#007777", transform=bar.ax.get_yaxis_transform())
+        text += "\ncyan: max_gradient " + ", ".join(f"{limit:g}" for _, limit in frame_map.limits)
+    bar.set_label(text, fontsize=8)
     ax.set_title(f"{title}: {frame_map.kind} (grey: does not apply)", fontsize=9)
     ax.set_xticks([])
     ax.set_yticks([])
