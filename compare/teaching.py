@@ -8,6 +8,7 @@ regenerated from the tracer every time, so the pictures never go stale.
 """
 from __future__ import annotations
 
+import os
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -84,6 +85,11 @@ TOPICS = [
 ]
 
 
+def _scene(name: str) -> Path:
+    """scenes/NAME as the pages should name it: relative to where the command runs (make: the repository)."""
+    return Path(os.path.relpath(ROOT / "scenes" / name))
+
+
 def build(out: Path) -> list[Path]:
     """Write DIR/index.html, one page per chosen pixel and the maps; returns the files written."""
     out.mkdir(parents=True, exist_ok=True)
@@ -93,13 +99,13 @@ def build(out: Path) -> list[Path]:
         items = []
         for scene, x, y, what in topic.pixels:
             name = f"{Path(scene).stem}-{x}-{y}.html"
-            (out / name).write_text(explain_page(ROOT / "scenes" / scene, x, y, opts), encoding="utf-8")
+            (out / name).write_text(explain_page(_scene(scene), x, y, opts), encoding="utf-8")
             written.append(out / name)
             items.append(f"<li><a href='{name}'>{_e(scene)}, pixel ({x}, {y})</a>: {_e(what)}</li>")
         maps = []
         for scene, kind in topic.maps:
             folder = out / f"maps-{Path(scene).stem}"
-            path = write_map(ROOT / "scenes" / scene, kind, opts, folder)
+            path = write_map(_scene(scene), kind, opts, folder)
             written.append(path)
             rel = path.relative_to(out).as_posix()
             maps.append(f"<figure><img src='{rel}' alt='{_e(kind)} map of {_e(scene)}' width='480'>"
