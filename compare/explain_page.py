@@ -149,7 +149,9 @@ def ray_tree_table(tree, leaves) -> str:
                 verdict = (f"<span class='blocked'>blocked at t={_num(s.blocker_t)} by {_e(label(b))}</span>")
             else:
                 verdict = "<span class='free'>reaches the point</span>"
-            rows.append(f"<tr class='shadow' data-ray='{r.index}' data-light='{s.light}' "
+            if not s.at_hit:
+                verdict += " (from a point along the ray: light scattered by media)"
+            rows.append(f"<tr class='shadow' data-ray='{r.index}' data-light='{s.light}' data-at-hit='{int(s.at_hit)}' "
                         f"data-blocked='{int(s.blocked)}' data-blocker='{s.blocker_leaf}'><td>{r.index}</td>"
                         f"<td>{s.light} at {_vec(tree.light_positions[s.light])}</td><td>{_num(s.distance)}</td>"
                         f"<td>{verdict}</td><td>{' '.join(f'{c:.3g}' for c in s.passed)}</td></tr>")

@@ -95,7 +95,7 @@ def test_shadow_verdicts_are_the_lighting_stage(tmp_path_factory):
         n = L.face_forward(L.normalize(ray.normal[None, :]), ray.direction[None, :])
         towards, dist, _ = L.lights_toward(ps.light_positions, ps.light_spec, p)
         facing = [k for k in range(len(ps.lights)) if L.dot(n, towards[k])[0] >= L.HORIZON]
-        mine = [s for s in shadows if int(s["ray"]) == ray.index]
+        mine = [s for s in shadows if int(s["ray"]) == ray.index and s["at-hit"] == "1"]
         assert sorted(int(s["light"]) for s in mine) == facing
         tol = ps.shadow_tolerance
         for s in mine:
@@ -242,3 +242,18 @@ def test_map_is_written_with_its_range(tmp_path, capsys):
     assert (tmp_path / "map-steps.png").read_bytes()[:4] == b"\x89PNG"
     assert main(["explain", str(SCENES / "20_iso_sphere_torus.pov"), "--map", "iterations", "+W80", "+H60"]) == 1
     assert "--map iterations is not done yet" in capsys.readouterr().err
+
+
+def test_teaching_builds_its_pages(tmp_path, monkeypatch):
+    """make teaching's index links each topic's pixel page and map, all written (one small topic here)."""
+    from compare import teaching
+
+    topic = teaching.Topic("csg", "CSG", "text", [("12_csg_noncontiguous.pov", 40, 30, "a shell")],
+                           [("20_iso_sphere_torus.pov", "steps")])
+    monkeypatch.setattr(teaching, "TOPICS", [topic])
+    monkeypatch.setattr(teaching, "SIZE", ("+W80", "+H60"))
+    written = teaching.build(tmp_path)
+    index = (tmp_path / "index.html").read_text()
+    links = re.findall(r"(?:href|src)='([^'#]+)'", index)
+    assert links == ["12_csg_noncontiguous-40-30.html", "maps-20_iso_sphere_torus/map-steps.png"]
+    assert all((tmp_path / link).is_file() for link in links) and len(written) == 3

@@ -34,6 +34,7 @@ class ShadowRay:
     passed: np.ndarray         # (3,) the fraction of the light's colour that arrived
     blocker_leaf: int = -1     # leaf id of the first shadow caster on the way (-1: none)
     blocker_t: float = np.inf
+    at_hit: bool = True        # from the ray's hit point (False: from a point along the ray, for its media)
 
     @property
     def blocked(self) -> bool:
@@ -171,6 +172,10 @@ class _Recorder:
             if blocked[i]:
                 shadow.blocker_leaf, shadow.blocker_t = int(blocker.leaf[k]), float(blocker.t[k])
                 k += 1
+            if np.isfinite(owner.t):
+                shadow.at_hit = bool(np.linalg.norm(p[i] - owner.point) <= 1e-6 * max(1.0, owner.t))
+            else:
+                shadow.at_hit = False
             owner.shadows.append(shadow)
 
 
