@@ -34,7 +34,6 @@ from .explain_page import STYLE, _e, _num, _r, _vec, csg_and_instances, label, r
 from .explain_plots import height_field_html, isosurface_html, julia_html, map_png
 
 THUMBNAIL_WIDTH = 240
-MAP_NAMES = ("normals", "depth", "iterations", "gradient", "steps")      # the issue's; iterations not done
 USAGE = "usage: povc explain SCENE.pov X Y [+W<n> +H<n> +L<dir>] [--out DIR]"
 
 
@@ -59,10 +58,9 @@ def _parser() -> argparse.ArgumentParser:
     p.add_argument("x", nargs="?", type=int, help="pixel column (0 is the left)")
     p.add_argument("y", nargs="?", type=int, help="pixel row (0 is the top)")
     p.add_argument("--out", metavar="DIR", help="folder for index.html (default: out/explain/SCENE-X-Y)")
-    p.add_argument("--map", choices=MAP_NAMES,
+    p.add_argument("--map", choices=tuple(MAPS),
                    help="instead of a pixel's page, a false-colour map of one quantity over the whole frame, "
-                        "with a colour bar: " + "; ".join(f"{k}: {v}" for k, v in MAPS.items())
-                        + "; iterations: not done yet")
+                        "with a colour bar: " + "; ".join(f"{k}: {v}" for k, v in MAPS.items()))
     return p
 
 
@@ -159,8 +157,6 @@ def main_explain(argv=None) -> int:
         pov_args, rest = pov_options.split_args(argv)
         opts = pov_options.parse(pov_args)
         args = _parser().parse_args(rest)
-        if args.map == "iterations":
-            raise ExplainError("--map iterations is not done yet (maps: " + ", ".join(MAPS) + ")")
         if not args.map and (args.x is None or args.y is None):
             raise ExplainError(USAGE)
         scene = Path(args.scene)

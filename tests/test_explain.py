@@ -240,8 +240,8 @@ def test_map_is_written_with_its_range(tmp_path, capsys):
     out = capsys.readouterr().out
     assert re.search(r"steps: \d+ \.\. \d+ \(the largest at pixel", out)
     assert (tmp_path / "map-steps.png").read_bytes()[:4] == b"\x89PNG"
-    assert main(["explain", str(SCENES / "20_iso_sphere_torus.pov"), "--map", "iterations", "+W80", "+H60"]) == 1
-    assert "--map iterations is not done yet" in capsys.readouterr().err
+    assert main(["explain", str(SCENES / "20_iso_sphere_torus.pov"), "--map", "curvature", "+W80", "+H60"]) == 1
+    assert "invalid choice: 'curvature'" in capsys.readouterr().err
 
 
 def test_teaching_builds_its_pages(tmp_path, monkeypatch):
@@ -257,3 +257,25 @@ def test_teaching_builds_its_pages(tmp_path, monkeypatch):
     links = re.findall(r"(?:href|src)='([^'#]+)'", index)
     assert links == ["12_csg_noncontiguous-40-30.html", "maps-20_iso_sphere_torus/map-steps.png"]
     assert all((tmp_path / link).is_file() for link in links) and len(written) == 3
+
+
+def test_iterations_map_counts_the_julia_search_that_renders(monkeypatch):
+    """The iterations map runs the julia search's numpy twin; its crossings are the compiled search's
+    for every pixel, and pixels whose ray hits the fractal ran more iterations than the ones beside it."""
+    import types
+    from tracer.explain_maps import placements
+    from tracer.shapes import julia as julia_module
+    from tracer.shapes.julia import JuliaFractal
+
+    opts = parse(["+W80", "+H60"])
+    model = load(SCENES / "30_julia.pov", opts)
+    o, d, _ = model.camera.primary_rays(80, 60)
+    (julia, world), = placements(model.objects, JuliaFractal)
+    lo, ld = world.inverse_point(o), world.inverse_vector(d)
+    compiled_t = julia.crossings(lo, ld)[0]
+    monkeypatch.setattr(julia_module, "compiled", types.SimpleNamespace(load=lambda: None))
+    assert np.allclose(julia.crossings(lo, ld)[0], compiled_t, rtol=1e-9, equal_nan=True)
+    monkeypatch.undo()
+    values = frame_map(model, 80, 60, "iterations").values
+    hits = np.isfinite(compiled_t[:, 0]).reshape(60, 80)
+    assert np.all(values[hits] > 0) and np.nanmedian(values[hits]) > np.nanmedian(values[~hits])

@@ -5,9 +5,12 @@
   (POV-Ray's) and the exact gradient, from the shape's own ``gradient``;
 * ``steps``: how many times each pixel's isosurface searches evaluated the function;
 * ``gradient``: the largest slope between consecutive evaluations of each pixel's searches
-  (where it exceeds max_gradient the search may have stepped over a root: holes).
+  (where it exceeds max_gradient the search may have stepped over a root: holes);
+* ``iterations``: how many fractal iterations each pixel's julia search ran (the escape steps of
+  every point it iterated, summed), from the search's numpy twin, which the shape keeps beside the
+  compiled one.
 
-``steps`` and ``gradient`` run each isosurface's real search on all the primary rays at once, with
+``steps``, ``gradient`` and ``iterations`` run each shape's real search on all the primary rays at once, with
 a listener on its function; each evaluated point is given back to its pixel by projecting it into
 the image (so they need a perspective or orthographic camera).
 """
@@ -15,19 +18,24 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+import types
+
 import numpy as np
 
 from . import integrator
 from .explain_tree import image_points
 from .prepared_scene import PreparedScene
+from .shapes import julia as julia_module
 from .shapes.isosurface import Isosurface
+from .shapes.julia import JuliaFractal
 from .tolerances import MAX_DISTANCE
 from .transform import IDENTITY
 
 MAPS = {"depth": "distance to the closest hit (t)",
         "normals": "forward differences vs exact gradient (degrees)",
         "steps": "isosurface function evaluations per pixel",
-        "gradient": "largest slope met by the isosurface search"}
+        "gradient": "largest slope met by the isosurface search",
+        "iterations": "julia fractal iterations per pixel"}
 
 
 @dataclass
@@ -38,13 +46,13 @@ class FrameMap:
     limits: list               # per isosurface: (its origin, its max_gradient), for the colour bar
 
 
-def placements(objects):
-    """Every (isosurface, its object-to-world transform) of the scene tree, instances included."""
+def placements(objects, kind=Isosurface):
+    """Every (shape of type ``kind``, its object-to-world transform) of the scene tree, instances included."""
     out = []
 
     def visit(node, outer):
         world = node.transform.then(outer) if node.transform is not IDENTITY else outer
-        if isinstance(node, Isosurface):
+        if isinstance(node, kind):
             out.append((node, world))
         for child in node.children():
             visit(child, world)
@@ -74,7 +82,10 @@ def frame_map(scene, width: int, height: int, kind: str) -> FrameMap:
         kinematic = "orthographic" if scene.camera.orthographic else scene.camera.kind
         if kinematic not in ("perspective", "orthographic"):
             raise ValueError(f"--map {kind} needs a perspective or orthographic camera (this one is {kinematic})")
-        _search_maps(isos, scene.camera, width, height, o, d, kind, values)
+        if kind == "iterations":
+            _iteration_map(placements(scene.objects, JuliaFractal), scene.camera, width, height, o, d, values)
+        else:
+            _search_maps(isos, scene.camera, width, height, o, d, kind, values)
     return FrameMap(kind, values.reshape(height, width), MAPS[kind], limits)
 
 
@@ -106,6 +117,43 @@ def _normal_angles(isos, hit, o, d, found, values):
         values[rows] = np.degrees(np.arccos(cos))
 
 
+def _pixels(camera, width, height, world, p):
+    """The pixel (row-major index) each object-space point on a primary ray lies on; -1 where none."""
+    pix = image_points(camera, width, height, world.point(p))
+    ok = np.all(np.isfinite(pix), axis=1)
+    col = np.clip(np.floor(np.where(ok, pix[:, 0], 0)).astype(np.int64), 0, width - 1)
+    row = np.clip(np.floor(np.where(ok, pix[:, 1], 0)).astype(np.int64), 0, height - 1)
+    return np.where(ok, row * width + col, -1)
+
+
+def _iteration_map(fractals, camera, width, height, o, d, values):
+    total = np.zeros(width * height)
+    for julia, world in fractals:
+        lo, ld = world.inverse_point(o), world.inverse_vector(d)
+        points, steps = [], []
+        own = julia._iterate
+
+        def listening(p, stack, direction=None, own=own):
+            inside, step, norm = own(p, stack, direction)
+            points.append(np.array(p, float))
+            steps.append(np.minimum(step, julia.iterations))
+            return inside, step, norm
+
+        module_compiled = julia_module.compiled
+        julia_module.compiled = types.SimpleNamespace(load=lambda: None)    # the numpy twin, this once
+        julia._iterate = listening
+        try:
+            julia.crossings(lo, ld)
+        finally:
+            julia_module.compiled = module_compiled
+            del julia._iterate
+        if points:
+            ray = _pixels(camera, width, height, world, np.concatenate(points))
+            ok = ray >= 0
+            np.add.at(total, ray[ok], np.concatenate(steps)[ok])
+    values[total > 0] = total[total > 0]
+
+
 def _search_maps(isos, camera, width, height, o, d, kind, values):
     count = np.zeros(width * height)
     slope = np.full(width * height, np.nan)
@@ -128,12 +176,9 @@ def _search_maps(isos, camera, width, height, o, d, kind, values):
         if not evaluated:
             continue
         p = np.concatenate(evaluated)
-        pix = image_points(camera, width, height, world.point(p))
-        ok = np.all(np.isfinite(pix), axis=1)
-        col = np.clip(np.floor(pix[ok, 0]).astype(np.int64), 0, width - 1)
-        row = np.clip(np.floor(pix[ok, 1]).astype(np.int64), 0, height - 1)
-        ray = row * width + col
-        p = p[ok]
+        ray = _pixels(camera, width, height, world, p)
+        ok = ray >= 0
+        ray, p = ray[ok], p[ok]
         np.add.at(count, ray, 1)
         if kind == "gradient":
             f = iso.f(p) - iso.threshold
