@@ -75,8 +75,8 @@ TOPICS = [
           []),
     Topic("fractals", "Fractals and terrain",
           "Fractals are ray-traced by recursion on demand: the sphereflake is a macro that recurses to depth 4; "
-          "a julia fractal is a 4D iteration whose escape count along the ray the page plots, and the map
-          counts the iterations each pixel's search ran. Terrain: a "
+          "a julia fractal is a 4D iteration whose escape count along the ray the page plots, and the map "
+          "counts the iterations each pixel's search ran. Terrain: a "
           "height field's walk through its grid (the cells it tested), and a ridged multifractal isosurface.",
           [("31_sphereflake.pov", 80, 60, "a recursive sphereflake (a union of 7381 spheres)"),
            ("30_julia.pov", 80, 60, "a quaternion julia fractal"),
