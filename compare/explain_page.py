@@ -143,6 +143,13 @@ def ray_tree_table(tree, leaves) -> str:
     rows.append("<h3>Shadow rays</h3><table class='shadows'><tr><th>from ray</th><th>light</th><th>distance</th>"
                 "<th>verdict</th><th>light arriving</th></tr>")
     for r in tree.rays:
+        traced = {s.light for s in r.shadows if s.at_hit}
+        for k in range(len(tree.light_positions)) if np.isfinite(r.t) else ():
+            if k not in traced:
+                rows.append(f"<tr class='unlit' data-ray='{r.index}' data-light='{k}'><td>{r.index}</td>"
+                            f"<td>{k} at {_vec(tree.light_positions[k])}</td><td></td><td>no shadow ray: the "
+                            "surface faces away from this light, or the light is shadowless, or leaves the "
+                            "point dark (a spotlight's cone, fading)</td><td></td></tr>")
         for s in r.shadows:
             if s.blocked:
                 b = leaves.get(s.blocker_leaf)
