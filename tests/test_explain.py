@@ -279,3 +279,22 @@ def test_iterations_map_counts_the_julia_search_that_renders(monkeypatch):
     values = frame_map(model, 80, 60, "iterations").values
     hits = np.isfinite(compiled_t[:, 0]).reshape(60, 80)
     assert np.all(values[hits] > 0) and np.nanmedian(values[hits]) > np.nanmedian(values[~hits])
+
+
+def test_removed_sliver_is_marked():
+    """Two boxes overlapping by 1e-12: their intersection's one sliver interval is removed by the
+    tolerance, and the bars mark it at the tracer's own t."""
+    from compare.explain_page import csg_bars_svg
+    from tracer import Camera, Scene
+    from tracer.csg import Intersection
+    from tracer.shapes import Box
+
+    scene = Scene(camera=Camera.look_at(location=(0, 0, -5), look_at=(0, 0, 0)))
+    scene.add(Intersection([Box((-1, -1, -1), (1, 1, 1)), Box((-2, -2, -3), (2, 2, -1 + 1e-12))]))
+    report = explain_ray(scene, (0, 0, -5), (0, 0, 1))
+    row = report.nodes[0]
+    assert row.intervals == [] and len(row.untrimmed) == 1
+    svg = csg_bars_svg(row, None)
+    sliver = re.search(r'class="sliver"[^>]*data-t-in="([^"]+)" data-t-out="([^"]+)"', svg)
+    assert (float(sliver.group(1)), float(sliver.group(2))) == row.untrimmed[0]
+    assert float(sliver.group(2)) - float(sliver.group(1)) < 1e-9
