@@ -31,6 +31,7 @@ body { font-family: sans-serif; margin: 1.5em; color: #222; max-width: 1100px; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.15em; margin-top: 2em; border-bottom: 1px solid #ccc; }
 table { border-collapse: collapse; font-size: 0.9em; } td, th { border: 1px solid #ddd; padding: 2px 6px; }
 th { background: #f3f3f3; } code { font-size: 0.95em; } .note { color: #555; font-size: 0.9em; }
+svg.raytree image { image-rendering: pixelated; }
 .blocked { color: #b00; } .free { color: #070; } .side { display: inline-block; vertical-align: top; margin-right: 2em; }
 """
 

@@ -69,14 +69,17 @@ def test_csg_bars_are_the_tracer_intervals(tmp_path_factory):
     assert rays[0]["where"].endswith("12_csg_noncontiguous.pov:9")
 
 
-def test_hit_colour_is_the_render_pixel(tmp_path_factory):
-    """The colour the page's tree brought back is the rendered pixel's (within 1/255 once encoded)."""
-    html = page("12_csg_noncontiguous.pov", 80, 60, tmp_path_factory)
+@pytest.mark.parametrize("scene,x,y", [("12_csg_noncontiguous.pov", 80, 60), ("06_reflection.pov", 80, 70),
+                                       ("28_glass.pov", 40, 60)])
+def test_hit_colour_is_the_render_pixel(scene, x, y, tmp_path_factory):
+    """The colour the page's tree brought back (reflections and refractions included) is the rendered
+    pixel's (within 1/255 once encoded)."""
+    html = page(scene, x, y, tmp_path_factory)
     colour = np.array([float(v) for v in re.search(r'data-color="([^"]+)"', html).group(1).split()])
-    model, opts, _, _ = model_and_ray("12_csg_noncontiguous.pov", 80, 60)
+    model, opts, _, _ = model_and_ray(scene, x, y)
     image, _ = trace(model, opts)
     got = encode_uint8(colour[None, None, :])[0, 0].astype(int)
-    want = encode_uint8(image[60:61, 80:81])[0, 0].astype(int)
+    want = encode_uint8(image[y:y + 1, x:x + 1])[0, 0].astype(int)
     assert np.abs(got - want).max() <= 1
 
 
