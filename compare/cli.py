@@ -23,8 +23,10 @@ import json
 import os
 import math
 import sys
+from dataclasses import replace
 from pathlib import Path
 
+from . import animation
 from . import options as pov_options
 from . import outputs
 from . import povc
@@ -91,6 +93,9 @@ def build_parser() -> argparse.ArgumentParser:
     compare.add_argument("--flip", action="store_true", help=argparse.SUPPRESS)  # always now
     compare.add_argument("--no-cache", action="store_true",
                          help="re-run POV-Ray even when a cached reference exists")
+    compare.add_argument("--frames", metavar="N,N,...",
+                         help="an animation's frames to compare (default: every frame the "
+                              "options render, +SF/+EF included)")
 
     diff = sub.add_parser("diff", allow_abbrev=False,
                           help="compare two images as OpenImageIO's idiff does")
@@ -197,14 +202,17 @@ def _scene_path(given: str | None, opts) -> Path:
     return path
 
 
-def _load_povc(scene: Path, opts, *, robust: bool = False):
-    """Parse the scene with povc's compiler (SceneError -> a one-line CliError)."""
+def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
+    """Parse the scene with povc's compiler at an animation frame's ``clock`` (a still image
+    without one); SceneError -> a one-line CliError."""
     import sdl
 
     for lib in opts.library_paths:
         if not Path(lib).is_dir():
             raise CliError(f"library path not found: {lib}")
     try:
+        if clock is not None:
+            return povc.load(scene, opts, robust_isosurfaces=robust, clock=clock)
         return povc.load(scene, opts, robust_isosurfaces=robust)
     except sdl.SceneError as e:
         raise LocatedError(str(e)) from None
@@ -212,14 +220,25 @@ def _load_povc(scene: Path, opts, *, robust: bool = False):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts):
-    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal."""
+def _trace(model, opts, frames=None):
+    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
+    (``frames``: (this frame's index, the frame count) of an animation's one bar)."""
+    if frames is not None and _Progress.shared is not None:
+        _Progress.shared.frames = frames
+        return povc.trace(model, opts, progress=_Progress.shared.update)
     with _Progress() as progress:
         return povc.trace(model, opts, progress=progress)
 
 
 class _Progress:
-    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None callback)."""
+    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None callback).
+
+    Over an animation one bar runs across all frames (``with _Progress(frames=N)``)."""
+
+    shared = None        # the animation's bar, while one is open
+
+    def __init__(self, frames: int | None = None):
+        self.count, self.frames = frames, (0, 1)
 
     def __enter__(self):
         self.bar = None
@@ -228,15 +247,22 @@ class _Progress:
         from tqdm import tqdm
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
+        if self.count is not None:
+            _Progress.shared = self
         return self.update
 
     def update(self, fraction: float) -> None:
-        self.bar.n = max(0.0, min(100.0, 100.0 * float(fraction)))
+        index, count = self.frames
+        self.bar.n = max(0.0, min(100.0, 100.0 * (index + float(fraction)) / count))
+        if self.count is not None:
+            self.bar.set_description_str(f"frame {index + 1}/{count}", refresh=False)
         self.bar.refresh()
 
     def __exit__(self, *exc):
         if self.bar is not None:
             self.bar.close()
+        if _Progress.shared is self:
+            _Progress.shared = None
         return False
 
 
@@ -250,17 +276,34 @@ def _write_linear(path: Path, image) -> None:
 
 def cmd_render(scene: Path, opts, args) -> int:
     """Render; ``-o`` names the file and its format by extension, otherwise the file is
-    named and written as POV-Ray does (+O, +F; -F writes none)."""
+    named and written as POV-Ray does (+O, +F; -F writes none).  An animation renders
+    every frame its options ask for, each a fresh parse at its clock, into numbered files."""
+    frame_plan = animation.plan(opts.animation)
+    if frame_plan.is_animation:
+        with _Progress(frames=len(frame_plan.frames)):
+            for index, frame in enumerate(frame_plan.frames):
+                _render_frame(scene, opts, args, frame, frame_plan, index)
+        return 0
+    return _render_frame(scene, opts, args, frame_plan.frames[0], frame_plan, 0)
+
+
+def _render_frame(scene: Path, opts, args, frame, frame_plan, index: int) -> int:
+    """Render one frame (a still image is one) and write it under its name."""
     output = None
     if args.output:
         output = Path(args.output)
+        output = animation.numbered(output, output.suffix, frame.number, frame_plan.digits)
     elif opts.output_to_file:
-        output = outputs.output_path(opts, scene)
+        output = animation.numbered(outputs.output_path(opts, scene),
+                                    outputs.FILE_TYPES[opts.output_type].extension,
+                                    frame.number, frame_plan.digits)
         try:
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
-    image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts)
+    model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
+    image, stats = _trace(model, opts, (index, len(frame_plan.frames))
+                          if frame_plan.is_animation else None)
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -270,7 +313,9 @@ def cmd_render(scene: Path, opts, args) -> int:
             raise CliError(f"cannot write {output}: {e}") from None
     for warning in povc.gradient_warnings(stats):
         print(warning, file=sys.stderr)
-    print(f"{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
+    which = f"frame {frame.number} (clock {frame.clock.clock:g}), " \
+        if frame.number is not None else ""
+    print(f"{which}{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
           f"{stats['rays']} rays -> {output or 'no file (-F)'}")
     return 0
 
@@ -287,29 +332,71 @@ def cmd_ray(scene: Path, opts, args) -> int:
 
 
 def cmd_compare(scene: Path, opts, args) -> int:
+    """Compare povc's render with POV-Ray's; an animation frame by frame (every frame, or
+    ``--frames``), the worst frame deciding the exit status."""
+    if not 0 <= args.fail_pct <= args.warn_pct <= 100:
+        raise CliError("need 0 <= --fail-pct <= --warn-pct <= 100")
+    out = Path(args.out) if args.out else Path("out", "compare", scene.stem)
+    frame_plan = animation.plan(opts.animation)
+    try:
+        frames = animation.chosen_frames(frame_plan, args.frames)
+    except ValueError as e:
+        raise CliError(str(e)) from None
+    if not frame_plan.is_animation:
+        code, text, m, record = _compare_frame(scene, opts, args, out, frames[0], frame_plan)
+        (out / "metrics.json").write_text(json.dumps(record, indent=2) + "\n")
+        print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
+        return code
+    records, worst = [], None
+    with _Progress(frames=len(frames)):
+        for index, frame in enumerate(frames):
+            code, text, m, record = _compare_frame(scene, opts, args, out, frame, frame_plan,
+                                                   index=index, count=len(frames))
+            records.append(record)
+            print(f"{scene.name} frame {frame.number} {opts.width}x{opts.height}: {text}"
+                  f"{_perceptual_text(m)}")
+            if worst is None or (code, -m["pct_within_2_255"]) > worst[:2]:
+                worst = (code, -m["pct_within_2_255"], frame.number, text)
+    summary = {"scene": str(scene), "width": opts.width, "height": opts.height,
+               "animation": True, "worst_frame": worst[2],
+               "verdict": {"code": worst[0], "text": f"frame {worst[2]}: {worst[3]}"},
+               "frames": records}
+    (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"{scene.name} {len(frames)} frames: worst frame {worst[2]}: {worst[3]} -> {out}")
+    return worst[0]
+
+
+def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, *, index=0, count=1):
+    """Render one frame with both renderers, write its images (numbered as POV-Ray numbers
+    frames) and metrics: (exit code, verdict text, metrics, record)."""
     from . import metrics as M
     from .images import amplified_difference, read_image, write_uint8
     from .povray import PovrayError, render_reference
 
-    if not 0 <= args.fail_pct <= args.warn_pct <= 100:
-        raise CliError("need 0 <= --fail-pct <= --warn-pct <= 100")
-    out = Path(args.out) if args.out else Path("out", "compare", scene.stem)
-    model = _load_povc(scene, opts)  # first: povc's own error messages are the clearer
+    def name(base: str) -> Path:
+        return out / animation.numbered(Path(base + ".png"), ".png", frame.number,
+                                        frame_plan.digits)
+
+    model = _load_povc(scene, opts, clock=frame.clock)  # first: povc's messages are clearer
+    reference_options = opts
+    if frame.number is not None:
+        reference_options = replace(opts, animation=animation.single_frame(opts.animation,
+                                                                           frame.number))
     try:
-        ref = render_reference(scene, opts, use_cache=not args.no_cache)
+        ref = render_reference(scene, reference_options, use_cache=not args.no_cache)
     except PovrayError as e:
         raise CliError(str(e)) from None
-    image, stats = _trace(model, opts)
-    _write_linear(out / "povc.png", image)
-    ours = read_image(out / "povc.png")  # exactly what the file holds
-    write_uint8(out / "povray.png", ref.image)
-    write_uint8(out / "diff.png", amplified_difference(ref.image, ours))
+    image, stats = _trace(model, opts, (index, count) if frame.number is not None else None)
+    _write_linear(name("povc"), image)
+    ours = read_image(name("povc"))  # exactly what the file holds
+    write_uint8(name("povray"), ref.image)
+    write_uint8(name("diff"), amplified_difference(ref.image, ours))
 
     m = M.difference_metrics(ref.image, ours)
     perceptual, flip_map = M.perceptual_metrics(ref.image, ours)
     m.update(perceptual)
     if flip_map is not None:
-        write_uint8(out / "flip.png", flip_map)
+        write_uint8(name("flip"), flip_map)
     code, text = M.verdict(m, fail_pct_within=args.fail_pct, warn_pct_within=args.warn_pct)
     record = {
         "scene": str(scene), "width": opts.width, "height": opts.height,
@@ -322,9 +409,10 @@ def cmd_compare(scene: Path, opts, args) -> int:
                    "warnings": ref.warnings, "command": ref.command},
         "povc": {"seconds": stats["seconds"], "rays": stats["rays"]},
     }
-    (out / "metrics.json").write_text(json.dumps(record, indent=2) + "\n")
-    print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
-    return code
+    if frame.number is not None:
+        record.update(frame=frame.number, clock=frame.clock.clock,
+                      images={k: name(k).name for k in ("povray", "povc", "diff")})
+    return code, text, m, record
 
 
 def _perceptual_text(m: dict) -> str:

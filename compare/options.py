@@ -13,9 +13,10 @@ and keys are case-insensitive, as in POV-Ray.
 from __future__ import annotations
 
 import re
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
 from .quality import refusal as quality_refusal
@@ -36,7 +37,7 @@ _TRUE = {"on", "true", "yes", "1"}
 _FALSE = {"off", "false", "no", "0"}
 
 # Switches POV-Ray has that povc does not do: the prefix (longest first wins) and why.
-_ANIMATION = "animation is not implemented in povc"
+_CLOCKLESS = "clockless animation (POV-Ray's experimental camera loop) is not implemented"
 _BOUNDING = "POV-Ray's bounding and render-order controls are not implemented in povc"
 REFUSED_SWITCHES = {
     "AG": "antialias gamma is not implemented", "AM": None,  # AM: see _sampling_method
@@ -46,8 +47,7 @@ REFUSED_SWITCHES = {
     "C": "continuing an interrupted render is not implemented",
     "SC": "partial renders are not implemented", "EC": "partial renders are not implemented",
     "SR": "partial renders are not implemented", "ER": "partial renders are not implemented",
-    "SF": _ANIMATION, "EF": _ANIMATION, "KC": _ANIMATION, "KI": _ANIMATION, "KFF": _ANIMATION,
-    "KFI": _ANIMATION, "KF": _ANIMATION, "KLA": _ANIMATION, "K": _ANIMATION, "STP": _ANIMATION,
+    "KLA": _CLOCKLESS,
     "SP": "the preview mosaic is not implemented", "EP": "the preview mosaic is not implemented",
     "GI": "writing an INI file of the options is not implemented",
     "GP": "console files are not implemented",
@@ -64,12 +64,18 @@ REFUSED_SWITCHES = {
 }
 # Switches povc takes: their letters, longest first when matching.
 _KNOWN = ("WT", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
-_PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN), key=len, reverse=True)
+# Animation switches (compare.animation): the option each sets, and how its value reads.
+_ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int),
+                       "KI": ("initial_clock", float), "KF": ("final_clock", float),
+                       "K": ("clock", float), "SF": ("subset_start", float),
+                       "EF": ("subset_end", float), "STP": ("frame_step", int)}
+_PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN) | set(_ANIMATION_SWITCHES) | {"KC"},
+                   key=len, reverse=True)
 # Refused switches whose minus form (turning the feature off) is what povc does anyway.
-_OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP", "KC",
+_OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
                 "KLA", "UV", "UL", "UD"}
 # Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
-_VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT"}
+_VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", *_ANIMATION_SWITCHES}
 
 # INI keys povc takes, as the handler that reads their value (see _Resolver).
 _KEYS = {
@@ -84,6 +90,13 @@ _KEYS = {
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
     "display_gamma": "display_gamma",
 }
+# INI keys of the animation (compare.animation): the option each sets, and how its value reads.
+_ANIMATION_KEYS = {"initial_frame": ("initial_frame", int), "final_frame": ("final_frame", int),
+                   "initial_clock": ("initial_clock", float),
+                   "final_clock": ("final_clock", float), "clock": ("clock", float),
+                   "subset_start_frame": ("subset_start", float),
+                   "subset_end_frame": ("subset_end", float), "frame_step": ("frame_step", int),
+                   "cyclic_animation": ("cyclic", bool)}
 # POV-Ray 3.7's other INI keys (processrenderoptions.cpp), refused with a reason.
 REFUSED_KEYS = {k.lower(): why for why, keys in {
     "console and message files are not implemented": (
@@ -97,8 +110,7 @@ REFUSED_KEYS = {k.lower(): why for why, keys in {
                 "Remove_Bounds Render_Block_Size Render_Block_Step Render_Pattern Split_Unions "
                 "Vista_Buffer Draw_Vistas High_Reproducibility Max_Image_Buffer_Memory "
                 "Buffer_Output Buffer_Size"),
-    _ANIMATION: ("Clock Clockless_Animation Cyclic_Animation Final_Clock Final_Frame "
-                 "Frame_Step Initial_Clock Initial_Frame Subset_End_Frame Subset_Start_Frame"),
+    _CLOCKLESS: "Clockless_Animation",
     "partial renders are not implemented": "Start_Column Start_Row End_Column End_Row",
     "continuing an interrupted render is not implemented": "Continue_Trace",
     "output compression settings are not implemented": "Compression",
@@ -141,6 +153,7 @@ class RenderOptions:
     output_to_file: bool = True
     declares: tuple[tuple[str, float | str], ...] = ()  # Declare=NAME=VALUE, in order
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
+    animation: AnimationOptions = AnimationOptions()   # the frames (compare.animation)
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -249,12 +262,14 @@ class _Resolver:
         self.output_type, self.bits = o.output_type, o.bits_per_color
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
+        self.animation = o.animation
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
-                             self.output_to_file, tuple(self.declares), tuple(self.notes))
+                             self.output_to_file, tuple(self.declares), tuple(self.notes),
+                             self.animation)
 
     # ---- tokens -------------------------------------------------------------
 
@@ -323,6 +338,9 @@ class _Resolver:
             return
         if prefix in _OFF_IS_POVC and not on and not value:
             return
+        if prefix in _ANIMATION_SWITCHES or prefix == "KC":
+            self.animate(prefix, on, value, at)
+            return
         if prefix in REFUSED_SWITCHES:
             raise OptionsError(f"{_at(where)}{token}: {REFUSED_SWITCHES[prefix]}")
         if prefix in _VALUE_ONLY:
@@ -363,6 +381,17 @@ class _Resolver:
             self.notes.append(f"{at}{value}: povc chooses its own threads; the image is the same")
         else:
             self.unknown.append(token)
+
+    def animate(self, prefix: str, on: bool, value: str, at: str) -> None:
+        """An animation switch: ``+KC``/``-KC`` turn cycling on or off, the others set a value
+        whatever their sign, as POV-Ray reads them."""
+        if prefix == "KC":
+            if value:
+                raise OptionsError(f"{at}{value}: +KC takes no value")
+            self.animation = replace(self.animation, cyclic=on)
+            return
+        name, kind = _ANIMATION_SWITCHES[prefix]
+        self.animation = replace(self.animation, **{name: _scanned(at, value, kind)})
 
     def set_input(self, value: str) -> None:
         if value in ("-", "stdin"):
@@ -426,6 +455,11 @@ class _Resolver:
 
     def option(self, key: str, value: str, where: str | None) -> None:
         at = f"{_at(where)}{key}"
+        if key.lower() in _ANIMATION_KEYS:
+            name, kind = _ANIMATION_KEYS[key.lower()]
+            parsed = _bool(at, value) if kind is bool else _scanned(at, value, kind)
+            self.animation = replace(self.animation, **{name: parsed})
+            return
         handler = _KEYS.get(key.lower())
         if handler is None:
             if key.lower() in REFUSED_KEYS:
@@ -501,6 +535,17 @@ def _int(at: str, value: str) -> int:
     if not re.fullmatch(r"[+-]?\d+", value.strip()):
         raise OptionsError(f"{at} needs a whole number, got {value!r}")
     return int(value)
+
+
+def _scanned(at: str, value: str, kind) -> int | float:
+    """A number read as POV-Ray reads an animation option (C's ``sscanf``): the leading
+    number counts, what follows it is ignored (``+KFF2.5`` is frame 2)."""
+    pattern = r"\s*[+-]?\d+" if kind is int else r"\s*[+-]?(\d+\.?\d*|\.\d+)([eE][+-]?\d+)?"
+    m = re.match(pattern, value)
+    if not m:
+        what = "a whole number" if kind is int else "a number"
+        raise OptionsError(f"{at} needs {what}, got {value!r}")
+    return kind(m.group(0))
 
 
 def _positive_int(at: str, value: str) -> int:

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sdl.clock import STILL
+
 from .options import RenderOptions
 from .quality import at_quality
 
@@ -21,15 +23,15 @@ def library_paths(options: RenderOptions) -> list[str]:
     return list(options.library_paths) + ([str(system)] if system else [])
 
 
-def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
-    """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level;
-    raises ``sdl.SceneError``."""
+def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clock=STILL):
+    """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level, at the
+    animation frame ``clock`` (``sdl.clock.SceneClock``); raises ``sdl.SceneError``."""
     import sdl
 
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
                            declares=dict(options.declares),
-                           robust_isosurfaces=robust_isosurfaces)
+                           robust_isosurfaces=robust_isosurfaces, clock=clock)
     return at_quality(model, options.quality)
 
 

@@ -137,6 +137,8 @@ def cache_key(scene: Path, options: RenderOptions, version: str,
     }
     if options.declares:
         payload["declares"] = [list(d) for d in options.declares]
+    if options.animation.ini_lines():
+        payload["animation"] = options.animation.ini_lines()
     blob = json.dumps(payload, sort_keys=True).encode()
     return hashlib.sha256(blob).hexdigest()[:32], files
 
@@ -195,6 +197,7 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
     (home / ".povray" / REQUIRED_VERSION / "povray.conf").write_text("\n".join(conf) + "\n")
     ini = work / "povc.ini"
     lines = ([f'Library_Path="{incdir}"'] if incdir else []) + options.declare_lines()
+    lines += options.animation.ini_lines()       # one frame of an animation: see compare.animation
     ini.write_text("\n".join(lines) + "\n")
 
     out_png = out_dir / "povray.png"
@@ -209,6 +212,9 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
         raise PovrayError(f"POV-Ray took longer than {timeout}s on {scene}") from e
     wall = time.perf_counter() - start
     log = (proc.stdout or "") + (proc.stderr or "")
+    if not out_png.is_file():            # an animation's frame: POV-Ray numbers the name
+        written = sorted(out_dir.glob("povray*.png"))
+        out_png = written[-1] if written else out_png
     if proc.returncode != 0 or not out_png.is_file():
         raise PovrayError(f"POV-Ray failed on {scene} (exit {proc.returncode}):\n"
                           + error_text(log))

@@ -20,6 +20,7 @@ from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
+from .clock import STILL
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
@@ -48,10 +49,10 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height, robust_isosurfaces=False):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL):
         self.scene = Scene()
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
-                                 robust_isosurfaces=robust_isosurfaces)
+                                 robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.stream = make_stream(self.evaluate)
         self.compiler.find_file = self.find_file
         self.compiler.gamma_mode = self.gamma_mode
@@ -173,7 +174,8 @@ def _check_normal_patterns(scene):
         stack.extend((child, texture) for child in children)
 
 
-def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):
+def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
+           clock=STILL):
     builder = None
 
     def work():
@@ -181,7 +183,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -226,10 +228,11 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, clock=STILL) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
-    ``robust_isosurfaces`` makes every isosurface use the robust root search.
+    ``robust_isosurfaces`` makes every isosurface use the robust root search;
+    ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -241,7 +244,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
         return TokenStream(path, evaluate, library_paths=library_paths,
                            include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
 
-    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock)
 
 
 def _text_stream(text, filename, library_paths):
@@ -262,7 +265,8 @@ def parse_text(text, filename="<string>", *, width=160, height=120, library_path
                   robust_isosurfaces=robust_isosurfaces)
 
 
-def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:
+def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=(),
+                       clock=STILL) -> dict:
     """The global identifiers a scene text declares (for tests and debugging)."""
     return _build(_text_stream(text, filename, library_paths), width, height,
-                  lambda builder, scene: dict(builder.stream.globals))
+                  lambda builder, scene: dict(builder.stream.globals), clock=clock)

@@ -12,6 +12,7 @@ from lark import Token, Tree
 from tracer import Node
 
 from .. import values
+from ..clock import CLOCK_NAMES
 from ..functions import call_numeric
 from ..values import Color, Vector, to_color, to_float
 from . import scene_queries
@@ -21,9 +22,6 @@ _CONSTANTS = {
     "x": Vector((1, 0, 0)), "y": Vector((0, 1, 0)), "z": Vector((0, 0, 1)),
     "t": Vector((0, 0, 0, 1)), "u": Vector((1, 0)), "v": Vector((0, 1)),
     "pi": float(np.pi), "true": 1.0, "yes": 1.0, "on": 1.0, "false": 0.0, "no": 0.0, "off": 0.0,
-    # a still image, as POV-Ray renders one without animation options
-    "clock": 0.0, "clock_delta": 0.0, "clock_on": 0.0, "frame_number": 0.0, "initial_frame": 0.0,
-    "final_frame": 0.0, "initial_clock": 0.0, "final_clock": 0.0,
 }
 
 
@@ -44,6 +42,8 @@ class ExpressionRules:
             return float(self.height)
         if name == "version":
             return float(self.version())
+        if name in CLOCK_NAMES:
+            return self.clock.value(name)       # this frame's (sdl.clock)
         return _CONSTANTS[name]
 
     def vector(self, c):

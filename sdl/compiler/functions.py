@@ -50,7 +50,7 @@ class FunctionRules:
         return Num(float(np.pi))
 
     def fn_clock(self, c):
-        return Num(0.0)
+        return Num(self.clock.value("clock"))
 
     def fn_neg(self, c):
         return Op("neg", (c[0],))

@@ -14,6 +14,7 @@ from lark import Token, Transformer, Tree
 
 from tracer import Texture
 
+from ..clock import STILL
 from ..errors import SceneError
 from ..values import to_float, to_vector
 from .camera import CameraRules
@@ -54,9 +55,11 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
-    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
+    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False,
+                 clock=STILL):
         super().__init__(visit_tokens=False)
         self.robust_isosurfaces = robust_isosurfaces
+        self.clock = clock                       # the frame's animation values (sdl.clock)
         self.width, self.height = width, height
         self.version = version
         self.default_texture = Texture()
