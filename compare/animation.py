@@ -175,7 +175,7 @@ def chosen_frames(frame_plan: FramePlan, spec: str | None, *, spread: int | None
     if spread is not None and 0 < spread < len(frames):
         if spread == 1:
             return [frames[0]]
-        picks = sorted({round(i * (len(frames) - 1) / (spread - 1)) for i in range(spread)})
+        picks = sorted({int(i * (len(frames) - 1) / (spread - 1) + 0.5) for i in range(spread)})
         return [frames[i] for i in picks]
     return frames
 
