@@ -6,7 +6,7 @@
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
                  [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
     povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
-    povc suite   --povray-scenes [--limit N] [--coverage-md FILE] [+W80 +H60]
+    povc suite   --povray-scenes [--limit N] [--animation-frames N] [--coverage-md FILE] [+W80 +H60]
 
 POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter), INI
 options (``Width=640``) and INI files may go anywhere on the line and are
@@ -133,6 +133,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="POV-Ray's time limit per scene (default 300)")
     suite.add_argument("--no-cache", action="store_true",
                        help="re-run POV-Ray even when a cached reference exists")
+    suite.add_argument("--animation-frames", type=int, default=3, metavar="N",
+                       help="frames compared of each animation, spread from first to last "
+                            "(default 3: first, middle, last); 0 skips animations")
     return parser
 
 
@@ -441,13 +444,16 @@ def cmd_suite(args, pov_args, opts) -> int:
         raise CliError("povc suite names its own output files; drop +O/+I")
     if args.jobs < 1:
         raise CliError("--jobs needs at least 1")
+    if args.animation_frames < 0:
+        raise CliError("--animation-frames needs 0 or more")
     skipped = []
     if args.povray_scenes:
         root = distribution_root()
         if root is None:
             raise CliError("POV-Ray's example scenes are not installed "
                            "(Debian: apt-get install povray-examples)")
-        entries, skipped = distribution_scenes(root, args.limit)
+        entries, skipped = distribution_scenes(root, args.limit,
+                                               animations=args.animation_frames > 0)
         entries = entries + (find_scenes(args.targets) if args.targets else [])
     else:
         if args.limit is not None:
@@ -462,7 +468,8 @@ def cmd_suite(args, pov_args, opts) -> int:
     settings = SuiteSettings(report=report, pov_args=tuple(pov_args), jobs=args.jobs,
                              povc_timeout=args.timeout or None,
                              povray_timeout=args.povray_timeout or None,
-                             use_cache=not args.no_cache, progress=True)
+                             use_cache=not args.no_cache, progress=True,
+                             animation_frames=args.animation_frames or 1)
     summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
     page = write_report(summary, report)
     if args.coverage_md:

@@ -106,6 +106,9 @@ def _words_line(line: str, where: str) -> list[IniEntry]:
                 word += value
             if word[:1] in "+-":
                 entries.append(IniEntry("switch", word, None, where))
+            elif re.fullmatch(r"[A-Za-z0-9_]+=\S+", word):     # +KC Declare=A=1, as POV-Ray reads it
+                key, value = word.split("=", 1)
+                entries.append(IniEntry("option", key, value, where))
             elif "=" in word:
                 raise IniError(f"{where}: expected 'Key=Value', got {line.strip()!r}")
             else:

@@ -4,7 +4,9 @@ The page has one table row per scene (``<tr class="scene" data-scene=NAME
 data-verdict=V>``): POV-Ray's image and povc's (hover or click one to see
 the other in its place), the difference amplified x16, the FLIP error map,
 one ``<td data-metric=KEY data-value=V>`` cell per metric, both render
-times and the verdict.  A coverage table (``<table id="coverage">``) of the
+times and the verdict; an animation's row (its worst frame's images and metrics) is
+followed by a strip of its compared frames (``<tr class="frames">``, one
+``<figure class="frame" data-frame=N data-value=PCT>`` each).  A coverage table (``<table id="coverage">``) of the
 features that stop povc parsing scenes ends it.
 """
 from __future__ import annotations
@@ -41,6 +43,8 @@ tr.unsupported .verdict { color: #555; }
 .message { max-width: 28em; font-size: 12px; word-break: break-word; }
 details { font-size: 12px; max-width: 28em; } pre { white-space: pre-wrap; }
 .counts span { margin-right: 1em; }
+tr.frames td { border-bottom: 2px solid #ccc; } figure.frame { display: inline-block; margin: 0 6px 0 0; }
+figure.frame img { width: 96px; }
 """
 
 # Hovering an image shows the other renderer's; clicking keeps what is shown.
@@ -128,7 +132,34 @@ def _row_html(row: dict, metrics: list[str]) -> str:
              f'<td class="time" data-time="povc" data-value="{_e(t.get("povc_render_s"))}">'
              f'{_seconds(t.get("povc_render_s"))}</td>')
     return (f'<tr class="scene {_e(v)}" data-scene="{_e(row["scene"])}" data-verdict="{_e(v)}">'
-            f"{name}{_images_cell(row)}{cells}{times}{verdict}</tr>")
+            f"{name}{_images_cell(row)}{cells}{times}{verdict}</tr>"
+            + _frames_html(row, 4 + len(metrics) + 3))
+
+
+def _frames_html(row: dict, span: int) -> str:
+    """An animation's compared frames as a strip: POV-Ray's image of each (hover or click:
+    povc's), its number, match and verdict."""
+    if not row.get("frames"):
+        return ""
+    figures = []
+    for f in row["frames"]:
+        images, pct = f["images"], f["metrics"].get("pct_within_2_255")
+        if "povray" in images and "povc" in images:
+            picture = (f'<img class="swap" src="{_e(images["povray"])}" '
+                       f'data-other="{_e(images["povc"])}" data-name="frame {f["frame"]} POV-Ray" '
+                       f'data-other-name="frame {f["frame"]} povc" alt="frame {f["frame"]}">')
+        elif "povray" in images:
+            picture = f'<img src="{_e(images["povray"])}" alt="frame {f["frame"]}">'
+        else:
+            picture = ""
+        label = f"frame {f['frame']} POV-Ray" if picture else f"frame {f['frame']}"
+        figures.append(
+            f'<figure class="frame" data-frame="{_e(f["frame"])}" data-value="{_e(pct)}" '
+            f'data-verdict="{_e(f["verdict"])}">{picture}<div class="caption">{_e(label)}</div>'
+            f'<div class="caption">{_e(format_metric("pct_within_2_255", pct))} '
+            f'{_e(f["verdict"])}</div></figure>')
+    return (f'<tr class="frames" data-scene="{_e(row["scene"])}"><td class="caption">'
+            f'{len(row["frames"])} frames</td><td colspan="{span - 1}">{"".join(figures)}</td></tr>')
 
 
 def _coverage_html(summary: dict) -> str:
@@ -185,7 +216,10 @@ def coverage_markdown(summary: dict) -> str:
         lines.append(f"| `{feature}` | {c['kind']} | {c['scenes']} | {examples} |")
     counts = summary["counts"]
     lines.append("")
-    lines.append(f"{summary['total']} scenes: {counts.get('pass', 0)} match, "
+    animations = sum(1 for r in summary["scenes"] if r.get("animation"))
+    frames = f" ({animations} of them animations, compared at a few frames each)" \
+        if animations else ""
+    lines.append(f"{summary['total']} scenes{frames}: {counts.get('pass', 0)} match, "
                  f"{counts.get('warning', 0) + counts.get('fail', 0)} render but differ, "
                  f"{counts.get('unsupported', 0)} cannot be parsed yet.")
     return "\n".join(lines) + "\n"

@@ -13,6 +13,11 @@ parse it), ``error`` (povc crashed, or the scene's header is malformed),
 ``reference-error`` (POV-Ray failed), ``timeout`` (povc ran past its limit).
 All but pass and warning count as failures.
 
+An animation (options or its ``.ini`` asking for frames, :mod:`compare.animation`)
+is compared at a few of its frames (``animation_frames``: first, middle and
+last for 3), each parsed afresh at its clock; its row carries every frame's
+metrics (``frames``) and the worst frame's images, metrics and verdict.
+
 The result is a summary dict (see :func:`run_suite`), the data both
 ``summary.json`` and ``index.html`` are written from (:mod:`compare.report`).
 """
@@ -28,8 +33,10 @@ from dataclasses import dataclass, field, replace
 from datetime import datetime, timezone
 from pathlib import Path
 
+from . import animation
 from . import options as pov_options
-from .discover import SceneEntry, Skipped
+from .discover import SceneEntry, Skipped, animation_settings
+from .ini import IniError
 from .expectations import ExpectationError, Expectations, read_expectations
 from .worker import Worker, WorkerCrash, WorkerTimeout
 
@@ -57,6 +64,7 @@ class SuiteSettings:
     use_cache: bool = True
     cache_dir: Path | None = None
     progress: bool = False  # a tqdm bar on stderr
+    animation_frames: int = 3  # frames compared of each animation, spread first to last
 
 
 @dataclass
@@ -68,6 +76,8 @@ class _Scene:
     expectations: Expectations = field(default_factory=Expectations)
     options: pov_options.RenderOptions | None = None
     row: dict = field(default_factory=dict)
+    frames: list = field(default_factory=list)   # compare.animation.Frame, one for a still
+    digits: int = 0                              # of the frames' file names
 
 
 def blocking_feature(message: str) -> tuple[str, str]:
@@ -134,29 +144,37 @@ def _plan(scene: _Scene, settings: SuiteSettings) -> None:
         scene.expectations = read_expectations(path)
         folder = path.parent.resolve()
         base = pov_options.RenderOptions(library_paths=(str(folder),))
+        if scene.entry.ini is not None:
+            base = pov_options.parse(animation_settings(scene.entry.ini), defaults=base)
         header = pov_options.parse(_absolute_libs(scene.expectations.options, folder),
                                    defaults=base)
         scene.options = pov_options.parse(settings.pov_args, defaults=header)
-    except (ExpectationError, pov_options.OptionsError, OSError) as e:
+    except (ExpectationError, pov_options.OptionsError, IniError, OSError) as e:
         scene.row.update(verdict="error", message=str(e))
         return
     opts = scene.options
+    frame_plan = animation.plan(opts.animation)
+    scene.frames = animation.chosen_frames(frame_plan, None, spread=settings.animation_frames)
+    scene.digits = frame_plan.digits
+    scene.row["animation"] = frame_plan.is_animation
     scene.row.update(reason=scene.expectations.reason, width=opts.width, height=opts.height,
                      options=opts.povray_args(), thresholds=scene.expectations.thresholds())
 
 
-def _request(scene: _Scene, output: Path | None) -> dict:
+def _request(scene: _Scene, output: Path | None, frame) -> dict:
     opts = scene.options
     return {"scene": str(scene.entry.path.resolve()), "width": opts.width,
             "height": opts.height, "library_paths": list(opts.library_paths),
-            "output": str(output) if output else None}
+            "output": str(output) if output else None, "clock": vars(frame.clock)}
 
 
-def _povc_side(scene: _Scene, worker: Worker, timeout, output: Path | None) -> bool:
-    """Run povc (parse, or parse and render); False when that already decided the row."""
+def _povc_side(scene: _Scene, worker: Worker, timeout, output: Path | None,
+               frame=None) -> bool:
+    """Run povc (parse, or parse and render) at a frame (the first when not given); False
+    when that already decided the row."""
     row = scene.row
     try:
-        answer = worker.request(_request(scene, output), timeout)
+        answer = worker.request(_request(scene, output, frame or scene.frames[0]), timeout)
     except WorkerTimeout as e:
         what = "render" if output else "parse"
         row.update(verdict="timeout", message=f"{e} to {what} the scene; skipped")
@@ -185,16 +203,50 @@ def _finite(value):
 
 
 def _render_and_judge(scene: _Scene, worker: Worker, settings: SuiteSettings) -> None:
-    """Render with both, write the images, compute the metrics and the verdict."""
+    """Render with both, write the images, compute the metrics and the verdict (of every
+    chosen frame of an animation: the worst decides)."""
+    row = scene.row
+    folder = settings.report / "scenes" / scene.slug
+    folder.mkdir(parents=True, exist_ok=True)
+    if scene.frames[0].number is None:
+        _judge_frame(scene, worker, settings, folder, scene.frames[0])
+        return
+    results = []
+    for frame in scene.frames:
+        row.update(verdict=None, message="", images={}, metrics={})
+        _judge_frame(scene, worker, settings, folder, frame)
+        results.append({"frame": frame.number, "clock": _finite(frame.clock.clock),
+                        "verdict": row["verdict"], "message": row["message"],
+                        "images": dict(row["images"]), "metrics": dict(row["metrics"]),
+                        "times": dict(row["times"])})
+        if row["verdict"] not in PASSING:
+            break                  # a frame povc cannot draw: the others would say the same
+    worst = max(results, key=lambda r: (VERDICTS.index(r["verdict"]),
+                                        -(r["metrics"].get("pct_within_2_255") or 0.0)))
+    row.update(verdict=worst["verdict"], images=worst["images"], metrics=worst["metrics"],
+               times=worst["times"], frames=results,
+               message=f"frame {worst['frame']} (worst of {len(results)}): {worst['message']}")
+
+
+def _judge_frame(scene: _Scene, worker: Worker, settings: SuiteSettings, folder: Path,
+                 frame) -> None:
+    """One frame (a still image is one): both renders, images, metrics, the row's verdict."""
     from . import metrics as M
     from .images import amplified_difference, read_image, write_uint8
     from .povray import PovrayError, render_reference
 
     row, exp = scene.row, scene.expectations
-    folder = settings.report / "scenes" / scene.slug
-    folder.mkdir(parents=True, exist_ok=True)
+
+    def image(base: str) -> tuple[Path, str]:
+        name = animation.numbered(Path(base + ".png"), ".png", frame.number, scene.digits).name
+        return folder / name, f"scenes/{scene.slug}/{name}"
+
+    options = scene.options
+    if frame.number is not None:
+        options = replace(options, animation=animation.single_frame(options.animation,
+                                                                    frame.number))
     try:
-        ref = render_reference(scene.entry.path, scene.options, cache_dir=settings.cache_dir,
+        ref = render_reference(scene.entry.path, options, cache_dir=settings.cache_dir,
                                use_cache=settings.use_cache, timeout=settings.povray_timeout)
     except (PovrayError, OSError) as e:
         row.update(verdict="reference-error", message=str(e))
@@ -203,19 +255,19 @@ def _render_and_judge(scene: _Scene, worker: Worker, settings: SuiteSettings) ->
     row["times"].update(povray_trace_s=ref.trace_seconds, povray_wall_s=ref.wall_seconds,
                         povray_cached=ref.cache_hit)
     row["povray_version"] = ref.version
-    write_uint8(folder / "povray.png", ref.image)
-    row["images"]["povray"] = f"scenes/{scene.slug}/povray.png"
-    if not _povc_side(scene, worker, settings.povc_timeout, folder / "povc.png"):
+    write_uint8(image("povray")[0], ref.image)
+    row["images"]["povray"] = image("povray")[1]
+    if not _povc_side(scene, worker, settings.povc_timeout, image("povc")[0], frame):
         return
-    ours = read_image(folder / "povc.png")
-    row["images"]["povc"] = f"scenes/{scene.slug}/povc.png"
-    write_uint8(folder / "diff.png", amplified_difference(ref.image, ours))
-    row["images"]["diff"] = f"scenes/{scene.slug}/diff.png"
+    ours = read_image(image("povc")[0])
+    row["images"]["povc"] = image("povc")[1]
+    write_uint8(image("diff")[0], amplified_difference(ref.image, ours))
+    row["images"]["diff"] = image("diff")[1]
     m = M.difference_metrics(ref.image, ours)
     perceptual, flip_map = M.perceptual_metrics(ref.image, ours)
     if flip_map is not None:
-        write_uint8(folder / "flip.png", flip_map)
-        row["images"]["flip"] = f"scenes/{scene.slug}/flip.png"
+        write_uint8(image("flip")[0], flip_map)
+        row["images"]["flip"] = image("flip")[1]
     code, text = M.verdict(m, fail_pct_within=exp.fail_pct, warn_pct_within=exp.warn_pct,
                            fail_max_abs=exp.max_diff)
     all_metrics = {**m, **perceptual}
@@ -308,6 +360,7 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
         "command": list(command or []),
         "povray_version": sorted(versions)[0] if versions else None,
         "settings": {"pov_args": list(settings.pov_args), "jobs": settings.jobs,
+                     "animation_frames": settings.animation_frames,
                      "povc_timeout_s": settings.povc_timeout,
                      "povray_timeout_s": settings.povray_timeout},
         "total": len(rows),

@@ -3,9 +3,11 @@
 ``python -m compare.worker`` reads one JSON request per line on stdin and
 answers each with one JSON line on stdout::
 
-    {"scene": PATH, "width": W, "height": H, "library_paths": [...], "output": PNG or null}
+    {"scene": PATH, "width": W, "height": H, "library_paths": [...], "output": PNG or null,
+     "clock": {"clock": C, "frame_number": N, ...} or absent (a still image)}
 
-It parses the scene with ``sdl`` and, when ``output`` is given, traces it
+It parses the scene with ``sdl`` (at the animation frame ``clock`` gives:
+``sdl.clock.SceneClock``'s fields) and, when ``output`` is given, traces it
 and writes the PNG.  The answer's ``status`` is ``ok``, ``unsupported``
 (an ``sdl.SceneError``; ``message`` is its text) or ``error`` (any other
 exception; ``message`` and ``traceback``).  What the scene prints
@@ -57,7 +59,9 @@ def handle(request: dict) -> dict:
         with contextlib.redirect_stderr(log), contextlib.redirect_stdout(log):
             import sdl
             try:
-                model = povc.load(Path(request["scene"]), opts)
+                from sdl.clock import SceneClock
+                clock = SceneClock(**request.get("clock") or {})
+                model = povc.load(Path(request["scene"]), opts, clock=clock)
             except sdl.SceneError as e:
                 answer.update(status="unsupported", message=str(e))
                 return answer
