@@ -219,8 +219,8 @@ def _render_and_judge(scene: _Scene, worker: Worker, settings: SuiteSettings) ->
                         "verdict": row["verdict"], "message": row["message"],
                         "images": dict(row["images"]), "metrics": dict(row["metrics"]),
                         "times": dict(row["times"])})
-        if row["verdict"] not in PASSING:
-            break                  # a frame povc cannot draw: the others would say the same
+        if row["verdict"] not in ("pass", "warning", "fail"):
+            break                  # a frame not drawn by both: the others would say the same
     worst = max(results, key=lambda r: (VERDICTS.index(r["verdict"]),
                                         -(r["metrics"].get("pct_within_2_255") or 0.0)))
     row.update(verdict=worst["verdict"], images=worst["images"], metrics=worst["metrics"],

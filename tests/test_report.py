@@ -156,3 +156,25 @@ def test_exit_status():
     assert exit_status(rows) == 2
     assert exit_status([r for r in rows if r["verdict"] == "pass"]) == 0
     assert exit_status([_row("w", "warning"), _row("p", "pass")]) == 1
+
+
+def test_an_animation_row_has_a_strip_of_its_frames():
+    summary = sample_summary()
+    frames = [{"frame": n, "clock": c, "verdict": v, "message": "", "times": {},
+               "metrics": {"pct_within_2_255": pct},
+               "images": {"povray": f"scenes/m/povray{n:02d}.png",
+                          "povc": f"scenes/m/povc{n:02d}.png"}}
+              for n, c, v, pct in ((1, 0.0, "pass", 100.0), (6, 0.5, "fail", 97.5),
+                                   (10, 1.0, "pass", 99.95))]
+    worst = dict(summary["scenes"][1]["metrics"], pct_within_2_255=97.5)
+    summary["scenes"].append(_row("g/movie.pov", "fail", worst, animation=True,
+                                  frames=frames, images=frames[1]["images"]))
+    page = render_html(summary)
+    check_page_matches(summary, page)
+    strip = page[page.index('<tr class="frames" data-scene="g/movie.pov"'):]
+    strip = strip[:strip.index("</tr>")]
+    for f in frames:
+        assert (f'data-frame="{f["frame"]}" data-value="{f["metrics"]["pct_within_2_255"]}" '
+                f'data-verdict="{f["verdict"]}"') in strip
+        assert f'src="{f["images"]["povray"]}" data-other="{f["images"]["povc"]}"' in strip
+    assert "(1 of them animations" in coverage_markdown(summary)

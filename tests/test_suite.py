@@ -57,7 +57,8 @@ def survey(tmp_path):
         .replace("global_settings", '#include "tint.inc"\nglobal_settings'))
     (root / "bad" / "parametric.pov").write_text(
         SPHERE + "parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n")
-    (root / "anim" / "anim.pov").write_text(SPHERE)
+    (root / "anim" / "anim.pov").write_text(SPHERE + "sphere { <2 * clock - 1, 1, 0>, 0.4 "
+                                                     "pigment { rgb <0, clock, 1> } }\n")
     (root / "anim" / "anim.ini").write_text("Initial_Frame=1\nFinal_Frame=10\n")
     (root / "parts" / "whole.pov").write_text(SPHERE + '#include "piece.pov"\n')
     (root / "parts" / "piece.pov").write_text("sphere { x, 0.5 pigment { rgb 1 } }\n")
@@ -73,8 +74,15 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
     summary = json.loads((report / "summary.json").read_text())
     verdicts = {r["scene"]: r["verdict"] for r in summary["scenes"]}
     assert verdicts == {"bad/parametric.pov": "unsupported", "good/good.pov": "pass",
-                        "parts/whole.pov": "pass"}
-    assert {s["scene"] for s in summary["skipped"]} == {"anim/anim.pov", "parts/piece.pov"}
+                        "parts/whole.pov": "pass", "anim/anim.pov": "pass"}
+    assert {s["scene"] for s in summary["skipped"]} == {"parts/piece.pov"}
+    anim = next(r for r in summary["scenes"] if r["scene"] == "anim/anim.pov")
+    assert anim["animation"] and [f["frame"] for f in anim["frames"]] == [1, 6, 10]
+    assert [f["clock"] for f in anim["frames"]] == pytest.approx([0, 5 / 9, 1], abs=1e-6)
+    for f in anim["frames"]:
+        assert f["verdict"] == "pass" and f["images"]["povray"].endswith(
+            f"povray{f['frame']:02d}.png") and (report / f["images"]["povc"]).is_file()
+    assert "anim/anim.pov: frame" not in json.dumps(summary["skipped"])
     bad = next(r for r in summary["scenes"] if r["verdict"] == "unsupported")
     assert (bad["feature"], bad["feature_kind"]) == ("parametric", "keyword")
     assert "parametric.pov:6:" in bad["message"] and not bad["images"]
@@ -82,7 +90,16 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
                                     "examples": ["bad/parametric.pov"]}]
     assert "| `parametric` | keyword | 1 | bad/parametric.pov |" in md.read_text()
     check_page_matches(summary, (report / "index.html").read_text())
-    assert "3 scenes: 2 pass, 1 unsupported, 2 skipped" in capsys.readouterr().out
+    assert "4 scenes: 3 pass, 1 unsupported, 1 skipped" in capsys.readouterr().out
+    assert "4 scenes (1 of them animations, compared at a few frames each)" in md.read_text()
+
+
+def test_animations_are_skipped_when_asked(tmp_path, survey):
+    entries, skipped = distribution_scenes(survey, animations=False)
+    assert "anim/anim.pov" not in {e.name for e in entries}
+    assert {s.name for s in skipped} == {"anim/anim.pov", "parts/piece.pov"}
+    entries, _ = distribution_scenes(survey)
+    assert {e.name: e.ini for e in entries}["anim/anim.pov"] == survey / "anim" / "anim.ini"
 
 
 def test_header_options_and_command_line_precedence(povray, tmp_path):
