@@ -223,25 +223,23 @@ def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts, frames=None):
+def _trace(model, opts, bar=None, index: int = 0):
     """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
-    (``frames``: (this frame's index, the frame count) of an animation's one bar)."""
-    if frames is not None and _Progress.shared is not None:
-        _Progress.shared.frames = frames
-        return povc.trace(model, opts, progress=_Progress.shared.update)
+    (``bar``: an animation's bar over all its frames, at frame ``index``)."""
+    if bar is not None:
+        return povc.trace(model, opts, progress=bar.at_frame(index))
     with _Progress() as progress:
         return povc.trace(model, opts, progress=progress)
 
 
 class _Progress:
-    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None callback).
+    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None).
 
-    Over an animation one bar runs across all frames (``with _Progress(frames=N)``)."""
-
-    shared = None        # the animation's bar, while one is open
+    ``with _Progress() as update`` gives one image's callback; ``with _Progress(frames=N) as
+    bar`` one bar over an animation's N frames (``bar.at_frame(i)`` is frame i's callback)."""
 
     def __init__(self, frames: int | None = None):
-        self.count, self.frames = frames, (0, 1)
+        self.count, self.index = frames, 0
 
     def __enter__(self):
         self.bar = None
@@ -250,22 +248,21 @@ class _Progress:
         from tqdm import tqdm
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
-        if self.count is not None:
-            _Progress.shared = self
+        return self.update if self.count is None else self
+
+    def at_frame(self, index: int):
+        self.index = index
+        self.bar.set_description_str(f"frame {index + 1}/{self.count}", refresh=False)
         return self.update
 
     def update(self, fraction: float) -> None:
-        index, count = self.frames
-        self.bar.n = max(0.0, min(100.0, 100.0 * (index + float(fraction)) / count))
-        if self.count is not None:
-            self.bar.set_description_str(f"frame {index + 1}/{count}", refresh=False)
+        count = self.count or 1
+        self.bar.n = max(0.0, min(100.0, 100.0 * (self.index + float(fraction)) / count))
         self.bar.refresh()
 
     def __exit__(self, *exc):
         if self.bar is not None:
             self.bar.close()
-        if _Progress.shared is self:
-            _Progress.shared = None
         return False
 
 
@@ -283,14 +280,14 @@ def cmd_render(scene: Path, opts, args) -> int:
     every frame its options ask for, each a fresh parse at its clock, into numbered files."""
     frame_plan = animation.plan(opts.animation)
     if frame_plan.is_animation:
-        with _Progress(frames=len(frame_plan.frames)):
+        with _Progress(frames=len(frame_plan.frames)) as bar:
             for index, frame in enumerate(frame_plan.frames):
-                _render_frame(scene, opts, args, frame, frame_plan, index)
+                _render_frame(scene, opts, args, frame, frame_plan, bar, index)
         return 0
-    return _render_frame(scene, opts, args, frame_plan.frames[0], frame_plan, 0)
+    return _render_frame(scene, opts, args, frame_plan.frames[0], frame_plan)
 
 
-def _render_frame(scene: Path, opts, args, frame, frame_plan, index: int) -> int:
+def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0) -> int:
     """Render one frame (a still image is one) and write it under its name."""
     output = None
     if args.output:
@@ -305,8 +302,7 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, index: int) -> int
         except OSError as e:
             raise CliError(str(e)) from None
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
-    image, stats = _trace(model, opts, (index, len(frame_plan.frames))
-                          if frame_plan.is_animation else None)
+    image, stats = _trace(model, opts, bar, index)
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -351,10 +347,10 @@ def cmd_compare(scene: Path, opts, args) -> int:
         print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
         return code
     records, worst = [], None
-    with _Progress(frames=len(frames)):
+    with _Progress(frames=len(frames)) as bar:
         for index, frame in enumerate(frames):
             code, text, m, record = _compare_frame(scene, opts, args, out, frame, frame_plan,
-                                                   index=index, count=len(frames))
+                                                   bar, index)
             records.append(record)
             print(f"{scene.name} frame {frame.number} {opts.width}x{opts.height}: {text}"
                   f"{_perceptual_text(m)}")
@@ -369,7 +365,7 @@ def cmd_compare(scene: Path, opts, args) -> int:
     return worst[0]
 
 
-def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, *, index=0, count=1):
+def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, bar=None, index=0):
     """Render one frame with both renderers, write its images (numbered as POV-Ray numbers
     frames) and metrics: (exit code, verdict text, metrics, record)."""
     from . import metrics as M
@@ -389,7 +385,7 @@ def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, *, ind
         ref = render_reference(scene, reference_options, use_cache=not args.no_cache)
     except PovrayError as e:
         raise CliError(str(e)) from None
-    image, stats = _trace(model, opts, (index, count) if frame.number is not None else None)
+    image, stats = _trace(model, opts, bar, index)
     _write_linear(name("povc"), image)
     ours = read_image(name("povc"))  # exactly what the file holds
     write_uint8(name("povray"), ref.image)
