@@ -90,6 +90,8 @@ _KEYS = {
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
     "display_gamma": "display_gamma",
 }
+# Refused INI keys whose off value is what povc does anyway (Field_Render=off).
+_OFF_KEYS = {"field_render", "odd_field", "clockless_animation"}
 # INI keys of the animation (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_KEYS = {"initial_frame": ("initial_frame", int), "final_frame": ("final_frame", int),
                    "initial_clock": ("initial_clock", float),
@@ -462,6 +464,8 @@ class _Resolver:
             return
         handler = _KEYS.get(key.lower())
         if handler is None:
+            if key.lower() in _OFF_KEYS and not _bool(at, value):
+                return
             if key.lower() in REFUSED_KEYS:
                 raise OptionsError(f"{at}: {REFUSED_KEYS[key.lower()]}")
             raise OptionsError(f"{at}: unknown POV-Ray INI option" if where

@@ -105,6 +105,12 @@ def test_bad_animation_options(argv, message):
         pov_options.parse(argv)
 
 
+def test_field_rendering_and_clockless_animation_off_are_povcs_way():
+    """Turned off (as benchmark.ini writes them) they change nothing; on, they are refused."""
+    pov_options.parse(["Field_Render=off", "Odd_Field=off", "Clockless_Animation=off", "-UF",
+                       "-KLA"])
+
+
 def test_switch_values_read_as_povray_reads_them():
     """sscanf: +KFF2.5 is frame 2; -KFF10 is +KFF10; -KC turns an earlier +KC off."""
     assert [f[0] for f in frames_of("+KFF2.5")] == [1, 2]
