@@ -190,3 +190,13 @@ def single_frame(options: AnimationOptions, number: int) -> AnimationOptions:
     """``options`` narrowed to frame ``number`` alone: the same clock values, one frame (how
     POV-Ray is asked for one frame of an animation: ``+SF`` = ``+EF`` = the frame)."""
     return replace(options, subset_start=float(number), subset_end=float(number), frame_step=None)
+
+
+def notes(options: AnimationOptions) -> list[str]:
+    """What a user may not expect of these options, in words (POV-Ray says nothing)."""
+    frame_plan = plan(options)
+    if frame_plan.is_animation and math.isnan(frame_plan.frames[0].clock.clock):
+        return [f"frame {frame_plan.frames[0].number} is the animation's only frame (the final "
+                "frame is not after the initial one): its clock is NaN and clock_delta "
+                "infinite, as POV-Ray makes them"]
+    return []

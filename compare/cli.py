@@ -159,7 +159,7 @@ def main(argv=None) -> int:
                 raise CliError("povc diff takes no POV-Ray options: " + " ".join(pov_args))
             return cmd_diff(args)
         opts = pov_options.parse(pov_args)
-        for note in opts.notes:
+        for note in [*opts.notes, *animation.notes(opts.animation)]:
             print(f"povc: {note}", file=sys.stderr)
         if args.command == "suite":
             return cmd_suite(args, pov_args, opts)

@@ -158,7 +158,8 @@ def _plan(scene: _Scene, settings: SuiteSettings) -> None:
     scene.digits = frame_plan.digits
     scene.row["animation"] = frame_plan.is_animation
     scene.row.update(reason=scene.expectations.reason, width=opts.width, height=opts.height,
-                     options=opts.povray_args(), thresholds=scene.expectations.thresholds())
+                     options=opts.povray_args() + opts.animation.ini_lines(),
+                     thresholds=scene.expectations.thresholds())
 
 
 def _request(scene: _Scene, output: Path | None, frame) -> dict:

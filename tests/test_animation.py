@@ -6,13 +6,14 @@ import json
 import math
 import re
 import subprocess
+import sys
 from pathlib import Path
 
 import pytest
 
 from compare import cli
 from compare import options as pov_options
-from compare.animation import chosen_frames, numbered, plan
+from compare.animation import chosen_frames, notes, numbered, plan
 from sdl.clock import SceneClock
 from sdl.loader import parse_declarations
 
@@ -87,6 +88,7 @@ def test_one_frame_animations_have_povrays_nan_clock(argv, number):
     p = plan(pov_options.parse(list(argv)).animation)
     assert [f.number for f in p.frames] == [number] and p.digits == 1
     assert math.isnan(p.frames[0].clock.clock) and p.frames[0].clock.clock_delta == math.inf
+    assert "its clock is NaN" in notes(pov_options.parse(list(argv)).animation)[0]
 
 
 @pytest.mark.parametrize("argv, message", [
@@ -183,20 +185,47 @@ def test_clock_values_printed_by_povray(povray, tmp_path, capfd, argv):
     assert theirs and ours == theirs
 
 
-def test_frame_files_named_as_povray_names_them(povray, tmp_path):
-    """povc and POV-Ray write the same frame files for an animation (+KFF10: t01 ... t10)."""
-    theirs, ours = tmp_path / "povray", tmp_path / "povc"
-    theirs.mkdir(), ours.mkdir()
-    scene = tmp_path / "t.pov"
-    scene.write_text("camera { location -3 * z look_at 0 } sphere { 0, 1 pigment { rgb clock } }"
-                     "\nlight_source { -9 * z, 1 }\n")
-    argv = ["+W8", "+H6", "+KFF10", "+SF0.3", "+FN"]
-    subprocess.run([povray.exe, str(scene), "-D", "-P", "-GR", "-GS", f"+O{theirs}/", *argv],
-                   cwd=tmp_path, capture_output=True, timeout=120, check=True)
-    assert cli.main([str(scene), f"+O{ours}/", *argv]) == 0
-    names = sorted(p.name for p in theirs.iterdir())
-    assert names == [f"t{n:02d}.png" for n in range(3, 11)]
-    assert sorted(p.name for p in ours.iterdir()) == names
+_ANIMATION_INI = """Initial_Frame=0
+Final_Frame=4
+Cyclic_Animation=on
+Subset_Start_Frame=0.4
+Output_File_Name=movie
+"""
+
+
+@pytest.mark.parametrize("argv, expected", [
+    (["+W8", "+H6", "+KFF10", "+SF0.3", "+FN"], [f"t{n:02d}.png" for n in range(3, 11)]),
+    (["+W8", "+H6", "anim.ini"], ["movie2.png", "movie3.png", "movie4.png"]),
+    (["+W8", "+H6", "+KFF3", "+Omovie.tga", "+FT"], ["movie1.tga", "movie2.tga", "movie3.tga"]),
+])
+def test_frame_files_named_as_povray_names_them(povray, tmp_path, argv, expected):
+    """povc and POV-Ray write the same frame files for an animation's options, switches or an
+    INI file (+KFF10 +SF0.3: t03 ... t10)."""
+    files = {"t.pov": "camera { location -3 * z look_at 0 } sphere { 0, 1 pigment { rgb clock } }"
+                      "\nlight_source { -9 * z, 1 }\n", "anim.ini": _ANIMATION_INI}
+    written = {}
+    for who in ("povray", "povc"):
+        folder = tmp_path / who
+        folder.mkdir()
+        for name, text in files.items():
+            (folder / name).write_text(text)
+        if who == "povray":
+            subprocess.run([povray.exe, "t.pov", "-D", "-P", "-GR", "-GS", *argv], cwd=folder,
+                           capture_output=True, timeout=120, check=True)
+        else:
+            assert subprocess.run([sys.executable, "-m", "compare.cli", "t.pov", *argv],
+                                  cwd=folder, capture_output=True, timeout=300,
+                                  env=_env()).returncode == 0
+        written[who] = sorted(set(p.name for p in folder.iterdir()) - set(files))
+    assert written["povray"] == expected
+    assert written["povc"] == written["povray"]
+
+
+def _env():
+    import os
+    env = dict(os.environ)
+    env["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), env.get("PYTHONPATH")]))
+    return env
 
 
 def test_scene_76_every_frame_matches_povray(povray, tmp_path, capsys):
