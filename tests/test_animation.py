@@ -245,3 +245,21 @@ def test_scene_76_every_frame_matches_povray(povray, tmp_path, capsys):
     assert (first != middle).any() and (middle != last).any()
     assert record["worst_frame"] == min(pct, key=lambda n: (pct[n], -n)) or \
         pct[record["worst_frame"]] == min(pct.values())
+
+
+def test_an_ini_line_of_switches_may_hold_options(tmp_path):
+    """POV-Ray reads ``+kff20 +kc declare=fp=0`` on one line (splinefollow.ini); the suite
+    keeps an animation .ini's frame settings and declares, not its size or antialiasing."""
+    from compare.discover import animation_settings, is_animation
+    from compare.ini import parse_ini
+
+    entries = parse_ini("+kf0.5 +kff20 +kc declare=fp=0\n", "x.ini")
+    assert [(e.kind, e.key, e.value) for e in entries] == [
+        ("switch", "+kf0.5", None), ("switch", "+kff20", None), ("switch", "+kc", None),
+        ("option", "declare", "fp=0")]
+    (tmp_path / "s.pov").write_text("")
+    (tmp_path / "s.ini").write_text("Antialias=On\n+w200 +h100\n+kf0.5 +kff20 +kc declare=fp=0\n"
+                                    "Subset_Start_Frame=2\nPause_when_Done=off\n")
+    assert animation_settings(tmp_path / "s.ini") == ["+kf0.5", "+kff20", "+kc", "declare=fp=0",
+                                                      "Subset_Start_Frame=2"]
+    assert is_animation(tmp_path / "s.pov")
