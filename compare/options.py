@@ -91,7 +91,7 @@ _KEYS = {
     "display_gamma": "display_gamma",
 }
 # Refused INI keys whose off value is what povc does anyway (Field_Render=off).
-_OFF_KEYS = {"field_render", "odd_field", "clockless_animation"}
+_OFF_KEYS = {"field_render", "odd_field", "clockless_animation", "test_abort"}
 # INI keys of the animation (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_KEYS = {"initial_frame": ("initial_frame", int), "final_frame": ("final_frame", int),
                    "initial_clock": ("initial_clock", float),
@@ -128,7 +128,7 @@ REFUSED_KEYS = {k.lower(): why for why, keys in {
     "radiosity is not implemented": ("Radiosity_File_Name Radiosity_From_File "
                                      "Radiosity_To_File Radiosity_Vain_Pretrace"),
     "real-time ray tracing is not implemented": "Real_Time_Raytracing",
-    "test-abort is not implemented": "Test_Abort Test_Abort_Count",
+    "test-abort is not implemented": "Test_Abort",
     "language version emulation by option is not implemented (use #version)": "Version",
     "display palettes and video modes do not apply (no display)": "Palette Video_Mode",
 }.items() for k in keys.split()}
@@ -465,6 +465,11 @@ class _Resolver:
         handler = _KEYS.get(key.lower())
         if handler is None:
             if key.lower() in _OFF_KEYS and not _bool(at, value):
+                return
+            if key.lower() == "test_abort_count":   # only counts for Test_Abort=on (refused)
+                _int(at, value)
+                self.notes.append(f"{at}={value}: povc stops on Ctrl-C at any time; "
+                                  "the image is the same")
                 return
             if key.lower() in REFUSED_KEYS:
                 raise OptionsError(f"{at}: {REFUSED_KEYS[key.lower()]}")

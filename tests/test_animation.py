@@ -113,6 +113,14 @@ def test_field_rendering_and_clockless_animation_off_are_povcs_way():
                        "-KLA"])
 
 
+def test_test_abort_count_changes_nothing():
+    """Test_Abort_Count (four distribution animations' .ini set it) only counts with Test_Abort
+    on, which stays refused."""
+    assert "the image is the same" in pov_options.parse(["Test_Abort_Count=100"]).notes[0]
+    with pytest.raises(pov_options.OptionsError, match="Test_Abort: test-abort"):
+        pov_options.parse(["Test_Abort=on"])
+
+
 def test_switch_values_read_as_povray_reads_them():
     """sscanf: +KFF2.5 is frame 2; -KFF10 is +KFF10; -KC turns an earlier +KC off."""
     assert [f[0] for f in frames_of("+KFF2.5")] == [1, 2]
