@@ -164,8 +164,8 @@ def _plan(scene: _Scene, settings: SuiteSettings) -> None:
 
 def _request(scene: _Scene, output: Path | None, frame) -> dict:
     opts = scene.options
-    return {"scene": str(scene.entry.path.resolve()), "width": opts.width,
-            "height": opts.height, "library_paths": list(opts.library_paths),
+    # povc renders with every option POV-Ray gets (antialiasing, quality, declares), not the size alone
+    return {"scene": str(scene.entry.path.resolve()), "args": opts.povray_args() + opts.declare_lines(),
             "output": str(output) if output else None, "clock": vars(frame.clock)}
 
 

@@ -3,8 +3,8 @@
 ``python -m compare.worker`` reads one JSON request per line on stdin and
 answers each with one JSON line on stdout::
 
-    {"scene": PATH, "width": W, "height": H, "library_paths": [...], "output": PNG or null,
-     "clock": {"clock": C, "frame_number": N, ...} or absent (a still image)}
+    {"scene": PATH, "args": [the POV-Ray switches and Declare= lines the reference gets],
+     "output": PNG or null, "clock": {"clock": C, "frame_number": N, ...} or absent (a still image)}
 
 It parses the scene with ``sdl`` (at the animation frame ``clock`` gives:
 ``sdl.clock.SceneClock``'s fields) and, when ``output`` is given, traces it
@@ -47,15 +47,14 @@ class WorkerCrash(RuntimeError):
 
 def handle(request: dict) -> dict:
     """Parse (and render, when asked) one scene; never raises."""
-    from .options import RenderOptions
+    from .options import parse as parse_options
     from . import povc
 
-    opts = RenderOptions(width=int(request["width"]), height=int(request["height"]),
-                         library_paths=tuple(request.get("library_paths", ())))
     log = io.StringIO()
     answer: dict = {"status": "ok", "parse_seconds": None, "render_seconds": None}
     start = time.perf_counter()
     try:
+        opts = parse_options(request["args"])
         with contextlib.redirect_stderr(log), contextlib.redirect_stdout(log):
             import sdl
             try:

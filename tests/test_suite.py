@@ -151,7 +151,7 @@ def test_worker_reports_a_crash_as_error(tmp_path, monkeypatch):
     def boom(*a, **k):
         raise ZeroDivisionError("deep in the tracer")
     monkeypatch.setattr(compare.povc, "load", boom)
-    answer = handle({"scene": str(tmp_path / "s.pov"), "width": 8, "height": 6})
+    answer = handle({"scene": str(tmp_path / "s.pov"), "args": ["+W8", "+H6"]})
     assert answer["status"] == "error"
     assert answer["message"] == "ZeroDivisionError: deep in the tracer"
     assert "boom" in answer["traceback"]
@@ -160,7 +160,7 @@ def test_worker_reports_a_crash_as_error(tmp_path, monkeypatch):
 def test_worker_captures_the_scene_output(tmp_path):
     scene = tmp_path / "s.pov"
     scene.write_text('#debug "hello from the scene\\n"\n' + SPHERE)
-    answer = handle({"scene": str(scene), "width": 8, "height": 6})
+    answer = handle({"scene": str(scene), "args": ["+W8", "+H6"]})
     assert answer["status"] == "ok" and "hello from the scene" in answer["log"]
 
 
@@ -204,3 +204,13 @@ def test_povray_warnings_reach_the_report(povray, tmp_path):
     from compare.report import render_html
     page = render_html(summary)
     assert "POV-Ray warnings (" in page and "assumed_gamma" in page
+
+
+def test_povc_renders_with_the_options_povray_gets(tmp_path):
+    """The suite's povc side is handed every option the reference renders with (antialiasing,
+    declares), not the size alone: a declare reaches the scene."""
+    from compare.worker import handle
+    scene = tmp_path / "s.pov"
+    scene.write_text('#debug concat("Q=", str(Q, 0, 1), "\\n")\nsphere { 0, 1 }\n')
+    answer = handle({"scene": str(scene), "args": ["+W8", "+H6", "+A0.3", "Declare=Q=2.5"]})
+    assert answer["status"] == "ok" and "Q=2.5" in answer["log"]
