@@ -6,7 +6,11 @@ up, sky, location, look_at, and the transforms last.  ``angle`` rescales
 ``direction`` from the length of ``right`` (perspective and orthographic only; the other
 types take it as their field of view, a spherical camera takes two);
 ``look_at`` rebuilds the basis from ``sky`` keeping the current lengths and
-the handedness.  Focal blur and a camera ``normal`` are refused by name.
+the handedness.  Focal blur (perspective cameras) takes its focal distance
+from ``focal_point`` (measured from the location before the transforms), else
+from the direction's length as ``angle`` or ``look_at`` left it (1 when
+neither was given); a camera ``normal`` tilts the rays of perspective and
+orthographic cameras.  Focal blur on other camera types, and a normal on them, are refused by name.
 """
 from __future__ import annotations
 
@@ -16,6 +20,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from tracer import IDENTITY, Camera, Transform
+from tracer.focal_blur import FocalBlur
 
 EPSILON = 1e-10
 
@@ -37,12 +42,12 @@ class CameraSpec:
     angles: tuple | None = None                 # a spherical camera's angle H, V
     transform: Transform = IDENTITY
     camera_type: str = "perspective"            # a key of tracer.camera.KINDS
-    aperture: float = 0.0                       # focal blur (refused when it would blur)
-    blur_samples: float = 0.0
+    aperture: float = 0.0                       # focal blur, when both are given
+    blur_samples: tuple = (0, 0)                # (least, most) samples a pixel
     focal_point: np.ndarray | None = None
     confidence: float = 0.9
     variance: float = 1e-4
-    normal: object = None                       # a camera normal (refused)
+    normal: object = None                       # a camera normal (tracer.normals.Normal)
     given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
 
@@ -53,10 +58,12 @@ class CameraSpec:
         """The final camera vectors; ValueError for an impossible camera."""
         location, direction = self.location.copy(), self.direction.copy()
         up, right, sky = self.up.copy(), self.right.copy(), self.sky.copy()
-        if self.normal is not None:
-            raise ValueError("a normal in a camera (perturbed camera rays) is not supported yet")
-        if self.aperture != 0 and self.blur_samples > 0:
-            raise ValueError("focal blur (camera aperture with blur_samples) is not supported yet")
+        blurred = self.aperture != 0 and self.blur_samples[1] > 0
+        if blurred and self.camera_type != "perspective":
+            raise ValueError(f"focal blur on a {self.camera_type} camera is not supported yet")
+        if self.normal is not None and self.camera_type not in ("perspective", "orthographic"):
+            raise ValueError(f"a normal in a {self.camera_type} camera is not supported yet")
+        direction_length = 1.0          # POV-Ray's default focal distance, as angle and look_at leave it
         planar = self.camera_type in ("perspective", "orthographic")
         if self.angle is not None and self.angle < 0:
             raise ValueError("Negative viewing angle.")
@@ -70,8 +77,10 @@ class CameraSpec:
             if self.angle > 0:
                 direction = direction / np.linalg.norm(direction)
                 direction *= 0.5 * np.linalg.norm(right) / np.tan(np.radians(self.angle) / 2)
+                direction_length = float(np.linalg.norm(direction))
         if self.look_at is not None:
             d_len, u_len, r_len = (np.linalg.norm(v) for v in (direction, up, right))
+            direction_length = float(d_len)
             handedness = np.dot(np.cross(up, direction), right)
             d = self.look_at - location
             if np.dot(d, d) < EPSILON:
@@ -90,10 +99,18 @@ class CameraSpec:
             k1, k2 = np.linalg.norm(target - location), np.linalg.norm(direction)
             if k1 > EPSILON and k2 > EPSILON:
                 right, up = right * (k1 / k2), up * (k1 / k2)
+        focal_distance = direction_length
+        if self.focal_point is not None:
+            focal_distance = float(np.linalg.norm(self.focal_point - location))
+        blur = None
+        if blurred:
+            least, most = self.blur_samples
+            blur = FocalBlur(float(self.aperture), int(most), focal_distance if focal_distance != 0 else 1.0,
+                             min_samples=least, confidence=self.confidence, variance=self.variance)
         t = self.transform
         angle = 90.0 if self.angle is None or planar else self.angle
         h_angle, v_angle = (360.0, 180.0) if self.angles is None else self.angles
         if self.camera_type == "spherical" and self.angle is not None and self.angles is None:
             h_angle, v_angle = self.angle, self.angle / 2      # 'angle H' alone: V is half of it
         return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right), kind=self.camera_type,
-                      angle=angle, h_angle=h_angle, v_angle=v_angle)
+                      angle=angle, h_angle=h_angle, v_angle=v_angle, focal_blur=blur, normal=self.normal)

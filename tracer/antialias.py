@@ -17,13 +17,11 @@ need first and any others as it finds them.
 from __future__ import annotations
 
 from dataclasses import dataclass
-from functools import lru_cache
-from pathlib import Path
 
 import numpy as np
 
-from . import noise
 from .integrator import trace_pixels
+from .jitter import jitter2d
 
 BLOCK = 32
 ANTIALIAS_GAMMA = 2.5
@@ -34,23 +32,6 @@ class Antialias:
     threshold: float = 0.3
     depth: int = 3            # +R: samples per side of a refined pixel
     jitter: float = 1.0       # 0 turns jitter off (-J)
-
-
-@lru_cache(maxsize=None)
-def jitter_table() -> np.ndarray:
-    path = Path(__file__).with_name("data") / "jitter_table.txt"
-    lines = path.read_text().splitlines()
-    return np.array([float(v) for v in lines if v.strip() and not v.startswith("#")])
-
-
-def jitter2d(x, y):
-    """POV-Ray's deterministic jitter offsets for sample points (x, y)."""
-    _, h = noise.tables()
-    table = jitter_table()
-    hashed = lambda v, k: np.trunc(v * k).astype(np.int64)
-    jx = table[h[(h[hashed(x, 1021.0) & 0xFFF] ^ hashed(y, 1019.0)) & 0xFFF] & 0xFF]
-    jy = table[h[(h[hashed(x, 1019.0) & 0xFFF] ^ hashed(y, 1021.0)) & 0xFFF] & 0xFF]
-    return jx, jy
 
 
 def sample_offsets(depth: int):

@@ -6,7 +6,9 @@ the image plane), and a type.  The perspective ray through image coordinates
 (u, v) in [-1/2, 1/2] is ``direction + u * right + v * up``; the other types
 (fisheye, ultra_wide_angle, omnimax, panoramic, cylinder 1-4, spherical) bend
 that grid into angles.  The rays are made by the compiled kernels
-(``tracer/compiled/kernels/cameras.py``), for both paths.
+(``tracer/compiled/kernels/cameras.py``), for both paths; focal blur, a
+camera normal and mesh cameras change or replace them in numpy
+(``tracer/camera_samples.py``).
 """
 from __future__ import annotations
 
@@ -41,6 +43,11 @@ class Camera:
     angle: float = 90.0                 # degrees: the field of view of the bending types
     h_angle: float = 360.0              # degrees: a spherical camera's width and height
     v_angle: float = 180.0
+    # what makes the rays numpy's (tracer/camera_samples.py): focal blur (tracer.focal_blur.FocalBlur),
+    # a normal pattern tilting the rays (tracer.normals.Normal), a mesh camera (tracer.mesh_camera.MeshCamera)
+    focal_blur: object = None
+    normal: object = None
+    mesh: object = None
 
     @classmethod
     def look_at(cls, location, look_at, *, angle=None, sky=(0, 1, 0), aspect=4 / 3):
@@ -58,9 +65,16 @@ class Camera:
     def row(self) -> np.ndarray:
         """The camera as the kernels' table row (``layout.CAMERA``)."""
         kind = "orthographic" if self.orthographic else self.kind
-        return table_row(CAMERA, KIND=KINDS[kind], LOCATION=self.location, DIRECTION=self.direction,
+        # a mesh camera's rays are made in numpy (tracer/mesh_camera.py), never from this row
+        return table_row(CAMERA, KIND=KINDS.get(kind, layout.PERSPECTIVE), LOCATION=self.location, DIRECTION=self.direction,
                          RIGHT=self.right, UP=self.up, ANGLE=self.angle, H_ANGLE=self.h_angle,
                          V_ANGLE=self.v_angle)
+
+    @property
+    def samples_in_numpy(self) -> bool:
+        """Whether POV-Ray's rays for this camera are made by ``tracer/camera_samples.py`` (focal blur,
+        a camera normal, a mesh camera), not by the kernels alone."""
+        return self.focal_blur is not None or self.normal is not None or self.mesh is not None
 
     def rays_through(self, width: int, height: int, px, py):
         """Origins, unit directions (N, 3) and whether POV-Ray traces each (N,) of the rays through

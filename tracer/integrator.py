@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import camera_samples
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -609,20 +610,29 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
 
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
-    o, d, traced = ps.scene.camera.rays_through(width, height, px, py)
+    camera = ps.scene.camera
+    if camera.samples_in_numpy:
+        return camera_samples.pixel_colors(camera, width, height, px, py, lambda o, d: trace_camera_rays(ps, o, d),
+                                           int(ps.settings.noise_generator) & 3)
+    o, d, traced = camera.rays_through(width, height, px, py)
+    return untraced_black(trace_camera_rays(ps, o, d), traced)
+
+
+def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
+    """Colour and transmittance (N, 4) seen along camera rays from ``o`` with unit directions ``d``."""
     if ps.path_tables is not None:
-        return untraced_black(trace_rays(ps, o, d), traced)
+        return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
-    return untraced_black(out, traced)
+    return out
 
 
 def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
     """Colour and transmittance (rows, columns, 4) of a tile: its pixels' row and column numbers."""
     rows, cols = tile
-    if ps.path_tables is not None:
+    if ps.path_tables is not None and not ps.scene.camera.samples_in_numpy:
         return trace_tile(ps, width, height, tile)
     px, py = np.meshgrid(cols.astype(float), rows.astype(float))
     c = trace_pixels(ps, width, height, px.ravel(), py.ravel())

@@ -26,6 +26,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .confidence import sample_thresholds
 from .tolerances import MAX_DISTANCE
 from .transform import IDENTITY, Transform
 
@@ -92,14 +93,7 @@ class Media:
     def sample_thresholds(self) -> np.ndarray:
         """The variance each sample count must get below (methods 1 and 2): POV-Ray's
         chi-square confidence test."""
-        if self.max_samples <= 1:
-            return np.zeros(max(self.max_samples, 1))
-        # imported here, not at the top: scipy.special costs every povc process 0.3 s to start,
-        # and only media sampled by methods 1 and 2 need it
-        from scipy.special import chdtri
-        t = chdtri(float(self.max_samples - 1), self.confidence)
-        t = self.variance / t if t > 0.0 else self.variance * _EPSILON
-        return t * chdtri(np.arange(1, self.max_samples + 1, dtype=float), self.confidence)
+        return sample_thresholds(self.max_samples, self.confidence, self.variance)
 
 
 def phase(media, alpha) -> np.ndarray:

@@ -5,6 +5,7 @@ from tracer import Transform
 
 from ..camera import CameraSpec
 from ..errors import SceneError
+from .objects import _warn
 
 
 class CameraRules:
@@ -77,15 +78,30 @@ class CameraRules:
         return "aperture", self.num(c, 0, "a float aperture")
 
     def cam_blur_samples(self, c):
-        """``blur_samples [min,] max``: only the count that turns focal blur on is kept."""
+        """``blur_samples [min,] max`` (one count: the most, with no least), checked as POV-Ray checks it."""
         first = self.num(c, 0, "a number of blur samples")
-        return "blur_samples", first if c[1] is None else self.num(c, 1, "a number of blur samples")
+        if first <= 0:
+            self.fail(0, "Illegal number of focal blur samples.")
+        most = 0 if c[1] is None else int(self.num(c, 1, "a number of blur samples"))
+        if most == 0:
+            return "blur_samples", (0, int(first))
+        if first > most:
+            self.fail(0, "Focal blur samples minimum must not be larger than maximum.")
+        return "blur_samples", (first, most)
 
     def cam_confidence(self, c):
-        return "confidence", self.num(c, 0, "a float confidence")
+        value = self.num(c, 0, "a float confidence")
+        if not 0.0 < value < 1.0:
+            _warn(self.token(0), "Illegal confidence value. Default is used.")
+            return None
+        return "confidence", value
 
     def cam_variance(self, c):
-        return "variance", self.num(c, 0, "a float variance")
+        value = self.num(c, 0, "a float variance")
+        if not 0.0 <= value <= 1.0:
+            _warn(self.token(0), "Illegal variance value. Default is used.")
+            return None
+        return "variance", value
 
     def cam_normal(self, c):
-        return "normal", c[0]
+        return "normal", c[0].apply(None)

@@ -1,0 +1,69 @@
+"""The colours of pixels whose camera rays are made in numpy: focal blur, a camera ``normal``, mesh cameras.
+
+The plain camera types' rays come from the compiled kernels
+(``Camera.rays_through``); these cameras change or replace them, as POV-Ray's
+CreateCameraRay does, in its order: the camera type's ray (or a mesh
+camera's, ``tracer/mesh_camera.py``), then focal blur's eye on the aperture
+(``tracer/focal_blur.py``), then the normal pattern, evaluated at the image
+point (u, v, 0), tilting the direction.  POV-Ray takes several samples a
+pixel for focal blur (its rounds, adaptive) and for a mesh camera's
+``rays_per_pixel`` (averaged over the rays made).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import focal_blur
+from .normals import perturb
+
+
+def image_coordinates(width: int, height: int, px, py):
+    """Image coordinates (u right, v up, in [-1/2, 1/2]) of pixel points (px, py) (pixel (i, j) spans
+    [i, i+1) x [j, j+1)), as the camera kernels map them (``kernels/cameras.image_point``)."""
+    return (np.asarray(px, float) + 0.5) / width - 0.5, 0.5 - (np.asarray(py, float) + 0.5) / height
+
+
+def image_plane_rays(camera, d):
+    """The perspective rays ``d`` (N, 3, unit) scaled to reach the image plane: direction + u right + v up."""
+    normal = np.cross(camera.right, camera.up)
+    return d * (np.dot(camera.direction, normal) / (d @ normal))[:, None]
+
+
+def sample_rays(camera, width: int, height: int, sx, sy, number: int, generator: int):
+    """Origins, unit directions (N, 3) and whether each is made (N,) of ray ``number`` of the pixel
+    samples at image points (sx, sy) (pixel units)."""
+    if camera.mesh is not None:
+        o, d, made = camera.mesh.rays(width, height, sx, sy, number)
+        u = v = np.zeros(len(o))                # POV-Ray's normal sees the image point (0, 0) here
+    else:
+        o, d, made = camera.rays_through(width, height, sx, sy)
+        if camera.focal_blur is not None:
+            o, d = focal_blur.deflected(camera.focal_blur, camera, sx, sy, number, image_plane_rays(camera, d))
+        u, v = image_coordinates(width, height, sx, sy)
+    if camera.normal is not None:
+        pattern = camera.normal
+        point = pattern.transform.inverse_point(np.stack([u, v, np.zeros_like(u)], axis=1))
+        d = perturb(pattern, pattern.transform, d, point, generator)
+    return o, d, made
+
+
+def pixel_colors(camera, width: int, height: int, px, py, trace, generator: int = 2) -> np.ndarray:
+    """Colour and transmittance (N, 4) of pixel points (px, py) (pixel units); ``trace(o, d)`` gives the
+    colour and transmittance (K, 4) seen along rays; ``generator`` is the scene's noise generator."""
+    px, py = np.ravel(np.asarray(px, float)), np.ravel(np.asarray(py, float))
+
+    def samples(sx, sy, number, rows=None):
+        o, d, made = sample_rays(camera, width, height, sx, sy, number, generator)
+        return trace(o, d), made
+
+    if camera.focal_blur is not None:
+        return focal_blur.pixel_colors(camera.focal_blur, px, py, samples)
+    rays = camera.mesh.rays_per_pixel if camera.mesh is not None else 1
+    total, made_count = np.zeros((len(px), 4)), np.zeros(len(px))
+    for number in range(rays):
+        color, made = samples(px, py, number)
+        total[made] += color[made]
+        made_count += made
+    out = total / np.maximum(made_count, 1)[:, None]
+    out[made_count == 0] = (0.0, 0.0, 0.0, 1.0)      # no ray: black and transparent
+    return out
