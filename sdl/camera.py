@@ -29,6 +29,10 @@ def _v(x):
     return np.asarray(x, dtype=np.float64)
 
 
+def _a(word: str) -> str:
+    return ("an " if word[0] in "aeiou" else "a ") + word
+
+
 @dataclass
 class CameraSpec:
     """A camera as written: the values given, and the transforms."""
@@ -60,9 +64,9 @@ class CameraSpec:
         up, right, sky = self.up.copy(), self.right.copy(), self.sky.copy()
         blurred = self.aperture != 0 and self.blur_samples[1] > 0
         if blurred and self.camera_type != "perspective":
-            raise ValueError(f"focal blur on a {self.camera_type} camera is not supported yet")
+            raise ValueError(f"focal blur on {_a(self.camera_type)} camera is not supported yet")
         if self.normal is not None and self.camera_type not in ("perspective", "orthographic"):
-            raise ValueError(f"a normal in a {self.camera_type} camera is not supported yet")
+            raise ValueError(f"a normal in {_a(self.camera_type)} camera is not supported yet")
         direction_length = 1.0          # POV-Ray's default focal distance, as angle and look_at leave it
         planar = self.camera_type in ("perspective", "orthographic")
         if self.angle is not None and self.angle < 0:

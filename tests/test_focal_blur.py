@@ -1,0 +1,179 @@
+"""Focal blur and the camera normal: POV-Ray's aperture grids (data), the rays' geometry, the
+rounds and the confidence test, and the SDL's rules.  The images against POV-Ray are the
+focal_blur_* and normal* scenes of tests/data/cameras (tests/test_cameras.py)."""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from sdl import SceneError, parse_text
+from tracer import focal_blur as fb
+from tracer.camera import Camera
+from tracer.camera_samples import image_coordinates, image_plane_rays, pixel_colors, sample_rays
+from tracer.confidence import sample_thresholds
+from tracer.normals import Normal, perturb
+
+
+# ------------------------------------------------------------------ the grids (POV-Ray's data)
+@pytest.mark.parametrize("size", [7, 19, 37])
+def test_hexagonal_grids_are_rings_of_a_hexagonal_lattice(size):
+    """Each table has its size, its rings add up to it, its points are distinct, inside the
+    aperture, and sit on a hexagonal lattice twice the jitter apart."""
+    grid = np.array(fb.HEX_GRIDS[size])
+    assert grid.shape == (size, 2) and sum(fb.RINGS[size]) == size
+    assert len({tuple(p) for p in grid}) == size
+    assert (np.hypot(grid[:, 0], grid[:, 1]) < 0.5).all()
+    # nearest neighbours: all at the same spacing, twice the jitter (to the tables' 6 digits)
+    d = np.hypot(*(grid[:, None, :] - grid[None, :, :]).transpose(2, 0, 1))
+    nearest = np.where(d > 0, d, np.inf).min(axis=1)
+    assert np.allclose(nearest, nearest[0], atol=2e-6)
+    assert math.isclose(nearest[0], 2 * fb.HEX_JITTER[size], rel_tol=1e-5)
+
+
+def test_grid_transcription_checksums():
+    """The tables, summed as transcribed (checked point by point against tracepixel.cpp when
+    they were written): a changed digit changes these."""
+    assert np.abs(np.array(fb.HEX_7)).sum() == pytest.approx(2.154702, abs=1e-9)
+    assert np.abs(np.array(fb.HEX_19)).sum() == pytest.approx(6.797434, abs=1e-9)
+    assert np.abs(np.array(fb.HEX_37)).sum() == pytest.approx(14.21688, abs=1e-9)
+    assert np.abs(np.array(fb.GRID_4)).sum() == 2.0
+
+
+def test_halton_points_on_the_disc():
+    assert [fb._halton(2, i) for i in range(3)] == [0.5, 0.25, 0.75]
+    assert fb._halton(3, 0) == pytest.approx(1 / 3) and fb._halton(3, 2) == pytest.approx(1 / 9)
+    x, y = fb._on_disc(0)
+    assert math.hypot(x, y) == pytest.approx(math.sqrt(0.125)) and math.atan2(y, x) == pytest.approx(2 * math.pi / 3)
+
+
+@pytest.mark.parametrize("samples, first", [(3, fb.GRID_4[:3]), (5, fb.GRID_4), (7, fb.HEX_7), (30, fb.HEX_19),
+                                            (80, fb.HEX_37)])
+def test_sample_grid_starts_with_the_standard_grid(samples, first):
+    """The best standard grid comes first; the other points are on the disc, none twice."""
+    points, reach, rings = fb.sample_grid(samples)
+    assert points.shape == (samples, 2)
+    np.testing.assert_array_equal(points[:len(first)], first)
+    assert (np.hypot(points[:, 0], points[:, 1]) <= 0.5 + 1e-12).all()
+    assert len({tuple(p) for p in points}) == samples
+    assert reach == fb.HEX_JITTER.get(samples, 0.5 / math.sqrt(samples))
+
+
+def test_thresholds_are_the_chi_square_test():
+    t = sample_thresholds(10, 0.9, 0.01)
+    assert t[8] == pytest.approx(0.01)          # the test at max_samples - 1 is the variance itself
+    assert (np.diff(t) > 0).all()
+    assert sample_thresholds(1, 0.9, 0.01).tolist() == [0.0]
+
+
+# ------------------------------------------------------------------ the rays
+def _camera(**kw):
+    c = Camera.look_at(location=(1, 2, -5), look_at=(0, 0, 0), angle=50)
+    c.focal_blur = fb.FocalBlur(aperture=0.8, samples=19, focal_distance=4.0, **kw)
+    return c
+
+
+def test_blurred_rays_meet_the_pinhole_ray_at_the_focal_distance():
+    """Every sample's ray passes through the point the pinhole ray reaches at the focal distance
+    (measured along the direction), and starts on the aperture, perpendicular to the view."""
+    cam = _camera()
+    sx, sy = np.array([3.2, 40.7, 100.1]), np.array([9.9, 50.0, 70.3])
+    o0, d0, _ = cam.rays_through(160, 120, sx, sy)
+    focus = cam.location + image_plane_rays(cam, d0) * (4.0 / np.linalg.norm(cam.direction))
+    for number in (0, 5, 18):
+        o, d = fb.deflected(cam.focal_blur, cam, sx, sy, number, image_plane_rays(cam, d0))
+        np.testing.assert_allclose(np.linalg.norm(d, axis=1), 1.0)
+        shift = o - cam.location
+        assert np.abs(shift @ cam.direction).max() < 1e-12 and (np.linalg.norm(shift, axis=1) <= 0.4 * 1.5).all()
+        along = np.einsum("ij,ij->i", focus - o, d)
+        np.testing.assert_allclose(o + along[:, None] * d, focus, atol=1e-9)
+
+
+def test_image_plane_rays_are_direction_plus_u_right_plus_v_up():
+    cam = _camera()
+    px, py = np.array([0.0, 17.5, 159.0]), np.array([0.0, 80.0, 119.0])
+    _, d, _ = cam.rays_through(160, 120, px, py)
+    u, v = image_coordinates(160, 120, px, py)
+    expected = cam.direction + u[:, None] * cam.right + v[:, None] * cam.up
+    np.testing.assert_allclose(image_plane_rays(cam, d), expected, atol=1e-12)
+
+
+def test_rounds_stop_when_the_samples_agree():
+    """A flat colour stops after the first round (7 on a 19 grid) unless min_samples asks for more;
+    a noisy one takes them all."""
+    calls = []
+
+    def flat(sx, sy, number, rows):
+        calls.append(number)
+        return np.full((len(sx), 4), 0.25), np.ones(len(sx), bool)
+
+    out = fb.pixel_colors(fb.FocalBlur(1.0, 19, 1.0), [0.0, 5.0], [0.0, 3.0], flat)
+    assert calls == list(range(7)) and np.allclose(out, 0.25)
+    calls.clear()
+    fb.pixel_colors(fb.FocalBlur(1.0, 19, 1.0, min_samples=10), [0.0], [0.0], flat)
+    assert calls == list(range(13))                       # the rounds of 7 and 6
+    rng = np.random.default_rng(1)
+
+    def noisy(sx, sy, number, rows):
+        calls.append(number)
+        return rng.random((len(sx), 4)), np.ones(len(sx), bool)
+
+    calls.clear()
+    fb.pixel_colors(fb.FocalBlur(1.0, 30, 1.0), [0.0], [0.0], noisy)
+    assert calls == list(range(30))
+
+
+def test_sub_pixel_offsets_stay_in_the_pixel_and_repeat():
+    dx, dy = fb.sub_pixel_offsets(np.arange(50.0), np.full(50, 7.0), 3)
+    assert (np.abs(dx) <= 0.5 + 1 / 16).all() and (np.abs(dy) <= 0.5 + 1 / 16).all()
+    assert len(set(dx.round(9))) > 10
+    np.testing.assert_array_equal(fb.sub_pixel_offsets(np.arange(50.0), np.full(50, 7.0), 3)[0], dx)
+
+
+def test_camera_normal_tilts_rays_by_the_pattern_at_the_image_point():
+    cam = Camera.look_at(location=(0, 1, -5), look_at=(0, 0, 0), angle=60)
+    plain = sample_rays(cam, 80, 60, np.array([10.0, 40.0]), np.array([5.0, 30.0]), 0, 2)[1]
+    cam.normal = Normal("bumps", 0.6)
+    tilted = sample_rays(cam, 80, 60, np.array([10.0, 40.0]), np.array([5.0, 30.0]), 0, 2)[1]
+    u, v = image_coordinates(80, 60, np.array([10.0, 40.0]), np.array([5.0, 30.0]))
+    expected = perturb(cam.normal, cam.normal.transform, plain, np.stack([u, v, 0 * u], axis=1), 2)
+    np.testing.assert_allclose(tilted, expected)
+    assert np.abs(tilted - plain).max() > 1e-3
+
+
+def test_pixel_colors_of_a_camera_normal_trace_its_rays():
+    cam = Camera.look_at(location=(0, 1, -5), look_at=(0, 0, 0), angle=60)
+    cam.normal = Normal("bumps", 0.6)
+    out = pixel_colors(cam, 8, 6, np.arange(8.0), np.zeros(8), lambda o, d: np.c_[d, np.zeros(len(d))])
+    np.testing.assert_allclose(out[:, :3], sample_rays(cam, 8, 6, np.arange(8.0), np.zeros(8), 0, 2)[1])
+
+
+# ------------------------------------------------------------------ the SDL
+def test_focal_blur_from_sdl():
+    cam = parse_text("camera { location <0, 0, -5> look_at 0 angle 40 aperture 0.5 blur_samples 4, 20 "
+                     "focal_point <0, 3, -1> confidence 0.8 variance 0.01 }").camera
+    assert cam.focal_blur == fb.FocalBlur(0.5, 20, 5.0, min_samples=4, confidence=0.8, variance=0.01)
+    # no focal point: the direction's length as angle left it
+    cam = parse_text("camera { angle 90 right x aperture 1 blur_samples 7 }").camera
+    assert cam.focal_blur.focal_distance == pytest.approx(0.5) and cam.focal_blur.min_samples == 0
+    # neither angle nor look_at: 1, whatever the direction
+    assert parse_text("camera { direction 3*z aperture 1 blur_samples 7 }").camera.focal_blur.focal_distance == 1.0
+    assert parse_text("camera { aperture 1 }").camera.focal_blur is None
+    assert parse_text("camera { blur_samples 10 }").camera.focal_blur is None
+
+
+def test_illegal_confidence_and_variance_keep_the_defaults(capsys):
+    cam = parse_text("camera { aperture 1 blur_samples 7 confidence 2 variance -1 }", "t.pov").camera
+    assert (cam.focal_blur.confidence, cam.focal_blur.variance) == (0.9, 1e-4)
+    assert "Illegal confidence value. Default is used." in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("text, message", [
+    ("camera { aperture 1 blur_samples 0 }", "t.pov:1:34: Illegal number of focal blur samples."),
+    ("camera { aperture 1 blur_samples 9, 5 }", "t.pov:1:34: Focal blur samples minimum must not be larger"),
+    ("camera { orthographic aperture 1 blur_samples 5 }", "focal blur on an orthographic camera is not supported yet"),
+])
+def test_focal_blur_refusals(text, message):
+    with pytest.raises(SceneError, match=message):
+        parse_text(text, "t.pov")
