@@ -4,6 +4,8 @@ focal_blur_* and normal* scenes of tests/data/cameras (tests/test_cameras.py).""
 from __future__ import annotations
 
 import math
+import subprocess
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -13,7 +15,10 @@ from tracer import focal_blur as fb
 from tracer.camera import Camera
 from tracer.camera_samples import image_coordinates, image_plane_rays, pixel_colors, sample_rays
 from tracer.confidence import sample_thresholds
+from tracer.image import read_image
 from tracer.normals import Normal, perturb
+
+SCENES = Path(__file__).parent / "data" / "cameras"
 
 
 # ------------------------------------------------------------------ the grids (POV-Ray's data)
@@ -177,3 +182,19 @@ def test_illegal_confidence_and_variance_keep_the_defaults(capsys):
 def test_focal_blur_refusals(text, message):
     with pytest.raises(SceneError, match=message):
         parse_text(text, "t.pov")
+
+
+# ------------------------------------------------------------------ POV-Ray against itself
+def test_povray_focal_blur_does_not_depend_on_its_threads(povray, tmp_path):
+    """Why povc's focal blur is compared pixel by pixel (tests/test_cameras.py) and not by its
+    spread: POV-Ray's samples are a function of the pixel, so one thread and four give the same
+    image (measured: identical, also at 160x120, for focal_blur_37 which stops adaptively)."""
+    scene = SCENES / "focal_blur_37.pov"
+    images = []
+    for threads in (1, 4):
+        out = tmp_path / f"wt{threads}.png"
+        subprocess.run([povray.exe, f"+I{scene}", f"+L{SCENES}", "+W80", "+H60", "-D",
+                        f"+WT{threads}", f"+O{out}", "-GA"], check=True, capture_output=True, timeout=300)
+        images.append(read_image(out))
+    assert np.array_equal(images[0], images[1])
+    assert images[0].std() > 0.05
