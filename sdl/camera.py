@@ -21,6 +21,7 @@ import numpy as np
 
 from tracer import IDENTITY, Camera, Transform
 from tracer.focal_blur import FocalBlur
+from tracer.mesh_camera import MeshCamera
 
 EPSILON = 1e-10
 
@@ -52,6 +53,7 @@ class CameraSpec:
     confidence: float = 0.9
     variance: float = 1e-4
     normal: object = None                       # a camera normal (tracer.normals.Normal)
+    mesh_camera: tuple | None = None            # (rays per pixel, distribution, [tracer.mesh_camera.CameraMesh])
     given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
 
@@ -65,7 +67,7 @@ class CameraSpec:
         blurred = self.aperture != 0 and self.blur_samples[1] > 0
         if blurred and self.camera_type != "perspective":
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera is not supported yet")
-        if self.normal is not None and self.camera_type not in ("perspective", "orthographic"):
+        if self.normal is not None and self.camera_type not in ("perspective", "orthographic", "mesh_camera"):
             raise ValueError(f"a normal in {_a(self.camera_type)} camera is not supported yet")
         direction_length = 1.0          # POV-Ray's default focal distance, as angle and look_at leave it
         planar = self.camera_type in ("perspective", "orthographic")
@@ -116,5 +118,10 @@ class CameraSpec:
         h_angle, v_angle = (360.0, 180.0) if self.angles is None else self.angles
         if self.camera_type == "spherical" and self.angle is not None and self.angles is None:
             h_angle, v_angle = self.angle, self.angle / 2      # 'angle H' alone: V is half of it
-        return Camera(t.point(location), t.vector(direction), t.vector(up), t.vector(right), kind=self.camera_type,
-                      angle=angle, h_angle=h_angle, v_angle=v_angle, focal_blur=blur, normal=self.normal)
+        location, direction = t.point(location), t.vector(direction)
+        mesh = None
+        if self.mesh_camera is not None:     # POV-Ray reads the final location's z and direction's z
+            rays, method, meshes = self.mesh_camera
+            mesh = MeshCamera(rays, method, meshes, offset=float(location[2]), reverse=bool(direction[2] < -EPSILON))
+        return Camera(location, direction, t.vector(up), t.vector(right), kind=self.camera_type,
+                      angle=angle, h_angle=h_angle, v_angle=v_angle, focal_blur=blur, normal=self.normal, mesh=mesh)

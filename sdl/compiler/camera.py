@@ -1,7 +1,9 @@
 """camera { ... } to a ``CameraSpec`` (``sdl.camera`` applies POV-Ray's order)."""
 from __future__ import annotations
 
-from tracer import Transform
+from tracer import IDENTITY, Transform
+from tracer.instance import Instance
+from tracer.mesh_camera import CameraMesh
 
 from ..camera import CameraSpec
 from ..errors import SceneError
@@ -28,6 +30,8 @@ class CameraRules:
                     name, value = item
                     setattr(spec, name, value)
                     spec.given.add(name)
+                    if name == "mesh_camera":
+                        spec.camera_type = "mesh_camera"
         try:
             spec.build()                    # report an impossible camera here, at its keyword
         except ValueError as e:
@@ -105,3 +109,42 @@ class CameraRules:
 
     def cam_normal(self, c):
         return "normal", c[0].apply(None)
+
+    def cam_mesh_camera(self, c):
+        """``mesh_camera { rays_per_pixel distribution [max_distance] mesh { } ... [smooth] }``, checked as
+        POV-Ray checks it; the meshes' triangles as written (``tracer/mesh_camera.py``)."""
+        rays = int(self.num(c, 0, "a number of rays per pixel"))
+        if rays == 0:
+            self.fail(0, "Rays per pixel may not be 0")
+        method = int(self.num(c, 1, "a distribution method"))
+        if not 0 <= method <= 3:
+            self.fail(1, "Unrecognized distribution method")
+        if method in (2, 3) and rays != 1:
+            self.fail(0, "Rays per pixel must be 1 for distribution method #2 or #3")
+        if c[2] is not None and self.num(c, 2, "a maximum ray distance") != 0:
+            self.fail(2, "a mesh_camera's maximum ray distance is not supported yet")
+        meshes = [(k, m) for k, m in enumerate(c[3:], 3) if m is not None and m != "smooth"]
+        if c[-1] == "smooth" and method != 3:
+            self.fail(len(c) - 1, "Smooth can only be used with distribution method #3")
+        if method == 0 and rays > len(meshes):
+            self.fail(0, "Rays per pixel must be <= number of meshes for distribution method #0")
+        if method == 3:
+            self.fail(1, "mesh_camera distribution method 3 (faces found by their uv coordinates) is not supported yet")
+        return "mesh_camera", (rays, method, [self._camera_mesh(k, m) for k, m in meshes])
+
+    def mesh_camera_smooth(self, c):
+        return "smooth"
+
+    def _camera_mesh(self, k, node) -> CameraMesh:
+        """A mesh camera's mesh: its triangles as written and its transform (through the copies of a declared one)."""
+        outer = []
+        while isinstance(node, Instance):
+            outer.append(node.transform)
+            node = node.target
+        triangles = getattr(node, "declared_triangles", None)
+        if triangles is None:
+            self.fail(k, "a mesh_camera takes mesh or mesh2 objects")
+        transform = node.transform if node.transform is not None else IDENTITY
+        for t in reversed(outer):
+            transform = transform.then(t)
+        return CameraMesh.from_triangles(*triangles, transform=transform)

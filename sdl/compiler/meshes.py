@@ -35,6 +35,12 @@ class _MeshTriangle:
         self.points, self.normals, self.texture = points, normals, texture
 
 
+class _MeshRef:
+    """``mesh { Id ... }``: a declared mesh, copied."""
+    def __init__(self, token):
+        self.token = token
+
+
 class _Inside:
     """inside_vector v."""
 
@@ -138,8 +144,13 @@ class MeshRules:
     def inside_vector(self, c):
         return _Inside(self.vec3(c, 0, "the inside vector"))
 
+    def mesh_ref(self, c):
+        return _MeshRef(c[0])
+
     def mesh(self, c):
-        """mesh { triangle { } smooth_triangle { } ... [inside_vector v] modifiers }."""
+        """mesh { triangle { } smooth_triangle { } ... [inside_vector v] modifiers }, or mesh { Id modifiers }."""
+        if len(c) > 1 and isinstance(c[1], _MeshRef):
+            return self.apply_mods(self._instance(c[1].token.data, c[1].token), c[2:], 2)
         triangles, mods, inside, warned = [], [], None, []
         for k, item in enumerate(c[1:], 1):
             if isinstance(item, _MeshTriangle):
@@ -204,6 +215,9 @@ class MeshRules:
                     member = self.apply_mods(member, [textures[key]], 0)
                 members.append(member)
             node = Union(members, origin=origin)
+        # the triangles as written, for a mesh camera (tracer/mesh_camera.py): the node keeps them reordered
+        node.declared_triangles = (vertices, vertices.astype(np.float32).astype(float) if exact is None else exact,
+                                   faces)
         first = mods[0][0] if mods else len(c)
         return self.apply_mods(node, [m for _, m in mods], first)
 
