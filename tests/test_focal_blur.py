@@ -10,7 +10,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from sdl import SceneError, parse_text
+from sdl import SceneError, load_scene, parse_text
+from tracer import render
 from tracer import focal_blur as fb
 from tracer.camera import Camera
 from tracer.camera_samples import image_coordinates, image_plane_rays, pixel_colors, sample_rays
@@ -197,4 +198,16 @@ def test_povray_focal_blur_does_not_depend_on_its_threads(povray, tmp_path):
                         f"+WT{threads}", f"+O{out}", "-GA"], check=True, capture_output=True, timeout=300)
         images.append(read_image(out))
     assert np.array_equal(images[0], images[1])
+    assert images[0].std() > 0.05
+
+
+@pytest.mark.parametrize("name", ["focal_blur_7", "normal"])
+def test_both_tracing_paths_see_the_same_samples(monkeypatch, name):
+    """The whole-path kernel and the numpy stages trace the rays made here alike."""
+    images = []
+    for kernels in ("", "hits"):
+        monkeypatch.setenv("POVC_KERNELS", kernels)
+        scene = load_scene(SCENES / f"{name}.pov", width=32, height=24)
+        images.append(render(scene, 32, 24, workers=1)[0])
+    assert np.abs(images[0] - images[1]).max() < 1e-6
     assert images[0].std() > 0.05
