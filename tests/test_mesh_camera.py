@@ -31,6 +31,23 @@ def grid_mesh(cols: int, rows: int, x0, x1, y0, y1, z) -> str:
     return f"mesh2 {{ vertex_vectors {{ {len(v)}, {vertices} }} face_indices {{ {len(faces)}, {indices} }} }}\n"
 
 
+def uv_mesh(cols: int, rows: int, uv_low: float, uv_high: float) -> str:
+    """A mesh2 dish of two triangles a cell of a cols x rows grid, its uv coordinates the grid's
+    spread over [uv_low, uv_high] (outside it a baking camera finds no face)."""
+    x, y = np.meshgrid(np.linspace(-2, 2, cols + 1), np.linspace(1.5, -1.5, rows + 1))
+    v = np.stack([x, y, _dish(x, y)], -1).reshape(-1, 3)
+    u, w = np.meshgrid(np.linspace(uv_low, uv_high, cols + 1), np.linspace(uv_high, uv_low, rows + 1))
+    uv = np.stack([u, w], -1).reshape(-1, 2)
+    j, i = np.meshgrid(np.arange(rows), np.arange(cols), indexing="ij")
+    k = (j * (cols + 1) + i).ravel()
+    faces = np.concatenate([np.stack([k, k + cols + 1, k + 1], -1), np.stack([k + 1, k + cols + 1, k + cols + 2], -1)])
+    vertices = ",".join(f"<{a:.6f},{b:.6f},{c:.6f}>" for a, b, c in v)
+    uvs = ",".join(f"<{a:.6f},{b:.6f}>" for a, b in uv)
+    indices = ",".join(f"<{a},{b},{c}>" for a, b, c in faces)
+    return (f"mesh2 {{ vertex_vectors {{ {len(v)}, {vertices} }} uv_vectors {{ {len(uv)}, {uvs} }} "
+            f"face_indices {{ {len(faces)}, {indices} }} }}\n")
+
+
 def _flat(x, y):
     return 0 * x
 
@@ -87,13 +104,34 @@ def test_face_normals_are_as_written_and_degenerate_faces_dropped():
     assert m.count == 1 and np.allclose(m.normals[0], (0, 0, -1))
 
 
+def test_baking_finds_the_first_face_holding_the_uv_point():
+    """Faces are searched in the order written; a point outside every uv triangle finds none."""
+    corners = np.zeros((3, 3, 3))
+    uv = np.array([[[0, 0], [0, 1], [1, 0]], [[0, 0], [0, 0.5], [0.5, 0]], [[0.5, 0.5], [0.5, 1], [1, 0.5]]], float)
+    mesh = CameraMesh(corners, np.tile((0.0, 0.0, 1.0), (3, 1)), uv=uv)
+    face, weights = mesh.uv_faces(np.array([0.1, 0.6, 0.95, 0.2]), np.array([0.1, 0.6, 0.95, 0.2]))
+    assert face.tolist() == [0, 2, -1, 0]
+    np.testing.assert_allclose(weights[0], (0.8, 0.1, 0.1))
+
+
+def test_baked_rays_start_on_the_face():
+    text = ("camera { mesh_camera { 1 3 mesh { triangle { <0, 0, 0>, <0, 2, 0>, <2, 0, 0> uv_vectors <0, 0>, "
+            "<0, 1>, <1, 0> } } } }")
+    mesh = parse_text(text).camera.mesh
+    o, d, made = mesh.rays(10, 10, np.array([1.0, 9.0]), np.array([8.0, 0.0]), 0)
+    # pixel (1, 8): x 1.5, y 7.5 -> uv (0.1, 0.2) -> the point 2 * (0.1 u-corner + 0.2 v-corner)
+    assert made.tolist() == [True, False]
+    np.testing.assert_allclose(o[0], (0.2, 0.4, 0.0), atol=1e-12)
+    np.testing.assert_allclose(d[0], (0, 0, 1))
+
+
 @pytest.mark.parametrize("text, message", [
     ("mesh_camera { 0 0 mesh { T } }", "Rays per pixel may not be 0"),
     ("mesh_camera { 1 4 mesh { T } }", "Unrecognized distribution method"),
     ("mesh_camera { 2 2 mesh { T } mesh { T } }", "Rays per pixel must be 1 for distribution method #2 or #3"),
     ("mesh_camera { 2 0 mesh { T } }", "Rays per pixel must be <= number of meshes for distribution method #0"),
     ("mesh_camera { 1 0 mesh { T } smooth }", "Smooth can only be used with distribution method #3"),
-    ("mesh_camera { 1 3 mesh { T } }", "mesh_camera distribution method 3 .* is not supported yet"),
+    ("mesh_camera { 1 3 mesh { T } smooth }", "smooth in a mesh_camera .* is not supported yet"),
     ("mesh_camera { 1 0 5 mesh { T } }", "maximum ray distance is not supported yet"),
     ("mesh_camera { 1 0 mesh { T } } aperture 1 blur_samples 7", "focal blur on a mesh_camera camera"),
 ])
@@ -118,6 +156,9 @@ SETUPS = {
     "distribution_2": lambda w, h: ('#declare A = ' + grid_mesh(w // 2, h, -2, 0, -1.5, 1.5, _dish) + '#declare B = '
                                     + grid_mesh(w // 2, h, 0, 2, -1.5, 1.5, _flat)
                                     + "camera { mesh_camera { 1 2 mesh { A translate -6*z } mesh { B translate -6*z } } }"),
+    # texture baking: the faces found by their uv coordinates (a 40 x 30 grid of them over most of the image)
+    "distribution_3": lambda w, h: ('#declare A = ' + uv_mesh(40, 30, 0.05, 0.9) + "camera { mesh_camera { 1 3 "
+                                    "mesh { A rotate 10*y translate -6*z } } location <0, 0, 0.2> }"),
 }
 
 

@@ -14,7 +14,10 @@ meshes side by side across the image (a pixel's face index counts the
 image's x, not the column within its mesh, as POV-Ray counts it).  Like
 POV-Ray, the pixel position is taken after its half-pixel shift and clamped
 to the image, then truncated: the first two rows both use the faces of row 0.
-Distribution 3 (texture baking by uv coordinates) is refused by name (sdl).
+Distribution 3 (texture baking) takes the first mesh alone: pixel (x, y)
+is the uv point ((x - 1/2) / width, 1 - (y + 1/2) / height) (x, y shifted
+and clamped, not truncated); the ray starts where the first face whose uv
+triangle holds it maps it to (its flat normal: ``smooth`` is refused by name).
 """
 from __future__ import annotations
 
@@ -32,26 +35,62 @@ EPSILON = 1e-10
 class CameraMesh:
     """One mesh of a mesh camera: its triangles as written (degenerate ones dropped, as POV-Ray drops
     them), in the mesh's space, and the mesh's transform."""
-    centroids: np.ndarray           # (n, 3) of the single-precision vertices POV-Ray keeps
+    corners: np.ndarray             # (n, 3, 3): the single-precision vertices POV-Ray keeps
     normals: np.ndarray             # (n, 3) unit, single precision (POV-Ray's face normals)
     transform: Transform = IDENTITY
+    uv: np.ndarray | None = None    # (n, 3, 2): the corners' uv coordinates (distribution 3)
 
     @classmethod
-    def from_triangles(cls, vertices, exact, faces, transform: Transform = IDENTITY) -> "CameraMesh":
+    def from_triangles(cls, vertices, exact, faces, uv=None, transform: Transform = IDENTITY) -> "CameraMesh":
         """From vertices (as kept, single precision), the points the faces' planes are computed from
-        (``exact``, as read) and face indices (n, 3)."""
+        (``exact``, as read), face indices (n, 3) and the faces' uv coordinates (n, 3, 2)."""
         vertices = np.asarray(vertices, np.float64).astype(np.float32).astype(np.float64)
         exact = np.asarray(exact, np.float64)
         faces = np.asarray(faces, np.int64).reshape(-1, 3)
         normal, _, _, _ = _planes(*(exact[faces[:, k]] for k in range(3)))
         kept = np.isfinite(normal).all(axis=1)
-        corners = vertices[faces[kept]]
-        centroids = (corners[:, 0] + corners[:, 1] + corners[:, 2]) / 3
-        return cls(centroids, normal[kept].astype(np.float32).astype(np.float64), transform)
+        uv = None if uv is None else np.asarray(uv, np.float64).reshape(-1, 3, 2)[kept]
+        return cls(vertices[faces[kept]], normal[kept].astype(np.float32).astype(np.float64), transform, uv)
 
     @property
     def count(self) -> int:
-        return len(self.centroids)
+        return len(self.corners)
+
+    @property
+    def centroids(self) -> np.ndarray:
+        return (self.corners[:, 0] + self.corners[:, 1] + self.corners[:, 2]) / 3
+
+    def uv_faces(self, u, v):
+        """(the first face, in the order written, whose uv triangle holds each (u, v), or -1; its
+        barycentric weights (N, 3)), searched as POV-Ray does: among the faces whose uv bounds, in
+        tenths, share the point's tenth in u and in v."""
+        tenths = np.minimum(np.trunc(self.uv * 10).astype(np.int64), 9)         # (n, 3, 2)
+        low, high = tenths.min(axis=1), tenths.max(axis=1)
+        cell_u = np.minimum(np.trunc(u * 10), 9).astype(np.int64)
+        cell_v = np.minimum(np.trunc(v * 10), 9).astype(np.int64)
+        face, weights = np.full(len(u), -1), np.zeros((len(u), 3))
+        (a_u, a_v), (b_u, b_v), (c_u, c_v) = (self.uv[:, k].T for k in range(3))
+        scale = (b_u - a_u) * (c_v - a_v) - (c_u - a_u) * (b_v - a_v)
+        for cu, cv in set(zip(cell_u.tolist(), cell_v.tolist())):
+            pixels = np.flatnonzero((cell_u == cu) & (cell_v == cv))
+            faces = np.flatnonzero((low[:, 0] <= cu) & (cu <= high[:, 0]) & (low[:, 1] <= cv) & (cv <= high[:, 1]))
+            for start in range(0, len(faces), 1024):
+                left = pixels[face[pixels] < 0]
+                if not left.size:
+                    break
+                f = faces[start:start + 1024]
+                pu, pv = u[left][:, None], v[left][:, None]
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    w1 = ((b_u[f] - pu) * (c_v[f] - pv) - (c_u[f] - pu) * (b_v[f] - pv)) / scale[f]
+                    w2 = ((c_u[f] - pu) * (a_v[f] - pv) - (a_u[f] - pu) * (c_v[f] - pv)) / scale[f]
+                    w3 = ((a_u[f] - pu) * (b_v[f] - pv) - (b_u[f] - pu) * (a_v[f] - pv)) / scale[f]
+                inside = ~((w1 < 0) | (w2 < 0) | (w3 < 0))
+                hit = inside.any(axis=1)
+                first = inside.argmax(axis=1)[hit]
+                rows = left[hit]
+                face[rows] = f[first]
+                weights[rows] = np.stack([w1[hit, first], w2[hit, first], w3[hit, first]], axis=1)
+        return face, weights
 
 
 @dataclass
@@ -83,17 +122,31 @@ class MeshCamera:
         face = y * (width // len(self.meshes)) + x
         return mesh, face, face < counts[mesh]
 
+    def _baked(self, width: int, height: int, px, py):
+        """(mesh 0s, faces, whether found, the points on them (N, 3)) of distribution 3."""
+        x = np.clip(np.asarray(px, float) + 0.5, 0.0, width - 1.0)
+        y = np.clip(np.asarray(py, float) - 0.5, 0.0, height - 1.0)
+        mesh = self.meshes[0]
+        face, weights = mesh.uv_faces((x - 0.5) / width, 1.0 - (y + 0.5) / height)
+        found = face >= 0
+        points = np.einsum("nk,nkj->nj", weights, mesh.corners[np.maximum(face, 0)])
+        return np.zeros(len(face), np.int64), np.maximum(face, 0), found, points
+
     def rays(self, width: int, height: int, px, py, number: int):
         """Origins, unit directions (N, 3) and whether each is made (N,) of ray ``number`` of pixel points
         (px, py) (pixel units)."""
-        mesh, face, made = self._faces(width, height, px, py, number)
+        if self.distribution == 3:
+            mesh, face, made, points = self._baked(width, height, px, py)
+        else:
+            mesh, face, made = self._faces(width, height, px, py, number)
+            points = None
         o, d = np.zeros((len(mesh), 3)), np.tile((0.0, 0.0, 1.0), (len(mesh), 1))
         for k, m in enumerate(self.meshes):
             rows = np.flatnonzero(made & (mesh == k))
             if not rows.size:
                 continue
             normal = m.normals[face[rows]]
-            origin = m.centroids[face[rows]] + self.offset * normal
+            origin = (m.centroids[face[rows]] if points is None else points[rows]) + self.offset * normal
             if self.reverse:
                 normal = -normal
             o[rows] = m.transform.point(origin)

@@ -128,8 +128,11 @@ class CameraRules:
             self.fail(len(c) - 1, "Smooth can only be used with distribution method #3")
         if method == 0 and rays > len(meshes):
             self.fail(0, "Rays per pixel must be <= number of meshes for distribution method #0")
-        if method == 3:
-            self.fail(1, "mesh_camera distribution method 3 (faces found by their uv coordinates) is not supported yet")
+        if c[-1] == "smooth":
+            self.fail(len(c) - 1, "smooth in a mesh_camera (normals interpolated for distribution 3) is not "
+                                  "supported yet")
+        if method == 3 and len(meshes) > 1:
+            _warn(self.token(meshes[1][0]), "Additional meshes after the first are ignored for distribution method #3")
         return "mesh_camera", (rays, method, [self._camera_mesh(k, m) for k, m in meshes])
 
     def mesh_camera_smooth(self, c):

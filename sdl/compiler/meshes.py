@@ -28,11 +28,21 @@ from .objects import _warn
 
 
 class _MeshTriangle:
-    """One triangle of a mesh { }: its points, its normals (None: flat) and its texture."""
-    __slots__ = ("points", "normals", "texture")
+    """One triangle of a mesh { }: its points, its normals (None: flat), its texture and its uv
+    coordinates (3, 2) (POV-Ray's default: all zero)."""
+    __slots__ = ("points", "normals", "texture", "uv")
 
-    def __init__(self, points, normals=None, texture=None):
+    def __init__(self, points, normals=None, texture=None, uv=None):
         self.points, self.normals, self.texture = points, normals, texture
+        self.uv = np.zeros((3, 2)) if uv is None else uv
+
+
+class _TriangleUV:
+    """uv_vectors on a mesh triangle."""
+    __slots__ = ("uv",)
+
+    def __init__(self, uv):
+        self.uv = uv
 
 
 class _MeshRef:
@@ -121,17 +131,19 @@ class MeshRules:
         return self._mesh_triangle(c, [p1, p2, p3], [n1, n2, n3], 7)
 
     def _mesh_triangle(self, c, points, normals, first_mod):
-        texture = None
+        texture, uv = None, None
         for k in range(first_mod, len(c)):
+            if isinstance(c[k], _TriangleUV):
+                uv = c[k].uv
             if isinstance(c[k], _TriangleTextures):
                 self.fail(k, "three textures on a mesh triangle (interpolated vertex colours) are not "
                              "supported yet")
             if isinstance(c[k], TextureEdit):
                 texture = c[k]
-        return _MeshTriangle(points, normals, texture)
+        return _MeshTriangle(points, normals, texture, uv)
 
     def triangle_uv(self, c):
-        return None
+        return _TriangleUV(np.array([self.convert(k, c[k], to_vector, 2, "a uv vector") for k in range(3)], float))
 
     def triangle_textures(self, c):
         return _TriangleTextures()
@@ -183,8 +195,9 @@ class MeshRules:
             normal_faces.append([-1, -1, -1])
         keys = [self._texture_key(t.texture) for t in triangles]
         textures = {key: t.texture for key, t in zip(keys, triangles)}
+        uv = np.array([t.uv for t in triangles], float).reshape(-1, 3, 2)
         return self._mesh_node(c, points, faces, np.array(normals).reshape(-1, 3), np.array(normal_faces),
-                               keys, textures, inside, mods, exact=points)
+                               keys, textures, inside, mods, exact=points, uv=uv)
 
     @staticmethod
     def _texture_key(edit):
@@ -193,7 +206,8 @@ class MeshRules:
             return None
         return id(edit.base) if edit.base is not None and not edit.items and type(edit) is TextureEdit else id(edit)
 
-    def _mesh_node(self, c, vertices, faces, normals, normal_faces, keys, textures, inside, mods, exact=None):
+    def _mesh_node(self, c, vertices, faces, normals, normal_faces, keys, textures, inside, mods, exact=None,
+                   uv=None):
         """The mesh (a union of one mesh per texture when its triangles have their own), modified."""
         origin = self.origin(c[0])
         groups = {}
@@ -217,7 +231,7 @@ class MeshRules:
             node = Union(members, origin=origin)
         # the triangles as written, for a mesh camera (tracer/mesh_camera.py): the node keeps them reordered
         node.declared_triangles = (vertices, vertices.astype(np.float32).astype(float) if exact is None else exact,
-                                   faces)
+                                   faces, uv)
         first = mods[0][0] if mods else len(c)
         return self.apply_mods(node, [m for _, m in mods], first)
 
@@ -301,7 +315,23 @@ class MeshRules:
             differ = (((a - b) ** 2).sum(axis=1) > EPSILON) | (((a - d) ** 2).sum(axis=1) > EPSILON)
             normal_faces[:len(given)][differ] = given[differ]
         return self._mesh_node(c, vertices, faces, normals, normal_faces, keys, dict(enumerate(textures)), inside,
-                               mods)
+                               mods, uv=self._mesh2_uv(c, sections, vertices, faces))
+
+    def _mesh2_uv(self, c, sections, vertices, faces):
+        """Each face's uv coordinates (n, 3, 2), as POV-Ray assigns them: by uv_indices, else by the face
+        indices when there are as many uv vectors as vertices, else all (0, 0)."""
+        uv = self._vectors_of(*sections["uv_vectors"], size=2) if "uv_vectors" in sections else np.zeros((1, 2))
+        if "uv_indices" in sections:
+            k, section = sections["uv_indices"]
+            given = self._indices(k, self._vectors_of(k, section), len(uv), "uv")
+            if len(given) != len(faces):
+                self.fail(k, "Number of uv indices must equal number of faces.")
+            return uv[given]
+        if len(uv) == len(vertices):
+            return uv[faces]
+        if len(uv) == 1:
+            return np.zeros((len(faces), 3, 2))
+        self.fail(sections["uv_vectors"][0], "Missing uv_indicies section in mesh2.")
 
     def _indices(self, k, rows, limit, what):
         """Index triples (n, 3) as integers (POV-Ray truncates), each below ``limit``."""
