@@ -31,9 +31,10 @@ def grid_mesh(cols: int, rows: int, x0, x1, y0, y1, z) -> str:
     return f"mesh2 {{ vertex_vectors {{ {len(v)}, {vertices} }} face_indices {{ {len(faces)}, {indices} }} }}\n"
 
 
-def uv_mesh(cols: int, rows: int, uv_low: float, uv_high: float) -> str:
+def uv_mesh(cols: int, rows: int, uv_low: float, uv_high: float, normals: bool = False) -> str:
     """A mesh2 dish of two triangles a cell of a cols x rows grid, its uv coordinates the grid's
-    spread over [uv_low, uv_high] (outside it a baking camera finds no face)."""
+    spread over [uv_low, uv_high] (outside it a baking camera finds no face); with ``normals``, a
+    normal a vertex, tilted outwards more than the dish is."""
     x, y = np.meshgrid(np.linspace(-2, 2, cols + 1), np.linspace(1.5, -1.5, rows + 1))
     v = np.stack([x, y, _dish(x, y)], -1).reshape(-1, 3)
     u, w = np.meshgrid(np.linspace(uv_low, uv_high, cols + 1), np.linspace(uv_high, uv_low, rows + 1))
@@ -44,7 +45,11 @@ def uv_mesh(cols: int, rows: int, uv_low: float, uv_high: float) -> str:
     vertices = ",".join(f"<{a:.6f},{b:.6f},{c:.6f}>" for a, b, c in v)
     uvs = ",".join(f"<{a:.6f},{b:.6f}>" for a, b in uv)
     indices = ",".join(f"<{a},{b},{c}>" for a, b, c in faces)
-    return (f"mesh2 {{ vertex_vectors {{ {len(v)}, {vertices} }} uv_vectors {{ {len(uv)}, {uvs} }} "
+    normal_text = ""
+    if normals:
+        n = np.stack([0.4 * v[:, 0], 0.4 * v[:, 1], -np.ones(len(v))], -1)
+        normal_text = f"normal_vectors {{ {len(n)}, " + ",".join(f"<{a:.6f},{b:.6f},{c:.6f}>" for a, b, c in n) + " } "
+    return (f"mesh2 {{ vertex_vectors {{ {len(v)}, {vertices} }} {normal_text}uv_vectors {{ {len(uv)}, {uvs} }} "
             f"face_indices {{ {len(faces)}, {indices} }} }}\n")
 
 
@@ -131,7 +136,7 @@ def test_baked_rays_start_on_the_face():
     ("mesh_camera { 2 2 mesh { T } mesh { T } }", "Rays per pixel must be 1 for distribution method #2 or #3"),
     ("mesh_camera { 2 0 mesh { T } }", "Rays per pixel must be <= number of meshes for distribution method #0"),
     ("mesh_camera { 1 0 mesh { T } smooth }", "Smooth can only be used with distribution method #3"),
-    ("mesh_camera { 1 3 mesh { T } smooth }", "smooth in a mesh_camera .* is not supported yet"),
+    ("mesh_camera { 1 3 mesh { T } smooth }", "smooth in a mesh_camera needs vertex normals on every face"),
     ("mesh_camera { 1 0 5 mesh { T } }", "maximum ray distance is not supported yet"),
     ("mesh_camera { 1 0 mesh { T } } aperture 1 blur_samples 7", "focal blur on a mesh_camera camera"),
 ])
@@ -159,6 +164,10 @@ SETUPS = {
     # texture baking: the faces found by their uv coordinates (a 40 x 30 grid of them over most of the image)
     "distribution_3": lambda w, h: ('#declare A = ' + uv_mesh(40, 30, 0.05, 0.9) + "camera { mesh_camera { 1 3 "
                                     "mesh { A rotate 10*y translate -6*z } } location <0, 0, 0.2> }"),
+    # ... with smooth: each ray along the face's vertex normals blended at its point
+    "distribution_3_smooth": lambda w, h: ('#declare A = ' + uv_mesh(40, 30, 0.05, 0.9, normals=True)
+                                           + "camera { mesh_camera { 1 3 mesh { A translate -6*z } smooth } "
+                                           "location <0, 0, 0.2> }"),
 }
 
 

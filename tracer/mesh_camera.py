@@ -17,7 +17,8 @@ to the image, then truncated: the first two rows both use the faces of row 0.
 Distribution 3 (texture baking) takes the first mesh alone: pixel (x, y)
 is the uv point ((x - 1/2) / width, 1 - (y + 1/2) / height) (x, y shifted
 and clamped, not truncated); the ray starts where the first face whose uv
-triangle holds it maps it to (its flat normal: ``smooth`` is refused by name).
+triangle holds it maps it to, along its flat normal or, with ``smooth``, its
+vertex normals blended there (by the tracer's mesh, as a hit on it would be).
 """
 from __future__ import annotations
 
@@ -25,7 +26,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from .shapes.mesh import _planes
+from .shapes.mesh import P1, P3, SinglePrecisionMesh, _planes
 from .transform import IDENTITY, Transform
 
 EPSILON = 1e-10
@@ -39,18 +40,26 @@ class CameraMesh:
     normals: np.ndarray             # (n, 3) unit, single precision (POV-Ray's face normals)
     transform: Transform = IDENTITY
     uv: np.ndarray | None = None    # (n, 3, 2): the corners' uv coordinates (distribution 3)
+    surface: object = None          # smooth: the mesh as the tracer keeps it, whose vertex normals blend
+    parts: np.ndarray | None = None  # smooth: each face's triangle in ``surface``
 
     @classmethod
-    def from_triangles(cls, vertices, exact, faces, uv=None, transform: Transform = IDENTITY) -> "CameraMesh":
+    def from_triangles(cls, vertices, exact, faces, uv=None, transform: Transform = IDENTITY,
+                       smooth=None) -> "CameraMesh":
         """From vertices (as kept, single precision), the points the faces' planes are computed from
-        (``exact``, as read), face indices (n, 3) and the faces' uv coordinates (n, 3, 2)."""
+        (``exact``, as read), face indices (n, 3), the faces' uv coordinates (n, 3, 2), and for
+        ``smooth`` (normals (k, 3), normal indices (n, 3)) the vertex normals to blend."""
         vertices = np.asarray(vertices, np.float64).astype(np.float32).astype(np.float64)
         exact = np.asarray(exact, np.float64)
         faces = np.asarray(faces, np.int64).reshape(-1, 3)
         normal, _, _, _ = _planes(*(exact[faces[:, k]] for k in range(3)))
         kept = np.isfinite(normal).all(axis=1)
         uv = None if uv is None else np.asarray(uv, np.float64).reshape(-1, 3, 2)[kept]
-        return cls(vertices[faces[kept]], normal[kept].astype(np.float32).astype(np.float64), transform, uv)
+        out = cls(vertices[faces[kept]], normal[kept].astype(np.float32).astype(np.float64), transform, uv)
+        if smooth is not None:
+            out.surface = SinglePrecisionMesh(vertices, faces, smooth[0], smooth[1], exact=exact)
+            out.parts = _parts_of(out.surface, faces[kept])
+        return out
 
     @property
     def count(self) -> int:
@@ -146,9 +155,17 @@ class MeshCamera:
             if not rows.size:
                 continue
             normal = m.normals[face[rows]]
+            if m.surface is not None and points is not None:      # smooth: the vertex normals blended there
+                normal = m.surface.local_normal(points[rows], m.parts[face[rows]])
             origin = (m.centroids[face[rows]] if points is None else points[rows]) + self.offset * normal
             if self.reverse:
                 normal = -normal
             o[rows] = m.transform.point(origin)
             d[rows] = m.transform.normal(normal)
         return o, d / np.linalg.norm(d, axis=1)[:, None], made
+
+
+def _parts_of(surface, faces) -> np.ndarray:
+    """Which triangle of ``surface`` (the tracer reorders them, and may swap two corners) each face is."""
+    rows = {tuple(sorted(r)): k for k, r in enumerate(surface._table[:, P1:P3 + 1].astype(np.int64).tolist())}
+    return np.array([rows[tuple(sorted(f))] for f in faces.tolist()], np.int64)

@@ -128,17 +128,15 @@ class CameraRules:
             self.fail(len(c) - 1, "Smooth can only be used with distribution method #3")
         if method == 0 and rays > len(meshes):
             self.fail(0, "Rays per pixel must be <= number of meshes for distribution method #0")
-        if c[-1] == "smooth":
-            self.fail(len(c) - 1, "smooth in a mesh_camera (normals interpolated for distribution 3) is not "
-                                  "supported yet")
         if method == 3 and len(meshes) > 1:
             _warn(self.token(meshes[1][0]), "Additional meshes after the first are ignored for distribution method #3")
-        return "mesh_camera", (rays, method, [self._camera_mesh(k, m) for k, m in meshes])
+        smooth = c[-1] == "smooth"
+        return "mesh_camera", (rays, method, [self._camera_mesh(k, m, smooth and j == 0) for j, (k, m) in enumerate(meshes)])
 
     def mesh_camera_smooth(self, c):
         return "smooth"
 
-    def _camera_mesh(self, k, node) -> CameraMesh:
+    def _camera_mesh(self, k, node, smooth=False) -> CameraMesh:
         """A mesh camera's mesh: its triangles as written and its transform (through the copies of a declared one)."""
         outer = []
         while isinstance(node, Instance):
@@ -150,4 +148,9 @@ class CameraRules:
         transform = node.transform if node.transform is not None else IDENTITY
         for t in reversed(outer):
             transform = transform.then(t)
-        return CameraMesh.from_triangles(*triangles, transform=transform)
+        vertices, exact, faces, uv, normals, normal_faces = triangles
+        if smooth and (normals is None or (normal_faces < 0).any()):
+            self.fail(k, "smooth in a mesh_camera needs vertex normals on every face (POV-Ray reads no normal for "
+                         "a flat one)")
+        return CameraMesh.from_triangles(vertices, exact, faces, uv, transform=transform,
+                                         smooth=(normals, normal_faces) if smooth else None)

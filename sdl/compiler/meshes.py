@@ -231,7 +231,7 @@ class MeshRules:
             node = Union(members, origin=origin)
         # the triangles as written, for a mesh camera (tracer/mesh_camera.py): the node keeps them reordered
         node.declared_triangles = (vertices, vertices.astype(np.float32).astype(float) if exact is None else exact,
-                                   faces, uv)
+                                   faces, uv, normals if len(normals) else None, normal_faces)
         first = mods[0][0] if mods else len(c)
         return self.apply_mods(node, [m for _, m in mods], first)
 
