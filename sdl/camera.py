@@ -9,8 +9,9 @@ types take it as their field of view, a spherical camera takes two);
 the handedness.  Focal blur (perspective cameras) takes its focal distance
 from ``focal_point`` (measured from the location before the transforms), else
 from the direction's length as ``angle`` or ``look_at`` left it (1 when
-neither was given); a camera ``normal`` tilts the rays of perspective and
-orthographic cameras.  Focal blur on other camera types, and a normal on them, are refused by name.
+neither was given), on the camera types whose rays' lengths are known
+(``FOCAL_BLUR_TYPES``); a camera ``normal`` tilts the rays of perspective,
+orthographic and mesh cameras.  Focal blur and a normal on the other types are refused by name.
 """
 from __future__ import annotations
 
@@ -28,6 +29,17 @@ EPSILON = 1e-10
 
 def _v(x):
     return np.asarray(x, dtype=np.float64)
+
+
+# the camera types whose rays' lengths before focal blur povc knows (tracer/camera_samples.pinhole_rays);
+# those made of the unit camera vectors are unit long only when the vectors are perpendicular
+UNIT_RAY_TYPES = ("fisheye", "omnimax", "cylinder 3", "cylinder 4")
+FOCAL_BLUR_TYPES = ("perspective", "orthographic", "spherical") + UNIT_RAY_TYPES
+
+
+def _perpendicular(*vectors) -> bool:
+    units = [v / np.linalg.norm(v) for v in vectors]
+    return all(abs(float(np.dot(a, b))) < 1e-9 for i, a in enumerate(units) for b in units[i + 1:])
 
 
 def _a(word: str) -> str:
@@ -65,7 +77,7 @@ class CameraSpec:
         location, direction = self.location.copy(), self.direction.copy()
         up, right, sky = self.up.copy(), self.right.copy(), self.sky.copy()
         blurred = self.aperture != 0 and self.blur_samples[1] > 0
-        if blurred and self.camera_type != "perspective":
+        if blurred and self.camera_type not in FOCAL_BLUR_TYPES:
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera is not supported yet")
         if self.normal is not None and self.camera_type not in ("perspective", "orthographic", "mesh_camera"):
             raise ValueError(f"a normal in {_a(self.camera_type)} camera is not supported yet")
@@ -113,6 +125,9 @@ class CameraSpec:
             least, most = self.blur_samples
             blur = FocalBlur(float(self.aperture), int(most), focal_distance if focal_distance != 0 else 1.0,
                              min_samples=least, confidence=self.confidence, variance=self.variance)
+        if blurred and self.camera_type in UNIT_RAY_TYPES and not _perpendicular(direction, up, right):
+            raise ValueError(f"focal blur on {_a(self.camera_type)} camera whose vectors are not perpendicular is "
+                             "not supported yet")
         t = self.transform
         angle = 90.0 if self.angle is None or planar else self.angle
         h_angle, v_angle = (360.0, 180.0) if self.angles is None else self.angles

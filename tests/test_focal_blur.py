@@ -178,7 +178,7 @@ def test_illegal_confidence_and_variance_keep_the_defaults(capsys):
 @pytest.mark.parametrize("text, message", [
     ("camera { aperture 1 blur_samples 0 }", "t.pov:1:34: Illegal number of focal blur samples."),
     ("camera { aperture 1 blur_samples 9, 5 }", "t.pov:1:34: Focal blur samples minimum must not be larger"),
-    ("camera { orthographic aperture 1 blur_samples 5 }", "focal blur on an orthographic camera is not supported yet"),
+    ("camera { panoramic aperture 1 blur_samples 5 }", "focal blur on a panoramic camera is not supported yet"),
 ])
 def test_focal_blur_refusals(text, message):
     with pytest.raises(SceneError, match=message):
@@ -211,3 +211,15 @@ def test_both_tracing_paths_see_the_same_samples(monkeypatch, name):
         images.append(render(scene, 32, 24, workers=1)[0])
     assert np.abs(images[0] - images[1]).max() < 1e-6
     assert images[0].std() > 0.05
+
+
+def test_orthographic_focal_blur_starts_near_the_location_as_povrays_does():
+    """POV-Ray's focal blur puts every orthographic ray's start on the aperture around the location
+    (not on the image plane), aimed at the point the focal distance along the direction."""
+    cam = parse_text("camera { orthographic location <0, 1, -6> look_at <0, 1, 0> aperture 0.4 blur_samples 7 "
+                     "focal_point <0, 1, -2> }").camera
+    o, d, made = sample_rays(cam, 40, 30, np.array([0.0, 39.0]), np.array([0.0, 29.0]), 3, 2)
+    assert made.all() and (np.linalg.norm(o - cam.location, axis=1) < 0.4).all()
+    focus = cam.location + 4.0 * cam.direction / np.linalg.norm(cam.direction)
+    along = np.einsum("ij,ij->i", focus - o, d)
+    np.testing.assert_allclose(o + along[:, None] * d, np.tile(focus, (2, 1)), atol=1e-9)

@@ -29,6 +29,21 @@ def image_plane_rays(camera, d):
     return d * (np.dot(camera.direction, normal) / (d @ normal))[:, None]
 
 
+def pinhole_rays(camera, d):
+    """The camera type's rays ``d`` (N, 3, unit) at the length POV-Ray makes them before focal blur
+    scales them to the focal distance: to the image plane (perspective), the direction itself
+    (orthographic: POV-Ray's focal blur then starts every ray near the location), the direction's
+    length (spherical: turns of it), unit (fisheye, omnimax, cylinder 3 and 4: made of the unit
+    camera vectors, perpendicular ones, ``sdl/camera.py`` checks)."""
+    if camera.kind == "perspective":
+        return image_plane_rays(camera, d)
+    if camera.kind == "orthographic":
+        return np.broadcast_to(camera.direction, d.shape)
+    if camera.kind == "spherical":
+        return d * np.linalg.norm(camera.direction)
+    return d
+
+
 def sample_rays(camera, width: int, height: int, sx, sy, number: int, generator: int):
     """Origins, unit directions (N, 3) and whether each is made (N,) of ray ``number`` of the pixel
     samples at image points (sx, sy) (pixel units)."""
@@ -38,7 +53,7 @@ def sample_rays(camera, width: int, height: int, sx, sy, number: int, generator:
     else:
         o, d, made = camera.rays_through(width, height, sx, sy)
         if camera.focal_blur is not None:
-            o, d = focal_blur.deflected(camera.focal_blur, camera, sx, sy, number, image_plane_rays(camera, d))
+            o, d = focal_blur.deflected(camera.focal_blur, camera, sx, sy, number, pinhole_rays(camera, d))
         u, v = image_coordinates(width, height, sx, sy)
     if camera.normal is not None:
         pattern = camera.normal
