@@ -104,8 +104,8 @@ def test_rays_start_at_centroids_along_the_normals_transformed():
 
 
 def test_face_normals_are_as_written_and_degenerate_faces_dropped():
-    m = CameraMesh.from_triangles([[0, 0, 0], [0, 1, 0], [1, 0, 0], [2, 0, 0]], [[0, 0, 0], [0, 1, 0], [1, 0, 0], [2, 0, 0]],
-                                  [[0, 2, 3], [0, 2, 1]], transform=Transform.translate((0, 0, 1)))
+    points = [[0, 0, 0], [0, 1, 0], [1, 0, 0], [2, 0, 0]]
+    m = CameraMesh.from_triangles(points, points, [[0, 2, 3], [0, 2, 1]], transform=Transform.translate((0, 0, 1)))
     assert m.count == 1 and np.allclose(m.normals[0], (0, 0, -1))
 
 
@@ -160,7 +160,8 @@ SETUPS = {
     # shifted, and makes no rays below its last face)
     "distribution_2": lambda w, h: ('#declare A = ' + grid_mesh(w // 2, h, -2, 0, -1.5, 1.5, _dish) + '#declare B = '
                                     + grid_mesh(w // 2, h, 0, 2, -1.5, 1.5, _flat)
-                                    + "camera { mesh_camera { 1 2 mesh { A translate -6*z } mesh { B translate -6*z } } }"),
+                                    + "camera { mesh_camera { 1 2 mesh { A translate -6*z } mesh { B translate -6*z } "
+                                    "} }"),
     # texture baking: the faces found by their uv coordinates (a 40 x 30 grid of them over most of the image)
     "distribution_3": lambda w, h: ('#declare A = ' + uv_mesh(40, 30, 0.05, 0.9) + "camera { mesh_camera { 1 3 "
                                     "mesh { A rotate 10*y translate -6*z } } location <0, 0, 0.2> }"),

@@ -66,9 +66,9 @@ class Camera:
         """The camera as the kernels' table row (``layout.CAMERA``)."""
         kind = "orthographic" if self.orthographic else self.kind
         # a mesh camera's rays are made in numpy (tracer/mesh_camera.py), never from this row
-        return table_row(CAMERA, KIND=KINDS.get(kind, layout.PERSPECTIVE), LOCATION=self.location, DIRECTION=self.direction,
-                         RIGHT=self.right, UP=self.up, ANGLE=self.angle, H_ANGLE=self.h_angle,
-                         V_ANGLE=self.v_angle)
+        return table_row(CAMERA, KIND=KINDS.get(kind, layout.PERSPECTIVE), LOCATION=self.location,
+                         DIRECTION=self.direction, RIGHT=self.right, UP=self.up, ANGLE=self.angle,
+                         H_ANGLE=self.h_angle, V_ANGLE=self.v_angle)
 
     @property
     def samples_in_numpy(self) -> bool:

@@ -126,7 +126,8 @@ def sample_grid(samples: int):
 
 def sub_pixel_offsets(x, y, number: int):
     """POV-Ray's sub-pixel offsets (dx, dy) of sample ``number`` of pixels at (x, y) (pixel units)."""
-    seed = np.trunc(np.asarray(x) * 313.0 + 11.0).astype(np.int64) + np.trunc(np.asarray(y) * 311.0 + 17.0).astype(np.int64)
+    seed = (np.trunc(np.asarray(x) * 313.0 + 11.0).astype(np.int64)
+            + np.trunc(np.asarray(y) * 311.0 + 17.0).astype(np.int64))
     cell = lambda k: (2 * (pseudo_random(seed + k) % SUB_PIXEL_GRID) + 1) / (2.0 * SUB_PIXEL_GRID) - 0.5
     dx, dy = cell(number), cell(number + 1)
     jx, jy = jitter2d(dx, dy)

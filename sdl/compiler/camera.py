@@ -1,9 +1,10 @@
 """camera { ... } to a ``CameraSpec`` (``sdl.camera`` applies POV-Ray's order)."""
 from __future__ import annotations
 
-from tracer import IDENTITY, Transform
+from tracer import Transform
 from tracer.instance import Instance
 from tracer.mesh_camera import CameraMesh
+from tracer.normals import NO_PATTERN
 
 from ..camera import CameraSpec
 from ..errors import SceneError
@@ -108,7 +109,8 @@ class CameraRules:
         return "variance", value
 
     def cam_normal(self, c):
-        return "normal", c[0].apply(None)
+        normal = c[0].apply(None)
+        return "normal", None if normal is None or normal.kind == NO_PATTERN else normal
 
     def cam_mesh_camera(self, c):
         """``mesh_camera { rays_per_pixel distribution [max_distance] mesh { } ... [smooth] }``, checked as
@@ -130,8 +132,9 @@ class CameraRules:
             self.fail(0, "Rays per pixel must be <= number of meshes for distribution method #0")
         if method == 3 and len(meshes) > 1:
             _warn(self.token(meshes[1][0]), "Additional meshes after the first are ignored for distribution method #3")
-        smooth = c[-1] == "smooth"
-        return "mesh_camera", (rays, method, [self._camera_mesh(k, m, smooth and j == 0) for j, (k, m) in enumerate(meshes)])
+        smooth = c[-1] == "smooth"          # the first mesh's faces blend their vertex normals
+        return "mesh_camera", (rays, method, [self._camera_mesh(k, m, smooth and j == 0)
+                                              for j, (k, m) in enumerate(meshes)])
 
     def mesh_camera_smooth(self, c):
         return "smooth"
@@ -145,7 +148,7 @@ class CameraRules:
         triangles = getattr(node, "declared_triangles", None)
         if triangles is None:
             self.fail(k, "a mesh_camera takes mesh or mesh2 objects")
-        transform = node.transform if node.transform is not None else IDENTITY
+        transform = node.transform
         for t in reversed(outer):
             transform = transform.then(t)
         vertices, exact, faces, uv, normals, normal_faces = triangles
