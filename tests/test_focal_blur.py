@@ -15,7 +15,7 @@ from tracer import render
 from tracer import focal_blur as fb
 from tracer.camera import Camera
 from tracer.camera_samples import image_coordinates, image_plane_rays, pixel_colors, sample_rays
-from tracer.confidence import sample_thresholds
+from tracer.confidence import chdtri, sample_thresholds
 from tracer.image import read_image
 from tracer.normals import Normal, perturb
 
@@ -223,3 +223,29 @@ def test_orthographic_focal_blur_starts_near_the_location_as_povrays_does():
     focus = cam.location + 4.0 * cam.direction / np.linalg.norm(cam.direction)
     along = np.einsum("ij,ij->i", focus - o, d)
     np.testing.assert_allclose(o + along[:, None] * d, np.tile(focus, (2, 1)), atol=1e-9)
+
+
+# POV-Ray 3.7's chdtri(df, y), from its source/backend/math/chi2.cpp compiled and run (g++ -O1):
+# off the exact quantiles below 26 degrees of freedom (its log gamma on [2, 3)), and 0 at (1, 0.99)
+POVRAY_CHDTRI = [
+    (1, 0.5, 0.499275697571388), (2, 0.5, 1.38629436111989), (3, 0.5, 2.47504142693717),
+    (12, 0.5, 11.3403223774241), (26, 0.5, 25.3364581174773), (36, 0.5, 35.335572835577),
+    (1, 0.9, 0.0170986593055154), (6, 0.9, 2.20413065649864), (25, 0.9, 16.5947584274065),
+    (36, 0.9, 25.6432998798511), (1, 0.95, 0.00425643112170479), (7, 0.95, 2.19944381236465),
+    (13, 0.95, 5.94921089485203), (19, 0.95, 10.19456318777), (36, 0.95, 23.2686090188938),
+    (119, 0.95, 94.8112369393083), (1, 0.99, 0.0), (2, 0.99, 0.0201006717070029),
+    (12, 0.99, 3.57056897060439), (26, 0.99, 12.1981469235056),
+]
+
+
+@pytest.mark.parametrize("df, y, expected", POVRAY_CHDTRI)
+def test_chdtri_is_povrays(df, y, expected):
+    assert chdtri(df, y) == pytest.approx(expected, rel=1e-12, abs=1e-15)
+
+
+def test_povrays_chdtri_is_not_the_exact_quantile_below_26_degrees():
+    """Why it is POV-Ray's own: at 13 degrees of freedom it is 1% off, enough to stop a pixel's
+    samples a round earlier (scene 86 and focal_blur_37 differed at 0.3% of pixels with the exact one)."""
+    from scipy.special import chdtri as exact
+    assert chdtri(13, 0.95) / exact(13, 0.95) == pytest.approx(1.0097, abs=1e-4)
+    assert chdtri(36, 0.95) == pytest.approx(exact(36, 0.95), rel=1e-12)
