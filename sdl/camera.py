@@ -65,6 +65,7 @@ class CameraSpec:
     confidence: float = 0.9
     variance: float = 1e-4
     normal: object = None                       # a camera normal (tracer.normals.Normal)
+    bokeh: object = None                        # focal blur's aperture pigment
     mesh_camera: tuple | None = None            # (rays per pixel, distribution, [tracer.mesh_camera.CameraMesh])
     given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
@@ -124,7 +125,8 @@ class CameraSpec:
         if blurred:
             least, most = self.blur_samples
             blur = FocalBlur(float(self.aperture), int(most), focal_distance if focal_distance != 0 else 1.0,
-                             min_samples=least, confidence=self.confidence, variance=self.variance)
+                             min_samples=least, confidence=self.confidence, variance=self.variance,
+                             bokeh=self.bokeh)
         if blurred and self.camera_type in UNIT_RAY_TYPES and not _perpendicular(direction, up, right):
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera whose vectors are not perpendicular is "
                              "not supported yet")

@@ -249,3 +249,19 @@ def test_povrays_chdtri_is_not_the_exact_quantile_below_26_degrees():
     from scipy.special import chdtri as exact
     assert chdtri(13, 0.95) / exact(13, 0.95) == pytest.approx(1.0097, abs=1e-4)
     assert chdtri(36, 0.95) == pytest.approx(exact(36, 0.95), rel=1e-12)
+
+
+def test_bokeh_points_fall_where_its_pigment_is_light():
+    """A ring pigment: the first points, drawn while the tries are few, all lie on the ring; the
+    grid keeps the Halton sequence's first points it accepts, and no rounds (4 samples at a time)."""
+    cam = parse_text("camera { aperture 1 blur_samples 20 bokeh { pigment { onion color_map { [0 rgb 0] "
+                     "[0.3 rgb 0] [0.35 rgb 1] [0.5 rgb 1] [0.55 rgb 0] } translate <0.5, 0.5, 0> } } }").camera
+    points, reach, rings = cam.focal_blur.grid
+    r = np.hypot(points[:, 0], points[:, 1])
+    assert points.shape == (20, 2) and rings == () and reach == pytest.approx(0.5 / math.sqrt(20))
+    assert ((r > 0.28) & (r < 0.56)).all()
+    assert tuple(points[0]) == pytest.approx((0.75 - 0.5, 1 / 9 - 0.5))      # Halton point 3: (3/4, 1/9)
+
+
+def test_bokeh_without_a_pigment_is_none():
+    assert parse_text("camera { aperture 1 blur_samples 7 bokeh { } }").camera.focal_blur.bokeh is None

@@ -20,12 +20,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from functools import lru_cache
+from functools import cached_property, lru_cache
 
 import numpy as np
 
 from .confidence import sample_thresholds
 from .jitter import jitter2d, pseudo_random
+from .patterns.pigment_pattern import GRAY_WEIGHTS
 
 SUB_PIXEL_GRID = 16         # the n x n sub-pixel cells a sample is placed in
 ROUND = 4                   # samples per round once a grid's rings are used up
@@ -67,10 +68,18 @@ class FocalBlur:
     min_samples: int = 0
     confidence: float = 0.9
     variance: float = 1e-4
+    bokeh: object = None            # a pigment over [0, 1]^2: the aperture's shape and weights (bokeh { })
 
     def __post_init__(self):
         if self.samples < 1:
             raise ValueError("Illegal number of focal blur samples.")
+
+    @cached_property
+    def grid(self):
+        """(aperture points (samples, 2), their jitter's reach, the rounds' sizes)."""
+        if self.bokeh is None:
+            return sample_grid(self.samples)
+        return bokeh_grid(self.samples, self.bokeh), 0.5 / math.sqrt(self.samples), ()
 
 
 def _halton(base: int, index: int) -> float:
@@ -124,6 +133,40 @@ def sample_grid(samples: int):
     return np.array(points, np.float64), reach, rings
 
 
+def _mersenne_uniform():
+    """POV-Ray's random doubles in [0, 1): boost's mt19937 with its default seed (5489), each 32-bit
+    word over 2^32, the first one dropped (POV-Ray's "legacy fix")."""
+    words = np.random.MT19937()
+    words._legacy_seeding(5489)
+    words.random_raw(1)
+    while True:
+        yield from (words.random_raw(256) / 4294967296.0).tolist()
+
+
+def bokeh_grid(samples: int, pigment) -> np.ndarray:
+    """The aperture points (samples, 2) of a ``bokeh`` pigment, as POV-Ray draws them: points of the
+    Halton sequence (bases 2, 3) over the square, each kept when a random number is at most the
+    pigment's grey there (at the point + 1/2) plus the tries so far over samples^2."""
+    most_tries = float(samples) ** 2
+    rand = _mersenne_uniform()
+    points, tries, batch = [], 0, 0
+    grey = np.zeros(0)
+    while len(points) < samples:
+        if tries >= len(grey):      # the pigment's greys at the next candidates, in one batch
+            batch = max(64, 2 * batch)
+            first = len(grey)
+            cand = np.array([(_halton(2, k), _halton(3, k)) for k in range(first, first + batch)]) - 0.5
+            candidates = cand if first == 0 else np.concatenate([candidates, cand])
+            q = np.column_stack([candidates[first:] + 0.5, np.zeros(batch)])
+            grey = np.concatenate([grey, np.asarray(pigment.colors(q))[:, :3] @ GRAY_WEIGHTS])
+        weight = grey[tries] + tries / most_tries
+        v = candidates[tries]
+        tries += 1
+        if next(rand) <= weight:
+            points.append(v)
+    return np.array(points)
+
+
 def sub_pixel_offsets(x, y, number: int):
     """POV-Ray's sub-pixel offsets (dx, dy) of sample ``number`` of pixels at (x, y) (pixel units)."""
     seed = (np.trunc(np.asarray(x) * 313.0 + 11.0).astype(np.int64)
@@ -139,7 +182,7 @@ def deflected(blur: FocalBlur, camera, sx, sy, number: int, d_image):
     units) whose pinhole rays are ``d_image`` (N, 3): the eye moved over the aperture, the ray
     turned to meet the pinhole ray at the focal distance.  ``d_image`` is direction + u right + v up,
     the ray to the image plane (POV-Ray's length matters: the focal distance is along it)."""
-    grid, reach, _ = sample_grid(blur.samples)
+    grid, reach, _ = blur.grid
     # POV-Ray jitters the aperture point by the sample's image point, shifted to its centre
     jx, jy = jitter2d(np.asarray(sx) + 0.5, np.asarray(sy) - 0.5)
     radius = blur.aperture * 0.5
@@ -161,7 +204,7 @@ def pixel_colors(blur: FocalBlur, px, py, trace_samples) -> np.ndarray:
     was made (K,) of sample ``number`` through image points (sx, sy) of pixels ``rows``."""
     px, py = np.asarray(px, float), np.asarray(py, float)
     n = len(px)
-    _, _, rings = sample_grid(blur.samples)
+    _, _, rings = blur.grid
     threshold = sample_thresholds(blur.samples, blur.confidence, blur.variance)
     total = np.zeros((n, 4))        # the colours of the rays made, summed
     s1 = np.zeros((n, 4))           # every sample's colour (a ray not made counts as transparent black)

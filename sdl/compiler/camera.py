@@ -1,7 +1,7 @@
 """camera { ... } to a ``CameraSpec`` (``sdl.camera`` applies POV-Ray's order)."""
 from __future__ import annotations
 
-from tracer import Transform
+from tracer import Solid, Transform
 from tracer.instance import Instance
 from tracer.mesh_camera import CameraMesh
 from tracer.normals import NO_PATTERN
@@ -107,6 +107,11 @@ class CameraRules:
             _warn(self.token(0), "Illegal variance value. Default is used.")
             return None
         return "variance", value
+
+    def cam_bokeh(self, c):
+        """``bokeh { pigment { } }``: the aperture's shape (POV-Ray's default pigment under it; no
+        pigment, no bokeh)."""
+        return "bokeh", None if c[0] is None else c[0].apply(Solid((0, 0, 0)))
 
     def cam_normal(self, c):
         normal = c[0].apply(None)
