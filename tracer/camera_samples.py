@@ -35,11 +35,12 @@ def pinhole_rays(camera, d):
     (orthographic: POV-Ray's focal blur then starts every ray near the location), the direction's
     length (spherical: turns of it), unit (fisheye, omnimax, cylinder 3 and 4: made of the unit
     camera vectors, perpendicular ones, ``sdl/camera.py`` checks)."""
-    if camera.kind == "perspective":
+    kind = "orthographic" if camera.orthographic else camera.kind
+    if kind == "perspective":
         return image_plane_rays(camera, d)
-    if camera.kind == "orthographic":
+    if kind == "orthographic":
         return np.broadcast_to(camera.direction, d.shape)
-    if camera.kind == "spherical":
+    if kind == "spherical":
         return d * np.linalg.norm(camera.direction)
     return d
 

@@ -1,4 +1,4 @@
-"""Focal blur (``aperture``, ``blur_samples``, ``focal_point``, ``confidence``, ``variance``) as POV-Ray 3.7 does it.
+"""Focal blur (aperture, blur_samples, focal_point, confidence, variance, bokeh) as POV-Ray 3.7 does it.
 
 Each pixel's samples move the eye over the aperture, perpendicular to the
 view, and turn the ray back so that it still passes through the point it
@@ -6,8 +6,10 @@ would have reached at the focal distance: things at that distance stay
 sharp.  The aperture points are a fixed pattern (``sample_grid``: a
 4-point square, or hexagonal grids of 7, 19 or 37 points, POV-Ray's tables,
 then points of a Halton sequence on the disc spread over free cells of a
-coarse grid), each moved by the deterministic jitter of the sample's image
-point.  Each sample also lands on a sub-pixel chosen by the pixel's hash.
+coarse grid; or, through a ``bokeh`` pigment, Halton points of the square
+kept by a Mersenne twister draw against the pigment's grey), each moved by
+the deterministic jitter of the sample's image point.  Each sample also
+lands on a sub-pixel chosen by the pixel's hash.
 
 Samples are taken in rounds (the hexagonal grids' rings, then 4 at a time);
 after each round a pixel stops once it has ``min_samples`` and the variance
