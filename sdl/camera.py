@@ -9,8 +9,8 @@ types take it as their field of view, a spherical camera takes two);
 the handedness.  Focal blur (perspective cameras) takes its focal distance
 from ``focal_point`` (measured from the location before the transforms), else
 from the direction's length as ``angle`` or ``look_at`` left it (1 when
-neither was given), on the camera types whose rays' lengths are known
-(``FOCAL_BLUR_TYPES``); a camera ``normal`` tilts the rays of perspective,
+neither was given), on every camera type but mesh_camera (with perpendicular
+camera vectors for the bending types); a camera ``normal`` tilts the rays of perspective,
 orthographic and mesh cameras.  Focal blur and a normal on the other types are refused by name.
 """
 from __future__ import annotations
@@ -31,10 +31,11 @@ def _v(x):
     return np.asarray(x, dtype=np.float64)
 
 
-# the camera types whose rays' lengths before focal blur povc knows (tracer/camera_samples.pinhole_rays);
-# those made of the unit camera vectors are unit long only when the vectors are perpendicular
-UNIT_RAY_TYPES = ("fisheye", "omnimax", "cylinder 3", "cylinder 4")
-FOCAL_BLUR_TYPES = ("perspective", "orthographic", "spherical") + UNIT_RAY_TYPES
+# the camera types whose rays' lengths before focal blur povc finds (tracer/camera_samples.pinhole_rays),
+# those with perpendicular camera vectors only
+PERPENDICULAR_TYPES = ("fisheye", "omnimax", "ultra_wide_angle", "panoramic", "cylinder 1", "cylinder 2",
+                       "cylinder 3", "cylinder 4")
+FOCAL_BLUR_TYPES = ("perspective", "orthographic", "spherical") + PERPENDICULAR_TYPES
 
 
 def _perpendicular(*vectors) -> bool:
@@ -127,7 +128,7 @@ class CameraSpec:
             blur = FocalBlur(float(self.aperture), int(most), focal_distance if focal_distance != 0 else 1.0,
                              min_samples=least, confidence=self.confidence, variance=self.variance,
                              bokeh=self.bokeh)
-        if blurred and self.camera_type in UNIT_RAY_TYPES and not _perpendicular(direction, up, right):
+        if blurred and self.camera_type in PERPENDICULAR_TYPES and not _perpendicular(direction, up, right):
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera whose vectors are not perpendicular is "
                              "not supported yet")
         t = self.transform

@@ -14,7 +14,7 @@ from sdl import SceneError, load_scene, parse_text
 from tracer import render
 from tracer import focal_blur as fb
 from tracer.camera import Camera
-from tracer.camera_samples import image_coordinates, image_plane_rays, pixel_colors, sample_rays
+from tracer.camera_samples import image_coordinates, image_plane_rays, pinhole_rays, pixel_colors, sample_rays
 from tracer.confidence import chdtri, sample_thresholds
 from tracer.image import read_image
 from tracer.normals import Normal, perturb
@@ -178,7 +178,7 @@ def test_illegal_confidence_and_variance_keep_the_defaults(capsys):
 @pytest.mark.parametrize("text, message", [
     ("camera { aperture 1 blur_samples 0 }", "t.pov:1:34: Illegal number of focal blur samples."),
     ("camera { aperture 1 blur_samples 9, 5 }", "t.pov:1:34: Focal blur samples minimum must not be larger"),
-    ("camera { panoramic aperture 1 blur_samples 5 }", "focal blur on a panoramic camera is not supported yet"),
+    ("camera { panoramic direction <0, 0.3, 1> aperture 1 blur_samples 5 }", "focal blur on a panoramic camera whose vectors"),
 ])
 def test_focal_blur_refusals(text, message):
     with pytest.raises(SceneError, match=message):
@@ -265,3 +265,31 @@ def test_bokeh_points_fall_where_its_pigment_is_light():
 
 def test_bokeh_without_a_pigment_is_none():
     assert parse_text("camera { aperture 1 blur_samples 7 bokeh { } }").camera.focal_blur.bokeh is None
+
+
+def _raw_ray(kind, cam, u, v):
+    """Test oracle: POV-Ray's ray of each bending camera type before it is made unit (CreateCameraRay)."""
+    unit = lambda w: w / np.linalg.norm(w)
+    r, up, d = unit(cam.right), unit(cam.up), unit(cam.direction)
+    a = math.radians(cam.angle)
+    if kind == "ultra_wide_angle":
+        x, y = u * a, v * a * np.linalg.norm(cam.up) / np.linalg.norm(cam.right)
+        return math.sin(x) * r + math.sin(y) * up + math.cos(x) * math.cos(y) * d
+    if kind == "cylinder 1":
+        return math.sin(u * a) * r + v * np.linalg.norm(cam.up) * up + math.cos(u * a) * d
+    if kind == "cylinder 2":
+        return u * np.linalg.norm(cam.right) * r + math.sin(v * a) * up + math.cos(v * a) * d
+    across, height = (0.5 - u) * math.pi, v * math.pi
+    return math.cos(across) * cam.right + math.tan(height) * cam.up + math.sin(across) * cam.direction
+
+
+@pytest.mark.parametrize("kind", ["ultra_wide_angle", "cylinder 1", "cylinder 2", "panoramic"])
+def test_pinhole_rays_recover_povrays_lengths(kind):
+    """The bending types' rays before POV-Ray makes them unit, found from the unit rays alone."""
+    cam = Camera.look_at(location=(1, 2, -5), look_at=(0, 0, 0), angle=50)
+    cam.kind, cam.angle = kind, 150.0
+    px, py = np.array([3.0, 40.0, 71.0]), np.array([50.0, 5.0, 33.0])
+    _, d, _ = cam.rays_through(80, 60, px, py)
+    u, v = image_coordinates(80, 60, px, py)
+    expected = np.array([_raw_ray(kind, cam, a, b) for a, b in zip(u, v)])
+    np.testing.assert_allclose(pinhole_rays(cam, d), expected, rtol=1e-9, atol=1e-12)

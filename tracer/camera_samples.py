@@ -29,12 +29,20 @@ def image_plane_rays(camera, d):
     return d * (np.dot(camera.direction, normal) / (d @ normal))[:, None]
 
 
+def _along(d, v):
+    """The components (N,) of the unit rays ``d`` along ``v``'s direction."""
+    return d @ (v / np.linalg.norm(v))
+
+
 def pinhole_rays(camera, d):
     """The camera type's rays ``d`` (N, 3, unit) at the length POV-Ray makes them before focal blur
-    scales them to the focal distance: to the image plane (perspective), the direction itself
-    (orthographic: POV-Ray's focal blur then starts every ray near the location), the direction's
-    length (spherical: turns of it), unit (fisheye, omnimax, cylinder 3 and 4: made of the unit
-    camera vectors, perpendicular ones, ``sdl/camera.py`` checks)."""
+    scales them to the focal distance, found from the unit rays: to the image plane (perspective),
+    the direction itself (orthographic: POV-Ray's focal blur then starts every ray near the
+    location), the direction's length (spherical: turns of it); the others are made of
+    perpendicular camera vectors (``sdl/camera.py`` checks), unit ones but for panoramic's:
+    unit (fisheye, omnimax, cylinder 3 and 4), sqrt(1 + h^2) with h along the cylinder's axis
+    (cylinder 1 and 2), sqrt(1 + sin^2 x sin^2 y) (ultra_wide_angle: sin x, sin y its components
+    along right and up), and cos a right + tan h up + sin a direction (panoramic)."""
     kind = "orthographic" if camera.orthographic else camera.kind
     if kind == "perspective":
         return image_plane_rays(camera, d)
@@ -42,6 +50,16 @@ def pinhole_rays(camera, d):
         return np.broadcast_to(camera.direction, d.shape)
     if kind == "spherical":
         return d * np.linalg.norm(camera.direction)
+    if kind in ("cylinder 1", "cylinder 2"):
+        axis = _along(d, camera.up if kind == "cylinder 1" else camera.right)
+        return d / np.sqrt(1.0 - axis * axis)[:, None]
+    if kind == "ultra_wide_angle":
+        k = (_along(d, camera.right) * _along(d, camera.up)) ** 2      # the root of k s^2 - s + 1 = 0 in [1, 2]
+        return d * np.sqrt(2.0 / (1.0 + np.sqrt(np.maximum(1.0 - 4.0 * k, 0.0))))[:, None]
+    if kind == "panoramic":
+        across = (_along(d, camera.right) / np.linalg.norm(camera.right)) ** 2
+        ahead = (_along(d, camera.direction) / np.linalg.norm(camera.direction)) ** 2
+        return d / np.sqrt(across + ahead)[:, None]
     return d
 
 
