@@ -10,8 +10,9 @@ triangle whose normals do not all lie on one side of its plane is degenerate
 Triangles of a mesh may each name a texture: the mesh becomes a union of
 meshes, one per texture (the triangles without one take the mesh's), which
 renders the same image.  Interpolated vertex textures (three textures on one
-triangle) are refused, naming the feature.  uv coordinates are read and not
-used yet (povc has no uv_mapping).
+triangle) are refused, naming the feature.  uv coordinates are kept with the
+triangles as written (``declared_triangles``, with the vertices and normals)
+for a mesh camera (``tracer/mesh_camera.py``); povc has no uv_mapping yet.
 """
 from __future__ import annotations
 
