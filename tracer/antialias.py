@@ -89,14 +89,26 @@ def _distance(a, b, working_gamma=1.0):
     return np.abs(g(a[..., :3]) - g(b[..., :3])).sum(axis=-1) + np.abs(a[..., 3] - b[..., 3])
 
 
-def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
-    """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined."""
+def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,
+                image_height: int | None = None) -> int:
+    """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined.
+
+    ``image`` may be a band of a taller image (``image_height`` rows): its
+    rows start at image row ``first_row``, a multiple of :data:`BLOCK`, and
+    ``above`` holds the centre samples (W, 4) of the row above it.  Blocks
+    decide alone, so a band refines its pixels as the whole image would.
+    """
     height, width = image.shape[:2]
+    full_height = height if image_height is None else image_height
+    if first_row % BLOCK:
+        raise ValueError(f"a band must start on a block row (a multiple of {BLOCK}), not {first_row}")
     # colours are compared as light: a scene's assumed_gamma is undone first
     wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
+    rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
     # the row above and the column left of the image are traced like any block's borders
-    top = trace_pixels(ps, width, height, np.arange(width, dtype=float), np.full(width, -1.0))
-    left = trace_pixels(ps, width, height, np.full(height, -1.0), np.arange(height, dtype=float))
+    top = above if above is not None else trace_pixels(
+        ps, width, full_height, np.arange(width, dtype=float), np.full(width, first_row - 1.0))
+    left = trace_pixels(ps, width, full_height, np.full(height, -1.0), rows)
     centre = np.zeros((height + 1, width + 1, 4))
     centre[1:, 1:] = image
     centre[0, 1:] = top
@@ -120,7 +132,7 @@ def supersample(ps, image: np.ndarray, aa: Antialias) -> int:
         missing = np.array([p for p in np.unique(pixels) if p not in refined], dtype=np.int64)
         if len(missing):
             py, px = np.divmod(missing, width)
-            values = supersampled(ps, width, height, px.astype(float), py.astype(float),
+            values = supersampled(ps, width, full_height, px.astype(float), (py + first_row).astype(float),
                                   image.reshape(-1, 4)[missing], aa)
             refined.update(zip(missing.tolist(), values))
 

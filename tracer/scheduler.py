@@ -213,6 +213,11 @@ def default_workers(pixels: int) -> int:
     return max(1, min(os.cpu_count() or 1, 8))
 
 
+def scene_tile_size(scene: Scene) -> int:
+    """The side of a scene's tiles: smaller in crowded scenes."""
+    return CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
+
+
 def tiles(width: int, height: int, size: int):
     """Square tiles of pixels, row by row: neighbouring rays find the same objects."""
     return [(np.arange(y, min(height, y + size)), np.arange(x, min(width, x + size)))
@@ -232,7 +237,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     keep_freed_memory()
     ps = PreparedScene(scene)
     if tile_size is None:
-        tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
+        tile_size = scene_tile_size(scene)
     jobs = tiles(width, height, tile_size)
     workers = default_workers(width * height) if workers is None else workers
     forking = workers > 1 and len(jobs) > 1
