@@ -28,6 +28,7 @@ from pathlib import Path
 from . import options as pov_options
 from . import outputs
 from . import povc
+from .cluster import ClusterError
 
 EXIT_ERROR = 1
 
@@ -68,6 +69,9 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--robust-isosurfaces", action="store_true",
                         help="find isosurface roots by interval arithmetic (no holes, "
                              "whatever max_gradient says)")
+    render.add_argument("--cluster", metavar="ADDRESS", default=None,
+                        help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
+                             "or on N local workers (local:N); default $POVC_CLUSTER, else here")
 
     ray = sub.add_parser("ray", allow_abbrev=False,
                          help="trace one pixel's primary ray and show every node's intervals")
@@ -114,8 +118,11 @@ def build_parser() -> argparse.ArgumentParser:
     suite.add_argument("--report", metavar="DIR", default=None,
                        help="folder for index.html, summary.json and the images "
                             "(default: out/report, or out/povray-scenes)")
-    suite.add_argument("--jobs", type=int, default=1, metavar="N",
-                       help="scenes rendered at once (default 1; POV-Ray uses both cores)")
+    suite.add_argument("--jobs", type=int, default=None, metavar="N",
+                       help="scenes rendered at once here (default 1; POV-Ray uses both cores)")
+    suite.add_argument("--cluster", metavar="ADDRESS", default=None,
+                       help="render the scenes on a Dask scheduler at ADDRESS (tcp://HOST:8786), "
+                            "or on N local workers (local:N); default $POVC_CLUSTER, else --jobs")
     suite.add_argument("--povray-scenes", action="store_true",
                        help="run POV-Ray's own distribution scenes")
     suite.add_argument("--limit", type=int, default=None, metavar="N",
@@ -141,7 +148,7 @@ def main(argv=None) -> int:
     povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
-                                                  robust_isosurfaces=False)
+                                                  robust_isosurfaces=False, cluster=None)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -164,7 +171,7 @@ def main(argv=None) -> int:
     except LocatedError as e:
         print(e, file=sys.stderr)
         return EXIT_ERROR
-    except (CliError, pov_options.OptionsError) as e:
+    except (CliError, pov_options.OptionsError, ClusterError) as e:
         print(f"povc: {e}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
@@ -212,8 +219,14 @@ def _load_povc(scene: Path, opts, *, robust: bool = False):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts):
-    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal."""
+def _trace(model, opts, scene=None, cluster=None):
+    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal;
+    on a cluster (``cluster`` names it) in bands of rows."""
+    if cluster:
+        from .cluster import connected
+        from .cluster_jobs import render_still
+        with connected(cluster) as client:
+            return render_still(client, scene, opts, model, progress=True)
     with _Progress() as progress:
         return povc.trace(model, opts, progress=progress)
 
@@ -260,7 +273,12 @@ def cmd_render(scene: Path, opts, args) -> int:
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
-    image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts)
+    from .cluster import choose
+    cluster = choose(None, args.cluster)
+    if cluster and args.robust_isosurfaces:
+        raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
+    image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts,
+                          scene, cluster)
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -351,6 +369,9 @@ def cmd_suite(args, pov_args, opts) -> int:
 
     if opts.output or opts.input:
         raise CliError("povc suite names its own output files; drop +O/+I")
+    from .cluster import choose
+    cluster = choose(args.jobs, args.cluster)
+    args.jobs = 1 if args.jobs is None else args.jobs
     if args.jobs < 1:
         raise CliError("--jobs needs at least 1")
     skipped = []
@@ -374,8 +395,15 @@ def cmd_suite(args, pov_args, opts) -> int:
     settings = SuiteSettings(report=report, pov_args=tuple(pov_args), jobs=args.jobs,
                              povc_timeout=args.timeout or None,
                              povray_timeout=args.povray_timeout or None,
-                             use_cache=not args.no_cache, progress=True)
-    summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
+                             use_cache=not args.no_cache, progress=True, cluster=cluster)
+    if cluster:
+        from .cluster import connected
+        from .cluster_jobs import run_suite as run_on_cluster
+        with connected(cluster) as client:
+            summary = run_on_cluster(client, entries, settings, skipped=skipped,
+                                     command=["povc", *sys.argv[1:]])
+    else:
+        summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
     page = write_report(summary, report)
     if args.coverage_md:
         Path(args.coverage_md).write_text(coverage_markdown(summary))

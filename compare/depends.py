@@ -54,7 +54,16 @@ def scene_files(scene, search_dirs, *, system_dirs=()) -> list[list[str]]:
 
     Labels are the names as written in the scene (the scene itself is
     ``"<scene>"``), so the same scene in another folder gives the same list.
-    Unresolvable includes appear with the digest ``"missing"``.
+    Unresolvable includes appear with the digest ``"missing"``.  The
+    parameters are :func:`referenced_files`'.
+    """
+    found = referenced_files(scene, search_dirs, system_dirs=system_dirs)
+    return [[label, "missing" if path is None else _digest(path)] for label, path in found.items()]
+
+
+def referenced_files(scene, search_dirs, *, system_dirs=()) -> dict[str, Path | None]:
+    """The scene and every file it references: label -> resolved path (None: not found),
+    sorted by label.
 
     Parameters
     ----------
@@ -67,7 +76,7 @@ def scene_files(scene, search_dirs, *, system_dirs=()) -> list[list[str]]:
         Folders not globbed for a computed ``#include`` (POV-Ray's own).
     """
     scene = Path(scene).resolve()
-    found: dict[str, str] = {}
+    found: dict[str, Path | None] = {}
     seen: set[Path] = set()
     dynamic = False
     todo = [("<scene>", scene)]
@@ -76,7 +85,7 @@ def scene_files(scene, search_dirs, *, system_dirs=()) -> list[list[str]]:
         if path in seen:
             continue
         seen.add(path)
-        found[label] = _digest(path)
+        found[label] = path
         text = strip_comments(path.read_text(encoding="latin-1"))
         includes = set()
         for m in _INCLUDE.finditer(text):
@@ -87,7 +96,7 @@ def scene_files(scene, search_dirs, *, system_dirs=()) -> list[list[str]]:
             includes.add(name)
             target = resolve(name, search_dirs, INCLUDE_EXTENSIONS)
             if target is None:
-                found.setdefault(f"#include {name}", "missing")
+                found.setdefault(f"#include {name}", None)
             else:
                 todo.append((f"#include {name}", target))
         for m in _STRING.finditer(text):
@@ -95,12 +104,12 @@ def scene_files(scene, search_dirs, *, system_dirs=()) -> list[list[str]]:
             if name and name not in includes and len(name) < 4096:
                 target = resolve(name, search_dirs)
                 if target is not None and target not in seen:
-                    found.setdefault(f"file {name}", _digest(target))
+                    found.setdefault(f"file {name}", target)
     if dynamic:
         skip = {Path(d).resolve() for d in system_dirs}
         for d in search_dirs:
             if Path(d).resolve() in skip:
                 continue
             for inc in sorted(Path(d).glob("*.inc")):
-                found.setdefault(f"glob {inc.resolve()}", _digest(inc))
-    return [[label, found[label]] for label in sorted(found)]
+                found.setdefault(f"glob {inc.resolve()}", inc.resolve())
+    return {label: found[label] for label in sorted(found)}

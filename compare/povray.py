@@ -141,6 +141,19 @@ def cache_key(scene: Path, options: RenderOptions, version: str,
     return hashlib.sha256(blob).hexdigest()[:32], files
 
 
+def cache_entry(scene, options: RenderOptions, cache_dir=None) -> tuple[Path, Path, list]:
+    """Where the reference of ``scene`` at ``options`` is cached: (image, record, the files
+    that went into its key); raises :class:`PovrayNotFound` without POV-Ray."""
+    scene = Path(scene).resolve()
+    exe = find_povray()
+    incdir = include_dir(exe)
+    search = [scene.parent, *(Path(p).resolve() for p in options.library_paths)]
+    search += [incdir] if incdir else []
+    key, files = cache_key(scene, options, povray_version(exe), search, system=incdir is not None)
+    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    return cache / f"{key}.png", cache / f"{key}.json", files
+
+
 def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=None,
                      use_cache: bool = True, timeout: float | None = None) -> PovrayResult:
     """Render ``scene`` with POV-Ray at ``options`` (size, +L paths, antialiasing).
@@ -158,10 +171,8 @@ def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=N
     version = povray_version(exe)
     libs = [Path(p).resolve() for p in options.library_paths]
     incdir = include_dir(exe)
-    search = [scene.parent, *libs] + ([incdir] if incdir else [])
-    key, files = cache_key(scene, options, version, search, system=incdir is not None)
-    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    png, meta = cache / f"{key}.png", cache / f"{key}.json"
+    png, meta, files = cache_entry(scene, options, cache_dir)
+    cache = png.parent
     if use_cache and png.is_file() and meta.is_file():
         from .images import read_image
         info = json.loads(meta.read_text())

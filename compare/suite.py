@@ -57,6 +57,7 @@ class SuiteSettings:
     use_cache: bool = True
     cache_dir: Path | None = None
     progress: bool = False  # a tqdm bar on stderr
+    cluster: str | None = None  # where the scenes ran when not here (compare.cluster)
 
 
 @dataclass
@@ -271,6 +272,38 @@ def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar) -> None:
             w.close()
 
 
+def scene_row(entry: SceneEntry, slug: str, settings: SuiteSettings, worker: Worker, *,
+              options: pov_options.RenderOptions | None = None) -> dict:
+    """One scene through both phases, parse then render and judge: its row (a cluster's unit).
+
+    ``options`` replace those the scene's header and ``settings`` give (a
+    worker's copy of the scene has its +L folders elsewhere).
+    """
+    scene = _Scene(entry, slug)
+    _plan(scene, settings)
+    if options is not None and scene.row["verdict"] is None:
+        scene.options = options
+        scene.row.update(width=options.width, height=options.height, options=options.povray_args())
+    try:
+        if scene.row["verdict"] is None and _povc_side(scene, worker, settings.povc_timeout, None):
+            _render_and_judge(scene, worker, settings)
+    except Exception as e:  # as in a local run: a bug in the suite is the scene's error row
+        scene.row.update(verdict="error", message=f"suite: {type(e).__name__}: {e}")
+    return scene.row
+
+
+def planned(entries: list[SceneEntry], settings: SuiteSettings) -> list[tuple[SceneEntry, str, dict, object]]:
+    """Every scene's name in the report (slug), first row and options, as a run plans them:
+    ``(entry, slug, row, options)``; a row with a verdict already is decided."""
+    taken: set = set()
+    out = []
+    for e in entries:
+        scene = _Scene(e, _slug(e.name, taken))
+        _plan(scene, settings)
+        out.append((e, scene.slug, scene.row, scene.options))
+    return out
+
+
 def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
               skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
     """Run every scene; returns the summary (also what the report is made from).
@@ -298,7 +331,13 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
     _in_parallel(todo, lambda s, w: _render_and_judge(s, w, settings), settings.jobs, bar)
     bar.close()
 
-    rows = [s.row for s in scenes]
+    return summarize([s.row for s in scenes], settings, start=start, skipped=skipped,
+                     command=command)
+
+
+def summarize(rows: list[dict], settings: SuiteSettings, *, start: float,
+              skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
+    """The summary of a run's rows (see :func:`run_suite`); ``start`` is its perf_counter."""
     counts = {v: sum(r["verdict"] == v for r in rows) for v in VERDICTS}
     versions = {r.get("povray_version") for r in rows} - {None}
     return {
@@ -308,7 +347,7 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
         "command": list(command or []),
         "povray_version": sorted(versions)[0] if versions else None,
         "settings": {"pov_args": list(settings.pov_args), "jobs": settings.jobs,
-                     "povc_timeout_s": settings.povc_timeout,
+                     "cluster": settings.cluster, "povc_timeout_s": settings.povc_timeout,
                      "povray_timeout_s": settings.povray_timeout},
         "total": len(rows),
         "counts": counts,

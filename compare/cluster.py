@@ -1,0 +1,165 @@
+"""Where work runs: here (``--jobs N``) or on a Dask distributed cluster (``--cluster``).
+
+``--cluster ADDRESS`` (or ``$POVC_CLUSTER``) sends units of work to a
+running Dask scheduler (``dask scheduler`` on one machine, ``dask worker
+tcp://HOST:8786`` on each of the others); ``--cluster local:N`` starts a
+local cluster of N worker processes for trying it out.  Dask is an
+optional extra (``pip install 'povc[cluster]'``): without it everything but
+``--cluster`` works.
+
+:func:`run_units` hands units (a module-level function and its arguments,
+see :mod:`compare.units`) to the cluster and gives each result to a
+callback as it arrives, with a progress bar over all of them.  Faults: a
+unit that raises is tried :data:`RETRIES` more times; a unit whose worker
+dies is moved to another worker by the scheduler, until it has killed
+``distributed.scheduler.allowed-failures`` workers (:data:`ALLOWED_FAILURES`
+on a local cluster; the scheduler's own setting elsewhere).  Then it is
+reported as failed, never dropped.
+"""
+from __future__ import annotations
+
+import contextlib
+import logging
+import os
+import re
+import sys
+import uuid
+from dataclasses import dataclass
+from typing import Callable
+
+ENVIRONMENT = "POVC_CLUSTER"
+RETRIES = 2               # more tries of a unit that raised
+ALLOWED_FAILURES = 2      # workers a unit may take down with it on a local cluster
+CONNECT_SECONDS = float(os.environ.get("POVC_CLUSTER_TIMEOUT", "10"))
+_LOCAL = re.compile(r"^local:(\d+)$")
+
+
+class ClusterError(RuntimeError):
+    """The cluster cannot be reached or used (one line for the user)."""
+
+
+def engine():
+    """Dask distributed, imported when first needed (the optional extra ``povc[cluster]``;
+    importing it takes seconds, which a plain render must not pay)."""
+    try:
+        import distributed
+    except ImportError:
+        raise ClusterError("--cluster needs Dask distributed: pip install 'povc[cluster]' "
+                           "(or pip install dask distributed)") from None
+    return distributed
+
+
+def choose(jobs: int | None, cluster: str | None) -> str | None:
+    """The cluster to use, or None to run here: ``--cluster``, else ``$POVC_CLUSTER``
+    unless ``--jobs`` was given."""
+    if cluster and jobs is not None:
+        raise ClusterError("--jobs runs here and --cluster elsewhere: give one of them")
+    if cluster:
+        return cluster
+    return (os.environ.get(ENVIRONMENT) or None) if jobs is None else None
+
+
+@contextlib.contextmanager
+def connected(address: str):
+    """A Dask client of the cluster at ``address`` (``local:N`` starts one here)."""
+    distributed = engine()
+    import dask                 # distributed's own dependency: there when it is
+    local = _LOCAL.match(address.strip())
+    with contextlib.ExitStack() as stack:
+        if local:
+            count = int(local.group(1))
+            if count < 1:
+                raise ClusterError("--cluster local:N needs at least one worker")
+            stack.enter_context(dask.config.set({
+                "distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
+                "distributed.worker.daemon": False}))   # units start processes of their own
+            target = stack.enter_context(distributed.LocalCluster(
+                n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
+                silence_logs=logging.ERROR))
+        else:
+            target = address.strip()
+        try:
+            client = stack.enter_context(distributed.Client(target, timeout=CONNECT_SECONDS))
+        except (OSError, TimeoutError, ValueError, TypeError) as e:
+            text = str(e).splitlines()[0] if str(e) else type(e).__name__
+            raise ClusterError(f"cannot reach a Dask scheduler at {address}: {text}") from None
+        yield client
+
+
+@dataclass(frozen=True)
+class Unit:
+    """One unit of work: ``function(*args)`` on a worker; ``label`` names it in messages."""
+
+    label: str
+    function: Callable
+    args: tuple = ()
+
+
+def failure_text(error: BaseException) -> str:
+    """A failed unit's error in one line."""
+    if isinstance(error, engine().KilledWorker):
+        return f"a worker died running it, {ALLOWED_FAILURES + 1} times at most (on a local cluster)"
+    text = str(error).strip().splitlines()
+    return f"{type(error).__name__}: {text[0] if text else ''}".rstrip(": ")
+
+
+class _Bar:
+    """Units done, failed and running, and who did them, on a terminal's stderr."""
+
+    def __init__(self, enabled: bool, total: int, desc: str):
+        self.bar, self.failed, self.by_worker = None, 0, {}
+        if enabled and total and hasattr(sys.stderr, "isatty") and sys.stderr.isatty():
+            from tqdm import tqdm
+            self.bar = tqdm(total=total, desc=desc, file=sys.stderr, unit="unit", leave=False)
+
+    def step(self, worker: str | None, failed: bool, running: int) -> None:
+        self.failed += failed
+        if worker:
+            self.by_worker[worker] = self.by_worker.get(worker, 0) + 1
+        if self.bar is not None:
+            who = " ".join(f"{w.rsplit(':', 1)[-1]}:{n}" for w, n in sorted(self.by_worker.items()))
+            self.bar.set_postfix_str(f"{self.failed} failed, {running} running; {who}", refresh=False)
+            self.bar.update(1)
+
+    def close(self) -> None:
+        if self.bar is not None:
+            self.bar.close()
+
+
+def run_units(client, units: list[Unit], on_result: Callable, *, shared=None,
+              progress: bool = False, desc: str = "units") -> None:
+    """Run ``units`` on the cluster; ``on_result(index, result, error)`` as each ends.
+
+    ``result`` is what the unit returned (a dict; its ``"worker"`` entry, if
+    any, names who ran it), ``error`` None or the failure in one line.
+    ``shared`` is sent to the workers once and passed as each unit's first
+    argument (a scene's files, for the bands or frames of one scene).
+    """
+    run = uuid.uuid4().hex[:8]
+    lead = () if shared is None else (client.scatter(shared, broadcast=False),)
+    futures = {client.submit(u.function, *lead, *u.args, key=f"povc-{desc}-{run}-{k}",
+                             pure=False, retries=RETRIES): k for k, u in enumerate(units)}
+    bar = _Bar(progress, len(units), desc)
+    left = len(futures)
+    try:
+        for future in engine().as_completed(list(futures)):
+            k = futures[future]
+            left -= 1
+            if future.status == "finished":
+                result = future.result()
+                on_result(k, result, None)
+                bar.step(result.get("worker") if isinstance(result, dict) else None, False, left)
+            else:
+                on_result(k, None, f"{units[k].label}: {failure_text(future.exception())}")
+                bar.step(None, True, left)
+            future.release()
+    finally:
+        bar.close()
+
+
+def worker_name() -> str | None:
+    """The address of the Dask worker running this unit (None outside one)."""
+    try:
+        return engine().get_worker().address
+    except (ValueError, ClusterError):
+        return None
