@@ -15,7 +15,7 @@ KERNEL_SOURCES := $(wildcard tracer/compiled/*.py tracer/compiled/kernels/*.py t
 $(STAMP): pyproject.toml $(KERNEL_SOURCES)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test]' --config-settings editable_mode=compat
+	$(BIN)/pip install -q -e '.[test,cluster]' --config-settings editable_mode=compat
 	@# the compiled kernels need a C compiler (Debian's gcc; installed here when root)
 	@command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
 	  (apt-get install -y -q gcc >/dev/null 2>&1 || \

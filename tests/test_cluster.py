@@ -1,0 +1,179 @@
+"""Suites, stills and frames on a Dask cluster: the same results as one process.
+
+One local cluster of two worker processes (one thread each) serves the
+module's tests; it is small, so the tests stay light on a shared machine.
+"""
+from __future__ import annotations
+
+import os
+import signal
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare import cli, cluster
+from compare.bundle import BundleError, SceneBundle, pack, unpacked
+from compare.discover import SceneEntry
+from compare.options import parse
+from compare.povc import load
+from compare.suite import SuiteSettings, run_suite
+from tracer.bands import BAND_ROWS, band_rows, render_band, splittable
+from tracer.scheduler import render_image
+
+distributed = pytest.importorskip("distributed")   # the optional extra povc[cluster]
+from compare import cluster_jobs  # noqa: E402  (needs the extra's modules only when called)
+
+ROOT = Path(__file__).resolve().parent.parent
+SCENES = ROOT / "scenes"
+
+
+@pytest.fixture(scope="module")
+def client():
+    with cluster.connected("local:2") as c:
+        c.wait_for_workers(2, timeout=120)
+        yield c
+
+
+# ---- without a cluster --------------------------------------------------------
+
+def test_bands_equal_the_whole_render_in_one_process():
+    """Bands of 128 rows put together are the whole render bit for bit, +A included
+    (numpy path: CSG of a glass scene; three bands, the last short)."""
+    opts = parse(["+W48", "+H300", "+A0.1", "+R2"])
+    model = load(SCENES / "28_glass.pov", opts)
+    whole, _ = render_image(model, 48, 300, workers=1, antialias=opts.antialias_settings())
+    parts = [render_band(model, 48, 300, a, b, antialias=opts.antialias_settings())[0]
+             for a, b in band_rows(300)]
+    assert [p.shape[0] for p in parts] == [128, 128, 44]
+    from tracer.bands import assemble
+    assert np.array_equal(assemble(model, parts), whole)
+
+
+def test_bands_refuse_what_they_cannot_split():
+    with pytest.raises(ValueError, match="multiple of 128"):
+        band_rows(300, 100)
+    opts = parse(["+W32", "+H160"])
+    model = load(SCENES / "70_media.pov", opts)
+    assert not splittable(model)
+    with pytest.raises(ValueError, match="media"):
+        render_band(model, 32, 160, 0, BAND_ROWS)
+
+
+def test_bundle_carries_includes_and_names_paths_back(tmp_path):
+    """The scene's include travels; a worker's path in a message reads as the submitter's."""
+    bundle = pack(SCENES / "10_include.pov", parse([]))
+    names = [n for n, _ in bundle.files]
+    assert names == ["0/10_include.pov", "0/inc/palette.inc"]
+    with unpacked(bundle) as here:
+        assert (here.scene.parent / "inc" / "palette.inc").read_bytes() == \
+            (SCENES / "inc" / "palette.inc").read_bytes()
+        assert here.restore(f"{here.scene}:3:4: boom") == f"{SCENES / '10_include.pov'}:3:4: boom"
+        folder = here.scene.parent
+    assert not folder.exists()                  # nothing left behind
+
+
+def test_bundle_refuses_names_that_leave_its_folder():
+    for name in ("0/../../etc/x", "/etc/x", "x"):
+        with pytest.raises(BundleError):
+            with unpacked(SceneBundle("s.pov", ("/a",), ((name, b""),))):
+                pass
+
+
+def test_where_work_runs(monkeypatch):
+    monkeypatch.setenv(cluster.ENVIRONMENT, "tcp://sched:8786")
+    assert cluster.choose(None, None) == "tcp://sched:8786"
+    assert cluster.choose(2, None) is None                 # --jobs: here, whatever the variable
+    assert cluster.choose(None, "local:2") == "local:2"
+    monkeypatch.delenv(cluster.ENVIRONMENT)
+    assert cluster.choose(None, None) is None
+    with pytest.raises(cluster.ClusterError):
+        cluster.choose(2, "local:2")
+
+
+@pytest.mark.parametrize("address", ["tcp://127.0.0.1:1", "no-port-here"])
+def test_bad_cluster_address_is_one_line_and_exit_1(address, monkeypatch, capsys):
+    monkeypatch.setattr(cluster, "CONNECT_SECONDS", 1.0)
+    code = cli.main(["render", str(SCENES / "01_sphere.pov"), "+W16", "+H12", "-F",
+                     "--cluster", address])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert len(err) == 1 and err[0].startswith(f"povc: cannot reach a Dask scheduler at {address}")
+
+
+# ---- on the local cluster -----------------------------------------------------
+
+def test_banded_still_on_the_cluster_is_the_local_render(client):
+    """A still in three bands on two workers, antialiased, equals the single-process render."""
+    scene = SCENES / "61_area_lights.pov"
+    opts = parse(["+W64", "+H300", "+A0.1"])
+    model = load(scene, opts)
+    image, stats = cluster_jobs.render_still(client, scene, opts, model)
+    whole, _ = render_image(model, 64, 300, workers=1, antialias=opts.antialias_settings())
+    assert stats["bands"] == 3
+    assert image.dtype == whole.dtype and np.array_equal(image, whole)
+
+
+def test_frames_on_the_cluster_are_the_local_renders(client):
+    """The animation hook: a frame per unit, each equal to its render here."""
+    scene = SCENES / "10_include.pov"
+    frames = [parse(["+W32", "+H24"]), parse(["+W40", "+H30", "+A0.3"])]
+    got = {}
+    cluster_jobs.render_frames(client, scene, frames, lambda k, img, info: got.update({k: img}))
+    for k, opts in enumerate(frames):
+        here, _ = render_image(load(scene, opts), opts.width, opts.height, workers=1,
+                               antialias=opts.antialias_settings())
+        assert np.array_equal(got[k], here)
+
+
+def _comparable(row):
+    return {k: v for k, v in row.items() if k not in ("times", "worker")}
+
+
+def test_suite_on_the_cluster_matches_jobs_1(client, tmp_path):
+    """Three scenes (one with an include) and a broken one: the same rows, images and
+    located error as a local run with --jobs 1."""
+    bad = tmp_path / "broken.pov"
+    bad.write_text("camera { location <0, 0, -3> look_at 0 }\nsphere { 0, 1 pigment { rgb 1 } \n")
+    entries = [SceneEntry(SCENES / n, n) for n in ("01_sphere.pov", "10_include.pov", "04_checker.pov")]
+    entries.append(SceneEntry(bad, "broken.pov"))
+    args = ("+W64", "+H48")
+    here = run_suite(entries, SuiteSettings(report=tmp_path / "here", pov_args=args, jobs=1))
+    there = cluster_jobs.run_suite(client, entries, SuiteSettings(report=tmp_path / "there",
+                                                                  pov_args=args))
+    assert [r["verdict"] for r in there["scenes"]] == [r["verdict"] for r in here["scenes"]]
+    assert [r["verdict"] for r in here["scenes"]] == ["pass", "pass", "pass", "unsupported"]
+    assert there["scenes"][3]["message"].startswith(f"{bad}:")
+    for a, b in zip(here["scenes"], there["scenes"]):
+        assert _comparable(a) == _comparable(b)
+        for rel in a["images"].values():
+            assert (tmp_path / "here" / rel).read_bytes() == (tmp_path / "there" / rel).read_bytes()
+    assert there["counts"] == here["counts"] and there["exit_status"] == here["exit_status"]
+
+
+def _dies_the_first_time(marker: str) -> dict:
+    """A unit whose worker is killed the first time it runs it."""
+    if not os.path.exists(marker):
+        Path(marker).write_text("died once")
+        os.kill(os.getpid(), signal.SIGKILL)
+    return {"worker": cluster.worker_name(), "answer": 42}
+
+
+def _always_dies() -> dict:
+    os.kill(os.getpid(), signal.SIGKILL)
+
+
+def test_a_killed_workers_unit_is_retried_and_one_that_always_kills_is_reported(client, tmp_path):
+    """Last of the module: the cluster may be left with fewer workers."""
+    results, errors = {}, {}
+
+    def arrived(k, result, error):
+        (errors if error else results)[k] = error or result
+
+    survivor = cluster.Unit("survivor", _dies_the_first_time, (str(tmp_path / "marker"),))
+    cluster.run_units(client, [survivor], arrived, desc="faults")
+    assert (tmp_path / "marker").exists()               # the first try did die
+    assert results[0]["answer"] == 42 and not errors    # and the retry finished
+    results.clear()
+    cluster.run_units(client, [cluster.Unit("killer", _always_dies)], arrived, desc="faults")
+    assert not results and "killer: a worker died running it" in errors[0]
