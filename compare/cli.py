@@ -135,6 +135,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="POV-Ray's time limit per scene (default 300)")
     suite.add_argument("--no-cache", action="store_true",
                        help="re-run POV-Ray even when a cached reference exists")
+    suite.add_argument("--resume", action="store_true",
+                       help="keep the scenes the report folder's last run finished "
+                            "(same scene and options); run the others")
     return parser
 
 
@@ -365,7 +368,7 @@ def cmd_diff(args) -> int:
 def cmd_suite(args, pov_args, opts) -> int:
     from .discover import distribution_root, distribution_scenes, find_scenes
     from .report import coverage_markdown, write_report
-    from .suite import SuiteSettings, one_line, run_suite
+    from .suite import SuiteSettings, one_line, previous_rows, run_suite
 
     if opts.output or opts.input:
         raise CliError("povc suite names its own output files; drop +O/+I")
@@ -396,14 +399,16 @@ def cmd_suite(args, pov_args, opts) -> int:
                              povc_timeout=args.timeout or None,
                              povray_timeout=args.povray_timeout or None,
                              use_cache=not args.no_cache, progress=True, cluster=cluster)
+    previous = previous_rows(report) if args.resume else None
     if cluster:
         from .cluster import connected
         from .cluster_jobs import run_suite as run_on_cluster
         with connected(cluster) as client:
             summary = run_on_cluster(client, entries, settings, skipped=skipped,
-                                     command=["povc", *sys.argv[1:]])
+                                     command=["povc", *sys.argv[1:]], previous=previous)
     else:
-        summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
+        summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]],
+                            previous=previous)
     page = write_report(summary, report)
     if args.coverage_md:
         Path(args.coverage_md).write_text(coverage_markdown(summary))

@@ -61,11 +61,12 @@ def _keep(result: dict, report: Path, cache_dir: Path | None) -> None:
                 os.replace(part, cache / name)
 
 
-def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=None) -> dict:
+def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=None,
+              previous=None) -> dict:
     """``compare.suite.run_suite`` on the cluster: one unit per scene, same summary."""
     start = time.perf_counter()
     report = Path(settings.report)
-    plan = planned(entries, settings)
+    plan = planned(entries, settings, previous)
     rows = [row for _, _, row, _ in plan]
     todo, work = [], []
     for k, (entry, slug, row, options) in enumerate(plan):
@@ -91,7 +92,8 @@ def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=N
             rows[k] = result["row"]
             rows[k]["worker"] = result.get("worker")
         if time.monotonic() - last[0] > REPORT_EVERY:
-            write_report(summarize(rows, settings, start=start, skipped=skipped,
+            finished = [r for r in rows if r["verdict"] is not None]
+            write_report(summarize(finished, settings, start=start, skipped=skipped,
                                    command=command), report)
             last[0] = time.monotonic()
 

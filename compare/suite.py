@@ -18,6 +18,7 @@ The result is a summary dict (see :func:`run_suite`), the data both
 """
 from __future__ import annotations
 
+import json
 import math
 import re
 import sys
@@ -292,26 +293,55 @@ def scene_row(entry: SceneEntry, slug: str, settings: SuiteSettings, worker: Wor
     return scene.row
 
 
-def planned(entries: list[SceneEntry], settings: SuiteSettings) -> list[tuple[SceneEntry, str, dict, object]]:
+# Verdicts a resumed run keeps (a crash, a timeout or a lost unit is tried again).
+FINISHED = ("pass", "warning", "fail", "unsupported", "reference-error")
+
+
+def previous_rows(report: Path) -> dict:
+    """The finished rows of an earlier run into ``report`` (its summary.json), by scene path;
+    none when there is no readable summary."""
+    try:
+        summary = json.loads((Path(report) / "summary.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    if summary.get("schema") != SCHEMA:
+        return {}
+    return {r["path"]: r for r in summary.get("scenes", []) if r.get("verdict") in FINISHED}
+
+
+def _resume(scene: _Scene, previous: dict | None) -> None:
+    """Take the earlier run's row when it was this scene at these options, and finished."""
+    old = (previous or {}).get(scene.row["path"])
+    if (old is not None and scene.row["verdict"] is None and old.get("slug") == scene.slug
+            and old.get("options") == scene.row["options"]):
+        scene.row = dict(old, resumed=True)
+
+
+def planned(entries: list[SceneEntry], settings: SuiteSettings, previous: dict | None = None
+            ) -> list[tuple[SceneEntry, str, dict, object]]:
     """Every scene's name in the report (slug), first row and options, as a run plans them:
-    ``(entry, slug, row, options)``; a row with a verdict already is decided."""
+    ``(entry, slug, row, options)``; a row with a verdict already is decided (``previous``:
+    an earlier run's rows, see :func:`previous_rows`)."""
     taken: set = set()
     out = []
     for e in entries:
         scene = _Scene(e, _slug(e.name, taken))
         _plan(scene, settings)
+        _resume(scene, previous)
         out.append((e, scene.slug, scene.row, scene.options))
     return out
 
 
 def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
-              skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
+              skipped: list[Skipped] = (), command: list[str] | None = None,
+              previous: dict | None = None) -> dict:
     """Run every scene; returns the summary (also what the report is made from).
 
     The summary holds ``scenes`` (one row per scene, in the given order:
     name, verdict, message, metrics, times, thresholds, warnings, images),
     ``counts`` per verdict, ``coverage`` (see :func:`coverage`), ``skipped``,
-    ``exit_status`` and the run's settings.
+    ``exit_status`` and the run's settings.  ``previous`` rows (an earlier
+    run's, :func:`previous_rows`) are kept for the scenes they finished.
     """
     start = time.perf_counter()
     settings = replace(settings, report=Path(settings.report))
@@ -319,6 +349,7 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
     scenes = [_Scene(e, _slug(e.name, taken)) for e in entries]
     for s in scenes:
         _plan(s, settings)
+        _resume(s, previous)
 
     todo = [s for s in scenes if s.row["verdict"] is None]
     bar = _Bar(settings.progress, len(todo), "parse")

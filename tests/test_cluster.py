@@ -101,6 +101,22 @@ def test_bad_cluster_address_is_one_line_and_exit_1(address, monkeypatch, capsys
     assert len(err) == 1 and err[0].startswith(f"povc: cannot reach a Dask scheduler at {address}")
 
 
+def test_resume_keeps_finished_scenes_and_runs_the_rest(tmp_path):
+    """--resume: a scene the report's last run finished at the same options is not run again."""
+    from compare.report import write_report
+    from compare.suite import previous_rows
+
+    first = [SceneEntry(SCENES / "01_sphere.pov", "01_sphere.pov")]
+    settings = SuiteSettings(report=tmp_path, pov_args=("+W32", "+H24"))
+    write_report(run_suite(first, settings), tmp_path)
+    both = first + [SceneEntry(SCENES / "04_checker.pov", "04_checker.pov")]
+    again = run_suite(both, settings, previous=previous_rows(tmp_path))
+    assert [r.get("resumed", False) for r in again["scenes"]] == [True, False]
+    assert [r["verdict"] for r in again["scenes"]] == ["pass", "pass"]
+    other = SuiteSettings(report=tmp_path, pov_args=("+W40", "+H30"))   # other options: run again
+    assert not run_suite(first, other, previous=previous_rows(tmp_path))["scenes"][0].get("resumed")
+
+
 # ---- on the local cluster -----------------------------------------------------
 
 def test_banded_still_on_the_cluster_is_the_local_render(client):
