@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import re
 import tempfile
+import threading
 from pathlib import Path
 
 import sdl
@@ -33,6 +34,17 @@ from .worker import Worker
 
 # A reference cache entry's file name (compare.povray.cache_entry).
 CACHE_NAME = re.compile(r"^[0-9a-f]{32}\.(png|json)$")
+
+
+_THREAD = threading.local()
+
+
+def _povc_worker() -> Worker:
+    """This thread's povc child process, kept from unit to unit as a local suite keeps it
+    (it starts again by itself after a timeout or a crash; it ends when its parent does)."""
+    if not hasattr(_THREAD, "worker"):
+        _THREAD.worker = Worker()
+    return _THREAD.worker
 
 
 def _restored(value, where: Unpacked):
@@ -64,12 +76,8 @@ def suite_scene(bundle: SceneBundle, name: str, slug: str, settings: SuiteSettin
                               povc_timeout=settings.povc_timeout,
                               povray_timeout=settings.povray_timeout,
                               use_cache=settings.use_cache, cache_dir=cache)
-        worker = Worker()
-        try:
-            row = scene_row(SceneEntry(here.scene, name), slug, local, worker,
-                            options=None if options is None else here.options(options))
-        finally:
-            worker.close()
+        row = scene_row(SceneEntry(here.scene, name), slug, local, _povc_worker(),
+                        options=None if options is None else here.options(options))
         images = {rel: (local.report / rel).read_bytes() for rel in row.get("images", {}).values()}
         fresh = {p.name: p.read_bytes() for p in cache.iterdir()
                  if CACHE_NAME.match(p.name) and p.name not in cached}
