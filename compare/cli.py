@@ -1,11 +1,12 @@
 """The ``povc`` command: render a scene, compare it with POV-Ray, diff images, run suites.
 
     povc SCENE.pov|FILE.ini[Section] ... [+W640 +H480 +FN16 Width=640 ...]   (as povray)
-    povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...]
+    povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...] [--cluster ADDR|local:N]
     povc compare SCENE.pov [--out DIR] [--fail-pct P] [--warn-pct P] [+W...]
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
                  [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
-    povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
+    povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N | --cluster ADDR]
+                 [--resume]
     povc suite   --povray-scenes [--limit N] [--coverage-md FILE] [+W80 +H60]
 
 POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter), INI

@@ -73,8 +73,7 @@ def connected(address: str):
             stack.enter_context(dask.config.set({
                 "distributed.scheduler.allowed-failures": ALLOWED_FAILURES,
                 # a worker holds only the units it runs: one that dies takes no others' tries
-                "distributed.scheduler.worker-saturation": 1.0,
-                "distributed.worker.daemon": False}))   # units start processes of their own
+                "distributed.scheduler.worker-saturation": 1.0}))
             target = stack.enter_context(distributed.LocalCluster(
                 n_workers=count, threads_per_worker=1, processes=True, dashboard_address=None,
                 silence_logs=logging.CRITICAL))
