@@ -5,6 +5,7 @@ module's tests; it is small, so the tests stay light on a shared machine.
 """
 from __future__ import annotations
 
+import json
 import os
 import signal
 from pathlib import Path
@@ -12,17 +13,14 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from compare import cli, cluster
+from compare import cli, cluster, cluster_jobs
 from compare.bundle import BundleError, SceneBundle, pack, unpacked
 from compare.discover import SceneEntry
 from compare.options import parse
 from compare.povc import load
 from compare.suite import SuiteSettings, run_suite
-from tracer.bands import BAND_ROWS, band_rows, render_band, splittable
+from tracer.bands import BAND_ROWS, assemble, band_rows, render_band, splittable
 from tracer.scheduler import render_image
-
-distributed = pytest.importorskip("distributed")   # the optional extra povc[cluster]
-from compare import cluster_jobs  # noqa: E402  (needs the extra's modules only when called)
 
 ROOT = Path(__file__).resolve().parent.parent
 SCENES = ROOT / "scenes"
@@ -30,6 +28,7 @@ SCENES = ROOT / "scenes"
 
 @pytest.fixture(scope="module")
 def client():
+    pytest.importorskip("distributed")          # the optional extra povc[cluster]; make test has it
     with cluster.connected("local:2") as c:
         c.wait_for_workers(2, timeout=120)
         yield c
@@ -46,7 +45,6 @@ def test_bands_equal_the_whole_render_in_one_process():
     parts = [render_band(model, 48, 300, a, b, antialias=opts.antialias_settings())[0]
              for a, b in band_rows(300)]
     assert [p.shape[0] for p in parts] == [128, 128, 44]
-    from tracer.bands import assemble
     assert np.array_equal(assemble(model, parts), whole)
 
 
@@ -93,6 +91,7 @@ def test_where_work_runs(monkeypatch):
 
 @pytest.mark.parametrize("address", ["tcp://127.0.0.1:1", "no-port-here"])
 def test_bad_cluster_address_is_one_line_and_exit_1(address, monkeypatch, capsys):
+    pytest.importorskip("distributed")
     monkeypatch.setattr(cluster, "CONNECT_SECONDS", 1.0)
     code = cli.main(["render", str(SCENES / "01_sphere.pov"), "+W16", "+H12", "-F",
                      "--cluster", address])
@@ -165,6 +164,22 @@ def test_suite_on_the_cluster_matches_jobs_1(client, tmp_path):
         for rel in a["images"].values():
             assert (tmp_path / "here" / rel).read_bytes() == (tmp_path / "there" / rel).read_bytes()
     assert there["counts"] == here["counts"] and there["exit_status"] == here["exit_status"]
+
+
+def test_povc_commands_on_a_running_scheduler(client, tmp_path, monkeypatch, capsys):
+    """``povc suite`` and ``povc render`` sent to a scheduler by address ($POVC_CLUSTER)."""
+    monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
+    report = tmp_path / "report"
+    code = cli.main(["suite", str(SCENES / "10_include.pov"), "+W32", "+H24", "--report", str(report)])
+    assert code == 0 and "1 pass" in capsys.readouterr().out
+    summary = json.loads((report / "summary.json").read_text())
+    assert summary["settings"]["cluster"] == client.scheduler.address
+    assert summary["scenes"][0]["worker"] in client.scheduler_info()["workers"]
+    there, here = tmp_path / "there.png", tmp_path / "here.png"
+    assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(there)]) == 0
+    monkeypatch.delenv(cluster.ENVIRONMENT)
+    assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(here)]) == 0
+    assert there.read_bytes() == here.read_bytes()
 
 
 def _dies_the_first_time(marker: str) -> dict:
