@@ -29,7 +29,7 @@ from pathlib import Path
 from . import options as pov_options
 from . import outputs
 from . import povc
-from .cluster import ClusterError
+from .cluster import ClusterError, choose, connected
 
 EXIT_ERROR = 1
 
@@ -227,7 +227,6 @@ def _trace(model, opts, scene=None, cluster=None):
     """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal;
     on a cluster (``cluster`` names it) in bands of rows."""
     if cluster:
-        from .cluster import connected
         from .cluster_jobs import render_still
         with connected(cluster) as client:
             return render_still(client, scene, opts, model, progress=True)
@@ -277,7 +276,6 @@ def cmd_render(scene: Path, opts, args) -> int:
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
-    from .cluster import choose
     cluster = choose(None, args.cluster)
     if cluster and args.robust_isosurfaces:
         raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
@@ -373,7 +371,6 @@ def cmd_suite(args, pov_args, opts) -> int:
 
     if opts.output or opts.input:
         raise CliError("povc suite names its own output files; drop +O/+I")
-    from .cluster import choose
     cluster = choose(args.jobs, args.cluster)
     args.jobs = 1 if args.jobs is None else args.jobs
     if args.jobs < 1:
@@ -402,7 +399,6 @@ def cmd_suite(args, pov_args, opts) -> int:
                              use_cache=not args.no_cache, progress=True, cluster=cluster)
     previous = previous_rows(report) if args.resume else None
     if cluster:
-        from .cluster import connected
         from .cluster_jobs import run_suite as run_on_cluster
         with connected(cluster) as client:
             summary = run_on_cluster(client, entries, settings, skipped=skipped,
