@@ -1,11 +1,12 @@
 """The ``povc`` command: render a scene, compare it with POV-Ray, diff images, run suites.
 
     povc SCENE.pov|FILE.ini[Section] ... [+W640 +H480 +FN16 Width=640 ...]   (as povray)
-    povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...]
+    povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...] [--cluster ADDR|local:N]
     povc compare SCENE.pov [--out DIR] [--fail-pct P] [--warn-pct P] [+W...]
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
                  [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
-    povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
+    povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N | --cluster ADDR]
+                 [--resume]
     povc suite   --povray-scenes [--limit N] [--animation-frames N] [--coverage-md FILE] [+W80 +H60]
 
 POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter), INI
@@ -30,6 +31,7 @@ from . import animation
 from . import options as pov_options
 from . import outputs
 from . import povc
+from .cluster import ClusterError, choose, connected
 
 EXIT_ERROR = 1
 
@@ -71,6 +73,9 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--robust-isosurfaces", action="store_true",
                         help="find isosurface roots by interval arithmetic (no holes, "
                              "whatever max_gradient says)")
+    render.add_argument("--cluster", metavar="ADDRESS", default=None,
+                        help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
+                             "or on N local workers (local:N); default $POVC_CLUSTER, else here")
 
     ray = sub.add_parser("ray", allow_abbrev=False,
                          help="trace one pixel's primary ray and show every node's intervals")
@@ -122,8 +127,11 @@ def build_parser() -> argparse.ArgumentParser:
     suite.add_argument("--report", metavar="DIR", default=None,
                        help="folder for index.html, summary.json and the images "
                             "(default: out/report, or out/povray-scenes)")
-    suite.add_argument("--jobs", type=int, default=1, metavar="N",
-                       help="scenes rendered at once (default 1; POV-Ray uses both cores)")
+    suite.add_argument("--jobs", type=int, default=None, metavar="N",
+                       help="scenes rendered at once here (default 1; POV-Ray uses both cores)")
+    suite.add_argument("--cluster", metavar="ADDRESS", default=None,
+                       help="render the scenes on a Dask scheduler at ADDRESS (tcp://HOST:8786), "
+                            "or on N local workers (local:N); default $POVC_CLUSTER, else --jobs")
     suite.add_argument("--povray-scenes", action="store_true",
                        help="run POV-Ray's own distribution scenes")
     suite.add_argument("--limit", type=int, default=None, metavar="N",
@@ -139,6 +147,9 @@ def build_parser() -> argparse.ArgumentParser:
     suite.add_argument("--animation-frames", type=int, default=3, metavar="N",
                        help="frames compared of each animation, spread from first to last "
                             "(default 3: first, middle, last); 0 skips animations")
+    suite.add_argument("--resume", action="store_true",
+                       help="keep the scenes the report folder's last run finished "
+                            "(same scene and options); run the others")
     return parser
 
 
@@ -152,7 +163,7 @@ def main(argv=None) -> int:
     povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
-                                                  robust_isosurfaces=False)
+                                                  robust_isosurfaces=False, cluster=None)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -175,7 +186,7 @@ def main(argv=None) -> int:
     except LocatedError as e:
         print(e, file=sys.stderr)
         return EXIT_ERROR
-    except (CliError, pov_options.OptionsError) as e:
+    except (CliError, pov_options.OptionsError, ClusterError) as e:
         print(f"povc: {e}", file=sys.stderr)
         return EXIT_ERROR
     except KeyboardInterrupt:
@@ -226,9 +237,14 @@ def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts, bar=None, index: int = 0):
+def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None):
     """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
-    (``bar``: an animation's bar over all its frames, at frame ``index``)."""
+    (``bar``: an animation's bar over all its frames, at frame ``index``); on a cluster
+    (``cluster`` names it) in bands of rows."""
+    if cluster:
+        from .cluster_jobs import render_still
+        with connected(cluster) as client:
+            return render_still(client, scene, opts, model, progress=True)
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
     with _Progress() as progress:
@@ -304,8 +320,14 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
+    cluster = choose(None, args.cluster)
+    if cluster and args.robust_isosurfaces:
+        raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
+    if cluster and frame.number is not None:
+        # the bands parse the scene again on the workers, which do not get the frame's clock yet
+        raise CliError("--cluster renders still images only for now: render animations here")
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
-    image, stats = _trace(model, opts, bar, index)
+    image, stats = _trace(model, opts, bar, index, scene, cluster)
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -437,10 +459,12 @@ def cmd_diff(args) -> int:
 def cmd_suite(args, pov_args, opts) -> int:
     from .discover import distribution_root, distribution_scenes, find_scenes
     from .report import coverage_markdown, write_report
-    from .suite import SuiteSettings, one_line, run_suite
+    from .suite import SuiteSettings, one_line, previous_rows, run_suite
 
     if opts.output or opts.input:
         raise CliError("povc suite names its own output files; drop +O/+I")
+    cluster = choose(args.jobs, args.cluster)
+    args.jobs = 1 if args.jobs is None else args.jobs
     if args.jobs < 1:
         raise CliError("--jobs needs at least 1")
     if args.animation_frames < 0:
@@ -467,9 +491,17 @@ def cmd_suite(args, pov_args, opts) -> int:
     settings = SuiteSettings(report=report, pov_args=tuple(pov_args), jobs=args.jobs,
                              povc_timeout=args.timeout or None,
                              povray_timeout=args.povray_timeout or None,
-                             use_cache=not args.no_cache, progress=True,
+                             use_cache=not args.no_cache, progress=True, cluster=cluster,
                              animation_frames=args.animation_frames or 1)
-    summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
+    previous = previous_rows(report) if args.resume else None
+    if cluster:
+        from .cluster_jobs import run_suite as run_on_cluster
+        with connected(cluster) as client:
+            summary = run_on_cluster(client, entries, settings, skipped=skipped,
+                                     command=["povc", *sys.argv[1:]], previous=previous)
+    else:
+        summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]],
+                            previous=previous)
     page = write_report(summary, report)
     if args.coverage_md:
         Path(args.coverage_md).write_text(coverage_markdown(summary))

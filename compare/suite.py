@@ -23,6 +23,7 @@ The result is a summary dict (see :func:`run_suite`), the data both
 """
 from __future__ import annotations
 
+import json
 import math
 import re
 import sys
@@ -65,6 +66,7 @@ class SuiteSettings:
     cache_dir: Path | None = None
     progress: bool = False  # a tqdm bar on stderr
     animation_frames: int = 3  # frames compared of each animation, spread first to last
+    cluster: str | None = None  # where the scenes ran when not here (compare.cluster)
 
 
 @dataclass
@@ -324,14 +326,75 @@ def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar) -> None:
             w.close()
 
 
+def scene_row(entry: SceneEntry, slug: str, settings: SuiteSettings, worker: Worker, *,
+              options: pov_options.RenderOptions | None = None) -> dict:
+    """One scene through both phases, parse then render and judge: its row (a cluster's unit).
+
+    ``options`` replace those the scene's header and ``settings`` give (a
+    worker's copy of the scene has its +L folders elsewhere).
+    """
+    scene = _Scene(entry, slug)
+    _plan(scene, settings)
+    if options is not None and scene.row["verdict"] is None:
+        scene.options = options
+        scene.row.update(width=options.width, height=options.height, options=options.povray_args())
+    try:
+        if scene.row["verdict"] is None and _povc_side(scene, worker, settings.povc_timeout, None):
+            _render_and_judge(scene, worker, settings)
+    except Exception as e:  # as in a local run: a bug in the suite is the scene's error row
+        scene.row.update(verdict="error", message=f"suite: {type(e).__name__}: {e}")
+    return scene.row
+
+
+# Verdicts a resumed run keeps (a crash, a timeout or a lost unit is tried again).
+FINISHED = ("pass", "warning", "fail", "unsupported", "reference-error")
+
+
+def previous_rows(report: Path) -> dict:
+    """The finished rows of an earlier run into ``report`` (its summary.json), by scene path;
+    none when there is no readable summary."""
+    try:
+        summary = json.loads((Path(report) / "summary.json").read_text())
+    except (OSError, ValueError):
+        return {}
+    if summary.get("schema") != SCHEMA:
+        return {}
+    return {r["path"]: r for r in summary.get("scenes", []) if r.get("verdict") in FINISHED}
+
+
+def _resume(scene: _Scene, previous: dict | None) -> None:
+    """Take the earlier run's row when it was this scene at these options, and finished."""
+    old = (previous or {}).get(scene.row["path"])
+    if (old is not None and scene.row["verdict"] is None and old.get("slug") == scene.slug
+            and old.get("options") == scene.row["options"]):
+        scene.row = dict(old, resumed=True)
+
+
+def planned(entries: list[SceneEntry], settings: SuiteSettings, previous: dict | None = None
+            ) -> list[tuple[SceneEntry, str, dict, object]]:
+    """Every scene's name in the report (slug), first row and options, as a run plans them:
+    ``(entry, slug, row, options)``; a row with a verdict already is decided (``previous``:
+    an earlier run's rows, see :func:`previous_rows`)."""
+    taken: set = set()
+    out = []
+    for e in entries:
+        scene = _Scene(e, _slug(e.name, taken))
+        _plan(scene, settings)
+        _resume(scene, previous)
+        out.append((e, scene.slug, scene.row, scene.options))
+    return out
+
+
 def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
-              skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
+              skipped: list[Skipped] = (), command: list[str] | None = None,
+              previous: dict | None = None) -> dict:
     """Run every scene; returns the summary (also what the report is made from).
 
     The summary holds ``scenes`` (one row per scene, in the given order:
     name, verdict, message, metrics, times, thresholds, warnings, images),
     ``counts`` per verdict, ``coverage`` (see :func:`coverage`), ``skipped``,
-    ``exit_status`` and the run's settings.
+    ``exit_status`` and the run's settings.  ``previous`` rows (an earlier
+    run's, :func:`previous_rows`) are kept for the scenes they finished.
     """
     start = time.perf_counter()
     settings = replace(settings, report=Path(settings.report))
@@ -339,6 +402,7 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
     scenes = [_Scene(e, _slug(e.name, taken)) for e in entries]
     for s in scenes:
         _plan(s, settings)
+        _resume(s, previous)
 
     todo = [s for s in scenes if s.row["verdict"] is None]
     bar = _Bar(settings.progress, len(todo), "parse")
@@ -351,7 +415,13 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
     _in_parallel(todo, lambda s, w: _render_and_judge(s, w, settings), settings.jobs, bar)
     bar.close()
 
-    rows = [s.row for s in scenes]
+    return summarize([s.row for s in scenes], settings, start=start, skipped=skipped,
+                     command=command)
+
+
+def summarize(rows: list[dict], settings: SuiteSettings, *, start: float,
+              skipped: list[Skipped] = (), command: list[str] | None = None) -> dict:
+    """The summary of a run's rows (see :func:`run_suite`); ``start`` is its perf_counter."""
     counts = {v: sum(r["verdict"] == v for r in rows) for v in VERDICTS}
     versions = {r.get("povray_version") for r in rows} - {None}
     return {
@@ -362,7 +432,7 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
         "povray_version": sorted(versions)[0] if versions else None,
         "settings": {"pov_args": list(settings.pov_args), "jobs": settings.jobs,
                      "animation_frames": settings.animation_frames,
-                     "povc_timeout_s": settings.povc_timeout,
+                     "cluster": settings.cluster, "povc_timeout_s": settings.povc_timeout,
                      "povray_timeout_s": settings.povray_timeout},
         "total": len(rows),
         "counts": counts,
