@@ -123,3 +123,20 @@ def test_filter_in_upper_layers_of_a_legacy_scene_is_refused():
     with pytest.raises(SceneError, match="t.pov:2:.*#version 3.1"):
         parse_text(text, "t.pov")
     assert parse_text(text.replace("3.1", "3.5"), "t.pov").objects[0].texture.layers[0].pigment.color[3] == 0.5
+
+
+def test_tiles_is_a_checker_texture_with_the_first_texture_in_the_ones():
+    """texture { tiles { texture { A } tile2 texture { B } } }: POV-Ray's old checker texture, A where
+    the checker is 1 (the cube at the origin's +x neighbour), B where it is 0."""
+    scene = parse_text("camera { location <0, 0, -5> look_at 0 }\n"
+                       "plane { -z, 0 texture { tiles { texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } }"
+                       " tile2 texture { pigment { rgb <0, 0, 1> } finish { ambient 1 diffuse 0 } } } scale 2 } }",
+                       width=4, height=4)
+    checker = parse_text("camera { location <0, 0, -5> look_at 0 }\n"
+                         "plane { -z, 0 texture { checker texture { pigment { rgb <0, 0, 1> } finish { ambient 1 diffuse 0 } }"
+                         " texture { pigment { rgb <1, 0, 0> } finish { ambient 1 diffuse 0 } } scale 2 } }",
+                         width=4, height=4)
+    ours, _ = render(scene, 4, 4, workers=1)
+    expected, _ = render(checker, 4, 4, workers=1)
+    np.testing.assert_array_equal(ours, expected)
+    assert ours[..., 0].max() > 0.9 and ours[..., 2].max() > 0.9       # both tiles seen

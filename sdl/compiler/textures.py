@@ -192,6 +192,11 @@ class TextureRules:
                 self.fail(i, "a checker texture takes only transforms and warps")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
 
+    def tiles_texture(self, c):
+        """texture { tiles { texture { A } tile2 texture { B } } modifiers }: POV-Ray's old spelling of a
+        checker texture, A in the cubes of value 1 and B in those of 0."""
+        return self.checker_texture([c[1], c[0], *c[2:]])
+
     def texture_average(self, c):
         return None
 
