@@ -34,6 +34,7 @@ from tracer.functions.pigment import PatternCall, PatternFunction, PigmentFuncti
 from . import values
 from .errors import SceneError, UnsupportedFunction
 from .paths import POVRAY_INCLUDE_DIRS
+from .vector_functions import VECTOR_FUNCTIONS
 
 DEFAULT_PARAMS = ("x", "y", "z")
 # With the default parameters u and v are x and y, as in POV-Ray.
@@ -104,6 +105,9 @@ def float_function(fn):
     if isinstance(fn, PigmentFunction):
         raise ValueError(f"pigment function '{fn.name}' gives a colour, not a float: use one number of it, "
                          f"as in function {{ {fn.name}(x, y, z).gray }}")
+    if isinstance(fn, VECTOR_FUNCTIONS):
+        raise ValueError(f"function '{fn.name}' gives a vector, not a float: use one number of it, "
+                         f"as in function {{ {fn.name}({', '.join(fn.params)}).x }}")
     if isinstance(fn, PatternFunction):
         return make_function(fn.params, PatternCall(fn, tuple(Var(p) for p in fn.params)), None, fn.origin,
                              name=fn.name)
@@ -123,6 +127,8 @@ def call_numeric(fn, args, token):
                                 f"{values.type_name(a)}")
     if isinstance(fn, PigmentFunction):
         return values.Color(fn.colors(*args))
+    if isinstance(fn, VECTOR_FUNCTIONS):
+        return values.Vector(fn.vector(*args))
     try:
         value = fn(*(np.float64(a) for a in args))
     except FunctionError as e:

@@ -47,6 +47,14 @@ class Color(tuple):
         return f"rgbft <{', '.join(f'{v:g}' for v in self)}>"
 
 
+def stored(v):
+    """``v`` as an identifier holds it: POV-Ray keeps a colour (any five-number value) in single
+    precision, so ``#declare C = rgb 0.1`` holds 0.100000001490116."""
+    if isinstance(v, (Color, Vector)) and len(v) == 5:
+        return type(v)(float(c) for c in np.asarray(v, np.float32))
+    return v
+
+
 def is_number(v) -> bool:
     return isinstance(v, float) and not isinstance(v, bool)
 

@@ -148,7 +148,7 @@ ERRORS = [
     ("#declare F = function { internal(0) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
      "t.pov:3:13: internal function 0 (f_algbr_cyl1) is not supported yet (in 'A', declared at t.pov:2:14)"),
     ("#declare T = function { transform { scale 2 } }\n#declare F = function { T(x, y, z) }",
-     "t.pov:2:25: transform functions ('T') are not supported yet"),
+     "t.pov:2:25: function 'T' gives a vector: name the number wanted, as in T(x, y, z).x"),
     ('#include "functions.inc"\n#declare F = function { f_algbr_cyl1(x, y, z) }',
      "t.pov:2:25: internal function 0 (f_algbr_cyl1) is not supported yet"),
     ("#declare F = function(a, b) { internal(61) }",

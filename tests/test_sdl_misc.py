@@ -184,7 +184,8 @@ def test_a_declared_colour_takes_channel_modifiers_without_the_color_keyword():
     scene = parse_text("#declare White = rgb 1;\nsphere { 0, 1 pigment { White filter 0.25 } }\n"
                        "#declare C = White transmit 0.5 red 0.2;\nsphere { 0, 1 pigment { C } }")
     assert list(scene.objects[0].texture.pigment.color) == [1, 1, 1, 0.25, 0]
-    assert list(scene.objects[1].texture.pigment.color) == [0.2, 1, 1, 0, 0.5]
+    # a declared colour is held in single precision, as POV-Ray holds it (0.2 is 0.200000003)
+    assert list(scene.objects[1].texture.pigment.color) == pytest.approx([0.2, 1, 1, 0, 0.5], abs=1e-7)
 
 
 def test_an_array_of_textures_holds_layered_ones():

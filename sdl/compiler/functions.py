@@ -16,6 +16,7 @@ from tracer.functions.pigment import MEMBERS, PatternCall, PatternFunction, Pigm
 from .. import values
 from ..errors import UnsupportedFunction
 from ..functions import InternalRef, arity_message
+from ..vector_functions import VECTOR_FUNCTIONS
 
 
 # the members of a pigment function's colour, for messages
@@ -85,6 +86,9 @@ class FunctionRules:
         if isinstance(fn, PigmentFunction):
             self.fail(0, f"pigment function '{fn.name}' gives a colour: name the number wanted, "
                       f"as in {fn.name}(x, y, z).red ({MEMBER_LIST})")
+        if isinstance(fn, VECTOR_FUNCTIONS):
+            self.fail(0, f"function '{fn.name}' gives a vector: name the number wanted, "
+                      f"as in {fn.name}({', '.join(fn.params)}).x")
         if len(args) != len(fn.params):
             self.fail(0, arity_message(fn.name, len(fn.params), len(args)))
         if isinstance(fn, PatternFunction):
@@ -97,7 +101,7 @@ class FunctionRules:
         fn = token.data
         if isinstance(fn, UnsupportedFunction):
             self.fail(0, fn.message())
-        if not isinstance(fn, PigmentFunction):
+        if not isinstance(fn, (PigmentFunction, *VECTOR_FUNCTIONS)):
             self.fail(2, f"function '{fn.name}' gives a float: it has no member '.{member}'")
         if member not in MEMBERS:
             self.fail(2, f"'.{member}' is not a member of a colour: use {MEMBER_LIST}")

@@ -20,6 +20,7 @@ _OPERAND_END = {
     "INITIAL_FRAME", "FINAL_FRAME", "INITIAL_CLOCK", "FINAL_CLOCK",
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY", "FUNCTION_LIT", "FUNCTION_ID",
     "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID",
+    "SPLINE_ID",
 }
 
 # Colour keywords that take a value (color red 1), unless they follow a '.' (V.red)
@@ -93,7 +94,7 @@ class Collector:
                 self.unread(tok)
                 break
             out.append(tok)
-            if tok.type in ("FUNCTION_LIT", "ARRAY_ID") and len(out) == 1:
+            if tok.type in ("FUNCTION_LIT", "ARRAY_ID", "SPLINE_ID") and len(out) == 1:
                 # a function ends at its '}' (what follows is not read: it may use the name)
                 nxt = self._peek()
                 if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:

@@ -7,18 +7,18 @@ function).  ``function W, H { ... }`` is height_field's sized form.
 """
 from __future__ import annotations
 
-from tracer import Checker, Pigment
+from tracer import Checker, Pigment, Transform
 from tracer.functions.pigment import PatternFunction, PigmentFunction
 from tracer.patterns import PatternPigment
 
 from ..errors import SceneError, UnsupportedFunction
 from ..functions import (DEFAULT_ALIASES, DEFAULT_PARAMS, InternalRef, declared_by_functions_inc,
                          internal_function, make_function)
+from ..vector_functions import SplineFunction, TransformFunction
 
 
-# A function { ... } whose body starts with one of these is a kind povc
-# cannot evaluate: declaring it is fine (functions.inc does), using it is not.
-_UNSUPPORTED_FUNCTION_BODIES = {"spline", "transform"}
+# A function { ... } whose body starts with one of these is a vector function (sdl.vector_functions).
+_VECTOR_FUNCTION_BODIES = {"spline", "transform"}
 
 
 # Function parameters may be named by these keywords as well as identifiers.
@@ -45,11 +45,10 @@ class FunctionLiterals:
             if explicit:
                 raise SceneError.at(tok, f"a {first} function takes no parameter list (it is called with x, y, z)")
             return self._pigment_function(opener, tok)
-        if first is not None and str(first) in _UNSUPPORTED_FUNCTION_BODIES:
-            self._skip_block(opener)
-            value = UnsupportedFunction(f"{first} functions ('{{name}}') are not supported yet",
-                                        origin=tok.where)
-            return tok.retyped("FUNCTION_LIT", value)
+        if first is not None and str(first) in _VECTOR_FUNCTION_BODIES:
+            if explicit:
+                raise SceneError.at(tok, f"Function parameters for {first} functions are not allowed.")
+            return tok.retyped("FUNCTION_LIT", self._vector_function(opener, tok))
         names = dict(DEFAULT_ALIASES) if not explicit else {p: p for p in params}
         body = self._function_body(opener, names)
         tree = self.evaluate(body, "fn_body")
@@ -113,6 +112,33 @@ class FunctionLiterals:
         _check_function_pattern(pigment, tokens[0])
         return tok.retyped("FUNCTION_LIT", PatternFunction(pigment, origin=tok.where))
 
+    def _vector_function(self, opener, tok):
+        """``spline { ... } }`` or ``transform { ... } }`` after 'function {': the function."""
+        keyword = self.pushback.pop() if self.pushback else self._raw()
+        if str(keyword) == "spline":
+            brace = self.next()
+            if brace is None or brace.type != "LBRACE":
+                raise SceneError.at(brace or keyword, "expected '{' after 'spline'")
+            function = SplineFunction(self.read_spline_block(brace), origin=tok.where)
+            closer = self.next()
+            if closer is None or closer.type != "RBRACE":
+                raise SceneError.at(closer or brace, "expected '}' closing the spline function")
+            return function
+        self.unread(keyword)
+        tokens, depth = [], 0
+        while True:
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            if t.type == "RBRACE" and depth == 0:
+                break
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+            tokens.append(t)
+        transform = self.evaluate(tokens, "value")
+        if not isinstance(transform, Transform):
+            raise SceneError.at(tokens[0], "a transform function holds one transform { ... }")
+        return TransformFunction(transform, origin=tok.where)
+
     def _function_params(self, opener) -> list:
         """``(a, b, c)`` after 'function': the parameter names (raw: they are not looked up)."""
         names = []
@@ -172,14 +198,6 @@ class FunctionLiterals:
         if t is None or not str(t).isidentifier():
             raise SceneError.at(t or dot, "expected a member name after '.' (x, red, gray ...)")
         return t.retyped("FN_MEMBER", str(t))
-
-    def _skip_block(self, opener):
-        depth = 1
-        while depth:
-            t = self._raw()
-            if t is None:
-                raise SceneError.at(opener, "'{' of the function is never closed")
-            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
 
     def _unknown_in_function(self, tok):
         name = str(tok)

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from ..arrays import NameRef, Ref
 from ..errors import SceneError
 from ..lexer import PovToken, parse_tokens
+from ..values import stored
 from .reader import MAX_FRAMES, Frame
 
 
@@ -40,7 +41,7 @@ class Macros:
                                 f"argument{'s' if len(macro.params) != 1 else ''} but was given {len(args)}")
         if len(self.frames) >= MAX_FRAMES:
             raise SceneError.at(tok, f"macro '{macro.name}' nests too deeply (more than {MAX_FRAMES} calls)")
-        scope = dict(zip(macro.params, args))
+        scope = dict(zip(macro.params, (stored(a) for a in args)))
         for i, ref in self._references(tokens, len(args)):
             scope[macro.params[i]] = ref
         self.frames.append(Frame(macro.tokens, macro.start, macro.end, scope, kind="macro",

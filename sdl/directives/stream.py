@@ -15,6 +15,7 @@ from ..arrays import PovArray
 from ..errors import SceneError
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
+from ..splines import Spline
 from .arrays import Arrays
 from .collect import Collector
 from .conditionals import Conditionals
@@ -23,6 +24,7 @@ from .function_literals import FunctionLiterals
 from .intrinsics import Intrinsics
 from .macros import Macro, Macros
 from .reader import Frame, Reader
+from .splines import Splines
 from .symbols import MISSING, Symbols, Unsupported, value_token_type
 
 
@@ -34,12 +36,13 @@ POVC_VERSION = 0.1
 # POVC_WORD where no identifier of that name is declared.
 POVC_WORDS = {"robust", "normal_method"}
 
-# Words the evaluator reads itself (method _<word>): arrays, random streams, extents.
-_ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_extent", "max_extent"}
+# Words the evaluator reads itself (method _<word>): arrays, random streams, extents, splines.
+_ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_extent", "max_extent",
+                "spline"}
 
 
 class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, FunctionLiterals,
-                  Collector, Reader):
+                  Splines, Collector, Reader):
     """Scene tokens of a file with all directives evaluated.
 
     ``evaluate(tokens, start)`` parses and evaluates a token list from a
@@ -131,6 +134,11 @@ class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, Func
         if isinstance(value, Macro):
             self._call_macro(value, tok)
             return None
+        if isinstance(value, Spline) and self._peek() is not None and self._peek().type == "LPAR":
+            if self.fn_params is not None:
+                raise SceneError.at(tok, f"spline '{name}' cannot be called in a function: declare "
+                                    f"one with function {{ spline {{ {name} }} }}")
+            return self._spline_call(tok, value)
         if isinstance(value, PovArray):
             peek = self._peek()
             if peek is not None and peek.type == "LSQB":

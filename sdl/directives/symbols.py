@@ -23,7 +23,9 @@ from ..errors import SceneError, UnsupportedFunction
 from ..lexer import PovToken
 from ..light import Light
 from ..materials import Material
-from ..values import Color, Vector
+from ..splines import Spline
+from ..values import Color, Vector, stored
+from ..vector_functions import VECTOR_FUNCTIONS
 from .macros import Macro
 
 
@@ -44,12 +46,12 @@ class Unsupported:
 
 # The token type of a value, by its class (the first that matches).
 _VALUE_TYPES = [
-    ((Function, PatternFunction, PigmentFunction, UnsupportedFunction), "FUNCTION_ID"),
+    ((Function, PatternFunction, PigmentFunction, UnsupportedFunction, *VECTOR_FUNCTIONS), "FUNCTION_ID"),
     (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Media, "MEDIA_ID"),
-    (ColorMap, "COLOR_MAP_ID"), (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"),
+    (ColorMap, "COLOR_MAP_ID"), (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"), (Spline, "SPLINE_ID"),
 ]
 
 
@@ -154,6 +156,7 @@ class Symbols:
             return
         if isinstance(value, PovArray):
             value = value.copy()                # as in POV-Ray, arrays are copied by #declare
+        value = stored(value)
         if element is not None:
             try:
                 element.set(value)
