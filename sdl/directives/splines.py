@@ -92,8 +92,10 @@ class Splines:
         if len(tokens) >= 2 and tokens[-1].type == "SPLINE_METHOD" and tokens[-2].type == "COMMA":
             method, tokens = tokens[-1].data, tokens[:-2]
         bad = next((t for t in tokens if t.type == "SPLINE_METHOD"), None)
-        if bad is not None or (tokens and tokens[-1].type == "COMMA"):
-            raise SceneError.at(bad or tokens[-1], "linear_spline, quadratic_spline, natural_spline, "
+        if bad is None:
+            bad = _after_top_level_comma(tokens)
+        if bad is not None:
+            raise SceneError.at(bad, "linear_spline, quadratic_spline, natural_spline, "
                                 "or cubic_spline expected.")
         if not tokens:
             raise SceneError.at(opener, f"spline '{tok}' is called with its parameter: {tok}(T)")
@@ -101,3 +103,13 @@ class Splines:
         if not isinstance(t, float):
             raise SceneError.at(tokens[0], f"spline '{tok}' takes a float parameter but was given {type_name(t)}")
         return tok.retyped("VECTOR_ID", as_value(spline.value(t, method)))
+
+
+def _after_top_level_comma(tokens):
+    """The token after the first comma outside brackets (the last token when nothing follows it)."""
+    depth = 0
+    for n, t in enumerate(tokens):
+        depth += {"LPAR": 1, "LSQB": 1, "LBRACE": 1, "RPAR": -1, "RSQB": -1, "RBRACE": -1}.get(t.type, 0)
+        if depth == 0 and t.type == "COMMA":
+            return tokens[n + 1] if n + 1 < len(tokens) else t
+    return None
