@@ -83,6 +83,9 @@ _KEYS = {
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
     "display_gamma": "display_gamma",
+    # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
+    # as povray.conf's [Permitted Paths] read* and read+write* entries (sdl/file_access.py)
+    "read_path": "read_path", "write_path": "write_path",
 }
 # POV-Ray 3.7's other INI keys (processrenderoptions.cpp), refused with a reason.
 REFUSED_KEYS = {k.lower(): why for why, keys in {
@@ -141,6 +144,8 @@ class RenderOptions:
     output_to_file: bool = True
     declares: tuple[tuple[str, float | str], ...] = ()  # Declare=NAME=VALUE, in order
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
+    read_paths: tuple[str, ...] = ()      # Read_Path=DIR: more folders #fopen may read
+    write_paths: tuple[str, ...] = ()     # Write_Path=DIR: more folders #fopen may read and write
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -249,12 +254,14 @@ class _Resolver:
         self.output_type, self.bits = o.output_type, o.bits_per_color
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
+        self.read_paths, self.write_paths = list(o.read_paths), list(o.write_paths)
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
-                             self.output_to_file, tuple(self.declares), tuple(self.notes))
+                             self.output_to_file, tuple(self.declares), tuple(self.notes),
+                             tuple(self.read_paths), tuple(self.write_paths))
 
     # ---- tokens -------------------------------------------------------------
 
@@ -440,6 +447,8 @@ class _Resolver:
             self.set_output(value)
         elif handler == "library_path":
             self.libs.append(value)
+        elif handler in ("read_path", "write_path"):
+            (self.read_paths if handler == "read_path" else self.write_paths).append(value.strip('"'))
         elif handler == "antialias":
             self.aa_on = _bool(at, value)
         elif handler == "aa_threshold":

@@ -21,6 +21,14 @@ def library_paths(options: RenderOptions) -> list[str]:
     return list(options.library_paths) + ([str(system)] if system else [])
 
 
+def output_folder(scene, options: RenderOptions) -> str:
+    """The folder the image goes to (+O's, else the scene's), where #fopen may also write."""
+    if options.output:
+        out = Path(options.output)
+        return str(out if options.output.endswith("/") or out.is_dir() else out.parent)
+    return str(Path(scene).resolve().parent)
+
+
 def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
     """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level;
     raises ``sdl.SceneError``."""
@@ -29,7 +37,9 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
                            declares=dict(options.declares),
-                           robust_isosurfaces=robust_isosurfaces)
+                           robust_isosurfaces=robust_isosurfaces,
+                           output_folder=output_folder(scene, options),
+                           read_paths=options.read_paths, write_paths=options.write_paths)
     return at_quality(model, options.quality)
 
 

@@ -191,7 +191,11 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
     readable = [scene.parent, *libs] + ([incdir] if incdir else [])
     conf = ["[File I/O Security]", "restricted", "[Shellout Security]", "forbidden",
             "[Permitted Paths]"]
-    conf += [f'read* = "{d}"' for d in readable] + [f'read+write* = "{out_dir}"']
+    # as povc permits (sdl/file_access.py): the scene may write below its own folder too
+    conf += [f'read+write* = "{scene.parent}"'] + [f'read* = "{d}"' for d in readable[1:]]
+    conf += [f'read* = "{Path(d).resolve()}"' for d in options.read_paths]
+    conf += [f'read+write* = "{Path(d).resolve()}"' for d in options.write_paths]
+    conf += [f'read+write* = "{out_dir}"']
     (home / ".povray" / REQUIRED_VERSION / "povray.conf").write_text("\n".join(conf) + "\n")
     ini = work / "povc.ini"
     lines = ([f'Library_Path="{incdir}"'] if incdir else []) + options.declare_lines()

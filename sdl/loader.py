@@ -25,6 +25,7 @@ from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
+from .file_access import FileAccess
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light
@@ -227,10 +228,12 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, output_folder=None, read_paths=(), write_paths=()) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
-    ``robust_isosurfaces`` makes every isosurface use the robust root search.
+    ``robust_isosurfaces`` makes every isosurface use the robust root search.  The scene's
+    #fopen may use its own folder, the library paths, ``output_folder`` and the user's
+    ``read_paths`` and ``write_paths`` (``sdl.file_access``).
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -239,8 +242,12 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
     def make_stream(evaluate):
-        return TokenStream(path, evaluate, library_paths=library_paths,
-                           include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream = TokenStream(path, evaluate, library_paths=library_paths,
+                             include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream.file_access = FileAccess.for_scene(
+            os.path.dirname(os.path.abspath(path)), [*library_paths, *POVRAY_INCLUDE_DIRS],
+            output_folder, read_paths, write_paths)
+        return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
 

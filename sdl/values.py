@@ -393,7 +393,8 @@ def string_call(name: str, args: list) -> str:
         if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
             raise ValueError("vstr() takes (components, vector, separator, width, precision)")
         n = int(to_float(args[0]))
-        v = promote(args[1], n)[:n]
+        # a float is one number, the rest zeros (POV-Ray reads vstr's value as an unknown vector)
+        v = promote((args[1],) if isinstance(args[1], float) else args[1], n)[:n]
         w, p = int(to_float(args[3])), int(to_float(args[4]))
         return args[2].join(format_str(c, w, p) for c in v)
     if name == "concat":

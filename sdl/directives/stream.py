@@ -19,6 +19,7 @@ from ..splines import Spline
 from .arrays import Arrays
 from .collect import Collector
 from .conditionals import Conditionals
+from .file_io import DataFile, FileIO
 from .files import Files
 from .function_literals import FunctionLiterals
 from .intrinsics import Intrinsics
@@ -36,12 +37,12 @@ POVC_VERSION = 0.1
 # POVC_WORD where no identifier of that name is declared.
 POVC_WORDS = {"robust", "normal_method"}
 
-# Words the evaluator reads itself (method _<word>): arrays, random streams, extents, splines.
+# Words the evaluator reads itself (method _<word>): arrays, random streams, extents, splines, files.
 _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_extent", "max_extent",
-                "spline"}
+                "spline", "file_exists"}
 
 
-class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, FunctionLiterals,
+class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsics, FunctionLiterals,
                   Splines, Collector, Reader):
     """Scene tokens of a file with all directives evaluated.
 
@@ -134,6 +135,9 @@ class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, Func
         if isinstance(value, Macro):
             self._call_macro(value, tok)
             return None
+        if isinstance(value, DataFile):
+            raise SceneError.at(tok, f"file identifier '{name}' can be used only in #read, #write, "
+                                "#fclose and defined()")
         if isinstance(value, Spline) and self._peek() is not None and self._peek().type == "LPAR":
             if self.fn_params is not None:
                 raise SceneError.at(tok, f"spline '{name}' cannot be called in a function: declare "
