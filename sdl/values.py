@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import math
 import re
+import time
 
 import numpy as np
 
-from tracer import Node, Transform
+from tracer import Node, Transform, noise
 
 EPSILON = 1e-10
 
@@ -321,6 +322,18 @@ def _vaxis_rotate(args, name):
     return Vector(v[i] * c + kxv[i] * s + k[i] * kv * (1 - c) for i in range(3))
 
 
+def _vturbulence(args, name):
+    """``vturbulence(lambda, omega, octaves, point)``: POV-Ray's turbulence vector at the point
+    (the displacement a turbulence warp of amount 1 gives it), octaves held to 1..10."""
+    if len(args) != 4:
+        raise ValueError("vturbulence() takes 4 arguments (lambda, omega, octaves, point)")
+    lam, omega, octaves = _f(args[:3], 3, name)
+    point = np.array([_v3(args[3], name)], np.float64)
+    octaves = min(max(int(octaves), 1), 10)
+    moved = noise.turbulence_warp(point, 1.0, octaves, omega, lam)
+    return Vector(moved[0] - point[0])
+
+
 def _string_args(args, n, name):
     if len(args) != n or not all(isinstance(a, str) for a in args):
         raise ValueError(f"{name}() takes {n} string argument{'s' if n != 1 else ''}")
@@ -356,7 +369,7 @@ FUNCTIONS = {
     "div": _math2(lambda a, b: float(int(a / b))),
     "min": _minmax(min), "max": _minmax(max), "select": _select,
     "vlength": _vlength, "vnormalize": _vnormalize, "vdot": _vdot, "vcross": _vcross,
-    "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate,
+    "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate, "vturbulence": _vturbulence,
     "strlen": lambda a, n: float(len(_string_args(a, 1, n)[0])),
     "asc": lambda a, n: float(ord(_string_args(a, 1, n)[0][:1] or "\0")),
     "strcmp": lambda a, n: float((lambda s, t: (s > t) - (s < t))(*_string_args(a, 2, n))),
@@ -381,6 +394,30 @@ def format_str(value: float, width: int, precision: int) -> str:
     if precision >= 0:
         spec += f".{precision}"
     return (spec + "f") % value
+
+
+# POV-Ray's times are days since 2000-01-01 00:00 UTC, 10957 days after the Unix epoch
+_Y2K_DAYS = 365 * 30 + 7
+# the longest text datetime() gives (POV-Ray's buffer)
+_DATETIME_LENGTH = 200
+
+
+def days_since_2000() -> float:
+    """POV-Ray's ``now``: the current time in days since 2000-01-01 00:00 UTC."""
+    return time.time() / 86400.0 - _Y2K_DAYS
+
+
+def _datetime(args) -> str:
+    """``datetime(days [, format])``: the time as strftime writes it in UTC, to the whole second."""
+    if len(args) not in (1, 2) or not isinstance(args[0], float) or (len(args) == 2 and not isinstance(args[1], str)):
+        raise ValueError("datetime() takes a time (days since 2000) and an optional format string")
+    fmt = args[1] if len(args) == 2 else "%Y-%m-%d %H:%M:%SZ"
+    if not fmt:
+        raise ValueError("Empty format string.")
+    if len(fmt) > _DATETIME_LENGTH:
+        raise ValueError("Format string too long.")
+    stamp = math.floor((args[0] + _Y2K_DAYS) * 86400 + 0.5)
+    return time.strftime(fmt, time.gmtime(stamp))[:_DATETIME_LENGTH - 1]
 
 
 def string_call(name: str, args: list) -> str:
@@ -412,6 +449,8 @@ def string_call(name: str, args: list) -> str:
         if start < 1 or length < 0 or start - 1 + length > len(s):
             raise ValueError("substr() range is outside the string")
         return s[start - 1:start - 1 + length]
+    if name == "datetime":
+        return _datetime(args)
     if name in ("strupr", "strlwr"):
         (s,) = _string_args(args, 1, name)
         return s.upper() if name == "strupr" else s.lower()

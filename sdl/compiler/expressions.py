@@ -44,6 +44,8 @@ class ExpressionRules:
             return float(self.height)
         if name == "version":
             return float(self.version())
+        if name == "now":
+            return values.days_since_2000()
         return _CONSTANTS[name]
 
     def vector(self, c):
