@@ -161,3 +161,11 @@ def test_bad_file_directives_are_refused(tmp_path, body, message):
     with pytest.raises(SceneError) as e:
         load_scene(write_scene(tmp_path, "b.pov", body))
     assert message in str(e.value) and str(e.value).startswith(str(tmp_path / "b.pov"))
+
+
+def test_fclose_after_the_end_of_the_file_drops_the_name(tmp_path):
+    """As fileio.pov does: #read reaches the end (the file closes itself), then #fclose names it."""
+    (tmp_path / "d.txt").write_text('"x", 5, <1,2,3>\n')
+    d_scene = write_scene(tmp_path, "c.pov", '#fopen F "d.txt" read\n#read (F, S, N, V)\n#fclose F\n'
+                          '#debug concat("|", S, str(N, 0, 0), vstr(3, V, ",", 0, 0), "\\n")')
+    assert povc_lines(d_scene) == ['|x51,2,3']

@@ -97,7 +97,10 @@ class FileIO:
     def _d_fclose(self, tok, hash_tok):
         peek = self._peek()
         if peek is None or peek.type != "IDENTIFIER" or not isinstance(self.lookup(str(peek)), DataFile):
-            return                                  # as in POV-Ray, #fclose of anything else does nothing
+            # as in POV-Ray, #fclose of anything else (a file the end of reading closed) drops the word
+            if peek is not None:
+                self.pushback.pop() if self.pushback else self._raw()
+            return
         handle = self._file_id(tok, "#fclose")
         handle.close()
         self._forget_file(handle)
