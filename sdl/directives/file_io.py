@@ -18,7 +18,6 @@ from __future__ import annotations
 
 import os
 
-from ..arrays import ElementRef, PovArray
 from ..errors import SceneError
 from ..file_access import AccessDenied, FileAccess, open_text
 from ..lexer import lex_text
@@ -179,10 +178,6 @@ class FileIO:
         """A function that assigns the identifier (or array element) ``name_tok`` names."""
         name = str(name_tok)
         binding, value = self._find(name)
-        if isinstance(value, PovArray):
-            peek = self._peek()
-            if peek is not None and peek.type == "LSQB":
-                return ElementRef(value, self._element_index(name_tok, value)).set
         if value is MISSING:
             return lambda v: self.globals.__setitem__(name, v)
         if not (isinstance(value, (float, str)) or (isinstance(value, Vector) and len(value) == 3)):
@@ -248,6 +243,8 @@ def _written(item, where) -> str:
         return item
     if isinstance(item, float):
         return "%g" % item
-    if isinstance(item, (Vector, Color)):
+    if isinstance(item, Color):
+        raise SceneError.at(where, "#write takes no colour (POV-Ray expects a string, a float or a vector)")
+    if isinstance(item, Vector):
         return "<" + ",".join("%g" % c for c in item) + "> "
     raise SceneError.at(where, f"#write writes strings, floats and vectors, not {type_name(item)}")
