@@ -86,6 +86,8 @@ _KEYS = {
     # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
     # as povray.conf's [Permitted Paths] read* and read+write* entries (sdl/file_access.py)
     "read_path": "read_path", "write_path": "write_path",
+    # povc's: how many times one #while or #for may go round before it is stopped as endless
+    "max_loop_iterations": "max_loop_iterations",
 }
 # POV-Ray 3.7's other INI keys (processrenderoptions.cpp), refused with a reason.
 REFUSED_KEYS = {k.lower(): why for why, keys in {
@@ -146,6 +148,7 @@ class RenderOptions:
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
     read_paths: tuple[str, ...] = ()      # Read_Path=DIR: more folders #fopen may read
     write_paths: tuple[str, ...] = ()     # Write_Path=DIR: more folders #fopen may read and write
+    max_loop_iterations: int | None = None  # Max_Loop_Iterations=N (sdl's default otherwise)
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -255,13 +258,14 @@ class _Resolver:
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
         self.read_paths, self.write_paths = list(o.read_paths), list(o.write_paths)
+        self.max_loops = o.max_loop_iterations
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
                              self.output_to_file, tuple(self.declares), tuple(self.notes),
-                             tuple(self.read_paths), tuple(self.write_paths))
+                             tuple(self.read_paths), tuple(self.write_paths), self.max_loops)
 
     # ---- tokens -------------------------------------------------------------
 
@@ -447,6 +451,8 @@ class _Resolver:
             self.set_output(value)
         elif handler == "library_path":
             self.libs.append(value)
+        elif handler == "max_loop_iterations":
+            self.max_loops = _positive_int(at, value)
         elif handler in ("read_path", "write_path"):
             (self.read_paths if handler == "read_path" else self.write_paths).append(value.strip('"'))
         elif handler == "antialias":

@@ -39,7 +39,8 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
                            declares=dict(options.declares),
                            robust_isosurfaces=robust_isosurfaces,
                            output_folder=output_folder(scene, options),
-                           read_paths=options.read_paths, write_paths=options.write_paths)
+                           read_paths=options.read_paths, write_paths=options.write_paths,
+                           max_loop_iterations=options.max_loop_iterations)
     return at_quality(model, options.quality)
 
 

@@ -228,12 +228,14 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False, output_folder=None, read_paths=(), write_paths=()) -> Scene:
+               robust_isosurfaces=False, output_folder=None, read_paths=(), write_paths=(),
+               max_loop_iterations=None) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search.  The scene's
     #fopen may use its own folder, the library paths, ``output_folder`` and the user's
-    ``read_paths`` and ``write_paths`` (``sdl.file_access``).
+    ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
+    ``max_loop_iterations`` times (10 million by default) stops the scene as endless.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -247,26 +249,31 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
         stream.file_access = FileAccess.for_scene(
             os.path.dirname(os.path.abspath(path)), [*library_paths, *POVRAY_INCLUDE_DIRS],
             output_folder, read_paths, write_paths)
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
         return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
 
 
-def _text_stream(text, filename, library_paths):
+def _text_stream(text, filename, library_paths, max_loop_iterations=None):
     library_paths = [os.fspath(p) for p in library_paths]
 
     def make_stream(evaluate):
         tokens = lex_text(text, filename)
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
-        return TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
-                                       include_dirs=POVRAY_INCLUDE_DIRS)
+        stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
+                                         include_dirs=POVRAY_INCLUDE_DIRS)
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
+        return stream
     return make_stream
 
 
 def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, max_loop_iterations=None) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
-    return _build(_text_stream(text, filename, library_paths), width, height,
+    return _build(_text_stream(text, filename, library_paths, max_loop_iterations), width, height,
                   robust_isosurfaces=robust_isosurfaces)
 
 

@@ -4,6 +4,7 @@ import time
 
 import pytest
 
+from compare.options import parse as parse_options
 from sdl import POVRAY_INCLUDE_DIRS, SceneError, load_scene, parse_text
 from sdl.loader import parse_declarations as declared
 
@@ -183,3 +184,17 @@ def test_ten_thousand_iterations_are_fast():
     """)
     assert len(scene.objects) == 10000
     assert time.perf_counter() - start < 8
+
+
+def test_an_endless_loop_stops_at_the_limit_the_user_can_raise(tmp_path):
+    """#while (1) stops with its place and the option that raises the limit; a loop under it runs."""
+    scene = tmp_path / "loop.pov"
+    scene.write_text("#declare I = 0;\n#while (1)\n  #declare I = I + 1;\n#end\n")
+    with pytest.raises(SceneError) as e:
+        load_scene(scene, max_loop_iterations=500)
+    assert str(e.value).startswith(f"{scene}:2:2: #while has gone round 500 times")
+    assert "Max_Loop_Iterations=N" in str(e.value)
+    with pytest.raises(SceneError, match="#for has gone round 50 times"):
+        parse_text("#for (I, 0, 1e9) #end", max_loop_iterations=50)
+    assert len(parse_text("#for (I, 1, 40) sphere { 0, I } #end", max_loop_iterations=40).objects) == 40
+    assert parse_options(["Max_Loop_Iterations=1000"]).max_loop_iterations == 1000

@@ -21,10 +21,24 @@ class Control:
     var: str = ""            # #for
     stop: float = 0.0
     step: float = 1.0
+    rounds: int = 0          # loops: how many times it has gone back
+
+
+# How many times one #while or #for may go round before povc stops it as endless (the
+# option Max_Loop_Iterations=N, sdl.load_scene's max_loop_iterations, raises it).
+MAX_LOOP_ITERATIONS = 10_000_000
 
 
 class Conditionals:
     """The control-flow directives."""
+
+    max_loop_iterations = MAX_LOOP_ITERATIONS
+
+    def _count_round(self, control):
+        control.rounds += 1
+        if control.rounds >= self.max_loop_iterations:
+            raise SceneError.at(control.token, f"#{control.kind} has gone round {control.rounds} times: "
+                                "stopped as endless (raise the limit with Max_Loop_Iterations=N)")
 
     def _condition(self, after, what) -> bool:
         tokens = self._collect_parens(after, what)
@@ -120,6 +134,7 @@ class Conditionals:
             raise SceneError.at(tok, "#end without an open #if, #while, #for or #switch")
         control = f.controls[-1]
         if control.kind == "while":
+            self._count_round(control)
             f.pos = control.resume
             if not self._condition(control.token, "#while"):
                 f.controls.pop()
@@ -131,6 +146,7 @@ class Conditionals:
             value += control.step
             self._scope(local=True)[control.var] = value
             if self._for_continues(value, control.stop, control.step):
+                self._count_round(control)
                 f.pos = control.resume
             else:
                 f.controls.pop()
