@@ -7,6 +7,7 @@ import math
 
 from ..arrays import MAX_DIMENSIONS, ElementRef, PovArray
 from ..errors import SceneError
+from ..values import stored
 from .symbols import value_token_type
 
 
@@ -70,7 +71,7 @@ class Arrays:
             items = self._initialisers(self.next(), dims)
             for i, item in enumerate(items):
                 try:
-                    array.set(i, item[0])
+                    array.set(i, stored(item[0]))
                 except ValueError as e:
                     raise SceneError.at(item[1], str(e)) from None
         return tok.retyped("ARRAY_ID", array)
