@@ -341,9 +341,29 @@ def _string_args(args, n, name):
 
 
 def _val(args, name):
+    """POV-Ray's val(): C's atof, so the longest number at the start (hexadecimal, inf and nan
+    too), else 0."""
     (s,) = _string_args(args, 1, name)
+    m = re.match(r"\s*([-+]?)0[xX]((?:[0-9a-fA-F]+\.?[0-9a-fA-F]*|\.[0-9a-fA-F]+)(?:[pP][-+]?\d+)?)", s)
+    if m:
+        digits = m.group(2)
+        value = float.fromhex(digits if "p" in digits.lower() else digits + "p0")
+        return -value if m.group(1) == "-" else value
+    m = re.match(r"\s*[-+]?(inf(inity)?|nan)", s, re.IGNORECASE)
+    if m:
+        return float(m.group(0))
     m = re.match(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", s)
     return float(m.group(0)) if m else 0.0
+
+
+def _strcmp(args, name):
+    """POV-Ray's strcmp(): C's, the difference of the first characters that differ (a string's
+    end counting as 0)."""
+    a, b = _string_args(args, 2, name)
+    for x, y in zip(a + "\0", b + "\0"):
+        if x != y:
+            return float(ord(x) - ord(y))
+    return 0.0
 
 
 def _bitwise(fn):
@@ -372,7 +392,7 @@ FUNCTIONS = {
     "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate, "vturbulence": _vturbulence,
     "strlen": lambda a, n: float(len(_string_args(a, 1, n)[0])),
     "asc": lambda a, n: float(ord(_string_args(a, 1, n)[0][:1] or "\0")),
-    "strcmp": lambda a, n: float((lambda s, t: (s > t) - (s < t))(*_string_args(a, 2, n))),
+    "strcmp": _strcmp,
     "val": _val,
     "bitwise_and": _bitwise(lambda a, b: a & b), "bitwise_or": _bitwise(lambda a, b: a | b),
     "bitwise_xor": _bitwise(lambda a, b: a ^ b),

@@ -115,6 +115,9 @@ F("vlen", vlength(<1, 1>))
 P(vstr(3, vnormalize(<0, 3, 4>), ",", 0, 4))
 P(vstr(3, <1,2,3> * <2,2,2> / 4 - 1, ",", 0, 4))
 P(vstr(3, -<1,2,3>, ",", 0, 4))
+F("strcmp3", strcmp("a", "c")) F("strcmp4", strcmp("abc", "ab")) F("strcmp5", strcmp("A", "a"))
+F("strcmp6", strcmp("", "z")) F("strcmp7", strcmp("same", "same"))
+F("valhex", val("0x10")) F("valhex2", val(" -0x1.8p1z")) F("valdash", val("-")) F("vale", val("1e3"))
 '''
 
 
