@@ -6,7 +6,7 @@
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
                  [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
     povc suite   [SCENES or FOLDERS...] [+W160 +H120] [--report DIR] [--jobs N]
-    povc suite   --povray-scenes [--limit N] [--coverage-md FILE] [+W80 +H60]
+    povc suite   --povray-scenes [--limit N] [--animation-frames N] [--coverage-md FILE] [+W80 +H60]
 
 POV-Ray switches (``+X...``, and ``-X`` with an upper-case letter), INI
 options (``Width=640``) and INI files may go anywhere on the line and are
@@ -23,8 +23,10 @@ import json
 import os
 import math
 import sys
+from dataclasses import replace
 from pathlib import Path
 
+from . import animation
 from . import options as pov_options
 from . import outputs
 from . import povc
@@ -49,7 +51,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 # Subcommands with their own argument parsers.
-DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench")}
+DELEGATED = {"check": (".check", "main_check"), "bench": (".bench", "main_bench"),
+             "explain": (".explain", "main_explain")}
 SUBCOMMANDS = {"render", "ray", "compare", "diff", "suite", *DELEGATED}
 
 
@@ -76,7 +79,9 @@ def build_parser() -> argparse.ArgumentParser:
     ray.add_argument("y", type=int, help="pixel row (0 is the top)")
     for name, what in (("check", "parse and compile a scene, warn about what may differ from "
                                  "POV-Ray or render badly (no render)"),
-                       ("bench", "benchmark povc against POV-Ray: time against error, plots")):
+                       ("bench", "benchmark povc against POV-Ray: time against error, plots"),
+                       ("explain", "one pixel as pictures: ray tree, CSG intervals, instancing, "
+                                   "isosurface search (an HTML page)")):
         sub.add_parser(name, add_help=False, help=what)
     compare = sub.add_parser("compare", allow_abbrev=False,
                              help="render with POV-Ray and povc, and diff the images")
@@ -91,6 +96,9 @@ def build_parser() -> argparse.ArgumentParser:
     compare.add_argument("--flip", action="store_true", help=argparse.SUPPRESS)  # always now
     compare.add_argument("--no-cache", action="store_true",
                          help="re-run POV-Ray even when a cached reference exists")
+    compare.add_argument("--frames", metavar="N,N,...",
+                         help="an animation's frames to compare (default: every frame the "
+                              "options render, +SF/+EF included)")
 
     diff = sub.add_parser("diff", allow_abbrev=False,
                           help="compare two images as OpenImageIO's idiff does")
@@ -128,6 +136,9 @@ def build_parser() -> argparse.ArgumentParser:
                        help="POV-Ray's time limit per scene (default 300)")
     suite.add_argument("--no-cache", action="store_true",
                        help="re-run POV-Ray even when a cached reference exists")
+    suite.add_argument("--animation-frames", type=int, default=3, metavar="N",
+                       help="frames compared of each animation, spread from first to last "
+                            "(default 3: first, middle, last); 0 skips animations")
     return parser
 
 
@@ -151,7 +162,7 @@ def main(argv=None) -> int:
                 raise CliError("povc diff takes no POV-Ray options: " + " ".join(pov_args))
             return cmd_diff(args)
         opts = pov_options.parse(pov_args)
-        for note in opts.notes:
+        for note in [*opts.notes, *animation.notes(opts.animation)]:
             print(f"povc: {note}", file=sys.stderr)
         if args.command == "suite":
             return cmd_suite(args, pov_args, opts)
@@ -197,14 +208,17 @@ def _scene_path(given: str | None, opts) -> Path:
     return path
 
 
-def _load_povc(scene: Path, opts, *, robust: bool = False):
-    """Parse the scene with povc's compiler (SceneError -> a one-line CliError)."""
+def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
+    """Parse the scene with povc's compiler at an animation frame's ``clock`` (a still image
+    without one); SceneError -> a one-line CliError."""
     import sdl
 
     for lib in opts.library_paths:
         if not Path(lib).is_dir():
             raise CliError(f"library path not found: {lib}")
     try:
+        if clock is not None:
+            return povc.load(scene, opts, robust_isosurfaces=robust, clock=clock)
         return povc.load(scene, opts, robust_isosurfaces=robust)
     except sdl.SceneError as e:
         raise LocatedError(str(e)) from None
@@ -212,14 +226,23 @@ def _load_povc(scene: Path, opts, *, robust: bool = False):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts):
-    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal."""
+def _trace(model, opts, bar=None, index: int = 0):
+    """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
+    (``bar``: an animation's bar over all its frames, at frame ``index``)."""
+    if bar is not None:
+        return povc.trace(model, opts, progress=bar.at_frame(index))
     with _Progress() as progress:
         return povc.trace(model, opts, progress=progress)
 
 
 class _Progress:
-    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None callback)."""
+    """A tqdm bar on stderr when it is a terminal; otherwise a no-op (None).
+
+    ``with _Progress() as update`` gives one image's callback; ``with _Progress(frames=N) as
+    bar`` one bar over an animation's N frames (``bar.at_frame(i)`` is frame i's callback)."""
+
+    def __init__(self, frames: int | None = None):
+        self.count, self.index = frames, 0
 
     def __enter__(self):
         self.bar = None
@@ -228,10 +251,16 @@ class _Progress:
         from tqdm import tqdm
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
+        return self.update if self.count is None else self
+
+    def at_frame(self, index: int):
+        self.index = index
+        self.bar.set_description_str(f"frame {index + 1}/{self.count}", refresh=False)
         return self.update
 
     def update(self, fraction: float) -> None:
-        self.bar.n = max(0.0, min(100.0, 100.0 * float(fraction)))
+        count = self.count or 1
+        self.bar.n = max(0.0, min(100.0, 100.0 * (self.index + float(fraction)) / count))
         self.bar.refresh()
 
     def __exit__(self, *exc):
@@ -250,17 +279,33 @@ def _write_linear(path: Path, image) -> None:
 
 def cmd_render(scene: Path, opts, args) -> int:
     """Render; ``-o`` names the file and its format by extension, otherwise the file is
-    named and written as POV-Ray does (+O, +F; -F writes none)."""
+    named and written as POV-Ray does (+O, +F; -F writes none).  An animation renders
+    every frame its options ask for, each a fresh parse at its clock, into numbered files."""
+    frame_plan = animation.plan(opts.animation)
+    if frame_plan.is_animation:
+        with _Progress(frames=len(frame_plan.frames)) as bar:
+            for index, frame in enumerate(frame_plan.frames):
+                _render_frame(scene, opts, args, frame, frame_plan, bar, index)
+        return 0
+    return _render_frame(scene, opts, args, frame_plan.frames[0], frame_plan)
+
+
+def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0) -> int:
+    """Render one frame (a still image is one) and write it under its name."""
     output = None
     if args.output:
         output = Path(args.output)
+        output = animation.numbered(output, output.suffix, frame.number, frame_plan.digits)
     elif opts.output_to_file:
-        output = outputs.output_path(opts, scene)
+        output = animation.numbered(outputs.output_path(opts, scene),
+                                    outputs.FILE_TYPES[opts.output_type].extension,
+                                    frame.number, frame_plan.digits)
         try:
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
-    image, stats = _trace(_load_povc(scene, opts, robust=args.robust_isosurfaces), opts)
+    model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
+    image, stats = _trace(model, opts, bar, index)
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -270,7 +315,9 @@ def cmd_render(scene: Path, opts, args) -> int:
             raise CliError(f"cannot write {output}: {e}") from None
     for warning in povc.gradient_warnings(stats):
         print(warning, file=sys.stderr)
-    print(f"{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
+    which = f"frame {frame.number} (clock {frame.clock.clock:g}), " \
+        if frame.number is not None else ""
+    print(f"{which}{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
           f"{stats['rays']} rays -> {output or 'no file (-F)'}")
     return 0
 
@@ -287,29 +334,71 @@ def cmd_ray(scene: Path, opts, args) -> int:
 
 
 def cmd_compare(scene: Path, opts, args) -> int:
+    """Compare povc's render with POV-Ray's; an animation frame by frame (every frame, or
+    ``--frames``), the worst frame deciding the exit status."""
+    if not 0 <= args.fail_pct <= args.warn_pct <= 100:
+        raise CliError("need 0 <= --fail-pct <= --warn-pct <= 100")
+    out = Path(args.out) if args.out else Path("out", "compare", scene.stem)
+    frame_plan = animation.plan(opts.animation)
+    try:
+        frames = animation.chosen_frames(frame_plan, args.frames)
+    except ValueError as e:
+        raise CliError(str(e)) from None
+    if not frame_plan.is_animation:
+        code, text, m, record = _compare_frame(scene, opts, args, out, frames[0], frame_plan)
+        (out / "metrics.json").write_text(json.dumps(record, indent=2) + "\n")
+        print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
+        return code
+    records, worst = [], None
+    with _Progress(frames=len(frames)) as bar:
+        for index, frame in enumerate(frames):
+            code, text, m, record = _compare_frame(scene, opts, args, out, frame, frame_plan,
+                                                   bar, index)
+            records.append(record)
+            print(f"{scene.name} frame {frame.number} {opts.width}x{opts.height}: {text}"
+                  f"{_perceptual_text(m)}")
+            if worst is None or (code, -m["pct_within_2_255"]) > worst[:2]:
+                worst = (code, -m["pct_within_2_255"], frame.number, text)
+    summary = {"scene": str(scene), "width": opts.width, "height": opts.height,
+               "animation": True, "worst_frame": worst[2],
+               "verdict": {"code": worst[0], "text": f"frame {worst[2]}: {worst[3]}"},
+               "frames": records}
+    (out / "metrics.json").write_text(json.dumps(summary, indent=2) + "\n")
+    print(f"{scene.name} {len(frames)} frames: worst frame {worst[2]}: {worst[3]} -> {out}")
+    return worst[0]
+
+
+def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, bar=None, index=0):
+    """Render one frame with both renderers, write its images (numbered as POV-Ray numbers
+    frames) and metrics: (exit code, verdict text, metrics, record)."""
     from . import metrics as M
     from .images import amplified_difference, read_image, write_uint8
     from .povray import PovrayError, render_reference
 
-    if not 0 <= args.fail_pct <= args.warn_pct <= 100:
-        raise CliError("need 0 <= --fail-pct <= --warn-pct <= 100")
-    out = Path(args.out) if args.out else Path("out", "compare", scene.stem)
-    model = _load_povc(scene, opts)  # first: povc's own error messages are the clearer
+    def name(base: str) -> Path:
+        return out / animation.numbered(Path(base + ".png"), ".png", frame.number,
+                                        frame_plan.digits)
+
+    model = _load_povc(scene, opts, clock=frame.clock)  # first: povc's messages are clearer
+    reference_options = opts
+    if frame.number is not None:
+        reference_options = replace(opts, animation=animation.single_frame(opts.animation,
+                                                                           frame.number))
     try:
-        ref = render_reference(scene, opts, use_cache=not args.no_cache)
+        ref = render_reference(scene, reference_options, use_cache=not args.no_cache)
     except PovrayError as e:
         raise CliError(str(e)) from None
-    image, stats = _trace(model, opts)
-    _write_linear(out / "povc.png", image)
-    ours = read_image(out / "povc.png")  # exactly what the file holds
-    write_uint8(out / "povray.png", ref.image)
-    write_uint8(out / "diff.png", amplified_difference(ref.image, ours))
+    image, stats = _trace(model, opts, bar, index)
+    _write_linear(name("povc"), image)
+    ours = read_image(name("povc"))  # exactly what the file holds
+    write_uint8(name("povray"), ref.image)
+    write_uint8(name("diff"), amplified_difference(ref.image, ours))
 
     m = M.difference_metrics(ref.image, ours)
     perceptual, flip_map = M.perceptual_metrics(ref.image, ours)
     m.update(perceptual)
     if flip_map is not None:
-        write_uint8(out / "flip.png", flip_map)
+        write_uint8(name("flip"), flip_map)
     code, text = M.verdict(m, fail_pct_within=args.fail_pct, warn_pct_within=args.warn_pct)
     record = {
         "scene": str(scene), "width": opts.width, "height": opts.height,
@@ -322,9 +411,10 @@ def cmd_compare(scene: Path, opts, args) -> int:
                    "warnings": ref.warnings, "command": ref.command},
         "povc": {"seconds": stats["seconds"], "rays": stats["rays"]},
     }
-    (out / "metrics.json").write_text(json.dumps(record, indent=2) + "\n")
-    print(f"{scene.name} {opts.width}x{opts.height}: {text}{_perceptual_text(m)} -> {out}")
-    return code
+    if frame.number is not None:
+        record.update(frame=frame.number, clock=frame.clock.clock,
+                      images={k: name(k).name for k in ("povray", "povc", "diff")})
+    return code, text, m, record
 
 
 def _perceptual_text(m: dict) -> str:
@@ -353,13 +443,16 @@ def cmd_suite(args, pov_args, opts) -> int:
         raise CliError("povc suite names its own output files; drop +O/+I")
     if args.jobs < 1:
         raise CliError("--jobs needs at least 1")
+    if args.animation_frames < 0:
+        raise CliError("--animation-frames needs 0 or more")
     skipped = []
     if args.povray_scenes:
         root = distribution_root()
         if root is None:
             raise CliError("POV-Ray's example scenes are not installed "
                            "(Debian: apt-get install povray-examples)")
-        entries, skipped = distribution_scenes(root, args.limit)
+        entries, skipped = distribution_scenes(root, args.limit,
+                                               animations=args.animation_frames > 0)
         entries = entries + (find_scenes(args.targets) if args.targets else [])
     else:
         if args.limit is not None:
@@ -374,7 +467,8 @@ def cmd_suite(args, pov_args, opts) -> int:
     settings = SuiteSettings(report=report, pov_args=tuple(pov_args), jobs=args.jobs,
                              povc_timeout=args.timeout or None,
                              povray_timeout=args.povray_timeout or None,
-                             use_cache=not args.no_cache, progress=True)
+                             use_cache=not args.no_cache, progress=True,
+                             animation_frames=args.animation_frames or 1)
     summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]])
     page = write_report(summary, report)
     if args.coverage_md:

@@ -9,6 +9,8 @@ from pathlib import Path
 
 import numpy as np
 
+from sdl.clock import STILL
+
 from .options import RenderOptions
 from .quality import at_quality
 
@@ -29,9 +31,9 @@ def output_folder(scene, options: RenderOptions) -> str:
     return str(Path(scene).resolve().parent)
 
 
-def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
-    """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level;
-    raises ``sdl.SceneError``."""
+def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clock=STILL):
+    """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level, at the
+    animation frame ``clock`` (``sdl.clock.SceneClock``); raises ``sdl.SceneError``."""
     import sdl
 
     model = sdl.load_scene(scene, width=options.width, height=options.height,
@@ -40,7 +42,8 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
                            robust_isosurfaces=robust_isosurfaces,
                            output_folder=output_folder(scene, options),
                            read_paths=options.read_paths, write_paths=options.write_paths,
-                           max_loop_iterations=options.max_loop_iterations)
+                           max_loop_iterations=options.max_loop_iterations,
+                           clock=clock)
     return at_quality(model, options.quality)
 
 

@@ -15,11 +15,12 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.node import walk
+from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
+from .clock import STILL
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
@@ -28,7 +29,7 @@ from .errors import SceneError
 from .file_access import FileAccess
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
-from .light import Light
+from .light import Light, LightUnion
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -50,10 +51,11 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height, robust_isosurfaces=False):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL):
         self.scene = Scene()
+        self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
-                                 robust_isosurfaces=robust_isosurfaces)
+                                 robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.stream = make_stream(self.evaluate)
         self.compiler.find_file = self.find_file
         self.compiler.gamma_mode = self.gamma_mode
@@ -130,10 +132,12 @@ class _Builder:
             return
         if isinstance(result, Node):
             self.scene.add(at_top_level(result))
-        elif isinstance(result, Light):
-            self.scene.lights.append(result.light)
-            if result.looks_like is not None:
-                self.scene.add(at_top_level(result.looks_like))
+            self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
+        elif isinstance(result, (Light, LightUnion)):
+            for light in result.lights if isinstance(result, LightUnion) else [result]:
+                self.scene.lights.append(light.light)
+                if light.looks_like is not None:
+                    self.scene.add(at_top_level(light.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
         elif isinstance(result, SkySphere):
@@ -175,7 +179,8 @@ def _check_normal_patterns(scene):
         stack.extend((child, texture) for child in children)
 
 
-def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):
+def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
+           clock=STILL):
     builder = None
 
     def work():
@@ -183,7 +188,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -228,11 +233,12 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False, output_folder=None, read_paths=(), write_paths=(),
-               max_loop_iterations=None) -> Scene:
+               robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
+               write_paths=(), max_loop_iterations=None) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
-    ``robust_isosurfaces`` makes every isosurface use the robust root search.  The scene's
+    ``robust_isosurfaces`` makes every isosurface use the robust root search;
+    ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.  The scene's
     #fopen may use its own folder, the library paths, ``output_folder`` and the user's
     ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
     ``max_loop_iterations`` times (10 million by default) stops the scene as endless.
@@ -253,7 +259,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
             stream.max_loop_iterations = int(max_loop_iterations)
         return stream
 
-    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock)
 
 
 def _text_stream(text, filename, library_paths, max_loop_iterations=None):
@@ -277,7 +283,8 @@ def parse_text(text, filename="<string>", *, width=160, height=120, library_path
                   robust_isosurfaces=robust_isosurfaces)
 
 
-def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:
+def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=(),
+                       clock=STILL) -> dict:
     """The global identifiers a scene text declares (for tests and debugging)."""
     return _build(_text_stream(text, filename, library_paths), width, height,
-                  lambda builder, scene: dict(builder.stream.globals))
+                  lambda builder, scene: dict(builder.stream.globals), clock=clock)

@@ -21,7 +21,7 @@ from ..arrays import ElementRef, PovArray, Ref
 from ..camera import CameraSpec
 from ..errors import SceneError, UnsupportedFunction
 from ..lexer import PovToken
-from ..light import Light
+from ..light import Light, LightUnion
 from ..materials import Material
 from ..splines import Spline
 from ..values import Color, Vector, stored
@@ -48,7 +48,7 @@ class Unsupported:
 _VALUE_TYPES = [
     ((Function, PatternFunction, PigmentFunction, UnsupportedFunction, *VECTOR_FUNCTIONS), "FUNCTION_ID"),
     (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
-    (str, "STRING_ID"), ((Node, Light), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
+    (str, "STRING_ID"), ((Node, Light, LightUnion), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
     (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Media, "MEDIA_ID"),
     (ColorMap, "COLOR_MAP_ID"), (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"), (Spline, "SPLINE_ID"),
