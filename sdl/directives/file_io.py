@@ -76,8 +76,6 @@ class FileIO:
                 handle = DataFile(str(name), path, mode, tokens=tokens)
             else:
                 handle = DataFile(str(name), path, mode, stream=open_text(path, _MODES[mode]))
-        except SceneError:
-            raise
         except OSError as e:
             raise SceneError.at(mode_tok, f"Cannot open user file {filename} ({mode}): {e.strerror}") from None
         old = self.globals.get(str(name))
