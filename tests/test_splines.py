@@ -1,5 +1,6 @@
 """Splines (sdl/splines.py, sdl/directives/splines.py) and vector functions
 (sdl/vector_functions.py): values compared with POV-Ray 3.7's #debug output line by line."""
+import numpy as np
 import pytest
 
 from debug_output import povc_lines, povray_lines, write_scene
@@ -111,3 +112,21 @@ def test_bad_splines_are_refused_at_their_place(src, message):
         parse_text(src, "t.pov")
     assert message in str(e.value)
     assert str(e.value).startswith("t.pov:")
+
+
+def test_isosurface_of_a_spline_function_matches_povray(render_both, tmp_path):
+    """A spline function's member in an isosurface (evaluated by numpy, as pigment functions are)."""
+    scene = tmp_path / "spline_iso.pov"
+    scene.write_text(ISO_SCENE)
+    reference, ours = render_both(scene, 80, 60)
+    assert np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) >= 0.995
+
+
+ISO_SCENE = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 1, -4> look_at 0 }
+light_source { <2, 5, -3> color rgb 1 }
+#declare Spl = function { spline { natural_spline -2, <0, 0.2>, -1, <0, 0.8>, 0, <0, -0.3>, 1, <0, 0.6>, 2, <0, 0> } }
+isosurface { function { y - Spl(x).y } contained_by { box { <-2, -1, -1>, <2, 1, 1> } } max_gradient 4
+  pigment { color rgb <1, 0.6, 0.2> } }
+"""

@@ -67,7 +67,8 @@ class Splines:
         values = self.evaluate(entries, "value_list") if entries else []
         if len(values) % 2:
             raise SceneError.at(entries[-1], "a spline entry is a float and a vector (T, <x, y, z>): "
-                                "this one has no vector")
+                                "this one has no vector (a key with a sign after a vector, <1, 2> -1, "
+                                "is read as a subtraction: put a comma between entries)")
         numbers = [0.0] * 5
         for n in range(0, len(values), 2):
             key = values[n]
