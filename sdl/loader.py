@@ -103,6 +103,9 @@ class _Builder:
         stream = self.stream
         self.scene.settings.language_version = float(stream.version) if getattr(
             stream, "version_given", False) else 3.62
+        if (not getattr(self, "noise_generator_given", False) and getattr(stream, "version_given", False)
+                and stream.version < 3.5):
+            self.scene.settings.noise_generator = 1     # POV-Ray's default for a scene ending below 3.5
         self.scene.settings.gamma_correction = bool(
             getattr(self, "assumed_gamma_given", False)
             or (getattr(stream, "version_given", False) and stream.version >= 3.7))
@@ -156,6 +159,8 @@ class _Builder:
             noise.settings.generator = int(self.scene.settings.noise_generator)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
+            if any(name == "noise_generator" for name, _ in result[1]):
+                self.noise_generator_given = True
 
 
 def _check_normal_patterns(scene):
