@@ -137,6 +137,8 @@ def cache_key(scene: Path, options: RenderOptions, version: str,
     }
     if options.declares:
         payload["declares"] = [list(d) for d in options.declares]
+    if options.read_paths or options.write_paths:        # they decide which #fopen succeeds
+        payload["file_paths"] = [list(options.read_paths), list(options.write_paths)]
     if options.animation.ini_lines():
         payload["animation"] = options.animation.ini_lines()
     blob = json.dumps(payload, sort_keys=True).encode()
