@@ -89,6 +89,11 @@ _KEYS = {
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
     "display_gamma": "display_gamma",
+    # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
+    # as povray.conf's [Permitted Paths] read* and read+write* entries (sdl/file_access.py)
+    "read_path": "read_path", "write_path": "write_path",
+    # povc's: how many times one #while or #for may go round before it is stopped as endless
+    "max_loop_iterations": "max_loop_iterations",
 }
 # Refused INI keys whose off value is what povc does anyway (Field_Render=off).
 _OFF_KEYS = {"field_render", "odd_field", "clockless_animation", "test_abort"}
@@ -155,6 +160,9 @@ class RenderOptions:
     output_to_file: bool = True
     declares: tuple[tuple[str, float | str], ...] = ()  # Declare=NAME=VALUE, in order
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
+    read_paths: tuple[str, ...] = ()      # Read_Path=DIR: more folders #fopen may read
+    write_paths: tuple[str, ...] = ()     # Write_Path=DIR: more folders #fopen may read and write
+    max_loop_iterations: int | None = None  # Max_Loop_Iterations=N (sdl's default otherwise)
     animation: AnimationOptions = AnimationOptions()   # the frames (compare.animation)
 
     def antialias_settings(self):
@@ -264,6 +272,8 @@ class _Resolver:
         self.output_type, self.bits = o.output_type, o.bits_per_color
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
+        self.read_paths, self.write_paths = list(o.read_paths), list(o.write_paths)
+        self.max_loops = o.max_loop_iterations
         self.animation = o.animation
 
     def result(self) -> RenderOptions:
@@ -271,6 +281,7 @@ class _Resolver:
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
                              self.output_to_file, tuple(self.declares), tuple(self.notes),
+                             tuple(self.read_paths), tuple(self.write_paths), self.max_loops,
                              self.animation)
 
     # ---- tokens -------------------------------------------------------------
@@ -483,6 +494,10 @@ class _Resolver:
             self.set_output(value)
         elif handler == "library_path":
             self.libs.append(value)
+        elif handler == "max_loop_iterations":
+            self.max_loops = _positive_int(at, value)
+        elif handler in ("read_path", "write_path"):
+            (self.read_paths if handler == "read_path" else self.write_paths).append(value.strip('"'))
         elif handler == "antialias":
             self.aa_on = _bool(at, value)
         elif handler == "aa_threshold":

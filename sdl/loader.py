@@ -26,6 +26,7 @@ from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
+from .file_access import FileAccess
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
@@ -37,7 +38,8 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID",
+                         "SPLINE_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -101,6 +103,9 @@ class _Builder:
         stream = self.stream
         self.scene.settings.language_version = float(stream.version) if getattr(
             stream, "version_given", False) else 3.62
+        if (not getattr(self, "noise_generator_given", False) and getattr(stream, "version_given", False)
+                and stream.version < 3.5):
+            self.scene.settings.noise_generator = 1     # POV-Ray's default for a scene ending below 3.5
         self.scene.settings.gamma_correction = bool(
             getattr(self, "assumed_gamma_given", False)
             or (getattr(stream, "version_given", False) and stream.version >= 3.7))
@@ -154,6 +159,8 @@ class _Builder:
             noise.settings.generator = int(self.scene.settings.noise_generator)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
+            if any(name == "noise_generator" for name, _ in result[1]):
+                self.noise_generator_given = True
 
 
 def _check_normal_patterns(scene):
@@ -231,11 +238,15 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False, clock=STILL) -> Scene:
+               robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
+               write_paths=(), max_loop_iterations=None) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
-    ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.
+    ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.  The scene's
+    #fopen may use its own folder, the library paths, ``output_folder`` and the user's
+    ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
+    ``max_loop_iterations`` times (10 million by default) stops the scene as endless.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -244,27 +255,36 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
     def make_stream(evaluate):
-        return TokenStream(path, evaluate, library_paths=library_paths,
-                           include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream = TokenStream(path, evaluate, library_paths=library_paths,
+                             include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream.file_access = FileAccess.for_scene(
+            os.path.dirname(os.path.abspath(path)), [*library_paths, *POVRAY_INCLUDE_DIRS],
+            output_folder, read_paths, write_paths)
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
+        return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock)
 
 
-def _text_stream(text, filename, library_paths):
+def _text_stream(text, filename, library_paths, max_loop_iterations=None):
     library_paths = [os.fspath(p) for p in library_paths]
 
     def make_stream(evaluate):
         tokens = lex_text(text, filename)
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
-        return TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
-                                       include_dirs=POVRAY_INCLUDE_DIRS)
+        stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
+                                         include_dirs=POVRAY_INCLUDE_DIRS)
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
+        return stream
     return make_stream
 
 
 def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, max_loop_iterations=None) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
-    return _build(_text_stream(text, filename, library_paths), width, height,
+    return _build(_text_stream(text, filename, library_paths, max_loop_iterations), width, height,
                   robust_isosurfaces=robust_isosurfaces)
 
 

@@ -13,10 +13,11 @@ from __future__ import annotations
 
 import math
 import re
+import time
 
 import numpy as np
 
-from tracer import Node, Transform
+from tracer import Node, Transform, noise
 
 EPSILON = 1e-10
 
@@ -45,6 +46,14 @@ class Color(tuple):
 
     def __repr__(self):
         return f"rgbft <{', '.join(f'{v:g}' for v in self)}>"
+
+
+def stored(v):
+    """``v`` as an identifier holds it: POV-Ray keeps a colour (any five-number value) in single
+    precision, so ``#declare C = rgb 0.1`` holds 0.100000001490116."""
+    if isinstance(v, (Color, Vector)) and len(v) == 5:
+        return type(v)(float(c) for c in np.asarray(v, np.float32))
+    return v
 
 
 def is_number(v) -> bool:
@@ -313,6 +322,18 @@ def _vaxis_rotate(args, name):
     return Vector(v[i] * c + kxv[i] * s + k[i] * kv * (1 - c) for i in range(3))
 
 
+def _vturbulence(args, name):
+    """``vturbulence(lambda, omega, octaves, point)``: POV-Ray's turbulence vector at the point
+    (the displacement a turbulence warp of amount 1 gives it), octaves held to 1..10."""
+    if len(args) != 4:
+        raise ValueError("vturbulence() takes 4 arguments (lambda, omega, octaves, point)")
+    lam, omega, octaves = _f(args[:3], 3, name)
+    point = np.array([_v3(args[3], name)], np.float64)
+    octaves = min(max(int(octaves), 1), 10)
+    moved = noise.turbulence_warp(point, 1.0, octaves, omega, lam)
+    return Vector(moved[0] - point[0])
+
+
 def _string_args(args, n, name):
     if len(args) != n or not all(isinstance(a, str) for a in args):
         raise ValueError(f"{name}() takes {n} string argument{'s' if n != 1 else ''}")
@@ -320,9 +341,29 @@ def _string_args(args, n, name):
 
 
 def _val(args, name):
+    """POV-Ray's val(): C's atof, so the longest number at the start (hexadecimal, inf and nan
+    too), else 0."""
     (s,) = _string_args(args, 1, name)
+    m = re.match(r"\s*([-+]?)0[xX]((?:[0-9a-fA-F]+\.?[0-9a-fA-F]*|\.[0-9a-fA-F]+)(?:[pP][-+]?\d+)?)", s)
+    if m:
+        digits = m.group(2)
+        value = float.fromhex(digits if "p" in digits.lower() else digits + "p0")
+        return -value if m.group(1) == "-" else value
+    m = re.match(r"\s*[-+]?(inf(inity)?|nan)", s, re.IGNORECASE)
+    if m:
+        return float(m.group(0))
     m = re.match(r"\s*[-+]?(\d+\.?\d*|\.\d+)([eE][-+]?\d+)?", s)
     return float(m.group(0)) if m else 0.0
+
+
+def _strcmp(args, name):
+    """POV-Ray's strcmp(): C's, the difference of the first characters that differ (a string's
+    end counting as 0)."""
+    a, b = _string_args(args, 2, name)
+    for x, y in zip(a + "\0", b + "\0"):
+        if x != y:
+            return float(ord(x) - ord(y))
+    return 0.0
 
 
 def _bitwise(fn):
@@ -348,10 +389,10 @@ FUNCTIONS = {
     "div": _math2(lambda a, b: float(int(a / b))),
     "min": _minmax(min), "max": _minmax(max), "select": _select,
     "vlength": _vlength, "vnormalize": _vnormalize, "vdot": _vdot, "vcross": _vcross,
-    "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate,
+    "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate, "vturbulence": _vturbulence,
     "strlen": lambda a, n: float(len(_string_args(a, 1, n)[0])),
     "asc": lambda a, n: float(ord(_string_args(a, 1, n)[0][:1] or "\0")),
-    "strcmp": lambda a, n: float((lambda s, t: (s > t) - (s < t))(*_string_args(a, 2, n))),
+    "strcmp": _strcmp,
     "val": _val,
     "bitwise_and": _bitwise(lambda a, b: a & b), "bitwise_or": _bitwise(lambda a, b: a | b),
     "bitwise_xor": _bitwise(lambda a, b: a ^ b),
@@ -375,6 +416,30 @@ def format_str(value: float, width: int, precision: int) -> str:
     return (spec + "f") % value
 
 
+# POV-Ray's times are days since 2000-01-01 00:00 UTC, 10957 days after the Unix epoch
+_Y2K_DAYS = 365 * 30 + 7
+# the longest text datetime() gives (POV-Ray's buffer)
+_DATETIME_LENGTH = 200
+
+
+def days_since_2000() -> float:
+    """POV-Ray's ``now``: the current time in days since 2000-01-01 00:00 UTC."""
+    return time.time() / 86400.0 - _Y2K_DAYS
+
+
+def _datetime(args) -> str:
+    """``datetime(days [, format])``: the time as strftime writes it in UTC, to the whole second."""
+    if len(args) not in (1, 2) or not isinstance(args[0], float) or (len(args) == 2 and not isinstance(args[1], str)):
+        raise ValueError("datetime() takes a time (days since 2000) and an optional format string")
+    fmt = args[1] if len(args) == 2 else "%Y-%m-%d %H:%M:%SZ"
+    if not fmt:
+        raise ValueError("Empty format string.")
+    if len(fmt) > _DATETIME_LENGTH:
+        raise ValueError("Format string too long.")
+    stamp = math.floor((args[0] + _Y2K_DAYS) * 86400 + 0.5)
+    return time.strftime(fmt, time.gmtime(stamp))[:_DATETIME_LENGTH - 1]
+
+
 def string_call(name: str, args: list) -> str:
     if name == "str":
         if len(args) != 3:
@@ -385,7 +450,8 @@ def string_call(name: str, args: list) -> str:
         if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
             raise ValueError("vstr() takes (components, vector, separator, width, precision)")
         n = int(to_float(args[0]))
-        v = promote(args[1], n)[:n]
+        # a float is one number, the rest zeros (POV-Ray reads vstr's value as an unknown vector)
+        v = promote((args[1],) if isinstance(args[1], float) else args[1], n)[:n]
         w, p = int(to_float(args[3])), int(to_float(args[4]))
         return args[2].join(format_str(c, w, p) for c in v)
     if name == "concat":
@@ -403,6 +469,8 @@ def string_call(name: str, args: list) -> str:
         if start < 1 or length < 0 or start - 1 + length > len(s):
             raise ValueError("substr() range is outside the string")
         return s[start - 1:start - 1 + length]
+    if name == "datetime":
+        return _datetime(args)
     if name in ("strupr", "strlwr"):
         (s,) = _string_args(args, 1, name)
         return s.upper() if name == "strupr" else s.lower()

@@ -42,6 +42,8 @@ class ExpressionRules:
             return float(self.height)
         if name == "version":
             return float(self.version())
+        if name == "now":
+            return values.days_since_2000()
         if name in CLOCK_NAMES:
             return self.clock.value(name)       # this frame's (sdl.clock)
         return _CONSTANTS[name]
