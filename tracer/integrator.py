@@ -30,7 +30,7 @@ from .tolerances import MAX_DISTANCE
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False, media_in=None) -> np.ndarray:
+          reflected=False, media_in=None, distance=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -41,12 +41,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     mirrored on the way (``tracer/visibility.py``: they no longer see no_reflection objects).
     ``media_in`` holds, as bits (``TextureTable.media_bits``), the interiors with media each
     ray is in: several at once where such objects overlap, as POV-Ray keeps them.
+    ``distance``, when given, receives how far each ray went to its hit (inf: none), for radiosity.
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
+    if distance is not None:
+        distance[:] = np.where(hit.found, hit.t, np.inf)
     color = sky(ps, d, ~hit.found)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
@@ -165,6 +168,9 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
                     media_in[a], solid[a])
+        if ps.radiosity is not None and ps.radiosity.active:
+            lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
+                                   through[a], weight[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -585,10 +591,14 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
     body = pigment * opacity[:, None]
-    color = body * (tb.ambient[tex] * ps.settings.ambient_light + tb.emission[tex])
+    # with radiosity, POV-Ray 3.7 keeps ambient for legacy scenes only (emission stays)
+    ambient_light = 0.0 if ps.radiosity is not None and ps.settings.language_version >= 3.7 else ps.settings.ambient_light
+    color = body * (tb.ambient[tex] * ambient_light + tb.emission[tex])
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
+    if ps.radiosity is not None and ps.radiosity.sampling:
+        phong, specular = np.zeros_like(phong), np.zeros_like(specular)     # radiosity's rays see no highlights
     if not ps.lights:
         return color
     towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
@@ -605,6 +615,23 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
                               c(lit, dtype=np.int64), ps.light_highlights, c(ps.settings.irid_wavelength, dtype=float),
                               int(ps.settings.noise_generator) & 3, values, h, color)
     return color
+
+
+def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, through, weight) -> np.ndarray:
+    """The light (N, 3) a layer (textures ``tex``, pigments, opacities; ``through``: what the layers
+    above let through) diffuses from radiosity's ambient at hits ``p`` of rays of ``weight``; none where
+    that could change the ray by less than adc_bailout, as POV-Ray skips it."""
+    rad = ps.radiosity
+    if rad.trace is None:
+        rad.trace = trace
+    diffuse = ps.table.diffuse[tex] * opacity
+    most = ((through * pigment) @ GREY) * diffuse
+    out = np.zeros((len(p), 3))
+    go = np.nonzero(most > ps.settings.adc_bailout)[0]
+    if len(go):
+        light = rad.ambient(ps, p[go], raw[go], normal[go], weight[go] * most[go])
+        out[go] = pigment[go] * light * diffuse[go, None]
+    return out
 
 
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:

@@ -54,7 +54,8 @@ def supports(ps) -> bool:
     # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
-            and fogs and normals and finishes and surfaceless and not ps.any_media and not fog_on_lights)
+            and fogs and normals and finishes and surfaceless and not ps.any_media and not fog_on_lights
+            and ps.radiosity is None)          # radiosity is numpy's (tracer/radiosity)
 
 
 def _normal_generator(ps, pattern) -> int:

@@ -24,6 +24,7 @@ from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
 from .patterns import ripples
+from .radiosity.gather import Radiosity
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface
 from .lighting import light_specs
@@ -162,6 +163,8 @@ class PreparedScene:
         self.light_highlights = self.light_casts_shadows.astype(np.int64)
         self.light_spec = light_specs(self.lights)      # each light as the kernels read it
         self.settings = scene.settings
+        # radiosity's caches and the state of its tracing (``tracer/radiosity``); None without radiosity
+        self.radiosity = Radiosity(scene.settings.radiosity, scene.camera.location) if scene.settings.radiosity else None
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
         self.atmosphere = list(getattr(scene, "atmosphere", []))
         # media anywhere: interiors' or the atmosphere's

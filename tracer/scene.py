@@ -231,6 +231,7 @@ class Settings:
     noise_generator: int = 2
     irid_wavelength: np.ndarray = field(default_factory=lambda: np.array([0.70, 0.52, 0.48]))
     number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
+    radiosity: object = None        # a ``tracer.radiosity.RadiositySettings``, or None: no radiosity
 
 
 @dataclass

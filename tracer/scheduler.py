@@ -24,6 +24,7 @@ from .image import display_linear
 from .integrator import render_tile
 from .memory import keep_freed_memory
 from .prepared_scene import PreparedScene
+from .radiosity.pretrace import pretrace
 from .scene import Scene
 
 # Pixels per side of the square batches of primary rays: big batches spend
@@ -231,6 +232,8 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)
+    if ps.radiosity is not None:
+        pretrace(ps, width, height)         # the radiosity cache, filled before the tiles share it
     if tile_size is None:
         tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
     jobs = tiles(width, height, tile_size)

@@ -31,6 +31,7 @@ from .objects import ObjectRules
 from .patterns import PatternRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
+from .radiosity import RadiosityRules
 from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
@@ -51,7 +52,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):

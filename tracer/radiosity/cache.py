@@ -1,0 +1,96 @@
+"""The irradiance cache: radiosity samples and their reuse, weighted as POV-Ray 3.7 weighs them.
+
+A sample keeps its point, normal, the harmonic mean distance of what its rays met, the nearest
+distance and the direction to it, its irradiance, its quality and the pass it was taken in. A point
+may reuse a sample of its own bounce depth whose error (distance over the sample's radius plus
+twice the root of one minus the normals' cosine) is within the error bound, and which does not lie
+well in front of it; the weights fall off linearly, or (samples seen directly, in the final image)
+along POV-Ray's pseudo-sigmoid.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+IN_FRONT_LIMIT = -0.05          # how far in front of a point a sample may lie
+NEAR = 1e-6                     # below this distance the direction to a sample is not taken
+WEIGHT_EPSILON = 0.001          # lighter weights are dropped
+CHUNK = 4096                    # query points per batch
+
+
+class SampleCache:
+    """The samples of one bounce depth."""
+
+    def __init__(self):
+        self._parts = []
+        self._arrays = None
+        self._tree = None
+
+    def __len__(self):
+        return sum(len(p[0]) for p in self._parts)
+
+    def add(self, point, normal, to_nearest, nearest, harmonic, irradiance, quality):
+        """Adds samples (arrays of equal length)."""
+        if len(point):
+            self._parts.append((point, normal, to_nearest, nearest, harmonic, irradiance, quality))
+            self._arrays = self._tree = None
+
+    def _ready(self):
+        if self._arrays is None:
+            self._arrays = [np.concatenate(a) for a in zip(*self._parts)]
+            self._tree = cKDTree(self._arrays[0])
+        return self._arrays, self._tree
+
+    def lookup(self, point, normal, error_bound, smooth: bool):
+        """(irradiance (N, 3), weight (N,)): the samples points ``point`` with unit ``normal`` may reuse
+        within ``error_bound`` (N,), averaged by weight (0 where none); ``smooth``: the final image's
+        directly seen points, weighted by the pseudo-sigmoid."""
+        n = len(point)
+        total, weight = np.zeros((n, 3)), np.zeros(n)
+        if not self._parts or not n:
+            return total, weight
+        (sp, sn, st, snear, sh, si, sq), tree = self._ready()
+        reach = float(sh.max()) * float(np.max(error_bound))
+        for start in range(0, n, CHUNK):
+            rows = np.arange(start, min(n, start + CHUNK))
+            found = tree.query_ball_point(point[rows], reach)
+            counts = np.fromiter((len(f) for f in found), np.int64, len(found))
+            if not counts.sum():
+                continue
+            q = np.repeat(rows, counts)
+            s = np.concatenate([np.asarray(f, np.int64) for f in found if len(f)])
+            w, keep = _weights(point[q], normal[q], error_bound[q], sp[s], sn[s], st[s], snear[s], sh[s], smooth)
+            w = w * sq[s]
+            np.add.at(weight, q[keep], w[keep])
+            np.add.at(total, q[keep], w[keep, None] * si[s[keep]])
+        some = weight > 0
+        total[some] /= weight[some, None]
+        return total, weight
+
+
+def _weights(p, n, bound, sp, sn, to_nearest, nearest, harmonic, smooth):
+    """Weights and whether each (point, sample) pair counts."""
+    delta = p - sp
+    dist = np.sqrt(np.einsum("ij,ij->i", delta, delta))
+    far = dist > NEAR
+    unit = np.where(far[:, None], delta / np.where(far, dist, 1.0)[:, None], 0.0)
+    radius = harmonic.copy()
+    # the radius shrinks towards the nearest surface the sample's rays found
+    cos = np.einsum("ij,ij->i", to_nearest, unit)
+    toward = far & (cos > 0)
+    radius[toward] = cos[toward] * nearest[toward] + (1.0 - cos[toward]) * harmonic[toward]
+    keep = (dist < harmonic * bound) & (dist < radius * bound)
+    error = dist / radius + 2.0 * np.sqrt(np.abs(1.0 - np.einsum("ij,ij->i", n, sn)))
+    keep &= error < bound
+    half = n + sn
+    length = np.linalg.norm(half, axis=1)
+    in_front = np.where(far & (length > 0), np.einsum("ij,ij->i", unit, half) / np.where(length > 0, length, 1.0), 1.0)
+    keep &= in_front > IN_FRONT_LIMIT
+    t = error / bound
+    if smooth:
+        w = np.where(t < 0.5, 1.0 - (2.0 * t) ** 2 / 2.0, (2.0 * (1.0 - t)) ** 2 / 2.0)
+    else:
+        w = 1.0 - t
+    w = np.where(in_front <= 0, w * (1.0 - in_front / IN_FRONT_LIMIT), w)
+    keep &= w > WEIGHT_EPSILON
+    return w, keep
