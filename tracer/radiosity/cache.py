@@ -15,7 +15,6 @@ from scipy.spatial import cKDTree
 IN_FRONT_LIMIT = -0.05          # how far in front of a point a sample may lie
 NEAR = 1e-6                     # below this distance the direction to a sample is not taken
 WEIGHT_EPSILON = 0.001          # lighter weights are dropped
-CHUNK = 4096                    # query points per batch
 
 
 class SampleCache:
@@ -24,7 +23,7 @@ class SampleCache:
     def __init__(self):
         self._parts = []
         self._arrays = None
-        self._tree = None
+        self._full = None
 
     def __len__(self):
         return sum(len(p[0]) for p in self._parts)
@@ -33,39 +32,58 @@ class SampleCache:
         """Adds samples (arrays of equal length)."""
         if len(point):
             self._parts.append((point, normal, to_nearest, nearest, harmonic, irradiance, quality))
-            self._arrays = self._tree = None
+            self._arrays = self._full = None
 
-    def _ready(self):
+    def _samples(self):
         if self._arrays is None:
             self._arrays = [np.concatenate(a) for a in zip(*self._parts)]
-            self._tree = cKDTree(self._arrays[0])
-        return self._arrays, self._tree
+        return self._arrays
 
-    def lookup(self, point, normal, error_bound, smooth: bool):
-        """(irradiance (N, 3), weight (N,)): the samples points ``point`` with unit ``normal`` may reuse
-        within ``error_bound`` (N,), averaged by weight (0 where none); ``smooth``: the final image's
-        directly seen points, weighted by the pseudo-sigmoid."""
+    def lookup(self, point, normal, error_bound, smooth: bool, start: int = 0):
+        """(irradiance (N, 3), weight (N,)): the samples (from number ``start`` on) points ``point`` with
+        unit ``normal`` may reuse within ``error_bound`` (N,), averaged by weight (0 where none);
+        ``smooth``: the final image's directly seen points, weighted by the pseudo-sigmoid."""
         n = len(point)
         total, weight = np.zeros((n, 3)), np.zeros(n)
-        if not self._parts or not n:
+        if not self._parts or not n or start >= len(self):
             return total, weight
-        (sp, sn, st, snear, sh, si, sq), tree = self._ready()
-        reach = float(sh.max()) * float(np.max(error_bound))
-        for start in range(0, n, CHUNK):
-            rows = np.arange(start, min(n, start + CHUNK))
-            found = tree.query_ball_point(point[rows], reach)
-            counts = np.fromiter((len(f) for f in found), np.int64, len(found))
-            if not counts.sum():
+        sp, sn, st, snear, sh, si, sq = self._samples()
+        if start == 0:
+            if self._full is None:
+                self._full = _binned(sp, sh)
+            groups = self._full
+        else:
+            groups = _binned(sp[start:], sh[start:], start)
+        widest = float(np.max(error_bound))
+        queries = cKDTree(point)
+        for reach, members, tree in groups:
+            pairs = queries.sparse_distance_matrix(tree, reach * widest, output_type="ndarray")
+            if not len(pairs):
                 continue
-            q = np.repeat(rows, counts)
-            s = np.concatenate([np.asarray(f, np.int64) for f in found if len(f)])
+            q, s, dist = pairs["i"].astype(np.int64), members[pairs["j"]], pairs["v"]
+            # the quick tests first: within the sample's radius, normals near enough
+            cos = np.einsum("ij,ij->i", normal[q], sn[s])
+            near = (dist < sh[s] * error_bound[q]) & (2.0 * np.sqrt(np.abs(1.0 - cos)) < error_bound[q])
+            q, s = q[near], s[near]
             w, keep = _weights(point[q], normal[q], error_bound[q], sp[s], sn[s], st[s], snear[s], sh[s], smooth)
-            w = w * sq[s]
-            np.add.at(weight, q[keep], w[keep])
-            np.add.at(total, q[keep], w[keep, None] * si[s[keep]])
+            q, s, w = q[keep], s[keep], w[keep] * sq[s[keep]]
+            weight += np.bincount(q, w, n)
+            for c in range(3):
+                total[:, c] += np.bincount(q, w * si[s, c], n)
         some = weight > 0
         total[some] /= weight[some, None]
         return total, weight
+
+
+def _binned(points, harmonic, offset=0):
+    """The samples grouped by radius (powers of two): [(largest radius, sample numbers, k-d tree of
+    their points)], so that each group is searched only as far as its own samples reach."""
+    level = np.floor(np.log2(np.maximum(harmonic, 1e-300))).astype(np.int64)
+    out = []
+    for b in np.unique(level):
+        members = np.nonzero(level == b)[0] + offset
+        out.append((float(harmonic[members - offset].max()), members, cKDTree(points[members - offset])))
+    return out
 
 
 def _weights(p, n, bound, sp, sn, to_nearest, nearest, harmonic, smooth):

@@ -60,18 +60,21 @@ class Radiosity:
         need = np.nonzero(~enough)[0]
         size = FIRST_ROUND
         while len(need):
-            pick = need[np.linspace(0, len(need) - 1, min(size, len(need))).astype(np.int64)]
-            pick = np.unique(pick)
+            pick = np.unique(need[np.linspace(0, len(need) - 1, min(size, len(need))).astype(np.int64)])
+            known = len(cache)
             got = self._gather(ps, p[pick], raw[pick], normal[pick], bounce)
-            had = reuse[pick] > 0
-            light[pick] = np.where(had[:, None], (light[pick] * reuse[pick, None] + got) / (reuse[pick, None] + 1.0), got)
+            light[pick] = (light[pick] * reuse[pick, None] + got) / (reuse[pick, None] + 1.0)
             reuse[pick] += 1.0
             rest = np.setdiff1d(need, pick)
             if len(rest):
-                again, w = cache.lookup(p[rest], normal[rest], bound[rest], smooth)
-                enough = (4.0 * w >= bounce.reuse_count) | (self.final and not s.always_sample and (w > 0))
-                light[rest[enough]] = again[enough]
-                reuse[rest[enough]] = w[enough]
+                # the new samples, as the pixels after them would have found them
+                more, w = cache.lookup(p[rest], normal[rest], bound[rest], smooth, start=known)
+                total = reuse[rest] + w
+                some = total > 0
+                light[rest[some]] = (light[rest[some]] * reuse[rest[some], None]
+                                     + more[some] * w[some, None]) / total[some, None]
+                reuse[rest] = total
+                enough = (4.0 * total >= bounce.reuse_count) | (self.final and not s.always_sample and (total > 0))
                 rest = rest[~enough]
             need = rest
             size *= 2
