@@ -1,0 +1,213 @@
+"""Radiosity (tracer/radiosity, sdl/compiler/radiosity.py).
+
+POV-Ray's radiosity depends on the order pixels are traced in and on its threads, so images are
+compared the way the issue says: POV-Ray against itself first (+WT1 against +WT2, rendered here),
+then povc against POV-Ray, within 1.5x POV-Ray's own spread on mean FLIP. The pieces that are
+data or formulas (the sample directions, the per-bounce settings, the pretrace grid, the reuse
+weights, POV-Ray's messages for bad values) are checked on their own.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from sdl import load_scene
+from sdl.errors import SceneError
+from tracer.radiosity import RadiositySettings
+from tracer.radiosity import directions
+from tracer.radiosity.cache import SampleCache
+from tracer.radiosity.pretrace import pass_spacings
+
+DATA = Path(__file__).parent / "data"
+
+
+def test_rad_data_table_is_povrays():
+    """rad_data.cpp's 1600 packed directions: size, a few entries as POV-Ray unpacks them."""
+    t = directions.table()
+    assert t.shape == (1600, 3)
+    raw = np.loadtxt(directions.TABLE_FILE, comments="#")
+    assert raw[0].tolist() == [250, 71, 127] and raw[1].tolist() == [116, 251, 109]
+    assert raw[-1].tolist() == [221, 172, 117]
+    v = np.array([250 / 255 * 2 - 1, 71 / 255, 127 / 255 * 2 - 1])
+    assert np.allclose(t[0], v / np.linalg.norm(v))
+    assert np.allclose(np.linalg.norm(t, axis=1), 1.0) and (t[:, 1] >= 0).all()
+    # a pool smaller than the table cycles through its start (count N, M with M < 1600)
+    assert np.array_equal(directions.pool(500), t[:500])
+
+
+def test_default_pool_is_the_halton_sequence():
+    """With the default pool of 1600 POV-Ray 3.7 draws from Halton (2, 3): r^2, then the angle."""
+    pool = directions.pool(1600)
+    assert pool.shape == (1600, 3)
+    r, theta = np.sqrt(0.5), 2 * np.pi / 3                     # index 0 is Halton's 1: 1/2, 1/3
+    assert np.allclose(pool[0], [r * np.cos(theta), np.sqrt(0.5), r * np.sin(theta)])
+    r, theta = np.sqrt(0.25), 2 * np.pi * 2 / 3                # Halton's 2: 1/4, 2/3
+    assert np.allclose(pool[1], [r * np.cos(theta), np.sqrt(1 - 0.25), r * np.sin(theta)])
+    assert np.allclose(np.linalg.norm(pool, axis=1), 1.0)
+    # cosine-weighted: the mean height of a cosine-weighted hemisphere is 2/3
+    assert abs(pool[:, 1].mean() - 2 / 3) < 0.01
+
+
+def test_directions_turn_round_the_normal():
+    local = directions.pool(1600)[:50][None]
+    for n in ([0, 0, 1.0], [1.0, 0, 0], [0, -1.0, 0], np.array([1.0, 2.0, -0.5]) / np.linalg.norm([1, 2, -0.5])):
+        n = np.asarray(n, float)[None]
+        d = directions.oriented(local.copy(), n)[0]
+        assert np.allclose(np.linalg.norm(d, axis=1), 1.0)
+        assert np.allclose(d @ n[0], local[0][:, 1])       # the pool's height is the cosine to the normal
+
+
+def test_per_bounce_settings_are_povrays():
+    s = RadiositySettings()
+    b0, b1, b2 = s.bounce(0), s.bounce(1), s.bounce(2)
+    assert (b0.rays, b1.rays, b2.rays) == (35, 17, 8)
+    assert (b0.reuse_count, b1.reuse_count, b2.reuse_count) == (5, 2, 1)
+    assert (b0.trace_level, b1.trace_level, b2.trace_level) == (1, 3, 4)
+    assert (b0.weight, b1.weight) == (0.5, 0.25)
+    assert b1.error_factor == 2.0 and np.isclose(b1.max_reuse, 0.4) and np.isclose(b1.min_reuse, 0.03)
+    assert RadiositySettings(count=6).bounce(1).rays == 5              # at least 5 rays
+
+
+def test_pretrace_passes_halve_the_grid():
+    assert pass_spacings(160, 120, 0.08, 0.04) == pytest.approx([12.8, 6.4])
+    assert pass_spacings(320, 240, 0.08, 0.04) == pytest.approx([25.6, 12.8])
+    assert pass_spacings(320, 240, 0.08, 0.01) == pytest.approx([25.6, 12.8, 6.4, 3.2])
+    assert pass_spacings(40, 30, 0.08, 0.004) == pytest.approx([3.2, 1.6, 1.0])    # never below a pixel
+
+
+def _cache_with(point, normal, harmonic, light):
+    c = SampleCache()
+    c.add(np.array([point], float), np.array([normal], float), np.array([[0, 1.0, 0]]), np.array([harmonic]),
+          np.array([harmonic]), np.array([light], float), np.ones(1))
+    return c
+
+
+def test_reuse_weights_follow_povrays_error():
+    c = _cache_with([0, 0, 0], [0, 1, 0], 1.0, [0.5, 0.25, 1.0])
+    n = np.array([[0, 1.0, 0]] * 4)
+    p = np.array([[0, 0, 0], [0.3, 0, 0], [0.6, 0, 0], [2.0, 0, 0]])
+    light, w = c.lookup(p, n, np.full(4, 1.0), smooth=False)
+    assert np.allclose(w, [1.0, 0.7, 0.4, 0.0])                  # 1 - (distance / radius) / bound
+    assert np.allclose(light[0], [0.5, 0.25, 1.0]) and (light[3] == 0).all()
+    light, w = c.lookup(p, n, np.full(4, 1.0), smooth=True)
+    assert np.allclose(w, [1.0, 1 - 0.6 ** 2 / 2, (2 * 0.4) ** 2 / 2, 0.0])   # the pseudo-sigmoid
+    # a turned normal costs twice the root of one minus the cosine
+    tilted = np.array([[0, np.cos(0.3), np.sin(0.3)]])
+    _, w = c.lookup(np.zeros((1, 3)), tilted, np.ones(1), smooth=False)
+    assert np.allclose(w, 1 - 2 * np.sqrt(1 - np.cos(0.3)))
+    # a sample well in front of the point (above its surface) is not reused
+    _, w = c.lookup(np.array([[0, -0.3, 0]]), np.array([[0, 1.0, 0]]), np.ones(1), smooth=False)
+    assert w[0] == 0
+
+
+def _scene_text(radiosity, extra=""):
+    return f"""#version 3.7;
+global_settings {{ radiosity {{ {radiosity} }} }}
+camera {{ location <0, 1, -3> look_at 0 }}
+sphere {{ 0, 1 pigment {{ rgb 1 }} {extra} }}
+"""
+
+
+def test_block_values_reach_the_settings(tmp_path):
+    path = tmp_path / "r.pov"
+    path.write_text(_scene_text("count 50, 900 nearest_count 8 error_bound 0.5 recursion_limit 3 brightness 1.2 "
+                                "low_error_factor 0.3 gray_threshold 0.1 minimum_reuse 0.01 maximum_reuse 0.1 "
+                                "adc_bailout 0.005 always_sample on max_sample 2 normal on media off "
+                                "pretrace_start 0.1 pretrace_end 0.01"))
+    s = load_scene(str(path)).settings.radiosity
+    assert (s.count, s.pool, s.nearest_count, s.recursion_limit) == (50, 900, 8, 3)
+    assert (s.error_bound, s.brightness, s.low_error_factor, s.gray_threshold) == (0.5, 1.2, 0.3, 0.1)
+    assert (s.minimum_reuse, s.maximum_reuse, s.adc_bailout, s.max_sample) == (0.01, 0.1, 0.005, 2.0)
+    assert s.always_sample and s.normal and not s.media
+    assert (s.pretrace_start, s.pretrace_end) == (0.1, 0.01)
+    path.write_text("#version 3.7; camera { location -3 look_at 0 } sphere { 0, 1 pigment { rgb 1 } }")
+    assert load_scene(str(path)).settings.radiosity is None
+
+
+def test_default_reuse_bounds_are_adjusted_as_povray_does(tmp_path):
+    path = tmp_path / "r.pov"
+    path.write_text(_scene_text("maximum_reuse 0.02"))
+    s = load_scene(str(path)).settings.radiosity
+    assert s.minimum_reuse == pytest.approx(0.01)           # lowered to half maximum_reuse
+    path.write_text(_scene_text("minimum_reuse 0.15"))
+    assert load_scene(str(path)).settings.radiosity.maximum_reuse == pytest.approx(0.3)
+
+
+@pytest.mark.parametrize("radiosity, extra, message", [
+    ("count 0", "", "Radiosity count must be a positive number."),
+    ("count 2000", "", "Radiosity count can not be more than direction pool size"),
+    ("recursion_limit 21", "", "Radiosity recursion limit must be in the range 1 to 20."),
+    ("nearest_count 0", "", "Radiosity nearest count must be a value from 1 to 20."),
+    ("error_bound 0", "", "Radiosity error bound must be a positive number."),
+    ("gray_threshold 2", "", "Radiosity gray threshold must be from 0.0 to 1.0."),
+    ("pretrace_start 0.01 pretrace_end 0.02", "", "Radiosity pretrace end must be smaller than or equal to"),
+    ("pretrace_start 1.5", "", "Radiosity pretrace start must be greater than 0 and no higher than 1."),
+    ("brightness -1", "", "Radiosity brightness must be a positive number."),
+    ("minimum_reuse 0.3 maximum_reuse 0.2", "", "Radiosity maximum_reuse must be larger than minimum_reuse."),
+    ("subsurface on", "", "radiosity subsurface is not supported yet"),
+    ("nearest_count 5, 3", "", "adaptive pretrace) is not supported yet"),
+    ("", "no_radiosity", "no_radiosity is not supported with radiosity yet"),
+])
+def test_bad_values_are_povrays_errors(tmp_path, radiosity, extra, message):
+    path = tmp_path / "bad.pov"
+    path.write_text(_scene_text(radiosity, extra))
+    with pytest.raises(SceneError) as e:
+        load_scene(str(path))
+    assert message in str(e.value)
+    assert str(e.value).startswith(f"{path}:")
+
+
+def test_cli_reports_a_bad_block_as_file_line_col(tmp_path):
+    import subprocess
+    import sys
+    path = tmp_path / "bad.pov"
+    path.write_text(_scene_text("count 0"))
+    out = tmp_path / "bad.png"
+    proc = subprocess.run([sys.executable, "-m", "compare.cli", "render", str(path), "+W8", "+H6", "-o", str(out)],
+                          capture_output=True, text=True, cwd=Path(__file__).parent.parent)
+    assert proc.returncode == 1 and not out.exists()
+    assert f"{path}:2:" in proc.stderr and "Radiosity count must be a positive number." in proc.stderr
+    assert "Traceback" not in proc.stderr
+
+
+def test_ambient_is_emission_only_under_radiosity(tmp_path):
+    """With radiosity on (3.7), a finish's ambient no longer lights it; emission does."""
+    from tracer import render
+    path = tmp_path / "r.pov"
+    base = """#version 3.7;
+global_settings {{ radiosity {{ recursion_limit 1 }} }}
+camera {{ location <0, 0, -3> look_at 0 }}
+sphere {{ 0, 1 pigment {{ rgb 1 }} finish {{ {} diffuse 0 }} }}
+"""
+    path.write_text(base.format("ambient 0.5"))
+    image, _ = render(load_scene(str(path), width=16, height=12), 16, 12)
+    assert image.max() == 0.0
+    path.write_text(base.format("emission 0.5"))
+    image, _ = render(load_scene(str(path), width=16, height=12), 16, 12)
+    assert np.isclose(image[6, 8], 0.5).all()
+
+
+def _metrics(a, b):
+    from compare.metrics import flip_error
+    d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
+    return {"flip": flip_error(a, b), "within5": 100 * (d <= 5).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
+
+
+@pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
+def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
+    """The room against POV-Ray at 160x120. Measured (this session, 160x120): POV-Ray +WT1 vs +WT2
+    mean FLIP 0.039 (defaults) / 0.041 (preset), 99.6 / 98.9% within 5/255; povc vs POV-Ray 0.044 /
+    0.046 and 99.1-99.4 / 97.2-97.5% within 5/255. The bar: povc's FLIP within 1.5x POV-Ray's own
+    (+WT1 against +WT2, rendered here), and at least 96.5% of pixels within 5/255."""
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+    from compare.povray import render_reference
+    scene = DATA / name
+    pov = [render_reference(scene, RenderOptions(width=160, height=120, extra=(f"+WT{k}",)),
+                            cache_dir=tmp_path / f"wt{k}").image for k in (1, 2)]
+    ours, _ = render_uint8(scene, RenderOptions(width=160, height=120))
+    own = _metrics(pov[0], pov[1])
+    for ref in pov:
+        m = _metrics(ref, ours)
+        assert m["flip"] <= 1.5 * own["flip"], (m, own)
+        assert m["within5"] >= 96.5, m
