@@ -22,6 +22,7 @@ from tracer.scene import Settings, SkySphere
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
+from .compiler.radiosity import check_radiosity
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
@@ -94,6 +95,7 @@ class _Builder:
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
+        check_radiosity(self.scene, self.compiler)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

@@ -173,7 +173,7 @@ FOGGY = SCENE + "fog { distance 3 color rgb <0.6, 0.7, 0.9> }\n"
 
 @pytest.mark.parametrize("quality", ["+Q8", "+Q9"])
 def test_quality_8_drops_fog_as_povray_does(run_both, quality):
-    """+Q8 is +Q9 without fog (and media; radiosity, photons, subsurface: refused anyway)."""
+    """+Q8 is +Q9 without fog (and media and radiosity; photons, subsurface: refused anyway)."""
     ref, ours = run_both(["foggy.pov", "+W64", "+H48", "-D", quality], files={"foggy.pov": FOGGY})
     assert_same_output(ref, ours)
 
@@ -205,7 +205,6 @@ def test_quality_8_differs_from_9_when_there_is_fog(run_both):
 
 @pytest.mark.parametrize("statement", [
     "rainbow { angle 42 width 5 distance 1000 direction z color_map { [0 rgbf 1] [1 rgbf 1] } }",
-    "global_settings { radiosity { } }",
     "global_settings { photons { count 100 } }",
     "sphere { 0, 1 finish { subsurface { translucency 1 } } }",
 ])

@@ -211,3 +211,20 @@ def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
         m = _metrics(ref, ours)
         assert m["flip"] <= 1.5 * own["flip"], (m, own)
         assert m["within5"] >= 96.5, m
+
+
+def test_media_with_radiosity_media_off_is_refused(tmp_path):
+    path = tmp_path / "m.pov"
+    path.write_text(_scene_text("", "hollow interior { media { absorption 1 } }"))
+    with pytest.raises(SceneError) as e:
+        load_scene(str(path))
+    assert "radiosity with media off in a scene with media is not supported yet" in str(e.value)
+    assert str(e.value).startswith(f"{path}:2:")
+
+
+def test_quality_8_drops_radiosity(tmp_path):
+    from compare.quality import at_quality
+    path = tmp_path / "r.pov"
+    path.write_text(_scene_text("count 20"))
+    assert at_quality(load_scene(str(path)), 9).settings.radiosity is not None
+    assert at_quality(load_scene(str(path)), 8).settings.radiosity is None

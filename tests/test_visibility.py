@@ -29,7 +29,7 @@ def test_flags_are_read_and_a_declared_objects_copy_keeps_them():
 
 
 def test_no_radiosity_changes_nothing_without_radiosity():
-    """povc refuses radiosity, so an object hidden from radiosity's rays looks as it did."""
+    """Without radiosity, an object hidden from radiosity's rays looks as it did (as in POV-Ray)."""
     text = "camera { location -4*z look_at 0 } light_source { <2, 5, -5> color rgb 1 }\n" \
            "sphere { 0, 1 pigment { color rgb <1, 0.5, 0.2> } %s }"
     plain, _ = render(parse_text(text % ""), 24, 18)

@@ -576,7 +576,8 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         within = None if solid is None else solid[rows]
         dims = bool(ps.atmosphere) and light.media_attenuation
         fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
-        if ps.light_spec[k, LIGHT.AREA] != 0:
+        # radiosity's sample rays see area lights as point lights, as POV-Ray's do
+        if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:

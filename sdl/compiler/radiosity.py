@@ -1,6 +1,7 @@
 """global_settings { radiosity { ... } }: POV-Ray 3.7's radiosity block, checked as POV-Ray checks it."""
 from __future__ import annotations
 
+from tracer.node import walk
 from tracer.radiosity import RadiositySettings
 
 from ..errors import SceneError
@@ -56,7 +57,7 @@ class RadiosityRules:
     def radiosity(self, c):
         settings = RadiositySettings()
         given = set()
-        for item in c:
+        for item in c[2:-1]:                    # radiosity { items }
             word, i = str(item[0]), item[0]
             name, kind = _ITEMS[word]
             value = _number(i, item[1])
@@ -95,6 +96,19 @@ class RadiosityRules:
             elif settings.minimum_reuse >= settings.maximum_reuse:
                 self.fail(0, "Radiosity maximum_reuse must be larger than minimum_reuse.")
         self.radiosity_on = True
+        self.radiosity_at = c[0]
         if getattr(self, "no_radiosity_at", None) is not None:
             raise SceneError.at(self.no_radiosity_at, "no_radiosity is not supported with radiosity yet")
         return "radiosity", settings
+
+
+def check_radiosity(scene, compiler):
+    """Refuses what povc's radiosity cannot draw as POV-Ray does, once the whole scene is read: media
+    with ``media off`` (POV-Ray's sample rays then pass through media as if they were not there)."""
+    settings = scene.settings.radiosity
+    if settings is None or settings.media:
+        return
+    interiors = (getattr(n.texture, "interior", None) for n in walk(scene.objects) if n.texture is not None)
+    if scene.atmosphere or any(i is not None and i.media for i in interiors):
+        raise SceneError.at(compiler.radiosity_at, "radiosity with media off in a scene with media is not "
+                                                   "supported yet (radiosity's rays would see the media)")
