@@ -228,3 +228,18 @@ def test_quality_8_drops_radiosity(tmp_path):
     path.write_text(_scene_text("count 20"))
     assert at_quality(load_scene(str(path)), 9).settings.radiosity is not None
     assert at_quality(load_scene(str(path)), 8).settings.radiosity is None
+
+
+def test_pretrace_jitter_is_povrays_table_and_blocks():
+    from tracer.radiosity.pretrace import grid_points, jitter_table
+    table = jitter_table()
+    assert table.shape == (2047,) and table.min() >= -1 and table.max() < 1
+    assert table[0] == pytest.approx(3499211612 / 2 ** 32 * 2 - 1)        # mt19937's first draw (seed 5489)
+    x, y = grid_points(64, 32, 16.0, 0)
+    assert len(x) == 8                                  # two 32x32 blocks of 2x2 points
+    # block 0, pass 0: the table read on from index 17, two draws a point, the first for y
+    offset, jitter = 7.5, 1.0
+    assert y[0] == pytest.approx(0 + offset + jitter * table[18]) and x[0] == pytest.approx(0 + offset + jitter * table[19])
+    assert x[1] == pytest.approx(16 + offset + table[21])
+    # block 1 starts at index 17 + 13
+    assert x[4] == pytest.approx(32 + offset + table[32]) and y[4] == pytest.approx(offset + table[31])
