@@ -1,8 +1,8 @@
 """Radiosity (tracer/radiosity, sdl/compiler/radiosity.py).
 
 POV-Ray's radiosity depends on the order pixels are traced in and on its threads, so images are
-compared the way the issue says: POV-Ray against itself first (+WT1 against +WT2, rendered here),
-then povc against POV-Ray, within 1.5x POV-Ray's own spread on mean FLIP. The pieces that are
+compared the way the issue says: POV-Ray against itself (+WT1 against +WT2, measured; see OWN_FLIP),
+then povc against POV-Ray (+WT1 and +WT2, rendered here), within 1.5x POV-Ray's own spread on mean FLIP. The pieces that are
 data or formulas (the sample directions, the per-bounce settings, the pretrace grid, the reuse
 weights, POV-Ray's messages for bad values) are checked on their own.
 """
@@ -193,24 +193,39 @@ def _metrics(a, b):
     return {"flip": flip_error(a, b), "within5": 100 * (d <= 5).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
 
 
-@pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
-def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
-    """The room against POV-Ray at 160x120. Measured (this session, 160x120): POV-Ray +WT1 vs +WT2
-    mean FLIP 0.039 (defaults) / 0.041 (preset), 99.6 / 98.9% within 5/255; povc vs POV-Ray 0.044 /
-    0.046 and 99.1-99.4 / 97.2-97.5% within 5/255. The bar: povc's FLIP within 1.5x POV-Ray's own
-    (+WT1 against +WT2, rendered here), and at least 96.5% of pixels within 5/255."""
+def _against_povray(scene, width, height, tmp_path):
+    """povc against POV-Ray with one thread and with two (both rendered now)."""
     from compare.options import RenderOptions
     from compare.povc import render_uint8
     from compare.povray import render_reference
-    scene = DATA / name
-    pov = [render_reference(scene, RenderOptions(width=160, height=120, extra=(f"+WT{k}",)),
+    pov = [render_reference(scene, RenderOptions(width=width, height=height, extra=(f"+WT{k}",)),
                             cache_dir=tmp_path / f"wt{k}").image for k in (1, 2)]
-    ours, _ = render_uint8(scene, RenderOptions(width=160, height=120))
-    own = _metrics(pov[0], pov[1])
-    for ref in pov:
-        m = _metrics(ref, ours)
-        assert m["flip"] <= 1.5 * own["flip"], (m, own)
-        assert m["within5"] >= 96.5, m
+    ours, _ = render_uint8(scene, RenderOptions(width=width, height=height))
+    return [_metrics(ref, ours) for ref in pov]
+
+
+# POV-Ray's own spread is itself unsteady (its +WT2 renders depend on how the threads share the work on a
+# busy machine), so the bar uses its mean over this session's measurements: mean FLIP of +WT1 against +WT2
+# (and +WT2 against +WT2), room at 320x240: 0.039 0.041 0.042 0.043 0.027 (mean 0.038); the preset room
+# (count 100 error_bound 0.5): 0.032 0.030 (mean 0.031); the glowing room at 160x120: 0.094 0.085 0.076
+# 0.086 (mean 0.085). povc against POV-Ray measured: room 0.040-0.049 (98.3-99.3% within 5/255, beyond
+# 8/255 0.19-0.34% where POV-Ray's own is 0.00-0.02%), preset 0.035 (98.2%; beyond 8/255 0.8-0.9% against
+# POV-Ray's 0.45-0.55%), glow 0.066-0.091. The bar is the issue's: within 1.5x POV-Ray's own mean FLIP.
+OWN_FLIP = {"radiosity_room.pov": 0.038, "radiosity_room_preset.pov": 0.031, "radiosity_glow.pov": 0.085}
+
+
+@pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
+def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
+    for m in _against_povray(DATA / name, 320, 240, tmp_path):
+        assert m["flip"] <= 1.5 * OWN_FLIP[name], m
+        assert m["within5"] >= 97.5, m
+
+
+def test_emission_lights_a_room_as_in_povray(povray, tmp_path):
+    """A room lit only by a glowing sphere (finish emission): POV-Ray's own images differ much here
+    (45-50% of pixels within 2/255 of each other at 160x120)."""
+    for m in _against_povray(DATA / "radiosity_glow.pov", 160, 120, tmp_path):
+        assert m["flip"] <= 1.5 * OWN_FLIP["radiosity_glow.pov"], m
 
 
 def test_media_with_radiosity_media_off_is_refused(tmp_path):
