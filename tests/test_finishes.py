@@ -141,18 +141,19 @@ plane { -z, 0 pigment { color rgb <0.8, 0.6, 0.4> } finish { ambient 0.1 diffuse
 def test_crand_matches_povray_statistically(tmp_path):
     """crand darkens each pixel by a random share of up to crand of its diffuse light. POV-Ray's
     random sequence depends on the order its threads shade pixels in, so only its statistics can
-    match: POV-Ray against itself with one and two threads differs per pixel as much as povc does;
-    the mean and the spread of the noise must agree with POV-Ray's (a flat wall, one light)."""
+    match: the mean and the spread of the noise must agree with POV-Ray's (a flat wall, one light),
+    and povc's pixels differ from POV-Ray's as two independent draws of the noise do: as POV-Ray's
+    neighbouring pixels differ from each other (the wall's shading varies far more slowly).  (Two
+    POV-Ray runs with one and two threads share part of their sequence, by a share that changes
+    from run to run: no steady measure of its spread.)"""
     path = tmp_path / "crand.pov"
     path.write_text(CRAND_SCENE)
     one = render_reference(path, RenderOptions(width=160, height=120, extra=("+WT1",))).image.astype(float)
-    two = render_reference(path, RenderOptions(width=160, height=120, extra=("+WT2",))).image.astype(float)
     ours, _ = render_uint8(path, RenderOptions(width=160, height=120))
     ours = ours.astype(float)
     for channel in range(3):
         assert abs(ours[..., channel].mean() - one[..., channel].mean()) < 1.0      # 1/255 in the mean
         assert ours[..., channel].std() == pytest.approx(one[..., channel].std(), rel=0.1)
-    # the per-pixel spread between povc and POV-Ray is POV-Ray's own between thread counts
-    own = np.abs(one - two).mean()
-    assert own > 1.0, "POV-Ray's crand should differ between runs"
-    assert np.abs(ours - one).mean() < 1.5 * own
+    independent = np.abs(one[:, 1:] - one[:, :-1]).mean()
+    assert independent > 1.0, "POV-Ray's crand should make neighbouring pixels differ"
+    assert np.abs(ours - one).mean() < 1.5 * independent
