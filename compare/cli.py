@@ -323,11 +323,11 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
     cluster = choose(None, args.cluster)
     if cluster and args.robust_isosurfaces:
         raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
-    if cluster and frame.number is not None:
-        # the bands parse the scene again on the workers, which do not get the frame's clock yet
-        raise CliError("--cluster renders still images only for now: render animations here")
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
-    image, stats = _trace(model, opts, bar, index, scene, cluster)
+    # the bands parse the scene again on the workers: at this frame alone (compare.units.frame_clock)
+    band_opts = opts if frame.number is None else \
+        replace(opts, animation=animation.single_frame(opts.animation, frame.number))
+    image, stats = _trace(model, band_opts, bar, index, scene, cluster)
     if args.output:
         _write_linear(output, image)
     elif output is not None:

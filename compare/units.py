@@ -21,10 +21,11 @@ import threading
 from pathlib import Path
 
 import sdl
+from sdl.clock import STILL
 from tracer.bands import render_band
 from tracer.scheduler import render_image
 
-from . import povc
+from . import animation, povc
 from .bundle import SceneBundle, Unpacked, unpacked
 from .cluster import worker_name
 from .discover import SceneEntry
@@ -87,12 +88,19 @@ def suite_scene(bundle: SceneBundle, name: str, slug: str, settings: SuiteSettin
                 "worker": worker_name()}
 
 
+def frame_clock(options: RenderOptions):
+    """The clock values a parse at ``options`` reads: an animation's first frame (a unit is
+    handed one frame's options, ``animation.single_frame``), else a still's."""
+    frame_plan = animation.plan(options.animation)
+    return frame_plan.frames[0].clock if frame_plan.is_animation else STILL
+
+
 def band(bundle: SceneBundle, options: RenderOptions, first_row: int, last_row: int) -> dict:
     """Rows ``first_row:last_row`` of the scene's still: ``{"band": (rows, W, 4) float64,
     "stats", "worker"}``."""
     with unpacked(bundle) as here:
         try:
-            model = povc.load(here.scene, here.options(options))
+            model = povc.load(here.scene, here.options(options), clock=frame_clock(options))
         except sdl.SceneError as e:
             return {"error": here.restore(str(e)), "worker": worker_name()}
         pixels, stats = render_band(model, options.width, options.height, first_row, last_row,
@@ -105,7 +113,7 @@ def frame(bundle: SceneBundle, options: RenderOptions) -> dict:
     "stats", "worker"}``."""
     with unpacked(bundle) as here:
         try:
-            model = povc.load(here.scene, here.options(options))
+            model = povc.load(here.scene, here.options(options), clock=frame_clock(options))
         except sdl.SceneError as e:
             return {"error": here.restore(str(e)), "worker": worker_name()}
         image, stats = render_image(model, options.width, options.height, workers=1,
