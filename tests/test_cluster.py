@@ -183,17 +183,18 @@ def test_povc_commands_on_a_running_scheduler(client, tmp_path, monkeypatch, cap
 
 
 def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypatch, capsys):
-    """``povc render`` of frames on a cluster: each frame's bands parsed at its own clock."""
+    """``povc render`` of a 6-frame animation on a cluster (two bands a frame): each frame's bands
+    parsed at its own clock, every frame the local one bit for bit."""
     scene = SCENES / "76_animation.pov"
-    args = ["+W32", "+H140", "+KFI1", "+KFF3", "+SF2", "+EF3"]
+    args = ["+W24", "+H140", "+KFI1", "+KFF6"]
     monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
     assert cli.main(["render", str(scene), *args, "-o", str(tmp_path / "there.png")]) == 0
     monkeypatch.delenv(cluster.ENVIRONMENT)
     assert cli.main(["render", str(scene), *args, "-o", str(tmp_path / "here.png")]) == 0
-    for k in (2, 3):
+    for k in range(1, 7):
         there, here = (tmp_path / f"{name}{k}.png" for name in ("there", "here"))
         assert there.read_bytes() == here.read_bytes()
-    assert (tmp_path / "here2.png").read_bytes() != (tmp_path / "here3.png").read_bytes()
+    assert (tmp_path / "here1.png").read_bytes() != (tmp_path / "here6.png").read_bytes()
 
 
 def _dies_the_first_time(marker: str) -> dict:
