@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray suite stress coverage bench teaching explain-demo clean
+.PHONY: demo test venv povray browser suite stress coverage bench teaching explain-demo clean
 
 venv: $(STAMP)
 
@@ -42,7 +42,14 @@ povray:
 	  echo "POV-Ray 3.7 is missing: install it with 'sudo apt-get install povray povray-includes povray-examples'"; exit 1; \
 	fi
 
-test: venv povray
+# Debian's chromium opens povc explain's pages in a test (skipped without it)
+browser:
+	@command -v chromium >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
+	  (DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null 2>&1 || \
+	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null 2>&1)) || \
+	  echo "chromium not installed: the browser test of povc explain will be skipped"
+
+test: venv povray browser
 	$(BIN)/python -m pytest
 
 suite: venv povray
