@@ -87,15 +87,7 @@ class FunctionLiterals:
         keyword = self.pushback.pop() if self.pushback else self._raw()
         kind = str(keyword)
         self.unread(keyword.retyped("PIGMENT", None))       # 'pattern' is parsed as 'pigment'
-        tokens, depth = [], 0
-        while True:
-            t = self.next()
-            if t is None:
-                raise SceneError.at(opener, "'{' of the function is never closed")
-            if t.type == "RBRACE" and depth == 0:
-                break
-            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
-            tokens.append(t)
+        tokens = self._tokens_to_close(opener)
         missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
         if missing is not None:
             e = missing.data
@@ -112,6 +104,18 @@ class FunctionLiterals:
         _check_function_pattern(pigment, tokens[0])
         return tok.retyped("FUNCTION_LIT", PatternFunction(pigment, origin=tok.where))
 
+    def _tokens_to_close(self, opener) -> list:
+        """The tokens up to the '}' closing the function opened at ``opener`` (that '}' read too)."""
+        tokens, depth = [], 0
+        while True:
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "'{' of the function is never closed")
+            if t.type == "RBRACE" and depth == 0:
+                return tokens
+            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
+            tokens.append(t)
+
     def _vector_function(self, opener, tok):
         """``spline { ... } }`` or ``transform { ... } }`` after 'function {': the function."""
         keyword = self.pushback.pop() if self.pushback else self._raw()
@@ -125,15 +129,7 @@ class FunctionLiterals:
                 raise SceneError.at(closer or brace, "expected '}' closing the spline function")
             return function
         self.unread(keyword)
-        tokens, depth = [], 0
-        while True:
-            t = self.next()
-            if t is None:
-                raise SceneError.at(opener, "'{' of the function is never closed")
-            if t.type == "RBRACE" and depth == 0:
-                break
-            depth += {"LBRACE": 1, "RBRACE": -1}.get(t.type, 0)
-            tokens.append(t)
+        tokens = self._tokens_to_close(opener)
         transform = self.evaluate(tokens, "value")
         if not isinstance(transform, Transform):
             raise SceneError.at(tokens[0], "a transform function holds one transform { ... }")
