@@ -23,6 +23,7 @@ from .camera import CameraSpec
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
+from .compiler.photons import check_scene as check_photons
 from .directives import TokenStream
 from .errors import SceneError
 from .keywords import statement_starts
@@ -94,6 +95,7 @@ class _Builder:
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
+        check_photons(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

@@ -165,6 +165,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
                     media_in[a], solid[a])
+        if ps.photon_map is not None:
+            # the caustics' light (``tracer/photons/gathering.py``)
+            lit += ps.photon_map.light(ps, p[a], normal, raw[a], d[a], tex, pigment[:, :3],
+                                       1.0 - pigment[:, 3] - pigment[:, 4])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -316,23 +320,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     distance it travelled inside.
     """
     table = ps.table
+    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium)
+    ok = bends & ~total
     hit_interior = table.interior[tex]
-    leaving = (medium >= 0) & (medium == hit_interior)
-    new_medium = np.where(leaving, -1, hit_interior)
     # crossing a surface takes the ray into its interior's media, or out of them
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     new_media_in = media_in ^ table.media_bits[hit_interior]
-    iors = table.iors                                            # index -1 is the air
-    ratio = iors[medium] / iors[hit_interior]
-    ratio = np.where(leaving, iors[hit_interior], ratio)
-    direction = d.copy()
-    cos = -L.dot(d, n)                       # n faces the incoming ray
-    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
-    bends = np.abs(ratio - 1.0) >= 1e-10
-    total = bends & (k < 0)
-    ok = bends & ~total
-    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
-                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
     out = np.zeros((len(p), 3))
     # POV-Ray traces a ray going straight on (no change of index) at its parent's trace level
     for through, next_level in ((ok, level + 1), (~bends, level)):
@@ -351,6 +344,32 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out
+
+
+def refraction(table: TextureTable, d, n, tex, medium):
+    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
+    from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
+    rays leave their interior, whether they bend, whether they are totally reflected instead).
+
+    The medium changes as POV-Ray tracks it: from the air into the hit object's interior, back out
+    when it hits the interior it is in, or from one interior into another; directions by Heckbert's
+    method (rays that do not bend, or are totally reflected, keep ``d``).
+    """
+    hit_interior = table.interior[tex]
+    leaving = (medium >= 0) & (medium == hit_interior)
+    new_medium = np.where(leaving, -1, hit_interior)
+    iors = table.iors                                            # index -1 is the air
+    ratio = iors[medium] / iors[hit_interior]
+    ratio = np.where(leaving, iors[hit_interior], ratio)
+    direction = d.copy()
+    cos = -L.dot(d, n)                       # n faces the incoming ray
+    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
+    bends = np.abs(ratio - 1.0) >= 1e-10
+    total = bends & (k < 0)
+    ok = bends & ~total
+    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
+                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
+    return direction, new_medium, leaving, bends, total
 
 
 def fade(table: TextureTable, medium, depth, *, shadow=False):
@@ -381,13 +400,14 @@ GREY = np.array([0.297, 0.589, 0.114])
 
 
 def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,
-                  solid=None):
+                  solid=None, light_index=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
     crosses, as the light does, and dimmed by their media; by the atmosphere's
     too where ``atmosphere``, and by the fog where ``fogged``: the light's media_attenuation).
+    Photon targets that refract the photons of light ``light_index`` stop it: the photons bring it.
     """
     n = len(p)
     light = np.ones((n, 3))
@@ -438,6 +458,9 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit])
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
+        if ps.photon_shadows is not None and light_index is not None:
+            stop = ps.photon_shadows[light_index, tex]
+            kept, opaque = np.where(stop[:, None], 0.0, kept), opaque | stop
         light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
@@ -527,7 +550,7 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         m = int(asked[0])
         passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
                                None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
-                               None if solid is None else solid[s_task[:m]])
+                               None if solid is None else solid[s_task[:m]], light_index=k)
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -574,7 +597,7 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within, light_index=k)
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit

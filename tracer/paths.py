@@ -53,6 +53,8 @@ def supports(ps) -> bool:
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), media
     # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
+    # photons are shot and gathered by numpy (``tracer/photons``)
+    fog_on_lights = fog_on_lights or ps.settings.photons is not None
     return (compiled.whole_paths() and not ps.composites and ps.flat is not None and not ps.general_root.items and clear
             and fogs and normals and finishes and surfaceless and not ps.any_media and not fog_on_lights)
 

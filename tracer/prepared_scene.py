@@ -202,6 +202,8 @@ class PreparedScene:
         self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
         for iso in self.isosurfaces:
             iso.gradient_found = 0.0
+        # the photon map (``tracer/photons``, shot by ``photons.prepare`` before the render)
+        self.photon_map = self.photon_shadows = None
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 

@@ -159,6 +159,7 @@ class PointLight:
     # the fog dim it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
     media_attenuation: bool = False
+    photons: object = None          # its photons { } flags (tracer/photons/settings.py), or None
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -231,6 +232,7 @@ class Settings:
     noise_generator: int = 2
     irid_wavelength: np.ndarray = field(default_factory=lambda: np.array([0.70, 0.52, 0.48]))
     number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
+    photons: object = None          # global_settings { photons { } } (tracer/photons/settings.py), or None
 
 
 @dataclass

@@ -23,6 +23,7 @@ from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile
 from .memory import keep_freed_memory
+from . import photons
 from .prepared_scene import PreparedScene
 from .scene import Scene
 
@@ -231,6 +232,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)
+    photons.prepare(ps)
     if tile_size is None:
         tile_size = CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
     jobs = tiles(width, height, tile_size)

@@ -13,6 +13,7 @@ from ..errors import SceneError
 from ..light import Light
 from ..values import to_color, to_float
 from .objects import _warn
+from .photons import LightPhotons, light_flags
 
 
 AREA_SWITCHES = ("adaptive", "jitter", "circular", "orient")
@@ -39,6 +40,8 @@ class LightRules:
                 switches[mod[0]] = True if mod[1] is None else self.convert(i, mod[1], to_float, "a float adaptive level")
             elif isinstance(mod, Transform):
                 value = value.transformed(mod)
+            elif isinstance(mod, LightPhotons):
+                value.light.photons = light_flags(mod)
             elif isinstance(mod, LooksLike):
                 if value.looks_like is not None:
                     self.fail(i, "only one looks_like is allowed per light_source")

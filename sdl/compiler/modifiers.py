@@ -19,6 +19,7 @@ from tracer.shapes.isosurface import Isosurface
 
 from .. import values
 from ..light import Light
+from .photons import ObjectPhotons, object_flags
 from ..materials import FinishEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
 
 
@@ -157,6 +158,8 @@ class ModifierRules:
                     mod = media_interior = copy.copy(mod)
                 interior = mod
                 self._set_interior(node, mod)
+            elif isinstance(mod, ObjectPhotons):
+                node.photons = object_flags(mod, getattr(node, "photons", None), lambda m, i=i: self.fail(i, m))
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
             elif isinstance(mod, ClipBy):

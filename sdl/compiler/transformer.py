@@ -29,6 +29,7 @@ from .modifiers import ModifierRules
 from .normals import NormalRules
 from .objects import ObjectRules
 from .patterns import PatternRules
+from .photons import PhotonRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
 from .text import TextRules
@@ -51,7 +52,7 @@ def first_token(tree):
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, PhotonRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):

@@ -1,0 +1,183 @@
+"""photons { ... } in global_settings, objects and lights (``tracer/photons/settings.py``), with
+POV-Ray's checks of their values; what povc does not trace yet is refused by name."""
+from __future__ import annotations
+
+import dataclasses
+
+from tracer.photons.settings import PhotonFlags, PhotonSettings
+
+from tracer.node import walk
+
+from ..errors import SceneError
+from ..values import to_float
+
+
+@dataclasses.dataclass
+class ObjectPhotons:
+    """An object's photons { } as read: the switches it sets, applied in order."""
+    items: list
+
+
+@dataclasses.dataclass
+class LightPhotons:
+    """A light_source's photons { } as read."""
+    items: list
+
+
+class PhotonRules:
+    """The rules of the three photons blocks."""
+
+    def photons_global(self, c):
+        s = PhotonSettings(origin=self.origin())
+        for i, (name, value) in enumerate(c):
+            if name == "noop":
+                continue
+            if name in ("media", "load_file", "save_file"):
+                self.fail(i, value)
+            elif name == "gather":
+                s.min_gather, s.max_gather = value
+            elif name == "expand_thresholds":
+                s.expand_tolerance, s.expand_min = value
+            elif name == "radius":
+                s.radius, s.radius_multiplier = value
+            else:
+                setattr(s, name, value)
+        if s.max_gather <= 0:
+            # POV-Ray: a max gather count of 0 means no photon map
+            return "photons", None
+        if s.min_gather < 0:
+            self.fail(0, "min_gather_count cannot be negative.")
+        if s.min_gather > s.max_gather:
+            self.fail(0, "min_gather_count must be less than max_gather_count.")
+        if s.count == 0 and s.spacing <= 0:
+            self.fail(0, "photons { spacing } must be greater than zero")
+        if s.count < 0:
+            self.fail(0, "photons { count } must be greater than zero")
+        return "photons", s
+
+    def _float(self, c, i, what):
+        return self.convert(i, c[i], to_float, f"a float {what}")
+
+    def ph_spacing(self, c):
+        return "spacing", self._float(c, 0, "spacing")
+
+    def ph_count(self, c):
+        return "count", int(self._float(c, 0, "count"))
+
+    def ph_gather(self, c):
+        return "gather", (int(self._float(c, 0, "gather")), int(self._float(c, 1, "gather")))
+
+    def ph_media(self, c):
+        steps = self._float(c, 1, "media")          # after the MEDIA token
+        if steps < 0:
+            self.fail(1, "max media steps must be non-negative.")
+        return ("media", "photons in media (photons { media }) are not supported yet") if steps > 0 else ("noop", None)
+
+    def ph_jitter(self, c):
+        return "jitter", self._float(c, 0, "jitter")
+
+    def ph_max_trace_level(self, c):
+        return "max_trace_level", int(self._float(c, 0, "max_trace_level"))
+
+    def ph_adc_bailout(self, c):
+        return "adc_bailout", self._float(c, 0, "adc_bailout")
+
+    def ph_autostop(self, c):
+        return "autostop", self._float(c, 0, "autostop")
+
+    def ph_expand_thresholds(self, c):
+        tolerance, count = self._float(c, 0, "expand_thresholds"), self._float(c, 1, "expand_thresholds")
+        # POV-Ray warns and clamps negative thresholds to 0
+        return "expand_thresholds", (max(0.0, tolerance), max(0, int(count)))
+
+    def ph_radius(self, c):
+        # radius [surface gather radius], [its multiplier], [media radius], [its multiplier]
+        if len(c) > 4:
+            self.fail(4, "photons { radius } takes at most four values")
+        vals = [self._float(c, i, "radius") for i in range(len(c))] + [-1.0, 1.0][len(c):]
+        return "radius", (vals[0], vals[1])
+
+    def ph_load_file(self, c):
+        return "load_file", "photons { load_file } (a photon map read from a file) is not supported"
+
+    def ph_save_file(self, c):
+        return "save_file", "photons { save_file } (the photon map written to a file) is not supported"
+
+    def photons_object(self, c):
+        return ObjectPhotons(list(c))
+
+    def photons_light(self, c):
+        return LightPhotons(list(c))
+
+    def ph_target(self, c):
+        return "target", 1.0 if c[0] is None else self._float(c, 0, "target")
+
+    def _on(self, c, what, default=None):
+        if c[0] is None:
+            return default
+        return self._float(c, 0, what) > 0.0
+
+    def ph_refraction(self, c):
+        return "refraction", int(self._float(c, 0, "refraction")) != 0
+
+    def ph_reflection(self, c):
+        return "reflection", int(self._float(c, 0, "reflection")) != 0
+
+    def ph_collect(self, c):
+        return "collect", self._on(c, "collect", True)
+
+    def ph_pass_through(self, c):
+        return "pass_through", True if c[0] is None else int(self._float(c, 0, "pass_through")) != 0
+
+    def ph_split_union(self, c):
+        return "split_union", self._float(c, 0, "split_union") > 0.0
+
+    def ph_area_light(self, c):
+        return "area_light", True
+
+
+def object_flags(mod: ObjectPhotons, flags: PhotonFlags | None, fail) -> PhotonFlags:
+    """The object's photon flags after its photons { } block ``mod`` (``fail(message)`` refuses)."""
+    flags = PhotonFlags() if flags is None else dataclasses.replace(flags)
+    for name, value in mod.items:
+        if name == "target":
+            flags.target = max(value, 0.0)
+        elif name == "split_union":
+            if not value:
+                fail("photons { split_union off } is not supported yet")
+        else:
+            setattr(flags, name, value)
+    if flags.pass_through and flags.target > 0 and flags.refraction is not False:
+        # POV-Ray: "Cannot use pass_through with refraction & target."
+        if flags.refraction:
+            flags.pass_through = False
+        else:
+            flags.refraction = False
+    return flags
+
+
+def check_scene(scene) -> None:
+    """Refuse, at the global photons block, what povc's photons do not trace yet."""
+    s = scene.settings.photons
+    if s is None:
+        return
+    where = (s.origin or "<unknown>:0:0").rsplit(":", 2)
+
+    def refuse(message):
+        raise SceneError(where[0], int(where[1]), int(where[2]), message)
+    for light in scene.lights:
+        if light.parallel or light.kind == "cylinder":
+            refuse("photons from a parallel or cylinder light_source are not supported yet")
+        if light.photons is not None and light.photons.area_light and light.area is not None:
+            refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
+    if scene.atmosphere or any(n.texture is not None and n.texture.interior is not None and n.texture.interior.has_media
+                               for n in walk(scene.objects)):
+        refuse("photons in a scene with media are not supported yet")
+
+
+def light_flags(mod: LightPhotons) -> PhotonFlags:
+    """A light's photon flags from its photons { } block."""
+    flags = PhotonFlags()
+    for name, value in mod.items:
+        setattr(flags, name, value)
+    return flags

@@ -1,0 +1,64 @@
+"""Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights at the target
+objects (``shooting.py``), stored in a kd-tree (``photon_map.py``) and gathered where surfaces are
+shaded (``gathering.py``); objects and lights say what reflects, refracts and collects them
+(``targets.py``, ``settings.py``).  Traced by the numpy path alone (``tracer/paths.py``)."""
+from __future__ import annotations
+
+import numpy as np
+
+from .photon_map import PhotonMap
+from .settings import NO_FLAGS, PhotonSettings
+from .shooting import shoot
+from .targets import find_targets
+
+
+def prepare(ps) -> None:
+    """Shoot the scene's photons (when global_settings has photons): sets ``ps.photon_map`` (None
+    without stored photons), the textures that collect them and, per light, the textures whose
+    shadows the photons replace."""
+    count = len(ps.table.textures)
+    ps.photon_map = None
+    ps.photon_collect = np.ones(count, bool)
+    ps.photon_shadows = None
+    settings: PhotonSettings | None = ps.settings.photons
+    if settings is None:
+        return
+    targets, flags = find_targets(ps)
+    ps.photon_collect = flags.collect
+    max_level = settings.max_trace_level if settings.max_trace_level > 0 else ps.settings.max_trace_level
+    bailout = settings.adc_bailout if settings.adc_bailout >= 0 else ps.settings.adc_bailout
+    spacing = settings.spacing
+    if settings.count > 0:
+        spacing = estimated_spacing(ps, targets, settings)
+    stored = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
+    if len(stored.point) == 0:
+        return
+    ps.photon_map = PhotonMap(stored, settings)
+    # POV-Ray: a shadow ray meeting a target that refracts the light's photons is stopped (the
+    # photons bring that light instead)
+    shadows = []
+    for light in ps.lights:
+        lf = getattr(light, "photons", None) or NO_FLAGS
+        on = (flags.refraction == 1) | (lf.refraction is True)
+        shadows.append(flags.is_target & (flags.refraction != 0) & (lf.refraction is not False) & on)
+    ps.photon_shadows = np.array(shadows).reshape(len(ps.lights), count)
+
+
+def estimated_spacing(ps, targets, settings) -> float:
+    """The spacing for about ``count`` photons (POV-Ray's PhotonEstimationTask)."""
+    estimate = 0.0
+    for light in ps.lights:
+        lf = getattr(light, "photons", None) or NO_FLAGS
+        for t in targets:
+            refracts, reflects = t.flags.refracts(lf), t.flags.reflects(lf)
+            if not (refracts or reflects):
+                continue
+            x = (t.radius / (t.density * settings.spacing)) ** 2 * np.pi
+            if refracts and reflects:
+                x *= 1.5
+            if t.flags.collect and refracts:
+                x *= 3 if reflects else 2
+            estimate += x * 0.5
+    if estimate <= 0:
+        return settings.spacing
+    return settings.spacing * float(np.sqrt(estimate / settings.count))

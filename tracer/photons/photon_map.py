@@ -1,0 +1,107 @@
+"""The photon map: the stored photons in a kd-tree, as POV-Ray keeps them, and its gather radius.
+
+POV-Ray packs each photon's colour into four bytes (RGBE with the exponent offset by 250) and the
+direction it came from into two signed bytes (theta, phi in steps of pi / 127); povc stores the
+same, so that gathered light agrees.  Without ``radius`` in the scene the smallest gather radius
+is estimated as POV-Ray does: from the density around randomly sampled photons (enough to gather
+``max_gather`` of them at the average density), widened where many samples lie below 70% of it.
+"""
+from __future__ import annotations
+
+import numpy as np
+from scipy.spatial import cKDTree
+
+from .gathering import photon_light
+from .random import CRandom
+from .shooting import Stored
+
+RGBE_OFFSET = 250
+ANGLE_STEPS = 127.0
+
+
+def packed_colors(color) -> np.ndarray:
+    """Colours (N, 3) as POV-Ray's photons keep them: 8-bit mantissas over a shared exponent."""
+    color = np.asarray(color, dtype=np.float32)
+    v = color.max(axis=1)
+    out = np.zeros(color.shape)
+    ok = v >= 1e-32
+    mantissa, e = np.frexp(v[ok])
+    scale = (mantissa * np.float32(256.0) / v[ok]).astype(np.float32)
+    byte = np.floor(color[ok] * scale[:, None]).astype(np.int64) & 0xFF
+    stored_e = (e.astype(np.int64) + RGBE_OFFSET) & 0xFF       # an unsigned byte, as in POV-Ray
+    f = np.ldexp(np.float32(1.0), (stored_e - (RGBE_OFFSET + 8)).astype(np.int32)).astype(np.float32)
+    out[ok] = np.where(stored_e[:, None] != 0, byte * f[:, None], 0.0)
+    return out
+
+
+def packed_directions(toward) -> np.ndarray:
+    """Unit directions (N, 3) as POV-Ray's photons keep them: theta and phi in signed bytes."""
+    d = np.asarray(toward, dtype=np.float64)
+    horizontal = np.sqrt(d[:, 0] ** 2 + d[:, 2] ** 2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        phi = np.arccos(np.clip(d[:, 0] / horizontal, -1.0, 1.0))
+    phi = np.where(horizontal > 0, phi, 0.0)
+    phi = np.where(d[:, 2] < 0, -phi, phi)
+    theta = np.arccos(np.clip(horizontal, -1.0, 1.0))
+    theta = np.where(d[:, 1] < 0, -theta, theta)
+    # C's conversion to signed char truncates toward zero
+    t = np.trunc(theta * ANGLE_STEPS / np.pi) * np.pi / ANGLE_STEPS
+    p = np.trunc(phi * ANGLE_STEPS / np.pi) * np.pi / ANGLE_STEPS
+    return np.stack([np.cos(t) * np.cos(p), np.sin(t), np.cos(t) * np.sin(p)], axis=1)
+
+
+class PhotonMap:
+    """Stored photons: where (N, 3), their colour (N, 3) and the unit direction they came from
+    (N, 3), as POV-Ray packs them; a kd-tree over them; the gather radius and its step."""
+
+    def __init__(self, stored: Stored, settings):
+        self.point = np.ascontiguousarray(stored.point, dtype=np.float64)
+        self.color = packed_colors(stored.color)
+        self.toward = packed_directions(stored.toward)
+        self.tree = cKDTree(self.point)
+        self.settings = settings
+        self.min_radius = settings.radius if settings.radius > 0 else self.estimated_radius()
+        self.min_radius *= settings.radius_multiplier
+        self.radius_step = 2.0 * self.min_radius
+        self.steps = 2
+
+    def light(self, ps, p, n, raw, d, tex, pigment, opacity):
+        """The light (N, 3) photons bring to shaded hits (``gathering.photon_light``)."""
+        return photon_light(ps, self, p, n, raw, d, tex, pigment, opacity)
+
+    def __len__(self):
+        return len(self.point)
+
+    def nearest(self, points, size):
+        """(count (N,), radius (N,)) of plain gathers of up to ``max_gather`` photons around ``points``
+        within ``size``: the radius is ``size`` unless more photons were there than gathered."""
+        k = self.settings.max_gather
+        dist, _ = self.tree.query(points, k=k + 1, distance_upper_bound=size, workers=2)
+        dist = dist.reshape(len(points), k + 1)
+        found = np.isfinite(dist).sum(axis=1)
+        full = found > k
+        count = np.minimum(found, k)
+        radius = np.where(full, dist[:, k - 1], size)
+        return count, radius
+
+    def estimated_radius(self) -> float:
+        """POV-Ray's estimate of the smallest gather radius (its setGatherOptions, surface photons)."""
+        n = len(self.point)
+        samples = int(min(max(n // 20, 100), 1000))
+        rand = CRandom(1)
+        pick = np.array([rand.next() % n for _ in range(samples)])
+        count, r = self.nearest(self.point[pick], 10000000.0)
+        density = np.zeros(samples)
+        total = 0.0
+        for i in range(samples):
+            # a sample gathering all its photons at one point counts as the average so far
+            density[i] = count[i] / (np.pi * r[i] * r[i]) if r[i] > 0 else (total / i if i else 0.0)
+            total += density[i]
+        average = total / samples
+        radius = float(np.sqrt(self.settings.max_gather / (average * np.pi)))
+        pick = np.array([rand.next() % n for _ in range(samples)])
+        count, r = self.nearest(self.point[pick], radius)
+        ok = r > 0
+        dens = np.where(ok, count / (np.pi * np.where(ok, r, 1.0) ** 2), 0.0)
+        sparse = int(np.sum(ok & (dens < average * 0.7) & (dens > average * 0.05)))
+        return radius * (1.0 + 20.0 * sparse / samples)

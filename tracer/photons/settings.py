@@ -1,0 +1,50 @@
+"""What a scene says about photons: global_settings { photons { } } and the photons { } blocks of
+objects and lights, as POV-Ray 3.7's parser leaves them (its defaults)."""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass
+class PhotonSettings:
+    """global_settings { photons { ... } }: how densely photons are shot and how they are gathered."""
+    spacing: float = 1.0            # the distance between photons at one unit from the light (times a target's)
+    count: int = 0                  # or about how many to shoot: the spacing is estimated from it
+    min_gather: int = 20
+    max_gather: int = 100
+    jitter: float = 0.4
+    autostop: float = 0.5
+    expand_tolerance: float = 0.2
+    expand_min: int = 35
+    max_trace_level: int = -1       # -1: the scene's max_trace_level
+    adc_bailout: float = -1.0       # -1: the scene's adc_bailout
+    radius: float = -1.0            # the smallest gather radius; -1: estimated from the photons
+    radius_multiplier: float = 1.0
+    origin: str = ""                # where the block is (FILE:LINE:COL), for refusals
+
+
+@dataclass
+class PhotonFlags:
+    """An object's or a light's photons { }: None where the block leaves a switch unset (POV-Ray's
+    on and off flags are separate: unset is neither)."""
+    target: float = 0.0             # the spacing multiplier of a target (0: not a target)
+    refraction: bool | None = None
+    reflection: bool | None = None
+    collect: bool = True
+    pass_through: bool = False
+    area_light: bool = False        # lights: shoot from every point of the area light
+
+    def refracts(self, light: "PhotonFlags") -> bool:
+        """Whether photons of ``light`` refract through this object (POV-Ray's merged flags)."""
+        return _merged(self.refraction, light.refraction)
+
+    def reflects(self, light: "PhotonFlags") -> bool:
+        return _merged(self.reflection, light.reflection)
+
+
+NO_FLAGS = PhotonFlags()
+
+
+def _merged(obj, light) -> bool:
+    """On where the object says on and the light does not say off, or the light on and the object not off."""
+    return (obj is True and light is not False) or (light is True and obj is not False)

@@ -1,0 +1,323 @@
+"""Shooting photons, as POV-Ray 3.7 does (its PhotonShootingTask and PhotonTrace).
+
+From each light toward each target's bounding sphere, photons leave on rings: theta steps by
+atan(spread) away from the direction to the sphere's centre (spread = spacing x the target's
+multiplier / distance), phi around it in steps of dtheta / sin(theta) from a random start, both
+jittered.  A ring none of whose photons reached the target, past ``autostop`` of the sphere's
+angular radius, ends the shooting.  Photons are ordinary rays traced through the scene (the
+integrator's hits, pigments, reflectivity and refraction): they go on only from the target (and
+pass-through objects on the way to it), by reflection and refraction as the object's and the
+light's photons flags allow, and each is stored wherever it lands after its first bounce, with
+its colour times spread^2 times the distance travelled squared (``photon_map.py``).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from .. import integrator as I
+from .. import lighting as L
+from ..layers import entries
+from ..patterns.surface import Surface
+from ..pigments import pigment_colors, transmitted_filter
+from ..compiled.layout import FINISH, LIGHT
+from ..tolerances import MAX_DISTANCE
+from .random import ShootingRandom
+from .settings import NO_FLAGS
+from .targets import Target, TextureFlags
+
+EPSILON = 1e-10
+AUTOSTOP_NONE = -1
+
+
+@dataclass
+class Stored:
+    """Photons as stored: where they landed (N, 3), their colour (N, 3), the unit direction back to
+    where their last leg began (N, 3)."""
+    point: np.ndarray
+    color: np.ndarray
+    toward: np.ndarray
+
+    @classmethod
+    def empty(cls):
+        return cls(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3)))
+
+
+def _frame(light_pos, target: Target):
+    """(unit direction to the target's centre, a unit vector across it, the distance): POV-Ray's
+    shooting frame (the cross with z, or with y where the direction is nearly along z)."""
+    toctr = target.center - light_pos
+    dist = float(np.linalg.norm(toctr))
+    toctr = toctr / dist if dist > 0 else np.array([0.0, 0.0, 1.0])
+    up = np.array([0.0, 1.0, 0.0]) if abs(abs(toctr[2]) - 1.0) < 0.1 else np.array([0.0, 0.0, 1.0])
+    left = np.cross(toctr, up)
+    left = left / np.linalg.norm(left)
+    return toctr, left, dist
+
+
+def _rotate(v, axis, angle):
+    """Vectors ``v`` (N, 3) turned by ``angle`` (N,) about the unit ``axis`` (POV-Ray's axis rotation)."""
+    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
+    return v * c + np.cross(axis, v) * s + np.outer(v @ axis, axis) * (1.0 - c)
+
+
+def directions(light_pos, target: Target, spacing, jitter, rand: ShootingRandom):
+    """(unit directions (N, 3), the ring of each (N,), the rings' theta (R,), the draws each ring
+    took (R,), the spread, the sphere's angular radius) of the photons from ``light_pos`` at
+    ``target``, POV-Ray's rings in order; ``rand`` advances past them all."""
+    toctr, left, dist = _frame(light_pos, target)
+    spread = target.density * spacing
+    rad = target.radius
+    if dist >= rad:
+        spread /= dist
+        maxtheta = float(np.arcsin(rad / dist))
+    else:
+        spread /= rad
+        maxtheta = np.pi
+    dtheta = float(np.arctan(spread))
+    out, ring, thetas, draws = [], [], [], []
+    theta, k = 0.0, 0
+    while theta < maxtheta:
+        dphi = 2.0 * np.pi if theta < EPSILON else dtheta / np.sin(theta)
+        minphi = -np.pi + dphi * rand.next() * 0.5
+        maxphi = np.pi - dphi / 2.0 + (minphi + np.pi)
+        phis = []
+        phi = minphi
+        while phi < maxphi:
+            phis.append(phi)
+            phi += dphi
+        r = rand.take(2 * len(phis)).reshape(-1, 2)
+        jitphi = np.array(phis) + dphi * (r[:, 0] - 0.5) * jitter
+        jittheta = theta + dtheta * (r[:, 1] - 0.5) * jitter
+        v = -np.sin(jittheta)[:, None] * left + np.cos(jittheta)[:, None] * toctr
+        out.append(_rotate(v, toctr, jitphi))
+        ring.append(np.full(len(phis), k))
+        thetas.append(theta)
+        draws.append(1 + 2 * len(phis))
+        theta += dtheta
+        k += 1
+    if not out:
+        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0), np.zeros(0, np.int64), spread, maxtheta
+    return (np.concatenate(out), np.concatenate(ring), np.array(thetas), np.array(draws), spread, maxtheta)
+
+
+@dataclass
+class Legs:
+    """Photon rays in flight: origins, unit directions, colours, the trace level reached, weights, the
+    distance already travelled, interiors (-1 the air), whether the last hit let them pass through,
+    and the ring each left on."""
+    o: np.ndarray
+    d: np.ndarray
+    color: np.ndarray
+    level: np.ndarray
+    weight: np.ndarray
+    depth: np.ndarray
+    medium: np.ndarray
+    passed: np.ndarray
+    ring: np.ndarray
+
+    def rows(self, r):
+        return Legs(*(getattr(self, f)[r] for f in self.__dataclass_fields__))
+
+    @classmethod
+    def join(cls, parts):
+        return cls(*(np.concatenate([getattr(p, f) for p in parts]) for f in cls.__dataclass_fields__))
+
+
+def _switch(values, light_value):
+    """Per hit: whether photons reflect (or refract) there, from the texture's flags (1 on, 0 off,
+    -1 unset) and the light's (True, False, None): POV-Ray's merged rule."""
+    light_on, light_off = light_value is True, light_value is False
+    return ((values == 1) & (not light_off)) | (light_on & (values != 0))
+
+
+def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags, max_level, bailout, spread,
+                  rings_hit):
+    """Follow photon ``legs`` shot at target ``target`` through the scene; returns the photons stored
+    (``Stored``, before their spread and distance are applied), the distance each travelled and the
+    ring each left on.
+    ``rings_hit`` (R,) is set where a ring's photon reached the target first (for autostop)."""
+    stored_p, stored_c, stored_t, stored_depth, stored_ring = [], [], [], [], []
+    while len(legs.o):
+        live = (legs.level < max_level) & (legs.weight >= bailout)
+        legs = legs.rows(np.nonzero(live)[0])
+        if not len(legs.o):
+            break
+        ps.rays += len(legs.o)
+        legs.level = legs.level + 1
+        hit = I.closest_hit(ps, legs.o, legs.d, ps.min_hit, MAX_DISTANCE)
+        legs = legs.rows(np.nonzero(hit.found)[0])
+        hit_rows = np.nonzero(hit.found)[0]
+        if not len(hit_rows):
+            break
+        t = hit.t[hit_rows]
+        texture = hit.texture[hit_rows]
+        tex = np.where(texture < 0, 0, texture)
+        p = legs.o + t[:, None] * legs.d
+        # the first leg (and each after a pass-through object) goes on only from the target itself
+        checked = (legs.level == 1) | legs.passed
+        is_target = flags.is_target[tex]
+        ours = is_target & (flags.target[tex] == target)
+        through = checked & ~ours & flags.pass_through[tex]
+        stopped = checked & ~ours & ~flags.pass_through[tex]
+        reached = checked & ours
+        if reached.any():
+            rings_hit[legs.ring[reached]] = True
+        keep = np.nonzero(~stopped)[0]
+        legs, t, tex, p, through = legs.rows(keep), t[keep], tex[keep], p[keep], through[keep]
+        normal = hit.normal[hit_rows][keep]
+        ppoint = np.where((texture[keep] < 0)[:, None], p, hit.ppoint[hit_rows][keep])
+        if not len(keep):
+            break
+        color = legs.color.copy()
+        table = ps.table
+        hit_interior = table.interior[tex]
+        if table.interiors:
+            # light fading inside the interior the photon leaves (only with a fade_power, as for shadows)
+            leaving = (legs.medium >= 0) & (legs.medium == hit_interior)
+            color *= I.fade(table, np.where(leaving, legs.medium, -1), t, shadow=True)
+        depth = legs.depth + t
+        store = (legs.level > 1) & ~legs.passed & flags.collect[tex]
+        if store.any():
+            stored_p.append(p[store])
+            stored_c.append(color[store])
+            stored_t.append(L.normalize(legs.o[store] - p[store]))
+            stored_depth.append(depth[store])
+            stored_ring.append(legs.ring[store])
+        children = []
+        # pass-through objects: straight on, into or out of their interior
+        if through.any():
+            r = np.nonzero(through)[0]
+            inside = legs.medium[r] == hit_interior[r]
+            medium = np.where(hit_interior[r] < 0, legs.medium[r], np.where(inside, -1, hit_interior[r]))
+            children.append(Legs(p[r], legs.d[r], color[r], legs.level[r], legs.weight[r], depth[r], medium,
+                                 np.ones(len(r), bool), legs.ring[r]))
+        rest = np.nonzero(~through)[0]
+        if len(rest):
+            children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
+                                 ppoint[rest], flags, light_flags, bailout)
+        legs = Legs.join(children) if children else legs.rows(np.zeros(0, np.int64))
+    if not stored_p:
+        return Stored.empty(), np.zeros(0), np.zeros(0, np.int64)
+    return Stored(np.concatenate(stored_p), np.concatenate(stored_c), np.concatenate(stored_t)), \
+        np.concatenate(stored_depth), np.concatenate(stored_ring)
+
+
+def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout):
+    """The legs photons go on with from surfaces (``tex``, raw ``normal``): refracted through the
+    layers' filter, reflected by each layer's reflectivity, as the photons flags allow."""
+    d = legs.d
+    raw = L.face_forward(L.normalize(normal), d)
+    e = entries(ps, tex, ppoint, Surface(p, raw, d))
+    r = e.row
+    n = len(r)
+    share = e.weight[:, None]
+    filt = np.ones((n, 3))
+    trans = np.ones(n)
+    top = raw[r]
+    layer_normals, reflected = [], []
+    for k in range(e.layers.shape[1]):
+        a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
+        if not len(a):
+            break
+        lt = e.layers[a, k]
+        lnormal = I.perturbed_normals(ps, lt, e.point[a], raw[r][a]) if ps.normal_frames else raw[r][a]
+        pigment = pigment_colors(ps, lt, e.point[a], Surface(p[r][a], lnormal, d[r][a]))
+        if k == 0:
+            top = top.copy()
+            top[a] = lnormal
+        refl, _ = I.reflectivity(ps, lt, L.dot(lnormal, -d[r][a]), legs.medium[r][a], pigment)
+        reflected.append((a, refl, lnormal, legs.weight[r][a] * trans[a], lt))
+        filt[a] *= transmitted_filter(pigment)
+        conserve = ps.table.finish[lt, FINISH.CONSERVE_ENERGY] != 0
+        if conserve.any():
+            filt[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
+        trans[a] = np.minimum(1.0, np.abs(filt[a] @ I.GREY))
+    out = []
+    owner = e.owner
+    base = legs.rows(r)
+    base_color = color[r] * share
+    base_depth = depth[r]
+    total = np.zeros(n, bool)
+    refract = _switch(flags.refraction[owner], light_flags.refraction) & (ps.table.interior[owner] >= 0) & (trans > bailout)
+    if refract.any():
+        g = np.nonzero(refract)[0]
+        w = base.weight[g] * np.abs(filt[g]).max(axis=1)
+        direction, medium, _, bends, tir = I.refraction(ps.table, d[r][g], top[g], owner[g], base.medium[g])
+        total[g] = tir
+        go = ~tir
+        if go.any():
+            s = g[go]
+            out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s], base.level[s], w[go], base_depth[s],
+                            medium[go], np.zeros(len(s), bool), base.ring[s]))
+        if tir.any():
+            s = g[tir]
+            mirror = L.normalize(I.reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
+            out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
+                            np.zeros(len(s), bool), base.ring[s]))
+    mirrors = _switch(flags.reflection[owner], light_flags.reflection)
+    for a, refl, lnormal, w, lt in reflected:
+        # after total internal reflection, layers with the top layer's normal reflect nothing more
+        same = np.all(np.abs(lnormal - top[a]) <= EPSILON, axis=1)
+        go = mirrors[a] & refl.any(axis=1) & ~(total[a] & same)
+        if not go.any():
+            continue
+        s = a[go]
+        exponent = ps.table.finish[lt[go], FINISH.EXPONENT]
+        c = base_color[s]
+        c = refl[go] * np.where(exponent[:, None] != 1.0, np.power(c, exponent[:, None]), c)
+        mirror = L.normalize(I.reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
+        out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
+                        base.medium[s], np.zeros(len(s), bool), base.ring[s]))
+    return out
+
+
+def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacing) -> Stored:
+    """Every light's photons at every target, stored (colours scaled as POV-Ray stores them)."""
+    rand = ShootingRandom()
+    parts = []
+    for light_index, light in enumerate(ps.lights):
+        light_flags = getattr(light, "photons", None) or NO_FLAGS
+        for target in targets:
+            if not (target.flags.refracts(light_flags) or target.flags.reflects(light_flags)):
+                continue
+            parts.append(_shoot_at(ps, settings, light_index, light, light_flags, target, flags, max_level,
+                                   bailout, spacing, rand))
+    if not parts:
+        return Stored.empty()
+    return Stored(*(np.concatenate([getattr(s, f) for s in parts]) for f in ("point", "color", "toward")))
+
+
+def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_level, bailout, spacing, rand):
+    """The photons of light ``k`` shot at ``target``, stored."""
+    start = rand.index
+    origin = np.asarray(light.location, dtype=np.float64)
+    d, ring, thetas, draws, spread, maxtheta = directions(origin, target, spacing, settings.jitter, rand)
+    if not len(d):
+        return Stored.empty()
+    # spotlights' cones (fading goes by the distance photons travel, when they are stored)
+    spec = ps.light_spec[k:k + 1].copy()
+    spec[0, LIGHT.FADES] = 0.0
+    att = L.lights_toward(ps.light_positions[k:k + 1], spec, origin + d)[2][0]
+    color = np.asarray(light.color, dtype=np.float64)[None, :] * att[:, None]
+    lit = att >= 0.00001
+    rows = np.nonzero(lit)[0]
+    n = len(rows)
+    legs = Legs(np.broadcast_to(origin, (n, 3)).copy(), d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
+                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows])
+    rings_hit = np.zeros(len(thetas), bool)
+    stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread, rings_hit)
+    # autostop: the first ring past the autostop angle that reached nothing, once some ring did, ends it
+    ever = np.cumsum(rings_hit) > 0
+    stop = np.nonzero(ever & ~rings_hit & (thetas > settings.autostop * maxtheta))[0]
+    if len(stop):
+        last = stop[0]
+        rand.index = (start + int(draws[:last + 1].sum())) % len(rand.table)
+        keep = photon_ring <= last
+        stored = Stored(stored.point[keep], stored.color[keep], stored.toward[keep])
+        depth = depth[keep]
+    scale = spread * spread * (depth * depth)
+    if light.fade_power > 0 and abs(light.fade_distance) > EPSILON:
+        scale = scale * 2.0 / (1.0 + np.power(depth / light.fade_distance, light.fade_power))
+    return Stored(stored.point, stored.color * scale[:, None], stored.toward)

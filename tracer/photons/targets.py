@@ -1,0 +1,105 @@
+"""Which objects photons are shot at, and each texture id's photon flags.
+
+POV-Ray promotes an object's photons { } flags to everything inside it (a CSG's members, an
+instance's object), the outer object's settings winning; photons are shot at the outermost
+targets, at the sphere around each one's bounding box.  Hits carry texture ids, so the flags are
+gathered per texture id (every node's, and the layers of its layered textures and maps).
+"""
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+
+from .settings import NO_FLAGS, PhotonFlags
+
+
+@dataclass
+class Target:
+    """An object photons are shot at: its bounding sphere (world space) and spacing multiplier."""
+    index: int
+    center: np.ndarray
+    radius: float
+    density: float
+    flags: PhotonFlags
+
+
+@dataclass
+class TextureFlags:
+    """Photon flags per texture id (arrays of length T)."""
+    target: np.ndarray          # the index of the outermost target the texture belongs to, -1 none
+    pass_through: np.ndarray
+    collect: np.ndarray
+    refraction: np.ndarray      # 1 on, 0 off, -1 unset
+    reflection: np.ndarray
+    is_target: np.ndarray
+
+
+def _promoted(parent: PhotonFlags | None, own: PhotonFlags | None) -> PhotonFlags | None:
+    """A member's flags: its own, overridden by those its parent sets (POV-Ray's Post_Process)."""
+    if parent is None:
+        return own
+    out = dataclasses.replace(own if own is not None else NO_FLAGS)
+    if parent.target > 0:
+        out.target = parent.target
+    out.pass_through = out.pass_through or parent.pass_through
+    if parent.reflection is not None:
+        out.reflection = parent.reflection
+    if parent.refraction is not None:
+        out.refraction = parent.refraction
+    if not parent.collect:
+        out.collect = False
+    return out
+
+
+def _world_bounds(node, chain):
+    """The node's bounding box (lo, hi) in world space (``chain``: its ancestors' transforms, inner first)."""
+    b = node.bounds()
+    if b is None:
+        return None
+    lo, hi = b
+    for t in chain:
+        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
+        p = t.point(corners)
+        lo, hi = p.min(axis=0), p.max(axis=0)
+    return lo, hi
+
+
+def find_targets(ps):
+    """(the targets (``Target``), ``TextureFlags``) of the prepared scene ``ps``."""
+    count = len(ps.table.textures)
+    flags = TextureFlags(np.full(count, -1, np.int64), np.zeros(count, bool), np.ones(count, bool),
+                         np.full(count, -1, np.int64), np.full(count, -1, np.int64), np.zeros(count, bool))
+    targets = []
+    owners = ps.composites.owners
+
+    def mark(node, f: PhotonFlags | None, target: int):
+        tid = node.texture_id
+        ids = [tid] + [layer for layer, owner in owners.items() if owner == tid] if tid >= 0 else []
+        for t in ids:
+            if f is not None:
+                flags.pass_through[t] = f.pass_through
+                flags.collect[t] = f.collect
+                flags.refraction[t] = -1 if f.refraction is None else int(f.refraction)
+                flags.reflection[t] = -1 if f.reflection is None else int(f.reflection)
+                flags.is_target[t] = f.target > 0
+            flags.target[t] = target
+
+    def visit(node, parent_flags, target, chain):
+        f = _promoted(parent_flags, getattr(node, "photons", None))
+        if target < 0 and f is not None and f.target > 0:
+            bounds = _world_bounds(node, chain)
+            if bounds is not None:
+                lo, hi = (np.asarray(x, dtype=np.float64) for x in bounds)
+                center = lo + (hi - lo) / 2.0
+                targets.append(Target(len(targets), center, float(np.linalg.norm(center - lo)), f.target, f))
+                target = len(targets) - 1
+        mark(node, f, target)
+        inner = [node.transform] + chain
+        for child in node.children():
+            visit(child, f, target, inner)
+
+    for obj in ps.scene.objects:
+        visit(obj, None, -1, [])
+    return targets, flags
