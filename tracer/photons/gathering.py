@@ -23,24 +23,68 @@ CHUNK = 2048
 
 def gather(pmap, points, normals, size):
     """(indices (N, K) of gathered photons, -1 padding; count (N,); radius (N,)) around ``points``
-    within ``size`` (scalar or (N,)), by POV-Ray's flattened distance."""
+    within ``size`` (scalar or (N,)), by POV-Ray's flattened distance.
+
+    The kd-tree gives the Euclidean nearest; the flattened distance is never shorter, so a point's
+    gather is complete once the farthest candidate is at least as far as its k-th flattened one;
+    elsewhere every photon within that distance is taken from the tree."""
     k = pmap.settings.max_gather
-    want = min(2 * k, len(pmap))
     size = np.broadcast_to(np.asarray(size, dtype=np.float64), (len(points),))
+    want = min(k + 1, len(pmap))
     dist, idx = pmap.tree.query(points, k=want, distance_upper_bound=float(size.max()), workers=2)
     dist, idx = dist.reshape(len(points), want), idx.reshape(len(points), want)
     found = np.isfinite(dist)
-    safe = np.where(found, idx, 0)
-    offset = pmap.point[safe] - points[:, None, :]
+    offset = pmap.point[np.where(found, idx, 0)] - points[:, None, :]
     flat = dist * dist * (1.0 + 16.0 * np.abs(np.einsum("nkj,nj->nk", offset, normals)))
     flat = np.where(found & (flat < (size * size)[:, None]), flat, np.inf)
-    order = np.argsort(flat, axis=1, kind="stable")[:, :k]
-    nearest = np.take_along_axis(flat, order, axis=1)
-    kept = np.isfinite(nearest)
-    count = kept.sum(axis=1)
+    order = np.argsort(flat, axis=1, kind="stable")
+    flat, idx = np.take_along_axis(flat, order, axis=1), np.take_along_axis(idx, order, axis=1)
     inside = np.isfinite(flat).sum(axis=1)
-    radius = np.where(inside > k, np.sqrt(np.where(kept, nearest, 0.0).max(axis=1)), size)
-    chosen = np.where(kept, np.take_along_axis(idx, order, axis=1), -1)
+    count = np.minimum(inside, k)
+    chosen = np.where(np.arange(k)[None, :] < count[:, None], _columns(idx, k), -1)
+    kth = np.where(count > 0, flat[np.arange(len(points)), np.maximum(count - 1, 0)], 0.0)
+    radius = np.where(inside > k, np.sqrt(kth), size).astype(np.float64)
+    bound = np.where(count >= k, kth, size * size)
+    last = dist[:, -1]
+    again = np.nonzero(np.isfinite(last) & (last * last < bound))[0]
+    if len(again):
+        # all the photons the k-th flattened distance could reach
+        balls = pmap.tree.query_ball_point(points[again], np.sqrt(bound[again]), workers=2)
+        lengths = np.array([len(b) for b in balls])
+        cand = np.concatenate([np.asarray(b, np.int64) for b in balls])
+        rows = np.repeat(np.arange(len(again)), lengths)
+        c2, n2, r2 = _nearest_flat(pmap, points[again], normals[again], size[again], k, rows, cand)
+        chosen[again], count[again], radius[again] = c2, n2, r2
+    return chosen, count, radius
+
+
+def _columns(a, k):
+    """The first ``k`` columns of ``a``, padded with -1."""
+    if a.shape[1] >= k:
+        return a[:, :k]
+    return np.concatenate([a, np.full((len(a), k - a.shape[1]), -1, a.dtype)], axis=1)
+
+
+def _nearest_flat(pmap, points, normals, size, k, rows, cand):
+    """From candidate photons ``cand`` of rows ``rows``: (the k flattened nearest within ``size``
+    (N, k), their count, the gather radius)."""
+    n = len(points)
+    offset = pmap.point[cand] - points[rows]
+    flat = (offset * offset).sum(axis=1) * (1.0 + 16.0 * np.abs(np.einsum("ij,ij->i", offset, normals[rows])))
+    ok = flat < size[rows] ** 2
+    rows, cand, flat = rows[ok], cand[ok], flat[ok]
+    order = np.lexsort((flat, rows))
+    rows, cand, flat = rows[order], cand[order], flat[order]
+    inside = np.bincount(rows, minlength=n)
+    start = np.concatenate([[0], np.cumsum(inside)[:-1]])
+    rank = np.arange(len(rows)) - start[rows]
+    keep = rank < k
+    chosen = np.full((n, k), -1, np.int64)
+    chosen[rows[keep], rank[keep]] = cand[keep]
+    count = np.minimum(inside, k)
+    kth = np.where(count > 0, flat[np.minimum(start + np.maximum(count - 1, 0), max(len(flat) - 1, 0))]
+                   if len(flat) else 0.0, 0.0)
+    radius = np.where(inside > k, np.sqrt(kth), size)
     return chosen, count, radius
 
 
