@@ -400,14 +400,16 @@ GREY = np.array([0.297, 0.589, 0.114])
 
 
 def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,
-                  solid=None, light_index=None):
+                  solid=None, photons=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
     crosses, as the light does, and dimmed by their media; by the atmosphere's
     too where ``atmosphere``, and by the fog where ``fogged``: the light's media_attenuation).
-    Photon targets that refract the photons of light ``light_index`` stop it: the photons bring it.
+    ``photons``: (per texture id, whether a blocker stops the light because photons bring it instead,
+    per ray, whether its lit surface collects photons), as POV-Ray (targets refracting the light's
+    photons), or None.
     """
     n = len(p)
     light = np.ones((n, 3))
@@ -458,8 +460,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit])
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
-        if ps.photon_shadows is not None and light_index is not None:
-            stop = ps.photon_shadows[light_index, tex]
+        if photons is not None:
+            stop = photons[0][tex] & photons[1][rows]
             kept, opaque = np.where(stop[:, None], 0.0, kept), opaque | stop
         light[rows] *= kept
         if ps.table.interiors:
@@ -527,7 +529,7 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
-                       solid=None):
+                       solid=None, collects=None):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -550,7 +552,8 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         m = int(asked[0])
         passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
                                None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
-                               None if solid is None else solid[s_task[:m]], light_index=k)
+                               None if solid is None else solid[s_task[:m]],
+                               None if collects is None else (ps.photon_shadows[k], collects[s_task[:m]]))
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -574,10 +577,12 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None):
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None,
+                    collects=None):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
-    (``lighting.lights_toward``)."""
+    (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
+    (``shadow_filter``), None without photons."""
     lit = L.dot(n, l) >= L.HORIZON
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
@@ -594,10 +599,12 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         dims = bool(ps.atmosphere) and light.media_attenuation
         fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
         if ps.light_spec[k, LIGHT.AREA] != 0:
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within,
+                                             None if collects is None else collects[rows])
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within, light_index=k)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within,
+                                   None if collects is None else (ps.photon_shadows[k], collects[rows]))
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
@@ -619,7 +626,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid)
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
+                            None if ps.photon_shadows is None else ps.photon_collect[tex])
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()

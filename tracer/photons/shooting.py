@@ -274,8 +274,12 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
 
 
 def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacing) -> Stored:
-    """Every light's photons at every target, stored (colours scaled as POV-Ray stores them)."""
-    rand = ShootingRandom()
+    """Every light's photons at every target, stored (colours scaled as POV-Ray stores them).
+
+    POV-Ray shoots each light-target combination on one of its threads, each thread drawing from
+    its own copy of the random table: povc gives each combination a fresh copy, as POV-Ray does
+    when it has at least as many threads as combinations (with fewer, a thread goes on to the next
+    combination with its draws so far, in an order that depends on timing)."""
     parts = []
     for light_index, light in enumerate(ps.lights):
         light_flags = getattr(light, "photons", None) or NO_FLAGS
@@ -283,7 +287,7 @@ def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacin
             if not (target.flags.refracts(light_flags) or target.flags.reflects(light_flags)):
                 continue
             parts.append(_shoot_at(ps, settings, light_index, light, light_flags, target, flags, max_level,
-                                   bailout, spacing, rand))
+                                   bailout, spacing, ShootingRandom()))
     if not parts:
         return Stored.empty()
     return Stored(*(np.concatenate([getattr(s, f) for s in parts]) for f in ("point", "color", "toward")))

@@ -1,0 +1,151 @@
+"""Photons (tracer/photons, sdl/compiler/photons.py): the blocks as read, POV-Ray's random numbers and
+packing, the photons shot, and images against POV-Ray.
+
+POV-Ray measured against itself (160x120, POV-Ray 3.7.0, this machine):
+* one light and one target (GLASS below): +WT1, +WT2 and a second +WT1 give identical images,
+  with and without jitter: POV-Ray's photons are deterministic there, so povc must match as any
+  deterministic feature does.
+* two targets (scenes/75_photons.pov): each light-target combination is shot on one of POV-Ray's
+  threads, each thread drawing from a fresh copy of the random table.  +WT2 and +WT4 agree to the
+  pixel and povc (a fresh copy per combination) agrees with them (99.95%); +WT1 (one thread goes on
+  drawing for the second target) differs from +WT2 by 0.125% of pixels beyond 2/255.  Without an
+  explicit gather radius, POV-Ray estimates it by sampling photons at C rand() indices into its
+  kd-tree, whose order depends on which thread shot what: +WT1 against +WT2 then agree on 98.2% of
+  pixels only, so the project scene sets its radius.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+from sdl import load_scene
+from sdl.errors import SceneError
+from tracer.photons.photon_map import packed_colors, packed_directions
+from tracer.photons.random import CRandom, ShootingRandom, shooting_table
+from tracer.photons.settings import PhotonFlags
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+GLASS = """#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.02 } }
+camera { location <0, 3, -5> look_at <0, 0.5, 0> angle 40 }
+light_source { <4, 8, -3> color rgb 1 }
+plane { y, 0 pigment { color rgb <0.9, 0.85, 0.8> } finish { diffuse 0.8 ambient 0.1 } }
+sphere { <0, 1, 0>, 1
+  pigment { color rgbf <1, 1, 1, 0.95> }
+  finish { ambient 0 diffuse 0 phong 0.8 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection off }
+}
+"""
+
+
+def _load(tmp_path, text):
+    path = tmp_path / "scene.pov"
+    path.write_text(text)
+    return load_scene(path)
+
+
+def test_the_blocks_are_read_with_povray_defaults(tmp_path):
+    scene = _load(tmp_path, """global_settings { photons { count 20000 gather 10, 50 jitter 0 autostop 0.2
+        expand_thresholds 0.1, 30 max_trace_level 7 radius 0.3, 2 } }
+        light_source { <0, 5, 0> color rgb 1 photons { refraction on reflection off } }
+        sphere { 0, 1 photons { target 0.5 refraction on collect off } }""")
+    s = scene.settings.photons
+    assert (s.count, s.min_gather, s.max_gather, s.jitter, s.autostop) == (20000, 10, 50, 0.0, 0.2)
+    assert (s.expand_tolerance, s.expand_min, s.max_trace_level, s.radius, s.radius_multiplier) == (0.1, 30, 7, 0.3, 2)
+    assert scene.lights[0].photons == PhotonFlags(refraction=True, reflection=False)
+    assert scene.objects[0].photons == PhotonFlags(target=0.5, refraction=True, collect=False)
+    default = _load(tmp_path, "global_settings { photons { spacing 0.1 } }").settings.photons
+    assert (default.min_gather, default.max_gather, default.jitter, default.autostop) == (20, 100, 0.4, 0.5)
+    assert (default.expand_tolerance, default.expand_min, default.radius) == (0.2, 35, -1.0)
+
+
+def test_flags_merge_as_povray_merges_them():
+    """Photons reflect or refract where the object says on and the light not off, or the light on
+    and the object not off."""
+    light_on, light_off, unset = PhotonFlags(refraction=True), PhotonFlags(refraction=False), PhotonFlags()
+    assert PhotonFlags(refraction=True).refracts(unset) and not PhotonFlags(refraction=True).refracts(light_off)
+    assert unset.refracts(light_on) and not PhotonFlags(refraction=False).refracts(light_on)
+    assert not unset.refracts(unset)
+
+
+def test_gather_zero_turns_photons_off(tmp_path):
+    assert _load(tmp_path, "global_settings { photons { spacing 0.1 gather 0, 0 } }").settings.photons is None
+
+
+@pytest.mark.parametrize("block, message", [
+    ("photons { spacing 0.1 gather 30, 20 }", "min_gather_count must be less than max_gather_count."),
+    ("photons { spacing 0.1 media 100 }", "photons in media (photons { media }) are not supported yet"),
+    ("photons { spacing 0.1 load_file \"p.ph\" }", "photons { load_file }"),
+    ("photons { spacing 0.1 save_file \"p.ph\" }", "photons { save_file }"),
+    ("photons { spacing -1 }", "spacing } must be greater than zero"),
+])
+def test_bad_or_unsupported_settings_are_reported_at_their_place(tmp_path, block, message):
+    with pytest.raises(SceneError) as e:
+        _load(tmp_path, f"global_settings {{\n {block} }}")
+    assert message in str(e.value) and "scene.pov:2:" in str(e.value)
+
+
+def test_photons_from_parallel_lights_are_refused(tmp_path):
+    with pytest.raises(SceneError) as e:
+        _load(tmp_path, "global_settings { photons { spacing 0.1 } }\n"
+                        "light_source { <0, 5, 0> color rgb 1 parallel point_at 0 }")
+    assert "photons from a parallel or cylinder light_source are not supported yet" in str(e.value)
+
+
+def test_random_numbers_are_povrays():
+    """The shooting table is boost's mt19937 (default seed) over 2**32; the radius estimate uses
+    glibc's rand() seeded with 1 (its first outputs are well known)."""
+    assert shooting_table()[0] == 3499211612 / 2 ** 32
+    r = ShootingRandom()
+    assert r.next() == shooting_table()[1]              # the generator starts at the second entry
+    assert np.array_equal(r.take(3), shooting_table()[2:5])
+    c = CRandom(1)
+    assert [c.next() for _ in range(3)] == [1804289383, 846930886, 1681692777]
+
+
+def test_photons_are_packed_as_povray_packs_them():
+    """Colours: 8-bit mantissas over a shared exponent (a colour comes back within 1/256 of its
+    brightest part); directions: theta and phi in steps of pi / 127."""
+    color = np.array([[0.3, 0.2, 0.1], [1e-3, 5e-4, 0.0], [0.0, 0.0, 0.0]])
+    packed = packed_colors(color)
+    assert np.all(packed <= color + 1e-12) and np.all(color - packed <= color.max(axis=1, keepdims=True) / 128)
+    assert packed[1, 2] == 0 and not packed[2].any()
+    d = np.array([[0.0, 1.0, 0.0], [0.6, -0.8, 0.0], [0.0, 0.0, -1.0]])
+    back = packed_directions(d)
+    assert np.allclose(np.linalg.norm(back, axis=1), 1.0)
+    assert np.all(np.einsum("ij,ij->i", back, d) > np.cos(2 * np.pi / 127))
+
+
+def test_povc_stores_the_photons_povray_stores(tmp_path):
+    """POV-Ray 3.7.0 reports "Surface photons stored: 15575" for GLASS (and 8322 shot before
+    autostop): the same rings, draws, refractions and stops give the same count."""
+    from tracer import photons
+    from tracer.prepared_scene import PreparedScene
+    ps = PreparedScene(_load(tmp_path, GLASS))
+    photons.prepare(ps)
+    assert len(ps.photon_map) == 15575
+    # every photon lies on the floor or on the sphere (stored where it left the glass)
+    p = ps.photon_map.point
+    on_sphere = np.abs(np.linalg.norm(p - [0, 1, 0], axis=1) - 1) < 1e-6
+    assert np.all(on_sphere | (np.abs(p[:, 1]) < 1e-6)) and on_sphere.any()
+
+
+def test_a_glass_caustic_matches_povray(render_both, tmp_path):
+    """One light, one target: POV-Ray is deterministic (see above).  With POV-Ray's own estimate
+    of the gather radius (photons sampled at rand() indices into its kd-tree, whose order povc
+    does not reproduce) 99.55% of pixels are within 2/255 at 160x120."""
+    path = tmp_path / "glass.pov"
+    path.write_text(GLASS)
+    reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    # the caustic is there: the floor under the sphere is brighter than without photons
+    assert reference[80:100, 60:100].mean() > 40
+
+
+def test_the_photon_scene_matches_povray_at_320x240(render_both):
+    reference, ours = render_both(SCENES / "75_photons.pov", 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
