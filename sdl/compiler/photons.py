@@ -129,8 +129,9 @@ class PhotonRules:
     def ph_pass_through(self, c):
         return "pass_through", True if c[0] is None else int(self._float(c, 0, "pass_through")) != 0
 
-    def ph_split_union(self, c):
-        return "split_union", self._float(c, 0, "split_union") > 0.0
+    def split_union(self, c):
+        # an object modifier: whether POV-Ray links a union's members to the scene one by one
+        return ObjectPhotons([("split_union", int(self._float(c, 0, "split_union")) != 0)])
 
     def ph_area_light(self, c):
         return "area_light", True
@@ -142,9 +143,6 @@ def object_flags(mod: ObjectPhotons, flags: PhotonFlags | None, fail) -> PhotonF
     for name, value in mod.items:
         if name == "target":
             flags.target = max(value, 0.0)
-        elif name == "split_union":
-            if not value:
-                fail("photons { split_union off } is not supported yet")
         else:
             setattr(flags, name, value)
     if flags.pass_through and flags.target > 0 and flags.refraction is not False:

@@ -33,6 +33,7 @@ class PhotonFlags:
     collect: bool = True
     pass_through: bool = False
     area_light: bool = False        # lights: shoot from every point of the area light
+    split_union: bool = True        # a union's members are POV-Ray's objects (targets) one by one
 
     def refracts(self, light: "PhotonFlags") -> bool:
         """Whether photons of ``light`` refract through this object (POV-Ray's merged flags)."""

@@ -227,8 +227,10 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         if k == 0:
             top = top.copy()
             top[a] = lnormal
-        refl, _ = I.reflectivity(ps, lt, L.dot(lnormal, -d[r][a]), legs.medium[r][a], pigment)
-        reflected.append((a, refl, lnormal, legs.weight[r][a] * trans[a], lt))
+        refl, factor = I.reflectivity(ps, lt, L.dot(lnormal, -d[r][a]), legs.medium[r][a], pigment)
+        # POV-Ray's photons weigh a reflection by the reflectivity's weight factor and again by the
+        # reflected colour's brightest part
+        reflected.append((a, refl, lnormal, legs.weight[r][a] * trans[a] * factor, lt))
         filt[a] *= transmitted_filter(pigment)
         conserve = ps.table.finish[lt, FINISH.CONSERVE_ENERGY] != 0
         if conserve.any():
@@ -240,11 +242,14 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
     base_color = color[r] * share
     base_depth = depth[r]
     total = np.zeros(n, bool)
-    refract = _switch(flags.refraction[owner], light_flags.refraction) & (ps.table.interior[owner] >= 0) & (trans > bailout)
+    refract = _switch(flags.refraction[owner], light_flags.refraction) & (trans > bailout)
     if refract.any():
         g = np.nonzero(refract)[0]
         w = base.weight[g] * np.abs(filt[g]).max(axis=1)
         direction, medium, _, bends, tir = I.refraction(ps.table, d[r][g], top[g], owner[g], base.medium[g])
+        # every object of POV-Ray's has an interior: without one given, light goes straight through
+        plain = ps.table.interior[owner[g]] < 0
+        direction[plain], medium[plain], tir[plain] = d[r][g][plain], base.medium[g][plain], False
         total[g] = tir
         go = ~tir
         if go.any():

@@ -2,7 +2,8 @@
 
 POV-Ray promotes an object's photons { } flags to everything inside it (a CSG's members, an
 instance's object), the outer object's settings winning; photons are shot at the outermost
-targets, at the sphere around each one's bounding box.  Hits carry texture ids, so the flags are
+targets, at the sphere around each one's bounding box, a plain union's members being objects of
+their own (POV-Ray splits unions unless ``split_union off``).  Hits carry texture ids, so the flags are
 gathered per texture id (every node's, and the layers of its layered textures and maps).
 """
 from __future__ import annotations
@@ -12,6 +13,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..csg import Union
 from .settings import NO_FLAGS, PhotonFlags
 
 
@@ -86,8 +88,15 @@ def find_targets(ps):
                 flags.is_target[t] = f.target > 0
             flags.target[t] = target
 
-    def visit(node, parent_flags, target, chain):
-        f = _promoted(parent_flags, getattr(node, "photons", None))
+    def visit(node, parent_flags, target, chain, top):
+        own = getattr(node, "photons", None)
+        f = _promoted(parent_flags, own)
+        if top and type(node) is Union and (own is None or own.split_union):
+            # POV-Ray links a plain union's members to the scene one by one: each is an object
+            mark(node, f, -1)
+            for child in node.children():
+                visit(child, f, -1, [node.transform] + chain, True)
+            return
         if target < 0 and f is not None and f.target > 0:
             bounds = _world_bounds(node, chain)
             if bounds is not None:
@@ -98,8 +107,8 @@ def find_targets(ps):
         mark(node, f, target)
         inner = [node.transform] + chain
         for child in node.children():
-            visit(child, f, target, inner)
+            visit(child, f, target, inner, False)
 
     for obj in ps.scene.objects:
-        visit(obj, None, -1, [])
+        visit(obj, None, -1, [], True)
     return targets, flags
