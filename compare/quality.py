@@ -5,7 +5,7 @@ POV-Ray clips the level to 0..9 and turns it into a set of flags
 flag where the feature is computed (``backend/render/trace.cpp``).  Level 9
 (and 10, 11) is everything.  Level 8 drops the "volume" features (fog,
 rainbows, media), radiosity, photons and subsurface light: of those, povc
-draws fog and media, so level 8 is the scene without its fogs and media (the
+draws fog, media and photons, so level 8 is the scene without its fogs, media and photons (the
 others are refused when a scene uses them; ``tests/test_cli_povray_style.py``
 checks that they still are).  Levels 0-7 drop reflection, normals, refraction,
 area lights or shadows, or use quick colours, in ways spread through the
@@ -52,6 +52,8 @@ def at_quality(scene, level: int):
         scene.atmosphere = []
         for interior in _interiors(scene):
             interior.media = ()
+    if not flags(level) & QUALITY_FLAGS["radiosity and photons"]:
+        scene.settings.photons = None           # POV-Ray shoots no photons there
     return scene
 
 

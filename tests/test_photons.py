@@ -149,3 +149,11 @@ def test_the_photon_scene_matches_povray_at_320x240(render_both):
     reference, ours = render_both(SCENES / "75_photons.pov", 320, 240)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_quality_8_shoots_no_photons(tmp_path):
+    """POV-Ray's +Q8 drops photons with radiosity (its Q_ADVANCED_LIGHT flag)."""
+    from compare.quality import at_quality
+    scene = _load(tmp_path, GLASS)
+    assert at_quality(scene, 9).settings.photons is not None
+    assert at_quality(scene, 8).settings.photons is None
