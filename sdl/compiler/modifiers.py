@@ -159,7 +159,7 @@ class ModifierRules:
                 interior = mod
                 self._set_interior(node, mod)
             elif isinstance(mod, ObjectPhotons):
-                node.photons = object_flags(mod, getattr(node, "photons", None), lambda m, i=i: self.fail(i, m))
+                node.photons = object_flags(mod, getattr(node, "photons", None))
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
             elif isinstance(mod, ClipBy):

@@ -137,8 +137,8 @@ class PhotonRules:
         return "area_light", True
 
 
-def object_flags(mod: ObjectPhotons, flags: PhotonFlags | None, fail) -> PhotonFlags:
-    """The object's photon flags after its photons { } block ``mod`` (``fail(message)`` refuses)."""
+def object_flags(mod: ObjectPhotons, flags: PhotonFlags | None) -> PhotonFlags:
+    """The object's photon flags after its photons { } block (or split_union) ``mod``."""
     flags = PhotonFlags() if flags is None else dataclasses.replace(flags)
     for name, value in mod.items:
         if name == "target":
