@@ -172,6 +172,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if ps.radiosity is not None and ps.radiosity.active:
             lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
                                    through[a], weight[a])
+        if ps.photon_map is not None:
+            # the caustics' light (``tracer/photons/gathering.py``)
+            lit += ps.photon_map.light(ps, p[a], normal, raw[a], d[a], tex, pigment[:, :3],
+                                       1.0 - pigment[:, 3] - pigment[:, 4])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -323,23 +327,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     distance it travelled inside.
     """
     table = ps.table
+    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium)
+    ok = bends & ~total
     hit_interior = table.interior[tex]
-    leaving = (medium >= 0) & (medium == hit_interior)
-    new_medium = np.where(leaving, -1, hit_interior)
     # crossing a surface takes the ray into its interior's media, or out of them
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     new_media_in = media_in ^ table.media_bits[hit_interior]
-    iors = table.iors                                            # index -1 is the air
-    ratio = iors[medium] / iors[hit_interior]
-    ratio = np.where(leaving, iors[hit_interior], ratio)
-    direction = d.copy()
-    cos = -L.dot(d, n)                       # n faces the incoming ray
-    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
-    bends = np.abs(ratio - 1.0) >= 1e-10
-    total = bends & (k < 0)
-    ok = bends & ~total
-    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
-                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
     out = np.zeros((len(p), 3))
     # POV-Ray traces a ray going straight on (no change of index) at its parent's trace level
     for through, next_level in ((ok, level + 1), (~bends, level)):
@@ -358,6 +351,32 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
     return out
+
+
+def refraction(table: TextureTable, d, n, tex, medium):
+    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
+    from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
+    rays leave their interior, whether they bend, whether they are totally reflected instead).
+
+    The medium changes as POV-Ray tracks it: from the air into the hit object's interior, back out
+    when it hits the interior it is in, or from one interior into another; directions by Heckbert's
+    method (rays that do not bend, or are totally reflected, keep ``d``).
+    """
+    hit_interior = table.interior[tex]
+    leaving = (medium >= 0) & (medium == hit_interior)
+    new_medium = np.where(leaving, -1, hit_interior)
+    iors = table.iors                                            # index -1 is the air
+    ratio = iors[medium] / iors[hit_interior]
+    ratio = np.where(leaving, iors[hit_interior], ratio)
+    direction = d.copy()
+    cos = -L.dot(d, n)                       # n faces the incoming ray
+    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
+    bends = np.abs(ratio - 1.0) >= 1e-10
+    total = bends & (k < 0)
+    ok = bends & ~total
+    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
+                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
+    return direction, new_medium, leaving, bends, total
 
 
 def fade(table: TextureTable, medium, depth, *, shadow=False):
@@ -388,13 +407,16 @@ GREY = np.array([0.297, 0.589, 0.114])
 
 
 def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,
-                  solid=None):
+                  solid=None, photons=None):
     """Light (N, 3) reaching points ``p`` from a light along unit ``l`` at ``dist``.
 
     Opaque blockers stop it; transparent ones filter it, and the shadow ray
     goes on from each blocker to the light (fading through the interiors it
     crosses, as the light does, and dimmed by their media; by the atmosphere's
     too where ``atmosphere``, and by the fog where ``fogged``: the light's media_attenuation).
+    ``photons``: (per texture id, whether a blocker stops the light because photons bring it instead,
+    per ray, whether its lit surface collects photons), as POV-Ray (targets refracting the light's
+    photons), or None.
     """
     n = len(p)
     light = np.ones((n, 3))
@@ -448,6 +470,9 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows])
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
+        if photons is not None:
+            stop = photons[0][tex] & photons[1][rows]
+            kept, opaque = np.where(stop[:, None], 0.0, kept), opaque | stop
         light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
@@ -514,7 +539,7 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
-                       solid=None):
+                       solid=None, collects=None):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
@@ -537,7 +562,8 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         m = int(asked[0])
         passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
                                None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
-                               None if solid is None else solid[s_task[:m]])
+                               None if solid is None else solid[s_task[:m]],
+                               None if collects is None else (ps.photon_shadows[k], collects[s_task[:m]]))
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -561,10 +587,12 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
     return l, np.broadcast_to(ps.light_colors[:, None, :], l.shape), lit
 
 
-def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None):
+def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None,
+                    collects=None):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
-    (``lighting.lights_toward``)."""
+    (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
+    (``shadow_filter``), None without photons."""
     lit = L.dot(n, l) >= L.HORIZON
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
@@ -582,10 +610,12 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
         # radiosity's sample rays see area lights as point lights, as POV-Ray's do
         if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
-            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
+            reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within,
+                                             None if collects is None else collects[rows])
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
-            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within)
+            passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within,
+                                   None if collects is None else (ps.photon_shadows[k], collects[rows]))
             reach[rows] = reach[rows] * passed
             lit[rows[~passed.any(axis=1)]] = False
     return l, reach, lit
@@ -611,7 +641,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
-            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid)
+            _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
+                            None if ps.photon_shadows is None else ps.photon_collect[tex])
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()

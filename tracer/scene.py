@@ -159,6 +159,7 @@ class PointLight:
     # the fog dim it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
     media_attenuation: bool = False
+    photons: object = None          # its photons { } flags (tracer/photons/settings.py), or None
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -232,6 +233,7 @@ class Settings:
     irid_wavelength: np.ndarray = field(default_factory=lambda: np.array([0.70, 0.52, 0.48]))
     number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
     radiosity: object = None        # a ``tracer.radiosity.RadiositySettings``, or None: no radiosity
+    photons: object = None          # global_settings { photons { } } (tracer/photons/settings.py), or None
 
 
 @dataclass

@@ -23,6 +23,7 @@ from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile
 from .memory import keep_freed_memory
+from . import photons
 from .prepared_scene import PreparedScene
 from .radiosity.pretrace import pretrace
 from .scene import Scene
@@ -239,6 +240,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     ps = PreparedScene(scene)
     if ps.radiosity is not None:
         pretrace(ps, width, height)         # the radiosity cache, filled before the tiles share it
+    photons.prepare(ps)
     if tile_size is None:
         tile_size = scene_tile_size(scene)
     jobs = tiles(width, height, tile_size)

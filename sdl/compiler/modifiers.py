@@ -21,6 +21,7 @@ from .. import values
 from ..light import Light, LightUnion
 from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
                          flatten, layered)
+from .photons import ObjectPhotons, object_flags
 
 
 class Flag(str):
@@ -171,6 +172,8 @@ class ModifierRules:
                     mod = media_interior = copy.copy(mod)
                 interior = mod
                 self._set_interior(node, mod)
+            elif isinstance(mod, ObjectPhotons):
+                node.photons = object_flags(mod, getattr(node, "photons", None))
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
             elif isinstance(mod, ClipBy):

@@ -1,0 +1,156 @@
+"""Gathering photons at shading time: the light caustics bring to a surface (POV-Ray's
+ComputePhotonDiffuseLight and gatherPhotonsAdaptive).
+
+Around a hit, up to ``max_gather`` photons are gathered within the map's radius, by a distance
+flattened onto the surface (a photon off the tangent plane counts as farther: d^2 (1 + 16 |n.v|)
+with v the offset, unnormalised).  With fewer than ``min_gather`` the radius grows once by its
+step, kept where the density changed by less than ``expand_tolerance`` (or where fewer than
+``expand_min`` but some were found).  Each photon lights the point like a light from the
+direction it came, its colour divided by the cosine with the raw normal (at most 10x), and the
+sum is divided by the gathered disc's area, pi r^2; diffuse, phong and specular alike (the
+kernels' ``illuminate``, with one "light" per photon).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .. import compiled
+from .. import noise
+
+EPSILON = 1e-10
+CHUNK = 2048
+
+
+def gather(pmap, points, normals, size):
+    """(indices (N, K) of gathered photons, -1 padding; count (N,); radius (N,)) around ``points``
+    within ``size`` (scalar or (N,)), by POV-Ray's flattened distance.
+
+    The kd-tree gives the Euclidean nearest; the flattened distance is never shorter, so a point's
+    gather is complete once the farthest candidate is at least as far as its k-th flattened one;
+    elsewhere every photon within that distance is taken from the tree."""
+    k = pmap.settings.max_gather
+    size = np.broadcast_to(np.asarray(size, dtype=np.float64), (len(points),))
+    want = min(k + 1, len(pmap))
+    dist, idx = pmap.tree.query(points, k=want, distance_upper_bound=float(size.max()), workers=2)
+    dist, idx = dist.reshape(len(points), want), idx.reshape(len(points), want)
+    found = np.isfinite(dist)
+    offset = pmap.point[np.where(found, idx, 0)] - points[:, None, :]
+    flat = dist * dist * (1.0 + 16.0 * np.abs(np.einsum("nkj,nj->nk", offset, normals)))
+    flat = np.where(found & (flat < (size * size)[:, None]), flat, np.inf)
+    order = np.argsort(flat, axis=1, kind="stable")
+    flat, idx = np.take_along_axis(flat, order, axis=1), np.take_along_axis(idx, order, axis=1)
+    inside = np.isfinite(flat).sum(axis=1)
+    count = np.minimum(inside, k)
+    chosen = np.where(np.arange(k)[None, :] < count[:, None], _columns(idx, k), -1)
+    kth = np.where(count > 0, flat[np.arange(len(points)), np.maximum(count - 1, 0)], 0.0)
+    radius = np.where(inside > k, np.sqrt(kth), size).astype(np.float64)
+    bound = np.where(count >= k, kth, size * size)
+    last = dist[:, -1]
+    again = np.nonzero(np.isfinite(last) & (last * last < bound))[0]
+    if len(again):
+        # all the photons the k-th flattened distance could reach
+        balls = pmap.tree.query_ball_point(points[again], np.sqrt(bound[again]), workers=2)
+        lengths = np.array([len(b) for b in balls])
+        cand = np.concatenate([np.asarray(b, np.int64) for b in balls])
+        rows = np.repeat(np.arange(len(again)), lengths)
+        c2, n2, r2 = _nearest_flat(pmap, points[again], normals[again], size[again], k, rows, cand)
+        chosen[again], count[again], radius[again] = c2, n2, r2
+    return chosen, count, radius
+
+
+def _columns(a, k):
+    """The first ``k`` columns of ``a``, padded with -1."""
+    if a.shape[1] >= k:
+        return a[:, :k]
+    return np.concatenate([a, np.full((len(a), k - a.shape[1]), -1, a.dtype)], axis=1)
+
+
+def _nearest_flat(pmap, points, normals, size, k, rows, cand):
+    """From candidate photons ``cand`` of rows ``rows``: (the k flattened nearest within ``size``
+    (N, k), their count, the gather radius)."""
+    n = len(points)
+    offset = pmap.point[cand] - points[rows]
+    flat = (offset * offset).sum(axis=1) * (1.0 + 16.0 * np.abs(np.einsum("ij,ij->i", offset, normals[rows])))
+    ok = flat < size[rows] ** 2
+    rows, cand, flat = rows[ok], cand[ok], flat[ok]
+    order = np.lexsort((flat, rows))
+    rows, cand, flat = rows[order], cand[order], flat[order]
+    inside = np.bincount(rows, minlength=n)
+    start = np.concatenate([[0], np.cumsum(inside)[:-1]])
+    rank = np.arange(len(rows)) - start[rows]
+    keep = rank < k
+    chosen = np.full((n, k), -1, np.int64)
+    chosen[rows[keep], rank[keep]] = cand[keep]
+    count = np.minimum(inside, k)
+    kth = np.where(count > 0, flat[np.minimum(start + np.maximum(count - 1, 0), max(len(flat) - 1, 0))]
+                   if len(flat) else 0.0, 0.0)
+    radius = np.where(inside > k, np.sqrt(kth), size)
+    return chosen, count, radius
+
+
+def adaptive(pmap, points, normals):
+    """POV-Ray's adaptive gather: (indices (N, K), radius (N,))."""
+    s = pmap.settings
+    size = pmap.min_radius
+    idx, count, radius = gather(pmap, points, normals, size)
+    previous = count / (radius * radius)
+    previous = np.where(previous == 0, 1e-16, previous)
+    grow = np.nonzero(count < s.min_gather)[0]
+    if pmap.steps > 1 and len(grow):
+        wide, n2, r2 = gather(pmap, points[grow], normals[grow], size + pmap.radius_step)
+        density = n2 / (r2 * r2)
+        take = ((density - previous[grow]) / previous[grow] < s.expand_tolerance) | ((n2 < s.expand_min) & (n2 > 0))
+        g = grow[take]
+        # the wider gather's photons replace the first ones where it is taken
+        width = max(idx.shape[1], wide.shape[1])
+        idx = _widen(idx, width)
+        idx[g] = _widen(wide[take], width)
+        radius = radius.copy()
+        radius[g] = r2[take]
+    return idx, radius
+
+
+def _widen(idx, width):
+    if idx.shape[1] == width:
+        return idx.copy()
+    out = np.full((len(idx), width), -1, idx.dtype)
+    out[:, :idx.shape[1]] = idx
+    return out
+
+
+def photon_light(ps, pmap, p, n, raw, d, tex, pigment, opacity) -> np.ndarray:
+    """The light (N, 3) the photons bring to hits at ``p`` (layer normals ``n``, raw normals ``raw``,
+    both facing the rays ``d``) of layer textures ``tex`` with ``pigment`` (N, 3) and ``opacity``."""
+    out = np.zeros((len(p), 3))
+    tb = ps.table
+    lit_finish = (tb.diffuse[tex] != 0) | (tb.specular[tex] != 0) | (tb.phong[tex] != 0)
+    rows = np.nonzero(lit_finish & ps.photon_collect[tex])[0]
+    for start in range(0, len(rows), CHUNK):
+        r = rows[start:start + CHUNK]
+        out[r] = _chunk(ps, pmap, p[r], n[r], raw[r], d[r], tex[r], pigment[r], opacity[r])
+    return out
+
+
+def _chunk(ps, pmap, p, n, raw, d, tex, pigment, opacity):
+    idx, radius = adaptive(pmap, p, n)
+    has = idx >= 0
+    safe = np.where(has, idx, 0)
+    toward = pmap.toward[safe]                                   # (N, K, 3)
+    cos_raw = np.einsum("nkj,nj->nk", toward, raw)
+    att = 1.0 / np.abs(np.clip(cos_raw, 0.1, 1.0))              # lambertian compensation, at most 10x
+    reach = pmap.color[safe] * att[..., None]
+    lit = has & (np.einsum("nkj,nj->nk", toward, n) >= EPSILON)
+    tb = ps.table
+    color = np.zeros((len(p), 3))
+    c = np.ascontiguousarray
+    body = c(pigment * opacity[:, None])
+    values, h = noise.tables()
+    l = c(np.transpose(toward, (1, 0, 2)))
+    highlights = np.ones(l.shape[0], np.int64)
+    compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(tb.finish[tex]), tb.diffuse[tex],
+                              tb.brilliance[tex], tb.phong[tex], tb.phong_size[tex], tb.specular[tex],
+                              tb.roughness[tex], tb.metallic[tex], l, c(np.transpose(reach, (1, 0, 2))),
+                              c(lit.T, dtype=np.int64), highlights, c(ps.settings.irid_wavelength, dtype=float),
+                              int(ps.settings.noise_generator) & 3, values, h, color)
+    area = np.pi * radius * radius
+    return np.where((area > 0)[:, None], color / np.where(area > 0, area, 1.0)[:, None], 0.0)
