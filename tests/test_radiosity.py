@@ -258,3 +258,13 @@ def test_pretrace_jitter_is_povrays_table_and_blocks():
     assert x[1] == pytest.approx(16 + offset + table[21])
     # block 1 starts at index 17 + 13
     assert x[4] == pytest.approx(32 + offset + table[32]) and y[4] == pytest.approx(offset + table[31])
+
+
+def test_the_picture_does_not_depend_on_which_process_is_quicker():
+    """Each forked process adds samples to its own copy of the cache as it traces: with radiosity
+    the tiles are dealt in turn (tracer.scheduler.TileShare), so two renders are the same image."""
+    from sdl.loader import load_scene
+    from tracer.scheduler import render_image
+    images = [render_image(load_scene(str(DATA / "radiosity_room.pov"), width=48, height=96), 48, 96,
+                           workers=2, tile_size=16)[0] for _ in range(2)]
+    assert np.array_equal(images[0], images[1])

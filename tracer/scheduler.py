@@ -70,6 +70,21 @@ class TileQueue:
         os.close(self.read_fd)
 
 
+class TileShare:
+    """Tile numbers dealt in turn (every ``count``-th from ``first``): what each process traces
+    does not depend on which one is quicker.  For scenes whose processes learn as they trace
+    (radiosity's cache gains samples in each), so that the picture does not change with the load."""
+
+    def __init__(self, tiles: int, first: int, count: int):
+        self.numbers = range(first, tiles, count)
+
+    def claimed(self):
+        return iter(self.numbers)
+
+    def close(self):
+        pass
+
+
 class TileStream:
     """A forked worker's finished tiles, coming back through a pipe while the parent renders.
 
@@ -146,7 +161,7 @@ def _send(fd: int, number: int, payload: bytes):
         record = record[os.write(fd, record):]
 
 
-def _forked(ps: PreparedScene, width: int, height: int, jobs, queue: TileQueue) -> TileStream:
+def _forked(ps: PreparedScene, width: int, height: int, jobs, queue) -> TileStream:
     """Render tiles claimed from ``queue`` in a forked child; returns the stream its tiles,
     ray count and isosurface statistics come back by.
 
@@ -260,9 +275,14 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         # without a second process (no fork, no copy-on-write faults, no pipe)
         _render_threaded(ps, width, height, jobs, workers, image, count)
     elif forking:
-        # every process claims the next tile when it is free: the costly ones spread out
-        queue = TileQueue(len(jobs))
-        children = [_forked(ps, width, height, jobs, queue) for _ in range(workers - 1)]
+        # every process claims the next tile when it is free: the costly ones spread out (but where
+        # processes learn as they go, each its own share, so that the picture never depends on timing)
+        if ps.radiosity is not None:
+            shares = [TileShare(len(jobs), k, workers) for k in range(workers)]
+        else:
+            shares = [TileQueue(len(jobs))] * workers
+        children = [_forked(ps, width, height, jobs, share) for share in shares[1:]]
+        queue = shares[0]
         for k in queue.claimed():
             count(_place(image, jobs[k], render_tile(ps, width, height, jobs[k])))
             for child in children:
