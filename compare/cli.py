@@ -254,6 +254,9 @@ def cmd_render(scene: Path, opts, args) -> int:
     output = None
     if args.output:
         output = Path(args.output)
+        if args.output.endswith(("/", os.sep)) or output.is_dir():
+            raise CliError(f"-o {args.output}: is a folder; name the image file, or give "
+                           f"+O{args.output} to write the scene's name in it")
     elif opts.output_to_file:
         output = outputs.output_path(opts, scene)
         try:

@@ -16,6 +16,8 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from sdl import limits as scene_limits
+
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
 from .quality import refusal as quality_refusal
@@ -141,6 +143,9 @@ class RenderOptions:
     output_to_file: bool = True
     declares: tuple[tuple[str, float | str], ...] = ()  # Declare=NAME=VALUE, in order
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
+    limits: scene_limits.Limits = scene_limits.DEFAULT   # Max_Parse_Iterations=... (sdl.limits)
+    read_paths: tuple[str, ...] = ()      # Read_Path=dir: folders a scene may also read from
+    write_paths: tuple[str, ...] = ()     # Write_Path=dir: folders a scene may also write to
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -249,12 +254,15 @@ class _Resolver:
         self.output_type, self.bits = o.output_type, o.bits_per_color
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
+        self.limits, self.read_paths = o.limits, list(o.read_paths)
+        self.write_paths = list(o.write_paths)
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
-                             self.output_to_file, tuple(self.declares), tuple(self.notes))
+                             self.output_to_file, tuple(self.declares), tuple(self.notes),
+                             self.limits, tuple(self.read_paths), tuple(self.write_paths))
 
     # ---- tokens -------------------------------------------------------------
 
@@ -335,13 +343,13 @@ class _Resolver:
             {"I": self.set_input, "O": self.set_output, "L": self.libs.append}[prefix](value)
         elif prefix == "A":
             if value:
-                self.aa_threshold = _number(at, value)
+                self.aa_threshold = self.clipped(at, value)
             self.aa_on = on
         elif prefix == "R" and on:
             self.aa_depth(value, at)
         elif prefix == "J":
             if value:
-                _number(at, value)
+                value = f"{self.clipped(at, value):g}"
             self.jitter_on = on
             self.extra.append(token[:2].upper() + value)
         elif prefix == "Q" and on:
@@ -363,6 +371,15 @@ class _Resolver:
             self.notes.append(f"{at}{value}: povc chooses its own threads; the image is the same")
         else:
             self.unknown.append(token)
+
+    def clipped(self, at: str, value: str) -> float:
+        """An antialias threshold or jitter amount: finite, clipped to [0, 1] as POV-Ray does."""
+        number = _number(at, value)
+        if not 0.0 <= number <= 1.0:
+            clip = min(1.0, max(0.0, number))
+            self.notes.append(f"{at}{value}: clipped to {clip:g}, as POV-Ray does")
+            number = clip
+        return number
 
     def set_input(self, value: str) -> None:
         if value in ("-", "stdin"):
@@ -427,6 +444,15 @@ class _Resolver:
     def option(self, key: str, value: str, where: str | None) -> None:
         at = f"{_at(where)}{key}"
         handler = _KEYS.get(key.lower())
+        if handler is None and key.lower() in scene_limits.KEYS:
+            try:
+                self.limits = self.limits.with_value(key, value)
+            except ValueError as e:
+                raise OptionsError(f"{_at(where)}{e}") from None
+            return
+        if handler is None and key.lower() in ("read_path", "write_path"):
+            (self.read_paths if key.lower() == "read_path" else self.write_paths).append(value)
+            return
         if handler is None:
             if key.lower() in REFUSED_KEYS:
                 raise OptionsError(f"{at}: {REFUSED_KEYS[key.lower()]}")
@@ -443,14 +469,14 @@ class _Resolver:
         elif handler == "antialias":
             self.aa_on = _bool(at, value)
         elif handler == "aa_threshold":
-            self.aa_threshold = _number(at, value)
+            self.aa_threshold = self.clipped(at, value)
         elif handler == "aa_depth":
             self.aa_depth(value, at)
         elif handler == "jitter":
             self.jitter_on = _bool(at, value)
             self.extra.append("+J" if self.jitter_on else "-J")
         elif handler == "jitter_amount":
-            amount = _number(at, value)
+            amount = self.clipped(at, value)
             self.extra.append(("+J" if self.jitter_on else "-J") + f"{amount:g}")
         elif handler == "quality":
             self.quality(value, at + "=")
@@ -498,22 +524,40 @@ def _at(where: str | None) -> str:
 
 
 def _int(at: str, value: str) -> int:
-    if not re.fullmatch(r"[+-]?\d+", value.strip()):
+    if not re.fullmatch(r"[+-]?[0-9]+", value.strip()):
         raise OptionsError(f"{at} needs a whole number, got {value!r}")
     return int(value)
 
 
+# The largest image side POV-Ray 3.7 takes (its options are 32-bit; povc's memory limit
+# usually refuses far smaller images first, see compare.povc.check_image_memory).
+MAX_IMAGE_SIDE = 2 ** 31 - 1
+
+
 def _positive_int(at: str, value: str) -> int:
-    if not value.isdigit() or int(value) <= 0:
-        raise OptionsError(f"{at} needs a positive whole number, got {value!r}")
+    if not re.fullmatch(r"[0-9]+", value) or int(value) <= 0:
+        raise OptionsError(f"{at} needs a positive whole number, got {_shown(value)}")
+    if int(value) > MAX_IMAGE_SIDE:
+        raise OptionsError(f"{at} is too large ({_shown(value)}; at most {MAX_IMAGE_SIDE})")
     return int(value)
 
 
-def _number(at: str, value: str) -> float:
+def _number(at: str, value: str, *, low: float = -float("inf"), high: float = float("inf")) -> float:
+    """A finite number in [low, high]: ``+Anan``, ``+J1e308`` and ``+A-1`` are refused."""
     try:
-        return float(value)
+        number = float(value)
     except ValueError:
-        raise OptionsError(f"{at} needs a number, got {value!r}") from None
+        raise OptionsError(f"{at} needs a number, got {_shown(value)}") from None
+    if not (number == number and abs(number) != float("inf")):
+        raise OptionsError(f"{at} needs a finite number, got {_shown(value)}")
+    if not low <= number <= high:
+        raise OptionsError(f"{at} needs a number from {low:g} to {high:g}, got {_shown(value)}")
+    return number
+
+
+def _shown(value: str, limit: int = 40) -> str:
+    """A value as a message shows it: quoted, and cut when long."""
+    return repr(value if len(value) <= limit else value[:limit] + "...")
 
 
 def _atof(text: str) -> float:

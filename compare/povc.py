@@ -9,8 +9,14 @@ from pathlib import Path
 
 import numpy as np
 
-from .options import RenderOptions
+from sdl.limits import exceeded
+
+from .options import OptionsError, RenderOptions
 from .quality import at_quality
+
+# What a render holds per pixel at its peak: the tracer's RGBA float64 image, the
+# antialiasing samples' colours and the encoded copy written out (measured bound).
+IMAGE_BYTES_PER_PIXEL = 96
 
 
 def library_paths(options: RenderOptions) -> list[str]:
@@ -26,11 +32,22 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
     raises ``sdl.SceneError``."""
     import sdl
 
+    check_image_memory(options)
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
                            declares=dict(options.declares),
-                           robust_isosurfaces=robust_isosurfaces)
+                           robust_isosurfaces=robust_isosurfaces, limits=options.limits)
     return at_quality(model, options.quality)
+
+
+def check_image_memory(options: RenderOptions) -> None:
+    """Refuse, before anything is parsed or allocated, an image larger than Max_Image_Memory."""
+    needed = options.width * options.height * IMAGE_BYTES_PER_PIXEL
+    limit = options.limits.image_memory_mb * 2 ** 20
+    if needed > limit:
+        raise OptionsError(exceeded(
+            f"a {options.width}x{options.height} image needs about {needed / 2 ** 30:.1f} GiB "
+            "to render", "image_memory_mb", options.limits.image_memory_mb).replace("=N", "=MB"))
 
 
 def gradient_warnings(stats) -> list[str]:
@@ -56,6 +73,7 @@ def trace(model, options: RenderOptions, *, progress=None):
     """Trace a compiled scene: (linear float (H, W, 3) image, stats dict)."""
     import tracer
 
+    check_image_memory(options)
     render = tracer.render
     if not callable(render):
         # Importing the submodule tracer.render rebinds the package attribute

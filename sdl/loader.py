@@ -28,6 +28,8 @@ from .errors import SceneError
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light
+from .limits import DEFAULT as DEFAULT_LIMITS
+from .limits import exceeded
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -48,11 +50,13 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height, robust_isosurfaces=False):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False, limits=DEFAULT_LIMITS):
         self.scene = Scene()
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces)
+        self.limits = self.compiler.limits = limits
         self.stream = make_stream(self.evaluate)
+        self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
         self.compiler.gamma_mode = self.gamma_mode
 
@@ -109,6 +113,7 @@ class _Builder:
         if first is None:
             return None
         tokens = [first]
+        self.stream.check_clock(first)
         if first.type not in statement_starts():
             return tokens                      # not a statement keyword: the parser reports it
         depth, opened = 0, False
@@ -119,6 +124,9 @@ class _Builder:
             tokens.append(tok)
             if tok.type == "LBRACE":
                 depth, opened = depth + 1, True
+                if depth > self.limits.nesting:
+                    raise SceneError.at(tok, exceeded(f"braces nest more than {self.limits.nesting} "
+                                                      "deep", "nesting", self.limits.nesting))
             elif tok.type == "RBRACE":
                 depth -= 1
         return tokens
@@ -173,7 +181,8 @@ def _check_normal_patterns(scene):
         stack.extend((child, texture) for child in children)
 
 
-def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False):
+def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
+           limits=DEFAULT_LIMITS):
     builder = None
 
     def work():
@@ -181,7 +190,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, limits)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -226,10 +235,11 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, limits=DEFAULT_LIMITS) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
-    ``robust_isosurfaces`` makes every isosurface use the robust root search.
+    ``robust_isosurfaces`` makes every isosurface use the robust root search;
+    ``limits`` (``sdl.limits.Limits``) bounds what the parse may spend.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -241,7 +251,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
         return TokenStream(path, evaluate, library_paths=library_paths,
                            include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
 
-    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, limits=limits)
 
 
 def _text_stream(text, filename, library_paths):
@@ -256,10 +266,10 @@ def _text_stream(text, filename, library_paths):
 
 
 def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
-               robust_isosurfaces=False) -> Scene:
+               robust_isosurfaces=False, limits=DEFAULT_LIMITS) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
     return _build(_text_stream(text, filename, library_paths), width, height,
-                  robust_isosurfaces=robust_isosurfaces)
+                  robust_isosurfaces=robust_isosurfaces, limits=limits)
 
 
 def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:

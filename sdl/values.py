@@ -375,22 +375,36 @@ def format_str(value: float, width: int, precision: int) -> str:
     return (spec + "f") % value
 
 
-def string_call(name: str, args: list) -> str:
+def _format_size(value, name: str, what: str, max_length: int) -> int:
+    """A width or precision of str()/vstr(): a whole number no larger than a string may be."""
+    size = to_float(value, f"a float {what} to {name}()")
+    if not abs(size) <= max_length:
+        raise ValueError(f"the {what} {size:g} of {name}() would make a string longer than "
+                         f"{max_length} characters (Max_String_Length)")
+    return int(size)
+
+
+def string_call(name: str, args: list, *, max_length: int = 16_000_000) -> str:
+    """POV-Ray's string functions; no result may be longer than ``max_length`` characters."""
     if name == "str":
         if len(args) != 3:
             raise ValueError("str() takes 3 arguments")
-        v, w, p = (to_float(a, "a float argument to str()") for a in args)
-        return format_str(v, int(w), int(p))
+        v = to_float(args[0], "a float argument to str()")
+        w, p = (_format_size(a, name, what, max_length) for a, what in zip(args[1:], ("width", "precision")))
+        return format_str(v, w, p)
     if name == "vstr":
         if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
             raise ValueError("vstr() takes (components, vector, separator, width, precision)")
-        n = int(to_float(args[0]))
+        n = int(max(0.0, min(5.0, to_float(args[0]))))
         v = promote(args[1], n)[:n]
-        w, p = int(to_float(args[3])), int(to_float(args[4]))
+        w, p = (_format_size(a, name, what, max_length) for a, what in zip(args[3:], ("width", "precision")))
         return args[2].join(format_str(c, w, p) for c in v)
     if name == "concat":
         if not all(isinstance(a, str) for a in args):
             raise ValueError("concat() takes string arguments")
+        if sum(len(a) for a in args) > max_length:
+            raise ValueError(f"concat() would make a string longer than {max_length} characters "
+                             "(raise it with Max_String_Length=N)")
         return "".join(args)
     if name == "chr":
         (n,) = _f(args, 1, name)

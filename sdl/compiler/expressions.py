@@ -177,7 +177,7 @@ class ExpressionRules:
         return c[0].data
 
     def string_call(self, c):
-        return values.string_call(c[0], c[1] or [])
+        return values.string_call(c[0], c[1] or [], max_length=self.limits.string_length)
 
     def id_value(self, c):
         return c[0].data

@@ -15,6 +15,7 @@ from lark import Token, Transformer, Tree
 from tracer import Texture
 
 from ..errors import SceneError
+from ..limits import DEFAULT as DEFAULT_LIMITS
 from ..values import to_float, to_vector
 from .camera import CameraRules
 from .environment import EnvironmentRules
@@ -53,6 +54,7 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
+    limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 
     def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
         super().__init__(visit_tokens=False)

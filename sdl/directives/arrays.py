@@ -59,11 +59,12 @@ class Arrays:
             if len(dims) == MAX_DIMENSIONS:
                 raise SceneError.at(peek, f"an array has at most {MAX_DIMENSIONS} dimensions")
             ((value, at, _, _),) = self._subscripts(tok, (0,), "'array'")
-            if not isinstance(value, float) or int(value) < 1:
+            if not isinstance(value, float) or not 1 <= value < float("inf"):
                 raise SceneError.at(at, "an array dimension's size must be a float of at least 1")
             dims.append(int(value))
         if not dims:
             raise SceneError.at(tok, "expected '[' and a size after 'array'")
+        self.check_elements(tok, math.prod(dims), "an array")
         array = PovArray(dims)
         peek = self._peek()
         if peek is not None and peek.type == "LBRACE":

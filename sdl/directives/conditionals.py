@@ -119,6 +119,8 @@ class Conditionals:
         if not f.controls:
             raise SceneError.at(tok, "#end without an open #if, #while, #for or #switch")
         control = f.controls[-1]
+        if control.kind in ("while", "for"):
+            self.count_pass(control.token)
         if control.kind == "while":
             f.pos = control.resume
             if not self._condition(control.token, "#while"):
@@ -128,6 +130,10 @@ class Conditionals:
             value = self.lookup(control.var)
             if not isinstance(value, float):
                 raise SceneError.at(control.token, f"#for variable '{control.var}' is no longer a float")
+            if value + control.step == value:
+                raise SceneError.at(control.token, f"the #for step {control.step:g} no longer changes "
+                                    f"the loop variable '{control.var}' (at {value:g}): the loop "
+                                    "would never end")
             value += control.step
             self._scope(local=True)[control.var] = value
             if self._for_continues(value, control.stop, control.step):

@@ -4,7 +4,6 @@ include folders), and the messages a scene writes: #debug, #warning, #error.
 from __future__ import annotations
 
 import os
-import sys
 
 from ..errors import SceneError
 from ..lexer import lex_file
@@ -39,11 +38,11 @@ class Files:
         raise SceneError.at(tok, f"cannot find include file '{filename}'")
 
     def _d_debug(self, tok, hash_tok):
-        sys.stderr.write(self.collect_string(tok, "#debug"))
+        self.write_message(self.collect_string(tok, "#debug"))
 
     def _d_warning(self, tok, hash_tok):
-        sys.stderr.write(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
-                         f"{self.collect_string(tok, '#warning')}\n")
+        self.write_message(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
+                           f"{self.collect_string(tok, '#warning')}\n")
 
     def _d_error(self, tok, hash_tok):
         raise SceneError.at(tok, self.collect_string(tok, "#error"))

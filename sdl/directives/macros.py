@@ -38,6 +38,7 @@ class Macros:
         if len(args) != len(macro.params):
             raise SceneError.at(tok, f"macro '{macro.name}' takes {len(macro.params)} "
                                 f"argument{'s' if len(macro.params) != 1 else ''} but was given {len(args)}")
+        self.count_call(tok, macro.name)
         if len(self.frames) >= MAX_FRAMES:
             raise SceneError.at(tok, f"macro '{macro.name}' nests too deeply (more than {MAX_FRAMES} calls)")
         scope = dict(zip(macro.params, args))

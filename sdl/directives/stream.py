@@ -16,6 +16,7 @@ from ..errors import SceneError
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
 from .arrays import Arrays
+from .budget import Budget
 from .collect import Collector
 from .conditionals import Conditionals
 from .files import Files
@@ -39,7 +40,7 @@ _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_ex
 
 
 class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, FunctionLiterals,
-                  Collector, Reader):
+                  Collector, Budget, Reader):
     """Scene tokens of a file with all directives evaluated.
 
     ``evaluate(tokens, start)`` parses and evaluates a token list from a

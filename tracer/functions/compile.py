@@ -114,7 +114,13 @@ def fold(node):
         return PatternCall(node.function, tuple(fold(a) for a in node.args))
     if all(isinstance(a, Num) for a in node.args):
         with np.errstate(all="ignore"):
-            return Num(_eval_const(node))
+            try:
+                return Num(_eval_const(node))
+            except ZeroDivisionError:
+                raise FunctionError("division by zero in the function (a constant "
+                                    "part of it divides by 0)") from None
+            except (OverflowError, ValueError) as e:
+                raise FunctionError(f"the function's constant part cannot be evaluated ({e})") from None
     return node
 
 
