@@ -162,6 +162,11 @@ def lex_text(text: str, filename: str) -> list[PovToken]:
     return out
 
 
+def _cut(text: str, limit: int = 40) -> str:
+    """A token's text as a message shows it: cut when long."""
+    return text if len(text) <= limit else text[:limit] + "..."
+
+
 def _lex_piece(text, start, end, line, filename, out) -> int:
     """Append the tokens of text[start:end] (its first line being ``line``); returns its last line."""
     offset, line0 = start, line - 1
@@ -174,6 +179,9 @@ def _lex_piece(text, start, end, line, filename, out) -> int:
                 data = None
                 if t.type == "NUMBER":
                     data = float(t)
+                    if data == float("inf"):
+                        raise SceneError(filename, line, column, f"the number {_cut(str(t))} is too large "
+                                         "(more than about 1.8e308)")
                 elif t.type == "STRING":
                     data = _unescape(t[1:-1])
                 elif t.type == "STAR" and out and out[-1].type == "SLASH" \

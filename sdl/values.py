@@ -21,11 +21,19 @@ from tracer import Node, Transform
 EPSILON = 1e-10
 
 
+def _finite(value: tuple, what: str) -> tuple:
+    """A vector or colour, refused (ValueError) when a component is NaN or infinite: the
+    tracer is given finite numbers only (``rgb 1e308*10`` overflows to inf)."""
+    if not all(map(math.isfinite, value)):
+        raise ValueError(f"{what} must be finite, got <{', '.join(f'{v:g}' for v in value)}>")
+    return value
+
+
 class Vector(tuple):
     """A vector of 2 to 5 floats."""
 
     def __new__(cls, items):
-        return super().__new__(cls, (float(v) for v in items))
+        return _finite(super().__new__(cls, (float(v) for v in items)), "a vector")
 
     def __repr__(self):
         return f"<{', '.join(f'{v:g}' for v in self)}>"
@@ -37,7 +45,7 @@ class Color(tuple):
     def __new__(cls, items=(0, 0, 0, 0, 0)):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
-        return super().__new__(cls, items[:5])
+        return _finite(super().__new__(cls, items[:5]), "a colour")
 
     @property
     def rgb(self):
@@ -98,7 +106,7 @@ def _combine(a, b, f):
     _require_numeric(a)
     _require_numeric(b)
     if isinstance(a, float) and isinstance(b, float):
-        return float(f(a, b))
+        return finite_result(float(f(a, b)))
     n = max(len(components(a)), len(components(b)))
     if isinstance(a, Color) or isinstance(b, Color):
         n = 5
@@ -359,7 +367,15 @@ FUNCTIONS = {
 
 
 def call(name: str, args: list):
-    return FUNCTIONS[name](args, name)
+    result = FUNCTIONS[name](args, name)
+    return finite_result(result, f"{name}()") if isinstance(result, float) else result
+
+
+def finite_result(value: float, what: str = "the expression") -> float:
+    """A float result, refused (ValueError) when it overflowed to inf or is NaN."""
+    if not math.isfinite(value):
+        raise ValueError(f"{what} gives {value:g} (the value overflows or is undefined)")
+    return value
 
 
 # ------------------------------------------------------------------- strings

@@ -18,7 +18,9 @@ from tracer.height_images import REFUSED, heights_from_image
 from tracer.shapes.height_field import HeightField, heights_from_function
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
+from ..checks import JULIA_MAX_ITERATION
 from ..functions import float_function
+from ..limits import exceeded
 from ..values import to_vector
 
 
@@ -60,6 +62,9 @@ class HeightFieldRules:
     def hf_function(self, c):
         width = self.num(c, 1, "a float width")
         height = self.num(c, 2, "a float height")
+        if not (width * height <= self.limits.array_elements):
+            self.fail(1, exceeded(f"a height_field function grid of {width:g} x {height:g} is too large",
+                                  "array_elements", self.limits.array_elements))
         fn = c[3].data
         if isinstance(fn, PigmentFunction):      # POV-Ray makes a colour image of it, then heights
             self.fail(3, "a height_field made from a pigment function is not supported yet")
@@ -114,7 +119,11 @@ class HeightFieldRules:
         return ShapeItem(function="pwr")
 
     def julia_max_iteration(self, c):
-        return ShapeItem(max_iteration=self.num(c, 0, "a float max_iteration"))
+        n = self.num(c, 0, "a float max_iteration")
+        if not n <= JULIA_MAX_ITERATION:
+            self.fail(0, f"julia_fractal max_iteration {n:g} is more than povc supports "
+                         f"({JULIA_MAX_ITERATION}: each ray keeps its whole orbit)")
+        return ShapeItem(max_iteration=n)
 
     def julia_precision(self, c):
         return ShapeItem(precision=self.num(c, 0, "a float precision"))

@@ -12,6 +12,7 @@ from __future__ import annotations
 from tracer.functions.pigment import calls_pigment
 from tracer.shapes.isosurface import Isosurface
 
+from ..checks import ISOSURFACE_MAX_TRACE, warn_at
 from ..functions import float_function
 
 ALL_INTERSECTIONS_MAX_TRACE = 10
@@ -73,6 +74,10 @@ class IsosurfaceRules:
         n = self.num(c, 0, "a float max_trace")
         if n < 1:
             self.fail(0, "max_trace must be at least 1")
+        if n > ISOSURFACE_MAX_TRACE:
+            warn_at(self.token(0), f"Isosurface 'max_trace' exceeds maximum of {ISOSURFACE_MAX_TRACE}. "
+                                   "Using maximum.")
+            n = ISOSURFACE_MAX_TRACE
         return IsoItem(max_trace=int(n))
 
     def iso_all_intersections(self, c):

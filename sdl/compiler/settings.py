@@ -5,6 +5,7 @@ import numpy as np
 
 from tracer import Settings
 
+from ..checks import trace_level
 from ..materials import NormalEdit, PigmentEdit, TextureEdit, flatten
 from ..values import to_color
 from tracer.textures import is_composite
@@ -37,7 +38,7 @@ class SettingsRules:
         return "assumed_gamma", self.num(c, 0)
 
     def max_trace_level(self, c):
-        return "max_trace_level", int(self.num(c, 0))
+        return "max_trace_level", trace_level(self.num(c, 0), self.token(0))
 
     def adc_bailout(self, c):
         return "adc_bailout", self.num(c, 0)

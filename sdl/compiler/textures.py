@@ -7,6 +7,7 @@ thing itself, against the current default texture.
 from __future__ import annotations
 
 import copy
+import math
 
 import numpy as np
 
@@ -16,6 +17,7 @@ from tracer.patterns.warps import Warp
 from tracer.scene import Interior
 
 from .. import values
+from ..checks import refraction_index, warn_at
 from ..errors import SceneError
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
@@ -50,7 +52,7 @@ class TextureRules:
         return out
 
     def interior_ior(self, c):
-        return "ior", self.num(c, 0, "a float index of refraction")
+        return "ior", refraction_index(self.num(c, 0, "a float index of refraction"))
 
     def interior_fade_distance(self, c):
         return "fade_distance", self.num(c, 0, "a float distance")
@@ -72,7 +74,15 @@ class TextureRules:
 
     ambient, brilliance, phong_size = _finish_rule("ambient"), _finish_rule("brilliance"), _finish_rule("phong_size")
 
-    roughness, metallic, emission = _finish_rule("roughness"), _finish_rule("metallic"), _finish_rule("emission")
+    metallic, emission = _finish_rule("metallic"), _finish_rule("emission")
+
+    def roughness(self, c):
+        """POV-Ray keeps 1/roughness; roughness 0 is kept as an exponent of 0, with its warning."""
+        name, value = self.convert(0, c[0], lambda v: finish_item("roughness", v))
+        if value == 0.0:
+            warn_at(self.token(0), "Zero roughness used.")
+            value = math.inf                  # the kernels' 1/roughness is then POV-Ray's 0
+        return name, value
 
     crand = _finish_rule("crand")
 

@@ -1,0 +1,58 @@
+"""Values checked where they enter a scene: finite where the tracer needs finite, in
+POV-Ray's ranges, or changed as POV-Ray changes them (with its warning where it warns).
+
+The tracer is given finite numbers only, so that no pixel can become NaN or
+infinite from a scene's numbers; what POV-Ray takes and draws in its own way
+(``ior 0``, ``roughness 0``, ``max_trace_level 1000``) is turned into the
+equivalent value the kernels can divide by.
+"""
+from __future__ import annotations
+
+import math
+import sys
+
+import numpy as np
+
+# An index of refraction of 0 bends every entering ray into total internal reflection in
+# POV-Ray (the ratio of indices is infinite); this tiny index gives the same, without dividing by 0.
+TINY_IOR = 1e-150
+
+# POV-Ray's bounds (configbackend.h, isosurf.h).
+MAX_TRACE_LEVEL_LIMIT = 256
+ISOSURFACE_MAX_TRACE = 10
+
+# povc's bound on julia_fractal max_iteration (POV-Ray has none): the batch path keeps each
+# ray's whole orbit, 32 bytes an iteration.
+JULIA_MAX_ITERATION = 10_000
+
+
+def warn_at(token, message: str) -> None:
+    """A warning at the token's place, as POV-Ray gives it (the scene goes on)."""
+    sys.stderr.write(f"{token.filename}:{token.line}:{token.column}: warning: {message}\n")
+
+
+def refraction_index(value: float) -> float:
+    """An interior's ior as the kernels take it: 0 as POV-Ray renders it (see TINY_IOR)."""
+    return TINY_IOR if value == 0.0 else value
+
+
+def finite(value, what: str):
+    """``value`` (a float or an array), or ValueError naming ``what`` if any part is NaN or
+    infinite (``rgb 1e308*10``, a colour that overflowed)."""
+    array = np.asarray(value, dtype=np.float64)
+    if not np.all(np.isfinite(array)):
+        shown = ", ".join(f"{v:g}" for v in array.ravel()[:5])
+        raise ValueError(f"{what} must be finite, got <{shown}>" if array.ndim else
+                         f"{what} must be finite, got {float(array):g}")
+    return value
+
+
+def trace_level(value: float, token) -> int:
+    """max_trace_level as POV-Ray takes it: at least 1, at most 256 (with its warning)."""
+    if value != value:
+        raise ValueError("max_trace_level must be a number, got nan")
+    if value > MAX_TRACE_LEVEL_LIMIT:
+        warn_at(token, f"max_trace_level {value:g} is larger than POV-Ray's limit of "
+                       f"{MAX_TRACE_LEVEL_LIMIT}; using {MAX_TRACE_LEVEL_LIMIT}")
+        return MAX_TRACE_LEVEL_LIMIT
+    return max(1, int(value)) if value > -math.inf else 1
