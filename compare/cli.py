@@ -23,6 +23,7 @@ import json
 import os
 import math
 import sys
+import warnings
 from pathlib import Path
 
 from . import options as pov_options
@@ -134,6 +135,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Run the ``povc`` command on ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if not os.environ.get("POVC_DEBUG"):
+        # numpy's floating-point warnings name povc's source lines, not the scene: a user
+        # sees the scene's own errors and warnings only (POVC_DEBUG=1 shows them)
+        warnings.simplefilter("ignore", RuntimeWarning)
     if argv and argv[0] in DELEGATED:
         module, function = DELEGATED[argv[0]]
         import importlib

@@ -5,6 +5,7 @@ library paths (the ``+L`` folders, then POV-Ray's include folder).
 """
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -79,8 +80,21 @@ def trace(model, options: RenderOptions, *, progress=None):
         # Importing the submodule tracer.render rebinds the package attribute
         # from the function to the module (reported to the tracer's owner).
         render = render.render_image
-    return render(model, options.width, options.height, progress=progress,
-                  antialias=options.antialias_settings())
+    image, stats = render(model, options.width, options.height, progress=progress,
+                          antialias=options.antialias_settings())
+    return finite_image(image), stats
+
+
+def finite_image(image: np.ndarray) -> np.ndarray:
+    """The image with any NaN or infinite value written black, said on stderr: the last line
+    of defence (scene numbers are checked where they enter), so that no file holds one."""
+    bad = ~np.isfinite(image)
+    if bad.any():
+        pixels = int(bad.reshape(-1, image.shape[-1]).any(axis=1).sum()) if image.ndim == 3 else int(bad.sum())
+        sys.stderr.write(f"povc: warning: {pixels} pixel(s) came out NaN or infinite and are "
+                         "written black (a povc bug: please report the scene)\n")
+        image = np.where(bad, 0.0, image)
+    return image
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:

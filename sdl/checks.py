@@ -47,6 +47,27 @@ def finite(value, what: str):
     return value
 
 
+# The largest float POV-Ray stores in its single-precision fields (a pattern's frequency).
+FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
+def single_precision(what: str):
+    """A check for a value POV-Ray keeps as a 32-bit float: a larger one would become inf."""
+    def check(value: float) -> float:
+        if not abs(value) <= FLOAT32_MAX:
+            raise ValueError(f"{what} {value:g} is too large (POV-Ray keeps it as a 32-bit float, "
+                             f"at most {FLOAT32_MAX:.3g})")
+        return value
+    return check
+
+
+def positive(value: float, what: str, why: str = "") -> float:
+    """``value``, or ValueError when it is not above 0."""
+    if not value > 0.0:
+        raise ValueError(f"{what} must be positive, got {value:g}{why}")
+    return value
+
+
 def trace_level(value: float, token) -> int:
     """max_trace_level as POV-Ray takes it: at least 1, at most 256 (with its warning)."""
     if value != value:

@@ -8,6 +8,7 @@ from tracer.fog import Fog
 from tracer.scene import SkySphere
 
 from .. import values
+from ..checks import positive
 from ..values import Color, to_color, to_float
 
 
@@ -61,6 +62,12 @@ class EnvironmentRules:
                 setattr(fog, name, self.convert(i, v, to_float, f"a float {name}"))
         length = float(np.sqrt(fog.up @ fog.up))
         fog.up = fog.up / length if length > 0 else fog.up
+        # POV-Ray divides by these, drawing undefined colours when they are 0 or less
+        if fog.distance < 0.0:
+            self.fail(0, f"the fog's distance must not be negative, got {fog.distance:g} "
+                         "(POV-Ray draws undefined colours)")
+        if fog.type == 2:
+            positive(fog.alt, "a ground fog's fog_alt", " (POV-Ray draws undefined colours)")
         return fog
 
     def fog_value(self, c):

@@ -11,6 +11,7 @@ from tracer import Solid
 from tracer.patterns import AveragePigment, PigmentMap
 from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
 
+from ..checks import single_precision
 from ..errors import SceneError
 from ..functions import float_function
 from ..materials import (PatternMod, PigmentEdit, block_pigments, checker, color_map, function_pigment, pattern_pigment,
@@ -186,7 +187,8 @@ class PigmentRules:
 
     pat_omega, pat_lambda = _pattern_float("omega"), _pattern_float("lambda")
 
-    pat_frequency, pat_phase = _pattern_float("frequency"), _pattern_float("phase")
+    pat_frequency = _pattern_float("frequency", check=single_precision("frequency"))
+    pat_phase = _pattern_float("phase")
 
     def pat_noise_generator(self, c):
         n = self.num(c, 0, "a float noise_generator")

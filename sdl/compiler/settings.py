@@ -5,7 +5,7 @@ import numpy as np
 
 from tracer import Settings
 
-from ..checks import trace_level
+from ..checks import positive, trace_level
 from ..materials import NormalEdit, PigmentEdit, TextureEdit, flatten
 from ..values import to_color
 from tracer.textures import is_composite
@@ -35,7 +35,7 @@ class SettingsRules:
         return ("global_settings", list(c))
 
     def assumed_gamma(self, c):
-        return "assumed_gamma", self.num(c, 0)
+        return "assumed_gamma", positive(self.num(c, 0), "the gamma value")
 
     def max_trace_level(self, c):
         return "max_trace_level", trace_level(self.num(c, 0), self.token(0))

@@ -3,6 +3,8 @@ from __future__ import annotations
 
 from tracer import IDENTITY, Transform
 
+from ..checks import warn_at
+
 
 class Inverse:
     """``inverse`` inside ``transform { ... }``: the transform so far is inverted."""
@@ -21,7 +23,13 @@ class TransformRules:
         return Transform.rotate(self.vec3(c, 0))
 
     def scale(self, c):
-        return Transform.scale(self.vec3(c, 0))
+        """As POV-Ray: a component of 0 is changed to 1, with POV-Ray's warning."""
+        factors = self.vec3(c, 0).copy()
+        for axis, name in enumerate("XYZ"):
+            if factors[axis] == 0.0:
+                warn_at(self.token(0), f"Illegal Value: Scale {name} by 0.0. Changed to 1.0.")
+                factors[axis] = 1.0
+        return Transform.scale(factors)
 
     def matrix(self, c):
         if len(c) != 12:
