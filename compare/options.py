@@ -145,7 +145,6 @@ class RenderOptions:
     notes: tuple[str, ...] = ()           # options taken that change nothing povc draws
     limits: scene_limits.Limits = scene_limits.DEFAULT   # Max_Parse_Iterations=... (sdl.limits)
     read_paths: tuple[str, ...] = ()      # Read_Path=dir: folders a scene may also read from
-    write_paths: tuple[str, ...] = ()     # Write_Path=dir: folders a scene may also write to
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -255,14 +254,13 @@ class _Resolver:
         self.output_to_file, self.declares = o.output_to_file, list(o.declares)
         self.notes, self.unknown, self.ini_stack = list(o.notes), [], []
         self.limits, self.read_paths = o.limits, list(o.read_paths)
-        self.write_paths = list(o.write_paths)
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
                              self.aa_threshold if self.aa_on else None, self.display,
                              tuple(self.extra), self.output_type, self.bits,
                              self.output_to_file, tuple(self.declares), tuple(self.notes),
-                             self.limits, tuple(self.read_paths), tuple(self.write_paths))
+                             self.limits, tuple(self.read_paths))
 
     # ---- tokens -------------------------------------------------------------
 
@@ -450,8 +448,8 @@ class _Resolver:
             except ValueError as e:
                 raise OptionsError(f"{_at(where)}{e}") from None
             return
-        if handler is None and key.lower() in ("read_path", "write_path"):
-            (self.read_paths if key.lower() == "read_path" else self.write_paths).append(value)
+        if handler is None and key.lower() == "read_path":
+            self.read_paths.append(value)      # povray.conf's read* folders, as an option
             return
         if handler is None:
             if key.lower() in REFUSED_KEYS:

@@ -37,7 +37,8 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False):
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
                            declares=dict(options.declares),
-                           robust_isosurfaces=robust_isosurfaces, limits=options.limits)
+                           robust_isosurfaces=robust_isosurfaces, limits=options.limits,
+                           read_paths=options.read_paths)
     return at_quality(model, options.quality)
 
 

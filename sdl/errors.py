@@ -73,15 +73,25 @@ EXAMPLES: list[tuple[str, list[str]]] = [
 ]
 
 
+# How much of a token a message shows (a token may be megabytes long).
+SHOWN_CHARACTERS = 60
+
+
+def cut(text) -> str:
+    """A token's text as a message shows it: at most SHOWN_CHARACTERS, '...' where cut."""
+    text = str(text)
+    return text if len(text) <= SHOWN_CHARACTERS else text[:SHOWN_CHARACTERS] + "..."
+
+
 def describe_token(token) -> str:
     """How a token is named in a message: 'sphere', '}', string "a", float identifier 'R'."""
     if token is None or token.type == "$END":
         return "end of file"
     if token.type in _TYPED_NAMES:
-        return f"{_TYPED_NAMES[token.type]} '{token}'"
+        return f"{_TYPED_NAMES[token.type]} '{cut(token)}'"
     if token.type == "STRING":
-        return f"string {token}"
-    return f"'{token}'"
+        return f"string {cut(token)}"
+    return f"'{cut(token)}'"
 
 
 def describe_expected(expected, terminal_text) -> str:

@@ -19,6 +19,7 @@ from tracer.node import walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
+from .access import ReadPolicy
 from .camera import CameraSpec
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
@@ -29,7 +30,6 @@ from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light
 from .limits import DEFAULT as DEFAULT_LIMITS
-from .limits import exceeded
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -73,8 +73,13 @@ class _Builder:
         folders = [s._current().folder if s.frames else ".", *s.library_paths, *s.include_dirs]
         if os.path.isabs(name):
             folders = [""]
+        policy = s.read_policy
         for folder in folders:
             candidate = os.path.join(folder, name)
+            if policy is not None and not policy.allows(candidate):
+                if os.path.isabs(name) or os.path.exists(candidate):
+                    raise ValueError(policy.refusal(candidate, "file"))
+                continue
             if os.path.isfile(candidate):
                 return candidate
         return None
@@ -124,9 +129,7 @@ class _Builder:
             tokens.append(tok)
             if tok.type == "LBRACE":
                 depth, opened = depth + 1, True
-                if depth > self.limits.nesting:
-                    raise SceneError.at(tok, exceeded(f"braces nest more than {self.limits.nesting} "
-                                                      "deep", "nesting", self.limits.nesting))
+                self.stream.check_nesting(tok, depth)
             elif tok.type == "RBRACE":
                 depth -= 1
         return tokens
@@ -235,11 +238,12 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False, limits=DEFAULT_LIMITS) -> Scene:
+               robust_isosurfaces=False, limits=DEFAULT_LIMITS, read_paths=()) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
-    ``limits`` (``sdl.limits.Limits``) bounds what the parse may spend.
+    ``limits`` (``sdl.limits.Limits``) bounds what the parse may spend; files are read
+    only where ``sdl.access.ReadPolicy`` permits (``read_paths`` adds folders).
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -247,9 +251,14 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     library_paths = [os.fspath(p) for p in library_paths]
     declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
+    policy = ReadPolicy([os.path.dirname(os.path.abspath(path)), *library_paths,
+                         *POVRAY_INCLUDE_DIRS, *read_paths])
+
     def make_stream(evaluate):
-        return TokenStream(path, evaluate, library_paths=library_paths,
-                           include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream = TokenStream(path, evaluate, library_paths=library_paths,
+                             include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
+        stream.read_policy = policy
+        return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, limits=limits)
 
@@ -260,8 +269,10 @@ def _text_stream(text, filename, library_paths):
     def make_stream(evaluate):
         tokens = lex_text(text, filename)
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
-        return TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
-                                       include_dirs=POVRAY_INCLUDE_DIRS)
+        stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
+                                         include_dirs=POVRAY_INCLUDE_DIRS)
+        stream.read_policy = ReadPolicy([folder, *library_paths, *POVRAY_INCLUDE_DIRS])
+        return stream
     return make_stream
 
 

@@ -50,6 +50,12 @@ def first_token(tree):
     return None
 
 
+def _placed(error: SceneError, tree) -> SceneError:
+    """``error`` at the first token under ``tree`` when it has none (or as it is)."""
+    token = first_token(tree)
+    return SceneError.at(token, error.message) if token is not None else error
+
+
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
@@ -71,14 +77,21 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
         if getattr(method, "lazy", False):
             self._tree = tree
             return self._call(method, tree, tree.children)
-        children = [self.transform(c) if isinstance(c, Tree) else c for c in tree.children]
+        try:
+            children = [self.transform(c) if isinstance(c, Tree) else c for c in tree.children]
+        except SceneError as e:
+            if e.line == 0:
+                raise _placed(e, tree) from None
+            raise
         self._tree = tree
         return self._call(method, tree, children)
 
     def _call(self, method, tree, children):
         try:
             return method(children)
-        except SceneError:
+        except SceneError as e:
+            if e.line == 0 and tree.children:     # a rule with no token of its own (an empty
+                raise _placed(e, tree) from None  # map): the place of what holds it
             raise
         except ValueError as e:      # includes the tracer's SingularTransformError
             raise SceneError.at(first_token(tree), str(e)) from None

@@ -61,6 +61,12 @@ class Budget:
         if self._ticks % _CLOCK_EVERY == 0:
             self.check_clock(tok)
 
+    def check_nesting(self, tok, depth: int) -> None:
+        """Refuse braces (or parentheses) open more than Max_Nesting deep."""
+        if depth > self.limits.nesting:
+            raise SceneError.at(tok, exceeded(f"'{tok}' nests more than {self.limits.nesting} deep",
+                                              "nesting", self.limits.nesting))
+
     def check_elements(self, tok, count: int, what: str) -> None:
         """Refuse an array (or grid) of more elements than Max_Array_Elements."""
         if count > self.limits.array_elements:

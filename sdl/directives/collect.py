@@ -47,6 +47,7 @@ class Collector:
             out.append(tok)
             if tok.type == open_type:
                 depth += 1
+                self.check_nesting(tok, depth)
             elif tok.type == close_type:
                 depth -= 1
         return out
@@ -101,6 +102,7 @@ class Collector:
                 return out
             if tok.type in ("LBRACE", "LPAR"):
                 depth += 1
+                self.check_nesting(tok, depth)
             elif tok.type in ("RBRACE", "RPAR"):
                 depth -= 1
                 if depth == 0 and tok.type == "RBRACE" and out[0].type in starts:

@@ -13,6 +13,8 @@ from .reader import MAX_FRAMES, Frame
 class Files:
     """Include files as new frames, and the message directives."""
 
+    read_policy = None          # an sdl.access.ReadPolicy, set by the loader (None: no limits)
+
     def _d_include(self, tok, hash_tok):
         filename = self.collect_string(tok, "#include")
         path = self._find_include(filename, tok)
@@ -33,6 +35,10 @@ class Files:
             folders = [""]
         for folder in folders:
             candidate = os.path.join(folder, filename)
+            if self.read_policy is not None and not self.read_policy.allows(candidate):
+                if os.path.isabs(filename) or os.path.exists(candidate):
+                    raise SceneError.at(tok, self.read_policy.refusal(candidate, "include file"))
+                continue
             if os.path.isfile(candidate):
                 return candidate
         raise SceneError.at(tok, f"cannot find include file '{filename}'")

@@ -12,7 +12,7 @@ from __future__ import annotations
 import os
 
 from ..arrays import PovArray
-from ..errors import SceneError
+from ..errors import SceneError, cut
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
 from .arrays import Arrays
@@ -124,7 +124,7 @@ class TokenStream(Symbols, Conditionals, Macros, Files, Arrays, Intrinsics, Func
                 if self.declaring is not None:
                     return tok.retyped("UNSUPPORTED", error)     # the declaration fails, not the scene
                 raise error
-            raise SceneError.at(tok, f"unknown identifier '{name}'")
+            raise SceneError.at(tok, f"unknown identifier '{cut(name)}'")
         if isinstance(value, Unsupported):
             if self.declaring is not None:
                 return tok.retyped("UNSUPPORTED", value.error)
