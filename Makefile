@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray suite stress coverage bench clean
+.PHONY: demo test venv povray suite stress coverage bench fuzz clean
 
 venv: $(STAMP)
 
@@ -54,6 +54,11 @@ stress: venv povray
 coverage: venv povray
 	$(BIN)/povc suite --povray-scenes +W80 +H60 --jobs 2 --report out/povray-scenes \
 	  --coverage-md out/povray-scenes/coverage.md || true
+
+# issue 21's contract over mutated scenes for 30 minutes (FUZZ_SECONDS=...); failures in out/fuzz
+FUZZ_SECONDS ?= 1800
+fuzz: venv
+	$(BIN)/python -m compare.fuzz --seconds $(FUZZ_SECONDS) --out out/fuzz
 
 bench: venv povray
 	$(BIN)/povc bench scenes --out out/bench --quick
