@@ -152,8 +152,12 @@ def run_case(scene: Path, out: Path, secret_dir: Path, *, timeout: float, memory
             time.sleep(0.05)
         proc.returncode = code = os.waitstatus_to_exitcode(status)
         seconds = time.monotonic() - start
+        size = err_file.seek(0, os.SEEK_END)
         err_file.seek(0)
-        err = err_file.read(200_000).decode("utf-8", "replace")
+        head = err_file.read(100_000)
+        if size > 200_000:             # #debug may print megabytes: the error is at the end
+            err_file.seek(size - 100_000)
+        err = (head + (err_file.read(100_000) if size > 100_000 else b"")).decode("utf-8", "replace")
     peak_mb = usage.ru_maxrss / 1024
     verdict, detail = judge(code, err, out, seconds, peak_mb, timeout=timeout, memory_mb=memory_mb)
     return Outcome(verdict, detail, seconds, peak_mb)

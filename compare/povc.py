@@ -19,6 +19,8 @@ from .quality import at_quality
 # antialiasing samples' colours and the encoded copy written out (measured bound).
 IMAGE_BYTES_PER_PIXEL = 96
 
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
 
 def library_paths(options: RenderOptions) -> list[str]:
     """The ``+L`` folders, then POV-Ray's include folder when it is installed."""
@@ -95,7 +97,8 @@ def finite_image(image: np.ndarray) -> np.ndarray:
         sys.stderr.write(f"povc: warning: {pixels} pixel(s) came out NaN or infinite and are "
                          "written black (a povc bug: please report the scene)\n")
         image = np.where(bad, 0.0, image)
-    return image
+    # a float image file holds 32-bit floats: larger values (a light of rgb 1e38) would be inf
+    return np.clip(image, -_FLOAT32_MAX, _FLOAT32_MAX)
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:

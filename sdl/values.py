@@ -21,6 +21,9 @@ from tracer import Node, Transform
 EPSILON = 1e-10
 
 
+_FLOAT32_MAX = float(np.finfo(np.float32).max)
+
+
 def _finite(value: tuple, what: str) -> tuple:
     """A vector or colour, refused (ValueError) when a component is NaN or infinite: the
     tracer is given finite numbers only (``rgb 1e308*10`` overflows to inf)."""
@@ -45,7 +48,11 @@ class Color(tuple):
     def __new__(cls, items=(0, 0, 0, 0, 0)):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
-        return _finite(super().__new__(cls, items[:5]), "a colour")
+        color = _finite(super().__new__(cls, items[:5]), "a colour")
+        if not all(abs(v) <= _FLOAT32_MAX for v in color):
+            raise ValueError(f"a colour component must be at most {_FLOAT32_MAX:.3g} (POV-Ray keeps "
+                             f"colours as 32-bit floats), got {color!r}")
+        return color
 
     @property
     def rgb(self):
