@@ -21,14 +21,19 @@ _SHIPPED_READ_FOLDERS = ("/usr/share/doc/povray/examples", "/usr/share/povray-3.
 class ReadPolicy:
     """The folders (resolved) under which a scene may read files."""
 
-    def __init__(self, folders):
+    def __init__(self, folders, installed=()):
         home = os.path.expanduser("~")
-        every = [*folders, os.getcwd(), *_SHIPPED_READ_FOLDERS, *([home] if home != "/" else [])]
+        every = [*folders, *installed, os.getcwd(), *_SHIPPED_READ_FOLDERS, *([home] if home != "/" else [])]
         self.roots = tuple(dict.fromkeys(os.path.realpath(f) for f in every if f))
+        # POV-Ray's installed include folders link their fonts to the system's: links there are
+        # the installer's, so a path under them is judged as written (with '..' resolved)
+        self.installed = tuple(os.path.normpath(os.path.abspath(f)) for f in installed)
 
     def allows(self, path: str) -> bool:
         real = os.path.realpath(path)
-        return any(real == root or real.startswith(root.rstrip(os.sep) + os.sep) for root in self.roots)
+        written = os.path.normpath(os.path.abspath(path))
+        return (any(_under(real, root) for root in self.roots)
+                or any(_under(written, root) for root in self.installed))
 
     def refusal(self, path: str, what: str) -> str:
         """The message for a file outside the permitted folders."""
@@ -36,3 +41,7 @@ class ReadPolicy:
         return (f"reading the {what} '{path}' is not permitted: it is outside the scene's folder, "
                 f"the library paths and the permitted folders (allow it with Read_Path={folder})")
 
+
+
+def _under(path: str, root: str) -> bool:
+    return path == root or path.startswith(root.rstrip(os.sep) + os.sep)

@@ -251,8 +251,8 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     library_paths = [os.fspath(p) for p in library_paths]
     declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
-    policy = ReadPolicy([os.path.dirname(os.path.abspath(path)), *library_paths,
-                         *POVRAY_INCLUDE_DIRS, *read_paths])
+    policy = ReadPolicy([os.path.dirname(os.path.abspath(path)), *library_paths, *read_paths],
+                        installed=POVRAY_INCLUDE_DIRS)
 
     def make_stream(evaluate):
         stream = TokenStream(path, evaluate, library_paths=library_paths,
@@ -271,7 +271,7 @@ def _text_stream(text, filename, library_paths):
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
         stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
                                          include_dirs=POVRAY_INCLUDE_DIRS)
-        stream.read_policy = ReadPolicy([folder, *library_paths, *POVRAY_INCLUDE_DIRS])
+        stream.read_policy = ReadPolicy([folder, *library_paths], installed=POVRAY_INCLUDE_DIRS)
         return stream
     return make_stream
 
