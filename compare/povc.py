@@ -63,6 +63,7 @@ def gradient_warnings(stats) -> list[str]:
             continue
         diff, ratio = given - found, given / found
         where = f"{iso['origin']}: " if iso["origin"] else ""
+        found, given = _gradient(found), _gradient(given)
         if (ratio <= 0.9 and diff <= -0.5) or ((ratio <= 0.95 or diff <= -0.1) and given < 10):
             out.append(f"{where}warning: the maximum gradient found was {found:.3f}, but max_gradient "
                        f"of the isosurface was set to {given:.3f}; the isosurface may contain holes "
@@ -71,6 +72,13 @@ def gradient_warnings(stats) -> list[str]:
             out.append(f"{where}warning: the maximum gradient found was {found:.3f}, but max_gradient "
                        f"of the isosurface was set to {given:.3f}; a lower max_gradient renders faster")
     return out
+
+
+class _gradient(float):
+    """A gradient as the warnings print it: POV-Ray's three decimals, 1e308 as 1e+308."""
+
+    def __format__(self, spec):
+        return float.__format__(self, spec if abs(self) < 1e9 else ".4g")
 
 
 def trace(model, options: RenderOptions, *, progress=None):
