@@ -175,6 +175,10 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("povc: interrupted", file=sys.stderr)
         return 130
+    except RecursionError:            # objects nested deeper than the renderer's walks go
+        print("povc: the scene's objects nest too deeply to render; keep Max_Nesting at its "
+              "default (256) or nest less", file=sys.stderr)
+        return EXIT_ERROR
     except Exception as e:            # a bug in povc: one line, no traceback (POVC_DEBUG=1 shows it)
         if os.environ.get("POVC_DEBUG"):
             raise
