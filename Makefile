@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray suite stress coverage bench fuzz clean
+.PHONY: demo test venv povray browser suite stress coverage bench teaching explain-demo fuzz clean
 
 venv: $(STAMP)
 
@@ -15,7 +15,7 @@ KERNEL_SOURCES := $(wildcard tracer/compiled/*.py tracer/compiled/kernels/*.py t
 $(STAMP): pyproject.toml $(KERNEL_SOURCES)
 	test -x $(BIN)/python || $(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install -q --upgrade pip
-	$(BIN)/pip install -q -e '.[test]' --config-settings editable_mode=compat
+	$(BIN)/pip install -q -e '.[test,cluster]' --config-settings editable_mode=compat
 	@# the compiled kernels need a C compiler (Debian's gcc; installed here when root)
 	@command -v cc >/dev/null 2>&1 || command -v gcc >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
 	  (apt-get install -y -q gcc >/dev/null 2>&1 || \
@@ -42,7 +42,14 @@ povray:
 	  echo "POV-Ray 3.7 is missing: install it with 'sudo apt-get install povray povray-includes povray-examples'"; exit 1; \
 	fi
 
-test: venv povray
+# Debian's chromium opens povc explain's pages in a test (skipped without it)
+browser:
+	@command -v chromium >/dev/null 2>&1 || [ "$$(id -u)" != 0 ] || \
+	  (DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null 2>&1 || \
+	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null 2>&1)) || \
+	  echo "chromium not installed: the browser test of povc explain will be skipped"
+
+test: venv povray browser
 	$(BIN)/python -m pytest
 
 suite: venv povray
@@ -62,6 +69,14 @@ fuzz: venv
 
 bench: venv povray
 	$(BIN)/povc bench scenes --out out/bench --quick
+
+# the course notes' topics as pictures (povc explain pages and maps), regenerated from the tracer
+teaching: venv
+	$(BIN)/python -m compare.teaching docs/teaching
+
+# one pixel's page: the hollow shell's two intervals, its shadow rays
+explain-demo: venv
+	$(BIN)/povc explain scenes/12_csg_noncontiguous.pov 80 60 +W160 +H120 --out out/explain-demo
 
 clean:
 	rm -rf out .cache .pytest_cache

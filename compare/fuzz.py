@@ -214,7 +214,8 @@ def parse_only(text: str, name: str) -> tuple[str, str]:
     try:
         with contextlib.redirect_stderr(messages):
             parse_text(text, name, width=16, height=12, library_paths=[str(ROOT / "scenes")],
-                       limits=Limits(parse_seconds=5.0, iterations=200_000, macro_calls=20_000,
+                       max_loop_iterations=200_000,
+                       limits=Limits(parse_seconds=5.0, macro_calls=20_000,
                                      array_elements=1_000_000, debug_bytes=10_000))
     except SceneError as e:
         if SECRET_TEXT in str(e) or SECRET_TEXT in messages.getvalue():

@@ -137,8 +137,25 @@ def cache_key(scene: Path, options: RenderOptions, version: str,
     }
     if options.declares:
         payload["declares"] = [list(d) for d in options.declares]
+    if options.read_paths or options.write_paths:        # they decide which #fopen succeeds
+        payload["file_paths"] = [list(options.read_paths), list(options.write_paths)]
+    if options.animation.ini_lines():
+        payload["animation"] = options.animation.ini_lines()
     blob = json.dumps(payload, sort_keys=True).encode()
     return hashlib.sha256(blob).hexdigest()[:32], files
+
+
+def cache_entry(scene, options: RenderOptions, cache_dir=None) -> tuple[Path, Path, list]:
+    """Where the reference of ``scene`` at ``options`` is cached: (image, record, the files
+    that went into its key); raises :class:`PovrayNotFound` without POV-Ray."""
+    scene = Path(scene).resolve()
+    exe = find_povray()
+    incdir = include_dir(exe)
+    search = [scene.parent, *(Path(p).resolve() for p in options.library_paths)]
+    search += [incdir] if incdir else []
+    key, files = cache_key(scene, options, povray_version(exe), search, system=incdir is not None)
+    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
+    return cache / f"{key}.png", cache / f"{key}.json", files
 
 
 def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=None,
@@ -158,10 +175,8 @@ def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=N
     version = povray_version(exe)
     libs = [Path(p).resolve() for p in options.library_paths]
     incdir = include_dir(exe)
-    search = [scene.parent, *libs] + ([incdir] if incdir else [])
-    key, files = cache_key(scene, options, version, search, system=incdir is not None)
-    cache = Path(cache_dir) if cache_dir is not None else default_cache_dir()
-    png, meta = cache / f"{key}.png", cache / f"{key}.json"
+    png, meta, files = cache_entry(scene, options, cache_dir)
+    cache = png.parent
     if use_cache and png.is_file() and meta.is_file():
         from .images import read_image
         info = json.loads(meta.read_text())
@@ -191,10 +206,15 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
     readable = [scene.parent, *libs] + ([incdir] if incdir else [])
     conf = ["[File I/O Security]", "restricted", "[Shellout Security]", "forbidden",
             "[Permitted Paths]"]
-    conf += [f'read* = "{d}"' for d in readable] + [f'read+write* = "{out_dir}"']
+    # as povc permits (sdl/file_access.py): the scene may write below its own folder too
+    conf += [f'read+write* = "{scene.parent}"'] + [f'read* = "{d}"' for d in readable[1:]]
+    conf += [f'read* = "{Path(d).resolve()}"' for d in options.read_paths]
+    conf += [f'read+write* = "{Path(d).resolve()}"' for d in options.write_paths]
+    conf += [f'read+write* = "{out_dir}"']
     (home / ".povray" / REQUIRED_VERSION / "povray.conf").write_text("\n".join(conf) + "\n")
     ini = work / "povc.ini"
     lines = ([f'Library_Path="{incdir}"'] if incdir else []) + options.declare_lines()
+    lines += options.animation.ini_lines()       # one frame of an animation: see compare.animation
     ini.write_text("\n".join(lines) + "\n")
 
     out_png = out_dir / "povray.png"
@@ -209,6 +229,9 @@ def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
         raise PovrayError(f"POV-Ray took longer than {timeout}s on {scene}") from e
     wall = time.perf_counter() - start
     log = (proc.stdout or "") + (proc.stderr or "")
+    if not out_png.is_file():            # an animation's frame: POV-Ray numbers the name
+        written = sorted(out_dir.glob("povray*.png"))
+        out_png = written[-1] if written else out_png
     if proc.returncode != 0 or not out_png.is_file():
         raise PovrayError(f"POV-Ray failed on {scene} (exit {proc.returncode}):\n"
                           + error_text(log))

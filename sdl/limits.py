@@ -2,7 +2,8 @@
 
 POV-Ray runs a scene until it is killed; povc stops a scene that would loop,
 recurse, allocate or print without end, with a message naming the limit and
-the option that raises it (``Max_Parse_Iterations=50000000``).  The defaults
+the option that raises it (``Max_Macro_Calls=50000000``; one loop's passes are
+bounded by ``Max_Loop_Iterations``, sdl.directives.conditionals).  The defaults
 are far above what POV-Ray's distribution scenes and the project's scenes
 need; every limit is an INI key (``povc scene.pov Max_Parse_Seconds=3600``).
 """
@@ -16,7 +17,6 @@ class Limits:
     """What one scene may use; each field is raised by the INI key in :data:`KEYS`."""
 
     nesting: int = 256                 # braces open at once (POV-Ray warns past 200)
-    iterations: int = 10_000_000       # #while and #for passes, all loops of a parse together
     macro_calls: int = 20_000_000      # macro calls of a parse
     array_elements: int = 50_000_000   # elements of one array or height field grid
     string_length: int = 16_000_000    # characters of one string
@@ -40,7 +40,7 @@ class Limits:
 
 # INI key (lower case) -> the Limits field it sets.
 _KEY_SPELLING = {
-    "nesting": "Max_Nesting", "iterations": "Max_Parse_Iterations",
+    "nesting": "Max_Nesting",
     "macro_calls": "Max_Macro_Calls", "array_elements": "Max_Array_Elements",
     "string_length": "Max_String_Length", "debug_bytes": "Max_Debug_Output",
     "parse_seconds": "Max_Parse_Seconds", "image_memory_mb": "Max_Image_Memory",
@@ -52,7 +52,7 @@ DEFAULT = Limits()
 
 
 def key_name(field_name: str) -> str:
-    """The INI key of a Limits field, as POV-Ray spells keys (``Max_Parse_Iterations``)."""
+    """The INI key of a Limits field, as POV-Ray spells keys (``Max_Macro_Calls``)."""
     return _KEY_SPELLING[field_name]
 
 

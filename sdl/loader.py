@@ -15,20 +15,22 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.node import walk
+from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
 
-from .access import ReadPolicy
 from .camera import CameraSpec
+from .clock import STILL
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
+from .compiler.radiosity import check_radiosity
 from .compiler.modifiers import at_top_level
 from .directives import TokenStream
 from .errors import SceneError
+from .file_access import AccessDenied, FileAccess
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
-from .light import Light
+from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
 from .paths import POVRAY_INCLUDE_DIRS
 
@@ -38,7 +40,8 @@ _SIMPLE = {
     "expression": _NUMERIC,
     "value": _NUMERIC + ("STRING", "STRING_ID", "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID",
                          "TRANSFORM_ID", "CAMERA_ID", "OBJECT_ID", "FUNCTION_ID", "FUNCTION_LIT",
-                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID"),
+                         "COLOR_MAP_ID", "ARRAY_ID", "INTERIOR_ID", "SKY_SPHERE_ID", "FOG_ID", "MATERIAL_ID", "MEDIA_ID",
+                         "SPLINE_ID"),
     "string": ("STRING", "STRING_ID"),
 }
 
@@ -50,10 +53,12 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height, robust_isosurfaces=False, limits=DEFAULT_LIMITS):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL,
+                 limits=DEFAULT_LIMITS):
         self.scene = Scene()
+        self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
-                                 robust_isosurfaces=robust_isosurfaces)
+                                 robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.limits = self.compiler.limits = limits
         self.stream = make_stream(self.evaluate)
         self.stream.set_limits(limits)
@@ -73,13 +78,14 @@ class _Builder:
         folders = [s._current().folder if s.frames else ".", *s.library_paths, *s.include_dirs]
         if os.path.isabs(name):
             folders = [""]
-        policy = s.read_policy
+        access = getattr(s, "file_access", None)
         for folder in folders:
             candidate = os.path.join(folder, name)
-            if policy is not None and not policy.allows(candidate):
-                if os.path.isabs(name) or os.path.exists(candidate):
-                    raise ValueError(policy.refusal(candidate, "file"))
-                continue
+            if access is not None and (os.path.exists(candidate) or os.path.isabs(name)):
+                try:
+                    access.check_read(candidate, name)
+                except AccessDenied as e:
+                    raise ValueError(str(e)) from None
             if os.path.isfile(candidate):
                 return candidate
         return None
@@ -103,11 +109,15 @@ class _Builder:
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
+        check_radiosity(self.scene, self.compiler)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream
         self.scene.settings.language_version = float(stream.version) if getattr(
             stream, "version_given", False) else 3.62
+        if (not getattr(self, "noise_generator_given", False) and getattr(stream, "version_given", False)
+                and stream.version < 3.5):
+            self.scene.settings.noise_generator = 1     # POV-Ray's default for a scene ending below 3.5
         self.scene.settings.gamma_correction = bool(
             getattr(self, "assumed_gamma_given", False)
             or (getattr(stream, "version_given", False) and stream.version >= 3.7))
@@ -115,10 +125,11 @@ class _Builder:
 
     def _statement_tokens(self):
         first = self.stream.next()
+        if first is not None:
+            self.stream.check_clock(first)
         if first is None:
             return None
         tokens = [first]
-        self.stream.check_clock(first)
         if first.type not in statement_starts():
             return tokens                      # not a statement keyword: the parser reports it
         depth, opened = 0, False
@@ -139,10 +150,12 @@ class _Builder:
             return
         if isinstance(result, Node):
             self.scene.add(at_top_level(result))
-        elif isinstance(result, Light):
-            self.scene.lights.append(result.light)
-            if result.looks_like is not None:
-                self.scene.add(at_top_level(result.looks_like))
+            self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
+        elif isinstance(result, (Light, LightUnion)):
+            for light in result.lights if isinstance(result, LightUnion) else [result]:
+                self.scene.lights.append(light.light)
+                if light.looks_like is not None:
+                    self.scene.add(at_top_level(light.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
         elif isinstance(result, SkySphere):
@@ -161,6 +174,8 @@ class _Builder:
             noise.settings.generator = int(self.scene.settings.noise_generator)
             if any(name == "assumed_gamma" for name, _ in result[1]):
                 self.assumed_gamma_given = True
+            if any(name == "noise_generator" for name, _ in result[1]):
+                self.noise_generator_given = True
 
 
 def _check_normal_patterns(scene):
@@ -185,7 +200,7 @@ def _check_normal_patterns(scene):
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
-           limits=DEFAULT_LIMITS):
+           clock=STILL, limits=DEFAULT_LIMITS):
     builder = None
 
     def work():
@@ -193,7 +208,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces, limits)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -238,12 +253,16 @@ def _in_big_stack(fn):
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
-               robust_isosurfaces=False, limits=DEFAULT_LIMITS, read_paths=()) -> Scene:
+               robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
+               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
-    ``limits`` (``sdl.limits.Limits``) bounds what the parse may spend; files are read
-    only where ``sdl.access.ReadPolicy`` permits (``read_paths`` adds folders).
+    ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.  The scene's
+    #fopen may use its own folder, the library paths, ``output_folder`` and the user's
+    ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
+    ``max_loop_iterations`` times (10 million by default) stops the scene as endless;
+    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -251,19 +270,21 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     library_paths = [os.fspath(p) for p in library_paths]
     declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
-    policy = ReadPolicy([os.path.dirname(os.path.abspath(path)), *library_paths, *read_paths],
-                        installed=POVRAY_INCLUDE_DIRS)
-
     def make_stream(evaluate):
         stream = TokenStream(path, evaluate, library_paths=library_paths,
                              include_dirs=POVRAY_INCLUDE_DIRS, declares=declares)
-        stream.read_policy = policy
+        stream.file_access = FileAccess.for_scene(
+            os.path.dirname(os.path.abspath(path)), [*library_paths, *POVRAY_INCLUDE_DIRS],
+            output_folder, read_paths, write_paths)
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
         return stream
 
-    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, limits=limits)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock,
+                  limits=limits)
 
 
-def _text_stream(text, filename, library_paths):
+def _text_stream(text, filename, library_paths, max_loop_iterations=None):
     library_paths = [os.fspath(p) for p in library_paths]
 
     def make_stream(evaluate):
@@ -271,19 +292,22 @@ def _text_stream(text, filename, library_paths):
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
         stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
                                          include_dirs=POVRAY_INCLUDE_DIRS)
-        stream.read_policy = ReadPolicy([folder, *library_paths], installed=POVRAY_INCLUDE_DIRS)
+        stream.file_access = FileAccess.for_scene(folder, [*library_paths, *POVRAY_INCLUDE_DIRS])
+        if max_loop_iterations:
+            stream.max_loop_iterations = int(max_loop_iterations)
         return stream
     return make_stream
 
 
 def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
-               robust_isosurfaces=False, limits=DEFAULT_LIMITS) -> Scene:
+               robust_isosurfaces=False, max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
-    return _build(_text_stream(text, filename, library_paths), width, height,
+    return _build(_text_stream(text, filename, library_paths, max_loop_iterations), width, height,
                   robust_isosurfaces=robust_isosurfaces, limits=limits)
 
 
-def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=()) -> dict:
+def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=(),
+                       clock=STILL) -> dict:
     """The global identifiers a scene text declares (for tests and debugging)."""
     return _build(_text_stream(text, filename, library_paths), width, height,
-                  lambda builder, scene: dict(builder.stream.globals))
+                  lambda builder, scene: dict(builder.stream.globals), clock=clock)

@@ -15,7 +15,7 @@ from compare import options as pov_options
 from compare.cli import main
 from compare.images import read_image
 from sdl import parse_text
-from sdl.access import ReadPolicy
+from sdl.file_access import AccessDenied, FileAccess
 from sdl.errors import SceneError
 from sdl.limits import DEFAULT, Limits
 
@@ -56,15 +56,15 @@ REFUSED = [
      "max_iteration 1e9 precision 15 }", (), PLACE + "max_iteration 1e\\+09 is more than povc supports"),
     ("height_field function 100000 x 100000", "height_field { function 100000, 100000 { x } }", (),
      PLACE + "height_field function grid .* too large.*Max_Array_Elements"),
-    ("#while (true)", "#while (true) #end", ("Max_Parse_Iterations=20000",),
-     PLACE + "more than 20000 loop passes.*Max_Parse_Iterations"),
-    ("#for with a step of 1e-320", "#for (I, 0, 1, 1e-320) #end", ("Max_Parse_Iterations=20000",),
-     PLACE + "more than 20000 loop passes"),
-    ("#for to 1e300", "#for (I, 0, 1e300) #end", ("Max_Parse_Iterations=20000",), PLACE + "loop passes"),
+    ("#while (true)", "#while (true) #end", ("Max_Loop_Iterations=20000",),
+     PLACE + "has gone round 20000 times.*Max_Loop_Iterations"),
+    ("#for with a step of 1e-320", "#for (I, 0, 1, 1e-320) #end", ("Max_Loop_Iterations=20000",),
+     PLACE + "has gone round 20000 times"),
+    ("#for to 1e300", "#for (I, 0, 1e300) #end", ("Max_Loop_Iterations=20000",), PLACE + "has gone round"),
     ("#for whose counter stops at 1e16", "#for (I, 1e16, 2e16) #end", (),
      PLACE + "no longer changes the loop variable 'I'"),
     ("#while whose counter stops at 1e16", "#declare I = 1e16; #while (I < 1e16 + 10) "
-     "#declare I = I + 1; #end", ("Max_Parse_Iterations=20000",), PLACE + "loop passes"),
+     "#declare I = I + 1; #end", ("Max_Loop_Iterations=20000",), PLACE + "has gone round"),
     ("a macro calling itself twice per level", "#macro M(N) #if (N > 0) M(N - 1) M(N - 1) #end #end M(40)",
      ("Max_Macro_Calls=2000",), PLACE + "more than 2000 macro calls \\(macro 'M'.*Max_Macro_Calls"),
     ("a parse past its time", "#while (true) #end", ("Max_Parse_Seconds=1",),
@@ -86,7 +86,7 @@ REFUSED = [
     ("an empty pigment_map", "sphere { 0, 1 pigment { gradient x pigment_map { } } }", (),
      PLACE + "a pigment_map needs at least one entry"),
     ("#include /etc/shadow", '#include "/etc/shadow"', (),
-     PLACE + "reading the include file '/etc/shadow' is not permitted.*Read_Path=/etc"),
+     PLACE + "#include: not permitted to read from '/etc/shadow'.*Read_Path=/etc allows it"),
     ("#include of /proc as a value", '#declare V = #include "/proc/sys/kernel/pid_max"', (),
      PLACE + "not permitted"),
     ("a height field image anywhere", 'height_field { png "/etc/povc-none.png" }', (), PLACE + "not permitted"),
@@ -154,7 +154,7 @@ def test_debug_volume_is_bounded(tmp_path, capsys):
     (("+Anan",), r"\+A needs a finite number, got 'nan'"),
     (("+Jinf",), r"\+J needs a finite number, got 'inf'"),
     (("Antialias_Depth=xyz",), r"Antialias_Depth needs a whole number, got 'xyz'"),
-    (("Max_Parse_Iterations=-5",), r"Max_Parse_Iterations needs a positive"),
+    (("Max_Macro_Calls=-5",), r"Max_Macro_Calls needs a positive"),
     (("Max_Parse_Seconds=nan",), r"Max_Parse_Seconds needs a positive finite value"),
 ])
 def test_bad_options_are_one_line(tmp_path, capsys, args, pattern):
@@ -185,11 +185,8 @@ def test_long_tokens_are_cut(tmp_path, capsys):
     assert code == 1 and "..." in err and len(err) < 400, err[:400]
 
 
-def test_read_path_permits_a_folder(tmp_path, capsys, monkeypatch):
+def test_read_path_permits_a_folder(tmp_path, capsys):
     """Read_Path=DIR lets a scene include from DIR; without it the include is refused by name."""
-    # the test folder is under /tmp, which POV-Ray's povray.conf (and povc) permit: not here
-    monkeypatch.setattr("sdl.access._SHIPPED_READ_FOLDERS", ())
-    monkeypatch.setenv("HOME", str(tmp_path / "scene"))
     folder = tmp_path / "lib"
     folder.mkdir()
     (folder / "part.inc").write_text("sphere { 0, 1 pigment { rgb 1 } }\n")
@@ -201,23 +198,25 @@ def test_read_path_permits_a_folder(tmp_path, capsys, monkeypatch):
     assert code == 0, err
 
 
-def test_read_policy_resolves_links_and_dots(tmp_path):
-    """A path is judged after '..' and symbolic links: escaping the scene's folder is seen."""
-    policy = ReadPolicy.__new__(ReadPolicy)
-    policy.roots = (os.path.realpath(tmp_path / "scene"),)
+def test_reads_resolve_links_and_dots(tmp_path):
+    """A path is judged after '..' and symbolic links: escaping the scene's folder is seen;
+    below a library folder (POV-Ray's include folder links its fonts) a path is taken as written."""
     (tmp_path / "scene").mkdir()
+    (tmp_path / "lib").mkdir()
     (tmp_path / "outside.inc").write_text("1")
     os.symlink(tmp_path / "outside.inc", tmp_path / "scene" / "link.inc")
-    assert policy.allows(str(tmp_path / "scene" / "a.inc"))
-    assert not policy.allows(str(tmp_path / "scene" / ".." / "outside.inc"))
-    assert not policy.allows(str(tmp_path / "scene" / "link.inc"))
-    assert not policy.allows(str(tmp_path / "scene-other" / "a.inc"))
-    assert not ReadPolicy([str(tmp_path)]).allows("/etc/passwd")
+    os.symlink(tmp_path / "outside.inc", tmp_path / "lib" / "font.ttf")
+    access = FileAccess.for_scene(tmp_path / "scene", [tmp_path / "lib"])
+    access.check_read(str(tmp_path / "scene" / "a.inc"), "a.inc")
+    access.check_read(str(tmp_path / "lib" / "font.ttf"), "font.ttf")
+    for name in (tmp_path / "scene" / ".." / "outside.inc", tmp_path / "scene" / "link.inc", "/etc/passwd"):
+        with pytest.raises(AccessDenied, match="Read_Path="):
+            access.check_read(str(name), str(name))
 
 
 def test_limits_defaults_and_keys():
     """The defaults are the documented ones; every key sets its field and refuses bad values."""
-    assert DEFAULT == Limits(nesting=256, iterations=10_000_000, macro_calls=20_000_000,
+    assert DEFAULT == Limits(nesting=256, macro_calls=20_000_000,
                              array_elements=50_000_000, string_length=16_000_000,
                              debug_bytes=16_000_000, parse_seconds=600.0, image_memory_mb=8192)
     assert DEFAULT.with_value("max_nesting", "300").nesting == 300

@@ -184,7 +184,8 @@ def test_a_declared_colour_takes_channel_modifiers_without_the_color_keyword():
     scene = parse_text("#declare White = rgb 1;\nsphere { 0, 1 pigment { White filter 0.25 } }\n"
                        "#declare C = White transmit 0.5 red 0.2;\nsphere { 0, 1 pigment { C } }")
     assert list(scene.objects[0].texture.pigment.color) == [1, 1, 1, 0.25, 0]
-    assert list(scene.objects[1].texture.pigment.color) == [0.2, 1, 1, 0, 0.5]
+    # a declared colour is held in single precision, as POV-Ray holds it (0.2 is 0.200000003)
+    assert list(scene.objects[1].texture.pigment.color) == pytest.approx([0.2, 1, 1, 0, 0.5], abs=1e-7)
 
 
 def test_an_array_of_textures_holds_layered_ones():
@@ -221,3 +222,10 @@ def test_special_patterns_make_normals():
     assert normal.kind == "mandel"
     with pytest.raises(SceneError, match="'aoi' pattern in a normal"):
         parse_text("sphere { 0, 1 normal { aoi } }")
+
+
+def test_hf_gray_16_in_global_settings_is_ignored_with_povrays_warning(capfd):
+    """POV-Ray 3.7 ignores hf_gray_16 as a global setting (grey output is +FNg) and says so."""
+    scene = parse_text("global_settings { hf_gray_16 on assumed_gamma 2 }\nsphere { 0, 1 }", width=4, height=3)
+    assert scene.settings.assumed_gamma == 2
+    assert "1:19: warning: in POV-Ray 3.7 and later 'hf_gray_16' is an option" in capfd.readouterr().err

@@ -181,8 +181,8 @@ def test_inside_of_solids():
     ("#declare T = union { sphere { 0, 1 } triangle { 0, x, y } }\n#if (inside(T, 0)) #end",
      "t.pov:2:13: inside() needs a solid object: a triangle, or a mesh without inside_vector, has no inside"),
     ("#declare P = trace(sphere { 0, 1 }, 0, y);", "t.pov:1:20: expected an expression but found 'sphere'"),
-    ("sphere { 0, 1 interior_texture { pigment { rgb 1 } } }",
-     "t.pov:1:15: 'interior_texture' is a POV-Ray keyword povc does not support yet"),
+    ("sphere { 0, 1 uv_mapping pigment { rgb 1 } }",
+     "t.pov:1:15: 'uv_mapping' is a POV-Ray keyword povc does not support yet"),
 ])
 def test_bad_queries_are_errors_at_their_place(src, expected):
     with pytest.raises(SceneError) as e:
@@ -219,7 +219,7 @@ def test_material_does_not_move_the_object():
 def test_an_array_of_materials_and_one_povc_cannot_build_is_refused_by_name():
     d = declared("#declare M = material { texture { pigment { rgb 1 } } }\n#declare A = array[2] { M, M }")
     assert len(d["A"].items) == 2
-    with pytest.raises(SceneError, match="'subsurface' is a POV-Ray keyword povc does not support yet"):
+    with pytest.raises(SceneError, match="'(subsurface|translucency)' is a POV-Ray keyword povc does not support yet"):
         parse_text("#declare W = material { texture { finish { subsurface { translucency 0.5 } } } }\n"
                    "#declare A = array[2] { W, W }")
 

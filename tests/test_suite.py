@@ -57,7 +57,8 @@ def survey(tmp_path):
         .replace("global_settings", '#include "tint.inc"\nglobal_settings'))
     (root / "bad" / "parametric.pov").write_text(
         SPHERE + "parametric { function { u } function { v } function { 0 } <0, 0>, <1, 1> }\n")
-    (root / "anim" / "anim.pov").write_text(SPHERE)
+    (root / "anim" / "anim.pov").write_text(SPHERE + "sphere { <2 * clock - 1, 1, 0>, 0.4 "
+                                                     "pigment { rgb <0, clock, 1> } }\n")
     (root / "anim" / "anim.ini").write_text("Initial_Frame=1\nFinal_Frame=10\n")
     (root / "parts" / "whole.pov").write_text(SPHERE + '#include "piece.pov"\n')
     (root / "parts" / "piece.pov").write_text("sphere { x, 0.5 pigment { rgb 1 } }\n")
@@ -73,8 +74,15 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
     summary = json.loads((report / "summary.json").read_text())
     verdicts = {r["scene"]: r["verdict"] for r in summary["scenes"]}
     assert verdicts == {"bad/parametric.pov": "unsupported", "good/good.pov": "pass",
-                        "parts/whole.pov": "pass"}
-    assert {s["scene"] for s in summary["skipped"]} == {"anim/anim.pov", "parts/piece.pov"}
+                        "parts/whole.pov": "pass", "anim/anim.pov": "pass"}
+    assert {s["scene"] for s in summary["skipped"]} == {"parts/piece.pov"}
+    anim = next(r for r in summary["scenes"] if r["scene"] == "anim/anim.pov")
+    assert anim["animation"] and [f["frame"] for f in anim["frames"]] == [1, 6, 10]
+    assert [f["clock"] for f in anim["frames"]] == pytest.approx([0, 5 / 9, 1], abs=1e-6)
+    for f in anim["frames"]:
+        assert f["verdict"] == "pass" and f["images"]["povray"].endswith(
+            f"povray{f['frame']:02d}.png") and (report / f["images"]["povc"]).is_file()
+    assert "anim/anim.pov: frame" not in json.dumps(summary["skipped"])
     bad = next(r for r in summary["scenes"] if r["verdict"] == "unsupported")
     assert (bad["feature"], bad["feature_kind"]) == ("parametric", "keyword")
     assert "parametric.pov:6:" in bad["message"] and not bad["images"]
@@ -82,7 +90,16 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
                                     "examples": ["bad/parametric.pov"]}]
     assert "| `parametric` | keyword | 1 | bad/parametric.pov |" in md.read_text()
     check_page_matches(summary, (report / "index.html").read_text())
-    assert "3 scenes: 2 pass, 1 unsupported, 2 skipped" in capsys.readouterr().out
+    assert "4 scenes: 3 pass, 1 unsupported, 1 skipped" in capsys.readouterr().out
+    assert "4 scenes (1 of them animations, compared at a few frames each)" in md.read_text()
+
+
+def test_animations_are_skipped_when_asked(tmp_path, survey):
+    entries, skipped = distribution_scenes(survey, animations=False)
+    assert "anim/anim.pov" not in {e.name for e in entries}
+    assert {s.name for s in skipped} == {"anim/anim.pov", "parts/piece.pov"}
+    entries, _ = distribution_scenes(survey)
+    assert {e.name: e.ini for e in entries}["anim/anim.pov"] == survey / "anim" / "anim.ini"
 
 
 def test_header_options_and_command_line_precedence(povray, tmp_path):
@@ -134,7 +151,7 @@ def test_worker_reports_a_crash_as_error(tmp_path, monkeypatch):
     def boom(*a, **k):
         raise ZeroDivisionError("deep in the tracer")
     monkeypatch.setattr(compare.povc, "load", boom)
-    answer = handle({"scene": str(tmp_path / "s.pov"), "width": 8, "height": 6})
+    answer = handle({"scene": str(tmp_path / "s.pov"), "args": ["+W8", "+H6"]})
     assert answer["status"] == "error"
     assert answer["message"] == "ZeroDivisionError: deep in the tracer"
     assert "boom" in answer["traceback"]
@@ -143,7 +160,7 @@ def test_worker_reports_a_crash_as_error(tmp_path, monkeypatch):
 def test_worker_captures_the_scene_output(tmp_path):
     scene = tmp_path / "s.pov"
     scene.write_text('#debug "hello from the scene\\n"\n' + SPHERE)
-    answer = handle({"scene": str(scene), "width": 8, "height": 6})
+    answer = handle({"scene": str(scene), "args": ["+W8", "+H6"]})
     assert answer["status"] == "ok" and "hello from the scene" in answer["log"]
 
 
@@ -187,3 +204,13 @@ def test_povray_warnings_reach_the_report(povray, tmp_path):
     from compare.report import render_html
     page = render_html(summary)
     assert "POV-Ray warnings (" in page and "assumed_gamma" in page
+
+
+def test_povc_renders_with_the_options_povray_gets(tmp_path):
+    """The suite's povc side is handed every option the reference renders with (antialiasing,
+    declares), not the size alone: a declare reaches the scene."""
+    from compare.worker import handle
+    scene = tmp_path / "s.pov"
+    scene.write_text('#debug concat("Q=", str(Q, 0, 1), "\\n")\nsphere { 0, 1 }\n')
+    answer = handle({"scene": str(scene), "args": ["+W8", "+H6", "+A0.3", "Declare=Q=2.5"]})
+    assert answer["status"] == "ok" and "Q=2.5" in answer["log"]

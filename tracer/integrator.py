@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import camera_samples
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -30,7 +31,7 @@ from .tolerances import MAX_DISTANCE
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False, media_in=None) -> np.ndarray:
+          reflected=False, media_in=None, distance=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -41,12 +42,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     mirrored on the way (``tracer/visibility.py``: they no longer see no_reflection objects).
     ``media_in`` holds, as bits (``TextureTable.media_bits``), the interiors with media each
     ray is in: several at once where such objects overlap, as POV-Ray keeps them.
+    ``distance``, when given, receives how far each ray went to its hit (inf: none), for radiosity.
     """
     n = len(o)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
+    if distance is not None:
+        distance[:] = np.where(hit.found, hit.t, np.inf)
     color = sky(ps, d, ~hit.found)
     if transmit is not None:
         transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
@@ -76,7 +80,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         beyond = solid[rows]
     # the raw normal, facing the ray (normal patterns tilt it layer by layer)
     raw = L.face_forward(L.normalize(hit.normal[rows]), d)
-    tex = np.where(hit.texture[rows] < 0, 0, hit.texture[rows])
+    tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     e = entries(ps, tex, ppoint, Surface(p, raw, d))
     r = e.row
@@ -165,6 +169,9 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
                     media_in[a], solid[a])
+        if ps.radiosity is not None and ps.radiosity.active:
+            lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
+                                   through[a], weight[a])
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -434,8 +441,11 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
         q = origin[rows] + block_t[:, None] * l[rows]
         ppoint = np.where((block.texture[hit] < 0)[:, None], q, block.ppoint[hit])
         surface = None
-        if ps.surface_patterns or ps.any_caustics:
-            surface = blocker_surface(ps, origin[rows], l[rows], block_t, block.normal[hit])
+        if ps.surface_patterns or ps.any_caustics or ps.any_interior_texture:
+            raw = blocker_normals(ps, origin[rows], l[rows], block_t, block.normal[hit])
+            tex = ps.facing_textures(tex, raw, l[rows])
+            # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
+            surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows])
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         light[rows] *= kept
@@ -474,17 +484,17 @@ def _caustics(ps: PreparedScene, tex, surface: Surface):
     return factor
 
 
-def blocker_surface(ps: PreparedScene, o, d, t, normal) -> Surface:
-    """The blockers shadow rays (unit ``d``) meet at ``t``, for slope and aoi: the kernel finds shadow
-    casters without their normals, so those are found again, by the nearest hit around ``t``."""
+def blocker_normals(ps: PreparedScene, o, d, t, normal) -> np.ndarray:
+    """The raw normals (N, 3) of the blockers shadow rays (unit ``d``) meet at ``t`` (for slope, aoi,
+    caustics and interior_texture): the kernel finds shadow casters without their normals, so those
+    are found again, by the nearest hit around ``t``."""
     normal = normal.copy()
     missing = np.nonzero(~normal.any(axis=1))[0]
     if len(missing) and ps.flat is not None:
         tol = ps.shadow_tolerance
         again = ps.flat.hit(o[missing], d[missing], t[missing] - tol, t[missing] + tol)
         normal[missing[again.found]] = again.normal[again.found]
-    # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
-    return Surface(o + t[:, None] * d, L.face_forward(L.normalize(normal), d), d)
+    return normal
 
 
 def _atmosphere_on_shadow_rays(ps: PreparedScene, o, d, depth) -> np.ndarray:
@@ -570,7 +580,8 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         within = None if solid is None else solid[rows]
         dims = bool(ps.atmosphere) and light.media_attenuation
         fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
-        if ps.light_spec[k, LIGHT.AREA] != 0:
+        # radiosity's sample rays see area lights as point lights, as POV-Ray's do
+        if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
@@ -585,10 +596,14 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     tb = ps.table
     # ambient, emission and diffuse scale with opacity (1 - filter - transmit); highlights do not
     body = pigment * opacity[:, None]
-    color = body * (tb.ambient[tex] * ps.settings.ambient_light + tb.emission[tex])
+    # with radiosity, POV-Ray 3.7 keeps ambient for legacy scenes only (emission stays)
+    ambient_light = 0.0 if ps.radiosity is not None and ps.settings.language_version >= 3.7 else ps.settings.ambient_light
+    color = body * (tb.ambient[tex] * ambient_light + tb.emission[tex])
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
+    if ps.radiosity is not None and ps.radiosity.sampling:
+        phong, specular = np.zeros_like(phong), np.zeros_like(specular)     # radiosity's rays see no highlights
     if not ps.lights:
         return color
     towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
@@ -607,22 +622,48 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     return color
 
 
+def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, through, weight) -> np.ndarray:
+    """The light (N, 3) a layer (textures ``tex``, pigments, opacities; ``through``: what the layers
+    above let through) diffuses from radiosity's ambient at hits ``p`` of rays of ``weight``; none where
+    that could change the ray by less than adc_bailout, as POV-Ray skips it."""
+    rad = ps.radiosity
+    if rad.trace is None:
+        rad.trace = trace
+    diffuse = ps.table.diffuse[tex] * opacity
+    most = ((through * pigment) @ GREY) * diffuse
+    out = np.zeros((len(p), 3))
+    go = np.nonzero(most > ps.settings.adc_bailout)[0]
+    if len(go):
+        light = rad.ambient(ps, p[go], raw[go], normal[go], weight[go] * most[go])
+        out[go] = pigment[go] * light * diffuse[go, None]
+    return out
+
+
 def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
     """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
-    o, d, traced = ps.scene.camera.rays_through(width, height, px, py)
+    camera = ps.scene.camera
+    if camera.samples_in_numpy:
+        return camera_samples.pixel_colors(camera, width, height, px, py, lambda o, d: trace_camera_rays(ps, o, d),
+                                           int(ps.settings.noise_generator) & 3)
+    o, d, traced = camera.rays_through(width, height, px, py)
+    return untraced_black(trace_camera_rays(ps, o, d), traced)
+
+
+def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
+    """Colour and transmittance (N, 4) seen along camera rays from ``o`` with unit directions ``d``."""
     if ps.path_tables is not None:
-        return untraced_black(trace_rays(ps, o, d), traced)
+        return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
-    return untraced_black(out, traced)
+    return out
 
 
 def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
     """Colour and transmittance (rows, columns, 4) of a tile: its pixels' row and column numbers."""
     rows, cols = tile
-    if ps.path_tables is not None:
+    if ps.path_tables is not None and not ps.scene.camera.samples_in_numpy:
         return trace_tile(ps, width, height, tile)
     px, py = np.meshgrid(cols.astype(float), rows.astype(float))
     c = trace_pixels(ps, width, height, px.ravel(), py.ravel())

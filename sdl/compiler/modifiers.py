@@ -18,8 +18,9 @@ from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, To
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
-from ..light import Light
-from ..materials import FinishEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit, flatten, layered
+from ..light import Light, LightUnion
+from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
+                         flatten, layered)
 
 
 class Flag(str):
@@ -119,9 +120,16 @@ class ModifierRules:
                     self.fail(i, "only transforms may modify a light_source here")
                 node = node.transformed(mod)
             return node
+        if isinstance(node, LightUnion):
+            # a union of lights only: its transforms move them; POV-Ray ignores its textures
+            for mod in mods:
+                if isinstance(mod, Transform):
+                    node = node.transformed(mod)
+            return node
         textures = 0
         interior = None
         media_interior = None       # this object's interior with media, which later transforms move
+        inside_at = []              # (index, node) of each interior_texture given
         for i, mod in _expanded(mods, first_index):
             if isinstance(mod, Transform):
                 node.transformed(mod)
@@ -152,6 +160,12 @@ class ModifierRules:
             elif isinstance(mod, NormalEdit):
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
+            elif isinstance(mod, InteriorTextureEdit):
+                inner = self.convert(i, mod.edit, lambda m: m.build(self.default_texture))
+                if is_composite(inner):
+                    self.fail(i, "a layered or patterned interior_texture is not supported yet")
+                node.interior_texture = inner
+                inside_at.append((i, node))
             elif isinstance(mod, Interior):
                 if mod.media:
                     mod = media_interior = copy.copy(mod)
@@ -172,6 +186,9 @@ class ModifierRules:
                 node = Bounded(node, mod.objects, origin=node.origin)
             else:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
+        for i, inner in inside_at:
+            if inner.texture is None:
+                self.fail(i, "an interior_texture on an object without a texture of its own is not supported yet")
         return node
 
     def _linked(self, node, link, i):
@@ -193,9 +210,12 @@ class ModifierRules:
         elif flag in ("no_image", "no_reflection"):
             setattr(node, flag, getattr(flag, "on", True))
         elif flag == "no_radiosity":
-            # hides the object from radiosity's rays; povc refuses radiosity itself, and without
-            # it the flag changes no pixel (as in POV-Ray): nothing to keep
-            pass
+            # hides the object from radiosity's rays, which povc's tracing cannot yet: refused with
+            # radiosity (sdl/compiler/radiosity.py); without it the flag changes no pixel (as in POV-Ray)
+            if getattr(flag, "on", True):
+                if self.radiosity_on:
+                    self.fail(i, "no_radiosity is not supported with radiosity yet")
+                self.no_radiosity_at = self.token(i)
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":

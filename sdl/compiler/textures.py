@@ -21,7 +21,7 @@ from ..checks import refraction_index, warn_at
 from ..errors import SceneError
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
-from ..materials import Material, MaterialTransform
+from ..materials import InteriorTextureEdit, Material, MaterialTransform
 
 
 class TextureMapEntries(list):
@@ -165,6 +165,9 @@ class TextureRules:
         base = c[0].data if c[0] is not None else None
         return TextureEdit(base, list(c[1:]))
 
+    def interior_texture(self, c):
+        return InteriorTextureEdit(self.texture(c))
+
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
 
@@ -198,6 +201,11 @@ class TextureRules:
             if not isinstance(m, (Transform, Warp)):
                 self.fail(i, "a checker texture takes only transforms and warps")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
+
+    def tiles_texture(self, c):
+        """texture { tiles { texture { A } tile2 texture { B } } modifiers }: POV-Ray's old spelling of a
+        checker texture, A in the cubes of value 1 and B in those of 0."""
+        return self.checker_texture([c[1], c[0], *c[2:]])
 
     def texture_average(self, c):
         return None

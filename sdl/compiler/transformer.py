@@ -14,6 +14,7 @@ from lark import Token, Transformer, Tree
 
 from tracer import Texture
 
+from ..clock import STILL
 from ..errors import SceneError
 from ..limits import DEFAULT as DEFAULT_LIMITS
 from ..values import to_float, to_vector
@@ -32,6 +33,7 @@ from .objects import ObjectRules
 from .patterns import PatternRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
+from .radiosity import RadiosityRules
 from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
@@ -58,13 +60,15 @@ def _placed(error: SceneError, tree) -> SceneError:
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, Transformer):
+               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 
-    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False):
+    def __init__(self, *, width: int, height: int, version=lambda: 3.7, robust_isosurfaces=False,
+                 clock=STILL):
         super().__init__(visit_tokens=False)
         self.robust_isosurfaces = robust_isosurfaces
+        self.clock = clock                       # the frame's animation values (sdl.clock)
         self.width, self.height = width, height
         self.version = version
         self.default_texture = Texture()

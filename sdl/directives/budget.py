@@ -1,4 +1,4 @@
-"""What a parse has spent against its limits (``sdl.limits``): loop passes, macro calls,
+"""What a parse has spent against its limits (``sdl.limits``): macro calls,
 array elements, ``#debug`` output and wall-clock time.
 
 A scene that loops without end (``#while (true)``, a ``#for`` whose step no
@@ -22,7 +22,7 @@ class Budget:
     """The limits of this parse, and what it has spent of them."""
 
     limits: Limits = DEFAULT
-    _passes = _calls = _debug_bytes = _ticks = 0
+    _calls = _debug_bytes = _ticks = 0
     _deadline: float | None = None
     _debug_cut = False
 
@@ -32,12 +32,7 @@ class Budget:
         self._deadline = time.monotonic() + limits.parse_seconds
 
     def count_pass(self, tok) -> None:
-        """One more pass of a #while or #for loop."""
-        self._passes += 1
-        if self._passes > self.limits.iterations:
-            raise SceneError.at(tok, exceeded(
-                f"more than {self.limits.iterations} loop passes (a loop that never ends?)",
-                "iterations", self.limits.iterations))
+        """One more pass of a #while or #for loop (each loop's own count is Max_Loop_Iterations')."""
         self._tick(tok)
 
     def count_call(self, tok, name: str) -> None:

@@ -21,10 +21,24 @@ class Control:
     var: str = ""            # #for
     stop: float = 0.0
     step: float = 1.0
+    rounds: int = 0          # loops: how many times it has gone back
+
+
+# How many times one #while or #for may go round before povc stops it as endless (the
+# option Max_Loop_Iterations=N, sdl.load_scene's max_loop_iterations, raises it).
+MAX_LOOP_ITERATIONS = 10_000_000
 
 
 class Conditionals:
     """The control-flow directives."""
+
+    max_loop_iterations = MAX_LOOP_ITERATIONS
+
+    def _count_round(self, control):
+        control.rounds += 1
+        if control.rounds >= self.max_loop_iterations:
+            raise SceneError.at(control.token, f"#{control.kind} has gone round {control.rounds} times: "
+                                "stopped as endless (raise the limit with Max_Loop_Iterations=N)")
 
     def _condition(self, after, what) -> bool:
         tokens = self._collect_parens(after, what)
@@ -122,6 +136,7 @@ class Conditionals:
         if control.kind in ("while", "for"):
             self.count_pass(control.token)
         if control.kind == "while":
+            self._count_round(control)
             f.pos = control.resume
             if not self._condition(control.token, "#while"):
                 f.controls.pop()
@@ -137,6 +152,7 @@ class Conditionals:
             value += control.step
             self._scope(local=True)[control.var] = value
             if self._for_continues(value, control.stop, control.step):
+                self._count_round(control)
                 f.pos = control.resume
             else:
                 f.controls.pop()

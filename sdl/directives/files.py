@@ -6,14 +6,13 @@ from __future__ import annotations
 import os
 
 from ..errors import SceneError
+from ..file_access import AccessDenied
 from ..lexer import lex_file
 from .reader import MAX_FRAMES, Frame
 
 
 class Files:
     """Include files as new frames, and the message directives."""
-
-    read_policy = None          # an sdl.access.ReadPolicy, set by the loader (None: no limits)
 
     def _d_include(self, tok, hash_tok):
         filename = self.collect_string(tok, "#include")
@@ -35,10 +34,12 @@ class Files:
             folders = [""]
         for folder in folders:
             candidate = os.path.join(folder, filename)
-            if self.read_policy is not None and not self.read_policy.allows(candidate):
-                if os.path.isabs(filename) or os.path.exists(candidate):
-                    raise SceneError.at(tok, self.read_policy.refusal(candidate, "include file"))
-                continue
+            access = getattr(self, "file_access", None)
+            if access is not None and (os.path.isabs(filename) or os.path.exists(candidate)):
+                try:
+                    access.check_read(candidate, filename)
+                except AccessDenied as e:
+                    raise SceneError.at(tok, f"#include: {e}") from None
             if os.path.isfile(candidate):
                 return candidate
         raise SceneError.at(tok, f"cannot find include file '{filename}'")
