@@ -11,6 +11,7 @@ from pathlib import Path
 import numpy as np
 
 from sdl.clock import STILL
+from sdl.checks import FLOAT32_MAX
 from sdl.limits import exceeded
 
 from .options import OptionsError, RenderOptions
@@ -19,8 +20,6 @@ from .quality import at_quality
 # What a render holds per pixel at its peak: the tracer's RGBA float64 image, the
 # antialiasing samples' colours and the encoded copy written out (measured bound).
 IMAGE_BYTES_PER_PIXEL = 96
-
-_FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
 def library_paths(options: RenderOptions) -> list[str]:
@@ -118,7 +117,7 @@ def finite_image(image: np.ndarray) -> np.ndarray:
                          "written black (a povc bug: please report the scene)\n")
         image = np.where(bad, 0.0, image)
     # a float image file holds 32-bit floats: larger values (a light of rgb 1e38) would be inf
-    return np.clip(image, -_FLOAT32_MAX, _FLOAT32_MAX)
+    return np.clip(image, -FLOAT32_MAX, FLOAT32_MAX)
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:

@@ -36,17 +36,6 @@ def refraction_index(value: float) -> float:
     return TINY_IOR if value == 0.0 else value
 
 
-def finite(value, what: str):
-    """``value`` (a float or an array), or ValueError naming ``what`` if any part is NaN or
-    infinite (``rgb 1e308*10``, a colour that overflowed)."""
-    array = np.asarray(value, dtype=np.float64)
-    if not np.all(np.isfinite(array)):
-        shown = ", ".join(f"{v:g}" for v in array.ravel()[:5])
-        raise ValueError(f"{what} must be finite, got <{shown}>" if array.ndim else
-                         f"{what} must be finite, got {float(array):g}")
-    return value
-
-
 # The largest float POV-Ray stores in its single-precision fields (a pattern's frequency).
 FLOAT32_MAX = float(np.finfo(np.float32).max)
 

@@ -19,10 +19,9 @@ import numpy as np
 
 from tracer import Node, Transform, noise
 
+from .checks import FLOAT32_MAX
+
 EPSILON = 1e-10
-
-
-_FLOAT32_MAX = float(np.finfo(np.float32).max)
 
 
 def _finite(value: tuple, what: str) -> tuple:
@@ -50,8 +49,8 @@ class Color(tuple):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
         color = _finite(super().__new__(cls, items[:5]), "a colour")
-        if not all(abs(v) <= _FLOAT32_MAX for v in color):
-            raise ValueError(f"a colour component must be at most {_FLOAT32_MAX:.3g} (POV-Ray keeps "
+        if not all(abs(v) <= FLOAT32_MAX for v in color):
+            raise ValueError(f"a colour component must be at most {FLOAT32_MAX:.3g} (POV-Ray keeps "
                              f"colours as 32-bit floats), got {color!r}")
         return color
 
