@@ -24,6 +24,7 @@ import json
 import os
 import math
 import sys
+import warnings
 from dataclasses import replace
 from pathlib import Path
 
@@ -156,6 +157,10 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv=None) -> int:
     """Run the ``povc`` command on ``argv`` (default ``sys.argv[1:]``); returns the exit status."""
     argv = list(sys.argv[1:] if argv is None else argv)
+    if not os.environ.get("POVC_DEBUG"):
+        # numpy's floating-point warnings name povc's source lines, not the scene: a user
+        # sees the scene's own errors and warnings only (POVC_DEBUG=1 shows them)
+        warnings.simplefilter("ignore", RuntimeWarning)
     if argv and argv[0] in DELEGATED:
         module, function = DELEGATED[argv[0]]
         import importlib
@@ -192,6 +197,10 @@ def main(argv=None) -> int:
     except KeyboardInterrupt:
         print("povc: interrupted", file=sys.stderr)
         return 130
+    except RecursionError:            # objects nested deeper than the renderer's walks go
+        print("povc: the scene's objects nest too deeply to render; keep Max_Nesting at its "
+              "default (256) or nest less", file=sys.stderr)
+        return EXIT_ERROR
     except Exception as e:            # a bug in povc: one line, no traceback (POVC_DEBUG=1 shows it)
         if os.environ.get("POVC_DEBUG"):
             raise
@@ -311,6 +320,9 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
     output = None
     if args.output:
         output = Path(args.output)
+        if args.output.endswith(("/", os.sep)) or output.is_dir():
+            raise CliError(f"-o {args.output}: is a folder; name the image file, or give "
+                           f"+O{args.output} to write the scene's name in it")
         output = animation.numbered(output, output.suffix, frame.number, frame_plan.digits)
     elif opts.output_to_file:
         output = animation.numbered(outputs.output_path(opts, scene),

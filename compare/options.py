@@ -16,6 +16,8 @@ import re
 from dataclasses import dataclass, field, replace
 from pathlib import Path
 
+from sdl import limits as scene_limits
+
 from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
@@ -164,6 +166,7 @@ class RenderOptions:
     write_paths: tuple[str, ...] = ()     # Write_Path=DIR: more folders #fopen may read and write
     max_loop_iterations: int | None = None  # Max_Loop_Iterations=N (sdl's default otherwise)
     animation: AnimationOptions = AnimationOptions()   # the frames (compare.animation)
+    limits: scene_limits.Limits = scene_limits.DEFAULT   # Max_Parse_Seconds=... (sdl.limits)
 
     def antialias_settings(self):
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
@@ -275,6 +278,7 @@ class _Resolver:
         self.read_paths, self.write_paths = list(o.read_paths), list(o.write_paths)
         self.max_loops = o.max_loop_iterations
         self.animation = o.animation
+        self.limits = o.limits
 
     def result(self) -> RenderOptions:
         return RenderOptions(self.width, self.height, self.output, self.input, tuple(self.libs),
@@ -282,7 +286,7 @@ class _Resolver:
                              tuple(self.extra), self.output_type, self.bits,
                              self.output_to_file, tuple(self.declares), tuple(self.notes),
                              tuple(self.read_paths), tuple(self.write_paths), self.max_loops,
-                             self.animation)
+                             self.animation, self.limits)
 
     # ---- tokens -------------------------------------------------------------
 
@@ -366,13 +370,13 @@ class _Resolver:
             {"I": self.set_input, "O": self.set_output, "L": self.libs.append}[prefix](value)
         elif prefix == "A":
             if value:
-                self.aa_threshold = _number(at, value)
+                self.aa_threshold = self.clipped(at, value)
             self.aa_on = on
         elif prefix == "R" and on:
             self.aa_depth(value, at)
         elif prefix == "J":
             if value:
-                _number(at, value)
+                value = f"{self.clipped(at, value):g}"
             self.jitter_on = on
             self.extra.append(token[:2].upper() + value)
         elif prefix == "Q" and on:
@@ -394,6 +398,15 @@ class _Resolver:
             self.notes.append(f"{at}{value}: povc chooses its own threads; the image is the same")
         else:
             self.unknown.append(token)
+
+    def clipped(self, at: str, value: str) -> float:
+        """An antialias threshold or jitter amount: finite, clipped to [0, 1] as POV-Ray does."""
+        number = _number(at, value)
+        if not 0.0 <= number <= 1.0:
+            clip = min(1.0, max(0.0, number))
+            self.notes.append(f"{at}{value}: clipped to {clip:g}, as POV-Ray does")
+            number = clip
+        return number
 
     def animate(self, prefix: str, on: bool, value: str, at: str) -> None:
         """An animation switch: ``+KC``/``-KC`` turn cycling on or off, the others set a value
@@ -474,6 +487,12 @@ class _Resolver:
             self.animation = replace(self.animation, **{name: parsed})
             return
         handler = _KEYS.get(key.lower())
+        if handler is None and key.lower() in scene_limits.KEYS:
+            try:
+                self.limits = self.limits.with_value(key, value)
+            except ValueError as e:
+                raise OptionsError(f"{_at(where)}{e}") from None
+            return
         if handler is None:
             if key.lower() in _OFF_KEYS and not _bool(at, value):
                 return
@@ -501,14 +520,14 @@ class _Resolver:
         elif handler == "antialias":
             self.aa_on = _bool(at, value)
         elif handler == "aa_threshold":
-            self.aa_threshold = _number(at, value)
+            self.aa_threshold = self.clipped(at, value)
         elif handler == "aa_depth":
             self.aa_depth(value, at)
         elif handler == "jitter":
             self.jitter_on = _bool(at, value)
             self.extra.append("+J" if self.jitter_on else "-J")
         elif handler == "jitter_amount":
-            amount = _number(at, value)
+            amount = self.clipped(at, value)
             self.extra.append(("+J" if self.jitter_on else "-J") + f"{amount:g}")
         elif handler == "quality":
             self.quality(value, at + "=")
@@ -556,9 +575,14 @@ def _at(where: str | None) -> str:
 
 
 def _int(at: str, value: str) -> int:
-    if not re.fullmatch(r"[+-]?\d+", value.strip()):
+    if not re.fullmatch(r"[+-]?[0-9]+", value.strip()):
         raise OptionsError(f"{at} needs a whole number, got {value!r}")
     return int(value)
+
+
+# The largest image side POV-Ray 3.7 takes (its options are 32-bit; povc's memory limit
+# usually refuses far smaller images first, see compare.povc.check_image_memory).
+MAX_IMAGE_SIDE = 2 ** 31 - 1
 
 
 def _scanned(at: str, value: str, kind) -> int | float:
@@ -573,16 +597,29 @@ def _scanned(at: str, value: str, kind) -> int | float:
 
 
 def _positive_int(at: str, value: str) -> int:
-    if not value.isdigit() or int(value) <= 0:
-        raise OptionsError(f"{at} needs a positive whole number, got {value!r}")
+    if not re.fullmatch(r"[0-9]+", value) or int(value) <= 0:
+        raise OptionsError(f"{at} needs a positive whole number, got {_shown(value)}")
+    if int(value) > MAX_IMAGE_SIDE:
+        raise OptionsError(f"{at} is too large ({_shown(value)}; at most {MAX_IMAGE_SIDE})")
     return int(value)
 
 
-def _number(at: str, value: str) -> float:
+def _number(at: str, value: str, *, low: float = -float("inf"), high: float = float("inf")) -> float:
+    """A finite number in [low, high]: ``+Anan``, ``+J1e308`` and ``+A-1`` are refused."""
     try:
-        return float(value)
+        number = float(value)
     except ValueError:
-        raise OptionsError(f"{at} needs a number, got {value!r}") from None
+        raise OptionsError(f"{at} needs a number, got {_shown(value)}") from None
+    if not (number == number and abs(number) != float("inf")):
+        raise OptionsError(f"{at} needs a finite number, got {_shown(value)}")
+    if not low <= number <= high:
+        raise OptionsError(f"{at} needs a number from {low:g} to {high:g}, got {_shown(value)}")
+    return number
+
+
+def _shown(value: str, limit: int = 40) -> str:
+    """A value as a message shows it: quoted, and cut when long."""
+    return repr(value if len(value) <= limit else value[:limit] + "...")
 
 
 def _atof(text: str) -> float:

@@ -5,14 +5,21 @@ library paths (the ``+L`` folders, then POV-Ray's include folder).
 """
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
 
 from sdl.clock import STILL
+from sdl.checks import FLOAT32_MAX
+from sdl.limits import exceeded
 
-from .options import RenderOptions
+from .options import OptionsError, RenderOptions
 from .quality import at_quality
+
+# What a render holds per pixel at its peak: the tracer's RGBA float64 image, the
+# antialiasing samples' colours and the encoded copy written out (measured bound).
+IMAGE_BYTES_PER_PIXEL = 96
 
 
 def library_paths(options: RenderOptions) -> list[str]:
@@ -36,6 +43,7 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clo
     animation frame ``clock`` (``sdl.clock.SceneClock``); raises ``sdl.SceneError``."""
     import sdl
 
+    check_image_memory(options)
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
                            declares=dict(options.declares),
@@ -43,8 +51,18 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clo
                            output_folder=output_folder(scene, options),
                            read_paths=options.read_paths, write_paths=options.write_paths,
                            max_loop_iterations=options.max_loop_iterations,
-                           clock=clock)
+                           clock=clock, limits=options.limits)
     return at_quality(model, options.quality)
+
+
+def check_image_memory(options: RenderOptions) -> None:
+    """Refuse, before anything is parsed or allocated, an image larger than Max_Image_Memory."""
+    needed = options.width * options.height * IMAGE_BYTES_PER_PIXEL
+    limit = options.limits.image_memory_mb * 2 ** 20
+    if needed > limit:
+        raise OptionsError(exceeded(
+            f"a {options.width}x{options.height} image needs about {needed / 2 ** 30:.1f} GiB "
+            "to render", "image_memory_mb", options.limits.image_memory_mb).replace("=N", "=MB"))
 
 
 def gradient_warnings(stats) -> list[str]:
@@ -56,6 +74,7 @@ def gradient_warnings(stats) -> list[str]:
             continue
         diff, ratio = given - found, given / found
         where = f"{iso['origin']}: " if iso["origin"] else ""
+        found, given = _gradient(found), _gradient(given)
         if (ratio <= 0.9 and diff <= -0.5) or ((ratio <= 0.95 or diff <= -0.1) and given < 10):
             out.append(f"{where}warning: the maximum gradient found was {found:.3f}, but max_gradient "
                        f"of the isosurface was set to {given:.3f}; the isosurface may contain holes "
@@ -66,17 +85,39 @@ def gradient_warnings(stats) -> list[str]:
     return out
 
 
+class _gradient(float):
+    """A gradient as the warnings print it: POV-Ray's three decimals, 1e308 as 1e+308."""
+
+    def __format__(self, spec):
+        return float.__format__(self, spec if abs(self) < 1e9 else ".4g")
+
+
 def trace(model, options: RenderOptions, *, progress=None):
     """Trace a compiled scene: (linear float (H, W, 3) image, stats dict)."""
     import tracer
 
+    check_image_memory(options)
     render = tracer.render
     if not callable(render):
         # Importing the submodule tracer.render rebinds the package attribute
         # from the function to the module (reported to the tracer's owner).
         render = render.render_image
-    return render(model, options.width, options.height, progress=progress,
-                  antialias=options.antialias_settings())
+    image, stats = render(model, options.width, options.height, progress=progress,
+                          antialias=options.antialias_settings())
+    return finite_image(image), stats
+
+
+def finite_image(image: np.ndarray) -> np.ndarray:
+    """The image with any NaN or infinite value written black, said on stderr: the last line
+    of defence (scene numbers are checked where they enter), so that no file holds one."""
+    bad = ~np.isfinite(image)
+    if bad.any():
+        pixels = int(bad.reshape(-1, image.shape[-1]).any(axis=1).sum()) if image.ndim == 3 else int(bad.sum())
+        sys.stderr.write(f"povc: warning: {pixels} pixel(s) came out NaN or infinite and are "
+                         "written black (a povc bug: please report the scene)\n")
+        image = np.where(bad, 0.0, image)
+    # a float image file holds 32-bit floats: larger values (a light of rgb 1e38) would be inf
+    return np.clip(image, -FLOAT32_MAX, FLOAT32_MAX)
 
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:

@@ -40,6 +40,7 @@ class FileAccess:
     scene_folder: str
     read_folders: list = field(default_factory=list)
     write_folders: list = field(default_factory=list)
+    library_folders: list = field(default_factory=list)   # as written (not resolved), see check_read
 
     @classmethod
     def for_scene(cls, scene_folder, library_paths=(), output_folder=None, read_paths=(),
@@ -47,7 +48,21 @@ class FileAccess:
         scene = _real(scene_folder)
         writes = [scene] + ([_real(output_folder)] if output_folder else []) + [_real(p) for p in write_paths]
         reads = writes + [_real(p) for p in library_paths] + [_real(p) for p in read_paths]
-        return cls(scene, _unique(reads), _unique(writes))
+        libraries = [os.path.normpath(os.path.abspath(os.fspath(p))) for p in library_paths]
+        return cls(scene, _unique(reads), _unique(writes), _unique(libraries))
+
+    def check_read(self, path: str, name: str) -> None:
+        """AccessDenied unless ``path`` (an include file, image, height field or font the scene
+        names as ``name``) may be read.  Below a library folder a path is judged as written, with
+        '..' resolved: POV-Ray's installed include folder links its fonts to the system's."""
+        written = os.path.normpath(os.path.abspath(path))
+        if any(_below(written, f) for f in self.library_folders):
+            return
+        real = _real(path)
+        if not any(_below(real, f) for f in self.read_folders):
+            raise AccessDenied(f"not permitted to read from '{name}' ({real}): a scene may read only "
+                               "below its own folder, the library paths, the output folder and a "
+                               f"Read_Path or Write_Path (Read_Path={os.path.dirname(real)} allows it)")
 
     def resolve(self, name: str, writing: bool, search=()) -> str:
         """The real path ``name`` opens (a relative name: for reading the first of ``search``'s

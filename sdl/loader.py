@@ -28,10 +28,11 @@ from .compiler.modifiers import at_top_level
 from .compiler.photons import check_scene as check_photons
 from .directives import TokenStream
 from .errors import SceneError
-from .file_access import FileAccess
+from .file_access import AccessDenied, FileAccess
 from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
+from .limits import DEFAULT as DEFAULT_LIMITS
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -53,12 +54,15 @@ _STACK_SIZE = 512 * 1024 * 1024
 class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
-    def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL):
+    def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL,
+                 limits=DEFAULT_LIMITS):
         self.scene = Scene()
         self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
+        self.limits = self.compiler.limits = limits
         self.stream = make_stream(self.evaluate)
+        self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
         self.compiler.gamma_mode = self.gamma_mode
 
@@ -75,8 +79,14 @@ class _Builder:
         folders = [s._current().folder if s.frames else ".", *s.library_paths, *s.include_dirs]
         if os.path.isabs(name):
             folders = [""]
+        access = getattr(s, "file_access", None)
         for folder in folders:
             candidate = os.path.join(folder, name)
+            if access is not None and (os.path.exists(candidate) or os.path.isabs(name)):
+                try:
+                    access.check_read(candidate, name)
+                except AccessDenied as e:
+                    raise ValueError(str(e)) from None
             if os.path.isfile(candidate):
                 return candidate
         return None
@@ -117,6 +127,8 @@ class _Builder:
 
     def _statement_tokens(self):
         first = self.stream.next()
+        if first is not None:
+            self.stream.check_clock(first)
         if first is None:
             return None
         tokens = [first]
@@ -130,6 +142,7 @@ class _Builder:
             tokens.append(tok)
             if tok.type == "LBRACE":
                 depth, opened = depth + 1, True
+                self.stream.check_nesting(tok, depth)
             elif tok.type == "RBRACE":
                 depth -= 1
         return tokens
@@ -189,7 +202,7 @@ def _check_normal_patterns(scene):
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
-           clock=STILL):
+           clock=STILL, limits=DEFAULT_LIMITS):
     builder = None
 
     def work():
@@ -197,7 +210,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -243,14 +256,15 @@ def _in_big_stack(fn):
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
                robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
-               write_paths=(), max_loop_iterations=None) -> Scene:
+               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
     ``clock`` (an ``sdl.clock.SceneClock``) is the animation frame being parsed.  The scene's
     #fopen may use its own folder, the library paths, ``output_folder`` and the user's
     ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
-    ``max_loop_iterations`` times (10 million by default) stops the scene as endless.
+    ``max_loop_iterations`` times (10 million by default) stops the scene as endless;
+    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -268,7 +282,8 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
             stream.max_loop_iterations = int(max_loop_iterations)
         return stream
 
-    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock)
+    return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock,
+                  limits=limits)
 
 
 def _text_stream(text, filename, library_paths, max_loop_iterations=None):
@@ -279,6 +294,7 @@ def _text_stream(text, filename, library_paths, max_loop_iterations=None):
         folder = os.path.dirname(os.path.abspath(filename)) if filename != "<string>" else os.getcwd()
         stream = TokenStream.from_tokens(tokens, folder, evaluate, library_paths=library_paths,
                                          include_dirs=POVRAY_INCLUDE_DIRS)
+        stream.file_access = FileAccess.for_scene(folder, [*library_paths, *POVRAY_INCLUDE_DIRS])
         if max_loop_iterations:
             stream.max_loop_iterations = int(max_loop_iterations)
         return stream
@@ -286,10 +302,10 @@ def _text_stream(text, filename, library_paths, max_loop_iterations=None):
 
 
 def parse_text(text, filename="<string>", *, width=160, height=120, library_paths=(),
-               robust_isosurfaces=False, max_loop_iterations=None) -> Scene:
+               robust_isosurfaces=False, max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
     """Like ``load_scene`` for scene text held in memory."""
     return _build(_text_stream(text, filename, library_paths, max_loop_iterations), width, height,
-                  robust_isosurfaces=robust_isosurfaces)
+                  robust_isosurfaces=robust_isosurfaces, limits=limits)
 
 
 def parse_declarations(text, filename="<string>", *, width=160, height=120, library_paths=(),

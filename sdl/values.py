@@ -19,14 +19,24 @@ import numpy as np
 
 from tracer import Node, Transform, noise
 
+from .checks import FLOAT32_MAX
+
 EPSILON = 1e-10
+
+
+def _finite(value: tuple, what: str) -> tuple:
+    """A vector or colour, refused (ValueError) when a component is NaN or infinite: the
+    tracer is given finite numbers only (``rgb 1e308*10`` overflows to inf)."""
+    if not all(map(math.isfinite, value)):
+        raise ValueError(f"{what} must be finite, got <{', '.join(f'{v:g}' for v in value)}>")
+    return value
 
 
 class Vector(tuple):
     """A vector of 2 to 5 floats."""
 
     def __new__(cls, items):
-        return super().__new__(cls, (float(v) for v in items))
+        return _finite(super().__new__(cls, (float(v) for v in items)), "a vector")
 
     def __repr__(self):
         return f"<{', '.join(f'{v:g}' for v in self)}>"
@@ -38,7 +48,11 @@ class Color(tuple):
     def __new__(cls, items=(0, 0, 0, 0, 0)):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
-        return super().__new__(cls, items[:5])
+        color = _finite(super().__new__(cls, items[:5]), "a colour")
+        if not all(abs(v) <= FLOAT32_MAX for v in color):
+            raise ValueError(f"a colour component must be at most {FLOAT32_MAX:.3g} (POV-Ray keeps "
+                             f"colours as 32-bit floats), got {color!r}")
+        return color
 
     @property
     def rgb(self):
@@ -107,7 +121,7 @@ def _combine(a, b, f):
     _require_numeric(a)
     _require_numeric(b)
     if isinstance(a, float) and isinstance(b, float):
-        return float(f(a, b))
+        return finite_result(float(f(a, b)))
     n = max(len(components(a)), len(components(b)))
     if isinstance(a, Color) or isinstance(b, Color):
         n = 5
@@ -400,7 +414,15 @@ FUNCTIONS = {
 
 
 def call(name: str, args: list):
-    return FUNCTIONS[name](args, name)
+    result = FUNCTIONS[name](args, name)
+    return finite_result(result, f"{name}()") if isinstance(result, float) else result
+
+
+def finite_result(value: float, what: str = "the expression") -> float:
+    """A float result, refused (ValueError) when it overflowed to inf or is NaN."""
+    if not math.isfinite(value):
+        raise ValueError(f"{what} gives {value:g} (the value overflows or is undefined)")
+    return value
 
 
 # ------------------------------------------------------------------- strings
@@ -440,23 +462,37 @@ def _datetime(args) -> str:
     return time.strftime(fmt, time.gmtime(stamp))[:_DATETIME_LENGTH - 1]
 
 
-def string_call(name: str, args: list) -> str:
+def _format_size(value, name: str, what: str, max_length: int) -> int:
+    """A width or precision of str()/vstr(): a whole number no larger than a string may be."""
+    size = to_float(value, f"a float {what} to {name}()")
+    if not abs(size) <= max_length:
+        raise ValueError(f"the {what} {size:g} of {name}() would make a string longer than "
+                         f"{max_length} characters (Max_String_Length)")
+    return int(size)
+
+
+def string_call(name: str, args: list, *, max_length: int = 16_000_000) -> str:
+    """POV-Ray's string functions; no result may be longer than ``max_length`` characters."""
     if name == "str":
         if len(args) != 3:
             raise ValueError("str() takes 3 arguments")
-        v, w, p = (to_float(a, "a float argument to str()") for a in args)
-        return format_str(v, int(w), int(p))
+        v = to_float(args[0], "a float argument to str()")
+        w, p = (_format_size(a, name, what, max_length) for a, what in zip(args[1:], ("width", "precision")))
+        return format_str(v, w, p)
     if name == "vstr":
         if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
             raise ValueError("vstr() takes (components, vector, separator, width, precision)")
-        n = int(to_float(args[0]))
+        n = int(max(0.0, min(5.0, to_float(args[0]))))
         # a float is one number, the rest zeros (POV-Ray reads vstr's value as an unknown vector)
         v = promote((args[1],) if isinstance(args[1], float) else args[1], n)[:n]
-        w, p = int(to_float(args[3])), int(to_float(args[4]))
+        w, p = (_format_size(a, name, what, max_length) for a, what in zip(args[3:], ("width", "precision")))
         return args[2].join(format_str(c, w, p) for c in v)
     if name == "concat":
         if not all(isinstance(a, str) for a in args):
             raise ValueError("concat() takes string arguments")
+        if sum(len(a) for a in args) > max_length:
+            raise ValueError(f"concat() would make a string longer than {max_length} characters "
+                             "(raise it with Max_String_Length=N)")
         return "".join(args)
     if name == "chr":
         (n,) = _f(args, 1, name)

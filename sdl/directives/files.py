@@ -4,9 +4,9 @@ include folders), and the messages a scene writes: #debug, #warning, #error.
 from __future__ import annotations
 
 import os
-import sys
 
 from ..errors import SceneError
+from ..file_access import AccessDenied
 from ..lexer import lex_file
 from .reader import MAX_FRAMES, Frame
 
@@ -34,16 +34,22 @@ class Files:
             folders = [""]
         for folder in folders:
             candidate = os.path.join(folder, filename)
+            access = getattr(self, "file_access", None)
+            if access is not None and (os.path.isabs(filename) or os.path.exists(candidate)):
+                try:
+                    access.check_read(candidate, filename)
+                except AccessDenied as e:
+                    raise SceneError.at(tok, f"#include: {e}") from None
             if os.path.isfile(candidate):
                 return candidate
         raise SceneError.at(tok, f"cannot find include file '{filename}'")
 
     def _d_debug(self, tok, hash_tok):
-        sys.stderr.write(self.collect_string(tok, "#debug"))
+        self.write_message(self.collect_string(tok, "#debug"))
 
     def _d_warning(self, tok, hash_tok):
-        sys.stderr.write(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
-                         f"{self.collect_string(tok, '#warning')}\n")
+        self.write_message(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
+                           f"{self.collect_string(tok, '#warning')}\n")
 
     def _d_error(self, tok, hash_tok):
         raise SceneError.at(tok, self.collect_string(tok, "#error"))

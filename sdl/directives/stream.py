@@ -12,11 +12,12 @@ from __future__ import annotations
 import os
 
 from ..arrays import PovArray
-from ..errors import SceneError
+from ..errors import SceneError, cut
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
 from ..splines import Spline
 from .arrays import Arrays
+from .budget import Budget
 from .collect import Collector
 from .conditionals import Conditionals
 from .file_io import DataFile, FileIO
@@ -43,7 +44,7 @@ _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_ex
 
 
 class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsics, FunctionLiterals,
-                  Splines, Collector, Reader):
+                  Splines, Collector, Budget, Reader):
     """Scene tokens of a file with all directives evaluated.
 
     ``evaluate(tokens, start)`` parses and evaluates a token list from a
@@ -127,7 +128,7 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
                 if self.declaring is not None:
                     return tok.retyped("UNSUPPORTED", error)     # the declaration fails, not the scene
                 raise error
-            raise SceneError.at(tok, f"unknown identifier '{name}'")
+            raise SceneError.at(tok, f"unknown identifier '{cut(name)}'")
         if isinstance(value, Unsupported):
             if self.declaring is not None:
                 return tok.retyped("UNSUPPORTED", value.error)
