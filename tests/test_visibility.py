@@ -70,3 +70,26 @@ def test_no_image_and_no_reflection_match_povray_at_320x240(render_both):
     reference, ours = render_both(SCENE, 320, 240)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+MEMBER_NO_SHADOW = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <1.5, 3.5, -7> look_at <0, 1, 0> angle 35 }
+light_source { <-50, 150, -180> rgb 1 }
+union {
+  box { <-1, 0, -1>, <1, 2, 1> pigment { rgbf <1, 1, 1, 0.5> } no_shadow }
+  cylinder { <-1, 0, -1>, <1, 0, -1>, 0.05 }
+  pigment { rgb 1 }
+}
+sphere { <0.3, 1, 0.4>, 0.35 pigment { rgb <1, 0, 0> } }
+plane { y, 0 pigment { checker rgb 0.2 rgb 0.8 } }
+"""
+
+
+def test_a_union_member_made_no_shadow_casts_none_as_in_povray(render_both, tmp_path):
+    """The sphere inside a half-clear box that is a no_shadow member of a union is lit fully (the
+    kernel's rows of the member lost their CASTS_SHADOW bit only at the top level before)."""
+    scene = tmp_path / "member_no_shadow.pov"
+    scene.write_text(MEMBER_NO_SHADOW)
+    reference, ours = render_both(scene, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5

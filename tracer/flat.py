@@ -204,6 +204,8 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
     visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     casts |= hidden_bits(node)
+    if node.no_shadow:                      # a union's member (or a placement) made no_shadow casts none
+        casts &= ~CASTS_SHADOW
     if node.texture_id >= 0:
         # the texture point of everything below is taken in this node's parent space
         texture, frame = node.texture_id, parent
