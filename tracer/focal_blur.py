@@ -28,7 +28,7 @@ import numpy as np
 
 from .confidence import sample_thresholds
 from .jitter import jitter2d, pseudo_random
-from .patterns.pigment_pattern import GRAY_WEIGHTS
+from .grey import GREY
 
 SUB_PIXEL_GRID = 16         # the n x n sub-pixel cells a sample is placed in
 ROUND = 4                   # samples per round once a grid's rings are used up
@@ -160,7 +160,7 @@ def bokeh_grid(samples: int, pigment) -> np.ndarray:
             cand = np.array([(_halton(2, k), _halton(3, k)) for k in range(first, first + batch)]) - 0.5
             candidates = cand if first == 0 else np.concatenate([candidates, cand])
             q = np.column_stack([candidates[first:] + 0.5, np.zeros(batch)])
-            grey = np.concatenate([grey, np.asarray(pigment.colors(q))[:, :3] @ GRAY_WEIGHTS])
+            grey = np.concatenate([grey, np.asarray(pigment.colors(q))[:, :3] @ GREY])
         weight = grey[tries] + tries / most_tries
         v = candidates[tries]
         tries += 1

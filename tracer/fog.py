@@ -24,11 +24,10 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from . import noise
+from .grey import GREY
 
 # The depth POV-Ray gives rays that hit nothing.
 BOUND_HUGE = 2.0e10
-# POV-Ray's weights for the brightness of a colour.
-GREY = np.array([0.297, 0.589, 0.114])
 
 CONSTANT, GROUND = 1, 2
 

@@ -27,6 +27,7 @@ from .pigments import pigment_colors, sky, texture_ids, transmitted_filter
 from .prepared_scene import PreparedScene, TextureTable
 from .solids import camera_media, camera_solids
 from .fog import BOUND_HUGE
+from .grey import GREY
 from .tolerances import MAX_DISTANCE
 
 
@@ -400,10 +401,6 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
             a = 1.0 + np.power(x, interior.fade_power)
             att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
     return att
-
-
-# POV-Ray's weights for the brightness of a colour.
-GREY = np.array([0.297, 0.589, 0.114])
 
 
 def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atmosphere=False, fogged=False,

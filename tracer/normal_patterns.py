@@ -27,6 +27,7 @@ from . import noise as _noise
 from .patterns.cellular import CRACKLE_NEIGHBOURS, nuclei
 from .patterns.geometric import povray_floor, quilt_cubic
 from .patterns.maps import blend_entries
+from .grey import GREY
 from .patterns.pigments import single
 from .patterns.ripples import source_offsets
 from .patterns.waves import cycloidal
@@ -40,7 +41,6 @@ SLOPE_FUDGE = -5.0          # POV-Ray's factor on bump_size in the general metho
 DEFAULT_ACCURACY = 0.02     # the spacing the fudge factor was made for
 EPSILON = 1e-10             # facets' cube of a point is floor(v - EPSILON)
 FACETS_CHUNK = 8192         # points searched at once by facets (work arrays CHUNK x 81 x 3)
-GREY = np.array([0.297, 0.589, 0.114])      # POV-Ray's weights of a colour's grey (types.h)
 
 
 def _generator(pattern, generator):

@@ -22,10 +22,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from ..grey import GREY
 from .expr import Apply, Call, Op
 
-# POV-Ray's grey: the weights of red, green and blue in a colour's brightness
-GRAY = (0.297, 0.589, 0.114, 0.0, 0.0)
+# POV-Ray's grey over (red, green, blue, filter, transmit)
+GRAY = (*GREY.tolist(), 0.0, 0.0)
 # MegaPOV's height-field value: red as the high byte, green as the low one, scaled below 1
 HF = tuple(w * 0.996093 for w in (1.0, 1.0 / 255.0, 0.0, 0.0, 0.0))
 

@@ -13,7 +13,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .pigment_pattern import GRAY_WEIGHTS
+from ..grey import GREY
 from .registry import pattern
 
 
@@ -28,5 +28,5 @@ def _image_pattern(p, pig, gen):
         if pig.use_alpha:
             out[inside] = colour[:, 4] if pig.has_alpha else colour[:, 0]
         else:
-            out[inside] = colour[:, :3] @ GRAY_WEIGHTS
+            out[inside] = colour[:, :3] @ GREY
     return np.clip(out, 0.0, 1.0)

@@ -8,13 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from ..grey import GREY
 from .registry import pattern
-
-GRAY_WEIGHTS = np.array([0.297, 0.589, 0.114])
-
 
 @pattern("pigment_pattern", params={"pigment": None}, surface=True)
 def _pigment_pattern(p, pigment, gen, surface):
     if pigment.pigment is None:
         raise ValueError("a pigment_pattern needs its pigment")
-    return pigment.pigment.colors(p, surface)[:, :3] @ GRAY_WEIGHTS
+    return pigment.pigment.colors(p, surface)[:, :3] @ GREY

@@ -23,6 +23,7 @@ from ..patterns.surface import Surface
 from ..pigments import pigment_colors, transmitted_filter
 from ..compiled.layout import FINISH, LIGHT
 from ..tolerances import MAX_DISTANCE
+from ..grey import GREY
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
@@ -235,7 +236,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         conserve = ps.table.finish[lt, FINISH.CONSERVE_ENERGY] != 0
         if conserve.any():
             filt[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
-        trans[a] = np.minimum(1.0, np.abs(filt[a] @ I.GREY))
+        trans[a] = np.minimum(1.0, np.abs(filt[a] @ GREY))
     out = []
     owner = e.owner
     base = legs.rows(r)

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..fog import GREY
+from ..grey import GREY
 from . import directions
 from .cache import SampleCache
 from .settings import RadiositySettings
