@@ -260,11 +260,18 @@ def test_pretrace_jitter_is_povrays_table_and_blocks():
     assert x[4] == pytest.approx(32 + offset + table[32]) and y[4] == pytest.approx(offset + table[31])
 
 
-def test_the_picture_does_not_depend_on_which_process_is_quicker():
+def test_the_picture_does_not_depend_on_which_process_is_quicker(monkeypatch):
     """Each forked process adds samples to its own copy of the cache as it traces: with radiosity
-    the tiles are dealt in turn (tracer.scheduler.TileShare), so two renders are the same image."""
+    the tiles are dealt in turn (tracer.scheduler.TileShare), never claimed by whichever process is
+    free first (the queue is not even made), so two renders are the same image."""
     from sdl.loader import load_scene
+    from tracer import scheduler
     from tracer.scheduler import render_image
+
+    def no_queue(*args):
+        raise AssertionError("a radiosity render shared its tiles first come, first served")
+    monkeypatch.setattr(scheduler, "TileQueue", no_queue)
+    assert [list(scheduler.TileShare(7, k, 3).claimed()) for k in range(3)] == [[0, 3, 6], [1, 4], [2, 5]]
     images = [render_image(load_scene(str(DATA / "radiosity_room.pov"), width=48, height=96), 48, 96,
                            workers=2, tile_size=16)[0] for _ in range(2)]
     assert np.array_equal(images[0], images[1])
