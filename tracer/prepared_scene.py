@@ -32,7 +32,7 @@ from .solids import solid_textures
 from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
-from .visibility import subtree_hidden_bits, visible_to
+from .visibility import shadow_casters, subtree_hidden_bits, visible_to
 
 
 @dataclass
@@ -167,7 +167,7 @@ class PreparedScene:
         self.hidden = any(subtree_hidden_bits(o) for o in scene.objects)
         if self.hidden:
             self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
-        self.shadow_root = Union([o for o in general if not o.no_shadow])
+        self.shadow_root = Union(shadow_casters(general))
         self.scale = scene_scale([o.bounds() for o in scene.objects])
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale

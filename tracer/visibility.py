@@ -6,10 +6,17 @@ internal reflection counts as a mirror).  ``no_image`` hides an object from imag
 ``no_reflection`` from reflected rays; shadow rays see both, so such an object still casts
 its shadow.  A flag on an object holds for everything in it.  The flags are bits of each
 row's ``casts`` in the compiled table (``layout.NO_IMAGE``, ``layout.NO_REFLECTION``).
+
+``no_shadow`` is the other way round: shadow rays do not see the object, every other ray
+does.  The compiled rows clear ``layout.CASTS_SHADOW``; the numpy nodes get a pruned copy
+of each union for shadow rays (``shadow_casters``).
 """
 from __future__ import annotations
 
+import copy
+
 from .compiled.layout import NO_IMAGE, NO_REFLECTION
+from .csg import Union
 from .instance import Instance
 from .node import walk
 
@@ -42,3 +49,34 @@ def visible_to(objects, reflected: bool) -> list:
         if not bits & hide:
             seen.append(obj)
     return seen
+
+
+def shadow_casters(objects) -> list:
+    """The objects as shadow rays see them: those made ``no_shadow`` left out, and so are a
+    union's members made ``no_shadow`` (the union is copied without them; it and its members
+    keep their ids, so a blocker's texture is the same)."""
+    return [c for c in (_casting(o) for o in objects if not o.no_shadow) if c is not None]
+
+
+def _casting(node):
+    """``node`` without its no_shadow members (itself when it has none); None when nothing is left."""
+    if type(node) is Instance and type(node.target) is Union:
+        target = _casting(node.target)
+        if target is node.target:
+            return node
+        if target is None:
+            return None
+        out = copy.copy(node)
+        out.target = target
+        return out
+    if type(node) is not Union:
+        return node
+    kept = [c for c in (_casting(m) for m in node.items if not m.no_shadow) if c is not None]
+    if len(kept) == len(node.items) and all(k is m for k, m in zip(kept, node.items)):
+        return node
+    if not kept:
+        return None
+    out = copy.copy(node)
+    out.items = kept
+    out.forget_layout()
+    return out
