@@ -168,15 +168,13 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a]))
         if k == 0:
             top = normal
-        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
-                    media_in[a], solid[a])
+        opacity = layer_opacities(ps, pigment)
+        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], opacity, medium[a], media_in[a], solid[a])
         if ps.radiosity is not None and ps.radiosity.active:
-            lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4],
-                                   through[a], weight[a])
+            lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], opacity, through[a], weight[a])
         if ps.photon_map is not None:
             # the caustics' light (``tracer/photons/gathering.py``)
-            lit += ps.photon_map.light(ps, p[a], normal, raw[a], d[a], tex, pigment[:, :3],
-                                       1.0 - pigment[:, 3] - pigment[:, 4])
+            lit += ps.photon_map.light(ps, p[a], normal, raw[a], d[a], tex, pigment[:, :3], opacity)
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
             refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
@@ -208,6 +206,14 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
         color[g] += refl * seen
     return color
+
+
+def layer_opacities(ps: PreparedScene, pigment) -> np.ndarray:
+    """How much of each layer's own colour shows (the kernels' ``layer_opacity``; (N, 5) pigments)."""
+    out = np.empty(len(pigment))
+    compiled.get().layer_opacities(np.ascontiguousarray(pigment[:, :5], dtype=np.float64),
+                                   int(ps.settings.language_version < 3.7), out)
+    return out
 
 
 def reflectivity(ps: PreparedScene, tex, cos, medium, pigment):

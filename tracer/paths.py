@@ -111,7 +111,8 @@ class PathTables:
                                   MAX_TRACE_LEVEL=ps.settings.max_trace_level, SKY=float(sky),
                                   ANY_TRANSPARENCY=float(ps.any_transparency),
                                   NOISE_GENERATOR=int(ps.settings.noise_generator) & 3,
-                                  IRID_WAVELENGTH=ps.settings.irid_wavelength)
+                                  IRID_WAVELENGTH=ps.settings.irid_wavelength,
+                                  LEGACY_OPACITY=float(ps.settings.language_version < 3.7))
         self.background = c(ps.background)
         self.levels = int(ps.settings.max_trace_level) if ps.any_reflection or ps.any_transparency else 1
         camera = ps.scene.camera

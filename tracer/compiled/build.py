@@ -43,6 +43,7 @@ EXPORTS = {
     "primitive_normals": f"i8, {F}, {F}, {I}, {F}",
     "round_sphere_hits": f"{F}, {V}, {F}, {F}, {V}, {V}, {V}, {I}",
     "lights_reaching": f"{F}, {F}, {F}, f8[:,:,::1], {F}, {F}",
+    "layer_opacities": f"{F}, i8, {V}",
     # area lights' rounds, for the numpy stages (tracer/integrator.py)
     "area_tasks": f"{I}, {I}, i8, {F}, {F}, {F}, {I}, {I}, {I}, i8[:,::1], {F}",
     "area_requests": f"i8[:,::1], i8, {I}, {I}, {I}, {I}, {F}, {I}, {F}, {F}, {F}, f8, {F}, {F}, {V}, {I}, {I}, {I}",

@@ -115,7 +115,7 @@ GROUND_FOG = 2
 BOUND_HUGE = 2.0e10             # the depth of rays that escape
 # ``trace_paths``'s ``settings`` and ``camera_rays``'s ``camera``.
 SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
-                   "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR", "IRID_WAVELENGTH:3")
+                   "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR", "IRID_WAVELENGTH:3", "LEGACY_OPACITY")
 # A texture's row of ``finish``: what the finish adds to the plain terms (tracer/scene.py's Finish):
 # the colour reflected at normal incidence, the falloff, Fresnel (1) or not, POV-Ray's reflection
 # exponent (1 / the exponent written), metallic reflection, conserve_energy, crand, and iridescence.

@@ -19,7 +19,7 @@ compiles them just in time when that extension is missing.
 
 from .area_lights import area_regions, area_requests, area_tasks
 from .cameras import camera_rays_at
-from .batch import lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
+from .batch import layer_opacities, lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
 from .finish import reflectivities
 from .function_vm import evaluate
@@ -37,4 +37,4 @@ EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance
                                    camera_rays, camera_rays_at, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
                                    color_map, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
-                                   reflectivities)}
+                                   reflectivities, layer_opacities)}

@@ -9,7 +9,7 @@ import numpy as np
 from ..layout import INF, MAX_CROSSINGS
 from ...shapes import sphere
 from .primitives import local_crossings, local_normal
-from .shading import toward_light
+from .shading import layer_opacity, toward_light
 
 
 def primitive_crossings(kind, par, o, d, out_t, out_part, out_start):
@@ -57,3 +57,9 @@ def lights_reaching(position, spec, p, out_l, out_depth, out_att):
             lx, ly, lz, depth, att = toward_light(position, spec, k, p[r, 0], p[r, 1], p[r, 2])
             out_l[k, r, 0], out_l[k, r, 1], out_l[k, r, 2] = lx, ly, lz
             out_depth[k, r], out_att[k, r] = depth, att
+
+
+def layer_opacities(colors, legacy, out):
+    """``layer_opacity`` of each pigment colour (rows of red, green, blue, filter, transmit) into ``out``."""
+    for r in range(colors.shape[0]):
+        out[r] = layer_opacity(colors[r, 0], colors[r, 1], colors[r, 2], colors[r, 3], colors[r, 4], legacy != 0)

@@ -12,7 +12,7 @@ from .cameras import camera_ray, image_point
 from .closest import _closest
 from .finish import crand_random, irid_tint, metallic_reflection, reflectivity
 from .fog import fog_along
-from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, lit_by, mirror, pigment_at, texture_point, toward_light
+from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, layer_opacity, lit_by, mirror, pigment_at, texture_point, toward_light
 from .shadows import pass_through
 from .vector import norm2
 
@@ -71,6 +71,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
     transparency = settings[SETTINGS.ANY_TRANSPARENCY] != 0
     generator = int(settings[SETTINGS.NOISE_GENERATOR])
     wavelength = settings[SETTINGS.IRID_WAVELENGTH:SETTINGS.IRID_WAVELENGTH + 3]
+    legacy = settings[SETTINGS.LEGACY_OPACITY] != 0
     n_fogs = fogs.shape[0]
     tilts = False
     for k in range(normal_kind.shape[0]):
@@ -289,7 +290,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 c0, c1, c2, fl, tr = pigment_at(tex, prim[i], point[i, 0], point[i, 1], point[i, 2], constant,
                                                  constant_color, checker_color, pigment_frame, pigment_framed,
                                                  row_texture, row_frame, row_framed)
-                opacity = 1.0 - fl - tr
+                opacity = layer_opacity(c0, c1, c2, fl, tr, legacy)
                 color[r, 0] += tint[i, 0] * (c0 * opacity * f0 + c0 * (p0 - q0))
                 color[r, 1] += tint[i, 1] * (c1 * opacity * f1 + c1 * (p1 - q1))
                 color[r, 2] += tint[i, 2] * (c2 * opacity * f2 + c2 * (p2 - q2))

@@ -38,6 +38,17 @@ def lit_by(l0, l1, l2, cos, dx, dy, dz, nx, ny, nz, diffuse, brilliance, phong, 
 
 
 @kernel(inline=True)
+def layer_opacity(red, green, blue, filter_, transmit, legacy):
+    """How much of a layer's own colour shows: what scales its ambient, emission and diffuse
+    light.  1 - filter - transmit; in a scene written for POV-Ray before 3.7 (``legacy``) its
+    older rule, 1 - (filter * the largest of red, green and blue + transmit), which POV-Ray
+    keeps for those scenes."""
+    if legacy:
+        return 1.0 - (filter_ * max(red, green, blue) + transmit)
+    return 1.0 - filter_ - transmit
+
+
+@kernel(inline=True)
 def smooth_step(low, high, x):
     if x < low:
         return 0.0
