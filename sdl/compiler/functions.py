@@ -53,6 +53,10 @@ class FunctionRules:
     def fn_clock(self, c):
         return Num(self.clock.value("clock"))
 
+    def fn_frontend_constant(self, c):
+        """``image_width`` and the animation numbers: identifiers in POV-Ray, constants of this render."""
+        return Num(self.constant(c))
+
     def fn_neg(self, c):
         return Op("neg", (c[0],))
 

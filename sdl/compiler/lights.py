@@ -5,12 +5,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from tracer import AreaLight, PointLight, Transform
+from tracer import IDENTITY, AreaLight, PointLight, Transform
 from tracer.node import Node
 from tracer.scene import LIGHT_DEFAULTS
 
+from .. import values
 from ..errors import SceneError
-from ..light import Light
+from ..light import Light, LightUnion
 from ..values import to_color, to_float
 from .objects import _warn
 from .photons import LightPhotons, light_flags
@@ -56,6 +57,14 @@ class LightRules:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
         return value
+
+    def light_source_copy(self, c):
+        """``light_source { L mods }``: POV-Ray copies the declared object and applies object modifiers."""
+        target = c[1].data
+        if not isinstance(target, (Light, LightUnion)):
+            self.fail(1, f"light_source {{ {c[1]} }} needs a declared light_source, "
+                         f"not {values.type_name(target)}")
+        return self.apply_mods(target.transformed(IDENTITY), c[2:], 2)
 
     def light_looks_like(self, c):
         return LooksLike(c[0], c[1:])

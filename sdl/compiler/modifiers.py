@@ -88,6 +88,28 @@ def _fresh_copy(node: Node) -> Node:
     return node.clone()
 
 
+# what POV-Ray keeps as attributes of an object, povc as nodes around it: object { }, clipped_by, bounded_by
+_WRAPPERS = (Instance, Clipped, Bounded)
+
+
+def _wrapped_shape(node: Node) -> Node:
+    """The object under ``object { }``, clipped_by and bounded_by: the one whose type POV-Ray checks."""
+    while isinstance(node, _WRAPPERS):
+        node = node.target
+    return node
+
+
+def _own_wrapped_shape(node: Node) -> Node:
+    """``_wrapped_shape``, copied (with the wrappers down to it) where a declared object is shared."""
+    shared = False
+    while isinstance(node, _WRAPPERS):
+        shared = shared or isinstance(node, Instance)
+        if shared:
+            node.target = _fresh_copy(node.target)
+        node = node.target
+    return node
+
+
 class ModifierRules:
     """The object modifiers' rules and ``apply_mods``."""
 
@@ -233,13 +255,12 @@ class ModifierRules:
         elif flag == "sturm":
             # povc's torus solver is robust already (the origin moved to the bounding
             # sphere, the roots polished): Sturm's method would find the same roots
-            shape = node.target if isinstance(node, Instance) else node
+            shape = _wrapped_shape(node)
             if not isinstance(shape, STURM_SHAPES + (Torus,)):
                 self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, ovus, prism, lathe and sor")
             if isinstance(shape, STURM_SHAPES):
-                if shape is not node:           # object { Declared sturm }: this copy only
-                    node.target = shape = _fresh_copy(shape)
-                shape.sturm = getattr(flag, "on", True)
+                # object { Declared sturm }: this copy only
+                _own_wrapped_shape(node).sturm = getattr(flag, "on", True)
 
     def _set_interior(self, node, interior):
         """Give the object (and the textured parts of a CSG) this interior.
