@@ -169,3 +169,37 @@ def test_fclose_after_the_end_of_the_file_drops_the_name(tmp_path):
     d_scene = write_scene(tmp_path, "c.pov", '#fopen F "d.txt" read\n#read (F, S, N, V)\n#fclose F\n'
                           '#debug concat("|", S, str(N, 0, 0), vstr(3, V, ",", 0, 0), "\\n")')
     assert povc_lines(d_scene) == ['|x51,2,3']
+
+
+END_OF_FILE = r'''#fopen F "two.txt" read
+#read (F, A)
+#read (F, B)
+#read (F, C, D)
+#ifdef (C) #debug "|C found\n" #else #debug "|C not found\n" #end
+#ifdef (D) #debug "|D found\n" #else #debug "|D not found\n" #end
+#debug concat("|defined(C) ", str(defined(C), 0, 0), " F ", str(defined(F), 0, 0), "\n")
+#declare E = 7;
+#fopen G "two.txt" read
+#read (G, A, B, E)
+#debug concat("|E ", str(E, 0, 1), "\n")
+#declare C = 3;
+#debug concat("|C ", str(C, 0, 1), "\n")
+'''
+
+
+def test_a_name_read_at_the_end_of_the_file_exists_without_a_value(povray, tmp_path):
+    """POV-Ray adds the symbol before reading: #ifdef finds it; a declared one keeps its value."""
+    (tmp_path / "two.txt").write_text("1, 2,\n")
+    scene = write_scene(tmp_path, "eof.pov", END_OF_FILE)
+    expected = povray_lines(povray, scene)
+    assert expected == ["|C found", "|D not found", "|defined(C) 1 F 0", "|E 7.0", "|C 3.0"]
+    assert povc_lines(scene) == expected
+
+
+def test_using_a_name_read_at_the_end_of_the_file_is_an_error(tmp_path):
+    """POV-Ray: 'Cannot assign uninitialized identifier.' at the use."""
+    (tmp_path / "empty.txt").write_text("")
+    scene = write_scene(tmp_path, "u.pov", '#fopen F "empty.txt" read\n#read (F, C)\n#declare X = C + 1;')
+    with pytest.raises(SceneError) as e:
+        load_scene(scene)
+    assert f"{scene}:3:14: 'C' has no value" in str(e.value)

@@ -9,7 +9,9 @@ After an item one token is read: a comma is skipped, anything else is lost
 (items must be separated by commas), and the end of the file there ends the
 file at once.  At the end of the file the file identifier is undefined, so
 ``#while (defined(ID))`` loops over a file; a variable not yet read keeps its
-value.  A new variable is declared globally.
+value, and a new name the end of the file meets is declared without a value
+(``#ifdef`` finds it, using it is an error), as in POV-Ray 3.7.  A new
+variable is declared globally.
 
 Writing: a string as it is, a float as C's ``%g``, a vector as ``<%g,%g,...>``
 followed by a space.
@@ -22,7 +24,7 @@ from ..errors import SceneError
 from ..file_access import AccessDenied, FileAccess, open_text
 from ..lexer import lex_text
 from ..values import Color, Vector, stored, type_name
-from .symbols import MISSING
+from .symbols import MISSING, UNREAD
 
 _MODES = {"read": "r", "write": "w", "append": "a"}
 # POV-Ray's #write forms for binary numbers: not done
@@ -143,11 +145,13 @@ class FileIO:
                 continue
             if t.type != "IDENTIFIER":
                 raise SceneError.at(t, f"expected an identifier in #read but found '{t}'")
-            target = self._read_target(t)
+            target, declared = self._read_target(t)
             if not ended:
                 value, ended = self._read_item(handle)
                 if value is not None:
                     target(stored(value))
+                elif not declared:
+                    target(UNREAD)      # the name exists, without a value (POV-Ray's Add_Symbol first)
                 self._skip_one_comma()
         if ended:
             self._forget_file(handle)
@@ -173,17 +177,17 @@ class FileIO:
         return [self._current().folder, *self.library_paths, *self.include_dirs]
 
     def _read_target(self, name_tok):
-        """A function that assigns the identifier (or array element) ``name_tok`` names."""
+        """(a function that assigns the identifier ``name_tok`` names, whether it has a value)."""
         name = str(name_tok)
         binding, value = self._find(name)
-        if value is MISSING:
-            return lambda v: self.globals.__setitem__(name, v)
+        if value is MISSING or value is UNREAD:
+            return (lambda v: self.globals.__setitem__(name, v)), False
         if not (isinstance(value, (float, str)) or (isinstance(value, Vector) and len(value) == 3)):
             raise SceneError.at(name_tok, f"expected an undeclared identifier, a float, vector or string "
                                 f"identifier in #read but '{name}' is {type_name(value)}")
         if isinstance(binding, dict):
-            return lambda v: binding.__setitem__(name, v)
-        return binding.set
+            return (lambda v: binding.__setitem__(name, v)), True
+        return binding.set, True
 
     def _data_token(self, handle):
         t = handle.tokens[handle.pos] if handle.pos < len(handle.tokens) else None

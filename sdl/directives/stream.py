@@ -27,7 +27,7 @@ from .intrinsics import Intrinsics
 from .macros import Macro, Macros
 from .reader import Frame, Reader
 from .splines import Splines
-from .symbols import MISSING, Symbols, Unsupported, value_token_type
+from .symbols import MISSING, Symbols, Unread, Unsupported, value_token_type
 
 
 # The identifier every povc stream predefines (povc's version), so that
@@ -129,6 +129,8 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
                     return tok.retyped("UNSUPPORTED", error)     # the declaration fails, not the scene
                 raise error
             raise SceneError.at(tok, f"unknown identifier '{cut(name)}'")
+        if isinstance(value, Unread):
+            raise value.used_at(tok, name)
         if isinstance(value, Unsupported):
             if self.declaring is not None:
                 return tok.retyped("UNSUPPORTED", value.error)

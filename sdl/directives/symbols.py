@@ -73,6 +73,19 @@ class _Missing:
 MISSING = _Missing()
 
 
+class Unread:
+    """A name a ``#read`` met the end of its file with: POV-Ray adds the symbol with no value,
+    so ``#ifdef`` and ``defined()`` find it, and using it is an error."""
+    kind = "identifier without a value"
+
+    def used_at(self, tok, name) -> SceneError:
+        return SceneError.at(tok, f"'{name}' has no value: the #read that declared it met the end "
+                                  "of its file (POV-Ray: Cannot assign uninitialized identifier)")
+
+
+UNREAD = Unread()
+
+
 class Symbols:
     """Looking names up and binding them, in the frames' symbol tables."""
 
