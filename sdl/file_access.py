@@ -94,4 +94,6 @@ def open_text(path: str, mode: str):
     flags = {"r": os.O_RDONLY, "w": os.O_WRONLY | os.O_CREAT | os.O_TRUNC,
              "a": os.O_WRONLY | os.O_CREAT | os.O_APPEND}[mode]
     fd = os.open(path, flags | getattr(os, "O_NOFOLLOW", 0), 0o644)
-    return os.fdopen(fd, mode, encoding="utf-8", errors="replace", newline="")
+    # written: surrogate escapes are bytes that are not UTF-8 (sdl.charset.as_text before #version 3.5)
+    return os.fdopen(fd, mode, encoding="utf-8", errors="replace" if mode == "r" else "surrogateescape",
+                     newline="")

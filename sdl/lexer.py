@@ -120,7 +120,8 @@ def terminal_text() -> dict:
     return out
 
 
-def _unescape(body: str) -> str:
+def unescape(body: str) -> str:
+    """A string literal's body with its escapes read (\\n, \\", \\u00e9 …), as POV-Ray reads them."""
     escapes = {"n": "\n", "t": "\t", "r": "\r", "\\": "\\", '"': '"', "'": "'", "a": "\a",
                "b": "\b", "f": "\f", "v": "\v"}
     out, i = [], 0
@@ -183,7 +184,7 @@ def _lex_piece(text, start, end, line, filename, out) -> int:
                         raise SceneError(filename, line, column, f"the number {_cut(str(t))} is too large "
                                          "(more than about 1.8e308)")
                 elif t.type == "STRING":
-                    data = _unescape(t[1:-1])
+                    data = unescape(t[1:-1])
                 elif t.type == "STAR" and out and out[-1].type == "SLASH" \
                         and out[-1].start_pos == t.start_pos + offset - 1:
                     raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")

@@ -62,6 +62,7 @@ class _Builder:
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.limits = self.compiler.limits = limits
         self.stream = make_stream(self.evaluate)
+        self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
         self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
         self.compiler.gamma_mode = self.gamma_mode

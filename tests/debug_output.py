@@ -23,7 +23,7 @@ def povray_lines(povray, scene: Path, *extra) -> list[str]:
     """POV-Ray's marked #debug lines for ``scene`` (parsed in its own folder, rendered 8x8)."""
     proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
                            f"+O{scene.parent / 'povray-debug.png'}", *extra, scene.name],
-                          cwd=scene.parent, capture_output=True, text=True, timeout=120)
+                          cwd=scene.parent, capture_output=True, text=True, errors="replace", timeout=120)
     log = proc.stdout + proc.stderr
     assert "Parse Error" not in log, log[-2000:]
     return marked(log)

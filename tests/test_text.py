@@ -14,7 +14,7 @@ import pytest
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.csg import Union
-from tracer.fonts import ARC, INTERNAL_FONTS, Font, characters
+from tracer.fonts import ARC, INTERNAL_FONTS, Font
 from tracer.shapes import text
 from tracer.shapes.text import Glyph
 from sdl.paths import POVRAY_INCLUDE_DIRS
@@ -69,13 +69,6 @@ def test_glyphs_are_cached_per_font_by_character_and_index():
     f = font()
     assert f.glyph(ord("A")) is f.glyph(ord("A"))
     assert len(f.glyph(ord("B")).segments) > 0
-
-
-def test_characters_follow_the_charset():
-    assert characters("Ab") == [65, 98]
-    assert characters("é") == [32, 32]             # two UTF-8 bytes, each a space in ascii
-    assert characters("é", "utf8") == [0xE9]
-    assert characters("é", "ascii", 3.1) == [0xC3, 0xA9]
 
 
 @pytest.mark.parametrize("name,char", [("timrom.ttf", "B"), ("timrom.ttf", "g"), ("cyrvetic.ttf", "&"),

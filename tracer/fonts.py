@@ -324,19 +324,3 @@ class Font:
             placed.append((g, at))
             last = g.index
         return placed
-
-
-def characters(text: str, charset: str = "ascii", version: float = 3.7) -> list[int]:
-    """The character codes POV-Ray makes of a string read from a UTF-8 file: with ``charset
-    ascii`` (its default) each byte above 127 is a space (its Latin-1 code before version
-    3.5); with ``utf8`` the code points."""
-    if charset != "ascii":
-        return [ord(c) for c in text]
-    codes = []
-    for c in text:
-        if ord(c) < 128:
-            codes.append(ord(c))
-        else:
-            raw = c.encode("utf-8", "replace")
-            codes.extend(raw if version < 3.5 else [ord(" ")] * len(raw))
-    return codes

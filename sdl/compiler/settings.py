@@ -72,8 +72,8 @@ class SettingsRules:
         return str(c[0])
 
     def charset(self, c):
-        # povc reads every file as UTF-8; the charset says what text { } makes of its strings
-        self.text_charset = c[0]
+        # strings read from here on follow it (sdl.charset), and text { } picks its fonts' tables by it
+        self.string_charset.name = c[0]
         return "charset", None
 
     def ambient_light(self, c):

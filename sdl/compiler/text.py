@@ -9,21 +9,20 @@ The font file is looked for like an include (the scene's folder, +L, POV-Ray's
 include folder; ``.ttf`` added when the name alone is not found); ``internal 1``/``2``/``3``
 are POV-Ray's built-in timrom, cyrvetic and crystal (any other number its povlogo),
 read from the same files in its include folder.  A font is read once per scene, and its glyphs kept as POV-Ray keeps them.
-The string's characters follow ``global_settings { charset }`` as in POV-Ray:
-ascii (the default) makes each byte above 127 a space, utf8 keeps the code points.
+The string's characters are POV-Ray's, read by ``global_settings { charset }`` where the
+literal was read (``sdl.charset``); the charset also picks which of the font's tables they index.
 """
 from __future__ import annotations
 
 from tracer import Transform
 from tracer.csg import Union
-from tracer.fonts import INTERNAL_DEFAULT, INTERNAL_FONTS, Font, FontError, characters
+from tracer.fonts import INTERNAL_DEFAULT, INTERNAL_FONTS, Font, FontError
 from tracer.shapes.text import Glyph
 
 ANTI_CRACK_ROTATION = (0.001, 0.001, 0.001)     # degrees, POV-Ray's
 
 
 class TextRules:
-    text_charset = "ascii"      # global_settings { charset } read so far
 
     def text_ttf(self, c):
         if not isinstance(c[0], str):
@@ -41,7 +40,7 @@ class TextRules:
         fonts = self.__dict__.setdefault("_fonts", {})
         if path not in fonts:
             try:
-                fonts[path] = Font(path, self.text_charset)
+                fonts[path] = Font(path, self.string_charset.name)
             except FontError as e:
                 self.fail(i, str(e))
         return fonts[path]
@@ -54,7 +53,7 @@ class TextRules:
         offset = self.vec3(c, 4, "the text's offset vector")
         font = self._font(spec, 1)
         glyphs = []
-        for outline, (x, y) in font.layout(characters(string, self.text_charset, self.version()), offset):
+        for outline, (x, y) in font.layout([ord(ch) for ch in string], offset):
             if len(outline.segments):
                 glyphs.append(Glyph(outline, thickness, origin=self.origin(keyword))
                               .transformed(Transform.translate((x, y, 0.0))))

@@ -14,6 +14,7 @@ from lark import Token, Transformer, Tree
 
 from tracer import Texture
 
+from ..charset import Charset
 from ..clock import STILL
 from ..errors import SceneError
 from ..limits import DEFAULT as DEFAULT_LIMITS
@@ -73,6 +74,7 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
         self.clock = clock                       # the frame's animation values (sdl.clock)
         self.width, self.height = width, height
         self.version = version
+        self.string_charset = Charset()          # shared with the directive stream by sdl.loader
         self.default_texture = Texture()
         self._tree = None
 

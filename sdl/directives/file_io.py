@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import os
 
+from ..charset import as_text, literal
 from ..errors import SceneError
 from ..file_access import AccessDenied, FileAccess, open_text
 from ..lexer import lex_text
@@ -122,7 +123,7 @@ class FileIO:
             raise SceneError.at(peek, f"#write's binary '{peek}' is a POV-Ray form povc does not support yet")
         tokens = self._collect_balanced(opener, "LPAR", "RPAR")
         items = self.evaluate(tokens, "arguments") if len(tokens) > 2 else []
-        handle.stream.write("".join(_written(item, tokens[0]) for item in items))
+        handle.stream.write("".join(_written(item, tokens[0], self.version) for item in items))
         handle.stream.flush()
 
     # ---- #read ----------------------------------------------------------------
@@ -217,7 +218,7 @@ class FileIO:
         if t is None:
             return None, True
         if t.type == "STRING":
-            value = t.data
+            value = literal(t, self.string_charset.name, self.version)
         elif t.type in ("PLUS", "MINUS", "NUMBER"):
             value = self._signed_number(handle, t)
         elif t.type == "LESSTHAN":
@@ -239,10 +240,10 @@ class FileIO:
         return value, after is None
 
 
-def _written(item, where) -> str:
+def _written(item, where, version) -> str:
     """An item as #write writes it."""
     if isinstance(item, str):
-        return item
+        return as_text(item, version, errors="surrogateescape")     # the bytes POV-Ray writes
     if isinstance(item, float):
         return "%g" % item
     if isinstance(item, Color):

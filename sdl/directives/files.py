@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import os
 
+from ..charset import as_text
 from ..errors import SceneError
 from ..file_access import AccessDenied
 from ..lexer import lex_file
@@ -45,11 +46,11 @@ class Files:
         raise SceneError.at(tok, f"cannot find include file '{filename}'")
 
     def _d_debug(self, tok, hash_tok):
-        self.write_message(self.collect_string(tok, "#debug"))
+        self.write_message(as_text(self.collect_string(tok, "#debug"), self.version))
 
     def _d_warning(self, tok, hash_tok):
         self.write_message(f"{tok.filename}:{tok.line}:{tok.column}: warning: "
-                           f"{self.collect_string(tok, '#warning')}\n")
+                           f"{as_text(self.collect_string(tok, '#warning'), self.version)}\n")
 
     def _d_error(self, tok, hash_tok):
-        raise SceneError.at(tok, self.collect_string(tok, "#error"))
+        raise SceneError.at(tok, as_text(self.collect_string(tok, "#error"), self.version))

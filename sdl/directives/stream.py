@@ -12,6 +12,7 @@ from __future__ import annotations
 import os
 
 from ..arrays import PovArray
+from ..charset import Charset, literal, starts_as_utf8
 from ..errors import SceneError, cut
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
@@ -63,6 +64,7 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
         self.fn_params: dict | None = None     # inside a function body: parameter names
         self.random_streams: list = []         # seed(): the state of each random stream
         self.declaring: str | None = None      # the name a #declare/#local is reading a value for
+        self.string_charset = Charset("utf8" if starts_as_utf8(path) else "ascii")
         tokens = lex_file(path, display_name)
         self.frames = [Frame(tokens, 0, len(tokens), folder=os.path.dirname(os.path.abspath(path)))]
         self.main_name = display_name or path
@@ -80,6 +82,7 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
         self.fn_params = None
         self.declaring = None
         self.random_streams = []
+        self.string_charset = Charset()
         self.frames = [Frame(tokens, 0, len(tokens), folder=folder)]
         return self
 
@@ -100,6 +103,8 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
                 out = self._identifier(tok)
                 if out is not None:
                     return out
+            elif tok.type == "STRING":
+                return self.string_literal(tok)
             elif tok.type == "BAD_CHARACTER":
                 if str(tok) == "^" and self.fn_params is not None:
                     raise SceneError.at(tok, "POV-Ray functions have no '^' operator: use pow(a, b)")
@@ -108,6 +113,11 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
                 return self.read_function(tok)
             else:
                 return tok
+
+    def string_literal(self, tok):
+        """A string literal's token, its characters read by the charset so far (sdl.charset)."""
+        text = literal(tok, self.string_charset.name, self.version)
+        return tok if text is tok.data else tok.retyped("STRING", text)
 
     def _identifier(self, tok):
         name = str(tok)
