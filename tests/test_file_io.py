@@ -11,6 +11,7 @@ import pytest
 from compare.options import parse as parse_options
 from debug_output import povc_lines, povray_lines, write_scene
 from sdl import SceneError, load_scene
+from sdl.binary_write import encoded
 
 ROUND_TRIP = r'''#version 3.7;
 #macro Show(N, V) #debug concat("|", N, " ", vstr(5, V, ",", 0, 6), "\n") #end
@@ -155,7 +156,7 @@ def test_refusal_from_the_command_line(sandbox):
     ('#fopen F "x.txt" write\n#read (F, A)', "open for writing only"),
     ('#declare A = 1;\n#write (A, 1)', "needs a file identifier"),
     ('#fopen F "x.txt" write\n#declare B = F;', "file identifier 'F' can be used only"),
-    ('#fopen F "x.txt" write\n#write (F, sint8 1)', "binary 'sint8'"),
+    ('#fopen F "x.txt" write\n#write (F, sint8 "a")', "#write's binary 'sint8' writes floats and vectors, not a string"),
 ])
 def test_bad_file_directives_are_refused(tmp_path, body, message):
     with pytest.raises(SceneError) as e:
@@ -203,3 +204,35 @@ def test_using_a_name_read_at_the_end_of_the_file_is_an_error(tmp_path):
     with pytest.raises(SceneError) as e:
         load_scene(scene)
     assert f"{scene}:3:14: 'C' has no value" in str(e.value)
+
+
+BINARY = r"""#declare V = <1, 300, -2.5>;
+#fopen F "out.bin" write
+#write (F, uint8 65 66.4 66.5, "|", sint8 -129 -1.5 127.6, "|", uint16le 258, uint16be 258, "|")
+#write (F, sint16le -2, sint16be -2 V, sint32le 1e12 -70000, sint32be <1,2>, "|", uint8 V, 7, " ", 1.5, "\n")
+#write (F, uint8 (1 + 2) * 3 <4, 5> 6 - 1, "end\n")
+#fclose F
+"""
+
+
+def test_binary_write_writes_povrays_bytes(povray, tmp_path):
+    """uint8 … sint32be: rounded, clamped, in byte order, up to the next comma; then text again."""
+    scene = write_scene(tmp_path, "b.pov", BINARY)
+    povray_lines(povray, scene)
+    written_by_povray = (tmp_path / "out.bin").read_bytes()
+    assert written_by_povray.startswith(b"ABC|\x80\x7f|\x02\x01\x01\x02|")
+    (tmp_path / "out.bin").unlink()
+    povc_lines(scene)
+    assert (tmp_path / "out.bin").read_bytes() == written_by_povray
+
+
+@pytest.mark.parametrize("fmt, numbers, expected", [
+    ("uint8", [0.49, 0.5, -3, 256], b"\x00\x01\x00\xff"),
+    ("sint8", [-128.4, -0.5, 1e9], b"\x80\x00\x7f"),            # -0.5 rounds half up to 0
+    ("uint16le", [0x1234], b"\x34\x12"), ("uint16be", [0x1234], b"\x12\x34"),
+    ("sint16le", [-2], b"\xfe\xff"), ("sint16be", [-40000], b"\x80\x00"),
+    ("sint32le", [1], b"\x01\x00\x00\x00"), ("sint32be", [-1], b"\xff\xff\xff\xff"),
+    ("uint8", [float("nan")], b"\x00"),
+])
+def test_binary_formats(fmt, numbers, expected):
+    assert encoded(fmt, numbers) == expected

@@ -14,12 +14,14 @@ value, and a new name the end of the file meets is declared without a value
 variable is declared globally.
 
 Writing: a string as it is, a float as C's ``%g``, a vector as ``<%g,%g,...>``
-followed by a space.
+followed by a space; after a binary word (``uint8``, ``sint16be`` …) numbers up to the
+next comma as raw bytes (``sdl.binary_write``).
 """
 from __future__ import annotations
 
 import os
 
+from ..binary_write import FORMATS, encoded
 from ..charset import as_text, literal
 from ..errors import SceneError
 from ..file_access import AccessDenied, FileAccess, open_text
@@ -28,8 +30,6 @@ from ..values import Color, Vector, stored, type_name
 from .symbols import MISSING, UNREAD
 
 _MODES = {"read": "r", "write": "w", "append": "a"}
-# POV-Ray's #write forms for binary numbers: not done
-_BINARY_WRITES = {"sint8", "uint8", "sint16be", "sint16le", "sint32be", "sint32le", "uint16be", "uint16le"}
 
 
 class DataFile:
@@ -118,13 +118,52 @@ class FileIO:
             raise SceneError.at(tok, f"Cannot write to file {os.path.basename(handle.path)} because the file "
                                 "is open for reading only.")
         self._skip_one_comma()
-        peek = self._peek()
-        if peek is not None and str(peek) in _BINARY_WRITES:
-            raise SceneError.at(peek, f"#write's binary '{peek}' is a POV-Ray form povc does not support yet")
-        tokens = self._collect_balanced(opener, "LPAR", "RPAR")
-        items = self.evaluate(tokens, "arguments") if len(tokens) > 2 else []
-        handle.stream.write("".join(_written(item, tokens[0], self.version) for item in items))
+        pieces = []
+        for fmt, segment in self._write_segments(opener):
+            items = self.evaluate(segment, "arguments") if len(segment) > 2 else []
+            if fmt is None:
+                pieces += [_written(item, segment[0], self.version) for item in items]
+            else:
+                pieces.append(_binary(fmt, items, segment[0]))
+        handle.stream.write("".join(pieces))
         handle.stream.flush()
+
+    def _write_segments(self, opener):
+        """The items of a #write up to its ')': (binary format or None, tokens as an argument
+        list) for each run of items, a binary word's run ending at the next comma (POV-Ray's)."""
+        segments, fmt, current = [], None, []
+        parens = angles = 0                 # outside parentheses every '<' opens a vector
+
+        def close():
+            if current:
+                segments.append((fmt, [opener, *current, opener.retyped("RPAR", None)]))
+            current.clear()
+
+        while True:
+            peek = self._peek()
+            if peek is not None and peek.type == "IDENTIFIER" and str(peek) in FORMATS and parens == 0 \
+                    and angles == 0:
+                close()
+                fmt = str(self._raw())
+                continue
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "#write has no closing ')'")
+            if parens == 0 and angles == 0 and t.type in ("RPAR", "COMMA"):
+                close()
+                if t.type == "RPAR":
+                    return segments
+                fmt = None
+                continue
+            if t.type in ("LPAR", "LSQB"):
+                parens += 1
+            elif t.type in ("RPAR", "RSQB"):
+                parens -= 1
+            elif parens == 0 and t.type == "LESSTHAN":
+                angles += 1
+            elif parens == 0 and t.type == "MORETHAN":
+                angles -= 1
+            current.append(t)
 
     # ---- #read ----------------------------------------------------------------
 
@@ -238,6 +277,19 @@ class FileIO:
             raise self._data_error(handle, t, "expected a float, vector, or string literal")
         after = self._data_token(handle)        # a comma, or a token POV-Ray drops
         return value, after is None
+
+
+def _binary(fmt, items, where) -> str:
+    """Numbers in a binary format, as text whose surrogate escapes are the bytes (sdl.file_access)."""
+    numbers = []
+    for item in items:
+        if isinstance(item, float):
+            numbers.append(item)
+        elif isinstance(item, Vector) and 1 <= len(item) <= 5:
+            numbers.extend(float(c) for c in item)
+        else:
+            raise SceneError.at(where, f"#write's binary '{fmt}' writes floats and vectors, not {type_name(item)}")
+    return encoded(fmt, numbers).decode("utf-8", "surrogateescape")
 
 
 def _written(item, where, version) -> str:
