@@ -641,6 +641,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
                             None if ps.photon_shadows is None else ps.photon_collect[tex])
             for k, light in enumerate(ps.lights))))
+    if ps.light_mask is not None:
+        lit = lit & ps.light_mask[tex].T        # light_group: the lights that shine on each texture
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
     compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(tb.finish[tex]), diffuse, brilliance, phong,

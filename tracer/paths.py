@@ -58,7 +58,8 @@ def supports(ps) -> bool:
     return (compiled.whole_paths() and not ps.composites and not ps.any_interior_texture and ps.flat is not None
             and not ps.general_root.items and clear and fogs and normals and finishes and surfaceless
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
-            and ps.radiosity is None)          # radiosity is numpy's (tracer/radiosity)
+            and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
+            and ps.light_mask is None)         # light_group's lights per texture: numpy's (tracer/light_group.py)
 
 
 def _normal_generator(ps, pattern) -> int:

@@ -27,6 +27,7 @@ from .patterns import ripples
 from .radiosity.gather import Radiosity
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface
+from .light_group import has_light_groups, light_masks
 from .lighting import light_specs
 from .solids import solid_textures
 from .textures import is_composite
@@ -172,6 +173,12 @@ class PreparedScene:
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
+        # light_group (tracer/light_group.py): the groups' lights after the global ones, and which
+        # lights shine on each texture id (None: every light on every texture)
+        self.light_mask = None
+        if has_light_groups(scene.objects):
+            group_lights, self.light_mask = light_masks(scene.objects, len(scene.lights), len(textures))
+            self.lights = list(scene.lights) + group_lights
         # plain point lights over opaque pigments: shaded all at once (``integrator._plain_lights_reaching``);
         # highlights from every light but the shadowless
         self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)

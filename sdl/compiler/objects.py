@@ -315,6 +315,7 @@ class ObjectRules:
             return target.transformed(IDENTITY)
         if not isinstance(target, Node):
             raise SceneError.at(token, f"expected an object but found {values.type_name(target)}")
+        self.placed_light_groups(target, token)
         return Instance(target, origin=self.origin(token))
 
     def object_stmt(self, c):

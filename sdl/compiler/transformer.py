@@ -25,6 +25,7 @@ from .expressions import ExpressionRules
 from .functions import FunctionRules
 from .height_field import HeightFieldRules
 from .isosurface import IsosurfaceRules
+from .light_groups import LightGroupRules
 from .lights import LightRules
 from .media import MediaRules
 from .meshes import MeshRules
@@ -63,7 +64,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules,
-               Transformer):
+               LightGroupRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 

@@ -1,0 +1,84 @@
+"""light_group { OBJECTS LIGHTS [transforms] [global_lights BOOL] }: the compiler's rule.
+
+As POV-Ray 3.7 reads it (``Parse_Light_Group``): a union of its objects whose light sources
+(the ones written directly in it) light only its objects, and are not lights of the scene;
+``global_lights`` (off unless given; alone it means on) lets the scene's lights light them
+too.  Only transforms follow the members (POV-Ray allows no texture on the group itself).
+A union of light sources inside the group is not the group's: POV-Ray makes those lights
+global.  The lighting itself is ``tracer.light_group``'s.
+"""
+from __future__ import annotations
+
+from tracer import Transform
+from tracer.light_group import LightGroup
+from tracer.node import Node
+
+from ..errors import SceneError
+from ..light import Light, LightUnion
+from ..values import to_float
+
+
+class LightGroupRules:
+    """The light_group rule, and the check that a declared group is placed once."""
+
+    def global_lights(self, c):
+        return ("global_lights", True if c[0] is None else self.convert(0, c[0], to_float, "a float global_lights") > 0.5)
+
+    def light_group(self, c):
+        token = c[0]
+        members, lights, loose = [], [], []
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, Node):
+                members.append((i, item))
+            elif isinstance(item, Light):
+                if item.looks_like is not None:
+                    self.fail(i, "a light_source with looks_like inside light_group is not supported yet")
+                lights.append(item.light)
+            elif isinstance(item, LightUnion):
+                loose.extend(light.light for light in item.lights)     # global lights, as in POV-Ray
+        for i, member in members:
+            self._give_default_texture(member, i)
+        group = LightGroup([m for _, m in members], lights, origin=self.origin(token))
+        group.carried_lights = tuple(loose)
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, Transform):
+                group.transformed(item)
+            elif isinstance(item, tuple) and item[0] == "global_lights":
+                group.global_lights = item[1]
+        return group
+
+    def _give_default_texture(self, member, i):
+        """POV-Ray gives each object of the group without a texture its own copy of the default
+        texture; here the member carries it, so that its texture id is the group's alone."""
+        if _textured_throughout(member):
+            return
+        default = self.default_texture
+        if not (default.pigment.is_constant and default.normal is None):
+            self.fail(i, "an object without a texture in a light_group, under a patterned #default "
+                         "texture, is not supported yet")
+        member.texture = default
+
+    def placed_light_groups(self, target, token):
+        """Refuse placing a declared object holding a light_group twice: its objects' textures
+        are shared by the placements, and each placement's lights would light both."""
+        placed = self.__dict__.setdefault("_placed_light_groups", set())
+        stack, seen = [target], set()
+        while stack:
+            node = stack.pop()
+            if id(node) in seen:
+                continue
+            seen.add(id(node))
+            if isinstance(node, LightGroup):
+                if id(node) in placed:
+                    raise SceneError.at(token, "placing a declared light_group (or an object holding one) "
+                                               "more than once is not supported yet")
+                placed.add(id(node))
+            stack.extend(node.children())
+
+
+def _textured_throughout(node) -> bool:
+    """Whether every leaf under ``node`` has a texture on its way up to ``node``."""
+    if node.texture is not None:
+        return True
+    children = node.children()
+    return bool(children) and all(_textured_throughout(child) for child in children)
