@@ -49,7 +49,7 @@ def light_masks(objects, global_count: int, texture_count: int):
     texture (id 0) and ids outside every group see the global lights only."""
     lights, groups = [], []                 # groups: (first light index, count, global_lights)
     owner = {}                              # texture id -> index in groups
-    stack = [(node, IDENTITY, None) for node in objects]
+    stack = [(node, IDENTITY, None) for node in reversed(objects)]      # in the scene's order
     seen = set()
     while stack:
         node, outer, group = stack.pop()
@@ -64,7 +64,7 @@ def light_masks(objects, global_count: int, texture_count: int):
         if key in seen and not isinstance(node, LightGroup):
             continue
         seen.add(key)
-        stack.extend((child, here, group) for child in node.children())
+        stack.extend((child, here, group) for child in reversed(node.children()))
     mask = np.zeros((texture_count, global_count + len(lights)), dtype=bool)
     mask[:, :global_count] = True
     for tid, g in owner.items():

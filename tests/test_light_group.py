@@ -1,0 +1,102 @@
+"""light_group (tracer/light_group.py, sdl/compiler/light_groups.py): which lights light which
+objects, worked out by hand; the images against POV-Ray are scenes/94_light_group.pov (at
+160x120 by test_scenes, at 320x240 here) and portfolio/c_colors.pov's frames."""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+from sdl import SceneError, parse_text
+from tracer.light_group import LightGroup, light_masks
+from tracer.prepared_scene import PreparedScene
+
+SCENE = Path(__file__).resolve().parent.parent / "scenes" / "94_light_group.pov"
+CAMERA = "camera { location <0, 2, -6> look_at 0 }\nlight_source { <0, 10, -10> rgb 1 }\n"
+
+
+def scene_of(body):
+    return parse_text(CAMERA + body, width=8, height=6)
+
+
+def test_the_groups_lights_are_not_the_scenes():
+    scene = scene_of("light_group { light_source { <1, 2, 3> rgb <1, 0, 0> } sphere { 0, 1 pigment { rgb 1 } } }")
+    (group,) = scene.objects
+    assert isinstance(group, LightGroup) and not group.global_lights
+    assert [tuple(l.location) for l in scene.lights] == [(0.0, 10.0, -10.0)]
+    assert [tuple(l.location) for l in group.group_lights] == [(1.0, 2.0, 3.0)]
+
+
+@pytest.mark.parametrize("mod, on", [("", False), ("global_lights", True), ("global_lights on", True),
+                                     ("global_lights off", False), ("global_lights 0.4", False),
+                                     ("global_lights 0.6", True)])
+def test_global_lights(mod, on):
+    (group,) = scene_of(f"light_group {{ sphere {{ 0, 1 }} {mod} }}").objects
+    assert group.global_lights is on
+
+
+def test_each_texture_sees_its_groups_lights_moved_with_the_group():
+    scene = scene_of("""
+        sphere { <3, 0, 0>, 1 pigment { rgb 1 } }
+        light_group { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } translate <0, 5, 0> }
+        light_group { light_source { <0, 0, 1> rgb 1 } box { -1, 1 pigment { rgb 1 } } rotate 90*y global_lights }""")
+    ps = PreparedScene(scene)
+    assert len(ps.lights) == 3
+    assert np.allclose(ps.light_positions[1], (1, 5, 0)) and np.allclose(ps.light_positions[2], (1, 0, 0))
+    sphere_out = scene.objects[0].texture_id
+    sphere_in = scene.objects[1].children()[0].texture_id
+    box_in = scene.objects[2].children()[0].texture_id
+    assert ps.light_mask[sphere_out].tolist() == [True, False, False]
+    assert ps.light_mask[sphere_in].tolist() == [False, True, False]
+    assert ps.light_mask[box_in].tolist() == [True, False, True]
+    assert ps.light_mask[0].tolist() == [True, False, False]      # the default texture: global lights
+    assert ps.path_tables is None                                 # lights per texture: the numpy path
+
+
+def test_a_member_without_a_texture_gets_its_own_default():
+    """POV-Ray copies the default texture into it: its texture id is not the scene's default one."""
+    scene = scene_of("light_group { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 } }\nsphere { <3, 0, 0>, 1 }")
+    ps = PreparedScene(scene)
+    member = scene.objects[0].children()[0]
+    assert member.texture_id > 0 and ps.light_mask[member.texture_id].tolist() == [False, True]
+    assert ps.light_mask[0].tolist() == [True, False]
+
+
+def test_nested_groups_light_their_members_with_the_innermost_lights():
+    scene = scene_of("""light_group { light_source { <1, 0, 0> rgb 1 }
+        light_group { light_source { <2, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } }
+        box { -1, 1 pigment { rgb 1 } } }""")
+    ps = PreparedScene(scene)
+    outer = scene.objects[0]
+    inner_sphere = outer.children()[0].children()[0]
+    box = outer.children()[1]
+    lights = [tuple(p) for p in ps.light_positions]
+    assert ps.light_mask[inner_sphere.texture_id].tolist() == [l == (2.0, 0.0, 0.0) for l in lights]
+    assert ps.light_mask[box.texture_id].tolist() == [l == (1.0, 0.0, 0.0) for l in lights]
+
+
+def test_a_union_of_lights_in_a_group_is_global():
+    scene = scene_of("light_group { union { light_source { <5, 5, 5> rgb 1 } } sphere { 0, 1 } translate x }")
+    assert sorted(tuple(l.location) for l in scene.lights) == [(0.0, 10.0, -10.0), (6.0, 5.0, 5.0)]
+
+
+@pytest.mark.parametrize("body, message", [
+    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G translate x }",
+     "placing a declared light_group (or an object holding one) more than once is not supported yet"),
+    ("light_group { light_source { 1, 1 looks_like { sphere { 0, 0.1 } } } sphere { 0, 1 } }",
+     "a light_source with looks_like inside light_group is not supported yet"),
+    ("#default { pigment { checker } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
+     "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
+])
+def test_refusals_name_the_feature(body, message):
+    with pytest.raises(SceneError) as e:
+        parse_text(CAMERA + body, "t.pov", width=8, height=6)
+    assert message in str(e.value) and str(e.value).startswith("t.pov:")
+
+
+def test_light_group_scene_matches_povray_at_320x240(render_both):
+    reference, ours = render_both(SCENE, 320, 240)
+    m = difference_metrics(reference, ours)
+    print("94_light_group at 320x240:", m)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
