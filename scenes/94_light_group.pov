@@ -1,5 +1,5 @@
 // light_group: lights that light only the objects grouped with them.  A red light for the left
-// sphere alone (the floor and the rest stay dark to it), a blue spotlight for a CSG piece with
+// sphere alone (the floor and the rest stay dark to it; layered textures and a texture_map too), a blue spotlight for a CSG piece with
 // global_lights on, a group moved and turned with its light, an object without a texture of its
 // own, a union of lights inside a group (POV-Ray makes those global), and shadows: every object
 // shadows every light, in a group or not.
@@ -15,6 +15,11 @@ plane { y, 0 pigment { checker rgb 0.8 rgb 0.4 } finish { diffuse 0.8 ambient 0.
 light_group {
   light_source { <10, 8, -12> rgb <1, 0.25, 0.2> }
   sphere { <-2.6, 1, 0>, 1 pigment { rgb 1 } finish { phong 0.5 } }
+  // layered textures and texture maps: each layer lit by the group's light
+  box { <-4.2, 0, 1.2>, <-3, 1.2, 2.4>
+        texture { gradient y texture_map { [0 pigment { rgb 1 }] [1 pigment { rgb <0.3, 1, 0.3> }] } } }
+  sphere { <-4, 0.5, -1.5>, 0.5 texture { pigment { rgb 1 } }
+           texture { pigment { checker rgbt <0, 0, 1, 0> rgbt 1 scale 0.25 } } }
 }
 
 // a spotlight and the global lights; the box in front shadows it from the group's light

@@ -26,6 +26,7 @@ from .compiler.media import mark_hollow_media
 from .compiler.radiosity import check_radiosity
 from .compiler.modifiers import at_top_level
 from .compiler.photons import check_scene as check_photons
+from .compiler.light_groups import check_scene as check_light_groups
 from .directives import TokenStream
 from .errors import SceneError
 from .file_access import AccessDenied, FileAccess
@@ -113,6 +114,7 @@ class _Builder:
         _check_normal_patterns(self.scene)
         check_radiosity(self.scene, self.compiler)
         check_photons(self.scene)
+        check_light_groups(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

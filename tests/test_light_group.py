@@ -62,6 +62,15 @@ def test_a_member_without_a_texture_gets_its_own_default():
     assert ps.light_mask[0].tolist() == [True, False]
 
 
+def test_the_layers_of_a_layered_texture_see_the_groups_lights():
+    scene = scene_of("light_group { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 texture { pigment { rgb 1 } }"
+                     " texture { pigment { checker rgbt <0, 0, 1, 0> rgbt 1 } } } }")
+    ps = PreparedScene(scene)
+    assert ps.composites.owners
+    for layer in ps.composites.owners:
+        assert ps.light_mask[layer].tolist() == [False, True]
+
+
 def test_nested_groups_light_their_members_with_the_innermost_lights():
     scene = scene_of("""light_group { light_source { <1, 0, 0> rgb 1 }
         light_group { light_source { <2, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } }
@@ -87,6 +96,10 @@ def test_a_union_of_lights_in_a_group_is_global():
      "a light_source with looks_like inside light_group is not supported yet"),
     ("#default { pigment { checker } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
+    ("light_group { light_source { 1, 1 } sphere { 0, 1 } }\nsphere { 0, 1 hollow pigment { rgbt 1 }"
+     " interior { media { scattering { 1, 0.1 } } } }", "t.pov:3:1: light_group in a scene with media is not supported yet"),
+    ("global_settings { photons { count 100 } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
+     "t.pov:4:1: light_group in a scene with photons is not supported yet"),
 ])
 def test_refusals_name_the_feature(body, message):
     with pytest.raises(SceneError) as e:

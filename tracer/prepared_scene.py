@@ -178,6 +178,8 @@ class PreparedScene:
         self.light_mask = None
         if has_light_groups(scene.objects):
             group_lights, self.light_mask = light_masks(scene.objects, len(scene.lights), len(textures))
+            for layer, owner in self.composites.owners.items():     # a layered texture's layers: its lights
+                self.light_mask[layer] = self.light_mask[owner]
             self.lights = list(scene.lights) + group_lights
         # plain point lights over opaque pigments: shaded all at once (``integrator._plain_lights_reaching``);
         # highlights from every light but the shadowless

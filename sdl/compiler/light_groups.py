@@ -11,7 +11,7 @@ from __future__ import annotations
 
 from tracer import Transform
 from tracer.light_group import LightGroup
-from tracer.node import Node
+from tracer.node import Node, walk
 
 from ..errors import SceneError
 from ..light import Light, LightUnion
@@ -82,3 +82,18 @@ def _textured_throughout(node) -> bool:
         return True
     children = node.children()
     return bool(children) and all(_textured_throughout(child) for child in children)
+
+
+def check_scene(scene) -> None:
+    """Refuse, at the first light_group, what povc's light groups do not light yet: media and
+    photons take every light of the scene, a group's too."""
+    group = next((n for n in walk(scene.objects) if isinstance(n, LightGroup)), None)
+    if group is None:
+        return
+    where = (group.origin or "<unknown>:0:0").rsplit(":", 2)
+    media = scene.atmosphere or any(n.texture is not None and n.texture.interior is not None
+                                    and n.texture.interior.has_media for n in walk(scene.objects))
+    for what, present in (("media", media), ("photons", scene.settings.photons is not None)):
+        if present:
+            raise SceneError(where[0], int(where[1]), int(where[2]),
+                             f"light_group in a scene with {what} is not supported yet")
