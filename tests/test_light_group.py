@@ -71,6 +71,15 @@ def test_the_layers_of_a_layered_texture_see_the_groups_lights():
         assert ps.light_mask[layer].tolist() == [False, True]
 
 
+def test_an_interior_texture_sees_its_objects_lights():
+    scene = scene_of("light_group { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 }"
+                     " interior_texture { pigment { rgb <0, 1, 0> } } } }")
+    ps = PreparedScene(scene)
+    sphere = scene.objects[0].children()[0]
+    inner = ps.inside_texture[sphere.texture_id]
+    assert inner != sphere.texture_id and ps.light_mask[inner].tolist() == [False, True]
+
+
 def test_nested_groups_light_their_members_with_the_innermost_lights():
     scene = scene_of("""light_group { light_source { <1, 0, 0> rgb 1 }
         light_group { light_source { <2, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } }

@@ -180,6 +180,8 @@ class PreparedScene:
             group_lights, self.light_mask = light_masks(scene.objects, len(scene.lights), len(textures))
             for layer, owner in self.composites.owners.items():     # a layered texture's layers: its lights
                 self.light_mask[layer] = self.light_mask[owner]
+            for outer, inner in inside.items():                     # an interior_texture: its object's
+                self.light_mask[inner] = self.light_mask[outer]
             self.lights = list(scene.lights) + group_lights
         # plain point lights over opaque pigments: shaded all at once (``integrator._plain_lights_reaching``);
         # highlights from every light but the shadowless
