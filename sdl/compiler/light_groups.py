@@ -62,18 +62,14 @@ class LightGroupRules:
         """Refuse placing a declared object holding a light_group twice: its objects' textures
         are shared by the placements, and each placement's lights would light both."""
         placed = self.__dict__.setdefault("_placed_light_groups", set())
-        stack, seen = [target], set()
-        while stack:
-            node = stack.pop()
-            if id(node) in seen:
-                continue
-            seen.add(id(node))
-            if isinstance(node, LightGroup):
-                if id(node) in placed:
-                    raise SceneError.at(token, "placing a declared light_group (or an object holding one) "
-                                               "more than once is not supported yet")
-                placed.add(id(node))
-            stack.extend(node.children())
+        found = self.__dict__.setdefault("_light_groups_found", {})     # id of a declared object -> its groups
+        if id(target) not in found:
+            found[id(target)] = (target, [n for n in walk([target]) if isinstance(n, LightGroup)])
+        for group in found[id(target)][1]:
+            if id(group) in placed:
+                raise SceneError.at(token, "placing a declared light_group (or an object holding one) "
+                                           "more than once is not supported yet")
+            placed.add(id(group))
 
 
 def _textured_throughout(node) -> bool:
