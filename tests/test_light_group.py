@@ -105,6 +105,8 @@ def test_a_union_of_lights_in_a_group_is_global():
      "a light_source with looks_like inside light_group is not supported yet"),
     ("#default { pigment { checker } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
+    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G pigment { rgb x } }",
+     "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
     ("light_group { light_source { 1, 1 } sphere { 0, 1 } }\nsphere { 0, 1 hollow pigment { rgbt 1 }"
      " interior { media { scattering { 1, 0.1 } } } }", "t.pov:3:1: light_group in a scene with media is not supported yet"),
     ("global_settings { photons { count 100 } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",

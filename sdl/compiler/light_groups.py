@@ -57,6 +57,15 @@ class LightGroupRules:
             self.fail(i, "an object without a texture in a light_group, under a patterned #default "
                          "texture, is not supported yet")
         member.texture = default
+        self.__dict__.setdefault("_default_textured", set()).add(id(member))
+
+    def refuse_texture_over_light_group(self, node, i):
+        """A texture given to an object holding a light_group whose members had none: POV-Ray
+        gives them this texture, povc gave them the default one already; refused."""
+        filled = self.__dict__.get("_default_textured")
+        if filled and any(id(n) in filled for n in walk([node])):
+            self.fail(i, "a texture on an object holding a light_group whose objects have none of their own "
+                         "is not supported yet")
 
     def placed_light_groups(self, target, token):
         """Refuse placing a declared object holding a light_group twice: its objects' textures

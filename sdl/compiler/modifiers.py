@@ -154,6 +154,8 @@ class ModifierRules:
         media_interior = None       # this object's interior with media, which later transforms move
         inside_at = []              # (index, node) of each interior_texture given
         for i, mod in _expanded(mods, first_index):
+            if isinstance(mod, (TextureEdit, PigmentEdit, FinishEdit, NormalEdit, Material)):
+                self.refuse_texture_over_light_group(node, i)
             if isinstance(mod, Transform):
                 node.transformed(mod)
                 if media_interior is not None:
