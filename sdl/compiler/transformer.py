@@ -14,6 +14,7 @@ from lark import Token, Transformer, Tree
 
 from tracer import Texture
 
+from ..charset import Charset
 from ..clock import STILL
 from ..errors import SceneError
 from ..limits import DEFAULT as DEFAULT_LIMITS
@@ -24,6 +25,7 @@ from .expressions import ExpressionRules
 from .functions import FunctionRules
 from .height_field import HeightFieldRules
 from .isosurface import IsosurfaceRules
+from .light_groups import LightGroupRules
 from .lights import LightRules
 from .media import MediaRules
 from .meshes import MeshRules
@@ -62,7 +64,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules,
-               Transformer):
+               LightGroupRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 
@@ -73,6 +75,7 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
         self.clock = clock                       # the frame's animation values (sdl.clock)
         self.width, self.height = width, height
         self.version = version
+        self.string_charset = Charset()          # shared with the directive stream by sdl.loader
         self.default_texture = Texture()
         self._tree = None
 

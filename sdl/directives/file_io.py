@@ -9,24 +9,27 @@ After an item one token is read: a comma is skipped, anything else is lost
 (items must be separated by commas), and the end of the file there ends the
 file at once.  At the end of the file the file identifier is undefined, so
 ``#while (defined(ID))`` loops over a file; a variable not yet read keeps its
-value.  A new variable is declared globally.
+value, and a new name the end of the file meets is declared without a value
+(``#ifdef`` finds it, using it is an error), as in POV-Ray 3.7.  A new
+variable is declared globally.
 
 Writing: a string as it is, a float as C's ``%g``, a vector as ``<%g,%g,...>``
-followed by a space.
+followed by a space; after a binary word (``uint8``, ``sint16be`` …) numbers up to the
+next comma as raw bytes (``sdl.binary_write``).
 """
 from __future__ import annotations
 
 import os
 
+from ..binary_write import FORMATS, encoded
+from ..charset import as_text, literal
 from ..errors import SceneError
 from ..file_access import AccessDenied, FileAccess, open_text
 from ..lexer import lex_text
 from ..values import Color, Vector, stored, type_name
-from .symbols import MISSING
+from .symbols import MISSING, UNREAD
 
 _MODES = {"read": "r", "write": "w", "append": "a"}
-# POV-Ray's #write forms for binary numbers: not done
-_BINARY_WRITES = {"sint8", "uint8", "sint16be", "sint16le", "sint32be", "sint32le", "uint16be", "uint16le"}
 
 
 class DataFile:
@@ -115,13 +118,52 @@ class FileIO:
             raise SceneError.at(tok, f"Cannot write to file {os.path.basename(handle.path)} because the file "
                                 "is open for reading only.")
         self._skip_one_comma()
-        peek = self._peek()
-        if peek is not None and str(peek) in _BINARY_WRITES:
-            raise SceneError.at(peek, f"#write's binary '{peek}' is a POV-Ray form povc does not support yet")
-        tokens = self._collect_balanced(opener, "LPAR", "RPAR")
-        items = self.evaluate(tokens, "arguments") if len(tokens) > 2 else []
-        handle.stream.write("".join(_written(item, tokens[0]) for item in items))
+        pieces = []
+        for fmt, segment in self._write_segments(opener):
+            items = self.evaluate(segment, "arguments") if len(segment) > 2 else []
+            if fmt is None:
+                pieces += [_written(item, segment[0], self.version) for item in items]
+            else:
+                pieces.append(_binary(fmt, items, segment[0]))
+        handle.stream.write("".join(pieces))
         handle.stream.flush()
+
+    def _write_segments(self, opener):
+        """The items of a #write up to its ')': (binary format or None, tokens as an argument
+        list) for each run of items, a binary word's run ending at the next comma (POV-Ray's)."""
+        segments, fmt, current = [], None, []
+        parens = angles = 0                 # outside parentheses every '<' opens a vector
+
+        def close():
+            if current:
+                segments.append((fmt, [opener, *current, opener.retyped("RPAR", None)]))
+            current.clear()
+
+        while True:
+            peek = self._peek()
+            if peek is not None and peek.type == "IDENTIFIER" and str(peek) in FORMATS and parens == 0 \
+                    and angles == 0:
+                close()
+                fmt = str(self._raw())
+                continue
+            t = self.next()
+            if t is None:
+                raise SceneError.at(opener, "#write has no closing ')'")
+            if parens == 0 and angles == 0 and t.type in ("RPAR", "COMMA"):
+                close()
+                if t.type == "RPAR":
+                    return segments
+                fmt = None
+                continue
+            if t.type in ("LPAR", "LSQB"):
+                parens += 1
+            elif t.type in ("RPAR", "RSQB"):
+                parens -= 1
+            elif parens == 0 and t.type == "LESSTHAN":
+                angles += 1
+            elif parens == 0 and t.type == "MORETHAN":
+                angles -= 1
+            current.append(t)
 
     # ---- #read ----------------------------------------------------------------
 
@@ -143,11 +185,13 @@ class FileIO:
                 continue
             if t.type != "IDENTIFIER":
                 raise SceneError.at(t, f"expected an identifier in #read but found '{t}'")
-            target = self._read_target(t)
+            target, declared = self._read_target(t)
             if not ended:
                 value, ended = self._read_item(handle)
                 if value is not None:
                     target(stored(value))
+                elif not declared:
+                    target(UNREAD)      # the name exists, without a value (POV-Ray's Add_Symbol first)
                 self._skip_one_comma()
         if ended:
             self._forget_file(handle)
@@ -173,17 +217,17 @@ class FileIO:
         return [self._current().folder, *self.library_paths, *self.include_dirs]
 
     def _read_target(self, name_tok):
-        """A function that assigns the identifier (or array element) ``name_tok`` names."""
+        """(a function that assigns the identifier ``name_tok`` names, whether it has a value)."""
         name = str(name_tok)
         binding, value = self._find(name)
-        if value is MISSING:
-            return lambda v: self.globals.__setitem__(name, v)
+        if value is MISSING or value is UNREAD:
+            return (lambda v: self.globals.__setitem__(name, v)), False
         if not (isinstance(value, (float, str)) or (isinstance(value, Vector) and len(value) == 3)):
             raise SceneError.at(name_tok, f"expected an undeclared identifier, a float, vector or string "
                                 f"identifier in #read but '{name}' is {type_name(value)}")
         if isinstance(binding, dict):
-            return lambda v: binding.__setitem__(name, v)
-        return binding.set
+            return (lambda v: binding.__setitem__(name, v)), True
+        return binding.set, True
 
     def _data_token(self, handle):
         t = handle.tokens[handle.pos] if handle.pos < len(handle.tokens) else None
@@ -213,7 +257,7 @@ class FileIO:
         if t is None:
             return None, True
         if t.type == "STRING":
-            value = t.data
+            value = literal(t, self.string_charset.name, self.version)
         elif t.type in ("PLUS", "MINUS", "NUMBER"):
             value = self._signed_number(handle, t)
         elif t.type == "LESSTHAN":
@@ -235,10 +279,23 @@ class FileIO:
         return value, after is None
 
 
-def _written(item, where) -> str:
+def _binary(fmt, items, where) -> str:
+    """Numbers in a binary format, as text whose surrogate escapes are the bytes (sdl.file_access)."""
+    numbers = []
+    for item in items:
+        if isinstance(item, float):
+            numbers.append(item)
+        elif isinstance(item, Vector) and 1 <= len(item) <= 5:
+            numbers.extend(float(c) for c in item)
+        else:
+            raise SceneError.at(where, f"#write's binary '{fmt}' writes floats and vectors, not {type_name(item)}")
+    return encoded(fmt, numbers).decode("utf-8", "surrogateescape")
+
+
+def _written(item, where, version) -> str:
     """An item as #write writes it."""
     if isinstance(item, str):
-        return item
+        return as_text(item, version, errors="surrogateescape")     # the bytes POV-Ray writes
     if isinstance(item, float):
         return "%g" % item
     if isinstance(item, Color):

@@ -1,0 +1,104 @@
+"""light_group { OBJECTS LIGHTS [transforms] [global_lights BOOL] }: the compiler's rule.
+
+As POV-Ray 3.7 reads it (``Parse_Light_Group``): a union of its objects whose light sources
+(the ones written directly in it) light only its objects, and are not lights of the scene;
+``global_lights`` (off unless given; alone it means on) lets the scene's lights light them
+too.  Only transforms follow the members (POV-Ray allows no texture on the group itself).
+A union of light sources inside the group is not the group's: POV-Ray makes those lights
+global.  The lighting itself is ``tracer.light_group``'s.
+"""
+from __future__ import annotations
+
+from tracer import Transform
+from tracer.light_group import LightGroup
+from tracer.node import Node, walk
+
+from ..errors import SceneError
+from ..light import Light, LightUnion
+from ..values import to_float
+
+
+class LightGroupRules:
+    """The light_group rule, and the check that a declared group is placed once."""
+
+    def global_lights(self, c):
+        return ("global_lights", True if c[0] is None else self.convert(0, c[0], to_float, "a float global_lights") > 0.5)
+
+    def light_group(self, c):
+        token = c[0]
+        members, lights, loose = [], [], []
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, Node):
+                members.append((i, item))
+            elif isinstance(item, Light):
+                if item.looks_like is not None:
+                    self.fail(i, "a light_source with looks_like inside light_group is not supported yet")
+                lights.append(item.light)
+            elif isinstance(item, LightUnion):
+                loose.extend(light.light for light in item.lights)     # global lights, as in POV-Ray
+        for i, member in members:
+            self._give_default_texture(member, i)
+        group = LightGroup([m for _, m in members], lights, origin=self.origin(token))
+        group.carried_lights = tuple(loose)
+        for i, item in enumerate(c[1:], 1):
+            if isinstance(item, Transform):
+                group.transformed(item)
+            elif isinstance(item, tuple) and item[0] == "global_lights":
+                group.global_lights = item[1]
+        return group
+
+    def _give_default_texture(self, member, i):
+        """POV-Ray gives each object of the group without a texture its own copy of the default
+        texture; here the member carries it, so that its texture id is the group's alone."""
+        if _textured_throughout(member):
+            return
+        default = self.default_texture
+        if not (default.pigment.is_constant and default.normal is None):
+            self.fail(i, "an object without a texture in a light_group, under a patterned #default "
+                         "texture, is not supported yet")
+        member.texture = default
+        self.__dict__.setdefault("_default_textured", set()).add(id(member))
+
+    def refuse_texture_over_light_group(self, node, i):
+        """A texture given to an object holding a light_group whose members had none: POV-Ray
+        gives them this texture, povc gave them the default one already; refused."""
+        filled = self.__dict__.get("_default_textured")
+        if filled and any(id(n) in filled for n in walk([node])):
+            self.fail(i, "a texture on an object holding a light_group whose objects have none of their own "
+                         "is not supported yet")
+
+    def placed_light_groups(self, target, token):
+        """Refuse placing a declared object holding a light_group twice: its objects' textures
+        are shared by the placements, and each placement's lights would light both."""
+        placed = self.__dict__.setdefault("_placed_light_groups", set())
+        found = self.__dict__.setdefault("_light_groups_found", {})     # id of a declared object -> its groups
+        if id(target) not in found:
+            found[id(target)] = (target, [n for n in walk([target]) if isinstance(n, LightGroup)])
+        for group in found[id(target)][1]:
+            if id(group) in placed:
+                raise SceneError.at(token, "placing a declared light_group (or an object holding one) "
+                                           "more than once is not supported yet")
+            placed.add(id(group))
+
+
+def _textured_throughout(node) -> bool:
+    """Whether every leaf under ``node`` has a texture on its way up to ``node``."""
+    if node.texture is not None:
+        return True
+    children = node.children()
+    return bool(children) and all(_textured_throughout(child) for child in children)
+
+
+def check_scene(scene) -> None:
+    """Refuse, at the first light_group, what povc's light groups do not light yet: media and
+    photons take every light of the scene, a group's too."""
+    group = next((n for n in walk(scene.objects) if isinstance(n, LightGroup)), None)
+    if group is None:
+        return
+    where = (group.origin or "<unknown>:0:0").rsplit(":", 2)
+    media = scene.atmosphere or any(n.texture is not None and n.texture.interior is not None
+                                    and n.texture.interior.has_media for n in walk(scene.objects))
+    for what, present in (("media", media), ("photons", scene.settings.photons is not None)):
+        if present:
+            raise SceneError(where[0], int(where[1]), int(where[2]),
+                             f"light_group in a scene with {what} is not supported yet")
