@@ -18,12 +18,13 @@ import numpy as np
 
 from tracer.csg import CSG
 from tracer.explain_shapes import NORMAL_METHODS
-from tracer.explain_tree import image_points
+from tracer.image_projection import image_points
 from tracer.instance import Instance
 
 RAY_COLOURS = {"primary": "#ffffff", "reflected": "#33ddff", "refracted": "#ff66ff",
                "total internal reflection": "#ff9933"}
 SHADOW_FREE, SHADOW_BLOCKED = "#ffee44", "#ff3333"
+SEGMENT_POINTS = 24           # points along each drawn ray, closer together near its start
 MAX_LANES = 16                 # a CSG node with more operands shows only those the ray meets
 BAR_COLOURS = ["#4e79a7", "#59a14f", "#9c755f", "#b07aa1", "#76b7b2", "#edc948"]
 STYLE = """
@@ -88,44 +89,59 @@ def label(node) -> str:
 
 # -- the ray tree --------------------------------------------------------------------------------------
 def ray_tree_svg(tree, camera, width, height, thumbnail) -> str:
-    """The thumbnail with every ray of the tree drawn where the camera sees it."""
+    """The thumbnail with every ray of the tree drawn where the camera sees it (for any camera: a
+    segment is drawn as a polyline of points along it, so bending cameras show it curved)."""
     th, tw = thumbnail.shape[:2]
     sx, sy = tw / width, th / height
-
-    def at(points):
-        q = image_points(camera, width, height, points)
-        return q * [sx, sy]
-
-    parts = [f'<svg width="{2 * tw}" height="{2 * th}" '
-             f'viewBox="0 0 {tw} {th}" class="raytree">',
-             f'<image width="{tw}" height="{th}" href="{png_data_uri(thumbnail)}"/>']
-
-    def segment(a, b, colour, dash, what):
-        pa, pb = at(np.array([a, b]))
-        if np.isnan(pa).any() or np.isnan(pb).any():
-            return
-        style = f' stroke-dasharray="{dash}"' if dash else ""
-        parts.append(f'<line x1="{pa[0]:.2f}" y1="{pa[1]:.2f}" x2="{pb[0]:.2f}" y2="{pb[1]:.2f}" '
-                     f'stroke="{colour}" stroke-width="0.8"{style}><title>{_e(what)}</title></line>')
-
+    segments, circles = [], []          # (a, b, colour, dash, title); (point, colour)
     for ray in tree.rays:
         far = ray.point if np.isfinite(ray.t) else ray.origin + 1e3 * ray.direction
         if ray.kind != "primary":
-            segment(ray.origin, far, RAY_COLOURS[ray.kind], "", f"ray {ray.index}: {ray.kind}, level {ray.level}")
-        for k, s in enumerate(ray.shadows):
+            segments.append((ray.origin, far, RAY_COLOURS[ray.kind], "", f"ray {ray.index}: {ray.kind}, level {ray.level}"))
+        for s in ray.shadows:
             end = s.origin + (s.blocker_t if s.blocked else s.distance) * s.direction
-            segment(s.origin, end, SHADOW_BLOCKED if s.blocked else SHADOW_FREE, "2,1",
-                    f"shadow ray of ray {ray.index} to light {s.light}: {'blocked' if s.blocked else 'free'}")
+            segments.append((s.origin, end, SHADOW_BLOCKED if s.blocked else SHADOW_FREE, "2,1",
+                             f"shadow ray of ray {ray.index} to light {s.light}: {'blocked' if s.blocked else 'free'}"))
         if np.isfinite(ray.t):
-            p = at(ray.point[None, :])[0]
-            if not np.isnan(p).any():
-                parts.append(f'<circle cx="{p[0]:.2f}" cy="{p[1]:.2f}" r="1.6" fill="none" '
-                             f'stroke="{RAY_COLOURS[ray.kind]}" stroke-width="0.6"/>')
+            circles.append((ray.point, RAY_COLOURS[ray.kind]))
+    along = np.linspace(0.0, 1.0, SEGMENT_POINTS)[:, None] ** 2
+    points = [a + along * (b - a) for a, b, *_ in segments] + [p[None, :] for p, _ in circles]
+    seen = image_points(camera, width, height, np.concatenate(points)) * [sx, sy] if points else np.zeros((0, 2))
+    parts = [f'<svg width="{2 * tw}" height="{2 * th}" '
+             f'viewBox="0 0 {tw} {th}" class="raytree">',
+             f'<image width="{tw}" height="{th}" href="{png_data_uri(thumbnail)}"/>']
+    for k, (_, _, colour, dash, what) in enumerate(segments):
+        style = f' stroke-dasharray="{dash}"' if dash else ""
+        for run in _visible_runs(seen[k * SEGMENT_POINTS:(k + 1) * SEGMENT_POINTS], tw):
+            xy = " ".join(f"{x:.2f},{y:.2f}" for x, y in run)
+            parts.append(f'<polyline points="{xy}" fill="none" stroke="{colour}" stroke-width="0.8"{style}>'
+                         f'<title>{_e(what)}</title></polyline>')
+    for k, (_, colour) in enumerate(circles):
+        p = seen[len(segments) * SEGMENT_POINTS + k]
+        if not np.isnan(p).any():
+            parts.append(f'<circle cx="{p[0]:.2f}" cy="{p[1]:.2f}" r="1.6" fill="none" '
+                         f'stroke="{colour}" stroke-width="0.6"/>')
     px, py = (tree.x + 0.5) * sx, (tree.y + 0.5) * sy
     parts.append(f'<rect x="{px - 2.5:.2f}" y="{py - 2.5:.2f}" width="5" height="5" fill="none" '
                  f'stroke="#ff0000" stroke-width="0.7"><title>pixel ({tree.x}, {tree.y})</title></rect>')
     parts.append("</svg>")
     return "".join(parts)
+
+
+def _visible_runs(q, span):
+    """The stretches of projected points q (M, 2) to join: split where a point is unseen or the
+    picture jumps (a panoramic or spherical camera's seam)."""
+    runs, run = [], []
+    for p in q:
+        if np.isnan(p).any() or (run and np.abs(p - run[-1]).max() > span / 4):
+            if len(run) > 1:
+                runs.append(run)
+            run = [] if np.isnan(p).any() else [p]
+            continue
+        run.append(p)
+    if len(run) > 1:
+        runs.append(run)
+    return runs
 
 
 def ray_tree_table(tree, leaves) -> str:

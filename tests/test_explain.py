@@ -15,7 +15,8 @@ from tracer import integrator
 from tracer import lighting as L
 from tracer.explain import explain_ray
 from tracer.explain_maps import frame_map
-from tracer.explain_tree import image_points, record_pixel
+from tracer.explain_tree import record_pixel
+from tracer.image_projection import image_points
 from tracer.prepared_scene import PreparedScene
 
 ROOT = Path(__file__).resolve().parent.parent

@@ -4,32 +4,40 @@
 * ``normals``: at isosurface hits, the angle in degrees between the normal by forward differences
   (POV-Ray's) and the exact gradient, from the shape's own ``gradient``;
 * ``steps``: how many times each pixel's isosurface searches evaluated the function;
-* ``gradient``: the largest slope between consecutive evaluations of each pixel's searches
-  (where it exceeds max_gradient the search may have stepped over a root: holes);
+* ``gradient``: the largest slope |h(b) - h(a)| / (|D| (b - a)) of the pieces each pixel's searches
+  looked at, as the search measures it against max_gradient (where it exceeds max_gradient the
+  search may have stepped over a root: holes; robust isosurfaces do not use the bound and are left out);
 * ``iterations``: how many fractal iterations each pixel's julia search ran (the escape steps of
   every point it iterated, summed), from the search's numpy twin, which the shape keeps beside the
   compiled one.
 
 ``steps``, ``gradient`` and ``iterations`` run each shape's real search on all the primary rays at once, with
-a listener on its function; each evaluated point is given back to its pixel by projecting it into
-the image (so they need a perspective or orthographic camera).
+listeners on its function and its bookkeeping (``tracer/explain_search.py``); the rays are
+``tracer/ray_tags.py`` arrays, so every evaluated point and every piece names its pixel, whatever the
+camera.  The primary rays are the camera's own (``tracer/image_projection.camera_rays``: a mesh
+camera's first ray; focal blur and a camera normal left out).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import types
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 
 import numpy as np
 
 from . import integrator
-from .explain_tree import image_points
+from .explain_search import UNSEARCHED, Listener, searching
+from .image_projection import camera_rays
 from .prepared_scene import PreparedScene
+from .ray_tags import ray_of, tagged
 from .shapes import julia as julia_module
 from .shapes.isosurface import Isosurface
 from .shapes.julia import JuliaFractal
 from .tolerances import MAX_DISTANCE
 from .transform import IDENTITY
+
+WORKERS = 2                    # threads for the julia map's numpy search, as a render has workers
+BATCH = 4096                   # rays per numpy search: small enough for its arrays to stay in cache
 
 MAPS = {"depth": "distance to the closest hit (t)",
         "normals": "forward differences vs exact gradient (degrees)",
@@ -67,10 +75,11 @@ def frame_map(scene, width: int, height: int, kind: str) -> FrameMap:
     if kind not in MAPS:
         raise ValueError(f"no map {kind!r} (maps: {', '.join(MAPS)})")
     ps = PreparedScene(scene)
-    o, d, traced = scene.camera.primary_rays(width, height)
+    px, py = np.meshgrid(np.arange(width, dtype=float), np.arange(height, dtype=float))
+    o, d, traced = camera_rays(scene.camera, width, height, px.ravel(), py.ravel())
     values = np.full(width * height, np.nan)
     isos = placements(scene.objects)
-    limits = [(iso.origin, iso.max_gradient) for iso, _ in isos]
+    limits = [(iso.origin, iso.max_gradient) for iso, _ in isos if not iso.robust]
     if kind in ("depth", "normals"):
         hit = integrator.closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE)
         found = hit.found & traced
@@ -78,14 +87,10 @@ def frame_map(scene, width: int, height: int, kind: str) -> FrameMap:
             values[found] = hit.t[found]
         else:
             _normal_angles(isos, hit, o, d, found, values)
+    elif kind == "iterations":
+        _iteration_map(placements(scene.objects, JuliaFractal), o, d, traced, values)
     else:
-        kinematic = "orthographic" if scene.camera.orthographic else scene.camera.kind
-        if kinematic not in ("perspective", "orthographic"):
-            raise ValueError(f"--map {kind} needs a perspective or orthographic camera (this one is {kinematic})")
-        if kind == "iterations":
-            _iteration_map(placements(scene.objects, JuliaFractal), scene.camera, width, height, o, d, values)
-        else:
-            _search_maps(isos, scene.camera, width, height, o, d, kind, values)
+        _search_maps(isos, o, d, traced, kind, values)
     return FrameMap(kind, values.reshape(height, width), MAPS[kind], limits)
 
 
@@ -117,84 +122,63 @@ def _normal_angles(isos, hit, o, d, found, values):
         values[rows] = np.degrees(np.arccos(cos))
 
 
-def _pixels(camera, width, height, world, p):
-    """The pixel (row-major index) each object-space point on a primary ray lies on; -1 where none."""
-    pix = image_points(camera, width, height, world.point(p))
-    ok = np.all(np.isfinite(pix), axis=1)
-    col = np.clip(np.floor(np.where(ok, pix[:, 0], 0)).astype(np.int64), 0, width - 1)
-    row = np.clip(np.floor(np.where(ok, pix[:, 1], 0)).astype(np.int64), 0, height - 1)
-    return np.where(ok, row * width + col, -1)
+def _object_rays(world, o, d, traced):
+    """The traced primary rays in a placement's object space, each row tagged with its pixel."""
+    pixels = np.nonzero(traced)[0]
+    return tagged(world.inverse_point(o[pixels]), pixels), tagged(world.inverse_vector(d[pixels]), pixels)
 
 
-def _iteration_map(fractals, camera, width, height, o, d, values):
-    total = np.zeros(width * height)
+def _iteration_map(fractals, o, d, traced, values):
+    total = np.zeros(len(o))
     for julia, world in fractals:
-        lo, ld = world.inverse_point(o), world.inverse_vector(d)
-        points, steps = [], []
         own = julia._iterate
 
-        def listening(p, stack, direction=None, own=own):
+        def listening(p, stack, direction=None, own=own, julia=julia):
             inside, step, norm = own(p, stack, direction)
-            points.append(np.array(p, float))
-            steps.append(np.minimum(step, julia.iterations))
+            np.add.at(total, ray_of(p), np.minimum(step, julia.iterations))   # each thread's pixels are its own
             return inside, step, norm
 
+        lo, ld = _object_rays(world, o, d, traced)
+        batches = [slice(a, a + BATCH) for a in range(0, len(lo), BATCH)]
         module_compiled = julia_module.compiled
         julia_module.compiled = types.SimpleNamespace(load=lambda: None)    # the numpy twin, this once
         julia._iterate = listening
         try:
-            julia.crossings(lo, ld)
+            with ThreadPoolExecutor(WORKERS) as pool:      # numpy lets go of the GIL in its loops
+                list(pool.map(lambda rows: julia.crossings(lo[rows], ld[rows]), batches))
         finally:
             julia_module.compiled = module_compiled
             del julia._iterate
-        if points:
-            ray = _pixels(camera, width, height, world, np.concatenate(points))
-            ok = ray >= 0
-            np.add.at(total, ray[ok], np.concatenate(steps)[ok])
     values[total > 0] = total[total > 0]
 
 
-def _search_maps(isos, camera, width, height, o, d, kind, values):
-    count = np.zeros(width * height)
-    slope = np.full(width * height, np.nan)
+class _PerPixel(Listener):
+    """Evaluations and the steepest slope of the pieces looked at, per pixel."""
+
+    def __init__(self, n):
+        self.count = np.zeros(n)
+        self.slope = np.full(n, -np.inf)
+
+    def values(self, ray, points, value):
+        np.add.at(self.count, ray, 1)
+
+    def pieces(self, ray, search, piece, fate, length):
+        with np.errstate(divide="ignore", invalid="ignore"):
+            slope = np.abs(piece[:, 3] - piece[:, 1]) / (length * piece[:, 4])
+        seen = (fate != UNSEARCHED) & np.isfinite(slope)
+        np.maximum.at(self.slope, ray[seen], slope[seen])
+
+
+def _search_maps(isos, o, d, traced, kind, values):
+    heard = _PerPixel(len(o))
     for iso, world in isos:
-        lo, ld = world.inverse_point(o), world.inverse_vector(d)
-        evaluated = []
-        own = iso.f
-
-        def listening(p, own=own, evaluated=evaluated):
-            evaluated.append(np.array(p, float))
-            return own(p)
-
-        iso.f = listening
-        before = iso.gradient_found
-        try:
-            iso.crossings(lo, ld)
-        finally:
-            del iso.f
-            iso.gradient_found = before
-        if not evaluated:
+        if kind == "gradient" and iso.robust:
             continue
-        p = np.concatenate(evaluated)
-        ray = _pixels(camera, width, height, world, p)
-        ok = ray >= 0
-        ray, p = ray[ok], p[ok]
-        np.add.at(count, ray, 1)
-        if kind == "gradient":
-            f = iso.f(p) - iso.threshold
-            length = np.linalg.norm(ld[ray], axis=1)
-            t = np.einsum("ij,ij->i", p - lo[ray], ld[ray]) / length ** 2
-            order = np.lexsort((t, ray))
-            ray, t, f, length = ray[order], t[order], f[order], length[order]
-            same = (ray[1:] == ray[:-1]) & (t[1:] - t[:-1] > 0)
-            with np.errstate(divide="ignore", invalid="ignore"):
-                s = np.abs(f[1:] - f[:-1]) / (length[1:] * (t[1:] - t[:-1]))
-            r, s = ray[1:][same], s[same]
-            best = np.full(width * height, -np.inf)
-            np.maximum.at(best, r, s)
-            met = np.isfinite(best)
-            slope[met] = np.fmax(slope[met], best[met])
+        with searching(iso, heard):
+            iso.crossings(*_object_rays(world, o, d, traced))
     if kind == "steps":
-        values[count > 0] = count[count > 0]
+        met = heard.count > 0
+        values[met] = heard.count[met]
     else:
-        values[:] = slope
+        met = np.isfinite(heard.slope)
+        values[met] = heard.slope[met]

@@ -5,8 +5,9 @@ Each function takes the shape and the ray in the shape's own space (as
 renormalised, so t is the world ray's parameter) and asks the shape itself:
 
 * isosurface: its function along the ray, every evaluation its root search made
-  (in order), the max_gradient it used and the largest slope it met, and its
-  normal at the hit by each of its three methods;
+  (in order), every piece of the span it halved or dropped and why
+  (``tracer/explain_search.py``), the max_gradient it used and the largest slope
+  it met, and its normal at the hit by each of its three methods;
 * julia fractal: the escape step of its own iteration at points along the ray;
 * height field: the cells its walk tested, in order (the walk's numpy twin, which
   the shape keeps beside the compiled one, and whose answer is checked against it).
@@ -18,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .explain_search import Listener, searching
+from .ray_tags import plain, tagged
 from .shapes import height_field as height_field_module
 from .shapes.isosurface import Isosurface
 
@@ -31,12 +34,28 @@ class IsosurfaceView:
     value: np.ndarray          # f - threshold there (the solid is where it is negative)
     steps_t: np.ndarray        # every t the search evaluated, in order
     steps_value: np.ndarray    # f - threshold there
+    pieces: np.ndarray         # (K, 5) every piece the root search popped, in order: t_a, h_a, t_b, h_b, length
+    fates: np.ndarray          # (K,) each piece's fate (tracer.explain_search.FATES)
+    searches: np.ndarray       # (K,) which root search it belongs to (0: the first root looked for)
     roots: list                # the crossings the search reported (t)
     max_gradient: float        # the bound the search used
     gradient_found: float      # the largest slope it measured on this ray
     direction_length: float    # |D| of the object-space ray: the bound is max_gradient * |D| per unit t
+    robust: bool               # the search tested pieces by interval arithmetic, not max_gradient
     normals: dict              # method -> unit object-space normal at the first root
     angles: dict               # (method, method) -> degrees between them
+
+
+class _OneRay(Listener):
+    def __init__(self):
+        self.points, self.values_seen, self.popped = [], [], []
+
+    def values(self, ray, points, value):
+        self.points.append(points)
+        self.values_seen.append(value)
+
+    def pieces(self, ray, search, piece, fate, length):
+        self.popped.append((search, piece, fate))
 
 
 def _along(o, d, t):
@@ -46,30 +65,25 @@ def _along(o, d, t):
 def isosurface_view(iso: Isosurface, o, d) -> IsosurfaceView:
     """The isosurface's search along the object-space ray o + t d, recorded."""
     o, d = np.asarray(o, float), np.asarray(d, float)
-    evaluated = []
-    own = iso.f
-
-    def listening(p):
-        evaluated.append(np.array(p, float))
-        return own(p)
-
-    before = iso.gradient_found
-    iso.gradient_found = 0.0
-    iso.f = listening                          # the instance's f: what the search calls
-    try:
-        t_roots, _, part = iso.crossings(o[None, :], d[None, :])
-    finally:
-        del iso.f
-        found, iso.gradient_found = iso.gradient_found, max(before, iso.gradient_found)
+    heard = _OneRay()
+    with searching(iso, heard) as search:
+        t_roots, _, part = iso.crossings(tagged(o[None, :]), tagged(d[None, :]))
+    found = search.gradient_found
     length2 = float(d @ d)
-    steps_t = np.concatenate([(p - o) @ d / length2 for p in evaluated]) if evaluated else np.zeros(0)
-    steps_p = np.concatenate(evaluated) if evaluated else np.zeros((0, 3))
-    steps_value = iso.f(steps_p) - iso.threshold if len(steps_p) else np.zeros(0)
+    steps_p = np.concatenate(heard.points) if heard.points else np.zeros((0, 3))
+    steps_t = (steps_p - o) @ d / length2
+    steps_value = (np.concatenate(heard.values_seen) if heard.values_seen else np.zeros(0)) - iso.threshold
+    if heard.popped:
+        searches = np.concatenate([s for s, _, _ in heard.popped])
+        pieces = np.concatenate([p for _, p, _ in heard.popped])
+        fates = np.concatenate([f for _, _, f in heard.popped])
+    else:
+        searches, pieces, fates = np.zeros(0, np.int64), np.zeros((0, 5)), np.zeros(0, np.int64)
     t1, t2, _, _ = iso.container_span(o[None, :], d[None, :])
     lo, hi = float(t1[0]), float(t2[0])
     t = np.linspace(lo, hi, SAMPLES) if np.isfinite(lo) and np.isfinite(hi) else np.zeros(0)
     value = iso.f(_along(o, d, t)) - iso.threshold if len(t) else np.zeros(0)
-    roots = [float(x) for x, k in zip(t_roots[0], part[0]) if np.isfinite(x) and k == 0]
+    roots = [float(x) for x, k in zip(plain(t_roots)[0], plain(part)[0]) if np.isfinite(x) and k == 0]
     normals, angles = {}, {}
     if roots:
         p = _along(o, d, np.array(roots[:1]))
@@ -85,8 +99,8 @@ def isosurface_view(iso: Isosurface, o, d) -> IsosurfaceView:
             for b in NORMAL_METHODS[i + 1:]:
                 c = float(np.clip(normals[a] @ normals[b], -1.0, 1.0))
                 angles[(a, b)] = float(np.degrees(np.arccos(c)))
-    return IsosurfaceView(t, value, steps_t, steps_value, roots, iso.max_gradient, found,
-                          float(np.sqrt(length2)), normals, angles)
+    return IsosurfaceView(t, value, steps_t, steps_value, pieces, fates, searches, roots, iso.max_gradient,
+                          found, float(np.sqrt(length2)), iso.robust, normals, angles)
 
 
 @dataclass

@@ -203,29 +203,3 @@ def record_pixel(scene, width: int, height: int, x: int, y: int, ps: PreparedSce
     with recording(ps) as recorder:
         color = integrator.trace_pixels(ps, width, height, np.array([float(x)]), np.array([float(y)]))
     return PixelTrace(x, y, recorder.rays, np.array(color[0], float), ps.light_positions.copy())
-
-
-def image_points(camera, width: int, height: int, points) -> np.ndarray:
-    """Where world points (N, 3) appear in a width x height image of ``camera``, in pixel units
-    (the centre of pixel (i, j) is (i + 0.5, j + 0.5)); NaN behind the camera or for a camera type
-    other than perspective and orthographic.  The inverse of the cameras' image point and ray:
-    a point is location + s (direction + u right + v up), orthographic rays start at
-    location + u right + v up."""
-    points = np.atleast_2d(np.asarray(points, float))
-    out = np.full((len(points), 2), np.nan)
-    kind = "orthographic" if camera.orthographic else camera.kind
-    if kind not in ("perspective", "orthographic"):
-        return out
-    basis = np.stack([camera.direction, camera.right, camera.up], axis=1)
-    if abs(np.linalg.det(basis)) < 1e-300:
-        return out
-    coef = np.linalg.solve(basis, (points - camera.location).T).T      # (s, s u, s v), or (s, u, v)
-    if kind == "perspective":
-        ahead = coef[:, 0] > 1e-9
-        u = np.where(ahead, coef[:, 1] / np.where(ahead, coef[:, 0], 1.0), np.nan)
-        v = np.where(ahead, coef[:, 2] / np.where(ahead, coef[:, 0], 1.0), np.nan)
-    else:
-        u, v = coef[:, 1], coef[:, 2]
-    out[:, 0] = (u + 0.5) * width
-    out[:, 1] = (0.5 - v) * height
-    return out

@@ -1,0 +1,148 @@
+"""An isosurface's root search, recorded piece by piece as the search itself works.
+
+``Isosurface._find_root`` (the numpy integrator's search) keeps, per ray, a
+stack of pieces (t_a, h(t_a), t_b, h(t_b), length) and hands its bookkeeping to
+the compiled ``iso_advance``: each call pops pieces until one needs the
+function at its midpoint (split), a piece shorter than the accuracy ends below
+zero (the root), or the stack is empty.  ``searching`` listens there without
+changing anything: before and after each call it reads the stacks, and the
+entries between a ray's new stack height and its old one are exactly the
+pieces that call popped, in order; the last one popped was split if the ray
+now waits for a midpoint, the root if it is now found, and every other was
+dropped, by the max_gradient bound or, when shorter than the accuracy, for
+ending above zero.  What is left on a ray's stack when its search ends was
+never looked at.  A robust isosurface's search (interval arithmetic, no
+max_gradient) is heard at its range test instead.
+
+It also hears every function evaluation (``Isosurface.f``).  The rays are
+``tracer.ray_tags`` arrays, so every piece and evaluation names its primary ray.
+"""
+from __future__ import annotations
+
+import types
+from contextlib import contextmanager
+
+import numpy as np
+
+from . import compiled
+from .ray_tags import plain, ray_of
+from .shapes import isosurface as isosurface_module
+
+SPLIT, ROOT, BOUND, SHORT, UNSEARCHED, RANGE = range(6)
+FATES = {SPLIT: "halved", ROOT: "the root: shorter than accuracy, ends below zero",
+         BOUND: "dropped: h(a) + h(b) >= max_gradient |D| (b - a)",
+         SHORT: "dropped: shorter than accuracy, ends above zero",
+         UNSEARCHED: "never looked at: the search had stopped",
+         RANGE: "dropped: the function's range over the piece excludes the threshold"}
+
+
+class Listener:
+    """Receives what the search did; a batch of pieces or evaluations at a time (override what you need).
+
+    ``pieces(ray, search, piece, fate, length)``: the primary rays (K,), the search's number on each
+    ray (K,: 0 for the first root looked for), the pieces (K, 5: t_a, h_a, t_b, h_b, t_b - t_a; h is
+    f - threshold, its sign flipped on searches that start inside), their FATES codes (K,), and |D|.
+    ``values(ray, points, value)``: function evaluations (f, not f - threshold) at object-space points.
+    """
+
+    def pieces(self, ray, search, piece, fate, length):
+        pass
+
+    def values(self, ray, points, value):
+        pass
+
+
+class _Advance:
+    """The compiled kernels, with ``iso_advance`` read before and after each call."""
+
+    def __init__(self, kernels, state):
+        self._kernels, self._state = kernels, state
+
+    def __getattr__(self, name):
+        return getattr(self._kernels, name)
+
+    def iso_advance(self, stack, sp, found, result, length, accuracy, max_gradient,
+                    pending, waiting, fm, out_rows, out_t, info):
+        height = sp + 2 * waiting               # each waiting ray's two halves go on first
+        searching = found == 0
+        self._kernels.iso_advance(stack, sp, found, result, length, accuracy, max_gradient,
+                                  pending, waiting, fm, out_rows, out_t, info)
+        state = self._state
+        popped = np.where(searching, height - sp, 0)
+        for j in range(int(popped.max(initial=0))):
+            rows = np.nonzero(popped > j)[0]
+            at = height[rows] - 1 - j
+            piece = stack[rows, at].copy()
+            last = at == sp[rows]
+            fate = np.where(piece[:, 4] < accuracy, SHORT, BOUND)
+            fate[last & (waiting[rows] != 0)] = SPLIT
+            fate[last & (found[rows] != 0)] = ROOT
+            state.report(rows, piece, fate, length[rows])
+        if int(info[0]) == 0:                   # every search ended: what was left was never looked at
+            left = np.nonzero(sp > 0)[0]
+            for j in range(int(sp.max(initial=0))):
+                rows = left[sp[left] > j]
+                state.report(rows, stack[rows, j].copy(), np.full(len(rows), UNSEARCHED), length[rows])
+
+
+class _State:
+    def __init__(self, listener):
+        self.listener = listener
+        self.rays = np.zeros(0, np.int64)       # the primary ray of each row of the search under way
+        self.search = np.zeros(0, np.int64)     # and which of that ray's searches it is
+        self.begun = np.zeros(0, np.int64)      # per primary ray: searches begun
+        self.held = []                          # a robust search's pieces, until its roots are known
+        self.gradient_found = 0.0               # the steepest slope the searches measured (once the block ends)
+
+    def begin(self, rays):
+        if len(rays) and rays.max() >= len(self.begun):
+            self.begun = np.concatenate([self.begun, np.zeros(rays.max() + 1 - len(self.begun), np.int64)])
+        self.rays, self.search = rays, self.begun[rays].copy()
+        self.begun[rays] += 1
+
+    def report(self, rows, piece, fate, length):
+        if len(rows):
+            self.listener.pieces(self.rays[rows], self.search[rows], piece, fate, length)
+
+
+@contextmanager
+def searching(iso, listener: Listener):
+    """Inside the block, ``iso``'s searches on tagged rays report to ``listener``; the state it yields
+    holds, once the block ends, the steepest slope they measured (the shape's own record is left as it was)."""
+    state = _State(listener)
+    own_f, own_root, own_range = iso.f, iso._find_root, iso._may_cross
+
+    def f(p):
+        value = own_f(plain(p))
+        listener.values(ray_of(p), plain(p), value)
+        return value
+
+    def find_root(o, d, t1, t2, sign):
+        state.begin(ray_of(o))
+        found, t = own_root(o, d, t1, t2, sign)
+        for rows, piece, fate, length in state.held:
+            # the robust search: its leaf ending at the root it returned is the root
+            fate[found[rows] & (piece[:, 4] < iso.accuracy) & (piece[:, 2] == t[rows])] = ROOT
+            state.report(rows, piece, fate, length)
+        state.held = []
+        return found, t
+
+    def may_cross(o, d, ta, tb, sign):
+        verdict = own_range(o, d, ta, tb, sign)
+        rows = np.searchsorted(state.rays, ray_of(o))
+        h = np.full(len(ta), np.nan)            # the range test does not use h at the ends
+        piece = np.stack([plain(ta), h, plain(tb), h, plain(tb) - plain(ta)], axis=1)
+        fate = np.where(piece[:, 4] < iso.accuracy, SHORT, np.where(verdict, SPLIT, RANGE))
+        state.held.append((rows, piece, fate, np.linalg.norm(plain(d), axis=1)))
+        return verdict
+
+    module_compiled = isosurface_module.compiled
+    isosurface_module.compiled = types.SimpleNamespace(load=lambda: _Advance(compiled.get(), state))
+    iso.f, iso._find_root, iso._may_cross = f, find_root, may_cross
+    before, iso.gradient_found = iso.gradient_found, 0.0
+    try:
+        yield state
+    finally:
+        isosurface_module.compiled = module_compiled
+        del iso.f, iso._find_root, iso._may_cross
+        state.gradient_found, iso.gradient_found = iso.gradient_found, before
