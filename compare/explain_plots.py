@@ -8,7 +8,13 @@ from __future__ import annotations
 
 import numpy as np
 
+from tracer.explain_search import BOUND, FATES, RANGE, ROOT, SHORT, SPLIT, UNSEARCHED
+
 from .explain_page import _e, _num, _r, figure_data_uri, label
+
+PIECE_COLOURS = {SPLIT: "#9aa9c0", ROOT: "#d62728", BOUND: "#f28e2b", SHORT: "#cccccc", UNSEARCHED: "#ffffff",
+                 RANGE: "#f28e2b"}
+PIECE_ROW, PIECE_WIDTH = 9, 760
 
 
 def _pyplot():
@@ -51,17 +57,74 @@ def isosurface_html(node, view) -> str:
     return (f"<div class='isosurface' data-node='{_e(label(node))}' data-steps='{len(view.steps_t)}' "
             f"data-roots='{' '.join(_r(t) for t in view.roots)}' data-max-gradient='{_r(view.max_gradient)}' data-gradient-found='{_r(view.gradient_found)}'>"
             f"<h3>{_e(label(node))}</h3><img alt='function along the ray' src='{uri}'>"
-            f"<p>The search halves the span inside the container, left half first, and drops a piece "
-            f"[a, b] when h(a) + h(b) &ge; max_gradient &middot; |D| &middot; (b - a): with max_gradient "
-            f"{view.max_gradient:.4g} and |D| = {view.direction_length:.4g} the bound is {bound:.4g} per unit t. "
-            f"The largest slope it measured on this ray: {view.gradient_found:.4g} ({verdict}). "
-            f"Roots found: {', '.join(_num(t) for t in view.roots) or 'none'}.</p>"
+            + (f"<p>The search halves the span inside the container, left half first, and drops a piece "
+               f"[a, b] by interval arithmetic (robust): only where the function's range over the piece "
+               f"excludes the threshold, so max_gradient is not used. " if view.robust else
+               f"<p>The search halves the span inside the container, left half first, and drops a piece "
+               f"[a, b] when h(a) + h(b) &ge; max_gradient &middot; |D| &middot; (b - a): with max_gradient "
+               f"{view.max_gradient:.4g} and |D| = {view.direction_length:.4g} the bound is {bound:.4g} per unit t. "
+               f"The largest slope it measured on this ray: {view.gradient_found:.4g} ({verdict}). ")
+            + f"Roots found: {', '.join(_num(t) for t in view.roots) or 'none'}.</p>"
+            + search_pieces_html(view) +
             f"<details><summary>the evaluations, in order</summary><table><tr><th>#</th><th>t</th>"
             f"<th>f - threshold</th></tr>{steps}</table></details>"
             + (f"<p>The normal at the first root by each method (object space), and the angles between them:</p>"
                f"<table><tr><th>method</th><th>unit normal</th></tr>{normals}</table>"
                f"<table><tr><th>methods</th><th>angle</th></tr>{angles}</table>" if view.normals else "")
             + "</div>")
+
+
+def search_pieces_html(view) -> str:
+    """The root search's pieces as bars along t, one row per halving depth: halved (grey-blue), dropped
+    by the bound (orange), too short (light grey), the root (red), never looked at (white), with a table
+    of each piece's test against max_gradient."""
+    if not len(view.pieces):
+        return "<p class='note'>The root search popped no piece (the span inside the container was shorter than the accuracy).</p>"
+    lo, hi = float(view.pieces[:, 0].min()), float(view.pieces[:, 2].max())
+    scale = PIECE_WIDTH / (hi - lo) if hi > lo else 1.0
+    first = {}                                  # search -> its first piece's length
+    for search, piece in zip(view.searches, view.pieces):
+        first.setdefault(int(search), piece[4])
+    depth = [int(round(np.log2(first[int(s)] / p[4]))) if p[4] > 0 else 0 for s, p in zip(view.searches, view.pieces)]
+    offset, top = {}, 0
+    for search in sorted(first):
+        offset[search] = top
+        top += 1 + max(d for s, d in zip(view.searches, depth) if s == search)
+    bars, rows = [], []
+    bound = view.max_gradient * view.direction_length
+    for k, (search, piece, fate, level) in enumerate(zip(view.searches, view.pieces, view.fates, depth)):
+        ta, ha, tb, hb, length = piece
+        test = "" if view.robust else f" h(a)+h(b) = {ha + hb:.4g}, bound {bound * length:.4g}"
+        y = (offset[int(search)] + level) * PIECE_ROW
+        x, w = (ta - lo) * scale, max((tb - ta) * scale, 0.6)
+        dash = ' stroke-dasharray="2,1"' if fate == UNSEARCHED else ""
+        bars.append(f'<rect class="piece" x="{x:.2f}" y="{y}" width="{w:.2f}" height="{PIECE_ROW - 2}" '
+                    f'fill="{PIECE_COLOURS[int(fate)]}" stroke="#555" stroke-width="0.4"{dash} '
+                    f'data-t-a="{_r(ta)}" data-t-b="{_r(tb)}" data-fate="{int(fate)}" data-search="{int(search)}">'
+                    f'<title>piece {k + 1}: [{ta:.6g}, {tb:.6g}]{test}: {_e(FATES[int(fate)])}</title></rect>')
+        h_sum = "" if view.robust else f"{ha + hb:.6g}"
+        limit = "interval arithmetic" if view.robust else f"{bound * length:.6g}"
+        rows.append(f"<tr><td>{k + 1}</td><td>{int(search) + 1}</td><td>{_num(ta)}</td><td>{_num(tb)}</td>"
+                    f"<td>{h_sum}</td><td>{limit}</td><td>{_e(FATES[int(fate)])}</td></tr>")
+    height = top * PIECE_ROW + 14
+    for t in view.roots:
+        x = (t - lo) * scale
+        bars.append(f'<line x1="{x:.2f}" y1="0" x2="{x:.2f}" y2="{height - 12}" stroke="#000" stroke-dasharray="3,2"/>')
+    bars.append(f'<text x="0" y="{height - 2}" font-size="9">t = {lo:.6g}</text>'
+                f'<text x="{PIECE_WIDTH}" y="{height - 2}" font-size="9" text-anchor="end">t = {hi:.6g}</text>')
+    counts = {f: int(np.sum(view.fates == f)) for f in FATES}
+    stopped = (f"It stopped at the root t = {_num(view.roots[0])}, leaving {counts[UNSEARCHED]} pieces never looked at."
+               if view.roots else "It found no root: every piece was dropped.")
+    test = ("a piece is dropped when the function's range over it (interval arithmetic) excludes the threshold"
+            if view.robust else f"a piece [a, b] is dropped when h(a) + h(b) &ge; max_gradient &middot; |D| &middot; (b - a) "
+                                f"= {bound:.4g} (b - a)")
+    return (f"<p>The pieces of the span the search looked at, in its own order (deeper rows: halved more often); "
+            f"{test}. {len(view.pieces)} pieces: {counts[SPLIT]} halved, {counts[BOUND] + counts[RANGE]} dropped by "
+            f"the test, {counts[SHORT]} too short. {stopped}</p>"
+            f'<svg width="{PIECE_WIDTH + 4}" height="{height}" class="pieces">{"".join(bars)}</svg>'
+            f"<details><summary>the pieces, in order</summary><table><tr><th>#</th><th>search</th><th>a</th>"
+            f"<th>b</th><th>h(a) + h(b)</th><th>max_gradient &middot; |D| &middot; (b - a)</th><th>what the search did</th></tr>"
+            f"{''.join(rows)}</table></details>")
 
 
 def julia_html(node, view) -> str:
