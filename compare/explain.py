@@ -22,6 +22,7 @@ from tracer.explain_maps import MAPS, frame_map
 from tracer.explain_shapes import height_field_view, isosurface_view, julia_view
 from tracer.explain_tree import record_pixel
 from tracer.image import to_uint8
+from tracer.image_projection import camera_rays
 from tracer.prepared_scene import PreparedScene
 from tracer.scheduler import render_image
 from tracer.shapes.height_field import HeightField
@@ -71,7 +72,7 @@ def explain_page(scene_path: Path, x: int, y: int, opts) -> str:
         raise ExplainError(f"pixel ({x}, {y}) is outside the {width}x{height} image")
     model = povc.load(scene_path, opts)
     ps = PreparedScene(model)
-    o, d, _ = model.camera.primary_rays(width, height, [y], [x])
+    o, d, _ = camera_rays(model.camera, width, height, [float(x)], [float(y)])
     report = explain_ray(model, o[0], d[0], ps)
     tree = record_pixel(model, width, height, x, y, ps)
     tw = min(width, THUMBNAIL_WIDTH)

@@ -15,11 +15,12 @@ from .options import RenderOptions
 
 def explain_pixel(scene_path, x: int, y: int, options: RenderOptions) -> str:
     from tracer.explain import explain_ray, format_report
+    from tracer.image_projection import camera_rays
     from .povc import load
 
     model = load(Path(scene_path), options)
     if not (0 <= x < options.width and 0 <= y < options.height):
         raise ValueError(f"pixel ({x}, {y}) is outside the {options.width}x{options.height} image")
-    o, d, _ = model.camera.primary_rays(options.width, options.height, [y], [x])
+    o, d, _ = camera_rays(model.camera, options.width, options.height, [float(x)], [float(y)])
     report = explain_ray(model, o[0], d[0])
     return f"pixel ({x}, {y}) of {options.width}x{options.height}\n" + format_report(report)

@@ -42,7 +42,10 @@ TOPICS = [
     Topic("isosurface", "Finding the surface: the isosurface root search",
           "Along the ray, h(t) = f(o + t d) - threshold is sampled by halving the span inside the container; "
           "a piece is dropped when max_gradient says h cannot reach zero inside it. Each page plots h along "
-          "the ray with the search's evaluations numbered in order. Where the function is steeper than "
+          "the ray with the search's evaluations numbered in order, and draws every piece the search looked "
+          "at as a bar at its halving depth: halved, dropped by the bound (h(a) + h(b) against max_gradient "
+          "|D| (b - a), listed per piece), too short, the root where it stopped, and the pieces it never "
+          "needed. Here a piece is dropped although h changes sign inside it: a missed root. Where the function is steeper than "
           "max_gradient, the search may step over roots: the gradient map shows where, with max_gradient "
           "marked on its colour bar; the steps map shows where the search works hardest (the silhouette).",
           [("26_iso_max_gradient.pov", 80, 60, "max_gradient set too low")],

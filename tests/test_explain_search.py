@@ -13,12 +13,13 @@ from compare.options import parse
 from compare.povc import load
 from tracer.camera import KINDS, Camera
 from tracer.explain import explain_ray
-from tracer.explain_maps import frame_map
+from tracer.explain_maps import frame_map, placements
 from tracer.explain_search import BOUND, RANGE, ROOT, SHORT, SPLIT, UNSEARCHED
 from tracer.explain_shapes import isosurface_view
 from tracer.explain_tree import record_pixel
 from tracer.image_projection import camera_rays, image_points
 from tracer.shapes.isosurface import Isosurface
+from tracer.shapes.julia import JuliaFractal
 
 ROOT_DIR = Path(__file__).resolve().parent.parent
 SCENES = ROOT_DIR / "scenes"
@@ -162,3 +163,21 @@ def test_mesh_camera_points_land_on_their_pixel(tmp_path):
     assert np.array_equal(o2, o) and np.array_equal(d2, d)   # a pixel with this very ray (two pixels may share one)
     depth = frame_map(model, cols, rows, "depth").values
     assert np.allclose(depth.ravel(), (3.0 - o[:, 2]) / d[:, 2])
+
+
+def test_iterations_map_under_a_panoramic_camera(tmp_path):
+    """The julia map under a panoramic camera: the pixels whose ray hits the fractal ran more iterations
+    than the others (each iteration counted at its own pixel through the tagged rays)."""
+    text = (SCENES / "30_julia.pov").read_text()
+    scene = tmp_path / "julia_panoramic.pov"
+    scene.write_text(re.sub(r"camera \{[^}]*\}", "camera { panoramic location <0, 1.5, -3.2> look_at <0, 0, 0> "
+                                                 "angle 100 }", text, count=1))
+    w, h = 80, 60
+    model = load(scene, parse([f"+W{w}", f"+H{h}"]))
+    (julia, world), = placements(model.objects, JuliaFractal)
+    px, py = np.meshgrid(np.arange(w, dtype=float), np.arange(h, dtype=float))
+    o, d, _ = camera_rays(model.camera, w, h, px.ravel(), py.ravel())
+    hits = np.isfinite(julia.crossings(world.inverse_point(o), world.inverse_vector(d))[0][:, 0]).reshape(h, w)
+    values = frame_map(model, w, h, "iterations").values
+    assert hits.sum() > 20 and np.all(values[hits] > 0)
+    assert np.nanmedian(values[hits]) > np.nanmedian(np.where(hits, np.nan, values))
