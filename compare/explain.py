@@ -72,9 +72,13 @@ def explain_page(scene_path: Path, x: int, y: int, opts) -> str:
         raise ExplainError(f"pixel ({x}, {y}) is outside the {width}x{height} image")
     model = povc.load(scene_path, opts)
     ps = PreparedScene(model)
-    o, d, _ = camera_rays(model.camera, width, height, [float(x)], [float(y)])
+    o, d, made = camera_rays(model.camera, width, height, [float(x)], [float(y)])
     report = explain_ray(model, o[0], d[0], ps)
     tree = record_pixel(model, width, height, x, y, ps)
+    if not made[0]:
+        # outside a fisheye's or omnimax's circle: the integrator traced a placeholder ray and blackened it
+        tree.rays.clear()
+        report.nodes.clear()
     tw = min(width, THUMBNAIL_WIDTH)
     th = max(1, round(height * tw / width))
     thumbnail = to_uint8(render_image(model, tw, th)[0])

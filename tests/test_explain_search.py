@@ -119,8 +119,7 @@ def _scene_with_camera(tmp_path, camera: str) -> Path:
 
 def test_maps_and_ray_tree_under_a_fisheye_camera(tmp_path):
     """Under a fisheye camera: each pixel's steps on the map are its own search's evaluations, the
-    gradient map's largest slope is the one the searches measured, and the primary hit is drawn on
-    its pixel, rays as polylines."""
+    primary hit is drawn on its pixel, rays as polylines; a pixel outside the circle has no ray."""
     scene = _scene_with_camera(tmp_path, "camera { fisheye location <0, 2, -4.5> look_at <0, 0, 0> angle 120 }")
     opts = parse([f"+W{W}", f"+H{H}"])
     model = load(scene, opts)
@@ -135,6 +134,8 @@ def test_maps_and_ray_tree_under_a_fisheye_camera(tmp_path):
     assert main(["explain", str(scene), "80", "60", f"+W{W}", f"+H{H}", "--out", str(tmp_path / "page")]) == 0
     html = (tmp_path / "page" / "index.html").read_text()
     assert "<polyline" in html and "<circle" in html
+    assert main(["explain", str(scene), "2", "2", f"+W{W}", f"+H{H}", "--out", str(tmp_path / "corner")]) == 0
+    assert "POV-Ray makes no ray through this pixel" in (tmp_path / "corner" / "index.html").read_text()
 
 
 def test_mesh_camera_points_land_on_their_pixel(tmp_path):
