@@ -182,3 +182,15 @@ def test_iterations_map_under_a_panoramic_camera(tmp_path):
     values = frame_map(model, w, h, "iterations").values
     assert hits.sum() > 20 and np.all(values[hits] > 0)
     assert np.nanmedian(values[hits]) > np.nanmedian(np.where(hits, np.nan, values))
+
+
+def test_iterations_map_forked_equals_inline(monkeypatch):
+    """The julia map's forked workers count what one process counts, pixel for pixel."""
+    import tracer.explain_maps as explain_maps
+
+    model = load(SCENES / "30_julia.pov", parse(["+W80", "+H60"]))
+    monkeypatch.setattr(explain_maps, "BATCH", 1000)
+    inline = frame_map(model, 80, 60, "iterations").values
+    monkeypatch.setattr(explain_maps, "default_workers", lambda pixels: 2)
+    forked = frame_map(model, 80, 60, "iterations").values
+    assert np.isfinite(inline).sum() > 100 and np.array_equal(inline, forked, equal_nan=True)

@@ -19,8 +19,8 @@ camera's first ray; focal blur and a camera normal left out).
 """
 from __future__ import annotations
 
+import multiprocessing
 import types
-from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
 
 import numpy as np
@@ -30,13 +30,13 @@ from .explain_search import UNSEARCHED, Listener, searching
 from .image_projection import camera_rays
 from .prepared_scene import PreparedScene
 from .ray_tags import ray_of, tagged
+from .scheduler import default_workers
 from .shapes import julia as julia_module
 from .shapes.isosurface import Isosurface
 from .shapes.julia import JuliaFractal
 from .tolerances import MAX_DISTANCE
 from .transform import IDENTITY
 
-WORKERS = 2                    # threads for the julia map's numpy search, as a render has workers
 BATCH = 4096                   # rays per numpy search: small enough for its arrays to stay in cache
 
 MAPS = {"depth": "distance to the closest hit (t)",
@@ -131,25 +131,49 @@ def _object_rays(world, o, d, traced):
 def _iteration_map(fractals, o, d, traced, values):
     total = np.zeros(len(o))
     for julia, world in fractals:
-        own = julia._iterate
-
-        def listening(p, stack, direction=None, own=own, julia=julia):
-            inside, step, norm = own(p, stack, direction)
-            np.add.at(total, ray_of(p), np.minimum(step, julia.iterations))   # each thread's pixels are its own
-            return inside, step, norm
-
         lo, ld = _object_rays(world, o, d, traced)
         batches = [slice(a, a + BATCH) for a in range(0, len(lo), BATCH)]
-        module_compiled = julia_module.compiled
-        julia_module.compiled = types.SimpleNamespace(load=lambda: None)    # the numpy twin, this once
-        julia._iterate = listening
+        _JOB.update(julia=julia, lo=lo, ld=ld, size=len(o))
         try:
-            with ThreadPoolExecutor(WORKERS) as pool:      # numpy lets go of the GIL in its loops
-                list(pool.map(lambda rows: julia.crossings(lo[rows], ld[rows]), batches))
+            workers = default_workers(int(traced.sum()))
+            if workers > 1 and len(batches) > 1:
+                # forked workers, as a render of this size has: each inherits the shape and the rays
+                with multiprocessing.get_context("fork").Pool(workers) as pool:
+                    for pixels, counts in pool.imap_unordered(_iterations_run, batches):
+                        total[pixels] += counts
+            else:
+                for batch in batches:
+                    pixels, counts = _iterations_run(batch)
+                    total[pixels] += counts
         finally:
-            julia_module.compiled = module_compiled
-            del julia._iterate
+            _JOB.clear()
     values[total > 0] = total[total > 0]
+
+
+_JOB = {}                      # the julia map's shape and tagged rays, for its forked workers
+
+
+def _iterations_run(batch):
+    """The iterations the julia search's numpy twin ran for each ray of one batch: (pixels, counts)."""
+    julia, lo, ld = _JOB["julia"], _JOB["lo"][batch], _JOB["ld"][batch]
+    total = np.zeros(_JOB["size"])
+    own = julia._iterate
+
+    def listening(p, stack, direction=None):
+        inside, step, norm = own(p, stack, direction)
+        np.add.at(total, ray_of(p), np.minimum(step, julia.iterations))
+        return inside, step, norm
+
+    module_compiled = julia_module.compiled
+    julia_module.compiled = types.SimpleNamespace(load=lambda: None)    # the numpy twin, this once
+    julia._iterate = listening
+    try:
+        julia.crossings(lo, ld)
+    finally:
+        julia_module.compiled = module_compiled
+        del julia._iterate
+    pixels = ray_of(lo)
+    return pixels, total[pixels]
 
 
 class _PerPixel(Listener):
