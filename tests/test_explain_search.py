@@ -53,6 +53,8 @@ def test_pieces_are_the_search_halving_its_span():
         assert (a, middle) in spans and (middle, b) in spans
     (root,) = view.pieces[view.fates == ROOT]
     assert root[4] < iso.accuracy and root[3] < 0 and root[2] == view.roots[0]
+    # the numpy integrator's search recorded here finds what the compiled kernels' search finds
+    assert root[2] == pytest.approx(frame_map(model, W, H, "depth").values[60, 80], rel=1e-12)
     # the two records of one search agree: evaluations = the container's two + each search's two + a midpoint per halving
     assert len(view.steps_t) == 2 + 2 * (view.searches.max() + 1) + split.sum()
 
