@@ -15,6 +15,7 @@ from .explain_page import _e, _num, _r, figure_data_uri, label
 PIECE_COLOURS = {SPLIT: "#9aa9c0", ROOT: "#d62728", BOUND: "#f28e2b", SHORT: "#cccccc", UNSEARCHED: "#ffffff",
                  RANGE: "#f28e2b"}
 PIECE_ROW, PIECE_WIDTH = 9, 760
+CLOSE_UP = 5                   # the close-up shows the pieces of the last search's deepest halvings
 
 
 def _pyplot():
@@ -74,44 +75,71 @@ def isosurface_html(node, view) -> str:
             + "</div>")
 
 
-def search_pieces_html(view) -> str:
-    """The root search's pieces as bars along t, one row per halving depth: halved (grey-blue), dropped
-    by the bound (orange), too short (light grey), the root (red), never looked at (white), with a table
-    of each piece's test against max_gradient."""
-    if not len(view.pieces):
-        return "<p class='note'>The root search popped no piece (the span inside the container was shorter than the accuracy).</p>"
-    lo, hi = float(view.pieces[:, 0].min()), float(view.pieces[:, 2].max())
-    scale = PIECE_WIDTH / (hi - lo) if hi > lo else 1.0
+def _piece_rows(view):
+    """Each piece's row in the bars: its search's block, then its halving depth in that search."""
     first = {}                                  # search -> its first piece's length
     for search, piece in zip(view.searches, view.pieces):
         first.setdefault(int(search), piece[4])
-    depth = [int(round(np.log2(first[int(s)] / p[4]))) if p[4] > 0 else 0 for s, p in zip(view.searches, view.pieces)]
+    depth = np.array([int(round(np.log2(first[int(s)] / p[4]))) if p[4] > 0 else 0
+                      for s, p in zip(view.searches, view.pieces)])
     offset, top = {}, 0
     for search in sorted(first):
         offset[search] = top
-        top += 1 + max(d for s, d in zip(view.searches, depth) if s == search)
-    bars, rows = [], []
+        top += 1 + int(depth[view.searches == search].max())
+    return depth + np.array([offset[int(s)] for s in view.searches]), depth, top
+
+
+def _pieces_svg(view, rows, top, keep, lo, hi, kind) -> str:
+    """Bars of the pieces ``keep`` (a mask) on [lo, hi] along t, rows from the first kept one down."""
+    scale = PIECE_WIDTH / (hi - lo) if hi > lo else 1.0
+    first_row = int(rows[keep].min())
+    height = (int(rows[keep].max()) - first_row + 1) * PIECE_ROW + 14
     bound = view.max_gradient * view.direction_length
-    for k, (search, piece, fate, level) in enumerate(zip(view.searches, view.pieces, view.fates, depth)):
-        ta, ha, tb, hb, length = piece
+    bars = []
+    for k in np.nonzero(keep)[0]:
+        ta, ha, tb, hb, length = view.pieces[k]
+        fate = int(view.fates[k])
         test = "" if view.robust else f" h(a)+h(b) = {ha + hb:.4g}, bound {bound * length:.4g}"
-        y = (offset[int(search)] + level) * PIECE_ROW
-        x, w = (ta - lo) * scale, max((tb - ta) * scale, 0.6)
+        x0, x1 = max((ta - lo) * scale, 0.0), min((tb - lo) * scale, PIECE_WIDTH)
         dash = ' stroke-dasharray="2,1"' if fate == UNSEARCHED else ""
-        bars.append(f'<rect class="piece" x="{x:.2f}" y="{y}" width="{w:.2f}" height="{PIECE_ROW - 2}" '
-                    f'fill="{PIECE_COLOURS[int(fate)]}" stroke="#555" stroke-width="0.4"{dash} '
-                    f'data-t-a="{_r(ta)}" data-t-b="{_r(tb)}" data-fate="{int(fate)}" data-search="{int(search)}">'
-                    f'<title>piece {k + 1}: [{ta:.6g}, {tb:.6g}]{test}: {_e(FATES[int(fate)])}</title></rect>')
+        bars.append(f'<rect class="{kind}" x="{x0:.2f}" y="{(rows[k] - first_row) * PIECE_ROW}" '
+                    f'width="{max(x1 - x0, 0.6):.2f}" height="{PIECE_ROW - 2}" fill="{PIECE_COLOURS[fate]}" '
+                    f'stroke="#555" stroke-width="0.4"{dash} data-t-a="{_r(ta)}" data-t-b="{_r(tb)}" '
+                    f'data-fate="{fate}" data-search="{int(view.searches[k])}">'
+                    f'<title>piece {k + 1}: [{ta:.6g}, {tb:.6g}]{test}: {_e(FATES[fate])}</title></rect>')
+    for t in view.roots:
+        if lo <= t <= hi:
+            x = (t - lo) * scale
+            bars.append(f'<line x1="{x:.2f}" y1="0" x2="{x:.2f}" y2="{height - 12}" stroke="#000" '
+                        f'stroke-dasharray="3,2"/>')
+    bars.append(f'<text x="0" y="{height - 2}" font-size="9">t = {lo:.8g}</text>'
+                f'<text x="{PIECE_WIDTH}" y="{height - 2}" font-size="9" text-anchor="end">t = {hi:.8g}</text>')
+    return f'<svg width="{PIECE_WIDTH + 4}" height="{height}" class="pieces">{"".join(bars)}</svg>'
+
+
+def search_pieces_html(view) -> str:
+    """The root search's pieces as bars along t, one row per halving depth: halved (grey-blue), dropped
+    by the bound (orange), too short (light grey), the root (red), never looked at (white); then the
+    same closer up, around where it stopped; and a table of each piece's test against max_gradient."""
+    if not len(view.pieces):
+        return "<p class='note'>The root search popped no piece (the span inside the container was shorter than the accuracy).</p>"
+    rows, depth, top = _piece_rows(view)
+    everything = np.ones(len(view.pieces), bool)
+    whole = _pieces_svg(view, rows, top, everything, float(view.pieces[:, 0].min()),
+                        float(view.pieces[:, 2].max()), "piece")
+    # close up: the last search's pieces halved at least CLOSE_UP times fewer than its deepest
+    last = view.searches == view.searches.max()
+    deep = last & (depth >= depth[last].max() - CLOSE_UP)
+    near = _pieces_svg(view, rows, top, deep, float(view.pieces[deep, 0].min()), float(view.pieces[deep, 2].max()),
+                       "piece-near")
+    bound = view.max_gradient * view.direction_length
+    table = []
+    for k, (search, piece, fate) in enumerate(zip(view.searches, view.pieces, view.fates)):
+        ta, ha, tb, hb, length = piece
         h_sum = "" if view.robust else f"{ha + hb:.6g}"
         limit = "interval arithmetic" if view.robust else f"{bound * length:.6g}"
-        rows.append(f"<tr><td>{k + 1}</td><td>{int(search) + 1}</td><td>{_num(ta)}</td><td>{_num(tb)}</td>"
-                    f"<td>{h_sum}</td><td>{limit}</td><td>{_e(FATES[int(fate)])}</td></tr>")
-    height = top * PIECE_ROW + 14
-    for t in view.roots:
-        x = (t - lo) * scale
-        bars.append(f'<line x1="{x:.2f}" y1="0" x2="{x:.2f}" y2="{height - 12}" stroke="#000" stroke-dasharray="3,2"/>')
-    bars.append(f'<text x="0" y="{height - 2}" font-size="9">t = {lo:.6g}</text>'
-                f'<text x="{PIECE_WIDTH}" y="{height - 2}" font-size="9" text-anchor="end">t = {hi:.6g}</text>')
+        table.append(f"<tr><td>{k + 1}</td><td>{int(search) + 1}</td><td>{_num(ta)}</td><td>{_num(tb)}</td>"
+                     f"<td>{h_sum}</td><td>{limit}</td><td>{_e(FATES[int(fate)])}</td></tr>")
     counts = {f: int(np.sum(view.fates == f)) for f in FATES}
     stopped = (f"It stopped at the root t = {_num(view.roots[0])}, leaving {counts[UNSEARCHED]} pieces never looked at."
                if view.roots else "It found no root: every piece was dropped.")
@@ -120,11 +148,13 @@ def search_pieces_html(view) -> str:
                                 f"= {bound:.4g} (b - a)")
     return (f"<p>The pieces of the span the search looked at, in its own order (deeper rows: halved more often); "
             f"{test}. {len(view.pieces)} pieces: {counts[SPLIT]} halved, {counts[BOUND] + counts[RANGE]} dropped by "
-            f"the test, {counts[SHORT]} too short. {stopped}</p>"
-            f'<svg width="{PIECE_WIDTH + 4}" height="{height}" class="pieces">{"".join(bars)}</svg>'
+            f"the test, {counts[SHORT]} too short. {stopped} Grey-blue: halved; orange: dropped by the test; "
+            f"light grey: too short, above zero; red: the root; white, dashed: never looked at; the dashed "
+            f"line: the root.</p>{whole}"
+            f"<p>Closer up, the last {CLOSE_UP + 1} halvings, where the search stopped:</p>{near}"
             f"<details><summary>the pieces, in order</summary><table><tr><th>#</th><th>search</th><th>a</th>"
             f"<th>b</th><th>h(a) + h(b)</th><th>max_gradient &middot; |D| &middot; (b - a)</th><th>what the search did</th></tr>"
-            f"{''.join(rows)}</table></details>")
+            f"{''.join(table)}</table></details>")
 
 
 def julia_html(node, view) -> str:

@@ -201,14 +201,16 @@ def test_bad_pixel_bad_scene_and_maps_are_one_line_errors(tmp_path, capsys):
 
 
 @pytest.mark.skipif(shutil.which("chromium") is None, reason="Debian's chromium is not installed")
-def test_page_opens_in_headless_chromium(tmp_path_factory):
-    """Chromium renders the page without a console error; the screenshot is kept in out/test-artifacts/."""
-    html = page("12_csg_noncontiguous.pov", 80, 60, tmp_path_factory)
+@pytest.mark.parametrize("scene,x,y", [("12_csg_noncontiguous.pov", 80, 60), ("26_iso_max_gradient.pov", 80, 60)])
+def test_page_opens_in_headless_chromium(scene, x, y, tmp_path_factory):
+    """Chromium renders the page (CSG bars; the isosurface search's pieces) without a console error;
+    the screenshot is kept in out/test-artifacts/."""
+    html = page(scene, x, y, tmp_path_factory)
     folder = tmp_path_factory.mktemp("chromium")
     (folder / "index.html").write_text(html, encoding="utf-8")
     keep = ROOT / "out" / "test-artifacts"
     keep.mkdir(parents=True, exist_ok=True)
-    shot = keep / "explain_12_csg_noncontiguous.png"
+    shot = keep / f"explain_{Path(scene).stem}.png"
     shot.unlink(missing_ok=True)
     proc = subprocess.run(["chromium", "--headless", "--no-sandbox", "--disable-gpu", "--enable-logging=stderr",
                            f"--user-data-dir={folder / 'profile'}", f"--screenshot={shot}",
