@@ -74,7 +74,8 @@ def test_listening_changes_nothing():
 def test_robust_search_pieces_are_its_range_tests():
     """A robust isosurface's pieces are its interval-arithmetic verdicts, and its root piece ends at the root."""
     _, row, view = view_at(SCENES / "27_iso_robust.pov", 80, 60)
-    assert view.robust and set(np.unique(view.fates)) <= {SPLIT, RANGE, SHORT, ROOT}
+    assert view.robust and set(np.unique(view.fates)) <= {SPLIT, RANGE, SHORT, ROOT, UNSEARCHED}
+    assert (view.fates == RANGE).any() and (view.fates == UNSEARCHED).any()
     (root,) = view.pieces[view.fates == ROOT]
     assert root[2] == view.roots[0] and root[4] < row.node.accuracy
 
@@ -196,3 +197,27 @@ def test_iterations_map_forked_equals_inline(monkeypatch):
     monkeypatch.setattr(explain_maps, "default_workers", lambda pixels: 2)
     forked = frame_map(model, 80, 60, "iterations").values
     assert np.isfinite(inline).sum() > 100 and np.array_equal(inline, forked, equal_nan=True)
+
+
+@pytest.mark.parametrize("scene", ["20_iso_sphere_torus.pov", "21_iso_displaced.pov", "23_iso_open.pov",
+                                   "24_iso_parameters.pov", "25_iso_csg.pov", "27_iso_robust.pov"])
+def test_every_halving_is_recorded_whole(scene):
+    """On every isosurface scene (open, in CSG with max_trace, robust): each halved piece's midpoint
+    was evaluated and both its halves were recorded (popped or left unsearched), and each root
+    piece ends at a root the search reported."""
+    model = load(SCENES / scene, parse(["+W80", "+H60"]))
+    checked = 0
+    for x, y in ((40, 30), (30, 25), (50, 35), (20, 40)):
+        o, d, _ = camera_rays(model.camera, 80, 60, [float(x)], [float(y)])
+        for row in explain_ray(model, o[0], d[0]).nodes:
+            if not isinstance(row.node, Isosurface):
+                continue
+            view = isosurface_view(row.node, row.local_origin, row.local_direction)
+            spans = {(s, a, b) for s, (a, _, b, _, _) in zip(view.searches.tolist(), view.pieces)}
+            for s, (a, _, b, _, length) in zip(view.searches[view.fates == SPLIT], view.pieces[view.fates == SPLIT]):
+                middle = a + length / 2
+                assert (s, a, middle) in spans and (s, middle, b) in spans
+                assert np.min(np.abs(view.steps_t - middle)) <= 1e-12 * max(1.0, abs(middle))
+                checked += 1
+            assert set(view.pieces[view.fates == ROOT][:, 2].tolist()) <= set(view.roots)
+    assert checked > 10

@@ -12,7 +12,9 @@ now waits for a midpoint, the root if it is now found, and every other was
 dropped, by the max_gradient bound or, when shorter than the accuracy, for
 ending above zero.  What is left on a ray's stack when its search ends was
 never looked at.  A robust isosurface's search (interval arithmetic, no
-max_gradient) is heard at its range test instead.
+max_gradient) is heard at its range test instead, which every piece it pops
+goes through; the halves of its halved pieces that it never popped were left
+on its stack.
 
 It also hears every function evaluation (``Isosurface.f``).  The rays are
 ``tracer.ray_tags`` arrays, so every piece and evaluation names its primary ray.
@@ -92,6 +94,7 @@ class _State:
         self.search = np.zeros(0, np.int64)     # and which of that ray's searches it is
         self.begun = np.zeros(0, np.int64)      # per primary ray: searches begun
         self.held = []                          # a robust search's pieces, until its roots are known
+        self.span = np.zeros(0)                 # per row: the length of the search's first piece
         self.gradient_found = 0.0               # the steepest slope the searches measured (once the block ends)
 
     def begin(self, rays):
@@ -103,6 +106,27 @@ class _State:
     def report(self, rows, piece, fate, length):
         if len(rows):
             self.listener.pieces(self.rays[rows], self.search[rows], piece, fate, length)
+
+
+def _robust_report(state, found, t, accuracy):
+    """A robust search's pieces, once it ended: its leaf ending at the root it returned is the root, and
+    the halves of pieces it halved that it never popped were left on its stack, never looked at."""
+    popped = set()
+    for rows, piece, fate, length in state.held:
+        fate[found[rows] & (piece[:, 4] < accuracy) & (piece[:, 2] == t[rows])] = ROOT
+        state.report(rows, piece, fate, length)
+        popped.update(zip(rows.tolist(), piece[:, 0].tolist(), piece[:, 2].tolist()))
+    for rows, piece, fate, length in state.held:
+        halved = fate == SPLIT
+        ta, tb, half = piece[halved, 0], piece[halved, 2], piece[halved, 4] / 2
+        for a, b in ((ta, ta + half), (ta + half, tb)):
+            left = np.array([(r, x, y) not in popped for r, x, y in zip(rows[halved].tolist(), a.tolist(), b.tolist())],
+                            bool)
+            if left.any():
+                nan = np.full(int(left.sum()), np.nan)
+                state.report(rows[halved][left], np.stack([a[left], nan, b[left], nan, half[left]], axis=1),
+                             np.full(int(left.sum()), UNSEARCHED), length[halved][left])
+    state.held = []
 
 
 @contextmanager
@@ -119,19 +143,22 @@ def searching(iso, listener: Listener):
 
     def find_root(o, d, t1, t2, sign):
         state.begin(ray_of(o))
+        state.span = plain(t2) - plain(t1)      # the first piece's length, as the search computes it
         found, t = own_root(o, d, t1, t2, sign)
-        for rows, piece, fate, length in state.held:
-            # the robust search: its leaf ending at the root it returned is the root
-            fate[found[rows] & (piece[:, 4] < iso.accuracy) & (piece[:, 2] == t[rows])] = ROOT
-            state.report(rows, piece, fate, length)
-        state.held = []
+        if state.held:
+            _robust_report(state, found, t, iso.accuracy)
         return found, t
 
     def may_cross(o, d, ta, tb, sign):
         verdict = own_range(o, d, ta, tb, sign)
         rows = np.searchsorted(state.rays, ray_of(o))
         h = np.full(len(ta), np.nan)            # the range test does not use h at the ends
-        piece = np.stack([plain(ta), h, plain(tb), h, plain(tb) - plain(ta)], axis=1)
+        # the search's own piece length: its first piece's, halved once a level (exactly, in binary)
+        first = state.span[rows]
+        with np.errstate(divide="ignore", invalid="ignore"):
+            level = np.round(np.log2(first / (plain(tb) - plain(ta))))
+        length = np.where(np.isfinite(level), first * 2.0 ** -np.where(np.isfinite(level), level, 0), plain(tb) - plain(ta))
+        piece = np.stack([plain(ta), h, plain(tb), h, length], axis=1)
         fate = np.where(piece[:, 4] < iso.accuracy, SHORT, np.where(verdict, SPLIT, RANGE))
         state.held.append((rows, piece, fate, np.linalg.norm(plain(d), axis=1)))
         return verdict
