@@ -97,7 +97,8 @@ def ray_tree_svg(tree, camera, width, height, thumbnail) -> str:
     for ray in tree.rays:
         far = ray.point if np.isfinite(ray.t) else ray.origin + 1e3 * ray.direction
         if ray.kind != "primary":
-            segments.append((ray.origin, far, RAY_COLOURS[ray.kind], "", f"ray {ray.index}: {ray.kind}, level {ray.level}"))
+            segments.append((ray.origin, far, RAY_COLOURS[ray.kind], "",
+                             f"ray {ray.index}: {ray.kind}, level {ray.level}"))
         for s in ray.shadows:
             end = s.origin + (s.blocker_t if s.blocked else s.distance) * s.direction
             segments.append((s.origin, end, SHADOW_BLOCKED if s.blocked else SHADOW_FREE, "2,1",

@@ -122,7 +122,8 @@ def search_pieces_html(view) -> str:
     by the bound (orange), too short (light grey), the root (red), never looked at (white); then the
     same closer up, around where it stopped; and a table of each piece's test against max_gradient."""
     if not len(view.pieces):
-        return "<p class='note'>The root search popped no piece (the span inside the container was shorter than the accuracy).</p>"
+        return ("<p class='note'>The root search popped no piece (the span inside the container was shorter "
+                "than the accuracy).</p>")
     rows, depth, top = _piece_rows(view)
     everything = np.ones(len(view.pieces), bool)
     whole = _pieces_svg(view, rows, top, everything, float(view.pieces[:, 0].min()),

@@ -157,7 +157,8 @@ def searching(iso, listener: Listener):
         first = state.span[rows]
         with np.errstate(divide="ignore", invalid="ignore"):
             level = np.round(np.log2(first / (plain(tb) - plain(ta))))
-        length = np.where(np.isfinite(level), first * 2.0 ** -np.where(np.isfinite(level), level, 0), plain(tb) - plain(ta))
+        known = np.isfinite(level)
+        length = np.where(known, first * 2.0 ** -np.where(known, level, 0), plain(tb) - plain(ta))
         piece = np.stack([plain(ta), h, plain(tb), h, length], axis=1)
         fate = np.where(piece[:, 4] < iso.accuracy, SHORT, np.where(verdict, SPLIT, RANGE))
         state.held.append((rows, piece, fate, np.linalg.norm(plain(d), axis=1)))
