@@ -22,6 +22,7 @@ GRID = 64                       # coarse start: at most GRID columns of image po
 STEPS = 12                      # Gauss-Newton steps
 DELTA = 1e-3                    # pixels: the finite-difference step of the Jacobian
 SEEN = 1e-7                     # |unit(p - o) - d| at which the point is on the ray
+CHUNK = 1 << 20                 # point-ray pairs compared at once
 
 
 def camera_rays(camera, width: int, height: int, px, py):
@@ -50,14 +51,15 @@ def _nearest(camera, width, height, gx, gy, points):
     o, d, made = camera_rays(camera, width, height, gx, gy)
     o, d, gx, gy = o[made], d[made], gx[made], gy[made]
     out = np.full((len(points), 2), np.nan)
-    for lo in range(0, len(points), 256):
-        chunk = points[lo:lo + 256]
+    step = max(1, CHUNK // max(len(o), 1))      # points at a time: a (step, rays, 3) array stays small
+    for lo in range(0, len(points), step):
+        chunk = points[lo:lo + step]
         to = chunk[:, None, :] - o[None, :, :]
         dist = np.linalg.norm(to, axis=2)
         cos = np.einsum("pgk,gk->pg", to, d) / np.where(dist > 0, dist, 1.0)
         best = np.argmax(cos, axis=1)
         ahead = cos[np.arange(len(chunk)), best] > 0
-        out[lo:lo + 256] = np.where(ahead[:, None], np.stack([gx[best], gy[best]], axis=1), np.nan)
+        out[lo:lo + step] = np.where(ahead[:, None], np.stack([gx[best], gy[best]], axis=1), np.nan)
     return out
 
 
