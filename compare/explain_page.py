@@ -3,7 +3,8 @@ self-contained HTML file (inline SVG, PNGs as data URIs; no script, no external 
 
 Everything drawn comes from the records of ``tracer/explain_tree.py`` (the ray tree),
 ``tracer/explain.py`` (interval lists, node-space rays) and ``tracer/explain_shapes.py``;
-the page only lays them out.  Every number a test may check is also written, full precision,
+the page only lays them out, placing world points on the thumbnail where the camera sees them
+(``tracer/image_projection.py``, for every camera type).  Every number a test may check is also written, full precision,
 in a ``data-`` attribute of the element that draws it.
 """
 from __future__ import annotations
