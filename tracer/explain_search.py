@@ -42,8 +42,9 @@ class Listener:
     """Receives what the search did; a batch of pieces or evaluations at a time (override what you need).
 
     ``pieces(ray, search, piece, fate, length)``: the primary rays (K,), the search's number on each
-    ray (K,: 0 for the first root looked for), the pieces (K, 5: t_a, h_a, t_b, h_b, t_b - t_a; h is
-    f - threshold, its sign flipped on searches that start inside), their FATES codes (K,), and |D|.
+    ray (K,: 0 for the first root looked for), the pieces (K, 5: t_a, h_a, t_b, h_b and the length the
+    search keeps, its first piece's halved once a level; h is f - threshold, its sign flipped on searches
+    that start inside, NaN for a robust search, which does not use it), their FATES codes (K,), and |D|.
     ``values(ray, points, value)``: function evaluations (f, not f - threshold) at object-space points.
     """
 
