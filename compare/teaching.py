@@ -26,7 +26,7 @@ class Topic:
     slug: str
     title: str
     text: str                  # HTML: what to look at
-    pixels: list               # [(scene file in scenes/, x, y, what the pixel shows)]
+    pixels: list               # [(scene file in scenes/ or a path in the repository, x, y, what the pixel shows)]
     maps: list                 # [(scene, map kind)]
 
 
@@ -76,6 +76,15 @@ TOPICS = [
           [("06_reflection.pov", 80, 70, "mirror balls: reflections two levels deep, shadows blocked"),
            ("28_glass.pov", 40, 60, "a glass sphere: refraction in and out")],
           []),
+    Topic("cameras", "Cameras: a ray for every image point",
+          "A camera is a map from image points to rays; a pinhole maps the image plane's grid straight, "
+          "the other types bend it into angles. The ray tree is drawn where the camera sees each point "
+          "along each ray, found by running the camera's own rays backwards, so under a fisheye or a "
+          "panoramic camera the shadow rays are curves. The maps work the same for every camera: each "
+          "evaluation of a search is counted at the pixel whose ray made it.",
+          [("tests/data/cameras/fisheye.pov", 84, 64, "a fisheye camera (200 degrees): the red sphere"),
+           ("tests/data/cameras/panoramic.pov", 84, 64, "a panoramic camera: the red sphere")],
+          []),
     Topic("fractals", "Fractals and terrain",
           "Fractals are ray-traced by recursion on demand: the sphereflake is a macro that recurses to depth 4; "
           "a julia fractal is a 4D iteration whose escape count along the ray the page plots, and the map "
@@ -90,8 +99,9 @@ TOPICS = [
 
 
 def _scene(name: str) -> Path:
-    """scenes/NAME as the pages should name it: relative to where the command runs (make: the repository)."""
-    return Path(os.path.relpath(ROOT / "scenes" / name))
+    """scenes/NAME (or NAME itself, a path in the repository) as the pages should name it: relative to
+    where the command runs (make: the repository)."""
+    return Path(os.path.relpath(ROOT / name if "/" in name else ROOT / "scenes" / name))
 
 
 def build(out: Path) -> list[Path]:
