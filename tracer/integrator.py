@@ -30,6 +30,10 @@ from .fog import BOUND_HUGE
 from .grey import GREY
 from .tolerances import MAX_DISTANCE
 
+# a layer's normal is the top layer's (for skipping its mirror after a total internal reflection)
+# when no component differs by more than this (POV-Ray's EPSILON)
+TIR_NORMAL_EPSILON = 1e-10
+
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
           reflected=False, media_in=None, distance=None) -> np.ndarray:
@@ -188,16 +192,25 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
                     mirrors.append((a[go], refl[go], normal[go], w[go], tex[go]))
         through[a] *= transmitted_filter(pigment)
         trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
+    totally_reflected = np.zeros(count, dtype=bool)
     if ps.any_transparency and deeper:
         # light passing through: filtered by every layer, refracted by the interior at the top layer's normal
         w = weight * np.abs(through).max(axis=1)
         go = (trans > bailout) & (w >= bailout)
         if go.any():
             g = np.nonzero(go)[0]
-            color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
-                                    w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None,
-                                    reflected=reflected, media_in=media_in[g])
+            light, totally_reflected[g] = transmitted(
+                ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level, w[g], solid[g],
+                beyond[g], raw=raw[g] if ps.normal_frames else None, reflected=reflected, media_in=media_in[g])
+            color[g] += light
     for g, refl, normal, w, tex in mirrors:
+        # where the light through was totally reflected, POV-Ray skips the layers' own mirrors at the
+        # top layer's normal (that reflection is the one already traced)
+        keep = ~(totally_reflected[g] & np.all(np.abs(normal - top[g]) <= TIR_NORMAL_EPSILON, axis=1))
+        if not keep.all():
+            g, refl, normal, w, tex = g[keep], refl[keep], normal[keep], w[keep], tex[keep]
+            if not len(g):
+                continue
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
         seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True,
                      media_in=media_in[g])
@@ -325,7 +338,8 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
                 raw=None, reflected=False, media_in=None):
-    """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
+    """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on,
+    and whether it was totally reflected instead.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
     object's interior, back out when it hits the interior it is in, or from
@@ -357,7 +371,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                        media_in=media_in[r])
     if table.interiors:
         out *= fade(table, np.where(leaving, medium, -1), depth)
-    return out
+    return out, total
 
 
 def refraction(table: TextureTable, d, n, tex, medium):

@@ -315,6 +315,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                                                 1.0 / ior_hit if leaving else ior_hit / ior_here)
             m0, m1, m2 = metallic_reflection(finish, tex, -dn, c0, c1, c2, m0, m1, m2)
             # light passing through: filtered by the pigment, bent by the interior, faded inside it
+            total = False
             if transparency and constant[tex] != 0:
                 t0, t1, t2 = c0 * fl + tr, c1 * fl + tr, c2 * fl + tr
                 if finish[tex, FINISH.CONSERVE_ENERGY] != 0:
@@ -356,9 +357,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                     # POV-Ray traces a ray that goes straight on (no change of index) at its parent's level
                     nlevel[live] = ray_level[i] + 1 if (total or bends) else ray_level[i]
                     live += 1
-            # the mirrored ray, when it still matters
+            # the mirrored ray, when it still matters (not after a total internal reflection, which
+            # POV-Ray traces instead of the surface's own mirror)
             w = weight[i] * m_factor
-            if not w >= bailout or (m0 == 0 and m1 == 0 and m2 == 0):
+            if total or not w >= bailout or (m0 == 0 and m1 == 0 and m2 == 0):
                 continue
             mx, my, mz = mirror(dx, dy, dz, nx, ny, nz, raw[i, 0], raw[i, 1], raw[i, 2], tilts)
             length = math.sqrt(norm2(mx, my, mz))
