@@ -35,6 +35,7 @@ from . import povc
 from .cluster import ClusterError, choose, connected
 
 EXIT_ERROR = 1
+UNIT_TIMEOUT = 3600.0     # seconds a band or frame may take on a cluster worker (--unit-timeout)
 
 
 class CliError(Exception):
@@ -77,6 +78,9 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--cluster", metavar="ADDRESS", default=None,
                         help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
                              "or on N local workers (local:N); default $POVC_CLUSTER, else here")
+    render.add_argument("--unit-timeout", type=float, default=UNIT_TIMEOUT, metavar="S",
+                        help="on a cluster: a band's or frame's time limit, past which it is "
+                             f"tried on another worker (default {UNIT_TIMEOUT:g}; 0: none)")
 
     ray = sub.add_parser("ray", allow_abbrev=False,
                          help="trace one pixel's primary ray and show every node's intervals")
@@ -168,7 +172,8 @@ def main(argv=None) -> int:
     povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
-                                                  robust_isosurfaces=False, cluster=None)
+                                                  robust_isosurfaces=False, cluster=None,
+                                                  unit_timeout=UNIT_TIMEOUT)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -246,14 +251,17 @@ def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
         raise CliError(f"{scene}: {e.strerror or e}") from None
 
 
-def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None):
+def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None, *,
+           robust: bool = False, unit_timeout: float = 0):
     """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
     (``bar``: an animation's bar over all its frames, at frame ``index``); on a cluster
-    (``cluster`` names it) in bands of rows."""
+    (``cluster`` names it) in bands of rows, each parsed there again (``robust``:
+    --robust-isosurfaces) and given ``unit_timeout`` seconds (0: no limit)."""
     if cluster:
         from .cluster_jobs import render_still
         with connected(cluster) as client:
-            return render_still(client, scene, opts, model, progress=True)
+            return render_still(client, scene, opts, model, progress=True, robust=robust,
+                                timeout=unit_timeout or None)
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
     with _Progress() as progress:
@@ -306,6 +314,8 @@ def cmd_render(scene: Path, opts, args) -> int:
     """Render; ``-o`` names the file and its format by extension, otherwise the file is
     named and written as POV-Ray does (+O, +F; -F writes none).  An animation renders
     every frame its options ask for, each a fresh parse at its clock, into numbered files."""
+    if args.unit_timeout < 0:
+        raise CliError("--unit-timeout needs 0 (no limit) or more seconds")
     frame_plan = animation.plan(opts.animation)
     if frame_plan.is_animation:
         with _Progress(frames=len(frame_plan.frames)) as bar:
@@ -333,13 +343,13 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
         except OSError as e:
             raise CliError(str(e)) from None
     cluster = choose(None, args.cluster)
-    if cluster and args.robust_isosurfaces:
-        raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
     # the bands parse the scene again on the workers: at this frame alone (compare.units.frame_clock)
     band_opts = opts if frame.number is None else \
         replace(opts, animation=animation.single_frame(opts.animation, frame.number))
-    image, stats = _trace(model, band_opts, bar, index, scene, cluster)
+    image, stats = _trace(model, band_opts, bar, index, scene, cluster,
+                          robust=args.robust_isosurfaces,
+                          unit_timeout=args.unit_timeout)
     if args.output:
         _write_linear(output, image)
     elif output is not None:

@@ -9,9 +9,11 @@ optional extra (``pip install 'povc[cluster]'``): without it everything but
 
 :func:`run_units` hands units (a module-level function and its arguments,
 see :mod:`compare.units`) to the cluster and gives each result to a
-callback as it arrives, with a progress bar over all of them.  Faults: a
-unit that raises is tried :data:`RETRIES` more times; a unit whose worker
-dies is moved to another worker by the scheduler, until it has killed
+callback as it arrives, with a progress bar over all of them (units done,
+failed and running, per worker).  Faults: a unit that raises or runs past
+its time limit (:attr:`Unit.timeout`, :mod:`compare.time_limit`) is tried
+:data:`RETRIES` more times, on workers that have not tried it; a unit whose
+worker dies is moved to another worker by the scheduler, until it has killed
 ``distributed.scheduler.allowed-failures`` workers (:data:`ALLOWED_FAILURES`
 on a local cluster; the scheduler's own setting elsewhere).  Then it is
 reported as failed, never dropped.
@@ -26,6 +28,8 @@ import sys
 import uuid
 from dataclasses import dataclass
 from typing import Callable
+
+from .time_limit import UnitFailed, UnitTimeout, within
 
 ENVIRONMENT = "POVC_CLUSTER"
 RETRIES = 2               # more tries of a unit that raised
@@ -89,11 +93,30 @@ def connected(address: str):
 
 @dataclass(frozen=True)
 class Unit:
-    """One unit of work: ``function(*args)`` on a worker; ``label`` names it in messages."""
+    """One unit of work: ``function(*args)`` on a worker; ``label`` names it in messages.
+
+    ``timeout`` (seconds, or None for none) is its time limit: past it the
+    unit is killed (:mod:`compare.time_limit`) and tried again elsewhere.
+    """
 
     label: str
     function: Callable
     args: tuple = ()
+    timeout: float | None = None
+
+
+def attempt(function: Callable, timeout: float | None, *args):
+    """One try of a unit on a worker: ``function(*args)``, within ``timeout`` seconds when one
+    is given; a failure is raised as :class:`UnitTimeout` or :class:`UnitFailed` naming the worker."""
+    worker = worker_name()
+    if timeout is not None:
+        return within(timeout, worker, function, *args)
+    try:
+        return function(*args)
+    except Exception as e:  # noqa: BLE001 -- any error is the unit's, tried again elsewhere
+        text = str(e).strip().splitlines()
+        raise UnitFailed(worker, f"{type(e).__name__}: {text[0] if text else ''}".rstrip(": ")) \
+            from None
 
 
 def failure_text(error: BaseException) -> str:
@@ -101,6 +124,8 @@ def failure_text(error: BaseException) -> str:
     if isinstance(error, engine().KilledWorker):
         return f"a worker died running it, {ALLOWED_FAILURES + 1} times at most (on a local cluster)"
     text = str(error).strip().splitlines()
+    if isinstance(error, (UnitTimeout, UnitFailed)):
+        return text[0] if text else type(error).__name__
     return f"{type(error).__name__}: {text[0] if text else ''}".rstrip(": ")
 
 
@@ -113,13 +138,16 @@ class _Bar:
             from tqdm import tqdm
             self.bar = tqdm(total=total, desc=desc, file=sys.stderr, unit="unit", leave=False)
 
-    def step(self, worker: str | None, failed: bool, running: int) -> None:
+    def step(self, worker: str | None, failed: bool, running: dict) -> None:
+        """One more unit ended (on ``worker``); ``running``: worker -> units it runs now."""
         self.failed += failed
         if worker:
             self.by_worker[worker] = self.by_worker.get(worker, 0) + 1
         if self.bar is not None:
-            who = " ".join(f"{w.rsplit(':', 1)[-1]}:{n}" for w, n in sorted(self.by_worker.items()))
-            self.bar.set_postfix_str(f"{self.failed} failed, {running} running; {who}", refresh=False)
+            who = " ".join(f"{w.rsplit(':', 1)[-1]}:{n}done/{running.get(w, 0)}running"
+                           for w, n in sorted(self.by_worker.items()))
+            self.bar.set_postfix_str(f"{self.failed} failed, {sum(running.values())} running; "
+                                     f"{who}", refresh=False)
             self.bar.update(1)
 
     def close(self) -> None:
@@ -135,25 +163,57 @@ def run_units(client, units: list[Unit], on_result: Callable, *, shared=None,
     any, names who ran it), ``error`` None or the failure in one line.
     ``shared`` is sent to the workers once and passed as each unit's first
     argument (a scene's files, for the bands or frames of one scene).
+
+    A unit that raised or ran past its time limit is tried :data:`RETRIES`
+    more times, each on a worker that has not tried it yet while there is
+    one (the scheduler's own choice among them); one whose worker died is
+    moved by the scheduler itself (see the module's docstring).
     """
+    engine_ = engine()
     run = uuid.uuid4().hex[:8]
     lead = () if shared is None else (client.scatter(shared, broadcast=False),)
-    futures = {client.submit(u.function, *lead, *u.args, key=f"povc-{desc}-{run}-{k}",
-                             pure=False, retries=RETRIES): k for k, u in enumerate(units)}
+    tried: dict[int, list] = {k: [] for k in range(len(units))}
+
+    def submit(k: int):
+        u = units[k]
+        others = [w for w in client.scheduler_info()["workers"] if w not in tried[k]] \
+            if tried[k] else []
+        return client.submit(attempt, u.function, u.timeout, *lead, *u.args,
+                             key=f"povc-{desc}-{run}-{k}-{len(tried[k])}", pure=False,
+                             workers=others or None, allow_other_workers=bool(others))
+
+    futures = {submit(k): k for k in range(len(units))}
+    pending = engine_.as_completed(list(futures))
     bar = _Bar(progress, len(units), desc)
-    left = len(futures)
     try:
-        for future in engine().as_completed(list(futures)):
-            k = futures[future]
-            left -= 1
+        for future in pending:
+            k = futures.pop(future)
+            result = error = None
             if future.status == "finished":
                 result = future.result()
-                on_result(k, result, None)
-                bar.step(result.get("worker") if isinstance(result, dict) else None, False, left)
+            elif future.status == "error":
+                error = future.exception()
             else:
-                on_result(k, None, f"{units[k].label}: {failure_text(future.exception())}")
-                bar.step(None, True, left)
+                error = RuntimeError(f"the cluster lost it ({future.status})")
             future.release()
+            if isinstance(error, (UnitTimeout, UnitFailed)):
+                tried[k].append(error.worker)
+                if len(tried[k]) <= RETRIES:
+                    again = submit(k)
+                    futures[again] = k
+                    pending.add(again)
+                    continue
+            running = {w: len(keys) for w, keys in client.processing().items()} \
+                if bar.bar is not None else {}
+            if error is None:
+                on_result(k, result, None)
+                bar.step(result.get("worker") if isinstance(result, dict) else None, False,
+                         running)
+            else:
+                tries = f" ({len(tried[k])} tries: {', '.join(w or '?' for w in tried[k])})" \
+                    if tried[k] else ""
+                on_result(k, None, f"{units[k].label}: {failure_text(error)}{tries}")
+                bar.step(None, True, running)
     finally:
         bar.close()
 

@@ -101,9 +101,12 @@ def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=N
     return summarize(rows, settings, start=start, skipped=skipped, command=command)
 
 
-def render_still(client, scene, options, model, *, progress: bool = False):
+def render_still(client, scene, options, model, *, progress: bool = False,
+                 robust: bool = False, timeout: float | None = None):
     """The still ``scene`` (compiled here as ``model``) traced in bands on the cluster:
-    (linear image (H, W, 3), stats), equal to the single-process render."""
+    (linear image (H, W, 3), stats), equal to the single-process render.
+
+    ``robust``: ``--robust-isosurfaces``; ``timeout``: each band's time limit in seconds."""
     rows = band_rows(options.height) if splittable(model) else [(0, options.height)]
     bands, problems, stats = [None] * len(rows), [], {"rays": 0, "supersampled_pixels": 0}
 
@@ -118,7 +121,8 @@ def render_still(client, scene, options, model, *, progress: bool = False):
             stats[key] += result["stats"][key]
 
     start = time.perf_counter()
-    work = [Unit(f"rows {a}-{b - 1}", units.band, (options, a, b)) for a, b in rows]
+    work = [Unit(f"rows {a}-{b - 1}", units.band, (options, a, b, robust), timeout)
+            for a, b in rows]
     run_units(client, work, arrived, shared=pack(scene, options), progress=progress, desc="bands")
     if problems:
         raise ClusterError(problems[0])
@@ -127,12 +131,14 @@ def render_still(client, scene, options, model, *, progress: bool = False):
     return assemble(model, bands), stats
 
 
-def render_frames(client, scene, frame_options: list, on_frame, *, progress: bool = False) -> None:
+def render_frames(client, scene, frame_options: list, on_frame, *, progress: bool = False,
+                  robust: bool = False, timeout: float | None = None) -> None:
     """Scene ``scene`` rendered at each of ``frame_options``, one unit per frame;
     ``on_frame(k, linear image or None, stats or the error in one line)`` as each arrives.
 
     The scene's files travel once for all the frames.  An animation gives
     the options of its frame k (its clock, its size) and writes what comes back.
+    ``robust`` and ``timeout`` as for :func:`render_still`.
     """
     def arrived(k, result, error):
         if error is None and "error" in result:
@@ -142,6 +148,7 @@ def render_frames(client, scene, frame_options: list, on_frame, *, progress: boo
         else:
             on_frame(k, result["image"], result["stats"])
 
-    work = [Unit(f"frame {k}", units.frame, (o,)) for k, o in enumerate(frame_options)]
+    work = [Unit(f"frame {k}", units.frame, (o, robust), timeout)
+            for k, o in enumerate(frame_options)]
     run_units(client, work, arrived, shared=pack(scene, frame_options[0]), progress=progress,
               desc="frames")

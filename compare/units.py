@@ -95,32 +95,34 @@ def frame_clock(options: RenderOptions):
     return frame_plan.frames[0].clock if frame_plan.is_animation else STILL
 
 
-def band(bundle: SceneBundle, options: RenderOptions, first_row: int, last_row: int) -> dict:
+def band(bundle: SceneBundle, options: RenderOptions, first_row: int, last_row: int,
+         robust: bool = False) -> dict:
     """Rows ``first_row:last_row`` of the scene's still: ``{"band": (rows, W, 4) float64,
-    "stats", "worker"}``."""
+    "stats", "worker"}`` (``robust``: ``--robust-isosurfaces``)."""
     def render(model):
         pixels, stats = render_band(model, options.width, options.height, first_row, last_row,
                                     antialias=options.antialias_settings())
         return {"band": pixels, "stats": stats}
-    return _rendered(bundle, options, render)
+    return _rendered(bundle, options, render, robust)
 
 
-def frame(bundle: SceneBundle, options: RenderOptions) -> dict:
+def frame(bundle: SceneBundle, options: RenderOptions, robust: bool = False) -> dict:
     """The scene's whole image at ``options``, in one process: ``{"image": linear (H, W, 3),
-    "stats", "worker"}``."""
+    "stats", "worker"}`` (``robust``: ``--robust-isosurfaces``)."""
     def render(model):
         image, stats = render_image(model, options.width, options.height, workers=1,
                                     antialias=options.antialias_settings())
         return {"image": image, "stats": stats}
-    return _rendered(bundle, options, render)
+    return _rendered(bundle, options, render, robust)
 
 
-def _rendered(bundle: SceneBundle, options: RenderOptions, render) -> dict:
+def _rendered(bundle: SceneBundle, options: RenderOptions, render, robust: bool) -> dict:
     """``render(model)``'s answer for the bundle's scene parsed at ``options`` (at its frame's
     clock), naming this worker; a scene error as ``{"error": FILE:LINE:COL message}``."""
     with unpacked(bundle) as here:
         try:
-            model = povc.load(here.scene, here.options(options), clock=frame_clock(options))
+            model = povc.load(here.scene, here.options(options), robust_isosurfaces=robust,
+                              clock=frame_clock(options))
         except sdl.SceneError as e:
             return {"error": here.restore(str(e)), "worker": worker_name()}
         return {**render(model), "worker": worker_name()}

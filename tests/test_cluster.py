@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import signal
+import time
 from pathlib import Path
 
 import numpy as np
@@ -195,6 +196,60 @@ def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypa
         there, here = (tmp_path / f"{name}{k}.png" for name in ("there", "here"))
         assert there.read_bytes() == here.read_bytes()
     assert (tmp_path / "here1.png").read_bytes() != (tmp_path / "here6.png").read_bytes()
+
+
+def test_robust_isosurfaces_travel_with_the_bands(client, tmp_path, monkeypatch):
+    """--robust-isosurfaces on a cluster: the bands' parse uses it too (scene 26 has holes
+    without it), and the picture is the local robust one."""
+    scene = str(SCENES / "26_iso_max_gradient.pov")
+    args = ["+W32", "+H140"]
+    files = {name: tmp_path / f"{name}.png" for name in ("there", "here", "plain")}
+    monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
+    assert cli.main(["render", scene, *args, "--robust-isosurfaces", "-o", str(files["there"])]) == 0
+    monkeypatch.delenv(cluster.ENVIRONMENT)
+    assert cli.main(["render", scene, *args, "--robust-isosurfaces", "-o", str(files["here"])]) == 0
+    assert cli.main(["render", scene, *args, "-o", str(files["plain"])]) == 0
+    assert files["there"].read_bytes() == files["here"].read_bytes()
+    assert files["here"].read_bytes() != files["plain"].read_bytes()
+
+
+def _hangs_the_first_time(marker: str) -> dict:
+    """A unit that hangs the first time it runs (the marker names the worker it hung on)."""
+    if not os.path.exists(marker):
+        Path(marker).write_text(cluster.worker_name())
+        time.sleep(600)
+    return {"worker": cluster.worker_name(), "answer": 7}
+
+
+def _hangs() -> dict:
+    time.sleep(600)
+
+
+def test_a_unit_past_its_time_limit_is_tried_on_the_other_worker_then_reported(client, tmp_path):
+    """A unit that hangs once is killed at its limit and finishes on the other worker; one that
+    always hangs is tried three times, on both workers, and reported as timed out."""
+    got = {}
+    start = time.monotonic()
+    marker = tmp_path / "marker"
+    units = [cluster.Unit("hangs once", _hangs_the_first_time, (str(marker),), timeout=2.0),
+             cluster.Unit("hangs", _hangs, timeout=1.0)]
+    cluster.run_units(client, units, lambda k, result, error: got.update({k: (result, error)}))
+    assert time.monotonic() - start < 30
+    result, error = got[0]
+    assert error is None and result["answer"] == 7
+    assert result["worker"] != marker.read_text()               # not where it hung
+    result, error = got[1]
+    assert result is None and error.startswith("hangs: ran past its time limit of 1s (3 tries: ")
+    assert all(w in error for w in client.scheduler_info()["workers"])
+
+
+def test_a_band_past_its_time_limit_is_one_line_and_exit_1(client, monkeypatch, capsys):
+    monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
+    code = cli.main(["render", str(SCENES / "01_sphere.pov"), "+W16", "+H12", "-F",
+                     "--unit-timeout", "0.001"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert len(err) == 1 and err[0].startswith("povc: rows 0-11: ran past its time limit of 0.001s")
 
 
 def _dies_the_first_time(marker: str) -> dict:
