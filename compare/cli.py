@@ -480,6 +480,7 @@ def cmd_diff(args) -> int:
 
 def cmd_suite(args, pov_args, opts) -> int:
     from .discover import distribution_root, distribution_scenes, find_scenes
+    from .live_report import LiveReport
     from .report import coverage_markdown, write_report
     from .suite import SuiteSettings, one_line, previous_rows, run_suite
 
@@ -516,14 +517,20 @@ def cmd_suite(args, pov_args, opts) -> int:
                              use_cache=not args.no_cache, progress=True, cluster=cluster,
                              animation_frames=args.animation_frames or 1)
     previous = previous_rows(report) if args.resume else None
-    if cluster:
-        from .cluster_jobs import run_suite as run_on_cluster
-        with connected(cluster) as client:
-            summary = run_on_cluster(client, entries, settings, skipped=skipped,
-                                     command=["povc", *sys.argv[1:]], previous=previous)
-    else:
-        summary = run_suite(entries, settings, skipped=skipped, command=["povc", *sys.argv[1:]],
-                            previous=previous)
+    command = ["povc", *sys.argv[1:]]
+    live = LiveReport(settings, skipped=skipped, command=command)   # kept if interrupted
+    try:
+        if cluster:
+            from .cluster_jobs import run_suite as run_on_cluster
+            with connected(cluster) as client:
+                summary = run_on_cluster(client, entries, settings, skipped=skipped,
+                                         command=command, previous=previous, on_row=live.add)
+        else:
+            summary = run_suite(entries, settings, skipped=skipped, command=command,
+                                previous=previous, on_row=live.add)
+    except KeyboardInterrupt:
+        live.flush()
+        raise
     page = write_report(summary, report)
     if args.coverage_md:
         Path(args.coverage_md).write_text(coverage_markdown(summary))

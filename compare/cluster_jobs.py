@@ -2,9 +2,10 @@
 
 * :func:`run_suite`: one unit per scene (:func:`compare.units.suite_scene`);
   each row, its images and its reference's cache entry land in the
-  submitting machine's report folder and cache as they arrive, and the
-  report is rewritten every few seconds, so an interrupted run keeps what
-  finished.  The summary is the one :func:`compare.suite.run_suite` makes.
+  submitting machine's report folder and cache as they arrive, and each
+  row goes to ``on_row`` (:class:`compare.live_report.LiveReport`), so an
+  interrupted run keeps what finished.  The summary is the one
+  :func:`compare.suite.run_suite` makes.
 * :func:`render_still`: a still in bands of rows (:mod:`tracer.bands`),
   assembled bit for bit as a single-process render.
 * :func:`render_frames`: whole images at a list of options, one unit each --
@@ -22,11 +23,8 @@ from . import units
 from .bundle import BundleError, pack
 from .cluster import ClusterError, Unit, run_units
 from .povray import PovrayError, cache_entry, default_cache_dir
-from .report import write_report
 from .suite import SuiteSettings, planned, summarize
 from .units import CACHE_NAME
-
-REPORT_EVERY = 5.0   # seconds between rewrites of the report while a suite runs
 
 
 def _cached(scene: Path, options, settings: SuiteSettings) -> dict:
@@ -62,27 +60,33 @@ def _keep(result: dict, report: Path, cache_dir: Path | None) -> None:
 
 
 def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=None,
-              previous=None) -> dict:
-    """``compare.suite.run_suite`` on the cluster: one unit per scene, same summary."""
+              previous=None, on_row=None) -> dict:
+    """``compare.suite.run_suite`` on the cluster: one unit per scene, same summary;
+    ``on_row(index, row)`` as each row is final, as there."""
     start = time.perf_counter()
     report = Path(settings.report)
     plan = planned(entries, settings, previous)
     rows = [row for _, _, row, _ in plan]
     todo, work = [], []
+
+    def final(k):
+        if on_row is not None:
+            on_row(k, rows[k])
+
     for k, (entry, slug, row, options) in enumerate(plan):
         if row["verdict"] is not None:
+            final(k)
             continue
         try:
             bundle = pack(entry.path, options)
         except (BundleError, OSError) as e:
             row.update(verdict="error", message=str(e))
+            final(k)
             continue
         todo.append(k)
         work.append(Unit(entry.name, units.suite_scene,
                          (bundle, entry.name, slug, settings, options,
                           _cached(entry.path, options, settings))))
-    last = [time.monotonic()]
-
     def arrived(i, result, error):
         k = todo[i]
         if error is not None:
@@ -91,11 +95,7 @@ def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=N
             _keep(result, report, settings.cache_dir)
             rows[k] = result["row"]
             rows[k]["worker"] = result.get("worker")
-        if time.monotonic() - last[0] > REPORT_EVERY:
-            finished = [r for r in rows if r["verdict"] is not None]
-            write_report(summarize(finished, settings, start=start, skipped=skipped,
-                                   command=command), report)
-            last[0] = time.monotonic()
+        final(k)
 
     run_units(client, work, arrived, progress=settings.progress, desc="scenes")
     return summarize(rows, settings, start=start, skipped=skipped, command=command)

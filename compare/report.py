@@ -13,6 +13,7 @@ from __future__ import annotations
 
 import html
 import json
+import os
 from pathlib import Path
 
 # How each metric is headed and printed in the page.
@@ -229,7 +230,15 @@ def write_report(summary: dict, folder) -> Path:
     """Write ``summary.json`` and ``index.html`` into ``folder``; returns the page's path."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    (folder / "summary.json").write_text(json.dumps(summary, indent=1) + "\n")
+    _replace(folder / "summary.json", json.dumps(summary, indent=1) + "\n")
     page = folder / "index.html"
-    page.write_text(render_html(summary))
+    _replace(page, render_html(summary))
     return page
+
+
+def _replace(path: Path, text: str) -> None:
+    """``path`` holds ``text``, whole or not at all: a run interrupted while the report is
+    rewritten (as it is while a suite runs) leaves the previous one readable."""
+    part = path.with_name(f".{path.name}.{os.getpid()}")
+    part.write_text(text)
+    os.replace(part, path)

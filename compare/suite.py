@@ -301,8 +301,10 @@ class _Bar:
             self.bar.close()
 
 
-def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar) -> None:
-    """``work(scene, worker)`` for every scene, ``jobs`` at a time, one worker per thread."""
+def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar, done=None) -> None:
+    """``work(scene, worker)`` for every scene, ``jobs`` at a time, one worker per thread;
+    ``done(scene)`` as each ends.  An interrupt (Ctrl-C) drops the scenes not started and
+    stops the running ones' povc children, then goes on up."""
     local, workers, lock = threading.local(), [], threading.Lock()
 
     def run(scene):
@@ -318,9 +320,18 @@ def _in_parallel(scenes: list[_Scene], work, jobs: int, bar: _Bar) -> None:
 
     try:
         with ThreadPoolExecutor(max_workers=max(1, jobs)) as pool:
-            for done in as_completed([pool.submit(run, s) for s in scenes]):
-                s = done.result()
-                bar.step(f"{s.entry.name}: {s.row['verdict'] or 'parsed'}")
+            try:
+                for finished in as_completed([pool.submit(run, s) for s in scenes]):
+                    s = finished.result()
+                    bar.step(f"{s.entry.name}: {s.row['verdict'] or 'parsed'}")
+                    if done is not None:
+                        done(s)
+            except BaseException:
+                pool.shutdown(wait=False, cancel_futures=True)
+                with lock:
+                    for w in workers:
+                        w.interrupt()
+                raise
     finally:
         for w in workers:
             w.close()
@@ -387,7 +398,7 @@ def planned(entries: list[SceneEntry], settings: SuiteSettings, previous: dict |
 
 def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
               skipped: list[Skipped] = (), command: list[str] | None = None,
-              previous: dict | None = None) -> dict:
+              previous: dict | None = None, on_row=None) -> dict:
     """Run every scene; returns the summary (also what the report is made from).
 
     The summary holds ``scenes`` (one row per scene, in the given order:
@@ -395,25 +406,39 @@ def run_suite(entries: list[SceneEntry], settings: SuiteSettings, *,
     ``counts`` per verdict, ``coverage`` (see :func:`coverage`), ``skipped``,
     ``exit_status`` and the run's settings.  ``previous`` rows (an earlier
     run's, :func:`previous_rows`) are kept for the scenes they finished.
+    ``on_row(index, row)`` is called as each scene's row is final
+    (:class:`compare.live_report.LiveReport` writes the report from them).
     """
     start = time.perf_counter()
     settings = replace(settings, report=Path(settings.report))
     taken: set = set()
     scenes = [_Scene(e, _slug(e.name, taken)) for e in entries]
+    index = {id(s): k for k, s in enumerate(scenes)}
+
+    def final(scene):
+        if on_row is not None and scene.row["verdict"] is not None:
+            on_row(index[id(scene)], scene.row)
+
     for s in scenes:
         _plan(s, settings)
         _resume(s, previous)
+        final(s)
 
     todo = [s for s in scenes if s.row["verdict"] is None]
     bar = _Bar(settings.progress, len(todo), "parse")
-    _in_parallel(todo, lambda s, w: _povc_side(s, w, settings.povc_timeout, None),
-                 settings.jobs, bar)
-    bar.close()
+    try:
+        _in_parallel(todo, lambda s, w: _povc_side(s, w, settings.povc_timeout, None),
+                     settings.jobs, bar, final)
+    finally:
+        bar.close()
 
     todo = [s for s in scenes if s.row["verdict"] is None]
     bar = _Bar(settings.progress, len(todo), "render")
-    _in_parallel(todo, lambda s, w: _render_and_judge(s, w, settings), settings.jobs, bar)
-    bar.close()
+    try:
+        _in_parallel(todo, lambda s, w: _render_and_judge(s, w, settings), settings.jobs, bar,
+                     final)
+    finally:
+        bar.close()
 
     return summarize([s.row for s in scenes], settings, start=start, skipped=skipped,
                      command=command)

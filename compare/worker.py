@@ -147,6 +147,14 @@ class Worker:
         how = f"killed by signal {-code}" if code < 0 else f"exit status {code}"
         return f"povc worker died ({how})" + (": " + " | ".join(tail) if tail else "")
 
+    def interrupt(self) -> None:
+        """Kill the child and what it started, from any thread: a request waiting on it
+        ends as a :class:`WorkerCrash` (the suite was interrupted)."""
+        proc = self.proc
+        if proc is not None and proc.returncode is None:
+            with contextlib.suppress(ProcessLookupError, PermissionError):
+                os.killpg(proc.pid, signal.SIGKILL)
+
     def close(self) -> None:
         """Stop the child and everything it started."""
         if self.proc is not None:
