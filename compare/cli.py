@@ -2,6 +2,7 @@
 
     povc SCENE.pov|FILE.ini[Section] ... [+W640 +H480 +FN16 Width=640 ...]   (as povray)
     povc render  SCENE.pov [-o OUT] [+W640 +H480 +Ldir ...] [--cluster ADDR|local:N]
+                 [--unit-timeout S] [--resume]
     povc compare SCENE.pov [--out DIR] [--fail-pct P] [--warn-pct P] [+W...]
     povc diff    A.png B.png [--fail T] [--failpercent P] [--hardfail H]
                  [--warn T] [--warnpercent P] [--hardwarn H] [--out DIR]
@@ -78,6 +79,8 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("--cluster", metavar="ADDRESS", default=None,
                         help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
                              "or on N local workers (local:N); default $POVC_CLUSTER, else here")
+    render.add_argument("--resume", action="store_true",
+                        help="an animation: render only the frames whose files are not there")
     render.add_argument("--unit-timeout", type=float, default=UNIT_TIMEOUT, metavar="S",
                         help="on a cluster: a band's or frame's time limit, past which it is "
                              f"tried on another worker (default {UNIT_TIMEOUT:g}; 0: none)")
@@ -173,7 +176,7 @@ def main(argv=None) -> int:
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
                                                   robust_isosurfaces=False, cluster=None,
-                                                  unit_timeout=UNIT_TIMEOUT)
+                                                  unit_timeout=UNIT_TIMEOUT, resume=False)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -260,8 +263,9 @@ def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None, *,
     if cluster:
         from .cluster_jobs import render_still
         with connected(cluster) as client:
-            return render_still(client, scene, opts, model, progress=True, robust=robust,
-                                timeout=unit_timeout or None)
+            image, stats = render_still(client, scene, opts, model, progress=True,
+                                        robust=robust, timeout=unit_timeout or None)
+            return povc.finite_image(image), stats
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
     with _Progress() as progress:
@@ -313,43 +317,67 @@ def _write_linear(path: Path, image) -> None:
 def cmd_render(scene: Path, opts, args) -> int:
     """Render; ``-o`` names the file and its format by extension, otherwise the file is
     named and written as POV-Ray does (+O, +F; -F writes none).  An animation renders
-    every frame its options ask for, each a fresh parse at its clock, into numbered files."""
+    every frame its options ask for, each a fresh parse at its clock, into numbered files
+    (on a cluster a frame per unit; ``--resume``: not the frames whose files exist)."""
     if args.unit_timeout < 0:
         raise CliError("--unit-timeout needs 0 (no limit) or more seconds")
     frame_plan = animation.plan(opts.animation)
     if frame_plan.is_animation:
-        with _Progress(frames=len(frame_plan.frames)) as bar:
-            for index, frame in enumerate(frame_plan.frames):
+        frames = [f for f in frame_plan.frames if not (
+            args.resume and _frame_output(scene, opts, args, f, frame_plan, check=False)
+            .is_file())]
+        cluster = choose(None, args.cluster)
+        if cluster:
+            return _render_frames_on_cluster(scene, opts, args, frames, frame_plan, cluster)
+        with _Progress(frames=len(frames)) as bar:
+            for index, frame in enumerate(frames):
                 _render_frame(scene, opts, args, frame, frame_plan, bar, index)
         return 0
     return _render_frame(scene, opts, args, frame_plan.frames[0], frame_plan)
 
 
-def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0) -> int:
-    """Render one frame (a still image is one) and write it under its name."""
-    output = None
+def _frame_output(scene: Path, opts, args, frame, frame_plan, check: bool = True):
+    """The file a frame (a still image is one) is written to, or None (-F); ``check``:
+    refuse what cannot be written."""
     if args.output:
         output = Path(args.output)
         if args.output.endswith(("/", os.sep)) or output.is_dir():
             raise CliError(f"-o {args.output}: is a folder; name the image file, or give "
                            f"+O{args.output} to write the scene's name in it")
-        output = animation.numbered(output, output.suffix, frame.number, frame_plan.digits)
-    elif opts.output_to_file:
-        output = animation.numbered(outputs.output_path(opts, scene),
-                                    outputs.FILE_TYPES[opts.output_type].extension,
-                                    frame.number, frame_plan.digits)
+        return animation.numbered(output, output.suffix, frame.number, frame_plan.digits)
+    if not opts.output_to_file:
+        return None
+    output = animation.numbered(outputs.output_path(opts, scene),
+                                outputs.FILE_TYPES[opts.output_type].extension,
+                                frame.number, frame_plan.digits)
+    if check:
         try:
             outputs.check_writable(output)
         except OSError as e:
             raise CliError(str(e)) from None
+    return output
+
+
+def _frame_options(opts, frame):
+    """The options of one frame of an animation alone (a still's own), for a parse elsewhere
+    at its clock (compare.units.frame_clock)."""
+    return opts if frame.number is None else \
+        replace(opts, animation=animation.single_frame(opts.animation, frame.number))
+
+
+def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0) -> int:
+    """Render one frame (a still image is one) and write it under its name."""
+    output = _frame_output(scene, opts, args, frame, frame_plan)
     cluster = choose(None, args.cluster)
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
-    # the bands parse the scene again on the workers: at this frame alone (compare.units.frame_clock)
-    band_opts = opts if frame.number is None else \
-        replace(opts, animation=animation.single_frame(opts.animation, frame.number))
-    image, stats = _trace(model, band_opts, bar, index, scene, cluster,
-                          robust=args.robust_isosurfaces,
-                          unit_timeout=args.unit_timeout)
+    image, stats = _trace(model, _frame_options(opts, frame), bar, index, scene, cluster,
+                          robust=args.robust_isosurfaces, unit_timeout=args.unit_timeout)
+    _write_frame(output, image, stats, opts, args, frame)
+    return 0
+
+
+def _write_frame(output, image, stats, opts, args, frame) -> None:
+    """A rendered frame into its file (none for -F), and its line on stdout."""
     if args.output:
         _write_linear(output, image)
     elif output is not None:
@@ -363,6 +391,34 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
         if frame.number is not None else ""
     print(f"{which}{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "
           f"{stats['rays']} rays -> {output or 'no file (-F)'}")
+
+
+def _render_frames_on_cluster(scene: Path, opts, args, frames, frame_plan, cluster) -> int:
+    """An animation's frames on a cluster, a frame per unit, each written as it arrives; the
+    first failed frame's error (a scene error as FILE:LINE:COL) once the others are done."""
+    from .cluster_jobs import SceneErrorText, render_frames
+
+    for lib in opts.library_paths:
+        if not Path(lib).is_dir():
+            raise CliError(f"library path not found: {lib}")
+    outputs_ = [_frame_output(scene, opts, args, f, frame_plan) for f in frames]
+    failed = []
+
+    def arrived(k, image, stats):
+        if image is None:
+            failed.append(stats)
+            return
+        _write_frame(outputs_[k], povc.finite_image(image), stats, opts, args, frames[k])
+
+    if frames:
+        with connected(cluster) as client:
+            render_frames(client, scene, [_frame_options(opts, f) for f in frames], arrived,
+                          progress=True, robust=args.robust_isosurfaces,
+                          timeout=args.unit_timeout or None)
+    if failed:
+        if isinstance(failed[0], SceneErrorText):
+            raise LocatedError(str(failed[0]))
+        raise CliError(f"{failed[0]} ({len(failed)} of {len(frames)} frames failed)")
     return 0
 
 

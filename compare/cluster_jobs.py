@@ -8,8 +8,9 @@
   :func:`compare.suite.run_suite` makes.
 * :func:`render_still`: a still in bands of rows (:mod:`tracer.bands`),
   assembled bit for bit as a single-process render.
-* :func:`render_frames`: whole images at a list of options, one unit each --
-  the hook for animation: frame k is the scene at frame k's options.
+* :func:`render_frames`: whole images at a list of options, one unit each:
+  an animation's frames (``povc render`` of an animation on a cluster),
+  frame k the scene at frame k's options.
 """
 from __future__ import annotations
 
@@ -131,10 +132,16 @@ def render_still(client, scene, options, model, *, progress: bool = False,
     return assemble(model, bands), stats
 
 
+class SceneErrorText(str):
+    """A unit's answer that the scene itself is in error (``FILE:LINE:COL: message``, the
+    submitter's paths), as opposed to the cluster failing to run it."""
+
+
 def render_frames(client, scene, frame_options: list, on_frame, *, progress: bool = False,
                   robust: bool = False, timeout: float | None = None) -> None:
     """Scene ``scene`` rendered at each of ``frame_options``, one unit per frame;
-    ``on_frame(k, linear image or None, stats or the error in one line)`` as each arrives.
+    ``on_frame(k, linear image or None, stats or the error in one line)`` as each arrives
+    (a :class:`SceneErrorText` when the scene is in error).
 
     The scene's files travel once for all the frames.  An animation gives
     the options of its frame k (its clock, its size) and writes what comes back.
@@ -142,7 +149,7 @@ def render_frames(client, scene, frame_options: list, on_frame, *, progress: boo
     """
     def arrived(k, result, error):
         if error is None and "error" in result:
-            error = result["error"]
+            error = SceneErrorText(result["error"])
         if error is not None:
             on_frame(k, None, error)
         else:

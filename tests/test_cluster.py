@@ -184,8 +184,9 @@ def test_povc_commands_on_a_running_scheduler(client, tmp_path, monkeypatch, cap
 
 
 def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypatch, capsys):
-    """``povc render`` of a 6-frame animation on a cluster (two bands a frame): each frame's bands
-    parsed at its own clock, every frame the local one bit for bit."""
+    """``povc render`` of a 6-frame animation on a cluster (a frame per unit, each parsed at
+    its own clock): every frame the local one bit for bit; ``--resume`` renders only the
+    frames whose files are missing."""
     scene = SCENES / "76_animation.pov"
     args = ["+W24", "+H140", "+KFI1", "+KFF6"]
     monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
@@ -196,6 +197,24 @@ def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypa
         there, here = (tmp_path / f"{name}{k}.png" for name in ("there", "here"))
         assert there.read_bytes() == here.read_bytes()
     assert (tmp_path / "here1.png").read_bytes() != (tmp_path / "here6.png").read_bytes()
+    for k in (2, 5):
+        (tmp_path / f"there{k}.png").unlink()
+    capsys.readouterr()
+    assert cli.main(["render", str(scene), *args, "-o", str(tmp_path / "there.png"), "--resume",
+                     "--cluster", client.scheduler.address]) == 0
+    assert sorted(line.split()[1] for line in capsys.readouterr().out.splitlines()) == ["2", "5"]
+    for k in (2, 5):
+        assert (tmp_path / f"there{k}.png").read_bytes() == (tmp_path / f"here{k}.png").read_bytes()
+
+
+def test_a_scene_error_in_an_animation_on_the_cluster_is_located(client, tmp_path, capsys):
+    bad = tmp_path / "bad.pov"
+    bad.write_text("camera { location <0, 0, -3> look_at 0 }\n"
+                   "#if (frame_number = 2) sphere { 0, 1 pigment { rgb 1 } #end\n")
+    code = cli.main(["render", str(bad), "+W16", "+H12", "+KFI1", "+KFF2", "-F",
+                     "--cluster", client.scheduler.address])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1 and len(err) == 1 and err[0].startswith(f"{bad}:")
 
 
 def test_robust_isosurfaces_travel_with_the_bands(client, tmp_path, monkeypatch):
