@@ -587,6 +587,8 @@ def cmd_suite(args, pov_args, opts) -> int:
     except KeyboardInterrupt:
         live.flush()
         raise
+    finally:
+        live.close()
     page = write_report(summary, report)
     if args.coverage_md:
         Path(args.coverage_md).write_text(coverage_markdown(summary))

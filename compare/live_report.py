@@ -7,8 +7,8 @@ row to :meth:`LiveReport.add` once it is final; the report folder's
 the suite's order, rewritten as rows arrive -- but never taking more than
 :data:`WRITE_SHARE` of the run's time (a suite of thousands of scenes
 rewrites a long page: then a timer writes the rows that came meanwhile
-once that is due) -- and on :meth:`LiveReport.flush` (an interrupt).  ``--resume`` reads that summary
-like a finished run's.
+once that is due) -- and on :meth:`LiveReport.flush` (an interrupt).
+``--resume`` reads that summary like a finished run's.
 """
 from __future__ import annotations
 
@@ -55,6 +55,14 @@ class LiveReport:
         """Write the report of the rows kept so far, now (nothing new: nothing written)."""
         with self.lock:
             self._write()
+
+    def close(self) -> None:
+        """Write no more (the run's own report follows): a pending timer is cancelled."""
+        with self.lock:
+            if self.timer is not None:
+                self.timer.cancel()
+                self.timer = None
+            self.dirty = False
 
     def _write(self) -> None:
         if self.timer is not None:

@@ -14,6 +14,7 @@ from __future__ import annotations
 import html
 import json
 import os
+import threading
 from pathlib import Path
 
 # How each metric is headed and printed in the page.
@@ -239,6 +240,6 @@ def write_report(summary: dict, folder) -> Path:
 def _replace(path: Path, text: str) -> None:
     """``path`` holds ``text``, whole or not at all: a run interrupted while the report is
     rewritten (as it is while a suite runs) leaves the previous one readable."""
-    part = path.with_name(f".{path.name}.{os.getpid()}")
+    part = path.with_name(f".{path.name}.{os.getpid()}.{threading.get_ident()}")
     part.write_text(text)
     os.replace(part, path)
