@@ -80,7 +80,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
                              "or on N local workers (local:N); default $POVC_CLUSTER, else here")
     render.add_argument("--resume", action="store_true",
-                        help="an animation: render only the frames whose files are not there")
+                        help="an animation: render only the frames whose files are not there; "
+                             "a still on a cluster: trace only the bands not kept from the "
+                             "interrupted run (in OUTPUT.bands/)")
     render.add_argument("--unit-timeout", type=float, default=UNIT_TIMEOUT, metavar="S",
                         help="on a cluster: a band's or frame's time limit, past which it is "
                              f"tried on another worker (default {UNIT_TIMEOUT:g}; 0: none)")
@@ -255,16 +257,19 @@ def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
 
 
 def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None, *,
-           robust: bool = False, unit_timeout: float = 0):
+           robust: bool = False, unit_timeout: float = 0, output=None, resume: bool = False):
     """Trace a compiled scene: (linear image, stats), with a progress bar on a terminal
     (``bar``: an animation's bar over all its frames, at frame ``index``); on a cluster
     (``cluster`` names it) in bands of rows, each parsed there again (``robust``:
-    --robust-isosurfaces) and given ``unit_timeout`` seconds (0: no limit)."""
+    --robust-isosurfaces) and given ``unit_timeout`` seconds (0: no limit), kept beside
+    ``output`` until the image is whole (``resume``: those kept are not traced again)."""
     if cluster:
         from .cluster_jobs import render_still
+        keep = None if output is None else output.with_name(output.name + ".bands")
         with connected(cluster) as client:
             image, stats = render_still(client, scene, opts, model, progress=True,
-                                        robust=robust, timeout=unit_timeout or None)
+                                        robust=robust, timeout=unit_timeout or None,
+                                        keep=keep, resume=resume)
             return povc.finite_image(image), stats
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
@@ -318,7 +323,8 @@ def cmd_render(scene: Path, opts, args) -> int:
     """Render; ``-o`` names the file and its format by extension, otherwise the file is
     named and written as POV-Ray does (+O, +F; -F writes none).  An animation renders
     every frame its options ask for, each a fresh parse at its clock, into numbered files
-    (on a cluster a frame per unit; ``--resume``: not the frames whose files exist)."""
+    (on a cluster a frame per unit; ``--resume``: not the frames whose files exist, and of a
+    still on a cluster not the bands an interrupted run kept)."""
     if args.unit_timeout < 0:
         raise CliError("--unit-timeout needs 0 (no limit) or more seconds")
     frame_plan = animation.plan(opts.animation)
@@ -371,7 +377,8 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
     cluster = choose(None, args.cluster)
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
     image, stats = _trace(model, _frame_options(opts, frame), bar, index, scene, cluster,
-                          robust=args.robust_isosurfaces, unit_timeout=args.unit_timeout)
+                          robust=args.robust_isosurfaces, unit_timeout=args.unit_timeout,
+                          output=output, resume=args.resume)
     _write_frame(output, image, stats, opts, args, frame)
     return 0
 

@@ -7,7 +7,8 @@
   interrupted run keeps what finished.  The summary is the one
   :func:`compare.suite.run_suite` makes.
 * :func:`render_still`: a still in bands of rows (:mod:`tracer.bands`),
-  assembled bit for bit as a single-process render.
+  assembled bit for bit as a single-process render; the bands that came
+  back can be kept on disk for ``--resume`` (:mod:`compare.band_store`).
 * :func:`render_frames`: whole images at a list of options, one unit each:
   an animation's frames (``povc render`` of an animation on a cluster),
   frame k the scene at frame k's options.
@@ -21,6 +22,7 @@ from pathlib import Path
 from tracer.bands import assemble, band_rows, splittable
 
 from . import units
+from .band_store import BandStore, fingerprint
 from .bundle import BundleError, pack
 from .cluster import ClusterError, Unit, run_units
 from .povray import PovrayError, cache_entry, default_cache_dir
@@ -103,33 +105,53 @@ def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=N
 
 
 def render_still(client, scene, options, model, *, progress: bool = False,
-                 robust: bool = False, timeout: float | None = None):
+                 robust: bool = False, timeout: float | None = None,
+                 keep: Path | None = None, resume: bool = False):
     """The still ``scene`` (compiled here as ``model``) traced in bands on the cluster:
     (linear image (H, W, 3), stats), equal to the single-process render.
 
-    ``robust``: ``--robust-isosurfaces``; ``timeout``: each band's time limit in seconds."""
+    ``robust``: ``--robust-isosurfaces``; ``timeout``: each band's time limit in seconds;
+    ``keep``: a folder the bands are kept in as they come (:mod:`compare.band_store`) until
+    the image is whole; ``resume``: the bands kept there by the same job are not traced again."""
     rows = band_rows(options.height) if splittable(model) else [(0, options.height)]
     bands, problems, stats = [None] * len(rows), [], {"rays": 0, "supersampled_pixels": 0}
+    bundle = pack(scene, options)
+    store = None if keep is None else BandStore(keep, fingerprint(bundle, options, robust))
 
-    def arrived(k, result, error):
+    def add(k, band, band_stats):
+        bands[k] = band
+        for key in stats:
+            stats[key] += int(band_stats[key])
+
+    if store is not None:
+        for k, (band, band_stats) in store.finished(rows, resume).items():
+            add(k, band, band_stats)
+    todo = [k for k in range(len(rows)) if bands[k] is None]
+
+    def arrived(i, result, error):
         if error is None and "error" in result:
             error = result["error"]
         if error is not None:
             problems.append(error)
             return
-        bands[k] = result["band"]
-        for key in stats:
-            stats[key] += result["stats"][key]
+        k = todo[i]
+        add(k, result["band"], result["stats"])
+        if store is not None:
+            store.keep(*rows[k], result["band"], {key: int(result["stats"][key]) for key in stats})
 
     start = time.perf_counter()
-    work = [Unit(f"rows {a}-{b - 1}", units.band, (options, a, b, robust), timeout)
-            for a, b in rows]
-    run_units(client, work, arrived, shared=pack(scene, options), progress=progress, desc="bands")
+    work = [Unit(f"rows {rows[k][0]}-{rows[k][1] - 1}", units.band,
+                 (options, *rows[k], robust), timeout) for k in todo]
+    if work:
+        run_units(client, work, arrived, shared=bundle, progress=progress, desc="bands")
     if problems:
         raise ClusterError(problems[0])
     stats.update(width=options.width, height=options.height, bands=len(rows),
-                 seconds=time.perf_counter() - start)
-    return assemble(model, bands), stats
+                 bands_kept=len(rows) - len(todo), seconds=time.perf_counter() - start)
+    image = assemble(model, bands)
+    if store is not None:
+        store.remove()
+    return image, stats
 
 
 class SceneErrorText(str):

@@ -15,6 +15,7 @@ import numpy as np
 import pytest
 
 from compare import cli, cluster, cluster_jobs
+from compare.band_store import BandStore, fingerprint
 from compare.bundle import BundleError, SceneBundle, pack, unpacked
 from compare.discover import SceneEntry
 from compare.options import parse
@@ -130,6 +131,33 @@ def test_banded_still_on_the_cluster_is_the_local_render(client):
     assert image.dtype == whole.dtype and np.array_equal(image, whole)
 
 
+def test_a_banded_still_resumes_from_the_bands_an_interrupted_run_kept(client, tmp_path):
+    """--resume: a band kept by the same job is taken as it is (here made black, to see it is
+    not traced again); without --resume, or for another job, every band is traced."""
+    scene = SCENES / "61_area_lights.pov"
+    opts = parse(["+W32", "+H300"])
+    model = load(scene, opts)
+    whole, _ = render_image(model, 32, 300, workers=1)
+    keep = tmp_path / "still.png.bands"
+
+    def interrupted_run(job_opts):
+        store = BandStore(keep, fingerprint(pack(scene, job_opts), job_opts, False))
+        store.finished(band_rows(300), resume=False)
+        store.keep(128, 256, np.zeros((128, 32, 4)), {"rays": 5, "supersampled_pixels": 0})
+
+    interrupted_run(opts)
+    image, stats = cluster_jobs.render_still(client, scene, opts, model, keep=keep, resume=True)
+    assert stats["bands_kept"] == 1 and stats["bands"] == 3
+    assert not image[128:256].any()
+    assert np.array_equal(image[:128], whole[:128]) and np.array_equal(image[256:], whole[256:])
+    assert not keep.exists()                                    # the image is whole: gone
+    for again, resume in ((opts, False), (parse(["+W32", "+H300", "+A0.3"]), True)):
+        interrupted_run(again)
+        image, stats = cluster_jobs.render_still(client, scene, opts, model, keep=keep,
+                                                 resume=resume)
+        assert stats["bands_kept"] == 0 and np.array_equal(image, whole)
+
+
 def test_frames_on_the_cluster_are_the_local_renders(client):
     """The animation hook: a frame per unit, each equal to its render here."""
     scene = SCENES / "10_include.pov"
@@ -178,6 +206,7 @@ def test_povc_commands_on_a_running_scheduler(client, tmp_path, monkeypatch, cap
     assert summary["scenes"][0]["worker"] in client.scheduler_info()["workers"]
     there, here = tmp_path / "there.png", tmp_path / "here.png"
     assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(there)]) == 0
+    assert not (tmp_path / "there.png.bands").exists()          # kept only until the image is whole
     monkeypatch.delenv(cluster.ENVIRONMENT)
     assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(here)]) == 0
     assert there.read_bytes() == here.read_bytes()
