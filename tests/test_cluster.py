@@ -8,6 +8,7 @@ from __future__ import annotations
 import json
 import os
 import signal
+import threading
 import time
 from pathlib import Path
 
@@ -298,6 +299,38 @@ def test_a_band_past_its_time_limit_is_one_line_and_exit_1(client, monkeypatch, 
     err = capsys.readouterr().err.strip().splitlines()
     assert code == 1
     assert len(err) == 1 and err[0].startswith("povc: rows 0-11: ran past its time limit of 0.001s")
+
+
+def _sleeps(seconds: float) -> dict:
+    time.sleep(seconds)
+    return {"worker": cluster.worker_name(), "pid": os.getpid()}
+
+
+def test_a_worker_killed_mid_run_loses_no_unit(client):
+    """Six one-second units (time-limited: each in a child of its worker) on two workers; one
+    worker is killed while it runs them: every unit still comes back, none is reported lost."""
+    got, errors = {}, []
+    pids = client.run(os.getpid)
+    victim = sorted(pids.values())[0]
+
+    def arrived(k, result, error):
+        if error:
+            errors.append(error)
+        else:
+            got[k] = result
+
+    def kill_soon():
+        time.sleep(1.5)
+        os.kill(victim, signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_soon)
+    killer.start()
+    cluster.run_units(client, [cluster.Unit(f"u{k}", _sleeps, (1.0,), timeout=60.0)
+                               for k in range(6)], arrived)
+    killer.join()
+    assert not errors and sorted(got) == list(range(6))
+    client.wait_for_workers(2, timeout=60)                      # the nanny started another
+    assert victim not in client.run(os.getpid).values()         # the worker did die
 
 
 def _dies_the_first_time(marker: str) -> dict:
