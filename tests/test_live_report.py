@@ -71,8 +71,10 @@ def test_an_interrupted_local_suite_keeps_what_finished_and_resumes(tmp_path):
     scenes = [str(SCENES / "01_sphere.pov"), str(SCENES / "04_checker.pov"), str(slow)]
     args = ["suite", *scenes, "+W32", "+H24", "--jobs", "2", "--report", str(report)]
     env = dict(os.environ, PYTHONPATH=str(ROOT))
+    # SIGINT as a terminal sends it (a shell's background job would have it ignored)
     run = subprocess.Popen([sys.executable, "-m", "compare.cli", *args], cwd=ROOT, env=env,
-                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+                           stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True,
+                           preexec_fn=lambda: signal.signal(signal.SIGINT, signal.SIG_DFL))
     try:
         deadline = time.monotonic() + 120
         while len(_scenes(report)) < 2 and run.poll() is None and time.monotonic() < deadline:
