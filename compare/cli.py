@@ -77,8 +77,9 @@ def build_parser() -> argparse.ArgumentParser:
                         help="find isosurface roots by interval arithmetic (no holes, "
                              "whatever max_gradient says)")
     render.add_argument("--cluster", metavar="ADDRESS", default=None,
-                        help="trace the image in bands of rows on a Dask scheduler at ADDRESS, "
-                             "or on N local workers (local:N); default $POVC_CLUSTER, else here")
+                        help="trace the image in bands of rows (an animation: a frame each) on a "
+                             "Dask scheduler at ADDRESS, or on N local workers (local:N); "
+                             "default $POVC_CLUSTER, else here")
     render.add_argument("--resume", action="store_true",
                         help="an animation: render only the frames whose files are not there; "
                              "a still on a cluster: trace only the bands not kept from the "
