@@ -8,12 +8,15 @@ from __future__ import annotations
 import json
 import os
 import signal
+import threading
+import time
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 from compare import cli, cluster, cluster_jobs
+from compare.band_store import BandStore, fingerprint
 from compare.bundle import BundleError, SceneBundle, pack, unpacked
 from compare.discover import SceneEntry
 from compare.options import parse
@@ -129,6 +132,33 @@ def test_banded_still_on_the_cluster_is_the_local_render(client):
     assert image.dtype == whole.dtype and np.array_equal(image, whole)
 
 
+def test_a_banded_still_resumes_from_the_bands_an_interrupted_run_kept(client, tmp_path):
+    """--resume: a band kept by the same job is taken as it is (here made black, to see it is
+    not traced again); without --resume, or for another job, every band is traced."""
+    scene = SCENES / "61_area_lights.pov"
+    opts = parse(["+W32", "+H300"])
+    model = load(scene, opts)
+    whole, _ = render_image(model, 32, 300, workers=1)
+    keep = tmp_path / "still.png.bands"
+
+    def interrupted_run(job_opts):
+        store = BandStore(keep, fingerprint(pack(scene, job_opts), job_opts, False))
+        store.finished(band_rows(300), resume=False)
+        store.keep(128, 256, np.zeros((128, 32, 4)), {"rays": 5, "supersampled_pixels": 0})
+
+    interrupted_run(opts)
+    image, stats = cluster_jobs.render_still(client, scene, opts, model, keep=keep, resume=True)
+    assert stats["bands_kept"] == 1 and stats["bands"] == 3
+    assert not image[128:256].any()
+    assert np.array_equal(image[:128], whole[:128]) and np.array_equal(image[256:], whole[256:])
+    assert not keep.exists()                                    # the image is whole: gone
+    for again, resume in ((opts, False), (parse(["+W32", "+H300", "+A0.3"]), True)):
+        interrupted_run(again)
+        image, stats = cluster_jobs.render_still(client, scene, opts, model, keep=keep,
+                                                 resume=resume)
+        assert stats["bands_kept"] == 0 and np.array_equal(image, whole)
+
+
 def test_frames_on_the_cluster_are_the_local_renders(client):
     """The animation hook: a frame per unit, each equal to its render here."""
     scene = SCENES / "10_include.pov"
@@ -177,14 +207,16 @@ def test_povc_commands_on_a_running_scheduler(client, tmp_path, monkeypatch, cap
     assert summary["scenes"][0]["worker"] in client.scheduler_info()["workers"]
     there, here = tmp_path / "there.png", tmp_path / "here.png"
     assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(there)]) == 0
+    assert not (tmp_path / "there.png.bands").exists()          # kept only until the image is whole
     monkeypatch.delenv(cluster.ENVIRONMENT)
     assert cli.main(["render", str(SCENES / "demo.pov"), "+W40", "+H140", "+A0.3", "-o", str(here)]) == 0
     assert there.read_bytes() == here.read_bytes()
 
 
 def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypatch, capsys):
-    """``povc render`` of a 6-frame animation on a cluster (two bands a frame): each frame's bands
-    parsed at its own clock, every frame the local one bit for bit."""
+    """``povc render`` of a 6-frame animation on a cluster (a frame per unit, each parsed at
+    its own clock): every frame the local one bit for bit; ``--resume`` renders only the
+    frames whose files are missing."""
     scene = SCENES / "76_animation.pov"
     args = ["+W24", "+H140", "+KFI1", "+KFF6"]
     monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
@@ -195,6 +227,110 @@ def test_an_animation_on_the_cluster_is_the_local_one(client, tmp_path, monkeypa
         there, here = (tmp_path / f"{name}{k}.png" for name in ("there", "here"))
         assert there.read_bytes() == here.read_bytes()
     assert (tmp_path / "here1.png").read_bytes() != (tmp_path / "here6.png").read_bytes()
+    for k in (2, 5):
+        (tmp_path / f"there{k}.png").unlink()
+    capsys.readouterr()
+    assert cli.main(["render", str(scene), *args, "-o", str(tmp_path / "there.png"), "--resume",
+                     "--cluster", client.scheduler.address]) == 0
+    assert sorted(line.split()[1] for line in capsys.readouterr().out.splitlines()) == ["2", "5"]
+    for k in (2, 5):
+        assert (tmp_path / f"there{k}.png").read_bytes() == (tmp_path / f"here{k}.png").read_bytes()
+
+
+def test_a_scene_error_in_an_animation_on_the_cluster_is_located(client, tmp_path, capsys):
+    bad = tmp_path / "bad.pov"
+    bad.write_text("camera { location <0, 0, -3> look_at 0 }\n"
+                   "#if (frame_number = 2) sphere { 0, 1 pigment { rgb 1 } #end\n")
+    code = cli.main(["render", str(bad), "+W16", "+H12", "+KFI1", "+KFF2", "-F",
+                     "--cluster", client.scheduler.address])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1 and len(err) == 1 and err[0].startswith(f"{bad}:")
+
+
+def test_robust_isosurfaces_travel_with_the_bands(client, tmp_path, monkeypatch):
+    """--robust-isosurfaces on a cluster: the bands' parse uses it too (scene 26 has holes
+    without it), and the picture is the local robust one."""
+    scene = str(SCENES / "26_iso_max_gradient.pov")
+    args = ["+W32", "+H140"]
+    files = {name: tmp_path / f"{name}.png" for name in ("there", "here", "plain")}
+    monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
+    assert cli.main(["render", scene, *args, "--robust-isosurfaces", "-o", str(files["there"])]) == 0
+    monkeypatch.delenv(cluster.ENVIRONMENT)
+    assert cli.main(["render", scene, *args, "--robust-isosurfaces", "-o", str(files["here"])]) == 0
+    assert cli.main(["render", scene, *args, "-o", str(files["plain"])]) == 0
+    assert files["there"].read_bytes() == files["here"].read_bytes()
+    assert files["here"].read_bytes() != files["plain"].read_bytes()
+
+
+def _hangs_the_first_time(marker: str) -> dict:
+    """A unit that hangs the first time it runs (the marker names the worker it hung on)."""
+    if not os.path.exists(marker):
+        Path(marker).write_text(cluster.worker_name())
+        time.sleep(600)
+    return {"worker": cluster.worker_name(), "answer": 7}
+
+
+def _hangs() -> dict:
+    time.sleep(600)
+
+
+def test_a_unit_past_its_time_limit_is_tried_on_the_other_worker_then_reported(client, tmp_path):
+    """A unit that hangs once is killed at its limit and finishes on the other worker; one that
+    always hangs is tried three times, on both workers, and reported as timed out."""
+    got = {}
+    start = time.monotonic()
+    marker = tmp_path / "marker"
+    units = [cluster.Unit("hangs once", _hangs_the_first_time, (str(marker),), timeout=2.0),
+             cluster.Unit("hangs", _hangs, timeout=1.0)]
+    cluster.run_units(client, units, lambda k, result, error: got.update({k: (result, error)}))
+    assert time.monotonic() - start < 30
+    result, error = got[0]
+    assert error is None and result["answer"] == 7
+    assert result["worker"] != marker.read_text()               # not where it hung
+    result, error = got[1]
+    assert result is None and error.startswith("hangs: ran past its time limit of 1s (3 tries: ")
+    assert all(w in error for w in client.scheduler_info()["workers"])
+
+
+def test_a_band_past_its_time_limit_is_one_line_and_exit_1(client, monkeypatch, capsys):
+    monkeypatch.setenv(cluster.ENVIRONMENT, client.scheduler.address)
+    code = cli.main(["render", str(SCENES / "01_sphere.pov"), "+W16", "+H12", "-F",
+                     "--unit-timeout", "0.001"])
+    err = capsys.readouterr().err.strip().splitlines()
+    assert code == 1
+    assert len(err) == 1 and err[0].startswith("povc: rows 0-11: ran past its time limit of 0.001s")
+
+
+def _sleeps(seconds: float) -> dict:
+    time.sleep(seconds)
+    return {"worker": cluster.worker_name(), "pid": os.getpid()}
+
+
+def test_a_worker_killed_mid_run_loses_no_unit(client):
+    """Six one-second units (time-limited: each in a child of its worker) on two workers; one
+    worker is killed while it runs them: every unit still comes back, none is reported lost."""
+    got, errors = {}, []
+    pids = client.run(os.getpid)
+    victim = sorted(pids.values())[0]
+
+    def arrived(k, result, error):
+        if error:
+            errors.append(error)
+        else:
+            got[k] = result
+
+    def kill_soon():
+        time.sleep(1.5)
+        os.kill(victim, signal.SIGKILL)
+
+    killer = threading.Thread(target=kill_soon)
+    killer.start()
+    cluster.run_units(client, [cluster.Unit(f"u{k}", _sleeps, (1.0,), timeout=60.0)
+                               for k in range(6)], arrived)
+    killer.join()
+    assert not errors and sorted(got) == list(range(6))
+    client.wait_for_workers(2, timeout=60)                      # the nanny started another
+    assert victim not in client.run(os.getpid).values()         # the worker did die
 
 
 def _dies_the_first_time(marker: str) -> dict:
