@@ -21,6 +21,7 @@ from sdl import limits as scene_limits
 from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
+from .render_area import RenderAreaError, render_area
 from .quality import refusal as quality_refusal
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
@@ -33,7 +34,9 @@ _SWITCH = re.compile(r"^([+-])([A-Za-z])(.*)$", re.DOTALL)
 FILE_TYPES = frozenset("NEHTCPBJ")
 
 # Switches passed to POV-Ray verbatim (canonical spelling); povc reads them too.
-PASS_THROUGH = {"Q", "R", "J"}
+PASS_THROUGH = {"Q", "R", "J", "AM", "AG", *"SC EC SR ER".split()}
+# The partial render switches (compare.render_area) and the INI keys of the same values.
+AREA_SWITCHES = {"SC": "start_column", "EC": "end_column", "SR": "start_row", "ER": "end_row"}
 
 _TRUE = {"on", "true", "yes", "1"}
 _FALSE = {"off", "false", "no", "0"}
@@ -42,13 +45,11 @@ _FALSE = {"off", "false", "no", "0"}
 _CLOCKLESS = "clockless animation (POV-Ray's experimental camera loop) is not implemented"
 _BOUNDING = "POV-Ray's bounding and render-order controls are not implemented in povc"
 REFUSED_SWITCHES = {
-    "AG": "antialias gamma is not implemented", "AM": None,  # AM: see _sampling_method
+    "AM": None,  # AM: see _Resolver.sampling_method
     "BM": _BOUNDING, "BS": _BOUNDING, "B": _BOUNDING, "MB": _BOUNDING, "RS": _BOUNDING,
     "RP": _BOUNDING, "SU": _BOUNDING, "UR": _BOUNDING, "UL": _BOUNDING, "UV": _BOUNDING,
     "UD": _BOUNDING, "HR": "high reproducibility mode is not implemented",
     "C": "continuing an interrupted render is not implemented",
-    "SC": "partial renders are not implemented", "EC": "partial renders are not implemented",
-    "SR": "partial renders are not implemented", "ER": "partial renders are not implemented",
     "KLA": _CLOCKLESS,
     "SP": "the preview mosaic is not implemented", "EP": "the preview mosaic is not implemented",
     "GI": "writing an INI file of the options is not implemented",
@@ -65,7 +66,8 @@ REFUSED_SWITCHES = {
     "V": "verbose messages are not implemented",
 }
 # Switches povc takes: their letters, longest first when matching.
-_KNOWN = ("WT", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
+_KNOWN = ("WT", "W", "H", "I", "O", "L", "AG", "A", "R", "J", "Q", "D", "F", "P", "G",
+          *AREA_SWITCHES)
 # Animation switches (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int),
                        "KI": ("initial_clock", float), "KF": ("final_clock", float),
@@ -77,7 +79,8 @@ _PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN) | set(_ANIMATION_SWITCHES
 _OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
                 "KLA", "UV", "UL", "UD"}
 # Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
-_VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", *_ANIMATION_SWITCHES}
+_VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", "AG", *AREA_SWITCHES,
+               *_ANIMATION_SWITCHES}
 
 # INI keys povc takes, as the handler that reads their value (see _Resolver).
 _KEYS = {
@@ -90,7 +93,8 @@ _KEYS = {
     "output_alpha": "output_alpha", "display": "display", "include_ini": "include_ini",
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
-    "display_gamma": "display_gamma",
+    "display_gamma": "display_gamma", "antialias_gamma": "aa_gamma",
+    **{key: "area" for key in AREA_SWITCHES.values()},
     # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
     # as povray.conf's [Permitted Paths] read* and read+write* entries (sdl/file_access.py)
     "read_path": "read_path", "write_path": "write_path",
@@ -113,14 +117,12 @@ REFUSED_KEYS = {k.lower(): why for why, keys in {
         "Render_Console Render_File Statistic_Console Statistic_File Warning_Console "
         "Warning_File Warning_Level Create_Ini Create_Histogram Histogram_Name "
         "Histogram_Grid_Size Histogram_Type"),
-    "antialias gamma is not implemented": "Antialias_Gamma",
     _BOUNDING: ("Bounding Bounding_Method Bounding_Threshold BSP_BaseAccessCost "
                 "BSP_ChildAccessCost BSP_ISectCost BSP_MaxDepth BSP_MissChance Light_Buffer "
                 "Remove_Bounds Render_Block_Size Render_Block_Step Render_Pattern Split_Unions "
                 "Vista_Buffer Draw_Vistas High_Reproducibility Max_Image_Buffer_Memory "
                 "Buffer_Output Buffer_Size"),
     _CLOCKLESS: "Clockless_Animation",
-    "partial renders are not implemented": "Start_Column Start_Row End_Column End_Row",
     "continuing an interrupted render is not implemented": "Continue_Trace",
     "output compression settings are not implemented": "Compression",
     "dithering is not implemented": "Dither Dither_Method",
@@ -174,14 +176,33 @@ class RenderOptions:
             return None
         from tracer.antialias import Antialias
 
-        depth, jitter = 3, 1.0
+        depth, jitter, method, gamma = 3, 1.0, 1, 2.5
         for token in self.extra:
             letter, value = token[1].upper(), token[2:]
-            if letter == "R" and token[0] == "+" and value:
+            if token[1:3].upper() == "AM":
+                method = max(0, min(2, int(token[3:])))      # POV-Ray clips it to 0-2
+            elif token[1:3].upper() == "AG":
+                gamma = float(token[3:])
+            elif letter == "R" and token[0] == "+" and value:
                 depth = max(1, min(9, int(float(value))))
             elif letter == "J":
                 jitter = 0.0 if token[0] == "-" else (float(value) if value else 1.0)
-        return Antialias(self.antialias, depth, jitter)
+        if method == 0:                                      # +AM0: no antialiasing
+            return None
+        return Antialias(self.antialias, depth, jitter, method, gamma)
+
+    def render_area(self):
+        """The pixels +SC +EC +SR +ER ask for (``compare.render_area.RenderArea``), None for
+        the whole image; raises OptionsError with POV-Ray's message where POV-Ray stops."""
+        values = {AREA_SWITCHES[t[1:3].upper()]: float(t[3:]) for t in self.extra
+                  if t[1:3].upper() in AREA_SWITCHES}
+        if not values:
+            return None
+        try:
+            return render_area(self.width, self.height, **values)
+        except RenderAreaError as e:
+            given = " ".join(t for t in self.extra if t[1:3].upper() in AREA_SWITCHES)
+            raise OptionsError(f"{given}: {e} (a {self.width}x{self.height} image)") from None
 
     @property
     def quality(self) -> int:
@@ -260,7 +281,9 @@ def parse(argv, *, defaults: RenderOptions | None = None) -> RenderOptions:
         resolver.token(token, None)
     if resolver.unknown:
         raise OptionsError("unknown POV-Ray option(s): " + " ".join(resolver.unknown))
-    return resolver.result()
+    options = resolver.result()
+    options.render_area()                    # POV-Ray's checks of a partial render, up front
+    return options
 
 
 class _Resolver:
@@ -351,7 +374,7 @@ class _Resolver:
         value = body[len(prefix):]
         at = f"{_at(where)}{token[:1 + len(prefix)]}"
         if prefix == "AM":
-            self.sampling_method(value, f"{at}{value}")
+            self.sampling_method(value, at)
             return
         if prefix in _OFF_IS_POVC and not on and not value:
             return
@@ -368,6 +391,10 @@ class _Resolver:
             if not value:
                 raise OptionsError(f"{at} needs a file or folder name")
             {"I": self.set_input, "O": self.set_output, "L": self.libs.append}[prefix](value)
+        elif prefix == "AG":
+            self.aa_gamma(value, at)
+        elif prefix in AREA_SWITCHES:
+            self.area(prefix, value, at)
         elif prefix == "A":
             if value:
                 self.aa_threshold = self.clipped(at, value)
@@ -441,9 +468,20 @@ class _Resolver:
         self.extra.append(f"+Q{level}")
 
     def sampling_method(self, value: str, at: str) -> None:
-        if value.strip() != "1":
-            raise OptionsError(f"{at}: only sampling method 1 (POV-Ray's default) is "
-                               "implemented; adaptive supersampling (+AM2) is not")
+        """+AM0 (no antialiasing), +AM1 or +AM2; POV-Ray clips other numbers into 0 to 2."""
+        self.extra.append(f"+AM{_int(at, value)}")
+
+    def aa_gamma(self, value: str, at: str) -> None:
+        """The gamma antialiasing compares colours at (a number; 0 compares them as light)."""
+        number = _number(at, value)
+        if number < 0:
+            raise OptionsError(f"{at}{value}: only a number from 0 up is implemented as the "
+                               "antialias gamma (not POV-Ray's named gamma types)")
+        self.extra.append(f"+AG{number:.17g}")
+
+    def area(self, prefix: str, value: str, at: str) -> None:
+        """A partial render's start or end column or row (compare.render_area)."""
+        self.extra.append(f"+{prefix}{_number(at, value):.17g}")
 
     def set_display(self, on: bool, value: str, at: str) -> None:
         if "=" in value:
@@ -553,7 +591,12 @@ class _Resolver:
         elif handler == "display_gamma":
             self.notes.append(f"{at}={value}: no display here; the file is the same")
         elif handler == "sampling_method":
-            self.sampling_method(value, f"{at}={value}")
+            self.sampling_method(value, f"{at}=")
+        elif handler == "aa_gamma":
+            self.aa_gamma(value, f"{at}=")
+        elif handler == "area":
+            self.area(next(p for p, k in AREA_SWITCHES.items() if k == key.lower()), value,
+                      f"{at}=")
         elif _bool(at, value):   # output_alpha, pause_when_done, verbose: off is povc's way
             why = {"output_alpha": "alpha output", "pause_when_done": "pausing when done",
                    "verbose": "verbose messages"}[handler]

@@ -102,8 +102,10 @@ def trace(model, options: RenderOptions, *, progress=None):
         # Importing the submodule tracer.render rebinds the package attribute
         # from the function to the module (reported to the tracer's owner).
         render = render.render_image
+    area = options.render_area()
     image, stats = render(model, options.width, options.height, progress=progress,
-                          antialias=options.antialias_settings())
+                          antialias=options.antialias_settings(),
+                          area=None if area is None else area.as_tuple())
     return finite_image(image), stats
 
 

@@ -30,8 +30,10 @@ ANTIALIAS_GAMMA = 2.5
 @dataclass(frozen=True)
 class Antialias:
     threshold: float = 0.3
-    depth: int = 3            # +R: samples per side of a refined pixel
+    depth: int = 3            # +R: samples per side of a refined pixel (method 2: splits + 1)
     jitter: float = 1.0       # 0 turns jitter off (-J)
+    method: int = 1           # +AM: 1 this module's, 2 tracer.adaptive_aa's
+    gamma: float = ANTIALIAS_GAMMA   # +AG: colours are compared as v^(1/gamma); 0: as light
 
 
 def sample_offsets(depth: int):
@@ -65,31 +67,40 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias):
     return total / (k + 1)
 
 
-def _distance(a, b, working_gamma=1.0):
-    g = lambda v: np.power(np.maximum(v, 0.0) ** working_gamma, 1.0 / ANTIALIAS_GAMMA)
+def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
+    """POV-Ray's antialiasing distance of colours (..., 4): the scene's working gamma undone,
+    red, green and blue encoded with ``aa_gamma`` (none when 0), plus the transmittance."""
+    exponent = 1.0 / aa_gamma if aa_gamma > 0 else 1.0
+    g = lambda v: np.power(np.maximum(v, 0.0) ** working_gamma, exponent)
     return np.abs(g(a[..., :3]) - g(b[..., :3])).sum(axis=-1) + np.abs(a[..., 3] - b[..., 3])
 
 
 def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,
-                image_height: int | None = None) -> int:
+                image_height: int | None = None, first_column: int = 0,
+                image_width: int | None = None, area_top: int = 0) -> int:
     """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined.
 
     ``image`` may be a band of a taller image (``image_height`` rows): its
     rows start at image row ``first_row``, a multiple of :data:`BLOCK`, and
     ``above`` holds the centre samples (W, 4) of the row above it.  Blocks
     decide alone, so a band refines its pixels as the whole image would.
+    A partial render's area (``+SC +SR``) is ``image``, its first column
+    ``first_column`` of an image ``image_width`` wide; its blocks start at
+    its first row ``area_top`` and column, as POV-Ray's do.
     """
     height, width = image.shape[:2]
     full_height = height if image_height is None else image_height
-    if first_row % BLOCK:
+    full_width = width if image_width is None else image_width
+    if (first_row - area_top) % BLOCK:
         raise ValueError(f"a band must start on a block row (a multiple of {BLOCK}), not {first_row}")
     # colours are compared as light: a scene's assumed_gamma is undone first
     wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
     rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
     # the row above and the column left of the image are traced like any block's borders
+    columns = np.arange(first_column, first_column + width, dtype=float)
     top = above if above is not None else trace_pixels(
-        ps, width, full_height, np.arange(width, dtype=float), np.full(width, first_row - 1.0))
-    left = trace_pixels(ps, width, full_height, np.full(height, -1.0), rows)
+        ps, full_width, full_height, columns, np.full(width, first_row - 1.0))
+    left = trace_pixels(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
     centre = np.zeros((height + 1, width + 1, 4))
     centre[1:, 1:] = image
     centre[0, 1:] = top
@@ -113,13 +124,14 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
         missing = np.array([p for p in np.unique(pixels) if p not in refined], dtype=np.int64)
         if len(missing):
             py, px = np.divmod(missing, width)
-            values = supersampled(ps, width, full_height, px.astype(float), (py + first_row).astype(float),
+            values = supersampled(ps, full_width, full_height, (px + first_column).astype(float),
+                                  (py + first_row).astype(float),
                                   image.reshape(-1, 4)[missing], aa)
             refined.update(zip(missing.tolist(), values))
 
     # first batch: every pixel that differs from a neighbour by centre samples alone, and those neighbours
-    d_left = _distance(centre[1:, 1:], centre[1:, :-1], wg) >= aa.threshold
-    d_top = _distance(centre[1:, 1:], centre[:-1, 1:], wg) >= aa.threshold
+    d_left = colour_distance(centre[1:, 1:], centre[1:, :-1], wg, aa.gamma) >= aa.threshold
+    d_top = colour_distance(centre[1:, 1:], centre[:-1, 1:], wg, aa.gamma) >= aa.threshold
     flagged = d_left | d_top
     guess = np.zeros((height, width), bool)
     guess |= flagged
@@ -135,8 +147,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
                 continue
             b = rows[live]
             here = cur[b, j, i]
-            differs_left = _distance(cur[b, j, i - 1], here, wg) >= aa.threshold
-            differs_top = _distance(cur[b, j - 1, i], here, wg) >= aa.threshold
+            differs_left = colour_distance(cur[b, j, i - 1], here, wg, aa.gamma) >= aa.threshold
+            differs_top = colour_distance(cur[b, j - 1, i], here, wg, aa.gamma) >= aa.threshold
             targets = []
             for dj, di, differs in ((0, -1, differs_left), (-1, 0, differs_top)):
                 sel = b[differs & ~done[b, j + dj, i + di]]

@@ -19,6 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from .adaptive_aa import adaptive_supersample
 from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile
@@ -242,8 +243,12 @@ def tiles(width: int, height: int, size: int):
 
 
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
-                 tile_size=None, antialias=None):
+                 tile_size=None, antialias=None, area=None):
     """Render ``scene``; returns (linear image (H, W, 3), stats).
+
+    ``area`` (first row, row past the last, first column, column past the
+    last) renders only those pixels of the image, the others black, as
+    POV-Ray's partial renders (``+SR +ER +SC +EC``) do.
 
     The image is traced in square tiles (coherent batches of rays cull the
     bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
@@ -258,7 +263,10 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     photons.prepare(ps)
     if tile_size is None:
         tile_size = scene_tile_size(scene)
-    jobs = tiles(width, height, tile_size)
+    top, bottom, left, right = (0, height, 0, width) if area is None else area
+    jobs = [(rows + top, cols + left) for rows, cols in tiles(right - left, bottom - top, tile_size)]
+    if antialias is not None and antialias.method == 2:
+        jobs = []                           # method 2 traces pixels' corners, not their centres
     workers = default_workers(width * height) if workers is None else workers
     forking = workers > 1 and len(jobs) > 1
     image = np.zeros((height, width, 4))
@@ -268,7 +276,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         nonlocal done
         done += pixels
         if progress is not None:
-            progress(done / (width * height))
+            progress(done / max(1, (right - left) * (bottom - top)))
 
     if forking and ps.path_tables is not None:
         # the kernel traces whole tiles and lets go of the GIL meanwhile: threads share the work
@@ -302,8 +310,16 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     stats = {"rays": ps.rays, "width": width, "height": height, "workers": workers,
              "compiled_primitives": 0 if ps.flat is None else ps.flat.count,
              "compiled_paths": ps.path_tables is not None}
-    if antialias is not None:
-        stats["supersampled_pixels"] = supersample(ps, image, antialias)
+    if antialias is not None and bottom > top and right > left:
+        inside = image[top:bottom, left:right]
+        if antialias.method == 2:
+            inside[:], stats["supersampled_pixels"] = adaptive_supersample(
+                ps, width, height, np.arange(top, bottom), np.arange(left, right), antialias)
+            count(inside.shape[0] * inside.shape[1])
+        else:
+            stats["supersampled_pixels"] = supersample(ps, inside, antialias, first_row=top,
+                                                       image_height=height, first_column=left,
+                                                       image_width=width, area_top=top)
         stats["rays"] = ps.rays
         ps.report_slopes()
     # the colour channels in memory of their own (one copy, or none when gamma made a new array)
