@@ -104,6 +104,9 @@ def run_suite(client, entries, settings: SuiteSettings, *, skipped=(), command=N
 def render_still(client, scene, options, model, *, progress: bool = False):
     """The still ``scene`` (compiled here as ``model``) traced in bands on the cluster:
     (linear image (H, W, 3), stats), equal to the single-process render."""
+    if options.render_area() is not None:
+        raise ClusterError("partial renders (+SC +EC +SR +ER) are not implemented on the "
+                           "cluster; render them on one machine")
     rows = band_rows(options.height) if splittable(model) else [(0, options.height)]
     bands, problems, stats = [None] * len(rows), [], {"rays": 0, "supersampled_pixels": 0}
 

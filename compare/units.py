@@ -109,8 +109,10 @@ def frame(bundle: SceneBundle, options: RenderOptions) -> dict:
     """The scene's whole image at ``options``, in one process: ``{"image": linear (H, W, 3),
     "stats", "worker"}``."""
     def render(model):
+        area = options.render_area()
         image, stats = render_image(model, options.width, options.height, workers=1,
-                                    antialias=options.antialias_settings())
+                                    antialias=options.antialias_settings(),
+                                    area=None if area is None else area.as_tuple())
         return {"image": image, "stats": stats}
     return _rendered(bundle, options, render)
 

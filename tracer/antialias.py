@@ -67,12 +67,24 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias):
     return total / (k + 1)
 
 
-def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
-    """POV-Ray's antialiasing distance of colours (..., 4): the scene's working gamma undone,
-    red, green and blue encoded with ``aa_gamma`` (none when 0), plus the transmittance."""
+def compared(colours, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
+    """Colours (..., 4) as antialiasing compares them: the scene's working gamma undone, red,
+    green and blue encoded with ``aa_gamma`` (none when 0), the transmittance as it is."""
     exponent = 1.0 / aa_gamma if aa_gamma > 0 else 1.0
-    g = lambda v: np.power(np.maximum(v, 0.0) ** working_gamma, exponent)
-    return np.abs(g(a[..., :3]) - g(b[..., :3])).sum(axis=-1) + np.abs(a[..., 3] - b[..., 3])
+    out = np.array(colours, dtype=float)
+    out[..., :3] = np.power(np.maximum(out[..., :3], 0.0) ** working_gamma, exponent)
+    return out
+
+
+def compared_distance(a, b):
+    """POV-Ray's antialiasing distance of two :func:`compared` colours: the sum of the
+    differences of red, green, blue and transmittance."""
+    return np.abs(a - b).sum(axis=-1)
+
+
+def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
+    """The antialiasing distance of colours (..., 4)."""
+    return compared_distance(compared(a, working_gamma, aa_gamma), compared(b, working_gamma, aa_gamma))
 
 
 def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,

@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 
+from .adaptive_aa import adaptive_supersample
 from .antialias import BLOCK, supersample
 from .image import display_linear
 from .integrator import render_tile
@@ -52,10 +53,15 @@ def render_band(scene: Scene, width: int, height: int, first_row: int, last_row:
     if ps.any_media and (first_row, last_row) != (0, height):
         raise ValueError("a scene with media is traced whole: its random samples depend on the batch")
     band = np.zeros((last_row - first_row, width, 4))
-    for rows, cols in tiles(width, last_row - first_row, scene_tile_size(scene)):
-        band[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = render_tile(
-            ps, width, height, (rows + first_row, cols))
     stats = {"rays": 0, "supersampled_pixels": 0}
+    if antialias is not None and antialias.method == 2:     # no pixel depends on another's
+        band[:], stats["supersampled_pixels"] = adaptive_supersample(
+            ps, width, height, np.arange(first_row, last_row), np.arange(width), antialias)
+        antialias = None
+    else:
+        for rows, cols in tiles(width, last_row - first_row, scene_tile_size(scene)):
+            band[rows[0]:rows[-1] + 1, cols[0]:cols[-1] + 1] = render_tile(
+                ps, width, height, (rows + first_row, cols))
     if antialias is not None:
         above = None
         if first_row > 0:
