@@ -8,9 +8,9 @@ value is a column or row number counted from 1, its fraction dropped
 (``+SC1.5`` is column 1).  POV-Ray writes the whole image, the pixels
 outside the area black.  An area that starts or ends outside the image
 (any negative value, or past the last column or row) stops the render with
-POV-Ray's message; an area that ends before it starts draws nothing, and
-POV-Ray runs out of memory once it ends a whole block (32 pixels, or the
-area's longer side when shorter) or more before its start.
+POV-Ray's message; an area that ends before it starts draws nothing, or
+makes POV-Ray run out of memory where its block count wraps around
+(:func:`_check_empty`).
 """
 from __future__ import annotations
 
@@ -77,9 +77,21 @@ def render_area(width: int, height: int, *, start_column: float = 1.0, start_row
         raise RenderAreaError("Invalid end column or row")
     columns, rows = right - left + 1, bottom - top + 1
     if columns <= 0 or rows <= 0:
-        longer = max(columns, rows)
-        block = RENDER_BLOCK if longer >= RENDER_BLOCK else longer
-        if block <= 0 or min(columns, rows) + block - 1 < 0:
-            raise RenderAreaError("Out of memory (the area ends a whole render block or more "
-                                  "before it starts)")
+        _check_empty(columns, rows)
     return RenderArea(top, top + max(rows, 0), left, left + max(columns, 0))
+
+
+def _check_empty(columns: int, rows: int) -> None:
+    """An area that ends before it starts: POV-Ray splits it into blocks in 32-bit unsigned
+    arithmetic; no block, and it draws nothing; a wrapped-around count, and it runs out of
+    memory (a block side of 0, where both sides are 0, divides by zero)."""
+    wrap = 2 ** 32
+    width, height = columns % wrap, rows % wrap
+    block = min(RENDER_BLOCK, max(width, height))
+    if block == 0:
+        raise RenderAreaError("the area has no columns and no rows (POV-Ray divides by zero)")
+    blocks_across = ((width + block - 1) % wrap) // block
+    blocks_down = ((height + block - 1) % wrap) // block
+    if blocks_across and blocks_down:
+        raise RenderAreaError("Out of memory (the area ends a whole render block or more "
+                              "before it starts)")
