@@ -16,7 +16,10 @@ and the medians are reported.  A *setting* is
   then ``#include`` the scene), the same file for both renderers.  Without
   ``--declare`` the defaults vary ``Accuracy`` (isosurface accuracy) and
   ``Max_Trace_Level``.  List the values from cheapest to best: the *last*
-  value is the quality the reference is rendered at.
+  value is the quality the reference is rendered at;
+* antialiasing switches, at the first resolution: each ``--antialias
+  SWITCHES`` (default: method 1, ``+A0.3``, and method 2, ``+A0.3 +AM2``),
+  given to both renderers alike.
 
 Every run is a fresh process, cold, as a user runs it: ``povray`` with the
 neutral configuration :mod:`compare.povray` uses for references (its own
@@ -81,7 +84,7 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .options import RenderOptions
+from .options import RenderOptions, parse
 
 RESOLUTIONS = [(160, 120), (320, 240), (640, 480), (1280, 960)]
 QUICK_RESOLUTIONS = [(160, 120), (640, 480)]
@@ -92,6 +95,8 @@ SPHERES = [10, 100, 1000, 10000, 100000]
 QUICK_SPHERES = [10, 100, 1000]
 INSTANCES = [1, 10, 100, 1000, 10000]
 QUICK_INSTANCES = [1, 10, 100]
+# Antialiasing settings (both renderers get the switches): methods 1 and 2 at POV-Ray's threshold.
+ANTIALIAS = [("+A0.3",), ("+A0.3", "+AM2")]
 SCALING_RESOLUTION = (160, 120)
 REFERENCE_AA = 0.1
 HEADLINE_RESOLUTION = (640, 480)
@@ -171,6 +176,9 @@ def build_parser() -> argparse.ArgumentParser:
                    help="vary a declared identifier in the scenes that use it (repeatable; "
                         "last value = reference quality); default: Accuracy and "
                         "Max_Trace_Level")
+    p.add_argument("--antialias", action="append", type=lambda t: tuple(t.split()),
+                   metavar="SWITCHES", help="antialiasing switches to time at the first "
+                   "resolution (repeatable; default: '+A0.3' and '+A0.3 +AM2'; 'none': none)")
     p.add_argument("--timeout", type=float, default=600.0, metavar="S",
                    help="give up on one render after S seconds (600)")
     p.add_argument("--no-cache", action="store_true",
@@ -203,6 +211,7 @@ class Config:
     generated: bool
     plots: bool
     quick: bool
+    antialias: list = field(default_factory=lambda: list(ANTIALIAS))
 
 
 def _config(args) -> Config:
@@ -229,7 +238,8 @@ def _config(args) -> Config:
                   declares=declares, spheres=spheres, instances=instances,
                   scaling_resolution=args.scaling_resolution or SCALING_RESOLUTION,
                   timeout=args.timeout, use_cache=not args.no_cache, flip=not args.no_flip,
-                  generated=not args.no_generated, plots=not args.no_plots, quick=quick)
+                  generated=not args.no_generated, plots=not args.no_plots, quick=quick,
+                  antialias=[a for a in (args.antialias or ANTIALIAS) if a != ("none",)])
 
 
 def _find_scenes(given) -> list:
@@ -362,12 +372,12 @@ class Runner:
         self.env["PYTHONPATH"] = os.pathsep.join(
             filter(None, [str(root), os.environ.get("PYTHONPATH")]))
 
-    def povray(self, scene: Path, width: int, height: int, libs=()) -> dict:
-        """One POV-Ray render (-A), timed; the record and the image (or None)."""
+    def povray(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
+        """One POV-Ray render (-A, or ``switches``), timed; the record and the image (or None)."""
         from . import povray as P
 
-        opts = RenderOptions(width=width, height=height,
-                             library_paths=tuple(str(p) for p in libs))
+        opts = parse(list(switches), defaults=RenderOptions(
+            width=width, height=height, library_paths=tuple(str(p) for p in libs)))
         with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
             try:
                 res = P._run(str(self.povray_wrapper), scene, opts,
@@ -379,14 +389,14 @@ class Runner:
                   "warnings": len(res.warnings)}
         return record, res.image
 
-    def povc(self, scene: Path, width: int, height: int, libs=()) -> dict:
-        """One ``povc render``, timed; the record and the image (or None)."""
+    def povc(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
+        """One ``povc render`` (-A, or ``switches``), timed; the record and the image (or None)."""
         from .images import read_image
 
         with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
             out = Path(work) / "povc.png"
             command = [str(self.povc_wrapper), "render", str(scene), "-o", str(out),
-                       f"+W{width}", f"+H{height}", "-A", *[f"+L{p}" for p in libs]]
+                       f"+W{width}", f"+H{height}", "-A", *[f"+L{p}" for p in libs], *switches]
             start = time.perf_counter()
             try:
                 proc = subprocess.run(command, cwd=scene.parent, capture_output=True, text=True,
@@ -456,12 +466,15 @@ class Setting:
     varied: str = "resolution"               # or the declared identifier varied
     declares: dict = field(default_factory=dict)
     reference_declares: dict = field(default_factory=dict)
+    switches: tuple = ()                     # antialiasing switches ("antialias" varied)
 
     @property
     def label(self) -> str:
         size = f"{self.width}x{self.height}"
         if self.varied == "resolution":
             return size
+        if self.varied == "antialias":
+            return f"{size} " + " ".join(self.switches)
         return f"{size} " + " ".join(f"{k}={v}" for k, v in self.declares.items())
 
 
@@ -495,6 +508,7 @@ def settings_for(scene: Path, cfg: Config) -> list[Setting]:
         values = cfg.declares[name]
         for v in values:
             out.append(Setting(w, h, name, {name: v}, {name: values[-1]}))
+    out += [Setting(w, h, "antialias", switches=tuple(sw)) for sw in cfg.antialias]
     return out
 
 
@@ -551,7 +565,7 @@ def measure(runner: Runner, cfg: Config, name: str, scene: Path, setting: Settin
         for renderer in RENDERERS:
             run = getattr(runner, renderer)
             load = _load1()
-            record, image = run(target, setting.width, setting.height, libs)
+            record, image = run(target, setting.width, setting.height, libs, setting.switches)
             record["load1_before"] = load
             if rep == 0:
                 images[renderer] = image
@@ -562,7 +576,7 @@ def measure(runner: Runner, cfg: Config, name: str, scene: Path, setting: Settin
     row = {"scene": name, "path": str(scene), "group": group, "size": size,
            "setting": setting.label, "width": setting.width, "height": setting.height,
            "pixels": setting.width * setting.height, "varied": setting.varied,
-           "declares": setting.declares}
+           "declares": setting.declares, "switches": list(setting.switches)}
     for r in RENDERERS:
         row[r] = summarize(records[r])
     row["ratio_wall"] = _ratio(row["povc"].get("wall_s"), row["povray"].get("wall_s"))
@@ -656,6 +670,7 @@ def run_benchmark(cfg: Config) -> dict:
                             "instances": cfg.instances,
                             "scaling_resolution": "%dx%d" % cfg.scaling_resolution,
                             "reference_antialias": REFERENCE_AA, "timeout_s": cfg.timeout,
+                            "antialias": [" ".join(a) for a in cfg.antialias],
                             "order": "alternating povray, povc per repetition"}
         rows, runs = [], []
         result["rows"], result["runs"] = rows, runs

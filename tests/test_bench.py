@@ -26,6 +26,7 @@ def bench(tmp_path_factory, povray):
     out = folder / "out"
     code = main_bench([str(scene), "--out", str(out), "--quick", "--resolutions", "40x30",
                        "--declare", "Max_Trace_Level=1,2", "--spheres", "10",
+                       "--antialias", "+A0.3 +AM2 +R2",
                        "--instances", "1", "--no-generated", "--no-cache"])
     return code, out
 
@@ -46,7 +47,8 @@ def test_json_records_machine_runs_and_settings(bench):
     assert m["cores"] >= 1 and m["cpu"] and m["ram_bytes"] > 0 and m["povray_version"]
     settings = {(r["scene"], r["setting"]) for r in data["rows"]}
     assert settings == {("tiny", "40x30"), ("tiny", "40x30 Max_Trace_Level=1"),
-                        ("tiny", "40x30 Max_Trace_Level=2"), ("spheres_10", "160x120"),
+                        ("tiny", "40x30 Max_Trace_Level=2"), ("tiny", "40x30 +A0.3 +AM2 +R2"),
+                        ("spheres_10", "160x120"),
                         ("instances_1", "160x120")}
     # one POV-Ray and one povc process per setting, alternating
     assert [r["renderer"] for r in data["runs"]] == ["povray", "povc"] * len(settings)
@@ -62,6 +64,9 @@ def test_json_records_machine_runs_and_settings(bench):
         assert set(err) >= {"pct_over_2_255", "mean_abs", "flip_mean"}
         assert 0 <= err["pct_over_2_255"] <= 100
     assert row["ratio_wall"] > 0
+    aa = next(r for r in data["rows"] if r["varied"] == "antialias")
+    assert aa["switches"] == ["+A0.3", "+AM2", "+R2"]
+    assert aa["errors"]["povc_vs_povray"]["pct_over_2_255"] <= 0.5      # method 2 in both
     size = next(r for r in data["rows"] if r["scene"] == "instances_1")
     assert size["group"] == "instances" and size["size"] == 1
 
@@ -69,12 +74,12 @@ def test_json_records_machine_runs_and_settings(bench):
 def test_csv_and_markdown(bench):
     _, out = bench
     rows = list(csv.DictReader(open(out / "bench.csv")))
-    assert len(rows) == 5
+    assert len(rows) == 6
     assert {"scene", "setting", "povc_wall_s", "povray_wall_s", "ratio_wall", "povc_render_s",
             "povray_render_s", "ratio_render", "povc_peak_rss_kb", "povray_peak_rss_kb",
             "povc_vs_povray_pct_over_2_255", "povc_vs_reference_flip_mean"} <= set(rows[0])
     runs = list(csv.DictReader(open(out / "bench_runs.csv")))
-    assert len(runs) == 10
+    assert len(runs) == 12
     md = (out / "bench.md").read_text()
     assert "| scene | povc wall s | POV-Ray wall s | ratio |" in md
     assert "| tiny |" in md and "Machine:" in md
