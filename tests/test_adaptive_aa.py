@@ -145,3 +145,33 @@ def test_method_2_is_not_method_1(povray):
     ours_2, _ = render_uint8(SCENE, m2)
     assert difference_metrics(ours_1, ours_2)["pct_within_2_255"] < 99
     assert difference_metrics(render_reference(SCENE, m2).image, ours_2)["pct_within_2_255"] >= 99.5
+
+
+def test_bands_by_method_2_equal_the_whole_render():
+    """The cluster's bands of rows, +AM2, put together are the whole render bit for bit."""
+    from compare.povc import load
+    from tracer.bands import assemble, band_rows, render_band
+    from tracer.scheduler import render_image
+
+    opts = parse(["+W40", "+H260", "+A0.1", "+AM2", "+R3"])
+    model = load(SCENE, opts)
+    aa = opts.antialias_settings()
+    whole, stats = render_image(model, 40, 260, workers=1, antialias=aa)
+    parts = [render_band(model, 40, 260, a, b, antialias=aa)[0] for a, b in band_rows(260)]
+    assert len(parts) == 3 and stats["supersampled_pixels"] > 0
+    assert np.array_equal(assemble(model, parts), whole)
+
+
+def test_an_area_by_method_2_is_those_pixels_of_the_whole_render():
+    """A partial render's pixels (+SC +EC +SR +ER) are the whole render's, the rest black."""
+    from compare.povc import load
+    from tracer.scheduler import render_image
+
+    opts = parse(["+W48", "+H36", "+A0.3", "+AM2", "+R2"])
+    model = load(SCENE, opts)
+    whole, _ = render_image(model, 48, 36, workers=1, antialias=opts.antialias_settings())
+    part, _ = render_image(model, 48, 36, workers=1, antialias=opts.antialias_settings(),
+                           area=(5, 30, 7, 41))
+    assert np.array_equal(part[5:30, 7:41], whole[5:30, 7:41])
+    part[5:30, 7:41] = 0
+    assert not part.any()
