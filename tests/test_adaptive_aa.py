@@ -136,6 +136,21 @@ def test_method_2_matches_povray(povray, threshold, depth, jitter):
     assert stats["supersampled_pixels"] > 0
 
 
+@pytest.mark.parametrize("scene, extra", [
+    (SCENE, ("+AM2", "+R3", "+J0.5")),             # Jitter_Amount
+    (SCENE, ("+AM2", "+R3", "+AG1.0")),            # Antialias_Gamma: linear comparisons
+    (SCENE, ("+AM2", "+R3", "+AG0")),
+    (SCENE, ("+AM1", "+R3", "+AG1.6")),            # method 1 takes +AG too
+    (SCENE, ("+AM2", "+R1")),                      # no split: the mean of the corners
+    (SCENE.parent / "28_glass.pov", ("+AM2", "+R3")),   # CSG: the numpy path
+])
+def test_method_2_settings_match_povray(povray, scene, extra):
+    """At 160x120 (measured: 100% of pixels within 2/255 but +AM1 +AG1.6, 99.995%)."""
+    opts = RenderOptions(width=160, height=120, antialias=0.3, extra=extra)
+    m = difference_metrics(render_reference(scene, opts).image, render_uint8(scene, opts)[0])
+    assert m["pct_within_2_255"] >= 99.5, m
+
+
 def test_method_2_is_not_method_1(povray):
     """The two methods differ in POV-Ray, and povc follows each (so the test above is no
     method 1 render passing by chance)."""
