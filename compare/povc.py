@@ -103,6 +103,10 @@ def trace(model, options: RenderOptions, *, progress=None):
         # from the function to the module (reported to the tracer's owner).
         render = render.render_image
     area = options.render_area()
+    if area is not None and model.settings.radiosity:
+        # POV-Ray's pretrace samples only the area's blocks; povc's samples the whole image
+        raise OptionsError("a partial render (+SC +EC +SR +ER) of a scene with radiosity is "
+                           "not implemented")
     image, stats = render(model, options.width, options.height, progress=progress,
                           antialias=options.antialias_settings(),
                           area=None if area is None else area.as_tuple())

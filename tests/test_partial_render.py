@@ -7,7 +7,7 @@ import pytest
 
 from compare.options import OptionsError, parse
 from compare.render_area import RenderArea, RenderAreaError, render_area
-from test_cli_povray_style import _read, assert_same_output, run_both  # noqa: F401 (fixture)
+from test_cli_povray_style import _povc, _read, assert_same_output, run_both  # noqa: F401 (fixture)
 
 
 @pytest.mark.parametrize("args", [
@@ -95,3 +95,16 @@ def test_the_area_is_checked_at_the_final_size():
     assert parse(["+W80", "+SC70", "+H60"]).render_area().left == 69
     with pytest.raises(OptionsError, match="Invalid start column"):
         parse(["+W80", "+SC70", "+W64"])
+
+
+def test_a_partial_render_with_radiosity_is_refused(tmp_path):
+    """POV-Ray's radiosity pretrace samples only the area's blocks: refused by name, exit 1,
+    nothing written."""
+    (tmp_path / "rad.pov").write_text(
+        "#version 3.7; global_settings { radiosity { count 20 } }\n"
+        "camera { location -4*z look_at 0 } light_source { <3, 5, -4> rgb 1 }\n"
+        "sphere { 0, 1 pigment { rgb 0.8 } }\n")
+    code, _, err = _povc(tmp_path, "rad.pov", "+W16", "+H12", "+SC0.5", "+Orad.png")
+    assert code == 1 and not (tmp_path / "rad.png").exists()
+    assert err.strip() == ("povc: a partial render (+SC +EC +SR +ER) of a scene with "
+                                   "radiosity is not implemented")
