@@ -70,6 +70,18 @@ def test_method_2_is_povrays_recursion(traced, depth, jitter, threshold):
         assert split == 0 and len(traced) == (len(rows) + 1) * (len(cols) + 1)
 
 
+def test_long_lists_of_squares_are_settled_in_parts(traced, monkeypatch):
+    """Squares split a few at a time (memory bound) give the same pixels."""
+    monkeypatch.setattr(adaptive_aa, "MAX_SQUARES", 7)
+    rows, cols = np.arange(0, 8), np.arange(3, 14)
+    aa = Antialias(0.1, 4, 1.0, method=2)
+    ours, _ = adaptive_aa.adaptive_supersample(PS, 20, 16, rows, cols, aa)
+    expected = oracle.image(lambda x, y: _picture([x], [y])[0], colour_distance, rows, cols,
+                            4, 0.1, 1.0, lambda x, y: (float(jitter2d(x, y)[0]),
+                                                       float(jitter2d(x, y)[1])))
+    np.testing.assert_allclose(ours, expected, rtol=0, atol=1e-12)
+
+
 def test_a_flat_picture_is_its_corners(monkeypatch):
     """Where nothing differs only the corners are traced, and a pixel is their mean."""
     calls = []

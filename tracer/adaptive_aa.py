@@ -23,6 +23,9 @@ from .antialias import Antialias, compared, compared_distance
 from .integrator import trace_pixels
 from .jitter import jitter2d
 
+# The most squares split at once (their samples are one batch): bounds the memory of +R9.
+MAX_SQUARES = 1 << 16
+
 
 def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias):
     """Colour and transmittance (len(rows), len(cols), 4) of the pixels of image rows ``rows``
@@ -54,18 +57,18 @@ def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias)
                                  indexing="ij")
     grid = trace_points(grid_x.ravel() * cells, grid_y.ravel() * cells, False).reshape(
         len(rows) + 1, len(cols) + 1, 4)
-    # each square: its pixel (flat index), upper-left grid point, side in grid steps and corner
-    # colours, upper left, lower left, upper right, lower right (POV-Ray's x0y0, x0y2, x2y0, x2y2)
     py, px = np.meshgrid(rows, cols, indexing="ij")
-    pixel = np.arange(py.size)
-    x0, y0 = px.ravel() * cells, py.ravel() * cells
-    step = cells
-    corners = [grid[:-1, :-1].reshape(-1, 4), grid[1:, :-1].reshape(-1, 4),
-               grid[:-1, 1:].reshape(-1, 4), grid[1:, 1:].reshape(-1, 4)]
     result = np.zeros((py.size, 4))
-    weight = 1.0                                     # a square's share of its pixel
     split_pixels = np.zeros(py.size, bool)
-    for level in range(aa.depth - 1, -1, -1):
+
+    def settle(pixel, x0, y0, step, corners, level, weight):
+        """Add squares' shares (``weight`` of a pixel each) to their pixels' colours, splitting
+        those that differ while ``level`` > 0; a long list is settled a part at a time."""
+        if len(pixel) > MAX_SQUARES:
+            for part in np.array_split(np.arange(len(pixel)), -(-len(pixel) // MAX_SQUARES)):
+                settle(pixel[part], x0[part], y0[part], step, [c[part] for c in corners], level,
+                       weight)
+            return
         differs = np.zeros(len(x0), bool)
         if level > 0:
             seen = [compared(c, wg, aa.gamma) for c in corners]
@@ -75,7 +78,7 @@ def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias)
         keep = ~differs
         np.add.at(result, pixel[keep], weight * sum(corners)[keep] / 4.0)
         if not differs.any():
-            break
+            return
         pixel, x0, y0 = pixel[differs], x0[differs], y0[differs]
         c00, c01, c10, c11 = (c[differs] for c in corners)
         split_pixels[pixel] = True
@@ -85,10 +88,15 @@ def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias)
                            np.concatenate([y0 + half, y0, y0 + half, y0 + step, y0 + half]), True)
         left, top, right, bottom, centre = (mid[k * n:(k + 1) * n] for k in range(5))
         # the four halves' squares: upper left, lower left, upper right, lower right
-        pixel = np.tile(pixel, 4)
-        x0 = np.concatenate([x0, x0, x0 + half, x0 + half])
-        y0 = np.concatenate([y0, y0 + half, y0, y0 + half])
-        corners = [np.concatenate(c) for c in zip((c00, left, top, centre), (left, c01, centre, bottom),
-                                                  (top, centre, c10, right), (centre, bottom, right, c11))]
-        step, weight = half, weight / 4.0
+        settle(np.tile(pixel, 4), np.concatenate([x0, x0, x0 + half, x0 + half]),
+               np.concatenate([y0, y0 + half, y0, y0 + half]), half,
+               [np.concatenate(c) for c in zip((c00, left, top, centre), (left, c01, centre, bottom),
+                                               (top, centre, c10, right), (centre, bottom, right, c11))],
+               level - 1, weight / 4.0)
+
+    # each square: its pixel (flat index), upper-left grid point, side in grid steps and corner
+    # colours, upper left, lower left, upper right, lower right (POV-Ray's x0y0, x0y2, x2y0, x2y2)
+    settle(np.arange(py.size), px.ravel() * cells, py.ravel() * cells, cells,
+           [grid[:-1, :-1].reshape(-1, 4), grid[1:, :-1].reshape(-1, 4),
+            grid[:-1, 1:].reshape(-1, 4), grid[1:, 1:].reshape(-1, 4)], aa.depth - 1, 1.0)
     return result.reshape(len(rows), len(cols), 4), int(split_pixels.sum())
