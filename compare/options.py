@@ -472,12 +472,9 @@ class _Resolver:
         self.extra.append(f"+AM{_int(at, value)}")
 
     def aa_gamma(self, value: str, at: str) -> None:
-        """The gamma antialiasing compares colours at (a number; 0 compares them as light)."""
-        number = _number(at, value)
-        if number < 0:
-            raise OptionsError(f"{at}{value}: only a number from 0 up is implemented as the "
-                               "antialias gamma (not POV-Ray's named gamma types)")
-        self.extra.append(f"+AG{number:.17g}")
+        """The gamma antialiasing compares colours at: a number, one of 0 or less comparing
+        them as light, as in POV-Ray (whose command line takes no named gamma here)."""
+        self.extra.append(f"+AG{_number(at, value):.17g}")
 
     def area(self, prefix: str, value: str, at: str) -> None:
         """A partial render's start or end column or row (compare.render_area)."""

@@ -102,6 +102,8 @@ def test_antialias_gamma_changes_what_differs():
     a, b = np.array([0.01, 0.01, 0.01, 0.0]), np.array([0.05, 0.05, 0.05, 0.0])
     assert colour_distance(a, b, 1.0, 1.0) < 0.3 <= colour_distance(a, b, 1.0, 2.5)
     assert colour_distance(a, b, 1.0, 0.0) == pytest.approx(0.12)
+    # POV-Ray 3.7.0.10 draws +AG0 and +AG-2 pixel for pixel as +AG1 (measured)
+    assert colour_distance(a, b, 1.0, -2.0) == colour_distance(a, b, 1.0, 1.0)
 
 
 @pytest.mark.parametrize("args, method, depth, jitter, gamma", [
@@ -126,7 +128,7 @@ def test_sampling_method_0_is_no_antialiasing():
     (["+AM"], "+AM needs a whole number"),
     (["Sampling_Method=two"], "Sampling_Method= needs a whole number"),
     (["+AGx"], "+AG needs a number"),
-    (["+AG-2"], "named gamma types"),
+    (["+AGsRGB"], "+AG needs a number"),               # POV-Ray: "Failed to parse"
 ])
 def test_bad_sampling_options(args, message):
     with pytest.raises(OptionsError, match=message.replace("+", r"\+")):
@@ -152,6 +154,7 @@ def test_method_2_matches_povray(povray, threshold, depth, jitter):
     (SCENE, ("+AM2", "+R3", "+J0.5")),             # Jitter_Amount
     (SCENE, ("+AM2", "+R3", "+AG1.0")),            # Antialias_Gamma: linear comparisons
     (SCENE, ("+AM2", "+R3", "+AG0")),
+    (SCENE, ("+AM2", "+R3", "-J", "+AG-2")),       # as +AG1 in POV-Ray (no gamma curve)
     (SCENE, ("+AM1", "+R3", "+AG1.6")),            # method 1 takes +AG too
     (SCENE, ("+AM2", "+R1")),                      # no split: the mean of the corners
     (SCENE.parent / "28_glass.pov", ("+AM2", "+R3")),   # CSG: the numpy path
