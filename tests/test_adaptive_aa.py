@@ -205,3 +205,20 @@ def test_an_area_by_method_2_is_those_pixels_of_the_whole_render():
     assert np.array_equal(part[5:30, 7:41], whole[5:30, 7:41])
     part[5:30, 7:41] = 0
     assert not part.any()
+
+
+def test_threads_share_method_2_batches_and_change_nothing(monkeypatch):
+    """With two threads sharing each batch (compiled path), the picture and the ray count are
+    those of one thread."""
+    from compare.povc import load
+    from tracer import scheduler
+
+    monkeypatch.setattr(scheduler.PointThreads, "SLICE", 64)
+    opts = parse(["+W48", "+H36", "+A0.1", "+AM2", "+R3"])
+    model = load(SCENE, opts)
+    one, stats_one = scheduler.render_image(model, 48, 36, workers=1,
+                                            antialias=opts.antialias_settings())
+    two, stats_two = scheduler.render_image(model, 48, 36, workers=2,
+                                            antialias=opts.antialias_settings())
+    assert stats_two["compiled_paths"]
+    assert np.array_equal(one, two) and stats_one["rays"] == stats_two["rays"] > 48 * 36

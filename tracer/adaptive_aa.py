@@ -27,9 +27,11 @@ from .jitter import jitter2d
 MAX_SQUARES = 1 << 16
 
 
-def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias):
+def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias, *, trace=None):
     """Colour and transmittance (len(rows), len(cols), 4) of the pixels of image rows ``rows``
-    and columns ``cols`` (consecutive), by method 2; also returns how many pixels were split."""
+    and columns ``cols`` (consecutive), by method 2; also returns how many pixels were split.
+    ``trace`` traces image points as ``integrator.trace_pixels`` does (which it is by default:
+    the scheduler's may share a batch among threads)."""
     rows, cols = np.asarray(rows, np.int64), np.asarray(cols, np.int64)
     cells = 1 << aa.depth                    # finest grid steps per pixel side
     jitter_scale = aa.jitter / (cells + 1)
@@ -47,7 +49,7 @@ def adaptive_supersample(ps, width: int, height: int, rows, cols, aa: Antialias)
         if jittered and jitter_scale > 0:
             jx, jy = jitter2d(x, y)
             x, y = x + jx * jitter_scale, y + jy * jitter_scale
-        colours = trace_pixels(ps, width, height, x, y)
+        colours = (trace or trace_pixels)(ps, width, height, x, y)
         which = np.empty(len(keys), np.int64)
         which[order] = np.cumsum(first) - 1
         return colours[which]

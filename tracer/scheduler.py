@@ -22,7 +22,7 @@ import numpy as np
 from .adaptive_aa import adaptive_supersample
 from .antialias import supersample
 from .image import display_linear
-from .integrator import render_tile
+from .integrator import render_tile, trace_pixels
 from .memory import keep_freed_memory
 from . import photons
 from .prepared_scene import PreparedScene
@@ -195,13 +195,7 @@ def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: 
     """
     claim, done = threading.Lock(), threading.Lock()
     tickets = iter(range(len(jobs)))
-    views = []
-    for _ in range(workers):
-        view = copy.copy(ps)
-        view.rays = 0
-        view.flat = copy.copy(ps.flat)
-        view.flat.iso_gradient = np.zeros_like(ps.flat.iso_gradient)
-        views.append(view)
+    views = _thread_views(ps, workers)
 
     def work(view):
         while True:
@@ -219,9 +213,65 @@ def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: 
         work(views[0])
         for future in helpers:
             future.result()
+    _gather_views(ps, views)
+
+
+def _thread_views(ps: PreparedScene, workers: int) -> list:
+    """A view of the prepared scene for each thread: its own ray count and isosurface slopes."""
+    views = []
+    for _ in range(workers):
+        view = copy.copy(ps)
+        view.rays = 0
+        view.flat = copy.copy(ps.flat)
+        view.flat.iso_gradient = np.zeros_like(ps.flat.iso_gradient)
+        views.append(view)
+    return views
+
+
+def _gather_views(ps: PreparedScene, views) -> None:
+    """Add the threads' ray counts and slopes to the prepared scene's."""
     for view in views:
         ps.rays += view.rays
         np.maximum(ps.flat.iso_gradient, view.flat.iso_gradient, out=ps.flat.iso_gradient)
+
+
+class PointThreads:
+    """``trace_pixels`` for big batches of image points, shared among threads (the compiled
+    kernel lets go of the GIL): each thread claims the next slice of a batch when it is free.
+    :meth:`close` adds the threads' ray counts to the prepared scene's."""
+
+    SLICE = 4096            # points a thread claims at a time
+
+    def __init__(self, ps: PreparedScene, workers: int):
+        self.ps, self.views = ps, _thread_views(ps, workers)
+        self.pool = ThreadPoolExecutor(workers - 1)
+
+    def __call__(self, ps, width: int, height: int, px, py) -> np.ndarray:
+        n = len(px)
+        if n <= self.SLICE:
+            return trace_pixels(self.views[0], width, height, px, py)
+        out = np.empty((n, 4))
+        claim = threading.Lock()
+        tickets = iter(range(0, n, self.SLICE))
+
+        def work(view):
+            while True:
+                with claim:
+                    k = next(tickets, None)
+                if k is None:
+                    return
+                out[k:k + self.SLICE] = trace_pixels(view, width, height, px[k:k + self.SLICE],
+                                                     py[k:k + self.SLICE])
+
+        helpers = [self.pool.submit(work, view) for view in self.views[1:]]
+        work(self.views[0])
+        for future in helpers:
+            future.result()
+        return out
+
+    def close(self) -> None:
+        self.pool.shutdown()
+        _gather_views(self.ps, self.views)
 
 
 def default_workers(pixels: int) -> int:
@@ -313,8 +363,14 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     if antialias is not None and bottom > top and right > left:
         inside = image[top:bottom, left:right]
         if antialias.method == 2:
-            inside[:], stats["supersampled_pixels"] = adaptive_supersample(
-                ps, width, height, np.arange(top, bottom), np.arange(left, right), antialias)
+            threads = PointThreads(ps, workers) if workers > 1 and ps.path_tables is not None else None
+            try:
+                inside[:], stats["supersampled_pixels"] = adaptive_supersample(
+                    ps, width, height, np.arange(top, bottom), np.arange(left, right), antialias,
+                    trace=threads)
+            finally:
+                if threads is not None:
+                    threads.close()
             count(inside.shape[0] * inside.shape[1])
         else:
             stats["supersampled_pixels"] = supersample(ps, inside, antialias, first_row=top,
