@@ -113,6 +113,9 @@ def render_still(client, scene, options, model, *, progress: bool = False,
     ``robust``: ``--robust-isosurfaces``; ``timeout``: each band's time limit in seconds;
     ``keep``: a folder the bands are kept in as they come (:mod:`compare.band_store`) until
     the image is whole; ``resume``: the bands kept there by the same job are not traced again."""
+    if options.render_area() is not None:
+        raise ClusterError("partial renders (+SC +EC +SR +ER) are not implemented on the "
+                           "cluster; render them on one machine")
     rows = band_rows(options.height) if splittable(model) else [(0, options.height)]
     bands, problems, stats = [None] * len(rows), [], {"rays": 0, "supersampled_pixels": 0}
     bundle = pack(scene, options)
