@@ -29,6 +29,8 @@ from .solids import camera_media, camera_solids
 from .fog import BOUND_HUGE
 from .grey import GREY
 from .tolerances import MAX_DISTANCE
+from .uv_coords import hit_uv
+from .uv_mapping import UVMappedNormal, NO_SURFACE, uv_points
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
@@ -83,10 +85,11 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     raw = L.face_forward(L.normalize(hit.normal[rows]), d)
     tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
-    e = entries(ps, tex, ppoint, Surface(p, raw, d))
+    uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
     r = e.row
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r], reflected, media_in[rows][r])
+                         solid[rows][r], beyond[r], reflected, media_in[rows][r], None if uv is None else uv[r])
     color[rows] = scatter(e, seen, len(rows))
     if ps.table.any_media:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
@@ -142,13 +145,13 @@ def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False, media_in=None) -> np.ndarray:
+                  reflected=False, media_in=None, uv=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
     Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
     ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
-    the media it is in.
+    the media it is in, the shape's uv there (uv_mapping's, or None).
     """
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     count, bailout = len(p), ps.settings.adc_bailout
@@ -163,9 +166,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         if not len(a):
             break
         tex = e.layers[a, k]
-        normal = perturbed_normals(ps, tex, e.point[a], raw[a]) if ps.normal_frames else raw[a]
+        layer_uv = None if uv is None else uv[a]
+        normal = perturbed_normals(ps, tex, e.point[a], raw[a], layer_uv) if ps.normal_frames else raw[a]
         # the layer's pigment sees its own normal (POV-Ray tilts it first)
-        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a]))
+        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a], layer_uv))
         if k == 0:
             top = normal
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
@@ -301,8 +305,9 @@ def reflect(d, n, raw=None):
     return r
 
 
-def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
-    """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are)."""
+def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.ndarray:
+    """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are); ``uv``
+    (N, 2) the shapes' uv there, for uv-mapped normals."""
     out = normal.copy()
     for tid in texture_ids(tex):
         frame = ps.normal_frames.get(int(tid))
@@ -311,6 +316,14 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
         sel = tex == tid
         texture = ps.table.textures[tid]
         pattern = texture.normal
+        if isinstance(pattern, UVMappedNormal):
+            # at <u, v, 0>, through its own transforms only, uv space standing for world space
+            if uv is None:
+                raise ValueError(NO_SURFACE)
+            inner = pattern.inner
+            q = inner.transform.inverse_point(uv_points(uv[sel]))
+            out[sel] = perturb(inner, inner.transform, normal[sel], q, ps.settings.noise_generator)
+            continue
         to_texture = pattern.transform.then(texture.transform)
         q = to_texture.inverse_point(ppoint[sel])
         out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator)
@@ -464,7 +477,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             raw = blocker_normals(ps, origin[rows], l[rows], block_t, block.normal[hit])
             tex = ps.facing_textures(tex, raw, l[rows])
             # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
-            surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows])
+            surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows],
+                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex))
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         if photons is not None:
@@ -499,7 +513,8 @@ def _caustics(ps: PreparedScene, tex, surface: Surface):
     power = ps.caustics[tex]
 
     def factor(layer_tex, points, hits):
-        normal = perturbed_normals(ps, layer_tex, points, surface.normal[hits]) if ps.normal_frames \
+        normal = perturbed_normals(ps, layer_tex, points, surface.normal[hits],
+                                   None if surface.uv is None else surface.uv[hits]) if ps.normal_frames \
             else surface.normal[hits]
         c = power[hits]
         return np.where(c != 0, 1.0 + np.abs(L.dot(normal, surface.direction[hits])) ** c, 1.0)

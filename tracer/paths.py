@@ -50,6 +50,8 @@ def supports(ps) -> bool:
     surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
     # faked caustics need the blockers' normals, which the kernel's shadow rays do not find
     surfaceless = surfaceless and not ps.any_caustics
+    # uv_mapping needs the shape hit and where on it (tracer/uv_coords.py), which the kernel does not keep
+    surfaceless = surfaceless and ps.uv is None
     # layered textures and texture maps are composited by numpy (``integrator.shade_entries``), media
     # integrated there (``tracer/media.py``) and lights dimmed by the fog (media_attenuation)
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)

@@ -32,6 +32,8 @@ from .solids import solid_textures
 from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
+from .uv_coords import UVCoordinates
+from .uv_mapping import texture_uses_uv
 from .visibility import subtree_hidden_bits, visible_to
 
 
@@ -201,6 +203,13 @@ class PreparedScene:
         self.any_caustics = bool(np.any(self.caustics != 0))
         self.surface_patterns = any(t.pigment.needs_surface for t in textures) or any(
             tree_needs_surface(tree) for tree in self.composites.trees.values())
+        # uv_mapping: the texture ids whose pigment or normal asks for the hit's uv (composites by their
+        # owner too), and where each shape is, to find it (``tracer/uv_coords.py``); None without
+        uv_ids = {tid for tid, t in enumerate(textures) if texture_uses_uv(t)}
+        uv_ids |= {owner for tid, owner in self.composites.owners.items() if tid in uv_ids}
+        self.uv_textures = np.zeros(len(textures), bool)
+        self.uv_textures[sorted(uv_ids)] = True
+        self.uv = UVCoordinates(scene.objects) if uv_ids else None
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights) and not (
             (self.atmosphere or self.fogs) and any(li.media_attenuation for li in self.lights))
         # normal patterns: texture id -> transform from the frame of its points to world space

@@ -12,7 +12,7 @@ meshes, one per texture (the triangles without one take the mesh's), which
 renders the same image.  Interpolated vertex textures (three textures on one
 triangle) are refused, naming the feature.  uv coordinates are kept with the
 triangles as written (``declared_triangles``, with the vertices and normals)
-for a mesh camera (``tracer/mesh_camera.py``); povc has no uv_mapping yet.
+for a mesh camera (``tracer/mesh_camera.py``) and uv_mapping (``tracer/uv_coords.py``).
 """
 from __future__ import annotations
 
@@ -217,8 +217,12 @@ class MeshRules:
 
         def part(rows):
             rows = np.asarray(rows)
-            return SinglePrecisionMesh(vertices, faces[rows], normals if len(normals) else None,
+            mesh = SinglePrecisionMesh(vertices, faces[rows], normals if len(normals) else None,
                                        normal_faces[rows], exact=exact, inside=inside, origin=origin)
+            # each triangle's corner uv as written, by its vertices (tracer/uv_coords.py: uv_mapping)
+            mesh.face_vertices = faces[rows]
+            mesh.face_uv = np.zeros((len(rows), 3, 2)) if uv is None else np.asarray(uv)[rows]
+            return mesh
 
         if list(groups) == [None]:
             node = part(np.arange(len(faces)))

@@ -22,6 +22,7 @@ from ..light import Light, LightUnion
 from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
                          flatten, layered)
 from .photons import ObjectPhotons, object_flags
+from .uv_mapping import UV_MAPPING
 
 
 class Flag(str):
@@ -131,7 +132,14 @@ class ModifierRules:
         interior = None
         media_interior = None       # this object's interior with media, which later transforms move
         inside_at = []              # (index, node) of each interior_texture given
+        uv_mapped = False           # after uv_mapping: the textures given are uv-mapped (sdl/compiler/uv_mapping.py)
         for i, mod in _expanded(mods, first_index):
+            if uv_mapped and isinstance(mod, (TextureEdit, PigmentEdit, NormalEdit, InteriorTextureEdit)):
+                if isinstance(mod, TextureEdit) and node.texture is not None:
+                    self.fail(i, "uv_mapping of a layered texture is not supported yet")
+                node = self.apply_mods(node, [mod], i)
+                self.uv_mapped_textures(node, i)
+                continue
             if isinstance(mod, Transform):
                 node.transformed(mod)
                 if media_interior is not None:
@@ -143,6 +151,9 @@ class ModifierRules:
                     node.texture = node.texture.transformed(mod.transform)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
+            elif mod is UV_MAPPING:
+                self.uv_mapping_allowed(node, i)
+                uv_mapped = True
             elif isinstance(mod, TextureEdit):
                 texture = self.convert(i, mod, lambda m: m.build(self.default_texture))
                 textures += 1

@@ -38,6 +38,7 @@ from .radiosity import RadiosityRules
 from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
+from .uv_mapping import UVMappingRules
 from .warps import WarpRules
 
 
@@ -61,7 +62,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules,
+               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules, UVMappingRules,
                Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse

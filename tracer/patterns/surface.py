@@ -20,10 +20,12 @@ class Surface:
     point: np.ndarray       # (N, 3) the hit, world space
     normal: np.ndarray      # (N, 3) unit normal facing the ray, world space
     direction: np.ndarray   # (N, 3) the ray's unit direction, world space
+    uv: np.ndarray | None = None   # (N, 2) the shape's uv there, for uv_mapping (tracer/uv_coords.py)
 
     def rows(self, index) -> "Surface":
         """The surface of the selected rows (a boolean mask or indices)."""
-        return Surface(self.point[index], self.normal[index], self.direction[index])
+        return Surface(self.point[index], self.normal[index], self.direction[index],
+                       None if self.uv is None else self.uv[index])
 
 
 def rows_of(surface: Surface | None, index) -> Surface | None:

@@ -1,0 +1,59 @@
+"""uv_mapping: the compiler's rules (tracer/uv_mapping.py evaluates it).
+
+As POV-Ray parses them (parstxtr.cpp, parse.cpp): ``pigment { uv_mapping
+BODY modifiers }`` wraps a pigment made from the default one by BODY and all
+the modifiers after it, so none of them is left to the wrapper; ``normal``
+and ``texture`` likewise.  An object's ``uv_mapping`` flag, which must come
+before its texture, makes the textures given after it uv-mapped as a whole.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from tracer.uv_mapping import uv_mapped_texture, uv_normal, uv_pigment
+
+from ..materials import NormalEdit, PigmentEdit, TextureEdit
+
+# an object's uv_mapping flag among its modifiers
+UV_MAPPING = "uv_mapping"
+BEFORE_TEXTURE = "uv_mapping must be specified before texture."
+
+
+@dataclass
+class UVTextureEdit(TextureEdit):
+    """``texture { uv_mapping [Id] items }``: the texture the items make, uv-mapped."""
+
+    def build(self, default):
+        return uv_mapped_texture(super().build(default))
+
+
+class UVMappingRules:
+    def uv_pigment(self, c):
+        edit = self.pigment(c)
+        inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.pigment))
+        return PigmentEdit(uv_pigment(inner), [])
+
+    def uv_normal(self, c):
+        edit = self.normal(c)
+        inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.normal))
+        return NormalEdit(uv_normal(inner), [])
+
+    def uv_texture(self, c):
+        edit = self.texture(c)
+        return UVTextureEdit(edit.base, edit.items)
+
+    def uv_mapping_flag(self, c):
+        return UV_MAPPING
+
+    def uv_mapping_allowed(self, node, i):
+        """Fails unless ``node`` has no texture yet (POV-Ray's rule for an object's uv_mapping)."""
+        target = getattr(node, "target", None)
+        if node.texture is not None or (target is not None and target.texture is not None):
+            self.fail(i, BEFORE_TEXTURE)
+
+    def uv_mapped_textures(self, node, i):
+        """The object's textures made uv-mapped (after a texture, pigment or normal given under uv_mapping)."""
+        if node.texture is not None:
+            node.texture = self.convert(i, node.texture, uv_mapped_texture)
+        if node.interior_texture is not None:
+            node.interior_texture = self.convert(i, node.interior_texture, uv_mapped_texture)

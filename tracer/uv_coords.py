@@ -1,0 +1,244 @@
+"""The uv coordinates of a surface hit, as POV-Ray 3.7's shapes define them (their UVCoord).
+
+For uv_mapping (``tracer/uv_mapping.py``).  Each formula takes the hit in
+the shape's own space (the inverse of all its transforms, as POV-Ray's
+``Trans``/``UV_Trans``), so the map moves with the shape:
+
+* **sphere** (spheres.cpp): with (x, y, z) the unit vector from the centre,
+  v = 1/2 + asin(y) / pi; u = acos(x / r) / 2 pi with r = |(x, z)|, taken the
+  other way round (2 pi minus) where z < 0; u = 0 at the poles (r^2 <= 1e-10).
+* **box** (boxes.cpp): the point made 0..1 across the box, then a cube
+  map by the face hit: -x (z/4, 1/3 + y/3), +x (3/4 - z/4, 1/3 + y/3),
+  -y (1/4 + x/4, z/3), +y (1/4 + x/4, 1 - z/3), -z (1 - x/4, 1/3 + y/3),
+  +z (1/4 + x/4, 1/3 + y/3).
+* **torus** (torus.cpp): u = 1 - (atan2(z, x) + pi) / 2 pi, and
+  v = (atan2(y, |(x, z)| - R) + pi) / 2 pi around the tube.
+* **mesh, mesh2** (mesh.cpp): the triangle's corner uv (``uv_vectors``,
+  all zero where none were given) weighted by the point's barycentric
+  weights, each 1 + (A . B) / (B . B) with A from the corner to the point
+  and B the corner's height vector towards the opposite side.
+* **every other shape** (objects.cpp's default, a lone triangle too): the
+  world point's x and y.
+
+POV-Ray's lathe, sor, ovus, bicubic_patch and parametric have uv of their
+own that povc does not compute yet: they are refused by name, as is a
+uv-capable shape povc cannot place (inside an intersection, difference or
+merge, where the kernels report the CSG as the shape hit, or a declared
+object placed twice with different transforms).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .csg import CSG, Union
+from .clip import Bounded, Clipped
+from .instance import Instance
+from .node import Node
+from .shapes.bicubic_patch import BicubicPatch
+from .shapes.box import Box
+from .shapes.lathe import Lathe
+from .shapes.mesh import Mesh, P1, P3
+from .shapes.ovus import Ovus
+from .shapes.sor import Sor
+from .shapes.sphere import Sphere
+from .shapes.torus import Torus
+from .transform import IDENTITY
+
+EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
+TWO_PI = 2.0 * np.pi
+# shapes with uv of their own in POV-Ray that povc does not compute yet
+NOT_YET = {BicubicPatch: "bicubic_patch", Lathe: "lathe", Sor: "sor", Ovus: "ovus"}
+
+
+# -- the formulas, in the shape's own space ------------------------------------------------
+
+def sphere_uv(p) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) relative to a sphere's centre (any radius)."""
+    p = np.asarray(p, np.float64)
+    length = np.linalg.norm(p, axis=1)
+    unit = p / np.where(length > 0, length, 1.0)[:, None]
+    x, y, z = unit.T
+    v = 0.5 + np.arcsin(np.clip(y, -1.0, 1.0)) / np.pi
+    r2 = x * x + z * z
+    r = np.sqrt(r2)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        theta = np.arccos(np.clip(x / np.where(r > 0, r, 1.0), -1.0, 1.0))
+    theta = np.where(z < 0.0, TWO_PI - theta, theta)
+    theta = np.where(z == 0.0, np.where(x > 0, 0.0, np.pi), theta)
+    u = np.where(r2 > EPSILON, theta / TWO_PI, 0.0)
+    uv = np.column_stack([u, v])
+    return np.where((length == 0.0)[:, None], 0.0, uv)     # POV-Ray leaves the result unset there
+
+
+def box_uv(p, lo, hi) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) on the box ``lo``..``hi``: a cube map by the face each is on."""
+    p = np.asarray(p, np.float64)
+    lo, hi = np.asarray(lo, np.float64), np.asarray(hi, np.float64)
+    # the face hit: the nearest of the six planes
+    gaps = np.concatenate([np.abs(p - lo), np.abs(hi - p)], axis=1)
+    face = np.argmin(gaps, axis=1)          # 0..2: the low x, y, z faces; 3..5: the high ones
+    x, y, z = ((p - lo) / (hi - lo)).T
+    third = 1.0 / 3.0
+    u = np.select([face == 0, face == 3, face == 1, face == 4, face == 2, face == 5],
+                  [z / 4.0, 0.75 - z / 4.0, 0.25 + x / 4.0, 0.25 + x / 4.0, 1.0 - x / 4.0, 0.25 + x / 4.0])
+    v = np.select([face == 0, face == 3, face == 1, face == 4, face == 2, face == 5],
+                  [third + y / 3.0, third + y / 3.0, z / 3.0, 1.0 - z / 3.0, third + y / 3.0, third + y / 3.0])
+    return np.column_stack([u, v])
+
+
+def torus_uv(p, major: float) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) on a torus of major radius ``major`` around y."""
+    x, y, z = np.asarray(p, np.float64).T
+    u = 1.0 - (np.arctan2(z, x) + np.pi) / TWO_PI
+    v = (np.arctan2(y, np.sqrt(x * x + z * z) - major) + np.pi) / TWO_PI
+    return np.column_stack([u, v])
+
+
+def _corner_weight(p, corner, towards, across_from):
+    """POV-Ray's weight of one corner: 1 + (A . B) / (B . B), A from ``corner`` to ``p``, B the
+    height vector from the opposite side (``across_from`` -> ``towards``) to the corner."""
+    side = towards - across_from            # the opposite side
+    adjacent = towards - corner
+    b = side * (np.einsum("ij,ij->i", adjacent, side) / np.einsum("ij,ij->i", side, side))[:, None] - adjacent
+    a = p - corner
+    return 1.0 + np.einsum("ij,ij->i", a, b) / np.einsum("ij,ij->i", b, b)
+
+
+def triangle_uv(p, corners, uv) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) on triangles ``corners`` (N, 3, 3) with corner uv ``uv`` (N, 3, 2)."""
+    c1, c2, c3 = corners[:, 0], corners[:, 1], corners[:, 2]
+    w1 = _corner_weight(p, c1, c3, c2)
+    w2 = _corner_weight(p, c2, c3, c1)
+    w3 = _corner_weight(p, c3, c2, c1)
+    return w1[:, None] * uv[:, 0] + w2[:, None] * uv[:, 1] + w3[:, None] * uv[:, 2]
+
+
+def default_uv(p_world) -> np.ndarray:
+    """(N, 2): the world point's x and y (POV-Ray's uv for shapes without their own)."""
+    return np.asarray(p_world, np.float64)[:, :2].copy()
+
+
+# -- which shape, where ------------------------------------------------------------------------
+
+def _has_own_uv(node) -> bool:
+    return (type(node) in (Sphere, Box, Torus) or type(node) in NOT_YET
+            or (isinstance(node, Mesh) and getattr(node, "face_uv", None) is not None))
+
+
+def _uv_shapes_below(node) -> list:
+    """The shapes with uv of their own in ``node``'s tree."""
+    found, stack, seen = [], [node], set()
+    while stack:
+        n = stack.pop()
+        if id(n) in seen:
+            continue
+        seen.add(id(n))
+        if _has_own_uv(n):
+            found.append(n)
+        stack.extend(n.children())
+    return found
+
+
+def _name(node) -> str:
+    return NOT_YET.get(type(node)) or getattr(node, "keyword", "") or type(node).__name__.lower()
+
+
+class UVCoordinates:
+    """Where each shape of a scene is (by leaf id), to find the uv of hits on it."""
+
+    def __init__(self, objects):
+        self.node = {}          # leaf id -> node
+        self.world = {}         # leaf id -> its world transform (None: placed more than once)
+        stack = [(obj, IDENTITY) for obj in objects]
+        while stack:
+            node, parent = stack.pop()
+            world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+            key = node.leaf_id
+            if key in self.world:
+                known = self.world[key]
+                if known is not None and not np.allclose(known.matrix, world.matrix):
+                    self.world[key] = None
+            else:
+                self.node[key], self.world[key] = node, world
+            stack.extend((child, world) for child in node.children())
+        self._mesh_uv = {}
+
+    def uv(self, leaf, origin, direction, point) -> np.ndarray:
+        """(N, 2) uv of hits at world ``point`` on the shapes ``leaf`` of rays from ``origin`` along ``direction``."""
+        out = default_uv(point)
+        for key in np.unique(leaf):
+            node = self.node.get(int(key))
+            if node is None:
+                continue
+            rows = np.nonzero(leaf == key)[0]
+            if not _has_own_uv(node):
+                if isinstance(node, (CSG, Clipped, Bounded)) and not isinstance(node, Union):
+                    inner = _uv_shapes_below(node)
+                    if inner:
+                        raise ValueError(f"uv_mapping on a {_name(inner[0])} inside {_csg_name(node)} "
+                                         "is not supported yet")
+                continue
+            if type(node) in NOT_YET:
+                raise ValueError(f"uv_mapping on a {_name(node)} is not supported yet")
+            world = self.world[int(key)]
+            if world is None:
+                raise ValueError(f"uv_mapping on a {_name(node)} placed more than once with different "
+                                 "transforms is not supported yet")
+            p = world.inverse_point(point[rows])
+            if type(node) is Sphere:
+                out[rows] = sphere_uv(p)
+            elif type(node) is Box:
+                out[rows] = box_uv(p, node.lo, node.hi)
+            elif type(node) is Torus:
+                out[rows] = torus_uv(p, node.major)
+            else:
+                out[rows] = self._on_mesh(node, world, p, origin[rows], direction[rows])
+        return out
+
+    def _on_mesh(self, mesh, world, p, origin, direction):
+        """uv of mesh points ``p`` (its space): the triangle each is on is found again along its ray."""
+        corners, uv = self._triangles(mesh)
+        o, d = world.inverse_point(origin), world.inverse_vector(direction)
+        t, _, part = mesh.crossings(o, d)
+        t_hit = np.einsum("ij,ij->i", p - o, d) / np.einsum("ij,ij->i", d, d)
+        k = np.argmin(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1)
+        j = part[np.arange(len(p)), k]
+        return triangle_uv(p, corners[j], uv[j])
+
+    def _triangles(self, mesh):
+        """The mesh's triangles in its own order (the kernels'): their corners (n, 3, 3) and corner uv
+        (n, 3, 2), matched to the triangles as written (``mesh.face_uv``, by their vertices)."""
+        cached = self._mesh_uv.get(id(mesh))
+        if cached is None:
+            table = mesh._table[:, P1:P3 + 1].astype(np.int64)
+            written = np.asarray(mesh.face_vertices, np.int64)
+            face_uv = np.asarray(mesh.face_uv, np.float64)
+            by_vertices = {tuple(sorted(f)): k for k, f in enumerate(written.tolist())}
+            uv = np.zeros((len(table), 3, 2))
+            for row, corners in enumerate(table.tolist()):
+                k = by_vertices.get(tuple(sorted(corners)))
+                if k is not None:
+                    for c, vertex in enumerate(corners):
+                        uv[row, c] = face_uv[k, written[k].tolist().index(vertex)]
+            cached = self._mesh_uv[id(mesh)] = (mesh.vertices[table], uv)
+        return cached
+
+
+def _csg_name(node) -> str:
+    if isinstance(node, Clipped):
+        return "a clipped object"
+    if isinstance(node, Bounded):
+        return "a bounded object"
+    return type(node).__name__.lower()
+
+
+def hit_uv(ps, leaf, origin, direction, point, tex):
+    """(N, 2) uv of hits (world ``point`` on shapes ``leaf``, rays from ``origin`` along ``direction``)
+    whose textures ``tex`` ask for it (``ps.uv_textures``; zero elsewhere); None in a scene without uv_mapping."""
+    if ps.uv is None:
+        return None
+    out = np.zeros((len(point), 2))
+    rows = np.nonzero(ps.uv_textures[tex])[0]
+    if len(rows):
+        out[rows] = ps.uv.uv(leaf[rows], origin[rows], direction[rows], point[rows])
+    return out

@@ -1,0 +1,128 @@
+"""uv_mapping: a pigment or normal evaluated at the surface's own (u, v) instead of at the point.
+
+POV-Ray 3.7 makes ``pigment { uv_mapping BODY }`` (and ``normal``, ``texture``)
+a wrapper around the pigment BODY with its modifiers: at a hit it asks the
+shape for the uv coordinates of the intersection (``tracer/uv_coords.py``)
+and evaluates BODY at <u, v, 0>, through BODY's own transforms only.  The
+wrapper's own transforms (the object's, applied after it) never reach that
+point.  An object's ``uv_mapping`` flag does the same for the whole of the
+texture given after it: its pigment and normal are wrapped here, the
+texture's transforms folded into them (``uv_mapped_texture``).
+
+A wrapped normal perturbs the hit's normal as if uv space were world space
+(POV-Ray's note in trace.cpp: the uv vector says nothing of the orientation
+of u and v on the surface).  Where there is no surface (a pigment function,
+a sky sphere) POV-Ray refuses uv_mapping, and so does povc.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .normals import Normal
+from .patterns.pigments import Pigment
+from .textures import is_composite
+from .transform import IDENTITY
+
+NO_SURFACE = "The 'uv_mapping' pattern cannot be used as part of a pigment function!"
+
+
+def uv_points(uv) -> np.ndarray:
+    """The points <u, v, 0> (N, 3) a uv-mapped pattern is evaluated at."""
+    uv = np.asarray(uv, np.float64).reshape(-1, 2)
+    return np.column_stack([uv, np.zeros(len(uv))])
+
+
+class UVMappedPigment(Pigment):
+    """``pigment { uv_mapping BODY }``: ``inner`` (BODY with its modifiers) evaluated at <u, v, 0>."""
+
+    def __init__(self, inner: Pigment):
+        super().__init__()
+        self.inner = inner
+
+    def transformed(self, t):
+        return self             # the object's transforms do not move the uv point (POV-Ray ignores them)
+
+    def warped(self, warp):
+        return self
+
+    def colors(self, p, surface=None) -> np.ndarray:
+        if surface is None or surface.uv is None:
+            raise ValueError(NO_SURFACE)
+        return self.inner.colors(uv_points(surface.uv), surface)
+
+    def pattern_colors(self, p, surface=None) -> np.ndarray:
+        return self.colors(p, surface)
+
+    def colours(self):
+        return self.inner.colours()
+
+    @property
+    def needs_surface(self) -> bool:
+        return True
+
+
+class UVMappedNormal(Normal):
+    """``normal { uv_mapping BODY }``: the normal ``inner`` perturbing the hit's normal at <u, v, 0>."""
+
+    def __init__(self, inner: Normal):
+        super().__init__(inner.kind, inner.amount, noise_generator=inner.noise_generator,
+                         accuracy=inner.accuracy, no_bump_scale=inner.no_bump_scale)
+        self.inner = inner
+
+    def transformed(self, t):
+        return self
+
+    def with_setting(self, name, value):
+        out = self.copy()
+        out.inner = self.inner.with_setting(name, value)
+        return out
+
+    @property
+    def compiled(self) -> bool:
+        return False            # the kernels know no uv: numpy perturbs it (integrator.perturbed_normals)
+
+
+def uv_pigment(inner: Pigment) -> Pigment:
+    """``inner`` uv-mapped (a plain colour is the same everywhere: it stays as it is)."""
+    if inner.is_constant or isinstance(inner, UVMappedPigment):
+        return inner
+    return UVMappedPigment(inner)
+
+
+def uv_normal(inner: Normal | None) -> Normal | None:
+    if inner is None or isinstance(inner, UVMappedNormal):
+        return inner
+    return UVMappedNormal(inner)
+
+
+def uv_mapped_texture(texture):
+    """``texture`` with its pigment and normal evaluated at the uv point (an object's uv_mapping, or
+    ``texture { uv_mapping ... }``): its own transforms act on the uv point, later ones do not."""
+    if is_composite(texture):
+        raise ValueError("uv_mapping of a layered or patterned texture is not supported yet")
+    out = texture.copy()
+    t = texture.transform
+    if not isinstance(out.pigment, UVMappedPigment):
+        out.pigment = uv_pigment(out.pigment if t is IDENTITY else out.pigment.transformed(t))
+    if out.normal is not None and not isinstance(out.normal, UVMappedNormal):
+        out.normal = uv_normal(out.normal if t is IDENTITY else out.normal.transformed(t))
+    out.transform = IDENTITY          # (later transforms change it, and reach neither wrapper)
+    return out
+
+
+def uses_uv(pigment) -> bool:
+    """Whether a pigment asks for uv coordinates anywhere in it (its maps and entries included)."""
+    if pigment is None:
+        return False
+    if isinstance(pigment, UVMappedPigment):
+        return True
+    inner = list(getattr(pigment, "pigments", ()) or ())
+    for holder in (getattr(pigment, "color_map", None), getattr(pigment, "pigment_map", None)):
+        inner += list(getattr(holder, "pigments", ()) or ())
+    inner.append(getattr(pigment, "pigment", None))
+    return any(p is not pigment and uses_uv(p) for p in inner if isinstance(p, Pigment))
+
+
+def texture_uses_uv(texture) -> bool:
+    """Whether a plain texture's pigment or normal is uv-mapped."""
+    return uses_uv(getattr(texture, "pigment", None)) or isinstance(getattr(texture, "normal", None), UVMappedNormal)
