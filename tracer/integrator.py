@@ -322,7 +322,8 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
                 raise ValueError(NO_SURFACE)
             inner = pattern.inner
             q = inner.transform.inverse_point(uv_points(uv[sel]))
-            out[sel] = perturb(inner, inner.transform, normal[sel], q, ps.settings.noise_generator)
+            chain = inner.transform.then(texture.transform).then(frame) if pattern.framed else inner.transform
+            out[sel] = perturb(inner, chain, normal[sel], q, ps.settings.noise_generator)
             continue
         to_texture = pattern.transform.then(texture.transform)
         q = to_texture.inverse_point(ppoint[sel])

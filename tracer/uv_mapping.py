@@ -11,7 +11,10 @@ texture's transforms folded into them (``uv_mapped_texture``).
 
 A wrapped normal perturbs the hit's normal as if uv space were world space
 (POV-Ray's note in trace.cpp: the uv vector says nothing of the orientation
-of u and v on the surface).  Where there is no surface (a pigment function,
+of u and v on the surface); that of a ``texture { uv_mapping ... }`` as if it
+were the texture's space, which the transforms after the texture move
+(POV-Ray carries the normal through the uv texture's own transforms, as
+through any patterned texture's, around the perturbation).  Where there is no surface (a pigment function,
 a sky sphere) POV-Ray refuses uv_mapping, and so does povc.
 """
 from __future__ import annotations
@@ -64,10 +67,11 @@ class UVMappedPigment(Pigment):
 class UVMappedNormal(Normal):
     """``normal { uv_mapping BODY }``: the normal ``inner`` perturbing the hit's normal at <u, v, 0>."""
 
-    def __init__(self, inner: Normal):
+    def __init__(self, inner: Normal, framed: bool = False):
         super().__init__(inner.kind, inner.amount, noise_generator=inner.noise_generator,
                          accuracy=inner.accuracy, no_bump_scale=inner.no_bump_scale)
         self.inner = inner
+        self.framed = framed        # uv space is the texture's space (texture { uv_mapping }), else world space
 
     def transformed(self, t):
         return self
@@ -89,23 +93,27 @@ def uv_pigment(inner: Pigment) -> Pigment:
     return UVMappedPigment(inner)
 
 
-def uv_normal(inner: Normal | None) -> Normal | None:
+def uv_normal(inner: Normal | None, framed: bool = False) -> Normal | None:
     if inner is None or isinstance(inner, UVMappedNormal):
         return inner
-    return UVMappedNormal(inner)
+    return UVMappedNormal(inner, framed)
 
 
-def uv_mapped_texture(texture):
+def uv_mapped_texture(texture, framed: bool = False):
     """``texture`` with its pigment and normal evaluated at the uv point (an object's uv_mapping, or
-    ``texture { uv_mapping ... }``): its own transforms act on the uv point, later ones do not."""
+    ``texture { uv_mapping ... }``, ``framed``): its own transforms act on the uv point, later ones do
+    not (but they turn the normal's frame of a framed one)."""
     if is_composite(texture):
         raise ValueError("uv_mapping of a layered or patterned texture is not supported yet")
     out = texture.copy()
     t = texture.transform
     if not isinstance(out.pigment, UVMappedPigment):
         out.pigment = uv_pigment(out.pigment if t is IDENTITY else out.pigment.transformed(t))
-    if out.normal is not None and not isinstance(out.normal, UVMappedNormal):
-        out.normal = uv_normal(out.normal if t is IDENTITY else out.normal.transformed(t))
+    if isinstance(out.normal, UVMappedNormal):
+        out.normal = out.normal.copy()
+        out.normal.framed = out.normal.framed or framed
+    elif out.normal is not None:
+        out.normal = uv_normal(out.normal if t is IDENTITY else out.normal.transformed(t), framed)
     out.transform = IDENTITY          # (later transforms change it, and reach neither wrapper)
     return out
 

@@ -24,7 +24,7 @@ class UVTextureEdit(TextureEdit):
     """``texture { uv_mapping [Id] items }``: the texture the items make, uv-mapped."""
 
     def build(self, default):
-        return uv_mapped_texture(super().build(default))
+        return uv_mapped_texture(super().build(default), framed=True)
 
 
 class UVMappingRules:
