@@ -22,9 +22,10 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
 
 POV-Ray's lathe, sor, ovus, bicubic_patch and parametric have uv of their
 own that povc does not compute yet: they are refused by name, as is a
-uv-capable shape povc cannot place (inside an intersection, difference or
-merge, where the kernels report the CSG as the shape hit, or a declared
-object placed twice with different transforms).
+uv-capable shape inside an intersection, difference, merge or clipped
+object (the kernels report the CSG as the shape hit).  A declared shape
+placed several times is found, per hit, in the placement whose surface the
+ray crosses there.
 """
 from __future__ import annotations
 
@@ -43,11 +44,13 @@ from .shapes.sor import Sor
 from .shapes.sphere import Sphere
 from .shapes.torus import Torus
 from .transform import IDENTITY
+from .uv_mapping import texture_uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
 # shapes with uv of their own in POV-Ray that povc does not compute yet
 NOT_YET = {BicubicPatch: "bicubic_patch", Lathe: "lathe", Sor: "sor", Ovus: "ovus"}
+MAX_PLACEMENTS = 16     # a shape placed more often is refused (each hit is tried in every placement)
 
 
 # -- the formulas, in the shape's own space ------------------------------------------------
@@ -139,28 +142,46 @@ def _uv_shapes_below(node) -> list:
     return found
 
 
+def _refuse_unknown(node):
+    """Refuses uv_mapping where povc cannot find POV-Ray's uv: a shape with uv of its own not done
+    yet, and a CSG with such shapes inside that the kernels report as one shape."""
+    if type(node) in NOT_YET:
+        raise ValueError(f"uv_mapping on a {_name(node)} is not supported yet")
+    flattened = isinstance(node, Union) or (type(node) is Bounded and type(node.target) is Union)
+    if isinstance(node, (CSG, Clipped, Bounded)) and not flattened:
+        inner = _uv_shapes_below(node)
+        if inner:
+            raise ValueError(f"uv_mapping on a {_name(inner[0])} inside {_csg_name(node)} is not supported yet")
+
+
 def _name(node) -> str:
     return NOT_YET.get(type(node)) or getattr(node, "keyword", "") or type(node).__name__.lower()
 
 
 class UVCoordinates:
-    """Where each shape of a scene is (by leaf id), to find the uv of hits on it."""
+    """Where each shape of a scene is (by leaf id, every placement), to find the uv of hits on it.
+
+    Made before the render: a uv-mapped texture on a shape whose uv povc does not compute, or on
+    a CSG the kernels report as one shape, is refused here (ValueError), naming it.
+    """
 
     def __init__(self, objects):
         self.node = {}          # leaf id -> node
-        self.world = {}         # leaf id -> its world transform (None: placed more than once)
-        stack = [(obj, IDENTITY) for obj in objects]
+        self.placements = {}    # leaf id -> its world transforms (one per distinct placement)
+        stack = [(obj, IDENTITY, False) for obj in objects]
         while stack:
-            node, parent = stack.pop()
+            node, parent, mapped = stack.pop()
             world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+            if node.texture is not None:
+                mapped = any(texture_uses_uv(t) for t in node.texture.plain())
+            if mapped:
+                _refuse_unknown(node)
             key = node.leaf_id
-            if key in self.world:
-                known = self.world[key]
-                if known is not None and not np.allclose(known.matrix, world.matrix):
-                    self.world[key] = None
-            else:
-                self.node[key], self.world[key] = node, world
-            stack.extend((child, world) for child in node.children())
+            self.node[key] = node
+            known = self.placements.setdefault(key, [])
+            if not any(np.array_equal(w.matrix, world.matrix) for w in known):
+                known.append(world)
+            stack.extend((child, world, mapped) for child in node.children())
         self._mesh_uv = {}
 
     def uv(self, leaf, origin, direction, point) -> np.ndarray:
@@ -168,32 +189,41 @@ class UVCoordinates:
         out = default_uv(point)
         for key in np.unique(leaf):
             node = self.node.get(int(key))
-            if node is None:
+            if node is None or not _has_own_uv(node):
                 continue
             rows = np.nonzero(leaf == key)[0]
-            if not _has_own_uv(node):
-                if isinstance(node, (CSG, Clipped, Bounded)) and not isinstance(node, Union):
-                    inner = _uv_shapes_below(node)
-                    if inner:
-                        raise ValueError(f"uv_mapping on a {_name(inner[0])} inside {_csg_name(node)} "
-                                         "is not supported yet")
-                continue
-            if type(node) in NOT_YET:
-                raise ValueError(f"uv_mapping on a {_name(node)} is not supported yet")
-            world = self.world[int(key)]
-            if world is None:
-                raise ValueError(f"uv_mapping on a {_name(node)} placed more than once with different "
-                                 "transforms is not supported yet")
-            p = world.inverse_point(point[rows])
-            if type(node) is Sphere:
-                out[rows] = sphere_uv(p)
-            elif type(node) is Box:
-                out[rows] = box_uv(p, node.lo, node.hi)
-            elif type(node) is Torus:
-                out[rows] = torus_uv(p, node.major)
-            else:
-                out[rows] = self._on_mesh(node, world, p, origin[rows], direction[rows])
+            world = self._placement(node, self.placements[int(key)], origin[rows], direction[rows], point[rows])
+            for k, w in enumerate(self.placements[int(key)]):
+                at = rows[world == k]
+                if not len(at):
+                    continue
+                p = w.inverse_point(point[at])
+                if type(node) is Sphere:
+                    out[at] = sphere_uv(p)
+                elif type(node) is Box:
+                    out[at] = box_uv(p, node.lo, node.hi)
+                elif type(node) is Torus:
+                    out[at] = torus_uv(p, node.major)
+                else:
+                    out[at] = self._on_mesh(node, w, p, origin[at], direction[at])
         return out
+
+    @staticmethod
+    def _placement(node, placements, origin, direction, point) -> np.ndarray:
+        """Which of a shape's placements each hit is on: the one whose surface the ray crosses
+        nearest the hit (the only one, for a shape placed once)."""
+        if len(placements) == 1:
+            return np.zeros(len(point), np.int64)
+        if len(placements) > MAX_PLACEMENTS:
+            raise ValueError(f"uv_mapping on a {_name(node)} placed more than {MAX_PLACEMENTS} times is not "
+                             "supported yet")
+        miss = np.empty((len(placements), len(point)))
+        for k, w in enumerate(placements):
+            o, d = w.inverse_point(origin), w.inverse_vector(direction)
+            t, _, _ = node.crossings(o, d)
+            t_hit = np.einsum("ij,ij->i", w.inverse_point(point) - o, d) / np.einsum("ij,ij->i", d, d)
+            miss[k] = np.min(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1)
+        return np.argmin(miss, axis=0)
 
     def _on_mesh(self, mesh, world, p, origin, direction):
         """uv of mesh points ``p`` (its space): the triangle each is on is found again along its ray."""
