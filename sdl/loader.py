@@ -17,6 +17,7 @@ from tracer import Node, Scene, noise
 from tracer.fog import Fog
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
+from tracer.uv_coords import check_uv_mapping
 from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
@@ -109,6 +110,7 @@ class _Builder:
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
+        check_uv_mapping(self.scene.objects)         # ValueError: uv_mapping where povc has no uv yet
         _check_normal_patterns(self.scene)
         check_radiosity(self.scene, self.compiler)
         check_photons(self.scene)

@@ -13,8 +13,8 @@ CASES = [
     ("\n  parametric { 1 }", "t.pov:2:3: 'parametric' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 normal { ripples frobnicate } }", "t.pov:1:32: unknown identifier 'frobnicate'"),
     ("sphere { 0, 1 normal { ripples size 2 } }", "t.pov:1:37: 'size' is a modifier of facets only, not of ripples"),
-    ("sphere { 0, 1 uv_mapping }",
-     "t.pov:1:15: 'uv_mapping' is a POV-Ray keyword povc does not support yet"),
+    ("sphere { 0, 1 double_illuminate }",
+     "t.pov:1:15: 'double_illuminate' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 } }", "t.pov:1:17: expected an object, camera, light_source or other statement but found '}'"),
     ("#declare X = 1 / 0;", "t.pov:1:14: division by zero"),
     ("sphere { 0, 1 matrix <0,0,0, 0,0,0, 0,0,0, 0,0,0> }",  # (scale 0: POV-Ray warns, test_hardening)

@@ -142,6 +142,22 @@ def _uv_shapes_below(node) -> list:
     return found
 
 
+def check_uv_mapping(objects):
+    """Refuses (ValueError) a uv-mapped texture where povc cannot find POV-Ray's uv (``_refuse_unknown``)."""
+    stack = [(obj, False) for obj in objects]
+    seen = set()
+    while stack:
+        node, mapped = stack.pop()
+        if node.texture is not None:
+            mapped = any(texture_uses_uv(t) for t in node.texture.plain())
+        if (id(node), mapped) in seen:
+            continue
+        seen.add((id(node), mapped))
+        if mapped:
+            _refuse_unknown(node)
+        stack.extend((child, mapped) for child in node.children())
+
+
 def _refuse_unknown(node):
     """Refuses uv_mapping where povc cannot find POV-Ray's uv: a shape with uv of its own not done
     yet, and a CSG with such shapes inside that the kernels report as one shape."""
@@ -161,27 +177,22 @@ def _name(node) -> str:
 class UVCoordinates:
     """Where each shape of a scene is (by leaf id, every placement), to find the uv of hits on it.
 
-    Made before the render: a uv-mapped texture on a shape whose uv povc does not compute, or on
-    a CSG the kernels report as one shape, is refused here (ValueError), naming it.
+    (The scene was checked when it was read: ``check_uv_mapping``.)
     """
 
     def __init__(self, objects):
         self.node = {}          # leaf id -> node
         self.placements = {}    # leaf id -> its world transforms (one per distinct placement)
-        stack = [(obj, IDENTITY, False) for obj in objects]
+        stack = [(obj, IDENTITY) for obj in objects]
         while stack:
-            node, parent, mapped = stack.pop()
+            node, parent = stack.pop()
             world = node.transform.then(parent) if node.transform is not IDENTITY else parent
-            if node.texture is not None:
-                mapped = any(texture_uses_uv(t) for t in node.texture.plain())
-            if mapped:
-                _refuse_unknown(node)
             key = node.leaf_id
             self.node[key] = node
             known = self.placements.setdefault(key, [])
             if not any(np.array_equal(w.matrix, world.matrix) for w in known):
                 known.append(world)
-            stack.extend((child, world, mapped) for child in node.children())
+            stack.extend((child, world) for child in node.children())
         self._mesh_uv = {}
 
     def uv(self, leaf, origin, direction, point) -> np.ndarray:

@@ -22,7 +22,7 @@ from ..light import Light, LightUnion
 from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
                          flatten, layered)
 from .photons import ObjectPhotons, object_flags
-from .uv_mapping import UV_MAPPING
+from .uv_mapping import UVMappingFlag
 
 
 class Flag(str):
@@ -151,7 +151,7 @@ class ModifierRules:
                     node.texture = node.texture.transformed(mod.transform)
             elif isinstance(mod, Flag):
                 self._flag(node, mod, i)
-            elif mod is UV_MAPPING:
+            elif isinstance(mod, UVMappingFlag):
                 self.uv_mapping_allowed(node, i)
                 uv_mapped = True
             elif isinstance(mod, TextureEdit):

@@ -14,8 +14,8 @@ from tracer.uv_mapping import uv_mapped_texture, uv_normal, uv_pigment
 
 from ..materials import NormalEdit, PigmentEdit, TextureEdit
 
-# an object's uv_mapping flag among its modifiers
-UV_MAPPING = "uv_mapping"
+class UVMappingFlag(str):
+    """An object's uv_mapping flag among its modifiers."""
 BEFORE_TEXTURE = "uv_mapping must be specified before texture."
 
 
@@ -43,7 +43,7 @@ class UVMappingRules:
         return UVTextureEdit(edit.base, edit.items)
 
     def uv_mapping_flag(self, c):
-        return UV_MAPPING
+        return UVMappingFlag(c[0])
 
     def uv_mapping_allowed(self, node, i):
         """Fails unless ``node`` has no texture yet (POV-Ray's rule for an object's uv_mapping)."""
