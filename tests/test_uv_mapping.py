@@ -1,0 +1,125 @@
+"""uv_mapping: each shape's uv against POV-Ray's formulas (tests/oracles/uv.py), how the SDL
+builds uv-mapped pigments, normals and textures, what is refused; images against POV-Ray
+(scenes/88_uv_mapping.pov in tests/test_scenes.py, and the cases below)."""
+import numpy as np
+import pytest
+
+from sdl import SceneError, parse_text
+from tracer.paths import supports
+from tracer.prepared_scene import PreparedScene
+from tracer.uv_coords import box_uv, default_uv, sphere_uv, torus_uv, triangle_uv
+from tracer.uv_mapping import UVMappedNormal, UVMappedPigment
+
+from tests.oracles import uv as oracle
+from compare.metrics import difference_metrics
+
+RNG = np.random.default_rng(17)
+CAMERA = "camera { location <0, 0, -5> look_at 0 }\nlight_source { <0, 5, -5> rgb 1 }\n"
+
+
+def test_sphere_uv_is_povrays_longitude_and_latitude():
+    p = RNG.normal(size=(200, 3)) * RNG.uniform(0.2, 3, size=(200, 1))
+    expected = np.array([oracle.sphere(q) for q in p])
+    np.testing.assert_allclose(sphere_uv(p), expected, atol=1e-12)
+    # the seams and poles as POV-Ray sets them
+    np.testing.assert_allclose(sphere_uv(np.array([[1.0, 0, 0], [-1, 0, 0], [0, 0, 1], [0, 0, -1], [0, 2, 0]])),
+                               [[0, 0.5], [0.5, 0.5], [0.25, 0.5], [0.75, 0.5], [0, 1]], atol=1e-12)
+
+
+@pytest.mark.parametrize("side, axis, value", [("x0", 0, 0), ("x1", 0, 1), ("y0", 1, 0), ("y1", 1, 1),
+                                                ("z0", 2, 0), ("z1", 2, 1)])
+def test_box_uv_is_povrays_cube_map_by_face(side, axis, value):
+    lo, hi = np.array([-1.0, -0.5, 0.2]), np.array([2.0, 1.5, 0.7])
+    p = lo + RNG.uniform(0.02, 0.98, size=(50, 3)) * (hi - lo)
+    p[:, axis] = (lo if value == 0 else hi)[axis]
+    expected = np.array([oracle.box(q, lo, hi, side) for q in p])
+    np.testing.assert_allclose(box_uv(p, lo, hi), expected, atol=1e-12)
+
+
+def test_torus_uv_goes_around_y_and_around_the_tube():
+    angle, around = RNG.uniform(0, 2 * np.pi, 100), RNG.uniform(0, 2 * np.pi, 100)
+    major, minor = 1.5, 0.4
+    r = major + minor * np.cos(around)
+    p = np.column_stack([r * np.cos(angle), minor * np.sin(around), r * np.sin(angle)])
+    np.testing.assert_allclose(torus_uv(p, major), [oracle.torus(q, major) for q in p], atol=1e-12)
+
+
+def test_triangle_uv_weighs_the_corners_uv_by_the_points_barycentric_weights():
+    corners = RNG.normal(size=(40, 3, 3))
+    uv = RNG.uniform(-1, 2, size=(40, 3, 2))
+    w = RNG.dirichlet((1, 1, 1), size=40)
+    p = np.einsum("nk,nki->ni", w, corners)
+    expected = [oracle.triangle(q, *c, *t) for q, c, t in zip(p, corners, uv)]
+    np.testing.assert_allclose(triangle_uv(p, corners, uv), expected, atol=1e-9)
+    np.testing.assert_allclose(triangle_uv(corners[:, 1], corners, uv), uv[:, 1], atol=1e-9)
+
+
+def test_shapes_without_uv_of_their_own_take_the_world_x_and_y():
+    np.testing.assert_array_equal(default_uv(np.array([[1.0, 2, 3], [-4, 5, 6]])), [[1, 2], [-4, 5]])
+
+
+def test_the_uv_pigment_takes_all_the_modifiers_and_ignores_the_objects_transforms():
+    scene = parse_text(CAMERA + "sphere { 0, 1 pigment { uv_mapping checker rgb 1 rgb 0 scale 0.25 } "
+                       "scale 2 translate x }")
+    pigment = scene.objects[0].texture.pigment
+    assert isinstance(pigment, UVMappedPigment)
+    np.testing.assert_allclose(pigment.inner.transform.matrix[:3, :3], np.eye(3) * 0.25)
+    assert pigment.transformed is not None and pigment.transformed(object()) is pigment
+    assert not supports(PreparedScene(scene))       # the numpy path finds the uv
+
+
+def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
+    scene = parse_text(CAMERA + "sphere { 0, 1 texture { uv_mapping pigment { bozo } normal { bumps 1 } scale 2 } }\n"
+                       "sphere { 0, 1 uv_mapping pigment { bozo } normal { bumps 1 } rotate y * 30 }")
+    framed, flagged = (o.texture for o in scene.objects)
+    assert isinstance(framed.pigment, UVMappedPigment) and isinstance(framed.normal, UVMappedNormal)
+    assert framed.normal.framed and not flagged.normal.framed
+    np.testing.assert_allclose(framed.pigment.inner.transform.matrix[:3, :3], np.eye(3) * 2)
+    np.testing.assert_allclose(flagged.pigment.inner.transform.matrix, np.eye(4))
+
+
+@pytest.mark.parametrize("body, message", [
+    ("sphere { 0, 1 pigment { rgb 1 } uv_mapping }", "t.pov:4:33: uv_mapping must be specified before texture."),
+    ("lathe { linear_spline 3, <0, 0>, <1, 0.5>, <0, 1> pigment { uv_mapping bozo } }",
+     "uv_mapping on a lathe is not supported yet"),
+    ("sor { 4, <0, 0>, <1, 0>, <1, 1>, <0, 2> pigment { uv_mapping bozo } }", "uv_mapping on a sor is not supported yet"),
+    ("intersection { sphere { 0, 1 } box { -0.8, 0.8 } pigment { uv_mapping bozo } }",
+     "uv_mapping on a box inside intersection is not supported yet"),
+    ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"
+     "sphere { 0, 1 uv_mapping texture { T } }", "uv_mapping of a layered or patterned texture is not supported yet"),
+])
+def test_what_povc_has_no_uv_for_is_refused_by_name(body, message):
+    with pytest.raises(SceneError, match=message):
+        parse_text(CAMERA + "\n" + body, "t.pov")
+
+
+def test_a_pigment_function_of_a_uv_pigment_is_refused_as_povray_does():
+    with pytest.raises(SceneError, match="'uv_mapping' pattern cannot be used as part of a pigment function"):
+        parse_text(CAMERA + "#declare F = function { pigment { uv_mapping checker } }\n"
+                   "#declare V = F(0, 0, 0).red;", "t.pov")
+
+
+PLACED_TWICE = CAMERA + """
+#declare M = mesh2 {
+  vertex_vectors { 4, <-1, -1, 0>, <1, -1, 0>, <1, 1, 0>, <-1, 1, 0> }
+  uv_vectors { 4, <0, 0>, <1, 0>, <1, 1>, <0, 1> }
+  face_indices { 2, <0, 1, 2>, <0, 2, 3> }
+}
+object { M uv_mapping texture { pigment { checker rgb <1, 0.2, 0> rgb 1 scale 0.2 } normal { uv_mapping bumps 1 scale 0.05 } }
+         rotate y * 30 translate -1.2 * x }
+object { M texture { uv_mapping pigment { checker rgb <0, 0.2, 1> rgb 1 scale 0.25 } normal { bumps 1 scale 0.05 } }
+         rotate y * -30 scale 0.8 translate 1.2 * x }
+torus { 1, 0.3 pigment { uv_mapping checker rgbf <0, 1, 0, 0.7> rgb 0 scale <0.05, 0.25, 1> }
+        rotate x * -70 translate <0, -1, -1.5> }
+"""
+
+
+def test_a_mesh_placed_twice_and_uv_normals_match_povray(render_both, tmp_path):
+    """A declared mesh2 placed twice (each hit found in its placement), the object's flag and a
+    texture's uv_mapping on it with normals, and a filtering torus's uv checker in its shadow."""
+    path = tmp_path / "uv_placed_twice.pov"
+    path.write_text(PLACED_TWICE)
+    reference, ours = render_both(path, 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
