@@ -82,7 +82,10 @@ def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
     ("sphere { 0, 1 pigment { rgb 1 } uv_mapping }", "t.pov:4:33: uv_mapping must be specified before texture."),
     ("lathe { linear_spline 3, <0, 0>, <1, 0.5>, <0, 1> pigment { uv_mapping bozo } }",
      "uv_mapping on a lathe is not supported yet"),
-    ("sor { 4, <0, 0>, <1, 0>, <1, 1>, <0, 2> pigment { uv_mapping bozo } }", "uv_mapping on a sor is not supported yet"),
+    ("bicubic_patch { type 1 flatness 0 u_steps 2 v_steps 2 <0, 0, 0>, <1, 0, 0>, <2, 0, 0>, <3, 0, 0>, "
+     "<0, 1, 0>, <1, 1, 0>, <2, 1, 0>, <3, 1, 0>, <0, 2, 0>, <1, 2, 0>, <2, 2, 0>, <3, 2, 0>, "
+     "<0, 3, 0>, <1, 3, 0>, <2, 3, 0>, <3, 3, 0> uv_mapping pigment { bozo } }",
+     "uv_mapping on a bicubic_patch is not supported yet"),
     ("intersection { sphere { 0, 1 } box { -0.8, 0.8 } pigment { uv_mapping bozo } }",
      "uv_mapping on a box inside intersection is not supported yet"),
     ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"
@@ -119,6 +122,25 @@ def test_a_mesh_placed_twice_and_uv_normals_match_povray(render_both, tmp_path):
     texture's uv_mapping on it with normals, and a filtering torus's uv checker in its shadow."""
     path = tmp_path / "uv_placed_twice.pov"
     path.write_text(PLACED_TWICE)
+    reference, ours = render_both(path, 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+REVOLVED = CAMERA + """
+sor { 7, <0, 0>, <0.8, 0>, <1.0, 0.4>, <0.5, 1.0>, <0.7, 1.6>, <0.6, 2.0>, <0, 2.2>
+  pigment { uv_mapping checker rgb <1, 0.2, 0.1> rgb 1 scale <0.0625, 0.1, 1> }
+  rotate <-30, 20, 0> translate <-1.2, -1, 0> }
+ovus { 1, 0.6 uv_mapping pigment { checker rgb <0.1, 0.2, 1> rgb 1 scale <0.0625, 0.125, 1> }
+  rotate <20, 30, 10> translate <1.2, -0.5, 0> }
+"""
+
+
+def test_sor_and_ovus_uv_match_povray(render_both, tmp_path):
+    """A sor's uv on its segments, base and cap, and an ovus's (a sphere's about its middle)."""
+    path = tmp_path / "uv_revolved.pov"
+    path.write_text(REVOLVED)
     reference, ours = render_both(path, 320, 240)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -11,6 +11,12 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
   map by the face hit: -x (z/4, 1/3 + y/3), +x (3/4 - z/4, 1/3 + y/3),
   -y (1/4 + x/4, z/3), +y (1/4 + x/4, 1 - z/3), -z (1 - x/4, 1/3 + y/3),
   +z (1/4 + x/4, 1/3 + y/3).
+* **ovus** (ovus.cpp): the sphere's, about the point half the top radius
+  above the bottom sphere's centre.
+* **sor** (sor.cpp): u the angle around y as the sphere's (from the point
+  itself, not made unit first); v on segment j of n (heights y1..y2)
+  (j + (y - y1) / (y2 - y1)) / n, on the base r / r_base - 1, on the cap
+  2 - r / r_cap, with r the distance from the axis.
 * **torus** (torus.cpp): u = 1 - (atan2(z, x) + pi) / 2 pi, and
   v = (atan2(y, |(x, z)| - R) + pi) / 2 pi around the tube.
 * **mesh, mesh2** (mesh.cpp): the triangle's corner uv (``uv_vectors``,
@@ -20,7 +26,7 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
 * **every other shape** (objects.cpp's default, a lone triangle too): the
   world point's x and y.
 
-POV-Ray's lathe, sor, ovus, bicubic_patch and parametric have uv of their
+POV-Ray's lathe, bicubic_patch and parametric have uv of their
 own that povc does not compute yet: they are refused by name, as is a
 uv-capable shape inside an intersection, difference, merge or clipped
 object (the kernels report the CSG as the shape hit).  A declared shape
@@ -49,11 +55,22 @@ from .uv_mapping import texture_uses_uv
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
 # shapes with uv of their own in POV-Ray that povc does not compute yet
-NOT_YET = {BicubicPatch: "bicubic_patch", Lathe: "lathe", Sor: "sor", Ovus: "ovus"}
+NOT_YET = {BicubicPatch: "bicubic_patch", Lathe: "lathe"}
 MAX_PLACEMENTS = 16     # a shape placed more often is refused (each hit is tried in every placement)
 
 
 # -- the formulas, in the shape's own space ------------------------------------------------
+
+def _around_y(x, z, r2) -> np.ndarray:
+    """The angle around y from +x, as a fraction of a turn (0 where ``r2``, the squared distance
+    from the axis as the shape measures it, is at most EPSILON)."""
+    r = np.sqrt(x * x + z * z)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        theta = np.arccos(np.clip(x / np.where(r > 0, r, 1.0), -1.0, 1.0))
+    theta = np.where(z < 0.0, TWO_PI - theta, theta)
+    theta = np.where(z == 0.0, np.where(x > 0, 0.0, np.pi), theta)
+    return np.where(r2 > EPSILON, theta / TWO_PI, 0.0)
+
 
 def sphere_uv(p) -> np.ndarray:
     """(N, 2) uv of points ``p`` (N, 3) relative to a sphere's centre (any radius)."""
@@ -62,14 +79,7 @@ def sphere_uv(p) -> np.ndarray:
     unit = p / np.where(length > 0, length, 1.0)[:, None]
     x, y, z = unit.T
     v = 0.5 + np.arcsin(np.clip(y, -1.0, 1.0)) / np.pi
-    r2 = x * x + z * z
-    r = np.sqrt(r2)
-    with np.errstate(invalid="ignore", divide="ignore"):
-        theta = np.arccos(np.clip(x / np.where(r > 0, r, 1.0), -1.0, 1.0))
-    theta = np.where(z < 0.0, TWO_PI - theta, theta)
-    theta = np.where(z == 0.0, np.where(x > 0, 0.0, np.pi), theta)
-    u = np.where(r2 > EPSILON, theta / TWO_PI, 0.0)
-    uv = np.column_stack([u, v])
+    uv = np.column_stack([_around_y(x, z, x * x + z * z), v])
     return np.where((length == 0.0)[:, None], 0.0, uv)     # POV-Ray leaves the result unset there
 
 
@@ -87,6 +97,21 @@ def box_uv(p, lo, hi) -> np.ndarray:
     v = np.select([face == 0, face == 3, face == 1, face == 4, face == 2, face == 5],
                   [third + y / 3.0, third + y / 3.0, z / 3.0, 1.0 - z / 3.0, third + y / 3.0, third + y / 3.0])
     return np.column_stack([u, v])
+
+
+def sor_uv(p, part, heights, base_r2: float, cap_r2: float) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) on a sor's ``part`` (0 the base, 1 the cap, 2 + j segment j),
+    its segments spanning ``heights`` (n, 2)."""
+    x, y, z = np.asarray(p, np.float64).T
+    heights = np.asarray(heights, np.float64).reshape(-1, 2)
+    n = len(heights)
+    j = np.clip(part - 2, 0, n - 1)
+    y1, y2 = heights[j, 0], heights[j, 1]
+    r = np.sqrt(x * x + z * z)
+    with np.errstate(invalid="ignore", divide="ignore"):
+        v = np.select([part == 0, part == 1],
+                      [r / np.sqrt(base_r2) - 1.0, 2.0 - r / np.sqrt(cap_r2)], ((y - y1) / (y2 - y1) + j) / n)
+    return np.column_stack([_around_y(x, z, x * x + z * z), v])
 
 
 def torus_uv(p, major: float) -> np.ndarray:
@@ -124,7 +149,7 @@ def default_uv(p_world) -> np.ndarray:
 # -- which shape, where ------------------------------------------------------------------------
 
 def _has_own_uv(node) -> bool:
-    return (type(node) in (Sphere, Box, Torus) or type(node) in NOT_YET
+    return (type(node) in (Sphere, Box, Torus, Ovus, Sor) or type(node) in NOT_YET
             or (isinstance(node, Mesh) and getattr(node, "face_uv", None) is not None))
 
 
@@ -215,6 +240,12 @@ class UVCoordinates:
                     out[at] = box_uv(p, node.lo, node.hi)
                 elif type(node) is Torus:
                     out[at] = torus_uv(p, node.major)
+                elif type(node) is Ovus:
+                    out[at] = sphere_uv(p - (0.0, node.top / 2.0, 0.0))
+                elif type(node) is Sor:
+                    heights = [(s[4], s[5]) for s in node.segments]
+                    out[at] = sor_uv(p, _part_at(node, w, p, origin[at], direction[at]), heights, node.base_r2,
+                                     node.cap_r2)
                 else:
                     out[at] = self._on_mesh(node, w, p, origin[at], direction[at])
         return out
@@ -237,13 +268,9 @@ class UVCoordinates:
         return np.argmin(miss, axis=0)
 
     def _on_mesh(self, mesh, world, p, origin, direction):
-        """uv of mesh points ``p`` (its space): the triangle each is on is found again along its ray."""
+        """uv of mesh points ``p`` (its space), on the triangles they are on."""
         corners, uv = self._triangles(mesh)
-        o, d = world.inverse_point(origin), world.inverse_vector(direction)
-        t, _, part = mesh.crossings(o, d)
-        t_hit = np.einsum("ij,ij->i", p - o, d) / np.einsum("ij,ij->i", d, d)
-        k = np.argmin(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1)
-        j = part[np.arange(len(p)), k]
+        j = _part_at(mesh, world, p, origin, direction)
         return triangle_uv(p, corners[j], uv[j])
 
     def _triangles(self, mesh):
@@ -263,6 +290,16 @@ class UVCoordinates:
                         uv[row, c] = face_uv[k, written[k].tolist().index(vertex)]
             cached = self._mesh_uv[id(mesh)] = (mesh.vertices[table], uv)
         return cached
+
+
+def _part_at(shape, world, p, origin, direction) -> np.ndarray:
+    """Which part of ``shape`` (a mesh's triangle, a sor's segment) each of its points ``p`` (its
+    space) is on: the part of the crossing nearest it along the ray from world ``origin``."""
+    o, d = world.inverse_point(origin), world.inverse_vector(direction)
+    t, _, part = shape.crossings(o, d)
+    t_hit = np.einsum("ij,ij->i", p - o, d) / np.einsum("ij,ij->i", d, d)
+    k = np.argmin(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1)
+    return part[np.arange(len(p)), k]
 
 
 def _csg_name(node) -> str:
