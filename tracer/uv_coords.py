@@ -17,6 +17,8 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
   itself, not made unit first); v on segment j of n (heights y1..y2)
   (j + (y - y1) / (y2 - y1)) / n, on the base r / r_base - 1, on the cap
   2 - r / r_cap, with r the distance from the axis.
+* **lathe** (lathe.cpp): u as the sor's; v = (j + w) / n on segment j of
+  n at the spline's parameter w there (at most 1).
 * **torus** (torus.cpp): u = 1 - (atan2(z, x) + pi) / 2 pi, and
   v = (atan2(y, |(x, z)| - R) + pi) / 2 pi around the tube.
 * **mesh, mesh2** (mesh.cpp): the triangle's corner uv (``uv_vectors``,
@@ -26,7 +28,7 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
 * **every other shape** (objects.cpp's default, a lone triangle too): the
   world point's x and y.
 
-POV-Ray's lathe, bicubic_patch and parametric have uv of their
+POV-Ray's bicubic_patch and parametric have uv of their
 own that povc does not compute yet: they are refused by name, as is a
 uv-capable shape inside an intersection, difference, merge or clipped
 object (the kernels report the CSG as the shape hit).  A declared shape
@@ -48,6 +50,7 @@ from .shapes.mesh import Mesh, P1, P3
 from .shapes.ovus import Ovus
 from .shapes.sor import Sor
 from .shapes.sphere import Sphere
+from .shapes.splines import unpack
 from .shapes.torus import Torus
 from .transform import IDENTITY
 from .uv_mapping import texture_uses_uv
@@ -55,7 +58,7 @@ from .uv_mapping import texture_uses_uv
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
 # shapes with uv of their own in POV-Ray that povc does not compute yet
-NOT_YET = {BicubicPatch: "bicubic_patch", Lathe: "lathe"}
+NOT_YET = {BicubicPatch: "bicubic_patch"}
 MAX_PLACEMENTS = 16     # a shape placed more often is refused (each hit is tried in every placement)
 
 
@@ -114,6 +117,12 @@ def sor_uv(p, part, heights, base_r2: float, cap_r2: float) -> np.ndarray:
     return np.column_stack([_around_y(x, z, x * x + z * z), v])
 
 
+def lathe_uv(p, segment, w, count: int) -> np.ndarray:
+    """(N, 2) uv of points ``p`` (N, 3) on a lathe of ``count`` segments, on ``segment`` at parameter ``w``."""
+    x, _, z = np.asarray(p, np.float64).T
+    return np.column_stack([_around_y(x, z, x * x + z * z), np.minimum((w + segment) / count, 1.0)])
+
+
 def torus_uv(p, major: float) -> np.ndarray:
     """(N, 2) uv of points ``p`` (N, 3) on a torus of major radius ``major`` around y."""
     x, y, z = np.asarray(p, np.float64).T
@@ -149,7 +158,7 @@ def default_uv(p_world) -> np.ndarray:
 # -- which shape, where ------------------------------------------------------------------------
 
 def _has_own_uv(node) -> bool:
-    return (type(node) in (Sphere, Box, Torus, Ovus, Sor) or type(node) in NOT_YET
+    return (type(node) in (Sphere, Box, Torus, Ovus, Sor, Lathe) or type(node) in NOT_YET
             or (isinstance(node, Mesh) and getattr(node, "face_uv", None) is not None))
 
 
@@ -242,6 +251,9 @@ class UVCoordinates:
                     out[at] = torus_uv(p, node.major)
                 elif type(node) is Ovus:
                     out[at] = sphere_uv(p - (0.0, node.top / 2.0, 0.0))
+                elif type(node) is Lathe:
+                    segment, along = unpack(_part_at(node, w, p, origin[at], direction[at]))
+                    out[at] = lathe_uv(p, segment, along, len(node.segments))
                 elif type(node) is Sor:
                     heights = [(s[4], s[5]) for s in node.segments]
                     out[at] = sor_uv(p, _part_at(node, w, p, origin[at], direction[at]), heights, node.base_r2,
