@@ -60,7 +60,7 @@ def test_sor_and_lathe_v_runs_up_the_segments_and_across_base_and_cap():
     uv = sor_uv(p, np.array([3, 0, 1, 3]), [(0, 1), (1, 3)], 0.25, 1.0)
     np.testing.assert_allclose(uv[:, 1], [(0.25 + 1) / 2, 0.25 / 0.5 - 1, 2 - 0.5, (0.95 + 1) / 2])
     np.testing.assert_allclose(uv[:, 0], [0, 0.25, 0.75, 0])
-    np.testing.assert_allclose(lathe_uv(p[:2], np.array([1, 2]), np.array([0.5, 0.9]), 3)[:, 1], [0.5, 1.0])
+    np.testing.assert_allclose(lathe_uv(p[:2], np.array([1, 2]), np.array([0.5, 0.9]), 3)[:, 1], [0.5, 2.9 / 3])
 
 
 def test_shapes_without_uv_of_their_own_take_the_world_x_and_y():
