@@ -7,7 +7,7 @@ import pytest
 from sdl import SceneError, parse_text
 from tracer.paths import supports
 from tracer.prepared_scene import PreparedScene
-from tracer.uv_coords import box_uv, default_uv, lathe_uv, sor_uv, sphere_uv, torus_uv, triangle_uv
+from tracer.uv_coords import box_uv, default_uv, lathe_uv, patch_uv, sor_uv, sphere_uv, torus_uv, triangle_uv
 from tracer.uv_mapping import UVMappedNormal, UVMappedPigment
 
 from tests.oracles import uv as oracle
@@ -63,6 +63,14 @@ def test_sor_and_lathe_v_runs_up_the_segments_and_across_base_and_cap():
     np.testing.assert_allclose(lathe_uv(p[:2], np.array([1, 2]), np.array([0.5, 0.9]), 3)[:, 1], [0.5, 2.9 / 3])
 
 
+def test_a_patchs_parameters_go_across_its_uv_vectors_as_povray_takes_them():
+    corners = ((0, 0), (2, 0), (2, 1), (0, 1.5))
+    # POV-Ray's Compute_Texture_UV of (v, u): v runs from the first corner to the second
+    np.testing.assert_allclose(patch_uv(np.array([[0.0, 0.0], [0.0, 1.0], [1.0, 0.0], [1.0, 1.0], [0.5, 0.5]]),
+                                        corners), [[0, 0], [2, 0], [0, 1.5], [2, 1], [1, 0.625]])
+    np.testing.assert_allclose(patch_uv(np.array([[0.25, 0.75]])), [[0.75, 0.25]])
+
+
 def test_shapes_without_uv_of_their_own_take_the_world_x_and_y():
     np.testing.assert_array_equal(default_uv(np.array([[1.0, 2, 3], [-4, 5, 6]])), [[1, 2], [-4, 5]])
 
@@ -89,10 +97,8 @@ def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
 
 @pytest.mark.parametrize("body, message", [
     ("sphere { 0, 1 pigment { rgb 1 } uv_mapping }", "t.pov:4:33: uv_mapping must be specified before texture."),
-    ("bicubic_patch { type 1 flatness 0 u_steps 2 v_steps 2 <0, 0, 0>, <1, 0, 0>, <2, 0, 0>, <3, 0, 0>, "
-     "<0, 1, 0>, <1, 1, 0>, <2, 1, 0>, <3, 1, 0>, <0, 2, 0>, <1, 2, 0>, <2, 2, 0>, <3, 2, 0>, "
-     "<0, 3, 0>, <1, 3, 0>, <2, 3, 0>, <3, 3, 0> uv_mapping pigment { bozo } }",
-     "uv_mapping on a bicubic_patch is not supported yet"),
+    ("difference { box { -1, 1 } cylinder { -2 * z, 2 * z, 0.5 } uv_mapping pigment { bozo } }",
+     "uv_mapping on a box inside difference is not supported yet"),
     ("intersection { sphere { 0, 1 } box { -0.8, 0.8 } pigment { uv_mapping bozo } }",
      "uv_mapping on a box inside intersection is not supported yet"),
     ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"
@@ -142,14 +148,19 @@ sor { 7, <0, 0>, <0.8, 0>, <1.0, 0.4>, <0.5, 1.0>, <0.7, 1.6>, <0.6, 2.0>, <0, 2
 lathe { cubic_spline 6, <0, -0.2>, <0, 0>, <1, 0.5>, <0.4, 1.2>, <0.8, 2>, <1, 2.5>
   texture { uv_mapping pigment { checker rgb <0.1, 0.8, 0.2> rgb 1 scale <0.0625, 0.1, 1> } }
   scale 0.6 rotate x * -30 translate <0, 0.2, 0> }
+bicubic_patch { type 1 flatness 0.01 u_steps 3 v_steps 2 uv_vectors <0, 0>, <2, 0>, <2, 1>, <0, 1.5>
+  <0, 0, 0>, <1, 1, 0>, <2, -1, 0>, <3, 0, 0>, <0, 1, 1>, <1, 2, 1>, <2, 0, 1>, <3, 1, 1>,
+  <0, 0, 2>, <1, 1, 2>, <2, -1, 2>, <3, 0, 2>, <0, 1, 3>, <1, 2, 3>, <2, 0, 3>, <3, 1, 3>
+  uv_mapping pigment { checker rgb <1, 0.9, 0.1> rgb 0.2 scale <0.125, 0.25, 1> }
+  scale 0.5 rotate <-60, 20, 0> translate <-1.5, 0.5, 0> }
 ovus { 1, 0.6 uv_mapping pigment { checker rgb <0.1, 0.2, 1> rgb 1 scale <0.0625, 0.125, 1> }
   rotate <20, 30, 10> translate <1.2, -0.5, 0> }
 """
 
 
-def test_sor_lathe_and_ovus_uv_match_povray(render_both, tmp_path):
-    """A sor's uv on its segments, base and cap, a lathe's by segment and spline parameter, and
-    an ovus's (a sphere's about its middle)."""
+def test_sor_lathe_patch_and_ovus_uv_match_povray(render_both, tmp_path):
+    """A sor's uv on its segments, base and cap, a lathe's by segment and spline parameter, a
+    bicubic_patch's through its uv_vectors, and an ovus's (a sphere's about its middle)."""
     path = tmp_path / "uv_revolved.pov"
     path.write_text(REVOLVED)
     reference, ours = render_both(path, 320, 240)

@@ -25,13 +25,16 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
   all zero where none were given) weighted by the point's barycentric
   weights, each 1 + (A . B) / (B . B) with A from the corner to the point
   and B the corner's height vector towards the opposite side.
+* **bicubic_patch** (bezier.cpp): the patch's parameters (u, v) at the hit,
+  from its corners' on the triangle POV-Ray cut it into, then (v, u) taken
+  bilinearly across its four ``uv_vectors`` (by default <0,0> <1,0> <1,1> <0,1>).
 * **every other shape** (objects.cpp's default, a lone triangle too): the
   world point's x and y.
 
-POV-Ray's bicubic_patch and parametric have uv of their
-own that povc does not compute yet: they are refused by name, as is a
-uv-capable shape inside an intersection, difference, merge or clipped
-object (the kernels report the CSG as the shape hit).  A declared shape
+(POV-Ray's parametric has uv of its own too; povc has no parametric.)  A
+shape with uv of its own inside an intersection, difference, merge or
+clipped object is refused by name: the kernels report the CSG as the shape
+hit.  A declared shape
 placed several times is found, per hit, in the placement whose surface the
 ray crosses there.
 """
@@ -43,7 +46,7 @@ from .csg import CSG, Union
 from .clip import Bounded, Clipped
 from .instance import Instance
 from .node import Node
-from .shapes.bicubic_patch import BicubicPatch
+from .shapes.bicubic_patch import BicubicPatch, pieces
 from .shapes.box import Box
 from .shapes.lathe import Lathe
 from .shapes.mesh import Mesh, P1, P3
@@ -57,8 +60,6 @@ from .uv_mapping import texture_uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
-# shapes with uv of their own in POV-Ray that povc does not compute yet
-NOT_YET = {BicubicPatch: "bicubic_patch"}
 MAX_PLACEMENTS = 16     # a shape placed more often is refused (each hit is tried in every placement)
 
 
@@ -150,6 +151,19 @@ def triangle_uv(p, corners, uv) -> np.ndarray:
     return w1[:, None] * uv[:, 0] + w2[:, None] * uv[:, 1] + w3[:, None] * uv[:, 2]
 
 
+PATCH_CORNERS_UV = ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))     # POV-Ray's default uv_vectors
+
+
+def patch_uv(parameters, corners_uv=PATCH_CORNERS_UV) -> np.ndarray:
+    """(N, 2): a bicubic_patch's parameters (u, v) (N, 2) mapped as POV-Ray maps them (its
+    Compute_Texture_UV of (v, u)) across the four ``corners_uv``."""
+    st = np.asarray(corners_uv, np.float64).reshape(4, 2)
+    s, t = parameters[:, 1:2], parameters[:, 0:1]
+    low = st[0] + s * (st[1] - st[0])
+    high = st[3] + s * (st[2] - st[3])
+    return low + t * (high - low)
+
+
 def default_uv(p_world) -> np.ndarray:
     """(N, 2): the world point's x and y (POV-Ray's uv for shapes without their own)."""
     return np.asarray(p_world, np.float64)[:, :2].copy()
@@ -158,7 +172,7 @@ def default_uv(p_world) -> np.ndarray:
 # -- which shape, where ------------------------------------------------------------------------
 
 def _has_own_uv(node) -> bool:
-    return (type(node) in (Sphere, Box, Torus, Ovus, Sor, Lathe) or type(node) in NOT_YET
+    return (type(node) in (Sphere, Box, Torus, Ovus, Sor, Lathe) or isinstance(node, BicubicPatch)
             or (isinstance(node, Mesh) and getattr(node, "face_uv", None) is not None))
 
 
@@ -193,10 +207,8 @@ def check_uv_mapping(objects):
 
 
 def _refuse_unknown(node):
-    """Refuses uv_mapping where povc cannot find POV-Ray's uv: a shape with uv of its own not done
-    yet, and a CSG with such shapes inside that the kernels report as one shape."""
-    if type(node) in NOT_YET:
-        raise ValueError(f"uv_mapping on a {_name(node)} is not supported yet")
+    """Refuses uv_mapping where povc cannot find POV-Ray's uv: a CSG with shapes of uv of their own
+    inside, which the kernels report as one shape."""
     flattened = isinstance(node, Union) or (type(node) is Bounded and type(node.target) is Union)
     if isinstance(node, (CSG, Clipped, Bounded)) and not flattened:
         inner = _uv_shapes_below(node)
@@ -205,7 +217,7 @@ def _refuse_unknown(node):
 
 
 def _name(node) -> str:
-    return NOT_YET.get(type(node)) or getattr(node, "keyword", "") or type(node).__name__.lower()
+    return getattr(node, "keyword", "") or type(node).__name__.lower()
 
 
 class UVCoordinates:
@@ -283,12 +295,16 @@ class UVCoordinates:
         """uv of mesh points ``p`` (its space), on the triangles they are on."""
         corners, uv = self._triangles(mesh)
         j = _part_at(mesh, world, p, origin, direction)
+        if isinstance(mesh, BicubicPatch):
+            return patch_uv(triangle_uv(p, corners[j], uv[j]), getattr(mesh, "uv_vectors", None) or PATCH_CORNERS_UV)
         return triangle_uv(p, corners[j], uv[j])
 
     def _triangles(self, mesh):
         """The mesh's triangles in its own order (the kernels'): their corners (n, 3, 3) and corner uv
         (n, 3, 2), matched to the triangles as written (``mesh.face_uv``, by their vertices)."""
         cached = self._mesh_uv.get(id(mesh))
+        if cached is None and isinstance(mesh, BicubicPatch):
+            cached = self._mesh_uv[id(mesh)] = _patch_triangles(mesh)
         if cached is None:
             table = mesh._table[:, P1:P3 + 1].astype(np.int64)
             written = np.asarray(mesh.face_vertices, np.int64)
@@ -302,6 +318,27 @@ class UVCoordinates:
                         uv[row, c] = face_uv[k, written[k].tolist().index(vertex)]
             cached = self._mesh_uv[id(mesh)] = (mesh.vertices[table], uv)
         return cached
+
+
+def _patch_triangles(patch):
+    """A bicubic_patch's triangles in the kernels' order: their corners (n, 3, 3) and the patch's
+    parameters (u, v) at them (n, 3, 2), found by the corners of the pieces POV-Ray cuts it into."""
+    piece, bounds = pieces(patch.points, patch.u_steps, patch.v_steps, patch.flat)
+    at = {}             # the triangle's corners (sorted) -> each corner's parameters
+    for k in range(len(piece)):
+        u0, u1, v0, v1 = bounds[k]
+        c = {(0, 0): (u0, v0), (0, 3): (u0, v1), (3, 3): (u1, v1), (3, 0): (u1, v0)}
+        for three in (((0, 0), (0, 3), (3, 3)), ((0, 0), (3, 3), (3, 0))):
+            points = [tuple(piece[k][i, j]) for i, j in three]
+            at[tuple(sorted(points))] = dict(zip(points, (c[i] for i in three)))
+    corners = patch.vertices[patch._table[:, P1:P3 + 1].astype(np.int64)]
+    uv = np.zeros((len(corners), 3, 2))
+    for row, three in enumerate(corners):
+        points = [tuple(q) for q in three]
+        known = at.get(tuple(sorted(points)))
+        if known is not None:
+            uv[row] = [known[q] for q in points]
+    return corners, uv
 
 
 def _part_at(shape, world, p, origin, direction) -> np.ndarray:

@@ -421,4 +421,5 @@ class ObjectRules:
                                 origin=self.origin(c[0]))
         except ValueError as e:
             self.fail(0, str(e))
+        node.uv_vectors = settings.get("uv_vectors")     # its corners' uv (tracer/uv_coords.py), None: POV-Ray's
         return self.apply_mods(node, c[end:], end)
