@@ -97,10 +97,8 @@ def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
 
 @pytest.mark.parametrize("body, message", [
     ("sphere { 0, 1 pigment { rgb 1 } uv_mapping }", "t.pov:4:33: uv_mapping must be specified before texture."),
-    ("difference { box { -1, 1 } cylinder { -2 * z, 2 * z, 0.5 } uv_mapping pigment { bozo } }",
-     "uv_mapping on a box inside difference is not supported yet"),
-    ("intersection { sphere { 0, 1 } box { -0.8, 0.8 } pigment { uv_mapping bozo } }",
-     "uv_mapping on a box inside intersection is not supported yet"),
+    ("difference { sphere { 0, 1 } isosurface { function { x * x + y * y + z * z - 0.25 } } "
+     "uv_mapping pigment { bozo } }", "uv_mapping on difference with a isosurface in it is not supported yet"),
     ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"
      "sphere { 0, 1 uv_mapping texture { T } }", "uv_mapping of a layered or patterned texture is not supported yet"),
 ])
@@ -163,6 +161,29 @@ def test_sor_lathe_patch_and_ovus_uv_match_povray(render_both, tmp_path):
     bicubic_patch's through its uv_vectors, and an ovus's (a sphere's about its middle)."""
     path = tmp_path / "uv_revolved.pov"
     path.write_text(REVOLVED)
+    reference, ours = render_both(path, 320, 240)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+CSG = CAMERA + """
+intersection { sphere { 0, 1 } box { -0.8, 0.8 rotate y * 20 }
+  pigment { uv_mapping checker rgb <1, 0.2, 0.1> rgb 1 scale <0.0625, 0.125, 1> } rotate <-20, 30, 0> translate <-2, 0.8, 0> }
+difference { box { -0.8, 0.8 } cylinder { -2 * z, 2 * z, 0.4 }
+  uv_mapping pigment { checker rgb <0.1, 0.2, 1> rgb 1 scale 0.05 } rotate <20, 30, 0> translate <0, 0.8, 0> }
+merge { torus { 0.6, 0.25 } sphere { <0.6, 0, 0>, 0.4 }
+  texture { uv_mapping pigment { checker rgb <0.1, 0.8, 0.2> rgb 1 scale <0.05, 0.2, 1> } } rotate x * -50 translate <2, 0.8, 0> }
+sphere { 0, 0.8 clipped_by { plane { z, 0.3 } } pigment { uv_mapping checker rgb <1, 1, 0.2> rgb 0.2 scale <0.0625, 0.125, 1> }
+  rotate y * -140 translate <0, -1, -1> }
+"""
+
+
+def test_uv_of_the_shapes_inside_csg_match_povray(render_both, tmp_path):
+    """The shape hit inside an intersection, difference, merge and clipped object (which the kernels
+    report as one) gives its own uv; the cylinder cut out of the box the world x and y."""
+    path = tmp_path / "uv_csg.pov"
+    path.write_text(CSG)
     reference, ours = render_both(path, 320, 240)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -31,12 +31,11 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
 * **every other shape** (objects.cpp's default, a lone triangle too): the
   world point's x and y.
 
-(POV-Ray's parametric has uv of its own too; povc has no parametric.)  A
-shape with uv of its own inside an intersection, difference, merge or
-clipped object is refused by name: the kernels report the CSG as the shape
-hit.  A declared shape
-placed several times is found, per hit, in the placement whose surface the
-ray crosses there.
+(POV-Ray's parametric has uv of its own too; povc has no parametric.)  The
+kernels name a shape, not where it is: a declared shape placed several
+times is found, per hit, in the placement whose surface the ray crosses
+there, and so is the shape hit among those of an intersection, difference,
+merge or clipped object (which the kernels report as one).
 """
 from __future__ import annotations
 
@@ -47,6 +46,7 @@ from .clip import Bounded, Clipped
 from .instance import Instance
 from .node import Node
 from .shapes.bicubic_patch import BicubicPatch, pieces
+from .shapes.base import Primitive
 from .shapes.box import Box
 from .shapes.lathe import Lathe
 from .shapes.mesh import Mesh, P1, P3
@@ -60,7 +60,7 @@ from .uv_mapping import texture_uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
-MAX_PLACEMENTS = 16     # a shape placed more often is refused (each hit is tried in every placement)
+MAX_SURFACES = 64       # the most surfaces one hit is tried on (a shape's placements, a CSG's shapes)
 
 
 # -- the formulas, in the shape's own space ------------------------------------------------
@@ -207,13 +207,52 @@ def check_uv_mapping(objects):
 
 
 def _refuse_unknown(node):
-    """Refuses uv_mapping where povc cannot find POV-Ray's uv: a CSG with shapes of uv of their own
-    inside, which the kernels report as one shape."""
+    """Refuses uv_mapping where povc cannot find POV-Ray's uv: a CSG the kernels report as one
+    shape, with shapes of uv of their own inside, whose surfaces cannot all be crossed again."""
+    if _reported_whole(node) and _uv_shapes_below(node):
+        for shape, _ in _surface_shapes(node):
+            if not isinstance(shape, Primitive):
+                raise ValueError(f"uv_mapping on {_csg_name(node)} with a {_name(shape)} in it is not supported yet")
+
+
+def _reported_whole(node) -> bool:
+    """Whether hits on ``node``'s surface may name ``node`` rather than the shape hit (a CSG the
+    kernels trace as one row: intersection, difference, merge, clipped and bounded objects)."""
     flattened = isinstance(node, Union) or (type(node) is Bounded and type(node.target) is Union)
-    if isinstance(node, (CSG, Clipped, Bounded)) and not flattened:
-        inner = _uv_shapes_below(node)
-        if inner:
-            raise ValueError(f"uv_mapping on a {_name(inner[0])} inside {_csg_name(node)} is not supported yet")
+    return isinstance(node, (CSG, Clipped, Bounded)) and not flattened
+
+
+def _surface_shapes(node) -> list:
+    """The shapes whose surfaces make ``node``'s (a clip's or a bound's do not), each with the
+    transform from its space to ``node``'s parent space."""
+    out, stack = [], [(node, IDENTITY)]
+    while stack:
+        n, parent = stack.pop()
+        here = n.transform.then(parent) if n.transform is not IDENTITY else parent
+        if isinstance(n, (Clipped, Bounded)):
+            stack.append((n.target, here))
+        elif isinstance(n, (CSG, Instance)):
+            stack.extend((child, here) for child in n.children())
+        else:
+            out.append((n, here))
+    return out
+
+
+def _nearest_surface(options, origin, direction, point) -> np.ndarray:
+    """Which of the (shape, world transform) ``options`` each hit is on: the one whose surface the
+    ray crosses nearest the hit (the only one, where there is one)."""
+    if len(options) == 1:
+        return np.zeros(len(point), np.int64)
+    if len(options) > MAX_SURFACES:
+        raise ValueError(f"uv_mapping on a {_name(options[0][0])} placed more than {MAX_SURFACES} times "
+                         "is not supported yet")
+    miss = np.empty((len(options), len(point)))
+    for k, (shape, w) in enumerate(options):
+        o, d = w.inverse_point(origin), w.inverse_vector(direction)
+        t, _, _ = shape.crossings(o, d)
+        t_hit = np.einsum("ij,ij->i", w.inverse_point(point) - o, d) / np.einsum("ij,ij->i", d, d)
+        miss[k] = np.min(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1, initial=np.inf)
+    return np.argmin(miss, axis=0)
 
 
 def _name(node) -> str:
@@ -246,50 +285,46 @@ class UVCoordinates:
         out = default_uv(point)
         for key in np.unique(leaf):
             node = self.node.get(int(key))
-            if node is None or not _has_own_uv(node):
+            options = [] if node is None else self._surfaces(node, self.placements[int(key)])
+            if not options:
                 continue
             rows = np.nonzero(leaf == key)[0]
-            world = self._placement(node, self.placements[int(key)], origin[rows], direction[rows], point[rows])
-            for k, w in enumerate(self.placements[int(key)]):
-                at = rows[world == k]
-                if not len(at):
-                    continue
-                p = w.inverse_point(point[at])
-                if type(node) is Sphere:
-                    out[at] = sphere_uv(p)
-                elif type(node) is Box:
-                    out[at] = box_uv(p, node.lo, node.hi)
-                elif type(node) is Torus:
-                    out[at] = torus_uv(p, node.major)
-                elif type(node) is Ovus:
-                    out[at] = sphere_uv(p - (0.0, node.top / 2.0, 0.0))
-                elif type(node) is Lathe:
-                    segment, along = unpack(_part_at(node, w, p, origin[at], direction[at]))
-                    out[at] = lathe_uv(p, segment, along, len(node.segments))
-                elif type(node) is Sor:
-                    heights = [(s[4], s[5]) for s in node.segments]
-                    out[at] = sor_uv(p, _part_at(node, w, p, origin[at], direction[at]), heights, node.base_r2,
-                                     node.cap_r2)
-                else:
-                    out[at] = self._on_mesh(node, w, p, origin[at], direction[at])
+            pick = _nearest_surface(options, origin[rows], direction[rows], point[rows])
+            for k, (shape, world) in enumerate(options):
+                at = rows[pick == k]
+                if len(at) and _has_own_uv(shape):
+                    out[at] = self._shape_uv(shape, world, point[at], origin[at], direction[at])
         return out
 
     @staticmethod
-    def _placement(node, placements, origin, direction, point) -> np.ndarray:
-        """Which of a shape's placements each hit is on: the one whose surface the ray crosses
-        nearest the hit (the only one, for a shape placed once)."""
-        if len(placements) == 1:
-            return np.zeros(len(point), np.int64)
-        if len(placements) > MAX_PLACEMENTS:
-            raise ValueError(f"uv_mapping on a {_name(node)} placed more than {MAX_PLACEMENTS} times is not "
-                             "supported yet")
-        miss = np.empty((len(placements), len(point)))
-        for k, w in enumerate(placements):
-            o, d = w.inverse_point(origin), w.inverse_vector(direction)
-            t, _, _ = node.crossings(o, d)
-            t_hit = np.einsum("ij,ij->i", w.inverse_point(point) - o, d) / np.einsum("ij,ij->i", d, d)
-            miss[k] = np.min(np.abs(np.where(np.isfinite(t), t, np.inf) - t_hit[:, None]), axis=1)
-        return np.argmin(miss, axis=0)
+    def _surfaces(node, placements) -> list:
+        """The (shape, world transform) pairs a hit reported on ``node`` may be on: the shape in each
+        of its placements, or the shapes inside a CSG the kernels report as one (none where every
+        one takes the default uv)."""
+        if _has_own_uv(node):
+            return [(node, w) for w in placements]
+        if not _reported_whole(node) or not _uv_shapes_below(node):
+            return []
+        return [(shape, inner.then(w)) for w in placements for shape, inner in _surface_shapes(node)]
+
+    def _shape_uv(self, shape, w, point, origin, direction) -> np.ndarray:
+        """uv of world points on ``shape`` placed by ``w``."""
+        p = w.inverse_point(point)
+        if type(shape) is Sphere:
+            return sphere_uv(p)
+        if type(shape) is Box:
+            return box_uv(p, shape.lo, shape.hi)
+        if type(shape) is Torus:
+            return torus_uv(p, shape.major)
+        if type(shape) is Ovus:
+            return sphere_uv(p - (0.0, shape.top / 2.0, 0.0))
+        if type(shape) is Lathe:
+            segment, along = unpack(_part_at(shape, w, p, origin, direction))
+            return lathe_uv(p, segment, along, len(shape.segments))
+        if type(shape) is Sor:
+            heights = [(s[4], s[5]) for s in shape.segments]
+            return sor_uv(p, _part_at(shape, w, p, origin, direction), heights, shape.base_r2, shape.cap_r2)
+        return self._on_mesh(shape, w, p, origin, direction)
 
     def _on_mesh(self, mesh, world, p, origin, direction):
         """uv of mesh points ``p`` (its space), on the triangles they are on."""
