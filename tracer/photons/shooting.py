@@ -23,6 +23,7 @@ from ..patterns.surface import Surface
 from ..pigments import pigment_colors, transmitted_filter
 from ..compiled.layout import FINISH, LIGHT
 from ..tolerances import MAX_DISTANCE
+from ..uv_coords import hit_uv
 from ..grey import GREY
 from .random import ShootingRandom
 from .settings import NO_FLAGS
@@ -171,6 +172,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         ppoint = np.where((texture[keep] < 0)[:, None], p, hit.ppoint[hit_rows][keep])
         if not len(keep):
             break
+        uv = hit_uv(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p, tex)      # (uv_mapping's; None without)
         color = legs.color.copy()
         table = ps.table
         hit_interior = table.interior[tex]
@@ -197,7 +199,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
-                                 ppoint[rest], flags, light_flags, bailout)
+                                 ppoint[rest], flags, light_flags, bailout, None if uv is None else uv[rest])
         legs = Legs.join(children) if children else legs.rows(np.zeros(0, np.int64))
     if not stored_p:
         return Stored.empty(), np.zeros(0), np.zeros(0, np.int64)
@@ -205,12 +207,14 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         np.concatenate(stored_depth), np.concatenate(stored_ring)
 
 
-def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout):
-    """The legs photons go on with from surfaces (``tex``, raw ``normal``): refracted through the
-    layers' filter, reflected by each layer's reflectivity, as the photons flags allow."""
+def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout,
+             uv=None):
+    """The legs photons go on with from surfaces (``tex``, raw ``normal``, the shapes' ``uv`` there
+    for uv_mapping): refracted through the layers' filter, reflected by each layer's reflectivity,
+    as the photons flags allow."""
     d = legs.d
     raw = L.face_forward(L.normalize(normal), d)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
     r = e.row
     n = len(r)
     share = e.weight[:, None]
@@ -223,8 +227,9 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         if not len(a):
             break
         lt = e.layers[a, k]
-        lnormal = I.perturbed_normals(ps, lt, e.point[a], raw[r][a]) if ps.normal_frames else raw[r][a]
-        pigment = pigment_colors(ps, lt, e.point[a], Surface(p[r][a], lnormal, d[r][a]))
+        layer_uv = None if uv is None else uv[r][a]
+        lnormal = I.perturbed_normals(ps, lt, e.point[a], raw[r][a], layer_uv) if ps.normal_frames else raw[r][a]
+        pigment = pigment_colors(ps, lt, e.point[a], Surface(p[r][a], lnormal, d[r][a], layer_uv))
         if k == 0:
             top = top.copy()
             top[a] = lnormal
