@@ -110,7 +110,7 @@ class _Builder:
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
-        check_uv_mapping(self.scene.objects)         # ValueError: uv_mapping where povc has no uv yet
+        check_uv_mapping(self.scene)                 # ValueError: uv_mapping where povc has no uv yet
         _check_normal_patterns(self.scene)
         check_radiosity(self.scene, self.compiler)
         check_photons(self.scene)

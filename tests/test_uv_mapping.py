@@ -95,8 +95,15 @@ def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
     np.testing.assert_allclose(flagged.pigment.inner.transform.matrix, np.eye(4))
 
 
+def test_an_interior_texture_may_be_uv_mapped():
+    scene = parse_text(CAMERA + "sphere { 0, 1 pigment { rgb 1 } interior_texture { uv_mapping pigment { bozo } } }")
+    assert isinstance(scene.objects[0].interior_texture.pigment, UVMappedPigment)
+
+
 @pytest.mark.parametrize("body, message", [
     ("sphere { 0, 1 pigment { rgb 1 } uv_mapping }", "t.pov:4:33: uv_mapping must be specified before texture."),
+    ("sky_sphere { pigment { uv_mapping checker } }",
+     "The 'uv_mapping' pattern cannot be used as part of a pigment function!"),
     ("difference { sphere { 0, 1 } isosurface { function { x * x + y * y + z * z - 0.25 } } "
      "uv_mapping pigment { bozo } }", "uv_mapping on difference with a isosurface in it is not supported yet"),
     ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"

@@ -56,7 +56,7 @@ from .shapes.sphere import Sphere
 from .shapes.splines import unpack
 from .shapes.torus import Torus
 from .transform import IDENTITY
-from .uv_mapping import texture_uses_uv
+from .uv_mapping import NO_SURFACE, texture_uses_uv, uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
@@ -190,9 +190,13 @@ def _uv_shapes_below(node) -> list:
     return found
 
 
-def check_uv_mapping(objects):
-    """Refuses (ValueError) a uv-mapped texture where povc cannot find POV-Ray's uv (``_refuse_unknown``)."""
-    stack = [(obj, False) for obj in objects]
+def check_uv_mapping(scene):
+    """Refuses (ValueError) a uv-mapped texture where povc cannot find POV-Ray's uv (``_refuse_unknown``),
+    and a uv-mapped sky sphere (POV-Ray's error: it has no surface)."""
+    sky = getattr(scene, "sky_sphere", None)
+    if sky is not None and any(uses_uv(p) for p in sky.pigments):
+        raise ValueError(NO_SURFACE)
+    stack = [(obj, False) for obj in scene.objects]
     seen = set()
     while stack:
         node, mapped = stack.pop()

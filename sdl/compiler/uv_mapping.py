@@ -12,7 +12,7 @@ from dataclasses import dataclass
 
 from tracer.uv_mapping import uv_mapped_texture, uv_normal, uv_pigment
 
-from ..materials import NormalEdit, PigmentEdit, TextureEdit
+from ..materials import InteriorTextureEdit, NormalEdit, PigmentEdit, TextureEdit
 
 class UVMappingFlag(str):
     """An object's uv_mapping flag among its modifiers."""
@@ -41,6 +41,9 @@ class UVMappingRules:
     def uv_texture(self, c):
         edit = self.texture(c)
         return UVTextureEdit(edit.base, edit.items)
+
+    def uv_interior_texture(self, c):
+        return InteriorTextureEdit(self.uv_texture(c))
 
     def uv_mapping_flag(self, c):
         return UVMappingFlag(c[0])
