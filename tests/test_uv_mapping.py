@@ -183,12 +183,16 @@ merge { torus { 0.6, 0.25 } sphere { <0.6, 0, 0>, 0.4 }
   texture { uv_mapping pigment { checker rgb <0.1, 0.8, 0.2> rgb 1 scale <0.05, 0.2, 1> } } rotate x * -50 translate <2, 0.8, 0> }
 sphere { 0, 0.8 clipped_by { plane { z, 0.3 } } pigment { uv_mapping checker rgb <1, 1, 0.2> rgb 0.2 scale <0.0625, 0.125, 1> }
   rotate y * -140 translate <0, -1, -1> }
+#declare D = difference { box { -0.5, 0.5 } sphere { <0.5, 0.5, -0.5>, 0.4 } rotate y * 10 translate x * 0.1 }
+object { D uv_mapping pigment { checker rgb <0.1, 0.2, 1> rgb 1 scale 0.05 } rotate <20, 30, 0> translate <-2, -1, 0> }
+object { D uv_mapping pigment { checker rgb <1, 0.2, 0.1> rgb 1 scale 0.05 } rotate <-10, -50, 0> translate <2, -1, 0> }
 """
 
 
 def test_uv_of_the_shapes_inside_csg_match_povray(render_both, tmp_path):
     """The shape hit inside an intersection, difference, merge and clipped object (which the kernels
-    report as one) gives its own uv; the cylinder cut out of the box the world x and y."""
+    report as one) gives its own uv, a declared difference placed twice too; the cylinder cut out
+    of the box the world x and y."""
     path = tmp_path / "uv_csg.pov"
     path.write_text(CSG)
     reference, ours = render_both(path, 320, 240)

@@ -60,7 +60,6 @@ from .uv_mapping import NO_SURFACE, texture_uses_uv, uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
-MAX_SURFACES = 64       # the most surfaces one hit is tried on (a shape's placements, a CSG's shapes)
 
 
 # -- the formulas, in the shape's own space ------------------------------------------------
@@ -228,18 +227,26 @@ def _reported_whole(node) -> bool:
 
 def _surface_shapes(node) -> list:
     """The shapes whose surfaces make ``node``'s (a clip's or a bound's do not), each with the
-    transform from its space to ``node``'s parent space."""
-    out, stack = [], [(node, IDENTITY)]
+    transform from its space to ``node``'s own space."""
+    out, stack = [], [(child, IDENTITY) for child in _surface_children(node)]
     while stack:
         n, parent = stack.pop()
         here = n.transform.then(parent) if n.transform is not IDENTITY else parent
-        if isinstance(n, (Clipped, Bounded)):
-            stack.append((n.target, here))
-        elif isinstance(n, (CSG, Instance)):
-            stack.extend((child, here) for child in n.children())
-        else:
+        children = _surface_children(n)
+        if children is None:
             out.append((n, here))
+        else:
+            stack.extend((child, here) for child in children)
     return out
+
+
+def _surface_children(node):
+    """The nodes whose surfaces make ``node``'s, or None for a shape."""
+    if isinstance(node, (Clipped, Bounded)):
+        return [node.target]
+    if isinstance(node, (CSG, Instance)):
+        return node.children()
+    return None
 
 
 def _nearest_surface(options, origin, direction, point) -> np.ndarray:
@@ -247,9 +254,6 @@ def _nearest_surface(options, origin, direction, point) -> np.ndarray:
     ray crosses nearest the hit (the only one, where there is one)."""
     if len(options) == 1:
         return np.zeros(len(point), np.int64)
-    if len(options) > MAX_SURFACES:
-        raise ValueError(f"uv_mapping on a {_name(options[0][0])} placed more than {MAX_SURFACES} times "
-                         "is not supported yet")
     miss = np.empty((len(options), len(point)))
     for k, (shape, w) in enumerate(options):
         o, d = w.inverse_point(origin), w.inverse_vector(direction)
@@ -283,13 +287,16 @@ class UVCoordinates:
                 known.append(world)
             stack.extend((child, world) for child in node.children())
         self._mesh_uv = {}
+        self._options = {}      # leaf id -> the surfaces a hit on it may be on (``_surfaces``)
 
     def uv(self, leaf, origin, direction, point) -> np.ndarray:
         """(N, 2) uv of hits at world ``point`` on the shapes ``leaf`` of rays from ``origin`` along ``direction``."""
         out = default_uv(point)
         for key in np.unique(leaf):
             node = self.node.get(int(key))
-            options = [] if node is None else self._surfaces(node, self.placements[int(key)])
+            if node is not None and int(key) not in self._options:
+                self._options[int(key)] = self._surfaces(node, self.placements[int(key)])
+            options = self._options.get(int(key), [])
             if not options:
                 continue
             rows = np.nonzero(leaf == key)[0]
