@@ -276,15 +276,18 @@ class UVCoordinates:
     def __init__(self, objects):
         self.node = {}          # leaf id -> node
         self.placements = {}    # leaf id -> its world transforms (one per distinct placement)
+        known = set()           # (leaf id, world matrix) met already
         stack = [(obj, IDENTITY) for obj in objects]
         while stack:
             node, parent = stack.pop()
             world = node.transform.then(parent) if node.transform is not IDENTITY else parent
             key = node.leaf_id
             self.node[key] = node
-            known = self.placements.setdefault(key, [])
-            if not any(np.array_equal(w.matrix, world.matrix) for w in known):
-                known.append(world)
+            placed = (key, world.matrix.tobytes())
+            if placed in known:
+                continue            # (its subtree was walked in this placement already)
+            known.add(placed)
+            self.placements.setdefault(key, []).append(world)
             stack.extend((child, world) for child in node.children())
         self._mesh_uv = {}
         self._options = {}      # leaf id -> the surfaces a hit on it may be on (``_surfaces``)
