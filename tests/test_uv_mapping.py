@@ -95,6 +95,13 @@ def test_texture_and_object_uv_mapping_wrap_pigment_and_normal():
     np.testing.assert_allclose(flagged.pigment.inner.transform.matrix, np.eye(4))
 
 
+def test_a_pigment_map_entry_may_be_uv_mapped():
+    scene = parse_text(CAMERA + "sphere { 0, 1 pigment { gradient x pigment_map { [0 uv_mapping checker scale 0.1] "
+                       "[1 rgb 1] } } }")
+    entries = scene.objects[0].texture.pigment.color_map.pigments
+    assert isinstance(entries[0], UVMappedPigment) and not isinstance(entries[1], UVMappedPigment)
+
+
 def test_an_interior_texture_may_be_uv_mapped():
     scene = parse_text(CAMERA + "sphere { 0, 1 pigment { rgb 1 } interior_texture { uv_mapping pigment { bozo } } }")
     assert isinstance(scene.objects[0].interior_texture.pigment, UVMappedPigment)

@@ -33,6 +33,10 @@ class UVMappingRules:
         inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.pigment))
         return PigmentEdit(uv_pigment(inner), [])
 
+    def uv_pigment_map_entry(self, c):
+        value, pigment = self.pigment_map_entry(c)
+        return value, uv_pigment(pigment)
+
     def uv_normal(self, c):
         edit = self.normal(c)
         inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.normal))
