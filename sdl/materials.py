@@ -83,11 +83,13 @@ _NO_MAPS = ("checker", "brick", "hexagon", "square", "triangular", "bump_map")
 
 
 def normal_modified(normal, mod):
-    """A copy of ``normal`` with one modifier applied: a transform, a pattern modifier (PatternMod:
+    """A copy of ``normal`` with one modifier applied: a transform, a warp, a pattern modifier (PatternMod:
     turbulence, wave, frequency, a pattern's own) or a (setting, value) pair (``amount``,
     ``normal_map`` ...); a ValueError names what does not fit."""
     if isinstance(mod, Transform):
         return normal.transformed(mod)
+    if isinstance(mod, Warp):
+        return normal.warped(mod)
     if isinstance(mod, PatternMod):
         if normal.kind == "facets" and mod.name == "metric":
             return normal.with_setting("metric", mod.value)

@@ -176,8 +176,8 @@ def test_bad_media_say_what_povray_says(body, expected):
 
 
 def test_refused_by_name():
-    with pytest.raises(SceneError, match=r"t.pov:1:\d+: .*warp in a normal"):
-        parse_text("sphere { 0, 1 normal { bumps warp { turbulence 1 } } }", "t.pov")
+    with pytest.raises(SceneError, match=r"t.pov:1:\d+: .*the 'slope' pattern in a normal"):
+        parse_text("sphere { 0, 1 normal { slope y } }", "t.pov")
 
 
 def test_atmosphere_absorbs_and_dims_lights_that_ask():

@@ -304,7 +304,7 @@ def test_new_patterns_keep_the_default_normals_amount():
     ("sphere { 0, 1 normal { hexagon slope_map { [0 <0,1>] } } }", "a hexagon normal takes no slope_map"),
     ("sphere { 0, 1 normal { facets normal_map { [0 bumps] } } }", "a facets normal takes no normal_map"),
     ("sphere { 0, 1 normal { bozo normal_map { [bumps] } } }", "t.pov:2:43: a normal_map entry needs a value"),
-    ("sphere { 0, 1 normal { bumps warp { turbulence 1 } } }", "warp in a normal is not supported yet"),
+    ("sphere { 0, 1 normal { bumps warp { repeat <1, 1, 0> } } }", "t.pov:2:45: Can only repeat along 1 axis"),
     ("sphere { 0, 1 normal { bumps color_map { [0 rgb 1] } } }", "t.pov:2:30: expected"),
 ])
 def test_bad_normals_are_errors_at_their_place(text, message):

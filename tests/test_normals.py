@@ -94,7 +94,6 @@ def test_frames_of_transformed_csg_and_instances():
 
 
 @pytest.mark.parametrize("text, message", [
-    ("sphere { 0, 1 normal { bumps warp { turbulence 0.3 } } }", "warp in a normal is not supported yet"),
     ("#declare S = sphere { 0, 1 normal { bumps } }\nobject { S translate x }\nobject { S }",
      "normal{} inside a transformed instance is not supported yet"),
 ])

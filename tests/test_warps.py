@@ -205,7 +205,7 @@ def test_a_plain_colour_ignores_its_warps():
     ("pigment { bozo warp { repeat 0 } }", 44, "No axis specified in repeat"),
     ("pigment { bozo warp { cylindrical major_radius 2 } }", 49, "'major_radius' is not an option of a cylindrical"),
     ("pigment { bozo warp { spherical orientation 0 } }", 47, "orientation cannot be the zero vector"),
-    ("normal { bumps warp { repeat x } }", 44, "warp in a normal is not supported yet"),
+    ("normal { bumps warp { repeat 0 } }", 44, "No axis specified in repeat"),
     ("texture { pigment { bozo } warp { repeat x } }", 42, "found 'warp'"),
 ])
 def test_bad_warps_are_reported_at_their_place(body, column, message):

@@ -25,7 +25,11 @@ Three ways to change it, chosen as POV-Ray chooses them:
 
 A block pattern with a normal per block (``checker normal { A } normal { B }``,
 ``hexagon N1 N2 N3``) is a normal_map at the block values 0, 1, 2, ...
-POV-Ray's ``warp { }`` in a normal is not supported (the SDL refuses it).
+A ``warp { }`` in a normal moves the point as in a pigment
+(``patterns/warps.py``: the transforms written after the last warp first,
+then the warps and the transforms between them in order, the pattern's own
+turbulence last); the normal is turned by the transforms alone, the warps
+skipped, as POV-Ray's Warp_Normal and UnWarp_Normal do.
 
 The normal perturbed is the raw one after it has been turned to face the
 ray; the result is unit length and is not turned again.
@@ -39,6 +43,7 @@ import numpy as np
 
 from .patterns import PATTERNS, Checker, PatternPigment
 from .patterns.maps import blend_entries
+from .patterns.warps import WarpedSpace, warp_points
 from .transform import IDENTITY, Transform
 from . import normal_patterns
 
@@ -54,11 +59,12 @@ KINDS = tuple(dict.fromkeys(COMPILED_KINDS + OWN_FUNCTIONS + NORMAL_ONLY + tuple
 
 
 @dataclass
-class Normal:
-    """A normal pattern: ``kind`` with strength ``amount`` (bump_size) and its own ``transform``.
+class Normal(WarpedSpace):
+    """A normal pattern: ``kind`` with strength ``amount`` (bump_size), its own ``transform`` and ``warps``.
 
-    ``transform`` maps pattern space to the texture's space (the texture's
-    own transform and the frame of the owner come after it).
+    ``transform`` maps the space of the pattern's warps (pattern space when
+    it has none) to the texture's space (the texture's own transform and the
+    frame of the owner come after it); ``warps`` (``WarpedSpace``) follow it.
     ``noise_generator`` None means the scene's global one.  ``source`` is the
     registered pattern's pigment (no transform, no map) that holds its
     wave, frequency, phase, turbulence and own modifiers and gives its
@@ -79,6 +85,7 @@ class Normal:
     metric: float = 2.0        # facets: the distance's exponent
     image: object = None       # bump_map: the image (tracer.patterns.image_map.ImageMap)
     bump_indices: object = None  # bump_map with use_index on a palette image: its indices as an ImageMap
+    warps: tuple = ()          # warps and the transforms written before them, in the order a point meets them
 
     def __post_init__(self):
         if self.kind not in KINDS:
@@ -112,7 +119,7 @@ class Normal:
         """Whether the compiled kernel perturbs with this normal itself (bumps, dents, wrinkles, plain)."""
         turbulent = self.source is not None and self.source.turbulence is not None and np.any(self.source.turbulence)
         return (self.kind in COMPILED_KINDS and self.normal_map is None and not self.no_bump_scale
-                and not turbulent)
+                and not turbulent and not self.warps)
 
     def values(self, q) -> np.ndarray:
         """The pattern's values (N,) at warped pattern-space points (frequency, phase, wave applied)."""
@@ -147,8 +154,9 @@ def _back(n, inverse, scale: bool):
 def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2) -> np.ndarray:
     """Perturbed unit normals (N, 3), in the frame of ``n``.
 
-    ``chain`` maps pattern space to the frame of the normals ``n`` (N, 3);
-    ``q`` are the hit points already in pattern space.
+    ``chain`` maps the space of the pattern's warps (``pattern.transform``
+    undone) to the frame of the normals ``n`` (N, 3); ``q`` are the hit
+    points already in that space (pattern space when it has no warps).
     """
     out = _perturb(pattern, chain.matrix[:3, :3], chain.inverse[:3, :3], np.asarray(n, float),
                    np.asarray(q, float), generator, pattern.no_bump_scale)
@@ -160,6 +168,9 @@ def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
     if pattern.kind == NO_PATTERN:
         raise ValueError("No normal type given.")
     scale = not no_bump_scale
+    if pattern.warps:
+        linear, inverse = _through_warps(pattern.warps, linear, inverse)
+        q = warp_points(pattern.warps, q)
     m = _into(n, linear, scale)
     q = pattern.turbulent_points(q)
     if pattern.normal_map is not None and pattern.kind != "average":
@@ -171,6 +182,16 @@ def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
     else:
         m = normal_patterns.sloped(pattern, m, q)
     return _back(m, inverse, scale)
+
+
+def _through_warps(warps, linear, inverse):
+    """The linear part (and its inverse) of the chain into the space after ``warps``: their
+    transforms composed in, the warps themselves skipped (POV-Ray turns normals by transforms only)."""
+    for step in warps:
+        if isinstance(step, Transform):
+            linear = linear @ step.matrix[:3, :3]
+            inverse = step.inverse[:3, :3] @ inverse
+    return linear, inverse
 
 
 def _entry(entry: Normal, m, q, generator, no_bump_scale):

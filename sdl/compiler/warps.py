@@ -30,7 +30,7 @@ class WarpRules:
         return c[0]
 
     def nrm_warp(self, c):
-        self.fail(0, "warp in a normal is not supported yet")
+        return c[0]             # a normal takes it as a pigment does (sdl.materials.normal_modified)
 
     def warp_option(self, c):
         """One option of a warp: (keyword, value or None)."""
