@@ -12,6 +12,7 @@ import math
 import numpy as np
 
 from tracer import Checker, Transform
+from tracer.patterns import PatternPigment
 from tracer.normals import NO_PATTERN
 from tracer.patterns.warps import Warp
 from tracer.scene import Interior
@@ -201,6 +202,18 @@ class TextureRules:
             if not isinstance(m, (Transform, Warp)):
                 self.fail(i, "a checker texture takes only transforms and warps")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
+
+    def object_texture(self, c):
+        """texture { object { OBJ texture { A } [, texture { B }] } modifiers }: B inside the object, A
+        outside (the object pattern's values 1 and 0), a missing B the default texture."""
+        pattern = PatternPigment("object")
+        pattern.object = self._pattern_object(c)
+        inside = next((t for t in c[3:4] if isinstance(t, TextureEdit)), TextureEdit())
+        mods = [m for m in c[3:] if not isinstance(m, TextureEdit)]
+        for i, m in enumerate(c[3:], 3):
+            if isinstance(m, PatternMod) and m.name == "color_map":
+                self.fail(i, "an object texture takes textures, not a color_map or pigment_map")
+        return PatternedEdit(pattern=pattern, mods=mods, entries=[(0.0, c[2]), (1.0, inside)])
 
     def tiles_texture(self, c):
         """texture { tiles { texture { A } tile2 texture { B } } modifiers }: POV-Ray's old spelling of a
