@@ -13,6 +13,8 @@ import numpy as np
 
 from tracer import Checker, Transform
 from tracer.patterns import PatternPigment
+from tracer.patterns.image_map import ImageMap, image_pixels, is_indexed_image, is_palette_png, palette_indices
+from tracer.patterns.material_map import MaterialIndex
 from tracer.normals import NO_PATTERN
 from tracer.patterns.warps import Warp
 from tracer.scene import Interior
@@ -214,6 +216,35 @@ class TextureRules:
             if isinstance(m, PatternMod) and m.name == "color_map":
                 self.fail(i, "an object texture takes textures, not a color_map or pigment_map")
         return PatternedEdit(pattern=pattern, mods=mods, entries=[(0.0, c[2]), (1.0, inside)])
+
+    def material_map_texture(self, c):
+        """texture { material_map { FILE [once interpolate map_type] texture { } ... } transforms }: the
+        image's palette index (or red * 255) at each point picks a texture (tracer/patterns/material_map.py);
+        the image is read as stored, without gamma, as POV-Ray reads it."""
+        path, items = c[0], {}
+        textures = [k for k, m in enumerate(c) if isinstance(m, TextureEdit)]
+        for i in range(1, textures[0]):
+            key, value = c[i]
+            if key == "unsupported" and value in ("repeat", "offset"):
+                self.fail(i, f"'{value}' in a material_map is not supported yet")
+            if key not in ("map_type", "interpolate", "once"):
+                name = value if key == "unsupported" else key.replace("_all", " all").replace("index", "filter")
+                self.fail(i, f"'{name}' is not an option of a material_map (once, interpolate, map_type, "
+                             f"repeat, offset)")
+            items[key] = value
+        if path.lower().endswith((".gif", ".iff")) or (is_indexed_image(path) and not is_palette_png(path)):
+            self.fail(0, "a material_map of a palette image other than a PNG is not supported yet")
+        try:
+            pixels = image_pixels(path)
+            indices = palette_indices(path)
+            pixels[..., 3] = -1.0 if indices is None else indices      # the index channel (MaterialIndex)
+            image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
+                             once=items.get("once", False))
+        except (ValueError, OSError) as e:
+            self.fail(0, str(e))
+        pattern = MaterialIndex(image, len(textures))
+        mods = [m for m in c[textures[-1] + 1:]]
+        return PatternedEdit(pattern=pattern, mods=mods, entries=[(float(k), c[i]) for k, i in enumerate(textures)])
 
     def tiles_texture(self, c):
         """texture { tiles { texture { A } tile2 texture { B } } modifiers }: POV-Ray's old spelling of a

@@ -193,6 +193,15 @@ def is_palette_png(path) -> bool:
     return head.startswith(b"\x89PNG\r\n\x1a\n") and len(head) == 26 and head[25] == 3
 
 
+def is_indexed_image(path) -> bool:
+    """Whether the file holds palette indices (a palette PNG, GIF, 8-bit BMP ...), as Pillow reads it."""
+    try:
+        with PIL.Image.open(path) as picture:
+            return picture.mode in ("P", "PA")
+    except OSError:
+        return False
+
+
 def image_pixels(path, decode=None, encode_gamma=1.0, filter_all=0.0, transmit_all=0.0):
     """The image's rgbft (H, W, 5) as POV-Ray holds it: channel values in [0, 1] decoded by
     ``decode`` ("srgb", an exponent, or None: as stored), raised to 1/``encode_gamma`` (the
