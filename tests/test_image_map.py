@@ -96,8 +96,8 @@ def test_sdl_image_map(tmp_path):
 
 
 @pytest.mark.parametrize("item, message", [
-    ("use_index", "'use_index' in an image_map is not supported yet"),
-    ("filter 3, 0.5", "filter or transmit of one palette entry is not supported yet"),
+    ("use_alpha", "'use_alpha' in an image_map is not supported yet"),
+    ("filter 16, 0.5", "FILTER color register value out of range."),
     ("map_type 3", "map_type 3 is not one of POV-Ray's image map types"),
 ])
 def test_sdl_image_map_refusals(tmp_path, item, message):

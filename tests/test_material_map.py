@@ -68,18 +68,19 @@ def parse(body, path="t.pov"):
 
 
 def test_sdl_builds_a_texture_map_of_the_textures_in_order():
-    scene = parse('png "matmap_index.png" map_type 1 once texture { pigment { rgb 1 } } '
+    scene = parse('png "matmap_index.png" map_type 1 once repeat <2, 3> offset <0.5, 0> texture { pigment { rgb 1 } } '
                   'texture { pigment { rgb <1, 0, 0> } }')
     texture = scene.objects[0].texture
     assert isinstance(texture, TextureMap) and isinstance(texture.pattern, MaterialIndex)
     assert texture.values.tolist() == [0.0, 1.0] and texture.pattern.count == 2
     assert texture.pattern.image.map_type == 1 and texture.pattern.image.once
+    assert texture.pattern.image.repeat == (2, 3) and texture.pattern.image.offset == (0.5, 0)
     np.testing.assert_allclose(texture.textures[1].pigment.color[:3], [1, 0, 0])
 
 
 @pytest.mark.parametrize("body, message", [
     ('png "matmap_index.png" gamma 2.2 texture { }', "t.pov:2:69: 'gamma' is not an option of a material_map"),
-    ('png "matmap_index.png" repeat <2, 2> texture { }', "t.pov:2:63: 'repeat' in a material_map is not supported yet"),
+    ('png "matmap_index.png" use_alpha texture { }', "t.pov:2:63: 'use_alpha' is not an option of a material_map"),
     ('png "missing.png" texture { }', "t.pov:2:44: cannot find image 'missing.png'"),
     ('png "matmap_index.png" }', "t.pov:2:63: expected"),
 ])

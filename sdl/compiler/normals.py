@@ -12,7 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from tracer.normals import NO_PATTERN, Normal
-from tracer.patterns.image_map import ImageMap, image_pixels, palette_indices
+from tracer.patterns.image_map import ImageMap, image_pixels, image_placement, palette_indices
 
 from ..materials import NormalEdit, PatternMod, normal_modified, pattern_pigment
 from ..values import to_vector
@@ -127,14 +127,16 @@ class NormalRules:
                 items[key] = value
         try:
             image = ImageMap(image_pixels(path, items.get("gamma")), map_type=items.get("map_type", 0),
-                             interpolate=items.get("interpolate", 0), once=items.get("once", False))
+                             interpolate=items.get("interpolate", 0), once=items.get("once", False),
+                             **image_placement(items))
             indices = palette_indices(path) if items.get("use_index") else None
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
         if indices is not None:
             planes = np.zeros(indices.shape + (5,))
             planes[..., 0] = indices
-            indices = ImageMap(planes, map_type=image.map_type, interpolate=image.interpolate, once=image.once)
+            indices = ImageMap(planes, map_type=image.map_type, interpolate=image.interpolate, once=image.once,
+                               repeat=image.repeat, offset=image.offset)
         normal = Normal("bump_map", image=image, bump_indices=indices)
         return normal if amount is None else normal.with_setting("amount", amount)
 

@@ -19,7 +19,7 @@ from tracer.patterns import GRAY_MAP, ColorMap, PatternPigment, PigmentMap, look
 from tracer.patterns.density_file import INTERPOLATIONS as DENSITY_INTERPOLATIONS
 from tracer.patterns.density_file import read_df3
 from tracer.patterns.fractal import EXTERIOR_TYPES, INTERIOR_TYPES, MANDEL_COLOR_MAP, MAX_EXPONENT
-from tracer.patterns.image_map import ImageMap
+from tracer.patterns.image_map import ImageMap, image_placement
 from tracer.patterns.pavement import SIDES as PAVEMENT_SIDES
 from tracer.patterns.pavement import PATTERNS as PAVEMENT_PATTERNS
 from tracer.patterns.tiling import tiling_number
@@ -178,7 +178,7 @@ class PatternRules:
             if alpha is not None:
                 pixels[..., 4] = 1.0 - alpha
             image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
-                             once=items.get("once", False))
+                             once=items.get("once", False), **image_placement(items))
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
         out = PatternPigment("image_pattern")

@@ -9,13 +9,15 @@ from lark import Token
 
 from tracer import Solid
 from tracer.patterns import AveragePigment, PigmentMap
-from tracer.patterns.image_map import ImageMap, image_pixels, png_gamma
+from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, is_indexed_image, palette_indices,
+                                       palette_size, png_gamma)
 
 from ..checks import single_precision
 from ..errors import SceneError
 from ..functions import float_function
 from ..materials import (PatternMod, PigmentEdit, block_pigments, checker, color_map, function_pigment, pattern_pigment,
                          pigment_pattern_pigment, solid, tiling)
+from ..values import to_vector
 
 
 class PigmentRules:
@@ -68,12 +70,18 @@ class PigmentRules:
 
     def pigment_image_map(self, c):
         path, items = c[0], {}
+        palette_steps = []          # (channel, index or None for all, value): what POV-Ray writes into the palette, in order
         for i, item in enumerate(c[1:], 1):
             key, value = item
+            if key == "unsupported" and value == "use_index":
+                continue            # POV-Ray 3.7 parses it, but an image_map shows the colours anyway
             if key == "unsupported":
                 self.fail(i, f"'{value}' in an image_map is not supported yet")
             if key == "index":
-                self.fail(i, "filter or transmit of one palette entry is not supported yet (only 'all')")
+                palette_steps.append((i,) + value)
+                continue
+            if key in ("filter_all", "transmit_all"):
+                palette_steps.append((i, 3 if key == "filter_all" else 4, None, value))
             items[key] = value
         corrected, assumed = self.gamma_mode() if self.gamma_mode is not None else (True, None)
         decode = items.get("gamma")
@@ -84,12 +92,39 @@ class PigmentRules:
             decode = own if own is not None else ("srgb" if corrected and not path.lower().endswith(
                 (".exr", ".hdr")) else None)
         encode = assumed if (assumed is not None and decode is not None) else 1.0
+        indices = None
+        one_entry = [(i, channel) for i, channel, index, _ in palette_steps if index is not None]
+        if one_entry:
+            indices = palette_indices(path)
+            if indices is None and is_indexed_image(path):
+                self.fail(one_entry[0][0], "filter or transmit of one palette entry of a palette image other than "
+                                           "a PNG is not supported yet")
+            if indices is None:
+                self.fail(one_entry[0][0], f"Keyword '{'filter' if one_entry[0][1] == 3 else 'transmit'}' cannot "
+                                           f"be used with non color-mapped image.")
         try:
-            pixels = image_pixels(path, decode, encode, items.get("filter_all", 0.0), items.get("transmit_all", 0.0))
+            if indices is None:
+                pixels = image_pixels(path, decode, encode, items.get("filter_all", 0.0), items.get("transmit_all", 0.0))
+            else:
+                pixels = self._palette_filtered(image_pixels(path, decode, encode), indices, palette_steps, c)
             return ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
-                            once=items.get("once", False))
+                            once=items.get("once", False), **image_placement(items))
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
+
+    def _palette_filtered(self, pixels, indices, steps, c):
+        """``pixels`` of a palette image with each ``filter``/``transmit`` (all or of one entry) written into
+        its palette in order, as POV-Ray does: entry k's value reaches every pixel of index k."""
+        size = palette_size(c[0])
+        for i, channel, index, value in steps:
+            if index is None:
+                pixels[..., channel] = value
+                continue
+            entry = int(index + 0.01)
+            if not 0 <= entry < size:
+                self.fail(i, f"{'FILTER' if channel == 3 else 'TRANSMIT'} color register value out of range.")
+            pixels[indices == entry, channel] = value
+        return pixels
 
     def im_map_type(self, c):
         return "map_type", int(self.num(c, 0, "a float map_type"))
@@ -113,9 +148,23 @@ class PigmentRules:
         return "transmit_all", self.num(c, 0, "a float transmit")
 
     def im_filter_index(self, c):
-        return "index", None
+        """``filter N, F``: palette entry N's filter (POV-Ray rounds N + 0.01 down)."""
+        return "index", (3, self.num(c, 0, "a float palette index"), self.num(c, 1, "a float filter"))
 
-    im_transmit_index = im_filter_index
+    def im_transmit_index(self, c):
+        return "index", (4, self.num(c, 0, "a float palette index"), self.num(c, 1, "a float transmit"))
+
+    def im_repeat(self, c):
+        """``repeat <u, v>``: the image's copies across the unit square (POV-Ray's image width times u)."""
+        uv = self.convert(0, c[0], to_vector, 2, "a repeat <u, v>")
+        if uv[0] <= 0.0 or uv[1] <= 0.0:
+            self.fail(0, "Zero or Negative Image Repeat Vector.")
+        return "repeat", (float(uv[0]), float(uv[1]))
+
+    def im_offset(self, c):
+        """``offset <u, v>``: the image shifted by u of its widths and v of its heights."""
+        uv = self.convert(0, c[0], to_vector, 2, "an offset <u, v>")
+        return "offset", (float(uv[0]), float(uv[1]))
 
     def im_use_color(self, c):
         return "use_color", True

@@ -13,7 +13,8 @@ import numpy as np
 
 from tracer import Checker, Transform
 from tracer.patterns import PatternPigment
-from tracer.patterns.image_map import ImageMap, image_pixels, is_indexed_image, is_palette_png, palette_indices
+from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, is_indexed_image, is_palette_png,
+                                       palette_indices)
 from tracer.patterns.material_map import MaterialIndex
 from tracer.normals import NO_PATTERN
 from tracer.patterns.warps import Warp
@@ -225,9 +226,7 @@ class TextureRules:
         textures = [k for k, m in enumerate(c) if isinstance(m, TextureEdit)]
         for i in range(1, textures[0]):
             key, value = c[i]
-            if key == "unsupported" and value in ("repeat", "offset"):
-                self.fail(i, f"'{value}' in a material_map is not supported yet")
-            if key not in ("map_type", "interpolate", "once"):
+            if key not in ("map_type", "interpolate", "once", "repeat", "offset"):
                 name = value if key == "unsupported" else key.replace("_all", " all").replace("index", "filter")
                 self.fail(i, f"'{name}' is not an option of a material_map (once, interpolate, map_type, "
                              f"repeat, offset)")
@@ -239,7 +238,7 @@ class TextureRules:
             indices = palette_indices(path)
             pixels[..., 3] = -1.0 if indices is None else indices      # the index channel (MaterialIndex)
             image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
-                             once=items.get("once", False))
+                             once=items.get("once", False), **image_placement(items))
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
         pattern = MaterialIndex(image, len(textures))

@@ -52,8 +52,13 @@ def _longitude(x, z):
 class ImageMap(Pigment):
     """``pixels`` (H, W, 5): the image's rgbft in the scene's working space, row 0 at the top."""
 
-    def __init__(self, pixels, map_type=PLANAR, interpolate=NONE, once=False, **kw):
+    def __init__(self, pixels, map_type=PLANAR, interpolate=NONE, once=False, repeat=(1.0, 1.0), offset=(0.0, 0.0),
+                 **kw):
         super().__init__(**kw)
+        if repeat[0] <= 0.0 or repeat[1] <= 0.0:
+            raise ValueError("Zero or Negative Image Repeat Vector.")
+        # repeat: the image's copies across the unit square; offset: the shift, in image widths and heights
+        self.repeat, self.offset = (float(repeat[0]), float(repeat[1])), (float(offset[0]), float(offset[1]))
         if map_type not in MAP_TYPES:
             raise ValueError(f"map_type {map_type} is not one of POV-Ray's image map types 0, 1, 2, 5")
         if interpolate not in INTERPOLATIONS:
@@ -75,7 +80,8 @@ class ImageMap(Pigment):
     def image_coordinates(self, p):
         """(u, v, inside): pixel coordinates of pattern-space points, before wrapping."""
         x, y, z = p[:, 0], p[:, 1], p[:, 2]
-        width, height = self.size
+        # the mappings spread the image ``repeat`` times; the wrap and ``once`` use its pixels
+        width, height = self.size[0] * self.repeat[0], self.size[1] * self.repeat[1]
         inside = np.ones(len(p), dtype=bool)
         if self.map_type == PLANAR:
             if self.once:
@@ -106,7 +112,8 @@ class ImageMap(Pigment):
             phi = np.where(y > 0.0, 2 * np.pi - phi, phi)
             u, v = longitude * width, phi / (2 * np.pi) * height
             inside &= around != 0.0
-        u, v = u + EPSILON, v + EPSILON
+        width, height = self.size
+        u, v = u - self.offset[0] * width + EPSILON, v - self.offset[1] * height + EPSILON
         if self.once:
             inside &= (u < width) & (v < height) & (u >= 0.0) & (v >= 0.0)
         return wrap(u, float(width)), wrap(-v, float(height)), inside
@@ -193,6 +200,11 @@ def is_palette_png(path) -> bool:
     return head.startswith(b"\x89PNG\r\n\x1a\n") and len(head) == 26 and head[25] == 3
 
 
+def image_placement(items) -> dict:
+    """The ``repeat`` and ``offset`` of an image's options (a dict of them) as ImageMap's keywords."""
+    return {"repeat": items.get("repeat", (1.0, 1.0)), "offset": items.get("offset", (0.0, 0.0))}
+
+
 def is_indexed_image(path) -> bool:
     """Whether the file holds palette indices (a palette PNG, GIF, 8-bit BMP ...), as Pillow reads it."""
     try:
@@ -200,6 +212,13 @@ def is_indexed_image(path) -> bool:
             return picture.mode in ("P", "PA")
     except OSError:
         return False
+
+
+def palette_size(path) -> int:
+    """The number of entries in an image's palette (0 without one)."""
+    with PIL.Image.open(path) as picture:
+        palette = picture.getpalette() if picture.mode in ("P", "PA") else None
+    return 0 if palette is None else len(palette) // 3
 
 
 def image_pixels(path, decode=None, encode_gamma=1.0, filter_all=0.0, transmit_all=0.0):
