@@ -15,17 +15,29 @@ from __future__ import annotations
 
 import math
 
+from tracer.node import Node
+from tracer.normals import Normal
+from tracer.patterns.pigments import Pigment
+
 from .values import Color, Vector, type_name
 
 MAX_DIMENSIONS = 5
 
 
 def element_kind(value) -> str:
-    """What an array holds: floats, vectors (colours too) or one kind of block."""
+    """What an array holds: floats, vectors (colours too) or one kind of identifier, as POV-Ray types
+    them (its array keeps one identifier type: any pigment, any normal, any texture, any object,
+    light sources among them)."""
     if isinstance(value, float):
         return "float"
     if isinstance(value, (Vector, Color)):
         return "vector"
+    if isinstance(value, Pigment):
+        return "a pigment"
+    if isinstance(value, Normal):
+        return "a normal"
+    if isinstance(value, Node) or getattr(value, "kind", None) == "light_source":
+        return "an object"
     return type_name(value)
 
 
@@ -81,10 +93,15 @@ class PovArray:
             self.element = kind
         elif kind != self.element:
             raise ValueError(f"this array holds {_plural(self.element)}: "
-                             f"cannot assign {type_name(value)} to one of its elements")
+                             f"cannot assign {_article(kind)} to one of its elements")
         if isinstance(value, PovArray):
             raise ValueError("an array element cannot be an array")
         self.items[flat] = value
+
+
+def _article(kind: str) -> str:
+    """An element kind with its article (floats and vectors have none)."""
+    return f"a {kind}" if kind in ("float", "vector") else kind
 
 
 def _plural(kind: str) -> str:

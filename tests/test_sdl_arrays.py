@@ -125,3 +125,24 @@ def test_array_errors(text, where, message):
         declared(text, "t.pov")
     assert str(e.value).startswith(f"t.pov:{where}: ")
     assert message in str(e.value)
+
+
+def test_an_array_holds_one_identifier_type_as_povray_types_them():
+    """POV-Ray's array keeps one identifier type: any pigment goes in an array of pigments (a
+    colour, a pattern, an average ...), any normal in one of normals, light sources with objects."""
+    scene = parse_text("#version 3.7;\n"
+                       "#declare P = array[3] { pigment { rgb 1 }, pigment { bozo }, pigment { average pigment_map {"
+                       " [1 rgb 1] [1 rgb 0] } } }\n"
+                       "#declare N = array[3] { normal { bumps }, normal { facets }, normal { pigment_pattern { bozo } } }\n"
+                       "#declare O = array[2] { sphere { 0, 1 }, light_source { 0, 1 } }\n"
+                       "object { O[0] pigment { P[1] } normal { N[1] } }\nobject { O[1] }", "t.pov")
+    assert len(scene.objects) == 1 and len(scene.lights) == 1
+    assert scene.objects[0].texture.normal.kind == "facets"
+    for text, message in [
+        ("#declare A = array[2] { pigment { rgb 1 }, normal { bumps } }", "holds pigments: cannot assign a normal"),
+        ("#declare A = array[2] { normal { bumps }, texture { pigment { rgb 1 } } }",
+         "holds normals: cannot assign a texture"),
+        ("#declare A = array[2] { sphere { 0, 1 }, pigment { rgb 1 } }", "holds objects: cannot assign a pigment"),
+    ]:
+        with pytest.raises(SceneError, match=message):
+            parse_text("#version 3.7;\n" + text, "t.pov")
