@@ -34,9 +34,52 @@ def test_members_with_textures_of_their_own_take_the_unions_interior_texture():
 
 @pytest.mark.parametrize("body, message", [
     ("sphere { 0, 1 interior_texture { pigment { rgb 1 } } }", "without a texture of its own"),
-    ("#declare L = texture { pigment { rgb 1 } } texture { pigment { rgbt 0.5 } }\n"
-     "sphere { 0, 1 pigment { rgb 1 } interior_texture { L } }", "a layered or patterned interior_texture"),
 ])
 def test_unsupported_interior_textures_are_refused_by_name(body, message):
     with pytest.raises(SceneError, match=message):
         parse_text(CAMERA + body, width=4, height=3)
+
+
+LAYERED_SCENE = """#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 3.5, -7> look_at <0, 0.8, 0> angle 52 }
+light_source { <-4, 9, -5> color rgb 1 }
+light_source { <5, 4, -6> color rgb 0.3 }
+plane { y, 0 pigment { checker rgb 0.85 rgb 0.55 } }
+#declare Two = texture { pigment { rgb <0.2, 0.4, 0.9> } normal { bumps 0.6 scale 0.1 } }
+               texture { pigment { gradient x color_map { [0.5 rgbt 1] [0.5 rgb <1, 0.9, 0.2>] } scale 0.3 } }
+sphere { <-2.2, 1.1, 0>, 1.1
+  texture { pigment { rgb <0.8, 0.8, 0.85> } finish { specular 0.4 } }
+  interior_texture { Two }
+  clipped_by { plane { y, 1.3 } }
+}
+sphere { <0.4, 1.1, 0.3>, 1.1
+  texture { pigment { rgb <0.8, 0.8, 0.85> } }
+  interior_texture { pigment { rgb <0.3, 0.8, 0.4> } }
+  interior_texture { pigment { checker rgbt <1, 0.3, 0.2, 0> rgbt 1 scale 0.25 } finish { phong 0.6 } }
+  clipped_by { plane { y, 1.4 } }
+}
+sphere { <2.6, 1.1, -0.6>, 1
+  texture { pigment { rgb <0.9, 0.9, 0.3> } }
+  interior_texture { spotted texture_map { [0.4 Two] [0.6 pigment { rgb <0.7, 0.2, 0.7> } finish { reflection 0.2 }] }
+                     scale 0.3 }
+  clipped_by { plane { -z, 0.3 } }
+  rotate -30 * y
+}
+"""
+
+
+def test_a_second_interior_texture_goes_on_top_of_the_first():
+    scene = parse_text(CAMERA + "sphere { 0, 1 pigment { rgb 1 } interior_texture { pigment { rgb <1, 0, 0> } }"
+                       " interior_texture { pigment { rgbt <0, 1, 0, 0.5> } } }", width=4, height=3)
+    inner = scene.objects[0].interior_texture
+    np.testing.assert_allclose([t.pigment.color[:3] for t in inner.layers], [[0, 1, 0], [1, 0, 0]])
+
+
+def test_layered_and_patterned_interior_textures_match_povray(render_both, tmp_path):
+    """A declared layered texture with a normal, two interior_textures layered, a texture_map inside."""
+    path = tmp_path / "layered_inside.pov"
+    path.write_text(LAYERED_SCENE)
+    reference, ours = render_both(path, 160, 120)
+    within = np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) * 100
+    assert within >= 99.5, within

@@ -211,7 +211,9 @@ class PreparedScene:
                 if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
                     self.normal_frames[node.texture_id] = frames[id(node)]
                 inner = self.inside_texture[max(node.texture_id, 0)]
-                if node.texture_id >= 0 and inner != node.texture_id and textures[inner].normal is not None:
+                inside = node.interior_texture          # (a composite's stand-in has no normal of its own)
+                if (node.texture_id >= 0 and inner != node.texture_id and inside is not None
+                        and inside.normal is not None):
                     self.normal_frames[inner] = frames[id(node)]
             for tid, owner in self.composites.owners.items():
                 # a layer of a composite: its point lives in the map's space, inside the owner's frame

@@ -163,8 +163,9 @@ class ModifierRules:
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, InteriorTextureEdit):
                 inner = self.convert(i, mod.edit, lambda m: m.build(self.default_texture))
-                if is_composite(inner):
-                    self.fail(i, "a layered or patterned interior_texture is not supported yet")
+                # a second interior_texture { } goes on top of the first, as a second texture { } does
+                if inside_at and inside_at[-1][1] is node and node.interior_texture is not None:
+                    inner = self.convert(i, [node.interior_texture, inner], layered, float(self.version()) <= 3.1)
                 node.interior_texture = inner
                 inside_at.append((i, node))
             elif isinstance(mod, Interior):

@@ -172,6 +172,10 @@ class TextureRules:
     def interior_texture(self, c):
         return InteriorTextureEdit(self.texture(c))
 
+    def patterned_interior_texture(self, c):
+        """interior_texture { PATTERN modifiers texture_map { ... } } (or average): a texture map inside."""
+        return InteriorTextureEdit(self.patterned_texture(c))
+
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
 
