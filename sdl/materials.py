@@ -222,7 +222,7 @@ def pattern_pigment(name, vector=None) -> PatternPigment:
 # finish keyword -> (attribute, converter)
 _FINISH_ITEMS = {
     "ambient": ("ambient", _rgb), "emission": ("emission", _rgb), "reflection": ("reflection", _rgb),
-    "diffuse": ("diffuse", to_float), "brilliance": ("brilliance", to_float),
+    "diffuse": ("diffuse", to_float), "diffuse_back": ("diffuse_back", to_float), "brilliance": ("brilliance", to_float),
     "phong": ("phong", to_float), "phong_size": ("phong_size", to_float),
     "specular": ("specular", to_float), "roughness": ("roughness", to_float),
     "metallic": ("metallic", to_float), "crand": ("crand", to_float),
@@ -247,6 +247,9 @@ class FinishEdit:
         # POV-Ray rescales for albedo once the block is read, with its final settings
         if "diffuse" in albedo:
             finish.diffuse *= (finish.brilliance + 1.0) / 2.0
+            finish.diffuse_back *= (finish.brilliance + 1.0) / 2.0
+        if finish.diffuse_back != 0.0 and finish.irid != 0.0:
+            raise ValueError("irid with backside illumination (a second diffuse value) is not supported yet")
         if "phong" in albedo:
             finish.phong *= (finish.phong_size + 1.0) / 2.0
         if "specular" in albedo:

@@ -12,6 +12,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import camera_samples
+from .backside import back_finish
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -633,6 +634,27 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
         phong, specular = np.zeros_like(phong), np.zeros_like(specular)     # radiosity's rays see no highlights
     if not ps.lights:
         return color
+    _add_lights(ps, p, n, d, tex, body, pigment, tb.finish[tex], (diffuse, brilliance, phong, phong_size, specular,
+                roughness), medium, media_in, solid, color)
+    back = np.nonzero(tb.diffuse_back[tex])[0]
+    if len(back):
+        # backside illumination: the lights behind the surface, with the normal turned (tracer/backside.py)
+        back_diffuse, rows = back_finish(tb, tex[back])
+        none = np.zeros(len(back))
+        seen = np.zeros((len(back), 3))
+        part = lambda a: None if a is None else a[back]
+        _add_lights(ps, p[back], -n[back], d[back], tex[back], np.ascontiguousarray(body[back]), pigment[back], rows,
+                    (back_diffuse, brilliance[back], none, phong_size[back], none, roughness[back]), part(medium),
+                    part(media_in), part(solid), seen)
+        color[back] += seen
+    return color
+
+
+def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, medium, media_in, solid, color):
+    """Add to ``color`` (N, 3) the light sources' light diffused and reflected by hits at ``p`` with unit
+    normals ``n`` (the lights the normals face, unshadowed), with ``finish`` rows and ``terms`` (diffuse,
+    brilliance, phong, phong_size, specular, roughness per hit)."""
+    tb = ps.table
     towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
     if ps.plain_opaque_lights:
         l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
@@ -643,11 +665,9 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
-    compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(tb.finish[tex]), diffuse, brilliance, phong,
-                              phong_size, specular, roughness, tb.metallic[tex], c(l), c(reach),
+    compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(finish), *terms, tb.metallic[tex], c(l), c(reach),
                               c(lit, dtype=np.int64), ps.light_highlights, c(ps.settings.irid_wavelength, dtype=float),
                               int(ps.settings.noise_generator) & 3, values, h, color)
-    return color
 
 
 def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, through, weight) -> np.ndarray:
@@ -664,6 +684,13 @@ def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, th
     if len(go):
         light = rad.ambient(ps, p[go], raw[go], normal[go], weight[go] * most[go])
         out[go] = pigment[go] * light * diffuse[go, None]
+    # backside illumination: the ambient behind the surface, gathered with both normals turned (POV-Ray's)
+    back = ps.table.diffuse_back[tex] * opacity
+    most = ((through * pigment) @ GREY) * back
+    go = np.nonzero(most > ps.settings.adc_bailout)[0]
+    if len(go):
+        light = rad.ambient(ps, p[go], -raw[go], -normal[go], weight[go] * most[go])
+        out[go] += pigment[go] * light * back[go, None]
     return out
 
 

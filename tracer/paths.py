@@ -46,6 +46,8 @@ def supports(ps) -> bool:
     # is tinted by the pigment, which the kernel knows only for its own pigments
     finishes = all(t.finish.reflection_exponent == 1.0 and (t.finish.reflection_metallic == 0 or _kernel_pigment(t.pigment))
                    for t in ps.table.textures)
+    # backside illumination (a second diffuse value) lights the back of the surface: numpy's (tracer/backside.py)
+    finishes = finishes and not ps.table.diffuse_back.any()
     # the kernel's records keep the point only: slope and aoi, which need the hit, are numpy's
     surfaceless = not any(t.pigment.needs_surface for t in ps.table.textures)
     # faked caustics need the blockers' normals, which the kernel's shadow rays do not find

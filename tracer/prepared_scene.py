@@ -54,6 +54,11 @@ class TextureTable:
     interiors: list
 
     @functools.cached_property
+    def diffuse_back(self) -> np.ndarray:
+        """Each finish's backside diffuse (POV-Ray's second diffuse value), 0 for most."""
+        return np.array([t.finish.diffuse_back for t in self.textures], dtype=np.float64)
+
+    @functools.cached_property
     def iors(self) -> np.ndarray:
         """Each interior's index of refraction, and the air's (1) last: indexed by interior, -1 the air."""
         return np.array([i.ior for i in self.interiors] + [1.0])

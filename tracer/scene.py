@@ -42,6 +42,7 @@ class Finish:
     ambient: np.ndarray = field(default_factory=lambda: rgb(0.1))
     emission: np.ndarray = field(default_factory=lambda: rgb(0.0))
     diffuse: float = 0.6
+    diffuse_back: float = 0.0      # POV-Ray's backside illumination: the diffuse of light from behind the surface
     brilliance: float = 1.0
     phong: float = 0.0
     phong_size: float = 40.0

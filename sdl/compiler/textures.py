@@ -103,9 +103,10 @@ class TextureRules:
         return self._with_albedo(c, "specular")
 
     def diffuse(self, c):
-        if c[2] is not None and self.num(c, 2, "a float backside diffuse") != 0.0:
-            self.fail(2, "backside illumination (a second diffuse value) is not supported yet")
-        return self._with_albedo(c, "diffuse")
+        """``diffuse [albedo] A [, B]``: B lights the surface from behind (0 unless given, as in POV-Ray)."""
+        back = 0.0 if c[2] is None else self.num(c, 2, "a float backside diffuse")
+        item = self._with_albedo(c, "diffuse")
+        return (item if isinstance(item, list) else [item]) + [("diffuse_back", back)]
 
     def reflection(self, c):
         """``reflection C`` (old syntax): the same colour at every angle."""

@@ -16,6 +16,7 @@ import numpy as np
 
 from .. import compiled
 from .. import noise
+from ..backside import back_finish
 
 EPSILON = 1e-10
 CHUNK = 2048
@@ -123,7 +124,7 @@ def photon_light(ps, pmap, p, n, raw, d, tex, pigment, opacity) -> np.ndarray:
     both facing the rays ``d``) of layer textures ``tex`` with ``pigment`` (N, 3) and ``opacity``."""
     out = np.zeros((len(p), 3))
     tb = ps.table
-    lit_finish = (tb.diffuse[tex] != 0) | (tb.specular[tex] != 0) | (tb.phong[tex] != 0)
+    lit_finish = (tb.diffuse[tex] != 0) | (tb.diffuse_back[tex] != 0) | (tb.specular[tex] != 0) | (tb.phong[tex] != 0)
     rows = np.nonzero(lit_finish & ps.photon_collect[tex])[0]
     for start in range(0, len(rows), CHUNK):
         r = rows[start:start + CHUNK]
@@ -152,5 +153,20 @@ def _chunk(ps, pmap, p, n, raw, d, tex, pigment, opacity):
                               tb.roughness[tex], tb.metallic[tex], l, c(np.transpose(reach, (1, 0, 2))),
                               c(lit.T, dtype=np.int64), highlights, c(ps.settings.irid_wavelength, dtype=float),
                               int(ps.settings.noise_generator) & 3, values, h, color)
+    back = np.nonzero(tb.diffuse_back[tex])[0]
+    if len(back):
+        # backside illumination: the photons arriving from behind, lit as the front with the normal turned
+        # (tracer/backside.py)
+        back_diffuse, rows = back_finish(tb, tex[back])
+        none = np.zeros(len(back))
+        seen = np.zeros((len(back), 3))
+        behind = has[back] & (np.einsum("nkj,nj->nk", toward[back], n[back]) < EPSILON)
+        compiled.get().illuminate(c(-n[back]), c(d[back]), c(p[back]), c(body[back]), c(pigment[back]), c(rows),
+                                  back_diffuse, tb.brilliance[tex[back]], none, tb.phong_size[tex[back]], none,
+                                  tb.roughness[tex[back]], tb.metallic[tex[back]], c(l[:, back]),
+                                  c(np.transpose(reach[back], (1, 0, 2))), c(behind.T, dtype=np.int64), highlights,
+                                  c(ps.settings.irid_wavelength, dtype=float), int(ps.settings.noise_generator) & 3,
+                                  values, h, seen)
+        color[back] += seen
     area = np.pi * radius * radius
     return np.where((area > 0)[:, None], color / np.where(area > 0, area, 1.0)[:, None], 0.0)
