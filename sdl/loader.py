@@ -17,6 +17,7 @@ from tracer import Node, Scene, noise
 from tracer.fog import Fog
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
+from tracer.unshare import unshare_normal_placements
 from tracer.scene import Settings, SkySphere
 
 from .camera import CameraSpec
@@ -108,6 +109,7 @@ class _Builder:
         self.scene.default_texture = self.compiler.default_texture
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
+            unshare_normal_placements(self.scene.objects)      # each placement its own normal frame
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         _check_normal_patterns(self.scene)
         check_radiosity(self.scene, self.compiler)

@@ -93,11 +93,34 @@ def test_frames_of_transformed_csg_and_instances():
     assert np.allclose(frames[id(child)].matrix[:3, 3], [1, 0, 0])
 
 
-@pytest.mark.parametrize("text, message", [
-    ("#declare S = sphere { 0, 1 normal { bumps } }\nobject { S translate x }\nobject { S }",
-     "normal{} inside a transformed instance is not supported yet"),
-])
-def test_unsupported_normals_are_scene_errors(text, message):
-    with pytest.raises(SceneError) as e:
-        scene_of(text)
-    assert message in str(e.value)
+INSTANCED = """#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 1, -7> look_at <0, 0, 0> angle 50 }
+light_source { <-5, 8, -10> color rgb 1 }
+#declare S = sphere { 0, 0.8 pigment { rgb <0.9, 0.8, 0.6> } normal { gradient x 1 scale 0.3 } finish { phong 0.6 } }
+#declare U = union { object { S translate -x * 0.9 }
+                     box { <0.2, -0.6, -0.6>, <1.4, 0.6, 0.6> pigment { rgb 0.8 } normal { bumps 0.8 scale 0.1 } } }
+object { S translate <-2.2, 1, 0> }
+object { S rotate 90 * z translate <0, 1, 0> }
+object { S scale <1, 0.5, 1> rotate 30 * y translate <2.2, 1, 0> }
+object { U rotate 40 * z translate <-1.5, -1.3, 0> }
+object { U rotate -30 * y translate <1.5, -1.3, 0> }
+"""
+
+
+def test_each_placement_of_a_shared_object_with_a_normal_gets_its_own_copy():
+    s = scene_of("#declare S = sphere { 0, 1 normal { bumps } }\nobject { S translate x }\nobject { S }\n"
+                 "#declare P = sphere { 0, 1 pigment { rgb 1 } }\nobject { P translate x }\nobject { P }")
+    first, second, plain1, plain2 = s.objects
+    assert first.target is not second.target            # each its own frame for the normal
+    assert plain1.target is plain2.target               # nothing to tilt: still shared
+    frames = normal_frames(s.objects)
+    assert np.allclose(frames[id(first.target)].matrix[:3, 3], [1, 0, 0])
+
+
+def test_instanced_objects_with_normals_match_povray(render_both, tmp_path):
+    path = tmp_path / "instanced_normals.pov"
+    path.write_text(INSTANCED)
+    reference, ours = render_both(path, 160, 120)
+    within = np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) * 100
+    assert within >= 99.5, within
