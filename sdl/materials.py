@@ -83,11 +83,13 @@ _NO_MAPS = ("checker", "brick", "hexagon", "square", "triangular", "bump_map")
 
 
 def normal_modified(normal, mod):
-    """A copy of ``normal`` with one modifier applied: a transform, a pattern modifier (PatternMod:
+    """A copy of ``normal`` with one modifier applied: a transform, a warp, a pattern modifier (PatternMod:
     turbulence, wave, frequency, a pattern's own) or a (setting, value) pair (``amount``,
     ``normal_map`` ...); a ValueError names what does not fit."""
     if isinstance(mod, Transform):
         return normal.transformed(mod)
+    if isinstance(mod, Warp):
+        return normal.warped(mod)
     if isinstance(mod, PatternMod):
         if normal.kind == "facets" and mod.name == "metric":
             return normal.with_setting("metric", mod.value)
@@ -220,7 +222,7 @@ def pattern_pigment(name, vector=None) -> PatternPigment:
 # finish keyword -> (attribute, converter)
 _FINISH_ITEMS = {
     "ambient": ("ambient", _rgb), "emission": ("emission", _rgb), "reflection": ("reflection", _rgb),
-    "diffuse": ("diffuse", to_float), "brilliance": ("brilliance", to_float),
+    "diffuse": ("diffuse", to_float), "diffuse_back": ("diffuse_back", to_float), "brilliance": ("brilliance", to_float),
     "phong": ("phong", to_float), "phong_size": ("phong_size", to_float),
     "specular": ("specular", to_float), "roughness": ("roughness", to_float),
     "metallic": ("metallic", to_float), "crand": ("crand", to_float),
@@ -245,6 +247,9 @@ class FinishEdit:
         # POV-Ray rescales for albedo once the block is read, with its final settings
         if "diffuse" in albedo:
             finish.diffuse *= (finish.brilliance + 1.0) / 2.0
+            finish.diffuse_back *= (finish.brilliance + 1.0) / 2.0
+        if finish.diffuse_back != 0.0 and finish.irid != 0.0:
+            raise ValueError("irid with backside illumination (a second diffuse value) is not supported yet")
         if "phong" in albedo:
             finish.phong *= (finish.phong_size + 1.0) / 2.0
         if "specular" in albedo:

@@ -23,6 +23,7 @@ from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
+from .unshare import unshare_normal_placements
 from .patterns import ripples
 from .radiosity.gather import Radiosity
 from .scene import Scene
@@ -55,6 +56,11 @@ class TextureTable:
     finish: np.ndarray         # the rest of each finish, a row of ``layout.FINISH`` per texture
     interior: np.ndarray       # index into ``interiors``, -1 for none
     interiors: list
+
+    @functools.cached_property
+    def diffuse_back(self) -> np.ndarray:
+        """Each finish's backside diffuse (POV-Ray's second diffuse value), 0 for most."""
+        return np.array([t.finish.diffuse_back for t in self.textures], dtype=np.float64)
 
     @functools.cached_property
     def iors(self) -> np.ndarray:
@@ -115,6 +121,7 @@ class PreparedScene:
 
     def __init__(self, scene: Scene):
         self.scene = scene
+        unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
@@ -231,7 +238,9 @@ class PreparedScene:
                 if node.texture_id >= 0 and node.texture is not None and node.texture.normal is not None:
                     self.normal_frames[node.texture_id] = frames[id(node)]
                 inner = self.inside_texture[max(node.texture_id, 0)]
-                if node.texture_id >= 0 and inner != node.texture_id and textures[inner].normal is not None:
+                inside = node.interior_texture          # (a composite's stand-in has no normal of its own)
+                if (node.texture_id >= 0 and inner != node.texture_id and inside is not None
+                        and inside.normal is not None):
                     self.normal_frames[inner] = frames[id(node)]
             for tid, owner in self.composites.owners.items():
                 # a layer of a composite: its point lives in the map's space, inside the owner's frame

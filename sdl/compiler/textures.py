@@ -12,6 +12,10 @@ import math
 import numpy as np
 
 from tracer import Checker, Transform
+from tracer.patterns import PatternPigment
+from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, is_indexed_image, is_palette_png,
+                                       palette_indices)
+from tracer.patterns.material_map import MaterialIndex
 from tracer.normals import NO_PATTERN
 from tracer.patterns.warps import Warp
 from tracer.scene import Interior
@@ -99,9 +103,10 @@ class TextureRules:
         return self._with_albedo(c, "specular")
 
     def diffuse(self, c):
-        if c[2] is not None and self.num(c, 2, "a float backside diffuse") != 0.0:
-            self.fail(2, "backside illumination (a second diffuse value) is not supported yet")
-        return self._with_albedo(c, "diffuse")
+        """``diffuse [albedo] A [, B]``: B lights the surface from behind (0 unless given, as in POV-Ray)."""
+        back = 0.0 if c[2] is None else self.num(c, 2, "a float backside diffuse")
+        item = self._with_albedo(c, "diffuse")
+        return (item if isinstance(item, list) else [item]) + [("diffuse_back", back)]
 
     def reflection(self, c):
         """``reflection C`` (old syntax): the same colour at every angle."""
@@ -168,6 +173,10 @@ class TextureRules:
     def interior_texture(self, c):
         return InteriorTextureEdit(self.texture(c))
 
+    def patterned_interior_texture(self, c):
+        """interior_texture { PATTERN modifiers texture_map { ... } } (or average): a texture map inside."""
+        return InteriorTextureEdit(self.patterned_texture(c))
+
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
 
@@ -201,6 +210,45 @@ class TextureRules:
             if not isinstance(m, (Transform, Warp)):
                 self.fail(i, "a checker texture takes only transforms and warps")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
+
+    def object_texture(self, c):
+        """texture { object { OBJ texture { A } [, texture { B }] } modifiers }: B inside the object, A
+        outside (the object pattern's values 1 and 0), a missing B the default texture."""
+        pattern = PatternPigment("object")
+        pattern.object = self._pattern_object(c)
+        inside = next((t for t in c[3:4] if isinstance(t, TextureEdit)), TextureEdit())
+        mods = [m for m in c[3:] if not isinstance(m, TextureEdit)]
+        for i, m in enumerate(c[3:], 3):
+            if isinstance(m, PatternMod) and m.name == "color_map":
+                self.fail(i, "an object texture takes textures, not a color_map or pigment_map")
+        return PatternedEdit(pattern=pattern, mods=mods, entries=[(0.0, c[2]), (1.0, inside)])
+
+    def material_map_texture(self, c):
+        """texture { material_map { FILE [once interpolate map_type] texture { } ... } transforms }: the
+        image's palette index (or red * 255) at each point picks a texture (tracer/patterns/material_map.py);
+        the image is read as stored, without gamma, as POV-Ray reads it."""
+        path, items = c[0], {}
+        textures = [k for k, m in enumerate(c) if isinstance(m, TextureEdit)]
+        for i in range(1, textures[0]):
+            key, value = c[i]
+            if key not in ("map_type", "interpolate", "once", "repeat", "offset"):
+                name = value if key == "unsupported" else key.replace("_all", " all").replace("index", "filter")
+                self.fail(i, f"'{name}' is not an option of a material_map (once, interpolate, map_type, "
+                             f"repeat, offset)")
+            items[key] = value
+        if path.lower().endswith((".gif", ".iff")) or (is_indexed_image(path) and not is_palette_png(path)):
+            self.fail(0, "a material_map of a palette image other than a PNG is not supported yet")
+        try:
+            pixels = image_pixels(path)
+            indices = palette_indices(path)
+            pixels[..., 3] = -1.0 if indices is None else indices      # the index channel (MaterialIndex)
+            image = ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
+                             once=items.get("once", False), **image_placement(items))
+        except (ValueError, OSError) as e:
+            self.fail(0, str(e))
+        pattern = MaterialIndex(image, len(textures))
+        mods = [m for m in c[textures[-1] + 1:]]
+        return PatternedEdit(pattern=pattern, mods=mods, entries=[(float(k), c[i]) for k, i in enumerate(textures)])
 
     def tiles_texture(self, c):
         """texture { tiles { texture { A } tile2 texture { B } } modifiers }: POV-Ray's old spelling of a
