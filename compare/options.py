@@ -21,7 +21,6 @@ from sdl import limits as scene_limits
 from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
-from .quality import refusal as quality_refusal
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
 DEFAULT_AA_THRESHOLD = 0.3
@@ -435,10 +434,7 @@ class _Resolver:
 
     def quality(self, value: str, at: str) -> None:
         level = _int(at, value)
-        why = quality_refusal(level)
-        if why:
-            raise OptionsError(f"{at}{value}: {why}")
-        self.extra.append(f"+Q{level}")
+        self.extra.append(f"+Q{level}")             # every level is drawn (compare/quality.py)
 
     def sampling_method(self, value: str, at: str) -> None:
         if value.strip() != "1":

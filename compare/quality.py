@@ -1,75 +1,101 @@
-"""POV-Ray's render quality levels (+Q0 to +Q11), as far as povc reproduces them exactly.
+"""POV-Ray's render quality levels (+Q0 to +Q11), drawn as POV-Ray draws them.
 
 POV-Ray clips the level to 0..9 and turns it into a set of flags
-(``source/povrayold.h``, ``backend/scene/view.cpp``); the tracer tests each
-flag where the feature is computed (``backend/render/trace.cpp``).  Level 9
-(and 10, 11) is everything.  Level 8 drops the "volume" features (fog,
-rainbows, media), radiosity, photons and subsurface light: of those, povc
-draws fog, media, radiosity and photons, so level 8 is the scene without its fogs, media,
-radiosity and photons (the others are refused when a scene uses them;
-``tests/test_cli_povray_style.py`` checks that they still are).  Levels 0-7 drop reflection, normals, refraction,
-area lights or shadows, or use quick colours, in ways spread through the
-shading; povc refuses them by name rather than draw something else.
+(``tracer/quality.py`` has the table); level 9 (and 10, 11) is everything.
+What each flag leaves out is left out of the compiled scene here, where the
+model can say it exactly; the shading itself leaves out the rest
+(``tracer/quality.py``: plain colours at 0-1, no light through surfaces below 6,
+no reflected rays below 8):
+
+- below 9: fog, rainbows and media; radiosity and photons (of the others,
+  subsurface light is refused when a scene uses it, ``tests/test_cli_povray_style.py``);
+- below 8: normal patterns;
+- below 6: quick colours: a pigment with a ``quick_color`` is that colour
+  (``backend/texture/pigment.cpp``), pigment maps' entries and the sky sphere's included;
+- below 5: area lights: each is a point light at its centre;
+- below 4: shadows: no object blocks any light.
 """
 from __future__ import annotations
 
+import copy
+
+import numpy as np
+
+from tracer import Solid
 from tracer.node import walk
+from tracer.quality import FULL_QUALITY, QUALITY_FLAGS, flags, has
 
-# POV-Ray's quality flags and the set of them each level 0-9 has: data.
-QUALITY_FLAGS = {"full ambient": 0x001, "quick colours": 0x002, "shadows": 0x004,
-                 "area lights": 0x008, "refraction": 0x010, "reflection": 0x020,
-                 "normals": 0x040, "fog, rainbows and media": 0x080,
-                 "radiosity and photons": 0x100, "subsurface light transport": 0x200}
-QUALITY_LEVELS = (0x003, 0x003, 0x002, 0x002, 0x006, 0x00E, 0x01C, 0x01C, 0x07C, 0x3FC)
-FULL_QUALITY = 9
-# The lowest level povc draws exactly.
-LOWEST_DRAWN = 8
-
-
-def flags(level: int) -> int:
-    """POV-Ray's quality flags for a +Q level (clipped to 0..9 as POV-Ray does)."""
-    return QUALITY_LEVELS[max(0, min(FULL_QUALITY, level))]
-
-
-def refusal(level: int) -> str | None:
-    """Why +Q``level`` is refused (what POV-Ray changes at that level), or None when drawn."""
-    if level >= LOWEST_DRAWN:
-        return None
-    full, have = flags(FULL_QUALITY), flags(level)
-    dropped = [name for name, bit in QUALITY_FLAGS.items() if full & bit and not have & bit]
-    added = [name for name, bit in QUALITY_FLAGS.items() if have & bit and not full & bit]
-    what = "without " + ", ".join(dropped) + ("; with " + ", ".join(added) if added else "")
-    return (f"quality {level} is not implemented (POV-Ray renders it {what}); "
-            f"povc renders quality {LOWEST_DRAWN}-11 only")
+__all__ = ["FULL_QUALITY", "QUALITY_FLAGS", "at_quality", "flags"]
 
 
 def at_quality(scene, level: int):
-    """The compiled scene as POV-Ray draws it at ``level`` (8 and up; see the module text)."""
-    if refusal(level):
-        raise ValueError(refusal(level))
-    if not flags(level) & QUALITY_FLAGS["fog, rainbows and media"]:
+    """The compiled scene as POV-Ray draws it at +Q``level`` (see the module text)."""
+    scene.settings.quality = max(0, min(FULL_QUALITY, int(level)))
+    if not has(level, "fog, rainbows and media"):
         scene.fogs = []
         scene.atmosphere = []
         for interior in _interiors(scene):
             interior.media = ()
-    if not flags(level) & QUALITY_FLAGS["radiosity and photons"]:
+    if not has(level, "radiosity and photons"):
         scene.settings.radiosity = None
         scene.settings.photons = None           # POV-Ray shoots no photons there
+    if not has(level, "normals"):
+        for texture in _plain_textures(scene):
+            texture.normal = None
+    if has(level, "quick colours"):
+        for texture in _plain_textures(scene):
+            texture.pigment = quick_pigment(texture.pigment)
+        if scene.sky_sphere is not None:
+            scene.sky_sphere.pigments = [quick_pigment(p) for p in scene.sky_sphere.pigments]
+    if not has(level, "area lights"):
+        for light in scene.lights:
+            light.area = None
+    if not has(level, "shadows"):
+        for obj in scene.objects:
+            obj.no_shadow = True
     return scene
 
 
+def quick_pigment(pigment):
+    """``pigment`` as POV-Ray shows it with quick colours: its quick_color when it has one, else
+    itself with the pigments it is made of (a checker's, a pigment map's) so shown."""
+    quick = getattr(pigment, "quick_color", None)
+    if quick is not None:
+        return Solid(np.asarray(quick, dtype=np.float64))
+    out = copy.copy(pigment)
+    if getattr(pigment, "pigments", None) is not None:          # a checker of pigments
+        out.pigments = type(pigment.pigments)(quick_pigment(p) for p in pigment.pigments)
+    for name in ("color_map", "pigment_map"):
+        held = getattr(pigment, name, None)
+        if getattr(held, "pigments", None) is not None:         # a pigment map
+            shown = copy.copy(held)
+            shown.pigments = [quick_pigment(p) for p in held.pigments]
+            setattr(out, name, shown)
+    return out
+
+
+def _textures(scene):
+    """Every texture of the scene's objects, composites and their parts included (the scene is
+    compiled for this render alone)."""
+    found, todo = {}, [node.texture for node in walk(scene.objects)]
+    todo += [node.interior_texture for node in walk(scene.objects)] + [scene.default_texture]
+    while todo:
+        texture = todo.pop()
+        if texture is None or id(texture) in found:
+            continue
+        found[id(texture)] = texture
+        todo.extend(getattr(texture, "layers", ()))
+        todo.extend(t for _, t in getattr(texture, "entries", ()))
+    return list(found.values())
+
+
+def _plain_textures(scene):
+    """The plain textures (pigment, finish, normal) among ``_textures``."""
+    return [t for t in _textures(scene) if hasattr(t, "pigment")]
+
+
 def _interiors(scene):
-    """Every interior of the scene's objects (the scene is compiled for this render alone): the
-    tracer keeps an object's interior with its texture (a composite's own, or a layer's)."""
-    found = {}
-    for node in walk(scene.objects):
-        todo = [node.texture]
-        while todo:
-            texture = todo.pop()
-            if texture is None:
-                continue
-            if getattr(texture, "interior", None) is not None:
-                found[id(texture.interior)] = texture.interior
-            todo.extend(getattr(texture, "layers", ()))
-            todo.extend(t for _, t in getattr(texture, "entries", ()))
+    """Every interior of the scene's textures: the tracer keeps an object's interior with its
+    texture (a composite's own, or a layer's)."""
+    found = {id(t.interior): t.interior for t in _textures(scene) if getattr(t, "interior", None) is not None}
     return list(found.values())

@@ -125,6 +125,11 @@ class PatternMod:
     value: object
 
     def apply(self, pigment):
+        if self.name == "quick_color":
+            # the colour shown below +Q6 (compare/quality.py); any pigment keeps one
+            out = pigment.copy()
+            out.quick_color = np.asarray(to_color(self.value), dtype=np.float64)
+            return out
         if isinstance(pigment, Solid):
             return pigment
         if self.name == "unweighted_pigment_map":

@@ -17,7 +17,6 @@ import pytest
 from compare.ini import IniError, parse_ini, split_spec
 from compare.metrics import difference_metrics
 from compare.options import OptionsError, parse
-from compare.quality import refusal as quality_refusal
 
 ROOT = Path(__file__).resolve().parent.parent
 MATCH_PCT = 99.5
@@ -312,10 +311,6 @@ def _povc(folder: Path, *args):
 
 
 @pytest.mark.parametrize("args, named", [
-    (["+Q5"], "+Q5: quality 5 is not implemented (POV-Ray renders it without refraction, "
-              "reflection, normals"),
-    (["+Q0"], "quality 0"),
-    (["Quality=7"], "Quality=7: quality 7"),
     (["+AM2"], "+AM2"),
     (["+UA"], "+UA: alpha output"),
     (["+SC0.5"], "+SC0.5: partial renders"),
@@ -416,15 +411,6 @@ def test_antialias_threshold_alone_does_not_turn_it_on():
     assert parse(["Antialias_Threshold=0.1"]).antialias is None
     assert parse(["Antialias_Threshold=0.1", "+A"]).antialias == 0.1
     assert parse(["-A0.2"]).antialias is None
-
-
-def test_quality_table_levels():
-    """POV-Ray's levels: 8 and above are drawn; 7 lacks reflection and normals; 3 shadows."""
-    assert quality_refusal(8) is None and quality_refusal(11) is None
-    assert "reflection" in quality_refusal(7) and "refraction" not in quality_refusal(7)
-    assert "shadows" in quality_refusal(3) and "shadows" not in quality_refusal(4)
-    with pytest.raises(OptionsError, match="quality 7"):
-        parse(["+Q7"])
 
 
 def test_switches_off_that_povc_never_does_are_taken():

@@ -17,6 +17,7 @@ from . import lighting as L
 from . import fog
 from . import media as M
 from . import noise
+from . import quality
 from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .normals import perturb
@@ -158,6 +159,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     top = raw
     mirrors = []
     deeper = level < ps.settings.max_trace_level
+    plain_colour = quality.full_ambient(ps.settings)
     for k in range(e.layers.shape[1]):
         a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
         if not len(a):
@@ -168,6 +170,12 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a]))
         if k == 0:
             top = normal
+        if plain_colour:
+            # +Q0, +Q1: the layer's own colour, unlit and opaque, replaces what the layers above gave
+            color[a] = pigment[:, :3]
+            through[a] *= transmitted_filter(pigment)
+            trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
+            continue
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], 1.0 - pigment[:, 3] - pigment[:, 4], medium[a],
                     media_in[a], solid[a])
         if ps.radiosity is not None and ps.radiosity.active:
@@ -183,14 +191,14 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             if ps.table.finish[tex, FINISH.CONSERVE_ENERGY].any():
                 conserve = ps.table.finish[tex, FINISH.CONSERVE_ENERGY] != 0
                 through[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
-            if deeper:
+            if deeper and quality.reflects(ps.settings):
                 w = weight[a] * trans[a] * factor
                 go = np.nonzero((w >= bailout) & refl.any(axis=1))[0]
                 if len(go):
                     mirrors.append((a[go], refl[go], normal[go], w[go], tex[go]))
         through[a] *= transmitted_filter(pigment)
         trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
-    if ps.any_transparency and deeper:
+    if ps.any_transparency and deeper and quality.refracts(ps.settings):
         # light passing through: filtered by every layer, refracted by the interior at the top layer's normal
         w = weight * np.abs(through).max(axis=1)
         go = (trans > bailout) & (w >= bailout)

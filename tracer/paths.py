@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
+from . import quality
 from .compiled.layout import (BUMPS, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
                               SceneTables, table_row)
 from .patterns import Checker
@@ -55,7 +56,11 @@ def supports(ps) -> bool:
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
     # interior_texture: which texture a hit shows depends on the side it is seen from (numpy's);
     # photons are shot and gathered by numpy (``tracer/photons``)
-    return (compiled.whole_paths() and not ps.composites and not ps.any_interior_texture and ps.flat is not None
+    # below +Q8 the kernel would still trace the mirrored and refracted rays, and its shading knows
+    # no +Q0/+Q1 flat colours: numpy's shade_entries leaves them out (tracer/quality.py)
+    lowered = quality.full_ambient(ps.settings) or (ps.any_reflection and not quality.reflects(ps.settings)) or (
+        ps.any_transparency and not quality.refracts(ps.settings))
+    return (compiled.whole_paths() and not lowered and not ps.composites and not ps.any_interior_texture and ps.flat is not None
             and not ps.general_root.items and clear and fogs and normals and finishes and surfaceless
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
             and ps.radiosity is None)          # radiosity is numpy's (tracer/radiosity)

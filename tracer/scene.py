@@ -234,6 +234,7 @@ class Settings:
     number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
     radiosity: object = None        # a ``tracer.radiosity.RadiositySettings``, or None: no radiosity
     photons: object = None          # global_settings { photons { } } (tracer/photons/settings.py), or None
+    quality: int = 9                # the +Q level (tracer/quality.py): what the shading leaves out below 9
 
 
 @dataclass

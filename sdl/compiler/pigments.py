@@ -29,8 +29,8 @@ class PigmentRules:
         return PigmentEdit(body, [t for t in transforms if t is not None])
 
     def pat_quick_color(self, c):
-        """quick_color: the colour POV-Ray shows below quality 6; povc renders at full quality only."""
-        return None
+        """quick_color: the colour POV-Ray shows below quality 6 (``compare/quality.py``)."""
+        return PatternMod("quick_color", c[0])
 
     def pigment_map(self, c):
         if not c:
