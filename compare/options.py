@@ -59,12 +59,12 @@ REFUSED_SWITCHES = {
     "RF": "radiosity is not implemented", "RVP": "radiosity is not implemented",
     "RTR": "real-time ray tracing is not implemented",
     "TH": "dithering is not implemented", "UF": "field rendering is not implemented",
-    "UO": "field rendering is not implemented", "UA": "alpha output is not implemented",
+    "UO": "field rendering is not implemented",
     "X": "test-abort is not implemented", "WL": "warning levels are not implemented",
     "V": "verbose messages are not implemented",
 }
 # Switches povc takes: their letters, longest first when matching.
-_KNOWN = ("WT", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
+_KNOWN = ("WT", "UA", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
 # Animation switches (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int),
                        "KI": ("initial_clock", float), "KF": ("final_clock", float),
@@ -73,7 +73,7 @@ _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int
 _PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN) | set(_ANIMATION_SWITCHES) | {"KC"},
                    key=len, reverse=True)
 # Refused switches whose minus form (turning the feature off) is what povc does anyway.
-_OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
+_OFF_IS_POVC = {"V", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
                 "KLA", "UV", "UL", "UD"}
 # Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
 _VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", *_ANIMATION_SWITCHES}
@@ -187,6 +187,12 @@ class RenderOptions:
         """The +Q level asked for (the last one), POV-Ray's 9 by default."""
         levels = [int(t[2:]) for t in self.extra if t[:2].upper() == "+Q"]
         return levels[-1] if levels else FULL_QUALITY
+
+    @property
+    def output_alpha(self) -> bool:
+        """Whether +UA (Output_Alpha) is on (the last one said), off by default as in POV-Ray."""
+        said = [t for t in self.extra if t[1:].upper() == "UA"]
+        return bool(said) and said[-1][0] == "+"
 
     def povray_args(self) -> list[str]:
         """The switches that reproduce these options' picture (without +I, +O, +F, display and
@@ -380,6 +386,8 @@ class _Resolver:
             self.extra.append(token[:2].upper() + value)
         elif prefix == "Q" and on:
             self.quality(value, at)
+        elif prefix == "UA":
+            self.extra.append("+UA" if on else "-UA")      # alpha output (compare/alpha.py)
         elif prefix == "D":
             self.set_display(on, value, at)
         elif prefix == "F":
@@ -550,8 +558,10 @@ class _Resolver:
             self.notes.append(f"{at}={value}: no display here; the file is the same")
         elif handler == "sampling_method":
             self.sampling_method(value, f"{at}={value}")
-        elif _bool(at, value):   # output_alpha, pause_when_done, verbose: off is povc's way
-            why = {"output_alpha": "alpha output", "pause_when_done": "pausing when done",
+        elif handler == "output_alpha":
+            self.extra.append("+UA" if _bool(at, value) else "-UA")
+        elif _bool(at, value):   # pause_when_done, verbose: off is povc's way
+            why = {"pause_when_done": "pausing when done",
                    "verbose": "verbose messages"}[handler]
             raise OptionsError(f"{at}={value}: {why} is not implemented")
 

@@ -46,6 +46,10 @@ FILE_TYPES = {
 }
 
 
+# The formats POV-Ray writes an alpha channel in (+UA): PNG, Targa, BMP, OpenEXR.
+ALPHA_TYPES = "NTCBE"
+
+
 def output_path(options: RenderOptions, scene) -> Path:
     """The file POV-Ray would write for ``scene`` with these options."""
     ext = FILE_TYPES[options.output_type].extension
@@ -63,23 +67,33 @@ def output_path(options: RenderOptions, scene) -> Path:
     return Path(folder, stem + ext) if folder else Path(stem + ext)
 
 
-def write_output(path, linear_rgb: np.ndarray, options: RenderOptions) -> None:
-    """Write a render (linear light, (H, W, 3)) in the options' format; raises OSError."""
+def write_output(path, linear: np.ndarray, options: RenderOptions) -> None:
+    """Write a render (linear light, (H, W, 3), or (H, W, 4) with +UA's straight alpha) in the
+    options' format; raises OSError.  PNG, TGA and BMP keep the alpha straight, OpenEXR
+    premultiplied, as POV-Ray's writers do; PPM, HDR and JPEG have none."""
     import OpenImageIO as oiio
     from tracer.image import gamma_encode, quantize, write_pixels
 
     kind = FILE_TYPES[options.output_type]
+    rgb = linear[..., :3]
+    alpha = linear[..., 3:] if linear.shape[-1] == 4 and options.output_type in ALPHA_TYPES else None
     if kind.linear:
-        pixels = np.ascontiguousarray(linear_rgb, dtype=np.float32)
+        if alpha is not None:
+            rgb = np.concatenate([rgb * alpha, alpha], axis=-1)
+        pixels = np.ascontiguousarray(rgb, dtype=np.float32)
         fmt = oiio.HALF if options.output_type == "E" else oiio.FLOAT
         colorspace = None
     else:
         # POV-Ray's PNG and PPM writers take 16 bits; its others write 8 whatever is asked.
         bits = 16 if options.output_type in "NP" and options.bits_per_color == 16 else 8
-        pixels = quantize(gamma_encode(linear_rgb), bits)
+        pixels = quantize(gamma_encode(rgb), bits)
+        if alpha is not None:
+            pixels = np.concatenate([pixels, quantize(alpha, bits)], axis=-1)    # alpha stays linear
         fmt, colorspace = (oiio.UINT16 if bits == 16 else oiio.UINT8), "sRGB"
-    write_pixels(path, pixels, fmt, colorspace=colorspace, attributes=dict(kind.attributes),
-                 file_format=kind.writer)
+    attributes = dict(kind.attributes)
+    if alpha is not None and not kind.linear:
+        attributes["oiio:UnassociatedAlpha"] = 1         # the colours are straight: written as they are
+    write_pixels(path, pixels, fmt, colorspace=colorspace, attributes=attributes, file_format=kind.writer)
 
 
 def check_writable(path: Path) -> None:

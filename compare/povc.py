@@ -52,6 +52,7 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clo
                            read_paths=options.read_paths, write_paths=options.write_paths,
                            max_loop_iterations=options.max_loop_iterations,
                            clock=clock, limits=options.limits)
+    model.settings.output_alpha = options.output_alpha      # +UA (tracer/alpha.py)
     return at_quality(model, options.quality)
 
 
@@ -130,4 +131,4 @@ def encode_uint8(linear: np.ndarray) -> np.ndarray:
 def render_uint8(scene, options: RenderOptions) -> tuple[np.ndarray, dict]:
     """Compile, trace and encode ``scene``: (uint8 (H, W, 3), stats)."""
     image, stats = trace(load(Path(scene), options), options)
-    return encode_uint8(image), stats
+    return encode_uint8(image[..., :3]), stats

@@ -60,19 +60,25 @@ def to_uint8(linear: np.ndarray, gamma="srgb") -> np.ndarray:
 
 
 def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
-    """Write a linear (H, W, 3) image; the format follows the extension."""
+    """Write a linear (H, W, 3) image, or (H, W, 4) with straight alpha (+UA, ``tracer/alpha.py``);
+    the format follows the extension (float formats keep the alpha premultiplied)."""
     import OpenImageIO as oiio
 
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower() or ".png"
+    rgb, alpha = linear_rgb[..., :3], (linear_rgb[..., 3:] if linear_rgb.shape[-1] == 4 else None)
+    attributes = None
     if ext in FLOAT_FORMATS:
-        pixels, fmt = np.ascontiguousarray(linear_rgb, dtype=np.float32), oiio.FLOAT
-    elif ext in (".tif", ".tiff"):
-        pixels, fmt = quantize(gamma_encode(linear_rgb, gamma), 16), oiio.UINT16
+        pixels, fmt = (rgb if alpha is None else np.concatenate([rgb * alpha, alpha], axis=-1)), oiio.FLOAT
+        pixels = np.ascontiguousarray(pixels, dtype=np.float32)
     else:
-        pixels, fmt = to_uint8(linear_rgb, gamma), oiio.UINT8
+        bits = 16 if ext in (".tif", ".tiff") else 8
+        pixels, fmt = quantize(gamma_encode(rgb, gamma), bits), (oiio.UINT16 if bits == 16 else oiio.UINT8)
+        if alpha is not None:
+            pixels = np.concatenate([pixels, quantize(alpha, bits)], axis=-1)     # alpha stays linear
+            attributes = {"oiio:UnassociatedAlpha": 1}
     colorspace = None if fmt == oiio.FLOAT else ("sRGB" if gamma == "srgb" else "linear")
-    write_pixels(path, pixels, fmt, colorspace=colorspace)
+    write_pixels(path, pixels, fmt, colorspace=colorspace, attributes=attributes)
 
 
 def _umask() -> int:

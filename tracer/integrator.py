@@ -16,6 +16,7 @@ from . import compiled
 from . import lighting as L
 from . import fog
 from . import media as M
+from . import alpha
 from . import noise
 from . import quality
 from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
@@ -53,9 +54,14 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
     if distance is not None:
         distance[:] = np.where(hit.found, hit.t, np.inf)
-    color = sky(ps, d, ~hit.found)
-    if transmit is not None:
-        transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
+    if ps.settings.output_alpha:
+        color, behind = alpha.escaped(ps, d, ~hit.found, reflected)
+        if transmit is not None:
+            transmit[:] = np.where(hit.found, 0.0, behind)
+    else:
+        color = sky(ps, d, ~hit.found)
+        if transmit is not None:
+            transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     solid = np.zeros(n, np.int64) if solid is None else solid
     if ps.atmosphere:
@@ -86,9 +92,12 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     e = entries(ps, tex, ppoint, Surface(p, raw, d))
     r = e.row
+    passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r], reflected, media_in[rows][r])
+                         solid[rows][r], beyond[r], reflected, media_in[rows][r], transmit=passing)
     color[rows] = scatter(e, seen, len(rows))
+    if passing is not None:
+        transmit[rows] = scatter(e, passing[:, None], len(rows))[:, 0]
     if ps.table.any_media:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
@@ -143,13 +152,14 @@ def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False, media_in=None) -> np.ndarray:
+                  reflected=False, media_in=None, transmit=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
     Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
     ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
-    the media it is in.
+    the media it is in.  ``transmit`` (E,), when given, receives the entries' transmittance
+    for the alpha channel (``tracer/alpha.py``): what passes through them of what lies beyond.
     """
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     count, bailout = len(p), ps.settings.adc_bailout
@@ -204,9 +214,12 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         go = (trans > bailout) & (w >= bailout)
         if go.any():
             g = np.nonzero(go)[0]
+            beyond_t = None if transmit is None else np.zeros(len(g))
             color[g] += transmitted(ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level,
                                     w[g], solid[g], beyond[g], raw=raw[g] if ps.normal_frames else None,
-                                    reflected=reflected, media_in=media_in[g])
+                                    reflected=reflected, media_in=media_in[g], transmit=beyond_t)
+            if transmit is not None:
+                transmit[g] = beyond_t * trans[g]
     for g, refl, normal, w, tex in mirrors:
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
         seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True,
@@ -326,14 +339,15 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal) -> np.ndarray:
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None, reflected=False, media_in=None):
+                raw=None, reflected=False, media_in=None, transmit=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on.
 
     The ray's medium changes as POV-Ray tracks it: from the air into the hit
     object's interior, back out when it hits the interior it is in, or from
     one interior into another.  Total internal reflection sends it back
     unfiltered.  Light that crossed a fading interior is attenuated by the
-    distance it travelled inside.
+    distance it travelled inside.  ``transmit`` (N,), when given, receives the transmittance
+    the rays carry back (none after total internal reflection) for the alpha channel.
     """
     table = ps.table
     direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium)
@@ -348,9 +362,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         if not through.any():
             continue
         r = np.nonzero(through)[0]
-        out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], medium=new_medium[r],
+        behind = None if transmit is None else np.zeros(len(r))
+        out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], behind, medium=new_medium[r],
                                  solid=None if beyond is None else beyond[r], reflected=reflected,
                                  media_in=new_media_in[r])
+        if transmit is not None:
+            transmit[r] = behind
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
@@ -358,7 +375,10 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                        solid=None if solid is None else solid[r], reflected=True,
                        media_in=media_in[r])
     if table.interiors:
-        out *= fade(table, np.where(leaving, medium, -1), depth)
+        faded = fade(table, np.where(leaving, medium, -1), depth)
+        out *= faded
+        if transmit is not None:
+            transmit *= np.broadcast_to(faded, out.shape) @ GREY
     return out
 
 

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import alpha
 from . import compiled
 from . import quality
 from .compiled.layout import (BUMPS, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
@@ -60,7 +61,8 @@ def supports(ps) -> bool:
     # no +Q0/+Q1 flat colours: numpy's shade_entries leaves them out (tracer/quality.py)
     lowered = quality.full_ambient(ps.settings) or (ps.any_reflection and not quality.reflects(ps.settings)) or (
         ps.any_transparency and not quality.refracts(ps.settings))
-    return (compiled.whole_paths() and not lowered and not ps.composites and not ps.any_interior_texture and ps.flat is not None
+    # +UA: the kernel's rays carry no transmittance through surfaces (tracer/alpha.py)
+    return (compiled.whole_paths() and not lowered and alpha.compiled_exact(ps) and not ps.composites and not ps.any_interior_texture and ps.flat is not None
             and not ps.general_root.items and clear and fogs and normals and finishes and surfaceless
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
             and ps.radiosity is None)          # radiosity is numpy's (tracer/radiosity)

@@ -38,10 +38,14 @@ def pigment_colors(ps, tex, ppoint, surface=None) -> np.ndarray:
     return out
 
 
-def sky(ps, d, escaped) -> np.ndarray:
-    """What rays that hit nothing see: the sky sphere's pigments over the background."""
+def sky(ps, d, escaped, passed_out=None, background=None) -> np.ndarray:
+    """What rays that hit nothing see: the sky sphere's pigments over the background (``ps``'s, or
+    the colour ``background``).  ``passed_out`` (N, 3), when given, receives what the sky sphere
+    lets through of the background (ones without one), for the alpha channel (``tracer/alpha.py``)."""
     n = len(d)
-    color = np.broadcast_to(ps.background, (n, 3)).copy()
+    color = np.broadcast_to(ps.background if background is None else background, (n, 3)).copy()
+    if passed_out is not None:
+        passed_out[:] = 1.0
     sphere = ps.scene.sky_sphere
     if sphere is None or not sphere.pigments or not escaped.any():
         return color
@@ -66,4 +70,6 @@ def sky(ps, d, escaped) -> np.ndarray:
         total += c[:, :3] * opacity[:, None] * passed * sphere.emission
         passed *= transmitted_filter(c)
     color[rows] = total + color[rows] * passed
+    if passed_out is not None:
+        passed_out[rows] = passed
     return color

@@ -235,6 +235,7 @@ class Settings:
     radiosity: object = None        # a ``tracer.radiosity.RadiositySettings``, or None: no radiosity
     photons: object = None          # global_settings { photons { } } (tracer/photons/settings.py), or None
     quality: int = 9                # the +Q level (tracer/quality.py): what the shading leaves out below 9
+    output_alpha: bool = False      # +UA: the image keeps an alpha channel (tracer/alpha.py)
 
 
 @dataclass

@@ -19,6 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
+from .alpha import unpremultiplied
 from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile
@@ -243,7 +244,8 @@ def tiles(width: int, height: int, size: int):
 
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
                  tile_size=None, antialias=None):
-    """Render ``scene``; returns (linear image (H, W, 3), stats).
+    """Render ``scene``; returns (linear image (H, W, 3), stats); with the scene's settings'
+    ``output_alpha`` (+UA) the image is (H, W, 4): straight colours and alpha (``tracer/alpha.py``).
 
     The image is traced in square tiles (coherent batches of rays cull the
     bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
@@ -306,8 +308,15 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         stats["supersampled_pixels"] = supersample(ps, image, antialias)
         stats["rays"] = ps.rays
         ps.report_slopes()
-    # the colour channels in memory of their own (one copy, or none when gamma made a new array)
-    linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
+    if scene.settings.output_alpha:
+        # +UA: straight (not premultiplied) colours and their alpha, as POV-Ray's writers take them
+        rgba = np.concatenate([image[..., :3], np.clip(1.0 - image[..., 3:], 0.0, 1.0)], axis=-1)
+        rgba = unpremultiplied(rgba)
+        rgba[..., :3] = display_linear(rgba[..., :3], scene.settings)
+        linear = rgba
+    else:
+        # the colour channels in memory of their own (one copy, or none when gamma made a new array)
+        linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
     stats["seconds"] = time.perf_counter() - start
     stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
                              "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
