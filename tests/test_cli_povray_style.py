@@ -312,7 +312,6 @@ def _povc(folder: Path, *args):
 
 @pytest.mark.parametrize("args, named", [
     (["+AM2"], "+AM2"),
-    (["+UA"], "+UA: alpha output"),
     (["+SC0.5"], "+SC0.5: partial renders"),
     (["+KLA"], "+KLA: clockless animation"),
     (["+KFFx"], "+KFF needs a whole number"),
@@ -416,4 +415,5 @@ def test_antialias_threshold_alone_does_not_turn_it_on():
 def test_switches_off_that_povc_never_does_are_taken():
     """-UA, -V, -P, -GA: POV-Ray's features turned off are what povc does anyway."""
     o = parse(["-UA", "-V", "-P", "-GA", "-GS", "-D"])
-    assert not o.display
+    assert not o.display and not o.output_alpha
+    assert parse(["+UA"]).output_alpha and not parse(["+UA", "Output_Alpha=off"]).output_alpha
