@@ -24,6 +24,7 @@ import json
 import os
 import math
 import sys
+import time
 import warnings
 from dataclasses import replace
 from pathlib import Path
@@ -32,6 +33,7 @@ from . import animation
 from . import options as pov_options
 from . import outputs
 from . import povc
+from . import render_stats
 from .cluster import ClusterError, choose, connected
 
 EXIT_ERROR = 1
@@ -168,7 +170,8 @@ def main(argv=None) -> int:
     povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
-                                                  robust_isosurfaces=False, cluster=None)
+                                                  robust_isosurfaces=False, cluster=None,
+                                                  povray_style=True)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -256,7 +259,7 @@ def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None):
             return render_still(client, scene, opts, model, progress=True)
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
-    with _Progress() as progress:
+    with _Progress(enabled=opts.verbose) as progress:
         return povc.trace(model, opts, progress=progress)
 
 
@@ -266,13 +269,13 @@ class _Progress:
     ``with _Progress() as update`` gives one image's callback; ``with _Progress(frames=N) as
     bar`` one bar over an animation's N frames (``bar.at_frame(i)`` is frame i's callback)."""
 
-    def __init__(self, frames: int | None = None):
-        self.count, self.index = frames, 0
+    def __init__(self, frames: int | None = None, enabled: bool = True):
+        self.count, self.index, self.enabled = frames, 0, enabled
 
     def __enter__(self):
         self.bar = None
-        if not (hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
-            return None
+        if not (self.enabled and hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
+            return None                  # -V, or messages not going to a terminal
         from tqdm import tqdm
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
@@ -308,7 +311,7 @@ def cmd_render(scene: Path, opts, args) -> int:
     every frame its options ask for, each a fresh parse at its clock, into numbered files."""
     frame_plan = animation.plan(opts.animation)
     if frame_plan.is_animation:
-        with _Progress(frames=len(frame_plan.frames)) as bar:
+        with _Progress(frames=len(frame_plan.frames), enabled=opts.verbose) as bar:
             for index, frame in enumerate(frame_plan.frames):
                 _render_frame(scene, opts, args, frame, frame_plan, bar, index)
         return 0
@@ -335,7 +338,12 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
     cluster = choose(None, args.cluster)
     if cluster and args.robust_isosurfaces:
         raise CliError("--robust-isosurfaces is not sent to a cluster yet: render it here")
+    parse_began = time.perf_counter()
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
+    # POV-Ray's statistics: by default where povc is run as povray is; +GS / -GS say otherwise
+    show_statistics = opts.statistics if opts.statistics is not None else getattr(args, "povray_style", False)
+    if show_statistics:
+        print(render_stats.parser_block(time.perf_counter() - parse_began), file=sys.stderr)
     # the bands parse the scene again on the workers: at this frame alone (compare.units.frame_clock)
     band_opts = opts if frame.number is None else \
         replace(opts, animation=animation.single_frame(opts.animation, frame.number))
@@ -349,6 +357,8 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
             raise CliError(f"cannot write {output}: {e}") from None
     for warning in povc.gradient_warnings(stats):
         print(warning, file=sys.stderr)
+    if show_statistics:
+        print(render_stats.render_block(stats, opts.width, opts.height), file=sys.stderr)
     which = f"frame {frame.number} (clock {frame.clock.clock:g}), " \
         if frame.number is not None else ""
     print(f"{which}{opts.width}x{opts.height}, {stats['seconds']:.3f}s, "

@@ -61,10 +61,9 @@ REFUSED_SWITCHES = {
     "TH": "dithering is not implemented", "UF": "field rendering is not implemented",
     "UO": "field rendering is not implemented",
     "X": "test-abort is not implemented", "WL": "warning levels are not implemented",
-    "V": "verbose messages are not implemented",
 }
 # Switches povc takes: their letters, longest first when matching.
-_KNOWN = ("WT", "UA", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
+_KNOWN = ("WT", "UA", "V", "W", "H", "I", "O", "L", "A", "R", "J", "Q", "D", "F", "P", "G")
 # Animation switches (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int),
                        "KI": ("initial_clock", float), "KF": ("final_clock", float),
@@ -73,7 +72,7 @@ _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int
 _PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN) | set(_ANIMATION_SWITCHES) | {"KC"},
                    key=len, reverse=True)
 # Refused switches whose minus form (turning the feature off) is what povc does anyway.
-_OFF_IS_POVC = {"V", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
+_OFF_IS_POVC = {"C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
                 "KLA", "UV", "UL", "UD"}
 # Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
 _VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", *_ANIMATION_SWITCHES}
@@ -89,6 +88,7 @@ _KEYS = {
     "output_alpha": "output_alpha", "display": "display", "include_ini": "include_ini",
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
+    "statistic_console": "statistic_console",
     "display_gamma": "display_gamma",
     # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
     # as povray.conf's [Permitted Paths] read* and read+write* entries (sdl/file_access.py)
@@ -193,6 +193,18 @@ class RenderOptions:
         """Whether +UA (Output_Alpha) is on (the last one said), off by default as in POV-Ray."""
         said = [t for t in self.extra if t[1:].upper() == "UA"]
         return bool(said) and said[-1][0] == "+"
+
+    @property
+    def verbose(self) -> bool:
+        """Whether the progress display may show (+V, POV-Ray's Verbose=On: the default here)."""
+        said = [t for t in self.extra if t[1:].upper() == "V"]
+        return not said or said[-1][0] == "+"
+
+    @property
+    def statistics(self) -> bool | None:
+        """+GS / -GS (Statistic_Console): the render statistics asked for, refused, or None."""
+        said = [t for t in self.extra if t[1:].upper() == "GS"]
+        return None if not said else said[-1][0] == "+"
 
     def povray_args(self) -> list[str]:
         """The switches that reproduce these options' picture (without +I, +O, +F, display and
@@ -387,7 +399,9 @@ class _Resolver:
         elif prefix == "Q" and on:
             self.quality(value, at)
         elif prefix == "UA":
-            self.extra.append("+UA" if on else "-UA")      # alpha output (compare/alpha.py)
+            self.extra.append("+UA" if on else "-UA")      # alpha output (tracer/alpha.py)
+        elif prefix == "V":
+            self.extra.append("+V" if on else "-V")        # -V: no progress display
         elif prefix == "D":
             self.set_display(on, value, at)
         elif prefix == "F":
@@ -462,9 +476,11 @@ class _Resolver:
         if kind not in "ADFRSW" or not kind:
             self.unknown.append(f"{at}{value}")
             return
-        if on or value[1:]:
+        if kind in "SA" and not value[1:] and (not on or kind == "S"):
+            self.extra.append("+GS" if on else "-GS")      # the render statistics (compare/render_stats.py)
+        elif on or value[1:]:
             raise OptionsError(f"{at}{value}: POV-Ray's message streams are not implemented "
-                               "(only -G to turn one off)")
+                               "(only -G to turn one off, and +GS)")
 
     def file_type(self, value: str, at: str) -> None:
         letter, rest = value[0].upper(), value[1:]
@@ -558,11 +574,11 @@ class _Resolver:
             self.notes.append(f"{at}={value}: no display here; the file is the same")
         elif handler == "sampling_method":
             self.sampling_method(value, f"{at}={value}")
-        elif handler == "output_alpha":
-            self.extra.append("+UA" if _bool(at, value) else "-UA")
-        elif _bool(at, value):   # pause_when_done, verbose: off is povc's way
-            why = {"pause_when_done": "pausing when done",
-                   "verbose": "verbose messages"}[handler]
+        elif handler in ("output_alpha", "verbose", "statistic_console"):
+            switch = {"output_alpha": "UA", "verbose": "V", "statistic_console": "GS"}[handler]
+            self.extra.append(("+" if _bool(at, value) else "-") + switch)
+        elif _bool(at, value):   # pause_when_done: off is povc's way
+            why = {"pause_when_done": "pausing when done"}[handler]
             raise OptionsError(f"{at}={value}: {why} is not implemented")
 
     def declare(self, text: str, at: str) -> None:

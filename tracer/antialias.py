@@ -60,6 +60,7 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias):
             xs.append(sx)
             ys.append(sy)
     k = len(xs)
+    ps.samples += k * len(px)
     samples = trace_pixels(ps, width, height, np.concatenate(xs), np.concatenate(ys))
     total = centre + samples.reshape(k, len(px), 4).sum(axis=0)
     return total / (k + 1)

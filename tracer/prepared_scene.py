@@ -222,6 +222,7 @@ class PreparedScene:
             if scene.default_texture.normal is not None and scene.default_texture.normal.kind != NO_PATTERN:
                 self.normal_frames[0] = IDENTITY        # (a pattern-less default only gives later normals settings)
         self.rays = 0
+        self.samples = 0            # antialiasing's extra samples (the render statistics)
         self.isosurfaces = [n for n in self.nodes if type(n).__name__ == "Isosurface"]
         for iso in self.isosurfaces:
             iso.gradient_found = 0.0

@@ -255,9 +255,15 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)
+    phases = {}                             # the render statistics' photon and radiosity times
     if ps.radiosity is not None:
+        began = time.perf_counter()
         pretrace(ps, width, height)         # the radiosity cache, filled before the tiles share it
+        phases["radiosity_seconds"] = time.perf_counter() - began
+    began = time.perf_counter()
     photons.prepare(ps)
+    if ps.photon_map is not None:
+        phases["photon_seconds"] = time.perf_counter() - began
     if tile_size is None:
         tile_size = scene_tile_size(scene)
     jobs = tiles(width, height, tile_size)
@@ -318,6 +324,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         # the colour channels in memory of their own (one copy, or none when gamma made a new array)
         linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
     stats["seconds"] = time.perf_counter() - start
+    stats.update(phases, samples=ps.samples)
     stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
                              "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
     return linear, stats
