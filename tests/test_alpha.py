@@ -112,3 +112,21 @@ def test_unpremultiplied_raises_alpha_of_bright_pixels():
     bright = 0.297 * 0.9 + 0.589 * 0.6 + 0.114 * 0.3
     assert np.isclose(out[1, 3], bright) and np.allclose(out[1, :3] * bright, rgba[1, :3])
     assert np.allclose(out[2], 0) and np.allclose(out[3], [3, 3, 3, 1])
+
+
+MEDIA = """#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 1, -4> look_at <0, 0.3, 0> }
+light_source { <3, 5, -4> color rgb 1 }
+box { <-1.5, -0.5, -0.5>, <0, 1, 0.5> pigment { rgbt 1 } hollow
+      interior { media { absorption <0.5, 0.8, 1.2> emission 0.1 } } }
+sphere { <0.8, 0.3, 0.5>, 0.5 pigment { rgb <1, 0.5, 0.2> } }
+"""
+
+
+def test_media_dim_the_alpha_as_povrays(povray, tmp_path):
+    """Media take their grey share of the transmittance (POV-Ray's media.cpp): alpha grows with
+    the absorbing box's depth."""
+    ref, ours = (_read(p)[2] for p in _render_both(povray, tmp_path, MEDIA, ["+W80", "+H60", "+UA"], "m.png"))
+    assert len(np.unique(ref[..., 3])) > 20
+    assert _within(ref, ours, 255) >= MATCH_PCT

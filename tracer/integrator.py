@@ -66,7 +66,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     solid = np.zeros(n, np.int64) if solid is None else solid
     if ps.atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
-        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid)
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid,
+                                     transmit if ps.settings.output_alpha else None)
     if ps.fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
@@ -101,13 +102,17 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     if ps.table.any_media:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
-        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows])
+        kept = transmit[rows] if transmit is not None and ps.settings.output_alpha else None
+        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows], kept)
+        if kept is not None:
+            transmit[rows] = kept
     return fogged(color)
 
 
-def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid):
+def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid, transmit=None):
     """A function wrapping the fog step ``then`` so that rays' colours (N, 3) are first changed by
-    the atmosphere's media over ``depth`` (where rays are outside solid objects)."""
+    the atmosphere's media over ``depth`` (where rays are outside solid objects); ``transmit``, when
+    given, is dimmed by them too (the alpha channel, as POV-Ray's media dim it: by their grey)."""
     rows = np.nonzero(solid == 0)[0]
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
 
@@ -120,15 +125,18 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid)
                 through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
                                              depth[rows], light_at)
                 color[rows] = color[rows] * through + added
+                if transmit is not None:
+                    transmit[rows] *= through @ GREY
             return then(color)
         return apply
     return wrap
 
 
-def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) -> np.ndarray:
+def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, transmit=None) -> np.ndarray:
     """Colours (N, 3) of rays that crossed media (from ``o`` along ``d`` for ``depth``, in the
     interiors whose bits ``media_in`` holds, ``medium`` their refracting interior) before seeing
-    ``color``: dimmed by them and lit by what they emit and scatter."""
+    ``color``: dimmed by them and lit by what they emit and scatter.  ``transmit`` (N,), when
+    given, is dimmed in place by the media's grey (the alpha channel)."""
     out = color.copy()
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
     for held in np.unique(media_in[media_in != 0]):
@@ -139,6 +147,8 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) 
         through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
                                      depth[sel], light_at)
         out[sel] = color[sel] * through + added
+        if transmit is not None:
+            transmit[sel] *= through @ GREY
     return out
 
 
