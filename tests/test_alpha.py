@@ -130,3 +130,17 @@ def test_media_dim_the_alpha_as_povrays(povray, tmp_path):
     ref, ours = (_read(p)[2] for p in _render_both(povray, tmp_path, MEDIA, ["+W80", "+H60", "+UA"], "m.png"))
     assert len(np.unique(ref[..., 3])) > 20
     assert _within(ref, ours, 255) >= MATCH_PCT
+
+
+def test_bands_keep_the_alpha(tmp_path):
+    """A still rendered in bands (a cluster's way) has the one-process render's alpha."""
+    import sdl
+    import tracer
+    from tracer.bands import BAND_ROWS, assemble, render_band
+
+    scene = sdl.parse_text(SCENE.read_text(), width=32, height=2 * BAND_ROWS)
+    scene.settings.output_alpha = True
+    whole, _ = tracer.render(scene, 32, 2 * BAND_ROWS, workers=1)
+    assert whole.shape == (2 * BAND_ROWS, 32, 4) and 0 < whole[..., 3].min() < 1
+    bands = [render_band(scene, 32, 2 * BAND_ROWS, k * BAND_ROWS, (k + 1) * BAND_ROWS)[0] for k in (0, 1)]
+    assert np.allclose(assemble(scene, bands), whole)

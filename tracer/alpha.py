@@ -19,6 +19,7 @@ from __future__ import annotations
 import numpy as np
 
 from .grey import GREY
+from .image import display_linear
 from .pigments import sky, transmitted_filter
 
 # POV-Ray's stand-in for an alpha of 0 when it divides by alpha (base/image/encoding.cpp).
@@ -60,6 +61,15 @@ def compiled_exact(ps) -> bool:
     sphere = ps.scene.sky_sphere
     return (not ps.any_transparency and (sphere is None or not sphere.pigments) and bg[3] == 0
             and (bg[4] == 0 or not ps.any_reflection))
+
+
+def display_rgba(traced: np.ndarray, settings) -> np.ndarray:
+    """A render's traced pixels (..., 4: premultiplied colour, transmittance; the scene's working
+    space) as the writers take them with +UA: straight linear colours and alpha."""
+    rgba = np.concatenate([traced[..., :3], np.clip(1.0 - traced[..., 3:], 0.0, 1.0)], axis=-1)
+    rgba = unpremultiplied(rgba)
+    rgba[..., :3] = display_linear(rgba[..., :3], settings)
+    return rgba
 
 
 def unpremultiplied(rgba: np.ndarray) -> np.ndarray:

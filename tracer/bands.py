@@ -17,6 +17,7 @@ import time
 
 import numpy as np
 
+from .alpha import display_rgba
 from .antialias import BLOCK, supersample
 from .image import display_linear
 from .integrator import render_tile
@@ -68,6 +69,9 @@ def render_band(scene: Scene, width: int, height: int, first_row: int, last_row:
 
 
 def assemble(scene: Scene, bands) -> np.ndarray:
-    """The linear image (H, W, 3) of a scene's bands, given in order from the top."""
+    """The linear image (H, W, 3) of a scene's bands, given in order from the top ((H, W, 4) with
+    +UA's alpha, ``tracer/alpha.py``)."""
+    if scene.settings.output_alpha:
+        return display_rgba(np.concatenate(bands, axis=0), scene.settings)
     working = np.concatenate([b[..., :3] for b in bands], axis=0)
     return np.ascontiguousarray(display_linear(working, scene.settings))

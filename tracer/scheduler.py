@@ -19,7 +19,7 @@ from concurrent.futures import ThreadPoolExecutor
 
 import numpy as np
 
-from .alpha import unpremultiplied
+from .alpha import display_rgba
 from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile
@@ -315,11 +315,7 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
         stats["rays"] = ps.rays
         ps.report_slopes()
     if scene.settings.output_alpha:
-        # +UA: straight (not premultiplied) colours and their alpha, as POV-Ray's writers take them
-        rgba = np.concatenate([image[..., :3], np.clip(1.0 - image[..., 3:], 0.0, 1.0)], axis=-1)
-        rgba = unpremultiplied(rgba)
-        rgba[..., :3] = display_linear(rgba[..., :3], scene.settings)
-        linear = rgba
+        linear = display_rgba(image, scene.settings)     # +UA: straight colours and their alpha
     else:
         # the colour channels in memory of their own (one copy, or none when gamma made a new array)
         linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
