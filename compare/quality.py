@@ -60,7 +60,8 @@ def quick_pigment(pigment):
     """``pigment`` as POV-Ray shows it with quick colours: its quick_color when it has one, else
     itself with the pigments it is made of (a checker's, a pigment map's) so shown."""
     quick = getattr(pigment, "quick_color", None)
-    if quick is not None:
+    # POV-Ray's unset quick colour is red, green and blue -1: one of them -1 counts as unset
+    if quick is not None and not np.any(np.asarray(quick)[:3] == -1.0):
         return Solid(np.asarray(quick, dtype=np.float64))
     out = copy.copy(pigment)
     if getattr(pigment, "pigments", None) is not None:          # a checker of pigments
