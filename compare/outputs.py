@@ -70,13 +70,15 @@ def output_path(options: RenderOptions, scene) -> Path:
 def write_output(path, linear: np.ndarray, options: RenderOptions) -> None:
     """Write a render (linear light, (H, W, 3), or (H, W, 4) with +UA's straight alpha) in the
     options' format; raises OSError.  PNG, TGA and BMP keep the alpha straight, OpenEXR
-    premultiplied, as POV-Ray's writers do; PPM, HDR and JPEG have none."""
+    premultiplied, as POV-Ray's writers do; PPM, HDR and JPEG have none (premultiplied colours)."""
     import OpenImageIO as oiio
     from tracer.image import gamma_encode, quantize, write_pixels
 
     kind = FILE_TYPES[options.output_type]
     rgb = linear[..., :3]
-    alpha = linear[..., 3:] if linear.shape[-1] == 4 and options.output_type in ALPHA_TYPES else None
+    alpha = linear[..., 3:] if linear.shape[-1] == 4 else None
+    if alpha is not None and options.output_type not in ALPHA_TYPES:
+        rgb, alpha = rgb * alpha, None        # no alpha channel: the colours over black, as POV-Ray writes them
     if kind.linear:
         if alpha is not None:
             rgb = np.concatenate([rgb * alpha, alpha], axis=-1)

@@ -144,3 +144,12 @@ def test_bands_keep_the_alpha(tmp_path):
     assert whole.shape == (2 * BAND_ROWS, 32, 4) and 0 < whole[..., 3].min() < 1
     bands = [render_band(scene, 32, 2 * BAND_ROWS, k * BAND_ROWS, (k + 1) * BAND_ROWS)[0] for k in (0, 1)]
     assert np.allclose(assemble(scene, bands), whole)
+
+
+@pytest.mark.parametrize("args, name", [(["+FP"], "a.ppm"), (["+FJ"], "a.jpg")])
+def test_formats_without_alpha_get_the_colours_over_black(povray, tmp_path, args, name):
+    """PPM and JPEG have no alpha: with +UA POV-Ray writes its premultiplied colours there."""
+    ref, ours = (_read(p) for p in _render_both(povray, tmp_path, SCENE.read_text(),
+                                                ["+W80", "+H60", "+UA", *args], name))
+    assert ref[0] == ours[0] == 3
+    assert _within(ref[2], ours[2], 255) >= MATCH_PCT

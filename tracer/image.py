@@ -59,6 +59,10 @@ def to_uint8(linear: np.ndarray, gamma="srgb") -> np.ndarray:
     return quantize(gamma_encode(linear, gamma), 8)
 
 
+# Formats without an alpha channel: an image with alpha goes into them premultiplied (over black).
+NO_ALPHA_FORMATS = (".jpg", ".jpeg", ".ppm", ".pnm", ".hdr")
+
+
 def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
     """Write a linear (H, W, 3) image, or (H, W, 4) with straight alpha (+UA, ``tracer/alpha.py``);
     the format follows the extension (float formats keep the alpha premultiplied)."""
@@ -67,6 +71,8 @@ def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower() or ".png"
     rgb, alpha = linear_rgb[..., :3], (linear_rgb[..., 3:] if linear_rgb.shape[-1] == 4 else None)
+    if alpha is not None and ext in NO_ALPHA_FORMATS:
+        rgb, alpha = rgb * alpha, None        # the colours over black
     attributes = None
     if ext in FLOAT_FORMATS:
         pixels, fmt = (rgb if alpha is None else np.concatenate([rgb * alpha, alpha], axis=-1)), oiio.FLOAT
