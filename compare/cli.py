@@ -25,6 +25,7 @@ import json
 import os
 import math
 import sys
+import time
 import warnings
 from dataclasses import replace
 from pathlib import Path
@@ -33,6 +34,7 @@ from . import animation
 from . import options as pov_options
 from . import outputs
 from . import povc
+from . import render_stats
 from .cluster import ClusterError, choose, connected
 
 EXIT_ERROR = 1
@@ -179,7 +181,8 @@ def main(argv=None) -> int:
     if povray_style:
         pov_args, args = argv, argparse.Namespace(command="render", scene=None, output=None,
                                                   robust_isosurfaces=False, cluster=None,
-                                                  unit_timeout=UNIT_TIMEOUT, resume=False)
+                                                  unit_timeout=UNIT_TIMEOUT, resume=False,
+                                                  povray_style=True)
     else:
         pov_args, rest = pov_options.split_args(argv)
         args = build_parser().parse_args(rest)
@@ -274,7 +277,7 @@ def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None, *,
             return povc.finite_image(image), stats
     if bar is not None:
         return povc.trace(model, opts, progress=bar.at_frame(index))
-    with _Progress() as progress:
+    with _Progress(enabled=opts.verbose) as progress:
         return povc.trace(model, opts, progress=progress)
 
 
@@ -284,13 +287,13 @@ class _Progress:
     ``with _Progress() as update`` gives one image's callback; ``with _Progress(frames=N) as
     bar`` one bar over an animation's N frames (``bar.at_frame(i)`` is frame i's callback)."""
 
-    def __init__(self, frames: int | None = None):
-        self.count, self.index = frames, 0
+    def __init__(self, frames: int | None = None, enabled: bool = True):
+        self.count, self.index, self.enabled = frames, 0, enabled
 
     def __enter__(self):
         self.bar = None
-        if not (hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
-            return None
+        if not (self.enabled and hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
+            return None                  # -V, or messages not going to a terminal
         from tqdm import tqdm
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
@@ -336,7 +339,7 @@ def cmd_render(scene: Path, opts, args) -> int:
         cluster = choose(None, args.cluster)
         if cluster:
             return _render_frames_on_cluster(scene, opts, args, frames, frame_plan, cluster)
-        with _Progress(frames=len(frames)) as bar:
+        with _Progress(frames=len(frames), enabled=opts.verbose) as bar:
             for index, frame in enumerate(frames):
                 _render_frame(scene, opts, args, frame, frame_plan, bar, index)
         return 0
@@ -376,11 +379,18 @@ def _render_frame(scene: Path, opts, args, frame, frame_plan, bar=None, index=0)
     """Render one frame (a still image is one) and write it under its name."""
     output = _frame_output(scene, opts, args, frame, frame_plan)
     cluster = choose(None, args.cluster)
+    parse_began = time.perf_counter()
     model = _load_povc(scene, opts, robust=args.robust_isosurfaces, clock=frame.clock)
+    # POV-Ray's statistics: by default where povc is run as povray is; +GS / -GS say otherwise
+    show_statistics = opts.statistics if opts.statistics is not None else getattr(args, "povray_style", False)
+    if show_statistics:
+        print(render_stats.parser_block(time.perf_counter() - parse_began), file=sys.stderr)
     image, stats = _trace(model, _frame_options(opts, frame), bar, index, scene, cluster,
                           robust=args.robust_isosurfaces, unit_timeout=args.unit_timeout,
                           output=output, resume=args.resume)
     _write_frame(output, image, stats, opts, args, frame)
+    if show_statistics:
+        print(render_stats.render_block(stats, opts.width, opts.height), file=sys.stderr)
     return 0
 
 

@@ -22,7 +22,6 @@ from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
 from .quality import FULL_QUALITY
 from .render_area import RenderAreaError, render_area
-from .quality import refusal as quality_refusal
 
 # POV-Ray's antialiasing threshold when +A is given without a number.
 DEFAULT_AA_THRESHOLD = 0.3
@@ -61,12 +60,11 @@ REFUSED_SWITCHES = {
     "RF": "radiosity is not implemented", "RVP": "radiosity is not implemented",
     "RTR": "real-time ray tracing is not implemented",
     "TH": "dithering is not implemented", "UF": "field rendering is not implemented",
-    "UO": "field rendering is not implemented", "UA": "alpha output is not implemented",
+    "UO": "field rendering is not implemented",
     "X": "test-abort is not implemented", "WL": "warning levels are not implemented",
-    "V": "verbose messages are not implemented",
 }
 # Switches povc takes: their letters, longest first when matching.
-_KNOWN = ("WT", "W", "H", "I", "O", "L", "AG", "A", "R", "J", "Q", "D", "F", "P", "G",
+_KNOWN = ("WT", "UA", "V", "W", "H", "I", "O", "L", "AG", "A", "R", "J", "Q", "D", "F", "P", "G",
           *AREA_SWITCHES)
 # Animation switches (compare.animation): the option each sets, and how its value reads.
 _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int),
@@ -76,7 +74,7 @@ _ANIMATION_SWITCHES = {"KFI": ("initial_frame", int), "KFF": ("final_frame", int
 _PREFIXES = sorted(set(REFUSED_SWITCHES) | set(_KNOWN) | set(_ANIMATION_SWITCHES) | {"KC"},
                    key=len, reverse=True)
 # Refused switches whose minus form (turning the feature off) is what povc does anyway.
-_OFF_IS_POVC = {"V", "UA", "C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
+_OFF_IS_POVC = {"C", "X", "HR", "TH", "UF", "UO", "RTR", "RFI", "RFO", "RVP",
                 "KLA", "UV", "UL", "UD"}
 # Switches that only carry a value: POV-Ray reads the minus form the same (-w320 is +w320).
 _VALUE_ONLY = {"W", "H", "I", "O", "L", "R", "Q", "WT", "AG", *AREA_SWITCHES,
@@ -93,6 +91,7 @@ _KEYS = {
     "output_alpha": "output_alpha", "display": "display", "include_ini": "include_ini",
     "pause_when_done": "pause_when_done", "sampling_method": "sampling_method",
     "work_threads": "work_threads", "verbose": "verbose", "file_gamma": "file_gamma",
+    "statistic_console": "statistic_console",
     "display_gamma": "display_gamma", "antialias_gamma": "aa_gamma",
     **{key: "area" for key in AREA_SWITCHES.values()},
     # povc's: folders a scene's #fopen may also read (Read_Path) or read and write (Write_Path),
@@ -209,6 +208,24 @@ class RenderOptions:
         """The +Q level asked for (the last one), POV-Ray's 9 by default."""
         levels = [int(t[2:]) for t in self.extra if t[:2].upper() == "+Q"]
         return levels[-1] if levels else FULL_QUALITY
+
+    @property
+    def output_alpha(self) -> bool:
+        """Whether +UA (Output_Alpha) is on (the last one said), off by default as in POV-Ray."""
+        said = [t for t in self.extra if t[1:].upper() == "UA"]
+        return bool(said) and said[-1][0] == "+"
+
+    @property
+    def verbose(self) -> bool:
+        """Whether the progress display may show (+V, POV-Ray's Verbose=On: the default here)."""
+        said = [t for t in self.extra if t[1:].upper() == "V"]
+        return not said or said[-1][0] == "+"
+
+    @property
+    def statistics(self) -> bool | None:
+        """+GS / -GS (Statistic_Console): the render statistics asked for, refused, or None."""
+        said = [t for t in self.extra if t[1:].upper() == "GS"]
+        return None if not said else said[-1][0] == "+"
 
     def povray_args(self) -> list[str]:
         """The switches that reproduce these options' picture (without +I, +O, +F, display and
@@ -408,6 +425,10 @@ class _Resolver:
             self.extra.append(token[:2].upper() + value)
         elif prefix == "Q" and on:
             self.quality(value, at)
+        elif prefix == "UA":
+            self.extra.append("+UA" if on else "-UA")      # alpha output (tracer/alpha.py)
+        elif prefix == "V":
+            self.extra.append("+V" if on else "-V")        # -V: no progress display
         elif prefix == "D":
             self.set_display(on, value, at)
         elif prefix == "F":
@@ -462,10 +483,7 @@ class _Resolver:
 
     def quality(self, value: str, at: str) -> None:
         level = _int(at, value)
-        why = quality_refusal(level)
-        if why:
-            raise OptionsError(f"{at}{value}: {why}")
-        self.extra.append(f"+Q{level}")
+        self.extra.append(f"+Q{level}")             # every level is drawn (compare/quality.py)
 
     def sampling_method(self, value: str, at: str) -> None:
         """+AM0 (no antialiasing), +AM1 or +AM2; POV-Ray clips other numbers into 0 to 2."""
@@ -493,9 +511,11 @@ class _Resolver:
         if kind not in "ADFRSW" or not kind:
             self.unknown.append(f"{at}{value}")
             return
-        if on or value[1:]:
+        if kind in "SA" and not value[1:] and (not on or kind == "S"):
+            self.extra.append("+GS" if on else "-GS")      # the render statistics (compare/render_stats.py)
+        elif on or value[1:]:
             raise OptionsError(f"{at}{value}: POV-Ray's message streams are not implemented "
-                               "(only -G to turn one off)")
+                               "(only -G to turn one off, and +GS)")
 
     def file_type(self, value: str, at: str) -> None:
         letter, rest = value[0].upper(), value[1:]
@@ -594,9 +614,11 @@ class _Resolver:
         elif handler == "area":
             self.area(next(p for p, k in AREA_SWITCHES.items() if k == key.lower()), value,
                       f"{at}=")
-        elif _bool(at, value):   # output_alpha, pause_when_done, verbose: off is povc's way
-            why = {"output_alpha": "alpha output", "pause_when_done": "pausing when done",
-                   "verbose": "verbose messages"}[handler]
+        elif handler in ("output_alpha", "verbose", "statistic_console"):
+            switch = {"output_alpha": "UA", "verbose": "V", "statistic_console": "GS"}[handler]
+            self.extra.append(("+" if _bool(at, value) else "-") + switch)
+        elif _bool(at, value):   # pause_when_done: off is povc's way
+            why = {"pause_when_done": "pausing when done"}[handler]
             raise OptionsError(f"{at}={value}: {why} is not implemented")
 
     def declare(self, text: str, at: str) -> None:

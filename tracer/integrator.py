@@ -17,7 +17,9 @@ from . import compiled
 from . import lighting as L
 from . import fog
 from . import media as M
+from . import alpha
 from . import noise
+from . import quality
 from .compiled.layout import FINISH, LIGHT, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .normals import perturb
@@ -59,14 +61,20 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
     if distance is not None:
         distance[:] = np.where(hit.found, hit.t, np.inf)
-    color = sky(ps, d, ~hit.found)
-    if transmit is not None:
-        transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
+    if ps.settings.output_alpha:
+        color, behind = alpha.escaped(ps, d, ~hit.found, reflected)
+        if transmit is not None:
+            transmit[:] = np.where(hit.found, 0.0, behind)
+    else:
+        color = sky(ps, d, ~hit.found)
+        if transmit is not None:
+            transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     solid = np.zeros(n, np.int64) if solid is None else solid
     if ps.atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
-        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid)
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid,
+                                     transmit if ps.settings.output_alpha else None)
     if ps.fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
@@ -93,19 +101,27 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
     e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
     r = e.row
+    passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
-                         solid[rows][r], beyond[r], reflected, media_in[rows][r], None if uv is None else uv[r])
+                         solid[rows][r], beyond[r], reflected, media_in[rows][r], None if uv is None else uv[r],
+                         transmit=passing)
     color[rows] = scatter(e, seen, len(rows))
+    if passing is not None:
+        transmit[rows] = scatter(e, passing[:, None], len(rows))[:, 0]
     if ps.table.any_media:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
-        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows])
+        kept = transmit[rows] if transmit is not None and ps.settings.output_alpha else None
+        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows], kept)
+        if kept is not None:
+            transmit[rows] = kept
     return fogged(color)
 
 
-def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid):
+def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid, transmit=None):
     """A function wrapping the fog step ``then`` so that rays' colours (N, 3) are first changed by
-    the atmosphere's media over ``depth`` (where rays are outside solid objects)."""
+    the atmosphere's media over ``depth`` (where rays are outside solid objects); ``transmit``, when
+    given, is dimmed by them too (the alpha channel, as POV-Ray's media dim it: by their grey)."""
     rows = np.nonzero(solid == 0)[0]
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
 
@@ -118,15 +134,18 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid)
                 through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
                                              depth[rows], light_at)
                 color[rows] = color[rows] * through + added
+                if transmit is not None:
+                    transmit[rows] *= through @ GREY
             return then(color)
         return apply
     return wrap
 
 
-def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) -> np.ndarray:
+def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, transmit=None) -> np.ndarray:
     """Colours (N, 3) of rays that crossed media (from ``o`` along ``d`` for ``depth``, in the
     interiors whose bits ``media_in`` holds, ``medium`` their refracting interior) before seeing
-    ``color``: dimmed by them and lit by what they emit and scatter."""
+    ``color``: dimmed by them and lit by what they emit and scatter.  ``transmit`` (N,), when
+    given, is dimmed in place by the media's grey (the alpha channel)."""
     out = color.copy()
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
     for held in np.unique(media_in[media_in != 0]):
@@ -137,6 +156,8 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color) 
         through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
                                      depth[sel], light_at)
         out[sel] = color[sel] * through + added
+        if transmit is not None:
+            transmit[sel] *= through @ GREY
     return out
 
 
@@ -150,13 +171,15 @@ def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False, media_in=None, uv=None) -> np.ndarray:
+                  reflected=False, media_in=None, uv=None, transmit=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
     Per entry: the point ``p`` hit along unit ``d``, the raw normal facing the ray, the distance
     ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
-    the media it is in, the shape's uv there (uv_mapping's, or None).
+    the media it is in, the shape's uv there (uv_mapping's, or None).  ``transmit`` (E,), when
+    given, receives the entries' transmittance for the alpha channel (``tracer/alpha.py``): what
+    passes through them of what lies beyond.
     """
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     count, bailout = len(p), ps.settings.adc_bailout
@@ -166,6 +189,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     top = raw
     mirrors = []
     deeper = level < ps.settings.max_trace_level
+    plain_colour = quality.full_ambient(ps.settings)
     for k in range(e.layers.shape[1]):
         a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
         if not len(a):
@@ -177,6 +201,12 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a], layer_uv))
         if k == 0:
             top = normal
+        if plain_colour:
+            # +Q0, +Q1: the layer's own colour, unlit and opaque, replaces what the layers above gave
+            color[a] = pigment[:, :3]
+            through[a] *= transmitted_filter(pigment)
+            trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
+            continue
         opacity = layer_opacities(ps, pigment)
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], opacity, medium[a], media_in[a], solid[a])
         if ps.radiosity is not None and ps.radiosity.active:
@@ -190,7 +220,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             if ps.table.finish[tex, FINISH.CONSERVE_ENERGY].any():
                 conserve = ps.table.finish[tex, FINISH.CONSERVE_ENERGY] != 0
                 through[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
-            if deeper:
+            if deeper and quality.reflects(ps.settings):
                 w = weight[a] * trans[a] * factor
                 go = np.nonzero((w >= bailout) & refl.any(axis=1))[0]
                 if len(go):
@@ -198,16 +228,20 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         through[a] *= transmitted_filter(pigment)
         trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
     totally_reflected = np.zeros(count, dtype=bool)
-    if ps.any_transparency and deeper:
+    if ps.any_transparency and deeper and quality.refracts(ps.settings):
         # light passing through: filtered by every layer, refracted by the interior at the top layer's normal
         w = weight * np.abs(through).max(axis=1)
         go = (trans > bailout) & (w >= bailout)
         if go.any():
             g = np.nonzero(go)[0]
+            beyond_t = None if transmit is None else np.zeros(len(g))
             light, totally_reflected[g] = transmitted(
                 ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level, w[g], solid[g],
-                beyond[g], raw=raw[g] if ps.normal_frames else None, reflected=reflected, media_in=media_in[g])
+                beyond[g], raw=raw[g] if ps.normal_frames else None, reflected=reflected, media_in=media_in[g],
+                transmit=beyond_t)
             color[g] += light
+            if transmit is not None:
+                transmit[g] = beyond_t * trans[g]
     for g, refl, normal, w, tex in mirrors:
         # where the light through was totally reflected, POV-Ray skips the layers' own mirrors at the
         # top layer's normal (that reflection is the one already traced)
@@ -352,7 +386,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None, reflected=False, media_in=None):
+                raw=None, reflected=False, media_in=None, transmit=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on,
     and whether it was totally reflected instead.
 
@@ -360,7 +394,8 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     object's interior, back out when it hits the interior it is in, or from
     one interior into another.  Total internal reflection sends it back
     unfiltered.  Light that crossed a fading interior is attenuated by the
-    distance it travelled inside.
+    distance it travelled inside.  ``transmit`` (N,), when given, receives the transmittance
+    the rays carry back (none after total internal reflection) for the alpha channel.
     """
     table = ps.table
     direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium)
@@ -375,9 +410,12 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         if not through.any():
             continue
         r = np.nonzero(through)[0]
-        out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], medium=new_medium[r],
+        behind = None if transmit is None else np.zeros(len(r))
+        out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], behind, medium=new_medium[r],
                                  solid=None if beyond is None else beyond[r], reflected=reflected,
                                  media_in=new_media_in[r])
+        if transmit is not None:
+            transmit[r] = behind
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
@@ -385,7 +423,10 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                        solid=None if solid is None else solid[r], reflected=True,
                        media_in=media_in[r])
     if table.interiors:
-        out *= fade(table, np.where(leaving, medium, -1), depth)
+        faded = fade(table, np.where(leaving, medium, -1), depth)
+        out *= faded
+        if transmit is not None:
+            transmit *= np.broadcast_to(faded, out.shape) @ GREY
     return out, total
 
 

@@ -18,7 +18,9 @@ from __future__ import annotations
 
 import numpy as np
 
+from . import alpha
 from . import compiled
+from . import quality
 from .compiled.layout import (BUMPS, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
                               SceneTables, table_row)
 from .patterns import Checker
@@ -59,7 +61,12 @@ def supports(ps) -> bool:
     fog_on_lights = bool(ps.fogs) and any(light.media_attenuation for light in ps.lights)
     # interior_texture: which texture a hit shows depends on the side it is seen from (numpy's);
     # photons are shot and gathered by numpy (``tracer/photons``)
-    return (compiled.whole_paths() and not ps.composites and not ps.any_interior_texture and ps.flat is not None
+    # below +Q8 the kernel would still trace the mirrored and refracted rays, and its shading knows
+    # no +Q0/+Q1 flat colours: numpy's shade_entries leaves them out (tracer/quality.py)
+    lowered = quality.full_ambient(ps.settings) or (ps.any_reflection and not quality.reflects(ps.settings)) or (
+        ps.any_transparency and not quality.refracts(ps.settings))
+    # +UA: the kernel's rays carry no transmittance through surfaces (tracer/alpha.py)
+    return (compiled.whole_paths() and not lowered and alpha.compiled_exact(ps) and not ps.composites and not ps.any_interior_texture and ps.flat is not None
             and not ps.general_root.items and clear and fogs and normals and finishes and surfaceless
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)

@@ -20,6 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from .adaptive_aa import adaptive_supersample
+from .alpha import display_rgba
 from .antialias import supersample
 from .image import display_linear
 from .integrator import render_tile, trace_pixels
@@ -294,7 +295,8 @@ def tiles(width: int, height: int, size: int):
 
 def render_image(scene: Scene, width: int, height: int, *, progress=None, workers=None,
                  tile_size=None, antialias=None, area=None):
-    """Render ``scene``; returns (linear image (H, W, 3), stats).
+    """Render ``scene``; returns (linear image (H, W, 3), stats); with the scene's settings'
+    ``output_alpha`` (+UA) the image is (H, W, 4): straight colours and alpha (``tracer/alpha.py``).
 
     ``area`` (first row, row past the last, first column, column past the
     last) renders only those pixels of the image, the others black, as
@@ -308,9 +310,15 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)
+    phases = {}                             # the render statistics' photon and radiosity times
     if ps.radiosity is not None:
+        began = time.perf_counter()
         pretrace(ps, width, height)         # the radiosity cache, filled before the tiles share it
+        phases["radiosity_seconds"] = time.perf_counter() - began
+    began = time.perf_counter()
     photons.prepare(ps)
+    if ps.photon_map is not None:
+        phases["photon_seconds"] = time.perf_counter() - began
     if tile_size is None:
         tile_size = scene_tile_size(scene)
     top, bottom, left, right = (0, height, 0, width) if area is None else area
@@ -378,9 +386,13 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
                                                        image_width=width, area_top=top)
         stats["rays"] = ps.rays
         ps.report_slopes()
-    # the colour channels in memory of their own (one copy, or none when gamma made a new array)
-    linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
+    if scene.settings.output_alpha:
+        linear = display_rgba(image, scene.settings)     # +UA: straight colours and their alpha
+    else:
+        # the colour channels in memory of their own (one copy, or none when gamma made a new array)
+        linear = np.ascontiguousarray(display_linear(image[..., :3], scene.settings))
     stats["seconds"] = time.perf_counter() - start
+    stats.update(phases, samples=ps.samples)
     stats["isosurfaces"] = [{"origin": iso.origin, "gradient_found": iso.gradient_found,
                              "max_gradient": iso.max_gradient} for iso in ps.isosurfaces]
     return linear, stats
