@@ -194,9 +194,23 @@ def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: 
     Each thread traces with its own view of the prepared scene (its own ray
     count and isosurface slopes), added up when all are done.
     """
-    claim, done = threading.Lock(), threading.Lock()
-    tickets = iter(range(len(jobs)))
+    done = threading.Lock()
     views = _thread_views(ps, workers)
+
+    def tile(view, k):
+        pixels = _place(image, jobs[k], render_tile(view, width, height, jobs[k]))
+        with done:
+            count(pixels)
+
+    with ThreadPoolExecutor(workers - 1) as pool:
+        _claimed_by_threads(pool, views, range(len(jobs)), tile)
+    _gather_views(ps, views)
+
+
+def _claimed_by_threads(pool, views, tickets, job) -> None:
+    """``job(view, ticket)`` for every ticket, each thread (this one and ``pool``'s, one view each)
+    claiming the next ticket when it is free; this thread is one of them (its memory is warm)."""
+    claim, tickets = threading.Lock(), iter(tickets)
 
     def work(view):
         while True:
@@ -204,17 +218,12 @@ def _render_threaded(ps: PreparedScene, width: int, height: int, jobs, workers: 
                 k = next(tickets, None)
             if k is None:
                 return
-            pixels = _place(image, jobs[k], render_tile(view, width, height, jobs[k]))
-            with done:
-                count(pixels)
+            job(view, k)
 
-    # this thread is one of the workers (its memory is warm)
-    with ThreadPoolExecutor(workers - 1) as pool:
-        helpers = [pool.submit(work, view) for view in views[1:]]
-        work(views[0])
-        for future in helpers:
-            future.result()
-    _gather_views(ps, views)
+    helpers = [pool.submit(work, view) for view in views[1:]]
+    work(views[0])
+    for future in helpers:
+        future.result()
 
 
 def _thread_views(ps: PreparedScene, workers: int) -> list:
@@ -252,22 +261,11 @@ class PointThreads:
         if n <= self.SLICE:
             return trace_pixels(self.views[0], width, height, px, py)
         out = np.empty((n, 4))
-        claim = threading.Lock()
-        tickets = iter(range(0, n, self.SLICE))
 
-        def work(view):
-            while True:
-                with claim:
-                    k = next(tickets, None)
-                if k is None:
-                    return
-                out[k:k + self.SLICE] = trace_pixels(view, width, height, px[k:k + self.SLICE],
-                                                     py[k:k + self.SLICE])
+        def points(view, k):
+            out[k:k + self.SLICE] = trace_pixels(view, width, height, px[k:k + self.SLICE], py[k:k + self.SLICE])
 
-        helpers = [self.pool.submit(work, view) for view in self.views[1:]]
-        work(self.views[0])
-        for future in helpers:
-            future.result()
+        _claimed_by_threads(self.pool, self.views, range(0, n, self.SLICE), points)
         return out
 
     def close(self) -> None:
