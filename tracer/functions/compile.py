@@ -159,7 +159,7 @@ def _emit(node, env, deps) -> str:
             raise FunctionError(f"unknown function '{node.name}'")
         if len(args) != fn.arity:
             raise FunctionError(f"{node.name}() takes {fn.arity} arguments, got {len(args)}")
-        deps.append((fn.python_name, fn.implementation))
+        deps.append((fn.python_name, fn.implementation or formula_function(fn)))
         return f"{fn.python_name}({', '.join(args)})"
     if isinstance(node, Apply):
         if len(args) != len(node.function.params):
@@ -189,6 +189,17 @@ def _source_to_callable(params_src, body_src, deps):
     fn = namespace["_compiled"]
     fn.source = src
     return fn
+
+
+_FORMULA_FUNCTIONS: dict = {}
+
+
+def formula_function(entry) -> Function:
+    """The declared Function of an internal function defined by its formula alone (made once)."""
+    if entry.name not in _FORMULA_FUNCTIONS:
+        params, body = entry.tree
+        _FORMULA_FUNCTIONS[entry.name] = Function(params, body, entry.name)
+    return _FORMULA_FUNCTIONS[entry.name]
 
 
 def compile_function(function: Function, _stack=()):
