@@ -112,7 +112,7 @@ def test_functions_inc_internal_functions():
 
 def test_functions_inc_unsupported_declarations_do_not_break_the_include():
     d = parse_declarations('#include "functions.inc"')
-    assert isinstance(d["f_algbr_cyl1"], UnsupportedFunction)       # internal(0)
+    assert isinstance(d["f_algbr_cyl1"], Function)                  # internal(0)
     assert isinstance(d["f_mandel"], PatternFunction)               # pattern { mandel 25 }
     assert isinstance(d["f_agate"], PatternFunction)                # pattern { agate }
     assert isinstance(d["f_snoise3d"], Function)                    # 2*f_noise3d(x, y, z) - 1
@@ -145,12 +145,12 @@ ERRORS = [
     ("#declare F = function(a) { a + x }", "t.pov:1:32: 'x' is not a parameter of this function"),
     ("#declare F = function(a, a) { a }", "t.pov:1:26: parameter 'a' appears twice"),
     # a declaration povc cannot build fails where it is used, naming where it was declared
-    ("#declare F = function { internal(0) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
-     "t.pov:3:13: internal function 0 (f_algbr_cyl1) is not supported yet (in 'A', declared at t.pov:2:14)"),
+    ("#declare F = function { internal(77) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
+     "t.pov:3:13: internal function 77 is not supported yet (in 'A', declared at t.pov:2:14)"),
     ("#declare T = function { transform { scale 2 } }\n#declare F = function { T(x, y, z) }",
      "t.pov:2:25: function 'T' gives a vector: name the number wanted, as in T(x, y, z).x"),
     ('#include "functions.inc"\n#declare F = function { f_algbr_cyl1(x, y, z) }',
-     "t.pov:2:25: internal function 0 (f_algbr_cyl1) is not supported yet"),
+     "t.pov:2:25: function 'f_algbr_cyl1' takes 8 arguments but was given 3"),
     ("#declare F = function(a, b) { internal(61) }",
      "t.pov:1:40: internal(61) (f_sphere) takes 4 parameters but the function declares 2"),
     ("#declare F = function { x }\n#declare A = F(1, <1, 2>, 3);",

@@ -222,6 +222,8 @@ def compile_function(function: Function, _stack=()):
     inner = _source_to_callable(params, src, resolved)
 
     def evaluate(*args):
+        # numpy's numbers, not Python's: a constant argument divided by 0 gives inf as in POV-Ray
+        args = tuple(np.float64(a) if isinstance(a, (int, float)) else a for a in args)
         with np.errstate(all="ignore"):
             out = inner(*args)
         shape = np.broadcast(*args).shape if args else ()

@@ -41,6 +41,11 @@ HELPERS = [
      "a = abs(mod(abs(x), sqrt(3)) - sqrt(3)/2); b = abs(mod(abs(y), 3) - 1.5)\n"
      "c = sqrt(3)/2 - a; d = 1.5 - b\n"
      "d if a*a + b*b > c*c + d*d else b"),
+    # f_quantum of the distance r from the y axis (a call, so that the stack machine computes r once)
+    ("quantum_of", "r y",
+     "th = cos(atan2(r, y)); q = sqrt(r*r + y*y)*2\n"
+     "t = q*q*exp(-q*0.33333333)*(3*th*th - 1)\n"
+     "(t*t - 12)*(-0.1)"),
     ("mesh1_strand", "u p w v",
      "a = mod(u, p*2); a = a + p*2 if a < 0 else a; a = abs(a - p)*w\n"
      "-sqrt(v*v + a*a)"),
@@ -196,9 +201,7 @@ FORMULAS = [
      "y2 = y*y; t = P0 + P1*y + P2*y2 + P3*y2*y + P4*y2*y2\n"
      "-(-5 if t < -5 else t) + sqrt(x*x + z*z)"),
     (53, "f_quantum", "P0",
-     "u = off_axis_x(x, z, 1e-6); r = sqrt(u*u + z*z); th = cos(atan2(r, y)); q = sqrt(r*r + y*y)*2\n"
-     "t = q*q*exp(-q*0.33333333)*(3*th*th - 1)\n"
-     "(t*t - 12)*(-0.1)"),
+     "u = off_axis_x(x, z, 1e-6)\nquantum_of(sqrt(u*u + z*z), y)"),
     (54, "f_quartic_paraboloid", "P0", "x2 = x*x; z2 = z*z\nr = -(x2*x2 + z2*z2 - y)\n" + _clip("P0*r")),
     (55, "f_quartic_saddle", "P0", "x2 = x*x; z2 = z*z\nr = -(x2*x2 - z2*z2 - y)\n" + _clip("P0*r")),
     (56, "f_quartic_cylinder", "P0 P1 P2",
