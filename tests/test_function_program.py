@@ -86,5 +86,5 @@ def test_functions_the_machine_lacks_stay_numpy_s():
     assert program(Function(("x", "y", "z"), formula("f_noise3d(x, y, z)")), generator=3) is None
     assert program(Function(("x", "y", "z"), formula("f_noise_generator(x, y, z, 3)"))) is None
     assert program(Function(("x", "y", "z"), formula("f_ridged_mf(x, y, z, x, 2, 5, 1, 1, 2)"))) is None
-    assert program(Function(("x", "y", "z"), formula("f_th(x, y, z)"))) is None
+    assert program(Function(("x", "y", "z"), formula("f_polytubes(x, y, z, 3, 1, 0, 0, 0, 0)"))) is None
     assert program(Function(("x", "y", "z"), formula("f_noise3d(x, y, z)")), generator=2) is not None

@@ -9,6 +9,7 @@ import numpy as np
 import pytest
 
 from debug_output import povc_lines, povray_lines, write_scene
+from oracles.internal_numpy import ORACLES
 from sdl.functions import functions_inc_names
 from tracer import compiled, noise
 from tracer.functions import Call, Function, Num, Var
@@ -73,7 +74,7 @@ FORMULA_ONLY = sorted(name for name, e in internal.REGISTRY.items() if e.impleme
 
 
 def test_most_are_defined_by_their_formula_alone():
-    assert len(FORMULA_ONLY) == 59
+    assert len(FORMULA_ONLY) == 72
     numpy_only = sorted(n for n, e in internal.REGISTRY.items() if e.tree is None)
     assert "f_polytubes" in numpy_only and "f_ridge" in numpy_only
 
@@ -95,3 +96,16 @@ def test_the_machine_computes_what_numpy_computes(name):
     compiled.load().evaluate(prog.code, prog.constants, x, y, z, values, table, machine)
     expected = np.asarray(function(x, y, z), dtype=np.float64)
     assert np.allclose(machine, expected, rtol=1e-12, atol=1e-12, equal_nan=True)
+
+
+@pytest.mark.parametrize("name", sorted(ORACLES))
+def test_the_first_seventeen_s_formulas_give_their_old_numpy_values(name):
+    entry = internal.REGISTRY[name]
+    params = [float(v) for v in _parameter_sets(name, entry.arity)[-1]]
+    if name == "f_superellipsoid":
+        params = [0.5, 0.8]
+    rng = np.random.default_rng(4)
+    x, y, z = rng.uniform(-2, 2, (3, 500))
+    function = Function(entry.tree[0], Call(name, tuple(Var(n) for n in entry.tree[0])), name)
+    assert entry.implementation is None
+    assert np.allclose(function(x, y, z, *params), ORACLES[name](x, y, z, *params), rtol=1e-12, atol=1e-12)

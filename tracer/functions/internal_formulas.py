@@ -87,6 +87,31 @@ _TURNED = [
 ]
 
 FORMULAS = [
+    (61, "f_sphere", "P0", "-P0 + sqrt(x*x + y*y + z*z)"),
+    (70, "f_torus", "P0 P1", "u = sqrt(x*x + z*z) - P0\n-P1 + sqrt(u*u + y*y)"),
+    # POV-Ray's (x < a ? 0 : x - a) and (x > -a ? 0 : -a - x) are max(x - a, 0) and max(-a - x, 0)
+    (60, "f_rounded_box", "P0 P1 P2 P3",
+     "a = P1 - P0; b = P2 - P0; c = P3 - P0; d = P0 - P1; e = P0 - P2; f = P0 - P3\n"
+     "u = max(d - x, x - a, 0); v = max(e - y, y - b, 0); w = max(f - z, z - c, 0)\n"
+     "-P0 + sqrt(u*u + v*v + w*w) - 1e-6"),
+    # positive inside (1 at the centre): scenes negate it or use a threshold
+    (68, "f_superellipsoid", "P0 P1",
+     "p = 2 / P0; n = 1 / P1\n"
+     "1 - pow(pow(pow(abs(x), p) + pow(abs(y), p), P0*n) + pow(abs(z), 2*n), P1*0.5)"),
+    (17, "f_ellipsoid", "P0 P1 P2", "sqrt(x*x*P0*P0 + y*y*P1*P1 + z*z*P2*P2)"),
+    (57, "f_r", "", "sqrt(x*x + y*y + z*z)"),
+    (69, "f_th", "", "atan2(x, z)"),
+    (47, "f_ph", "", "atan2(sqrt(x*x + z*z), y)"),
+    (45, "f_paraboloid", "P0", "r = -(x*x - y + z*z)\n" + _clip("P0*r")),
+    (23, "f_heart", "P0",
+     f"{SQUARES}; q = 2*x2 + y2 + z2 - 1\nr = -(q*q*q - 0.1*x2*z2*z - y2*z2*z)\n" + _clip("P0*r")),
+    (10, "f_cross_ellipsoids", "P0 P1 P2 P3",
+     f"{SQUARES}\n"
+     "r = max(max(exp(-(x2*P0 + y2*P0 + z2)*P1), exp(-(x2*P0 + y2 + z2*P0)*P1)), exp(-(x2 + y2*P0 + z2*P0)*P1))\n"
+     "P3 - r*P2"),
+    (7, "f_blob2", "P0 P1 P2 P3",
+     f"{SQUARES}\nr = exp(-(x2 + y2 + z2)*P1) + exp(-((x - P0)*(x - P0) + y2 + z2)*P1)\nP3 - r*P2"),
+    (63, "f_spikes_2d", "P0 P1 P2 P3", "-(P0*cos(P1*x)*cos(P2*z)*exp(-P3*(x*x + z*z)) - y)"),
     (4, "f_bicorn", "P0 P1",
      f"{SQUARES}; q = P1*P1; r2 = x2 + z2 + 2*P1*y - q\nr = y2*(q - (x2 + z2)) - r2*r2\n" + _clip("P0*r")),
     (5, "f_bifolia", "P0 P1",
