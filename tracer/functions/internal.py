@@ -3,9 +3,11 @@
 An internal function is defined once: as a formula (a function tree) where
 POV-Ray's code is arithmetic with conditions, which the function compiler
 turns into numpy, the stack machine runs and interval arithmetic bounds; or
-as a numpy function alone where it loops (f_polytubes, the noise fractals).
-Some of the first 17 still carry a numpy twin of their formula (noted there).
-The formulas themselves are in ``internal_formulas``.
+as a numpy function alone where it loops (f_polytubes, f_ridge, the noise
+fractals: the stack machine runs the noise ones itself, and isosurfaces with
+f_polytubes or f_ridge take the numpy path).  The formulas themselves are in
+``internal_formulas``; f_pattern (77), which functions.inc does not declare,
+is not here.
 """
 from __future__ import annotations
 
@@ -25,7 +27,7 @@ class Internal:
     name: str
     number: int
     arity: int
-    implementation: object
+    implementation: object       # the numpy function; None where the formula is the definition
     tree: tuple | None = None    # (parameter names, body) when the formula is arithmetic
 
     @property
@@ -86,13 +88,13 @@ def formula(text: str):
     return build(ast.parse(result.replace("^", "**"), mode="eval"))
 
 
-def internal(number: int, params: str, text: str | None = None):
-    """Register an internal function; ``params`` names its extra parameters (after x, y, z)."""
+def internal(number: int, params: str):
+    """Register an internal function computed by numpy alone; ``params`` names its extra
+    parameters (after x, y, z)."""
     names = ("x", "y", "z") + tuple(params.split())
 
     def register(fn):
-        tree = (names, formula(text)) if text else None
-        entry = Internal(fn.__name__, number, len(names), fn, tree)
+        entry = Internal(fn.__name__, number, len(names), fn)
         REGISTRY[fn.__name__] = entry
         BY_NUMBER[number] = entry
         return fn
