@@ -159,7 +159,7 @@ def _emit(node, env, deps) -> str:
             raise FunctionError(f"unknown function '{node.name}'")
         if len(args) != fn.arity:
             raise FunctionError(f"{node.name}() takes {fn.arity} arguments, got {len(args)}")
-        deps.append((fn.python_name, fn.implementation))
+        deps.append((fn.python_name, fn.implementation or formula_function(fn)))
         return f"{fn.python_name}({', '.join(args)})"
     if isinstance(node, Apply):
         if len(args) != len(node.function.params):
@@ -191,6 +191,17 @@ def _source_to_callable(params_src, body_src, deps):
     return fn
 
 
+_FORMULA_FUNCTIONS: dict = {}
+
+
+def formula_function(entry) -> Function:
+    """The declared Function of an internal function defined by its formula alone (made once)."""
+    if entry.name not in _FORMULA_FUNCTIONS:
+        params, body = entry.tree
+        _FORMULA_FUNCTIONS[entry.name] = Function(params, body, entry.name)
+    return _FORMULA_FUNCTIONS[entry.name]
+
+
 def compile_function(function: Function, _stack=()):
     """A numpy callable f(*params) -> array for a declared function (params broadcast)."""
     if function in _stack:
@@ -211,6 +222,8 @@ def compile_function(function: Function, _stack=()):
     inner = _source_to_callable(params, src, resolved)
 
     def evaluate(*args):
+        # numpy's numbers, not Python's: a constant argument divided by 0 gives inf as in POV-Ray
+        args = tuple(np.float64(a) if isinstance(a, (int, float)) else a for a in args)
         with np.errstate(all="ignore"):
             out = inner(*args)
         shape = np.broadcast(*args).shape if args else ()
