@@ -166,6 +166,19 @@ BINARY = {
 }
 
 
+# two strings compared by their characters' codes, as POV-Ray compares them (1.0 true, 0.0 false)
+STRING_COMPARISONS = {
+    "str_lt": lambda a, b: a < b, "str_le": lambda a, b: a <= b, "str_eq": lambda a, b: a == b,
+    "str_ne": lambda a, b: a != b, "str_ge": lambda a, b: a >= b, "str_gt": lambda a, b: a > b,
+}
+
+
+def compare_strings(op: str, a, b) -> float:
+    if not (isinstance(a, str) and isinstance(b, str)):
+        raise ValueError(f"expected two strings to compare but found {type_name(a)} and {type_name(b)}")
+    return float(STRING_COMPARISONS[op](a, b))
+
+
 def binary(op: str, a, b):
     return _combine(a, b, BINARY[op])
 

@@ -203,3 +203,14 @@ def _binary_rule(op):
 
 for _op in values.BINARY:
     setattr(ExpressionRules, _op, _binary_rule(_op))
+
+
+def _string_comparison_rule(op):
+    def rule(self, c):
+        return values.compare_strings(op, c[0], c[1])
+    rule.__name__ = op
+    return rule
+
+
+for _op in values.STRING_COMPARISONS:
+    setattr(ExpressionRules, _op, _string_comparison_rule(_op))
