@@ -171,7 +171,8 @@ def run_units(client, units: list[Unit], on_result: Callable, *, shared=None,
     """
     engine_ = engine()
     run = uuid.uuid4().hex[:8]
-    lead = () if shared is None else (client.scatter(shared, broadcast=False),)
+    # hash=False: a fresh key each run, so a run never asks for a bundle the last one let go of
+    lead = () if shared is None else (client.scatter(shared, broadcast=False, hash=False),)
     tried: dict[int, list] = {k: [] for k in range(len(units))}
 
     def submit(k: int):

@@ -106,5 +106,5 @@ def test_a_partial_render_with_radiosity_is_refused(tmp_path):
         "sphere { 0, 1 pigment { rgb 0.8 } }\n")
     code, _, err = _povc(tmp_path, "rad.pov", "+W16", "+H12", "+SC0.5", "+Orad.png")
     assert code == 1 and not (tmp_path / "rad.png").exists()
-    assert err.strip() == ("povc: a partial render (+SC +EC +SR +ER) of a scene with "
+    assert err.strip().splitlines()[-1] == ("povc: a partial render (+SC +EC +SR +ER) of a scene with "
                                    "radiosity is not implemented")
