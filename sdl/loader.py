@@ -8,13 +8,12 @@ are added to the scene in order.
 from __future__ import annotations
 
 import os
-import sys
-import threading
 
 import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
+from tracer.deep_stack import call_deep, frames_for
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
@@ -46,9 +45,9 @@ _SIMPLE = {
     "string": ("STRING", "STRING_ID"),
 }
 
-# Deep macro recursion needs a deeper Python stack than the default.
+# Deep macro recursion needs a deeper Python stack than the default: at least this, and more
+# for each level of nesting Max_Nesting allows
 _RECURSION_LIMIT = 20000
-_STACK_SIZE = 512 * 1024 * 1024
 
 
 class _Builder:
@@ -216,7 +215,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
             noise.settings.generator = saved
 
     try:
-        return _in_big_stack(work)
+        return call_deep(work, max(_RECURSION_LIMIT, frames_for(limits.nesting)), "sdl-parse")
     except RecursionError:
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, "recursion too deep (a macro or include calls itself without end?)") from None
@@ -225,33 +224,6 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
     except ValueError as e:                  # e.g. a camera that cannot be built
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, str(e)) from None
-
-
-def _in_big_stack(fn):
-    """Run ``fn`` in a thread with a large stack and a raised recursion limit."""
-    result, error = [], []
-
-    def target():
-        old = sys.getrecursionlimit()
-        sys.setrecursionlimit(max(old, _RECURSION_LIMIT))
-        try:
-            result.append(fn())
-        except BaseException as e:          # handed back to the caller's thread
-            error.append(e)
-        finally:
-            sys.setrecursionlimit(old)
-
-    old_size = threading.stack_size()
-    try:
-        threading.stack_size(_STACK_SIZE)
-        thread = threading.Thread(target=target, name="sdl-parse")
-    finally:
-        threading.stack_size(old_size)
-    thread.start()
-    thread.join()
-    if error:
-        raise error[0]
-    return result[0]
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,

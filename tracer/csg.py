@@ -12,7 +12,7 @@ import numpy as np
 
 from .bvh import BVH
 from .hit import Hit
-from .intervals import combine_all
+from .intervals import Intervals, combine_all
 from .node import Node, parent_boxes
 from .shapes.plane import Plane
 
@@ -100,6 +100,8 @@ class CSG(Node):
         return SLIVER * max(size, 1e-300)
 
     def local_intervals(self, o, d):
+        if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
+            return Intervals.empty(len(o))
         parts = [c.intervals(o, d) for c in self.items]
         return combine_all(self.operation, parts, self.tolerance())
 

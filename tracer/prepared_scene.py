@@ -126,9 +126,13 @@ class PreparedScene:
             textures.append(texture)
             return len(textures) - 1
 
-        def visit(node: Node, inherited_inside: int):
+        # depth first, parents before children, in the scene's order: the ids depend on it (an
+        # explicit stack: objects may nest as deep as Max_Nesting allows)
+        stack = [(obj, -1) for obj in reversed(scene.objects)]
+        while stack:
+            node, inherited_inside = stack.pop()
             if id(node) in seen:
-                return
+                continue
             seen.add(id(node))
             nodes.append(node)
             if node.texture is not None:
@@ -140,11 +144,7 @@ class PreparedScene:
                 inherited_inside = register(inner)
             if node.texture_id >= 0 and inherited_inside >= 0:
                 inside[node.texture_id] = inherited_inside
-            for child in node.children():
-                visit(child, inherited_inside)
-
-        for obj in scene.objects:
-            visit(obj, -1)
+            stack.extend((child, inherited_inside) for child in reversed(list(node.children())))
         self.nodes = nodes
         self.table = TextureTable.build(textures)
         # interior_texture: per texture id, the texture seen where its surface faces away from the ray

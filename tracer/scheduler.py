@@ -20,6 +20,7 @@ from concurrent.futures import ThreadPoolExecutor
 import numpy as np
 
 from .antialias import supersample
+from .deep_stack import call_deep, frames_for, object_depth
 from .image import display_linear
 from .integrator import render_tile
 from .memory import keep_freed_memory
@@ -31,6 +32,8 @@ from .scene import Scene
 # Pixels per side of the square batches of primary rays: big batches spend
 # less time per numpy call, small ones cull a crowded scene's hierarchy better.
 TILE_SIZE = 128
+# objects nested deeper than this are rendered in a thread with a deep stack (tracer/deep_stack.py)
+SHALLOW_DEPTH = 60
 CROWDED_TILE_SIZE = 64
 CROWDED = 100          # top-level objects
 
@@ -248,8 +251,17 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     The image is traced in square tiles (coherent batches of rays cull the
     bounding hierarchy well).  With ``workers`` > 1 tiles are shared among
     forked processes: each inherits the prepared scene and sends its tiles
-    back through a pipe (``TileStream``).
+    back through a pipe (``TileStream``).  Objects nested deeper than SHALLOW_DEPTH are
+    rendered in a thread deep enough for the walks over them (``tracer.deep_stack``).
     """
+    depth = object_depth(scene.objects)
+    if depth > SHALLOW_DEPTH:
+        return call_deep(lambda: _render_image(scene, width, height, progress, workers, tile_size, antialias),
+                         frames_for(depth), "povc-render")
+    return _render_image(scene, width, height, progress, workers, tile_size, antialias)
+
+
+def _render_image(scene, width, height, progress, workers, tile_size, antialias):
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)

@@ -53,6 +53,20 @@ def _warn(token, message):
     sys.stderr.write(f"{token.filename}:{token.line}:{token.column}: warning: {message}\n")
 
 
+def _sphere(center, radius, origin):
+    """A sphere node; of radius 0 an empty solid: POV-Ray's radius-0 sphere is never hit and
+    holds no point (it parses it without a word), where a unit sphere scaled by 0 would be singular."""
+    if radius == 0.0:
+        return Union([], origin=origin)
+    return Sphere(center, radius, origin=origin)
+
+
+def _drawn_components(components):
+    """The blob components that can add to its field: POV-Ray's radius-0 component has an
+    empty sphere of influence (it keeps it without a word; its coefficients divide by zero)."""
+    return [part for part in components if part.radius2 != 0.0]
+
+
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
 
 
@@ -69,7 +83,7 @@ class ObjectRules:
     _F = staticmethod(lambda self, c, i: self.num(c, i, "a float"))
 
     def sphere(self, c):
-        return self._shape(c, Sphere, 2, [self._V, self._F])
+        return self._shape(c, _sphere, 2, [self._V, self._F])
 
     def box(self, c):
         return self._shape(c, Box, 2, [self._V, self._V])
@@ -100,7 +114,7 @@ class ObjectRules:
         if not top < 2.0 * bottom:
             _warn(c[0], "Ovus second radius should be less than twice first radius; "
                         "substituting a sphere to ovus as it would be identical & simpler")
-            node = Sphere((0.0, bottom, 0.0), top, origin=self.origin(c[0]))
+            node = _sphere((0.0, bottom, 0.0), top, origin=self.origin(c[0]))
         else:
             node = Ovus(bottom, top, origin=self.origin(c[0]))
         return self.apply_mods(node, c[3:], 3)
@@ -170,7 +184,8 @@ class ObjectRules:
                 first = i if first is None else first
         if not components:
             self.fail(0, "a blob needs at least one component")
-        node = Blob(components, threshold, origin=self.origin(c[0]))
+        drawn = _drawn_components(components)
+        node = Blob(drawn, threshold, origin=self.origin(c[0])) if drawn else Union([], origin=self.origin(c[0]))
         for i, mod in enumerate(mods):
             node = self.apply_mods(node, [mod], (first or 1) + i)
         return node

@@ -11,6 +11,8 @@ class Inverse:
 
 
 INVERSE = Inverse()
+# POV-Ray's EPSILON: a matrix column whose entries are all smaller scales by zero
+MATRIX_EPSILON = 1e-10
 
 
 class TransformRules:
@@ -32,9 +34,16 @@ class TransformRules:
         return Transform.scale(factors)
 
     def matrix(self, c):
+        """As POV-Ray: a column of the 3x3 part that is all (nearly) 0 gets a 1 on the diagonal,
+        with POV-Ray's warning."""
         if len(c) != 12:
             self.fail(0, f"matrix needs 12 numbers, found {len(c)}")
-        return Transform.from_pov_matrix([self.num(c, i) for i in range(12)])
+        values = [self.num(c, i) for i in range(12)]
+        for column in range(3):
+            if all(abs(values[3 * row + column]) < MATRIX_EPSILON for row in range(3)):
+                warn_at(self.token(0), "Illegal matrix column: Scale by 0.0. Changed to 1.0.")
+                values[4 * column] = 1.0
+        return Transform.from_pov_matrix(values)
 
     def transform_ref(self, c):
         return c[0].data
