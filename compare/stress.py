@@ -50,6 +50,17 @@ INVARIANCE_TWINS = {
 }
 # Shown in the table for information only: beyond POV-Ray's 1e7 limit.
 INFORMATION_TWINS = {"translate 1e7": "translate <1e7, 0, 0>"}
+# The decades between, for the scene the tolerances were not tuned on (``invariance_cut``).
+DECADE_TWINS = {
+    "scale 1e-3": "scale 1e-3",
+    "scale 1e-2": "scale 1e-2",
+    "scale 1e2": "scale 1e2",
+    "scale 1e3": "scale 1e3",
+    "translate 1e7 (every axis)": "translate <1e7, -1e7, 1e7>",
+}
+# The scenes rendered as twins, and which twins beyond INVARIANCE_TWINS each has.
+INVARIANCE_SCENES = {"invariance": INFORMATION_TWINS, "acne_sphere": {},
+                     "invariance_cut": {**INFORMATION_TWINS, **DECADE_TWINS}}
 
 # Scenes whose stress needs an odd image size (a pixel ray exactly on an axis).
 ODD_SIZE = {"box_edges", "torus_edge_axis", "grazing_plane"}
@@ -336,13 +347,12 @@ def measure_all(width=160, height=120, *, povray=True, folder=None) -> list[Row]
         rows.append(Row(scene, check, stable, fmt(vals["povc"]),
                         fmt(vals["povray"]) if povray else "not run", vals))
 
-    # invariance twins, for the two invariance scenes
-    for name in ("invariance", "acne_sphere"):
+    # invariance twins, for the invariance scenes
+    for name, more in INVARIANCE_SCENES.items():
         origin = scene_path(name)
-        twins = {**INVARIANCE_TWINS, **(INFORMATION_TWINS if name == "invariance" else {})}
-        for label, transform in twins.items():
+        for label, transform in {**INVARIANCE_TWINS, **more}.items():
             twin = rr.twin(name, label, transform_declare(transform))
-            stable = f">= {INVARIANCE_PCT}%" if label in INVARIANCE_TWINS else "(beyond POV-Ray's 1e7)"
+            stable = "(beyond POV-Ray's 1e7)" if label in INFORMATION_TWINS else f">= {INVARIANCE_PCT}%"
             add(name, f"{label}: pixels equal to the origin twin", stable,
                 _both(rr, match_pct, twin, origin, name), _pct)
     w, h = size_for("acne_sphere", width, height)

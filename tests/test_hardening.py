@@ -235,7 +235,8 @@ def test_limits_reach_the_parser():
     parse_text("#declare A = array[100];", limits=Limits(array_elements=100))
 
 
-def test_nesting_raised_past_the_renderer_is_one_line(tmp_path, capsys):
-    """Max_Nesting raised far past what the renderer's walks take ends in one line, not a trace."""
+def test_nesting_raised_past_the_default_renders(tmp_path, capsys):
+    """Max_Nesting raised far past its default renders what it lets through (tests/test_degenerate.py
+    compares the picture)."""
     code, err, _ = render(tmp_path, capsys, nested(2000, "union"), "Max_Nesting=5000")
-    assert code == 1 and err.startswith("povc: ") and "Max_Nesting" in err and err.count("\n") == 1, err
+    assert code == 0, err

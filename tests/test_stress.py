@@ -67,6 +67,35 @@ def test_far_and_scaled_twins_render_the_same_image(name, label, origin_images, 
         f"(need {S.INVARIANCE_PCT}%)")
 
 
+CUT_TWINS = {**S.INVARIANCE_TWINS, **S.INVARIANCE_SCENES["invariance_cut"]}
+
+
+@pytest.mark.parametrize("label", list(CUT_TWINS))
+def test_unseen_scene_inside_a_large_sphere_renders_the_same_at_every_scale(label, origin_images, tmp_path):
+    """A thin torus, a box with a hole and a sphere on a plane, inside a sphere 1000 times their size:
+    the tolerances follow the detail, not the extent (with the extent, 1e-4 gave 93.5%)."""
+    name = "invariance_cut"
+    twin = S.write_twin(S.scene_path(name), label, S.transform_declare(CUT_TWINS[label]), tmp_path)
+    image = render(twin, name)
+    assert S.nonfinite(image) == 0
+    pct = S.match_pct(S.to_uint8(image), origin_images(name))
+    assert pct >= S.INVARIANCE_PCT, f"{name} {label}: only {pct:.2f}% of pixels equal the origin twin's"
+
+
+def test_the_scene_scale_is_the_detail_not_one_huge_object():
+    """tracer.tolerances.scene_scale: the lower median of the objects' sizes, at most their extent, capped at 1."""
+    from tracer.tolerances import scene_scale
+
+    def box(size, at=0.0):
+        return np.full(3, at), np.full(3, at + size / np.sqrt(3))
+    assert scene_scale([box(2e-3), box(1e-3), box(3e-3), box(2000.0)]) == pytest.approx(2e-3)
+    assert scene_scale([box(5.0), box(8.0)]) == 1.0
+    assert scene_scale([box(1e-3), box(1e-3, at=0.1)]) == pytest.approx(1e-3)
+    assert scene_scale([None, (np.zeros(3), np.zeros(3))]) == 1.0          # nothing with a size
+    # small objects far apart: their size, not the extent (which the old rule took, capped at 1)
+    assert scene_scale([box(0.5, at=0.0), box(0.5, at=10.0)]) == pytest.approx(0.5)
+
+
 @pytest.mark.parametrize("label", ["origin", *S.INVARIANCE_TWINS])
 def test_no_self_shadowing_acne_at_any_scale(label, tmp_path):
     path = S.scene_path("acne_sphere")

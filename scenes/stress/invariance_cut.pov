@@ -1,8 +1,11 @@
 // STRESS: position and scale invariance on a scene the tolerances were not
 // tuned on. A thin torus, a box with a hole cut through it (faces inside the
 // cut are lit and shadowed) and a sphere on a checkered plane, with cast
-// shadows. compare.stress renders twins of it with everything (camera, light,
-// objects) scaled by 1e-4 .. 1e4 or translated up to 1e7 by `StressT`.
+// shadows, all inside a large sky-coloured sphere (so the scene's extent is
+// 1000 times its detail: tolerances sized by the extent would be too large for
+// the detail once it is scaled down). compare.stress renders twins of it with
+// everything (camera, light, objects) scaled by 1e-4 .. 1e4 or translated up to
+// 1e7 by `StressT`.
 // EXPECT: a stable renderer gives the same image for every twin (>= 99.95%
 // of pixels within 2/255 of the origin twin); no pixel is NaN or infinite.
 #version 3.7;
@@ -11,6 +14,7 @@ global_settings { assumed_gamma 1.0 }
 camera { location <0.5, 3.2, -5> look_at <0, 0.6, 0> angle 55 transform StressT }
 light_source { <-4, 7, -5> color rgb 1 transform StressT }
 background { color rgb <0.1, 0.1, 0.2> }
+sphere { 0, 1000 hollow pigment { color rgb <0.1, 0.1, 0.2> } finish { ambient 1 diffuse 0 } no_shadow transform StressT }
 plane { y, 0 pigment { checker color rgb 1 color rgb <0.2, 0.3, 0.4> scale 0.5 } transform StressT }
 sphere { <1.6, 0.7, 0.3>, 0.7 pigment { color rgb <1, 0.4, 0.1> } finish { phong 0.5 } transform StressT }
 difference {
