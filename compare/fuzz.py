@@ -66,6 +66,8 @@ SNIPPETS = [
     '#include "{secret_relative}"', "sphere { 0, 1 pigment { gradient x pigment_map { } } }",
     "julia_fractal { <-0.083, 0, -0.83, -0.025> max_iteration 1e9 }",
     "isosurface { function { x*x + y*y + z*z - 1 } max_gradient 1e308 contained_by { box { -2, 2 } } }",
+    "sphere { 0, 0 }", "difference { box { -1, 1 } sphere { 0, 0 } }", "ovus { 0, 0 }",
+    "blob { sphere { 0, 0, 1 } }", "box { 0, 1 matrix <0, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }",
 ]
 
 _TOKEN = re.compile(r'"[^"\n]*"|[A-Za-z_][A-Za-z0-9_]*|\d+\.?\d*(?:[eE][-+]?\d+)?|\.\d+|\S')
