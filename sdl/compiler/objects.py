@@ -379,7 +379,8 @@ class ObjectRules:
                 if isinstance(n, Lathe) and not n.closed:
                     self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
                                  f"CSG needs a closed profile)")
-            self._refuse_ovus(n, i, where)
+            if isinstance(n, Ovus):         # as _refuse_ovus, in this one walk (not one per node)
+                self._refuse_ovus(n, i, where)
             if isinstance(n, (HeightField, JuliaFractal)):
                 name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
