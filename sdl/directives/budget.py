@@ -65,7 +65,7 @@ class Budget:
     def check_elements(self, tok, count: int, what: str) -> None:
         """Refuse an array (or grid) of more elements than Max_Array_Elements."""
         if count > self.limits.array_elements:
-            raise SceneError.at(tok, exceeded(f"{what} of {count:g} elements is too large",
+            raise SceneError.at(tok, exceeded(f"{what} of {_count_text(count)} elements is too large",
                                               "array_elements", self.limits.array_elements))
 
     def write_message(self, text: str) -> None:
@@ -81,3 +81,11 @@ class Budget:
             "further #debug and #warning output is left out", "debug_bytes",
             self.limits.debug_bytes) + "\n")
         self._debug_cut = True
+
+
+def _count_text(count) -> str:
+    """A count for a message, in %g's form (an exact product of sizes may be beyond a float's range)."""
+    if isinstance(count, int) and count >= 10 ** 300:
+        digits = str(count)
+        return f"{digits[0]}e+{len(digits) - 1}"
+    return f"{count:g}"
