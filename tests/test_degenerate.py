@@ -21,6 +21,8 @@ HEADER = ("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n"
 DEGENERATE = [
     ("radius-0 sphere", "sphere { <0.5, 0, 0>, 0 pigment { rgb <1, 0, 0> } }\n"
                         "sphere { <-0.8, 0, 0>, 0.5 pigment { rgb <0, 1, 0> } }"),
+    ("bounded by a radius-0 sphere", "sphere { 0, 0.8 bounded_by { sphere { 0, 0 } } pigment { rgb 1 } }\n"
+                                     "sphere { <1, 0, 0>, 0.4 pigment { rgb <0, 0, 1> } }"),
     ("difference by a radius-0 sphere", "difference { box { -0.7, 0.7 } sphere { 0, 0 } pigment { rgb <1, 0.5, 0> } }"),
     ("intersection with a radius-0 sphere", "intersection { box { -0.7, 0.7 } sphere { 0, 0 } pigment { rgb 1 } }\n"
                                             "sphere { <1, 0, 0>, 0.4 pigment { rgb <0, 0, 1> } }"),
@@ -50,10 +52,11 @@ def test_degenerate_sizes_render_as_povray_renders_them(case, objects, render_bo
 
 def test_radius_0_sphere_is_an_empty_solid(tmp_path):
     """Never hit, holding no point: alone it adds nothing, subtracted it cuts nothing."""
-    alone = load_scene(_scene(tmp_path, "alone", "sphere { 0, 0 }"), width=8, height=6)
+    alone = load_scene(_scene(tmp_path, "alone", "sphere { <1, 2, 3>, 0 }"), width=8, height=6)
     node = alone.objects[-1]
-    assert not list(node.children()) and node.bounds() is None
-    o, d = np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])     # straight through its centre
+    lo, hi = node.bounds()
+    assert not list(node.children()) and np.array_equal(lo, [1, 2, 3]) and np.array_equal(hi, [1, 2, 3])
+    o, d = np.array([[1.0, 2.0, -5.0]]), np.array([[0.0, 0.0, 1.0]])     # straight through its centre
     assert not node.hit(o, d, 1e-9, np.inf).found[0]
     assert node.intervals(o, d).count == 0
 

@@ -125,6 +125,18 @@ class Union(CSG):
         return h
 
 
+class EmptySolid(Union):
+    """No surface and no inside, its box the point it shrank to: POV-Ray's sphere of radius 0
+    (culling by its box hides what it bounds, as POV-Ray's does)."""
+
+    def __init__(self, point, **kw):
+        super().__init__([], **kw)
+        self.point = np.asarray(point, dtype=np.float64)
+
+    def local_bounds(self):
+        return self.point.copy(), self.point.copy()
+
+
 class Merge(CSG):
     """A union without the inner surfaces."""
     operation = "union"

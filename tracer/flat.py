@@ -23,7 +23,7 @@ from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
                               INTERSECTION, INVERT, ISO, ISO_FIELDS, ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS,
                               MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, Geometry, table_row)
-from .csg import Difference, Intersection, Merge, Union
+from .csg import Difference, EmptySolid, Intersection, Merge, Union
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
@@ -222,7 +222,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
         return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget)
     if node.inverse:
         return False
-    if type(node) is Union:
+    if type(node) is Union or type(node) is EmptySolid:
         return all(_collect(c, world, texture, frame, casts, rows, budget) for c in node.items)
     if type(node) is Instance:
         return _collect(node.target, world, texture, frame, casts, rows, budget)

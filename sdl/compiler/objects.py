@@ -11,7 +11,7 @@ import sys
 from lark import Token
 
 from tracer import IDENTITY, Node, Transform
-from tracer.csg import Difference, Intersection, Merge, Union
+from tracer.csg import Difference, EmptySolid, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Ovus, Plane, Poly, Polygon,
                            Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
@@ -57,7 +57,7 @@ def _sphere(center, radius, origin):
     """A sphere node; of radius 0 an empty solid: POV-Ray's radius-0 sphere is never hit and
     holds no point (it parses it without a word), where a unit sphere scaled by 0 would be singular."""
     if radius == 0.0:
-        return Union([], origin=origin)
+        return EmptySolid(center, origin=origin)
     return Sphere(center, radius, origin=origin)
 
 
