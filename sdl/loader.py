@@ -13,7 +13,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.deep_stack import call_deep, frames_for
+from tracer.deep_stack import MAX_DEPTH, call_deep, frames_for, object_depth
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.scene import Settings, SkySphere
@@ -105,6 +105,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        _check_object_depth(self.scene)
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
@@ -177,6 +178,18 @@ class _Builder:
                 self.assumed_gamma_given = True
             if any(name == "noise_generator" for name, _ in result[1]):
                 self.noise_generator_given = True
+
+
+def _check_object_depth(scene):
+    """Refuse, at its place, an object nested deeper than the renderer walks (declared objects
+    placed in one another reach any depth, whatever Max_Nesting allows the braces)."""
+    for obj in scene.objects:
+        depth = object_depth([obj])
+        if depth > MAX_DEPTH:
+            where = (obj.origin or "<unknown>:0:0").rsplit(":", 2)
+            raise SceneError(where[0], int(where[1]), int(where[2]),
+                             f"this object nests {depth} levels deep (objects, unions and CSG inside one "
+                             f"another); povc renders at most {MAX_DEPTH}")
 
 
 def _check_normal_patterns(scene):

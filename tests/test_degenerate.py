@@ -91,3 +91,31 @@ def test_objects_nested_as_deep_as_a_raised_max_nesting_render(keyword, depth, t
         err = capsys.readouterr().err
         assert code == 0, err
     assert np.array_equal(read_image(deep.with_suffix(".png")), read_image(flat.with_suffix(".png")))
+
+
+def test_objects_nested_deeper_than_the_renderer_walks_are_refused_at_their_place(tmp_path, capsys):
+    """Declared objects placed in one another nest past any brace limit: refused, located, exit 1
+    (20,000 levels overflowed the walks' stack: a segmentation fault before)."""
+    path = _scene(tmp_path, "chain", "#declare A = sphere { 0, 1 }\n"
+                                     "#for (I, 1, 6000) #declare A = union { object { A } } #end\n"
+                                     "object { A pigment { rgb 1 } }")
+    code = main(["render", str(path), "+W16", "+H12", "-o", str(tmp_path / "chain.png")])
+    err = capsys.readouterr().err
+    assert code == 1 and "chain.pov:8:" in err and "nests 12002 levels deep" in err and "at most 10000" in err, err
+
+
+def test_thousands_of_overlapping_objects_keep_the_hierarchy_within_the_walk_stack(tmp_path, capsys):
+    """4096 overlapping spheres (a declared union doubled 12 times): the surface area heuristic
+    peeled them into a hierarchy deeper than the kernels' walk stack (memory corruption, an abort);
+    median splits keep it shallow, and the picture is drawn."""
+    from tracer.flat import WALK_STACK, hierarchy_depth
+    from tracer.prepared_scene import PreparedScene
+    path = _scene(tmp_path, "doubled", "#declare A = sphere { 0, 0.1 }\n"
+                                       "#for (I, 1, 12) #declare A = union { object { A } object { A translate 0.001*x } } #end\n"
+                                       "object { A pigment { rgb 1 } }")
+    ps = PreparedScene(load_scene(path, width=16, height=12))
+    flat = ps.flat
+    assert hierarchy_depth(flat.node_left, flat.node_right, len(flat.node_left)) < WALK_STACK - 8
+    code = main(["render", str(path), "+W16", "+H12", "-o", str(tmp_path / "doubled.png")])
+    assert code == 0, capsys.readouterr().err
+    assert read_image(tmp_path / "doubled.png").max() > 0.5

@@ -10,7 +10,10 @@ from __future__ import annotations
 import sys
 import threading
 
-STACK_BYTES = 512 * 1024 * 1024     # reserved, not committed: pages are touched only as used
+STACK_BYTES = 1024 * 1024 * 1024    # reserved, not committed: pages are touched only as used
+# The deepest object nesting the renderer walks: 20,000 levels of unions overflowed a 512 MB stack
+# (about 26 kB a level), 12,000 did not; the loader refuses deeper scenes at their place
+MAX_DEPTH = 10000
 # Python frames the renderer's walks use per level of object nesting, with room to spare
 FRAMES_PER_LEVEL = 12
 # the frames a render needs besides its objects' nesting
@@ -19,14 +22,22 @@ BASE_FRAMES = 20000
 
 def object_depth(objects) -> int:
     """The deepest nesting of the object trees ``objects`` (a primitive alone is 1), walked
-    without recursion; a node met twice (a declared object placed again) counts each time."""
-    deepest = 0
-    stack = [(obj, 1) for obj in objects]
-    while stack:
-        node, depth = stack.pop()
-        deepest = max(deepest, depth)
-        stack.extend((child, depth + 1) for child in node.children())
-    return deepest
+    without recursion; a node shared by several parents (a declared object placed again) is
+    measured once."""
+    depth = {}                      # id(node) -> its subtree's depth
+    for root in objects:
+        stack = [(root, False)]
+        while stack:
+            node, children_done = stack.pop()
+            if id(node) in depth:
+                continue
+            children = list(node.children())
+            if children_done or not children:
+                depth[id(node)] = 1 + max((depth[id(c)] for c in children), default=0)
+                continue
+            stack.append((node, True))
+            stack.extend((c, False) for c in children if id(c) not in depth)
+    return max((depth[id(o)] for o in objects), default=0)
 
 
 def frames_for(depth: int) -> int:

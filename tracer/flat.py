@@ -37,6 +37,8 @@ from .visibility import hidden_bits, subtree_hidden_bits
 
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 LEAF_SIZE = 4
+# the entries of the stack the kernels walk the hierarchy with (tracer/compiled/kernels/closest.py)
+WALK_STACK = 128
 SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
@@ -275,6 +277,18 @@ def _with_overflow_rows(par, rows, kinds):
     return np.ascontiguousarray(np.vstack(blocks)) if len(blocks) > 1 else par
 
 
+def hierarchy_depth(left, right, count) -> int:
+    """The levels of the hierarchy of nodes 0..count-1 (node 0 the root, -1 no child)."""
+    if count == 0:
+        return 0
+    deepest, stack = 0, [(0, 1)]
+    while stack:
+        j, depth = stack.pop()
+        deepest = max(deepest, depth)
+        stack.extend((c, depth + 1) for c in (left[j], right[j]) if c >= 0)
+    return deepest
+
+
 class FlatPrimitives:
     """Rows of plain primitives and their hierarchy, answered by the compiled kernel."""
 
@@ -407,10 +421,15 @@ class FlatPrimitives:
         node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
         links = [np.empty(most, np.int64) for _ in range(5)]
         order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
-        self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
-                                     np.ascontiguousarray(hi, dtype=np.float64),
-                                     np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, SAH_LIMIT,
-                                     node_lo, node_hi, *links, order, sizes)
+        for sah_limit in (SAH_LIMIT, 0):
+            self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
+                                         np.ascontiguousarray(hi, dtype=np.float64),
+                                         np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, sah_limit,
+                                         node_lo, node_hi, *links, order, sizes)
+            # the kernels walk the hierarchy with a stack of WALK_STACK entries: where the surface
+            # area heuristic peels boxes one by one (thousands overlapping), median splits instead
+            if hierarchy_depth(links[0], links[1], int(sizes[0])) < WALK_STACK - 8:
+                break
         k = int(sizes[0])
         self.node_lo, self.node_hi = node_lo[:k].copy(), node_hi[:k].copy()
         self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis = (
