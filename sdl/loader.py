@@ -8,13 +8,12 @@ are added to the scene in order.
 from __future__ import annotations
 
 import os
-import sys
-import threading
 
 import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
+from tracer.deep_stack import MAX_DEPTH, call_deep, frames_for, object_depth
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.uv_coords import check_uv_mapping
@@ -49,9 +48,9 @@ _SIMPLE = {
     "string": ("STRING", "STRING_ID"),
 }
 
-# Deep macro recursion needs a deeper Python stack than the default.
+# Deep macro recursion needs a deeper Python stack than the default: at least this, and more
+# for each level of nesting Max_Nesting allows
 _RECURSION_LIMIT = 20000
-_STACK_SIZE = 512 * 1024 * 1024
 
 
 class _Builder:
@@ -110,6 +109,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        _check_object_depth(self.scene)
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
             unshare_normal_placements(self.scene.objects)      # each placement its own normal frame
@@ -187,6 +187,18 @@ class _Builder:
                 self.noise_generator_given = True
 
 
+def _check_object_depth(scene):
+    """Refuse, at its place, an object nested deeper than the renderer walks (declared objects
+    placed in one another reach any depth, whatever Max_Nesting allows the braces)."""
+    for obj in scene.objects:
+        depth = object_depth([obj])
+        if depth > MAX_DEPTH:
+            where = (obj.origin or "<unknown>:0:0").rsplit(":", 2)
+            raise SceneError(where[0], int(where[1]), int(where[2]),
+                             f"this object nests {depth} levels deep (objects, unions and CSG inside one "
+                             f"another); povc renders at most {MAX_DEPTH}")
+
+
 def _check_normal_patterns(scene):
     """POV-Ray's "No normal type given." for a shape whose normal has settings but no pattern
     (``#default { normal { bump_size 1 } }`` is one, for the normals that copy it)."""
@@ -223,7 +235,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
             noise.settings.generator = saved
 
     try:
-        return _in_big_stack(work)
+        return call_deep(work, max(_RECURSION_LIMIT, frames_for(limits.nesting)), "sdl-parse")
     except RecursionError:
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, "recursion too deep (a macro or include calls itself without end?)") from None
@@ -232,33 +244,6 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
     except ValueError as e:                  # e.g. a camera that cannot be built
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, str(e)) from None
-
-
-def _in_big_stack(fn):
-    """Run ``fn`` in a thread with a large stack and a raised recursion limit."""
-    result, error = [], []
-
-    def target():
-        old = sys.getrecursionlimit()
-        sys.setrecursionlimit(max(old, _RECURSION_LIMIT))
-        try:
-            result.append(fn())
-        except BaseException as e:          # handed back to the caller's thread
-            error.append(e)
-        finally:
-            sys.setrecursionlimit(old)
-
-    old_size = threading.stack_size()
-    try:
-        threading.stack_size(_STACK_SIZE)
-        thread = threading.Thread(target=target, name="sdl-parse")
-    finally:
-        threading.stack_size(old_size)
-    thread.start()
-    thread.join()
-    if error:
-        raise error[0]
-    return result[0]
 
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,

@@ -23,7 +23,7 @@ from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
                               INTERSECTION, INVERT, ISO, ISO_FIELDS, ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS,
                               MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, Geometry, table_row)
-from .csg import Difference, Intersection, Merge, Union
+from .csg import Difference, EmptySolid, Intersection, Merge, Union
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
@@ -37,6 +37,8 @@ from .visibility import hidden_bits, subtree_hidden_bits
 
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 LEAF_SIZE = 4
+# the entries of the stack the kernels walk the hierarchy with (tracer/compiled/kernels/closest.py)
+WALK_STACK = 128
 SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
@@ -222,7 +224,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
         return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget)
     if node.inverse:
         return False
-    if type(node) is Union:
+    if type(node) is Union or type(node) is EmptySolid:
         return all(_collect(c, world, texture, frame, casts, rows, budget) for c in node.items)
     if type(node) is Instance:
         return _collect(node.target, world, texture, frame, casts, rows, budget)
@@ -273,6 +275,18 @@ def _with_overflow_rows(par, rows, kinds):
                 blocks.append(overflow)
                 at += len(overflow)
     return np.ascontiguousarray(np.vstack(blocks)) if len(blocks) > 1 else par
+
+
+def hierarchy_depth(left, right, count) -> int:
+    """The levels of the hierarchy of nodes 0..count-1 (node 0 the root, -1 no child)."""
+    if count == 0:
+        return 0
+    deepest, stack = 0, [(0, 1)]
+    while stack:
+        j, depth = stack.pop()
+        deepest = max(deepest, depth)
+        stack.extend((c, depth + 1) for c in (left[j], right[j]) if c >= 0)
+    return deepest
 
 
 class FlatPrimitives:
@@ -407,10 +421,15 @@ class FlatPrimitives:
         node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
         links = [np.empty(most, np.int64) for _ in range(5)]
         order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
-        self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
-                                     np.ascontiguousarray(hi, dtype=np.float64),
-                                     np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, SAH_LIMIT,
-                                     node_lo, node_hi, *links, order, sizes)
+        for sah_limit in (SAH_LIMIT, 0):
+            self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
+                                         np.ascontiguousarray(hi, dtype=np.float64),
+                                         np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, sah_limit,
+                                         node_lo, node_hi, *links, order, sizes)
+            # the kernels walk the hierarchy with a stack of WALK_STACK entries: where the surface
+            # area heuristic peels boxes one by one (thousands overlapping), median splits instead
+            if hierarchy_depth(links[0], links[1], int(sizes[0])) < WALK_STACK - 8:
+                break
         k = int(sizes[0])
         self.node_lo, self.node_hi = node_lo[:k].copy(), node_hi[:k].copy()
         self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis = (

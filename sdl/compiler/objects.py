@@ -11,7 +11,7 @@ import sys
 from lark import Token
 
 from tracer import IDENTITY, Node, Transform
-from tracer.csg import Difference, Intersection, Merge, Union
+from tracer.csg import Difference, EmptySolid, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Ovus, Plane, Poly, Polygon,
                            Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
@@ -53,6 +53,20 @@ def _warn(token, message):
     sys.stderr.write(f"{token.filename}:{token.line}:{token.column}: warning: {message}\n")
 
 
+def _sphere(center, radius, origin):
+    """A sphere node; of radius 0 an empty solid: POV-Ray's radius-0 sphere is never hit and
+    holds no point (it parses it without a word), where a unit sphere scaled by 0 would be singular."""
+    if radius == 0.0:
+        return EmptySolid(center, origin=origin)
+    return Sphere(center, radius, origin=origin)
+
+
+def _drawn_components(components):
+    """The blob components that can add to its field: POV-Ray's radius-0 component has an
+    empty sphere of influence (it keeps it without a word; its coefficients divide by zero)."""
+    return [part for part in components if part.radius2 != 0.0]
+
+
 _CSG = {"union": Union, "intersection": Intersection, "difference": Difference, "merge": Merge}
 
 
@@ -69,7 +83,7 @@ class ObjectRules:
     _F = staticmethod(lambda self, c, i: self.num(c, i, "a float"))
 
     def sphere(self, c):
-        return self._shape(c, Sphere, 2, [self._V, self._F])
+        return self._shape(c, _sphere, 2, [self._V, self._F])
 
     def box(self, c):
         return self._shape(c, Box, 2, [self._V, self._V])
@@ -100,7 +114,7 @@ class ObjectRules:
         if not top < 2.0 * bottom:
             _warn(c[0], "Ovus second radius should be less than twice first radius; "
                         "substituting a sphere to ovus as it would be identical & simpler")
-            node = Sphere((0.0, bottom, 0.0), top, origin=self.origin(c[0]))
+            node = _sphere((0.0, bottom, 0.0), top, origin=self.origin(c[0]))
         else:
             node = Ovus(bottom, top, origin=self.origin(c[0]))
         return self.apply_mods(node, c[3:], 3)
@@ -170,7 +184,8 @@ class ObjectRules:
                 first = i if first is None else first
         if not components:
             self.fail(0, "a blob needs at least one component")
-        node = Blob(components, threshold, origin=self.origin(c[0]))
+        drawn = _drawn_components(components)
+        node = Blob(drawn, threshold, origin=self.origin(c[0])) if drawn else Union([], origin=self.origin(c[0]))
         for i, mod in enumerate(mods):
             node = self.apply_mods(node, [mod], (first or 1) + i)
         return node
@@ -365,7 +380,8 @@ class ObjectRules:
                 if isinstance(n, Lathe) and not n.closed:
                     self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
                                  f"CSG needs a closed profile)")
-            self._refuse_ovus(n, i, where)
+            if isinstance(n, Ovus):         # as _refuse_ovus, in this one walk (not one per node)
+                self._refuse_ovus(n, i, where)
             if isinstance(n, (HeightField, JuliaFractal)):
                 name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
                 self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
