@@ -311,12 +311,12 @@ def render_image(scene: Scene, width: int, height: int, *, progress=None, worker
     """
     depth = object_depth(scene.objects)
     if depth > SHALLOW_DEPTH:
-        return call_deep(lambda: _render_image(scene, width, height, progress, workers, tile_size, antialias),
+        return call_deep(lambda: _render_image(scene, width, height, progress, workers, tile_size, antialias, area),
                          frames_for(depth), "povc-render")
-    return _render_image(scene, width, height, progress, workers, tile_size, antialias)
+    return _render_image(scene, width, height, progress, workers, tile_size, antialias, area)
 
 
-def _render_image(scene, width, height, progress, workers, tile_size, antialias):
+def _render_image(scene, width, height, progress, workers, tile_size, antialias, area):
     start = time.perf_counter()
     keep_freed_memory()
     ps = PreparedScene(scene)
