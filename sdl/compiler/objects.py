@@ -83,6 +83,10 @@ class ObjectRules:
     _F = staticmethod(lambda self, c, i: self.num(c, i, "a float"))
 
     def sphere(self, c):
+        if self.num(c, 2, "a float") < 0:
+            # POV-Ray draws none alone or in a union, but one of |radius| in an intersection or
+            # difference: not reproduced yet, so refused rather than drawn differently
+            self.fail(2, "a sphere of negative radius is not supported yet (POV-Ray draws it by where it is used)")
         return self._shape(c, _sphere, 2, [self._V, self._F])
 
     def box(self, c):
