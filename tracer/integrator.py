@@ -675,6 +675,13 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         reach = reach * attenuation[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
     reach = np.array(reach, dtype=np.float64)          # a copy to write shadows into
+    if light.projected_through is not None and lit.any():
+        # the light passes through its projector only; shadows are sought short of it (POV-Ray's rule)
+        rows = np.nonzero(lit)[0]
+        passes, reach_dist = L.through_projector(light.projected_through, p[rows], l[rows], dist[rows], ps.min_hit)
+        lit[rows[~passes]] = False
+        dist = dist.copy()
+        dist[rows] = np.where(passes, reach_dist + ps.shadow_tolerance, dist[rows])
     if not light.shadowless and lit.any():
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]

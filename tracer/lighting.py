@@ -91,3 +91,19 @@ def lights_toward(position, spec, p):
     compiled.get().lights_reaching(np.ascontiguousarray(position, np.float64), spec,
                                    np.ascontiguousarray(p, np.float64), l, depth, att)
     return l, depth, att
+
+
+# POV-Ray's SMALL_TOLERANCE: how far short of a projected_through object's surface shadows are sought
+PROJECTOR_TOLERANCE = 1e-3
+
+
+def through_projector(projector, p, l, dist, min_hit):
+    """POV-Ray's projected_through: (whether the light reaches each point ``p`` (N,) — its ray along
+    unit ``l`` towards the light meets the object ``projector`` before the light, at ``dist`` —
+    and how far (N,) shadows are sought along it: up to that first crossing, less POV-Ray's small
+    tolerance; what lies between the object and the light casts no shadow)."""
+    crossings = projector.intervals(p, l).t
+    crossings = np.where(crossings > min_hit, crossings, np.inf)
+    first = crossings.min(axis=1) if crossings.shape[1] else np.full(len(p), np.inf)
+    passes = first < dist
+    return passes, np.where(passes, first - PROJECTOR_TOLERANCE, dist)

@@ -161,6 +161,9 @@ class PointLight:
     media_interaction: bool = True
     media_attenuation: bool = False
     photons: object = None          # its photons { } flags (tracer/photons/settings.py), or None
+    # POV-Ray's projected_through: an object (a tracer Node, not in the scene) the light passes
+    # through only (``lighting.through_projector``), or None
+    projected_through: object = None
 
     def __post_init__(self):
         if self.kind not in LIGHT_DEFAULTS:
@@ -183,13 +186,15 @@ class PointLight:
     def plain(self) -> bool:
         """A point light whose light is the same everywhere (nothing to attenuate)."""
         return (self.kind == "point" and not self.parallel and self.area is None
+                and self.projected_through is None
                 and not (self.fade_power > 0 and abs(self.fade_distance) > 1e-10))
 
     def transformed(self, t: Transform) -> "PointLight":
         area = self.area and dataclasses.replace(self.area, axis1=t.vector(self.area.axis1),
                                                  axis2=t.vector(self.area.axis2))
+        projector = self.projected_through and self.projected_through.clone().transformed(t)
         return dataclasses.replace(self, location=t.point(self.location), point_at=t.point(self.point_at),
-                                   area=area)
+                                   area=area, projected_through=projector)
 
 
 @dataclass

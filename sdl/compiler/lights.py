@@ -27,6 +27,13 @@ class LooksLike:
     mods: list
 
 
+@dataclass
+class ProjectedThrough:
+    """``projected_through { OBJECT modifiers }`` of a light, as read."""
+    target: object
+    mods: list
+
+
 class LightRules:
     """The light_source rules (POV-Ray's rules for which kind allows what)."""
 
@@ -43,6 +50,12 @@ class LightRules:
                 value = value.transformed(mod)
             elif isinstance(mod, LightPhotons):
                 value.light.photons = light_flags(mod)
+            elif isinstance(mod, ProjectedThrough):
+                if value.light.projected_through is not None:
+                    self.fail(i, "Only one projected through allowed per light_source.")
+                if not isinstance(mod.target, Node):
+                    self.fail(i, "projected_through needs an object")
+                value.light.projected_through = self._projector(mod, i)
             elif isinstance(mod, LooksLike):
                 if value.looks_like is not None:
                     self.fail(i, "only one looks_like is allowed per light_source")
@@ -56,6 +69,8 @@ class LightRules:
             else:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
+        if value.light.projected_through is not None and value.light.area is not None:
+            raise SceneError.at(c[0], "projected_through on an area_light is not supported yet")
         return value
 
     def light_source_copy(self, c):
@@ -68,6 +83,20 @@ class LightRules:
 
     def light_looks_like(self, c):
         return LooksLike(c[0], c[1:])
+
+    def light_projected_through(self, c):
+        return ProjectedThrough(c[0], c[1:])
+
+    def _projector(self, mod, i):
+        """The object a light passes through only: a copy with its modifiers, its texture and
+        interior dropped with POV-Ray's warnings (it is never drawn)."""
+        node = self.apply_mods(mod.target.clone(), mod.mods, 1)
+        if getattr(node, "interior", None) is not None or getattr(getattr(node, "texture", None), "interior", None):
+            _warn(self.token(i), "Projected through objects can not have interior, interior removed.")
+        if node.texture is not None:
+            _warn(self.token(i), "Projected through objects can not have texture, texture removed.")
+            node.texture = None
+        return node
 
     def _looks_like(self, light, mod):
         """The object, at the light's location when looks_like is read, then its own modifiers;

@@ -168,6 +168,8 @@ def check_scene(scene) -> None:
             refuse("photons from a parallel or cylinder light_source are not supported yet")
         if light.photons is not None and light.photons.area_light and light.area is not None:
             refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
+        if light.projected_through is not None:
+            refuse("photons from a light with projected_through are not supported yet")
     if scene.atmosphere or any(n.texture is not None and n.texture.interior is not None and n.texture.interior.has_media
                                for n in walk(scene.objects)):
         refuse("photons in a scene with media are not supported yet")
