@@ -24,7 +24,6 @@ from .camera import CameraSpec
 from .clock import STILL
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
-from .compiler.radiosity import check_radiosity
 from .compiler.modifiers import at_top_level
 from .compiler.photons import check_scene as check_photons
 from .compiler.light_groups import check_scene as check_light_groups
@@ -116,7 +115,6 @@ class _Builder:
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         check_uv_mapping(self.scene)                 # ValueError: uv_mapping where povc has no uv yet
         _check_normal_patterns(self.scene)
-        check_radiosity(self.scene, self.compiler)
         check_photons(self.scene)
         check_light_groups(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;

@@ -232,13 +232,43 @@ def test_emission_lights_a_room_as_in_povray(povray, tmp_path):
         assert m["flip"] <= 1.5 * OWN_FLIP["radiosity_glow.pov"], m
 
 
-def test_media_with_radiosity_media_off_is_refused(tmp_path):
-    path = tmp_path / "m.pov"
-    path.write_text(_scene_text("", "hollow interior { media { absorption 1 } }"))
-    with pytest.raises(SceneError) as e:
-        load_scene(str(path))
-    assert "radiosity with media off in a scene with media is not supported yet" in str(e.value)
-    assert str(e.value).startswith(f"{path}:2:")
+VOLUME_SCENE = """#version 3.7;
+global_settings {{ radiosity {{ recursion_limit 1 {media} }} }}
+camera {{ location <0, 1, -4> look_at 0 }}
+light_source {{ <2, 4, -3> rgb 1 }}
+plane {{ y, -1 pigment {{ rgb 0.8 }} }}
+sphere {{ 0, 1 pigment {{ rgb <0.9, 0.5, 0.3> }} }}
+{volume}
+"""
+VOLUME = ("fog { distance 3 rgb <0.2, 0.4, 0.9> }\n"
+          "sphere { <1.5, 0, 0>, 0.8 pigment { rgbt 1 } hollow interior { media { absorption 1.5 } } }")
+
+
+@pytest.mark.parametrize("media", ["", "media off", "media on"])
+def test_sample_rays_see_media_and_fog_only_with_media_on(tmp_path, media):
+    """POV-Ray traces radiosity's sample rays without media, the atmosphere and fog unless the
+    radiosity block says ``media on`` (its Q_VOLUME flag): a sample ray under ``media off`` (the
+    default) sees what it would in the scene without them; camera rays see them always."""
+    from tracer import integrator
+    from tracer.prepared_scene import PreparedScene
+
+    def seen(volume, depth):
+        path = tmp_path / "v.pov"
+        path.write_text(VOLUME_SCENE.format(media=media, volume=volume))
+        ps = PreparedScene(load_scene(str(path), width=16, height=12))
+        ps.radiosity.depth = depth                 # 1: radiosity's sample rays (0: the camera's)
+        x, y = np.meshgrid(np.linspace(-1, 1, 12), np.linspace(-0.6, 0.6, 9))
+        d = np.stack([x.ravel(), y.ravel() - 0.25, np.full(x.size, 1.0)], axis=1)
+        d /= np.linalg.norm(d, axis=1)[:, None]
+        o = np.tile([0.0, 1.0, -4.0], (len(d), 1))
+        return integrator.trace(ps, o, d, 1, np.ones(len(d)))
+
+    clear, with_volume = seen("", 1), seen(VOLUME, 1)
+    if media == "media on":
+        assert np.abs(with_volume - clear).max() > 0.05
+    else:
+        assert np.allclose(with_volume, clear)
+    assert np.abs(seen(VOLUME, 0) - seen("", 0)).max() > 0.05     # the camera's rays see them
 
 
 def test_quality_8_drops_radiosity(tmp_path):

@@ -40,6 +40,12 @@ from .uv_mapping import UVMappedNormal, NO_SURFACE, uv_points
 TIR_NORMAL_EPSILON = 1e-10
 
 
+def sees_volume(ps: PreparedScene) -> bool:
+    """Whether the rays traced now see media, the atmosphere and fog (not radiosity's sample rays
+    under ``media off``, POV-Ray's default)."""
+    return ps.radiosity is None or ps.radiosity.sees_volume
+
+
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
           reflected=False, media_in=None, distance=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
@@ -71,17 +77,19 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
             transmit[:] = np.where(hit.found, 0.0, ps.background_transmit)
     rows = np.nonzero(hit.found)[0]
     solid = np.zeros(n, np.int64) if solid is None else solid
-    if ps.atmosphere:
+    volume = sees_volume(ps)
+    atmosphere, fogs = ps.atmosphere and volume, ps.fogs and volume
+    if atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
         fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid,
                                      transmit if ps.settings.output_alpha else None)
-    if ps.fogs:
+    if fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
         fog_only = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
     else:
         fog_only = lambda c: c
-    fogged = fogged(fog_only) if ps.atmosphere else fog_only
+    fogged = fogged(fog_only) if atmosphere else fog_only
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
@@ -108,7 +116,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     color[rows] = scatter(e, seen, len(rows))
     if passing is not None:
         transmit[rows] = scatter(e, passing[:, None], len(rows))[:, 0]
-    if ps.table.any_media:
+    if ps.table.any_media and volume:
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
         kept = transmit[rows] if transmit is not None and ps.settings.output_alpha else None
@@ -552,7 +560,7 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             hit_interior = ps.table.interior[tex]
             leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
             light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
-            if ps.table.any_media:
+            if ps.table.any_media and sees_volume(ps):
                 light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
                 held[rows] ^= ps.table.media_bits[hit_interior]
             inside[rows] = np.where(leaving, -1, hit_interior)
@@ -688,8 +696,9 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         inside = None if medium is None else medium[rows]
         held = None if media_in is None else media_in[rows]
         within = None if solid is None else solid[rows]
-        dims = bool(ps.atmosphere) and light.media_attenuation
-        fogs = bool(ps.fogs) and light.media_attenuation          # and the fog
+        volume = sees_volume(ps)
+        dims = bool(ps.atmosphere) and light.media_attenuation and volume
+        fogs = bool(ps.fogs) and light.media_attenuation and volume          # and the fog
         # radiosity's sample rays see area lights as point lights, as POV-Ray's do
         if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within,

@@ -1,7 +1,6 @@
 """global_settings { radiosity { ... } }: POV-Ray 3.7's radiosity block, checked as POV-Ray checks it."""
 from __future__ import annotations
 
-from tracer.node import walk
 from tracer.radiosity import RadiositySettings
 
 from ..errors import SceneError
@@ -100,15 +99,3 @@ class RadiosityRules:
         if getattr(self, "no_radiosity_at", None) is not None:
             raise SceneError.at(self.no_radiosity_at, "no_radiosity is not supported with radiosity yet")
         return "radiosity", settings
-
-
-def check_radiosity(scene, compiler):
-    """Refuses what povc's radiosity cannot draw as POV-Ray does, once the whole scene is read: media
-    with ``media off`` (POV-Ray's sample rays then pass through media as if they were not there)."""
-    settings = scene.settings.radiosity
-    if settings is None or settings.media:
-        return
-    interiors = (getattr(n.texture, "interior", None) for n in walk(scene.objects) if n.texture is not None)
-    if scene.atmosphere or any(i is not None and i.media for i in interiors):
-        raise SceneError.at(compiler.radiosity_at, "radiosity with media off in a scene with media is not "
-                                                   "supported yet (radiosity's rays would see the media)")

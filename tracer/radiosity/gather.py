@@ -44,6 +44,12 @@ class Radiosity:
         """Whether the rays traced now are sample rays (they see no highlights)."""
         return self.depth > 0
 
+    @property
+    def sees_volume(self) -> bool:
+        """Whether the rays traced now see media, the atmosphere and fog: sample rays only with
+        ``media on`` (POV-Ray traces them without its Q_VOLUME quality flag otherwise)."""
+        return not self.sampling or self.settings.media
+
     def ambient(self, ps, p, raw, layer, weight) -> np.ndarray:
         """The light (N, 3) arriving by radiosity at hits ``p`` (raw and layer normals facing the rays,
         ``weight`` the share of the image each stands for), brightness and gray_threshold applied."""
