@@ -17,8 +17,7 @@ CASES = [
      "t.pov:1:15: 'double_illuminate' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 } }", "t.pov:1:17: expected an object, camera, light_source or other statement but found '}'"),
     ("#declare X = 1 / 0;", "t.pov:1:14: division by zero"),
-    ("sphere { 0, 1 matrix <0,0,0, 0,0,0, 0,0,0, 0,0,0> }",  # (scale 0: POV-Ray warns, test_hardening)
-     "t.pov:1:23: transform is singular (zero scale or degenerate matrix)"),
+    # (a matrix of zero columns: POV-Ray warns and makes them 1, tests/test_degenerate.py)
     ("sphere { 0, <1, 2, 3> }", "t.pov:1:14: expected a float but found a vector"),
     ("#declare S = sphere { 0, 1 }\nsphere { S, 1 }",
      "t.pov:2:10: expected a vector expression but found object identifier 'S'"),
