@@ -13,7 +13,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
-from tracer.deep_stack import MAX_DEPTH, call_deep, frames_for, object_depth
+from tracer.deep_stack import MAX_OBJECT_DEPTH, call_deep, frames_for, object_depth
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
 from tracer.uv_coords import check_uv_mapping
@@ -190,11 +190,11 @@ def _check_object_depth(scene):
     placed in one another reach any depth, whatever Max_Nesting allows the braces)."""
     for obj in scene.objects:
         depth = object_depth([obj])
-        if depth > MAX_DEPTH:
+        if depth > MAX_OBJECT_DEPTH:
             where = (obj.origin or "<unknown>:0:0").rsplit(":", 2)
             raise SceneError(where[0], int(where[1]), int(where[2]),
                              f"this object nests {depth} levels deep (objects, unions and CSG inside one "
-                             f"another); povc renders at most {MAX_DEPTH}")
+                             f"another); povc renders at most {MAX_OBJECT_DEPTH}")
 
 
 def _check_normal_patterns(scene):

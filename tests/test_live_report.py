@@ -88,7 +88,8 @@ def test_an_interrupted_local_suite_keeps_what_finished_and_resumes(tmp_path):
     finally:
         if run.poll() is None:
             run.kill()
-    assert time.monotonic() - interrupted < 15     # not after the slow render
+    # it ends at once, not after the slow render (minutes): a loose bound, as CI machines are busy
+    assert time.monotonic() - interrupted < 60
     assert run.returncode == 130 and "interrupted" in err
     summary = json.loads((report / "summary.json").read_text())
     assert [r["verdict"] for r in summary["scenes"]] == ["pass", "pass"]

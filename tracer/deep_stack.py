@@ -13,7 +13,7 @@ import threading
 STACK_BYTES = 1024 * 1024 * 1024    # reserved, not committed: pages are touched only as used
 # The deepest object nesting the renderer walks: 20,000 levels of unions overflowed a 512 MB stack
 # (about 26 kB a level), 12,000 did not; the loader refuses deeper scenes at their place
-MAX_DEPTH = 10000
+MAX_OBJECT_DEPTH = 10000
 # Python frames the renderer's walks use per level of object nesting, with room to spare
 FRAMES_PER_LEVEL = 12
 # the frames a render needs besides its objects' nesting
