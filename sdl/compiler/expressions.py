@@ -194,23 +194,14 @@ class ExpressionRules:
         return [] if c == [None] else [str(t) for t in c]
 
 
-def _binary_rule(op):
+def _binary_rule(op, combine=values.binary):
     def rule(self, c):
-        return values.binary(op, c[0], c[1])
+        return combine(op, c[0], c[1])
     rule.__name__ = op
     return rule
 
 
 for _op in values.BINARY:
     setattr(ExpressionRules, _op, _binary_rule(_op))
-
-
-def _string_comparison_rule(op):
-    def rule(self, c):
-        return values.compare_strings(op, c[0], c[1])
-    rule.__name__ = op
-    return rule
-
-
 for _op in values.STRING_COMPARISONS:
-    setattr(ExpressionRules, _op, _string_comparison_rule(_op))
+    setattr(ExpressionRules, _op, _binary_rule(_op, values.compare_strings))
