@@ -654,11 +654,11 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
     return out
 
 
-def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
+def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist, shines):
     """``_light_reaching`` for every light at once, when all are plain point lights and every
-    blocker is opaque (``l``, ``dist``: the directions to them and distances, L x N): (directions
-    (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
-    lit = np.einsum("ij,lij->li", n, l) >= L.HORIZON
+    blocker is opaque (``l``, ``dist``: the directions to them and distances, L x N; ``shines``:
+    which lights may light each hit, L x N): (directions (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
+    lit = (np.einsum("ij,lij->li", n, l) >= L.HORIZON) & shines
     casting = lit & ps.light_casts_shadows[:, None] & (dist > 2.0 * ps.shadow_tolerance)
     k, rows = np.nonzero(casting)
     if len(rows):
@@ -671,12 +671,13 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist):
 
 
 def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None,
-                    collects=None):
+                    collects=None, shines=True):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
     (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
-    (``shadow_filter``), None without photons."""
-    lit = L.dot(n, l) >= L.HORIZON
+    (``shadow_filter``), None without photons; ``shines`` (N,): whether the light may light each
+    hit at all (a light group's), so that no shadow ray is traced for the others."""
+    lit = (L.dot(n, l) >= L.HORIZON) & shines
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
@@ -749,15 +750,15 @@ def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, m
     brilliance, phong, phong_size, specular, roughness per hit)."""
     tb = ps.table
     towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
+    # light_group: the lights that shine on each texture (all of them without groups)
+    shines = np.ones((len(ps.lights), len(p)), bool) if ps.light_mask is None else ps.light_mask[tex].T
     if ps.plain_opaque_lights:
-        l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist)
+        l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist, shines)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
-                            None if ps.photon_shadows is None else ps.photon_collect[tex])
+                            None if ps.photon_shadows is None else ps.photon_collect[tex], shines[k])
             for k, light in enumerate(ps.lights))))
-    if ps.light_mask is not None:
-        lit = lit & ps.light_mask[tex].T        # light_group: the lights that shine on each texture
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
     compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(finish), *terms, tb.metallic[tex], c(l), c(reach),
