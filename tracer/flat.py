@@ -22,7 +22,8 @@ from . import noise
 from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
                               INTERSECTION, INVERT, ISO, ISO_FIELDS, ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS,
-                              MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, Geometry, table_row)
+                              MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, WALK_STACK, Geometry,
+                              table_row)
 from .csg import Difference, EmptySolid, Intersection, Merge, Union
 from .functions.program import OP, program
 from .hit import Hit
@@ -37,8 +38,6 @@ from .visibility import hidden_bits, subtree_hidden_bits
 
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 LEAF_SIZE = 4
-# the entries of the stack the kernels walk the hierarchy with (tracer/compiled/kernels/closest.py)
-WALK_STACK = 128
 SAH_LIMIT = 4096
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
@@ -281,12 +280,12 @@ def hierarchy_depth(left, right, count) -> int:
     """The levels of the hierarchy of nodes 0..count-1 (node 0 the root, -1 no child)."""
     if count == 0:
         return 0
-    deepest, stack = 0, [(0, 1)]
-    while stack:
-        j, depth = stack.pop()
-        deepest = max(deepest, depth)
-        stack.extend((c, depth + 1) for c in (left[j], right[j]) if c >= 0)
-    return deepest
+    depth, level = 0, np.zeros(1, np.int64)
+    while len(level):                       # one level of nodes at a time
+        depth += 1
+        below = np.concatenate((left[level], right[level]))
+        level = below[below >= 0]
+    return depth
 
 
 class FlatPrimitives:

@@ -91,7 +91,7 @@ class LightRules:
         """The object a light passes through only: a copy with its modifiers, its texture and
         interior dropped with POV-Ray's warnings (it is never drawn)."""
         node = self.apply_mods(mod.target.clone(), mod.mods, 1)
-        if getattr(node, "interior", None) is not None or getattr(getattr(node, "texture", None), "interior", None):
+        if getattr(node.texture, "interior", None) is not None:
             _warn(self.token(i), "Projected through objects can not have interior, interior removed.")
         if node.texture is not None:
             _warn(self.token(i), "Projected through objects can not have texture, texture removed.")

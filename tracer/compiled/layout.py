@@ -38,6 +38,9 @@ INF = math.inf
 LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP, BOUND = range(7)
 # MAX_CROSSINGS (tracer/shapes/base.py): the most crossings per interval list
 MAX_DEPTH = 16          # interval lists on the stack
+# the entries of the stack the closest-hit loop walks the hierarchy with (kernels/closest.py): a
+# hierarchy must be shallower (tracer/flat.py builds it by median splits where the SAH is too deep)
+WALK_STACK = 128
 
 # -- the function machine (tracer/functions/program.py writes its programs) -----------------
 FUNCTION_OPCODES = """LOAD STORE CONST

@@ -4,7 +4,7 @@
 import numpy as np
 
 from ..layout import (ANY_CASTER, CASTS_SHADOW, CSG, INF, ISOSURFACE, MAX_CROSSINGS, MAX_DEPTH, NEAREST_CASTER,
-                      NEAREST_IMAGE, NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, SCRATCH)
+                      NEAREST_IMAGE, NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, SCRATCH, WALK_STACK)
 from ..jit import kernel
 from .csg import csg
 from .primitives import first_crossing, local_normal
@@ -44,7 +44,7 @@ def _closest_kernel(with_isosurfaces):
         shows = CASTS_SHADOW if casters else 0        # the bits a row needs, and those it must not have
         hides = NO_IMAGE if mode == NEAREST_IMAGE else (NO_REFLECTION if mode == NEAREST_REFLECTED else 0)
         normals = not casters
-        stack = np.empty(128, np.int64)
+        stack = np.empty(WALK_STACK, np.int64)
         roots = np.empty(MAX_CROSSINGS)         # a primitive's first() may list all its crossings here
         st, sp = np.empty((MAX_DEPTH, MAX_CROSSINGS)), np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64)
         spart, sn = np.empty((MAX_DEPTH, MAX_CROSSINGS), np.int64), np.zeros(MAX_DEPTH, np.int64)
