@@ -33,6 +33,7 @@ def at_quality(scene, level: int):
     scene.settings.quality = max(0, min(FULL_QUALITY, int(level)))
     if not has(level, "fog, rainbows and media"):
         scene.fogs = []
+        scene.rainbows = []
         scene.atmosphere = []
         for interior in _interiors(scene):
             interior.media = ()

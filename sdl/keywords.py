@@ -86,7 +86,7 @@ def is_keyword(word: str) -> bool:
 # ``object`` rule, so that a new shape needs only its grammar rule and its
 # compile method.
 _OTHER_STATEMENT_STARTS = frozenset({"CAMERA", "BACKGROUND", "GLOBAL_SETTINGS", "HASH", "DEFAULT",
-                                     "SKY_SPHERE", "FOG", "MEDIA"})
+                                     "SKY_SPHERE", "FOG", "MEDIA", "RAINBOW"})
 _OTHER_BLOCK_STARTS = frozenset({"CAMERA", "PIGMENT", "FINISH", "TEXTURE", "TRANSFORM", "BACKGROUND",
                                  "GLOBAL_SETTINGS", "COLOR_MAP", "COLOUR_MAP", "INTERIOR", "SKY_SPHERE", "FOG",
                                  "MATERIAL", "MEDIA", "DENSITY"})

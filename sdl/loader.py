@@ -13,6 +13,7 @@ import numpy as np
 
 from tracer import Node, Scene, noise
 from tracer.fog import Fog
+from tracer.rainbow import Rainbow
 from tracer.deep_stack import MAX_OBJECT_DEPTH, call_deep, frames_for, object_depth
 from tracer.node import carried_lights, walk
 from tracer.normals import NO_PATTERN, normal_frames
@@ -169,6 +170,8 @@ class _Builder:
             self.scene.sky_sphere = result
         elif isinstance(result, Fog):
             self.scene.fogs.append(result)
+        elif isinstance(result, Rainbow):
+            self.scene.rainbows.append(result)
         elif result[0] == "atmosphere":
             self.scene.atmosphere.append(result[1])
         elif result[0] == "background":

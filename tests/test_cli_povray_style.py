@@ -203,7 +203,6 @@ def test_quality_8_differs_from_9_when_there_is_fog(run_both):
 
 
 @pytest.mark.parametrize("statement", [
-    "rainbow { angle 42 width 5 distance 1000 direction z color_map { [0 rgbf 1] [1 rgbf 1] } }",
     "sphere { 0, 1 finish { subsurface { translucency 1 } } }",
 ])
 def test_what_quality_8_drops_besides_fog_is_still_refused(statement):

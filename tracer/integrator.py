@@ -16,6 +16,7 @@ from .backside import back_finish
 from . import compiled
 from . import lighting as L
 from . import fog
+from . import rainbow
 from . import media as M
 from . import alpha
 from . import noise
@@ -90,12 +91,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     else:
         fog_only = lambda c: c
     fogged = fogged(fog_only) if atmosphere else fog_only
+    if ps.rainbows and volume:
+        # rainbows change what rays outside solid objects saw, before the atmosphere and the fog
+        fogged = _under_rainbows(ps, d, np.where(hit.found, hit.t, np.inf), solid == 0, fogged)
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
-    if ps.fogs or ps.any_media:
+    if ps.fogs or ps.any_media or ps.rainbows:
         # crossing a solid object's surface: into it where the surface faces the ray
         into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
         tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
@@ -325,6 +329,18 @@ def shadow_blocked(ps: PreparedScene, o, d, tmin, tmax) -> np.ndarray:
         tmax = np.broadcast_to(np.asarray(tmax, np.float64), (len(o),))
         blocked[rows] = ps.shadow_root.hit(o[rows], d[rows], tmin, tmax[rows]).found
     return blocked
+
+
+def _under_rainbows(ps: PreparedScene, d, depth, outside, then):
+    """A function wrapping the fog step ``then`` so that the colours (N, 3) of rays ``outside``
+    solid objects are first changed by the scene's rainbows (``tracer/rainbow.py``)."""
+    rows = np.nonzero(outside)[0]
+
+    def apply(c):
+        if len(rows):
+            c[rows] = rainbow.apply(ps.rainbows, d[rows], depth[rows], c[rows])
+        return then(c)
+    return apply
 
 
 def _fogger(ps: PreparedScene, o, d, depth, transmit, outside):
@@ -805,7 +821,7 @@ def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
-    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
+    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media or ps.rainbows else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
     return out

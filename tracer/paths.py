@@ -69,6 +69,7 @@ def supports(ps) -> bool:
     return (compiled.whole_paths() and not lowered and alpha.compiled_exact(ps) and not ps.composites and not ps.any_interior_texture and ps.flat is not None
             and not ps.general_root.items and clear and fogs and normals and finishes and surfaceless
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
+            and not ps.rainbows                # rainbows are numpy's (tracer/rainbow.py)
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)
             # projected_through's test of each light ray against its object: numpy's (lighting.through_projector)

@@ -203,11 +203,12 @@ class PreparedScene:
         # radiosity's caches and the state of its tracing (``tracer/radiosity``); None without radiosity
         self.radiosity = Radiosity(scene.settings.radiosity, scene.camera.location) if scene.settings.radiosity else None
         self.fogs = [f for f in getattr(scene, "fogs", []) if abs(f.distance) > 1e-10]
+        self.rainbows = [r for r in getattr(scene, "rainbows", []) if r.active]
         self.atmosphere = list(getattr(scene, "atmosphere", []))
         # media anywhere: interiors' or the atmosphere's
         self.any_media = self.table.any_media or bool(self.atmosphere)
-        if self.fogs or self.any_media:
-            # fog and media act only on rays outside every solid (not hollow) object
+        if self.fogs or self.any_media or self.rainbows:
+            # fog, rainbows and media act only on rays outside every solid (not hollow) object
             self.solid, self.solid_objects, self.object_textures = solid_textures(scene.objects, len(textures), self.inside_texture)
         bg = np.asarray(scene.background, dtype=np.float64).ravel()
         # without an alpha channel, a background's transmit only darkens it

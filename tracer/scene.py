@@ -269,6 +269,8 @@ class Scene:
     sky_sphere: SkySphere | None = None
     # fog { ... } statements (tracer.fog.Fog), all applied to every ray
     fogs: list = field(default_factory=list)
+    # rainbow { } statements (tracer/rainbow.py)
+    rainbows: list = field(default_factory=list)
     # media { } outside any object (tracer/media.py): seen by rays outside solid objects
     atmosphere: list = field(default_factory=list)
 

@@ -37,6 +37,7 @@ from .photons import PhotonRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
 from .radiosity import RadiosityRules
+from .rainbow import RainbowRules
 from .text import TextRules
 from .textures import TextureRules
 from .transforms import TransformRules
@@ -65,7 +66,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules, UVMappingRules,
-               LightGroupRules, Transformer):
+               LightGroupRules, RainbowRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 
