@@ -5,6 +5,9 @@ must be, pixel for pixel, the share of the grid POV-Ray's sampling finds unblock
 oracle in tests/oracles/area_light.py, its recursion as POV-Ray writes it), for full,
 adaptive and circular grids; the rest of the lighting is the centre's, as for a point light.
 """
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -13,6 +16,7 @@ from sdl.errors import SceneError
 from tracer import AreaLight, Camera, Finish, PointLight, Scene, Solid, Texture, render
 from tracer.shapes import Plane, Sphere
 
+from jitter_spread import spreads
 from oracles.area_light import area_light_fraction
 
 CENTRE = np.array([0.3, 4.0, -0.2])
@@ -88,3 +92,37 @@ def test_the_numpy_stages_sample_area_lights_as_the_kernels_do(monkeypatch):
     monkeypatch.setenv("POVC_KERNELS", "hits")         # the numpy stages, the kernels for hits only
     staged, _ = render(_scene(area), 32, 32)
     assert np.allclose(whole, staged, atol=1e-12) and whole.std() > 0.05
+
+
+LIGHTS = Path("/usr/share/povray-3.7/scenes/lights")
+
+
+@pytest.mark.parametrize("name, noise", [("orient", ()), ("shadows", ("crand 0.015",))])
+def test_distribution_scenes_without_jitter_match_povray(render_both, tmp_path, name, noise):
+    """lights/orient.pov (circular oriented 4 x 4, adaptive 2) and lights/shadows.pov (9 x 9,
+    adaptive 1, light through a filtering box) with ``jitter`` taken out, and shadows.pov's
+    ``crand`` (random too): POV-Ray's deterministic grid sampling, to the pixel. As distributed
+    (jitter), they are POV-Ray's within its own spread (the test below)."""
+    scene = LIGHTS / f"{name}.pov"
+    if not scene.exists():
+        pytest.skip("POV-Ray's distribution scenes are not installed")
+    text = re.sub(r"\bjitter\b", "", scene.read_text())
+    for words in noise:
+        assert words in text
+        text = text.replace(words, "")
+    copy = tmp_path / f"{name}_unjittered.pov"
+    copy.write_text(text)
+    reference, ours = render_both(copy, 160, 120)
+    assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995
+
+
+def test_jittered_area_lights_stay_within_povrays_own_spread(povray):
+    """lights/arealit1.pov as distributed (3 x 3, 5 x 5 and 17 x 17 jittered spotlights). POV-Ray
+    draws the jitter from each render thread's running random sequence, povc from a hash of the
+    point: measured at 160x120, POV-Ray +WT1 against +WT2 FLIP 0.0061, beyond 8/255 2.2%; povc
+    against them 0.0057-0.0059 and 2.1%-2.3%."""
+    scene = LIGHTS / "arealit1.pov"
+    if not scene.exists():
+        pytest.skip("POV-Ray's distribution scenes are not installed")
+    s = spreads(scene, 160, 120)
+    assert s["povc"][0] <= 1.5 * s["povray"][0] and s["povc"][1] <= 1.5 * s["povray"][1], s

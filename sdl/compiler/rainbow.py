@@ -25,7 +25,7 @@ class RainbowRules:
         antisolar, up = np.zeros(3), np.array([0.0, 1.0, 0.0])
         arc, falloff, arc_given, falloff_given = DEFAULT_ARC, DEFAULT_ARC, False, False
         color_map = None
-        for i, item in enumerate(c):
+        for i, item in enumerate(c[1:], 1):
             if isinstance(item, ColorMap):
                 color_map = item
                 continue
@@ -53,7 +53,7 @@ class RainbowRules:
                 jitter = value
         if arc_given and not falloff_given:
             falloff = arc
-        fail = lambda message: self.fail(None, message)       # at the rainbow's first token
+        fail = lambda message: self.fail(0, message)        # at the rainbow keyword
         if arc < falloff:
             fail("Arc angle is smaller than falloff angle in rainbow.")
         if abs(antisolar @ antisolar) < EPSILON:
