@@ -17,6 +17,7 @@ from . import compiled
 from . import lighting as L
 from . import fog
 from . import rainbow
+from . import area_illumination
 from . import media as M
 from . import alpha
 from . import noise
@@ -693,9 +694,12 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
     (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
     (``shadow_filter``), None without photons; ``shines`` (N,): whether the light may light each
     hit at all (a light group's), so that no shadow ray is traced for the others."""
-    lit = (L.dot(n, l) >= L.HORIZON) & shines
+    # full area lighting needs the point to face one of the grid's points, not the centre, and
+    # attenuates by each of those points (``area_illumination.spread``), not here
+    full = area_illumination.full_area(ps, k)
+    lit = ((L.dot(n, l) >= L.HORIZON) | full) & shines
     reach = np.broadcast_to(light.color, (len(p), 3))
-    if not light.plain:
+    if not light.plain and not full:
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
         reach = reach * attenuation[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
@@ -775,10 +779,14 @@ def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, m
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
                             None if ps.photon_shadows is None else ps.photon_collect[tex], shines[k])
             for k, light in enumerate(ps.lights))))
+    highlights = ps.light_highlights
+    if any(area_illumination.full_area(ps, k) for k in range(len(ps.lights))):
+        # area_illumination: those lights light by each of their grid's points
+        l, reach, lit, highlights = area_illumination.spread(ps, p, n, l, reach, lit, highlights)
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
     compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(finish), *terms, tb.metallic[tex], c(l), c(reach),
-                              c(lit, dtype=np.int64), ps.light_highlights, c(ps.settings.irid_wavelength, dtype=float),
+                              c(lit, dtype=np.int64), c(highlights), c(ps.settings.irid_wavelength, dtype=float),
                               int(ps.settings.noise_generator) & 3, values, h, color)
 
 

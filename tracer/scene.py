@@ -156,6 +156,7 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
+    area_illumination: bool = False     # full area lighting (tracer/area_illumination.py)
     # whether media scatter this light (media_interaction), and whether the atmosphere's media and
     # the fog dim it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True

@@ -69,6 +69,9 @@ class LightRules:
             else:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
+        area = value.light.area
+        if value.light.area_illumination and area is not None and (area.jitter or area.orient):
+            raise SceneError.at(c[0], "area_illumination on a jittered or oriented area_light is not supported yet")
         if value.light.projected_through is not None and value.light.area is not None:
             raise SceneError.at(c[0], "projected_through on an area_light is not supported yet")
         return value
@@ -157,7 +160,9 @@ class LightRules:
                 self.fail(i, "Area size must be greater than zero.")
             light.area = AreaLight(axis1, axis2, *sizes)
         elif name == "area_illumination":
-            self.fail(i, "area_illumination (full area lighting) is not supported yet")
+            light.area_illumination = True if v is None else self.convert(i, v, to_float, "a float area_illumination") > 0.0
+            if light.area is None:
+                _warn(self.token(i), "Area_illumination only affects area_light")
         elif name in ("media_interaction", "media_attenuation"):
             on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
             setattr(light, name, on)
@@ -186,7 +191,7 @@ class LightRules:
         return ("orient", None)
 
     def light_area_illumination(self, c):
-        return ("area_illumination", None)
+        return ("area_illumination", c[0])
 
     def light_spotlight(self, c):
         return ("spotlight", None)

@@ -1,0 +1,57 @@
+"""area_illumination (tracer/area_illumination.py): POV-Ray's full area lighting, each grid point
+a light of its own for diffuse and highlights.
+
+tests/data/area_illumination.pov (an adaptive square light, a circular spotlight with fading, a
+backside-lit panel) matches POV-Ray; without area_illumination the same scene differs from it on
+half the pixels (54% within 2/255), so the match is the feature's.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+from sdl import SceneError, parse_text
+from tracer import AreaLight, PointLight, Scene, render
+from tracer.shapes import Plane
+
+DATA = Path(__file__).resolve().parent / "data"
+
+
+def test_full_area_lighting_matches_povray(render_both):
+    reference, ours = render_both(DATA / "area_illumination.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+
+
+def _floor_light(area_illumination):
+    """A floor lit by a wide 3 x 1 area light low over it, straight above x = 0."""
+    from tracer import Camera, Finish, Solid, Texture
+
+    camera = Camera(location=np.array([0.0, 10.0, 0.0]), direction=np.array([0.0, -1.0, 0.0]),
+                    up=np.array([0.0, 0.0, 4.0]), right=np.array([4.0, 0.0, 0.0]), orthographic=True)
+    scene = Scene(camera=camera)
+    scene.add(Plane((0, 1, 0), 0.0, texture=Texture(Solid((1, 1, 1)), Finish(ambient=np.zeros(3), diffuse=1.0))))
+    light = PointLight((0.0, 0.5, 0.0), (1, 1, 1), area=AreaLight((4.0, 0, 0), (0, 0, 0), 3, 1))
+    light.area_illumination = area_illumination
+    scene.lights.append(light)
+    return scene
+
+
+def test_each_grid_point_lights_by_its_own_direction():
+    """Under the centre the floor is lit by the three points at x = -2, 0, 2 (each a third): the
+    centre's alone without area_illumination (cos 1)."""
+    whole, _ = render(_floor_light(True), 41, 41)
+    plain, _ = render(_floor_light(False), 41, 41)
+    side = 0.5 / np.sqrt(0.25 + 4.0)
+    assert np.isclose(plain[20, 20, 0], 1.0, atol=1e-9)
+    assert np.isclose(whole[20, 20, 0], (1.0 + 2.0 * side) / 3.0, atol=1e-9)
+
+
+def test_syntax_and_povrays_warning(capsys):
+    scene = parse_text("light_source { 0, 1 area_illumination area_light x, z, 2, 2 }\n"
+                       "light_source { 0, 1 area_light x, z, 2, 2 area_illumination off }", "t.pov")
+    assert [light.area_illumination for light in scene.lights] == [True, False]
+    assert "t.pov:1:1: warning: Area_illumination only affects area_light" in capsys.readouterr().err
+    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented area_light"):
+        parse_text("light_source { 0, 1 area_light x, z, 3, 3 circular orient area_illumination }", "t.pov")
