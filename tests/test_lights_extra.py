@@ -219,8 +219,6 @@ def test_sdl_unsupported_light_keywords_are_named():
         light_of("area_light <1, 0, 0>, <0, 0, 1>, 2, 2 jitter area_illumination")
     with pytest.raises(SceneError, match="area_light on a parallel or cylinder light"):
         light_of("parallel area_light <1, 0, 0>, <0, 0, 1>, 2, 2")
-    with pytest.raises(SceneError, match="projected_through on an area_light"):
-        light_of("area_light <1, 0, 0>, <0, 0, 1>, 2, 2 projected_through { sphere { 0, 1 } }")
 
 
 def test_sdl_looks_like_is_placed_at_the_light_and_casts_no_shadow():

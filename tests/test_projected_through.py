@@ -45,10 +45,26 @@ def test_the_distribution_scene_matches_povray(render_both):
     assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5
 
 
-def test_a_light_needs_one_projector_and_an_area_light_is_refused():
+@pytest.mark.parametrize("area", ["area_light <1.5,0,0>, <0,1.5,0>, 5, 5 adaptive 1 circular",
+                                  "area_light <1.5,0,0>, <0,1.5,0>, 4, 4 shadowless"], ids=["area", "shadowless-area"])
+def test_an_area_light_projected_through_matches_povray(render_both, tmp_path, area):
+    """lights/projected_through.pov with its projected light an area light: each grid point's ray
+    must pass through the text (POV-Ray's TracePointLightShadowRay per sample), so the stencil's
+    edges blur; a shadowless one makes that test alone. Differs from the point light's image on
+    19% of the pixels."""
+    source = Path("/usr/share/povray-3.7/scenes/lights/projected_through.pov")
+    if not source.exists():
+        pytest.skip("POV-Ray's distribution scenes are not installed")
+    light = "light_source {<0,4,-10> White*2 projected_through {Object1}}"
+    text = source.read_text()
+    assert light in text
+    scene = tmp_path / "projected_area.pov"
+    scene.write_text(text.replace(light, light.replace("White*2", "White*2 " + area)))
+    reference, ours = render_both(scene, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5
+
+
+def test_a_light_needs_one_projector():
     two = "light_source { 0, 1 projected_through { sphere { z, 1 } } projected_through { sphere { z, 1 } } }"
     with pytest.raises(SceneError, match="Only one projected through allowed per light_source."):
         parse_text(two, "t.pov")
-    area = "light_source { 0, 1 area_light x, y, 2, 2 projected_through { sphere { z, 1 } } }"
-    with pytest.raises(SceneError, match="projected_through on an area_light is not supported yet"):
-        parse_text(area, "t.pov")

@@ -639,11 +639,13 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
-                       solid=None, collects=None):
+                       solid=None, collects=None, projector=None, shadows=True):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
-    ``shadow_filter``."""
+    ``shadow_filter``.  ``projector``: the light's projected_through object, which each grid
+    point's ray must pass through (shadows sought short of it, as for a point light); ``shadows``
+    False (a shadowless light): that test alone."""
     kernels = compiled.get()
     spec, positions = ps.light_spec, np.ascontiguousarray(ps.light_positions, np.float64)
     n = len(p)
@@ -660,10 +662,16 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
-        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
-                               None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
-                               None if solid is None else solid[s_task[:m]],
-                               None if collects is None else (ps.photon_shadows[k], collects[s_task[:m]]))
+        go, left = np.arange(m), s_left[:m]
+        if projector is not None:
+            passes, reach = L.through_projector(projector, s_o[:m], s_d[:m], left, ps.min_hit)
+            go, left = np.nonzero(passes)[0], reach + ps.shadow_tolerance
+        tasks = s_task[:m][go]
+        passed = np.zeros((m, 3))
+        passed[go] = 1.0 if not shadows else shadow_filter(
+            ps, s_o[go], s_d[go], left[go], None if medium is None else medium[tasks],
+            None if media_in is None else media_in[tasks], atmosphere, fogged, None if solid is None else solid[tasks],
+            None if collects is None else (ps.photon_shadows[k], collects[tasks]))
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -704,14 +712,18 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         reach = reach * attenuation[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
     reach = np.array(reach, dtype=np.float64)          # a copy to write shadows into
-    if light.projected_through is not None and lit.any():
-        # the light passes through its projector only; shadows are sought short of it (POV-Ray's rule)
+    # radiosity's sample rays see area lights as point lights, as POV-Ray's do
+    area = ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling)
+    if light.projected_through is not None and lit.any() and not area:
+        # the light passes through its projector only; shadows are sought short of it (POV-Ray's rule;
+        # an area light's grid points each, in ``area_shadow_filter``)
         rows = np.nonzero(lit)[0]
         passes, reach_dist = L.through_projector(light.projected_through, p[rows], l[rows], dist[rows], ps.min_hit)
         lit[rows[~passes]] = False
         dist = dist.copy()
         dist[rows] = np.where(passes, reach_dist + ps.shadow_tolerance, dist[rows])
-    if not light.shadowless and lit.any():
+    projected_area = area and light.projected_through is not None
+    if (not light.shadowless or projected_area) and lit.any():
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
@@ -720,10 +732,10 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         volume = sees_volume(ps)
         dims = bool(ps.atmosphere) and light.media_attenuation and volume
         fogs = bool(ps.fogs) and light.media_attenuation and volume          # and the fog
-        # radiosity's sample rays see area lights as point lights, as POV-Ray's do
-        if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
+        if area:
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within,
-                                             None if collects is None else collects[rows])
+                                             None if collects is None else collects[rows], light.projected_through,
+                                             not light.shadowless)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
             passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within,

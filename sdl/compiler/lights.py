@@ -72,8 +72,6 @@ class LightRules:
         area = value.light.area
         if value.light.area_illumination and area is not None and (area.jitter or area.orient):
             raise SceneError.at(c[0], "area_illumination on a jittered or oriented area_light is not supported yet")
-        if value.light.projected_through is not None and value.light.area is not None:
-            raise SceneError.at(c[0], "projected_through on an area_light is not supported yet")
         return value
 
     def light_source_copy(self, c):
