@@ -55,3 +55,5 @@ def test_syntax_and_povrays_warning(capsys):
     assert "t.pov:1:1: warning: Area_illumination only affects area_light" in capsys.readouterr().err
     with pytest.raises(SceneError, match="area_illumination on a jittered or oriented area_light"):
         parse_text("light_source { 0, 1 area_light x, z, 3, 3 circular orient area_illumination }", "t.pov")
+    with pytest.raises(SceneError, match="area_illumination on a parallel or cylinder area_light"):
+        parse_text("light_source { 0, 1 parallel area_light x, z, 3, 3 area_illumination }", "t.pov")

@@ -126,3 +126,11 @@ def test_jittered_area_lights_stay_within_povrays_own_spread(povray):
         pytest.skip("POV-Ray's distribution scenes are not installed")
     s = spreads(scene, 160, 120)
     assert s["povc"][0] <= 1.5 * s["povray"][0] and s["povc"][1] <= 1.5 * s["povray"][1], s
+
+
+def test_parallel_and_cylinder_area_lights_match_povray(render_both):
+    """tests/data/parallel_area_lights.pov: the grid points' rays parallel to their own axes (it
+    differs from the same lights without area_light on 4.3% of the pixels)."""
+    data = Path(__file__).resolve().parent / "data" / "parallel_area_lights.pov"
+    reference, ours = render_both(data, 160, 120)
+    assert (np.abs(reference.astype(int) - ours.astype(int)).max(axis=2) <= 2).mean() >= 0.995

@@ -662,6 +662,9 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
+        if ps.lights[k].parallel:
+            # parallel and cylinder lights: each grid point's rays are parallel to its own axis
+            s_d[:m], s_left[:m] = L.parallel_grid_rays(s_o[:m], s_d[:m], s_left[:m], ps.lights[k].point_at)
         go, left = np.arange(m), s_left[:m]
         if projector is not None:
             passes, reach = L.through_projector(projector, s_o[:m], s_d[:m], left, ps.min_hit)

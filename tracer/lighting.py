@@ -93,6 +93,16 @@ def lights_toward(position, spec, p):
     return l, depth, att
 
 
+def parallel_grid_rays(o, d, depth, point_at):
+    """The shadow rays of a parallel or cylinder area light's grid points, from those of a point
+    light (origins ``o``, unit directions ``d`` to the grid points at ``depth``): POV-Ray sends
+    them along the grid point's own axis, from it to ``point_at``, over the distance to the plane
+    through the grid point across that axis. (new unit directions (N, 3), distances (N,))."""
+    grid = o + d * depth[:, None]
+    axis = normalize(grid - point_at)
+    return axis, dot(grid - o, axis)
+
+
 # POV-Ray's SMALL_TOLERANCE: how far short of a projected_through object's surface shadows are sought
 PROJECTOR_TOLERANCE = 1e-3
 

@@ -71,6 +71,8 @@ def supports(ps) -> bool:
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
             and not ps.rainbows                # rainbows are numpy's (tracer/rainbow.py)
             and not any(light.area_illumination for light in ps.lights)     # numpy's (tracer/area_illumination.py)
+            # a parallel or cylinder area light's grid rays (lighting.parallel_grid_rays) are numpy's
+            and not any(light.area is not None and light.parallel for light in ps.lights)
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)
             # projected_through's test of each light ray against its object: numpy's (lighting.through_projector)

@@ -72,6 +72,8 @@ class LightRules:
         area = value.light.area
         if value.light.area_illumination and area is not None and (area.jitter or area.orient):
             raise SceneError.at(c[0], "area_illumination on a jittered or oriented area_light is not supported yet")
+        if value.light.area_illumination and area is not None and value.light.parallel:
+            raise SceneError.at(c[0], "area_illumination on a parallel or cylinder area_light is not supported yet")
         return value
 
     def light_source_copy(self, c):
@@ -115,9 +117,9 @@ class LightRules:
             for name in switches:
                 _warn(token, f"{name} only affects area_light")
             return
-        if light.parallel or light.kind == "cylinder":
-            raise SceneError.at(token, "an area_light on a parallel or cylinder light is not supported yet")
         area.jitter, area.circular, area.orient = (switches.get(k, False) for k in ("jitter", "circular", "orient"))
+        if (light.parallel or light.kind == "cylinder") and area.orient:
+            raise SceneError.at(token, "orient on a parallel or cylinder area_light is not supported yet")
         area.adaptive = int(switches.get("adaptive", area.adaptive))
         if area.orient:
             if not area.circular:
