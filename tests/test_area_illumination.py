@@ -15,13 +15,31 @@ from sdl import SceneError, parse_text
 from tracer import AreaLight, PointLight, Scene, render
 from tracer.shapes import Plane
 
+from jitter_spread import spreads
+
 DATA = Path(__file__).resolve().parent / "data"
 
 
-def test_full_area_lighting_matches_povray(render_both):
-    reference, ours = render_both(DATA / "area_illumination.pov", 160, 120)
+@pytest.mark.parametrize("name", ["area_illumination", "area_illumination_oriented"])
+def test_full_area_lighting_matches_povray(render_both, name):
+    """(the oriented scene differs from itself without area_illumination on 37% of the pixels)"""
+    reference, ours = render_both(DATA / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_jittered_full_area_lighting_stays_within_povrays_own_spread(povray, tmp_path):
+    """The oriented scene with jitter on both lights (random in POV-Ray: its threads' sequences).
+    Measured at 160x120: POV-Ray +WT1 against +WT2 FLIP 0.0165, beyond 8/255 1.29%; povc against
+    them 0.0167 and 1.52%."""
+    text = (DATA / "area_illumination_oriented.pov").read_text()
+    text = text.replace("adaptive 1 circular orient area_illumination", "adaptive 1 jitter area_illumination")
+    text = text.replace("4, 4 circular orient area_illumination", "4, 4 jitter circular orient area_illumination")
+    assert text.count("jitter") == 2
+    scene = tmp_path / "area_illumination_jittered.pov"
+    scene.write_text(text)
+    s = spreads(scene, 160, 120)
+    assert s["povc"][0] <= 1.5 * s["povray"][0] and s["povc"][1] <= 1.5 * s["povray"][1], s
 
 
 def _floor_light(area_illumination):
@@ -53,7 +71,10 @@ def test_syntax_and_povrays_warning(capsys):
                        "light_source { 0, 1 area_light x, z, 2, 2 area_illumination off }", "t.pov")
     assert [light.area_illumination for light in scene.lights] == [True, False]
     assert "t.pov:1:1: warning: Area_illumination only affects area_light" in capsys.readouterr().err
-    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented area_light"):
-        parse_text("light_source { 0, 1 area_light x, z, 3, 3 circular orient area_illumination }", "t.pov")
+    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight or fading"):
+        parse_text("light_source { 0, 1 spotlight area_light x, z, 3, 3 circular orient area_illumination }", "t.pov")
+    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight or fading"):
+        parse_text("light_source { 0, 1 fade_distance 2 fade_power 1 area_light x, z, 3, 3 jitter area_illumination }",
+                   "t.pov")
     with pytest.raises(SceneError, match="area_illumination on a parallel or cylinder area_light"):
         parse_text("light_source { 0, 1 parallel area_light x, z, 3, 3 area_illumination }", "t.pov")

@@ -215,8 +215,8 @@ def test_sdl_spot_settings_need_a_spot_or_cylinder_light(text):
 
 
 def test_sdl_unsupported_light_keywords_are_named():
-    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented area_light"):
-        light_of("area_light <1, 0, 0>, <0, 0, 1>, 2, 2 jitter area_illumination")
+    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight"):
+        light_of("spotlight area_light <1, 0, 0>, <0, 0, 1>, 2, 2 jitter area_illumination")
     with pytest.raises(SceneError, match="orient on a parallel or cylinder area_light"):
         light_of("parallel area_light <1, 0, 0>, <0, 0, 1>, 2, 2 circular orient")
 

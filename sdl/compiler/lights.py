@@ -70,8 +70,11 @@ class LightRules:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
         area = value.light.area
-        if value.light.area_illumination and area is not None and (area.jitter or area.orient):
-            raise SceneError.at(c[0], "area_illumination on a jittered or oriented area_light is not supported yet")
+        light = value.light
+        if light.area_illumination and area is not None and (area.jitter or area.orient) and (
+                light.kind != "point" or (light.fade_power > 0 and abs(light.fade_distance) > 1e-10)):
+            raise SceneError.at(c[0], "area_illumination on a jittered or oriented spotlight or fading area_light "
+                                      "is not supported yet")
         if value.light.area_illumination and area is not None and value.light.parallel:
             raise SceneError.at(c[0], "area_illumination on a parallel or cylinder area_light is not supported yet")
         return value
