@@ -77,7 +77,7 @@ def test_gather_zero_turns_photons_off(tmp_path):
 @pytest.mark.parametrize("block, message", [
     ("photons { spacing 0.1 gather 30, 20 }", "min_gather_count must be less than max_gather_count."),
     ("photons { spacing 0.1 media 100 }", "photons in media (photons { media }) are not supported yet"),
-    ("photons { spacing 0.1 load_file \"p.ph\" }", "photons { load_file }"),
+    ("photons { spacing 0.1 load_file \"p.ph\" }", "cannot find photon map file 'p.ph'"),
     ("photons { spacing 0.1 save_file \"p.ph\" }", "photons { save_file }"),
     ("photons { spacing -1 }", "spacing } must be greater than zero"),
 ])
@@ -157,3 +157,30 @@ def test_quality_8_shoots_no_photons(tmp_path):
     scene = _load(tmp_path, GLASS)
     assert at_quality(scene, 9).settings.photons is not None
     assert at_quality(scene, 8).settings.photons is None
+
+
+def test_a_photon_map_saved_by_povray_is_loaded(povray, render_both, tmp_path):
+    """photons { load_file }: POV-Ray saves GLASS's photon map (save_file), then renders the scene
+    from it (load_file) as povc does from the same file, to the pixel where the estimate of the
+    gather radius picks photons by their place in POV-Ray's kd-tree (the file's order)."""
+    import subprocess
+
+    saving = tmp_path / "save.pov"
+    saving.write_text(GLASS.replace("spacing 0.02", 'spacing 0.02 save_file "glass.ph"'))
+    subprocess.run([povray.exe, "-D", "+W32", "+H24", "-GA", f"+O{tmp_path / 'save.png'}", str(saving)],
+                   cwd=tmp_path, capture_output=True, timeout=120, check=True)
+    assert (tmp_path / "glass.ph").stat().st_size > 20 * 1000
+    loading = tmp_path / "load.pov"
+    loading.write_text(GLASS.replace("spacing 0.02", 'spacing 0.02 load_file "glass.ph"'))
+    scene = load_scene(loading)
+    assert scene.settings.photons.load_file == str(tmp_path / "glass.ph")
+    reference, ours = render_both(loading, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.9
+
+
+def test_a_photon_map_file_must_be_povrays_format(tmp_path):
+    (tmp_path / "bad.ph").write_bytes(b"\x10\x00\x00\x00" + b"\x00" * 30)
+    with pytest.raises(SceneError, match=r"scene.pov:2:.*Could not load photon map \(bad.ph\).*ends inside"):
+        _load(tmp_path, '#version 3.7;\nglobal_settings { photons { spacing 0.1 load_file "bad.ph" } }')
+    with pytest.raises(SceneError, match="cannot find photon map file 'missing.ph'"):
+        _load(tmp_path, 'global_settings { photons { spacing 0.1 load_file "missing.ph" } }')

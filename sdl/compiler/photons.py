@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import dataclasses
 
+from tracer.photons.photon_file import PhotonFileError, read_surface_photons
 from tracer.photons.settings import PhotonFlags, PhotonSettings
 
 from tracer.node import walk
@@ -32,8 +33,14 @@ class PhotonRules:
         for i, (name, value) in enumerate(c):
             if name == "noop":
                 continue
-            if name in ("media", "load_file", "save_file"):
+            if name in ("media", "save_file"):
                 self.fail(i, value)
+            elif name == "load_file":
+                s.load_file = self.data_file(i, value, "photon map file")
+                try:
+                    read_surface_photons(s.load_file)      # checked here, read again when the photons are
+                except (OSError, PhotonFileError) as e:
+                    self.fail(i, f"Could not load photon map ({value}): {e}")
             elif name == "gather":
                 s.min_gather, s.max_gather = value
             elif name == "expand_thresholds":
@@ -98,7 +105,7 @@ class PhotonRules:
         return "radius", (vals[0], vals[1])
 
     def ph_load_file(self, c):
-        return "load_file", "photons { load_file } (a photon map read from a file) is not supported"
+        return "load_file", c[0]
 
     def ph_save_file(self, c):
         return "save_file", "photons { save_file } (the photon map written to a file) is not supported"

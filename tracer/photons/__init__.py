@@ -8,7 +8,8 @@ import numpy as np
 
 from .photon_map import PhotonMap
 from .settings import NO_FLAGS, PhotonSettings
-from .shooting import shoot
+from .photon_file import read_surface_photons
+from .shooting import Stored, shoot
 from .targets import find_targets
 
 
@@ -25,15 +26,22 @@ def prepare(ps) -> None:
         return
     targets, flags = find_targets(ps)
     ps.photon_collect = flags.collect
-    max_level = settings.max_trace_level if settings.max_trace_level > 0 else ps.settings.max_trace_level
-    bailout = settings.adc_bailout if settings.adc_bailout >= 0 else ps.settings.adc_bailout
-    spacing = settings.spacing
-    if settings.count > 0:
-        spacing = estimated_spacing(ps, targets, settings)
-    stored = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
-    if len(stored.point) == 0:
-        return
-    ps.photon_map = PhotonMap(stored, settings)
+    if settings.load_file is not None:
+        # POV-Ray's load_file: the photons read, none shot
+        point, rgbe, angles, _ = read_surface_photons(settings.load_file)
+        if len(point) == 0:
+            return
+        ps.photon_map = PhotonMap(Stored(point, None, None), settings, packed=(rgbe, angles))
+    else:
+        max_level = settings.max_trace_level if settings.max_trace_level > 0 else ps.settings.max_trace_level
+        bailout = settings.adc_bailout if settings.adc_bailout >= 0 else ps.settings.adc_bailout
+        spacing = settings.spacing
+        if settings.count > 0:
+            spacing = estimated_spacing(ps, targets, settings)
+        stored = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
+        if len(stored.point) == 0:
+            return
+        ps.photon_map = PhotonMap(stored, settings)
     # POV-Ray: a shadow ray meeting a target that refracts the light's photons is stopped (the
     # photons bring that light instead)
     shadows = []

@@ -19,23 +19,35 @@ RGBE_OFFSET = 250
 ANGLE_STEPS = 127.0
 
 
-def packed_colors(color) -> np.ndarray:
-    """Colours (N, 3) as POV-Ray's photons keep them: 8-bit mantissas over a shared exponent."""
+def rgbe_bytes(color) -> np.ndarray:
+    """Colours (N, 3) packed as POV-Ray's photons keep them (N, 4 unsigned bytes): 8-bit mantissas
+    r, g, b over a shared exponent byte (0: black)."""
     color = np.asarray(color, dtype=np.float32)
     v = color.max(axis=1)
-    out = np.zeros(color.shape)
+    out = np.zeros((len(color), 4), np.uint8)
     ok = v >= 1e-32
     mantissa, e = np.frexp(v[ok])
     scale = (mantissa * np.float32(256.0) / v[ok]).astype(np.float32)
-    byte = np.floor(color[ok] * scale[:, None]).astype(np.int64) & 0xFF
-    stored_e = (e.astype(np.int64) + RGBE_OFFSET) & 0xFF       # an unsigned byte, as in POV-Ray
-    f = np.ldexp(np.float32(1.0), (stored_e - (RGBE_OFFSET + 8)).astype(np.int32)).astype(np.float32)
-    out[ok] = np.where(stored_e[:, None] != 0, byte * f[:, None], 0.0)
+    out[ok, :3] = np.floor(color[ok] * scale[:, None]).astype(np.int64) & 0xFF
+    out[ok, 3] = (e.astype(np.int64) + RGBE_OFFSET) & 0xFF       # an unsigned byte, as in POV-Ray
     return out
 
 
-def packed_directions(toward) -> np.ndarray:
-    """Unit directions (N, 3) as POV-Ray's photons keep them: theta and phi in signed bytes."""
+def rgbe_colors(rgbe) -> np.ndarray:
+    """The colours (N, 3) of packed RGBE photons (N, 4 bytes)."""
+    rgbe = np.asarray(rgbe, np.int64)
+    f = np.ldexp(np.float32(1.0), (rgbe[:, 3] - (RGBE_OFFSET + 8)).astype(np.int32)).astype(np.float32)
+    return np.where(rgbe[:, 3:4] != 0, rgbe[:, :3] * f[:, None], 0.0).astype(np.float64)
+
+
+def packed_colors(color) -> np.ndarray:
+    """Colours (N, 3) as POV-Ray's photons keep them: 8-bit mantissas over a shared exponent."""
+    return rgbe_colors(rgbe_bytes(color))
+
+
+def angle_bytes(toward) -> np.ndarray:
+    """Unit directions (N, 3) packed as POV-Ray's photons keep them: theta and phi (N, 2) as signed
+    bytes, in steps of pi / 127."""
     d = np.asarray(toward, dtype=np.float64)
     horizontal = np.sqrt(d[:, 0] ** 2 + d[:, 2] ** 2)
     with np.errstate(invalid="ignore", divide="ignore"):
@@ -45,19 +57,33 @@ def packed_directions(toward) -> np.ndarray:
     theta = np.arccos(np.clip(horizontal, -1.0, 1.0))
     theta = np.where(d[:, 1] < 0, -theta, theta)
     # C's conversion to signed char truncates toward zero
-    t = np.trunc(theta * ANGLE_STEPS / np.pi) * np.pi / ANGLE_STEPS
-    p = np.trunc(phi * ANGLE_STEPS / np.pi) * np.pi / ANGLE_STEPS
+    return np.stack([np.trunc(theta * ANGLE_STEPS / np.pi), np.trunc(phi * ANGLE_STEPS / np.pi)], axis=1).astype(np.int8)
+
+
+def angle_directions(angles) -> np.ndarray:
+    """The unit directions (N, 3) of packed theta and phi bytes (N, 2)."""
+    t, p = (np.asarray(angles, np.float64).T * np.pi / ANGLE_STEPS)
     return np.stack([np.cos(t) * np.cos(p), np.sin(t), np.cos(t) * np.sin(p)], axis=1)
+
+
+def packed_directions(toward) -> np.ndarray:
+    """Unit directions (N, 3) as POV-Ray's photons keep them: theta and phi in signed bytes."""
+    return angle_directions(angle_bytes(toward))
 
 
 class PhotonMap:
     """Stored photons: where (N, 3), their colour (N, 3) and the unit direction they came from
     (N, 3), as POV-Ray packs them; a kd-tree over them; the gather radius and its step."""
 
-    def __init__(self, stored: Stored, settings):
+    def __init__(self, stored: Stored, settings, packed=None):
+        """``packed``: (RGBE bytes (N, 4), theta and phi bytes (N, 2)) of photons read from a file,
+        whose ``stored`` colour and direction are then not used."""
         self.point = np.ascontiguousarray(stored.point, dtype=np.float64)
-        self.color = packed_colors(stored.color)
-        self.toward = packed_directions(stored.toward)
+        if packed is None:
+            self.color = packed_colors(stored.color)
+            self.toward = packed_directions(stored.toward)
+        else:
+            self.color, self.toward = rgbe_colors(packed[0]), angle_directions(packed[1])
         self.tree = cKDTree(self.point)
         self.settings = settings
         self.min_radius = settings.radius if settings.radius > 0 else self.estimated_radius()

@@ -21,6 +21,7 @@ class PhotonSettings:
     radius: float = -1.0            # the smallest gather radius; -1: estimated from the photons
     radius_multiplier: float = 1.0
     origin: str = ""                # where the block is (FILE:LINE:COL), for refusals
+    load_file: str | None = None    # a photon map file read instead of shooting (photon_file.py)
 
 
 @dataclass
