@@ -67,6 +67,7 @@ class _Builder:
         self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
         self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
+        self.compiler.write_file = self.write_file
         self.compiler.gamma_mode = self.gamma_mode
 
     def gamma_mode(self):
@@ -93,6 +94,17 @@ class _Builder:
             if os.path.isfile(candidate):
                 return candidate
         return None
+
+    def write_file(self, name):
+        """The real path a file the scene writes at render time (a photon map) will have: its
+        folder's permission is checked now (ValueError where it is not permitted)."""
+        s = self.stream
+        access = getattr(s, "file_access", None) or FileAccess.for_scene(
+            s._current().folder if s.frames else ".", [*s.library_paths, *s.include_dirs])
+        try:
+            return access.resolve(name, True)
+        except AccessDenied as e:
+            raise ValueError(str(e)) from None
 
     def evaluate(self, tokens, start):
         if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):

@@ -78,7 +78,6 @@ def test_gather_zero_turns_photons_off(tmp_path):
     ("photons { spacing 0.1 gather 30, 20 }", "min_gather_count must be less than max_gather_count."),
     ("photons { spacing 0.1 media 100 }", "photons in media (photons { media }) are not supported yet"),
     ("photons { spacing 0.1 load_file \"p.ph\" }", "cannot find photon map file 'p.ph'"),
-    ("photons { spacing 0.1 save_file \"p.ph\" }", "photons { save_file }"),
     ("photons { spacing -1 }", "spacing } must be greater than zero"),
 ])
 def test_bad_or_unsupported_settings_are_reported_at_their_place(tmp_path, block, message):
@@ -134,8 +133,9 @@ def test_povc_stores_the_photons_povray_stores(tmp_path):
 
 def test_a_glass_caustic_matches_povray(render_both, tmp_path):
     """One light, one target: POV-Ray is deterministic (see above).  With POV-Ray's own estimate
-    of the gather radius (photons sampled at rand() indices into its kd-tree, whose order povc
-    does not reproduce) 99.55% of pixels are within 2/255 at 160x120."""
+    of the gather radius (photons sampled at rand() indices into its kd-tree, laid out as POV-Ray
+    lays it out: tracer/photons/kd_order.py) 99.92% of pixels are within 2/255 at 160x120 (99.55%
+    in the order the photons were shot)."""
     path = tmp_path / "glass.pov"
     path.write_text(GLASS)
     reference, ours = render_both(path, 160, 120)
@@ -184,3 +184,58 @@ def test_a_photon_map_file_must_be_povrays_format(tmp_path):
         _load(tmp_path, '#version 3.7;\nglobal_settings { photons { spacing 0.1 load_file "bad.ph" } }')
     with pytest.raises(SceneError, match="cannot find photon map file 'missing.ph'"):
         _load(tmp_path, 'global_settings { photons { spacing 0.1 load_file "missing.ph" } }')
+
+
+def test_a_photon_map_saved_by_povc_is_loaded_by_povray(povray, tmp_path):
+    """photons { save_file }: povc writes its photons in POV-Ray's format and kd-tree order; POV-Ray
+    loading that file draws what povc drew (99.90% of pixels within 2/255)."""
+    import subprocess
+
+    import OpenImageIO as oiio
+
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+
+    saving = tmp_path / "save.pov"
+    saving.write_text(GLASS.replace("spacing 0.02", 'spacing 0.02 save_file "povc.ph"'))
+    ours = render_uint8(saving, RenderOptions(width=160, height=120))[0]
+    assert (tmp_path / "povc.ph").stat().st_size == 4 + 20 * 15575 + 4
+    loading = tmp_path / "load.pov"
+    loading.write_text(GLASS.replace("spacing 0.02", 'spacing 0.02 load_file "povc.ph"'))
+    subprocess.run([povray.exe, "-D", "+W160", "+H120", "-GA", f"+O{tmp_path / 'load.png'}", str(loading)],
+                   cwd=tmp_path, capture_output=True, timeout=120, check=True)
+    image = oiio.ImageInput.open(str(tmp_path / "load.png"))
+    theirs = image.read_image(format="uint8")[..., :3]
+    image.close()
+    assert difference_metrics(theirs, ours)["pct_within_2_255"] >= 99.5
+
+
+def test_the_kd_tree_is_povrays_balanced_layout():
+    """Each range's middle photon records the axis its range spreads widest along, and the range
+    is split there (POV-Ray's half quicksort: its last two-photon step may leave those two in the
+    wrong order, as POV-Ray's own files show, so the split is checked away from the ends)."""
+    from tracer.photons.kd_order import kd_order
+
+    point = np.random.default_rng(3).normal(size=(777, 3)) * [1.0, 3.0, 0.5]
+    order, info = kd_order(point)
+    assert sorted(order) == list(range(777))
+    p = point[order].astype(np.float32)
+    ranges = [(0, 776)]
+    while ranges:
+        start, end = ranges.pop()
+        if end <= start:
+            if end == start:
+                assert info[start] == 0
+            continue
+        mid = (start + end) >> 1
+        spread = p[start:end + 1].max(axis=0) - p[start:end + 1].min(axis=0)
+        assert info[mid] == np.argmax(spread)
+        if end - start > 8:
+            values = np.sort(p[start:end + 1, info[mid]])
+            assert values[mid - start - 2] <= p[mid, info[mid]] <= values[mid - start + 2]
+        ranges += [(start, mid - 1), (mid + 1, end)]
+
+
+def test_a_photon_map_is_written_only_where_the_scene_may_write(tmp_path):
+    with pytest.raises(SceneError, match="not permitted to write to"):
+        _load(tmp_path, 'global_settings { photons { spacing 0.1 save_file "/proc/povc.ph" } }')

@@ -33,9 +33,16 @@ class PhotonRules:
         for i, (name, value) in enumerate(c):
             if name == "noop":
                 continue
-            if name in ("media", "save_file"):
+            if name == "media":
                 self.fail(i, value)
+            elif name == "save_file":
+                # POV-Ray keeps one file name: the last of load_file and save_file decides
+                if not isinstance(value, str):
+                    self.fail(i, "expected the photon map file's name")
+                s.save_file = value if self.write_file is None else self.convert(i, value, self.write_file)
+                s.load_file = None
             elif name == "load_file":
+                s.save_file = None
                 s.load_file = self.data_file(i, value, "photon map file")
                 try:
                     read_surface_photons(s.load_file)      # checked here, read again when the photons are
@@ -108,7 +115,7 @@ class PhotonRules:
         return "load_file", c[0]
 
     def ph_save_file(self, c):
-        return "save_file", "photons { save_file } (the photon map written to a file) is not supported"
+        return "save_file", c[0]
 
     def photons_object(self, c):
         return ObjectPhotons(list(c))

@@ -127,6 +127,7 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
             raise SceneError.at(self.token(i), str(e)) from None
 
     find_file = None            # set by the loader: name -> path or None
+    write_file = None           # set by the loader: name -> the permitted real path to write (ValueError)
 
     def data_file(self, i, name, what, fallback=None):
         """The path of the data file ``name`` (child ``i``) as the loader finds it (the scene's

@@ -6,9 +6,10 @@ from __future__ import annotations
 
 import numpy as np
 
-from .photon_map import PhotonMap
+from .kd_order import kd_order
+from .photon_file import read_surface_photons, write_photons
+from .photon_map import PhotonMap, angle_bytes, rgbe_bytes
 from .settings import NO_FLAGS, PhotonSettings
-from .photon_file import read_surface_photons
 from .shooting import Stored, shoot
 from .targets import find_targets
 
@@ -41,7 +42,13 @@ def prepare(ps) -> None:
         stored = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
         if len(stored.point) == 0:
             return
+        if settings.radius <= 0 or settings.save_file is not None:
+            # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
+            order, info = kd_order(stored.point)
+            stored = Stored(stored.point[order], stored.color[order], stored.toward[order])
         ps.photon_map = PhotonMap(stored, settings)
+        if settings.save_file is not None:
+            write_photons(settings.save_file, stored.point, rgbe_bytes(stored.color), angle_bytes(stored.toward), info)
     # POV-Ray: a shadow ray meeting a target that refracts the light's photons is stopped (the
     # photons bring that light instead)
     shadows = []

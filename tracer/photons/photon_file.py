@@ -4,7 +4,8 @@ A file is the surface photons, then the media photons, each as a 32-bit count fo
 20-byte records: the location (three single-precision floats), the RGBE colour (four bytes), the
 kd-tree's split byte, the incoming direction's theta and phi (signed bytes) and a byte of padding
 (little-endian, as POV-Ray writes them from memory on this machine).  Files saved by POV-Ray keep
-its kd-tree's order; povc builds its own tree over the photons it reads.
+its kd-tree's order, and povc writes its photons in that order too (``kd_order.py``), so that
+POV-Ray can load povc's files; povc builds its own tree over the photons it reads.
 """
 from __future__ import annotations
 
@@ -38,3 +39,16 @@ def _count(data, at, path):
     if count < 0:
         raise PhotonFileError(f"photon map file '{path}' has a negative photon count")
     return count, at + 4
+
+
+def write_photons(path, point, rgbe, angles, info) -> None:
+    """Write photons (locations (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)), already in
+    POV-Ray's kd-tree order with its split bytes ``info`` (``kd_order``), to the photon map file
+    ``path``, with no media photons."""
+    photons = np.zeros(len(point), PHOTON)
+    photons["point"] = np.asarray(point, np.float32)
+    photons["rgbe"], photons["angles"], photons["info"] = rgbe, angles, info
+    with open(path, "wb") as f:
+        f.write(np.int32(len(point)).astype("<i4").tobytes())
+        f.write(photons.tobytes())
+        f.write(np.int32(0).astype("<i4").tobytes())

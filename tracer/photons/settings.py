@@ -22,6 +22,7 @@ class PhotonSettings:
     radius_multiplier: float = 1.0
     origin: str = ""                # where the block is (FILE:LINE:COL), for refusals
     load_file: str | None = None    # a photon map file read instead of shooting (photon_file.py)
+    save_file: str | None = None    # or the file the photons shot are written to
 
 
 @dataclass
