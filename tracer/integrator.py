@@ -94,7 +94,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     fogged = fogged(fog_only) if atmosphere else fog_only
     if ps.rainbows and volume:
         # rainbows change what rays outside solid objects saw, before the atmosphere and the fog
-        fogged = _under_rainbows(ps, d, np.where(hit.found, hit.t, np.inf), solid == 0, fogged)
+        fogged = rainbow.wrapped(ps.rainbows, d, np.where(hit.found, hit.t, np.inf), solid == 0, fogged)
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
@@ -330,18 +330,6 @@ def shadow_blocked(ps: PreparedScene, o, d, tmin, tmax) -> np.ndarray:
         tmax = np.broadcast_to(np.asarray(tmax, np.float64), (len(o),))
         blocked[rows] = ps.shadow_root.hit(o[rows], d[rows], tmin, tmax[rows]).found
     return blocked
-
-
-def _under_rainbows(ps: PreparedScene, d, depth, outside, then):
-    """A function wrapping the fog step ``then`` so that the colours (N, 3) of rays ``outside``
-    solid objects are first changed by the scene's rainbows (``tracer/rainbow.py``)."""
-    rows = np.nonzero(outside)[0]
-
-    def apply(c):
-        if len(rows):
-            c[rows] = rainbow.apply(ps.rainbows, d[rows], depth[rows], c[rows])
-        return then(c)
-    return apply
 
 
 def _fogger(ps: PreparedScene, o, d, depth, transmit, outside):

@@ -95,3 +95,15 @@ def apply(rainbows, d, depth, color) -> np.ndarray:
     out = color.copy()
     out[seen] = total[seen] / count[seen, None]
     return out
+
+
+def wrapped(rainbows, d, depth, outside, then):
+    """A function wrapping the step ``then`` (the atmosphere and the fog) so that the colours (N, 3)
+    of rays ``outside`` solid objects are first changed by the rainbows (``apply``)."""
+    rows = np.nonzero(outside)[0]
+
+    def under_rainbows(color):
+        if len(rows):
+            color[rows] = apply(rainbows, d[rows], depth[rows], color[rows])
+        return then(color)
+    return under_rainbows
