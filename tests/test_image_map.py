@@ -96,7 +96,7 @@ def test_sdl_image_map(tmp_path):
 
 
 @pytest.mark.parametrize("item, message", [
-    ("use_alpha", "'use_alpha' in an image_map is not supported yet"),
+    ("use_alpha", "No matching } in 'image_map', use_alpha found instead"),
     ("filter 16, 0.5", "FILTER color register value out of range."),
     ("map_type 3", "map_type 3 is not one of POV-Ray's image map types"),
 ])

@@ -113,6 +113,7 @@ class NormalRules:
     def nrm_bump_map(self, c):
         """bump_map { file items }: the image read as it is stored (POV-Ray does not gamma-decode it)."""
         path, items, amount = c[0], {}, None
+        self.image_options_in_place(c, "bump_map")
         for i, item in enumerate(c[1:], 1):
             key, value = item
             if key == "amount":

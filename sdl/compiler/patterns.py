@@ -159,6 +159,7 @@ class PatternRules:
     def pigment_image_pattern(self, c):
         """image_pattern { [type] "file" items }: the picture's grey (or alpha) as the value."""
         path, items = c[0], {}
+        self.image_options_in_place(c, "image_pattern")
         for i, item in enumerate(c[1:], 1):
             key, value = item
             if key == "unsupported" and value == "use_alpha":

@@ -10,7 +10,7 @@ from lark import Token
 from tracer import Solid
 from tracer.patterns import AveragePigment, PigmentMap
 from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, is_indexed_image, palette_indices,
-                                       palette_size, png_gamma)
+                                       palette_size, png_gamma, stores_premultiplied)
 
 from ..checks import single_precision
 from ..errors import SceneError
@@ -68,9 +68,23 @@ class PigmentRules:
     def image_file(self, c):
         return self.data_file(len(c) - 1, c[-1], "image")
 
+    def image_options_in_place(self, c, block):
+        """Refuse a ``premultiplied`` that does not come straight after the file name (and its
+        ``gamma``), as POV-Ray, which reads the two with the file, does; ``use_alpha`` is an
+        image_pattern's alone."""
+        leading = True
+        for i, (key, value) in enumerate(c[1:], 1):
+            misplaced = (key == "premultiplied" and not leading) or (
+                key == "unsupported" and value == "use_alpha" and block in ("image_map", "bump_map"))
+            if misplaced:
+                self.fail(i, f"No matching }} in '{block}', {'use_alpha' if key == 'unsupported' else key} "
+                             f"found instead")
+            leading = leading and key in ("gamma", "premultiplied")
+
     def pigment_image_map(self, c):
         path, items = c[0], {}
         palette_steps = []          # (channel, index or None for all, value): what POV-Ray writes into the palette, in order
+        self.image_options_in_place(c, "image_map")
         for i, item in enumerate(c[1:], 1):
             key, value = item
             if key == "unsupported" and value == "use_index":
@@ -107,8 +121,9 @@ class PigmentRules:
                 pixels = image_pixels(path, decode, encode, items.get("filter_all", 0.0), items.get("transmit_all", 0.0))
             else:
                 pixels = self._palette_filtered(image_pixels(path, decode, encode), indices, palette_steps, c)
+            premultiplied = items.get("premultiplied", stores_premultiplied(path))
             return ImageMap(pixels, map_type=items.get("map_type", 0), interpolate=items.get("interpolate", 0),
-                            once=items.get("once", False), **image_placement(items))
+                            once=items.get("once", False), premultiplied=premultiplied, **image_placement(items))
         except (ValueError, OSError) as e:
             self.fail(0, str(e))
 
@@ -143,6 +158,10 @@ class PigmentRules:
 
     def im_filter_all(self, c):
         return "filter_all", self.num(c, 0, "a float filter")
+
+    def im_premultiplied(self, c):
+        """``premultiplied B``: whether the file's colours are taken as premultiplied by alpha."""
+        return "premultiplied", int(self.num(c, 0, "a float premultiplied")) != 0
 
     def im_transmit_all(self, c):
         return "transmit_all", self.num(c, 0, "a float transmit")

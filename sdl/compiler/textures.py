@@ -229,8 +229,11 @@ class TextureRules:
         the image is read as stored, without gamma, as POV-Ray reads it."""
         path, items = c[0], {}
         textures = [k for k, m in enumerate(c) if isinstance(m, TextureEdit)]
+        self.image_options_in_place(c[:textures[0]], "material_map")
         for i in range(1, textures[0]):
             key, value = c[i]
+            if key == "premultiplied":
+                continue            # the map reads the stored values, premultiplied or not
             if key not in ("map_type", "interpolate", "once", "repeat", "offset"):
                 name = value if key == "unsupported" else key.replace("_all", " all").replace("index", "filter")
                 self.fail(i, f"'{name}' is not an option of a material_map (once, interpolate, map_type, "

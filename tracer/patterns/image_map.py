@@ -15,6 +15,11 @@ bilinear, ``4`` normalised distance) or the sixteen around it (``3``, bicubic),
 with POV-Ray's weights.  Pixels carry five channels: the image's colour,
 its alpha as transmit, plus ``filter all`` / ``transmit all``.  Outside the
 image (``once``) the pigment is clear: white with transmit 1.
+
+Colours are kept as the file stores them.  Where POV-Ray holds them
+premultiplied by alpha (OpenEXR and TIFF by default, any file with
+``premultiplied on``), they are blended so and divided by the blend's
+opacity, 1 - transmit (``transmit all`` included, as POV-Ray counts it).
 """
 from __future__ import annotations
 
@@ -28,7 +33,7 @@ PLANAR, SPHERICAL, CYLINDRICAL, TORUS = 0, 1, 2, 5
 MAP_TYPES = (PLANAR, SPHERICAL, CYLINDRICAL, TORUS)
 NONE, BILINEAR, BICUBIC, NORMALIZED_DISTANCE = 0, 2, 3, 4
 INTERPOLATIONS = (NONE, BILINEAR, BICUBIC, NORMALIZED_DISTANCE)
-EPSILON = 1e-10             # POV-Ray nudges every coordinate by this before wrapping
+EPSILON = 1e-10             # POV-Ray nudges every coordinate by this before wrapping (and divides by no opacity below it)
 CLEAR = (1.0, 1.0, 1.0, 0.0, 1.0)
 
 
@@ -53,7 +58,7 @@ class ImageMap(Pigment):
     """``pixels`` (H, W, 5): the image's rgbft in the scene's working space, row 0 at the top."""
 
     def __init__(self, pixels, map_type=PLANAR, interpolate=NONE, once=False, repeat=(1.0, 1.0), offset=(0.0, 0.0),
-                 **kw):
+                 premultiplied=False, **kw):
         super().__init__(**kw)
         if repeat[0] <= 0.0 or repeat[1] <= 0.0:
             raise ValueError("Zero or Negative Image Repeat Vector.")
@@ -65,6 +70,7 @@ class ImageMap(Pigment):
             raise ValueError(f"interpolate {interpolate} is not 2, 3 or 4")
         self.pixels = np.asarray(pixels, dtype=np.float64)
         self.map_type, self.interpolate, self.once = map_type, interpolate, once
+        self.premultiplied = bool(premultiplied)     # the colours are stored times their opacity
 
     @property
     def size(self):
@@ -161,7 +167,20 @@ class ImageMap(Pigment):
         out[:] = CLEAR
         if inside.any():
             out[inside] = self.sample(u[inside], v[inside])
+            if self.premultiplied:
+                out[inside] = straight(out[inside])
         return out
+
+
+def straight(rgbft):
+    """Premultiplied colours (N, 5) made straight: divided by the opacity 1 - transmit where it is
+    above POV-Ray's EPSILON (its image_map leaves the others as they are).  POV-Ray's colours are
+    single precision here, so a blend a hair below transmit 1 counts as 1."""
+    colour = rgbft.astype(np.float32)
+    opacity = np.float32(1.0) - colour[:, 4]
+    keep = opacity > EPSILON
+    colour[keep, :3] /= opacity[keep, None]
+    return colour.astype(np.float64)
 
 
 def _cubic_weights(p):
@@ -221,12 +240,28 @@ def palette_size(path) -> int:
     return 0 if palette is None else len(palette) // 3
 
 
+EXR_MAGIC, TIFF_MAGICS = b"\x76\x2f\x31\x01", (b"II*\x00", b"MM\x00*")
+
+
+def _magic(path) -> bytes:
+    with open(path, "rb") as f:
+        return f.read(4)
+
+
+def stores_premultiplied(path) -> bool:
+    """Whether POV-Ray holds a file's colours premultiplied by alpha unless told otherwise: OpenEXR
+    and TIFF say their alpha is associated; PNG, TGA, BMP and the rest are read straight."""
+    head = _magic(path)
+    return head == EXR_MAGIC or head in TIFF_MAGICS
+
+
 def image_pixels(path, decode=None, encode_gamma=1.0, filter_all=0.0, transmit_all=0.0):
-    """The image's rgbft (H, W, 5) as POV-Ray holds it: channel values in [0, 1] decoded by
+    """The image's rgbft (H, W, 5) as POV-Ray holds it: channel values in [0, 1] as the file stores
+    them (TIFF's premultiplied, as libtiff gives them to POV-Ray), decoded by
     ``decode`` ("srgb", an exponent, or None: as stored), raised to 1/``encode_gamma`` (the
     scene's working gamma), transmit 1 - alpha; ``filter all`` and ``transmit all`` added
     (replacing the palette's for a palette image, as POV-Ray writes them into its palette)."""
-    colour, alpha = read_colour_alpha(path)
+    colour, alpha = read_colour_alpha(path, unassociated=_magic(path) not in TIFF_MAGICS)
     if decode == "srgb":
         colour = srgb_decode(colour)
     elif decode is not None:
