@@ -253,8 +253,6 @@ class FinishEdit:
         if "diffuse" in albedo:
             finish.diffuse *= (finish.brilliance + 1.0) / 2.0
             finish.diffuse_back *= (finish.brilliance + 1.0) / 2.0
-        if finish.diffuse_back != 0.0 and finish.irid != 0.0:
-            raise ValueError("irid with backside illumination (a second diffuse value) is not supported yet")
         if "phong" in albedo:
             finish.phong *= (finish.phong_size + 1.0) / 2.0
         if "specular" in albedo:

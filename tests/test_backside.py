@@ -3,7 +3,7 @@ without highlights (tracer/backside.py), against POV-Ray; the SDL's rules for th
 import numpy as np
 import pytest
 
-from sdl import SceneError, parse_text
+from sdl import parse_text
 from tracer import render
 from tracer.paths import supports
 from tracer.prepared_scene import PreparedScene
@@ -31,9 +31,18 @@ def test_the_second_diffuse_value_is_the_backside_one_and_a_later_diffuse_resets
     assert albedo.diffuse == pytest.approx(1.2) and albedo.diffuse_back == pytest.approx(0.8)
 
 
-def test_irid_with_a_backside_diffuse_is_refused_by_name():
-    with pytest.raises(SceneError, match=r"t.pov:2:\d+: irid with backside illumination"):
-        finish_of("diffuse 0.6, 0.4 irid { 0.3 }")
+def test_irid_tints_the_light_from_behind_as_povray_does(render_both, tmp_path):
+    """POV-Ray's film takes the absolute cosines: the back's diffuse light is tinted as the front's."""
+    path = tmp_path / "backside_irid.pov"
+    path.write_text(SCENE.replace("BACK", "0.5 irid { 0.6 thickness 0.8 turbulence 0.3 }"))
+    reference, ours = render_both(path, 160, 120)
+    within = np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) * 100
+    assert within >= 99.5, within
+    plain = parse_text(SCENE.replace("BACK", "0.5"), "b.pov", width=16, height=12)
+    tinted = parse_text(SCENE.replace("BACK", "0.5 irid { 0.6 thickness 0.8 turbulence 0.3 }"), "b.pov", width=16,
+                        height=12)
+    # the left disc's middle: the film changes its colour
+    assert np.abs(render(tinted, 16, 12, workers=1)[0][6, 4, :3] - render(plain, 16, 12, workers=1)[0][6, 4, :3]).max() > 0.02
 
 
 def test_backside_light_reaches_a_disc_lit_from_behind_and_matches_povray(render_both, tmp_path):

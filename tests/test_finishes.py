@@ -105,7 +105,6 @@ def test_irid_and_crand_and_conserve_energy_are_read():
 @pytest.mark.parametrize("block, message", [
     ("reflection { 0.5 fresnel 2 }", "fresnel must be true or false"),
     ("reflection { 0.5 exponent 0 }", "exponent of 0"),
-    ("diffuse 0.6, 0.3 irid { 0.2 }", "irid with backside illumination"),
 ])
 def test_bad_finishes_are_refused_with_their_place(block, message):
     with pytest.raises(SceneError, match=message) as info:

@@ -6,20 +6,18 @@ instead of being dropped: the same diffuse term, with |cos| of the angle, and
 no highlights.  povc lights the back as the front with the normal turned
 around: the lights, shadow rays and photons that the turned normal sees are
 those POV-Ray takes as backside, and the lighting kernels (``illuminate``)
-are given B for the diffuse and no phong, specular or iridescence (the
-SDL refuses irid with a backside diffuse).  Radiosity gathers the back's
+are given B for the diffuse and no phong or specular.  Iridescence tints
+the back's light as the front's: POV-Ray's film takes the absolute cosines
+of the light's and the eye's angles, which the turned normal leaves as they
+are.  Radiosity gathers the back's
 ambient with both normals turned, as POV-Ray does.
 """
 from __future__ import annotations
 
 import numpy as np
 
-from .compiled.layout import FINISH
-
 
 def back_finish(table, tex):
-    """(the diffuse B (N,), the finish rows with no iridescence (N, FINISH.WIDTH)) of hits with textures ``tex``:
-    what the lighting kernels need to light the back."""
-    rows = np.array(table.finish[tex], dtype=np.float64)
-    rows[:, FINISH.IRID] = 0.0
-    return table.diffuse_back[tex], rows
+    """(the diffuse B (N,), the finish rows (N, FINISH.WIDTH)) of hits with textures ``tex``: what the
+    lighting kernels need to light the back."""
+    return table.diffuse_back[tex], np.array(table.finish[tex], dtype=np.float64)
