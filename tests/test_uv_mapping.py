@@ -206,3 +206,38 @@ def test_uv_of_the_shapes_inside_csg_match_povray(render_both, tmp_path):
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10
+
+
+MAP_ENTRIES = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 1.5, -5> look_at <0, 0.3, 0> angle 50 }
+light_source { <-5, 8, -6> rgb 1 }
+background { rgb 0.2 }
+sphere { <-1.3, 0.6, 0>, 1
+  texture { gradient x texture_map { [0.5 uv_mapping pigment { checker rgb <1, 0, 0> rgb 1 scale <0.1, 0.2, 1> }
+                                                    finish { phong 0.5 }]
+                                     [0.5 pigment { rgb <0, 0.5, 1> }] } scale 2 translate -x } }
+torus { 0.8, 0.3 rotate -70 * x translate <1.2, 0.6, 0>
+  normal { gradient y normal_map { [0.5 uv_mapping bumps 0.8 scale <0.05, 0.3, 1>] [0.5 uv_mapping wood 1 scale 0.2] } }
+  pigment { rgb <0.9, 0.8, 0.4> } }
+"""
+
+
+def test_texture_map_and_normal_map_entries_may_be_uv_mapped():
+    scene = parse_text(MAP_ENTRIES)
+    sphere, torus = scene.objects
+    entries = [texture for _, texture in sphere.texture.entries]
+    assert isinstance(entries[0].pigment, UVMappedPigment) and not isinstance(entries[1].pigment, UVMappedPigment)
+    normals = [entry for _, entry in torus.texture.normal.normal_map]
+    assert all(isinstance(n, UVMappedNormal) for n in normals) and normals[0].uv_inner.kind == "bumps"
+    assert PreparedScene(scene).uv is not None         # the hits' uv are found for the entries
+
+
+def test_uv_mapped_map_entries_match_povray(render_both, tmp_path):
+    """A texture_map entry's pigment and a normal_map's entries at <u, v, 0> (each uv entry's normal
+    made unit in the map's space, as POV-Ray's Perturb_Normal does)."""
+    path = tmp_path / "uv_map_entries.pov"
+    path.write_text(MAP_ENTRIES)
+    reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

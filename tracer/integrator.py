@@ -389,7 +389,8 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
             continue
         to_texture = pattern.transform.then(texture.transform)
         q = to_texture.inverse_point(ppoint[sel])
-        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator)
+        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator,
+                           None if uv is None else uv[sel])
     return out
 
 

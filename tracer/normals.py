@@ -97,6 +97,9 @@ class Normal(WarpedSpace):
             self.source = self.source.copy()
             self.source.noise_generator = self.noise_generator
 
+    # the normal a uv_mapping wraps (tracer/uv_mapping.py's UVMappedNormal), None for the others
+    uv_inner = None
+
     def copy(self) -> "Normal":
         return copy.copy(self)
 
@@ -151,19 +154,20 @@ def _back(n, inverse, scale: bool):
     return _unit(m) if scale else m
 
 
-def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2) -> np.ndarray:
+def perturb(pattern: Normal, chain: Transform, n, q, generator: int = 2, uv=None) -> np.ndarray:
     """Perturbed unit normals (N, 3), in the frame of ``n``.
 
     ``chain`` maps the space of the pattern's warps (``pattern.transform``
     undone) to the frame of the normals ``n`` (N, 3); ``q`` are the hit
-    points already in that space (pattern space when it has no warps).
+    points already in that space (pattern space when it has no warps);
+    ``uv`` (N, 2) the shapes' uv there, for the uv-mapped entries of a normal_map.
     """
     out = _perturb(pattern, chain.matrix[:3, :3], chain.inverse[:3, :3], np.asarray(n, float),
-                   np.asarray(q, float), generator, pattern.no_bump_scale)
+                   np.asarray(q, float), generator, pattern.no_bump_scale, uv)
     return _unit(out)
 
 
-def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
+def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale, uv=None):
     """``n`` perturbed by ``pattern`` whose transform's linear part (and inverse) are given; ``q`` in its space."""
     if pattern.kind == NO_PATTERN:
         raise ValueError("No normal type given.")
@@ -174,9 +178,9 @@ def _perturb(pattern: Normal, linear, inverse, n, q, generator, no_bump_scale):
     m = _into(n, linear, scale)
     q = pattern.turbulent_points(q)
     if pattern.normal_map is not None and pattern.kind != "average":
-        m = _mapped(pattern, m, q, generator, no_bump_scale)
+        m = _mapped(pattern, m, q, generator, no_bump_scale, uv)
     elif pattern.kind == "average":
-        m = _average(pattern, m, q, generator, no_bump_scale)
+        m = _average(pattern, m, q, generator, no_bump_scale, uv)
     elif pattern.kind in normal_patterns.OWN:
         m = normal_patterns.OWN[pattern.kind](pattern, m, q, generator)
     else:
@@ -194,15 +198,21 @@ def _through_warps(warps, linear, inverse):
     return linear, inverse
 
 
-def _entry(entry: Normal, m, q, generator, no_bump_scale):
-    """An entry's normal (of a normal_map or average) perturbing ``m`` at ``q``, both in the outer pattern's space."""
+def _entry(entry: Normal, m, q, generator, no_bump_scale, uv=None):
+    """An entry's normal (of a normal_map or average) perturbing ``m`` at ``q``, both in the outer pattern's space.
+    A uv-mapped entry perturbs ``m`` at <u, v, 0> instead, and is made unit there (POV-Ray's)."""
+    if entry.uv_inner is not None:
+        if uv is None:
+            raise ValueError("a uv_mapping normal_map entry needs a surface with uv coordinates")
+        at_uv = np.column_stack([uv, np.zeros(len(uv))])
+        return _unit(_entry(entry.uv_inner, m, at_uv, generator, no_bump_scale or entry.no_bump_scale, uv))
     t = entry.transform
     inner = q if t is IDENTITY else t.inverse_point(q)
     return _perturb(entry, t.matrix[:3, :3], t.inverse[:3, :3], m, inner, generator,
-                    no_bump_scale or entry.no_bump_scale)
+                    no_bump_scale or entry.no_bump_scale, uv)
 
 
-def _mapped(pattern: Normal, m, q, generator, no_bump_scale):
+def _mapped(pattern: Normal, m, q, generator, no_bump_scale, uv=None):
     """normal_map: the entries around the pattern's value, each perturbing ``m``, blended linearly."""
     keys = np.float32([v for v, _ in pattern.normal_map]).astype(np.float64)
     prev, cur, frac = blend_entries(keys, pattern.values(q))
@@ -212,17 +222,18 @@ def _mapped(pattern: Normal, m, q, generator, no_bump_scale):
             (prev == k) & (prev != cur), 1.0 - frac, 0.0)
         rows = np.nonzero(share)[0]
         if len(rows):
-            out[rows] += share[rows, None] * _entry(entry, m[rows], q[rows], generator, no_bump_scale)
+            out[rows] += share[rows, None] * _entry(entry, m[rows], q[rows], generator, no_bump_scale,
+                                                    None if uv is None else uv[rows])
     return out
 
 
-def _average(pattern: Normal, m, q, generator, no_bump_scale):
+def _average(pattern: Normal, m, q, generator, no_bump_scale, uv=None):
     """average normal_map: the entries' normals weighted by their values (single precision, as POV-Ray keeps them)."""
     weights = np.float32([v for v, _ in pattern.normal_map])
     total = np.float32(weights.sum(dtype=np.float32))
     out = np.zeros_like(m)
     for w, (_, entry) in zip(weights.astype(np.float64), pattern.normal_map):
-        out += w * _entry(entry, m, q, generator, no_bump_scale)
+        out += w * _entry(entry, m, q, generator, no_bump_scale, uv)
     return out / float(total)
 
 

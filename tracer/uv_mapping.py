@@ -73,6 +73,10 @@ class UVMappedNormal(Normal):
         self.inner = inner
         self.framed = framed        # uv space is the texture's space (texture { uv_mapping }), else world space
 
+    @property
+    def uv_inner(self) -> Normal:
+        return self.inner           # (what a normal_map entry perturbs with, tracer/normals.py)
+
     def transformed(self, t):
         return self
 
@@ -131,6 +135,13 @@ def uses_uv(pigment) -> bool:
     return any(p is not pigment and uses_uv(p) for p in inner if isinstance(p, Pigment))
 
 
+def normal_uses_uv(normal) -> bool:
+    """Whether a normal is uv-mapped, or any entry of its normal_map (or average) is."""
+    if normal is None:
+        return False
+    return isinstance(normal, UVMappedNormal) or any(normal_uses_uv(entry) for _, entry in normal.normal_map or ())
+
+
 def texture_uses_uv(texture) -> bool:
     """Whether a plain texture's pigment or normal is uv-mapped."""
-    return uses_uv(getattr(texture, "pigment", None)) or isinstance(getattr(texture, "normal", None), UVMappedNormal)
+    return uses_uv(getattr(texture, "pigment", None)) or normal_uses_uv(getattr(texture, "normal", None))

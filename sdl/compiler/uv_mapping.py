@@ -37,6 +37,16 @@ class UVMappingRules:
         value, pigment = self.pigment_map_entry(c)
         return value, uv_pigment(pigment)
 
+    def uv_texture_map_entry(self, c):
+        """``[value uv_mapping [Id] items]`` of a texture_map: the entry's texture uv-mapped."""
+        value, edit = self.texture_map_entry(c)
+        return value, UVTextureEdit(edit.base, edit.items)
+
+    def uv_normal_map_entry(self, c):
+        """``[value uv_mapping [Id] body modifiers]`` of a normal_map: the entry's normal uv-mapped."""
+        value, normal = self.normal_map_entry(c)
+        return value, uv_normal(normal)
+
     def uv_normal(self, c):
         edit = self.normal(c)
         inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.normal))
