@@ -181,7 +181,11 @@ def test_mesh2_reads_its_lists_as_povray_does(tmp_path):
     ("mesh2 { face_indices { 1, <0,1,2> } }", "needs its vertex_vectors"),
     ("mesh { triangle { 0, x, 2*x } }", "no triangles in triangle mesh"),
     ("#declare T = texture { pigment { color rgb 1 } }\n"
-     "mesh { triangle { 0, x, y texture_list { T T T } } }", "three textures on a mesh triangle"),
+     "mesh2 { vertex_vectors { 3, 0, x, y } texture_list { 1, texture { T } } face_indices { 1, <0, 1, 2>, 0, 1 } }",
+     "takes one texture index or three"),
+    ("#declare T = texture { pigment { color rgb 1 } }\n"
+     "mesh2 { vertex_vectors { 3, 0, x, y } texture_list { 1, texture { T } } face_indices { 1, <0, 1, 2>, 0, 0, 1 } }",
+     "Texture index out of range in mesh2."),
 ])
 def test_mesh_errors_name_the_place(tmp_path, text, message):
     with pytest.raises(SceneError) as e:

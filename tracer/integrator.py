@@ -13,6 +13,7 @@ import numpy as np
 
 from . import camera_samples
 from .backside import back_finish
+from .vertex_textures import hit_corners
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -107,7 +108,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)))
     r = e.row
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
@@ -550,7 +551,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             tex = ps.facing_textures(tex, raw, l[rows])
             # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
             surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows],
-                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex))
+                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex),
+                              hit_corners(ps, block.leaf[hit], origin[rows], l[rows], q))
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         if photons is not None:

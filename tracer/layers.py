@@ -33,6 +33,7 @@ from .scene import Finish, Texture
 from .patterns import Solid
 from .textures import Average, TextureMap
 from .transform import IDENTITY
+from .vertex_textures import VertexTextures
 
 
 @dataclass
@@ -82,6 +83,9 @@ class CompositeTable:
         if isinstance(texture, Average):
             inner = texture.linear_transform().then(outer)
             return ("average", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
+        if isinstance(texture, VertexTextures):
+            inner = texture.linear_transform().then(outer)
+            return ("vertex", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():
             ids.append(len(textures))
@@ -105,7 +109,7 @@ def entries(ps, tex, ppoint, surface=None) -> Entries:
             continue
         rows = np.nonzero(tex == tid)[0]
         plain[rows] = False
-        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts, rows_of(surface, rows))
+        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts, rows_of(surface, rows), ps.settings.adc_bailout)
     rows = np.nonzero(plain)[0]
     parts.append((rows, np.ones(len(rows)), ppoint[rows], [tex[rows]]))
     depth = max(len(ids) for *_, ids in parts)
@@ -122,9 +126,10 @@ def _pad(ids, count, depth) -> np.ndarray:
     return out
 
 
-def _expand(tree, rows, points, weights, parts, surface=None):
+def _expand(tree, rows, points, weights, parts, surface=None, bailout=0.0):
     """Append (rows, weights, points, layer ids) for the stacks ``tree`` resolves to at ``points``
-    (``surface`` the hits of those rows, or None)."""
+    (``surface`` the hits of those rows, or None; vertex textures weighing less than ``bailout`` are
+    left out, as POV-Ray leaves out a hit's neglectable textures)."""
     kind = tree[0]
     if kind == "stack":
         parts.append((rows, weights, points, tree[1]))
@@ -133,7 +138,15 @@ def _expand(tree, rows, points, weights, parts, surface=None):
     value, q = texture.point_for_entries(points, surface)
     if kind == "average":
         for share, child in zip(texture.weights, children):
-            _expand(child, rows, q, weights * share, parts, surface)
+            _expand(child, rows, q, weights * share, parts, surface, bailout)
+        return
+    if kind == "vertex":
+        # the textures at the corners of the face hit, by the hit's corner weights
+        shares = texture.shares(surface)
+        for k, child in enumerate(children):
+            sel = np.nonzero(shares[:, k] >= bailout)[0] if bailout > 0 else np.nonzero(shares[:, k] != 0)[0]
+            if len(sel):
+                _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], parts, rows_of(surface, sel), bailout)
         return
     prev, cur, frac = blend_entries(texture.values, value)
     for k, child in enumerate(children):
@@ -142,13 +155,16 @@ def _expand(tree, rows, points, weights, parts, surface=None):
         share = np.where((prev == cur) & (cur == k), 1.0, share)
         sel = np.nonzero(share > 0)[0]
         if len(sel):
-            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts, rows_of(surface, sel))
+            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts, rows_of(surface, sel), bailout)
 
 
 def tree_needs_surface(tree) -> bool:
-    """Whether a composite's tree has a texture map of a pattern that needs the hit (slope, aoi)."""
+    """Whether a composite's tree has a texture map of a pattern that needs the hit (slope, aoi), or
+    vertex textures (the face hit)."""
     if tree[0] == "stack":
         return False
+    if tree[0] == "vertex":
+        return True
     texture, children = tree[1], tree[2]
     return (isinstance(texture, TextureMap) and texture.pattern.needs_surface) or any(
         tree_needs_surface(child) for child in children)

@@ -228,6 +228,9 @@ class PreparedScene:
         self.uv_textures = np.zeros(len(textures), bool)
         self.uv_textures[sorted(uv_ids)] = True
         self.uv = UVCoordinates(scene.objects) if uv_ids else None
+        # interpolated vertex textures: where each mesh is, to find the face hit (``tracer/vertex_textures.py``)
+        vertex = any(tree[0] == "vertex" for tree in self.composites.trees.values())
+        self.mesh_places = (self.uv or UVCoordinates(scene.objects)) if vertex else None
         self.plain_opaque_lights = not self.any_transparency and all(li.plain for li in self.lights) and not (
             (self.atmosphere or self.fogs) and any(li.media_attenuation for li in self.lights))
         # normal patterns: texture id -> transform from the frame of its points to world space

@@ -24,6 +24,7 @@ import numpy as np
 
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
+from .vertex_textures import VertexTextures
 
 
 class Layered:
@@ -146,7 +147,7 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-COMPOSITES = (Layered, TextureMap, Average)
+COMPOSITES = (Layered, TextureMap, Average, VertexTextures)      # (the last: tracer/vertex_textures.py)
 
 
 def is_composite(texture) -> bool:

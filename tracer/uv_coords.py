@@ -143,11 +143,7 @@ def _corner_weight(p, corner, towards, across_from):
 
 def triangle_uv(p, corners, uv) -> np.ndarray:
     """(N, 2) uv of points ``p`` (N, 3) on triangles ``corners`` (N, 3, 3) with corner uv ``uv`` (N, 3, 2)."""
-    c1, c2, c3 = corners[:, 0], corners[:, 1], corners[:, 2]
-    w1 = _corner_weight(p, c1, c3, c2)
-    w2 = _corner_weight(p, c2, c3, c1)
-    w3 = _corner_weight(p, c3, c2, c1)
-    return w1[:, None] * uv[:, 0] + w2[:, None] * uv[:, 1] + w3[:, None] * uv[:, 2]
+    return np.einsum("nc,ncj->nj", corner_weights(p, corners), uv)
 
 
 PATCH_CORNERS_UV = ((0.0, 0.0), (1.0, 0.0), (1.0, 1.0), (0.0, 1.0))     # POV-Ray's default uv_vectors
@@ -356,17 +352,61 @@ class UVCoordinates:
             cached = self._mesh_uv[id(mesh)] = _patch_triangles(mesh)
         if cached is None:
             table = mesh._table[:, P1:P3 + 1].astype(np.int64)
-            written = np.asarray(mesh.face_vertices, np.int64)
+            face, corner = written_faces(mesh)
             face_uv = np.asarray(mesh.face_uv, np.float64)
-            by_vertices = {tuple(sorted(f)): k for k, f in enumerate(written.tolist())}
-            uv = np.zeros((len(table), 3, 2))
-            for row, corners in enumerate(table.tolist()):
-                k = by_vertices.get(tuple(sorted(corners)))
-                if k is not None:
-                    for c, vertex in enumerate(corners):
-                        uv[row, c] = face_uv[k, written[k].tolist().index(vertex)]
+            uv = np.where((face >= 0)[:, None, None], face_uv[np.maximum(face, 0)[:, None], corner], 0.0)
             cached = self._mesh_uv[id(mesh)] = (mesh.vertices[table], uv)
         return cached
+
+    def mesh_corners(self, leaf, origin, direction, point) -> np.ndarray:
+        """(N, 4) for hits at world ``point`` on the shapes ``leaf`` (rays from ``origin`` along
+        ``direction``): the mesh triangle hit, as its index among the faces as written (-1 off a
+        mesh), and the weights of its three corners there in their written order (POV-Ray's
+        barycentric weights, as for its uv and its interpolated vertex textures)."""
+        out = np.zeros((len(point), 4))
+        out[:, 0] = -1.0
+        for key in np.unique(leaf):
+            node = self.node.get(int(key))
+            if not isinstance(node, Mesh) or isinstance(node, BicubicPatch):
+                continue
+            rows = np.nonzero(leaf == key)[0]
+            pick = _nearest_surface([(node, w) for w in self.placements[int(key)]], origin[rows], direction[rows],
+                                    point[rows])
+            face, corner = written_faces(node)
+            vertices = node.vertices[node._table[:, P1:P3 + 1].astype(np.int64)]
+            for k, world in enumerate(self.placements[int(key)]):
+                at = rows[pick == k]
+                if not len(at):
+                    continue
+                p = world.inverse_point(point[at])
+                j = _part_at(node, world, p, origin[at], direction[at])
+                weights = corner_weights(p, vertices[j])
+                out[at, 0] = face[j]
+                out[at[:, None], 1 + corner[j]] = weights
+        return out
+
+
+def corner_weights(p, corners) -> np.ndarray:
+    """(N, 3): POV-Ray's weights of the corners ``corners`` (N, 3, 3) of triangles at points ``p`` on them."""
+    c1, c2, c3 = corners[:, 0], corners[:, 1], corners[:, 2]
+    return np.column_stack([_corner_weight(p, c1, c3, c2), _corner_weight(p, c2, c3, c1), _corner_weight(p, c3, c2, c1)])
+
+
+def written_faces(mesh):
+    """(face (n,), corner (n, 3)): for each of a mesh's triangles in its own order (the kernels'), the
+    face it is among those written (``mesh.face_vertices``, found by its vertices; -1 if none) and
+    which written corner each of its corners is."""
+    table = mesh._table[:, P1:P3 + 1].astype(np.int64)
+    written = np.asarray(mesh.face_vertices, np.int64)
+    by_vertices = {tuple(sorted(f)): k for k, f in enumerate(written.tolist())}
+    face = np.full(len(table), -1, np.int64)
+    corner = np.tile(np.arange(3), (len(table), 1))
+    for row, corners in enumerate(table.tolist()):
+        k = by_vertices.get(tuple(sorted(corners)))
+        if k is not None:
+            face[row] = k
+            corner[row] = [written[k].tolist().index(vertex) for vertex in corners]
+    return face, corner
 
 
 def _patch_triangles(patch):

@@ -9,8 +9,10 @@ triangle whose normals do not all lie on one side of its plane is degenerate
 
 Triangles of a mesh may each name a texture: the mesh becomes a union of
 meshes, one per texture (the triangles without one take the mesh's), which
-renders the same image.  Interpolated vertex textures (three textures on one
-triangle) are refused, naming the feature.  uv coordinates are kept with the
+renders the same image.  The triangles with a texture at each corner (a
+triangle's ``texture_list { T1 T2 T3 }``, a mesh2 face's three texture
+indices) make one part whose texture blends them across each face
+(``tracer/vertex_textures.py``).  uv coordinates are kept with the
 triangles as written (``declared_triangles``, with the vertices and normals)
 for a mesh camera (``tracer/mesh_camera.py``) and uv_mapping (``tracer/uv_coords.py``).
 """
@@ -20,6 +22,7 @@ import numpy as np
 from lark import Token
 
 from tracer.csg import Union
+from tracer.vertex_textures import VertexTextures
 from tracer.shapes.mesh import EPSILON, Mesh, SinglePrecisionMesh
 
 from .. import values
@@ -73,6 +76,12 @@ def _section_rule(name):
 
 class _TriangleTextures:
     """texture_list { T1 T2 T3 } on a mesh triangle: a texture per vertex, interpolated."""
+
+    def __init__(self, edits):
+        self.edits = edits
+
+
+VERTEX_TEXTURES = "vertex textures"     # the key of a mesh's part of faces with a texture at each corner
 
 
 def _degenerate(p1, p2, p3) -> bool:
@@ -137,8 +146,7 @@ class MeshRules:
             if isinstance(c[k], _TriangleUV):
                 uv = c[k].uv
             if isinstance(c[k], _TriangleTextures):
-                self.fail(k, "three textures on a mesh triangle (interpolated vertex colours) are not "
-                             "supported yet")
+                texture = c[k]
             if isinstance(c[k], TextureEdit):
                 texture = c[k]
         return _MeshTriangle(points, normals, texture, uv)
@@ -147,7 +155,7 @@ class MeshRules:
         return _TriangleUV(np.array([self.convert(k, c[k], to_vector, 2, "a uv vector") for k in range(3)], float))
 
     def triangle_textures(self, c):
-        return _TriangleTextures()
+        return _TriangleTextures([TextureEdit(token.data, []) for token in c])
 
     def mesh_hierarchy(self, c):
         """hierarchy on|off: POV-Ray's switch for the mesh's bounding tree, which only saves time
@@ -194,8 +202,12 @@ class MeshRules:
                     normals.extend(units)
                     continue
             normal_faces.append([-1, -1, -1])
-        keys = [self._texture_key(t.texture) for t in triangles]
-        textures = {key: t.texture for key, t in zip(keys, triangles)}
+        keys, textures = [], {}
+        for t in triangles:
+            edits = t.texture.edits if isinstance(t.texture, _TriangleTextures) else [t.texture]
+            key = tuple(self._texture_key(edit) for edit in edits)
+            textures.update(zip(key, edits))
+            keys.append(key if len(key) == 3 else key[0])
         uv = np.array([t.uv for t in triangles], float).reshape(-1, 3, 2)
         return self._mesh_node(c, points, faces, np.array(normals).reshape(-1, 3), np.array(normal_faces),
                                keys, textures, inside, mods, exact=points, uv=uv)
@@ -209,11 +221,13 @@ class MeshRules:
 
     def _mesh_node(self, c, vertices, faces, normals, normal_faces, keys, textures, inside, mods, exact=None,
                    uv=None):
-        """The mesh (a union of one mesh per texture when its triangles have their own), modified."""
+        """The mesh (a union of one mesh per texture when its triangles have their own), modified.
+        ``keys`` holds each face's texture key (into ``textures``), None (the mesh's own) or the
+        keys of its three corners' textures."""
         origin = self.origin(c[0])
         groups = {}
         for j, key in enumerate(keys):
-            groups.setdefault(key, []).append(j)
+            groups.setdefault(VERTEX_TEXTURES if isinstance(key, tuple) else key, []).append(j)
 
         def part(rows):
             rows = np.asarray(rows)
@@ -230,7 +244,9 @@ class MeshRules:
             members = []
             for key, rows in groups.items():
                 member = part(rows)
-                if key is not None:
+                if key == VERTEX_TEXTURES:
+                    member.texture = self._vertex_textures([keys[j] for j in rows], textures)
+                elif key is not None:
                     member = self.apply_mods(member, [textures[key]], 0)
                 members.append(member)
             node = Union(members, origin=origin)
@@ -239,6 +255,13 @@ class MeshRules:
                                    faces, uv, normals if len(normals) else None, normal_faces)
         first = mods[0][0] if mods else len(c)
         return self.apply_mods(node, [m for _, m in mods], first)
+
+    def _vertex_textures(self, corner_keys, textures):
+        """The texture of a mesh's faces with a texture at each corner (their keys, in order)."""
+        distinct = list(dict.fromkeys(key for three in corner_keys for key in three))
+        index = {key: k for k, key in enumerate(distinct)}
+        built = [self.convert(0, textures[key], lambda edit: edit.build(self.default_texture)) for key in distinct]
+        return VertexTextures(built, [[index[key] for key in three] for three in corner_keys])
 
     # -- mesh2 { } ------------------------------------------------------------------
     def mesh2_list(self, c):
@@ -359,11 +382,13 @@ class MeshRules:
             while j < len(items) and isinstance(items[j], float):
                 given.append(int(items[j]))
                 j += 1
-            if len(given) > 1:
-                self.fail(k, "three textures on a mesh2 face (interpolated vertex colours) are not supported yet")
-            if given and not 0 <= given[0] < textures:
-                self.fail(k, "mesh2 texture index out of range")
-            keys.append(given[0] if given else None)
+            if len(given) == 2:
+                self.fail(k, "a mesh2 face takes one texture index or three (one per corner), not two")
+            if len(given) > 3:
+                self.fail(k, "expected the vertex indices <a, b, c> of a face")
+            if any(not 0 <= g < textures for g in given):
+                self.fail(k, "Texture index out of range in mesh2.")
+            keys.append(tuple(given) if len(given) == 3 else (given[0] if given else None))
         if len(faces) != section.count:
             self.fail(k, f"face_indices has {int(section.count)} faces but {len(faces)} are given")
         return self._indices(k, faces, vertices, "face"), keys

@@ -21,11 +21,14 @@ class Surface:
     normal: np.ndarray      # (N, 3) unit normal facing the ray, world space
     direction: np.ndarray   # (N, 3) the ray's unit direction, world space
     uv: np.ndarray | None = None   # (N, 2) the shape's uv there, for uv_mapping (tracer/uv_coords.py)
+    # (N, 4) the mesh face hit and its corners' weights, for interpolated vertex textures (tracer/vertex_textures.py)
+    corners: np.ndarray | None = None
 
     def rows(self, index) -> "Surface":
         """The surface of the selected rows (a boolean mask or indices)."""
         return Surface(self.point[index], self.normal[index], self.direction[index],
-                       None if self.uv is None else self.uv[index])
+                       None if self.uv is None else self.uv[index],
+                       None if self.corners is None else self.corners[index])
 
 
 def rows_of(surface: Surface | None, index) -> Surface | None:
