@@ -24,6 +24,7 @@ from ..pigments import pigment_colors, transmitted_filter
 from ..compiled.layout import FINISH, LIGHT
 from ..tolerances import MAX_DISTANCE
 from ..uv_coords import hit_uv
+from ..vertex_textures import hit_corners
 from ..grey import GREY
 from .random import ShootingRandom
 from .settings import NO_FLAGS
@@ -173,6 +174,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         if not len(keep):
             break
         uv = hit_uv(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p, tex)      # (uv_mapping's; None without)
+        corners = hit_corners(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p)  # (vertex textures'; None without)
         color = legs.color.copy()
         table = ps.table
         hit_interior = table.interior[tex]
@@ -199,7 +201,8 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
-                                 ppoint[rest], flags, light_flags, bailout, None if uv is None else uv[rest])
+                                 ppoint[rest], flags, light_flags, bailout, None if uv is None else uv[rest],
+                                 None if corners is None else corners[rest])
         legs = Legs.join(children) if children else legs.rows(np.zeros(0, np.int64))
     if not stored_p:
         return Stored.empty(), np.zeros(0), np.zeros(0, np.int64)
@@ -208,13 +211,13 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
 
 
 def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout,
-             uv=None):
+             uv=None, corners=None):
     """The legs photons go on with from surfaces (``tex``, raw ``normal``, the shapes' ``uv`` there
     for uv_mapping): refracted through the layers' filter, reflected by each layer's reflectivity,
     as the photons flags allow."""
     d = legs.d
     raw = L.face_forward(L.normalize(normal), d)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, corners))
     r = e.row
     n = len(r)
     share = e.weight[:, None]
