@@ -108,7 +108,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)),
+                _left_normal(ps, raw, uv) if ps.surface_patterns and ps.normal_frames else None)
     r = e.row
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
@@ -366,6 +367,19 @@ def reflect(d, n, raw=None):
         plain = db - 2.0 * L.dot(db, wb)[:, None] * wb
         r[b] = np.where(inside[:, None], plain, again)
     return r
+
+
+def _left_normal(ps: PreparedScene, raw, uv):
+    """``layers.entries``' ``left_normal`` for hits with raw normals ``raw`` (and ``uv``): the normal
+    a stack of layers leaves on POV-Ray's intersection, its last layer's with a normal pattern
+    (Perturb_Normal keeps each result there), None when none has one."""
+    def left(ids, rows, points):
+        tilted = [tid for tid in ids if tid in ps.normal_frames]       # (a stack's layer ids, top first)
+        if not tilted:
+            return None
+        return perturbed_normals(ps, np.full(len(rows), tilted[-1]), points, raw[rows],
+                                 None if uv is None else uv[rows])
+    return left
 
 
 def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.ndarray:

@@ -22,7 +22,7 @@ A shadow ray through a stack keeps the product of every layer's filter.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -94,14 +94,19 @@ class CompositeTable:
         return ("stack", ids)
 
 
-def entries(ps, tex, ppoint, surface=None) -> Entries:
+def entries(ps, tex, ppoint, surface=None, left_normal=None) -> Entries:
     """The entries (``Entries``) hits with texture ids ``tex`` at texture points ``ppoint`` resolve to
-    (``surface``: the hits, for texture maps of the patterns that need them)."""
+    (``surface``: the hits, for texture maps of the patterns that need them).
+
+    ``left_normal(layer ids, rows, points)``, where given, is the normal a stack of layers leaves
+    on the hit as POV-Ray shades it (its last perturbed one, or None): POV-Ray's slope and aoi read
+    the intersection's normal as the textures shaded before them left it, so a map's pattern
+    met after an entry with a normal sees that entry's normal (``_Walk``)."""
     n = len(tex)
     table = ps.composites
     if not table or not any(int(t) in table.trees for t in texture_ids(tex)):
         return Entries(np.arange(n), np.ones(n), ppoint, tex[:, None], tex)
-    parts = []
+    walk = _Walk(ps.settings.adc_bailout, surface, left_normal)
     plain = np.ones(n, bool)
     for tid in texture_ids(tex):
         tree = table.trees.get(int(tid))
@@ -109,7 +114,8 @@ def entries(ps, tex, ppoint, surface=None) -> Entries:
             continue
         rows = np.nonzero(tex == tid)[0]
         plain[rows] = False
-        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts, rows_of(surface, rows), ps.settings.adc_bailout)
+        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), walk)
+    parts = walk.parts
     rows = np.nonzero(plain)[0]
     parts.append((rows, np.ones(len(rows)), ppoint[rows], [tex[rows]]))
     depth = max(len(ids) for *_, ids in parts)
@@ -119,6 +125,32 @@ def entries(ps, tex, ppoint, surface=None) -> Entries:
                    np.concatenate([p for _, _, p, _ in parts]), layers, tex[row])
 
 
+class _Walk:
+    """What expanding the hits' trees gathers and carries: the parts found (rows, weights, points,
+    layer ids), the adc_bailout below which vertex textures are left out (as POV-Ray leaves out a
+    hit's neglectable textures), and with ``left_normal`` the normal each hit's intersection holds
+    as POV-Ray's shading order leaves it: a map's pattern first, then its entry at or above the
+    value, then the one below."""
+
+    def __init__(self, bailout, surface, left_normal):
+        self.parts, self.bailout, self.surface, self.left_normal = [], bailout, surface, left_normal
+        self.normal = None if surface is None or left_normal is None else surface.normal.copy()
+
+    def surface_of(self, rows):
+        """The hits ``rows``' surface, with the normal they hold now."""
+        if self.surface is None:
+            return None
+        here = self.surface.rows(rows)
+        return here if self.normal is None else replace(here, normal=self.normal[rows])
+
+    def stack(self, rows, weights, points, ids):
+        self.parts.append((rows, weights, points, ids))
+        if self.normal is not None and len(rows):
+            left = self.left_normal(ids, rows, points)
+            if left is not None:
+                self.normal[rows] = left
+
+
 def _pad(ids, count, depth) -> np.ndarray:
     out = np.full((count, depth), -1, np.int64)
     for k, i in enumerate(ids):
@@ -126,36 +158,38 @@ def _pad(ids, count, depth) -> np.ndarray:
     return out
 
 
-def _expand(tree, rows, points, weights, parts, surface=None, bailout=0.0):
-    """Append (rows, weights, points, layer ids) for the stacks ``tree`` resolves to at ``points``
-    (``surface`` the hits of those rows, or None; vertex textures weighing less than ``bailout`` are
-    left out, as POV-Ray leaves out a hit's neglectable textures)."""
+def _expand(tree, rows, points, weights, walk: _Walk):
+    """Gather in ``walk`` the stacks ``tree`` resolves to at ``points`` for the hits ``rows``."""
     kind = tree[0]
     if kind == "stack":
-        parts.append((rows, weights, points, tree[1]))
+        walk.stack(rows, weights, points, tree[1])
         return
     texture, children = tree[1], tree[2]
-    value, q = texture.point_for_entries(points, surface)
+    value, q = texture.point_for_entries(points, walk.surface_of(rows))
     if kind == "average":
         for share, child in zip(texture.weights, children):
-            _expand(child, rows, q, weights * share, parts, surface, bailout)
+            _expand(child, rows, q, weights * share, walk)
         return
     if kind == "vertex":
         # the textures at the corners of the face hit, by the hit's corner weights
-        shares = texture.shares(surface)
+        shares = texture.shares(walk.surface_of(rows))
         for k, child in enumerate(children):
-            sel = np.nonzero(shares[:, k] >= bailout)[0] if bailout > 0 else np.nonzero(shares[:, k] != 0)[0]
+            keep = shares[:, k] >= walk.bailout if walk.bailout > 0 else shares[:, k] != 0
+            sel = np.nonzero(keep)[0]
             if len(sel):
-                _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], parts, rows_of(surface, sel), bailout)
+                _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], walk)
         return
     prev, cur, frac = blend_entries(texture.values, value)
+    # POV-Ray shades the entry at or above the value ("cur", by frac) first, then the one below (by 1 - frac)
     for k, child in enumerate(children):
-        # POV-Ray blends the entry at or above the value ("cur") by frac and the one below by 1 - frac
-        share = np.where(cur == k, frac, 0.0) + np.where((prev == k) & (prev != cur), 1.0 - frac, 0.0)
-        share = np.where((prev == cur) & (cur == k), 1.0, share)
-        sel = np.nonzero(share > 0)[0]
+        share = np.where((prev == cur) & (cur == k), 1.0, np.where(cur == k, frac, 0.0))
+        sel = np.nonzero((cur == k) & (share > 0))[0]
         if len(sel):
-            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts, rows_of(surface, sel), bailout)
+            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], walk)
+    for k, child in enumerate(children):
+        sel = np.nonzero((prev == k) & (prev != cur) & (1.0 - frac > 0))[0]
+        if len(sel):
+            _expand(child, rows[sel], q[sel], weights[sel] * (1.0 - frac[sel]), walk)
 
 
 def tree_needs_surface(tree) -> bool:
