@@ -196,3 +196,18 @@ def test_an_endless_loop_stops_at_the_limit_the_user_can_raise(tmp_path):
         parse_text("#for (I, 0, 1e9) #end", max_loop_iterations=50)
     assert len(parse_text("#for (I, 1, 40) sphere { 0, I } #end", max_loop_iterations=40).objects) == 40
     assert parse_options(["Max_Loop_Iterations=1000"]).max_loop_iterations == 1000
+
+
+def test_an_include_is_looked_up_in_the_scenes_folder_not_the_including_files(tmp_path):
+    """POV-Ray searches the folder it runs in and its library paths, never the including file's
+    folder: sub/a.inc's #include "b.inc" reads the scene's b.inc (and fails where only sub/ has one)."""
+    (tmp_path / "sub").mkdir()
+    (tmp_path / "sub" / "a.inc").write_text('#include "b.inc"\n')
+    (tmp_path / "sub" / "b.inc").write_text("#declare B = 1;\n")
+    (tmp_path / "b.inc").write_text("#declare B = 2;\n")
+    scene = tmp_path / "s.pov"
+    scene.write_text('#version 3.7;\n#include "sub/a.inc"\n#if (B != 2) #error "the including file\'s b.inc" #end\n')
+    load_scene(str(scene))
+    (tmp_path / "b.inc").unlink()
+    with pytest.raises(SceneError, match="cannot find include file 'b.inc'"):
+        load_scene(str(scene))

@@ -30,7 +30,9 @@ class Files:
         return path if rel.startswith("..") else rel
 
     def _find_include(self, filename, tok):
-        folders = [self._current().folder, *self.library_paths, *self.include_dirs]
+        # POV-Ray looks in the folder it runs in (the scene's) and its library paths, never in the
+        # including file's folder: a scene's own copy of an include shadows the library's everywhere
+        folders = [self.frames[0].folder, *self.library_paths, *self.include_dirs]
         if os.path.isabs(filename):
             folders = [""]
         for folder in folders:
