@@ -69,6 +69,7 @@ def test_premultiplied_overrides_the_format(tmp_path):
 @pytest.mark.parametrize("image_map, message", [
     ('png "a.png" once premultiplied on', "No matching } in 'image_map', premultiplied found instead"),
     ('png "a.png" use_alpha', "No matching } in 'image_map', use_alpha found instead"),
+    ('png "a.png" alpha 0.5', "Expected 'filter or transmit', color keyword 'alpha' found instead"),
 ])
 def test_misplaced_options_are_povrays_parse_errors(tmp_path, image_map, message):
     _write_images(tmp_path)

@@ -89,6 +89,8 @@ class PigmentRules:
             key, value = item
             if key == "unsupported" and value == "use_index":
                 continue            # POV-Ray 3.7 parses it, but an image_map shows the colours anyway
+            if key == "unsupported" and value == "alpha":
+                self.fail(i, "Expected 'filter or transmit', color keyword 'alpha' found instead")   # (POV-Ray's)
             if key == "unsupported":
                 self.fail(i, f"'{value}' in an image_map is not supported yet")
             if key == "index":
