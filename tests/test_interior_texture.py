@@ -33,7 +33,7 @@ def test_members_with_textures_of_their_own_take_the_unions_interior_texture():
 
 
 @pytest.mark.parametrize("body, message", [
-    ("sphere { 0, 1 interior_texture { pigment { rgb 1 } } }", "without a texture of its own"),
+    ("sphere { 0, 1 interior_texture { pigment { rgb 1 } } }", "Interior texture requires an exterior texture."),
 ])
 def test_unsupported_interior_textures_are_refused_by_name(body, message):
     with pytest.raises(SceneError, match=message):

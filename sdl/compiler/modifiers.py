@@ -227,7 +227,7 @@ class ModifierRules:
                 self.fail(i, f"unexpected {values.type_name(mod)} among object modifiers")
         for i, inner in inside_at:
             if inner.texture is None:
-                self.fail(i, "an interior_texture on an object without a texture of its own is not supported yet")
+                self.fail(i, "Interior texture requires an exterior texture.")      # (POV-Ray's error)
         return node
 
     def _linked(self, node, link, i):
