@@ -106,7 +106,8 @@ def test_mandel_has_its_default_colours_only_at_exponent_2():
     ("mandel 0", "at least 1 iteration"),
     ("bozo interpolate 1", "'interpolate' is a modifier of density_file only"),
     ('density_file df3 "spiral.df3" interpolate 3', "density_file interpolate 3 is not supported yet"),
-    ('image_pattern { png "hf_test.png" use_index }', "'use_index' in an image_pattern is not supported yet"),
+    ('image_pattern { png "hf_test.png" filter all 0.5 }', "No matching } in 'image_pattern', filter found instead"),
+    ('image_pattern { png "hf_test.png" once gamma 2.2 }', "No matching } in 'image_pattern', gamma found instead"),
     ("object { 3 }", "expected one of 'OBJECT_ID'"),
 ])
 def test_bad_pattern_input_is_reported_where_it_is(block, message):
@@ -408,18 +409,26 @@ plane { y, -1 texture { aoi texture_map { [0.6 pigment { rgb 1 } finish { reflec
     assert reference.std() > 20
 
 
-def test_image_pattern_of_a_palette_png_is_its_colours_grey_and_gif_is_refused(tmp_path, povray_pattern_values):
-    """POV-Ray 3.7 reads a palette PNG as colours (the grey of the entry, not its index); a GIF it
-    keeps indexed, which povc refuses by name."""
+def test_image_pattern_of_a_palette_image_is_its_colours_grey(tmp_path, povray_pattern_values):
+    """POV-Ray 3.7 takes the grey of a palette PNG's or GIF's colours, never the index (its
+    use_index too gives the grey in an image_pattern), and a gamma after the file decodes them."""
     block = 'image_pattern { png "mtmandj.png" }'
     pts = [(0.001, 0.999, 0.0), (0.3, 0.6, 0.0), (0.71, 0.42, 0.0)]
     np.testing.assert_allclose(_values(block, pts), povray_pattern_values(block, pts), atol=1e-6)
     from PIL import Image
-    from sdl import SceneError, load_scene
-    Image.new("P", (4, 4)).save(tmp_path / "p.gif")
-    (tmp_path / "s.pov").write_text('#version 3.7;\nsphere { 0, 1 pigment { image_pattern { gif "p.gif" } } }')
-    with pytest.raises(SceneError, match="image_pattern of a GIF"):
-        load_scene(str(tmp_path / "s.pov"))
+    index = (np.arange(64).reshape(8, 8) % 7).astype(np.uint8)
+    palette = [v for k in range(256) for v in ((k * 97) % 256, (k * 53) % 256, (255 - k * 31) % 256)]
+    picture = Image.fromarray(index, "P")
+    picture.putpalette(palette)
+    picture.save(tmp_path / "p.gif")
+    pts = [(0.07, 0.93, 0.0), (0.4, 0.55, 0.0), (0.81, 0.12, 0.0)]
+    from sdl import parse_text
+    from tracer.patterns import PATTERNS
+    for block in ('image_pattern { gif "p.gif" use_index }', 'image_pattern { gif "p.gif" gamma 2.2 once }'):
+        scene = parse_text(f"#version 3.7;\nsphere {{ 0, 1 pigment {{ {block} }} }}", str(tmp_path / "t.pov"))
+        pig = scene.objects[0].texture.pigment
+        ours = PATTERNS[pig.pattern].value(np.array(pts), pig, 2)
+        np.testing.assert_allclose(ours, povray_pattern_values(block, pts), atol=1e-6)
 
 
 def test_tricubic_density_wraps_as_povray_s_unsigned_cells(tmp_path, povray_pattern_values):

@@ -162,18 +162,22 @@ class PatternRules:
         self.image_options_in_place(c, "image_pattern")
         for i, item in enumerate(c[1:], 1):
             key, value = item
-            if key == "unsupported" and value == "use_alpha":
-                key, value = "use_alpha", True
+            if key == "unsupported" and value in ("use_alpha", "use_index") or key == "use_color":
+                # the last of use_alpha, use_index, use_color decides; POV-Ray takes the grey for the
+                # other two (its use_index never reaches the palette index here)
+                key, value = "use_alpha", value == "use_alpha"
             elif key == "unsupported":
                 self.fail(i, f"'{value}' in an image_pattern is not supported yet")
-            elif key in ("index", "gamma", "filter_all", "transmit_all"):
-                self.fail(i, f"{key.replace('_all', ' all')} in an image_pattern is not supported yet")
+            elif key in ("index", "filter_all", "transmit_all"):
+                word = "filter" if key in ("index", "filter_all") else "transmit"
+                self.fail(i, f"No matching }} in 'image_pattern', {word} found instead")     # (POV-Ray's)
             items[key] = value
-        if path.lower().endswith(".gif"):
-            # POV-Ray keeps a GIF's palette indices, and an image_pattern takes those (index / 255)
-            self.fail(0, "an image_pattern of a GIF (its palette index as the value) is not supported yet")
+        # (a palette image's colours, as any image's: POV-Ray's image_pattern never takes the index)
         try:
             colour, alpha = read_colour_alpha(path, unassociated=True)     # POV-Ray's values, as stored
+            if items.get("gamma") is not None:
+                # decoded by the gamma given, to linear values (not to the scene's working gamma)
+                colour = colour ** items["gamma"]
             pixels = np.zeros(colour.shape[:2] + (5,))
             pixels[..., :3] = colour
             if alpha is not None:

@@ -69,12 +69,11 @@ class PigmentRules:
         return self.data_file(len(c) - 1, c[-1], "image")
 
     def image_options_in_place(self, c, block):
-        """Refuse a ``premultiplied`` that does not come straight after the file name (and its
-        ``gamma``), as POV-Ray, which reads the two with the file, does; ``use_alpha`` is an
-        image_pattern's alone."""
+        """Refuse a ``gamma`` or ``premultiplied`` that does not come straight after the file name,
+        as POV-Ray, which reads the two with the file, does; ``use_alpha`` is an image_pattern's alone."""
         leading = True
         for i, (key, value) in enumerate(c[1:], 1):
-            misplaced = (key == "premultiplied" and not leading) or (
+            misplaced = (key in ("gamma", "premultiplied") and not leading) or (
                 key == "unsupported" and value == "use_alpha" and block in ("image_map", "bump_map"))
             if misplaced:
                 self.fail(i, f"No matching }} in '{block}', {'use_alpha' if key == 'unsupported' else key} "
