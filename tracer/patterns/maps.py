@@ -20,11 +20,12 @@ class ColorMap:
     """Colours at pattern values, blended linearly in between (POV-Ray's colour_map).
 
     Below the first entry the first colour holds, above the last the last;
-    two entries at the same value make a sharp step.
+    two entries at the same value make a sharp step.  Entries written out of
+    order are kept as POV-Ray searches them (``as_searched``).
     """
 
     def __init__(self, entries):
-        entries = sorted(((float(v), rgbft(c)) for v, c in entries), key=lambda e: e[0])
+        entries = as_searched([(float(v), rgbft(c)) for v, c in entries])
         self.values = np.array([v for v, _ in entries])
         self.colors = np.array([c for _, c in entries])
 
@@ -37,6 +38,44 @@ class ColorMap:
         prev, cur, frac = blend_entries(self.values, value)
         c = self.colors
         return c[prev] + frac[:, None] * (c[cur] - c[prev])
+
+
+def in_order(values) -> bool:
+    """Whether map values are written in ascending order (equal ones allowed)."""
+    return all(a <= b for a, b in zip(values, values[1:]))
+
+
+OUT_OF_ORDER = "a {} with entries out of order is not supported yet (POV-Ray searches them as written)"
+
+
+def as_searched(entries):
+    """Colour map entries (value, colour) in written order as sorted entries that give the colour
+    POV-Ray's Search_Blend_Map finds in them: at or above the last entry's value the last colour;
+    else the first entry whose value is at or above the pattern's, blended from the one written
+    before it (the first entry's colour where it is the first).  Sorted entries stay as they are."""
+    values = [v for v, _ in entries]
+    if in_order(values):
+        return entries
+    colours = [np.asarray(c, np.float64) for _, c in entries]
+    last = len(entries) - 1
+
+    def line(x):
+        """(colour at x, colour's slope) of the piece holding x (inside an interval of breakpoints)."""
+        if x >= values[last]:
+            return colours[last], colours[last] * 0.0
+        i = next(k for k, v in enumerate(values) if v >= x)
+        if i == 0:
+            return colours[0], colours[0] * 0.0
+        slope = (colours[i] - colours[i - 1]) / (values[i] - values[i - 1])
+        return colours[i - 1] + (x - values[i - 1]) * slope, slope
+
+    cuts = sorted(set(values))
+    out = [(cuts[0], line(cuts[0] - 1.0)[0])]            # below every entry
+    for a, b in zip(cuts, cuts[1:]):
+        middle, slope = line(0.5 * (a + b))
+        out += [(a, middle + (a - 0.5 * (a + b)) * slope), (b, middle + (b - 0.5 * (a + b)) * slope)]
+    out.append((cuts[-1], colours[last]))               # at and above the last breakpoint
+    return out
 
 
 def blend_entries(v, value):
@@ -63,7 +102,10 @@ class PigmentMap:
     """
 
     def __init__(self, entries):
-        entries = sorted(((float(v), p) for v, p in entries), key=lambda e: e[0])
+        entries = [(float(v), p) for v, p in entries]
+        # (as written: an average weighs them in any order; a pattern's map povc searches sorted only)
+        self.written_in_order = in_order([v for v, _ in entries])
+        entries = sorted(entries, key=lambda e: e[0])
         self.values = np.array([v for v, _ in entries])
         self.pigments = [p for _, p in entries]
 
