@@ -37,3 +37,26 @@ def test_slope_in_nested_texture_maps_matches_povray(render_both, tmp_path):
     reference, ours = render_both(path, 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+LAYERS = """#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 3, -6> look_at <0, 0, 0> angle 50 }
+light_source { <200, 200, -200> rgb 1.2 }
+sphere { <-1.3, 0, 0>, 1.1
+  texture { pigment { slope y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } } }
+  texture { pigment { rgbt <0.2, 0.9, 0.2, 0.6> } normal { bumps 0.8 scale 0.15 } } }
+sphere { <1.3, 0, 0>, 1.1
+  texture { gradient x texture_map { [0 pigment { slope y color_map { [0 rgb <1, 0, 0>] [1 rgb <0, 0, 1>] } }]
+                                     [1 pigment { rgb 1 } normal { bumps 0.8 scale 0.15 }] } translate 1.3 * x } }
+"""
+
+
+def test_a_layers_slope_pigment_sees_the_normal_left_by_the_layer_above_matches_povray(render_both, tmp_path):
+    """A layer without a normal pattern shows its pigment the normal the layer above it (or the
+    map entry shaded before it) left: 84.2% of pixels within 2/255 with the surface's own normal."""
+    path = tmp_path / "left_normal_layers.pov"
+    path.write_text(LAYERS)
+    reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

@@ -200,6 +200,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     mirrors = []
     deeper = level < ps.settings.max_trace_level
     plain_colour = quality.full_ambient(ps.settings)
+    # the normal POV-Ray's intersection holds (layers.Entries.normal): a layer without a normal
+    # pattern shows its pigment the one the layers and textures shaded before it left
+    held = None if e.normal is None else e.normal.copy()
+    tilting = np.array(sorted(ps.normal_frames), np.int64)
     for k in range(e.layers.shape[1]):
         a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
         if not len(a):
@@ -208,7 +212,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         layer_uv = None if uv is None else uv[a]
         normal = perturbed_normals(ps, tex, e.point[a], raw[a], layer_uv) if ps.normal_frames else raw[a]
         # the layer's pigment sees its own normal (POV-Ray tilts it first)
-        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a], layer_uv))
+        seen = normal
+        if held is not None:
+            seen = np.where(np.isin(tex, tilting)[:, None], normal, held[a])
+            held[a] = seen
+        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], seen, d[a], layer_uv))
         if k == 0:
             top = normal
         if plain_colour:

@@ -44,6 +44,8 @@ class Entries:
     point: np.ndarray      # (E, 3) where its layers are evaluated (their parent's space)
     layers: np.ndarray     # (E, K) texture ids of its layers, the top first; -1 pads
     owner: np.ndarray      # (E,) the hit's own texture id (its object's interior)
+    # (E, 3) the normal its intersection holds as its stack begins (``left_normal``'s), or None: the raw one
+    normal: np.ndarray | None = None
 
     @property
     def identity(self) -> bool:
@@ -117,12 +119,13 @@ def entries(ps, tex, ppoint, surface=None, left_normal=None) -> Entries:
         _expand(tree, rows, ppoint[rows], np.ones(len(rows)), walk)
     parts = walk.parts
     rows = np.nonzero(plain)[0]
-    parts.append((rows, np.ones(len(rows)), ppoint[rows], [tex[rows]]))
+    walk.stack(rows, np.ones(len(rows)), ppoint[rows], [tex[rows]], settle=False)
     depth = max(len(ids) for *_, ids in parts)
     layers = np.concatenate([_pad(ids, len(r), depth) for r, _, _, ids in parts])
     row = np.concatenate([r for r, *_ in parts])
+    held = None if walk.normal is None else np.concatenate(walk.held)
     return Entries(row, np.concatenate([w for _, w, _, _ in parts]),
-                   np.concatenate([p for _, _, p, _ in parts]), layers, tex[row])
+                   np.concatenate([p for _, _, p, _ in parts]), layers, tex[row], held)
 
 
 class _Walk:
@@ -135,6 +138,7 @@ class _Walk:
     def __init__(self, bailout, surface, left_normal):
         self.parts, self.bailout, self.surface, self.left_normal = [], bailout, surface, left_normal
         self.normal = None if surface is None or left_normal is None else surface.normal.copy()
+        self.held = []          # per part: the normal its hits hold as its stack begins
 
     def surface_of(self, rows):
         """The hits ``rows``' surface, with the normal they hold now."""
@@ -143,9 +147,12 @@ class _Walk:
         here = self.surface.rows(rows)
         return here if self.normal is None else replace(here, normal=self.normal[rows])
 
-    def stack(self, rows, weights, points, ids):
+    def stack(self, rows, weights, points, ids, settle=True):
         self.parts.append((rows, weights, points, ids))
-        if self.normal is not None and len(rows):
+        if self.normal is None:
+            return
+        self.held.append(self.normal[rows].copy())
+        if settle and len(rows):
             left = self.left_normal(ids, rows, points)
             if left is not None:
                 self.normal[rows] = left
