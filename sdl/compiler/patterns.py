@@ -167,7 +167,7 @@ class PatternRules:
                 # other two (its use_index never reaches the palette index here)
                 key, value = "use_alpha", value == "use_alpha"
             elif key == "unsupported":
-                self.fail(i, f"'{value}' in an image_pattern is not supported yet")
+                self.fail(i, f"No matching }} in 'image_pattern', {value} found instead")     # (POV-Ray's)
             elif key in ("index", "filter_all", "transmit_all"):
                 word = "filter" if key in ("index", "filter_all") else "transmit"
                 self.fail(i, f"No matching }} in 'image_pattern', {word} found instead")     # (POV-Ray's)
