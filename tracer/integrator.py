@@ -13,6 +13,7 @@ import numpy as np
 
 from . import camera_samples
 from .backside import back_finish
+from .vertex_textures import hit_corners
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -112,7 +113,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)),
+                _left_normal(ps, raw, uv) if ps.surface_patterns and ps.normal_frames else None)
     r = e.row
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
@@ -203,6 +205,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     mirrors = []
     deeper = level < ps.settings.max_trace_level
     plain_colour = quality.full_ambient(ps.settings)
+    # the normal POV-Ray's intersection holds (layers.Entries.normal): a layer without a normal
+    # pattern shows its pigment the one the layers and textures shaded before it left
+    held = None if e.normal is None else e.normal.copy()
+    tilting = np.array(sorted(ps.normal_frames), np.int64)
     for k in range(e.layers.shape[1]):
         a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
         if not len(a):
@@ -211,7 +217,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         layer_uv = None if uv is None else uv[a]
         normal = perturbed_normals(ps, tex, e.point[a], raw[a], layer_uv) if ps.normal_frames else raw[a]
         # the layer's pigment sees its own normal (POV-Ray tilts it first)
-        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a], layer_uv))
+        seen = normal
+        if held is not None:
+            seen = np.where(np.isin(tex, tilting)[:, None], normal, held[a])
+            held[a] = seen
+        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], seen, d[a], layer_uv))
         if k == 0:
             top = normal
         if plain_colour:
@@ -372,6 +382,19 @@ def reflect(d, n, raw=None):
     return r
 
 
+def _left_normal(ps: PreparedScene, raw, uv):
+    """``layers.entries``' ``left_normal`` for hits with raw normals ``raw`` (and ``uv``): the normal
+    a stack of layers leaves on POV-Ray's intersection, its last layer's with a normal pattern
+    (Perturb_Normal keeps each result there), None when none has one."""
+    def left(ids, rows, points):
+        tilted = [tid for tid in ids if tid in ps.normal_frames]       # (a stack's layer ids, top first)
+        if not tilted:
+            return None
+        return perturbed_normals(ps, np.full(len(rows), tilted[-1]), points, raw[rows],
+                                 None if uv is None else uv[rows])
+    return left
+
+
 def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.ndarray:
     """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are); ``uv``
     (N, 2) the shapes' uv there, for uv-mapped normals."""
@@ -394,7 +417,8 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
             continue
         to_texture = pattern.transform.then(texture.transform)
         q = to_texture.inverse_point(ppoint[sel])
-        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator)
+        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator,
+                           None if uv is None else uv[sel])
     return out
 
 
@@ -554,7 +578,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             tex = ps.facing_textures(tex, raw, l[rows])
             # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
             surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows],
-                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex))
+                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex),
+                              hit_corners(ps, block.leaf[hit], origin[rows], l[rows], q))
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         if photons is not None:
