@@ -80,7 +80,6 @@ def test_sdl_blob(tmp_path):
 
 @pytest.mark.parametrize("text, message", [
     ("blob { threshold 1 }", "a blob needs at least one component"),
-    ("blob { sphere { 0, 1, 1 pigment { rgb 1 } } }", "textures of single blob components are not supported"),
     ("blob { cylinder { 0, 0, 1, 1 } }", "degenerate cylindrical component"),
 ])
 def test_sdl_blob_errors(tmp_path, text, message):

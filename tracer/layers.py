@@ -31,6 +31,7 @@ from .patterns.surface import rows_of
 from .pigments import pigment_colors, texture_ids, transmitted_filter
 from .scene import Finish, Texture
 from .patterns import Solid
+from .blob_textures import BlobTextures
 from .textures import Average, TextureMap
 from .transform import IDENTITY
 
@@ -82,6 +83,8 @@ class CompositeTable:
         if isinstance(texture, Average):
             inner = texture.linear_transform().then(outer)
             return ("average", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
+        if isinstance(texture, BlobTextures):        # entries at the blob's own point: weights vary by point
+            return ("blob", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():
             ids.append(len(textures))
@@ -134,6 +137,12 @@ def _expand(tree, rows, points, weights, parts, surface=None):
     if kind == "average":
         for share, child in zip(texture.weights, children):
             _expand(child, rows, q, weights * share, parts, surface)
+        return
+    if kind == "blob":
+        for k, child in enumerate(children):
+            sel = np.nonzero(value[:, k] > 0)[0]
+            if len(sel):
+                _expand(child, rows[sel], q[sel], weights[sel] * value[sel, k], parts, rows_of(surface, sel))
         return
     prev, cur, frac = blend_entries(texture.values, value)
     for k, child in enumerate(children):

@@ -23,6 +23,7 @@ from .csg import Union
 from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
+from .blob_textures import bake as bake_blob_textures
 from .unshare import unshare_normal_placements
 from .patterns import ripples
 from .radiosity.gather import Radiosity
@@ -122,6 +123,7 @@ class PreparedScene:
     def __init__(self, scene: Scene):
         self.scene = scene
         unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
+        bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()

@@ -22,6 +22,7 @@ import copy
 
 import numpy as np
 
+from .blob_textures import BlobTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
 
@@ -146,7 +147,7 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-COMPOSITES = (Layered, TextureMap, Average)
+COMPOSITES = (Layered, TextureMap, Average, BlobTextures)
 
 
 def is_composite(texture) -> bool:

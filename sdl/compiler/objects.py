@@ -17,6 +17,7 @@ from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe
                            Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.visibility import subtree_hidden_bits
+from tracer.blob_textures import TexturedBlob
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
 from tracer.shapes.height_field import HeightField
@@ -189,7 +190,8 @@ class ObjectRules:
         if not components:
             self.fail(0, "a blob needs at least one component")
         drawn = _drawn_components(components)
-        node = Blob(drawn, threshold, origin=self.origin(c[0])) if drawn else Union([], origin=self.origin(c[0]))
+        shape = TexturedBlob if any(getattr(part, "texture", None) is not None for part in drawn) else Blob
+        node = shape(drawn, threshold, origin=self.origin(c[0])) if drawn else Union([], origin=self.origin(c[0]))
         for i, mod in enumerate(mods):
             node = self.apply_mods(node, [mod], (first or 1) + i)
         return node
@@ -218,10 +220,18 @@ class ObjectRules:
         return self._blob_component_mods(part, c, 5)
 
     def _blob_component_mods(self, part, c, first):
+        """A component's transforms and textures (tracer/blob_textures.py): its texture, in the
+        blob's space, moves with the transforms that follow it, as the component does."""
+        holder = None           # a stand-in object that gathers the component's texture
         for i, mod in enumerate(c[first:], first):
-            if not isinstance(mod, Transform):
-                self.fail(i, "textures of single blob components are not supported yet")
-            part.transformed(mod.matrix)
+            if isinstance(mod, Transform):
+                part.transformed(mod.matrix)
+                if holder is not None:
+                    holder.transformed(mod)
+                continue
+            holder = holder or Node()
+            self.apply_mods(holder, [mod], i)
+        part.texture = None if holder is None else holder.texture
         return part
 
     def poly_term(self, c):

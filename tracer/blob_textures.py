@@ -1,0 +1,192 @@
+"""Textures of single blob components: blended by the components' field weights (POV-Ray's blob.cpp).
+
+``blob { sphere { c, r, s texture { T } } ... }`` gives one component its own
+texture.  At a point of the surface, every component whose reach holds the
+point weighs in with |its field there| (s (1 - d^2 / R^2)^2, d measured in the
+component's own space, as ``tracer.shapes.blob.field`` sums them); the weights
+are normalised to add up to 1, those below adc_bailout are dropped (POV-Ray
+skips them after normalising), and each component shows its own texture or,
+without one, the blob's.  Each texture is lit completely and the lit colours
+are summed by weight, as for an ``average`` texture (``tracer/layers.py``).
+
+The blob's texture is the one it was given, else its nearest textured
+ancestor's, else the scene's default (POV-Ray copies a parent's texture into a
+child that has none before the render).  ``bake`` resolves that when a scene
+is prepared: it walks the object trees, gives each textured blob a
+``BlobTextures`` composite in its parent's space, and copies a blob that is
+placed under two different inheritances (a declared blob placed twice).
+"""
+from __future__ import annotations
+
+import copy
+
+import numpy as np
+
+from .csg import CSG
+from .instance import Instance
+from .shapes.blob import (APEX_CAP, BASE_CAP, C0, C1, C2, CENTRE, CYLINDER_COMPONENT, ELLIPSOID_COMPONENT,
+                          INVERSE, KIND, LENGTH, RADIUS2, SPHERE_COMPONENT, STRIDE, Blob)
+from .transform import IDENTITY, Transform
+
+
+class TexturedBlob(Blob):
+    """A blob some of whose components carry a texture (``component.texture``, in the blob's parent
+    space, like the blob's own; None: the blob's).  Transforms of the blob move them too."""
+
+    def __init__(self, components=(), threshold=1.0, sturm=False, **kw):
+        super().__init__(components, threshold, sturm, **kw)
+        self.given_texture = None       # the blob's own texture before ``bake`` (None: inherited)
+        self.baked = False
+
+    def transformed(self, t: Transform) -> "TexturedBlob":
+        super().transformed(t)
+        for part in self.components:
+            if getattr(part, "texture", None) is not None:
+                part.texture = part.texture.transformed(t)
+        return self
+
+
+def element_densities(numbers: np.ndarray, p: np.ndarray) -> np.ndarray:
+    """|field| (N, E) of each kernel element (rows of ``Blob.more_parameters``, (E, STRIDE)) at blob-space
+    points ``p`` (N, 3): nonzero only inside its reach (a sphere's open, the others' closed, a cylinder
+    between its end planes, a cap beyond its own), as blob.cpp's calculate_element_field."""
+    out = np.zeros((len(p), len(numbers)))
+    for e, row in enumerate(numbers):
+        kind = int(row[KIND])
+        if kind == SPHERE_COMPONENT:
+            q = p
+        else:
+            inv = row[INVERSE:INVERSE + 12].reshape(3, 4)
+            q = p @ inv[:, :3].T + inv[:, 3]
+        if kind in (SPHERE_COMPONENT, ELLIPSOID_COMPONENT):
+            q = q - row[CENTRE:CENTRE + 3]
+            d2 = np.einsum("ij,ij->i", q, q)
+            near = d2 < row[RADIUS2]
+        elif kind == CYLINDER_COMPONENT:
+            d2 = q[:, 0] ** 2 + q[:, 1] ** 2
+            near = (q[:, 2] >= 0.0) & (q[:, 2] <= row[LENGTH]) & (d2 <= row[RADIUS2])
+        else:
+            z = q[:, 2] - (row[LENGTH] if kind == APEX_CAP else 0.0)
+            d2 = q[:, 0] ** 2 + q[:, 1] ** 2 + z * z
+            side = z <= 0.0 if kind == BASE_CAP else z >= 0.0
+            near = side & (d2 <= row[RADIUS2])
+        value = d2 * (d2 * row[C0] + row[C1]) + row[C2]
+        out[:, e] = np.where(near, np.abs(value), 0.0)
+    return out
+
+
+class BlobTextures:
+    """The composite a textured blob's hits resolve to: one entry per distinct texture, weighted by
+    ``weights_at`` (the shares of the kernel elements showing it; a cylinder's caps show its texture).
+    ``textures``: each element's.  ``transform``: blob space -> the space of its points (the blob's
+    parent's)."""
+
+    def __init__(self, numbers, textures, transform: Transform, bailout: float, interior=None):
+        self.numbers = np.asarray(numbers, dtype=np.float64).reshape(-1, STRIDE)
+        distinct = {}
+        self.element_entry = np.array([distinct.setdefault(id(t), len(distinct)) for t in textures], np.int64)
+        self.entries = list({id(t): t for t in textures}.values())
+        self.transform = transform
+        self.bailout = float(bailout)
+        self.interior = interior
+
+    @property
+    def textures(self) -> list:
+        return self.entries
+
+    def copy(self) -> "BlobTextures":
+        out = copy.copy(self)
+        out.entries = [t.copy() for t in self.entries]
+        return out
+
+    def transformed(self, t: Transform) -> "BlobTextures":
+        out = copy.copy(self)
+        out.entries = [e.transformed(t) for e in self.entries]
+        out.transform = self.transform.then(t)
+        return out
+
+    def weights_at(self, p: np.ndarray) -> np.ndarray:
+        """Each entry's share (N, E) at points ``p`` (N, 3) of the blob's parent space."""
+        w = element_densities(self.numbers, self.transform.inverse_point(p))
+        total = w.sum(axis=1, keepdims=True)
+        w = np.divide(w, total, out=np.zeros_like(w), where=total > 0)
+        w = np.where(w < self.bailout, 0.0, w)
+        out = np.zeros((len(p), len(self.entries)))
+        for e, k in enumerate(self.element_entry):
+            out[:, k] += w[:, e]
+        return out
+
+    def point_for_entries(self, p, surface=None):
+        return self.weights_at(p), p
+
+    @property
+    def normal(self):
+        return next((t.normal for t in self.entries if t.normal is not None), None)
+
+    def plain(self):
+        return [p for t in self.entries for p in t.plain()]
+
+
+def bake(objects, default_texture, bailout: float) -> None:
+    """Give every ``TexturedBlob`` under ``objects`` its ``BlobTextures`` (see the module's text)."""
+    first_seen = {}         # id(node) -> (the inherited texture, the transform to its space) it was first met under
+    holding = {}            # id(node) -> whether its subtree holds a textured blob
+
+    def subtree(node):
+        if id(node) not in holding:
+            holding[id(node)] = isinstance(node, TexturedBlob) or any(subtree(c) for c in node.children())
+        return holding[id(node)]
+
+    def resolve(blob, inherited, up):
+        base = blob.given_texture
+        if base is None:
+            base = (default_texture if inherited is None else inherited).transformed(up.inverted())
+        textures = []
+        for kind, part in blob._elements:
+            own = getattr(part, "texture", None)
+            textures.append(base if own is None else own)
+        numbers = np.asarray(blob.more_parameters(), dtype=np.float64)
+        blob.texture = BlobTextures(numbers, textures, blob.transform, bailout, getattr(base, "interior", None))
+
+    inheriting = {}         # id(node) -> whether its subtree holds a textured blob without a texture of its own
+
+    def inherits(node) -> bool:
+        if id(node) not in inheriting:
+            own = isinstance(node, TexturedBlob) and (node.given_texture if node.baked else node.texture) is None
+            inheriting[id(node)] = own or any(
+                inherits(child) for child in node.children())
+        return inheriting[id(node)]
+
+    def placed(node, inherited, up):
+        """``node`` itself, or its copy when a subtree whose textured blobs inherit their texture is met
+        again under another inheritance (a declared object placed twice); its blobs resolved."""
+        if isinstance(node, TexturedBlob) and not node.baked:
+            node.given_texture, node.baked = node.texture, True
+        if inherits(node):
+            key = (id(inherited), up.matrix.tobytes())
+            if first_seen.setdefault(id(node), key) != key:
+                node = copy.deepcopy(node)
+                first_seen[id(node)] = key
+        if isinstance(node, TexturedBlob):
+            resolve(node, inherited, up)
+        return node
+
+    def walk(node, inherited, up):
+        if not subtree(node):
+            return
+        if node.texture is not None and not isinstance(node, TexturedBlob):
+            inherited, inner = node.texture, node.transform
+        else:
+            inner = node.transform.then(up)
+        if isinstance(node, Instance):
+            node.target = placed(node.target, inherited, inner)
+        elif isinstance(node, CSG):
+            items = [placed(item, inherited, inner) for item in node.items]
+            if any(a is not b for a, b in zip(items, node.items)):
+                node.items, node._bvh = items, None      # (its hierarchy was built over the old items)
+        for child in node.children():
+            walk(child, inherited, inner)
+
+    for k, obj in enumerate(objects):
+        objects[k] = placed(obj, None, IDENTITY)
+        walk(objects[k], None, IDENTITY)
