@@ -98,8 +98,8 @@ def test_palette_files_are_their_indices_times_256():
 
 
 @pytest.mark.parametrize("source, message", [
-    ('gif "x.gif"', "from a gif image is not supported yet"),
-    ('"x.gif"', "from a gif image is not supported yet"),
+    ('gif "x.gif"', "File is not in GIF format"),         # (a pgm renamed: POV-Ray's reader's words)
+    ('"x.gif"', "File is not in GIF format"),
     ('iff "x.iff"', "an iff image cannot make a height_field"),
     ('sys "x.png"', "'sys' image is not supported"),
 ])

@@ -18,8 +18,12 @@ own way (16-bit values, image row 0 first):
   cast to 16 bits as C does (through a 32-bit integer, so values wrap); it decodes
   an RGBE mantissa m as m + 1/2.
 
-gif (POV-Ray's decoder reads the files made here differently), pot, iff (POV-Ray
-refuses it for a height field), sys and palette TIFFs are refused by name.
+* **gif**: the palette index * 256, the indices as POV-Ray's own GIF reader finds
+  them (``tracer/gif_indices.py``);
+* **pot** (Fractint's continuous potential: a GIF twice as wide): the 16-bit
+  value the two halves' indices make, read as a 16-bit grey value.
+
+iff (POV-Ray refuses it for a height field), sys and palette TIFFs are refused by name.
 
 OpenImageIO expands palettes into colours; the palette is read from the
 file's header and each colour is mapped back to its first index.
@@ -30,16 +34,16 @@ import struct
 
 import numpy as np
 
+from .gif_indices import gif_indices, pot_values
+
 # the extensions that imply a file type (POV-Ray's InferFileTypeFromExt)
 EXTENSIONS = {".tga": "tga", ".png": "png", ".pgm": "pgm", ".ppm": "ppm", ".pnm": "ppm",
               ".jpg": "jpeg", ".jpeg": "jpeg", ".tif": "tiff", ".tiff": "tiff", ".bmp": "bmp", ".exr": "exr",
-              ".hdr": "hdr"}
+              ".hdr": "hdr", ".gif": "gif"}
 # the types POV-Ray knows but does not read for a height field, or povc does not
 REFUSED = {"iff": "an iff image cannot make a height_field (POV-Ray: 'File type not supported here')",
            "sys": "a height_field from a 'sys' image is not supported (name the file type)",
-           "pot": "a height_field from a pot image is not supported yet",
-           "gif": "a height_field from a gif image is not supported yet (povc cannot yet reproduce how POV-Ray "
-                  "decodes GIF files)"}
+           }
 
 
 def float32(x):
@@ -163,11 +167,16 @@ def file_type(path, keyword=None):
             raise ValueError(REFUSED[keyword])
         return keyword
     suffix = "." + str(path).rsplit(".", 1)[-1].lower() if "." in str(path) else ""
-    if suffix in (".iff", ".gif"):
+    if suffix == ".iff":
         raise ValueError(REFUSED[suffix[1:]])
     if suffix not in EXTENSIONS:
         raise ValueError(f"could not determine a height field image type from the extension of {str(path)!r}")
     return EXTENSIONS[suffix]
+
+
+def grey16_heights(values):
+    """The heights of 16-bit grey values: POV-Ray's grey in [0, 1] (a 32-bit float) * 65535."""
+    return hf_value(float32(values) / np.float32(65535) * np.float32(65535))
 
 
 def heights_of_rgb16(rgb16):
@@ -182,6 +191,10 @@ def heights_from_image(path, keyword=None):
     kind = file_type(path, keyword)
     with open(path, "rb") as f:
         data = f.read()
+    if kind == "gif":
+        return gif_indices(data).astype(np.int64) * 256
+    if kind == "pot":
+        return grey16_heights(pot_values(data))
     pixels, fmt, spec = _read(path)
     palette = None
     if kind == "png" and data[:8] == b"\x89PNG\r\n\x1a\n":
@@ -222,7 +235,7 @@ def heights_from_image(path, keyword=None):
     if fmt in ("uint16", "int16"):
         v = pixels.astype(np.int64)
         if grey:
-            return hf_value(float32(v[:, :, 0]) / np.float32(65535) * np.float32(65535))
+            return grey16_heights(v[:, :, 0])
         return heights_of_rgb16(v[:, :, :3])
     raise ValueError(f"a {fmt} image cannot make a height_field in povc")
 

@@ -49,6 +49,8 @@ class HeightFieldRules:
     def hf_type(self, c):
         return str(c[0])
 
+    hf_pot = hf_type
+
     def hf_image(self, c):
         keyword = str(c[0]) if len(c) > 1 else None
         if keyword in REFUSED:
