@@ -40,11 +40,3 @@ def test_textures_inc_loads_and_its_plain_textures_work():
     assert scene.objects[0].texture.pigment.pattern == "marble"
 
 
-@pytest.mark.parametrize("text", [
-    "intersection { julia_fractal { <0.3, 0.2, 0, 0> } box { -1, 1 } }",
-    "sphere { 0, 1 clipped_by { julia_fractal { <0.3, 0.2, 0, 0> } } }",
-])
-def test_open_solids_in_csg_are_refused_not_rendered_wrong(text):
-    """julia_fractal and height_field know only their first crossing: CSG with them is refused."""
-    with pytest.raises(SceneError, match="not supported yet"):
-        parse_text("#version 3.7;\n" + text, "t.pov")

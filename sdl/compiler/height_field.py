@@ -43,7 +43,7 @@ class HeightFieldRules:
         except ValueError as e:
             self.fail(1, str(e))
         for i, mod in mods:
-            self.apply_mods(node, [mod], i)
+            node = self.apply_mods(node, [mod], i)
         return node
 
     def hf_type(self, c):
@@ -105,7 +105,7 @@ class HeightFieldRules:
         except ValueError as e:
             self.fail(0, str(e))
         for i, mod in mods:
-            self.apply_mods(node, [mod], i)
+            node = self.apply_mods(node, [mod], i)
         return node
 
     def julia_quaternion(self, c):

@@ -9,6 +9,7 @@ from lark import Token
 
 from tracer import Node, Texture, Transform
 from tracer.clip import Bounded, Clipped, clipped
+from tracer.point_csg import with_point_clips
 from tracer.instance import Instance
 from tracer.node import walk
 from tracer.scene import Interior
@@ -217,7 +218,7 @@ class ModifierRules:
                 for obj in mod.objects:
                     self._refuse_open_solids(obj, i, "used in clipped_by")
                 # later modifiers (transforms, textures) act on the clipped whole
-                node = clipped(node, mod.objects, origin=node.origin)
+                node = with_point_clips(clipped(node, mod.objects, origin=node.origin))
             elif isinstance(mod, BoundBy):
                 self._refuse_ovus(node, i, "bounded by another object")
                 for obj in mod.objects:

@@ -18,10 +18,9 @@ from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe
 from tracer.polysolve import MAX_ORDER
 from tracer.visibility import subtree_hidden_bits
 from tracer.blob_textures import TexturedBlob
+from tracer.point_csg import POINT_TESTED_CSG, needs_point_tests
 from tracer.shapes import polynomial
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
-from tracer.shapes.height_field import HeightField
-from tracer.shapes.julia import JuliaFractal
 
 from .. import values
 from ..errors import SceneError
@@ -377,13 +376,15 @@ class ObjectRules:
                     self.fail(k, f"no_image or no_reflection on a member of {kind} is not supported yet "
                                  "(on the whole object it is)")
         children = [child for _, child in members] + [l.looks_like for l in lights if l.looks_like is not None]
-        node = _CSG[kind](children, origin=self.origin(c[0]))
+        make = _CSG[kind]
+        if kind in POINT_TESTED_CSG and any(needs_point_tests(child) for child in children):
+            make = POINT_TESTED_CSG[kind]       # height fields, julia fractals: POV-Ray's inside tests
+        node = make(children, origin=self.origin(c[0]))
         node.carried_lights = tuple(light.light for light in lights)
         return self.apply_mods(node, c[i:], i)
 
     def _refuse_open_solids(self, node, i, where):
-        """Height fields and julia fractals report only their first crossing: not yet CSG-able.
-        Nor are open prisms and sors, and lathes of an open profile: their solid reaches beyond their surface (povc's CSG reads a solid's
+        """Open prisms and sors, and lathes of an open profile: their solid reaches beyond their surface (povc's CSG reads a solid's
         inside from its crossings)."""
         stack = [node]
         while stack:
@@ -396,10 +397,6 @@ class ObjectRules:
                                  f"CSG needs a closed profile)")
             if isinstance(n, Ovus):         # as _refuse_ovus, in this one walk (not one per node)
                 self._refuse_ovus(n, i, where)
-            if isinstance(n, (HeightField, JuliaFractal)):
-                name = "height_field" if isinstance(n, HeightField) else "julia_fractal"
-                self.fail(i, f"{name} {where} is not supported yet (povc finds only its first "
-                             f"crossing, not its inside)")
             stack.extend(n.children())
 
     def _refuse_ovus(self, node, i, where):

@@ -1,0 +1,254 @@
+"""CSG and clipping with height fields and julia fractals: POV-Ray's point-inside tests.
+
+povc's CSG reads a solid's inside off its crossings along the ray (an odd
+number before t: inside).  A height field and a julia fractal report only
+their first crossings, as POV-Ray's do (a height field the crossings in the
+first cell holding one, a julia fractal where its march first changes
+state), so their inside cannot be read that way.  POV-Ray never reads it
+that way: its intersection keeps a member's crossing where the point is
+inside every other member (``Inside``), a difference where it is inside the
+first and in none of the rest, a merge where it is in no other member, and
+clipped_by keeps the crossings inside every clipping solid.  The nodes here
+do the same, asking the members that hold a height field or a julia fractal
+by a point test (``inside``: the height field's triangle under the point,
+the fractal's iteration) and the others by their crossings along the ray, as
+before.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .clip import Bounded, Clipped, inside_at
+from .csg import CSG, Difference, Intersection, Merge, Union
+from .instance import Instance
+from .intervals import Intervals
+from .patterns.object_pattern import inside as inside_by_crossings
+from .shapes.height_field import HeightField
+from .shapes.julia import JuliaFractal
+
+POINT_TESTED = (HeightField, JuliaFractal)
+
+
+def needs_point_tests(node) -> bool:
+    """Whether ``node``'s subtree holds a shape whose inside only a point test tells."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, POINT_TESTED):
+            return True
+        stack.extend(n.children())
+    return False
+
+
+def height_field_inside(hf: HeightField, q: np.ndarray) -> np.ndarray:
+    """POV-Ray's HField::Inside at object-space points ``q`` (N, 3): below the triangle of the cell
+    under the point (heights raised to the water level), or below the water; outside beyond the grid."""
+    g = q * hf.scale                                   # grid units: x, raw height, z
+    x, y, z = g[:, 0], g[:, 1], g[:, 2]
+    water = hf.ymin
+    within = (x >= 0.0) & (x < hf.nx - 1.0) & (z >= 0.0) & (z < hf.nz - 1.0) & (y < hf.ymax)
+    px = np.clip(np.floor(np.where(within, x, 0.0)), 0, hf.nx - 2).astype(np.int64)
+    pz = np.clip(np.floor(np.where(within, z, 0.0)), 0, hf.nz - 2).astype(np.int64)
+    lower = (x - px) + (z - pz) < 1.0
+    # the lower triangle from corner (px, pz), the upper one from (px + 1, pz + 1), as POV-Ray's ceil
+    cx = np.where(lower, px, np.clip(np.ceil(x), 0, hf.nx - 1).astype(np.int64))
+    cz = np.where(lower, pz, np.clip(np.ceil(z), 0, hf.nz - 1).astype(np.int64))
+    step = np.where(lower, 1, -1)
+    height = lambda xi, zi: np.maximum(hf.h[np.clip(zi, 0, hf.nz - 1), np.clip(xi, 0, hf.nx - 1)], water)
+    y1, y2, y3 = height(cx, cz), height(cx + step, cz), height(cx, cz + step)
+    nx, nz = (y1 - y2) * step, (y1 - y3) * step
+    below = x * nx + y + z * nz < cx * nx + y1 + cz * nz
+    return np.where(within, (y < water) | below, False)
+
+
+def inside(node, p: np.ndarray) -> np.ndarray:
+    """Whether points ``p`` (N, 3) of ``node``'s parent space are inside it, as POV-Ray's Inside."""
+    if not needs_point_tests(node):
+        return inside_by_crossings(node, p)
+    q = p if node.transform.is_identity else node.transform.inverse_point(p)
+    if isinstance(node, HeightField):
+        result = height_field_inside(node, q)
+    elif isinstance(node, JuliaFractal):
+        result = node._iterate(q, np.zeros((len(q), 4, node.iterations + 1)))[0]
+    elif isinstance(node, Instance):
+        result = inside(node.target, q)
+    elif isinstance(node, Clipped):
+        result = inside(node.target, q)
+        for clip in node.clips:
+            result &= inside(clip, q)
+    elif isinstance(node, CSG) and node.items:
+        each = [inside(item, q) for item in node.items]
+        if isinstance(node, (Union, Merge)):
+            result = np.logical_or.reduce(each)
+        elif isinstance(node, Difference):
+            result = each[0] & ~np.logical_or.reduce([np.zeros(len(q), bool)] + each[1:])
+        else:
+            result = np.logical_and.reduce(each)
+    else:
+        raise ValueError(f"povc cannot test whether a point is inside a {node.name} holding a height field "
+                         "or julia fractal")
+    return result ^ bool(node.inverse)
+
+
+def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
+    """Whether the points at ``t`` (N, B) along the rays are inside ``node`` (``iv``: its crossings)."""
+    if not needs_point_tests(node):
+        return inside_at(iv, t)
+    finite = np.isfinite(t)
+    p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
+    return inside(node, p.reshape(-1, 3)).reshape(t.shape) & finite
+
+
+def _starts_inside(node, iv: Intervals, o) -> np.ndarray:
+    return inside(node, o) if needs_point_tests(node) else iv.inside_at_start
+
+
+RESTARTS = 48             # how many times a search is taken up again past its last crossing
+MOST_CROSSINGS = 32      # the crossings kept of a julia fractal in CSG
+
+
+def successive(node, o, d, keep, all_of_them=False):
+    """``node``'s crossings (N, K) along the rays, its search taken up again past the last crossing
+    found: until ``keep(rows, t)`` accepts one of a round (POV-Ray's clipped height field or julia
+    fractal: the first crossing inside the clip), or, ``all_of_them``, until no more are found (a
+    julia fractal in CSG reports every crossing).  Returns (t, normal, texture, ppoint, leaf,
+    inside at start) as Intervals."""
+    first = node.intervals(o, d)
+    n = len(o)
+    found = [[] for _ in range(n)]          # per ray: (t, normal, texture, ppoint, leaf)
+    rows = np.arange(n)
+    shift = np.zeros(n)
+    iv = first
+    for _ in range(RESTARTS):
+        t = iv.t + shift[:, None]
+        finite = np.isfinite(iv.t) & (iv.t > 1e-9 * np.maximum(1.0, np.abs(shift))[:, None])
+        accepted = finite & keep(rows, t)
+        for r, k in zip(*np.nonzero(accepted)):
+            found[rows[r]].append((t[r, k], iv.normal[r, k], iv.texture[r, k], iv.ppoint[r, k], iv.leaf[r, k]))
+        more = finite.any(axis=1)
+        if not all_of_them:
+            more &= ~accepted.any(axis=1)
+        else:
+            more &= np.array([len(found[r]) < MOST_CROSSINGS for r in rows], bool)
+        if not more.any():
+            break
+        last = np.max(np.where(finite, t, -np.inf), axis=1)
+        rows, shift = rows[more], last[more]
+        iv = node.intervals(o[rows] + shift[:, None] * d[rows], d[rows])
+    width = max(1, max(len(f) for f in found))
+    out = Intervals(np.full((n, width), np.inf), first.inside_at_start, np.zeros((n, width, 3)),
+                    np.full((n, width), -1, np.int32), np.zeros((n, width, 3)), np.full((n, width), -1, np.int32))
+    for r, crossings in enumerate(found):
+        for k, (t, normal, texture, ppoint, leaf) in enumerate(sorted(crossings, key=lambda c: c[0])):
+            out.t[r, k], out.normal[r, k], out.texture[r, k], out.ppoint[r, k], out.leaf[r, k] = (
+                t, normal, texture, ppoint, leaf)
+    return out
+
+
+def member_intervals(item, o, d) -> Intervals:
+    """A CSG member's crossings as POV-Ray's CSG gets them: a julia fractal's every crossing (it
+    marches on in CSG), anything else's own (a height field's: its first cell's)."""
+    if isinstance(item, JuliaFractal):
+        return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+    return item.intervals(o, d)
+
+
+class PointTested:
+    """The crossings of a CSG node kept by POV-Ray's rule for its operation (see the module's text)."""
+
+    def local_intervals(self, o, d) -> Intervals:
+        items = self.items
+        if not items:
+            return Intervals.empty(len(o))
+        parts = [member_intervals(item, o, d) for item in items]
+        kept = []
+        for i, iv in enumerate(parts):
+            keep = np.isfinite(iv.t)
+            for j, other in enumerate(items):
+                if j == i or not keep.any():
+                    continue
+                within = _membership(other, parts[j], o, d, iv.t)
+                keep &= within if self._must_be_inside(i, j) else ~within
+            kept.append((iv, keep))
+        t = np.concatenate([np.where(keep, iv.t, np.inf) for iv, keep in kept], axis=1)
+        order = np.argsort(t, axis=1, kind="stable")
+        pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
+        joined = lambda name: np.concatenate([getattr(iv, name) for iv, _ in kept], axis=1)
+        starts = [_starts_inside(item, iv, o) for item, iv in zip(items, parts)]
+        return Intervals(pick(t), self._combine(starts), pick(joined("normal")), pick(joined("texture")),
+                         pick(joined("ppoint")), pick(joined("leaf")))
+
+    def _must_be_inside(self, i, j) -> bool:
+        raise NotImplementedError
+
+    def _combine(self, starts):
+        raise NotImplementedError
+
+
+class PointTestedIntersection(PointTested, Intersection):
+    def _must_be_inside(self, i, j):
+        return True
+
+    def _combine(self, starts):
+        return np.logical_and.reduce(starts)
+
+
+class PointTestedDifference(PointTested, Difference):
+    def _must_be_inside(self, i, j):
+        return j == 0           # inside the first member, in none of the others
+
+    def _combine(self, starts):
+        return starts[0] & ~np.logical_or.reduce([np.zeros_like(starts[0])] + starts[1:])
+
+
+class PointTestedMerge(PointTested, Merge):
+    def _must_be_inside(self, i, j):
+        return False
+
+    def _combine(self, starts):
+        return np.logical_or.reduce(starts)
+
+
+POINT_TESTED_CSG = {"intersection": PointTestedIntersection, "difference": PointTestedDifference,
+                    "merge": PointTestedMerge}
+
+
+class PointTestedClipped(Clipped):
+    """``clipped_by`` of a height field or julia fractal (its search goes on until it finds a crossing
+    inside every clip, as POV-Ray's do), or by solids holding one (their inside by point tests)."""
+
+    def local_intervals(self, o, d) -> Intervals:
+        clips = [(clip, None if needs_point_tests(clip) else clip.intervals(o, d)) for clip in self.clips]
+
+        def inside_clips(rows, t):
+            keep = np.ones(t.shape, bool)
+            for clip, iv in clips:
+                keep &= _membership(clip, None if iv is None else iv.take(rows), o[rows], d[rows], t)
+            return keep
+
+        if isinstance(self.target, POINT_TESTED):
+            return successive(self.target, o, d, inside_clips)
+        iv = self.target.intervals(o, d)
+        keep = np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t)
+        iv.t = np.where(keep, iv.t, np.inf)
+        order = np.argsort(iv.t, axis=1, kind="stable")
+        pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
+        return Intervals(pick(iv.t), iv.inside_at_start, pick(iv.normal), pick(iv.texture),
+                         pick(iv.ppoint), pick(iv.leaf))
+
+
+def with_point_clips(node):
+    """``node`` (what ``clip.clipped`` made: a Clipped, or a bounded object or union of them) with each
+    Clipped whose clips need point tests made a PointTestedClipped (its transform, textures, flags kept)."""
+    if type(node) is Clipped and (isinstance(node.target, POINT_TESTED) or any(needs_point_tests(c) for c in node.clips)):
+        upgraded = PointTestedClipped.__new__(PointTestedClipped)
+        upgraded.__dict__.update(node.__dict__)
+        return upgraded
+    if type(node) is Bounded:
+        node.target = with_point_clips(node.target)
+    elif type(node) is Union:
+        items = [with_point_clips(item) for item in node.items]
+        if any(a is not b for a, b in zip(items, node.items)):
+            node.items = items
+            node.forget_layout()
+    return node
