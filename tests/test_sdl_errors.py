@@ -13,8 +13,8 @@ CASES = [
     ("\n  parametric { 1 }", "t.pov:2:3: 'parametric' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 normal { ripples frobnicate } }", "t.pov:1:32: unknown identifier 'frobnicate'"),
     ("sphere { 0, 1 normal { ripples size 2 } }", "t.pov:1:37: 'size' is a modifier of facets only, not of ripples"),
-    ("sphere { 0, 1 double_illuminate }",
-     "t.pov:1:15: 'double_illuminate' is a POV-Ray keyword povc does not support yet"),
+    ("sphere { 0, 1 cutaway_textures }",
+     "t.pov:1:15: 'cutaway_textures' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 } }", "t.pov:1:17: expected an object, camera, light_source or other statement but found '}'"),
     ("#declare X = 1 / 0;", "t.pov:1:14: division by zero"),
     # (a matrix of zero columns: POV-Ray warns and makes them 1, tests/test_degenerate.py)

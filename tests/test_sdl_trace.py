@@ -181,8 +181,8 @@ def test_inside_of_solids():
     ("#declare T = union { sphere { 0, 1 } triangle { 0, x, y } }\n#if (inside(T, 0)) #end",
      "t.pov:2:13: inside() needs a solid object: a triangle, or a mesh without inside_vector, has no inside"),
     ("#declare P = trace(sphere { 0, 1 }, 0, y);", "t.pov:1:20: expected an expression but found 'sphere'"),
-    ("sphere { 0, 1 double_illuminate pigment { rgb 1 } }",
-     "t.pov:1:15: 'double_illuminate' is a POV-Ray keyword povc does not support yet"),
+    ("sphere { 0, 1 cutaway_textures pigment { rgb 1 } }",
+     "t.pov:1:15: 'cutaway_textures' is a POV-Ray keyword povc does not support yet"),
 ])
 def test_bad_queries_are_errors_at_their_place(src, expected):
     with pytest.raises(SceneError) as e:

@@ -12,9 +12,8 @@ are summed by weight, as for an ``average`` texture (``tracer/layers.py``).
 The blob's texture is the one it was given, else its nearest textured
 ancestor's, else the scene's default (POV-Ray copies a parent's texture into a
 child that has none before the render).  ``bake`` resolves that when a scene
-is prepared: it walks the object trees, gives each textured blob a
-``BlobTextures`` composite in its parent's space, and copies a blob that is
-placed under two different inheritances (a declared blob placed twice).
+is prepared (``tracer/inherited_textures.py``) and gives each textured blob a
+``BlobTextures`` composite in its parent's space.
 """
 from __future__ import annotations
 
@@ -22,11 +21,10 @@ import copy
 
 import numpy as np
 
-from .csg import CSG
-from .instance import Instance
+from .inherited_textures import resolve_inherited
 from .shapes.blob import (APEX_CAP, BASE_CAP, C0, C1, C2, CENTRE, CYLINDER_COMPONENT, ELLIPSOID_COMPONENT,
                           INVERSE, KIND, LENGTH, RADIUS2, SPHERE_COMPONENT, STRIDE, Blob)
-from .transform import IDENTITY, Transform
+from .transform import Transform
 
 
 class TexturedBlob(Blob):
@@ -35,8 +33,6 @@ class TexturedBlob(Blob):
 
     def __init__(self, components=(), threshold=1.0, sturm=False, **kw):
         super().__init__(components, threshold, sturm, **kw)
-        self.given_texture = None       # the blob's own texture before ``bake`` (None: inherited)
-        self.baked = False
 
     def transformed(self, t: Transform) -> "TexturedBlob":
         super().transformed(t)
@@ -129,64 +125,10 @@ class BlobTextures:
 
 def bake(objects, default_texture, bailout: float) -> None:
     """Give every ``TexturedBlob`` under ``objects`` its ``BlobTextures`` (see the module's text)."""
-    first_seen = {}         # id(node) -> (the inherited texture, the transform to its space) it was first met under
-    holding = {}            # id(node) -> whether its subtree holds a textured blob
 
-    def subtree(node):
-        if id(node) not in holding:
-            holding[id(node)] = isinstance(node, TexturedBlob) or any(subtree(c) for c in node.children())
-        return holding[id(node)]
-
-    def resolve(blob, inherited, up):
-        base = blob.given_texture
-        if base is None:
-            base = (default_texture if inherited is None else inherited).transformed(up.inverted())
-        textures = []
-        for kind, part in blob._elements:
-            own = getattr(part, "texture", None)
-            textures.append(base if own is None else own)
+    def resolve(blob, base):
+        textures = [base if getattr(part, "texture", None) is None else part.texture for _, part in blob._elements]
         numbers = np.asarray(blob.more_parameters(), dtype=np.float64)
         blob.texture = BlobTextures(numbers, textures, blob.transform, bailout, getattr(base, "interior", None))
 
-    inheriting = {}         # id(node) -> whether its subtree holds a textured blob without a texture of its own
-
-    def inherits(node) -> bool:
-        if id(node) not in inheriting:
-            own = isinstance(node, TexturedBlob) and (node.given_texture if node.baked else node.texture) is None
-            inheriting[id(node)] = own or any(
-                inherits(child) for child in node.children())
-        return inheriting[id(node)]
-
-    def placed(node, inherited, up):
-        """``node`` itself, or its copy when a subtree whose textured blobs inherit their texture is met
-        again under another inheritance (a declared object placed twice); its blobs resolved."""
-        if isinstance(node, TexturedBlob) and not node.baked:
-            node.given_texture, node.baked = node.texture, True
-        if inherits(node):
-            key = (id(inherited), up.matrix.tobytes())
-            if first_seen.setdefault(id(node), key) != key:
-                node = copy.deepcopy(node)
-                first_seen[id(node)] = key
-        if isinstance(node, TexturedBlob):
-            resolve(node, inherited, up)
-        return node
-
-    def walk(node, inherited, up):
-        if not subtree(node):
-            return
-        if node.texture is not None and not isinstance(node, TexturedBlob):
-            inherited, inner = node.texture, node.transform
-        else:
-            inner = node.transform.then(up)
-        if isinstance(node, Instance):
-            node.target = placed(node.target, inherited, inner)
-        elif isinstance(node, CSG):
-            items = [placed(item, inherited, inner) for item in node.items]
-            if any(a is not b for a, b in zip(items, node.items)):
-                node.items, node._bvh = items, None      # (its hierarchy was built over the old items)
-        for child in node.children():
-            walk(child, inherited, inner)
-
-    for k, obj in enumerate(objects):
-        objects[k] = placed(obj, None, IDENTITY)
-        walk(objects[k], None, IDENTITY)
+    resolve_inherited(objects, default_texture, lambda node, flagged: isinstance(node, TexturedBlob), resolve)

@@ -13,6 +13,7 @@ import numpy as np
 
 from . import camera_samples
 from .backside import back_finish
+from .double_illuminate import diffuse_only
 from . import compiled
 from . import lighting as L
 from . import fog
@@ -654,11 +655,12 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
     return out
 
 
-def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist, shines):
+def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist, shines, both=False):
     """``_light_reaching`` for every light at once, when all are plain point lights and every
     blocker is opaque (``l``, ``dist``: the directions to them and distances, L x N; ``shines``:
-    which lights may light each hit, L x N): (directions (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
-    lit = (np.einsum("ij,lij->li", n, l) >= L.HORIZON) & shines
+    which lights may light each hit, L x N; ``both``: the hits lit from both sides, N, double_illuminate's):
+    (directions (L, N, 3), light arriving (L, N, 3), lit (L, N))."""
+    lit = ((np.einsum("ij,lij->li", n, l) >= L.HORIZON) | both) & shines
     casting = lit & ps.light_casts_shadows[:, None] & (dist > 2.0 * ps.shadow_tolerance)
     k, rows = np.nonzero(casting)
     if len(rows):
@@ -671,13 +673,14 @@ def _plain_lights_reaching(ps: PreparedScene, p, n, l, dist, shines):
 
 
 def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuation, media_in=None, solid=None,
-                    collects=None, shines=True):
+                    collects=None, shines=True, both=False):
     """(unit directions to ``light`` (the scene's light k), the light arriving (N, 3), where it
     arrives at all), given the directions ``l`` to it, the distances and its attenuation
     (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
     (``shadow_filter``), None without photons; ``shines`` (N,): whether the light may light each
-    hit at all (a light group's), so that no shadow ray is traced for the others."""
-    lit = (L.dot(n, l) >= L.HORIZON) & shines
+    hit at all (a light group's), so that no shadow ray is traced for the others; ``both`` (N,): the hits
+    lit from either side (double_illuminate's)."""
+    lit = ((L.dot(n, l) >= L.HORIZON) | both) & shines
     reach = np.broadcast_to(light.color, (len(p), 3))
     if not light.plain:
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
@@ -730,7 +733,20 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
         return color
     _add_lights(ps, p, n, d, tex, body, pigment, tb.finish[tex], (diffuse, brilliance, phong, phong_size, specular,
                 roughness), medium, media_in, solid, color)
-    back = np.nonzero(tb.diffuse_back[tex])[0]
+    part = lambda a, rows: None if a is None else a[rows]
+    two = np.nonzero(ps.both_sides[tex])[0] if ps.both_sides is not None else ()
+    if len(two):
+        # double_illuminate: the lights behind (lit above for their highlights) add their diffuse light by
+        # |cos|, lit with the normal turned and nothing else (tracer/double_illuminate.py)
+        none, seen = np.zeros(len(two)), np.zeros((len(two), 3))
+        _add_lights(ps, p[two], -n[two], d[two], tex[two], np.ascontiguousarray(body[two]), pigment[two],
+                    diffuse_only(tb, tex[two]), (diffuse[two], brilliance[two], none, phong_size[two], none,
+                    roughness[two]), part(medium, two), part(media_in, two), part(solid, two), seen, both=False)
+        color[two] += seen
+    backside = tb.diffuse_back[tex] != 0
+    if ps.both_sides is not None:
+        backside &= ~ps.both_sides[tex]         # double_illuminate lights them already (POV-Ray's rule)
+    back = np.nonzero(backside)[0]
     if len(back):
         # backside illumination: the lights behind the surface, with the normal turned (tracer/backside.py)
         back_diffuse, rows = back_finish(tb, tex[back])
@@ -744,20 +760,24 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     return color
 
 
-def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, medium, media_in, solid, color):
+def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, medium, media_in, solid, color,
+                both=None):
     """Add to ``color`` (N, 3) the light sources' light diffused and reflected by hits at ``p`` with unit
     normals ``n`` (the lights the normals face, unshadowed), with ``finish`` rows and ``terms`` (diffuse,
-    brilliance, phong, phong_size, specular, roughness per hit)."""
+    brilliance, phong, phong_size, specular, roughness per hit); ``both`` (N,): the hits the lights behind
+    them light too (double_illuminate's; None: as the prepared scene says)."""
     tb = ps.table
     towards, dist, attenuation = L.lights_toward(ps.light_positions, ps.light_spec, p)
     # light_group: the lights that shine on each texture (all of them without groups)
     shines = np.ones((len(ps.lights), len(p)), bool) if ps.light_mask is None else ps.light_mask[tex].T
+    if both is None:
+        both = False if ps.both_sides is None else ps.both_sides[tex]
     if ps.plain_opaque_lights:
-        l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist, shines)
+        l, reach, lit = _plain_lights_reaching(ps, p, n, towards, dist, shines, both)
     else:
         l, reach, lit = (np.stack(x) for x in zip(*(
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
-                            None if ps.photon_shadows is None else ps.photon_collect[tex], shines[k])
+                            None if ps.photon_shadows is None else ps.photon_collect[tex], shines[k], both)
             for k, light in enumerate(ps.lights))))
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()

@@ -71,6 +71,7 @@ def supports(ps) -> bool:
             and not ps.any_media and not fog_on_lights and ps.settings.photons is None
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)
+            and ps.both_sides is None          # double_illuminate's lights from behind: numpy's
             # projected_through's test of each light ray against its object: numpy's (lighting.through_projector)
             and all(light.projected_through is None for light in ps.lights))
 

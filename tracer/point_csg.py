@@ -226,7 +226,7 @@ class PointTestedClipped(Clipped):
                 keep &= _membership(clip, None if iv is None else iv.take(rows), o[rows], d[rows], t)
             return keep
 
-        if isinstance(self.target, POINT_TESTED):
+        if needs_point_tests(self.target):
             return successive(self.target, o, d, inside_clips)
         iv = self.target.intervals(o, d)
         keep = np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t)
@@ -240,7 +240,7 @@ class PointTestedClipped(Clipped):
 def with_point_clips(node):
     """``node`` (what ``clip.clipped`` made: a Clipped, or a bounded object or union of them) with each
     Clipped whose clips need point tests made a PointTestedClipped (its transform, textures, flags kept)."""
-    if type(node) is Clipped and (isinstance(node.target, POINT_TESTED) or any(needs_point_tests(c) for c in node.clips)):
+    if type(node) is Clipped and any(needs_point_tests(c) for c in [node.target] + node.clips):
         upgraded = PointTestedClipped.__new__(PointTestedClipped)
         upgraded.__dict__.update(node.__dict__)
         return upgraded

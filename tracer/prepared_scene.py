@@ -24,6 +24,7 @@ from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
 from .blob_textures import bake as bake_blob_textures
+from .double_illuminate import give_own_textures, lit_both_sides
 from .unshare import unshare_normal_placements
 from .patterns import ripples
 from .radiosity.gather import Radiosity
@@ -124,6 +125,7 @@ class PreparedScene:
         self.scene = scene
         unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
         bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
+        give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
@@ -164,6 +166,7 @@ class PreparedScene:
         for outer, inner in inside.items():
             self.inside_texture[outer] = inner
         self.any_interior_texture = bool(inside)
+        self.both_sides = lit_both_sides(nodes, len(textures), self.composites, self.inside_texture)
         self.root = Union(scene.objects)
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes
         noise.settings.generator = int(scene.settings.noise_generator)

@@ -132,7 +132,7 @@ class ModifierRules:
         if str(c[0]) in ("hollow", "sturm"):
             # hollow [on|off], sturm [on|off]: the value travels with the flag
             flag.on = True if len(c) < 2 or c[1] is None else values.truth(c[1])
-        elif str(c[0]) in ("no_image", "no_reflection", "no_radiosity"):
+        elif str(c[0]) in ("no_image", "no_reflection", "no_radiosity", "double_illuminate"):
             # POV-Ray: set when the optional value is above 0
             flag.on = True if len(c) < 2 or c[1] is None else self.num(c, 1, f"a float after {c[0]}") > 0.0
         return flag
@@ -263,6 +263,9 @@ class ModifierRules:
                 # (the message predates isosurface, prism and sor; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
+        elif flag == "double_illuminate":
+            # lit from both sides, the whole CSG tree below (tracer/double_illuminate.py)
+            node.double_illuminate = getattr(flag, "on", True)
         elif flag == "hollow":
             # fog reaches inside hollow objects only (and tracer/solids.py hands the
             # flag down to CSG members that do not set their own, as POV-Ray does)
