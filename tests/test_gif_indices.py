@@ -1,21 +1,25 @@
-"""GIF and pot height fields (tracer/gif_indices.py): the indices POV-Ray's own GIF reader finds.
+"""GIF, pot and palette TIFF height fields (tracer/gif_indices.py, tracer/height_images.py): the indices
+POV-Ray's own readers find.
 
 Pillow's decoder is the oracle for well-formed files (both must agree); the pot file POV-Ray
 ships (mtmand.pot) gives 16-bit values from its two halves; bad files are refused with POV-Ray's
 words at the file name.  The pictures are compared with POV-Ray's by 103_shapes_more.
 """
 import io
+from pathlib import Path
 
 import numpy as np
 import pytest
 from PIL import Image
 
+from compare.metrics import difference_metrics
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.gif_indices import GifError, gif_indices, pot_values
 from tracer.height_images import heights_from_image
 
 POT = "/usr/share/povray-3.7/include/mtmand.pot"
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
 RNG = np.random.default_rng(3)
 
 
@@ -105,3 +109,21 @@ def test_bad_pot_is_refused_at_the_file_name(tmp_path):
     with pytest.raises(SceneError) as e:
         load_scene(str(path), width=16, height=12)
     assert "Invalid width for POT file" in str(e.value) and "scene.pov:2:" in str(e.value)
+
+
+def test_palette_tiff_heights_are_its_indices(tmp_path, render_both):
+    """A striped 8-bit palette TIFF (POV-Ray reads its bytes as indices): the indices * 256, the
+    picture as POV-Ray's (the same indices as the scene's palette png)."""
+    indices = np.asarray(Image.open(SCENES / "hf_formats" / "p.png"))
+    palette = Image.open(SCENES / "hf_formats" / "p.png").getpalette()
+    image = Image.fromarray(indices.astype(np.uint8), "P")
+    image.putpalette(palette)
+    image.save(tmp_path / "p.tif")
+    assert np.array_equal(heights_from_image(tmp_path / "p.tif"), heights_from_image(SCENES / "hf_formats" / "p.png"))
+    scene = tmp_path / "t.pov"
+    scene.write_text('camera { location <0.5, 1.2, -0.6> look_at <0.5, 0, 0.5> angle 60 }\n'
+                     'light_source { <-2, 5, -3> rgb 1 }\n'
+                     'height_field { tiff "p.tif" smooth pigment { gradient y colour_map { [0 rgb <0.2, 0.3, 1>] '
+                     '[1 rgb <1, 0.5, 0.2>] } } }\n')
+    reference, ours = render_both(scene, 80, 60)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5

@@ -23,7 +23,9 @@ own way (16-bit values, image row 0 first):
 * **pot** (Fractint's continuous potential: a GIF twice as wide): the 16-bit
   value the two halves' indices make, read as a 16-bit grey value.
 
-iff (POV-Ray refuses it for a height field), sys and palette TIFFs are refused by name.
+* **palette tiff** (striped, 8 bits a pixel): the palette index * 256.
+
+iff (POV-Ray refuses it for a height field), sys and palette TIFFs of other depths are refused by name.
 
 OpenImageIO expands palettes into colours; the palette is read from the
 file's header and each colour is mapped back to its first index.
@@ -33,6 +35,7 @@ from __future__ import annotations
 import struct
 
 import numpy as np
+import PIL.Image
 
 from .gif_indices import gif_indices, pot_values
 
@@ -149,6 +152,16 @@ def _tiff_rgba8(pixels, fmt):
     raise ValueError(f"a {fmt} TIFF cannot make a height_field in povc")
 
 
+def _tiff_palette_indices(path, spec):
+    """A palette TIFF's indices (rows, cols), as POV-Ray reads a striped one: a byte per pixel (its
+    other palette TIFFs, tiled, through libtiff's RGBA like any TIFF)."""
+    bits = spec.getattribute("oiio:BitsPerSample")
+    if bits != 8:
+        raise ValueError(f"a height_field from a TIFF with a palette of {bits} bits a pixel is not supported yet")
+    with PIL.Image.open(path) as image:
+        return np.asarray(image).astype(np.int64)
+
+
 def _rgbe_centres(pixels):
     """Radiance RGBE pixels as POV-Ray decodes them: (mantissa + 1/2) * 2^(e - 136), where OpenImageIO
     gives mantissa * 2^(e - 136) (the largest mantissa of a pixel is at least 128)."""
@@ -202,8 +215,8 @@ def heights_from_image(path, keyword=None):
         if ctype != 3:
             palette = None
     elif kind == "tiff":
-        if spec.getattribute("tiff:PhotometricInterpretation") == 3:
-            raise ValueError("a height_field from a TIFF with a palette is not supported yet")
+        if spec.getattribute("tiff:PhotometricInterpretation") == 3 and spec.tile_width == 0:
+            return _tiff_palette_indices(path, spec) * 256
         pixels, fmt = _tiff_rgba8(pixels, fmt), "uint8"
     elif kind == "hdr":
         pixels = _rgbe_centres(pixels)
