@@ -108,41 +108,44 @@ MOST_CROSSINGS = 32      # the crossings kept of a julia fractal in CSG
 
 
 def successive(node, o, d, keep, all_of_them=False):
-    """``node``'s crossings (N, K) along the rays, its search taken up again past the last crossing
-    found: until ``keep(rows, t)`` accepts one of a round (POV-Ray's clipped height field or julia
-    fractal: the first crossing inside the clip), or, ``all_of_them``, until no more are found (a
-    julia fractal in CSG reports every crossing).  Returns (t, normal, texture, ppoint, leaf,
-    inside at start) as Intervals."""
+    """``node``'s crossings along the rays, its search taken up again past the last crossing found:
+    until ``keep(rows, t)`` accepts one of a round (POV-Ray's clipped height field or julia fractal:
+    the first crossing inside the clip), or, ``all_of_them``, until no more are found (a julia
+    fractal in CSG reports every crossing; at most MOST_CROSSINGS).  As Intervals, the inside at
+    the start the first search's."""
     first = node.intervals(o, d)
     n = len(o)
-    found = [[] for _ in range(n)]          # per ray: (t, normal, texture, ppoint, leaf)
+    rounds = []             # (t, normal, texture, ppoint, leaf) of each round, (n, B) with inf where not kept
     rows = np.arange(n)
     shift = np.zeros(n)
+    count = np.zeros(n, np.int64)
     iv = first
     for _ in range(RESTARTS):
         t = iv.t + shift[:, None]
         finite = np.isfinite(iv.t) & (iv.t > 1e-9 * np.maximum(1.0, np.abs(shift))[:, None])
         accepted = finite & keep(rows, t)
-        for r, k in zip(*np.nonzero(accepted)):
-            found[rows[r]].append((t[r, k], iv.normal[r, k], iv.texture[r, k], iv.ppoint[r, k], iv.leaf[r, k]))
-        more = finite.any(axis=1)
-        if not all_of_them:
-            more &= ~accepted.any(axis=1)
-        else:
-            more &= np.array([len(found[r]) < MOST_CROSSINGS for r in rows], bool)
+        width = t.shape[1]
+        full_t = np.full((n, width), np.inf)
+        full_t[rows] = np.where(accepted, t, np.inf)
+        parts = [np.zeros((n, width, 3)), np.full((n, width), -1, np.int32), np.zeros((n, width, 3)),
+                 np.full((n, width), -1, np.int32)]
+        for part, got in zip(parts, (iv.normal, iv.texture, iv.ppoint, iv.leaf)):
+            part[rows] = got
+        rounds.append((full_t, *parts))
+        count[rows] += accepted.sum(axis=1)
+        more = finite.any(axis=1) & (count[rows] < MOST_CROSSINGS if all_of_them else ~accepted.any(axis=1))
         if not more.any():
             break
         last = np.max(np.where(finite, t, -np.inf), axis=1)
         rows, shift = rows[more], last[more]
         iv = node.intervals(o[rows] + shift[:, None] * d[rows], d[rows])
-    width = max(1, max(len(f) for f in found))
-    out = Intervals(np.full((n, width), np.inf), first.inside_at_start, np.zeros((n, width, 3)),
-                    np.full((n, width), -1, np.int32), np.zeros((n, width, 3)), np.full((n, width), -1, np.int32))
-    for r, crossings in enumerate(found):
-        for k, (t, normal, texture, ppoint, leaf) in enumerate(sorted(crossings, key=lambda c: c[0])):
-            out.t[r, k], out.normal[r, k], out.texture[r, k], out.ppoint[r, k], out.leaf[r, k] = (
-                t, normal, texture, ppoint, leaf)
-    return out
+    t = np.concatenate([r[0] for r in rounds], axis=1)
+    order = np.argsort(t, axis=1, kind="stable")
+    keep_width = max(1, int(np.isfinite(t).sum(axis=1).max()))
+    order = order[:, :keep_width]
+    pick = lambda k: np.take_along_axis(np.concatenate([r[k] for r in rounds], axis=1),
+                                        order if k in (0, 2, 4) else order[..., None], axis=1)
+    return Intervals(pick(0), first.inside_at_start, pick(1), pick(2), pick(3), pick(4))
 
 
 def member_intervals(item, o, d) -> Intervals:
