@@ -31,6 +31,7 @@ from .patterns.surface import rows_of
 from .pigments import pigment_colors, texture_ids, transmitted_filter
 from .scene import Finish, Texture
 from .patterns import Solid
+from .blob_textures import BlobTextures
 from .textures import Average, TextureMap
 from .transform import IDENTITY
 from .vertex_textures import VertexTextures
@@ -88,6 +89,8 @@ class CompositeTable:
         if isinstance(texture, VertexTextures):
             inner = texture.linear_transform().then(outer)
             return ("vertex", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
+        if isinstance(texture, BlobTextures):        # entries at the blob's own point: weights vary by point
+            return ("blob", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():
             ids.append(len(textures))
@@ -185,6 +188,12 @@ def _expand(tree, rows, points, weights, walk: _Walk):
             sel = np.nonzero(keep)[0]
             if len(sel):
                 _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], walk)
+        return
+    if kind == "blob":
+        for k, child in enumerate(children):
+            sel = np.nonzero(value[:, k] > 0)[0]
+            if len(sel):
+                _expand(child, rows[sel], q[sel], weights[sel] * value[sel, k], walk)
         return
     prev, cur, frac = blend_entries(texture.values, value)
     # POV-Ray shades the entry at or above the value ("cur", by frac) first, then the one below (by 1 - frac)

@@ -22,6 +22,7 @@ import copy
 
 import numpy as np
 
+from .blob_textures import BlobTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
 from .vertex_textures import VertexTextures
@@ -147,7 +148,7 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-COMPOSITES = (Layered, TextureMap, Average, VertexTextures)      # (the last: tracer/vertex_textures.py)
+COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures)   # (the last two: their own modules)
 
 
 def is_composite(texture) -> bool:

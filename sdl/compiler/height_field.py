@@ -43,11 +43,13 @@ class HeightFieldRules:
         except ValueError as e:
             self.fail(1, str(e))
         for i, mod in mods:
-            self.apply_mods(node, [mod], i)
+            node = self.apply_mods(node, [mod], i)
         return node
 
     def hf_type(self, c):
         return str(c[0])
+
+    hf_pot = hf_type
 
     def hf_image(self, c):
         keyword = str(c[0]) if len(c) > 1 else None
@@ -103,7 +105,7 @@ class HeightFieldRules:
         except ValueError as e:
             self.fail(0, str(e))
         for i, mod in mods:
-            self.apply_mods(node, [mod], i)
+            node = self.apply_mods(node, [mod], i)
         return node
 
     def julia_quaternion(self, c):
