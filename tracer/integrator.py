@@ -47,7 +47,7 @@ def sees_volume(ps: PreparedScene) -> bool:
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False, media_in=None, distance=None) -> np.ndarray:
+          reflected=False, media_in=None, distance=None, inside=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -59,8 +59,13 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     ``media_in`` holds, as bits (``TextureTable.media_bits``), the interiors with media each
     ray is in: several at once where such objects overlap, as POV-Ray keeps them.
     ``distance``, when given, receives how far each ray went to its hit (inf: none), for radiosity.
+    ``inside``: where light passes through surfaces, each ray's list of interiors
+    (``ps.interior_lists``' codes; none: the air), whose innermost is its medium.
     """
     n = len(o)
+    if ps.interior_lists is not None:
+        inside = np.zeros(n, np.int64) if inside is None else inside
+        medium = ps.interior_lists.innermost(inside)
     medium = np.full(n, -1, np.int64) if medium is None else medium
     media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
@@ -112,7 +117,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
                          solid[rows][r], beyond[r], reflected, media_in[rows][r], None if uv is None else uv[r],
-                         transmit=passing)
+                         transmit=passing, inside=None if inside is None else inside[rows][r])
     color[rows] = scatter(e, seen, len(rows))
     if passing is not None:
         transmit[rows] = scatter(e, passing[:, None], len(rows))[:, 0]
@@ -179,7 +184,7 @@ def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False, media_in=None, uv=None, transmit=None) -> np.ndarray:
+                  reflected=False, media_in=None, uv=None, transmit=None, inside=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
@@ -187,9 +192,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
     the media it is in, the shape's uv there (uv_mapping's, or None).  ``transmit`` (E,), when
     given, receives the entries' transmittance for the alpha channel (``tracer/alpha.py``): what
-    passes through them of what lies beyond.
+    passes through them of what lies beyond.  ``inside``: the rays' lists of interiors (``trace``).
     """
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
+    part = lambda rows: None if inside is None else inside[rows]
     count, bailout = len(p), ps.settings.adc_bailout
     color = np.zeros((count, 3))
     through = np.ones((count, 3))           # what the layers so far let through
@@ -224,7 +230,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             lit += ps.photon_map.light(ps, p[a], normal, raw[a], d[a], tex, pigment[:, :3], opacity)
         color[a] = lit if k == 0 else color[a] + lit * through[a]
         if ps.any_reflection:
-            refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment)
+            refl, factor = reflectivity(ps, tex, L.dot(normal, -d[a]), medium[a], pigment, part(a))
             if ps.table.finish[tex, FINISH.CONSERVE_ENERGY].any():
                 conserve = ps.table.finish[tex, FINISH.CONSERVE_ENERGY] != 0
                 through[a[conserve]] *= np.minimum(1.0, 1.0 - refl[conserve])
@@ -246,7 +252,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             light, totally_reflected[g] = transmitted(
                 ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level, w[g], solid[g],
                 beyond[g], raw=raw[g] if ps.normal_frames else None, reflected=reflected, media_in=media_in[g],
-                transmit=beyond_t)
+                transmit=beyond_t, inside=part(g))
             color[g] += light
             if transmit is not None:
                 transmit[g] = beyond_t * trans[g]
@@ -260,7 +266,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
                 continue
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
         seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True,
-                     media_in=media_in[g])
+                     media_in=media_in[g], inside=part(g))
         exponent = ps.table.finish[tex, FINISH.EXPONENT]
         if np.any(exponent != 1.0):
             seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
@@ -276,13 +282,17 @@ def layer_opacities(ps: PreparedScene, pigment) -> np.ndarray:
     return out
 
 
-def reflectivity(ps: PreparedScene, tex, cos, medium, pigment):
+def reflectivity(ps: PreparedScene, tex, cos, medium, pigment, inside=None):
     """(the colour reflected (N, 3), the reflected ray's weight factor (N,)) at hits of textures
-    ``tex`` whose normals make cosine ``cos`` with the reversed rays (``kernels/finish.py``)."""
+    ``tex`` whose normals make cosine ``cos`` with the reversed rays (``kernels/finish.py``), from
+    the rays' lists of interiors ``inside`` (else from their one ``medium``)."""
     tb = ps.table
-    hit = tb.interior[tex]
-    leaving = (medium >= 0) & (medium == hit)
-    ratio = np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
+    if inside is not None:
+        ratio = ps.interior_lists.reflection_ratio(inside, tex)
+    else:
+        hit = tb.interior[tex]
+        leaving = (medium >= 0) & (medium == hit)
+        ratio = np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
     out = np.empty((len(tex), 4))
     c = np.ascontiguousarray
     compiled.get().reflectivities(c(tb.finish), c(np.broadcast_to(tb.reflection, (len(tb.textures), 3))),
@@ -394,7 +404,7 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None, reflected=False, media_in=None, transmit=None):
+                raw=None, reflected=False, media_in=None, transmit=None, inside=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on,
     and whether it was totally reflected instead.
 
@@ -404,9 +414,18 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     unfiltered.  Light that crossed a fading interior is attenuated by the
     distance it travelled inside.  ``transmit`` (N,), when given, receives the transmittance
     the rays carry back (none after total internal reflection) for the alpha channel.
+    ``inside``: the rays' lists of interiors, POV-Ray's rules deciding what is entered and left
+    (``tracer/interior_list.py``); the solids beyond are then those of the lists beyond.
     """
     table = ps.table
-    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium)
+    crossing = new_inside = None
+    if inside is not None:
+        lists = ps.interior_lists
+        new_inside, ratio, held = lists.crossing(inside, tex)
+        crossing = (ratio, held, lists.innermost(new_inside))
+        if beyond is not None:
+            beyond = lists.solid_count(new_inside)
+    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium, crossing)
     ok = bends & ~total
     hit_interior = table.interior[tex]
     # crossing a surface takes the ray into its interior's media, or out of them
@@ -421,7 +440,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         behind = None if transmit is None else np.zeros(len(r))
         out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], behind, medium=new_medium[r],
                                  solid=None if beyond is None else beyond[r], reflected=reflected,
-                                 media_in=new_media_in[r])
+                                 media_in=new_media_in[r], inside=None if new_inside is None else new_inside[r])
         if transmit is not None:
             transmit[r] = behind
     if total.any():
@@ -429,30 +448,35 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
                        solid=None if solid is None else solid[r], reflected=True,
-                       media_in=media_in[r])
+                       media_in=media_in[r], inside=None if inside is None else inside[r])
     if table.interiors:
-        faded = fade(table, np.where(leaving, medium, -1), depth)
+        faded = fade(table, np.where(leaving, hit_interior, -1), depth)     # through the interior left
         out *= faded
         if transmit is not None:
             transmit *= np.broadcast_to(faded, out.shape) @ GREY
     return out, total
 
 
-def refraction(table: TextureTable, d, n, tex, medium):
+def refraction(table: TextureTable, d, n, tex, medium, crossing=None):
     """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
-    rays leave their interior, whether they bend, whether they are totally reflected instead).
+    rays leave the surface's interior, whether they bend, whether they are totally reflected instead).
 
-    The medium changes as POV-Ray tracks it: from the air into the hit object's interior, back out
-    when it hits the interior it is in, or from one interior into another; directions by Heckbert's
+    ``crossing``: (the ratio of indices, whether the surface's interior is left, the innermost
+    interior beyond), as the rays' lists of interiors decide (``InteriorLists.crossing``).  Without,
+    the medium changes one at a time: from the air into the hit object's interior, back out
+    when it hits the interior it is in, or from one interior into another.  Directions by Heckbert's
     method (rays that do not bend, or are totally reflected, keep ``d``).
     """
-    hit_interior = table.interior[tex]
-    leaving = (medium >= 0) & (medium == hit_interior)
-    new_medium = np.where(leaving, -1, hit_interior)
-    iors = table.iors                                            # index -1 is the air
-    ratio = iors[medium] / iors[hit_interior]
-    ratio = np.where(leaving, iors[hit_interior], ratio)
+    if crossing is not None:
+        ratio, leaving, new_medium = crossing
+    else:
+        hit_interior = table.interior[tex]
+        leaving = (medium >= 0) & (medium == hit_interior)
+        new_medium = np.where(leaving, -1, hit_interior)
+        iors = table.iors                                            # index -1 is the air
+        ratio = iors[medium] / iors[hit_interior]
+        ratio = np.where(leaving, iors[hit_interior], ratio)
     direction = d.copy()
     cos = -L.dot(d, n)                       # n faces the incoming ray
     k = 1.0 + ratio * ratio * (cos * cos - 1.0)
@@ -807,7 +831,9 @@ def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
     out = np.empty((len(o), 4))
     solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
-    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
+    # camera rays start in the interiors of the objects holding the camera, as POV-Ray's do
+    inside = None if ps.interior_lists is None else ps.interior_lists.starting(ps.scene, o, d)
+    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held, inside=inside)
     return out
 
 

@@ -72,7 +72,11 @@ def supports(ps) -> bool:
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)
             # projected_through's test of each light ray against its object: numpy's (lighting.through_projector)
-            and all(light.projected_through is None for light in ps.lights))
+            and all(light.projected_through is None for light in ps.lights)
+            # the kernel keeps one interior per ray: scenes where a ray may be in several, or the camera
+            # in one, follow POV-Ray's list of interiors in numpy (tracer/interior_list.py)
+            and (ps.interior_lists is None
+                 or ps.interior_lists.single_medium_exact(ps.scene, ps.table, ps.scene.camera.location)))
 
 
 def _normal_generator(ps, pattern) -> int:

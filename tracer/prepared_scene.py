@@ -20,6 +20,7 @@ from . import noise
 from . import paths
 from .compiled.layout import FINISH, table_row
 from .csg import Union
+from .interior_list import InteriorLists
 from .flat import FlatPrimitives, split_flat
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
@@ -257,6 +258,9 @@ class PreparedScene:
             iso.gradient_found = 0.0
         # the photon map (``tracer/photons``, shot by ``photons.prepare`` before the render)
         self.photon_map = self.photon_shadows = None
+        # POV-Ray's lists of the interiors rays are in (``tracer/interior_list.py``): where light passes through
+        self.interior_lists = InteriorLists(scene, self.table, self.inside_texture, self.composites.owners) \
+            if self.any_transparency else None
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 

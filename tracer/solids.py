@@ -49,7 +49,7 @@ def camera_solids(ps, o, d) -> np.ndarray:
     count = np.zeros(len(o), dtype=np.int64)
     for obj, solid in zip(ps.scene.objects, ps.solid_objects):
         if solid:
-            count += _contains(obj, o, d)
+            count += contains(obj, o, d)
     return count
 
 
@@ -60,11 +60,11 @@ def camera_media(ps, o, d, texture_ids) -> np.ndarray:
     for obj, ids in zip(ps.scene.objects, texture_ids):
         bits = np.bitwise_or.reduce(ps.table.media_bits[ps.table.interior[ids]]) if len(ids) else 0
         if bits:
-            held |= np.where(_contains(obj, o, d), bits, 0)
+            held |= np.where(contains(obj, o, d), bits, 0)
     return held
 
 
-def _contains(obj, o, d) -> np.ndarray:
+def contains(obj, o, d) -> np.ndarray:
     """Whether the object contains each ray's origin (N,) bool."""
     out = np.zeros(len(o), dtype=bool)
     if not len(o):
