@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .inside import inside as inside_object
+
 
 def solid_textures(objects, count, inside_texture=None):
     """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
@@ -77,9 +79,7 @@ def contains(obj, o, d) -> np.ndarray:
         rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
     if not len(rows):
         return out
-    iv = obj.intervals(o[rows], d[rows])
-    # inside at t = -inf, toggled by each crossing before the origin
-    inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
+    inside = inside_object(obj, o[rows], d[rows])
     if same:
         out[:] = inside[0]
     else:

@@ -1,0 +1,51 @@
+"""Whether points lie inside an object, as POV-Ray's Inside_Object decides it.
+
+A CSG's inside is its members' insides combined (any for a union or merge, all for an
+intersection, the first and none of the rest for a difference); a clipped object's is its own
+and every clipping solid's (so a cut object's inside is not read off its interval list, which
+keeps the target's crossings inside the clips only); a shape's is read off its crossings along
+any ray from the point.  Camera rays start in the interiors of the objects holding the camera
+(``tracer/interior_list.py``) and fog stays out of the solid ones (``tracer/solids.py``).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .clip import Bounded, Clipped
+from .csg import CSG, Difference, Intersection
+from .instance import Instance
+from .node import Node
+
+
+def inside(node: Node, o, d) -> np.ndarray:
+    """Whether each point ``o`` (N, 3; parent space of ``node``) is inside it; ``d`` (N, 3): the rays
+    whose crossings decide it for plain shapes."""
+    if not len(o):
+        return np.zeros(0, bool)
+    lo, ld = node.to_local(o, d)
+    if isinstance(node, CSG) and node.items:
+        parts = [inside(item, lo, ld) for item in node.items]
+        if isinstance(node, Intersection):
+            held = np.logical_and.reduce(parts)
+        elif isinstance(node, Difference):
+            held = parts[0] & ~np.logical_or.reduce(parts[1:]) if len(parts) > 1 else parts[0]
+        else:
+            held = np.logical_or.reduce(parts)
+    elif isinstance(node, Clipped):
+        held = inside(node.target, lo, ld)
+        for clip in node.clips:
+            held &= inside(clip, lo, ld)
+    elif isinstance(node, Bounded):
+        held = inside(node.target, lo, ld)
+    elif isinstance(node, Instance):
+        held = inside(node.target, lo, ld)
+    else:
+        return _by_crossings(node, o, d)
+    return ~held if node.inverse else held
+
+
+def _by_crossings(node: Node, o, d) -> np.ndarray:
+    """Inside where the shape's interval list holds the ray's origin (the list as in parent space)."""
+    iv = node.intervals(o, d)
+    # inside at t = -inf, toggled by each crossing before the origin
+    return iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
