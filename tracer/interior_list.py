@@ -168,7 +168,7 @@ class InteriorLists:
             return False
         for a in range(len(boxes)):
             for b in range(a + 1, len(boxes)):
-                if np.all(boxes[a][0] <= boxes[b][1]) and np.all(boxes[b][0] <= boxes[a][1]):
+                if np.all(boxes[a][0] < boxes[b][1]) and np.all(boxes[b][0] < boxes[a][1]):
                     return False
         o = np.asarray(location, np.float64).reshape(1, 3)
         codes = self.starting(scene, o, np.array([[0.0, 0.0, 1.0]]))
