@@ -124,3 +124,11 @@ def test_a_clipped_objects_inside_is_its_own_and_its_clips():
     d = np.array([[0.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]])
     np.testing.assert_array_equal(inside(cut, o, d), [False, True, False])
     np.testing.assert_array_equal(contains(cut, o[:1], d[:1]), [False])
+
+
+def test_a_csg_member_keeps_an_interior_of_its_own():
+    # POV-Ray hands a union's interior only to the members without one
+    ps = _prepared(f"union {{ sphere {{ 0, 1 interior {{ ior 2.0 }} }} sphere {{ <3, 0, 0>, 1 {GLASS} }} {GLASS}"
+                   " interior { ior 1.5 } }")
+    own, handed = (ps.table.textures[m.texture_id].interior.ior for m in ps.scene.objects[0].items)
+    assert (own, handed) == (2.0, 1.5)

@@ -281,8 +281,10 @@ class ModifierRules:
 
         The tracer keeps interiors with textures, so textures are copied
         (declared ones stay as they were); instances' shared targets are
-        not touched.
+        not touched, nor members with an interior of their own (POV-Ray hands a CSG's interior
+        only to the members without one).
         """
+        previous = getattr(node.texture, "interior", None)
         if is_composite(node.texture):
             node.texture = node.texture.copy()
             node.texture.interior = interior
@@ -292,6 +294,9 @@ class ModifierRules:
         while stack:
             child = stack.pop()
             if child.texture is not None:
+                own = child.texture.interior
+                if own is not None and own is not previous:
+                    continue            # the member's own interior, and its members'
                 child.texture = child.texture.copy()
                 child.texture.interior = interior
             if not isinstance(child, Instance):
