@@ -132,3 +132,15 @@ def test_a_csg_member_keeps_an_interior_of_its_own():
                    " interior { ior 1.5 } }")
     own, handed = (ps.table.textures[m.texture_id].interior.ior for m in ps.scene.objects[0].items)
     assert (own, handed) == (2.0, 1.5)
+
+
+def test_shadow_rays_leave_what_they_hold_and_enter_the_rest():
+    # trace.cpp's ComputeShadowMedia: no ratio, no innermost: a held interior is left wherever it is
+    ps = _prepared(TWO)
+    lists = ps.interior_lists
+    a, b = (ps.scene.objects[k].texture_id for k in range(2))
+    in_a, held = lists.shadow_crossing(np.array([AIR]), np.array([a]))
+    in_ab, held_b = lists.shadow_crossing(in_a, np.array([b]))
+    in_b, held_a = lists.shadow_crossing(in_ab, np.array([a]))
+    assert not held[0] and not held_b[0] and held_a[0]
+    assert lists.lists[int(in_b[0])] == (_owner(ps, 1),)

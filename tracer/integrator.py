@@ -67,6 +67,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         inside = np.zeros(n, np.int64) if inside is None else inside
         medium = ps.interior_lists.innermost(inside)
     medium = np.full(n, -1, np.int64) if medium is None else medium
+    # what shadow rays start in: the rays' lists of interiors, else their one medium (``shadow_filter``)
+    shadow_start = medium if inside is None else inside
     media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
     hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
@@ -86,7 +88,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     atmosphere, fogs = ps.atmosphere and volume, ps.fogs and volume
     if atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
-        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), medium, media_in, solid,
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), shadow_start, media_in, solid,
                                      transmit if ps.settings.output_alpha else None)
     if fogs:
         # every ray outside solid objects is fogged over the distance it went, after
@@ -125,7 +127,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
         kept = transmit[rows] if transmit is not None and ps.settings.output_alpha else None
-        color[rows] = seen_through_media(ps, o, d, t, seen, medium[rows], color[rows], kept)
+        color[rows] = seen_through_media(ps, o, d, t, seen, shadow_start[rows], color[rows], kept)
         if kept is not None:
             transmit[rows] = kept
     return fogged(color)
@@ -222,7 +224,8 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
             continue
         opacity = layer_opacities(ps, pigment)
-        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], opacity, medium[a], media_in[a], solid[a])
+        lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], opacity, medium[a] if inside is None else inside[a],
+                    media_in[a], solid[a])
         if ps.radiosity is not None and ps.radiosity.active:
             lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], opacity, through[a], weight[a])
         if ps.photon_map is not None:
@@ -543,8 +546,10 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
 
     origin = p.copy()
     remaining = dist.copy()
-    # a shadow ray starts in the interiors its eye ray was in
-    inside = np.full(n, -1, np.int64) if medium is None else medium.copy()
+    # a shadow ray starts in the interiors its eye ray was in: its list of them (``medium`` holds
+    # their codes where the scene keeps lists, tracer/interior_list.py), else its one medium
+    lists = ps.interior_lists
+    inside = np.full(n, -1 if lists is None else 0, np.int64) if medium is None else medium.copy()
     held = np.zeros(n, np.int64) if media_in is None else media_in.copy()      # and its media
     rows = np.arange(n)
     while len(rows):
@@ -582,12 +587,16 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
         light[rows] *= kept
         if ps.table.interiors:
             hit_interior = ps.table.interior[tex]
-            leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
-            light[rows] *= fade(ps.table, np.where(leaving, inside[rows], -1), block_t, shadow=True)
+            if lists is not None:
+                beyond, leaving = lists.shadow_crossing(inside[rows], tex)
+            else:
+                leaving = (inside[rows] >= 0) & (inside[rows] == hit_interior)
+                beyond = np.where(leaving, -1, hit_interior)
+            light[rows] *= fade(ps.table, np.where(leaving, hit_interior, -1), block_t, shadow=True)
             if ps.table.any_media and sees_volume(ps):
                 light[rows] *= _media_on_shadow_rays(ps, origin[rows], l[rows], block_t, held[rows])
                 held[rows] ^= ps.table.media_bits[hit_interior]
-            inside[rows] = np.where(leaving, -1, hit_interior)
+            inside[rows] = beyond
         dim(rows[~opaque], block_t[~opaque])         # POV-Ray leaves a shadow alone
         if atmosphere or fogged:
             bit = np.where(ps.solid[tex], np.left_shift(1, tex % 62), 0)

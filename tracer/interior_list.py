@@ -118,6 +118,24 @@ class InteriorLists:
             self._cross[(code, owner)] = result
         return self._cross[(code, owner)]
 
+    def shadow_crossing(self, codes, tex):
+        """Shadow rays in lists ``codes`` passing blockers of textures ``tex``: (the lists beyond,
+        whether the blocker's interior was in the list: the light fades through it).  A shadow ray
+        leaves an interior it holds and enters any other (trace.cpp's ComputeShadowMedia)."""
+        owners = self.texture_owner[tex]
+        pairs, back = np.unique(np.stack([np.asarray(codes, np.int64), owners]), axis=1, return_inverse=True)
+        beyond, held = np.empty(pairs.shape[1], np.int64), np.empty(pairs.shape[1], bool)
+        for k, (code, owner) in enumerate(pairs.T):
+            owners_in = list(self.lists[int(code)])
+            held[k] = int(owner) in owners_in
+            if held[k]:
+                owners_in.remove(int(owner))
+            else:
+                owners_in.append(int(owner))
+            beyond[k] = self.code(owners_in)
+        back = back.ravel()
+        return beyond[back], held[back]
+
     def reflection_ratio(self, codes, tex) -> np.ndarray:
         """The ratio of indices POV-Ray's Fresnel reflection uses at surfaces of textures ``tex`` met by
         rays in lists ``codes`` (trace.cpp's ComputeRelativeIOR: the surface's over the innermost,
