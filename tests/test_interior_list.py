@@ -144,3 +144,4 @@ def test_shadow_rays_leave_what_they_hold_and_enter_the_rest():
     in_b, held_a = lists.shadow_crossing(in_ab, np.array([a]))
     assert not held[0] and not held_b[0] and held_a[0]
     assert lists.lists[int(in_b[0])] == (_owner(ps, 1),)
+

@@ -151,6 +151,7 @@ class ModifierRules:
                     node = node.transformed(mod)
             return node
         textures = 0
+        painted = False             # whether a pigment, finish or normal made the object's texture here
         interior = None
         media_interior = None       # this object's interior with media, which later transforms move
         inside_at = []              # (index, node) of each interior_texture given
@@ -181,19 +182,23 @@ class ModifierRules:
             elif isinstance(mod, TextureEdit):
                 texture = self.convert(i, mod, lambda m: m.build(self.default_texture))
                 textures += 1
-                # a second texture { } of the same object goes on top of the first (layers)
-                if textures > 1:
+                # a second texture { } of the same object goes on top of the first (layers), and so does
+                # a texture { } on top of the one a pigment, finish or normal made (POV-Ray links them)
+                if textures > 1 or (painted and node.texture is not None):
                     texture = self.convert(i, [node.texture, texture], layered, float(self.version()) <= 3.1)
                 node.texture = texture
                 if interior is not None:        # the interior is the object's, whatever comes after it
                     self._set_interior(node, interior)
             elif isinstance(mod, PigmentEdit):
+                painted = True
                 texture = self.convert(i, node, self._own_texture)
                 texture.pigment = mod.apply(texture.pigment)
             elif isinstance(mod, FinishEdit):
+                painted = True
                 texture = self.convert(i, node, self._own_texture)
                 texture.finish = mod.apply(texture.finish)
             elif isinstance(mod, NormalEdit):
+                painted = True
                 texture = self.convert(i, node, self._own_texture)
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, InteriorTextureEdit):
