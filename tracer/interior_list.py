@@ -94,7 +94,8 @@ class InteriorLists:
         light fades through it)."""
         owners = self.texture_owner[tex]
         pairs, back = np.unique(np.stack([np.asarray(codes, np.int64), owners]), axis=1, return_inverse=True)
-        beyond, ratio, held = np.empty(pairs.shape[1], np.int64), np.empty(pairs.shape[1]), np.empty(pairs.shape[1], bool)
+        m = pairs.shape[1]
+        beyond, ratio, held = np.empty(m, np.int64), np.empty(m), np.empty(m, bool)
         for k, (code, owner) in enumerate(pairs.T):
             beyond[k], ratio[k], held[k] = self._passed(int(code), int(owner))
         back = back.ravel()
