@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .inside import inside as inside_object
+
 
 def solid_textures(objects, count, inside_texture=None):
     """Per texture id: whether its object is solid (not hollow), so fog stays outside it;
@@ -49,7 +51,7 @@ def camera_solids(ps, o, d) -> np.ndarray:
     count = np.zeros(len(o), dtype=np.int64)
     for obj, solid in zip(ps.scene.objects, ps.solid_objects):
         if solid:
-            count += _contains(obj, o, d)
+            count += contains(obj, o, d)
     return count
 
 
@@ -60,11 +62,11 @@ def camera_media(ps, o, d, texture_ids) -> np.ndarray:
     for obj, ids in zip(ps.scene.objects, texture_ids):
         bits = np.bitwise_or.reduce(ps.table.media_bits[ps.table.interior[ids]]) if len(ids) else 0
         if bits:
-            held |= np.where(_contains(obj, o, d), bits, 0)
+            held |= np.where(contains(obj, o, d), bits, 0)
     return held
 
 
-def _contains(obj, o, d) -> np.ndarray:
+def contains(obj, o, d) -> np.ndarray:
     """Whether the object contains each ray's origin (N,) bool."""
     out = np.zeros(len(o), dtype=bool)
     if not len(o):
@@ -77,9 +79,7 @@ def _contains(obj, o, d) -> np.ndarray:
         rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
     if not len(rows):
         return out
-    iv = obj.intervals(o[rows], d[rows])
-    # inside at t = -inf, toggled by each crossing before the origin
-    inside = iv.inside_at_start ^ (np.sum(iv.t < 0, axis=1) % 2 == 1)
+    inside = inside_object(obj, o[rows], d[rows])
     if same:
         out[:] = inside[0]
     else:
