@@ -62,6 +62,15 @@ DECADE_TWINS = {
 INVARIANCE_SCENES = {"invariance": INFORMATION_TWINS, "acne_sphere": {},
                      "invariance_cut": {**INFORMATION_TWINS, **DECADE_TWINS}}
 
+# The twins of ``literal_scale``: every number of the scene written times StressS (declarations), and
+# the same scene made small by a transform instead, for comparison.
+LITERAL_SCENE = "literal_scale"
+LITERAL_TWINS = {
+    "literal 1e-3": "#declare StressS = 1e-3;\n",
+    "literal 1e3": "#declare StressS = 1e3;\n",
+    "scale 1e-3 (transform)": "#declare StressT = transform { scale 1e-3 }\n",
+}
+
 # Scenes whose stress needs an odd image size (a pixel ray exactly on an axis).
 ODD_SIZE = {"box_edges", "torus_edge_axis", "grazing_plane"}
 
@@ -355,6 +364,10 @@ def measure_all(width=160, height=120, *, povray=True, folder=None) -> list[Row]
             stable = "(beyond POV-Ray's 1e7)" if label in INFORMATION_TWINS else f">= {INVARIANCE_PCT}%"
             add(name, f"{label}: pixels equal to the origin twin", stable,
                 _both(rr, match_pct, twin, origin, name), _pct)
+    origin = scene_path(LITERAL_SCENE)
+    for label, declares in LITERAL_TWINS.items():
+        add(LITERAL_SCENE, f"{label}: pixels equal to the unit twin", f">= {INVARIANCE_PCT}%",
+            _both(rr, match_pct, rr.twin(LITERAL_SCENE, label, declares), origin, LITERAL_SCENE), _pct)
     w, h = size_for("acne_sphere", width, height)
     lit, expected = acne_expectation(w, h)
     for label, transform in {"origin": None, **INVARIANCE_TWINS}.items():

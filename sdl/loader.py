@@ -25,6 +25,7 @@ from .clock import STILL
 from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
+from .compiler.negative_radius import place as place_negative_spheres
 from .compiler.photons import check_scene as check_photons
 from .compiler.light_groups import check_scene as check_light_groups
 from .directives import TokenStream
@@ -156,6 +157,10 @@ class _Builder:
         if result is None:
             return
         if isinstance(result, Node):
+            if self.compiler.negative_spheres:
+                result = place_negative_spheres(result)
+                if result is None:
+                    return
             self.scene.add(at_top_level(result))
             self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
         elif isinstance(result, (Light, LightUnion)):

@@ -120,12 +120,3 @@ def test_thousands_of_overlapping_objects_keep_the_hierarchy_within_the_walk_sta
     assert code == 0, capsys.readouterr().err
     assert read_image(tmp_path / "doubled.png").max() > 0.5
 
-
-def test_a_sphere_of_negative_radius_is_refused_with_its_place():
-    """POV-Ray draws none alone or in a union but one of |radius| in an intersection or a
-    difference; povc drew one everywhere (85% of pixels against POV-Ray in a difference), so it
-    refuses it by name until it follows that rule."""
-    from sdl import SceneError, parse_text
-    with pytest.raises(SceneError) as e:
-        parse_text("#version 3.7;\nsphere { 0, -1 }", "neg.pov")
-    assert str(e.value).startswith("neg.pov:2:") and "negative radius" in str(e.value)

@@ -82,6 +82,19 @@ def test_unseen_scene_inside_a_large_sphere_renders_the_same_at_every_scale(labe
     assert pct >= S.INVARIANCE_PCT, f"{name} {label}: only {pct:.2f}% of pixels equal the origin twin's"
 
 
+@pytest.mark.parametrize("label", list(S.LITERAL_TWINS))
+def test_shapes_written_1000_times_smaller_or_larger_render_the_same_image(label, origin_images, tmp_path):
+    """A polygon, prisms, a sor, lathes, triangles, a mesh, a disc, a box, a blob and a plane whose
+    numbers are all 1000 times smaller (or larger), camera and light with them: their tolerances
+    follow their size (before, 1e-3 lost the polygon, the blob and the sor's cap: 93.7%; POV-Ray 93.1%)."""
+    name = S.LITERAL_SCENE
+    twin = S.write_twin(S.scene_path(name), label, S.LITERAL_TWINS[label], tmp_path)
+    image = render(twin, name)
+    assert S.nonfinite(image) == 0
+    pct = S.match_pct(S.to_uint8(image), origin_images(name))
+    assert pct >= S.INVARIANCE_PCT, f"{name} {label}: only {pct:.2f}% of pixels equal the unit twin's"
+
+
 def test_the_scene_scale_is_the_detail_not_one_huge_object():
     """tracer.tolerances.scene_scale: the lower median of the objects' sizes, at most their extent, capped at 1."""
     from tracer.tolerances import scene_scale

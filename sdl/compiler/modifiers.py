@@ -21,6 +21,7 @@ from .. import values
 from ..light import Light, LightUnion
 from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
                          flatten, layered)
+from .negative_radius import MIXED, note_transform, place as place_negative_spheres
 from .photons import ObjectPhotons, object_flags
 from .uv_mapping import UVMappingFlag
 
@@ -166,6 +167,7 @@ class ModifierRules:
                 continue
             if isinstance(mod, Transform):
                 node.transformed(mod)
+                note_transform(node, mod)
                 if media_interior is not None:
                     media_interior.media = tuple(m.transformed(mod) for m in media_interior.media)
                 elif isinstance(node, Instance):
@@ -216,6 +218,8 @@ class ModifierRules:
                 self._refuse_open_solids(node, i, "clipped by another object")
                 for obj in mod.objects:
                     self._refuse_open_solids(obj, i, "used in clipped_by")
+                if self.negative_spheres and type(node) is Union:
+                    place_negative_spheres(node, MIXED)     # POV-Ray keeps a clipped union whole
                 # later modifiers (transforms, textures) act on the clipped whole
                 node = clipped(node, mod.objects, origin=node.origin)
             elif isinstance(mod, BoundBy):

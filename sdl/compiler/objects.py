@@ -26,6 +26,7 @@ from .. import values
 from ..errors import SceneError
 from ..light import Light, LightUnion
 from ..values import to_vector
+from .negative_radius import mark_sphere
 
 
 class _Term:
@@ -82,11 +83,15 @@ class ObjectRules:
     _V = staticmethod(lambda self, c, i: self.vec3(c, i, "a vector"))
     _F = staticmethod(lambda self, c, i: self.num(c, i, "a float"))
 
+    negative_spheres = False        # whether the scene has one (sdl/compiler/negative_radius.py)
+
     def sphere(self, c):
-        if self.num(c, 2, "a float") < 0:
-            # POV-Ray draws none alone or in a union, but one of |radius| in an intersection or
-            # difference: not reproduced yet, so refused rather than drawn differently
-            self.fail(2, "a sphere of negative radius is not supported yet (POV-Ray draws it by where it is used)")
+        radius = self.num(c, 2, "a float")
+        if radius < 0:
+            # the sphere of radius |r|, drawn where POV-Ray's inside-out box lets it be seen
+            self.negative_spheres = True
+            node = mark_sphere(Sphere(self.vec3(c, 1, "a vector"), -radius, origin=self.origin(c[0])), self.token(2))
+            return self.apply_mods(node, c[3:], 3)
         return self._shape(c, _sphere, 2, [self._V, self._F])
 
     def box(self, c):

@@ -6,6 +6,12 @@ from tracer import IDENTITY, Transform
 from ..checks import warn_at
 
 
+class GeneralTransform(Transform):
+    """A ``matrix`` or ``transform { }``: POV-Ray applies it to a sphere as to an ellipsoid
+    (sdl/compiler/negative_radius.py), where a move, a rotation or a uniform scale keeps it round."""
+    __slots__ = ()
+
+
 class Inverse:
     """``inverse`` inside ``transform { ... }``: the transform so far is inverted."""
 
@@ -43,7 +49,8 @@ class TransformRules:
             if all(abs(values[3 * row + column]) < MATRIX_EPSILON for row in range(3)):
                 warn_at(self.token(0), "Illegal matrix column: Scale by 0.0. Changed to 1.0.")
                 values[4 * column] = 1.0
-        return Transform.from_pov_matrix(values)
+        t = Transform.from_pov_matrix(values)
+        return GeneralTransform(t.matrix, t.inverse)
 
     def transform_ref(self, c):
         return c[0].data
@@ -58,4 +65,5 @@ class TransformRules:
                 inverse = not inverse
             else:
                 result = result.then(item)
-        return result.inverted() if inverse else result
+        result = result.inverted() if inverse else result
+        return GeneralTransform(result.matrix, result.inverse)

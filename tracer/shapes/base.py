@@ -155,6 +155,17 @@ def more(par, i, k):
 
 
 @kernel(inline=True)
+def size_factor(size):
+    """What a shape's absolute tolerances (POV-Ray's, made for shapes of a unit or more) are
+    multiplied by for a shape of ``size`` in its own space: 1 from a unit up (POV-Ray's numbers),
+    the size below it, so a shape whose numbers are all 1000 times smaller keeps its tolerances
+    in proportion."""
+    if size >= 1.0 or not size > 0.0:
+        return 1.0
+    return size
+
+
+@kernel(inline=True)
 def first_of_two(t0, p0, t1, p1, tmin, tmax):
     """The first of two sorted crossings in (tmin, tmax): (t, part), inf if neither."""
     if t0 > tmin and t0 < tmax:

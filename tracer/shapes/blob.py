@@ -15,8 +15,10 @@ that stretch.  A stretch whose quartic, written as a Bezier curve over it,
 has control points of one sign holds no root and is skipped.  The ray is
 first moved to where the first stretch begins and scaled so the last one ends
 at t = 1, as POV-Ray does, so the quartics are well conditioned.  This is
-POV-Ray's algorithm and tolerances (blob.cpp).  The normal is the gradient of
-the summed field.
+POV-Ray's algorithm and tolerances (blob.cpp), which are lengths for a blob of
+a unit or more: a smaller blob's are shrunk with its size (``size_factor``), so
+one whose numbers are 1000 times smaller keeps its surface (POV-Ray loses it).
+The normal is the gradient of the summed field.
 """
 from __future__ import annotations
 
@@ -26,19 +28,20 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..polysolve import MAX_DISTANCE, solve
-from .base import INF, Primitive, more
+from .base import INF, Primitive, more, size_factor
 
-DEPTH_TOLERANCE = 1e-2      # crossings nearer than this (along the unit ray) are dropped
+DEPTH_TOLERANCE = 1e-2      # crossings nearer than this (along the unit ray, times the size factor) are dropped
 INSIDE_TOLERANCE = 1e-6     # inside where the field exceeds the threshold less this
-SMALL_TOLERANCE = 1e-3      # a first stretch beginning nearer than this is not moved to
-EPSILON = 1e-10             # stretch ends closer than this are taken together
+SMALL_TOLERANCE = 1e-3      # a first stretch beginning nearer than this (times the size factor) is not moved to
+EPSILON = 1e-10             # stretch ends closer than this are taken together; rays missing a component by
+                            # less than this (a squared length, times its radius squared below 1) miss it
 ROOT_TOLERANCE = 1e-11
 
 # the components' kinds, and their numbers (STRIDE each, in the overflow rows)
 SPHERE_COMPONENT, ELLIPSOID_COMPONENT, BASE_CAP, APEX_CAP, CYLINDER_COMPONENT = range(5)
 KIND, C0, C1, C2, RADIUS2, LENGTH, CENTRE, INVERSE = 0, 1, 2, 3, 4, 5, 6, 9
 STRIDE = INVERSE + 12      # the inverse transform: 3 rows of 4
-THRESHOLD, COUNT, STURM = 0, 1, 2          # the row's own numbers
+THRESHOLD, COUNT, STURM, SIZE_FACTOR = 0, 1, 2, 3      # the row's own numbers
 
 
 @kernel(inline=True)
@@ -62,6 +65,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
     ``mindist`` moved to 0)."""
     kind = np.int64(number(par, i, e, KIND))
     r2 = number(par, i, e, RADIUS2)
+    near = EPSILON * min(r2, 1.0)       # a squared length: relative to the component's radius below 1
     length = 1.0
     if kind == SPHERE_COMPONENT:
         qx, qy, qz = px, py, pz
@@ -77,7 +81,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
         vz = qz - number(par, i, e, CENTRE + 2)
         b = vx * ux + vy * uy + vz * uz
         d = b * b - (vx * vx + vy * vy + vz * vz) + r2
-        if d < EPSILON:
+        if d < near:
             return False, 0.0, 0.0
         d = math.sqrt(d)
         t1, t0 = (-b + d) / length, (-b - d) / length
@@ -98,7 +102,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
             b = qx * ux + qy * uy
             c = qx * qx + qy * qy - r2
             d = b * b - a * c
-            if d > EPSILON:
+            if d > near:
                 d = math.sqrt(d)
                 for t in ((-b + d) / a, (-b - d) / a):
                     w = qz + t * uz
@@ -120,7 +124,7 @@ def stretch(par, i, e, px, py, pz, dx, dy, dz, mindist):
         qz -= number(par, i, e, LENGTH)
     b = qx * ux + qy * uy + qz * uz
     d = b * b - (qx * qx + qy * qy + qz * qz) + r2
-    if d < EPSILON:
+    if d < near:
         return False, 0.0, 0.0
     d = math.sqrt(d)
     t0, t1 = -b - d, -b + d
@@ -190,8 +194,9 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
     element = np.empty(2 * count, np.int64)
     entering = np.empty(2 * count, np.bool_)
     n = 0
+    depth_tolerance = DEPTH_TOLERANCE * par[i, SIZE_FACTOR]
     for e in range(count):
-        found, t0, t1 = stretch(par, i, e, ox, oy, oz, ux, uy, uz, DEPTH_TOLERANCE)
+        found, t0, t1 = stretch(par, i, e, ox, oy, oz, ux, uy, uz, depth_tolerance)
         if not found:
             continue
         for t, enter in ((t0, True), (t1, False)):
@@ -204,7 +209,7 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
             n += 1
     if n == 0:
         return 0
-    start = bound[0] if bound[0] >= SMALL_TOLERANCE else 0.0
+    start = bound[0] if bound[0] >= SMALL_TOLERANCE * par[i, SIZE_FACTOR] else 0.0
     px, py, pz = ox + start * ux, oy + start * uy, oz + start * uz
     reach = 0.0
     for k in range(n):
@@ -260,7 +265,7 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
             t = roots[r]
             if t >= bound[k] and t <= bound[k + 1]:
                 t = (t * reach + start) / length
-                if t > DEPTH_TOLERANCE and t < MAX_DISTANCE and found < out.shape[0]:
+                if t > depth_tolerance and t < MAX_DISTANCE and found < out.shape[0]:
                     m = found
                     while m > 0 and out[m - 1] > t:
                         out[m] = out[m - 1]
@@ -440,7 +445,14 @@ class Blob(Primitive):
         self.most_crossings = min(4 * len(self._elements), 32)
 
     def parameters(self):
-        return [self.threshold, len(self._elements), float(self.sturm)]
+        return [self.threshold, len(self._elements), float(self.sturm), self.size_factor()]
+
+    def size_factor(self):
+        """The size factor of the blob's tolerances: from the box of all its components (its
+        largest side)."""
+        boxes = [c.box() for c in self.components]
+        lo, hi = np.min([b[0] for b in boxes], axis=0), np.max([b[1] for b in boxes], axis=0)
+        return size_factor(float(np.max(hi - lo)))
 
     def more_parameters(self):
         return [v for kind, c in self._elements for v in c.numbers(kind)]

@@ -9,6 +9,9 @@ parallel miss, hits nearer than 1e-8 are ignored), and the point is inside
 when a half-line from it towards +u crosses the outline an odd number of
 times (``in_polygon``).  A loop closes where a point repeats the loop's
 first; the next point starts a new loop, which cuts a hole or adds an island.
+POV-Ray's tolerances are lengths (and squared lengths) for a polygon of a unit
+or more; a smaller one's shrink with its size (``size_factor``), so a polygon
+whose points are 1000 times nearer together is still a polygon (POV-Ray drops it).
 """
 from __future__ import annotations
 
@@ -18,7 +21,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..transform import Transform
-from .base import INF, Primitive, first_of_two, thin_crossing, more
+from .base import INF, Primitive, first_of_two, thin_crossing, more, size_factor
 
 EPSILON = 1e-10
 ZERO_TOLERANCE = 1e-10      # rays this nearly parallel to the plane miss it; points this far off it are not in it
@@ -79,7 +82,8 @@ def crossing(par, i, ox, oy, oz, dx, dy, dz):
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
     t = crossing(par, i, ox, oy, oz, dx, dy, dz)
-    if t * math.sqrt(dx * dx + dy * dy + dz * dz) < DEPTH_TOLERANCE:
+    scale = size_factor(max(par[i, U_HI] - par[i, U_LO], par[i, V_HI] - par[i, V_LO]))
+    if t * math.sqrt(dx * dx + dy * dy + dz * dz) < DEPTH_TOLERANCE * scale:
         return INF, 0
     return first_of_two(t, 0, INF, 0, tmin, tmax)
 
@@ -100,11 +104,12 @@ def closed_outline(points):
     within 1e-10 of it are made equal to it), and an open last loop is closed.  Returns
     (points, whether povc closed it)."""
     points = [np.asarray(p, float) for p in points]
+    near = EPSILON * points_size_factor(points)
     start, closed = points[0], False
     k = 1
     while k < len(points):
         closed = False
-        if (np.abs(start - points[k]) < EPSILON).all():
+        if (np.abs(start - points[k]) < near).all():
             points[k] = start
             k += 1
             if k < len(points):
@@ -116,13 +121,20 @@ def closed_outline(points):
     return np.array(points), not closed
 
 
+def points_size_factor(points):
+    """The size factor of a polygon's tolerances: the largest side of its points' box."""
+    points = np.asarray(points, float)
+    return size_factor(float(np.max(points.max(axis=0) - points.min(axis=0))))
+
+
 def polygon_frame(points):
     """(the frame taking the polygon's plane to z = 0 (a Transform from that space), the points'
     (u, v), degenerate): POV-Ray's choice of axes."""
     o = points[0]
+    scale = points_size_factor(points)
     degenerate = False
     k = 1
-    while k < len(points) and float(np.sum((points[k] - o) ** 2)) <= EPSILON:
+    while k < len(points) and float(np.sum((points[k] - o) ** 2)) <= EPSILON * scale ** 2:
         k += 1
     if k == len(points):
         return Transform(), np.zeros((len(points), 2)), True
@@ -131,7 +143,7 @@ def polygon_frame(points):
     while k < len(points):
         v = points[k] - o
         w = np.cross(u, v)
-        if float(np.sum(v * v)) > EPSILON and float(np.sum(w * w)) > EPSILON:
+        if float(np.sum(v * v)) > EPSILON * scale ** 2 and float(np.sum(w * w)) > EPSILON * scale ** 4:
             break
         k += 1
     if k == len(points):
@@ -140,7 +152,7 @@ def polygon_frame(points):
     v = np.cross(w, u)
     u, v, w = (a / np.linalg.norm(a) for a in (u, v, w))
     rel = points - o
-    degenerate = bool((np.abs(rel @ w) > ZERO_TOLERANCE).any())      # not in one plane
+    degenerate = bool((np.abs(rel @ w) > ZERO_TOLERANCE * scale).any())      # not in one plane
     m = np.eye(4)
     m[:3, 0], m[:3, 1], m[:3, 2], m[:3, 3] = u, v, w, o
     inverse = np.eye(4)

@@ -30,7 +30,10 @@ outline (scaled by the height for a conic sweep).  This is POV-Ray's
 algorithm and its constants (prism.cpp).  Unlike POV-Ray, every crossing of
 the whole line is reported (povc's CSG reads inside from crossings, the
 start outside); POV-Ray's bounding-rectangle tests only skip work and are
-left out.
+left out.  Its EPSILON compares lengths too (a linear wall's slope, a conic
+cap's height, a closing point): for a prism smaller than a unit it shrinks with
+the prism's size (``size_factor``), so one whose numbers are 1000 times smaller
+is the same solid.
 
 Parts: 0 the base (y = height1), 1 the cap, 2 + the wall segment and its w
 packed into the integer (``splines.pack``), so the normal is POV-Ray's
@@ -46,7 +49,7 @@ import numpy as np
 from ..compiled.jit import kernel
 from ..polysolve import solve
 from . import splines
-from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more
+from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more, size_factor
 from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, pack, slope, unpack
 
 EPSILON = 1e-10             # a ray this nearly parallel to an axis is parallel to it (POV-Ray's)
@@ -58,6 +61,12 @@ SPLINE, SWEEP, HEIGHT1, HEIGHT2, COUNT, OPEN, STURM, U1, U2, V1, V2 = range(11)
 AX, AZ, BX, BZ, CX, CZ, DX, DZ, SEG_U2, SEG_V1, SEG_V2, SIDE = range(12)
 SEGMENT = 12
 BASE, CAP, WALL = 0, 1, 2
+
+
+@kernel(inline=True)
+def length_epsilon(par, i):
+    """EPSILON as a length of this prism: times its size factor (its rectangle's or heights' span)."""
+    return EPSILON * size_factor(max(par[i, U2] - par[i, U1], par[i, V2] - par[i, V1], par[i, HEIGHT2] - par[i, HEIGHT1]))
 
 
 @kernel(inline=True)
@@ -118,7 +127,7 @@ def wall_roots(par, i, c, roots):
     """The roots of the wall equation, solved as POV-Ray solves each spline's."""
     spline = par[i, SPLINE]
     if spline == LINEAR:
-        if abs(c[2]) > EPSILON:
+        if abs(c[2]) > length_epsilon(par, i):
             roots[0] = -c[3] / c[2]
             return 1
         return 0
@@ -151,7 +160,7 @@ def cap_depth(par, i, height, px, py, pz, ux, uy, uz, c, roots):
     k = (height - py) / uy
     u, v = px + k * ux, pz + k * uz
     if par[i, SWEEP] == CONIC_SWEEP:
-        if not abs(height) > EPSILON:
+        if not abs(height) > length_epsilon(par, i):
             return INF
         u, v = u / height, v / height
     if in_curve(par, i, u, v, c, roots):
@@ -222,7 +231,7 @@ def normal(par, i, px, py, pz, part):
     side = seg(par, i, j, SIDE)
     if par[i, SWEEP] == LINEAR_SWEEP:
         return side * nx, 0.0, side * nz
-    if abs(py) > EPSILON:
+    if abs(py) > length_epsilon(par, i):
         ny = -(px * nx + pz * nz) / py
         s = side if py > 0.0 else -side
         return s * nx, s * ny, s * nz

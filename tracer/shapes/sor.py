@@ -15,6 +15,9 @@ front of the origin, so the crossings reported are those ahead (beyond
 POV-Ray's 1e-4), and whether the ray starts inside is POV-Ray's inside test
 at a point before the first of them.  This is POV-Ray's algorithm and
 constants (sor.cpp); its bounding cylinders only skip work and are left out.
+Its tolerances are lengths (or squared lengths) for a sor of a unit or more; a
+smaller one's shrink with its size (``size_factor``), so a sor whose numbers are
+1000 times smaller keeps its caps and segments (POV-Ray loses its caps).
 
 Parts: 0 the base, 1 the cap, 2 + j segment j's surface.
 """
@@ -27,12 +30,12 @@ import numpy as np
 from .. import polysolve
 from ..compiled.jit import kernel
 from ..polysolve import solve
-from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more
+from .base import INF, MAX_CROSSINGS, Primitive, insert_nearest, more, size_factor
 
 EPSILON = 1e-10             # POV-Ray's
 DEPTH_TOLERANCE = 1e-4      # crossings nearer than this along the ray are the surface it leaves
 # the row: number of segments, open, sturm, the bounds, the squared radii of base and cap
-COUNT, OPEN, STURM, RADIUS2, HEIGHT1, HEIGHT2, BASE_R2, CAP_R2 = range(8)
+COUNT, OPEN, STURM, RADIUS2, HEIGHT1, HEIGHT2, BASE_R2, CAP_R2, SIZE_FACTOR = range(9)
 # each segment in the overflow rows: the cubic's coefficients and the heights it holds between
 A, B, C, D, Y1, Y2 = range(6)
 SEGMENT = 6
@@ -72,11 +75,12 @@ def gather(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, ts, parts):
     n = 0
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
     ux, uy, uz = dx / length, dy / length, dz / length
-    low = max(tmin, DEPTH_TOLERANCE)
+    scale = par[i, SIZE_FACTOR]
+    low = max(tmin, DEPTH_TOLERANCE * scale)
     if par[i, OPEN] == 0.0 and abs(uy) > EPSILON:
         for which in range(2):
             r2 = par[i, CAP_R2] if which == CAP else par[i, BASE_R2]
-            if r2 > DEPTH_TOLERANCE:
+            if r2 > DEPTH_TOLERANCE * scale * scale:
                 k = ((par[i, HEIGHT2] if which == CAP else par[i, HEIGHT1]) - oy) / uy
                 u, v = ox + k * ux, oz + k * uz
                 if u * u + v * v <= r2:
@@ -133,12 +137,20 @@ def normal(par, i, px, py, pz, part):
     return px, -k, pz
 
 
+def points_size_factor(points):
+    """The size factor of a sor's (or lathe's) tolerances: its points' widest radius or height span."""
+    radii, heights = [abs(p[0]) for p in points], [p[1] for p in points]
+    return size_factor(max(max(radii), max(heights) - min(heights)))
+
+
 def segments(points):
-    """[(A, B, C, D, y1, y2, r1, r2)] of the n - 3 segments, as POV-Ray computes them."""
+    """[(A, B, C, D, y1, y2, r1, r2)] of the n - 3 segments, as POV-Ray computes them (its
+    EPSILON a length for heights, and r^2's for the coefficients, times the size factor)."""
     out = []
+    scale = points_size_factor(points)
     for i in range(len(points) - 3):
         p0, p1, p2, p3 = points[i:i + 4]
-        if abs(p2[1] - p0[1]) < EPSILON or abs(p3[1] - p1[1]) < EPSILON:
+        if abs(p2[1] - p0[1]) < EPSILON * scale or abs(p3[1] - p1[1]) < EPSILON * scale:
             raise ValueError("incorrect point in surface of revolution: two heights two apart are equal")
         k = np.array([p1[0] * p1[0], p2[0] * p2[0],
                       2.0 * p1[0] * ((p2[0] - p0[0]) / (p2[1] - p0[1])),
@@ -146,7 +158,9 @@ def segments(points):
         w1, w2 = p1[1], p2[1]
         m = np.array([[w1 * w1 * w1, w1 * w1, w1, 1.0], [w2 * w2 * w2, w2 * w2, w2, 1.0],
                       [3.0 * w1 * w1, 2.0 * w1, 1.0, 0.0], [3.0 * w2 * w2, 2.0 * w2, 1.0, 0.0]])
-        coefficients = [0.0 if abs(v) < EPSILON else float(v) for v in np.linalg.inv(m) @ k]
+        # A y^3 + B y^2 + C y + D is a squared radius: each term compared at the sor's size
+        terms = zip(np.linalg.inv(m) @ k, (3, 2, 1, 0))
+        coefficients = [0.0 if abs(v) * scale ** power < EPSILON * scale * scale else float(v) for v, power in terms]
         a, b, c, d = coefficients
         radii = [p1[0], p2[0]]
         roots = np.empty(2)
@@ -180,7 +194,7 @@ class Sor(Primitive):
 
     def parameters(self):
         return [len(self.segments), float(self.open), float(self.sturm), self.radius2, self.height1,
-                self.height2, self.base_r2, self.cap_r2]
+                self.height2, self.base_r2, self.cap_r2, points_size_factor(self.points)]
 
     def more_parameters(self):
         return [v for s in self.segments for v in s[:6]]
