@@ -72,3 +72,22 @@ def test_a_small_blob_keeps_its_surface():
     t2, _, _ = small.crossings(np.array([[0.0, 0.05e-3, -5e-3]]), d)
     assert np.isfinite(t1[0]).sum() == 2
     np.testing.assert_allclose(t2[0, :2], t1[0, :2] * 1e-3, rtol=1e-6)
+
+
+def test_a_blob_scaled_down_as_a_whole_keeps_its_surface():
+    """A blob scaled by 1e-3 keeps unit numbers and a ray 1000 times longer in its own space; its depth
+    tolerance is measured along the unit ray there, as POV-Ray measures it (it was compared with the
+    ray's own parameter, so every crossing nearer than 1e-2 of it was dropped)."""
+    from sdl import parse_text
+    from tracer.shapes.blob import blob_crossings
+    crossings = []
+    for s in (1.0, 1e-3):
+        text = ("#version 3.7;\nblob { threshold 0.6 sphere { <-0.4, 0.5, -0.6>, 0.5, 1 } "
+                f"cylinder {{ <-0.1, 0.5, -0.6>, <0.5, 0.9, -0.6>, 0.3, 1 }} scale {s} }}")
+        blob = next(o for o in parse_text(text, "b.pov").objects if isinstance(o, Blob))
+        (o,), (d,) = blob.to_local(np.array([[0.2 * s, 0.7 * s, -5 * s]]), np.array([[0.0, 0.0, 1.0]]))
+        out = np.full(8, np.inf)
+        n = blob_crossings(blob.parameter_row(), 0, *o, *d, out, False)
+        crossings.append(out[:n])
+    assert len(crossings[0]) == 2
+    np.testing.assert_allclose(crossings[1], crossings[0] * 1e-3, rtol=1e-9)

@@ -264,8 +264,9 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
         for r in range(solved):
             t = roots[r]
             if t >= bound[k] and t <= bound[k + 1]:
-                t = (t * reach + start) / length
-                if t > depth_tolerance and t < MAX_DISTANCE and found < out.shape[0]:
+                along = t * reach + start           # along the unit ray, where POV-Ray measures its tolerance
+                t = along / length
+                if along > depth_tolerance and t < MAX_DISTANCE and found < out.shape[0]:
                     m = found
                     while m > 0 and out[m - 1] > t:
                         out[m] = out[m - 1]
