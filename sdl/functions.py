@@ -11,9 +11,7 @@ compiled at once so that its errors are reported where it is declared.
 
 ``internal(N)`` (how functions.inc declares f_sphere & co.) calls the
 tracer's internal function number N with the declared function's
-parameters.  An internal function the tracer lacks, and the pattern and
-spline and transform functions, become ``UnsupportedFunction`` values:
-declaring them is fine, using them is an error.  A pigment function
+parameters (a number POV-Ray has no function for is its error, where declared).  A pigment function
 (``tracer.functions.pigment``) gives a colour: where a float of the point is
 needed (an isosurface, a height field, the function pattern) it is refused;
 a pattern function there is wrapped in a Function that calls it.
@@ -63,16 +61,16 @@ def functions_inc_names() -> dict:
 
 def declared_by_functions_inc(name: str) -> bool:
     """Whether ``name`` is one of the functions ``#include "functions.inc"`` declares."""
+    if name in fn_internal.UNDECLARED:
+        return False
     return name in fn_internal.REGISTRY or name in functions_inc_names().values()
 
 
 def internal_function(ref: InternalRef, params, explicit: bool, origin: str):
-    """The Function (or UnsupportedFunction) of ``function [(params)] { internal(N) }``."""
+    """The Function of ``function [(params)] { internal(N) }``."""
     entry = fn_internal.BY_NUMBER.get(ref.number)
-    if entry is None:
-        name = functions_inc_names().get(ref.number)
-        label = f"{ref.number} ({name})" if name else str(ref.number)
-        return UnsupportedFunction(f"internal function {label} is not supported yet", origin=origin)
+    if entry is None:           # povc has every one of POV-Ray 3.7's (0 to 78): its error for the others
+        raise SceneError.at(ref.token, f"Function 'internal({ref.number})' does not exist.")
     if explicit:
         if len(params) != entry.arity:
             raise SceneError.at(ref.token, f"internal({ref.number}) ({entry.name}) takes {entry.arity} "

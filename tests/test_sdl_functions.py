@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from debug_output import povc_lines, povray_lines, write_scene
 from sdl import SceneError, parse_text
 from sdl.functions import UnsupportedFunction
 from sdl.loader import parse_declarations
@@ -144,9 +145,8 @@ ERRORS = [
     ("#declare F = function { x == 1 }", "t.pov:1:27: POV-Ray functions compare with '=', not '=='"),
     ("#declare F = function(a) { a + x }", "t.pov:1:32: 'x' is not a parameter of this function"),
     ("#declare F = function(a, a) { a }", "t.pov:1:26: parameter 'a' appears twice"),
-    # a declaration povc cannot build fails where it is used, naming where it was declared
-    ("#declare F = function { internal(77) }\n#declare A = F(1, 2, 3);\nsphere { 0, A }",
-     "t.pov:3:13: internal function 77 is not supported yet (in 'A', declared at t.pov:2:14)"),
+    # POV-Ray has internal functions 0 to 78: its error for another number, where it is declared
+    ("#declare F = function { internal(79) }", "t.pov:1:34: Function 'internal(79)' does not exist."),
     ("#declare T = function { transform { scale 2 } }\n#declare F = function { T(x, y, z) }",
      "t.pov:2:25: function 'T' gives a vector: name the number wanted, as in T(x, y, z).x"),
     ('#include "functions.inc"\n#declare F = function { f_algbr_cyl1(x, y, z) }',
@@ -176,3 +176,19 @@ def test_compile_errors_are_reported_at_the_function(monkeypatch):
     with pytest.raises(SceneError) as e:
         parse_text("#declare A = 1;\n#declare F = function { x }", "t.pov")
     assert str(e.value) == "t.pov:2:14: function 'function' calls itself (recursion is not allowed)"
+
+
+F_PATTERN = r"""#version 3.7;
+#declare P = function { internal(77) }
+#declare Q = function(a, b, c) { internal(77) }
+#declare R = function { P(x, y, z) + x * 2 }
+#debug concat("|", str(P(1, 2, 3), 0, 6), " ", str(Q(-4, 0.5, 7), 0, 6), " ", str(R(1.5, 0, 0), 0, 6), "\n")
+sphere { 0, 1 }
+"""
+
+
+def test_f_pattern_written_as_internal_77_is_zero_as_in_povray(povray, tmp_path):
+    """internal(77) is POV-Ray's f_pattern, which pattern functions run with their pattern attached;
+    called directly it has none and POV-Ray gives 0 (functions.inc does not declare it)."""
+    scene = write_scene(tmp_path, "f_pattern.pov", F_PATTERN)
+    assert povc_lines(scene) == povray_lines(povray, scene) == ["|0.000000 0.000000 3.000000"]

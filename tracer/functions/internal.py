@@ -6,8 +6,8 @@ turns into numpy, the stack machine runs and interval arithmetic bounds; or
 as a numpy function alone where it loops (f_polytubes, f_ridge, the noise
 fractals: the stack machine runs the noise ones itself, and isosurfaces with
 f_polytubes or f_ridge take the numpy path).  The formulas themselves are in
-``internal_formulas``; f_pattern (77), which functions.inc does not declare,
-is not here.
+``internal_formulas``, with f_pattern (77), which functions.inc does not
+declare (:data:`UNDECLARED`).
 """
 from __future__ import annotations
 
@@ -36,6 +36,7 @@ class Internal:
 
 
 REGISTRY: dict[str, Internal] = {}
+UNDECLARED = frozenset({"f_pattern"})      # internal functions functions.inc does not name
 BY_NUMBER: dict[int, Internal] = {}
 
 

@@ -256,6 +256,9 @@ FORMULAS = [
      + _clip("P0*r")),
     (73, "f_umbrella", "P0", "r = -(x*x - y*z*z)\n" + _clip("P0*r")),
     (74, "f_witch_of_agnesi", "P0 P1", "r = -(P1*(y - 1) + (x*x + z*z)*y)\n" + _clip("P0*r")),
+    # f_pattern: POV-Ray's pattern functions (function { pattern { } }) run it with their pattern attached;
+    # written as internal(77) it has none, and POV-Ray returns 0 (functions.inc does not declare it)
+    (77, "f_pattern", "", "0"),
 ]
 
 for _number, _name, _params, _body, _p, _d, _ang in _TURNED:
