@@ -59,7 +59,8 @@ def test_every_function_functions_inc_declares_is_there():
     assert set(declared) <= set(internal.BY_NUMBER)
     for number, name in declared.items():
         assert internal.BY_NUMBER[number].name == name
-    assert 77 not in internal.BY_NUMBER        # f_pattern: POV-Ray's own, functions.inc has none
+    assert 77 not in declared                   # f_pattern: POV-Ray's own, functions.inc has none
+    assert set(internal.BY_NUMBER) == set(range(79)) and internal.BY_NUMBER[77].name == "f_pattern"
 
 
 def test_internal_functions_match_povray_line_by_line(povray, tmp_path):
