@@ -9,9 +9,10 @@ types take it as their field of view, a spherical camera takes two);
 the handedness.  Focal blur (perspective cameras) takes its focal distance
 from ``focal_point`` (measured from the location before the transforms), else
 from the direction's length as ``angle`` or ``look_at`` left it (1 when
-neither was given), on every camera type but mesh_camera (with perpendicular
-camera vectors for the bending types); a camera ``normal`` tilts the rays of perspective,
-orthographic and mesh cameras.  Focal blur and a normal on the other types are refused by name.
+neither was given), on every camera type (with perpendicular camera vectors for
+the bending types); on a mesh_camera, as in POV-Ray, it moves no ray: each pixel
+takes the blur's rounds of samples at its sub-pixel points, sample k as the
+mesh camera's ray k.  A camera ``normal`` tilts the rays of every type.
 """
 from __future__ import annotations
 
@@ -35,7 +36,7 @@ def _v(x):
 # those with perpendicular camera vectors only
 PERPENDICULAR_TYPES = ("fisheye", "omnimax", "ultra_wide_angle", "panoramic", "cylinder 1", "cylinder 2",
                        "cylinder 3", "cylinder 4")
-FOCAL_BLUR_TYPES = ("perspective", "orthographic", "spherical") + PERPENDICULAR_TYPES
+FOCAL_BLUR_TYPES = ("perspective", "orthographic", "spherical", "mesh_camera") + PERPENDICULAR_TYPES
 
 
 def _perpendicular(*vectors) -> bool:
@@ -81,8 +82,6 @@ class CameraSpec:
         blurred = self.aperture != 0 and self.blur_samples[1] > 0
         if blurred and self.camera_type not in FOCAL_BLUR_TYPES:
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera is not supported yet")
-        if self.normal is not None and self.camera_type not in ("perspective", "orthographic", "mesh_camera"):
-            raise ValueError(f"a normal in {_a(self.camera_type)} camera is not supported yet")
         direction_length = 1.0          # POV-Ray's default focal distance, as angle and look_at leave it
         planar = self.camera_type in ("perspective", "orthographic")
         if self.angle is not None and self.angle < 0:
@@ -128,6 +127,11 @@ class CameraSpec:
             blur = FocalBlur(float(self.aperture), int(most), focal_distance if focal_distance != 0 else 1.0,
                              min_samples=least, confidence=self.confidence, variance=self.variance,
                              bokeh=self.bokeh)
+        if blurred and self.mesh_camera is not None and self.mesh_camera[1] == 0 \
+                and self.blur_samples[1] > len(self.mesh_camera[2]):
+            raise ValueError(f"focal blur on a mesh_camera of distribution 0 takes a mesh for each of its "
+                             f"{self.blur_samples[1]} blur samples (POV-Ray reads past its "
+                             f"{len(self.mesh_camera[2])} meshes and crashes)")
         if blurred and self.camera_type in PERPENDICULAR_TYPES and not _perpendicular(direction, up, right):
             raise ValueError(f"focal blur on {_a(self.camera_type)} camera whose vectors are not perpendicular is "
                              "not supported yet")

@@ -105,9 +105,8 @@ def test_camera_types_and_angles_from_sdl():
     ("camera { fisheye angle -5 }", "t.pov:1:1: Negative viewing angle"),
     ("camera { fisheye angle 90, 45 }", "t.pov:1:1: only a spherical camera's angle takes two values"),
     ("camera { mesh_camera { 1 0 mesh { triangle { 0, x, y } } } aperture 0.4 blur_samples 20 }",
-     "t.pov:1:1: focal blur on a mesh_camera camera is not supported yet"),
+     "t.pov:1:1: focal blur on a mesh_camera of distribution 0 takes a mesh for each of its 20 blur samples"),
     ("camera { fisheye direction <0, 0.2, 1> aperture 0.4 blur_samples 20 }", "t.pov:1:1: focal blur on a fisheye camera whose vectors are not perpendicular"),
-    ("camera { spherical normal { bumps 0.5 } }", "t.pov:1:1: a normal in a spherical camera is not supported yet"),
 ])
 def test_camera_refusals(text, message):
     with pytest.raises(SceneError, match=message):

@@ -138,7 +138,8 @@ def test_baked_rays_start_on_the_face():
     ("mesh_camera { 1 0 mesh { T } smooth }", "Smooth can only be used with distribution method #3"),
     ("mesh_camera { 1 3 mesh { T } smooth }", "smooth in a mesh_camera needs vertex normals on every face"),
     ("mesh_camera { 1 0 5 mesh { T } }", "maximum ray distance is not supported yet"),
-    ("mesh_camera { 1 0 mesh { T } } aperture 1 blur_samples 7", "focal blur on a mesh_camera camera"),
+    ("mesh_camera { 1 0 mesh { T } } aperture 1 blur_samples 7",
+     "focal blur on a mesh_camera of distribution 0 takes a mesh for each of its 7 blur samples"),
 ])
 def test_mesh_camera_refusals(text, message):
     with pytest.raises(SceneError, match=message):
@@ -179,5 +180,34 @@ def test_mesh_camera_matches_povray_at_320x240(render_both, tmp_path, name):
     reference, ours = render_both(scene, 320, 240, library_paths=(SCENES,))
     m = difference_metrics(reference, ours)
     print(f"mesh camera {name} at 320x240:", m)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+# focal blur on a mesh camera moves no ray (POV-Ray's mesh camera has no aperture jitter): each pixel takes
+# the blur's rounds of samples at its sub-pixel points, sample k being the mesh camera's ray k
+BLURRED = {
+    # sample k from mesh k: two meshes, two samples
+    "distribution_0": lambda w, h: ('#declare A = ' + grid_mesh(w, h, -2, 2, -1.5, 1.5, _dish) + '#declare B = '
+                                    + grid_mesh(w, h, -2, 2, -1, 2, _flat) + "camera { mesh_camera { 1 0 mesh { A "
+                                    "translate -6*z } mesh { B rotate 5*x translate -5*z } } location <0, 0, 0.3> "
+                                    "aperture 1 blur_samples 2 }"),
+    # samples after the first look past the faces: they make no ray, and the pixel is divided by all
+    "distribution_1": lambda w, h: ('#declare A = ' + grid_mesh(w, h, -2, 2, -1.5, 1.5, _dish) + "camera { "
+                                    "mesh_camera { 1 1 mesh { A translate -6*z } } aperture 0.5 blur_samples 4 }"),
+    # baking: the samples' sub-pixel points find points across the pixel's faces (antialiasing)
+    "distribution_3": lambda w, h: ('#declare A = ' + uv_mesh(40, 30, 0.05, 0.9) + "camera { mesh_camera { 1 3 "
+                                    "mesh { A rotate 10*y translate -6*z } } location <0, 0, 0.2> aperture 0.3 "
+                                    "blur_samples 7, 19 confidence 0.5 variance 0.001 }"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(BLURRED))
+def test_focal_blur_on_a_mesh_camera_matches_povray_at_160x120(render_both, tmp_path, name):
+    scene = tmp_path / f"mesh_camera_blurred_{name}.pov"
+    scene.write_text('#include "_scene.inc"\n' + BLURRED[name](160, 120) + "\n")
+    reference, ours = render_both(scene, 160, 120, library_paths=(SCENES,))
+    m = difference_metrics(reference, ours)
+    print(f"mesh camera {name} with focal blur at 160x120:", m)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10

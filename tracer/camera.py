@@ -85,6 +85,15 @@ class Camera:
         compiled.get().camera_rays_at(self.row(), int(width), int(height), px, py, o, d, traced)
         return o, d, traced.astype(bool)
 
+    def normal_points(self, width: int, height: int, px, py) -> np.ndarray:
+        """The points (N, 3) at which a camera ``normal`` is evaluated for the rays through image points
+        (px, py) in pixel units: the type's coordinates of each image point (``kernels/cameras.normal_point``)."""
+        px = np.ascontiguousarray(np.ravel(px), dtype=np.float64)
+        py = np.ascontiguousarray(np.ravel(py), dtype=np.float64)
+        points = np.empty((len(px), 3))
+        compiled.get().camera_normal_points(self.row(), int(width), int(height), px, py, points)
+        return points
+
     def primary_rays(self, width: int, height: int, rows=None, cols=None):
         """Origins, unit directions (N, 3) and whether each is traced (N,) through the centres of
         pixels ``rows`` x ``cols``, row-major."""

@@ -4,8 +4,9 @@ The plain camera types' rays come from the compiled kernels
 (``Camera.rays_through``); these cameras change or replace them, as POV-Ray's
 CreateCameraRay does, in its order: the camera type's ray (or a mesh
 camera's, ``tracer/mesh_camera.py``), then focal blur's eye on the aperture
-(``tracer/focal_blur.py``), then the normal pattern, evaluated at the image
-point (u, v, 0), tilting the direction.  POV-Ray takes several samples a
+(``tracer/focal_blur.py``), then the normal pattern, evaluated at the camera
+type's coordinates of the image point (x0, y0, 0: u, v on perspective and
+orthographic cameras, the angles of the bending types), tilting the direction.  POV-Ray takes several samples a
 pixel for focal blur (its rounds, adaptive) and for a mesh camera's
 ``rays_per_pixel`` (averaged over the rays made).
 """
@@ -66,18 +67,19 @@ def pinhole_rays(camera, d):
 def sample_rays(camera, width: int, height: int, sx, sy, number: int, generator: int):
     """Origins, unit directions (N, 3) and whether each is made (N,) of ray ``number`` of the pixel
     samples at image points (sx, sy) (pixel units)."""
-    if camera.mesh is not None:
+    if camera.mesh is not None:             # focal blur moves none of its rays: only the samples' points
         o, d, made = camera.mesh.rays(width, height, sx, sy, number)
-        u = v = np.zeros(len(o))                # POV-Ray's normal sees the image point (0, 0) here
     else:
         o, d, made = camera.rays_through(width, height, sx, sy)
         if camera.focal_blur is not None:
             o, d = focal_blur.deflected(camera.focal_blur, camera, sx, sy, number, pinhole_rays(camera, d))
-        u, v = image_coordinates(width, height, sx, sy)
     if camera.normal is not None:
         pattern = camera.normal
-        point = pattern.transform.inverse_point(np.stack([u, v, np.zeros_like(u)], axis=1))
-        d = perturb(pattern, pattern.transform, d, point, generator)
+        if camera.mesh is not None:
+            point = np.zeros((len(o), 3))       # POV-Ray's normal sees the image point (0, 0) here
+        else:
+            point = camera.normal_points(width, height, sx, sy)
+        d = perturb(pattern, pattern.transform, d, pattern.transform.inverse_point(point), generator)
     return o, d, made
 
 

@@ -32,6 +32,7 @@ EXPORTS = {
                "f8[:,::1]",
     "camera_rays": f"{V}, i8, i8, i8, i8, i8, i8, {F}, {F}, i8[::1]",
     "camera_rays_at": f"{V}, i8, i8, {V}, {V}, {F}, {F}, i8[::1]",
+    "camera_normal_points": f"{V}, i8, i8, {V}, {V}, {F}",
     "evaluate": "i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1]",
     "lattice_sum": "f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1]",
     "dnoise": f"{F}, {V}, {I}, {F}",

@@ -18,7 +18,7 @@ compiles them just in time when that extension is missing.
 """
 
 from .area_lights import area_regions, area_requests, area_tasks
-from .cameras import camera_rays_at
+from .cameras import camera_normal_points, camera_rays_at
 from .batch import layer_opacities, lights_reaching, primitive_crossings, primitive_normals, round_sphere_hits
 from .closest import closest
 from .finish import reflectivities
@@ -34,7 +34,7 @@ from .shading import color_map, illuminate
 
 # every kernel the tracer calls (their argument types are in tracer/compiled/build.py)
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
-                                   camera_rays, camera_rays_at, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
+                                   camera_rays, camera_rays_at, camera_normal_points, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
                                    color_map, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
                                    reflectivities, layer_opacities)}

@@ -6,7 +6,11 @@ returns the ray's origin and (not yet unit) direction, or ``False`` where
 POV-Ray makes no ray (outside a fisheye's or an omnimax's circle: the pixel
 stays black and transparent).  ``camera_ray`` picks the type; the tile kernel
 (``paths.camera_rays``) and the numpy path's batch (``camera_rays_at``) both
-call it, so the rays are made in one place.
+call it, so the rays are made in one place.  Each type's coordinates of the
+image point (its angles, or its distance along a cylinder's axis) are one
+helper, which both its ray and ``normal_point`` read: a camera ``normal``
+is evaluated at those two numbers (x0, y0, 0), as POV-Ray's CreateCameraRay
+evaluates it at whatever its type left in them.
 
 The non-perspective types that POV-Ray normalises (fisheye, omnimax,
 ultra_wide_angle, cylinder 1-4) use unit right, up and direction and the
@@ -85,39 +89,29 @@ def orthographic_ray(camera, u, v):
 
 
 @kernel(inline=True)
-def _polar_ray(camera, x, y, theta):
-    """The ray at angle ``theta`` off the direction, towards (x, y) in the right-up plane."""
-    rad = math.sqrt(x * x + y * y)
+def _polar_angle(x, y, rad):
+    """The angle of (x, y) (at distance ``rad`` from the centre) in the right-up plane, as POV-Ray
+    finds it: from asin, so in [-pi/2, 3pi/2)."""
     if rad == 0.0:
-        phi = 0.0
-    elif x < 0.0:
-        phi = math.pi - math.asin(y / rad)
-    else:
-        phi = math.asin(y / rad)
-    rx, ry, rz = _unit(camera, CAMERA.RIGHT)
-    ux, uy, uz = _unit(camera, CAMERA.UP)
-    dx, dy, dz = _unit(camera, CAMERA.DIRECTION)
-    s = math.sin(theta)
-    return _combine(math.cos(phi) * s, rx, ry, rz, math.sin(phi) * s, ux, uy, uz, math.cos(theta), dx, dy, dz)
+        return 0.0
+    if x < 0.0:
+        return math.pi - math.asin(y / rad)
+    return math.asin(y / rad)
 
 
 @kernel(inline=True)
-def fisheye_ray(camera, u, v):
-    """A circle of ``angle`` degrees across, its radius proportional to the angle off the direction."""
-    ox, oy, oz = _vec(camera, CAMERA.LOCATION)
+def _fisheye_angles(camera, u, v):
+    """(inside the circle, the polar angle phi, the angle theta off the direction) of a fisheye."""
     x = 2.0 * u * _size(camera, CAMERA.RIGHT)
     y = 2.0 * v * _size(camera, CAMERA.UP)
     rad = math.sqrt(x * x + y * y)
-    if rad > 1.0:
-        return False, ox, oy, oz, 0.0, 0.0, 0.0
-    dx, dy, dz = _polar_ray(camera, x, y, rad * camera[CAMERA.ANGLE] * math.pi / 360.0)
-    return True, ox, oy, oz, dx, dy, dz
+    return rad <= 1.0, _polar_angle(x, y, rad), rad * camera[CAMERA.ANGLE] * math.pi / 360.0
 
 
 @kernel(inline=True)
-def omnimax_ray(camera, u, v):
-    """The omnimax dome's lens: a polynomial in the radius, the frame cut 45 degrees below."""
-    ox, oy, oz = _vec(camera, CAMERA.LOCATION)
+def _omnimax_angles(camera, u, v):
+    """(inside the circle, phi, theta) of the omnimax lens: a polynomial in the radius, the frame
+    fitted to the image's aspect."""
     aspect = _size(camera, CAMERA.RIGHT) / _size(camera, CAMERA.UP)
     x, y = 2.0 * u, 2.0 * v
     if aspect > 1.0:
@@ -129,18 +123,70 @@ def omnimax_ray(camera, u, v):
     else:
         y /= aspect
     rad = math.sqrt(x * x + y * y)
-    if rad > 1.0:
-        return False, ox, oy, oz, 0.0, 0.0, 0.0
     theta = 1.411269 * rad - 0.09439 * rad ** 3 + 0.25674 * rad ** 5
-    if rad == 0.0:
-        phi = 0.0
-    elif x < 0.0:
-        phi = math.pi - math.asin(y / rad)
-    else:
-        phi = math.asin(y / rad)
+    return rad <= 1.0, _polar_angle(x, y, rad), theta
+
+
+@kernel(inline=True)
+def _panoramic_angles(u, v):
+    """(the angle across, from the right vector, the height angle) of a panoramic camera."""
+    return (0.5 - u) * math.pi, math.pi * v
+
+
+@kernel(inline=True)
+def _ultra_wide_angles(camera, u, v):
+    """(the angle across, the angle up) of an ultra_wide_angle camera: ``angle`` across, up scaled
+    by the image's aspect."""
+    aspect = _size(camera, CAMERA.UP) / _size(camera, CAMERA.RIGHT)
+    return u * math.radians(camera[CAMERA.ANGLE]), v * math.radians(camera[CAMERA.ANGLE]) * aspect
+
+
+@kernel(inline=True)
+def _cylinder_coordinates(camera, u, v, vertical):
+    """(the turn about the cylinder's axis, the distance along it) of the cylinder cameras: the axis
+    up (vertical, 1 and 3) or right (2 and 4)."""
+    if vertical:
+        return u * math.radians(camera[CAMERA.ANGLE]), v * _size(camera, CAMERA.UP)
+    return v * math.radians(camera[CAMERA.ANGLE]), u * _size(camera, CAMERA.RIGHT)
+
+
+@kernel(inline=True)
+def _spherical_angles(camera, u, v):
+    """(the angle across, the angle up) of a spherical camera: ``H_ANGLE`` and ``V_ANGLE`` degrees."""
+    return u * math.radians(camera[CAMERA.H_ANGLE]), v * math.radians(camera[CAMERA.V_ANGLE])
+
+
+@kernel(inline=True)
+def _polar_ray(camera, phi, theta):
+    """The ray at angle ``theta`` off the direction, at polar angle ``phi`` in the right-up plane."""
+    rx, ry, rz = _unit(camera, CAMERA.RIGHT)
+    ux, uy, uz = _unit(camera, CAMERA.UP)
+    dx, dy, dz = _unit(camera, CAMERA.DIRECTION)
+    s = math.sin(theta)
+    return _combine(math.cos(phi) * s, rx, ry, rz, math.sin(phi) * s, ux, uy, uz, math.cos(theta), dx, dy, dz)
+
+
+@kernel(inline=True)
+def fisheye_ray(camera, u, v):
+    """A circle of ``angle`` degrees across, its radius proportional to the angle off the direction."""
+    ox, oy, oz = _vec(camera, CAMERA.LOCATION)
+    inside, phi, theta = _fisheye_angles(camera, u, v)
+    if not inside:
+        return False, ox, oy, oz, 0.0, 0.0, 0.0
+    dx, dy, dz = _polar_ray(camera, phi, theta)
+    return True, ox, oy, oz, dx, dy, dz
+
+
+@kernel(inline=True)
+def omnimax_ray(camera, u, v):
+    """The omnimax dome's lens: a polynomial in the radius, the frame cut 45 degrees below."""
+    ox, oy, oz = _vec(camera, CAMERA.LOCATION)
+    inside, phi, theta = _omnimax_angles(camera, u, v)
+    if not inside:
+        return False, ox, oy, oz, 0.0, 0.0, 0.0
     if math.sin(phi) * math.sin(theta) < math.tan(135.0 * math.pi / 180.0) * math.cos(theta):
         return False, ox, oy, oz, 0.0, 0.0, 0.0
-    dx, dy, dz = _polar_ray(camera, x, y, theta)
+    dx, dy, dz = _polar_ray(camera, phi, theta)
     return True, ox, oy, oz, dx, dy, dz
 
 
@@ -148,8 +194,7 @@ def omnimax_ray(camera, u, v):
 def panoramic_ray(camera, u, v):
     """Half a turn across (cylindrical: the tangent of the height up the up vector)."""
     ox, oy, oz = _vec(camera, CAMERA.LOCATION)
-    across = (0.5 - u) * math.pi
-    height = math.pi * v
+    across, height = _panoramic_angles(u, v)
     if abs(math.pi / 2 - abs(height)) < 1e-10:
         t = BOUND_TAN if height > 0.0 else -BOUND_TAN
     else:
@@ -164,9 +209,7 @@ def panoramic_ray(camera, u, v):
 @kernel(inline=True)
 def ultra_wide_angle_ray(camera, u, v):
     ox, oy, oz = _vec(camera, CAMERA.LOCATION)
-    aspect = _size(camera, CAMERA.UP) / _size(camera, CAMERA.RIGHT)
-    x = u * math.radians(camera[CAMERA.ANGLE])
-    y = v * math.radians(camera[CAMERA.ANGLE]) * aspect
+    x, y = _ultra_wide_angles(camera, u, v)
     rx, ry, rz = _unit(camera, CAMERA.RIGHT)
     ux, uy, uz = _unit(camera, CAMERA.UP)
     fx, fy, fz = _unit(camera, CAMERA.DIRECTION)
@@ -182,13 +225,10 @@ def cylinder_ray(camera, u, v, vertical, parallel):
     rx, ry, rz = _unit(camera, CAMERA.RIGHT)
     ux, uy, uz = _unit(camera, CAMERA.UP)
     dx, dy, dz = _unit(camera, CAMERA.DIRECTION)
+    turn, along = _cylinder_coordinates(camera, u, v, vertical)
     if vertical:
-        turn = u * math.radians(camera[CAMERA.ANGLE])
-        along = v * _size(camera, CAMERA.UP)
         ax, ay, az, tx, ty, tz = ux, uy, uz, rx, ry, rz
     else:
-        turn = v * math.radians(camera[CAMERA.ANGLE])
-        along = u * _size(camera, CAMERA.RIGHT)
         ax, ay, az, tx, ty, tz = rx, ry, rz, ux, uy, uz
     ray_x, ray_y, ray_z = _combine(math.sin(turn), tx, ty, tz, math.cos(turn), dx, dy, dz, 0.0, 0.0, 0.0, 0.0)
     if parallel:
@@ -203,8 +243,9 @@ def spherical_ray(camera, u, v):
     dx, dy, dz = _vec(camera, CAMERA.DIRECTION)
     rx, ry, rz = _vec(camera, CAMERA.RIGHT)
     ux, uy, uz = _vec(camera, CAMERA.UP)
-    px, py, pz = _axis_rotation(dx, dy, dz, rx, ry, rz, -v * math.radians(camera[CAMERA.V_ANGLE]))
-    px, py, pz = _axis_rotation(px, py, pz, ux, uy, uz, u * math.radians(camera[CAMERA.H_ANGLE]))
+    across, up = _spherical_angles(camera, u, v)
+    px, py, pz = _axis_rotation(dx, dy, dz, rx, ry, rz, -up)
+    px, py, pz = _axis_rotation(px, py, pz, ux, uy, uz, across)
     return True, ox, oy, oz, px, py, pz
 
 
@@ -238,6 +279,31 @@ def camera_ray(camera, u, v):
 
 
 @kernel(inline=True)
+def normal_point(camera, u, v):
+    """The point (x0, y0) at which a camera ``normal`` is evaluated (as (x0, y0, 0)) for the ray through
+    image point (u, v): the type's own coordinates of it (perspective, orthographic: u, v; fisheye,
+    omnimax: phi, theta; cylinders: across, along in the image's order; the others: their angles)."""
+    kind = int(camera[CAMERA.KIND])
+    if kind == FISHEYE:
+        _, x0, y0 = _fisheye_angles(camera, u, v)
+    elif kind == OMNIMAX:
+        _, x0, y0 = _omnimax_angles(camera, u, v)
+    elif kind == PANORAMIC:
+        x0, y0 = _panoramic_angles(u, v)
+    elif kind == ULTRA_WIDE_ANGLE:
+        x0, y0 = _ultra_wide_angles(camera, u, v)
+    elif kind == CYLINDER_1 or kind == CYLINDER_3:
+        x0, y0 = _cylinder_coordinates(camera, u, v, True)
+    elif kind == CYLINDER_2 or kind == CYLINDER_4:
+        y0, x0 = _cylinder_coordinates(camera, u, v, False)
+    elif kind == SPHERICAL:
+        x0, y0 = _spherical_angles(camera, u, v)
+    else:
+        x0, y0 = u, v
+    return x0, y0
+
+
+@kernel(inline=True)
 def image_point(width, height, px, py):
     """Image coordinates (u right, v up, in [-1/2, 1/2]) of the centre of pixel point (px, py)."""
     return (px + 0.5) / width - 0.5, 0.5 - (py + 0.5) / height
@@ -250,3 +316,12 @@ def camera_rays_at(camera, width, height, px, py, o, d, traced):
         u, v = image_point(width, height, px[i], py[i])
         t, o[i, 0], o[i, 1], o[i, 2], d[i, 0], d[i, 1], d[i, 2] = camera_ray(camera, u, v)
         traced[i] = 1 if t else 0
+
+
+def camera_normal_points(camera, width, height, px, py, points):
+    """The points (N, 3) at which a camera ``normal`` is evaluated for the rays through image points
+    (``px``, ``py``) in pixel units (``normal_point``, z 0)."""
+    for i in range(px.shape[0]):
+        u, v = image_point(width, height, px[i], py[i])
+        points[i, 0], points[i, 1] = normal_point(camera, u, v)
+        points[i, 2] = 0.0
