@@ -28,7 +28,7 @@ from .integrator import render_tile, trace_pixels
 from .memory import keep_freed_memory
 from . import photons
 from .prepared_scene import PreparedScene
-from .radiosity.pretrace import pretrace
+from .radiosity.pretrace import BLOCK as RADIOSITY_BLOCK, pretrace
 from .scene import Scene
 
 # Pixels per side of the square batches of primary rays: big batches spend
@@ -284,7 +284,10 @@ def default_workers(pixels: int) -> int:
 
 
 def scene_tile_size(scene: Scene) -> int:
-    """The side of a scene's tiles: smaller in crowded scenes."""
+    """The side of a scene's tiles: smaller in crowded scenes; with radiosity POV-Ray's render blocks,
+    traced in its order (its samples depend on it: ``tracer/radiosity/gather.py``)."""
+    if scene.settings.radiosity is not None:
+        return RADIOSITY_BLOCK
     return CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
 
 

@@ -2,7 +2,7 @@
 
 A sample keeps its point, normal, the harmonic mean distance of what its rays met, the nearest
 distance and the direction to it, its irradiance, its quality and the pass it was taken in. A point
-may reuse a sample of its own bounce depth whose error (distance over the sample's radius plus
+may reuse a sample of its own bounce depth that POV-Ray's octree shows it (``octree.py``), whose error (distance over the sample's radius plus
 twice the root of one minus the normals' cosine) is within the error bound, and which does not lie
 well in front of it; the weights fall off linearly, or (samples seen directly, in the final image)
 along POV-Ray's pseudo-sigmoid.
@@ -12,15 +12,18 @@ from __future__ import annotations
 import numpy as np
 from scipy.spatial import cKDTree
 
+from . import octree
+
 IN_FRONT_LIMIT = -0.05          # how far in front of a point a sample may lie
 NEAR = 1e-6                     # below this distance the direction to a sample is not taken
 WEIGHT_EPSILON = 0.001          # lighter weights are dropped
 
 
 class SampleCache:
-    """The samples of one bounce depth."""
+    """The samples of one bounce depth (``root``: the octree's root, shared by all depths)."""
 
-    def __init__(self):
+    def __init__(self, root: octree.Root | None = None):
+        self.root = octree.Root() if root is None else root
         self._parts = []
         self._arrays = None
         self._full = None
@@ -28,10 +31,17 @@ class SampleCache:
     def __len__(self):
         return sum(len(p[0]) for p in self._parts)
 
-    def add(self, point, normal, to_nearest, nearest, harmonic, irradiance, quality):
-        """Adds samples (arrays of equal length)."""
+    def add(self, point, normal, to_nearest, nearest, harmonic, irradiance, quality, nodes=None):
+        """Adds samples (arrays of equal length), filed under octree ``nodes`` (N, 4) (None: seen
+        everywhere). Distances, quality and irradiance are kept in single precision, as POV-Ray keeps them."""
         if len(point):
-            self._parts.append((point, normal, to_nearest, nearest, harmonic, irradiance, quality))
+            if nodes is None:
+                nodes = np.full((len(point), 4), -1, np.int64)
+            single = lambda a: np.asarray(a, np.float32).astype(np.float64)
+            centres, sides = octree.cells(np.maximum(nodes, 0))
+            sides = np.where(nodes[:, 0] < 0, np.inf, sides)
+            self._parts.append((point, normal, to_nearest, single(nearest), single(harmonic), single(irradiance),
+                                single(quality), nodes, centres, sides))
             self._arrays = self._full = None
 
     def _samples(self):
@@ -47,7 +57,7 @@ class SampleCache:
         total, weight = np.zeros((n, 3)), np.zeros(n)
         if not self._parts or not n or start >= len(self):
             return total, weight
-        sp, sn, st, snear, sh, si, sq = self._samples()
+        sp, sn, st, snear, sh, si, sq, nodes, centres, sides = self._samples()
         if start == 0:
             if self._full is None:
                 self._full = _binned(sp, sh)
@@ -65,6 +75,9 @@ class SampleCache:
             cos = np.einsum("ij,ij->i", normal[q], sn[s])
             near = (dist < sh[s] * error_bound[q]) & (2.0 * np.sqrt(np.abs(1.0 - cos)) < error_bound[q])
             q, s = q[near], s[near]
+            root = np.zeros(4, np.int64) - 2 if self.root.node is None else np.array(self.root.node)
+            shown = octree.seen(point[q], centres[s], sides[s], np.all(nodes[s] == root, axis=1))
+            q, s = q[shown], s[shown]
             w, keep = _weights(point[q], normal[q], error_bound[q], sp[s], sn[s], st[s], snear[s], sh[s], smooth)
             q, s, w = q[keep], s[keep], w[keep] * sq[s[keep]]
             weight += np.bincount(q, w, n)
