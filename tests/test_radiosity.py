@@ -309,3 +309,95 @@ def test_the_picture_does_not_depend_on_which_process_is_quicker(monkeypatch):
     images = [render_image(load_scene(str(DATA / "radiosity_room.pov"), width=48, height=96), 48, 96,
                            workers=2, tile_size=16)[0] for _ in range(2)]
     assert np.array_equal(images[0], images[1])
+
+
+def test_octree_nodes_are_povrays():
+    """A sample's node: the power-of-two cell (widened by half a cell each side) holding its
+    sphere; cells at least 2^-6 wide (POV-Ray's bias of 1e7 and cell numbers below 1e9)."""
+    from tracer.radiosity import octree
+    size, x, y, z = octree.node_of([0.375, 0.125, -0.125], 0.2)       # at the centre of a cell
+    side = 2.0 ** (size - octree.EXPONENT_ZERO)
+    assert side == 0.25                                    # floor to a power of two of 0.4, no parent needed
+    assert (x, y, z) == tuple(int(np.floor((c + octree.BIAS) / side)) for c in (0.375, 0.125, -0.125))
+    assert 2.0 ** (octree.node_of([0.3, 0.2, -0.1], 0.2)[0] - octree.EXPONENT_ZERO) == 0.5     # off centre: the parent
+    assert 2.0 ** (octree.node_of([5.0, 1.0, 2.0], 1e-5)[0] - octree.EXPONENT_ZERO) == 2.0 ** -6
+    # a sphere across a cell border climbs to the parent that holds it
+    small = octree.node_of([0.25, 0.0, 0.0], 0.2)
+    assert small[0] >= size
+    root = octree.Root()
+    for node in (octree.node_of([0, 0, 0], 0.1), octree.node_of([3, 0, 0], 0.1), octree.node_of([0, 0, 0], 2.0)):
+        root.grow(node)
+    centre, side = octree.cells(np.array([root.node]))
+    for p in ([0, 0, 0], [3, 0, 0]):
+        assert np.all(np.abs(np.array(p) + octree.BIAS - centre[0]) < side[0])
+
+
+def test_octree_hides_deeper_samples_beyond_their_cells():
+    """At the first bounce every point within a sample's reuse radius sees it; deeper, where the
+    node is an eighth of the radius, points far enough out do not."""
+    from tracer.radiosity import octree
+    rng = np.random.default_rng(1)
+    point, radius = np.array([0.37, -1.2, 2.05]), 0.6
+    offsets = rng.normal(size=(400, 3))
+    offsets *= (rng.uniform(0, 1, 400) ** (1 / 3) * radius / np.linalg.norm(offsets, axis=1))[:, None]
+    queries = point + offsets
+    for depth, everywhere in ((0, True), (1, False)):
+        node = np.array([octree.node_of(point, radius / octree.overfill(depth))])
+        centre, side = octree.cells(node)
+        shown = octree.seen(queries, np.repeat(centre, 400, 0), np.repeat(side, 400), np.zeros(400, bool))
+        assert shown.all() == everywhere
+        assert shown[np.linalg.norm(offsets, axis=1) < radius / 16].all()
+
+
+class _Counting:
+    """A stand-in for integrator.trace: every sample ray sees grey 0.5 at distance 2."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __call__(self, ps, o, d, level, weight, distance=None):
+        self.calls.append(o[0].copy())
+        distance[:] = 2.0
+        return np.full((len(o), 3), 0.5)
+
+
+def _radiosity(**settings):
+    from tracer.radiosity.gather import Radiosity
+
+    class Settings:
+        adc_bailout = 0.01
+    ps = type("PS", (), {"settings": Settings()})()
+    rad = Radiosity(RadiositySettings(**settings), [0.0, 1.0, -10.0], trace=_Counting())
+    return rad, ps
+
+
+def test_samples_are_taken_hit_after_hit_as_povray_takes_them():
+    """A row of hits on a floor: the first takes a sample, the next ones reuse it while they are
+    within its reach (in the final image one sample is enough), the first beyond takes the next."""
+    rad, ps = _radiosity(count=20)
+    x = np.linspace(0, 8, 81)
+    p = np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)
+    n = np.tile([0.0, 1.0, 0.0], (len(p), 1))
+    light = rad.ambient(ps, p, n, n, np.ones(len(p)))
+    assert np.allclose(light, 0.5)
+    taken = np.array(rad.trace.calls)[:, 0]
+    assert taken[0] == 0.0 and len(taken) > 1
+    assert np.all(np.diff(taken) > 0)                      # in the hits' order
+    # each sample is taken where the one before stops reaching: its radius is its harmonic distance
+    # (2, within minimum and maximum reuse of the distance to the eye) times the error bound
+    reach = np.diff(taken)
+    assert np.all(reach <= 2.0 * 1.8 + 1e-9) and np.all(reach >= 0.1 * 2.0 * 1.8)
+
+
+def test_sample_directions_are_drawn_as_povray_draws_them():
+    """Round the raw normal every pool direction counts (count of them used); round a perturbed
+    normal those below the surface are skipped and more are drawn."""
+    rad, ps = _radiosity(count=30)
+    up = np.array([0.0, 1.0, 0.0])
+    d, on_raw = rad._directions(up, up, 30)
+    assert len(d) == 30 and on_raw and rad.cursor[0] == 30
+    assert np.allclose(d, directions.pool(1600)[:30])
+    tilted = np.array([np.sin(1.2), np.cos(1.2), 0.0])
+    d, on_raw = rad._directions(up, tilted, 30)
+    assert len(d) == 30 and not on_raw and rad.cursor[0] > 60
+    assert np.all(d @ up > 0)

@@ -19,58 +19,95 @@ NEAR = 1e-6                     # below this distance the direction to a sample 
 WEIGHT_EPSILON = 0.001          # lighter weights are dropped
 
 
+FIELDS = (("point", 3), ("normal", 3), ("to_nearest", 3), ("nearest", 0), ("harmonic", 0), ("irradiance", 3),
+          ("quality", 0), ("nodes", 4), ("centres", 3), ("sides", 0))
+UNINDEXED = 64                  # samples added since the k-d trees were built, searched pair by pair
+
+
 class SampleCache:
-    """The samples of one bounce depth (``root``: the octree's root, shared by all depths)."""
+    """The samples of one bounce depth (``root``: the octree's root, shared by all depths).
+
+    Samples are added one at a time as they are taken, so they are kept in arrays grown by
+    doubling; the k-d trees of the older ones are rebuilt only when the newer ones outnumber
+    UNINDEXED and a quarter of them."""
 
     def __init__(self, root: octree.Root | None = None):
         self.root = octree.Root() if root is None else root
-        self._parts = []
-        self._arrays = None
-        self._full = None
+        self._data = None
+        self._count = 0
+        self._groups = []               # k-d trees of the first ``_indexed`` samples
+        self._indexed = 0
 
     def __len__(self):
-        return sum(len(p[0]) for p in self._parts)
+        return self._count
 
     def add(self, point, normal, to_nearest, nearest, harmonic, irradiance, quality, nodes=None):
         """Adds samples (arrays of equal length), filed under octree ``nodes`` (N, 4) (None: seen
         everywhere). Distances, quality and irradiance are kept in single precision, as POV-Ray keeps them."""
-        if len(point):
-            if nodes is None:
-                nodes = np.full((len(point), 4), -1, np.int64)
-            single = lambda a: np.asarray(a, np.float32).astype(np.float64)
-            centres, sides = octree.cells(np.maximum(nodes, 0))
-            sides = np.where(nodes[:, 0] < 0, np.inf, sides)
-            self._parts.append((point, normal, to_nearest, single(nearest), single(harmonic), single(irradiance),
-                                single(quality), nodes, centres, sides))
-            self._arrays = self._full = None
+        k = len(point)
+        if not k:
+            return
+        if nodes is None:
+            nodes = np.full((k, 4), -1, np.int64)
+        single = lambda a: np.asarray(a, np.float32).astype(np.float64)
+        centres, sides = octree.cells(np.maximum(nodes, 0))
+        sides = np.where(nodes[:, 0] < 0, np.inf, sides)
+        values = (point, normal, to_nearest, single(nearest), single(harmonic), single(irradiance), single(quality),
+                  nodes, centres, sides)
+        if self._data is None or self._count + k > len(self._data[0]):
+            size = max(256, 2 * (self._count + k))
+            grown = [np.zeros((size, width) if width else size, np.int64 if name == "nodes" else np.float64)
+                     for name, width in FIELDS]
+            if self._data is not None:
+                for new, old in zip(grown, self._data):
+                    new[:self._count] = old[:self._count]
+            self._data = grown
+        for array, value in zip(self._data, values):
+            array[self._count:self._count + k] = value
+        self._count += k
 
     def _samples(self):
-        if self._arrays is None:
-            self._arrays = [np.concatenate(a) for a in zip(*self._parts)]
-        return self._arrays
+        return [a[:self._count] for a in self._data]
 
-    def lookup(self, point, normal, error_bound, smooth: bool, start: int = 0):
-        """(irradiance (N, 3), weight (N,)): the samples (from number ``start`` on) points ``point`` with
+    def _pairs(self, point, error_bound, start, stop):
+        """Candidate (query, sample, distance) pairs: samples ``start`` to ``stop`` within reach."""
+        sp, sh = self._data[0], self._data[4]
+        if start == 0 and stop == self._count and self._count - self._indexed > max(UNINDEXED, self._indexed // 4):
+            self._groups, self._indexed = _binned(sp[:self._count], sh[:self._count]), self._count
+        widest = float(np.max(error_bound))
+        out = []
+        first = start
+        if start < self._indexed:
+            queries = cKDTree(point)
+            for reach, members, tree in self._groups:
+                pairs = queries.sparse_distance_matrix(tree, reach * widest, output_type="ndarray")
+                if len(pairs):
+                    s = members[pairs["j"]]
+                    keep = (s >= start) & (s < stop)
+                    out.append((pairs["i"].astype(np.int64)[keep], s[keep], pairs["v"][keep]))
+            first = self._indexed
+        if first < stop:
+            # the newest samples, pair by pair
+            delta = point[:, None, :] - sp[None, first:stop]
+            dist = np.sqrt(np.einsum("ijk,ijk->ij", delta, delta))
+            q, j = np.nonzero(dist < (sh[first:stop] * widest)[None, :])
+            out.append((q, j + first, dist[q, j]))
+        if not out:
+            return np.zeros(0, np.int64), np.zeros(0, np.int64), np.zeros(0)
+        return tuple(np.concatenate(a) for a in zip(*out))
+
+    def lookup(self, point, normal, error_bound, smooth: bool, start: int = 0, stop: int | None = None):
+        """(irradiance (N, 3), weight (N,)): the samples (numbers ``start`` to ``stop``) points ``point`` with
         unit ``normal`` may reuse within ``error_bound`` (N,), averaged by weight (0 where none);
         ``smooth``: the final image's directly seen points, weighted by the pseudo-sigmoid."""
         n = len(point)
         total, weight = np.zeros((n, 3)), np.zeros(n)
-        if not self._parts or not n or start >= len(self):
+        stop = self._count if stop is None else min(stop, self._count)
+        if not self._count or not n or start >= stop:
             return total, weight
         sp, sn, st, snear, sh, si, sq, nodes, centres, sides = self._samples()
-        if start == 0:
-            if self._full is None:
-                self._full = _binned(sp, sh)
-            groups = self._full
-        else:
-            groups = _binned(sp[start:], sh[start:], start)
-        widest = float(np.max(error_bound))
-        queries = cKDTree(point)
-        for reach, members, tree in groups:
-            pairs = queries.sparse_distance_matrix(tree, reach * widest, output_type="ndarray")
-            if not len(pairs):
-                continue
-            q, s, dist = pairs["i"].astype(np.int64), members[pairs["j"]], pairs["v"]
+        q, s, dist = self._pairs(point, error_bound, start, stop)
+        if len(q):
             # the quick tests first: within the sample's radius, normals near enough
             cos = np.einsum("ij,ij->i", normal[q], sn[s])
             near = (dist < sh[s] * error_bound[q]) & (2.0 * np.sqrt(np.abs(1.0 - cos)) < error_bound[q])

@@ -6,7 +6,9 @@ little (four times their weight under ``nearest_count``, or none at all in the f
 bounce deeper (without highlights, with radiosity's adc_bailout), averages what they see and files
 the result as a new sample. POV-Ray takes samples one pixel after another, each new one reused by
 the next pixels, and so does this: a batch's hits are looked up at once, then each new sample is
-looked up for the hits after the one it was taken for.
+looked up for the hits after the one it was taken for. Samples are taken several at once where
+none could be reused by the others (their rays traced in order, so that the samples of the next
+bounce are taken in POV-Ray's order too).
 """
 from __future__ import annotations
 
@@ -20,6 +22,7 @@ from .settings import RadiositySettings
 SMALL_WEIGHT = 0.25            # lighter rays' error bounds are widened by the difference
 NEAREST_FLOOR = 0.0001         # samples whose nearest hit is closer (x the largest radius) are not kept
 SIMILAR = 1e-10                # normals whose coordinates differ by less in all are the same (POV-Ray's EPSILON)
+TOGETHER = 256                 # at most this many samples taken at once
 FAR = 2e10                     # the nearest distance of a sample whose rays met nothing (POV-Ray's BOUND_HUGE)
 
 
@@ -74,19 +77,20 @@ class Radiosity:
         done = enough(reuse)
         i = 0
         while True:
-            waiting = np.nonzero(~done[i:])[0]
+            waiting = np.nonzero(~done[i:])[0] + i
             if not len(waiting):
                 break
-            i += int(waiting[0])
-            known = len(cache)
-            got = self._gather(ps, p[i], raw[i], normal[i], bounce)
-            light[i] = (light[i] * reuse[i] + got) / (reuse[i] + 1.0)
-            reuse[i] += 1.0
-            done[i] = True
-            if len(cache) > known and i + 1 < len(p):
-                # the new sample, as the hits after this one find it
-                rest = np.arange(i + 1, len(p))
-                more, w = cache.lookup(p[rest], normal[rest], bound[rest], smooth, start=known)
+            chosen = self._independent(p, bound, waiting, bounce)
+            got, filed = self._gather(ps, p[chosen], raw[chosen], normal[chosen], bounce)
+            light[chosen] = (light[chosen] * reuse[chosen, None] + got) / (reuse[chosen, None] + 1.0)
+            reuse[chosen] += 1.0
+            done[chosen] = True
+            for j, number in zip(chosen, filed):
+                if number < 0 or j + 1 >= len(p):
+                    continue
+                # the new sample, as the hits after its own find it
+                rest = np.arange(j + 1, len(p))
+                more, w = cache.lookup(p[rest], normal[rest], bound[rest], smooth, start=number, stop=number + 1)
                 seen = np.nonzero(w > 0)[0]
                 if len(seen):
                     r = rest[seen]
@@ -94,7 +98,7 @@ class Radiosity:
                     light[r] = (light[r] * reuse[r, None] + more[seen] * w[seen, None]) / total[:, None]
                     reuse[r] = total
                     done[r] = enough(total)
-            i += 1
+            i = int(chosen[-1]) + 1
         grey = light @ GREY
         light = light * (1.0 - s.gray_threshold) + s.gray_threshold * grey[:, None]
         return light * s.brightness
@@ -128,18 +132,36 @@ class Radiosity:
         on_raw = k - on_layer > on_layer
         return np.concatenate(out), on_raw
 
-    def _gather(self, ps, p, raw, normal, bounce) -> np.ndarray:
-        """A new sample at hit ``p`` (3,): the mean light (3,) its rays see, filed in the cache."""
+    def _independent(self, p, bound, waiting, bounce) -> np.ndarray:
+        """The first hits of ``waiting`` (in order) whose samples can be taken at once: none within
+        reach of a sample taken for one before it (a sample reaches at most its largest radius x
+        the error bound), so that taking them together is taking them one after another."""
+        first = waiting[0]
+        largest = np.linalg.norm(self.camera - p[waiting[:TOGETHER]], axis=1) * bounce.max_reuse
+        chosen = [0]
+        for k in range(1, len(largest)):
+            j = waiting[k]
+            gap = np.linalg.norm(p[waiting[chosen]] - p[j], axis=1)
+            if np.any(gap < largest[chosen] * bound[j]):
+                break
+            chosen.append(k)
+        return waiting[np.array(chosen)] if len(chosen) > 1 else np.array([first])
+
+    def _gather(self, ps, p, raw, normal, bounce):
+        """New samples at hits ``p`` (N, 3), taken in order: the mean light (N, 3) their rays see,
+        and the number each is filed under in the cache (-1: not kept)."""
         s = self.settings
-        dirs, on_raw = self._directions(raw, normal, bounce.rays)
-        count = len(dirs)
-        o = np.tile(p, (count, 1))
-        depth = np.full(count, np.inf)
+        drawn = [self._directions(raw[k], normal[k], bounce.rays) for k in range(len(p))]
+        counts = np.array([len(d) for d, _ in drawn])
+        dirs = np.concatenate([d for d, _ in drawn])
+        rows = np.repeat(np.arange(len(p)), counts)
+        o = p[rows]
+        depth = np.full(len(o), np.inf)
         saved = ps.settings.adc_bailout
         self.depth += 1
         ps.settings.adc_bailout = s.adc_bailout
         try:
-            seen = self.trace(ps, o, dirs, bounce.trace_level, np.full(count, max(s.adc_bailout + 1e-10, bounce.weight)),
+            seen = self.trace(ps, o, dirs, bounce.trace_level, np.full(len(o), max(s.adc_bailout + 1e-10, bounce.weight)),
                               distance=depth)
         finally:
             self.depth -= 1
@@ -149,20 +171,37 @@ class Radiosity:
             top = seen.max(axis=1)
             over = top > s.max_sample
             seen[over] *= (s.max_sample / top[over])[:, None]
-        light = seen.mean(axis=0) if count else np.zeros(3)
-        near = int(np.argmin(depth)) if count else 0
-        nearest = float(depth[near]) if count and np.isfinite(depth[near]) else FAR
-        to_nearest = dirs[near] if count and np.isfinite(depth[near]) else np.zeros(3)
+        light = np.zeros((len(p), 3))
+        filed = np.full(len(p), -1, np.int64)
+        ends = np.cumsum(counts)
+        for k, (d, on_raw) in enumerate(drawn):
+            part = slice(ends[k] - counts[k], ends[k])
+            light[k] = self._file(p[k], raw[k], normal[k], on_raw, d, seen[part], depth[part], bounce, filed, k)
+        return light, filed
+
+    def _file(self, p, raw, normal, on_raw, dirs, seen, depth, bounce, filed, k) -> np.ndarray:
+        """The light (3,) of one new sample at ``p`` from its rays (directions, what they saw, how
+        far), filed in the cache as POV-Ray files it (its number into ``filed[k]``)."""
+        s = self.settings
+        count = len(dirs)
+        if not count:
+            return np.zeros(3)
+        light = seen.mean(axis=0)
+        near = int(np.argmin(depth))
+        met = bool(np.isfinite(depth[near]))
+        nearest = float(depth[near]) if met else FAR
+        to_nearest = dirs[near] if met else np.zeros(3)
         to_eye = float(np.linalg.norm(self.camera - p))
         smallest, largest = to_eye * bounce.min_reuse, to_eye * bounce.max_reuse
         inverse = float(np.sum(1.0 / depth))
         harmonic = count / inverse if inverse > 0 else np.inf
         harmonic = min(max(harmonic, smallest), largest)
-        if count and nearest > largest * NEAREST_FLOOR:
-            filed = raw if on_raw else normal
+        if nearest > largest * NEAREST_FLOOR:
             radius = harmonic * s.error_bound * bounce.error_factor / octree.overfill(self.depth)
             node = octree.node_of(p, radius)
             self.root.grow(node)
-            self.caches[self.depth].add(p[None], filed[None], to_nearest[None], np.array([nearest]), np.array([harmonic]),
-                                        light[None], np.ones(1), np.array([node], np.int64))
+            cache = self.caches[self.depth]
+            filed[k] = len(cache)
+            cache.add(p[None], (raw if on_raw else normal)[None], to_nearest[None], np.array([nearest]),
+                      np.array([harmonic]), light[None], np.ones(1), np.array([node], np.int64))
         return light
