@@ -190,7 +190,8 @@ sphere {{ 0, 1 pigment {{ rgb 1 }} finish {{ {} diffuse 0 }} }}
 def _metrics(a, b):
     from compare.metrics import flip_error
     d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
-    return {"flip": flip_error(a, b), "within5": 100 * (d <= 5).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
+    return {"flip": flip_error(a, b), "within2": 100 * (d <= 2).mean(), "within5": 100 * (d <= 5).mean(),
+            "beyond8": 100 * (d > 8).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
 
 
 def _against_povray(scene, width, height, tmp_path):
@@ -208,10 +209,13 @@ def _against_povray(scene, width, height, tmp_path):
 # busy machine), so the bar uses its mean over this session's measurements: mean FLIP of +WT1 against +WT2
 # (and +WT2 against +WT2), room at 320x240: 0.039 0.041 0.042 0.043 0.027 (mean 0.038); the preset room
 # (count 100 error_bound 0.5): 0.032 0.030 (mean 0.031); the glowing room at 160x120: 0.094 0.085 0.076
-# 0.086 (mean 0.085). povc against POV-Ray measured: room 0.040-0.049 (98.3-99.3% within 5/255, beyond
-# 8/255 0.19-0.34% where POV-Ray's own is 0.00-0.02%), preset 0.035 (98.2%; beyond 8/255 0.8-0.9% against
-# POV-Ray's 0.45-0.55%), glow 0.066-0.091. The bar is the issue's: within 1.5x POV-Ray's own mean FLIP.
+# 0.086 (mean 0.085). The bar is the issue's: within 1.5x POV-Ray's own mean FLIP.
 OWN_FLIP = {"radiosity_room.pov": 0.038, "radiosity_room_preset.pov": 0.031, "radiosity_glow.pov": 0.085}
+# POV-Ray's +WT1 image is the same in every run, and povc takes its samples in +WT1's order (one pixel
+# after another, 32-pixel blocks, the same sample directions and octree), so against +WT1 the bar is
+# per pixel. Measured (share of pixels within 2/255 of +WT1; POV-Ray's own +WT1 against +WT2 in brackets):
+# room 100.0% (89.8%), preset 98.0% (94.8%), glow 95.1% (42.2%), rad_def_test_37 at 160x120 98.3% (95.6%).
+WITHIN_2_OF_ONE_THREAD = {"radiosity_room.pov": 99.5, "radiosity_room_preset.pov": 97.0, "radiosity_glow.pov": 93.0}
 
 
 @pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
@@ -219,17 +223,29 @@ def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
     one_thread, two_threads = _against_povray(DATA / name, 320, 240, tmp_path)
     for m in (one_thread, two_threads):
         assert m["flip"] <= 1.5 * OWN_FLIP[name], m
-    # POV-Ray's +WT1 image is the same in every run (three renders at once on a loaded machine were
-    # identical), so a per-pixel bar is fair against it only: povc measured 99.3% (room), 98.2% (preset).
-    # Against +WT2 it measured 97.4-99.2%, as unsteady as POV-Ray's own +WT1/+WT2 (98.9-99.0% here).
-    assert one_thread["within5"] >= 97.5, one_thread
+    assert one_thread["within2"] >= WITHIN_2_OF_ONE_THREAD[name], one_thread
 
 
 def test_emission_lights_a_room_as_in_povray(povray, tmp_path):
     """A room lit only by a glowing sphere (finish emission): POV-Ray's own images differ much here
-    (45-50% of pixels within 2/255 of each other at 160x120)."""
-    for m in _against_povray(DATA / "radiosity_glow.pov", 160, 120, tmp_path):
+    (42-50% of pixels within 2/255 of each other at 160x120); povc's match its +WT1 image."""
+    one_thread, two_threads = _against_povray(DATA / "radiosity_glow.pov", 160, 120, tmp_path)
+    for m in (one_thread, two_threads):
         assert m["flip"] <= 1.5 * OWN_FLIP["radiosity_glow.pov"], m
+    assert one_thread["within2"] >= WITHIN_2_OF_ONE_THREAD["radiosity_glow.pov"], one_thread
+
+
+def test_distribution_rad_def_test_matches_povray_one_thread(povray, tmp_path):
+    """rad_def_test_37.pov (rad_def.inc's Radiosity_Default, an emissive sky, recursion_limit 2) at
+    160x120: povc measured 98.3% of pixels within 2/255 of POV-Ray +WT1, mean FLIP 0.011, 0.17% beyond
+    8/255 (POV-Ray's own +WT1 against +WT2: 95.6%, 0.023, 0.33%; povc before it took samples in
+    POV-Ray's order: 92.4%, 0.029, 1.61%). The rest differ on the mirror-like roof, whose reflected rays
+    povc traces after all the image's first hits (POV-Ray: each right after its own)."""
+    scene = Path("/usr/share/povray-3.7/scenes/radiosity/rad_def_test_37.pov")
+    if not scene.is_file():
+        pytest.skip("POV-Ray's distribution scenes are not installed")
+    one_thread, _ = _against_povray(scene, 160, 120, tmp_path)
+    assert one_thread["within2"] >= 97.5 and one_thread["beyond8"] <= 0.4, one_thread
 
 
 VOLUME_SCENE = """#version 3.7;
