@@ -2,7 +2,7 @@
 
 POV-Ray 3.7 starts at a spacing of ``pretrace_start`` x the image's larger side and halves it down
 to ``pretrace_end`` (at least one pixel), each grid point jittered by up to half the spacing (at most
-a pixel), with the error bound lowered by ``low_error_factor``; only the samples are kept. The grid
+a pixel; the grid stepped by repeated addition, as POV-Ray steps it), with the error bound lowered by ``low_error_factor``; only the samples are kept. The grid
 is walked block by block (32 x 32 pixels, row by row), and the jitter is POV-Ray's: a fixed table of
 2047 values (the first of Mersenne Twister's default stream mapped to -1..1), read on from an index
 that depends on the pass and the block.
@@ -40,9 +40,8 @@ def grid_points(width: int, height: int, spacing: float, step: int):
         for left in range(0, width, BLOCK):
             serial = (top // BLOCK) * columns + left // BLOCK
             right, bottom = min(width, left + BLOCK), min(height, top + BLOCK)
-            gx = np.arange(math.ceil((left - 0.5) / spacing) * spacing, right, spacing)
-            gy = np.arange(math.ceil((top - 0.5) / spacing) * spacing, bottom, spacing)
-            gx, gy = gx[gx >= left], gy[gy >= top]
+            gx = _walk(math.ceil((left - 0.5) / spacing) * spacing, left, right, spacing)
+            gy = _walk(math.ceil((top - 0.5) / spacing) * spacing, top, bottom, spacing)
             if not len(gx) or not len(gy):
                 continue
             x, y = np.meshgrid(gx, gy)
@@ -54,6 +53,17 @@ def grid_points(width: int, height: int, spacing: float, step: int):
     if not xs:
         return np.zeros(0), np.zeros(0)
     return np.concatenate(xs), np.concatenate(ys)
+
+
+def _walk(first: float, low: float, high: float, spacing: float) -> np.ndarray:
+    """A row of grid coordinates from ``first`` below ``high``, from ``low`` on, stepped by repeated
+    addition as POV-Ray steps them (so that rounding may let one more in at a block's edge)."""
+    out, v = [], first
+    while v < high:
+        if v >= low:
+            out.append(v)
+        v += spacing
+    return np.array(out)
 
 
 def pass_spacings(width: int, height: int, start: float, end: float) -> list[float]:
