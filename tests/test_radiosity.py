@@ -214,8 +214,10 @@ OWN_FLIP = {"radiosity_room.pov": 0.038, "radiosity_room_preset.pov": 0.031, "ra
 # POV-Ray's +WT1 image is the same in every run, and povc takes its samples in +WT1's order (one pixel
 # after another, 32-pixel blocks, the same sample directions and octree), so against +WT1 the bar is
 # per pixel. Measured (share of pixels within 2/255 of +WT1; POV-Ray's own +WT1 against +WT2 in brackets):
-# room 100.0% (89.8%), preset 98.0% (94.8%), glow 95.1% (42.2%), rad_def_test_37 at 160x120 98.3% (95.6%).
-WITHIN_2_OF_ONE_THREAD = {"radiosity_room.pov": 99.5, "radiosity_room_preset.pov": 97.0, "radiosity_glow.pov": 93.0}
+# room 100.0% (89.8%), preset 98.0% (94.8%), glow 100.0% (42.2%), rad_def_test_37 at 160x120 100.0% (95.6%).
+# The preset room falls short of 100% because at 320x240 povc traces the image in two processes, each
+# adding the final image's new samples to its own copy of the cache (POV-Ray +WT1: one cache, in order).
+WITHIN_2_OF_ONE_THREAD = {"radiosity_room.pov": 99.5, "radiosity_room_preset.pov": 97.0, "radiosity_glow.pov": 99.5}
 
 
 @pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
@@ -237,15 +239,14 @@ def test_emission_lights_a_room_as_in_povray(povray, tmp_path):
 
 def test_distribution_rad_def_test_matches_povray_one_thread(povray, tmp_path):
     """rad_def_test_37.pov (rad_def.inc's Radiosity_Default, an emissive sky, recursion_limit 2) at
-    160x120: povc measured 98.3% of pixels within 2/255 of POV-Ray +WT1, mean FLIP 0.011, 0.17% beyond
-    8/255 (POV-Ray's own +WT1 against +WT2: 95.6%, 0.023, 0.33%; povc before it took samples in
-    POV-Ray's order: 92.4%, 0.029, 1.61%). The rest differ on the mirror-like roof, whose reflected rays
-    povc traces after all the image's first hits (POV-Ray: each right after its own)."""
+    160x120: povc measured 100.0% of pixels within 2/255 of POV-Ray +WT1, mean FLIP 0.000 (POV-Ray's own
+    +WT1 against +WT2: 95.6%, 0.023, 0.33% beyond 8/255; povc before it took samples in POV-Ray's order
+    and stepped the pretrace grid as POV-Ray does: 92.4%, 0.029, 1.61%)."""
     scene = Path("/usr/share/povray-3.7/scenes/radiosity/rad_def_test_37.pov")
     if not scene.is_file():
         pytest.skip("POV-Ray's distribution scenes are not installed")
     one_thread, _ = _against_povray(scene, 160, 120, tmp_path)
-    assert one_thread["within2"] >= 97.5 and one_thread["beyond8"] <= 0.4, one_thread
+    assert one_thread["within2"] >= 99.5 and one_thread["beyond8"] <= 0.1, one_thread
 
 
 VOLUME_SCENE = """#version 3.7;
@@ -417,3 +418,14 @@ def test_sample_directions_are_drawn_as_povray_draws_them():
     d, on_raw = rad._directions(up, tilted, 30)
     assert len(d) == 30 and not on_raw and rad.cursor[0] > 60
     assert np.all(d @ up > 0)
+
+
+def test_pretrace_grid_is_stepped_by_repeated_addition():
+    """POV-Ray steps the pretrace grid by adding the spacing: at 80x60 with pretrace_end 0.02 rounding
+    lets a column in at some blocks' edges, 2598 points in all, as POV-Ray's statistics count them."""
+    from tracer.radiosity.pretrace import grid_points
+    spacings = pass_spacings(80, 60, 0.08, 0.02)
+    assert spacings == pytest.approx([6.4, 3.2, 1.6])
+    assert sum(len(grid_points(80, 60, s, k)[0]) for k, s in enumerate(spacings)) == 2598
+    x, _ = grid_points(80, 60, 6.4, 0)
+    assert len(x) == 140                   # 130 were the grid stepped by multiplication
