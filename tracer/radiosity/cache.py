@@ -1,10 +1,10 @@
 """The irradiance cache: radiosity samples and their reuse, weighted as POV-Ray 3.7 weighs them.
 
 A sample keeps its point, normal, the harmonic mean distance of what its rays met, the nearest
-distance and the direction to it, its irradiance, its quality and the pass it was taken in. A point
-may reuse a sample of its own bounce depth that POV-Ray's octree shows it (``octree.py``), whose error (distance over the sample's radius plus
-twice the root of one minus the normals' cosine) is within the error bound, and which does not lie
-well in front of it; the weights fall off linearly, or (samples seen directly, in the final image)
+distance and the direction to it, its irradiance, its quality and its octree node. A point may
+reuse a sample of its own bounce depth that POV-Ray's octree shows it (``octree.py``), whose error
+(distance over the sample's radius plus twice the root of one minus the normals' cosine) is within
+the error bound, and which does not lie well in front of it; the weights fall off linearly, or (samples seen directly, in the final image)
 along POV-Ray's pseudo-sigmoid.
 """
 from __future__ import annotations

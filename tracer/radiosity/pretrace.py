@@ -2,7 +2,8 @@
 
 POV-Ray 3.7 starts at a spacing of ``pretrace_start`` x the image's larger side and halves it down
 to ``pretrace_end`` (at least one pixel), each grid point jittered by up to half the spacing (at most
-a pixel; the grid stepped by repeated addition, as POV-Ray steps it), with the error bound lowered by ``low_error_factor``; only the samples are kept. The grid
+a pixel; the grid stepped by repeated addition, as POV-Ray steps it), with the error bound lowered
+by ``low_error_factor``; only the samples are kept. The grid
 is walked block by block (32 x 32 pixels, row by row), and the jitter is POV-Ray's: a fixed table of
 2047 values (the first of Mersenne Twister's default stream mapped to -1..1), read on from an index
 that depends on the pass and the block.
