@@ -190,7 +190,8 @@ sphere {{ 0, 1 pigment {{ rgb 1 }} finish {{ {} diffuse 0 }} }}
 def _metrics(a, b):
     from compare.metrics import flip_error
     d = np.abs(a.astype(int) - b.astype(int)).max(axis=2)
-    return {"flip": flip_error(a, b), "within5": 100 * (d <= 5).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
+    return {"flip": flip_error(a, b), "within2": 100 * (d <= 2).mean(), "within5": 100 * (d <= 5).mean(),
+            "beyond8": 100 * (d > 8).mean(), "mean": np.abs(a.astype(int) - b.astype(int)).mean()}
 
 
 def _against_povray(scene, width, height, tmp_path):
@@ -208,10 +209,15 @@ def _against_povray(scene, width, height, tmp_path):
 # busy machine), so the bar uses its mean over this session's measurements: mean FLIP of +WT1 against +WT2
 # (and +WT2 against +WT2), room at 320x240: 0.039 0.041 0.042 0.043 0.027 (mean 0.038); the preset room
 # (count 100 error_bound 0.5): 0.032 0.030 (mean 0.031); the glowing room at 160x120: 0.094 0.085 0.076
-# 0.086 (mean 0.085). povc against POV-Ray measured: room 0.040-0.049 (98.3-99.3% within 5/255, beyond
-# 8/255 0.19-0.34% where POV-Ray's own is 0.00-0.02%), preset 0.035 (98.2%; beyond 8/255 0.8-0.9% against
-# POV-Ray's 0.45-0.55%), glow 0.066-0.091. The bar is the issue's: within 1.5x POV-Ray's own mean FLIP.
+# 0.086 (mean 0.085). The bar is the issue's: within 1.5x POV-Ray's own mean FLIP.
 OWN_FLIP = {"radiosity_room.pov": 0.038, "radiosity_room_preset.pov": 0.031, "radiosity_glow.pov": 0.085}
+# POV-Ray's +WT1 image is the same in every run, and povc takes its samples in +WT1's order (one pixel
+# after another, 32-pixel blocks, the same sample directions and octree), so against +WT1 the bar is
+# per pixel. Measured (share of pixels within 2/255 of +WT1; POV-Ray's own +WT1 against +WT2 in brackets):
+# room 100.0% (89.8%), preset 98.0% (94.8%), glow 100.0% (42.2%), rad_def_test_37 at 160x120 100.0% (95.6%).
+# The preset room falls short of 100% because at 320x240 povc traces the image in two processes, each
+# adding the final image's new samples to its own copy of the cache (POV-Ray +WT1: one cache, in order).
+WITHIN_2_OF_ONE_THREAD = {"radiosity_room.pov": 99.5, "radiosity_room_preset.pov": 97.0, "radiosity_glow.pov": 99.5}
 
 
 @pytest.mark.parametrize("name", ["radiosity_room.pov", "radiosity_room_preset.pov"])
@@ -219,17 +225,28 @@ def test_room_matches_povray_within_its_own_spread(povray, name, tmp_path):
     one_thread, two_threads = _against_povray(DATA / name, 320, 240, tmp_path)
     for m in (one_thread, two_threads):
         assert m["flip"] <= 1.5 * OWN_FLIP[name], m
-    # POV-Ray's +WT1 image is the same in every run (three renders at once on a loaded machine were
-    # identical), so a per-pixel bar is fair against it only: povc measured 99.3% (room), 98.2% (preset).
-    # Against +WT2 it measured 97.4-99.2%, as unsteady as POV-Ray's own +WT1/+WT2 (98.9-99.0% here).
-    assert one_thread["within5"] >= 97.5, one_thread
+    assert one_thread["within2"] >= WITHIN_2_OF_ONE_THREAD[name], one_thread
 
 
 def test_emission_lights_a_room_as_in_povray(povray, tmp_path):
     """A room lit only by a glowing sphere (finish emission): POV-Ray's own images differ much here
-    (45-50% of pixels within 2/255 of each other at 160x120)."""
-    for m in _against_povray(DATA / "radiosity_glow.pov", 160, 120, tmp_path):
+    (42-50% of pixels within 2/255 of each other at 160x120); povc's match its +WT1 image."""
+    one_thread, two_threads = _against_povray(DATA / "radiosity_glow.pov", 160, 120, tmp_path)
+    for m in (one_thread, two_threads):
         assert m["flip"] <= 1.5 * OWN_FLIP["radiosity_glow.pov"], m
+    assert one_thread["within2"] >= WITHIN_2_OF_ONE_THREAD["radiosity_glow.pov"], one_thread
+
+
+def test_distribution_rad_def_test_matches_povray_one_thread(povray, tmp_path):
+    """rad_def_test_37.pov (rad_def.inc's Radiosity_Default, an emissive sky, recursion_limit 2) at
+    160x120: povc measured 100.0% of pixels within 2/255 of POV-Ray +WT1, mean FLIP 0.000 (POV-Ray's own
+    +WT1 against +WT2: 95.6%, 0.023, 0.33% beyond 8/255; povc before it took samples in POV-Ray's order
+    and stepped the pretrace grid as POV-Ray does: 92.4%, 0.029, 1.61%)."""
+    scene = Path("/usr/share/povray-3.7/scenes/radiosity/rad_def_test_37.pov")
+    if not scene.is_file():
+        pytest.skip("POV-Ray's distribution scenes are not installed")
+    one_thread, _ = _against_povray(scene, 160, 120, tmp_path)
+    assert one_thread["within2"] >= 99.5 and one_thread["beyond8"] <= 0.1, one_thread
 
 
 VOLUME_SCENE = """#version 3.7;
@@ -309,3 +326,106 @@ def test_the_picture_does_not_depend_on_which_process_is_quicker(monkeypatch):
     images = [render_image(load_scene(str(DATA / "radiosity_room.pov"), width=48, height=96), 48, 96,
                            workers=2, tile_size=16)[0] for _ in range(2)]
     assert np.array_equal(images[0], images[1])
+
+
+def test_octree_nodes_are_povrays():
+    """A sample's node: the power-of-two cell (widened by half a cell each side) holding its
+    sphere; cells at least 2^-6 wide (POV-Ray's bias of 1e7 and cell numbers below 1e9)."""
+    from tracer.radiosity import octree
+    size, x, y, z = octree.node_of([0.375, 0.125, -0.125], 0.2)       # at the centre of a cell
+    side = 2.0 ** (size - octree.EXPONENT_ZERO)
+    assert side == 0.25                                    # floor to a power of two of 0.4, no parent needed
+    assert (x, y, z) == tuple(int(np.floor((c + octree.BIAS) / side)) for c in (0.375, 0.125, -0.125))
+    assert 2.0 ** (octree.node_of([0.3, 0.2, -0.1], 0.2)[0] - octree.EXPONENT_ZERO) == 0.5     # off centre: the parent
+    assert 2.0 ** (octree.node_of([5.0, 1.0, 2.0], 1e-5)[0] - octree.EXPONENT_ZERO) == 2.0 ** -6
+    # a sphere across a cell border climbs to the parent that holds it
+    small = octree.node_of([0.25, 0.0, 0.0], 0.2)
+    assert small[0] >= size
+    root = octree.Root()
+    for node in (octree.node_of([0, 0, 0], 0.1), octree.node_of([3, 0, 0], 0.1), octree.node_of([0, 0, 0], 2.0)):
+        root.grow(node)
+    centre, side = octree.cells(np.array([root.node]))
+    for p in ([0, 0, 0], [3, 0, 0]):
+        assert np.all(np.abs(np.array(p) + octree.BIAS - centre[0]) < side[0])
+
+
+def test_octree_hides_deeper_samples_beyond_their_cells():
+    """At the first bounce every point within a sample's reuse radius sees it; deeper, where the
+    node is an eighth of the radius, points far enough out do not."""
+    from tracer.radiosity import octree
+    rng = np.random.default_rng(1)
+    point, radius = np.array([0.37, -1.2, 2.05]), 0.6
+    offsets = rng.normal(size=(400, 3))
+    offsets *= (rng.uniform(0, 1, 400) ** (1 / 3) * radius / np.linalg.norm(offsets, axis=1))[:, None]
+    queries = point + offsets
+    for depth, everywhere in ((0, True), (1, False)):
+        node = np.array([octree.node_of(point, radius / octree.overfill(depth))])
+        centre, side = octree.cells(node)
+        shown = octree.seen(queries, np.repeat(centre, 400, 0), np.repeat(side, 400), np.zeros(400, bool))
+        assert shown.all() == everywhere
+        assert shown[np.linalg.norm(offsets, axis=1) < radius / 16].all()
+
+
+class _Counting:
+    """A stand-in for integrator.trace: every sample ray sees grey 0.5 at distance 2."""
+
+    def __init__(self):
+        self.calls = []
+
+    def __call__(self, ps, o, d, level, weight, distance=None):
+        self.calls.append(o[0].copy())
+        distance[:] = 2.0
+        return np.full((len(o), 3), 0.5)
+
+
+def _radiosity(**settings):
+    from tracer.radiosity.gather import Radiosity
+
+    class Settings:
+        adc_bailout = 0.01
+    ps = type("PS", (), {"settings": Settings()})()
+    rad = Radiosity(RadiositySettings(**settings), [0.0, 1.0, -10.0], trace=_Counting())
+    return rad, ps
+
+
+def test_samples_are_taken_hit_after_hit_as_povray_takes_them():
+    """A row of hits on a floor: the first takes a sample, the next ones reuse it while they are
+    within its reach (in the final image one sample is enough), the first beyond takes the next."""
+    rad, ps = _radiosity(count=20)
+    x = np.linspace(0, 8, 81)
+    p = np.stack([x, np.zeros_like(x), np.zeros_like(x)], axis=1)
+    n = np.tile([0.0, 1.0, 0.0], (len(p), 1))
+    light = rad.ambient(ps, p, n, n, np.ones(len(p)))
+    assert np.allclose(light, 0.5)
+    taken = np.array(rad.trace.calls)[:, 0]
+    assert taken[0] == 0.0 and len(taken) > 1
+    assert np.all(np.diff(taken) > 0)                      # in the hits' order
+    # each sample is taken where the one before stops reaching: its radius is its harmonic distance
+    # (2, within minimum and maximum reuse of the distance to the eye) times the error bound
+    reach = np.diff(taken)
+    assert np.all(reach <= 2.0 * 1.8 + 1e-9) and np.all(reach >= 0.1 * 2.0 * 1.8)
+
+
+def test_sample_directions_are_drawn_as_povray_draws_them():
+    """Round the raw normal every pool direction counts (count of them used); round a perturbed
+    normal those below the surface are skipped and more are drawn."""
+    rad, ps = _radiosity(count=30)
+    up = np.array([0.0, 1.0, 0.0])
+    d, on_raw = rad._directions(up, up, 30)
+    assert len(d) == 30 and on_raw and rad.cursor[0] == 30
+    assert np.allclose(d, directions.pool(1600)[:30])
+    tilted = np.array([np.sin(1.2), np.cos(1.2), 0.0])
+    d, on_raw = rad._directions(up, tilted, 30)
+    assert len(d) == 30 and not on_raw and rad.cursor[0] > 60
+    assert np.all(d @ up > 0)
+
+
+def test_pretrace_grid_is_stepped_by_repeated_addition():
+    """POV-Ray steps the pretrace grid by adding the spacing: at 80x60 with pretrace_end 0.02 rounding
+    lets a column in at some blocks' edges, 2598 points in all, as POV-Ray's statistics count them."""
+    from tracer.radiosity.pretrace import grid_points
+    spacings = pass_spacings(80, 60, 0.08, 0.02)
+    assert spacings == pytest.approx([6.4, 3.2, 1.6])
+    assert sum(len(grid_points(80, 60, s, k)[0]) for k, s in enumerate(spacings)) == 2598
+    x, _ = grid_points(80, 60, 6.4, 0)
+    assert len(x) == 140                   # 130 were the grid stepped by multiplication
