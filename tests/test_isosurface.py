@@ -106,3 +106,26 @@ def test_rays_parallel_to_the_container_faces_outside_them_miss(monkeypatch, ker
     # above the box: nothing; through it: the wall where the function is negative, at x = -1
     assert not hit.found[0]
     assert hit.found[1] and hit.t[1] == pytest.approx(2.0)
+
+
+@pytest.mark.parametrize("text, kw", [
+    ("x*x + y*y + z*z - 0.7 + 0.2*sin(9*x)", {}),
+    ("x*x + y*y + z*z - 0.7 + 0.2*sin(9*x)", {"robust": True, "max_gradient": 0.5}),
+    ("0.3 - x", {"robust": True, "max_gradient": 0.1}),
+    ("abs(x) - 0.4 + 0.3*cos(7*y)", {"open": True, "max_gradient": 4}),
+])
+def test_search_equals_the_numpy_oracle(text, kw):
+    """The kernels' bookkeeping (Lipschitz or robust, closed or open) finds the numpy oracle's roots, to the
+    bit, on rays from every side, and measures the same steepest slope."""
+    from oracles.isosurface_search import find_root
+    iso = Isosurface(fn(text), **kw)
+    rng = np.random.default_rng(3)
+    o = rng.uniform(-3, 3, (300, 3))
+    d = rng.normal(size=(300, 3)) - o * 0.3
+    t1, t2 = np.zeros(300), np.full(300, 8.0)
+    sign = np.where(rng.random(300) < 0.2, -1.0, 1.0)
+    found, t = iso._find_root(o, d, t1, t2, sign)
+    want_found, want_t, want_gradient = find_root(iso, o, d, t1, t2, sign)
+    assert found.any() and not found.all()
+    assert np.array_equal(found, want_found) and np.array_equal(t, want_t)
+    assert iso.gradient_found == want_gradient

@@ -73,3 +73,29 @@ def test_compiled_noise_equals_the_numpy_oracle():
     for got, want in zip(with_kernels, numpy_alone):
         assert got.shape == want.shape and np.array_equal(got, want)
     assert with_kernels[0].std() > 0.05      # real noise, not a constant
+
+
+def test_compiled_noise_of_every_generator_and_the_multifractals_equal_the_numpy_oracle():
+    """Noise() of generators 1-3 (Perlin's), generator 3's turbulence and both multifractals (whole and
+    fractional octaves) from the kernels give the numpy oracle's values to the bit."""
+    rng = np.random.default_rng(9)
+    p = rng.uniform(-3000, 3000, (2000, 3)) * rng.choice([1e-3, 1.0], (2000, 1))
+    x, y, z = p[:, 0], p[:, 1], p[:, 2]
+    pair = (noise, oracle_noise)
+    got_want = [[m.noise(x, y, z, g) for m in pair] for g in (1, 2, 3)]
+    got_want.append([m.turbulence(p, 5, 0.6, 2.2, 3) for m in pair])
+    for g in (1, 2, 3):
+        got_want.append([m.ridged_multifractal(x, y, z, 0.5, 2.0, 6, 1.0, 2.0, g) for m in pair])
+        got_want.append([m.hetero_multifractal(x, y, z, 0.8, 2.5, 4.5, 0.3, 2, g) for m in pair])
+    for got, want in got_want:
+        assert got.shape == want.shape and np.array_equal(got, want)
+    perlin = got_want[2][0]
+    assert perlin.std() > 0.05 and not np.array_equal(perlin, got_want[0][0])     # generator 3 is its own noise
+
+
+def test_noise_keeps_its_points_shape():
+    """Noise of coordinates broadcast together has their shape, vector noise one axis more."""
+    x = np.linspace(0, 3, 12).reshape(3, 4)
+    assert noise.noise(x, 0.5, 1.5, 3).shape == (3, 4)
+    assert noise.dnoise(x, 0.5, 1.5).shape == (3, 4, 3)
+    assert noise.ridged_multifractal(x, x, 0.2, 0.5, 2.0, 6, 1.0, 2.0, 2).shape == (3, 4)

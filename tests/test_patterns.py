@@ -69,22 +69,21 @@ def test_gradient_takes_a_vector(tmp_path):
     assert scene.objects[0].texture.pigment.vector.tolist() == [1, 0, 1]
 
 
-def test_compiled_colour_map_equals_numpy(monkeypatch):
-    """The kernel's colour-map lookup blends as numpy's does: below, above, at and between the
-    entries, across a sharp step (two entries at one value), and for nan."""
-    from tracer import compiled
-    from tracer.patterns import ColorMap
+def test_compiled_colour_map_equals_numpy():
+    """The kernels' map lookup blends as the numpy oracle's does: below, above, at and between the
+    entries, across a sharp step (two entries at one value), and for nan; the entries around each
+    value (what pigment, normal and texture maps blend) are the oracle's too."""
+    from tracer.patterns import ColorMap, blend_entries
+    from oracles import maps as oracle_maps
     cmap = ColorMap([(0.2, (1, 0, 0)), (0.5, (0, 1, 0, 0.5)), (0.5, (0, 0, 1)), (0.9, (1, 1, 1, 0, 0.3))])
     value = np.concatenate([np.linspace(-0.5, 1.5, 401), [0.2, 0.5, 0.9, np.nan]])
-    assert compiled.load() is not None
     got = cmap(value)
-    monkeypatch.setenv("POVC_KERNELS", "numpy")
-    try:
-        want = cmap(value)
-    finally:
-        monkeypatch.delenv("POVC_KERNELS")
-    assert np.array_equal(got, want, equal_nan=True)
+    assert np.array_equal(got, oracle_maps.color_map(cmap.values, cmap.colors, value), equal_nan=True)
     assert np.isnan(got[-1]).all() and not np.isnan(got[:-1]).any()
+    for keys in (cmap.values, np.array([0.3]), np.array([0.0, 0.0, 1.0])):
+        for mine, theirs in zip(blend_entries(keys, value), oracle_maps.blend_entries(keys, value)):
+            assert np.array_equal(mine, theirs, equal_nan=True)
+    assert blend_entries(cmap.values, value.reshape(5, 81))[2].shape == (5, 81)
 
 
 def _grammar_words(rule):

@@ -64,12 +64,16 @@ class _Advance:
     def __getattr__(self, name):
         return getattr(self._kernels, name)
 
-    def iso_advance(self, stack, sp, found, result, length, accuracy, max_gradient,
-                    pending, waiting, fm, out_rows, out_t, info):
+    def iso_advance(self, stack, sp, found, result, length, accuracy, max_gradient, robust,
+                    pending, waiting, fm, verdict, out_rows, out_t, info):
+        if robust:                              # heard at its range test instead (``searching``)
+            self._kernels.iso_advance(stack, sp, found, result, length, accuracy, max_gradient, robust,
+                                      pending, waiting, fm, verdict, out_rows, out_t, info)
+            return
         height = sp + 2 * waiting               # each waiting ray's two halves go on first
         searching = found == 0
-        self._kernels.iso_advance(stack, sp, found, result, length, accuracy, max_gradient,
-                                  pending, waiting, fm, out_rows, out_t, info)
+        self._kernels.iso_advance(stack, sp, found, result, length, accuracy, max_gradient, robust,
+                                  pending, waiting, fm, verdict, out_rows, out_t, info)
         state = self._state
         popped = np.where(searching, height - sp, 0)
         for j in range(int(popped.max(initial=0))):
@@ -166,7 +170,7 @@ def searching(iso, listener: Listener):
         return verdict
 
     module_compiled = isosurface_module.compiled
-    isosurface_module.compiled = types.SimpleNamespace(load=lambda: _Advance(compiled.get(), state))
+    isosurface_module.compiled = types.SimpleNamespace(get=lambda: _Advance(compiled.get(), state))
     iso.f, iso._find_root, iso._may_cross = f, find_root, may_cross
     before, iso.gradient_found = iso.gradient_found, 0.0
     try:

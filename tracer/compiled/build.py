@@ -24,8 +24,8 @@ EXPORTS = {
     "trace_paths": TRACE_PATHS,
     "illuminate": ", ".join([F] * 6 + [V] * 7 + ["f8[:,:,::1]", "f8[:,:,::1]", "i8[:,::1]", I, V, "i8", V, I, F]),
     "reflectivities": f"{F}, {F}, {I}, {V}, {V}, {F}, {F}",
-    "iso_advance": "f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, f8[:,::1], i8[::1], f8[::1], "
-                   "i8[::1], f8[::1], f8[::1]",
+    "iso_advance": "f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, i8, f8[:,::1], i8[::1], f8[::1], "
+                   "i8[::1], i8[::1], f8[::1], f8[::1]",
     "julia_search": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8, i8, f8, f8, i8, f8, "
                     "i8[::1], i8[::1], f8[:,:,::1]",
     "hf_walk": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], i8[::1], i8[::1], i8, "
@@ -33,11 +33,14 @@ EXPORTS = {
     "camera_rays": f"{V}, i8, i8, i8, i8, i8, i8, {F}, {F}, i8[::1]",
     "camera_rays_at": f"{V}, i8, i8, {V}, {V}, {F}, {F}, i8[::1]",
     "evaluate": "i8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8[::1], i8[::1], f8[::1]",
-    "lattice_sum": "f8[::1], f8[::1], f8[::1], i8, f8[::1], i8[::1], f8[::1]",
+    "noise_points": f"{F}, i8, {V}, {I}, {V}",
+    "ridged_multifractal": f"{F}, f8, f8, f8, f8, f8, i8, {V}, {I}, {V}",
+    "hetero_multifractal": f"{F}, f8, f8, f8, f8, f8, i8, {V}, {I}, {V}",
     "dnoise": f"{F}, {V}, {I}, {F}",
     "turbulence": f"{F}, i8, f8, f8, i8, {V}, {I}, {V}",
     "turbulence_warp": f"{F}, {V}, i8, f8, f8, {V}, {I}, {F}",
     "color_map": f"{V}, {V}, {F}, {F}",
+    "map_entries": f"{V}, {V}, {I}, {I}, {V}",
     "build_hierarchy": f"{F}, {F}, {I}, i8, i8, {F}, {F}, {I}, {I}, {I}, {I}, {I}, {I}, {I}",
     "primitive_crossings": f"i8, {F}, {F}, {F}, {F}, i8[:,::1], {I}",
     "primitive_normals": f"i8, {F}, {F}, {I}, {F}",

@@ -29,30 +29,20 @@ class ColorMap:
         self.colors = np.array([c for _, c in entries])
 
     def __call__(self, value, points=None, surface=None):
-        kernels = compiled.load()
-        if kernels is not None:
-            out = np.empty((len(value), 5))
-            kernels.color_map(np.ascontiguousarray(value, dtype=np.float64), self.values, self.colors, out)
-            return out
-        prev, cur, frac = blend_entries(self.values, value)
-        c = self.colors
-        return c[prev] + frac[:, None] * (c[cur] - c[prev])
+        value = np.ascontiguousarray(value, dtype=np.float64).reshape(-1)
+        out = np.empty((len(value), 5))
+        compiled.get().color_map(value, self.values, np.ascontiguousarray(self.colors, dtype=np.float64), out)
+        return out
 
 
 def blend_entries(v, value):
-    """For each pattern value, the map entries around it (POV-Ray's Prev and Cur) and the blend."""
-    # the first entry at or above the value ("Cur") and the one before it ("Prev")
-    cur = np.searchsorted(v, value, side="left")
-    cur = np.clip(cur, 0, len(v) - 1)
-    exact = v[cur] == value
-    prev = np.where(exact | (cur == 0), cur, cur - 1)
-    above = value >= v[-1]
-    cur = np.where(above, len(v) - 1, cur)
-    prev = np.where(above, len(v) - 1, prev)
-    span = v[cur] - v[prev]
-    with np.errstate(divide="ignore", invalid="ignore"):
-        frac = np.where(span > 0, (value - v[prev]) / span, 0.0)
-    return prev, cur, frac
+    """For each pattern value, the map entries around it (POV-Ray's Prev and Cur) and the blend
+    (the kernels' lookup, ``kernels/maps.py``): (prev, cur, frac), each of the values' shape."""
+    value = np.asarray(value, dtype=np.float64)
+    flat = np.ascontiguousarray(value).reshape(-1)
+    prev, cur, frac = np.empty(len(flat), np.int64), np.empty(len(flat), np.int64), np.empty(len(flat))
+    compiled.get().map_entries(flat, np.ascontiguousarray(v, dtype=np.float64), prev, cur, frac)
+    return prev.reshape(value.shape), cur.reshape(value.shape), frac.reshape(value.shape)
 
 
 class PigmentMap:

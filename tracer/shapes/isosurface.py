@@ -194,10 +194,14 @@ class Isosurface(Shape):
         return out_t, start_inside, out_part
 
     def _find_root(self, o, d, t1, t2, sign):
-        """POV-Ray's recursive halving, as one stack per ray; returns (found, t)."""
+        """POV-Ray's recursive halving, as one stack per ray; returns (found, t).
+
+        The bookkeeping is the kernels' (``iso_advance``); numpy evaluates what it asks for: the
+        function at the midpoints of the pieces it halves, and, for a robust search, the interval
+        test (:meth:`_may_cross`) of every piece it pops."""
         n = len(o)
         acc, mg = self.accuracy, self.max_gradient
-        length = np.linalg.norm(d, axis=1)
+        length = np.ascontiguousarray(np.linalg.norm(d, axis=1))
         h = lambda t, rows, s: s * (self.f(o[rows] + t[:, None] * d[rows]) - self.threshold)
         rows = np.arange(n)
         f1 = h(t1, rows, sign)
@@ -212,57 +216,28 @@ class Isosurface(Shape):
         stack = np.zeros((n, depth + 1, 5))
         stack[:, 0] = np.stack([t1, f1, t2, f2, span], axis=1)
         sp = np.ones(n, np.int64)
-        found = np.zeros(n, bool)
-        result = np.full(n, np.inf)
-        gradient = 0.0
-        kernels = None if self.robust else compiled.load()
-        if kernels is not None:
-            # the same search, its bookkeeping compiled: numpy only evaluates the function
-            found_i = np.zeros(n, np.int64)
-            pending, waiting, fm = np.zeros((n, 6)), np.zeros(n, np.int64), np.zeros(n)
-            out_rows, out_t, info = np.zeros(n, np.int64), np.zeros(n), np.zeros(2)
-            length = np.ascontiguousarray(length)
-            while True:
-                kernels.iso_advance(stack, sp, found_i, result, length, float(acc), float(mg),
-                                    pending, waiting, fm, out_rows, out_t, info)
-                k = int(info[0])
-                if k == 0:
-                    break
-                rows = out_rows[:k]
-                fm[rows] = h(out_t[:k], rows, sign[rows])
-            self.gradient_found = max(self.gradient_found, float(info[1]))
-            return found_i.astype(bool), result
-        active = sp > 0
+        found, result = np.zeros(n, np.int64), np.full(n, np.inf)
+        # per ray: the piece it waits on (ta, fa, tb, fb, L or half, midpoint), what it waits for
+        # (1: the function at the midpoint, into fm; 2: the range test, into verdict)
+        pending, waiting, fm, verdict = np.zeros((n, 6)), np.zeros(n, np.int64), np.zeros(n), np.zeros(n, np.int64)
+        out_rows, out_t, info = np.zeros(n, np.int64), np.zeros(n), np.zeros(2)
+        kernels = compiled.get()
         while True:
-            rows = np.nonzero(active)[0]
-            if len(rows) == 0:
+            kernels.iso_advance(stack, sp, found, result, length, float(acc), float(mg), int(self.robust),
+                                pending, waiting, fm, verdict, out_rows, out_t, info)
+            k = int(info[0])
+            if k == 0:
                 break
-            sp[rows] -= 1
-            ta, fa, tb, fb, L = stack[rows, sp[rows]].T
-            with np.errstate(divide="ignore", invalid="ignore"):
-                slope = np.abs(fb - fa) / (length[rows] * L)
-            if slope.size:
-                gradient = max(gradient, float(np.nanmax(np.where(np.isfinite(slope), slope, 0.0))))
-            leaf = L < acc
-            hit = leaf & (fb < 0)
-            found[rows[hit]] = True
-            result[rows[hit]] = tb[hit]
-            if self.robust:
-                split = ~leaf & self._may_cross(o[rows], d[rows], ta, tb, sign[rows])
-            else:
-                split = ~leaf & (fa + fb - mg * length[rows] * L < 0)
-            s = rows[split]
-            if len(s):
-                half = L[split] / 2
-                tm = ta[split] + half
-                fm = h(tm, s, sign[s])
-                top = sp[s]
-                stack[s, top] = np.stack([tm, fm, tb[split], fb[split], half], axis=1)
-                stack[s, top + 1] = np.stack([ta[split], fa[split], tm, fm, half], axis=1)
-                sp[s] += 2
-            active = (sp > 0) & ~found
-        self.gradient_found = max(self.gradient_found, gradient)
-        return found, result
+            asked = out_rows[:k]
+            test = waiting[asked] == 2
+            r = asked[test]
+            if len(r):
+                verdict[r] = self._may_cross(o[r], d[r], pending[r, 0], pending[r, 2], sign[r])
+            r = asked[~test]
+            if len(r):
+                fm[r] = h(out_t[:k][~test], r, sign[r])
+        self.gradient_found = max(self.gradient_found, float(info[1]))
+        return found.astype(bool), result
 
     def _may_cross(self, o, d, ta, tb, sign):
         """Interval arithmetic: can f - threshold be zero on the box around the piece?"""

@@ -4,6 +4,7 @@
 * ``primitives``: the dispatch on a row's kind to its primitive's own kernels (``tracer/shapes``);
   ``batch``: the same kernels over arrays of rays, for the numpy path.
 * ``noise``, ``function_vm``: POV-Ray's noise and the stack machine that runs functions.
+* ``maps``: the colour (pigment, normal, texture) map lookup.
 * ``isosurface``, ``height_field``, ``julia``: the shapes searched with tables of their own.
 * ``rows``: the rows that need those tables; ``csg``: programs on interval lists.
 * ``closest``: the hierarchy walk (closest hit, shadows); ``hierarchy``: its build.
@@ -27,14 +28,15 @@ from .height_field import hf_walk
 from .hierarchy import build_hierarchy
 from .isosurface import iso_advance
 from .julia import julia_search
-from .noise import dnoise, lattice_sum, turbulence, turbulence_warp
+from .maps import color_map, map_entries
+from .noise import dnoise, hetero_multifractal, noise_points, ridged_multifractal, turbulence, turbulence_warp
 from .paths import camera_rays, trace_paths
-from .shading import color_map, illuminate
+from .shading import illuminate
 
 
 # every kernel the tracer calls (their argument types are in tracer/compiled/build.py)
 EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance, julia_search, hf_walk,
-                                   camera_rays, camera_rays_at, evaluate, lattice_sum, dnoise, turbulence, turbulence_warp,
-                                   color_map, build_hierarchy, primitive_crossings, primitive_normals,
+                                   camera_rays, camera_rays_at, evaluate, noise_points, ridged_multifractal,
+                                   hetero_multifractal, dnoise, turbulence, turbulence_warp, color_map, map_entries, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
                                    reflectivities, layer_opacities)}

@@ -205,33 +205,55 @@ def iso_normal(iso, k, code, constants, px, py, pz, part, scratch, values, table
     return gx / length, gy / length, gz / length
 
 
-def iso_advance(stack, sp, found, result, length, accuracy, max_gradient,
-                pending, waiting, fm, out_rows, out_t, info):
-    """Run each ray's halving search until it needs the function at a new midpoint.
+def iso_advance(stack, sp, found, result, length, accuracy, max_gradient, robust,
+                pending, waiting, fm, verdict, out_rows, out_t, info):
+    """Run each ray's halving search until it needs the function at a new midpoint, or (``robust``)
+    the range test's verdict on a piece.
 
-    Per ray, as ``Isosurface._find_root`` does: first push the two halves of
-    the piece waiting for its midpoint value ``fm``; then pop pieces: a piece
-    shorter than the accuracy is a root when its far end is below zero (the
-    search ends) and is dropped otherwise; a longer one that max_gradient
-    cannot rule out is split: its midpoint goes to ``out_rows``/``out_t`` and
-    the ray waits.  Writes (number waiting, the steepest slope seen) to ``info``.
+    Per ray, POV-Ray's recursive halving kept as a stack of pieces (t_a, h(t_a),
+    t_b, h(t_b), length): first finish what the ray waited for (``waiting`` 1:
+    push the two halves of the piece in ``pending`` now that its midpoint's
+    value ``fm`` is known; 2: act on the range test's ``verdict`` on it); then
+    pop pieces.  A piece shorter than the accuracy is a root when its far end is
+    below zero (the search ends) and is dropped otherwise; a longer one is split
+    unless max_gradient rules it out (h(a) + h(b) >= max_gradient |D| L), or,
+    ``robust``, unless the function's range over it excludes the threshold:
+    the robust search asks that verdict of every piece it pops (its caller
+    computes it by interval arithmetic).  A ray that needs a value or a verdict
+    goes to ``out_rows`` (a midpoint at ``out_t``; the piece asked about is
+    ``pending``'s row) and waits.  Writes (number waiting, the steepest slope
+    seen) to ``info``.
     """
     count = 0
     steepest = info[1]
     for r in range(sp.shape[0]):
         if found[r] != 0:
             continue
-        if waiting[r] != 0:
-            ta, fa, tb, fb, half, tm = (pending[r, 0], pending[r, 1], pending[r, 2], pending[r, 3],
-                                        pending[r, 4], pending[r, 5])
-            f_m = fm[r]
+        ta, fa, tb, fb, L = pending[r, 0], pending[r, 1], pending[r, 2], pending[r, 3], pending[r, 4]
+        asked = waiting[r]
+        waiting[r] = 0
+        if asked == 1:
+            half, tm, f_m = L, pending[r, 5], fm[r]
             top = sp[r]
             stack[r, top, 0], stack[r, top, 1], stack[r, top, 2] = tm, f_m, tb
             stack[r, top, 3], stack[r, top, 4] = fb, half
             stack[r, top + 1, 0], stack[r, top + 1, 1], stack[r, top + 1, 2] = ta, fa, tm
             stack[r, top + 1, 3], stack[r, top + 1, 4] = f_m, half
             sp[r] = top + 2
-            waiting[r] = 0
+        elif asked == 2:
+            if L < accuracy:
+                if fb < 0:
+                    found[r] = 1
+                    result[r] = tb
+                    continue
+            elif verdict[r] != 0:
+                pending[r, 4] = L / 2
+                pending[r, 5] = ta + L / 2
+                waiting[r] = 1
+                out_rows[count] = r
+                out_t[count] = pending[r, 5]
+                count += 1
+                continue
         while sp[r] > 0:
             sp[r] -= 1
             top = sp[r]
@@ -239,6 +261,13 @@ def iso_advance(stack, sp, found, result, length, accuracy, max_gradient,
             slope = abs(fb - fa) / (length[r] * L)
             if math.isfinite(slope) and slope > steepest:
                 steepest = slope
+            if robust != 0:
+                pending[r, 0], pending[r, 1], pending[r, 2], pending[r, 3], pending[r, 4] = ta, fa, tb, fb, L
+                waiting[r] = 2
+                out_rows[count] = r
+                out_t[count] = tb
+                count += 1
+                break
             if L < accuracy:
                 if fb < 0:
                     found[r] = 1

@@ -1,10 +1,21 @@
-"""POV-Ray's solid noise, turbulence and multifractals, point by point (``tracer/noise.py``'s tables)."""
+"""POV-Ray's solid noise, turbulence and multifractals, point by point (``noise_tables``' tables).
+
+Generators 1 and 2 blend a lattice of values and gradients (the tables are arguments);
+generator 3 is Perlin's gradient noise on a 2048 lattice, its tables compiled in as constants.
+The batch entries at the end serve the numpy stages (``tracer/noise.py``).
+"""
 
 import math
 
 import numpy as np
 
 from ..jit import kernel
+from ..noise_tables import PERLIN_SIZE, perlin_tables
+
+# generator 3's gradients (4098, 3) and permutation (4098,): constants of the compiled code
+PERLIN_GRADIENTS, PERLIN_PERMUTATION = perlin_tables()
+_PERLIN_MASK = PERLIN_SIZE - 1
+_PERLIN_ROLL = 10000000.023157213      # moves every coordinate far from 0, as POV-Ray does
 
 
 @kernel(inline=True)
@@ -21,7 +32,7 @@ def _smooth(u):
 
 @kernel(inline=True)
 def _lattice_point(x, y, z, offset, values, h):
-    """tracer/noise.py's blended lattice sum at one point."""
+    """The blended lattice sum at one point (``offset`` picks another slice of the table: vector noise)."""
     ix, fx = _cell(x)
     iy, fy = _cell(y)
     iz, fz = _cell(z)
@@ -45,7 +56,7 @@ def _lattice_point(x, y, z, offset, values, h):
 
 @kernel(inline=True)
 def dnoise_point(x, y, z, values, h):
-    """tracer/noise.py's vector noise at one point: three lattice sums sharing their corners."""
+    """POV-Ray's vector noise at one point: three lattice sums sharing their corners."""
     ix, fx = _cell(x)
     iy, fy = _cell(y)
     iz, fz = _cell(z)
@@ -70,9 +81,49 @@ def dnoise_point(x, y, z, values, h):
 
 
 @kernel(inline=True)
+def _perlin_axis(c):
+    """One coordinate's lattice cells (both ends) and its offsets from them."""
+    t = c + _PERLIN_ROLL
+    it = math.floor(t)
+    b0 = np.int64(it) & _PERLIN_MASK
+    return b0, (b0 + 1) & _PERLIN_MASK, t - it, t - it - 1.0
+
+
+@kernel(inline=True)
+def _gradient_dot(k, a, b, c):
+    g = PERLIN_GRADIENTS
+    return g[k, 0] * a + g[k, 1] * b + g[k, 2] * c
+
+
+@kernel(inline=True)
+def _lerp(t, a, b):
+    return a + t * (b - a)
+
+
+@kernel
+def perlin_point(x, y, z):
+    """Perlin's gradient noise at one point, in about [-1, 1]."""
+    p = PERLIN_PERMUTATION
+    bx0, bx1, rx0, rx1 = _perlin_axis(x)
+    by0, by1, ry0, ry1 = _perlin_axis(y)
+    bz0, bz1, rz0, rz1 = _perlin_axis(z)
+    i, j = p[bx0], p[bx1]
+    b00, b10, b01, b11 = p[i + by0], p[j + by0], p[i + by1], p[j + by1]
+    sx, sy, sz = _smooth(rx0), _smooth(ry0), _smooth(rz0)
+    a = _lerp(sx, _gradient_dot(b00 + bz0, rx0, ry0, rz0), _gradient_dot(b10 + bz0, rx1, ry0, rz0))
+    b = _lerp(sx, _gradient_dot(b01 + bz0, rx0, ry1, rz0), _gradient_dot(b11 + bz0, rx1, ry1, rz0))
+    near = _lerp(sy, a, b)
+    a = _lerp(sx, _gradient_dot(b00 + bz1, rx0, ry0, rz1), _gradient_dot(b10 + bz1, rx1, ry0, rz1))
+    b = _lerp(sx, _gradient_dot(b01 + bz1, rx0, ry1, rz1), _gradient_dot(b11 + bz1, rx1, ry1, rz1))
+    return _lerp(sz, near, _lerp(sy, a, b))
+
+
+@kernel(inline=True)
 def noise(x, y, z, generator, values, h):
-    """POV-Ray's Noise() of generators 1 and 2 (tracer/noise.py's ``noise``)."""
-    if generator == 2:
+    """POV-Ray's Noise() in [0, 1]: generator 3 is Perlin's, 2 (the default) and 1 the lattice's."""
+    if generator == 3:
+        v = 0.5 * (1.59 * perlin_point(x, y, z) + 0.985)
+    elif generator == 2:
         v = (_lattice_point(x, y, z, 0, values, h) + 1.05242) * 0.48985582
     else:
         v = _lattice_point(x, y, z, 0, values, h) + 0.5
@@ -81,7 +132,7 @@ def noise(x, y, z, generator, values, h):
 
 @kernel
 def turbulence_point(x, y, z, octaves, omega, lam, generator, values, h):
-    """tracer/noise.py's scalar ``turbulence`` at one point (generators 1 and 2)."""
+    """POV-Ray's scalar turbulence at one point: a fractal sum of noise octaves."""
     v = noise(x, y, z, generator, values, h)
     value = min(max(2.0 * v - 0.5, 0.0), 1.0) if generator > 1 else v
     scale, weight = lam, omega
@@ -96,7 +147,7 @@ def turbulence_point(x, y, z, octaves, omega, lam, generator, values, h):
 
 @kernel
 def ridged_mf(x, y, z, h, lacunarity, octaves, offset, gain, generator, values, table):
-    """tracer/noise.py's ``ridged_multifractal`` at one point."""
+    """Musgrave's ridged multifractal at one point, as POV-Ray's f_ridged_mf computes it."""
     v = noise(x, y, z, generator, values, table) * 2 - 1
     signal = (offset - abs(v)) * (offset - abs(v))
     result = signal
@@ -115,7 +166,7 @@ def ridged_mf(x, y, z, h, lacunarity, octaves, offset, gain, generator, values, 
 
 @kernel
 def hetero_mf(x, y, z, h, lacunarity, octaves, offset, t, generator, values, table):
-    """tracer/noise.py's ``hetero_multifractal`` at one point."""
+    """Musgrave's heterogeneous terrain at one point, as POV-Ray's f_hetero_mf computes it."""
     value = noise(x, y, z, generator, values, table) * 2 - 1 + offset
     x, y, z = x * lacunarity, y * lacunarity, z * lacunarity
     k = lacunarity ** (-h)
@@ -136,26 +187,38 @@ def hetero_mf(x, y, z, h, lacunarity, octaves, offset, t, generator, values, tab
     return value
 
 
-def lattice_sum(x, y, z, offset, values, h, out):
-    """The blended lattice noise sum at points (x, y, z) into ``out``."""
-    for i in range(x.shape[0]):
-        out[i] = _lattice_point(x[i], y[i], z[i], offset, values, h)
+def noise_points(p, generator, values, h, out):
+    """POV-Ray's Noise() of ``generator`` at points ``p`` (N, 3) into ``out`` (N,)."""
+    for i in range(p.shape[0]):
+        out[i] = noise(p[i, 0], p[i, 1], p[i, 2], generator, values, h)
+
+
+def ridged_multifractal(p, h, lacunarity, octaves, offset, gain, generator, values, table, out):
+    """f_ridged_mf at points ``p`` (N, 3) into ``out`` (N,)."""
+    for i in range(p.shape[0]):
+        out[i] = ridged_mf(p[i, 0], p[i, 1], p[i, 2], h, lacunarity, octaves, offset, gain, generator, values, table)
+
+
+def hetero_multifractal(p, h, lacunarity, octaves, offset, t, generator, values, table, out):
+    """f_hetero_mf at points ``p`` (N, 3) into ``out`` (N,)."""
+    for i in range(p.shape[0]):
+        out[i] = hetero_mf(p[i, 0], p[i, 1], p[i, 2], h, lacunarity, octaves, offset, t, generator, values, table)
 
 
 def dnoise(p, values, h, out):
-    """tracer/noise.py's vector noise at points ``p`` (N, 3) into ``out`` (N, 3)."""
+    """POV-Ray's vector noise at points ``p`` (N, 3) into ``out`` (N, 3)."""
     for i in range(p.shape[0]):
         out[i, 0], out[i, 1], out[i, 2] = dnoise_point(p[i, 0], p[i, 1], p[i, 2], values, h)
 
 
 def turbulence(p, octaves, omega, lam, generator, values, h, out):
-    """tracer/noise.py's scalar turbulence at points ``p`` (N, 3) into ``out`` (N,)."""
+    """POV-Ray's scalar turbulence at points ``p`` (N, 3) into ``out`` (N,)."""
     for i in range(p.shape[0]):
         out[i] = turbulence_point(p[i, 0], p[i, 1], p[i, 2], octaves, omega, lam, generator, values, h)
 
 
 def turbulence_warp(p, amount, octaves, omega, lam, values, h, out):
-    """tracer/noise.py's ``turbulence_warp``: points ``p`` (N, 3) displaced by ``amount`` (3,) times
+    """The turbulence warp: points ``p`` (N, 3) displaced by ``amount`` (3,) times
     the fractal sum of vector noise, into ``out``."""
     for i in range(p.shape[0]):
         x, y, z = p[i, 0], p[i, 1], p[i, 2]

@@ -212,26 +212,6 @@ def mirror(dx, dy, dz, nx, ny, nz, wx, wy, wz, tilted):
     return rx, ry, rz
 
 
-def color_map(value, v, c, out):
-    """The colours (N, 5) of pattern values through the map with entries at ``v`` (sorted) of
-    colours ``c``: ``blend_entries`` and the blend, value by value."""
-    m = v.shape[0]
-    last = m - 1
-    for i in range(value.shape[0]):
-        x = value[i]
-        cur = 0
-        while cur < m and not v[cur] >= x:      # the first entry at or above x (NaN: none)
-            cur += 1
-        cur = min(cur, last)
-        prev = cur if (v[cur] == x or cur == 0) else cur - 1
-        if x >= v[last]:
-            cur = prev = last
-        span = v[cur] - v[prev]
-        frac = (x - v[prev]) / span if span > 0 else 0.0
-        for a in range(5):
-            out[i, a] = c[prev, a] + frac * (c[cur, a] - c[prev, a])
-
-
 def illuminate(n, d, p, body, pigment, finish, diffuse, brilliance, phong, phong_size, specular, roughness,
                metallic, l, reach, lit, highlights, wavelength, generator, values, h, color):
     """Add each light's diffuse light and highlights to ``color`` at the hits (world points ``p``)
