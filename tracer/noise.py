@@ -69,21 +69,20 @@ def turbulence_warp(p, amount, octaves=6, omega=0.5, lam=2.0):
 
 def ridged_multifractal(x, y, z, h, lacunarity, octaves, offset, gain, generator):
     """Musgrave's ridged multifractal as POV-Ray's f_ridged_mf computes it (the parameters are numbers)."""
-    shape, p = _stacked(x, y, z)
-    values, table = tables()
-    out = np.empty(len(p))
-    compiled.get().ridged_multifractal(p, float(h), float(lacunarity), float(octaves), float(offset), float(gain),
-                                       int(generator) & 3, values, table, out)
-    return out.reshape(shape)
+    return _multifractal(compiled.get().ridged_multifractal, x, y, z, (h, lacunarity, octaves, offset, gain), generator)
 
 
 def hetero_multifractal(x, y, z, h, lacunarity, octaves, offset, t, generator):
     """Musgrave's heterogeneous terrain as POV-Ray's f_hetero_mf computes it (the parameters are numbers)."""
+    return _multifractal(compiled.get().hetero_multifractal, x, y, z, (h, lacunarity, octaves, offset, t), generator)
+
+
+def _multifractal(kernel, x, y, z, params, generator):
+    """A multifractal kernel over points (arrays broadcast together), its five parameters numbers."""
     shape, p = _stacked(x, y, z)
     values, table = tables()
     out = np.empty(len(p))
-    compiled.get().hetero_multifractal(p, float(h), float(lacunarity), float(octaves), float(offset), float(t),
-                                       int(generator) & 3, values, table, out)
+    kernel(p, *(float(v) for v in params), int(generator) & 3, values, table, out)
     return out.reshape(shape)
 
 
