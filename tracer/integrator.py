@@ -13,9 +13,12 @@ import numpy as np
 
 from . import camera_samples
 from .backside import back_finish
+from .vertex_textures import hit_corners
 from . import compiled
 from . import lighting as L
 from . import fog
+from . import rainbow
+from . import area_illumination
 from . import media as M
 from . import alpha
 from . import noise
@@ -90,12 +93,15 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     else:
         fog_only = lambda c: c
     fogged = fogged(fog_only) if atmosphere else fog_only
+    if ps.rainbows and volume:
+        # rainbows change what rays outside solid objects saw, before the atmosphere and the fog
+        fogged = rainbow.wrapped(ps.rainbows, d, np.where(hit.found, hit.t, np.inf), solid == 0, fogged)
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
     t = hit.t[rows]
     p = o + t[:, None] * d
-    if ps.fogs or ps.any_media:
+    if ps.fogs or ps.any_media or ps.rainbows:
         # crossing a solid object's surface: into it where the surface faces the ray
         into = np.where(L.dot(hit.normal[rows], d) < 0, 1, -1)
         tex_solid = ps.solid[np.where(hit.texture[rows] < 0, 0, hit.texture[rows])]
@@ -107,7 +113,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
-    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv))
+    e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)),
+                _left_normal(ps, raw, uv) if ps.surface_patterns and ps.normal_frames else None)
     r = e.row
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
@@ -198,6 +205,10 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     mirrors = []
     deeper = level < ps.settings.max_trace_level
     plain_colour = quality.full_ambient(ps.settings)
+    # the normal POV-Ray's intersection holds (layers.Entries.normal): a layer without a normal
+    # pattern shows its pigment the one the layers and textures shaded before it left
+    held = None if e.normal is None else e.normal.copy()
+    tilting = np.array(sorted(ps.normal_frames), np.int64)
     for k in range(e.layers.shape[1]):
         a = np.nonzero((e.layers[:, k] >= 0) & (trans > bailout))[0]
         if not len(a):
@@ -206,7 +217,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         layer_uv = None if uv is None else uv[a]
         normal = perturbed_normals(ps, tex, e.point[a], raw[a], layer_uv) if ps.normal_frames else raw[a]
         # the layer's pigment sees its own normal (POV-Ray tilts it first)
-        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], normal, d[a], layer_uv))
+        seen = normal
+        if held is not None:
+            seen = np.where(np.isin(tex, tilting)[:, None], normal, held[a])
+            held[a] = seen
+        pigment = pigment_colors(ps, tex, e.point[a], Surface(p[a], seen, d[a], layer_uv))
         if k == 0:
             top = normal
         if plain_colour:
@@ -367,6 +382,19 @@ def reflect(d, n, raw=None):
     return r
 
 
+def _left_normal(ps: PreparedScene, raw, uv):
+    """``layers.entries``' ``left_normal`` for hits with raw normals ``raw`` (and ``uv``): the normal
+    a stack of layers leaves on POV-Ray's intersection, its last layer's with a normal pattern
+    (Perturb_Normal keeps each result there), None when none has one."""
+    def left(ids, rows, points):
+        tilted = [tid for tid in ids if tid in ps.normal_frames]       # (a stack's layer ids, top first)
+        if not tilted:
+            return None
+        return perturbed_normals(ps, np.full(len(rows), tilted[-1]), points, raw[rows],
+                                 None if uv is None else uv[rows])
+    return left
+
+
 def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.ndarray:
     """Unit normals (N, 3) tilted by the textures' normal patterns (the others as they are); ``uv``
     (N, 2) the shapes' uv there, for uv-mapped normals."""
@@ -389,7 +417,8 @@ def perturbed_normals(ps: PreparedScene, tex, ppoint, normal, uv=None) -> np.nda
             continue
         to_texture = pattern.transform.then(texture.transform)
         q = to_texture.inverse_point(ppoint[sel])
-        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator)
+        out[sel] = perturb(pattern, to_texture.then(frame), normal[sel], q, ps.settings.noise_generator,
+                           None if uv is None else uv[sel])
     return out
 
 
@@ -549,7 +578,8 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
             tex = ps.facing_textures(tex, raw, l[rows])
             # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
             surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows],
-                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex))
+                              hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex),
+                              hit_corners(ps, block.leaf[hit], origin[rows], l[rows], q))
         caustics = _caustics(ps, tex, surface) if ps.any_caustics else None
         kept, opaque = blocker_filters(ps, tex, ppoint, surface if ps.surface_patterns else None, caustics)
         if photons is not None:
@@ -622,11 +652,13 @@ def _media_on_shadow_rays(ps: PreparedScene, o, d, depth, media_in) -> np.ndarra
 
 
 def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=None, atmosphere=False, fogged=False,
-                       solid=None, collects=None):
+                       solid=None, collects=None, projector=None, shadows=True):
     """The light (N, 3) of area light ``k`` reaching points ``p`` through the shadows of its grid,
     ``light`` (N, 3) being what arrives unshadowed: the kernels' rounds (``area_lights.py``: the
     regions' new corners, then which regions split), each round's shadow rays traced by
-    ``shadow_filter``."""
+    ``shadow_filter``.  ``projector``: the light's projected_through object, which each grid
+    point's ray must pass through (shadows sought short of it, as for a point light); ``shadows``
+    False (a shadowless light): that test alone."""
     kernels = compiled.get()
     spec, positions = ps.light_spec, np.ascontiguousarray(ps.light_positions, np.float64)
     n = len(p)
@@ -643,10 +675,19 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
         kernels.area_requests(regions, live, known, start, task_point, task_light, axes, random, points, positions,
                               spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
         m = int(asked[0])
-        passed = shadow_filter(ps, s_o[:m], s_d[:m], s_left[:m], None if medium is None else medium[s_task[:m]],
-                               None if media_in is None else media_in[s_task[:m]], atmosphere, fogged,
-                               None if solid is None else solid[s_task[:m]],
-                               None if collects is None else (ps.photon_shadows[k], collects[s_task[:m]]))
+        if ps.lights[k].parallel:
+            # parallel and cylinder lights: each grid point's rays are parallel to its own axis
+            s_d[:m], s_left[:m] = L.parallel_grid_rays(s_o[:m], s_d[:m], s_left[:m], ps.lights[k].point_at)
+        go, left = np.arange(m), s_left[:m]
+        if projector is not None:
+            passes, reach = L.through_projector(projector, s_o[:m], s_d[:m], left, ps.min_hit)
+            go, left = np.nonzero(passes)[0], reach + ps.shadow_tolerance
+        tasks = s_task[:m][go]
+        passed = np.zeros((m, 3))
+        passed[go] = 1.0 if not shadows else shadow_filter(
+            ps, s_o[go], s_d[go], left[go], None if medium is None else medium[tasks],
+            None if media_in is None else media_in[tasks], atmosphere, fogged, None if solid is None else solid[tasks],
+            None if collects is None else (ps.photon_shadows[k], collects[tasks]))
         split = np.empty((4 * live, 6), np.int64)
         kernels.area_regions(regions, live, known, start, task_light, light, spec, m, s_sample, s_task,
                              np.ascontiguousarray(passed), gval, out, split, parts)
@@ -677,21 +718,28 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
     (``lighting.lights_toward``); ``collects`` (N,): whether the lit surfaces collect photons
     (``shadow_filter``), None without photons; ``shines`` (N,): whether the light may light each
     hit at all (a light group's), so that no shadow ray is traced for the others."""
-    lit = (L.dot(n, l) >= L.HORIZON) & shines
+    # full area lighting needs the point to face one of the grid's points, not the centre, and
+    # attenuates by each of those points (``area_illumination.spread``), not here
+    full = area_illumination.full_area(ps, k)
+    lit = ((L.dot(n, l) >= L.HORIZON) | full) & shines
     reach = np.broadcast_to(light.color, (len(p), 3))
-    if not light.plain:
+    if not light.plain and not full:
         # spotlights' cones, cylinder lights' beams, fading: points they leave dark are skipped
         reach = reach * attenuation[:, None]
         lit &= (np.abs(reach) >= L.HORIZON).any(axis=1)
     reach = np.array(reach, dtype=np.float64)          # a copy to write shadows into
-    if light.projected_through is not None and lit.any():
-        # the light passes through its projector only; shadows are sought short of it (POV-Ray's rule)
+    # radiosity's sample rays see area lights as point lights, as POV-Ray's do
+    area = ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling)
+    if light.projected_through is not None and lit.any() and not area:
+        # the light passes through its projector only; shadows are sought short of it (POV-Ray's rule;
+        # an area light's grid points each, in ``area_shadow_filter``)
         rows = np.nonzero(lit)[0]
         passes, reach_dist = L.through_projector(light.projected_through, p[rows], l[rows], dist[rows], ps.min_hit)
         lit[rows[~passes]] = False
         dist = dist.copy()
         dist[rows] = np.where(passes, reach_dist + ps.shadow_tolerance, dist[rows])
-    if not light.shadowless and lit.any():
+    projected_area = area and light.projected_through is not None
+    if (not light.shadowless or projected_area) and lit.any():
         # nothing can block a light closer than twice the tolerance (or behind a parallel light)
         rows = np.nonzero(lit & (dist > 2.0 * ps.shadow_tolerance))[0]
         inside = None if medium is None else medium[rows]
@@ -700,10 +748,10 @@ def _light_reaching(ps: PreparedScene, k, light, p, n, medium, l, dist, attenuat
         volume = sees_volume(ps)
         dims = bool(ps.atmosphere) and light.media_attenuation and volume
         fogs = bool(ps.fogs) and light.media_attenuation and volume          # and the fog
-        # radiosity's sample rays see area lights as point lights, as POV-Ray's do
-        if ps.light_spec[k, LIGHT.AREA] != 0 and not (ps.radiosity is not None and ps.radiosity.sampling):
+        if area:
             reach[rows] = area_shadow_filter(ps, k, p[rows], reach[rows], inside, held, dims, fogs, within,
-                                             None if collects is None else collects[rows])
+                                             None if collects is None else collects[rows], light.projected_through,
+                                             not light.shadowless)
             lit[rows[~reach[rows].any(axis=1)]] = False
         else:
             passed = shadow_filter(ps, p[rows], l[rows], dist[rows], inside, held, dims, fogs, within,
@@ -759,10 +807,14 @@ def _add_lights(ps: PreparedScene, p, n, d, tex, body, pigment, finish, terms, m
             _light_reaching(ps, k, light, p, n, medium, towards[k], dist[k], attenuation[k], media_in, solid,
                             None if ps.photon_shadows is None else ps.photon_collect[tex], shines[k])
             for k, light in enumerate(ps.lights))))
+    highlights = ps.light_highlights
+    if any(area_illumination.full_area(ps, k) for k in range(len(ps.lights))):
+        # area_illumination: those lights light by each of their grid's points
+        l, reach, lit, highlights = area_illumination.spread(ps, p, n, l, reach, lit, highlights)
     c = np.ascontiguousarray        # the kernels read their arrays in C order, unchecked
     values, h = noise.tables()
     compiled.get().illuminate(c(n), c(d), c(p), body, c(pigment), c(finish), *terms, tb.metallic[tex], c(l), c(reach),
-                              c(lit, dtype=np.int64), ps.light_highlights, c(ps.settings.irid_wavelength, dtype=float),
+                              c(lit, dtype=np.int64), c(highlights), c(ps.settings.irid_wavelength, dtype=float),
                               int(ps.settings.noise_generator) & 3, values, h, color)
 
 
@@ -805,7 +857,7 @@ def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
-    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media else None
+    solid = camera_solids(ps, o, d) if ps.fogs or ps.any_media or ps.rainbows else None
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held)
     return out

@@ -22,7 +22,7 @@ A shadow ray through a stack keeps the product of every layer's filter.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
@@ -33,6 +33,7 @@ from .scene import Finish, Texture
 from .patterns import Solid
 from .textures import Average, TextureMap
 from .transform import IDENTITY
+from .vertex_textures import VertexTextures
 
 
 @dataclass
@@ -43,6 +44,8 @@ class Entries:
     point: np.ndarray      # (E, 3) where its layers are evaluated (their parent's space)
     layers: np.ndarray     # (E, K) texture ids of its layers, the top first; -1 pads
     owner: np.ndarray      # (E,) the hit's own texture id (its object's interior)
+    # (E, 3) the normal its intersection holds as its stack begins (``left_normal``'s), or None: the raw one
+    normal: np.ndarray | None = None
 
     @property
     def identity(self) -> bool:
@@ -82,6 +85,9 @@ class CompositeTable:
         if isinstance(texture, Average):
             inner = texture.linear_transform().then(outer)
             return ("average", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
+        if isinstance(texture, VertexTextures):
+            inner = texture.linear_transform().then(outer)
+            return ("vertex", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():
             ids.append(len(textures))
@@ -90,14 +96,19 @@ class CompositeTable:
         return ("stack", ids)
 
 
-def entries(ps, tex, ppoint, surface=None) -> Entries:
+def entries(ps, tex, ppoint, surface=None, left_normal=None) -> Entries:
     """The entries (``Entries``) hits with texture ids ``tex`` at texture points ``ppoint`` resolve to
-    (``surface``: the hits, for texture maps of the patterns that need them)."""
+    (``surface``: the hits, for texture maps of the patterns that need them).
+
+    ``left_normal(layer ids, rows, points)``, where given, is the normal a stack of layers leaves
+    on the hit as POV-Ray shades it (its last perturbed one, or None): POV-Ray's slope and aoi read
+    the intersection's normal as the textures shaded before them left it, so a map's pattern
+    met after an entry with a normal sees that entry's normal (``_Walk``)."""
     n = len(tex)
     table = ps.composites
     if not table or not any(int(t) in table.trees for t in texture_ids(tex)):
         return Entries(np.arange(n), np.ones(n), ppoint, tex[:, None], tex)
-    parts = []
+    walk = _Walk(ps.settings.adc_bailout, surface, left_normal)
     plain = np.ones(n, bool)
     for tid in texture_ids(tex):
         tree = table.trees.get(int(tid))
@@ -105,14 +116,46 @@ def entries(ps, tex, ppoint, surface=None) -> Entries:
             continue
         rows = np.nonzero(tex == tid)[0]
         plain[rows] = False
-        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), parts, rows_of(surface, rows))
+        _expand(tree, rows, ppoint[rows], np.ones(len(rows)), walk)
+    parts = walk.parts
     rows = np.nonzero(plain)[0]
-    parts.append((rows, np.ones(len(rows)), ppoint[rows], [tex[rows]]))
+    walk.stack(rows, np.ones(len(rows)), ppoint[rows], [tex[rows]], settle=False)
     depth = max(len(ids) for *_, ids in parts)
     layers = np.concatenate([_pad(ids, len(r), depth) for r, _, _, ids in parts])
     row = np.concatenate([r for r, *_ in parts])
+    held = None if walk.normal is None else np.concatenate(walk.held)
     return Entries(row, np.concatenate([w for _, w, _, _ in parts]),
-                   np.concatenate([p for _, _, p, _ in parts]), layers, tex[row])
+                   np.concatenate([p for _, _, p, _ in parts]), layers, tex[row], held)
+
+
+class _Walk:
+    """What expanding the hits' trees gathers and carries: the parts found (rows, weights, points,
+    layer ids), the adc_bailout below which vertex textures are left out (as POV-Ray leaves out a
+    hit's neglectable textures), and with ``left_normal`` the normal each hit's intersection holds
+    as POV-Ray's shading order leaves it: a map's pattern first, then its entry at or above the
+    value, then the one below."""
+
+    def __init__(self, bailout, surface, left_normal):
+        self.parts, self.bailout, self.surface, self.left_normal = [], bailout, surface, left_normal
+        self.normal = None if surface is None or left_normal is None else surface.normal.copy()
+        self.held = []          # per part: the normal its hits hold as its stack begins
+
+    def surface_of(self, rows):
+        """The hits ``rows``' surface, with the normal they hold now."""
+        if self.surface is None:
+            return None
+        here = self.surface.rows(rows)
+        return here if self.normal is None else replace(here, normal=self.normal[rows])
+
+    def stack(self, rows, weights, points, ids, settle=True):
+        self.parts.append((rows, weights, points, ids))
+        if self.normal is None:
+            return
+        self.held.append(self.normal[rows].copy())
+        if settle and len(rows):
+            left = self.left_normal(ids, rows, points)
+            if left is not None:
+                self.normal[rows] = left
 
 
 def _pad(ids, count, depth) -> np.ndarray:
@@ -122,33 +165,47 @@ def _pad(ids, count, depth) -> np.ndarray:
     return out
 
 
-def _expand(tree, rows, points, weights, parts, surface=None):
-    """Append (rows, weights, points, layer ids) for the stacks ``tree`` resolves to at ``points``
-    (``surface`` the hits of those rows, or None)."""
+def _expand(tree, rows, points, weights, walk: _Walk):
+    """Gather in ``walk`` the stacks ``tree`` resolves to at ``points`` for the hits ``rows``."""
     kind = tree[0]
     if kind == "stack":
-        parts.append((rows, weights, points, tree[1]))
+        walk.stack(rows, weights, points, tree[1])
         return
     texture, children = tree[1], tree[2]
-    value, q = texture.point_for_entries(points, surface)
+    value, q = texture.point_for_entries(points, walk.surface_of(rows))
     if kind == "average":
         for share, child in zip(texture.weights, children):
-            _expand(child, rows, q, weights * share, parts, surface)
+            _expand(child, rows, q, weights * share, walk)
+        return
+    if kind == "vertex":
+        # the textures at the corners of the face hit, by the hit's corner weights
+        shares = texture.shares(walk.surface_of(rows))
+        for k, child in enumerate(children):
+            keep = shares[:, k] >= walk.bailout if walk.bailout > 0 else shares[:, k] != 0
+            sel = np.nonzero(keep)[0]
+            if len(sel):
+                _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], walk)
         return
     prev, cur, frac = blend_entries(texture.values, value)
+    # POV-Ray shades the entry at or above the value ("cur", by frac) first, then the one below (by 1 - frac)
     for k, child in enumerate(children):
-        # POV-Ray blends the entry at or above the value ("cur") by frac and the one below by 1 - frac
-        share = np.where(cur == k, frac, 0.0) + np.where((prev == k) & (prev != cur), 1.0 - frac, 0.0)
-        share = np.where((prev == cur) & (cur == k), 1.0, share)
-        sel = np.nonzero(share > 0)[0]
+        share = np.where((prev == cur) & (cur == k), 1.0, np.where(cur == k, frac, 0.0))
+        sel = np.nonzero((cur == k) & (share > 0))[0]
         if len(sel):
-            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], parts, rows_of(surface, sel))
+            _expand(child, rows[sel], q[sel], weights[sel] * share[sel], walk)
+    for k, child in enumerate(children):
+        sel = np.nonzero((prev == k) & (prev != cur) & (1.0 - frac > 0))[0]
+        if len(sel):
+            _expand(child, rows[sel], q[sel], weights[sel] * (1.0 - frac[sel]), walk)
 
 
 def tree_needs_surface(tree) -> bool:
-    """Whether a composite's tree has a texture map of a pattern that needs the hit (slope, aoi)."""
+    """Whether a composite's tree has a texture map of a pattern that needs the hit (slope, aoi), or
+    vertex textures (the face hit)."""
     if tree[0] == "stack":
         return False
+    if tree[0] == "vertex":
+        return True
     texture, children = tree[1], tree[2]
     return (isinstance(texture, TextureMap) and texture.pattern.needs_surface) or any(
         tree_needs_surface(child) for child in children)

@@ -156,6 +156,7 @@ class PointLight:
     fade_distance: float = 0.0
     fade_power: float = 0.0
     area: "AreaLight | None" = None
+    area_illumination: bool = False     # full area lighting (tracer/area_illumination.py)
     # whether media scatter this light (media_interaction), and whether the atmosphere's media and
     # the fog dim it on the way (media_attenuation; interiors' media always do)
     media_interaction: bool = True
@@ -269,6 +270,8 @@ class Scene:
     sky_sphere: SkySphere | None = None
     # fog { ... } statements (tracer.fog.Fog), all applied to every ray
     fogs: list = field(default_factory=list)
+    # rainbow { } statements (tracer/rainbow.py)
+    rainbows: list = field(default_factory=list)
     # media { } outside any object (tracer/media.py): seen by rays outside solid objects
     atmosphere: list = field(default_factory=list)
 

@@ -69,8 +69,14 @@ class LightRules:
             else:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
-        if value.light.projected_through is not None and value.light.area is not None:
-            raise SceneError.at(c[0], "projected_through on an area_light is not supported yet")
+        area = value.light.area
+        light = value.light
+        if light.area_illumination and area is not None and (area.jitter or area.orient) and (
+                light.kind != "point" or (light.fade_power > 0 and abs(light.fade_distance) > 1e-10)):
+            raise SceneError.at(c[0], "area_illumination on a jittered or oriented spotlight or fading area_light "
+                                      "is not supported yet")
+        if value.light.area_illumination and area is not None and value.light.parallel:
+            raise SceneError.at(c[0], "area_illumination on a parallel or cylinder area_light is not supported yet")
         return value
 
     def light_source_copy(self, c):
@@ -114,9 +120,9 @@ class LightRules:
             for name in switches:
                 _warn(token, f"{name} only affects area_light")
             return
-        if light.parallel or light.kind == "cylinder":
-            raise SceneError.at(token, "an area_light on a parallel or cylinder light is not supported yet")
         area.jitter, area.circular, area.orient = (switches.get(k, False) for k in ("jitter", "circular", "orient"))
+        if (light.parallel or light.kind == "cylinder") and area.orient:
+            raise SceneError.at(token, "orient on a parallel or cylinder area_light is not supported yet")
         area.adaptive = int(switches.get("adaptive", area.adaptive))
         if area.orient:
             if not area.circular:
@@ -157,7 +163,9 @@ class LightRules:
                 self.fail(i, "Area size must be greater than zero.")
             light.area = AreaLight(axis1, axis2, *sizes)
         elif name == "area_illumination":
-            self.fail(i, "area_illumination (full area lighting) is not supported yet")
+            light.area_illumination = True if v is None else self.convert(i, v, to_float, "a float area_illumination") > 0.0
+            if light.area is None:
+                _warn(self.token(i), "Area_illumination only affects area_light")
         elif name in ("media_interaction", "media_attenuation"):
             on = True if v is None else self.convert(i, v, to_float, f"a float {name}") > 0.0
             setattr(light, name, on)
@@ -186,7 +194,7 @@ class LightRules:
         return ("orient", None)
 
     def light_area_illumination(self, c):
-        return ("area_illumination", None)
+        return ("area_illumination", c[0])
 
     def light_spotlight(self, c):
         return ("spotlight", None)
