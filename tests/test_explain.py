@@ -11,7 +11,7 @@ import pytest
 from compare.cli import main
 from compare.options import parse
 from compare.povc import encode_uint8, load, trace
-from tracer import integrator
+from tracer import shadow_rays
 from tracer import lighting as L
 from tracer.explain import explain_ray
 from tracer.explain_maps import frame_map
@@ -104,7 +104,7 @@ def test_shadow_verdicts_are_the_lighting_stage(tmp_path_factory):
         tol = ps.shadow_tolerance
         for s in mine:
             k = int(s["light"])
-            blocked = integrator.shadow_blocked(ps, p, towards[k], tol, dist[k] - tol)[0]
+            blocked = shadow_rays.shadow_blocked(ps, p, towards[k], tol, dist[k] - tol)[0]
             assert bool(int(s["blocked"])) == bool(blocked)
     assert any(s["blocked"] == "1" for s in shadows)
     assert "blocked at t=" in html and "06_reflection.pov:9)" in html

@@ -7,7 +7,7 @@ from sdl import SceneError, parse_text
 from tracer import IDENTITY, Transform
 from tracer.noise import dnoise, noise
 from tracer.normals import Normal, normal_frames, perturb
-from tracer.integrator import reflect
+from tracer.shading_normals import reflect
 
 P = np.array([[0.3, 0.7, -1.2], [2.5, -0.4, 0.9]])
 N = np.array([[0.0, 1.0, 0.0], [0.6, 0.0, -0.8]])

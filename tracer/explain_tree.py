@@ -6,7 +6,8 @@ own stage functions: every ``trace`` call is a level of rays (primary, reflected
 refracted), every ``closest_hit`` their hits, every ``shadow_filter`` /
 ``shadow_blocked`` the shadow rays and their verdicts.  Nothing is traced twice
 for the picture except the blocker's name: a blocked shadow ray is asked again,
-by the integrator's own ``shadow_hit``, which object blocked it.
+by the integrator's own ``shadow_hit``, which object blocked it.  Each stage is replaced in
+every module whose code calls it (``_WRAPPED``).
 
 The recorder replaces those module functions only inside ``recording`` and puts
 them back afterwards; it keeps no state of its own outside the record.
@@ -18,7 +19,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from . import integrator
+from . import integrator, light_reaching, shadow_rays
 from . import lighting as L
 from .prepared_scene import PreparedScene
 
@@ -179,21 +180,26 @@ class _Recorder:
             owner.shadows.append(shadow)
 
 
-_WRAPPED = ("trace", "transmitted", "closest_hit", "shadow_filter", "shadow_blocked")
+# each stage listened at, and the modules whose code calls it by that name (the first holds it)
+_WRAPPED = {"trace": (integrator,), "transmitted": (integrator,), "closest_hit": (integrator,),
+            "shadow_filter": (shadow_rays, light_reaching), "shadow_blocked": (shadow_rays, light_reaching)}
 
 
 @contextmanager
 def recording(ps: PreparedScene):
     """Inside the block, the integrator's stages report to the recorder this yields."""
-    original = {name: getattr(integrator, name) for name in _WRAPPED + ("shadow_hit",)}
+    original = {name: getattr(modules[0], name) for name, modules in _WRAPPED.items()}
+    original["shadow_hit"] = shadow_rays.shadow_hit
     recorder = _Recorder(ps, original)
     try:
-        for name in _WRAPPED:
-            setattr(integrator, name, getattr(recorder, name))
+        for name, modules in _WRAPPED.items():
+            for module in modules:
+                setattr(module, name, getattr(recorder, name))
         yield recorder
     finally:
-        for name in _WRAPPED:
-            setattr(integrator, name, original[name])
+        for name, modules in _WRAPPED.items():
+            for module in modules:
+                setattr(module, name, original[name])
 
 
 def record_pixel(scene, width: int, height: int, x: int, y: int, ps: PreparedScene | None = None) -> PixelTrace:

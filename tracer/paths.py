@@ -168,7 +168,7 @@ NORMAL_KINDS = {"bumps": BUMPS, "dents": DENTS, "wrinkles": WRINKLES}
 def normal_tables(ps) -> tuple:
     """Per texture: (normal pattern kind (0: none), amount, noise generator, the texture point's
     transform into pattern space (3, 4), the linear part of pattern space -> world and its
-    inverse (3, 3)), as ``integrator.perturbed_normals`` uses them."""
+    inverse (3, 3)), as ``shading_normals.perturbed_normals`` uses them."""
     count = len(ps.table.textures)
     kind, amount, generator = np.zeros(count, np.int64), np.zeros(count), np.zeros(count, np.int64)
     point, linear, inverse = np.zeros((count, 3, 4)), np.zeros((count, 3, 3)), np.zeros((count, 3, 3))

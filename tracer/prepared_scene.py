@@ -192,7 +192,7 @@ class PreparedScene:
             for outer, inner in inside.items():                     # an interior_texture: its object's
                 self.light_mask[inner] = self.light_mask[outer]
             self.lights = list(scene.lights) + group_lights
-        # plain point lights over opaque pigments: shaded all at once (``integrator._plain_lights_reaching``);
+        # plain point lights over opaque pigments: shaded all at once (``light_reaching._plain_lights_reaching``);
         # highlights from every light but the shadowless
         self.light_positions = np.array([li.location for li in self.lights], dtype=np.float64).reshape(-1, 3)
         self.light_colors = np.array([li.color for li in self.lights], dtype=np.float64).reshape(-1, 3)
@@ -216,7 +216,7 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         self.any_reflection = any(t.finish.reflects for t in textures)
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
-        # slope or aoi somewhere: shadow rays need their blockers' normals (``integrator.blocker_normals``)
+        # slope or aoi somewhere: shadow rays need their blockers' normals (``shadow_rays.blocker_normals``)
         # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
         self.caustics = np.array([0.0 if t.interior is None else t.interior.caustics for t in self.table.textures])
         self.any_caustics = bool(np.any(self.caustics != 0))

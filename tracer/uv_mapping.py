@@ -87,7 +87,7 @@ class UVMappedNormal(Normal):
 
     @property
     def compiled(self) -> bool:
-        return False            # the kernels know no uv: numpy perturbs it (integrator.perturbed_normals)
+        return False            # the kernels know no uv: numpy perturbs it (shading_normals.perturbed_normals)
 
 
 def uv_pigment(inner: Pigment) -> Pigment:

@@ -26,6 +26,8 @@ from ..tolerances import MAX_DISTANCE
 from ..uv_coords import hit_uv
 from ..vertex_textures import hit_corners
 from ..grey import GREY
+from ..interior_optics import fade, refraction
+from ..shading_normals import perturbed_normals, reflect
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
@@ -181,7 +183,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         if table.interiors:
             # light fading inside the interior the photon leaves (only with a fade_power, as for shadows)
             leaving = (legs.medium >= 0) & (legs.medium == hit_interior)
-            color *= I.fade(table, np.where(leaving, legs.medium, -1), t, shadow=True)
+            color *= fade(table, np.where(leaving, legs.medium, -1), t, shadow=True)
         depth = legs.depth + t
         store = (legs.level > 1) & ~legs.passed & flags.collect[tex]
         if store.any():
@@ -231,7 +233,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
             break
         lt = e.layers[a, k]
         layer_uv = None if uv is None else uv[r][a]
-        lnormal = I.perturbed_normals(ps, lt, e.point[a], raw[r][a], layer_uv) if ps.normal_frames else raw[r][a]
+        lnormal = perturbed_normals(ps, lt, e.point[a], raw[r][a], layer_uv) if ps.normal_frames else raw[r][a]
         pigment = pigment_colors(ps, lt, e.point[a], Surface(p[r][a], lnormal, d[r][a], layer_uv))
         if k == 0:
             top = top.copy()
@@ -255,7 +257,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
     if refract.any():
         g = np.nonzero(refract)[0]
         w = base.weight[g] * np.abs(filt[g]).max(axis=1)
-        direction, medium, _, bends, tir = I.refraction(ps.table, d[r][g], top[g], owner[g], base.medium[g])
+        direction, medium, _, bends, tir = refraction(ps.table, d[r][g], top[g], owner[g], base.medium[g])
         # every object of POV-Ray's has an interior: without one given, light goes straight through
         plain = ps.table.interior[owner[g]] < 0
         direction[plain], medium[plain], tir[plain] = d[r][g][plain], base.medium[g][plain], False
@@ -267,7 +269,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
                             medium[go], np.zeros(len(s), bool), base.ring[s]))
         if tir.any():
             s = g[tir]
-            mirror = L.normalize(I.reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
+            mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
                             np.zeros(len(s), bool), base.ring[s]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
@@ -281,7 +283,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         exponent = ps.table.finish[lt[go], FINISH.EXPONENT]
         c = base_color[s]
         c = refl[go] * np.where(exponent[:, None] != 1.0, np.power(c, exponent[:, None]), c)
-        mirror = L.normalize(I.reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
+        mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
                         base.medium[s], np.zeros(len(s), bool), base.ring[s]))
     return out

@@ -1,0 +1,60 @@
+"""What an object's interior does to light crossing its surface: the direction it goes on in and
+the interior beyond (refraction, total internal reflection), and the fading over the distance
+it travelled inside.  Pure functions of the texture table (``TextureTable``), for eye rays,
+shadow rays and photons alike.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from . import lighting as L
+from .prepared_scene import TextureTable
+
+
+def refraction(table: TextureTable, d, n, tex, medium):
+    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
+    from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
+    rays leave their interior, whether they bend, whether they are totally reflected instead).
+
+    The medium changes as POV-Ray tracks it: from the air into the hit object's interior, back out
+    when it hits the interior it is in, or from one interior into another; directions by Heckbert's
+    method (rays that do not bend, or are totally reflected, keep ``d``).
+    """
+    hit_interior = table.interior[tex]
+    leaving = (medium >= 0) & (medium == hit_interior)
+    new_medium = np.where(leaving, -1, hit_interior)
+    iors = table.iors                                            # index -1 is the air
+    ratio = iors[medium] / iors[hit_interior]
+    ratio = np.where(leaving, iors[hit_interior], ratio)
+    direction = d.copy()
+    cos = -L.dot(d, n)                       # n faces the incoming ray
+    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
+    bends = np.abs(ratio - 1.0) >= 1e-10
+    total = bends & (k < 0)
+    ok = bends & ~total
+    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
+                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
+    return direction, new_medium, leaving, bends, total
+
+
+def fade(table: TextureTable, medium, depth, *, shadow=False):
+    """Attenuation (N, 3) of light that travelled ``depth`` through each ray's medium.
+
+    POV-Ray fades seen light whenever fade_distance is set (fade_power 0 still
+    halves the fading part), shadow rays only when fade_power is positive; a
+    fade_power of 1000 or more means exponential absorption.
+    """
+    att = np.ones((len(medium), 3))
+    for k, interior in enumerate(table.interiors):
+        sel = (medium == k)
+        if abs(interior.fade_distance) <= 1e-10 or not sel.any():
+            continue
+        if shadow and interior.fade_power <= 0:
+            continue
+        x = depth[sel] / interior.fade_distance
+        if interior.fade_power >= 1000:
+            att[sel] = np.exp(-(1.0 - interior.fade_color) * x[:, None])
+        else:
+            a = 1.0 + np.power(x, interior.fade_power)
+            att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
+    return att
