@@ -14,7 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
-from .compiled.noise_tables import tables
+from .compiled.noise_tables import _lcg, tables      # _lcg: POV-Ray's random step (ripples' wave sources)
 
 __all__ = ["dnoise", "hetero_multifractal", "noise", "ridged_multifractal", "settings", "tables", "turbulence",
            "turbulence_warp"]
