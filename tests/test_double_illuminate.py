@@ -8,7 +8,7 @@ diffuse light by |cos|.  The picture: scene
 import numpy as np
 
 from sdl import parse_text
-from tracer.integrator import shade
+from tracer.light_reaching import shade
 from tracer.prepared_scene import PreparedScene
 
 

@@ -6,7 +6,7 @@ instead, as a light of 1 / (size1 size2) of the light's colour shadowed by the a
 without it, but not attenuated at the centre), attenuated by that grid point's own spotlight
 cone and fading: its diffuse and highlights come from that point's direction, and the surface
 need only face the point, not the centre.  Here each such light is
-spread into its grid's lights before ``illuminate`` sums them (``integrator._add_lights``).
+spread into its grid's lights before ``illuminate`` sums them (``light_reaching._add_lights``).
 
 The grid points are the shadow samples' (the kernels' ``area_tasks``/``area_requests``, one
 definition of the grid).  Where ``jitter`` or ``orient`` make them differ from point to point,

@@ -10,7 +10,7 @@ ComputeDiffuseColour), its highlights as usual.  The flag on a CSG object or
 povc shades by texture id, so each shape under the flag gets a texture id of
 its own (its own texture, else a copy of the one it inherits:
 ``tracer/inherited_textures.py``), and ``lit_both_sides`` marks those ids (and
-their layers and interior textures).  ``integrator.shade`` lights such hits
+their layers and interior textures).  ``light_reaching.shade`` lights such hits
 twice: with the normal as it is and every light counted (the lights behind
 give no diffuse light there, the kernel's cosine being clipped at 0, but
 their highlights are POV-Ray's, taken with that normal), then with the normal

@@ -195,7 +195,7 @@ def area_shadows(task_point, task_light, task_color, count, point, medium, light
     """out[a] := the light of area task a (its light's colour and attenuation, ``task_color``) that
     reaches ``point[task_point[a]]`` through the shadows of its light's grid, each round's shadow
     rays traced by ``shadows.pass_through``.  Returns the number traced.  (The numpy stages run
-    the same rounds with their own shadow rays: ``integrator.area_shadow_filter``.)"""
+    the same rounds with their own shadow rays: ``shadow_rays.area_shadow_filter``.)"""
     total = 0
     for a in range(count):
         k = task_light[a]

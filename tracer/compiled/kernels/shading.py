@@ -112,7 +112,7 @@ GREY_R, GREY_G, GREY_B = 0.297, 0.589, 0.114
 @kernel(inline=True)
 def fade(interiors, k, depth, shadow):
     """(r, g, b) left of light that went ``depth`` through interior ``k`` (-1: the air), as
-    ``integrator.fade`` computes it; shadow rays fade only with a positive fade_power."""
+    ``interior_optics.fade`` computes it; shadow rays fade only with a positive fade_power."""
     if k < 0 or not abs(interiors[k, 1]) > 1e-10 or (shadow and not interiors[k, 2] > 0):
         return 1.0, 1.0, 1.0
     x = depth / interiors[k, 1]
@@ -210,26 +210,6 @@ def mirror(dx, dy, dz, nx, ny, nz, wx, wy, wz, tilted):
                 return dx - 2.0 * dw * wx, dy - 2.0 * dw * wy, dz - 2.0 * dw * wz
             return rx - 2.0 * below * wx, ry - 2.0 * below * wy, rz - 2.0 * below * wz
     return rx, ry, rz
-
-
-def color_map(value, v, c, out):
-    """The colours (N, 5) of pattern values through the map with entries at ``v`` (sorted) of
-    colours ``c``: ``blend_entries`` and the blend, value by value."""
-    m = v.shape[0]
-    last = m - 1
-    for i in range(value.shape[0]):
-        x = value[i]
-        cur = 0
-        while cur < m and not v[cur] >= x:      # the first entry at or above x (NaN: none)
-            cur += 1
-        cur = min(cur, last)
-        prev = cur if (v[cur] == x or cur == 0) else cur - 1
-        if x >= v[last]:
-            cur = prev = last
-        span = v[cur] - v[prev]
-        frac = (x - v[prev]) / span if span > 0 else 0.0
-        for a in range(5):
-            out[i, a] = c[prev, a] + frac * (c[cur, a] - c[prev, a])
 
 
 def illuminate(n, d, p, body, pigment, finish, diffuse, brilliance, phong, phong_size, specular, roughness,
