@@ -3,6 +3,7 @@
 // from a GIF (palette indices) clipped by a sphere, one from Fractint's pot file mtmand.pot,
 // a cylinder clipped by a height field, a julia fractal cut by a box (intersection), and a
 // double_illuminate disc and polygon (a union) lit from behind beside a plain disc.
+// povc: warn-pct=99.5 reason="the julia fractal cut by the box: 4 pixels in its crevices, where the march meets the surface within its precision, differ by up to 78/255; 2 more by 5-12/255 in front (99.875% at 80x60, 99.87% at 160x120; without the julia 99.94%)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 3.2, -7> look_at <0, 0.6, 0> angle 50 }

@@ -75,7 +75,7 @@ FORMULA_ONLY = sorted(name for name, e in internal.REGISTRY.items() if e.impleme
 
 
 def test_most_are_defined_by_their_formula_alone():
-    assert len(FORMULA_ONLY) == 72
+    assert len(FORMULA_ONLY) == 73
     numpy_only = sorted(n for n, e in internal.REGISTRY.items() if e.tree is None)
     assert "f_polytubes" in numpy_only and "f_ridge" in numpy_only
 
