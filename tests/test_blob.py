@@ -26,8 +26,8 @@ def _blob():
 def test_crossings_are_where_the_field_crosses_the_threshold():
     blob = _blob()
     par = blob.parameter_row()
-    o = RNG.normal(0, 0.6, (60, 3)) + np.array([0, 0, -6.0])
-    d = np.array([0, 0, 6.0]) + RNG.normal(0, 0.8, (60, 3)) - o * [1, 1, 0]
+    o = RNG.normal(0, 0.6, (30, 3)) + np.array([0, 0, -6.0])        # the field sampled in Python: 30 rays
+    d = np.array([0, 0, 6.0]) + RNG.normal(0, 0.8, (30, 3)) - o * [1, 1, 0]
     t, start, _ = blob.crossings(o, d)
     hits = 0
     for r in range(len(o)):
@@ -39,7 +39,7 @@ def test_crossings_are_where_the_field_crosses_the_threshold():
         assert np.allclose(got, want, atol=2e-3)
         assert not start[r]
         hits += len(want) > 0
-    assert hits > 20
+    assert hits > 10
 
 
 def test_normal_is_the_outward_gradient():

@@ -5,8 +5,7 @@ import importlib
 import numpy as np
 import pytest
 
-from tracer import compiled
-from tracer.shapes import Sphere
+from tracer import compiled, noise
 
 
 def test_the_extension_is_named_after_every_kernel_source():
@@ -43,15 +42,17 @@ def test_the_cache_directory_is_private(tmp_path, monkeypatch):
 
 
 def test_the_just_in_time_kernels_are_the_same_functions(tmp_path, monkeypatch):
-    """The fallback compiles the very kernel functions the extension is built from: a primitive's
-    crossings agree with the extension's to the bit."""
+    """The fallback compiles the very kernel functions the extension is built from: POV-Ray's noise,
+    compiled just in time, agrees with the extension's to the bit.  (A small kernel: compiling the
+    primitives' crossings cold, every shape reached, took 106 s of the suite.)"""
     monkeypatch.setenv("XDG_CACHE_HOME", str(tmp_path))
     monkeypatch.setenv("NUMBA_CACHE_DIR", str(tmp_path / "numba"))
     jit = compiled.just_in_time()
-    sphere = Sphere((0, 0, 0), 1)
     rng = np.random.default_rng(3)
-    o, d = rng.normal(0, 2, (200, 3)), rng.normal(0, 1, (200, 3))
-    want = sphere.crossings(o, d)
-    t, part, start = np.empty((200, 2)), np.empty((200, 2), np.int64), np.empty(200, np.int64)
-    jit.primitive_crossings(sphere.row_kind, sphere.parameter_row(), o, d, t, part, start)
-    assert np.array_equal(t, want[0]) and np.array_equal(start.astype(bool), want[1])
+    p = np.ascontiguousarray(rng.normal(0, 20, (500, 3)))
+    values, h = noise.tables()
+    for generator in (1, 2, 3):
+        want = noise.noise(p[:, 0], p[:, 1], p[:, 2], generator)
+        out = np.empty(len(p))
+        jit.noise_points(p, generator, values, h, out)
+        assert np.array_equal(out, want)

@@ -60,7 +60,7 @@ def test_an_area_light_projected_through_matches_povray(render_both, tmp_path, a
     assert light in text
     scene = tmp_path / "projected_area.pov"
     scene.write_text(text.replace(light, light.replace("White*2", "White*2 " + area)))
-    reference, ours = render_both(scene, 160, 120)
+    reference, ours = render_both(scene, 80, 60)          # 160x120 took 25-40 s (text in CSG, 25 samples)
     assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5
 
 
