@@ -110,11 +110,18 @@ class Clipped(Limited):
         keep = np.isfinite(iv.t)
         for clip in self.clips:
             keep &= inside_at(clip.intervals(o, d), iv.t)
-        iv.t = np.where(keep, iv.t, np.inf)
-        order = np.argsort(iv.t, axis=1, kind="stable")
-        take = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
-        return Intervals(take(iv.t), iv.inside_at_start, take(iv.normal), take(iv.texture),
-                         take(iv.ppoint), take(iv.leaf))
+        return kept_crossings(iv, keep)
+
+
+def kept_crossings(iv: Intervals, keep) -> Intervals:
+    """``iv`` with only the crossings ``keep`` (N, K) marks, in order along each ray (the others
+    moved to the end at infinity); whether the rays start inside stays the target's."""
+    iv.t = np.where(keep, iv.t, np.inf)
+    order = np.argsort(iv.t, axis=1, kind="stable")
+    take = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
+    return Intervals(take(iv.t), iv.inside_at_start, take(iv.normal), take(iv.texture),
+                     take(iv.ppoint), take(iv.leaf))
+
 
 class Bounded(Limited):
     """An object seen only by the rays that meet all its bounding solids and its box (``bounded_by``).

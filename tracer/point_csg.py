@@ -18,7 +18,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .clip import Bounded, Clipped, inside_at
+from .clip import Bounded, Clipped, inside_at, kept_crossings
 from .csg import CSG, Difference, Intersection, Merge, Union
 from .instance import Instance
 from .intervals import Intervals
@@ -232,12 +232,7 @@ class PointTestedClipped(Clipped):
         if needs_point_tests(self.target):
             return successive(self.target, o, d, inside_clips)
         iv = self.target.intervals(o, d)
-        keep = np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t)
-        iv.t = np.where(keep, iv.t, np.inf)
-        order = np.argsort(iv.t, axis=1, kind="stable")
-        pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
-        return Intervals(pick(iv.t), iv.inside_at_start, pick(iv.normal), pick(iv.texture),
-                         pick(iv.ppoint), pick(iv.leaf))
+        return kept_crossings(iv, np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t))
 
 
 def with_point_clips(node):
