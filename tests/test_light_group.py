@@ -8,7 +8,7 @@ import pytest
 
 from compare.metrics import difference_metrics
 from sdl import SceneError, parse_text
-from tracer.light_group import LightGroup, light_masks
+from tracer.light_group import LightGroup, light_masks, media_shines
 from tracer.prepared_scene import PreparedScene
 
 SCENE = Path(__file__).resolve().parent.parent / "scenes" / "94_light_group.pov"
@@ -98,6 +98,21 @@ def test_a_union_of_lights_in_a_group_is_global():
     assert sorted(tuple(l.location) for l in scene.lights) == [(0.0, 10.0, -10.0), (6.0, 5.0, 5.0)]
 
 
+def test_media_take_the_lights_of_the_object_a_ray_ends_on():
+    """POV-Ray's ComputeMediaLightInterval: the end object's group lights (and the global ones
+    unless global_lights is off); a ray ending on nothing, the global lights alone."""
+    scene = scene_of("""light_group { light_source { <1, 0, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } }
+        light_group { light_source { <2, 0, 0> rgb 1 } box { -1, 1 pigment { rgb 1 } } global_lights on }
+        sphere { <3, 0, 0>, 1 pigment { rgb 1 } }""")
+    ps = PreparedScene(scene)
+    sphere, box = (g.children()[0].texture_id for g in scene.objects[:2])
+    plain = scene.objects[2].texture_id
+    shines = media_shines(ps, [0, 1, 2], np.array([sphere, box, plain, -1]))
+    assert shines.tolist() == [[False, True, False], [True, False, True], [True, False, False],
+                               [True, False, False]]
+    assert media_shines(ps, [2], np.array([-1, box])).tolist() == [[False], [True]]
+
+
 @pytest.mark.parametrize("body, message", [
     ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G translate x }",
      "placing a declared light_group (or an object holding one) more than once is not supported yet"),
@@ -107,8 +122,6 @@ def test_a_union_of_lights_in_a_group_is_global():
      "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
     ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G pigment { rgb x } }",
      "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
-    ("light_group { light_source { 1, 1 } sphere { 0, 1 } }\nsphere { 0, 1 hollow pigment { rgbt 1 }"
-     " interior { media { scattering { 1, 0.1 } } } }", "t.pov:3:1: light_group in a scene with media is not supported yet"),
     ("global_settings { photons { count 100 } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "t.pov:4:1: light_group in a scene with photons is not supported yet"),
 ])

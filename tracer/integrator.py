@@ -27,6 +27,7 @@ from .hit import Hit
 from .paths import trace_rays, trace_tile, untraced_black
 from .interior_optics import fade, refraction
 from .layers import entries, scatter
+from .light_group import media_shines
 from .light_reaching import light_reaching, shade
 from .patterns.surface import Surface
 from .pigments import pigment_colors, sky, transmitted_filter
@@ -87,7 +88,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     if atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
         fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), shadow_start, media_in, solid,
-                                     transmit if ps.settings.output_alpha else None)
+                                     transmit if ps.settings.output_alpha else None,
+                                     ends=np.where(hit.found, np.maximum(hit.texture, 0), -1))
     if fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
@@ -129,16 +131,18 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         # rays inside a solid (not hollow) object see no media, as in POV-Ray
         seen = np.where(solid[rows] == 0, media_in[rows], 0)
         kept = transmit[rows] if transmit is not None and ps.settings.output_alpha else None
-        color[rows] = seen_through_media(ps, o, d, t, seen, shadow_start[rows], color[rows], kept)
+        color[rows] = seen_through_media(ps, o, d, t, seen, shadow_start[rows], color[rows], kept,
+                                         ends=np.maximum(hit.texture[rows], 0))
         if kept is not None:
             transmit[rows] = kept
     return fogged(color)
 
 
-def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid, transmit=None):
+def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid, transmit=None, ends=None):
     """A function wrapping the fog step ``then`` so that rays' colours (N, 3) are first changed by
     the atmosphere's media over ``depth`` (where rays are outside solid objects); ``transmit``, when
-    given, is dimmed by them too (the alpha channel, as POV-Ray's media dim it: by their grey)."""
+    given, is dimmed by them too (the alpha channel, as POV-Ray's media dim it: by their grey).
+    ``ends``: the texture id each ray ends on (-1: none), for light groups' lights."""
     rows = np.nonzero(solid == 0)[0]
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
 
@@ -148,8 +152,9 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid,
     def wrap(then):
         def apply(color):
             if len(rows):
+                shines = None if ends is None else media_shines(ps, lights, ends[rows])
                 through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
-                                             depth[rows], light_at)
+                                             depth[rows], light_at, shines=shines)
                 color[rows] = color[rows] * through + added
                 if transmit is not None:
                     transmit[rows] *= through @ GREY
@@ -158,11 +163,13 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid,
     return wrap
 
 
-def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, transmit=None) -> np.ndarray:
+def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, transmit=None,
+                       ends=None) -> np.ndarray:
     """Colours (N, 3) of rays that crossed media (from ``o`` along ``d`` for ``depth``, in the
     interiors whose bits ``media_in`` holds, ``medium`` their refracting interior) before seeing
     ``color``: dimmed by them and lit by what they emit and scatter.  ``transmit`` (N,), when
-    given, is dimmed in place by the media's grey (the alpha channel)."""
+    given, is dimmed in place by the media's grey (the alpha channel).  ``ends``: the texture id
+    each ray ends on, for light groups' lights."""
     out = color.copy()
     lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
     for held in np.unique(media_in[media_in != 0]):
@@ -170,8 +177,9 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, 
 
         def light_at(j, points, rays, sel=sel, held=held):
             return _light_for_media(ps, lights[j], points, medium[sel][rays], np.full(len(points), held))
+        shines = None if ends is None else media_shines(ps, lights, ends[sel])
         through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
-                                     depth[sel], light_at)
+                                     depth[sel], light_at, shines=shines)
         out[sel] = color[sel] * through + added
         if transmit is not None:
             transmit[sel] *= through @ GREY

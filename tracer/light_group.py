@@ -72,3 +72,17 @@ def light_masks(objects, global_count: int, texture_count: int):
         mask[tid, :global_count] = global_on
         mask[tid, first:first + count] = True
     return lights, mask
+
+
+def media_shines(ps, lights, ends):
+    """Which of ``lights`` (indices into ``ps.lights``) light the media along each ray, (N, lights),
+    or None without light groups.  POV-Ray lights a ray's media by the lights of the object the
+    ray ends on (its group's, and the global ones unless the group turns them off), and by the
+    global lights alone where the ray ends on nothing: ``ends`` (N,) is the texture id it ends
+    on, -1 for nothing."""
+    if ps.light_mask is None:
+        return None
+    lights = np.asarray(lights, dtype=np.int64)
+    mask = ps.light_mask[np.maximum(ends, 0)][:, lights]
+    mask[ends < 0] = lights < len(ps.scene.lights)
+    return mask

@@ -368,13 +368,15 @@ def _regular(sample, count, lead: Media, shadow, single, rng):
     return te, od, samples
 
 
-def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None):
+def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None, shines=None):
     """What media do to rays from ``o`` along unit ``d`` over ``depth`` (N,): (the fraction
     of the light from beyond that gets through (N, 3), the light added on the way (N, 3)).
 
     ``lights`` are the scene's lights that interact with media; ``light_at(k, points, rays)``
     gives (unit directions to light k (K, 3), the light reaching the points (K, 3)).
-    Shadow rays (``shadow``) see only the extinction.
+    Shadow rays (``shadow``) see only the extinction.  ``shines`` (N, lights), when given, says
+    which lights count for each ray (light_group's: POV-Ray takes them from the object the ray
+    ends on).
     """
     n = len(o)
     if not n:
@@ -386,6 +388,8 @@ def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None):
             lead = m
     threshold = min(m.aa_threshold for m in media)
     spans = [] if shadow else [light_span(light, o, d, depth) for light in lights]
+    if shines is not None:
+        spans = [(on & shines[:, k], lo, hi) for k, (on, lo, hi) in enumerate(spans)]
     tasks = _tasks(lead, depth, spans)
     sample = _Sampler(media, o, d, tasks, spans, light_at, shadow)
     count = len(tasks.ray)

@@ -90,15 +90,13 @@ def _textured_throughout(node) -> bool:
 
 
 def check_scene(scene) -> None:
-    """Refuse, at the first light_group, what povc's light groups do not light yet: media and
-    photons take every light of the scene, a group's too."""
+    """Refuse, at the first light_group, what povc's light groups do not light yet: photons take
+    every light of the scene, a group's too.  (Media take the lights of the object each ray ends
+    on, as POV-Ray does: ``tracer.light_group.media_shines``.)"""
     group = next((n for n in walk(scene.objects) if isinstance(n, LightGroup)), None)
     if group is None:
         return
     where = (group.origin or "<unknown>:0:0").rsplit(":", 2)
-    media = scene.atmosphere or any(n.texture is not None and n.texture.interior is not None
-                                    and n.texture.interior.has_media for n in walk(scene.objects))
-    for what, present in (("media", media), ("photons", scene.settings.photons is not None)):
-        if present:
-            raise SceneError(where[0], int(where[1]), int(where[2]),
-                             f"light_group in a scene with {what} is not supported yet")
+    if scene.settings.photons is not None:
+        raise SceneError(where[0], int(where[1]), int(where[2]),
+                         "light_group in a scene with photons is not supported yet")
