@@ -144,10 +144,12 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid,
     given, is dimmed by them too (the alpha channel, as POV-Ray's media dim it: by their grey).
     ``ends``: the texture id each ray ends on (-1: none), for light groups' lights."""
     rows = np.nonzero(solid == 0)[0]
-    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+    lights = M.interacting(ps.lights)
+
+    collects = M.collect_photons(ps.atmosphere)
 
     def light_at(j, points, rays):
-        return _light_for_media(ps, lights[j], points, medium[rows][rays], media_in[rows][rays])
+        return _light_for_media(ps, lights[j], points, medium[rows][rays], media_in[rows][rays], collects)
 
     def wrap(then):
         def apply(color):
@@ -171,12 +173,13 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, 
     given, is dimmed in place by the media's grey (the alpha channel).  ``ends``: the texture id
     each ray ends on, for light groups' lights."""
     out = color.copy()
-    lights = [i for i, light in enumerate(ps.lights) if light.media_interaction and not light.shadowless]
+    lights = M.interacting(ps.lights)
     for held in np.unique(media_in[media_in != 0]):
         sel = np.nonzero(media_in == held)[0]
 
         def light_at(j, points, rays, sel=sel, held=held):
-            return _light_for_media(ps, lights[j], points, medium[sel][rays], np.full(len(points), held))
+            return _light_for_media(ps, lights[j], points, medium[sel][rays], np.full(len(points), held),
+                                    M.collect_photons(ps.table.media_within(held)))
         shines = None if ends is None else media_shines(ps, lights, ends[sel])
         through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
                                      depth[sel], light_at, shines=shines)
@@ -186,12 +189,15 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, 
     return out
 
 
-def _light_for_media(ps: PreparedScene, k, p, medium, media_in):
+def _light_for_media(ps: PreparedScene, k, p, medium, media_in, collects=False):
     """(unit directions to light k (N, 3), the light reaching points ``p`` in ``medium`` and the
-    media ``media_in`` (N, 3), its shadows and the media on the way included), for scattering."""
+    media ``media_in`` (N, 3), its shadows and the media on the way included), for scattering;
+    ``collects``: whether the media collect photons (then, as on surfaces, photon targets
+    refracting the light's photons shadow it fully)."""
     towards, dist, attenuation = L.lights_toward(ps.light_positions[k:k + 1], ps.light_spec[k:k + 1], p)
+    held = None if ps.photon_shadows is None else np.full(len(p), collects)
     l, reach, lit = light_reaching(ps, k, ps.lights[k], p, towards[0], medium, towards[0], dist[0], attenuation[0],
-                                   media_in)
+                                   media_in, collects=held)
     return l, np.where(lit[:, None], reach, 0.0)
 
 

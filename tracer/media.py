@@ -63,6 +63,7 @@ class Media:
     variance: float = 1.0 / 128.0
     densities: tuple = ()
     transform: Transform = IDENTITY
+    collect: bool = True        # POV-Ray's collect: off, its light samples ignore photons (ignore_photons)
     origin: object = field(default=None, compare=False)     # where the scene gives it (for messages)
 
     @property
@@ -113,6 +114,18 @@ def phase(media, alpha) -> np.ndarray:
         else:
             k += 1.0
     return k / len(media)
+
+
+def collect_photons(media) -> bool:
+    """Whether light samples in ``media`` heed photons: unless every medium has ``collect off``
+    (POV-Ray's litObjectIgnoresPhotons), shadow rays through refracting photon targets are dark."""
+    return any(m.collect for m in media)
+
+
+def interacting(lights) -> list:
+    """The indices of the lights that light media: those with media_interaction, not the
+    shadowless ones (POV-Ray's fill lights have no span in media)."""
+    return [i for i, light in enumerate(lights) if light.media_interaction and not light.shadowless]
 
 
 # ------------------------------------------------------------ lit stretches of the rays

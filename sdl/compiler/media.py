@@ -36,7 +36,7 @@ class MediaRules:
                     if name == "eccentricity" and kind != HENYEY_GREENSTEIN:
                         self.fail(i, "Eccentricity cannot be used with this scattering type.")
                     setattr(media, name, value)
-            elif item[0] != "collect":
+            else:
                 setattr(media, item[0], item[1])
         return media
 
@@ -117,8 +117,8 @@ class MediaRules:
         return "ratio", self.num(c, 0, "a float ratio")
 
     def media_collect(self, c):
-        # photons are not traced: whether media collect them changes nothing
-        return "collect", None
+        # POV-Ray: collect [BOOL], on alone
+        return "collect", True if c[0] is None else self.num(c, 0, "a float collect") > 0.0
 
     def density(self, c):
         # a density is a pigment whose red, green and blue scale the media (black unless given)

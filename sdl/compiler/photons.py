@@ -7,8 +7,6 @@ import dataclasses
 from tracer.photons.photon_file import PhotonFileError, read_surface_photons
 from tracer.photons.settings import PhotonFlags, PhotonSettings
 
-from tracer.node import walk
-
 from ..errors import SceneError
 from ..values import to_float
 
@@ -184,9 +182,6 @@ def check_scene(scene) -> None:
             refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
         if light.projected_through is not None:
             refuse("photons from a light with projected_through are not supported yet")
-    if scene.atmosphere or any(n.texture is not None and n.texture.interior is not None and n.texture.interior.has_media
-                               for n in walk(scene.objects)):
-        refuse("photons in a scene with media are not supported yet")
 
 
 def light_flags(mod: LightPhotons) -> PhotonFlags:

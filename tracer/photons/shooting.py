@@ -28,9 +28,11 @@ from ..vertex_textures import hit_corners
 from ..grey import GREY
 from ..interior_optics import fade, refraction
 from ..shading_normals import perturbed_normals, reflect
+from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
+from .through_media import through_media
 
 EPSILON = 1e-10
 AUTOSTOP_NONE = -1
@@ -111,7 +113,8 @@ def directions(light_pos, target: Target, spacing, jitter, rand: ShootingRandom)
 class Legs:
     """Photon rays in flight: origins, unit directions, colours, the trace level reached, weights, the
     distance already travelled, interiors (-1 the air), whether the last hit let them pass through,
-    and the ring each left on."""
+    the ring each left on, the media each is in (bits, ``TextureTable.media_bits``) and how many
+    solid (not hollow) objects it is inside."""
     o: np.ndarray
     d: np.ndarray
     color: np.ndarray
@@ -121,6 +124,8 @@ class Legs:
     medium: np.ndarray
     passed: np.ndarray
     ring: np.ndarray
+    media_in: np.ndarray
+    solid: np.ndarray
 
     def rows(self, r):
         return Legs(*(getattr(self, f)[r] for f in self.__dataclass_fields__))
@@ -177,9 +182,13 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             break
         uv = hit_uv(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p, tex)      # (uv_mapping's; None without)
         corners = hit_corners(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p)  # (vertex textures'; None without)
-        color = legs.color.copy()
         table = ps.table
         hit_interior = table.interior[tex]
+        # the media on the way dim the photon and add what they emit, before the interior's fading
+        color = through_media(ps, legs.color.copy(), legs.o, legs.d, t, legs.media_in, legs.solid)
+        # crossing the surface: into or out of its interior's media, and of a solid object
+        crossed_media = legs.media_in ^ table.media_bits[hit_interior]
+        crossed_solid = _solid_beyond(ps, legs.solid, tex, normal, legs.d)
         if table.interiors:
             # light fading inside the interior the photon leaves (only with a fade_power, as for shadows)
             leaving = (legs.medium >= 0) & (legs.medium == hit_interior)
@@ -199,7 +208,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             inside = legs.medium[r] == hit_interior[r]
             medium = np.where(hit_interior[r] < 0, legs.medium[r], np.where(inside, -1, hit_interior[r]))
             children.append(Legs(p[r], legs.d[r], color[r], legs.level[r], legs.weight[r], depth[r], medium,
-                                 np.ones(len(r), bool), legs.ring[r]))
+                                 np.ones(len(r), bool), legs.ring[r], crossed_media[r], crossed_solid[r]))
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
@@ -210,6 +219,16 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         return Stored.empty(), np.zeros(0), np.zeros(0, np.int64)
     return Stored(np.concatenate(stored_p), np.concatenate(stored_c), np.concatenate(stored_t)), \
         np.concatenate(stored_depth), np.concatenate(stored_ring)
+
+
+def _solid_beyond(ps, solid, tex, normal, d):
+    """How many solid objects photons are inside after crossing surfaces of textures ``tex`` with
+    raw ``normal`` along ``d``: one more where a solid object's surface faces them, one fewer where
+    it faces away (the integrator's count); counted only where interiors hold media."""
+    if not ps.table.any_media:
+        return solid
+    into = np.where(L.dot(normal, d) < 0, 1, -1)
+    return np.maximum(solid + np.where(ps.solid[tex], into, 0), 0)
 
 
 def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout,
@@ -265,13 +284,16 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         go = ~tir
         if go.any():
             s = g[go]
+            # through the surface: into or out of its interior's media and solid
+            media_in = base.media_in[s] ^ ps.table.media_bits[ps.table.interior[owner[s]]]
+            solid = _solid_beyond(ps, base.solid[s], owner[s], normal[r][s], d[r][s])
             out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s], base.level[s], w[go], base_depth[s],
-                            medium[go], np.zeros(len(s), bool), base.ring[s]))
+                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
-                            np.zeros(len(s), bool), base.ring[s]))
+                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
     for a, refl, lnormal, w, lt in reflected:
         # after total internal reflection, layers with the top layer's normal reflect nothing more
@@ -285,7 +307,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         c = refl[go] * np.where(exponent[:, None] != 1.0, np.power(c, exponent[:, None]), c)
         mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
-                        base.medium[s], np.zeros(len(s), bool), base.ring[s]))
+                        base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s]))
     return out
 
 
@@ -324,8 +346,12 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
     lit = att >= 0.00001
     rows = np.nonzero(lit)[0]
     n = len(rows)
-    legs = Legs(np.broadcast_to(origin, (n, 3)).copy(), d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
-                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows])
+    start_at = np.broadcast_to(origin, (n, 3)).copy()
+    # POV-Ray starts each photon in the interiors of the objects holding the light
+    media_in = camera_media(ps, start_at, d[rows], ps.object_textures) if ps.table.any_media else np.zeros(n, np.int64)
+    solid = camera_solids(ps, start_at, d[rows]) if ps.table.any_media else np.zeros(n, np.int64)
+    legs = Legs(start_at, d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
+                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid)
     rings_hit = np.zeros(len(thetas), bool)
     stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread, rings_hit)
     # autostop: the first ring past the autostop angle that reached nothing, once some ring did, ends it
