@@ -76,7 +76,7 @@ def test_gather_zero_turns_photons_off(tmp_path):
 
 @pytest.mark.parametrize("block, message", [
     ("photons { spacing 0.1 gather 30, 20 }", "min_gather_count must be less than max_gather_count."),
-    ("photons { spacing 0.1 media 100 }", "photons in media (photons { media }) are not supported yet"),
+    ("photons { spacing 0.1 media -1 }", "max media steps must be non-negative."),
     ("photons { spacing 0.1 load_file \"p.ph\" }", "cannot find photon map file 'p.ph'"),
     ("photons { spacing -1 }", "spacing } must be greater than zero"),
 ])

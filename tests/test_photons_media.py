@@ -1,6 +1,8 @@
-"""Photons in a scene with media (tracer/photons/through_media.py): photons crossing hollow
-media are dimmed by them on the way, as POV-Ray's photon rays are, and media's light samples
-heed photon targets unless the media say collect off.  The images against POV-Ray are
+"""Photons and media (tracer/photons/through_media.py, media_deposit.py, media_gathering.py):
+photons crossing hollow media are dimmed by them on the way, as POV-Ray's photon rays are, or
+deposited in them (photons { media }); media's light samples heed photon targets unless the
+media say collect off.  scenes/108_media_photons.pov (test_scenes) is photons in media against
+POV-Ray (99.82% at 160x120; without the media photons' gather 61%).  The images against POV-Ray are
 scenes/107_photons_media.pov (test_scenes, 160x120: 99.93% of pixels within 2/255; the same
 scene without the media's emission 99.99%, without the box's media 99.98%, the rest being the
 caustic's edge as in the photon scenes without media)."""
@@ -10,7 +12,7 @@ import pytest
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.media import Media, collect_photons
-from tracer.photons.shooting import shoot
+from tracer.photons.shooting import Stored, shoot
 from tracer.photons.targets import find_targets
 from tracer.prepared_scene import PreparedScene
 
@@ -32,7 +34,7 @@ def _stored(tmp_path, media):
     path.write_text(SCENE.replace("MEDIA", media))
     ps = PreparedScene(load_scene(path))
     targets, flags = find_targets(ps)
-    return shoot(ps, ps.settings.photons, targets, flags, 5, 0.01, ps.settings.photons.spacing)
+    return shoot(ps, ps.settings.photons, targets, flags, 5, 0.01, ps.settings.photons.spacing)[0]
 
 
 def test_photons_through_constant_absorption_are_dimmed_by_beer_lambert(tmp_path):
@@ -73,9 +75,71 @@ def test_media_collect_is_read_and_decides_whether_light_samples_heed_photons(tm
     assert collect_photons([first, second]) and not collect_photons([first])
 
 
-def test_photons_in_media_stay_refused(tmp_path):
+DEPOSIT = """#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.02 jitter 0 media 20 } }
+camera { location <0, 3, -5> look_at <0, 0.5, 0> angle 40 }
+light_source { <0, 10, 0> color rgb 1 photons { refraction on } }
+plane { y, -0.5 pigment { color rgb 0.8 } }
+box { <-1, 0, -1>, <1, 2, 1> hollow pigment { rgbf 1 } interior { media { scattering { 1, 0.3 } } }
+  photons { target } }
+"""
+
+
+def test_photons_are_deposited_along_their_way_through_media(tmp_path):
+    """Each photon crossing the box (2 high, 8 below the light) would get ds / (spread * depth) =
+    0.25 / spread photons, more than 20 (``media 20``): it gets 20, at (j + 0.5) / 20 of its way
+    (jitter 0), each with its colour times the widened spacing, spread and distance, and as every
+    stored photon times spread^2 and the distance squared."""
+    path = tmp_path / "d.pov"
+    path.write_text(DEPOSIT)
+    ps = PreparedScene(load_scene(path))
+    targets, flags = find_targets(ps)
+    settings = ps.settings.photons
+    surface, media = shoot(ps, settings, targets, flags, 5, 0.01, settings.spacing)
+    light = np.array([0.0, 10.0, 0.0])
+
+    def through_the_bottom(points):
+        """Whether the straight path from the light to ``points`` leaves the box by its bottom."""
+        at = light + (points - light) * (10.0 / (10.0 - points[:, 1]))[:, None]
+        return np.all(np.abs(at[:, [0, 2]]) < 1.0 - 1e-6, axis=1)
+    on_floor = (np.abs(surface.point[:, 1] + 0.5) < 1e-9) & through_the_bottom(surface.point)
+    crossing = through_the_bottom(media.point)
+    assert on_floor.sum() > 100 and crossing.sum() == 20 * on_floor.sum()
+    media = Stored(media.point[crossing], media.color[crossing], media.toward[crossing])
+    heights = np.unique(np.round(media.point[:, 1], 9))
+    np.testing.assert_allclose(heights, 2.0 - (np.arange(20)[::-1] + 0.5) / 20 * 2.0, atol=1e-9)
+    spread = settings.spacing / 9.0             # the light is 9 from the box's centre
+    travelled = np.linalg.norm(media.point - [0, 10, 0], axis=1)
+    np.testing.assert_allclose(media.color, (0.25 * spread ** 2 * travelled ** 3 / 20)[:, None] * np.ones(3),
+                               rtol=1e-9)
+    # each photon's direction back is up its path, toward the light
+    np.testing.assert_allclose(np.einsum("ij,ij->i", media.toward, L_unit(media.point)), 1.0, atol=1e-9)
+
+
+def L_unit(points):
+    v = np.array([0.0, 10.0, 0.0]) - points
+    return v / np.linalg.norm(v, axis=1)[:, None]
+
+
+def test_media_photon_settings_are_read(tmp_path):
+    path = tmp_path / "s.pov"
+    path.write_text("global_settings { photons { spacing 0.1 media 50, 2 radius 0.1, 1, 0.3, 1.5 } }\n"
+                    "camera { location -5 look_at 0 }")
+    s = load_scene(path).settings.photons
+    assert (s.media_steps, s.media_spacing, s.media_radius, s.media_radius_multiplier) == (50, 2.0, 0.3, 1.5)
+
+
+@pytest.mark.parametrize("block, body, message", [
+    ("media 10, 0", "", "media spacing factor must be greater than zero."),
+    ("media 10", "box { -1, 1 hollow pigment { rgbt 1 } interior { media { scattering { 1, 0.2 } density { bozo } } } }",
+     "photons in media (photons { media }) whose density varies are not supported yet"),
+    ("media 10 save_file \"p.ph\"", "", "photons { save_file } with photons in media (photons { media }) is not "
+                                        "supported yet"),
+])
+def test_media_photons_refusals_and_errors(tmp_path, block, body, message):
     path = tmp_path / "m.pov"
-    path.write_text("global_settings { photons { spacing 0.1 media 100 } }\ncamera { location -5 look_at 0 }")
+    path.write_text(f"global_settings {{ photons {{ spacing 0.1 {block} }} }}\ncamera {{ location -5 look_at 0 }}\n"
+                    f"{body}")
     with pytest.raises(SceneError) as e:
         load_scene(path)
-    assert "photons in media (photons { media }) are not supported yet" in str(e.value)
+    assert message in str(e.value) and str(e.value).startswith(str(path))

@@ -156,7 +156,7 @@ def _through_atmosphere(ps: PreparedScene, o, d, depth, medium, media_in, solid,
             if len(rows):
                 shines = None if ends is None else media_shines(ps, lights, ends[rows])
                 through, added = M.integrate(ps.atmosphere, [ps.lights[i] for i in lights], o[rows], d[rows],
-                                             depth[rows], light_at, shines=shines)
+                                             depth[rows], light_at, shines=shines, gather=ps.media_photon_map)
                 color[rows] = color[rows] * through + added
                 if transmit is not None:
                     transmit[rows] *= through @ GREY
@@ -182,7 +182,7 @@ def seen_through_media(ps: PreparedScene, o, d, depth, media_in, medium, color, 
                                     M.collect_photons(ps.table.media_within(held)))
         shines = None if ends is None else media_shines(ps, lights, ends[sel])
         through, added = M.integrate(ps.table.media_within(held), [ps.lights[i] for i in lights], o[sel], d[sel],
-                                     depth[sel], light_at, shines=shines)
+                                     depth[sel], light_at, shines=shines, gather=ps.media_photon_map)
         out[sel] = color[sel] * through + added
         if transmit is not None:
             transmit[sel] *= through @ GREY

@@ -231,6 +231,22 @@ class _Tasks:
     lit: np.ndarray       # (T,) whether a light shines in it
 
 
+def lead_media(media) -> Media:
+    """The medium whose sampling settings the others follow: the first with the most intervals."""
+    lead = media[0]
+    for m in media:
+        if m.intervals > lead.intervals:
+            lead = m
+    return lead
+
+
+def sampling_intervals(media, lights, o, d, depth) -> _Tasks:
+    """The sampling intervals POV-Ray lays along rays (N,) through ``media`` lit by ``lights``:
+    ``.ray``, ``.s0``, ``.ds`` (T,) in order along each ray (photons deposited in media use them)."""
+    spans = [light_span(light, o, d, depth) for light in lights]
+    return _tasks(lead_media(media), depth, spans)
+
+
 def _tasks(lead: Media, depth, spans) -> _Tasks:
     """The intervals of every ray: ``spans`` are (whether, from, to) (N,) per light."""
     n = len(depth)
@@ -262,9 +278,9 @@ class _Sampler:
     """Samples of the media along the rays' intervals: emitted and scattered light (C) and
     optical depth (od), both times the interval's length."""
 
-    def __init__(self, media, o, d, tasks, spans, light_at, shadow):
+    def __init__(self, media, o, d, tasks, spans, light_at, shadow, gather=None):
         self.media, self.o, self.d, self.tasks = media, o, d, tasks
-        self.spans, self.light_at, self.shadow = spans, light_at, shadow
+        self.spans, self.light_at, self.shadow, self.gather = spans, light_at, shadow, gather
         self.scatters = not shadow and any(m.scatters for m in media)
         self.emits = not shadow and any(np.any(np.asarray(m.emission) != 0) for m in media)
 
@@ -293,6 +309,9 @@ class _Sampler:
                 g, towards, colour = g[bright], towards[bright], colour[bright]
                 alpha = np.einsum("ij,ij->i", towards, self.d[ray[g]])
                 emit[g] += phase(self.media, alpha)[:, None] * scat[g] * colour
+            if self.gather is not None:
+                # photons deposited in media light every sample, lit by the lights or not
+                emit += self.gather.light(self.media, world, self.d[ray], scat)
         return emit * ds[:, None], ext * ds[:, None], ext, offset
 
 
@@ -381,7 +400,7 @@ def _regular(sample, count, lead: Media, shadow, single, rng):
     return te, od, samples
 
 
-def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None, shines=None):
+def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None, shines=None, gather=None):
     """What media do to rays from ``o`` along unit ``d`` over ``depth`` (N,): (the fraction
     of the light from beyond that gets through (N, 3), the light added on the way (N, 3)).
 
@@ -389,22 +408,20 @@ def integrate(media, lights, o, d, depth, light_at, *, shadow=False, rng=None, s
     gives (unit directions to light k (K, 3), the light reaching the points (K, 3)).
     Shadow rays (``shadow``) see only the extinction.  ``shines`` (N, lights), when given, says
     which lights count for each ray (light_group's: POV-Ray takes them from the object the ray
-    ends on).
+    ends on).  ``gather``, when given, is the media photon map: ``gather.light(media, points,
+    directions, scattering)`` the light its photons scatter towards the rays at the samples.
     """
     n = len(o)
     if not n:
         return np.ones((0, 3)), np.zeros((0, 3))
     rng = np.random.default_rng(0) if rng is None else rng
-    lead = media[0]
-    for m in media:
-        if m.intervals > lead.intervals:
-            lead = m
+    lead = lead_media(media)
     threshold = min(m.aa_threshold for m in media)
     spans = [] if shadow else [light_span(light, o, d, depth) for light in lights]
     if shines is not None:
         spans = [(on & shines[:, k], lo, hi) for k, (on, lo, hi) in enumerate(spans)]
     tasks = _tasks(lead, depth, spans)
-    sample = _Sampler(media, o, d, tasks, spans, light_at, shadow)
+    sample = _Sampler(media, o, d, tasks, spans, light_at, shadow, gather)
     count = len(tasks.ray)
     constant_shadow = shadow and all(m.is_constant for m in media)
     if lead.method == 3 and not constant_shadow:

@@ -267,6 +267,7 @@ class PreparedScene:
             iso.gradient_found = 0.0
         # the photon map (``tracer/photons``, shot by ``photons.prepare`` before the render)
         self.photon_map = self.photon_shadows = None
+        self.media_photon_map = None        # photons deposited in media (``photons.media_gathering``)
         # POV-Ray's lists of the interiors rays are in (``tracer/interior_list.py``): where light passes through
         self.interior_lists = InteriorLists(scene, self.table, self.inside_texture, self.composites.owners) \
             if self.any_transparency else None

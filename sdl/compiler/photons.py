@@ -7,6 +7,8 @@ import dataclasses
 from tracer.photons.photon_file import PhotonFileError, read_surface_photons
 from tracer.photons.settings import PhotonFlags, PhotonSettings
 
+from tracer.node import walk
+
 from ..errors import SceneError
 from ..values import to_float
 
@@ -32,7 +34,7 @@ class PhotonRules:
             if name == "noop":
                 continue
             if name == "media":
-                self.fail(i, value)
+                s.media_steps, s.media_spacing = value
             elif name == "save_file":
                 # POV-Ray keeps one file name: the last of load_file and save_file decides
                 if not isinstance(value, str):
@@ -51,7 +53,7 @@ class PhotonRules:
             elif name == "expand_thresholds":
                 s.expand_tolerance, s.expand_min = value
             elif name == "radius":
-                s.radius, s.radius_multiplier = value
+                s.radius, s.radius_multiplier, s.media_radius, s.media_radius_multiplier = value
             else:
                 setattr(s, name, value)
         if s.max_gather <= 0:
@@ -80,10 +82,13 @@ class PhotonRules:
         return "gather", (int(self._float(c, 0, "gather")), int(self._float(c, 1, "gather")))
 
     def ph_media(self, c):
-        steps = self._float(c, 1, "media")          # after the MEDIA token
+        steps = int(self._float(c, 1, "media"))     # after the MEDIA token
         if steps < 0:
             self.fail(1, "max media steps must be non-negative.")
-        return ("media", "photons in media (photons { media }) are not supported yet") if steps > 0 else ("noop", None)
+        factor = 1.0 if c[2] is None else self._float(c, 2, "media")
+        if factor <= 0.0:
+            self.fail(2, "media spacing factor must be greater than zero.")
+        return "media", (steps, factor)
 
     def ph_jitter(self, c):
         return "jitter", self._float(c, 0, "jitter")
@@ -106,8 +111,8 @@ class PhotonRules:
         # radius [surface gather radius], [its multiplier], [media radius], [its multiplier]
         if len(c) > 4:
             self.fail(4, "photons { radius } takes at most four values")
-        vals = [self._float(c, i, "radius") for i in range(len(c))] + [-1.0, 1.0][len(c):]
-        return "radius", (vals[0], vals[1])
+        vals = [self._float(c, i, "radius") for i in range(len(c))] + [-1.0, 1.0, -1.0, 1.0][len(c):]
+        return "radius", tuple(vals)
 
     def ph_load_file(self, c):
         return "load_file", c[0]
@@ -182,6 +187,13 @@ def check_scene(scene) -> None:
             refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
         if light.projected_through is not None:
             refuse("photons from a light with projected_through are not supported yet")
+    if s.media_steps > 0:
+        interiors = [n.texture.interior for n in walk(scene.objects)
+                     if n.texture is not None and n.texture.interior is not None]
+        if any(not m.is_constant for i in interiors for m in getattr(i, "media", ())):
+            refuse("photons in media (photons { media }) whose density varies are not supported yet")
+        if s.save_file is not None:
+            refuse("photons { save_file } with photons in media (photons { media }) is not supported yet")
 
 
 def light_flags(mod: LightPhotons) -> PhotonFlags:

@@ -1,14 +1,18 @@
 """Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights at the target
 objects (``shooting.py``), stored in a kd-tree (``photon_map.py``) and gathered where surfaces are
-shaded (``gathering.py``); objects and lights say what reflects, refracts and collects them
-(``targets.py``, ``settings.py``).  Traced by the numpy path alone (``tracer/paths.py``)."""
+shaded (``gathering.py``); photons dimmed by media on their way (``through_media.py``) or deposited
+in them (``media_deposit.py``, gathered at the media's samples: ``media_gathering.py``); objects and
+lights say what reflects, refracts and collects them (``targets.py``, ``settings.py``).  Traced by
+the numpy path alone (``tracer/paths.py``)."""
 from __future__ import annotations
 
 import numpy as np
 
 from .kd_order import kd_order
+from .media_gathering import MediaPhotons
 from .photon_file import read_surface_photons, write_photons
 from .photon_map import PhotonMap, angle_bytes, rgbe_bytes
+from .random import CRandom
 from .settings import NO_FLAGS, PhotonSettings
 from .shooting import Stored, shoot
 from .targets import find_targets
@@ -19,7 +23,7 @@ def prepare(ps) -> None:
     without stored photons), the textures that collect them and, per light, the textures whose
     shadows the photons replace."""
     count = len(ps.table.textures)
-    ps.photon_map = None
+    ps.photon_map = ps.media_photon_map = None
     ps.photon_collect = np.ones(count, bool)
     ps.photon_shadows = None
     settings: PhotonSettings | None = ps.settings.photons
@@ -39,16 +43,21 @@ def prepare(ps) -> None:
         spacing = settings.spacing
         if settings.count > 0:
             spacing = estimated_spacing(ps, targets, settings)
-        stored = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
-        if len(stored.point) == 0:
+        stored, in_media = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
+        rand = CRandom(1)           # the C library's rand(): the surface map's radius estimate, then the media's
+        if len(stored.point):
+            if settings.radius <= 0 or settings.save_file is not None:
+                # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
+                stored, info = _kd_ordered(stored)
+            ps.photon_map = PhotonMap(stored, settings, rand=rand)
+            if settings.save_file is not None:
+                write_photons(settings.save_file, stored.point, rgbe_bytes(stored.color), angle_bytes(stored.toward),
+                              info)
+        if len(in_media.point):
+            ps.media_photon_map = MediaPhotons(PhotonMap(
+                _kd_ordered(in_media)[0] if settings.media_radius <= 0 else in_media, settings, media=True, rand=rand))
+        if ps.photon_map is None:
             return
-        if settings.radius <= 0 or settings.save_file is not None:
-            # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
-            order, info = kd_order(stored.point)
-            stored = Stored(stored.point[order], stored.color[order], stored.toward[order])
-        ps.photon_map = PhotonMap(stored, settings)
-        if settings.save_file is not None:
-            write_photons(settings.save_file, stored.point, rgbe_bytes(stored.color), angle_bytes(stored.toward), info)
     # POV-Ray: a shadow ray meeting a target that refracts the light's photons is stopped (the
     # photons bring that light instead)
     shadows = []
@@ -57,6 +66,12 @@ def prepare(ps) -> None:
         on = (flags.refraction == 1) | (lf.refraction is True)
         shadows.append(flags.is_target & (flags.refraction != 0) & (lf.refraction is not False) & on)
     ps.photon_shadows = np.array(shadows).reshape(len(ps.lights), count)
+
+
+def _kd_ordered(stored: Stored):
+    """(the photons in POV-Ray's kd-tree order, each place's split axis)."""
+    order, info = kd_order(stored.point)
+    return Stored(stored.point[order], stored.color[order], stored.toward[order]), info
 
 
 def estimated_spacing(ps, targets, settings) -> float:

@@ -35,6 +35,12 @@ def gather(pmap, points, normals, size):
     dist, idx = pmap.tree.query(points, k=want, distance_upper_bound=float(size.max()), workers=2)
     dist, idx = dist.reshape(len(points), want), idx.reshape(len(points), want)
     found = np.isfinite(dist)
+    if not np.any(normals):
+        # a ball (the media's gathers, no normal to flatten it): the tree's nearest are the gather
+        inside = found.sum(axis=1)
+        chosen = _columns(np.where(found, idx, -1), k)
+        radius = np.where(inside > k, dist[:, min(k, want) - 1], size).astype(np.float64)
+        return chosen, np.minimum(inside, k), radius
     offset = pmap.point[np.where(found, idx, 0)] - points[:, None, :]
     flat = dist * dist * (1.0 + 16.0 * np.abs(np.einsum("nkj,nj->nk", offset, normals)))
     flat = np.where(found & (flat < (size * size)[:, None]), flat, np.inf)

@@ -75,9 +75,11 @@ class PhotonMap:
     """Stored photons: where (N, 3), their colour (N, 3) and the unit direction they came from
     (N, 3), as POV-Ray packs them; a kd-tree over them; the gather radius and its step."""
 
-    def __init__(self, stored: Stored, settings, packed=None):
+    def __init__(self, stored: Stored, settings, packed=None, media=False, rand=None):
         """``packed``: (RGBE bytes (N, 4), theta and phi bytes (N, 2)) of photons read from a file,
-        whose ``stored`` colour and direction are then not used."""
+        whose ``stored`` colour and direction are then not used.  ``media``: the photons deposited
+        in media (gathered in a ball, their radius settings the third and fourth of ``radius``);
+        ``rand``: the C library's rand() the radius estimates share (the surface map's first)."""
         self.point = np.ascontiguousarray(stored.point, dtype=np.float64)
         if packed is None:
             self.color = packed_colors(stored.color)
@@ -86,8 +88,12 @@ class PhotonMap:
             self.color, self.toward = rgbe_colors(packed[0]), angle_directions(packed[1])
         self.tree = cKDTree(self.point)
         self.settings = settings
-        self.min_radius = settings.radius if settings.radius > 0 else self.estimated_radius()
-        self.min_radius *= settings.radius_multiplier
+        radius, multiplier = ((settings.media_radius, settings.media_radius_multiplier) if media
+                              else (settings.radius, settings.radius_multiplier))
+        self.min_radius = radius if radius > 0 else self.estimated_radius(media, rand)
+        self.min_radius *= multiplier
+        if media:
+            self.min_radius *= 2.0          # POV-Ray doubles a media map's radius
         self.radius_step = 2.0 * self.min_radius
         self.steps = 2
 
@@ -110,24 +116,29 @@ class PhotonMap:
         radius = np.where(full, dist[:, k - 1], size)
         return count, radius
 
-    def estimated_radius(self) -> float:
-        """POV-Ray's estimate of the smallest gather radius (its setGatherOptions, surface photons)."""
+    def estimated_radius(self, media=False, rand=None) -> float:
+        """POV-Ray's estimate of the smallest gather radius (its setGatherOptions): from the
+        photons' density around ones picked by rand(), per area on surfaces, per volume in media."""
         n = len(self.point)
         samples = int(min(max(n // 20, 100), 1000))
-        rand = CRandom(1)
+        rand = CRandom(1) if rand is None else rand
+        per = (lambda c, r: 3.0 * c / (4.0 * np.pi * r * r * r)) if media else (lambda c, r: c / (np.pi * r * r))
         pick = np.array([rand.next() % n for _ in range(samples)])
         count, r = self.nearest(self.point[pick], 10000000.0)
         density = np.zeros(samples)
         total = 0.0
         for i in range(samples):
             # a sample gathering all its photons at one point counts as the average so far
-            density[i] = count[i] / (np.pi * r[i] * r[i]) if r[i] > 0 else (total / i if i else 0.0)
+            density[i] = per(count[i], r[i]) if r[i] > 0 else (total / i if i else 0.0)
             total += density[i]
         average = total / samples
-        radius = float(np.sqrt(self.settings.max_gather / (average * np.pi)))
+        if media:
+            radius = float((3.0 * self.settings.max_gather / (average * np.pi * 4.0)) ** 0.3333)
+        else:
+            radius = float(np.sqrt(self.settings.max_gather / (average * np.pi)))
         pick = np.array([rand.next() % n for _ in range(samples)])
         count, r = self.nearest(self.point[pick], radius)
         ok = r > 0
-        dens = np.where(ok, count / (np.pi * np.where(ok, r, 1.0) ** 2), 0.0)
+        dens = np.where(ok, per(count, np.where(ok, r, 1.0)), 0.0)
         sparse = int(np.sum(ok & (dens < average * 0.7) & (dens > average * 0.05)))
         return radius * (1.0 + 20.0 * sparse / samples)

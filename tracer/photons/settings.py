@@ -20,6 +20,10 @@ class PhotonSettings:
     adc_bailout: float = -1.0       # -1: the scene's adc_bailout
     radius: float = -1.0            # the smallest gather radius; -1: estimated from the photons
     radius_multiplier: float = 1.0
+    media_radius: float = -1.0      # the media photons' smallest gather radius; -1: estimated
+    media_radius_multiplier: float = 1.0
+    media_steps: int = 0            # media { MAX_STEPS, FACTOR }: 0, no photons deposited in media
+    media_spacing: float = 1.0      # their spacing along a photon's path, times the photons'
     origin: str = ""                # where the block is (FILE:LINE:COL), for refusals
     load_file: str | None = None    # a photon map file read instead of shooting (photon_file.py)
     save_file: str | None = None    # or the file the photons shot are written to

@@ -32,7 +32,7 @@ from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
-from .through_media import through_media
+from .media_deposit import MediaDeposit
 
 EPSILON = 1e-10
 AUTOSTOP_NONE = -1
@@ -113,8 +113,8 @@ def directions(light_pos, target: Target, spacing, jitter, rand: ShootingRandom)
 class Legs:
     """Photon rays in flight: origins, unit directions, colours, the trace level reached, weights, the
     distance already travelled, interiors (-1 the air), whether the last hit let them pass through,
-    the ring each left on, the media each is in (bits, ``TextureTable.media_bits``) and how many
-    solid (not hollow) objects it is inside."""
+    the ring each left on, the media each is in (bits, ``TextureTable.media_bits``), how many
+    solid (not hollow) objects it is inside and the photon it is (in shooting order)."""
     o: np.ndarray
     d: np.ndarray
     color: np.ndarray
@@ -126,6 +126,7 @@ class Legs:
     ring: np.ndarray
     media_in: np.ndarray
     solid: np.ndarray
+    photon: np.ndarray
 
     def rows(self, r):
         return Legs(*(getattr(self, f)[r] for f in self.__dataclass_fields__))
@@ -143,11 +144,12 @@ def _switch(values, light_value):
 
 
 def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags, max_level, bailout, spread,
-                  rings_hit):
+                  rings_hit, deposit: MediaDeposit):
     """Follow photon ``legs`` shot at target ``target`` through the scene; returns the photons stored
     (``Stored``, before their spread and distance are applied), the distance each travelled and the
     ring each left on.
-    ``rings_hit`` (R,) is set where a ring's photon reached the target first (for autostop)."""
+    ``rings_hit`` (R,) is set where a ring's photon reached the target first (for autostop);
+    ``deposit`` records the photons deposited in media on the way."""
     stored_p, stored_c, stored_t, stored_depth, stored_ring = [], [], [], [], []
     while len(legs.o):
         live = (legs.level < max_level) & (legs.weight >= bailout)
@@ -184,8 +186,9 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         corners = hit_corners(ps, hit.leaf[hit_rows][keep], legs.o, legs.d, p)  # (vertex textures'; None without)
         table = ps.table
         hit_interior = table.interior[tex]
-        # the media on the way dim the photon and add what they emit, before the interior's fading
-        color = through_media(ps, legs.color.copy(), legs.o, legs.d, t, legs.media_in, legs.solid)
+        # the media on the way dim the photon (and add what they emit, or take its deposits), before
+        # the interior's fading
+        color = deposit.through(legs, t)
         # crossing the surface: into or out of its interior's media, and of a solid object
         crossed_media = legs.media_in ^ table.media_bits[hit_interior]
         crossed_solid = _solid_beyond(ps, legs.solid, tex, normal, legs.d)
@@ -208,7 +211,8 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             inside = legs.medium[r] == hit_interior[r]
             medium = np.where(hit_interior[r] < 0, legs.medium[r], np.where(inside, -1, hit_interior[r]))
             children.append(Legs(p[r], legs.d[r], color[r], legs.level[r], legs.weight[r], depth[r], medium,
-                                 np.ones(len(r), bool), legs.ring[r], crossed_media[r], crossed_solid[r]))
+                                 np.ones(len(r), bool), legs.ring[r], crossed_media[r], crossed_solid[r],
+                                 legs.photon[r]))
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
@@ -288,12 +292,12 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
             media_in = base.media_in[s] ^ ps.table.media_bits[ps.table.interior[owner[s]]]
             solid = _solid_beyond(ps, base.solid[s], owner[s], normal[r][s], d[r][s])
             out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s], base.level[s], w[go], base_depth[s],
-                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid))
+                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid, base.photon[s]))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
-                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s]))
+                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s], base.photon[s]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
     for a, refl, lnormal, w, lt in reflected:
         # after total internal reflection, layers with the top layer's normal reflect nothing more
@@ -307,12 +311,14 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         c = refl[go] * np.where(exponent[:, None] != 1.0, np.power(c, exponent[:, None]), c)
         mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
-                        base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s]))
+                        base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
+                        base.photon[s]))
     return out
 
 
-def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacing) -> Stored:
-    """Every light's photons at every target, stored (colours scaled as POV-Ray stores them).
+def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacing) -> tuple[Stored, Stored]:
+    """Every light's photons at every target, stored (colours scaled as POV-Ray stores them): (those
+    on surfaces, those deposited in media).
 
     POV-Ray shoots each light-target combination on one of its threads, each thread drawing from
     its own copy of the random table: povc gives each combination a fresh copy, as POV-Ray does
@@ -327,17 +333,18 @@ def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacin
             parts.append(_shoot_at(ps, settings, light_index, light, light_flags, target, flags, max_level,
                                    bailout, spacing, ShootingRandom()))
     if not parts:
-        return Stored.empty()
-    return Stored(*(np.concatenate([getattr(s, f) for s in parts]) for f in ("point", "color", "toward")))
+        return Stored.empty(), Stored.empty()
+    join = lambda some: Stored(*(np.concatenate([getattr(s, f) for s in some]) for f in ("point", "color", "toward")))
+    return join([s for s, _ in parts]), join([m for _, m in parts])
 
 
 def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_level, bailout, spacing, rand):
-    """The photons of light ``k`` shot at ``target``, stored."""
+    """The photons of light ``k`` shot at ``target``, stored: (on surfaces, in media)."""
     start = rand.index
     origin = np.asarray(light.location, dtype=np.float64)
     d, ring, thetas, draws, spread, maxtheta = directions(origin, target, spacing, settings.jitter, rand)
     if not len(d):
-        return Stored.empty()
+        return Stored.empty(), Stored.empty()
     # spotlights' cones (fading goes by the distance photons travel, when they are stored)
     spec = ps.light_spec[k:k + 1].copy()
     spec[0, LIGHT.FADES] = 0.0
@@ -351,12 +358,15 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
     media_in = camera_media(ps, start_at, d[rows], ps.object_textures) if ps.table.any_media else np.zeros(n, np.int64)
     solid = camera_solids(ps, start_at, d[rows]) if ps.table.any_media else np.zeros(n, np.int64)
     legs = Legs(start_at, d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
-                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid)
+                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid, rows)
     rings_hit = np.zeros(len(thetas), bool)
-    stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread, rings_hit)
+    deposit = MediaDeposit(ps, settings, light, spread)
+    stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread,
+                                               rings_hit, deposit)
     # autostop: the first ring past the autostop angle that reached nothing, once some ring did, ends it
     ever = np.cumsum(rings_hit) > 0
     stop = np.nonzero(ever & ~rings_hit & (thetas > settings.autostop * maxtheta))[0]
+    last = None
     if len(stop):
         last = stop[0]
         rand.index = (start + int(draws[:last + 1].sum())) % len(rand.table)
@@ -366,4 +376,4 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
     scale = spread * spread * (depth * depth)
     if light.fade_power > 0 and abs(light.fade_distance) > EPSILON:
         scale = scale * 2.0 / (1.0 + np.power(depth / light.fade_distance, light.fade_power))
-    return Stored(stored.point, stored.color * scale[:, None], stored.toward)
+    return Stored(stored.point, stored.color * scale[:, None], stored.toward), Stored(*deposit.stored(last))
