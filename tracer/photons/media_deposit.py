@@ -24,6 +24,7 @@ import numpy as np
 from .. import lighting as L
 from .. import media as M
 from ..shadow_rays import sees_volume
+from .leg_paths import path_order
 from .random import ShootingRandom
 from .through_media import through_media
 
@@ -34,7 +35,7 @@ EPSILON = 1e-10
 class _Intervals:
     """Depositing intervals recorded while photons are traced (in batch order)."""
     photon: list = field(default_factory=list)     # the photon each belongs to (shooting order)
-    level: list = field(default_factory=list)      # the trace level of its leg
+    order: list = field(default_factory=list)      # its leg's place in the photon's tree (``path_order``)
     count: list = field(default_factory=list)      # how many photons it gets
     start: list = field(default_factory=list)      # (3,) where its ray began
     d: list = field(default_factory=list)          # (3,) the ray's direction
@@ -75,8 +76,10 @@ class MediaDeposit:
 
     def _deposit(self, media, legs, sel, t, color):
         """Record the deposits of legs ``sel`` in ``media``; their colours after them."""
-        if not any(np.any(m.extinction_color != 0) for m in media):
-            return color            # POV-Ray deposits nothing, and dims nothing, without extinction
+        if not any(np.any(m.absorption != 0) or m.scatters for m in media):
+            # POV-Ray deposits nothing, and dims nothing, where media neither absorb nor scatter
+            # (its use_extinction: whatever scattering's extinction factor says)
+            return color
         o, d = legs.o[sel], legs.d[sel]
         tasks = M.sampling_intervals(media, self.lights, o, d, t)
         before = legs.depth[sel][tasks.ray]
@@ -98,7 +101,7 @@ class MediaDeposit:
             rec = self.recorded
             rec.kept.append(np.full(len(ray), any(m.scatters for m in media) and M.collect_photons(media)))
             rec.photon.append(legs.photon[sel][ray])
-            rec.level.append(legs.level[sel][ray])
+            rec.order.append(path_order(legs.path[sel][ray], legs.level[sel][ray]))
             rec.count.append(count[keep])
             rec.start.append(o[ray])
             rec.d.append(d[ray])
@@ -117,8 +120,8 @@ class MediaDeposit:
         if not rec.photon:
             return np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3))
         cat = {name: np.concatenate(getattr(rec, name)) for name in rec.__dataclass_fields__}
-        # POV-Ray traces photon by photon, each path deeper and deeper: its draws come in that order
-        order = np.lexsort((cat["level"], cat["photon"]))
+        # POV-Ray traces photon by photon, each depth first: its draws come in that order
+        order = np.lexsort((cat["order"], cat["photon"]))
         cat = {name: value[order] for name, value in cat.items()}
         count = cat["count"]
         total = int(count.sum())

@@ -32,6 +32,7 @@ from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
+from .leg_paths import child_path
 from .media_deposit import MediaDeposit
 
 EPSILON = 1e-10
@@ -114,7 +115,8 @@ class Legs:
     """Photon rays in flight: origins, unit directions, colours, the trace level reached, weights, the
     distance already travelled, interiors (-1 the air), whether the last hit let them pass through,
     the ring each left on, the media each is in (bits, ``TextureTable.media_bits``), how many
-    solid (not hollow) objects it is inside and the photon it is (in shooting order)."""
+    solid (not hollow) objects it is inside, the photon it is (in shooting order) and its path
+    (``child_path``: which leg it is of the photon's tree, for POV-Ray's depth-first order)."""
     o: np.ndarray
     d: np.ndarray
     color: np.ndarray
@@ -127,6 +129,7 @@ class Legs:
     media_in: np.ndarray
     solid: np.ndarray
     photon: np.ndarray
+    path: np.ndarray
 
     def rows(self, r):
         return Legs(*(getattr(self, f)[r] for f in self.__dataclass_fields__))
@@ -191,7 +194,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         color = deposit.through(legs, t)
         # crossing the surface: into or out of its interior's media, and of a solid object
         crossed_media = legs.media_in ^ table.media_bits[hit_interior]
-        crossed_solid = _solid_beyond(ps, legs.solid, tex, normal, legs.d)
+        crossed_solid = _solid_beyond(ps, legs.solid, tex, _entering(legs.medium, hit_interior, normal, legs.d))
         if table.interiors:
             # light fading inside the interior the photon leaves (only with a fade_power, as for shadows)
             leaving = (legs.medium >= 0) & (legs.medium == hit_interior)
@@ -212,7 +215,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             medium = np.where(hit_interior[r] < 0, legs.medium[r], np.where(inside, -1, hit_interior[r]))
             children.append(Legs(p[r], legs.d[r], color[r], legs.level[r], legs.weight[r], depth[r], medium,
                                  np.ones(len(r), bool), legs.ring[r], crossed_media[r], crossed_solid[r],
-                                 legs.photon[r]))
+                                 legs.photon[r], child_path(legs.path[r], 0)))
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
@@ -225,13 +228,21 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         np.concatenate(stored_depth), np.concatenate(stored_ring)
 
 
-def _solid_beyond(ps, solid, tex, normal, d):
-    """How many solid objects photons are inside after crossing surfaces of textures ``tex`` with
-    raw ``normal`` along ``d``: one more where a solid object's surface faces them, one fewer where
-    it faces away (the integrator's count); counted only where interiors hold media."""
+def _entering(medium, interior, normal, d):
+    """Whether photons in ``medium`` cross into the object whose surface they hit (its
+    ``interior``, raw ``normal``): where it has an interior, unless it is the one they are in
+    (POV-Ray's rule, which no normal of a CSG's surface misleads); else where it faces them."""
+    return np.where(interior >= 0, medium != interior, L.dot(normal, d) < 0)
+
+
+def _solid_beyond(ps, solid, tex, entering):
+    """How many solid objects photons are inside after crossing surfaces of textures ``tex``: one
+    more where they enter a solid object's interior (``entering``: it is not the one they are in,
+    POV-Ray's rule, which no normal of a CSG's surface misleads), one fewer where they leave it;
+    counted only where interiors hold media."""
     if not ps.table.any_media:
         return solid
-    into = np.where(L.dot(normal, d) < 0, 1, -1)
+    into = np.where(entering, 1, -1)
     return np.maximum(solid + np.where(ps.solid[tex], into, 0), 0)
 
 
@@ -290,16 +301,19 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
             s = g[go]
             # through the surface: into or out of its interior's media and solid
             media_in = base.media_in[s] ^ ps.table.media_bits[ps.table.interior[owner[s]]]
-            solid = _solid_beyond(ps, base.solid[s], owner[s], normal[r][s], d[r][s])
+            solid = _solid_beyond(ps, base.solid[s], owner[s],
+                                  _entering(base.medium[s], ps.table.interior[owner[s]], normal[r][s], d[r][s]))
             out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s], base.level[s], w[go], base_depth[s],
-                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid, base.photon[s]))
+                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid, base.photon[s],
+                            child_path(base.path[s], 0)))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
-                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s], base.photon[s]))
+                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s], base.photon[s],
+                            child_path(base.path[s], 0)))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
-    for a, refl, lnormal, w, lt in reflected:
+    for layer, (a, refl, lnormal, w, lt) in enumerate(reflected):
         # after total internal reflection, layers with the top layer's normal reflect nothing more
         same = np.all(np.abs(lnormal - top[a]) <= EPSILON, axis=1)
         go = mirrors[a] & refl.any(axis=1) & ~(total[a] & same)
@@ -312,7 +326,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
                         base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
-                        base.photon[s]))
+                        base.photon[s], child_path(base.path[s], 1 + layer)))
     return out
 
 
@@ -358,7 +372,8 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
     media_in = camera_media(ps, start_at, d[rows], ps.object_textures) if ps.table.any_media else np.zeros(n, np.int64)
     solid = camera_solids(ps, start_at, d[rows]) if ps.table.any_media else np.zeros(n, np.int64)
     legs = Legs(start_at, d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
-                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid, rows)
+                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid, rows,
+                np.zeros(n, np.int64))
     rings_hit = np.zeros(len(thetas), bool)
     deposit = MediaDeposit(ps, settings, light, spread)
     stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread,
