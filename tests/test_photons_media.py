@@ -12,6 +12,7 @@ import pytest
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.media import Media, collect_photons
+from tracer.photons.leg_paths import child_path, path_order
 from tracer.photons.shooting import Stored, shoot
 from tracer.photons.targets import find_targets
 from tracer.prepared_scene import PreparedScene
@@ -143,3 +144,13 @@ def test_media_photons_refusals_and_errors(tmp_path, block, body, message):
     with pytest.raises(SceneError) as e:
         load_scene(path)
     assert message in str(e.value) and str(e.value).startswith(str(path))
+
+
+def test_leg_paths_sort_a_photons_legs_depth_first():
+    """POV-Ray traces a photon's refracted leg, and all that follows it, before its reflected one."""
+    root = np.zeros(1, np.int64)
+    refracted, reflected = child_path(root, 0), child_path(root, 1)
+    after_refracted = child_path(refracted, 1)
+    keys = [path_order(p, np.array([level])) for p, level in
+            ((reflected, 2), (after_refracted, 3), (refracted, 2))]
+    assert np.argsort(np.concatenate(keys)).tolist() == [2, 1, 0]
