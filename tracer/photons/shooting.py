@@ -8,7 +8,8 @@ angular radius, ends the shooting.  Photons are ordinary rays traced through the
 integrator's hits, pigments, reflectivity and refraction): they go on only from the target (and
 pass-through objects on the way to it), by reflection and refraction as the object's and the
 light's photons flags allow, and each is stored wherever it lands after its first bounce, with
-its colour times spread^2 times the distance travelled squared (``photon_map.py``).
+its colour times spread^2 times the distance travelled squared (``photon_map.py``).  Media on
+the way dim photons (``through_media.py``) or take deposits of them (``media_deposit.py``).
 """
 from __future__ import annotations
 

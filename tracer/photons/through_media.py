@@ -2,8 +2,8 @@
 PhotonTrace::ComputeLightedTexture): where a photon reaches a surface after travelling inside
 hollow interiors holding media, its colour is dimmed by them and gains what they emit, the
 integration of ``tracer/media.py`` with no scattering (photon rays scatter no light); the
-atmosphere's media leave photons alone.  Photons are not deposited in the media
-(``photons { media }``)."""
+atmosphere's media leave photons alone.  Where photons are deposited in media
+(``photons { media }``), ``media_deposit.py`` takes those legs instead."""
 from __future__ import annotations
 
 import numpy as np
