@@ -19,6 +19,7 @@ from tracer.shapes.height_field import HeightField, heights_from_function
 from tracer.shapes.julia import JuliaFractal, UnsupportedFractal
 
 from ..checks import JULIA_MAX_ITERATION
+from ..file_names import IMAGE_EXTENSIONS, image_type
 from ..functions import float_function
 from ..limits import exceeded
 from ..values import to_vector
@@ -55,9 +56,13 @@ class HeightFieldRules:
         keyword = str(c[0]) if len(c) > 1 else None
         if keyword in REFUSED:
             self.fail(0, REFUSED[keyword])
-        path = self.data_file(len(c) - 1, c[-1], "height field image")
+        name = c[-1]
+        if not isinstance(name, str):
+            self.fail(len(c) - 1, "expected the height field image's file name")
+        kind = self.convert(len(c) - 1, name, image_type, keyword)      # as POV-Ray: the extensions of it appended
+        path = self.data_file(len(c) - 1, name, "height field image", IMAGE_EXTENSIONS[kind])
         try:
-            return heights_from_image(path, keyword)
+            return heights_from_image(path, kind)
         except (ValueError, OSError) as e:
             self.fail(len(c) - 1, str(e))
 

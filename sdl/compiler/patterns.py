@@ -193,7 +193,7 @@ class PatternRules:
 
     def pigment_density_file(self, c):
         """density_file df3 "file": the grid's values in the unit cube."""
-        path = self.data_file(0, c[0], "density file")
+        path = self.data_file(0, c[0], "density file", DENSITY_FILE_EXTENSIONS)
         out = PatternPigment("density_file")
         try:
             out.density = read_df3(path)

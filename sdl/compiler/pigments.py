@@ -14,6 +14,7 @@ from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, 
 
 from ..checks import single_precision
 from ..errors import SceneError
+from ..file_names import IMAGE_EXTENSIONS, image_type
 from ..functions import float_function
 from ..materials import (PatternMod, PigmentEdit, block_pigments, checker, color_map, function_pigment, pattern_pigment,
                          pigment_pattern_pigment, solid, tiling)
@@ -66,7 +67,13 @@ class PigmentRules:
     gamma_mode = None       # set by the loader: () -> (POV-Ray 3.7 gamma handling, assumed_gamma or None)
 
     def image_file(self, c):
-        return self.data_file(len(c) - 1, c[-1], "image")
+        """An image's path, found as POV-Ray finds it: its type's extensions appended where the name
+        has none of them (``sdl/file_names.py``)."""
+        name = c[-1]
+        if not isinstance(name, str):
+            self.fail(len(c) - 1, "expected the image's file name")
+        kind = self.convert(len(c) - 1, name, image_type, str(c[0]) if len(c) > 1 else None)
+        return self.data_file(len(c) - 1, name, "image", IMAGE_EXTENSIONS[kind])
 
     def image_options_in_place(self, c, block):
         """Refuse a ``gamma`` or ``premultiplied`` that does not come straight after the file name,

@@ -6,7 +6,7 @@ by <0.001, 0.001, 0.001> degrees, as POV-Ray turns every text object (so that no
 face lies exactly along an axis), before the object's own modifiers.
 
 The font file is looked for like an include (the scene's folder, +L, POV-Ray's
-include folder; ``.ttf`` added when the name alone is not found); ``internal 1``/``2``/``3``
+include folder; ``.ttf``, ``.TTF`` appended first where the name does not end so); ``internal 1``/``2``/``3``
 are POV-Ray's built-in timrom, cyrvetic and crystal (any other number its povlogo),
 read from the same files in its include folder.  A font is read once per scene, and its glyphs kept as POV-Ray keeps them.
 The string's characters are POV-Ray's, read by ``global_settings { charset }`` where the
@@ -18,6 +18,8 @@ from tracer import Transform
 from tracer.csg import Union
 from tracer.fonts import INTERNAL_DEFAULT, INTERNAL_FONTS, Font, FontError
 from tracer.shapes.text import Glyph
+
+from ..file_names import FONT_EXTENSIONS
 
 ANTI_CRACK_ROTATION = (0.001, 0.001, 0.001)     # degrees, POV-Ray's
 
@@ -35,8 +37,8 @@ class TextRules:
     def _font(self, spec, i) -> Font:
         kind, value = spec
         name = value if kind == "ttf" else INTERNAL_FONTS.get(int(value), INTERNAL_DEFAULT)
-        # as POV-Ray, the name alone, then with .ttf added
-        path = self.data_file(i, name, "font file", None if name.lower().endswith(".ttf") else name + ".ttf")
+        # as POV-Ray, with .ttf and .TTF appended first unless the name ends so
+        path = self.data_file(i, name, "font file", FONT_EXTENSIONS)
         fonts = self.__dict__.setdefault("_fonts", {})
         if path not in fonts:
             try:

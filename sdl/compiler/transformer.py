@@ -17,6 +17,7 @@ from tracer import Texture
 from ..charset import Charset
 from ..clock import STILL
 from ..errors import SceneError
+from ..file_names import extensions_note, names_tried
 from ..limits import DEFAULT as DEFAULT_LIMITS
 from ..values import to_float, to_vector
 from .camera import CameraRules
@@ -129,19 +130,19 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
     find_file = None            # set by the loader: name -> path or None
     write_file = None           # set by the loader: name -> the permitted real path to write (ValueError)
 
-    def data_file(self, i, name, what, fallback=None):
+    def data_file(self, i, name, what, extensions=()):
         """The path of the data file ``name`` (child ``i``) as the loader finds it (the scene's
-        folder, then the library paths), or ``fallback`` if that is missing; fails naming ``what``."""
+        folder, then the library paths), each of the type's ``extensions`` appended as POV-Ray
+        appends them (``sdl/file_names.py``); fails naming ``what``."""
         if not isinstance(name, str):
             self.fail(i, f"expected the {what}'s file name")
         if self.find_file is None:
             return name
-        path = self.find_file(name)
-        if path is None and fallback is not None:
-            path = self.find_file(fallback)
-        if path is None:
-            self.fail(i, f"cannot find {what} '{name}'")
-        return path
+        for candidate in names_tried(name, extensions):
+            path = self.find_file(candidate)
+            if path is not None:
+                return path
+        self.fail(i, f"cannot find {what} '{name}'{extensions_note(name, extensions)}")
 
     def origin(self, token=None) -> str:
         t = token if token is not None else self.token()
