@@ -68,7 +68,7 @@ class CameraSpec:
     variance: float = 1e-4
     normal: object = None                       # a camera normal (tracer.normals.Normal)
     bokeh: object = None                        # focal blur's aperture pigment
-    mesh_camera: tuple | None = None            # (rays per pixel, distribution, [tracer.mesh_camera.CameraMesh])
+    mesh_camera: tuple | None = None            # (rays per pixel, distribution, [tracer.mesh_camera.CameraMesh], max distance)
     given: set = field(default_factory=set)     # which vectors the scene wrote
     kind = "camera"
 
@@ -143,7 +143,8 @@ class CameraSpec:
         location, direction = t.point(location), t.vector(direction)
         mesh = None
         if self.mesh_camera is not None:     # POV-Ray reads the final location's z and direction's z
-            rays, method, meshes = self.mesh_camera
-            mesh = MeshCamera(rays, method, meshes, offset=float(location[2]), reverse=bool(direction[2] < -EPSILON))
+            rays, method, meshes, max_distance = self.mesh_camera
+            mesh = MeshCamera(rays, method, meshes, offset=float(location[2]), reverse=bool(direction[2] < -EPSILON),
+                              max_distance=float(max_distance))
         return Camera(location, direction, t.vector(up), t.vector(right), kind=self.camera_type,
                       angle=angle, h_angle=h_angle, v_angle=v_angle, focal_blur=blur, normal=self.normal, mesh=mesh)

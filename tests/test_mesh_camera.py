@@ -137,7 +137,6 @@ def test_baked_rays_start_on_the_face():
     ("mesh_camera { 2 0 mesh { T } }", "Rays per pixel must be <= number of meshes for distribution method #0"),
     ("mesh_camera { 1 0 mesh { T } smooth }", "Smooth can only be used with distribution method #3"),
     ("mesh_camera { 1 3 mesh { T } smooth }", "smooth in a mesh_camera needs vertex normals on every face"),
-    ("mesh_camera { 1 0 5 mesh { T } }", "maximum ray distance is not supported yet"),
     ("mesh_camera { 1 0 mesh { T } } aperture 1 blur_samples 7",
      "focal blur on a mesh_camera of distribution 0 takes a mesh for each of its 7 blur samples"),
 ])
@@ -180,6 +179,30 @@ def test_mesh_camera_matches_povray_at_320x240(render_both, tmp_path, name):
     reference, ours = render_both(scene, 320, 240, library_paths=(SCENES,))
     m = difference_metrics(reference, ours)
     print(f"mesh camera {name} at 320x240:", m)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10
+
+
+# a maximum ray distance: camera rays see no surface beyond it (the sky instead), and the fog thickens over
+# that distance on the rays that escape, as POV-Ray's; the rays they spawn look as far as any
+# (the rays all start outside the solid objects: POV-Ray reuses the interiors the first ray of each thread
+# starts in for every ray of a mesh camera, so the fog of rays starting inside one depends on its threads)
+REACHED = {
+    "max_distance": lambda w, h: ('#declare A = ' + grid_mesh(w, h, -2, 2, -1.5, 1.5, _dish) + "camera { "
+                                  "mesh_camera { 1 0 9.5 mesh { A translate <0, 0.6, -8> } } location <0, 0, 0.3> }"),
+    "max_distance_fog": lambda w, h: ('#declare A = ' + grid_mesh(w, h, -2, 2, -1.5, 1.5, _dish) + "camera { "
+                                      "mesh_camera { 1 0 9.5 mesh { A translate <0, 0.6, -8> } } "
+                                      "location <0, 0, 0.3> } fog { distance 6 color rgb <0.8, 0.8, 0.9> }"),
+}
+
+
+@pytest.mark.parametrize("name", sorted(REACHED))
+def test_mesh_camera_max_distance_matches_povray_at_160x120(render_both, tmp_path, name):
+    scene = tmp_path / f"mesh_camera_{name}.pov"
+    scene.write_text('#include "_scene.inc"\n' + REACHED[name](160, 120) + "\n")
+    reference, ours = render_both(scene, 160, 120, library_paths=(SCENES,))
+    m = difference_metrics(reference, ours)
+    print(f"mesh camera {name} at 160x120:", m)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10
 

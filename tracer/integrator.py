@@ -45,7 +45,7 @@ TIR_NORMAL_EPSILON = 1e-10
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False, media_in=None, distance=None, inside=None) -> np.ndarray:
+          reflected=False, media_in=None, distance=None, inside=None, reach=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -59,6 +59,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     ``distance``, when given, receives how far each ray went to its hit (inf: none), for radiosity.
     ``inside``: where light passes through surfaces, each ray's list of interiors
     (``ps.interior_lists``' codes; none: the air), whose innermost is its medium.
+    ``reach``: the farthest a surface is looked for (a mesh camera's maximum distance; None: as far
+    as any ray), which is then how far an escaping ray went for the fog, media and rainbows, as in POV-Ray.
     """
     n = len(o)
     if ps.interior_lists is not None:
@@ -69,7 +71,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     shadow_start = medium if inside is None else inside
     media_in = np.zeros(n, np.int64) if media_in is None else media_in
     ps.rays += n
-    hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE, reflected)
+    hit = closest_hit(ps, o, d, ps.min_hit, MAX_DISTANCE if reach is None else reach, reflected)
+    escaped = np.inf if reach is None else reach          # how far a ray that hits nothing went
     if distance is not None:
         distance[:] = np.where(hit.found, hit.t, np.inf)
     if ps.settings.output_alpha:
@@ -86,18 +89,18 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     atmosphere, fogs = ps.atmosphere and volume, ps.fogs and volume
     if atmosphere:
         # the atmosphere's media act on every ray outside solid objects (before any fog), as in POV-Ray
-        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, BOUND_HUGE), shadow_start, media_in, solid,
+        fogged = _through_atmosphere(ps, o, d, np.where(hit.found, hit.t, min(escaped, BOUND_HUGE)), shadow_start, media_in, solid,
                                      transmit if ps.settings.output_alpha else None)
     if fogs:
         # every ray outside solid objects is fogged over the distance it went, after
         # all it saw was added up
-        fog_only = _fogger(ps, o, d, np.where(hit.found, hit.t, np.inf), transmit, solid == 0)
+        fog_only = _fogger(ps, o, d, np.where(hit.found, hit.t, escaped), transmit, solid == 0)
     else:
         fog_only = lambda c: c
     fogged = fogged(fog_only) if atmosphere else fog_only
     if ps.rainbows and volume:
         # rainbows change what rays outside solid objects saw, before the atmosphere and the fog
-        fogged = rainbow.wrapped(ps.rainbows, d, np.where(hit.found, hit.t, np.inf), solid == 0, fogged)
+        fogged = rainbow.wrapped(ps.rainbows, d, np.where(hit.found, hit.t, escaped), solid == 0, fogged)
     if len(rows) == 0:
         return fogged(color)
     o, d = o[rows], d[rows]
@@ -455,7 +458,9 @@ def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
     held = camera_media(ps, o, d, ps.object_textures) if ps.table.any_media else None
     # camera rays start in the interiors of the objects holding the camera, as POV-Ray's do
     inside = None if ps.interior_lists is None else ps.interior_lists.starting(ps.scene, o, d)
-    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held, inside=inside)
+    reach = ps.scene.camera.mesh.reach if ps.scene.camera.mesh is not None else None
+    out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held, inside=inside,
+                       reach=reach)
     return out
 
 

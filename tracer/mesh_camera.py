@@ -104,13 +104,22 @@ class CameraMesh:
 
 @dataclass
 class MeshCamera:
-    """``mesh_camera { rays_per_pixel distribution meshes }`` and the camera's two numbers it reads:
-    ``offset`` (location.z, along the normal) and ``reverse`` (direction.z < 0)."""
+    """``mesh_camera { rays_per_pixel distribution [max_distance] meshes }`` and the camera's two
+    numbers it reads: ``offset`` (location.z, along the normal) and ``reverse`` (direction.z < 0).
+    Its camera rays see no surface farther than ``max_distance`` (the sky instead), as POV-Ray's;
+    the rays they spawn look as far as any."""
     rays_per_pixel: int
     distribution: int
     meshes: list
     offset: float = 0.0
     reverse: bool = False
+    max_distance: float = 0.0       # the farthest a camera ray looks for a surface (0: no limit)
+
+    @property
+    def reach(self) -> float | None:
+        """How far camera rays look for a surface: ``max_distance``, where POV-Ray takes it (from its
+        EPSILON up), else None (as far as any ray)."""
+        return self.max_distance if self.max_distance >= EPSILON else None
 
     def _faces(self, width: int, height: int, px, py, number: int):
         """(mesh number, face number, whether the pixel has a face) of ray ``number`` of pixel points."""

@@ -74,6 +74,8 @@ def supports(ps) -> bool:
             # a parallel or cylinder area light's grid rays (lighting.parallel_grid_rays) are numpy's
             and not any(light.area is not None and light.parallel for light in ps.lights)
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
+            # a mesh camera's maximum ray distance limits the camera rays' search in numpy (integrator.trace)
+            and (ps.scene.camera.mesh is None or ps.scene.camera.mesh.reach is None)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)
             and ps.both_sides is None          # double_illuminate's lights from behind: numpy's
             # projected_through's test of each light ray against its object: numpy's (lighting.through_projector)

@@ -119,7 +119,8 @@ class CameraRules:
 
     def cam_mesh_camera(self, c):
         """``mesh_camera { rays_per_pixel distribution [max_distance] mesh { } ... [smooth] }``, checked as
-        POV-Ray checks it; the meshes' triangles as written (``tracer/mesh_camera.py``)."""
+        POV-Ray checks it; the meshes' triangles as written (``tracer/mesh_camera.py``); a maximum
+        distance of 0 (or below POV-Ray's epsilon) is none."""
         rays = int(self.num(c, 0, "a number of rays per pixel"))
         if rays == 0:
             self.fail(0, "Rays per pixel may not be 0")
@@ -128,8 +129,7 @@ class CameraRules:
             self.fail(1, "Unrecognized distribution method")
         if method in (2, 3) and rays != 1:
             self.fail(0, "Rays per pixel must be 1 for distribution method #2 or #3")
-        if c[2] is not None and self.num(c, 2, "a maximum ray distance") != 0:
-            self.fail(2, "a mesh_camera's maximum ray distance is not supported yet")
+        max_distance = 0.0 if c[2] is None else self.num(c, 2, "a maximum ray distance")
         meshes = [(k, m) for k, m in enumerate(c[3:], 3) if m is not None and m != "smooth"]
         if c[-1] == "smooth" and method != 3:
             self.fail(len(c) - 1, "Smooth can only be used with distribution method #3")
@@ -139,7 +139,7 @@ class CameraRules:
             _warn(self.token(meshes[1][0]), "Additional meshes after the first are ignored for distribution method #3")
         smooth = c[-1] == "smooth"          # the first mesh's faces blend their vertex normals
         return "mesh_camera", (rays, method, [self._camera_mesh(k, m, smooth and j == 0)
-                                              for j, (k, m) in enumerate(meshes)])
+                                              for j, (k, m) in enumerate(meshes)], max_distance)
 
     def mesh_camera_smooth(self, c):
         return "smooth"
