@@ -1,9 +1,10 @@
 """Built-ins the stream evaluates as it reads: ``seed()``, ``rand()`` (POV-Ray 3.7's
-sequence), ``min_extent()`` and ``max_extent()``.
+sequence), ``min_extent()`` and ``max_extent()`` (of an image map pigment too).
 """
 from __future__ import annotations
 
-from tracer import Node
+from tracer import Node, Pigment
+from tracer.patterns.image_map import ImageMap
 
 from ..errors import SceneError
 from ..values import Vector
@@ -42,11 +43,23 @@ class Intrinsics:
         return self._number(tok, state / 4294967295.0)
 
     def _extent(self, tok, what, pick):
+        """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box, as POV-Ray reads
+        them: nothing between the parentheses is <0, 0, 0>; an object written there (not an
+        identifier) is POV-Ray's parse error; ``max_extent`` of an image map pigment is its size."""
         tokens = self._collect_parens(tok, what)
-        value = self.evaluate(tokens[1:-1], "value") if len(tokens) > 2 else None
+        if len(tokens) == 2:
+            return tok.retyped("VECTOR_ID", Vector([0.0, 0.0, 0.0]))
+        first = tokens[1]
+        if not first.type.endswith("_ID"):
+            raise SceneError.at(first, f"Expected ')', {first} found instead ({what}() takes a declared object)")
+        value = self.evaluate(tokens[1:-1], "value")
+        if pick == 1 and isinstance(value, Pigment):
+            if not isinstance(value, ImageMap):
+                raise SceneError.at(first, "The parameter to max_extent must be an image map pigment identifier")
+            width, height = value.size
+            return tok.retyped("VECTOR_ID", Vector([float(width), float(height), 0.0]))
         if not isinstance(value, Node):
-            raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
-                                f"{what}() needs an object but found {values_type_name(value)}")
+            raise SceneError.at(first, f"{what}() needs an object but found {values_type_name(value)}")
         box = value.bounds()
         if box is None and value.inverse and not value.children():
             box = value.outline_bounds()    # POV-Ray's inverse turns a shape inside out, its box kept

@@ -14,6 +14,7 @@ from ..errors import SceneError
 from ..lexer import PovToken, parse_tokens
 from ..values import stored
 from .reader import MAX_FRAMES, Frame
+from .rvalues import refuse_colour_keywords_in_arguments
 
 
 @dataclass
@@ -35,6 +36,7 @@ class Macros:
         if opener is None or opener.type != "LPAR":
             raise SceneError.at(opener or tok, f"expected '(' after macro name '{macro.name}'")
         tokens = self._collect_balanced(opener, "LPAR", "RPAR")
+        refuse_colour_keywords_in_arguments(tokens, self.version)
         args = self.evaluate(tokens, "arguments")
         if len(args) != len(macro.params):
             raise SceneError.at(tok, f"macro '{macro.name}' takes {len(macro.params)} "

@@ -27,6 +27,7 @@ from ..splines import Spline
 from ..values import Color, Vector, stored
 from ..vector_functions import VECTOR_FUNCTIONS
 from .macros import Macro
+from .rvalues import refuse_colour_keywords_in_expression
 
 
 class Unsupported:
@@ -160,6 +161,7 @@ class Symbols:
             # cannot build is an error only where it is used
             self.assign(name, Unsupported(missing.data), local, scope)
             return
+        refuse_colour_keywords_in_expression(tokens, self.version)
         try:
             value = self.evaluate(tokens, "value")
         except SceneError as e:

@@ -1,0 +1,54 @@
+"""Where POV-Ray reads colour keywords in a value it assigns (``#declare``, ``#local``, a macro's argument).
+
+POV-Ray reads such a value as a colour, with ``rgb``, ``filter``, ``transmit`` ... wherever it
+likes, only where the value starts with a colour keyword (``color Red transmit 0.5``,
+``rgb 1 filter 0.2``) or, in a scene written for a version before 3.5, with a declared colour.
+Any other value is an expression, which knows no colour keywords: ``Red transmit 0.5``,
+``0.5 * Red filter 1`` or ``Red + rgb 1`` stop POV-Ray 3.5 and later with a parse error.
+povc's grammar reads a colour with its modifiers as one operand of any expression, so the
+values that POV-Ray refuses are found here, by their tokens, before they are evaluated.
+"""
+from __future__ import annotations
+
+from ..errors import SceneError
+
+# the tokens that start a colour (POV-Ray's COLOUR_TOKEN and COLOUR_KEY_TOKEN)
+COLOUR_KEYWORDS = frozenset({
+    "COLOR", "COLOUR", "RGB", "RGBF", "RGBT", "RGBFT", "SRGB", "SRGBF", "SRGBT", "SRGBFT",
+    "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT",
+})
+
+# the version from which a declared colour starts an expression, not a colour
+EXPRESSION_COLOUR_VERSION = 3.5
+
+
+def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
+    """SceneError at the first colour keyword of an assigned value that POV-Ray reads as an
+    expression (outside the braces of any block it holds; ``.red`` is a component, not one)."""
+    if not tokens or tokens[0].type in COLOUR_KEYWORDS:
+        return
+    if tokens[0].type == "COLOR_ID" and version < EXPRESSION_COLOUR_VERSION:
+        return
+    depth = 0
+    for k, tok in enumerate(tokens):
+        if tok.type == "LBRACE":
+            depth += 1
+        elif tok.type == "RBRACE":
+            depth -= 1
+        elif depth == 0 and tok.type in COLOUR_KEYWORDS and not (k and tokens[k - 1].type == "DOT"):
+            raise SceneError.at(tok, f"color keyword '{tok}' found in an expression: POV-Ray {EXPRESSION_COLOUR_VERSION:g} "
+                                     "and later read colour keywords only at the start of a colour (as in "
+                                     "'color Red transmit 0.5')")
+
+
+def refuse_colour_keywords_in_arguments(tokens, version: float) -> None:
+    """The same for each argument of a macro call: ``tokens`` are its parenthesised arguments."""
+    depth, start = 0, 1
+    for k, tok in enumerate(tokens):
+        if tok.type in ("LPAR", "LBRACE", "LSQB"):
+            depth += 1
+        elif tok.type in ("RPAR", "RBRACE", "RSQB"):
+            depth -= 1
+        if (depth == 1 and tok.type == "COMMA") or (depth == 0 and k == len(tokens) - 1):
+            refuse_colour_keywords_in_expression(tokens[start:k], version)
+            start = k + 1
