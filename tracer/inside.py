@@ -17,14 +17,15 @@ from .instance import Instance
 from .node import Node
 
 
-def inside(node: Node, o, d) -> np.ndarray:
+def inside(node: Node, o, d, own=None) -> np.ndarray:
     """Whether each point ``o`` (N, 3; parent space of ``node``) is inside it; ``d`` (N, 3): the rays
-    whose crossings decide it for plain shapes."""
+    whose crossings decide it for plain shapes.  ``own(shape, points)``, when given, answers for the
+    shapes it knows (points and the rays' directions in their space; None for the rest): ``tracer/shape_inside.py``."""
     if not len(o):
         return np.zeros(0, bool)
     lo, ld = node.to_local(o, d)
     if isinstance(node, CSG) and node.items:
-        parts = [inside(item, lo, ld) for item in node.items]
+        parts = [inside(item, lo, ld, own) for item in node.items]
         if isinstance(node, Intersection):
             held = np.logical_and.reduce(parts)
         elif isinstance(node, Difference):
@@ -32,15 +33,16 @@ def inside(node: Node, o, d) -> np.ndarray:
         else:
             held = np.logical_or.reduce(parts)
     elif isinstance(node, Clipped):
-        held = inside(node.target, lo, ld)
+        held = inside(node.target, lo, ld, own)
         for clip in node.clips:
-            held &= inside(clip, lo, ld)
+            held &= inside(clip, lo, ld, own)
     elif isinstance(node, Bounded):
-        held = inside(node.target, lo, ld)
+        held = inside(node.target, lo, ld, own)
     elif isinstance(node, Instance):
-        held = inside(node.target, lo, ld)
+        held = inside(node.target, lo, ld, own)
     else:
-        return _by_crossings(node, o, d)
+        held = None if own is None else own(node, lo, ld)
+        return _by_crossings(node, o, d) if held is None else held
     return ~held if node.inverse else held
 
 

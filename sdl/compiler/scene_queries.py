@@ -15,7 +15,8 @@ import weakref
 import numpy as np
 
 from tracer import compiled
-from tracer.clip import inside_at
+from tracer.inside import inside as inside_of
+from tracer.shape_inside import own_inside
 from tracer.flat import FlatPrimitives, split_flat
 from tracer.csg import Difference
 from tracer.shapes import Disc
@@ -108,9 +109,10 @@ def trace(node, origin, direction):
 def inside(node, point) -> bool:
     """``inside(OBJECT, POINT)``: whether the point lies inside the solid (world space).
 
-    The object's crossings along a line through the point say it: inside where an odd
-    number of them lie before the point (flipped where the line starts inside).  As in
-    POV-Ray a triangle or a mesh without inside_vector (a patch) has no inside to ask about.
+    As POV-Ray's Inside_Object: CSG from its members' insides, each shape by its own test
+    where POV-Ray's is not the parity of a line's crossings (``tracer/shape_inside.py``),
+    else by that parity (along the mesh's inside_vector for a mesh, as POV-Ray counts it).
+    As in POV-Ray a triangle or a mesh without inside_vector (a patch) has no inside to ask about.
     """
     members = list(_members(node))
     if any(isinstance(member, Mesh) and member.inside is None for member in members):
@@ -121,5 +123,7 @@ def inside(node, point) -> bool:
         # POV-Ray's disc has an inside of its own (the half-space behind it); povc's disc has none
         raise ValueError("inside() of an object with a disc is not supported yet")
     p = np.asarray(point, float).reshape(1, 3)
-    crossings = node.intervals(p, _PROBE_DIRECTION)
-    return bool(inside_at(crossings, np.zeros((1, 1)))[0, 0])
+    meshes = [member for member in members if isinstance(member, Mesh)]
+    # POV-Ray counts a mesh's crossings along its inside_vector, a direction in world space
+    direction = _PROBE_DIRECTION if not meshes else meshes[0].inside.reshape(1, 3)
+    return bool(inside_of(node, p, direction, own_inside)[0])
