@@ -218,8 +218,16 @@ def to_color(v) -> Color:
     raise ValueError(f"expected a colour but found {type_name(v)}")
 
 
-def srgb_to_linear(c: float) -> float:
-    return c / 12.92 if c <= 0.04045 else ((c + 0.055) / 1.055) ** 2.4
+def srgb_to_working(c: float, assumed_gamma: float = 1.0) -> float:
+    """An ``srgb`` channel as POV-Ray decodes it into the working gamma's values, in single
+    precision as it computes it: the sRGB curve's light, then encoded by 1 / assumed_gamma
+    (negative light clipped to 0 there)."""
+    f = np.float32
+    x = f(c)
+    light = x / f(12.92) if x < f(0.04045) else np.power((x + f(0.055)) / f(1.055), f(2.4))
+    if assumed_gamma == 1.0:
+        return float(light)
+    return float(np.power(max(light, f(0.0)), f(1.0) / f(assumed_gamma)))
 
 
 _CHANNEL = {"red": 0, "green": 1, "blue": 2, "filter": 3, "transmit": 4}

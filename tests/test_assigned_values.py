@@ -52,7 +52,27 @@ def test_accepted_values_and_extents_match_povray_line_by_line(povray, tmp_path)
     assert povc_lines(scene) == expected
 
 
+SRGB = r'''#version 3.7;
+global_settings { assumed_gamma 2.2 }
+#declare A = srgb <0.5, 0.02, 1>;
+#declare B = srgbft <0.3, 0.7, 0.9, 0.5, 0.25>;
+#declare C = srgbt <-0.2, 0.04045, 0.04>;
+#debug concat("|", vstr(5, A, ",", 0, 6), "\n")
+#debug concat("|", vstr(5, B, ",", 0, 6), "\n")
+#debug concat("|", vstr(5, C, ",", 0, 6), "\n")
+'''
+
+
+def test_srgb_decodes_into_the_working_gamma_as_povray(povray, tmp_path):
+    """In single precision, as POV-Ray: 0.02 gives 0.052799 where double precision gives 0.052798."""
+    scene = write_scene(tmp_path, "srgb.pov", SRGB)
+    expected = povray_lines(povray, scene)
+    assert len(expected) == 3
+    assert povc_lines(scene) == expected
+
+
 REFUSED = [
+    ("#declare C = srgb 0.5;", 19, "Cannot parse sRGB colors before assumed_gamma has been set."),
     ("#declare C = Red transmit 0.5;", 18, "color keyword 'transmit' found in an expression"),
     ("#local C = 0.5 * Red filter 1;", 22, "color keyword 'filter' found in an expression"),
     ("#declare C = (Red transmit 0.5);", 19, "color keyword 'transmit' found in an expression"),

@@ -142,8 +142,13 @@ class ExpressionRules:
             self.fail(0, f"expected a colour vector but found {values.type_name(value)}")
         out = {i: float(v) for i, v in zip(indices, comps)}
         if srgb:
+            # POV-Ray decodes sRGB into the working gamma's values, which it knows only once
+            # assumed_gamma is given
+            assumed = self.gamma_mode()[1] if self.gamma_mode is not None else 1.0
+            if assumed is None:
+                self.fail(0, "Cannot parse sRGB colors before assumed_gamma has been set.")
             for i in indices[:3]:
-                out[i] = values.srgb_to_linear(out[i])
+                out[i] = values.srgb_to_working(out[i], assumed)
         return out
 
     def rgb(self, c): return self._channels(c[0], (0, 1, 2))
