@@ -1,6 +1,7 @@
 """What POV-Ray accepts in an assigned value and in min_extent()/max_extent(): colour keywords only
-where a colour starts (POV-Ray 3.5 and later), a declared object (never one written inline), an
-image map pigment's size; compared with POV-Ray 3.7's #debug output and its parse errors."""
+where a colour starts (POV-Ray 3.5 and later), every term of the expression after ``rgb`` (a colour's
+filter and transmit too), ``srgb`` after assumed_gamma only, a declared object (never one written
+inline), an image map pigment's size; compared with POV-Ray 3.7's #debug output and parse errors."""
 import subprocess
 
 import numpy as np
@@ -20,6 +21,12 @@ ACCEPTED = r'''#version 3.7;
 #declare D = transmit 0.5 red 1; C5(D)
 #declare E = Red.red + Blue.blue; P(str(E, 0, 3))
 C5(color Green filter 0.5)
+#declare T = rgbt <1, 1, 1, 0.5>;
+C5(rgb 0.2 + Red)
+C5(rgb T)
+C5(rgbt T)
+C5(color rgb T * 0.5)
+C5(rgb <1, 2, 3, 4>)
 #declare S = sphere { <1, 2, 3>, 1 }
 #declare O = array[2] { S, box { -1, 2 } }
 #macro Extent(Obj) max_extent(Obj) #end
@@ -48,7 +55,7 @@ def test_accepted_values_and_extents_match_povray_line_by_line(povray, tmp_path)
     scene = write_scene(tmp_path, "accepted.pov", ACCEPTED)
     extra = [f"+L{povray.include_dir}"] if povray.include_dir else []
     expected = povray_lines(povray, scene, *extra)
-    assert len(expected) == 12
+    assert len(expected) == 17
     assert povc_lines(scene) == expected
 
 

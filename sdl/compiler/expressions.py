@@ -140,7 +140,14 @@ class ExpressionRules:
         comps = (value,) * len(indices) if isinstance(value, float) else values.promote(value, len(indices))
         if not isinstance(value, (float, Vector, Color)):
             self.fail(0, f"expected a colour vector but found {values.type_name(value)}")
-        out = {i: float(v) for i, v in zip(indices, comps)}
+        if len(comps) > len(indices):
+            # POV-Ray copies every term the expression has (a colour's five, a longer vector's),
+            # then moves an rgbt's fourth into transmit: ``rgb 0.2 + Red`` has filter and transmit 0.2
+            out = {i: float(v) for i, v in enumerate(comps[:5])}
+            if 4 in indices and 3 not in indices:
+                out[4], out[3] = out.get(3, 0.0), 0.0
+        else:
+            out = {i: float(v) for i, v in zip(indices, comps)}
         if srgb:
             # POV-Ray decodes sRGB into the working gamma's values, which it knows only once
             # assumed_gamma is given
