@@ -53,7 +53,9 @@ def test_vector_expressions(expr, expected):
     ("color red 1 green 0.5 filter 0.2", (1, 0.5, 0, 0.2, 0)),  # POV-Ray: 1,.5,0,.2,0
     ("colour rgb <1, 0, 0> transmit 0.5", (1, 0, 0, 0, 0.5)),
     ("color <1, 0.5, 0>", (1, 0.5, 0, 0, 0)), ("rgb x + y * 0.5", (1, 0.5, 0, 0, 0)),
-    ("rgb 1 - rgb <0, 1, 0>", (1, 0, 1, 0, 0)), ("rgb 1 / 2", (0.5, 0.5, 0.5, 0, 0)),
+    # POV-Ray refuses a colour keyword inside the expression (rgb 1 - rgb <0, 1, 0>); a vector is 3 terms,
+    # a colour 5, all kept: rgb 1 - <0, 1, 0> is 1,0,1,0,0 and rgb 1 - rgbt 0 (a colour) 1,1,1,1,1 in POV-Ray
+    ("rgb 1 - <0, 1, 0>", (1, 0, 1, 0, 0)), ("rgb 1 / 2", (0.5, 0.5, 0.5, 0, 0)),
 ])
 def test_colours(expr, expected):
     c = value(expr)

@@ -161,8 +161,9 @@ def test_rand_needs_a_stream():
     ("object { S translate 5 * x }", (4, -1, -1), (6, 1, 1)),
 ])
 def test_min_and_max_extent(obj, lo, hi):
-    d = declared(f"#declare S = sphere {{ 0, 1 }}\n#declare A = min_extent({obj});\n"
-                 f"#declare B = max_extent({obj});")
+    # of a declared object: POV-Ray refuses one written inside the parentheses (tests/test_assigned_values.py)
+    d = declared(f"#declare S = sphere {{ 0, 1 }}\n#declare O = {obj}\n#declare A = min_extent(O);\n"
+                 f"#declare B = max_extent(O);")
     assert np.allclose(d["A"], lo, atol=1e-4) and np.allclose(d["B"], hi, atol=1e-4)
 
 
@@ -181,8 +182,10 @@ def test_charset_is_accepted():
 
 # ------------------------------------------------------------ language odds and ends
 def test_a_declared_colour_takes_channel_modifiers_without_the_color_keyword():
+    # (in a #declare only after the color keyword: POV-Ray 3.5+ reads 'White transmit 0.5' there as an
+    # expression followed by a stray keyword, tests/test_assigned_values.py)
     scene = parse_text("#declare White = rgb 1;\nsphere { 0, 1 pigment { White filter 0.25 } }\n"
-                       "#declare C = White transmit 0.5 red 0.2;\nsphere { 0, 1 pigment { C } }")
+                       "#declare C = color White transmit 0.5 red 0.2;\nsphere { 0, 1 pigment { C } }")
     assert list(scene.objects[0].texture.pigment.color) == [1, 1, 1, 0.25, 0]
     # a declared colour is held in single precision, as POV-Ray holds it (0.2 is 0.200000003)
     assert list(scene.objects[1].texture.pigment.color) == pytest.approx([0.2, 1, 1, 0, 0.5], abs=1e-7)
