@@ -85,3 +85,18 @@ def test_what_is_not_found_says_so_at_its_place(tmp_path, item, message):
     with pytest.raises(SceneError) as e:
         load_scene(scene, width=8, height=6)
     assert e.value.message == message and e.value.line == 1 and e.value.column == 36 + item.index("\"")
+
+
+def test_a_density_file_and_a_font_are_found_without_their_extensions(tmp_path):
+    """POV-Ray appends .df3 to a density file's name and .ttf to a font's."""
+    (tmp_path / "cloud.df3").write_bytes(np.array([2, 1, 1], ">u2").tobytes() + bytes([0, 255]))
+    scene = tmp_path / "dens.pov"
+    scene.write_text('box { 0, 1 pigment { density_file df3 "cloud" color_map { [0 rgb 0] [1 rgb 1] } } }\n'
+                     'text { ttf "timrom" "A" 1, 0 }\n')
+    try:
+        loaded = load_scene(scene, width=8, height=6)
+    except SceneError as e:
+        if "font" in e.message:
+            pytest.skip("POV-Ray's fonts are not installed")
+        raise
+    np.testing.assert_array_equal(loaded.objects[0].texture.pigment.density, [[[0.0, 1.0]]])

@@ -24,6 +24,7 @@ from tracer.patterns.pavement import SIDES as PAVEMENT_SIDES
 from tracer.patterns.pavement import PATTERNS as PAVEMENT_PATTERNS
 from tracer.patterns.tiling import tiling_number
 
+from ..file_names import DENSITY_FILE_EXTENSIONS
 from ..materials import PatternMod
 from ..values import to_color, to_vector
 from .objects import _warn
