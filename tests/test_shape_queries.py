@@ -51,3 +51,20 @@ def test_trace_and_inside_of_every_shape_match_povray(povray, tmp_path):
     expected = povray_lines(povray, scene)
     assert len(expected) == 12 * 6
     assert povc_lines(scene) == expected
+
+
+TEXT_EXTENTS = r'''#version 3.7;
+#macro P(S) #debug concat("|", S, "\n") #end
+#macro V(X) vstr(3, X, ",", 0, 5) #end
+#macro T(S) #local O = text { ttf "timrom.ttf" S 0.5, 0 } P(concat("[", S, "] ", V(min_extent(O)), " ", V(max_extent(O)))) #end
+T("Ab") T("A ") T(" A") T("j") T("Yj") T("A  b")
+'''
+
+
+def test_a_texts_extents_are_its_glyph_headers_boxes_as_povray(povray, tmp_path):
+    """POV-Ray bounds each glyph (a space's too) by the font's header box, wider than the outline for
+    timrom's b, j and Y."""
+    scene = write_scene(tmp_path, "text_extents.pov", TEXT_EXTENTS)
+    expected = povray_lines(povray, scene, f"+L{povray.include_dir}")
+    assert len(expected) == 6
+    assert povc_lines(scene) == expected

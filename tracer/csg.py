@@ -59,6 +59,13 @@ class CSG(Node):
         self._bvh = None
         self.__dict__.pop("_local_bounds", None)
 
+    def widen_bounds(self, lo, hi):
+        """Take the box (lo, hi) of the node's space into its own: a box POV-Ray keeps wider than its
+        members' (a text's, from the font's glyph headers), reported by min_extent and max_extent."""
+        own = self.local_bounds()
+        self._local_bounds = (np.asarray(lo, float), np.asarray(hi, float)) if own is None else (
+            np.minimum(own[0], lo), np.maximum(own[1], hi))
+
     def local_bounds(self):
         # children are fixed once the node is built, so the box is computed once
         if not hasattr(self, "_local_bounds"):

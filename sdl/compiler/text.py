@@ -14,10 +14,12 @@ literal was read (``sdl.charset``); the charset also picks which of the font's t
 """
 from __future__ import annotations
 
+import numpy as np
+
 from tracer import Transform
 from tracer.csg import Union
 from tracer.fonts import INTERNAL_DEFAULT, INTERNAL_FONTS, Font, FontError
-from tracer.shapes.text import Glyph
+from tracer.shapes.text import DEPTH_TOLERANCE, Glyph
 
 from ..file_names import FONT_EXTENSIONS
 
@@ -54,10 +56,22 @@ class TextRules:
         thickness = self.num(c, 3, "the text's thickness")
         offset = self.vec3(c, 4, "the text's offset vector")
         font = self._font(spec, 1)
-        glyphs = []
+        glyphs, headers = [], []
         for outline, (x, y) in font.layout([ord(ch) for ch in string], offset):
             if len(outline.segments):
                 glyphs.append(Glyph(outline, thickness, origin=self.origin(keyword))
                               .transformed(Transform.translate((x, y, 0.0))))
-        node = Union(glyphs, origin=self.origin(keyword)).transformed(Transform.rotate(ANTI_CRACK_ROTATION))
+            # POV-Ray's box of each glyph (a space's too) is its header's, widened by its points, not its outline's
+            headers.append(_header_box(outline.box, font.units_per_em, (x, y), thickness))
+        union = Union(glyphs, origin=self.origin(keyword))
+        if glyphs:
+            union.widen_bounds(np.min([lo for lo, _ in headers], axis=0), np.max([hi for _, hi in headers], axis=0))
+        node = union.transformed(Transform.rotate(ANTI_CRACK_ROTATION))
         return self.apply_mods(node, c[5:], 5)
+
+
+def _header_box(box, units_per_em, at, thickness):
+    """A glyph's box as POV-Ray keeps it: its header's x-y box (font units) placed at ``at``, its depth's."""
+    z0, z1 = sorted((0.0, thickness))
+    return (np.array([box[0] / units_per_em + at[0], box[1] / units_per_em + at[1], z0 - DEPTH_TOLERANCE]),
+            np.array([box[2] / units_per_em + at[0], box[3] / units_per_em + at[1], z1 + DEPTH_TOLERANCE]))
