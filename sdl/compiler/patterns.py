@@ -24,6 +24,7 @@ from tracer.patterns.pavement import SIDES as PAVEMENT_SIDES
 from tracer.patterns.pavement import PATTERNS as PAVEMENT_PATTERNS
 from tracer.patterns.tiling import tiling_number
 
+from ..file_names import DENSITY_FILE_EXTENSIONS
 from ..materials import PatternMod
 from ..values import to_color, to_vector
 from .objects import _warn
@@ -193,7 +194,7 @@ class PatternRules:
 
     def pigment_density_file(self, c):
         """density_file df3 "file": the grid's values in the unit cube."""
-        path = self.data_file(0, c[0], "density file")
+        path = self.data_file(0, c[0], "density file", DENSITY_FILE_EXTENSIONS)
         out = PatternPigment("density_file")
         try:
             out.density = read_df3(path)
