@@ -3,10 +3,14 @@
 Lark can cache a built parser, but loading its cache rebuilds every action
 of the LALR parse table one by one in Python: for POV-Ray's grammar about
 57,000 actions in 1,000 states, 0.1 s at the start of every povc process.
-Here the table is pickled as the objects Lark uses (states, actions, rules)
-beside the rest of Lark's own serialized parser, in one file keyed by the
-grammar and Lark's version; ``load`` hands the table back to Lark while it
-loads the rest.  A missing, damaged or foreign file costs one ordinary build.
+Here the table is saved packed, each state's actions as one string of bytes
+(``_PackedStates``), beside the rest of Lark's own serialized parser, in one
+file keyed by the grammar and Lark's version; ``load`` hands the table back
+to Lark while it loads the rest, and a state's actions are unpacked when the
+parser first reaches it (a scene visits a few hundred of the states).  The
+garbage collector is paused while the file is read: the many small objects
+Lark loads would otherwise set off collections that double the time.  A
+missing, damaged or foreign file costs one ordinary build.
 
 Unpickling runs code, so the file is read only from a directory no one
 else can write to: ``$XDG_CACHE_HOME/povc`` (or ``~/.cache/povc``), made
@@ -19,12 +23,14 @@ renamed into place (0o600), so a reader never sees half a file.
 from __future__ import annotations
 
 import copyreg
+import gc
 import hashlib
 import os
 import pickle
 import stat
 import sys
 import tempfile
+from array import array
 
 import lark
 from lark import Lark
@@ -33,7 +39,7 @@ from lark.lexer import TerminalDef
 from lark.parsers import lalr_analysis, lalr_parser
 
 # Bumped when what is saved changes shape, so that old files are not read.
-FORMAT = 2
+FORMAT = 3
 
 
 def _action(name):
@@ -86,12 +92,18 @@ def load(grammar: str, **options) -> Lark:
         return Lark(grammar, parser="lalr", **options)
     key = cache_key(grammar)
     path = os.path.join(folder, f"parser-{key}.pickle")
-    saved = _read(path)
-    if saved is not None and saved.get("key") == key:
-        try:
-            return _from_saved(saved)
-        except Exception:                   # a file of another shape: build and replace it
-            pass
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        saved = _read(path)
+        if saved is not None and saved.get("key") == key:
+            try:
+                return _from_saved(saved)
+            except Exception:               # a file of another shape: build and replace it
+                pass
+    finally:
+        if collecting:
+            gc.enable()
     parser = Lark(grammar, parser="lalr", **options)
     _save(folder, path, key, parser)
     return parser
@@ -114,26 +126,92 @@ def _read(path: str):
     return saved if isinstance(saved, dict) else None
 
 
+class _PackedStates(dict):
+    """Lark's ``states`` (state -> {symbol: (action, argument)}), each state's dict built from
+    its packed form the first time the parser looks it up.
+
+    A state is packed as int32 pairs (symbol index, code): a code of 0 or more shifts to that
+    state, -1 - k reduces by ``rules[k]``.  Walking the states unpacks them all."""
+
+    def __init__(self, packed: dict, symbols: list, rules: list):
+        super().__init__()
+        self._packed, self._symbols, self._rules = packed, symbols, rules
+
+    def __missing__(self, state):
+        pairs = array("i")
+        pairs.frombytes(self._packed[state])
+        symbols, rules = self._symbols, self._rules
+        shift, reduce = lalr_analysis.Shift, lalr_analysis.Reduce
+        actions = {symbols[pairs[i]]: (shift, code) if code >= 0 else (reduce, rules[-1 - code])
+                   for i, code in zip(range(0, len(pairs), 2), pairs[1::2])}
+        self[state] = actions
+        return actions
+
+    def __contains__(self, state):
+        return state in self._packed
+
+    def _whole(self) -> dict:
+        """Every state unpacked: walking the table (Lark's contextual lexer does) sees all of it."""
+        for state in self._packed:
+            self[state]
+        return self
+
+    def __len__(self):
+        return len(self._packed)
+
+    def __iter__(self):
+        return dict.__iter__(self._whole())
+
+    def keys(self):
+        return dict.keys(self._whole())
+
+    def values(self):
+        return dict.values(self._whole())
+
+    def items(self):
+        return dict.items(self._whole())
+
+
+def _packed_table(table) -> dict:
+    """Lark's parse table as plain data: symbol names, rules, each state's actions as bytes."""
+    symbols, rules, index = {}, [], {}                 # rules by identity, as the tree builders know them
+    packed = {}
+    for state, actions in table.states.items():
+        pairs = array("i")
+        for symbol, (action, arg) in actions.items():
+            pairs.append(symbols.setdefault(symbol, len(symbols)))
+            if action is lalr_analysis.Shift:
+                pairs.append(arg)
+                continue
+            if id(arg) not in index:
+                index[id(arg)] = len(rules)
+                rules.append(arg)
+            pairs.append(-1 - index[id(arg)])
+        packed[state] = pairs.tobytes()
+    return {"symbols": list(symbols), "rules": rules, "states": packed,
+            "start_states": dict(table.start_states), "end_states": dict(table.end_states)}
+
+
 def _from_saved(saved) -> Lark:
+    packed = saved["table"]
+    table = lalr_parser.IntParseTable(_PackedStates(packed["states"], packed["symbols"], packed["rules"]),
+                                      packed["start_states"], packed["end_states"])
     original = lalr_parser.IntParseTable.deserialize
-    lalr_parser.IntParseTable.deserialize = lambda data, memo: saved["table"]
+    lalr_parser.IntParseTable.deserialize = lambda data, memo: table
     try:
         parser = Lark._load_from_dict(saved["data"], saved["memo"])
     finally:
         lalr_parser.IntParseTable.deserialize = original
     # the tree builders, keyed by the table's own rule objects (found by identity, not equality)
     lalr = parser.parser.parser.parser
-    lalr.callbacks = {rule: lalr.callbacks[rule] for rule in saved["rules"]}
+    lalr.callbacks = {rule: lalr.callbacks[rule] for rule in packed["rules"]}
     return parser
 
 
 def _save(folder: str, path: str, key: str, parser: Lark) -> None:
     data, memo = parser.memo_serialize([TerminalDef, Rule])
     data["parser"]["parser"] = None          # the table goes in as objects instead
-    table = parser.parser.parser._parse_table
-    rules = list({arg for actions in table.states.values() for action, arg in actions.values()
-                  if action is lalr_analysis.Reduce})
-    saved = {"key": key, "data": data, "memo": memo, "table": table, "rules": rules}
+    saved = {"key": key, "data": data, "memo": memo, "table": _packed_table(parser.parser.parser._parse_table)}
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(prefix=".parser-", suffix=".tmp", dir=folder)   # mode 0o600

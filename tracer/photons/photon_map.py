@@ -9,8 +9,8 @@ is estimated as POV-Ray does: from the density around randomly sampled photons (
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
+from ..kd_tree import kd_tree
 from .gathering import photon_light
 from .random import CRandom
 from .shooting import Stored
@@ -84,7 +84,7 @@ class PhotonMap:
             self.toward = packed_directions(stored.toward)
         else:
             self.color, self.toward = rgbe_colors(packed[0]), angle_directions(packed[1])
-        self.tree = cKDTree(self.point)
+        self.tree = kd_tree(self.point)
         self.settings = settings
         self.min_radius = settings.radius if settings.radius > 0 else self.estimated_radius()
         self.min_radius *= settings.radius_multiplier

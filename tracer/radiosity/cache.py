@@ -10,9 +10,9 @@ along POV-Ray's pseudo-sigmoid.
 from __future__ import annotations
 
 import numpy as np
-from scipy.spatial import cKDTree
 
 from . import octree
+from ..kd_tree import kd_tree
 
 IN_FRONT_LIMIT = -0.05          # how far in front of a point a sample may lie
 NEAR = 1e-6                     # below this distance the direction to a sample is not taken
@@ -78,7 +78,7 @@ class SampleCache:
         out = []
         first = start
         if start < self._indexed:
-            queries = cKDTree(point)
+            queries = kd_tree(point)
             for reach, members, tree in self._groups:
                 pairs = queries.sparse_distance_matrix(tree, reach * widest, output_type="ndarray")
                 if len(pairs):
@@ -132,7 +132,7 @@ def _binned(points, harmonic, offset=0):
     out = []
     for b in np.unique(level):
         members = np.nonzero(level == b)[0] + offset
-        out.append((float(harmonic[members - offset].max()), members, cKDTree(points[members - offset])))
+        out.append((float(harmonic[members - offset].max()), members, kd_tree(points[members - offset])))
     return out
 
 
