@@ -35,9 +35,9 @@ from __future__ import annotations
 import struct
 
 import numpy as np
-import PIL.Image
 
 from .gif_indices import gif_indices, pot_values
+from .pillow import open_picture
 
 # the extensions that imply a file type (POV-Ray's InferFileTypeFromExt)
 EXTENSIONS = {".tga": "tga", ".png": "png", ".pgm": "pgm", ".ppm": "ppm", ".pnm": "ppm",
@@ -158,7 +158,7 @@ def _tiff_palette_indices(path, spec):
     bits = spec.getattribute("oiio:BitsPerSample")
     if bits != 8:
         raise ValueError(f"a height_field from a TIFF with a palette of {bits} bits a pixel is not supported yet")
-    with PIL.Image.open(path) as image:
+    with open_picture(path) as image:
         return np.asarray(image).astype(np.int64)
 
 

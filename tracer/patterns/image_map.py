@@ -24,9 +24,9 @@ opacity, 1 - transmit (``transmit all`` included, as POV-Ray counts it).
 from __future__ import annotations
 
 import numpy as np
-import PIL.Image
 
 from ..image import read_colour_alpha, srgb_decode
+from ..pillow import open_picture
 from .pigments import Pigment
 
 PLANAR, SPHERICAL, CYLINDRICAL, TORUS = 0, 1, 2, 5
@@ -227,7 +227,7 @@ def image_placement(items) -> dict:
 def is_indexed_image(path) -> bool:
     """Whether the file holds palette indices (a palette PNG, GIF, 8-bit BMP ...), as Pillow reads it."""
     try:
-        with PIL.Image.open(path) as picture:
+        with open_picture(path) as picture:
             return picture.mode in ("P", "PA")
     except OSError:
         return False
@@ -235,7 +235,7 @@ def is_indexed_image(path) -> bool:
 
 def palette_size(path) -> int:
     """The number of entries in an image's palette (0 without one)."""
-    with PIL.Image.open(path) as picture:
+    with open_picture(path) as picture:
         palette = picture.getpalette() if picture.mode in ("P", "PA") else None
     return 0 if palette is None else len(palette) // 3
 
@@ -290,5 +290,5 @@ def palette_indices(path) -> np.ndarray | None:
     gives only the colours.)"""
     if not is_palette_png(path):
         return None
-    with PIL.Image.open(path) as picture:
+    with open_picture(path) as picture:
         return np.asarray(picture, dtype=np.int64)
