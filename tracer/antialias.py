@@ -48,8 +48,9 @@ def sample_offsets(depth: int):
     return values
 
 
-def supersampled(ps, width, height, px, py, centre, aa: Antialias):
-    """Refined colours (N, 4) of pixels (px, py) whose centre samples are ``centre``."""
+def supersampled(ps, width, height, px, py, centre, aa: Antialias, trace=trace_pixels):
+    """Refined colours (N, 4) of pixels (px, py) whose centre samples are ``centre``, the samples
+    traced by ``trace`` (as ``integrator.trace_pixels``)."""
     offsets = sample_offsets(aa.depth)
     js = aa.jitter / aa.depth
     xs, ys = [], []
@@ -63,7 +64,7 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias):
             ys.append(sy)
     k = len(xs)
     ps.samples += k * len(px)
-    samples = trace_pixels(ps, width, height, np.concatenate(xs), np.concatenate(ys))
+    samples = trace(ps, width, height, np.concatenate(xs), np.concatenate(ys))
     total = centre + samples.reshape(k, len(px), 4).sum(axis=0)
     return total / (k + 1)
 
@@ -90,7 +91,7 @@ def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
 
 def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,
                 image_height: int | None = None, first_column: int = 0,
-                image_width: int | None = None, area_top: int = 0) -> int:
+                image_width: int | None = None, area_top: int = 0, trace=None) -> int:
     """Refine ``image`` (H, W, 4: colour and transmittance) in place; returns pixels refined.
 
     ``image`` may be a band of a taller image (``image_height`` rows): its
@@ -99,8 +100,18 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     decide alone, so a band refines its pixels as the whole image would.
     A partial render's area (``+SC +SR``) is ``image``, its first column
     ``first_column`` of an image ``image_width`` wide; its blocks start at
-    its first row ``area_top`` and column, as POV-Ray's do.
+    its first row ``area_top`` and column, as POV-Ray's do.  ``trace`` traces
+    image points as ``integrator.trace_pixels`` does (which it is by default:
+    the scheduler's may share a batch among threads).
+
+    A block's raster scan is run by wavefronts: a pixel at block row j, column i
+    decides from its left neighbour, its top neighbour and whether the top one
+    was refined, which the top neighbour's right neighbour may have done, all
+    of them on earlier fronts of 2j + i.  So the 94 fronts of a 32x32 block,
+    each for every block at once, make the decisions of the scan in its order;
+    the supersamples a front asks for are traced before the next front.
     """
+    trace = trace or trace_pixels
     height, width = image.shape[:2]
     full_height = height if image_height is None else image_height
     full_width = width if image_width is None else image_width
@@ -111,72 +122,73 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
     # the row above and the column left of the image are traced like any block's borders
     columns = np.arange(first_column, first_column + width, dtype=float)
-    top = above if above is not None else trace_pixels(
+    top = above if above is not None else trace(
         ps, full_width, full_height, columns, np.full(width, first_row - 1.0))
-    left = trace_pixels(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
+    left = trace(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
     centre = np.zeros((height + 1, width + 1, 4))
     centre[1:, 1:] = image
     centre[0, 1:] = top
     centre[1:, 0] = left
-    by, bx = np.meshgrid(np.arange(0, height, BLOCK), np.arange(0, width, BLOCK), indexing="ij")
-    by, bx = by.ravel(), bx.ravel()
-    nb = len(by)
-    # each block's working copy: colours with its border row and column, and "refined" flags
-    cur = np.zeros((nb, BLOCK + 1, BLOCK + 1, 4))
-    done = np.ones((nb, BLOCK + 1, BLOCK + 1), bool)
-    jj, ii = np.meshgrid(np.arange(BLOCK + 1), np.arange(BLOCK + 1), indexing="ij")
-    gy = np.clip(by[:, None, None] + jj[None] - 1, -1, height - 1)   # image row of each slot
-    gx = np.clip(bx[:, None, None] + ii[None] - 1, -1, width - 1)
-    cur[:] = centre[gy + 1, gx + 1]
-    inside = (by[:, None, None] + jj[None] - 1 < height) & (bx[:, None, None] + ii[None] - 1 < width)
-    done[:, 1:, 1:] = False
-    refined = {}                      # flat pixel index -> refined colour
+    seen = compared(centre, wg, aa.gamma)         # centre samples as compared; [y + 1, x + 1]: pixel (y, x)
+    value = np.zeros((height, width, 4))          # refined colours, where traced
+    shown = np.zeros((height, width, 4))          # the same, as compared
+    traced = np.zeros((height, width), bool)
 
-    def refine(pixels):
-        """Make sure refined colours exist for flat pixel indices ``pixels``."""
-        missing = np.array([p for p in np.unique(pixels) if p not in refined], dtype=np.int64)
+    def refine(wanted):
+        """Trace the refined colours of the pixels of mask ``wanted`` (H, W) not traced yet."""
+        missing = np.flatnonzero(wanted & ~traced)
         if len(missing):
             py, px = np.divmod(missing, width)
             values = supersampled(ps, full_width, full_height, (px + first_column).astype(float),
-                                  (py + first_row).astype(float),
-                                  image.reshape(-1, 4)[missing], aa)
-            refined.update(zip(missing.tolist(), values))
+                                  (py + first_row).astype(float), image[py, px], aa, trace)
+            value[py, px] = values
+            shown[py, px] = compared(values, wg, aa.gamma)
+            traced[py, px] = True
 
     # first batch: every pixel that differs from a neighbour by centre samples alone, and those neighbours
-    d_left = colour_distance(centre[1:, 1:], centre[1:, :-1], wg, aa.gamma) >= aa.threshold
-    d_top = colour_distance(centre[1:, 1:], centre[:-1, 1:], wg, aa.gamma) >= aa.threshold
-    flagged = d_left | d_top
-    guess = np.zeros((height, width), bool)
-    guess |= flagged
+    d_left = compared_distance(seen[1:, 1:], seen[1:, :-1]) >= aa.threshold
+    d_top = compared_distance(seen[1:, 1:], seen[:-1, 1:]) >= aa.threshold
+    guess = d_left | d_top
     guess[:, :-1] |= d_left[:, 1:]
     guess[:-1, :] |= d_top[1:, :]
-    refine(np.flatnonzero(guess))
+    refine(guess)
 
-    rows = np.arange(nb)
-    for j in range(1, BLOCK + 1):
-        for i in range(1, BLOCK + 1):
-            live = inside[:, j, i]
-            if not live.any():
-                continue
-            b = rows[live]
-            here = cur[b, j, i]
-            differs_left = colour_distance(cur[b, j, i - 1], here, wg, aa.gamma) >= aa.threshold
-            differs_top = colour_distance(cur[b, j - 1, i], here, wg, aa.gamma) >= aa.threshold
-            targets = []
-            for dj, di, differs in ((0, -1, differs_left), (-1, 0, differs_top)):
-                sel = b[differs & ~done[b, j + dj, i + di]]
-                targets.append((sel, j + dj, i + di))
-            targets.append((b[differs_left | differs_top], j, i))
-            flat = [(gy[sel, jj_, ii_] * width + gx[sel, jj_, ii_]) for sel, jj_, ii_ in targets]
-            if any(len(f) for f in flat):
-                refine(np.concatenate(flat))
-            for (sel, jj_, ii_), f in zip(targets, flat):
-                if len(sel):
-                    cur[sel, jj_, ii_] = np.array([refined[p] for p in f.tolist()])
-                    done[sel, jj_, ii_] = True
-    # each pixel takes its own block's final colour
-    own = inside.copy()
-    own[:, 0, :] = False
-    own[:, :, 0] = False
-    image[gy[own], gx[own]] = cur[own]
-    return len(refined)
+    # the scan's decisions: a pixel differs from its left or top neighbour (as they stood then)
+    differs_left = np.zeros((height, width), bool)
+    differs_top = np.zeros((height, width), bool)
+    yy, xx = np.divmod(np.arange(height * width), width)
+    j, i = yy % BLOCK, xx % BLOCK
+    front = 2 * j + i
+    order = np.argsort(front, kind="stable")
+    bounds = np.searchsorted(front[order], np.arange(3 * BLOCK - 1))
+    for t in range(3 * BLOCK - 2):
+        p = order[bounds[t]:bounds[t + 1]]
+        if not len(p):
+            continue
+        y, x, jp, ip = yy[p], xx[p], j[p], i[p]
+        here = seen[y + 1, x + 1]
+        # the left neighbour: refined by its own decision (not at a block's left edge)
+        inner = ip > 0
+        left_refined = inner & differs_left[y, x - inner] | inner & differs_top[y, x - inner]
+        left_colour = np.where(left_refined[:, None], shown[y, x - inner], seen[y + 1, x])
+        # the top neighbour: by its own decision, or by its right neighbour's (in the block)
+        inner_top = jp > 0
+        above_y = y - inner_top
+        right = inner_top & (ip < BLOCK - 1) & (x + 1 < width)
+        top_refined = inner_top & (differs_left[above_y, x] | differs_top[above_y, x]) | \
+            right & differs_left[above_y, np.minimum(x + 1, width - 1)]
+        top_colour = np.where(top_refined[:, None], shown[above_y, x], seen[y, x + 1])
+        dl = compared_distance(left_colour, here) >= aa.threshold
+        dt = compared_distance(top_colour, here) >= aa.threshold
+        differs_left[y, x], differs_top[y, x] = dl, dt
+        wanted = np.zeros((height, width), bool)
+        wanted[y, x] = dl | dt
+        wanted[y[dl & inner], x[dl & inner] - 1] = True
+        wanted[y[dt & inner_top] - 1, x[dt & inner_top]] = True
+        refine(wanted)
+    # a pixel is refined by its own decision or by its right or lower neighbour's, in its block
+    own = differs_left | differs_top
+    own[:, :-1] |= differs_left[:, 1:] & (i[:width] < BLOCK - 1)[None, :-1]
+    own[:-1, :] |= differs_top[1:, :] & (j.reshape(height, width)[:-1] < BLOCK - 1)
+    image[own] = value[own]
+    return int(traced.sum())

@@ -383,20 +383,20 @@ def _render_image(scene, width, height, progress, workers, tile_size, antialias,
              "compiled_paths": ps.path_tables is not None}
     if antialias is not None and bottom > top and right > left:
         inside = image[top:bottom, left:right]
-        if antialias.method == 2:
-            threads = PointThreads(ps, workers) if workers > 1 and ps.path_tables is not None else None
-            try:
+        threads = PointThreads(ps, workers) if workers > 1 and ps.path_tables is not None else None
+        try:
+            if antialias.method == 2:
                 inside[:], stats["supersampled_pixels"] = adaptive_supersample(
                     ps, width, height, np.arange(top, bottom), np.arange(left, right), antialias,
                     trace=threads)
-            finally:
-                if threads is not None:
-                    threads.close()
-            count(inside.shape[0] * inside.shape[1])
-        else:
-            stats["supersampled_pixels"] = supersample(ps, inside, antialias, first_row=top,
-                                                       image_height=height, first_column=left,
-                                                       image_width=width, area_top=top)
+                count(inside.shape[0] * inside.shape[1])
+            else:
+                stats["supersampled_pixels"] = supersample(ps, inside, antialias, first_row=top,
+                                                           image_height=height, first_column=left,
+                                                           image_width=width, area_top=top, trace=threads)
+        finally:
+            if threads is not None:
+                threads.close()
         stats["rays"] = ps.rays
         ps.report_slopes()
     if scene.settings.output_alpha:
