@@ -62,10 +62,12 @@ def supersampled(ps, width, height, px, py, centre, aa: Antialias, trace=trace_p
                 sx, sy = sx + jx * js, sy + jy * js
             xs.append(sx)
             ys.append(sy)
-    k = len(xs)
-    ps.samples += k * len(px)
-    samples = trace(ps, width, height, np.concatenate(xs), np.concatenate(ys))
-    total = centre + samples.reshape(k, len(px), 4).sum(axis=0)
+    k, n = len(xs), len(px)
+    ps.samples += k * n
+    # traced pixel by pixel (a pixel's samples side by side: neighbouring rays meet the same
+    # objects), summed offset by offset as before
+    samples = trace(ps, width, height, np.stack(xs, axis=1).ravel(), np.stack(ys, axis=1).ravel())
+    total = centre + np.ascontiguousarray(samples.reshape(n, k, 4).transpose(1, 0, 2)).sum(axis=0)
     return total / (k + 1)
 
 
@@ -135,8 +137,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     traced = np.zeros((height, width), bool)
 
     def refine(wanted):
-        """Trace the refined colours of the pixels of mask ``wanted`` (H, W) not traced yet."""
-        missing = np.flatnonzero(wanted & ~traced)
+        """Trace the refined colours of pixels ``wanted`` (flat indices) not traced yet."""
+        missing = np.unique(wanted[~traced.ravel()[wanted]])
         if len(missing):
             py, px = np.divmod(missing, width)
             values = supersampled(ps, full_width, full_height, (px + first_column).astype(float),
@@ -151,7 +153,7 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     guess = d_left | d_top
     guess[:, :-1] |= d_left[:, 1:]
     guess[:-1, :] |= d_top[1:, :]
-    refine(guess)
+    refine(np.flatnonzero(guess))
 
     # the scan's decisions: a pixel differs from its left or top neighbour (as they stood then)
     differs_left = np.zeros((height, width), bool)
@@ -181,11 +183,7 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
         dl = compared_distance(left_colour, here) >= aa.threshold
         dt = compared_distance(top_colour, here) >= aa.threshold
         differs_left[y, x], differs_top[y, x] = dl, dt
-        wanted = np.zeros((height, width), bool)
-        wanted[y, x] = dl | dt
-        wanted[y[dl & inner], x[dl & inner] - 1] = True
-        wanted[y[dt & inner_top] - 1, x[dt & inner_top]] = True
-        refine(wanted)
+        refine(np.concatenate([p[dl | dt], p[dl & inner] - 1, p[dt & inner_top] - width]))
     # a pixel is refined by its own decision or by its right or lower neighbour's, in its block
     own = differs_left | differs_top
     own[:, :-1] |= differs_left[:, 1:] & (i[:width] < BLOCK - 1)[None, :-1]
