@@ -156,35 +156,39 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     refine(np.flatnonzero(guess))
 
     # the scan's decisions: a pixel differs from its left or top neighbour (as they stood then)
-    differs_left = np.zeros((height, width), bool)
-    differs_top = np.zeros((height, width), bool)
-    yy, xx = np.divmod(np.arange(height * width), width)
+    differs_left = np.zeros(height * width, bool)        # by flat pixel index
+    differs_top = np.zeros(height * width, bool)
+    pixels = np.arange(height * width)
+    yy, xx = np.divmod(pixels, width)
     j, i = yy % BLOCK, xx % BLOCK
     front = 2 * j + i
     order = np.argsort(front, kind="stable")
     bounds = np.searchsorted(front[order], np.arange(3 * BLOCK - 1))
+    flat_seen, flat_shown = seen.reshape(-1, 4), shown.reshape(-1, 4)
+    at_seen = pixels + yy + width + 2                   # (y + 1) * (width + 1) + x + 1
     for t in range(3 * BLOCK - 2):
         p = order[bounds[t]:bounds[t + 1]]
         if not len(p):
             continue
-        y, x, jp, ip = yy[p], xx[p], j[p], i[p]
-        here = seen[y + 1, x + 1]
+        s, ip = at_seen[p], i[p]
+        here = flat_seen[s]
         # the left neighbour: refined by its own decision (not at a block's left edge)
         inner = ip > 0
-        left_refined = inner & differs_left[y, x - inner] | inner & differs_top[y, x - inner]
-        left_colour = np.where(left_refined[:, None], shown[y, x - inner], seen[y + 1, x])
+        left = p - inner
+        left_refined = inner & (differs_left[left] | differs_top[left])
+        left_colour = np.where(left_refined[:, None], flat_shown[left], flat_seen[s - 1])
         # the top neighbour: by its own decision, or by its right neighbour's (in the block)
-        inner_top = jp > 0
-        above_y = y - inner_top
-        right = inner_top & (ip < BLOCK - 1) & (x + 1 < width)
-        top_refined = inner_top & (differs_left[above_y, x] | differs_top[above_y, x]) | \
-            right & differs_left[above_y, np.minimum(x + 1, width - 1)]
-        top_colour = np.where(top_refined[:, None], shown[above_y, x], seen[y, x + 1])
+        inner_top = j[p] > 0
+        above = p - inner_top * width
+        right = inner_top & (ip < BLOCK - 1) & (xx[p] + 1 < width)
+        top_refined = inner_top & (differs_left[above] | differs_top[above]) | right & differs_left[above + right]
+        top_colour = np.where(top_refined[:, None], flat_shown[above], flat_seen[s - width - 1])
         dl = compared_distance(left_colour, here) >= aa.threshold
         dt = compared_distance(top_colour, here) >= aa.threshold
-        differs_left[y, x], differs_top[y, x] = dl, dt
+        differs_left[p], differs_top[p] = dl, dt
         refine(np.concatenate([p[dl | dt], p[dl & inner] - 1, p[dt & inner_top] - width]))
     # a pixel is refined by its own decision or by its right or lower neighbour's, in its block
+    differs_left, differs_top = differs_left.reshape(height, width), differs_top.reshape(height, width)
     own = differs_left | differs_top
     own[:, :-1] |= differs_left[:, 1:] & (i[:width] < BLOCK - 1)[None, :-1]
     own[:-1, :] |= differs_top[1:, :] & (j.reshape(height, width)[:-1] < BLOCK - 1)

@@ -14,6 +14,7 @@ from __future__ import annotations
 import ast
 import math
 from dataclasses import dataclass
+from functools import cached_property
 
 import numpy as np
 
@@ -28,7 +29,16 @@ class Internal:
     number: int
     arity: int
     implementation: object       # the numpy function; None where the formula is the definition
-    tree: tuple | None = None    # (parameter names, body) when the formula is arithmetic
+    source: tuple | None = None  # (parameter names, formula text) when the formula is arithmetic
+
+    @cached_property
+    def tree(self) -> tuple | None:
+        """(parameter names, body) when the formula is arithmetic: read on first use, so that the
+        eighty formulas are not parsed at every povc start."""
+        if self.source is None:
+            return None
+        names, text = self.source
+        return names, formula(text)
 
     @property
     def python_name(self) -> str:
@@ -105,7 +115,7 @@ def internal(number: int, params: str):
 def define(number: int, name: str, params: str, text: str):
     """Register an internal function defined by its formula alone (the compiler makes its numpy)."""
     names = ("x", "y", "z") + tuple(params.split())
-    entry = Internal(name, number, len(names), None, (names, formula(text)))
+    entry = Internal(name, number, len(names), None, (names, text))
     REGISTRY[name] = entry
     BY_NUMBER[number] = entry
 
@@ -114,7 +124,7 @@ def helper(name: str, params: str, text: str):
     """A formula that internal functions' formulas call (computed once per call, as a part
     used several times would not be); not one of functions.inc's."""
     names = tuple(params.split())
-    HELPERS[name] = Internal(name, -1, len(names), None, (names, formula(text)))
+    HELPERS[name] = Internal(name, -1, len(names), None, (names, text))
 
 
 HELPERS: dict[str, Internal] = {}
