@@ -51,22 +51,20 @@ def sample_offsets(depth: int):
 def supersampled(ps, width, height, px, py, centre, aa: Antialias, trace=trace_pixels):
     """Refined colours (N, 4) of pixels (px, py) whose centre samples are ``centre``, the samples
     traced by ``trace`` (as ``integrator.trace_pixels``)."""
-    offsets = sample_offsets(aa.depth)
+    offsets = np.array(sample_offsets(aa.depth))
     js = aa.jitter / aa.depth
-    xs, ys = [], []
-    for yy in offsets:
-        for xx in offsets:
-            sx, sy = px + xx, py + yy
-            if aa.jitter:
-                jx, jy = jitter2d(sx, sy)
-                sx, sy = sx + jx * js, sy + jy * js
-            xs.append(sx)
-            ys.append(sy)
-    k, n = len(xs), len(px)
+    # a pixel's samples side by side (neighbouring rays meet the same objects): (N, k), the
+    # grid's rows outer and its columns inner, as POV-Ray steps through it
+    along, across = np.meshgrid(offsets, offsets, indexing="ij")
+    sx = px[:, None] + across.ravel()[None, :]
+    sy = py[:, None] + along.ravel()[None, :]
+    if aa.jitter:
+        jx, jy = jitter2d(sx, sy)
+        sx, sy = sx + jx * js, sy + jy * js
+    n, k = sx.shape
     ps.samples += k * n
-    # traced pixel by pixel (a pixel's samples side by side: neighbouring rays meet the same
-    # objects), summed offset by offset as before
-    samples = trace(ps, width, height, np.stack(xs, axis=1).ravel(), np.stack(ys, axis=1).ravel())
+    samples = trace(ps, width, height, sx.ravel(), sy.ravel())
+    # summed offset by offset, in the grid's order
     total = centre + np.ascontiguousarray(samples.reshape(n, k, 4).transpose(1, 0, 2)).sum(axis=0)
     return total / (k + 1)
 
