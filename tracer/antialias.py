@@ -80,8 +80,12 @@ def compared(colours, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
 
 def compared_distance(a, b):
     """POV-Ray's antialiasing distance of two :func:`compared` colours: the sum of the
-    differences of red, green, blue and transmittance."""
-    return np.abs(a - b).sum(axis=-1)
+    differences of red, green, blue and transmittance (added in that order, channel by channel:
+    five times as fast as numpy's sum over an axis of four, and the same numbers)."""
+    distance = np.abs(a[..., 0] - b[..., 0])
+    for channel in (1, 2, 3):
+        distance += np.abs(a[..., channel] - b[..., channel])
+    return distance
 
 
 def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
@@ -159,30 +163,32 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     pixels = np.arange(height * width)
     yy, xx = np.divmod(pixels, width)
     j, i = yy % BLOCK, xx % BLOCK
-    front = 2 * j + i
+    front = (2 * j + i).astype(np.int16)                  # small keys: a radix sort
     order = np.argsort(front, kind="stable")
     bounds = np.searchsorted(front[order], np.arange(3 * BLOCK - 1))
     flat_seen, flat_shown = seen.reshape(-1, 4), shown.reshape(-1, 4)
+    first_left, first_top = d_left.ravel(), d_top.ravel()
     at_seen = pixels + yy + width + 2                   # (y + 1) * (width + 1) + x + 1
     for t in range(3 * BLOCK - 2):
         p = order[bounds[t]:bounds[t + 1]]
         if not len(p):
             continue
-        s, ip = at_seen[p], i[p]
-        here = flat_seen[s]
+        ip = i[p]
         # the left neighbour: refined by its own decision (not at a block's left edge)
         inner = ip > 0
         left = p - inner
         left_refined = inner & (differs_left[left] | differs_top[left])
-        left_colour = np.where(left_refined[:, None], flat_shown[left], flat_seen[s - 1])
         # the top neighbour: by its own decision, or by its right neighbour's (in the block)
         inner_top = j[p] > 0
         above = p - inner_top * width
         right = inner_top & (ip < BLOCK - 1) & (xx[p] + 1 < width)
         top_refined = inner_top & (differs_left[above] | differs_top[above]) | right & differs_left[above + right]
-        top_colour = np.where(top_refined[:, None], flat_shown[above], flat_seen[s - width - 1])
-        dl = compared_distance(left_colour, here) >= aa.threshold
-        dt = compared_distance(top_colour, here) >= aa.threshold
+        # next to centre samples a pixel decides as the first batch did; next to refined ones, again
+        dl, dt = first_left[p], first_top[p]
+        for decided, refined, neighbour in ((dl, left_refined, left), (dt, top_refined, above)):
+            if refined.any():
+                decided[refined] = compared_distance(flat_shown[neighbour[refined]],
+                                                     flat_seen[at_seen[p[refined]]]) >= aa.threshold
         differs_left[p], differs_top[p] = dl, dt
         refine(np.concatenate([p[dl | dt], p[dl & inner] - 1, p[dt & inner_top] - width]))
     # a pixel is refined by its own decision or by its right or lower neighbour's, in its block
