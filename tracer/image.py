@@ -93,10 +93,11 @@ def _umask() -> int:
     return mask
 
 
-# PNG rows written unfiltered: libpng's default adaptive filtering made writing a 640x480 render
-# take 4-8 times as long (0.02-0.04 s against 0.005 s), and the unfiltered files of the project's
-# scenes came out 15-25% smaller at the same zlib level.
-PNG_ATTRIBUTES = {"png:filter": 8}          # PNG_FILTER_NONE
+# libpng's row filters, by bits per channel, instead of its default adaptive choice, which made
+# writing a 640x480 render 2.5-8 times as slow: 8-bit rows unfiltered (0.005 s against 0.02-0.04 s,
+# files of the project's scenes 15-25% smaller), 16-bit rows filtered by their left neighbour
+# (0.1 s against 0.26 s, 5% smaller; unfiltered they came out twice as big).
+PNG_FILTERS = {8: 8, 16: 16}                # PNG_FILTER_NONE, PNG_FILTER_SUB
 
 
 def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=None,
@@ -105,7 +106,7 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=N
 
     ``attributes`` are extra OpenImageIO spec attributes (``{"compression": "rle"}``);
     ``file_format`` names the OpenImageIO writer when the extension does not say it.
-    PNG files get PNG_ATTRIBUTES unless ``attributes`` say otherwise.
+    PNG files get PNG_FILTERS' filter unless ``attributes`` say otherwise.
     """
     import OpenImageIO as oiio
 
@@ -123,7 +124,8 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=N
         if colorspace:
             spec.attribute("oiio:ColorSpace", colorspace)
         if out.format_name() == "png":
-            attributes = {**PNG_ATTRIBUTES, **(attributes or {})}
+            bits = 16 if fmt == oiio.UINT16 else 8
+            attributes = {"png:filter": PNG_FILTERS[bits], **(attributes or {})}
         for name, value in (attributes or {}).items():
             spec.attribute(name, value)
         if not out.open(tmp, spec) or not out.write_image(pixels):
