@@ -211,7 +211,8 @@ def _from_saved(saved) -> Lark:
 def _save(folder: str, path: str, key: str, parser: Lark) -> None:
     data, memo = parser.memo_serialize([TerminalDef, Rule])
     data["parser"]["parser"] = None          # the table goes in as objects instead
-    saved = {"key": key, "data": data, "memo": memo, "table": _packed_table(parser.parser.parser._parse_table)}
+    table = _packed_table(parser.parser.parser._parse_table)
+    saved = {"key": key, "data": data, "memo": memo, "table": table}
     tmp = None
     try:
         fd, tmp = tempfile.mkstemp(prefix=".parser-", suffix=".tmp", dir=folder)   # mode 0o600

@@ -182,7 +182,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
         inner_top = j[p] > 0
         above = p - inner_top * width
         right = inner_top & (ip < BLOCK - 1) & (xx[p] + 1 < width)
-        top_refined = inner_top & (differs_left[above] | differs_top[above]) | right & differs_left[above + right]
+        top_refined = inner_top & (differs_left[above] | differs_top[above]) | \
+            right & differs_left[above + right]
         # next to centre samples a pixel decides as the first batch did; next to refined ones, again
         dl, dt = first_left[p], first_top[p]
         for decided, refined, neighbour in ((dl, left_refined, left), (dt, top_refined, above)):

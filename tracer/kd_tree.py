@@ -8,5 +8,5 @@ from __future__ import annotations
 
 def kd_tree(points):
     """A ``scipy.spatial.cKDTree`` of ``points`` (N, 3)."""
-    from scipy.spatial import cKDTree   # keeps scipy (0.4 s) off the start-up of scenes without photons or radiosity
+    from scipy.spatial import cKDTree   # keeps scipy (0.4 s) off the start-up of other scenes
     return cKDTree(points)
