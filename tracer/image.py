@@ -93,12 +93,20 @@ def _umask() -> int:
     return mask
 
 
+# libpng's row filters, by bits per channel, instead of its default adaptive choice, which made
+# writing a 640x480 render 2.5-8 times as slow: 8-bit rows unfiltered (0.005 s against 0.02-0.04 s,
+# files of the project's scenes 15-25% smaller), 16-bit rows filtered by their left neighbour
+# (0.1 s against 0.26 s, 5% smaller; unfiltered they came out twice as big).
+PNG_FILTERS = {8: 8, 16: 16}                # PNG_FILTER_NONE, PNG_FILTER_SUB
+
+
 def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=None,
                  file_format=None) -> None:
     """Write ready pixels (H, W, C) through OpenImageIO, atomically (temp file + rename).
 
     ``attributes`` are extra OpenImageIO spec attributes (``{"compression": "rle"}``);
     ``file_format`` names the OpenImageIO writer when the extension does not say it.
+    PNG files get PNG_FILTERS' filter unless ``attributes`` say otherwise.
     """
     import OpenImageIO as oiio
 
@@ -115,6 +123,9 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=N
         spec = oiio.ImageSpec(w, h, pixels.shape[2], fmt)
         if colorspace:
             spec.attribute("oiio:ColorSpace", colorspace)
+        if out.format_name() == "png":
+            bits = 16 if fmt == oiio.UINT16 else 8
+            attributes = {"png:filter": PNG_FILTERS[bits], **(attributes or {})}
         for name, value in (attributes or {}).items():
             spec.attribute(name, value)
         if not out.open(tmp, spec) or not out.write_image(pixels):
