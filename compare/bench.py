@@ -2,6 +2,7 @@
 
     povc bench [SCENES or FOLDERS ...] [--out DIR] [--quick] [--reps N]
                [--declare NAME=v1,v2,...] [--timeout S] [--no-cache] [--no-flip]
+    povc bench --scaling | --parsing [--out DIR] [--reps N] ...
 
 Each scene is rendered by POV-Ray and by povc, alternately (POV-Ray, povc,
 POV-Ray, povc, ...) ``--reps`` times (3; ``--quick``: 1) at every setting,
@@ -21,7 +22,7 @@ and the medians are reported.  A *setting* is
   SWITCHES`` (default: method 1, ``+A0.3``, and method 2, ``+A0.3 +AM2``),
   given to both renderers alike.
 
-Every run is a fresh process, cold, as a user runs it: ``povray`` with the
+Every run is a fresh process (:mod:`compare.bench_runner`), cold, as a user runs it: ``povray`` with the
 neutral configuration :mod:`compare.povray` uses for references (its own
 command building, ``compare.povray._run``), and ``povc render`` (the
 ``povc`` script next to this Python).  Nothing is cached between timed
@@ -51,40 +52,57 @@ The error of each setting is measured on the first repetition's images:
 Each comparison gives the percentage of pixels off by more than 2/255, the
 mean absolute difference (in 1/255) and the mean FLIP error.
 
+Without ``--quick`` the settings also include 1280x960 with ``+A0.3`` (the
+speed target's large antialiased image).
+
 Scene size sweeps, at 160x120: N random spheres (N = 10 ... 100000;
 ``--quick``: to 1000) and K uses of a declared union of 250 spheres (K = 1
 ... 10000; ``--quick``: to 100), generated in a temporary folder.
+``--scaling`` runs the sweeps alone, at their full range even with
+``--quick``.
+
+The parsing set, at 160x120 (``--parsing`` runs it alone): sphereflakes of
+depth 4 and 5 built by a recursive macro (``--quick``: depth 3), a ``#while``
+of 100,000 iterations declaring an object each (``--quick``: 10,000), and
+scenes including textures.inc, woods.inc, stones.inc and skies.inc.
+
+povc runs with ``+GS``, so it prints POV-Ray's statistics blocks; from them
+come its parse time (``Parse Time``: reading and compiling the scene) and its
+trace threads.  From POV-Ray's log: its Parse Time, Bounding Time and trace
+threads.  ``rays_per_core_s``: rays (shadow rays included, for both) per
+render second per thread used, per run; its median per setting.
 
 Output in ``--out`` (``out/bench``): ``bench.json`` (the machine, every run,
 every setting's medians and errors), ``bench.csv`` (one row per setting),
 ``bench_runs.csv`` (one row per process run), ``bench.md`` (the summary
-table, also printed) and plots: ``pareto.png`` (time against error per
-scene, with each renderer's Pareto front), ``ratio.png`` (povc/POV-Ray time
+table, also printed; written by :mod:`compare.bench_report`) and plots
+(:mod:`compare.bench_plots`): ``pareto.png`` (time against error per scene,
+with each renderer's Pareto front), ``ratio.png`` (povc/POV-Ray time
 ratio per scene, wall and render), ``resolution.png`` (time against pixel
-count), ``scaling.png`` (time and memory against scene size).
+count), ``scaling.png`` (time, memory and the povc/POV-Ray ratio against
+scene size).
 
 :func:`main_bench` is the entry point (``povc bench`` is wired to it).
 """
 from __future__ import annotations
 
 import argparse
-import csv
 import datetime
-import json
 import math
 import os
 import platform
 import re
-import shutil
 import statistics
-import subprocess
 import sys
 import tempfile
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from .options import RenderOptions, parse
+from . import bench_report as R
+from . import bench_scenes as G
+from .bench_report import RENDERERS
+from .bench_runner import REFERENCE_AA, Runner, povc_command, rays_per_core_second
 
 RESOLUTIONS = [(160, 120), (320, 240), (640, 480), (1280, 960)]
 QUICK_RESOLUTIONS = [(160, 120), (640, 480)]
@@ -97,14 +115,17 @@ INSTANCES = [1, 10, 100, 1000, 10000]
 QUICK_INSTANCES = [1, 10, 100]
 # Antialiasing settings (both renderers get the switches): methods 1 and 2 at POV-Ray's threshold.
 ANTIALIAS = [("+A0.3",), ("+A0.3", "+AM2")]
+# The full bench's large antialiased setting (issue 15's target: 1280x960 +A0.3).
+LARGE_ANTIALIAS = [((1280, 960), ("+A0.3",))]
 SCALING_RESOLUTION = (160, 120)
-REFERENCE_AA = 0.1
+# The parsing set: sphereflake depths, #while iterations, the include files read.
+FLAKE_DEPTHS = [4, 5]
+QUICK_FLAKE_DEPTHS = [3]
+WHILE_ITERATIONS = [100000]
+QUICK_WHILE_ITERATIONS = [10000]
+PARSING_RESOLUTION = (160, 120)
 HEADLINE_RESOLUTION = (640, 480)
-RENDERERS = ("povray", "povc")
 
-_RSS_MARK = "@@povc-bench peak_rss_kb="
-_RSS = re.compile(re.escape(_RSS_MARK) + r"(\d+)@@")
-_POVC_LINE = re.compile(r"(\d+)x(\d+),\s*([\d.]+)s,\s*(\d+)\s+rays")
 _IDENT = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 
 
@@ -179,6 +200,13 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--antialias", action="append", type=lambda t: tuple(t.split()),
                    metavar="SWITCHES", help="antialiasing switches to time at the first "
                    "resolution (repeatable; default: '+A0.3' and '+A0.3 +AM2'; 'none': none)")
+    p.add_argument("--scaling", action="store_true",
+                   help="only the scene-size sweeps, at their full range (10 to 100,000 "
+                        "spheres, 1 to 10,000 uses of a 250-sphere union), even with --quick")
+    p.add_argument("--parsing", action="store_true",
+                   help="only the parsing set (sphereflakes by a recursive macro, a #while "
+                        "declaring objects, scenes including textures.inc, woods.inc, "
+                        "stones.inc, skies.inc); with --scaling: both")
     p.add_argument("--timeout", type=float, default=600.0, metavar="S",
                    help="give up on one render after S seconds (600)")
     p.add_argument("--no-cache", action="store_true",
@@ -189,6 +217,11 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--spheres", type=_counts, help=argparse.SUPPRESS)
     p.add_argument("--instances", type=_counts, help=argparse.SUPPRESS)
     p.add_argument("--scaling-resolution", type=_resolution, help=argparse.SUPPRESS)
+    p.add_argument("--flake-depths", type=_counts, help=argparse.SUPPRESS)
+    p.add_argument("--while-iterations", type=_counts, help=argparse.SUPPRESS)
+    p.add_argument("--includes", type=lambda t: [i for i in t.split(",") if i],
+                   help=argparse.SUPPRESS)
+    p.add_argument("--no-parsing", action="store_true", help=argparse.SUPPRESS)
     p.add_argument("--no-generated", action="store_true", help=argparse.SUPPRESS)
     p.add_argument("--no-scaling", action="store_true", help=argparse.SUPPRESS)
     p.add_argument("--no-plots", action="store_true", help=argparse.SUPPRESS)
@@ -212,6 +245,10 @@ class Config:
     plots: bool
     quick: bool
     antialias: list = field(default_factory=lambda: list(ANTIALIAS))
+    large_antialias: list = field(default_factory=list)   # [((w, h), switches)]
+    flake_depths: list = field(default_factory=list)
+    while_iterations: list = field(default_factory=list)
+    includes: list = field(default_factory=list)
 
 
 def _config(args) -> Config:
@@ -225,21 +262,40 @@ def _config(args) -> Config:
             declares[name] = values
     else:
         declares = dict(QUICK_DECLARES if quick else DECLARES)
+    alone = args.scaling or args.parsing        # only the parts named
+    if alone and args.scenes:
+        raise BenchError("--scaling and --parsing time generated scenes alone: name no scenes")
     scenes = _find_scenes(args.scenes)
-    spheres = args.spheres if args.spheres is not None else (QUICK_SPHERES if quick else SPHERES)
+    small = quick and not args.scaling
+    spheres = args.spheres if args.spheres is not None else (QUICK_SPHERES if small else SPHERES)
     instances = (args.instances if args.instances is not None
-                 else (QUICK_INSTANCES if quick else INSTANCES))
-    if args.no_scaling:
+                 else (QUICK_INSTANCES if small else INSTANCES))
+    if args.no_scaling or (alone and not args.scaling):
         spheres, instances = [], []
-    if not scenes and not spheres and not instances and args.no_generated:
+    depths = args.flake_depths if args.flake_depths is not None else (
+        QUICK_FLAKE_DEPTHS if quick else FLAKE_DEPTHS)
+    loops = args.while_iterations if args.while_iterations is not None else (
+        QUICK_WHILE_ITERATIONS if quick else WHILE_ITERATIONS)
+    includes = args.includes if args.includes is not None else list(G.INCLUDE_USES)
+    unknown = [i for i in includes if i not in G.INCLUDE_USES]
+    if unknown:
+        raise BenchError(f"--includes: no parsing scene for {', '.join(unknown)} "
+                         f"(known: {', '.join(G.INCLUDE_USES)})")
+    if args.no_parsing or (alone and not args.parsing):
+        depths, loops, includes = [], [], []
+    generated = not args.no_generated and not alone
+    if not scenes and not spheres and not instances and not (depths or loops or includes) \
+            and not generated:
         raise BenchError("nothing to benchmark (no scenes given or found)")
     return Config(scenes=scenes, out=Path(args.out), reps=reps,
                   resolutions=args.resolutions or (QUICK_RESOLUTIONS if quick else RESOLUTIONS),
                   declares=declares, spheres=spheres, instances=instances,
                   scaling_resolution=args.scaling_resolution or SCALING_RESOLUTION,
                   timeout=args.timeout, use_cache=not args.no_cache, flip=not args.no_flip,
-                  generated=not args.no_generated, plots=not args.no_plots, quick=quick,
-                  antialias=[a for a in (args.antialias or ANTIALIAS) if a != ("none",)])
+                  generated=generated, plots=not args.no_plots, quick=quick,
+                  antialias=[a for a in (args.antialias or ANTIALIAS) if a != ("none",)],
+                  large_antialias=[] if quick else list(LARGE_ANTIALIAS),
+                  flake_depths=depths, while_iterations=loops, includes=includes)
 
 
 def _find_scenes(given) -> list:
@@ -264,175 +320,6 @@ def _find_scenes(given) -> list:
     if len(set(names)) != len(names):  # same stem in two folders: qualify by folder
         out = [(f"{p.parent.name}/{p.stem}", p) for _, p in out]
     return out
-
-
-# ---- running the renderers ----------------------------------------------------
-
-def _which(name: str, *fallbacks: str) -> str | None:
-    found = shutil.which(name)
-    if found:
-        return found
-    return next((f for f in fallbacks if os.access(f, os.X_OK)), None)
-
-
-def povc_command() -> list[str]:
-    """How a user runs povc: the ``povc`` script next to this Python, else ``-m compare.cli``."""
-    script = Path(sys.executable).parent / "povc"
-    if script.is_file() and os.access(script, os.X_OK):
-        return [str(script)]
-    return [sys.executable, "-m", "compare.cli"]
-
-
-def make_wrapper(folder: Path, name: str, target: list[str], timeout: float) -> Path:
-    """An executable that runs ``target "$@"`` under a timeout and reports its peak RSS.
-
-    The report is one line on stderr, ``@@povc-bench peak_rss_kb=N@@``.
-    """
-    folder.mkdir(parents=True, exist_ok=True)
-    path = folder / name
-    gnu_time = "/usr/bin/time" if os.access("/usr/bin/time", os.X_OK) else None
-    limiter = _which("timeout", "/usr/bin/timeout")
-    if gnu_time:
-        limit = f"{limiter} -k 5 {timeout:g} " if limiter else ""
-        quoted = " ".join(_sh_quote(t) for t in target)
-        path.write_text("#!/bin/sh\n"
-                        f"exec {gnu_time} -f '\\n{_RSS_MARK}%M@@' {limit}{quoted} \"$@\"\n")
-    else:
-        path.write_text(f"""#!{sys.executable}
-import resource, subprocess, sys
-proc = subprocess.Popen({target!r} + sys.argv[1:])
-try:
-    code = proc.wait(timeout={timeout!r})
-except subprocess.TimeoutExpired:
-    proc.kill()
-    proc.wait()
-    code = 124
-sys.stdout.flush()
-sys.stderr.write("\\n{_RSS_MARK}%d@@\\n" % resource.getrusage(resource.RUSAGE_CHILDREN).ru_maxrss)
-sys.exit(code)
-""")
-    path.chmod(0o755)
-    return path
-
-
-def _sh_quote(s: str) -> str:
-    return "'" + s.replace("'", "'\"'\"'") + "'"
-
-
-def peak_rss_kb(log: str) -> int | None:
-    found = _RSS.findall(log)
-    return int(found[-1]) if found else None
-
-
-def _last_number(pattern: str, log: str) -> float | None:
-    found = re.findall(pattern, log, re.MULTILINE)
-    return float(found[-1]) if found else None
-
-
-def parse_povray_log(log: str) -> dict:
-    """Trace and parse seconds and ray counts from POV-Ray's statistics."""
-    from .povray import trace_seconds
-
-    rays = _last_number(r"^\s*Rays:\s+(\d+)", log)
-    shadow = _last_number(r"Shadow Ray Tests:\s+(\d+)", log)
-    total = None if rays is None else int(rays) + int(shadow or 0)
-    return {"render_s": trace_seconds(log),
-            "parse_s": _last_number(r"Parse Time:.*?\(\s*([\d.]+)\s*seconds\)", log),
-            "rays": total, "primary_and_secondary_rays": None if rays is None else int(rays),
-            "shadow_rays": None if shadow is None else int(shadow),
-            "peak_rss_kb": peak_rss_kb(log)}
-
-
-def parse_povc_output(text: str) -> dict:
-    """povc render's ``WxH, S.SSSs, N rays -> OUT`` line: render seconds and rays."""
-    m = None
-    for m in _POVC_LINE.finditer(text):
-        pass
-    if m is None:
-        return {"render_s": None, "rays": None}
-    return {"render_s": float(m.group(3)), "rays": int(m.group(4))}
-
-
-class Runner:
-    """Runs single renders of either renderer through the measuring wrappers."""
-
-    def __init__(self, work: Path, timeout: float):
-        from .povray import find_povray, include_dir, povray_version
-
-        self.work = work
-        self.timeout = timeout
-        self.povray_exe = find_povray()
-        self.povray_version = povray_version(self.povray_exe)
-        self.include_dir = include_dir(self.povray_exe)
-        wrappers = work / "wrappers"
-        self.povray_wrapper = make_wrapper(wrappers, "povray", [self.povray_exe], timeout)
-        self.povc_wrapper = make_wrapper(wrappers, "povc", povc_command(), timeout)
-        root = Path(__file__).resolve().parent.parent
-        self.env = dict(os.environ)
-        self.env["PYTHONPATH"] = os.pathsep.join(
-            filter(None, [str(root), os.environ.get("PYTHONPATH")]))
-
-    def povray(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
-        """One POV-Ray render (-A, or ``switches``), timed; the record and the image (or None)."""
-        from . import povray as P
-
-        opts = parse(list(switches), defaults=RenderOptions(
-            width=width, height=height, library_paths=tuple(str(p) for p in libs)))
-        with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
-            try:
-                res = P._run(str(self.povray_wrapper), scene, opts,
-                             [Path(p).resolve() for p in libs], self.include_dir,
-                             self.timeout + 30, Path(work))
-            except P.PovrayError as e:
-                return {"ok": False, "error": _short(str(e)), "wall_s": None}, None
-        record = {"ok": True, "wall_s": res.wall_seconds, **parse_povray_log(res.log),
-                  "warnings": len(res.warnings)}
-        return record, res.image
-
-    def povc(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
-        """One ``povc render`` (-A, or ``switches``), timed; the record and the image (or None)."""
-        from .images import read_image
-
-        with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
-            out = Path(work) / "povc.png"
-            command = [str(self.povc_wrapper), "render", str(scene), "-o", str(out),
-                       f"+W{width}", f"+H{height}", "-A", *[f"+L{p}" for p in libs], *switches]
-            start = time.perf_counter()
-            try:
-                proc = subprocess.run(command, cwd=scene.parent, capture_output=True, text=True,
-                                      errors="replace", timeout=self.timeout + 30, env=self.env)
-            except subprocess.TimeoutExpired:
-                return {"ok": False, "error": f"timed out after {self.timeout:g}s",
-                        "wall_s": None}, None
-            wall = time.perf_counter() - start
-            log = (proc.stdout or "") + (proc.stderr or "")
-            if proc.returncode != 0 or not out.is_file():
-                reason = ("timed out" if proc.returncode in (124, 137)
-                          else f"exit {proc.returncode}")
-                text = _RSS.sub("", log).strip()
-                return {"ok": False, "error": _short(f"povc failed ({reason}): {text}"),
-                        "wall_s": wall}, None
-            image = read_image(out)
-        record = {"ok": True, "wall_s": wall, **parse_povc_output(proc.stdout or ""),
-                  "peak_rss_kb": peak_rss_kb(log)}
-        return record, image
-
-    def reference(self, scene: Path, width: int, height: int, libs, use_cache: bool):
-        """POV-Ray's +A0.1 render (untimed; cached unless ``use_cache`` is False)."""
-        from .povray import PovrayError, render_reference
-
-        opts = RenderOptions(width=width, height=height, antialias=REFERENCE_AA,
-                             library_paths=tuple(str(p) for p in libs))
-        try:
-            res = render_reference(scene, opts, use_cache=use_cache, timeout=self.timeout)
-        except PovrayError as e:
-            return None, _short(str(e))
-        return res, None
-
-
-def _short(text: str, limit: int = 1500) -> str:
-    text = text.strip()
-    return text if len(text) <= limit else text[:limit] + " ..."
 
 
 # ---- error metrics ----------------------------------------------------------
@@ -509,6 +396,8 @@ def settings_for(scene: Path, cfg: Config) -> list[Setting]:
         for v in values:
             out.append(Setting(w, h, name, {name: v}, {name: values[-1]}))
     out += [Setting(w, h, "antialias", switches=tuple(sw)) for sw in cfg.antialias]
+    out += [Setting(lw, lh, "antialias", switches=tuple(sw))
+            for (lw, lh), sw in cfg.large_antialias]
     return out
 
 
@@ -541,7 +430,8 @@ def summarize(records: list[dict]) -> dict:
     ok = [r for r in records if r.get("ok")]
     out = {"runs": len(records), "ok_runs": len(ok),
            "error": next((r["error"] for r in records if not r.get("ok")), None)}
-    for key in ("wall_s", "render_s", "rays", "peak_rss_kb", "parse_s"):
+    for key in ("wall_s", "render_s", "rays", "peak_rss_kb", "parse_s", "bounding_s",
+                "threads", "rays_per_core_s"):
         if any(key in r for r in ok):
             out[key] = _median([r.get(key) for r in ok])
     if ok:
@@ -567,6 +457,7 @@ def measure(runner: Runner, cfg: Config, name: str, scene: Path, setting: Settin
             load = _load1()
             record, image = run(target, setting.width, setting.height, libs, setting.switches)
             record["load1_before"] = load
+            record["rays_per_core_s"] = rays_per_core_second(record)
             if rep == 0:
                 images[renderer] = image
             record.update(scene=name, setting=setting.label, renderer=renderer, rep=rep,
@@ -581,6 +472,7 @@ def measure(runner: Runner, cfg: Config, name: str, scene: Path, setting: Settin
         row[r] = summarize(records[r])
     row["ratio_wall"] = _ratio(row["povc"].get("wall_s"), row["povray"].get("wall_s"))
     row["ratio_render"] = _ratio(row["povc"].get("render_s"), row["povray"].get("render_s"))
+    row["ratio_parse"] = _ratio(row["povc"].get("parse_s"), row["povray"].get("parse_s"))
     errors = {"povc_vs_povray": image_error(images.get("povray"), images.get("povc"),
                                             flip=cfg.flip),
               "povc_vs_reference": None, "povray_vs_reference": None}
@@ -653,8 +545,6 @@ def _fmt_s(v) -> str:
 
 
 def run_benchmark(cfg: Config) -> dict:
-    from . import bench_scenes as G
-
     cfg.out.mkdir(parents=True, exist_ok=True)
     started = time.perf_counter()
     result = {"schema": 1, "started": datetime.datetime.now().isoformat(timespec="seconds"),
@@ -671,6 +561,12 @@ def run_benchmark(cfg: Config) -> dict:
                             "scaling_resolution": "%dx%d" % cfg.scaling_resolution,
                             "reference_antialias": REFERENCE_AA, "timeout_s": cfg.timeout,
                             "antialias": [" ".join(a) for a in cfg.antialias],
+                            "large_antialias": ["%dx%d %s" % (w, h, " ".join(sw))
+                                                for (w, h), sw in cfg.large_antialias],
+                            "flake_depths": cfg.flake_depths,
+                            "while_iterations": cfg.while_iterations,
+                            "includes": cfg.includes,
+                            "parsing_resolution": "%dx%d" % PARSING_RESOLUTION,
                             "order": "alternating povray, povc per repetition"}
         rows, runs = [], []
         result["rows"], result["runs"] = rows, runs
@@ -687,7 +583,16 @@ def run_benchmark(cfg: Config) -> dict:
                               tmp / "declares", runs)
                 rows.append(row)
                 _progress(_row_line(row))
-            _write_json(cfg.out / "bench.json", result)
+            R.write_json(cfg.out / "bench.json", result)
+
+        w, h = PARSING_RESOLUTION
+        for name, size, scene in G.parsing_set(generated, cfg.flake_depths,
+                                               cfg.while_iterations, cfg.includes):
+            row = measure(runner, cfg, name, scene, Setting(w, h), "parsing", size,
+                          tmp / "declares", runs, reference=False)
+            rows.append(row)
+            _progress(_row_line(row))
+            R.write_json(cfg.out / "bench.json", result)
 
         w, h = cfg.scaling_resolution
         sweeps = [("spheres", n, G.spheres_scene) for n in cfg.spheres]
@@ -697,9 +602,10 @@ def run_benchmark(cfg: Config) -> dict:
             scene = G.write(generated, name, make(n))
             row = measure(runner, cfg, name, scene, Setting(w, h), group, n,
                           tmp / "declares", runs, reference=False)
+            row["objects"] = n * (G.CLUSTER_SPHERES if group == "instances" else 1)
             rows.append(row)
             _progress(_row_line(row))
-            _write_json(cfg.out / "bench.json", result)
+            R.write_json(cfg.out / "bench.json", result)
 
     result["seconds"] = time.perf_counter() - started
     result["machine"]["load1_end"] = _load1()
@@ -711,7 +617,9 @@ def _row_line(row) -> str:
     pe = (row["errors"].get("povc_vs_povray") or {}).get("pct_over_2_255")
     line = (f"{row['scene']} {row['setting']}: POV-Ray {_fmt_s(row['povray'].get('wall_s'))}s "
             f"(trace {_fmt_s(row['povray'].get('render_s'))}s), povc "
-            f"{_fmt_s(row['povc'].get('wall_s'))}s (render {_fmt_s(row['povc'].get('render_s'))}s)"
+            f"{_fmt_s(row['povc'].get('wall_s'))}s (render {_fmt_s(row['povc'].get('render_s'))}s); "
+            f"parse POV-Ray {_fmt_s(row['povray'].get('parse_s'))}s, "
+            f"povc {_fmt_s(row['povc'].get('parse_s'))}s"
             + ("" if pe is None else f", {pe:.2f}% px > 2/255"))
     for r in RENDERERS:
         if row[r].get("error"):
@@ -721,171 +629,17 @@ def _row_line(row) -> str:
 
 # ---- writing the results ----------------------------------------------------------
 
-def _clean(value):
-    """JSON-safe: non-finite floats become None."""
-    if isinstance(value, float) and not math.isfinite(value):
-        return None
-    if isinstance(value, dict):
-        return {k: _clean(v) for k, v in value.items()}
-    if isinstance(value, (list, tuple)):
-        return [_clean(v) for v in value]
-    return value
-
-
-def _write_json(path: Path, data) -> None:
-    tmp = path.with_suffix(".json.tmp")
-    tmp.write_text(json.dumps(_clean(data), indent=1) + "\n")
-    os.replace(tmp, path)
-
-
-CSV_FIELDS = ["scene", "group", "size", "setting", "width", "height", "pixels", "varied",
-              "declares",
-              "povray_wall_s", "povc_wall_s", "ratio_wall",
-              "povray_render_s", "povc_render_s", "ratio_render",
-              "povray_rays", "povc_rays", "povray_peak_rss_kb", "povc_peak_rss_kb",
-              "povray_ok_runs", "povc_ok_runs", "povray_error", "povc_error",
-              "povc_vs_povray_pct_over_2_255", "povc_vs_povray_mean_abs",
-              "povc_vs_povray_flip_mean",
-              "povc_vs_reference_pct_over_2_255", "povc_vs_reference_mean_abs",
-              "povc_vs_reference_flip_mean",
-              "povray_vs_reference_pct_over_2_255", "povray_vs_reference_mean_abs",
-              "povray_vs_reference_flip_mean"]
-RUN_FIELDS = ["scene", "setting", "width", "height", "renderer", "rep", "ok", "wall_s",
-              "render_s", "rays", "peak_rss_kb", "load1_before", "error"]
-
-
-def csv_row(row: dict) -> dict:
-    out = {k: row.get(k) for k in ("scene", "group", "size", "setting", "width", "height",
-                                   "pixels", "varied", "ratio_wall", "ratio_render")}
-    out["declares"] = " ".join(f"{k}={v}" for k, v in row.get("declares", {}).items())
-    for r in RENDERERS:
-        s = row[r]
-        out[f"{r}_wall_s"], out[f"{r}_render_s"] = s.get("wall_s"), s.get("render_s")
-        out[f"{r}_rays"], out[f"{r}_peak_rss_kb"] = s.get("rays"), s.get("peak_rss_kb")
-        out[f"{r}_ok_runs"] = s.get("ok_runs")
-        out[f"{r}_error"] = (s.get("error") or "").splitlines()[0][:200] if s.get("error") else ""
-    for which in ("povc_vs_povray", "povc_vs_reference", "povray_vs_reference"):
-        e = row["errors"].get(which) or {}
-        for m in ("pct_over_2_255", "mean_abs", "flip_mean"):
-            out[f"{which}_{m}"] = e.get(m)
-    return out
-
-
-def write_csv(path: Path, rows, fields) -> None:
-    with open(path, "w", newline="") as f:
-        w = csv.DictWriter(f, fieldnames=fields, extrasaction="ignore")
-        w.writeheader()
-        for r in rows:
-            w.writerow({k: ("" if v is None else v) for k, v in _clean(r).items()})
-
-
-def _n(v, digits=3) -> str:
-    return "–" if v is None else f"{v:.{digits}f}"
-
-
-def _x(v) -> str:
-    return "–" if v is None else f"{v:.1f}×"
-
-
-def _geomean(values):
-    values = [v for v in values if v is not None and v > 0]
-    return math.exp(sum(map(math.log, values)) / len(values)) if values else None
-
-
-TABLE_HEADER = ("| scene | povc wall s | POV-Ray wall s | ratio | povc render s "
-                "| POV-Ray trace s | ratio | % px > 2/255 |")
-
-
-def headline_resolution(rows) -> tuple[int, int] | None:
-    sizes = {(r["width"], r["height"]) for r in rows
-             if r["group"] == "scenes" and r["varied"] == "resolution"}
-    if not sizes:
-        return None
-    return HEADLINE_RESOLUTION if HEADLINE_RESOLUTION in sizes else max(sizes, key=lambda s: s[0] * s[1])
-
-
-def _table(rows) -> list[str]:
-    lines = [TABLE_HEADER, "|---|---:|---:|---:|---:|---:|---:|---:|"]
-    for r in rows:
-        e = r["errors"].get("povc_vs_povray") or {}
-        pc, pr = r["povc"], r["povray"]
-        failed = " (povc failed)" if pc.get("error") else (" (POV-Ray failed)"
-                                                            if pr.get("error") else "")
-        lines.append(f"| {r['scene']}{failed} | {_n(pc.get('wall_s'), 2)} | "
-                     f"{_n(pr.get('wall_s'), 2)} | {_x(r['ratio_wall'])} | "
-                     f"{_n(pc.get('render_s'), 2)} | {_n(pr.get('render_s'), 3)} | "
-                     f"{_x(r['ratio_render'])} | {_n(e.get('pct_over_2_255'), 2)} |")
-    lines.append(f"| **geometric mean** | | | **{_x(_geomean([r['ratio_wall'] for r in rows]))}** "
-                 f"| | | **{_x(_geomean([r['ratio_render'] for r in rows]))}** | |")
-    walls = [r["ratio_wall"] for r in rows if r["ratio_wall"]]
-    renders = [r["ratio_render"] for r in rows if r["ratio_render"]]
-    if walls and renders:
-        lines.append(f"| **median** | | | **{statistics.median(walls):.2f}×** | | | "
-                     f"**{statistics.median(renders):.2f}×** | |")
-        lines.append(f"| **scenes at ≤ 1.0×** | | | **{sum(w <= 1.0 for w in walls)} of {len(walls)}** | | | "
-                     f"**{sum(v <= 1.0 for v in renders)} of {len(renders)}** | |")
-    return lines
-
-
-def markdown(result: dict) -> tuple[str, str]:
-    """(the headline table, the whole bench.md)."""
-    rows = result["rows"]
-    m = result["machine"]
-    cfg = result["config"]
-    res = headline_resolution(rows)
-    head = [r for r in rows if r["group"] == "scenes" and r["varied"] == "resolution"
-            and (r["width"], r["height"]) == res]
-    table = "\n".join(_table(head)) if head else "(no scenes)"
-    machine = (f"{m.get('cpu')}, {m.get('cores')} cores ({m.get('usable_cores')} usable), "
-               f"{m.get('ram_gib')} GiB RAM; {m.get('platform')}; Python {m.get('python')}, "
-               f"numpy {m.get('numpy')}; POV-Ray {m.get('povray_version')}; 1-minute load "
-               f"average {m.get('load1_start')} at the start, {m.get('load1_end')} at the end")
-    parts = ["# povc vs POV-Ray benchmark", "",
-             f"Machine: {machine}.  Run {result.get('started')}, "
-             f"{cfg['reps']} repetition(s), alternating POV-Ray and povc, medians; "
-             f"every run a fresh process.", ""]
-    if res:
-        parts += [f"## {res[0]}x{res[1]}, no antialiasing", "",
-                  "Wall: the whole process (start-up and parsing included).  Render: "
-                  "POV-Ray's own Trace Time, povc's own render seconds.  Ratio: povc / "
-                  "POV-Ray.  Last column: povc's pixels off by more than 2/255 from "
-                  "POV-Ray's -A render.", "", table, ""]
-    others = [r for r in rows if r not in head]
-    if others:
-        parts += ["## Every setting", "", TABLE_HEADER.replace("| scene |", "| scene | setting |"),
-                  "|---|---|---:|---:|---:|---:|---:|---:|---:|"]
-        for r in others:
-            line = _table([r])[2]
-            parts.append(line.replace(f"| {r['scene']}", f"| {r['scene']} | {r['setting']}", 1))
-        parts.append("")
-    scal = [r for r in rows if r["group"] in ("spheres", "instances")]
-    if scal:
-        parts += ["## Scene size (%s)" % cfg["scaling_resolution"], "",
-                  "| scene | objects | povc wall s | POV-Ray wall s | povc render s "
-                  "| POV-Ray trace s | povc peak MiB | POV-Ray peak MiB |",
-                  "|---|---:|---:|---:|---:|---:|---:|---:|"]
-        for r in scal:
-            count = r["size"] * (250 if r["group"] == "instances" else 1)
-            mib = lambda s: None if s.get("peak_rss_kb") is None else s["peak_rss_kb"] / 1024
-            parts.append(f"| {r['scene']} | {count} | {_n(r['povc'].get('wall_s'), 2)} | "
-                         f"{_n(r['povray'].get('wall_s'), 2)} | {_n(r['povc'].get('render_s'), 2)} | "
-                         f"{_n(r['povray'].get('render_s'), 3)} | {_n(mib(r['povc']), 0)} | "
-                         f"{_n(mib(r['povray']), 0)} |")
-        parts.append("")
-    return table, "\n".join(parts)
-
-
 def write_outputs(result: dict, cfg: Config) -> str:
     out = cfg.out
-    _write_json(out / "bench.json", result)
-    write_csv(out / "bench.csv", [csv_row(r) for r in result["rows"]], CSV_FIELDS)
-    write_csv(out / "bench_runs.csv", result["runs"], RUN_FIELDS)
-    table, md = markdown(result)
+    R.write_json(out / "bench.json", result)
+    R.write_csv(out / "bench.csv", [R.csv_row(r) for r in result["rows"]], R.CSV_FIELDS)
+    R.write_csv(out / "bench_runs.csv", result["runs"], R.RUN_FIELDS)
+    table, md = R.markdown(result, HEADLINE_RESOLUTION)
     (out / "bench.md").write_text(md)
     if cfg.plots:
         from .bench_plots import write_plots
         result["plots"] = write_plots(result, out)
-        _write_json(out / "bench.json", result)
+        R.write_json(out / "bench.json", result)
     return table
 
 

@@ -4,7 +4,8 @@
   reference, every setting of both renderers, each renderer's Pareto front;
 * ``ratio.png``: povc / POV-Ray time per scene and resolution, wall and render;
 * ``resolution.png``: render and wall time against pixel count, per scene;
-* ``scaling.png``: time and peak memory against the number of objects.
+* ``scaling.png``: time, peak memory and the povc / POV-Ray ratio against the
+  number of objects.
 """
 from __future__ import annotations
 
@@ -170,35 +171,30 @@ def plot_resolution(rows, path: Path) -> bool:
     return True
 
 
+def _objects(r) -> int:
+    return r.get("objects") or r["size"] * (250 if r["group"] == "instances" else 1)
+
+
 def plot_scaling(rows, path: Path) -> bool:
+    """Per sweep: both renderers' times (wall, render, parse), their peak memory, and the
+    povc / POV-Ray ratio at each size."""
     plt = _plt()
     groups = [g for g in ("spheres", "instances") if any(r["group"] == g for r in rows)]
     if not groups:
         return False
-    fig, axes = plt.subplots(len(groups), 2, figsize=(11, 4 * len(groups)), squeeze=False)
+    fig, axes = plt.subplots(len(groups), 3, figsize=(16, 4 * len(groups)), squeeze=False)
     for row_axes, g in zip(axes, groups):
         mine = sorted((r for r in rows if r["group"] == g), key=lambda r: r["size"])
-        count = [r["size"] * (250 if g == "instances" else 1) for r in mine]
+        count = [_objects(r) for r in mine]
         ax = row_axes[0]
         for ren, style in (("povray", "--"), ("povc", "-")):
-            for key, marker in (("wall_s", "o"), ("render_s", "s")):
+            for key, marker, alpha, what in (("wall_s", "o", 1.0, "wall"),
+                                             ("render_s", "s", 0.7, "render"),
+                                             ("parse_s", "^", 0.5, "parse")):
                 xy = [(c, r[ren].get(key)) for c, r in zip(count, mine) if r[ren].get(key)]
                 if xy:
-                    ax.plot(*zip(*xy), style, marker=marker, color=COLORS[ren],
-                            alpha=1.0 if key == "wall_s" else 0.5,
-                            label=f"{LABELS[ren]} {'wall' if key == 'wall_s' else 'render'}")
-            # what is not rendering: POV-Ray reports its parse time; for povc the
-            # rest of the process (start-up, imports, parsing, writing the image)
-            if ren == "povray":
-                rest = [(c, r[ren].get("parse_s")) for c, r in zip(count, mine)
-                        if r[ren].get("parse_s")]
-                label = "POV-Ray parse"
-            else:
-                rest = [(c, r[ren]["wall_s"] - r[ren]["render_s"]) for c, r in zip(count, mine)
-                        if r[ren].get("wall_s") and r[ren].get("render_s") is not None]
-                label = "povc wall − render (start-up, parse)"
-            if rest:
-                ax.plot(*zip(*rest), ":", marker="^", color=COLORS[ren], alpha=0.6, label=label)
+                    ax.plot(*zip(*xy), style if key != "parse_s" else ":", marker=marker,
+                            color=COLORS[ren], alpha=alpha, label=f"{LABELS[ren]} {what}")
         what = ("N random spheres" if g == "spheres"
                 else "K uses of a 250-sphere union (spheres = 250 K)")
         ax.set_title(f"time: {what}", fontsize=9)
@@ -211,12 +207,28 @@ def plot_scaling(rows, path: Path) -> bool:
                 ax2.plot(*zip(*xy), style, marker="o", color=COLORS[ren], label=LABELS[ren])
         ax2.set_title(f"peak memory: {what}", fontsize=9)
         ax2.set_ylabel("MiB (largest process)")
+        ax3 = row_axes[2]
+        for key, marker, label in (("ratio_render", "s", "render / trace"),
+                                   ("ratio_wall", "o", "wall"),
+                                   ("ratio_parse", "^", "parse")):
+            xy = [(c, r.get(key)) for c, r in zip(count, mine) if r.get(key)]
+            if xy:
+                ax3.plot(*zip(*xy), "-", marker=marker, label=label)
+                for c, v in xy:
+                    if key == "ratio_render":
+                        ax3.annotate(f"{v:.1f}×", (c, v), fontsize=6, xytext=(3, 3),
+                                     textcoords="offset points")
+        ax3.axhline(1.0, color="k", lw=0.8)
+        ax3.set_title(f"povc / POV-Ray: {what}", fontsize=9)
+        ax3.set_ylabel("ratio (below 1: povc faster)")
         for a in row_axes:
             a.set_xscale("log")
             a.set_yscale("log")
             a.set_xlabel("spheres in the scene")
             a.grid(alpha=0.3, which="both")
-            a.legend(fontsize=7)
+            if a.get_legend_handles_labels()[0]:
+                a.legend(fontsize=7)
+        _plain_log_ticks(ax3.yaxis)
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)

@@ -4,8 +4,8 @@ import json
 
 import pytest
 
-from compare.bench import build_parser, main_bench, parse_povc_output, parse_povray_log, \
-    scene_identifiers_used
+from compare.bench import build_parser, main_bench, scene_identifiers_used
+from compare.bench_runner import parse_povc_output, parse_povray_log
 from compare.bench_plots import pareto_front
 
 TINY = """#version 3.7;
@@ -27,7 +27,8 @@ def bench(tmp_path_factory, povray):
     code = main_bench([str(scene), "--out", str(out), "--quick", "--resolutions", "40x30",
                        "--declare", "Max_Trace_Level=1,2", "--spheres", "10",
                        "--antialias", "+A0.3 +AM2 +R2",
-                       "--instances", "1", "--no-generated", "--no-cache"])
+                       "--instances", "1", "--no-generated", "--no-cache",
+                       "--flake-depths", "", "--while-iterations", "10", "--includes", ""])
     return code, out
 
 
@@ -49,13 +50,17 @@ def test_json_records_machine_runs_and_settings(bench):
     assert settings == {("tiny", "40x30"), ("tiny", "40x30 Max_Trace_Level=1"),
                         ("tiny", "40x30 Max_Trace_Level=2"), ("tiny", "40x30 +A0.3 +AM2 +R2"),
                         ("spheres_10", "160x120"),
-                        ("instances_1", "160x120")}
+                        ("instances_1", "160x120"), ("parse_while_10", "160x120")}
     # one POV-Ray and one povc process per setting, alternating
     assert [r["renderer"] for r in data["runs"]] == ["povray", "povc"] * len(settings)
     for run in data["runs"]:
         assert run["ok"], run
         assert run["wall_s"] > 0 and run["render_s"] is not None
         assert run["rays"] > 0 and run["peak_rss_kb"] > 0
+        # both renderers' parse times, threads and rays per second per core
+        assert run["parse_s"] is not None and run["threads"] >= 1
+        assert run["rays_per_core_s"] == pytest.approx(
+            run["rays"] / run["render_s"] / run["threads"])
     row = next(r for r in data["rows"] if r["setting"] == "40x30 Max_Trace_Level=1")
     assert row["declares"] == {"Max_Trace_Level": "1"}
     assert row["reference"]["declares"] == {"Max_Trace_Level": "2"}
@@ -68,21 +73,32 @@ def test_json_records_machine_runs_and_settings(bench):
     assert aa["switches"] == ["+A0.3", "+AM2", "+R2"]
     assert aa["errors"]["povc_vs_povray"]["pct_over_2_255"] <= 0.5      # method 2 in both
     size = next(r for r in data["rows"] if r["scene"] == "instances_1")
-    assert size["group"] == "instances" and size["size"] == 1
+    assert size["group"] == "instances" and size["size"] == 1 and size["objects"] == 250
+    loop = next(r for r in data["rows"] if r["group"] == "parsing")
+    assert loop["size"] == 10 and loop["errors"]["povc_vs_povray"]["pct_over_2_255"] <= 0.5
+    assert loop["povc"]["parse_s"] > 0 and loop["povray"]["parse_s"] is not None
+    if loop["povray"]["parse_s"] > 0:       # POV-Ray may print 0.000 s for 10 passes
+        assert loop["ratio_parse"] == pytest.approx(loop["povc"]["parse_s"]
+                                                    / loop["povray"]["parse_s"])
 
 
 def test_csv_and_markdown(bench):
     _, out = bench
     rows = list(csv.DictReader(open(out / "bench.csv")))
-    assert len(rows) == 6
+    assert len(rows) == 7
     assert {"scene", "setting", "povc_wall_s", "povray_wall_s", "ratio_wall", "povc_render_s",
             "povray_render_s", "ratio_render", "povc_peak_rss_kb", "povray_peak_rss_kb",
-            "povc_vs_povray_pct_over_2_255", "povc_vs_reference_flip_mean"} <= set(rows[0])
+            "povc_vs_povray_pct_over_2_255", "povc_vs_reference_flip_mean", "povc_parse_s",
+            "povray_parse_s", "ratio_parse", "povc_rays_per_core_s",
+            "povray_rays_per_core_s"} <= set(rows[0])
+    assert all(r["povc_parse_s"] and r["povc_rays_per_core_s"] for r in rows)
     runs = list(csv.DictReader(open(out / "bench_runs.csv")))
-    assert len(runs) == 12
+    assert len(runs) == 14
     md = (out / "bench.md").read_text()
     assert "| scene | povc wall s | POV-Ray wall s | ratio |" in md
     assert "| tiny |" in md and "Machine:" in md
+    assert "| povc parse s | POV-Ray parse s |" in md and "Rays per second per core" in md
+    assert "## Parsing (160x120)" in md and "| parse_while_10 |" in md
 
 
 def test_parsers():
