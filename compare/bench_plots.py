@@ -12,6 +12,8 @@ from __future__ import annotations
 import math
 from pathlib import Path
 
+from .bench_report import prepared_ratio
+
 COLORS = {"povray": "tab:blue", "povc": "tab:orange"}
 LABELS = {"povray": "POV-Ray", "povc": "povc"}
 
@@ -209,9 +211,11 @@ def plot_scaling(rows, path: Path) -> bool:
         ax2.set_ylabel("MiB (largest process)")
         ax3 = row_axes[2]
         for key, marker, label in (("ratio_render", "s", "render / trace"),
+                                   ("prepared", "D", "render / (trace + bounding)"),
                                    ("ratio_wall", "o", "wall"),
                                    ("ratio_parse", "^", "parse")):
-            xy = [(c, r.get(key)) for c, r in zip(count, mine) if r.get(key)]
+            value = prepared_ratio if key == "prepared" else (lambda r, k=key: r.get(k))
+            xy = [(c, value(r)) for c, r in zip(count, mine) if value(r)]
             if xy:
                 ax3.plot(*zip(*xy), "-", marker=marker, label=label)
                 for c, v in xy:

@@ -168,14 +168,27 @@ def rays_summary(rows) -> str | None:
             f"reach roughly {lo}–{hi} M on simple scenes.")
 
 
+def prepared_ratio(r):
+    """povc's render over POV-Ray's trace plus bounding (povc's render seconds include
+    building its hierarchy; POV-Ray times that apart, as Bounding Time)."""
+    pr = r["povray"]
+    if pr.get("render_s") is None or pr.get("bounding_s") is None:
+        return None
+    total = pr["render_s"] + pr["bounding_s"]
+    pc = r["povc"].get("render_s")
+    return pc / total if pc is not None and total > 0 else None
+
+
 def scaling_table(rows) -> list[str]:
-    lines = ["| scene | spheres | povc render s | POV-Ray trace s | ratio | povc parse s "
-             "| POV-Ray parse s | povc wall s | POV-Ray wall s | povc peak MiB "
-             "| POV-Ray peak MiB | % px > 2/255 |", "|---|" + "---:|" * 11]
+    lines = ["| scene | spheres | povc render s | POV-Ray trace s | ratio | POV-Ray bounding s "
+             "| ratio to trace + bounding | povc parse s | POV-Ray parse s | povc wall s "
+             "| POV-Ray wall s | povc peak MiB | POV-Ray peak MiB | % px > 2/255 |",
+             "|---|" + "---:|" * 13]
     for r in rows:
         pc, pr = r["povc"], r["povray"]
         lines.append(f"| {r['scene']} | {r['objects']} | {_n(pc.get('render_s'), 2)} | "
                      f"{_n(pr.get('render_s'), 3)} | {_x(r['ratio_render'])} | "
+                     f"{_n(pr.get('bounding_s'), 3)} | {_x(prepared_ratio(r))} | "
                      f"{_n(pc.get('parse_s'), 2)} | {_n(pr.get('parse_s'), 3)} | "
                      f"{_n(pc.get('wall_s'), 2)} | {_n(pr.get('wall_s'), 2)} | "
                      f"{_n(_mib(pc), 0)} | {_n(_mib(pr), 0)} | {_pct(r)} |")
@@ -200,7 +213,8 @@ def parsing_table(rows) -> list[str]:
 
 _TIMES = ("Wall: the whole process (start-up and parsing included).  Render: POV-Ray's own "
           "Trace Time, povc's own render seconds (preparing the model for tracing included).  "
-          "Parse: POV-Ray's Parse Time (its Bounding Time apart), povc's Parse Time "
+          "Parse: POV-Ray's Parse Time (its Bounding Time, building its hierarchy, apart: povc "
+          "builds its hierarchy inside its render seconds), povc's Parse Time "
           "(`povc render +GS`: reading and compiling the scene into its model).  Ratio: "
           "povc / POV-Ray.  Mrays/s/core: rays (shadow rays included, for both) per render "
           "second per thread used.  Last column: povc's pixels off by more than 2/255 from "

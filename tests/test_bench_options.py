@@ -107,7 +107,7 @@ def test_tables_and_rays_line():
     fast = {"wall_s": 1.0, "render_s": 0.5, "parse_s": 0.25, "rays_per_core_s": 2e6,
             "peak_rss_kb": 2048}
     slow = {"wall_s": 2.0, "render_s": 1.0, "parse_s": 1.0, "rays_per_core_s": 4e6,
-            "peak_rss_kb": 1024}
+            "peak_rss_kb": 1024, "bounding_s": 0.25}
     rows = [_row("a", "scenes", fast, slow), _row("b", "scenes", fast, slow),
             _row("spheres_10", "spheres", fast, slow, size=10, objects=10),
             _row("instances_2", "instances", fast, slow, size=2, objects=500),
@@ -115,7 +115,8 @@ def test_tables_and_rays_line():
     head, md = markdown(_result(rows), (160, 120))
     assert "| a | 1.00 | 2.00 | 0.5× | 0.50 | 1.000 | 0.5× | 0.250 | 1.000 | 0.2× | 2.00 | 4.00 | 0.00 |" in head
     assert "**povc 2.00 M**, POV-Ray 4.00 M" in head
-    assert "| instances_2 | 500 | 0.50 | 1.000 | 0.5× | 0.25 | 1.000 | 1.00 | 2.00 | 2 | 1 | 0.00 |" in md
+    assert ("| instances_2 | 500 | 0.50 | 1.000 | 0.5× | 0.250 | 0.4× | 0.25 | 1.000 | 1.00 | "
+            "2.00 | 2 | 1 | 0.00 |") in md
     assert "| parse_while_5 | 0.25 | 1.000 | 0.2× |" in md
     assert rays_summary([]) is None
 
