@@ -229,10 +229,17 @@ def markdown(result: dict, preferred_resolution) -> tuple[str, str]:
     res = headline_resolution(rows, preferred_resolution)
     head = [r for r in rows if r["group"] == "scenes" and r["varied"] == "resolution"
             and (r["width"], r["height"]) == res]
-    headline = "\n".join(table(head)) if head else "(no scenes)"
-    rays = rays_summary(head)
-    if rays:
-        headline += "\n\n" + rays
+    scal = [r for r in rows if r["group"] in ("spheres", "instances")]
+    parsing = [r for r in rows if r["group"] == "parsing"]
+    if head:
+        headline = "\n".join(table(head))
+        rays = rays_summary(head)
+        if rays:
+            headline += "\n\n" + rays
+    else:           # --scaling, --parsing: their tables are the headline
+        headline = "\n\n".join("\n".join(t) for t in (
+            scaling_table(scal) if scal else None, parsing_table(parsing) if parsing else None)
+            if t) or "(no scenes)"
     machine = (f"{m.get('cpu')}, {m.get('cores')} cores ({m.get('usable_cores')} usable), "
                f"{m.get('ram_gib')} GiB RAM; {m.get('platform')}; Python {m.get('python')}, "
                f"numpy {m.get('numpy')}; POV-Ray {m.get('povray_version')}; 1-minute load "
@@ -250,11 +257,9 @@ def markdown(result: dict, preferred_resolution) -> tuple[str, str]:
         for r in others:
             parts.append(_line(r).replace(f"| {r['scene']}", f"| {r['scene']} | {r['setting']}", 1))
         parts.append("")
-    scal = [r for r in rows if r["group"] in ("spheres", "instances")]
     if scal:
         parts += ["## Scene size (%s)" % cfg["scaling_resolution"], ""] + scaling_table(scal)
         parts.append("")
-    parsing = [r for r in rows if r["group"] == "parsing"]
     if parsing:
         parts += [f"## Parsing ({parsing[0]['setting']})", ""] + parsing_table(parsing)
         parts.append("")

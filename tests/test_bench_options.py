@@ -119,6 +119,8 @@ def test_tables_and_rays_line():
             "2.00 | 2 | 1 | 0.00 |") in md
     assert "| parse_while_5 | 0.25 | 1.000 | 0.2× |" in md
     assert rays_summary([]) is None
+    head, _ = markdown(_result(rows[2:]), (160, 120))      # --scaling, --parsing: no scenes
+    assert "| spheres_10 | 10 |" in head and "| parse_while_5 |" in head
 
 
 def test_scaling_plot_has_the_ratio_panel(tmp_path):
