@@ -253,7 +253,7 @@ def markdown(result: dict, preferred_resolution) -> tuple[str, str]:
     others = [r for r in rows if r["group"] == "scenes" and r not in head]
     if others:
         parts += ["## Every setting", "", TABLE_HEADER.replace("| scene |", "| scene | setting |"),
-                  _TABLE_RULE + "---|"]
+                  "|---" + _TABLE_RULE]
         for r in others:
             parts.append(_line(r).replace(f"| {r['scene']}", f"| {r['scene']} | {r['setting']}", 1))
         parts.append("")
