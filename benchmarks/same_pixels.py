@@ -66,6 +66,7 @@ from trees import describe_tree, tree_env
 
 HERE_TREE = Path(__file__).resolve().parent.parent
 SETTINGS = {
+    "80x60": ["+W80", "+H60", "-A"],
     "160x120": ["+W160", "+H120", "-A"],
     "320x240_a0.3": ["+W320", "+H240", "+A0.3"],
 }
@@ -358,7 +359,7 @@ def main(argv=None) -> int:
                    help="largest allowed difference in 1/255 of the 8-bit output (default 0)")
     p.add_argument("--float-threshold", type=float, default=None,
                    help="largest allowed difference in linear float (default: not checked)")
-    p.add_argument("--settings", default=",".join(SETTINGS),
+    p.add_argument("--settings", default="160x120,320x240_a0.3",
                    help=f"comma-separated, of {', '.join(SETTINGS)} (default both)")
     p.add_argument("--only", nargs="+", metavar="SCENE",
                    help="only these scenes (names as printed: 01_sphere, stress/thin_torus)")

@@ -46,6 +46,9 @@ class UnsupportedFunction:
 # Punctuation worth naming when the parser wants it, most telling first.
 _PUNCTUATION = ["LBRACE", "RBRACE", "RPAR", "MORETHAN", "COMMA", "COLON", "LPAR"]
 
+# Terminals a message never names: made by povc itself, never written (sdl/statement_reader.py).
+_UNNAMED = {"BUILT_OBJECT"}
+
 # Where the parser wants an expression, it expects these (among others).
 _EXPRESSION_STARTS = {"NUMBER", "FLOAT_ID", "VECTOR_ID", "LESSTHAN", "LPAR"}
 
@@ -104,7 +107,8 @@ def describe_expected(expected, terminal_text) -> str:
         return " or ".join(f"'{terminal_text.get(n, n)}'" for n in punct[:2])
     if names & _EXPRESSION_STARTS:
         return "an expression"
-    words = sorted(f"'{terminal_text.get(n, n)}'" for n in names if not n.startswith("__"))
+    words = sorted(f"'{terminal_text.get(n, n)}'" for n in names
+                   if not n.startswith("__") and n not in _UNNAMED)
     if len(words) > 6:
         words = words[:6] + ["..."]
     return "one of " + ", ".join(words) if len(words) > 1 else (words[0] if words else "something else")

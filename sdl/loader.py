@@ -32,10 +32,10 @@ from .compiler.light_groups import check_scene as check_light_groups
 from .directives import TokenStream
 from .errors import SceneError
 from .file_access import AccessDenied, FileAccess
-from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
+from .statement_reader import StatementReader
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -65,6 +65,7 @@ class _Builder:
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.limits = self.compiler.limits = limits
         self.stream = make_stream(self.evaluate)
+        self.statements = StatementReader(self.stream, self._build_member)
         self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
         self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
@@ -145,26 +146,11 @@ class _Builder:
         return self.scene
 
     def _statement_tokens(self):
-        first = self.stream.next()
-        if first is not None:
-            self.stream.check_clock(first)
-        if first is None:
-            return None
-        tokens = [first]
-        if first.type not in statement_starts():
-            return tokens                      # not a statement keyword: the parser reports it
-        depth, opened = 0, False
-        while not (opened and depth == 0):
-            tok = self.stream.next()
-            if tok is None:
-                break
-            tokens.append(tok)
-            if tok.type == "LBRACE":
-                depth, opened = depth + 1, True
-                self.stream.check_nesting(tok, depth)
-            elif tok.type == "RBRACE":
-                depth -= 1
-        return tokens
+        return self.statements.statement()
+
+    def _build_member(self, tokens):
+        """A CSG member's model value, parsed and compiled as soon as it is read."""
+        return self.compiler.transform(parse_tokens(tokens, "statement"))
 
     def _add(self, result):
         if result is None:

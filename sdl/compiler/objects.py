@@ -351,6 +351,10 @@ class ObjectRules:
         self.placed_light_groups(target, token)
         return Instance(target, origin=self.origin(token))
 
+    def built_object(self, c):
+        """A CSG member built as it was read (sdl/statement_reader.py): its value as it is."""
+        return c[0].data
+
     def object_stmt(self, c):
         target = c[1]
         if isinstance(target, Token):
