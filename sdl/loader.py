@@ -111,6 +111,9 @@ class _Builder:
     def evaluate(self, tokens, start):
         if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):
             return tokens[0].data          # a lone number or identifier: no parse needed
+        if (len(tokens) == 3 and start == "expression" and tokens[0].type == "LPAR"
+                and tokens[2].type == "RPAR" and tokens[1].type in _NUMERIC):
+            return tokens[1].data          # one in parentheses (rand(R), a #while's (N)): the same
         value = self.compiler.transform(parse_tokens(tokens, start))
         if start in ("arguments", "value_list"):     # macro arguments, array initialisers
             return [self.compiler.resolve(v) for v in value]

@@ -80,12 +80,17 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
         self.string_charset = Charset()          # shared with the directive stream by sdl.loader
         self.default_texture = Texture()
         self._tree = None
+        self._rules = {}                         # rule name -> (bound method, whether it is lazy)
 
     def transform(self, tree):
         if not isinstance(tree, Tree):
             return tree
-        method = getattr(self, tree.data)
-        if getattr(method, "lazy", False):
+        rule = self._rules.get(tree.data)
+        if rule is None:            # a rule's method, looked up once (a parse reduces millions of rules)
+            method = getattr(self, tree.data)
+            rule = self._rules[tree.data] = (method, getattr(method, "lazy", False))
+        method, lazy = rule
+        if lazy:
             self._tree = tree
             return self._call(method, tree, tree.children)
         try:
