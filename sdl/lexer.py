@@ -308,6 +308,11 @@ def _rebuild(shape, tokens):
                        for c in children])
 
 
+def cached_shape(key):
+    """The parse shape cached for ``(start, token types)`` (see ``parse_tokens``), or None."""
+    return _shapes.get(key)
+
+
 def parse_tokens(tokens: list, start: str):
     """Parse a token list from rule ``start`` into a Lark tree; errors become SceneError."""
     key = (start, tuple(t.type for t in tokens))

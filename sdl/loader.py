@@ -31,6 +31,7 @@ from .compiler.photons import check_scene as check_photons
 from .compiler.light_groups import check_scene as check_light_groups
 from .directives import TokenStream
 from .errors import SceneError
+from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
@@ -64,6 +65,7 @@ class _Builder:
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.limits = self.compiler.limits = limits
+        self.expressions = ExpressionPrograms(self.compiler)
         self.stream = make_stream(self.evaluate)
         self.statements = StatementReader(self.stream, self._build_member)
         self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
@@ -114,7 +116,7 @@ class _Builder:
         if (len(tokens) == 3 and start == "expression" and tokens[0].type == "LPAR"
                 and tokens[2].type == "RPAR" and tokens[1].type in _NUMERIC):
             return tokens[1].data          # one in parentheses (rand(R), a #while's (N)): the same
-        value = self.compiler.transform(parse_tokens(tokens, start))
+        value = self.expressions.run(tokens, start)
         if start in ("arguments", "value_list"):     # macro arguments, array initialisers
             return [self.compiler.resolve(v) for v in value]
         return self.compiler.resolve(value) if start == "value" else value

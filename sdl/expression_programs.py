@@ -1,0 +1,91 @@
+"""Directive expressions run straight from their cached parse shape, without a parse tree.
+
+A loop or macro evaluates the same expressions (``I < 9``, ``R * Ratio``, a
+macro call's arguments) again and again with other values.  Their token-type
+sequence repeats, so ``sdl.lexer`` already keeps the shape of their parse; here
+that shape is turned once into nested Python closures that call the
+compiler's own rule methods on the new tokens, so that each later evaluation
+builds no tree and walks no transformer.
+
+Only shapes made entirely of pure expression rules (arithmetic, comparisons,
+vectors, built-in calls, identifiers) become programs: they change nothing
+but their result, so when one raises, the expression is simply evaluated
+again the ordinary way, which reports the error at its token exactly as before.
+"""
+from __future__ import annotations
+
+from .lexer import cached_shape, parse_tokens
+
+# Rules whose compiler methods read only their children (no state, no tree, no side effect)
+# on success: the ones loops and macros evaluate most.
+PURE_RULES = frozenset({
+    "number", "ident", "constant", "add", "sub", "mul", "div", "neg", "not_op",
+    "lt", "le", "gt", "ge", "eq", "ne", "and_op", "or_op",
+    "vector", "dot", "dot_name", "call", "func_name", "call_args", "arguments",
+})
+
+_TOKEN_VALUE_RULES = frozenset({"number", "ident"})     # their method returns the token's value
+
+
+def _token_at(i):
+    return lambda tokens: tokens[i]
+
+
+def _nothing(tokens):
+    return None
+
+
+def _compile(shape, method_of):
+    """A closure computing ``shape``'s value from a token list, or None where a rule is not pure."""
+    rule, children = shape
+    if rule not in PURE_RULES:
+        return None
+    if rule in _TOKEN_VALUE_RULES and len(children) == 1 and type(children[0]) is int:
+        i = children[0]
+        return lambda tokens: tokens[i].data
+    parts = []
+    for child in children:
+        if child is None:
+            parts.append(_nothing)
+        elif type(child) is int:
+            parts.append(_token_at(child))
+        else:
+            part = _compile(child, method_of)
+            if part is None:
+                return None
+            parts.append(part)
+    method = method_of(rule)
+    if len(parts) == 1:
+        (a,) = parts
+        return lambda tokens: method([a(tokens)])
+    if len(parts) == 2:
+        a, b = parts
+        return lambda tokens: method([a(tokens), b(tokens)])
+    return lambda tokens: method([part(tokens) for part in parts])
+
+
+class ExpressionPrograms:
+    """The programs of one compiler, by start symbol and token-type sequence."""
+
+    def __init__(self, compiler):
+        self.compiler = compiler
+        self._programs: dict = {}
+
+    def run(self, tokens, start):
+        """The value of ``tokens`` parsed from ``start`` and transformed, as the compiler gives it."""
+        key = (start, tuple(t.type for t in tokens))
+        program = self._programs.get(key, False)
+        if program is False:                 # first time: parse (which caches the shape), then compile
+            tree = parse_tokens(tokens, start)
+            shape = cached_shape(key)
+            self._programs[key] = None if shape is None else _compile(shape, self._method)
+            return self.compiler.transform(tree)
+        if program is not None:
+            try:
+                return program(tokens)
+            except Exception:               # evaluated again below, for the error at its token
+                pass
+        return self.compiler.transform(parse_tokens(tokens, start))
+
+    def _method(self, rule):
+        return getattr(self.compiler, rule)

@@ -1,0 +1,56 @@
+"""Directive expressions run from their cached parse shape (sdl/expression_programs.py)."""
+import math
+
+import pytest
+
+from sdl import SceneError, parse_text
+from sdl import expression_programs
+from sdl.loader import parse_declarations
+from sdl.values import Vector
+
+LOOP = """
+#declare I = 0;
+#declare A = <0, 0, 0>;
+#declare S = 0;
+#while (I < 50)
+  #declare A = A + <1, 2, 3> * I - x;
+  #declare S = S + sin(radians(I * 10)) * (I > 20) + vlength(<I, 0, 0>);
+  #declare I = I + 1;
+#end
+"""
+
+
+def test_a_loop_evaluates_each_expression_shape_by_program(monkeypatch):
+    parses = []
+    original = expression_programs.parse_tokens
+    monkeypatch.setattr(expression_programs, "parse_tokens",
+                        lambda tokens, start: parses.append(start) or original(tokens, start))
+    names = parse_declarations(LOOP, "t.pov")
+    total = sum(i for i in range(50))
+    assert names["A"] == Vector((total - 50, 2 * total, 3 * total))
+    expected = sum(math.sin(math.radians(i * 10)) * (i > 20) + i for i in range(50))
+    assert names["S"] == pytest.approx(expected, abs=1e-9)
+    # each distinct expression is parsed once, then run as a program: not once per pass
+    assert len(parses) < 12
+
+
+def test_an_error_in_a_program_is_reported_at_its_token():
+    text = "#declare I = 0;\n#while (I < 4)\n  #declare X = 1 / (2 - I);\n  #declare I = I + 1;\n#end"
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert str(e.value) == "t.pov:3:16: division by zero"
+
+
+def test_only_pure_rules_become_programs():
+    method = lambda rule: (lambda children: children)
+    assert expression_programs._compile(("add", [("number", [0]), ("number", [2])]), method) is not None
+    # ternary is lazy (one branch evaluated), a pigment is no expression: both left to the compiler
+    assert expression_programs._compile(("ternary", [("number", [1]), ("number", [3]), ("number", [5])]),
+                                        method) is None
+    assert expression_programs._compile(("add", [("number", [0]), ("pigment", [2])]), method) is None
+
+
+def test_a_ternary_in_a_loop_still_evaluates_one_branch():
+    text = "#declare N = 3;\n#declare T = 0;\n#while (N >= 0)\n  #declare T = T + (N = 0 ? 0 : 1 / N);\n" \
+           "  #declare N = N - 1;\n#end"
+    assert parse_declarations(text, "t.pov")["T"] == pytest.approx(1 / 3 + 1 / 2 + 1)
