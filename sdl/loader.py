@@ -68,6 +68,7 @@ class _Builder:
         self.expressions = ExpressionPrograms(self.compiler)
         self.stream = make_stream(self.evaluate)
         self.statements = StatementReader(self.stream, self._build_member)
+        self.stream.object_reader = self.statements       # a #declare'd CSG's members built alike
         self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
         self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file

@@ -13,17 +13,21 @@ object (or light).  The grammar takes that token as a CSG member
 an object is built as its text is read.
 
 The token has the member's first token's place and text, so that an error the
-CSG reports about a member is at the member's keyword, as before.
+CSG reports about a member is at the member's keyword, as before.  A member
+that fails to build is left as its tokens, so that the whole statement's parse
+reports the error as it always did.  A ``#declare``'s CSG value is read here
+too (``sdl.directives.collect``).
 """
 from __future__ import annotations
 
+from .errors import SceneError
 from .keywords import object_keywords, statement_starts
 from .lexer import PovToken
 
 BUILT_OBJECT = "BUILT_OBJECT"
 
 # The bodies whose direct members are built one at a time (grammar: csg).
-_CSG_KEYWORDS = frozenset({"UNION", "INTERSECTION", "DIFFERENCE", "MERGE"})
+CSG_KEYWORDS = frozenset({"UNION", "INTERSECTION", "DIFFERENCE", "MERGE"})
 
 
 def built_token(first: PovToken, value) -> PovToken:
@@ -70,7 +74,7 @@ class StatementReader:
         out = [first]
         csg_level = None               # the brace depth of a CSG body opened right after first
         level, opened = 0, False
-        pending_csg = first.type in _CSG_KEYWORDS
+        pending_csg = first.type in CSG_KEYWORDS
         while not (opened and level == 0):
             tok = stream.next()
             if tok is None:
@@ -94,10 +98,27 @@ class StatementReader:
                 continue
             if level == csg_level and kind in objects:
                 member = self.block(tok, depth + level)
-                out.append(built_token(tok, self.build(member)))
+                built = self._built(member)
+                if built is None:
+                    out.extend(member)
+                else:
+                    out.append(built)
                 continue
-            if kind in _CSG_KEYWORDS and opened:
+            if kind in CSG_KEYWORDS and opened:
                 out.extend(self.block(tok, depth + level))   # a nested CSG, its members built
                 continue
             out.append(tok)
         return out
+
+    def _built(self, member):
+        """The BUILT_OBJECT token of a member, or None to leave its tokens to the whole statement's
+        parse: where building it fails (the statement's parse then reports the error in its order,
+        as it did before members were built alone) or it holds a keyword povc does not support (a
+        declaration holding one fails only where it is used)."""
+        if any(t.type == "UNSUPPORTED" for t in member):
+            return None
+        try:
+            value = self.build(member)
+        except SceneError:
+            return None
+        return built_token(member[0], value)

@@ -120,3 +120,30 @@ def test_only_direct_members_of_csg_bodies_are_built():
     assert [t.data for t in tokens if t.type == BUILT_OBJECT] == [1, 2]
     assert tokens[4].column == 5              # a built member has its keyword's place
     assert [t.type for t in reader.statement()] == ["SPHERE"]
+
+
+def test_a_declared_loop_union_is_built_member_by_member(monkeypatch):
+    lengths = _longest_parse(monkeypatch)
+    text = LOOP_UNION.replace("union {", "#declare U = union {", 1) + "object { U translate x }\n"
+    scene = parse_text(text, "t.pov")
+    (placed,) = scene.objects
+    (union,) = placed.children()             # an Instance of the declared union
+    assert isinstance(union, Union) and len(union.children()) == 200
+    assert max(lengths) < 260
+
+
+@pytest.mark.parametrize("text, message", [
+    # a keyword povc lacks inside a declared union's member: an error only where the union is used
+    ("#declare U = union { sphere { 0, 1 cutaway_textures } sphere { 0, 1 } }\nsphere { 0, 1 }", None),
+    ("#declare U = union { sphere { 0, 1 cutaway_textures } sphere { 0, 1 } }\nobject { U }",
+     "t.pov:2:10: 'cutaway_textures' is a POV-Ray keyword povc does not support yet (in 'U', declared at t.pov:1:36)"),
+    ("#declare U = union { sphere { 0, 1 } sphere { 0, 1 open } }\nobject { U }",
+     "t.pov:1:52: 'open' applies only to cylinder and cone"),
+])
+def test_declared_unions_fail_as_before(text, message):
+    if message is None:
+        assert len(parse_text(text, "t.pov").objects) == 1
+        return
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert str(e.value) == message

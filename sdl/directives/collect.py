@@ -8,6 +8,7 @@ from __future__ import annotations
 
 from ..errors import SceneError
 from ..keywords import block_starts
+from ..statement_reader import CSG_KEYWORDS
 
 
 # Tokens that can end an expression: a directive after one of these ends a
@@ -37,6 +38,9 @@ def _ends_operand(out) -> bool:
 
 class Collector:
     """Reads groups of evaluated tokens (through ``next``): brackets, values, strings."""
+
+    # reads a CSG value with its members built as they close (sdl.statement_reader); set by the loader
+    object_reader = None
 
     def _collect_balanced(self, opener, open_type, close_type) -> list:
         """Tokens from ``opener`` through its matching closer, read through the stream."""
@@ -86,6 +90,14 @@ class Collector:
             tok = self.next()
             if tok is None:
                 break
+            if not out and self.object_reader is not None and tok.type in CSG_KEYWORDS:
+                nxt = self._peek()
+                if nxt is not None and nxt.type == "LBRACE" and not self.pushback:
+                    out = self.object_reader.block(tok, 0)       # its members built as they close
+                    nxt = self._peek()
+                    if nxt is not None and nxt.type == "SEMICOLON" and not self.pushback:
+                        self._raw()
+                    return out
             if depth == 0 and tok.type == "SEMICOLON":
                 if not out:
                     raise SceneError.at(tok, "expected a value before ';'")
