@@ -55,12 +55,20 @@ _VALUE_TYPES = [
 ]
 
 
+# The token type found for each concrete class (the first match in _VALUE_TYPES never changes).
+_TYPE_OF_CLASS: dict = {}
+
+
 def value_token_type(value) -> str:
     """The token type the parser knows a value by (FLOAT_ID, OBJECT_ID, ...)."""
     if isinstance(value, float):
         return "FLOAT_ID"
+    name = _TYPE_OF_CLASS.get(type(value))
+    if name is not None:
+        return name
     for cls, name in _VALUE_TYPES:
         if isinstance(value, cls):
+            _TYPE_OF_CLASS[type(value)] = name
             return name
     raise TypeError(f"no token type for {type(value).__name__}")
 
