@@ -31,11 +31,12 @@ from .compiler.photons import check_scene as check_photons
 from .compiler.light_groups import check_scene as check_light_groups
 from .directives import TokenStream
 from .errors import SceneError
+from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
-from .keywords import statement_starts
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
+from .statement_reader import StatementReader
 from .paths import POVRAY_INCLUDE_DIRS
 
 # Lone tokens whose value is their data, by start symbol.
@@ -64,7 +65,10 @@ class _Builder:
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
         self.limits = self.compiler.limits = limits
+        self.expressions = ExpressionPrograms(self.compiler)
         self.stream = make_stream(self.evaluate)
+        self.statements = StatementReader(self.stream, self._build_member)
+        self.stream.object_reader = self.statements       # a #declare'd CSG's members built alike
         self.compiler.string_charset = self.stream.string_charset     # one charset: literals read, fonts chosen
         self.stream.set_limits(limits)
         self.compiler.find_file = self.find_file
@@ -110,7 +114,10 @@ class _Builder:
     def evaluate(self, tokens, start):
         if len(tokens) == 1 and tokens[0].type in _SIMPLE.get(start, ()):
             return tokens[0].data          # a lone number or identifier: no parse needed
-        value = self.compiler.transform(parse_tokens(tokens, start))
+        if (len(tokens) == 3 and start == "expression" and tokens[0].type == "LPAR"
+                and tokens[2].type == "RPAR" and tokens[1].type in _NUMERIC):
+            return tokens[1].data          # one in parentheses (rand(R), a #while's (N)): the same
+        value = self.expressions.run(tokens, start)
         if start in ("arguments", "value_list"):     # macro arguments, array initialisers
             return [self.compiler.resolve(v) for v in value]
         return self.compiler.resolve(value) if start == "value" else value
@@ -145,26 +152,11 @@ class _Builder:
         return self.scene
 
     def _statement_tokens(self):
-        first = self.stream.next()
-        if first is not None:
-            self.stream.check_clock(first)
-        if first is None:
-            return None
-        tokens = [first]
-        if first.type not in statement_starts():
-            return tokens                      # not a statement keyword: the parser reports it
-        depth, opened = 0, False
-        while not (opened and depth == 0):
-            tok = self.stream.next()
-            if tok is None:
-                break
-            tokens.append(tok)
-            if tok.type == "LBRACE":
-                depth, opened = depth + 1, True
-                self.stream.check_nesting(tok, depth)
-            elif tok.type == "RBRACE":
-                depth -= 1
-        return tokens
+        return self.statements.statement()
+
+    def _build_member(self, tokens):
+        """A CSG member's model value, parsed and compiled as soon as it is read."""
+        return self.compiler.transform(parse_tokens(tokens, "statement"))
 
     def _add(self, result):
         if result is None:
