@@ -108,14 +108,15 @@ def test_thousands_of_overlapping_objects_keep_the_hierarchy_within_the_walk_sta
     """4096 overlapping spheres (a declared union doubled 12 times): the surface area heuristic
     peeled them into a hierarchy deeper than the kernels' walk stack (memory corruption, an abort);
     median splits keep it shallow, and the picture is drawn."""
-    from tracer.flat import WALK_STACK, hierarchy_depth
+    from tracer.compiled.layout import HIERARCHY_DEPTH
+    from tracer.flat import hierarchy_depth
     from tracer.prepared_scene import PreparedScene
     path = _scene(tmp_path, "doubled", "#declare A = sphere { 0, 0.1 }\n"
                                        "#for (I, 1, 12) #declare A = union { object { A } object { A translate 0.001*x } } #end\n"
                                        "object { A pigment { rgb 1 } }")
     ps = PreparedScene(load_scene(path, width=16, height=12))
     flat = ps.flat
-    assert hierarchy_depth(flat.node_left, flat.node_right, len(flat.node_left)) < WALK_STACK - 8
+    assert hierarchy_depth(flat.node_left, flat.node_right, len(flat.node_left)) < HIERARCHY_DEPTH
     code = main(["render", str(path), "+W16", "+H12", "-o", str(tmp_path / "doubled.png")])
     assert code == 0, capsys.readouterr().err
     assert read_image(tmp_path / "doubled.png").max() > 0.5

@@ -38,8 +38,12 @@ def _top_level_split(signature: str) -> list[str]:
 def test_kinds_come_from_the_registry_and_do_not_collide():
     kinds = [cls.row_kind for cls in shapes.PRIMITIVES]
     assert kinds == list(range(len(shapes.PRIMITIVES)))
-    assert [layout.CSG, layout.ROUND_SPHERE, layout.ISOSURFACE, layout.HEIGHT_FIELD] == \
-        list(range(len(kinds), len(kinds) + 4))
+    assert [layout.CSG, layout.ROUND_SPHERE, layout.INSTANCE, layout.ISOSURFACE, layout.HEIGHT_FIELD] == \
+        list(range(len(kinds), len(kinds) + 5))
+    # the closest-hit loop sends kinds from ISOSURFACE on to their searches: an INSTANCE row is walked
+    assert layout.INSTANCE < layout.ISOSURFACE < layout.HEIGHT_FIELD
+    # a bottom table's row's class sits above the visibility bits of ``casts``
+    assert (layout.CASTS_SHADOW | layout.NO_IMAGE | layout.NO_REFLECTION) < 1 << layout.SHADE_SHIFT
     # a subclass without kernels of its own shares its parent's kind (a cylinder is a cone)
     assert shapes.Cylinder.row_kind == shapes.Cone.row_kind and shapes.Cylinder.kernels is shapes.Cone.kernels
 

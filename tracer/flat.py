@@ -21,10 +21,11 @@ import numpy as np
 from . import noise
 from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
-                              INTERSECTION, INVERT, ISO, ISO_FIELDS, ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS,
-                              MAX_DEPTH, NEAREST, NEAREST_CASTER, PARAMETERS, ROUND_SPHERE, UNION, WALK_STACK, Geometry,
-                              table_row)
+                              HIERARCHY_DEPTH, INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
+                              ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, NEAREST, NEAREST_CASTER,
+                              PARAMETERS, ROUND_SPHERE, SHADE_SHIFT, UNION, Geometry, table_row)
 from .csg import Difference, EmptySolid, Intersection, Merge, Union
+from .flat_instances import Instancing, joined_hierarchies, shading_rows
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
@@ -88,12 +89,14 @@ def _is_flat_shape(node) -> bool:
 
 
 class _Row:
-    __slots__ = ("shape", "world", "texture", "frame", "casts", "program", "in_tree")
+    __slots__ = ("shape", "world", "texture", "frame", "casts", "program", "in_tree", "table", "level")
 
-    def __init__(self, shape, world, texture, frame, casts, program=None, in_tree=True):
+    def __init__(self, shape, world, texture, frame, casts, program=None, in_tree=True, table=None):
         self.shape, self.world, self.texture, self.frame, self.casts = shape, world, texture, frame, casts
         self.program = program      # a CSG row's operations [(op, arg, tolerance)]
         self.in_tree = in_tree      # False for a CSG program's leaves
+        self.table = table          # an INSTANCE row's bottom table (tracer/flat_instances.py)
+        self.level = None           # a bottom table's row: that table (None: the top level's)
 
 
 def _program(node, parent, texture, frame, casts, rows, program, budget):
@@ -200,9 +203,10 @@ class _BoundedMember:
         return self.member.local_bounds()
 
 
-def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
+def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None) -> bool:
     """Rows for ``node`` placed by ``parent``; False when part of it is not flat.  ``casts``: the
-    visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``)."""
+    visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``);
+    ``instancing``: where objects placed many times become one INSTANCE row each (None: flattened)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     casts |= hidden_bits(node)
     if node.no_shadow:                      # a union's member (or a placement) made no_shadow casts none
@@ -224,18 +228,39 @@ def _collect(node, parent, texture, frame, casts, rows, budget) -> bool:
     if node.inverse:
         return False
     if type(node) is Union or type(node) is EmptySolid:
-        return all(_collect(c, world, texture, frame, casts, rows, budget) for c in node.items)
+        return all(_collect(c, world, texture, frame, casts, rows, budget, instancing) for c in node.items)
     if type(node) is Instance:
-        return _collect(node.target, world, texture, frame, casts, rows, budget)
+        table = None if instancing is None else instancing.table(node, budget)
+        if table is not None:
+            if len(rows) >= budget:
+                return False
+            rows.append(_Row(node, world, texture, frame, casts, table=table))
+            return True
+        return _collect(node.target, world, texture, frame, casts, rows, budget, instancing)
     return False
 
 
-def split_flat(objects):
-    """(rows of flat primitives, the objects that stay numpy nodes)."""
+def _bottom_kind(row) -> bool:
+    """Whether a row may lie in a bottom table: bounded, and answered whole by the closest-hit walk
+    (an isosurface's or height field's normal is found after it, from the row the hit reports)."""
+    if not row.program and _parameters(row.shape)[0] in (ISOSURFACE, HEIGHT_FIELD):
+        return False
+    if not row.in_tree:
+        return True
+    box = None if row.shape.inverse else row.shape.local_bounds()
+    return box is not None and bool(np.isfinite(np.asarray(box, dtype=np.float64)).all())
+
+
+def split_flat(objects, instancing=False, keep_leaves=False):
+    """(rows of flat primitives, the objects that stay numpy nodes).  With ``instancing``, objects
+    placed many times become bottom tables (``tracer/flat_instances.py``); ``keep_leaves``: their
+    hits keep the leaf of the row hit (uv mapping and vertex textures look shapes up by it)."""
     rows, rest = [], []
+    tables = Instancing(objects, _collect, _bottom_kind, keep_leaves) if instancing else None
     for obj in objects:
         mine = []
-        if _collect(obj, IDENTITY, -1, IDENTITY, 0 if obj.no_shadow else CASTS_SHADOW, mine, MAX_ROWS - len(rows)):
+        if _collect(obj, IDENTITY, -1, IDENTITY, 0 if obj.no_shadow else CASTS_SHADOW, mine, MAX_ROWS - len(rows),
+                    tables):
             # programs name their leaves by row: shift them to where the rows land
             for row in mine:
                 if row.program:
@@ -276,6 +301,25 @@ def _with_overflow_rows(par, rows, kinds):
     return np.ascontiguousarray(np.vstack(blocks)) if len(blocks) > 1 else par
 
 
+def _with_bottom_tables(rows):
+    """(the top level's rows, then each bottom table's, its programs' leaves and its rows' classes
+    (``casts`` above ``layout.SHADE_SHIFT``) moved to where they land; the tables in order)."""
+    out, tables, seen = list(rows), [], set()
+    for r in rows:
+        table = r.table
+        if table is None or id(table) in seen:
+            continue
+        seen.add(id(table))
+        tables.append(table)
+        table.start = start = len(out)
+        for b, cls in zip(table.rows, table.row_class):
+            program = b.program and [(op, arg + start if op == LEAF else arg, tol) for op, arg, tol in b.program]
+            row = _Row(b.shape, b.world, b.texture, b.frame, b.casts | (cls << SHADE_SHIFT), program, b.in_tree)
+            row.level = table
+            out.append(row)
+    return out, tables
+
+
 def hierarchy_depth(left, right, count) -> int:
     """The levels of the hierarchy of nodes 0..count-1 (node 0 the root, -1 no child)."""
     if count == 0:
@@ -293,10 +337,11 @@ class FlatPrimitives:
 
     def __init__(self, rows, kernels):
         self.kernels = kernels
+        rows, tables = _with_bottom_tables(rows)
         n = len(rows)
         self.count = n
-        kinds, params = zip(*[(CSG, []) if r.program else _parameters(r.shape) for r in rows]) \
-            if rows else ((), ())
+        kinds, params = zip(*[(CSG, []) if r.program else (INSTANCE, []) if r.table is not None
+                              else _parameters(r.shape) for r in rows]) if rows else ((), ())
         self.kind = np.array(kinds, dtype=np.int64)
         self.par = np.zeros((n, PARAMETERS))
         for i, p in enumerate(params):
@@ -324,13 +369,24 @@ class FlatPrimitives:
         self._build_isosurfaces(rows)
         self._build_height_fields(rows)
         lo, hi = _world_boxes(rows) if rows else (np.zeros((0, 3)), np.zeros((0, 3)))
-        in_tree = np.array([r.in_tree for r in rows], dtype=bool)
+        in_tree = np.array([r.in_tree and r.level is None for r in rows], dtype=bool)
         finite = np.isfinite(lo).all(axis=1) & np.isfinite(hi).all(axis=1)
         self.unbounded = np.nonzero(in_tree & ~finite)[0].astype(np.int64)
         bounded = np.nonzero(in_tree & finite)[0].astype(np.int64)
-        # CSG rows cost many primitives' work: each gets a leaf (and so a box test) of its own
-        alone = np.isin(self.kind[bounded], (CSG,))
-        self._build_hierarchy(bounded, lo[bounded], hi[bounded], alone)
+        # CSG rows cost many primitives' work, instances many rows': each gets a leaf (and so a box
+        # test) of its own (the walk enters an instance from a leaf holding it alone)
+        alone = np.isin(self.kind[bounded], (CSG, INSTANCE))
+        trees = [self._hierarchy(bounded, lo[bounded], hi[bounded], alone)]
+        for table in tables:                # each bottom table's own tree, over its rows' boxes
+            mine = np.arange(table.start, table.start + len(table.rows))
+            mine = mine[[r.in_tree for r in table.rows]]
+            trees.append(self._hierarchy(mine, lo[mine], hi[mine], np.isin(self.kind[mine], (CSG,))))
+        (self.node_lo, self.node_hi, self.node_left, self.node_right, self.node_first, self.node_count,
+         self.node_axis, self.order), roots = joined_hierarchies(trees)
+        if tables:
+            for table, root in zip(tables, roots[1:]):
+                table.root = root
+            self._add_shading_rows(rows)
 
     def _build_programs(self, rows):
         first, count, ops = np.zeros(len(rows), np.int64), np.zeros(len(rows), np.int64), []
@@ -406,16 +462,14 @@ class FlatPrimitives:
             shape.gradient_found = max(shape.gradient_found, float(slope))
 
     # -- the bounding hierarchy, as arrays --------------------------------------
-    def _build_hierarchy(self, prims, lo, hi, alone):
+    def _hierarchy(self, prims, lo, hi, alone):
         """The hierarchy over boxes lo, hi of rows ``prims``, built by the kernel
         (``kernels.build_hierarchy``: split by the surface area heuristic, the median of the
-        widest axis above SAH_LIMIT boxes); rows marked ``alone`` get leaves of their own."""
+        widest axis above SAH_LIMIT boxes); rows marked ``alone`` get leaves of their own.
+        Returns its arrays (node_lo, node_hi, left, right, first, count, axis, order), its root node 0."""
         n = len(prims)
         if n == 0:
-            self.node_lo, self.node_hi = np.zeros((0, 3)), np.zeros((0, 3))
-            self.node_left = self.node_right = self.node_first = self.node_count = self.node_axis = \
-                self.order = np.zeros(0, np.int64)
-            return
+            return (np.zeros((0, 3)), np.zeros((0, 3))) + tuple(np.zeros(0, np.int64) for _ in range(6))
         most = 2 * n
         node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
         links = [np.empty(most, np.int64) for _ in range(5)]
@@ -425,15 +479,32 @@ class FlatPrimitives:
                                          np.ascontiguousarray(hi, dtype=np.float64),
                                          np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, sah_limit,
                                          node_lo, node_hi, *links, order, sizes)
-            # the kernels walk the hierarchy with a stack of WALK_STACK entries: where the surface
-            # area heuristic peels boxes one by one (thousands overlapping), median splits instead
-            if hierarchy_depth(links[0], links[1], int(sizes[0])) < WALK_STACK - 8:
+            # the kernels walk the hierarchy with a stack of WALK_STACK entries (a top level's tree and
+            # an instance's on it at once): where the surface area heuristic peels boxes one by one
+            # (thousands overlapping), median splits instead
+            if hierarchy_depth(links[0], links[1], int(sizes[0])) < HIERARCHY_DEPTH:
                 break
         k = int(sizes[0])
-        self.node_lo, self.node_hi = node_lo[:k].copy(), node_hi[:k].copy()
-        self.node_left, self.node_right, self.node_first, self.node_count, self.node_axis = (
-            a[:k].copy() for a in links)
-        self.order = np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[order])
+        return ((node_lo[:k].copy(), node_hi[:k].copy()) + tuple(a[:k].copy() for a in links)
+                + (np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[order]),))
+
+    def _add_shading_rows(self, rows):
+        """The shading rows hits inside instances report (``flat_instances.shading_rows``), after the
+        real rows: their textures, leaves and texture frames; each INSTANCE row's root and first one."""
+        instances = np.nonzero(self.kind == INSTANCE)[0]
+        texture, leaf, frames = shading_rows([rows[i] for i in instances], self.count)
+        self.par[instances, INSTANCE_ROW.ROOT] = [rows[i].table.root for i in instances]
+        self.par[instances, INSTANCE_ROW.SHADING] = np.cumsum(
+            [0] + [len(rows[i].table.classes) for i in instances[:-1]]) + self.count
+        m = len(texture)
+        self.texture = np.concatenate((self.texture, np.asarray(texture, dtype=np.int32)))
+        self.leaf = np.concatenate((self.leaf, np.asarray(leaf, dtype=np.int32)))
+        self.frame = np.concatenate((self.frame, np.array([f.inverse[:3, :4] for f in frames]).reshape(m, 3, 4)))
+        plain = np.array([f is IDENTITY or f.is_identity for f in frames], dtype=bool)
+        self.plain_frame = np.concatenate((self.plain_frame, plain))
+        self.all_plain_frames = bool(self.plain_frame.all())
+        # the kernels read a reported row's kind (never an isosurface's here)
+        self.kind = np.concatenate((self.kind, np.full(m, INSTANCE, np.int64)))
 
     # -- queries ------------------------------------------------------------------
     def _run(self, o, d, tmin, tmax, mode):

@@ -175,7 +175,10 @@ class PreparedScene:
         self.flat, general = None, scene.objects
         kernels = compiled.load()
         if kernels is not None:
-            rows, rest = split_flat(scene.objects)
+            # (uv mapping and vertex textures find the shape hit by its leaf: instances' hits keep it)
+            leaves = any(texture_uses_uv(t) for t in textures) or any(
+                tree[0] == "vertex" for tree in self.composites.trees.values())
+            rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves)
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)

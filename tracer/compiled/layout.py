@@ -26,9 +26,21 @@ INF = math.inf
 # -- row kinds ------------------------------------------------------------------------
 (CSG,                   # a CSG program over leaf rows
  ROUND_SPHERE,          # a sphere its transform leaves round: crossed in world space
+ INSTANCE,              # one placement of a bottom-level table (two-level instancing, below)
  ISOSURFACE,            # a function searched on the stack machine (table ``iso``)
- HEIGHT_FIELD) = range(len(PRIMITIVES), len(PRIMITIVES) + 4)     # a grid of heights (table ``hf``)
+ HEIGHT_FIELD) = range(len(PRIMITIVES), len(PRIMITIVES) + 5)     # a grid of heights (table ``hf``)
 # a primitive's own numbers: its row of ``par`` (isosurfaces and height fields keep their table's row there)
+
+# -- two-level instancing (tracer/flat_instances.py) ----------------------------------------
+# A declared object placed many times is one bottom-level table: rows (in the object's own
+# space) after the top level's, with a hierarchy of their own whose nodes follow the top
+# level's.  Each placement is one INSTANCE row of the top level: ``inv`` carries a ray into the
+# object's space (the direction not renormalised, so t is shared), ``par`` holds these fields.
+INSTANCE_ROW = namedtuple("InstanceRow", "ROOT SHADING")(0, 1)   # its tree's root node, its first shading row
+# What a hit reports for a bottom-level row is a shading row (after every real row): one per
+# placement and class of the object's rows (the same texture, texture frame and leaf); a
+# bottom-level row's ``casts`` carries its class above the visibility bits.
+SHADE_SHIFT = 8
 
 # -- CSG programs (post-order) ------------------------------------------------------------
 # A leaf pushes a primitive's crossings, an operator combines the two lists on top, INVERT
@@ -40,7 +52,8 @@ LEAF, UNION, INTERSECTION, DIFFERENCE, INVERT, CLIP, BOUND = range(7)
 MAX_DEPTH = 16          # interval lists on the stack
 # the entries of the stack the closest-hit loop walks the hierarchy with (kernels/closest.py): a
 # hierarchy must be shallower (tracer/flat.py builds it by median splits where the SAH is too deep)
-WALK_STACK = 128
+WALK_STACK = 256
+HIERARCHY_DEPTH = 120   # the deepest each hierarchy may be (a walk into an instance stacks two)
 
 # -- the function machine (tracer/functions/program.py writes its programs) -----------------
 FUNCTION_OPCODES = """LOAD STORE CONST

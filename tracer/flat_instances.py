@@ -1,0 +1,145 @@
+"""Two-level instancing for the flat table: a declared object placed many times is stored once.
+
+``tracer/flat.py`` flattens what it reaches into rows, each with the inverse
+of its whole transform.  A declared object placed many times (an ``Instance``
+of one shared node) would so cost a row per placed primitive.  Here such an
+object becomes one bottom-level table instead: its rows, in the object's own
+space, with a bounding hierarchy of their own, built once; each placement is
+one INSTANCE row of the top level, holding the placement's inverse transform
+and the bottom table's root node.  The kernel carries a ray into the
+object's space by that transform (the direction not renormalised, so t is
+the world ray's) and its normals back by the inverse transpose
+(``kernels/closest.py``).
+
+A hit inside an instance reports a shading row (``layout.SHADE_SHIFT``): one
+per placement and per class of the object's rows, rows of a class sharing
+their texture, the frame their texture point is taken in, and (where uv
+mapping or vertex textures need it) their leaf.  So textures per placement,
+and texture frames through the placement, come out as the flattened rows'.
+
+What the kernel cannot answer from an object's space stays flattened as
+before: objects with unbounded rows (planes), isosurfaces or height fields,
+objects under CSG, clips or bounds (their programs hold their rows), and
+objects too small or too rarely placed to be worth a table of their own.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .compiled.layout import CASTS_SHADOW
+from .csg import EmptySolid, Union
+from .instance import Instance
+from .transform import IDENTITY
+
+# An object is instanced when it is placed at least twice and has at least this many rows: below
+# it, a placement's box test and the entry into its space cost about what its rows' tests do.
+MIN_ROWS = 8
+MIN_PLACEMENTS = 2
+
+
+class BottomTable:
+    """One object's rows in its own space (``rows``, flat.py's ``_Row``) and the classes they shade in.
+
+    ``row_class[k]``: the class of row k; ``classes``: (texture id or -1 for the placement's,
+    the frame of its texture point in the object's space, leaf id) per class.
+    """
+
+    def __init__(self, target, rows, keep_leaves):
+        self.target, self.rows = target, rows
+        keys, self.classes, self.row_class = {}, [], []
+        for r in rows:
+            frame = r.frame if r.texture >= 0 else None
+            key = (r.texture, None if frame is None else frame.matrix.tobytes(),
+                   r.shape.leaf_id if keep_leaves else None)
+            if key not in keys:
+                keys[key] = len(self.classes)
+                self.classes.append((r.texture, frame, r.shape.leaf_id))
+            self.row_class.append(keys[key])
+        self.start = 0          # where its rows land in the whole table (FlatPrimitives)
+        self.root = 0           # its hierarchy's root node
+
+
+class Instancing:
+    """Which objects are instanced while ``flat.split_flat`` collects the rows, and their tables."""
+
+    def __init__(self, objects, collect, flat_kinds, keep_leaves=False):
+        self.collect = collect              # flat.py's _collect (rows of a node in a given space)
+        self.flat_kinds = flat_kinds        # the row kinds a bottom table may hold
+        self.keep_leaves = keep_leaves
+        self.placements = placement_counts(objects)
+        self.tables = {}                    # id(target) -> BottomTable, or None: flattened
+
+    def table(self, instance, budget):
+        """The bottom table ``instance``'s target is placed by, or None to flatten it."""
+        target = instance.target
+        key = id(target)
+        if key not in self.tables:
+            self.tables[key] = None
+            if self.placements.get(key, 0) >= MIN_PLACEMENTS:
+                self.tables[key] = self._build(target, budget)
+        return self.tables[key]
+
+    def _build(self, target, budget):
+        rows = []
+        if not self.collect(target, IDENTITY, -1, IDENTITY, CASTS_SHADOW, rows, budget):
+            return None
+        if len(rows) < MIN_ROWS or not all(self.flat_kinds(r) for r in rows):
+            return None
+        box = target.bounds()           # the placement's row is found by its box in the top level's tree
+        if box is None or not np.isfinite(np.asarray(box, dtype=np.float64)).all():
+            return None
+        return BottomTable(target, rows, self.keep_leaves)
+
+
+def placement_counts(objects) -> dict:
+    """id(target) -> how many times the top level's plain unions place it (each object counted
+    through its first placement only: what lies inside an instanced object is not instanced)."""
+    counts, stack = {}, list(objects)
+    while stack:
+        node = stack.pop()
+        if node.inverse:
+            continue
+        if type(node) is Instance:
+            key = id(node.target)
+            counts[key] = counts.get(key, 0) + 1
+            if counts[key] == 1:
+                stack.append(node.target)
+        elif type(node) is Union or type(node) is EmptySolid:
+            stack.extend(node.items)
+    return counts
+
+
+def shading_rows(instance_rows, first):
+    """(texture ids, leaf ids, texture frames (world transforms)) of the shading rows of the
+    INSTANCE rows ``instance_rows``, in order: each placement's classes in turn (``first``: where
+    the rows start, after the real ones).  A class with a texture of its own takes its point in
+    its frame carried through the placement; one without takes the placement's texture and frame."""
+    texture, leaf, frames = [], [], []
+    for r in instance_rows:
+        for own, frame, leaf_id in r.table.classes:
+            if own >= 0:
+                texture.append(own)
+                frames.append(r.world if frame is IDENTITY or frame.is_identity else frame.then(r.world))
+            else:
+                texture.append(r.texture)
+                frames.append(r.frame)
+            leaf.append(leaf_id)
+    return texture, leaf, frames
+
+
+def joined_hierarchies(trees):
+    """The hierarchies ``trees`` (each (node_lo, node_hi, left, right, first, count, axis, order),
+    its root node 0) as one set of arrays, each tree's nodes after the one before; and the root of
+    each.  The top level's tree comes first, so the walk starts at node 0."""
+    parts = [[] for _ in range(8)]
+    roots, nodes, leaves = [], 0, 0
+    for tree in trees:
+        lo, hi, left, right, first, count, axis, order = tree
+        roots.append(nodes)
+        for k, a in enumerate((lo, hi, np.where(left >= 0, left + nodes, -1), np.where(right >= 0, right + nodes, -1),
+                               first + leaves, count, axis, order)):
+            parts[k].append(a)
+        nodes += len(lo)
+        leaves += len(order)
+    joined = tuple(np.ascontiguousarray(np.concatenate(p)) for p in parts)
+    return joined, roots
