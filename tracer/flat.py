@@ -277,7 +277,8 @@ def _world_boxes(rows):
     n = len(rows)
     local = np.full((n, 2, 3), np.nan)
     for i, r in enumerate(rows):
-        b = None if (r.shape.inverse or not r.in_tree) else r.shape.local_bounds()
+        b = r.table.box if r.table is not None else (
+            None if (r.shape.inverse or not r.in_tree) else r.shape.local_bounds())
         if b is not None:
             local[i] = b
     return transformed_boxes(local, np.array([r.world.matrix for r in rows]).reshape(n, 4, 4))

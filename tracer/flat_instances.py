@@ -55,6 +55,7 @@ class BottomTable:
                 keys[key] = len(self.classes)
                 self.classes.append((r.texture, frame, r.shape.leaf_id))
             self.row_class.append(keys[key])
+        self.box = None         # the object's box in the space it is placed from (its placements')
         self.start = 0          # where its rows land in the whole table (FlatPrimitives)
         self.root = 0           # its hierarchy's root node
 
@@ -88,7 +89,9 @@ class Instancing:
         box = target.bounds()           # the placement's row is found by its box in the top level's tree
         if box is None or not np.isfinite(np.asarray(box, dtype=np.float64)).all():
             return None
-        return BottomTable(target, rows, self.keep_leaves)
+        table = BottomTable(target, rows, self.keep_leaves)
+        table.box = box
+        return table
 
 
 def placement_counts(objects) -> dict:

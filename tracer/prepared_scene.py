@@ -39,7 +39,7 @@ from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
 from .uv_coords import UVCoordinates
 from .uv_mapping import texture_uses_uv
-from .visibility import shadow_casters, subtree_hidden_bits, visible_to
+from .visibility import any_hidden, shadow_casters, subtree_hidden_bits, visible_to
 
 
 @dataclass
@@ -183,7 +183,7 @@ class PreparedScene:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
         # no_image and no_reflection (tracer/visibility.py): what image and reflected rays see
-        self.hidden = any(subtree_hidden_bits(o) for o in scene.objects)
+        self.hidden = any_hidden(scene.objects)
         if self.hidden:
             self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
         self.shadow_root = Union(shadow_casters(general))

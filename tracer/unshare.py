@@ -19,11 +19,14 @@ from .instance import Instance
 from .transform import IDENTITY
 
 
-def _has_normal(node) -> bool:
-    textures = (getattr(node, "texture", None), getattr(node, "interior_texture", None))
-    if any(t is not None and getattr(t, "normal", None) is not None for t in textures):
-        return True
-    return any(_has_normal(child) for child in node.children())
+def _has_normal(node, known) -> bool:
+    """Whether the node's subtree has a texture with a normal pattern (``known``: id -> the answer,
+    so a shared subtree is looked at once)."""
+    if id(node) not in known:
+        textures = (getattr(node, "texture", None), getattr(node, "interior_texture", None))
+        known[id(node)] = any(t is not None and getattr(t, "normal", None) is not None for t in textures) or any(
+            _has_normal(child, known) for child in node.children())
+    return known[id(node)]
 
 
 def unshare_normal_placements(objects) -> None:
@@ -33,12 +36,12 @@ def unshare_normal_placements(objects) -> None:
     tilted = {}             # id(node) -> whether its subtree has a normal pattern
 
     def needs_copy(node, frame) -> bool:
-        if id(node) not in tilted:
-            tilted[id(node)] = _has_normal(node)
         first = frames.setdefault(id(node), frame)
-        return tilted[id(node)] and first is not frame and not np.allclose(first.matrix, frame.matrix)
+        return _has_normal(node, tilted) and first is not frame and not np.allclose(first.matrix, frame.matrix)
 
     def walk(node, frame):
+        if not _has_normal(node, tilted):
+            return              # nothing below tilts normals: no copy to make (and placements stay cheap)
         inner = frame if node.transform is IDENTITY else node.transform.then(frame)
         if isinstance(node, Instance) and needs_copy(node.target, inner):
             node.target = copy.deepcopy(node.target)

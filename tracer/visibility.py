@@ -36,6 +36,11 @@ def subtree_hidden_bits(node) -> int:
     return bits
 
 
+def any_hidden(objects) -> bool:
+    """Whether any node of the object trees has a flag (each shared node looked at once)."""
+    return any(hidden_bits(n) for n in walk(objects))
+
+
 def visible_to(objects, reflected: bool) -> list:
     """The top-level objects that image rays (``reflected`` False) or reflected rays see;
     a ValueError for one that hides only part of itself (numpy nodes take flags whole)."""
