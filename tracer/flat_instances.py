@@ -31,9 +31,11 @@ from .csg import EmptySolid, Union
 from .instance import Instance
 from .transform import IDENTITY
 
-# An object is instanced when it is placed at least twice and has at least this many rows: below
-# it, a placement's box test and the entry into its space cost about what its rows' tests do.
-MIN_ROWS = 8
+# An object is instanced when it is placed at least twice and has at least this many rows.
+# Measured (1000 placements of an n-sphere union, 320x240, preparing and tracing, one worker, JIT
+# kernels): n = 1 instanced 0.13 s, flattened 0.12 s; n = 2 0.13 / 0.14; n = 4 0.13 / 0.19;
+# n = 8 0.19 / 0.26; n = 16 0.16 / 0.64; n = 64 0.24 / 1.92.
+MIN_ROWS = 4
 MIN_PLACEMENTS = 2
 
 
