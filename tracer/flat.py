@@ -493,15 +493,14 @@ class FlatPrimitives:
         """The shading rows hits inside instances report (``flat_instances.shading_rows``), after the
         real rows: their textures, leaves and texture frames; each INSTANCE row's root and first one."""
         instances = np.nonzero(self.kind == INSTANCE)[0]
-        texture, leaf, frames = shading_rows([rows[i] for i in instances], self.count)
+        texture, leaf, frame, plain = shading_rows([rows[i] for i in instances])
         self.par[instances, INSTANCE_ROW.ROOT] = [rows[i].table.root for i in instances]
         self.par[instances, INSTANCE_ROW.SHADING] = np.cumsum(
             [0] + [len(rows[i].table.classes) for i in instances[:-1]]) + self.count
         m = len(texture)
-        self.texture = np.concatenate((self.texture, np.asarray(texture, dtype=np.int32)))
-        self.leaf = np.concatenate((self.leaf, np.asarray(leaf, dtype=np.int32)))
-        self.frame = np.concatenate((self.frame, np.array([f.inverse[:3, :4] for f in frames]).reshape(m, 3, 4)))
-        plain = np.array([f is IDENTITY or f.is_identity for f in frames], dtype=bool)
+        self.texture = np.concatenate((self.texture, texture.astype(np.int32)))
+        self.leaf = np.concatenate((self.leaf, leaf.astype(np.int32)))
+        self.frame = np.concatenate((self.frame, frame))
         self.plain_frame = np.concatenate((self.plain_frame, plain))
         self.all_plain_frames = bool(self.plain_frame.all())
         # the kernels read a reported row's kind (never an isosurface's here)

@@ -114,22 +114,36 @@ def placement_counts(objects) -> dict:
     return counts
 
 
-def shading_rows(instance_rows, first):
-    """(texture ids, leaf ids, texture frames (world transforms)) of the shading rows of the
-    INSTANCE rows ``instance_rows``, in order: each placement's classes in turn (``first``: where
-    the rows start, after the real ones).  A class with a texture of its own takes its point in
-    its frame carried through the placement; one without takes the placement's texture and frame."""
-    texture, leaf, frames = [], [], []
-    for r in instance_rows:
-        for own, frame, leaf_id in r.table.classes:
-            if own >= 0:
-                texture.append(own)
-                frames.append(r.world if frame is IDENTITY or frame.is_identity else frame.then(r.world))
-            else:
-                texture.append(r.texture)
-                frames.append(r.frame)
-            leaf.append(leaf_id)
-    return texture, leaf, frames
+def shading_rows(instance_rows):
+    """(texture ids (m,), leaf ids (m,), world -> texture frame (m, 3, 4), whether that is the
+    identity (m,)) of the shading rows of the INSTANCE rows ``instance_rows``, in order: each
+    placement's classes in turn.  A class with a texture of its own takes its point in its frame
+    carried through the placement; one without takes the placement's texture and frame."""
+    counts = np.array([len(r.table.classes) for r in instance_rows], dtype=np.int64)
+    base = np.concatenate(([0], np.cumsum(counts)[:-1])).astype(np.int64)
+    m = int(counts.sum())
+    texture, leaf = np.empty(m, np.int64), np.empty(m, np.int64)
+    frame, plain = np.empty((m, 3, 4)), np.empty(m, bool)
+    groups = {}
+    for k, r in enumerate(instance_rows):
+        groups.setdefault(id(r.table), []).append(k)
+    for ks in groups.values():                      # the placements of one table, all at once
+        table = instance_rows[ks[0]].table
+        own = np.array([c[0] for c in table.classes], dtype=np.int64)
+        own_inverse = np.array([np.eye(4) if f is None else f.inverse for _, f, _ in table.classes])
+        world_inverse = np.array([instance_rows[k].world.inverse for k in ks])
+        placed_frame = np.array([instance_rows[k].frame.inverse for k in ks])
+        placed_plain = np.array([instance_rows[k].frame is IDENTITY or instance_rows[k].frame.is_identity for k in ks])
+        rows = base[ks][:, None] + np.arange(len(own))[None, :]                    # (placements, classes)
+        mine = own >= 0
+        texture[rows] = np.where(mine[None, :], own[None, :], np.array([instance_rows[k].texture for k in ks])[:, None])
+        leaf[rows] = np.array([c[2] for c in table.classes])[None, :]
+        # (frame then world)^-1 = frame^-1 world^-1, its rows that the kernels read
+        inverse = np.einsum("cij,pjk->pcik", own_inverse[:, :3], world_inverse)
+        np.copyto(inverse, placed_frame[:, None, :3], where=~mine[None, :, None, None])
+        frame[rows] = inverse
+        plain[rows] = np.where(mine[None, :], (inverse == np.eye(4)[:3]).all(axis=(2, 3)), placed_plain[:, None])
+    return texture, leaf, frame, plain
 
 
 def joined_hierarchies(trees):
