@@ -39,7 +39,7 @@ from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
 from .uv_coords import UVCoordinates
 from .uv_mapping import texture_uses_uv
-from .visibility import any_hidden, shadow_casters, subtree_hidden_bits, visible_to
+from .visibility import any_hidden, shadow_casters, visible_to
 
 
 @dataclass
