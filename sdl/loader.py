@@ -7,6 +7,7 @@ are added to the scene in order.
 """
 from __future__ import annotations
 
+import gc
 import os
 
 import numpy as np
@@ -49,6 +50,11 @@ _SIMPLE = {
                          "SPLINE_ID"),
     "string": ("STRING", "STRING_ID"),
 }
+
+# A parse makes millions of small objects and few cycles: the garbage collector's youngest
+# generation is collected after this many allocations instead of Python's 700, and what was
+# alive before the parse (modules, the grammar's tables) is frozen out of its older sweeps
+_PARSE_GC_THRESHOLD = 100_000
 
 # Deep macro recursion needs a deeper Python stack than the default: at least this, and more
 # for each level of nesting Max_Nesting allows
@@ -238,11 +244,16 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         nonlocal builder
         saved = noise.settings.generator        # a parse starts with POV-Ray's default generator
         noise.settings.generator = Settings().noise_generator
+        thresholds = gc.get_threshold()
+        gc.freeze()
+        gc.set_threshold(max(thresholds[0], _PARSE_GC_THRESHOLD), *thresholds[1:])
         try:
             builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
+            gc.set_threshold(*thresholds)
+            gc.unfreeze()
 
     try:
         return call_deep(work, max(_RECURSION_LIMIT, frames_for(limits.nesting)), "sdl-parse")
