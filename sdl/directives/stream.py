@@ -28,6 +28,7 @@ from .intrinsics import Intrinsics
 from .macros import Macro, Macros
 from .reader import Frame, Reader
 from .splines import Splines
+from .value_spans import ValueSpans
 from .symbols import MISSING, Symbols, Unread, Unsupported, value_token_type
 
 
@@ -45,7 +46,7 @@ _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_ex
 
 
 class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsics, FunctionLiterals,
-                  Splines, Collector, Budget, Reader):
+                  Splines, ValueSpans, Collector, Budget, Reader):
     """Scene tokens of a file with all directives evaluated.
 
     ``evaluate(tokens, start)`` parses and evaluates a token list from a

@@ -158,7 +158,7 @@ class Symbols:
         scope = self._target_scope(name, local)
         saved, self.declaring = self.declaring, name
         try:
-            tokens = self.collect_value(nxt)
+            tokens = self.replay_value() or self.collect_value(nxt)    # sdl.directives.value_spans
         finally:
             self.declaring = saved
         missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
