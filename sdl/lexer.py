@@ -33,7 +33,10 @@ class PovToken(Token):
     __slots__ = ("filename", "data", "binding")   # binding: where an identifier's value lives
 
     def __new__(cls, type_, value, line, column, filename, data=None, start_pos=0):
-        self = super().__new__(cls, type_, value, start_pos, line, column)
+        # Lark's Token.__new__ made directly: a parse makes a token for each identifier it reads
+        self = str.__new__(cls, value)
+        self.type, self.value, self.start_pos, self.line, self.column = type_, value, start_pos, line, column
+        self.end_line = self.end_column = self.end_pos = None
         self.filename = filename
         self.data = data
         return self

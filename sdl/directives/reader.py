@@ -95,8 +95,28 @@ class Reader:
         Returns (directive name, its token); the stream is left just after the name.
         """
         f = self._current()
-        depth = 0
         tokens, i, end = f.tokens, f.pos, f.end
+        # raw tokens never change: where a skip from this position lands is found once
+        key = (id(tokens), i, end, stop_at)
+        try:
+            skips = self._skips
+        except AttributeError:
+            skips = self._skips = {}
+        landing = skips.get(key)
+        if landing is not None and landing[0] is tokens:
+            f.pos = landing[1]
+            return landing[2]
+        found = self._scan_to_end(tokens, i, end, stop_at)
+        if found is None:
+            raise SceneError.at(opener, f"#{opener} has no matching #end")
+        skips[key] = (tokens, *found)
+        f.pos = found[0]
+        return found[1]
+
+    @staticmethod
+    def _scan_to_end(tokens, i, end, stop_at):
+        """(the position after the directive name that ends the block, (name, its token)), or None."""
+        depth = 0
         while i < end:
             if tokens[i].type == "HASH" and i + 1 < end:
                 name = str(tokens[i + 1])
@@ -104,13 +124,11 @@ class Reader:
                     depth += 1
                 elif name == "end":
                     if depth == 0:
-                        f.pos = i + 2
-                        return name, tokens[i + 1]
+                        return i + 2, (name, tokens[i + 1])
                     depth -= 1
                 elif depth == 0 and name in stop_at:
-                    f.pos = i + 2
-                    return name, tokens[i + 1]
+                    return i + 2, (name, tokens[i + 1])
                 i += 2
                 continue
             i += 1
-        raise SceneError.at(opener, f"#{opener} has no matching #end")
+        return None

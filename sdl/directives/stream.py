@@ -45,6 +45,10 @@ _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_ex
                 "spline", "file_exists"}
 
 
+# Raw token types the stream does more with than hand them on.
+_EVALUATED = frozenset({"HASH", "IDENTIFIER", "STRING", "BAD_CHARACTER", "FUNCTION"})
+
+
 class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsics, FunctionLiterals,
                   Splines, ValueSpans, Collector, Budget, Reader):
     """Scene tokens of a file with all directives evaluated.
@@ -89,13 +93,21 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
 
     def next(self) -> PovToken | None:
         """The next scene token, or None at the end of the scene."""
+        frames = self.frames
         while True:
             if self.pushback:                   # also a token a directive handed back
                 return self.pushback.pop()
-            tok = self._raw()
-            if tok is None:
-                return None
+            f = frames[-1] if frames else None
+            if f is not None and f.pos < f.end:          # _raw's common case, read in place
+                tok = f.tokens[f.pos]
+                f.pos += 1
+            else:
+                tok = self._raw()
+                if tok is None:
+                    return None
             self.last = tok
+            if tok.type not in _EVALUATED:
+                return tok
             if tok.type == "HASH":
                 out = self._directive(tok)
                 if out is not None:
