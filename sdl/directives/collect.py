@@ -13,7 +13,7 @@ from ..statement_reader import CSG_KEYWORDS
 
 # Tokens that can end an expression: a directive after one of these ends a
 # #declare that has no semicolon.
-_OPERAND_END = {
+OPERAND_END = {
     "NUMBER", "STRING", "FLOAT_ID", "VECTOR_ID", "COLOR_ID", "STRING_ID", "OBJECT_ID",
     "PIGMENT_ID", "FINISH_ID", "NORMAL_ID", "TEXTURE_ID", "TRANSFORM_ID", "CAMERA_ID", "RPAR", "MORETHAN",
     "RBRACE", "X", "Y", "Z", "T", "U", "V", "PI", "TRUE", "FALSE", "YES", "NO", "ON", "OFF",
@@ -25,15 +25,15 @@ _OPERAND_END = {
 }
 
 # Colour keywords that take a value (color red 1), unless they follow a '.' (V.red)
-_TAKES_VALUE = {"RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY"}
+TAKES_VALUE = {"RED", "GREEN", "BLUE", "FILTER", "TRANSMIT", "GRAY", "GREY"}
 
 
 def _ends_operand(out) -> bool:
     """Whether the tokens so far end with a complete operand."""
     last = out[-1].type
-    if last in _TAKES_VALUE:
+    if last in TAKES_VALUE:
         return len(out) > 1 and out[-2].type == "DOT"
-    return last in _OPERAND_END
+    return last in OPERAND_END
 
 
 class Collector:
@@ -82,7 +82,7 @@ class Collector:
                 following = self._peek(1)
                 name = str(following) if following is not None else ""
                 inner = name in ("else", "elseif", "end", "break") and len(start_frame.controls) > start_depth
-                if out[-1].type in _OPERAND_END and not inner:
+                if out[-1].type in OPERAND_END and not inner:
                     break
             if (peek.type == "IDENTIFIER" and depth == 0 and out and _ends_operand(out)
                     and self._next_frame() is start_frame):
@@ -103,7 +103,7 @@ class Collector:
                     raise SceneError.at(tok, "expected a value before ';'")
                 return out
             if depth == 0 and out and (tok.type == "RBRACE" or
-                                       (tok.type in starts and out[-1].type in _OPERAND_END)):
+                                       (tok.type in starts and out[-1].type in OPERAND_END)):
                 self.unread(tok)
                 break
             out.append(tok)

@@ -16,11 +16,11 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..keywords import block_starts
-from .collect import _OPERAND_END, _TAKES_VALUE
+from .collect import OPERAND_END, TAKES_VALUE
 from .symbols import MISSING, value_token_type
 
 # raw tokens a span never holds: the stream would do more with them than hand them on
-_NOT_IN_SPAN = frozenset({"HASH", "LBRACE", "RBRACE", "FUNCTION", "BAD_CHARACTER", "STRING"}) | _TAKES_VALUE
+_NOT_IN_SPAN = frozenset({"HASH", "LBRACE", "RBRACE", "FUNCTION", "BAD_CHARACTER", "STRING"}) | TAKES_VALUE
 
 # the most raw tokens a span holds (a longer value is read token by token)
 MAX_SPAN = 256
@@ -74,7 +74,7 @@ def find_span(tokens, start, end):
             return None
         if kind == "IDENTIFIER":
             if str(tok) == "defined" or (previous is not None and (
-                    previous in _OPERAND_END or previous == "IDENTIFIER")):
+                    previous in OPERAND_END or previous == "IDENTIFIER")):
                 return None
             identifiers.append(i - start)
         elif kind == "LPAR":
