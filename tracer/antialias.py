@@ -93,6 +93,26 @@ def colour_distance(a, b, working_gamma=1.0, aa_gamma=ANTIALIAS_GAMMA):
     return compared_distance(compared(a, working_gamma, aa_gamma), compared(b, working_gamma, aa_gamma))
 
 
+def bordered_centre(ps, image, trace, first_row, above, full_width, full_height, first_column, area_top):
+    """A band's centre samples with the row above and the column left of it (traced like any
+    block's borders) at [0] and [:, 0], and the gamma colours are compared under."""
+    height, width = image.shape[:2]
+    if (first_row - area_top) % BLOCK:
+        raise ValueError(f"a band must start on a block row (a multiple of {BLOCK}), not {first_row}")
+    # colours are compared as light: a scene's assumed_gamma is undone first
+    wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
+    rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
+    columns = np.arange(first_column, first_column + width, dtype=float)
+    top = above if above is not None else trace(
+        ps, full_width, full_height, columns, np.full(width, first_row - 1.0))
+    left = trace(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
+    centre = np.zeros((height + 1, width + 1, 4))
+    centre[1:, 1:] = image
+    centre[0, 1:] = top
+    centre[1:, 0] = left
+    return centre, wg
+
+
 def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,
                 image_height: int | None = None, first_column: int = 0,
                 image_width: int | None = None, area_top: int = 0, trace=None) -> int:
@@ -119,20 +139,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     height, width = image.shape[:2]
     full_height = height if image_height is None else image_height
     full_width = width if image_width is None else image_width
-    if (first_row - area_top) % BLOCK:
-        raise ValueError(f"a band must start on a block row (a multiple of {BLOCK}), not {first_row}")
-    # colours are compared as light: a scene's assumed_gamma is undone first
-    wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
-    rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
-    # the row above and the column left of the image are traced like any block's borders
-    columns = np.arange(first_column, first_column + width, dtype=float)
-    top = above if above is not None else trace(
-        ps, full_width, full_height, columns, np.full(width, first_row - 1.0))
-    left = trace(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
-    centre = np.zeros((height + 1, width + 1, 4))
-    centre[1:, 1:] = image
-    centre[0, 1:] = top
-    centre[1:, 0] = left
+    centre, wg = bordered_centre(ps, image, trace, first_row, above, full_width, full_height,
+                                 first_column, area_top)
     seen = compared(centre, wg, aa.gamma)         # centre samples as compared; [y + 1, x + 1]: pixel (y, x)
     value = np.zeros((height, width, 4))          # refined colours, where traced
     shown = np.zeros((height, width, 4))          # the same, as compared

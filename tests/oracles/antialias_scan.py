@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from tracer.antialias import BLOCK, Antialias, colour_distance, supersampled
+from tracer.antialias import BLOCK, Antialias, bordered_centre, colour_distance, supersampled
 
 
 def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, above=None,
@@ -19,20 +19,8 @@ def supersample(ps, image: np.ndarray, aa: Antialias, *, first_row: int = 0, abo
     height, width = image.shape[:2]
     full_height = height if image_height is None else image_height
     full_width = width if image_width is None else image_width
-    if (first_row - area_top) % BLOCK:
-        raise ValueError(f"a band must start on a block row (a multiple of {BLOCK}), not {first_row}")
-    # colours are compared as light: a scene's assumed_gamma is undone first
-    wg = ps.settings.assumed_gamma if ps.settings.gamma_correction else 1.0
-    rows = np.arange(first_row, first_row + height, dtype=float)     # image rows of the band
-    # the row above and the column left of the image are traced like any block's borders
-    columns = np.arange(first_column, first_column + width, dtype=float)
-    top = above if above is not None else trace(
-        ps, full_width, full_height, columns, np.full(width, first_row - 1.0))
-    left = trace(ps, full_width, full_height, np.full(height, first_column - 1.0), rows)
-    centre = np.zeros((height + 1, width + 1, 4))
-    centre[1:, 1:] = image
-    centre[0, 1:] = top
-    centre[1:, 0] = left
+    centre, wg = bordered_centre(ps, image, trace, first_row, above, full_width, full_height,
+                                 first_column, area_top)
     by, bx = np.meshgrid(np.arange(0, height, BLOCK), np.arange(0, width, BLOCK), indexing="ij")
     by, bx = by.ravel(), bx.ravel()
     nb = len(by)
