@@ -9,25 +9,8 @@ import resource
 
 import numpy as np
 
-from tracer import Camera, PointLight, Scene, Solid, Texture, Transform, render
-from tracer.csg import Union
-from tracer.instance import Instance
-from tracer.shapes import Plane, Sphere
-
-
-def forest(instances=4000, spheres=250, seed=0):
-    rng = np.random.default_rng(seed)
-    cluster = Union([Sphere(rng.uniform(-1, 1, 3), 0.08) for _ in range(spheres)],
-                    texture=Texture(Solid((0.8, 0.5, 0.2))))
-    scene = Scene(camera=Camera.look_at((0, 40, -90), (0, 0, 0)))
-    for _ in range(instances):
-        p = rng.uniform(-60, 60, 3)
-        p[1] = rng.uniform(0, 5)
-        placement = Transform.rotate(rng.uniform(0, 360, 3)).then(Transform.translate(p))
-        scene.add(Instance(cluster).transformed(placement))
-    scene.add(Plane((0, 1, 0), -1, texture=Texture(Solid((1, 1, 1)))))
-    scene.lights.append(PointLight((50, 100, -50), (1, 1, 1)))
-    return scene
+from tracer import render
+from tracer.forest import forest
 
 
 def test_4000_instances_of_250_spheres(benchmark):

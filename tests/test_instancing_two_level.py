@@ -7,12 +7,10 @@ import numpy as np
 import pytest
 
 from sdl import load_scene
-from tracer import Camera, PointLight, Scene, Solid, Texture, Transform, compiled, flat_instances, render
-from tracer.csg import Union
-from tracer.instance import Instance
-from tracer.shapes import Plane, Sphere
+from tracer import compiled, flat_instances, render
 from tracer.compiled.layout import INSTANCE
 from tracer.flat import FlatPrimitives, split_flat
+from tracer.forest import forest
 
 pytestmark = pytest.mark.skipif(compiled.load() is None, reason="needs the compiled kernels")
 
@@ -82,24 +80,8 @@ def test_instanced_and_flattened_pictures_are_the_same(scene, monkeypatch):
     assert np.ptp(instanced) > 0.2
 
 
-def _forest(instances, spheres, seed=0):
-    """benchmarks/test_instances.py's forest, smaller: placements of one textured union of spheres."""
-    rng = np.random.default_rng(seed)
-    cluster = Union([Sphere(rng.uniform(-1, 1, 3), 0.08) for _ in range(spheres)],
-                    texture=Texture(Solid((0.8, 0.5, 0.2))))
-    scene = Scene(camera=Camera.look_at((0, 40, -90), (0, 0, 0)))
-    for _ in range(instances):
-        p = rng.uniform(-60, 60, 3)
-        p[1] = rng.uniform(0, 5)
-        placement = Transform.rotate(rng.uniform(0, 360, 3)).then(Transform.translate(p))
-        scene.add(Instance(cluster).transformed(placement))
-    scene.add(Plane((0, 1, 0), -1, texture=Texture(Solid((1, 1, 1)))))
-    scene.lights.append(PointLight((50, 100, -50), (1, 1, 1)))
-    return scene
-
-
-def test_a_forest_of_instances_is_the_flattened_forest(monkeypatch):
-    scene = _forest(instances=300, spheres=40)
+def test_a_forest_of_instances_is_the_flattenedforest(monkeypatch):
+    scene = forest(instances=300, spheres=40)
     rows, _ = split_flat(scene.objects, instancing=True)
     assert sum(r.table is not None for r in rows) == 300 and len(rows) == 301     # and the plane
     instanced, _ = render(scene, 48, 36, workers=1)
