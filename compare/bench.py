@@ -99,9 +99,14 @@ import time
 from dataclasses import dataclass, field
 from pathlib import Path
 
+import numpy
+
 from . import bench_report as R
+from . import metrics as M
 from . import bench_scenes as G
 from .bench_report import RENDERERS
+from .depends import resolve, strip_comments
+from .povray import PovrayError
 from .bench_runner import REFERENCE_AA, Runner, povc_command, rays_per_core_second
 
 RESOLUTIONS = [(160, 120), (320, 240), (640, 480), (1280, 960)]
@@ -326,7 +331,6 @@ def _find_scenes(given) -> list:
 
 def image_error(reference, image, *, flip: bool = True) -> dict | None:
     """% pixels beyond 2/255, mean absolute difference (1/255) and mean FLIP of ``image``."""
-    from . import metrics as M
 
     if reference is None or image is None:
         return None
@@ -367,7 +371,6 @@ class Setting:
 
 def scene_identifiers_used(scene: Path, names) -> list[str]:
     """Which of ``names`` the scene's text (or a local include's) mentions."""
-    from .depends import resolve, strip_comments
 
     texts, todo, seen = [], [scene], set()
     while todo:
@@ -515,7 +518,6 @@ def machine_info(runner: Runner | None = None) -> dict:
         usable = len(os.sched_getaffinity(0))
     except (AttributeError, OSError):
         usable = os.cpu_count()
-    import numpy
     info = {"cpu": cpu or platform.processor() or platform.machine(),
             "cores": os.cpu_count(), "usable_cores": usable,
             "ram_bytes": ram, "ram_gib": round(ram / 2 ** 30, 1) if ram else None,
@@ -637,7 +639,7 @@ def write_outputs(result: dict, cfg: Config) -> str:
     table, md = R.markdown(result, HEADLINE_RESOLUTION)
     (out / "bench.md").write_text(md)
     if cfg.plots:
-        from .bench_plots import write_plots
+        from .bench_plots import write_plots     # matplotlib only when plots are asked for
         result["plots"] = write_plots(result, out)
         R.write_json(out / "bench.json", result)
     return table
@@ -646,7 +648,6 @@ def write_outputs(result: dict, cfg: Config) -> str:
 def main_bench(argv=None) -> int:
     """``povc bench``: returns the exit status (0 done, 1 error)."""
     argv = list(sys.argv[1:] if argv is None else argv)
-    from .povray import PovrayError
     try:
         cfg = _config(build_parser().parse_args(argv))
         result = run_benchmark(cfg)

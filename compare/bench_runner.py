@@ -19,7 +19,10 @@ import tempfile
 import time
 from pathlib import Path
 
+from . import povray as P
+from .images import read_image
 from .options import RenderOptions, parse
+from .povray import PovrayError, find_povray, include_dir, povray_version, render_reference, trace_seconds
 
 REFERENCE_AA = 0.1
 _RSS_MARK = "@@povc-bench peak_rss_kb="
@@ -92,7 +95,6 @@ def _last_number(pattern: str, log: str) -> float | None:
 
 def parse_povray_log(log: str) -> dict:
     """Trace, parse and bounding seconds, threads and ray counts from POV-Ray's statistics."""
-    from .povray import trace_seconds
 
     rays = _last_number(r"^\s*Rays:\s+(\d+)", log)
     shadow = _last_number(r"Shadow Ray Tests:\s+(\d+)", log)
@@ -137,7 +139,6 @@ class Runner:
     """Runs single renders of either renderer through the measuring wrappers."""
 
     def __init__(self, work: Path, timeout: float):
-        from .povray import find_povray, include_dir, povray_version
 
         self.work = work
         self.timeout = timeout
@@ -154,7 +155,6 @@ class Runner:
 
     def povray(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
         """One POV-Ray render (-A, or ``switches``), timed; the record and the image (or None)."""
-        from . import povray as P
 
         opts = parse(list(switches), defaults=RenderOptions(
             width=width, height=height, library_paths=tuple(str(p) for p in libs)))
@@ -163,7 +163,7 @@ class Runner:
                 res = P._run(str(self.povray_wrapper), scene, opts,
                              [Path(p).resolve() for p in libs], self.include_dir,
                              self.timeout + 30, Path(work))
-            except P.PovrayError as e:
+            except PovrayError as e:
                 return {"ok": False, "error": _short(str(e)), "wall_s": None}, None
         record = {"ok": True, "wall_s": res.wall_seconds, **parse_povray_log(res.log),
                   "warnings": len(res.warnings)}
@@ -171,7 +171,6 @@ class Runner:
 
     def povc(self, scene: Path, width: int, height: int, libs=(), switches=()) -> dict:
         """One ``povc render`` (-A, or ``switches``), timed; the record and the image (or None)."""
-        from .images import read_image
 
         with tempfile.TemporaryDirectory(prefix="run-", dir=self.work) as work:
             out = Path(work) / "povc.png"
@@ -200,7 +199,6 @@ class Runner:
 
     def reference(self, scene: Path, width: int, height: int, libs, use_cache: bool):
         """POV-Ray's +A0.1 render (untimed; cached unless ``use_cache`` is False)."""
-        from .povray import PovrayError, render_reference
 
         opts = RenderOptions(width=width, height=height, antialias=REFERENCE_AA,
                              library_paths=tuple(str(p) for p in libs))
