@@ -3,7 +3,10 @@ a light of its own for diffuse and highlights.
 
 tests/data/area_illumination.pov (an adaptive square light, a circular spotlight with fading, a
 backside-lit panel) matches POV-Ray; without area_illumination the same scene differs from it on
-half the pixels (54% within 2/255), so the match is the feature's.
+half the pixels (54% within 2/255), so the match is the feature's.  tests/data/area_illumination_beams.pov
+(oriented parallel, cylinder and fading spotlights) matches it too; without area_illumination it
+is 14% within 2/255, without orient 26%, and with the parallel light's grid turned to face each
+point (as a point light's is) 97.0%.
 """
 from pathlib import Path
 
@@ -20,7 +23,7 @@ from jitter_spread import spreads
 DATA = Path(__file__).resolve().parent / "data"
 
 
-@pytest.mark.parametrize("name", ["area_illumination", "area_illumination_oriented"])
+@pytest.mark.parametrize("name", ["area_illumination", "area_illumination_oriented", "area_illumination_beams"])
 def test_full_area_lighting_matches_povray(render_both, name):
     """(the oriented scene differs from itself without area_illumination on 37% of the pixels)"""
     reference, ours = render_both(DATA / f"{name}.pov", 160, 120)
@@ -28,15 +31,27 @@ def test_full_area_lighting_matches_povray(render_both, name):
     assert m["pct_within_2_255"] >= 99.5, m
 
 
-def test_jittered_full_area_lighting_stays_within_povrays_own_spread(povray, tmp_path):
-    """The oriented scene with jitter on both lights (random in POV-Ray: its threads' sequences).
-    Measured at 160x120: POV-Ray +WT1 against +WT2 FLIP 0.0165, beyond 8/255 1.29%; povc against
-    them 0.0167 and 1.52%."""
-    text = (DATA / "area_illumination_oriented.pov").read_text()
-    text = text.replace("adaptive 1 circular orient area_illumination", "adaptive 1 jitter area_illumination")
-    text = text.replace("4, 4 circular orient area_illumination", "4, 4 jitter circular orient area_illumination")
-    assert text.count("jitter") == 2
-    scene = tmp_path / "area_illumination_jittered.pov"
+# (scene, {text: jittered text}): measured at 160x120 (POV-Ray +WT1 against +WT2 / povc against them,
+# FLIP and the share beyond 8/255): oriented point lights 0.0165, 1.29% / 0.0167, 1.52%; the
+# oriented parallel light and fading oriented spotlight of the beams scene 0.0145, 0.27% / 0.0152, 0.30%
+JITTERED = {
+    "area_illumination_oriented": {"adaptive 1 circular orient area_illumination": "adaptive 1 jitter area_illumination",
+                                   "4, 4 circular orient area_illumination": "4, 4 jitter circular orient area_illumination"},
+    "area_illumination_beams": {"5, 5 adaptive 1 circular orient area_illumination":
+                                "5, 5 adaptive 1 jitter circular orient area_illumination"},
+}
+
+
+@pytest.mark.parametrize("name", sorted(JITTERED))
+def test_jittered_full_area_lighting_stays_within_povrays_own_spread(povray, tmp_path, name):
+    """Jittered lights (random in POV-Ray: its threads' sequences; POV-Ray draws a grid point's
+    jitter for its lighting afresh, povc takes its shadow sample's)."""
+    text = (DATA / f"{name}.pov").read_text()
+    for old, new in JITTERED[name].items():
+        assert old in text
+        text = text.replace(old, new)
+    assert text.count(" jitter ") == 2
+    scene = tmp_path / f"{name}_jittered.pov"
     scene.write_text(text)
     s = spreads(scene, 160, 120)
     assert s["povc"][0] <= 1.5 * s["povray"][0] and s["povc"][1] <= 1.5 * s["povray"][1], s
@@ -71,10 +86,9 @@ def test_syntax_and_povrays_warning(capsys):
                        "light_source { 0, 1 area_light x, z, 2, 2 area_illumination off }", "t.pov")
     assert [light.area_illumination for light in scene.lights] == [True, False]
     assert "t.pov:1:1: warning: Area_illumination only affects area_light" in capsys.readouterr().err
-    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight or fading"):
-        parse_text("light_source { 0, 1 spotlight area_light x, z, 3, 3 circular orient area_illumination }", "t.pov")
-    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight or fading"):
-        parse_text("light_source { 0, 1 fade_distance 2 fade_power 1 area_light x, z, 3, 3 jitter area_illumination }",
-                   "t.pov")
-    with pytest.raises(SceneError, match="area_illumination on a parallel or cylinder area_light"):
-        parse_text("light_source { 0, 1 parallel area_light x, z, 3, 3 area_illumination }", "t.pov")
+    # once refused, now lit (tracer/area_illumination.py)
+    for text in ("spotlight area_light x, z, 3, 3 circular orient area_illumination",
+                 "fade_distance 2 fade_power 1 area_light x, z, 3, 3 jitter area_illumination",
+                 "parallel area_light x, z, 3, 3 area_illumination", "cylinder area_light x, z, 3, 3 circular orient"):
+        light = parse_text(f"light_source {{ y, 1 {text} }}", "t.pov").lights[0]
+        assert light.area is not None

@@ -214,11 +214,9 @@ def test_sdl_spot_settings_need_a_spot_or_cylinder_light(text):
         light_of(text)
 
 
-def test_sdl_unsupported_light_keywords_are_named():
-    with pytest.raises(SceneError, match="area_illumination on a jittered or oriented spotlight"):
-        light_of("spotlight area_light <1, 0, 0>, <0, 0, 1>, 2, 2 jitter area_illumination")
-    with pytest.raises(SceneError, match="orient on a parallel or cylinder area_light"):
-        light_of("parallel area_light <1, 0, 0>, <0, 0, 1>, 2, 2 circular orient")
+def test_sdl_orient_on_a_parallel_area_light_is_read():
+    light = light_of("parallel area_light <1, 0, 0>, <0, 0, 1>, 2, 2 circular orient")
+    assert light.area.orient and light.area.circular
 
 
 def test_sdl_looks_like_is_placed_at_the_light_and_casts_no_shadow():

@@ -9,9 +9,13 @@ need only face the point, not the centre.  Here each such light is
 spread into its grid's lights before ``illuminate`` sums them (``light_reaching._add_lights``).
 
 The grid points are the shadow samples' (the kernels' ``area_tasks``/``area_requests``, one
-definition of the grid).  Where ``jitter`` or ``orient`` make them differ from point to point,
-their directions are found for each point, and only plain point lights (no spotlight, no
-fading: nothing to attenuate) are taken there; the parser refuses the others.
+definition of the grid), found for each lit point (``jitter`` and ``orient`` move them from point
+to point; POV-Ray draws a jittered grid point's offsets afresh for its lighting, povc takes its
+shadow sample's: the same distribution).  A parallel or cylinder light's grid point lights along
+its own axis, from it to ``point_at`` (``lighting.parallel_grid_rays``, as its shadow rays go).
+A grid point's attenuation is POV-Ray's ``Attenuate_Light`` for the ray to it: a spotlight's cone
+about that ray, the fading over its length, a cylinder light's beam about the light's own axis at
+the lit point (the centre's, as POV-Ray computes it).
 """
 from __future__ import annotations
 
@@ -19,7 +23,8 @@ import numpy as np
 
 from . import compiled
 from . import lighting as L
-from .compiled.layout import LIGHT
+from .area_tasks import area_tasks
+from .compiled.layout import CYLINDER_LIGHT, LIGHT, POINT_LIGHT
 
 
 def full_area(ps, k) -> bool:
@@ -33,16 +38,11 @@ def grid_rays(ps, k, points):
     """The rays from each of ``points`` (N, 3) to area light ``k``'s grid points, as its shadow
     samples go (jittered and oriented for each point): (unit directions (N, S, 3), lengths (N, S)),
     S = size1 x size2 in the grid's order, by the kernels' ``area_tasks`` and ``area_requests``."""
-    kernels = compiled.get()
     spec, positions = ps.light_spec, np.ascontiguousarray(ps.light_positions, np.float64)
     n1, n2 = int(spec[k, LIGHT.SIZE1]), int(spec[k, LIGHT.SIZE2])
     count, size = len(points), n1 * n2
     points = np.ascontiguousarray(points, np.float64)
-    task_point, task_light = np.arange(count, dtype=np.int64), np.full(count, k, np.int64)
-    start, known = np.empty(count + 1, np.int64), np.empty(count * size, np.int64)
-    random, regions, task_axes = np.empty(count, np.int64), np.empty((count, 6), np.int64), np.empty((count, 6))
-    kernels.area_tasks(task_point, task_light, count, points, positions, spec, start, known, random, regions,
-                       task_axes)
+    tasks = area_tasks(ps, k, points)
     # one region of a single grid point each: every point of every task's grid asked for once
     task, cell = np.divmod(np.arange(count * size), size)
     u, v = np.divmod(cell, n2)
@@ -50,26 +50,40 @@ def grid_rays(ps, k, points):
     total = count * size
     s_o, s_d, s_left = np.empty((total, 3)), np.empty((total, 3)), np.empty(total)
     s_sample, s_task, asked = np.empty(total, np.int64), np.empty(total, np.int64), np.zeros(1, np.int64)
-    kernels.area_requests(cells, total, known, start, task_point, task_light, task_axes, random, points, positions,
-                          spec, float(ps.shadow_tolerance), s_o, s_d, s_left, s_sample, s_task, asked)
+    compiled.get().area_requests(cells, total, tasks.known, tasks.start, tasks.point, tasks.light, tasks.axes,
+                                 tasks.random, points, positions, spec, float(ps.shadow_tolerance), s_o, s_d, s_left,
+                                 s_sample, s_task, asked)
     assert int(asked[0]) == total
     return s_d.reshape(count, size, 3), s_left.reshape(count, size)
 
 
-def grid_positions(ps, k) -> np.ndarray:
-    """The world positions (size1 x size2, 3) of area light ``k``'s grid points (neither jittered
-    nor oriented): its grid rays from a point well away from the light, laid back onto it."""
-    spec = ps.light_spec
-    axes = spec[k, LIGHT.AXIS1:LIGHT.AXIS1 + 3], spec[k, LIGHT.AXIS2:LIGHT.AXIS2 + 3]
-    away = 10.0 * (1.0 + np.linalg.norm(axes[0]) + np.linalg.norm(axes[1]))
-    point = (ps.light_positions[k] + np.array([away, 0.0, 0.0]))[None, :]
-    d, length = grid_rays(ps, k, point)
-    return point + d[0] * length[0, :, None]
-
-
-def _per_point(ps, k) -> bool:
-    """Whether light ``k``'s grid points differ from lit point to lit point (jitter, orient)."""
-    return ps.light_spec[k, LIGHT.JITTER] != 0 or ps.light_spec[k, LIGHT.ORIENT] != 0
+def lightlets(ps, k, points):
+    """How each grid point of area light ``k`` lights ``points`` (N, 3): (unit directions to it
+    (S, N, 3), its attenuation (S, N)), POV-Ray's ray to it (parallel lights: along its own axis)
+    and ``Attenuate_Light`` along that ray."""
+    d, length = grid_rays(ps, k, points)
+    count, size = length.shape
+    d, length = d.reshape(-1, 3), length.reshape(-1)
+    light = ps.lights[k]
+    if light.parallel:
+        origins = np.repeat(points, size, axis=0)
+        d, length = L.parallel_grid_rays(origins, d, length, np.asarray(light.point_at, np.float64))
+    # the kernels' own attenuation, of a light moved to where the ray ends, seen from the origin:
+    # a spotlight's cone about the ray and the fading over its length
+    spec = ps.light_spec[k].copy()
+    spec[LIGHT.PARALLEL] = 0.0
+    beam = spec[LIGHT.KIND] == CYLINDER_LIGHT
+    if beam:
+        spec[LIGHT.KIND] = POINT_LIGHT       # the fading alone here; the beam is the centre's (below)
+    specs = np.ascontiguousarray(np.repeat(spec[None], len(d), axis=0))
+    attenuation = L.lights_toward(d * length[:, None], specs, np.zeros((1, 3)))[2][:, 0].reshape(count, size)
+    if beam:
+        # POV-Ray's cylinder beam: about the light's axis through its centre, at the lit point, not faded
+        centre = ps.light_spec[k:k + 1].copy()
+        centre[0, LIGHT.FADES] = 0.0
+        attenuation = attenuation * L.lights_toward(ps.light_positions[k:k + 1], centre, points)[2][0][:, None]
+    towards = np.ascontiguousarray(d.reshape(count, size, 3).transpose(1, 0, 2))
+    return towards, np.ascontiguousarray(attenuation.T)
 
 
 def spread(ps, p, n, l, reach, lit, highlights):
@@ -81,14 +95,7 @@ def spread(ps, p, n, l, reach, lit, highlights):
     for k in range(len(l)):
         if k in keep:
             continue
-        if _per_point(ps, k):
-            # a plain point light (the parser's rule): no attenuation, the directions alone
-            towards = np.ascontiguousarray(grid_rays(ps, k, p)[0].transpose(1, 0, 2))
-            attenuation = np.ones(towards.shape[:2])
-        else:
-            grid = grid_positions(ps, k)
-            specs = np.ascontiguousarray(np.repeat(ps.light_spec[k:k + 1], len(grid), axis=0))
-            towards, _, attenuation = L.lights_toward(grid, specs, p)
+        towards, attenuation = lightlets(ps, k, p)
         size = len(towards)
         ls.append(towards)
         reaches.append(reach[k][None] / size * attenuation[..., None])

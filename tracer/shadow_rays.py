@@ -14,6 +14,7 @@ from . import compiled
 from . import fog
 from . import lighting as L
 from . import media as M
+from .area_tasks import area_tasks
 from .compiled.layout import LIGHT
 from .hit import Hit
 from .interior_optics import fade
@@ -207,10 +208,9 @@ def area_shadow_filter(ps: PreparedScene, k, p, light, medium=None, media_in=Non
     n = len(p)
     size = int(spec[k, LIGHT.SIZE1]) * int(spec[k, LIGHT.SIZE2])
     points, light = np.ascontiguousarray(p, np.float64), np.ascontiguousarray(light, np.float64)
-    task_point, task_light = np.arange(n, dtype=np.int64), np.full(n, k, np.int64)
-    start, known, gval = np.empty(n + 1, np.int64), np.empty(n * size, np.int64), np.zeros((n * size, 3))
-    random, regions, axes = np.empty(n, np.int64), np.empty((n, 6), np.int64), np.empty((n, 6))
-    kernels.area_tasks(task_point, task_light, n, points, positions, spec, start, known, random, regions, axes)
+    tasks = area_tasks(ps, k, points)
+    task_point, task_light, start, known = tasks.point, tasks.light, tasks.start, tasks.known
+    random, regions, axes, gval = tasks.random, tasks.regions, tasks.axes, np.zeros((n * size, 3))
     out, asked, parts, live = np.zeros((n, 3)), np.zeros(1, np.int64), np.zeros(1, np.int64), n
     while live:
         s_o, s_d, s_left = np.empty((4 * live, 3)), np.empty((4 * live, 3)), np.empty(4 * live)

@@ -10,7 +10,6 @@ from tracer.node import Node
 from tracer.scene import LIGHT_DEFAULTS
 
 from .. import values
-from ..errors import SceneError
 from ..light import Light, LightUnion
 from ..values import to_color, to_float
 from .objects import _warn
@@ -69,14 +68,6 @@ class LightRules:
             else:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
-        area = value.light.area
-        light = value.light
-        if light.area_illumination and area is not None and (area.jitter or area.orient) and (
-                light.kind != "point" or (light.fade_power > 0 and abs(light.fade_distance) > 1e-10)):
-            raise SceneError.at(c[0], "area_illumination on a jittered or oriented spotlight or fading area_light "
-                                      "is not supported yet")
-        if value.light.area_illumination and area is not None and value.light.parallel:
-            raise SceneError.at(c[0], "area_illumination on a parallel or cylinder area_light is not supported yet")
         return value
 
     def light_source_copy(self, c):
@@ -121,8 +112,6 @@ class LightRules:
                 _warn(token, f"{name} only affects area_light")
             return
         area.jitter, area.circular, area.orient = (switches.get(k, False) for k in ("jitter", "circular", "orient"))
-        if (light.parallel or light.kind == "cylinder") and area.orient:
-            raise SceneError.at(token, "orient on a parallel or cylinder area_light is not supported yet")
         area.adaptive = int(switches.get("adaptive", area.adaptive))
         if area.orient:
             if not area.circular:
