@@ -113,14 +113,28 @@ def test_media_take_the_lights_of_the_object_a_ray_ends_on():
     assert media_shines(ps, [2], np.array([-1, box])).tolist() == [[False], [True]]
 
 
+def test_each_placement_of_a_declared_group_is_lit_by_its_own_lights():
+    """A declared group placed twice (scenes/118_light_group_placements.pov against POV-Ray):
+    the second placement is a copy, its sphere a texture id of its own lit by its own light."""
+    scene = scene_of("""#declare G = light_group { light_source { <0, 2, 0> rgb 1 } sphere { 0, 1 pigment { rgb 1 } } }
+        object { G }
+        object { G translate <5, 0, 0> }""")
+    ps = PreparedScene(scene)
+    first, second = (o.target.children()[0].texture_id for o in scene.objects)
+    assert first != second
+    assert ps.light_mask[first].tolist() == [False, True, False]
+    assert ps.light_mask[second].tolist() == [False, False, True]
+    np.testing.assert_allclose([light.location for light in ps.lights[1:]], [[0, 2, 0], [5, 2, 0]])
+
+
 @pytest.mark.parametrize("body, message", [
-    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G translate x }",
-     "placing a declared light_group (or an object holding one) more than once is not supported yet"),
     ("light_group { light_source { 1, 1 looks_like { sphere { 0, 0.1 } } } sphere { 0, 1 } }",
      "a light_source with looks_like inside light_group is not supported yet"),
     ("#default { pigment { checker } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
     ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G pigment { rgb x } }",
+     "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
+    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G pigment { rgb x } }",
      "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
     ("global_settings { photons { count 100 } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "t.pov:4:1: light_group in a scene with photons is not supported yet"),

@@ -9,6 +9,8 @@ global.  The lighting itself is ``tracer.light_group``'s.
 """
 from __future__ import annotations
 
+import copy
+
 from tracer import Transform
 from tracer.light_group import LightGroup
 from tracer.node import Node, walk
@@ -68,17 +70,25 @@ class LightGroupRules:
                          "is not supported yet")
 
     def placed_light_groups(self, target, token):
-        """Refuse placing a declared object holding a light_group twice: its objects' textures
-        are shared by the placements, and each placement's lights would light both."""
+        """The node a placement of the declared object ``target`` stands for: ``target`` itself, or,
+        where it holds a light_group placed already, a copy of it (POV-Ray copies a declared
+        object at every use): each placement's objects get texture ids of their own, so that each
+        is lit by its own placement's lights.  The copies' members that got the default texture
+        are noted as the originals' are (``refuse_texture_over_light_group``)."""
         placed = self.__dict__.setdefault("_placed_light_groups", set())
         found = self.__dict__.setdefault("_light_groups_found", {})     # id of a declared object -> its groups
         if id(target) not in found:
             found[id(target)] = (target, [n for n in walk([target]) if isinstance(n, LightGroup)])
-        for group in found[id(target)][1]:
-            if id(group) in placed:
-                raise SceneError.at(token, "placing a declared light_group (or an object holding one) "
-                                           "more than once is not supported yet")
-            placed.add(id(group))
+        groups = found[id(target)][1]
+        if not any(id(group) in placed for group in groups):
+            placed.update(id(group) for group in groups)
+            return target
+        memo = {}
+        copied = copy.deepcopy(target, memo)
+        filled = self.__dict__.get("_default_textured")
+        if filled:
+            filled.update(id(memo[key]) for key in list(filled) if key in memo)
+        return copied
 
 
 def _textured_throughout(node) -> bool:

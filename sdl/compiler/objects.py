@@ -348,7 +348,7 @@ class ObjectRules:
             return target.transformed(IDENTITY)
         if not isinstance(target, Node):
             raise SceneError.at(token, f"expected an object but found {values.type_name(target)}")
-        self.placed_light_groups(target, token)
+        target = self.placed_light_groups(target, token)     # a group placed again: a copy
         return Instance(target, origin=self.origin(token))
 
     def built_object(self, c):
