@@ -1,6 +1,7 @@
 """light_group (tracer/light_group.py, sdl/compiler/light_groups.py): which lights light which
 objects, worked out by hand; the images against POV-Ray are scenes/94_light_group.pov (at
-160x120 by test_scenes, at 320x240 here) and portfolio/c_colors.pov's frames."""
+160x120 by test_scenes, at 320x240 here), 118_light_group_placements.pov, 119_light_group_photons.pov
+and portfolio/c_colors.pov's frames."""
 from pathlib import Path
 
 import numpy as np
@@ -8,6 +9,7 @@ import pytest
 
 from compare.metrics import difference_metrics
 from sdl import SceneError, parse_text
+from tracer import photons
 from tracer.light_group import LightGroup, light_masks, media_shines
 from tracer.prepared_scene import PreparedScene
 
@@ -136,8 +138,6 @@ def test_each_placement_of_a_declared_group_is_lit_by_its_own_lights():
      "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
     ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G pigment { rgb x } }",
      "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
-    ("global_settings { photons { count 100 } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
-     "t.pov:4:1: light_group in a scene with photons is not supported yet"),
 ])
 def test_refusals_name_the_feature(body, message):
     with pytest.raises(SceneError) as e:
@@ -151,3 +151,35 @@ def test_light_group_scene_matches_povray_at_320x240(render_both):
     print("94_light_group at 320x240:", m)
     assert m["pct_within_2_255"] >= 99.5, m
     assert reference.std() > 10
+
+
+def _photons_stored(body):
+    """How many photons POV-Ray's rules store in the scene ``body`` (a glass sphere on a floor)."""
+    scene = parse_text("camera { location <0, 2, -6> look_at 0 }\n"
+                       "global_settings { photons { spacing 0.05 } }\n"
+                       "plane { y, -1 pigment { rgb 1 } }\n" + body, width=8, height=6)
+    ps = PreparedScene(scene)
+    photons.prepare(ps)
+    return 0 if ps.photon_map is None else len(ps.photon_map.point)
+
+
+GLASS = "sphere { 0, 0.5 pigment { rgbf 0.9 } interior { ior 1.5 } photons { target refraction on } }"
+
+
+def test_photons_come_from_the_global_lights_alone():
+    """POV-Ray 3.7 shoots no photons from a group's lights (scenes/119_light_group_photons.pov
+    against POV-Ray); a target in a group with global_lights gets the global lights' photons."""
+    lamp = "light_source { <0, 5, -2> rgb 1 }\n"
+    group_lamp = "light_source { <2, 5, 0> rgb 1 }"
+    alone = _photons_stored(lamp + GLASS)
+    assert alone > 0
+    assert _photons_stored(lamp + f"light_group {{ {group_lamp} {GLASS} global_lights on }}") == alone
+    assert _photons_stored(f"light_group {{ {group_lamp} {GLASS} global_lights on }}") == 0
+
+
+def test_no_photons_at_a_plain_target_in_a_group_without_global_lights():
+    """POV-Ray marks the plain objects under such a group (and the group), not a CSG object under it."""
+    lamp = "light_source { <0, 5, -2> rgb 1 }\n"
+    assert _photons_stored(lamp + f"light_group {{ light_source {{ <2, 5, 0> rgb 1 }} {GLASS} }}") == 0
+    csg = GLASS.replace("sphere { 0, 0.5", "intersection { sphere { 0, 0.5 } sphere { 0.1, 0.5 }")
+    assert _photons_stored(lamp + f"light_group {{ light_source {{ <2, 5, 0> rgb 1 }} {csg} }}") > 0

@@ -15,13 +15,12 @@ from tracer import Transform
 from tracer.light_group import LightGroup
 from tracer.node import Node, walk
 
-from ..errors import SceneError
 from ..light import Light, LightUnion
 from ..values import to_float
 
 
 class LightGroupRules:
-    """The light_group rule, and the check that a declared group is placed once."""
+    """The light_group rule, and the placements of a declared group (each later one a copy)."""
 
     def global_lights(self, c):
         return ("global_lights", True if c[0] is None else self.convert(0, c[0], to_float, "a float global_lights") > 0.5)
@@ -98,15 +97,3 @@ def _textured_throughout(node) -> bool:
     children = node.children()
     return bool(children) and all(_textured_throughout(child) for child in children)
 
-
-def check_scene(scene) -> None:
-    """Refuse, at the first light_group, what povc's light groups do not light yet: photons take
-    every light of the scene, a group's too.  (Media take the lights of the object each ray ends
-    on, as POV-Ray does: ``tracer.light_group.media_shines``.)"""
-    group = next((n for n in walk(scene.objects) if isinstance(n, LightGroup)), None)
-    if group is None:
-        return
-    where = (group.origin or "<unknown>:0:0").rsplit(":", 2)
-    if scene.settings.photons is not None:
-        raise SceneError(where[0], int(where[1]), int(where[2]),
-                         "light_group in a scene with photons is not supported yet")

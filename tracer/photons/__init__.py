@@ -77,11 +77,11 @@ def _kd_ordered(stored: Stored):
 def estimated_spacing(ps, targets, settings) -> float:
     """The spacing for about ``count`` photons (POV-Ray's PhotonEstimationTask)."""
     estimate = 0.0
-    for light in ps.lights:
+    for light in ps.lights[:len(ps.scene.lights)]:         # as shooting: the global lights at their targets
         lf = getattr(light, "photons", None) or NO_FLAGS
         for t in targets:
             refracts, reflects = t.flags.refracts(lf), t.flags.reflects(lf)
-            if not (refracts or reflects):
+            if not (refracts or reflects) or not t.global_lights:
                 continue
             x = (t.radius / (t.density * settings.spacing)) ** 2 * np.pi
             if refracts and reflects:

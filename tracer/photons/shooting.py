@@ -333,16 +333,19 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
 
 def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacing) -> tuple[Stored, Stored]:
     """Every light's photons at every target, stored (colours scaled as POV-Ray stores them): (those
-    on surfaces, those deposited in media).
+    on surfaces, those deposited in media).  Light groups' lights shoot none, and no target that
+    takes no global lights is shot at (POV-Ray 3.7's rules: ``targets.py``).
 
     POV-Ray shoots each light-target combination on one of its threads, each thread drawing from
     its own copy of the random table: povc gives each combination a fresh copy, as POV-Ray does
     when it has at least as many threads as combinations (with fewer, a thread goes on to the next
     combination with its draws so far, in an order that depends on timing)."""
     parts = []
-    for light_index, light in enumerate(ps.lights):
+    for light_index, light in enumerate(ps.lights[:len(ps.scene.lights)]):     # the global lights alone
         light_flags = getattr(light, "photons", None) or NO_FLAGS
         for target in targets:
+            if not target.global_lights:
+                continue
             if not (target.flags.refracts(light_flags) or target.flags.reflects(light_flags)):
                 continue
             parts.append(_shoot_at(ps, settings, light_index, light, light_flags, target, flags, max_level,

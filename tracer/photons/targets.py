@@ -5,6 +5,12 @@ instance's object), the outer object's settings winning; photons are shot at the
 targets, at the sphere around each one's bounding box, a plain union's members being objects of
 their own (POV-Ray splits unions unless ``split_union off``).  Hits carry texture ids, so the flags are
 gathered per texture id (every node's, and the layers of its layered textures and maps).
+
+Light groups (POV-Ray 3.7's photonstrategytask.cpp): only the scene's global lights shoot photons,
+and none at a target that does not take global lights.  POV-Ray marks that on the group itself
+and on the plain objects under it (through any unions, intersections and merges, the outermost
+group's setting last), never on a CSG object: so a plain object under a group without
+``global_lights``, or such a group itself, gets no photons; a CSG target under it does.
 """
 from __future__ import annotations
 
@@ -13,7 +19,9 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..csg import Union
+from ..csg import CSG, Union
+from ..instance import Instance
+from ..light_group import LightGroup
 from .settings import NO_FLAGS, PhotonFlags
 
 
@@ -25,6 +33,7 @@ class Target:
     radius: float
     density: float
     flags: PhotonFlags
+    global_lights: bool = True      # whether the scene's (global) lights shoot photons at it
 
 
 @dataclass
@@ -88,27 +97,43 @@ def find_targets(ps):
                 flags.is_target[t] = f.target > 0
             flags.target[t] = target
 
-    def visit(node, parent_flags, target, chain, top):
+    def visit(node, parent_flags, target, chain, top, outer_group):
         own = getattr(node, "photons", None)
         f = _promoted(parent_flags, own)
         if top and type(node) is Union and (own is None or own.split_union):
             # POV-Ray links a plain union's members to the scene one by one: each is an object
             mark(node, f, -1)
             for child in node.children():
-                visit(child, f, -1, [node.transform] + chain, True)
+                visit(child, f, -1, [node.transform] + chain, True, outer_group)
             return
         if target < 0 and f is not None and f.target > 0:
             bounds = _world_bounds(node, chain)
             if bounds is not None:
                 lo, hi = (np.asarray(x, dtype=np.float64) for x in bounds)
                 center = lo + (hi - lo) / 2.0
-                targets.append(Target(len(targets), center, float(np.linalg.norm(center - lo)), f.target, f))
+                targets.append(Target(len(targets), center, float(np.linalg.norm(center - lo)), f.target, f,
+                                      _takes_global_lights(node, outer_group)))
                 target = len(targets) - 1
         mark(node, f, target)
         inner = [node.transform] + chain
+        if outer_group is None and isinstance(node, LightGroup):
+            outer_group = node
         for child in node.children():
-            visit(child, f, target, inner, False)
+            visit(child, f, target, inner, False, outer_group)
 
     for obj in ps.scene.objects:
-        visit(obj, None, -1, [], True)
+        visit(obj, None, -1, [], True, None)
     return targets, flags
+
+
+def _takes_global_lights(node, outer_group) -> bool:
+    """Whether POV-Ray lets the global lights shoot photons at target ``node`` (``outer_group``: the
+    outermost light_group above it, or None): a group by its own ``global_lights``, a CSG object
+    always, a plain object by its outermost group's (a placement is the object it copies)."""
+    while isinstance(node, Instance):
+        node = node.target
+    if isinstance(node, LightGroup):
+        return node.global_lights
+    if isinstance(node, CSG) or outer_group is None:
+        return True
+    return outer_group.global_lights
