@@ -146,7 +146,6 @@ def test_default_reuse_bounds_are_adjusted_as_povray_does(tmp_path):
     ("minimum_reuse 0.3 maximum_reuse 0.2", "", "Radiosity maximum_reuse must be larger than minimum_reuse."),
     ("subsurface on", "", "radiosity subsurface is not supported yet"),
     ("nearest_count 5, 3", "", "adaptive pretrace) is not supported yet"),
-    ("", "no_radiosity", "no_radiosity is not supported with radiosity yet"),
 ])
 def test_bad_values_are_povrays_errors(tmp_path, radiosity, extra, message):
     path = tmp_path / "bad.pov"
@@ -155,6 +154,37 @@ def test_bad_values_are_povrays_errors(tmp_path, radiosity, extra, message):
         load_scene(str(path))
     assert message in str(e.value)
     assert str(e.value).startswith(f"{path}:")
+
+
+@pytest.mark.parametrize("radiosity_first", [True, False])
+def test_no_radiosity_on_a_member_of_an_intersection_is_refused_by_name(tmp_path, radiosity_first):
+    """(tracer/no_radiosity.py leaves out whole objects and union members only)"""
+    settings = "global_settings { radiosity { } }\n"
+    body = ("camera { location <0, 1, -3> look_at 0 }\n"
+            "intersection { sphere { 0, 1 no_radiosity } sphere { 0.5, 1 } pigment { rgb 1 } }\n")
+    path = tmp_path / "member.pov"
+    path.write_text(settings + body if radiosity_first else body + settings)
+    with pytest.raises(SceneError) as e:
+        load_scene(str(path))
+    assert str(e.value).startswith(f"{path}:{3 if radiosity_first else 2}:16:")
+    assert "no_radiosity on a member of an intersection, difference or merge is not supported" in str(e.value)
+    path.write_text(body)           # without radiosity the flag changes nothing: no refusal
+    load_scene(str(path))
+
+
+def test_no_radiosity_objects_are_unseen_by_sample_rays_as_in_povray(povray):
+    """tests/data/radiosity_no_radiosity.pov: a glowing sphere, a box and a union's member that
+    radiosity's sample rays pass through.  Against POV-Ray +WT1 (repeatable; povc takes its samples
+    in its order) at 160x120: measured 100.0% within 2/255; POV-Ray's own image without the flags
+    is 20.7% within 2/255 of it, without the union member's flag alone 74.0%."""
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+    from compare.povray import render_reference
+    scene = DATA / "radiosity_no_radiosity.pov"
+    one_thread = render_reference(scene, RenderOptions(width=160, height=120, extra=("+WT1",))).image
+    ours, _ = render_uint8(scene, RenderOptions(width=160, height=120))
+    m = _metrics(one_thread, ours)
+    assert m["within2"] >= 99.5, m
 
 
 def test_cli_reports_a_bad_block_as_file_line_col(tmp_path):

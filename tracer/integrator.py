@@ -334,11 +334,13 @@ def reflectivity(ps: PreparedScene, tex, cos, medium, pigment, inside=None):
 def closest_hit(ps: PreparedScene, o, d, tmin, tmax, reflected=False) -> Hit:
     """The nearest surface along each ray that image rays (or ``reflected`` rays) see: the
     compiled primitives' and the numpy nodes'."""
-    general = ps.general_seen[reflected] if ps.hidden else ps.general_root
-    if ps.flat is None:
+    # radiosity's sample rays do not see no_radiosity objects (tracer/no_radiosity.py)
+    seen = ps.radiosity_seen if ps.radiosity_seen is not None and ps.radiosity.sampling else ps
+    general = seen.general_seen[reflected] if ps.hidden else seen.general_root
+    if seen.flat is None:
         return general.hit(o, d, tmin, tmax)
     mode = (NEAREST_REFLECTED if reflected else NEAREST_IMAGE) if ps.hidden else NEAREST
-    h = ps.flat.hit(o, d, tmin, tmax, mode=mode)
+    h = seen.flat.hit(o, d, tmin, tmax, mode=mode)
     if general.items:
         # the numpy nodes need only look nearer than what the kernel found
         h.update(np.arange(len(o)), general.hit(o, d, tmin, np.minimum(tmax, h.t)))

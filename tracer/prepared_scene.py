@@ -22,6 +22,7 @@ from .compiled.layout import FINISH, table_row
 from .csg import Union
 from .interior_list import InteriorLists
 from .flat import FlatPrimitives, split_flat
+from .no_radiosity import radiosity_objects
 from .node import Node
 from .normals import NO_PATTERN, normal_frames
 from .blob_textures import bake as bake_blob_textures
@@ -187,6 +188,8 @@ class PreparedScene:
         if self.hidden:
             self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
         self.shadow_root = Union(shadow_casters(general))
+        # no_radiosity (tracer/no_radiosity.py): what radiosity's sample rays see; None: everything
+        self.radiosity_seen = radiosity_objects(scene.objects, kernels, self.hidden) if scene.settings.radiosity else None
         self.scale = scene_scale([o.bounds() for o in scene.objects])
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale

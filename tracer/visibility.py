@@ -60,13 +60,15 @@ def shadow_casters(objects) -> list:
     """The objects as shadow rays see them: those made ``no_shadow`` left out, and so are a
     union's members made ``no_shadow`` (the union is copied without them; it and its members
     keep their ids, so a blocker's texture is the same)."""
-    return [c for c in (_casting(o) for o in objects if not o.no_shadow) if c is not None]
+    casts = lambda node: not node.no_shadow
+    return [c for c in (pruned(o, casts) for o in objects if casts(o)) if c is not None]
 
 
-def _casting(node):
-    """``node`` without its no_shadow members (itself when it has none); None when nothing is left."""
+def pruned(node, keep):
+    """``node`` without the union members (in it, or in the union an ``object { }`` copy places)
+    that ``keep`` turns down, at any depth (itself when there are none); None when nothing is left."""
     if type(node) is Instance and type(node.target) is Union:
-        target = _casting(node.target)
+        target = pruned(node.target, keep)
         if target is node.target:
             return node
         if target is None:
@@ -76,7 +78,7 @@ def _casting(node):
         return out
     if type(node) is not Union:
         return node
-    kept = [c for c in (_casting(m) for m in node.items if not m.no_shadow) if c is not None]
+    kept = [c for c in (pruned(m, keep) for m in node.items if keep(m)) if c is not None]
     if len(kept) == len(node.items) and all(k is m for k, m in zip(kept, node.items)):
         return node
     if not kept:

@@ -259,12 +259,8 @@ class ModifierRules:
         elif flag in ("no_image", "no_reflection"):
             setattr(node, flag, getattr(flag, "on", True))
         elif flag == "no_radiosity":
-            # hides the object from radiosity's rays, which povc's tracing cannot yet: refused with
-            # radiosity (sdl/compiler/radiosity.py); without it the flag changes no pixel (as in POV-Ray)
-            if getattr(flag, "on", True):
-                if self.radiosity_on:
-                    self.fail(i, "no_radiosity is not supported with radiosity yet")
-                self.no_radiosity_at = self.token(i)
+            # hides the object from radiosity's sample rays (tracer/no_radiosity.py)
+            node.no_radiosity = bool(getattr(flag, "on", True))
         elif flag == "inverse":
             node.inverse = not node.inverse
         elif flag == "open":

@@ -16,6 +16,7 @@ from tracer.instance import Instance
 from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Ovus, Plane, Poly, Polygon,
                            Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
+from tracer.node import walk
 from tracer.visibility import subtree_hidden_bits
 from tracer.blob_textures import TexturedBlob
 from tracer.point_csg import POINT_TESTED_CSG, needs_point_tests
@@ -27,6 +28,7 @@ from ..errors import SceneError
 from ..light import Light, LightUnion
 from ..values import to_vector
 from .negative_radius import mark_sphere
+from .radiosity import NO_RADIOSITY_MEMBER
 
 
 class _Term:
@@ -384,6 +386,10 @@ class ObjectRules:
                 if subtree_hidden_bits(child):
                     self.fail(k, f"no_image or no_reflection on a member of {kind} is not supported yet "
                                  "(on the whole object it is)")
+                if any(getattr(n, "no_radiosity", False) for n in walk([child])):
+                    if self.radiosity_on:
+                        self.fail(k, NO_RADIOSITY_MEMBER)
+                    self.no_radiosity_member_at = self.token(k)
         children = [child for _, child in members] + [l.looks_like for l in lights if l.looks_like is not None]
         make = _CSG[kind]
         if kind in POINT_TESTED_CSG and any(needs_point_tests(child) for child in children):

@@ -45,10 +45,15 @@ def _number(token, value) -> float:
         raise SceneError.at(token, str(e)) from None
 
 
+# tracer/no_radiosity.py leaves out whole objects and union members only
+NO_RADIOSITY_MEMBER = ("no_radiosity on a member of an intersection, difference or merge is not supported with "
+                       "radiosity yet (on the whole object it is)")
+
+
 class RadiosityRules:
     """The rules of the radiosity block."""
 
-    radiosity_on = False            # a radiosity block was read (no_radiosity is refused with it)
+    radiosity_on = False            # a radiosity block was read (no_radiosity on a CSG member is refused with it)
 
     def radiosity_item(self, c):
         return c
@@ -96,6 +101,6 @@ class RadiosityRules:
                 self.fail(0, "Radiosity maximum_reuse must be larger than minimum_reuse.")
         self.radiosity_on = True
         self.radiosity_at = c[0]
-        if getattr(self, "no_radiosity_at", None) is not None:
-            raise SceneError.at(self.no_radiosity_at, "no_radiosity is not supported with radiosity yet")
+        if getattr(self, "no_radiosity_member_at", None) is not None:
+            raise SceneError.at(self.no_radiosity_member_at, NO_RADIOSITY_MEMBER)
         return "radiosity", settings
