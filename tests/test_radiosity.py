@@ -177,14 +177,45 @@ def test_no_radiosity_objects_are_unseen_by_sample_rays_as_in_povray(povray):
     radiosity's sample rays pass through.  Against POV-Ray +WT1 (repeatable; povc takes its samples
     in its order) at 160x120: measured 100.0% within 2/255; POV-Ray's own image without the flags
     is 20.7% within 2/255 of it, without the union member's flag alone 74.0%."""
+    m = _matches_one_thread(DATA / "radiosity_no_radiosity.pov")
+    assert m["within2"] >= 99.5, m
+
+
+def _matches_one_thread(scene):
+    """povc against POV-Ray +WT1 (repeatable; povc takes its samples in its order) at 160x120."""
     from compare.options import RenderOptions
     from compare.povc import render_uint8
     from compare.povray import render_reference
-    scene = DATA / "radiosity_no_radiosity.pov"
     one_thread = render_reference(scene, RenderOptions(width=160, height=120, extra=("+WT1",))).image
     ours, _ = render_uint8(scene, RenderOptions(width=160, height=120))
-    m = _metrics(one_thread, ours)
+    return _metrics(one_thread, ours)
+
+
+def test_importance_drops_and_weighs_sample_rays_as_in_povray(povray):
+    """tests/data/radiosity_importance.pov (walls at importance 0.6, a union at 0.3): measured 100.0%
+    within 2/255 of POV-Ray +WT1 at 160x120 (POV-Ray's own image without importance: 49.2%; povc
+    with the dropped rays and weights but every sample of quality 1: 77.3%)."""
+    m = _matches_one_thread(DATA / "radiosity_importance.pov")
     assert m["within2"] >= 99.5, m
+
+
+def test_importance_counts_the_first_rays_and_weighs_them_up():
+    from tracer.radiosity.importance import counted
+    keep, weight = counted(np.array([1.0, 0.5, 0.5, 0.5, 0.5]), 5)
+    # ray i of 5 counts where importance >= i / 4; the kept rays of 0.5 stand for 5 / (floor(0.5 * 4) + 1)
+    assert keep.tolist() == [True, True, True, False, False]
+    assert np.allclose(weight, [1.0, 5 / 3, 5 / 3, 5 / 3, 5 / 3])
+
+
+def test_importance_is_read_and_checked():
+    from sdl import parse_text
+    scene = parse_text("camera { location -5*z look_at 0 }\n"
+                       "union { sphere { 0, 1 radiosity { importance 0.5 } } box { 0, 1 } radiosity { importance 0.25 } }",
+                       "t.pov")
+    assert scene.objects[0].radiosity_importance == 0.25
+    assert scene.objects[0].items[0].radiosity_importance == 0.5
+    with pytest.raises(SceneError, match="t.pov:1:.*Radiosity importance must be greater than 0.0 and at most 1.0."):
+        parse_text("sphere { 0, 1 radiosity { importance 1.5 } }", "t.pov")
 
 
 def test_cli_reports_a_bad_block_as_file_line_col(tmp_path):

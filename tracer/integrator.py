@@ -437,7 +437,7 @@ def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, th
     that could change the ray by less than adc_bailout, as POV-Ray skips it."""
     rad = ps.radiosity
     if rad.trace is None:
-        rad.trace = trace
+        rad.trace, rad.closest_hit = trace, closest_hit
     diffuse = ps.table.diffuse[tex] * opacity
     most = ((through * pigment) @ GREY) * diffuse
     out = np.zeros((len(p), 3))

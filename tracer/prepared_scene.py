@@ -29,6 +29,7 @@ from .blob_textures import bake as bake_blob_textures
 from .double_illuminate import give_own_textures, lit_both_sides
 from .unshare import unshare_normal_placements
 from .patterns import ripples
+from .radiosity import importance
 from .radiosity.gather import Radiosity
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface
@@ -128,6 +129,8 @@ class PreparedScene:
         unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
         bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
         give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
+        if scene.settings.radiosity:
+            importance.give_own_textures(scene.objects, scene.default_texture)     # radiosity importance's shapes
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
@@ -168,6 +171,9 @@ class PreparedScene:
         for outer, inner in inside.items():
             self.inside_texture[outer] = inner
         self.any_interior_texture = bool(inside)
+        # radiosity importance per texture id (tracer/radiosity/importance.py); None: all of importance 1
+        self.radiosity_importance = importance.importance_table(scene.objects, len(textures), self.composites, inside) if (
+            scene.settings.radiosity) else None
         self.both_sides = lit_both_sides(nodes, len(textures), self.composites, self.inside_texture)
         self.root = Union(scene.objects)
         # plain primitives go to the compiled kernel (when built); the rest stay numpy nodes

@@ -24,6 +24,7 @@ from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTran
                          flatten, layered)
 from .negative_radius import MIXED, note_transform, place as place_negative_spheres
 from .photons import ObjectPhotons, object_flags
+from .radiosity import RadiosityImportance
 from .uv_mapping import UVMappingFlag
 
 
@@ -218,6 +219,9 @@ class ModifierRules:
                 self._set_interior(node, mod)
             elif isinstance(mod, ObjectPhotons):
                 node.photons = object_flags(mod, getattr(node, "photons", None))
+            elif isinstance(mod, RadiosityImportance):
+                if mod.value is not None:
+                    node.radiosity_importance = mod.value       # tracer/radiosity/importance.py
             elif isinstance(mod, Linked):
                 node = self._linked(node, mod, i)
             elif isinstance(mod, ClipBy):

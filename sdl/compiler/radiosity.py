@@ -1,5 +1,8 @@
-"""global_settings { radiosity { ... } }: POV-Ray 3.7's radiosity block, checked as POV-Ray checks it."""
+"""global_settings { radiosity { ... } }: POV-Ray 3.7's radiosity block, checked as POV-Ray checks it; an
+object's radiosity { importance }."""
 from __future__ import annotations
+
+from dataclasses import dataclass
 
 from tracer.radiosity import RadiositySettings
 
@@ -50,8 +53,26 @@ NO_RADIOSITY_MEMBER = ("no_radiosity on a member of an intersection, difference 
                        "radiosity yet (on the whole object it is)")
 
 
+@dataclass
+class RadiosityImportance:
+    """An object's ``radiosity { importance F }``: the share of a sample's rays that may end on it."""
+    value: float
+
+
 class RadiosityRules:
-    """The rules of the radiosity block."""
+    """The rules of the radiosity block, and of an object's."""
+
+    def radiosity_object(self, c):
+        value = None
+        for item in c:
+            value = item
+        return RadiosityImportance(value)
+
+    def radiosity_object_item(self, c):
+        value = self.convert(0, c[0], to_float, "a float importance")
+        if not 0.0 < value <= 1.0:
+            self.fail(0, "Radiosity importance must be greater than 0.0 and at most 1.0.")
+        return value
 
     radiosity_on = False            # a radiosity block was read (no_radiosity on a CSG member is refused with it)
 

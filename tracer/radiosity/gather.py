@@ -15,7 +15,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..grey import GREY
-from . import directions, octree
+from ..tolerances import MAX_DISTANCE
+from . import directions, importance, octree
 from .cache import SampleCache
 from .settings import RadiositySettings
 
@@ -38,6 +39,7 @@ class Radiosity:
         self.depth = 0                                      # bounces below the image of the rays traced now
         self.final = True                                   # False while pretracing
         self.trace = trace                                  # integrator.trace, set by the renderer
+        self.closest_hit = None                             # and integrator.closest_hit (importance's)
 
     @property
     def active(self) -> bool:
@@ -81,9 +83,10 @@ class Radiosity:
             if not len(waiting):
                 break
             chosen = self._independent(p, bound, waiting, bounce)
-            got, filed = self._gather(ps, p[chosen], raw[chosen], normal[chosen], bounce)
-            light[chosen] = (light[chosen] * reuse[chosen, None] + got) / (reuse[chosen, None] + 1.0)
-            reuse[chosen] += 1.0
+            got, filed, quality = self._gather(ps, p[chosen], raw[chosen], normal[chosen], bounce)
+            light[chosen] = (light[chosen] * reuse[chosen, None] + got * quality[:, None]) / (
+                reuse[chosen, None] + quality[:, None])
+            reuse[chosen] += quality
             done[chosen] = True
             for j, number in zip(chosen, filed):
                 if number < 0 or j + 1 >= len(p):
@@ -149,7 +152,8 @@ class Radiosity:
 
     def _gather(self, ps, p, raw, normal, bounce):
         """New samples at hits ``p`` (N, 3), taken in order: the mean light (N, 3) their rays see,
-        and the number each is filed under in the cache (-1: not kept)."""
+        the number each is filed under in the cache (-1: not kept) and each one's quality (N,: the
+        mean weight of its rays, 1 without importance; it weighs the sample wherever it is reused)."""
         s = self.settings
         drawn = [self._directions(raw[k], normal[k], bounce.rays) for k in range(len(p))]
         counts = np.array([len(d) for d, _ in drawn])
@@ -160,33 +164,65 @@ class Radiosity:
         saved = ps.settings.adc_bailout
         self.depth += 1
         ps.settings.adc_bailout = s.adc_bailout
+        weight = None           # each ray's weight in its sample's mean (importance's; None: all alike)
         try:
-            seen = self.trace(ps, o, dirs, bounce.trace_level, np.full(len(o), max(s.adc_bailout + 1e-10, bounce.weight)),
-                              distance=depth)
+            traced = np.arange(len(o))
+            if ps.radiosity_importance is not None:
+                traced, weight = self._important(ps, o, dirs, counts, bounce, depth)
+            reach = np.full(len(traced), np.inf)
+            seen = np.zeros((len(o), 3))
+            if len(traced):
+                seen[traced] = np.asarray(self.trace(
+                    ps, o[traced], dirs[traced], bounce.trace_level,
+                    np.full(len(traced), max(s.adc_bailout + 1e-10, bounce.weight)), distance=reach)[:, :3], np.float64)
+            depth[traced] = reach
         finally:
             self.depth -= 1
             ps.settings.adc_bailout = saved
-        seen = np.asarray(seen[:, :3], np.float64)
         if s.max_sample > 0:
             top = seen.max(axis=1)
             over = top > s.max_sample
             seen[over] *= (s.max_sample / top[over])[:, None]
-        light = np.zeros((len(p), 3))
+        light, quality = np.zeros((len(p), 3)), np.ones(len(p))
         filed = np.full(len(p), -1, np.int64)
         ends = np.cumsum(counts)
         for k, (d, on_raw) in enumerate(drawn):
             part = slice(ends[k] - counts[k], ends[k])
-            light[k] = self._file(p[k], raw[k], normal[k], on_raw, d, seen[part], depth[part], bounce, filed, k)
-        return light, filed
+            if weight is not None and counts[k]:
+                quality[k] = weight[part].sum() / counts[k]       # POV-Ray's qualitySum / okCount
+            light[k] = self._file(p[k], raw[k], normal[k], on_raw, d, seen[part], depth[part],
+                                  None if weight is None else weight[part], quality[k], bounce, filed, k)
+        return light, filed, quality
 
-    def _file(self, p, raw, normal, on_raw, dirs, seen, depth, bounce, filed, k) -> np.ndarray:
+    def _important(self, ps, o, dirs, counts, bounce, depth):
+        """(the sample rays that count, by importance (``importance.py``), and every ray's weight),
+        ``depth`` given the distances of the others, which are not traced on."""
+        hit = self.closest_hit(ps, o, dirs, ps.min_hit, MAX_DISTANCE)
+        found = np.where(hit.texture >= 0, ps.radiosity_importance[np.maximum(hit.texture, 0)],
+                         np.float32(importance.DEFAULT_IMPORTANCE))
+        keep, weight = np.zeros(len(o), bool), np.zeros(len(o))
+        start = 0
+        for count in counts:
+            part = slice(start, start + count)
+            keep[part], weight[part] = importance.counted(found[part], bounce.rays)
+            start += count
+        weight[~keep] = 0.0
+        depth[~keep] = np.where(hit.found[~keep], hit.t[~keep], np.inf)
+        return np.nonzero(keep)[0], weight
+
+    def _file(self, p, raw, normal, on_raw, dirs, seen, depth, weight, quality, bounce, filed, k) -> np.ndarray:
         """The light (3,) of one new sample at ``p`` from its rays (directions, what they saw, how
-        far), filed in the cache as POV-Ray files it (its number into ``filed[k]``)."""
+        far, their weights: None for all alike), filed in the cache as POV-Ray files it, with its
+        ``quality`` (its number into ``filed[k]``)."""
         s = self.settings
         count = len(dirs)
         if not count:
             return np.zeros(3)
-        light = seen.mean(axis=0)
+        if weight is None:
+            light = seen.mean(axis=0)
+        else:
+            total = weight.sum()
+            light = (seen * weight[:, None]).sum(axis=0) / total if total > 0 else np.zeros(3)
         near = int(np.argmin(depth))
         met = bool(np.isfinite(depth[near]))
         nearest = float(depth[near]) if met else FAR
@@ -203,5 +239,5 @@ class Radiosity:
             cache = self.caches[self.depth]
             filed[k] = len(cache)
             cache.add(p[None], (raw if on_raw else normal)[None], to_nearest[None], np.array([nearest]),
-                      np.array([harmonic]), light[None], np.ones(1), np.array([node], np.int64))
+                      np.array([harmonic]), light[None], np.array([quality]), np.array([node], np.int64))
         return light

@@ -15,7 +15,7 @@ import math
 
 import numpy as np
 
-from ..integrator import trace, trace_pixels
+from ..integrator import closest_hit, trace, trace_pixels
 
 MAX_STEPS = 252                  # POV-Ray's pass numbers run out there
 BATCH = 16384                    # grid points traced at once
@@ -79,7 +79,7 @@ def pretrace(ps, width: int, height: int):
     """Fills ``ps.radiosity``'s caches before the image is traced."""
     rad = ps.radiosity
     s = rad.settings
-    rad.trace = trace
+    rad.trace, rad.closest_hit = trace, closest_hit
     rad.final = False
     try:
         for step, spacing in enumerate(pass_spacings(width, height, s.pretrace_start, s.pretrace_end)):
