@@ -216,6 +216,8 @@ def test_importance_is_read_and_checked():
     assert scene.objects[0].items[0].radiosity_importance == 0.5
     with pytest.raises(SceneError, match="t.pov:1:.*Radiosity importance must be greater than 0.0 and at most 1.0."):
         parse_text("sphere { 0, 1 radiosity { importance 1.5 } }", "t.pov")
+    with pytest.raises(SceneError, match="a default radiosity importance\\) is not supported yet"):
+        parse_text("#default { radiosity { importance 0.5 } }", "t.pov")
 
 
 def test_cli_reports_a_bad_block_as_file_line_col(tmp_path):

@@ -68,6 +68,9 @@ class RadiosityRules:
             value = item
         return RadiosityImportance(value)
 
+    def default_radiosity(self, c):
+        self.fail(0, "#default { radiosity { importance } } (a default radiosity importance) is not supported yet")
+
     def radiosity_object_item(self, c):
         value = self.convert(0, c[0], to_float, "a float importance")
         if not 0.0 < value <= 1.0:
