@@ -167,7 +167,7 @@ class Radiosity:
         weight = None           # each ray's weight in its sample's mean (importance's; None: all alike)
         try:
             traced = np.arange(len(o))
-            if ps.radiosity_importance is not None:
+            if getattr(ps, "radiosity_importance", None) is not None:      # (a stand-in scene may have none)
                 traced, weight = self._important(ps, o, dirs, counts, bounce, depth)
             reach = np.full(len(traced), np.inf)
             seen = np.zeros((len(o), 3))
