@@ -14,7 +14,7 @@ import numpy as np
 import pytest
 
 from compare.metrics import difference_metrics
-from sdl import SceneError, parse_text
+from sdl import parse_text
 from tracer import AreaLight, PointLight, Scene, render
 from tracer.shapes import Plane
 
