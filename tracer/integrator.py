@@ -14,6 +14,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import camera_samples
+from . import dispersion
 from .vertex_textures import hit_corners
 from . import compiled
 from . import lighting as L
@@ -397,15 +398,19 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         crossing = (ratio, held, lists.innermost(new_inside))
         if beyond is not None:
             beyond = lists.solid_count(new_inside)
-    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium, crossing)
-    ok = bends & ~total
+    # dispersive crossings: (the ratio of dispersions, the bands a split takes), None without
+    spectral = _dispersion_crossing(ps, tex, medium, inside)
+    direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium, crossing,
+                                                              None if spectral is None else spectral[0])
+    split = np.zeros(len(p), bool) if spectral is None else dispersion.split_rows(spectral[0])
+    ok = bends & ~total & ~split
     hit_interior = table.interior[tex]
     # crossing a surface takes the ray into its interior's media, or out of them
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     new_media_in = media_in ^ table.media_bits[hit_interior]
     out = np.zeros((len(p), 3))
     # POV-Ray traces a ray going straight on (no change of index) at its parent's trace level
-    for through, next_level in ((ok, level + 1), (~bends, level)):
+    for through, next_level in ((ok, level + 1), (~bends & ~split, level)):
         if not through.any():
             continue
         r = np.nonzero(through)[0]
@@ -415,6 +420,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                                  media_in=new_media_in[r], inside=None if new_inside is None else new_inside[r])
         if transmit is not None:
             transmit[r] = behind
+    total &= ~split
     if total.any():
         r = np.nonzero(total)[0]
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
@@ -426,7 +432,46 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         out *= faded
         if transmit is not None:
             transmit *= np.broadcast_to(faded, out.shape) @ GREY
+    if split.any():
+        r = np.nonzero(split)[0]
+        out[r] = filt[r] * _dispersed(ps, r, spectral[1][r], p, d, n, depth, tex, medium, level, weight, solid,
+                                      beyond, raw, reflected, media_in, inside)
+        if transmit is not None:
+            transmit[r] = 0.0               # (POV-Ray's sum of the bands keeps no transmittance)
     return out, total
+
+
+def _dispersion_crossing(ps: PreparedScene, tex, medium, inside):
+    """(the ratio of dispersions before / after, the bands a split takes) at surfaces of textures
+    ``tex``, by the rays' lists of interiors ``inside`` where kept, else their one ``medium``;
+    None where no interior disperses."""
+    dispersions = dispersion.interior_dispersions(ps.table.interiors)
+    if dispersions is None:
+        return None
+    if inside is not None:
+        return ps.interior_lists.dispersion_crossing(inside, tex, dispersions)
+    return dispersion.crossing_dispersion(dispersions, ps.table.interior[tex], medium)
+
+
+def _dispersed(ps: PreparedScene, r, bands, p, d, n, depth, tex, medium, level, weight, solid, beyond, raw,
+               reflected, media_in, inside):
+    """What rays ``r`` see through a dispersive surface, unfiltered: each band of the spectrum
+    refracted and traced on alone (``transmitted`` under ``dispersion.monochromatic``: a band
+    totally reflected brings its mirror's light), tinted by its hue, averaged over the bands."""
+    out = np.zeros((len(r), 3))
+    pick = lambda a, rows: None if a is None else a[rows]
+    for count in np.unique(bands):
+        rows = r[bands == count]
+        seen = np.zeros((len(rows), 3))
+        for band in range(int(count)):
+            with dispersion.monochromatic(band, int(count)):
+                light, _ = transmitted(ps, p[rows], d[rows], n[rows], depth[rows], tex[rows], np.ones((len(rows), 3)),
+                                       medium[rows], level, weight[rows], pick(solid, rows), pick(beyond, rows),
+                                       raw=pick(raw, rows), reflected=reflected, media_in=pick(media_in, rows),
+                                       inside=pick(inside, rows))
+            seen += light * dispersion.band_hue(band, int(count))
+        out[bands == count] = seen / count
+    return out
 
 
 def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, through, weight) -> np.ndarray:

@@ -119,6 +119,31 @@ class InteriorLists:
             self._cross[(code, owner)] = result
         return self._cross[(code, owner)]
 
+    def dispersion_crossing(self, codes, tex, dispersions):
+        """(the ratio of dispersions before / after, the bands a split takes) of rays in lists
+        ``codes`` passing surfaces of textures ``tex``, by ``crossing``'s rules (trace.cpp's
+        ComputeRefraction): leaving one interior into another splits into the larger of their
+        band counts, leaving the overlap of two does not disperse.  ``dispersions``: per interior
+        (index -1 the air) its dispersion ratio and band count (``dispersion.interior_dispersions``)."""
+        ratios, samples = dispersions
+        owners = self.texture_owner[tex]
+        pairs, back = np.unique(np.stack([np.asarray(codes, np.int64), owners]), axis=1, return_inverse=True)
+        ratio, bands = np.ones(pairs.shape[1]), np.empty(pairs.shape[1], np.int64)
+        for k, (code, owner) in enumerate(pairs.T):
+            held, mine = self.lists[int(code)], self.owner_interior[owner]
+            bands[k] = samples[mine]
+            if not held:
+                ratio[k] = ratios[-1] / ratios[mine]
+            elif held[-1] == owner:
+                beyond = self.owner_interior[held[-2]] if len(held) > 1 else -1
+                ratio[k] = ratios[mine] / ratios[beyond]
+                if len(held) > 1:
+                    bands[k] = max(bands[k], samples[beyond])
+            elif owner not in held:
+                ratio[k] = ratios[self.owner_interior[held[-1]]] / ratios[mine]
+        back = back.ravel()
+        return ratio[back], bands[back]
+
     def shadow_crossing(self, codes, tex):
         """Shadow rays in lists ``codes`` passing blockers of textures ``tex``: (the lists beyond,
         whether the blocker's interior was in the list: the light fades through it).  A shadow ray

@@ -8,10 +8,11 @@ from __future__ import annotations
 import numpy as np
 
 from . import lighting as L
+from .dispersion import banded_ratio
 from .prepared_scene import TextureTable
 
 
-def refraction(table: TextureTable, d, n, tex, medium, crossing=None):
+def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None):
     """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
     rays leave the surface's interior, whether they bend, whether they are totally reflected instead).
@@ -20,7 +21,9 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None):
     interior beyond), as the rays' lists of interiors decide (``InteriorLists.crossing``).  Without,
     the medium changes one at a time: from the air into the hit object's interior, back out
     when it hits the interior it is in, or from one interior into another.  Directions by Heckbert's
-    method (rays that do not bend, or are totally reflected, keep ``d``).
+    method (rays that do not bend, or are totally reflected, keep ``d``).  ``dispersion_ratio``: the
+    ratio of the two sides' dispersions, which bends the rays of one band of the spectrum by their
+    own ratio of indices (``tracer/dispersion.py``).
     """
     if crossing is not None:
         ratio, leaving, new_medium = crossing
@@ -33,8 +36,11 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None):
         ratio = np.where(leaving, iors[hit_interior], ratio)
     direction = d.copy()
     cos = -L.dot(d, n)                       # n faces the incoming ray
-    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
     bends = np.abs(ratio - 1.0) >= 1e-10
+    if dispersion_ratio is not None:
+        ratio, dispersive = banded_ratio(ratio, dispersion_ratio)
+        bends |= dispersive
+    k = 1.0 + ratio * ratio * (cos * cos - 1.0)
     total = bends & (k < 0)
     ok = bends & ~total
     direction[ok] = L.normalize(ratio[ok, None] * d[ok]

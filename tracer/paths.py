@@ -20,6 +20,7 @@ import numpy as np
 
 from . import alpha
 from . import compiled
+from . import dispersion
 from . import quality
 from .compiled.layout import (BUMPS, CHECKER, DENTS, FOG, FOG_FIELDS, SETTINGS, SOLID, WRINKLES, PathOutputs,
                               SceneTables, table_row)
@@ -74,6 +75,8 @@ def supports(ps) -> bool:
             # a parallel or cylinder area light's grid rays (lighting.parallel_grid_rays) are numpy's
             and not any(light.area is not None and light.parallel for light in ps.lights)
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
+            # dispersion splits refracted rays into bands of the spectrum: numpy's (tracer/dispersion.py)
+            and dispersion.interior_dispersions(ps.table.interiors) is None
             # a mesh camera's maximum ray distance limits the camera rays' search in numpy (integrator.trace)
             and (ps.scene.camera.mesh is None or ps.scene.camera.mesh.reach is None)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)

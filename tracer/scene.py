@@ -87,6 +87,13 @@ class Interior:
     caustics: float = 0.0
     media: tuple = ()
     hollow: bool = False
+    # POV-Ray's dispersion: the ratio of the index for violet to that for red, and how many bands
+    # of the spectrum a refracted ray is split into (``tracer/dispersion.py``)
+    dispersion: float = 1.0
+    dispersion_samples: int = 7
+    # False where a scene wrote no ior: POV-Ray then gives the interior the air's index and
+    # drops its dispersion
+    ior_given: bool = True
 
     @property
     def has_media(self) -> bool:
@@ -95,6 +102,11 @@ class Interior:
     @property
     def refracts(self) -> bool:
         return abs(self.ior - 1.0) >= 1e-10
+
+    @property
+    def dispersion_ratio(self) -> float:
+        """The dispersion refraction uses: 1 (none) where no ior was given, as in POV-Ray."""
+        return self.dispersion if self.ior_given else 1.0
 
 
 @dataclass

@@ -48,15 +48,28 @@ class TextureRules:
         return Material(items + [MaterialTransform(m) if isinstance(m, Transform) else m for m in c[1:]])
 
     def interior(self, c):
-        out = copy.copy(c[0].data) if c[0] is not None else Interior()
+        out = copy.copy(c[0].data) if c[0] is not None else Interior(ior_given=False)
         for name, value in c[1:]:
             if name == "media":           # several media add up (sdl/compiler/media.py)
                 value = out.media + (value,)
             setattr(out, name, value)
+            if name == "ior":             # (POV-Ray keeps a dispersion only with an ior)
+                out.ior_given = True
         return out
 
     def interior_ior(self, c):
         return "ior", refraction_index(self.num(c, 0, "a float index of refraction"))
+
+    def interior_dispersion(self, c):
+        """The ratio of the index for violet to that for red (tracer/dispersion.py)."""
+        return "dispersion", self.num(c, 0, "a float dispersion")
+
+    def interior_dispersion_samples(self, c):
+        """How many bands of the spectrum a dispersed ray is split into: at least 2, as POV-Ray says."""
+        samples = int(self.num(c, 0, "a float number of dispersion samples"))
+        if samples < 2:
+            self.fail(0, "Dispersion samples minimum is 2.")
+        return "dispersion_samples", samples
 
     def interior_fade_distance(self, c):
         return "fade_distance", self.num(c, 0, "a float distance")
