@@ -187,9 +187,12 @@ def check_scene(scene) -> None:
             refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
         if light.projected_through is not None:
             refuse("photons from a light with projected_through are not supported yet")
+    interiors = [n.texture.interior for n in walk(scene.objects)
+                 if n.texture is not None and n.texture.interior is not None]
+    if any(abs(i.dispersion_ratio - 1.0) >= 1e-10 for i in interiors):
+        # (POV-Ray splits photons into bands of the spectrum too; povc's photons are white)
+        refuse("photons through a dispersive interior (interior { dispersion }) are not supported yet")
     if s.media_steps > 0:
-        interiors = [n.texture.interior for n in walk(scene.objects)
-                     if n.texture is not None and n.texture.interior is not None]
         if any(not m.is_constant for i in interiors for m in getattr(i, "media", ())):
             refuse("photons in media (photons { media }) whose density varies are not supported yet")
         if s.save_file is not None:

@@ -1,0 +1,99 @@
+"""Dispersion (``interior { dispersion D dispersion_samples N }``) as POV-Ray 3.7 traces it
+(``tracer/dispersion.py``): the hue table transcribed from spectral.cpp, the bands' indices, the
+SDL's rules, and a dispersive ball the kernels would otherwise trace, against POV-Ray."""
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+from sdl import SceneError, load_scene, parse_text
+from tracer import dispersion, paths
+from tracer.prepared_scene import PreparedScene
+
+
+def test_the_hue_table_is_povrays():
+    """74 rows every 5 nm from 375 nm, rising from black to white; spot rows as spectral.cpp has them."""
+    table = dispersion.HUE_INTEGRAL
+    assert table.shape == (74, 3)
+    assert np.all(np.diff(table, axis=0) >= 0)
+    assert np.array_equal(table[0], [0, 0, 0]) and np.array_equal(table[-1], [1, 1, 1])
+    row = lambda nm: table[int((nm - dispersion.HUE_TABLE_BASE_NM) / dispersion.HUE_TABLE_STEP_NM)]
+    assert np.array_equal(row(380), [0.0009, 0.0, 0.0038])
+    assert np.array_equal(row(500), [0.0404, 0.0045, 0.7218])
+    assert np.array_equal(row(600), [0.1215, 0.6340, 1.0])
+    assert np.array_equal(row(730), [0.9947, 1.0, 1.0])
+
+
+@pytest.mark.parametrize("bands", [2, 3, 7, 12])
+def test_the_bands_hues_average_to_the_table_across_the_spectrum(bands):
+    """The hues are the table's integral over each band: their mean is its rise from 380 to 730 nm."""
+    mean = sum(dispersion.band_hue(b, bands) for b in range(bands)) / bands
+    whole = dispersion.hue_integral(730.0) - dispersion.hue_integral(380.0)
+    assert np.allclose(mean, whole, atol=1e-6)
+    assert np.allclose(dispersion.band_hue(0, 7), 7 * (dispersion.hue_integral(430) - dispersion.hue_integral(380)))
+
+
+def test_violet_bends_most_and_the_centre_keeps_the_nominal_index():
+    """The index of band b is ior * D ** -((wavelength - 555) / 350): sqrt(D) at the violet end."""
+    assert dispersion.band_extent(3, 7) == (555.0, 50.0)
+    assert np.isclose(dispersion.band_ratio(1.5, 1.3, 3, 7), 1.5)
+    violet, red = dispersion.band_ratio(1.5, 1.3, 0, 7), dispersion.band_ratio(1.5, 1.3, 6, 7)
+    assert np.isclose(violet, 1.5 * 1.3 ** (150 / 350)) and np.isclose(red, 1.5 * 1.3 ** (-150 / 350))
+    # entering from the air the ratios are inverted, the index seen the same
+    assert np.isclose(dispersion.band_ratio(1 / 1.5, 1 / 1.3, 0, 7), 1 / violet)
+
+
+def test_a_split_ray_keeps_its_band():
+    """Rays traced under a band are not split again; outside they are."""
+    assert dispersion.current_band() is None
+    assert dispersion.split_rows(np.array([1.2, 1.0])).tolist() == [True, False]
+    with dispersion.monochromatic(0, 5):
+        assert dispersion.current_band() == (0, 5)
+        assert not dispersion.split_rows(np.array([1.2])).any()
+        ratio, dispersive = dispersion.banded_ratio(np.array([1.5, 1.5]), np.array([1.2, 1.0]))
+        assert dispersive.tolist() == [True, False] and ratio[1] == 1.5 and ratio[0] > 1.5
+    assert dispersion.current_band() is None
+
+
+def _interior(text):
+    scene = parse_text("#declare I = interior { dispersion 1.2 dispersion_samples 4 }\n" + text, "t.pov")
+    return scene.objects[0].texture.interior
+
+
+def test_sdl_keeps_a_dispersion_only_with_an_ior():
+    """POV-Ray gives an interior without an ior the air's index and drops its dispersion."""
+    assert _interior("sphere { 0, 1 interior { dispersion 1.2 } }").dispersion_ratio == 1.0
+    kept = _interior("sphere { 0, 1 interior { I ior 1.5 } }")
+    assert (kept.dispersion_ratio, kept.dispersion_samples, kept.ior) == (1.2, 4, 1.5)
+    assert _interior("sphere { 0, 1 interior { ior 1.5 dispersion 1.1 } }").dispersion_samples == 7
+
+
+def test_fewer_than_two_samples_is_povrays_error():
+    with pytest.raises(SceneError, match=r"t.pov:1:\d+: Dispersion samples minimum is 2."):
+        parse_text("sphere { 0, 1 interior { ior 1.5 dispersion_samples 1.9 } }", "t.pov")
+
+
+def test_photons_through_dispersion_are_refused():
+    with pytest.raises(SceneError, match="photons through a dispersive interior"):
+        parse_text("global_settings { photons { count 100 } }\nlight_source { <0, 5, 0>, 1 }\n"
+                   "sphere { 0, 1 pigment { rgbf 1 } interior { ior 1.5 dispersion 1.1 } }", "t.pov")
+
+
+BALL = """#version 3.7;
+global_settings { assumed_gamma 1.0 }
+camera { location <0, 0, -6> look_at 0 angle 30 }
+background { rgb 0 }
+plane { z, 3 pigment { gradient x color_map { [0 rgb 0] [0.45 rgb 0] [0.46 rgb 1] [0.54 rgb 1] [0.55 rgb 0] [1 rgb 0] }
+        scale 2 translate -x } finish { ambient 1 diffuse 0 } }
+sphere { 0, 1.2 pigment { rgbf 1 } finish { ambient 0 diffuse 0 } interior { ior 1.3 dispersion 1.1 } }
+"""
+
+
+def test_a_dispersive_ball_matches_povray(render_both, tmp_path):
+    """A scene the kernels would trace whole goes to numpy for its dispersion, and matches POV-Ray
+    (the ball is coloured band by band: ignoring the dispersion, 37% of the pixels differ at 160x120)."""
+    scene = tmp_path / "dispersive_ball.pov"
+    scene.write_text(BALL)
+    assert not paths.supports(PreparedScene(load_scene(scene, width=16, height=12)))
+    reference, ours = render_both(scene, 80, 60)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
