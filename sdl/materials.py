@@ -14,7 +14,6 @@ import numpy as np
 
 from tracer import IDENTITY, Checker, Finish, Solid, Texture, Transform
 from tracer.patterns import PATTERNS, AveragePigment, ColorMap, PatternPigment, PigmentMap, lookup
-from tracer.patterns.maps import OUT_OF_ORDER, in_order
 from tracer.patterns.image_map import ImageMap
 from tracer.patterns.pigments import PigmentChecker
 from tracer.patterns.warps import TurbulenceWarp, Warp
@@ -107,13 +106,9 @@ def normal_modified(normal, mod):
             raise ValueError(f"a {normal.kind} normal takes no normal_map")
         if normal.kind != "average" and any(v is None for v, _ in value):
             raise ValueError("a normal_map entry needs a value (only an average's may be left out)")
-        if normal.kind != "average" and not in_order([v for v, _ in value]):
-            raise ValueError(OUT_OF_ORDER.format("normal_map"))
         value = tuple((1.0 if v is None else v, n) for v, n in value)
     if name == "slope_map" and normal.kind in ("facets", "average") + _NO_MAPS:
         raise ValueError(f"a {normal.kind} normal takes no slope_map")
-    if name == "slope_map" and not in_order([entry[0] for entry in value]):
-        raise ValueError(OUT_OF_ORDER.format("slope_map"))
     return normal.with_setting(name, value)
 
 
@@ -159,8 +154,6 @@ class PatternMod:
         elif self.name == "wave" and isinstance(self.value, tuple):
             pigment.wave, pigment.wave_exponent = self.value
         else:
-            if isinstance(self.value, PigmentMap) and not self.value.written_in_order:
-                raise ValueError(OUT_OF_ORDER.format("pigment_map"))
             setattr(pigment, {"lambda": "lam"}.get(self.name, self.name), self.value)
         return pigment
 
@@ -402,8 +395,6 @@ class PatternedEdit(TextureEdit):
                 else:
                     raise ValueError(f"'{m.name}' on an average texture is not supported yet")
             return average
-        if not in_order([v for v, _ in entries]):
-            raise ValueError(OUT_OF_ORDER.format("texture_map"))
         return TextureMap(PigmentEdit(self.pattern, list(self.mods)).apply(self.pattern), entries)
 
 

@@ -62,14 +62,15 @@ class TextureMap:
     """A pattern (a ``PatternPigment``: its value, transforms and turbulence; its colours unused)
     choosing among whole textures at pattern values, blended linearly in between.
 
-    ``entries`` are (value, texture) sorted by value, as in a colour map.
+    ``entries`` are (value, texture) in the order written, searched as POV-Ray searches them
+    (``patterns.maps.blend_entries``: it keeps entries out of order as they are).
     """
 
     def __init__(self, pattern, entries, interior=None):
         if not entries:
             raise ValueError("a texture_map needs at least one entry")
         self.pattern = pattern
-        self.entries = sorted(((float(v), t) for v, t in entries), key=lambda e: e[0])
+        self.entries = [(float(v), t) for v, t in entries]
         self.interior = interior
 
     @property

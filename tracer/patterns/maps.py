@@ -41,9 +41,6 @@ def in_order(values) -> bool:
     return all(a <= b for a, b in zip(values, values[1:]))
 
 
-OUT_OF_ORDER = "a {} with entries out of order is not supported yet (POV-Ray searches them as written)"
-
-
 def as_searched(entries):
     """Colour map entries (value, colour) in written order as sorted entries that give the colour
     POV-Ray's Search_Blend_Map finds in them: at or above the last entry's value the last colour;
@@ -88,14 +85,13 @@ class PigmentMap:
     """Whole pigments at pattern values, blended in between (POV-Ray's pigment_map).
 
     Each entry's pigment is evaluated (with its own transforms) at the point
-    the outer pattern saw, after its transforms and turbulence.
+    the outer pattern saw, after its transforms and turbulence.  Entries stay in
+    the order written: POV-Ray neither sorts nor warns, and its search
+    (``blend_entries``) finds in entries out of order what it finds in them.
     """
 
     def __init__(self, entries):
         entries = [(float(v), p) for v, p in entries]
-        # (as written: an average weighs them in any order; a pattern's map povc searches sorted only)
-        self.written_in_order = in_order([v for v, _ in entries])
-        entries = sorted(entries, key=lambda e: e[0])
         self.values = np.array([v for v, _ in entries])
         self.pigments = [p for _, p in entries]
 
