@@ -392,6 +392,8 @@ class PatternedEdit(TextureEdit):
                     average = average.warped(m)
                 elif isinstance(m, Transform):
                     average = average.transformed(m)
+                elif m.name in CLASSIC_TURBULENCE:     # (its own turbulence, after every warp, as a pigment's)
+                    average = with_classic_turbulence(average, m.name, m.value)
                 else:
                     raise ValueError(f"'{m.name}' on an average texture is not supported yet")
             return average

@@ -106,8 +106,10 @@ class Average(WarpedSpace):
     """Textures averaged by weight (``average`` with a ``texture_map`` of [weight texture]).
 
     ``transform`` (and ``warps``, as a pattern's: ``WarpedSpace``) map the average's space to
-    its parent's; the entries are evaluated in the average's space.
+    its parent's; the entries are evaluated in the average's space.  ``classic_turbulence``: its own
+    turbulence (a ``TurbulenceWarp``), applied after every warp, as POV-Ray keeps it last.
     """
+    classic_turbulence = None
 
     def __init__(self, entries, transform: Transform = IDENTITY, interior=None):
         if not entries:
@@ -139,7 +141,7 @@ class Average(WarpedSpace):
         return out
 
     def point_for_entries(self, p, surface=None):
-        return None, self.warped_point(p)
+        return None, self.warped_point(p, () if self.classic_turbulence is None else (self.classic_turbulence,))
 
     @property
     def normal(self):
