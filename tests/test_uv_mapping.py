@@ -113,8 +113,9 @@ def test_an_interior_texture_may_be_uv_mapped():
      "The 'uv_mapping' pattern cannot be used as part of a pigment function!"),
     ("difference { sphere { 0, 1 } isosurface { function { x * x + y * y + z * z - 0.25 } } "
      "uv_mapping pigment { bozo } }", "uv_mapping on difference with a isosurface in it is not supported yet"),
-    ("#declare T = texture { pigment { bozo } } texture { pigment { rgbt 0.5 } }\n"
-     "sphere { 0, 1 uv_mapping texture { T } }", "uv_mapping of a layered or patterned texture is not supported yet"),
+    ("#declare T = texture { bozo texture_map { [0 pigment { rgb 0 } normal { bumps }] [1 pigment { rgb 1 }] } }\n"
+     "sphere { 0, 1 uv_mapping texture { T } }",
+     "uv_mapping of a texture_map, material_map or average whose entries have a normal is not supported yet"),
 ])
 def test_what_povc_has_no_uv_for_is_refused_by_name(body, message):
     with pytest.raises(SceneError, match=message):

@@ -34,6 +34,7 @@ from .patterns import Solid
 from .blob_textures import BlobTextures
 from .textures import Average, TextureMap
 from .transform import IDENTITY
+from .uv_textures import UVMappedComposite
 from .vertex_textures import VertexTextures
 
 
@@ -89,6 +90,8 @@ class CompositeTable:
         if isinstance(texture, VertexTextures):
             inner = texture.linear_transform().then(outer)
             return ("vertex", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
+        if isinstance(texture, UVMappedComposite):   # the inner texture from the uv point (its own space)
+            return ("uv", texture, [self._tree(texture.inner, textures, IDENTITY, owner)])
         if isinstance(texture, BlobTextures):        # entries at the blob's own point: weights vary by point
             return ("blob", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
         ids = []
@@ -176,6 +179,9 @@ def _expand(tree, rows, points, weights, walk: _Walk):
         return
     texture, children = tree[1], tree[2]
     value, q = texture.point_for_entries(points, walk.surface_of(rows))
+    if kind == "uv":
+        _expand(children[0], rows, q, weights, walk)
+        return
     if kind == "average":
         for share, child in zip(texture.weights, children):
             _expand(child, rows, q, weights * share, walk)
@@ -213,11 +219,16 @@ def tree_needs_surface(tree) -> bool:
     vertex textures (the face hit)."""
     if tree[0] == "stack":
         return False
-    if tree[0] == "vertex":
+    if tree[0] in ("vertex", "uv"):
         return True
     texture, children = tree[1], tree[2]
     return (isinstance(texture, TextureMap) and texture.pattern.needs_surface) or any(
         tree_needs_surface(child) for child in children)
+
+
+def tree_uses_uv(tree) -> bool:
+    """Whether a composite's tree is uv-mapped somewhere (``tracer/uv_textures.py``): its hits need their uv."""
+    return tree[0] == "uv" or (tree[0] != "stack" and any(tree_uses_uv(child) for child in tree[2]))
 
 
 def blocker_filters(ps, tex, ppoint, surface=None, layer_factor=None):

@@ -30,7 +30,7 @@ from .unshare import unshare_normal_placements
 from .patterns import ripples
 from .radiosity.gather import Radiosity
 from .scene import Scene
-from .layers import CompositeTable, tree_needs_surface
+from .layers import CompositeTable, tree_needs_surface, tree_uses_uv
 from .light_group import has_light_groups, light_masks
 from .lighting import light_specs
 from .solids import solid_textures
@@ -177,7 +177,7 @@ class PreparedScene:
         if kernels is not None:
             # (uv mapping and vertex textures find the shape hit by its leaf: instances' hits keep it)
             leaves = any(texture_uses_uv(t) for t in textures) or any(
-                tree[0] == "vertex" for tree in self.composites.trees.values())
+                tree[0] == "vertex" or tree_uses_uv(tree) for tree in self.composites.trees.values())
             rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves)
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
@@ -235,6 +235,7 @@ class PreparedScene:
         # owner too), and where each shape is, to find it (``tracer/uv_coords.py``); None without
         uv_ids = {tid for tid, t in enumerate(textures) if texture_uses_uv(t)}
         uv_ids |= {owner for tid, owner in self.composites.owners.items() if tid in uv_ids}
+        uv_ids |= {tid for tid, tree in self.composites.trees.items() if tree_uses_uv(tree)}
         self.uv_textures = np.zeros(len(textures), bool)
         self.uv_textures[sorted(uv_ids)] = True
         self.uv = UVCoordinates(scene.objects) if uv_ids else None

@@ -25,6 +25,7 @@ import numpy as np
 from .blob_textures import BlobTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
+from .uv_textures import UVMappedComposite
 from .vertex_textures import VertexTextures
 
 
@@ -151,7 +152,8 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures)   # (the last two: their own modules)
+# (the last three: their own modules)
+COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures, UVMappedComposite)
 
 
 def is_composite(texture) -> bool:

@@ -56,7 +56,7 @@ from .shapes.sphere import Sphere
 from .shapes.splines import unpack
 from .shapes.torus import Torus
 from .transform import IDENTITY
-from .uv_mapping import NO_SURFACE, texture_uses_uv, uses_uv
+from .uv_mapping import NO_SURFACE, composite_uses_uv, texture_uses_uv, uses_uv
 
 EPSILON = 1e-10         # POV-Ray's: a point this close to the sphere's axis is at a pole
 TWO_PI = 2.0 * np.pi
@@ -196,7 +196,7 @@ def check_uv_mapping(scene):
     while stack:
         node, mapped = stack.pop()
         if node.texture is not None:
-            mapped = any(texture_uses_uv(t) for t in node.texture.plain())
+            mapped = any(texture_uses_uv(t) for t in node.texture.plain()) or composite_uses_uv(node.texture)
         if (id(node), mapped) in seen:
             continue
         seen.add((id(node), mapped))

@@ -23,16 +23,9 @@ import numpy as np
 
 from .normals import Normal
 from .patterns.pigments import Pigment
-from .textures import is_composite
+from .textures import Layered, is_composite
 from .transform import IDENTITY
-
-NO_SURFACE = "The 'uv_mapping' pattern cannot be used as part of a pigment function!"
-
-
-def uv_points(uv) -> np.ndarray:
-    """The points <u, v, 0> (N, 3) a uv-mapped pattern is evaluated at."""
-    uv = np.asarray(uv, np.float64).reshape(-1, 2)
-    return np.column_stack([uv, np.zeros(len(uv))])
+from .uv_textures import NO_SURFACE, UVMappedComposite, uv_points
 
 
 class UVMappedPigment(Pigment):
@@ -107,8 +100,12 @@ def uv_mapped_texture(texture, framed: bool = False):
     """``texture`` with its pigment and normal evaluated at the uv point (an object's uv_mapping, or
     ``texture { uv_mapping ... }``, ``framed``): its own transforms act on the uv point, later ones do
     not (but they turn the normal's frame of a framed one)."""
+    if isinstance(texture, Layered):         # every layer at the uv point, through its own transforms
+        return Layered([uv_mapped_texture(layer, framed) for layer in texture.layers], texture.interior)
+    if isinstance(texture, UVMappedComposite):
+        return texture
     if is_composite(texture):
-        raise ValueError("uv_mapping of a layered or patterned texture is not supported yet")
+        return UVMappedComposite(texture)
     out = texture.copy()
     t = texture.transform
     if not isinstance(out.pigment, UVMappedPigment):
@@ -145,3 +142,10 @@ def normal_uses_uv(normal) -> bool:
 def texture_uses_uv(texture) -> bool:
     """Whether a plain texture's pigment or normal is uv-mapped."""
     return uses_uv(getattr(texture, "pigment", None)) or normal_uses_uv(getattr(texture, "normal", None))
+
+
+def composite_uses_uv(texture) -> bool:
+    """Whether a texture made of textures is uv-mapped as a whole somewhere in it (``UVMappedComposite``)."""
+    if isinstance(texture, UVMappedComposite):
+        return True
+    return any(composite_uses_uv(t) for t in getattr(texture, "textures", ()) or ())

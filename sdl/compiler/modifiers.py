@@ -163,7 +163,14 @@ class ModifierRules:
                 self.refuse_texture_over_light_group(node, i)
             if uv_mapped and isinstance(mod, (TextureEdit, PigmentEdit, NormalEdit, InteriorTextureEdit)):
                 if isinstance(mod, TextureEdit) and node.texture is not None:
-                    self.fail(i, "uv_mapping of a layered texture is not supported yet")
+                    # a second texture: uv-mapped on its own, layered on top of the first
+                    below, node.texture = node.texture, None
+                    node = self.apply_mods(node, [mod], i)
+                    self.uv_mapped_textures(node, i)
+                    node.texture = self.convert(i, [below, node.texture], layered, float(self.version()) <= 3.1)
+                    if interior is not None:
+                        self._set_interior(node, interior)
+                    continue
                 node = self.apply_mods(node, [mod], i)
                 self.uv_mapped_textures(node, i)
                 continue

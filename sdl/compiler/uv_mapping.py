@@ -27,7 +27,31 @@ class UVTextureEdit(TextureEdit):
         return uv_mapped_texture(super().build(default), framed=True)
 
 
+@dataclass
+class UVPatternedEdit(TextureEdit):
+    """``texture { uv_mapping PATTERN ... texture_map { ... } }`` (checker, material_map, average):
+    the patterned texture ``inner`` makes, evaluated from the uv point (tracer/uv_textures.py)."""
+    inner: object = None
+
+    def build(self, default):
+        return uv_mapped_texture(self.inner.build(default), framed=True)
+
+
 class UVMappingRules:
+    def uv_patterned_texture(self, c):
+        return UVPatternedEdit(inner=self.patterned_texture(c))
+
+    def uv_checker_texture(self, c):
+        return UVPatternedEdit(inner=self.checker_texture(c))
+
+    def uv_material_map_texture(self, c):
+        return UVPatternedEdit(inner=self.material_map_texture(c))
+
+    def uv_texture_map_patterned_entry(self, c):
+        """``[value uv_mapping PATTERN ... texture_map { ... }]``: the entry's patterned texture uv-mapped."""
+        value, edit = self.texture_map_patterned_entry(c)
+        return value, UVPatternedEdit(inner=edit)
+
     def uv_pigment(self, c):
         edit = self.pigment(c)
         inner = self.convert(0, edit, lambda e: e.apply(self.default_texture.pigment))
