@@ -19,7 +19,7 @@ plane { y, -1.2 pigment { checker rgb 0.8 rgb 0.25 } }
 prism { linear_sweep linear_spline -1, 1, 4, <-0.8, -0.6>, <0.8, -0.6>, <0, 0.8>, <-0.8, -0.6>
   rotate 180 * y scale <1, 0.8, 1> translate <-0.2, 0.15, 0>
   pigment { rgbf 1 } finish { ambient 0 diffuse 0 specular 0.4 }
-  interior { ior 1.5 dispersion 1.25 dispersion_samples 9 } }
+  interior { ior 1.5 dispersion 1.25 dispersion_samples 6 } }
 // a dispersive ball behind the prism's edge
 sphere { <0.5, 0.55, 1.2>, 0.55 pigment { rgbf <1, 1, 1, 0.95> } finish { ambient 0 diffuse 0.05 }
   interior { ior 1.4 dispersion 1.15 } }
