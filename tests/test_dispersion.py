@@ -97,3 +97,34 @@ def test_a_dispersive_ball_matches_povray(render_both, tmp_path):
     reference, ours = render_both(scene, 80, 60)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+NESTED = """camera { location <0, 0, -5> look_at 0 }
+sphere { 0, 2 pigment { rgbf 1 } interior { ior 1.5 dispersion 1.2 dispersion_samples 9 } }
+sphere { <0.5, 0, 0>, 1 pigment { rgbf 1 } interior { ior 2.0 dispersion 1.1 dispersion_samples 4 } }
+"""
+
+
+def test_the_lists_of_interiors_decide_the_ratio_of_dispersions_and_the_bands():
+    """(A (B B) A): into A 1/Da in A's bands, into B Da/Db in B's, out of B into A Db/Da in the larger
+    count of the two, out of A Da; leaving the overlap of (A (B A) B) does not disperse."""
+    ps = PreparedScene(parse_text(NESTED, width=4, height=3))
+    lists = ps.interior_lists
+    a, b = (ps.scene.objects[k].texture_id for k in range(2))
+    table = dispersion.interior_dispersions(ps.table.interiors)
+
+    def cross(code, tex):
+        beyond, _, _ = lists.crossing(np.array([code]), np.array([tex]))
+        ratio, bands = lists.dispersion_crossing(np.array([code]), np.array([tex]), table)
+        return int(beyond[0]), float(ratio[0]), int(bands[0])
+
+    in_a, ratio, bands = cross(0, a)
+    assert ratio == pytest.approx(1 / 1.2) and bands == 9
+    in_ab, ratio, bands = cross(in_a, b)
+    assert ratio == pytest.approx(1.2 / 1.1) and bands == 4
+    back, ratio, bands = cross(in_ab, b)
+    assert back == in_a and ratio == pytest.approx(1.1 / 1.2) and bands == 9
+    _, ratio, bands = cross(back, a)
+    assert ratio == pytest.approx(1.2) and bands == 9
+    _, ratio, _ = cross(in_ab, a)                   # A left while in B: the overlap
+    assert ratio == 1.0
