@@ -128,3 +128,10 @@ def test_the_lists_of_interiors_decide_the_ratio_of_dispersions_and_the_bands():
     assert ratio == pytest.approx(1.2) and bands == 9
     _, ratio, _ = cross(in_ab, a)                   # A left while in B: the overlap
     assert ratio == 1.0
+
+
+def test_one_medium_at_a_time_enters_and_leaves():
+    """Without lists of interiors: from the air into interior 0 by 1/D0, out of it by D0, from 1 into 0 by D1/D0."""
+    table = (np.array([1.2, 1.1, 1.0]), np.array([5, 3, 7]))
+    ratio, bands = dispersion.crossing_dispersion(table, np.array([0, 0, 0]), np.array([-1, 0, 1]))
+    assert np.allclose(ratio, [1 / 1.2, 1.2, 1.1 / 1.2]) and bands.tolist() == [5, 5, 5]

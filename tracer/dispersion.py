@@ -125,6 +125,19 @@ def crossing_dispersion(dispersions, tex_interior, medium):
     return ratio, samples[tex_interior]
 
 
+def surface_dispersion(ps, tex, medium, inside):
+    """(the ratio of dispersions before / after, the bands a split takes) where rays of a prepared
+    scene ``ps`` pass surfaces of textures ``tex``: by their lists of interiors ``inside`` where kept
+    (``InteriorLists.dispersion_crossing``), else by their one ``medium``; None where no interior
+    disperses."""
+    dispersions = interior_dispersions(ps.table.interiors)
+    if dispersions is None:
+        return None
+    if inside is not None:
+        return ps.interior_lists.dispersion_crossing(inside, tex, dispersions)
+    return crossing_dispersion(dispersions, ps.table.interior[tex], medium)
+
+
 def split_rows(dispersion_ratio) -> np.ndarray:
     """The rows of rays to split into bands: dispersive crossings of rays not split yet."""
     if current_band() is not None:

@@ -399,7 +399,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         if beyond is not None:
             beyond = lists.solid_count(new_inside)
     # dispersive crossings: (the ratio of dispersions, the bands a split takes), None without
-    spectral = _dispersion_crossing(ps, tex, medium, inside)
+    spectral = dispersion.surface_dispersion(ps, tex, medium, inside)
     direction, new_medium, leaving, bends, total = refraction(table, d, n, tex, medium, crossing,
                                                               None if spectral is None else spectral[0])
     split = np.zeros(len(p), bool) if spectral is None else dispersion.split_rows(spectral[0])
@@ -439,18 +439,6 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         if transmit is not None:
             transmit[r] = 0.0               # (POV-Ray's sum of the bands keeps no transmittance)
     return out, total
-
-
-def _dispersion_crossing(ps: PreparedScene, tex, medium, inside):
-    """(the ratio of dispersions before / after, the bands a split takes) at surfaces of textures
-    ``tex``, by the rays' lists of interiors ``inside`` where kept, else their one ``medium``;
-    None where no interior disperses."""
-    dispersions = dispersion.interior_dispersions(ps.table.interiors)
-    if dispersions is None:
-        return None
-    if inside is not None:
-        return ps.interior_lists.dispersion_crossing(inside, tex, dispersions)
-    return dispersion.crossing_dispersion(dispersions, ps.table.interior[tex], medium)
 
 
 def _dispersed(ps: PreparedScene, r, bands, p, d, n, depth, tex, medium, level, weight, solid, beyond, raw,
