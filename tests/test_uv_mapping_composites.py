@@ -64,3 +64,22 @@ def test_uv_mapped_composites_match_povray(render_both, scene_path):
     reference, ours = render_both(scene_path, 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+INSIDE = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { location <0, 2, -4> look_at 0 }
+light_source { <-3, 6, -6> rgb 1 }
+sphere { 0, 1 clipped_by { plane { y, 0.3 } }
+  pigment { rgb <0.8, 0.8, 0.2> }
+  interior_texture { uv_mapping gradient x texture_map { [0.5 pigment { rgb <1, 0, 0> }] [0.5 pigment { rgb <0, 0, 1> }] } scale 0.1 } }
+"""
+
+
+def test_a_uv_mapped_patterned_interior_texture_matches_povray(render_both, tmp_path):
+    path = tmp_path / "uv_interior_texture.pov"
+    path.write_text(INSIDE)
+    assert isinstance(load_scene(path, width=16, height=12).objects[0].interior_texture, UVMappedComposite)
+    reference, ours = render_both(path, 80, 60)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

@@ -47,6 +47,9 @@ class UVMappingRules:
     def uv_material_map_texture(self, c):
         return UVPatternedEdit(inner=self.material_map_texture(c))
 
+    def uv_patterned_interior_texture(self, c):
+        return InteriorTextureEdit(self.uv_patterned_texture(c))
+
     def uv_texture_map_patterned_entry(self, c):
         """``[value uv_mapping PATTERN ... texture_map { ... }]``: the entry's patterned texture uv-mapped."""
         value, edit = self.texture_map_patterned_entry(c)
