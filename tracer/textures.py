@@ -25,6 +25,7 @@ import numpy as np
 from .blob_textures import BlobTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
+from .uv_textures import UVMappedComposite
 from .vertex_textures import VertexTextures
 
 
@@ -62,14 +63,15 @@ class TextureMap:
     """A pattern (a ``PatternPigment``: its value, transforms and turbulence; its colours unused)
     choosing among whole textures at pattern values, blended linearly in between.
 
-    ``entries`` are (value, texture) sorted by value, as in a colour map.
+    ``entries`` are (value, texture) in the order written, searched as POV-Ray searches them
+    (``patterns.maps.blend_entries``: it keeps entries out of order as they are).
     """
 
     def __init__(self, pattern, entries, interior=None):
         if not entries:
             raise ValueError("a texture_map needs at least one entry")
         self.pattern = pattern
-        self.entries = sorted(((float(v), t) for v, t in entries), key=lambda e: e[0])
+        self.entries = [(float(v), t) for v, t in entries]
         self.interior = interior
 
     @property
@@ -105,8 +107,10 @@ class Average(WarpedSpace):
     """Textures averaged by weight (``average`` with a ``texture_map`` of [weight texture]).
 
     ``transform`` (and ``warps``, as a pattern's: ``WarpedSpace``) map the average's space to
-    its parent's; the entries are evaluated in the average's space.
+    its parent's; the entries are evaluated in the average's space.  ``classic_turbulence``: its own
+    turbulence (a ``TurbulenceWarp``), applied after every warp, as POV-Ray keeps it last.
     """
+    classic_turbulence = None
 
     def __init__(self, entries, transform: Transform = IDENTITY, interior=None):
         if not entries:
@@ -138,7 +142,7 @@ class Average(WarpedSpace):
         return out
 
     def point_for_entries(self, p, surface=None):
-        return None, self.warped_point(p)
+        return None, self.warped_point(p, () if self.classic_turbulence is None else (self.classic_turbulence,))
 
     @property
     def normal(self):
@@ -148,7 +152,8 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures)   # (the last two: their own modules)
+# (the last three: their own modules)
+COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures, UVMappedComposite)
 
 
 def is_composite(texture) -> bool:
