@@ -70,6 +70,7 @@ _leaf_ids = itertools.count()
 
 class Node:
     carried_lights = ()               # lights placed with this object, in its own space (carried_lights())
+    steps = ()                        # the transforms applied to it one by one (tracer/parser_boxes.py)
 
     def __init__(self, *, transform: Transform = IDENTITY, texture=None,
                  no_shadow: bool = False, inverse: bool = False, origin: str = ""):
@@ -89,6 +90,7 @@ class Node:
     def transformed(self, t: Transform) -> "Node":
         """Apply ``t`` after the current transform (and to the texture, as POV-Ray does)."""
         self.transform = self.transform.then(t)
+        self.steps = self.steps + (t,)
         if self.texture is not None:
             self.texture = self.texture.transformed(t)
         if self.interior_texture is not None:

@@ -4,15 +4,12 @@ sequence), ``min_extent()`` and ``max_extent()`` (of an image map pigment too).
 from __future__ import annotations
 
 from tracer import Node, Pigment
+from tracer.parser_boxes import parser_box
 from tracer.patterns.image_map import ImageMap
 
 from ..errors import SceneError
 from ..values import Vector
 from ..values import type_name as values_type_name
-
-
-# min_extent()/max_extent() of an unbounded object, as POV-Ray reports it.
-_HUGE_EXTENT = 1e10
 
 
 class Intrinsics:
@@ -43,8 +40,8 @@ class Intrinsics:
         return self._number(tok, state / 4294967295.0)
 
     def _extent(self, tok, what, pick):
-        """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box, as POV-Ray reads
-        them: nothing between the parentheses is <0, 0, 0>; an object written there (not an
+        """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box as POV-Ray's parser
+        keeps it (tracer/parser_boxes.py): nothing between the parentheses is <0, 0, 0>; an object written there (not an
         identifier) is POV-Ray's parse error; ``max_extent`` of an image map pigment is its size."""
         tokens = self._collect_parens(tok, what)
         if len(tokens) == 2:
@@ -60,13 +57,9 @@ class Intrinsics:
             return tok.retyped("VECTOR_ID", Vector([float(width), float(height), 0.0]))
         if not isinstance(value, Node):
             raise SceneError.at(first, f"{what}() needs an object but found {values_type_name(value)}")
-        box = value.bounds()
-        if box is None and value.inverse and not value.children():
-            box = value.outline_bounds()    # POV-Ray's inverse turns a shape inside out, its box kept
-        if box is None:
-            box = ((-_HUGE_EXTENT,) * 3, (_HUGE_EXTENT,) * 3)
-        corner = [min(max(float(c), -_HUGE_EXTENT), _HUGE_EXTENT) for c in box[pick]]
-        return tok.retyped("VECTOR_ID", Vector(corner))
+        box = parser_box(value)
+        corner = box.maximum() if pick else box.minimum()
+        return tok.retyped("VECTOR_ID", Vector([float(c) for c in corner]))
 
     def _min_extent(self, tok):
         return self._extent(tok, "min_extent", 0)

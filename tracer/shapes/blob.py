@@ -383,6 +383,7 @@ class BlobComponent:
             if self.length < EPSILON:
                 raise ValueError("degenerate cylindrical component in blob")
             self.matrix = _frame(base, axis / self.length)
+            self.created_frame = self.matrix        # its axis and base, for POV-Ray's boxes (tracer/parser_boxes.py)
 
     def transformed(self, m: np.ndarray):
         """Apply the 4x4 matrix ``m`` (POV-Ray keeps a sphere a sphere under moves and uniform

@@ -1,0 +1,314 @@
+"""Each object's box as POV-Ray 3.7's parser keeps it, for ``min_extent()`` and ``max_extent()``.
+
+POV-Ray stores a box as a lower corner and lengths in single precision, computes it per shape
+from the shape's own description and moves it through transforms by its eight corners (so a
+rotated cylinder's box is looser than povc's).  Spheres stay exact while moved, turned and
+uniformly scaled; CSG, meshes and blobs move the box they have step by step, one transform
+statement at a time; a bound or clip's box replaces an object's where it is smaller.  The
+tracer's own boxes (``Node.bounds``) stay tight: only the extents read these.
+"""
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from .clip import Bounded, Clipped
+from .csg import CSG, Intersection, Difference, half_space_box
+from .instance import Instance
+from .node import Node
+from .shapes.bicubic_patch import BicubicPatch
+from .shapes.blob import CYLINDER_COMPONENT, Blob, BASE_CAP, APEX_CAP
+from .shapes.cone import Cone
+from .shapes.disc import Disc
+from .shapes.height_field import HeightField
+from .shapes.mesh import Mesh, SinglePrecisionMesh
+from .shapes.plane import Plane
+from .shapes.sphere import Sphere
+from .shapes.text import Glyph
+from .transform import IDENTITY, Transform
+
+BOUND_HUGE = 2.0e10         # POV-Ray's; an unbounded object's box is -BOUND_HUGE/2 .. +BOUND_HUGE/2
+CRITICAL_LENGTH = 1.0e6     # a CSG box longer than this is taken as unbounded
+EPSILON = 1e-10             # POV-Ray's EPSILON
+SMALL_TOLERANCE = 1e-3      # POV-Ray's SMALL_TOLERANCE (a disc's thickness, a flat polygon's)
+
+_F32 = np.float32
+
+
+class ParserBox:
+    """A lower corner and lengths, each held in single precision as POV-Ray's BBox is."""
+
+    __slots__ = ("lower", "lengths")
+
+    def __init__(self, lower, lengths):
+        self.lower = np.asarray(lower, np.float64).astype(_F32)
+        self.lengths = np.asarray(lengths, np.float64).astype(_F32)
+
+    @classmethod
+    def from_min_max(cls, mins, maxs) -> "ParserBox":
+        mins, maxs = np.asarray(mins, np.float64), np.asarray(maxs, np.float64)
+        return cls(mins, maxs - mins)
+
+    @classmethod
+    def unbounded(cls) -> "ParserBox":
+        return cls(np.full(3, -BOUND_HUGE / 2), np.full(3, BOUND_HUGE))
+
+    def min_max(self):
+        """(mins, maxs) in double precision, the upper corner summed in double (Make_min_max_from_BBox)."""
+        mins = self.lower.astype(np.float64)
+        return mins, mins + self.lengths.astype(np.float64)
+
+    def minimum(self) -> np.ndarray:
+        return self.lower.astype(np.float64)
+
+    def maximum(self) -> np.ndarray:
+        """The upper corner as min_extent's sibling reads it: summed in single precision."""
+        return (self.lower + self.lengths).astype(np.float64)
+
+    def volume(self) -> float:
+        lengths = self.lengths.astype(np.float64)
+        return float(lengths[0] * lengths[1] * lengths[2])
+
+    def moved(self, t: Transform) -> "ParserBox":
+        """The box of the eight corners carried by ``t`` (Recompute_BBox), clipped at BOUND_HUGE/2."""
+        if t is IDENTITY:
+            return self
+        mins, maxs = self.min_max()
+        corners = np.array([[(maxs if i & 1 else mins)[0], (maxs if i & 2 else mins)[1],
+                             (maxs if i & 4 else mins)[2]] for i in range(1, 9)])
+        placed = _points_through(corners, t.matrix)
+        lo = np.maximum(np.minimum(placed.min(axis=0), BOUND_HUGE), -BOUND_HUGE / 2)
+        hi = np.minimum(np.maximum(placed.max(axis=0), -BOUND_HUGE), BOUND_HUGE / 2)
+        return ParserBox.from_min_max(lo, hi)
+
+
+def _points_through(points, m):
+    """Points (n, 3) through the 4x4 matrix ``m``, summed in POV-Ray's order (MTransPoint)."""
+    p = np.asarray(points, np.float64)
+    return np.stack([p[:, 0] * m[r, 0] + p[:, 1] * m[r, 1] + p[:, 2] * m[r, 2] + m[r, 3] for r in range(3)],
+                    axis=1)
+
+
+def _composed(steps) -> Transform:
+    out = IDENTITY
+    for step in steps:
+        out = out.then(step)
+    return out
+
+
+def _own_frame(node: Node) -> np.ndarray:
+    """The matrix the shape set up itself before any transform statement (its transform without
+    the recorded steps)."""
+    return _composed(node.steps).inverse @ node.transform.matrix
+
+
+def _box_of_points(points, pad=0.0) -> ParserBox:
+    p = np.asarray(points, np.float64)
+    return ParserBox.from_min_max(p.min(axis=0) - pad, p.max(axis=0) + pad)
+
+
+def coordinate_frame(origin, up, radius, length) -> np.ndarray:
+    """POV-Ray's Compute_Coordinate_Transform as a 4x4 (column vectors): scale <radius, radius,
+    length>, turn z onto ``up`` about z x up, move to ``origin``."""
+    up = np.asarray(up, np.float64).copy()
+    if abs(up[2]) > 1.0 - EPSILON:
+        about = np.array([1.0, 0.0, 0.0])
+        up[2] = -1.0 if up[2] < 0.0 else 1.0
+    else:
+        about = np.array([-up[1], up[0], 0.0])
+    v = about / math.sqrt(float(about @ about))
+    angle = math.acos(up[2])
+    c, s = math.cos(angle), math.sin(angle)
+    turn = np.eye(4)         # POV-Ray's row-vector matrix, transposed into a column-vector one
+    rows = [[v[0] * v[0] + c * (1 - v[0] * v[0]), v[0] * v[1] * (1 - c) + v[2] * s, v[0] * v[2] * (1 - c) - v[1] * s],
+            [v[0] * v[1] * (1 - c) - v[2] * s, v[1] * v[1] + c * (1 - v[1] * v[1]), v[1] * v[2] * (1 - c) + v[0] * s],
+            [v[0] * v[2] * (1 - c) + v[1] * s, v[1] * v[2] * (1 - c) - v[0] * s, v[2] * v[2] + c * (1 - v[2] * v[2])]]
+    turn[:3, :3] = np.array(rows).T
+    scale = np.diag([radius, radius, length, 1.0])
+    move = np.eye(4)
+    move[:3, 3] = origin
+    return move @ turn @ scale
+
+
+def parser_box(node: Node, after=()) -> ParserBox:
+    """``node``'s box as POV-Ray's parser has it, in its parent's space, after the transforms
+    ``after`` (those of the ``object { }`` statements that placed a copy of it)."""
+    for kind, rule in _RULES:
+        if isinstance(node, kind):
+            return rule(node, tuple(after))
+    return _whole(node, tuple(after))
+
+
+def _whole(node, after) -> ParserBox:
+    """The shape's own box through its whole transform (most shapes: Compute_BBox with Trans)."""
+    local = node.local_bounds()
+    if local is None:
+        return ParserBox.unbounded()
+    lo, hi = (np.asarray(v, np.float64) for v in local)
+    return ParserBox(lo, hi - lo).moved(node.transform.then(_composed(after)))
+
+
+def _stepwise(box: ParserBox, node, after) -> ParserBox:
+    for step in node.steps + after:
+        box = box.moved(step)
+    return box
+
+
+def _instance(node: Instance, after) -> ParserBox:
+    return parser_box(node.target, node.steps + after)
+
+
+def _sphere(node: Sphere, after) -> ParserBox:
+    """Moved, turned or scaled alike, a sphere keeps its centre and radius; the first other
+    transform makes it an ellipsoid whose box follows every later transform."""
+    centre, radius = node.center.copy(), node.radius
+    steps = node.steps + after
+    for k, step in enumerate(steps):
+        lin = step.matrix[:3, :3]
+        scale = float(np.cbrt(np.linalg.det(lin)))
+        if scale > 0 and np.allclose(lin.T @ lin, scale * scale * np.eye(3), rtol=0, atol=1e-12 * scale * scale):
+            centre = _points_through(centre[None], step.matrix)[0]
+            radius *= scale
+            continue
+        box = ParserBox(centre - radius, np.full(3, 2.0 * radius))
+        return box.moved(_composed(steps[k:]))
+    return ParserBox(centre - radius, np.full(3, 2.0 * radius))
+
+
+def _cone(node: Cone, after) -> ParserBox:
+    """POV-Ray's unit cone or cylinder box ([-1, 1]^2 x [dist, 1]) through its own axis frame."""
+    frame = _own_frame(node)
+    base, axis = frame[:3, 3], frame[:3, 2]
+    axis = axis / math.sqrt(float(axis @ axis))
+    length = node.length
+    r_base, r_apex = node.r0, node.r1
+    dist = 0.0
+    if abs(r_apex - r_base) < EPSILON:
+        own = coordinate_frame(base, axis, r_apex, length)
+    else:
+        if r_apex < r_base:
+            base, axis = base + axis * length, -axis
+            r_base, r_apex = r_apex, r_base
+        before = r_base * length / (r_apex - r_base)
+        total = before + length
+        if (r_apex - r_base) * length / total < EPSILON:
+            own = coordinate_frame(base, axis, r_apex, length)
+        else:
+            dist = before / total
+            own = coordinate_frame(base - axis * before, axis, r_apex, total)
+    placement = Transform(own).then(_composed(node.steps + after))
+    return ParserBox(np.array([-1.0, -1.0, dist]), np.array([2.0, 2.0, 1.0 - dist])).moved(placement)
+
+
+def _disc(node: Disc, after) -> ParserBox:
+    frame = _own_frame(node)
+    axis = frame[:3, 2] / math.sqrt(float(frame[:3, 2] @ frame[:3, 2]))
+    own = coordinate_frame(frame[:3, 3], axis, 1.0, 1.0)
+    r = node.radius
+    box = ParserBox(np.array([-r, -r, -SMALL_TOLERANCE]), np.array([2 * r, 2 * r, 2 * SMALL_TOLERANCE]))
+    return box.moved(Transform(own).then(_composed(node.steps + after)))
+
+
+def _blob(node: Blob, after) -> ParserBox:
+    """The box of the components' bounding spheres (those of positive strength), moved step by step."""
+    mins, maxs = np.full(3, BOUND_HUGE), np.full(3, -BOUND_HUGE)
+    for component in node.components:
+        if component.strength <= 0:
+            continue
+        for kind, _ in component.elements():
+            centre, radius = _element_sphere(component, kind)
+            mins, maxs = np.minimum(mins, centre - radius), np.maximum(maxs, centre + radius)
+    return _stepwise(ParserBox.from_min_max(mins, maxs), node, after)
+
+
+def _element_sphere(component, kind):
+    """A blob element's bounding sphere (centre, radius) in blob space, as POV-Ray widens it by
+    the element's transform (the longest side of a cube of the radius carried by it)."""
+    r2 = component.radius2
+    if component.matrix is None:
+        return component.centre, math.sqrt(r2)
+    if component.kind == CYLINDER_COMPONENT:
+        created = component.created_frame
+        up = created[:3, 2] / math.sqrt(float(created[:3, 2] @ created[:3, 2]))
+        trans = component.matrix @ np.linalg.inv(created) @ coordinate_frame(created[:3, 3], up, 1.0, 1.0)
+        centre = {BASE_CAP: 0.0, APEX_CAP: component.length}.get(kind, 0.5 * component.length)
+        centre = np.array([0.0, 0.0, centre])
+        if kind == CYLINDER_COMPONENT:
+            r2 = r2 + (0.5 * component.length) ** 2
+    else:
+        trans, centre = component.matrix, component.centre
+    r = math.sqrt(r2)
+    centre = _points_through(centre[None], trans)[0]
+    cube = ParserBox(np.zeros(3), np.full(3, r)).moved(Transform(trans))
+    r = float(np.max(np.abs(cube.lengths.astype(np.float64))))
+    return centre, math.sqrt(r * r + EPSILON)
+
+
+def _mesh(node: Mesh, after) -> ParserBox:
+    """mesh and mesh2: their vertices' box, moved step by step; a lone triangle: its moved
+    corners' box, EPSILON wider; a bicubic patch: its moved control points' box."""
+    if isinstance(node, BicubicPatch):
+        points = _points_through(node.points.reshape(-1, 3), node.transform.then(_composed(after)).matrix)
+        return _box_of_points(points)
+    if isinstance(node, SinglePrecisionMesh):
+        return _stepwise(_box_of_points(node.vertices), node, after)
+    return _box_of_points(_points_through(node.vertices, node.transform.then(_composed(after)).matrix), EPSILON)
+
+
+def _unbounded(node, after) -> ParserBox:
+    return ParserBox.unbounded()
+
+
+def _csg(node: CSG, after) -> ParserBox:
+    """A union's, merge's, intersection's or difference's box (Compute_BBox of its members as
+    they are), moved step by step; a text is one object, its box through its whole transform."""
+    if node.items and all(isinstance(item, Glyph) for item in node.items):
+        return _whole(node, after)
+    return _stepwise(_members_box(node), node, after)
+
+
+def _members_box(node: CSG) -> ParserBox:
+    if isinstance(node, (Intersection, Difference)):
+        mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
+        members = node.items if isinstance(node, Intersection) else node.items[:1]
+        for item in members:
+            if item.inverse or isinstance(item, HeightField):
+                continue
+            if isinstance(item, Plane):
+                half = half_space_box(item)
+                if half is None:
+                    continue
+                lo, hi = (np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
+            else:
+                lo, hi = parser_box(item).min_max()
+            mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+    else:
+        mins, maxs = np.full(3, BOUND_HUGE), np.full(3, -BOUND_HUGE)
+        for item in node.items:
+            lo, hi = parser_box(item).min_max()
+            mins, maxs = np.minimum(mins, lo), np.maximum(maxs, hi)
+    huge = ParserBox.unbounded()
+    if np.any(mins > maxs) or float(np.prod(maxs - mins)) >= huge.volume():
+        return huge
+    box = ParserBox.from_min_max(mins, maxs)
+    return huge if np.any(box.lengths > CRITICAL_LENGTH) else box
+
+
+def _limited(node, after) -> ParserBox:
+    """clipped_by and bounded_by: the overlap of the (not inverted) solids' boxes where its volume
+    is below the object's own box's."""
+    steps = node.steps + after
+    own = parser_box(node.target, steps)
+    solids = node.clips if isinstance(node, Clipped) else node.solids
+    mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
+    for solid in solids:
+        if not solid.inverse:
+            lo, hi = parser_box(solid, steps).min_max()
+            mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+    limit = ParserBox.from_min_max(mins, maxs)
+    return limit if limit.volume() < own.volume() else own
+
+
+_RULES = [(Instance, _instance), (Bounded, _limited), (Clipped, _limited), (Sphere, _sphere),
+          (Cone, _cone), (Disc, _disc), (Blob, _blob), (Mesh, _mesh), (CSG, _csg), (Plane, _unbounded)]
