@@ -23,7 +23,10 @@ from .shapes.cone import Cone
 from .shapes.disc import Disc
 from .shapes.height_field import HeightField
 from .shapes.mesh import Mesh, SinglePrecisionMesh
+from .shapes.ovus import Ovus
 from .shapes.plane import Plane
+from .shapes.polygon import Polygon
+from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
 from .shapes.text import Glyph
 from .transform import IDENTITY, Transform
@@ -34,6 +37,10 @@ EPSILON = 1e-10             # POV-Ray's EPSILON
 SMALL_TOLERANCE = 1e-3      # POV-Ray's SMALL_TOLERANCE (a disc's thickness, a flat polygon's)
 
 _F32 = np.float32
+
+
+class UnsupportedExtent(ValueError):
+    """A shape whose POV-Ray box povc does not compute yet (named in the message)."""
 
 
 class ParserBox:
@@ -177,26 +184,26 @@ def _sphere(node: Sphere, after) -> ParserBox:
 
 
 def _cone(node: Cone, after) -> ParserBox:
-    """POV-Ray's unit cone or cylinder box ([-1, 1]^2 x [dist, 1]) through its own axis frame."""
+    """POV-Ray's unit cone or cylinder box ([-1, 1]^2 x [dist, 1]) through its own axis frame.
+    POV-Ray names the first point written the apex and the second the base, and turns a cone
+    so that its wider end is the apex."""
     frame = _own_frame(node)
-    base, axis = frame[:3, 3], frame[:3, 2]
-    axis = axis / math.sqrt(float(axis @ axis))
     length = node.length
-    r_base, r_apex = node.r0, node.r1
+    first, up = frame[:3, 3], frame[:3, 2] / math.sqrt(float(frame[:3, 2] @ frame[:3, 2]))
+    apex, base, r_apex, r_base = first, first + up * length, node.r0, node.r1
+    axis = -up
     dist = 0.0
-    if abs(r_apex - r_base) < EPSILON:
-        own = coordinate_frame(base, axis, r_apex, length)
-    else:
+    own = None
+    if abs(r_apex - r_base) >= EPSILON:
         if r_apex < r_base:
-            base, axis = base + axis * length, -axis
-            r_base, r_apex = r_apex, r_base
+            apex, base, axis, r_apex, r_base = base, apex, up, r_base, r_apex
         before = r_base * length / (r_apex - r_base)
         total = before + length
-        if (r_apex - r_base) * length / total < EPSILON:
-            own = coordinate_frame(base, axis, r_apex, length)
-        else:
+        if (r_apex - r_base) * length / total >= EPSILON:
             dist = before / total
             own = coordinate_frame(base - axis * before, axis, r_apex, total)
+    if own is None:             # a cylinder
+        own = coordinate_frame(base, axis, r_apex, length)
     placement = Transform(own).then(_composed(node.steps + after))
     return ParserBox(np.array([-1.0, -1.0, dist]), np.array([2.0, 2.0, 1.0 - dist])).moved(placement)
 
@@ -256,6 +263,28 @@ def _mesh(node: Mesh, after) -> ParserBox:
     return _box_of_points(_points_through(node.vertices, node.transform.then(_composed(after)).matrix), EPSILON)
 
 
+def _ovus(node: Ovus, after) -> ParserBox:
+    """The widest of the radii and the connecting circle's reach, bottom to top, through its transform."""
+    widest = max(node.tube - node.tube_x, node.bottom, node.top)
+    box = ParserBox(np.array([-widest, -node.bottom, -widest]),
+                    np.array([2 * widest, 2 * node.bottom + node.top, 2 * widest]))
+    return box.moved(node.transform.then(_composed(after)))
+
+
+def _polygon(node: Polygon, after) -> ParserBox:
+    """The moved points' box, SMALL_TOLERANCE wider on each side along an axis it is flat in."""
+    box = _box_of_points(_points_through(node.points, _composed(node.steps + after).matrix))
+    flat = np.abs(box.lengths) < SMALL_TOLERANCE
+    box.lower = np.where(flat, box.lower - _F32(SMALL_TOLERANCE), box.lower).astype(_F32)
+    box.lengths = np.where(flat, box.lengths + _F32(2 * SMALL_TOLERANCE), box.lengths).astype(_F32)
+    return box
+
+
+def _quadric(node, after):
+    raise UnsupportedExtent("min_extent()/max_extent() of a quadric (POV-Ray's box of its surface) "
+                            "is not supported yet")
+
+
 def _unbounded(node, after) -> ParserBox:
     return ParserBox.unbounded()
 
@@ -271,9 +300,10 @@ def _csg(node: CSG, after) -> ParserBox:
 def _members_box(node: CSG) -> ParserBox:
     if isinstance(node, (Intersection, Difference)):
         mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
-        members = node.items if isinstance(node, Intersection) else node.items[:1]
-        for item in members:
-            if item.inverse or isinstance(item, HeightField):
+        # a difference is POV-Ray's intersection with the subtracted members inverted
+        subtracted = node.items[1:] if isinstance(node, Difference) else []
+        for item in node.items:
+            if (item.inverse != any(item is s for s in subtracted)) or isinstance(item, HeightField):
                 continue
             if isinstance(item, Plane):
                 half = half_space_box(item)
@@ -311,4 +341,4 @@ def _limited(node, after) -> ParserBox:
 
 
 _RULES = [(Instance, _instance), (Bounded, _limited), (Clipped, _limited), (Sphere, _sphere),
-          (Cone, _cone), (Disc, _disc), (Blob, _blob), (Mesh, _mesh), (CSG, _csg), (Plane, _unbounded)]
+          (Cone, _cone), (Disc, _disc), (Blob, _blob), (Ovus, _ovus), (Polygon, _polygon), (Quadric, _quadric), (Mesh, _mesh), (CSG, _csg), (Plane, _unbounded)]
