@@ -148,8 +148,9 @@ def parser_box(node: Node, after=()) -> ParserBox:
 
 
 def _whole(node, after) -> ParserBox:
-    """The shape's own box through its whole transform (most shapes: Compute_BBox with Trans)."""
-    local = node.local_bounds()
+    """The shape's own box through its whole transform (most shapes: Compute_BBox with Trans); a
+    shape whose tracer box is padded says its unpadded one (``parser_local_box``)."""
+    local = node.parser_local_box() if hasattr(node, "parser_local_box") else node.local_bounds()
     if local is None:
         return ParserBox.unbounded()
     lo, hi = (np.asarray(v, np.float64) for v in local)

@@ -227,7 +227,12 @@ class Lathe(Primitive):
             out += [a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1], side]
         return out
 
-    def local_bounds(self):
+    def parser_local_box(self):
+        """The box POV-Ray's parser gives the lathe in its own space (min_extent: tracer/parser_boxes.py)."""
         _, r2, h1, h2 = self.profile_box
-        pad = 1e-9 * max(r2, h2 - h1, 1.0)
-        return np.array([-r2 - pad, h1 - pad, -r2 - pad]), np.array([r2 + pad, h2 + pad, r2 + pad])
+        return np.array([-r2, h1, -r2]), np.array([r2, h2, r2])
+
+    def local_bounds(self):
+        lo, hi = self.parser_local_box()
+        pad = 1e-9 * max(hi[0], hi[1] - lo[1], 1.0)
+        return lo - pad, hi + pad

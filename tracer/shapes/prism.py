@@ -369,11 +369,16 @@ class Prism(Primitive):
                 sides[j] = -1.0
         return sides
 
-    def local_bounds(self):
+    def parser_local_box(self):
+        """The box POV-Ray's parser gives the prism in its own space (min_extent: tracer/parser_boxes.py)."""
         u1, u2, v1, v2 = self.rectangle
         h1, h2 = self.height1, self.height2
         if self.sweep == CONIC_SWEEP:
             xs, zs = [u1 * h1, u1 * h2, u2 * h1, u2 * h2], [v1 * h1, v1 * h2, v2 * h1, v2 * h2]
             u1, u2, v1, v2 = min(xs), max(xs), min(zs), max(zs)
-        pad = 1e-9 * max(u2 - u1, v2 - v1, h2 - h1, 1.0)
-        return np.array([u1 - pad, h1 - pad, v1 - pad]), np.array([u2 + pad, h2 + pad, v2 + pad])
+        return np.array([u1, h1, v1]), np.array([u2, h2, v2])
+
+    def local_bounds(self):
+        lo, hi = self.parser_local_box()
+        pad = 1e-9 * max(float(np.max(hi - lo)), 1.0)
+        return lo - pad, hi + pad

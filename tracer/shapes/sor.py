@@ -199,7 +199,12 @@ class Sor(Primitive):
     def more_parameters(self):
         return [v for s in self.segments for v in s[:6]]
 
-    def local_bounds(self):
+    def parser_local_box(self):
+        """The box POV-Ray's parser gives the sor in its own space (min_extent: tracer/parser_boxes.py)."""
         r, h1, h2 = self.radius2, self.height1, self.height2
-        pad = 1e-9 * max(r, h2 - h1, 1.0)
-        return np.array([-r - pad, h1 - pad, -r - pad]), np.array([r + pad, h2 + pad, r + pad])
+        return np.array([-r, h1, -r]), np.array([r, h2, r])
+
+    def local_bounds(self):
+        lo, hi = self.parser_local_box()
+        pad = 1e-9 * max(hi[0], hi[1] - lo[1], 1.0)
+        return lo - pad, hi + pad
