@@ -39,7 +39,7 @@ def half_space_box(plane: Plane):
     if normal[axis] > 0:
         hi[axis] = offset
     else:
-        lo[axis] = offset
+        lo[axis] = -offset          # inside: -x < offset
     return lo, hi
 
 

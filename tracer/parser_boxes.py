@@ -29,7 +29,7 @@ from .shapes.polygon import Polygon
 from .shapes.quadric import Quadric
 from .shapes.sphere import Sphere
 from .shapes.text import Glyph
-from .transform import IDENTITY, Transform
+from .transform import IDENTITY, Transform, makes_ellipsoid
 
 BOUND_HUGE = 2.0e10         # POV-Ray's; an unbounded object's box is -BOUND_HUGE/2 .. +BOUND_HUGE/2
 CRITICAL_LENGTH = 1.0e6     # a CSG box longer than this is taken as unbounded
@@ -173,11 +173,9 @@ def _sphere(node: Sphere, after) -> ParserBox:
     centre, radius = node.center.copy(), node.radius
     steps = node.steps + after
     for k, step in enumerate(steps):
-        lin = step.matrix[:3, :3]
-        scale = float(np.cbrt(np.linalg.det(lin)))
-        if scale > 0 and np.allclose(lin.T @ lin, scale * scale * np.eye(3), rtol=0, atol=1e-12 * scale * scale):
+        if not makes_ellipsoid(step):
             centre = _points_through(centre[None], step.matrix)[0]
-            radius *= scale
+            radius *= math.sqrt(float(step.matrix[:3, 0] @ step.matrix[:3, 0]))
             continue
         box = ParserBox(centre - radius, np.full(3, 2.0 * radius))
         return box.moved(_composed(steps[k:]))
@@ -292,9 +290,11 @@ def _unbounded(node, after) -> ParserBox:
 
 def _csg(node: CSG, after) -> ParserBox:
     """A union's, merge's, intersection's or difference's box (Compute_BBox of its members as
-    they are), moved step by step; a text is one object, its box through its whole transform."""
+    they are), moved step by step; a text is POV-Ray's union of glyphs whose boxes are the font's
+    glyph headers' (the union's own box here, ``CSG.widen_bounds``)."""
     if node.items and all(isinstance(item, Glyph) for item in node.items):
-        return _whole(node, after)
+        lo, hi = node.local_bounds()
+        return _stepwise(ParserBox.from_min_max(lo, hi), node, after)
     return _stepwise(_members_box(node), node, after)
 
 

@@ -16,6 +16,7 @@ class SingularTransformError(ValueError):
 
 class Transform:
     __slots__ = ("matrix", "inverse")
+    general = False         # a ``matrix`` or ``transform { }`` (sdl's GeneralTransform): see makes_ellipsoid
 
     def __init__(self, matrix=None, inverse=None):
         m = np.eye(4) if matrix is None else np.asarray(matrix, dtype=np.float64)
@@ -110,3 +111,14 @@ class Transform:
 
 
 IDENTITY = Transform.identity()
+
+
+def makes_ellipsoid(t: Transform) -> bool:
+    """Whether POV-Ray turns a sphere transformed by ``t`` into an ellipsoid: a ``matrix`` or a
+    ``transform { }``, or a scale that is not the same on every axis (moves, rotations and uniform
+    scales keep it a sphere)."""
+    if t.general:
+        return True
+    linear = t.matrix[:3, :3]
+    gram = linear @ linear.T
+    return not np.allclose(gram, gram[0, 0] * np.eye(3), rtol=0.0, atol=1e-12 * abs(gram[0, 0]))

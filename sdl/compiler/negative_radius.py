@@ -26,16 +26,15 @@ placements.
 """
 from __future__ import annotations
 
-import numpy as np
 
 from tracer import Node, Transform
 from tracer.clip import Bounded, Clipped
 from tracer.csg import Difference, Intersection, Union
 from tracer.instance import Instance
 from tracer.shapes import Sphere
+from tracer.transform import makes_ellipsoid
 
 from ..errors import SceneError
-from .transforms import GeneralTransform
 
 # where a node stands, for the negative spheres in it
 ALONE = "alone"         # linked into the scene's bounding hierarchy by its own box
@@ -52,17 +51,6 @@ def mark_sphere(sphere: Sphere, radius_token) -> Sphere:
     """Mark ``sphere`` (built with the radius's absolute value) as written with a negative radius."""
     sphere.negative_radius_at = radius_token
     return sphere
-
-
-def makes_ellipsoid(t: Transform) -> bool:
-    """Whether POV-Ray turns a sphere transformed by ``t`` into an ellipsoid: a ``matrix`` or a
-    ``transform { }``, or a scale that is not the same on every axis (moves, rotations and uniform
-    scales keep it a sphere)."""
-    if isinstance(t, GeneralTransform):
-        return True
-    linear = t.matrix[:3, :3]
-    gram = linear @ linear.T
-    return not np.allclose(gram, gram[0, 0] * np.eye(3), rtol=0.0, atol=1e-12 * abs(gram[0, 0]))
 
 
 def note_transform(node: Node, t: Transform) -> None:

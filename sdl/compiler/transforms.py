@@ -10,6 +10,7 @@ class GeneralTransform(Transform):
     """A ``matrix`` or ``transform { }``: POV-Ray applies it to a sphere as to an ellipsoid
     (sdl/compiler/negative_radius.py), where a move, a rotation or a uniform scale keeps it round."""
     __slots__ = ()
+    general = True
 
 
 class Inverse:
