@@ -26,7 +26,6 @@ placements.
 """
 from __future__ import annotations
 
-
 from tracer import Node, Transform
 from tracer.clip import Bounded, Clipped
 from tracer.csg import Difference, Intersection, Union
