@@ -295,10 +295,15 @@ def _csg(node: CSG, after) -> ParserBox:
     if node.items and all(isinstance(item, Glyph) for item in node.items):
         lo, hi = node.local_bounds()
         return _stepwise(ParserBox.from_min_max(lo, hi), node, after)
+    whole_clips = getattr(node, "whole_clips", None)
+    if whole_clips:             # a union clipped as a whole (tracer/clip.py clips it member by member)
+        members = [item.target if isinstance(item, Clipped) else item for item in node.items]
+        own = _stepwise(_members_box(node, members), node, after)
+        return _smaller(own, whole_clips, node.steps + after)
     return _stepwise(_members_box(node), node, after)
 
 
-def _members_box(node: CSG) -> ParserBox:
+def _members_box(node: CSG, members=None) -> ParserBox:
     if isinstance(node, (Intersection, Difference)):
         mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
         # a difference is POV-Ray's intersection with the subtracted members inverted
@@ -316,7 +321,7 @@ def _members_box(node: CSG) -> ParserBox:
             mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
     else:
         mins, maxs = np.full(3, BOUND_HUGE), np.full(3, -BOUND_HUGE)
-        for item in node.items:
+        for item in node.items if members is None else members:
             lo, hi = parser_box(item).min_max()
             mins, maxs = np.minimum(mins, lo), np.maximum(maxs, hi)
     huge = ParserBox.unbounded()
@@ -327,11 +332,14 @@ def _members_box(node: CSG) -> ParserBox:
 
 
 def _limited(node, after) -> ParserBox:
-    """clipped_by and bounded_by: the overlap of the (not inverted) solids' boxes where its volume
-    is below the object's own box's."""
+    """clipped_by and bounded_by: the object's own box, or its solids' where that is smaller."""
     steps = node.steps + after
-    own = parser_box(node.target, steps)
-    solids = node.clips if isinstance(node, Clipped) else node.solids
+    return _smaller(parser_box(node.target, steps), node.clips if isinstance(node, Clipped) else node.solids, steps)
+
+
+def _smaller(own: ParserBox, solids, steps) -> ParserBox:
+    """The overlap of the (not inverted) ``solids``' boxes where its volume is below ``own``'s
+    (as POV-Ray's parser ends an object's modifiers)."""
     mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
     for solid in solids:
         if not solid.inverse:

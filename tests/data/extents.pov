@@ -108,3 +108,6 @@ E("bic_inst", object { bicubic_patch { type 1 flatness 0.01 u_steps 3 v_steps 3
   <0,0,0>, <1,0,0>, <2,0,0>, <3,0,0>, <0,1,0>, <1,1,1>, <2,1,1>, <3,1,0>,
   <0,2,0>, <1,2,1>, <2,2,1>, <3,2,0>, <0,3,0>, <1,3,0>, <2,3,0>, <3,3,0> } rotate 10*z scale 2 })
 E("merge_rot", merge { box { -1, 1 } cylinder { 0, 2*x, 0.5 } rotate 30*y rotate 30*x })
+E("clip_u2", union { sphere { 0, 1 } sphere { 4*x, 1 } clipped_by { box { <-1,-1,-1>, <5,0.5,1> } } })
+E("clip_u3", union { sphere { 0, 1 } sphere { 4*x, 1 } rotate 20*z clipped_by { box { -1, <5,0.5,1> } } rotate 10*y })
+E("bound_m", mesh { triangle { 0, x, y } bounded_by { sphere { 0, 0.6 } } rotate 30*x })
