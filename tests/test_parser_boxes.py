@@ -22,7 +22,7 @@ def test_every_shapes_extents_match_povray_line_by_line(povray, tmp_path):
     """Six decimals of each corner, both from one POV-Ray run: all agree (a text's too)."""
     scene = write_scene(tmp_path, "extents.pov", (DATA / "extents.pov").read_text())
     expected = povray_lines(povray, scene, f"+L{povray.include_dir}")
-    assert len(expected) == 2 * 99
+    assert len(expected) == 2 * 112
     ours = povc_lines(scene)
     wrong = [(p, o) for p, o in zip(expected, ours) if p != o]
     assert len(ours) == len(expected) and not wrong, wrong
@@ -59,10 +59,10 @@ def test_extents_after_object_statements_move_a_csg_box_step_by_step():
     assert d["EA"][1] > d["EB"][1] + 0.1
 
 
-def test_a_quadrics_extents_are_refused_by_name():
-    with pytest.raises(SceneError, match=r"t\.pov:2:25: min_extent\(\)/max_extent\(\) of a quadric"):
-        parse_text("#declare Q = quadric { <1,1,1>, <0,0,0>, <0,0,0>, -1 }\n#declare E = min_extent(Q);",
-                   "t.pov")
+def test_a_clipped_quadric_cones_extents_are_refused_by_name():
+    with pytest.raises(SceneError, match=r"t\.pov:3:25: min_extent\(\)/max_extent\(\) of a quadric cone"):
+        parse_text("#declare Q = quadric { <1,-1,1>, <0,0,0>, <0,0,0>, 0\n"
+                   "  clipped_by { box { -1, 1 } } }\n#declare E = min_extent(Q);", "t.pov")
 
 
 def test_a_planes_inside_along_minus_x_starts_at_minus_its_distance():

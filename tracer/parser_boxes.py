@@ -279,9 +279,56 @@ def _polygon(node: Polygon, after) -> ParserBox:
     return box
 
 
-def _quadric(node, after):
-    raise UnsupportedExtent("min_extent()/max_extent() of a quadric (POV-Ray's box of its surface) "
-                            "is not supported yet")
+def _quadric(node: Quadric, after) -> ParserBox:
+    """A quadric's box from its form (Compute_BBox at its creation: no range), moved step by step."""
+    return _stepwise(quadric_form_box(node.q, ParserBox.unbounded()), node, after)
+
+
+def quadric_form_box(q, old: ParserBox, clip_min=None, clip_max=None) -> ParserBox:
+    """POV-Ray's box of the quadric ``q`` (the symmetric 4x4 form, coefficients as they are now)
+    within the range ``clip_min``..``clip_max`` (None: unlimited), kept only where its volume is
+    below ``old``'s: a quadric with mixed terms gets the range itself; an ellipsoid or an
+    elliptic cylinder along an axis its exact extent, centred where the linear terms move it;
+    the other forms are unbounded without a range (with one: refused, not done yet)."""
+    clip_min = np.full(3, -BOUND_HUGE) if clip_min is None else np.array(clip_min, np.float64)
+    clip_max = np.full(3, BOUND_HUGE) if clip_max is None else np.array(clip_max, np.float64)
+    q = np.where(np.abs(q) < EPSILON, 0.0, q)
+    squares, linear, constant = np.diag(q)[:3].copy(), q[:3, 3].copy(), float(q[3, 3])
+    if q[0, 1] != 0 or q[0, 2] != 0 or q[1, 2] != 0:
+        limit = ParserBox.from_min_max(clip_min, clip_max)
+        return limit if _volume_between(clip_min, clip_max) < old.volume() else old
+    centre = np.zeros(3)
+    if np.any(linear != 0):
+        for k in range(3):
+            if squares[k] != 0:
+                centre[k] = -linear[k] / squares[k]
+            elif linear[k] != 0:
+                centre[k] = constant / (2.0 * linear[k])
+        linear = linear + squares * centre
+        constant -= float(sum(centre[k] * (squares[k] * centre[k] + 2.0 * linear[k]) for k in range(3)))
+    clip_min, clip_max = clip_min - centre, clip_max - centre
+    if squares[0] < 0:
+        squares, linear, constant = -squares, -linear, -constant
+    new_min, new_max = np.full(3, -BOUND_HUGE / 2), np.full(3, BOUND_HUGE / 2)
+    positive, zero = squares > 0, squares == 0
+    if constant < 0 and positive.sum() + zero.sum() == 3 and zero.sum() <= 1:
+        # an ellipsoid, or an elliptic cylinder along the axis whose square is missing
+        for k in np.nonzero(positive)[0]:
+            half = math.sqrt(-constant / squares[k])
+            new_min[k], new_max[k] = -half, half
+    elif np.any(np.abs(clip_min) < BOUND_HUGE / 2) or np.any(np.abs(clip_max) < BOUND_HUGE / 2):
+        raise UnsupportedExtent("min_extent()/max_extent() of a quadric cone, hyperboloid or paraboloid "
+                                "limited by other objects is not supported yet")
+    new_min, new_max = np.maximum(new_min, clip_min), np.minimum(new_max, clip_max)
+    if not _volume_between(new_min, new_max) < old.volume():
+        return old
+    box = ParserBox.from_min_max(new_min + centre, new_max + centre)
+    return ParserBox.unbounded() if np.any(box.lengths > CRITICAL_LENGTH) else box
+
+
+def _volume_between(mins, maxs) -> float:
+    lengths = maxs - mins
+    return float(lengths[0] * lengths[1] * lengths[2])
 
 
 def _unbounded(node, after) -> ParserBox:
@@ -308,8 +355,12 @@ def _members_box(node: CSG, members=None) -> ParserBox:
         mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
         # a difference is POV-Ray's intersection with the subtracted members inverted
         subtracted = node.items[1:] if isinstance(node, Difference) else []
+        quadrics = []           # bounded last, within the others' overlap
         for item in node.items:
             if (item.inverse != any(item is s for s in subtracted)) or isinstance(item, HeightField):
+                continue
+            if isinstance(item, Quadric):
+                quadrics.append(item)
                 continue
             if isinstance(item, Plane):
                 half = half_space_box(item)
@@ -318,6 +369,9 @@ def _members_box(node: CSG, members=None) -> ParserBox:
                 lo, hi = (np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
             else:
                 lo, hi = parser_box(item).min_max()
+            mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+        for item in quadrics:
+            lo, hi = quadric_form_box(_placed_form(item), parser_box(item), mins, maxs).min_max()
             mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
     else:
         mins, maxs = np.full(3, BOUND_HUGE), np.full(3, -BOUND_HUGE)
@@ -332,9 +386,41 @@ def _members_box(node: CSG, members=None) -> ParserBox:
 
 
 def _limited(node, after) -> ParserBox:
-    """clipped_by and bounded_by: the object's own box, or its solids' where that is smaller."""
+    """clipped_by and bounded_by: the object's own box, or its solids' where that is smaller (a
+    clipped quadric's own box is first bounded within its clips' overlap)."""
     steps = node.steps + after
-    return _smaller(parser_box(node.target, steps), node.clips if isinstance(node, Clipped) else node.solids, steps)
+    solids = node.clips if isinstance(node, Clipped) else node.solids
+    if isinstance(node, Clipped) and isinstance(node.target, Quadric):
+        mins, maxs = _overlap_of(solids)
+        own = _stepwise(quadric_form_box(_placed_form(node.target), parser_box(node.target), mins, maxs),
+                        node, after)
+    else:
+        own = parser_box(node.target, steps)
+    return _smaller(own, solids, steps)
+
+
+def _placed_form(quadric: Quadric) -> np.ndarray:
+    """The quadric's 4x4 form in its parent's space (POV-Ray transforms the coefficients)."""
+    inverse = quadric.transform.inverse
+    return inverse.T @ quadric.q @ inverse
+
+
+def _overlap_of(solids):
+    """The overlap (mins, maxs) of the (not inverted) solids' boxes, an axis-aligned plane's
+    half-space as its box; BOUND_HUGE where none limits."""
+    mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
+    for solid in solids:
+        if solid.inverse:
+            continue
+        if isinstance(solid, Plane):
+            half = half_space_box(solid)
+            if half is None:
+                continue
+            lo, hi = (np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
+        else:
+            lo, hi = parser_box(solid).min_max()
+        mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+    return mins, maxs
 
 
 def _smaller(own: ParserBox, solids, steps) -> ParserBox:
