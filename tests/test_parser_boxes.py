@@ -8,7 +8,6 @@ import pytest
 
 from compare.metrics import difference_metrics
 from debug_output import povc_lines, povray_lines, write_scene
-from sdl import SceneError, parse_text
 from sdl.loader import parse_declarations as declared
 from tracer.csg import half_space_box
 from tracer.parser_boxes import ParserBox, coordinate_frame
@@ -22,7 +21,7 @@ def test_every_shapes_extents_match_povray_line_by_line(povray, tmp_path):
     """Six decimals of each corner, both from one POV-Ray run: all agree (a text's too)."""
     scene = write_scene(tmp_path, "extents.pov", (DATA / "extents.pov").read_text())
     expected = povray_lines(povray, scene, f"+L{povray.include_dir}")
-    assert len(expected) == 2 * 112
+    assert len(expected) == 2 * 131
     ours = povc_lines(scene)
     wrong = [(p, o) for p, o in zip(expected, ours) if p != o]
     assert len(ours) == len(expected) and not wrong, wrong
@@ -57,12 +56,6 @@ def test_extents_after_object_statements_move_a_csg_box_step_by_step():
                  "#declare B = union { box { -1, 1 } sphere { 2*x, 0.1 } rotate <45, 45, 0> }\n"
                  "#declare EA = max_extent(A); #declare EB = max_extent(B);")
     assert d["EA"][1] > d["EB"][1] + 0.1
-
-
-def test_a_clipped_quadric_cones_extents_are_refused_by_name():
-    with pytest.raises(SceneError, match=r"t\.pov:3:25: min_extent\(\)/max_extent\(\) of a quadric cone"):
-        parse_text("#declare Q = quadric { <1,-1,1>, <0,0,0>, <0,0,0>, 0\n"
-                   "  clipped_by { box { -1, 1 } } }\n#declare E = min_extent(Q);", "t.pov")
 
 
 def test_a_planes_inside_along_minus_x_starts_at_minus_its_distance():

@@ -39,10 +39,6 @@ SMALL_TOLERANCE = 1e-3      # POV-Ray's SMALL_TOLERANCE (a disc's thickness, a f
 _F32 = np.float32
 
 
-class UnsupportedExtent(ValueError):
-    """A shape whose POV-Ray box povc does not compute yet (named in the message)."""
-
-
 class ParserBox:
     """A lower corner and lengths, each held in single precision as POV-Ray's BBox is."""
 
@@ -289,7 +285,7 @@ def quadric_form_box(q, old: ParserBox, clip_min=None, clip_max=None) -> ParserB
     within the range ``clip_min``..``clip_max`` (None: unlimited), kept only where its volume is
     below ``old``'s: a quadric with mixed terms gets the range itself; an ellipsoid or an
     elliptic cylinder along an axis its exact extent, centred where the linear terms move it;
-    the other forms are unbounded without a range (with one: refused, not done yet)."""
+    cones, hyperboloids and paraboloids along an axis their reach over the range of that axis."""
     clip_min = np.full(3, -BOUND_HUGE) if clip_min is None else np.array(clip_min, np.float64)
     clip_max = np.full(3, BOUND_HUGE) if clip_max is None else np.array(clip_max, np.float64)
     q = np.where(np.abs(q) < EPSILON, 0.0, q)
@@ -310,20 +306,61 @@ def quadric_form_box(q, old: ParserBox, clip_min=None, clip_max=None) -> ParserB
     if squares[0] < 0:
         squares, linear, constant = -squares, -linear, -constant
     new_min, new_max = np.full(3, -BOUND_HUGE / 2), np.full(3, BOUND_HUGE / 2)
-    positive, zero = squares > 0, squares == 0
-    if constant < 0 and positive.sum() + zero.sum() == 3 and zero.sum() <= 1:
-        # an ellipsoid, or an elliptic cylinder along the axis whose square is missing
-        for k in np.nonzero(positive)[0]:
-            half = math.sqrt(-constant / squares[k])
-            new_min[k], new_max[k] = -half, half
-    elif np.any(np.abs(clip_min) < BOUND_HUGE / 2) or np.any(np.abs(clip_max) < BOUND_HUGE / 2):
-        raise UnsupportedExtent("min_extent()/max_extent() of a quadric cone, hyperboloid or paraboloid "
-                                "limited by other objects is not supported yet")
+    _bound_form(squares, linear, constant, clip_min, clip_max, new_min, new_max)
     new_min, new_max = np.maximum(new_min, clip_min), np.minimum(new_max, clip_max)
     if not _volume_between(new_min, new_max) < old.volume():
         return old
     box = ParserBox.from_min_max(new_min + centre, new_max + centre)
     return ParserBox.unbounded() if np.any(box.lengths > CRITICAL_LENGTH) else box
+
+
+def _bound_form(squares, linear, constant, clip_min, clip_max, new_min, new_max):
+    """Narrow ``new_min``/``new_max`` (in place) to the centred quadric's reach where POV-Ray
+    knows its form; any other form keeps them."""
+    positive, zero = squares > 0, squares == 0
+    signs = np.sign(squares)
+    odd = [k for k in range(3) if np.all(signs[k] != np.delete(signs, k))] if not zero.any() else []
+    others = lambda k: [j for j in range(3) if j != k]
+    if constant < 0 and positive.sum() + zero.sum() == 3 and zero.sum() <= 1:
+        # an ellipsoid, or an elliptic cylinder along the axis whose square is missing
+        for k in np.nonzero(positive)[0]:
+            half = math.sqrt(-constant / squares[k])
+            new_min[k], new_max[k] = -half, half
+    elif odd and squares[0] > 0 and constant == 0:
+        # a cone along the axis whose square's sign differs: its radii at the range's ends
+        k = odd[0]
+        reach = [math.sqrt(1.0 / abs(squares[m])) for m in range(3)]
+        for j in others(k):
+            r = max(abs(t * reach[j] / reach[k]) for t in (clip_min[k], clip_max[k]))
+            new_min[j], new_max[j] = -r, r
+    elif odd and squares[0] > 0 and (constant > 0) == (odd[0] == 0) and constant != 0:
+        # a hyperboloid along that axis (POV-Ray's widths, which leave the constant out)
+        k = odd[0]
+        for j in others(k):
+            r = max(math.sqrt((1.0 + abs(squares[k]) * (t * t)) / abs(squares[j])) for t in (clip_min[k], clip_max[k]))
+            new_min[j], new_max[j] = -r, r
+    elif constant == 0:
+        _bound_paraboloid(squares, linear, clip_min, clip_max, new_min, new_max)
+
+
+def _bound_paraboloid(squares, linear, clip_min, clip_max, new_min, new_max):
+    """An elliptic paraboloid opening along the axis with no square: its radii at the range's ends,
+    the axis cut at its vertex (on the side POV-Ray reads from the signs, per axis as it does)."""
+    for k in range(3):
+        j1, j2 = [j for j in range(3) if j != k]
+        if squares[k] != 0 or linear[k] == 0 or not squares[j1] * squares[j2] > 0:
+            continue
+        side = linear[0] * squares[1] if k == 0 else linear[k]      # POV-Ray's own test per axis
+        low = max(0.0, clip_min[k]) if side < 0 else clip_min[k]
+        high = min(0.0, clip_max[k]) if side > 0 else clip_max[k]
+        for j in (j1, j2):
+            r = max(math.sqrt(abs(2.0 * linear[k] * t / squares[j])) for t in (low, high))
+            new_min[j], new_max[j] = -r, r
+        if side < 0:
+            new_min[k] = max(0.0, clip_min[k])
+        if side > 0:
+            new_max[k] = min(0.0, clip_max[k])
+        return
 
 
 def _volume_between(mins, maxs) -> float:

@@ -4,7 +4,7 @@ sequence), ``min_extent()`` and ``max_extent()`` (of an image map pigment too).
 from __future__ import annotations
 
 from tracer import Node, Pigment
-from tracer.parser_boxes import UnsupportedExtent, parser_box
+from tracer.parser_boxes import parser_box
 from tracer.patterns.image_map import ImageMap
 
 from ..errors import SceneError
@@ -57,10 +57,7 @@ class Intrinsics:
             return tok.retyped("VECTOR_ID", Vector([float(width), float(height), 0.0]))
         if not isinstance(value, Node):
             raise SceneError.at(first, f"{what}() needs an object but found {values_type_name(value)}")
-        try:
-            box = parser_box(value)
-        except UnsupportedExtent as e:
-            raise SceneError.at(first, str(e)) from None
+        box = parser_box(value)
         corner = box.maximum() if pick else box.minimum()
         return tok.retyped("VECTOR_ID", Vector([float(c) for c in corner]))
 

@@ -8,6 +8,7 @@
 #declare S = sphere { 0, 1 }
 #declare U = union { box { -1, 1 } sphere { <2,0,0>, 0.5 } }
 #declare C = cylinder { <0,-1,0>, <1,2,0.5>, 0.3 }
+#declare B = box { <-2,-1.5,-1>, <3,2.5,1.5> }
 E("sph", sphere { <1,2,3>, 2 })
 E("sph_rot", sphere { <1,2,3>, 2 rotate <30,40,50> })
 E("sph_scl", sphere { <1,2,3>, 2 scale <1,2,1> rotate 30*z })
@@ -124,3 +125,22 @@ E("q_int", intersection { quadric { <0,1,1>, <0,0,0>, <0,0,0>, -1 } box { -3, 3 
 E("q_int2", intersection { quadric { <1,1,1>, <0,0,0>, <0,0,0>, -4 } box { 0, 3 } })
 E("q_irot", intersection { quadric { <0,1,1>, <0,0,0>, <0,0,0>, -1 rotate 90*y } plane { x, 2 } plane { -x, 2 } })
 E("q_clip_rot", quadric { <0,1,1>, <0,0,0>, <0,0,0>, -1 clipped_by { box { -2, 2 } } rotate 30*x })
+E("cone_x", quadric { <1,-1,-2>, <0,0,0>, <0,0,0>, 0 clipped_by { object { B } } })
+E("cone_y", quadric { <1,-1,2>, <0,0,0>, <0,0,0>, 0 clipped_by { object { B } } })
+E("cone_z", quadric { <2,1,-1>, <0,0,0>, <0,0,0>, 0 clipped_by { object { B } } })
+E("cone_n", quadric { <-1,1,1>, <0,0,0>, <0,0,0>, 0 clipped_by { object { B } } })
+E("cone_i", intersection { quadric { <1,-1,1>, <0,0,0>, <0,0,0>, 0 } object { B } })
+E("cone_off", quadric { <1,-1,1>, <0,0,0>, <0.4,0.2,0>, 0 clipped_by { object { B } } })
+E("hyp_x", quadric { <1,-1,-1>, <0,0,0>, <0,0,0>, 1 clipped_by { object { B } } })
+E("hyp_y", quadric { <1,-1,1>, <0,0,0>, <0,0,0>, -1 clipped_by { object { B } } })
+E("hyp_z", quadric { <1,2,-1>, <0,0,0>, <0,0,0>, -1 clipped_by { object { B } } })
+E("hyp_xn", quadric { <1,-1,-1>, <0,0,0>, <0,0,0>, -1 clipped_by { object { B } } })
+E("par_x", quadric { <0,1,1>, <0,0,0>, <1,0,0>, 0 clipped_by { object { B } } })
+E("par_xn", quadric { <0,1,2>, <0,0,0>, <-1,0,0>, 0 clipped_by { object { B } } })
+E("par_y", quadric { <1,0,1>, <0,0,0>, <0,1,0>, 0 clipped_by { object { B } } })
+E("par_yn", quadric { <1,0,1>, <0,0,0>, <0,-1,0>, 0.5 clipped_by { object { B } } })
+E("par_z", quadric { <1,1,0>, <0,0,0>, <0,0,1>, 0 clipped_by { object { B } } })
+E("par_zn", quadric { <-1,-2,0>, <0,0,0>, <0,0,-1>, 0 clipped_by { object { B } } })
+E("par_i", intersection { quadric { <0,1,1>, <0,0,0>, <-1,0,0>, 0.3 } object { B } })
+E("cone_u", quadric { <1,-1,1>, <0,0,0>, <0,0,0>, 0 })
+E("pln_cl", quadric { <0,0,0>, <0,0,0>, <1,1,0>, -1 clipped_by { object { B } } })
