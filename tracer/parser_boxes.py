@@ -123,11 +123,9 @@ def coordinate_frame(origin, up, radius, length) -> np.ndarray:
     v = about / math.sqrt(float(about @ about))
     angle = math.acos(up[2])
     c, s = math.cos(angle), math.sin(angle)
-    turn = np.eye(4)         # POV-Ray's row-vector matrix, transposed into a column-vector one
-    rows = [[v[0] * v[0] + c * (1 - v[0] * v[0]), v[0] * v[1] * (1 - c) + v[2] * s, v[0] * v[2] * (1 - c) - v[1] * s],
-            [v[0] * v[1] * (1 - c) - v[2] * s, v[1] * v[1] + c * (1 - v[1] * v[1]), v[1] * v[2] * (1 - c) + v[0] * s],
-            [v[0] * v[2] * (1 - c) + v[1] * s, v[1] * v[2] * (1 - c) - v[0] * s, v[2] * v[2] + c * (1 - v[2] * v[2])]]
-    turn[:3, :3] = np.array(rows).T
+    cross = np.array([[0.0, -v[2], v[1]], [v[2], 0.0, -v[0]], [-v[1], v[0], 0.0]])
+    turn = np.eye(4)         # Rodrigues' rotation by the angle about v
+    turn[:3, :3] = c * np.eye(3) + s * cross + (1.0 - c) * np.outer(v, v)
     scale = np.diag([radius, radius, length, 1.0])
     move = np.eye(4)
     move[:3, 3] = origin
