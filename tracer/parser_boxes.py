@@ -14,8 +14,9 @@ import math
 import numpy as np
 
 from .clip import Bounded, Clipped
-from .csg import CSG, Intersection, Difference, half_space_box
+from .csg import CSG, Difference, EmptySolid, Intersection, half_space_box
 from .instance import Instance
+from .light_group import LightGroup
 from .node import Node
 from .shapes.bicubic_patch import BicubicPatch
 from .shapes.blob import CYLINDER_COMPONENT, Blob, BASE_CAP, APEX_CAP
@@ -162,17 +163,23 @@ def _instance(node: Instance, after) -> ParserBox:
 
 
 def _sphere(node: Sphere, after) -> ParserBox:
-    """Moved, turned or scaled alike, a sphere keeps its centre and radius; the first other
-    transform makes it an ellipsoid whose box follows every later transform."""
-    centre, radius = node.center.copy(), node.radius
-    steps = node.steps + after
+    """Moved, turned or scaled alike, a sphere keeps its centre and radius (a negative one as
+    written); the first other transform makes it an ellipsoid whose box follows every later one."""
+    radius = -node.radius if getattr(node, "negative_radius_at", None) is not None else node.radius
+    return _round_box(node.center.copy(), radius, node.steps + after)
+
+
+def _empty(node: EmptySolid, after) -> ParserBox:
+    """A sphere of radius 0: its centre."""
+    return _round_box(node.point.copy(), 0.0, node.steps + after)
+
+
+def _round_box(centre, radius, steps) -> ParserBox:
     for k, step in enumerate(steps):
-        if not makes_ellipsoid(step):
-            centre = _points_through(centre[None], step.matrix)[0]
-            radius *= math.sqrt(float(step.matrix[:3, 0] @ step.matrix[:3, 0]))
-            continue
-        box = ParserBox(centre - radius, np.full(3, 2.0 * radius))
-        return box.moved(_composed(steps[k:]))
+        if makes_ellipsoid(step):
+            return ParserBox(centre - radius, np.full(3, 2.0 * radius)).moved(_composed(steps[k:]))
+        centre = _points_through(centre[None], step.matrix)[0]
+        radius *= math.sqrt(float(step.matrix[:3, 0] @ step.matrix[:3, 0]))
     return ParserBox(centre - radius, np.full(3, 2.0 * radius))
 
 
@@ -408,6 +415,8 @@ def _members_box(node: CSG, members=None) -> ParserBox:
         for item in quadrics:
             lo, hi = quadric_form_box(_placed_form(item), parser_box(item), mins, maxs).min_max()
             mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+    elif node.carried_lights or (isinstance(node, LightGroup) and node.group_lights):
+        return ParserBox.unbounded()        # a light source among the members has no bounds
     else:
         mins, maxs = np.full(3, BOUND_HUGE), np.full(3, -BOUND_HUGE)
         for item in node.items if members is None else members:
@@ -470,5 +479,6 @@ def _smaller(own: ParserBox, solids, steps) -> ParserBox:
     return limit if limit.volume() < own.volume() else own
 
 
-_RULES = [(Instance, _instance), (Bounded, _limited), (Clipped, _limited), (Sphere, _sphere),
-          (Cone, _cone), (Disc, _disc), (Blob, _blob), (Ovus, _ovus), (Polygon, _polygon), (Quadric, _quadric), (Mesh, _mesh), (CSG, _csg), (Plane, _unbounded)]
+_RULES = [(Instance, _instance), (EmptySolid, _empty), (Bounded, _limited), (Clipped, _limited),
+          (Sphere, _sphere), (Cone, _cone), (Disc, _disc), (Blob, _blob), (Ovus, _ovus), (Polygon, _polygon),
+          (Quadric, _quadric), (Mesh, _mesh), (CSG, _csg), (Plane, _unbounded)]
