@@ -190,13 +190,12 @@ def _cone(node: Cone, after) -> ParserBox:
     frame = _own_frame(node)
     length = node.length
     first, up = frame[:3, 3], frame[:3, 2] / math.sqrt(float(frame[:3, 2] @ frame[:3, 2]))
-    apex, base, r_apex, r_base = first, first + up * length, node.r0, node.r1
-    axis = -up
+    base, axis, r_apex, r_base = first + up * length, -up, node.r0, node.r1   # the axis runs to the apex
     dist = 0.0
     own = None
     if abs(r_apex - r_base) >= EPSILON:
         if r_apex < r_base:
-            apex, base, axis, r_apex, r_base = base, apex, up, r_base, r_apex
+            base, axis, r_apex, r_base = first, up, r_base, r_apex
         before = r_base * length / (r_apex - r_base)
         total = before + length
         if (r_apex - r_base) * length / total >= EPSILON:
@@ -238,7 +237,8 @@ def _element_sphere(component, kind):
     if component.kind == CYLINDER_COMPONENT:
         created = component.created_frame
         up = created[:3, 2] / math.sqrt(float(created[:3, 2] @ created[:3, 2]))
-        trans = component.matrix @ np.linalg.inv(created) @ coordinate_frame(created[:3, 3], up, 1.0, 1.0)
+        own = coordinate_frame(created[:3, 3], up, 1.0, 1.0)
+        trans = component.matrix @ np.linalg.inv(created) @ own
         centre = {BASE_CAP: 0.0, APEX_CAP: component.length}.get(kind, 0.5 * component.length)
         centre = np.array([0.0, 0.0, centre])
         if kind == CYLINDER_COMPONENT:
@@ -260,7 +260,8 @@ def _mesh(node: Mesh, after) -> ParserBox:
         return _box_of_points(points)
     if isinstance(node, SinglePrecisionMesh):
         return _stepwise(_box_of_points(node.vertices), node, after)
-    return _box_of_points(_points_through(node.vertices, node.transform.then(_composed(after)).matrix), EPSILON)
+    corners = _points_through(node.vertices, node.transform.then(_composed(after)).matrix)
+    return _box_of_points(corners, EPSILON)
 
 
 def _ovus(node: Ovus, after) -> ParserBox:
@@ -342,7 +343,8 @@ def _bound_form(squares, linear, constant, clip_min, clip_max, new_min, new_max)
         # a hyperboloid along that axis (POV-Ray's widths, which leave the constant out)
         k = odd[0]
         for j in others(k):
-            r = max(math.sqrt((1.0 + abs(squares[k]) * (t * t)) / abs(squares[j])) for t in (clip_min[k], clip_max[k]))
+            widths = ((1.0 + abs(squares[k]) * (t * t)) / abs(squares[j]) for t in (clip_min[k], clip_max[k]))
+            r = max(math.sqrt(w) for w in widths)
             new_min[j], new_max[j] = -r, r
     elif constant == 0:
         _bound_paraboloid(squares, linear, clip_min, clip_max, new_min, new_max)
