@@ -66,7 +66,8 @@ def clipped(target: Node, clips, **kw) -> Node:
                         for item in target.items]
         target.forget_layout()
         # the clips of the whole, in its space: its box is POV-Ray's (tracer/parser_boxes.py)
-        target.whole_clips = getattr(target, "whole_clips", []) + [c.clone().transformed(into_union) for c in clips]
+        whole = [c.clone().transformed(into_union) for c in clips]
+        target.whole_clips = getattr(target, "whole_clips", []) + whole
         return target
     return Clipped(target, clips, **kw)
 

@@ -40,9 +40,10 @@ class Intrinsics:
         return self._number(tok, state / 4294967295.0)
 
     def _extent(self, tok, what, pick):
-        """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box as POV-Ray's parser
-        keeps it (tracer/parser_boxes.py): nothing between the parentheses is <0, 0, 0>; an object written there (not an
-        identifier) is POV-Ray's parse error; ``max_extent`` of an image map pigment is its size."""
+        """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box as POV-Ray's
+        parser keeps it (tracer/parser_boxes.py): nothing between the parentheses is <0, 0, 0>; an
+        object written there (not an identifier) is POV-Ray's parse error; ``max_extent`` of an
+        image map pigment is its size."""
         tokens = self._collect_parens(tok, what)
         if len(tokens) == 2:
             return tok.retyped("VECTOR_ID", Vector([0.0, 0.0, 0.0]))
