@@ -24,14 +24,21 @@ from .values import Color, Vector, type_name
 MAX_DIMENSIONS = 5
 
 
+# POV-Ray's identifier type of a numeric value by its number of components: a 5-component
+# vector is a colour, as ``rgbft`` ones are
+_NUMERIC_KINDS = {2: "uv vector", 3: "vector", 4: "4d-vector", 5: "colour"}
+
+
 def element_kind(value) -> str:
-    """What an array holds: floats, vectors (colours too) or one kind of identifier, as POV-Ray types
-    them (its array keeps one identifier type: any pigment, any normal, any texture, any object,
-    light sources among them)."""
+    """What an array holds: floats, uv vectors, vectors, 4d-vectors, colours or one kind of
+    identifier, as POV-Ray types them (its array keeps one identifier type: any pigment, any
+    normal, any texture, any object, light sources among them)."""
     if isinstance(value, float):
         return "float"
-    if isinstance(value, (Vector, Color)):
-        return "vector"
+    if isinstance(value, Color):
+        return "colour"
+    if isinstance(value, Vector):
+        return _NUMERIC_KINDS.get(len(value), "vector")
     if isinstance(value, Pigment):
         return "a pigment"
     if isinstance(value, Normal):
@@ -100,12 +107,12 @@ class PovArray:
 
 
 def _article(kind: str) -> str:
-    """An element kind with its article (floats and vectors have none)."""
-    return f"a {kind}" if kind in ("float", "vector") else kind
+    """An element kind with its article (the numeric kinds have none)."""
+    return f"a {kind}" if kind in ("float", *_NUMERIC_KINDS.values()) else kind
 
 
 def _plural(kind: str) -> str:
-    if kind in ("float", "vector"):
+    if kind in ("float", *_NUMERIC_KINDS.values()):
         return kind + "s"
     word = kind.split(" ", 1)[1] if " " in kind else kind
     return word + "s"

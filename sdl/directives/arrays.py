@@ -8,6 +8,7 @@ import math
 from ..arrays import MAX_DIMENSIONS, ElementRef, PovArray
 from ..errors import SceneError
 from ..values import stored
+from .rvalues import refuse_colour_keywords_in_elements, split_values
 from .symbols import value_token_type
 
 
@@ -105,9 +106,10 @@ class Arrays:
             if not tokens:
                 out, found = [], 0
             else:
+                refuse_colour_keywords_in_elements(tokens, self.version)
                 values = self.evaluate(tokens, "value_list")
-                # where each element starts, for messages (commas inside vectors may shift it)
-                starts = [tokens[0]] + [tokens[j + 1] for j, t in enumerate(tokens[:-1]) if t.type == "COMMA"]
+                # where each element starts, for messages
+                starts = [element[0] for element in split_values(tokens) if element]
                 out = [(v, starts[i] if i < len(starts) else opener) for i, v in enumerate(values)]
                 found = len(out)
         if found != dims[0]:

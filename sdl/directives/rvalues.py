@@ -11,6 +11,7 @@ values that POV-Ray refuses are found here, by their tokens, before they are eva
 from __future__ import annotations
 
 from ..errors import SceneError
+from .collect import OPERAND_END
 
 # the tokens that start a colour (POV-Ray's COLOUR_TOKEN and COLOUR_KEY_TOKEN)
 COLOUR_KEYWORDS = frozenset({
@@ -43,12 +44,35 @@ def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
 
 def refuse_colour_keywords_in_arguments(tokens, version: float) -> None:
     """The same for each argument of a macro call: ``tokens`` are its parenthesised arguments."""
-    depth, start = 0, 1
+    for argument in split_values(tokens[1:-1]):
+        refuse_colour_keywords_in_expression(argument, version)
+
+
+def refuse_colour_keywords_in_elements(tokens, version: float) -> None:
+    """The same for each element of an array initialiser (POV-Ray reads each as an assigned
+    value): ``tokens`` are those between its braces."""
+    for element in split_values(tokens):
+        refuse_colour_keywords_in_expression(element, version)
+
+
+def split_values(tokens) -> list:
+    """Comma-separated values as their token lists: commas inside brackets, braces and vector
+    literals (a '<' where no operand ends before it, up to its '>') do not separate."""
+    out, current, depth, angles = [], [], 0, 0
     for k, tok in enumerate(tokens):
         if tok.type in ("LPAR", "LBRACE", "LSQB"):
             depth += 1
         elif tok.type in ("RPAR", "RBRACE", "RSQB"):
             depth -= 1
-        if (depth == 1 and tok.type == "COMMA") or (depth == 0 and k == len(tokens) - 1):
-            refuse_colour_keywords_in_expression(tokens[start:k], version)
-            start = k + 1
+        elif tok.type == "LESSTHAN" and (k == 0 or tokens[k - 1].type not in OPERAND_END):
+            angles += 1
+        elif tok.type == "MORETHAN" and angles:
+            angles -= 1
+        elif tok.type == "COMMA" and depth == 0 and angles == 0:
+            out.append(current)
+            current = []
+            continue
+        current.append(tok)
+    if current:
+        out.append(current)
+    return out
