@@ -51,7 +51,8 @@ def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clo
                            output_folder=output_folder(scene, options),
                            read_paths=options.read_paths, write_paths=options.write_paths,
                            max_loop_iterations=options.max_loop_iterations,
-                           clock=clock, limits=options.limits)
+                           clock=clock, limits=options.limits,
+                           output_file_type=options.output_type)
     model.settings.output_alpha = options.output_alpha      # +UA (tracer/alpha.py)
     return at_quality(model, options.quality)
 

@@ -8,7 +8,8 @@ scene's folder and then the library paths before the next name is tried.
 
 An image's type is its keyword where one is given; else the one its extension names
 (in any case), POV-Ray refusing an extension no image type has; a name without an
-extension takes the output file type (PNG, povc's and POV-Ray's default for files).
+extension takes the output file type's (``+F``, ``Output_File_Type``; PNG by default),
+as POV-Ray's Parse_Image does.
 The tables are POV-Ray's data (``fileutil.cpp``), transcribed.
 """
 from __future__ import annotations
@@ -34,8 +35,11 @@ IMAGE_EXTENSIONS = {
 FONT_EXTENSIONS = (".ttf", ".TTF")
 DENSITY_FILE_EXTENSIONS = (".df3", ".DF3")
 
-# the image type of a name without an extension or a keyword: the output file type's
-DEFAULT_IMAGE_TYPE = "png"
+# the image type of a name without an extension or a keyword, by the output file type
+# (POV-Ray's +F letter): compressed Targa output reads Targa
+OUTPUT_IMAGE_TYPES = {"N": "png", "T": "tga", "C": "tga", "J": "jpeg", "P": "ppm", "B": "bmp",
+                      "E": "exr", "H": "hdr"}
+DEFAULT_OUTPUT_FILE_TYPE = "N"
 
 
 def extension(name: str) -> str:
@@ -45,14 +49,16 @@ def extension(name: str) -> str:
     return base[dot:] if dot >= 0 else ""
 
 
-def image_type(name: str, keyword: str | None = None) -> str:
-    """The image type (a key of ``IMAGE_EXTENSIONS``) POV-Ray reads ``name`` as; ValueError with
-    POV-Ray's message where the extension names no image type."""
+def image_type(name: str, keyword: str | None = None,
+               output_file_type: str = DEFAULT_OUTPUT_FILE_TYPE) -> str:
+    """The image type (a key of ``IMAGE_EXTENSIONS``) POV-Ray reads ``name`` as, in a render
+    whose output file type is ``output_file_type`` (a +F letter); ValueError with POV-Ray's
+    message where the extension names no image type."""
     if keyword:
         return "jpeg" if keyword == "jpg" else keyword
     ext = extension(name)
     if not ext:
-        return DEFAULT_IMAGE_TYPE
+        return OUTPUT_IMAGE_TYPES[output_file_type]
     lowered = ext.lower()
     for kind, extensions in IMAGE_EXTENSIONS.items():
         if kind != "pot" and lowered in (e.lower() for e in extensions):

@@ -34,6 +34,7 @@ from .directives import TokenStream
 from .errors import SceneError
 from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
+from .file_names import DEFAULT_OUTPUT_FILE_TYPE
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
@@ -65,7 +66,7 @@ class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
     def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL,
-                 limits=DEFAULT_LIMITS):
+                 limits=DEFAULT_LIMITS, output_file_type=DEFAULT_OUTPUT_FILE_TYPE):
         self.scene = Scene()
         self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
@@ -80,6 +81,7 @@ class _Builder:
         self.compiler.find_file = self.find_file
         self.compiler.write_file = self.write_file
         self.compiler.gamma_mode = self.gamma_mode
+        self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
 
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
@@ -237,7 +239,7 @@ def _check_normal_patterns(scene):
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
-           clock=STILL, limits=DEFAULT_LIMITS):
+           clock=STILL, limits=DEFAULT_LIMITS, output_file_type=DEFAULT_OUTPUT_FILE_TYPE):
     builder = None
 
     def work():
@@ -248,7 +250,8 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         gc.freeze()
         gc.set_threshold(max(thresholds[0], _PARSE_GC_THRESHOLD), *thresholds[1:])
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits,
+                               output_file_type)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -269,7 +272,8 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
                robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
-               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
+               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS,
+               output_file_type=DEFAULT_OUTPUT_FILE_TYPE) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
@@ -277,7 +281,8 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     #fopen may use its own folder, the library paths, ``output_folder`` and the user's
     ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
     ``max_loop_iterations`` times (10 million by default) stops the scene as endless;
-    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend.
+    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend;
+    ``output_file_type`` (the render's +F letter) is the type of an image named without extension.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -296,7 +301,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
         return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock,
-                  limits=limits)
+                  limits=limits, output_file_type=output_file_type)
 
 
 def _text_stream(text, filename, library_paths, max_loop_iterations=None):

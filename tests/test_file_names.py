@@ -1,10 +1,14 @@
 """File names without an extension: POV-Ray's order of the names it tries, the image type it takes,
 and every image-reading block finding its file so (against POV-Ray at 80x60)."""
+import subprocess
+
 import numpy as np
 import OpenImageIO as oiio
 import pytest
 
 from compare.metrics import difference_metrics
+from compare.options import RenderOptions
+from compare.povc import render_uint8
 from sdl import load_scene
 from sdl.errors import SceneError
 from sdl.file_names import FONT_EXTENSIONS, IMAGE_EXTENSIONS, extension, image_type, names_tried
@@ -100,3 +104,33 @@ def test_a_density_file_and_a_font_are_found_without_their_extensions(tmp_path):
             pytest.skip("POV-Ray's fonts are not installed")
         raise
     np.testing.assert_array_equal(loaded.objects[0].texture.pigment.density, [[[0.0, 1.0]]])
+
+
+def test_a_name_without_extension_or_keyword_takes_the_output_file_types_image_type():
+    assert image_type("a", None, "T") == "tga" and image_type("a", None, "C") == "tga"
+    assert image_type("a", None, "J") == "jpeg" and image_type("a", None, "N") == "png"
+    assert image_type("a.png", None, "T") == "png" and image_type("a", "gif", "T") == "gif"
+
+
+FILE_TYPE_SCENE = """#version 3.7;
+global_settings { assumed_gamma 1 }
+camera { orthographic location <0.5, 0.5, -1> look_at <0.5, 0.5, 0> right x up y }
+plane { z, 0 pigment { image_map { "which" } } finish { ambient 1 diffuse 0 } }
+"""
+
+
+@pytest.mark.parametrize("letter", ["T", "N"])
+def test_the_image_read_for_a_bare_name_follows_plus_f_as_in_povray(povray, tmp_path, letter):
+    """which.tga is red, which.png green: POV-Ray's +FT reads the Targa, +FN (its default) the PNG."""
+    _write(tmp_path / "which.tga", np.tile(np.array([255, 0, 0], np.uint8), (2, 2, 1)))
+    _write(tmp_path / "which.png", np.tile(np.array([0, 255, 0], np.uint8), (2, 2, 1)))
+    scene = tmp_path / "file_type.pov"
+    scene.write_text(FILE_TYPE_SCENE)
+    out = tmp_path / f"povray.{'tga' if letter == 'T' else 'png'}"
+    subprocess.run([povray.exe, f"+I{scene.name}", f"+O{out}", f"+F{letter}", "+W8", "+H8", "-D", "-P",
+                    "-GR", "-GS", "-GW"], cwd=tmp_path, capture_output=True, timeout=60, check=True)
+    reference = oiio.ImageInput.open(str(out)).read_image(format=oiio.UINT8)
+    ours, _ = render_uint8(scene, RenderOptions(width=8, height=8, output_type=letter))
+    expected = [255, 0, 0] if letter == "T" else [0, 255, 0]
+    assert reference[4, 4, :3].tolist() == expected
+    assert ours[4, 4].tolist() == expected

@@ -59,7 +59,8 @@ class HeightFieldRules:
         name = c[-1]
         if not isinstance(name, str):
             self.fail(len(c) - 1, "expected the height field image's file name")
-        kind = self.convert(len(c) - 1, name, image_type, keyword)      # as POV-Ray: the extensions of it appended
+        kind = self.convert(len(c) - 1, name, image_type, keyword,      # as POV-Ray: the extensions of it appended
+                            self.output_file_type)
         path = self.data_file(len(c) - 1, name, "height field image", IMAGE_EXTENSIONS[kind])
         try:
             return heights_from_image(path, kind)

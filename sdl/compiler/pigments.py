@@ -14,7 +14,7 @@ from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, 
 
 from ..checks import single_precision
 from ..errors import SceneError
-from ..file_names import IMAGE_EXTENSIONS, image_type
+from ..file_names import DEFAULT_OUTPUT_FILE_TYPE, IMAGE_EXTENSIONS, image_type
 from ..functions import float_function
 from ..materials import (PatternMod, PigmentEdit, block_pigments, checker, color_map, function_pigment, pattern_pigment,
                          pigment_pattern_pigment, solid, tiling)
@@ -65,6 +65,7 @@ class PigmentRules:
 
     # image_map { [type] "file" items }
     gamma_mode = None       # set by the loader: () -> (POV-Ray 3.7 gamma handling, assumed_gamma or None)
+    output_file_type = DEFAULT_OUTPUT_FILE_TYPE     # set by the loader: the render's +F letter
 
     def image_file(self, c):
         """An image's path, found as POV-Ray finds it: its type's extensions appended where the name
@@ -72,7 +73,8 @@ class PigmentRules:
         name = c[-1]
         if not isinstance(name, str):
             self.fail(len(c) - 1, "expected the image's file name")
-        kind = self.convert(len(c) - 1, name, image_type, str(c[0]) if len(c) > 1 else None)
+        kind = self.convert(len(c) - 1, name, image_type, str(c[0]) if len(c) > 1 else None,
+                            self.output_file_type)
         return self.data_file(len(c) - 1, name, "image", IMAGE_EXTENSIONS[kind])
 
     def image_options_in_place(self, c, block):
