@@ -268,11 +268,67 @@ def _math1(fn):
     return call
 
 
+class ClampedArgument(ValueError):
+    """An argument POV-Ray moves into the function's domain, going on with a warning: the
+    caller prints ``warning`` where the call stands and takes ``result``."""
+
+    def __init__(self, result: float, warning: str):
+        super().__init__(warning)
+        self.result, self.warning = result, warning
+
+
+def _unit_domain(fn):
+    """acos/asin: an argument beyond [-1, 1] is clamped to it, with POV-Ray's warning."""
+    def call(args, name):
+        (x,) = _f(args, 1, name)
+        if -1.0 <= x <= 1.0:
+            return fn(x)
+        raise ClampedArgument(fn(max(-1.0, min(1.0, x))), f"Domain error in {name}.")
+    return call
+
+
+# C's conversion of a double to a 32-bit int as POV-Ray's (int) casts do on x86: toward zero,
+# and the "integer indefinite" value for anything out of range
+INT_MIN, INT_MAX = -2 ** 31, 2 ** 31 - 1
+
+
+def c_int(x: float) -> int:
+    """``(int)x`` as POV-Ray computes int(), div() and the bitwise functions' operands."""
+    if not math.isfinite(x) or not INT_MIN <= math.trunc(x) <= INT_MAX:
+        return INT_MIN
+    return math.trunc(x)
+
+
+class DomainError(ValueError):
+    """A call POV-Ray itself refuses, with its message."""
+
+
+def _int_quotient(a, b):
+    """div(): (int)(a / b); a division by 0 gives C's inf or NaN, so the indefinite integer."""
+    return float(c_int(a / b)) if b else float(INT_MIN)
+
+
+def _pow(x, y):
+    """POV-Ray refuses 0 to the power 0."""
+    if x == 0.0 and y == 0.0:
+        raise DomainError("Domain error.")
+    return math.pow(x, y)
+
+
+def _atan2(y, x):
+    """POV-Ray refuses atan2 where both arguments are false (|v| <= 1e-10)."""
+    if not (abs(y) > EPSILON or abs(x) > EPSILON):
+        raise DomainError("Domain error in atan2!")
+    return math.atan2(y, x)
+
+
 def _math2(fn):
     def call(args, name):
         x, y = _f(args, 2, name)
         try:
             return float(fn(x, y))
+        except DomainError:
+            raise
         except (ValueError, OverflowError, ZeroDivisionError):
             raise ValueError(f"{name}({x:g}, {y:g}) is outside its domain") from None
     return call
@@ -403,7 +459,7 @@ def _strcmp(args, name):
 
 def _bitwise(fn):
     def call(args, name):
-        vals = [int(x) for x in _f(args, len(args), name)]
+        vals = [c_int(x) for x in _f(args, len(args), name)]
         out = vals[0]
         for v in vals[1:]:
             out = fn(out, v)
@@ -412,16 +468,16 @@ def _bitwise(fn):
 
 
 FUNCTIONS = {
-    "abs": _math1(abs), "acos": _math1(math.acos), "acosh": _math1(math.acosh),
-    "asin": _math1(math.asin), "asinh": _math1(math.asinh), "atan": _math1(math.atan),
+    "abs": _math1(abs), "acos": _unit_domain(math.acos), "acosh": _math1(math.acosh),
+    "asin": _unit_domain(math.asin), "asinh": _math1(math.asinh), "atan": _math1(math.atan),
     "atanh": _math1(math.atanh), "ceil": _math1(math.ceil), "cos": _math1(math.cos),
     "cosh": _math1(math.cosh), "degrees": _math1(math.degrees), "exp": _math1(math.exp),
-    "floor": _math1(math.floor), "int": _math1(lambda x: float(int(x))),
+    "floor": _math1(math.floor), "int": _math1(lambda x: float(c_int(x))),
     "ln": _math1(_log(None)), "log": _math1(_log(10)), "radians": _math1(math.radians),
     "sin": _math1(math.sin), "sinh": _math1(math.sinh), "sqrt": _math1(math.sqrt),
     "tan": _math1(math.tan), "tanh": _math1(math.tanh),
-    "atan2": _math2(math.atan2), "pow": _math2(math.pow), "mod": _math2(math.fmod),
-    "div": _math2(lambda a, b: float(int(a / b))),
+    "atan2": _math2(_atan2), "pow": _math2(_pow), "mod": _math2(math.fmod),
+    "div": _math2(_int_quotient),
     "min": _minmax(min), "max": _minmax(max), "select": _select,
     "vlength": _vlength, "vnormalize": _vnormalize, "vdot": _vdot, "vcross": _vcross,
     "vrotate": _vrotate, "vaxis_rotate": _vaxis_rotate, "vturbulence": _vturbulence,
@@ -447,8 +503,14 @@ def finite_result(value: float, what: str = "the expression") -> float:
 
 
 # ------------------------------------------------------------------- strings
-def format_str(value: float, width: int, precision: int) -> str:
-    """POV-Ray's str(): printf %f with a width (negative: zero-padded) and precision."""
+# str()'s buffer: a %f text this long or longer is written with %g instead, and one still
+# that long is "<invalid>" (POV-Ray's Parse_Str)
+STR_BUFFER_LENGTH = 255
+
+
+def format_f(value: float, width: int, precision: int, conversion: str = "f") -> str:
+    """printf %f with a width (negative: zero-padded) and precision (negative: the default),
+    as POV-Ray's str() and vstr() build the format."""
     spec = "%"
     if width > 0:
         spec += str(width)
@@ -456,7 +518,16 @@ def format_str(value: float, width: int, precision: int) -> str:
         spec += "0" + str(-width)
     if precision >= 0:
         spec += f".{precision}"
-    return (spec + "f") % value
+    return (spec + conversion) % value
+
+
+def format_str(value: float, width: int, precision: int) -> str:
+    """POV-Ray's str(): %f, else %g where %f would not fit its buffer, else "<invalid>"."""
+    for conversion in "fg":
+        text = format_f(value, width, precision, conversion)
+        if len(text) < STR_BUFFER_LENGTH:
+            return text
+    return "<invalid>"
 
 
 # POV-Ray's times are days since 2000-01-01 00:00 UTC, 10957 days after the Unix epoch
@@ -503,11 +574,11 @@ def string_call(name: str, args: list, *, max_length: int = 16_000_000) -> str:
     if name == "vstr":
         if len(args) != 5 or isinstance(args[1], str) or not isinstance(args[2], str):
             raise ValueError("vstr() takes (components, vector, separator, width, precision)")
-        n = int(max(0.0, min(5.0, to_float(args[0]))))
+        n = max(2, min(5, c_int(to_float(args[0]))))        # POV-Ray prints 2 to 5 components
         # a float is one number, the rest zeros (POV-Ray reads vstr's value as an unknown vector)
         v = promote((args[1],) if isinstance(args[1], float) else args[1], n)[:n]
         w, p = (_format_size(a, name, what, max_length) for a, what in zip(args[3:], ("width", "precision")))
-        return args[2].join(format_str(c, w, p) for c in v)
+        return args[2].join(format_f(c, w, p) for c in v)
     if name == "concat":
         if not all(isinstance(a, str) for a in args):
             raise ValueError("concat() takes string arguments")
@@ -517,12 +588,17 @@ def string_call(name: str, args: list, *, max_length: int = 16_000_000) -> str:
         return "".join(args)
     if name == "chr":
         (n,) = _f(args, 1, name)
-        return chr(int(n))
+        code = c_int(n)
+        if not 0 <= code <= 65535:            # POV-Ray's strings are of 16-bit characters
+            raise ValueError(f"Value {code} cannot be used in chr(...).")
+        return chr(code)
     if name == "substr":
         if len(args) != 3 or not isinstance(args[0], str):
             raise ValueError("substr(string, start, length)")
         s = args[0]
-        start, length = int(to_float(args[1])), int(to_float(args[2]))
+        start, length = c_int(to_float(args[1])), c_int(to_float(args[2]))
+        if start == 0 and length == 0:
+            return ""                          # POV-Ray copies nothing (from before the start)
         if start < 1 or length < 0 or start - 1 + length > len(s):
             raise ValueError("substr() range is outside the string")
         return s[start - 1:start - 1 + length]

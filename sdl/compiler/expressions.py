@@ -12,6 +12,7 @@ from lark import Token, Tree
 from tracer import Node
 
 from .. import values
+from ..checks import warn_at
 from ..clock import CLOCK_NAMES
 from ..functions import call_numeric
 from ..values import Color, Vector, to_color, to_float
@@ -74,7 +75,11 @@ class ExpressionRules:
     func_name = string_func = dot_name
 
     def call(self, c):
-        return values.call(c[0], c[1] or [])
+        try:
+            return values.call(c[0], c[1] or [])
+        except values.ClampedArgument as e:      # acos(2): POV-Ray warns and goes on
+            warn_at(self.token(0), e.warning)
+            return e.result
 
     def call_args(self, c):
         return list(c)

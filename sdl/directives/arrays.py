@@ -123,6 +123,8 @@ class Arrays:
         if len(tokens) < 3 or tokens[1].type != "ARRAY_ID":
             at = tokens[1] if len(tokens) > 2 else tokens[0]
             raise SceneError.at(at, f"{what}() needs an array identifier")
+        if str(tokens[1]) == "array":           # an array written in place: POV-Ray wants a declared one
+            raise SceneError.at(tokens[1], "Expected 'array identifier', array found")
         return tokens[1].data, tokens[2:-1]
 
     def _dimensions(self, tok):
