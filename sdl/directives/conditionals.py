@@ -175,6 +175,7 @@ class Conditionals:
         value = self.evaluate(tokens, "expression")
         if not isinstance(value, float):
             raise SceneError.at(tokens[1], "#switch needs a float")
+        self._check_switch_opening(tok)
         while True:
             name, at = self._skip(tok, stop_at=("case", "range", "else"))
             if name == "end":
@@ -182,6 +183,23 @@ class Conditionals:
             if name == "else" or self._case_matches(at, name, value):
                 self._current().controls.append(Control("switch", tok))
                 return
+
+    def _check_switch_opening(self, tok):
+        """POV-Ray wants a #case or #range straight after ``#switch (V)``: a #else or #end there
+        is mismatched, anything else refused (POV-Ray runs directives and macro calls found
+        there before the first case; povc does not)."""
+        f = self._current()
+        first = f.tokens[f.pos] if f.pos < f.end else None
+        name = str(f.tokens[f.pos + 1]) if first is not None and first.type == "HASH" and f.pos + 1 < f.end else None
+        if name in ("case", "range"):
+            return
+        if name in ("else", "end"):
+            raise SceneError.at(f.tokens[f.pos + 1], f"Mis-matched '#{name}'.")
+        if name is not None:
+            raise SceneError.at(first, f"#{name} between #switch and its first #case or #range is not "
+                                       "supported (POV-Ray runs it before the first case)")
+        raise SceneError.at(first or tok, "#switch not followed by #case or #range. (A macro call there, "
+                                          "which POV-Ray runs, is not supported.)")
 
     def _case_matches(self, at, name, value) -> bool:
         tokens = self._collect_parens(at, f"#{name}")
