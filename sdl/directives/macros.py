@@ -36,6 +36,7 @@ class Macros:
         if opener is None or opener.type != "LPAR":
             raise SceneError.at(opener or tok, f"expected '(' after macro name '{macro.name}'")
         tokens = self._collect_balanced(opener, "LPAR", "RPAR")
+        self.check_macro_version(tok)
         refuse_colour_keywords_in_arguments(tokens, self.version)
         args = self.evaluate(tokens, "arguments")
         if len(args) != len(macro.params):
@@ -88,6 +89,7 @@ class Macros:
 
     # macros
     def _d_macro(self, tok, hash_tok):
+        self.check_macro_version(tok)
         name = self._expect_raw("IDENTIFIER", tok, "a macro name")
         opener = self._expect_raw("LPAR", name, "'(' after the macro name")
         params, depth = [opener], 1

@@ -9,6 +9,7 @@ holds the reading loop, what an identifier becomes, and directive dispatch.
 """
 from __future__ import annotations
 
+import math
 import os
 
 from ..arrays import PovArray
@@ -30,6 +31,17 @@ from .reader import Frame, Reader
 from .splines import Splines
 from .value_spans import ValueSpans
 from .symbols import MISSING, Symbols, Unread, Unsupported, value_token_type
+
+
+# POV-Ray keeps #version in hundredths (3.654 is 3.65); this POV-Ray reads scenes up to 3.7
+# and macros from 3.1
+NEWEST_LANGUAGE_VERSION = 3.7
+MACRO_LANGUAGE_VERSION = 3.1
+
+
+def language_version(value: float) -> float:
+    """The version POV-Ray keeps for ``#version value``: whole hundredths, as C rounds them."""
+    return math.trunc(value * 100 + 0.5) / 100
 
 
 # The identifier every povc stream predefines (povc's version), so that
@@ -205,8 +217,19 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
         value = self.evaluate(tokens, "expression")
         if not isinstance(value, float):
             raise SceneError.at(tokens[0], "#version needs a float")
-        self.version = value
+        self.version = language_version(value)
         self.version_given = True
+        if self.version > NEWEST_LANGUAGE_VERSION:
+            raise SceneError.at(tokens[0], f"Your scene file requires POV-Ray version {self.version:g} or later!")
+
+    def check_macro_version(self, tok):
+        """POV-Ray refuses to define or call a macro under a #version before 3.1."""
+        if self.version < MACRO_LANGUAGE_VERSION:
+            hundredths = round(self.version * 100)
+            whole = math.trunc(hundredths / 100)
+            raise SceneError.at(tok, f"Macros require #version 3.1 or later but #version "
+                                     f"{whole:x}.{hundredths - whole * 100:02d} is set.")
+
 
 
 assert all(d in POVRAY_KEYWORDS for d in DIRECTIVES)
