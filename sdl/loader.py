@@ -40,6 +40,7 @@ from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
 from .statement_reader import StatementReader
 from .paths import POVRAY_INCLUDE_DIRS
+from .placed_defaults import PlacedDefaults
 
 # Lone tokens whose value is their data, by start symbol.
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
@@ -82,6 +83,7 @@ class _Builder:
         self.compiler.write_file = self.write_file
         self.compiler.gamma_mode = self.gamma_mode
         self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
+        self.placed_defaults = PlacedDefaults()
 
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
@@ -137,6 +139,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
         _check_object_depth(self.scene)
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
@@ -174,12 +177,14 @@ class _Builder:
                 result = place_negative_spheres(result)
                 if result is None:
                     return
+            self.placed_defaults.note(len(self.scene.objects), self.compiler.default_texture)
             self.scene.add(at_top_level(result))
             self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
         elif isinstance(result, (Light, LightUnion)):
             for light in result.lights if isinstance(result, LightUnion) else [result]:
                 self.scene.lights.append(light.light)
                 if light.looks_like is not None:
+                    self.placed_defaults.note(len(self.scene.objects), self.compiler.default_texture)
                     self.scene.add(at_top_level(light.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
