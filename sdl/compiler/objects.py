@@ -26,6 +26,7 @@ from .. import values
 from ..errors import SceneError
 from ..light import Light, LightUnion
 from ..values import to_vector
+from .cone_frames import remember as remember_cone
 from .negative_radius import mark_sphere
 
 
@@ -101,10 +102,14 @@ class ObjectRules:
         return self._shape(c, Plane, 2, [self._V, self._F])
 
     def cylinder(self, c):
-        return self._shape(c, Cylinder, 3, [self._V, self._V, self._F])
+        def make(base, cap, radius, **kw):      # kept for trace()'s normal (cone_frames)
+            return remember_cone(Cylinder(base, cap, radius, **kw), base, cap, radius, radius)
+        return self._shape(c, make, 3, [self._V, self._V, self._F])
 
     def cone(self, c):
-        return self._shape(c, Cone, 4, [self._V, self._F, self._V, self._F])
+        def make(base, base_radius, cap, cap_radius, **kw):
+            return remember_cone(Cone(base, base_radius, cap, cap_radius, **kw), base, cap, base_radius, cap_radius)
+        return self._shape(c, make, 4, [self._V, self._F, self._V, self._F])
 
     def disc(self, c):
         hole = 0.0 if c[4] is None else self.num(c, 4)

@@ -22,6 +22,8 @@ from tracer.csg import Difference
 from tracer.shapes import Disc
 from tracer.shapes.mesh import Mesh
 
+from .cone_frames import povray_normal
+
 # POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
 TRACE_MIN_DISTANCE = 1e-6
 
@@ -102,8 +104,10 @@ def trace(node, origin, direction):
     size = float(np.linalg.norm(normal))
     if size > 0:
         normal = normal / size
+    point = o[0] + t * d[0]
+    normal = povray_normal(node, int(hit.leaf[0]), point, normal)     # a cone's, through its frame
     normal = normal * _leaf_signs(node).get(int(hit.leaf[0]), 1)
-    return o[0] + t * d[0], normal
+    return point, normal
 
 
 def inside(node, point) -> bool:

@@ -1,0 +1,34 @@
+"""trace()'s normal printed as POV-Ray prints it, zeros' signs included: on cones and cylinders
+POV-Ray's normal goes through the cone's own frame (sdl/compiler/cone_frames.py), whose cos(90°)
+residue and signed zeros str() shows as "-0.000000"; other shapes already agree.  Compared with
+POV-Ray's #debug text in one run."""
+from debug_output import povc_lines, povray_lines, write_scene
+
+SCENE = r'''#version 3.7;
+#declare N = <0, 0, 0>;
+#macro T(Obj, S, D, Name)
+  #local P = trace(Obj, S, D, N);
+  #debug concat("|", Name, " ", vstr(3, P, ",", 0, 6), " ", vstr(3, N, ",", 0, 6), "\n")
+#end
+#declare Cy = cylinder { -y, y, 1 }
+T(Cy, <0, 0, -5>, z, "side") T(Cy, <0, 5, 0>, -y, "top") T(Cy, <0, -5, 0>, y, "bottom")
+T(Cy, <5, 0, 0>, -x, "+x") T(Cy, <0, 0, 5>, -z, "+z")
+T(cylinder { -x, x, 1 }, <0, 0, -5>, z, "x side") T(cylinder { -x, x, 1 }, <0, 5, 0>, -y, "x top")
+T(cylinder { -x, x, 1 }, <5, 0, 0>, -x, "x cap")
+T(cylinder { -z, z, 1 }, <0, 5, 0>, -y, "z side") T(cylinder { -z, z, 1 }, <0, 0, -5>, z, "z cap")
+T(cylinder { z, -z, 1 }, <0, 0, -5>, z, "z reversed cap")
+T(cylinder { <0, 0, 0>, <1, 1, 0>, 0.5 }, <0, 0, -5>, z, "diagonal")
+T(cylinder { -y, y, 1 inverse }, <0, 0, -5>, z, "inverse")
+T(union { cylinder { -y, y, 1 } sphere { 3*x, 1 } }, <0, 5, 0>, -y, "in a union")
+T(cone { -y, 1, y, 0.5 }, <0, 5, 0>, -y, "cone cap") T(cone { -y, 1, y, 0.5 }, <0, -5, 0>, y, "cone base")
+T(cone { -y, 1, y, 0 }, <0, 0, -5>, z, "cone side") T(cone { -y, 0.5, y, 1 }, <0, 0, -5>, z, "cone widening")
+T(cone { -x, 1, x, 0.5 }, <0, 5, 0>, -y, "cone x")
+T(box { -1, 1 rotate 90*y }, <-5, 0, 0>, x, "box") T(plane { -z, 1 }, <0, 0, -5>, z, "plane")
+'''
+
+
+def test_trace_normals_print_as_povrays(povray, tmp_path):
+    scene = write_scene(tmp_path, "trace_signs.pov", SCENE)
+    expected = povray_lines(povray, scene)
+    assert len(expected) == 21 and sum("-0.000000" in line for line in expected) >= 8
+    assert povc_lines(scene) == expected
