@@ -1,6 +1,7 @@
 """trace()'s normal printed as POV-Ray prints it, zeros' signs included: on cones and cylinders
 POV-Ray's normal goes through the cone's own frame (sdl/compiler/cone_frames.py), whose cos(90°)
-residue and signed zeros str() shows as "-0.000000"; other shapes already agree.  Compared with
+residue and signed zeros str() shows as "-0.000000" (translations composed into it too); other
+shapes already agree.  Compared with
 POV-Ray's #debug text in one run."""
 from debug_output import povc_lines, povray_lines, write_scene
 
@@ -24,11 +25,16 @@ T(cone { -y, 1, y, 0.5 }, <0, 5, 0>, -y, "cone cap") T(cone { -y, 1, y, 0.5 }, <
 T(cone { -y, 1, y, 0 }, <0, 0, -5>, z, "cone side") T(cone { -y, 0.5, y, 1 }, <0, 0, -5>, z, "cone widening")
 T(cone { -x, 1, x, 0.5 }, <0, 5, 0>, -y, "cone x")
 T(box { -1, 1 rotate 90*y }, <-5, 0, 0>, x, "box") T(plane { -z, 1 }, <0, 0, -5>, z, "plane")
+T(object { Cy translate <0.1, 0, 0> translate <0.2, 0, 0> }, <0.3, 0, -5>, z, "translated twice")
+T(union { object { Cy translate x } sphere { -3*x, 0.5 } translate 0.3*y }, <1, 5, 0>, -y, "union moved")
+T(cylinder { -y, y, 1 translate <0.25, -1, 3> }, <0.25, -1, -5>, z, "translated side")
+T(cone { <1, 0, 0>, 1, <1, 2, 0>, 0.3 translate -x }, <0.3, 5, 0>, -y, "cone translated")
+T(cylinder { <0, 0, 0>, <1, 2, 3>, 0.5 }, <3, 5, 8>, <-1, -2, -3>, "oblique cap")
 '''
 
 
 def test_trace_normals_print_as_povrays(povray, tmp_path):
     scene = write_scene(tmp_path, "trace_signs.pov", SCENE)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 21 and sum("-0.000000" in line for line in expected) >= 8
+    assert len(expected) == 26 and sum("-0.000000" in line for line in expected) >= 8
     assert povc_lines(scene) == expected

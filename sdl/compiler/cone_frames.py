@@ -6,9 +6,9 @@ Compute_Coordinate_Transform) and finds a normal there, carried out through the 
 inverse transpose.  The rotation's cos(90°) residue and its signed zeros reach the normal:
 trace() on ``cylinder { -y, y, 1 }`` from -z gives ``<0, -6e-17, -1>``, which str() prints
 "-0.000000".  povc's kernels compute the same normal in world space, exactly.  For a cone or
-cylinder not moved since it was made, placed with no transform above it, trace() reports
-POV-Ray's reading (the kernel's hit gives the point and which part was met); any other keeps
-the kernel's normal, equal to POV-Ray's but for the sign of zeros.
+cylinder moved since it was made by translations alone (its own or those of what holds it),
+trace() reports POV-Ray's reading (the kernel's hit gives the point and which part was met);
+one rotated or scaled keeps the kernel's normal, equal to POV-Ray's but for the sign of zeros.
 """
 from __future__ import annotations
 
@@ -108,29 +108,40 @@ def _cone_frame(base, apex, base_radius, apex_radius):
     return _coordinate_frame(origin, axis, apex_radius, total), False, axis
 
 
-def _unmoved_path(root, leaf_id):
-    """The cone or cylinder with this leaf id under ``root`` where nothing moved it since it
-    was made, nor anything above it; else None."""
-    stack = [root]
+def _translated_cone(root, leaf_id):
+    """(the cone or cylinder with this leaf id under ``root``, the translation it was moved by
+    since it was made, itself or by what holds it) where nothing else moved it; else None."""
+    stack = [(root, root.transform)]
     while stack:
-        node = stack.pop()
-        made = _MADE.get(node)
+        node, world = stack.pop()
         if node.leaf_id == leaf_id:
-            return node if made is not None and node.transform is made[4] else None
-        if not np.array_equal(node.transform.matrix, np.eye(4)):
-            continue
-        stack.extend(node.children())
+            made = _MADE.get(node)
+            if made is None:
+                return None
+            first = made[4]
+            if not (np.array_equal(world.matrix[:3, :3], first.matrix[:3, :3])
+                    and np.array_equal(world.inverse[:3, :3], first.inverse[:3, :3])):
+                return None
+            return node, [float(v) for v in world.matrix[:3, 3] - first.matrix[:3, 3]]
+        stack.extend((child, child.transform.then(world)) for child in node.children())
     return None
 
 
 def povray_normal(root, leaf_id, point, normal):
     """The unit normal POV-Ray's trace() gives at ``point`` (world space) where the kernel's hit
     met the cone or cylinder ``leaf_id`` with ``normal``; ``normal`` itself for any other shape."""
-    node = _unmoved_path(root, leaf_id)
-    if node is None:
+    found = _translated_cone(root, leaf_id)
+    if found is None:
         return normal
+    node, moved = found
     base, apex, base_radius, apex_radius, _ = _MADE[node]
-    (matrix, inverse), is_cylinder, axis = _cone_frame(base, apex, base_radius, apex_radius)
+    frame, is_cylinder, axis = _cone_frame(base, apex, base_radius, apex_radius)
+    if any(moved):                       # POV-Ray composes each translate into the frame
+        move, back = _identity(), _identity()
+        move[3][:3] = moved
+        back[3][:3] = [-v for v in moved]
+        frame = _compose(frame, move, back)
+    inverse = frame[1]
     along = float(np.dot(normal, axis))
     if abs(along) > 1.0 - 1e-9:              # a cap: the apex's end, or the base's
         local = [0.0, 0.0, 1.0 if along > 0 else -1.0]
