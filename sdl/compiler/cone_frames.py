@@ -22,6 +22,10 @@ _EPSILON = 1e-10
 
 # per cone or cylinder made by the scene: (base, apex, base radius, apex radius, its first transform)
 _MADE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+# the same cones by leaf id, so that a hit on any other shape costs one look-up
+_BY_LEAF: "weakref.WeakValueDictionary" = weakref.WeakValueDictionary()
+# per traced object: leaf id -> the nodes from the object down to that cone (found once)
+_PATHS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
 def remember(node, first, second, first_radius, second_radius):
@@ -29,6 +33,7 @@ def remember(node, first, second, first_radius, second_radius):
     second), as POV-Ray builds its frame from them: it reads the first point as the apex."""
     _MADE[node] = (tuple(map(float, second)), tuple(map(float, first)), float(second_radius),
                    float(first_radius), node.transform)
+    _BY_LEAF[node.leaf_id] = node
     return node
 
 
@@ -108,23 +113,37 @@ def _cone_frame(base, apex, base_radius, apex_radius):
     return _coordinate_frame(origin, axis, apex_radius, total), False, axis
 
 
+def _path(root, leaf_id) -> list:
+    """The nodes from ``root`` down to the node with this leaf id ([] if none, or if it is
+    placed more than once under ``root``, as copies of one declared object are: the hit
+    does not say which)."""
+    paths = _PATHS.setdefault(root, {})
+    if leaf_id not in paths:
+        found, stack = [], [(root, (root,))]
+        while stack:
+            node, path = stack.pop()
+            if node.leaf_id == leaf_id:
+                found.append(list(path))
+            stack.extend((child, path + (child,)) for child in node.children())
+        paths[leaf_id] = found[0] if len(found) == 1 else []
+    return paths[leaf_id]
+
+
 def _translated_cone(root, leaf_id):
     """(the cone or cylinder with this leaf id under ``root``, the translation it was moved by
     since it was made, itself or by what holds it) where nothing else moved it; else None."""
-    stack = [(root, root.transform)]
-    while stack:
-        node, world = stack.pop()
-        if node.leaf_id == leaf_id:
-            made = _MADE.get(node)
-            if made is None:
-                return None
-            first = made[4]
-            if not (np.array_equal(world.matrix[:3, :3], first.matrix[:3, :3])
-                    and np.array_equal(world.inverse[:3, :3], first.inverse[:3, :3])):
-                return None
-            return node, [float(v) for v in world.matrix[:3, 3] - first.matrix[:3, 3]]
-        stack.extend((child, child.transform.then(world)) for child in node.children())
-    return None
+    cone = _BY_LEAF.get(leaf_id)
+    path = _path(root, leaf_id) if cone is not None else []
+    if not path or path[-1] is not cone:
+        return None
+    world = cone.transform
+    for holder in reversed(path[:-1]):
+        world = world.then(holder.transform)
+    first = _MADE[cone][4]
+    if not (np.array_equal(world.matrix[:3, :3], first.matrix[:3, :3])
+            and np.array_equal(world.inverse[:3, :3], first.inverse[:3, :3])):
+        return None
+    return cone, [float(v) for v in world.matrix[:3, 3] - first.matrix[:3, 3]]
 
 
 def povray_normal(root, leaf_id, point, normal):
