@@ -272,7 +272,7 @@ class ClampedArgument(ValueError):
     """An argument POV-Ray moves into the function's domain, going on with a warning: the
     caller prints ``warning`` where the call stands and takes ``result``."""
 
-    def __init__(self, result: float, warning: str):
+    def __init__(self, result, warning: str):
         super().__init__(warning)
         self.result, self.warning = result, warning
 
@@ -371,8 +371,8 @@ def _vnormalize(args, name):
         raise ValueError("vnormalize() takes 1 argument")
     v = _v3(args[0], name)
     n = math.sqrt(sum(c * c for c in v))
-    if n == 0:
-        raise ValueError("vnormalize() of a zero-length vector")
+    if n == 0:                               # POV-Ray warns and goes on with <0, 0, 0>
+        raise ClampedArgument(Vector((0.0, 0.0, 0.0)), "Normalizing zero-length vector.")
     return Vector(c / n for c in v)
 
 
@@ -470,9 +470,9 @@ def _bitwise(fn):
 FUNCTIONS = {
     "abs": _math1(abs), "acos": _unit_domain(math.acos), "acosh": _math1(math.acosh),
     "asin": _unit_domain(math.asin), "asinh": _math1(math.asinh), "atan": _math1(math.atan),
-    "atanh": _math1(math.atanh), "ceil": _math1(math.ceil), "cos": _math1(math.cos),
+    "atanh": _math1(math.atanh), "ceil": _math1(np.ceil), "cos": _math1(math.cos),   # C's: ceil(-0.5) is -0
     "cosh": _math1(math.cosh), "degrees": _math1(math.degrees), "exp": _math1(math.exp),
-    "floor": _math1(math.floor), "int": _math1(lambda x: float(c_int(x))),
+    "floor": _math1(np.floor), "int": _math1(lambda x: float(c_int(x))),
     "ln": _math1(_log(None)), "log": _math1(_log(10)), "radians": _math1(math.radians),
     "sin": _math1(math.sin), "sinh": _math1(math.sinh), "sqrt": _math1(math.sqrt),
     "tan": _math1(math.tan), "tanh": _math1(math.tanh),

@@ -1,5 +1,6 @@
 """The language at its edges, against POV-Ray 3.7: built-ins at odd arguments (32-bit integer
-casts, str()'s %g fallback, vstr()'s 2 to 5 components, acos/asin clamped with a warning),
+casts, str()'s %g fallback, vstr()'s 2 to 5 components, acos/asin clamped and vnormalize(0)
+given with a warning, C's ceil/floor keeping -0, rand()/seed() of any float),
 #switch fall-through, #for steps, #undef of macros, #local across nested includes, #version in
 hundredths and splines outside their points; then what POV-Ray refuses, at its place."""
 import subprocess
@@ -29,7 +30,10 @@ P(str(1e300, 0, 0)) P(str(-1e300, 0, 3)) P(str(1e252, 0, 2)) P(str(5, 300, 0)) P
 P(vstr(1.9, <1, 2, 3>, ",", 0, 0)) P(vstr(0, <1, 2, 3>, ",", 0, 0)) P(vstr(-3, 1, ",", 0, 0))
 P(vstr(7, <1, 2, 3>, ",", 0, 0))
 P(substr("hello", 0, 0)) P(substr("hello", 6, 0)) F(asc(chr(300))) F(strlen(chr(65535)))
-P(str(acos(2), 0, 3)) P(str(asin(-2), 0, 3))
+P(str(acos(2), 0, 3)) P(str(asin(-2), 0, 3)) P(vstr(3, vnormalize(<0, 0, 0>), ",", 0, 3))
+P(str(ceil(-0.5), 0, 1)) P(str(rand(seed(1e10)), 0, 6))
+#declare R = seed(5);
+P(str(rand(R + 0.5), 0, 6))
 #declare A = array[2][3];
 F(dimension_size(A, 0)) F(dimension_size(A, 2)) F(dimension_size(A, 3))
 #macro Sw(V)
@@ -69,13 +73,15 @@ def test_edges_match_povray_line_by_line(povray, tmp_path):
     (tmp_path / "edges_inner.inc").write_text(INCLUDE_INNER)
     scene = write_scene(tmp_path, "edges.pov", ACCEPTED)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 68
+    assert len(expected) == 72
     assert povc_lines(scene) == expected
 
 
 def test_acos_beyond_its_domain_warns_where_it_is_called(capsys):
-    parse_text('#version 3.7;\n#declare A = 1 + acos(2);\n', "t.pov")
-    assert "t.pov:2:18: warning: Domain error in acos." in capsys.readouterr().err
+    parse_text('#version 3.7;\n#declare A = 1 + acos(2);\n#declare V = vnormalize(0);\n', "t.pov")
+    err = capsys.readouterr().err
+    assert "t.pov:2:18: warning: Domain error in acos." in err
+    assert "t.pov:3:14: warning: Normalizing zero-length vector." in err
 
 
 REFUSED = [

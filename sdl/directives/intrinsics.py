@@ -7,7 +7,7 @@ from tracer import Node, Pigment
 from tracer.patterns.image_map import ImageMap
 
 from ..errors import SceneError
-from ..values import Vector
+from ..values import Vector, c_int
 from ..values import type_name as values_type_name
 
 
@@ -29,14 +29,14 @@ class Intrinsics:
     def _seed(self, tok):
         """``seed(n)``: a new random stream; its value is the stream's number."""
         value, _ = self._float_argument(tok, "seed")
-        self.random_streams.append(int(value) & 0xFFFFFFFF)
+        self.random_streams.append(c_int(value) & 0xFFFFFFFF)      # POV-Ray's (int) of it
         return self._number(tok, len(self.random_streams) - 1)
 
     def _rand(self, tok):
         """``rand(S)``: the stream's next number in [0, 1], the same sequence as POV-Ray 3.7's."""
         value, tokens = self._float_argument(tok, "rand")
-        index = int(value)
-        if not 0 <= index < len(self.random_streams) or index != value:
+        index = c_int(value)                # POV-Ray's (int): rand(0.5) draws from stream 0
+        if not 0 <= index < len(self.random_streams):
             raise SceneError.at(tokens[1], "rand() needs a random stream made by seed()")
         state = (self.random_streams[index] * 1812433253 + 12345) & 0xFFFFFFFF
         self.random_streams[index] = state
