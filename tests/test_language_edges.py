@@ -34,6 +34,7 @@ P(str(acos(2), 0, 3)) P(str(asin(-2), 0, 3)) P(vstr(3, vnormalize(<0, 0, 0>), ",
 P(str(ceil(-0.5), 0, 1)) P(str(rand(seed(1e10)), 0, 6))
 #declare R = seed(5);
 P(str(rand(R + 0.5), 0, 6))
+F(file_exists("")) F(file_exists("sub")) F(file_exists("nothere"))
 #declare A = array[2][3];
 F(dimension_size(A, 0)) F(dimension_size(A, 2)) F(dimension_size(A, 3))
 #macro Sw(V)
@@ -71,9 +72,10 @@ V(Q, -1) V(Q, 0.5) V(Q, 2.5) V(N, -1) V(N, 0.5) V(N, 3) V(C, -2) V(C, 0.6) V(C, 
 def test_edges_match_povray_line_by_line(povray, tmp_path):
     (tmp_path / "edges_outer.inc").write_text(INCLUDE_OUTER)
     (tmp_path / "edges_inner.inc").write_text(INCLUDE_INNER)
+    (tmp_path / "sub").mkdir()              # a folder "exists" for POV-Ray
     scene = write_scene(tmp_path, "edges.pov", ACCEPTED)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 72
+    assert len(expected) == 75
     assert povc_lines(scene) == expected
 
 

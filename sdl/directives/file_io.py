@@ -202,13 +202,14 @@ class FileIO:
             self._raw()
 
     def _file_exists(self, tok):
-        """``file_exists("name")``: 1 where the scene may read such a file, else 0."""
+        """``file_exists("name")``: 1 where the scene may read such a file, else 0; a folder
+        counts, as POV-Ray's test (opening it for reading) succeeds on one, "" included."""
         tokens = self._collect_parens(tok, "file_exists")
         name = self.evaluate(tokens[1:-1], "string") if len(tokens) > 2 else None
         if not isinstance(name, str):
             raise SceneError.at(tokens[0], "file_exists() needs a string (the file's name)")
         try:
-            found = os.path.isfile(self._access().resolve(name, False, self._read_search()))
+            found = os.path.exists(self._access().resolve(name, False, self._read_search()))
         except AccessDenied:
             found = False
         return self._number(tok, 1.0 if found else 0.0)
