@@ -30,11 +30,14 @@ T(union { object { Cy translate x } sphere { -3*x, 0.5 } translate 0.3*y }, <1, 
 T(cylinder { -y, y, 1 translate <0.25, -1, 3> }, <0.25, -1, -5>, z, "translated side")
 T(cone { <1, 0, 0>, 1, <1, 2, 0>, 0.3 translate -x }, <0.3, 5, 0>, -y, "cone translated")
 T(cylinder { <0, 0, 0>, <1, 2, 3>, 0.5 }, <3, 5, 8>, <-1, -2, -3>, "oblique cap")
+T(cylinder { -y, y, 1 open }, <0, 0, 0>, z, "open, from inside")
+T(cone { -y, 1, y, 0.5 }, <0, 0, 0>, -y, "cone base from inside")
+T(cone { <1, 2, 3>, 0.2, <-2, 0.5, 1>, 0.9 }, <0, 0, -5>, <-0.05, 0.25, 1>, "general cone")
 '''
 
 
 def test_trace_normals_print_as_povrays(povray, tmp_path):
     scene = write_scene(tmp_path, "trace_signs.pov", SCENE)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 26 and sum("-0.000000" in line for line in expected) >= 8
+    assert len(expected) == 29 and sum("-0.000000" in line for line in expected) >= 8
     assert povc_lines(scene) == expected
