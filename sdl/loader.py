@@ -33,11 +33,13 @@ from .directives import TokenStream
 from .errors import SceneError
 from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
+from .file_names import DEFAULT_OUTPUT_FILE_TYPE
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
 from .statement_reader import StatementReader
 from .paths import POVRAY_INCLUDE_DIRS
+from .placed_defaults import PlacedDefaults
 
 # Lone tokens whose value is their data, by start symbol.
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
@@ -64,7 +66,7 @@ class _Builder:
     """One scene being read: the stream, the compiler and the scene."""
 
     def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL,
-                 limits=DEFAULT_LIMITS):
+                 limits=DEFAULT_LIMITS, output_file_type=DEFAULT_OUTPUT_FILE_TYPE):
         self.scene = Scene()
         self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
@@ -79,6 +81,8 @@ class _Builder:
         self.compiler.find_file = self.find_file
         self.compiler.write_file = self.write_file
         self.compiler.gamma_mode = self.gamma_mode
+        self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
+        self.placed_defaults = PlacedDefaults()
 
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
@@ -134,6 +138,7 @@ class _Builder:
                 break
             self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
         self.scene.default_texture = self.compiler.default_texture
+        self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
         _check_object_depth(self.scene)
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
@@ -170,12 +175,14 @@ class _Builder:
                 result = place_negative_spheres(result)
                 if result is None:
                     return
+            self.placed_defaults.note(len(self.scene.objects), self.compiler.default_texture)
             self.scene.add(at_top_level(result))
             self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
         elif isinstance(result, (Light, LightUnion)):
             for light in result.lights if isinstance(result, LightUnion) else [result]:
                 self.scene.lights.append(light.light)
                 if light.looks_like is not None:
+                    self.placed_defaults.note(len(self.scene.objects), self.compiler.default_texture)
                     self.scene.add(at_top_level(light.looks_like))
         elif isinstance(result, CameraSpec):
             self.scene.camera = result.build()
@@ -235,7 +242,7 @@ def _check_normal_patterns(scene):
 
 
 def _build(make_stream, width, height, result=lambda builder, scene: scene, robust_isosurfaces=False,
-           clock=STILL, limits=DEFAULT_LIMITS):
+           clock=STILL, limits=DEFAULT_LIMITS, output_file_type=DEFAULT_OUTPUT_FILE_TYPE):
     builder = None
 
     def work():
@@ -246,7 +253,8 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         gc.freeze()
         gc.set_threshold(max(thresholds[0], _PARSE_GC_THRESHOLD), *thresholds[1:])
         try:
-            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits)
+            builder = _Builder(make_stream, width, height, robust_isosurfaces, clock, limits,
+                               output_file_type)
             return result(builder, builder.run())
         finally:
             noise.settings.generator = saved
@@ -267,7 +275,8 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
 
 def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
                robust_isosurfaces=False, clock=STILL, output_folder=None, read_paths=(),
-               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS) -> Scene:
+               write_paths=(), max_loop_iterations=None, limits=DEFAULT_LIMITS,
+               output_file_type=DEFAULT_OUTPUT_FILE_TYPE) -> Scene:
     """Read a POV-Ray scene file into a ``tracer.Scene``; every problem is a SceneError.
 
     ``robust_isosurfaces`` makes every isosurface use the robust root search;
@@ -275,7 +284,8 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     #fopen may use its own folder, the library paths, ``output_folder`` and the user's
     ``read_paths`` and ``write_paths`` (``sdl.file_access``).  A #while or #for going round
     ``max_loop_iterations`` times (10 million by default) stops the scene as endless;
-    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend.
+    ``limits`` (``sdl.limits.Limits``) bounds the rest of what the parse may spend;
+    ``output_file_type`` (the render's +F letter) is the type of an image named without extension.
     """
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -294,7 +304,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
         return stream
 
     return _build(make_stream, width, height, robust_isosurfaces=robust_isosurfaces, clock=clock,
-                  limits=limits)
+                  limits=limits, output_file_type=output_file_type)
 
 
 def _text_stream(text, filename, library_paths, max_loop_iterations=None):

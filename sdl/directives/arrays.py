@@ -8,6 +8,7 @@ import math
 from ..arrays import MAX_DIMENSIONS, ElementRef, PovArray
 from ..errors import SceneError
 from ..values import stored
+from .rvalues import refuse_colour_keywords_in_elements, split_values
 from .symbols import value_token_type
 
 
@@ -105,9 +106,10 @@ class Arrays:
             if not tokens:
                 out, found = [], 0
             else:
+                refuse_colour_keywords_in_elements(tokens, self.version)
                 values = self.evaluate(tokens, "value_list")
-                # where each element starts, for messages (commas inside vectors may shift it)
-                starts = [tokens[0]] + [tokens[j + 1] for j, t in enumerate(tokens[:-1]) if t.type == "COMMA"]
+                # where each element starts, for messages
+                starts = [element[0] for element in split_values(tokens) if element]
                 out = [(v, starts[i] if i < len(starts) else opener) for i, v in enumerate(values)]
                 found = len(out)
         if found != dims[0]:
@@ -121,6 +123,8 @@ class Arrays:
         if len(tokens) < 3 or tokens[1].type != "ARRAY_ID":
             at = tokens[1] if len(tokens) > 2 else tokens[0]
             raise SceneError.at(at, f"{what}() needs an array identifier")
+        if str(tokens[1]) == "array":           # an array written in place: POV-Ray wants a declared one
+            raise SceneError.at(tokens[1], "Expected 'array identifier', array found")
         return tokens[1].data, tokens[2:-1]
 
     def _dimensions(self, tok):
