@@ -16,6 +16,7 @@ from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
 from tracer.csg import CSG, Union
 from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, Torus
+from tracer.shapes.lemon import Lemon
 from tracer.shapes.isosurface import Isosurface
 
 from .. import values
@@ -71,9 +72,9 @@ def _no_shadow(node: Node) -> bool:
 
 
 # the shapes whose own root solving sturm switches to Sturm sequences (a torus is robust already)
-STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor, Ovus)
+STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor, Ovus, Lemon)
 # the shapes with an own open (their caps left out)
-OPEN_SHAPES = (Cone, Isosurface, Prism, Sor)
+OPEN_SHAPES = (Cone, Isosurface, Prism, Sor, Lemon)
 
 
 def _expanded(mods, first_index):
@@ -284,7 +285,7 @@ class ModifierRules:
             # sphere, the roots polished): Sturm's method would find the same roots
             shape = _wrapped_shape(node)
             if not isinstance(shape, STURM_SHAPES + (Torus,)):
-                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, ovus, prism, lathe and sor")
+                self.fail(i, "'sturm' applies only to poly, cubic, quartic, polynomial, blob, torus, ovus, lemon, prism, lathe and sor")
             if isinstance(shape, STURM_SHAPES):
                 # object { Declared sturm }: this copy only
                 _own_wrapped_shape(node).sturm = getattr(flag, "on", True)

@@ -20,6 +20,7 @@ from tracer.visibility import subtree_hidden_bits
 from tracer.blob_textures import TexturedBlob
 from tracer.point_csg import POINT_TESTED_CSG, needs_point_tests
 from tracer.shapes import polynomial
+from tracer.shapes.lemon import Lemon
 from tracer.shapes.blob import CYLINDER_COMPONENT, SPHERE_COMPONENT, Blob, BlobComponent
 
 from .. import values
@@ -127,6 +128,21 @@ class ObjectRules:
         else:
             node = Ovus(bottom, top, origin=self.origin(c[0]))
         return self.apply_mods(node, c[3:], 3)
+
+    def lemon(self, c):
+        """lemon { <apex>, apex_radius, <base>, base_radius, inner_radius }: POV-Ray 3.8's checks, and its
+        warning when the inner radius is raised to the smallest that reaches both rims."""
+        apex, base = self.vec3(c, 1, "a vector apex"), self.vec3(c, 3, "a vector base")
+        apex_radius, base_radius = self.num(c, 2, "a float apex radius"), self.num(c, 4, "a float base radius")
+        inner = self.num(c, 5, "a float inner radius")
+        try:
+            node = Lemon(apex, apex_radius, base, base_radius, inner, origin=self.origin(c[0]))
+        except ValueError as e:
+            self.fail(5, str(e))
+        if node.raised:
+            _warn(c[0], f"Inner (last) radius of lemon is too small. Minimal would be "
+                        f"{node.inner * node.length:g}. Value has been adjusted.")
+        return self.apply_mods(node, c[6:], 6)
 
     def quadric(self, c):
         return self._shape(c, Quadric, 4, [self._V, self._V, self._V, self._F])
@@ -401,6 +417,8 @@ class ObjectRules:
             if where != "clipped by another object":
                 if isinstance(n, (Prism, Sor)) and n.open:
                     self.fail(i, f"an open {n.keyword} {where} is not supported yet (povc's CSG needs its caps)")
+                if isinstance(n, Lemon) and n.open:
+                    self.fail(i, f"an open lemon {where} is not supported yet (povc's CSG needs its caps)")
                 if isinstance(n, Lathe) and not n.closed:
                     self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
                                  f"CSG needs a closed profile)")

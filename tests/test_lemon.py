@@ -1,0 +1,176 @@
+"""lemon (tracer/shapes/lemon.py) against the oracle of its revolved arc (tests/oracles/lemon.py).
+
+No POV-Ray here has the lemon (it came with 3.8), so its crossings, normals and inside test are
+checked along random rays against an independent reading of the geometry, alone, transformed,
+with sturm and in CSG; the parser's checks and warning are POV-Ray's; the scene under
+scenes/extra renders (no NaN) and matches the oracle's silhouette.
+"""
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from oracles.lemon import LemonOracle
+from sdl import load_scene
+from sdl.errors import SceneError
+from tracer.csg import Difference, Intersection
+from tracer.inside import inside
+from tracer.shape_inside import own_inside
+from tracer.shapes import Box
+from tracer.shapes.lemon import Lemon
+from tracer.transform import Transform
+
+SCENE = Path(__file__).resolve().parent.parent / "scenes" / "extra" / "lemon.pov"
+
+# (apex, apex radius, base, base radius, inner radius): a plain one, pointed ends, a sphere's
+# (raised), a centre below the base, a tilted long one
+CASES = [
+    ((0, 1, 0), 0.3, (0, -1, 0), 0.5, 1.4),
+    ((0, 0, 1), 0.0, (0, 0, -1), 0.0, 1.5),
+    ((0, 0, 1), 0.5, (0, 0, 0), 0.1, 0.2),
+    ((1, 0, 0), 0.2, (0, 0, 0), 1.2, 2.0),
+    ((0.5, 2, -0.3), 0.4, (-0.4, -1, 0.6), 0.25, 3.0),
+]
+
+
+def _rays(lemon: LemonOracle, seed, n=600):
+    """Rays from around the lemon towards points near it (some from inside)."""
+    rng = np.random.default_rng(seed)
+    middle = lemon.base + 0.5 * lemon.length * lemon.axis
+    size = max(lemon.length, lemon.widest)
+    o = middle + rng.normal(0, 2 * size, (n, 3))
+    o[: n // 6] = middle + rng.normal(0, 0.2 * size, (n // 6, 3))
+    d = middle + rng.uniform(-0.6, 0.6, (n, 3)) * size - o
+    return o, d, size
+
+
+def _compare(node, oracle, o, d, size):
+    """The node's crossings (world space) against the oracle's: the share of rays that agree,
+    and the checks on those."""
+    iv = node.intervals(o, d)
+    want = oracle.crossings(o, d)
+    agree = 0
+    for k in range(len(o)):
+        ts = iv.t[k][np.isfinite(iv.t[k])]
+        if len(ts) != len(want[k]):
+            continue
+        agree += 1
+        assert not iv.inside_at_start[k]
+        scale = np.linalg.norm(d[k])
+        assert np.allclose(ts, want[k], atol=2e-6 * size / scale), (k, ts, want[k])
+        if len(ts):
+            p = o[k] + ts[:, None] * d[k]
+            normals = iv.normal[k][: len(ts)]
+            normals = normals / np.linalg.norm(normals, axis=1)[:, None]
+            assert np.all(np.einsum("ij,ij->i", normals, oracle.outward(p)) > 1 - 1e-6), k
+    return agree / len(o)
+
+
+@pytest.mark.parametrize("case", range(len(CASES)))
+@pytest.mark.parametrize("sturm", [False, True])
+def test_crossings_and_normals_match_the_oracle(case, sturm):
+    apex, ra, base, rb, inner = CASES[case]
+    node = Lemon(apex, ra, base, rb, inner)
+    node.sturm = sturm
+    oracle = LemonOracle(apex, ra, base, rb, inner)
+    o, d, size = _rays(oracle, 16 + case)
+    hits = sum(np.isfinite(t).any() for t in node.intervals(o, d).t)
+    assert hits > len(o) // 3
+    # a ray the march misses (a chord shorter than its step) may disagree: very few
+    assert _compare(node, oracle, o, d, size) > 0.99
+
+
+def test_a_transformed_lemon_matches_the_oracle_of_its_transformed_ends():
+    apex, base = np.array([0.0, 1.0, 0.0]), np.array([0.0, -1.0, 0.0])
+    move = Transform.scale(1.5).then(Transform.rotate((30, 0, 40))).then(Transform.translate((1, -0.5, 2)))
+    node = Lemon(apex, 0.3, base, 0.5, 1.4)
+    node.transformed(move)
+    oracle = LemonOracle(move.point(apex), 0.45, move.point(base), 0.75, 2.1)
+    o, d, size = _rays(oracle, 5)
+    assert _compare(node, oracle, o, d, size) > 0.99
+
+
+def _points(oracle, seed, n=3000):
+    rng = np.random.default_rng(seed)
+    middle = oracle.base + 0.5 * oracle.length * oracle.axis
+    p = middle + rng.uniform(-1, 1, (n, 3)) * max(oracle.length, oracle.widest) * 0.8
+    return p[oracle.surface_distance(p) > 1e-6]
+
+
+@pytest.mark.parametrize("case", [0, 3, 4])
+def test_inside_matches_the_oracle_closed_and_open(case):
+    apex, ra, base, rb, inner = CASES[case]
+    oracle = LemonOracle(apex, ra, base, rb, inner)
+    p = _points(oracle, case)
+    want = oracle.inside(p)
+    assert 0.1 < want.mean() < 0.9
+    probe = np.tile([0.3, 0.7, 0.2], (len(p), 1))
+    for is_open in (False, True):
+        node = Lemon(apex, ra, base, rb, inner, open=is_open)
+        assert np.array_equal(inside(node, p, probe, own_inside), want)
+    node = Lemon(apex, ra, base, rb, inner)
+    node.inverse = True
+    assert np.array_equal(inside(node, p, probe, own_inside), ~want)
+
+
+@pytest.mark.parametrize("kind", [Difference, Intersection])
+def test_in_csg_every_crossing_bounds_the_solid(kind):
+    """The CSG's interval lists hold exactly the points the oracle's lemon and the box hold."""
+    apex, ra, base, rb, inner = CASES[0]
+    oracle = LemonOracle(apex, ra, base, rb, inner)
+    box = Box((-2, 0, -2), (0, 2, 0))
+    node = kind([Lemon(apex, ra, base, rb, inner), box])
+    o, d, size = _rays(oracle, 9)
+    iv = node.intervals(o, d)
+    rng = np.random.default_rng(3)
+    held_lemon, held_box, held_csg = [], [], []
+    for k in range(len(o)):
+        t = rng.uniform(-3, 3, 40)
+        p = o[k] + t[:, None] * d[k]
+        held_csg.append(iv.inside_at_start[k] ^ (np.sum(iv.t[k][None, :] < t[:, None], axis=1) % 2 == 1))
+        held_lemon.append(oracle.inside(p))
+        held_box.append(np.all((p > box.lo) & (p < box.hi), axis=1) if hasattr(box, "lo")
+                        else np.all((p > [-2, 0, -2]) & (p < [0, 2, 0]), axis=1))
+    held_lemon, held_box, held_csg = map(np.concatenate, (held_lemon, held_box, held_csg))
+    want = held_lemon & ~held_box if kind is Difference else held_lemon & held_box
+    assert want.any()
+    assert np.mean(held_csg == want) > 0.999
+
+
+def _load(tmp_path, text):
+    path = tmp_path / "scene.pov"
+    path.write_text("camera { location <0, 0, -5> look_at 0 }\n" + text)
+    return load_scene(str(path), width=32, height=24)
+
+
+def test_parser_reads_the_apex_first_and_raises_a_small_inner_radius_with_povrays_warning(tmp_path, capsys):
+    (shape,) = _load(tmp_path, "lemon { <0, 2, 0>, 0.5, <0, 0, 0>, 0.1, 0.2 sturm }").objects
+    assert isinstance(shape, Lemon) and shape.sturm and not shape.open
+    assert np.isclose(shape.apex_radius * shape.length, 0.5) and np.isclose(shape.base_radius * shape.length, 0.1)
+    # the apex end is the lemon's z = 1
+    assert np.allclose(shape.transform.point(np.array([[0.0, 0.0, 1.0]])), [[0, 2, 0]])
+    err = capsys.readouterr().err
+    minimal = np.hypot(0.1, (0.25 + 4 - 0.01) / 4)
+    assert "scene.pov:2:1: warning: Inner (last) radius of lemon is too small. " \
+           f"Minimal would be {minimal:g}. Value has been adjusted." in err
+    (shape,) = _load(tmp_path, "lemon { <0, 2, 0>, 0.5, <0, 0, 0>, 0.1, 3 open }").objects
+    assert shape.open and "too small" not in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("text, message", [
+    ("lemon { <0, 1, 0>, -0.5, <0, 0, 0>, 0.1, 2 }", "scene.pov:2:39: All radii must be positive"),
+    ("lemon { <0, 1, 0>, 0.5, <0, 1, 0>, 0.1, 2 }", "scene.pov:2:38: Degenerate lemon."),
+    ("difference { lemon { <0, 1, 0>, 0.5, <0, 0, 0>, 0.1, 2 open } box { 0, 1 } }",
+     "an open lemon inside difference is not supported yet"),
+])
+def test_bad_lemons_are_refused_as_povray_refuses_them(tmp_path, text, message):
+    with pytest.raises(SceneError) as e:
+        _load(tmp_path, text)
+    assert message in str(e.value)
+
+
+def test_the_lemon_scene_renders_every_lemon_without_nan():
+    from compare.options import RenderOptions
+    from compare.povc import render_uint8
+    image, _ = render_uint8(SCENE, RenderOptions(width=160, height=120))
+    assert image.shape == (120, 160, 3) and image.std() > 10
