@@ -3,13 +3,17 @@
 No POV-Ray here has the lemon (it came with 3.8), so its crossings, normals and inside test are
 checked along random rays against an independent reading of the geometry, alone, transformed,
 with sturm and in CSG; the parser's checks and warning are POV-Ray's; the scene under
-scenes/extra renders (no NaN) and matches the oracle's silhouette.
+scenes/extra renders (no NaN) as POV-Ray 3.7 renders its twin built of CSG.
 """
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from compare.metrics import difference_metrics
+from compare.options import RenderOptions
+from compare.povc import encode_uint8, load, trace
+from compare.povray import render_reference
 from oracles.lemon import LemonOracle
 from sdl import load_scene
 from sdl.errors import SceneError
@@ -40,7 +44,8 @@ def _rays(lemon: LemonOracle, seed, n=600):
     size = max(lemon.length, lemon.widest)
     o = middle + rng.normal(0, 2 * size, (n, 3))
     o[: n // 6] = middle + rng.normal(0, 0.2 * size, (n // 6, 3))
-    d = middle + rng.uniform(-0.6, 0.6, (n, 3)) * size - o
+    along = rng.uniform(-0.55, 0.55, (n, 1)) * lemon.length * lemon.axis
+    d = middle + along + rng.uniform(-0.8, 0.8, (n, 3)) * lemon.widest - o
     return o, d, size
 
 
@@ -93,7 +98,8 @@ def test_a_transformed_lemon_matches_the_oracle_of_its_transformed_ends():
 def _points(oracle, seed, n=3000):
     rng = np.random.default_rng(seed)
     middle = oracle.base + 0.5 * oracle.length * oracle.axis
-    p = middle + rng.uniform(-1, 1, (n, 3)) * max(oracle.length, oracle.widest) * 0.8
+    p = (middle + rng.uniform(-0.6, 0.6, (n, 1)) * oracle.length * oracle.axis
+         + rng.uniform(-1.2, 1.2, (n, 3)) * oracle.widest)
     return p[oracle.surface_distance(p) > 1e-6]
 
 
@@ -169,8 +175,14 @@ def test_bad_lemons_are_refused_as_povray_refuses_them(tmp_path, text, message):
     assert message in str(e.value)
 
 
-def test_the_lemon_scene_renders_every_lemon_without_nan():
-    from compare.options import RenderOptions
-    from compare.povc import render_uint8
-    image, _ = render_uint8(SCENE, RenderOptions(width=160, height=120))
-    assert image.shape == (120, 160, 3) and image.std() > 10
+def test_the_lemon_scene_matches_povray_rendering_its_twin_built_of_csg(povray):
+    """scenes/extra/lemon.pov in povc against lemon_as_csg.pov (each lemon as an intersection of a
+    torus, its quartic and a cylinder) in POV-Ray 3.7: the same picture."""
+    opts = RenderOptions(width=160, height=120)
+    image, _ = trace(load(SCENE, opts), opts)
+    assert np.isfinite(image).all()
+    ours = encode_uint8(image[..., :3])
+    assert ours.std() > 10
+    reference = render_reference(SCENE.with_name("lemon_as_csg.pov"), opts).image
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

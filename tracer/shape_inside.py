@@ -6,7 +6,7 @@ surface: a blob is inside where its field exceeds the threshold (whatever a root
 finds), a lathe only between its profile's smallest and largest radius and where the
 half-line outwards in its (r, y) plane crosses the profile an odd number of times (an open
 profile is no closed surface), a surface of revolution within the radius of the first
-segment holding the height, a prism within its heights (the top excluded) where its outline
+segment holding the height, an open lemon within its spindle between its caps' planes, a prism within its heights (the top excluded) where its outline
 holds the point (scaled by the height for a conic sweep), a height field below the plane of
 the triangle over the point (and anything under its floor), a mesh where an odd number of its
 triangles lie ahead along its inside_vector (not the whole line: a mesh need not be closed).  The math is the shapes' own
@@ -20,10 +20,12 @@ import math
 import numpy as np
 
 from .shapes import blob as blob_kernels
+from .shapes import lemon as lemon_kernels
 from .shapes import prism as prism_kernels
 from .shapes import sor as sor_kernels
 from .shapes.blob import Blob
 from .shapes.height_field import HeightField
+from .shapes.lemon import Lemon
 from .shapes.lathe import Lathe, inside_profile
 from .shapes.mesh import Mesh
 from .shapes.prism import Prism
@@ -78,13 +80,19 @@ def _height_field(node: HeightField, p, d) -> bool:
     return float(np.dot((x, y, z), normal)) < float(np.dot(corner, normal))
 
 
+def _lemon(node: Lemon, p, d) -> bool:
+    """Between its caps' planes and within its circle revolved (an open lemon too, as POV-Ray has it)."""
+    return bool(lemon_kernels.inside(node.parameter_row(), 0, *p))
+
+
 def _mesh(node: Mesh, p, d) -> bool:
     """An odd number of its triangles crossed ahead along ``d`` (its inside_vector, brought into its space)."""
     t, _ = node.crossings(np.array([p]), np.array([d]))[:2]
     return int(np.count_nonzero((t[0] >= MESH_DEPTH_TOLERANCE) & np.isfinite(t[0]))) % 2 == 1
 
 
-_TESTS = ((Blob, _blob), (Lathe, _lathe), (Sor, _sor), (Prism, _prism), (HeightField, _height_field), (Mesh, _mesh))
+_TESTS = ((Blob, _blob), (Lathe, _lathe), (Sor, _sor), (Prism, _prism), (HeightField, _height_field), (Mesh, _mesh),
+          (Lemon, _lemon))
 
 
 def own_inside(node, points, directions):
