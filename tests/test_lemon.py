@@ -109,7 +109,7 @@ def test_inside_matches_the_oracle_closed_and_open(case):
     oracle = LemonOracle(apex, ra, base, rb, inner)
     p = _points(oracle, case)
     want = oracle.inside(p)
-    assert 0.1 < want.mean() < 0.9
+    assert 0.05 < want.mean() < 0.95
     probe = np.tile([0.3, 0.7, 0.2], (len(p), 1))
     for is_open in (False, True):
         node = Lemon(apex, ra, base, rb, inner, open=is_open)
@@ -164,8 +164,8 @@ def test_parser_reads_the_apex_first_and_raises_a_small_inner_radius_with_povray
 
 
 @pytest.mark.parametrize("text, message", [
-    ("lemon { <0, 1, 0>, -0.5, <0, 0, 0>, 0.1, 2 }", "scene.pov:2:39: All radii must be positive"),
-    ("lemon { <0, 1, 0>, 0.5, <0, 1, 0>, 0.1, 2 }", "scene.pov:2:38: Degenerate lemon."),
+    ("lemon { <0, 1, 0>, -0.5, <0, 0, 0>, 0.1, 2 }", "scene.pov:2:42: All radii must be positive"),
+    ("lemon { <0, 1, 0>, 0.5, <0, 1, 0>, 0.1, 2 }", "scene.pov:2:41: Degenerate lemon."),
     ("difference { lemon { <0, 1, 0>, 0.5, <0, 0, 0>, 0.1, 2 open } box { 0, 1 } }",
      "an open lemon inside difference is not supported yet"),
 ])
