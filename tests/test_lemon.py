@@ -60,7 +60,7 @@ def _compare(node, oracle, o, d, size):
         if len(ts) != len(want[k]):
             continue
         agree += 1
-        assert not iv.inside_at_start[k]
+        assert not iv.inside_at_start[k] and len(ts) <= 2       # a lemon is convex: in once, out once
         scale = np.linalg.norm(d[k])
         assert np.allclose(ts, want[k], atol=2e-6 * size / scale), (k, ts, want[k])
         if len(ts):
