@@ -1,6 +1,7 @@
 // lemon (POV-Ray 3.8's; no POV-Ray 3.7 renders it): closed, pointed with sturm, a sphere's
 // (its inner radius raised, with POV-Ray's warning), cut by a box in a difference, the rest of a
-// sphere in an intersection with an inverse lemon, and a declared one placed tilted and scaled.
+// sphere in an intersection with an inverse lemon, a declared one placed tilted and scaled, and an
+// open one seen into.
 // lemon_as_csg.pov is the same picture built of POV-Ray 3.7 shapes (tests/test_lemon.py compares).
 #version 3.7;
 global_settings { assumed_gamma 1 }
@@ -28,3 +29,5 @@ intersection {
 }
 #declare Small = lemon { <0, 0, 0.5>, 0.15, <0, 0, -0.5>, 0.25, 0.8 }
 object { Small pigment { rgb <1, 0.6, 0.8> } rotate <50, 30, 0> scale 1.3 translate <2.3, 1.3, 2.2> }
+lemon { <0, 0.5, 0>, 0.45, <0, -0.5, 0>, 0.45, 0.9 open pigment { rgb <0.95, 0.95, 0.8> }
+        rotate -55*x translate <-1.75, -0.75, -2.5> }
