@@ -5,7 +5,7 @@ VENV   := .venv
 BIN    := $(VENV)/bin
 STAMP  := $(VENV)/.installed
 
-.PHONY: demo test venv povray browser suite stress coverage bench teaching explain-demo fuzz clean
+.PHONY: demo test test-fast venv povray browser suite stress coverage bench teaching explain-demo fuzz clean
 
 venv: $(STAMP)
 
@@ -51,6 +51,10 @@ browser:
 
 test: venv povray browser
 	$(BIN)/python -m pytest
+
+# the quick subset while working: everything that does not run POV-Ray
+test-fast: venv
+	$(BIN)/python -m pytest -m "not povray"
 
 suite: venv povray
 	$(BIN)/povc suite scenes/*.pov --report out/report

@@ -29,6 +29,24 @@ class Povray:
     include_dir: Path | None
 
 
+def _runs_povray(item) -> bool:
+    """A test that renders or parses in POV-Ray: it asks for the reference (the ``povray`` fixture)
+    or its module takes something from compare.povray, which drives it."""
+    if "povray" in item.fixturenames:
+        return True
+    module = getattr(item, "module", None)
+    return any(getattr(value, "__module__", None) == "compare.povray" for value in vars(module).values()) \
+        if module is not None else False
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark the POV-Ray runs ``povray``: ``pytest -m 'not povray'`` (``make test-fast``) is the
+    quick subset a developer runs while working; CI runs everything."""
+    for item in items:
+        if _runs_povray(item):
+            item.add_marker(pytest.mark.povray)
+
+
 @pytest.hookimpl(hookwrapper=True, tryfirst=True)
 def pytest_runtest_makereport(item, call):
     """Keep each phase's report on the item, for fixtures to see how the test went."""
