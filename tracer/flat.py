@@ -58,16 +58,20 @@ def _iso_program(shape):
     return cached[1]
 
 
-def _parameters(shape) -> tuple[int, list]:
-    """(row kind, the row's own numbers) of a shape the kernels trace; kind -1 for the others."""
+def _kind(shape) -> int:
+    """The row kind of a shape the kernels trace; -1 for the others."""
     if isinstance(shape, Primitive) and shape.kernels is not None:
-        return shape.row_kind, shape.parameters()
+        return shape.row_kind
     t = type(shape)
     if t is Isosurface:
-        return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
-    if t is HeightField:
-        return HEIGHT_FIELD, []
-    return -1, []
+        return ISOSURFACE if _iso_program(shape) is not None else -1
+    return HEIGHT_FIELD if t is HeightField else -1
+
+
+def _parameters(shape) -> tuple[int, list]:
+    """(row kind, the row's own numbers) of a shape the kernels trace; kind -1 for the others."""
+    kind = _kind(shape)
+    return kind, (shape.parameters() if kind >= 0 and isinstance(shape, Primitive) else [])
 
 
 def _round_spheres(m):
@@ -85,7 +89,7 @@ def _round_spheres(m):
 
 
 def _is_flat_shape(node) -> bool:
-    return _parameters(node)[0] >= 0 and not node.inverse
+    return _kind(node) >= 0 and not node.inverse
 
 
 class _Row:
@@ -104,7 +108,7 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
-    kind = _parameters(node)[0]
+    kind = _kind(node)
     if kind == HEIGHT_FIELD:        # the kernel walks height fields for their first cell only
         return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
@@ -207,7 +211,8 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
     """Rows for ``node`` placed by ``parent``; False when part of it is not flat.  ``casts``: the
     visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``);
     ``instancing``: where objects placed many times become one INSTANCE row each (None: flattened)."""
-    world = node.transform.then(parent) if node.transform is not IDENTITY else parent
+    world = parent if node.transform is IDENTITY else node.transform if parent is IDENTITY else (
+        node.transform.then(parent))
     casts |= hidden_bits(node)
     if node.no_shadow:                      # a union's member (or a placement) made no_shadow casts none
         casts &= ~CASTS_SHADOW
@@ -243,7 +248,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
 def _bottom_kind(row) -> bool:
     """Whether a row may lie in a bottom table: bounded, and answered whole by the closest-hit walk
     (an isosurface's or height field's normal is found after it, from the row the hit reports)."""
-    if not row.program and _parameters(row.shape)[0] in (ISOSURFACE, HEIGHT_FIELD):
+    if not row.program and _kind(row.shape) in (ISOSURFACE, HEIGHT_FIELD):
         return False
     if not row.in_tree:
         return True
@@ -284,6 +289,24 @@ def _world_boxes(rows):
     return transformed_boxes(local, np.array([r.world.matrix for r in rows]).reshape(n, 4, 4))
 
 
+def _parameter_table(params) -> np.ndarray:
+    """The rows' own numbers as the table ``par`` (n, PARAMETERS), zero padded; the rows with as
+    many numbers as one another filled together."""
+    par = np.zeros((len(params), PARAMETERS))
+    by_length = {}
+    for i, p in enumerate(params):
+        by_length.setdefault(len(p), []).append(i)
+    for length, rows in by_length.items():
+        if length:
+            par[rows, :length] = np.array([params[i] for i in rows], dtype=np.float64).reshape(len(rows), length)
+    return par
+
+
+def _never_overflows(kind) -> bool:
+    """Whether a class of primitives keeps no numbers beyond its row's (``Primitive``'s own methods)."""
+    return kind.more_parameters is Primitive.more_parameters and kind.overflow_rows is Primitive.overflow_rows
+
+
 def _with_overflow_rows(par, rows, kinds):
     """The table ``par`` with the primitives' overflow rows below it, each row pointing at its own;
     rows whose shape hands out the same rows (a declared mesh placed many times) share one copy."""
@@ -291,7 +314,9 @@ def _with_overflow_rows(par, rows, kinds):
     at = len(par)
     placed = {}             # id(overflow rows) -> where they start (each kept alive in ``blocks``)
     for i, r in enumerate(rows):
-        if kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program:
+        # (a kind of primitive that never has numbers beyond its row's is not asked)
+        if (kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program
+                and not _never_overflows(type(r.shape))):
             overflow = r.shape.overflow_rows()
             if id(overflow) in placed:
                 par[i, MORE] = placed[id(overflow)]
@@ -344,9 +369,7 @@ class FlatPrimitives:
         kinds, params = zip(*[(CSG, []) if r.program else (INSTANCE, []) if r.table is not None
                               else _parameters(r.shape) for r in rows]) if rows else ((), ())
         self.kind = np.array(kinds, dtype=np.int64)
-        self.par = np.zeros((n, PARAMETERS))
-        for i, p in enumerate(params):
-            self.par[i, :len(p)] = p
+        self.par = _parameter_table(params)
         self.par = _with_overflow_rows(self.par, rows, self.kind)
         # spheres left round by their transforms are crossed in world space, untransformed
         spheres = np.array([i for i, r in enumerate(rows) if self.kind[i] == Sphere.row_kind and r.in_tree], dtype=np.int64)

@@ -124,10 +124,8 @@ class Node:
         b = self.local_bounds()
         if b is None:
             return None
-        lo, hi = b
-        corners = np.array([[x, y, z] for x in (lo[0], hi[0]) for y in (lo[1], hi[1]) for z in (lo[2], hi[2])])
-        p = self.transform.point(corners)
-        return p.min(axis=0), p.max(axis=0)
+        lo, hi = placed_boxes(np.asarray(b, dtype=np.float64).reshape(1, 2, 3), self.transform.matrix[None])
+        return lo[0], hi[0]
 
     # -- ray queries ------------------------------------------------------------
     def to_local(self, o, d):
@@ -181,6 +179,39 @@ def transformed_boxes(local, matrices):
     corners = np.stack([local[:, [x, y, z], [0, 1, 2]] for x in (0, 1) for y in (0, 1) for z in (0, 1)], axis=1)
     placed = np.einsum("nij,nkj->nki", matrices[:, :3, :3], corners) + matrices[:, None, :3, 3]
     return placed.min(axis=1), placed.max(axis=1)
+
+
+def placed_boxes(local, matrices):
+    """Boxes ``local`` (n, 2, 3) carried by ``matrices`` (n, 4, 4): the (lo, hi) (n, 3) of each box's eight
+    corners, each box's corners carried by one matrix product (``Node.outline_bounds``'s numbers exactly)."""
+    placed = np.matmul(local[:, _CORNER_SIDES, _AXES], matrices[:, :3, :3].transpose(0, 2, 1)) + matrices[:, None, :3, 3]
+    return placed.min(axis=1), placed.max(axis=1)
+
+
+# a box's eight corners: for each, whether it takes the box's hi (1) or lo (0) on each axis
+_CORNER_SIDES = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)])
+_AXES = np.arange(3)
+
+
+def bounds_of(nodes) -> list:
+    """``node.bounds()`` of each node ((lo, hi), or None where unbounded); the nodes whose class keeps
+    ``Node``'s own bounds are boxed all at once (``placed_boxes``), the others ask their own."""
+    out, plain, local = [None] * len(nodes), [], []
+    for i, node in enumerate(nodes):
+        t = type(node)
+        if t.bounds is not Node.bounds or t.outline_bounds is not Node.outline_bounds:
+            out[i] = node.bounds()
+        elif not node.inverse:
+            b = node.local_bounds()
+            if b is not None:
+                plain.append(i)
+                local.append(b)
+    if plain:
+        matrices = np.array([nodes[i].transform.matrix for i in plain], dtype=np.float64)
+        lo, hi = placed_boxes(np.asarray(local, dtype=np.float64).reshape(-1, 2, 3), matrices)
+        for k, i in enumerate(plain):
+            out[i] = lo[k], hi[k]
+    return out
 
 
 def parent_boxes(nodes):

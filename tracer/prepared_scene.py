@@ -18,11 +18,11 @@ import numpy as np
 from . import compiled
 from . import noise
 from . import paths
-from .compiled.layout import FINISH, table_row
+from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
 from .flat import FlatPrimitives, split_flat
-from .node import Node
+from .node import Node, bounds_of
 from .normals import NO_PATTERN, normal_frames
 from .blob_textures import bake as bake_blob_textures
 from .double_illuminate import give_own_textures, lit_both_sides
@@ -31,7 +31,7 @@ from .patterns import ripples
 from .radiosity.gather import Radiosity
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface
-from .light_group import has_light_groups, light_masks
+from .light_group import light_masks
 from .lighting import light_specs
 from .solids import solid_textures
 from .textures import is_composite
@@ -39,7 +39,9 @@ from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
 from .uv_coords import UVCoordinates
 from .uv_mapping import texture_uses_uv
-from .visibility import any_hidden, shadow_casters, visible_to
+from .scene_census import Census
+from .texture_keys import plain_key
+from .visibility import shadow_casters, visible_to
 
 
 @dataclass
@@ -111,12 +113,30 @@ class TextureTable:
 
 
 def finish_rows(finishes) -> np.ndarray:
-    """Each finish's row of ``layout.FINISH`` (T, FINISH.WIDTH)."""
-    rows = [table_row(FINISH, REFLECTION_MIN=f.reflection_low, FALLOFF=f.reflection_falloff, FRESNEL=float(f.fresnel),
-                      EXPONENT=1.0 / f.reflection_exponent, METALLIC_REFLECTION=f.reflection_metallic,
-                      CONSERVE_ENERGY=float(f.conserve_energy), CRAND=f.crand, IRID=f.irid,
-                      IRID_THICKNESS=f.irid_thickness, IRID_TURBULENCE=f.irid_turbulence) for f in finishes]
-    return np.array(rows, dtype=np.float64).reshape(-1, FINISH.WIDTH)
+    """Each finish's row of ``layout.FINISH`` (T, FINISH.WIDTH), filled a column at a time."""
+    columns = dict(REFLECTION_MIN=[f.reflection_low for f in finishes],
+                   FALLOFF=[f.reflection_falloff for f in finishes],
+                   FRESNEL=[float(f.fresnel) for f in finishes],
+                   EXPONENT=[1.0 / f.reflection_exponent for f in finishes],
+                   METALLIC_REFLECTION=[f.reflection_metallic for f in finishes],
+                   CONSERVE_ENERGY=[float(f.conserve_energy) for f in finishes], CRAND=[f.crand for f in finishes],
+                   IRID=[f.irid for f in finishes], IRID_THICKNESS=[f.irid_thickness for f in finishes],
+                   IRID_TURBULENCE=[f.irid_turbulence for f in finishes])
+    return table_rows(FINISH, len(finishes), **columns)
+
+
+def table_rows(fields, count: int, **columns) -> np.ndarray:
+    """``count`` rows of a ``layout`` table (count, WIDTH), each field given as a column of values
+    by name (a vector field as rows of its width): what ``layout.table_row`` makes one at a time."""
+    names = fields._fields[:-1]
+    if set(columns) != set(names):
+        raise ValueError(f"{type(fields).__name__}: fields {sorted(set(names) ^ set(columns))} missing or unknown")
+    rows = np.zeros((count, fields.WIDTH))
+    if count:
+        for k, name in enumerate(names):
+            start, end = fields[k], fields[k + 1]
+            rows[:, start:end] = np.asarray(columns[name], dtype=np.float64).reshape(count, -1)
+    return rows
 
 
 class PreparedScene:
@@ -124,15 +144,37 @@ class PreparedScene:
 
     def __init__(self, scene: Scene):
         self.scene = scene
-        unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
-        bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
-        give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
+        census = Census.of(scene.objects)       # which of the walks below have anything to do
+        if census.normal_patterns:
+            unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
+        if census.textured_blobs:
+            bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
+        if census.double_illuminate:
+            give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
+        # textures equal in value share an id (``tracer/texture_keys.py``), except where a per-id table
+        # also says which object wears the id: light groups' lights, photons' flags, the solid
+        # objects fog and media stay out of, and the interior lists of transparent scenes (tried
+        # shared first, and registered again unshared when the scene turns out to have them)
+        share = not (census.light_groups or scene.settings.photons is not None or getattr(scene, "fogs", None)
+                     or getattr(scene, "atmosphere", None) or getattr(scene, "rainbows", None))
+        textures, nodes, inside, merged = self._register_textures(scene, share)
+        self.table = TextureTable.build(textures)
+        if merged and (self.table.any_media or any(t.pigment.may_be_transparent for t in textures)):
+            textures, nodes, inside, _ = self._register_textures(scene, False)
+            self.table = TextureTable.build(textures)
+        self._prepare(scene, census, textures, nodes, inside)
+
+    def _register_textures(self, scene, share: bool):
+        """Give every node's texture an id, depth first in the scene's order; with ``share``, textures
+        of equal ``plain_key`` one id.  Returns (the textures by id, the nodes, texture id -> the id
+        of its surface's inside, whether some textures were given one id)."""
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
         nodes = []
-
         inside = {}                 # texture id -> the id of the texture of its surface's inside
+        ids = {}                    # plain_key -> the id given
+        merged = False
 
         def register(texture) -> int:
             if is_composite(texture):
@@ -140,6 +182,17 @@ class PreparedScene:
                 return self.composites.register(texture, textures)
             textures.append(texture)
             return len(textures) - 1
+
+        def register_shared(node) -> int:
+            nonlocal merged
+            key = plain_key(node.texture)
+            if key is None:
+                return register(node.texture)
+            if key in ids:
+                merged = True
+                return ids[key]
+            ids[key] = register(node.texture)
+            return ids[key]
 
         # depth first, parents before children, in the scene's order: the ids depend on it (an
         # explicit stack: objects may nest as deep as Max_Nesting allows)
@@ -151,7 +204,10 @@ class PreparedScene:
             seen.add(id(node))
             nodes.append(node)
             if node.texture is not None:
-                node.texture_id = register(node.texture)
+                # (an interior_texture's and double_illuminate's ids are their object's alone)
+                alone = (not share or inherited_inside >= 0 or node.interior_texture is not None
+                         or getattr(node, "lit_both_sides", False))
+                node.texture_id = register(node.texture) if alone else register_shared(node)
             if node.interior_texture is not None:
                 # the inside shares the object's interior (POV-Ray's belongs to the object)
                 inner = node.interior_texture.copy()
@@ -160,8 +216,11 @@ class PreparedScene:
             if node.texture_id >= 0 and inherited_inside >= 0:
                 inside[node.texture_id] = inherited_inside
             stack.extend((child, inherited_inside) for child in reversed(list(node.children())))
+        return textures, nodes, inside, merged
+
+    def _prepare(self, scene, census, textures, nodes, inside):
+        """The rest of the preparation, once the textures have their ids."""
         self.nodes = nodes
-        self.table = TextureTable.build(textures)
         # interior_texture: per texture id, the texture seen where its surface faces away from the ray
         self.inside_texture = np.arange(len(textures))
         for outer, inner in inside.items():
@@ -174,27 +233,28 @@ class PreparedScene:
         ripples.settings.count = int(scene.settings.number_of_waves)
         self.flat, general = None, scene.objects
         kernels = compiled.load()
+        uses_uv = [texture_uses_uv(t) for t in textures]
         if kernels is not None:
             # (uv mapping and vertex textures find the shape hit by its leaf: instances' hits keep it)
-            leaves = any(texture_uses_uv(t) for t in textures) or any(
+            leaves = any(uses_uv) or any(
                 tree[0] == "vertex" for tree in self.composites.trees.values())
             rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves)
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
         # no_image and no_reflection (tracer/visibility.py): what image and reflected rays see
-        self.hidden = any_hidden(scene.objects)
+        self.hidden = census.hidden
         if self.hidden:
             self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
         self.shadow_root = Union(shadow_casters(general))
-        self.scale = scene_scale([o.bounds() for o in scene.objects])
+        self.scale = scene_scale(bounds_of(scene.objects))
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
         # light_group (tracer/light_group.py): the groups' lights after the global ones, and which
         # lights shine on each texture id (None: every light on every texture)
         self.light_mask = None
-        if has_light_groups(scene.objects):
+        if census.light_groups:
             group_lights, self.light_mask = light_masks(scene.objects, len(scene.lights), len(textures))
             for layer, owner in self.composites.owners.items():     # a layered texture's layers: its lights
                 self.light_mask[layer] = self.light_mask[owner]
@@ -223,7 +283,8 @@ class PreparedScene:
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0
         self.background = bg[:3] * (1.0 - self.background_transmit)
-        self.any_reflection = any(t.finish.reflects for t in textures)
+        low = self.table.finish[:, FINISH.REFLECTION_MIN:FINISH.REFLECTION_MIN + 3]      # (``Finish.reflects``)
+        self.any_reflection = bool(np.any(self.table.reflection > 0) or np.any(low > 0))
         self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         # slope or aoi somewhere: shadow rays need their blockers' normals (``shadow_rays.blocker_normals``)
         # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
@@ -233,7 +294,7 @@ class PreparedScene:
             tree_needs_surface(tree) for tree in self.composites.trees.values())
         # uv_mapping: the texture ids whose pigment or normal asks for the hit's uv (composites by their
         # owner too), and where each shape is, to find it (``tracer/uv_coords.py``); None without
-        uv_ids = {tid for tid, t in enumerate(textures) if texture_uses_uv(t)}
+        uv_ids = {tid for tid, uses in enumerate(uses_uv) if uses}
         uv_ids |= {owner for tid, owner in self.composites.owners.items() if tid in uv_ids}
         self.uv_textures = np.zeros(len(textures), bool)
         self.uv_textures[sorted(uv_ids)] = True

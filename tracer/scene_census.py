@@ -1,0 +1,44 @@
+"""One walk over a scene's object trees, gathering which features its nodes use.
+
+Preparing a scene runs steps that each matter only where some node uses a
+feature: copies of shared subtrees whose textures tilt normals
+(``tracer/unshare.py``), blobs' blended textures (``tracer/blob_textures.py``),
+double_illuminate's own textures (``tracer/double_illuminate.py``), light
+groups, no_image and no_reflection.  Each step is a walk over every node;
+with 100,000 objects each costs about a second.  The census walks the trees
+once and says which of the steps have anything to do, so the others are
+skipped (when a feature is absent its step changes nothing).
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .blob_textures import TexturedBlob
+from .light_group import LightGroup
+from .node import walk
+from .visibility import hidden_bits
+
+
+@dataclass
+class Census:
+    """Which features the nodes of a scene's object trees use (each shared node counted once)."""
+    normal_patterns: bool = False       # a texture or interior_texture with a normal pattern
+    textured_blobs: bool = False        # a blob whose components carry textures
+    double_illuminate: bool = False     # a double_illuminate flag
+    light_groups: bool = False          # a light_group
+    hidden: bool = False                # a no_image or no_reflection flag
+    nodes: int = 0                      # how many distinct nodes there are
+
+    @classmethod
+    def of(cls, objects) -> "Census":
+        out = cls()
+        for node in walk(objects):
+            out.nodes += 1
+            for texture in (getattr(node, "texture", None), getattr(node, "interior_texture", None)):
+                if texture is not None and getattr(texture, "normal", None) is not None:
+                    out.normal_patterns = True
+            out.textured_blobs |= isinstance(node, TexturedBlob)
+            out.light_groups |= isinstance(node, LightGroup)
+            out.double_illuminate |= bool(getattr(node, "double_illuminate", False))
+            out.hidden |= bool(hidden_bits(node))
+        return out
