@@ -7,17 +7,26 @@ render spent about as long on that as on tracing.  Raising the thresholds
 for mapping and trimming keeps those blocks in the heap for reuse.  One
 arena for every thread: a render's worker thread reuses the blocks the main
 thread freed, instead of faulting in an arena of its own.
+
+Preparing a scene makes many small objects and few cycles, with the whole
+scene alive: Python's garbage collector would walk every object of the scene
+at each of its older sweeps (a third of the preparation of 10,000 spheres).
+``fewer_collections`` freezes what is alive out of those sweeps meanwhile.
 """
 from __future__ import annotations
 
+import contextlib
 import ctypes
 import functools
+import gc
 
 # mallopt's parameters (malloc.h)
 M_TRIM_THRESHOLD, M_MMAP_THRESHOLD, M_ARENA_MAX = -1, -3, -8
 # The most glibc accepts for the mapping threshold on 64-bit systems.
 MMAP_THRESHOLD = 32 << 20
 TRIM_THRESHOLD = 256 << 20
+# allocations between collections of the youngest generation while ``fewer_collections`` holds
+FEWER_COLLECTIONS_THRESHOLD = 100_000
 
 
 @functools.lru_cache(maxsize=None)
@@ -30,3 +39,17 @@ def keep_freed_memory() -> bool:
         return False
     return (bool(mallopt(M_MMAP_THRESHOLD, MMAP_THRESHOLD)) and bool(mallopt(M_TRIM_THRESHOLD, TRIM_THRESHOLD))
             and bool(mallopt(M_ARENA_MAX, 1)))
+
+
+@contextlib.contextmanager
+def fewer_collections():
+    """Within: what was alive before is out of the garbage collector's sweeps (``gc.freeze``), and
+    its youngest generation is collected after FEWER_COLLECTIONS_THRESHOLD allocations."""
+    thresholds = gc.get_threshold()
+    gc.freeze()
+    gc.set_threshold(max(thresholds[0], FEWER_COLLECTIONS_THRESHOLD), *thresholds[1:])
+    try:
+        yield
+    finally:
+        gc.set_threshold(*thresholds)
+        gc.unfreeze()

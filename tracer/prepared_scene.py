@@ -33,6 +33,7 @@ from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface
 from .light_group import light_masks
 from .lighting import light_specs
+from .memory import fewer_collections
 from .solids import solid_textures
 from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
@@ -40,7 +41,7 @@ from .transform import IDENTITY
 from .uv_coords import UVCoordinates
 from .uv_mapping import texture_uses_uv
 from .scene_census import Census
-from .texture_keys import plain_key
+from .texture_keys import SharedIds
 from .visibility import shadow_casters, visible_to
 
 
@@ -143,6 +144,10 @@ class PreparedScene:
     """A scene made ready to trace: texture ids assigned, the object tree bounded."""
 
     def __init__(self, scene: Scene):
+        with fewer_collections():          # the scene's objects stay out of the collector's sweeps
+            self._prepare_all(scene)
+
+    def _prepare_all(self, scene: Scene):
         self.scene = scene
         census = Census.of(scene.objects)       # which of the walks below have anything to do
         if census.normal_patterns:
@@ -166,15 +171,13 @@ class PreparedScene:
 
     def _register_textures(self, scene, share: bool):
         """Give every node's texture an id, depth first in the scene's order; with ``share``, textures
-        of equal ``plain_key`` one id.  Returns (the textures by id, the nodes, texture id -> the id
+        of equal value one id (``texture_keys.SharedIds``).  Returns (the textures by id, the nodes, texture id -> the id
         of its surface's inside, whether some textures were given one id)."""
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
         nodes = []
         inside = {}                 # texture id -> the id of the texture of its surface's inside
-        ids = {}                    # plain_key -> the id given
-        merged = False
 
         def register(texture) -> int:
             if is_composite(texture):
@@ -183,16 +186,7 @@ class PreparedScene:
             textures.append(texture)
             return len(textures) - 1
 
-        def register_shared(node) -> int:
-            nonlocal merged
-            key = plain_key(node.texture)
-            if key is None:
-                return register(node.texture)
-            if key in ids:
-                merged = True
-                return ids[key]
-            ids[key] = register(node.texture)
-            return ids[key]
+        shared = SharedIds(register)
 
         # depth first, parents before children, in the scene's order: the ids depend on it (an
         # explicit stack: objects may nest as deep as Max_Nesting allows)
@@ -207,7 +201,7 @@ class PreparedScene:
                 # (an interior_texture's and double_illuminate's ids are their object's alone)
                 alone = (not share or inherited_inside >= 0 or node.interior_texture is not None
                          or getattr(node, "lit_both_sides", False))
-                node.texture_id = register(node.texture) if alone else register_shared(node)
+                node.texture_id = register(node.texture) if alone else shared.id_of(node.texture)
             if node.interior_texture is not None:
                 # the inside shares the object's interior (POV-Ray's belongs to the object)
                 inner = node.interior_texture.copy()
@@ -216,7 +210,7 @@ class PreparedScene:
             if node.texture_id >= 0 and inherited_inside >= 0:
                 inside[node.texture_id] = inherited_inside
             stack.extend((child, inherited_inside) for child in reversed(list(node.children())))
-        return textures, nodes, inside, merged
+        return textures, nodes, inside, shared.merged
 
     def _prepare(self, scene, census, textures, nodes, inside):
         """The rest of the preparation, once the textures have their ids."""
