@@ -10,6 +10,7 @@ ray trees whole (``tracer/paths.py``).
 from __future__ import annotations
 
 import functools
+import operator
 
 from dataclasses import dataclass
 
@@ -98,19 +99,31 @@ class TextureTable:
     @classmethod
     def build(cls, textures):
         f = [t.finish for t in textures]
-        col = lambda name: np.array([getattr(x, name) for x in f], dtype=np.float64)
-        interiors, index = [], []
+        # the finishes' numbers read a finish at a time, then taken apart into columns
+        scalars = np.array([_finish_scalars(x) for x in f], dtype=np.float64).reshape(len(f), len(_SCALARS))
+        colours = np.array([_finish_colours(x) for x in f], dtype=np.float64).reshape(len(f), len(_COLOURS), 3)
+        col = {name: np.ascontiguousarray(scalars[:, k]) for k, name in enumerate(_SCALARS)}
+        col.update((name, np.ascontiguousarray(colours[:, k])) for k, name in enumerate(_COLOURS))
+        interiors, index, at = [], [], {}       # at: id(interior) -> its index in interiors
         for t in textures:
             if t.interior is None:
                 index.append(-1)
                 continue
-            if not any(t.interior is i for i in interiors):
+            if id(t.interior) not in at:
+                at[id(t.interior)] = len(interiors)
                 interiors.append(t.interior)
-            index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
-        return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
-                   col("phong"), col("phong_size"), col("specular"), col("roughness"),
-                   col("metallic"), col("reflection"), finish_rows(f), np.array(index, dtype=np.int64),
+            index.append(at[id(t.interior)])
+        return cls(textures, col["ambient"], col["emission"], col["diffuse"], col["brilliance"],
+                   col["phong"], col["phong_size"], col["specular"], col["roughness"],
+                   col["metallic"], col["reflection"], finish_rows(f), np.array(index, dtype=np.int64),
                    interiors)
+
+
+# the finish's numbers in TextureTable's columns: plain numbers, and colours (3 each)
+_SCALARS = ("diffuse", "brilliance", "phong", "phong_size", "specular", "roughness", "metallic")
+_COLOURS = ("ambient", "emission", "reflection")
+_finish_scalars = operator.attrgetter(*_SCALARS)
+_finish_colours = operator.attrgetter(*_COLOURS)
 
 
 def finish_rows(finishes) -> np.ndarray:
@@ -164,7 +177,9 @@ class PreparedScene:
                      or getattr(scene, "atmosphere", None) or getattr(scene, "rainbows", None))
         textures, nodes, inside, merged = self._register_textures(scene, share)
         self.table = TextureTable.build(textures)
-        if merged and (self.table.any_media or any(t.pigment.may_be_transparent for t in textures)):
+        # (textures given one id are opaque: the answer is the same for the textures unshared)
+        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        if merged and (self.table.any_media or self.any_transparency):
             textures, nodes, inside, _ = self._register_textures(scene, False)
             self.table = TextureTable.build(textures)
         self._prepare(scene, census, textures, nodes, inside)
@@ -279,7 +294,6 @@ class PreparedScene:
         self.background = bg[:3] * (1.0 - self.background_transmit)
         low = self.table.finish[:, FINISH.REFLECTION_MIN:FINISH.REFLECTION_MIN + 3]      # (``Finish.reflects``)
         self.any_reflection = bool(np.any(self.table.reflection > 0) or np.any(low > 0))
-        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
         # slope or aoi somewhere: shadow rays need their blockers' normals (``shadow_rays.blocker_normals``)
         # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
         self.caustics = np.array([0.0 if t.interior is None else t.interior.caustics for t in self.table.textures])

@@ -16,7 +16,6 @@ from dataclasses import dataclass
 from .blob_textures import TexturedBlob
 from .light_group import LightGroup
 from .node import walk
-from .visibility import hidden_bits
 
 
 @dataclass
@@ -31,14 +30,17 @@ class Census:
 
     @classmethod
     def of(cls, objects) -> "Census":
-        out = cls()
-        for node in walk(objects):
+        out, types = cls(), set()
+        for node in walk(objects):      # (an instance's target is a node of its own here)
             out.nodes += 1
+            types.add(type(node))
             for texture in (getattr(node, "texture", None), getattr(node, "interior_texture", None)):
                 if texture is not None and getattr(texture, "normal", None) is not None:
                     out.normal_patterns = True
-            out.textured_blobs |= isinstance(node, TexturedBlob)
-            out.light_groups |= isinstance(node, LightGroup)
-            out.double_illuminate |= bool(getattr(node, "double_illuminate", False))
-            out.hidden |= bool(hidden_bits(node))
+            if getattr(node, "double_illuminate", False):
+                out.double_illuminate = True
+            if getattr(node, "no_image", False) or getattr(node, "no_reflection", False):
+                out.hidden = True
+        out.textured_blobs = any(issubclass(t, TexturedBlob) for t in types)
+        out.light_groups = any(issubclass(t, LightGroup) for t in types)
         return out

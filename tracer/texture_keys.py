@@ -65,12 +65,17 @@ def plain_key(texture):
     textures that keep an id of their own (see the module's text)."""
     if not _is_plain(texture):
         return None
-    key = (texture.pigment.color.tobytes(), _finish_key(texture.finish))
+    key = _key(texture)
     try:
         hash(key)
     except TypeError:                   # a value of the finish that cannot be told by its value
         return None
     return key
+
+
+def _key(texture) -> tuple:
+    """A plain texture's key (perhaps unhashable: a finish's value that is not told by value)."""
+    return texture.pigment.color.tobytes(), _finish_key(texture.finish)
 
 
 class SharedIds:
@@ -83,7 +88,7 @@ class SharedIds:
         self.register = register        # texture -> a new id
         self.merged = False             # whether some texture got an earlier one's id
         self._first = {}                # colour bytes -> [the first texture of that colour (None once keyed), its id]
-        self._ids = {}                  # plain_key -> id
+        self._ids = {}                  # plain key -> id
 
     def id_of(self, texture) -> int:
         if not _is_plain(texture):
@@ -94,16 +99,15 @@ class SharedIds:
             tid = self.register(texture)
             self._first[color] = [texture, tid]
             return tid
-        if first[0] is not None:        # the colour's second texture: the first one's key now
-            key = plain_key(first[0])
-            if key is not None:
-                self._ids.setdefault(key, first[1])
-            first[0] = None
-        key = plain_key(texture)
-        if key is None:
-            return self.register(texture)
-        if key in self._ids:
-            self.merged = True
-            return self._ids[key]
-        self._ids[key] = tid = self.register(texture)
+        try:
+            if first[0] is not None:    # the colour's second texture: the first one's key now
+                earlier, first[0] = first[0], None
+                self._ids.setdefault(_key(earlier), first[1])
+            key = _key(texture)
+            if key in self._ids:
+                self.merged = True
+                return self._ids[key]
+            self._ids[key] = tid = self.register(texture)
+        except TypeError:               # (unhashable: as plain_key's None)
+            tid = self.register(texture)
         return tid
