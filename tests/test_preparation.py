@@ -142,3 +142,14 @@ def test_fewer_collections_leaves_the_collector_as_it_was():
     with fewer_collections():
         assert gc.get_freeze_count() > 0 and gc.get_threshold()[0] >= 100_000
     assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+
+
+def test_fewer_collections_keeps_a_callers_frozen_objects_frozen():
+    gc.freeze()
+    try:
+        frozen = gc.get_freeze_count()
+        with fewer_collections():
+            pass
+        assert gc.get_freeze_count() >= frozen
+    finally:
+        gc.unfreeze()

@@ -44,12 +44,16 @@ def keep_freed_memory() -> bool:
 @contextlib.contextmanager
 def fewer_collections():
     """Within: what was alive before is out of the garbage collector's sweeps (``gc.freeze``), and
-    its youngest generation is collected after FEWER_COLLECTIONS_THRESHOLD allocations."""
+    its youngest generation is collected after FEWER_COLLECTIONS_THRESHOLD allocations.  (Where the
+    caller had frozen objects already, everything stays frozen after: what was frozen before cannot
+    be told from what this froze.)"""
     thresholds = gc.get_threshold()
+    frozen_before = gc.get_freeze_count() > 0
     gc.freeze()
     gc.set_threshold(max(thresholds[0], FEWER_COLLECTIONS_THRESHOLD), *thresholds[1:])
     try:
         yield
     finally:
         gc.set_threshold(*thresholds)
-        gc.unfreeze()
+        if not frozen_before:
+            gc.unfreeze()
