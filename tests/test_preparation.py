@@ -140,8 +140,15 @@ def test_finish_rows_are_the_layouts_rows():
 def test_fewer_collections_leaves_the_collector_as_it_was():
     before = gc.get_threshold()
     with fewer_collections():
-        assert gc.get_freeze_count() > 0 and gc.get_threshold()[0] >= 100_000
-    assert gc.get_threshold() == before and gc.get_freeze_count() == 0
+        assert not gc.isenabled()
+    assert gc.isenabled() and gc.get_threshold() == before and gc.get_freeze_count() == 0
+    gc.disable()
+    try:
+        with fewer_collections():
+            pass
+        assert not gc.isenabled()           # off before: off after
+    finally:
+        gc.enable()
 
 
 def test_fewer_collections_keeps_a_callers_frozen_objects_frozen():

@@ -71,7 +71,9 @@ def _kind(shape) -> int:
 def _parameters(shape) -> tuple[int, list]:
     """(row kind, the row's own numbers) of a shape the kernels trace; kind -1 for the others."""
     kind = _kind(shape)
-    return kind, (shape.parameters() if kind >= 0 and isinstance(shape, Primitive) else [])
+    # (a kind of primitive with no numbers of its own, a sphere's, is not asked)
+    own = kind >= 0 and isinstance(shape, Primitive) and type(shape).parameters is not Primitive.parameters
+    return kind, (shape.parameters() if own else [])
 
 
 def _round_spheres(m):
@@ -293,12 +295,12 @@ def _parameter_table(params) -> np.ndarray:
     """The rows' own numbers as the table ``par`` (n, PARAMETERS), zero padded; the rows with as
     many numbers as one another filled together."""
     par = np.zeros((len(params), PARAMETERS))
-    by_length = {}
-    for i, p in enumerate(params):
-        by_length.setdefault(len(p), []).append(i)
-    for length, rows in by_length.items():
+    lengths = np.fromiter((len(p) for p in params), dtype=np.int64, count=len(params))
+    for length in np.unique(lengths).tolist():
         if length:
-            par[rows, :length] = np.array([params[i] for i in rows], dtype=np.float64).reshape(len(rows), length)
+            rows = np.nonzero(lengths == length)[0]
+            numbers = np.array([params[i] for i in rows.tolist()], dtype=np.float64)
+            par[rows, :length] = numbers.reshape(len(rows), length)
     return par
 
 
@@ -313,10 +315,12 @@ def _with_overflow_rows(par, rows, kinds):
     blocks = [par]
     at = len(par)
     placed = {}             # id(overflow rows) -> where they start (each kept alive in ``blocks``)
-    for i, r in enumerate(rows):
-        # (a kind of primitive that never has numbers beyond its row's is not asked)
-        if (kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program
-                and not _never_overflows(type(r.shape))):
+    # (the kinds of primitive that never have numbers beyond their row's are not asked)
+    types = [type(r.shape) for r in rows]
+    asked = {t for t in set(types) if issubclass(t, Primitive) and not _never_overflows(t)}
+    for i in ([i for i, t in enumerate(types) if t in asked] if asked else ()):
+        r = rows[i]
+        if kinds[i] >= 0 and not r.program:
             overflow = r.shape.overflow_rows()
             if id(overflow) in placed:
                 par[i, MORE] = placed[id(overflow)]

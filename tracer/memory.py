@@ -11,7 +11,7 @@ thread freed, instead of faulting in an arena of its own.
 Preparing a scene makes many small objects and few cycles, with the whole
 scene alive: Python's garbage collector would walk every object of the scene
 at each of its older sweeps (a third of the preparation of 10,000 spheres).
-``fewer_collections`` freezes what is alive out of those sweeps meanwhile.
+``fewer_collections`` holds the collector off meanwhile.
 """
 from __future__ import annotations
 
@@ -25,8 +25,6 @@ M_TRIM_THRESHOLD, M_MMAP_THRESHOLD, M_ARENA_MAX = -1, -3, -8
 # The most glibc accepts for the mapping threshold on 64-bit systems.
 MMAP_THRESHOLD = 32 << 20
 TRIM_THRESHOLD = 256 << 20
-# allocations between collections of the youngest generation while ``fewer_collections`` holds
-FEWER_COLLECTIONS_THRESHOLD = 100_000
 
 
 @functools.lru_cache(maxsize=None)
@@ -43,17 +41,18 @@ def keep_freed_memory() -> bool:
 
 @contextlib.contextmanager
 def fewer_collections():
-    """Within: what was alive before is out of the garbage collector's sweeps (``gc.freeze``), and
-    its youngest generation is collected after FEWER_COLLECTIONS_THRESHOLD allocations.  (Where the
-    caller had frozen objects already, everything stays frozen after: what was frozen before cannot
-    be told from what this froze.)"""
-    thresholds = gc.get_threshold()
+    """Within: no garbage collection.  After: what was made meanwhile joins the oldest generation
+    without a sweep (``gc.freeze`` then ``gc.unfreeze`` move objects, they do not look at them), and
+    the collector is on again if it was.  (Where the caller had frozen objects already, what was made
+    is left young: unfreezing would thaw the caller's too.)"""
+    enabled = gc.isenabled()
     frozen_before = gc.get_freeze_count() > 0
-    gc.freeze()
-    gc.set_threshold(max(thresholds[0], FEWER_COLLECTIONS_THRESHOLD), *thresholds[1:])
+    gc.disable()
     try:
         yield
     finally:
-        gc.set_threshold(*thresholds)
         if not frozen_before:
+            gc.freeze()
             gc.unfreeze()
+        if enabled:
+            gc.enable()

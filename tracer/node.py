@@ -184,7 +184,8 @@ def transformed_boxes(local, matrices):
 def placed_boxes(local, matrices):
     """Boxes ``local`` (n, 2, 3) carried by ``matrices`` (n, 4, 4): the (lo, hi) (n, 3) of each box's eight
     corners, each box's corners carried by one matrix product (``Node.outline_bounds``'s numbers exactly)."""
-    placed = np.matmul(local[:, _CORNER_SIDES, _AXES], matrices[:, :3, :3].transpose(0, 2, 1)) + matrices[:, None, :3, 3]
+    corners = local[:, _CORNER_SIDES, _AXES]
+    placed = np.matmul(corners, matrices[:, :3, :3].transpose(0, 2, 1)) + matrices[:, None, :3, 3]
     return placed.min(axis=1), placed.max(axis=1)
 
 

@@ -157,7 +157,7 @@ class PreparedScene:
     """A scene made ready to trace: texture ids assigned, the object tree bounded."""
 
     def __init__(self, scene: Scene):
-        with fewer_collections():          # the scene's objects stay out of the collector's sweeps
+        with fewer_collections():          # (the collector would sweep the whole scene again and again)
             self._prepare_all(scene)
 
     def _prepare_all(self, scene: Scene):
@@ -186,8 +186,8 @@ class PreparedScene:
 
     def _register_textures(self, scene, share: bool):
         """Give every node's texture an id, depth first in the scene's order; with ``share``, textures
-        of equal value one id (``texture_keys.SharedIds``).  Returns (the textures by id, the nodes, texture id -> the id
-        of its surface's inside, whether some textures were given one id)."""
+        of equal value one id (``texture_keys.SharedIds``).  Returns (the textures by id, the nodes,
+        texture id -> the id of its surface's inside, whether some textures were given one id)."""
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
