@@ -10,6 +10,7 @@ ray trees whole (``tracer/paths.py``).
 from __future__ import annotations
 
 import functools
+import operator
 
 from dataclasses import dataclass
 
@@ -18,12 +19,12 @@ import numpy as np
 from . import compiled
 from . import noise
 from . import paths
-from .compiled.layout import FINISH, table_row
+from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
 from .flat import FlatPrimitives, split_flat
 from .no_radiosity import radiosity_objects
-from .node import Node
+from .node import Node, bounds_of
 from .normals import NO_PATTERN, normal_frames
 from .blob_textures import bake as bake_blob_textures
 from .double_illuminate import give_own_textures, lit_both_sides
@@ -33,15 +34,18 @@ from .radiosity import importance
 from .radiosity.gather import Radiosity
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface, tree_uses_uv
-from .light_group import has_light_groups, light_masks
+from .light_group import light_masks
 from .lighting import light_specs
+from .memory import fewer_collections
 from .solids import solid_textures
 from .textures import is_composite
 from .tolerances import MIN_HIT_DISTANCE, SHADOW_TOLERANCE, scene_scale
 from .transform import IDENTITY
 from .uv_coords import UVCoordinates
 from .uv_mapping import texture_uses_uv
-from .visibility import any_hidden, shadow_casters, visible_to
+from .scene_census import Census
+from .texture_keys import SharedIds
+from .visibility import shadow_casters, visible_to
 
 
 @dataclass
@@ -97,45 +101,103 @@ class TextureTable:
     @classmethod
     def build(cls, textures):
         f = [t.finish for t in textures]
-        col = lambda name: np.array([getattr(x, name) for x in f], dtype=np.float64)
-        interiors, index = [], []
+        # the finishes' numbers read a finish at a time, then taken apart into columns
+        scalars = np.array([_finish_scalars(x) for x in f], dtype=np.float64).reshape(len(f), len(_SCALARS))
+        colours = np.array([_finish_colours(x) for x in f], dtype=np.float64).reshape(len(f), len(_COLOURS), 3)
+        col = {name: np.ascontiguousarray(scalars[:, k]) for k, name in enumerate(_SCALARS)}
+        col.update((name, np.ascontiguousarray(colours[:, k])) for k, name in enumerate(_COLOURS))
+        interiors, index, at = [], [], {}       # at: id(interior) -> its index in interiors
         for t in textures:
             if t.interior is None:
                 index.append(-1)
                 continue
-            if not any(t.interior is i for i in interiors):
+            if id(t.interior) not in at:
+                at[id(t.interior)] = len(interiors)
                 interiors.append(t.interior)
-            index.append(next(k for k, i in enumerate(interiors) if i is t.interior))
-        return cls(textures, col("ambient"), col("emission"), col("diffuse"), col("brilliance"),
-                   col("phong"), col("phong_size"), col("specular"), col("roughness"),
-                   col("metallic"), col("reflection"), finish_rows(f), np.array(index, dtype=np.int64),
+            index.append(at[id(t.interior)])
+        return cls(textures, col["ambient"], col["emission"], col["diffuse"], col["brilliance"],
+                   col["phong"], col["phong_size"], col["specular"], col["roughness"],
+                   col["metallic"], col["reflection"], finish_rows(f), np.array(index, dtype=np.int64),
                    interiors)
 
 
+# the finish's numbers in TextureTable's columns: plain numbers, and colours (3 each)
+_SCALARS = ("diffuse", "brilliance", "phong", "phong_size", "specular", "roughness", "metallic")
+_COLOURS = ("ambient", "emission", "reflection")
+_finish_scalars = operator.attrgetter(*_SCALARS)
+_finish_colours = operator.attrgetter(*_COLOURS)
+
+
 def finish_rows(finishes) -> np.ndarray:
-    """Each finish's row of ``layout.FINISH`` (T, FINISH.WIDTH)."""
-    rows = [table_row(FINISH, REFLECTION_MIN=f.reflection_low, FALLOFF=f.reflection_falloff, FRESNEL=float(f.fresnel),
-                      EXPONENT=1.0 / f.reflection_exponent, METALLIC_REFLECTION=f.reflection_metallic,
-                      CONSERVE_ENERGY=float(f.conserve_energy), CRAND=f.crand, IRID=f.irid,
-                      IRID_THICKNESS=f.irid_thickness, IRID_TURBULENCE=f.irid_turbulence) for f in finishes]
-    return np.array(rows, dtype=np.float64).reshape(-1, FINISH.WIDTH)
+    """Each finish's row of ``layout.FINISH`` (T, FINISH.WIDTH), filled a column at a time."""
+    columns = dict(REFLECTION_MIN=[f.reflection_low for f in finishes],
+                   FALLOFF=[f.reflection_falloff for f in finishes],
+                   FRESNEL=[float(f.fresnel) for f in finishes],
+                   EXPONENT=[1.0 / f.reflection_exponent for f in finishes],
+                   METALLIC_REFLECTION=[f.reflection_metallic for f in finishes],
+                   CONSERVE_ENERGY=[float(f.conserve_energy) for f in finishes], CRAND=[f.crand for f in finishes],
+                   IRID=[f.irid for f in finishes], IRID_THICKNESS=[f.irid_thickness for f in finishes],
+                   IRID_TURBULENCE=[f.irid_turbulence for f in finishes])
+    return table_rows(FINISH, len(finishes), **columns)
+
+
+def table_rows(fields, count: int, **columns) -> np.ndarray:
+    """``count`` rows of a ``layout`` table (count, WIDTH), each field given as a column of values
+    by name (a vector field as rows of its width): what ``layout.table_row`` makes one at a time."""
+    names = fields._fields[:-1]
+    if set(columns) != set(names):
+        raise ValueError(f"{type(fields).__name__}: fields {sorted(set(names) ^ set(columns))} missing or unknown")
+    rows = np.zeros((count, fields.WIDTH))
+    if count:
+        for k, name in enumerate(names):
+            start, end = fields[k], fields[k + 1]
+            rows[:, start:end] = np.asarray(columns[name], dtype=np.float64).reshape(count, -1)
+    return rows
 
 
 class PreparedScene:
     """A scene made ready to trace: texture ids assigned, the object tree bounded."""
 
     def __init__(self, scene: Scene):
+        with fewer_collections():          # (the collector would sweep the whole scene again and again)
+            self._prepare_all(scene)
+
+    def _prepare_all(self, scene: Scene):
         self.scene = scene
-        unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
-        bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
-        give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
+        census = Census.of(scene.objects)       # which of the walks below have anything to do
+        if census.normal_patterns:
+            unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
+        if census.textured_blobs:
+            bake_blob_textures(scene.objects, scene.default_texture, scene.settings.adc_bailout)
+        if census.double_illuminate:
+            give_own_textures(scene.objects, scene.default_texture)       # double_illuminate's shapes
         if scene.settings.radiosity:
             importance.give_own_textures(scene.objects, scene.default_texture)     # radiosity importance's shapes
+        # textures equal in value share an id (``tracer/texture_keys.py``), except where a per-id table
+        # also says which object wears the id: light groups' lights, photons' flags, the solid
+        # objects fog and media stay out of, radiosity's importance of each id's object, and the
+        # interior lists of transparent scenes (tried shared first, and registered again unshared
+        # when the scene turns out to have them)
+        share = not (census.light_groups or scene.settings.photons is not None or scene.settings.radiosity
+                     or getattr(scene, "fogs", None)
+                     or getattr(scene, "atmosphere", None) or getattr(scene, "rainbows", None))
+        textures, nodes, inside, merged = self._register_textures(scene, share)
+        self.table = TextureTable.build(textures)
+        # (textures given one id are opaque: the answer is the same for the textures unshared)
+        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        if merged and (self.table.any_media or self.any_transparency):
+            textures, nodes, inside, _ = self._register_textures(scene, False)
+            self.table = TextureTable.build(textures)
+        self._prepare(scene, census, textures, nodes, inside)
+
+    def _register_textures(self, scene, share: bool):
+        """Give every node's texture an id, depth first in the scene's order; with ``share``, textures
+        of equal value one id (``texture_keys.SharedIds``).  Returns (the textures by id, the nodes,
+        texture id -> the id of its surface's inside, whether some textures were given one id)."""
         textures = [scene.default_texture]
         self.composites = CompositeTable()
         seen = set()
         nodes = []
-
         inside = {}                 # texture id -> the id of the texture of its surface's inside
 
         def register(texture) -> int:
@@ -144,6 +206,8 @@ class PreparedScene:
                 return self.composites.register(texture, textures)
             textures.append(texture)
             return len(textures) - 1
+
+        shared = SharedIds(register)
 
         # depth first, parents before children, in the scene's order: the ids depend on it (an
         # explicit stack: objects may nest as deep as Max_Nesting allows)
@@ -155,7 +219,10 @@ class PreparedScene:
             seen.add(id(node))
             nodes.append(node)
             if node.texture is not None:
-                node.texture_id = register(node.texture)
+                # (an interior_texture's and double_illuminate's ids are their object's alone)
+                alone = (not share or inherited_inside >= 0 or node.interior_texture is not None
+                         or getattr(node, "lit_both_sides", False))
+                node.texture_id = register(node.texture) if alone else shared.id_of(node.texture)
             if node.interior_texture is not None:
                 # the inside shares the object's interior (POV-Ray's belongs to the object)
                 inner = node.interior_texture.copy()
@@ -164,8 +231,11 @@ class PreparedScene:
             if node.texture_id >= 0 and inherited_inside >= 0:
                 inside[node.texture_id] = inherited_inside
             stack.extend((child, inherited_inside) for child in reversed(list(node.children())))
+        return textures, nodes, inside, shared.merged
+
+    def _prepare(self, scene, census, textures, nodes, inside):
+        """The rest of the preparation, once the textures have their ids."""
         self.nodes = nodes
-        self.table = TextureTable.build(textures)
         # interior_texture: per texture id, the texture seen where its surface faces away from the ray
         self.inside_texture = np.arange(len(textures))
         for outer, inner in inside.items():
@@ -181,29 +251,30 @@ class PreparedScene:
         ripples.settings.count = int(scene.settings.number_of_waves)
         self.flat, general = None, scene.objects
         kernels = compiled.load()
+        uses_uv = [texture_uses_uv(t) for t in textures]
         if kernels is not None:
             # (uv mapping and vertex textures find the shape hit by its leaf: instances' hits keep it)
-            leaves = any(texture_uses_uv(t) for t in textures) or any(
+            leaves = any(uses_uv) or any(
                 tree[0] == "vertex" or tree_uses_uv(tree) for tree in self.composites.trees.values())
             rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves)
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
         # no_image and no_reflection (tracer/visibility.py): what image and reflected rays see
-        self.hidden = any_hidden(scene.objects)
+        self.hidden = census.hidden
         if self.hidden:
             self.general_seen = {False: Union(visible_to(general, False)), True: Union(visible_to(general, True))}
         self.shadow_root = Union(shadow_casters(general))
         # no_radiosity (tracer/no_radiosity.py): what radiosity's sample rays see; None: everything
         self.radiosity_seen = radiosity_objects(scene.objects, kernels, self.hidden) if scene.settings.radiosity else None
-        self.scale = scene_scale([o.bounds() for o in scene.objects])
+        self.scale = scene_scale(bounds_of(scene.objects))
         self.min_hit = MIN_HIT_DISTANCE * self.scale
         self.shadow_tolerance = SHADOW_TOLERANCE * self.scale
         self.lights = scene.lights
         # light_group (tracer/light_group.py): the groups' lights after the global ones, and which
         # lights shine on each texture id (None: every light on every texture)
         self.light_mask = None
-        if has_light_groups(scene.objects):
+        if census.light_groups:
             group_lights, self.light_mask = light_masks(scene.objects, len(scene.lights), len(textures))
             for layer, owner in self.composites.owners.items():     # a layered texture's layers: its lights
                 self.light_mask[layer] = self.light_mask[owner]
@@ -232,8 +303,8 @@ class PreparedScene:
         # without an alpha channel, a background's transmit only darkens it
         self.background_transmit = bg[4] if bg.size >= 5 else 0.0
         self.background = bg[:3] * (1.0 - self.background_transmit)
-        self.any_reflection = any(t.finish.reflects for t in textures)
-        self.any_transparency = any(t.pigment.may_be_transparent for t in textures)
+        low = self.table.finish[:, FINISH.REFLECTION_MIN:FINISH.REFLECTION_MIN + 3]      # (``Finish.reflects``)
+        self.any_reflection = bool(np.any(self.table.reflection > 0) or np.any(low > 0))
         # slope or aoi somewhere: shadow rays need their blockers' normals (``shadow_rays.blocker_normals``)
         # faked caustics (POV-Ray's interior { caustics }), by texture id: the shadows numpy filters
         self.caustics = np.array([0.0 if t.interior is None else t.interior.caustics for t in self.table.textures])
@@ -242,7 +313,7 @@ class PreparedScene:
             tree_needs_surface(tree) for tree in self.composites.trees.values())
         # uv_mapping: the texture ids whose pigment or normal asks for the hit's uv (composites by their
         # owner too), and where each shape is, to find it (``tracer/uv_coords.py``); None without
-        uv_ids = {tid for tid, t in enumerate(textures) if texture_uses_uv(t)}
+        uv_ids = {tid for tid, uses in enumerate(uses_uv) if uses}
         uv_ids |= {owner for tid, owner in self.composites.owners.items() if tid in uv_ids}
         uv_ids |= {tid for tid, tree in self.composites.trees.items() if tree_uses_uv(tree)}
         self.uv_textures = np.zeros(len(textures), bool)
