@@ -28,19 +28,6 @@ class LightGroup(Union):
         return "light_group"
 
 
-def has_light_groups(objects) -> bool:
-    stack, seen = list(objects), set()
-    while stack:
-        node = stack.pop()
-        if id(node) in seen:
-            continue
-        seen.add(id(node))
-        if isinstance(node, LightGroup):
-            return True
-        stack.extend(node.children())
-    return False
-
-
 def light_masks(objects, global_count: int, texture_count: int):
     """(the groups' lights in world space, in order, and a (textures, all lights) boolean mask:
     whether light k shines on texture id t); the global lights are the first ``global_count``.
