@@ -23,16 +23,18 @@ from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
                               HIERARCHY_DEPTH, INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
                               ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, NEAREST, NEAREST_CASTER,
-                              PARAMETERS, ROUND_SPHERE, SHADE_SHIFT, UNION, Geometry, table_row)
+                              PARAMETERS, PARAMETRIC, ROUND_SPHERE, SHADE_SHIFT, UNION, Geometry, table_row)
 from .csg import Difference, EmptySolid, Intersection, Merge, Union
 from .flat_instances import Instancing, joined_hierarchies, shading_rows
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
 from .node import transformed_boxes
+from .parametric_table import place_programs
 from .shapes.base import MORE, Primitive
 from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
+from .shapes.parametric import Parametric
 from .shapes.sphere import Sphere
 from .transform import IDENTITY
 from .visibility import hidden_bits, subtree_hidden_bits
@@ -67,6 +69,8 @@ def _parameters(shape) -> tuple[int, list]:
         return (ISOSURFACE, []) if _iso_program(shape) is not None else (-1, [])
     if t is HeightField:
         return HEIGHT_FIELD, []
+    if t is Parametric:
+        return PARAMETRIC, []
     return -1, []
 
 
@@ -243,7 +247,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
 def _bottom_kind(row) -> bool:
     """Whether a row may lie in a bottom table: bounded, and answered whole by the closest-hit walk
     (an isosurface's or height field's normal is found after it, from the row the hit reports)."""
-    if not row.program and _parameters(row.shape)[0] in (ISOSURFACE, HEIGHT_FIELD):
+    if not row.program and _parameters(row.shape)[0] in (ISOSURFACE, HEIGHT_FIELD, PARAMETRIC):
         return False
     if not row.in_tree:
         return True
@@ -291,7 +295,7 @@ def _with_overflow_rows(par, rows, kinds):
     at = len(par)
     placed = {}             # id(overflow rows) -> where they start (each kept alive in ``blocks``)
     for i, r in enumerate(rows):
-        if kinds[i] >= 0 and isinstance(r.shape, Primitive) and not r.program:
+        if kinds[i] >= 0 and isinstance(r.shape, (Primitive, Parametric)) and not r.program:
             overflow = r.shape.overflow_rows()
             if id(overflow) in placed:
                 par[i, MORE] = placed[id(overflow)]
@@ -419,6 +423,7 @@ class FlatPrimitives:
                 code.append(c)
                 constants.append(prog.constants)
             self.par[i, 0] = next(k for k, s in enumerate(shapes) if s is shape)
+        place_programs(self.par, rows, np.nonzero(self.kind == PARAMETRIC)[0], code, constants)
         self.isosurfaces = shapes
         self.iso = np.array(table, dtype=np.float64).reshape(-1, ISO_FIELDS)
         self.fn_code = np.ascontiguousarray(np.concatenate(code) if code else np.zeros((0, 2), np.int64))

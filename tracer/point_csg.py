@@ -1,4 +1,4 @@
-"""CSG and clipping with height fields and julia fractals: POV-Ray's point-inside tests.
+"""CSG and clipping with height fields, julia fractals and parametrics: POV-Ray's point-inside tests.
 
 povc's CSG reads a solid's inside off its crossings along the ray (an odd
 number before t: inside).  A height field and a julia fractal report only
@@ -25,8 +25,10 @@ from .intervals import Intervals
 from .patterns.object_pattern import inside as inside_by_crossings
 from .shapes.height_field import HeightField
 from .shapes.julia import JuliaFractal
+from .shapes.parametric import Parametric
 
-POINT_TESTED = (HeightField, JuliaFractal)
+# a parametric surface is never inside, inverted or not (POV-Ray's Inside of it is always false)
+POINT_TESTED = (HeightField, JuliaFractal, Parametric)
 
 
 def needs_point_tests(node) -> bool:
@@ -65,6 +67,8 @@ def inside(node, p: np.ndarray) -> np.ndarray:
     """Whether points ``p`` (N, 3) of ``node``'s parent space are inside it, as POV-Ray's Inside."""
     if not needs_point_tests(node):
         return inside_by_crossings(node, p)
+    if isinstance(node, Parametric):
+        return np.zeros(len(p), bool)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
     if isinstance(node, HeightField):
         result = height_field_inside(node, q)

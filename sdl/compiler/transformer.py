@@ -26,6 +26,7 @@ from .expressions import ExpressionRules
 from .functions import FunctionRules
 from .height_field import HeightFieldRules
 from .isosurface import IsosurfaceRules
+from .parametric import ParametricRules
 from .light_groups import LightGroupRules
 from .lights import LightRules
 from .media import MediaRules
@@ -66,7 +67,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
-               HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules, UVMappingRules,
+               ParametricRules, HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules, UVMappingRules,
                LightGroupRules, RainbowRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse

@@ -48,6 +48,10 @@ EXPORTS = {
     "round_sphere_hits": f"{F}, {V}, {F}, {F}, {V}, {V}, {V}, {I}",
     "lights_reaching": f"{F}, {F}, {F}, f8[:,:,::1], {F}, {F}",
     "layer_opacities": f"{F}, i8, {V}",
+    # the parametric surface's search over arrays of rays (tracer/shapes/parametric.py)
+    "parametric_hits": f"{F}, i8[:,::1], {V}, {V}, {I}, {F}, {F}, {V}, {I}",
+    "parametric_normals": f"{F}, i8[:,::1], {V}, {V}, {I}, {I}, {F}",
+    "parametric_precompute": f"{F}, i8[:,::1], {V}, {V}, {I}",
     # area lights' rounds, for the numpy stages (tracer/integrator.py)
     "area_tasks": f"{I}, {I}, i8, {F}, {F}, {F}, {I}, {I}, {I}, i8[:,::1], {F}",
     "area_requests": f"i8[:,::1], i8, {I}, {I}, {I}, {I}, {F}, {I}, {F}, {F}, {F}, f8, {F}, {F}, {V}, {I}, {I}, {I}",

@@ -29,6 +29,7 @@ INF = math.inf
  INSTANCE,              # one placement of a bottom-level table (two-level instancing, below)
  ISOSURFACE,            # a function searched on the stack machine (table ``iso``)
  HEIGHT_FIELD) = range(len(PRIMITIVES), len(PRIMITIVES) + 5)     # a grid of heights (table ``hf``)
+PARAMETRIC = HEIGHT_FIELD + 1       # a surface of (u, v) searched on the stack machine (its record in ``par``)
 # a primitive's own numbers: its row of ``par`` (isosurfaces and height fields keep their table's row there)
 
 # -- two-level instancing (tracer/flat_instances.py) ----------------------------------------
@@ -107,6 +108,15 @@ ISO = _fields("IsoRow", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS"
               "MAX_GRADIENT", "MAX_TRACE", "OPEN", "NORMAL_METHOD", "FIRST", "LENGTH")
 ISO_FIELDS = ISO.WIDTH
 ISO_NORMALS = {"forward": 0, "central": 1}
+
+# A parametric surface's record, in its row's overflow rows of ``par`` (tracer/shapes/parametric.py):
+# its container, its (u, v) rectangle, accuracy, max_gradient, where its three functions' programs
+# start in ``fn_code`` and their lengths, and its precompute tables: for each of x, y, z the record
+# index of its table of lows (then as many highs) per sector, -1 when not precomputed; SECTORS is
+# 2 ** depth (0: none).  The tables follow the fields.
+PARAMETRIC_RECORD = _fields("ParametricRecord", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "U_MIN",
+                            "V_MIN", "U_MAX", "V_MAX", "ACCURACY", "MAX_GRADIENT", "FIRST:3", "LENGTH:3",
+                            "PRECOMPUTED:3", "SECTORS")
 
 # A height field's row of ``hf``: samples across (x) and along (z), where in ``hf_data`` its
 # heights, the pyramid's minima and maxima, its levels' offsets and widths start, the top

@@ -29,6 +29,7 @@ from .hierarchy import build_hierarchy
 from .isosurface import iso_advance
 from .julia import julia_search
 from .maps import color_map, map_entries
+from .parametric import parametric_hits, parametric_normals, parametric_precompute
 from .noise import dnoise, hetero_multifractal, noise_points, ridged_multifractal, turbulence, turbulence_warp
 from .paths import camera_rays, trace_paths
 from .shading import illuminate
@@ -40,4 +41,5 @@ EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance
                                    ridged_multifractal, hetero_multifractal, dnoise, turbulence, turbulence_warp,
                                    color_map, map_entries, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
-                                   reflectivities, layer_opacities)}
+                                   reflectivities, layer_opacities, parametric_hits, parametric_normals,
+                                   parametric_precompute)}

@@ -182,7 +182,7 @@ def _closest(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded,
              node_lo, node_hi, node_left, node_right, node_first, node_count, node_axis, order,
              prog_first, prog_count, prog_op, prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values,
              noise_hash, iso_gradient, hf, hf_data, out_t, out_prim, out_normal):
-    if iso.shape[0] > 0 or hf.shape[0] > 0:
+    if iso.shape[0] > 0 or hf.shape[0] > 0 or fn_code.shape[0] > 0:      # (parametrics have programs)
         _closest_isosurfaces(o, d, tmin, tmax, mode, kind, inv, par, casts, unbounded, node_lo, node_hi, node_left,
                              node_right, node_first, node_count, node_axis, order, prog_first, prog_count, prog_op,
                              prog_arg, prog_tol, iso, fn_code, fn_constants, noise_values, noise_hash, iso_gradient,

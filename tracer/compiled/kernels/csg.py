@@ -1,9 +1,9 @@
 """CSG programs on interval lists: a leaf pushes a primitive's crossings, an operator merges the two lists on top."""
 
-from ..layout import BOUND, CLIP, INF, INTERSECTION, INVERT, ISOSURFACE, LEAF, UNION
+from ..layout import BOUND, CLIP, INF, INTERSECTION, INVERT, ISOSURFACE, LEAF, PARAMETRIC, UNION
 from ..jit import kernel
 from .primitives import all_crossings
-from .rows import iso_crossings
+from .rows import iso_crossings, parametric_crossings
 
 
 @kernel(inline=True)
@@ -91,6 +91,9 @@ def csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, d
             if kind[leaf] == ISOSURFACE:
                 n, start = iso_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part,
                                           functions)
+            elif kind[leaf] == PARAMETRIC:
+                n, start = parametric_crossings(inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part,
+                                                functions)
             else:
                 n, start = all_crossings(kind, inv, par, leaf, ox, oy, oz, dx, dy, dz, scratch_t, scratch_part)
             for k in range(n):
