@@ -33,10 +33,14 @@ POINT_TESTED = (HeightField, JuliaFractal, Parametric)
 
 def needs_point_tests(node) -> bool:
     """Whether ``node``'s subtree holds a shape whose inside only a point test tells."""
+    return _holds(node, POINT_TESTED)
+
+
+def _holds(node, kinds) -> bool:
     stack = [node]
     while stack:
         n = stack.pop()
-        if isinstance(n, POINT_TESTED):
+        if isinstance(n, kinds):
             return True
         stack.extend(n.children())
     return False
@@ -233,7 +237,8 @@ class PointTestedClipped(Clipped):
                 keep &= _membership(clip, None if iv is None else iv.take(rows), o[rows], d[rows], t)
             return keep
 
-        if needs_point_tests(self.target):
+        # (a parametric's one crossing is kept or not: POV-Ray does not search on past it)
+        if _holds(self.target, (HeightField, JuliaFractal)):
             return successive(self.target, o, d, inside_clips)
         iv = self.target.intervals(o, d)
         return kept_crossings(iv, np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t))

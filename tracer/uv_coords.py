@@ -51,6 +51,7 @@ from .shapes.box import Box
 from .shapes.lathe import Lathe
 from .shapes.mesh import Mesh, P1, P3
 from .shapes.ovus import Ovus
+from .shapes.parametric import Parametric
 from .shapes.sor import Sor
 from .shapes.sphere import Sphere
 from .shapes.splines import unpack
@@ -207,7 +208,10 @@ def check_uv_mapping(scene):
 
 def _refuse_unknown(node):
     """Refuses uv_mapping where povc cannot find POV-Ray's uv: a CSG the kernels report as one
-    shape, with shapes of uv of their own inside, whose surfaces cannot all be crossed again."""
+    shape, with shapes of uv of their own inside, whose surfaces cannot all be crossed again; a parametric
+    (POV-Ray maps the (u, v) its search found, which the hits do not keep)."""
+    if isinstance(node, Parametric):
+        raise ValueError("uv_mapping on a parametric is not supported yet")
     if _reported_whole(node) and _uv_shapes_below(node):
         for shape, _ in _surface_shapes(node):
             if not isinstance(shape, Primitive):
