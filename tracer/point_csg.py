@@ -89,13 +89,34 @@ def inside(node, p: np.ndarray) -> np.ndarray:
         if isinstance(node, (Union, Merge)):
             result = np.logical_or.reduce(each)
         elif isinstance(node, Difference):
-            result = each[0] & ~np.logical_or.reduce([np.zeros(len(q), bool)] + each[1:])
+            result = np.logical_and.reduce([each[0]] + [outside(item, q) for item in node.items[1:]])
         else:
             result = np.logical_and.reduce(each)
     else:
         raise ValueError(f"povc cannot test whether a point is inside a {node.name} holding a height field "
                          "or julia fractal")
     return result ^ bool(node.inverse)
+
+
+def outside(node, p: np.ndarray) -> np.ndarray:
+    """Whether points ``p`` of ``node``'s parent space are inside ``node`` inverted, as POV-Ray's Inside
+    of the inverted object (what a difference asks of the members it subtracts): not inside, but
+    never for a parametric, whose inverse is no more solid than itself; a union inverted is the
+    intersection of its members inverted, an intersection the union."""
+    if not _holds(node, Parametric):
+        return ~inside(node, p)
+    q = p if node.transform.is_identity else node.transform.inverse_point(p)
+    if isinstance(node, Parametric):
+        result = np.zeros(len(p), bool)
+    elif isinstance(node, Instance):
+        result = outside(node.target, q)
+    elif isinstance(node, (Union, Merge)) and node.items:
+        result = np.logical_and.reduce([outside(item, q) for item in node.items])
+    elif isinstance(node, Intersection) and not isinstance(node, Difference) and node.items:
+        result = np.logical_or.reduce([outside(item, q) for item in node.items])
+    else:
+        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric yet")
+    return result if not node.inverse else ~result
 
 
 def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
@@ -105,6 +126,15 @@ def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
     return inside(node, p.reshape(-1, 3)).reshape(t.shape) & finite
+
+
+def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
+    """Whether the points at ``t`` along the rays are inside ``node`` inverted (``outside``)."""
+    if not _holds(node, Parametric):
+        return ~_membership(node, iv, o, d, t)
+    finite = np.isfinite(t)
+    p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
+    return outside(node, p.reshape(-1, 3)).reshape(t.shape) & finite
 
 
 def _starts_inside(node, iv: Intervals, o) -> np.ndarray:
@@ -178,8 +208,12 @@ class PointTested:
             for j, other in enumerate(items):
                 if j == i or not keep.any():
                     continue
-                within = _membership(other, parts[j], o, d, iv.t)
-                keep &= within if self._must_be_inside(i, j) else ~within
+                if self._must_be_inside(i, j):
+                    keep &= _membership(other, parts[j], o, d, iv.t)
+                elif isinstance(self, Difference):     # inside the subtracted member inverted
+                    keep &= _outside_at(other, parts[j], o, d, iv.t)
+                else:
+                    keep &= ~_membership(other, parts[j], o, d, iv.t)
             kept.append((iv, keep))
         t = np.concatenate([np.where(keep, iv.t, np.inf) for iv, keep in kept], axis=1)
         order = np.argsort(t, axis=1, kind="stable")
