@@ -128,6 +128,15 @@ def test_precompute_tables_bound_each_piece_as_the_search_does():
                 assert high[node] == max(high[2 * node], high[2 * node + 1])
 
 
+def test_placements_of_one_surface_share_its_record():
+    """The flat table shares overflow rows handed out as the same array: a declared surface placed
+    many times keeps one copy of its record and precompute tables."""
+    shape = _surface(**PLANE)
+    rows = shape.overflow_rows()
+    assert rows is shape.overflow_rows() and rows.shape[1] == PARAMETERS
+    assert rows.reshape(-1)[REC.ACCURACY] == shape.accuracy
+
+
 def _load(tmp_path, text):
     path = tmp_path / "scene.pov"
     path.write_text("camera { location <0, 0, -5> look_at 0 }\n" + text)

@@ -48,6 +48,7 @@ class Parametric(Shape):
         self.precompute = precompute               # (depth, axes such as "xz") or None
         # shape -> (par rows, code, constants) for the kernels (tracer.parametric_table.kernel_table)
         self._table = table
+        self._overflow = None
 
     def local_bounds(self):
         if self.container == "sphere":
@@ -62,7 +63,10 @@ class Parametric(Shape):
     def overflow_rows(self):
         """The record as overflow rows of the flat table's ``par`` (the same array each time, so that
         placements of one declared surface share it; the flat table points it at its code)."""
-        return self.table()[0][1:]
+        par = self.table()[0]
+        if self._overflow is None or self._overflow.base is not par:
+            self._overflow = par[1:]
+        return self._overflow
 
     # -- the numpy path ---------------------------------------------------------------------
     def crossings(self, o, d):
