@@ -1,4 +1,4 @@
-"""CSG and clipping with height fields and julia fractals: POV-Ray's point-inside tests.
+"""CSG and clipping with height fields, julia fractals and parametrics: POV-Ray's point-inside tests.
 
 povc's CSG reads a solid's inside off its crossings along the ray (an odd
 number before t: inside).  A height field and a julia fractal report only
@@ -25,16 +25,22 @@ from .intervals import Intervals
 from .patterns.object_pattern import inside as inside_by_crossings
 from .shapes.height_field import HeightField
 from .shapes.julia import JuliaFractal
+from .shapes.parametric import Parametric
 
-POINT_TESTED = (HeightField, JuliaFractal)
+# a parametric surface is never inside, inverted or not (POV-Ray's Inside of it is always false)
+POINT_TESTED = (HeightField, JuliaFractal, Parametric)
 
 
 def needs_point_tests(node) -> bool:
     """Whether ``node``'s subtree holds a shape whose inside only a point test tells."""
+    return _holds(node, POINT_TESTED)
+
+
+def _holds(node, kinds) -> bool:
     stack = [node]
     while stack:
         n = stack.pop()
-        if isinstance(n, POINT_TESTED):
+        if isinstance(n, kinds):
             return True
         stack.extend(n.children())
     return False
@@ -65,6 +71,8 @@ def inside(node, p: np.ndarray) -> np.ndarray:
     """Whether points ``p`` (N, 3) of ``node``'s parent space are inside it, as POV-Ray's Inside."""
     if not needs_point_tests(node):
         return inside_by_crossings(node, p)
+    if isinstance(node, Parametric):
+        return np.zeros(len(p), bool)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
     if isinstance(node, HeightField):
         result = height_field_inside(node, q)
@@ -81,13 +89,34 @@ def inside(node, p: np.ndarray) -> np.ndarray:
         if isinstance(node, (Union, Merge)):
             result = np.logical_or.reduce(each)
         elif isinstance(node, Difference):
-            result = each[0] & ~np.logical_or.reduce([np.zeros(len(q), bool)] + each[1:])
+            result = np.logical_and.reduce([each[0]] + [outside(item, q) for item in node.items[1:]])
         else:
             result = np.logical_and.reduce(each)
     else:
         raise ValueError(f"povc cannot test whether a point is inside a {node.name} holding a height field "
                          "or julia fractal")
     return result ^ bool(node.inverse)
+
+
+def outside(node, p: np.ndarray) -> np.ndarray:
+    """Whether points ``p`` of ``node``'s parent space are inside ``node`` inverted, as POV-Ray's Inside
+    of the inverted object (what a difference asks of the members it subtracts): not inside, but
+    never for a parametric, whose inverse is no more solid than itself; a union inverted is the
+    intersection of its members inverted, an intersection the union."""
+    if not _holds(node, Parametric):
+        return ~inside(node, p)
+    q = p if node.transform.is_identity else node.transform.inverse_point(p)
+    if isinstance(node, Parametric):
+        result = np.zeros(len(p), bool)
+    elif isinstance(node, Instance):
+        result = outside(node.target, q)
+    elif isinstance(node, (Union, Merge)) and node.items:
+        result = np.logical_and.reduce([outside(item, q) for item in node.items])
+    elif isinstance(node, Intersection) and not isinstance(node, Difference) and node.items:
+        result = np.logical_or.reduce([outside(item, q) for item in node.items])
+    else:
+        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric yet")
+    return result if not node.inverse else ~result
 
 
 def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
@@ -97,6 +126,15 @@ def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
     return inside(node, p.reshape(-1, 3)).reshape(t.shape) & finite
+
+
+def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
+    """Whether the points at ``t`` along the rays are inside ``node`` inverted (``outside``)."""
+    if not _holds(node, Parametric):
+        return ~_membership(node, iv, o, d, t)
+    finite = np.isfinite(t)
+    p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
+    return outside(node, p.reshape(-1, 3)).reshape(t.shape) & finite
 
 
 def _starts_inside(node, iv: Intervals, o) -> np.ndarray:
@@ -170,8 +208,12 @@ class PointTested:
             for j, other in enumerate(items):
                 if j == i or not keep.any():
                     continue
-                within = _membership(other, parts[j], o, d, iv.t)
-                keep &= within if self._must_be_inside(i, j) else ~within
+                if self._must_be_inside(i, j):
+                    keep &= _membership(other, parts[j], o, d, iv.t)
+                elif isinstance(self, Difference):     # inside the subtracted member inverted
+                    keep &= _outside_at(other, parts[j], o, d, iv.t)
+                else:
+                    keep &= ~_membership(other, parts[j], o, d, iv.t)
             kept.append((iv, keep))
         t = np.concatenate([np.where(keep, iv.t, np.inf) for iv, keep in kept], axis=1)
         order = np.argsort(t, axis=1, kind="stable")
@@ -229,7 +271,8 @@ class PointTestedClipped(Clipped):
                 keep &= _membership(clip, None if iv is None else iv.take(rows), o[rows], d[rows], t)
             return keep
 
-        if needs_point_tests(self.target):
+        # (a parametric's one crossing is kept or not: POV-Ray does not search on past it)
+        if _holds(self.target, (HeightField, JuliaFractal)):
             return successive(self.target, o, d, inside_clips)
         iv = self.target.intervals(o, d)
         return kept_crossings(iv, np.isfinite(iv.t) & inside_clips(np.arange(len(o)), iv.t))
