@@ -11,20 +11,7 @@ def find_root(iso, o, d, t1, t2, sign):
     """(found, t, steepest slope) of POV-Ray's recursive halving on each ray's span [t1, t2]."""
     n = len(o)
     acc, mg = iso.accuracy, iso.max_gradient
-    length = np.linalg.norm(d, axis=1)
-    h = lambda t, rows, s: s * (iso.f(o[rows] + t[:, None] * d[rows]) - iso.threshold)
-    rows = np.arange(n)
-    f1 = h(t1, rows, sign)
-    if iso.open:
-        flip = f1 < 0
-        sign = np.where(flip, -sign, sign)
-        f1 = np.where(flip, -f1, f1)
-    f2 = h(t2, rows, sign)
-    span = t2 - t1
-    depth = int(np.ceil(np.log2(max(float(span.max()), acc) / acc))) + 3
-    stack = np.zeros((n, depth + 1, 5))             # per ray: (ta, fa, tb, fb, L); top at sp - 1
-    stack[:, 0] = np.stack([t1, f1, t2, f2, span], axis=1)
-    sp = np.ones(n, np.int64)
+    h, sign, length, stack, sp = iso.search_start(o, d, t1, t2, sign)
     found = np.zeros(n, bool)
     result = np.full(n, np.inf)
     gradient = 0.0

@@ -193,14 +193,15 @@ class Isosurface(Shape):
         start_inside[live] = inside0 & ~self.open
         return out_t, start_inside, out_part
 
-    def _find_root(self, o, d, t1, t2, sign):
-        """POV-Ray's recursive halving, as one stack per ray; returns (found, t).
+    def search_start(self, o, d, t1, t2, sign):
+        """The first piece of POV-Ray's halving on each ray's span [t1, t2], shared with the test
+        oracle: (value along the ray, sign, ray lengths, stack of pieces, stack pointers).
 
-        The bookkeeping is the kernels' (``iso_advance``); numpy evaluates what it asks for: the
-        function at the midpoints of the pieces it halves, and, for a robust search, the interval
-        test (:meth:`_may_cross`) of every piece it pops."""
+        Each ray's stack holds pieces (ta, fa, tb, fb, L), its top at sp - 1; an ``open`` surface
+        flips the sign of rays that start outside-negative so a root is where the value turns
+        negative."""
         n = len(o)
-        acc, mg = self.accuracy, self.max_gradient
+        acc = self.accuracy
         length = np.ascontiguousarray(np.linalg.norm(d, axis=1))
         h = lambda t, rows, s: s * (self.f(o[rows] + t[:, None] * d[rows]) - self.threshold)
         rows = np.arange(n)
@@ -212,10 +213,20 @@ class Isosurface(Shape):
         f2 = h(t2, rows, sign)
         span = t2 - t1
         depth = int(np.ceil(np.log2(max(float(span.max()), acc) / acc))) + 3
-        # stack of pieces per ray: (ta, fa, tb, fb, L); top at sp - 1
         stack = np.zeros((n, depth + 1, 5))
         stack[:, 0] = np.stack([t1, f1, t2, f2, span], axis=1)
         sp = np.ones(n, np.int64)
+        return h, sign, length, stack, sp
+
+    def _find_root(self, o, d, t1, t2, sign):
+        """POV-Ray's recursive halving, as one stack per ray; returns (found, t).
+
+        The bookkeeping is the kernels' (``iso_advance``); numpy evaluates what it asks for: the
+        function at the midpoints of the pieces it halves, and, for a robust search, the interval
+        test (:meth:`_may_cross`) of every piece it pops."""
+        n = len(o)
+        acc, mg = self.accuracy, self.max_gradient
+        h, sign, length, stack, sp = self.search_start(o, d, t1, t2, sign)
         found, result = np.zeros(n, np.int64), np.full(n, np.inf)
         # per ray: the piece it waits on (ta, fa, tb, fb, L or half, midpoint), what it waits for
         # (1: the function at the midpoint, into fm; 2: the range test, into verdict)
