@@ -1,7 +1,9 @@
 """What POV-Ray accepts in an assigned value and in min_extent()/max_extent(): colour keywords only
 where a colour starts (POV-Ray 3.5 and later), every term of the expression after ``rgb`` (a colour's
-filter and transmit too), ``srgb`` after assumed_gamma only, a declared object (never one written
-inline), an image map pigment's size; compared with POV-Ray 3.7's #debug output and parse errors."""
+filter and transmit too), a colour's modifiers taking a whole expression (``rgb 1 filter 0.2 + 0.3``),
+before 3.5 a value that starts with a declared colour read as a colour (``Red*0.5 filter 1``),
+``srgb`` after assumed_gamma only, a declared object (never one written inline), an image map
+pigment's size; compared with POV-Ray 3.7's #debug output and parse errors."""
 import subprocess
 
 import numpy as np
@@ -27,6 +29,9 @@ C5(rgb T)
 C5(rgbt T)
 C5(color rgb T * 0.5)
 C5(rgb <1, 2, 3, 4>)
+C5(color Red*0.5 filter 1)
+C5(rgb 1 filter 0.2 + 0.3)
+C5(rgb <1, 0, 0> filter 0.25*2 transmit 0.1 + 0.1)
 #declare S = sphere { <1, 2, 3>, 1 }
 #declare O = array[2] { S, box { -1, 2 } }
 #macro Extent(Obj) max_extent(Obj) #end
@@ -38,8 +43,10 @@ P(vstr(3, max_extent(), ",", 0, 3))
 P(vstr(3, max_extent(Img), ",", 0, 3))
 #version 3.1;
 #declare F = Red + Blue transmit 0.5;
+#declare G = Red*0.5 filter 1;
 #version 3.7;
 C5(F)
+C5(G)
 '''
 
 
@@ -55,7 +62,7 @@ def test_accepted_values_and_extents_match_povray_line_by_line(povray, tmp_path)
     scene = write_scene(tmp_path, "accepted.pov", ACCEPTED)
     extra = [f"+L{povray.include_dir}"] if povray.include_dir else []
     expected = povray_lines(povray, scene, *extra)
-    assert len(expected) == 17
+    assert len(expected) == 21
     assert povc_lines(scene) == expected
 
 
@@ -85,6 +92,8 @@ REFUSED = [
     ("#declare C = (Red transmit 0.5);", 19, "color keyword 'transmit' found in an expression"),
     ("#declare C = Red + rgb 1;", 20, "color keyword 'rgb' found in an expression"),
     ("#macro M(A) #end M(Red transmit 0.5)", 24, "color keyword 'transmit' found in an expression"),
+    ("#version 3.1; #declare C = Red + rgb 1;", 34, "color keyword 'rgb' found in a colour's expression"),
+    ("#version 3.1; #declare C = Red + filter 1;", 34, "color keyword 'filter' found in a colour's expression"),
     ("#declare E = max_extent(sphere { 0, 1 });", 25, "Expected ')', sphere found instead"),
     ("#declare E = min_extent(box { 0, 1 });", 25, "Expected ')', box found instead"),
     ("#declare P = pigment { Red } #declare E = max_extent(P);", 54,

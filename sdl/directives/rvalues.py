@@ -10,6 +10,8 @@ values that POV-Ray refuses are found here, by their tokens, before they are eva
 """
 from __future__ import annotations
 
+from lark import Token
+
 from ..errors import SceneError
 from .collect import OPERAND_END
 
@@ -23,13 +25,26 @@ COLOUR_KEYWORDS = frozenset({
 EXPRESSION_COLOUR_VERSION = 3.5
 
 
-def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
-    """SceneError at the first colour keyword of an assigned value that POV-Ray reads as an
-    expression (outside the braces of any block it holds; ``.red`` is a component, not one)."""
-    if not tokens or tokens[0].type in COLOUR_KEYWORDS:
-        return
-    if tokens[0].type == "COLOR_ID" and version < EXPRESSION_COLOUR_VERSION:
-        return
+# the keywords that may follow a colour's expression, each with its float
+COLOUR_MODIFIERS = frozenset({"RED", "GREEN", "BLUE", "FILTER", "TRANSMIT"})
+
+
+def starts_old_colour(tokens, version: float) -> bool:
+    """Whether POV-Ray reads the assigned value as a colour because a declared colour starts it
+    (before 3.5): its expression, then modifiers that apply to the whole (``Red*0.5 filter 1``)."""
+    return bool(tokens) and tokens[0].type == "COLOR_ID" and version < EXPRESSION_COLOUR_VERSION
+
+
+def as_colour_value(tokens, version: float) -> list:
+    """The tokens of an assigned value as povc's grammar reads POV-Ray's: an old colour value
+    (:func:`starts_old_colour`) with ``color`` in front, so its modifiers take the whole expression."""
+    if starts_old_colour(tokens, version):
+        return [Token.new_borrow_pos("COLOR", "color", tokens[0])] + list(tokens)
+    return tokens
+
+
+def _top_level_keywords(tokens):
+    """(index, token) of the colour keywords outside braces (``.red`` is a component, not one)."""
     depth = 0
     for k, tok in enumerate(tokens):
         if tok.type == "LBRACE":
@@ -37,9 +52,28 @@ def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
         elif tok.type == "RBRACE":
             depth -= 1
         elif depth == 0 and tok.type in COLOUR_KEYWORDS and not (k and tokens[k - 1].type == "DOT"):
-            raise SceneError.at(tok, f"color keyword '{tok}' found in an expression: POV-Ray {EXPRESSION_COLOUR_VERSION:g} "
-                                     "and later read colour keywords only at the start of a colour (as in "
-                                     "'color Red transmit 0.5')")
+            yield k, tok
+
+
+def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
+    """SceneError at the first colour keyword of an assigned value that POV-Ray reads as an
+    expression; in an old colour value, at the first one inside its expression (``Red + rgb 1``)
+    or after its modifiers began."""
+    if not tokens or tokens[0].type in COLOUR_KEYWORDS:
+        return
+    old_colour = starts_old_colour(tokens, version)
+    modifiers = False
+    for k, tok in _top_level_keywords(tokens):
+        if old_colour and tok.type in COLOUR_MODIFIERS and (modifiers or tokens[k - 1].type in OPERAND_END):
+            modifiers = True
+            continue
+        if old_colour:
+            raise SceneError.at(tok, f"color keyword '{tok}' found in a colour's expression: POV-Ray expects a "
+                                     "numeric expression there (only red, green, blue, filter and transmit may "
+                                     "follow the expression)")
+        raise SceneError.at(tok, f"color keyword '{tok}' found in an expression: POV-Ray {EXPRESSION_COLOUR_VERSION:g} "
+                                 "and later read colour keywords only at the start of a colour (as in "
+                                 "'color Red transmit 0.5')")
 
 
 def refuse_colour_keywords_in_arguments(tokens, version: float) -> None:

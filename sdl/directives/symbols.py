@@ -27,7 +27,7 @@ from ..splines import Spline
 from ..values import Color, Vector, stored
 from ..vector_functions import VECTOR_FUNCTIONS
 from .macros import Macro
-from .rvalues import refuse_colour_keywords_in_expression
+from .rvalues import as_colour_value, refuse_colour_keywords_in_expression
 
 
 class Unsupported:
@@ -170,6 +170,7 @@ class Symbols:
             self.assign(name, Unsupported(missing.data), local, scope)
             return
         refuse_colour_keywords_in_expression(tokens, self.version)
+        tokens = as_colour_value(tokens, self.version)
         try:
             value = self.evaluate(tokens, "value")
         except SceneError as e:
