@@ -22,6 +22,8 @@ class Control:
     stop: float = 0.0
     step: float = 1.0
     rounds: int = 0          # loops: how many times it has gone back
+    value: float = 0.0       # #switch: the value its cases test
+    opening: bool = False    # #switch: still before its first #case or #range
 
 
 # How many times one #while or #for may go round before povc stops it as endless (the
@@ -80,6 +82,8 @@ class Conditionals:
         self._current().controls.append(Control("if", tok))
 
     def _d_else(self, tok, hash_tok):
+        if self._open_switch(tok) is not None:
+            raise SceneError.at(tok, "Mis-matched '#else'.")
         f = self._current()
         control = f.controls[-1] if f.controls else None
         if control is None or control.kind not in ("if", "switch"):
@@ -129,6 +133,8 @@ class Conditionals:
         return value <= stop + 1e-10 if step > 0 else value >= stop - 1e-10
 
     def _d_end(self, tok, hash_tok):
+        if self._open_switch(tok) is not None:
+            raise SceneError.at(tok, "Mis-matched '#end'.")
         f = self._current()
         if not f.controls:
             raise SceneError.at(tok, "#end without an open #if, #while, #for or #switch")
@@ -171,35 +177,38 @@ class Conditionals:
 
     # switch
     def _d_switch(self, tok, hash_tok):
+        """As POV-Ray: directives and macro calls between ``#switch (V)`` and its first #case or
+        #range run; anything else there (an object, a number) is an error."""
         tokens = self._collect_parens(tok, "#switch")
         value = self.evaluate(tokens, "expression")
         if not isinstance(value, float):
             raise SceneError.at(tokens[1], "#switch needs a float")
-        self._check_switch_opening(tok)
-        while True:
-            name, at = self._skip(tok, stop_at=("case", "range", "else"))
+        control = Control("switch", tok, value=value, opening=True)
+        self._current().controls.append(control)
+        out = self.next()                   # runs what stands before the first case, then it
+        if control.opening:
+            raise SceneError.at(out or tok, "#switch not followed by #case or #range.")
+        if out is not None:                 # the first token of the chosen case (or after #end)
+            self.pushback.append(out)
+
+    def _open_switch(self, tok):
+        """The #switch whose first case ``tok`` is, if the frame's innermost block is one."""
+        f = self._current()
+        control = f.controls[-1] if f.controls else None
+        return control if control is not None and control.kind == "switch" and control.opening else None
+
+    def _first_case(self, control, tok):
+        """The first #case or #range of ``control``: enter the first case that matches (or #else),
+        or skip the whole #switch."""
+        f = self._current()
+        f.controls.pop()
+        control.opening = False
+        name, at = str(tok), tok
+        while name != "else" and not self._case_matches(at, name, control.value):
+            name, at = self._skip(control.token, stop_at=("case", "range", "else"))
             if name == "end":
                 return
-            if name == "else" or self._case_matches(at, name, value):
-                self._current().controls.append(Control("switch", tok))
-                return
-
-    def _check_switch_opening(self, tok):
-        """POV-Ray wants a #case or #range straight after ``#switch (V)``: a #else or #end there
-        is mismatched, anything else refused (POV-Ray runs directives and macro calls found
-        there before the first case; povc does not)."""
-        f = self._current()
-        first = f.tokens[f.pos] if f.pos < f.end else None
-        name = str(f.tokens[f.pos + 1]) if first is not None and first.type == "HASH" and f.pos + 1 < f.end else None
-        if name in ("case", "range"):
-            return
-        if name in ("else", "end"):
-            raise SceneError.at(f.tokens[f.pos + 1], f"Mis-matched '#{name}'.")
-        if name is not None:
-            raise SceneError.at(first, f"#{name} between #switch and its first #case or #range is not "
-                                       "supported (POV-Ray runs it before the first case)")
-        raise SceneError.at(first or tok, "#switch not followed by #case or #range. (A macro call there, "
-                                          "which POV-Ray runs, is not supported.)")
+        f.controls.append(Control("switch", control.token))
 
     def _case_matches(self, at, name, value) -> bool:
         tokens = self._collect_parens(at, f"#{name}")
@@ -211,6 +220,9 @@ class Conditionals:
         return args[0] <= value <= args[1]
 
     def _fall_through(self, tok, hash_tok):
+        opening = self._open_switch(tok)
+        if opening is not None:
+            return self._first_case(opening, tok)
         f = self._current()
         if not f.controls or f.controls[-1].kind != "switch":
             raise SceneError.at(tok, f"#{tok} outside #switch")
