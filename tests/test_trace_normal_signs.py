@@ -1,6 +1,7 @@
 """trace()'s normal printed as POV-Ray prints it, zeros' signs included: on cones and cylinders
 POV-Ray's normal goes through the cone's own frame (sdl/compiler/cone_frames.py), whose cos(90°)
-residue and signed zeros str() shows as "-0.000000" (translations composed into it too); other
+residue and signed zeros str() shows as "-0.000000", with each rotate, scale, matrix and transform
+statement composed into it as written (in a rotated union, and on copies placed twice); other
 shapes already agree.  Compared with
 POV-Ray's #debug text in one run."""
 from debug_output import povc_lines, povray_lines, write_scene
@@ -33,11 +34,25 @@ T(cylinder { <0, 0, 0>, <1, 2, 3>, 0.5 }, <3, 5, 8>, <-1, -2, -3>, "oblique cap"
 T(cylinder { -y, y, 1 open }, <0, 0, 0>, z, "open, from inside")
 T(cone { -y, 1, y, 0.5 }, <0, 0, 0>, -y, "cone base from inside")
 T(cone { <1, 2, 3>, 0.2, <-2, 0.5, 1>, 0.9 }, <0, 0, -5>, <-0.05, 0.25, 1>, "general cone")
+#declare Tr = transform { rotate 30*z scale <1, 2, 1> }
+T(object { Cy rotate 90*x }, <0, -5, 0>, y, "rotated x side") T(object { Cy rotate 90*z }, <0, 5, 0>, -y, "rotated z side")
+T(object { Cy rotate 90*z }, <5, 0, 0>, -x, "rotated z cap") T(object { Cy rotate <30, 45, 60> }, <0, 0, -5>, z, "rotated xyz")
+T(cylinder { -x, x, 1 rotate 90*y }, <0, 5, 0>, -y, "x rotated y") T(cylinder { -y, y, 1 scale <2, 1, 3> }, <0, 0, -5>, z, "scaled side")
+T(cylinder { -y, y, 1 scale <2, 1, 3> }, <0, 5, 0>, -y, "scaled cap") T(cone { -y, 1, y, 0.5 rotate 90*x }, <0, 0, -5>, z, "cone rotated cap")
+T(cone { -y, 1, y, 0 rotate 45*y scale 2 }, <0, 0, -5>, z, "cone rotated scaled")
+T(object { Cy matrix <1, 0, 0, 0.5, 1, 0, 0, 0, 1, 0, 0, 0> }, <0, 0, -5>, z, "matrix sheared")
+T(object { Cy matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0> }, <0, 5, 0>, -y, "matrix turned")
+T(object { Cy transform Tr }, <0, 0, -5>, z, "transform") T(object { Cy transform { Tr inverse } }, <0, 0, -5>, z, "transform inverse")
+T(union { object { Cy } sphere { 3*x, 1 } rotate 90*z }, <0, 0, -5>, z, "rotated union side")
+T(union { object { Cy } sphere { 3*x, 1 } rotate 90*z }, <5, 0, 0>, -x, "rotated union cap")
+T(union { object { Cy rotate 90*x } object { Cy rotate 90*z translate 4*y } }, <0, -5, 0>, y, "placed twice first")
+T(union { object { Cy rotate 90*x } object { Cy rotate 90*z translate 4*y } }, <0, 9, 0>, -y, "placed twice second")
+T(union { object { Cy rotate 90*x } object { Cy rotate 90*z translate 4*y } }, <5, 4, 0>, -x, "placed twice cap")
 '''
 
 
 def test_trace_normals_print_as_povrays(povray, tmp_path):
     scene = write_scene(tmp_path, "trace_signs.pov", SCENE)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 29 and sum("-0.000000" in line for line in expected) >= 8
+    assert len(expected) == 47 and sum("-0.000000" in line for line in expected) >= 20
     assert povc_lines(scene) == expected

@@ -5,10 +5,11 @@ a rotation taking z onto the axis about ``<-axis.y, axis.x, 0>``, a translation:
 Compute_Coordinate_Transform) and finds a normal there, carried out through the frame's
 inverse transpose.  The rotation's cos(90°) residue and its signed zeros reach the normal:
 trace() on ``cylinder { -y, y, 1 }`` from -z gives ``<0, -6e-17, -1>``, which str() prints
-"-0.000000".  povc's kernels compute the same normal in world space, exactly.  For a cone or
-cylinder moved since it was made by translations alone (its own or those of what holds it),
-trace() reports POV-Ray's reading (the kernel's hit gives the point and which part was met);
-one rotated or scaled keeps the kernel's normal, equal to POV-Ray's but for the sign of zeros.
+"-0.000000".  povc's kernels compute the same normal in world space, exactly.  trace()
+reports POV-Ray's reading instead (the kernel's hit gives the point and which part was met):
+the frame with each transform statement of the cone and of what holds it composed in as
+POV-Ray composes them (the nodes' ``steps``, each with POV-Ray's own matrices:
+sdl/compiler/pov_transforms.py); of copies placed more than once, the one the point lies on.
 """
 from __future__ import annotations
 
@@ -16,6 +17,8 @@ import math
 import weakref
 
 import numpy as np
+
+from .pov_transforms import compose, identity, rows_of, transposed
 
 # POV-Ray's EPSILON (a cone whose radii differ by less is a cylinder)
 _EPSILON = 1e-10
@@ -37,21 +40,6 @@ def remember(node, first, second, first_radius, second_radius):
     return node
 
 
-def _identity():
-    return [[1.0 if i == j else 0.0 for j in range(4)] for i in range(4)]
-
-
-def _times(a, b):
-    """The 4x4 product a * b, each element summed in POV-Ray's order."""
-    return [[a[i][0] * b[0][j] + a[i][1] * b[1][j] + a[i][2] * b[2][j] + a[i][3] * b[3][j]
-             for j in range(4)] for i in range(4)]
-
-
-def _compose(frame, matrix, inverse):
-    """POV-Ray's Compose_Transforms: the matrix after, the inverse before."""
-    return _times(frame[0], matrix), _times(inverse, frame[1])
-
-
 def _unit(v):
     length = math.sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2])
     scale = 1.0 / length
@@ -60,7 +48,7 @@ def _unit(v):
 
 def _coordinate_frame(origin, up, radius, length):
     """POV-Ray's Compute_Coordinate_Transform: (matrix, inverse), row vectors."""
-    matrix, inverse = _identity(), _identity()
+    matrix, inverse = identity(), identity()
     for k, s in enumerate((radius, radius, length)):
         matrix[k][k], inverse[k][k] = s, 1.0 / s
     frame = (matrix, inverse)
@@ -72,18 +60,18 @@ def _coordinate_frame(origin, up, radius, length):
         about = [-up[1], up[0], 0.0]
     v = _unit(about)
     c, s = math.cos(math.acos(up[2])), math.sin(math.acos(up[2]))
-    rotation = _identity()
+    rotation = identity()
     rotation[0][:3] = [v[0] * v[0] + c * (1.0 - v[0] * v[0]), v[0] * v[1] * (1.0 - c) + v[2] * s,
                        v[0] * v[2] * (1.0 - c) - v[1] * s]
     rotation[1][:3] = [v[0] * v[1] * (1.0 - c) - v[2] * s, v[1] * v[1] + c * (1.0 - v[1] * v[1]),
                        v[1] * v[2] * (1.0 - c) + v[0] * s]
     rotation[2][:3] = [v[0] * v[2] * (1.0 - c) + v[1] * s, v[1] * v[2] * (1.0 - c) - v[0] * s,
                        v[2] * v[2] + c * (1.0 - v[2] * v[2])]
-    frame = _compose(frame, rotation, [list(row) for row in zip(*rotation)])
-    move, back = _identity(), _identity()
+    frame = compose(frame, (rotation, transposed(rotation)))
+    move, back = identity(), identity()
     move[3][:3] = list(origin)
     back[3][:3] = [-origin[0], -origin[1], -origin[2]]
-    return _compose(frame, move, back)
+    return compose(frame, (move, back))
 
 
 def _cone_frame(base, apex, base_radius, apex_radius):
@@ -113,10 +101,9 @@ def _cone_frame(base, apex, base_radius, apex_radius):
     return _coordinate_frame(origin, axis, apex_radius, total), False, axis
 
 
-def _path(root, leaf_id) -> list:
-    """The nodes from ``root`` down to the node with this leaf id ([] if none, or if it is
-    placed more than once under ``root``, as copies of one declared object are: the hit
-    does not say which)."""
+def _paths(root, leaf_id) -> list:
+    """Every list of nodes from ``root`` down to the node with this leaf id (copies of one
+    declared object placed more than once share it: the hit does not say which)."""
     paths = _PATHS.setdefault(root, {})
     if leaf_id not in paths:
         found, stack = [], [(root, (root,))]
@@ -125,48 +112,61 @@ def _path(root, leaf_id) -> list:
             if node.leaf_id == leaf_id:
                 found.append(list(path))
             stack.extend((child, path + (child,)) for child in node.children())
-        paths[leaf_id] = found[0] if len(found) == 1 else []
+        paths[leaf_id] = found
     return paths[leaf_id]
 
 
-def _translated_cone(root, leaf_id):
-    """(the cone or cylinder with this leaf id under ``root``, the translation it was moved by
-    since it was made, itself or by what holds it) where nothing else moved it; else None."""
-    cone = _BY_LEAF.get(leaf_id)
-    path = _path(root, leaf_id) if cone is not None else []
-    if not path or path[-1] is not cone:
-        return None
+def _placed_frame(cone, path):
+    """POV-Ray's frame of ``cone`` placed along ``path``: its own frame with each transform
+    statement composed in, the cone's own first, then those of what holds it, inner first;
+    None where the statements do not account for where povc placed it."""
+    base, apex, base_radius, apex_radius, first = _MADE[cone]
+    frame, is_cylinder, axis = _cone_frame(base, apex, base_radius, apex_radius)
     world = cone.transform
     for holder in reversed(path[:-1]):
         world = world.then(holder.transform)
-    first = _MADE[cone][4]
-    if not (np.array_equal(world.matrix[:3, :3], first.matrix[:3, :3])
-            and np.array_equal(world.inverse[:3, :3], first.inverse[:3, :3])):
+    placed = first
+    for node in reversed(path):
+        for step in node.steps:
+            frame = compose(frame, rows_of(step))
+            placed = placed.then(step)
+    if not np.allclose(placed.matrix, world.matrix, rtol=1e-9, atol=1e-9):
         return None
-    return cone, [float(v) for v in world.matrix[:3, 3] - first.matrix[:3, 3]]
+    return frame, is_cylinder
+
+
+def _local_point(inverse, point):
+    return [point[0] * inverse[0][i] + point[1] * inverse[1][i] + point[2] * inverse[2][i]
+            + inverse[3][i] for i in range(3)]
+
+
+def _surface_miss(local, is_cylinder):
+    """How far a point of the unit cone's (or cylinder's) frame lies from its side or caps."""
+    radial = math.hypot(local[0], local[1])
+    side = abs(radial - (1.0 if is_cylinder else abs(local[2])))
+    cap = min(abs(local[2] - 1.0), abs(local[2]) if is_cylinder else abs(local[2] - 1.0))
+    return min(side, cap)
 
 
 def povray_normal(root, leaf_id, point, normal):
     """The unit normal POV-Ray's trace() gives at ``point`` (world space) where the kernel's hit
     met the cone or cylinder ``leaf_id`` with ``normal``; ``normal`` itself for any other shape."""
-    found = _translated_cone(root, leaf_id)
-    if found is None:
+    cone = _BY_LEAF.get(leaf_id)
+    if cone is None:
         return normal
-    node, moved = found
-    base, apex, base_radius, apex_radius, _ = _MADE[node]
-    frame, is_cylinder, axis = _cone_frame(base, apex, base_radius, apex_radius)
-    if any(moved):                       # POV-Ray composes each translate into the frame
-        move, back = _identity(), _identity()
-        move[3][:3] = moved
-        back[3][:3] = [-v for v in moved]
-        frame = _compose(frame, move, back)
+    placements = [found for found in (_placed_frame(cone, path) for path in _paths(root, leaf_id)
+                                      if path[-1] is cone) if found is not None]
+    if not placements:
+        return normal
+    # the copy the point lies on
+    (frame, is_cylinder) = min(placements, key=lambda p: _surface_miss(_local_point(p[0][1], point), p[1]))
     inverse = frame[1]
+    axis = _unit([inverse[0][2], inverse[1][2], inverse[2][2]])    # the frame's z, in world space
     along = float(np.dot(normal, axis))
     if abs(along) > 1.0 - 1e-9:              # a cap: the apex's end, or the base's
         local = [0.0, 0.0, 1.0 if along > 0 else -1.0]
     else:
-        local = [point[0] * inverse[0][i] + point[1] * inverse[1][i] + point[2] * inverse[2][i]
-                 + inverse[3][i] for i in range(3)]
+        local = _local_point(inverse, point)
         local[2] = 0.0 if is_cylinder else -local[2]
     world = [local[0] * inverse[i][0] + local[1] * inverse[i][1] + local[2] * inverse[i][2]
              for i in range(3)]

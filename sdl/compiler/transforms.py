@@ -4,9 +4,11 @@ from __future__ import annotations
 from tracer import IDENTITY, Transform
 
 from ..checks import warn_at
+from .pov_transforms import (PovTransform, compose, identity, rotation_rows, rows_of, scaling_rows,
+                             translation_rows)
 
 
-class GeneralTransform(Transform):
+class GeneralTransform(PovTransform):
     """A ``matrix`` or ``transform { }``: POV-Ray applies it to a sphere as to an ellipsoid
     (sdl/compiler/negative_radius.py), where a move, a rotation or a uniform scale keeps it round."""
     __slots__ = ()
@@ -26,10 +28,12 @@ class TransformRules:
     """The transformation rules."""
 
     def translate(self, c):
-        return Transform.translate(self.vec3(c, 0))
+        v = self.vec3(c, 0)
+        return PovTransform.keeping(Transform.translate(v), translation_rows(v))
 
     def rotate(self, c):
-        return Transform.rotate(self.vec3(c, 0))
+        v = self.vec3(c, 0)
+        return PovTransform.keeping(Transform.rotate(v), rotation_rows(v))
 
     def scale(self, c):
         """As POV-Ray: a component of 0 is changed to 1, with POV-Ray's warning."""
@@ -38,7 +42,7 @@ class TransformRules:
             if factors[axis] == 0.0:
                 warn_at(self.token(0), f"Illegal Value: Scale {name} by 0.0. Changed to 1.0.")
                 factors[axis] = 1.0
-        return Transform.scale(factors)
+        return PovTransform.keeping(Transform.scale(factors), scaling_rows(factors))
 
     def matrix(self, c):
         """As POV-Ray: a column of the 3x3 part that is all (nearly) 0 gets a 1 on the diagonal,
@@ -51,7 +55,8 @@ class TransformRules:
                 warn_at(self.token(0), "Illegal matrix column: Scale by 0.0. Changed to 1.0.")
                 values[4 * column] = 1.0
         t = Transform.from_pov_matrix(values)
-        return GeneralTransform(t.matrix, t.inverse)
+        return GeneralTransform.keeping(t, ([values[0:3] + [0.0], values[3:6] + [0.0], values[6:9] + [0.0],
+                                             values[9:12] + [1.0]], rows_of(t)[1]))
 
     def transform_ref(self, c):
         return c[0].data
@@ -61,10 +66,13 @@ class TransformRules:
 
     def transform_block(self, c):
         result, inverse = IDENTITY, False
+        rows = (identity(), identity())
         for item in c:
             if item is INVERSE:
                 inverse = not inverse
             else:
                 result = result.then(item)
-        result = result.inverted() if inverse else result
-        return GeneralTransform(result.matrix, result.inverse)
+                rows = compose(rows, rows_of(item))
+        if inverse:
+            result, rows = result.inverted(), (rows[1], rows[0])
+        return GeneralTransform.keeping(result, rows)
