@@ -16,13 +16,14 @@ from tracer import Transform
 
 
 class PovTransform(Transform):
-    """A tracer transform that also keeps POV-Ray's own (matrix, inverse) rows (``rows``)."""
-    __slots__ = ("rows",)
+    """A tracer transform that also keeps how to build POV-Ray's own (matrix, inverse) rows:
+    ``source`` is (a function, its argument), called only when trace() needs them."""
+    __slots__ = ("source",)
 
     @classmethod
-    def keeping(cls, transform: Transform, rows) -> "PovTransform":
+    def keeping(cls, transform: Transform, build, argument) -> "PovTransform":
         out = cls(transform.matrix, transform.inverse)
-        out.rows = rows
+        out.source = (build, argument)
         return out
 
 
@@ -82,7 +83,26 @@ def rotation_rows(degrees):
 def rows_of(transform: Transform):
     """POV-Ray's pair for a transform statement: kept where the compiler made it, else read from
     the tracer's matrices (exact for moves and scales)."""
-    rows = getattr(transform, "rows", None)
-    if rows is not None:
-        return rows
+    source = getattr(transform, "source", None)
+    if source is not None:
+        build, argument = source
+        return build(argument)
     return (np.asarray(transform.matrix).T.tolist(), np.asarray(transform.inverse).T.tolist())
+
+
+def matrix_rows(argument):
+    """``matrix <12 numbers>``: its rows as written; the inverse the tracer's (POV-Ray inverts
+    by cofactors, which may differ in the last bit)."""
+    values, transform = argument
+    matrix = [list(values[3 * r:3 * r + 3]) + [0.0] for r in range(4)]
+    matrix[3][3] = 1.0
+    return matrix, np.asarray(transform.inverse).T.tolist()
+
+
+def block_rows(argument):
+    """``transform { ... }``: its statements composed in order; ``inverse`` swaps the pair."""
+    items, inverse = argument
+    rows = (identity(), identity())
+    for item in items:
+        rows = compose(rows, rows_of(item))
+    return (rows[1], rows[0]) if inverse else rows

@@ -4,7 +4,7 @@ from __future__ import annotations
 from tracer import IDENTITY, Transform
 
 from ..checks import warn_at
-from .pov_transforms import (PovTransform, compose, identity, rotation_rows, rows_of, scaling_rows,
+from .pov_transforms import (PovTransform, block_rows, matrix_rows, rotation_rows, scaling_rows,
                              translation_rows)
 
 
@@ -29,11 +29,11 @@ class TransformRules:
 
     def translate(self, c):
         v = self.vec3(c, 0)
-        return PovTransform.keeping(Transform.translate(v), translation_rows(v))
+        return PovTransform.keeping(Transform.translate(v), translation_rows, v)
 
     def rotate(self, c):
         v = self.vec3(c, 0)
-        return PovTransform.keeping(Transform.rotate(v), rotation_rows(v))
+        return PovTransform.keeping(Transform.rotate(v), rotation_rows, v)
 
     def scale(self, c):
         """As POV-Ray: a component of 0 is changed to 1, with POV-Ray's warning."""
@@ -42,7 +42,7 @@ class TransformRules:
             if factors[axis] == 0.0:
                 warn_at(self.token(0), f"Illegal Value: Scale {name} by 0.0. Changed to 1.0.")
                 factors[axis] = 1.0
-        return PovTransform.keeping(Transform.scale(factors), scaling_rows(factors))
+        return PovTransform.keeping(Transform.scale(factors), scaling_rows, factors)
 
     def matrix(self, c):
         """As POV-Ray: a column of the 3x3 part that is all (nearly) 0 gets a 1 on the diagonal,
@@ -55,8 +55,7 @@ class TransformRules:
                 warn_at(self.token(0), "Illegal matrix column: Scale by 0.0. Changed to 1.0.")
                 values[4 * column] = 1.0
         t = Transform.from_pov_matrix(values)
-        return GeneralTransform.keeping(t, ([values[0:3] + [0.0], values[3:6] + [0.0], values[6:9] + [0.0],
-                                             values[9:12] + [1.0]], rows_of(t)[1]))
+        return GeneralTransform.keeping(t, matrix_rows, (values, t))
 
     def transform_ref(self, c):
         return c[0].data
@@ -66,13 +65,13 @@ class TransformRules:
 
     def transform_block(self, c):
         result, inverse = IDENTITY, False
-        rows = (identity(), identity())
+        items = []
         for item in c:
             if item is INVERSE:
                 inverse = not inverse
             else:
                 result = result.then(item)
-                rows = compose(rows, rows_of(item))
+                items.append(item)
         if inverse:
-            result, rows = result.inverted(), (rows[1], rows[0])
-        return GeneralTransform.keeping(result, rows)
+            result = result.inverted()
+        return GeneralTransform.keeping(result, block_rows, (items, inverse))
