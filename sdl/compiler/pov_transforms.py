@@ -4,7 +4,7 @@ composed by a full 4x4 product; a scale's inverse by reciprocals; a translate's 
 
 Only trace()'s normal on a cone or cylinder needs them (sdl/compiler/cone_frames.py): POV-Ray
 composes each statement into the cone's own frame, and the products' rounding and signed zeros
-reach the printed normal.  ``PovTransform`` is a ``tracer.Transform`` that keeps its pair.
+reach the printed normal.  ``PovTransform`` is a ``tracer.Transform`` that keeps how to build its pair.
 """
 from __future__ import annotations
 
