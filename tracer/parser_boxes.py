@@ -406,14 +406,9 @@ def _members_box(node: CSG, members=None) -> ParserBox:
             if isinstance(item, Quadric):
                 quadrics.append(item)
                 continue
-            if isinstance(item, Plane):
-                half = half_space_box(item)
-                if half is None:
-                    continue
-                lo, hi = (np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
-            else:
-                lo, hi = parser_box(item).min_max()
-            mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+            extent = _solid_extent(item)
+            if extent is not None:
+                mins, maxs = np.maximum(mins, extent[0]), np.minimum(maxs, extent[1])
         for item in quadrics:
             lo, hi = quadric_form_box(_placed_form(item), parser_box(item), mins, maxs).min_max()
             mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
@@ -456,17 +451,19 @@ def _overlap_of(solids):
     half-space as its box; BOUND_HUGE where none limits."""
     mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
     for solid in solids:
-        if solid.inverse:
-            continue
-        if isinstance(solid, Plane):
-            half = half_space_box(solid)
-            if half is None:
-                continue
-            lo, hi = (np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
-        else:
-            lo, hi = parser_box(solid).min_max()
-        mins, maxs = np.maximum(mins, lo), np.minimum(maxs, hi)
+        extent = None if solid.inverse else _solid_extent(solid)
+        if extent is not None:
+            mins, maxs = np.maximum(mins, extent[0]), np.minimum(maxs, extent[1])
     return mins, maxs
+
+
+def _solid_extent(solid):
+    """(mins, maxs) of a solid in an overlap: an axis-aligned plane's half-space as its box, None for
+    any other plane (it limits nothing)."""
+    if isinstance(solid, Plane):
+        half = half_space_box(solid)
+        return None if half is None else tuple(np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
+    return parser_box(solid).min_max()
 
 
 def _smaller(own: ParserBox, solids, steps) -> ParserBox:
