@@ -1,6 +1,6 @@
 """parametric (tracer/shapes/parametric.py, its search in tracer/compiled/kernels/parametric.py).
 
-The root search is run as plain Python on surfaces whose crossings are known (a plane and a
+The root search is run by the compiled kernels on surfaces whose crossings are known (a plane and a
 sphere written in u and v): it must land within its slack of the true surface, miss outside the
 (u, v) rectangle and the container, report a crossing behind the origin where POV-Ray does (a
 sphere container around the origin), and name the piece it found so that the normal is the
@@ -15,6 +15,7 @@ import pytest
 from compare.metrics import difference_metrics
 from sdl import load_scene
 from sdl.errors import SceneError
+from tracer import compiled
 from tracer.compiled.kernels import parametric as kernels
 from tracer.compiled.layout import PARAMETRIC_RECORD as REC, SCRATCH
 from tracer.functions import Function
@@ -44,12 +45,19 @@ def _table(shape):
 
 
 def _search(shape, o, d):
+    """The search and normal of one ray, through the compiled kernels' exports for arrays of rays."""
     par, code, constants = _table(shape)
     values, hashes = noise.tables()
-    scratch = np.empty(SCRATCH)
-    t, path = kernels.parametric_search(par, 0, code, constants, *o, *d, scratch, values, hashes)
-    normal = kernels.parametric_normal(par, 0, code, constants, path, scratch, values, hashes) if t < np.inf else None
-    return t, path, normal, par
+    k = compiled.get()
+    t, path = np.zeros(1), np.zeros(1, np.int64)
+    k.parametric_hits(par, code, constants, values, hashes, np.array([o], np.float64), np.array([d], np.float64),
+                      t, path)
+    normal = None
+    if t[0] < np.inf:
+        out = np.zeros((1, 3))
+        k.parametric_normals(par, code, constants, values, hashes, path, out)
+        normal = tuple(out[0])
+    return float(t[0]), int(path[0]), normal, par
 
 
 # a plane z = 0.25 over u, v in [-0.5, 0.5], inside the default box; a unit sphere in a larger box
