@@ -34,6 +34,7 @@ from .errors import SceneError
 from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
 from .file_names import DEFAULT_OUTPUT_FILE_TYPE
+from .finite_model import FiniteModel
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
@@ -83,6 +84,7 @@ class _Builder:
         self.compiler.gamma_mode = self.gamma_mode
         self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
         self.placed_defaults = PlacedDefaults()
+        self.finite_model = FiniteModel()     # every statement's model checked finite (sdl.finite_model)
 
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
@@ -136,7 +138,10 @@ class _Builder:
             tokens = self._statement_tokens()
             if tokens is None:
                 break
-            self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
+            result = self.compiler.transform(parse_tokens(tokens, "statement"))
+            self.finite_model.check(result, tokens[0])
+            self.finite_model.check(self.compiler.default_texture, tokens[0], "this #default")
+            self._add(result)
         self.scene.default_texture = self.compiler.default_texture
         self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
         _check_object_depth(self.scene)

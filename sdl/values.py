@@ -24,19 +24,11 @@ from .checks import FLOAT32_MAX
 EPSILON = 1e-10
 
 
-def _finite(value: tuple, what: str) -> tuple:
-    """A vector or colour, refused (ValueError) when a component is NaN or infinite: the
-    tracer is given finite numbers only (``rgb 1e308*10`` overflows to inf)."""
-    if not all(map(math.isfinite, value)):
-        raise ValueError(f"{what} must be finite, got <{', '.join(f'{v:g}' for v in value)}>")
-    return value
-
-
 class Vector(tuple):
     """A vector of 2 to 5 floats."""
 
     def __new__(cls, items):
-        return _finite(super().__new__(cls, (float(v) for v in items)), "a vector")
+        return super().__new__(cls, (float(v) for v in items))
 
     def __repr__(self):
         return f"<{', '.join(f'{v:g}' for v in self)}>"
@@ -48,8 +40,8 @@ class Color(tuple):
     def __new__(cls, items=(0, 0, 0, 0, 0)):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
-        color = _finite(super().__new__(cls, items[:5]), "a colour")
-        if not all(abs(v) <= FLOAT32_MAX for v in color):
+        color = super().__new__(cls, items[:5])
+        if any(abs(v) > FLOAT32_MAX and math.isfinite(v) for v in color):
             raise ValueError(f"a colour component must be at most {FLOAT32_MAX:.3g} (POV-Ray keeps "
                              f"colours as 32-bit floats), got {color!r}")
         return color
@@ -145,8 +137,9 @@ def truth(v) -> bool:
 
 
 def _div(x, y):
+    """POV-Ray's division: by exactly 0 it is +inf whatever x is (the caller warns)."""
     if y == 0.0:
-        raise ValueError("division by zero")
+        return math.inf
     return x / y
 
 
@@ -156,10 +149,10 @@ BINARY = {
     "mul": lambda x, y: x * y,
     "div": _div,
     "lt": lambda x, y: float(x < y),
-    "le": lambda x, y: float(x <= y or abs(x - y) <= EPSILON),
-    "eq": lambda x, y: float(abs(x - y) <= EPSILON),
+    "le": lambda x, y: float(x <= y or not abs(x - y) > EPSILON),   # NaN's difference: equal, as POV-Ray
+    "eq": lambda x, y: float(not abs(x - y) > EPSILON),
     "ne": lambda x, y: float(abs(x - y) > EPSILON),
-    "ge": lambda x, y: float(x >= y or abs(x - y) <= EPSILON),
+    "ge": lambda x, y: float(x >= y or not abs(x - y) > EPSILON),
     "gt": lambda x, y: float(x > y),
     "and_op": lambda x, y: float(abs(x) > EPSILON and abs(y) > EPSILON),
     "or_op": lambda x, y: float(abs(x) > EPSILON or abs(y) > EPSILON),
@@ -258,13 +251,22 @@ def _v3(a, name):
     return to_vector(a, 3, f"a vector argument to {name}()")
 
 
+# C's NaN from an invalid operation (x86's default NaN has its sign bit set: printf's "-nan")
+C_INVALID = -math.nan
+
+
 def _math1(fn):
+    """A C math function of one float: an overflow is inf, a domain error C's invalid NaN."""
     def call(args, name):
         (x,) = _f(args, 1, name)
         try:
             return float(fn(x))
-        except (ValueError, OverflowError):
-            raise ValueError(f"{name}({x:g}) is outside its domain") from None
+        except DomainError:
+            raise
+        except OverflowError:
+            return math.copysign(math.inf, x) if name in ("sinh",) else math.inf
+        except ValueError:
+            return C_INVALID
     return call
 
 
@@ -309,9 +311,11 @@ def _int_quotient(a, b):
 
 
 def _pow(x, y):
-    """POV-Ray refuses 0 to the power 0."""
+    """POV-Ray refuses 0 to the power 0; 0 to a negative power is C's inf."""
     if x == 0.0 and y == 0.0:
         raise DomainError("Domain error.")
+    if x == 0.0 and y < 0.0:
+        return math.inf
     return math.pow(x, y)
 
 
@@ -329,17 +333,27 @@ def _math2(fn):
             return float(fn(x, y))
         except DomainError:
             raise
-        except (ValueError, OverflowError, ZeroDivisionError):
-            raise ValueError(f"{name}({x:g}, {y:g}) is outside its domain") from None
+        except OverflowError:
+            return math.inf
+        except (ValueError, ZeroDivisionError):
+            return C_INVALID
     return call
 
 
 def _log(base):
+    """ln/log: POV-Ray refuses an argument <= 0 with its message."""
     def fn(x):
         if x <= 0:
-            raise ValueError
+            raise DomainError(f"{'ln' if base is None else 'log'} of negative number {x:f}")
         return math.log(x) if base is None else math.log10(x)
     return fn
+
+
+def _sqrt(x):
+    """sqrt: POV-Ray refuses a negative argument with its message."""
+    if x < 0:
+        raise DomainError(f"sqrt of negative number {x:f}")
+    return math.sqrt(x)
 
 
 def _minmax(fn):
@@ -474,7 +488,7 @@ FUNCTIONS = {
     "cosh": _math1(math.cosh), "degrees": _math1(math.degrees), "exp": _math1(math.exp),
     "floor": _math1(np.floor), "int": _math1(lambda x: float(c_int(x))),
     "ln": _math1(_log(None)), "log": _math1(_log(10)), "radians": _math1(math.radians),
-    "sin": _math1(math.sin), "sinh": _math1(math.sinh), "sqrt": _math1(math.sqrt),
+    "sin": _math1(math.sin), "sinh": _math1(math.sinh), "sqrt": _math1(_sqrt),
     "tan": _math1(math.tan), "tanh": _math1(math.tanh),
     "atan2": _math2(_atan2), "pow": _math2(_pow), "mod": _math2(math.fmod),
     "div": _math2(_int_quotient),
@@ -491,14 +505,13 @@ FUNCTIONS = {
 
 
 def call(name: str, args: list):
-    result = FUNCTIONS[name](args, name)
-    return finite_result(result, f"{name}()") if isinstance(result, float) else result
+    """A built-in function's value (inf and NaN carried as POV-Ray carries them)."""
+    return FUNCTIONS[name](args, name)
 
 
 def finite_result(value: float, what: str = "the expression") -> float:
-    """A float result, refused (ValueError) when it overflowed to inf or is NaN."""
-    if not math.isfinite(value):
-        raise ValueError(f"{what} gives {value:g} (the value overflows or is undefined)")
+    """A float result as it is: POV-Ray's expressions carry inf and NaN (the model refuses
+    them where a statement hands them to the scene, sdl.finite_model)."""
     return value
 
 
@@ -511,6 +524,9 @@ STR_BUFFER_LENGTH = 255
 def format_f(value: float, width: int, precision: int, conversion: str = "f") -> str:
     """printf %f with a width (negative: zero-padded) and precision (negative: the default),
     as POV-Ray's str() and vstr() build the format."""
+    if not math.isfinite(value):     # C prints inf and nan (with the NaN's sign) padded, unzeroed
+        text = ("-nan" if math.copysign(1.0, value) < 0 else "nan") if math.isnan(value) else str(value)
+        return text.rjust(abs(width))
     spec = "%"
     if width > 0:
         spec += str(width)

@@ -220,5 +220,15 @@ def _binary_rule(op, combine=values.binary):
 
 for _op in values.BINARY:
     setattr(ExpressionRules, _op, _binary_rule(_op))
+
+
+def _div(self, c):
+    """``a / b``: POV-Ray's "Divide by zero." where a component of b is exactly 0 (it is +inf)."""
+    if any(x == 0.0 for x in values.components(c[1])) if values.is_numeric(c[1]) else False:
+        warn_at(self.token(1), "Divide by zero.")
+    return values.binary("div", c[0], c[1])
+
+
+ExpressionRules.div = _div
 for _op in values.STRING_COMPARISONS:
     setattr(ExpressionRules, _op, _binary_rule(_op, values.compare_strings))

@@ -1,0 +1,137 @@
+"""inf and NaN as POV-Ray's expressions carry them, and the scene model refusing them.
+
+POV-Ray's ``1/0`` is +inf (with "Divide by zero."), ``mod(1, 0)`` C's invalid NaN (printed
+``-nan``); #debug, str and vstr print them as C does.  A statement that hands one to the scene
+(an object's parameter, a transform, a colour, a camera ...) is refused at its place
+(sdl/finite_model.py): POV-Ray renders such scenes, povc never renders them wrongly.
+"""
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from debug_output import povc_lines, povray_lines, write_scene
+from sdl import values
+from sdl.errors import SceneError
+from sdl.finite_model import FiniteModel
+from sdl.loader import parse_text
+
+# the #debug lines compared with POV-Ray's, each marked with "|"
+ARITHMETIC = r'''
+#version 3.7;
+#macro P(S) #debug concat("|", S, "\n") #end
+#macro F(X) P(str(X, 0, -1)) #end
+#declare A = 1/0;
+F(A) F(-1/0) F(0/0) F(exp(1000)) F(pow(0, -1)) F(val("inf")) F(val("nan")) F(val("-inf"))
+F(mod(1, 0)) F(acosh(0.5)) F(A - A) F(A * 0) F(-val("nan")) F(cosh(1000)) F(sinh(-1000))
+P(concat("[", str(A, 10, 2), "][", str(-A, -8, 3), "][", str(mod(1, 0), 6, 0), "]"))
+P(vstr(3, <A, A, A>, ",", 0, -1)) P(vstr(3, <1, mod(1, 0), -A>, ",", 0, 1))
+P(vstr(3, <1, 2, 3> / 0, " ", 0, 2))
+#macro B(C) #if (C) P("true") #else P("false") #end #end
+B((0/0 = 0/0)) B(val("nan")) B((val("nan") < 1)) B((val("nan") != 1)) B(!val("nan"))
+B((val("nan") <= 1)) B((val("nan") >= 1)) B((A > 1e300)) B((A = A))
+F(int(A)) F(floor(A)) F(abs(-A)) F(max(1, A)) F(sin(A)) F(min(-A, 0))
+#macro M(X) F(X * 2) #end
+M(1/0)
+#declare Arr = array[2] {1/0, val("nan")};
+F(Arr[0]) F(Arr[1])
+#declare W = 0; #while (W < A & W < 3) #declare W = W + 1; #end
+F(W)
+#local L = <1, 0, 1> / <0, 0, 0>; P(vstr(3, L, ",", 0, 0))
+#declare C = rgb 1 / 0; P(vstr(5, C, ",", 0, 0))
+'''
+
+
+def test_inf_and_nan_print_and_compare_as_in_povray(povray, tmp_path):
+    scene = write_scene(tmp_path, "nonfinite.pov", ARITHMETIC)
+    expected = povray_lines(povray, scene)
+    assert len(expected) == 40
+    assert povc_lines(scene) == expected
+
+
+def test_division_by_zero_warns_at_the_divisor(capsys):
+    parse_text("#declare A = 2 /\n 0;", "t.pov")
+    assert "t.pov:2:2: warning: Divide by zero." in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("text, message", [
+    ("#declare A = sqrt(-1);", "sqrt of negative number -1.000000"),
+    ("#declare A = ln(0);", "ln of negative number 0.000000"),
+    ("#declare A = log(-1);", "log of negative number -1.000000"),
+])
+def test_povrays_own_domain_errors_keep_its_wording(text, message):
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert e.value.message == message and (e.value.line, e.value.column) == (1, 14)
+
+
+def test_c_spellings():
+    assert values.format_f(values.C_INVALID, 6, 0) == "  -nan"
+    assert values.format_f(math.inf, -8, 3) == "     inf"
+    assert values.format_f(math.nan, 0, -1) == "nan"
+
+
+# each statement puts inf or NaN into a different part of the model: (scene text, line of the
+# refused statement, column)
+INF = "#declare I = 1/0;\n#declare N = mod(1, 0);\n"
+REFUSED = [
+    ("sphere { 0, 1/0 }", 1),
+    ("sphere { <N, 0, 0>, 1 }", 1),
+    ("box { -1, <1, I, 1> }", 1),
+    ("cylinder { 0, y, N }", 1),
+    ("cone { 0, 1, y, I }", 1),
+    ("torus { I, 0.1 }", 1),
+    ("plane { y, N }", 1),
+    ("superellipsoid { <I, 1> }", 1),
+    ("sphere { 0, 1 translate <exp(1000), 0, 0> }", 1),
+    ("sphere { 0, 1 scale <1, 1, I> }", 1),
+    ("sphere { 0, 1 rotate <N, 0, 0> }", 1),
+    ("sphere { 0, 1 matrix <1,0,0, 0,1,0, 0,0,1, I,0,0> }", 1),
+    ("sphere { 0, 1 pigment { rgb mod(1, 0) } }", 1),
+    ("sphere { 0, 1 pigment { rgb <1, I, 0> } }", 1),
+    ("sphere { 0, 1 finish { phong I } }", 1),
+    ("sphere { 0, 1 finish { ambient N } }", 1),
+    ("sphere { 0, 1 normal { bumps I } }", 1),
+    ("sphere { 0, 1 pigment { granite scale N } }", 1),
+    ("camera { location <0, 0, I> look_at 0 }", 1),
+    ("camera { location <0, 0, -5> right <N, 0, 0> }", 1),
+    ("light_source { <I, 1, 1>, 1 }", 1),
+    ("light_source { 0, rgb N }", 1),
+    ("fog { distance I color rgb 1 }", 1),
+    ("background { rgb I }", 1),
+    ("sphere { 0, 1 hollow pigment { rgbt 1 } interior { media { absorption I } } }", 1),
+    ("isosurface { function { x * x + y * y + z * z - I } }", 1),
+    ("global_settings { assumed_gamma I }", 1),
+    ("global_settings { ambient_light N }", 1),
+    ("union { sphere { 0, 1 } sphere { 0, I } }", 1),
+    ("#declare S = sphere { 0, I }\nobject { S }", 2),
+    ("#declare T = texture { pigment { rgb N } }\nsphere { 0, 1 texture { T } }", 2),
+    ("#declare Sp = spline { linear_spline 0, <0, 0, 0> 1, <I, 0, 0> }\nsphere { Sp(1), 1 }", 2),
+    ("#default { finish { diffuse I } }", 1),
+]
+
+
+@pytest.mark.parametrize("body, line", REFUSED, ids=[r[0] for r in REFUSED])
+def test_a_non_finite_value_in_the_model_is_refused_at_its_statement(body, line):
+    with pytest.raises(SceneError) as e:
+        parse_text(INF + body + "\n", "t.pov")
+    assert e.value.line == line + 2 and e.value.column == 1, e.value
+    assert "non-finite number" in e.value.message, e.value
+
+
+def test_the_refusal_names_the_value_and_its_field():
+    with pytest.raises(SceneError) as e:
+        parse_text("sphere { 0, 1 translate <exp(1000), 0, 0> }", "t.pov")
+    assert "inf in Sphere.steps" in e.value.message, e.value
+
+
+def test_a_finite_scene_passes_and_is_scanned_once():
+    check = FiniteModel()
+    shared = [1.0, (2.0, 3.0)]
+    assert check.finite({"a": shared, "b": [shared]})
+    assert check.finite(shared)
+    assert not check.finite([shared, [math.inf]])
+    assert check.first_non_finite([shared, [math.inf]]) == (math.inf, "[1][0]")
+    # large finite floats whose sum overflows are finite
+    assert check.finite([1e308] * 10)
