@@ -17,10 +17,20 @@ import math
 import numpy as np
 
 from .errors import SceneError
+from .values import NON_FINITE, to_float, to_vector
 
 # types that hold no number the tracer reads
 _ATOMS = (int, bool, str, bytes, type(None), complex, type, range)
 _ATOM_TYPES = frozenset(_ATOMS)
+
+
+# each class's __slots__ names, found once
+_SLOTS: dict[type, tuple] = {}
+
+
+def _slot_names(cls) -> tuple:
+    return tuple(name for c in cls.__mro__ for name in getattr(c, "__slots__", ())
+                 if isinstance(name, str) and name not in ("__dict__", "__weakref__"))
 
 
 def _children(obj):
@@ -39,64 +49,76 @@ class FiniteModel:
 
     def __init__(self):
         self._seen: dict[int, object] = {}
+        self._made = NON_FINITE.made       # the value types' count of inf/NaN when the parse began
+
+    def check_statement(self, root, token, what="this statement"):
+        """``check``, skipped while the parse has made no inf or NaN value at all (the value
+        types count each one, sdl.values.NON_FINITE): a scene of finite numbers pays nothing."""
+        if NON_FINITE.made != self._made:
+            self.check(root, token, what)
 
     def finite(self, root) -> bool:
         """Whether every number reachable from ``root`` is finite (the fast pass)."""
         seen = self._seen
+        visited = {}
         stack = [root]
-        floats = []
-        pending = []
-        visited = set()
+        pop, push = stack.pop, stack.append
+        floats, arrays = [], []
+        add_float, add_array = floats.append, arrays.append
+        atoms, ndarray = _ATOM_TYPES, np.ndarray
         while stack:
-            obj = stack.pop()
-            t = type(obj)
-            if t is float:
-                floats.append(obj)
-                continue
-            if t in _ATOM_TYPES:
-                continue
+            obj = pop()
             i = id(obj)
             if i in seen or i in visited:
                 continue
-            visited.add(i)
-            pending.append(obj)
-            if isinstance(obj, tuple) or t is list:
-                if all(type(v) is float for v in obj):
-                    floats.extend(obj)
-                else:
-                    stack.extend(obj)
-            elif t is dict:
-                stack.extend(obj.values())
-            elif t is np.ndarray:
+            visited[i] = obj
+            t = type(obj)
+            if t is ndarray:
                 if obj.dtype.kind in "fc":
-                    if obj.size and not np.isfinite(obj).all():
-                        return False
-                elif obj.dtype == object:
-                    stack.extend(obj.flat)
+                    add_array(obj.ravel())
+                    continue
+                items = obj.flat if obj.dtype == object else ()
+            elif t is dict:
+                items = obj.values()
+            elif isinstance(obj, (tuple, list, set, frozenset)):
+                items = obj
             elif isinstance(obj, np.generic):
-                if obj.dtype.kind in "fc" and not np.isfinite(obj):
-                    return False
-            elif isinstance(obj, (set, frozenset)):
-                stack.extend(obj)
-            elif isinstance(obj, float):
-                floats.append(float(obj))
-            elif isinstance(obj, _ATOMS) or callable(obj) and not hasattr(obj, "__dict__"):
+                add_array(np.ravel(obj))
+                continue
+            elif isinstance(obj, (float, *_ATOMS)):
+                if isinstance(obj, float):
+                    add_float(float(obj))
                 continue
             else:
-                stack.extend(v for _, v in _children(obj))
+                d = getattr(obj, "__dict__", None)
+                items = () if d is None else d.values()
+                slots = _SLOTS.get(t)
+                if slots is None:
+                    slots = _SLOTS[t] = _slot_names(t)
+                if slots:
+                    items = [*items, *(getattr(obj, n) for n in slots if hasattr(obj, n))]
+            for v in items:
+                tv = type(v)
+                if tv is float:
+                    add_float(v)
+                elif tv not in atoms:
+                    push(v)
         # a sum of finite floats is finite unless it overflows: then each is looked at
-        if floats:
-            total = math.fsum(floats) if len(floats) < 8 else sum(floats)
-            if not math.isfinite(total) and not all(map(math.isfinite, floats)):
+        if floats and not math.isfinite(sum(floats)) and not all(map(math.isfinite, floats)):
+            return False
+        if arrays:
+            values = arrays[0] if len(arrays) == 1 else np.concatenate(arrays)
+            if values.dtype.kind in "fc" and not np.isfinite(values).all():
                 return False
-        for obj in pending:
-            seen[id(obj)] = obj
+        seen.update(visited)
         return True
 
     def first_non_finite(self, root):
         """(value, field path) of a non-finite number under ``root``, or None (the slow pass
         that names it, run only when the fast one has found one)."""
-        stack = [(root, "")]
+        # a statement's tuple result is named by its first item ("background", "global_settings")
+        named = isinstance(root, tuple) and root and isinstance(root[0], str)
+        stack = [(v, f"{root[0]}[{k}]") for k, v in enumerate(root) if k] if named else [(root, "")]
         visited = set()
         while stack:
             obj, path = stack.pop()
@@ -145,3 +167,26 @@ def c_spelling(value: float) -> str:
     if math.isnan(value):
         return "-nan" if math.copysign(1.0, value) < 0 else "nan"
     return "inf" if value > 0 else "-inf"
+
+
+def finite_float(value, what="a float") -> float:
+    """A float a model field takes (``Compiler.num``): inf and NaN refused (ValueError) where
+    the value stands, since a model's constructor may replace what it cannot use."""
+    x = to_float(value, what)
+    if not math.isfinite(x):
+        raise ValueError(f"{what} must be finite, got {c_spelling(x)} (POV-Ray takes it; povc "
+                         "refuses non-finite numbers in the scene)")
+    return x
+
+
+def finite_vector(value, what="a vector") -> tuple:
+    """A 3-vector a model field takes (``Compiler.vec3``), refused when not finite."""
+    v = to_vector(value, 3, what)
+    if not all(map(math.isfinite, v)):
+        raise ValueError(f"{what} must be finite, got <{', '.join(map(c_spelling_or_g, v))}> (POV-Ray "
+                         "takes it; povc refuses non-finite numbers in the scene)")
+    return v
+
+
+def c_spelling_or_g(value: float) -> str:
+    return f"{value:g}" if math.isfinite(value) else c_spelling(value)

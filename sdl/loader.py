@@ -139,8 +139,8 @@ class _Builder:
             if tokens is None:
                 break
             result = self.compiler.transform(parse_tokens(tokens, "statement"))
-            self.finite_model.check(result, tokens[0])
-            self.finite_model.check(self.compiler.default_texture, tokens[0], "this #default")
+            self.finite_model.check_statement(result, tokens[0])
+            self.finite_model.check_statement(self.compiler.default_texture, tokens[0], "this #default")
             self._add(result)
         self.scene.default_texture = self.compiler.default_texture
         self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
@@ -273,7 +273,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         raise SceneError.at(last, "recursion too deep (a macro or include calls itself without end?)") from None
     except SceneError:
         raise
-    except ValueError as e:                  # e.g. a camera that cannot be built
+    except (ValueError, OverflowError) as e:        # e.g. a camera that cannot be built, int(inf)
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, str(e)) from None
 

@@ -24,11 +24,27 @@ from .checks import FLOAT32_MAX
 EPSILON = 1e-10
 
 
+class _NonFiniteCount:
+    """How many non-finite values (inf, NaN) the value types have made: a parse's model is
+    scanned for them (sdl.finite_model) only once this has moved since the parse began."""
+    made = 0
+
+
+NON_FINITE = _NonFiniteCount()
+
+
+def _note(value: tuple) -> tuple:
+    """A vector or colour, counted in NON_FINITE when a component is inf or NaN."""
+    if not all(map(math.isfinite, value)):
+        NON_FINITE.made += 1
+    return value
+
+
 class Vector(tuple):
     """A vector of 2 to 5 floats."""
 
     def __new__(cls, items):
-        return super().__new__(cls, (float(v) for v in items))
+        return _note(super().__new__(cls, (float(v) for v in items)))
 
     def __repr__(self):
         return f"<{', '.join(f'{v:g}' for v in self)}>"
@@ -40,7 +56,7 @@ class Color(tuple):
     def __new__(cls, items=(0, 0, 0, 0, 0)):
         items = [float(v) for v in items]
         items += [0.0] * (5 - len(items))
-        color = super().__new__(cls, items[:5])
+        color = _note(super().__new__(cls, items[:5]))
         if any(abs(v) > FLOAT32_MAX and math.isfinite(v) for v in color):
             raise ValueError(f"a colour component must be at most {FLOAT32_MAX:.3g} (POV-Ray keeps "
                              f"colours as 32-bit floats), got {color!r}")
@@ -506,12 +522,15 @@ FUNCTIONS = {
 
 def call(name: str, args: list):
     """A built-in function's value (inf and NaN carried as POV-Ray carries them)."""
-    return FUNCTIONS[name](args, name)
+    result = FUNCTIONS[name](args, name)
+    return finite_result(result) if type(result) is float else result
 
 
 def finite_result(value: float, what: str = "the expression") -> float:
     """A float result as it is: POV-Ray's expressions carry inf and NaN (the model refuses
-    them where a statement hands them to the scene, sdl.finite_model)."""
+    them where a statement hands them to the scene, sdl.finite_model); counted in NON_FINITE."""
+    if not math.isfinite(value):
+        NON_FINITE.made += 1
     return value
 
 

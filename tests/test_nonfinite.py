@@ -72,58 +72,64 @@ def test_c_spellings():
     assert values.format_f(math.nan, 0, -1) == "nan"
 
 
-# each statement puts inf or NaN into a different part of the model: (scene text, line of the
-# refused statement, column)
+# each statement puts inf or NaN into a different part of the model: (scene text, line and
+# column of the refusal); column 1 is the statement's place (the model scan, sdl/finite_model.py),
+# any other the value's (Compiler.num / vec3, which a model's constructor could otherwise replace)
 INF = "#declare I = 1/0;\n#declare N = mod(1, 0);\n"
 REFUSED = [
-    ("sphere { 0, 1/0 }", 1),
-    ("sphere { <N, 0, 0>, 1 }", 1),
-    ("box { -1, <1, I, 1> }", 1),
-    ("cylinder { 0, y, N }", 1),
-    ("cone { 0, 1, y, I }", 1),
-    ("torus { I, 0.1 }", 1),
-    ("plane { y, N }", 1),
-    ("superellipsoid { <I, 1> }", 1),
-    ("sphere { 0, 1 translate <exp(1000), 0, 0> }", 1),
-    ("sphere { 0, 1 scale <1, 1, I> }", 1),
-    ("sphere { 0, 1 rotate <N, 0, 0> }", 1),
-    ("sphere { 0, 1 matrix <1,0,0, 0,1,0, 0,0,1, I,0,0> }", 1),
-    ("sphere { 0, 1 pigment { rgb mod(1, 0) } }", 1),
-    ("sphere { 0, 1 pigment { rgb <1, I, 0> } }", 1),
-    ("sphere { 0, 1 finish { phong I } }", 1),
-    ("sphere { 0, 1 finish { ambient N } }", 1),
-    ("sphere { 0, 1 normal { bumps I } }", 1),
-    ("sphere { 0, 1 pigment { granite scale N } }", 1),
-    ("camera { location <0, 0, I> look_at 0 }", 1),
-    ("camera { location <0, 0, -5> right <N, 0, 0> }", 1),
-    ("light_source { <I, 1, 1>, 1 }", 1),
-    ("light_source { 0, rgb N }", 1),
-    ("fog { distance I color rgb 1 }", 1),
-    ("background { rgb I }", 1),
-    ("sphere { 0, 1 hollow pigment { rgbt 1 } interior { media { absorption I } } }", 1),
-    ("isosurface { function { x * x + y * y + z * z - I } }", 1),
-    ("global_settings { assumed_gamma I }", 1),
-    ("global_settings { ambient_light N }", 1),
-    ("union { sphere { 0, 1 } sphere { 0, I } }", 1),
-    ("#declare S = sphere { 0, I }\nobject { S }", 2),
-    ("#declare T = texture { pigment { rgb N } }\nsphere { 0, 1 texture { T } }", 2),
-    ("#declare Sp = spline { linear_spline 0, <0, 0, 0> 1, <I, 0, 0> }\nsphere { Sp(1), 1 }", 2),
-    ("#default { finish { diffuse I } }", 1),
+    ("sphere { 0, 1/0 }", 1, 13),
+    ("sphere { <N, 0, 0>, 1 }", 1, 11),
+    ("box { -1, <1, I, 1> }", 1, 12),
+    ("cylinder { 0, y, N }", 1, 18),
+    ("cone { 0, 1, y, I }", 1, 17),
+    ("torus { I, 0.1 }", 1, 9),
+    ("plane { y, N }", 1, 12),
+    ("superellipsoid { <I, 1> }", 1, 1),
+    ("sphere { 0, 1 translate <exp(1000), 0, 0> }", 1, 26),
+    ("sphere { 0, 1 scale <1, 1, I> }", 1, 22),
+    ("sphere { 0, 1 rotate <N, 0, 0> }", 1, 23),
+    ("sphere { 0, 1 matrix <1,0,0, 0,1,0, 0,0,1, I,0,0> }", 1, 44),
+    ("sphere { 0, 1 pigment { rgb mod(1, 0) } }", 1, 1),
+    ("sphere { 0, 1 pigment { rgb <1, I, 0> } }", 1, 1),
+    ("sphere { 0, 1 finish { phong I } }", 1, 1),
+    ("sphere { 0, 1 finish { ambient N } }", 1, 1),
+    ("sphere { 0, 1 normal { bumps I } }", 1, 30),
+    ("sphere { 0, 1 pigment { granite scale N } }", 1, 39),
+    ("camera { location <0, 0, I> look_at 0 }", 1, 20),
+    ("camera { location <0, 0, -5> right <N, 0, 0> }", 1, 37),
+    ("light_source { <I, 1, 1>, 1 }", 1, 17),
+    ("light_source { 0, rgb N }", 1, 1),
+    ("fog { distance I color rgb 1 }", 1, 1),
+    ("background { rgb I }", 1, 1),
+    ("sphere { 0, 1 hollow pigment { rgbt 1 } interior { media { absorption I } } }", 1, 1),
+    ("isosurface { function { x * x + y * y + z * z - I } }", 1, 1),
+    ("isosurface { function { x } accuracy N }", 1, 38),
+    ("blob { threshold I sphere { 0, 1, 1 } }", 1, 18),
+    ("global_settings { assumed_gamma I }", 1, 33),
+    ("global_settings { ambient_light N }", 1, 1),
+    ("union { sphere { 0, 1 } sphere { 0, I } }", 1, 37),
+    ("#declare S = sphere { 0, I }\nobject { S }", 1, 26),
+    ("#declare T = texture { pigment { rgb N } }\nsphere { 0, 1 texture { T } }", 2, 1),
+    ("#declare Sp = spline { linear_spline 0, <0, 0, 0> 1, <I, 0, 0> }\nsphere { Sp(1), 1 }", 2, 10),
+    ("#default { finish { diffuse I } }", 1, 1),
 ]
 
 
-@pytest.mark.parametrize("body, line", REFUSED, ids=[r[0] for r in REFUSED])
-def test_a_non_finite_value_in_the_model_is_refused_at_its_statement(body, line):
+@pytest.mark.parametrize("body, line, column", REFUSED, ids=[r[0] for r in REFUSED])
+def test_a_non_finite_value_in_the_model_is_refused_at_its_place(body, line, column):
     with pytest.raises(SceneError) as e:
         parse_text(INF + body + "\n", "t.pov")
-    assert e.value.line == line + 2 and e.value.column == 1, e.value
+    assert (e.value.line, e.value.column) == (line + 2, column), e.value
     assert "non-finite number" in e.value.message, e.value
 
 
 def test_the_refusal_names_the_value_and_its_field():
     with pytest.raises(SceneError) as e:
-        parse_text("sphere { 0, 1 translate <exp(1000), 0, 0> }", "t.pov")
-    assert "inf in Sphere.steps" in e.value.message, e.value
+        parse_text("sphere { 0, 1 finish { phong exp(1000) } }\nbackground { rgb mod(1, 0) }", "t.pov")
+    assert "(inf in Sphere.texture.finish.phong)" in e.value.message, e.value
+    with pytest.raises(SceneError) as e:
+        parse_text("background { rgb mod(1, 0) }", "t.pov")
+    assert "(-nan in background[1][" in e.value.message, e.value
 
 
 def test_a_finite_scene_passes_and_is_scanned_once():

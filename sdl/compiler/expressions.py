@@ -85,7 +85,8 @@ class ExpressionRules:
         return list(c)
 
     def function_call(self, c):
-        return call_numeric(c[0].data, c[1] or [], c[0])
+        result = call_numeric(c[0].data, c[1] or [], c[0])
+        return values.finite_result(result) if type(result) is float else result
 
     # trace() and inside(): questions to a declared object (scene_queries)
     def _query_object(self, c, what):
@@ -181,7 +182,7 @@ class ExpressionRules:
 
     def _one_channel(index):
         def channel(self, c):
-            return {index: self.num(c, 0, "a float colour component")}
+            return {index: self.convert(0, c[0], values.to_float, "a float colour component")}
         return channel
 
     red, green, blue = _one_channel(0), _one_channel(1), _one_channel(2)

@@ -19,7 +19,7 @@ from ..clock import STILL
 from ..errors import SceneError
 from ..file_names import extensions_note, names_tried
 from ..limits import DEFAULT as DEFAULT_LIMITS
-from ..values import to_float, to_vector
+from ..finite_model import finite_float, finite_vector
 from .camera import CameraRules
 from .environment import EnvironmentRules
 from .expressions import ExpressionRules
@@ -113,6 +113,8 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
             raise
         except ValueError as e:      # includes the tracer's SingularTransformError
             raise SceneError.at(first_token(tree), str(e)) from None
+        except OverflowError as e:   # int() of an inf a scene gave (an count, a size)
+            raise SceneError.at(first_token(tree), f"a whole number is needed here ({e})") from None
         finally:
             self._tree = tree
 
@@ -155,10 +157,10 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
         return f"{t.filename}:{t.line}:{t.column}"
 
     def vec3(self, children, i, what="a vector"):
-        return np.asarray(self.convert(i, children[i], to_vector, 3, what))
+        return np.asarray(self.convert(i, children[i], finite_vector, what))
 
     def num(self, children, i, what="a float"):
-        return self.convert(i, children[i], to_float, what)
+        return self.convert(i, children[i], finite_float, what)
 
     def statement(self, c):
         return c[0]
