@@ -35,6 +35,7 @@ from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
 from .file_names import DEFAULT_OUTPUT_FILE_TYPE
 from .finite_model import FiniteModel
+from .values import finite_result
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
@@ -296,7 +297,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     if not os.path.isfile(path):
         raise SceneError(path, 0, 0, "cannot open scene file")
     library_paths = [os.fspath(p) for p in library_paths]
-    declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
+    declares = {k: finite_result(float(v)) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
     def make_stream(evaluate):
         stream = TokenStream(path, evaluate, library_paths=library_paths,

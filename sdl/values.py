@@ -249,7 +249,7 @@ def dot(v, name: str) -> float:
         raise ValueError(f"'.{name}' needs a vector or colour but found {type_name(v)}")
     if name in ("gray", "grey"):
         c = promote(v, 3)
-        return 0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2]
+        return finite_result(0.297 * c[0] + 0.589 * c[1] + 0.114 * c[2])     # may overflow
     index = _CHANNEL.get(name, _AXIS.get(name))
     if index >= len(v):
         raise ValueError(f"'.{name}' is out of range for a {len(v)}-component vector")

@@ -35,10 +35,10 @@ def test_a_loop_evaluates_each_expression_shape_by_program(monkeypatch):
 
 
 def test_an_error_in_a_program_is_reported_at_its_token():
-    text = "#declare I = 0;\n#while (I < 4)\n  #declare X = 1 / (2 - I);\n  #declare I = I + 1;\n#end"
+    text = "#declare I = 0;\n#while (I < 4)\n  #declare X = sqrt(1 - I);\n  #declare I = I + 1;\n#end"
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
-    assert str(e.value) == "t.pov:3:16: division by zero"
+    assert str(e.value) == "t.pov:3:16: sqrt of negative number -1.000000"
 
 
 def test_only_pure_rules_become_programs():

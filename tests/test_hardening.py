@@ -73,7 +73,7 @@ REFUSED = [
      PLACE + "precision 1e\\+09 of vstr\\(\\)"),
     ("a doubling concat", '#declare S = "ab"; #while (true) #declare S = concat(S, S); #end', (),
      PLACE + "concat\\(\\) would make a string longer"),
-    ("rgb 1e308*10", "sphere { 0, 1 pigment { rgb 1e308*10 } }", (), PLACE + "must be finite|gives inf"),
+    ("rgb 1e308*10", "sphere { 0, 1 pigment { rgb 1e308*10 } }", (), PLACE + "must be finite|gives inf|non-finite number"),
     ("an infinite light colour", "light_source { <0, 5, -5> rgb 1e308*10 }", (), PLACE),
     ("an infinite background", "background { rgb 1e308*10 }", (), PLACE),
     ("a literal beyond double range", "sphere { 0, 1e400 }", (), PLACE + "the number 1e400 is too large"),

@@ -141,3 +141,18 @@ def test_a_finite_scene_passes_and_is_scanned_once():
     assert check.first_non_finite([shared, [math.inf]]) == (math.inf, "[1][0]")
     # large finite floats whose sum overflows are finite
     assert check.finite([1e308] * 10)
+
+
+def test_the_scan_waits_for_the_first_inf_or_nan_a_parse_makes():
+    check = FiniteModel()
+    check.check_statement([math.inf], None)        # no value has been non-finite yet: not scanned
+    values.binary("div", 1.0, 0.0)                 # the value types count the inf they make
+    with pytest.raises(SceneError):
+        check.check_statement([math.inf], None)
+
+
+def test_a_declared_inf_used_much_later_is_refused():
+    text = INF + "#declare K = I;\n" + "sphere { 0, 1 }\n" * 3 + "sphere { 0, 1 finish { phong K } }\n"
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert (e.value.line, e.value.column) == (7, 1) and "(inf in Sphere.texture.finish.phong)" in e.value.message

@@ -16,7 +16,7 @@ CASES = [
     ("sphere { 0, 1 cutaway_textures }",
      "t.pov:1:15: 'cutaway_textures' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 } }", "t.pov:1:17: expected an object, camera, light_source or other statement but found '}'"),
-    ("#declare X = 1 / 0;", "t.pov:1:14: division by zero"),
+    ("#declare X = ln(0);", "t.pov:1:14: ln of negative number 0.000000"),
     # (a matrix of zero columns: POV-Ray warns and makes them 1, tests/test_degenerate.py)
     ("sphere { 0, <1, 2, 3> }", "t.pov:1:14: expected a float but found a vector"),
     ("#declare S = sphere { 0, 1 }\nsphere { S, 1 }",
@@ -32,7 +32,7 @@ CASES = [
     ("sphere { 0, 1 $ }", "t.pov:1:15: unexpected character '$'"),
     ("camera { location 0 look_at 0 }", "t.pov:1:1: camera location and look_at point must be different"),
     ("#macro F(N) F(N + 1) #end\n#declare X = F(1);", "t.pov:1:13: macro 'F' nests too deeply (more than 1000 calls)"),
-    ("#declare A = sqrt(-1);", "t.pov:1:14: sqrt(-1) is outside its domain"),
+    ("#declare A = sqrt(-1);", "t.pov:1:14: sqrt of negative number -1.000000"),
     ("#foo", "t.pov:1:2: unknown directive '#foo'"),
     ('#declare x = 1;', "t.pov:1:10: cannot #declare 'x': it is a POV-Ray keyword"),
 ]

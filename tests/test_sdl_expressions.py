@@ -99,7 +99,7 @@ def test_version_follows_the_version_directive():
 
 
 @pytest.mark.parametrize("expr, message", [
-    ("1 / 0", "division by zero"), ("sqrt(-1)", "sqrt(-1) is outside its domain"),
+    ("log(-2)", "log of negative number -2.000000"), ("sqrt(-1)", "sqrt of negative number -1.000000"),
     ("<1, 2>.z", "'.z' is out of range for a 2-component vector"),
     ("(x ? 1 : 2)", "a conditional (?:) must evaluate to a float"),
 ])
