@@ -11,6 +11,7 @@ import math
 
 import pytest
 
+from compare.cli import main
 from debug_output import povc_lines, povray_lines, write_scene
 from sdl import values
 from sdl.errors import SceneError
@@ -156,3 +157,13 @@ def test_a_declared_inf_used_much_later_is_refused():
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert (e.value.line, e.value.column) == (7, 1) and "(inf in Sphere.texture.finish.phong)" in e.value.message
+
+
+@pytest.mark.parametrize("body", ["sphere { 0, 1/0 }", "sphere { 0, 1 pigment { rgb mod(1, 0) } }"])
+def test_the_cli_stops_with_exit_1_and_writes_nothing(tmp_path, capsys, body):
+    scene = tmp_path / "refused.pov"
+    scene.write_text("camera { location -5 look_at 0 }\nlight_source { 10, 1 }\n" + body + "\n")
+    assert main(["render", str(scene), "+W16", "+H12", "-o", str(tmp_path / "out.png")]) == 1
+    err = capsys.readouterr().err
+    assert f"{scene}:3:" in err and "non-finite" in err and "Traceback" not in err
+    assert not (tmp_path / "out.png").exists()
