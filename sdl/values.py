@@ -332,7 +332,15 @@ def _pow(x, y):
         raise DomainError("Domain error.")
     if x == 0.0 and y < 0.0:
         return math.inf
-    return math.pow(x, y)
+    try:
+        return math.pow(x, y)
+    except OverflowError:       # C's: -inf for a negative base to an odd whole power
+        return -math.inf if x < 0 and y.is_integer() and y % 2 == 1 else math.inf
+
+
+def _atanh(x):
+    """C's atanh: +-inf at +-1 (NaN beyond, from _math1)."""
+    return math.copysign(math.inf, x) if abs(x) == 1.0 else math.atanh(x)
 
 
 def _atan2(y, x):
@@ -500,7 +508,7 @@ def _bitwise(fn):
 FUNCTIONS = {
     "abs": _math1(abs), "acos": _unit_domain(math.acos), "acosh": _math1(math.acosh),
     "asin": _unit_domain(math.asin), "asinh": _math1(math.asinh), "atan": _math1(math.atan),
-    "atanh": _math1(math.atanh), "ceil": _math1(np.ceil), "cos": _math1(math.cos),   # C's: ceil(-0.5) is -0
+    "atanh": _math1(_atanh), "ceil": _math1(np.ceil), "cos": _math1(math.cos),   # C's: ceil(-0.5) is -0
     "cosh": _math1(math.cosh), "degrees": _math1(math.degrees), "exp": _math1(math.exp),
     "floor": _math1(np.floor), "int": _math1(lambda x: float(c_int(x))),
     "ln": _math1(_log(None)), "log": _math1(_log(10)), "radians": _math1(math.radians),

@@ -41,13 +41,17 @@ F(Arr[0]) F(Arr[1])
 F(W)
 #local L = <1, 0, 1> / <0, 0, 0>; P(vstr(3, L, ",", 0, 0))
 #declare C = rgb 1 / 0; P(vstr(5, C, ",", 0, 0))
+F(atanh(1)) F(atanh(-1)) F(atanh(2)) F(pow(-10, 401)) F(pow(10, 400)) F(pow(-8, 1/3)) F(sin(A)) F(tan(A))
+F(cos(val("nan"))) F(acos(A)) F(sqrt(A)) F(ln(A)) F(exp(-A)) F(degrees(A)) F(mod(A, 2)) F(div(A, 2))
+F(ceil(-A)) F(vlength(<A, 0, 0>)) F(atan2(A, A)) F(asinh(-A)) F(cosh(-1000)) F(A + val("nan"))
+F(-(A - A)) F(select(val("nan"), 1, 2, 3)) F(max(val("nan"), 1)) F(min(1, val("nan"))) F(abs(A - A))
 '''
 
 
 def test_inf_and_nan_print_and_compare_as_in_povray(povray, tmp_path):
     scene = write_scene(tmp_path, "nonfinite.pov", ARITHMETIC)
     expected = povray_lines(povray, scene)
-    assert len(expected) == 40
+    assert len(expected) == 67
     assert povc_lines(scene) == expected
 
 
