@@ -88,4 +88,8 @@ class ExpressionPrograms:
         return self.compiler.transform(parse_tokens(tokens, start))
 
     def _method(self, rule):
-        return getattr(self.compiler, rule)
+        """The rule's method; its ``in_program`` variant where it has one (a rule that warns at
+        its token fails instead, for the ordinary evaluation to warn)."""
+        method = getattr(self.compiler, rule)
+        variant = getattr(method, "in_program", None)
+        return variant.__get__(self.compiler) if variant is not None else method

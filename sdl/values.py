@@ -280,7 +280,7 @@ def _math1(fn):
         except DomainError:
             raise
         except OverflowError:
-            return math.copysign(math.inf, x) if name in ("sinh",) else math.inf
+            return math.copysign(math.inf, x) if name == "sinh" else math.inf
         except ValueError:
             return C_INVALID
     return call

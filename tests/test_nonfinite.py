@@ -171,3 +171,11 @@ def test_the_cli_stops_with_exit_1_and_writes_nothing(tmp_path, capsys, body):
     err = capsys.readouterr().err
     assert f"{scene}:3:" in err and "non-finite" in err and "Traceback" not in err
     assert not (tmp_path / "out.png").exists()
+
+
+def test_warnings_in_a_loop_stand_at_their_token_each_round(capsys):
+    # a #while's expressions run as programs after the first round (sdl/expression_programs.py)
+    parse_text("#declare I = 0;\n#while (I < 3)\n  #declare X = 1 / (I - I) + acos(2 + I);\n"
+               "  #declare I = I + 1;\n#end\n", "t.pov")
+    err = capsys.readouterr().err.splitlines()
+    assert err == ["t.pov:3:21: warning: Divide by zero.", "t.pov:3:30: warning: Domain error in acos."] * 3

@@ -223,13 +223,28 @@ for _op in values.BINARY:
     setattr(ExpressionRules, _op, _binary_rule(_op))
 
 
+def _divides_by_zero(divisor) -> bool:
+    return values.is_numeric(divisor) and 0.0 in values.components(divisor)
+
+
 def _div(self, c):
     """``a / b``: POV-Ray's "Divide by zero." where a component of b is exactly 0 (it is +inf)."""
-    if any(x == 0.0 for x in values.components(c[1])) if values.is_numeric(c[1]) else False:
+    if _divides_by_zero(c[1]):
         warn_at(self.token(1), "Divide by zero.")
     return values.binary("div", c[0], c[1])
 
 
+def _div_in_program(self, c):
+    """``_div`` for an expression program (sdl/expression_programs.py), which knows no token:
+    a division by zero fails it, so that the ordinary evaluation warns at the divisor."""
+    if _divides_by_zero(c[1]):
+        raise ValueError("Divide by zero.")
+    return values.binary("div", c[0], c[1])
+
+
+_div.in_program = _div_in_program
+# a call POV-Ray warns about (acos(2)) fails a program likewise (ClampedArgument is a ValueError)
+ExpressionRules.call.in_program = lambda self, c: values.call(c[0], c[1] or [])
 ExpressionRules.div = _div
 for _op in values.STRING_COMPARISONS:
     setattr(ExpressionRules, _op, _binary_rule(_op, values.compare_strings))

@@ -113,7 +113,7 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
             raise
         except ValueError as e:      # includes the tracer's SingularTransformError
             raise SceneError.at(first_token(tree), str(e)) from None
-        except OverflowError as e:   # int() of an inf a scene gave (an count, a size)
+        except OverflowError as e:   # int() of an inf a scene gave (a count, a size)
             raise SceneError.at(first_token(tree), f"a whole number is needed here ({e})") from None
         finally:
             self._tree = tree
