@@ -1,14 +1,20 @@
 """The boundary where SDL values become the tracer's model: nothing non-finite crosses it.
 
 POV-Ray's expressions carry inf and NaN (``1/0``, ``exp(1000)``, ``val("nan")``) and POV-Ray
-renders whatever they make; povc's tracer is given finite numbers only.  Every statement's
-model result (an object, light, camera, fog, global_settings ...) and the ``#default``
-texture are scanned here before the scene takes them: every float, tuple, list, dict, numpy
-array and attribute reachable from it.  A non-finite number is refused at the statement's
-place, naming the value and the model field it reached.
+renders whatever they make; povc's tracer is given finite numbers only.  Two checks:
 
-The scan is one pass over what a statement built; what an earlier statement's scan already
-saw (a declared texture shared by thousands of spheres) is not scanned again.
+- ``finite_float`` / ``finite_vector`` behind ``Compiler.num`` / ``vec3``: a model field's
+  value refused where it stands (a constructor might otherwise replace a NaN it cannot use);
+- ``FiniteModel``: every statement's model result (an object, light, camera, fog,
+  global_settings ...) and the ``#default`` texture scanned before the scene takes them:
+  every float, tuple, list, dict, numpy array and attribute reachable from it, whatever rule
+  read the value.  A non-finite number is refused at the statement's place, naming the value
+  and the model field it reached.
+
+The scan runs only once the parse has made an inf or NaN value (``sdl.values.NON_FINITE``
+counts them: arithmetic, built-ins, function calls, vectors and colours), so a scene of finite
+numbers pays nothing; what an earlier scan saw (a declared texture shared by thousands of
+spheres) is not scanned again.
 """
 from __future__ import annotations
 
