@@ -34,6 +34,8 @@ from .errors import SceneError
 from .expression_programs import ExpressionPrograms
 from .file_access import AccessDenied, FileAccess
 from .file_names import DEFAULT_OUTPUT_FILE_TYPE
+from .finite_model import FiniteModel
+from .values import finite_result
 from .lexer import lex_text, parse_tokens
 from .light import Light, LightUnion
 from .limits import DEFAULT as DEFAULT_LIMITS
@@ -83,6 +85,7 @@ class _Builder:
         self.compiler.gamma_mode = self.gamma_mode
         self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
         self.placed_defaults = PlacedDefaults()
+        self.finite_model = FiniteModel()     # every statement's model checked finite (sdl.finite_model)
 
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
@@ -136,7 +139,10 @@ class _Builder:
             tokens = self._statement_tokens()
             if tokens is None:
                 break
-            self._add(self.compiler.transform(parse_tokens(tokens, "statement")))
+            result = self.compiler.transform(parse_tokens(tokens, "statement"))
+            self.finite_model.check_statement(result, tokens[0])
+            self.finite_model.check_statement(self.compiler.default_texture, tokens[0], "this #default")
+            self._add(result)
         self.scene.default_texture = self.compiler.default_texture
         self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
         _check_object_depth(self.scene)
@@ -268,7 +274,7 @@ def _build(make_stream, width, height, result=lambda builder, scene: scene, robu
         raise SceneError.at(last, "recursion too deep (a macro or include calls itself without end?)") from None
     except SceneError:
         raise
-    except ValueError as e:                  # e.g. a camera that cannot be built
+    except (ValueError, OverflowError) as e:        # e.g. a camera that cannot be built, int(inf)
         last = builder.stream.last if builder is not None else None
         raise SceneError.at(last, str(e)) from None
 
@@ -291,7 +297,7 @@ def load_scene(path, *, width=160, height=120, library_paths=(), declares=None,
     if not os.path.isfile(path):
         raise SceneError(path, 0, 0, "cannot open scene file")
     library_paths = [os.fspath(p) for p in library_paths]
-    declares = {k: float(v) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
+    declares = {k: finite_result(float(v)) if isinstance(v, (int, float)) else v for k, v in (declares or {}).items()}
 
     def make_stream(evaluate):
         stream = TokenStream(path, evaluate, library_paths=library_paths,

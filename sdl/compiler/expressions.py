@@ -85,7 +85,8 @@ class ExpressionRules:
         return list(c)
 
     def function_call(self, c):
-        return call_numeric(c[0].data, c[1] or [], c[0])
+        result = call_numeric(c[0].data, c[1] or [], c[0])
+        return values.finite_result(result) if type(result) is float else result
 
     # trace() and inside(): questions to a declared object (scene_queries)
     def _query_object(self, c, what):
@@ -181,7 +182,7 @@ class ExpressionRules:
 
     def _one_channel(index):
         def channel(self, c):
-            return {index: self.num(c, 0, "a float colour component")}
+            return {index: self.convert(0, c[0], values.to_float, "a float colour component")}
         return channel
 
     red, green, blue = _one_channel(0), _one_channel(1), _one_channel(2)
@@ -220,5 +221,30 @@ def _binary_rule(op, combine=values.binary):
 
 for _op in values.BINARY:
     setattr(ExpressionRules, _op, _binary_rule(_op))
+
+
+def _divides_by_zero(divisor) -> bool:
+    return values.is_numeric(divisor) and 0.0 in values.components(divisor)
+
+
+def _div(self, c):
+    """``a / b``: POV-Ray's "Divide by zero." where a component of b is exactly 0 (it is +inf)."""
+    if _divides_by_zero(c[1]):
+        warn_at(self.token(1), "Divide by zero.")
+    return values.binary("div", c[0], c[1])
+
+
+def _div_in_program(self, c):
+    """``_div`` for an expression program (sdl/expression_programs.py), which knows no token:
+    a division by zero fails it, so that the ordinary evaluation warns at the divisor."""
+    if _divides_by_zero(c[1]):
+        raise ValueError("Divide by zero.")
+    return values.binary("div", c[0], c[1])
+
+
+_div.in_program = _div_in_program
+# a call POV-Ray warns about (acos(2)) fails a program likewise (ClampedArgument is a ValueError)
+ExpressionRules.call.in_program = lambda self, c: values.call(c[0], c[1] or [])
+ExpressionRules.div = _div
 for _op in values.STRING_COMPARISONS:
     setattr(ExpressionRules, _op, _binary_rule(_op, values.compare_strings))
