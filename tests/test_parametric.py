@@ -4,8 +4,8 @@ The root search is run by the compiled kernels on surfaces whose crossings are k
 sphere written in u and v): it must land within its slack of the true surface, miss outside the
 (u, v) rectangle and the container, report a crossing behind the origin where POV-Ray does (a
 sphere container around the origin), and name the piece it found so that the normal is the
-surface's.  The precompute tables must bound their pieces as the search's own bounds do.  The
-scene and a CSG scene are compared with POV-Ray.
+surface's.  The precompute tables must bound their pieces as the search's own bounds do.  A CSG
+scene is compared with POV-Ray here; scene 109 is compared by tests/test_scenes.py.
 """
 from pathlib import Path
 
@@ -25,7 +25,6 @@ from tracer import noise
 from tracer.shapes.base import MORE, PARAMETERS
 from tracer.shapes.parametric import Parametric
 
-SCENE = Path(__file__).resolve().parent.parent / "scenes" / "109_parametric.pov"
 CSG_SCENE = Path(__file__).resolve().parent / "data" / "parametric_csg.pov"
 
 
@@ -118,7 +117,7 @@ def test_precompute_tables_bound_each_piece_as_the_search_does():
     par, code, constants = _table(shape)
     values, hashes = noise.tables()
     scratch = np.empty(SCRATCH)
-    kernels.precompute(par, 0, code, constants, scratch, values, hashes)
+    compiled.get().parametric_precompute(par, code, constants, values, hashes)
     record = par[1:].reshape(-1)
     sectors = int(record[REC.SECTORS])
     assert sectors == 16 and record[REC.PRECOMPUTED + 1] == -1
@@ -165,13 +164,6 @@ def test_the_parser_reads_povray_items_and_refuses_bad_ones(tmp_path):
             _load(tmp_path, f"parametric {{ function {{ u }} function {{ v }} function {{ 0 }} <0, 0>, <1, 1>\n"
                             f" {text} }}")
         assert message in str(e.value) and "scene.pov:" in str(e.value)
-
-
-def test_scene_matches_povray_at_160x120(render_both):
-    reference, ours = render_both(SCENE, 160, 120)
-    m = difference_metrics(reference, ours)
-    assert m["pct_within_2_255"] >= 99.5, m
-    assert reference.std() > 10
 
 
 def test_csg_keeps_what_povray_keeps(render_both):
