@@ -181,7 +181,7 @@ def run_units(client, units: list[Unit], on_result: Callable, *, shared=None,
             if tried[k] else []
         return client.submit(attempt, u.function, u.timeout, *lead, *u.args,
                              key=f"povc-{desc}-{run}-{k}-{len(tried[k])}", pure=False,
-                             workers=others or None, allow_other_workers=bool(others))
+                             workers=others or None, allow_other_workers=False)
 
     futures = {submit(k): k for k in range(len(units))}
     pending = engine_.as_completed(list(futures))
