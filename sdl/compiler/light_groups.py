@@ -1,9 +1,10 @@
-"""light_group { OBJECTS LIGHTS [transforms] [global_lights BOOL] }: the compiler's rule.
+"""light_group { OBJECTS LIGHTS [transforms] [global_lights BOOL] [photons { }] }: the compiler's rule.
 
 As POV-Ray 3.7 reads it (``Parse_Light_Group``): a union of its objects whose light sources
 (the ones written directly in it) light only its objects, and are not lights of the scene;
 ``global_lights`` (off unless given; alone it means on) lets the scene's lights light them
-too.  Only transforms follow the members (POV-Ray allows no texture on the group itself).
+too.  Only transforms and a photons { } block follow the members (POV-Ray allows no texture on
+the group itself).
 A union of light sources inside the group is not the group's: POV-Ray makes those lights
 global.  The lighting itself is ``tracer.light_group``'s.
 """
@@ -17,6 +18,7 @@ from tracer.node import Node, walk
 
 from ..light import Light, LightUnion
 from ..values import to_float
+from .photons import ObjectPhotons, object_flags
 
 
 class LightGroupRules:
@@ -46,6 +48,9 @@ class LightGroupRules:
                 group.transformed(item)
             elif isinstance(item, tuple) and item[0] == "global_lights":
                 group.global_lights = item[1]
+            elif isinstance(item, ObjectPhotons):
+                # (POV-Ray sets them on the group, whose members take them as a union's do)
+                group.photons = object_flags(item, getattr(group, "photons", None))
         return group
 
     def _give_default_texture(self, member, i):

@@ -173,8 +173,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         p = legs.o + t[:, None] * legs.d
         # the first leg (and each after a pass-through object) goes on only from the target itself
         checked = (legs.level == 1) | legs.passed
-        is_target = flags.is_target[tex]
-        ours = is_target & (flags.target[tex] == target)
+        ours = flags.on_target(tex, hit.leaf[hit_rows], target)
         through = checked & ~ours & flags.pass_through[tex]
         stopped = checked & ~ours & ~flags.pass_through[tex]
         reached = checked & ours

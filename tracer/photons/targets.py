@@ -3,8 +3,12 @@
 POV-Ray promotes an object's photons { } flags to everything inside it (a CSG's members, an
 instance's object), the outer object's settings winning; photons are shot at the outermost
 targets, at the sphere around each one's bounding box, a plain union's members being objects of
-their own (POV-Ray splits unions unless ``split_union off``).  Hits carry texture ids, so the flags are
-gathered per texture id (every node's, and the layers of its layered textures and maps).
+their own (POV-Ray splits unions unless ``split_union off``, and light groups always, nested ones
+too).  Hits carry texture ids, so the flags are gathered per texture id (every node's, and the
+layers of its layered textures and maps).  Whether a hit is on the target being shot at is POV-Ray's
+"is the object hit inside the target" (IsObjectInCSG): by texture id where that texture is on one
+target's objects alone (a member without a texture of its own has its nearest textured parent's),
+else by the shape hit (a split union's members sharing the union's texture).
 
 Light groups (POV-Ray 3.7's photonstrategytask.cpp): only the scene's global lights shoot photons,
 and none at a target that does not take global lights.  POV-Ray marks that on the group itself
@@ -45,6 +49,22 @@ class TextureFlags:
     refraction: np.ndarray      # 1 on, 0 off, -1 unset
     reflection: np.ndarray
     is_target: np.ndarray
+    shared_by: dict = dataclasses.field(default_factory=dict)     # texture id on several targets -> their indices
+    leaf_target: dict = dataclasses.field(default_factory=dict)   # leaf id -> its target (-1 none, SEVERAL)
+
+    def on_target(self, tex: np.ndarray, leaf: np.ndarray, target: int) -> np.ndarray:
+        """Whether hits with textures ``tex`` on shapes ``leaf`` are on target ``target`` (POV-Ray's
+        IsObjectInCSG): by texture id, or, for a texture on several targets, by the shape hit (a
+        shape placed in several of them: on any of them)."""
+        ours = self.is_target[tex] & (self.target[tex] == target)
+        for t in np.unique(tex[self.target[tex] == SEVERAL]):
+            rows = np.nonzero(tex == t)[0]
+            owner = np.array([self.leaf_target.get(int(k), SEVERAL) for k in leaf[rows]], dtype=np.int64)
+            ours[rows] = (owner == target) | ((owner == SEVERAL) & (target in self.shared_by[int(t)]))
+        return ours
+
+
+SEVERAL = -2        # a texture id (or shape) on the objects of more than one target
 
 
 def _promoted(parent: PhotonFlags | None, own: PhotonFlags | None) -> PhotonFlags | None:
@@ -84,27 +104,37 @@ def find_targets(ps):
                          np.full(count, -1, np.int64), np.full(count, -1, np.int64), np.zeros(count, bool))
     targets = []
     owners = ps.composites.owners
+    tex_targets = {}        # texture id -> the targets (or -1) of the objects wearing it
+    leaf_targets = {}       # leaf id -> the targets (or -1) it is found in
 
-    def mark(node, f: PhotonFlags | None, target: int):
+    def texture_ids(node):
         tid = node.texture_id
-        ids = [tid] + [layer for layer, owner in owners.items() if owner == tid] if tid >= 0 else []
+        return [tid] + [layer for layer, owner in owners.items() if owner == tid] if tid >= 0 else []
+
+    def mark(node, ids, f: PhotonFlags | None, target: int):
         for t in ids:
-            if f is not None:
+            if f is not None and node.texture_id >= 0:
                 flags.pass_through[t] = f.pass_through
                 flags.collect[t] = f.collect
                 flags.refraction[t] = -1 if f.refraction is None else int(f.refraction)
                 flags.reflection[t] = -1 if f.reflection is None else int(f.reflection)
                 flags.is_target[t] = f.target > 0
-            flags.target[t] = target
+            tex_targets.setdefault(t, set()).add(target)
+        leaf_targets.setdefault(node.leaf_id, set()).add(target)
 
-    def visit(node, parent_flags, target, chain, top, outer_group):
+    def visit(node, parent_flags, target, chain, top, outer_group, worn):
         own = getattr(node, "photons", None)
         f = _promoted(parent_flags, own)
-        if top and type(node) is Union and (own is None or own.split_union):
-            # POV-Ray links a plain union's members to the scene one by one: each is an object
-            mark(node, f, -1)
+        ids = texture_ids(node) or worn         # (a member without a texture wears its parent's)
+        if top and isinstance(node, Union) and type(node) in (Union, LightGroup) and (
+                own is None or own.split_union):
+            # POV-Ray links a plain union's members (and a light group's) to the scene one by one:
+            # each is an object
+            mark(node, ids, f, -1)
+            if outer_group is None and isinstance(node, LightGroup):
+                outer_group = node
             for child in node.children():
-                visit(child, f, -1, [node.transform] + chain, True, outer_group)
+                visit(child, f, -1, [node.transform] + chain, True, outer_group, ids)
             return
         if target < 0 and f is not None and f.target > 0:
             bounds = _world_bounds(node, chain)
@@ -114,15 +144,20 @@ def find_targets(ps):
                 targets.append(Target(len(targets), center, float(np.linalg.norm(center - lo)), f.target, f,
                                       _takes_global_lights(node, outer_group)))
                 target = len(targets) - 1
-        mark(node, f, target)
+        mark(node, ids, f, target)
         inner = [node.transform] + chain
         if outer_group is None and isinstance(node, LightGroup):
             outer_group = node
         for child in node.children():
-            visit(child, f, target, inner, False, outer_group)
+            visit(child, f, target, inner, False, outer_group, ids)
 
     for obj in ps.scene.objects:
-        visit(obj, None, -1, [], True, None)
+        visit(obj, None, -1, [], True, None, [])
+    for t, found in tex_targets.items():
+        flags.target[t] = next(iter(found)) if len(found) == 1 else SEVERAL
+        if len(found) > 1:
+            flags.shared_by[t] = frozenset(found)
+    flags.leaf_target = {k: (next(iter(v)) if len(v) == 1 else SEVERAL) for k, v in leaf_targets.items()}
     return targets, flags
 
 

@@ -1,0 +1,15 @@
+// A mirror union as a photon target, its texture on the union: POV-Ray splits the union (its
+// members become objects of the scene, each wearing the union's texture and taking its photons
+// block), so each member is a target of its own, shot at its own bounding sphere; the sphere's
+// and the cylinder's caustics land on the floor.
+#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.25 } }
+camera { location <0, 3.2, -5> look_at <0, 0.4, 0> angle 48 }
+light_source { <3, 7, -2> color rgb 1.1 }
+plane { y, 0 pigment { color rgb <0.9, 0.85, 0.8> } finish { diffuse 0.8 ambient 0.05 } }
+union {
+  sphere { <-0.8, 0.6, 0.5>, 0.6 }
+  cylinder { <0.8, 0, 0.5>, <0.8, 1.2, 0.5>, 0.4 }
+  pigment { color rgb <0.8, 0.85, 0.9> } finish { ambient 0 diffuse 0.1 reflection 0.8 }
+  photons { target reflection on }
+}
