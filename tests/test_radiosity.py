@@ -157,19 +157,44 @@ def test_bad_values_are_povrays_errors(tmp_path, radiosity, extra, message):
 
 
 @pytest.mark.parametrize("radiosity_first", [True, False])
-def test_no_radiosity_on_a_member_of_an_intersection_is_refused_by_name(tmp_path, radiosity_first):
-    """(tracer/no_radiosity.py leaves out whole objects and union members only)"""
+def test_no_radiosity_in_a_union_inside_an_intersection_is_refused_by_name(tmp_path, radiosity_first):
+    """(POV-Ray's union passes over the marked member's surface, the intersection's inside tests
+    count it: tracer/no_radiosity.py has no tree for that)"""
     settings = "global_settings { radiosity { } }\n"
     body = ("camera { location <0, 1, -3> look_at 0 }\n"
-            "intersection { sphere { 0, 1 no_radiosity } sphere { 0.5, 1 } pigment { rgb 1 } }\n")
+            "intersection { union { sphere { 0, 1 no_radiosity } box { 0, 1 } } sphere { 0.5, 1 } pigment { rgb 1 } }\n")
     path = tmp_path / "member.pov"
     path.write_text(settings + body if radiosity_first else body + settings)
     with pytest.raises(SceneError) as e:
         load_scene(str(path))
     assert str(e.value).startswith(f"{path}:{3 if radiosity_first else 2}:16:")
-    assert "no_radiosity on a member of an intersection, difference or merge is not supported" in str(e.value)
+    assert "no_radiosity on an object in a union or merge that is itself inside an intersection" in str(e.value)
     path.write_text(body)           # without radiosity the flag changes nothing: no refusal
     load_scene(str(path))
+
+
+def test_sample_rays_see_csg_members_as_povrays_csg_tests_their_flags():
+    """A union and a merge pass over their marked members; an intersection and a difference heed
+    no member's flag (POV-Ray's csg.cpp tests flags in unions and merges only)."""
+    from sdl import parse_text
+    from tracer.no_radiosity import refused_member, sample_view
+    scene = parse_text("merge { sphere { 0, 1 no_radiosity } box { 0, 1 } }\n"
+                       "difference { box { -1, 1 } sphere { 0, 1 no_radiosity } }\n"
+                       "intersection { box { -1, 1 } union { sphere { 0, 1 } box { 0, 1 } no_radiosity } }", "t.pov")
+    merge, difference, intersection = scene.objects
+    assert [type(m).__name__ for m in sample_view(merge, False, False).items] == ["Box"]
+    assert sample_view(difference, False, False) is difference
+    assert refused_member(merge.items[0], True) is None and refused_member(difference.items[1], False) is None
+    # a marked union in an intersection: its members take the flag and the union passes over them
+    assert refused_member(intersection.items[1], False) is intersection.items[1].items[0]
+
+
+def test_no_radiosity_in_csg_matches_povray(povray):
+    """tests/data/radiosity_no_radiosity_csg.pov: a merge's marked glowing member, marked members of
+    a difference and an intersection.  Against POV-Ray +WT1 at 160x120: measured 100.0% within
+    2/255; POV-Ray's own image without the flags is 19.3% within 2/255 of it."""
+    m = _matches_one_thread(DATA / "radiosity_no_radiosity_csg.pov")
+    assert m["within2"] >= 99.5, m
 
 
 def test_no_radiosity_objects_are_unseen_by_sample_rays_as_in_povray(povray):

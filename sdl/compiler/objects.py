@@ -18,6 +18,7 @@ from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe
 from tracer.polysolve import MAX_ORDER
 from tracer.node import walk
 from tracer.visibility import subtree_hidden_bits
+from tracer.no_radiosity import refused_member
 from tracer.blob_textures import TexturedBlob
 from tracer.point_csg import POINT_TESTED_CSG, needs_point_tests
 from tracer.shapes import polynomial
@@ -407,7 +408,7 @@ class ObjectRules:
                 if subtree_hidden_bits(child):
                     self.fail(k, f"no_image or no_reflection on a member of {kind} is not supported yet "
                                  "(on the whole object it is)")
-                if any(getattr(n, "no_radiosity", False) for n in walk([child])):
+                if refused_member(child, kind == "merge") is not None:
                     if self.radiosity_on:
                         self.fail(k, NO_RADIOSITY_MEMBER)
                     self.no_radiosity_member_at = self.token(k)

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
+from tracer.no_radiosity import NESTED_MEMBER
 from tracer.radiosity import RadiositySettings
 
 from ..errors import SceneError
@@ -48,9 +49,8 @@ def _number(token, value) -> float:
         raise SceneError.at(token, str(e)) from None
 
 
-# tracer/no_radiosity.py leaves out whole objects and union members only
-NO_RADIOSITY_MEMBER = ("no_radiosity on a member of an intersection, difference or merge is not supported with "
-                       "radiosity yet (on the whole object it is)")
+# tracer/no_radiosity.py: a marked object in a union or merge inside an intersection, difference or merge
+NO_RADIOSITY_MEMBER = NESTED_MEMBER
 
 
 @dataclass
