@@ -42,6 +42,7 @@ from .limits import DEFAULT as DEFAULT_LIMITS
 from .statement_reader import StatementReader
 from .paths import POVRAY_INCLUDE_DIRS
 from .placed_defaults import PlacedDefaults
+from . import radiosity_default
 
 # Lone tokens whose value is their data, by start symbol.
 _NUMERIC = ("NUMBER", "FLOAT_ID", "VECTOR_ID", "COLOR_ID")
@@ -145,6 +146,7 @@ class _Builder:
             self._add(result)
         self.scene.default_texture = self.compiler.default_texture
         self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
+        radiosity_default.apply(self.scene.objects, self.compiler.default_importance, self.scene.settings.radiosity)
         _check_object_depth(self.scene)
         mark_hollow_media(self.scene.objects)
         if any(n.texture is not None and n.texture.normal is not None for n in walk(self.scene.objects)):
@@ -182,6 +184,7 @@ class _Builder:
                 if result is None:
                     return
             self.placed_defaults.note(len(self.scene.objects), self.compiler.default_texture)
+            radiosity_default.note(result, self.compiler.default_importance)
             self.scene.add(at_top_level(result))
             self.scene.lights.extend(carried_lights(result, self.lightless_subtrees))
         elif isinstance(result, (Light, LightUnion)):

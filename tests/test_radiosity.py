@@ -241,8 +241,35 @@ def test_importance_is_read_and_checked():
     assert scene.objects[0].items[0].radiosity_importance == 0.5
     with pytest.raises(SceneError, match="t.pov:1:.*Radiosity importance must be greater than 0.0 and at most 1.0."):
         parse_text("sphere { 0, 1 radiosity { importance 1.5 } }", "t.pov")
-    with pytest.raises(SceneError, match="a default radiosity importance\\) is not supported yet"):
-        parse_text("#default { radiosity { importance 0.5 } }", "t.pov")
+    with pytest.raises(SceneError, match="t.pov:1:.*Radiosity importance must be greater than 0.0 and at most 1.0."):
+        parse_text("#default { radiosity { importance 0 } }", "t.pov")
+
+
+def test_a_default_importance_is_read_as_povray_hands_it_down():
+    """The last default for top-level objects and misses; a CSG's members the default at their
+    placement (POV-Ray's Post_Process), or their parent's own value."""
+    from sdl import parse_text
+    scene = parse_text("global_settings { radiosity { } }\n"
+                       "union { sphere { 0, 1 } box { 0, 1 } }\n"
+                       "#default { radiosity { importance 0.2 } }\n"
+                       "union { sphere { 0, 1 } box { 0, 1 } }\n"
+                       "union { sphere { 0, 1 radiosity { importance 0.9 } } box { 0, 1 } radiosity { importance 0.5 } }\n"
+                       "#default { finish { diffuse 0.5 } radiosity { importance 0.4 } }\n"
+                       "sphere { 0, 1 }", "t.pov")
+    before, after, own, plain = scene.objects
+    assert [before.radiosity_importance] + [m.radiosity_importance for m in before.items] == [0.4, 1.0, 1.0]
+    assert [after.radiosity_importance] + [m.radiosity_importance for m in after.items] == [0.4, 0.2, 0.2]
+    assert [own.radiosity_importance] + [getattr(m, "radiosity_importance", None) for m in own.items] == [0.5, 0.9, None]
+    assert plain.radiosity_importance == 0.4 and scene.settings.radiosity.default_importance == 0.4
+    assert scene.default_texture.finish.diffuse == 0.5
+
+
+def test_a_default_importance_matches_povray(povray):
+    """tests/data/radiosity_default_importance.pov against POV-Ray +WT1 at 160x120: measured 100.0%
+    within 2/255; POV-Ray's own image without the defaults is 19.8% within 2/255 of it, with both
+    defaults set after the red union (its members then of importance 1) 19.1%."""
+    m = _matches_one_thread(DATA / "radiosity_default_importance.pov")
+    assert m["within2"] >= 99.5, m
 
 
 def test_cli_reports_a_bad_block_as_file_line_col(tmp_path):

@@ -68,8 +68,12 @@ class RadiosityRules:
             value = item
         return RadiosityImportance(value)
 
+    default_importance = None       # #default { radiosity { importance F } }'s F, as it stands (sdl/radiosity_default.py)
+
     def default_radiosity(self, c):
-        self.fail(0, "#default { radiosity { importance } } (a default radiosity importance) is not supported yet")
+        for value in c:
+            self.default_importance = value
+        return None
 
     def radiosity_object_item(self, c):
         value = self.convert(0, c[0], to_float, "a float importance")

@@ -19,6 +19,8 @@ class SettingsRules:
     def default_stmt(self, c):
         texture = self.default_texture.copy()
         for item in c[2:]:                      # after [#] default
+            if item is None:                    # (radiosity { importance }: the compiler keeps it)
+                continue
             if isinstance(item, TextureEdit):
                 texture = item.build(texture)
                 if is_composite(texture):

@@ -199,7 +199,7 @@ class Radiosity:
         ``depth`` given the distances of the others, which are not traced on."""
         hit = self.closest_hit(ps, o, dirs, ps.min_hit, MAX_DISTANCE)
         found = np.where(hit.texture >= 0, ps.radiosity_importance[np.maximum(hit.texture, 0)],
-                         np.float32(importance.DEFAULT_IMPORTANCE))
+                         np.float32(self.settings.default_importance))
         keep, weight = np.zeros(len(o), bool), np.zeros(len(o))
         start = 0
         for count in counts:

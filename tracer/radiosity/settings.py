@@ -29,6 +29,7 @@ class RadiositySettings:
     pretrace_start: float = 0.08
     pretrace_end: float = 0.04
     always_sample: bool = False
+    default_importance: float = 1.0           # #default { radiosity { importance } }'s last value: misses' importance
 
     def bounce(self, depth: int) -> "Bounce":
         """What POV-Ray derives for samples taken ``depth`` bounces below the image (0: seen directly)."""
