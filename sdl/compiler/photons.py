@@ -195,8 +195,6 @@ def check_scene(scene) -> None:
     if s.media_steps > 0:
         if any(not m.is_constant for i in interiors for m in getattr(i, "media", ())):
             refuse("photons in media (photons { media }) whose density varies are not supported yet")
-        if s.save_file is not None:
-            refuse("photons { save_file } with photons in media (photons { media }) is not supported yet")
 
 
 def light_flags(mod: LightPhotons) -> PhotonFlags:

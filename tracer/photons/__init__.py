@@ -10,7 +10,7 @@ import numpy as np
 
 from .kd_order import kd_order
 from .media_gathering import MediaPhotons
-from .photon_file import read_surface_photons, write_photons
+from .photon_file import read_photons, write_photons
 from .photon_map import PhotonMap, angle_bytes, rgbe_bytes
 from .random import CRandom
 from .settings import NO_FLAGS, PhotonSettings
@@ -31,12 +31,17 @@ def prepare(ps) -> None:
         return
     targets, flags = find_targets(ps)
     ps.photon_collect = flags.collect
+    rand = CRandom(1)           # the C library's rand(): the surface map's radius estimate, then the media's
     if settings.load_file is not None:
-        # POV-Ray's load_file: the photons read, none shot
-        point, rgbe, angles, _ = read_surface_photons(settings.load_file)
-        if len(point) == 0:
+        # POV-Ray's load_file: the photons read (surface, then media), none shot
+        surface, media = read_photons(settings.load_file)
+        if len(surface[0]):
+            ps.photon_map = PhotonMap(Stored(surface[0], None, None), settings, packed=surface[1:], rand=rand)
+        if len(media[0]):
+            ps.media_photon_map = MediaPhotons(PhotonMap(Stored(media[0], None, None), settings, packed=media[1:],
+                                                         media=True, rand=rand))
+        if ps.photon_map is None:
             return
-        ps.photon_map = PhotonMap(Stored(point, None, None), settings, packed=(rgbe, angles))
     else:
         max_level = settings.max_trace_level if settings.max_trace_level > 0 else ps.settings.max_trace_level
         bailout = settings.adc_bailout if settings.adc_bailout >= 0 else ps.settings.adc_bailout
@@ -44,18 +49,20 @@ def prepare(ps) -> None:
         if settings.count > 0:
             spacing = estimated_spacing(ps, targets, settings)
         stored, in_media = shoot(ps, settings, targets, flags, max_level, bailout, spacing)
-        rand = CRandom(1)           # the C library's rand(): the surface map's radius estimate, then the media's
+        saving = settings.save_file is not None and len(stored.point) + len(in_media.point) > 0
+        info = media_info = None
         if len(stored.point):
-            if settings.radius <= 0 or settings.save_file is not None:
+            if settings.radius <= 0 or saving:
                 # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
                 stored, info = _kd_ordered(stored)
             ps.photon_map = PhotonMap(stored, settings, rand=rand)
-            if settings.save_file is not None:
-                write_photons(settings.save_file, stored.point, rgbe_bytes(stored.color), angle_bytes(stored.toward),
-                              info)
         if len(in_media.point):
-            ps.media_photon_map = MediaPhotons(PhotonMap(
-                _kd_ordered(in_media)[0] if settings.media_radius <= 0 else in_media, settings, media=True, rand=rand))
+            if settings.media_radius <= 0 or saving:
+                in_media, media_info = _kd_ordered(in_media)
+            ps.media_photon_map = MediaPhotons(PhotonMap(in_media, settings, media=True, rand=rand))
+        if saving:
+            # POV-Ray saves both maps, each in its kd-tree's order
+            write_photons(settings.save_file, _packed(stored, info), _packed(in_media, media_info))
         if ps.photon_map is None:
             return
     # POV-Ray: a shadow ray meeting a target that refracts the light's photons is stopped (the
@@ -66,6 +73,11 @@ def prepare(ps) -> None:
         on = (flags.refraction == 1) | (lf.refraction is True)
         shadows.append(flags.is_target & (flags.refraction != 0) & (lf.refraction is not False) & on)
     ps.photon_shadows = np.array(shadows).reshape(len(ps.lights), count)
+
+
+def _packed(stored: Stored, info):
+    """The photons as a photon map file holds them (``photon_file.write_photons``)."""
+    return stored.point, rgbe_bytes(stored.color), angle_bytes(stored.toward), 0 if info is None else info
 
 
 def _kd_ordered(stored: Stored):

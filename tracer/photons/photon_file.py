@@ -5,7 +5,8 @@ A file is the surface photons, then the media photons, each as a 32-bit count fo
 kd-tree's split byte, the incoming direction's theta and phi (signed bytes) and a byte of padding
 (little-endian, as POV-Ray writes them from memory on this machine).  Files saved by POV-Ray keep
 its kd-tree's order, and povc writes its photons in that order too (``kd_order.py``), so that
-POV-Ray can load povc's files; povc builds its own tree over the photons it reads.
+POV-Ray can load povc's files; povc builds its own tree over the photons it reads (POV-Ray
+estimates a gather radius from photons picked by their place in the file, and so does povc).
 """
 from __future__ import annotations
 
@@ -22,14 +23,31 @@ class PhotonFileError(ValueError):
 def read_surface_photons(path):
     """(locations (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)) of the surface photons in
     the photon map file ``path``, and how many media photons follow them."""
+    surface, media = read_photons(path)
+    return (*surface, len(media[0]))
+
+
+def read_photons(path):
+    """The surface photons and the media photons of the photon map file ``path``: each (locations
+    (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)), in the file's order."""
     data = np.fromfile(path, np.uint8)
-    count, at = _count(data, 0, path)
+    surface, end = _records(data, 0, path, "surface")
+    if end >= len(data):        # older files end here (POV-Ray reads both)
+        return surface, _columns(np.zeros(0, PHOTON))
+    return surface, _records(data, end, path, "media")[0]
+
+
+def _records(data, at, path, kind):
+    """(the photons of the count and records at byte ``at``, as columns; the byte after them)."""
+    count, at = _count(data, at, path)
     end = at + count * PHOTON.itemsize
     if end > len(data):
-        raise PhotonFileError(f"photon map file '{path}' ends inside its {count} surface photons")
-    photons = data[at:end].view(PHOTON)
-    media = _count(data, end, path)[0] if end < len(data) else 0   # older files end here (POV-Ray reads both)
-    return photons["point"].astype(np.float64), photons["rgbe"].copy(), photons["angles"].copy(), media
+        raise PhotonFileError(f"photon map file '{path}' ends inside its {count} {kind} photons")
+    return _columns(data[at:end].view(PHOTON)), end
+
+
+def _columns(photons):
+    return photons["point"].astype(np.float64), photons["rgbe"].copy(), photons["angles"].copy()
 
 
 def _count(data, at, path):
@@ -41,14 +59,15 @@ def _count(data, at, path):
     return count, at + 4
 
 
-def write_photons(path, point, rgbe, angles, info) -> None:
-    """Write photons (locations (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)), already in
-    POV-Ray's kd-tree order with its split bytes ``info`` (``kd_order``), to the photon map file
-    ``path``, with no media photons."""
-    photons = np.zeros(len(point), PHOTON)
-    photons["point"] = np.asarray(point, np.float32)
-    photons["rgbe"], photons["angles"], photons["info"] = rgbe, angles, info
+def write_photons(path, surface, media=None) -> None:
+    """Write the surface photons and the media photons (each: locations (N, 3), RGBE bytes (N, 4),
+    theta and phi bytes (N, 2), and split bytes (N,), already in POV-Ray's kd-tree order:
+    ``kd_order``; ``media`` None: none) to the photon map file ``path``."""
     with open(path, "wb") as f:
-        f.write(np.int32(len(point)).astype("<i4").tobytes())
-        f.write(photons.tobytes())
-        f.write(np.int32(0).astype("<i4").tobytes())
+        for part in (surface, media):
+            point, rgbe, angles, info = part if part is not None else (np.zeros((0, 3)), 0, 0, 0)
+            photons = np.zeros(len(point), PHOTON)
+            photons["point"] = np.asarray(point, np.float32)
+            photons["rgbe"], photons["angles"], photons["info"] = rgbe, angles, info
+            f.write(np.int32(len(point)).astype("<i4").tobytes())
+            f.write(photons.tobytes())
