@@ -162,10 +162,10 @@ MEDIA_SCENE = Path(__file__).resolve().parent.parent / "scenes" / "108_media_pho
 
 def test_media_photons_are_saved_and_loaded_as_povray_saves_them(povray, render_both, tmp_path):
     """photons { save_file } with photons in media: POV-Ray's file holds both maps, each in its
-    kd-tree's order; povc writes as many photons of each (99% within 2e-5 of one of POV-Ray's, the media ones all within 1.2e-6:
-    the same photons, to float rounding), and draws from POV-Ray's file what POV-Ray
-    draws (80x60: 99.90% of pixels within 2/255; POV-Ray loading povc's file against povc's own
-    image 99.98%)."""
+    kd-tree's order; povc writes as many photons of each (the same photons to float rounding: 99%
+    of the surface ones within 2e-5 of one of POV-Ray's, the media ones all within 1.2e-6), and
+    draws from POV-Ray's file what POV-Ray draws (80x60: 99.90% of pixels within 2/255; POV-Ray
+    loading povc's file against povc's own image 99.98%)."""
     import subprocess
 
     from tracer import photons
