@@ -145,6 +145,31 @@ def test_a_glass_caustic_matches_povray(render_both, tmp_path):
     assert reference[80:100, 60:100].mean() > 40
 
 
+DISPERSIVE = GLASS.replace("spacing 0.02", "spacing 0.035").replace(
+    "interior { ior 1.5 }", "interior { ior 1.5 dispersion 1.15 dispersion_samples 4 }")
+
+
+def test_photons_through_a_dispersive_interior_are_split_into_bands(tmp_path):
+    """POV-Ray 3.7.0 stores 20106 photons for DISPERSIVE (a white photon split into 4 bands where
+    it enters the glass, each band on alone): povc the same; the bands' tints sum to about white."""
+    from tracer import photons
+    from tracer.dispersion import band_hue
+    from tracer.prepared_scene import PreparedScene
+    ps = PreparedScene(_load(tmp_path, DISPERSIVE))
+    photons.prepare(ps)
+    assert len(ps.photon_map) == 20106
+    assert np.allclose(sum(band_hue(b, 4) for b in range(4)) / 4, 1.0, atol=0.1)
+
+
+def test_a_dispersive_caustic_matches_povray(render_both, tmp_path):
+    """DISPERSIVE at 160x120: 99.90% of pixels within 2/255 (POV-Ray +WT1, +WT2 and +WT4 agree to
+    the pixel; POV-Ray's image of the glass without dispersion is 87.4% within 2/255 of it)."""
+    path = tmp_path / "dispersive.pov"
+    path.write_text(DISPERSIVE)
+    reference, ours = render_both(path, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5
+
+
 def test_the_photon_scene_matches_povray_at_320x240(render_both):
     reference, ours = render_both(SCENES / "75_photons.pov", 320, 240)
     m = difference_metrics(reference, ours)

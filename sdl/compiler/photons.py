@@ -189,9 +189,10 @@ def check_scene(scene) -> None:
             refuse("photons from a light with projected_through are not supported yet")
     interiors = [n.texture.interior for n in walk(scene.objects)
                  if n.texture is not None and n.texture.interior is not None]
-    if any(abs(i.dispersion_ratio - 1.0) >= 1e-10 for i in interiors):
-        # (POV-Ray splits photons into bands of the spectrum too; povc's photons are white)
-        refuse("photons through a dispersive interior (interior { dispersion }) are not supported yet")
+    if s.media_steps > 0 and any(abs(i.dispersion_ratio - 1.0) >= 1e-10 for i in interiors):
+        # (a split photon's bands are legs of one path: media deposits would not follow POV-Ray's order)
+        refuse("photons in media (photons { media }) with a dispersive interior (interior { dispersion }) "
+               "are not supported yet")
     if s.media_steps > 0:
         if any(not m.is_constant for i in interiors for m in getattr(i, "media", ())):
             refuse("photons in media (photons { media }) whose density varies are not supported yet")

@@ -27,13 +27,14 @@ from ..tolerances import MAX_DISTANCE
 from ..uv_coords import hit_uv
 from ..vertex_textures import hit_corners
 from ..grey import GREY
-from ..interior_optics import fade, refraction
+from ..interior_optics import fade
 from ..shading_normals import perturbed_normals, reflect
 from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
 from .leg_paths import child_path
+from .photon_bands import WHITE, refracted_bands
 from .media_deposit import MediaDeposit
 
 EPSILON = 1e-10
@@ -116,8 +117,9 @@ class Legs:
     """Photon rays in flight: origins, unit directions, colours, the trace level reached, weights, the
     distance already travelled, interiors (-1 the air), whether the last hit let them pass through,
     the ring each left on, the media each is in (bits, ``TextureTable.media_bits``), how many
-    solid (not hollow) objects it is inside, the photon it is (in shooting order) and its path
-    (``child_path``: which leg it is of the photon's tree, for POV-Ray's depth-first order)."""
+    solid (not hollow) objects it is inside, the photon it is (in shooting order), its path
+    (``child_path``: which leg it is of the photon's tree, for POV-Ray's depth-first order) and the
+    band of the spectrum it carries of how many (``photon_bands.py``; WHITE: not split)."""
     o: np.ndarray
     d: np.ndarray
     color: np.ndarray
@@ -131,6 +133,8 @@ class Legs:
     solid: np.ndarray
     photon: np.ndarray
     path: np.ndarray
+    band: np.ndarray
+    bands: np.ndarray
 
     def rows(self, r):
         return Legs(*(getattr(self, f)[r] for f in self.__dataclass_fields__))
@@ -215,7 +219,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             medium = np.where(hit_interior[r] < 0, legs.medium[r], np.where(inside, -1, hit_interior[r]))
             children.append(Legs(p[r], legs.d[r], color[r], legs.level[r], legs.weight[r], depth[r], medium,
                                  np.ones(len(r), bool), legs.ring[r], crossed_media[r], crossed_solid[r],
-                                 legs.photon[r], child_path(legs.path[r], 0)))
+                                 legs.photon[r], child_path(legs.path[r], 0), legs.band[r], legs.bands[r]))
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
@@ -290,12 +294,16 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
     refract = _switch(flags.refraction[owner], light_flags.refraction) & (trans > bailout)
     if refract.any():
         g = np.nonzero(refract)[0]
+        # (a dispersive surface splits white photons into bands: photon_bands.py)
+        src, direction, medium, tir, counted, tint, band, bands = refracted_bands(
+            ps, d[r][g], top[g], owner[g], base.medium[g], base.band[g], base.bands[g])
+        g = g[src]
         w = base.weight[g] * np.abs(filt[g]).max(axis=1)
-        direction, medium, _, bends, tir = refraction(ps.table, d[r][g], top[g], owner[g], base.medium[g])
         # every object of POV-Ray's has an interior: without one given, light goes straight through
         plain = ps.table.interior[owner[g]] < 0
-        direction[plain], medium[plain], tir[plain] = d[r][g][plain], base.medium[g][plain], False
-        total[g] = tir
+        direction[plain], medium[plain] = d[r][g][plain], base.medium[g][plain]
+        tir[plain] = counted[plain] = False
+        total[g[counted]] = True
         go = ~tir
         if go.any():
             s = g[go]
@@ -303,15 +311,15 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
             media_in = base.media_in[s] ^ ps.table.media_bits[ps.table.interior[owner[s]]]
             solid = _solid_beyond(ps, base.solid[s], owner[s],
                                   _entering(base.medium[s], ps.table.interior[owner[s]], normal[r][s], d[r][s]))
-            out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s], base.level[s], w[go], base_depth[s],
-                            medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid, base.photon[s],
-                            child_path(base.path[s], 0)))
+            out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s] * tint[go], base.level[s], w[go],
+                            base_depth[s], medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid,
+                            base.photon[s], child_path(base.path[s], 0), band[go], bands[go]))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
-            out.append(Legs(p[r][s], mirror, base_color[s], base.level[s], w[tir], base_depth[s], base.medium[s],
-                            np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s], base.photon[s],
-                            child_path(base.path[s], 0)))
+            out.append(Legs(p[r][s], mirror, base_color[s] * tint[tir], base.level[s], w[tir], base_depth[s],
+                            base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
+                            base.photon[s], child_path(base.path[s], 0), band[tir], bands[tir]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
     for layer, (a, refl, lnormal, w, lt) in enumerate(reflected):
         # after total internal reflection, layers with the top layer's normal reflect nothing more
@@ -326,7 +334,7 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
                         base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
-                        base.photon[s], child_path(base.path[s], 1 + layer)))
+                        base.photon[s], child_path(base.path[s], 1 + layer), base.band[s], base.bands[s]))
     return out
 
 
@@ -376,7 +384,7 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
     solid = camera_solids(ps, start_at, d[rows]) if ps.table.any_media else np.zeros(n, np.int64)
     legs = Legs(start_at, d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
                 np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid, rows,
-                np.zeros(n, np.int64))
+                np.zeros(n, np.int64), np.full(n, WHITE, np.int64), np.zeros(n, np.int64))
     rings_hit = np.zeros(len(thetas), bool)
     deposit = MediaDeposit(ps, settings, light, spread)
     stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread,
