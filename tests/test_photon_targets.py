@@ -1,8 +1,9 @@
 """Which objects photons are shot at (tracer/photons/targets.py): CSG targets and light groups'
 photons { } blocks, as POV-Ray 3.7 splits unions and groups and tests "is the object hit inside the
 target" (IsObjectInCSG).  The images against POV-Ray are scenes/131_light_group_photons_block.pov
-and 132_photons_union_target.pov (test_scenes, 160x120: 99.87% and 99.98% within 2/255; POV-Ray
-+WT1 against +WT2: 99.85% and 100%)."""
+132_photons_union_target.pov and 133_photons_placed_target.pov (test_scenes, 160x120: 99.87%,
+99.98% and 99.81% within 2/255, 95.9% for 133 before; POV-Ray +WT1 against +WT2: 99.85%, 100%
+and 100%)."""
 import numpy as np
 
 from sdl import parse_text
@@ -79,3 +80,16 @@ def test_a_light_groups_photons_block_is_read_and_given_to_its_members():
 def test_a_union_inside_a_light_group_is_split_too():
     nested = f"light_group {{ union {{ {SPHERE} }} {CYLINDER} }} texture {{ M }} {MIRROR} }} global_lights on }}"
     assert len(find_targets(_prepared(nested))[0]) == 2
+
+
+def test_each_placement_of_a_declared_target_is_a_target_of_its_own():
+    """scenes/133's two placements of one ring (one texture id, the same shapes): POV-Ray 3.7.0
+    stores 974 photons, povc 970 (551 before, when a photon reaching the first placement was taken
+    to have met the second; a photon shot at one placement that meets the other first goes on in
+    povc, which cannot tell them apart by the hit, and stops in POV-Ray)."""
+    from pathlib import Path
+    from sdl import load_scene
+    ps = PreparedScene(load_scene(Path(__file__).resolve().parent.parent / "scenes" / "133_photons_placed_target.pov"))
+    photons.prepare(ps)
+    assert len(find_targets(ps)[0]) == 2
+    assert abs(_stored(ps) - 974) <= 10
