@@ -162,7 +162,8 @@ def test_no_radiosity_in_a_union_inside_an_intersection_is_refused_by_name(tmp_p
     count it: tracer/no_radiosity.py has no tree for that)"""
     settings = "global_settings { radiosity { } }\n"
     body = ("camera { location <0, 1, -3> look_at 0 }\n"
-            "intersection { union { sphere { 0, 1 no_radiosity } box { 0, 1 } } sphere { 0.5, 1 } pigment { rgb 1 } }\n")
+            "intersection { union { sphere { 0, 1 no_radiosity } box { 0, 1 } } sphere { 0.5, 1 }\n"
+            "  pigment { rgb 1 } }\n")
     path = tmp_path / "member.pov"
     path.write_text(settings + body if radiosity_first else body + settings)
     with pytest.raises(SceneError) as e:
@@ -253,13 +254,15 @@ def test_a_default_importance_is_read_as_povray_hands_it_down():
                        "union { sphere { 0, 1 } box { 0, 1 } }\n"
                        "#default { radiosity { importance 0.2 } }\n"
                        "union { sphere { 0, 1 } box { 0, 1 } }\n"
-                       "union { sphere { 0, 1 radiosity { importance 0.9 } } box { 0, 1 } radiosity { importance 0.5 } }\n"
+                       "union { sphere { 0, 1 radiosity { importance 0.9 } } box { 0, 1 }\n"
+                       "  radiosity { importance 0.5 } }\n"
                        "#default { finish { diffuse 0.5 } radiosity { importance 0.4 } }\n"
                        "sphere { 0, 1 }", "t.pov")
     before, after, own, plain = scene.objects
     assert [before.radiosity_importance] + [m.radiosity_importance for m in before.items] == [0.4, 1.0, 1.0]
     assert [after.radiosity_importance] + [m.radiosity_importance for m in after.items] == [0.4, 0.2, 0.2]
-    assert [own.radiosity_importance] + [getattr(m, "radiosity_importance", None) for m in own.items] == [0.5, 0.9, None]
+    members = [getattr(m, "radiosity_importance", None) for m in own.items]
+    assert [own.radiosity_importance] + members == [0.5, 0.9, None]
     assert plain.radiosity_importance == 0.4 and scene.settings.radiosity.default_importance == 0.4
     assert scene.default_texture.finish.diffuse == 0.5
 

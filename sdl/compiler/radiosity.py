@@ -68,7 +68,8 @@ class RadiosityRules:
             value = item
         return RadiosityImportance(value)
 
-    default_importance = None       # #default { radiosity { importance F } }'s F, as it stands (sdl/radiosity_default.py)
+    # #default { radiosity { importance F } }'s F as it stands, None unset (sdl/radiosity_default.py)
+    default_importance = None
 
     def default_radiosity(self, c):
         for value in c:
