@@ -22,6 +22,10 @@ from pathlib import Path
 
 import numpy as np
 
+from tracer.openimageio import openimageio
+
+from .images import write_uint8
+
 PASS, WARNING, FAILURE, SIZE_MISMATCH, FILE_ERROR = 0, 1, 2, 3, 4
 VERDICTS = {PASS: "PASS", WARNING: "WARNING", FAILURE: "FAILURE"}
 _CHANNELS = "RGBA"
@@ -60,7 +64,7 @@ class ImageFileError(OSError):
 
 def load(path) -> np.ndarray:
     """An image file as float32 (H, W, C) in its own channels, 8-bit scaled to [0, 1]."""
-    import OpenImageIO as oiio
+    oiio = openimageio()
 
     path = os.fspath(path)
     if not os.path.isfile(path):
@@ -124,8 +128,6 @@ def report_lines(name_a, name_b, r: DiffResult, t: Thresholds) -> list[str]:
 
 def write_difference_images(folder, a: np.ndarray, b: np.ndarray) -> list[Path]:
     """``diff.png`` (|a - b|) and ``diff_x16.png`` (amplified 16x), first three channels."""
-    from .images import write_uint8
-
     folder = Path(folder)
     diff = np.abs(a.astype(np.float64) - b.astype(np.float64))[..., :3]
     if diff.shape[2] < 3:

@@ -10,11 +10,12 @@ import numpy as np
 # Reading and atomic writing are the tracer's (it reads height-field images too);
 # read_image is re-exported for compare's callers.
 from tracer.image import read_image, write_pixels  # noqa: F401
+from tracer.openimageio import openimageio
 
 
 def write_uint8(path, pixels: np.ndarray) -> None:
     """Write an (H, W, 3) uint8 image as is, atomically (temp file + rename)."""
-    import OpenImageIO as oiio
+    oiio = openimageio()
 
     write_pixels(path, np.ascontiguousarray(pixels, dtype=np.uint8), oiio.UINT8)
 

@@ -18,6 +18,9 @@ from pathlib import Path
 
 import numpy as np
 
+from tracer.image import gamma_encode, quantize, write_pixels
+from tracer.openimageio import openimageio
+
 from .options import RenderOptions
 
 
@@ -71,8 +74,7 @@ def write_output(path, linear: np.ndarray, options: RenderOptions) -> None:
     """Write a render (linear light, (H, W, 3), or (H, W, 4) with +UA's straight alpha) in the
     options' format; raises OSError.  PNG, TGA and BMP keep the alpha straight, OpenEXR
     premultiplied, as POV-Ray's writers do; PPM, HDR and JPEG have none (premultiplied colours)."""
-    import OpenImageIO as oiio
-    from tracer.image import gamma_encode, quantize, write_pixels
+    oiio = openimageio()
 
     kind = FILE_TYPES[options.output_type]
     rgb = linear[..., :3]

@@ -7,6 +7,7 @@ from .camera import Camera
 from .patterns import Pigment, Solid, Checker, PatternPigment, ColorMap
 from .scene import AreaLight, Scene, Texture, Finish, PointLight, Settings, Interior, SkySphere
 from .node import Node
+from .scheduler import render_image
 
 __all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "PatternPigment",
            "ColorMap", "Scene", "Texture", "Finish", "PointLight", "AreaLight", "Settings", "Interior",
@@ -15,5 +16,4 @@ __all__ = ["Transform", "IDENTITY", "Camera", "Pigment", "Solid", "Checker", "Pa
 
 def render(*args, **kwargs):
     """Render a scene to a linear float image (H, W, 3); see ``tracer.scheduler``."""
-    from .scheduler import render_image
     return render_image(*args, **kwargs)

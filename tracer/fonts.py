@@ -106,7 +106,7 @@ class Font:
     """A TrueType font file, read once per scene (its glyphs are cached as POV-Ray caches them)."""
 
     def __init__(self, path: str, charset: str = "ascii"):
-        from fontTools.ttLib import TTFont, TTLibError
+        from fontTools.ttLib import TTFont, TTLibError   # deferred: ~30 ms kept off scenes without text
         logging.getLogger("fontTools").setLevel(logging.ERROR)
         self.path = path
         try:

@@ -37,6 +37,7 @@ import struct
 import numpy as np
 
 from .gif_indices import gif_indices, pot_values
+from .openimageio import openimageio
 from .pillow import open_picture
 
 # the extensions that imply a file type (POV-Ray's InferFileTypeFromExt)
@@ -127,7 +128,7 @@ def _indices(rgb, palette):
 
 def _read(path):
     """(pixels (h, w, channels), OpenImageIO's format name, its spec)."""
-    import OpenImageIO as oiio
+    oiio = openimageio()
     inp = oiio.ImageInput.open(str(path))
     if inp is None:
         raise ValueError(f"cannot read height field image {str(path)!r}: {oiio.geterror()}")

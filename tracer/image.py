@@ -13,6 +13,8 @@ import tempfile
 
 import numpy as np
 
+from .openimageio import openimageio
+
 FLOAT_FORMATS = {".exr", ".hdr"}
 
 
@@ -66,7 +68,7 @@ NO_ALPHA_FORMATS = (".jpg", ".jpeg", ".ppm", ".pnm", ".hdr")
 def write_image(path, linear_rgb: np.ndarray, *, gamma="srgb") -> None:
     """Write a linear (H, W, 3) image, or (H, W, 4) with straight alpha (+UA, ``tracer/alpha.py``);
     the format follows the extension (float formats keep the alpha premultiplied)."""
-    import OpenImageIO as oiio
+    oiio = openimageio()
 
     path = os.fspath(path)
     ext = os.path.splitext(path)[1].lower() or ".png"
@@ -108,7 +110,7 @@ def write_pixels(path, pixels: np.ndarray, fmt, *, colorspace=None, attributes=N
     ``file_format`` names the OpenImageIO writer when the extension does not say it.
     PNG files get PNG_FILTERS' filter unless ``attributes`` say otherwise.
     """
-    import OpenImageIO as oiio
+    oiio = openimageio()
 
     path = os.fspath(path)
     folder = os.path.dirname(os.path.abspath(path))
@@ -144,7 +146,7 @@ def _read(path, channels: int, as_float: bool, unassociated: bool = False) -> np
     """The first ``channels`` channels of an image file, (H, W, C): uint8 for 8-bit files unless
     ``as_float`` (then values in [0, 1]), float32 otherwise; colours premultiplied by alpha
     unless ``unassociated`` (the file's own values)."""
-    import OpenImageIO as oiio
+    oiio = openimageio()
 
     if unassociated:
         config = oiio.ImageSpec()

@@ -11,6 +11,7 @@ Two questions are asked of a node, and both rest on the same crossings:
 """
 from __future__ import annotations
 
+import copy
 import itertools
 
 import numpy as np
@@ -99,7 +100,6 @@ class Node:
 
     def clone(self) -> "Node":
         """A shallow copy that is a separate object of the scene (its own id, same geometry)."""
-        import copy
         out = copy.copy(self)
         out.leaf_id = next(_leaf_ids)
         out.texture_id = -1

@@ -11,6 +11,7 @@ whole render: the scene prepared, its tiles traced, antialiased, made linear.
 from __future__ import annotations
 
 import copy
+import fcntl
 import os
 import pickle
 import threading
@@ -58,7 +59,6 @@ class TileQueue:
         self.read_fd, write_fd = os.pipe()
         data = b"".join(k.to_bytes(self.SIZE, "little") for k in range(count))
         if len(data) > 65536:                  # more than a pipe holds by default
-            import fcntl
             fcntl.fcntl(write_fd, fcntl.F_SETPIPE_SZ, len(data))
         os.write(write_fd, data)               # all of it at once: no reader is waiting yet
         os.close(write_fd)
@@ -151,7 +151,6 @@ class TileStream:
 def _widen(fd: int):
     """Let the pipe hold as much as the system allows (a few tiles), so a worker rarely waits for
     the parent to take them."""
-    import fcntl
     try:
         with open("/proc/sys/fs/pipe-max-size") as f:
             most = int(f.read())
