@@ -21,6 +21,7 @@ modules (matplotlib, scikit-image, FLIP) are never imported by ``povc render``.
 from __future__ import annotations
 
 import argparse
+import importlib
 import json
 import os
 import math
@@ -30,12 +31,23 @@ import warnings
 from dataclasses import replace
 from pathlib import Path
 
+import sdl
+from tracer.image import write_image
+
 from . import animation
+from . import metrics as M
 from . import options as pov_options
 from . import outputs
 from . import povc
 from . import render_stats
 from .cluster import ClusterError, choose, connected
+from .diff import Thresholds, diff_files
+from .images import amplified_difference, read_image, write_uint8
+from .povray import PovrayError, render_reference
+from .ray import explain_pixel
+# Deferred on purpose: the suite's and the cluster jobs' modules (.suite, .live_report, .report,
+# .discover, .cluster_jobs: about 45 ms with what they import) are imported inside the commands
+# that use them (povc suite, --cluster), so they stay off the start-up of povc render.
 
 EXIT_ERROR = 1
 UNIT_TIMEOUT = 3600.0     # seconds a band or frame may take on a cluster worker (--unit-timeout)
@@ -175,7 +187,6 @@ def main(argv=None) -> int:
         warnings.simplefilter("ignore", RuntimeWarning)
     if argv and argv[0] in DELEGATED:
         module, function = DELEGATED[argv[0]]
-        import importlib
         return getattr(importlib.import_module(module, __package__), function)(argv[1:])
     povray_style = bool(argv) and argv[0] not in SUBCOMMANDS and _povray_word(argv[0])
     if povray_style:
@@ -245,8 +256,6 @@ def _scene_path(given: str | None, opts) -> Path:
 def _load_povc(scene: Path, opts, *, robust: bool = False, clock=None):
     """Parse the scene with povc's compiler at an animation frame's ``clock`` (a still image
     without one); SceneError -> a one-line CliError."""
-    import sdl
-
     for lib in opts.library_paths:
         if not Path(lib).is_dir():
             raise CliError(f"library path not found: {lib}")
@@ -268,7 +277,7 @@ def _trace(model, opts, bar=None, index: int = 0, scene=None, cluster=None, *,
     --robust-isosurfaces) and given ``unit_timeout`` seconds (0: no limit), kept beside
     ``output`` until the image is whole (``resume``: those kept are not traced again)."""
     if cluster:
-        from .cluster_jobs import render_still
+        from .cluster_jobs import render_still   # deferred (note at the imports)
         keep = None if output is None else output.with_name(output.name + ".bands")
         with connected(cluster) as client:
             image, stats = render_still(client, scene, opts, model, progress=True,
@@ -316,7 +325,6 @@ class _Progress:
 
 
 def _write_linear(path: Path, image) -> None:
-    from tracer.image import write_image
     try:
         write_image(path, image)
     except OSError as e:
@@ -414,7 +422,7 @@ def _write_frame(output, image, stats, opts, args, frame) -> None:
 def _render_frames_on_cluster(scene: Path, opts, args, frames, frame_plan, cluster) -> int:
     """An animation's frames on a cluster, a frame per unit, each written as it arrives; the
     first failed frame's error (a scene error as FILE:LINE:COL) once the others are done."""
-    from .cluster_jobs import SceneErrorText, render_frames
+    from .cluster_jobs import SceneErrorText, render_frames   # deferred (note at the imports)
 
     for lib in opts.library_paths:
         if not Path(lib).is_dir():
@@ -441,8 +449,6 @@ def _render_frames_on_cluster(scene: Path, opts, args, frames, frame_plan, clust
 
 
 def cmd_ray(scene: Path, opts, args) -> int:
-    from .ray import explain_pixel
-
     _load_povc(scene, opts)          # scene errors reported as for render
     try:
         print(explain_pixel(scene, args.x, args.y, opts))
@@ -489,10 +495,6 @@ def cmd_compare(scene: Path, opts, args) -> int:
 def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, bar=None, index=0):
     """Render one frame with both renderers, write its images (numbered as POV-Ray numbers
     frames) and metrics: (exit code, verdict text, metrics, record)."""
-    from . import metrics as M
-    from .images import amplified_difference, read_image, write_uint8
-    from .povray import PovrayError, render_reference
-
     def name(base: str) -> Path:
         return out / animation.numbered(Path(base + ".png"), ".png", frame.number,
                                         frame_plan.digits)
@@ -545,14 +547,13 @@ def _perceptual_text(m: dict) -> str:
 
 
 def cmd_diff(args) -> int:
-    from .diff import Thresholds, diff_files
-
     t = Thresholds(fail=args.fail, failpercent=args.failpercent, hardfail=args.hardfail,
                    warn=args.warn, warnpercent=args.warnpercent, hardwarn=args.hardwarn)
     return diff_files(args.images[0], args.images[1], t, out=args.out)
 
 
 def cmd_suite(args, pov_args, opts) -> int:
+    # deferred (note at the imports)
     from .discover import distribution_root, distribution_scenes, find_scenes
     from .live_report import LiveReport
     from .report import coverage_markdown, write_report
@@ -595,7 +596,7 @@ def cmd_suite(args, pov_args, opts) -> int:
     live = LiveReport(settings, skipped=skipped, command=command)   # kept if interrupted
     try:
         if cluster:
-            from .cluster_jobs import run_suite as run_on_cluster
+            from .cluster_jobs import run_suite as run_on_cluster   # deferred (note at the imports)
             with connected(cluster) as client:
                 summary = run_on_cluster(client, entries, settings, skipped=skipped,
                                          command=command, previous=previous, on_row=live.add)
