@@ -35,6 +35,14 @@ from pathlib import Path
 
 import numpy as np
 
+import sdl
+from tracer import IDENTITY
+from tracer.shapes import Box, Cone, Disc, Isosurface, Plane
+
+from . import options as pov_options
+from .options import RenderOptions
+from .povc import load
+
 # POV-Ray ignores intersections farther than this from the ray origin.
 POVRAY_MAX_DISTANCE = 1e7
 # Objects smaller than this are below POV-Ray's fixed intersection tolerances.
@@ -143,8 +151,6 @@ def _circle(radius, z):
 
 def planar_faces(leaf: Leaf) -> list[Face]:
     """The planar faces of a leaf shape, in world space."""
-    from tracer.shapes import Box, Cone, Disc, Plane
-
     node, faces = leaf.node, []
     if isinstance(node, Box):
         lo, hi = node.lo, node.hi
@@ -241,8 +247,6 @@ def _operand_pairs(kind, n):
 
 
 def coincident_faces(scene, tolerance=COINCIDENT_TOLERANCE) -> list[Warning]:
-    from tracer import IDENTITY
-
     out, seen = [], set()
 
     def visit(node, world):
@@ -285,12 +289,6 @@ def coincident_faces(scene, tolerance=COINCIDENT_TOLERANCE) -> list[Warning]:
 # ---------------------------------------------------------------- isosurfaces
 
 def isosurface_gradients(scene, grid=GRADIENT_GRID) -> list[Warning]:
-    try:
-        from tracer.shapes import Isosurface
-    except ImportError:
-        return []
-    from tracer import IDENTITY
-
     out = []
 
     def visit(node, world):
@@ -336,9 +334,6 @@ def _world_corners(leaf: Leaf):
 
 
 def povray_limits(scene) -> list[Warning]:
-    from tracer import IDENTITY
-    from tracer.shapes import Plane
-
     camera = np.asarray(scene.camera.location, float)
     out = []
     for obj in scene.objects:
@@ -373,8 +368,6 @@ def povray_limits(scene) -> list[Warning]:
 # ---------------------------------------------------------------- transforms
 
 def degenerate_transforms(scene, limit=CONDITION_LIMIT) -> list[Warning]:
-    from tracer import IDENTITY
-
     out = []
 
     def visit(node, world):
@@ -410,18 +403,12 @@ def check_model(scene, *, tolerance=COINCIDENT_TOLERANCE) -> list[Warning]:
 
 def check_scene(path, options=None, *, tolerance=COINCIDENT_TOLERANCE) -> list[Warning]:
     """Parse and compile ``path`` (no rendering) and return its warnings; raises sdl.SceneError."""
-    from .options import RenderOptions
-    from .povc import load
-
     options = options or RenderOptions()
     return check_model(load(Path(path), options), tolerance=tolerance)
 
 
 def main_check(argv=None) -> int:
     """``povc check SCENE.pov [+W… +H… +L…]``: print warnings; 0 (even with warnings), 1 for a scene error."""
-    import sdl
-    from . import options as pov_options
-
     argv = list(sys.argv[1:] if argv is None else argv)
     if any(a in ("-h", "--help") for a in argv):
         print("usage: povc check SCENE.pov [+W<n> +H<n> +L<dir>]\n\n"
