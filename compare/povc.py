@@ -10,11 +10,16 @@ from pathlib import Path
 
 import numpy as np
 
+import sdl
+import tracer
 from sdl.clock import STILL
 from sdl.checks import FLOAT32_MAX
 from sdl.limits import exceeded
 
+from tracer.image import to_uint8
+
 from .options import OptionsError, RenderOptions
+from .povray import include_dir
 from .quality import at_quality
 
 # What a render holds per pixel at its peak: the tracer's RGBA float64 image, the
@@ -24,8 +29,6 @@ IMAGE_BYTES_PER_PIXEL = 96
 
 def library_paths(options: RenderOptions) -> list[str]:
     """The ``+L`` folders, then POV-Ray's include folder when it is installed."""
-    from .povray import include_dir
-
     system = include_dir()
     return list(options.library_paths) + ([str(system)] if system else [])
 
@@ -41,8 +44,6 @@ def output_folder(scene, options: RenderOptions) -> str:
 def load(scene, options: RenderOptions, *, robust_isosurfaces: bool = False, clock=STILL):
     """Compile ``scene`` into a ``tracer.Scene`` as drawn at the options' +Q level, at the
     animation frame ``clock`` (``sdl.clock.SceneClock``); raises ``sdl.SceneError``."""
-    import sdl
-
     check_image_memory(options)
     model = sdl.load_scene(scene, width=options.width, height=options.height,
                            library_paths=library_paths(options),
@@ -96,8 +97,6 @@ class _gradient(float):
 
 def trace(model, options: RenderOptions, *, progress=None):
     """Trace a compiled scene: (linear float (H, W, 3) image, stats dict)."""
-    import tracer
-
     check_image_memory(options)
     render = tracer.render
     if not callable(render):
@@ -130,8 +129,6 @@ def finite_image(image: np.ndarray) -> np.ndarray:
 
 def encode_uint8(linear: np.ndarray) -> np.ndarray:
     """The 8-bit pixels a PNG written by ``tracer.image.write_image`` holds (no file needed)."""
-    from tracer.image import to_uint8
-
     return to_uint8(linear)
 
 

@@ -10,14 +10,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from tracer.explain import explain_ray, format_report
+from tracer.image_projection import camera_rays
+
 from .options import RenderOptions
+from .povc import load
 
 
 def explain_pixel(scene_path, x: int, y: int, options: RenderOptions) -> str:
-    from tracer.explain import explain_ray, format_report
-    from tracer.image_projection import camera_rays
-    from .povc import load
-
     model = load(Path(scene_path), options)
     if not (0 <= x < options.width and 0 <= y < options.height):
         raise ValueError(f"pixel ({x}, {y}) is outside the {options.width}x{options.height} image")

@@ -32,6 +32,13 @@ import time
 import traceback
 from pathlib import Path
 
+import sdl
+from sdl.clock import SceneClock
+from tracer.image import write_image
+
+from . import povc
+from .options import parse as parse_options
+
 LOG_LIMIT = 4000  # characters of a scene's own output kept
 
 
@@ -47,18 +54,13 @@ class WorkerCrash(RuntimeError):
 
 def handle(request: dict) -> dict:
     """Parse (and render, when asked) one scene; never raises."""
-    from .options import parse as parse_options
-    from . import povc
-
     log = io.StringIO()
     answer: dict = {"status": "ok", "parse_seconds": None, "render_seconds": None}
     start = time.perf_counter()
     try:
         opts = parse_options(request["args"])
         with contextlib.redirect_stderr(log), contextlib.redirect_stdout(log):
-            import sdl
             try:
-                from sdl.clock import SceneClock
                 clock = SceneClock(**request.get("clock") or {})
                 model = povc.load(Path(request["scene"]), opts, clock=clock)
             except sdl.SceneError as e:
@@ -66,7 +68,6 @@ def handle(request: dict) -> dict:
                 return answer
             answer["parse_seconds"] = time.perf_counter() - start
             if request.get("output"):
-                from tracer.image import write_image
                 image, stats = povc.trace(model, opts)
                 write_image(request["output"], image)
                 answer["render_seconds"] = float(stats.get("seconds", 0.0))
