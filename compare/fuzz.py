@@ -40,6 +40,11 @@ from pathlib import Path
 
 import numpy as np
 
+from sdl import SceneError, parse_text
+from sdl.limits import Limits
+
+from .images import read_image
+
 ROOT = Path(__file__).resolve().parent.parent
 SECRET_TEXT = "povc_fuzz_secret_token"
 
@@ -183,7 +188,6 @@ def judge(code, err, out: Path, seconds, peak_mb, *, timeout, memory_mb) -> tupl
     if code == 0:
         if not out.exists():
             return "no-image", first
-        from .images import read_image
         if not np.all(np.isfinite(read_image(out))):
             return "nan-pixels", str(out)
         if "NaN or infinite" in err:
@@ -209,9 +213,6 @@ def shrink(text: str, still_fails) -> str:
 
 def parse_only(text: str, name: str) -> tuple[str, str]:
     """The parser's side of the contract in this process: ("ok", "") or ("no-place", error)."""
-    from sdl import SceneError, parse_text
-    from sdl.limits import Limits
-
     messages = io.StringIO()
     try:
         with contextlib.redirect_stderr(messages):

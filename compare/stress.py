@@ -37,6 +37,13 @@ from pathlib import Path
 
 import numpy as np
 
+import sdl
+import tracer
+from tracer.image import to_uint8 as encode
+
+from .options import RenderOptions
+from .povray import render_reference
+
 ROOT = Path(__file__).resolve().parent.parent
 STRESS_DIR = ROOT / "scenes" / "stress"
 DEFAULT_OUT = ROOT / "out" / "stress"
@@ -123,9 +130,6 @@ def size_for(name: str, width: int, height: int) -> tuple[int, int]:
 
 def render_povc_float(path, width: int, height: int) -> np.ndarray:
     """povc's linear float image (H, W, 3) of a scene file; raises sdl.SceneError."""
-    import sdl
-    import tracer
-
     render = tracer.render
     if not callable(render):        # see compare.povc.trace
         render = render.render_image
@@ -136,8 +140,6 @@ def render_povc_float(path, width: int, height: int) -> np.ndarray:
 
 def to_uint8(linear: np.ndarray) -> np.ndarray:
     """The 8-bit sRGB codes povc writes to a PNG (non-finite values as 0)."""
-    from tracer.image import to_uint8 as encode
-
     return encode(np.nan_to_num(linear, nan=0.0, posinf=1.0, neginf=0.0))
 
 
@@ -147,9 +149,6 @@ def render_povc(path, width: int, height: int) -> np.ndarray:
 
 def render_povray(path, width: int, height: int) -> np.ndarray:
     """POV-Ray's 8-bit image (cached like every reference); raises PovrayError."""
-    from .options import RenderOptions
-    from .povray import render_reference
-
     return render_reference(path, RenderOptions(width=width, height=height)).image
 
 
@@ -207,8 +206,6 @@ ACNE_SPHERE = dict(center=(0.0, 0.0, 0.0), radius=1.2, light=(10.0, 2.0, 0.0),
 
 def acne_expectation(width: int, height: int):
     """(lit mask, expected linear value) of ``acne_sphere`` at the origin, from geometry alone."""
-    import sdl
-
     model = sdl.load_scene(scene_path("acne_sphere"), width=width, height=height)
     o, d, _ = model.camera.primary_rays(width, height)
     c, r = np.asarray(ACNE_SPHERE["center"]), ACNE_SPHERE["radius"]
