@@ -24,6 +24,7 @@ from pathlib import Path, PurePosixPath
 
 from .depends import referenced_files
 from .options import RenderOptions
+from .povray import include_dir
 
 # The most a scene's files may weigh, packed (a larger scene needs a shared filesystem).
 MAX_BYTES = 512 * 1024 * 1024
@@ -52,8 +53,6 @@ class SceneBundle:
 
 
 def _system_dirs() -> list[Path]:
-    from .povray import include_dir
-
     found = include_dir()
     return [found] if found else []
 

@@ -31,6 +31,7 @@ from pathlib import Path
 import numpy as np
 
 from .depends import scene_files
+from .images import read_image
 from .options import RenderOptions
 
 # Bump when the way references are made changes, to retire old cache entries.
@@ -178,7 +179,6 @@ def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=N
     png, meta, files = cache_entry(scene, options, cache_dir)
     cache = png.parent
     if use_cache and png.is_file() and meta.is_file():
-        from .images import read_image
         info = json.loads(meta.read_text())
         return PovrayResult(png, read_image(png), info["warnings"], info["trace_seconds"],
                             info["wall_seconds"], info["version"], True, info["command"])
@@ -198,8 +198,6 @@ def render_reference(scene, options: RenderOptions | None = None, *, cache_dir=N
 def _run(exe, scene: Path, options: RenderOptions, libs, incdir, timeout,
          work: Path) -> PovrayResult:
     """Run POV-Ray once with its configuration, home and output in ``work``."""
-    from .images import read_image
-
     home, out_dir = work / "home", work / "out"
     (home / ".povray" / REQUIRED_VERSION).mkdir(parents=True)
     out_dir.mkdir()

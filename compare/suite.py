@@ -35,10 +35,13 @@ from datetime import datetime, timezone
 from pathlib import Path
 
 from . import animation
+from . import metrics as M
 from . import options as pov_options
 from .discover import SceneEntry, Skipped, animation_settings
 from .ini import IniError
 from .expectations import ExpectationError, Expectations, read_expectations
+from .images import amplified_difference, read_image, write_uint8
+from .povray import PovrayError, render_reference
 from .worker import Worker, WorkerCrash, WorkerTimeout
 
 VERDICTS = ("pass", "warning", "fail", "unsupported", "error", "reference-error", "timeout")
@@ -234,10 +237,6 @@ def _render_and_judge(scene: _Scene, worker: Worker, settings: SuiteSettings) ->
 def _judge_frame(scene: _Scene, worker: Worker, settings: SuiteSettings, folder: Path,
                  frame) -> None:
     """One frame (a still image is one): both renders, images, metrics, the row's verdict."""
-    from . import metrics as M
-    from .images import amplified_difference, read_image, write_uint8
-    from .povray import PovrayError, render_reference
-
     row, exp = scene.row, scene.expectations
 
     def image(base: str) -> tuple[Path, str]:
