@@ -17,6 +17,7 @@ from dataclasses import dataclass, field, replace
 from pathlib import Path
 
 from sdl import limits as scene_limits
+from tracer.antialias import Antialias
 
 from .animation import AnimationOptions
 from .ini import IniEntry, IniError, read_ini, split_spec
@@ -173,7 +174,6 @@ class RenderOptions:
         """The tracer's antialiasing settings (+A threshold, +R depth, +J/-J jitter), or None."""
         if self.antialias is None:
             return None
-        from tracer.antialias import Antialias
 
         depth, jitter, method, gamma = 3, 1.0, 1, 2.5
         for token in self.extra:
