@@ -104,6 +104,7 @@ import numpy
 from . import bench_report as R
 from . import metrics as M
 from . import bench_scenes as G
+from .bench_plots import write_plots
 from .bench_report import RENDERERS
 from .depends import resolve, strip_comments
 from .povray import PovrayError
@@ -639,7 +640,6 @@ def write_outputs(result: dict, cfg: Config) -> str:
     table, md = R.markdown(result, HEADLINE_RESOLUTION)
     (out / "bench.md").write_text(md)
     if cfg.plots:
-        from .bench_plots import write_plots     # matplotlib only when plots are asked for
         result["plots"] = write_plots(result, out)
         R.write_json(out / "bench.json", result)
     return table

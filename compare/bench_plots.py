@@ -10,6 +10,7 @@
 from __future__ import annotations
 
 import math
+import sys
 from pathlib import Path
 
 from .bench_report import prepared_ratio
@@ -19,7 +20,8 @@ LABELS = {"povray": "POV-Ray", "povc": "povc"}
 
 
 def _plt():
-    import matplotlib
+    """matplotlib's pyplot, imported when a plot is drawn (about 0.5 s: bench runs without plots skip it)."""
+    import matplotlib   # deferred: see the docstring
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
@@ -48,7 +50,7 @@ def pareto_front(points):
 
 def _plain_log_ticks(axis):
     """Log-scale ticks without the crowded minor labels."""
-    from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter
+    from matplotlib.ticker import LogLocator, NullFormatter, ScalarFormatter   # deferred, as in _plt
     axis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     fmt = ScalarFormatter()
     fmt.set_scientific(False)
@@ -163,7 +165,7 @@ def plot_resolution(rows, path: Path) -> bool:
         ax.set_title(title, fontsize=9)
         ax.grid(alpha=0.3, which="both")
     axes[0].set_ylabel("seconds")
-    from matplotlib.lines import Line2D
+    from matplotlib.lines import Line2D   # deferred, as in _plt
     axes[0].legend([Line2D([], [], color=COLORS["povray"], ls="--"),
                     Line2D([], [], color=COLORS["povc"])], ["POV-Ray", "povc"], fontsize=8)
     fig.suptitle("Time against resolution (one line per scene)")
@@ -245,7 +247,6 @@ PLOTS = {"pareto.png": plot_pareto, "ratio.png": plot_ratio,
 
 def write_plots(result: dict, out: Path) -> list[str]:
     """Draw every plot there is data for; the file names written."""
-    import sys
     written = []
     for name, plot in PLOTS.items():
         try:

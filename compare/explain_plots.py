@@ -6,6 +6,8 @@ has such a view.
 """
 from __future__ import annotations
 
+import io
+
 import numpy as np
 
 from tracer.explain_search import BOUND, FATES, RANGE, ROOT, SHORT, SPLIT, UNSEARCHED
@@ -19,7 +21,8 @@ CLOSE_UP = 5                   # the close-up shows the pieces of the last searc
 
 
 def _pyplot():
-    import matplotlib
+    """matplotlib's pyplot, imported when a page draws (about 0.5 s kept off povc explain's other work)."""
+    import matplotlib   # deferred: see the docstring
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
     return plt
@@ -202,8 +205,6 @@ def height_field_html(node, view) -> str:
 def map_png(frame_map, title: str) -> bytes:
     """A false-colour picture of a ``tracer.explain_maps.FrameMap`` with its colour bar, as PNG bytes;
     for the gradient map each isosurface's max_gradient is marked on the bar."""
-    import io
-
     plt = _pyplot()
     h, w = frame_map.values.shape
     fig, ax = plt.subplots(figsize=(max(4.0, w / 60), max(3.0, h / 60)))
@@ -212,7 +213,7 @@ def map_png(frame_map, title: str) -> bytes:
     # evaluations per pixel span orders of magnitude (the silhouette's searches are the long ones)
     norm = None
     if frame_map.kind == "steps" and shown.count():
-        from matplotlib.colors import LogNorm
+        from matplotlib.colors import LogNorm   # deferred, as in _pyplot
         norm = LogNorm(vmin=max(1.0, float(shown.min())), vmax=max(2.0, float(shown.max())))
     image = ax.imshow(shown, cmap=cmap, interpolation="nearest", norm=norm)
     bar = fig.colorbar(image, ax=ax, fraction=0.046, pad=0.04)
