@@ -303,7 +303,7 @@ class _Progress:
         self.bar = None
         if not (self.enabled and hasattr(sys.stderr, "isatty") and sys.stderr.isatty()):
             return None                  # -V, or messages not going to a terminal
-        from tqdm import tqdm
+        from tqdm import tqdm   # deferred: ~30-50 ms, only for a bar on a terminal
         self.bar = tqdm(total=100, file=sys.stderr, leave=False, unit="%",
                         bar_format="{l_bar}{bar}| [{elapsed}<{remaining}]")
         return self.update if self.count is None else self

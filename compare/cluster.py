@@ -67,7 +67,7 @@ def choose(jobs: int | None, cluster: str | None) -> str | None:
 def connected(address: str):
     """A Dask client of the cluster at ``address`` (``local:N`` starts one here)."""
     distributed = engine()
-    import dask                 # distributed's own dependency: there when it is
+    import dask                 # deferred with distributed (engine); there when it is
     local = _LOCAL.match(address.strip())
     with contextlib.ExitStack() as stack:
         if local:
@@ -135,7 +135,7 @@ class _Bar:
     def __init__(self, enabled: bool, total: int, desc: str):
         self.bar, self.failed, self.by_worker = None, 0, {}
         if enabled and total and hasattr(sys.stderr, "isatty") and sys.stderr.isatty():
-            from tqdm import tqdm
+            from tqdm import tqdm   # deferred: ~30-50 ms, only for a bar on a terminal
             self.bar = tqdm(total=total, desc=desc, file=sys.stderr, unit="unit", leave=False)
 
     def step(self, worker: str | None, failed: bool, running: dict) -> None:

@@ -81,7 +81,7 @@ def flip(a: np.ndarray, b: np.ndarray) -> tuple[float, np.ndarray]:
     dislikes, which is turned into :class:`MetricError`.
     """
     _check_pair(a, b)
-    import flip_evaluator
+    import flip_evaluator   # deferred: its extension (5-20 ms) stays off povc render (test_startup)
 
     ref = a.astype(np.float32) / 255.0
     test = b.astype(np.float32) / 255.0
@@ -115,7 +115,7 @@ def ssim(a: np.ndarray, b: np.ndarray) -> dict:
     h, w = a.shape[:2]
     if min(h, w) < 7:
         return {"ssim_mean": None, "ssim_min_8x8": None}
-    from skimage.metrics import structural_similarity
+    from skimage.metrics import structural_similarity   # deferred: scikit-image costs ~0.3 s
 
     mean, full = structural_similarity(a, b, channel_axis=2, data_range=255, full=True)
     per_pixel = full.mean(axis=2)

@@ -287,7 +287,7 @@ class _Bar:
     def __init__(self, enabled: bool, total: int, desc: str):
         self.bar = None
         if enabled and total and hasattr(sys.stderr, "isatty") and sys.stderr.isatty():
-            from tqdm import tqdm
+            from tqdm import tqdm   # deferred: ~30-50 ms, only for a bar on a terminal
             self.bar = tqdm(total=total, desc=desc, file=sys.stderr, unit="scene", leave=False)
 
     def step(self, note: str = "") -> None:
