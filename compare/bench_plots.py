@@ -23,7 +23,7 @@ def _plt():
     """matplotlib's pyplot, imported when a plot is drawn (about 0.5 s: bench runs without plots skip it)."""
     import matplotlib   # deferred: see the docstring
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # deferred, as above
     return plt
 
 

@@ -46,7 +46,7 @@ def engine():
     """Dask distributed, imported when first needed (the optional extra ``povc[cluster]``;
     importing it takes seconds, which a plain render must not pay)."""
     try:
-        import distributed
+        import distributed   # deferred: see the docstring
     except ImportError:
         raise ClusterError("--cluster needs Dask distributed: pip install 'povc[cluster]' "
                            "(or pip install dask distributed)") from None

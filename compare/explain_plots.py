@@ -24,7 +24,7 @@ def _pyplot():
     """matplotlib's pyplot, imported when a page draws (about 0.5 s kept off povc explain's other work)."""
     import matplotlib   # deferred: see the docstring
     matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    import matplotlib.pyplot as plt   # deferred, as above
     return plt
 
 

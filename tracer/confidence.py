@@ -59,7 +59,7 @@ def _log_gamma(a: float) -> float:
 def _special():
     """scipy.special, imported when first needed: it costs every povc process 0.3 s to start, and
     only adaptive sampling needs it."""
-    import scipy.special
+    import scipy.special   # deferred: see the docstring
     return scipy.special
 
 
