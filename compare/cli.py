@@ -35,19 +35,16 @@ import sdl
 from tracer.image import write_image
 
 from . import animation
-from . import metrics as M
 from . import options as pov_options
 from . import outputs
 from . import povc
 from . import render_stats
 from .cluster import ClusterError, choose, connected
-from .diff import Thresholds, diff_files
-from .images import amplified_difference, read_image, write_uint8
 from .povray import PovrayError, render_reference
-from .ray import explain_pixel
-# Deferred on purpose: the suite's and the cluster jobs' modules (.suite, .live_report, .report,
-# .discover, .cluster_jobs: about 45 ms with what they import) are imported inside the commands
-# that use them (povc suite, --cluster), so they stay off the start-up of povc render.
+# Deferred on purpose: the modules of the other commands (.suite, .live_report, .report,
+# .discover, .cluster_jobs: about 45 ms with what they import; .ray with tracer.explain, .diff,
+# .metrics, .images: 10-40 ms) are imported inside the commands that use them (povc suite,
+# --cluster, povc ray, povc diff, povc compare), so they stay off the start-up of povc render.
 
 EXIT_ERROR = 1
 UNIT_TIMEOUT = 3600.0     # seconds a band or frame may take on a cluster worker (--unit-timeout)
@@ -449,6 +446,8 @@ def _render_frames_on_cluster(scene: Path, opts, args, frames, frame_plan, clust
 
 
 def cmd_ray(scene: Path, opts, args) -> int:
+    from .ray import explain_pixel   # deferred (note at the imports)
+
     _load_povc(scene, opts)          # scene errors reported as for render
     try:
         print(explain_pixel(scene, args.x, args.y, opts))
@@ -495,6 +494,9 @@ def cmd_compare(scene: Path, opts, args) -> int:
 def _compare_frame(scene: Path, opts, args, out: Path, frame, frame_plan, bar=None, index=0):
     """Render one frame with both renderers, write its images (numbered as POV-Ray numbers
     frames) and metrics: (exit code, verdict text, metrics, record)."""
+    from . import metrics as M   # deferred (note at the imports)
+    from .images import amplified_difference, read_image, write_uint8
+
     def name(base: str) -> Path:
         return out / animation.numbered(Path(base + ".png"), ".png", frame.number,
                                         frame_plan.digits)
@@ -547,6 +549,8 @@ def _perceptual_text(m: dict) -> str:
 
 
 def cmd_diff(args) -> int:
+    from .diff import Thresholds, diff_files   # deferred (note at the imports)
+
     t = Thresholds(fail=args.fail, failpercent=args.failpercent, hardfail=args.hardfail,
                    warn=args.warn, warnpercent=args.warnpercent, hardwarn=args.hardwarn)
     return diff_files(args.images[0], args.images[1], t, out=args.out)

@@ -34,12 +34,17 @@ DEFERRED_LIBRARIES = {
     "numba": "0.2-0.5 s: only the kernel build and the just-in-time fallback",
 }
 
-# Project modules imported inside functions on purpose (importer, imported): the suite's and the
-# cluster jobs' modules cost povc render ~45 ms that only povc suite and --cluster need.
+# Project modules imported inside functions on purpose (importer, imported): povc's other
+# commands' own modules, which would cost povc render's start-up ~45 ms (the suite's and the
+# cluster jobs') and 10-40 ms (povc ray's with tracer.explain, diff's, compare's metrics).
 DEFERRED_MODULES = {
     ("compare.cli", "compare.cluster_jobs"),
+    ("compare.cli", "compare.diff"),
     ("compare.cli", "compare.discover"),
+    ("compare.cli", "compare.images"),
     ("compare.cli", "compare.live_report"),
+    ("compare.cli", "compare.metrics"),
+    ("compare.cli", "compare.ray"),
     ("compare.cli", "compare.report"),
     ("compare.cli", "compare.suite"),
 }
