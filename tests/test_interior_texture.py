@@ -1,5 +1,7 @@
 """interior_texture: which texture a hit shows, by the side its surface is seen from (the image
 against POV-Ray is scenes/81_interior_texture.pov; textures/interior_texture.pov matches too)."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -7,6 +9,8 @@ from sdl import SceneError, parse_text
 from tracer import render
 from tracer.paths import supports
 from tracer.prepared_scene import PreparedScene
+from tracer.textures import is_composite
+from tracer.inverted_leaves import turned_leaves
 
 CAMERA = "camera { location <0, 0, -5> look_at 0 }\nlight_source { <0, 0, -5> rgb 1 }\n"
 
@@ -83,3 +87,60 @@ def test_layered_and_patterned_interior_textures_match_povray(render_both, tmp_p
     reference, ours = render_both(path, 160, 120)
     within = np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) * 100
     assert within >= 99.5, within
+
+
+FLAT = "finish { ambient 1 diffuse 0 }"
+OUTSIDE = "texture { pigment { rgb <0, 1, 0> } " + FLAT + " }"
+INSIDE = "interior_texture { pigment { rgb <1, 0, 0> } " + FLAT + " }"
+
+
+@pytest.mark.parametrize("body, inside_seen", [
+    # the cut face a subtracted box leaves: POV-Ray turns the inverted box's normal over, the outside
+    ("difference { sphere { 0, 1 } box { <-2, -2, -2>, <2, 2, -0.5> }", False),
+    # a quadric's inversion turns its normal twice: the cavity it leaves in a box shows the inside
+    ("difference { box { -1, 1 } quadric { <1, 1, 1>, <0, 0, 0>, <0, 0, 0>, -0.81 }"
+     " box { <-2, -2, -2>, <2, 2, -0.5> }", True),
+    # an inverse sphere in an intersection: its dent is seen from its (turned) outside
+    ("intersection { box { -1, 1 } sphere { <0, 0, -1>, 0.8 inverse }", False),
+])
+def test_a_subtracted_or_inverse_shape_shows_the_texture_its_turned_normal_says(body, inside_seen):
+    scene = parse_text(CAMERA + body + " " + OUTSIDE + " " + INSIDE + " }", width=9, height=9)
+    image, _ = render(scene, 9, 9, workers=1)
+    red, green = image[4, 4, 0], image[4, 4, 1]
+    assert (red > 0.9 and green < 0.1) if inside_seen else (green > 0.9 and red < 0.1)
+
+
+def test_the_shapes_whose_normal_is_turned_are_the_inverted_ones_povray_turns():
+    scene = parse_text(CAMERA + "difference { sphere { 0, 1 } sphere { 0, 0.5 }"
+                       " union { box { -1, 0 } torus { 1, 0.1 inverse } } quadric { <1, 1, 1>, 0, 0, -0.1 }"
+                       " triangle { 0, x, y } plane { y, 0 inverse } pigment { rgb 1 } }", width=4, height=3)
+    outer, inner, union, quadric, triangle, plane = scene.objects[0].items
+    box, torus = union.items
+    turned, both = turned_leaves(scene.objects)
+    assert set(turned) == {inner.leaf_id, box.leaf_id} and not both
+    # (a plane subtracted when inverse is inside again; a torus inverted twice is not turned; a
+    # quadric and a triangle never are)
+
+
+@pytest.mark.parametrize("body", [
+    "checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } scale 0.2",
+    "uv_mapping checker texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } scale 0.2",
+    "tiles { texture { pigment { rgb 1 } } tile2 texture { pigment { rgb 0 } } }",
+    "object { sphere { 0, 0.5 } texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }",
+    'material_map { png "matmap_index.png" texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }',
+    'uv_mapping material_map { png "matmap_index.png" texture { pigment { rgb 1 } } texture { pigment { rgb 0 } } }',
+])
+def test_interior_texture_takes_every_body_texture_takes(body):
+    """POV-Ray reads both with one rule (Parse_Texture): the inside is the patterned texture."""
+    scenes = Path(__file__).resolve().parent.parent / "scenes"
+    scene = parse_text(CAMERA + "sphere { 0, 1 pigment { rgb 0.5 } interior_texture { " + body + " } }",
+                       str(scenes / "t.pov"), width=4, height=3)
+    inner = scene.objects[0].interior_texture
+    assert is_composite(inner)
+
+
+def test_a_material_carries_an_interior_texture():
+    scene = parse_text(CAMERA + "#declare M = material { texture { pigment { rgb 1 } }"
+                       " interior_texture { pigment { rgb <1, 0, 0> } } }\nsphere { 0, 1 material { M } }",
+                       width=4, height=3)
+    np.testing.assert_allclose(scene.objects[0].interior_texture.pigment.color[:3], [1, 0, 0])

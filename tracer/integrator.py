@@ -118,7 +118,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
         beyond = solid[rows]
     # the raw normal, facing the ray (normal patterns tilt it layer by layer)
     raw = L.face_forward(L.normalize(hit.normal[rows]), d)
-    tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d)
+    tex = ps.facing_textures(np.where(hit.texture[rows] < 0, 0, hit.texture[rows]), hit.normal[rows], d,
+                              hit.leaf[rows])
     ppoint = np.where((hit.texture[rows] < 0)[:, None], p, hit.ppoint[rows])
     uv = hit_uv(ps, hit.leaf[rows], o, d, p, tex)       # (uv_mapping's; None without)
     e = entries(ps, tex, ppoint, Surface(p, raw, d, uv, hit_corners(ps, hit.leaf[rows], o, d, p)),

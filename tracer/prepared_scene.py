@@ -22,6 +22,7 @@ from . import paths
 from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
+from .inverted_leaves import facing_away, turned_leaves
 from .flat import FlatPrimitives, split_flat
 from .no_radiosity import radiosity_objects
 from .node import Node, bounds_of
@@ -241,6 +242,13 @@ class PreparedScene:
         for outer, inner in inside.items():
             self.inside_texture[outer] = inner
         self.any_interior_texture = bool(inside)
+        # the shapes whose normal POV-Ray turns over (inverted), which decides their insides
+        self.turned_leaves = np.zeros(0, np.int64)
+        if inside:
+            self.turned_leaves, both = turned_leaves(scene.objects)
+            if both:
+                raise ValueError("interior_texture on a shape placed both inverted and not (one declared object "
+                                 "used with inverse and without) is not supported yet")
         # radiosity importance per texture id (tracer/radiosity/importance.py); None: all of importance 1
         self.radiosity_importance = importance.importance_table(scene.objects, len(textures), self.composites, inside) if (
             scene.settings.radiosity) else None
@@ -358,12 +366,13 @@ class PreparedScene:
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 
-    def facing_textures(self, tex, normal, d) -> np.ndarray:
+    def facing_textures(self, tex, normal, d, leaf) -> np.ndarray:
         """The texture ids hits show: a surface facing away from the ray (its raw ``normal`` along
-        ``d``) shows its object's interior_texture, where it has one (POV-Ray's rule)."""
+        ``d``, turned over where the shape ``leaf`` is inverted) shows its object's interior_texture,
+        where it has one (POV-Ray's rule)."""
         if not self.any_interior_texture:
             return tex
-        return np.where(np.einsum("ij,ij->i", normal, d) > 0, self.inside_texture[tex], tex)
+        return np.where(facing_away(normal, d, leaf, self.turned_leaves), self.inside_texture[tex], tex)
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""

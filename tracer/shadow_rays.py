@@ -115,7 +115,7 @@ def shadow_filter(ps: PreparedScene, p, l, dist, medium=None, media_in=None, atm
         surface = None
         if ps.surface_patterns or ps.any_caustics or ps.any_interior_texture:
             raw = blocker_normals(ps, origin[rows], l[rows], block_t, block.normal[hit])
-            tex = ps.facing_textures(tex, raw, l[rows])
+            tex = ps.facing_textures(tex, raw, l[rows], block.leaf[hit])
             # POV-Ray turns the blocker's normal to face the shadow ray, as an eye ray's
             surface = Surface(q, L.face_forward(L.normalize(raw), l[rows]), l[rows],
                               hit_uv(ps, block.leaf[hit], origin[rows], l[rows], q, tex),

@@ -190,6 +190,19 @@ class TextureRules:
         """interior_texture { PATTERN modifiers texture_map { ... } } (or average): a texture map inside."""
         return InteriorTextureEdit(self.patterned_texture(c))
 
+    # interior_texture { checker | object | material_map | tiles ... }: the same bodies as texture { }
+    def checker_interior_texture(self, c):
+        return InteriorTextureEdit(self.checker_texture(c))
+
+    def object_interior_texture(self, c):
+        return InteriorTextureEdit(self.object_texture(c))
+
+    def material_map_interior_texture(self, c):
+        return InteriorTextureEdit(self.material_map_texture(c))
+
+    def tiles_interior_texture(self, c):
+        return InteriorTextureEdit(self.tiles_texture(c))
+
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
 

@@ -50,6 +50,12 @@ class UVMappingRules:
     def uv_patterned_interior_texture(self, c):
         return InteriorTextureEdit(self.uv_patterned_texture(c))
 
+    def uv_checker_interior_texture(self, c):
+        return InteriorTextureEdit(self.uv_checker_texture(c))
+
+    def uv_material_map_interior_texture(self, c):
+        return InteriorTextureEdit(self.uv_material_map_texture(c))
+
     def uv_texture_map_patterned_entry(self, c):
         """``[value uv_mapping PATTERN ... texture_map { ... }]``: the entry's patterned texture uv-mapped."""
         value, edit = self.texture_map_patterned_entry(c)

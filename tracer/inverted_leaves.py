@@ -1,0 +1,60 @@
+"""The shapes whose normal POV-Ray turns over, for choosing a hit's interior_texture.
+
+POV-Ray inverts a shape for ``inverse`` and for each difference that subtracts it (inverting
+a CSG inverts every member).  At a hit it turns the shape's normal over where the shape is
+inverted, then shows the interior_texture where that normal faces away from the ray
+(trace.cpp): the cut face a subtracted shape leaves shows the outside texture.  Some shapes'
+inversions leave the normal as it was: a triangle's, a polygon's, a bicubic patch's, a
+parametric's and a julia fractal's do nothing to it, and a quadric's negates its coefficients
+besides setting the flag, so its normal turns twice.
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from .csg import Difference
+from .shapes.bicubic_patch import BicubicPatch
+from .shapes.julia import JuliaFractal
+from .shapes.mesh import Mesh
+from .shapes.parametric import Parametric
+from .shapes.polygon import Polygon
+from .shapes.quadric import Quadric
+
+# shapes whose normal an inversion leaves alone (a lone triangle is a Mesh of its own class; a
+# mesh { } is a subclass, and turns)
+_KEPT_NORMAL = (BicubicPatch, JuliaFractal, Parametric, Polygon, Quadric)
+
+
+def _normal_turns(node) -> bool:
+    return type(node) is not Mesh and not isinstance(node, _KEPT_NORMAL)
+
+
+def turned_leaves(objects) -> tuple[np.ndarray, set]:
+    """The leaf ids of the shapes whose normal POV-Ray turns over (sorted), and the ids of
+    shapes reached both turned and not (one shape placed twice, inverted once)."""
+    turned, kept = set(), set()
+    stack = [(node, False) for node in objects]
+    seen = set()
+    while stack:
+        node, parity = stack.pop()
+        parity ^= bool(getattr(node, "inverse", False))
+        if (id(node), parity) in seen:
+            continue
+        seen.add((id(node), parity))
+        children = node.children()
+        if not children:
+            if _normal_turns(node):
+                (turned if parity else kept).add(node.leaf_id)
+            continue
+        subtracts = isinstance(node, Difference)
+        stack.extend((child, parity ^ (subtracts and k > 0)) for k, child in enumerate(children))
+    return np.array(sorted(turned), dtype=np.int64), turned & kept
+
+
+def facing_away(normal, d, leaf, turned) -> np.ndarray:
+    """Whether each hit's surface faces away from its ray as POV-Ray sees it: the raw ``normal``
+    (outward for the shape) along the ray ``d``, turned over for the shapes in ``turned``."""
+    along = np.einsum("ij,ij->i", normal, d) > 0
+    if len(turned) == 0:
+        return along
+    return along ^ np.isin(leaf, turned)
