@@ -113,13 +113,26 @@ def test_an_interior_texture_may_be_uv_mapped():
      "The 'uv_mapping' pattern cannot be used as part of a pigment function!"),
     ("difference { sphere { 0, 1 } isosurface { function { x * x + y * y + z * z - 0.25 } } "
      "uv_mapping pigment { bozo } }", "uv_mapping on difference with a isosurface in it is not supported yet"),
-    ("#declare T = texture { bozo texture_map { [0 pigment { rgb 0 } normal { bumps }] [1 pigment { rgb 1 }] } }\n"
-     "sphere { 0, 1 uv_mapping texture { T } }",
-     "uv_mapping of a texture_map, material_map or average whose entries have a normal is not supported yet"),
 ])
 def test_what_povc_has_no_uv_for_is_refused_by_name(body, message):
     with pytest.raises(SceneError, match=message):
         parse_text(CAMERA + "\n" + body, "t.pov")
+
+
+def test_normals_in_a_uv_mapped_map_turn_by_the_transforms_povray_turns_them_by():
+    """The entries' normals: through the map's own transforms to uv space, then by the transforms after
+    a texture { uv_mapping } (scenes/127_uv_map_normals.pov against POV-Ray); under an object's
+    uv_mapping flag uv space is world space."""
+    entries = "texture_map { [0 pigment { rgb 0 } normal { bumps }] [1 pigment { rgb 1 }] } scale 2 }"
+    scene = parse_text(CAMERA + "sphere { 0, 1 texture { uv_mapping bozo " + entries + " rotate 90 * z }\n"
+                       "sphere { 0, 1 uv_mapping texture { bozo " + entries + " rotate 90 * z }")
+    ps = PreparedScene(scene)
+    bumps = [tid for tid, t in enumerate(ps.table.textures) if t.normal is not None]
+    assert len(bumps) == 2
+    turned, plain = (ps.normal_frames[tid].matrix[:3, :3] for tid in bumps)
+    # the map's scale 2, then the object's rotate (only where the texture is the uv wrapper)
+    np.testing.assert_allclose(turned @ [1, 0, 0], [0, 2, 0], atol=1e-12)
+    np.testing.assert_allclose(plain @ [1, 0, 0], [2, 0, 0], atol=1e-12)
 
 
 def test_a_pigment_function_of_a_uv_pigment_is_refused_as_povray_does():

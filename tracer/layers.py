@@ -69,6 +69,7 @@ class CompositeTable:
         self.trees = {}         # texture id of a composite -> its tree
         self.outer = {}         # layer texture id -> transform from its evaluation space to the owner's
         self.owners = {}        # layer texture id -> the composite's texture id
+        self.world = set()      # layer texture ids whose outer space stands for world space (uv_textures.py)
 
     def __bool__(self):
         return bool(self.trees)
@@ -91,7 +92,13 @@ class CompositeTable:
             inner = texture.linear_transform().then(outer)
             return ("vertex", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         if isinstance(texture, UVMappedComposite):   # the inner texture from the uv point (its own space)
-            return ("uv", texture, [self._tree(texture.inner, textures, IDENTITY, owner)])
+            space = texture.normal_space()
+            first = len(textures)
+            tree = ("uv", texture, [self._tree(texture.inner, textures, IDENTITY if space is None
+                                               else space.then(outer), owner)])
+            if space is None:
+                self.world.update(range(first, len(textures)))
+            return tree
         if isinstance(texture, BlobTextures):        # entries at the blob's own point: weights vary by point
             return ("blob", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
         ids = []

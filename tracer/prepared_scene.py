@@ -347,7 +347,8 @@ class PreparedScene:
             for tid, owner in self.composites.owners.items():
                 # a layer of a composite: its point lives in the map's space, inside the owner's frame
                 if textures[tid].normal is not None and owner in self.normal_frames:
-                    self.normal_frames[tid] = self.composites.outer[tid].then(self.normal_frames[owner])
+                    self.normal_frames[tid] = self.composites.outer[tid] if tid in self.composites.world else (
+                        self.composites.outer[tid].then(self.normal_frames[owner]))
             for owner in self.composites.trees:
                 self.normal_frames.pop(owner, None)     # the stand-in itself is never shaded
             if scene.default_texture.normal is not None and scene.default_texture.normal.kind != NO_PATTERN:

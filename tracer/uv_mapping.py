@@ -105,7 +105,7 @@ def uv_mapped_texture(texture, framed: bool = False):
     if isinstance(texture, UVMappedComposite):
         return texture
     if is_composite(texture):
-        return UVMappedComposite(texture)
+        return UVMappedComposite(texture, framed)
     out = texture.copy()
     t = texture.transform
     if not isinstance(out.pigment, UVMappedPigment):

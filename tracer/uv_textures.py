@@ -5,15 +5,19 @@ instead of the point: the map's pattern there, through its own transforms and wa
 entries at the point the pattern saw, as for any map (``tracer/layers.py`` expands it).
 
 Layered and plain textures need no wrapper (``uv_mapping.uv_mapped_texture`` maps each layer's
-pigment and normal).  Normals inside a uv-mapped map are refused: how POV-Ray turns them (uv
-space as world space, or the uv texture's own frame) is not reproduced for map entries yet.
+pigment and normal).  The entries' normals turn as POV-Ray turns a patterned texture's normals
+(trace.cpp: into each enclosing pattern's space by its transforms, perturbed, and back): through
+the inner texture's own transforms into uv space, and from there to world space through the
+transforms applied after a ``texture { uv_mapping ... }`` (``framed``: the wrapper's own); under
+an object's uv_mapping flag no transform reaches the texture, and uv space stands for world space.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from .transform import IDENTITY
+
 NO_SURFACE = "The 'uv_mapping' pattern cannot be used as part of a pigment function!"
-NORMALS_INSIDE = "uv_mapping of a texture_map, material_map or average whose entries have a normal is not supported yet"
 
 
 def uv_points(uv) -> np.ndarray:
@@ -24,12 +28,13 @@ def uv_points(uv) -> np.ndarray:
 
 class UVMappedComposite:
     """A patterned texture ``inner`` evaluated from <u, v, 0>: its own transforms act on the uv
-    point, the object's transforms after it do not (POV-Ray does not warp a uv-mapped point)."""
+    point, the object's transforms after it do not (POV-Ray does not warp a uv-mapped point).
+    ``later``: the transforms applied after it, which turn the entries' normals where ``framed``."""
 
-    def __init__(self, inner):
-        if any(layer.normal is not None for layer in inner.plain()):
-            raise ValueError(NORMALS_INSIDE)
+    def __init__(self, inner, framed=False, later=IDENTITY):
         self.inner = inner
+        self.framed = framed
+        self.later = later
 
     @property
     def interior(self):
@@ -40,14 +45,20 @@ class UVMappedComposite:
         self.inner.interior = value
 
     def copy(self) -> "UVMappedComposite":
-        return UVMappedComposite(self.inner.copy())
+        return UVMappedComposite(self.inner.copy(), self.framed, self.later)
 
     def transformed(self, t) -> "UVMappedComposite":
-        return self             # (later transforms never reach the uv point)
+        """Later transforms never reach the uv point; they turn a framed one's normals."""
+        return UVMappedComposite(self.inner, self.framed, self.later.then(t))
 
     @property
     def normal(self):
-        return None
+        return self.inner.normal
+
+    def normal_space(self):
+        """The transform from uv space to the space the wrapper's point is resolved in, or None
+        where uv space stands for world space (an object's uv_mapping flag)."""
+        return self.later if self.framed else None
 
     def plain(self):
         return self.inner.plain()
