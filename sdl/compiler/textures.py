@@ -232,9 +232,9 @@ class TextureRules:
         """texture { checker texture { A } [texture { B }] modifiers }: A and B in alternate cubes."""
         second = c[1] if isinstance(c[1], TextureEdit) else TextureEdit()
         mods = [m for m in c[1:] if not isinstance(m, TextureEdit)]
-        for i, m in enumerate(mods, 1):
-            if not isinstance(m, (Transform, Warp)):
-                self.fail(i, "a checker texture takes only transforms and warps")
+        for i, m in enumerate(c[1:], 1):
+            if not isinstance(m, (Transform, Warp, PatternMod, TextureEdit)) or getattr(m, "name", "").endswith("_map"):
+                self.fail(i, "a checker texture takes only transforms, warps and pattern modifiers")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
 
     def object_texture(self, c):
@@ -295,6 +295,30 @@ class TextureRules:
     def texture_map_patterned_entry(self, c):
         value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
         return value, self.patterned_texture(c[1:])
+
+    def _texture_map_body_entry(self, c, body):
+        """``[value BODY]`` of a texture_map, BODY one texture { } takes (POV-Ray parses entries with
+        Parse_Texture): checker, tiles, object, material_map."""
+        value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
+        whole = self._tree              # (the body's errors point at its own children)
+        self._tree = copy.copy(whole)
+        self._tree.children = whole.children[1:]
+        try:
+            return value, body(c[1:])
+        finally:
+            self._tree = whole
+
+    def checker_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.checker_texture)
+
+    def tiles_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.tiles_texture)
+
+    def object_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.object_texture)
+
+    def material_map_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.material_map_texture)
 
     def texture_map_entry(self, c):
         value = None if c[0] is None else self.num(c, 0, "a float texture_map value")

@@ -56,6 +56,12 @@ class UVMappingRules:
     def uv_material_map_interior_texture(self, c):
         return InteriorTextureEdit(self.uv_material_map_texture(c))
 
+    def uv_checker_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.uv_checker_texture)
+
+    def uv_material_map_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.uv_material_map_texture)
+
     def uv_texture_map_patterned_entry(self, c):
         """``[value uv_mapping PATTERN ... texture_map { ... }]``: the entry's patterned texture uv-mapped."""
         value, edit = self.texture_map_patterned_entry(c)
