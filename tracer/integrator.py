@@ -26,7 +26,7 @@ from . import quality
 from .compiled.layout import FINISH, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .paths import trace_rays, trace_tile, untraced_black
-from .interior_optics import fade, refraction
+from .interior_optics import fade, passing_share, refraction
 from .layers import entries, scatter
 from .light_group import media_shines
 from .light_reaching import light_reaching, shade
@@ -441,6 +441,11 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
                                       beyond, raw, reflected, media_in, inside)
         if transmit is not None:
             transmit[r] = 0.0               # (POV-Ray's sum of the bands keeps no transmittance)
+    share = passing_share(table, hit_interior)          # (a finish's old refraction amount)
+    if share is not None:
+        out *= share[:, None]
+        if transmit is not None:
+            transmit *= share
     return out, total
 
 

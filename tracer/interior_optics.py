@@ -69,3 +69,13 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
             a = 1.0 + np.power(x, interior.fade_power)
             att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
     return att
+
+
+def passing_share(table: TextureTable, interior_ids) -> np.ndarray | None:
+    """The share (N,) of the light reaching surfaces of interiors ``interior_ids`` (-1: none) that goes
+    on through them: POV-Ray's old refraction amount (a finish's ``refraction``, 1 unless given),
+    which dims eye rays' refracted light and photons, not shadows; None where every share is 1."""
+    shares = np.array([interior.refraction for interior in table.interiors] + [1.0])
+    if np.all(shares == 1.0):
+        return None
+    return shares[interior_ids]

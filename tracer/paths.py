@@ -77,6 +77,8 @@ def supports(ps) -> bool:
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
             # dispersion splits refracted rays into bands of the spectrum: numpy's (tracer/dispersion.py)
             and dispersion.interior_dispersions(ps.table.interiors) is None
+            # a finish's old refraction amount dims the refracted light: numpy's (interior_optics.passing_share)
+            and all(interior.refraction == 1.0 for interior in ps.table.interiors)
             # a mesh camera's maximum ray distance limits the camera rays' search in numpy (integrator.trace)
             and (ps.scene.camera.mesh is None or ps.scene.camera.mesh.reach is None)
             and ps.light_mask is None          # light_group's lights per texture: numpy's (tracer/light_group.py)

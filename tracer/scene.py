@@ -60,6 +60,11 @@ class Finish:
     irid: float = 0.0
     irid_thickness: float = 0.0
     irid_turbulence: float = 0.0
+    # the old interior keywords a finish may hold, which POV-Ray moves to the object's interior
+    # (sdl/legacy_finish.py): None where not given; how much light passes through the surface
+    legacy_ior: float | None = None
+    legacy_caustics: float | None = None
+    legacy_refraction: float = 1.0
 
     def copy(self) -> "Finish":
         return copy.deepcopy(self)
@@ -94,6 +99,9 @@ class Interior:
     # False where a scene wrote no ior: POV-Ray then gives the interior the air's index and
     # drops its dispersion
     ior_given: bool = True
+    # the share of the light through the surface that goes on (POV-Ray's old refraction amount,
+    # from a finish: sdl/legacy_finish.py)
+    refraction: float = 1.0
 
     @property
     def has_media(self) -> bool:

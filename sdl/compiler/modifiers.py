@@ -26,6 +26,7 @@ from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTran
 from .negative_radius import MIXED, note_transform, place as place_negative_spheres
 from .photons import ObjectPhotons, object_flags
 from .radiosity import RadiosityImportance
+from ..legacy_finish import promoted
 from .uv_mapping import UVMappingFlag
 
 
@@ -250,6 +251,8 @@ class ModifierRules:
         for i, inner in inside_at:
             if inner.texture is None:
                 self.fail(i, "Interior texture requires an exterior texture.")      # (POV-Ray's error)
+        if node.texture is not None:
+            node.texture = promoted(node.texture)       # a finish's old ior (sdl/legacy_finish.py)
         return node
 
     def _linked(self, node, link, i):

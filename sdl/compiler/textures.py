@@ -23,6 +23,7 @@ from tracer.scene import Interior
 from .. import values
 from ..checks import refraction_index, warn_at
 from ..errors import SceneError
+from ..legacy_finish import WARNINGS
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
 from ..materials import InteriorTextureEdit, Material, MaterialTransform
@@ -160,6 +161,19 @@ class TextureRules:
 
     def conserve_energy(self, c):
         return "conserve_energy", True
+
+    # the old interior keywords of a finish (sdl/legacy_finish.py), with POV-Ray's warnings
+    def finish_ior(self, c):
+        warn_at(self.token(0), WARNINGS["ior"])
+        return "legacy_ior", refraction_index(self.num(c, 0, "a float index of refraction"))
+
+    def finish_caustics(self, c):
+        warn_at(self.token(0), WARNINGS["caustics"])
+        return "legacy_caustics", self.num(c, 0, "a float caustics")
+
+    def finish_refraction(self, c):
+        warn_at(self.token(0), WARNINGS["refraction"])
+        return "legacy_refraction", self.num(c, 0, "a float refraction")
 
     def irid(self, c):
         """``irid { amount [thickness t] [turbulence v] }``: thin-film interference."""

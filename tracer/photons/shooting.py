@@ -27,7 +27,7 @@ from ..tolerances import MAX_DISTANCE
 from ..uv_coords import hit_uv
 from ..vertex_textures import hit_corners
 from ..grey import GREY
-from ..interior_optics import fade, refraction
+from ..interior_optics import fade, passing_share, refraction
 from ..shading_normals import perturbed_normals, reflect
 from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
@@ -200,6 +200,9 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             # light fading inside the interior the photon leaves (only with a fade_power, as for shadows)
             leaving = (legs.medium >= 0) & (legs.medium == hit_interior)
             color *= fade(table, np.where(leaving, legs.medium, -1), t, shadow=True)
+            share = passing_share(table, hit_interior)      # (a finish's old refraction amount)
+            if share is not None:
+                color *= share[:, None]
         depth = legs.depth + t
         store = (legs.level > 1) & ~legs.passed & flags.collect[tex]
         if store.any():
