@@ -1,4 +1,5 @@
-"""CSG and clipping with height fields, julia fractals and parametrics: POV-Ray's point-inside tests.
+"""CSG and clipping with height fields, julia fractals, parametrics and clipped members: POV-Ray's
+point-inside tests.
 
 povc's CSG reads a solid's inside off its crossings along the ray (an odd
 number before t: inside).  A height field and a julia fractal report only
@@ -32,8 +33,11 @@ POINT_TESTED = (HeightField, JuliaFractal, Parametric)
 
 
 def needs_point_tests(node) -> bool:
-    """Whether ``node``'s subtree holds a shape whose inside only a point test tells."""
-    return _holds(node, POINT_TESTED)
+    """Whether ``node``'s subtree holds a shape whose inside only a point test tells, or a clipped
+    object: its crossings outside the clips are dropped while whether a ray starts inside stays the
+    unclipped object's, so its inside cannot be read off them (POV-Ray's Inside of it is the
+    object's and every clip's)."""
+    return _holds(node, POINT_TESTED + (Clipped,))
 
 
 def _holds(node, kinds) -> bool:
