@@ -5,6 +5,7 @@ import numpy as np
 import pytest
 
 from sdl import parse_text
+from tracer.point_csg import plane_inside
 
 CAMERA = "camera { location <0, 0, -5> look_at 0 }\n"
 CLIPPED = "object { sphere { 0, 2 } clipped_by { plane { z, 0 } } }"
@@ -26,3 +27,21 @@ def test_a_clipped_members_inside_is_its_objects_and_its_clips(kind, crossings):
     iv = node.intervals(np.array([[0.0, 0.0, -5.0]]), np.array([[0.0, 0.0, 1.0]]))
     t = iv.t[0][np.isfinite(iv.t[0])]
     np.testing.assert_allclose(t, crossings, atol=1e-9)
+
+
+def test_a_point_on_a_plane_is_inside_it_and_its_inverse_as_povray_says():
+    scene = parse_text(CAMERA + "plane { y, 1 } plane { y, 1 inverse }", width=4, height=3)
+    on, above, below = [0.0, 1.0, 0.0], [0.0, 1.0 + 1e-9, 0.0], [0.0, 1.0 - 1e-9, 0.0]
+    plane, inverse = scene.objects
+    assert list(plane_inside(plane, np.array([on, above, below]))) == [True, False, True]
+    assert list(plane_inside(inverse, np.array([on, above, below]))) == [True, True, False]
+
+
+def test_a_face_on_a_clip_plane_is_inside_the_clipped_member_of_a_merge():
+    """POV-Ray's Plane::Inside counts the plane itself in (within EPSILON): the box's top face, on the
+    clipped sphere's cut, is removed; its bottom face, outside the cut, kept."""
+    node = parse_text(CAMERA + "merge { box { <-1, -1, -1>, <1, 0, 1> }"
+                      " object { sphere { 0, 2 } clipped_by { plane { -y, 0 } } } }", width=4, height=3).objects[0]
+    iv = node.intervals(np.array([[0.5, 5.0, 0.25]]), np.array([[0.0, -1.0, 0.0]]))
+    t = iv.t[0][np.isfinite(iv.t[0])]
+    np.testing.assert_allclose(t, [5.0 - np.sqrt(4.0 - 0.3125), 6.0], atol=1e-9)

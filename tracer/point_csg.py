@@ -27,9 +27,11 @@ from .patterns.object_pattern import inside as inside_by_crossings
 from .shapes.height_field import HeightField
 from .shapes.julia import JuliaFractal
 from .shapes.parametric import Parametric
+from .shapes.plane import Plane
 
 # a parametric surface is never inside, inverted or not (POV-Ray's Inside of it is always false)
 POINT_TESTED = (HeightField, JuliaFractal, Parametric)
+PLANE_EPSILON = 1e-10     # POV-Ray's EPSILON in Plane::Inside
 
 
 def needs_point_tests(node) -> bool:
@@ -71,8 +73,20 @@ def height_field_inside(hf: HeightField, q: np.ndarray) -> np.ndarray:
     return np.where(within, (y < water) | below, False)
 
 
+def plane_inside(plane: Plane, p: np.ndarray, inverted=False) -> np.ndarray:
+    """POV-Ray's Plane::Inside at points ``p`` of the plane's parent space (of the plane ``inverted``
+    once more, as a difference asks): below it, or within EPSILON above it; inverting negates the
+    normal and distance, so a point on the plane is inside both (where counting crossings along a
+    line through it is left to the rounding)."""
+    q = p if plane.transform.is_identity else plane.transform.inverse_point(p)
+    side = q @ plane.normal - plane.distance
+    return (-side if plane.inverse != inverted else side) < PLANE_EPSILON
+
+
 def inside(node, p: np.ndarray) -> np.ndarray:
     """Whether points ``p`` (N, 3) of ``node``'s parent space are inside it, as POV-Ray's Inside."""
+    if isinstance(node, Plane):
+        return plane_inside(node, p)
     if not needs_point_tests(node):
         return inside_by_crossings(node, p)
     if isinstance(node, Parametric):
@@ -107,6 +121,8 @@ def outside(node, p: np.ndarray) -> np.ndarray:
     of the inverted object (what a difference asks of the members it subtracts): not inside, but
     never for a parametric, whose inverse is no more solid than itself; a union inverted is the
     intersection of its members inverted, an intersection the union."""
+    if isinstance(node, Plane):
+        return plane_inside(node, p, inverted=True)
     if not _holds(node, Parametric):
         return ~inside(node, p)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
@@ -125,7 +141,7 @@ def outside(node, p: np.ndarray) -> np.ndarray:
 
 def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
     """Whether the points at ``t`` (N, B) along the rays are inside ``node`` (``iv``: its crossings)."""
-    if not needs_point_tests(node):
+    if not needs_point_tests(node) and not isinstance(node, Plane):
         return inside_at(iv, t)
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
@@ -134,7 +150,7 @@ def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
 
 def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
     """Whether the points at ``t`` along the rays are inside ``node`` inverted (``outside``)."""
-    if not _holds(node, Parametric):
+    if not _holds(node, Parametric) and not isinstance(node, Plane):
         return ~_membership(node, iv, o, d, t)
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
