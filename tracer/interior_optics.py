@@ -13,7 +13,7 @@ from .prepared_scene import TextureTable
 
 
 def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None):
-    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
+    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` their shading normals),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
     rays leave the surface's interior, whether they bend, whether they are totally reflected instead).
 
@@ -35,7 +35,10 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion
         ratio = iors[medium] / iors[hit_interior]
         ratio = np.where(leaving, iors[hit_interior], ratio)
     direction = d.copy()
-    cos = -L.dot(d, n)                       # n faces the incoming ray
+    # a tilted normal may face away from the ray: POV-Ray refracts about it turned to face the ray
+    along = L.dot(d, n)
+    n = np.where((along <= 0.0)[:, None], n, -n)
+    cos = np.abs(along)
     bends = np.abs(ratio - 1.0) >= 1e-10
     if dispersion_ratio is not None:
         ratio, dispersive = banded_ratio(ratio, dispersion_ratio)
