@@ -10,7 +10,7 @@ from tracer import render
 from tracer.paths import supports
 from tracer.prepared_scene import PreparedScene
 from tracer.textures import is_composite
-from tracer.inverted_leaves import turned_leaves
+from tracer.inverted_leaves import hit_keys
 
 CAMERA = "camera { location <0, 0, -5> look_at 0 }\nlight_source { <0, 0, -5> rgb 1 }\n"
 
@@ -113,13 +113,25 @@ def test_a_subtracted_or_inverse_shape_shows_the_texture_its_turned_normal_says(
 def test_the_shapes_whose_normal_is_turned_are_the_inverted_ones_povray_turns():
     scene = parse_text(CAMERA + "difference { sphere { 0, 1 } sphere { 0, 0.5 }"
                        " union { box { -1, 0 } torus { 1, 0.1 inverse } } quadric { <1, 1, 1>, 0, 0, -0.1 }"
-                       " triangle { 0, x, y } plane { y, 0 inverse } pigment { rgb 1 } }", width=4, height=3)
+                       " triangle { 0, x, y } plane { y, 0 inverse } pigment { rgb 1 }"
+                       " interior_texture { pigment { rgb 0 } } }", width=4, height=3)
     outer, inner, union, quadric, triangle, plane = scene.objects[0].items
     box, torus = union.items
-    turned, both = turned_leaves(scene.objects)
-    assert set(turned) == {inner.leaf_id, box.leaf_id} and not both
+    ps = PreparedScene(scene)
+    tid = scene.objects[0].texture_id
+    keys = lambda *nodes: set(hit_keys([n.leaf_id for n in nodes], [tid] * len(nodes), len(ps.inside_texture)))
+    assert set(ps.turned_leaves) == keys(inner, box)
     # (a plane subtracted when inverse is inside again; a torus inverted twice is not turned; a
     # quadric and a triangle never are)
+
+
+def test_one_shape_placed_subtracted_and_not_is_told_apart_by_its_placements_textures():
+    scene = parse_text(CAMERA + "#declare S = sphere { <0, 0, -1>, 0.6 }\n"
+                       "difference { box { -1, 1 } object { S } pigment { rgb <1, 0, 0> }"
+                       " interior_texture { pigment { rgb <0, 0, 1> } } }\n"
+                       "object { S pigment { rgb <0, 1, 0> } translate <1.5, 0, -1> }", width=4, height=3)
+    ps = PreparedScene(scene)
+    assert len(ps.turned_leaves) == 1
 
 
 @pytest.mark.parametrize("body", [

@@ -29,32 +29,41 @@ def _normal_turns(node) -> bool:
     return type(node) is not Mesh and not isinstance(node, _KEPT_NORMAL)
 
 
-def turned_leaves(objects) -> tuple[np.ndarray, set]:
-    """The leaf ids of the shapes whose normal POV-Ray turns over (sorted), and the ids of
-    shapes reached both turned and not (one shape placed twice, inverted once)."""
+def turned_leaves(objects, texture_count: int) -> tuple[np.ndarray, set]:
+    """The keys (``hit_keys``) of the shapes whose normal POV-Ray turns over, sorted, each a shape's
+    leaf id with the texture id its hits carry (its own or the nearest ancestor's, so that one
+    declared shape placed twice is told apart by its placements' textures), and the keys reached
+    both turned and not (a shape placed twice with one texture, inverted once)."""
     turned, kept = set(), set()
-    stack = [(node, False) for node in objects]
+    stack = [(node, False, 0) for node in objects]
     seen = set()
     while stack:
-        node, parity = stack.pop()
+        node, parity, tid = stack.pop()
         parity ^= bool(getattr(node, "inverse", False))
-        if (id(node), parity) in seen:
+        tid = node.texture_id if node.texture_id >= 0 else tid
+        if (id(node), parity, tid) in seen:
             continue
-        seen.add((id(node), parity))
+        seen.add((id(node), parity, tid))
         children = node.children()
         if not children:
             if _normal_turns(node):
-                (turned if parity else kept).add(node.leaf_id)
+                (turned if parity else kept).add(node.leaf_id * (texture_count + 1) + tid)
             continue
         subtracts = isinstance(node, Difference)
-        stack.extend((child, parity ^ (subtracts and k > 0)) for k, child in enumerate(children))
+        stack.extend((child, parity ^ (subtracts and k > 0), tid) for k, child in enumerate(children))
     return np.array(sorted(turned), dtype=np.int64), turned & kept
 
 
-def facing_away(normal, d, leaf, turned) -> np.ndarray:
+def hit_keys(leaf, tex, texture_count: int) -> np.ndarray:
+    """The keys ``turned_leaves`` gives hits on shapes ``leaf`` carrying texture ids ``tex``."""
+    return np.asarray(leaf, np.int64) * (texture_count + 1) + np.asarray(tex, np.int64)
+
+
+def facing_away(normal, d, keys, turned) -> np.ndarray:
     """Whether each hit's surface faces away from its ray as POV-Ray sees it: the raw ``normal``
-    (outward for the shape) along the ray ``d``, turned over for the shapes in ``turned``."""
+    (outward for the shape) along the ray ``d``, turned over for the hits whose ``keys``
+    (``hit_keys``) are in ``turned``."""
     along = np.einsum("ij,ij->i", normal, d) > 0
     if len(turned) == 0:
         return along
-    return along ^ np.isin(leaf, turned)
+    return along ^ np.isin(keys, turned)

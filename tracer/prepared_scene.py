@@ -22,7 +22,7 @@ from . import paths
 from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
-from .inverted_leaves import facing_away, turned_leaves
+from .inverted_leaves import facing_away, hit_keys, turned_leaves
 from .flat import FlatPrimitives, split_flat
 from .no_radiosity import radiosity_objects
 from .node import Node, bounds_of
@@ -245,10 +245,10 @@ class PreparedScene:
         # the shapes whose normal POV-Ray turns over (inverted), which decides their insides
         self.turned_leaves = np.zeros(0, np.int64)
         if inside:
-            self.turned_leaves, both = turned_leaves(scene.objects)
-            if both:
-                raise ValueError("interior_texture on a shape placed both inverted and not (one declared object "
-                                 "used with inverse and without) is not supported yet")
+            self.turned_leaves, both = turned_leaves(scene.objects, len(textures))
+            if any(key % (len(textures) + 1) in inside for key in both):
+                raise ValueError("interior_texture on a declared shape with a texture of its own, placed both "
+                                 "subtracted (or inverse) and not, is not supported yet")
         # radiosity importance per texture id (tracer/radiosity/importance.py); None: all of importance 1
         self.radiosity_importance = importance.importance_table(scene.objects, len(textures), self.composites, inside) if (
             scene.settings.radiosity) else None
@@ -373,7 +373,8 @@ class PreparedScene:
         where it has one (POV-Ray's rule)."""
         if not self.any_interior_texture:
             return tex
-        return np.where(facing_away(normal, d, leaf, self.turned_leaves), self.inside_texture[tex], tex)
+        keys = hit_keys(leaf, tex, len(self.inside_texture))
+        return np.where(facing_away(normal, d, keys, self.turned_leaves), self.inside_texture[tex], tex)
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""
