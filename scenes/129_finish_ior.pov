@@ -18,3 +18,8 @@ sphere { <2.3, 0.7, 0>, 0.7
 // a union's texture handed to its members, the finish's ior with it
 union { sphere { <0, 0.45, 0>, 0.45 } cylinder { <0, 0, 0>, <0, 1.2, 0>, 0.2 }
   pigment { rgbf <0.9, 1, 1, 0.85> } finish { ior 1.6 refraction 0.8 } translate <0.9, 0, -1.8> }
+// an interior's refraction: replaced by a plain texture's finish (1), kept under a texture_map
+sphere { <-2.2, 0.45, -1.9>, 0.45 pigment { rgbf <1, 1, 0.8, 0.9> } interior { ior 1.3 refraction 0.3 } }
+sphere { <-1.1, 0.45, -1.9>, 0.45
+  texture { gradient y texture_map { [0 pigment { rgbf <1, 1, 0.8, 0.9> }] [1 pigment { rgbf <0.8, 1, 1, 0.9> }] } }
+  interior { ior 1.3 refraction 0.3 } }

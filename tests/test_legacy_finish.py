@@ -51,3 +51,10 @@ def test_refraction_dims_the_light_through_the_surface():
                            + " } }", width=3, height=3)
         return render(scene, 3, 3, workers=1)[0][1, 1, :3]
     np.testing.assert_allclose(seen("refraction 0.5"), 0.25 * seen(""), rtol=1e-6)
+
+
+def test_an_interiors_refraction_counts_only_under_a_patterned_texture():
+    plain = _interior("sphere { 0, 1 pigment { rgbf 1 } interior { refraction 0.3 } }")
+    mapped = _interior("sphere { 0, 1 texture { gradient x texture_map { [0 pigment { rgbf 1 }] [1 pigment { rgbt 1 }] } }"
+                       " interior { refraction 0.3 } }")
+    assert (plain.refraction, mapped.refraction) == (1.0, 0.3)

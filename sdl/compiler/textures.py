@@ -82,6 +82,12 @@ class TextureRules:
         """POV-Ray keeps 45 times the value written (the exponent of its faked caustics)."""
         return "caustics", 45.0 * self.num(c, 0, "a float caustics")
 
+    def interior_refraction(self, c):
+        """The old refraction amount (sdl/legacy_finish.py): a plain or layered texture's finish
+        replaces it, 1 unless the finish gives one, as POV-Ray's Post_Process does."""
+        warn_at(self.token(0), WARNINGS["refraction"])
+        return "refraction", self.num(c, 0, "a float refraction")
+
     def interior_fade_color(self, c):
         return "fade_color", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3]
 
