@@ -13,7 +13,7 @@ from .prepared_scene import TextureTable
 
 
 def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None):
-    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` facing them),
+    """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` their shading normals),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
     rays leave the surface's interior, whether they bend, whether they are totally reflected instead).
 
@@ -35,7 +35,10 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion
         ratio = iors[medium] / iors[hit_interior]
         ratio = np.where(leaving, iors[hit_interior], ratio)
     direction = d.copy()
-    cos = -L.dot(d, n)                       # n faces the incoming ray
+    # a tilted normal may face away from the ray: POV-Ray refracts about it turned to face the ray
+    along = L.dot(d, n)
+    n = np.where((along <= 0.0)[:, None], n, -n)
+    cos = np.abs(along)
     bends = np.abs(ratio - 1.0) >= 1e-10
     if dispersion_ratio is not None:
         ratio, dispersive = banded_ratio(ratio, dispersion_ratio)
@@ -69,3 +72,13 @@ def fade(table: TextureTable, medium, depth, *, shadow=False):
             a = 1.0 + np.power(x, interior.fade_power)
             att[sel] = interior.fade_color + (1.0 - interior.fade_color) / a[:, None]
     return att
+
+
+def passing_share(table: TextureTable, interior_ids) -> np.ndarray | None:
+    """The share (N,) of the light reaching surfaces of interiors ``interior_ids`` (-1: none) that goes
+    on through them: POV-Ray's old refraction amount (a finish's ``refraction``, 1 unless given),
+    which dims eye rays' refracted light and photons, not shadows; None where every share is 1."""
+    shares = np.array([interior.refraction for interior in table.interiors] + [1.0])
+    if np.all(shares == 1.0):
+        return None
+    return shares[interior_ids]

@@ -22,6 +22,7 @@ from . import paths
 from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
+from .inverted_leaves import facing_away, hit_keys, turned_leaves
 from .flat import FlatPrimitives, split_flat
 from .no_radiosity import radiosity_objects
 from .node import Node, bounds_of
@@ -241,6 +242,13 @@ class PreparedScene:
         for outer, inner in inside.items():
             self.inside_texture[outer] = inner
         self.any_interior_texture = bool(inside)
+        # the shapes whose normal POV-Ray turns over (inverted), which decides their insides
+        self.turned_leaves = np.zeros(0, np.int64)
+        if inside:
+            self.turned_leaves, both = turned_leaves(scene.objects, len(textures))
+            if any(key % (len(textures) + 1) in inside for key in both):
+                raise ValueError("interior_texture on a declared shape with a texture of its own, placed both "
+                                 "subtracted (or inverse) and not, is not supported yet")
         # radiosity importance per texture id (tracer/radiosity/importance.py); None: all of importance 1
         self.radiosity_importance = importance.importance_table(scene.objects, len(textures), self.composites, inside) if (
             scene.settings.radiosity) else None
@@ -339,7 +347,8 @@ class PreparedScene:
             for tid, owner in self.composites.owners.items():
                 # a layer of a composite: its point lives in the map's space, inside the owner's frame
                 if textures[tid].normal is not None and owner in self.normal_frames:
-                    self.normal_frames[tid] = self.composites.outer[tid].then(self.normal_frames[owner])
+                    self.normal_frames[tid] = self.composites.outer[tid] if tid in self.composites.world else (
+                        self.composites.outer[tid].then(self.normal_frames[owner]))
             for owner in self.composites.trees:
                 self.normal_frames.pop(owner, None)     # the stand-in itself is never shaded
             if scene.default_texture.normal is not None and scene.default_texture.normal.kind != NO_PATTERN:
@@ -358,12 +367,14 @@ class PreparedScene:
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 
-    def facing_textures(self, tex, normal, d) -> np.ndarray:
+    def facing_textures(self, tex, normal, d, leaf) -> np.ndarray:
         """The texture ids hits show: a surface facing away from the ray (its raw ``normal`` along
-        ``d``) shows its object's interior_texture, where it has one (POV-Ray's rule)."""
+        ``d``, turned over where the shape ``leaf`` is inverted) shows its object's interior_texture,
+        where it has one (POV-Ray's rule)."""
         if not self.any_interior_texture:
             return tex
-        return np.where(np.einsum("ij,ij->i", normal, d) > 0, self.inside_texture[tex], tex)
+        keys = hit_keys(leaf, tex, len(self.inside_texture))
+        return np.where(facing_away(normal, d, keys, self.turned_leaves), self.inside_texture[tex], tex)
 
     def report_slopes(self):
         """Hand the steepest slopes the kernel's isosurface searches met to the isosurfaces."""

@@ -23,6 +23,7 @@ from tracer.scene import Interior
 from .. import values
 from ..checks import refraction_index, warn_at
 from ..errors import SceneError
+from ..legacy_finish import WARNINGS
 from ..materials import (NO_BUMP_SCALE, FinishEdit, LayeredEdit, NormalEdit, PatternedEdit, PatternMod, PigmentEdit,
                          TextureEdit, finish_item)
 from ..materials import InteriorTextureEdit, Material, MaterialTransform
@@ -80,6 +81,12 @@ class TextureRules:
     def interior_caustics(self, c):
         """POV-Ray keeps 45 times the value written (the exponent of its faked caustics)."""
         return "caustics", 45.0 * self.num(c, 0, "a float caustics")
+
+    def interior_refraction(self, c):
+        """The old refraction amount (sdl/legacy_finish.py): a plain or layered texture's finish
+        replaces it, 1 unless the finish gives one, as POV-Ray's Post_Process does."""
+        warn_at(self.token(0), WARNINGS["refraction"])
+        return "refraction", self.num(c, 0, "a float refraction")
 
     def interior_fade_color(self, c):
         return "fade_color", np.asarray(self.convert(0, c[0], to_color), dtype=float)[:3]
@@ -161,6 +168,19 @@ class TextureRules:
     def conserve_energy(self, c):
         return "conserve_energy", True
 
+    # the old interior keywords of a finish (sdl/legacy_finish.py), with POV-Ray's warnings
+    def finish_ior(self, c):
+        warn_at(self.token(0), WARNINGS["ior"])
+        return "legacy_ior", refraction_index(self.num(c, 0, "a float index of refraction"))
+
+    def finish_caustics(self, c):
+        warn_at(self.token(0), WARNINGS["caustics"])
+        return "legacy_caustics", self.num(c, 0, "a float caustics")
+
+    def finish_refraction(self, c):
+        warn_at(self.token(0), WARNINGS["refraction"])
+        return "legacy_refraction", self.num(c, 0, "a float refraction")
+
     def irid(self, c):
         """``irid { amount [thickness t] [turbulence v] }``: thin-film interference."""
         items = [("irid", self.num(c, 0, "a float irid amount"))]
@@ -189,6 +209,19 @@ class TextureRules:
     def patterned_interior_texture(self, c):
         """interior_texture { PATTERN modifiers texture_map { ... } } (or average): a texture map inside."""
         return InteriorTextureEdit(self.patterned_texture(c))
+
+    # interior_texture { checker | object | material_map | tiles ... }: the same bodies as texture { }
+    def checker_interior_texture(self, c):
+        return InteriorTextureEdit(self.checker_texture(c))
+
+    def object_interior_texture(self, c):
+        return InteriorTextureEdit(self.object_texture(c))
+
+    def material_map_interior_texture(self, c):
+        return InteriorTextureEdit(self.material_map_texture(c))
+
+    def tiles_interior_texture(self, c):
+        return InteriorTextureEdit(self.tiles_texture(c))
 
     def tex_no_bump_scale(self, c):
         return NO_BUMP_SCALE
@@ -219,9 +252,9 @@ class TextureRules:
         """texture { checker texture { A } [texture { B }] modifiers }: A and B in alternate cubes."""
         second = c[1] if isinstance(c[1], TextureEdit) else TextureEdit()
         mods = [m for m in c[1:] if not isinstance(m, TextureEdit)]
-        for i, m in enumerate(mods, 1):
-            if not isinstance(m, (Transform, Warp)):
-                self.fail(i, "a checker texture takes only transforms and warps")
+        for i, m in enumerate(c[1:], 1):
+            if not isinstance(m, (Transform, Warp, PatternMod, TextureEdit)) or getattr(m, "name", "").endswith("_map"):
+                self.fail(i, "a checker texture takes only transforms, warps and pattern modifiers")
         return PatternedEdit(pattern=Checker(), mods=mods, entries=[(0.0, c[0]), (1.0, second)])
 
     def object_texture(self, c):
@@ -282,6 +315,30 @@ class TextureRules:
     def texture_map_patterned_entry(self, c):
         value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
         return value, self.patterned_texture(c[1:])
+
+    def _texture_map_body_entry(self, c, body):
+        """``[value BODY]`` of a texture_map, BODY one texture { } takes (POV-Ray parses entries with
+        Parse_Texture): checker, tiles, object, material_map."""
+        value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
+        whole = self._tree              # (the body's errors point at its own children)
+        self._tree = copy.copy(whole)
+        self._tree.children = whole.children[1:]
+        try:
+            return value, body(c[1:])
+        finally:
+            self._tree = whole
+
+    def checker_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.checker_texture)
+
+    def tiles_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.tiles_texture)
+
+    def object_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.object_texture)
+
+    def material_map_texture_map_entry(self, c):
+        return self._texture_map_body_entry(c, self.material_map_texture)
 
     def texture_map_entry(self, c):
         value = None if c[0] is None else self.num(c, 0, "a float texture_map value")
