@@ -76,7 +76,8 @@ def perspective_ray(camera, u, v):
     rx, ry, rz = _vec(camera, CAMERA.RIGHT)
     ux, uy, uz = _vec(camera, CAMERA.UP)
     dx, dy, dz = _vec(camera, CAMERA.DIRECTION)
-    return True, ox, oy, oz, dx + (u * rx + v * ux), dy + (u * ry + v * uy), dz + (u * rz + v * uz)
+    # summed left to right, as POV-Ray combines them: the last bits decide hits exactly on a surface
+    return True, ox, oy, oz, (dx + u * rx) + v * ux, (dy + u * ry) + v * uy, (dz + u * rz) + v * uz
 
 
 @kernel(inline=True)
@@ -85,7 +86,7 @@ def orthographic_ray(camera, u, v):
     rx, ry, rz = _vec(camera, CAMERA.RIGHT)
     ux, uy, uz = _vec(camera, CAMERA.UP)
     dx, dy, dz = _vec(camera, CAMERA.DIRECTION)
-    return True, ox + (u * rx + v * ux), oy + (u * ry + v * uy), oz + (u * rz + v * uz), dx, dy, dz
+    return True, (ox + u * rx) + v * ux, (oy + u * ry) + v * uy, (oz + u * rz) + v * uz, dx, dy, dz
 
 
 @kernel(inline=True)
@@ -274,7 +275,8 @@ def camera_ray(camera, u, v):
         dx, dy, dz = _vec(camera, CAMERA.DIRECTION)
     length = _length(dx, dy, dz)
     if length > 0:
-        dx, dy, dz = dx / length, dy / length, dz / length
+        inverse = 1.0 / length          # POV-Ray normalises by multiplying with the reciprocal
+        dx, dy, dz = dx * inverse, dy * inverse, dz * inverse
     return traced, ox, oy, oz, dx, dy, dz
 
 
@@ -305,8 +307,9 @@ def normal_point(camera, u, v):
 
 @kernel(inline=True)
 def image_point(width, height, px, py):
-    """Image coordinates (u right, v up, in [-1/2, 1/2]) of the centre of pixel point (px, py)."""
-    return (px + 0.5) / width - 0.5, 0.5 - (py + 0.5) / height
+    """Image coordinates (u right, v up, in [-1/2, 1/2]) of the centre of pixel point (px, py),
+    rounded as POV-Ray's are: v counted up from the bottom row, then centred."""
+    return (px + 0.5) / width - 0.5, ((height - 1.0) - (py - 0.5)) / height - 0.5
 
 
 def camera_rays_at(camera, width, height, px, py, o, d, traced):
