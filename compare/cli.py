@@ -33,6 +33,7 @@ from pathlib import Path
 
 import sdl
 from tracer.image import write_image
+from tracer.refusals import Unsupported
 
 from . import animation
 from . import options as pov_options
@@ -212,6 +213,9 @@ def main(argv=None) -> int:
         return cmd_compare(scene, opts, args)
     except LocatedError as e:
         print(e, file=sys.stderr)
+        return EXIT_ERROR
+    except Unsupported as e:          # found once the scene is prepared: its place when known
+        print(e if e.origin else f"povc: {e}", file=sys.stderr)
         return EXIT_ERROR
     except (CliError, pov_options.OptionsError, ClusterError) as e:
         print(f"povc: {e}", file=sys.stderr)

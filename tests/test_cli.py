@@ -159,3 +159,20 @@ def test_suite_usage_errors(tmp_path):
     assert code == 1 and "absent" in err and "Traceback" not in err
     code, _, err = povc("suite", "--limit", "3", "--report", tmp_path / "r")
     assert code == 1 and "--povray-scenes" in err
+
+
+def test_a_refusal_found_while_preparing_is_reported_at_its_place(tiny, monkeypatch, capsys, tmp_path):
+    """tracer.refusals.Unsupported (a combination seen only once the scene is prepared) is a scene
+    error, FILE:LINE:COL and exit 1, not "internal error"; the output file is not written."""
+    from compare import cli
+    from tracer.refusals import Unsupported
+
+    def refuse(*_args, **_kwargs):
+        raise Unsupported("no_image or no_reflection on part of this object is not supported yet",
+                          f"{tiny}:5:1")
+    monkeypatch.setattr(cli, "cmd_render", refuse)
+    out = tmp_path / "out.png"
+    assert cli.main(["render", str(tiny), "+W8", "+H6", "-o", str(out)]) == 1
+    err = capsys.readouterr().err
+    assert err.strip() == f"{tiny}:5:1: no_image or no_reflection on part of this object is not supported yet"
+    assert not out.exists()

@@ -19,6 +19,7 @@ from .csg import Difference, Intersection, Merge, Union
 from .flat import FlatPrimitives, split_flat
 from .instance import Instance
 from .node import walk
+from .refusals import Unsupported
 from .visibility import visible_to
 
 
@@ -49,7 +50,7 @@ def radiosity_objects(objects, kernels, hidden) -> RadiosityObjects | None:
     try:
         kept = [sample_view(o, False, False) for o in objects if not unseen(o)]
     except UnsupportedMember as e:
-        raise ValueError(f"{e.node.origin}: {NESTED_MEMBER}") from None
+        raise Unsupported(NESTED_MEMBER, e.node.origin) from None
     return RadiosityObjects(kept, kernels, hidden)
 
 

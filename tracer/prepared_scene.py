@@ -33,6 +33,7 @@ from .unshare import unshare_normal_placements
 from .patterns import ripples
 from .radiosity import importance
 from .radiosity.gather import Radiosity
+from .refusals import Unsupported
 from .scene import Scene
 from .layers import CompositeTable, tree_needs_surface, tree_uses_uv
 from .light_group import light_masks
@@ -247,8 +248,8 @@ class PreparedScene:
         if inside:
             self.turned_leaves, both = turned_leaves(scene.objects, len(textures))
             if any(key % (len(textures) + 1) in inside for key in both):
-                raise ValueError("interior_texture on a declared shape with a texture of its own, placed both "
-                                 "subtracted (or inverse) and not, is not supported yet")
+                raise Unsupported("interior_texture on a declared shape with a texture of its own, placed both "
+                                  "subtracted (or inverse) and not, is not supported yet")
         # radiosity importance per texture id (tracer/radiosity/importance.py); None: all of importance 1
         self.radiosity_importance = importance.importance_table(scene.objects, len(textures), self.composites, inside) if (
             scene.settings.radiosity) else None

@@ -19,6 +19,7 @@ from .compiled.layout import NO_IMAGE, NO_REFLECTION
 from .csg import Union
 from .instance import Instance
 from .node import walk
+from .refusals import Unsupported
 
 
 def hidden_bits(node) -> int:
@@ -49,8 +50,8 @@ def visible_to(objects, reflected: bool) -> list:
     for obj in objects:
         bits = subtree_hidden_bits(obj)
         if bits & ~hidden_bits(obj):
-            raise ValueError(f"{obj.origin}: no_image or no_reflection on part of this object is not supported "
-                             "yet (only on the whole object)")
+            raise Unsupported("no_image or no_reflection on part of this object is not supported "
+                              "yet (only on the whole object)", obj.origin)
         if not bits & hide:
             seen.append(obj)
     return seen
