@@ -442,10 +442,17 @@ class _Resolver:
         elif prefix == "G":
             self.stream(on, value, at)
         elif prefix == "WT" and on:
-            _positive_int(at, value)
-            self.notes.append(f"{at}{value}: povc chooses its own threads; the image is the same")
+            self.work_threads(_positive_int(at, value), f"{at}{value}")
         else:
             self.unknown.append(token)
+
+    def work_threads(self, count: int, said: str):
+        """+WTn: povc chooses its own threads (its image is the same with any), but POV-Ray's photon
+        maps and radiosity samples depend on the order its threads run, so a reference it renders
+        for comparison is given the count (+WT1 is repeatable)."""
+        self.extra = [t for t in self.extra if t[1:3].upper() != "WT"] + [f"+WT{count}"]
+        self.notes.append(f"{said}: povc chooses its own threads; POV-Ray, when it renders the "
+                          f"reference, uses {count}")
 
     def clipped(self, at: str, value: str) -> float:
         """An antialias threshold or jitter amount: finite, clipped to [0, 1] as POV-Ray does."""
@@ -599,8 +606,7 @@ class _Resolver:
         elif handler == "display":
             self.set_display(_bool(at, value), "", at)
         elif handler == "work_threads":
-            _positive_int(at, value)
-            self.notes.append(f"{at}={value}: povc chooses its own threads; the image is the same")
+            self.work_threads(_positive_int(at, value), f"{at}={value}")
         elif handler == "file_gamma":
             if value.lower() != "srgb":
                 raise OptionsError(f"{at}={value}: only File_Gamma=sRGB (POV-Ray's default) is "

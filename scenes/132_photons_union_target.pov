@@ -2,6 +2,7 @@
 // members become objects of the scene, each wearing the union's texture and taking its photons
 // block), so each member is a target of its own, shot at its own bounding sphere; the sphere's
 // and the cylinder's caustics land on the floor.
+// povc: options="+WT1" reason="POV-Ray's photon map here depends on the order its threads shoot (its own renders differ on 0.2-0.75% of pixels at 80x60); one thread is repeatable"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.25 } }
 camera { location <0, 3.2, -5> look_at <0, 0.4, 0> angle 48 }

@@ -11,7 +11,7 @@ import json
 import os
 import re
 import subprocess
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from pathlib import Path
 
 import pytest
@@ -82,7 +82,8 @@ def render_both(povray, request):
     Both images are uint8 (H, W, 3); the POV-Ray one comes from the cache
     when the scene and everything it includes are unchanged.
     """
-    from compare.options import RenderOptions
+    from compare.expectations import read_expectations
+    from compare.options import RenderOptions, parse as parse_options
     from compare.povc import render_uint8
     from compare.povray import render_reference
 
@@ -91,6 +92,9 @@ def render_both(povray, request):
     def render(scene_path, width, height, *, library_paths=()):
         opts = RenderOptions(width=width, height=height,
                              library_paths=tuple(str(p) for p in library_paths))
+        header = read_expectations(scene_path).options     # a scene's own switches (+WT1 ...)
+        if header:
+            opts = replace(parse_options(header, defaults=opts), width=width, height=height)
         reference = render_reference(scene_path, opts).image
         ours, _ = render_uint8(scene_path, opts)
         shots.append((Path(scene_path).stem, reference, ours))

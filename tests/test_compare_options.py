@@ -92,3 +92,12 @@ def test_ini_style_options_on_the_command_line():
     o = parse(pov)
     assert (o.width, o.height, o.library_paths, o.antialias) == (64, 48, ("inc",), 0.2)
     assert o.antialias_settings().jitter == 0.0
+
+
+def test_work_threads_go_to_povray_for_its_reference_only():
+    """+WTn and Work_Threads=n: povc's image is the same with any threads, but POV-Ray's photon maps
+    depend on its threads' order, so the reference it renders gets the count (the last said)."""
+    opts = parse(["+W8", "+H6", "+WT2", "+WT1"])
+    assert opts.povray_args().count("+WT1") == 1 and "+WT2" not in opts.povray_args()
+    assert any("POV-Ray, when it renders the reference, uses 1" in n for n in opts.notes)
+    assert opts.antialias_settings() is None and opts.quality == 9
