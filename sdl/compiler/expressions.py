@@ -128,9 +128,10 @@ class ExpressionRules:
         color = list(self.convert(0, c[0], to_color))
         return self._set_channels(color, c[1:])
 
-    def color_id_modified(self, c):
-        """``Name filter f`` (no ``color`` keyword): a declared colour with channels changed."""
-        return self._set_channels(list(self.convert(0, c[0].data, to_color)), c[1:])
+    def colour_modified(self, c):
+        """``Red*0.5 + Blue filter 0.5`` where a colour is read: the whole expression's colour, then
+        the modifiers set their channels (POV-Ray's Parse_Colour reads them after the expression)."""
+        return self._set_channels(list(self.convert(0, c[0], to_color)), c[1:])
 
     def color_parts(self, c):
         return self._set_channels([0.0] * 5, c)

@@ -60,8 +60,7 @@ class PigmentRules:
     def pigment_color_modified(self, c):
         """``Orange * 0.8 filter 0.6``: a colour expression, then channels set (POV-Ray's Parse_Colour
         reads its modifiers after any expression that starts with a colour)."""
-        color = list(self.convert(0, c[0], lambda v: solid(v).color))
-        return self.convert(0, self._set_channels(color, c[1:]), solid)
+        return self.convert(0, self.colour_modified(c), solid)
 
     # image_map { [type] "file" items }
     gamma_mode = None       # set by the loader: () -> (POV-Ray 3.7 gamma handling, assumed_gamma or None)

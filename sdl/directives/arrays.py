@@ -8,7 +8,7 @@ import math
 from ..arrays import MAX_DIMENSIONS, ElementRef, PovArray
 from ..errors import SceneError
 from ..values import stored
-from .rvalues import refuse_colour_keywords_in_elements, split_values
+from .rvalues import as_colour_values, refuse_colour_keywords_in_elements, split_values
 from .symbols import value_token_type
 
 
@@ -107,7 +107,7 @@ class Arrays:
                 out, found = [], 0
             else:
                 refuse_colour_keywords_in_elements(tokens, self.version)
-                values = self.evaluate(tokens, "value_list")
+                values = self.evaluate(as_colour_values(tokens, self.version), "value_list")
                 # where each element starts, for messages
                 starts = [element[0] for element in split_values(tokens) if element]
                 out = [(v, starts[i] if i < len(starts) else opener) for i, v in enumerate(values)]

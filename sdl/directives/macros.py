@@ -14,7 +14,7 @@ from ..errors import SceneError
 from ..lexer import PovToken, parse_tokens
 from ..values import stored
 from .reader import MAX_FRAMES, Frame
-from .rvalues import refuse_colour_keywords_in_arguments
+from .rvalues import as_colour_values, refuse_colour_keywords_in_arguments
 
 
 @dataclass
@@ -38,6 +38,7 @@ class Macros:
         tokens = self._collect_balanced(opener, "LPAR", "RPAR")
         self.check_macro_version(tok)
         refuse_colour_keywords_in_arguments(tokens, self.version)
+        tokens = [tokens[0], *as_colour_values(tokens[1:-1], self.version), tokens[-1]]
         args = self.evaluate(tokens, "arguments")
         if len(args) != len(macro.params):
             raise SceneError.at(tok, f"macro '{macro.name}' takes {len(macro.params)} "

@@ -43,6 +43,23 @@ def as_colour_value(tokens, version: float) -> list:
     return tokens
 
 
+def as_colour_values(tokens, version: float) -> list:
+    """Comma-separated assigned values (a macro call's arguments inside their parentheses, an array
+    initialiser's elements) with ``color`` in front of each old colour value, as :func:`as_colour_value`
+    does for one: before 3.5 POV-Ray reads ``M(Red*0.5 filter 1)`` as a colour with filter 1."""
+    if version >= EXPRESSION_COLOUR_VERSION or not any(t.type == "COLOR_ID" for t in tokens):
+        return tokens
+    out, start = list(tokens), 0
+    starts = []
+    for value in split_values(tokens):
+        starts.append(start)
+        start += len(value) + 1                 # the value and the comma after it
+    for k in reversed(starts):
+        if k < len(out) and out[k].type == "COLOR_ID":
+            out.insert(k, Token.new_borrow_pos("COLOR", "color", out[k]))
+    return out
+
+
 def _top_level_keywords(tokens):
     """(index, token) of the colour keywords outside braces (``.red`` is a component, not one)."""
     depth = 0
