@@ -12,9 +12,11 @@ renders whatever they make; povc's tracer is given finite numbers only.  Two che
   and the model field it reached.
 
 The scan runs only once the parse has made an inf or NaN value (``sdl.values.NON_FINITE``
-counts them: arithmetic, built-ins, function calls, vectors and colours), so a scene of finite
-numbers pays nothing; what an earlier scan saw (a declared texture shared by thousands of
-spheres) is not scanned again.
+counts them: arithmetic, built-ins, function calls, vectors and colours, and, while the loader
+parses under ``FiniteModel.watching``, every numpy overflow, invalid operation or division by zero,
+so that the model's own arithmetic making inf from finite numbers, ``scale 1e200 scale 1e200``'s
+matrix, a cylinder's length, trips it too), so a scene of finite numbers pays nothing; what an
+earlier scan saw (a declared texture shared by thousands of spheres) is not scanned again.
 """
 from __future__ import annotations
 
@@ -56,6 +58,14 @@ class FiniteModel:
     def __init__(self):
         self._seen: dict[int, object] = {}
         self._made = NON_FINITE.made       # the value types' count of inf/NaN when the parse began
+
+    @staticmethod
+    def watching():
+        """A context in which numpy's floating-point errors (overflow, invalid, divide by zero)
+        count in NON_FINITE as the value types' inf and NaN do (numpy checks its flags after each
+        operation anyway: a finite scene pays nothing).  Code that makes them on purpose says so in
+        an ``np.errstate`` of its own, which overrides this one."""
+        return np.errstate(over="call", invalid="call", divide="call", call=_count_numpy_error)
 
     def check_statement(self, root, token, what="this statement"):
         """``check``, skipped while the parse has made no inf or NaN value at all (the value
@@ -166,6 +176,10 @@ class FiniteModel:
         raise SceneError.at(token, f"{what} gives the scene a non-finite number ({c_spelling(value)} in "
                                    f"{field or type(root).__name__}); POV-Ray renders it as it is, "
                                    "povc refuses it (the tracer takes finite numbers only)")
+
+
+def _count_numpy_error(kind: str, flag: int) -> None:
+    NON_FINITE.made += 1
 
 
 def c_spelling(value: float) -> str:

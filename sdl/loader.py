@@ -87,6 +87,16 @@ class _Builder:
         self.placed_defaults = PlacedDefaults()
         self.finite_model = FiniteModel()     # every statement's model checked finite (sdl.finite_model)
 
+    def _read_statements(self):
+        while True:
+            tokens = self._statement_tokens()
+            if tokens is None:
+                break
+            result = self.compiler.transform(parse_tokens(tokens, "statement"))
+            self.finite_model.check_statement(result, tokens[0])
+            self.finite_model.check_statement(self.compiler.default_texture, tokens[0], "this #default")
+            self._add(result)
+
     def gamma_mode(self):
         """POV-Ray's gamma handling so far: (3.7's: #version 3.7 or later, the assumed_gamma given or None)."""
         s = self.stream
@@ -135,14 +145,8 @@ class _Builder:
         return self.compiler.resolve(value) if start == "value" else value
 
     def run(self) -> Scene:
-        while True:
-            tokens = self._statement_tokens()
-            if tokens is None:
-                break
-            result = self.compiler.transform(parse_tokens(tokens, "statement"))
-            self.finite_model.check_statement(result, tokens[0])
-            self.finite_model.check_statement(self.compiler.default_texture, tokens[0], "this #default")
-            self._add(result)
+        with self.finite_model.watching():      # numpy's inf and NaN trip the finite scan too
+            self._read_statements()
         self.scene.default_texture = self.compiler.default_texture
         self.placed_defaults.apply(self.scene.objects, self.compiler.default_texture)
         _check_object_depth(self.scene)

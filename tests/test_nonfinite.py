@@ -16,7 +16,7 @@ from debug_output import povc_lines, povray_lines, write_scene
 from sdl import values
 from sdl.errors import SceneError
 from sdl.finite_model import FiniteModel
-from sdl.loader import parse_text
+from sdl.loader import load_scene, parse_text
 
 # the #debug lines compared with POV-Ray's, each marked with "|"
 ARITHMETIC = r'''
@@ -179,3 +179,28 @@ def test_warnings_in_a_loop_stand_at_their_token_each_round(capsys):
                "  #declare I = I + 1;\n#end\n", "t.pov")
     err = capsys.readouterr().err.splitlines()
     assert err == ["t.pov:3:21: warning: Divide by zero.", "t.pov:3:30: warning: Domain error in acos."] * 3
+
+
+# finite numbers whose product or length the model's own (numpy) arithmetic makes inf: no SDL value
+# is ever non-finite, so only FiniteModel.watching's count of numpy's errors sends the scan there
+MODEL_MADE = [
+    ("sphere { 0, 1 scale 1e200 scale 1e200 }", "Sphere.transform.matrix[0, 0]"),
+    ("cylinder { -1e200*x, 1e200*x, 1 }", "Cylinder.length"),
+    ("cone { -1e200*x, 1, 1e200*x, 2 }", "Cone.length"),
+    ("#declare T = transform { scale 1e200 scale 1e200 }\nsphere { 0, 1 transform { T } }", "Sphere.steps[0].matrix"),
+]
+
+
+@pytest.mark.parametrize("body, field", MODEL_MADE, ids=[r[0] for r in MODEL_MADE])
+def test_an_inf_the_models_own_arithmetic_makes_is_refused(body, field):
+    with pytest.raises(SceneError) as e:
+        parse_text(body + "\n", "t.pov")
+    assert e.value.line == body.count("\n") + 1 and e.value.column == 1, e.value
+    assert f"(inf in {field}" in e.value.message, e.value
+
+
+@pytest.mark.parametrize("scene", ["scenes/02_primitives.pov", "scenes/03_transforms.pov"])
+def test_a_finite_scene_makes_no_numpy_error_so_is_not_scanned(scene):
+    made = values.NON_FINITE.made
+    load_scene(scene, width=8, height=8)
+    assert values.NON_FINITE.made == made
