@@ -70,7 +70,8 @@ BUILTINS = {
     "sqr": ((1,), "np.square({0})"),
 }
 
-BINARY = {"+": "({0} + {1})", "-": "({0} - {1})", "*": "({0} * {1})", "/": "({0} / {1})",
+# "/" is numpy's (IEEE: 1/0 is inf, 0/0 NaN, as POV-Ray's function VM computes in C), also on floats
+BINARY = {"+": "({0} + {1})", "-": "({0} - {1})", "*": "({0} * {1})", "/": "np.divide({0}, {1})",
           "^": "np.power({0}, {1})",
           "<": "_f({0} < {1})", "<=": "_f({0} <= {1})", "==": "_f({0} == {1})",
           "!=": "_f({0} != {1})", ">": "_f({0} > {1})", ">=": "_f({0} >= {1})",
@@ -94,40 +95,60 @@ def _eval_const(node):
     return float(np.asarray(fn()))
 
 
-def fold(node):
-    """Constant folding: any sub-tree without variables becomes a Num."""
+def fold(node, optimised=True):
+    """Constant folding: any sub-tree without variables becomes a Num, computed as C computes it
+    (POV-Ray's function optimiser folds such sub-trees: ``function { 1/0 }`` is inf).
+
+    As POV-Ray's compiler, a division whose divisor is the constant 0 is the parse error "Division
+    by zero." (``function(x) { x/0 }``).  POV-Ray optimises only a call's first argument, so in the
+    others (``optimised`` False) a literal ``1/0`` is that error, while ``1/(1-1)`` is computed when
+    the function runs (inf); folding them anyway changes no value."""
     if isinstance(node, (Num, Var)):
         return node
+    if not optimised and _divides_by_constant_zero(node):
+        raise FunctionError(DIVISION_BY_ZERO)
     if isinstance(node, Op):
-        args = tuple(fold(a) for a in node.args)
+        args = tuple(fold(a, optimised) for a in node.args)
         node = Op(node.op, args)
     elif isinstance(node, Call):
-        args = tuple(fold(a) for a in node.args)
-        node = Call(node.name, args)
+        node = Call(node.name, _fold_arguments(node.args, optimised))
         if node.name not in BUILTINS:
             return node
     elif isinstance(node, Apply):
-        return Apply(node.function, tuple(fold(a) for a in node.args))
+        return Apply(node.function, _fold_arguments(node.args, optimised))
     elif isinstance(node, PigmentCall):     # a pigment is evaluated where it is used, never folded
-        return PigmentCall(node.function, tuple(fold(a) for a in node.args), node.member)
+        return PigmentCall(node.function, _fold_arguments(node.args, optimised), node.member)
     elif isinstance(node, PatternCall):     # so is a pattern
-        return PatternCall(node.function, tuple(fold(a) for a in node.args))
+        return PatternCall(node.function, _fold_arguments(node.args, optimised))
     if all(isinstance(a, Num) for a in node.args):
         with np.errstate(all="ignore"):
             try:
                 return Num(_eval_const(node))
-            except ZeroDivisionError:
-                raise FunctionError("division by zero in the function (a constant "
-                                    "part of it divides by 0)") from None
             except (OverflowError, ValueError) as e:
                 raise FunctionError(f"the function's constant part cannot be evaluated ({e})") from None
+    if optimised and _divides_by_constant_zero(node):
+        raise FunctionError(DIVISION_BY_ZERO)
     return node
+
+
+DIVISION_BY_ZERO = "Division by zero. (a function divides by the constant 0, which POV-Ray's function compiler refuses)"
+
+
+def _divides_by_constant_zero(node) -> bool:
+    return isinstance(node, Op) and node.op == "/" and isinstance(node.args[1], Num) and node.args[1].value == 0.0
+
+
+def _fold_arguments(args, optimised) -> tuple:
+    """A call's arguments folded: the first as the call is, the others as POV-Ray's unoptimised ones."""
+    return tuple(fold(a, optimised and k == 0) for k, a in enumerate(args))
 
 
 def _emit(node, env, deps) -> str:
     """Python source for ``node``; ``env`` maps variable names to source names."""
     if isinstance(node, Num):
         v = node.value
+        if math.isnan(v):                   # with its sign: C's 0/0 is -nan, printed so
+            return "float('-nan')" if math.copysign(1.0, v) < 0 else "float('nan')"
         return repr(float(v)) if math.isfinite(v) else f"float('{v}')"
     if isinstance(node, Var):
         if node.name not in env:
