@@ -382,8 +382,8 @@ def _unbounded(node, after) -> ParserBox:
 def _csg(node: CSG, after) -> ParserBox:
     """A union's, merge's, intersection's or difference's box (Compute_BBox of its members as
     they are), moved step by step; a text is POV-Ray's union of glyphs whose boxes are the font's
-    glyph headers' (the union's own box here, ``CSG.widen_bounds``)."""
-    if node.items and all(isinstance(item, Glyph) for item in node.items):
+    glyph headers' (the union's own box here, ``CSG.widen_bounds``), a text of spaces only too."""
+    if getattr(node, "text_of_spaces", False) or node.items and all(isinstance(item, Glyph) for item in node.items):
         lo, hi = node.local_bounds()
         return _stepwise(ParserBox.from_min_max(lo, hi), node, after)
     whole_clips = getattr(node, "whole_clips", None)

@@ -64,7 +64,8 @@ class TextRules:
             # POV-Ray's box of each glyph (a space's too) is its header's, widened by its points, not its outline's
             headers.append(_header_box(outline.box, font.units_per_em, (x, y), thickness))
         union = Union(glyphs, origin=self.origin(keyword))
-        if glyphs:
+        union.text_of_spaces = bool(headers) and not glyphs     # its box still its spaces' headers'
+        if headers:
             union.widen_bounds(np.min([lo for lo, _ in headers], axis=0), np.max([hi for _, hi in headers], axis=0))
         node = union.transformed(Transform.rotate(ANTI_CRACK_ROTATION))
         return self.apply_mods(node, c[5:], 5)
