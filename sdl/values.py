@@ -577,6 +577,10 @@ def format_str(value: float, width: int, precision: int) -> str:
 _Y2K_DAYS = 365 * 30 + 7
 # the longest text datetime() gives (POV-Ray's buffer)
 _DATETIME_LENGTH = 200
+TIME_T_LIMIT = 2.0 ** 63
+# the seconds since 1970 of 1400-01-01 and 10000-01-01 (UTC), boost's calendar's bounds
+_DATETIME_FIRST = -17987443200
+_DATETIME_END = 253402300800
 
 
 def days_since_2000() -> float:
@@ -593,8 +597,18 @@ def _datetime(args) -> str:
         raise ValueError("Empty format string.")
     if len(fmt) > _DATETIME_LENGTH:
         raise ValueError("Format string too long.")
-    stamp = math.floor((args[0] + _Y2K_DAYS) * 86400 + 0.5)
-    return time.strftime(fmt, time.gmtime(stamp))[:_DATETIME_LENGTH - 1]
+    seconds = (args[0] + _Y2K_DAYS) * 86400 + 0.5
+    if not -TIME_T_LIMIT <= seconds < TIME_T_LIMIT:     # NaN too
+        raise ValueError(f"datetime() of {args[0]:g} days: its seconds do not fit POV-Ray's 64-bit time_t, "
+                         "so POV-Ray's result is undefined; povc refuses it")
+    stamp = math.floor(seconds)
+    # boost's calendar, which POV-Ray converts the time with, knows the years 1400 to 9999 only
+    if not _DATETIME_FIRST <= stamp < _DATETIME_END:
+        raise ValueError("Year is out of valid range: 1400..9999")
+    text = time.strftime(fmt, time.gmtime(stamp))
+    if not 0 < len(text) < _DATETIME_LENGTH:        # strftime's buffer: POV-Ray's error, not a cut
+        raise ValueError("Invalid formatting code in format string, or resulting string too long.")
+    return text
 
 
 def _format_size(value, name: str, what: str, max_length: int) -> int:
@@ -640,10 +654,13 @@ def string_call(name: str, args: list, *, max_length: int = 16_000_000) -> str:
             raise ValueError("substr(string, start, length)")
         s = args[0]
         start, length = c_int(to_float(args[1])), c_int(to_float(args[2]))
-        if start == 0 and length == 0:
-            return ""                          # POV-Ray copies nothing (from before the start)
-        if start < 1 or length < 0 or start - 1 + length > len(s):
-            raise ValueError("substr() range is outside the string")
+        if start < 0 or length < 0 or start - 1 + length > len(s):
+            raise ValueError("Illegal parameters in substr.")
+        if length == 0:
+            return ""                          # POV-Ray copies nothing (from anywhere, position 0 too)
+        if start == 0:
+            raise ValueError(f"substr() from position {start} for {length}: POV-Ray copies from before the "
+                             "string, so its result is undefined; povc refuses it")
         return s[start - 1:start - 1 + length]
     if name == "datetime":
         return _datetime(args)
