@@ -68,12 +68,14 @@ class Transform:
 
     @classmethod
     def from_pov_matrix(cls, values) -> "Transform":
-        """POV-Ray's ``matrix <v00..v32>``: 12 numbers, rows of a row-vector matrix."""
+        """POV-Ray's ``matrix <v00..v32>``: 12 numbers, rows of a row-vector matrix; its inverse
+        POV-Ray's, by cofactors (:func:`cofactor_inverse`), so printed normals agree to the bit."""
         v = np.asarray(values, dtype=np.float64).reshape(4, 3)
         m = np.eye(4)
         m[:3, :3] = v[:3].T
         m[:3, 3] = v[3]
-        return cls(m)
+        cls(m)                                  # SingularTransformError where it cannot be inverted
+        return cls(m, np.array(cofactor_inverse(m.T.tolist())).T)
 
     # -- algebra --------------------------------------------------------------
     def then(self, other: "Transform") -> "Transform":
@@ -111,6 +113,25 @@ class Transform:
 
 
 IDENTITY = Transform.identity()
+
+
+def _minor(m, rows, cols) -> float:
+    """The 3x3 determinant of ``m``'s ``rows`` x ``cols``, its six products summed in the order
+    POV-Ray's MInvers sums them (diagonals down, then up from the last row)."""
+    (a, b, c), (p, q, r) = (m[k] for k in rows), cols
+    return (a[p] * b[q] * c[r] + a[q] * b[r] * c[p] + a[r] * b[p] * c[q]
+            - c[p] * b[q] * a[r] - c[q] * b[r] * a[p] - c[r] * b[p] * a[q])
+
+
+def cofactor_inverse(m) -> list:
+    """The inverse of the 4x4 row-vector matrix ``m`` (lists) as POV-Ray's MInvers computes it:
+    cofactors over the determinant expanded along the first row, each signed before dividing."""
+    others = [tuple(k for k in range(4) if k != i) for i in range(4)]
+    d = [[_minor(m, others[i], others[j]) for j in range(4)] for i in range(4)]
+    det = m[0][0] * d[0][0] - m[0][1] * d[0][1] + m[0][2] * d[0][2] - m[0][3] * d[0][3]
+    if det == 0.0:
+        raise SingularTransformError("Singular matrix in MInvers.")
+    return [[(d[j][i] if (i + j) % 2 == 0 else -d[j][i]) / det for j in range(4)] for i in range(4)]
 
 
 def makes_ellipsoid(t: Transform) -> bool:

@@ -91,8 +91,8 @@ def rows_of(transform: Transform):
 
 
 def matrix_rows(argument):
-    """``matrix <12 numbers>``: its rows as written; the inverse the tracer's (POV-Ray inverts
-    by cofactors, which may differ in the last bit)."""
+    """``matrix <12 numbers>``: its rows as written; the inverse the tracer's, which is POV-Ray's
+    cofactor inverse (``tracer.transform.cofactor_inverse``)."""
     values, transform = argument
     matrix = [list(values[3 * r:3 * r + 3]) + [0.0] for r in range(4)]
     matrix[3][3] = 1.0
