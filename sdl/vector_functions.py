@@ -57,7 +57,11 @@ class TransformFunction:
     params: tuple = ("x", "y", "z")
 
     def vector(self, x, y, z) -> list[float]:
-        return [float(c) for c in self.transform.point(np.array([x, y, z], np.float64))]
+        """The point moved, each coordinate summed x, y, z, then the move, as POV-Ray's MTransPoint
+        sums it (a printed result agrees to the last digit)."""
+        m = self.transform.matrix.tolist()
+        x, y, z = float(x), float(y), float(z)
+        return [x * row[0] + y * row[1] + z * row[2] + row[3] for row in m[:3]]
 
     def colors(self, x, y, z) -> np.ndarray:
         x, y, z = np.broadcast_arrays(np.asarray(x, np.float64), np.asarray(y, np.float64),

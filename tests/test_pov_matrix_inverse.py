@@ -7,7 +7,7 @@ import random
 
 import numpy as np
 
-from debug_output import povray_lines, write_scene
+from debug_output import povc_lines, povray_lines, write_scene
 from tracer.transform import Transform, cofactor_inverse
 
 
@@ -36,9 +36,11 @@ def _moved_by_inverse(values):
 
 
 def test_the_matrix_inverse_is_povrays_to_the_bit(povray, tmp_path):
-    expected = povray_lines(povray, write_scene(tmp_path, "inverse.pov", _scene()))
+    scene = write_scene(tmp_path, "inverse.pov", _scene())
+    expected = povray_lines(povray, scene)
     ours = ["|" + ",".join("%.17f" % c for c in _moved_by_inverse(v)) for v in _matrices()]
     assert len(expected) == 12 and ours == expected
+    assert povc_lines(scene) == expected        # the transform function sums as MTransPoint does
 
 
 def test_lapack_would_differ_and_the_cofactor_inverse_inverts():
