@@ -19,7 +19,7 @@ from tracer.node import Node
 from tracer.normals import Normal
 from tracer.patterns.pigments import Pigment
 
-from .values import Color, Vector, type_name
+from .values import Color, Vector, c_int, type_name
 
 MAX_DIMENSIONS = 5
 
@@ -75,9 +75,11 @@ class PovArray:
         """One subscript (a float, truncated) checked against its dimension's size."""
         if not isinstance(value, float):
             raise ValueError(f"an array subscript must be a float, not {type_name(value)}")
-        if value < 0:
+        if value < 0 or math.isnan(value):      # POV-Ray's (int) of NaN is negative: its "Negative subscript"
             raise ValueError(f"negative array subscript {value:g}")
-        index = int(value)
+        index = c_int(value)
+        if index < 0:                           # +inf: (int) gives INT_MIN, negative too
+            raise ValueError(f"negative array subscript {value:g} (POV-Ray's (int) of it is {index})")
         if index >= size:
             raise ValueError(f"array subscript {index} is out of range: dimension {dimension} "
                              f"has size {size} (subscripts 0 to {size - 1})")

@@ -204,3 +204,24 @@ def test_a_finite_scene_makes_no_numpy_error_so_is_not_scanned(scene):
     made = values.NON_FINITE.made
     load_scene(scene, width=8, height=8)
     assert values.NON_FINITE.made == made
+
+
+# where POV-Ray converts a float with C's (int), NaN and inf are INT_MIN: its own verdicts, not Python's words
+INT_CONVERSIONS = [
+    ('#declare A = array[2] {1, 2}\n#declare B = A[val("nan")];', "array 'A': negative array subscript nan"),
+    ('#declare A = array[2] {1, 2}\n#declare B = A[1/0];', "array 'A': negative array subscript inf"),
+    ('light_source { 0, 1 area_light x, y, val("nan"), 2 }', "Area size must be greater than zero."),
+]
+
+
+@pytest.mark.parametrize("body, message", INT_CONVERSIONS, ids=[r[1] for r in INT_CONVERSIONS])
+def test_a_non_finite_int_is_refused_in_povrays_terms(body, message):
+    with pytest.raises(SceneError) as e:
+        parse_text(body + "\n", "t.pov")
+    assert e.value.message.startswith(message) and "convert" not in e.value.message, e.value
+
+
+def test_dimension_size_of_a_nan_dimension_is_0_as_in_povray():
+    scene = parse_text('#declare A = array[2] {1, 2}\n#declare D = dimension_size(A, val("nan"));\n'
+                       'sphere { 0, 1 + D }\n', "t.pov")
+    assert scene.objects[0].radius == 1.0

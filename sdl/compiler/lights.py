@@ -11,7 +11,7 @@ from tracer.scene import LIGHT_DEFAULTS
 
 from .. import values
 from ..light import Light, LightUnion
-from ..values import to_color, to_float
+from ..values import c_int, to_color, to_float
 from .objects import _warn
 from .photons import LightPhotons, light_flags
 
@@ -147,7 +147,8 @@ class LightRules:
                 setattr(light, name, self.convert(i, v, to_float, f"a float {name}"))
         elif name == "area_light":
             axis1, axis2 = (self.vec3([a], 0, "a vector axis") for a in v[:2])
-            sizes = [int(self.convert(i, n, to_float, "the number of lights along an axis")) for n in v[2:]]
+            # (int) as POV-Ray: a NaN or inf count is INT_MIN, refused below
+            sizes = [c_int(self.convert(i, n, to_float, "the number of lights along an axis")) for n in v[2:]]
             if min(sizes) <= 0:
                 self.fail(i, "Area size must be greater than zero.")
             light.area = AreaLight(axis1, axis2, *sizes)

@@ -7,7 +7,7 @@ import math
 
 from ..arrays import MAX_DIMENSIONS, ElementRef, PovArray
 from ..errors import SceneError
-from ..values import stored
+from ..values import c_int, stored
 from .rvalues import as_colour_values, refuse_colour_keywords_in_elements, split_values
 from .symbols import value_token_type
 
@@ -140,5 +140,5 @@ class Arrays:
         k = self.evaluate(rest[1:], "expression")
         if not isinstance(k, float):
             raise SceneError.at(rest[1], "dimension_size()'s dimension must be a float")
-        k = int(k)
+        k = c_int(k)                            # (int) as POV-Ray: NaN and inf are no dimension (0)
         return self._number(tok, array.dims[k - 1] if 1 <= k <= len(array.dims) else 0)
