@@ -57,3 +57,26 @@ def test_a_division_by_the_constant_0_is_refused_as_povray(povray, tmp_path, fun
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert e.value.line == 3 and e.value.message.startswith("Division by zero."), e.value
+
+
+REDECLARED = [
+    ("#declare F = function { x }\n#declare F = function { y }", 10),
+    ("#declare F = function { x }\n#macro M() #local F = 2; #end M()", 19),
+    ("#declare P = function { pigment { rgb 1 } }\n#declare P = 1;", 10),
+]
+
+
+@pytest.mark.parametrize("text, column", REDECLARED, ids=[r[0].splitlines()[1] for r in REDECLARED])
+def test_a_function_is_not_redeclared_as_in_povray(povray, tmp_path, text, column):
+    """POV-Ray's Parse_Declare refuses a visible function's name (#local too) until it is #undef'd."""
+    if text == REDECLARED[0][0]:         # POV-Ray's own verdict, once
+        scene = write_scene(tmp_path, "redeclared.pov", text)
+        proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
+                               f"+O{tmp_path / 'x.png'}", scene.name], cwd=tmp_path, capture_output=True,
+                              text=True, timeout=60)
+        assert "line 2: Parse Error: Redeclaring functions is not allowed" in proc.stdout + proc.stderr
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert (e.value.line, e.value.column) == (2, column), e.value
+    assert e.value.message == "Redeclaring functions is not allowed - #undef the function first!"
+    parse_text(text.replace("\n", "\n#undef F\n#undef P\n", 1), "t.pov")     # after #undef it may

@@ -153,6 +153,9 @@ class Symbols:
         if nxt is None or nxt.type != "EQUAL":
             raise SceneError.at(nxt or name_tok, f"expected '=' after '{name_tok}'")
         name = str(name_tok)
+        if element is None and isinstance(self.lookup(name), _VALUE_TYPES[0][0]):
+            # POV-Ray's Parse_Declare refuses a visible function's name, for #local too
+            raise SceneError.at(name_tok, "Redeclaring functions is not allowed - #undef the function first!")
         # as in POV-Ray the symbol table is chosen where the directive starts: a value that
         # ends inside a macro's body (#local V = M() where M's body holds 'Q;') is not the macro's
         scope = self._target_scope(name, local)
