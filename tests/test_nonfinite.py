@@ -211,6 +211,9 @@ INT_CONVERSIONS = [
     ('#declare A = array[2] {1, 2}\n#declare B = A[val("nan")];', "array 'A': negative array subscript nan"),
     ('#declare A = array[2] {1, 2}\n#declare B = A[1/0];', "array 'A': negative array subscript inf"),
     ('light_source { 0, 1 area_light x, y, val("nan"), 2 }', "Area size must be greater than zero."),
+    ('fog { distance 1 color rgb 1 fog_type val("nan") }', "a float fog_type must be finite, got nan"),
+    ('fog { distance 1 color rgb 1 octaves val("nan") }', "a float octaves must be finite, got nan"),
+    ('global_settings { radiosity { count val("nan") } }', "a float after count must be finite, got nan"),
 ]
 
 

@@ -9,6 +9,7 @@ from tracer.scene import SkySphere
 
 from .. import values
 from ..checks import positive
+from ..finite_model import finite_float
 from ..values import Color, to_color, to_float
 
 
@@ -52,10 +53,10 @@ class EnvironmentRules:
             elif name in ("octaves", "omega", "lam"):
                 if fog.turbulence is None:
                     fog.turbulence = np.zeros(3)          # as in POV-Ray: these make a turbulence
-                value = self.convert(i, v, to_float, f"a float {name}")
+                value = self.convert(i, v, finite_float, f"a float {name}")
                 setattr(fog, name, min(max(int(value), 1), 10) if name == "octaves" else value)
             elif name == "type":
-                fog.type = int(self.convert(i, v, to_float, "a float fog_type"))
+                fog.type = int(self.convert(i, v, finite_float, "a float fog_type"))
                 if fog.type not in (1, 2):
                     self.fail(i, "unknown fog_type (1: constant fog, 2: ground fog)")
             else:

@@ -7,6 +7,7 @@ from dataclasses import dataclass
 from tracer.radiosity import RadiositySettings
 
 from ..errors import SceneError
+from ..finite_model import finite_float
 from ..values import to_float
 from tracer.radiosity.settings import DIRECTION_POOL, MAX_NEAREST_COUNT, MAX_RECURSION_LIMIT
 
@@ -43,7 +44,7 @@ _RANGES = {
 
 def _number(token, value) -> float:
     try:
-        return to_float(value, f"a float after {token}")
+        return finite_float(value, f"a float after {token}")
     except ValueError as e:
         raise SceneError.at(token, str(e)) from None
 
