@@ -41,7 +41,6 @@ def render(tmp_path, capsys, text, *args, name="case", output="out.exr"):
 # (case, scene text, options, message pattern): each must stop with exit 1 and the message.
 REFUSED = [
     ("isosurface x/0", "isosurface { function { x/0 } }", (), PLACE + "Division by zero"),
-    ("height_field constant 0/0", "height_field { function 8, 8 { 0/0 } }", (), PLACE + "division by zero"),
     ("union nested 2000 deep", nested(2000, "union"), (), PLACE + r"'\{' nests more than 256 deep.*Max_Nesting"),
     ("difference nested 1000 deep", nested(1000, "difference"), (), PLACE + r".*nests more than 256 deep"),
     ("object nested 10000 deep", nested(10000, "object"), (), PLACE + r".*nests more than 256 deep"),
@@ -112,8 +111,10 @@ RENDERED = [
      (), PLACE + "warning: max_trace_level 1e\\+300 is larger than POV-Ray's limit of 256"),
     ("isosurface max_trace 1e9", "isosurface { function { x*x + y*y + z*z - 1 } max_gradient 3 "
      "max_trace 1e9 pigment { rgb 1 } }", (), PLACE + "warning: Isosurface 'max_trace' exceeds maximum of 10"),
-    # POV-Ray folds it to inf: nothing is inside, as in POV-Ray (tests/test_function_constants.py)
+    # POV-Ray folds these to inf and -nan (tests/test_function_constants.py); povc's pictures are
+    # POV-Ray's (100% at 80x60): nothing inside the isosurface, a flat height field
     ("isosurface constant 1/0", "isosurface { function { 1/0 } pigment { rgb 1 } }", (), None),
+    ("height_field constant 0/0", "height_field { function 8, 8 { 0/0 } pigment { rgb 1 } }", (), None),
     ("scale 0", "sphere { 0, 1 scale 0 pigment { rgb 1 } }", (),
      PLACE + "warning: Illegal Value: Scale X by 0.0. Changed to 1.0."),
     ("pigment_map nested 1000 deep", "sphere { 0, 1 pigment { gradient x " + "pigment_map { [0 " * 200
