@@ -14,7 +14,10 @@ again the ordinary way, which reports the error at its token exactly as before.
 """
 from __future__ import annotations
 
+from operator import attrgetter
+
 from .lexer import cached_shape, parse_tokens
+from .values import truth
 
 # Rules whose compiler methods read only their children (no state, no tree, no side effect)
 # on success: the ones loops and macros evaluate most.
@@ -25,6 +28,8 @@ PURE_RULES = frozenset({
 })
 
 _TOKEN_VALUE_RULES = frozenset({"number", "ident"})     # their method returns the token's value
+
+_TYPE = attrgetter("type")
 
 
 def _token_at(i):
@@ -38,6 +43,8 @@ def _nothing(tokens):
 def _compile(shape, method_of):
     """A closure computing ``shape``'s value from a token list, or None where a rule is not pure."""
     rule, children = shape
+    if rule == "ternary":
+        return _ternary(children, method_of)
     if rule not in PURE_RULES:
         return None
     if rule in _TOKEN_VALUE_RULES and len(children) == 1 and type(children[0]) is int:
@@ -64,6 +71,22 @@ def _compile(shape, method_of):
     return lambda tokens: method([part(tokens) for part in parts])
 
 
+def _ternary(children, method_of):
+    """``c ? a : b`` as the compiler's lazy rule evaluates it: only the chosen branch runs (a
+    condition that is not a float fails the program, for the ordinary evaluation to report)."""
+    parts = [None if type(c) is not tuple else _compile(c, method_of) for c in children]
+    if len(parts) != 3 or None in parts:
+        return None
+    condition, chosen, other = parts
+
+    def ternary(tokens):
+        cond = condition(tokens)
+        if type(cond) is not float:
+            raise ValueError("a conditional (?:) must evaluate to a float")
+        return chosen(tokens) if truth(cond) else other(tokens)
+    return ternary
+
+
 class ExpressionPrograms:
     """The programs of one compiler, by start symbol and token-type sequence."""
 
@@ -73,7 +96,7 @@ class ExpressionPrograms:
 
     def run(self, tokens, start):
         """The value of ``tokens`` parsed from ``start`` and transformed, as the compiler gives it."""
-        key = (start, tuple(t.type for t in tokens))
+        key = (start, tuple(map(_TYPE, tokens)))
         program = self._programs.get(key, False)
         if program is False:                 # first time: parse (which caches the shape), then compile
             tree = parse_tokens(tokens, start)

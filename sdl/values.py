@@ -44,7 +44,7 @@ class Vector(tuple):
     """A vector of 2 to 5 floats."""
 
     def __new__(cls, items):
-        return _note(super().__new__(cls, (float(v) for v in items)))
+        return _note(super().__new__(cls, map(float, items)))
 
     def __repr__(self):
         return f"<{', '.join(f'{v:g}' for v in self)}>"
@@ -126,6 +126,17 @@ def _require_numeric(v, what="a numeric expression"):
 
 def _combine(a, b, f):
     """Apply ``f`` component-wise with POV-Ray's promotion; keeps the richer type."""
+    ta, tb = type(a), type(b)
+    if ta is float:                  # the common cases first, with the same results as below
+        if tb is float:
+            return finite_result(float(f(a, b)))
+        if tb is Vector:
+            return Vector([f(a, y) for y in b])
+    elif ta is Vector:
+        if tb is float:
+            return Vector([f(x, b) for x in a])
+        if tb is Vector and len(a) == len(b):
+            return Vector(map(f, a, b))
     _require_numeric(a)
     _require_numeric(b)
     if isinstance(a, float) and isinstance(b, float):

@@ -44,9 +44,7 @@ def test_an_error_in_a_program_is_reported_at_its_token():
 def test_only_pure_rules_become_programs():
     method = lambda rule: (lambda children: children)
     assert expression_programs._compile(("add", [("number", [0]), ("number", [2])]), method) is not None
-    # ternary is lazy (one branch evaluated), a pigment is no expression: both left to the compiler
-    assert expression_programs._compile(("ternary", [("number", [1]), ("number", [3]), ("number", [5])]),
-                                        method) is None
+    # a pigment is no expression: left to the compiler
     assert expression_programs._compile(("add", [("number", [0]), ("pigment", [2])]), method) is None
 
 
@@ -54,3 +52,24 @@ def test_a_ternary_in_a_loop_still_evaluates_one_branch():
     text = "#declare N = 3;\n#declare T = 0;\n#while (N >= 0)\n  #declare T = T + (N = 0 ? 0 : 1 / N);\n" \
            "  #declare N = N - 1;\n#end"
     assert parse_declarations(text, "t.pov")["T"] == pytest.approx(1 / 3 + 1 / 2 + 1)
+
+
+def test_a_ternary_program_runs_only_the_chosen_branch():
+    runs = []
+    method = lambda rule: (lambda children: runs.append(children[0]) or children[0])
+    program = expression_programs._compile(
+        ("ternary", [("number", [0]), ("number", [1]), ("number", [2])]), method)
+    assert program is not None
+    tokens = [type("T", (), {"data": d})() for d in (1.0, 10.0, 20.0)]
+    assert program(tokens) == 10.0
+    tokens[0].data = 0.0
+    assert program(tokens) == 20.0
+
+
+def test_a_ternary_whose_condition_is_not_a_float_is_reported_at_its_place():
+    text = "#declare I = 0;\n#while (I < 2)\n  #declare X = (I < 1 ? 1 : 2) + (<I, 1> ? 1 : 2);\n" \
+           "  #declare I = I + 1;\n#end"
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert "a conditional (?:) must evaluate to a float" in str(e.value)
+    assert str(e.value).startswith("t.pov:3:")

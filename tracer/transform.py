@@ -43,10 +43,20 @@ class Transform:
 
     @classmethod
     def scale(cls, v) -> "Transform":
-        v = np.broadcast_to(np.asarray(v, dtype=np.float64), (3,))
-        if np.any(v == 0):
+        if type(v) is float:
+            v = np.array((v, v, v))
+        else:
+            v = np.asarray(v, dtype=np.float64)
+            if v.shape != (3,):
+                v = np.broadcast_to(v, (3,))
+        if 0.0 in v.tolist():
             raise SingularTransformError("scale by zero")
-        return cls(np.diag([*v, 1.0]), np.diag([*(1.0 / v), 1.0]))
+        m, i = np.zeros((4, 4)), np.zeros((4, 4))
+        diagonal, inverse_diagonal = m.reshape(16), i.reshape(16)     # views: entries 0, 5, 10, 15
+        diagonal[0:11:5] = v
+        inverse_diagonal[0:11:5] = 1.0 / v
+        diagonal[15] = inverse_diagonal[15] = 1.0
+        return cls(m, i)
 
     @classmethod
     def rotate(cls, degrees) -> "Transform":
