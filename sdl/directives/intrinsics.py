@@ -12,16 +12,46 @@ from ..values import Vector, c_int
 from ..values import type_name as values_type_name
 
 
+# names the stream reads itself even where declared (``defined``)
+_STREAM_WORDS = frozenset({"defined"})
+
+
 class Intrinsics:
     """Random streams and object extents."""
 
     def _float_argument(self, tok, what) -> tuple:
+        quick = self._plain_float_argument()
+        if quick is not None:
+            return quick
         tokens = self._collect_parens(tok, what)
         value = self.evaluate(tokens, "expression")
         if not isinstance(value, float):
             raise SceneError.at(tokens[1] if len(tokens) > 2 else tok,
                                 f"{what}() needs a float but found {values_type_name(value)}")
         return value, tokens
+
+    def _plain_float_argument(self):
+        """(value, raw tokens) where the raw tokens ahead are ``(N)`` or ``(Name)`` with Name a
+        declared float (``rand(Seed)`` in a loop), read without the stream's evaluation (which
+        would give the same value); None for anything else."""
+        if self.pushback or self.fn_params is not None:
+            return None
+        frame = self.frames[-1]
+        pos, tokens = frame.pos, frame.tokens
+        if pos + 3 > frame.end or tokens[pos].type != "LPAR" or tokens[pos + 2].type != "RPAR":
+            return None
+        inner = tokens[pos + 1]
+        if inner.type == "NUMBER":
+            value = inner.data
+        elif inner.type == "IDENTIFIER" and str(inner) not in _STREAM_WORDS:
+            value = self._find(str(inner))[1]
+            if type(value) is not float:
+                return None
+        else:
+            return None
+        frame.pos = pos + 3
+        self.last = tokens[pos + 2]
+        return value, tokens[pos:pos + 3]
 
     def _seed(self, tok):
         """``seed(n)``: a new random stream; its value is the stream's number."""

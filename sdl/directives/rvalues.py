@@ -10,6 +10,8 @@ values that POV-Ray refuses are found here, by their tokens, before they are eva
 """
 from __future__ import annotations
 
+from operator import attrgetter
+
 from lark import Token
 
 from ..errors import SceneError
@@ -20,6 +22,8 @@ COLOUR_KEYWORDS = frozenset({
     "COLOR", "COLOUR", "RGB", "RGBF", "RGBT", "RGBFT", "SRGB", "SRGBF", "SRGBT", "SRGBFT",
     "RED", "GREEN", "BLUE", "FILTER", "TRANSMIT",
 })
+
+_TYPE = attrgetter("type")
 
 # the version from which a declared colour starts an expression, not a colour
 EXPRESSION_COLOUR_VERSION = 3.5
@@ -59,7 +63,7 @@ def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
     """SceneError at the first colour keyword of an assigned value that POV-Ray reads as an
     expression; in an old colour value, at the first one inside its expression (``Red + rgb 1``)
     or after its modifiers began."""
-    if not tokens or tokens[0].type in COLOUR_KEYWORDS:
+    if not tokens or tokens[0].type in COLOUR_KEYWORDS or COLOUR_KEYWORDS.isdisjoint(map(_TYPE, tokens)):
         return
     old_colour = starts_old_colour(tokens, version)
     modifiers = False

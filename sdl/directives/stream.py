@@ -18,6 +18,7 @@ from ..errors import SceneError, cut
 from ..keywords import DIRECTIVES, POVRAY_KEYWORDS
 from ..lexer import PovToken, lex_file
 from ..splines import Spline
+from ..values import Color, Vector
 from .arrays import Arrays
 from .budget import Budget
 from .collect import Collector
@@ -56,6 +57,9 @@ POVC_WORDS = {"robust", "normal_method"}
 _ARRAY_WORDS = {"array", "dimensions", "dimension_size", "seed", "rand", "min_extent", "max_extent",
                 "spline", "file_exists"}
 
+
+# The token types of plain values, by their exact class (what value_token_type gives them).
+_PLAIN_VALUE_TYPES = {float: "FLOAT_ID", Vector: "VECTOR_ID", Color: "COLOR_ID", str: "STRING_ID"}
 
 # Raw token types the stream does more with than hand them on.
 _EVALUATED = frozenset({"HASH", "IDENTIFIER", "STRING", "BAD_CHARACTER", "FUNCTION"})
@@ -151,6 +155,11 @@ class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsi
         if name == "defined":
             return self._defined(tok)
         binding, value = self._find(name)
+        plain = _PLAIN_VALUE_TYPES.get(type(value))
+        if plain is not None:               # a float, vector, colour or string: the common case
+            out = tok.retyped(plain, value)
+            out.binding = binding
+            return out
         if value is MISSING and name in _ARRAY_WORDS:
             return getattr(self, f"_{name}")(tok)
         if value is MISSING:
