@@ -17,8 +17,8 @@ from pathlib import Path
 
 import numpy as np
 from lark import Lark, Token, Tree
-from lark.exceptions import UnexpectedCharacters, UnexpectedToken
-from lark.lexer import BasicLexer, Lexer, LexerThread, PatternStr, UnlessCallback
+from lark.exceptions import UnexpectedToken
+from lark.lexer import BasicLexer, Lexer, PatternStr
 
 from . import parser_cache
 from .errors import EXAMPLES, SceneError, parse_error_message
@@ -82,25 +82,72 @@ class _FileLexer:
     """Lexes file text with the terminals of the parser's own grammar.
 
     Built from the parser's lexer configuration, so the grammar's tables are
-    loaded once, not twice.
+    loaded once, not twice.  Lark's scanner is one regular expression of all
+    terminals in its priority order; the text is scanned with it directly
+    (``tokens``), as Lark's lexer would match it, without Lark's per-token
+    objects and line counter.  A name that is also a keyword is retyped by a
+    dict lookup (Lark matches a second expression of all keywords against
+    every name).
     """
 
     def __init__(self, parser: Lark):
         self.terminals = parser.terminals
-        self._lexer = BasicLexer(copy.copy(parser.lexer_conf))
-        self._thread = LexerThread
-        # A name that is also a keyword is retyped by Lark with a regular expression
-        # of all keywords, matched against every name (most of the lexing time);
-        # plain keywords are looked up in a dict instead.
-        self._lexer.scanner
-        for name, callback in list(self._lexer.callback.items()):
-            if isinstance(callback, UnlessCallback):
-                keywords = callback.scanner.terminals
-                if all(isinstance(k.pattern, PatternStr) and not k.pattern.flags for k in keywords):
-                    self._lexer.callback[name] = _KeywordCallback({k.pattern.value: k.name for k in keywords})
+        conf = copy.copy(parser.lexer_conf)
+        conf.skip_validation = True       # the parser's own build checked the terminals
+        lexer = BasicLexer(conf)          # the terminals in Lark's priority order
+        if lexer.user_callbacks or conf.g_regex_flags or conf.use_bytes:
+            raise RuntimeError("the grammar's lexer options need Lark's own lexer")
+        # as Lark's lexer: a string terminal that a regular expression terminal of its priority
+        # matches whole (a keyword, matched as a name) is left out of the scan and found by
+        # its text in that terminal's token; here by a dict lookup, not a second expression
+        strings = [t for t in lexer.terminals if isinstance(t.pattern, PatternStr)]
+        self.keywords: dict = {}          # IDENTIFIER text that is a keyword -> the keyword's type
+        embedded = set()
+        for term in lexer.terminals:
+            if isinstance(term.pattern, PatternStr):
+                continue
+            expression = re.compile(term.pattern.to_regexp())
+            for keyword in strings:
+                text = keyword.pattern.value
+                if keyword.priority != term.priority or not _matches_whole(expression, text):
+                    continue
+                if term.name != "IDENTIFIER" or keyword.pattern.flags:
+                    raise RuntimeError(f"the terminal {keyword.name} needs a lexer callback povc's lexer lacks")
+                self.keywords[text] = keyword.name
+                embedded.add(keyword.name)
+        scanned = [t for t in lexer.terminals if t.name not in embedded]
+        self.pattern = re.compile("|".join(f"(?P<{t.name}>{t.pattern.to_regexp()})" for t in scanned))
+        self.ignored = frozenset(lexer.ignore_types)
 
-    def lex(self, text):
-        return self._thread.from_text(self._lexer, text).lex(None)
+    def tokens(self, text, start, end):
+        """(type, text, position) of each token of ``text[start:end]``, comments and white space
+        left out; a position no terminal matches is a token of type None (one character)."""
+        keywords, ignored = self.keywords, self.ignored
+        pos = start
+        for m in self.pattern.finditer(text, start, end):
+            at = m.start()
+            # characters no terminal matched, one at a time (a match found further on is the one
+            # a scan from each of them would find: no terminal looks behind or starts with \b)
+            while pos < at:
+                yield None, text[pos], pos
+                pos += 1
+            pos = m.end()
+            kind = m.lastgroup
+            if kind in ignored:
+                continue
+            value = m.group()
+            if kind == "IDENTIFIER":
+                kind = keywords.get(value, kind)
+            yield kind, value, at
+        while pos < end:
+            yield None, text[pos], pos
+            pos += 1
+
+
+def _matches_whole(expression, text) -> bool:
+    """Whether ``expression`` matching at the start of ``text`` takes all of it (Lark's test)."""
+    m = expression.match(text)
+    return m is not None and m.group(0) == text
 
 
 @functools.lru_cache(maxsize=None)
@@ -173,36 +220,33 @@ def _cut(text: str, limit: int = 40) -> str:
 
 def _lex_piece(text, start, end, line, filename, out) -> int:
     """Append the tokens of text[start:end] (its first line being ``line``); returns its last line."""
-    offset, line0 = start, line - 1
-    col0 = start - text.rfind("\n", 0, start) - 1
-    while True:
-        try:
-            for t in file_lexer().lex(text[offset:end]):
-                line = t.line + line0
-                column = t.column + (col0 if t.line == 1 else 0)
-                data = None
-                if t.type == "NUMBER":
-                    data = float(t)
-                    if data == float("inf"):
-                        raise SceneError(filename, line, column, f"the number {_cut(str(t))} is too large "
-                                         "(more than about 1.8e308)")
-                elif t.type == "STRING":
-                    data = unescape(t[1:-1])
-                elif t.type == "STAR" and out and out[-1].type == "SLASH" \
-                        and out[-1].start_pos == t.start_pos + offset - 1:
-                    raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")
-                out.append(PovToken(t.type, str(t), line, column, filename, data, t.start_pos + offset))
-            return line0 + 1 + text.count("\n", offset, end)
-        except UnexpectedCharacters as e:
-            pos = offset + e.pos_in_stream
-            line = e.line + line0
-            column = e.column + (col0 if e.line == 1 else 0)
+    last_newline = text.rfind("\n", 0, start)        # the line's start, for columns
+    counted = start                                   # newlines are counted up to here
+    for kind, value, pos in file_lexer().tokens(text, start, end):
+        newlines = text.count("\n", counted, pos)
+        if newlines:
+            line += newlines
+            last_newline = text.rfind("\n", counted, pos)
+        counted = pos
+        column = pos - last_newline
+        data = None
+        if kind is None:
             if text.startswith("/*", pos):
-                raise SceneError(filename, line, column, "unterminated comment") from None
+                raise SceneError(filename, line, column, "unterminated comment")
             if text.startswith('"', pos):
-                raise SceneError(filename, line, column, "unterminated string") from None
-            out.append(PovToken("BAD_CHARACTER", text[pos], line, column, filename, None, pos))
-            offset, line0, col0 = pos + 1, line - 1, column
+                raise SceneError(filename, line, column, "unterminated string")
+            kind = "BAD_CHARACTER"
+        elif kind == "NUMBER":
+            data = float(value)
+            if data == float("inf"):
+                raise SceneError(filename, line, column, f"the number {_cut(value)} is too large "
+                                 "(more than about 1.8e308)")
+        elif kind == "STRING":
+            data = unescape(value[1:-1])
+        elif kind == "STAR" and out and out[-1].type == "SLASH" and out[-1].start_pos == pos - 1:
+            raise SceneError(filename, out[-1].line, out[-1].column, "unterminated comment")
+        out.append(PovToken(kind, value, line, column, filename, data, pos))
+    return line + text.count("\n", counted, end)
 
 
 # A mesh2 list of literal numbers: its keyword, its brace, then numbers, vectors, commas and

@@ -48,23 +48,54 @@ def test_comments_inside_a_scene():
     assert len(scene.objects) == 1
 
 
-def test_keyword_lookup_lexes_as_larks_own_lexer():
-    """The dict lookup that retypes keywords gives Lark's tokens exactly (on POV-Ray's includes)."""
+def test_tokens_are_larks_own_lexers():
+    """povc's scan of the grammar's terminals gives Lark's own lexer's tokens exactly: types,
+    texts, lines and columns (on POV-Ray's includes and the project's scenes)."""
     import copy
     import glob
 
+    from lark.exceptions import UnexpectedCharacters
     from lark.lexer import BasicLexer, LexerThread
 
     from sdl import lexer as lx
 
     larks_own = BasicLexer(copy.copy(lx.token_parser().lexer_conf))
-    files = sorted(glob.glob("/usr/share/povray-3.7/include/*.inc"))[:12]
-    assert files, "POV-Ray's include files are needed (make povray)"
-    kinds = set()
+    files = sorted(glob.glob("/usr/share/povray-3.7/include/*.inc")) + sorted(glob.glob("scenes/*.pov"))
+    assert len(files) > 60, "POV-Ray's include files are needed (make povray)"
+    kinds, compared = set(), 0
     for f in files:
-        text = open(f, errors="replace").read()
-        want = [(t.type, str(t)) for t in LexerThread.from_text(larks_own, text).lex(None)]
-        got = [(t.type, str(t)) for t in lx.file_lexer().lex(text)]
+        text = open(f, encoding="utf-8", errors="replace").read()
+        if any(m for m in lx.mesh_lists(text, f)):
+            continue                  # a long mesh2 list is one token of povc's own
+        try:
+            want = [(t.type, str(t), t.line, t.column, t.start_pos)
+                    for t in LexerThread.from_text(larks_own, text).lex(None)]
+        except UnexpectedCharacters:
+            continue                  # a character no terminal matches (the test below)
+        compared += 1
+        got = [(t.type, str(t), t.line, t.column, t.start_pos) for t in lx.lex_text(text, f)]
         assert got == want, f
-        kinds |= {t for t, _ in got}
-    assert {"IDENTIFIER", "BOX", "CYLINDER", "PIGMENT", "FINISH", "MERGE"} <= kinds
+        kinds |= {t[0] for t in got}
+    assert compared > 60 and {"IDENTIFIER", "BOX", "CYLINDER", "PIGMENT", "FINISH", "MERGE"} <= kinds
+
+
+def test_characters_no_terminal_matches_are_tokens_of_their_own():
+    toks = lex_text("sphere @ {\n  `1 }", "t.pov")
+    assert [(t.type, str(t), t.line, t.column) for t in toks] == [
+        ("SPHERE", "sphere", 1, 1), ("BAD_CHARACTER", "@", 1, 8), ("LBRACE", "{", 1, 10),
+        ("BAD_CHARACTER", "`", 2, 3), ("NUMBER", "1", 2, 4), ("RBRACE", "}", 2, 6)]
+
+
+def test_an_unterminated_string_is_reported_at_its_quote():
+    with pytest.raises(SceneError) as e:
+        lex_text('sphere {\n  "never closed', "t.pov")
+    assert str(e.value) == "t.pov:2:3: unterminated string"
+
+
+def test_no_terminal_looks_behind():
+    """The scan finds the token after an unmatched character by searching on (sdl.lexer's
+    ``tokens``): right only while no terminal looks behind its start."""
+    from sdl import lexer as lx
+    for t in lx.file_lexer().terminals:
+        regexp = t.pattern.to_regexp()
+        assert "(?<" not in regexp and not regexp.startswith(("\\b", "\\B", "^")), t.name
