@@ -17,7 +17,7 @@ from __future__ import annotations
 from operator import attrgetter
 
 from .lexer import cached_shape, parse_tokens
-from .values import truth
+from .values import Vector, finite_result, truth
 
 # Rules whose compiler methods read only their children (no state, no tree, no side effect)
 # on success: the ones loops and macros evaluate most.
@@ -62,6 +62,11 @@ def _compile(shape, method_of):
                 return None
             parts.append(part)
     method = method_of(rule)
+    if rule == "vector":
+        return _vector(method, parts)
+    operator = getattr(method, "float_operator", None)
+    if operator is not None and len(parts) == 2:
+        return _binary(operator, method, *parts)
     if len(parts) == 1:
         (a,) = parts
         return lambda tokens: method([a(tokens)])
@@ -69,6 +74,28 @@ def _compile(shape, method_of):
         a, b = parts
         return lambda tokens: method([a(tokens), b(tokens)])
     return lambda tokens: method([part(tokens) for part in parts])
+
+
+def _binary(operator, method, a, b):
+    """A binary operator's program: two floats combined here as the rule would combine them (its
+    ``float_operator``, sdl.compiler.expressions), anything else by the rule's method."""
+    def binary(tokens):
+        x, y = a(tokens), b(tokens)
+        if type(x) is float and type(y) is float:
+            return finite_result(float(operator(x, y)))
+        return method([x, y])
+    return binary
+
+
+def _vector(method, parts):
+    """``<a, b, c>``'s program: floats make the Vector here, anything else goes to the rule."""
+    def vector(tokens):
+        items = [part(tokens) for part in parts]
+        for item in items:
+            if type(item) is not float:
+                return method(items)
+        return Vector(items)
+    return vector
 
 
 def _ternary(children, method_of):

@@ -73,3 +73,19 @@ def test_a_ternary_whose_condition_is_not_a_float_is_reported_at_its_place():
         parse_text(text, "t.pov")
     assert "a conditional (?:) must evaluate to a float" in str(e.value)
     assert str(e.value).startswith("t.pov:3:")
+
+
+def test_operators_of_floats_and_vectors_in_one_program():
+    # the same shapes run with floats, then vectors, then a colour: each as the ordinary rules give it
+    text = """#declare C = rgb <1, 0.5, 0>;
+#macro F(V) (<1, 2, 3> * (V * 2 - 1 < 3) + V / 2) #end
+#declare R0 = F(1);
+#declare R1 = F(<1, 2, 3>);
+#declare R2 = F(C);
+"""
+    names = parse_declarations(text, "t.pov")
+    r = [names["R0"], names["R1"], names["R2"]]
+    assert r[0] == Vector((1.5, 2.5, 3.5))
+    assert r[1] == Vector((1.5, 1.0, 1.5))
+    assert tuple(r[2]) == (1.5, 2.25, 3.0, 0.0, 0.0)
+    assert type(r[2]).__name__ == "Color"

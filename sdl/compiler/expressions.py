@@ -216,6 +216,8 @@ def _binary_rule(op, combine=values.binary):
     def rule(self, c):
         return combine(op, c[0], c[1])
     rule.__name__ = op
+    if combine is values.binary:
+        rule.float_operator = values.BINARY[op]     # two floats: finite_result(float(f(a, b)))
     return rule
 
 

@@ -82,6 +82,8 @@ def refuse_colour_keywords_in_expression(tokens, version: float) -> None:
 
 def refuse_colour_keywords_in_arguments(tokens, version: float) -> None:
     """The same for each argument of a macro call: ``tokens`` are its parenthesised arguments."""
+    if COLOUR_KEYWORDS.isdisjoint(map(_TYPE, tokens)):
+        return
     for argument in split_values(tokens[1:-1]):
         refuse_colour_keywords_in_expression(argument, version)
 

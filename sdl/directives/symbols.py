@@ -7,6 +7,8 @@ declared as ``Unsupported`` and reported where it is used.
 """
 from __future__ import annotations
 
+from operator import attrgetter
+
 from tracer import Finish, Node, Pigment, Texture, Transform
 from tracer.textures import COMPOSITES
 from tracer.fog import Fog
@@ -28,6 +30,9 @@ from ..values import Color, Vector, stored
 from ..vector_functions import VECTOR_FUNCTIONS
 from .macros import Macro
 from .rvalues import as_colour_value, refuse_colour_keywords_in_expression
+
+
+_TYPE = attrgetter("type")
 
 
 class Unsupported:
@@ -161,7 +166,8 @@ class Symbols:
             tokens = self.replay_value() or self.collect_value(nxt)    # sdl.directives.value_spans
         finally:
             self.declaring = saved
-        missing = next((t for t in tokens if t.type == "UNSUPPORTED"), None)
+        missing = None if "UNSUPPORTED" not in map(_TYPE, tokens) else \
+            next(t for t in tokens if t.type == "UNSUPPORTED")
         if missing is not None and element is not None:
             raise missing.data          # an array element cannot hold the refusal for later
         if missing is not None and element is None:
