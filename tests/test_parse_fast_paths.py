@@ -47,3 +47,25 @@ def test_arithmetic_promotes_as_povray(op, a, b):
     from sdl.values import BINARY
     assert tuple(result) == tuple(float(BINARY[op](x, y)) for x, y in zip(pad(a), pad(b)))
     assert type(result) is (Color if Color in (type(a), type(b)) else Vector)
+
+
+@pytest.mark.parametrize("v", [0.5, -2.0, (1.0, 2.0, -3.0), (1e-300, -0.5, 7.0), [4.0]])
+def test_scale_and_translate_are_the_plain_matrices(v):
+    import numpy as np
+
+    from tracer.transform import Transform
+    s = np.broadcast_to(np.asarray(v, dtype=np.float64), (3,))
+    scale = Transform.scale(v)
+    assert np.array_equal(scale.matrix, np.diag([*s, 1.0])) and np.array_equal(scale.inverse, np.diag([*(1 / s), 1.0]))
+    t = np.asarray(v, dtype=np.float64)
+    move = Transform.translate(v)
+    want = np.eye(4)
+    want[:3, 3] = t
+    assert np.array_equal(move.matrix, want) and np.array_equal(move.inverse @ move.matrix, np.eye(4))
+    assert np.array_equal(np.signbit(move.inverse[:3, 3]), np.signbit(-np.broadcast_to(t, (3,))))
+
+
+def test_a_zero_scale_is_singular():
+    from tracer.transform import SingularTransformError, Transform
+    with pytest.raises(SingularTransformError):
+        Transform.scale((1.0, -0.0, 2.0))

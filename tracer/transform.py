@@ -14,6 +14,9 @@ class SingularTransformError(ValueError):
     """A transform that cannot be inverted (a zero scale, a degenerate matrix)."""
 
 
+_EYE4 = np.eye(4)       # copied, never written
+
+
 class Transform:
     __slots__ = ("matrix", "inverse")
     general = False         # a ``matrix`` or ``transform { }`` (sdl's GeneralTransform): see makes_ellipsoid
@@ -37,8 +40,9 @@ class Transform:
     @classmethod
     def translate(cls, v) -> "Transform":
         v = np.asarray(v, dtype=np.float64)
-        m = np.eye(4); m[:3, 3] = v
-        i = np.eye(4); i[:3, 3] = -v
+        m, i = _EYE4.copy(), _EYE4.copy()
+        m[:3, 3] = v
+        i[:3, 3] = -v
         return cls(m, i)
 
     @classmethod
