@@ -14,6 +14,9 @@ class SingularTransformError(ValueError):
     """A transform that cannot be inverted (a zero scale, a degenerate matrix)."""
 
 
+_EYE4 = np.eye(4)       # copied, never written
+
+
 class Transform:
     __slots__ = ("matrix", "inverse")
     general = False         # a ``matrix`` or ``transform { }`` (sdl's GeneralTransform): see makes_ellipsoid
@@ -37,16 +40,27 @@ class Transform:
     @classmethod
     def translate(cls, v) -> "Transform":
         v = np.asarray(v, dtype=np.float64)
-        m = np.eye(4); m[:3, 3] = v
-        i = np.eye(4); i[:3, 3] = -v
+        m, i = _EYE4.copy(), _EYE4.copy()
+        m[:3, 3] = v
+        i[:3, 3] = -v
         return cls(m, i)
 
     @classmethod
     def scale(cls, v) -> "Transform":
-        v = np.broadcast_to(np.asarray(v, dtype=np.float64), (3,))
-        if np.any(v == 0):
+        if type(v) is float:
+            v = np.array((v, v, v))
+        else:
+            v = np.asarray(v, dtype=np.float64)
+            if v.shape != (3,):
+                v = np.broadcast_to(v, (3,))
+        if 0.0 in v.tolist():
             raise SingularTransformError("scale by zero")
-        return cls(np.diag([*v, 1.0]), np.diag([*(1.0 / v), 1.0]))
+        m, i = np.zeros((4, 4)), np.zeros((4, 4))
+        diagonal, inverse_diagonal = m.reshape(16), i.reshape(16)     # views: entries 0, 5, 10, 15
+        diagonal[0:11:5] = v
+        inverse_diagonal[0:11:5] = 1.0 / v
+        diagonal[15] = inverse_diagonal[15] = 1.0
+        return cls(m, i)
 
     @classmethod
     def rotate(cls, degrees) -> "Transform":
