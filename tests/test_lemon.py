@@ -119,13 +119,15 @@ def test_inside_matches_the_oracle_closed_and_open(case):
     assert np.array_equal(inside(node, p, probe, own_inside), ~want)
 
 
+@pytest.mark.parametrize("is_open", [False, True])
 @pytest.mark.parametrize("kind", [Difference, Intersection])
-def test_in_csg_every_crossing_bounds_the_solid(kind):
-    """The CSG's interval lists hold exactly the points the oracle's lemon and the box hold."""
+def test_in_csg_every_crossing_bounds_the_solid(kind, is_open):
+    """The CSG's interval lists hold exactly the points the oracle's lemon and the box hold (an open
+    lemon's solid is the closed one's, as POV-Ray's inside test has it)."""
     apex, ra, base, rb, inner = CASES[0]
     oracle = LemonOracle(apex, ra, base, rb, inner)
     box = Box((-2, 0, -2), (0, 2, 0))
-    node = kind([Lemon(apex, ra, base, rb, inner), box])
+    node = kind([Lemon(apex, ra, base, rb, inner, open=is_open), box])
     o, d, size = _rays(oracle, 9)
     iv = node.intervals(o, d)
     rng = np.random.default_rng(3)
@@ -141,6 +143,25 @@ def test_in_csg_every_crossing_bounds_the_solid(kind):
     want = held_lemon & ~held_box if kind is Difference else held_lemon & held_box
     assert want.any()
     assert np.mean(held_csg == want) > 0.999
+
+
+@pytest.mark.parametrize("kind", [Difference, Intersection])
+def test_an_open_lemon_in_csg_is_not_hit_on_its_caps(kind):
+    """Its caps bound the solid (the ray goes in and out there) but have no surface: what a ray hits
+    is the side or the box, never a cap's plane, and the closed lemon's hits off the caps agree."""
+    apex, ra, base, rb, inner = CASES[0]
+    oracle = LemonOracle(apex, ra, base, rb, inner)
+    box = Box((-2, 0, -2), (0, 2, 0))
+    o, d, _ = _rays(oracle, 11)
+    hit_open = kind([Lemon(apex, ra, base, rb, inner, open=True), box]).hit(o, d, 1e-6, np.inf)
+    hit_closed = kind([Lemon(apex, ra, base, rb, inner), box]).hit(o, d, 1e-6, np.inf)
+    y_open = (o + hit_open.t[:, None] * d)[:, 1]
+    y_closed = (o + hit_closed.t[:, None] * d)[:, 1]
+    on_cap = lambda y: np.isclose(np.abs(y), 1.0, atol=1e-7)      # the caps' planes y = -1, 1
+    assert on_cap(y_closed[np.isfinite(hit_closed.t)]).any()
+    assert not on_cap(y_open[np.isfinite(hit_open.t)]).any()
+    same = np.isfinite(hit_closed.t) & ~on_cap(y_closed)
+    assert np.allclose(hit_open.t[same], hit_closed.t[same])
 
 
 def _load(tmp_path, text):
@@ -166,8 +187,6 @@ def test_parser_reads_the_apex_first_and_raises_a_small_inner_radius_with_povray
 @pytest.mark.parametrize("text, message", [
     ("lemon { <0, 1, 0>, -0.5, <0, 0, 0>, 0.1, 2 }", "scene.pov:2:42: All radii must be positive"),
     ("lemon { <0, 1, 0>, 0.5, <0, 1, 0>, 0.1, 2 }", "scene.pov:2:41: Degenerate lemon."),
-    ("difference { lemon { <0, 1, 0>, 0.5, <0, 0, 0>, 0.1, 2 open } box { 0, 1 } }",
-     "an open lemon inside difference is not supported yet"),
 ])
 def test_bad_lemons_are_refused_as_povray_refuses_them(tmp_path, text, message):
     with pytest.raises(SceneError) as e:

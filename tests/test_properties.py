@@ -224,14 +224,15 @@ def test_nested_instances_agree_with_sampled_membership(prim, t1, t2, ray):
 @PROFILE
 @given(vec(-1, 1), unit_vectors(), floats(0.3, 1.5), floats(0.0, 0.9), transforms(), rays())
 def test_disc_crossings_agree_with_sampled_plane_height(center, normal, radius, hole_frac, t, ray):
-    """A disc has no inside: its crossings are where the plane's height changes sign on the annulus."""
+    """A disc's crossings with a surface (not GHOST) are where the plane's height changes sign on the
+    annulus (its solid is the half-space behind it: tests/test_surfaces_in_csg.py)."""
     hole = hole_frac * radius
     disc = Disc(center, normal, radius, hole).transformed(t)
     o, d = ray
     ts = np.linspace(-SPAN, SPAN, SAMPLES)
     local = t.inverse_point(o[:, None, :] + ts[None, :, None] * d[:, None, :])
     height = (local - center) @ normal
-    got = disc.intervals(o, d).t
+    got = disc.intervals(o, d).visible_t()
     for i in range(len(o)):
         flips = np.nonzero(np.sign(height[i, 1:]) != np.sign(height[i, :-1]))[0]
         expected = []

@@ -78,7 +78,7 @@ class Limited(Node):
     def hit(self, o, d, tmin, tmax) -> Hit:
         lo, ld = self.to_local(o, d)
         iv = self.local_intervals(lo, ld)
-        k, t = first_crossing(iv.t, tmin, tmax)
+        k, t = first_crossing(iv.visible_t(), tmin, tmax)
         h = Hit.miss(len(t))
         found = np.isfinite(t)
         if found.any():

@@ -12,7 +12,7 @@ import numpy as np
 
 from .bvh import BVH
 from .hit import Hit
-from .intervals import Intervals, combine_all
+from .intervals import Intervals, combine, combine_all
 from .node import Node, parent_boxes
 from .shapes.plane import Plane
 
@@ -110,7 +110,14 @@ class CSG(Node):
         if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
             return Intervals.empty(len(o))
         parts = [c.intervals(o, d) for c in self.items]
-        return combine_all(self.operation, parts, self.tolerance())
+        if self.operation != "difference":
+            return combine_all(self.operation, parts, self.tolerance())
+        # a subtracted surface without volume: POV-Ray's inside of its inverse is false too, so
+        # the others' crossings go and its own inside the rest stay (an intersection with it)
+        result = parts[0]
+        for item, part in zip(self.items[1:], parts[1:]):
+            result = combine("difference" if item.has_inside else "intersection", result, part, self.tolerance())
+        return result
 
 
 class Union(CSG):

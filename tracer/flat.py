@@ -131,8 +131,9 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
             if got is None:
                 return None
             most += got
-            if k:
-                program.append((op, 0, node.tolerance()))
+            if k:       # a subtracted surface without volume is intersected (as tracer/csg.py)
+                program.append((INTERSECTION if op == DIFFERENCE and not child.has_inside else op, 0,
+                                node.tolerance()))
     elif type(node) is Clipped:
         # the target's crossings, kept where they lie inside every clipping solid
         most = _program(node.target, world, texture, frame, casts, rows, program, budget)
@@ -153,7 +154,7 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
         return None
     if most is None or most > MAX_CROSSINGS:
         return None
-    if node.inverse:
+    if node.inverse and node.has_inside:
         program.append((INVERT, 0, 0.0))
     return most
 

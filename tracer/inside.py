@@ -21,8 +21,8 @@ def inside(node: Node, o, d, own=None) -> np.ndarray:
     """Whether each point ``o`` (N, 3; parent space of ``node``) is inside it; ``d`` (N, 3): the rays
     whose crossings decide it for plain shapes.  ``own(shape, points)``, when given, answers for the
     shapes it knows (points and the rays' directions in their space; None for the rest): ``tracer/shape_inside.py``."""
-    if not len(o):
-        return np.zeros(0, bool)
+    if not len(o) or not getattr(node, "has_inside", True):
+        return np.zeros(len(o), bool)      # a surface without volume: never inside, inverse or not
     lo, ld = node.to_local(o, d)
     if isinstance(node, CSG) and node.items:
         parts = [inside(item, lo, ld, own) for item in node.items]

@@ -21,6 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 
 INF = np.inf
+# the leaf of a crossing where a solid's boundary has no surface (a disc's plane beyond its rim, an
+# open lemon's cap): it turns inside and outside over but is never hit (GHOST in tracer/shapes/base.py)
+GHOST_LEAF = -2
 
 
 @dataclass
@@ -44,6 +47,10 @@ class Intervals:
     def take(self, rows) -> "Intervals":
         return Intervals(self.t[rows], self.inside_at_start[rows], self.normal[rows],
                          self.texture[rows], self.ppoint[rows], self.leaf[rows])
+
+    def visible_t(self) -> np.ndarray:
+        """``t`` with the crossings that have no surface (GHOST_LEAF) at +inf: what a ray can hit."""
+        return np.where(self.leaf == GHOST_LEAF, INF, self.t)
 
     def inverted(self) -> "Intervals":
         return Intervals(self.t, ~self.inside_at_start, self.normal, self.texture, self.ppoint, self.leaf)
@@ -107,7 +114,8 @@ def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Inte
     before = np.concatenate([start[:, None], state[:, :-1]], axis=1)
     keep = (state != before) & finite
     if tolerance > 0:
-        keep = _drop_slivers(t, keep, tolerance)
+        leaf = np.take_along_axis(np.concatenate([a.leaf, b.leaf], axis=1), order, axis=1)
+        keep = _drop_slivers(t, keep, tolerance, leaf)
 
     # one gather per field, straight from the operands to the kept slots
     width = int(keep.sum(axis=1).max()) if keep.size else 0
@@ -124,17 +132,21 @@ def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Inte
                      gather(a.ppoint, b.ppoint), gather(a.leaf, b.leaf))
 
 
-def _drop_slivers(t, keep, tolerance):
-    """Remove pairs of consecutive kept crossings closer than ``tolerance``."""
+def _drop_slivers(t, keep, tolerance, leaf):
+    """Remove pairs of consecutive kept crossings closer than ``tolerance``; not the two equal
+    crossings of one leaf (a surface without volume's entering and leaving at once)."""
     n, m = t.shape
     # Work on the kept crossings in order; a pair closer than tolerance cancels.
     rank = np.cumsum(keep, axis=1) - 1
     kt = np.full((n, m), INF)
+    kl = np.full((n, m), -1)
     rows, cols = np.nonzero(keep)
     kt[rows, rank[rows, cols]] = t[rows, cols]
+    kl[rows, rank[rows, cols]] = leaf[rows, cols]
     with np.errstate(invalid="ignore"):
         gap = np.diff(kt, axis=1)
-    close = gap < tolerance
+    thin = (gap == 0) & (kl[:, 1:] == kl[:, :-1])
+    close = (gap < tolerance) & ~thin
     # greedy: a crossing starts a cancelled pair when it is close to the next
     # and was not itself cancelled by the previous one
     drop = np.zeros((n, m), bool)

@@ -71,6 +71,8 @@ _leaf_ids = itertools.count()
 class Node:
     carried_lights = ()               # lights placed with this object, in its own space (carried_lights())
     steps = ()                        # the transforms applied to it one by one (tracer/parser_boxes.py)
+    # False for a surface without volume: POV-Ray's inside test of it is false, inverse or not
+    has_inside = True
 
     def __init__(self, *, transform: Transform = IDENTITY, texture=None,
                  no_shadow: bool = False, inverse: bool = False, origin: str = ""):
@@ -148,12 +150,12 @@ class Node:
         if self.transform is not IDENTITY:
             iv.normal = self.normal_to_parent(iv.normal)
         self.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
-        return iv.inverted() if self.inverse else iv
+        return iv.inverted() if self.inverse and self.has_inside else iv
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         """The first crossing in (tmin, tmax) of each ray (parent space)."""
         iv = self.intervals(o, d)
-        k, t = first_crossing(iv.t, tmin, tmax)
+        k, t = first_crossing(iv.visible_t(), tmin, tmax)
         rows = np.arange(len(t))
         if iv.count == 0:
             return Hit.miss(len(t))

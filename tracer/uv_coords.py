@@ -28,10 +28,13 @@ the shape's own space (the inverse of all its transforms, as POV-Ray's
 * **bicubic_patch** (bezier.cpp): the patch's parameters (u, v) at the hit,
   from its corners' on the triangle POV-Ray cut it into, then (v, u) taken
   bilinearly across its four ``uv_vectors`` (by default <0,0> <1,0> <1,1> <0,1>).
+* **parametric** (fpmetric.cpp): the (u, v) its search ended on, the low
+  corner of the last piece of the rectangle it halved (the hit's part names
+  that piece: ``path_piece``).
 * **every other shape** (objects.cpp's default, a lone triangle too): the
   world point's x and y.
 
-(POV-Ray's parametric has uv of its own too; povc has no parametric.)  The
+The
 kernels name a shape, not where it is: a declared shape placed several
 times is found, per hit, in the placement whose surface the ray crosses
 there, and so is the shape hit among those of an intersection, difference,
@@ -51,6 +54,7 @@ from .shapes.box import Box
 from .shapes.lathe import Lathe
 from .shapes.mesh import Mesh, P1, P3
 from .shapes.ovus import Ovus
+from .compiled.kernels.parametric import path_piece
 from .shapes.parametric import Parametric
 from .shapes.sor import Sor
 from .shapes.sphere import Sphere
@@ -160,6 +164,16 @@ def patch_uv(parameters, corners_uv=PATCH_CORNERS_UV) -> np.ndarray:
     return low + t * (high - low)
 
 
+def parametric_uv(shape, paths) -> np.ndarray:
+    """(N, 2): POV-Ray's uv of parametric hits, the low corner (u, v) of the piece ``paths`` name."""
+    par = shape.table()[0]
+    out = np.empty((len(paths), 2))
+    for path in np.unique(paths):
+        u_low, _, v_low, _ = path_piece(par, 0, int(path))
+        out[paths == path] = (u_low, v_low)
+    return out
+
+
 def default_uv(p_world) -> np.ndarray:
     """(N, 2): the world point's x and y (POV-Ray's uv for shapes without their own)."""
     return np.asarray(p_world, np.float64)[:, :2].copy()
@@ -168,7 +182,7 @@ def default_uv(p_world) -> np.ndarray:
 # -- which shape, where ------------------------------------------------------------------------
 
 def _has_own_uv(node) -> bool:
-    return (type(node) in (Sphere, Box, Torus, Ovus, Sor, Lathe) or isinstance(node, BicubicPatch)
+    return (type(node) in (Sphere, Box, Torus, Ovus, Sor, Lathe, Parametric) or isinstance(node, BicubicPatch)
             or (isinstance(node, Mesh) and getattr(node, "face_uv", None) is not None))
 
 
@@ -208,10 +222,7 @@ def check_uv_mapping(scene):
 
 def _refuse_unknown(node):
     """Refuses uv_mapping where povc cannot find POV-Ray's uv: a CSG the kernels report as one
-    shape, with shapes of uv of their own inside, whose surfaces cannot all be crossed again; a parametric
-    (POV-Ray maps the (u, v) its search found, which the hits do not keep)."""
-    if isinstance(node, Parametric):
-        raise ValueError("uv_mapping on a parametric is not supported yet")
+    shape, with shapes of uv of their own inside, whose surfaces cannot all be crossed again."""
     if _reported_whole(node) and _uv_shapes_below(node):
         for shape, _ in _surface_shapes(node):
             if not isinstance(shape, Primitive):
@@ -335,6 +346,8 @@ class UVCoordinates:
         if type(shape) is Lathe:
             segment, along = unpack(_part_at(shape, w, p, origin, direction))
             return lathe_uv(p, segment, along, len(shape.segments))
+        if type(shape) is Parametric:
+            return parametric_uv(shape, _part_at(shape, w, p, origin, direction))
         if type(shape) is Sor:
             heights = [(s[4], s[5]) for s in shape.segments]
             return sor_uv(p, _part_at(shape, w, p, origin, direction), heights, shape.base_r2, shape.cap_r2)

@@ -241,7 +241,6 @@ class ModifierRules:
                 # later modifiers (transforms, textures) act on the clipped whole
                 node = with_point_clips(clipped(node, mod.objects, origin=node.origin))
             elif isinstance(mod, BoundBy):
-                self._refuse_ovus(node, i, "bounded by another object")
                 for obj in mod.objects:
                     self._refuse_open_solids(obj, i, "used in bounded_by")
                 node = Bounded(node, mod.objects, origin=node.origin)

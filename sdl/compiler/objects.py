@@ -428,23 +428,9 @@ class ObjectRules:
             if where != "clipped by another object":
                 if isinstance(n, (Prism, Sor)) and n.open:
                     self.fail(i, f"an open {n.keyword} {where} is not supported yet (povc's CSG needs its caps)")
-                if isinstance(n, Lemon) and n.open:
-                    self.fail(i, f"an open lemon {where} is not supported yet (povc's CSG needs its caps)")
                 if isinstance(n, Lathe) and not n.closed:
                     self.fail(i, f"a lathe whose profile is not closed {where} is not supported yet (povc's "
                                  f"CSG needs a closed profile)")
-            if isinstance(n, Ovus):         # as _refuse_ovus, in this one walk (not one per node)
-                self._refuse_ovus(n, i, where)
-            stack.extend(n.children())
-
-    def _refuse_ovus(self, node, i, where):
-        """An ovus lists only its crossings ahead of the ray (and the origin's inside-ness), as POV-Ray
-        reports them: povc's CSG needs the whole line's, so an ovus is refused there for now."""
-        stack = [node]
-        while stack:
-            n = stack.pop()
-            if isinstance(n, Ovus):
-                self.fail(i, f"an ovus {where} is not supported yet (povc's CSG needs all of its crossings)")
             stack.extend(n.children())
 
     # -- bicubic_patch ------------------------------------------------------------------

@@ -214,11 +214,14 @@ def disc_crossings(self, o, d):
         x = o[:, 0] + t * d[:, 0]
         y = o[:, 1] + t * d[:, 1]
         r2 = x * x + y * y
-    good = np.isfinite(t) & (r2 <= self.radius ** 2) & (r2 >= self.hole ** 2)
-    t = np.where(good, t, np.inf)
+    # POV-Ray's inside is the half-space z < 0: the plane bounds it everywhere, with a surface on the
+    # annulus only (part 0; -1 beyond it: in or out, nothing hit)
+    crossed = np.isfinite(t)
+    on = crossed & (r2 <= self.radius ** 2) & (r2 >= self.hole ** 2)
     n = len(o)
-    # entering and leaving at the same t: a surface with no volume
-    return stack(t, t), np.zeros(n, bool), np.zeros((n, 2), np.int8)
+    start = np.where(crossed, d[:, 2] > 0, o[:, 2] < 0)
+    return (np.where(crossed, t, np.inf)[:, None], start,
+            np.where(on, 0, -1).astype(np.int8)[:, None])
 
 
 def disc_local_normal(self, p, part):

@@ -36,13 +36,17 @@ import numpy as np
 from .. import compiled
 from ..compiled.jit import kernel
 from ..hit import Hit
-from ..intervals import Intervals, first_crossing
+from ..intervals import GHOST_LEAF, Intervals, first_crossing
 from ..node import Node
 
 INF = np.inf
 PARAMETERS = 12         # the most numbers of a primitive's own (its row of the kernels' ``par``)
 MORE = PARAMETERS - 1   # where a row with overflow rows keeps the index of the first
 MAX_CROSSINGS = 32      # the most crossings of one interval list in the compiled CSG
+# the part of a crossing where the solid's boundary has no surface (a disc's plane beyond its rim, an
+# open lemon's cap): the ray goes in or out of the solid there (POV-Ray's inside test changes) but
+# never hits it
+GHOST = -1
 
 
 class Shape(Node):
@@ -64,13 +68,13 @@ class Shape(Node):
         finite = np.isfinite(t)
         p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
         normal = self.local_normal(p.reshape(-1, 3), part.reshape(-1)).reshape(n, b, 3)
-        return Intervals(t, start, normal, np.full((n, b), -1, np.int32),
-                         np.zeros((n, b, 3)), np.full((n, b), self.leaf_id, np.int32))
+        leaf = np.where(part == GHOST, GHOST_LEAF, self.leaf_id).astype(np.int32)
+        return Intervals(t, start, normal, np.full((n, b), -1, np.int32), np.zeros((n, b, 3)), leaf)
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         lo, ld = self.to_local(o, d)
         t, _, part = self.crossings(lo, ld)
-        k, th = first_crossing(t, tmin, tmax)
+        k, th = first_crossing(np.where(part == GHOST, INF, t), tmin, tmax)
         h = Hit.miss(len(th))
         found = np.isfinite(th)
         if not found.any():
@@ -190,11 +194,35 @@ def insert_sorted(ts, parts, n, t, part):
 
 @kernel(inline=True)
 def first_listed(ts, parts, n, tmin, tmax):
-    """The first of ``n`` sorted crossings in (tmin, tmax): (t, part), inf if none."""
+    """The first of ``n`` sorted crossings in (tmin, tmax) with a surface (not GHOST): (t, part),
+    inf if none."""
     for k in range(n):
-        if ts[k] > tmin and ts[k] < tmax:
+        if ts[k] > tmin and ts[k] < tmax and parts[k] != GHOST:
             return ts[k], parts[k]
     return INF, 0
+
+
+@kernel(inline=True)
+def first_root(ts, n, tmin, tmax):
+    """The first of ``n`` sorted depths in (tmin, tmax), as (t, part 0); inf if none."""
+    for k in range(n):
+        if ts[k] > tmin and ts[k] < tmax:
+            return ts[k], 0
+    return INF, 0
+
+
+@kernel(inline=True)
+def kept_where_inside_changes(ts, parts, n, inside_after):
+    """Keep of ``n`` sorted crossings those where the solid's inside test changes, given it after
+    each (``inside_after[k]``, outside before the first): a list that alternates in and out,
+    whatever near-doubles the tolerances let through; the count kept."""
+    was, kept = False, 0
+    for k in range(n):
+        if inside_after[k] != was:
+            ts[kept], parts[kept] = ts[k], parts[k]
+            kept += 1
+            was = inside_after[k]
+    return kept
 
 
 @kernel(inline=True)

@@ -28,7 +28,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..polysolve import MAX_DISTANCE, solve
-from .base import INF, Primitive, more, size_factor
+from .base import INF, Primitive, first_root, more, size_factor
 
 DEPTH_TOLERANCE = 1e-2      # crossings nearer than this (along the unit ray, times the size factor) are dropped
 INSIDE_TOLERANCE = 1e-6     # inside where the field exceeds the threshold less this
@@ -320,11 +320,7 @@ def field(par, i, x, y, z):
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    n = blob_crossings(par, i, ox, oy, oz, dx, dy, dz, scratch, True)
-    for k in range(n):
-        if scratch[k] > tmin and scratch[k] < tmax:
-            return scratch[k], 0
-    return INF, 0
+    return first_root(scratch, blob_crossings(par, i, ox, oy, oz, dx, dy, dz, scratch, True), tmin, tmax)
 
 
 @kernel(inline=True)

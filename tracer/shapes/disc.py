@@ -1,4 +1,10 @@
-"""disc { center, normal, radius [, hole_radius] }: a flat annulus, infinitely thin."""
+"""disc { center, normal, radius [, hole_radius] }: a flat annulus, infinitely thin.
+
+Its solid is POV-Ray's inside test's: the half-space behind it (z < 0 in its own space, the normal
+being +z), whose boundary is the whole plane.  So for CSG the line crosses the plane once: on the
+annulus a crossing with a surface, beyond it a GHOST one (in or out of the solid, nothing hit), as
+POV-Ray's CSG keeps the disc's crossings inside the other members and theirs behind the disc.
+"""
 from __future__ import annotations
 
 import math
@@ -6,7 +12,7 @@ import math
 import numpy as np
 
 from ..compiled.jit import kernel
-from .base import INF, Primitive, first_of_two, thin_crossing
+from .base import GHOST, INF, Primitive, first_of_two
 from .cone import axis_frame
 
 
@@ -31,8 +37,16 @@ def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
 
 @kernel(inline=True)
 def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    t = crossing(par, i, ox, oy, oz, dx, dy, dz)
-    return (thin_crossing(ts, parts, 0, t, 0) if t < INF else 0), False
+    """The plane's crossing (GHOST off the annulus); inside at t = -inf when the ray comes from
+    behind the disc (or runs behind it, parallel)."""
+    if dz == 0:
+        return 0, oz < 0.0
+    t = -oz / dz
+    if not math.isfinite(t):
+        return 0, oz < 0.0
+    ts[0] = t
+    parts[0] = 0 if crossing(par, i, ox, oy, oz, dx, dy, dz) < INF else GHOST
+    return 1, dz > 0.0
 
 
 @kernel(inline=True)

@@ -17,7 +17,10 @@ keeps what lies ahead, the line is solved from where it enters a sphere around t
 crossing of the whole line is found (for CSG) and the quartic is well conditioned there.  A
 closed lemon's crossings are then kept only where the inside test changes across them, so
 the list alternates in and out whatever the tolerances let through (at a rim, side and cap
-meet).  An open lemon's solid is not bounded by its surface: the compiler refuses it in CSG.
+meet).  An open lemon's solid is the closed one's (POV-Ray's inside test ignores ``open``)
+but its caps have no surface: its cap crossings are listed as GHOST (the ray goes in or out
+of the solid there without hitting anything), as POV-Ray's CSG, keeping the side's crossings
+that the other members' inside tests allow and theirs inside the lemon, shows it.
 """
 from __future__ import annotations
 
@@ -28,7 +31,7 @@ import numpy as np
 from ..compiled.jit import kernel
 from ..polysolve import solve
 from ..transform import Transform
-from .base import INF, Primitive, insert_sorted
+from .base import GHOST, Primitive, first_listed, insert_sorted, kept_where_inside_changes
 from .cone import axis_frame
 
 EPSILON = 1e-10             # POV-Ray's: a ray this near parallel to the caps misses them; a degenerate axis
@@ -97,18 +100,11 @@ def on_cap(x, y, radius):
 def alternating(par, i, ox, oy, oz, dx, dy, dz, ts, parts, n):
     """Keep of the sorted crossings those where the inside test changes (outside before the first
     and after the last); the count kept."""
-    was, kept = False, 0
-    for k in range(n):
-        if k + 1 < n:
-            t = 0.5 * (ts[k] + ts[k + 1])
-            now = inside(par, i, ox + t * dx, oy + t * dy, oz + t * dz)
-        else:
-            now = False
-        if now != was:
-            ts[kept], parts[kept] = ts[k], parts[k]
-            kept += 1
-            was = now
-    return kept
+    inside_after = np.zeros(max(n, 1), np.bool_)
+    for k in range(n - 1):
+        t = 0.5 * (ts[k] + ts[k + 1])
+        inside_after[k] = inside(par, i, ox + t * dx, oy + t * dy, oz + t * dz)
+    return kept_where_inside_changes(ts, parts, n, inside_after)
 
 
 @kernel(inline=True)
@@ -132,26 +128,21 @@ def listed(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
         t = roots[k]
         if on_side(par, i, px + t * ux, py + t * uy, pz + t * uz):
             n = insert_sorted(ts, parts, n, (shift + t) / length, SIDE)
-    if par[i, CLOSED] != 0.0:
-        if abs(uz) > EPSILON:
-            t = -pz / uz
-            if on_cap(px + t * ux, py + t * uy, par[i, BASE_RADIUS]):
-                n = insert_sorted(ts, parts, n, (shift + t) / length, BASE_CAP)
-            t = (1.0 - pz) / uz
-            if on_cap(px + t * ux, py + t * uy, par[i, APEX_RADIUS]):
-                n = insert_sorted(ts, parts, n, (shift + t) / length, APEX_CAP)
-        n = alternating(par, i, ox, oy, oz, dx, dy, dz, ts, parts, n)
-    return n
+    closed = par[i, CLOSED] != 0.0
+    if abs(uz) > EPSILON:
+        t = -pz / uz
+        if on_cap(px + t * ux, py + t * uy, par[i, BASE_RADIUS]):
+            n = insert_sorted(ts, parts, n, (shift + t) / length, BASE_CAP if closed else GHOST)
+        t = (1.0 - pz) / uz
+        if on_cap(px + t * ux, py + t * uy, par[i, APEX_RADIUS]):
+            n = insert_sorted(ts, parts, n, (shift + t) / length, APEX_CAP if closed else GHOST)
+    return alternating(par, i, ox, oy, oz, dx, dy, dz, ts, parts, n)
 
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
     parts = np.empty(6, np.int64)
-    n = listed(par, i, ox, oy, oz, dx, dy, dz, scratch, parts)
-    for k in range(n):
-        if scratch[k] > tmin and scratch[k] < tmax:
-            return scratch[k], parts[k]
-    return INF, 0
+    return first_listed(scratch, parts, listed(par, i, ox, oy, oz, dx, dy, dz, scratch, parts), tmin, tmax)
 
 
 @kernel(inline=True)

@@ -281,6 +281,11 @@ class Mesh(Primitive):
         super().__init__(**kw)
         self.set_triangles(vertices, faces, normals, normal_faces, exact=exact, inside=inside)
 
+    @property
+    def has_inside(self) -> bool:
+        """A mesh is a solid only with an inside_vector (POV-Ray's inside test is false without)."""
+        return self.inside is not None
+
     def set_triangles(self, vertices, faces, normals=None, normal_faces=None, *, exact=None, inside=None):
         """(Re)make the triangles' tables and hierarchy (a bicubic_patch remakes them when moved)."""
         vertices = np.asarray(vertices, np.float64).reshape(-1, 3)

@@ -13,8 +13,14 @@ further is tested.  The torus's quartic is solved by POV-Ray's solver (order
 lowered for a root within 1e-4 of the origin); of its roots, in the solver's order
 from the last, those between the two heights within 1e-4 of the tube are kept (the
 first kept one while none positive is, then the last).  Only crossings beyond
-1e-10 count (POV-Ray reports none behind the origin), so for CSG the list starts
-with the origin's own inside-ness.
+1e-10 count (POV-Ray reports none behind the origin): the closest hit (``first``).
+
+For CSG (``crossings``) the same depths are found from where the line enters a sphere
+about the ovus, so every crossing of the whole line is listed (the ray starts outside,
+at t = -inf), and kept only where POV-Ray's inside test changes across them: POV-Ray's
+CSG keeps the crossings ahead that its inside tests of the other members allow, and
+that list alternates in and out whatever the tolerances let through where a sphere
+meets the spindle.
 """
 from __future__ import annotations
 
@@ -24,10 +30,11 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..polysolve import solve
-from .base import INF, Primitive, insert_sorted
+from .base import Primitive, first_listed, insert_sorted, kept_where_inside_changes
 
 EPSILON = 1e-10
 ROOT_TOLERANCE = 1e-4
+BOUND_GROWTH = 1.1      # the sphere the whole line is solved from, this much larger than the one about the ovus
 # the row: the two radii, the tube's radius C, its centre's height V and distance H, the band, sturm
 BOTTOM, TOP, TUBE, TUBE_Y, TUBE_X, BOTTOM_Y, TOP_Y, STURM = range(8)
 BOTTOM_SPHERE, TOP_SPHERE, SPINDLE = range(3)
@@ -50,8 +57,9 @@ def sphere_depths(cx, cy, cz, radius, ox, oy, oz, ux, uy, uz):
 
 
 @kernel(inline=True)
-def depths(par, i, ox, oy, oz, ux, uy, uz, out):
-    """POV-Ray's six depths (bottom sphere 2, top sphere 2, spindle 2) into out[0:6], -100 unset."""
+def depths(par, i, ox, oy, oz, ux, uy, uz, out, lowered):
+    """POV-Ray's six depths (bottom sphere 2, top sphere 2, spindle 2) into out[0:6], -100 unset;
+    the quartic's order lowered for a root within ``lowered`` of the origin."""
     for k in range(6):
         out[k] = -100.0
     low, high = par[i, BOTTOM_Y], par[i, TOP_Y]
@@ -79,7 +87,7 @@ def depths(par, i, ox, oy, oz, ux, uy, uz, out):
     c[3] = 4.0 * (k2 * k1 + 2.0 * big * py * uy)
     c[4] = k1 * k1 + 4.0 * big * (py * py - small)
     roots = np.empty(4)
-    n = solve(c, 4, par[i, STURM] != 0.0, ROOT_TOLERANCE, roots)
+    n = solve(c, 4, par[i, STURM] != 0.0, lowered, roots)
     while n > 0:
         n -= 1
         t = roots[n]
@@ -108,19 +116,49 @@ def accepted(par, i, k, t, oy, uy):
 
 
 @kernel(inline=True)
-def listed(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    """The reported crossings, sorted into ts/parts (parameters of the ray as given); their count."""
+def listed(par, i, ox, oy, oz, ux, uy, uz, shift, length, lowered, ts, parts):
+    """The crossings POV-Ray reports from <ox, oy, oz> along the unit ray u, sorted into ts/parts as
+    parameters (shift + depth) / length; their count."""
+    six = np.empty(6)
+    depths(par, i, ox, oy, oz, ux, uy, uz, six, lowered)
+    n = 0
+    for k in range(6):
+        if accepted(par, i, k, six[k], oy, uy):
+            n = insert_sorted(ts, parts, n, (shift + six[k]) / length, k // 2)
+    return n
+
+
+@kernel(inline=True)
+def bounding_radius(par, i):
+    """The radius of the sphere the whole line is solved from, centred at <0, TOP / 2, 0> (half way
+    up the ovus, from -BOTTOM to BOTTOM + TOP)."""
+    wide = max(par[i, BOTTOM], par[i, TOP])
+    half = par[i, BOTTOM] + 0.5 * par[i, TOP]
+    return BOUND_GROWTH * math.sqrt(wide * wide + half * half)
+
+
+@kernel(inline=True)
+def line_crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
+    """Every crossing of the whole line where the inside test changes, sorted into ts/parts
+    (parameters of the ray as given); their count."""
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
     if length == 0.0:
         return 0
     ux, uy, uz = dx / length, dy / length, dz / length
-    six = np.empty(6)
-    depths(par, i, ox, oy, oz, ux, uy, uz, six)
-    n = 0
-    for k in range(6):
-        if accepted(par, i, k, six[k], oy, uy):
-            n = insert_sorted(ts, parts, n, six[k] / length, k // 2)
-    return n
+    cy = oy - 0.5 * par[i, TOP]
+    b = ox * ux + cy * uy + oz * uz
+    disc = b * b - (ox * ox + cy * cy + oz * oz - bounding_radius(par, i) ** 2)
+    if not disc > 0.0:
+        return 0
+    shift = -b - math.sqrt(disc)
+    # from outside every sphere the quartic has no root at the start: no order to lower
+    n = listed(par, i, ox + shift * ux, oy + shift * uy, oz + shift * uz, ux, uy, uz, shift, length, 0.0,
+               ts, parts)
+    inside_after = np.zeros(max(n, 1), np.bool_)
+    for k in range(n - 1):
+        t = 0.5 * (ts[k] + ts[k + 1])
+        inside_after[k] = inside(par, i, ox + t * dx, oy + t * dy, oz + t * dz)
+    return kept_where_inside_changes(ts, parts, n, inside_after)
 
 
 @kernel(inline=True)
@@ -139,18 +177,20 @@ def inside(par, i, x, y, z):
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
+    """The first of the crossings POV-Ray reports from the ray's origin, in (tmin, tmax)."""
     parts = np.empty(6, np.int64)
-    n = listed(par, i, ox, oy, oz, dx, dy, dz, scratch, parts)
-    for k in range(n):
-        if scratch[k] > tmin and scratch[k] < tmax:
-            return scratch[k], parts[k]
-    return INF, 0
+    length = math.sqrt(dx * dx + dy * dy + dz * dz)
+    if length == 0.0:
+        return first_listed(scratch, parts, 0, tmin, tmax)
+    n = listed(par, i, ox, oy, oz, dx / length, dy / length, dz / length, 0.0, length, ROOT_TOLERANCE,
+               scratch, parts)
+    return first_listed(scratch, parts, n, tmin, tmax)
 
 
 @kernel(inline=True)
 def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
-    n = listed(par, i, ox, oy, oz, dx, dy, dz, ts, parts)
-    return n, inside(par, i, ox, oy, oz)
+    """Every crossing of the whole line (for CSG): the ray starts outside."""
+    return line_crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts), False
 
 
 @kernel(inline=True)

@@ -164,6 +164,7 @@ def polygon_frame(points):
 class Polygon(Primitive):
     """polygon { n, points }: the points as written (closed as POV-Ray closes them)."""
     keyword = "polygon"
+    has_inside = False      # POV-Ray's inside test of a polygon is false, inverse or not
     most_crossings = 2
 
     def __init__(self, points, **kw):

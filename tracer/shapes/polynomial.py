@@ -26,7 +26,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..polysolve import MAX_ORDER, solve
-from .base import INF, Primitive, more
+from .base import INF, Primitive, first_root, more
 
 DEPTH_TOLERANCE = 1e-4      # roots nearer than this (along the unit ray) are dropped
 INSIDE_TOLERANCE = 1e-4     # the solid is where the polynomial is below this
@@ -178,11 +178,7 @@ def crossing_depths(par, i, ox, oy, oz, dx, dy, dz, out):
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    n = crossing_depths(par, i, ox, oy, oz, dx, dy, dz, scratch)
-    for k in range(n):
-        if scratch[k] > tmin and scratch[k] < tmax:
-            return scratch[k], 0
-    return INF, 0
+    return first_root(scratch, crossing_depths(par, i, ox, oy, oz, dx, dy, dz, scratch), tmin, tmax)
 
 
 @kernel(inline=True)

@@ -14,7 +14,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..roots import quartic_roots
-from .base import INF, Primitive
+from .base import INF, Primitive, first_root
 
 
 @kernel(inline=True)
@@ -55,11 +55,7 @@ def roots(par, i, ox, oy, oz, dx, dy, dz, out):
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    n = roots(par, i, ox, oy, oz, dx, dy, dz, scratch)
-    for k in range(n):
-        if scratch[k] > tmin and scratch[k] < tmax:
-            return scratch[k], 0
-    return INF, 0
+    return first_root(scratch, roots(par, i, ox, oy, oz, dx, dy, dz, scratch), tmin, tmax)
 
 
 @kernel(inline=True)

@@ -2,6 +2,7 @@
 
 from ..layout import BOUND, CLIP, INF, INTERSECTION, INVERT, ISOSURFACE, LEAF, PARAMETRIC, UNION
 from ..jit import kernel
+from ...shapes.base import GHOST
 from .primitives import all_crossings
 from .rows import iso_crossings, parametric_crossings
 
@@ -36,11 +37,12 @@ def _combine(op, tol, st, sp, spart, sn, sstart, x, y, tt, tp, tpart):
             tt[m], tp[m], tpart[m] = t, p, part
             m += 1
         before = state
-    # slivers: two consecutive crossings closer than the tolerance cancel (greedily)
+    # slivers: two consecutive crossings closer than the tolerance cancel (greedily), not the two
+    # equal ones of a leaf (a surface without volume, entering and leaving at once)
     n = 0
     k = 0
     while k < m:
-        if tol > 0 and k + 1 < m and tt[k + 1] - tt[k] < tol:
+        if tol > 0 and k + 1 < m and tt[k + 1] - tt[k] < tol and not (tt[k + 1] == tt[k] and tp[k + 1] == tp[k]):
             k += 2
             continue
         st[x, n], sp[x, n], spart[x, n] = tt[k], tp[k], tpart[k]
@@ -114,6 +116,6 @@ def csg(kind, inv, par, first, count, prog_op, prog_arg, prog_tol, ox, oy, oz, d
             top -= 1
     for k in range(sn[0]):
         t = st[0, k]
-        if t > tmin and t < tmax:
+        if t > tmin and t < tmax and spart[0, k] != GHOST:
             return t, sp[0, k], spart[0, k]
     return INF, -1, 0
