@@ -15,7 +15,6 @@ import pytest
 from sdl import load_scene
 from tracer.csg import Difference, Intersection, Merge
 from tracer.inside import inside
-from tracer.paths import supports
 from tracer.prepared_scene import PreparedScene
 from tracer.shapes import Box, Disc, Mesh, Sphere
 
@@ -90,6 +89,8 @@ def test_a_triangle_is_never_inside_inverse_or_not():
     assert not inside(triangle, p, probe).any()
 
 
-def test_the_scene_is_traced_by_the_compiled_kernels():
+def test_the_scene_is_traced_by_the_compiled_kernels_but_the_patch():
+    """Every CSG of the scene is a program of the kernels but the bicubic_patch's (its 32 crossings
+    and the box's are more than a kernel list holds: numpy's nodes trace it, by the same rule)."""
     ps = PreparedScene(load_scene(str(SCENE), width=16, height=12))
-    assert supports(ps) and ps.flat is not None and not ps.general_root.items     # every object flattened
+    assert ps.flat is not None and [type(n.items[0]).__name__ for n in ps.general_root.items] == ["BicubicPatch"]
