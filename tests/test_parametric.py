@@ -172,3 +172,15 @@ def test_csg_keeps_what_povray_keeps(render_both):
     reference, ours = render_both(CSG_SCENE, 96, 72)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+UV_SCENE = Path(__file__).resolve().parent / "data" / "parametric_uv.pov"
+
+
+def test_uv_mapping_follows_the_surfaces_own_parameters(render_both):
+    """POV-Ray's uv on a parametric is the (u, v) its search ended on: a checker in uv on a torus and
+    a gradient across a saddle's rectangle (povc: the low corner of the piece the hit's part names)."""
+    reference, ours = render_both(UV_SCENE, 96, 72)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    assert reference.std() > 10

@@ -18,8 +18,8 @@ parametric {                    // a torus: u around the axis, v around the tube
   precompute 16 x, y, z
   rotate <-40, 0, 10>
   translate <-1.1, 0, 0>
-  texture { uv_mapping pigment { checker rgb <1, 0.55, 0.15> rgb <0.2, 0.3, 0.8> scale <pi/4, pi/2, 1> } }
-  finish { phong 0.5 }
+  texture { uv_mapping pigment { checker rgb <1, 0.55, 0.15> rgb <0.2, 0.3, 0.8> scale <pi/4, pi/2, 1> }
+            finish { phong 0.5 } }
 }
 
 parametric {                    // a saddle over a rectangle of its own range
