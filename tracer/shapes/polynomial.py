@@ -26,7 +26,7 @@ import numpy as np
 
 from ..compiled.jit import kernel
 from ..polysolve import MAX_ORDER, solve
-from .base import INF, Primitive, first_root, more
+from .base import Primitive, first_root, more
 
 DEPTH_TOLERANCE = 1e-4      # roots nearer than this (along the unit ray) are dropped
 INSIDE_TOLERANCE = 1e-4     # the solid is where the polynomial is below this
