@@ -68,7 +68,14 @@ SHAPES = {
     "smooth mesh": lambda: _ball_mesh(),
     "height field": lambda: _height_field(smooth=False),
     "smooth height field": lambda: _height_field(smooth=True, water_level=0.3),
+    "julia fractal": lambda: _julia(function="cube"),
+    "hypercomplex julia fractal": lambda: _julia(algebra="hypercomplex", slice=(0.2, 0.1, 0.0, 1.0)),
 }
+
+
+def _julia(**options):
+    from tracer.shapes.julia import JuliaFractal
+    return JuliaFractal((-0.083, 0.0, -0.83, -0.025), max_iteration=8, precision=15, **options)
 
 
 def _ball_mesh():
@@ -465,44 +472,3 @@ def test_compiled_root_search_equals_numpy_search(monkeypatch, options):
     assert compiled_slope == numpy_slope > 0
 
 
-@pytest.mark.parametrize("function", ["sqr", "cube"])
-def test_compiled_julia_search_equals_numpy_search(monkeypatch, function):
-    """The quaternion julia march and bisection, compiled: the same depths, starts and normals."""
-    from tracer.shapes.julia import JuliaFractal
-
-    def search():
-        julia = JuliaFractal((-0.083, 0.0, -0.83, -0.025), function=function, max_iteration=8,
-                             precision=15)
-        o, d = _rays(2000, seed=4)
-        return julia._search(o * 0.8, d)
-
-    got = search()
-    want = on_numpy_alone(monkeypatch, search)
-    # numpy's vectorised log may differ from the C library's in the last bit: t to 1e-12
-    (gt, gs, gn), (wt, ws, wn) = got, want
-    assert np.isfinite(wt).sum() > 100
-    assert np.array_equal(np.isfinite(gt), np.isfinite(wt)) and np.array_equal(gs, ws)
-    f = np.isfinite(wt)
-    assert np.allclose(gt[f], wt[f], rtol=1e-12, atol=0) and np.allclose(gn, wn, atol=1e-9)
-
-
-def test_compiled_height_field_walk_equals_numpy_walk(monkeypatch):
-    """The pyramid walk over a height field, compiled: the same triangle hits."""
-    from tracer.shapes.height_field import HeightField
-
-    rng = np.random.default_rng(2)
-    x, z = np.meshgrid(np.linspace(0, 6, 65), np.linspace(0, 6, 49))
-    heights = (32768 + 20000 * np.sin(x) * np.cos(z) + rng.integers(0, 3000, x.shape)).astype(np.int64)
-
-    def crossings():
-        field = HeightField(heights)
-        o = rng.uniform(-0.1, 1.1, (3000, 3)) * (1, 0, 1) + (0, 2.0, 0)
-        d = np.column_stack([rng.normal(0, 0.3, 3000), -np.ones(3000), rng.normal(0, 0.3, 3000)])
-        return field.crossings(o, d / np.linalg.norm(d, axis=1)[:, None])[0]
-
-    state = rng.bit_generator.state
-    got = crossings()
-    rng.bit_generator.state = state
-    want = on_numpy_alone(monkeypatch, crossings)
-    assert np.isfinite(want[:, 0]).sum() > 1000
-    assert np.array_equal(got, want)

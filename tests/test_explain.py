@@ -266,11 +266,10 @@ def test_teaching_builds_its_pages(tmp_path, monkeypatch):
 
 
 def test_iterations_map_counts_the_julia_search_that_renders(monkeypatch):
-    """The iterations map runs the julia search's numpy twin; its crossings are the compiled search's
-    for every pixel, and pixels whose ray hits the fractal ran more iterations than the ones beside it."""
-    import types
+    """The iterations map counts the fractal's own search (tests/test_julia_kernels.py checks the count
+    against the numpy oracle's): pixels whose ray hits the fractal ran more iterations than the ones
+    beside it."""
     from tracer.explain_maps import placements
-    from tracer.shapes import julia as julia_module
     from tracer.shapes.julia import JuliaFractal
 
     opts = parse(["+W80", "+H60"])
@@ -279,9 +278,6 @@ def test_iterations_map_counts_the_julia_search_that_renders(monkeypatch):
     (julia, world), = placements(model.objects, JuliaFractal)
     lo, ld = world.inverse_point(o), world.inverse_vector(d)
     compiled_t = julia.crossings(lo, ld)[0]
-    monkeypatch.setattr(julia_module, "compiled", types.SimpleNamespace(load=lambda: None))
-    assert np.allclose(julia.crossings(lo, ld)[0], compiled_t, rtol=1e-9, equal_nan=True)
-    monkeypatch.undo()
     values = frame_map(model, 80, 60, "iterations").values
     hits = np.isfinite(compiled_t[:, 0]).reshape(60, 80)
     assert np.all(values[hits] > 0) and np.nanmedian(values[hits]) > np.nanmedian(values[~hits])

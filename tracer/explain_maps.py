@@ -8,8 +8,7 @@
   looked at, as the search measures it against max_gradient (where it exceeds max_gradient the
   search may have stepped over a root: holes; robust isosurfaces do not use the bound and are left out);
 * ``iterations``: how many fractal iterations each pixel's julia search ran (the escape steps of
-  every point it iterated, summed), from the search's numpy twin, which the shape keeps beside the
-  compiled one.
+  every point it iterated, summed), counted by the fractal's own search kernel.
 
 ``steps``, ``gradient`` and ``iterations`` run each shape's real search on all the primary rays at once, with
 listeners on its function and its bookkeeping (``tracer/explain_search.py``); the rays are
@@ -20,7 +19,6 @@ camera's first ray; focal blur and a camera normal left out).
 from __future__ import annotations
 
 import multiprocessing
-import types
 from dataclasses import dataclass
 
 import numpy as np
@@ -31,7 +29,6 @@ from .image_projection import camera_rays
 from .prepared_scene import PreparedScene
 from .ray_tags import ray_of, tagged
 from .scheduler import default_workers
-from .shapes import julia as julia_module
 from .shapes.isosurface import Isosurface
 from .shapes.julia import JuliaFractal
 from .tolerances import MAX_DISTANCE
@@ -154,26 +151,10 @@ _JOB = {}                      # the julia map's shape and tagged rays, for its 
 
 
 def _iterations_run(batch):
-    """The iterations the julia search's numpy twin ran for each ray of one batch: (pixels, counts)."""
+    """The iterations the julia search ran for each ray of one batch (the fractal's own kernel
+    counts them): (pixels, counts)."""
     julia, lo, ld = _JOB["julia"], _JOB["lo"][batch], _JOB["ld"][batch]
-    total = np.zeros(_JOB["size"])
-    own = julia._iterate
-
-    def listening(p, stack, direction=None):
-        inside, step, norm = own(p, stack, direction)
-        np.add.at(total, ray_of(p), np.minimum(step, julia.iterations))
-        return inside, step, norm
-
-    module_compiled = julia_module.compiled
-    julia_module.compiled = types.SimpleNamespace(load=lambda: None)    # the numpy twin, this once
-    julia._iterate = listening
-    try:
-        julia.crossings(lo, ld)
-    finally:
-        julia_module.compiled = module_compiled
-        del julia._iterate
-    pixels = ray_of(lo)
-    return pixels, total[pixels]
+    return ray_of(lo), julia.search_iterations(lo, ld).astype(np.float64)
 
 
 class _PerPixel(Listener):

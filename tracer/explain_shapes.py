@@ -9,19 +9,16 @@ renormalised, so t is the world ray's parameter) and asks the shape itself:
   (``tracer/explain_search.py``), the max_gradient it used and the largest slope
   it met, and its normal at the hit by each of its three methods;
 * julia fractal: the escape step of its own iteration at points along the ray;
-* height field: the cells its walk tested, in order (the walk's numpy twin, which
-  the shape keeps beside the compiled one, and whose answer is checked against it).
+* height field: the cells its walk tested, in order (recorded by the walk's kernel).
 """
 from __future__ import annotations
 
-import types
 from dataclasses import dataclass
 
 import numpy as np
 
 from .explain_search import Listener, searching
 from .ray_tags import plain, tagged
-from .shapes import height_field as height_field_module
 from .shapes.isosurface import Isosurface
 
 NORMAL_METHODS = ("forward", "central", "exact")
@@ -124,9 +121,7 @@ def julia_view(julia, o, d) -> JuliaView:
         return JuliaView(np.zeros(0), np.zeros(0, int), julia.iterations, float(t_hit))
     near, far = max(-b - np.sqrt(disc), 0.0), -b + np.sqrt(disc)
     s = np.linspace(near, far, SAMPLES)
-    stack = np.zeros((SAMPLES, 4, julia.iterations + 1))
-    _, step, _ = julia._iterate(_along(o, u, s), stack)
-    return JuliaView(s / length, step, julia.iterations, float(t_hit))
+    return JuliaView(s / length, julia.escape_steps(_along(o, u, s)), julia.iterations, float(t_hit))
 
 
 @dataclass
@@ -138,22 +133,9 @@ class HeightFieldView:
 
 
 def height_field_view(field, o, d) -> HeightFieldView:
-    """The cells a height field's walk tests along the object-space ray o + t d."""
+    """The cells a height field's walk tests along the object-space ray o + t d (the walk's own
+    kernel records them), and its crossing with and without recording (the same walk)."""
     o, d = np.asarray(o, float)[None, :], np.asarray(d, float)[None, :]
     compiled_t = float(field.crossings(o, d)[0][0, 0])
-    cells = []
-    own = field._cell_hits
-
-    def listening(go, gd, cx, cz, tmin, tmax):
-        cells.extend(zip(cx.tolist(), cz.tolist()))
-        return own(go, gd, cx, cz, tmin, tmax)
-
-    module_compiled = height_field_module.compiled
-    height_field_module.compiled = types.SimpleNamespace(load=lambda: None)   # the numpy walk, this once
-    field._cell_hits = listening
-    try:
-        walked = float(field.crossings(o, d)[0][0, 0])
-    finally:
-        height_field_module.compiled = module_compiled
-        del field._cell_hits
+    cells, walked = field.walked_cells(o, d)
     return HeightFieldView(np.asarray(field.h), cells, walked, compiled_t)

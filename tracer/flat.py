@@ -115,7 +115,9 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _kind(node)
-    if kind == HEIGHT_FIELD:        # the kernel walks height fields for their first cell only
+    if kind == HEIGHT_FIELD or getattr(node, "csg_by_points", False):
+        # height fields (walked for their first cell only) and julia fractals (one crossing) are
+        # in CSG by POV-Ray's point-inside tests (tracer/point_csg.py), not interval lists
         return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
         if len(rows) >= budget:

@@ -77,7 +77,7 @@ def inside(node, p: np.ndarray) -> np.ndarray:
     if isinstance(node, HeightField):
         result = height_field_inside(node, q)
     elif isinstance(node, JuliaFractal):
-        result = node._iterate(q, np.zeros((len(q), 4, node.iterations + 1)))[0]
+        result = node.inside_points(q)
     elif isinstance(node, Instance):
         result = inside(node.target, q)
     elif isinstance(node, Clipped):

@@ -16,9 +16,9 @@ ones load from the cache.  This is also the plan for numba's removal of
 cache at install time (see the README).
 
 ``POVC_KERNELS=numpy`` runs the stages that still have a numpy twin in numpy
-(:func:`load` returns None: the julia and height-field searches, the flat table's
-hierarchy walk, whole ray trees); the primitives, noise, colour maps and the
-isosurface search's bookkeeping are compiled either way.
+(:func:`load` returns None: the flat table's hierarchy walk, whole ray trees); the
+primitives (the julia fractal among them), the height field's walk, noise, colour
+maps and the isosurface search's bookkeeping are compiled either way.
 ``POVC_KERNELS=hits`` keeps the kernels for hits but shades in numpy stage by
 stage (no whole ray trees in the kernel, ``tracer/paths.py``): for comparing
 the two.  ``POVC_KERNELS=jit`` uses the just-in-time kernels even when the
@@ -66,10 +66,10 @@ def module_name() -> str:
 
 
 def load():
-    """The compiled kernels for the stages that still have a numpy twin (the julia and height-field
-    searches, the flat table's hierarchy walk, whole ray trees): None with ``POVC_KERNELS=numpy``,
-    which runs those stages in numpy (the primitives, noise, colour maps and the isosurface
-    search's bookkeeping always run compiled)."""
+    """The compiled kernels for the stages that still have a numpy twin (the flat table's hierarchy
+    walk, whole ray trees): None with ``POVC_KERNELS=numpy``, which runs those stages in numpy (the
+    primitives, the height field's walk, noise, colour maps and the isosurface search's
+    bookkeeping always run compiled)."""
     if os.environ.get("POVC_KERNELS", "").lower() in ("numpy", "off", "0"):
         return None
     return get()

@@ -26,10 +26,12 @@ EXPORTS = {
     "reflectivities": f"{F}, {F}, {I}, {V}, {V}, {F}, {F}",
     "iso_advance": "f8[:,:,::1], i8[::1], i8[::1], f8[::1], f8[::1], f8, f8, i8, f8[:,::1], i8[::1], f8[::1], "
                    "i8[::1], i8[::1], f8[::1], f8[::1]",
-    "julia_search": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[::1], f8[::1], f8, i8, f8, f8, i8, f8, "
-                    "i8[::1], i8[::1], f8[:,:,::1]",
-    "hf_walk": "f8[:,::1], f8[:,::1], f8[::1], f8[::1], f8[:,::1], f8[::1], f8[::1], i8[::1], i8[::1], i8, "
-               "f8[:,::1]",
+    # the julia fractal's iteration and search over arrays (tracer/shapes/julia.py)
+    "julia_escape_steps": f"{F}, {F}, {I}",
+    "julia_search_iterations": f"{F}, {F}, {F}, {I}",
+    # the height field's walk and normal over arrays (tracer/shapes/height_field.py)
+    "hf_crossings": f"{F}, {F}, {V}, {V}, {V}, {V}, {I}, {I}, {V}, {F}",
+    "hf_normals": f"{F}, {V}, i8, {V}, {V}, {V}, {F}",
     "camera_rays": f"{V}, i8, i8, i8, i8, i8, i8, {F}, {F}, i8[::1]",
     "camera_rays_at": f"{V}, i8, i8, {V}, {V}, {F}, {F}, i8[::1]",
     "camera_normal_points": f"{V}, i8, i8, {V}, {V}, {F}",

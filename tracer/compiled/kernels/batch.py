@@ -2,12 +2,14 @@
 
 ``tracer.shapes.base.Primitive.crossings`` and ``local_normal`` call these, so the
 numpy stages (CSG of shapes the kernels do not flatten, ``povc ray``) use the
-very functions the compiled kernels use: one definition of each primitive.
+very functions the compiled kernels use: one definition of each primitive (and of
+the height field's walk and normal, ``HeightField.crossings``/``local_normal``).
 """
 import numpy as np
 
 from ..layout import INF, MAX_CROSSINGS
 from ...shapes import sphere
+from .height_field import hf_normal_at, hf_span
 from .primitives import local_crossings, local_normal
 from .shading import layer_opacity, toward_light
 
@@ -63,3 +65,26 @@ def layer_opacities(colors, legacy, out):
     """``layer_opacity`` of each pigment colour (rows of red, green, blue, filter, transmit) into ``out``."""
     for r in range(colors.shape[0]):
         out[r] = layer_opacity(colors[r, 0], colors[r, 1], colors[r, 2], colors[r, 3], colors[r, 4], legacy != 0)
+
+
+def hf_crossings(o, d, grid, heights, lo_all, hi_all, offsets, widths, trail, out_t):
+    """Both crossings (sorted, inf if missed) of each ray (``o``, ``d`` in the height field's object
+    space) with the first cell along it that has any into ``out_t``; ``grid``: the scale into grid
+    space, samples across and along, the box's floor and ceiling, the pyramid's top level
+    (``HeightField._grid``).  A ``trail`` of some length records the cells the walk tests (one ray)."""
+    sx, sy, sz = grid[0], grid[1], grid[2]
+    nx, nz, top = np.int64(grid[3]), np.int64(grid[4]), np.int64(grid[7])
+    record = trail.shape[0] > 0
+    for r in range(o.shape[0]):
+        out_t[r, 0], out_t[r, 1] = hf_span(o[r, 0] * sx, o[r, 1] * sy, o[r, 2] * sz, d[r, 0] * sx, d[r, 1] * sy,
+                                           d[r, 2] * sz, nx, nz, grid[5], grid[6], heights, 0, lo_all, 0, hi_all, 0,
+                                           offsets, 0, widths, 0, top, record, trail)
+
+
+def hf_normals(p, grid, smooth, heights, normals, frame, out):
+    """The height field's object-space normal at each point ``p`` into ``out``; ``frame``: its own
+    transform's inverse then linear part (3 x 3 each, row by row)."""
+    nx, nz = np.int64(grid[3]), np.int64(grid[4])
+    for r in range(p.shape[0]):
+        out[r, 0], out[r, 1], out[r, 2] = hf_normal_at(grid[0], grid[1], grid[2], nx, nz, smooth != 0, heights, 0,
+                                                       normals, 0, frame, 0, 9, p[r, 0], p[r, 1], p[r, 2])

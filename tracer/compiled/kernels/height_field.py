@@ -1,4 +1,5 @@
-"""Height fields: the walk down the min/max pyramid of cells, ray by ray, and their normals."""
+"""Height fields: the walk down the min/max pyramid of cells, ray by ray, and their normals (the
+flat table's rows here; ``batch.hf_crossings``/``hf_normals`` run the same for the batch path)."""
 
 import math
 
@@ -28,12 +29,13 @@ def _hf_triangle(ox, oy, oz, dx, dy, dz, px, py, pz, nx, nz, fx, fz, upper, tmin
 
 @kernel(inline=True)
 def _hf_walk_ray(ox, oy, oz, dx, dy, dz, tstart, tend, h, h0, nx, nz, lo_all, lo0, hi_all, hi0, offsets, o0,
-                 widths, w0, top):
+                 widths, w0, top, record, trail):
     """The two triangle hits (inf if missed) of the first cell along one ray that has any (grid space).
 
     The heights are ``h[h0 + z * nx + x]``; level ``k`` of the min/max pyramid is
     ``widths[w0 + k]`` nodes wide and starts ``offsets[o0 + k]`` after ``lo0`` in ``lo_all``
-    (``hi0`` in ``hi_all``).
+    (``hi0`` in ``hi_all``).  ``record``: the cells tested are written to ``trail`` (their count,
+    then column and row of each, as many as it holds), for the explain tools.
     """
     nz_cells, nx_cells = nz - 1, nx - 1
     adx, adz = abs(dx), abs(dz)
@@ -60,6 +62,9 @@ def _hf_walk_ray(ox, oy, oz, dx, dy, dz, tstart, tend, h, h0, nx, nz, lo_all, lo
             if level > 0:
                 level -= 1
                 continue
+            if record and 2 * trail[0] + 3 <= trail.shape[0]:
+                trail[np.int64(2 * trail[0] + 1)], trail[np.int64(2 * trail[0] + 2)] = cx, cz
+                trail[0] += 1
             row, up = h0 + cz * nx, h0 + (cz + 1) * nx
             y1, y2, y3, y4 = h[row + cx], h[row + cx + 1], h[up + cx], h[up + cx + 1]
             fx, fz = float(cx), float(cz)
@@ -73,15 +78,6 @@ def _hf_walk_ray(ox, oy, oz, dx, dy, dz, tstart, tend, h, h0, nx, nz, lo_all, lo
         if t > tend or vertical:
             break
     return INF, INF
-
-
-def hf_walk(o, d, tstart, tend, h, lo_all, hi_all, offsets, widths, top, result):
-    """The two triangle hits (inf if missed) of the first cell along each ray that has any (grid space)."""
-    heights = h.reshape(-1)
-    for r in range(o.shape[0]):
-        result[r, 0], result[r, 1] = _hf_walk_ray(o[r, 0], o[r, 1], o[r, 2], d[r, 0], d[r, 1], d[r, 2], tstart[r],
-                                                  tend[r], heights, 0, h.shape[1], h.shape[0], lo_all, 0, hi_all,
-                                                  0, offsets, 0, widths, 0, top)
 
 
 HF_TOLERANCE = 1e-6
@@ -101,65 +97,82 @@ def _hf_slab(o, d, lo, hi):
     return min(ta, tb), max(ta, tb)
 
 
+@kernel(inline=True)
+def hf_span(ox, oy, oz, dx, dy, dz, nx, nz, ymin, ymax, h, h0, lo_all, lo0, hi_all, hi0, offsets, o0, widths, w0, top,
+            record, trail):
+    """Both triangle hits (sorted, inf if missed) of the first cell along the ray (grid space) that
+    has any, within the field's box (its floor the water level), as ``_hf_walk_ray`` takes its tables."""
+    a0, b0 = _hf_slab(ox, dx, 0.0, nx - 1.0)
+    a1, b1 = _hf_slab(oy, dy, ymin, ymax)
+    a2, b2 = _hf_slab(oz, dz, 0.0, nz - 1.0)
+    near = max(max(max(a0, a1), a2), HF_TOLERANCE)
+    far = min(min(b0, b1), b2)
+    if not far > near:
+        return INF, INF
+    a, b = _hf_walk_ray(ox, oy, oz, dx, dy, dz, near, far, h, h0, nx, nz, lo_all, lo0, hi_all, hi0, offsets, o0,
+                        widths, w0, top, record, trail)
+    return min(a, b), max(a, b)
+
+
 @kernel
 def hf_first(hf, data, k, ox, oy, oz, dx, dy, dz, tmin, tmax):
     """(t, 0) of height field ``k``'s first crossing in (tmin, tmax), the ray in its object space."""
     sx, sy, sz = hf[k, HF.SCALE], hf[k, HF.SCALE + 1], hf[k, HF.SCALE + 2]
     ox, oy, oz, dx, dy, dz = ox * sx, oy * sy, oz * sz, dx * sx, dy * sy, dz * sz        # into grid space
-    nx, nz = np.int64(hf[k, HF.NX]), np.int64(hf[k, HF.NZ])
-    a0, b0 = _hf_slab(ox, dx, 0.0, nx - 1.0)
-    a1, b1 = _hf_slab(oy, dy, hf[k, HF.YMIN], hf[k, HF.YMAX])
-    a2, b2 = _hf_slab(oz, dz, 0.0, nz - 1.0)
-    near = max(max(max(a0, a1), a2), HF_TOLERANCE)
-    far = min(min(b0, b1), b2)
-    if not far > near:
-        return INF, 0
-    h0, lo0, hi0, o0, w0, top = (np.int64(hf[k, HF.HEIGHTS]), np.int64(hf[k, HF.LO_ALL]), np.int64(hf[k, HF.HI_ALL]), np.int64(hf[k, HF.OFFSETS]),
-                                 np.int64(hf[k, HF.WIDTHS]), np.int64(hf[k, HF.TOP]))
-    a, b = _hf_walk_ray(ox, oy, oz, dx, dy, dz, near, far, data, h0, nx, nz, data, lo0, data, hi0, data, o0, data, w0,
-                        top)
-    return first_of_two(min(a, b), 0, max(a, b), 0, tmin, tmax)
+    a, b = hf_span(ox, oy, oz, dx, dy, dz, np.int64(hf[k, HF.NX]), np.int64(hf[k, HF.NZ]), hf[k, HF.YMIN],
+                   hf[k, HF.YMAX], data, np.int64(hf[k, HF.HEIGHTS]), data, np.int64(hf[k, HF.LO_ALL]), data,
+                   np.int64(hf[k, HF.HI_ALL]), data, np.int64(hf[k, HF.OFFSETS]), data, np.int64(hf[k, HF.WIDTHS]),
+                   np.int64(hf[k, HF.TOP]), False, data)
+    return first_of_two(a, 0, b, 0, tmin, tmax)
 
 
 @kernel
 def hf_normal(hf, data, k, px, py, pz):
     """Height field ``k``'s object-space normal at object point p (``HeightField.local_normal``)."""
-    sx, sy, sz = hf[k, HF.SCALE], hf[k, HF.SCALE + 1], hf[k, HF.SCALE + 2]
-    nx, nz, h0 = np.int64(hf[k, HF.NX]), np.int64(hf[k, HF.NZ]), np.int64(hf[k, HF.HEIGHTS])
+    return hf_normal_at(hf[k, HF.SCALE], hf[k, HF.SCALE + 1], hf[k, HF.SCALE + 2], np.int64(hf[k, HF.NX]),
+                        np.int64(hf[k, HF.NZ]), hf[k, HF.SMOOTH] != 0, data, np.int64(hf[k, HF.HEIGHTS]), data,
+                        np.int64(hf[k, HF.NORMALS]), hf[k], HF.INVERSE, HF.LINEAR, px, py, pz)
+
+
+@kernel(inline=True)
+def hf_normal_at(sx, sy, sz, nx, nz, smooth, h, h0, normals, n0, frame, inverse0, linear0, px, py, pz):
+    """The object-space normal at object point p of the field of grid scale s, heights ``h`` from
+    ``h0`` (and smooth normals from ``n0`` in ``normals``); ``frame`` holds the shape's own
+    transform's inverse (from ``inverse0``) and linear part (from ``linear0``), 3 x 3 row by row."""
     gx, gz = px * sx, pz * sz
     cx = max(min(np.int64(math.trunc(gx)), nx - 2), 0)
     cz = max(min(np.int64(math.trunc(gz)), nz - 2), 0)
     x, z = gx - cx, gz - cz
-    if hf[k, HF.SMOOTH] == 0:
+    if not smooth:
         row, up = h0 + cz * nx, h0 + (cz + 1) * nx
         if x + z <= 1.0:
-            y1, y2, y3 = data[row + cx], data[row + cx + 1], data[up + cx]
+            y1, y2, y3 = h[row + cx], h[row + cx + 1], h[up + cx]
             return (y1 - y2) * sx, 1.0 * sy, (y1 - y3) * sz
-        y1, y2, y3 = data[up + cx + 1], data[up + cx], data[row + cx + 1]
+        y1, y2, y3 = h[up + cx + 1], h[up + cx], h[row + cx + 1]
         return (y2 - y1) * sx, 1.0 * sy, (y3 - y1) * sz
     # smooth: the corner normals into the parent's frame, normalised, blended, and back
-    n0 = np.int64(hf[k, HF.NORMALS])
-    a0, a1, a2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx), sx, sy, sz)
-    b0, b1, b2 = _hf_corner(hf, data, k, n0 + 3 * (cz * nx + cx + 1), sx, sy, sz)
-    c0, c1, c2 = _hf_corner(hf, data, k, n0 + 3 * ((cz + 1) * nx + cx), sx, sy, sz)
-    d0, d1, d2 = _hf_corner(hf, data, k, n0 + 3 * ((cz + 1) * nx + cx + 1), sx, sy, sz)
+    a0, a1, a2 = _hf_corner(frame, inverse0, normals, n0 + 3 * (cz * nx + cx), sx, sy, sz)
+    b0, b1, b2 = _hf_corner(frame, inverse0, normals, n0 + 3 * (cz * nx + cx + 1), sx, sy, sz)
+    c0, c1, c2 = _hf_corner(frame, inverse0, normals, n0 + 3 * ((cz + 1) * nx + cx), sx, sy, sz)
+    d0, d1, d2 = _hf_corner(frame, inverse0, normals, n0 + 3 * ((cz + 1) * nx + cx + 1), sx, sy, sz)
     u, v = 1.0 - x, 1.0 - z
     wx = v * (u * a0 + x * b0) + z * (u * c0 + x * d0)
     wy = v * (u * a1 + x * b1) + z * (u * c1 + x * d1)
     wz = v * (u * a2 + x * b2) + z * (u * c2 + x * d2)
-    return (wx * hf[k, HF.LINEAR] + wy * hf[k, HF.LINEAR + 3] + wz * hf[k, HF.LINEAR + 6],
-            wx * hf[k, HF.LINEAR + 1] + wy * hf[k, HF.LINEAR + 4] + wz * hf[k, HF.LINEAR + 7],
-            wx * hf[k, HF.LINEAR + 2] + wy * hf[k, HF.LINEAR + 5] + wz * hf[k, HF.LINEAR + 8])
+    m = linear0
+    return (wx * frame[m] + wy * frame[m + 3] + wz * frame[m + 6],
+            wx * frame[m + 1] + wy * frame[m + 4] + wz * frame[m + 7],
+            wx * frame[m + 2] + wy * frame[m + 5] + wz * frame[m + 8])
 
 
 @kernel(inline=True)
-def _hf_corner(hf, data, k, q, sx, sy, sz):
-    """A smooth height field's stored normal at ``data[q:q + 3]``, scaled out of grid space, carried by
-    the inverse transpose of the shape's own transform and normalised."""
-    ax, ay, az = data[q] * sx, data[q + 1] * sy, data[q + 2] * sz
-    mx = ax * hf[k, HF.INVERSE] + ay * hf[k, HF.INVERSE + 3] + az * hf[k, HF.INVERSE + 6]
-    my = ax * hf[k, HF.INVERSE + 1] + ay * hf[k, HF.INVERSE + 4] + az * hf[k, HF.INVERSE + 7]
-    mz = ax * hf[k, HF.INVERSE + 2] + ay * hf[k, HF.INVERSE + 5] + az * hf[k, HF.INVERSE + 8]
+def _hf_corner(frame, m, normals, q, sx, sy, sz):
+    """A smooth height field's stored normal at ``normals[q:q + 3]``, scaled out of grid space, carried by
+    the inverse transpose of the shape's own transform (``frame`` from ``m``) and normalised."""
+    ax, ay, az = normals[q] * sx, normals[q + 1] * sy, normals[q + 2] * sz
+    mx = ax * frame[m] + ay * frame[m + 3] + az * frame[m + 6]
+    my = ax * frame[m + 1] + ay * frame[m + 4] + az * frame[m + 7]
+    mz = ax * frame[m + 2] + ay * frame[m + 5] + az * frame[m + 8]
     length = math.sqrt(mx * mx + my * my + mz * mz)
     if length > 0:
         return mx / length, my / length, mz / length
