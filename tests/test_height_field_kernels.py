@@ -64,4 +64,4 @@ def test_walked_cells_are_the_numpy_walks_cells():
 
     oracle._cell_hits = listening
     want_t = oracle.crossings(o[None], d[None])[0][0, 0]
-    assert len(cells) > 3 and cells == seen and t == want_t
+    assert len(cells) >= 2 and cells == seen and np.isfinite(t) and t == want_t

@@ -10,11 +10,14 @@ casts shadows).  CSG of them becomes a row holding a post-order program of
 interval-list operations over its leaves' rows; an isosurface's function
 becomes a stack-machine program (``tracer/functions/program.py``).  A
 bounding hierarchy over the rows' world boxes lets the kernel skip most of
-them.  Everything else (height fields, julia fractals, clipped objects, robust
-isosurfaces ...) stays a numpy node; the scene's closest hit is the nearer
-of the two answers.
+them.  Everything else (CSG of height fields or julia fractals, which POV-Ray
+decides by point-inside tests, robust isosurfaces ...) stays a numpy node; of a
+plain union only the members that are not flat do (the union's nearest hit is its
+nearest member's).  The scene's closest hit is the nearer of the two answers.
 """
 from __future__ import annotations
+
+import copy
 
 import numpy as np
 
@@ -271,18 +274,63 @@ def split_flat(objects, instancing=False, keep_leaves=False):
     rows, rest = [], []
     tables = Instancing(objects, _collect, _bottom_kind, keep_leaves) if instancing else None
     for obj in objects:
-        mine = []
-        if _collect(obj, IDENTITY, -1, IDENTITY, 0 if obj.no_shadow else CASTS_SHADOW, mine, MAX_ROWS - len(rows),
-                    tables):
-            # programs name their leaves by row: shift them to where the rows land
-            for row in mine:
-                if row.program:
-                    row.program = [(op, arg + len(rows) if op == LEAF else arg, tol)
-                                   for op, arg, tol in row.program]
-            rows.extend(mine)
+        mine, casts = [], 0 if obj.no_shadow else CASTS_SHADOW
+        if _collect(obj, IDENTITY, -1, IDENTITY, casts, mine, MAX_ROWS - len(rows), tables):
+            _place(rows, mine)
+        elif _splittable(obj):
+            kept = _flat_members(obj, IDENTITY, -1, IDENTITY, casts, rows, tables)
+            if kept is not None:
+                rest.append(kept)
         else:
             rest.append(obj)
     return rows, rest
+
+
+def _place(rows, mine):
+    """Append rows ``mine`` to ``rows``: programs name their leaves by row, so they are shifted to
+    where the rows land."""
+    for row in mine:
+        if row.program:
+            row.program = [(op, arg + len(rows) if op == LEAF else arg, tol) for op, arg, tol in row.program]
+    rows.extend(mine)
+
+
+def _splittable(node) -> bool:
+    """Whether ``node`` is a plain union, whose nearest hit is its nearest member's: its flat members
+    may go to the rows and the others stay a numpy node (a merge's or any CSG's may not)."""
+    return type(node) is Union and not node.inverse and bool(node.items)
+
+
+def _flat_members(node, parent, texture, frame, casts, rows, instancing):
+    """A plain union that is not flat as a whole, placed by ``parent``: rows for its flat members
+    (a member union split the same way) appended to ``rows``, and the union kept as a numpy node
+    with only the other members (a copy; the union itself when none is flat; None when all are)."""
+    world = parent if node.transform is IDENTITY else node.transform if parent is IDENTITY else (
+        node.transform.then(parent))
+    casts |= hidden_bits(node)
+    if node.no_shadow:
+        casts &= ~CASTS_SHADOW
+    if node.texture_id >= 0:
+        texture, frame = node.texture_id, parent
+    kept = []
+    for child in node.items:
+        mine = []
+        if _collect(child, world, texture, frame, casts, mine, MAX_ROWS - len(rows), instancing):
+            _place(rows, mine)
+        elif _splittable(child):
+            rest = _flat_members(child, world, texture, frame, casts, rows, instancing)
+            if rest is not None:
+                kept.append(rest)
+        else:
+            kept.append(child)
+    if not kept:
+        return None
+    if len(kept) == len(node.items) and all(a is b for a, b in zip(kept, node.items)):
+        return node
+    rest = copy.copy(node)
+    rest.items = kept
+    rest.forget_layout()
+    return rest
 
 
 def _world_boxes(rows):
