@@ -51,7 +51,7 @@ def test_julia_crossings_alternate_in_and_out():
             continue
         many += 1
         mids = (ts[:-1] + ts[1:]) / 2
-        state = julia._iterate(o[r] + mids[:, None] * d[r], np.zeros((len(mids), 4, 9)))[0]
+        state = julia.inside_points(o[r] + mids[:, None] * d[r])
         assert np.all(state[1:] != state[:-1])           # each crossing changes the state
     assert many > 5
 
