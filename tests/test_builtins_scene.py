@@ -1,10 +1,10 @@
-"""The project scene of built-ins (scenes/134_builtins_debug.pov): every line it prints with #debug
+"""The project scene of built-ins (scenes/135_builtins_debug.pov): every line it prints with #debug
 is POV-Ray's, line by line (its picture is compared with the other project scenes')."""
 from pathlib import Path
 
 from debug_output import povc_lines, povray_lines
 
-SCENE = Path(__file__).parent.parent / "scenes" / "134_builtins_debug.pov"
+SCENE = Path(__file__).parent.parent / "scenes" / "135_builtins_debug.pov"
 
 
 def test_every_debug_line_matches_povray(povray, tmp_path):
