@@ -5,15 +5,15 @@ import pytest
 from tracer.intervals import Intervals, combine, first_crossing
 
 
-def make(ts, start):
-    """Intervals from per-ray lists of crossings (ragged), padded with inf."""
+def make(ts, start, leaf=0):
+    """Intervals from per-ray lists of crossings (ragged), padded with inf, of one ``leaf``."""
     n = len(ts)
     width = max((len(t) for t in ts), default=0)
     t = np.full((n, width), np.inf)
     for i, row in enumerate(ts):
         t[i, :len(row)] = sorted(row)
     z = np.zeros((n, width), np.int32)
-    return Intervals(t, np.asarray(start, bool), np.zeros((n, width, 3)), z - 1, np.zeros((n, width, 3)), z)
+    return Intervals(t, np.asarray(start, bool), np.zeros((n, width, 3)), z - 1, np.zeros((n, width, 3)), z + leaf)
 
 
 def inside(iv: Intervals, samples):
@@ -75,10 +75,13 @@ def test_identities():
 
 def test_slivers_are_dropped():
     """Touching boxes in a union leave no zero-length gap; coincident faces in a difference leave no sliver."""
-    touching = combine("union", make([[0, 1]], [False]), make([[1, 2]], [False]), tolerance=1e-9)
+    touching = combine("union", make([[0, 1]], [False]), make([[1, 2]], [False], leaf=1), tolerance=1e-9)
     assert [(p[0], p[1]) for p in touching.pairs(0)] == [(0, 2)]
-    flush = combine("difference", make([[0, 2]], [False]), make([[0, 1]], [False]), tolerance=1e-9)
+    flush = combine("difference", make([[0, 2]], [False]), make([[0, 1]], [False], leaf=1), tolerance=1e-9)
     assert [(p[0], p[1]) for p in flush.pairs(0)] == [(1, 2)]
+    # one leaf entering and leaving at once is a surface without volume (a disc): kept
+    thin = combine("union", make([[1, 1]], [False]), make([[3, 4]], [False], leaf=1), tolerance=1e-9)
+    assert [(p[0], p[1]) for p in thin.pairs(0)] == [(1, 1), (3, 4)]
 
 
 def test_first_crossing_respects_bounds():

@@ -40,7 +40,8 @@ def _rays(seed, n=4000):
 # field (test_blob.py), prism, lathe, sor, text glyphs, meshes, polygons, bicubic patches
 # (test_bicubic_patch.py), the ovus (test_ovus.py) and the lemon (test_lemon.py) in their own files
 OWN_TESTS = {"superellipsoid", "poly", "cubic", "quartic", "blob", "prism", "lathe", "sor", "glyph", "mesh",
-             "mesh2", "polygon", "bicubic_patch", "ovus", "lemon"}
+             "mesh2", "polygon", "bicubic_patch", "ovus", "lemon",
+             "julia_fractal"}      # tests/test_julia_kernels.py, against tests/oracles/julia.py
 
 
 def test_every_registered_primitive_has_an_oracle():

@@ -86,22 +86,15 @@ plane { y, 0 pigment { checker rgb 0.2 rgb 0.8 } }
 """
 
 
-JULIA_MEMBER = ("cylinder { <-1, 0, -1>, <1, 0, -1>, 0.05 }\n  julia_fractal { <-0.083, 0, -0.83, -0.025> "
-                "max_iteration 8 precision 15 scale 0.3 translate <-2.2, 0.4, 1> }")
-
-
 @pytest.mark.parametrize("member", ["rows", "numpy"])
-def test_a_union_member_made_no_shadow_casts_none_as_in_povray(render_both, tmp_path, member):
+def test_a_union_member_made_no_shadow_casts_none_as_in_povray(render_both, tmp_path, monkeypatch, member):
     """The sphere inside a half-clear box that is a no_shadow member of a union is lit fully (the
-    kernel's rows of the member lost their CASTS_SHADOW bit only at the top level before). With a
-    julia fractal in it the union stays a numpy node, whose shadow rays see ``shadow_casters``."""
-    text = MEMBER_NO_SHADOW
-    if member == "numpy":
-        text = text.replace("cylinder { <-1, 0, -1>, <1, 0, -1>, 0.05 }", JULIA_MEMBER)
+    kernel's rows of the member lost their CASTS_SHADOW bit only at the top level before). Under
+    POVC_KERNELS=numpy the union is a numpy node, whose shadow rays see ``shadow_casters``."""
     scene = tmp_path / "member_no_shadow.pov"
-    scene.write_text(text)
+    scene.write_text(MEMBER_NO_SHADOW)
     if member == "numpy":
-        ps = PreparedScene(load_scene(scene, width=16, height=12))
-        assert ps.flat is None or len(ps.general_root.items) == 1     # the union is not flattened
+        monkeypatch.setenv("POVC_KERNELS", "numpy")
+        assert PreparedScene(load_scene(scene, width=16, height=12)).flat is None   # no flat rows
     reference, ours = render_both(scene, 160, 120)
     assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.5

@@ -145,7 +145,7 @@ def _drop_slivers(t, keep, tolerance, leaf):
     kl[rows, rank[rows, cols]] = leaf[rows, cols]
     with np.errstate(invalid="ignore"):
         gap = np.diff(kt, axis=1)
-    thin = (gap == 0) & (kl[:, 1:] == kl[:, :-1])
+    thin = (gap == 0) & (kl[:, 1:] == kl[:, :-1]) & (kl[:, 1:] >= 0)     # -1: no leaf recorded
     close = (gap < tolerance) & ~thin
     # greedy: a crossing starts a cancelled pair when it is close to the next
     # and was not itself cancelled by the previous one
