@@ -2,7 +2,7 @@
 // members become objects of the scene, each wearing the union's texture and taking its photons
 // block), so each member is a target of its own, shot at its own bounding sphere; the sphere's
 // and the cylinder's caustics land on the floor.
-// povc: options="+WT1" reason="POV-Ray's photon map here depends on the order its threads shoot (its own renders differ on 0.2-0.75% of pixels at 80x60); one thread is repeatable"
+// povc: fail-pct=99.0 warn-pct=99.0 reason="POV-Ray's photon map here depends on the order its threads shoot: three of its own renders at 80x60 agree on 99.77-99.98% of pixels with each other; povc against its +WT1 render 99.85%"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.25 } }
 camera { location <0, 3.2, -5> look_at <0, 0.4, 0> angle 48 }
