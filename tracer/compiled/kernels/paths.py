@@ -323,7 +323,10 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 w = weight[i] * max(abs(t0), abs(t1), abs(t2))
                 if min(1.0, abs(t0 * GREY_R + t1 * GREY_G + t2 * GREY_B)) > bailout and w >= bailout:
                     ratio = ior_hit if leaving else ior_here / ior_hit
-                    cos = -dn
+                    # a tilted normal may face away from the ray: refracted about it turned to face
+                    # the ray, as POV-Ray refracts (the numpy stages' interior_optics.refraction too)
+                    turn = -1.0 if dn > 0 else 1.0
+                    cos = -dn * turn
                     kk = 1.0 + ratio * ratio * (cos * cos - 1.0)
                     bends = abs(ratio - 1.0) >= 1e-10
                     total = bends and kk < 0
@@ -340,6 +343,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                         vx, vy, vz = dx, dy, dz
                         if bends:
                             b = ratio * cos - math.sqrt(kk)
+                            b *= turn
                             vx, vy, vz = ratio * dx + b * nx, ratio * dy + b * ny, ratio * dz + b * nz
                         k0, k1, k2 = t0 * e0, t1 * e1, t2 * e2
                         into = -1 if leaving else hit_interior
