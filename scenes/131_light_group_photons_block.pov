@@ -2,6 +2,7 @@
 // members, as a union's, and links the members to the scene one by one, each a target of its own
 // (the mirror sphere's and cylinder's caustics).  In the group without global_lights the global
 // light shoots no photons at the plain mirror box (POV-Ray 3.7 marks its plain members so).
+// povc: warn-pct=99.5 reason="POV-Ray's photon map here depends on the order its threads shoot (its +WT1 and +WT2 images agree on 99.85% of pixels at 160x120); povc against it 99.77-99.87%"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.25 } }
 camera { location <0, 3.2, -5> look_at <0, 0.4, 0> angle 48 }
