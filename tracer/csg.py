@@ -8,6 +8,8 @@ and ``Difference`` find hits on their combined intervals.
 """
 from __future__ import annotations
 
+import copy
+
 import numpy as np
 
 from .bvh import BVH
@@ -58,6 +60,16 @@ class CSG(Node):
         """Drop the box and hierarchy computed from the members (after the members changed)."""
         self._bvh = None
         self.__dict__.pop("_local_bounds", None)
+
+    def with_members(self, kept):
+        """This node with the members ``kept`` instead (itself when they are its own): a shallow copy,
+        its transform and flags shared, its box and hierarchy made anew."""
+        if len(kept) == len(self.items) and all(k is m for k, m in zip(kept, self.items)):
+            return self
+        out = copy.copy(self)
+        out.items = list(kept)
+        out.forget_layout()
+        return out
 
     def widen_bounds(self, lo, hi):
         """Take the box (lo, hi) of the node's space into its own: a box POV-Ray keeps wider than its

@@ -17,8 +17,6 @@ nearest member's).  The scene's closest hit is the nearer of the two answers.
 """
 from __future__ import annotations
 
-import copy
-
 import numpy as np
 
 from . import noise
@@ -326,12 +324,7 @@ def _flat_members(node, parent, texture, frame, casts, rows, instancing):
             kept.append(child)
     if not kept:
         return None
-    if len(kept) == len(node.items) and all(a is b for a, b in zip(kept, node.items)):
-        return node
-    rest = copy.copy(node)
-    rest.items = kept
-    rest.forget_layout()
-    return rest
+    return node.with_members(kept)
 
 
 def _world_boxes(rows):

@@ -89,24 +89,14 @@ def sample_view(node, marked_above: bool, inside_tested: bool):
                     raise UnsupportedMember(member)
                 continue
             kept.append(sample_view(member, False, inside_tested or isinstance(node, Merge)))
-        return _with_members(node, kept)
+        return node.with_members(kept)
     if isinstance(node, (Intersection, Difference)):
-        return _with_members(node, [sample_view(m, marked, True) for m in node.items])
+        return node.with_members([sample_view(m, marked, True) for m in node.items])
     # a primitive, or a clipped or bounded object: nothing inside it may be passed over
     inner = [n for n in walk(node.children())]
     if any(unseen(n) or (marked and isinstance(n, (Union, Merge))) for n in inner):
         raise UnsupportedMember(node)
     return node
-
-
-def _with_members(node, kept):
-    """``node`` with the members ``kept`` (itself where they are its own)."""
-    if len(kept) == len(node.items) and all(k is m for k, m in zip(kept, node.items)):
-        return node
-    out = copy.copy(node)
-    out.items = kept
-    out.forget_layout()
-    return out
 
 
 def refused_member(member, in_merge: bool):
