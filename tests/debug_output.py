@@ -19,12 +19,18 @@ def marked(text: str) -> list[str]:
     return [line for line in text.splitlines() if line.startswith(MARK)]
 
 
-def povray_lines(povray, scene: Path, *extra) -> list[str]:
-    """POV-Ray's marked #debug lines for ``scene`` (parsed in its own folder, rendered 8x8)."""
+def povray_log(povray, scene: Path, *extra) -> str:
+    """Everything POV-Ray prints for ``scene`` (parsed in its own folder, rendered 8x8): its
+    #debug lines, warnings and, where it stops, its parse error."""
     proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
                            f"+O{scene.parent / 'povray-debug.png'}", *extra, scene.name],
                           cwd=scene.parent, capture_output=True, text=True, errors="replace", timeout=120)
-    log = proc.stdout + proc.stderr
+    return proc.stdout + proc.stderr
+
+
+def povray_lines(povray, scene: Path, *extra) -> list[str]:
+    """POV-Ray's marked #debug lines for ``scene``; it must parse without error."""
+    log = povray_log(povray, scene, *extra)
     assert "Parse Error" not in log, log[-2000:]
     return marked(log)
 

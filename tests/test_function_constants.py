@@ -3,11 +3,10 @@ of constants is folded as C computes it (``function { 1/0 }`` is inf, ``0/0`` -n
 first argument too, but its later arguments are not optimised; a division whose divisor is then
 the constant 0 (``x/0``, ``max(x, 1/0)``) is POV-Ray's parse error "Division by zero.", while
 ``1/(1-1)`` in a later argument is computed when the function runs.  Compared with POV-Ray 3.7."""
-import subprocess
 
 import pytest
 
-from debug_output import povc_lines, povray_lines, write_scene
+from debug_output import povc_lines, povray_lines, povray_log, write_scene
 from sdl import SceneError, parse_text
 
 HEAD = '''#version 3.7;
@@ -50,10 +49,8 @@ def test_a_division_by_the_constant_0_is_refused_as_povray(povray, tmp_path, fun
     text = HEAD + f"#declare F = {function}\n"
     if function == REFUSED[2]:           # POV-Ray's own verdict, once (a run costs a start of POV-Ray)
         scene = write_scene(tmp_path, "refused.pov", text)
-        proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
-                               f"+O{tmp_path / 'x.png'}", scene.name], cwd=tmp_path, capture_output=True,
-                              text=True, timeout=60)
-        assert "line 3: Parse Error: Division by zero." in proc.stdout + proc.stderr
+        log = povray_log(povray, scene)
+        assert "line 3: Parse Error: Division by zero." in log
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert e.value.line == 3 and e.value.message.startswith("Division by zero."), e.value
@@ -71,10 +68,8 @@ def test_a_function_is_not_redeclared_as_in_povray(povray, tmp_path, text, colum
     """POV-Ray's Parse_Declare refuses a visible function's name (#local too) until it is #undef'd."""
     if text == REDECLARED[0][0]:         # POV-Ray's own verdict, once
         scene = write_scene(tmp_path, "redeclared.pov", text)
-        proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
-                               f"+O{tmp_path / 'x.png'}", scene.name], cwd=tmp_path, capture_output=True,
-                              text=True, timeout=60)
-        assert "line 2: Parse Error: Redeclaring functions is not allowed" in proc.stdout + proc.stderr
+        log = povray_log(povray, scene)
+        assert "line 2: Parse Error: Redeclaring functions is not allowed" in log
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert (e.value.line, e.value.column) == (2, column), e.value

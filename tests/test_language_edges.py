@@ -3,11 +3,10 @@ casts, str()'s %g fallback, vstr()'s 2 to 5 components, acos/asin clamped and vn
 given with a warning, C's ceil/floor keeping -0, rand()/seed() of any float),
 #switch fall-through, #for steps, #undef of macros, #local across nested includes, #version in
 hundredths and splines outside their points; then what POV-Ray refuses, at its place."""
-import subprocess
 
 import pytest
 
-from debug_output import povc_lines, povray_lines, write_scene
+from debug_output import povc_lines, povray_lines, povray_log, write_scene
 from sdl import SceneError, parse_text
 
 INCLUDE_OUTER = """#local L = 1;
@@ -103,9 +102,8 @@ REFUSED = [
 def test_what_povray_refuses_is_refused_at_its_place(povray, tmp_path, line, column, message):
     text = "#version 3.7;\n\n" + line + "\n"
     scene = write_scene(tmp_path, "refused.pov", text)
-    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN", f"+O{tmp_path / 'x.png'}",
-                           scene.name], cwd=tmp_path, capture_output=True, text=True, timeout=60)
-    assert "line 3: Parse Error" in proc.stdout + proc.stderr
+    log = povray_log(povray, scene)
+    assert "line 3: Parse Error" in log
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert (e.value.line, e.value.column) == (3, column) and e.value.message.startswith(message), e.value

@@ -4,11 +4,10 @@ at the first and last seconds of boost's calendar (1400..9999), odd formats; POV
 ("Illegal parameters in substr.", "Year is out of valid range: 1400..9999", a result too long for
 strftime's buffer) where POV-Ray stops, and a refusal that says so where POV-Ray's result is
 undefined (substr from position 0, a time whose seconds overflow time_t, NaN)."""
-import subprocess
 
 import pytest
 
-from debug_output import povc_lines, povray_lines, write_scene
+from debug_output import povc_lines, povray_lines, povray_log, write_scene
 from sdl import SceneError, parse_text
 
 DEFINED = r'''#version 3.7;
@@ -50,10 +49,8 @@ def test_refused_at_its_place(povray, tmp_path, expression, message, povray_stop
     text = f'#version 3.7;\n#declare S = {expression};\n'
     if povray_stops:
         scene = write_scene(tmp_path, "refused.pov", text)
-        proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-GR", "-GS", "-GW", "+FN",
-                               f"+O{tmp_path / 'x.png'}", scene.name], cwd=tmp_path, capture_output=True,
-                              text=True, timeout=60)
-        assert "line 2: Parse Error: " + message[:30] in proc.stdout + proc.stderr
+        log = povray_log(povray, scene)
+        assert "line 2: Parse Error: " + message[:30] in log
     with pytest.raises(SceneError) as e:
         parse_text(text, "t.pov")
     assert e.value.line == 2 and e.value.message.startswith(message), e.value
