@@ -59,8 +59,11 @@ def test_json_records_machine_runs_and_settings(bench):
         assert run["rays"] > 0 and run["peak_rss_kb"] > 0
         # both renderers' parse times, threads and rays per second per core
         assert run["parse_s"] is not None and run["threads"] >= 1
-        assert run["rays_per_core_s"] == pytest.approx(
-            run["rays"] / run["render_s"] / run["threads"])
+        if run["render_s"] > 0:
+            assert run["rays_per_core_s"] == pytest.approx(
+                run["rays"] / run["render_s"] / run["threads"])
+        else:  # a trace shorter than the millisecond POV-Ray reports in: no rate to give
+            assert run["rays_per_core_s"] is None
     row = next(r for r in data["rows"] if r["setting"] == "40x30 Max_Trace_Level=1")
     assert row["declares"] == {"Max_Trace_Level": "1"}
     assert row["reference"]["declares"] == {"Max_Trace_Level": "2"}
