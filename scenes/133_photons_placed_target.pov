@@ -1,3 +1,4 @@
+// povc: warn-pct=99.5 reason="a photon shot at one placement that meets the other first goes on in povc, where POV-Ray stops it (970 photons stored against 974): 99.73% at 80x60, 99.98% at 160x120; POV-Ray is deterministic here (+WT1 and +WT2 identical)"
 // A declared mirror ring (a difference, the photon target) placed twice: each placement is a target
 // of its own (before, the first placement's photons all stopped: its hits were taken for the
 // second's).  A photon shot at one that meets the other first goes on from it in povc (its hits do
