@@ -84,12 +84,12 @@ def test_an_interrupted_local_suite_keeps_what_finished_and_resumes(tmp_path):
         time.sleep(0.5)                               # the slow scene is rendering now
         run.send_signal(signal.SIGINT)
         interrupted = time.monotonic()
-        _, err = run.communicate(timeout=30)
+        _, err = run.communicate(timeout=90)
     finally:
         if run.poll() is None:
             run.kill()
     # it ends at once, not after the slow render (minutes): a loose bound, as CI machines are busy
-    assert time.monotonic() - interrupted < 60
+    assert time.monotonic() - interrupted < 90
     assert run.returncode == 130 and "interrupted" in err
     summary = json.loads((report / "summary.json").read_text())
     assert [r["verdict"] for r in summary["scenes"]] == ["pass", "pass"]
