@@ -56,7 +56,7 @@ _TYPED_NAMES = {
     "FLOAT_ID": "float identifier", "VECTOR_ID": "vector identifier",
     "COLOR_ID": "colour identifier", "STRING_ID": "string identifier",
     "OBJECT_ID": "object identifier", "PIGMENT_ID": "pigment identifier",
-    "FINISH_ID": "finish identifier", "NORMAL_ID": "normal identifier", "INTERIOR_ID": "interior identifier", "MATERIAL_ID": "material identifier", "SKY_SPHERE_ID": "sky_sphere identifier", "FOG_ID": "fog identifier", "MEDIA_ID": "media identifier", "TEXTURE_ID": "texture identifier",
+    "FINISH_ID": "finish identifier", "NORMAL_ID": "normal identifier", "INTERIOR_ID": "interior identifier", "MATERIAL_ID": "material identifier", "SKY_SPHERE_ID": "sky_sphere identifier", "FOG_ID": "fog identifier", "RAINBOW_ID": "rainbow identifier", "MEDIA_ID": "media identifier", "TEXTURE_ID": "texture identifier",
     "TRANSFORM_ID": "transform identifier", "CAMERA_ID": "camera identifier",
 }
 

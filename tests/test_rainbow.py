@@ -98,3 +98,28 @@ def test_quality_8_drops_rainbows():
     scene = _rainbow(f"angle 42 width 4 direction z {MAP}")
     assert len(scene.rainbows) == 1
     assert at_quality(scene, 8).rainbows == []
+
+
+def test_a_declared_rainbow_is_copied_as_povray_keeps_it():
+    """rainbow { R ... } starts from R's numbers after parsing (Parse_Rainbow's copy): given angle and
+    width again it is R; without them R's inner edge and width (radians) are read as degrees again."""
+    text = (f"#version 3.7;\ncamera {{ location -5 look_at 0 }}\n#declare R = rainbow {{ angle 42 width 4 "
+            f"direction <0, 0.2, 1> arc_angle 120 jitter 0.01 {MAP} }}\n"
+            "rainbow { R angle 42 width 4 }\nrainbow { R distance 50 }\n")
+    again, bare = parse_text(text, "r.pov").rainbows
+    (original,) = _rainbow(f"angle 42 width 4 direction <0, 0.2, 1> arc_angle 120 jitter 0.01 {MAP}").rainbows
+    for name in ("angle", "width", "distance", "arc_angle", "falloff_angle", "jitter"):
+        assert getattr(again, name) == pytest.approx(getattr(original, name), rel=1e-15), name
+    np.testing.assert_allclose([again.antisolar, again.up, again.right],
+                               [original.antisolar, original.up, original.right], rtol=0, atol=1e-15)
+    assert again.color_map is not None
+    assert bare.width == pytest.approx(np.radians(original.width))
+    assert bare.angle == pytest.approx(np.radians(original.angle - 0.5 * original.width))
+    assert bare.distance == 50 and bare.arc_angle == pytest.approx(original.arc_angle)
+
+
+def test_the_declared_rainbow_scene_matches_povray_at_160x120(render_both):
+    """scenes/166_rainbow_declared.pov: three copies of one declared rainbow."""
+    reference, ours = render_both(SCENES / "166_rainbow_declared.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

@@ -14,7 +14,9 @@ CASES = [
     ("sphere { 0, 1 normal { ripples frobnicate } }", "t.pov:1:32: unknown identifier 'frobnicate'"),
     ("sphere { 0, 1 normal { ripples size 2 } }", "t.pov:1:37: 'size' is a modifier of facets only, not of ripples"),
     ("sphere { 0, 1 cutaway_textures }",
-     "t.pov:1:15: 'cutaway_textures' is a POV-Ray keyword povc does not support yet"),
+     "t.pov:1:15: cutaway_textures can only be used with intersection and difference."),
+    ("union { sphere { 0, 1 } sphere { x, 1 } cutaway_textures }",
+     "t.pov:1:41: cutaway_textures can only be used with intersection and difference."),
     ("sphere { 0, 1 } }", "t.pov:1:17: expected an object, camera, light_source or other statement but found '}'"),
     ("#declare X = ln(0);", "t.pov:1:14: ln of negative number 0.000000"),
     # (a matrix of zero columns: POV-Ray warns and makes them 1, tests/test_degenerate.py)

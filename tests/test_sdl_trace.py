@@ -182,7 +182,7 @@ def test_inside_of_solids():
      "t.pov:2:13: inside() needs a solid object: a triangle, or a mesh without inside_vector, has no inside"),
     ("#declare P = trace(sphere { 0, 1 }, 0, y);", "t.pov:1:20: expected an expression but found 'sphere'"),
     ("sphere { 0, 1 cutaway_textures pigment { rgb 1 } }",
-     "t.pov:1:15: 'cutaway_textures' is a POV-Ray keyword povc does not support yet"),
+     "t.pov:1:15: cutaway_textures can only be used with intersection and difference."),
 ])
 def test_bad_queries_are_errors_at_their_place(src, expected):
     with pytest.raises(SceneError) as e:

@@ -12,7 +12,9 @@ from __future__ import annotations
 
 import numpy as np
 
-from .csg import Difference
+from .clip import Bounded, Clipped
+from .csg import CSG, Difference
+from .instance import Instance
 from .shapes.bicubic_patch import BicubicPatch
 from .shapes.julia import JuliaFractal
 from .shapes.mesh import Mesh
@@ -52,6 +54,32 @@ def turned_leaves(objects, texture_count: int) -> tuple[np.ndarray, set]:
         subtracts = isinstance(node, Difference)
         stack.extend((child, parity ^ (subtracts and k > 0), tid) for k, child in enumerate(children))
     return np.array(sorted(turned), dtype=np.int64), turned & kept
+
+
+def unshare_turned(objects) -> None:
+    """Copy (in place) every node reached both turned and not (a declared shape placed once
+    subtracted or inverse and once plain), so that each placement is a shape of its own: its hits
+    carry its own leaf id, and ``turned_leaves`` tells its placements apart (each copy a shallow
+    one, its geometry shared)."""
+    first = {}          # id(node) -> the parity it was first reached with
+
+    def place(node, parity):
+        parity ^= bool(getattr(node, "inverse", False))
+        if first.setdefault(id(node), parity) != parity:
+            node = node.clone()
+            first[id(node)] = parity
+        if isinstance(node, CSG):
+            subtracts = isinstance(node, Difference)
+            items = [place(child, parity ^ (subtracts and k > 0)) for k, child in enumerate(node.items)]
+            if any(a is not b for a, b in zip(items, node.items)):
+                node.items = items
+                node.forget_layout()
+        elif isinstance(node, (Instance, Clipped, Bounded)):
+            node.target = place(node.target, parity)
+        return node
+
+    for k, obj in enumerate(objects):
+        objects[k] = place(obj, False)
 
 
 def hit_keys(leaf, tex, texture_count: int) -> np.ndarray:

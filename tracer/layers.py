@@ -32,6 +32,7 @@ from .pigments import pigment_colors, texture_ids, transmitted_filter
 from .scene import Finish, Texture
 from .patterns import Solid
 from .blob_textures import BlobTextures
+from .cutaway_textures import CutawayTextures
 from .textures import Average, TextureMap
 from .transform import IDENTITY
 from .uv_textures import UVMappedComposite
@@ -100,7 +101,10 @@ class CompositeTable:
                 self.world.update(range(first, len(textures)))
             return tree
         if isinstance(texture, BlobTextures):        # entries at the blob's own point: weights vary by point
-            return ("blob", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
+            return ("weighted", texture, [self._tree(t, textures, outer, owner) for t in texture.textures])
+        if isinstance(texture, CutawayTextures):     # entries in the outermost CSG's space, weights by point
+            inner = texture.linear_transform().then(outer)
+            return ("weighted", texture, [self._tree(t, textures, inner, owner) for t in texture.textures])
         ids = []
         for layer in texture.plain():
             ids.append(len(textures))
@@ -202,7 +206,7 @@ def _expand(tree, rows, points, weights, walk: _Walk):
             if len(sel):
                 _expand(child, rows[sel], q[sel], weights[sel] * shares[sel, k], walk)
         return
-    if kind == "blob":
+    if kind == "weighted":
         for k, child in enumerate(children):
             sel = np.nonzero(value[:, k] > 0)[0]
             if len(sel):

@@ -22,12 +22,13 @@ from . import paths
 from .compiled.layout import FINISH
 from .csg import Union
 from .interior_list import InteriorLists
-from .inverted_leaves import facing_away, hit_keys, turned_leaves
+from .inverted_leaves import facing_away, hit_keys, turned_leaves, unshare_turned
 from .flat import FlatPrimitives, split_flat
 from .no_radiosity import radiosity_objects
 from .node import Node, bounds_of
 from .normals import NO_PATTERN, normal_frames
 from .blob_textures import bake as bake_blob_textures
+from .cutaway_textures import bake as bake_cutaway_textures
 from .double_illuminate import give_own_textures, lit_both_sides
 from .unshare import unshare_normal_placements
 from .patterns import ripples
@@ -167,6 +168,10 @@ class PreparedScene:
     def _prepare_all(self, scene: Scene):
         self.scene = scene
         census = Census.of(scene.objects)       # which of the walks below have anything to do
+        if census.cutaway_textures:
+            bake_cutaway_textures(scene.objects, scene.default_texture)     # before any texture is resolved
+        if census.interior_textures:
+            unshare_turned(scene.objects)       # a shape placed subtracted and plain: two shapes
         if census.normal_patterns:
             unshare_normal_placements(scene.objects)     # a normal pattern's frame is per placement
         if census.textured_blobs:

@@ -23,6 +23,7 @@ import copy
 import numpy as np
 
 from .blob_textures import BlobTextures
+from .cutaway_textures import CutawayTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
 from .uv_textures import UVMappedComposite
@@ -152,8 +153,8 @@ class Average(WarpedSpace):
         return [p for t in self.textures for p in t.plain()]
 
 
-# (the last three: their own modules)
-COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures, UVMappedComposite)
+# (the last four: their own modules)
+COMPOSITES = (Layered, TextureMap, Average, VertexTextures, BlobTextures, UVMappedComposite, CutawayTextures)
 
 
 def is_composite(texture) -> bool:

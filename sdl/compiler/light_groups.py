@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 
 from tracer import Transform
+from tracer.instance import Instance
 from tracer.light_group import LightGroup
 from tracer.node import Node, walk
 
@@ -65,20 +66,41 @@ class LightGroupRules:
         member.texture = default
         self.__dict__.setdefault("_default_textured", set()).add(id(member))
 
-    def refuse_texture_over_light_group(self, node, i):
-        """A texture given to an object holding a light_group whose members had none: POV-Ray
-        gives them this texture, povc gave them the default one already; refused."""
+    def texture_over_light_groups(self, node):
+        """``node``'s texture given to the objects of the light groups under it that had none of their
+        own: POV-Ray's Post_Process copies a parent's texture into each child without one, and povc
+        gave those objects the default texture when their group was read (``_give_default_texture``),
+        so it is replaced, carried into each object's parent space.  A declared object placed here is
+        copied first, so that its other placements keep the default."""
         filled = self.__dict__.get("_default_textured")
-        if filled and any(id(n) in filled for n in walk([node])):
-            self.fail(i, "a texture on an object holding a light_group whose objects have none of their own "
-                         "is not supported yet")
+        if not filled or node.texture is None:
+            return
+
+        def holds_filled(n) -> bool:
+            return any(id(m) in filled for m in walk([n]))
+
+        def visit(n, up):
+            """``up``: ``n``'s own space -> ``node``'s parent space."""
+            if isinstance(n, Instance) and holds_filled(n.target):
+                memo = {}
+                n.target = copy.deepcopy(n.target, memo)
+                filled.update(id(memo[key]) for key in list(filled) if key in memo)
+            for child in n.children():
+                if id(child) in filled:
+                    child.texture = node.texture.transformed(up.inverted())
+                    filled.discard(id(child))
+                elif child.texture is None:
+                    visit(child, child.transform.then(up))
+
+        if holds_filled(node):
+            visit(node, node.transform)
 
     def placed_light_groups(self, target, token):
         """The node a placement of the declared object ``target`` stands for: ``target`` itself, or,
         where it holds a light_group placed already, a copy of it (POV-Ray copies a declared
         object at every use): each placement's objects get texture ids of their own, so that each
         is lit by its own placement's lights.  The copies' members that got the default texture
-        are noted as the originals' are (``refuse_texture_over_light_group``)."""
+        are noted as the originals' are (``texture_over_light_groups``)."""
         placed = self.__dict__.setdefault("_placed_light_groups", set())
         found = self.__dict__.setdefault("_light_groups_found", {})     # id of a declared object -> its groups
         if id(target) not in found:

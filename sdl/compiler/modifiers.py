@@ -14,7 +14,7 @@ from tracer.instance import Instance
 from tracer.node import walk
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
-from tracer.csg import CSG, Union
+from tracer.csg import CSG, Difference, Intersection, Union
 from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.lemon import Lemon
 from tracer.shapes.isosurface import Isosurface
@@ -162,8 +162,6 @@ class ModifierRules:
         inside_at = []              # (index, node) of each interior_texture given
         uv_mapped = False           # after uv_mapping: the textures given are uv-mapped (sdl/compiler/uv_mapping.py)
         for i, mod in _expanded(mods, first_index):
-            if isinstance(mod, (TextureEdit, PigmentEdit, FinishEdit, NormalEdit, Material)):
-                self.refuse_texture_over_light_group(node, i)
             if uv_mapped and isinstance(mod, (TextureEdit, PigmentEdit, NormalEdit, InteriorTextureEdit)):
                 if isinstance(mod, TextureEdit) and node.texture is not None:
                     # a second texture: uv-mapped on its own, layered on top of the first
@@ -252,6 +250,7 @@ class ModifierRules:
                 self.fail(i, "Interior texture requires an exterior texture.")      # (POV-Ray's error)
         if node.texture is not None:
             node.texture = promoted(node.texture)       # a finish's old ior (sdl/legacy_finish.py)
+            self.texture_over_light_groups(node)        # (sdl/compiler/light_groups.py)
         return node
 
     def _linked(self, node, link, i):
@@ -282,6 +281,11 @@ class ModifierRules:
                 # (the message predates isosurface, prism and sor; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
+        elif flag == "cutaway_textures":
+            # untextured members show the textures around their cut faces (tracer/cutaway_textures.py)
+            if not isinstance(_wrapped_shape(node), (Intersection, Difference)):
+                self.fail(i, "cutaway_textures can only be used with intersection and difference.")
+            node.cutaway_textures = True
         elif flag == "double_illuminate":
             # lit from both sides, the whole CSG tree below (tracer/double_illuminate.py)
             node.double_illuminate = getattr(flag, "on", True)

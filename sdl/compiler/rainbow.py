@@ -19,13 +19,22 @@ class RainbowRules:
     """The rainbow rule and its items."""
 
     def rainbow(self, c):
-        """rainbow { items }: POV-Ray's defaults, the items in order, then its checks and its
-        orthogonalised up, right and antisolar vectors."""
+        """rainbow { [R] items }: POV-Ray's defaults (or a copy of the declared R), the items in order,
+        then its checks and its orthogonalised up, right and antisolar vectors.
+
+        A copy keeps R's numbers as POV-Ray keeps them after parsing: its angle already the inner
+        edge in radians and its width in radians, which the end of the statement converts again, as
+        POV-Ray's Parse_Rainbow does (``rainbow { R }`` alone is a thin ring near the antisolar
+        point; give angle and width again to place it as R)."""
         angle, width, distance, jitter = 0.0, 0.0, MAX_DISTANCE, 0.0
         antisolar, up = np.zeros(3), np.array([0.0, 1.0, 0.0])
         arc, falloff, arc_given, falloff_given = DEFAULT_ARC, DEFAULT_ARC, False, False
         color_map = None
-        for i, item in enumerate(c[1:], 1):
+        if c[1] is not None:
+            r = c[1].data
+            angle, width, distance, jitter = r.angle, r.width, r.distance, r.jitter
+            antisolar, up, arc, falloff, color_map = r.antisolar, r.up, r.arc_angle, r.falloff_angle, r.color_map
+        for i, item in enumerate(c[2:], 2):
             if isinstance(item, ColorMap):
                 color_map = item
                 continue

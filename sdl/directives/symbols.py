@@ -12,6 +12,7 @@ from operator import attrgetter
 from tracer import Finish, Node, Pigment, Texture, Transform
 from tracer.textures import COMPOSITES
 from tracer.fog import Fog
+from tracer.rainbow import Rainbow
 from tracer.media import Media
 from tracer.functions import Function
 from tracer.functions.pigment import PatternFunction, PigmentFunction
@@ -56,7 +57,7 @@ _VALUE_TYPES = [
     (Color, "COLOR_ID"), (Vector, "VECTOR_ID"),
     (str, "STRING_ID"), ((Node, Light, LightUnion), "OBJECT_ID"), (Pigment, "PIGMENT_ID"), (Finish, "FINISH_ID"),
     (Normal, "NORMAL_ID"), ((Texture, *COMPOSITES), "TEXTURE_ID"), (Transform, "TRANSFORM_ID"), (CameraSpec, "CAMERA_ID"),
-    (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Media, "MEDIA_ID"),
+    (Interior, "INTERIOR_ID"), (SkySphere, "SKY_SPHERE_ID"), (Fog, "FOG_ID"), (Rainbow, "RAINBOW_ID"), (Media, "MEDIA_ID"),
     (ColorMap, "COLOR_MAP_ID"), (PovArray, "ARRAY_ID"), (Material, "MATERIAL_ID"), (Spline, "SPLINE_ID"),
 ]
 
