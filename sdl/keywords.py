@@ -89,7 +89,7 @@ _OTHER_STATEMENT_STARTS = frozenset({"CAMERA", "BACKGROUND", "GLOBAL_SETTINGS", 
                                      "SKY_SPHERE", "FOG", "MEDIA", "RAINBOW"})
 _OTHER_BLOCK_STARTS = frozenset({"CAMERA", "PIGMENT", "FINISH", "TEXTURE", "TRANSFORM", "BACKGROUND",
                                  "GLOBAL_SETTINGS", "COLOR_MAP", "COLOUR_MAP", "INTERIOR", "SKY_SPHERE", "FOG",
-                                 "MATERIAL", "MEDIA", "DENSITY"})
+                                 "MATERIAL", "MEDIA", "DENSITY", "RAINBOW"})
 
 
 def first_terminals(rules, name: str) -> frozenset:

@@ -134,15 +134,39 @@ def test_each_placement_of_a_declared_group_is_lit_by_its_own_lights():
      "a light_source with looks_like inside light_group is not supported yet"),
     ("#default { pigment { checker } }\nlight_group { light_source { 1, 1 } sphere { 0, 1 } }",
      "an object without a texture in a light_group, under a patterned #default texture, is not supported yet"),
-    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G pigment { rgb x } }",
-     "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
-    ("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } }\nobject { G }\nobject { G pigment { rgb x } }",
-     "a texture on an object holding a light_group whose objects have none of their own is not supported yet"),
 ])
 def test_refusals_name_the_feature(body, message):
     with pytest.raises(SceneError) as e:
         parse_text(CAMERA + body, "t.pov", width=8, height=6)
     assert message in str(e.value) and str(e.value).startswith("t.pov:")
+
+
+def test_a_texture_over_a_group_goes_to_its_objects_without_one():
+    """POV-Ray's objects without a texture take their parent's: a placement's pigment, carried into
+    the group's space; the declared group's other placements keep the default."""
+    scene = scene_of("#declare G = light_group { light_source { 1, 1 } sphere { 0, 1 } box { 0, 1 pigment { rgb y } }"
+                     " translate x }\nobject { G pigment { rgb x } translate 2*y }\nobject { G }\n"
+                     "union { object { G scale 2 } pigment { rgb z } }")
+    first, bare, nested = scene.objects
+
+    def colours(placement):
+        sphere, box = placement.target.children()
+        return tuple(sphere.texture.pigment.color[:3]), tuple(box.texture.pigment.color[:3])
+    default = tuple(scene.default_texture.pigment.color[:3])
+    assert colours(first) == ((1, 0, 0), (0, 1, 0))
+    assert colours(bare) == (default, (0, 1, 0))
+    assert colours(nested.items[0]) == ((0, 0, 1), (0, 1, 0))
+    ps = PreparedScene(scene)
+    sphere = first.target.children()[0]
+    assert ps.light_mask[sphere.texture_id].tolist() == [False, True, False, False]
+
+
+def test_the_textured_group_scene_matches_povray_at_160x120(render_both):
+    """scenes/167_light_group_textured.pov: a declared group given a pigment, a layered texture
+    through a union, and bare."""
+    reference, ours = render_both(SCENE.parent / "167_light_group_textured.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
 
 
 def test_light_group_scene_matches_povray_at_320x240(render_both):

@@ -7,7 +7,8 @@ ray hits such a member it asks the outermost CSG object the hit belongs to (afte
 unions are split into their members) which textures hold the point (csg.cpp Determine_Textures):
 
 * a difference: its first member's texture, where the point is inside that member (a compound
-  first member asked the same question in turn);
+  first member asked the same question in turn; a member's own clipped_by is left out of the test,
+  as POV-Ray's Inside leaves it, its members' clips not);
 * any other CSG: the textures of all its members holding the point (compound members asked in
   turn), each of equal weight, the weights of every texture found below counted anew at each level.
 
@@ -52,6 +53,18 @@ class _Plan:
     members: list = field(default_factory=list)
 
 
+def _own_inside(node, p: np.ndarray) -> np.ndarray:
+    """POV-Ray's Inside of a member (not Inside_Object): its own clipping solids left out (a compound
+    member's members keep theirs), at points ``p`` of its parent space."""
+    flip = False
+    while isinstance(node, _WRAPPERS):
+        if not node.transform.is_identity:
+            p = node.transform.inverse_point(p)
+        flip ^= bool(node.inverse)
+        node = node.target
+    return point_inside(node, p) ^ flip
+
+
 def _found(plan: _Plan, p: np.ndarray, count: int):
     """(whether each of the ``count`` entries was found (N, E), their weights (N, E)) at points ``p``
     of the plan's parent space, as Determine_Textures finds them."""
@@ -60,7 +73,7 @@ def _found(plan: _Plan, p: np.ndarray, count: int):
     for m in plan.members[:1] if plan.difference else plan.members:
         if m.entry is None and m.plan is None:
             continue                    # an untextured plain member adds nothing
-        held = point_inside(m.node, q)
+        held = _own_inside(m.node, q)
         if m.plan is not None:
             inner, w = _found(m.plan, q, count)
             present |= inner & held[:, None]
