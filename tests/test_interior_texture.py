@@ -156,3 +156,25 @@ def test_a_material_carries_an_interior_texture():
                        " interior_texture { pigment { rgb <1, 0, 0> } } }\nsphere { 0, 1 material { M } }",
                        width=4, height=3)
     np.testing.assert_allclose(scene.objects[0].interior_texture.pigment.color[:3], [1, 0, 0])
+
+
+def test_a_declared_shape_placed_subtracted_and_plain_is_two_shapes():
+    """A declared sphere with its own texture and interior_texture, subtracted once and placed plain
+    once (POV-Ray's object { } copies it each time): each placement carries its own leaf id, turned
+    over in the difference only, so each chooses its inside by its own normal."""
+    scene = parse_text(CAMERA + f"#declare B = sphere {{ 0, 1 {OUTSIDE} {INSIDE} }}\n"
+                       "difference { box { -1, 1 } object { B translate -z } }\nobject { B translate 3*x }",
+                       width=4, height=3)
+    ps = PreparedScene(scene)
+    cut, plain = scene.objects[0].items[1].target, scene.objects[1].target
+    assert cut is not plain and cut.leaf_id != plain.leaf_id
+    keys = hit_keys([cut.leaf_id, plain.leaf_id], [cut.texture_id, plain.texture_id], len(ps.table.textures))
+    assert np.isin(keys, ps.turned_leaves).tolist() == [True, False]
+
+
+def test_the_twice_placed_scene_matches_povray_at_160x120(render_both):
+    """scenes/168_interior_texture_placed_twice.pov."""
+    reference, ours = render_both(Path(__file__).resolve().parent.parent / "scenes" /
+                                  "168_interior_texture_placed_twice.pov", 160, 120)
+    within = np.mean(np.all(np.abs(reference.astype(int) - ours.astype(int)) <= 2, axis=-1)) * 100
+    assert within >= 99.5, within
