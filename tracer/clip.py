@@ -58,10 +58,13 @@ def clipped(target: Node, clips, **kw) -> Node:
     dropping crossings commute)."""
     if type(target) is Bounded:
         into_bounded = target.transform.inverted()
+        target.__dict__.setdefault("unclipped", target.target)
         target.target = clipped(target.target, [c.clone().transformed(into_bounded) for c in clips], **kw)
         return target
-    if type(target) is Union and target.items:
+    if type(target) is Union and target.items and not target.inverse:
+        # (an inverted union keeps no inner surfaces, POV-Ray's being an intersection: clipped whole)
         into_union = target.transform.inverted()
+        target.__dict__.setdefault("unclipped", list(target.items))
         target.items = [clipped(item, [c.clone().transformed(into_union) for c in clips], **kw)
                         for item in target.items]
         target.forget_layout()
@@ -70,6 +73,39 @@ def clipped(target: Node, clips, **kw) -> Node:
         target.whole_clips = getattr(target, "whole_clips", []) + whole
         return target
     return Clipped(target, clips, **kw)
+
+
+def _unclipped(node: Node) -> Node:
+    """``node`` as it was before ``clipped`` clipped it member by member (a union's members, a bounded
+    object's target, restored)."""
+    before = node.__dict__.pop("unclipped", None)
+    if before is None:
+        return node
+    if type(node) is Bounded:
+        node.target = _unclipped(before)
+    else:
+        node.items = [_unclipped(item) for item in before]
+        node.forget_layout()
+        node.__dict__.pop("whole_clips", None)
+    return node
+
+
+def inverted(node: Node) -> Node:
+    """``node`` with ``inverse`` applied as POV-Ray applies it: to the object, never to its clipped_by,
+    so a clipped object's target is inverted (inside: inside every clip and outside the target); a
+    union clipped member by member is clipped whole again, inverted (POV-Ray's inverted union is an
+    intersection of its inverted members, without inner surfaces)."""
+    if isinstance(node, Clipped):
+        node.target = inverted(node.target)
+        return node
+    whole = getattr(node, "whole_clips", None)
+    if type(node) is Union and whole:
+        clips = [c.clone().transformed(node.transform) for c in whole]
+        node = _unclipped(node)
+        node.inverse = not node.inverse
+        return Clipped(node, clips, origin=node.origin)
+    node.inverse = not node.inverse
+    return node
 
 
 class Limited(Node):

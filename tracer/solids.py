@@ -8,7 +8,11 @@ from __future__ import annotations
 
 import numpy as np
 
+from .clip import Clipped
+from .csg import Union
 from .inside import inside as inside_object
+from .light_group import LightGroup
+from .parser_boxes import parser_box
 
 
 def solid_textures(objects, count, inside_texture=None):
@@ -67,21 +71,46 @@ def camera_media(ps, o, d, texture_ids) -> np.ndarray:
 
 
 def contains(obj, o, d) -> np.ndarray:
-    """Whether the object contains each ray's origin (N,) bool."""
+    """Whether the top-level object contains each ray's origin (N,) bool, as POV-Ray finds the
+    objects a ray starts in (tracepixel.cpp InitRayContainerState): each object of the scene (a
+    plain union's members one by one, as POV-Ray splits it) where the origin is inside its box as
+    POV-Ray's parser keeps it (``parser_boxes``: an inverse object's is its shape's, a clipped
+    one's its clips' where smaller) and inside the object itself, its own clipped_by left out."""
     out = np.zeros(len(o), dtype=bool)
     if not len(o):
         return out
+    if type(obj) in (Union, LightGroup) and obj.items and not getattr(obj, "whole_clips", None) and getattr(
+            getattr(obj, "photons", None), "split_union", True):
+        lo, ld = obj.to_local(o, d)
+        for item in obj.items:
+            out |= contains(item, lo, ld)
+        return out
     same = bool(np.all(o == o[0]))
     rows = np.arange(1) if same else np.arange(len(o))
-    box = obj.bounds()
-    if box is not None:
-        lo, hi = box
-        rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
+    lo, hi = _povray_box(obj)
+    rows = rows[np.all((o[rows] >= lo) & (o[rows] <= hi), axis=1)]
     if not len(rows):
         return out
-    inside = inside_object(obj, o[rows], d[rows])
+    inside = _inside_unclipped(obj, o[rows], d[rows])
     if same:
         out[:] = inside[0]
     else:
         out[rows] = inside
     return out
+
+
+def _povray_box(obj):
+    """POV-Ray's box of a top-level object (mins, maxs), computed once per object."""
+    box = obj.__dict__.get("_povray_box")
+    if box is None:
+        box = obj.__dict__["_povray_box"] = parser_box(obj).min_max()
+    return box
+
+
+def _inside_unclipped(obj, o, d) -> np.ndarray:
+    """POV-Ray's Inside of an object (not Inside_Object): its own clipping solids left out."""
+    if isinstance(obj, Clipped):
+        lo, ld = obj.to_local(o, d)
+        held = _inside_unclipped(obj.target, lo, ld)
+        return ~held if obj.inverse else held
+    return inside_object(obj, o, d)

@@ -8,7 +8,7 @@ import copy
 from lark import Token
 
 from tracer import Node, Texture, Transform
-from tracer.clip import Bounded, Clipped, clipped
+from tracer.clip import Bounded, Clipped, clipped, inverted
 from tracer.point_csg import with_point_clips
 from tracer.instance import Instance
 from tracer.node import walk
@@ -186,7 +186,7 @@ class ModifierRules:
                 if node.texture is not None:
                     node.texture = node.texture.transformed(mod.transform)
             elif isinstance(mod, Flag):
-                self._flag(node, mod, i)
+                node = self._flag(node, mod, i)
             elif isinstance(mod, UVMappingFlag):
                 self.uv_mapping_allowed(node, i)
                 uv_mapped = True
@@ -267,6 +267,7 @@ class ModifierRules:
         return clipped(node, solids, origin=node.origin)
 
     def _flag(self, node, flag, i):
+        """``node`` with the flag set (a new node where ``inverse`` re-clips a union)."""
         if flag == "no_shadow":
             node.no_shadow = True
         elif flag in ("no_image", "no_reflection"):
@@ -275,7 +276,7 @@ class ModifierRules:
             # hides the object from radiosity's sample rays (tracer/no_radiosity.py)
             node.no_radiosity = bool(getattr(flag, "on", True))
         elif flag == "inverse":
-            node.inverse = not node.inverse
+            node = with_point_clips(inverted(node))
         elif flag == "open":
             if not isinstance(node, OPEN_SHAPES):          # Cylinder is a Cone
                 # (the message predates isosurface, prism and sor; tests pin its wording)
@@ -302,6 +303,7 @@ class ModifierRules:
             if isinstance(shape, STURM_SHAPES):
                 # object { Declared sturm }: this copy only
                 _own_wrapped_shape(node).sturm = getattr(flag, "on", True)
+        return node
 
     def _set_interior(self, node, interior):
         """Give the object (and the textured parts of a CSG) this interior.
