@@ -28,10 +28,9 @@ _AXIS_EPSILON = 1e-10
 
 def half_space_box(plane: Plane):
     """The box of a plane's inside (parent space) where its normal lies on an axis, as POV-Ray
-    bounds an intersection with it (Compute_Plane_Min_Max); None for a tilted or inverse plane."""
-    if plane.inverse:
-        return None
-    normal = plane.transform.normal(plane.normal)
+    bounds an intersection with it (Compute_Plane_Min_Max); None for a tilted plane.  An inverse
+    plane's is the other side's: POV-Ray inverts a plane by turning its normal and distance over."""
+    normal = plane.transform.normal(-plane.normal if plane.inverse else plane.normal)
     normal = normal / np.linalg.norm(normal)
     axis = int(np.argmax(np.abs(normal)))
     if np.any(np.abs(np.delete(normal, axis)) >= _AXIS_EPSILON):

@@ -451,7 +451,8 @@ def _overlap_of(solids):
     half-space as its box; BOUND_HUGE where none limits."""
     mins, maxs = np.full(3, -BOUND_HUGE), np.full(3, BOUND_HUGE)
     for solid in solids:
-        extent = None if solid.inverse else _solid_extent(solid)
+        # (POV-Ray inverts a plane by turning it over, without the flag that leaves a solid out)
+        extent = None if solid.inverse and not isinstance(solid, Plane) else _solid_extent(solid)
         if extent is not None:
             mins, maxs = np.maximum(mins, extent[0]), np.minimum(maxs, extent[1])
     return mins, maxs
