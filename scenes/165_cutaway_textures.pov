@@ -20,7 +20,7 @@ plane { y, -1.2 pigment { rgb 0.55 } }
 difference {
   object { Halves }
   box { <-0.5, 0, -1.5>, <1.5, 1.5, 0.3> }
-  cutaway_textures
+  cutaway_textures interior { ior 1.3 }     // (an interior gives the object no texture)
   rotate y * 25
   translate <-3.3, 0, 0>
 }

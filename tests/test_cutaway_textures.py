@@ -69,6 +69,14 @@ def test_only_members_of_a_cutaway_intersection_go_without_the_default():
     assert bare == []
 
 
+def test_an_interior_on_the_object_gives_it_no_texture_and_goes_to_the_bare_members():
+    scene, (bare,) = baked(f"difference {{ sphere {{ 0, 1 {RED} }} box {{ -2, <2, 2, 0> }} cutaway_textures"
+                           " interior { ior 1.3 } }")
+    assert bare.texture.interior.ior == 1.3
+    w, colours = shares(bare.texture, [[0, 0, 0]])
+    assert colours == [(1, 0, 0)] and w.tolist() == [[1.0]]
+
+
 def test_a_declared_member_placed_elsewhere_keeps_its_default():
     scene, (bare,) = baked(f"#declare B = box {{ -2, <2, 2, 0> }}\ndifference {{ sphere {{ 0, 1 {RED} }} object {{ B }}"
                            " cutaway_textures }\nobject { B translate 5*x }")

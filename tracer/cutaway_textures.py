@@ -143,6 +143,12 @@ def _with_core(chain, core):
     return node
 
 
+def _given(node):
+    """The texture the scene gave ``node``, or None (one made only to carry an interior is none)."""
+    texture = node.texture
+    return None if texture is None or getattr(texture, "interior_only", False) else texture
+
+
 def has_cutaway(node) -> bool:
     return bool(getattr(node, "cutaway_textures", False))
 
@@ -161,20 +167,22 @@ class _Frame:
         """POV-Ray's TEXTURED_OBJECT: a texture given to the node or anything in it."""
         key = id(node)
         if key not in self.textured:
-            self.textured[key] = node.texture is not None or node.interior_texture is not None or any(
+            self.textured[key] = _given(node) is not None or node.interior_texture is not None or any(
                 self.textured_below(c) for c in node.children())
         return self.textured[key]
 
-    def visit(self, node, world_from_parent, inherited, bare_allowed, cut, parity):
+    def visit(self, node, world_from_parent, inherited, interior, bare_allowed, cut, parity):
         """(the member ``node`` as baked, its ``_Member``); ``inherited``: (texture, world from its
-        space) or None; ``bare_allowed``: whether its parent is a cutaway intersection."""
+        space) or None; ``interior``: the one it inherits; ``bare_allowed``: whether its parent is a
+        cutaway intersection."""
         chain = _core(node)
         world = world_from_parent
         for n in chain:
             if n.interior_texture is not None and cut:
                 raise Unsupported("interior_texture inside a cutaway_textures object is not supported yet",
                                   n.origin)
-            if n.texture is not None:
+            interior = getattr(n.texture, "interior", None) or interior
+            if _given(n) is not None:
                 inherited = (n.texture, world)
             cut = cut or has_cutaway(n)
             parity ^= bool(n.inverse)
@@ -190,14 +198,14 @@ class _Frame:
             plan = _Plan(to_parent, subtracts, [])
             items = []
             for k, child in enumerate(core.items):
-                placed, member = self.visit(child, world, inherited, cut and intersection, cut,
+                placed, member = self.visit(child, world, inherited, interior, cut and intersection, cut,
                                             parity ^ (subtracts and k > 0))
                 items.append(placed)
                 plan.members.append(member)
             return _with_core(chain, core.with_members(items)), _Member(node, None, plan)
         if inherited is None:
             placed = node.clone()           # its own copy: a declared shape may be placed elsewhere too
-            self.bare.append((placed, world_from_parent))
+            self.bare.append((placed, world_from_parent, interior))
             return placed, _Member(placed)
         texture, space = inherited
         self.entries.append(texture.transformed(space.then(self.parent_from_world)))
@@ -205,10 +213,10 @@ class _Frame:
 
     def bake(self, node):
         """``node`` (an outermost object) with its untextured cutaway members given their composite."""
-        placed, member = self.visit(node, self.world_from_parent, self.inherited, False, False, False)
-        for bare, world_from_parent in self.bare:
+        placed, member = self.visit(node, self.world_from_parent, self.inherited, None, False, False, False)
+        for bare, world_from_parent, interior in self.bare:
             here = world_from_parent.then(self.parent_from_world)
-            bare.texture = CutawayTextures(member.plan, self.entries, here)
+            bare.texture = CutawayTextures(member.plan, self.entries, here, interior)
         return placed
 
 
@@ -229,7 +237,7 @@ def bake(objects, default_texture) -> None:
             return node
         split = type(node) in (Union, LightGroup) and getattr(getattr(node, "photons", None), "split_union", True)
         if split:
-            if node.texture is not None:
+            if _given(node) is not None:
                 inherited = (node.texture, world_from_parent)
             world = node.transform.then(world_from_parent)
             return node.with_members([outermost(c, world, inherited) for c in node.items])

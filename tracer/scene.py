@@ -131,10 +131,12 @@ class Texture:
     interior: Interior | None = None
     # a normal pattern (tracer.normals.Normal) tilting the shading normal, or None
     normal: Normal | None = None
+    # made from the default only to carry an object's interior: POV-Ray's object has no texture
+    interior_only: bool = False
 
     def copy(self) -> "Texture":
         return Texture(self.pigment.copy(), self.finish.copy(), self.transform, self.interior,
-                       None if self.normal is None else self.normal.copy())
+                       None if self.normal is None else self.normal.copy(), self.interior_only)
 
     def transformed(self, t: Transform) -> "Texture":
         out = self.copy()

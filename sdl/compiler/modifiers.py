@@ -203,14 +203,17 @@ class ModifierRules:
             elif isinstance(mod, PigmentEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.pigment = mod.apply(texture.pigment)
             elif isinstance(mod, FinishEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.finish = mod.apply(texture.finish)
             elif isinstance(mod, NormalEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, InteriorTextureEdit):
                 inner = self.convert(i, mod.edit, lambda m: m.build(self.default_texture))
@@ -314,11 +317,15 @@ class ModifierRules:
         only to the members without one).
         """
         previous = getattr(node.texture, "interior", None)
+        # a texture made only to carry the interior is none to POV-Ray (cutaway_textures asks)
+        bare = node.texture is None and not (isinstance(node, Instance) and node.target.texture is not None)
         if is_composite(node.texture):
             node.texture = node.texture.copy()
             node.texture.interior = interior
         else:
             self._own_texture(node).interior = interior
+            if bare:
+                node.texture.interior_only = True
         stack = list(node.children()) if not isinstance(node, Instance) else []
         while stack:
             child = stack.pop()
