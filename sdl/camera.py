@@ -17,6 +17,7 @@ mesh camera's ray k.  A camera ``normal`` tilts the rays of every type.
 from __future__ import annotations
 
 import copy
+import math
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -26,6 +27,19 @@ from tracer.focal_blur import FocalBlur
 from tracer.mesh_camera import MeshCamera
 
 EPSILON = 1e-10
+M_PI_360 = 0.00872664625997164788      # POV-Ray's constant (configbase.h), as its camera multiplies by it
+
+
+def _length(v) -> float:
+    """POV-Ray's VLength: the components' squares summed left to right (the last bit matters: a ray
+    grazing a plane's cell boundary lands on one side or the other)."""
+    x, y, z = (float(c) for c in v)
+    return math.sqrt(x * x + y * y + z * z)
+
+
+def _normalized(v) -> np.ndarray:
+    """POV-Ray's VNormalize: times the reciprocal of the length."""
+    return v * (1.0 / _length(v))
 
 
 def _v(x):
@@ -94,21 +108,21 @@ class CameraSpec:
             if not 0 <= self.angle < 180:
                 raise ValueError("camera angle must be between 0 and 180 degrees")
             if self.angle > 0:
-                direction = direction / np.linalg.norm(direction)
-                direction *= 0.5 * np.linalg.norm(right) / np.tan(np.radians(self.angle) / 2)
-                direction_length = float(np.linalg.norm(direction))
+                direction = _normalized(direction)
+                direction = direction * (_length(right) / math.tan(self.angle * M_PI_360) / 2.0)
+                direction_length = _length(direction)
         if self.look_at is not None:
-            d_len, u_len, r_len = (np.linalg.norm(v) for v in (direction, up, right))
+            d_len, u_len, r_len = (_length(v) for v in (direction, up, right))
             direction_length = float(d_len)
             handedness = np.dot(np.cross(up, direction), right)
             d = self.look_at - location
             if np.dot(d, d) < EPSILON:
                 raise ValueError("camera location and look_at point must be different")
-            d = d / np.linalg.norm(d)
+            d = _normalized(d)
             r = np.cross(sky, d)
             if np.all(np.abs(r) < EPSILON):
                 r = right                       # sky along the view: keep the given right
-            r = r / np.linalg.norm(r)
+            r = _normalized(r)
             up = np.cross(d, r) * u_len
             direction = d * d_len
             right = r * (r_len if handedness > 0 else -r_len)
