@@ -8,13 +8,13 @@ import copy
 from lark import Token
 
 from tracer import Node, Texture, Transform
-from tracer.clip import Bounded, Clipped, clipped
+from tracer.clip import Bounded, Clipped, clipped, inverted
 from tracer.point_csg import with_point_clips
 from tracer.instance import Instance
 from tracer.node import walk
 from tracer.scene import Interior
 from tracer.textures import Layered, is_composite
-from tracer.csg import CSG, Union
+from tracer.csg import CSG, Difference, Intersection, Union
 from tracer.shapes import Blob, Cone, Lathe, Ovus, Poly, Prism, Quadric, Sor, Torus
 from tracer.shapes.lemon import Lemon
 from tracer.shapes.isosurface import Isosurface
@@ -162,8 +162,6 @@ class ModifierRules:
         inside_at = []              # (index, node) of each interior_texture given
         uv_mapped = False           # after uv_mapping: the textures given are uv-mapped (sdl/compiler/uv_mapping.py)
         for i, mod in _expanded(mods, first_index):
-            if isinstance(mod, (TextureEdit, PigmentEdit, FinishEdit, NormalEdit, Material)):
-                self.refuse_texture_over_light_group(node, i)
             if uv_mapped and isinstance(mod, (TextureEdit, PigmentEdit, NormalEdit, InteriorTextureEdit)):
                 if isinstance(mod, TextureEdit) and node.texture is not None:
                     # a second texture: uv-mapped on its own, layered on top of the first
@@ -188,7 +186,7 @@ class ModifierRules:
                 if node.texture is not None:
                     node.texture = node.texture.transformed(mod.transform)
             elif isinstance(mod, Flag):
-                self._flag(node, mod, i)
+                node = self._flag(node, mod, i)
             elif isinstance(mod, UVMappingFlag):
                 self.uv_mapping_allowed(node, i)
                 uv_mapped = True
@@ -205,14 +203,17 @@ class ModifierRules:
             elif isinstance(mod, PigmentEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.pigment = mod.apply(texture.pigment)
             elif isinstance(mod, FinishEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.finish = mod.apply(texture.finish)
             elif isinstance(mod, NormalEdit):
                 painted = True
                 texture = self.convert(i, node, self._own_texture)
+                texture.interior_only = False
                 texture.normal = mod.apply(texture.normal)
             elif isinstance(mod, InteriorTextureEdit):
                 inner = self.convert(i, mod.edit, lambda m: m.build(self.default_texture))
@@ -252,6 +253,7 @@ class ModifierRules:
                 self.fail(i, "Interior texture requires an exterior texture.")      # (POV-Ray's error)
         if node.texture is not None:
             node.texture = promoted(node.texture)       # a finish's old ior (sdl/legacy_finish.py)
+            self.texture_over_light_groups(node)        # (sdl/compiler/light_groups.py)
         return node
 
     def _linked(self, node, link, i):
@@ -268,6 +270,7 @@ class ModifierRules:
         return clipped(node, solids, origin=node.origin)
 
     def _flag(self, node, flag, i):
+        """``node`` with the flag set (a new node where ``inverse`` re-clips a union)."""
         if flag == "no_shadow":
             node.no_shadow = True
         elif flag in ("no_image", "no_reflection"):
@@ -276,12 +279,17 @@ class ModifierRules:
             # hides the object from radiosity's sample rays (tracer/no_radiosity.py)
             node.no_radiosity = bool(getattr(flag, "on", True))
         elif flag == "inverse":
-            node.inverse = not node.inverse
+            node = with_point_clips(inverted(node))
         elif flag == "open":
             if not isinstance(node, OPEN_SHAPES):          # Cylinder is a Cone
                 # (the message predates isosurface, prism and sor; tests pin its wording)
                 self.fail(i, "'open' applies only to cylinder and cone")
             node.open = True
+        elif flag == "cutaway_textures":
+            # untextured members show the textures around their cut faces (tracer/cutaway_textures.py)
+            if not isinstance(_wrapped_shape(node), (Intersection, Difference)):
+                self.fail(i, "cutaway_textures can only be used with intersection and difference.")
+            node.cutaway_textures = True
         elif flag == "double_illuminate":
             # lit from both sides, the whole CSG tree below (tracer/double_illuminate.py)
             node.double_illuminate = getattr(flag, "on", True)
@@ -298,6 +306,7 @@ class ModifierRules:
             if isinstance(shape, STURM_SHAPES):
                 # object { Declared sturm }: this copy only
                 _own_wrapped_shape(node).sturm = getattr(flag, "on", True)
+        return node
 
     def _set_interior(self, node, interior):
         """Give the object (and the textured parts of a CSG) this interior.
@@ -308,11 +317,15 @@ class ModifierRules:
         only to the members without one).
         """
         previous = getattr(node.texture, "interior", None)
+        # a texture made only to carry the interior is none to POV-Ray (cutaway_textures asks)
+        bare = node.texture is None and not (isinstance(node, Instance) and node.target.texture is not None)
         if is_composite(node.texture):
             node.texture = node.texture.copy()
             node.texture.interior = interior
         else:
             self._own_texture(node).interior = interior
+            if bare:
+                node.texture.interior_only = True
         stack = list(node.children()) if not isinstance(node, Instance) else []
         while stack:
             child = stack.pop()
