@@ -45,10 +45,12 @@ def _leaf_items(nodes):
 
 
 class _Box:
-    __slots__ = ("lo", "hi", "left", "right", "items", "axis")
+    __slots__ = ("lo", "hi", "left", "right", "items", "axis", "item_boxes")
 
     def __init__(self, lo, hi, items=None, left=None, right=None, axis=0):
         self.lo, self.hi, self.items, self.left, self.right, self.axis = lo, hi, items, left, right, axis
+        # a leaf of several items: each one's own box, which a ray must meet to be asked of it
+        self.item_boxes = None if items is None or len(items) < 2 else [item.bounds() for item in items]
 
 
 class BVH:
@@ -110,8 +112,16 @@ class BVH:
             return
         rows = rows[keep]
         if box.items is not None:
-            for node in box.items:
-                self._visit_leaf(node, o, d, tmin, limit, rows, best)
+            if box.item_boxes is None:
+                self._visit_leaf(box.items[0], o, d, tmin, limit, rows, best)
+                return
+            # each object culled by its own box, as POV-Ray culls them (a CSG's box may be smaller
+            # than its crossings reach: an intersection with a disc is bounded by the disc's box)
+            for node, (lo, hi) in zip(box.items, box.item_boxes):
+                t0, t1 = slab_entry(o_axes[:, rows], inv_d[:, rows], lo, hi)
+                meets = (t0 <= t1) & (t1 > tmin[rows]) & (t0 < limit[rows])
+                if meets.any():
+                    self._visit_leaf(node, o, d, tmin, limit, rows[meets], best)
             return
         # visit the nearer child first so the farther one is culled more often
         first, second = box.left, box.right

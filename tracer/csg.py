@@ -14,7 +14,7 @@ import numpy as np
 
 from .bvh import BVH
 from .hit import Hit
-from .intervals import Intervals, combine, combine_all
+from .intervals import Intervals, combine_all
 from .node import Node, parent_boxes
 from .shapes.plane import Plane
 
@@ -119,17 +119,38 @@ class CSG(Node):
         return SLIVER * max(size, 1e-300)
 
     def local_intervals(self, o, d):
+        return self.local_intervals_as(o, d, False)
+
+    def local_intervals_as(self, o, d, inverted: bool):
+        """The members' crossings combined as POV-Ray's CSG combines them, the node ``inverted`` as
+        POV-Ray inverts it: by its members (``members_inverted``, ``joined_by``), so that a surface
+        without volume, which no inverting gives an inside, is taken as POV-Ray takes it (a union of
+        triangles inverted is never inside and has no crossing).  A plain union keeps its members'
+        crossings inside one another (``combine``'s ``keep_inner``)."""
         if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
-            return Intervals.empty(len(o))
-        parts = [c.intervals(o, d) for c in self.items]
-        if self.operation != "difference":
-            return combine_all(self.operation, parts, self.tolerance())
-        # a subtracted surface without volume: POV-Ray's inside of its inverse is false too, so
-        # the others' crossings go and its own inside the rest stay (an intersection with it)
-        result = parts[0]
-        for item, part in zip(self.items[1:], parts[1:]):
-            result = combine("difference" if item.has_inside else "intersection", result, part, self.tolerance())
-        return result
+            empty = Intervals.empty(len(o))
+            return empty.inverted() if inverted else empty
+        parts = [c.intervals(o, d, flip) for c, flip in zip(self.items, self.members_inverted(inverted))]
+        return combine_all(self.joined_by(inverted), parts, self.tolerance(),
+                           keep_inner=type(self) is Union and not inverted)
+
+    def members_inverted(self, inverted: bool) -> list[bool]:
+        """Whether each member is asked inverted (once more than it is) when the node is asked
+        ``inverted``: all of them with the node; a difference's subtracted members the other way."""
+        flips = [inverted] * len(self.items)
+        if self.operation == "difference":
+            flips[1:] = [not inverted] * (len(flips) - 1)
+        return flips
+
+    def joined_by(self, inverted: bool) -> str:
+        """The operation that joins the members' crossings (``intervals.combine``) when the node is
+        asked ``inverted``: POV-Ray's union and merge inverted are the intersection of their members
+        inverted, its intersection (a difference is one, of the first and the rest inverted) the
+        merge of them."""
+        joins = "union" if self.operation == "union" else "intersection"
+        if inverted:
+            joins = "intersection" if joins == "union" else "union"
+        return joins
 
 
 class Union(CSG):

@@ -33,8 +33,10 @@ from .instance import Instance
 from .node import transformed_boxes
 from .parametric_table import place_programs
 from .shapes.base import MORE, Primitive
+from .shapes.disc import Disc
 from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
+from .shapes.lemon import Lemon
 from .shapes.parametric import Parametric
 from .shapes.sphere import Sphere
 from .transform import IDENTITY
@@ -110,12 +112,19 @@ class _Row:
         self.level = None           # a bottom table's row: that table (None: the top level's)
 
 
-def _program(node, parent, texture, frame, casts, rows, program, budget):
-    """Append ``node``'s post-order CSG program; returns its most crossings, or None."""
+def _program(node, parent, texture, frame, casts, rows, program, budget, inverted=False, inner_seen=False):
+    """Append ``node``'s post-order CSG program; returns its most crossings, or None.  ``inverted``:
+    the node asked inverted once more (a subtracted member).  A subtree with a surface without volume
+    is inverted member by member, as POV-Ray inverts it (tracer/csg.py), others as a whole (INVERT).
+    ``inner_seen``: the program has crossings without a surface (a disc beyond its rim, an open lemon's
+    caps), through which a ray may reach a plain union's crossings inside its solid that POV-Ray keeps
+    and the kernels' union drops: such a union is left to numpy's (None)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _kind(node)
+    flip = node.inverse != inverted
+    whole = True                    # inverted as a whole (INVERT below), not by its members
     if kind == HEIGHT_FIELD or getattr(node, "csg_by_points", False):
         # height fields (walked for their first cell only) and julia fractals (one crossing) are
         # in CSG by POV-Ray's point-inside tests (tracer/point_csg.py), not interval lists
@@ -128,38 +137,74 @@ def _program(node, parent, texture, frame, casts, rows, program, budget):
         # an isosurface: its roots, an entry and an exit wall
         most = node.max_trace + 2 if kind == ISOSURFACE else node.most_crossings
     elif type(node) in CSG_OPERATIONS and node.items:
+        if type(node) is Union and inner_seen and not flip and len(node.items) > 1:
+            return None
         op, most = CSG_OPERATIONS[type(node)], 0
+        whole = not flip or _solid_throughout(node)
+        if not whole:               # POV-Ray's inverted union: the intersection of its members inverted ...
+            op = INTERSECTION if op == UNION else UNION
+        # (... its inverted intersection the merge of them; a difference's subtracted members the other way)
+        asked = node.members_inverted(False if whole else flip)
         for k, child in enumerate(node.items):
-            got = _program(child, world, texture, frame, casts, rows, program, budget)
+            # a subtracted solid is taken away (DIFFERENCE); what holds a surface without volume is
+            # intersected, asked inverted (its inverse never inside where the surface is in the tree)
+            by_members = whole and k and op == DIFFERENCE and not _solid_throughout(child)
+            got = _program(child, world, texture, frame, casts, rows, program, budget,
+                           True if by_members else (asked[k] if not whole else False), inner_seen)
             if got is None:
                 return None
             most += got
-            if k:       # a subtracted surface without volume is intersected (as tracer/csg.py)
-                program.append((INTERSECTION if op == DIFFERENCE and not child.has_inside else op, 0,
-                                node.tolerance()))
+            if k:
+                program.append((INTERSECTION if by_members else op, 0, node.tolerance()))
     elif type(node) is Clipped:
         # the target's crossings, kept where they lie inside every clipping solid
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget, False, inner_seen)
         for clip in node.clips:
             if most is None or _program(clip, world, texture, frame, casts, rows, program, budget) is None:
                 return None
             program.append((CLIP, 0, 0.0))
     elif type(node) is Bounded:
         # the target's crossings, kept for the rays that meet every culling solid ahead
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget, False, inner_seen)
         for solid in node.culling_solids():
             if most is None or _program(solid, world, texture, frame, casts, rows, program, budget) is None:
                 return None
             program.append((BOUND, 0, 0.0))
     elif type(node) is Instance:
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        # the placed object inverted as it is inverted
+        most, whole = _program(node.target, world, texture, frame, casts, rows, program, budget, flip,
+                               inner_seen), False
     else:
         return None
     if most is None or most > MAX_CROSSINGS:
         return None
-    if node.inverse and node.has_inside:
+    if whole and flip and node.has_inside:
         program.append((INVERT, 0, 0.0))
     return most
+
+
+def _solid_throughout(node) -> bool:
+    """Whether every shape in ``node``'s tree has an inside (no triangle, polygon, patch or mesh
+    without inside_vector): then inverting it as a whole and member by member agree."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if not n.has_inside:
+            return False
+        stack.extend(n.children())
+    return True
+
+
+def _has_ghost_crossings(node) -> bool:
+    """Whether ``node``'s tree holds a shape with crossings that bound its solid without a surface
+    (a disc beyond its rim, an open lemon's caps: GHOST in tracer/shapes/base.py)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, Disc) or (isinstance(n, Lemon) and n.open):
+            return True
+        stack.extend(n.children())
+    return False
 
 
 def _stack_depth(program) -> int:
@@ -175,8 +220,8 @@ def _csg_row(node, parent, texture, frame, casts, rows, budget) -> bool:
     start, program = len(rows), []
     rows.append(None)               # the CSG row itself, filled in below
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
-    if (_program(node, parent, texture, frame, casts, rows, program, budget) is None
-            or _stack_depth(program) > MAX_DEPTH):
+    if (_program(node, parent, texture, frame, casts, rows, program, budget,
+                 inner_seen=_has_ghost_crossings(node)) is None or _stack_depth(program) > MAX_DEPTH):
         del rows[start:]
         return False
     rows[start] = _Row(node, world, texture, frame, casts, program=program)

@@ -12,38 +12,38 @@ from __future__ import annotations
 import numpy as np
 
 from .clip import Bounded, Clipped
-from .csg import CSG, Difference, Intersection
+from .csg import CSG
 from .instance import Instance
 from .node import Node
 
 
-def inside(node: Node, o, d, own=None) -> np.ndarray:
+def inside(node: Node, o, d, own=None, inverted: bool = False) -> np.ndarray:
     """Whether each point ``o`` (N, 3; parent space of ``node``) is inside it; ``d`` (N, 3): the rays
     whose crossings decide it for plain shapes.  ``own(shape, points)``, when given, answers for the
-    shapes it knows (points and the rays' directions in their space; None for the rest): ``tracer/shape_inside.py``."""
+    shapes it knows (points and the rays' directions in their space; None for the rest): ``tracer/shape_inside.py``.
+    ``inverted``: inside the node inverted once more, as POV-Ray inverts a CSG, member by member
+    (tracer/csg.py: a union inverted is the intersection of its members inverted)."""
     if not len(o) or not getattr(node, "has_inside", True):
         return np.zeros(len(o), bool)      # a surface without volume: never inside, inverse or not
+    flip = bool(node.inverse) != inverted
     lo, ld = node.to_local(o, d)
     if isinstance(node, CSG) and node.items:
-        parts = [inside(item, lo, ld, own) for item in node.items]
-        if isinstance(node, Intersection):
-            held = np.logical_and.reduce(parts)
-        elif isinstance(node, Difference):
-            held = parts[0] & ~np.logical_or.reduce(parts[1:]) if len(parts) > 1 else parts[0]
-        else:
-            held = np.logical_or.reduce(parts)
-    elif isinstance(node, Clipped):
+        parts = [inside(item, lo, ld, own, f) for item, f in zip(node.items, node.members_inverted(flip))]
+        joined = np.logical_or if node.joined_by(flip) == "union" else np.logical_and
+        return joined.reduce(parts)
+    if isinstance(node, Clipped):
         held = inside(node.target, lo, ld, own)
         for clip in node.clips:
             held &= inside(clip, lo, ld, own)
     elif isinstance(node, Bounded):
         held = inside(node.target, lo, ld, own)
     elif isinstance(node, Instance):
-        held = inside(node.target, lo, ld, own)
+        return inside(node.target, lo, ld, own, flip)
     else:
         held = None if own is None else own(node, lo, ld)
-        return _by_crossings(node, o, d) if held is None else held
-    return ~held if node.inverse else held
+        held = _by_crossings(node, o, d) if held is None else held
+        return ~held if inverted else held
+    return ~held if flip else held
 
 
 def _by_crossings(node: Node, o, d) -> np.ndarray:

@@ -26,8 +26,17 @@ class Instance(Node):
     def local_bounds(self):
         return self.target.bounds()
 
+    @property
+    def has_inside(self) -> bool:
+        """The placed object's (a declared mesh without inside_vector has none)."""
+        return self.target.has_inside
+
     def local_intervals(self, o, d):
         return self.target.intervals(o, d)
+
+    def local_intervals_as(self, o, d, inverted: bool):
+        # the placed object inverted as it is inverted (a union by its members: tracer/csg.py)
+        return self.target.intervals(o, d, inverted)
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         lo, ld = self.to_local(o, d)

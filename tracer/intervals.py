@@ -92,13 +92,17 @@ def _op(name, a, b):
     raise ValueError(name)
 
 
-def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Intervals:
+def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0, *, keep_inner: bool = False) -> Intervals:
     """The set operation ``op`` ('union', 'intersection', 'difference') of two interval lists.
 
     All crossings of both operands are merged in order of t; the parity of
     each operand's crossings so far says whether the ray is inside it; the
     result's crossings are where op(inside A, inside B) changes.  Intervals
     (or gaps) shorter than ``tolerance`` are removed afterwards.
+
+    ``keep_inner`` (a plain union's, as POV-Ray's keeps every member's crossing): the other
+    crossings with a surface stay too, each twice at its t, so that they are hit but leave the
+    parity, and so the inside, as it was (the pair of one leaf the sliver rule keeps).
     """
     n = a.t.shape[0]
     t = np.concatenate([a.t, b.t], axis=1)
@@ -117,24 +121,49 @@ def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Inte
         leaf = np.take_along_axis(np.concatenate([a.leaf, b.leaf], axis=1), order, axis=1)
         keep = _drop_slivers(t, keep, tolerance, leaf)
 
+    if keep_inner:
+        leaf = np.take_along_axis(np.concatenate([a.leaf, b.leaf], axis=1), order, axis=1)
+        return _with_inner(a, b, t, order, keep, finite & ~keep & (leaf != GHOST_LEAF), start)
+
     # one gather per field, straight from the operands to the kept slots
     width = int(keep.sum(axis=1).max()) if keep.size else 0
     slots = np.argsort(~keep, axis=1, kind="stable")[:, :width]
-    source = np.take_along_axis(order, slots, axis=1)
-    flat = (np.arange(n)[:, None] * t.shape[1] + source).ravel()
+    return _gathered(a, b, np.take_along_axis(np.where(keep, t, INF), slots, axis=1),
+                     np.take_along_axis(order, slots, axis=1), start)
+
+
+def _gathered(a: Intervals, b: Intervals, t, source, start) -> Intervals:
+    """The interval list of crossings ``t`` (N, W), each field gathered from the slot ``source``
+    (N, W) of the operands' joined crossings (a's, then b's)."""
+    n, width = t.shape
+    flat = (np.arange(n)[:, None] * (a.t.shape[1] + b.t.shape[1]) + source).ravel()
 
     def gather(xa, xb):
         x = np.concatenate([xa, xb], axis=1)
         return x.reshape((-1,) + x.shape[2:])[flat].reshape((n, width) + x.shape[2:])
 
-    return Intervals(np.take_along_axis(np.where(keep, t, INF), slots, axis=1), start,
-                     gather(a.normal, b.normal), gather(a.texture, b.texture),
+    return Intervals(t, start, gather(a.normal, b.normal), gather(a.texture, b.texture),
                      gather(a.ppoint, b.ppoint), gather(a.leaf, b.leaf))
+
+
+def _with_inner(a, b, t, order, keep, inner, start) -> Intervals:
+    """The crossings ``keep`` once and ``inner`` twice (N, M: of the merged, sorted crossings ``t``
+    whose slots in the joined operands are ``order``), in order."""
+    n, m = t.shape
+    twice_t = np.repeat(t, 2, axis=1)                   # each crossing's two places side by side
+    shown = np.empty((n, 2 * m), bool)
+    shown[:, 0::2] = keep | inner
+    shown[:, 1::2] = inner
+    width = int(shown.sum(axis=1).max()) if shown.size else 0
+    slots = np.argsort(~shown, axis=1, kind="stable")[:, :width]
+    return _gathered(a, b, np.take_along_axis(np.where(shown, twice_t, INF), slots, axis=1),
+                     np.take_along_axis(order, slots // 2, axis=1), start)
 
 
 def _drop_slivers(t, keep, tolerance, leaf):
     """Remove pairs of consecutive kept crossings closer than ``tolerance``; not the two equal
-    crossings of one leaf (a surface without volume's entering and leaving at once)."""
+    crossings of one leaf (a surface without volume's entering and leaving at once, or a union's
+    inner surface)."""
     n, m = t.shape
     # Work on the kept crossings in order; a pair closer than tolerance cancels.
     rank = np.cumsum(keep, axis=1) - 1
@@ -146,7 +175,11 @@ def _drop_slivers(t, keep, tolerance, leaf):
     with np.errstate(invalid="ignore"):
         gap = np.diff(kt, axis=1)
     thin = (gap == 0) & (kl[:, 1:] == kl[:, :-1]) & (kl[:, 1:] >= 0)     # -1: no leaf recorded
-    close = (gap < tolerance) & ~thin
+    # nor one of such a pair with a neighbour (the other would be left alone, turning the parity over)
+    paired = np.zeros((n, m), bool)
+    paired[:, :-1] |= thin
+    paired[:, 1:] |= thin
+    close = (gap < tolerance) & ~thin & ~paired[:, :-1] & ~paired[:, 1:]
     # greedy: a crossing starts a cancelled pair when it is close to the next
     # and was not itself cancelled by the previous one
     drop = np.zeros((n, m), bool)
@@ -162,9 +195,9 @@ def _drop_slivers(t, keep, tolerance, leaf):
     return out
 
 
-def combine_all(op: str, operands: list[Intervals], tolerance: float = 0.0) -> Intervals:
+def combine_all(op: str, operands: list[Intervals], tolerance: float = 0.0, *, keep_inner: bool = False) -> Intervals:
     """Fold a list of operands: union/intersection of all, or the first minus the rest."""
     result = operands[0]
     for other in operands[1:]:
-        result = combine(op, result, other, tolerance)
+        result = combine(op, result, other, tolerance, keep_inner=keep_inner)
     return result

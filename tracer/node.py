@@ -143,14 +143,21 @@ class Node:
     def local_intervals(self, o, d) -> Intervals:
         raise NotImplementedError
 
-    def intervals(self, o, d) -> Intervals:
-        """Every crossing of the rays (parent space) with this solid."""
+    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
+        """``local_intervals``, of the solid inverted when ``inverted``: its complement (a surface
+        without volume stays as it is: POV-Ray's is never inside, inverted or not)."""
+        iv = self.local_intervals(o, d)
+        return iv.inverted() if inverted and self.has_inside else iv
+
+    def intervals(self, o, d, inverted: bool = False) -> Intervals:
+        """Every crossing of the rays (parent space) with this solid; ``inverted``: with the solid
+        inverted once more (what a difference asks of the members it subtracts)."""
         lo, ld = self.to_local(o, d)
-        iv = self.local_intervals(lo, ld)
+        iv = self.local_intervals_as(lo, ld, self.inverse != inverted)
         if self.transform is not IDENTITY:
             iv.normal = self.normal_to_parent(iv.normal)
         self.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
-        return iv.inverted() if self.inverse and self.has_inside else iv
+        return iv
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         """The first crossing in (tmin, tmax) of each ray (parent space)."""

@@ -28,6 +28,7 @@ from .shapes.height_field import HeightField
 from .shapes.julia import JuliaFractal
 from .shapes.parametric import Parametric
 from .shapes.plane import Plane
+from .transform import IDENTITY
 
 # a parametric surface is never inside, inverted or not (POV-Ray's Inside of it is always false)
 POINT_TESTED = (HeightField, JuliaFractal, Parametric)
@@ -208,10 +209,31 @@ def successive(node, o, d, keep, all_of_them=False):
 
 def member_intervals(item, o, d) -> Intervals:
     """A CSG member's crossings as POV-Ray's CSG gets them: a julia fractal's every crossing (it
-    marches on in CSG), anything else's own (a height field's: its first cell's)."""
+    marches on in CSG), also in a plain union or a placement (POV-Ray's union lists every member's
+    crossings), anything else's own (a height field's: its first cell's)."""
     if isinstance(item, JuliaFractal):
         return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+    if type(item) in (Union, Instance) and not item.inverse and _holds(item, (JuliaFractal,)):
+        return _every_members(item, o, d)
     return item.intervals(o, d)
+
+
+def _every_members(node, o, d) -> Intervals:
+    """Every crossing of a plain union's members (or a placement's object), each as ``member_intervals``
+    gets it, in order along the rays (parent space); whether the rays start inside: any member's (the
+    point-tested nodes ask the point itself)."""
+    lo, ld = node.to_local(o, d)
+    parts = [member_intervals(item, lo, ld) for item in node.children()]
+    t = np.concatenate([iv.t for iv in parts], axis=1)
+    order = np.argsort(t, axis=1, kind="stable")
+    pick = lambda name: np.take_along_axis(np.concatenate([getattr(iv, name) for iv in parts], axis=1),
+                                           order if name in ("t", "texture", "leaf") else order[..., None], axis=1)
+    iv = Intervals(pick("t"), np.logical_or.reduce([part.inside_at_start for part in parts]), pick("normal"),
+                   pick("texture"), pick("ppoint"), pick("leaf"))
+    if node.transform is not IDENTITY:
+        iv.normal = node.normal_to_parent(iv.normal)
+    node.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
+    return iv
 
 
 class PointTested:
@@ -242,6 +264,11 @@ class PointTested:
         starts = [_starts_inside(item, iv, o) for item, iv in zip(items, parts)]
         return Intervals(pick(t), self._combine(starts), pick(joined("normal")), pick(joined("texture")),
                          pick(joined("ppoint")), pick(joined("leaf")))
+
+    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
+        # the crossings the point tests keep, the whole inverted (not member by member, as tracer/csg.py)
+        iv = self.local_intervals(o, d)
+        return iv.inverted() if inverted else iv
 
     def _must_be_inside(self, i, j) -> bool:
         raise NotImplementedError

@@ -44,7 +44,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from .csg import CSG, Union
+from .csg import CSG, Difference, Intersection, Merge, Union
 from .clip import Bounded, Clipped
 from .instance import Instance
 from .node import Node
@@ -231,9 +231,11 @@ def _refuse_unknown(node):
 
 def _reported_whole(node) -> bool:
     """Whether hits on ``node``'s surface may name ``node`` rather than the shape hit (a CSG the
-    kernels trace as one row: intersection, difference, merge, clipped and bounded objects)."""
+    kernels trace as one row: intersection, difference, merge, clipped and bounded objects; not the
+    point-tested ones of tracer/point_csg.py, of their own classes, which numpy traces, naming the
+    shapes hit)."""
     flattened = isinstance(node, Union) or (type(node) is Bounded and type(node.target) is Union)
-    return isinstance(node, (CSG, Clipped, Bounded)) and not flattened
+    return type(node) in (Merge, Intersection, Difference, Clipped, Bounded) and not flattened
 
 
 def _surface_shapes(node) -> list:
