@@ -118,7 +118,8 @@ class BVH:
             # each object culled by its own box, as POV-Ray culls them (a CSG's box may be smaller
             # than its crossings reach: an intersection with a disc is bounded by the disc's box)
             for node, (lo, hi) in zip(box.items, box.item_boxes):
-                t0, t1 = slab_entry(o_axes[:, rows], inv_d[:, rows], lo, hi)
+                with np.errstate(over="ignore"):            # (boxes as far as numbers go)
+                    t0, t1 = slab_entry(o_axes[:, rows], inv_d[:, rows], lo, hi)
                 meets = (t0 <= t1) & (t1 > tmin[rows]) & (t0 < limit[rows])
                 if meets.any():
                     self._visit_leaf(node, o, d, tmin, limit, rows[meets], best)
