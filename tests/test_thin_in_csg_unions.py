@@ -1,12 +1,12 @@
-"""Unions and inverted CSG with surfaces without volume, as POV-Ray's CSG takes them (csg.cpp).
+"""Unions and inverted CSG, with surfaces without volume, as POV-Ray's CSG takes them (csg.cpp).
 
 POV-Ray's union lists every member's crossing, also those inside another member; inverting a union
 makes it the intersection of its members inverted, inverting an intersection the merge of them; a
 triangle, polygon or mesh without inside_vector is never inside, inverted or not.  So a box minus a
-union of triangles is nothing, and a box cut by a union of a disc and a triangle under it shows the
-triangle where the ray passes the disc's plane beyond its rim.  The scenes (160, 161, 162, 163)
-are compared with POV-Ray by tests/test_scenes.py; here the rules, on rays straight down, and the
-compiled kernels' programs against the numpy nodes.
+union of triangles is nothing; a box cut by a union of a disc and a triangle under it shows the
+triangle where the ray passes the disc's plane beyond its rim; a transparent CSG shows its union's
+inner surfaces.  The scenes (160 to 164) are compared with POV-Ray by tests/test_scenes.py; here
+the rules, on rays straight down, and the compiled kernels' programs against the numpy nodes.
 """
 import numpy as np
 import pytest
@@ -160,6 +160,18 @@ def test_a_union_with_a_disc_inside_csg_is_left_to_the_numpy_nodes():
     assert rest == [] and rows[0].program
 
 
+def test_a_union_in_csg_seen_through_its_textures_is_left_to_the_numpy_nodes():
+    """Through a texture that lets light through, a ray meets the union's inner crossings too: a CSG
+    holding a plain union whose leaves wear such a texture stays a numpy node; a merge's has none."""
+    def tree(kind):
+        node = Intersection([kind([Sphere((-0.4, 0, 0), 0.8), Sphere((0.4, 0, 0), 0.8)]), _cube(0.5)])
+        node.texture_id = 3
+        return node
+    assert split_flat([tree(Union)], see_through=frozenset({3}))[1] != []
+    assert split_flat([tree(Union)], see_through=frozenset({4}))[1] == []
+    assert split_flat([tree(Merge)], see_through=frozenset({3}))[1] == []
+
+
 def test_a_julia_fractal_in_a_union_in_csg_reports_every_crossing():
     julia = JuliaFractal((-0.083, 0.0, -0.83, -0.025), max_iteration=6, precision=15)
     union = Union([julia, Sphere((0, -3, 0), 0.2)])
@@ -172,7 +184,7 @@ def test_a_julia_fractal_in_a_union_in_csg_reports_every_crossing():
 
 
 SCENES = {"160_thin_in_csg_unions.pov", "161_julia_in_csg_unions.pov", "162_parametric_csg_uv.pov",
-          "163_declared_mesh_in_csg.pov"}
+          "163_declared_mesh_in_csg.pov", "164_transparent_unions_in_csg.pov"}
 
 
 def test_the_scenes_load():

@@ -17,6 +17,8 @@ nearest member's).  The scene's closest hit is the nearer of the two answers.
 """
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from . import noise
@@ -116,9 +118,9 @@ def _program(node, parent, texture, frame, casts, rows, program, budget, inverte
     """Append ``node``'s post-order CSG program; returns its most crossings, or None.  ``inverted``:
     the node asked inverted once more (a subtracted member).  A subtree with a surface without volume
     is inverted member by member, as POV-Ray inverts it (tracer/csg.py), others as a whole (INVERT).
-    ``inner_seen``: the program has crossings without a surface (a disc beyond its rim, an open lemon's
-    caps), through which a ray may reach a plain union's crossings inside its solid that POV-Ray keeps
-    and the kernels' union drops: such a union is left to numpy's (None)."""
+    ``inner_seen``: a ray may reach a plain union's crossings inside its solid, which POV-Ray keeps and
+    the kernels' union drops, through crossings without a surface (a disc beyond its rim, an open
+    lemon's caps) or surfaces that let light through: such a union is left to numpy's (None)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
@@ -215,15 +217,24 @@ def _stack_depth(program) -> int:
     return depth
 
 
-def _csg_row(node, parent, texture, frame, casts, rows, budget) -> bool:
-    """A CSG node of plain primitives as one row (its program) and its leaves' rows."""
-    start, program = len(rows), []
-    rows.append(None)               # the CSG row itself, filled in below
+def _csg_row(node, parent, texture, frame, casts, rows, budget, see_through=frozenset()) -> bool:
+    """A CSG node of plain primitives as one row (its program) and its leaves' rows; ``see_through``: the
+    texture ids that may let light through, by which a ray sees a plain union's inner crossings (made
+    again as a program whose inside is seen into: ``_program``'s ``inner_seen``)."""
+    start = len(rows)
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
-    if (_program(node, parent, texture, frame, casts, rows, program, budget,
-                 inner_seen=_has_ghost_crossings(node)) is None or _stack_depth(program) > MAX_DEPTH):
+    inner_seen = _has_ghost_crossings(node)
+    while True:
+        program = []
+        rows.append(None)           # the CSG row itself, filled in below
+        if (_program(node, parent, texture, frame, casts, rows, program, budget, inner_seen=inner_seen) is None
+                or _stack_depth(program) > MAX_DEPTH):
+            del rows[start:]
+            return False
+        if inner_seen or not any(max(r.texture, 0) in see_through for r in rows[start + 1:]):
+            break
         del rows[start:]
-        return False
+        inner_seen = True
     rows[start] = _Row(node, world, texture, frame, casts, program=program)
     return True
 
@@ -262,7 +273,7 @@ class _BoundedMember:
         return self.member.local_bounds()
 
 
-def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None) -> bool:
+def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None, see_through=frozenset()) -> bool:
     """Rows for ``node`` placed by ``parent``; False when part of it is not flat.  ``casts``: the
     visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``);
     ``instancing``: where objects placed many times become one INSTANCE row each (None: flattened)."""
@@ -284,11 +295,11 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
                    for m in node.target.items)
     if type(node) in (Merge, Intersection, Difference, Clipped, Bounded):
         # a flag inside a CSG hides the whole of it (the SDL allows flags inside clips and bounds only)
-        return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget)
+        return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget, see_through)
     if node.inverse:
         return False
     if type(node) is Union or type(node) is EmptySolid:
-        return all(_collect(c, world, texture, frame, casts, rows, budget, instancing) for c in node.items)
+        return all(_collect(c, world, texture, frame, casts, rows, budget, instancing, see_through) for c in node.items)
     if type(node) is Instance:
         table = None if instancing is None else instancing.table(node, budget)
         if table is not None:
@@ -296,7 +307,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
                 return False
             rows.append(_Row(node, world, texture, frame, casts, table=table))
             return True
-        return _collect(node.target, world, texture, frame, casts, rows, budget, instancing)
+        return _collect(node.target, world, texture, frame, casts, rows, budget, instancing, see_through)
     return False
 
 
@@ -311,18 +322,19 @@ def _bottom_kind(row) -> bool:
     return box is not None and bool(np.isfinite(np.asarray(box, dtype=np.float64)).all())
 
 
-def split_flat(objects, instancing=False, keep_leaves=False):
+def split_flat(objects, instancing=False, keep_leaves=False, see_through=frozenset()):
     """(rows of flat primitives, the objects that stay numpy nodes).  With ``instancing``, objects
     placed many times become bottom tables (``tracer/flat_instances.py``); ``keep_leaves``: their
     hits keep the leaf of the row hit (uv mapping and vertex textures look shapes up by it)."""
     rows, rest = [], []
-    tables = Instancing(objects, _collect, _bottom_kind, keep_leaves) if instancing else None
+    collect = partial(_collect, see_through=see_through)
+    tables = Instancing(objects, collect, _bottom_kind, keep_leaves) if instancing else None
     for obj in objects:
         mine, casts = [], 0 if obj.no_shadow else CASTS_SHADOW
-        if _collect(obj, IDENTITY, -1, IDENTITY, casts, mine, MAX_ROWS - len(rows), tables):
+        if collect(obj, IDENTITY, -1, IDENTITY, casts, mine, MAX_ROWS - len(rows), tables):
             _place(rows, mine)
         elif _splittable(obj):
-            kept = _flat_members(obj, IDENTITY, -1, IDENTITY, casts, rows, tables)
+            kept = _flat_members(obj, IDENTITY, -1, IDENTITY, casts, rows, tables, see_through)
             if kept is not None:
                 rest.append(kept)
         else:
@@ -345,7 +357,7 @@ def _splittable(node) -> bool:
     return type(node) is Union and not node.inverse and bool(node.items)
 
 
-def _flat_members(node, parent, texture, frame, casts, rows, instancing):
+def _flat_members(node, parent, texture, frame, casts, rows, instancing, see_through=frozenset()):
     """A plain union that is not flat as a whole, placed by ``parent``: rows for its flat members
     (a member union split the same way) appended to ``rows``, and the union kept as a numpy node
     with only the other members (a copy; the union itself when none is flat; None when all are)."""
@@ -359,10 +371,10 @@ def _flat_members(node, parent, texture, frame, casts, rows, instancing):
     kept = []
     for child in node.items:
         mine = []
-        if _collect(child, world, texture, frame, casts, mine, MAX_ROWS - len(rows), instancing):
+        if _collect(child, world, texture, frame, casts, mine, MAX_ROWS - len(rows), instancing, see_through):
             _place(rows, mine)
         elif _splittable(child):
-            rest = _flat_members(child, world, texture, frame, casts, rows, instancing)
+            rest = _flat_members(child, world, texture, frame, casts, rows, instancing, see_through)
             if rest is not None:
                 kept.append(rest)
         else:

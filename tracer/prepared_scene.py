@@ -265,7 +265,9 @@ class PreparedScene:
             # (uv mapping and vertex textures find the shape hit by its leaf: instances' hits keep it)
             leaves = any(uses_uv) or any(
                 tree[0] == "vertex" or tree_uses_uv(tree) for tree in self.composites.trees.values())
-            rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves)
+            # (a CSG seen into through its textures shows a plain union's inner crossings: tracer/flat.py)
+            see_through = frozenset(i for i, t in enumerate(textures) if t.pigment.may_be_transparent)
+            rows, rest = split_flat(scene.objects, instancing=True, keep_leaves=leaves, see_through=see_through)
             if rows:
                 self.flat, general = FlatPrimitives(rows, kernels), rest
         self.general_root = Union(general)
