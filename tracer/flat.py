@@ -250,7 +250,8 @@ def _bounded_member_row(member, bounded, parent, texture, frame, casts, rows, bu
         texture, frame = bounded.texture_id, parent
     union_world = union.transform.then(world) if union.transform is not IDENTITY else world
     union_texture, union_frame = (union.texture_id, world) if union.texture_id >= 0 else (texture, frame)
-    ok = _program(member, union_world, union_texture, union_frame, casts, rows, program, budget) is not None
+    ok = _program(member, union_world, union_texture, union_frame, casts, rows, program, budget,
+                  inner_seen=_has_ghost_crossings(member)) is not None
     for solid in bounded.culling_solids():
         ok = ok and _program(solid, world, texture, frame, casts, rows, program, budget) is not None
         program.append((BOUND, 0, 0.0))
