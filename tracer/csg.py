@@ -127,11 +127,16 @@ class CSG(Node):
         without volume, which no inverting gives an inside, is taken as POV-Ray takes it (a union of
         triangles inverted is never inside and has no crossing).  A plain union keeps its members'
         crossings inside one another (``combine``'s ``keep_inner``)."""
+        return self.combined(o, d, inverted, self.tolerance())
+
+    def combined(self, o, d, inverted: bool, tolerance: float) -> Intervals:
+        """``local_intervals_as`` with slivers shorter than ``tolerance`` removed (0: none, as
+        ``povc ray`` shows what the node's own tolerance removed)."""
         if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
             empty = Intervals.empty(len(o))
             return empty.inverted() if inverted else empty
         parts = [c.intervals(o, d, flip) for c, flip in zip(self.items, self.members_inverted(inverted))]
-        return combine_all(self.joined_by(inverted), parts, self.tolerance(),
+        return combine_all(self.joined_by(inverted), parts, tolerance,
                            keep_inner=type(self) is Union and not inverted)
 
     def members_inverted(self, inverted: bool) -> list[bool]:

@@ -11,7 +11,6 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .csg import CSG
-from .intervals import combine_all
 from .lighting import face_forward, normalize
 from .prepared_scene import PreparedScene
 from .tolerances import MAX_DISTANCE
@@ -64,8 +63,8 @@ def explain_ray(scene, origin, direction, ps: PreparedScene | None = None) -> Ra
                 # the same operation without its sliver tolerance: what the tolerance removed
                 parts = [c.intervals(lo, ld) for c in node.items]
                 row.operands = [(c, [(a, b) for a, b, _, _ in iv.pairs(0)]) for c, iv in zip(node.items, parts)]
-                whole = combine_all(node.operation, parts)
-                row.untrimmed = [(a, b) for a, b, _, _ in (whole.inverted() if node.inverse else whole).pairs(0)]
+                whole = node.combined(lo, ld, bool(node.inverse), 0.0)
+                row.untrimmed = [(a, b) for a, b, _, _ in whole.pairs(0)]
             report.nodes.append(row)
         for child in node.children():
             visit(child, lo, ld, depth + 1)
