@@ -1,8 +1,9 @@
 // A declared mesh without inside_vector placed by object { } in CSG, as the mesh itself: POV-Ray's
 // inside test of it is false, inverse or not.  Subtracted from a box it takes the box away and
 // keeps its own part inside the box; intersected with a sphere it keeps its part in the sphere; in a
-// merge with a sphere its part outside the sphere; subtracted inside a union from a sphere (the
-// union inverted is the intersection of its members inverted) it keeps what lies outside the cube.
+// merge with a sphere its part outside the sphere; a sphere less a union of it and a cube keeps its
+// part inside the sphere and outside the cube (the union inverted is the intersection of its
+// members inverted, and the sphere's surface goes).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 4.5, -7> look_at <0, 0.1, 0> angle 55 }
