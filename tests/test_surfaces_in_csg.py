@@ -89,8 +89,10 @@ def test_a_triangle_is_never_inside_inverse_or_not():
     assert not inside(triangle, p, probe).any()
 
 
-def test_the_scene_is_traced_by_the_compiled_kernels_but_the_patch():
+def test_the_scene_is_traced_by_the_compiled_kernels_but_the_patch_and_the_mesh():
     """Every CSG of the scene is a program of the kernels but the bicubic_patch's (its 32 crossings
-    and the box's are more than a kernel list holds: numpy's nodes trace it, by the same rule)."""
+    and the box's are more than a kernel list holds) and the mesh's (in CSG it lists the crossings of
+    POV-Ray's walk of its tree, tracer/mesh_walk.py): numpy's nodes trace them, by the same rules."""
     ps = PreparedScene(load_scene(str(SCENE), width=16, height=12))
-    assert ps.flat is not None and [type(n.items[0]).__name__ for n in ps.general_root.items] == ["BicubicPatch"]
+    assert ps.flat is not None and [type(n.items[0]).__name__ for n in ps.general_root.items] == [
+        "SinglePrecisionMesh", "BicubicPatch"]

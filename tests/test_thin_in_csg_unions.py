@@ -104,6 +104,29 @@ def test_a_declared_mesh_without_inside_vector_placed_in_csg_is_never_inside():
     assert not inside(node, np.array([[0.0, 0.5, 0.0]]), np.tile(DOWN, (1, 1))).any()
 
 
+def _tent(scale=1.0):
+    """Four triangles of a pyramid without inside_vector (its base open), apex at y = 0.8 * scale."""
+    apex = (0, 0.8, 0)
+    base = [(-1, 0, -1), (1, 0, -1), (1, 0, 1), (-1, 0, 1)]
+    return Mesh(np.array(base + [apex]) * scale, [[0, 1, 4], [1, 2, 4], [2, 3, 4], [3, 0, 4]])
+
+
+def test_a_mesh_in_csg_lists_the_crossings_of_povrays_walk_of_its_tree():
+    """POV-Ray's walk stops at a box entered beyond the last hit: a ray up through a tent cut by a
+    sphere meets the tent's base edge outside the sphere first, and its face inside the sphere is
+    never listed; from past that first crossing the face is hit.  (Scene 163's shadow ray, measured
+    in POV-Ray by trace(): no hit, and <0.21648, 0.78682, 0.08682> from half a unit on.)"""
+    node = Intersection([Sphere((0, 0.3, 0), 0.75), _tent(1.2)])
+    o = np.array([[-1.25483, -0.2, 1.48517]])
+    d = np.array([[7.45483, 5.0, -7.08517]])
+    d /= np.linalg.norm(d)
+    every = combine("intersection", node.items[0].intervals(o, d), node.items[1].intervals(o, d))
+    assert np.isfinite(every.t).any()               # all crossings: the face inside the sphere is there
+    assert not np.isfinite(node.hit(o, d, 1e-6, np.inf).t).any()
+    h = node.hit(o + 0.5 * d, d, 1e-6, np.inf)
+    assert np.allclose(o[0] + 0.5 * d[0] + h.t[0] * d[0], [0.21648, 0.78682, 0.08682], atol=2e-5)
+
+
 def test_inverting_member_by_member_keeps_the_inside_of_solids():
     """For solids, POV-Ray's inverting by members and the complement agree (De Morgan)."""
     rng = np.random.default_rng(3)

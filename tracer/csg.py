@@ -15,6 +15,7 @@ import numpy as np
 from .bvh import BVH
 from .hit import Hit
 from .intervals import Intervals, combine_all
+from .mesh_walk import walked_intervals, walks_to_nearest
 from .node import Node, parent_boxes
 from .shapes.plane import Plane
 
@@ -43,6 +44,14 @@ def half_space_box(plane: Plane):
     else:
         lo[axis] = -offset          # inside: -x < offset
     return lo, hi
+
+
+def member_intervals(item, o, d, inverted: bool) -> Intervals:
+    """A member's crossings as POV-Ray's CSG gets them: a mesh without inside_vector lists those of its
+    walk (tracer/mesh_walk.py; inverting it changes nothing), anything else all of them."""
+    if walks_to_nearest(item):
+        return walked_intervals(item, o, d)
+    return item.intervals(o, d, inverted)
 
 
 class CSG(Node):
@@ -135,7 +144,7 @@ class CSG(Node):
         if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
             empty = Intervals.empty(len(o))
             return empty.inverted() if inverted else empty
-        parts = [c.intervals(o, d, flip) for c, flip in zip(self.items, self.members_inverted(inverted))]
+        parts = [member_intervals(c, o, d, flip) for c, flip in zip(self.items, self.members_inverted(inverted))]
         return combine_all(self.joined_by(inverted), parts, tolerance,
                            keep_inner=type(self) is Union and not inverted)
 

@@ -32,6 +32,7 @@ from .flat_instances import Instancing, joined_hierarchies, shading_rows
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
+from .mesh_walk import walks_to_nearest
 from .node import transformed_boxes
 from .parametric_table import place_programs
 from .shapes.base import MORE, Primitive
@@ -132,7 +133,8 @@ def _program(node, parent, texture, frame, casts, rows, program, budget, inverte
         # in CSG by POV-Ray's point-inside tests (tracer/point_csg.py), not interval lists
         return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
-        if len(rows) >= budget:
+        if len(rows) >= budget or walks_to_nearest(node):
+            # (a mesh without inside_vector lists the crossings of its walk in CSG: tracer/mesh_walk.py)
             return None
         program.append((LEAF, len(rows), 0.0))
         rows.append(_Row(node, world, texture, frame, casts, in_tree=False))

@@ -7,6 +7,7 @@ Nothing is copied, so memory grows with unique geometry only.
 """
 from __future__ import annotations
 
+from .csg import member_intervals
 from .hit import Hit
 from .node import Node
 
@@ -35,8 +36,9 @@ class Instance(Node):
         return self.target.intervals(o, d)
 
     def local_intervals_as(self, o, d, inverted: bool):
-        # the placed object inverted as it is inverted (a union by its members: tracer/csg.py)
-        return self.target.intervals(o, d, inverted)
+        # the placed object inverted as it is inverted (a union by its members), a mesh's crossings
+        # those of its walk, as in CSG (tracer/csg.py)
+        return member_intervals(self.target, o, d, inverted)
 
     def hit(self, o, d, tmin, tmax) -> Hit:
         lo, ld = self.to_local(o, d)

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from .clip import Bounded, Clipped, inside_at, kept_crossings
-from .csg import CSG, Difference, Intersection, Merge, Union
+from .csg import CSG, Difference, Intersection, Merge, Union, member_intervals as csg_member_intervals
 from .instance import Instance
 from .intervals import Intervals
 from .patterns.object_pattern import inside as inside_by_crossings
@@ -215,7 +215,7 @@ def member_intervals(item, o, d) -> Intervals:
         return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
     if type(item) in (Union, Instance) and not item.inverse and _holds(item, (JuliaFractal,)):
         return _every_members(item, o, d)
-    return item.intervals(o, d)
+    return csg_member_intervals(item, o, d, False)
 
 
 def _every_members(node, o, d) -> Intervals:
