@@ -4,7 +4,11 @@ Each child reports its intervals along the rays; the node combines them by
 its set operation and passes the result up.  A plain ``Union`` needs none of
 that to find the closest hit (the nearest child hit is the answer), so its
 ``hit`` is a bounded search over its children; ``Merge``, ``Intersection``
-and ``Difference`` find hits on their combined intervals.
+and ``Difference`` find hits on their combined intervals.  As in POV-Ray
+(csg.cpp), a union inside CSG keeps its members' crossings inside one another,
+and a node is inverted member by member (a union inverted is the intersection
+of its members inverted, an intersection the merge of them), which for a
+surface without volume, never inside either way, is not the complement.
 """
 from __future__ import annotations
 
