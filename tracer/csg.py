@@ -4,7 +4,11 @@ Each child reports its intervals along the rays; the node combines them by
 its set operation and passes the result up.  A plain ``Union`` needs none of
 that to find the closest hit (the nearest child hit is the answer), so its
 ``hit`` is a bounded search over its children; ``Merge``, ``Intersection``
-and ``Difference`` find hits on their combined intervals.
+and ``Difference`` find hits on their combined intervals.  As in POV-Ray
+(csg.cpp), a union inside CSG keeps its members' crossings inside one another,
+and a node is inverted member by member (a union inverted is the intersection
+of its members inverted, an intersection the merge of them), which for a
+surface without volume, never inside either way, is not the complement.
 """
 from __future__ import annotations
 
@@ -14,7 +18,8 @@ import numpy as np
 
 from .bvh import BVH
 from .hit import Hit
-from .intervals import Intervals, combine, combine_all
+from .intervals import Intervals, combine_all
+from .mesh_walk import walked_intervals, walks_to_nearest
 from .node import Node, parent_boxes
 from .shapes.plane import Plane
 
@@ -42,6 +47,14 @@ def half_space_box(plane: Plane):
     else:
         lo[axis] = -offset          # inside: -x < offset
     return lo, hi
+
+
+def member_intervals(item, o, d, inverted: bool) -> Intervals:
+    """A member's crossings as POV-Ray's CSG gets them: a mesh without inside_vector lists those of its
+    walk (tracer/mesh_walk.py; inverting it changes nothing), anything else all of them."""
+    if walks_to_nearest(item):
+        return walked_intervals(item, o, d)
+    return item.intervals(o, d, inverted)
 
 
 class CSG(Node):
@@ -118,17 +131,43 @@ class CSG(Node):
         return SLIVER * max(size, 1e-300)
 
     def local_intervals(self, o, d):
+        return self.local_intervals_as(o, d, False)
+
+    def local_intervals_as(self, o, d, inverted: bool):
+        """The members' crossings combined as POV-Ray's CSG combines them, the node ``inverted`` as
+        POV-Ray inverts it: by its members (``members_inverted``, ``joined_by``), so that a surface
+        without volume, which no inverting gives an inside, is taken as POV-Ray takes it (a union of
+        triangles inverted is never inside and has no crossing).  A plain union keeps its members'
+        crossings inside one another (``combine``'s ``keep_inner``)."""
+        return self.combined(o, d, inverted, self.tolerance())
+
+    def combined(self, o, d, inverted: bool, tolerance: float) -> Intervals:
+        """``local_intervals_as`` with slivers shorter than ``tolerance`` removed (0: none, as
+        ``povc ray`` shows what the node's own tolerance removed)."""
         if not self.items:          # an empty solid (a radius-0 sphere): no crossing, never inside
-            return Intervals.empty(len(o))
-        parts = [c.intervals(o, d) for c in self.items]
-        if self.operation != "difference":
-            return combine_all(self.operation, parts, self.tolerance())
-        # a subtracted surface without volume: POV-Ray's inside of its inverse is false too, so
-        # the others' crossings go and its own inside the rest stay (an intersection with it)
-        result = parts[0]
-        for item, part in zip(self.items[1:], parts[1:]):
-            result = combine("difference" if item.has_inside else "intersection", result, part, self.tolerance())
-        return result
+            empty = Intervals.empty(len(o))
+            return empty.inverted() if inverted else empty
+        parts = [member_intervals(c, o, d, flip) for c, flip in zip(self.items, self.members_inverted(inverted))]
+        return combine_all(self.joined_by(inverted), parts, tolerance,
+                           keep_inner=type(self) is Union and not inverted)
+
+    def members_inverted(self, inverted: bool) -> list[bool]:
+        """Whether each member is asked inverted (once more than it is) when the node is asked
+        ``inverted``: all of them with the node; a difference's subtracted members the other way."""
+        flips = [inverted] * len(self.items)
+        if self.operation == "difference":
+            flips[1:] = [not inverted] * (len(flips) - 1)
+        return flips
+
+    def joined_by(self, inverted: bool) -> str:
+        """The operation that joins the members' crossings (``intervals.combine``) when the node is
+        asked ``inverted``: POV-Ray's union and merge inverted are the intersection of their members
+        inverted, its intersection (a difference is one, of the first and the rest inverted) the
+        merge of them."""
+        joins = "union" if self.operation == "union" else "intersection"
+        if inverted:
+            joins = "intersection" if joins == "union" else "union"
+        return joins
 
 
 class Union(CSG):

@@ -17,6 +17,8 @@ nearest member's).  The scene's closest hit is the nearer of the two answers.
 """
 from __future__ import annotations
 
+from functools import partial
+
 import numpy as np
 
 from . import noise
@@ -30,11 +32,14 @@ from .flat_instances import Instancing, joined_hierarchies, shading_rows
 from .functions.program import OP, program
 from .hit import Hit
 from .instance import Instance
+from .mesh_walk import walks_to_nearest
 from .node import transformed_boxes
 from .parametric_table import place_programs
 from .shapes.base import MORE, Primitive
+from .shapes.disc import Disc
 from .shapes.height_field import HeightField
 from .shapes.isosurface import Isosurface
+from .shapes.lemon import Lemon
 from .shapes.parametric import Parametric
 from .shapes.sphere import Sphere
 from .transform import IDENTITY
@@ -110,56 +115,100 @@ class _Row:
         self.level = None           # a bottom table's row: that table (None: the top level's)
 
 
-def _program(node, parent, texture, frame, casts, rows, program, budget):
-    """Append ``node``'s post-order CSG program; returns its most crossings, or None."""
+def _program(node, parent, texture, frame, casts, rows, program, budget, inverted=False, inner_seen=False):
+    """Append ``node``'s post-order CSG program; returns its most crossings, or None.  ``inverted``:
+    the node asked inverted once more (a subtracted member).  A subtree with a surface without volume
+    is inverted member by member, as POV-Ray inverts it (tracer/csg.py), others as a whole (INVERT).
+    ``inner_seen``: a ray may reach a plain union's crossings inside its solid, which POV-Ray keeps and
+    the kernels' union drops, through crossings without a surface (a disc beyond its rim, an open
+    lemon's caps) or surfaces that let light through: such a union is left to numpy's (None)."""
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
     if node.texture_id >= 0:
         texture, frame = node.texture_id, parent
     kind = _kind(node)
+    flip = node.inverse != inverted
+    whole = True                    # inverted as a whole (INVERT below), not by its members
     if kind == HEIGHT_FIELD or getattr(node, "csg_by_points", False):
         # height fields (walked for their first cell only) and julia fractals (one crossing) are
         # in CSG by POV-Ray's point-inside tests (tracer/point_csg.py), not interval lists
         return None
     if kind >= 0:                   # a primitive leaf (inverse ones too: INVERT below)
-        if len(rows) >= budget:
+        if len(rows) >= budget or walks_to_nearest(node):
+            # (a mesh without inside_vector lists the crossings of its walk in CSG: tracer/mesh_walk.py)
             return None
         program.append((LEAF, len(rows), 0.0))
         rows.append(_Row(node, world, texture, frame, casts, in_tree=False))
         # an isosurface: its roots, an entry and an exit wall
         most = node.max_trace + 2 if kind == ISOSURFACE else node.most_crossings
     elif type(node) in CSG_OPERATIONS and node.items:
+        if type(node) is Union and inner_seen and not flip and len(node.items) > 1:
+            return None
         op, most = CSG_OPERATIONS[type(node)], 0
+        whole = not flip or _solid_throughout(node)
+        if not whole:               # POV-Ray's inverted union: the intersection of its members inverted ...
+            op = INTERSECTION if op == UNION else UNION
+        # (... its inverted intersection the merge of them; a difference's subtracted members the other way)
+        asked = node.members_inverted(False if whole else flip)
         for k, child in enumerate(node.items):
-            got = _program(child, world, texture, frame, casts, rows, program, budget)
+            # a subtracted solid is taken away (DIFFERENCE); what holds a surface without volume is
+            # intersected, asked inverted (its inverse never inside where the surface is in the tree)
+            by_members = whole and k and op == DIFFERENCE and not _solid_throughout(child)
+            got = _program(child, world, texture, frame, casts, rows, program, budget,
+                           True if by_members else (asked[k] if not whole else False), inner_seen)
             if got is None:
                 return None
             most += got
-            if k:       # a subtracted surface without volume is intersected (as tracer/csg.py)
-                program.append((INTERSECTION if op == DIFFERENCE and not child.has_inside else op, 0,
-                                node.tolerance()))
+            if k:
+                program.append((INTERSECTION if by_members else op, 0, node.tolerance()))
     elif type(node) is Clipped:
         # the target's crossings, kept where they lie inside every clipping solid
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget, False, inner_seen)
         for clip in node.clips:
             if most is None or _program(clip, world, texture, frame, casts, rows, program, budget) is None:
                 return None
             program.append((CLIP, 0, 0.0))
     elif type(node) is Bounded:
         # the target's crossings, kept for the rays that meet every culling solid ahead
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        most = _program(node.target, world, texture, frame, casts, rows, program, budget, False, inner_seen)
         for solid in node.culling_solids():
             if most is None or _program(solid, world, texture, frame, casts, rows, program, budget) is None:
                 return None
             program.append((BOUND, 0, 0.0))
     elif type(node) is Instance:
-        most = _program(node.target, world, texture, frame, casts, rows, program, budget)
+        # the placed object inverted as it is inverted
+        most, whole = _program(node.target, world, texture, frame, casts, rows, program, budget, flip,
+                               inner_seen), False
     else:
         return None
     if most is None or most > MAX_CROSSINGS:
         return None
-    if node.inverse and node.has_inside:
+    if whole and flip and node.has_inside:
         program.append((INVERT, 0, 0.0))
     return most
+
+
+def _solid_throughout(node) -> bool:
+    """Whether every shape in ``node``'s tree has an inside (no triangle, polygon, patch or mesh
+    without inside_vector): then inverting it as a whole and member by member agree."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if not n.has_inside:
+            return False
+        stack.extend(n.children())
+    return True
+
+
+def _has_ghost_crossings(node) -> bool:
+    """Whether ``node``'s tree holds a shape with crossings that bound its solid without a surface
+    (a disc beyond its rim, an open lemon's caps: GHOST in tracer/shapes/base.py)."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, Disc) or (isinstance(n, Lemon) and n.open):
+            return True
+        stack.extend(n.children())
+    return False
 
 
 def _stack_depth(program) -> int:
@@ -170,15 +219,24 @@ def _stack_depth(program) -> int:
     return depth
 
 
-def _csg_row(node, parent, texture, frame, casts, rows, budget) -> bool:
-    """A CSG node of plain primitives as one row (its program) and its leaves' rows."""
-    start, program = len(rows), []
-    rows.append(None)               # the CSG row itself, filled in below
+def _csg_row(node, parent, texture, frame, casts, rows, budget, see_through=frozenset()) -> bool:
+    """A CSG node of plain primitives as one row (its program) and its leaves' rows; ``see_through``: the
+    texture ids that may let light through, by which a ray sees a plain union's inner crossings (made
+    again as a program whose inside is seen into: ``_program``'s ``inner_seen``)."""
+    start = len(rows)
     world = node.transform.then(parent) if node.transform is not IDENTITY else parent
-    if (_program(node, parent, texture, frame, casts, rows, program, budget) is None
-            or _stack_depth(program) > MAX_DEPTH):
+    inner_seen = _has_ghost_crossings(node)
+    while True:
+        program = []
+        rows.append(None)           # the CSG row itself, filled in below
+        if (_program(node, parent, texture, frame, casts, rows, program, budget, inner_seen=inner_seen) is None
+                or _stack_depth(program) > MAX_DEPTH):
+            del rows[start:]
+            return False
+        if inner_seen or not any(max(r.texture, 0) in see_through for r in rows[start + 1:]):
+            break
         del rows[start:]
-        return False
+        inner_seen = True
     rows[start] = _Row(node, world, texture, frame, casts, program=program)
     return True
 
@@ -194,7 +252,8 @@ def _bounded_member_row(member, bounded, parent, texture, frame, casts, rows, bu
         texture, frame = bounded.texture_id, parent
     union_world = union.transform.then(world) if union.transform is not IDENTITY else world
     union_texture, union_frame = (union.texture_id, world) if union.texture_id >= 0 else (texture, frame)
-    ok = _program(member, union_world, union_texture, union_frame, casts, rows, program, budget) is not None
+    ok = _program(member, union_world, union_texture, union_frame, casts, rows, program, budget,
+                  inner_seen=_has_ghost_crossings(member)) is not None
     for solid in bounded.culling_solids():
         ok = ok and _program(solid, world, texture, frame, casts, rows, program, budget) is not None
         program.append((BOUND, 0, 0.0))
@@ -217,7 +276,7 @@ class _BoundedMember:
         return self.member.local_bounds()
 
 
-def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None) -> bool:
+def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None, see_through=frozenset()) -> bool:
     """Rows for ``node`` placed by ``parent``; False when part of it is not flat.  ``casts``: the
     visibility bits its rows get (``layout.CASTS_SHADOW``, and the flags of ``tracer/visibility.py``);
     ``instancing``: where objects placed many times become one INSTANCE row each (None: flattened)."""
@@ -239,11 +298,11 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
                    for m in node.target.items)
     if type(node) in (Merge, Intersection, Difference, Clipped, Bounded):
         # a flag inside a CSG hides the whole of it (the SDL allows flags inside clips and bounds only)
-        return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget)
+        return _csg_row(node, parent, texture, frame, casts | subtree_hidden_bits(node), rows, budget, see_through)
     if node.inverse:
         return False
     if type(node) is Union or type(node) is EmptySolid:
-        return all(_collect(c, world, texture, frame, casts, rows, budget, instancing) for c in node.items)
+        return all(_collect(c, world, texture, frame, casts, rows, budget, instancing, see_through) for c in node.items)
     if type(node) is Instance:
         table = None if instancing is None else instancing.table(node, budget)
         if table is not None:
@@ -251,7 +310,7 @@ def _collect(node, parent, texture, frame, casts, rows, budget, instancing=None)
                 return False
             rows.append(_Row(node, world, texture, frame, casts, table=table))
             return True
-        return _collect(node.target, world, texture, frame, casts, rows, budget, instancing)
+        return _collect(node.target, world, texture, frame, casts, rows, budget, instancing, see_through)
     return False
 
 
@@ -266,18 +325,19 @@ def _bottom_kind(row) -> bool:
     return box is not None and bool(np.isfinite(np.asarray(box, dtype=np.float64)).all())
 
 
-def split_flat(objects, instancing=False, keep_leaves=False):
+def split_flat(objects, instancing=False, keep_leaves=False, see_through=frozenset()):
     """(rows of flat primitives, the objects that stay numpy nodes).  With ``instancing``, objects
     placed many times become bottom tables (``tracer/flat_instances.py``); ``keep_leaves``: their
     hits keep the leaf of the row hit (uv mapping and vertex textures look shapes up by it)."""
     rows, rest = [], []
-    tables = Instancing(objects, _collect, _bottom_kind, keep_leaves) if instancing else None
+    collect = partial(_collect, see_through=see_through)
+    tables = Instancing(objects, collect, _bottom_kind, keep_leaves) if instancing else None
     for obj in objects:
         mine, casts = [], 0 if obj.no_shadow else CASTS_SHADOW
-        if _collect(obj, IDENTITY, -1, IDENTITY, casts, mine, MAX_ROWS - len(rows), tables):
+        if collect(obj, IDENTITY, -1, IDENTITY, casts, mine, MAX_ROWS - len(rows), tables):
             _place(rows, mine)
         elif _splittable(obj):
-            kept = _flat_members(obj, IDENTITY, -1, IDENTITY, casts, rows, tables)
+            kept = _flat_members(obj, IDENTITY, -1, IDENTITY, casts, rows, tables, see_through)
             if kept is not None:
                 rest.append(kept)
         else:
@@ -300,7 +360,7 @@ def _splittable(node) -> bool:
     return type(node) is Union and not node.inverse and bool(node.items)
 
 
-def _flat_members(node, parent, texture, frame, casts, rows, instancing):
+def _flat_members(node, parent, texture, frame, casts, rows, instancing, see_through=frozenset()):
     """A plain union that is not flat as a whole, placed by ``parent``: rows for its flat members
     (a member union split the same way) appended to ``rows``, and the union kept as a numpy node
     with only the other members (a copy; the union itself when none is flat; None when all are)."""
@@ -314,10 +374,10 @@ def _flat_members(node, parent, texture, frame, casts, rows, instancing):
     kept = []
     for child in node.items:
         mine = []
-        if _collect(child, world, texture, frame, casts, mine, MAX_ROWS - len(rows), instancing):
+        if _collect(child, world, texture, frame, casts, mine, MAX_ROWS - len(rows), instancing, see_through):
             _place(rows, mine)
         elif _splittable(child):
-            rest = _flat_members(child, world, texture, frame, casts, rows, instancing)
+            rest = _flat_members(child, world, texture, frame, casts, rows, instancing, see_through)
             if rest is not None:
                 kept.append(rest)
         else:
