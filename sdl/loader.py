@@ -28,7 +28,6 @@ from .compiler import Compiler, settings_from
 from .compiler.media import mark_hollow_media
 from .compiler.modifiers import at_top_level
 from .compiler.negative_radius import place as place_negative_spheres
-from .compiler.photons import check_scene as check_photons
 from .directives import TokenStream
 from .errors import SceneError
 from .expression_programs import ExpressionPrograms
@@ -158,7 +157,6 @@ class _Builder:
             normal_frames(self.scene.objects)        # ValueError: a normal with no single frame
         check_uv_mapping(self.scene)                 # ValueError: uv_mapping where povc has no uv yet
         _check_normal_patterns(self.scene)
-        check_photons(self.scene)
         # POV-Ray corrects gamma when the scene says assumed_gamma, or is written for 3.7;
         # a scene with neither is rendered as 3.6 did, its values going to the file as they are
         stream = self.stream

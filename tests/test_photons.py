@@ -86,13 +86,6 @@ def test_bad_or_unsupported_settings_are_reported_at_their_place(tmp_path, block
     assert message in str(e.value) and "scene.pov:2:" in str(e.value)
 
 
-def test_photons_from_parallel_lights_are_refused(tmp_path):
-    with pytest.raises(SceneError) as e:
-        _load(tmp_path, "global_settings { photons { spacing 0.1 } }\n"
-                        "light_source { <0, 5, 0> color rgb 1 parallel point_at 0 }")
-    assert "photons from a parallel or cylinder light_source are not supported yet" in str(e.value)
-
-
 def test_random_numbers_are_povrays():
     """The shooting table is boost's mt19937 (default seed) over 2**32; the radius estimate uses
     glibc's rand() seeded with 1 (its first outputs are well known)."""

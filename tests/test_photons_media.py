@@ -15,7 +15,7 @@ from compare.metrics import difference_metrics
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.media import Media, collect_photons
-from tracer.photons.leg_paths import child_path, path_order
+from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
 from tracer.photons.shooting import Stored, shoot
 from tracer.photons.targets import find_targets
 from tracer.prepared_scene import PreparedScene
@@ -135,10 +135,8 @@ def test_media_photon_settings_are_read(tmp_path):
 
 @pytest.mark.parametrize("block, body, message", [
     ("media 10, 0", "", "media spacing factor must be greater than zero."),
-    ("media 10", "box { -1, 1 hollow pigment { rgbt 1 } interior { media { scattering { 1, 0.2 } density { bozo } } } }",
-     "photons in media (photons { media }) whose density varies are not supported yet"),
 ])
-def test_media_photons_refusals_and_errors(tmp_path, block, body, message):
+def test_media_photons_errors(tmp_path, block, body, message):
     path = tmp_path / "m.pov"
     path.write_text(f"global_settings {{ photons {{ spacing 0.1 {block} }} }}\ncamera {{ location -5 look_at 0 }}\n"
                     f"{body}")
@@ -150,8 +148,8 @@ def test_media_photons_refusals_and_errors(tmp_path, block, body, message):
 def test_leg_paths_sort_a_photons_legs_depth_first():
     """POV-Ray traces a photon's refracted leg, and all that follows it, before its reflected one."""
     root = np.zeros(1, np.int64)
-    refracted, reflected = child_path(root, 0), child_path(root, 1)
-    after_refracted = child_path(refracted, 1)
+    refracted, reflected = child_path(root, 0), child_path(root, reflected_branch(0))
+    after_refracted = child_path(refracted, reflected_branch(0))
     keys = [path_order(p, np.array([level])) for p, level in
             ((reflected, 2), (after_refracted, 3), (refracted, 2))]
     assert np.argsort(np.concatenate(keys)).tolist() == [2, 1, 0]

@@ -1,5 +1,5 @@
 """photons { ... } in global_settings, objects and lights (``tracer/photons/settings.py``), with
-POV-Ray's checks of their values; what povc does not trace yet is refused by name."""
+POV-Ray's checks of their values."""
 from __future__ import annotations
 
 import dataclasses
@@ -7,9 +7,6 @@ import dataclasses
 from tracer.photons.photon_file import PhotonFileError, read_surface_photons
 from tracer.photons.settings import PhotonFlags, PhotonSettings
 
-from tracer.node import walk
-
-from ..errors import SceneError
 from ..values import to_float
 
 
@@ -169,33 +166,6 @@ def object_flags(mod: ObjectPhotons, flags: PhotonFlags | None) -> PhotonFlags:
         else:
             flags.refraction = False
     return flags
-
-
-def check_scene(scene) -> None:
-    """Refuse, at the global photons block, what povc's photons do not trace yet."""
-    s = scene.settings.photons
-    if s is None:
-        return
-    where = (s.origin or "<unknown>:0:0").rsplit(":", 2)
-
-    def refuse(message):
-        raise SceneError(where[0], int(where[1]), int(where[2]), message)
-    for light in scene.lights:
-        if light.parallel or light.kind == "cylinder":
-            refuse("photons from a parallel or cylinder light_source are not supported yet")
-        if light.photons is not None and light.photons.area_light and light.area is not None:
-            refuse("photons { area_light } (photons from every point of an area light) is not supported yet")
-        if light.projected_through is not None:
-            refuse("photons from a light with projected_through are not supported yet")
-    interiors = [n.texture.interior for n in walk(scene.objects)
-                 if n.texture is not None and n.texture.interior is not None]
-    if s.media_steps > 0 and any(abs(i.dispersion_ratio - 1.0) >= 1e-10 for i in interiors):
-        # (a split photon's bands are legs of one path: media deposits would not follow POV-Ray's order)
-        refuse("photons in media (photons { media }) with a dispersive interior (interior { dispersion }) "
-               "are not supported yet")
-    if s.media_steps > 0:
-        if any(not m.is_constant for i in interiors for m in getattr(i, "media", ())):
-            refuse("photons in media (photons { media }) whose density varies are not supported yet")
 
 
 def light_flags(mod: LightPhotons) -> PhotonFlags:

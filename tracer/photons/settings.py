@@ -24,7 +24,7 @@ class PhotonSettings:
     media_radius_multiplier: float = 1.0
     media_steps: int = 0            # media { MAX_STEPS, FACTOR }: 0, no photons deposited in media
     media_spacing: float = 1.0      # their spacing along a photon's path, times the photons'
-    origin: str = ""                # where the block is (FILE:LINE:COL), for refusals
+    origin: str = ""                # where the block is (FILE:LINE:COL)
     load_file: str | None = None    # a photon map file read instead of shooting (photon_file.py)
     save_file: str | None = None    # or the file the photons shot are written to
 

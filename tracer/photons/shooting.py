@@ -1,15 +1,16 @@
 """Shooting photons, as POV-Ray 3.7 does (its PhotonShootingTask and PhotonTrace).
 
-From each light toward each target's bounding sphere, photons leave on rings: theta steps by
-atan(spread) away from the direction to the sphere's centre (spread = spacing x the target's
-multiplier / distance), phi around it in steps of dtheta / sin(theta) from a random start, both
-jittered.  A ring none of whose photons reached the target, past ``autostop`` of the sphere's
-angular radius, ends the shooting.  Photons are ordinary rays traced through the scene (the
-integrator's hits, pigments, reflectivity and refraction): they go on only from the target (and
-pass-through objects on the way to it), by reflection and refraction as the object's and the
-light's photons flags allow, and each is stored wherever it lands after its first bounce, with
-its colour times spread^2 times the distance travelled squared (``photon_map.py``).  Media on
-the way dim photons (``through_media.py``) or take deposits of them (``media_deposit.py``).
+Each light shoots at each target on POV-Ray's rings (``emission.py``: from a point light's place,
+a parallel light's plane or every point of an area light's grid); a ring none of whose photons
+reached the target, past ``autostop`` of the sphere's angular radius (its radius for parallel
+lights), ends the shooting.  A light ``projected_through`` an object shoots only the photons that
+meet it, each from where it leaves the object.  Photons are ordinary rays traced through the
+scene (the integrator's hits, pigments, reflectivity and refraction): they go on only from the
+target (and pass-through objects on the way to it), by reflection and refraction as the object's
+and the light's photons flags allow, and each is stored wherever it lands after its first bounce,
+with its colour times spread^2 and, but for parallel lights, the distance travelled squared
+(``photon_map.py``).  Media on the way dim photons (``through_media.py``) or take deposits of them
+(``media_deposit.py``).
 """
 from __future__ import annotations
 
@@ -33,9 +34,10 @@ from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
-from .leg_paths import child_path
+from .leg_paths import child_path, reflected_branch, refracted_branch
 from .photon_bands import WHITE, refracted_bands
 from .media_deposit import MediaDeposit
+from .emission import emitted, projected_start
 
 EPSILON = 1e-10
 AUTOSTOP_NONE = -1
@@ -52,64 +54,6 @@ class Stored:
     @classmethod
     def empty(cls):
         return cls(np.zeros((0, 3)), np.zeros((0, 3)), np.zeros((0, 3)))
-
-
-def _frame(light_pos, target: Target):
-    """(unit direction to the target's centre, a unit vector across it, the distance): POV-Ray's
-    shooting frame (the cross with z, or with y where the direction is nearly along z)."""
-    toctr = target.center - light_pos
-    dist = float(np.linalg.norm(toctr))
-    toctr = toctr / dist if dist > 0 else np.array([0.0, 0.0, 1.0])
-    up = np.array([0.0, 1.0, 0.0]) if abs(abs(toctr[2]) - 1.0) < 0.1 else np.array([0.0, 0.0, 1.0])
-    left = np.cross(toctr, up)
-    left = left / np.linalg.norm(left)
-    return toctr, left, dist
-
-
-def _rotate(v, axis, angle):
-    """Vectors ``v`` (N, 3) turned by ``angle`` (N,) about the unit ``axis`` (POV-Ray's axis rotation)."""
-    c, s = np.cos(angle)[:, None], np.sin(angle)[:, None]
-    return v * c + np.cross(axis, v) * s + np.outer(v @ axis, axis) * (1.0 - c)
-
-
-def directions(light_pos, target: Target, spacing, jitter, rand: ShootingRandom):
-    """(unit directions (N, 3), the ring of each (N,), the rings' theta (R,), the draws each ring
-    took (R,), the spread, the sphere's angular radius) of the photons from ``light_pos`` at
-    ``target``, POV-Ray's rings in order; ``rand`` advances past them all."""
-    toctr, left, dist = _frame(light_pos, target)
-    spread = target.density * spacing
-    rad = target.radius
-    if dist >= rad:
-        spread /= dist
-        maxtheta = float(np.arcsin(rad / dist))
-    else:
-        spread /= rad
-        maxtheta = np.pi
-    dtheta = float(np.arctan(spread))
-    out, ring, thetas, draws = [], [], [], []
-    theta, k = 0.0, 0
-    while theta < maxtheta:
-        dphi = 2.0 * np.pi if theta < EPSILON else dtheta / np.sin(theta)
-        minphi = -np.pi + dphi * rand.next() * 0.5
-        maxphi = np.pi - dphi / 2.0 + (minphi + np.pi)
-        phis = []
-        phi = minphi
-        while phi < maxphi:
-            phis.append(phi)
-            phi += dphi
-        r = rand.take(2 * len(phis)).reshape(-1, 2)
-        jitphi = np.array(phis) + dphi * (r[:, 0] - 0.5) * jitter
-        jittheta = theta + dtheta * (r[:, 1] - 0.5) * jitter
-        v = -np.sin(jittheta)[:, None] * left + np.cos(jittheta)[:, None] * toctr
-        out.append(_rotate(v, toctr, jitphi))
-        ring.append(np.full(len(phis), k))
-        thetas.append(theta)
-        draws.append(1 + 2 * len(phis))
-        theta += dtheta
-        k += 1
-    if not out:
-        return np.zeros((0, 3)), np.zeros(0, np.int64), np.zeros(0), np.zeros(0, np.int64), spread, maxtheta
-    return (np.concatenate(out), np.concatenate(ring), np.array(thetas), np.array(draws), spread, maxtheta)
 
 
 @dataclass
@@ -316,13 +260,14 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
                                   _entering(base.medium[s], ps.table.interior[owner[s]], normal[r][s], d[r][s]))
             out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s] * tint[go], base.level[s], w[go],
                             base_depth[s], medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid,
-                            base.photon[s], child_path(base.path[s], 0), band[go], bands[go]))
+                            base.photon[s], child_path(base.path[s], refracted_branch(band[go])), band[go], bands[go]))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s] * tint[tir], base.level[s], w[tir], base_depth[s],
                             base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
-                            base.photon[s], child_path(base.path[s], 0), band[tir], bands[tir]))
+                            base.photon[s], child_path(base.path[s], refracted_branch(band[tir])), band[tir],
+                            bands[tir]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
     for layer, (a, refl, lnormal, w, lt) in enumerate(reflected):
         # after total internal reflection, layers with the top layer's normal reflect nothing more
@@ -337,7 +282,8 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
         mirror = L.normalize(reflect(d[r][s], lnormal[go], raw[r][s] if ps.normal_frames else None))
         out.append(Legs(p[r][s], mirror, c, base.level[s], w[go] * refl[go].max(axis=1), base_depth[s],
                         base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
-                        base.photon[s], child_path(base.path[s], 1 + layer), base.band[s], base.bands[s]))
+                        base.photon[s], child_path(base.path[s], reflected_branch(layer)), base.band[s],
+                        base.bands[s]))
     return out
 
 
@@ -369,32 +315,47 @@ def shoot(ps, settings, targets, flags: TextureFlags, max_level, bailout, spacin
 def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_level, bailout, spacing, rand):
     """The photons of light ``k`` shot at ``target``, stored: (on surfaces, in media)."""
     start = rand.index
-    origin = np.asarray(light.location, dtype=np.float64)
-    d, ring, thetas, draws, spread, maxtheta = directions(origin, target, spacing, settings.jitter, rand)
-    if not len(d):
+    shot = emitted(light, target, spacing, settings.jitter, rand)
+    if not len(shot.d):
         return Stored.empty(), Stored.empty()
-    # spotlights' cones (fading goes by the distance photons travel, when they are stored)
+    # spotlights' cones and cylinder lights' radii (fading goes by the distance photons travel, when
+    # they are stored): a spotlight's by the photon's direction, a cylinder's by where it starts
     spec = ps.light_spec[k:k + 1].copy()
     spec[0, LIGHT.FADES] = 0.0
-    att = L.lights_toward(ps.light_positions[k:k + 1], spec, origin + d)[2][0]
+    from_point = shot.origin if light.parallel else np.broadcast_to(light.location, shot.d.shape)
+    att = L.lights_toward(ps.light_positions[k:k + 1], spec, from_point + shot.d)[2][0] * shot.share
     color = np.asarray(light.color, dtype=np.float64)[None, :] * att[:, None]
-    lit = att >= 0.00001
-    rows = np.nonzero(lit)[0]
+    rows = np.nonzero(att >= 0.00001)[0]
+    start_at, d = shot.origin[rows], shot.d[rows]
+    travelled = np.zeros(len(rows))
+    if light.projected_through is not None:
+        # only photons through the object, each from where it leaves it
+        meets, travelled = projected_start(light.projected_through, start_at, d, ps.min_hit)
+        rows, travelled = rows[meets], travelled[meets]
+        start_at, d = start_at[meets] + travelled[:, None] * d[meets], d[meets]
     n = len(rows)
-    start_at = np.broadcast_to(origin, (n, 3)).copy()
-    # POV-Ray starts each photon in the interiors of the objects holding the light
-    media_in = camera_media(ps, start_at, d[rows], ps.object_textures) if ps.table.any_media else np.zeros(n, np.int64)
-    solid = camera_solids(ps, start_at, d[rows]) if ps.table.any_media else np.zeros(n, np.int64)
-    legs = Legs(start_at, d[rows], color[rows], np.zeros(n, np.int64), np.ones(n),
-                np.zeros(n), np.full(n, -1, np.int64), np.zeros(n, bool), ring[rows], media_in, solid, rows,
+    # POV-Ray starts each photon in the interiors of the objects holding its start
+    media_in = camera_media(ps, start_at, d, ps.object_textures) if ps.table.any_media else np.zeros(n, np.int64)
+    solid = camera_solids(ps, start_at, d) if ps.table.any_media else np.zeros(n, np.int64)
+    legs = Legs(start_at, d, color[rows], np.zeros(n, np.int64), np.ones(n),
+                travelled, np.full(n, -1, np.int64), np.zeros(n, bool), shot.ring[rows], media_in, solid, rows,
                 np.zeros(n, np.int64), np.full(n, WHITE, np.int64), np.zeros(n, np.int64))
+    thetas, draws, spread = shot.thetas, shot.draws, shot.spread
     rings_hit = np.zeros(len(thetas), bool)
     deposit = MediaDeposit(ps, settings, light, spread)
     stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread,
                                                rings_hit, deposit)
+    if deposit.varying:
+        # media whose density varies dim each leg by what its samples find, where POV-Ray's draws
+        # (in its depth-first order) put them: known now, the same photons are traced again
+        rays = ps.rays
+        deposit = MediaDeposit(ps, settings, light, spread, known=deposit.dimming())
+        stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout,
+                                                   spread, rings_hit, deposit)
+        ps.rays = rays
     # autostop: the first ring past the autostop angle that reached nothing, once some ring did, ends it
     ever = np.cumsum(rings_hit) > 0
-    stop = np.nonzero(ever & ~rings_hit & (thetas > settings.autostop * maxtheta))[0]
+    stop = np.nonzero(ever & ~rings_hit & (thetas > settings.autostop * shot.maxtheta))[0]
     last = None
     if len(stop):
         last = stop[0]
@@ -402,7 +363,7 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
         keep = photon_ring <= last
         stored = Stored(stored.point[keep], stored.color[keep], stored.toward[keep])
         depth = depth[keep]
-    scale = spread * spread * (depth * depth)
+    scale = np.full(len(depth), spread * spread) if light.parallel else spread * spread * (depth * depth)
     if light.fade_power > 0 and abs(light.fade_distance) > EPSILON:
         scale = scale * 2.0 / (1.0 + np.power(depth / light.fade_distance, light.fade_power))
     return Stored(stored.point, stored.color * scale[:, None], stored.toward), Stored(*deposit.stored(last))

@@ -1,0 +1,163 @@
+"""Photons from parallel, cylinder and area lights and through projected_through objects, and
+photons in media whose density varies or behind a dispersive interior (tracer/photons/emission.py,
+shooting.py, media_deposit.py, leg_paths.py), against POV-Ray 3.7's PhotonShootingTask.
+
+The images are scenes/145-149 (tests/test_suite.py at 80x60) and the tests below at 160x120.
+POV-Ray measured against itself: every scene here has one light shooting at one target, which
+POV-Ray shoots on one thread from a fresh random table, so +WT1 and +WT2 give the same photons
+(measured figures in each test).
+"""
+import re
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from compare.metrics import difference_metrics
+from sdl import load_scene
+from tracer.photons import prepare
+from tracer.photons.emission import area_photons, emitted, projected_start
+from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
+from tracer.photons.random import ShootingRandom
+from tracer.photons.settings import PhotonFlags
+from tracer.photons.targets import Target
+from tracer.prepared_scene import PreparedScene
+from tracer.scene import AreaLight, PointLight
+from tracer.shapes import Box
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
+TARGET = Target(0, np.array([0.0, 1.0, 0.0]), 1.5, 1.0, PhotonFlags(target=1.0))
+
+
+def test_parallel_photons_leave_the_lights_plane_along_its_direction():
+    """Every photon goes along the light's direction from the plane through the light across it,
+    within the sphere's radius (plus the jitter) of the point facing its centre; theta is a
+    radius stepped by the spacing itself, so about pi r^2 / spacing^2 photons are shot."""
+    light = PointLight((2.0, 9.0, -3.0), parallel=True, point_at=(0.0, 0.0, 0.0))
+    shot = emitted(light, TARGET, 0.05, 0.4, ShootingRandom())
+    axis = light.direction
+    assert np.allclose(shot.d, axis)
+    assert np.allclose((shot.origin - light.location) @ axis, 0.0, atol=1e-9)
+    facing = TARGET.center - axis * (axis @ (TARGET.center - light.location))
+    reach = np.linalg.norm(shot.origin - facing, axis=1)
+    assert reach.max() <= TARGET.radius + 0.05
+    assert np.allclose(np.diff(shot.thetas), 0.05) and shot.spread == 0.05
+    assert abs(len(shot.d) / (np.pi * TARGET.radius ** 2 / 0.05 ** 2) - 1) < 0.05
+    assert np.all(shot.share == 1.0)
+
+
+def test_area_photons_come_from_every_grid_point_with_a_share_each():
+    """photons { area_light }: each direction drawn is shot from each of the size1 x size2 grid
+    points, aimed at the target from there, with 1 / (size1 x size2) of the light; the spread is
+    widened by sqrt(size1 x size2), so the number of directions falls by as much."""
+    area = AreaLight((1.6, 0.0, 0.0), (0.0, 0.0, 1.2), 4, 3)
+    plain = PointLight((3.0, 7.0, -2.0))
+    light = PointLight((3.0, 7.0, -2.0), area=area, photons=PhotonFlags(area_light=True))
+    assert area_photons(light) and not area_photons(PointLight((3.0, 7.0, -2.0), area=area))
+    one = emitted(plain, TARGET, 0.02, 0.4, ShootingRandom())
+    grid = emitted(light, TARGET, 0.02, 0.4, ShootingRandom())
+    assert np.isclose(grid.spread, one.spread * np.sqrt(12))
+    assert len(grid.d) % 12 == 0 and np.allclose(grid.share, 1 / 12)
+    corners = light.location + np.array([[-0.8, 0, -0.6], [-0.8, 0, 0.6], [0.8, 0, -0.6], [0.8, 0, 0.6]])
+    starts = np.unique(grid.origin.round(9), axis=0)
+    assert len(starts) == 12 and all((np.abs(starts - c).sum(axis=1) < 1e-9).any() for c in corners)
+    # each photon leaves within the sphere's angular radius (and a jitter step) of its own point's aim
+    to = TARGET.center - grid.origin
+    cos = np.einsum("ij,ij->i", grid.d, to / np.linalg.norm(to, axis=1)[:, None])
+    assert np.all(np.arccos(np.minimum(cos, 1)) <= np.arcsin(TARGET.radius / np.linalg.norm(to, axis=1)) + 0.1)
+    # a parallel area light shoots from one point, with the spread widened all the same
+    flat = PointLight((3.0, 7.0, -2.0), parallel=True, point_at=(0.0, 0.0, 0.0), area=area,
+                      photons=PhotonFlags(area_light=True))
+    assert not area_photons(flat) and np.isclose(emitted(flat, TARGET, 0.02, 0.4, ShootingRandom()).spread,
+                                                 0.02 * np.sqrt(12))
+
+
+def test_a_projected_photon_starts_where_it_leaves_the_object():
+    """POV-Ray moves the photon past the object's last crossing (and counts that distance as
+    travelled); a photon that misses it is not shot."""
+    box = Box((-1.0, -1.0, -1.0), (1.0, 1.0, 1.0))
+    o = np.array([[0.0, 5.0, 0.0], [0.0, 5.0, 0.0]])
+    d = np.array([[0.0, -1.0, 0.0], [1.0, 0.0, 0.0]])
+    meets, start = projected_start(box, o, d, 1e-4)
+    assert meets.tolist() == [True, False] and np.isclose(start[0], 6.0)
+
+
+def test_a_split_photons_bands_are_traced_one_after_another():
+    """POV-Ray traces band 0 of a split photon, and everything after it, before band 1, and the
+    reflection after all the bands."""
+    root = np.zeros(1, np.int64)
+    band0, band1 = (child_path(root, refracted_branch(np.array([b]))) for b in (0, 1))
+    after_band0 = child_path(band0, reflected_branch(0))
+    reflected = child_path(root, reflected_branch(0))
+    keys = np.concatenate([path_order(p, np.array([level])) for p, level in
+                           ((reflected, 2), (band1, 2), (after_band0, 3), (band0, 2))])
+    assert np.argsort(keys).tolist() == [3, 2, 1, 0]
+
+
+def _povray_photon_counts(povray, scene: Path, tmp_path) -> dict:
+    """POV-Ray's photon statistics for ``scene`` (its surface and media photons stored)."""
+    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "+GS", "-GR", f"+O{tmp_path / 'counts.png'}",
+                           str(scene)], capture_output=True, text=True, errors="replace", timeout=300)
+    log = proc.stdout + proc.stderr
+    found = {name: int(m.group(1)) for name, pattern in (("surface", r"Surface photons stored:\s+([\d,]+)"),
+                                                         ("media", r"Media photons stored:\s+([\d,]+)"))
+             if (m := re.search(pattern, log.replace(",", "")))}
+    assert "surface" in found, log[-3000:]
+    return found
+
+
+def _povc_photon_counts(scene: Path) -> dict:
+    ps = PreparedScene(load_scene(scene))
+    prepare(ps)
+    return {"surface": 0 if ps.photon_map is None else len(ps.photon_map),
+            "media": 0 if ps.media_photon_map is None else len(ps.media_photon_map.map)}
+
+
+@pytest.mark.povray
+@pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through",
+                                  "148_media_photons_density", "149_media_photons_dispersion"])
+def test_povc_stores_as_many_photons_as_povray(povray, tmp_path, name):
+    """The same rings, grid points, projector crossings, bands and media deposits: the counts of
+    photons stored on surfaces and in media are POV-Ray's."""
+    scene = SCENES / f"{name}.pov"
+    theirs = _povray_photon_counts(povray, scene, tmp_path)
+    ours = _povc_photon_counts(scene)
+    assert ours["surface"] == theirs["surface"], (ours, theirs)
+    if "media" in theirs:
+        assert ours["media"] == theirs["media"], (ours, theirs)
+
+
+CYLINDER = """#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.015 } }
+camera { location <0, 3, -5> look_at <0, 0.5, 0> angle 40 }
+light_source { <1, 8, -1> color rgb 1.2 cylinder point_at <0, 0, 0> radius 0.5 falloff 1.1 tightness 1 }
+light_source { <-3, 5, -6> color rgb 0.3 photons { refraction off reflection off } }
+plane { y, 0 pigment { color rgb <0.9, 0.85, 0.8> } finish { diffuse 0.8 ambient 0.1 } }
+sphere { <0, 1, 0>, 0.9
+  pigment { color rgbf <1, 0.95, 0.8, 0.95> }
+  finish { ambient 0 diffuse 0 phong 0.8 }
+  interior { ior 1.5 }
+  photons { target refraction on reflection off } }
+"""
+
+
+@pytest.mark.povray
+def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
+    """A cylinder light is a parallel light whose photons carry its falloff by their distance
+    from its axis (where they start on its plane)."""
+    path = tmp_path / "cylinder.pov"
+    path.write_text(CYLINDER)
+    reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+    # the caustic is there: brighter than the lit floor beside it
+    assert reference[85:100, 70:90].max() > reference[85:100, 10:30].max()
+
+
+@pytest.mark.povray
+@pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through"])
+def test_the_light_scenes_match_povray_at_160x120(render_both, name):
+    reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
