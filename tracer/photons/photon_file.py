@@ -5,8 +5,8 @@ A file is the surface photons, then the media photons, each as a 32-bit count fo
 kd-tree's split byte, the incoming direction's theta and phi (signed bytes) and a byte of padding
 (little-endian, as POV-Ray writes them from memory on this machine).  Files saved by POV-Ray keep
 its kd-tree's order, and povc writes its photons in that order too (``kd_order.py``), so that
-POV-Ray can load povc's files; povc builds its own tree over the photons it reads (POV-Ray
-estimates a gather radius from photons picked by their place in the file, and so does povc).
+POV-Ray can load povc's files; POV-Ray estimates a gather radius from photons picked by their
+place in the file, walking the tree the file lays out, and so does povc (``kd_search.py``).
 """
 from __future__ import annotations
 
@@ -21,15 +21,16 @@ class PhotonFileError(ValueError):
 
 
 def read_surface_photons(path):
-    """(locations (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)) of the surface photons in
-    the photon map file ``path``, and how many media photons follow them."""
+    """(locations (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2), split bytes (N,)) of the
+    surface photons in the photon map file ``path``, and how many media photons follow them."""
     surface, media = read_photons(path)
     return (*surface, len(media[0]))
 
 
 def read_photons(path):
     """The surface photons and the media photons of the photon map file ``path``: each (locations
-    (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2)), in the file's order."""
+    (N, 3), RGBE bytes (N, 4), theta and phi bytes (N, 2), kd-tree split bytes (N,)), in the
+    file's order."""
     data = np.fromfile(path, np.uint8)
     surface, end = _records(data, 0, path, "surface")
     if end >= len(data):        # older files end here (POV-Ray reads both)
@@ -47,7 +48,8 @@ def _records(data, at, path, kind):
 
 
 def _columns(photons):
-    return photons["point"].astype(np.float64), photons["rgbe"].copy(), photons["angles"].copy()
+    return (photons["point"].astype(np.float64), photons["rgbe"].copy(), photons["angles"].copy(),
+            photons["info"].copy())
 
 
 def _count(data, at, path):

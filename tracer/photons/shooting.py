@@ -34,7 +34,7 @@ from ..solids import camera_media, camera_solids
 from .random import ShootingRandom
 from .settings import NO_FLAGS
 from .targets import Target, TextureFlags
-from .leg_paths import child_path, reflected_branch, refracted_branch
+from .leg_paths import child_path, path_order, reflected_branch, refracted_branch
 from .photon_bands import WHITE, refracted_bands
 from .media_deposit import MediaDeposit
 from .emission import emitted, projected_start
@@ -99,10 +99,10 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
                   rings_hit, deposit: MediaDeposit):
     """Follow photon ``legs`` shot at target ``target`` through the scene; returns the photons stored
     (``Stored``, before their spread and distance are applied), the distance each travelled and the
-    ring each left on.
+    ring each left on, in the order POV-Ray stores them.
     ``rings_hit`` (R,) is set where a ring's photon reached the target first (for autostop);
     ``deposit`` records the photons deposited in media on the way."""
-    stored_p, stored_c, stored_t, stored_depth, stored_ring = [], [], [], [], []
+    stored_p, stored_c, stored_t, stored_depth, stored_ring, stored_key = [], [], [], [], [], []
     while len(legs.o):
         live = (legs.level < max_level) & (legs.weight >= bailout)
         legs = legs.rows(np.nonzero(live)[0])
@@ -158,6 +158,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
             stored_t.append(L.normalize(legs.o[store] - p[store]))
             stored_depth.append(depth[store])
             stored_ring.append(legs.ring[store])
+            stored_key.append(np.stack([legs.photon[store], path_order(legs.path[store], legs.level[store])], axis=1))
         children = []
         # pass-through objects: straight on, into or out of their interior
         if through.any():
@@ -175,8 +176,12 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         legs = Legs.join(children) if children else legs.rows(np.zeros(0, np.int64))
     if not stored_p:
         return Stored.empty(), np.zeros(0), np.zeros(0, np.int64)
-    return Stored(np.concatenate(stored_p), np.concatenate(stored_c), np.concatenate(stored_t)), \
-        np.concatenate(stored_depth), np.concatenate(stored_ring)
+    # POV-Ray stores photon after photon, each where its legs land depth first (the order its
+    # kd-tree is built from, and so the photons its radius estimate picks)
+    key = np.concatenate(stored_key)
+    order = np.lexsort((key[:, 1], key[:, 0]))
+    return Stored(np.concatenate(stored_p)[order], np.concatenate(stored_c)[order], np.concatenate(stored_t)[order]), \
+        np.concatenate(stored_depth)[order], np.concatenate(stored_ring)[order]
 
 
 def _entering(medium, interior, normal, d):
