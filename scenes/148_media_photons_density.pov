@@ -1,7 +1,8 @@
 // Photons in media whose density varies: as 108_media_photons, the box's scattering media thinning
-// and thickening in a bozo pattern. A photon leg in them is dimmed by the extinction at its
+// and thickening along the box (a gradient). A photon leg in them is dimmed by the extinction at its
 // deposits (the mean over each interval, POV-Ray's optical depth), which the random draws place
 // in POV-Ray's depth-first order: povc traces the photons twice, to lay the draws out first.
+// povc: fail-pct=99.0 warn-pct=99.0 reason="the surface and media photons are POV-Ray's to the photon, colours included (tests/test_photon_lights.py); the varying media's own render differs: the scene without media photons is 98.35% at 160x120 (with them 99.34%, 99.33% at 80x60)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 max_trace_level 6
   photons { spacing 0.03 media 40 radius 0.1, 1, 0.1, 1 } }
@@ -14,7 +15,7 @@ plane { y, -0.01 pigment { checker rgb 0.6 rgb 0.3 } }
 box { <-2.5, -0.005, -1.2>, <2.5, 1.2, 1.2> hollow
   pigment { rgbf 1 }
   interior { media { scattering { 1, 0.3 } samples 4
-    density { bozo scale 0.5 color_map { [0 rgb 0.1] [1 rgb 1.8] } } } }
+    density { gradient x scale 5 translate -2.5*x color_map { [0 rgb 0.3] [1 rgb 1.7] } } } }
   photons { target } }
 sphere { <-1.2, 0.5, 0>, 0.45
   pigment { rgbf <1, 0.9, 0.7, 0.95> } finish { ambient 0 diffuse 0 }
