@@ -16,9 +16,12 @@ import pytest
 
 from compare.metrics import difference_metrics
 from sdl import load_scene
+from tracer.kd_tree import kd_tree
 from tracer.photons import prepare
 from tracer.photons.emission import area_photons, emitted, projected_start
 from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
+from tracer.photons.photon_file import read_photons
+from tracer.photons.photon_map import rgbe_colors
 from tracer.photons.random import ShootingRandom
 from tracer.photons.settings import PhotonFlags
 from tracer.photons.targets import Target
@@ -95,37 +98,44 @@ def test_a_split_photons_bands_are_traced_one_after_another():
     assert np.argsort(keys).tolist() == [3, 2, 1, 0]
 
 
-def _povray_photon_counts(povray, scene: Path, tmp_path) -> dict:
-    """POV-Ray's photon statistics for ``scene`` (its surface and media photons stored)."""
-    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "+GS", "-GR", f"+O{tmp_path / 'counts.png'}",
-                           str(scene)], capture_output=True, text=True, errors="replace", timeout=300)
-    log = proc.stdout + proc.stderr
-    found = {name: int(m.group(1)) for name, pattern in (("surface", r"Surface photons stored:\s+([\d,]+)"),
-                                                         ("media", r"Media photons stored:\s+([\d,]+)"))
-             if (m := re.search(pattern, log.replace(",", "")))}
-    assert "surface" in found, log[-3000:]
-    return found
-
-
-def _povc_photon_counts(scene: Path) -> dict:
-    ps = PreparedScene(load_scene(scene))
-    prepare(ps)
-    return {"surface": 0 if ps.photon_map is None else len(ps.photon_map),
-            "media": 0 if ps.media_photon_map is None else len(ps.media_photon_map.map)}
+def _povray_photons(povray, scene: Path, tmp_path):
+    """POV-Ray's photons for ``scene`` (its photon map saved and read back: surface, media)."""
+    text = scene.read_text()
+    saving = tmp_path / scene.name
+    saving.write_text(re.sub(r"photons \{ spacing", 'photons { save_file "povray.ph" spacing', text, count=1))
+    subprocess.run([povray.exe, "-D", "+W8", "+H6", "-GA", f"+O{tmp_path / 'povray.png'}", saving.name],
+                   cwd=tmp_path, capture_output=True, timeout=300, check=True)
+    return read_photons(tmp_path / "povray.ph")
 
 
 @pytest.mark.povray
 @pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through",
                                   "148_media_photons_density", "149_media_photons_dispersion"])
-def test_povc_stores_as_many_photons_as_povray(povray, tmp_path, name):
-    """The same rings, grid points, projector crossings, bands and media deposits: the counts of
-    photons stored on surfaces and in media are POV-Ray's."""
+def test_povc_shoots_the_photons_povray_shoots(povray, tmp_path, name):
+    """The same rings, grid points, projector crossings, bands and media deposits (their draws in
+    POV-Ray's order, the varying media's dimming): as many photons on surfaces and in media as
+    POV-Ray stores, each where one of POV-Ray's is (to single precision, relative to its distance
+    from the origin; a few hundred-thousandths where rounding moved a hit), of the same packed colour."""
     scene = SCENES / f"{name}.pov"
-    theirs = _povray_photon_counts(povray, scene, tmp_path)
-    ours = _povc_photon_counts(scene)
-    assert ours["surface"] == theirs["surface"], (ours, theirs)
-    if "media" in theirs:
-        assert ours["media"] == theirs["media"], (ours, theirs)
+    theirs = _povray_photons(povray, scene, tmp_path)
+    ps = PreparedScene(load_scene(scene))
+    prepare(ps)
+    media = None if ps.media_photon_map is None else ps.media_photon_map.map
+    for (point, rgbe, *_), ours in zip(theirs, (ps.photon_map, media)):
+        if ours is None:
+            assert len(point) == 0
+            continue
+        assert len(ours) == len(point) > 1000
+        distance, twin = kd_tree(ours.point).query(point)
+        distance = distance / np.maximum(1.0, np.abs(point).max(axis=1))     # (single precision far away)
+        assert np.percentile(distance, 99.9) < 1e-5 and distance.max() < 1e-3, np.percentile(distance, [50, 99.9, 100])
+        # the colours, as a whole (photons close together may pair with a neighbour) and by twin
+        theirs_sorted, ours_sorted = np.sort(rgbe_colors(rgbe).sum(axis=1)), np.sort(ours.color.sum(axis=1))
+        close = np.abs(theirs_sorted - ours_sorted) <= 0.01 * theirs_sorted + 1e-30
+        assert close.mean() > 0.999, close.mean()
+        colour = rgbe_colors(rgbe)
+        same = np.abs(colour - ours.color[twin]).max(axis=1) <= 1e-3 * colour.max(axis=1) + 1e-30
+        assert same.mean() > 0.99, same.mean()
 
 
 CYLINDER = """#version 3.7;
@@ -161,3 +171,31 @@ def test_the_light_scenes_match_povray_at_160x120(render_both, name):
     reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_povrays_gather_keeps_the_first_photon_past_a_full_heap():
+    """POV-Ray's gather (kd_search.py): once its heap is full, the next photon within the search
+    radius replaces the farthest kept even when it is farther itself; the radius estimate's
+    gathers go its way.  Here one photon is kept: the root's (0.05 away) is visited first, then the
+    left one (0.35 away) takes its place, and the right one lies beyond the new radius."""
+    from tracer.photons.kd_search import KdLayout
+    layout = KdLayout(np.array([[0.1, 0, 0], [0.5, 0, 0], [0.9, 0, 0]]), np.zeros(3, np.int64))
+    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 1)
+    assert count == 1 and np.isclose(radius, 0.35)
+    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 3)      # room for all: the search radius
+    assert count == 3 and radius == 10.0
+
+
+@pytest.mark.povray
+def test_a_photon_map_povray_saved_is_gathered_with_povrays_radius(povray, render_both, tmp_path):
+    """POV-Ray's map of the parallel light's photons, loaded without a gather radius: povc estimates
+    POV-Ray's radius (the estimate walks the map's own tree as POV-Ray does; 99.995% of pixels
+    within 2/255 at 160x120, 99.0% with an exact nearest-photon search, whose radius was 3.6% off)."""
+    text = (SCENES / "145_photons_parallel.pov").read_text().replace("spacing 0.03 radius 0.2", "spacing 0.05")
+    (tmp_path / "save.pov").write_text(text.replace("spacing 0.05", 'spacing 0.05 save_file "p.ph"'))
+    subprocess.run([povray.exe, "-D", "+W8", "+H6", "-GA", f"+O{tmp_path / 'save.png'}", "save.pov"],
+                   cwd=tmp_path, capture_output=True, timeout=120, check=True)
+    loading = tmp_path / "load.pov"
+    loading.write_text(text.replace("spacing 0.05", 'spacing 0.05 load_file "p.ph"'))
+    reference, ours = render_both(loading, 160, 120)
+    assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.9

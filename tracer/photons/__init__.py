@@ -1,6 +1,8 @@
-"""Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights at the target
-objects (``shooting.py``), stored in a kd-tree (``photon_map.py``) and gathered where surfaces are
-shaded (``gathering.py``); photons dimmed by media on their way (``through_media.py``) or deposited
+"""Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights (point, spot,
+parallel, cylinder and area lights, through projected_through objects: ``emission.py``) at the
+target objects (``shooting.py``), stored in a kd-tree (``photon_map.py``; POV-Ray's own tree for
+its radius estimate, ``kd_order.py``, ``kd_search.py``) and gathered where surfaces are shaded
+(``gathering.py``); photons dimmed by media on their way (``through_media.py``) or deposited
 in them (``media_deposit.py``, gathered at the media's samples: ``media_gathering.py``); objects and
 lights say what reflects, refracts and collects them (``targets.py``, ``settings.py``).  Traced by
 the numpy path alone (``tracer/paths.py``)."""

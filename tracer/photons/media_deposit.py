@@ -17,8 +17,9 @@ the mean extinction over its samples, the deposits' places.  In constant media t
 interval's length times the extinction, known while the photons are traced (breadth first) and
 the draws laid out after them; where a density varies it depends on the draws, which follow
 POV-Ray's depth-first order: the photons are traced twice, first to lay the draws out
-(``dimming``), then again with each leg dimmed by what its samples found (an interval without
-samples, where POV-Ray divides 0 by 0, by the density at its middle).
+(``dimming``), then again with each leg dimmed by what its samples found.  An interval too short
+for a sample makes POV-Ray divide 0 by 0: that photon goes on with a colour of NaN, which it
+stores as black, and so does povc.
 """
 from __future__ import annotations
 
@@ -123,13 +124,17 @@ class MediaDeposit:
         rec.color.append(color[ray])
         rec.ring.append(legs.ring[sel][ray])
         rec.held.append(np.full(len(ray), held))
-        if all(m.is_constant for m in media):
-            return color * np.exp(-depth)
-        self.varying = True
-        if self.known is None:
-            return color * np.exp(-depth)     # (the first pass: these colours are traced again)
-        photon = legs.photon[sel]
-        return color * np.array([self.known[(int(p), int(k))] for p, k in zip(photon, order)]).reshape(-1, 3)
+        # POV-Ray averages each interval's samples: one without any gives 0 / 0, and the photon goes
+        # on with a colour of NaN, stored (and depositing further on) as black
+        blank = np.bincount(ray, weights=(count == 0), minlength=len(sel)) > 0
+        left = np.exp(-depth)
+        if not all(m.is_constant for m in media):
+            self.varying = True
+            if self.known is not None:
+                photon = legs.photon[sel]
+                left = np.array([self.known[(int(p), int(k))] for p, k in zip(photon, order)]).reshape(-1, 3)
+            # (else the first pass: these colours are traced again)
+        return np.where(blank[:, None], 0.0, color * left)
 
     def _laid_out(self):
         """The recorded intervals in POV-Ray's order (a dict of arrays, one row each) and their
