@@ -4,8 +4,9 @@ shooting.py, media_deposit.py, leg_paths.py), against POV-Ray 3.7's PhotonShooti
 
 The images are scenes/145-149 (tests/test_suite.py at 80x60) and the tests below at 160x120.
 POV-Ray measured against itself: every scene here has one light shooting at one target, which
-POV-Ray shoots on one thread from a fresh random table, so +WT1 and +WT2 give the same photons
-(measured figures in each test).
+POV-Ray shoots on one thread from a fresh random table: +WT1 and +WT2 give the same image to the
+pixel for each of 145-149 and the cylinder light (160x120).  The photons themselves are compared
+with the maps POV-Ray saves: the same count, places and colours.
 """
 import re
 import subprocess
@@ -155,7 +156,8 @@ sphere { <0, 1, 0>, 0.9
 @pytest.mark.povray
 def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
     """A cylinder light is a parallel light whose photons carry its falloff by their distance
-    from its axis (where they start on its plane)."""
+    from its axis (where they start on its plane): 100.0% of pixels within 2/255 at 160x120
+    (POV-Ray +WT1 and +WT2 agree to the pixel)."""
     path = tmp_path / "cylinder.pov"
     path.write_text(CYLINDER)
     reference, ours = render_both(path, 160, 120)
@@ -168,6 +170,10 @@ def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
 @pytest.mark.povray
 @pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through"])
 def test_the_light_scenes_match_povray_at_160x120(render_both, name):
+    """Measured at 160x120: 99.67%, 99.79%, 99.89% of pixels within 2/255 (POV-Ray +WT1 and +WT2
+    agree to the pixel).  The photons are POV-Ray's (above); what differs is the gather, which
+    povc does exactly and POV-Ray not quite (kd_search.py): povc loading POV-Ray's own maps of
+    145 and 146 gives the same figures."""
     reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -127,8 +127,9 @@ def test_povc_stores_the_photons_povray_stores(tmp_path):
 def test_a_glass_caustic_matches_povray(render_both, tmp_path):
     """One light, one target: POV-Ray is deterministic (see above).  With POV-Ray's own estimate
     of the gather radius (photons sampled at rand() indices into its kd-tree, laid out as POV-Ray
-    lays it out: tracer/photons/kd_order.py) 99.92% of pixels are within 2/255 at 160x120 (99.55%
-    in the order the photons were shot)."""
+    lays it out from the photons in its storing order, and gathered as POV-Ray's search gathers:
+    tracer/photons/kd_order.py, kd_search.py) 99.97% of pixels are within 2/255 at 160x120 (99.92%
+    with an exact search over photons in shooting order, 99.55% in the batches' order)."""
     path = tmp_path / "glass.pov"
     path.write_text(GLASS)
     reference, ours = render_both(path, 160, 120)
