@@ -130,13 +130,16 @@ def test_povc_shoots_the_photons_povray_shoots(povray, tmp_path, name):
         distance, twin = kd_tree(ours.point).query(point)
         distance = distance / np.maximum(1.0, np.abs(point).max(axis=1))     # (single precision far away)
         assert np.percentile(distance, 99.9) < 1e-5 and distance.max() < 1e-3, np.percentile(distance, [50, 99.9, 100])
-        # the colours, as a whole (photons close together may pair with a neighbour) and by twin
-        theirs_sorted, ours_sorted = np.sort(rgbe_colors(rgbe).sum(axis=1)), np.sort(ours.color.sum(axis=1))
-        close = np.abs(theirs_sorted - ours_sorted) <= 0.01 * theirs_sorted + 1e-30
-        assert close.mean() > 0.999, close.mean()
+        # the colours: a photon whose leg crossed a media interval too short for a sample goes on
+        # black in POV-Ray (its 0 / 0) and in povc; which intervals are that short differs for about
+        # 1% of the photons (at the spotlight's edge in the media, the box's corners), else each
+        # photon has its twin's colour
         colour = rgbe_colors(rgbe)
-        same = np.abs(colour - ours.color[twin]).max(axis=1) <= 1e-3 * colour.max(axis=1) + 1e-30
-        assert same.mean() > 0.99, same.mean()
+        black, black_ours = colour.sum(axis=1) == 0, ours.color[twin].sum(axis=1) == 0
+        assert np.mean(black != black_ours) < 0.015, np.mean(black != black_ours)
+        lit = ~black & ~black_ours
+        same = np.abs(colour - ours.color[twin]).max(axis=1) <= 1e-3 * colour.max(axis=1)
+        assert same[lit].mean() > 0.995, same[lit].mean()
 
 
 CYLINDER = """#version 3.7;
