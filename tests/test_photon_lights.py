@@ -208,3 +208,32 @@ def test_a_photon_map_povray_saved_is_gathered_with_povrays_radius(povray, rende
     loading.write_text(text.replace("spacing 0.05", 'spacing 0.05 load_file "p.ph"'))
     reference, ours = render_both(loading, 160, 120)
     assert difference_metrics(reference, ours)["pct_within_2_255"] >= 99.9
+
+
+INSIDE = """#version 3.7;
+global_settings { assumed_gamma 1.0 photons { spacing 0.02 radius 0.2 } }
+camera { location <0, 3, -5> look_at <0, 0.5, 0> angle 40 }
+light_source { <0.3, 1.2, 0.2> color rgb 1 }
+plane { y, 0 pigment { color rgb <0.9, 0.85, 0.8> } finish { diffuse 0.8 ambient 0.1 } }
+box { <-1.5, 0.6, -1.5>, <1.5, 0.7, 1.5>
+  pigment { color rgbf <1, 1, 1, 0.95> } finish { ambient 0 diffuse 0 }
+  interior { ior 1.5 } photons { target refraction on reflection off } }
+"""
+
+
+@pytest.mark.povray
+def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(povray, tmp_path):
+    """POV-Ray divides the spacing by the distance to the target's centre even where the light is
+    inside its bounding sphere (povc divided by the sphere's radius: 100648 photons where POV-Ray
+    stores 9689); the photons are POV-Ray's, in count and place.  (The image still differs: 91% of
+    pixels within 2/255 at 160x120, 56% before; the photons being the same, not looked into yet.)"""
+    folder = tmp_path / "scene"
+    folder.mkdir()
+    scene = folder / "inside.pov"
+    scene.write_text(INSIDE)
+    (point, *_), _ = _povray_photons(povray, scene, tmp_path)
+    ps = PreparedScene(load_scene(scene))
+    prepare(ps)
+    assert len(ps.photon_map) == len(point) == 9689
+    distance, _ = kd_tree(ps.photon_map.point).query(point)
+    assert distance.max() < 1e-5
