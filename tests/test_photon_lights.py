@@ -19,7 +19,9 @@ from compare.metrics import difference_metrics
 from sdl import load_scene
 from tracer.kd_tree import kd_tree
 from tracer.photons import prepare
+from tracer.photons.band_filters import BandFilters
 from tracer.photons.emission import area_photons, emitted, projected_start
+from tracer.photons.kd_search import KdLayout
 from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
 from tracer.photons.photon_file import read_photons
 from tracer.photons.photon_map import rgbe_colors
@@ -187,7 +189,6 @@ def test_povrays_gather_keeps_the_first_photon_past_a_full_heap():
     radius replaces the farthest kept even when it is farther itself; the radius estimate's
     gathers go its way.  Here one photon is kept: the root's (0.05 away) is visited first, then the
     left one (0.35 away) takes its place, and the right one lies beyond the new radius."""
-    from tracer.photons.kd_search import KdLayout
     layout = KdLayout(np.array([[0.1, 0, 0], [0.5, 0, 0], [0.9, 0, 0]]), np.zeros(3, np.int64))
     count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 1)
     assert count == 1 and np.isclose(radius, 0.35)
@@ -237,3 +238,23 @@ def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(p
     assert len(ps.photon_map) == len(point) == 9689
     distance, _ = kd_tree(ps.photon_map.point).query(point)
     assert distance.max() < 1e-5
+
+
+def test_a_split_photons_later_bands_take_the_filter_povray_holds_by_then():
+    """POV-Ray keeps the filter colour of the last surface a photon refracted through in one
+    variable: band 0 of a split photon gets the splitting surface's, a later band the one left by
+    the bands before it (band_filters.py); here band 0 refracts through a clear surface after."""
+    level = 2
+    root = np.zeros(1, np.int64)
+    bands = [child_path(root, refracted_branch(np.array([b]))) for b in range(3)]
+    keys = np.array([[path_order(p, np.array([level]))[0] for p in bands]])
+    after_band0 = path_order(child_path(bands[0], refracted_branch(np.array([0]))), np.array([level + 1]))
+    glass, clear = np.array([[1.0, 0.9, 0.7]]), np.array([[1.0, 1.0, 1.0]])
+    filters = BandFilters()
+    filters.refracting(np.array([7]), np.array([keys[0, 0]]), glass)      # the band leaving the glass
+    filters.refracting(np.array([7]), after_band0, clear)                  # then through the clear box
+    filters.split(np.array([7]), keys, level, glass)
+    scale = filters.factors()
+    assert (7, int(keys[0, 0])) not in scale
+    for b in (1, 2):
+        assert np.allclose(scale[(7, int(keys[0, b]))], 1.0 / glass[0])

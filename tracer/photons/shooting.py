@@ -38,6 +38,7 @@ from .leg_paths import child_path, path_order, reflected_branch, refracted_branc
 from .photon_bands import WHITE, refracted_bands
 from .media_deposit import MediaDeposit
 from .emission import emitted, projected_start
+from .band_filters import BandFilters
 
 EPSILON = 1e-10
 AUTOSTOP_NONE = -1
@@ -96,12 +97,13 @@ def _switch(values, light_value):
 
 
 def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags, max_level, bailout, spread,
-                  rings_hit, deposit: MediaDeposit):
+                  rings_hit, deposit: MediaDeposit, filters: BandFilters):
     """Follow photon ``legs`` shot at target ``target`` through the scene; returns the photons stored
     (``Stored``, before their spread and distance are applied), the distance each travelled and the
     ring each left on, in the order POV-Ray stores them.
     ``rings_hit`` (R,) is set where a ring's photon reached the target first (for autostop);
-    ``deposit`` records the photons deposited in media on the way."""
+    ``deposit`` records the photons deposited in media on the way, ``filters`` the surfaces split
+    photons' later bands take their tint from (``band_filters.py``)."""
     stored_p, stored_c, stored_t, stored_depth, stored_ring, stored_key = [], [], [], [], [], []
     while len(legs.o):
         live = (legs.level < max_level) & (legs.weight >= bailout)
@@ -171,7 +173,7 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
         rest = np.nonzero(~through)[0]
         if len(rest):
             children += _scatter(ps, legs.rows(rest), color[rest], depth[rest], p[rest], normal[rest], tex[rest],
-                                 ppoint[rest], flags, light_flags, bailout, None if uv is None else uv[rest],
+                                 ppoint[rest], flags, light_flags, bailout, filters, None if uv is None else uv[rest],
                                  None if corners is None else corners[rest])
         legs = Legs.join(children) if children else legs.rows(np.zeros(0, np.int64))
     if not stored_p:
@@ -182,6 +184,20 @@ def trace_photons(ps, legs: Legs, target: int, flags: TextureFlags, light_flags,
     order = np.lexsort((key[:, 1], key[:, 0]))
     return Stored(np.concatenate(stored_p)[order], np.concatenate(stored_c)[order], np.concatenate(stored_t)[order]), \
         np.concatenate(stored_depth)[order], np.concatenate(stored_ring)[order]
+
+
+def _split(filters: BandFilters, photon, key, level, band, bands, new, filt) -> None:
+    """Record the photons newly split into bands (rows ``new`` of the refracted legs, each photon's
+    bands in order: their ``key``s, ``band`` of ``bands``) for ``filters``."""
+    rows = np.nonzero(new)[0]
+    for count in np.unique(bands[rows]):
+        r = rows[bands[rows] == count]
+        # the bands of one photon come together, band 0 first
+        first = r[band[r] == 0]
+        keys = np.stack([key[first + b] for b in range(int(count))], axis=1)
+        for lv in np.unique(level[first]):
+            at = level[first] == lv
+            filters.split(photon[first][at], keys[at], int(lv), filt[first][at])
 
 
 def _entering(medium, interior, normal, d):
@@ -203,7 +219,7 @@ def _solid_beyond(ps, solid, tex, entering):
 
 
 def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: TextureFlags, light_flags, bailout,
-             uv=None, corners=None):
+             filters: BandFilters, uv=None, corners=None):
     """The legs photons go on with from surfaces (``tex``, raw ``normal``, the shapes' ``uv`` there
     for uv_mapping): refracted through the layers' filter, reflected by each layer's reflectivity,
     as the photons flags allow."""
@@ -247,9 +263,15 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
     if refract.any():
         g = np.nonzero(refract)[0]
         # (a dispersive surface splits white photons into bands: photon_bands.py)
+        filters.refracting(base.photon[g], path_order(base.path[g], base.level[g]), filt[g])
         src, direction, medium, tir, counted, tint, band, bands = refracted_bands(
             ps, d[r][g], top[g], owner[g], base.medium[g], base.band[g], base.bands[g])
         g = g[src]
+        child = child_path(base.path[g], refracted_branch(band))
+        new_band = (base.band[g] == WHITE) & (band != WHITE)
+        if new_band.any():
+            _split(filters, base.photon[g], path_order(child, base.level[g] + 1), base.level[g] + 1, band, bands,
+                   new_band, filt[g])
         w = base.weight[g] * np.abs(filt[g]).max(axis=1)
         # every object of POV-Ray's has an interior: without one given, light goes straight through
         plain = ps.table.interior[owner[g]] < 0
@@ -263,16 +285,17 @@ def _scatter(ps, legs: Legs, color, depth, p, normal, tex, ppoint, flags: Textur
             media_in = base.media_in[s] ^ ps.table.media_bits[ps.table.interior[owner[s]]]
             solid = _solid_beyond(ps, base.solid[s], owner[s],
                                   _entering(base.medium[s], ps.table.interior[owner[s]], normal[r][s], d[r][s]))
-            out.append(Legs(p[r][s], direction[go], base_color[s] * filt[s] * tint[go], base.level[s], w[go],
+            # (a split photon's later bands: the filter POV-Ray holds by then, known on a second pass)
+            tinted = filt[s] * filters.scale(base.photon[s], path_order(child[go], base.level[s] + 1))
+            out.append(Legs(p[r][s], direction[go], base_color[s] * tinted * tint[go], base.level[s], w[go],
                             base_depth[s], medium[go], np.zeros(len(s), bool), base.ring[s], media_in, solid,
-                            base.photon[s], child_path(base.path[s], refracted_branch(band[go])), band[go], bands[go]))
+                            base.photon[s], child[go], band[go], bands[go]))
         if tir.any():
             s = g[tir]
             mirror = L.normalize(reflect(d[r][s], top[s], raw[r][s] if ps.normal_frames else None))
             out.append(Legs(p[r][s], mirror, base_color[s] * tint[tir], base.level[s], w[tir], base_depth[s],
                             base.medium[s], np.zeros(len(s), bool), base.ring[s], base.media_in[s], base.solid[s],
-                            base.photon[s], child_path(base.path[s], refracted_branch(band[tir])), band[tir],
-                            bands[tir]))
+                            base.photon[s], child[tir], band[tir], bands[tir]))
     mirrors = _switch(flags.reflection[owner], light_flags.reflection)
     for layer, (a, refl, lnormal, w, lt) in enumerate(reflected):
         # after total internal reflection, layers with the top layer's normal reflect nothing more
@@ -347,16 +370,18 @@ def _shoot_at(ps, settings, k, light, light_flags, target: Target, flags, max_le
                 np.zeros(n, np.int64), np.full(n, WHITE, np.int64), np.zeros(n, np.int64))
     thetas, draws, spread = shot.thetas, shot.draws, shot.spread
     rings_hit = np.zeros(len(thetas), bool)
-    deposit = MediaDeposit(ps, settings, light, spread)
+    deposit, filters = MediaDeposit(ps, settings, light, spread), BandFilters()
     stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout, spread,
-                                               rings_hit, deposit)
-    if deposit.varying:
-        # media whose density varies dim each leg by what its samples find, where POV-Ray's draws
-        # (in its depth-first order) put them: known now, the same photons are traced again
+                                               rings_hit, deposit, filters)
+    scaled = filters.factors()
+    if deposit.varying or scaled:
+        # what depends on POV-Ray's depth-first order is known now: media whose density varies dim
+        # each leg by what its samples find, where the draws put them; split photons' later bands
+        # take the filter POV-Ray holds by then.  The same photons are traced again
         rays = ps.rays
-        deposit = MediaDeposit(ps, settings, light, spread, known=deposit.dimming())
+        deposit = MediaDeposit(ps, settings, light, spread, known=deposit.dimming() if deposit.varying else None)
         stored, depth, photon_ring = trace_photons(ps, legs, target.index, flags, light_flags, max_level, bailout,
-                                                   spread, rings_hit, deposit)
+                                                   spread, rings_hit, deposit, BandFilters(known=scaled))
         ps.rays = rays
     # autostop: the first ring past the autostop angle that reached nothing, once some ring did, ends it
     ever = np.cumsum(rings_hit) > 0
