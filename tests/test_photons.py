@@ -86,13 +86,6 @@ def test_bad_or_unsupported_settings_are_reported_at_their_place(tmp_path, block
     assert message in str(e.value) and "scene.pov:2:" in str(e.value)
 
 
-def test_photons_from_parallel_lights_are_refused(tmp_path):
-    with pytest.raises(SceneError) as e:
-        _load(tmp_path, "global_settings { photons { spacing 0.1 } }\n"
-                        "light_source { <0, 5, 0> color rgb 1 parallel point_at 0 }")
-    assert "photons from a parallel or cylinder light_source are not supported yet" in str(e.value)
-
-
 def test_random_numbers_are_povrays():
     """The shooting table is boost's mt19937 (default seed) over 2**32; the radius estimate uses
     glibc's rand() seeded with 1 (its first outputs are well known)."""
@@ -134,8 +127,9 @@ def test_povc_stores_the_photons_povray_stores(tmp_path):
 def test_a_glass_caustic_matches_povray(render_both, tmp_path):
     """One light, one target: POV-Ray is deterministic (see above).  With POV-Ray's own estimate
     of the gather radius (photons sampled at rand() indices into its kd-tree, laid out as POV-Ray
-    lays it out: tracer/photons/kd_order.py) 99.92% of pixels are within 2/255 at 160x120 (99.55%
-    in the order the photons were shot)."""
+    lays it out from the photons in its storing order, and gathered as POV-Ray's search gathers:
+    tracer/photons/kd_order.py, kd_search.py) 99.97% of pixels are within 2/255 at 160x120 (99.92%
+    with an exact search over photons in shooting order, 99.55% in the batches' order)."""
     path = tmp_path / "glass.pov"
     path.write_text(GLASS)
     reference, ours = render_both(path, 160, 120)

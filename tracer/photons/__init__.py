@@ -1,6 +1,8 @@
-"""Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights at the target
-objects (``shooting.py``), stored in a kd-tree (``photon_map.py``) and gathered where surfaces are
-shaded (``gathering.py``); photons dimmed by media on their way (``through_media.py``) or deposited
+"""Photon mapping for caustics, as POV-Ray 3.7 does it: photons shot from the lights (point, spot,
+parallel, cylinder and area lights, through projected_through objects: ``emission.py``) at the
+target objects (``shooting.py``), stored in a kd-tree (``photon_map.py``; POV-Ray's own tree for
+its radius estimate, ``kd_order.py``, ``kd_search.py``) and gathered where surfaces are shaded
+(``gathering.py``); photons dimmed by media on their way (``through_media.py``) or deposited
 in them (``media_deposit.py``, gathered at the media's samples: ``media_gathering.py``); objects and
 lights say what reflects, refracts and collects them (``targets.py``, ``settings.py``).  Traced by
 the numpy path alone (``tracer/paths.py``)."""
@@ -55,11 +57,11 @@ def prepare(ps) -> None:
             if settings.radius <= 0 or saving:
                 # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
                 stored, info = _kd_ordered(stored)
-            ps.photon_map = PhotonMap(stored, settings, rand=rand)
+            ps.photon_map = PhotonMap(stored, settings, rand=rand, info=info)
         if len(in_media.point):
             if settings.media_radius <= 0 or saving:
                 in_media, media_info = _kd_ordered(in_media)
-            ps.media_photon_map = MediaPhotons(PhotonMap(in_media, settings, media=True, rand=rand))
+            ps.media_photon_map = MediaPhotons(PhotonMap(in_media, settings, media=True, rand=rand, info=media_info))
         if saving:
             # POV-Ray saves both maps, each in its kd-tree's order
             write_photons(settings.save_file, _packed(stored, info), _packed(in_media, media_info))
