@@ -8,7 +8,7 @@ model can say it exactly; the shading itself leaves out the rest
 no reflected rays below 8):
 
 - below 9: fog, rainbows and media; radiosity and photons (of the others,
-  subsurface light is refused when a scene uses it, ``tests/test_cli_povray_style.py``);
+  subsurface light transport);
 - below 8: normal patterns;
 - below 6: quick colours: a pigment with a ``quick_color`` is that colour
   (``backend/texture/pigment.cpp``), pigment maps' entries and the sky sphere's included;
@@ -40,6 +40,8 @@ def at_quality(scene, level: int):
     if not has(level, "radiosity and photons"):
         scene.settings.radiosity = None
         scene.settings.photons = None           # POV-Ray shoots no photons there
+    if not has(level, "subsurface light transport"):
+        scene.settings.subsurface = None        # (and subsurface finishes diffuse light as any other)
     if not has(level, "normals"):
         for texture in _plain_textures(scene):
             texture.normal = None

@@ -249,7 +249,9 @@ class FinishEdit:
                 albedo.append(value)
             else:
                 setattr(finish, name, value)
-        # POV-Ray rescales for albedo once the block is read, with its final settings
+        # POV-Ray rescales for albedo once the block is read, with its final settings (subsurface
+        # light reads the value as written)
+        finish.raw_diffuse = finish.diffuse
         if "diffuse" in albedo:
             finish.diffuse *= (finish.brilliance + 1.0) / 2.0
             finish.diffuse_back *= (finish.brilliance + 1.0) / 2.0

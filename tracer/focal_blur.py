@@ -28,6 +28,7 @@ import numpy as np
 
 from .confidence import sample_thresholds
 from .jitter import jitter2d, pseudo_random
+from . import mersenne
 from .grey import GREY
 
 SUB_PIXEL_GRID = 16         # the n x n sub-pixel cells a sample is placed in
@@ -135,22 +136,12 @@ def sample_grid(samples: int):
     return np.array(points, np.float64), reach, rings
 
 
-def _mersenne_uniform():
-    """POV-Ray's random doubles in [0, 1): boost's mt19937 with its default seed (5489), each 32-bit
-    word over 2^32, the first one dropped (POV-Ray's "legacy fix")."""
-    words = np.random.MT19937()
-    words._legacy_seeding(5489)
-    words.random_raw(1)
-    while True:
-        yield from (words.random_raw(256) / 4294967296.0).tolist()
-
-
 def bokeh_grid(samples: int, pigment) -> np.ndarray:
     """The aperture points (samples, 2) of a ``bokeh`` pigment, as POV-Ray draws them: points of the
     Halton sequence (bases 2, 3) over the square, each kept when a random number is at most the
     pigment's grey there (at the point + 1/2) plus the tries so far over samples^2."""
     most_tries = float(samples) ** 2
-    rand = _mersenne_uniform()
+    rand = mersenne.uniform_doubles()
     points, tries, batch = [], 0, 0
     grey = np.zeros(0)
     while len(points) < samples:

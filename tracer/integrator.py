@@ -26,7 +26,7 @@ from . import quality
 from .compiled.layout import FINISH, NEAREST, NEAREST_IMAGE, NEAREST_REFLECTED
 from .hit import Hit
 from .paths import trace_rays, trace_tile, untraced_black
-from .interior_optics import fade, passing_share, refraction
+from .interior_optics import fade, passing_share, refraction, relative_ior
 from .layers import entries, scatter
 from .light_group import media_shines
 from .light_reaching import light_reaching, shade
@@ -36,6 +36,7 @@ from .prepared_scene import PreparedScene
 from .shading_normals import perturbed_normals, reflect
 from .shadow_rays import sees_volume
 from .solids import camera_media, camera_solids
+from .subsurface.transport import scattered_light
 from .fog import BOUND_HUGE
 from .grey import GREY
 from .tolerances import MAX_DISTANCE
@@ -255,6 +256,13 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
         opacity = layer_opacities(ps, pigment)
         lit = shade(ps, p[a], normal, d[a], tex, pigment[:, :3], opacity, medium[a] if inside is None else inside[a],
                     media_in[a], solid[a])
+        if ps.subsurface is not None and not (ps.radiosity is not None and ps.radiosity.sampling):
+            # light scattered below the surface (tracer/subsurface; radiosity's rays see none, as POV-Ray's)
+            s = np.nonzero(ps.subsurface.textures[tex])[0]
+            if len(s):
+                rows = a[s]
+                lit[s] += scattered_light(ps, closest_hit, trace, p[rows], d[rows], raw[rows], tex[s], pigment[s, :3],
+                                          medium[rows], part(rows), level)
         if ps.radiosity is not None and ps.radiosity.active:
             lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], opacity, through[a], weight[a])
         if ps.photon_map is not None:
@@ -319,12 +327,7 @@ def reflectivity(ps: PreparedScene, tex, cos, medium, pigment, inside=None):
     ``tex`` whose normals make cosine ``cos`` with the reversed rays (``kernels/finish.py``), from
     the rays' lists of interiors ``inside`` (else from their one ``medium``)."""
     tb = ps.table
-    if inside is not None:
-        ratio = ps.interior_lists.reflection_ratio(inside, tex)
-    else:
-        hit = tb.interior[tex]
-        leaving = (medium >= 0) & (medium == hit)
-        ratio = np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
+    ratio = relative_ior(ps, tex, medium, inside)
     out = np.empty((len(tex), 4))
     c = np.ascontiguousarray
     compiled.get().reflectivities(c(tb.finish), c(np.broadcast_to(tb.reflection, (len(tb.textures), 3))),

@@ -12,6 +12,18 @@ from .dispersion import banded_ratio
 from .prepared_scene import TextureTable
 
 
+def relative_ior(ps, tex, medium, inside=None) -> np.ndarray:
+    """The ratio of indices (N,) POV-Ray's ComputeRelativeIOR gives rays meeting surfaces of textures
+    ``tex``: the surface's interior's over the ray's (its inverse where the ray leaves its only
+    interior), from the rays' lists of interiors ``inside`` (``InteriorLists``), else their one ``medium``."""
+    if inside is not None:
+        return ps.interior_lists.reflection_ratio(inside, tex)
+    tb = ps.table
+    hit = tb.interior[tex]
+    leaving = (medium >= 0) & (medium == hit)
+    return np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
+
+
 def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None):
     """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` their shading normals),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the

@@ -95,6 +95,10 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     ambient_light = 0.0 if ps.radiosity is not None and ps.settings.language_version >= 3.7 else ps.settings.ambient_light
     color = body * (tb.ambient[tex] * ambient_light + tb.emission[tex])
     diffuse, brilliance = tb.diffuse[tex], tb.brilliance[tex]
+    # subsurface light transport stands for all of a subsurface finish's diffuse light (POV-Ray's rule)
+    scattering = None if ps.subsurface is None else ps.subsurface.textures[tex]
+    if scattering is not None:
+        diffuse = np.where(scattering, 0.0, diffuse)
     phong, phong_size = tb.phong[tex], tb.phong_size[tex]
     specular, roughness = tb.specular[tex], tb.roughness[tex]
     if ps.radiosity is not None and ps.radiosity.sampling:
@@ -104,7 +108,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     _add_lights(ps, p, n, d, tex, body, pigment, tb.finish[tex], (diffuse, brilliance, phong, phong_size, specular,
                 roughness), medium, media_in, solid, color)
     part = lambda a, rows: None if a is None else a[rows]
-    two = np.nonzero(ps.both_sides[tex])[0] if ps.both_sides is not None else ()
+    two = np.nonzero(ps.both_sides[tex] & (True if scattering is None else ~scattering))[0] if (
+        ps.both_sides is not None) else ()
     if len(two):
         # double_illuminate: the lights behind (lit above for their highlights) add their diffuse light by
         # |cos|, lit with the normal turned and nothing else (tracer/double_illuminate.py)
@@ -116,6 +121,8 @@ def shade(ps: PreparedScene, p, n, d, tex, pigment, opacity, medium=None, media_
     backside = tb.diffuse_back[tex] != 0
     if ps.both_sides is not None:
         backside &= ~ps.both_sides[tex]         # double_illuminate lights them already (POV-Ray's rule)
+    if scattering is not None:
+        backside &= ~scattering
     back = np.nonzero(backside)[0]
     if len(back):
         # backside illumination: the lights behind the surface, with the normal turned (tracer/backside.py)

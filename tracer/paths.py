@@ -75,6 +75,7 @@ def supports(ps) -> bool:
             # a parallel or cylinder area light's grid rays (lighting.parallel_grid_rays) are numpy's
             and not any(light.area is not None and light.parallel for light in ps.lights)
             and ps.radiosity is None           # radiosity is numpy's (tracer/radiosity)
+            and ps.subsurface is None          # and so is subsurface light transport (tracer/subsurface)
             # dispersion splits refracted rays into bands of the spectrum: numpy's (tracer/dispersion.py)
             and dispersion.interior_dispersions(ps.table.interiors) is None
             # a finish's old refraction amount dims the refracted light: numpy's (interior_optics.passing_share)

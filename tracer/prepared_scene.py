@@ -35,6 +35,7 @@ from .radiosity import importance
 from .radiosity.gather import Radiosity
 from .refusals import Unsupported
 from .scene import Scene
+from .subsurface.table import subsurface_table
 from .layers import CompositeTable, tree_needs_surface, tree_uses_uv
 from .light_group import light_masks
 from .lighting import light_specs
@@ -181,6 +182,7 @@ class PreparedScene:
         # interior lists of transparent scenes (tried shared first, and registered again unshared
         # when the scene turns out to have them)
         share = not (census.light_groups or scene.settings.photons is not None or scene.settings.radiosity
+                     or scene.settings.subsurface is not None        # (which object a subsurface ray finds)
                      or getattr(scene, "fogs", None)
                      or getattr(scene, "atmosphere", None) or getattr(scene, "rainbows", None))
         textures, nodes, inside, merged = self._register_textures(scene, share)
@@ -365,6 +367,8 @@ class PreparedScene:
         # POV-Ray's lists of the interiors rays are in (``tracer/interior_list.py``): where light passes through
         self.interior_lists = InteriorLists(scene, self.table, self.inside_texture, self.composites.owners) \
             if self.any_transparency else None
+        # subsurface light transport (``tracer/subsurface``); None without
+        self.subsurface = subsurface_table(self, scene.settings)
         # scenes the kernel can trace whole (``tracer/paths.py``)
         self.path_tables = paths.PathTables(self) if paths.supports(self) else None
 

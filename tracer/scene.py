@@ -65,6 +65,13 @@ class Finish:
     legacy_ior: float | None = None
     legacy_caustics: float | None = None
     legacy_refraction: float = 1.0
+    # subsurface { translucency C anisotropy C } (tracer/subsurface): the mean free path per colour
+    # channel in millimetres (None: the finish has no subsurface block); anisotropy is read, and
+    # unused, as in POV-Ray 3.7
+    subsurface_translucency: np.ndarray | None = None
+    subsurface_anisotropy: np.ndarray = field(default_factory=lambda: rgb(0.0))
+    # the diffuse value as written, before ``diffuse albedo`` rescaled it (None: ``diffuse`` itself)
+    raw_diffuse: float | None = None
 
     def copy(self) -> "Finish":
         return copy.deepcopy(self)
@@ -261,6 +268,9 @@ class Settings:
     number_of_waves: int = 10       # the wave sources of ripples and waves (tracer/patterns/ripples.py)
     radiosity: object = None        # a ``tracer.radiosity.RadiositySettings``, or None: no radiosity
     photons: object = None          # global_settings { photons { } } (tracer/photons/settings.py), or None
+    # subsurface light transport (tracer/subsurface): its settings, or None; scene units in millimetres
+    subsurface: object = None
+    mm_per_unit: float = 10.0
     quality: int = 9                # the +Q level (tracer/quality.py): what the shading leaves out below 9
     output_alpha: bool = False      # +UA: the image keeps an alpha channel (tracer/alpha.py)
 

@@ -283,9 +283,10 @@ def default_workers(pixels: int) -> int:
 
 
 def scene_tile_size(scene: Scene) -> int:
-    """The side of a scene's tiles: smaller in crowded scenes; with radiosity POV-Ray's render blocks,
-    traced in its order (its samples depend on it: ``tracer/radiosity/gather.py``)."""
-    if scene.settings.radiosity is not None:
+    """The side of a scene's tiles: smaller in crowded scenes; with radiosity or subsurface light POV-Ray's
+    render blocks, traced in its order (their samples depend on it: ``tracer/radiosity/gather.py``,
+    ``tracer/subsurface/samples.py``)."""
+    if scene.settings.radiosity is not None or scene.settings.subsurface is not None:
         return RADIOSITY_BLOCK
     return CROWDED_TILE_SIZE if len(scene.objects) > CROWDED else TILE_SIZE
 
@@ -355,7 +356,7 @@ def _render_image(scene, width, height, progress, workers, tile_size, antialias,
     elif forking:
         # every process claims the next tile when it is free: the costly ones spread out (but where
         # processes learn as they go, each its own share, so that the picture never depends on timing)
-        if ps.radiosity is not None:
+        if ps.radiosity is not None or ps.subsurface is not None:
             shares = [TileShare(len(jobs), k, workers) for k in range(workers)]
         else:
             shares = [TileQueue(len(jobs))] * workers

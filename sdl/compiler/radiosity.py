@@ -114,10 +114,6 @@ class RadiosityRules:
                     raise SceneError.at(i, "radiosity nearest_count's second value (adaptive pretrace) is not supported yet")
             elif second is not None:
                 raise SceneError.at(i, f"radiosity {word} takes one value")
-            if word == "subsurface":
-                if value:
-                    raise SceneError.at(i, "radiosity subsurface is not supported yet (povc has no subsurface light transport)")
-                continue
             given.add(word)
             setattr(settings, name, value)
         if settings.pretrace_end > settings.pretrace_start:

@@ -38,6 +38,7 @@ from .patterns import PatternRules
 from .photons import PhotonRules
 from .pigments import PigmentRules
 from .settings import SettingsRules
+from .subsurface import SubsurfaceRules
 from .radiosity import RadiosityRules
 from .rainbow import RainbowRules
 from .text import TextRules
@@ -68,7 +69,7 @@ def _placed(error: SceneError, tree) -> SceneError:
 class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, TextureRules, NormalRules, CameraRules,
                ObjectRules, ModifierRules, LightRules, EnvironmentRules, SettingsRules, FunctionRules, IsosurfaceRules,
                ParametricRules, HeightFieldRules, TextRules, MeshRules, WarpRules, MediaRules, RadiosityRules, PhotonRules, UVMappingRules,
-               LightGroupRules, RainbowRules, Transformer):
+               LightGroupRules, RainbowRules, SubsurfaceRules, Transformer):
     """Evaluates parse trees; holds the state statements change (#default texture)."""
     limits = DEFAULT_LIMITS     # the loader's sdl.limits.Limits for this parse
 

@@ -26,6 +26,7 @@ class RadiositySettings:
     adc_bailout: float = 0.01
     normal: bool = False
     media: bool = False
+    subsurface: bool = False       # its sample rays see subsurface light (tracer/subsurface)
     pretrace_start: float = 0.08
     pretrace_end: float = 0.04
     always_sample: bool = False

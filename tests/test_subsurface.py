@@ -1,0 +1,125 @@
+"""Subsurface light transport (tracer/subsurface): POV-Ray 3.7's dipole, its numbers, its SDL, and
+images compared with POV-Ray's."""
+import math
+
+import numpy as np
+import pytest
+
+from compare.quality import at_quality
+from sdl import parse_text
+from tracer.prepared_scene import PreparedScene
+from tracer.refusals import Unsupported
+from tracer.subsurface import dipole
+from tracer.subsurface.samples import TABLE_SIZE, Draws, directions, doubles
+
+from oracles.subsurface import reduced_albedo_by_bisection
+
+SSLT = ("#version 3.7;\nglobal_settings { mm_per_unit 20 subsurface { samples 20, 5 } }\n"
+        "camera { location <0, 1, -4> look_at 0 }\nlight_source { <-3, 5, -4> rgb 1 }\n")
+WAX = "sphere { 0, 1 pigment { rgb <0.8, 0.5, 0.1> } finish { subsurface { translucency <2, 1, 0.5> } } }\n"
+
+
+@pytest.mark.parametrize("ior", [1.0, 1.3, 1.45, 1.5, 2.4])
+def test_reduced_albedo_table_solves_the_uniform_reflectance(ior):
+    """Each tabulated albedo gives its diffuse reflectance (POV-Ray's regula falsi, against bisection)."""
+    table = dipole.albedo_table(ior)
+    assert table.dtype == np.float32 and table[0] == 0.0 and table[-1] == 1.0
+    for i in (1, 7, 30, 50, 77, 99):
+        assert table[i] == pytest.approx(reduced_albedo_by_bisection(ior, i / dipole.ALBEDO_SAMPLES), rel=1e-6)
+    assert np.all(np.diff(table) > 0)
+
+
+def test_reduced_albedo_interpolates_between_table_entries():
+    table = dipole.albedo_table(1.5).astype(float)
+    got = dipole.reduced_albedo(1.5, np.array([0.0, 0.255, 0.5, 1.0, 1.7]))
+    assert got == pytest.approx([0.0, 0.5 * table[25] + 0.5 * table[26], table[50], 1.0, 1.0])
+
+
+@pytest.mark.parametrize("eta", [1.0, 1.33, 1.5, 2.0])
+def test_transmittance_is_fresnels(eta):
+    """1 - F by the closed form equals the textbook sine and tangent form."""
+    phi = np.linspace(0.05, 1.5, 20)
+    theta = np.arcsin(np.sin(phi) / eta)
+    textbook = 1 - 0.5 * (np.sin(phi - theta) ** 2 / np.sin(phi + theta) ** 2
+                          + np.tan(phi - theta) ** 2 / np.tan(phi + theta) ** 2) if eta != 1.0 else np.ones_like(phi)
+    assert dipole.transmittance(np.cos(phi), eta) == pytest.approx(textbook, abs=1e-12)
+
+
+def test_fresnel_diffuse_reflectance_is_povrays_approximation():
+    assert dipole.fresnel_diffuse_reflectance(1.0) == 0.0
+    assert dipole.fresnel_diffuse_reflectance(1.5) == pytest.approx(((1 - 1 / 1.5) + 3 * (1 - 1 / 1.5) ** 4.5) / 4)
+    assert dipole.fresnel_diffuse_reflectance(0.8) == pytest.approx(0.64 - 0.8 ** 2.25)
+
+
+def test_coefficients_from_albedo_and_translucency():
+    s, t, a, tr = dipole.coefficients(np.array([0.5, 0.9, 0.99]), np.array([2.0, 1.0, 0.5]))
+    assert s == pytest.approx([0.5, 1.0, 2.0])
+    assert t == pytest.approx([1.0, 1 / 0.9, 2 / 0.99])
+    assert a == pytest.approx(t - s) and tr == pytest.approx(np.sqrt(3 * a * t))
+
+
+def test_dipole_falls_off_with_distance():
+    d = dipole.diffuse_term(np.array([0.0, 1.0, 4.0, 100.0]), 1.0, 1.0, 1.0, 0.05, 1.3)
+    assert np.all(np.diff(d) < 0) and d[-1] > 0
+
+
+def test_halton_directions_are_povrays():
+    """Index 0 is the Halton point of POV-Ray's index 1: x = 2 * 1/2 - 1, angle 2 pi / 3 round x."""
+    v = directions()
+    assert v.shape == (TABLE_SIZE, 3)
+    assert v[0] == pytest.approx([0.0, math.cos(2 * math.pi / 3), math.sin(2 * math.pi / 3)])
+    assert v[1] == pytest.approx([-0.5, math.sqrt(0.75) * math.cos(4 * math.pi / 3), math.sqrt(0.75) * math.sin(4 * math.pi / 3)])
+    assert np.linalg.norm(v, axis=1) == pytest.approx(np.ones(TABLE_SIZE))
+    assert np.abs(v.mean(axis=0)).max() < 1e-3          # spread evenly over the sphere
+
+
+def test_random_doubles_start_after_the_legacy_fix():
+    """mt19937's first words with the default seed are 3499211612, 581869302: the first is skipped,
+    and comes last in the cycle."""
+    r = doubles()
+    assert r[0] == 581869302 / 2 ** 32 and r[-1] == 3499211612 / 2 ** 32
+    assert len(r) == TABLE_SIZE and 0 <= r.min() and r.max() < 1
+
+
+def test_draws_cycle_per_kind_and_depth():
+    draws = Draws()
+    assert list(draws.take("direction", 0, 3)) == [0, 1, 2]
+    assert list(draws.take("direction", 1, 2)) == [0, 1]
+    assert list(draws.take("double", 0, 2)) == [0, 1]
+    assert draws.take("direction", 0, TABLE_SIZE)[-3:].tolist() == [0, 1, 2]      # (from 3, round again)
+
+
+def test_the_sdl_of_the_blocks():
+    scene = parse_text(SSLT.replace("samples 20, 5", "samples 20.7, 5 radiosity on")
+                       + "sphere { 0, 1 finish { diffuse albedo 0.6 brilliance 3 "
+                         "subsurface { translucency <1, 2, 3> anisotropy 0.5 } } }\n"
+                       + "sphere { x, 1 finish { subsurface { translucency 0.5 } } }\n")
+    s = scene.settings
+    assert s.mm_per_unit == 20 and (s.subsurface.samples_diffuse, s.subsurface.samples_single) == (20, 5)
+    assert s.subsurface.radiosity
+    f = scene.objects[0].texture.finish
+    assert list(f.subsurface_translucency) == [1, 2, 3] and list(f.subsurface_anisotropy) == [0.5] * 3
+    assert f.raw_diffuse == 0.6 and f.diffuse == pytest.approx(1.2)      # the albedo leaves the raw value
+    assert list(scene.objects[1].texture.finish.subsurface_translucency) == [0.5] * 3
+
+
+def test_without_the_global_block_a_subsurface_finish_is_diffuse():
+    scene = parse_text(SSLT.replace("mm_per_unit 20 subsurface { samples 20, 5 }", "") + WAX)
+    assert PreparedScene(scene).subsurface is None
+
+
+def test_below_quality_9_there_is_no_subsurface_light():
+    scene = parse_text(SSLT + WAX)
+    assert PreparedScene(scene).subsurface is not None
+    assert at_quality(scene, 8).settings.subsurface is None
+
+
+@pytest.mark.parametrize("extra, message", [
+    ("global_settings { photons { count 100 } }", "photons together with subsurface"),
+    ("light_source { 5*y rgb 1 area_light x, z, 2, 2 }", "area lights together with subsurface"),
+    ("global_settings { radiosity { subsurface on } }", "radiosity { subsurface on }"),
+    ("global_settings { radiosity { } subsurface { radiosity on } }", "subsurface { radiosity on } } with radiosity"),
+])
+def test_combinations_not_traced_yet_are_refused_by_name(extra, message):
+    with pytest.raises(Unsupported, match=message.replace("{", r"\{").replace("}", r"\}")):
+        PreparedScene(parse_text(SSLT + WAX + extra + "\n"))

@@ -1,0 +1,57 @@
+"""What a prepared scene's subsurface light transport needs per texture: which textures scatter
+below their surface, their translucency and diffuse as written, which object each belongs to
+(POV-Ray's IsSameSSLTObject compares interiors), and the numbers drawn so far; the combinations
+povc refuses with it.
+
+As in POV-Ray, a finish's ``subsurface { }`` counts only where ``global_settings`` has a
+``subsurface { }`` block (and at +Q9 or more: ``compare/quality.py`` drops the block below).
+"""
+from __future__ import annotations
+
+import numpy as np
+
+from ..refusals import Unsupported
+from .samples import Draws
+
+
+class SubsurfaceTable:
+    """Subsurface light transport for a prepared scene (``ps.subsurface``), per texture id."""
+
+    def __init__(self, ps, settings, mm_per_unit: float):
+        tb = ps.table
+        self.settings, self.mm = settings, float(mm_per_unit)
+        self.textures = np.array([t.finish.subsurface_translucency is not None for t in tb.textures], bool)
+        self.translucency = np.array([np.zeros(3) if t.finish.subsurface_translucency is None
+                                      else t.finish.subsurface_translucency for t in tb.textures], np.float64)
+        self.raw_diffuse = np.array([t.finish.diffuse if t.finish.raw_diffuse is None else t.finish.raw_diffuse
+                                     for t in tb.textures], np.float64)
+        # an object without an interior has one of its own in POV-Ray: its owner texture's id stands for it
+        owner = np.arange(len(tb.textures))
+        for layer, top in ps.composites.owners.items():
+            owner[layer] = top
+        self.object_key = np.where(tb.interior >= 0, tb.interior, -2 - owner)
+        self.depth = 0                   # the recursion depth of subsurface computations (POV-Ray's ticket's)
+        self.draws = Draws()
+
+    def same_object(self, tex_a, tex_b, found) -> np.ndarray:
+        """Whether hits of textures ``tex_b`` (where ``found``) are on the object of textures ``tex_a``."""
+        return found & (self.object_key[np.maximum(tex_b, 0)] == self.object_key[tex_a])
+
+
+def subsurface_table(ps, settings):
+    """The scene's ``SubsurfaceTable``, or None where it traces no subsurface light."""
+    if settings.subsurface is None:
+        return None
+    table = SubsurfaceTable(ps, settings.subsurface, settings.mm_per_unit)
+    if not table.textures.any():
+        return None
+    if settings.subsurface.radiosity and settings.radiosity is not None:
+        raise Unsupported("global_settings { subsurface { radiosity on } } with radiosity (radiosity's light "
+                          "gathered at subsurface samples) is not supported yet")
+    if settings.radiosity is not None and settings.radiosity.subsurface:
+        raise Unsupported("radiosity { subsurface on } (radiosity's rays seeing subsurface light) is not supported yet")
+    if settings.photons is not None:
+        raise Unsupported("photons together with subsurface light transport are not supported yet")
+    if any(light.area is not None for light in ps.lights):
+        raise Unsupported("area lights together with subsurface light transport are not supported yet")
+    return table
