@@ -172,7 +172,7 @@ FOGGY = SCENE + "fog { distance 3 color rgb <0.6, 0.7, 0.9> }\n"
 
 @pytest.mark.parametrize("quality", ["+Q8", "+Q9"])
 def test_quality_8_drops_fog_as_povray_does(run_both, quality):
-    """+Q8 is +Q9 without fog (and media and radiosity; photons, subsurface: refused anyway)."""
+    """+Q8 is +Q9 without fog (and media, radiosity, photons and subsurface light)."""
     ref, ours = run_both(["foggy.pov", "+W64", "+H48", "-D", quality], files={"foggy.pov": FOGGY})
     assert_same_output(ref, ours)
 
@@ -202,16 +202,16 @@ def test_quality_8_differs_from_9_when_there_is_fog(run_both):
     assert difference_metrics(q8, q9)["pct_within_2_255"] < 50
 
 
-@pytest.mark.parametrize("statement", [
-    "sphere { 0, 1 finish { subsurface { translucency 1 } } }",
-])
-def test_what_quality_8_drops_besides_fog_is_still_refused(statement):
-    """compare.quality draws +Q8 as the scene without fog and media: right only while these stay refused.
-    When one is implemented, compare.quality.at_quality must drop it at level 8 too."""
+def test_quality_8_drops_subsurface_light():
+    """compare.quality draws +Q8 as the scene without fog and media, and without subsurface light (POV-Ray
+    turns subsurface light transport off below +Q9, and its finishes diffuse light again)."""
     import sdl
+    from compare.quality import at_quality
 
-    with pytest.raises(sdl.SceneError):
-        sdl.parse_text("#version 3.7;\ncamera { location -4 look_at 0 }\n" + statement + "\n")
+    scene = sdl.parse_text("#version 3.7;\nglobal_settings { subsurface { } }\ncamera { location -4 look_at 0 }\n"
+                           "sphere { 0, 1 finish { subsurface { translucency 1 } } }\n")
+    assert scene.settings.subsurface is not None
+    assert at_quality(scene, 8).settings.subsurface is None
 
 
 INI = """; render settings

@@ -144,7 +144,6 @@ def test_default_reuse_bounds_are_adjusted_as_povray_does(tmp_path):
     ("pretrace_start 1.5", "", "Radiosity pretrace start must be greater than 0 and no higher than 1."),
     ("brightness -1", "", "Radiosity brightness must be a positive number."),
     ("minimum_reuse 0.3 maximum_reuse 0.2", "", "Radiosity maximum_reuse must be larger than minimum_reuse."),
-    ("subsurface on", "", "radiosity subsurface is not supported yet"),
     ("nearest_count 5, 3", "", "adaptive pretrace) is not supported yet"),
 ])
 def test_bad_values_are_povrays_errors(tmp_path, radiosity, extra, message):

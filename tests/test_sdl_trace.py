@@ -219,8 +219,8 @@ def test_material_does_not_move_the_object():
 def test_an_array_of_materials_and_one_povc_cannot_build_is_refused_by_name():
     d = declared("#declare M = material { texture { pigment { rgb 1 } } }\n#declare A = array[2] { M, M }")
     assert len(d["A"].items) == 2
-    with pytest.raises(SceneError, match="'(subsurface|translucency)' is a POV-Ray keyword povc does not support yet"):
-        parse_text("#declare W = material { texture { finish { subsurface { translucency 0.5 } } } }\n"
+    with pytest.raises(SceneError, match="'cutaway_textures' is a POV-Ray keyword povc does not support yet"):
+        parse_text("#declare W = material { texture { pigment { rgb 1 } } cutaway_textures }\n"
                    "#declare A = array[2] { W, W }")
 
 

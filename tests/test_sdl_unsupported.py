@@ -9,7 +9,7 @@ import pytest
 from sdl import SceneError, parse_text
 
 SCENE = """#version 3.7;
-#declare Fancy = texture { pigment { rgb 1 } finish { subsurface { translucency 0.5 } } }
+#declare Fancy = texture { pigment { rgb 1 } cutaway_textures }
 #declare Layered = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }
 #declare Plain = pigment { rgb <0.2, 0.4, 0.6> }
 """
@@ -22,7 +22,7 @@ def test_unused_unsupported_declarations_do_not_stop_the_scene():
 
 @pytest.mark.parametrize("use, expected", [
     ("sphere { 0, 1 texture { Fancy } }",
-     "t.pov:5:25: 'translucency' is a POV-Ray keyword povc does not support yet (in 'Fancy', declared at t.pov:2:68)"),
+     "t.pov:5:25: 'cutaway_textures' is a POV-Ray keyword povc does not support yet (in 'Fancy', declared at t.pov:2:46)"),
 ])
 def test_using_one_reports_what_is_missing_and_where_it_was_declared(use, expected):
     with pytest.raises(SceneError) as e:
