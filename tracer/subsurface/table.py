@@ -25,11 +25,13 @@ class SubsurfaceTable:
                                       else t.finish.subsurface_translucency for t in tb.textures], np.float64)
         self.raw_diffuse = np.array([t.finish.diffuse if t.finish.raw_diffuse is None else t.finish.raw_diffuse
                                      for t in tb.textures], np.float64)
-        # an object without an interior has one of its own in POV-Ray: its owner texture's id stands for it
-        owner = np.arange(len(tb.textures))
+        # the texture id holding each layer's object's interior (a layered texture's or map's stand-in)
+        self.owner = np.arange(len(tb.textures))
         for layer, top in ps.composites.owners.items():
-            owner[layer] = top
-        self.object_key = np.where(tb.interior >= 0, tb.interior, -2 - owner)
+            self.owner[layer] = top
+        self.interior = tb.interior[self.owner]
+        # an object without an interior has one of its own in POV-Ray: its owner texture's id stands for it
+        self.object_key = np.where(self.interior >= 0, self.interior, -2 - self.owner)
         self.depth = 0                   # the recursion depth of subsurface computations (POV-Ray's ticket's)
         self.draws = Draws()
 

@@ -48,9 +48,8 @@ def scattered_light(ps, closest_hit, trace, p, d, raw, tex, pigment, medium, ins
         diffuse_count = single_count = 1        # (POV-Ray's fixed choice one level down)
     st.depth += 1
     try:
-        eta = relative_ior(ps, tex, medium, inside)
-        interior = ps.table.interior[tex]
-        iors = ps.table.iors[interior]
+        eta = relative_ior(ps, st.owner[tex], medium, inside)
+        iors = ps.table.iors[st.interior[tex]]
         albedo = np.empty((n, 3))
         reflectance = pigment * st.raw_diffuse[tex][:, None]
         for ior in np.unique(iors):
