@@ -192,6 +192,11 @@ class PreparedScene:
         if merged and (self.table.any_media or self.any_transparency):
             textures, nodes, inside, _ = self._register_textures(scene, False)
             self.table = TextureTable.build(textures)
+        # a layer of a layered texture or map is in its object's interior (the stand-in's): what its
+        # Fresnel reflection and subsurface light read, as POV-Ray reads the object's
+        for layer, owner in self.composites.owners.items():
+            if self.table.interior[layer] < 0:
+                self.table.interior[layer] = self.table.interior[owner]
         self._prepare(scene, census, textures, nodes, inside)
 
     def _register_textures(self, scene, share: bool):
