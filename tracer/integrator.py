@@ -20,6 +20,7 @@ from . import compiled
 from . import lighting as L
 from . import fog
 from . import rainbow
+from . import ray_order
 from . import media as M
 from . import alpha
 from . import quality
@@ -48,7 +49,7 @@ TIR_NORMAL_EPSILON = 1e-10
 
 
 def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=None, solid=None,
-          reflected=False, media_in=None, distance=None, inside=None, reach=None) -> np.ndarray:
+          reflected=False, media_in=None, distance=None, inside=None, reach=None, order=None) -> np.ndarray:
     """Colours (N, 3) seen along rays with unit directions ``d``.
 
     ``transmit``, when given, receives each ray's transmittance (the
@@ -64,6 +65,7 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     (``ps.interior_lists``' codes; none: the air), whose innermost is its medium.
     ``reach``: the farthest a surface is looked for (a mesh camera's maximum distance; None: as far
     as any ray), which is then how far an escaping ray went for the fog, media and rainbows, as in POV-Ray.
+    ``order``: where the rays stand in POV-Ray's order of the pixels' ray trees (``tracer/ray_order.py``), or None.
     """
     n = len(o)
     if ps.interior_lists is not None:
@@ -129,7 +131,8 @@ def trace(ps: PreparedScene, o, d, level: int, weight, transmit=None, medium=Non
     passing = np.zeros(len(r)) if transmit is not None and ps.settings.output_alpha else None
     seen = shade_entries(ps, e, p[r], d[r], raw[r], t[r], medium[rows][r], level, weight[rows][r],
                          solid[rows][r], beyond[r], reflected, media_in[rows][r], None if uv is None else uv[r],
-                         transmit=passing, inside=None if inside is None else inside[rows][r])
+                         transmit=passing, inside=None if inside is None else inside[rows][r],
+                         order=ray_order.rows(ray_order.rows(order, rows), r))
     color[rows] = scatter(e, seen, len(rows))
     if passing is not None:
         transmit[rows] = scatter(e, passing[:, None], len(rows))[:, 0]
@@ -208,7 +211,7 @@ def _light_for_media(ps: PreparedScene, k, p, medium, media_in, collects=False):
 
 
 def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight, solid, beyond,
-                  reflected=False, media_in=None, uv=None, transmit=None, inside=None) -> np.ndarray:
+                  reflected=False, media_in=None, uv=None, transmit=None, inside=None, order=None) -> np.ndarray:
     """Colours (E, 3) of surface entries (``tracer/layers.py``): their layers lit and composited top
     first, each layer's reflection, and the light through all of them, as POV-Ray 3.7 does.
 
@@ -216,7 +219,8 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
     ``depth`` travelled, the ray's medium, level and weight, the solids it is in and beyond the surface,
     the media it is in, the shape's uv there (uv_mapping's, or None).  ``transmit`` (E,), when
     given, receives the entries' transmittance for the alpha channel (``tracer/alpha.py``): what
-    passes through them of what lies beyond.  ``inside``: the rays' lists of interiors (``trace``).
+    passes through them of what lies beyond.  ``inside``: the rays' lists of interiors, ``order`` their
+    place in POV-Ray's order of ray trees (``trace``).
     """
     media_in = np.zeros(len(p), np.int64) if media_in is None else media_in
     part = lambda rows: None if inside is None else inside[rows]
@@ -262,7 +266,8 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             if len(s):
                 rows = a[s]
                 lit[s] += scattered_light(ps, closest_hit, trace, p[rows], d[rows], raw[rows], tex[s], pigment[s, :3],
-                                          medium[rows], part(rows), level)
+                                          medium[rows], part(rows), level,
+                                          None if order is None else (order[0][rows], k))
         if ps.radiosity is not None and ps.radiosity.active:
             lit += radiosity_light(ps, p[a], raw[a], normal, tex, pigment[:, :3], opacity, through[a], weight[a])
         if ps.photon_map is not None:
@@ -278,7 +283,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
                 w = weight[a] * trans[a] * factor
                 go = np.nonzero((w >= bailout) & refl.any(axis=1))[0]
                 if len(go):
-                    mirrors.append((a[go], refl[go], normal[go], w[go], tex[go]))
+                    mirrors.append((a[go], refl[go], normal[go], w[go], tex[go], k))
         through[a] *= transmitted_filter(pigment)
         trans[a] = np.minimum(1.0, np.abs(through[a] @ GREY))
     totally_reflected = np.zeros(count, dtype=bool)
@@ -292,11 +297,11 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
             light, totally_reflected[g] = transmitted(
                 ps, p[g], d[g], top[g], depth[g], e.owner[g], through[g], medium[g], level, w[g], solid[g],
                 beyond[g], raw=raw[g] if ps.normal_frames else None, reflected=reflected, media_in=media_in[g],
-                transmit=beyond_t, inside=part(g))
+                transmit=beyond_t, inside=part(g), order=ray_order.child(order, g, ray_order.THROUGH))
             color[g] += light
             if transmit is not None:
                 transmit[g] = beyond_t * trans[g]
-    for g, refl, normal, w, tex in mirrors:
+    for g, refl, normal, w, tex, k in mirrors:
         # where the light through was totally reflected, POV-Ray skips the layers' own mirrors at the
         # top layer's normal (that reflection is the one already traced)
         keep = ~(totally_reflected[g] & np.all(np.abs(normal - top[g]) <= TIR_NORMAL_EPSILON, axis=1))
@@ -306,7 +311,7 @@ def shade_entries(ps: PreparedScene, e, p, d, raw, depth, medium, level, weight,
                 continue
         r = reflect(d[g], normal, raw[g] if ps.normal_frames else None)
         seen = trace(ps, p[g], L.normalize(r), level + 1, w, medium=medium[g], solid=solid[g], reflected=True,
-                     media_in=media_in[g], inside=part(g))
+                     media_in=media_in[g], inside=part(g), order=ray_order.child(order, g, ray_order.MIRROR + k))
         exponent = ps.table.finish[tex, FINISH.EXPONENT]
         if np.any(exponent != 1.0):
             seen = np.power(seen, exponent[:, None])       # POV-Ray's reflection exponent
@@ -383,7 +388,7 @@ def _left_normal(ps: PreparedScene, raw, uv):
 
 
 def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, weight, solid=None, beyond=None,
-                raw=None, reflected=False, media_in=None, transmit=None, inside=None):
+                raw=None, reflected=False, media_in=None, transmit=None, inside=None, order=None):
     """Light arriving through the surface at ``p``: refracted (Heckbert's method) or straight on,
     and whether it was totally reflected instead.
 
@@ -394,7 +399,8 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
     distance it travelled inside.  ``transmit`` (N,), when given, receives the transmittance
     the rays carry back (none after total internal reflection) for the alpha channel.
     ``inside``: the rays' lists of interiors, POV-Ray's rules deciding what is entered and left
-    (``tracer/interior_list.py``); the solids beyond are then those of the lists beyond.
+    (``tracer/interior_list.py``); the solids beyond are then those of the lists beyond.  ``order``:
+    the place in POV-Ray's order of ray trees of the rays sent on (``tracer/ray_order.py``), or None.
     """
     table = ps.table
     crossing = new_inside = None
@@ -423,7 +429,8 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         behind = None if transmit is None else np.zeros(len(r))
         out[r] = filt[r] * trace(ps, p[r], direction[r], next_level, weight[r], behind, medium=new_medium[r],
                                  solid=None if beyond is None else beyond[r], reflected=reflected,
-                                 media_in=new_media_in[r], inside=None if new_inside is None else new_inside[r])
+                                 media_in=new_media_in[r], inside=None if new_inside is None else new_inside[r],
+                                 order=ray_order.rows(order, r))
         if transmit is not None:
             transmit[r] = behind
     total &= ~split
@@ -432,7 +439,7 @@ def transmitted(ps: PreparedScene, p, d, n, depth, tex, filt, medium, level, wei
         mirror = reflect(d[r], n[r], None if raw is None else raw[r])
         out[r] = trace(ps, p[r], L.normalize(mirror), level + 1, weight[r], medium=medium[r],
                        solid=None if solid is None else solid[r], reflected=True,
-                       media_in=media_in[r], inside=None if inside is None else inside[r])
+                       media_in=media_in[r], inside=None if inside is None else inside[r], order=ray_order.rows(order, r))
     if table.interiors:
         faded = fade(table, np.where(leaving, hit_interior, -1), depth)     # through the interior left
         out *= faded
@@ -497,18 +504,20 @@ def radiosity_light(ps: PreparedScene, p, raw, normal, tex, pigment, opacity, th
     return out
 
 
-def trace_pixels(ps: PreparedScene, width: int, height: int, px, py) -> np.ndarray:
-    """Colour and transmittance (N, 4) through image points (px, py) in pixel units."""
+def trace_pixels(ps: PreparedScene, width: int, height: int, px, py, ordered=False) -> np.ndarray:
+    """Colour and transmittance (N, 4) through image points (px, py) in pixel units; ``ordered``: the
+    points are in POV-Ray's order, their ray trees' place in it is followed (``tracer/ray_order.py``)."""
     camera = ps.scene.camera
     if camera.samples_in_numpy:
         return camera_samples.pixel_colors(camera, width, height, px, py, lambda o, d: trace_camera_rays(ps, o, d),
                                            int(ps.settings.noise_generator) & 3)
     o, d, traced = camera.rays_through(width, height, px, py)
-    return untraced_black(trace_camera_rays(ps, o, d), traced)
+    return untraced_black(trace_camera_rays(ps, o, d, ray_order.camera(len(o)) if ordered else None), traced)
 
 
-def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
-    """Colour and transmittance (N, 4) seen along camera rays from ``o`` with unit directions ``d``."""
+def trace_camera_rays(ps: PreparedScene, o, d, order=None) -> np.ndarray:
+    """Colour and transmittance (N, 4) seen along camera rays from ``o`` with unit directions ``d``
+    (``order``: their place in POV-Ray's order, ``trace``'s)."""
     if ps.path_tables is not None:
         return trace_rays(ps, o, d)
     out = np.empty((len(o), 4))
@@ -518,7 +527,7 @@ def trace_camera_rays(ps: PreparedScene, o, d) -> np.ndarray:
     inside = None if ps.interior_lists is None else ps.interior_lists.starting(ps.scene, o, d)
     reach = ps.scene.camera.mesh.reach if ps.scene.camera.mesh is not None else None
     out[:, :3] = trace(ps, o, d, 1, np.ones(len(o)), out[:, 3], solid=solid, media_in=held, inside=inside,
-                       reach=reach)
+                       reach=reach, order=order)
     return out
 
 
@@ -528,5 +537,20 @@ def render_tile(ps: PreparedScene, width: int, height: int, tile) -> np.ndarray:
     if ps.path_tables is not None and not ps.scene.camera.samples_in_numpy:
         return trace_tile(ps, width, height, tile)
     px, py = np.meshgrid(cols.astype(float), rows.astype(float))
-    c = trace_pixels(ps, width, height, px.ravel(), py.ravel())
+    px, py = px.ravel(), py.ravel()
+    st = ps.subsurface
+    if st is not None and st.plans_tiles(ps):
+        # subsurface light draws its numbers in POV-Ray's order of the pixels' ray trees: the tile is
+        # traced once to learn where its shadings stand in it, then again to shade them
+        rays = ps.rays
+        st.count_tile()
+        trace_pixels(ps, width, height, px, py, ordered=True)
+        ps.rays = rays
+        st.replay_tile()
+        try:
+            c = trace_pixels(ps, width, height, px, py, ordered=True)
+        finally:
+            st.end_tile()
+    else:
+        c = trace_pixels(ps, width, height, px, py)
     return c.reshape(len(rows), len(cols), 4)

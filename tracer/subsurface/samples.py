@@ -42,5 +42,13 @@ class Draws:
     def take(self, kind: str, depth: int, count: int) -> np.ndarray:
         """The table indices (count,) of the next ``count`` numbers of ``kind`` at ``depth``."""
         start = self.next.get((kind, depth), 0)
-        self.next[(kind, depth)] = (start + count) % TABLE_SIZE
+        self.advance(kind, depth, count)
         return (start + np.arange(count)) % TABLE_SIZE
+
+    def peek(self, kind: str, depth: int) -> int:
+        """The table index of the next number of ``kind`` at ``depth``."""
+        return self.next.get((kind, depth), 0)
+
+    def advance(self, kind: str, depth: int, count: int) -> None:
+        """Pass over ``count`` numbers of ``kind`` at ``depth``."""
+        self.next[(kind, depth)] = (self.next.get((kind, depth), 0) + count) % TABLE_SIZE

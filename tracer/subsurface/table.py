@@ -11,7 +11,8 @@ from __future__ import annotations
 import numpy as np
 
 from ..refusals import Unsupported
-from .samples import Draws
+from .plan import ShadingPlan
+from .samples import TABLE_SIZE, Draws
 
 
 class SubsurfaceTable:
@@ -34,6 +35,25 @@ class SubsurfaceTable:
         self.object_key = np.where(self.interior >= 0, self.interior, -2 - self.owner)
         self.depth = 0                   # the recursion depth of subsurface computations (POV-Ray's ticket's)
         self.draws = Draws()
+        self.plan = None                 # the tile's shadings in POV-Ray's order, while a tile is traced twice
+
+    def plans_tiles(self, ps) -> bool:
+        """Whether tiles are traced twice to draw the numbers in POV-Ray's order (``plan.py``): not where
+        tracing learns as it goes (radiosity's cache) or camera rays are sampled in numpy (focal blur)."""
+        return ps.radiosity is None and not ps.scene.camera.samples_in_numpy
+
+    def count_tile(self) -> None:
+        self.plan = ShadingPlan()
+
+    def replay_tile(self) -> None:
+        s = self.settings
+        taken = self.plan.settle(self.draws.peek("direction", 0), self.draws.peek("double", 0),
+                                 s.samples_diffuse, 3 * s.samples_single, TABLE_SIZE)
+        self.draws.advance("direction", 0, taken[0])
+        self.draws.advance("double", 0, taken[1])
+
+    def end_tile(self) -> None:
+        self.plan = None
 
     def same_object(self, tex_a, tex_b, found) -> np.ndarray:
         """Whether hits of textures ``tex_b`` (where ``found``) are on the object of textures ``tex_a``."""

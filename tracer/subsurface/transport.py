@@ -24,7 +24,7 @@ from ..grey import GREY
 from ..interior_optics import relative_ior
 from ..light_reaching import light_reaching
 from . import dipole
-from .samples import directions, doubles
+from .samples import TABLE_SIZE, directions, doubles
 
 # POV-Ray's EPSILON (the back side's distance, almost total reflection)
 EPSILON = 1e-10
@@ -34,21 +34,38 @@ MIN_SAMPLE_COSINE = 0.01
 CHUNK_RAYS = 200_000
 
 
-def scattered_light(ps, closest_hit, trace, p, d, raw, tex, pigment, medium, inside, level) -> np.ndarray:
+def scattered_light(ps, closest_hit, trace, p, d, raw, tex, pigment, medium, inside, level, order=None) -> np.ndarray:
     """The light (N, 3) hits at ``p`` (seen along unit ``d``, raw normals ``raw`` facing the rays)
     of subsurface textures ``tex`` with layer colours ``pigment`` (N, 3) send back; ``closest_hit``
-    and ``trace`` are the integrator's (for the rays below the surface and the unscattered ray)."""
+    and ``trace`` are the integrator's (for the rays below the surface and the unscattered ray).
+    ``order``: (the hits' places in POV-Ray's order of ray trees, the layer shaded), or None."""
     st = ps.subsurface
     n = len(p)
     out = np.zeros((n, 3))
-    if n == 0 or st.depth >= 2:
+    depth = st.depth
+    if n == 0 or depth >= 2:
         return out
     diffuse_count, single_count = st.settings.samples_diffuse, st.settings.samples_single
-    if st.depth == 1:
+    if depth == 1:
         diffuse_count = single_count = 1        # (POV-Ray's fixed choice one level down)
+    eta = relative_ior(ps, st.owner[tex], medium, inside)
+    if depth == 0 and st.plan is not None and st.plan.counting:
+        # the tile's first trace: only where these shadings stand (plan.py)
+        keys = np.full(n, np.iinfo(np.int64).max) if order is None else order[0]
+        st.plan.record(keys, 0 if order is None else order[1], _refracted(d, raw, eta)[0])
+        return out
+    if depth == 0 and st.plan is not None:
+        direction_starts, double_starts = st.plan.take(n)
+    else:
+        refracts = _refracted(d, raw, eta)[0]
+        # in the order of the batch, from where the last batch left off
+        direction_starts = (st.draws.peek("direction", depth) + diffuse_count * np.arange(n)) % TABLE_SIZE
+        before = np.cumsum(refracts) - refracts
+        double_starts = (st.draws.peek("double", depth) + 3 * single_count * before) % TABLE_SIZE
+        st.draws.advance("direction", depth, n * diffuse_count)
+        st.draws.advance("double", depth, 3 * single_count * int(refracts.sum()))
     st.depth += 1
     try:
-        eta = relative_ior(ps, st.owner[tex], medium, inside)
         iors = ps.table.iors[st.interior[tex]]
         albedo = np.empty((n, 3))
         reflectance = pigment * st.raw_diffuse[tex][:, None]
@@ -58,16 +75,16 @@ def scattered_light(ps, closest_hit, trace, p, d, raw, tex, pigment, medium, ins
         sigma_s, sigma_t, sigma_a, _ = dipole.coefficients(albedo, st.translucency[tex])
         v_out = -d
         cos_out = L.dot(v_out, raw)
-        out += _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, diffuse_count)
+        out += _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, diffuse_count, direction_starts)
         out += _single_and_through(ps, closest_hit, trace, p, d, raw, tex, sigma_s, sigma_t, eta, cos_out,
-                                   single_count, level)
+                                   single_count, level, double_starts)
     finally:
         st.depth -= 1
     return out
 
 
 # -- the diffuse dipole ------------------------------------------------------------------
-def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count) -> np.ndarray:
+def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count, starts) -> np.ndarray:
     st = ps.subsurface
     n = len(p)
     mean_t = (sigma_a @ GREY) + (sigma_s @ GREY)
@@ -75,7 +92,7 @@ def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count
         free = 1.0 / (mean_t * st.mm)           # the mean free path, in scene units
     free = np.nan_to_num(free, nan=0.0, posinf=0.0)
     base = _sample_base(ps, closest_hit, p, raw, tex, free)
-    index = st.draws.take("direction", st.depth - 1, n * count).reshape(n, count)
+    index = (starts[:, None] + np.arange(count)) % TABLE_SIZE
     total = np.zeros((n, 3))
     counted = np.zeros(n)
     per_chunk = max(1, CHUNK_RAYS // count)
@@ -85,7 +102,7 @@ def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count
         rows = np.repeat(h, count)
         dirs = table[index[h].ravel()]
         o = base[rows]
-        hit = closest_hit(ps, o, dirs, 0.0, np.inf)
+        hit = _subsurface_hit(ps, closest_hit, o, dirs)
         found = hit.found
         np.add.at(counted, rows[found], 1.0)
         same = st.same_object(tex[rows], hit.texture, found)
@@ -104,6 +121,12 @@ def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count
                 sd = dipole.diffuse_term(dist_sqr, cos_in, cos_out[r], sigma_s[r, j], sigma_a[r, j], eta[r]) * area
                 np.add.at(total[:, j], r, reach[:, j] * cos_in * sd)
     return np.where(counted[:, None] > 0, total / np.maximum(counted, 1.0)[:, None], 0.0)
+
+def _subsurface_hit(ps, closest_hit, o, d):
+    """The nearest surfaces along subsurface rays (POV-Ray's SubsurfaceRay: any crossing ahead counts;
+    povc's blobs still drop crossings nearer than their depth tolerance, which POV-Ray's keep)."""
+    return closest_hit(ps, o, d, 0.0, np.inf)
+
 
 def _sample_base(ps, closest_hit, p, raw, tex, free) -> np.ndarray:
     """The points the diffuse samples' rays start from: ``free`` below the surface, or halfway to
@@ -131,24 +154,31 @@ def _lights_at(ps, q, normal, tex):
 
 
 # -- single scattering and the unscattered ray ---------------------------------------------
-def _single_and_through(ps, closest_hit, trace, p, d, raw, tex, sigma_s, sigma_t, eta, cos_out, count,
-                        level) -> np.ndarray:
-    st = ps.subsurface
-    n = len(p)
-    out = np.zeros((n, 3))
+def _refracted(d, raw, eta):
+    """(whether the eye's rays along unit ``d`` refract into the surfaces (N,), the directions they
+    refract to (those rows)): POV-Ray's SSLTComputeRefractedDirection with ratio 1 / ``eta``."""
     inv = 1.0 / eta
     cos_phi = -L.dot(d, raw)
     cos_theta_sqr = 1.0 + inv ** 2 * (cos_phi ** 2 - 1.0)
-    ok = np.nonzero(cos_theta_sqr >= 0.0)[0]
+    ok = cos_theta_sqr >= 0.0
+    cos_theta = np.sqrt(cos_theta_sqr[ok])
+    return ok, L.normalize(d[ok] * inv[ok, None] + raw[ok] * (inv[ok] * cos_phi[ok] - cos_theta)[:, None])
+
+
+def _single_and_through(ps, closest_hit, trace, p, d, raw, tex, sigma_s, sigma_t, eta, cos_out, count,
+                        level, starts) -> np.ndarray:
+    st = ps.subsurface
+    n = len(p)
+    out = np.zeros((n, 3))
+    refracts, refracted = _refracted(d, raw, eta)
+    ok = np.nonzero(refracts)[0]
     if not len(ok):
         return out
-    cos_theta = np.sqrt(cos_theta_sqr[ok])
-    refracted = L.normalize(d[ok] * inv[ok, None] + raw[ok] * (inv[ok] * cos_phi[ok] - cos_theta)[:, None])
     exit_hit = closest_hit(ps, p[ok], refracted, ps.min_hit, np.inf)
     dist = np.where(exit_hit.found, exit_hit.t * st.mm, np.inf)
     m = len(ok)
     # the random depths, hit by hit, sample by sample, channel by channel
-    eps = doubles()[st.draws.take("double", st.depth - 1, m * count * 3)].reshape(m, count, 3)
+    eps = doubles()[(starts[ok][:, None] + np.arange(count * 3)) % TABLE_SIZE].reshape(m, count, 3)
     with np.errstate(divide="ignore"):
         s_out = np.abs(np.log(eps)) / sigma_t[ok][:, None, :]
     within = s_out < dist[:, None, None]
@@ -191,7 +221,7 @@ def _single(ps, closest_hit, bend, tex, channel, s_out, cos_out, cos_out_inside,
     towards, _, _ = L.lights_toward(ps.light_positions, ps.light_spec, bend)
     for k in range(len(ps.lights)):
         # where the light's ray toward the point would enter the object (refraction left out)
-        hit = closest_hit(ps, bend, towards[k], 0.0, np.inf)
+        hit = _subsurface_hit(ps, closest_hit, bend, towards[k])
         same = np.nonzero(st.same_object(tex, hit.texture, hit.found))[0]
         if not len(same):
             continue
