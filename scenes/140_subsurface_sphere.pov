@@ -1,3 +1,4 @@
+// povc: options="+WT1" reason="subsurface light's numbers are handed out in the order one render thread shades"
 // Subsurface light transport: a wax sphere lit from above-left and a marble-like box beside it, on a
 // plain floor.  Their diffuse light is POV-Ray 3.7's dipole BSSRDF (Halton sample directions, the
 // reduced albedo from pigment x diffuse), plus single scattering and highlights.

@@ -1,3 +1,4 @@
+// povc: options="+WT1" reason="subsurface light's numbers are handed out in the order one render thread shades"
 // Subsurface light transport through thin objects: a slab and a disc-shaped lens lit from behind
 // glow where the light comes through (the dipole's samples on the back faces), the slab's front
 // face turned away from the light.  A light group lights the lens only.
