@@ -1,10 +1,12 @@
 """Subsurface light transport (tracer/subsurface): POV-Ray 3.7's dipole, its numbers, its SDL, and
 images compared with POV-Ray's."""
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+from compare.metrics import difference_metrics
 from compare.quality import at_quality
 from sdl import parse_text
 from tracer.prepared_scene import PreparedScene
@@ -14,6 +16,7 @@ from tracer.subsurface.samples import TABLE_SIZE, Draws, directions, doubles
 
 from oracles.subsurface import reduced_albedo_by_bisection
 
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
 SSLT = ("#version 3.7;\nglobal_settings { mm_per_unit 20 subsurface { samples 20, 5 } }\n"
         "camera { location <0, 1, -4> look_at 0 }\nlight_source { <-3, 5, -4> rgb 1 }\n")
 WAX = "sphere { 0, 1 pigment { rgb <0.8, 0.5, 0.1> } finish { subsurface { translucency <2, 1, 0.5> } } }\n"
@@ -123,3 +126,36 @@ def test_below_quality_9_there_is_no_subsurface_light():
 def test_combinations_not_traced_yet_are_refused_by_name(extra, message):
     with pytest.raises(Unsupported, match=message.replace("{", r"\{").replace("}", r"\}")):
         PreparedScene(parse_text(SSLT + WAX + extra + "\n"))
+
+
+@pytest.mark.povray
+@pytest.mark.parametrize("scene", ["140_subsurface_sphere", "141_subsurface_backlit", "143_subsurface_mirrors"])
+def test_subsurface_scenes_match_povray_to_the_pixel_at_160x120(render_both, scene):
+    """With one render thread (the scenes' +WT1) POV-Ray's samples are deterministic and povc draws the
+    same ones at the same shadings: 99.97%, 99.93% and 100% of pixels within 2/255 (POV-Ray's own +WT1
+    and +WT2 images of 140 agree on 88.6%, of 143 on 59.8%, at 80x60)."""
+    reference, ours = render_both(SCENES / f"{scene}.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+
+
+SHALLOW = SSLT.replace("samples 20, 5", "samples 30, 6") + """
+plane { y, -1 pigment { rgb 0.5 } }
+sphere { 0, 1 pigment { rgb <0.7, 0.75, 0.8> } finish { diffuse 0.9 subsurface { translucency <0.05, 0.1, 0.2> } }
+  interior { ior 1.3 } }
+box { <1.2, -1, -0.5>, <2.2, 0, 0.5> texture { pigment { rgb 0.9 } finish { subsurface { translucency 3 } } }
+  texture { pigment { rgbt <0.2, 0.4, 0.9, 0.6> } finish { diffuse albedo 0.5 brilliance 2 subsurface { translucency 1 } } }
+  interior { ior 1.6 } }
+"""
+
+
+@pytest.mark.povray
+def test_short_and_long_paths_layers_and_albedo_match_povray(render_both, tmp_path):
+    """A short mean free path (the base point close under the surface), a layered texture whose top
+    layer is partly clear and scatters too (its raw diffuse, not the albedo-scaled one, picks the
+    reduced albedo), the default single-thread order: 99.5% or more within 2/255 at 160x120."""
+    path = tmp_path / "shallow.pov"
+    path.write_text("// povc: options=\"+WT1\"\n" + SHALLOW)
+    reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
