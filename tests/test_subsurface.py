@@ -9,6 +9,7 @@ import pytest
 from compare.metrics import difference_metrics
 from compare.quality import at_quality
 from sdl import parse_text
+import tracer.shapes.blob as blob_module
 from tracer.prepared_scene import PreparedScene
 from tracer.refusals import Unsupported
 from tracer.subsurface import dipole
@@ -157,5 +158,33 @@ def test_short_and_long_paths_layers_and_albedo_match_povray(render_both, tmp_pa
     path = tmp_path / "shallow.pov"
     path.write_text("// povc: options=\"+WT1\"\n" + SHALLOW)
     reference, ours = render_both(path, 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_a_blob_keeps_every_crossing_of_a_subsurface_ray():
+    """POV-Ray's blobs drop crossings nearer than their depth tolerance (0.01) except on subsurface rays
+    (searched from 0): single scattering's rays toward the light start that close below the surface."""
+    blob = parse_text("blob { threshold 0.5 sphere { 0, 1, 1 } }").objects[0]
+    par, scratch = blob.parameter_row(), np.empty(64)
+    radius = math.sqrt(1 - math.sqrt(0.5))                  # where the field is the threshold
+    o, d = (radius - 0.004, 0.0, 0.0), (1.0, 0.0, 0.0)
+    t_subsurface, _ = blob_module.first(par, 0, *o, *d, 0.0, np.inf, scratch)
+    t_other, _ = blob_module.first(par, 0, *o, *d, 1e-6, np.inf, scratch)
+    assert t_subsurface == pytest.approx(0.004, rel=1e-6)
+    assert not t_other < 0.01
+
+
+DISTRIBUTION = Path("/usr/share/povray-3.7/scenes/subsurface/subsurface.pov")
+
+
+@pytest.mark.povray
+@pytest.mark.skipif(not DISTRIBUTION.is_file(), reason="POV-Ray's distribution scenes are not installed")
+def test_the_distribution_candle_matches_povray(render_both, tmp_path):
+    """POV-Ray's scenes/subsurface/subsurface.pov (400 and 40 samples, a blob candle, a marble floor of
+    two subsurface textures with Fresnel reflection, a chrome sphere), one render thread: THRESHOLD."""
+    path = tmp_path / "subsurface.pov"
+    path.write_text('// povc: options="+WT1"\n' + DISTRIBUTION.read_text())
+    reference, ours = render_both(path, 80, 60)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -186,6 +186,13 @@ def field_along(par, i, e, px, py, pz, dx, dy, dz, scale, out):
 def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
     """The ray's crossings (t along d, sorted into ``out``); their count.  ``first_only``: stop
     after the first stretch holding one, as POV-Ray does for a blob outside CSG."""
+    return crossings_beyond(par, i, ox, oy, oz, dx, dy, dz, out, first_only, DEPTH_TOLERANCE * par[i, SIZE_FACTOR])
+
+
+@kernel
+def crossings_beyond(par, i, ox, oy, oz, dx, dy, dz, out, first_only, depth_tolerance):
+    """``blob_crossings`` keeping only the crossings farther than ``depth_tolerance`` (along the
+    unit ray) from the origin."""
     count = np.int64(par[i, COUNT])
     length = math.sqrt(dx * dx + dy * dy + dz * dz)
     ux, uy, uz = dx * (1.0 / length), dy * (1.0 / length), dz * (1.0 / length)
@@ -194,7 +201,6 @@ def blob_crossings(par, i, ox, oy, oz, dx, dy, dz, out, first_only):
     element = np.empty(2 * count, np.int64)
     entering = np.empty(2 * count, np.bool_)
     n = 0
-    depth_tolerance = DEPTH_TOLERANCE * par[i, SIZE_FACTOR]
     for e in range(count):
         found, t0, t1 = stretch(par, i, e, ox, oy, oz, ux, uy, uz, depth_tolerance)
         if not found:
@@ -320,7 +326,9 @@ def field(par, i, x, y, z):
 
 @kernel(inline=True)
 def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
-    return first_root(scratch, blob_crossings(par, i, ox, oy, oz, dx, dy, dz, scratch, True), tmin, tmax)
+    # a search from 0 is a subsurface ray's (tracer/subsurface), whose crossings POV-Ray's blobs all keep
+    tolerance = 0.0 if tmin == 0.0 else DEPTH_TOLERANCE * par[i, SIZE_FACTOR]
+    return first_root(scratch, crossings_beyond(par, i, ox, oy, oz, dx, dy, dz, scratch, True, tolerance), tmin, tmax)
 
 
 @kernel(inline=True)

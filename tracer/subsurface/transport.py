@@ -13,7 +13,8 @@ Per hit, three terms:
 
 The hit's own diffuse light is left out (POV-Ray's rule: the BSSRDF stands for all of it).  POV-Ray
 keeps one sequence of each kind of number per render thread and recursion depth, handed out in the
-order hits are shaded; ``Draws`` keeps them per prepared scene (one worker process each).
+order hits are shaded: a tile's shadings take theirs where its ``ShadingPlan`` says (``plan.py``),
+else in the batch's order from where the last batch left off (``samples.Draws``, per process).
 """
 from __future__ import annotations
 
@@ -122,9 +123,10 @@ def _diffuse(ps, closest_hit, p, raw, tex, sigma_s, sigma_a, eta, cos_out, count
                 np.add.at(total[:, j], r, reach[:, j] * cos_in * sd)
     return np.where(counted[:, None] > 0, total / np.maximum(counted, 1.0)[:, None], 0.0)
 
+
 def _subsurface_hit(ps, closest_hit, o, d):
-    """The nearest surfaces along subsurface rays (POV-Ray's SubsurfaceRay: any crossing ahead counts;
-    povc's blobs still drop crossings nearer than their depth tolerance, which POV-Ray's keep)."""
+    """The nearest surfaces along subsurface rays (POV-Ray's SubsurfaceRay): any crossing ahead counts,
+    searched from 0 (where blobs drop none of theirs, ``tracer/shapes/blob.py``)."""
     return closest_hit(ps, o, d, 0.0, np.inf)
 
 
@@ -138,6 +140,7 @@ def _sample_base(ps, closest_hit, p, raw, tex, free) -> np.ndarray:
     same = st.same_object(tex, hit.texture, found)
     depth = np.where(same, hit.t / 2.0, np.where(found, np.minimum(free, hit.t - EPSILON), free))
     return p + inward * depth[:, None]
+
 
 def _lights_at(ps, q, normal, tex):
     """For each light: (the light reaching points ``q`` with its shadows (N, 3) where it does,
