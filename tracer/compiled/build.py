@@ -7,6 +7,7 @@ the just-in-time kernels' per-user cache (for a numba without ``pycc``).
 """
 from __future__ import annotations
 
+import importlib
 import sys
 
 from . import HERE, layout, module_name
@@ -88,6 +89,18 @@ def fill_just_in_time_cache() -> int:
     return 0
 
 
+def _already_built(name: str) -> bool:
+    """Whether the module for these sources is beside this file and loads (a reinstall need not
+    spend a quarter of an hour building the same kernels again)."""
+    if not any(HERE.glob(f"{name}.*")):
+        return False
+    try:
+        importlib.import_module(f"{__package__}.{name}")
+    except ImportError:
+        return False
+    return True
+
+
 def main() -> int:
     import warnings
 
@@ -99,6 +112,9 @@ def main() -> int:
     from . import jit, kernels
 
     name = module_name()
+    if "--force" not in sys.argv[1:] and _already_built(name):
+        print(f"{name} is built and matches the kernel sources (--force builds it again)")
+        return 0
     for old in HERE.glob("_kernels_*"):
         if not old.name.startswith(name):
             old.unlink()
