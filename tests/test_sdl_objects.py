@@ -158,3 +158,20 @@ def test_a_top_level_union_of_no_shadow_members_casts_no_shadow(tmp_path):
         union { object { Thing } sphere { 0, 1 } }""")
     quiet, casting = load_scene(str(scene)).objects
     assert quiet.no_shadow and not casting.no_shadow
+
+
+@pytest.mark.parametrize("shape", [
+    "julia_fractal { <0.02, -0.02, 0.8, 0> max_iteration 6",
+    "isosurface { function { x*x + y*y + z*z - 1 } contained_by { box { -2, 2 } }",
+    "height_field { function 8, 8 { x }",
+    "blob { threshold 0.5 sphere { 0, 1, 1 }",
+    "mesh { triangle { 0, x, y }",
+])
+def test_an_interior_before_the_texture_stays_the_objects(shape):
+    """A shape whose own items sit among its modifiers keeps an interior written before its texture
+    (scene 150; objects/fractal2's glass julia fractals lost theirs), and a second texture layers."""
+    (o,) = objects(shape + " interior { ior 1.5 } texture { pigment { rgbf <1, 1, 1, 0.9> } }"
+                           " scale 2 }")
+    assert o.texture.interior is not None and o.texture.interior.ior == 1.5
+    (two,) = objects(shape + " texture { pigment { rgb x } } texture { pigment { rgbt <0, 1, 0, 0.5> } } }")
+    assert type(two.texture).__name__ == "Layered"

@@ -43,9 +43,7 @@ class HeightFieldRules:
             node = HeightField(source, origin=self.origin(keyword), **settings)
         except ValueError as e:
             self.fail(1, str(e))
-        for i, mod in mods:
-            node = self.apply_mods(node, [mod], i)
-        return node
+        return self.apply_mods_at(node, mods)
 
     def hf_type(self, c):
         return str(c[0])
@@ -110,9 +108,7 @@ class HeightFieldRules:
             self.fail(func_index if func_index is not None else 0, str(e))
         except ValueError as e:
             self.fail(0, str(e))
-        for i, mod in mods:
-            node = self.apply_mods(node, [mod], i)
-        return node
+        return self.apply_mods_at(node, mods)
 
     def julia_quaternion(self, c):
         return ShapeItem(algebra="quaternion")

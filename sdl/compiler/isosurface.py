@@ -46,9 +46,7 @@ class IsosurfaceRules:
             self.fail(1, f"an isosurface whose function evaluates a pigment or pattern cannot be {what} "
                       "(povc cannot bound or differentiate one)")
         node = Isosurface(fn, origin=self.origin(keyword), **settings)
-        for i, mod in mods:
-            self.apply_mods(node, [mod], i)
-        return node
+        return self.apply_mods_at(node, mods)
 
     def iso_container(self, c):
         if str(c[0]) == "box":

@@ -253,8 +253,7 @@ class MeshRules:
         # the triangles as written, for a mesh camera (tracer/mesh_camera.py): the node keeps them reordered
         node.declared_triangles = (vertices, vertices.astype(np.float32).astype(float) if exact is None else exact,
                                    faces, uv, normals if len(normals) else None, normal_faces)
-        first = mods[0][0] if mods else len(c)
-        return self.apply_mods(node, [m for _, m in mods], first)
+        return self.apply_mods_at(node, mods)
 
     def _vertex_textures(self, corner_keys, textures):
         """The texture of a mesh's faces with a texture at each corner (their keys, in order)."""

@@ -79,9 +79,9 @@ STURM_SHAPES = (Poly, Blob, Prism, Lathe, Sor, Ovus, Lemon)
 OPEN_SHAPES = (Cone, Isosurface, Prism, Sor, Lemon)
 
 
-def _expanded(mods, first_index):
-    """(index, modifier) pairs in order, a material's items in its place (at its index)."""
-    for i, mod in enumerate(mods, first_index):
+def _expanded(indexed):
+    """The (index, modifier) pairs in order, a material's items in its place (at its index)."""
+    for i, mod in indexed:
         if isinstance(mod, Material):
             for item in mod.items:
                 yield i, item
@@ -143,15 +143,24 @@ class ModifierRules:
 
     # modifiers, in order
     def apply_mods(self, node, mods, first_index):
+        """``node`` with the modifiers ``mods`` applied in order, the first at child index ``first_index``."""
+        return self.apply_mods_at(node, list(enumerate(mods, first_index)))
+
+    def apply_mods_at(self, node, indexed):
+        """``node`` with the (child index, modifier) pairs ``indexed`` applied in order, as one object's
+        modifiers: an interior stays the object's whatever texture follows it, a second texture goes on
+        top of the first, a later transform moves an interior's media.  For shapes whose own items
+        (a julia fractal's max_iteration, an isosurface's function) sit among their modifiers, which
+        must not be applied one call at a time (each call starts the object afresh)."""
         if isinstance(node, Light):
-            for i, mod in enumerate(mods, first_index):
+            for i, mod in indexed:
                 if not isinstance(mod, Transform):
                     self.fail(i, "only transforms may modify a light_source here")
                 node = node.transformed(mod)
             return node
         if isinstance(node, LightUnion):
             # a union of lights only: its transforms move them; POV-Ray ignores its textures
-            for mod in mods:
+            for _, mod in indexed:
                 if isinstance(mod, Transform):
                     node = node.transformed(mod)
             return node
@@ -161,7 +170,7 @@ class ModifierRules:
         media_interior = None       # this object's interior with media, which later transforms move
         inside_at = []              # (index, node) of each interior_texture given
         uv_mapped = False           # after uv_mapping: the textures given are uv-mapped (sdl/compiler/uv_mapping.py)
-        for i, mod in _expanded(mods, first_index):
+        for i, mod in _expanded(indexed):
             if isinstance(mod, (TextureEdit, PigmentEdit, FinishEdit, NormalEdit, Material)):
                 self.refuse_texture_over_light_group(node, i)
             if uv_mapped and isinstance(mod, (TextureEdit, PigmentEdit, NormalEdit, InteriorTextureEdit)):

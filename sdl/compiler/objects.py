@@ -204,7 +204,7 @@ class ObjectRules:
 
     # blob { ... }: its components (in the order written), its own items, then object modifiers
     def blob(self, c):
-        components, threshold, mods, first = [], 1.0, [], None
+        components, threshold, mods = [], 1.0, []
         for i, item in enumerate(c[1:], 1):
             if isinstance(item, BlobComponent):
                 components.append(item)
@@ -213,16 +213,13 @@ class ObjectRules:
             elif isinstance(item, tuple) and item and item[0] == "hierarchy":
                 pass                    # POV-Ray's bounding of the components: nothing visible
             elif item is not None:
-                mods.append(item)
-                first = i if first is None else first
+                mods.append((i, item))
         if not components:
             self.fail(0, "a blob needs at least one component")
         drawn = _drawn_components(components)
         shape = TexturedBlob if any(getattr(part, "texture", None) is not None for part in drawn) else Blob
         node = shape(drawn, threshold, origin=self.origin(c[0])) if drawn else Union([], origin=self.origin(c[0]))
-        for i, mod in enumerate(mods):
-            node = self.apply_mods(node, [mod], (first or 1) + i)
-        return node
+        return self.apply_mods_at(node, mods)
 
     def blob_threshold(self, c):
         return "threshold", self.num(c, 0, "a float threshold")
