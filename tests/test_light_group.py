@@ -129,6 +129,22 @@ def test_each_placement_of_a_declared_group_is_lit_by_its_own_lights():
     np.testing.assert_allclose([light.location for light in ps.lights[1:]], [[0, 2, 0], [5, 2, 0]])
 
 
+def test_a_declared_object_in_two_groups_and_outside_is_lit_by_each_placements_lights():
+    """The same declared object in two groups and once outside them (scenes/151 against POV-Ray,
+    advanced/abyss's mines): each group's placement is a copy, with texture ids of its own."""
+    scene = scene_of("""#declare M = sphere { 0, 1 pigment { rgb 1 } }
+        light_group { object { M } light_source { <0, 2, 0> rgb 1 } }
+        light_group { object { M translate x*3 } light_source { <3, 2, 0> rgb 1 } global_lights }
+        object { M translate -x*3 }""")
+    ps = PreparedScene(scene)
+    first, second = (g.children()[0].target.texture_id for g in scene.objects[:2])
+    plain = scene.objects[2].target.texture_id
+    assert len({first, second, plain}) == 3
+    assert ps.light_mask[first].tolist() == [False, True, False]
+    assert ps.light_mask[second].tolist() == [True, False, True]
+    assert ps.light_mask[plain].tolist() == [True, False, False]
+
+
 @pytest.mark.parametrize("body, message", [
     ("light_group { light_source { 1, 1 looks_like { sphere { 0, 0.1 } } } sphere { 0, 1 } }",
      "a light_source with looks_like inside light_group is not supported yet"),

@@ -13,6 +13,7 @@ from __future__ import annotations
 import copy
 
 from tracer import Transform
+from tracer.instance import Instance
 from tracer.light_group import LightGroup
 from tracer.node import Node, walk
 
@@ -39,6 +40,7 @@ class LightGroupRules:
                 lights.append(item.light)
             elif isinstance(item, LightUnion):
                 loose.extend(light.light for light in item.lights)     # global lights, as in POV-Ray
+        members = [(i, self._own_member(member)) for i, member in members]
         for i, member in members:
             self._give_default_texture(member, i)
         group = LightGroup([m for _, m in members], lights, origin=self.origin(token))
@@ -87,8 +89,22 @@ class LightGroupRules:
         if not any(id(group) in placed for group in groups):
             placed.update(id(group) for group in groups)
             return target
+        return self._copied(target)
+
+    def _own_member(self, member):
+        """A member of a group as the group's own: one holding a declared object (an instance's
+        shared target) is a copy, as POV-Ray copies a declared object at every use.  Lighting is
+        chosen per texture id, so the same declared object in two groups, or in a group and
+        outside, would otherwise be lit everywhere by the last group's lights (advanced/abyss)."""
+        if not any(isinstance(n, Instance) for n in walk([member])):
+            return member
+        return self._copied(member)
+
+    def _copied(self, node):
+        """A deep copy of ``node``; its members that got the default texture are noted as the
+        originals' are (``refuse_texture_over_light_group``)."""
         memo = {}
-        copied = copy.deepcopy(target, memo)
+        copied = copy.deepcopy(node, memo)
         filled = self.__dict__.get("_default_textured")
         if filled:
             filled.update(id(memo[key]) for key in list(filled) if key in memo)
