@@ -1,3 +1,4 @@
+// povc: warn-pct=99.5 reason="the glass julia fractal: 4 pixels where rays cross it a third time differ (99.917% at 80x60, 99.948% at 160x120; at max_trace_level 2 the julia alone is 100%, at 3 99.92%), as in objects/fractal2 (99.75%)"
 // An interior written before the texture stays the object's (POV-Ray keeps both): a julia
 // fractal, an isosurface, a height field and a blob of glass, each `interior { ior ... }` then
 // `texture { ... }`. povc used to apply these shapes' modifiers one call at a time, so the
