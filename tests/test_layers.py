@@ -140,3 +140,21 @@ def test_tiles_is_a_checker_texture_with_the_first_texture_in_the_ones():
     expected, _ = render(checker, 4, 4, workers=1)
     np.testing.assert_array_equal(ours, expected)
     assert ours[..., 0].max() > 0.9 and ours[..., 2].max() > 0.9       # both tiles seen
+
+
+def test_entries_come_in_the_hits_order():
+    """A map's entries and plain hits interleaved as the hits came (object_pattern's radiosity: the
+    samples a hit files are seen by the hits after it, so a map's hits shaded first changed the cache)."""
+    from tracer.layers import entries
+    from tracer.prepared_scene import PreparedScene
+    scene = parse_text(HEAD + f"sphere {{ 0, 1 texture {{ gradient x texture_map {{ [0 {RED[10:-2]}] "
+                              f"[1 {BLUE[10:-2]}] }} }} }}\nsphere {{ 2*x, 1 {RED} }}", "t.pov")
+    ps = PreparedScene(scene)
+    mapped, plain = scene.objects[1].texture_id, scene.objects[2].texture_id
+    tex = np.array([plain, mapped, plain, mapped, plain])
+    points = np.array([[0.0, 0, 0], [0.3, 0, 0], [2, 0, 0], [0.6, 0, 0], [2, 0, 0]])
+    e = entries(ps, tex, points)
+    assert e.row.tolist() == [0, 1, 1, 2, 3, 3, 4]
+    # each hit's entries as POV-Ray shades them: the one at or above the value (BLUE, x) first
+    np.testing.assert_allclose(e.weight, [1, 0.3, 0.7, 1, 0.6, 0.4, 1])
+    assert (e.owner == tex[e.row]).all()

@@ -51,9 +51,10 @@ class Entries:
 
     @property
     def identity(self) -> bool:
-        """Whether each hit is one entry of one layer, in order (plain textures only)."""
+        """Whether each hit is one entry of one layer, in order, that layer its own texture (plain
+        textures only: a map resolving to one entry per hit has other layers than the hits' ids)."""
         return self.layers.shape[1] == 1 and len(self.row) == len(self.owner) and bool(
-            np.all(self.row == np.arange(len(self.row))))
+            np.all(self.row == np.arange(len(self.row)))) and bool(np.all(self.layers[:, 0] == self.owner))
 
 
 class CompositeTable:
@@ -137,8 +138,12 @@ def entries(ps, tex, ppoint, surface=None, left_normal=None) -> Entries:
     layers = np.concatenate([_pad(ids, len(r), depth) for r, _, _, ids in parts])
     row = np.concatenate([r for r, *_ in parts])
     held = None if walk.normal is None else np.concatenate(walk.held)
-    return Entries(row, np.concatenate([w for _, w, _, _ in parts]),
-                   np.concatenate([p for _, _, p, _ in parts]), layers, tex[row], held)
+    # in the hits' order, each hit's entries in the order its tree gave them: POV-Ray shades hit after
+    # hit, and what a hit's shading leaves behind (radiosity's samples) is seen by the hits after it
+    order = np.argsort(row, kind="stable")
+    return Entries(row[order], np.concatenate([w for _, w, _, _ in parts])[order],
+                   np.concatenate([p for _, _, p, _ in parts])[order], layers[order], tex[row[order]],
+                   None if held is None else held[order])
 
 
 class _Walk:
