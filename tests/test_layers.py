@@ -10,6 +10,8 @@ import pytest
 
 from sdl import SceneError, parse_text
 from tracer import render
+from tracer.layers import entries
+from tracer.prepared_scene import PreparedScene
 
 HEAD = """#version 3.7;
 global_settings { assumed_gamma 1.0 }
@@ -145,8 +147,6 @@ def test_tiles_is_a_checker_texture_with_the_first_texture_in_the_ones():
 def test_entries_come_in_the_hits_order():
     """A map's entries and plain hits interleaved as the hits came (object_pattern's radiosity: the
     samples a hit files are seen by the hits after it, so a map's hits shaded first changed the cache)."""
-    from tracer.layers import entries
-    from tracer.prepared_scene import PreparedScene
     scene = parse_text(HEAD + f"sphere {{ 0, 1 texture {{ gradient x texture_map {{ [0 {RED[10:-2]}] "
                               f"[1 {BLUE[10:-2]}] }} }} }}\nsphere {{ 2*x, 1 {RED} }}", "t.pov")
     ps = PreparedScene(scene)
