@@ -410,6 +410,14 @@ def hierarchy_depth(left, right, count) -> int:
     return depth
 
 
+def _per_ray(limit, n) -> np.ndarray:
+    """A ray limit (tmin or tmax: one number or one per ray) as the kernels take it: n float64s."""
+    if type(limit) is np.ndarray and limit.shape == (n,) and limit.dtype == np.float64 \
+            and limit.flags.c_contiguous:
+        return limit
+    return np.ascontiguousarray(np.broadcast_to(np.asarray(limit, np.float64), (n,)))
+
+
 class FlatPrimitives:
     """Rows of plain primitives and their hierarchy, answered by the compiled kernel."""
 
@@ -583,16 +591,15 @@ class FlatPrimitives:
         self.kind = np.concatenate((self.kind, np.full(m, INSTANCE, np.int64)))
 
     # -- queries ------------------------------------------------------------------
-    def _run(self, o, d, tmin, tmax, mode):
+    def _run(self, o, d, tmin, tmax, mode, geometry=None):
         n = len(o)
         o = np.ascontiguousarray(o, dtype=np.float64)
         d = np.ascontiguousarray(d, dtype=np.float64)
-        tmin = np.ascontiguousarray(np.broadcast_to(np.asarray(tmin, np.float64), (n,)))
-        tmax = np.ascontiguousarray(np.broadcast_to(np.asarray(tmax, np.float64), (n,)))
+        tmin, tmax = _per_ray(tmin, n), _per_ray(tmax, n)
         t = np.empty(n)
         prim = np.empty(n, np.int64)
         normal = np.zeros((n, 3))
-        self.kernels.closest(o, d, tmin, tmax, mode, *self.geometry, t, prim, normal)
+        self.kernels.closest(o, d, tmin, tmax, mode, *(geometry or self.geometry), t, prim, normal)
         if self.isosurfaces:
             self.report_slopes()
         return t, prim, normal
@@ -618,6 +625,17 @@ class FlatPrimitives:
                 ppoint = p.copy()
                 ppoint[framed] = np.einsum("nij,nj->ni", m[:, :, :3], p[framed]) + m[:, :, 3]
         return Hit(t, normal, texture, ppoint, leaf)
+
+    def crossing(self, o, d, tmin, tmax) -> tuple:
+        """(t, normal, leaf) of each ray's closest hit (t inf and leaf -1 on a miss): what a
+        parse-time question (``trace()``, thousands a scene) needs, without ``hit``'s shading fields.
+        The table's arrays are taken once, at the first question: a table asked questions is not
+        changed afterwards."""
+        geometry = self.__dict__.get("_query_geometry")
+        if geometry is None:                 # a table built for questions is not changed after
+            geometry = self._query_geometry = self.geometry
+        t, prim, normal = self._run(o, d, tmin, tmax, NEAREST, geometry)
+        return t, normal, np.where(prim >= 0, self.leaf[np.maximum(prim, 0)], -1)
 
     def blocked(self, o, d, tmin, tmax) -> np.ndarray:
         """Whether anything that casts shadows lies on each ray in (tmin, tmax)."""

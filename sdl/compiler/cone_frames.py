@@ -29,6 +29,9 @@ _MADE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 _BY_LEAF: "weakref.WeakValueDictionary" = weakref.WeakValueDictionary()
 # per traced object: leaf id -> the nodes from the object down to that cone (found once)
 _PATHS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
+# per traced object: leaf id -> (the object's transform then, the cone's POV-Ray frames along
+# those paths), as scenes trace the same object thousands of times (tracevines)
+_PLACEMENTS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
 def remember(node, first, second, first_radius, second_radius):
@@ -135,6 +138,18 @@ def _placed_frame(cone, path):
     return frame, is_cylinder
 
 
+def _placements(root, leaf_id, cone) -> list:
+    """POV-Ray's frames of ``cone`` at each of its places under ``root`` (``_placed_frame``),
+    found once per object and again only when the object has been moved since."""
+    kept = _PLACEMENTS.setdefault(root, {})
+    found = kept.get(leaf_id)
+    if found is None or found[0] is not root.transform or found[1] is not cone:
+        frames = [placed for placed in (_placed_frame(cone, path) for path in _paths(root, leaf_id)
+                                        if path[-1] is cone) if placed is not None]
+        found = kept[leaf_id] = (root.transform, cone, frames)
+    return found[2]
+
+
 def _local_point(inverse, point):
     return [point[0] * inverse[0][i] + point[1] * inverse[1][i] + point[2] * inverse[2][i]
             + inverse[3][i] for i in range(3)]
@@ -154,8 +169,7 @@ def povray_normal(root, leaf_id, point, normal):
     cone = _BY_LEAF.get(leaf_id)
     if cone is None:
         return normal
-    placements = [found for found in (_placed_frame(cone, path) for path in _paths(root, leaf_id)
-                                      if path[-1] is cone) if found is not None]
+    placements = _placements(root, leaf_id, cone)
     if not placements:
         return normal
     # the copy the point lies on

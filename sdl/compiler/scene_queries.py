@@ -10,6 +10,7 @@ kept while the object lives, as scenes call trace() thousands of times.
 """
 from __future__ import annotations
 
+import math
 import weakref
 
 import numpy as np
@@ -57,8 +58,9 @@ _PREPARED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
 
 def _first_hit(node, o, d):
-    """The object's first crossing of the rays (world space), from the compiled rows when the
-    whole object flattens into them.  A node moved since it was prepared is prepared again."""
+    """(t, normal, leaf) of the object's first crossing of the rays (world space), from the
+    compiled rows when the whole object flattens into them.  A node moved since it was prepared
+    is prepared again."""
     prepared = _PREPARED.get(node)
     if prepared is None or prepared[0] is not node.transform:
         flat, kernels = None, compiled.load()
@@ -69,8 +71,14 @@ def _first_hit(node, o, d):
         prepared = _PREPARED[node] = (node.transform, flat)
     flat = prepared[1]
     if flat is None:
-        return node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
-    return flat.hit(o, d, np.full(len(o), TRACE_MIN_DISTANCE), np.full(len(o), np.inf))
+        hit = node.hit(o, d, TRACE_MIN_DISTANCE, np.inf)
+        return hit.t, hit.normal, hit.leaf
+    return flat.crossing(o, d, _NEAREST_ALLOWED, _FARTHEST)
+
+
+# one ray's (tmin, tmax) for the compiled rows
+_NEAREST_ALLOWED = np.full(1, TRACE_MIN_DISTANCE)
+_FARTHEST = np.full(1, np.inf)
 
 
 def _members(node):
@@ -96,17 +104,18 @@ def trace(node, origin, direction):
     if not length > 0:
         return zero, zero
     d = d / length
-    hit = _first_hit(node, o, d)
-    t = float(hit.t[0])
-    if not np.isfinite(t):
+    t, normals, leaves = _first_hit(node, o, d)
+    t = float(t[0])
+    if not math.isfinite(t):
         return zero, zero
-    normal = hit.normal[0].astype(float)
+    normal = normals[0].astype(float)
     size = float(np.linalg.norm(normal))
     if size > 0:
         normal = normal / size
     point = o[0] + t * d[0]
-    normal = povray_normal(node, int(hit.leaf[0]), point, normal)     # a cone's, through its frame
-    normal = normal * _leaf_signs(node).get(int(hit.leaf[0]), 1)
+    leaf = int(leaves[0])
+    normal = povray_normal(node, leaf, point, normal)     # a cone's, through its frame
+    normal = normal * _leaf_signs(node).get(leaf, 1)
     return point, normal
 
 

@@ -58,6 +58,11 @@ class Collector:
         return out
 
     def _collect_parens(self, after, what) -> list:
+        """A parenthesised group's evaluated tokens, '(' to ')' (replayed where it can be:
+        sdl.directives.value_spans)."""
+        replayed = self.replay_parens()
+        if replayed is not None:
+            return replayed
         tok = self.next()
         if tok is None or tok.type != "LPAR":
             raise SceneError.at(tok or after, f"expected '(' after {what}")

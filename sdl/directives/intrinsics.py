@@ -65,9 +65,13 @@ class Intrinsics:
         index = c_int(value)                # POV-Ray's (int): rand(0.5) draws from stream 0
         if not 0 <= index < len(self.random_streams):
             raise SceneError.at(tokens[1], "rand() needs a random stream made by seed()")
+        return self._number(tok, self.draw(index))
+
+    def draw(self, index) -> float:
+        """The next number of random stream ``index`` (one that seed() made), in [0, 1]."""
         state = (self.random_streams[index] * 1812433253 + 12345) & 0xFFFFFFFF
         self.random_streams[index] = state
-        return self._number(tok, state / 4294967295.0)
+        return state / 4294967295.0
 
     def _extent(self, tok, what, pick):
         """``min_extent(O)``/``max_extent(O)``: a corner of the declared object's box as POV-Ray's

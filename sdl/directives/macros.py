@@ -32,10 +32,12 @@ class Macros:
     """#macro, and the expansion of a macro's name where it is called."""
 
     def _call_macro(self, macro: Macro, tok):
-        opener = self.next()
-        if opener is None or opener.type != "LPAR":
-            raise SceneError.at(opener or tok, f"expected '(' after macro name '{macro.name}'")
-        tokens = self._collect_balanced(opener, "LPAR", "RPAR")
+        tokens = self.replay_parens()          # the arguments, replayed where they can be
+        if tokens is None:
+            opener = self.next()
+            if opener is None or opener.type != "LPAR":
+                raise SceneError.at(opener or tok, f"expected '(' after macro name '{macro.name}'")
+            tokens = self._collect_balanced(opener, "LPAR", "RPAR")
         self.check_macro_version(tok)
         refuse_colour_keywords_in_arguments(tokens, self.version)
         tokens = [tokens[0], *as_colour_values(tokens[1:-1], self.version), tokens[-1]]
