@@ -27,6 +27,11 @@ PURE_RULES = frozenset({
     "vector", "dot", "dot_name", "call", "func_name", "call_args", "arguments",
 })
 
+# Rules with one effect besides their value that running them again repeats exactly (a program
+# that fails is evaluated again the ordinary way): trace() gives the normal it finds to the
+# identifier its fourth argument names, inside() only asks
+REPEATABLE_RULES = frozenset({"trace_call", "trace_normal", "inside_call"})
+
 _TOKEN_VALUE_RULES = frozenset({"number", "ident"})     # their method returns the token's value
 
 _TYPE = attrgetter("type")
@@ -45,7 +50,7 @@ def _compile(shape, method_of):
     rule, children = shape
     if rule == "ternary":
         return _ternary(children, method_of)
-    if rule not in PURE_RULES:
+    if rule not in PURE_RULES and rule not in REPEATABLE_RULES:
         return None
     if rule in _TOKEN_VALUE_RULES and len(children) == 1 and type(children[0]) is int:
         i = children[0]

@@ -16,7 +16,7 @@ def _span(text):
 def test_a_plain_expression_has_a_span_with_its_identifiers():
     span = _span("I + f(J) * <1, K, 2>; more")
     assert span is not None and span.end == 14
-    assert span.identifiers == (0, 2, 4, 10)
+    assert span.identifiers == ((0, "I"), (2, "f"), (4, "J"), (10, "K"))
     assert span.depth == 1
 
 

@@ -69,7 +69,7 @@ class ValueSpan:
     start: int
     end: int
     after: int
-    identifiers: tuple      # offsets in the span of the identifiers to look up
+    identifiers: tuple      # (offset in the span, name) of each identifier to look up
     draws: tuple            # offsets in the span of each rand(...) (four raw tokens)
     depth: int              # the deepest its parentheses nest
     deepest: object         # the '(' opening that depth (where Max_Nesting is reported)
@@ -109,7 +109,7 @@ def find_span(tokens, start, end, parenthesised=False):
                 draws.append(i - start)
                 i, previous = i + 4, "RPAR"
                 continue
-            identifiers.append(i - start)
+            identifiers.append((i - start, str(tok)))
         elif kind == "LPAR":
             depth += 1
             if depth > deepest:
@@ -159,9 +159,10 @@ class ValueSpans:
             return None
         out = tokens[pos:span.end]
         found = []
-        for k in span.identifiers:
-            binding, value = self._find(str(out[k]))
-            kind = _span_type(value)
+        find, type_of_class = self._find, _SPAN_TYPE_OF_CLASS
+        for k, name in span.identifiers:
+            binding, value = find(name)
+            kind = type_of_class.get(type(value)) or _span_type(value)
             if kind is None:
                 return None
             found.append((k, kind, binding, value))
