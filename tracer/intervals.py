@@ -99,7 +99,87 @@ def combine(op: str, a: Intervals, b: Intervals, tolerance: float = 0.0) -> Inte
     each operand's crossings so far says whether the ray is inside it; the
     result's crossings are where op(inside A, inside B) changes.  Intervals
     (or gaps) shorter than ``tolerance`` are removed afterwards.
+
+    Rows where one operand is empty (no crossing, never inside: most rays miss most members of
+    a large union) have their answer without the merge: the other operand's row as it is, or
+    nothing (``_settled_rows``); only the other rows are merged.
     """
+    settled = _settled_rows(op, a, b, tolerance)
+    if settled is None:
+        return _merged(op, a, b, tolerance)
+    from_a, from_b, empty = settled
+    rest = np.nonzero(~(from_a | from_b | empty))[0]
+    merged = _merged(op, a.take(rest), b.take(rest), tolerance) if len(rest) else None
+    counts = [merged.count if merged is not None else 0]
+    for side, rows in ((a, from_a), (b, from_b)):
+        if rows.any():
+            counts.append(int(np.isfinite(side.t[rows]).sum(axis=1).max()))
+    width = max(counts)
+    out = _blank(len(a.t), width, a)
+    for side, rows in ((a, from_a), (b, from_b)):
+        if rows.any():
+            rows = np.nonzero(rows)[0]
+            _put(out, rows, side, rows, width)
+    if merged is not None:
+        _put(out, rest, merged, slice(None), width)
+    return out
+
+
+def _settled_rows(op, a, b, tolerance):
+    """(rows whose answer is a's row, rows whose answer is b's, rows whose answer is empty), or
+    None where no row is settled so.  An empty operand leaves a union or a difference the other's
+    crossings, each of which then changes the result: the merge would keep them all, and drop
+    only crossings closer than ``tolerance`` (rows with such a pair are left to the merge)."""
+    a_empty = ~a.inside_at_start & _no_crossing(a.t)
+    b_empty = ~b.inside_at_start & _no_crossing(b.t)
+    if op == "union":
+        from_a, from_b, empty = b_empty, a_empty & ~b_empty, np.zeros_like(a_empty)
+    elif op == "difference":
+        from_a, from_b, empty = b_empty & ~a_empty, np.zeros_like(a_empty), a_empty
+    else:
+        from_a, from_b, empty = np.zeros_like(a_empty), np.zeros_like(a_empty), a_empty | b_empty
+    if tolerance > 0:
+        from_a = from_a & ~_has_close_pair(a.t, tolerance)
+        from_b = from_b & ~_has_close_pair(b.t, tolerance)
+    if not (from_a.any() or from_b.any() or empty.any()):
+        return None
+    return from_a, from_b, empty
+
+
+def _no_crossing(t):
+    """Rows (N,) of sorted crossings (N, B) with no finite crossing."""
+    return ~np.isfinite(t[:, 0]) if t.shape[1] else np.ones(len(t), bool)
+
+
+def _has_close_pair(t, tolerance):
+    """Rows (N,) with two consecutive finite crossings less than ``tolerance`` apart."""
+    if t.shape[1] < 2:
+        return np.zeros(len(t), bool)
+    with np.errstate(invalid="ignore"):
+        return (np.diff(t, axis=1) < tolerance).any(axis=1)
+
+
+def _blank(n, width, like: Intervals) -> Intervals:
+    """``n`` rows of ``width`` crossings, none of them there (t +inf), never inside (the
+    fields' types those of ``like``)."""
+    return Intervals(np.full((n, width), INF), np.zeros(n, bool), np.zeros((n, width, 3), like.normal.dtype),
+                     np.full((n, width), -1, like.texture.dtype), np.zeros((n, width, 3), like.ppoint.dtype),
+                     np.full((n, width), -1, like.leaf.dtype))
+
+
+def _put(out: Intervals, rows, part: Intervals, source, width):
+    """Rows ``source`` of ``part`` into rows ``rows`` of ``out`` (their first ``width`` crossings)."""
+    k = min(width, part.count)
+    out.t[rows, :k] = part.t[source, :k]
+    out.inside_at_start[rows] = part.inside_at_start[source]
+    out.normal[rows, :k] = part.normal[source, :k]
+    out.texture[rows, :k] = part.texture[source, :k]
+    out.ppoint[rows, :k] = part.ppoint[source, :k]
+    out.leaf[rows, :k] = part.leaf[source, :k]
+
+
+def _merged(op: str, a: Intervals, b: Intervals, tolerance: float) -> Intervals:
+    """``combine`` by merging every row's crossings."""
     n = a.t.shape[0]
     t = np.concatenate([a.t, b.t], axis=1)
     from_a = np.concatenate([np.ones(a.t.shape, bool), np.zeros(b.t.shape, bool)], axis=1)
