@@ -49,12 +49,17 @@ browser:
 	   (apt-get update -q >/dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q chromium >/dev/null 2>&1)) || \
 	  echo "chromium not installed: the browser test of povc explain will be skipped"
 
+# the suite on two workers (pytest-xdist): renders use both cores, but parsing, preparing and
+# starting processes are one core's work; tests of scenes that write files share one worker
+TEST_WORKERS ?= 2
+TEST_PARALLEL := -n $(TEST_WORKERS) --dist loadgroup
+
 test: venv povray browser
-	$(BIN)/python -m pytest
+	$(BIN)/python -m pytest $(TEST_PARALLEL)
 
 # the quick subset while working: everything that does not run POV-Ray
 test-fast: venv
-	$(BIN)/python -m pytest -m "not povray"
+	$(BIN)/python -m pytest $(TEST_PARALLEL) -m "not povray"
 
 suite: venv povray
 	$(BIN)/povc suite scenes/*.pov --report out/report

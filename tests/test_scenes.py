@@ -13,6 +13,8 @@ import pytest
 from compare.expectations import read_expectations
 from compare.metrics import difference_metrics
 
+from scene_files import SAME_WORKER, writes_files
+
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 PROJECT_SCENES = sorted(p.name for p in SCENES.glob("*.pov"))
 WITHIN_2_PCT = 99.5
@@ -28,7 +30,8 @@ def test_relaxed_thresholds_are_few_and_explained():
     assert len(relaxed) <= 2 and all(e.reason for e in relaxed.values())
 
 
-@pytest.mark.parametrize("name", PROJECT_SCENES)
+@pytest.mark.parametrize("name", [pytest.param(n, marks=[SAME_WORKER] if writes_files(SCENES / n) else [])
+                                  for n in PROJECT_SCENES])
 def test_scene_matches_povray(render_both, name):
     reference, ours = render_both(SCENES / name, 160, 120)
     m = difference_metrics(reference, ours)

@@ -10,6 +10,7 @@ from compare.discover import distribution_scenes, find_scenes
 from compare.suite import SuiteSettings, blocking_feature, run_suite
 from compare.worker import handle
 
+from scene_files import SAME_WORKER
 from test_report import check_page_matches
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -22,6 +23,7 @@ sphere { <0, 0, 0>, 1 pigment { color rgb <1, 0.5, 0.2> } }
 """
 
 
+@SAME_WORKER
 def test_every_project_scene_passes_at_80x60(povray, tmp_path, capsys):
     """The project's scenes (``scenes/*.pov``; ``scenes/stress`` has its own checks)."""
     report = tmp_path / "report"
