@@ -178,8 +178,8 @@ def test_a_blob_keeps_every_crossing_of_a_subsurface_ray():
 @pytest.mark.povray
 def test_a_cylinder_blob_with_one_sample_matches_povray(render_both, tmp_path):
     """One diffuse and one single-scattering sample a hit (every number drawn shows): a blob's subsurface
-    rays toward the light from just below its surface find it there (89.7% of pixels within 2/255 while
-    they did not, 100% since, 80x60)."""
+    rays toward the light from just below its surface find it there (94.8% of pixels within 2/255 while
+    they did not, 100% since, 80x60: numba's pure-Python run, the compiled kernels not rebuilt yet)."""
     path = tmp_path / "candle.pov"
     path.write_text('// povc: options="+WT1"\n' + SSLT.replace("samples 20, 5", "samples 1, 1")
                     .replace("mm_per_unit 20", "mm_per_unit 40")
