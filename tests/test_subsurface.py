@@ -202,8 +202,9 @@ def test_the_distribution_candle_matches_povray(render_both, tmp_path):
 
     Measured: POV-Ray's own +WT1 and +WT2 images agree on 91.06% of pixels within 2/255, the threshold
     here (POV-Ray's spread).  povc with one render thread: 83.0% while its blobs dropped the near
-    crossings of subsurface rays; with them kept, the candle alone (its blob and texture, 40x30) is
-    100% (numba's pure-Python run; the whole scene not yet measured on the rebuilt kernels)."""
+    crossings of subsurface rays; with them kept (numba's pure-Python run, the compiled kernels not
+    rebuilt yet), the candle alone 100% at 40x30 and the whole scene 99.67% at 40x30, where POV-Ray's
+    +WT1 and +WT2 agree on 99.75%."""
     path = tmp_path / "subsurface.pov"
     path.write_text('// povc: options="+WT1"\n' + DISTRIBUTION.read_text())
     reference, ours = render_both(path, 80, 60)
