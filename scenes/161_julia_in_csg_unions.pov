@@ -1,3 +1,4 @@
+// povc: warn-pct=99.5 reason="the julia fractal's crevices, where the march meets the surface within its precision (as in scene 103): 99.896% at 80x60, 99.885% at 160x120"
 // A julia fractal in a union inside CSG: POV-Ray's union lists every member's crossing, the
 // fractal's every one too (it marches on in CSG), and the intersection keeps those inside the box;
 // so the fractal's far side shows through the gaps the box leaves (left).  Right: a box taken from

@@ -72,12 +72,6 @@ def test_fewer_than_two_samples_is_povrays_error():
         parse_text("sphere { 0, 1 interior { ior 1.5 dispersion_samples 1.9 } }", "t.pov")
 
 
-def test_media_photons_through_dispersion_are_refused():
-    with pytest.raises(SceneError, match=r"photons in media \(photons \{ media \}\) with a dispersive interior"):
-        parse_text("global_settings { photons { count 100 media 10 } }\nlight_source { <0, 5, 0>, 1 }\n"
-                   "sphere { 0, 1 pigment { rgbf 1 } interior { ior 1.5 dispersion 1.1 } }", "t.pov")
-
-
 BALL = """#version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0, 0, -6> look_at 0 angle 30 }

@@ -14,7 +14,7 @@ from sdl.errors import SceneError
 from tracer.shapes import Cylinder, Lathe
 from tracer.shapes.lathe import inside_profile
 
-RNG = np.random.default_rng(5)
+SEED = 5      # each test draws its own rays, whichever tests ran before it in this process
 LATHES = {
     "linear": dict(points=[(2, 1), (2, -1), (3, -1), (3.4, -2), (4, -1.1), (3.6, -0.9), (2.6, 0), (3.6, 0.9),
                            (4, 1.1), (3.4, 2), (3, 1), (2, 1)]),
@@ -30,8 +30,9 @@ LATHES = {
 
 
 def _rays(n, spread=5.0, scale=(3.0, 1.0, 3.0)):
-    o = RNG.uniform(-spread, spread, (n, 3))
-    target = RNG.uniform(-1.0, 1.0, (n, 3)) * scale + [0.0, 0.5, 0.0]
+    rng = np.random.default_rng(SEED)
+    o = rng.uniform(-spread, spread, (n, 3))
+    target = rng.uniform(-1.0, 1.0, (n, 3)) * scale + [0.0, 0.5, 0.0]
     return o, target - o
 
 
