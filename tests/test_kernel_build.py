@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 from tracer import compiled, noise
+from tracer.compiled import build
 
 
 def test_the_extension_is_named_after_every_kernel_source():
@@ -56,3 +57,14 @@ def test_the_just_in_time_kernels_are_the_same_functions(tmp_path, monkeypatch):
         out = np.empty(len(p))
         jit.noise_points(p, generator, values, h, out)
         assert np.array_equal(out, want)
+
+
+def test_the_build_keeps_a_module_already_built_for_these_sources(tmp_path, monkeypatch):
+    """``python -m tracer.compiled.build`` builds only where no module for these sources loads."""
+    if compiled.load() is None or not any(compiled.HERE.glob(f"{compiled.module_name()}.*")):
+        pytest.skip("no ahead-of-time module here (make venv builds it)")
+    assert build._already_built(compiled.module_name())
+    monkeypatch.setattr(build, "HERE", tmp_path)                  # the module is not beside it
+    assert not build._already_built(compiled.module_name())
+    (tmp_path / "_kernels_000000000000.so").write_bytes(b"")         # a file there, but it does not load
+    assert not build._already_built("_kernels_000000000000")
