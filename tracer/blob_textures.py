@@ -21,6 +21,7 @@ import copy
 
 import numpy as np
 
+from .composite_texture import MadeOfTextures
 from .inherited_textures import resolve_inherited
 from .shapes.blob import (APEX_CAP, BASE_CAP, C0, C1, C2, CENTRE, CYLINDER_COMPONENT, ELLIPSOID_COMPONENT,
                           INVERSE, KIND, LENGTH, RADIUS2, SPHERE_COMPONENT, STRIDE, Blob)
@@ -71,7 +72,7 @@ def element_densities(numbers: np.ndarray, p: np.ndarray) -> np.ndarray:
     return out
 
 
-class BlobTextures:
+class BlobTextures(MadeOfTextures):
     """The composite a textured blob's hits resolve to: one entry per distinct texture, weighted by
     ``weights_at`` (the shares of the kernel elements showing it; a cylinder's caps show its texture).
     ``textures``: each element's.  ``transform``: blob space -> the space of its points (the blob's
@@ -85,15 +86,6 @@ class BlobTextures:
         self.transform = transform
         self.bailout = float(bailout)
         self.interior = interior
-
-    @property
-    def textures(self) -> list:
-        return self.entries
-
-    def copy(self) -> "BlobTextures":
-        out = copy.copy(self)
-        out.entries = [t.copy() for t in self.entries]
-        return out
 
     def transformed(self, t: Transform) -> "BlobTextures":
         out = copy.copy(self)
@@ -114,13 +106,6 @@ class BlobTextures:
 
     def point_for_entries(self, p, surface=None):
         return self.weights_at(p), p
-
-    @property
-    def normal(self):
-        return next((t.normal for t in self.entries if t.normal is not None), None)
-
-    def plain(self):
-        return [p for t in self.entries for p in t.plain()]
 
 
 def bake(objects, default_texture, bailout: float) -> None:

@@ -25,6 +25,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .clip import Bounded, Clipped
+from .composite_texture import MadeOfTextures
 from .csg import CSG, Difference, Intersection, Union
 from .instance import Instance
 from .light_group import LightGroup
@@ -86,22 +87,13 @@ def _found(plan: _Plan, p: np.ndarray, count: int):
     return present, weight
 
 
-class CutawayTextures:
+class CutawayTextures(MadeOfTextures):
     """The composite an untextured member of a cutaway CSG shows: the ``entries`` (the textured
     members' textures, in the outermost CSG's parent space) weighted by ``plan`` at each point.
     ``frame_from_here``: the composite's space (the member's parent's) -> that space."""
 
     def __init__(self, plan: _Plan, entries: list, frame_from_here: Transform, interior=None):
         self.plan, self.entries, self.frame_from_here, self.interior = plan, entries, frame_from_here, interior
-
-    @property
-    def textures(self) -> list:
-        return self.entries
-
-    def copy(self) -> "CutawayTextures":
-        out = copy.copy(self)
-        out.entries = [t.copy() for t in self.entries]
-        return out
 
     def transformed(self, t: Transform) -> "CutawayTextures":
         out = copy.copy(self)
@@ -115,13 +107,6 @@ class CutawayTextures:
     def point_for_entries(self, p, surface=None):
         q = p if self.frame_from_here.is_identity else self.frame_from_here.point(p)
         return _found(self.plan, q, len(self.entries))[1], q
-
-    @property
-    def normal(self):
-        return next((t.normal for t in self.entries if t.normal is not None), None)
-
-    def plain(self):
-        return [p for t in self.entries for p in t.plain()]
 
 
 def _core(node):

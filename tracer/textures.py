@@ -23,6 +23,7 @@ import copy
 import numpy as np
 
 from .blob_textures import BlobTextures
+from .composite_texture import MadeOfTextures
 from .cutaway_textures import CutawayTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
@@ -30,7 +31,7 @@ from .uv_textures import UVMappedComposite
 from .vertex_textures import VertexTextures
 
 
-class Layered:
+class Layered(MadeOfTextures):
     """Plain textures on top of each other: ``layers[0]`` is the top one.
 
     ``interior`` is the object's (POV-Ray keeps it with the object, povc with
@@ -51,16 +52,12 @@ class Layered:
         return Layered([layer.transformed(t) for layer in self.layers], self.interior)
 
     @property
-    def normal(self):
-        """A layer's normal pattern, or None when no layer tilts the normal."""
-        return next((t.normal for t in self.layers if t.normal is not None), None)
-
-    def plain(self):
-        """The plain textures it is made of, top first."""
+    def textures(self) -> list:
+        """Its layers, the top first."""
         return list(self.layers)
 
 
-class TextureMap:
+class TextureMap(MadeOfTextures):
     """A pattern (a ``PatternPigment``: its value, transforms and turbulence; its colours unused)
     choosing among whole textures at pattern values, blended linearly in between.
 
@@ -96,15 +93,8 @@ class TextureMap:
         """(the pattern's values (N,), the point its entries are evaluated at (N, 3)) at texture-space points."""
         return self.pattern.values_and_point(p, surface)
 
-    @property
-    def normal(self):
-        return next((t.normal for t in self.textures if t.normal is not None), None)
 
-    def plain(self):
-        return [p for t in self.textures for p in t.plain()]
-
-
-class Average(WarpedSpace):
+class Average(MadeOfTextures, WarpedSpace):
     """Textures averaged by weight (``average`` with a ``texture_map`` of [weight texture]).
 
     ``transform`` (and ``warps``, as a pattern's: ``WarpedSpace``) map the average's space to
@@ -144,13 +134,6 @@ class Average(WarpedSpace):
 
     def point_for_entries(self, p, surface=None):
         return None, self.warped_point(p, () if self.classic_turbulence is None else (self.classic_turbulence,))
-
-    @property
-    def normal(self):
-        return next((t.normal for t in self.textures if t.normal is not None), None)
-
-    def plain(self):
-        return [p for t in self.textures for p in t.plain()]
 
 
 # (the last four: their own modules)

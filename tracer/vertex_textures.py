@@ -18,13 +18,14 @@ import copy
 
 import numpy as np
 
+from .composite_texture import MadeOfTextures
 from .patterns.warps import WarpedSpace
 from .transform import IDENTITY, Transform
 
 NO_FACE = "interpolated vertex textures need the mesh triangle hit, which povc does not find here"
 
 
-class VertexTextures(WarpedSpace):
+class VertexTextures(MadeOfTextures, WarpedSpace):
     """``textures`` (K) at the corners of a mesh part's faces: ``corners`` (faces, 3) the index
     into ``textures`` of each written corner.  ``transform`` maps its space (the mesh's, where its
     textures were given) to its parent's, as an average's."""
@@ -36,15 +37,6 @@ class VertexTextures(WarpedSpace):
             raise ValueError("a vertex texture index is out of range")
         self.transform = transform
         self.interior = interior
-
-    @property
-    def textures(self) -> list:
-        return list(self.entries)
-
-    def copy(self) -> "VertexTextures":
-        out = copy.copy(self)
-        out.entries = [t.copy() for t in self.entries]
-        return out
 
     def transformed(self, t: Transform) -> "VertexTextures":
         out = copy.copy(self)
@@ -69,13 +61,6 @@ class VertexTextures(WarpedSpace):
         for c in range(3):
             np.add.at(out, (rows, self.corners[face, c]), weights[:, c])
         return out
-
-    @property
-    def normal(self):
-        return next((t.normal for t in self.entries if t.normal is not None), None)
-
-    def plain(self):
-        return [p for t in self.entries for p in t.plain()]
 
 
 def hit_corners(ps, leaf, origin, direction, point):
