@@ -100,3 +100,17 @@ def test_no_terminal_looks_behind():
     for t in lx.file_lexer().terminals:
         regexp = t.pattern.to_regexp()
         assert "(?<" not in regexp and not regexp.startswith(("\\b", "\\B", "^")), t.name
+
+
+def test_a_string_may_span_lines_and_the_tokens_after_it_keep_their_lines():
+    """POV-Ray 3.7 reads a newline inside a string as part of it (shapes3.inc's warnings span lines)."""
+    toks = lex_text('#warning concat("a\n b") \nsphere', "t.pov")
+    strings = [t for t in toks if t.type == "STRING"]
+    assert [s.data for s in strings] == ["a\n b"]
+    assert (toks[-1].type, toks[-1].line, toks[-1].column) == ("SPHERE", 3, 1)
+
+
+def test_a_backslash_ending_a_line_inside_a_string_is_an_error():
+    with pytest.raises(SceneError) as e:
+        lex_text('#debug "a\\\n b"', "t.pov")
+    assert str(e.value) == "t.pov:1:8: unterminated string"

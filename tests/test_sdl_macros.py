@@ -156,3 +156,18 @@ def test_a_local_whose_value_ends_inside_a_macro_body_is_the_callers():
         #declare Seen = vlength(V);
     """)
     assert list(d["V"]) == [2.0, 4.0, 6.0] and list(d["W"]) == [0.0, 0.0, 0.0] and d["Seen"] > 0
+
+
+def test_parameter_lists_as_povray_reads_them():
+    """POV-Ray 3.7 reads a parameter list's commas as optional (shapes3.inc's Rounded_Tube ends its
+    list with one) and lets a parameter reuse a declared name (POV-Ray printed 3, 12 and 11)."""
+    d = declared("""
+        #declare Pos = <1, 2, 3>;
+        #macro Trailing(X, Y,) X + Y #end
+        #macro Bare(X Y) X * Y #end
+        #macro Hiding(Pos, R) Pos + R #end
+        #declare A = Trailing(1, 2);
+        #declare B = Bare(3, 4);
+        #declare C = Hiding(5, 6);
+    """)
+    assert (d["A"], d["B"], d["C"]) == (3.0, 12.0, 11.0)
