@@ -109,7 +109,7 @@ def test_thousands_of_overlapping_objects_keep_the_hierarchy_within_the_walk_sta
     peeled them into a hierarchy deeper than the kernels' walk stack (memory corruption, an abort);
     median splits keep it shallow, and the picture is drawn."""
     from tracer.compiled.layout import HIERARCHY_DEPTH
-    from tracer.flat import hierarchy_depth
+    from tracer.box_hierarchy import levels as hierarchy_depth
     from tracer.prepared_scene import PreparedScene
     path = _scene(tmp_path, "doubled", "#declare A = sphere { 0, 0.1 }\n"
                                        "#for (I, 1, 12) #declare A = union { object { A } object { A translate 0.001*x } } #end\n"

@@ -4,12 +4,15 @@ Each BVH node holds a box; a batch of rays visits a node, the slab test keeps
 the rays whose box interval starts before their best hit so far, and only
 those go on to the node's children.  The work per batch follows the rays
 that can still hit something, so cost grows with depth (about log N), not N.
-Unbounded children (planes) sit beside the tree and see every ray.
+Unbounded children (planes) sit beside the tree and see every ray.  The tree is the one every
+hierarchy of povc is built as (``box_hierarchy.build``); a subtree of plain spheres small enough
+is then one leaf, its spheres intersected as one packet.
 """
 from __future__ import annotations
 
 import numpy as np
 
+from . import box_hierarchy
 from .hit import Hit
 from .shapes.sphere_packet import SpherePacket, packable
 
@@ -66,23 +69,9 @@ class BVH:
                 boxes.append(b)
         self.root = None
         if bounded:
-            self._nodes = bounded
-            self._lo = np.array([b[0] for b in boxes])
-            self._hi = np.array([b[1] for b in boxes])
-            self._packable = np.array([packable(n) for n in bounded])
-            self.root = self._build(np.arange(len(bounded)))
-            del self._nodes, self._lo, self._hi, self._packable
-
-    def _build(self, idx):
-        """Median split on the longest axis of the boxes' centres, down to small leaves."""
-        lo, hi = self._lo[idx].min(axis=0), self._hi[idx].max(axis=0)
-        if len(idx) <= LEAF_SIZE or (len(idx) <= PACKET_SIZE and self._packable[idx].all()):
-            return _Box(lo, hi, items=_leaf_items([self._nodes[i] for i in idx]))
-        centers = (self._lo[idx] + self._hi[idx]) * 0.5
-        axis = int(np.argmax(centers.max(axis=0) - centers.min(axis=0)))
-        order = idx[np.argsort(centers[:, axis], kind="stable")]
-        half = len(idx) // 2
-        return _Box(lo, hi, left=self._build(order[:half]), right=self._build(order[half:]), axis=axis)
+            tree = box_hierarchy.build(np.array([b[0] for b in boxes]), np.array([b[1] for b in boxes]),
+                                       leaf_size=LEAF_SIZE)
+            self.root = _boxes(tree, 0, bounded, np.array([packable(n) for n in bounded])[tree.order])[0]
 
     def closest(self, o, d, tmin, tmax) -> Hit:
         """Closest hit of each ray among all nodes, in (tmin, tmax)."""
@@ -130,3 +119,19 @@ class BVH:
             first, second = second, first
         self._traverse(first, o, d, o_axes, inv_d, tmin, limit, rows, best)
         self._traverse(second, o, d, o_axes, inv_d, tmin, limit, rows, best)
+
+
+def _boxes(tree, j, nodes, packable):
+    """(the _Box of node j of ``tree``, its items' places in tree.order, whether all are packable
+    spheres): a subtree of at most PACKET_SIZE such spheres becomes one leaf."""
+    lo, hi = tree.node_lo[j], tree.node_hi[j]
+    if tree.count[j] > 0:
+        places = range(tree.first[j], tree.first[j] + tree.count[j])
+        box = _Box(lo, hi, items=_leaf_items([nodes[tree.order[k]] for k in places]))
+        return box, places, all(packable[k] for k in places)
+    left, left_places, left_packable = _boxes(tree, tree.left[j], nodes, packable)
+    right, right_places, right_packable = _boxes(tree, tree.right[j], nodes, packable)
+    places = [*left_places, *right_places]
+    if left_packable and right_packable and len(places) <= PACKET_SIZE:
+        return _Box(lo, hi, items=_leaf_items([nodes[tree.order[k]] for k in places])), places, True
+    return _Box(lo, hi, left=left, right=right, axis=int(tree.axis[j])), places, False

@@ -21,10 +21,10 @@ from functools import partial
 
 import numpy as np
 
-from . import noise
+from . import box_hierarchy, noise
 from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
-                              HIERARCHY_DEPTH, INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
+                              INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
                               ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, NEAREST, NEAREST_CASTER,
                               PARAMETERS, PARAMETRIC, ROUND_SPHERE, SHADE_SHIFT, UNION, Geometry, table_row)
 from .csg import Difference, EmptySolid, Intersection, Merge, Union
@@ -47,7 +47,7 @@ from .visibility import hidden_bits, subtree_hidden_bits
 
 CSG_OPERATIONS = {Union: UNION, Merge: UNION, Intersection: INTERSECTION, Difference: DIFFERENCE}
 LEAF_SIZE = 4
-SAH_LIMIT = 4096
+SAH_LIMIT = box_hierarchy.SAH_LIMIT
 # Instances are flattened (one row per placed primitive) up to this many rows.
 MAX_ROWS = 200_000
 # the most crossings (max_trace) the kernel keeps for an isosurface
@@ -458,18 +458,6 @@ def _with_bottom_tables(rows):
     return out, tables
 
 
-def hierarchy_depth(left, right, count) -> int:
-    """The levels of the hierarchy of nodes 0..count-1 (node 0 the root, -1 no child)."""
-    if count == 0:
-        return 0
-    depth, level = 0, np.zeros(1, np.int64)
-    while len(level):                       # one level of nodes at a time
-        depth += 1
-        below = np.concatenate((left[level], right[level]))
-        level = below[below >= 0]
-    return depth
-
-
 def _per_ray(limit, n) -> np.ndarray:
     """A ray limit (tmin or tmax: one number or one per ray) as the kernels take it: n float64s."""
     if type(limit) is np.ndarray and limit.shape == (n,) and limit.dtype == np.float64 \
@@ -608,30 +596,11 @@ class FlatPrimitives:
 
     # -- the bounding hierarchy, as arrays --------------------------------------
     def _hierarchy(self, prims, lo, hi, alone):
-        """The hierarchy over boxes lo, hi of rows ``prims``, built by the kernel
-        (``kernels.build_hierarchy``: split by the surface area heuristic, the median of the
-        widest axis above SAH_LIMIT boxes); rows marked ``alone`` get leaves of their own.
-        Returns its arrays (node_lo, node_hi, left, right, first, count, axis, order), its root node 0."""
-        n = len(prims)
-        if n == 0:
-            return (np.zeros((0, 3)), np.zeros((0, 3))) + tuple(np.zeros(0, np.int64) for _ in range(6))
-        most = 2 * n
-        node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
-        links = [np.empty(most, np.int64) for _ in range(5)]
-        order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
-        for sah_limit in (SAH_LIMIT, 0):
-            self.kernels.build_hierarchy(np.ascontiguousarray(lo, dtype=np.float64),
-                                         np.ascontiguousarray(hi, dtype=np.float64),
-                                         np.ascontiguousarray(alone, dtype=np.int64), LEAF_SIZE, sah_limit,
-                                         node_lo, node_hi, *links, order, sizes)
-            # the kernels walk the hierarchy with a stack of WALK_STACK entries (a top level's tree and
-            # an instance's on it at once): where the surface area heuristic peels boxes one by one
-            # (thousands overlapping), median splits instead
-            if hierarchy_depth(links[0], links[1], int(sizes[0])) < HIERARCHY_DEPTH:
-                break
-        k = int(sizes[0])
-        return ((node_lo[:k].copy(), node_hi[:k].copy()) + tuple(a[:k].copy() for a in links)
-                + (np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[order]),))
+        """The hierarchy over boxes lo, hi of rows ``prims`` (``box_hierarchy.build``); rows marked
+        ``alone`` get leaves of their own.  Returns its arrays (node_lo, node_hi, left, right, first,
+        count, axis, order), its root node 0, ``order`` as row numbers."""
+        tree = box_hierarchy.build(lo, hi, alone, LEAF_SIZE, SAH_LIMIT)
+        return tree[:-1] + (np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[tree.order]),)
 
     def _add_shading_rows(self, rows):
         """The shading rows hits inside instances report (``flat_instances.shading_rows``), after the
