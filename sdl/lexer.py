@@ -21,6 +21,7 @@ from lark.exceptions import UnexpectedToken
 from lark.lexer import BasicLexer, Lexer, PatternStr
 
 from . import parser_cache
+from .colour_starts import refuse_non_colour_pigment_bodies
 from .errors import EXAMPLES, SceneError, parse_error_message
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
@@ -366,6 +367,7 @@ def parse_tokens(tokens: list, start: str):
     shape = _shapes.get(key)
     if shape is not None:
         return _rebuild(shape, tokens)
+    refuse_non_colour_pigment_bodies(tokens)        # a shape is cached only once this passed
     try:
         tree = token_parser().parse(tokens, start=start)
         position = {id(t): i for i, t in enumerate(tokens)}

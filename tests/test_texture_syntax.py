@@ -22,7 +22,7 @@ sphere { <0, 1.9, 0>, 0.4 pigment { Orange * 0.8 filter 0.6 } }
 
 def test_a_colour_expression_takes_channel_modifiers_after_it():
     scene = parse_text(HEAD + "sphere { 0, 1 pigment { Orange * 0.8 filter 0.6 } }\n"
-                       "sphere { 0, 1 pigment { <1, 0.5, 0.25> * 2 transmit 0.3 red 0.1 } }")
+                       "sphere { 0, 1 pigment { rgb <1, 0.5, 0.25> * 2 transmit 0.3 red 0.1 } }")
     np.testing.assert_allclose(scene.objects[0].texture.pigment.color, [0.8, 0.4, 0, 0.6, 0])
     np.testing.assert_allclose(scene.objects[1].texture.pigment.color, [0.1, 1, 0.5, 0, 0.3])
 

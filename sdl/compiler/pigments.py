@@ -13,6 +13,7 @@ from tracer.patterns.image_map import (ImageMap, image_pixels, image_placement, 
                                        palette_size, png_gamma, stores_premultiplied)
 
 from ..checks import single_precision
+from ..colour_starts import check_colour_map_entry
 from ..errors import SceneError
 from ..file_names import DEFAULT_OUTPUT_FILE_TYPE, IMAGE_EXTENSIONS, image_type
 from ..functions import float_function
@@ -256,6 +257,11 @@ class PigmentRules:
         return color_map(c)
 
     def color_map_entry(self, c):
+        """``[value colour]`` or the old ``[value1 value2 color C1 color C2]``, refused where POV-Ray
+        refuses the colour by its first token (``sdl/colour_starts.py``)."""
+        refused = check_colour_map_entry(self._tree.children[1:], c[1:])
+        if refused is not None:
+            self.fail(1 + refused[0], refused[1])
         return list(c)
 
     def _pattern_float(name, convert=float, check=None):

@@ -48,20 +48,50 @@ def as_colour_value(tokens, version: float) -> list:
 
 
 def as_colour_values(tokens, version: float) -> list:
-    """Comma-separated assigned values (a macro call's arguments inside their parentheses, an array
+    """Assigned values one after another (a macro call's arguments inside their parentheses, an array
     initialiser's elements) with ``color`` in front of each old colour value, as :func:`as_colour_value`
-    does for one: before 3.5 POV-Ray reads ``M(Red*0.5 filter 1)`` as a colour with filter 1."""
+    does for one: before 3.5 POV-Ray reads ``M(Red*0.5 filter 1)`` as a colour with filter 1, and
+    ``M(Red*0.5 filter 1 Blue transmit 0.5)`` as two colours (its commas are optional)."""
     if version >= EXPRESSION_COLOUR_VERSION or not any(t.type == "COLOR_ID" for t in tokens):
         return tokens
-    out, start = list(tokens), 0
-    starts = []
-    for value in split_values(tokens):
-        starts.append(start)
-        start += len(value) + 1                 # the value and the comma after it
-    for k in reversed(starts):
-        if k < len(out) and out[k].type == "COLOR_ID":
+    out = list(tokens)
+    for k in reversed(list(_value_starts(tokens))):
+        if out[k].type == "COLOR_ID":
             out.insert(k, Token.new_borrow_pos("COLOR", "color", out[k]))
     return out
+
+
+def _value_starts(tokens):
+    """Indices where an assigned value starts: after each top-level comma, and at a declared colour
+    that follows a whole operand outside brackets and vectors (``1 Blue``, ``Red filter 1 Blue``),
+    not one that a modifier keyword takes (``filter F``) or an operator joins (``Red + Blue``)."""
+    depth = angles = 0
+    start = True
+    for k, tok in enumerate(tokens):
+        kind = tok.type
+        if start:
+            start = False
+            yield k
+        elif depth == 0 and angles == 0 and kind == "COLOR_ID" and _ends_operand(tokens, k - 1):
+            yield k
+        if kind in ("LPAR", "LBRACE", "LSQB"):
+            depth += 1
+        elif kind in ("RPAR", "RBRACE", "RSQB"):
+            depth -= 1
+        elif kind == "LESSTHAN" and (k == 0 or tokens[k - 1].type not in OPERAND_END):
+            angles += 1
+        elif kind == "MORETHAN" and angles:
+            angles -= 1
+        elif kind == "COMMA" and depth == 0 and angles == 0:
+            start = True
+
+
+def _ends_operand(tokens, k) -> bool:
+    """Whether token ``k`` ends an operand: a colour modifier keyword does only as a component (``.red``)."""
+    kind = tokens[k].type
+    if kind in COLOUR_MODIFIERS:
+        return k > 0 and tokens[k - 1].type == "DOT"
+    return kind in OPERAND_END
 
 
 def _top_level_keywords(tokens):
@@ -101,15 +131,30 @@ def refuse_colour_keywords_in_arguments(tokens, version: float) -> None:
     """The same for each argument of a macro call: ``tokens`` are its parenthesised arguments."""
     if COLOUR_KEYWORDS.isdisjoint(map(_TYPE, tokens)):
         return
-    for argument in split_values(tokens[1:-1]):
+    for argument in _assigned_values(tokens[1:-1], version):
         refuse_colour_keywords_in_expression(argument, version)
 
 
 def refuse_colour_keywords_in_elements(tokens, version: float) -> None:
     """The same for each element of an array initialiser (POV-Ray reads each as an assigned
     value): ``tokens`` are those between its braces."""
-    for element in split_values(tokens):
+    for element in _assigned_values(tokens, version):
         refuse_colour_keywords_in_expression(element, version)
+
+
+def _assigned_values(tokens, version: float) -> list:
+    """The values of a list as POV-Ray reads them: between commas, and before 3.5 also from each
+    declared colour that starts one without a comma (:func:`_value_starts`)."""
+    if version >= EXPRESSION_COLOUR_VERSION or not any(t.type == "COLOR_ID" for t in tokens):
+        return split_values(tokens)
+    starts = list(_value_starts(tokens)) + [len(tokens)]
+    out = []
+    for a, b in zip(starts, starts[1:]):
+        value = tokens[a:b]
+        if value and value[-1].type == "COMMA":         # the comma that ends it
+            value = value[:-1]
+        out.append(value)
+    return out
 
 
 def split_values(tokens) -> list:
