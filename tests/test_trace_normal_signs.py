@@ -56,3 +56,37 @@ def test_trace_normals_print_as_povrays(povray, tmp_path):
     expected = povray_lines(povray, scene)
     assert len(expected) == 47 and sum("-0.000000" in line for line in expected) >= 20
     assert povc_lines(scene) == expected
+
+
+SPHERES_AND_EDGES = SCENE.split("#declare Cy", 1)[0] + r'''#declare S = sphere { 0, 1 }
+T(object { S matrix <1, 0, 0, 0.5, 1, 0, 0, 0, 1, 0, 0, 0> }, <0, 0, -5>, z, "sheared")
+T(object { S matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0> }, <0, 5, 0>, -y, "turned")
+T(object { S matrix <0, 1, 0, -1, 0, 0, 0, 0, 1, 0, 0, 0> }, <0, 0, -5>, z, "turned z")
+T(object { S matrix <1, 0, 0, 0, 0.5, 0, 0, 0, 2, 0.1, 0.2, 0.3> }, <0.1, 0.2, -5>, z, "scaled moved")
+T(object { S matrix <0.8, 0.6, 0, -0.6, 0.8, 0, 0, 0, 1, 0, 0, 0> }, <0, 0, -5>, z, "rot")
+T(object { S matrix <0.8, 0.6, 0, -0.6, 0.8, 0, 0, 0, 1, 0, 0, 0> }, <0, 5, 0>, -y, "rot y")
+T(object { S matrix <0.8, 0.6, 0, -0.6, 0.8, 0, 0, 0, 1, 0, 0, 0> }, <5, 0, 0>, -x, "rot x")
+T(object { S rotate 30*z }, <0, 0, -5>, z, "rotate")
+T(object { S rotate 90*x }, <0, 5, 0>, -y, "rotate x")
+T(object { S rotate <30,45,60> }, <0, 0, -5>, z, "rotate xyz")
+T(object { S rotate <30,45,60> }, <0, 5, 0>, -y, "rotate xyz y")
+T(object { S scale <1,2,3> rotate <30,45,60> }, <5, 0, 0>, -x, "scale rotate x")
+T(sphere { <1,2,3>, 1 rotate <30,45,60> }, <0, 0, -5>, z, "moved rotate")
+#declare C = cone { -y, 1, y, 0.5 }
+T(object { C matrix <1, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }, <0.5, 5, 0>, -y, "cone edge id")
+T(object { C matrix <0.8, 0.6, 0, -0.6, 0.8, 0, 0, 0, 1, 0, 0, 0> }, <-0.3, 0.4, -5>, z, "cone edge")
+T(object { C matrix <2, 0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0> }, <1, 5, 0>, -y, "cone edge scaled")
+T(object { C }, <0.5, 5, 0>, -y, "cone edge plain")
+T(object { C scale <2,1,1> }, <1, 5, 0>, -y, "cone edge scale")
+T(object { C rotate 90*x }, <0.5, 0, 5>, -z, "cone edge rot")
+'''
+
+
+def test_sphere_points_and_cone_cap_edges_print_as_povrays(povray, tmp_path):
+    scene = write_scene(tmp_path, "trace_spheres.pov", SPHERES_AND_EDGES)
+    expected = povray_lines(povray, scene)
+    assert len(expected) == 19
+    points = [line.split(" ")[-2] for line in expected]
+    assert sum("-0.000000" in p for p in points) >= 2        # the ellipsoid's rounding residue
+    assert sum(line.endswith(" 0.000000,1.000000,-0.000000") for line in expected) >= 4   # the caps' normal
+    assert povc_lines(scene) == expected

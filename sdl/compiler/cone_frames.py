@@ -18,6 +18,7 @@ import weakref
 
 import numpy as np
 
+from .leaf_paths import paths_to
 from .pov_transforms import compose, identity, rows_of, transposed
 
 # POV-Ray's EPSILON (a cone whose radii differ by less is a cylinder)
@@ -27,8 +28,6 @@ _EPSILON = 1e-10
 _MADE: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 # the same cones by leaf id, so that a hit on any other shape costs one look-up
 _BY_LEAF: "weakref.WeakValueDictionary" = weakref.WeakValueDictionary()
-# per traced object: leaf id -> the nodes from the object down to that cone (found once)
-_PATHS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 # per traced object: leaf id -> (the object's transform then, the cone's POV-Ray frames along
 # those paths), as scenes trace the same object thousands of times (tracevines)
 _PLACEMENTS: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
@@ -78,13 +77,14 @@ def _coordinate_frame(origin, up, radius, length):
 
 
 def _cone_frame(base, apex, base_radius, apex_radius):
-    """(frame, whether it is a cylinder, the axis from base to apex) as POV-Ray's Compute_Cone_Data."""
+    """(frame, whether it is a cylinder, the axis from base to apex, the base's z in the frame: its
+    ``dist``) as POV-Ray's Compute_Cone_Data."""
     def cylinder(base, apex):
         axis = [apex[k] - base[k] for k in range(3)]
         length = math.sqrt(axis[0] * axis[0] + axis[1] * axis[1] + axis[2] * axis[2])
         scale = 1.0 / length
         axis = [a * scale for a in axis]
-        return _coordinate_frame(base, axis, apex_radius, length), True, axis
+        return _coordinate_frame(base, axis, apex_radius, length), True, axis, 0.0
 
     if abs(apex_radius - base_radius) < _EPSILON:
         return cylinder(base, apex)
@@ -101,22 +101,7 @@ def _cone_frame(base, apex, base_radius, apex_radius):
     total = reach + length
     if (apex_radius - base_radius) * length / total < _EPSILON:
         return cylinder(base, apex)
-    return _coordinate_frame(origin, axis, apex_radius, total), False, axis
-
-
-def _paths(root, leaf_id) -> list:
-    """Every list of nodes from ``root`` down to the node with this leaf id (copies of one
-    declared object placed more than once share it: the hit does not say which)."""
-    paths = _PATHS.setdefault(root, {})
-    if leaf_id not in paths:
-        found, stack = [], [(root, (root,))]
-        while stack:
-            node, path = stack.pop()
-            if node.leaf_id == leaf_id:
-                found.append(list(path))
-            stack.extend((child, path + (child,)) for child in node.children())
-        paths[leaf_id] = found
-    return paths[leaf_id]
+    return _coordinate_frame(origin, axis, apex_radius, total), False, axis, reach / total
 
 
 def _placed_frame(cone, path):
@@ -124,7 +109,7 @@ def _placed_frame(cone, path):
     statement composed in, the cone's own first, then those of what holds it, inner first;
     None where the statements do not account for where povc placed it."""
     base, apex, base_radius, apex_radius, first = _MADE[cone]
-    frame, is_cylinder, axis = _cone_frame(base, apex, base_radius, apex_radius)
+    frame, is_cylinder, _, dist = _cone_frame(base, apex, base_radius, apex_radius)
     world = cone.transform
     for holder in reversed(path[:-1]):
         world = world.then(holder.transform)
@@ -135,7 +120,7 @@ def _placed_frame(cone, path):
             placed = placed.then(step)
     if not np.allclose(placed.matrix, world.matrix, rtol=1e-9, atol=1e-9):
         return None
-    return frame, is_cylinder
+    return frame, is_cylinder, dist, not cone.open
 
 
 def _placements(root, leaf_id, cone) -> list:
@@ -144,7 +129,7 @@ def _placements(root, leaf_id, cone) -> list:
     kept = _PLACEMENTS.setdefault(root, {})
     found = kept.get(leaf_id)
     if found is None or found[0] is not root.transform or found[1] is not cone:
-        frames = [placed for placed in (_placed_frame(cone, path) for path in _paths(root, leaf_id)
+        frames = [placed for placed in (_placed_frame(cone, path) for path in paths_to(root, leaf_id)
                                         if path[-1] is cone) if placed is not None]
         found = kept[leaf_id] = (root.transform, cone, frames)
     return found[2]
@@ -163,9 +148,70 @@ def _surface_miss(local, is_cylinder):
     return min(side, cap)
 
 
-def povray_normal(root, leaf_id, point, normal):
+# POV-Ray's Cone_Tolerance, and the nearest crossing its Find_Intersection keeps (MIN_ISECT_DEPTH)
+_CONE_TOLERANCE = 1e-9
+_MIN_ISECT_DEPTH = 1e-4
+
+
+def _povray_part(inverse, is_cylinder, dist, closed, ray, t):
+    """Which part POV-Ray's trace() meets along ``ray``: 'side', 'cap' (the apex's end) or 'base',
+    by its Cone::Intersect in the frame and its Find_Intersection, which takes the crossings from
+    the last found and keeps a later one only when strictly nearer (on an edge, the cap's); None
+    where its nearest crossing is not the kernel's at ``t``."""
+    origin, direction = ray
+    p = _local_point(inverse, origin)
+    d = [direction[0] * inverse[0][i] + direction[1] * inverse[1][i] + direction[2] * inverse[2][i]
+         for i in range(3)]
+    length = math.sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2])
+    d = [x * (1.0 / length) for x in d]
+    found = []
+
+    def side(depth):
+        z = p[2] + depth * d[2]
+        if _CONE_TOLERANCE < depth < 1e7 and (0.0 if is_cylinder else dist) <= z <= 1.0:
+            found.append((depth / length, "side"))
+
+    if is_cylinder:
+        a = d[0] * d[0] + d[1] * d[1]
+        if a > _EPSILON:
+            b, c = p[0] * d[0] + p[1] * d[1], p[0] * p[0] + p[1] * p[1] - 1.0
+            disc = b * b - a * c
+            if disc >= 0.0:
+                disc = math.sqrt(disc)
+                side((-b + disc) / a)
+                side((-b - disc) / a)
+    else:
+        a = d[0] * d[0] + d[1] * d[1] - d[2] * d[2]
+        b = d[0] * p[0] + d[1] * p[1] - d[2] * p[2]
+        c = p[0] * p[0] + p[1] * p[1] - p[2] * p[2]
+        if abs(a) < _EPSILON:
+            if abs(b) > _EPSILON:
+                side(-0.5 * c / b)
+        else:
+            disc = b * b - a * c
+            if disc >= 0.0:
+                disc = math.sqrt(disc)
+                side((-b - disc) / a)
+                side((-b + disc) / a)
+    if closed and abs(d[2]) > _EPSILON:
+        for plane, limit, part in ((1.0, 1.0, "cap"), (dist, 1.0 if is_cylinder else dist * dist, "base")):
+            depth = (plane - p[2]) / d[2]
+            x, y = p[0] + depth * d[0], p[1] + depth * d[1]
+            if x * x + y * y <= limit and _CONE_TOLERANCE < depth < 1e7:
+                found.append((depth / length, part))
+    nearest, part = math.inf, None
+    for depth, where in reversed(found):
+        if depth < nearest and depth >= _MIN_ISECT_DEPTH:
+            nearest, part = depth, where
+    if part is None or t is None or abs(nearest - t) > 1e-7 * max(1.0, abs(t)):
+        return None
+    return part
+
+
+def povray_normal(root, leaf_id, point, normal, ray=None, t=None):
     """The unit normal POV-Ray's trace() gives at ``point`` (world space) where the kernel's hit
-    met the cone or cylinder ``leaf_id`` with ``normal``; ``normal`` itself for any other shape."""
+    met the cone or cylinder ``leaf_id`` with ``normal`` at depth ``t`` along ``ray`` (origin, unit
+    direction); ``normal`` itself for any other shape."""
     cone = _BY_LEAF.get(leaf_id)
     if cone is None:
         return normal
@@ -173,11 +219,15 @@ def povray_normal(root, leaf_id, point, normal):
     if not placements:
         return normal
     # the copy the point lies on
-    (frame, is_cylinder) = min(placements, key=lambda p: _surface_miss(_local_point(p[0][1], point), p[1]))
+    (frame, is_cylinder, dist, closed) = min(
+        placements, key=lambda p: _surface_miss(_local_point(p[0][1], point), p[1]))
     inverse = frame[1]
     axis = _unit([inverse[0][2], inverse[1][2], inverse[2][2]])    # the frame's z, in world space
     along = float(np.dot(normal, axis))
-    if abs(along) > 1.0 - 1e-9:              # a cap: the apex's end, or the base's
+    part = None if ray is None else _povray_part(inverse, is_cylinder, dist, closed, ray, t)
+    if part is not None and part != "side":  # on an edge POV-Ray's arithmetic decides
+        local = [0.0, 0.0, 1.0 if part == "cap" else -1.0]
+    elif part is None and abs(along) > 1.0 - 1e-9:     # a cap: the apex's end, or the base's
         local = [0.0, 0.0, 1.0 if along > 0 else -1.0]
     else:
         local = _local_point(inverse, point)

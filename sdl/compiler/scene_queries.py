@@ -24,6 +24,7 @@ from tracer.shapes import Disc
 from tracer.shapes.mesh import Mesh
 
 from .cone_frames import povray_normal
+from .sphere_points import povray_sphere_hit
 
 # POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
 TRACE_MIN_DISTANCE = 1e-6
@@ -103,7 +104,7 @@ def trace(node, origin, direction):
     zero = np.zeros(3)
     if not length > 0:
         return zero, zero
-    d = d / length
+    d = d * (1.0 / length)                  # POV-Ray's VNormalizeEq
     t, normals, leaves = _first_hit(node, o, d)
     t = float(t[0])
     if not math.isfinite(t):
@@ -114,7 +115,10 @@ def trace(node, origin, direction):
         normal = normal / size
     point = o[0] + t * d[0]
     leaf = int(leaves[0])
-    normal = povray_normal(node, leaf, point, normal)     # a cone's, through its frame
+    sphere = povray_sphere_hit(node, leaf, o[0], d[0], t)    # a sphere's, by POV-Ray's arithmetic
+    if sphere is not None:
+        point, normal = sphere
+    normal = povray_normal(node, leaf, point, normal, (o[0], d[0]), t)    # a cone's, through its frame
     normal = normal * _leaf_signs(node).get(leaf, 1)
     return point, normal
 
