@@ -23,6 +23,7 @@ from lark.lexer import BasicLexer, Lexer, PatternStr
 from . import parser_cache
 from .colour_starts import refuse_non_colour_pigment_bodies
 from .errors import EXAMPLES, SceneError, parse_error_message
+from .values import NON_FINITE, note_float
 
 GRAMMAR = Path(__file__).with_name("grammar.lark")
 STARTS = ["statement", "value", "expression", "arguments", "value_list", "macro_params", "string",
@@ -238,7 +239,7 @@ def _lex_piece(text, start, end, line, filename, out) -> int:
                 raise SceneError(filename, line, column, "unterminated string")
             kind = "BAD_CHARACTER"
         elif kind == "NUMBER":
-            data = float(value)
+            data = note_float(float(value))    # an extreme literal makes the model be scanned
             if data == float("inf"):
                 raise SceneError(filename, line, column, f"the number {_cut(value)} is too large "
                                  "(more than about 1.8e308)")
@@ -307,19 +308,23 @@ def _well_formed(body, size) -> bool:
     return True
 
 
-_file_cache: dict[str, tuple[float, list[PovToken]]] = {}
+_file_cache: dict[str, tuple[float, list[PovToken], int]] = {}
 
 
 def lex_file(path: str, display_name: str | None = None) -> list[PovToken]:
-    """The tokens of a file, lexed once per file (and again only if it changed)."""
+    """The tokens of a file, lexed once per file (and again only if it changed); its extreme
+    literals counted in NON_FINITE each time, as a fresh lexing counts them."""
     key = os.path.abspath(path)
     mtime = os.path.getmtime(key)
     cached = _file_cache.get(key)
     if cached is None or cached[0] != mtime:
         with open(key, encoding="utf-8", errors="replace") as f:
             text = f.read()
-        cached = (mtime, lex_text(text, display_name or path))
+        before = NON_FINITE.made
+        cached = (mtime, lex_text(text, display_name or path), NON_FINITE.made - before)
         _file_cache[key] = cached
+    else:
+        NON_FINITE.made += cached[2]
     return cached[1]
 
 

@@ -70,6 +70,8 @@ class _Builder:
     def __init__(self, make_stream, width, height, robust_isosurfaces=False, clock=STILL,
                  limits=DEFAULT_LIMITS, output_file_type=DEFAULT_OUTPUT_FILE_TYPE):
         self.scene = Scene()
+        self.finite_model = FiniteModel()     # every statement's model checked finite (sdl.finite_model),
+        # made first: the scene's extreme literals, counted as its file is read, trip its scan
         self.lightless_subtrees: set[int] = set()     # ids of objects found without lights inside
         self.compiler = Compiler(width=width, height=height, version=lambda: self.stream.version,
                                  robust_isosurfaces=robust_isosurfaces, clock=clock)
@@ -85,7 +87,6 @@ class _Builder:
         self.compiler.gamma_mode = self.gamma_mode
         self.compiler.output_file_type = output_file_type     # an image named without extension is of its type
         self.placed_defaults = PlacedDefaults()
-        self.finite_model = FiniteModel()     # every statement's model checked finite (sdl.finite_model)
 
     def _read_statements(self):
         while True:

@@ -25,17 +25,32 @@ EPSILON = 1e-10
 
 
 class _NonFiniteCount:
-    """How many non-finite values (inf, NaN) the value types have made: a parse's model is
-    scanned for them (sdl.finite_model) only once this has moved since the parse began."""
+    """How many non-finite values (inf, NaN) the value types have made, and extreme ones (a
+    magnitude from EXTREME up, or a non-zero one below 1/EXTREME: Python's own float arithmetic in
+    a model constructor can make inf from those without a word, ``r * r`` or ``1 / r``): a parse's
+    model is scanned for them (sdl.finite_model) only once this has moved since the parse began."""
     made = 0
 
 
 NON_FINITE = _NonFiniteCount()
 
+# the magnitude from which a finite value counts as extreme (its square overflows long before
+# 1e308 is reached by a product of two: 1e100 leaves room for a constructor's products of three)
+EXTREME = 1e100
+_TINY = 1.0 / EXTREME
+
+
+def note_float(value: float) -> float:
+    """A float, counted in NON_FINITE when it is inf, NaN or extreme (see _NonFiniteCount)."""
+    a = abs(value)
+    if not a < EXTREME or (a < _TINY and a != 0.0):
+        NON_FINITE.made += 1
+    return value
+
 
 def _note(value: tuple) -> tuple:
-    """A vector or colour, counted in NON_FINITE when a component is inf or NaN."""
-    if not all(map(math.isfinite, value)):
+    """A vector or colour, counted in NON_FINITE when a component is inf, NaN or extreme."""
+    if not all(map(math.isfinite, value)) or not max(map(abs, value)) < EXTREME:
         NON_FINITE.made += 1
     return value
 
@@ -547,8 +562,10 @@ def call(name: str, args: list):
 
 def finite_result(value: float, what: str = "the expression") -> float:
     """A float result as it is: POV-Ray's expressions carry inf and NaN (the model refuses
-    them where a statement hands them to the scene, sdl.finite_model); counted in NON_FINITE."""
-    if not math.isfinite(value):
+    them where a statement hands them to the scene, sdl.finite_model); counted in NON_FINITE,
+    extreme ones too (``note_float``)."""
+    a = abs(value)
+    if not a < EXTREME or (a < _TINY and a != 0.0):
         NON_FINITE.made += 1
     return value
 

@@ -228,3 +228,33 @@ def test_dimension_size_of_a_nan_dimension_is_0_as_in_povray():
     scene = parse_text('#declare A = array[2] {1, 2}\n#declare D = dimension_size(A, val("nan"));\n'
                        'sphere { 0, 1 + D }\n', "t.pov")
     assert scene.objects[0].radius == 1.0
+
+
+# finite numbers that plain Python float arithmetic in a model constructor turns into inf or NaN
+# without a word (numpy's errors never fire): an extreme value (sdl.values.EXTREME) sends the scan there
+PYTHON_MADE = [
+    ("ovus { 1e200, 1 }", "Ovus.tube_x"),
+    ("#declare R = 1e150 * 1e50;\novus { R, 1 }", "Ovus.tube_x"),
+]
+
+
+@pytest.mark.parametrize("body, field", PYTHON_MADE, ids=[r[0] for r in PYTHON_MADE])
+def test_a_nan_plain_python_arithmetic_makes_in_a_constructor_is_refused(body, field):
+    with pytest.raises(SceneError) as e:
+        parse_text(body + "\n", "t.pov")
+    assert e.value.line == body.count("\n") + 1 and f"in {field})" in e.value.message, e.value
+
+
+def test_an_extreme_literal_of_a_file_read_again_still_sends_the_scan(tmp_path):
+    """Files are lexed once per process: their extreme literals are counted at each read."""
+    scene = tmp_path / "extreme.pov"
+    scene.write_text("camera { location -5 look_at 0 }\novus { 1e200, 1 }\n")
+    for _ in range(2):
+        with pytest.raises(SceneError, match="Ovus.tube_x"):
+            load_scene(str(scene), width=8, height=8)
+
+
+def test_a_float_overflow_in_a_constructor_is_named_as_one():
+    with pytest.raises(SceneError) as e:
+        parse_text("lemon { 0, 1e200, y, 1, 1e201 }\n", "t.pov")
+    assert "overflow a double" in e.value.message and "whole number" not in e.value.message

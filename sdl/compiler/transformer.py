@@ -114,8 +114,13 @@ class Compiler(ExpressionRules, TransformRules, PigmentRules, PatternRules, Text
             raise
         except ValueError as e:      # includes the tracer's SingularTransformError
             raise SceneError.at(first_token(tree), str(e)) from None
-        except OverflowError as e:   # int() of an inf a scene gave (a count, a size)
-            raise SceneError.at(first_token(tree), f"a whole number is needed here ({e})") from None
+        except OverflowError as e:
+            if "integer" in str(e):  # int() of an inf a scene gave (a count, a size)
+                raise SceneError.at(first_token(tree), f"a whole number is needed here ({e})") from None
+            # Python's own float arithmetic in a model constructor (a power, exp) past 1.8e308
+            raise SceneError.at(first_token(tree), "this statement's numbers overflow a double (more than "
+                                "about 1.8e308) where povc builds its model; POV-Ray carries inf, povc "
+                                "refuses non-finite numbers") from None
         finally:
             self._tree = tree
 
