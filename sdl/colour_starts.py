@@ -12,7 +12,10 @@ from __future__ import annotations
 
 from lark import Token, Tree
 
+from tracer.functions.pigment import PigmentFunction
+
 from .errors import SceneError
+from .vector_functions import VECTOR_FUNCTIONS as _VECTOR_FUNCTION_TYPES
 
 # the words POV-Ray's messages call float functions, and vector functions (its token categories)
 FLOAT_FUNCTIONS = frozenset("""
@@ -33,7 +36,7 @@ COLOUR_WORDS = frozenset("""
 
 # tokens that start an expression which is not a colour, when a pigment's body begins with them
 _NOT_COLOUR_STARTS = frozenset({"NUMBER", "FLOAT_ID", "VECTOR_ID", "LPAR", "LESSTHAN", "MINUS", "PLUS",
-                                "BANG"}) | {w.upper() for w in FLOAT_FUNCTIONS | VECTOR_FUNCTIONS}
+                                "BANG", "FUNCTION_ID"}) | {w.upper() for w in FLOAT_FUNCTIONS | VECTOR_FUNCTIONS}
 
 # the colour literal rules of the grammar and the keyword each starts with
 _COLOUR_RULES = {"color_of": "color", "color_parts": None}
@@ -50,6 +53,9 @@ def pov_name(token) -> str:
         return "vector function 'vector identifier'"
     if kind == "COLOR_ID":
         return "colour identifier"
+    if kind == "FUNCTION_ID":
+        vector = isinstance(token.data, (PigmentFunction, *_VECTOR_FUNCTION_TYPES))
+        return "vector function identifier" if vector else "function identifier"
     if text in FLOAT_FUNCTIONS:
         return f"float function '{text}'"
     if text in VECTOR_FUNCTIONS:

@@ -9,11 +9,12 @@ import pytest
 from debug_output import povc_lines, povray_lines, povray_log, write_scene
 from sdl import SceneError, parse_text
 
-HEAD = '#version 3.7;\n#include "colors.inc"\n#declare F = 0.5; #declare V = <1, 0, 0>;\n'
+HEAD = ('#version 3.7;\n#include "colors.inc"\n#declare F = 0.5; #declare V = <1, 0, 0>;\n'
+        '#declare Fn = function { x } #declare Pf = function { pigment { rgb 1 } }\n')
 
 PIGMENTS_REFUSED = [
     "0.5*Red filter 1", "0.5", "F*Red", "V", "sin(1)*Red", "x", "pi", "-Red", "+Red", "(Red) filter 1",
-    "<1, 0, 0>", "uv_mapping 0.5*Red",
+    "<1, 0, 0>", "uv_mapping 0.5*Red", "Fn", "Pf",
 ]
 PIGMENTS_ACCEPTED = ["Red*0.5 filter 1", "color 0.5*Red filter 1", "rgb 1", "filter 1", "Red + Blue"]
 
