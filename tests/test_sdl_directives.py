@@ -1,5 +1,7 @@
 """The directive evaluator: declarations, conditionals, loops, macros, includes."""
 import os
+import re
+import subprocess
 
 import pytest
 
@@ -211,3 +213,24 @@ def test_an_include_is_looked_up_in_the_scenes_folder_not_the_including_files(tm
     (tmp_path / "b.inc").unlink()
     with pytest.raises(SceneError, match="cannot find include file 'b.inc'"):
         load_scene(str(scene))
+
+
+DIAGNOSTICS = ('#version 3.7;\n#warning concat("careful ", str(2.5, 0, 2), "!")\n#debug "|dbg\\n"\n'
+               '#error concat("stop ", vstr(2, <1,2>, ";", 0, 1))\n')
+
+
+@pytest.mark.povray
+def test_warning_and_error_texts_are_povrays(povray, tmp_path, capsys):
+    """#warning and #error print the text POV-Ray prints (its own frame: "File 'x' line 2: Parse
+    Warning: ..."; povc's: FILE:LINE:COL), and #error stops the parse at its line."""
+    scene = tmp_path / "diagnostics.pov"
+    scene.write_text(DIAGNOSTICS)
+    proc = subprocess.run([povray.exe, "-D", "+W8", "+H8", "-F", scene.name], cwd=tmp_path,
+                          capture_output=True, text=True, errors="replace", timeout=120)   # warnings shown
+    log = re.sub(r"\s*\n\s*", " ", proc.stdout + proc.stderr)
+    assert "line 2: Parse Warning: careful 2.50!" in log
+    assert "line 4: Parse Error: Parse halted by #error directive: stop 1.0;2.0" in log
+    with pytest.raises(SceneError) as e:
+        parse_text(DIAGNOSTICS, "d.pov")
+    assert (e.value.line, e.value.message) == (4, "stop 1.0;2.0")
+    assert "d.pov:2:2: warning: careful 2.50!" in capsys.readouterr().err
