@@ -50,7 +50,8 @@ def pov_name(token) -> str:
     if kind == "FLOAT_ID":
         return "float function 'float identifier'"
     if kind == "VECTOR_ID":
-        return "vector function 'vector identifier'"
+        return {2: "uv vector identifier", 4: "4d-vector identifier"}.get(
+            _terms(token), "vector function 'vector identifier'")
     if kind == "COLOR_ID":
         return "colour identifier"
     if kind == "FUNCTION_ID":
@@ -65,6 +66,16 @@ def pov_name(token) -> str:
     return text
 
 
+def _terms(token) -> int:
+    """How many terms a declared vector has (POV-Ray reads one of five as a colour identifier)."""
+    data = token.data
+    return len(data) if isinstance(data, tuple) else 3
+
+
+def _colour_like(token) -> bool:
+    return token.type == "COLOR_ID" or (token.type == "VECTOR_ID" and _terms(token) == 5)
+
+
 def refuse_non_colour_pigment_bodies(tokens) -> None:
     """SceneError where a ``pigment {`` (after an optional ``uv_mapping``) starts with an expression
     that is not a colour, as POV-Ray refuses it (its pattern parser sees no pigment type there)."""
@@ -74,7 +85,7 @@ def refuse_non_colour_pigment_bodies(tokens) -> None:
         first = k + 2
         if tokens[first].type == "UV_MAPPING" and first + 1 < len(tokens):
             first += 1
-        if tokens[first].type in _NOT_COLOUR_STARTS:
+        if tokens[first].type in _NOT_COLOUR_STARTS and not _colour_like(tokens[first]):
             raise SceneError.at(tokens[first], f"No matching }} in 'pigment', {pov_name(tokens[first])} "
                                                "found instead")
 
@@ -103,7 +114,9 @@ def _leading(tree):
         else:
             return None, None
     if isinstance(tree, Token):
-        kind = {"NUMBER": "float", "FLOAT_ID": "float", "VECTOR_ID": "vector", "COLOR_ID": "colour"}.get(tree.type)
+        if _colour_like(tree):
+            return "colour", tree
+        kind = {"NUMBER": "float", "FLOAT_ID": "float", "VECTOR_ID": "vector"}.get(tree.type)
         return kind, tree
     return None, None
 

@@ -10,22 +10,26 @@ from debug_output import povc_lines, povray_lines, povray_log, write_scene
 from sdl import SceneError, parse_text
 
 HEAD = ('#version 3.7;\n#include "colors.inc"\n#declare F = 0.5; #declare V = <1, 0, 0>;\n'
-        '#declare Fn = function { x } #declare Pf = function { pigment { rgb 1 } }\n')
+        '#declare Fn = function { x } #declare Pf = function { pigment { rgb 1 } }\n'
+        '#declare C5 = <1, 0, 0, 0, 0>; #declare C4 = <1, 0, 0, 0>; #declare C2 = <1, 0>;\n'
+        '#declare A = array[2] {rgb 1, <1, 0, 0, 0, 0>}\n')      # a vector of five terms is a colour
 
 PIGMENTS_REFUSED = [
     "0.5*Red filter 1", "0.5", "F*Red", "V", "sin(1)*Red", "x", "pi", "-Red", "+Red", "(Red) filter 1",
-    "<1, 0, 0>", "uv_mapping 0.5*Red", "Fn", "Pf",
+    "<1, 0, 0>", "uv_mapping 0.5*Red", "Fn", "Pf", "C4", "C2",
 ]
-PIGMENTS_ACCEPTED = ["Red*0.5 filter 1", "color 0.5*Red filter 1", "rgb 1", "filter 1", "Red + Blue"]
+PIGMENTS_ACCEPTED = ["Red*0.5 filter 1", "color 0.5*Red filter 1", "rgb 1", "filter 1", "Red + Blue", "C5",
+                     "A[1]"]
 
 MAPS_REFUSED = [
     "[0 V] [1 Blue]", "[0 x] [1 Blue]", "[0 F] [1 Blue]", "[0 Red Blue]", "[0 1 color Red rgb 1]",
     "[0 0.5*<1, 0, 0>] [1 Blue]", "[0 0.5*Red transmit 1] [1 Blue]", "[0 0.5 Blue]", "[0 0.5 0.6]",
-    "[0 1 Red Blue]", "[0 <1, 0, 0>] [1 Blue]",
+    "[0 1 Red Blue]", "[0 <1, 0, 0>] [1 Blue]", "[0 C4] [1 A[0]]", "[0 C2] [1 A[0]]",
 ]
 MAPS_ACCEPTED = [
     "[0 1 rgb 0 color Red]", "[0 F*Red] [1 Blue]", "[0 sin(1)*Red] [1 Blue]", "[0 rgb 1 red 0]",
-    "[0 (Red)] [1 Blue]", "[0, 0.5*Red] [1 Blue]", "[0 Red filter 0.5] [1 Blue]",
+    "[0 (Red)] [1 Blue]", "[0, 0.5*Red] [1 Blue]", "[0 Red filter 0.5] [1 Blue]", "[0 C5] [1 A[1]]",
+    "[0 C5 filter 1] [1 A[0]]",
 ]
 
 
