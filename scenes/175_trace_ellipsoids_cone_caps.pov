@@ -2,7 +2,8 @@
 // POV-Ray's own lines (tests/test_issue19_scenes.py): spheres moved, turned and scaled (POV-Ray
 // keeps their centre) and made ellipsoids by a matrix or an uneven scale (their point found in
 // their own space, so its rounding residue prints "-0.000000"), and rays exactly on a cone's cap
-// edge (POV-Ray's cap wins); the picture shows pins stood where trace() meets them, along its normal.
+// edge (POV-Ray's cap wins), and a ray grazing an ellipsoid that POV-Ray counts as a miss; the
+// picture shows pins stood where trace() meets them, along its normal.
 #version 3.7;
 global_settings { assumed_gamma 1 }
 #include "transforms.inc"
@@ -15,7 +16,7 @@ global_settings { assumed_gamma 1 }
 #declare Egg = object { Ball matrix <0.8, 0.6, 0, -0.6, 0.8, 0, 0, 0, 1, 0, 0, 0> scale <1, 0.7, 1> translate <-1.3, 0, 0> }
 #declare Round = object { Ball rotate <30, 45, 60> scale 0.8 translate <1.3, 0, 0> }
 #declare Cap = cone { -y, 0.9, y, 0.5 rotate 20*z translate <0, -0.2, 1.5> }
-T(Egg, <-0.3, 0, -5>, z) T(Egg, <5, 0, 0>, -x) T(Egg, <-1.3, 5, 0>, -y)
+T(Egg, <-0.3, 0, -5>, z) T(Egg, <5, 0, 0>, -x) T(Egg, <-1.3, 5, 0>, -y) T(Egg, <-0.3, 5, 0>, -y)
 T(Round, <1.3, 0, -5>, z) T(Round, <1.3, 5, 0>, -y) T(Round, <6, 0, 0>, -x)
 T(object { Ball matrix <1, 0, 0, 0.5, 1, 0, 0, 0, 1, 0, 0, 0> }, <0, 0, -5>, z)
 T(object { Ball scale <1, 2, 3> rotate <30, 45, 60> }, <5, 0, 0>, -x)

@@ -24,7 +24,7 @@ from tracer.shapes import Disc
 from tracer.shapes.mesh import Mesh
 
 from .cone_frames import povray_normal
-from .sphere_points import povray_sphere_hit
+from .sphere_points import MISS, povray_sphere_hit
 
 # POV-Ray's shapes ignore intersections nearer than this to a ray's origin (DEPTH_TOLERANCE).
 TRACE_MIN_DISTANCE = 1e-6
@@ -116,6 +116,8 @@ def trace(node, origin, direction):
     point = o[0] + t * d[0]
     leaf = int(leaves[0])
     sphere = povray_sphere_hit(node, leaf, o[0], d[0], t)    # a sphere's, by POV-Ray's arithmetic
+    if sphere is MISS:                          # a grazing ray POV-Ray's sphere test does not count
+        return zero, zero
     if sphere is not None:
         point, normal = sphere
     normal = povray_normal(node, leaf, point, normal, (o[0], d[0]), t)    # a cone's, through its frame

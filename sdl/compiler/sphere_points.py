@@ -28,7 +28,12 @@ from .pov_transforms import compose, identity, rows_of, rotation_rows, scaling_r
 _DEPTH_TOLERANCE = 1e-6
 _EPSILON = 1e-10
 
-# per traced object: leaf id -> (the object's transform then, the sphere's placement or None),
+# what povray_sphere_hit answers where POV-Ray's arithmetic misses the sphere the kernel grazed and
+# the traced object is that sphere alone (POV-Ray's trace() finds nothing: <0, 0, 0>)
+MISS = "miss"
+
+# per traced object: leaf id -> (the object's transform then, the sphere's placement or None,
+# whether the object is that sphere alone),
 # as scenes trace the same object thousands of times
 _PLACED: "weakref.WeakKeyDictionary" = weakref.WeakKeyDictionary()
 
@@ -130,24 +135,35 @@ def _placement(root, leaf_id):
         placed = None
         if isinstance(sphere, Sphere) and sphere.radius > 0:
             placed = _placed(sphere, paths[0])
-        found = kept[leaf_id] = (root.transform, placed)
-    return found[1]
+        found = kept[leaf_id] = (root.transform, placed, _leaves(root) == 1)
+    return found[1], found[2]
+
+
+def _leaves(root) -> int:
+    """How many shapes are under ``root`` (nodes without children)."""
+    count, stack = 0, [root]
+    while stack:
+        children = stack.pop().children()
+        count += not children
+        stack.extend(children)
+    return count
 
 
 def povray_sphere_hit(root, leaf_id, origin, direction, t):
     """(point, unit normal) that POV-Ray's trace() gives from ``origin`` along the unit
     ``direction`` where the kernel's hit met the sphere ``leaf_id`` at depth ``t``; None for any
-    other shape (or where POV-Ray's arithmetic finds no crossing there, or the sphere is placed
-    more than once)."""
-    placed = _placement(root, leaf_id)
+    other shape (or a sphere placed more than once, or one POV-Ray's arithmetic does not cross
+    there while the object holds more); MISS where it does not and the object is that sphere."""
+    placed, alone = _placement(root, leaf_id)
     if placed is None:
         return None
     centre, radius, trans = placed
+    miss = MISS if alone else None
     o, d = [float(x) for x in origin], [float(x) for x in direction]
     if trans is None:
         depth = _depth_near(o, d, centre, radius * radius, t)
         if depth is None:
-            return None
+            return miss
         point = [o[k] + depth * d[k] for k in range(3)]
         normal = _scaled([point[k] - centre[k] for k in range(3)], radius)
         return np.array(point), np.array(normal)
@@ -157,7 +173,7 @@ def povray_sphere_hit(root, leaf_id, origin, direction, t):
     local_d = _scaled(local_d, length)
     depth = _depth_near(local_o, local_d, centre, radius * radius, t, length)
     if depth is None:
-        return None
+        return miss
     point = _through(matrix, [local_o[k] + depth * local_d[k] for k in range(3)])
     back = _through(inverse, point)
     normal = _normal_through(inverse, [back[k] - centre[k] for k in range(3)])
