@@ -76,18 +76,23 @@ def _colour_like(token) -> bool:
     return token.type == "COLOR_ID" or (token.type == "VECTOR_ID" and _terms(token) == 5)
 
 
-def refuse_non_colour_pigment_bodies(tokens) -> None:
+def refuse_non_colour_pigment_bodies(tokens) -> bool:
     """SceneError where a ``pigment {`` (after an optional ``uv_mapping``) starts with an expression
-    that is not a colour, as POV-Ray refuses it (its pattern parser sees no pigment type there)."""
+    that is not a colour, as POV-Ray refuses it (its pattern parser sees no pigment type there).
+    Whether the verdict looked at a declared vector's value (a vector of five terms is a colour),
+    so that another statement of the same token types must be checked again."""
+    by_value = False
     for k in range(len(tokens) - 2):
         if tokens[k].type != "PIGMENT" or tokens[k + 1].type != "LBRACE":
             continue
         first = k + 2
         if tokens[first].type == "UV_MAPPING" and first + 1 < len(tokens):
             first += 1
+        by_value = by_value or tokens[first].type == "VECTOR_ID"
         if tokens[first].type in _NOT_COLOUR_STARTS and not _colour_like(tokens[first]):
             raise SceneError.at(tokens[first], f"No matching }} in 'pigment', {pov_name(tokens[first])} "
                                                "found instead")
+    return by_value
 
 
 def _leading(tree):

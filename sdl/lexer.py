@@ -366,13 +366,20 @@ def cached_shape(key):
     return _shapes.get(key)
 
 
+# the token-type sequences whose pigment check looked at a declared vector's value (sdl/colour_starts.py)
+_pigment_values_checked: set = set()
+
+
 def parse_tokens(tokens: list, start: str):
     """Parse a token list from rule ``start`` into a Lark tree; errors become SceneError."""
     key = (start, tuple(t.type for t in tokens))
     shape = _shapes.get(key)
     if shape is not None:
+        if key in _pigment_values_checked:          # its verdict depends on a declared vector's size
+            refuse_non_colour_pigment_bodies(tokens)
         return _rebuild(shape, tokens)
-    refuse_non_colour_pigment_bodies(tokens)        # a shape is cached only once this passed
+    if refuse_non_colour_pigment_bodies(tokens):    # a shape is cached only once this passed
+        _pigment_values_checked.add(key)
     try:
         tree = token_parser().parse(tokens, start=start)
         position = {id(t): i for i, t in enumerate(tokens)}

@@ -101,3 +101,12 @@ def test_old_colour_values_without_commas_are_each_a_colour_as_povray(povray, tm
     assert len(expected) == 12
     assert expected[1] == "|arg 0.0000,0.0000,1.0000,0.0000,0.5000"     # Blue's own transmit
     assert povc_lines(scene) == expected
+
+
+def test_a_pigment_of_the_same_tokens_but_a_smaller_vector_is_still_refused():
+    """Parse shapes are cached by token types; a declared vector's size decides this verdict."""
+    text = ("#declare C5 = <1, 0, 0, 0, 0>; #declare C4 = <1, 0, 0, 0>;\n"
+            "sphere { 0, 1 pigment { C5 } }\nsphere { 0, 1 pigment { C4 } }\n")
+    with pytest.raises(SceneError) as e:
+        parse_text(text, "t.pov")
+    assert (e.value.line, e.value.message) == (3, "No matching } in 'pigment', 4d-vector identifier found instead")
