@@ -73,6 +73,7 @@ def _terms(token) -> int:
 
 
 def _colour_like(token) -> bool:
+    """Whether POV-Ray reads the token as a colour identifier."""
     return token.type == "COLOR_ID" or (token.type == "VECTOR_ID" and _terms(token) == 5)
 
 
