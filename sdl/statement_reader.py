@@ -90,6 +90,7 @@ class StatementReader:
                     csg_level = 1
                 pending_csg = False
                 out.append(tok)
+                stream.read_mesh_list(out)       # a long mesh2 list as one token (sdl.directives.mesh_lists)
                 continue
             pending_csg = False
             if kind == "RBRACE":

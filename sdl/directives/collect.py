@@ -121,6 +121,7 @@ class Collector:
             if tok.type in ("LBRACE", "LPAR"):
                 depth += 1
                 self.check_nesting(tok, depth)
+                self.read_mesh_list(out)         # sdl.directives.mesh_lists
             elif tok.type in ("RBRACE", "RPAR"):
                 depth -= 1
                 if depth == 0 and tok.type == "RBRACE" and out[0].type in starts:

@@ -28,6 +28,7 @@ from .files import Files
 from .function_literals import FunctionLiterals
 from .intrinsics import Intrinsics
 from .macros import Macro, Macros
+from .mesh_lists import MeshLists
 from .reader import Frame, Reader
 from .splines import Splines
 from .value_spans import ValueSpans
@@ -66,7 +67,7 @@ _EVALUATED = frozenset({"HASH", "IDENTIFIER", "STRING", "BAD_CHARACTER", "FUNCTI
 
 
 class TokenStream(Symbols, Conditionals, Macros, Files, FileIO, Arrays, Intrinsics, FunctionLiterals,
-                  Splines, ValueSpans, Collector, Budget, Reader):
+                  Splines, ValueSpans, MeshLists, Collector, Budget, Reader):
     """Scene tokens of a file with all directives evaluated.
 
     ``evaluate(tokens, start)`` parses and evaluates a token list from a
