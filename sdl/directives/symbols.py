@@ -110,13 +110,28 @@ class Symbols:
 
     def _find(self, name):
         """(binding, value) of a name: binding is the symbol table holding it, or a Ref."""
-        for f in reversed(self.frames):
-            if f.scope is not None and name in f.scope:
-                value = f.scope[name]
+        for scope in self.scope_chain():
+            if name in scope:
+                value = scope[name]
                 if isinstance(value, Ref):
                     return value, value.get(MISSING)
-                return f.scope, value
+                return scope, value
         return self.globals, self.globals.get(name, MISSING)
+
+    def scope_chain(self) -> list:
+        """The frames' symbol tables, innermost first (the global one not among them).  Found again
+        only when the frame stack has changed: frames are pushed and popped, never replaced, so its
+        length and its top frame tell its state; a frame's table is given when it is made."""
+        frames = self.frames
+        top = frames[-1] if frames else None
+        key = self._chain_key
+        if key[0] is not top or key[1] != len(frames):
+            self._chain = [f.scope for f in reversed(frames) if f.scope is not None]
+            self._chain_key = (top, len(frames))
+        return self._chain
+
+    _chain_key = (None, -1)
+    _chain: list = []
 
     def _defined(self, tok):
         self._expect_raw("LPAR", tok, "'(' after defined")
@@ -220,16 +235,16 @@ class Symbols:
             scope[name] = value
 
     def _owner(self, name) -> dict:
-        for f in reversed(self.frames):
-            if f.scope is not None and name in f.scope:
-                return f.scope
+        for scope in self.scope_chain():
+            if name in scope:
+                return scope
         return self.globals
 
     def _scope(self, local) -> dict:
         if local:
-            for f in reversed(self.frames):
-                if f.scope is not None:
-                    return f.scope
+            chain = self.scope_chain()
+            if chain:
+                return chain[0]
         return self.globals
 
     def _d_declare(self, tok, hash_tok):
