@@ -33,6 +33,13 @@ mesh2 { vertex_vectors { N*N,
     #local i = 0; #while (i < N-1) #local j = 0; #while (j < N-1) <i*N+j, i*N+j+1, (i+1)*N+j>,
     #local j = j + 1; #end #local i = i + 1; #end }
   pigment { rgb 1 } }
+// faces as shapes.inc's height field macros write them: declared vectors plus an offset
+#declare F1 = <0, N, N+1>; #declare F2 = <0, N+1, 1>;
+mesh2 { vertex_vectors { N*N,
+    #local i = 0; #while (i < N) #local j = 0; #while (j < N) <j, 2, i>, #local j = j + 1; #end #local i = i + 1; #end }
+  face_indices { (N-1)*(N-1)*2,
+    #local A = 0; #while (A < (N-1)*N) #if (mod(A+1, N)) F1+A, F2+A, #end #local A = A + 1; #end }
+  pigment { rgb 1 } }
 """
 
 
@@ -54,7 +61,7 @@ def test_a_loop_written_mesh_is_the_mesh_its_tokens_parse_to(monkeypatch):
     folded = _meshes(GRID)
     monkeypatch.setattr(mesh_lists, "MIN_LIST_TOKENS", 10 ** 9)     # every list parsed as its tokens
     parsed = _meshes(GRID)
-    assert len(folded) == len(parsed) == 2
+    assert len(folded) == len(parsed) == 3
     for a, b in zip(folded, parsed):
         assert a.face_vertices.shape == b.face_vertices.shape
         assert np.array_equal(a.face_vertices, b.face_vertices)
@@ -72,23 +79,31 @@ def test_the_folded_lists_reach_the_parser_as_one_token(monkeypatch):
         return token
     monkeypatch.setattr(mesh_lists, "folded_list", spy)
     _meshes(GRID)
-    assert seen == [True] * 5
+    assert seen == [True] * 7
 
 
-def test_a_plain_list_folds_to_its_count_and_vectors():
-    token = folded_list(_tokens("3, <0,0,0>, <1,0,0> <0,1,1+1>,"), 3, _evaluate)
+@pytest.mark.parametrize("text", [
+    "3, <0,0,0>, <1,0,0> <0,1,1+1>,",
+    "3 <0,0,0> <1,0,0>, <0,1,2>",              # the count without its comma
+    "1+2, <0,0,0>, <0,0,1>+<1,0,-1>, <0,1,2>",  # sums of vectors
+    "(2 < 3) * 3, <0,0,0>, <1,0,0> - 0, <0,1,(1 > 0) * 2>",   # comparisons in parentheses
+])
+def test_a_plain_list_folds_to_its_count_and_vectors(text):
+    token = folded_list(_tokens(text), 3, _evaluate)
     assert token.type == "MESH_LIST" and token.data[0] == 3.0
     assert np.array_equal(token.data[1], [[0, 0, 0], [1, 0, 0], [0, 1, 2]])
 
 
 @pytest.mark.parametrize("text", [
     "3, <0,1,2>, 1, <1,2,3>",          # a face's texture index
-    "3, <0,1,2> * 2, <1,2,3>",         # an entry that is not a lone vector
+    "3, <0,1,2> 2, <1,2,3>",           # two values side by side
     "3, <0,1>, <1,2,3>",               # an entry of another size
     "3, 4, <0,1,2>",                   # two values before the first vector
     "<0,1,2>, <1,2,3>",                # no count
     "3, <0,1,2>,, <1,2,3>",            # two commas
-    "3, <<1,2>.x, 1, 2>",              # a vector inside a component
+    "3, <0,1,2>, <1,2,3>,,",           # two trailing commas
+    "3, <0,1,(2>, <1,2,3>",            # a parenthesis left open
+    "3, <1, 2 <3, 4>>",                # a vector after a complete component
     "3, <1, 2, x>",                    # a value that fails (a vector for a component)
     "3, <0,1,2",                       # never closed
 ])

@@ -7,11 +7,11 @@ of thousands of evaluated tokens, each going through the LALR parser and
 the transformer with the whole mesh.  Here such a list's evaluated tokens
 are gathered as they arrive and, where they are the plain form -- a count,
 then vectors of the list's size, commas between them optional -- each
-vector is evaluated alone (its expression program is the same on every
+entry is evaluated alone (its expression program is the same on every
 pass) and the list becomes the MESH_LIST token the lexer would have made of
 the same values.  Anything else (a texture index after a face, an entry
-that is not a ``<...>`` vector, a value that fails) is handed on as its
-tokens, for the statement's parse to read or report as before.
+that is not a vector of the list's size, a value that fails) is handed on
+as its tokens, for the statement's parse to read or report as before.
 """
 from __future__ import annotations
 
@@ -20,6 +20,7 @@ import numpy as np
 from ..errors import SceneError
 from ..lexer import PovToken
 from ..values import Vector
+from .collect import OPERAND_END
 
 # The mesh2 list keywords and how many numbers each entry of theirs has.
 LIST_SIZES = {"VERTEX_VECTORS": 3, "NORMAL_VECTORS": 3, "UV_VECTORS": 2, "FACE_INDICES": 3,
@@ -34,67 +35,63 @@ def opens_mesh_list(out) -> bool:
     return len(out) >= 2 and out[-1].type == "LBRACE" and out[-2].type in LIST_SIZES
 
 
-def _entries(body, start):
-    """The token ranges ``(i, j)`` of the vectors ``body[start:]`` lists (``<`` through ``>``, commas
-    between them optional, one trailing comma allowed), or None where it lists anything else."""
-    out, i, n = [], start, len(body)
-    while i < n:
-        if body[i].type != "LESSTHAN":
-            return None
-        depth, j = 0, i + 1
-        while j < n:
-            kind = body[j].type
-            if kind == "LPAR":
-                depth += 1
-            elif kind == "RPAR":
-                depth -= 1
-            elif depth == 0 and kind == "MORETHAN":
-                break
-            elif depth == 0 and kind == "LESSTHAN":
-                return None            # a vector inside a vector's component: the parser's to read
-            j += 1
-        if j == n:
-            return None
-        out.append((i, j + 1))
-        i = j + 1
-        if i < n and body[i].type == "COMMA":
-            i += 1
-            if i == n:
-                break                  # the one trailing comma
-            if body[i].type != "LESSTHAN":
-                return None
-    return out
-
-
-def _count_end(body):
-    """Where the count's tokens end (before the first '<' outside parentheses), or None."""
-    depth = 0
+def _items(body):
+    """The token ranges ``(i, j)`` of the values a list's tokens hold, as the grammar's
+    ``expression (_comma expression)* [","]`` splits them (no comparison outside parentheses, so a
+    '<' after a complete value starts the next vector), or None where that is not plain: two
+    commas, brackets left open, or two values side by side that are not a value and a vector."""
+    items, start, parens, angles, previous = [], 0, 0, 0, None
     for i, tok in enumerate(body):
         kind = tok.type
-        if kind == "LPAR":
-            depth += 1
+        if parens:
+            parens += 1 if kind == "LPAR" else -1 if kind == "RPAR" else 0
+            previous = kind
+            continue
+        complete = previous in OPERAND_END
+        if kind == "COMMA" and angles == 0:
+            if i == start:
+                return None             # an empty value
+            items.append((start, i))
+            start, previous = i + 1, None
+            continue
+        if kind == "LESSTHAN":
+            if complete:
+                if angles:
+                    return None         # a vector after a complete component
+                items.append((start, i))
+                start = i
+            angles += 1
+        elif kind == "MORETHAN":
+            if not angles:
+                return None
+            angles -= 1
+        elif kind == "LPAR":
+            parens = 1
         elif kind == "RPAR":
-            depth -= 1
-        elif depth == 0 and kind == "LESSTHAN":
-            return i
-        elif depth == 0 and kind == "COMMA" and i + 1 < len(body) and body[i + 1].type != "LESSTHAN":
-            return None                # two values before the first vector
-    return None
+            return None
+        elif complete and kind not in _CONTINUES and kind != "COMMA":
+            return None                 # two values side by side: the parser's to read
+        previous = kind
+    if parens or angles:
+        return None
+    if start < len(body):
+        items.append((start, len(body)))
+    return items
+
+
+# the tokens that continue a complete value (within a list's own level)
+_CONTINUES = frozenset({"PLUS", "MINUS", "STAR", "SLASH", "DOT"})
 
 
 def folded_list(body, size, evaluate):
-    """The MESH_LIST token standing for a list's evaluated tokens (count, then vectors of ``size``),
+    """The MESH_LIST token standing for a list's evaluated tokens (a count, then vectors of ``size``),
     or None where they are not that plain form or a value in them fails."""
-    end = _count_end(body)
-    if not end:
-        return None
-    count_tokens = body[:end - 1] if body[end - 1].type == "COMMA" else body[:end]
-    ranges = _entries(body, end)
-    if not count_tokens or not ranges:
+    items = _items(body)
+    if items is None or len(items) < 2:
         return None
     try:
-        count = evaluate(count_tokens, "expression")
-        values = [evaluate(body[i:j], "expression") for i, j in ranges]
+        count = evaluate(body[slice(*items[0])], "expression")
+        values = [evaluate(body[i:j], "expression") for i, j in items[1:]]
     except (SceneError, ValueError, ArithmeticError):
         return None                     # the statement's parse reports it, in its place
     if type(count) is not float:
