@@ -110,7 +110,9 @@ class Symbols:
 
     def _find(self, name):
         """(binding, value) of a name: binding is the symbol table holding it, or a Ref."""
-        for scope in self.scope_chain():
+        frames, key = self.frames, self._chain_key
+        chain = self._chain if frames and key[0] is frames[-1] and key[1] == len(frames) else self.scope_chain()
+        for scope in chain:
             if name in scope:
                 value = scope[name]
                 if isinstance(value, Ref):
@@ -182,10 +184,13 @@ class Symbols:
         scope = self._target_scope(name, local)
         saved, self.declaring = self.declaring, name
         try:
-            tokens = self.replay_value() or self.collect_value(nxt)    # sdl.directives.value_spans
+            tokens = self.replay_value()        # sdl.directives.value_spans: never a refused name
+            replayed = tokens is not None
+            if not replayed:
+                tokens = self.collect_value(nxt)
         finally:
             self.declaring = saved
-        missing = None if "UNSUPPORTED" not in map(_TYPE, tokens) else \
+        missing = None if replayed or "UNSUPPORTED" not in map(_TYPE, tokens) else \
             next(t for t in tokens if t.type == "UNSUPPORTED")
         if missing is not None and element is not None:
             raise missing.data          # an array element cannot hold the refusal for later
