@@ -33,7 +33,6 @@ import cProfile, json, os, resource, sys, tempfile, time
 import sdl, sdl.loader, tracer.deep_stack as deep
 from tracer.node import walk
 path, include, calls = sys.argv[1], sys.argv[2], sys.argv[3] == "1"
-os.chdir(os.path.dirname(path))
 profile = cProfile.Profile() if calls else None
 if calls:
     plain = deep.call_deep
@@ -51,7 +50,7 @@ def cpu():
     return r.ru_utime + r.ru_stime
 c, t = cpu(), time.perf_counter()
 scene = sdl.load_scene(path, width=80, height=60, output_folder=tempfile.mkdtemp(), library_paths=[include])
-out = {"cpu_s": cpu() - c, "wall_s": time.perf_counter() - t, "objects": len(scene.objects),
+out = {"tree": os.path.dirname(os.path.dirname(sdl.__file__)), "cpu_s": cpu() - c, "wall_s": time.perf_counter() - t, "objects": len(scene.objects),
        "nodes": sum(1 for _ in walk(scene.objects))}
 if calls:
     import pstats
@@ -62,8 +61,9 @@ print(json.dumps(out))
 
 def povc_parse(tree: str, scene: Path, calls: bool) -> dict:
     env = dict(os.environ, PYTHONPATH=str(Path(tree).resolve()))
+    # run in the scene's folder: ``-c`` puts the working directory before PYTHONPATH
     done = subprocess.run([sys.executable, "-c", _CHILD, str(scene.resolve()), INCLUDE, "1" if calls else "0"],
-                          env=env, capture_output=True, text=True, check=True)
+                          env=env, cwd=scene.resolve().parent, capture_output=True, text=True, check=True)
     return json.loads(done.stdout.strip().splitlines()[-1])
 
 
