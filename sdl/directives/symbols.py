@@ -110,30 +110,13 @@ class Symbols:
 
     def _find(self, name):
         """(binding, value) of a name: binding is the symbol table holding it, or a Ref."""
-        frames, key = self.frames, self._chain_key
-        chain = self._chain if frames and key[0] is frames[-1] and key[1] == len(frames) else self.scope_chain()
-        for scope in chain:
-            if name in scope:
-                value = scope[name]
+        for f in reversed(self.frames):
+            if f.scope is not None and name in f.scope:
+                value = f.scope[name]
                 if isinstance(value, Ref):
                     return value, value.get(MISSING)
-                return scope, value
+                return f.scope, value
         return self.globals, self.globals.get(name, MISSING)
-
-    def scope_chain(self) -> list:
-        """The frames' symbol tables, innermost first (the global one not among them).  Found again
-        only when the frame stack has changed: frames are pushed and popped, never replaced, so its
-        length and its top frame tell its state; a frame's table is given when it is made."""
-        frames = self.frames
-        top = frames[-1] if frames else None
-        key = self._chain_key
-        if key[0] is not top or key[1] != len(frames):
-            self._chain = [f.scope for f in reversed(frames) if f.scope is not None]
-            self._chain_key = (top, len(frames))
-        return self._chain
-
-    _chain_key = (None, -1)
-    _chain: list = []
 
     def _defined(self, tok):
         self._expect_raw("LPAR", tok, "'(' after defined")
@@ -240,16 +223,16 @@ class Symbols:
             scope[name] = value
 
     def _owner(self, name) -> dict:
-        for scope in self.scope_chain():
-            if name in scope:
-                return scope
+        for f in reversed(self.frames):
+            if f.scope is not None and name in f.scope:
+                return f.scope
         return self.globals
 
     def _scope(self, local) -> dict:
         if local:
-            chain = self.scope_chain()
-            if chain:
-                return chain[0]
+            for f in reversed(self.frames):
+                if f.scope is not None:
+                    return f.scope
         return self.globals
 
     def _d_declare(self, tok, hash_tok):
