@@ -167,10 +167,13 @@ class Symbols:
         scope = self._target_scope(name, local)
         saved, self.declaring = self.declaring, name
         try:
-            tokens = self.replay_value() or self.collect_value(nxt)    # sdl.directives.value_spans
+            tokens = self.replay_value()        # sdl.directives.value_spans: never a refused name
+            replayed = tokens is not None
+            if not replayed:
+                tokens = self.collect_value(nxt)
         finally:
             self.declaring = saved
-        missing = None if "UNSUPPORTED" not in map(_TYPE, tokens) else \
+        missing = None if replayed or "UNSUPPORTED" not in map(_TYPE, tokens) else \
             next(t for t in tokens if t.type == "UNSUPPORTED")
         if missing is not None and element is not None:
             raise missing.data          # an array element cannot hold the refusal for later
