@@ -2,7 +2,6 @@
 // on rings of radius (not angle) around the point facing the target's bounding sphere, spaced by
 // the spacing itself (no distance divides it), and stores them without the distance squared; a
 // glass sphere focuses the parallel light into a tight caustic on the floor.
-// povc: warn-pct=99.5 reason="the photons are POV-Ray's (count, places, colours: tests/test_photon_lights.py); povc gathers them exactly, POV-Ray's gather keeps a farther photon where its heap first overflows: povc loading POV-Ray's own photon map gives the same 99.67% at 160x120 (99.73% at 80x60)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.2 } }
 camera { location <0, 5, -7> look_at <0, 0.4, 0> angle 40 }

@@ -3,7 +3,6 @@
 // there, each with a twelfth of the light, the spacing widened by sqrt(12); the glass sphere's
 // caustic is the sum of twelve caustics, a soft one (a spotlight, so each photon's share also
 // follows the cone from where it leaves).
-// povc: warn-pct=99.5 reason="the photons are POV-Ray's (tests/test_photon_lights.py); the dense caustic is gathered exactly by povc, not with POV-Ray's heap overflow (povc loading POV-Ray's own map: the same 99.79% at 160x120, 99.73% at 80x60)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.03 radius 0.3 } }
 camera { location <0, 5, -7> look_at <0, 0.4, 0> angle 40 }

@@ -21,7 +21,6 @@ from tracer.kd_tree import kd_tree
 from tracer.photons import prepare
 from tracer.photons.band_filters import BandFilters
 from tracer.photons.emission import area_photons, emitted, projected_start
-from tracer.photons.kd_search import KdLayout
 from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
 from tracer.photons.photon_file import read_photons
 from tracer.photons.photon_map import rgbe_colors
@@ -175,25 +174,13 @@ def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
 @pytest.mark.povray
 @pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through"])
 def test_the_light_scenes_match_povray_at_160x120(render_both, name):
-    """Measured at 160x120: 99.67%, 99.79%, 99.89% of pixels within 2/255 (POV-Ray +WT1 and +WT2
-    agree to the pixel).  The photons are POV-Ray's (above); what differs is the gather, which
-    povc does exactly and POV-Ray not quite (kd_search.py): povc loading POV-Ray's own maps of
-    145 and 146 gives the same figures."""
+    """Measured at 160x120: 99.98%, 100%, 99.89% of pixels within 2/255 (POV-Ray +WT1 and +WT2
+    agree to the pixel).  The photons are POV-Ray's (above), and so is the gather, walked through
+    its tree as its search walks it (kd_search.py); with an exact nearest-photons gather 99.67%,
+    99.79%, 99.89%."""
     reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
-
-
-def test_povrays_gather_keeps_the_first_photon_past_a_full_heap():
-    """POV-Ray's gather (kd_search.py): once its heap is full, the next photon within the search
-    radius replaces the farthest kept even when it is farther itself; the radius estimate's
-    gathers go its way.  Here one photon is kept: the root's (0.05 away) is visited first, then the
-    left one (0.35 away) takes its place, and the right one lies beyond the new radius."""
-    layout = KdLayout(np.array([[0.1, 0, 0], [0.5, 0, 0], [0.9, 0, 0]]), np.zeros(3, np.int64))
-    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 1)
-    assert count == 1 and np.isclose(radius, 0.35)
-    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 3)      # room for all: the search radius
-    assert count == 3 and radius == 10.0
 
 
 @pytest.mark.povray

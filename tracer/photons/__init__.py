@@ -54,13 +54,12 @@ def prepare(ps) -> None:
         saving = settings.save_file is not None and len(stored.point) + len(in_media.point) > 0
         info = media_info = None
         if len(stored.point):
-            if settings.radius <= 0 or saving:
-                # POV-Ray's kd-tree order: its estimate of the gather radius picks photons by their place there
-                stored, info = _kd_ordered(stored)
+            # POV-Ray's kd-tree order: its gathers walk that tree, its radius estimate picks photons by
+            # their place there
+            stored, info = _kd_ordered(stored)
             ps.photon_map = PhotonMap(stored, settings, rand=rand, info=info)
         if len(in_media.point):
-            if settings.media_radius <= 0 or saving:
-                in_media, media_info = _kd_ordered(in_media)
+            in_media, media_info = _kd_ordered(in_media)
             ps.media_photon_map = MediaPhotons(PhotonMap(in_media, settings, media=True, rand=rand, info=media_info))
         if saving:
             # POV-Ray saves both maps, each in its kd-tree's order

@@ -3,7 +3,8 @@ ComputePhotonDiffuseLight and gatherPhotonsAdaptive).
 
 Around a hit, up to ``max_gather`` photons are gathered within the map's radius, by a distance
 flattened onto the surface (a photon off the tangent plane counts as farther: d^2 (1 + 16 |n.v|)
-with v the offset, unnormalised).  With fewer than ``min_gather`` the radius grows once by its
+with v the offset, unnormalised), through POV-Ray's tree as its search walks it (``kd_search.py``:
+not quite the nearest photons).  With fewer than ``min_gather`` the radius grows once by its
 step, kept where the density changed by less than ``expand_tolerance`` (or where fewer than
 ``expand_min`` but some were found).  Each photon lights the point like a light from the
 direction it came, its colour divided by the cosine with the raw normal (at most 10x), and the
@@ -24,79 +25,13 @@ CHUNK = 2048
 
 def gather(pmap, points, normals, size):
     """(indices (N, K) of gathered photons, -1 padding; count (N,); radius (N,)) around ``points``
-    within ``size`` (scalar or (N,)), by POV-Ray's flattened distance.
-
-    The kd-tree gives the Euclidean nearest; the flattened distance is never shorter, so a point's
-    gather is complete once the farthest candidate is at least as far as its k-th flattened one;
-    elsewhere every photon within that distance is taken from the tree."""
-    k = pmap.settings.max_gather
-    size = np.broadcast_to(np.asarray(size, dtype=np.float64), (len(points),))
-    want = min(k + 1, len(pmap))
-    dist, idx = pmap.tree.query(points, k=want, distance_upper_bound=float(size.max()), workers=2)
-    dist, idx = dist.reshape(len(points), want), idx.reshape(len(points), want)
-    found = np.isfinite(dist)
-    if not np.any(normals):
-        # a ball (the media's gathers, no normal to flatten it): the tree's nearest are the gather
-        inside = found.sum(axis=1)
-        chosen = _columns(np.where(found, idx, -1), k)
-        radius = np.where(inside > k, dist[:, min(k, want) - 1], size).astype(np.float64)
-        return chosen, np.minimum(inside, k), radius
-    offset = pmap.point[np.where(found, idx, 0)] - points[:, None, :]
-    flat = dist * dist * (1.0 + 16.0 * np.abs(np.einsum("nkj,nj->nk", offset, normals)))
-    flat = np.where(found & (flat < (size * size)[:, None]), flat, np.inf)
-    order = np.argsort(flat, axis=1, kind="stable")
-    flat, idx = np.take_along_axis(flat, order, axis=1), np.take_along_axis(idx, order, axis=1)
-    inside = np.isfinite(flat).sum(axis=1)
-    count = np.minimum(inside, k)
-    chosen = np.where(np.arange(k)[None, :] < count[:, None], _columns(idx, k), -1)
-    kth = np.where(count > 0, flat[np.arange(len(points)), np.maximum(count - 1, 0)], 0.0)
-    radius = np.where(inside > k, np.sqrt(kth), size).astype(np.float64)
-    bound = np.where(count >= k, kth, size * size)
-    last = dist[:, -1]
-    again = np.nonzero(np.isfinite(last) & (last * last < bound))[0]
-    if len(again):
-        # all the photons the k-th flattened distance could reach
-        balls = pmap.tree.query_ball_point(points[again], np.sqrt(bound[again]), workers=2)
-        lengths = np.array([len(b) for b in balls])
-        cand = np.concatenate([np.asarray(b, np.int64) for b in balls])
-        rows = np.repeat(np.arange(len(again)), lengths)
-        c2, n2, r2 = _nearest_flat(pmap, points[again], normals[again], size[again], k, rows, cand)
-        chosen[again], count[again], radius[again] = c2, n2, r2
-    return chosen, count, radius
-
-
-def _columns(a, k):
-    """The first ``k`` columns of ``a``, padded with -1."""
-    if a.shape[1] >= k:
-        return a[:, :k]
-    return np.concatenate([a, np.full((len(a), k - a.shape[1]), -1, a.dtype)], axis=1)
-
-
-def _nearest_flat(pmap, points, normals, size, k, rows, cand):
-    """From candidate photons ``cand`` of rows ``rows``: (the k flattened nearest within ``size``
-    (N, k), their count, the gather radius)."""
-    n = len(points)
-    offset = pmap.point[cand] - points[rows]
-    flat = (offset * offset).sum(axis=1) * (1.0 + 16.0 * np.abs(np.einsum("ij,ij->i", offset, normals[rows])))
-    ok = flat < size[rows] ** 2
-    rows, cand, flat = rows[ok], cand[ok], flat[ok]
-    order = np.lexsort((flat, rows))
-    rows, cand, flat = rows[order], cand[order], flat[order]
-    inside = np.bincount(rows, minlength=n)
-    start = np.concatenate([[0], np.cumsum(inside)[:-1]])
-    rank = np.arange(len(rows)) - start[rows]
-    keep = rank < k
-    chosen = np.full((n, k), -1, np.int64)
-    chosen[rows[keep], rank[keep]] = cand[keep]
-    count = np.minimum(inside, k)
-    kth = np.where(count > 0, flat[np.minimum(start + np.maximum(count - 1, 0), max(len(flat) - 1, 0))]
-                   if len(flat) else 0.0, 0.0)
-    radius = np.where(inside > k, np.sqrt(kth), size)
-    return chosen, count, radius
+    within ``size`` (scalar or (N,)): POV-Ray's gather through its tree (``kd_search.py``),
+    flattened onto the surfaces of ``normals`` (None: a ball, as the media's gathers)."""
+    return pmap.layout.gather(points, size, pmap.settings.max_gather, normals)
 
 
 def adaptive(pmap, points, normals):
-    """POV-Ray's adaptive gather: (indices (N, K), radius (N,))."""
+    """POV-Ray's adaptive gather: (indices (N, K), radius (N,)); ``normals`` None in media."""
     s = pmap.settings
     size = pmap.min_radius
     idx, count, radius = gather(pmap, points, normals, size)
@@ -104,7 +39,7 @@ def adaptive(pmap, points, normals):
     previous = np.where(previous == 0, 1e-16, previous)
     grow = np.nonzero(count < s.min_gather)[0]
     if pmap.steps > 1 and len(grow):
-        wide, n2, r2 = gather(pmap, points[grow], normals[grow], size + pmap.radius_step)
+        wide, n2, r2 = gather(pmap, points[grow], None if normals is None else normals[grow], size + pmap.radius_step)
         density = n2 / (r2 * r2)
         take = ((density - previous[grow]) / previous[grow] < s.expand_tolerance) | ((n2 < s.expand_min) & (n2 > 0))
         g = grow[take]
@@ -132,14 +67,16 @@ def photon_light(ps, pmap, p, n, raw, d, tex, pigment, opacity) -> np.ndarray:
     tb = ps.table
     lit_finish = (tb.diffuse[tex] != 0) | (tb.diffuse_back[tex] != 0) | (tb.specular[tex] != 0) | (tb.phong[tex] != 0)
     rows = np.nonzero(lit_finish & ps.photon_collect[tex])[0]
+    # one gather for all (its walk's steps are paid once), the lighting by chunks
+    idx, radius = adaptive(pmap, p[rows], n[rows])
     for start in range(0, len(rows), CHUNK):
-        r = rows[start:start + CHUNK]
-        out[r] = _chunk(ps, pmap, p[r], n[r], raw[r], d[r], tex[r], pigment[r], opacity[r])
+        c = slice(start, start + CHUNK)
+        r = rows[c]
+        out[r] = _chunk(ps, pmap, idx[c], radius[c], p[r], n[r], raw[r], d[r], tex[r], pigment[r], opacity[r])
     return out
 
 
-def _chunk(ps, pmap, p, n, raw, d, tex, pigment, opacity):
-    idx, radius = adaptive(pmap, p, n)
+def _chunk(ps, pmap, idx, radius, p, n, raw, d, tex, pigment, opacity):
     has = idx >= 0
     safe = np.where(has, idx, 0)
     toward = pmap.toward[safe]                                   # (N, K, 3)

@@ -34,7 +34,7 @@ class MediaPhotons:
 
     def _chunk(self, media, points, d):
         pmap = self.map
-        idx, radius = adaptive(pmap, points, np.zeros_like(points))
+        idx, radius = adaptive(pmap, points, None)
         has = idx >= 0
         safe = np.where(has, idx, 0)
         alpha = np.einsum("nkj,nj->nk", pmap.toward[safe], d)

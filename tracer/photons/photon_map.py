@@ -10,7 +10,6 @@ from __future__ import annotations
 
 import numpy as np
 
-from ..kd_tree import kd_tree
 from .gathering import photon_light
 from .kd_search import KdLayout
 from .random import CRandom
@@ -74,12 +73,12 @@ def packed_directions(toward) -> np.ndarray:
 
 class PhotonMap:
     """Stored photons: where (N, 3), their colour (N, 3) and the unit direction they came from
-    (N, 3), as POV-Ray packs them; a kd-tree over them; the gather radius and its step."""
+    (N, 3), as POV-Ray packs them, laid out in POV-Ray's kd-tree; the gather radius and its step."""
 
     def __init__(self, stored: Stored, settings, packed=None, media=False, rand=None, info=None):
         """``packed``: (RGBE bytes (N, 4), theta and phi bytes (N, 2), split bytes (N,)) of photons
         read from a file, whose ``stored`` colour and direction are then not used; ``info``: the
-        split axes (N,) of photons in POV-Ray's kd-tree order (``kd_order``), or None.  ``media``: the photons deposited
+        split axes (N,) of photons in POV-Ray's kd-tree order (``kd_order``).  ``media``: the photons deposited
         in media (gathered in a ball, their radius settings the third and fourth of ``radius``);
         ``rand``: the C library's rand() the radius estimates share (the surface map's first)."""
         self.point = np.ascontiguousarray(stored.point, dtype=np.float64)
@@ -89,8 +88,8 @@ class PhotonMap:
         else:
             self.color, self.toward = rgbe_colors(packed[0]), angle_directions(packed[1])
             info = packed[2]
-        self.info = info        # (POV-Ray's tree, where the photons are laid out in it: ``nearest`` walks it)
-        self.tree = kd_tree(self.point)
+        self.info = info
+        self.layout = KdLayout(self.point, info)    # POV-Ray's tree, as its gathers walk it
         self.settings = settings
         radius, multiplier = ((settings.media_radius, settings.media_radius_multiplier) if media
                               else (settings.radius, settings.radius_multiplier))
@@ -111,18 +110,8 @@ class PhotonMap:
     def nearest(self, points, size):
         """(count (N,), radius (N,)) of plain gathers of up to ``max_gather`` photons around ``points``
         within ``size``: the radius is ``size`` unless more photons were there than gathered.  In
-        POV-Ray's tree, as POV-Ray's gather finds them (``kd_search.py``); else the nearest."""
-        k = self.settings.max_gather
-        if self.info is not None:
-            layout = KdLayout(self.point, self.info)
-            found = [layout.gather(q, size, k) for q in points]
-            return np.array([f[0] for f in found]), np.array([f[1] for f in found])
-        dist, _ = self.tree.query(points, k=k + 1, distance_upper_bound=size, workers=2)
-        dist = dist.reshape(len(points), k + 1)
-        found = np.isfinite(dist).sum(axis=1)
-        full = found > k
-        count = np.minimum(found, k)
-        radius = np.where(full, dist[:, k - 1], size)
+        POV-Ray's tree, as POV-Ray's gather finds them (``kd_search.py``)."""
+        _, count, radius = self.layout.gather(points, size, self.settings.max_gather)
         return count, radius
 
     def estimated_radius(self, media=False, rand=None) -> float:
