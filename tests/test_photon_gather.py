@@ -68,3 +68,13 @@ def test_a_dense_caustic_is_gathered_as_povray_gathers_it(render_both):
     reference, ours = render_both(SCENES / "185_photons_dense_gather.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+@pytest.mark.povray
+def test_a_light_inside_its_targets_sphere_matches_povray(render_both):
+    """Scene 186: the light inside the slab's bounding sphere, its photons spread thin over the
+    floor; measured at 160x120: 100% of pixels within 2/255, to the pixel (92.8% with the exact
+    nearest photons)."""
+    reference, ours = render_both(SCENES / "186_photons_light_inside_target.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.9, m

@@ -213,8 +213,13 @@ box { <-1.5, 0.6, -1.5>, <1.5, 0.7, 1.5>
 def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(povray, tmp_path):
     """POV-Ray divides the spacing by the distance to the target's centre even where the light is
     inside its bounding sphere (povc divided by the sphere's radius: 100648 photons where POV-Ray
-    stores 9689); the photons are POV-Ray's, in count and place.  (The image still differs: 91% of
-    pixels within 2/255 at 160x120, 56% before; the photons being the same, not looked into yet.)"""
+    stores 9689); the photons are POV-Ray's, in count and place: aimed at the sphere around the
+    target's bounding box in single precision, as POV-Ray keeps it, 9583 of them to the bit (all but
+    106 floor photons' heights, 0 or +-1.1e-16), 591 before.  (The image: 97.2% of pixels within
+    2/255 at 160x120, 96.4% with the box in double precision, 91% with an exact nearest-photons
+    gather; loading POV-Ray's own map gives 100%: what is left is the tree's layout, which the
+    heights' last bit changes where the slab's and the floor's photons share a range.  Scene 186,
+    the slab collecting none, matches to the pixel.)"""
     folder = tmp_path / "scene"
     folder.mkdir()
     scene = folder / "inside.pov"
@@ -223,8 +228,10 @@ def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(p
     ps = PreparedScene(load_scene(scene))
     prepare(ps)
     assert len(ps.photon_map) == len(point) == 9689
-    distance, _ = kd_tree(ps.photon_map.point).query(point)
+    distance, nearest = kd_tree(ps.photon_map.point).query(point)
     assert distance.max() < 1e-5
+    ours = ps.photon_map.point[nearest].astype(np.float32)
+    assert np.sum(np.any(ours != point.astype(np.float32), axis=1)) < 200
 
 
 def test_a_split_photons_later_bands_take_the_filter_povray_holds_by_then():

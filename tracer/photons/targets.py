@@ -139,9 +139,8 @@ def find_targets(ps):
         if target < 0 and f is not None and f.target > 0:
             bounds = _world_bounds(node, chain)
             if bounds is not None:
-                lo, hi = (np.asarray(x, dtype=np.float64) for x in bounds)
-                center = lo + (hi - lo) / 2.0
-                targets.append(Target(len(targets), center, float(np.linalg.norm(center - lo)), f.target, f,
+                center, radius = bounding_sphere(*bounds)
+                targets.append(Target(len(targets), center, radius, f.target, f,
                                       _takes_global_lights(node, outer_group)))
                 target = len(targets) - 1
         mark(node, ids, f, target)
@@ -172,3 +171,13 @@ def _takes_global_lights(node, outer_group) -> bool:
     if isinstance(node, CSG) or outer_group is None:
         return True
     return outer_group.global_lights
+
+
+def bounding_sphere(lo, hi) -> tuple[np.ndarray, float]:
+    """(centre, radius) of the sphere POV-Ray shoots photons at around a box from ``lo`` to ``hi``:
+    from its bounding box as POV-Ray keeps it, the lower corner and the size each rounded to single
+    precision (the rounding turns every photon's direction by up to an ulp or so, enough to change
+    the order of near photons in the kd-tree, and so the gathers, where the light is inside it)."""
+    lower = np.asarray(lo, np.float64).astype(np.float32).astype(np.float64)
+    half = (np.asarray(hi, np.float64) - np.asarray(lo, np.float64)).astype(np.float32).astype(np.float64) / 2.0
+    return lower + half, float(np.linalg.norm(half))
