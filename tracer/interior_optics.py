@@ -24,7 +24,7 @@ def relative_ior(ps, tex, medium, inside=None) -> np.ndarray:
     return np.where(leaving, 1.0 / tb.iors[hit], tb.iors[hit] / tb.iors[medium])     # index -1: the air
 
 
-def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None):
+def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion_ratio=None, unit=True):
     """Where rays along unit ``d`` go on through surfaces of textures ``tex`` (``n`` their shading normals),
     from interior ``medium`` (-1 the air): (directions (N, 3), the interiors beyond, whether the
     rays leave the surface's interior, whether they bend, whether they are totally reflected instead).
@@ -35,7 +35,9 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion
     when it hits the interior it is in, or from one interior into another.  Directions by Heckbert's
     method (rays that do not bend, or are totally reflected, keep ``d``).  ``dispersion_ratio``: the
     ratio of the two sides' dispersions, which bends the rays of one band of the spectrum by their
-    own ratio of indices (``tracer/dispersion.py``).
+    own ratio of indices (``tracer/dispersion.py``).  ``unit`` False: the directions as Heckbert's
+    formula gives them, not renormalised (POV-Ray's photons: their last bits, and so where they
+    land to the bit).
     """
     if crossing is not None:
         ratio, leaving, new_medium = crossing
@@ -58,8 +60,8 @@ def refraction(table: TextureTable, d, n, tex, medium, crossing=None, dispersion
     k = 1.0 + ratio * ratio * (cos * cos - 1.0)
     total = bends & (k < 0)
     ok = bends & ~total
-    direction[ok] = L.normalize(ratio[ok, None] * d[ok]
-                                + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok])
+    bent = ratio[ok, None] * d[ok] + (ratio[ok] * cos[ok] - np.sqrt(k[ok]))[:, None] * n[ok]
+    direction[ok] = L.normalize(bent) if unit else bent
     return direction, new_medium, leaving, bends, total
 
 

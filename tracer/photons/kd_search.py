@@ -14,14 +14,14 @@ once the heap was full, else the search radius.  On a surface the distance is fl
 
 The walk runs for a batch of gathers at once, one explicit stack per gather standing for
 POV-Ray's recursion (``tests/oracles/photon_gather.py`` is the recursion itself, the oracle).  A
-stack entry is a range of the tree and the test POV-Ray makes before descending into it (which
-side of its parent's split, against the radius as it is when the entry is reached).
+stack entry is a range of the tree POV-Ray enters after the one it enters first, and the test it
+makes then (which side of its parent's split, against the radius as it is by that time); the range
+on the point's own side passes that test always, so it is entered at once.
 """
 from __future__ import annotations
 
 import numpy as np
 
-UNCONDITIONAL, LEFT, RIGHT = 0, 1, 2     # the test before entering a range: none (the root), its side
 STACK = 96                               # deeper than any tree of 2^64 photons needs
 
 
@@ -50,27 +50,33 @@ class KdLayout:
             return chosen, count, radius
         flat = normals is not None
         norm = np.asarray(normals, np.float64).reshape(n, 3) if flat else None
-        # each gather's stack of ranges still to enter: first, last, the parent's split (axis,
-        # place) and the side of it the range lies on
+        # the range each gather enters next (its first child is entered without a test: the point
+        # lies on its side), and its stack of second children still to enter: first, last, the
+        # parent's split (axis, place) and whether the range lies right of it
+        cur_first, cur_last = np.zeros(n, np.int64), np.full(n, m - 1, np.int64)
+        entering = np.ones(n, bool)
         first = np.zeros((n, STACK), np.int64)
         last = np.zeros((n, STACK), np.int64)
         axis_of = np.zeros((n, STACK), np.int64)
         plane = np.zeros((n, STACK))
-        side = np.zeros((n, STACK), np.int8)
-        last[:, 0] = m - 1
-        depth = np.ones(n, np.int64)
+        right_of = np.zeros((n, STACK), bool)
+        depth = np.zeros(n, np.int64)
         live = np.arange(n)
         loc, info = self.loc, self.info
         while len(live):
-            q = live
-            depth[q] -= 1
-            top = depth[q]
-            s, e = first[q, top], last[q, top]
-            ax, pl, sd = axis_of[q, top], plane[q, top], side[q, top]
-            at = points[q, ax]
-            r = radius[q]
-            go = ((sd == UNCONDITIONAL) | ((sd == LEFT) & (at - r < pl)) | ((sd == RIGHT) & (at + r > pl)))
-            q, s, e = q[go], s[go], e[go]
+            # gathers with no range to enter take their stack's top, if POV-Ray's test lets them in
+            popping = live[~entering[live]]
+            if len(popping):
+                depth[popping] -= 1
+                top = depth[popping]
+                ax = axis_of[popping, top]
+                at, pl, r = points[popping, ax], plane[popping, top], radius[popping]
+                go = np.where(right_of[popping, top], at + r > pl, at - r < pl)
+                g = popping[go]
+                cur_first[g], cur_last[g] = first[g, top[go]], last[g, top[go]]
+                entering[g] = True
+            q = live[entering[live]]
+            s, e = cur_first[q], cur_last[q]
             mid = (s + e) >> 1
             split = info[mid]
             here = loc[mid, split]
@@ -83,30 +89,31 @@ class KdLayout:
                 d = d + np.abs(np.einsum("ij,ij->i", norm[qn], offset)) * d * 16.0
             inside = d < dmax[qn]
             self._keep(qn[inside], mn[inside], d[inside], k, chosen, kept, count, dmax, radius)
-            # the children: the side the point lies on first (pushed last)
+            # the side the point lies on first (delta < 0: left), the other side pushed for later
             left_ok, right_ok = mid - 1 >= s, e >= mid + 1
             right_first = ~(delta < 0)
-            for second in (True, False):
-                # the second child to enter is pushed first, then the first on top of it
-                child_right = right_first ^ second
-                ok = np.where(child_right, right_ok, left_ok)
-                qq = q[ok]
-                at_slot = depth[qq]
-                cr = child_right[ok]
-                first[qq, at_slot] = np.where(cr, mid[ok] + 1, s[ok])
-                last[qq, at_slot] = np.where(cr, e[ok], mid[ok] - 1)
-                axis_of[qq, at_slot] = split[ok]
-                plane[qq, at_slot] = here[ok]
-                side[qq, at_slot] = np.where(cr, RIGHT, LEFT)
-                depth[qq] += 1
-            live = live[depth[live] > 0]
+            second_ok = np.where(right_first, left_ok, right_ok)
+            p2, sf = q[second_ok], right_first[second_ok]
+            slot = depth[p2]
+            first[p2, slot] = np.where(sf, s[second_ok], mid[second_ok] + 1)
+            last[p2, slot] = np.where(sf, mid[second_ok] - 1, e[second_ok])
+            axis_of[p2, slot] = split[second_ok]
+            plane[p2, slot] = here[second_ok]
+            right_of[p2, slot] = ~sf
+            depth[p2] += 1
+            first_ok = np.where(right_first, right_ok, left_ok)
+            cur_first[q] = np.where(right_first, mid + 1, s)
+            cur_last[q] = np.where(right_first, e, mid - 1)
+            entering[q] = first_ok
+            live = live[entering[live] | (depth[live] > 0)]
         return chosen, count, radius
 
     @staticmethod
     def _keep(q, photon, d, k, chosen, kept, count, dmax, radius):
         """Photons ``photon`` at distances ``d`` into the heaps of gathers ``q`` (distinct): added
         while a heap has room, else each replaces its heap's farthest and the radius shrinks to
-        the farthest kept then (POV-Ray's PQInsert and FullPQInsert)."""
+        the farthest kept then (POV-Ray's PQInsert and FullPQInsert).  A heap is kept unordered
+        until it fills, then as a binary max-heap (the farthest first)."""
         if not len(q):
             return
         room = count[q] < k
@@ -114,11 +121,33 @@ class KdLayout:
         chosen[qa, count[qa]] = photon[room]
         kept[qa, count[qa]] = d[room]
         count[qa] += 1
+        filled = qa[count[qa] == k]
+        if len(filled):
+            # sorted from the farthest: a max-heap
+            order = np.argsort(-kept[filled], axis=1, kind="stable")
+            kept[filled] = np.take_along_axis(kept[filled], order, axis=1)
+            chosen[filled] = np.take_along_axis(chosen[filled], order, axis=1)
         full = ~room
-        if np.any(full):
-            qf = q[full]
-            j = np.argmax(kept[qf], axis=1)
-            chosen[qf, j] = photon[full]
-            kept[qf, j] = d[full]
-            dmax[qf] = kept[qf].max(axis=1)
-            radius[qf] = np.sqrt(dmax[qf])
+        if not np.any(full):
+            return
+        qf, pf, df = q[full], photon[full], d[full]
+        at = np.zeros(len(qf), np.int64)
+        moving = np.arange(len(qf))
+        while len(moving):
+            # the farthest goes: d sinks from the top past every child farther than it
+            rows, pos = qf[moving], at[moving]
+            c = 2 * pos + 1
+            has1 = c < k
+            rows, pos, c, moving = rows[has1], pos[has1], c[has1], moving[has1]
+            c2 = np.minimum(c + 1, k - 1)
+            take2 = (c + 1 < k) & (kept[rows, c2] > kept[rows, c])
+            c = np.where(take2, c2, c)
+            sink = kept[rows, c] > df[moving]
+            rows, pos, c, moving = rows[sink], pos[sink], c[sink], moving[sink]
+            kept[rows, pos] = kept[rows, c]
+            chosen[rows, pos] = chosen[rows, c]
+            at[moving] = c
+        kept[qf, at] = df
+        chosen[qf, at] = pf
+        dmax[qf] = kept[qf, 0]
+        radius[qf] = np.sqrt(dmax[qf])

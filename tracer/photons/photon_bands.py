@@ -27,7 +27,7 @@ def refracted_bands(ps, d, n, owner, medium, band, bands):
     dispersions = interior_dispersions(ps.table.interiors)
     rows = np.arange(len(d))
     if dispersions is None:
-        direction, beyond, _, _, tir = refraction(ps.table, d, n, owner, medium)
+        direction, beyond, _, _, tir = refraction(ps.table, d, n, owner, medium, unit=False)
         return rows, direction, beyond, tir, tir, np.ones((len(d), 3)), band, bands
     interior = ps.table.interior[owner]
     ratio, samples = crossing_dispersion(dispersions, interior, medium)
@@ -38,11 +38,11 @@ def refracted_bands(ps, d, n, owner, medium, band, bands):
         if not len(r):
             return
         if b == WHITE:
-            direction, beyond, _, _, tir = refraction(ps.table, d[r], n[r], owner[r], medium[r])
+            direction, beyond, _, _, tir = refraction(ps.table, d[r], n[r], owner[r], medium[r], unit=False)
         else:
             with monochromatic(b, count):
                 direction, beyond, _, _, tir = refraction(ps.table, d[r], n[r], owner[r], medium[r],
-                                                          dispersion_ratio=ratio[r])
+                                                          dispersion_ratio=ratio[r], unit=False)
         parts.append((r, np.full(len(r), max(b, 0)), direction, beyond, tir, tir & ~split,
                       np.broadcast_to(tint, (len(r), 3)), np.full(len(r), b), np.full(len(r), count)))
 
