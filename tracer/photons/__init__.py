@@ -59,7 +59,9 @@ def prepare(ps) -> None:
             stored, info = _kd_ordered(stored)
             ps.photon_map = PhotonMap(stored, settings, rand=rand, info=info)
         if len(in_media.point):
-            in_media, media_info = _kd_ordered(in_media)
+            if settings.media_radius <= 0 or saving:
+                # (the media's radius estimate picks photons by their place in the tree)
+                in_media, media_info = _kd_ordered(in_media)
             ps.media_photon_map = MediaPhotons(PhotonMap(in_media, settings, media=True, rand=rand, info=media_info))
         if saving:
             # POV-Ray saves both maps, each in its kd-tree's order

@@ -25,9 +25,29 @@ CHUNK = 2048
 
 def gather(pmap, points, normals, size):
     """(indices (N, K) of gathered photons, -1 padding; count (N,); radius (N,)) around ``points``
-    within ``size`` (scalar or (N,)): POV-Ray's gather through its tree (``kd_search.py``),
-    flattened onto the surfaces of ``normals`` (None: a ball, as the media's gathers)."""
+    within ``size`` (scalar or (N,)).  On surfaces POV-Ray's gather through its tree
+    (``kd_search.py``), flattened onto the surfaces of ``normals``; in media (``normals`` None, a
+    ball) the exact nearest photons, which POV-Ray's walk keeps but for its quirks (walked in
+    numpy, the media's many gathers would cost 5-8x the render)."""
+    if normals is None:
+        return _nearest_in_ball(pmap, points, size)
     return pmap.layout.gather(points, size, pmap.settings.max_gather, normals)
+
+
+def _nearest_in_ball(pmap, points, size):
+    """The ``max_gather`` nearest photons to each point within ``size``, by the map's scipy tree."""
+    k = pmap.settings.max_gather
+    size = np.broadcast_to(np.asarray(size, dtype=np.float64), (len(points),))
+    want = min(k + 1, len(pmap))
+    dist, idx = pmap.tree.query(points, k=want, distance_upper_bound=float(size.max()), workers=2)
+    dist, idx = dist.reshape(len(points), want), idx.reshape(len(points), want)
+    found = np.isfinite(dist) & (dist < size[:, None])
+    inside = found.sum(axis=1)
+    chosen = np.where(found, idx, -1)
+    chosen = chosen[:, :k] if want >= k else np.concatenate(
+        [chosen, np.full((len(points), k - want), -1, chosen.dtype)], axis=1)
+    radius = np.where(inside > k, dist[:, min(k, want) - 1], size).astype(np.float64)
+    return chosen, np.minimum(inside, k), radius
 
 
 def adaptive(pmap, points, normals):

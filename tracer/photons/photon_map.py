@@ -10,7 +10,8 @@ from __future__ import annotations
 
 import numpy as np
 
-from .gathering import photon_light
+from ..kd_tree import kd_tree
+from . import gathering
 from .kd_search import KdLayout
 from .random import CRandom
 from .shooting import Stored
@@ -89,7 +90,10 @@ class PhotonMap:
             self.color, self.toward = rgbe_colors(packed[0]), angle_directions(packed[1])
             info = packed[2]
         self.info = info
-        self.layout = KdLayout(self.point, info)    # POV-Ray's tree, as its gathers walk it
+        # POV-Ray's tree, as its gathers walk it (surfaces; media maps where laid out in it); the
+        # media's gathers search a scipy tree
+        self.layout = None if info is None else KdLayout(self.point, info)
+        self.tree = kd_tree(self.point) if media else None
         self.settings = settings
         radius, multiplier = ((settings.media_radius, settings.media_radius_multiplier) if media
                               else (settings.radius, settings.radius_multiplier))
@@ -102,7 +106,7 @@ class PhotonMap:
 
     def light(self, ps, p, n, raw, d, tex, pigment, opacity):
         """The light (N, 3) photons bring to shaded hits (``gathering.photon_light``)."""
-        return photon_light(ps, self, p, n, raw, d, tex, pigment, opacity)
+        return gathering.photon_light(ps, self, p, n, raw, d, tex, pigment, opacity)
 
     def __len__(self):
         return len(self.point)
@@ -110,8 +114,11 @@ class PhotonMap:
     def nearest(self, points, size):
         """(count (N,), radius (N,)) of plain gathers of up to ``max_gather`` photons around ``points``
         within ``size``: the radius is ``size`` unless more photons were there than gathered.  In
-        POV-Ray's tree, as POV-Ray's gather finds them (``kd_search.py``)."""
-        _, count, radius = self.layout.gather(points, size, self.settings.max_gather)
+        POV-Ray's tree, as POV-Ray's gather finds them (``kd_search.py``); else the nearest."""
+        if self.layout is not None:
+            _, count, radius = self.layout.gather(points, size, self.settings.max_gather)
+        else:
+            _, count, radius = gathering.gather(self, points, None, size)
         return count, radius
 
     def estimated_radius(self, media=False, rand=None) -> float:
