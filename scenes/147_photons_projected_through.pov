@@ -2,7 +2,7 @@
 // the object, each from where it leaves it (the distance to there counting as travelled), so a
 // small ball near the light passes part of the glass sphere's caustic; the light itself shines
 // only through the ball too, a round spot on the glass and the floor.
-// povc: warn-pct=99.5 reason="the photons are POV-Ray's (tests/test_photon_lights.py), to the bit but for 382 of the 2206 on the floor, whose heights differ in the last bit (0 or +-2.8e-17): that reorders near photons in POV-Ray's kd-tree, and so a few gathers at the caustic's edge (povc loading POV-Ray's own map: 100%; 99.88% at 80x60 and 160x120)"
+// povc: warn-pct=99.5 reason="the photons are POV-Ray's (tests/test_photon_lights.py), to the bit but for 382 of the 2206 on the floor, whose heights differ in the last bit (0 or +-2.8e-17): that reorders near photons in POV-Ray's kd-tree, and so a few gathers at the caustic's edge (povc loading POV-Ray's own map: 100%; 99.94% at 80x60, 99.92% at 160x120)"
 #version 3.7;
 global_settings { assumed_gamma 1.0 photons { spacing 0.02 } }
 camera { location <0, 5, -7> look_at <0, 0.4, 0> angle 40 }

@@ -174,10 +174,11 @@ def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
 @pytest.mark.povray
 @pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through"])
 def test_the_light_scenes_match_povray_at_160x120(render_both, name):
-    """Measured at 160x120: 99.98%, 100%, 99.89% of pixels within 2/255 (POV-Ray +WT1 and +WT2
+    """Measured at 160x120: 99.98%, 100%, 99.92% of pixels within 2/255 (POV-Ray +WT1 and +WT2
     agree to the pixel).  The photons are POV-Ray's (above), and so is the gather, walked through
     its tree as its search walks it (kd_search.py); with an exact nearest-photons gather 99.67%,
-    99.79%, 99.89%."""
+    99.79%, 99.89%.  (147: 382 floor photons' heights differ in their last bit, which reorders
+    POV-Ray's tree; loading POV-Ray's map, 100%.)"""
     reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
