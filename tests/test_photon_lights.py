@@ -21,7 +21,6 @@ from tracer.kd_tree import kd_tree
 from tracer.photons import prepare
 from tracer.photons.band_filters import BandFilters
 from tracer.photons.emission import area_photons, emitted, projected_start
-from tracer.photons.kd_search import KdLayout
 from tracer.photons.leg_paths import child_path, path_order, reflected_branch, refracted_branch
 from tracer.photons.photon_file import read_photons
 from tracer.photons.photon_map import rgbe_colors
@@ -175,25 +174,14 @@ def test_a_cylinder_lights_caustic_matches_povray(render_both, tmp_path):
 @pytest.mark.povray
 @pytest.mark.parametrize("name", ["145_photons_parallel", "146_photons_area_light", "147_photons_projected_through"])
 def test_the_light_scenes_match_povray_at_160x120(render_both, name):
-    """Measured at 160x120: 99.67%, 99.79%, 99.89% of pixels within 2/255 (POV-Ray +WT1 and +WT2
-    agree to the pixel).  The photons are POV-Ray's (above); what differs is the gather, which
-    povc does exactly and POV-Ray not quite (kd_search.py): povc loading POV-Ray's own maps of
-    145 and 146 gives the same figures."""
+    """Measured at 160x120: 99.98%, 100%, 99.92% of pixels within 2/255 (POV-Ray +WT1 and +WT2
+    agree to the pixel).  The photons are POV-Ray's (above), and so is the gather, walked through
+    its tree as its search walks it (kd_search.py); with an exact nearest-photons gather 99.67%,
+    99.79%, 99.89%.  (147: 382 floor photons' heights differ in their last bit, which reorders
+    POV-Ray's tree; loading POV-Ray's map, 100%.)"""
     reference, ours = render_both(SCENES / f"{name}.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
-
-
-def test_povrays_gather_keeps_the_first_photon_past_a_full_heap():
-    """POV-Ray's gather (kd_search.py): once its heap is full, the next photon within the search
-    radius replaces the farthest kept even when it is farther itself; the radius estimate's
-    gathers go its way.  Here one photon is kept: the root's (0.05 away) is visited first, then the
-    left one (0.35 away) takes its place, and the right one lies beyond the new radius."""
-    layout = KdLayout(np.array([[0.1, 0, 0], [0.5, 0, 0], [0.9, 0, 0]]), np.zeros(3, np.int64))
-    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 1)
-    assert count == 1 and np.isclose(radius, 0.35)
-    count, radius = layout.gather((0.45, 0.0, 0.0), 10.0, 3)      # room for all: the search radius
-    assert count == 3 and radius == 10.0
 
 
 @pytest.mark.povray
@@ -226,8 +214,13 @@ box { <-1.5, 0.6, -1.5>, <1.5, 0.7, 1.5>
 def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(povray, tmp_path):
     """POV-Ray divides the spacing by the distance to the target's centre even where the light is
     inside its bounding sphere (povc divided by the sphere's radius: 100648 photons where POV-Ray
-    stores 9689); the photons are POV-Ray's, in count and place.  (The image still differs: 91% of
-    pixels within 2/255 at 160x120, 56% before; the photons being the same, not looked into yet.)"""
+    stores 9689); the photons are POV-Ray's, in count and place: aimed at the sphere around the
+    target's bounding box in single precision, as POV-Ray keeps it, 9583 of them to the bit (all but
+    106 floor photons' heights, 0 or +-1.1e-16), 591 before.  (The image: 97.2% of pixels within
+    2/255 at 160x120, 96.4% with the box in double precision, 91% with an exact nearest-photons
+    gather; loading POV-Ray's own map gives 100%: what is left is the tree's layout, which the
+    heights' last bit changes where the slab's and the floor's photons share a range.  Scene 186,
+    the slab collecting none, matches to the pixel.)"""
     folder = tmp_path / "scene"
     folder.mkdir()
     scene = folder / "inside.pov"
@@ -236,8 +229,10 @@ def test_a_light_inside_the_targets_sphere_spreads_its_photons_by_its_distance(p
     ps = PreparedScene(load_scene(scene))
     prepare(ps)
     assert len(ps.photon_map) == len(point) == 9689
-    distance, _ = kd_tree(ps.photon_map.point).query(point)
+    distance, nearest = kd_tree(ps.photon_map.point).query(point)
     assert distance.max() < 1e-5
+    ours = ps.photon_map.point[nearest].astype(np.float32)
+    assert np.sum(np.any(ours != point.astype(np.float32), axis=1)) < 200
 
 
 def test_a_split_photons_later_bands_take_the_filter_povray_holds_by_then():
