@@ -38,7 +38,7 @@ import math
 
 import numpy as np
 
-from .. import compiled
+from .. import box_hierarchy
 from ..compiled.jit import kernel
 from .base import INF, MAX_CROSSINGS, Primitive, box_entry, insert_nearest, inverse_direction, more, thin_crossing
 
@@ -330,26 +330,15 @@ class Mesh(Primitive):
         """The triangles in the order of the leaves of their hierarchy, and its nodes (NODE numbers each)."""
         corners = self.vertices[table[:, P1:P3 + 1].astype(np.int64)]
         lo, hi = corners.min(axis=1), corners.max(axis=1)
-        kernels = compiled.get()
-        for sah_limit in (SAH_LIMIT, 0):
-            n = len(table)
-            most = 2 * n
-            node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
-            left, right, first_, count, axis = (np.empty(most, np.int64) for _ in range(5))
-            order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
-            kernels.build_hierarchy(np.ascontiguousarray(lo), np.ascontiguousarray(hi), np.zeros(n, np.int64),
-                                    LEAF_SIZE, sah_limit, node_lo, node_hi, left, right, first_, count, axis, order,
-                                    sizes)
-            k = int(sizes[0])
-            if _depth(left[:k], right[:k], count[:k]) < STACK - 2:
-                break
+        tree = box_hierarchy.build(lo, hi, None, LEAF_SIZE, SAH_LIMIT, deepest=STACK - 1)
+        k = len(tree.left)
         nodes = np.zeros((k, NODE))
-        nodes[:, LO_X:LO_Z + 1], nodes[:, HI_X:HI_Z + 1] = node_lo[:k], node_hi[:k]
-        leaf = count[:k] > 0
-        nodes[:, LEFT] = np.where(leaf, first_[:k], left[:k])
-        nodes[:, RIGHT] = np.where(leaf, 0, right[:k])
-        nodes[:, COUNT], nodes[:, AXIS] = count[:k], axis[:k]
-        return table[order], nodes
+        nodes[:, LO_X:LO_Z + 1], nodes[:, HI_X:HI_Z + 1] = tree.node_lo, tree.node_hi
+        leaf = tree.count > 0
+        nodes[:, LEFT] = np.where(leaf, tree.first, tree.left)
+        nodes[:, RIGHT] = np.where(leaf, 0, tree.right)
+        nodes[:, COUNT], nodes[:, AXIS] = tree.count, tree.axis
+        return table[tree.order], nodes
 
     def parameters(self):
         inside = self.inside if self.inside is not None else (0.0, 0.0, 0.0)
@@ -391,16 +380,3 @@ class SinglePrecisionMesh(Mesh):
 
     def rounded_normals(self, plane):
         return plane.astype(np.float32).astype(np.float64)
-
-
-def _depth(left, right, count) -> int:
-    """The depth of a hierarchy given as children and leaf counts (the root's is 0), or STACK if
-    it is at least that deep."""
-    inner = np.nonzero(count == 0)[0]
-    depth = np.zeros(len(left), np.int64)
-    for level in range(1, STACK + 1):          # one level further down per pass
-        before = depth.copy()
-        depth[left[inner]] = depth[right[inner]] = before[inner] + 1
-        if (depth == before).all():
-            return int(depth.max())
-    return STACK
