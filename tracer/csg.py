@@ -20,7 +20,8 @@ from .bvh import BVH
 from .hit import Hit
 from .intervals import Intervals, combine_all
 from .mesh_walk import walked_intervals, walks_to_nearest
-from .node import Node, parent_boxes
+from .node import Node, parent_boxes, placed_boxes
+from .shapes.julia import JuliaFractal
 from .shapes.plane import Plane
 
 # Intervals and gaps shorter than this (relative to the node's size) are
@@ -55,6 +56,21 @@ def member_intervals(item, o, d, inverted: bool) -> Intervals:
     if walks_to_nearest(item):
         return walked_intervals(item, o, d)
     return item.intervals(o, d, inverted)
+
+
+def box_kept_inverted(node):
+    """The box (lo, hi, parent space) POV-Ray 3.7 bounds ``node`` by even inverted or subtracted, for
+    a julia fractal (placed, clipped or not), whose inversion is a field of its own, never the
+    inverted flag that CSG's boxes read (csg.cpp, fractal.cpp); None for anything else."""
+    if isinstance(node, JuliaFractal):
+        return node.outline_bounds()
+    if isinstance(node, CSG) or getattr(node, "target", None) is None:
+        return None
+    inner = box_kept_inverted(node.target)         # a placement, a clipped or bounded object
+    if inner is None:
+        return None
+    lo, hi = placed_boxes(np.asarray(inner, dtype=np.float64).reshape(1, 2, 3), node.transform.matrix[None])
+    return lo[0], hi[0]
 
 
 class CSG(Node):
@@ -103,6 +119,10 @@ class CSG(Node):
         if not self.items:
             return None
         lo, hi = parent_boxes(self.items)
+        for k, m in enumerate(self.items):
+            kept = box_kept_inverted(m)
+            if kept is not None:
+                lo[k], hi[k] = kept
         bounded = ~(np.isnan(lo).any(axis=1) | np.isnan(hi).any(axis=1))
         if self.operation == "intersection":
             halves = [h for h in (half_space_box(m) for m in self.items if isinstance(m, Plane)) if h is not None]
@@ -115,9 +135,10 @@ class CSG(Node):
         if self.operation == "difference":
             if not bounded[0]:
                 return None
-            # a subtracted inverse solid is intersected: its box bounds the result too
+            # a subtracted inverse solid is intersected: its box bounds the result too, and so does a
+            # julia fractal's (never flagged inverted in POV-Ray)
             lo, hi = lo[0], hi[0]
-            for box in (m.outline_bounds() for m in self.items[1:] if m.inverse):
+            for box in (box_kept_inverted(m) or (m.outline_bounds() if m.inverse else None) for m in self.items[1:]):
                 if box is not None:
                     lo, hi = np.maximum(lo, box[0]), np.minimum(hi, box[1])
             return (lo, hi) if np.all(lo <= hi) else None

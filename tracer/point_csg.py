@@ -213,8 +213,8 @@ def member_intervals(item, o, d) -> Intervals:
     crossings), anything else's own (a height field's: its first cell's)."""
     if isinstance(item, JuliaFractal):
         return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
-    if type(item) in (Union, Instance) and not item.inverse and _holds(item, (JuliaFractal,)):
-        return _every_members(item, o, d)
+    if (type(item) is Instance or (type(item) is Union and not item.inverse)) and _holds(item, (JuliaFractal,)):
+        return _every_members(item, o, d)       # (a placement inverted crosses where it crosses)
     return csg_member_intervals(item, o, d, False)
 
 
@@ -228,7 +228,8 @@ def _every_members(node, o, d) -> Intervals:
     order = np.argsort(t, axis=1, kind="stable")
     pick = lambda name: np.take_along_axis(np.concatenate([getattr(iv, name) for iv in parts], axis=1),
                                            order if name in ("t", "texture", "leaf") else order[..., None], axis=1)
-    iv = Intervals(pick("t"), np.logical_or.reduce([part.inside_at_start for part in parts]), pick("normal"),
+    starts = np.logical_or.reduce([part.inside_at_start for part in parts]) ^ bool(node.inverse)
+    iv = Intervals(pick("t"), starts, pick("normal"),
                    pick("texture"), pick("ppoint"), pick("leaf"))
     if node.transform is not IDENTITY:
         iv.normal = node.normal_to_parent(iv.normal)

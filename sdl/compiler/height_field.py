@@ -23,6 +23,7 @@ from ..file_names import IMAGE_EXTENSIONS, image_type
 from ..functions import float_function
 from ..limits import exceeded
 from ..values import to_vector
+from .julia_inversion import set_up_julia
 
 
 class ShapeItem(dict):
@@ -108,7 +109,9 @@ class HeightFieldRules:
             self.fail(func_index if func_index is not None else 0, str(e))
         except ValueError as e:
             self.fail(0, str(e))
-        return self.apply_mods_at(node, mods)
+        node = self.apply_mods_at(node, mods)
+        set_up_julia(node)          # POV-Ray's set-up after the block clears an inverse given in it
+        return node
 
     def julia_quaternion(self, c):
         return ShapeItem(algebra="quaternion")

@@ -23,6 +23,7 @@ from .. import values
 from ..light import Light, LightUnion
 from ..materials import (FinishEdit, InteriorTextureEdit, Material, MaterialTransform, NormalEdit, PigmentEdit, TextureEdit,
                          flatten, layered)
+from .julia_inversion import forget_julia_inversions
 from .negative_radius import MIXED, note_transform, place as place_negative_spheres
 from .photons import ObjectPhotons, object_flags
 from .radiosity import RadiosityImportance
@@ -187,6 +188,7 @@ class ModifierRules:
             if isinstance(mod, Transform):
                 node.transformed(mod)
                 note_transform(node, mod)
+                forget_julia_inversions(node)       # POV-Ray's fractal loses its inversion here
                 if media_interior is not None:
                     media_interior.media = tuple(m.transformed(mod) for m in media_interior.media)
                 elif isinstance(node, Instance):
