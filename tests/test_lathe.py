@@ -12,7 +12,10 @@ import pytest
 from sdl import load_scene
 from sdl.errors import SceneError
 from tracer.shapes import Cylinder, Lathe
+from tracer.shapes import lathe as lathe_kernels
+from tracer.shapes.base import MAX_CROSSINGS
 from tracer.shapes.lathe import inside_profile
+from tracer.shapes.splines import unpack
 
 SEED = 5      # each test draws its own rays, whichever tests ran before it in this process
 LATHES = {
@@ -55,11 +58,15 @@ def test_crossings_bound_the_solid_and_normals_point_out(name):
     o, d = _rays(300, spread=3 * size, scale=(size, lathe.profile_box[3], size))
     t, start, part = lathe.crossings(o, d)
     assert not start.any()
+    # a segment whose radius dips below 0 (the quadratic profile's top, overshooting the axis) has a
+    # surface (x(w)^2 turns its radius about) that POV-Ray's inside test, reading x(w) itself, does not
+    # hold: its crossings bound no inside, in POV-Ray too (test_a_segment_below_the_axis...)
+    below_axis = {j for j, (_, rect) in enumerate(lathe.segments) if rect[0] < 0}
     checked = 0
     for r in range(len(o)):
         ts = t[r][np.isfinite(t[r])]
         assert np.all(np.diff(ts) >= 0)
-        if len(ts) < 2:
+        if len(ts) < 2 or below_axis & {unpack(int(p))[0] for p in part[r, :len(ts)]}:
             continue
         mids = o[r] + (0.6 * ts[:-1] + 0.4 * ts[1:])[:, None] * d[r]     # off the vertices' levels
         gaps = np.diff(ts) > 1e-6
@@ -75,6 +82,28 @@ def test_crossings_bound_the_solid_and_normals_point_out(name):
             assert np.all((facing < 0)[entering]) and np.all((facing > 0)[~entering]), (name, r)
         checked += 1
     assert checked > 30
+
+
+def _segments_crossed(lathe, o, d):
+    """The segments the kernel's crossings of the line o + t d lie on, in order."""
+    ts, parts = np.empty(MAX_CROSSINGS), np.empty(MAX_CROSSINGS, np.int64)
+    n, _ = lathe_kernels.crossings(lathe.parameter_row(), 0, *map(float, o), *map(float, d), ts, parts)
+    return [unpack(int(p))[0] for p in parts[:n]]
+
+
+def test_a_segment_below_the_axis_is_met_only_through_its_bounding_ring_s_inner_wall():
+    """POV-Ray (lathe.cpp, bcyl.cpp) solves a segment only where the line crosses its bounding ring,
+    whose radii it squares: the quadratic profile's last segment, from (0, 2) to (0, 2.2) with its
+    radius down to -0.075, has a ring inside out (inner wall of radius 0.075, no outer one), so a ray
+    down through both its caps misses that segment's spindle and one through its wall meets it."""
+    lathe = Lathe(**LATHES["quadratic"])
+    last = len(lathe.segments) - 1
+    assert lathe.segments[last][1][:2] == pytest.approx((-0.075, 0.0))
+    assert last not in _segments_crossed(lathe, (0.01, 5.0, 0.02), (0.0, -1.0, 0.0))
+    assert _segments_crossed(lathe, (-1.0, 2.1, 0.01), (1.0, 0.0, 0.0)) == [last, last]
+    assert _segments_crossed(lathe, (-1.0, 2.4, 0.01), (1.0, -0.3, 0.0)).count(last) == 2
+    # a segment with its ring the right way out is solved as before: the body's side, the bottom
+    assert _segments_crossed(lathe, (-3.0, 0.5, 0.0), (1.0, 0.001, 0.0)) == [1, 1]
 
 
 def test_open_and_closed_profiles():

@@ -13,8 +13,13 @@ x^2 + z^2 = x(w)^2 where the ray is at that height, which is a polynomial in
 w of twice the spline's order (2, 4 or 6), solved by POV-Ray's solver (a
 sixth order always by Sturm sequences).  Each root w in [0, 1] gives t from
 y(w); for a ray level with the xz plane, t solves the circle of radius x(w)
-instead.  This is POV-Ray's algorithm (lathe.cpp); its bounding cylinders
-only skip work and are left out, and every crossing of the whole line is
+instead.  This is POV-Ray's algorithm (lathe.cpp), and so is the test that
+skips a segment: its bounding ring (the radii and heights of its rectangle,
+bcyl.cpp) crossed nowhere along the line.  The ring's radii are squared, so
+a segment whose radius dips below 0 (a quadratic spline's end on the axis
+overshooting it) has its ring inside out: POV-Ray meets its surface only
+through the ring's inner wall, and a ray down through both its caps misses
+it (the image shows no pocket there).  Every crossing of the whole line is
 reported (the ray starts outside, at t = -inf).
 
 Parts: the segment and w, packed into one integer (``splines.pack``), so
@@ -37,9 +42,10 @@ from .splines import BEZIER, CUBIC, LINEAR, QUADRATIC, at, pack, slope, unpack
 EPSILON = 1e-10             # POV-Ray's: a ray this nearly level runs in a plane y = const
 # the row: spline type, number of segments, sturm
 SPLINE, COUNT, STURM = range(3)
-# each segment in the overflow rows: its coefficients (x is the radius) and its outward side
-AX, AY, BX, BY, CX, CY, DX, DY, SIDE = range(9)
-SEGMENT = 9
+# each segment in the overflow rows: its coefficients (x is the radius), its outward side and its
+# rectangle (radii and heights: its bounding ring)
+AX, AY, BX, BY, CX, CY, DX, DY, SIDE, R1, R2, H1, H2 = range(13)
+SEGMENT = 13
 ORDER = {LINEAR: 2, QUADRATIC: 4, CUBIC: 6, BEZIER: 6}
 
 
@@ -81,6 +87,36 @@ def profile_roots(par, i, c, roots):
     return solve(c[6 - order:], order, par[i, STURM] != 0.0, 0.0, roots)
 
 
+@kernel(inline=True)
+def ring_crossings(par, i, j, px, py, pz, ux, uy, uz):
+    """How many times the line (``u`` unit) crosses the walls of segment j's bounding ring, as
+    bcyl.cpp counts them: its caps where the squared distance from the axis lies between the
+    squared radii, its inner and outer cylinders (of squared radius above EPSILON) between the
+    heights.  None: POV-Ray does not look at the segment."""
+    r1, r2 = seg(par, i, j, R1) ** 2, seg(par, i, j, R2) ** 2
+    h1, h2 = seg(par, i, j, H1), seg(par, i, j, H2)
+    a = ux * ux + uz * uz
+    b = px * ux + pz * uz
+    c = px * px + pz * pz
+    count = 0
+    if uy < -EPSILON or uy > EPSILON:
+        for h in (h1, h2):
+            k = (h - py) / uy
+            w = k * (a * k + 2.0 * b) + c
+            if w >= r1 and w <= r2:
+                count += 1
+    for radius in (r1, r2):
+        if radius > EPSILON:
+            disc = b * b - a * (c - radius)
+            if disc > 0.0:
+                root = math.sqrt(disc)
+                for k in ((-b + root) / a, (-b - root) / a):
+                    h = py + k * uy
+                    if h >= h1 and h <= h2:
+                        count += 1
+    return count
+
+
 @kernel
 def gather(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, ts, parts):
     """The crossings in (tmin, tmax), sorted into ts/parts (the nearest ones, as many as fit)."""
@@ -92,6 +128,8 @@ def gather(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, ts, parts):
     circle = np.empty(3)
     radii = np.empty(2)
     for j in range(np.int64(par[i, COUNT])):
+        if ring_crossings(par, i, j, ox, oy, oz, ux, uy, uz) == 0:
+            continue
         profile_equation(par, i, j, ox, oy, oz, ux, uy, uz, c)
         found = profile_roots(par, i, c, roots)
         for q in range(found):
@@ -223,8 +261,8 @@ class Lathe(Primitive):
 
     def more_parameters(self):
         out = []
-        for ((a, b, c, d), _), side in zip(self.segments, self.sides):
-            out += [a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1], side]
+        for ((a, b, c, d), rect), side in zip(self.segments, self.sides):
+            out += [a[0], a[1], b[0], b[1], c[0], c[1], d[0], d[1], side, *rect]
         return out
 
     def parser_local_box(self):
