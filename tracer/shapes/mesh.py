@@ -30,7 +30,12 @@ surface the ray crosses once per triangle; one without has no inside, each
 crossing entering and leaving at once (as a disc does).
 
 POV-Ray keeps a mesh's vertices and normals in single precision and a lone
-triangle's in double: so does povc (``Mesh(precision=...)``).
+triangle's in double: so does povc (``Mesh(precision=...)``).  A mesh's
+triangle is tested only where the ray passes the box POV-Ray's tree keeps for
+it, in single precision too (its lower corner and lengths rounded to floats,
+bbox.cpp's slab test on them): a ray straight along an axis through an edge
+two triangles share, on a coordinate a float does not hold, misses both
+(the corner of one rounds past the ray, the far side of the other short of it).
 """
 from __future__ import annotations
 
@@ -55,9 +60,11 @@ TRIANGLES, NODES, NODE_AT, TRIANGLE_AT, VERTEX_AT, NORMAL_AT, INSIDE, IX, IY, IZ
 LO_X, LO_Y, LO_Z, HI_X, HI_Y, HI_Z, LEFT, RIGHT, COUNT, AXIS = range(10)
 NODE = 10
 # a triangle: its vertices' and vertex normals' indices, its plane, dominant axis, and the blend's perp and axis
+# and the box POV-Ray's tree keeps for it (single precision: lower corner, lengths, their sum)
 (P1, P2, P3, N1, N2, N3, NORMAL_X, NORMAL_Y, NORMAL_Z, DISTANCE, DOMINANT, V_AXIS, PERP_X, PERP_Y, PERP_Z,
- SMOOTH) = range(16)
-TRIANGLE = 16
+ SMOOTH, BOX_X, BOX_Y, BOX_Z, LENGTH_X, LENGTH_Y, LENGTH_Z, TOP_X, TOP_Y, TOP_Z) = range(25)
+TRIANGLE = 25
+UNBOXED = 1e30              # a lone triangle's box: POV-Ray tests none of its own
 
 
 # -- kernels ----------------------------------------------------------------------------------
@@ -116,6 +123,35 @@ def triangle_depth(par, i, j, ox, oy, oz, ux, uy, uz):
 
 
 @kernel(inline=True)
+def in_box(par, i, j, ox, oy, oz, ux, uy, uz):
+    """Whether the line o + s u passes triangle j's single-precision box as bbox.cpp's slab test
+    decides it (its checks of boxes behind the origin left out: the depths decide those)."""
+    low, high = -INF, INF
+    for a in range(3):
+        o = ox if a == 0 else (oy if a == 1 else oz)
+        u = ux if a == 0 else (uy if a == 1 else uz)
+        corner, length = tri(par, i, j, BOX_X + a), tri(par, i, j, LENGTH_X + a)
+        if u == 0.0:
+            if o < corner or o > tri(par, i, j, TOP_X + a):
+                return False
+            continue
+        den = 1.0 / u
+        if u > 0.0:
+            near = (corner - o) * den
+            far = near + length * den
+        else:
+            far = (corner - o) * den
+            near = far + length * den
+        if near > low:
+            low = near
+        if far < high:
+            high = far
+        if low > high:
+            return False
+    return True
+
+
+@kernel(inline=True)
 def node_entry(par, i, j, ox, oy, oz, ix, iy, iz):
     """(entry, exit) of the line o + s u through node j's box (ix.. the inverse of u)."""
     return box_entry(ox, oy, oz, ix, iy, iz, node(par, i, j, LO_X), node(par, i, j, LO_Y), node(par, i, j, LO_Z),
@@ -149,6 +185,8 @@ def first(par, i, ox, oy, oz, dx, dy, dz, tmin, tmax, scratch):
         if count > 0:
             start = np.int64(node(par, i, j, LEFT))
             for k in range(start, start + count):
+                if not in_box(par, i, k, ox, oy, oz, ux, uy, uz):
+                    continue
                 depth = triangle_depth(par, i, k, ox, oy, oz, ux, uy, uz)
                 if depth >= DEPTH_TOLERANCE and depth <= MAX_DISTANCE:
                     t = depth / length
@@ -188,6 +226,8 @@ def crossings(par, i, ox, oy, oz, dx, dy, dz, ts, parts):
         if count > 0:
             start = np.int64(node(par, i, j, LEFT))
             for k in range(start, start + count):
+                if not in_box(par, i, k, ox, oy, oz, ux, uy, uz):
+                    continue
                 depth = triangle_depth(par, i, k, ox, oy, oz, ux, uy, uz)
                 if abs(depth) <= MAX_DISTANCE:
                     if solid:
@@ -317,6 +357,7 @@ class Mesh(Primitive):
         table[:, DISTANCE], table[:, DOMINANT], table[:, V_AXIS] = distance, dominant, v_axis
         table[:, PERP_X:PERP_Z + 1] = perp
         table[:, SMOOTH] = smooth
+        table[:, BOX_X:TOP_Z + 1] = self.triangle_boxes(vertices[faces])
         self._table, self._nodes = self._hierarchy(table)
         solid_factor = 1 if self.inside is not None else 2
         self.most_crossings = int(min(solid_factor * self.count, MAX_CROSSINGS))
@@ -325,6 +366,13 @@ class Mesh(Primitive):
     def rounded_normals(self, plane):
         """The planes' normals as they are kept (a mesh keeps them in single precision)."""
         return plane
+
+    def triangle_boxes(self, corners):
+        """(lower corner, lengths, their sum) of each triangle's box (corners (n, 3, 3)) as the walk
+        tests it: none for a lone triangle (POV-Ray tests no box of its own)."""
+        n = len(corners)
+        return np.concatenate([np.full((n, 3), -UNBOXED), np.full((n, 3), 2 * UNBOXED), np.full((n, 3), UNBOXED)],
+                              axis=1)
 
     def _hierarchy(self, table):
         """The triangles in the order of the leaves of their hierarchy, and its nodes (NODE numbers each)."""
@@ -391,6 +439,13 @@ class SinglePrecisionMesh(Mesh):
 
     def rounded_normals(self, plane):
         return plane.astype(np.float32).astype(np.float64)
+
+    def triangle_boxes(self, corners):
+        """POV-Ray's box of each triangle in its mesh's tree: the lower corner and the lengths rounded
+        to floats, and their sum in float arithmetic (what the slab test compares a level ray with)."""
+        low, high = corners.min(axis=1), corners.max(axis=1)
+        corner, length = low.astype(np.float32), (high - low).astype(np.float32)
+        return np.concatenate([corner, length, corner + length], axis=1).astype(np.float64)
 
 
 def _depth(left, right, count) -> int:
