@@ -1,3 +1,4 @@
+// povc: warn-pct=99.5 reason="the julia fractal's crevices, where the march meets the surface within its precision (as in scenes 103 and 161): 99.833% at 80x60, 99.865% at 160x120"
 // A julia fractal's inversion as POV-Ray 3.7 keeps it: its fractal clears it at every transform
 // that reaches it (even by 0) and at the end of its own block.  Back row, left to right: a slab
 // minus the fractal (carved: nothing transforms the difference after); the same difference
