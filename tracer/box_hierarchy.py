@@ -5,7 +5,7 @@ surface area heuristic (the median of the widest axis above ``SAH_LIMIT`` boxes 
 into leaves of at most ``leaf_size``, boxes marked ``alone`` in leaves of their own.  Where the
 heuristic peels overlapping boxes off one by one, the tree grows deeper than a walk's stack
 allows; it is then built again by median splits alone.  The flat table's hierarchy and the numpy
-nodes' (tracer/bvh.py) are both built here.
+nodes' (tracer/bvh.py) and each mesh's (tracer/shapes/mesh.py) are all built here.
 """
 from __future__ import annotations
 
@@ -14,7 +14,6 @@ from typing import NamedTuple
 import numpy as np
 
 from . import compiled
-from .compiled.layout import HIERARCHY_DEPTH
 
 SAH_LIMIT = 4096
 
@@ -45,9 +44,9 @@ def levels(left, right, count) -> int:
     return depth
 
 
-def build(lo, hi, alone=None, leaf_size: int = 4, sah_limit: int | None = None,
-          deepest: int = HIERARCHY_DEPTH) -> BoxHierarchy:
-    """The hierarchy over boxes ``lo``, ``hi`` (n, 3), fewer than ``deepest`` levels deep."""
+def build(lo, hi, alone, leaf_size: int, sah_limit: int, deepest: int) -> BoxHierarchy:
+    """The hierarchy over boxes ``lo``, ``hi`` (n, 3), fewer than ``deepest`` levels deep where
+    median splits can make it so (its walker's stack: ``layout.HIERARCHY_DEPTH`` for the kernels')."""
     n = len(lo)
     if n == 0:
         empty = np.zeros(0, np.int64)
@@ -59,7 +58,7 @@ def build(lo, hi, alone=None, leaf_size: int = 4, sah_limit: int | None = None,
     node_lo, node_hi = np.empty((most, 3)), np.empty((most, 3))
     links = [np.empty(most, np.int64) for _ in range(5)]
     order, sizes = np.empty(n, np.int64), np.zeros(1, np.int64)
-    for limit in (SAH_LIMIT if sah_limit is None else sah_limit, 0):
+    for limit in (sah_limit, 0):
         compiled.get().build_hierarchy(lo, hi, alone, leaf_size, limit, node_lo, node_hi, *links, order, sizes)
         if levels(links[0], links[1], int(sizes[0])) < deepest:
             break

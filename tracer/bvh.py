@@ -13,6 +13,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import box_hierarchy
+from .compiled.layout import HIERARCHY_DEPTH
 from .hit import Hit
 from .shapes.sphere_packet import SpherePacket, packable
 
@@ -69,8 +70,8 @@ class BVH:
                 boxes.append(b)
         self.root = None
         if bounded:
-            tree = box_hierarchy.build(np.array([b[0] for b in boxes]), np.array([b[1] for b in boxes]),
-                                       leaf_size=LEAF_SIZE)
+            tree = box_hierarchy.build(np.array([b[0] for b in boxes]), np.array([b[1] for b in boxes]), None,
+                                       LEAF_SIZE, box_hierarchy.SAH_LIMIT, HIERARCHY_DEPTH)
             self.root = _boxes(tree, 0, bounded, np.array([packable(n) for n in bounded])[tree.order])[0]
 
     def closest(self, o, d, tmin, tmax) -> Hit:

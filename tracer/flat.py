@@ -24,7 +24,7 @@ import numpy as np
 from . import box_hierarchy, noise
 from .clip import Bounded, Clipped
 from .compiled.layout import (ANY_CASTER, BOUND, CASTS_SHADOW, CLIP, CSG, DIFFERENCE, HEIGHT_FIELD, HF, HF_FIELDS,
-                              INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
+                              HIERARCHY_DEPTH, INSTANCE, INSTANCE_ROW, INTERSECTION, INVERT, ISO, ISO_FIELDS,
                               ISO_NORMALS, ISOSURFACE, LEAF, MAX_CROSSINGS, MAX_DEPTH, NEAREST, NEAREST_CASTER,
                               PARAMETERS, PARAMETRIC, ROUND_SPHERE, SHADE_SHIFT, UNION, Geometry, table_row)
 from .csg import Difference, EmptySolid, Intersection, Merge, Union
@@ -599,7 +599,7 @@ class FlatPrimitives:
         """The hierarchy over boxes lo, hi of rows ``prims`` (``box_hierarchy.build``); rows marked
         ``alone`` get leaves of their own.  Returns its arrays (node_lo, node_hi, left, right, first,
         count, axis, order), its root node 0, ``order`` as row numbers."""
-        tree = box_hierarchy.build(lo, hi, alone, LEAF_SIZE, SAH_LIMIT)
+        tree = box_hierarchy.build(lo, hi, alone, LEAF_SIZE, SAH_LIMIT, HIERARCHY_DEPTH)
         return tree[:-1] + (np.ascontiguousarray(np.asarray(prims, dtype=np.int64)[tree.order]),)
 
     def _add_shading_rows(self, rows):

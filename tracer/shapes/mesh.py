@@ -378,7 +378,7 @@ class Mesh(Primitive):
         """The triangles in the order of the leaves of their hierarchy, and its nodes (NODE numbers each)."""
         corners = self.vertices[table[:, P1:P3 + 1].astype(np.int64)]
         lo, hi = corners.min(axis=1), corners.max(axis=1)
-        tree = box_hierarchy.build(lo, hi, None, LEAF_SIZE, SAH_LIMIT, deepest=STACK - 1)
+        tree = box_hierarchy.build(lo, hi, None, LEAF_SIZE, SAH_LIMIT, STACK - 1)
         k = len(tree.left)
         nodes = np.zeros((k, NODE))
         nodes[:, LO_X:LO_Z + 1], nodes[:, HI_X:HI_Z + 1] = tree.node_lo, tree.node_hi
