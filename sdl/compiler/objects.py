@@ -14,7 +14,7 @@ from tracer import IDENTITY, Node, Transform
 from tracer.csg import Difference, EmptySolid, Intersection, Merge, Union
 from tracer.instance import Instance
 from tracer.shapes import (BicubicPatch, Box, Cone, Cubic, Cylinder, Disc, Lathe, Ovus, Plane, Poly, Polygon,
-                           Prism, Quadric, Quartic, Sor, Sphere, Superellipsoid, Torus)
+                           Prism, Quadric, Quartic, Sor, Sphere, SphereSweep, Superellipsoid, Torus)
 from tracer.polysolve import MAX_ORDER
 from tracer.node import walk
 from tracer.visibility import subtree_hidden_bits
@@ -44,6 +44,10 @@ class _Term:
 
 class _Word(str):
     """A spline or sweep type word of prism, lathe: its name."""
+
+
+class _SweepTolerance(float):
+    """A sphere_sweep's ``tolerance``: its value."""
 
 
 class _PatchSetting:
@@ -328,6 +332,43 @@ class ObjectRules:
             if 0 < k < count - 1 and r < 0:
                 self.fail(i + 1 + k, "incorrect point in lathe: a radius below zero")
         node = Lathe(points, spline, origin=self.origin(c[0]))
+        return self.apply_mods(node, c[end:], end)
+
+    def sweep_spline(self, c):
+        return _Word(c[0])
+
+    def sweep_tolerance(self, c):
+        return _SweepTolerance(self.num(c, 0, "a float tolerance"))
+
+    def sphere_sweep(self, c):
+        """sphere_sweep { spline n, <centre>, radius ... [tolerance t] }, as POV-Ray 3.7 reads it (its
+        errors: no spline type, too few spheres for it); a negative radius is refused."""
+        if c[1] is None:
+            self.fail(2, "a sphere_sweep needs its spline type first: linear_spline, b_spline or cubic_spline")
+        spline, least = str(c[1]), (2 if str(c[1]) == "linear_spline" else 4)
+        count = int(self.num(c, 2, "the number of spheres"))
+        if count < least:
+            self.fail(2, f"a sphere_sweep with {spline} needs at least {least} spheres, not {count} "
+                         "(POV-Ray: too few modeling spheres for interpolation type)")
+        end = 3
+        while end < len(c) and isinstance(c[end], (float, values.Vector)) and not isinstance(c[end], _SweepTolerance):
+            end += 1
+        if end - 3 != 2 * count:
+            self.fail(end - 1 if end > 3 else 2, f"the sphere_sweep has {count} spheres but "
+                                                 f"{(end - 3) / 2:g} are given (a centre and a radius each)")
+        spheres = []
+        for k in range(3, end, 2):
+            centre, radius = self.vec3(c, k, "a vector centre"), self.num(c, k + 1, "a float radius")
+            if radius < 0:
+                self.fail(k + 1, f"povc does not support a sphere_sweep sphere of negative radius ({radius:g})")
+            spheres.append((centre, radius))
+        tolerance = None
+        if end < len(c) and isinstance(c[end], _SweepTolerance):
+            tolerance, end = float(c[end]), end + 1
+        elif end < len(c) and c[end] is None:
+            end += 1
+        extra = {} if tolerance is None else {"tolerance": tolerance}
+        node = SphereSweep(spline, spheres, origin=self.origin(c[0]), **extra)
         return self.apply_mods(node, c[end:], end)
 
     def sor(self, c):
