@@ -10,7 +10,7 @@ CASES = [
     ("sphere { 0, 1\nsphere { 0, 1 } }", "t.pov:2:1: expected '}' but found 'sphere'"),
     ('sphere { "a", 1 }', 't.pov:1:10: expected a vector expression but found string "a"'),
     ("sphere { 0, Foo }", "t.pov:1:13: unknown identifier 'Foo'"),
-    ("\n  sphere_sweep { 1 }", "t.pov:2:3: 'sphere_sweep' is a POV-Ray keyword povc does not support yet"),
+    ("\n  composite { 1 }", "t.pov:2:3: 'composite' is a POV-Ray keyword povc does not support yet"),
     ("sphere { 0, 1 normal { ripples frobnicate } }", "t.pov:1:32: unknown identifier 'frobnicate'"),
     ("sphere { 0, 1 normal { ripples size 2 } }", "t.pov:1:37: 'size' is a modifier of facets only, not of ripples"),
     ("sphere { 0, 1 cutaway_textures }",

@@ -219,8 +219,8 @@ def test_material_does_not_move_the_object():
 def test_an_array_of_materials_and_one_of_what_povc_cannot_build_is_refused_by_name():
     d = declared("#declare M = material { texture { pigment { rgb 1 } } }\n#declare A = array[2] { M, M }")
     assert len(d["A"].items) == 2
-    with pytest.raises(SceneError, match="'sphere_sweep' is a POV-Ray keyword povc does not support yet"):
-        parse_text("#declare W = sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\n"
+    with pytest.raises(SceneError, match="'composite' is a POV-Ray keyword povc does not support yet"):
+        parse_text("#declare W = composite { sphere { 0, 1 } }\n"
                    "#declare A = array[2] { W, W }")
 
 

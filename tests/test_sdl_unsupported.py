@@ -9,7 +9,7 @@ import pytest
 from sdl import SceneError, parse_text
 
 SCENE = """#version 3.7;
-#declare Fancy = union { sphere { 0, 1 } sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 } }
+#declare Fancy = union { sphere { 0, 1 } composite { sphere { 0, 1 } } }
 #declare Layered = texture { pigment { rgb 1 } } texture { pigment { rgbt <1, 0, 0, 0.5> } }
 #declare Plain = pigment { rgb <0.2, 0.4, 0.6> }
 """
@@ -22,7 +22,7 @@ def test_unused_unsupported_declarations_do_not_stop_the_scene():
 
 @pytest.mark.parametrize("use, expected", [
     ("object { Fancy }",
-     "t.pov:5:10: 'sphere_sweep' is a POV-Ray keyword povc does not support yet (in 'Fancy', declared at t.pov:2:42)"),
+     "t.pov:5:10: 'composite' is a POV-Ray keyword povc does not support yet (in 'Fancy', declared at t.pov:2:42)"),
 ])
 def test_using_one_reports_what_is_missing_and_where_it_was_declared(use, expected):
     with pytest.raises(SceneError) as e:

@@ -134,9 +134,9 @@ def test_a_declared_loop_union_is_built_member_by_member(monkeypatch):
 
 @pytest.mark.parametrize("text, message", [
     # a keyword povc lacks inside a declared union's member: an error only where the union is used
-    ("#declare U = union { sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 } sphere { 0, 1 } }\nsphere { 0, 1 }", None),
-    ("#declare U = union { sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 } sphere { 0, 1 } }\nobject { U }",
-     "t.pov:2:10: 'sphere_sweep' is a POV-Ray keyword povc does not support yet (in 'U', declared at t.pov:1:22)"),
+    ("#declare U = union { composite { sphere { 0, 1 } } sphere { 0, 1 } }\nsphere { 0, 1 }", None),
+    ("#declare U = union { composite { sphere { 0, 1 } } sphere { 0, 1 } }\nobject { U }",
+     "t.pov:2:10: 'composite' is a POV-Ray keyword povc does not support yet (in 'U', declared at t.pov:1:22)"),
     ("#declare U = union { sphere { 0, 1 } sphere { 0, 1 open } }\nobject { U }",
      "t.pov:1:52: 'open' applies only to cylinder and cone"),
 ])

@@ -57,8 +57,8 @@ def survey(tmp_path):
     (root / "good" / "good.pov").write_text(
         SPHERE.replace("color rgb <1, 0.5, 0.2>", "color Tint")
         .replace("global_settings", '#include "tint.inc"\nglobal_settings'))
-    (root / "bad" / "sweep.pov").write_text(
-        SPHERE + "sphere_sweep { linear_spline 2, <0, 0, 0>, 1, <1, 0, 0>, 1 }\n")
+    (root / "bad" / "composite.pov").write_text(
+        SPHERE + "composite { sphere { 0, 1 } }\n")
     (root / "anim" / "anim.pov").write_text(SPHERE + "sphere { <2 * clock - 1, 1, 0>, 0.4 "
                                                      "pigment { rgb <0, clock, 1> } }\n")
     (root / "anim" / "anim.ini").write_text("Initial_Frame=1\nFinal_Frame=10\n")
@@ -75,7 +75,7 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
     assert code == 2  # an unsupported scene counts as a failure
     summary = json.loads((report / "summary.json").read_text())
     verdicts = {r["scene"]: r["verdict"] for r in summary["scenes"]}
-    assert verdicts == {"bad/sweep.pov": "unsupported", "good/good.pov": "pass",
+    assert verdicts == {"bad/composite.pov": "unsupported", "good/good.pov": "pass",
                         "parts/whole.pov": "pass", "anim/anim.pov": "pass"}
     assert {s["scene"] for s in summary["skipped"]} == {"parts/piece.pov"}
     anim = next(r for r in summary["scenes"] if r["scene"] == "anim/anim.pov")
@@ -86,11 +86,11 @@ def test_povray_scenes_survey(povray, survey, tmp_path, monkeypatch, capsys):
             f"povray{f['frame']:02d}.png") and (report / f["images"]["povc"]).is_file()
     assert "anim/anim.pov: frame" not in json.dumps(summary["skipped"])
     bad = next(r for r in summary["scenes"] if r["verdict"] == "unsupported")
-    assert (bad["feature"], bad["feature_kind"]) == ("sphere_sweep", "keyword")
-    assert "sweep.pov:6:" in bad["message"] and not bad["images"]
-    assert summary["coverage"] == [{"feature": "sphere_sweep", "kind": "keyword", "scenes": 1,
-                                    "examples": ["bad/sweep.pov"]}]
-    assert "| `sphere_sweep` | keyword | 1 | bad/sweep.pov |" in md.read_text()
+    assert (bad["feature"], bad["feature_kind"]) == ("composite", "keyword")
+    assert "composite.pov:6:" in bad["message"] and not bad["images"]
+    assert summary["coverage"] == [{"feature": "composite", "kind": "keyword", "scenes": 1,
+                                    "examples": ["bad/composite.pov"]}]
+    assert "| `composite` | keyword | 1 | bad/composite.pov |" in md.read_text()
     check_page_matches(summary, (report / "index.html").read_text())
     assert "4 scenes: 3 pass, 1 unsupported, 1 skipped" in capsys.readouterr().out
     assert "4 scenes (1 of them animations, compared at a few frames each)" in md.read_text()
