@@ -38,9 +38,10 @@ def _rays(seed, n=4000):
 # (test_superellipsoid.py), the polynomial surfaces against numpy's roots and the
 # primitives they can be written as (test_polynomial.py), the blob against its sampled
 # field (test_blob.py), prism, lathe, sor, text glyphs, meshes, polygons, bicubic patches
-# (test_bicubic_patch.py), the ovus (test_ovus.py) and the lemon (test_lemon.py) in their own files
+# (test_bicubic_patch.py), the ovus (test_ovus.py), the lemon (test_lemon.py) and the sphere sweep
+# (test_sphere_sweep.py) in their own files
 OWN_TESTS = {"superellipsoid", "poly", "cubic", "quartic", "blob", "prism", "lathe", "sor", "glyph", "mesh",
-             "mesh2", "polygon", "bicubic_patch", "ovus", "lemon",
+             "mesh2", "polygon", "bicubic_patch", "ovus", "lemon", "sphere_sweep",
              "julia_fractal"}      # tests/test_julia_kernels.py, against tests/oracles/julia.py
 
 
