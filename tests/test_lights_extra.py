@@ -131,7 +131,7 @@ def test_nothing_shadows_points_behind_a_parallel_light():
 
 def test_smooth_step():
     """The kernels' smooth step, run as the plain Python it is written in, and the oracle's."""
-    from tracer.compiled.kernels.shading import smooth_step
+    from tracer.lights.base import smooth_step
 
     from oracles.lighting import smooth_step as oracle_smooth_step
     x = np.array([-1, 0, 0.5, 1, 2])

@@ -24,7 +24,9 @@ import numpy as np
 from . import compiled
 from . import lighting as L
 from .area_tasks import area_tasks
-from .compiled.layout import CYLINDER_LIGHT, LIGHT, POINT_LIGHT
+from .lights import LIGHT_TYPES
+from .lights.base import LIGHT
+from .lights.point import PointLightType
 
 
 def full_area(ps, k) -> bool:
@@ -72,13 +74,13 @@ def lightlets(ps, k, points):
     # a spotlight's cone about the ray and the fading over its length
     spec = ps.light_spec[k].copy()
     spec[LIGHT.PARALLEL] = 0.0
-    beam = spec[LIGHT.KIND] == CYLINDER_LIGHT
+    beam = LIGHT_TYPES[int(spec[LIGHT.KIND])].beam_at_centre
     if beam:
-        spec[LIGHT.KIND] = POINT_LIGHT       # the fading alone here; the beam is the centre's (below)
+        spec[LIGHT.KIND] = PointLightType.kind    # the fading alone here; the beam is the centre's (below)
     specs = np.ascontiguousarray(np.repeat(spec[None], len(d), axis=0))
     attenuation = L.lights_toward(d * length[:, None], specs, np.zeros((1, 3)))[2][:, 0].reshape(count, size)
     if beam:
-        # POV-Ray's cylinder beam: about the light's axis through its centre, at the lit point, not faded
+        # POV-Ray's cylinder beam (``beam_at_centre``): about the light's axis through its centre, at the lit point, not faded
         centre = ps.light_spec[k:k + 1].copy()
         centre[0, LIGHT.FADES] = 0.0
         attenuation = attenuation * L.lights_toward(ps.light_positions[k:k + 1], centre, points)[2][0][:, None]

@@ -20,7 +20,7 @@ from __future__ import annotations
 import numpy as np
 
 from . import compiled
-from .compiled.layout import CYLINDER_LIGHT, LIGHT, LIGHT_FIELDS, POINT_LIGHT, SPOT_LIGHT
+from .lights import light_specs   # noqa: F401  (each light's row of the table lights_toward reads)
 
 # Lights this close to the horizon of a surface do not light it.
 HORIZON = 1e-10
@@ -41,51 +41,14 @@ def face_forward(n, d):
 
 
 # ------------------------------------------------------------ light sources
-# Light reaching a point from a light source, before shadows (POV-Ray's rules):
-#   point lights: along the line to the light, over its length;
-#   cylinder lights: parallel to the axis, over the distance to the light's
-#     plane (through the location, across the axis);
-#   parallel lights: along the axis point_at -> location, over the distance
-#     to that plane (negative behind it);
-#   spotlights: by cos(a)^tightness, a the angle off the axis, and by a
-#     smooth step from cos(falloff) (nothing) to cos(radius) (all);
-#   cylinder lights: by (1 - r/falloff)^tightness at distance r from the
-#     axis, smoothed beyond radius; nothing behind the light;
-#   fading (fade_power > 0 and fade_distance not 0): by 2 / (1 + (d/fade_distance)^fade_power).
-
-LIGHT_KINDS = {"point": POINT_LIGHT, "spot": SPOT_LIGHT, "cylinder": CYLINDER_LIGHT}
-
-
-def light_specs(lights) -> np.ndarray:
-    """Each light's kind and shape as the kernel reads them (``layout.LIGHT``; ``shading.toward_light``),
-    with the numbers computed as ``tracer/lighting.py`` computes them."""
-    spec = np.zeros((len(lights), LIGHT_FIELDS))
-    for k, light in enumerate(lights):
-        axis = light.location - light.point_at
-        length = float(np.sqrt(axis @ axis))
-        spec[k, LIGHT.KIND], spec[k, LIGHT.PARALLEL] = LIGHT_KINDS[light.kind], float(light.parallel)
-        spec[k, LIGHT.DIRECTION:LIGHT.DIRECTION + 3] = light.direction
-        spec[k, LIGHT.AXIS:LIGHT.AXIS + 3] = axis / length if length > 0 else axis
-        spec[k, LIGHT.TIGHTNESS] = light.tightness
-        spec[k, LIGHT.COS_RADIUS] = np.cos(np.radians(light.radius))
-        spec[k, LIGHT.COS_FALLOFF] = np.cos(np.radians(light.falloff))
-        spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF] = light.radius, light.falloff
-        spec[k, LIGHT.FADE_DISTANCE], spec[k, LIGHT.FADE_POWER] = light.fade_distance, light.fade_power
-        spec[k, LIGHT.FADES] = float(light.fade_power > 0 and abs(light.fade_distance) > 1e-10)
-        area = light.area
-        if area is not None and area.size1 * area.size2 > 1:
-            spec[k, LIGHT.AREA] = 1.0
-            spec[k, LIGHT.AXIS1:LIGHT.AXIS1 + 3], spec[k, LIGHT.AXIS2:LIGHT.AXIS2 + 3] = area.axis1, area.axis2
-            spec[k, LIGHT.SIZE1], spec[k, LIGHT.SIZE2], spec[k, LIGHT.ADAPTIVE] = area.size1, area.size2, area.adaptive
-            spec[k, LIGHT.JITTER], spec[k, LIGHT.CIRCULAR] = float(area.jitter), float(area.circular)
-            spec[k, LIGHT.ORIENT] = float(area.orient)
-    return spec
-
+# Each light type's direction, distance and attenuation is its module of ``tracer/lights`` (kernel
+# code, one definition); ``lights_toward`` runs them for a batch of points.
 
 def lights_toward(position, spec, p):
     """For each light (rows of ``position`` and ``spec``) and point ``p`` (N, 3): unit directions
     to the light (L, N, 3), the distance along them (L, N; negative behind a parallel light)
-    and the light's attenuation before shadows (L, N), by the kernels' ``toward_light``."""
+    and the light's attenuation before shadows (L, N), by the kernels' ``toward_light`` (the light
+    types' own kernels, ``tracer/lights``)."""
     count, n = len(position), len(p)
     l, depth, att = np.empty((count, n, 3)), np.empty((count, n)), np.empty((count, n))
     compiled.get().lights_reaching(np.ascontiguousarray(position, np.float64), spec,

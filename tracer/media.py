@@ -27,7 +27,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 
 from .confidence import sample_thresholds
-from .tolerances import MAX_DISTANCE
+from .lights import BY_NAME
 from .transform import IDENTITY, Transform
 
 # POV-Ray's scattering types (``scattering { type, colour }``).
@@ -132,52 +132,13 @@ def interacting(lights) -> list:
 
 def light_span(light, o, d, depth):
     """Where along each ray (N,) a light shines, as POV-Ray bounds it for media: (whether
-    it does, from, to); point lights everywhere, spotlights in their cone, cylinder
-    lights in their cylinder."""
+    it does, from, to); its type's ``media_span`` (``tracer/lights``: point lights everywhere,
+    spotlights in their cone, cylinder lights in their cylinder), within the ray's ``depth``."""
     n = len(o)
-    if light.kind == "point":
+    span = BY_NAME[light.kind].media_span(light, o, d)
+    if span is None:
         return np.ones(n, bool), np.zeros(n), depth.copy()
-    axis = light.point_at - light.location
-    axis = axis / np.linalg.norm(axis)
-    v = o - light.location
-    k1, k2 = d @ axis, v @ axis
-    k3, k4 = np.einsum("ij,ij->i", v, d), np.einsum("ij,ij->i", v, v)
-    ok = ~((k1 <= 0.0) & (k2 < 0.0))
-    t1, t2 = np.zeros(n), np.zeros(n)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        if light.kind == "spot":
-            falloff = light.falloff if light.falloff is not None else 45.0
-            cos_f = np.cos(np.radians(falloff))
-            m = 1.0 / (cos_f * cos_f)
-            length = np.sqrt(k4)
-            in_cone = np.where(length > _EPSILON, k2 / np.where(length > 0, length, 1.0) >= cos_f, False)
-            a, b, c = 1.0 - k1 * k1 * m, k3 - k1 * k2 * m, k4 - k2 * k2 * m
-            disc = b * b - a * c
-            root = np.sqrt(np.maximum(disc, 0.0))
-            lo, hi = np.minimum((-b + root) / a, (-b - root) / a), np.maximum((-b + root) / a, (-b - root) / a)
-            l1, l2 = k2 + lo * k1, k2 + hi * k1
-            two = (a != 0.0) & (disc > _EPSILON)
-            both_behind = (l1 <= 0.0) & (l2 <= 0.0)
-            t1 = np.where(l1 <= 0.0, np.where(in_cone, 0.0, hi), np.where(l2 <= 0.0, np.where(in_cone, 0.0, lo), lo))
-            t2 = np.where(l1 <= 0.0, np.where(in_cone, np.where(hi > 0.0, hi, MAX_DISTANCE), MAX_DISTANCE),
-                          np.where(l2 <= 0.0, np.where(in_cone, lo, MAX_DISTANCE), hi))
-            touch = (a != 0.0) & (disc <= _EPSILON) & (disc > -_EPSILON)
-            mid = -b / a
-            flat = (a == 0.0) & in_cone
-            t1 = np.where(touch, np.where(in_cone, 0.0, mid), np.where(flat, 0.0, t1))
-            t2 = np.where(touch, np.where(in_cone, mid, MAX_DISTANCE), np.where(flat, -c / b, t2))
-            ok &= (two & ~both_behind) | touch | flat
-        else:
-            radius = light.falloff if light.falloff is not None else 1.0
-            a = 1.0 - k1 * k1
-            b, c = k3 - k1 * k2, k4 - k2 * k2 - radius * radius
-            disc = b * b - a * c
-            root = np.sqrt(np.maximum(disc, 0.0))
-            lo, hi = np.minimum((-b + root) / a, (-b - root) / a), np.maximum((-b + root) / a, (-b - root) / a)
-            l1, l2 = k2 + lo * k1, k2 + hi * k1
-            t1 = np.where(l1 <= 0.0, 0.0, lo)
-            t2 = np.where((l1 > 0.0) & (l2 <= 0.0), (MAX_DISTANCE - k2) / k1, hi)
-            ok &= (a != 0.0) & (disc > _EPSILON) & ~((l1 <= 0.0) & (l2 <= 0.0))
+    ok, t1, t2 = span
     ok &= (t1 < depth) & (t2 > _SMALL_TOLERANCE)
     return ok, np.maximum(t1, 0.0), np.minimum(t2, depth)
 

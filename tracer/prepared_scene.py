@@ -39,7 +39,7 @@ from .scene import Scene
 from .subsurface.table import subsurface_table
 from .layers import CompositeTable, tree_needs_surface, tree_uses_uv
 from .light_group import light_masks
-from .lighting import light_specs
+from .lights import light_specs
 from .memory import fewer_collections
 from .solids import solid_textures
 from .textures import is_composite

@@ -17,6 +17,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .transform import IDENTITY, Transform
+from .lights import BY_NAME, LIGHT_TYPES, fading
 from .camera import Camera
 from .patterns import Pigment, Solid
 from .normals import Normal
@@ -155,9 +156,9 @@ class Texture:
         return [self]
 
 
-# Spot and cylinder lights' radius and falloff when not given: a spotlight's
-# are angles in degrees, a cylinder light's distances from its axis.
-LIGHT_DEFAULTS = {"point": (0.0, 0.0), "spot": (30.0, 45.0), "cylinder": (0.75, 1.0)}
+# Each light type's radius and falloff when not given (``tracer/lights``: a spotlight's are angles in
+# degrees, a cylinder light's distances from its axis).
+LIGHT_DEFAULTS = {cls.name: cls.defaults for cls in LIGHT_TYPES}
 
 
 @dataclass
@@ -215,9 +216,8 @@ class PointLight:
     @property
     def plain(self) -> bool:
         """A point light whose light is the same everywhere (nothing to attenuate)."""
-        return (self.kind == "point" and not self.parallel and self.area is None
-                and self.projected_through is None
-                and not (self.fade_power > 0 and abs(self.fade_distance) > 1e-10))
+        return (not BY_NAME[self.kind].attenuates and not self.parallel and self.area is None
+                and self.projected_through is None and not fading.fades(self))
 
     def transformed(self, t: Transform) -> "PointLight":
         area = self.area and dataclasses.replace(self.area, axis1=t.vector(self.area.axis1),

@@ -7,7 +7,7 @@ import numpy as np
 
 from tracer import IDENTITY, AreaLight, PointLight, Transform
 from tracer.node import Node
-from tracer.scene import LIGHT_DEFAULTS
+from tracer.lights import BY_KEYWORD, DEFAULT
 
 from .. import values
 from ..light import Light, LightUnion
@@ -64,7 +64,7 @@ class LightRules:
             elif mod == "shadowless":
                 # as in POV-Ray, shadowless is a kind of light: it undoes spotlight and cylinder
                 value.light.shadowless = True
-                value.light.kind = "point"
+                value.light.kind = DEFAULT.name
             else:
                 self._light_mod(value.light, mod, i)
         self._check_area(value.light, switches, c[0])
@@ -129,16 +129,17 @@ class LightRules:
     def _light_mod(self, light, mod, i):
         """One light_source modifier, in order (POV-Ray's rules for which kind allows what)."""
         name, v = mod
-        if name in ("spotlight", "cylinder"):
-            light.kind = "spot" if name == "spotlight" else "cylinder"
+        if name in BY_KEYWORD:            # a light type's keyword (tracer/lights)
+            kind = BY_KEYWORD[name]
+            light.kind = kind.name
             light.shadowless = False
-            light.radius, light.falloff = LIGHT_DEFAULTS[light.kind]
+            light.radius, light.falloff = kind.defaults
             light.tightness = 0.0
-            light.parallel = light.parallel or name == "cylinder"
+            light.parallel = light.parallel or kind.parallel
         elif name == "parallel":
             light.parallel = True
         elif name in ("point_at", "radius", "falloff", "tightness"):
-            if light.kind == "point" and not (name == "point_at" and light.parallel):
+            if light.kind == DEFAULT.name and not (name == "point_at" and light.parallel):
                 self.fail(i, f"'{name}' needs a spotlight or cylinder light"
                           + (" (or a parallel one)" if name == "point_at" else ""))
             if name == "point_at":

@@ -2,7 +2,7 @@
 
 The kernels are plain numba-compatible Python marked ``@kernel``
 (``tracer/compiled/jit.py``): the concepts in ``kernels/`` and each shape's own
-math in ``tracer/shapes/``.  ``build.py`` compiles them at install time
+math in ``tracer/shapes/``, each light type's in ``tracer/lights/``.  ``build.py`` compiles them at install time
 (``make venv``) into an extension named after a hash of every source it is
 built from (:data:`SOURCES`), so a stale build is never loaded and nothing
 imports numba at run time.
@@ -46,8 +46,10 @@ BUILD_COMMAND = "make venv   (or: python -m tracer.compiled.build)"
 
 
 def sources() -> list[Path]:
-    """Every file the kernels are compiled from: this package, the shapes' modules, the root solvers."""
+    """Every file the kernels are compiled from: this package, the shapes' and the light types'
+    modules, the root solvers."""
     files = [*HERE.glob("*.py"), *HERE.glob("kernels/*.py"), *(TRACER / "shapes").glob("*.py"),
+             *(TRACER / "lights").glob("*.py"),
              TRACER / "roots.py", TRACER / "polysolve.py"]
     return sorted(files, key=lambda p: p.relative_to(TRACER).as_posix())
 

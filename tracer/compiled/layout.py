@@ -1,6 +1,7 @@
 """The compiled kernels' data layout, declared once.
 
-Everything the Python side and the kernels must agree on lives here: the
+Everything the Python side and the kernels must agree on lives here (the light
+table and its kinds come from the light types' package, ``tracer/lights``): the
 kind code of each row of the flat table, the CSG program's operations, the
 function machine's opcodes, the fixed buffer sizes, and the fields of every
 table handed to the kernels (by name; a table's width is its number of
@@ -16,10 +17,10 @@ their own follow, isosurfaces and height fields last (the closest-hit loop tests
 import math
 from collections import namedtuple
 
-import numpy as np
-
+from ..lights import LIGHT, LIGHT_FIELDS, LIGHT_TYPES   # noqa: F401  (the light table, its types' kinds)
 from ..shapes import PRIMITIVES
 from ..shapes.base import MAX_CROSSINGS, PARAMETERS   # noqa: F401  (declared with the primitives' rows)
+from .fields import fields, table_row   # noqa: F401  (table_row: the rows built from these tables)
 
 INF = math.inf
 
@@ -78,33 +79,8 @@ SCRATCH = ISO_CROSSINGS + 2 * MAX_ISO_CROSSINGS
 CONTAINER = 1           # isosurface crossing parts: 0 the function's surface, 1 + face the container's
 
 
-def _fields(table: str, *names):
-    """The columns of a table's row, by name (a name ``x:n`` takes n columns), and its WIDTH.
-
-    A named tuple, so that the kernels read ``FOG.TYPE`` as a constant too."""
-    columns, k = [], 0
-    for name in names:
-        name, _, width = name.partition(":")
-        columns.append((name, k))
-        k += int(width or 1)
-    columns.append(("WIDTH", k))
-    return namedtuple(table, [n for n, _ in columns])(*[c for _, c in columns])
-
-
-def table_row(fields, **values) -> np.ndarray:
-    """One row of a table, every field given by name (a vector fills its columns in order)."""
-    names = fields._fields[:-1]
-    if set(values) != set(names):
-        raise ValueError(f"{type(fields).__name__}: fields {sorted(set(names) ^ set(values))} missing or unknown")
-    row = np.zeros(fields.WIDTH)
-    for k, name in enumerate(names):
-        end = fields[k + 1]
-        row[fields[k]:end] = values[name]
-    return row
-
-
 # An isosurface's row of ``iso``.
-ISO = _fields("IsoRow", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "THRESHOLD", "ACCURACY",
+ISO = fields("IsoRow", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "THRESHOLD", "ACCURACY",
               "MAX_GRADIENT", "MAX_TRACE", "OPEN", "NORMAL_METHOD", "FIRST", "LENGTH")
 ISO_FIELDS = ISO.WIDTH
 ISO_NORMALS = {"forward": 0, "central": 1}
@@ -114,7 +90,7 @@ ISO_NORMALS = {"forward": 0, "central": 1}
 # start in ``fn_code`` and their lengths, and its precompute tables: for each of x, y, z the record
 # index of its table of lows (then as many highs) per sector, -1 when not precomputed; SECTORS is
 # 2 ** depth (0: none).  The tables follow the fields.
-PARAMETRIC_RECORD = _fields("ParametricRecord", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "U_MIN",
+PARAMETRIC_RECORD = fields("ParametricRecord", "SPHERE_CONTAINER", "LO:3", "HI:3", "CENTER:3", "RADIUS", "U_MIN",
                             "V_MIN", "U_MAX", "V_MAX", "ACCURACY", "MAX_GRADIENT", "FIRST:3", "LENGTH:3",
                             "PRECOMPUTED:3", "SECTORS")
 
@@ -122,38 +98,33 @@ PARAMETRIC_RECORD = _fields("ParametricRecord", "SPHERE_CONTAINER", "LO:3", "HI:
 # heights, the pyramid's minima and maxima, its levels' offsets and widths start, the top
 # level, the box's floor and ceiling, smooth, where its smooth normals start, the grid scale,
 # the shape's own transform's inverse and linear part (3 x 3 each, row by row).
-HF = _fields("HeightFieldRow", "NX", "NZ", "HEIGHTS", "LO_ALL", "HI_ALL", "OFFSETS", "WIDTHS", "TOP", "YMIN", "YMAX",
+HF = fields("HeightFieldRow", "NX", "NZ", "HEIGHTS", "LO_ALL", "HI_ALL", "OFFSETS", "WIDTHS", "TOP", "YMIN", "YMAX",
              "SMOOTH", "NORMALS", "SCALE:3", "INVERSE:9", "LINEAR:9")
 HF_FIELDS = HF.WIDTH
 
 # -- lights, pigments, normal patterns, fog (tracer/paths.py fills their tables) -----------
-POINT_LIGHT, SPOT_LIGHT, CYLINDER_LIGHT = range(3)
-# A light's row of ``light_spec``.
-# An area light adds its grid: the two axes, the samples along each, POV-Ray's adaptive level,
-# and its jitter, circular and orient switches (AREA 0: a point).
-LIGHT = _fields("LightRow", "KIND", "PARALLEL", "DIRECTION:3", "AXIS:3", "TIGHTNESS", "COS_RADIUS", "COS_FALLOFF",
-                "RADIUS", "FALLOFF", "FADE_DISTANCE", "FADE_POWER", "FADES", "AREA", "AXIS1:3", "AXIS2:3", "SIZE1",
-                "SIZE2", "ADAPTIVE", "JITTER", "CIRCULAR", "ORIENT")
-LIGHT_FIELDS = LIGHT.WIDTH
+# A light's row of ``light_spec`` (``LIGHT``, ``LIGHT_FIELDS``) and its kind codes (each type's
+# ``kind``, in the order of the light registry ``LIGHT_TYPES``) are declared by the light types'
+# package, ``tracer/lights``, and imported above.
 SOLID, CHECKER = 1, 2           # pigments the kernel colours itself (0: a pattern left to numpy)
 BUMPS, DENTS, WRINKLES = 1, 2, 3
 GROUND_FOG = 2
 BOUND_HUGE = 2.0e10             # the depth of rays that escape
 # ``trace_paths``'s ``settings`` and ``camera_rays``'s ``camera``.
-SETTINGS = _fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
+SETTINGS = fields("Settings", "MIN_HIT", "SHADOW_TOLERANCE", "MAX_DISTANCE", "ADC_BAILOUT", "MAX_TRACE_LEVEL",
                    "SKY", "ANY_TRANSPARENCY", "NOISE_GENERATOR", "IRID_WAVELENGTH:3", "LEGACY_OPACITY")
 # A texture's row of ``finish``: what the finish adds to the plain terms (tracer/scene.py's Finish):
 # the colour reflected at normal incidence, the falloff, Fresnel (1) or not, POV-Ray's reflection
 # exponent (1 / the exponent written), metallic reflection, conserve_energy, crand, and iridescence.
-FINISH = _fields("FinishRow", "REFLECTION_MIN:3", "FALLOFF", "FRESNEL", "EXPONENT", "METALLIC_REFLECTION",
+FINISH = fields("FinishRow", "REFLECTION_MIN:3", "FALLOFF", "FRESNEL", "EXPONENT", "METALLIC_REFLECTION",
                  "CONSERVE_ENERGY", "CRAND", "IRID", "IRID_THICKNESS", "IRID_TURBULENCE")
 # A camera: its type (below), its vectors after POV-Ray's rules (tracer/camera.py), its ``angle``
 # (degrees) and a spherical camera's two angles.
-CAMERA = _fields("CameraRow", "KIND", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ANGLE", "H_ANGLE", "V_ANGLE")
+CAMERA = fields("CameraRow", "KIND", "LOCATION:3", "DIRECTION:3", "RIGHT:3", "UP:3", "ANGLE", "H_ANGLE", "V_ANGLE")
 (PERSPECTIVE, ORTHOGRAPHIC, FISHEYE, ULTRA_WIDE_ANGLE, OMNIMAX, PANORAMIC, CYLINDER_1, CYLINDER_2, CYLINDER_3,
  CYLINDER_4, SPHERICAL) = range(11)
 # A fog's row of ``fogs``.
-FOG = _fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
+FOG = fields("FogRow", "DISTANCE", "COLOR:5", "TYPE", "OFFSET", "ALT", "UP:3", "TURBULENT", "TURBULENCE:3",
               "TURB_DEPTH", "OCTAVES", "OMEGA", "LAMBDA")
 FOG_FIELDS = FOG.WIDTH
 

@@ -2,7 +2,8 @@
 
 * ``vector``: small helpers on scalar components; a ray carried into a row's space.
 * ``primitives``: the dispatch on a row's kind to its primitive's own kernels (``tracer/shapes``);
-  ``batch``: the same kernels over arrays of rays, for the numpy path.
+  ``lights``: the dispatch on a light's kind to its type's own kernels (``tracer/lights``), both
+  written from their registries and loaded by ``generated``; ``batch``: the same kernels over arrays of rays, for the numpy path.
 * ``noise``, ``function_vm``: POV-Ray's noise and the stack machine that runs functions.
 * ``maps``: the colour (pigment, normal, texture) map lookup.
 * ``isosurface``, ``height_field``: the shapes searched with tables of their own; ``julia``: the

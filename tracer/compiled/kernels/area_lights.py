@@ -14,10 +14,8 @@ The wavefront: all the points' regions of one level ask for their new corners
 at once, one batch of shadow rays (``shadows.pass_through``), then every region
 decides whether it splits.
 
-The grid point (u, v) lies at centre + axis1 (u / (size1 - 1) - 1/2) + axis2 (v /
-(size2 - 1) - 1/2); ``jitter`` adds a random number in [-1/2, 1/2) to u and v first,
-``circular`` pushes the square grid out onto a disc, ``orient`` turns the axes to
-face the point (``oriented_axes``).
+The grid's shape (where grid point (u, v) lies, jittered, circular, oriented) is
+the area light's module, ``tracer/lights/area.py``.
 """
 
 import math
@@ -26,44 +24,12 @@ import numpy as np
 
 from ..jit import kernel
 from ..layout import LIGHT
+from ...lights.area import grid_point, oriented_axes
 from .shadows import pass_through
 
 SPLIT_DIFFERENCE = 0.1          # corners differing by more than this split a region (POV-Ray's)
 CORNER_U = (0, 1, 0, 1)         # the corners of a region: (u1, v1), (u2, v1), (u1, v2), (u2, v2)
 CORNER_V = (0, 0, 1, 1)
-
-
-@kernel(inline=True)
-def oriented_axes(spec, k, dx, dy, dz):
-    """The axes of an oriented area light seen along the unit direction d from a point to it:
-    square to d, both as long as the light's first axis."""
-    length = math.sqrt(spec[k, LIGHT.AXIS1] ** 2 + spec[k, LIGHT.AXIS1 + 1] ** 2 + spec[k, LIGHT.AXIS1 + 2] ** 2)
-    tx, ty, tz = 0.0, 0.0, 1.0
-    if abs(abs(dz) - 1.0) < 0.01:         # too near the z axis: crossed with y instead
-        tx, ty, tz = 0.0, 1.0, 0.0
-    ax, ay, az = dy * tz - dz * ty, dz * tx - dx * tz, dx * ty - dy * tx
-    a = math.sqrt(ax * ax + ay * ay + az * az)
-    ax, ay, az = ax / a, ay / a, az / a
-    bx, by, bz = dy * az - dz * ay, dz * ax - dx * az, dx * ay - dy * ax
-    b = math.sqrt(bx * bx + by * by + bz * bz)
-    return ax * length, ay * length, az * length, bx / b * length, by / b * length, bz / b * length
-
-
-@kernel(inline=True)
-def grid_point(spec, k, u, v, axes, a):
-    """The offset from the light's centre of grid point (u, v) (jitter already added to them),
-    the axes ``axes[a]`` (axis1 then axis2)."""
-    n1, n2 = spec[k, LIGHT.SIZE1], spec[k, LIGHT.SIZE2]
-    if spec[k, LIGHT.CIRCULAR] != 0:
-        fu = u / (n1 - 1) - 0.5 + 0.001
-        fv = v / (n2 - 1) - 0.5 + 0.001
-        scale = max(abs(fu), abs(fv)) / math.sqrt(fu * fu + fv * fv)
-        fu, fv = fu * scale, fv * scale
-    else:
-        fu = u / (n1 - 1) - 0.5 if n1 > 1 else 0.0
-        fv = v / (n2 - 1) - 0.5 if n2 > 1 else 0.0
-    ox, oy, oz = axes[a, 0] * fu, axes[a, 1] * fu, axes[a, 2] * fu
-    return ox + axes[a, 3] * fv, oy + axes[a, 4] * fv, oz + axes[a, 5] * fv
 
 
 @kernel(inline=True)

@@ -11,7 +11,8 @@ from ..layout import INF, MAX_CROSSINGS
 from ...shapes import sphere
 from .height_field import hf_normal_at, hf_span
 from .primitives import local_crossings, local_normal
-from .shading import layer_opacity, toward_light
+from .lights import toward_light
+from .shading import layer_opacity
 
 
 def primitive_crossings(kind, par, o, d, out_t, out_part, out_start):

@@ -5,14 +5,15 @@ import math
 import numpy as np
 
 from ..layout import (ANY_CASTER, BOUND_HUGE, FINISH, LIGHT, NEAREST, NEAREST_CASTER, NEAREST_IMAGE,
-                      NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, POINT_LIGHT, SETTINGS)
+                      NEAREST_REFLECTED, NO_IMAGE, NO_REFLECTION, SETTINGS)
 from ..jit import kernel
 from .area_lights import area_shadows
 from .cameras import camera_ray, image_point
 from .closest import _closest
 from .finish import crand_random, irid_tint, metallic_reflection, reflectivity
 from .fog import fog_along
-from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, layer_opacity, lit_by, mirror, pigment_at, texture_point, toward_light
+from .lights import toward_light
+from .shading import GREY_B, GREY_G, GREY_R, HORIZON, _tilted, fade, layer_opacity, lit_by, mirror, pigment_at, texture_point
 from .shadows import pass_through
 from .vector import norm2
 
@@ -169,7 +170,7 @@ def trace_paths(o, d, kind, inv, par, casts, unbounded,
                 strength[i, k] = att
                 if nx * lx + ny * ly + nz * lz < HORIZON:
                     continue
-                if light_spec[k, LIGHT.KIND] != POINT_LIGHT or light_spec[k, LIGHT.PARALLEL] != 0 or light_spec[k, LIGHT.FADES] != 0:
+                if light_spec[k, LIGHT.ATTENUATES] != 0:
                     # attenuated lights: points they leave dark are skipped
                     if not (abs(att * light_color[k, 0]) >= HORIZON or abs(att * light_color[k, 1]) >= HORIZON
                             or abs(att * light_color[k, 2]) >= HORIZON):

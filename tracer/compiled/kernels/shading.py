@@ -1,10 +1,10 @@
-"""Local illumination, lights' attenuation, pigments the kernel colours itself, normal patterns and mirrors."""
+"""Local illumination, pigments the kernel colours itself, normal patterns and mirrors."""
 
 import math
 
 import numpy as np
 
-from ..layout import BUMPS, CYLINDER_LIGHT, DENTS, FINISH, LIGHT, SOLID, SPOT_LIGHT
+from ..layout import BUMPS, DENTS, FINISH, SOLID
 from ..jit import kernel
 from .finish import crand_random, irid_tint, metallic_fresnel
 from .noise import dnoise_point, noise
@@ -46,63 +46,6 @@ def layer_opacity(red, green, blue, filter_, transmit, legacy):
     if legacy:
         return 1.0 - (filter_ * max(red, green, blue) + transmit)
     return 1.0 - filter_ - transmit
-
-
-@kernel(inline=True)
-def smooth_step(low, high, x):
-    if x < low:
-        return 0.0
-    if x >= high:
-        return 1.0
-    t = (x - low) / (high - low)
-    return (3.0 - 2.0 * t) * t * t
-
-
-@kernel(inline=True)
-def toward_light(position, spec, k, px, py, pz):
-    """(unit direction to light ``k``, distance along it, attenuation) at a point (tracer/lighting.py).
-
-    ``spec[k]``: kind, parallel, unit direction (3), a cylinder light's unit axis
-    towards its location (3), tightness, cos(radius), cos(falloff), radius,
-    falloff, fade_distance, fade_power, whether it fades.
-    """
-    kind = spec[k, LIGHT.KIND]
-    if kind == CYLINDER_LIGHT:
-        lx, ly, lz = spec[k, LIGHT.AXIS], spec[k, LIGHT.AXIS + 1], spec[k, LIGHT.AXIS + 2]
-        depth = (position[k, 0] - px) * lx + (position[k, 1] - py) * ly + (position[k, 2] - pz) * lz
-    else:
-        lx, ly, lz = position[k, 0] - px, position[k, 1] - py, position[k, 2] - pz
-        depth = math.sqrt(lx * lx + ly * ly + lz * lz)
-        if depth > 0:
-            lx, ly, lz = lx / depth, ly / depth, lz / depth
-    ax, ay, az = spec[k, LIGHT.DIRECTION], spec[k, LIGHT.DIRECTION + 1], spec[k, LIGHT.DIRECTION + 2]
-    if spec[k, LIGHT.PARALLEL] != 0:                       # parallel: along the axis, over the distance to its plane
-        depth = depth * -(lx * ax + ly * ay + lz * az)
-        lx, ly, lz = -ax, -ay, -az
-    att = 1.0
-    tightness = spec[k, LIGHT.TIGHTNESS]
-    if kind == SPOT_LIGHT:
-        cos = lx * ax + ly * ay + lz * az
-        if depth > 0:
-            cos = -cos
-        att = cos ** tightness if cos > 0 else 0.0
-        inner, outer = spec[k, LIGHT.COS_RADIUS], spec[k, LIGHT.COS_FALLOFF]
-        if inner > 0 and cos > 0 and cos < inner:
-            att = att * smooth_step(outer, inner, cos)
-    elif kind == CYLINDER_LIGHT:
-        vx, vy, vz = px - position[k, 0], py - position[k, 1], pz - position[k, 2]
-        along = vx * ax + vy * ay + vz * az
-        wx, wy, wz = vx - along * ax, vy - along * ay, vz - along * az
-        r = math.sqrt(wx * wx + wy * wy + wz * wz)
-        radius, falloff = spec[k, LIGHT.RADIUS], spec[k, LIGHT.FALLOFF]
-        inside = along > 0 and r < falloff
-        x = 1.0 - r / falloff
-        att = x ** tightness if inside else 0.0
-        if radius > 0 and inside and r > radius:
-            att = att * smooth_step(0.0, 1.0 - radius / falloff, x)
-    if spec[k, LIGHT.FADES] != 0 and att > 0:
-        att = att * (2.0 / (1.0 + (depth / spec[k, LIGHT.FADE_DISTANCE]) ** spec[k, LIGHT.FADE_POWER]))
-    return lx, ly, lz, depth, att
 
 
 # POV-Ray's weights for the brightness of a colour (tracer/integrator.py's GREY).
