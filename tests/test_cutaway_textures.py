@@ -10,7 +10,6 @@ from compare.metrics import difference_metrics
 from sdl import SceneError, parse_text
 from tracer.cutaway_textures import CutawayTextures, bake
 from tracer.node import walk
-from tracer.refusals import Unsupported
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
 CAMERA = "camera { location <0, 0, -5> look_at 0 }\nlight_source { <0, 0, -5> rgb 1 }\n"
@@ -85,11 +84,15 @@ def test_a_declared_member_placed_elsewhere_keeps_its_default():
     assert bare is not plain and bare.texture.entries
 
 
-def test_interior_texture_in_a_cutaway_object_is_refused():
-    scene = parse_text(CAMERA + f"difference {{ sphere {{ 0, 1 {RED} interior_texture {{ {BLUE} }} }}"
-                       " box { -2, <2, 2, 0> } cutaway_textures }", "t.pov", width=8, height=6)
-    with pytest.raises(Unsupported, match="interior_texture inside a cutaway_textures object"):
-        bake(scene.objects, scene.default_texture)
+def test_a_cut_face_shows_a_members_texture_never_its_interior_texture():
+    """Determine_Textures takes a member's Texture: its interior_texture stays on its own surface."""
+    scene, (bare,) = baked(f"difference {{ sphere {{ 0, 1 {RED} interior_texture {{ {BLUE} }} }}"
+                           " box { -2, <2, 2, 0> } cutaway_textures }")
+    w, colours = shares(bare.texture, [[0, -0.5, 0.5], [0, 3, 0]])
+    assert colours == [(1, 0, 0)]
+    np.testing.assert_allclose(w, [[1], [0]])
+    sphere = next(n for n in walk(scene.objects) if n.interior_texture is not None)
+    assert tuple(sphere.interior_texture.pigment.color[:3]) == (0, 0, 1)
 
 
 @pytest.mark.parametrize("body", ["sphere { 0, 1 cutaway_textures }",
@@ -101,5 +104,12 @@ def test_cutaway_textures_belongs_to_intersection_and_difference(body):
 
 def test_the_cutaway_scene_matches_povray_at_160x120(render_both):
     reference, ours = render_both(SCENES / "165_cutaway_textures.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_interior_textures_in_a_cutaway_scene_match_povray_at_160x120(render_both):
+    """scenes/177: a bowl's inside shows its interior_texture, its cut faces the member's texture."""
+    reference, ours = render_both(SCENES / "177_cutaway_interior_texture.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -29,7 +29,6 @@ from .csg import CSG, Difference, Intersection, Union
 from .instance import Instance
 from .light_group import LightGroup
 from .point_csg import inside as point_inside
-from .refusals import Unsupported
 from .transform import IDENTITY, Transform
 
 _WRAPPERS = (Instance, Clipped, Bounded)
@@ -178,9 +177,6 @@ class _Frame:
         chain = _core(node)
         world = world_from_parent
         for n in chain:
-            if n.interior_texture is not None and cut:
-                raise Unsupported("interior_texture inside a cutaway_textures object is not supported yet",
-                                  n.origin)
             interior = getattr(n.texture, "interior", None) or interior
             if _given(n) is not None:
                 inherited = (n.texture, world)
