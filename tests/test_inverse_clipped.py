@@ -51,3 +51,20 @@ def test_the_inverse_clipped_scene_matches_povray_at_160x120(render_both):
     reference, ours = render_both(SCENES / "169_inverse_clipped_fog.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_a_declared_clipped_object_placed_holds_the_camera_by_its_shape_alone():
+    """object { S } and object { S inverse }: the copy's own clips are left out, as written out."""
+    declared = "#declare S = sphere { 0, 2 clipped_by { box { -3, <3, 3, 0.3> } } }\n"
+    o, d = np.array([[0.5, 1.0, 1.2], [0.0, 0.0, -2.5]]), np.array([[0.0, 0.0, 1.0]] * 2)
+    # the first point: inside the sphere, outside its clip; the second: outside the sphere's box
+    placed = parse_text(CAMERA + declared + "object { S }\nobject { S inverse }", "t.pov", width=4, height=3).objects
+    assert contains(placed[0], o, d).tolist() == [True, False]
+    assert contains(placed[1], o, d).tolist() == [False, False]
+
+
+def test_the_declared_inverse_clipped_scene_matches_povray_at_160x120(render_both):
+    """scenes/178: the camera inside the sphere, outside its clip: fog reaches it (0% before)."""
+    reference, ours = render_both(SCENES / "178_inverse_declared_clipped.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

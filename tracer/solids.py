@@ -11,6 +11,7 @@ import numpy as np
 from .clip import Clipped
 from .csg import Union
 from .inside import inside as inside_object
+from .instance import Instance
 from .light_group import LightGroup
 from .parser_boxes import parser_box
 
@@ -108,8 +109,9 @@ def _povray_box(obj):
 
 
 def _inside_unclipped(obj, o, d) -> np.ndarray:
-    """POV-Ray's Inside of an object (not Inside_Object): its own clipping solids left out."""
-    if isinstance(obj, Clipped):
+    """POV-Ray's Inside of an object (not Inside_Object): its own clipping solids left out (those of a
+    declared object placed by ``object { }`` too: the copy is that object, clips and all)."""
+    if isinstance(obj, (Clipped, Instance)):
         lo, ld = obj.to_local(o, d)
         held = _inside_unclipped(obj.target, lo, ld)
         return ~held if obj.inverse else held
