@@ -22,7 +22,7 @@ def test_every_shapes_extents_match_povray_line_by_line(povray, tmp_path):
     spaces only: its spaces' header boxes)."""
     scene = write_scene(tmp_path, "extents.pov", (DATA / "extents.pov").read_text())
     expected = povray_lines(povray, scene, f"+L{povray.include_dir}")
-    assert len(expected) == 2 * 159
+    assert len(expected) == 2 * 167
     ours = povc_lines(scene)
     wrong = [(p, o) for p, o in zip(expected, ours) if p != o]
     assert len(ours) == len(expected) and not wrong, wrong

@@ -31,16 +31,22 @@ SLIVER = 1e-9
 _AXIS_EPSILON = 1e-10
 
 
-def half_space_box(plane: Plane):
+def half_space_box(plane: Plane, turned: bool = False):
     """The box of a plane's inside (parent space) where its normal lies on an axis, as POV-Ray
     bounds an intersection with it (Compute_Plane_Min_Max); None for a tilted plane.  An inverse
-    plane's is the other side's: POV-Ray inverts a plane by turning its normal and distance over."""
-    normal = plane.transform.normal(-plane.normal if plane.inverse else plane.normal)
+    plane's is the other side's: POV-Ray inverts a plane by turning its normal and distance over
+    (``turned``: once more, as a difference turns the planes it subtracts)."""
+    normal = plane.transform.normal(-plane.normal if plane.inverse != turned else plane.normal)
     normal = normal / np.linalg.norm(normal)
     axis = int(np.argmax(np.abs(normal)))
     if np.any(np.abs(np.delete(normal, axis)) >= _AXIS_EPSILON):
         return None
-    offset = float(normal @ plane.transform.point(plane.normal * plane.distance))
+    flip = plane.inverse != turned
+    if plane.transform.is_identity:
+        # POV-Ray's own arithmetic, so a zero keeps its sign: it stores -distance, turning negates it
+        offset = -((-plane.distance) * -1.0 if flip else -plane.distance)
+    else:
+        offset = float(normal @ plane.transform.point(plane.normal * plane.distance))
     lo, hi = np.full(3, -np.inf), np.full(3, np.inf)
     if normal[axis] > 0:
         hi[axis] = offset

@@ -401,12 +401,17 @@ def _members_box(node: CSG, members=None) -> ParserBox:
         subtracted = node.items[1:] if isinstance(node, Difference) else []
         quadrics = []           # bounded last, within the others' overlap
         for item in node.items:
-            if (item.inverse != any(item is s for s in subtracted)) or isinstance(item, HeightField):
+            turned = any(item is s for s in subtracted)
+            if isinstance(item, Plane):
+                # (a plane inverted is a plane turned over: a subtracted one bounds by its other side)
+                extent = _solid_extent(item, turned)
+            elif item.inverse != turned or isinstance(item, HeightField):
                 continue
-            if isinstance(item, Quadric):
+            elif isinstance(item, Quadric):
                 quadrics.append(item)
                 continue
-            extent = _solid_extent(item)
+            else:
+                extent = _solid_extent(item)
             if extent is not None:
                 mins, maxs = np.maximum(mins, extent[0]), np.minimum(maxs, extent[1])
         for item in quadrics:
@@ -458,11 +463,11 @@ def _overlap_of(solids):
     return mins, maxs
 
 
-def _solid_extent(solid):
-    """(mins, maxs) of a solid in an overlap: an axis-aligned plane's half-space as its box, None for
-    any other plane (it limits nothing)."""
+def _solid_extent(solid, turned: bool = False):
+    """(mins, maxs) of a solid in an overlap: an axis-aligned plane's half-space as its box (the other
+    side's where ``turned``), None for any other plane (it limits nothing)."""
     if isinstance(solid, Plane):
-        half = half_space_box(solid)
+        half = half_space_box(solid, turned)
         return None if half is None else tuple(np.clip(v, -BOUND_HUGE, BOUND_HUGE) for v in half)
     return parser_box(solid).min_max()
 
