@@ -5,6 +5,9 @@
 // stands inside the big sphere's box, inside the sphere and outside its clipping box, looking out
 // through the clipped-away side: inside the inverted object with its clip, outside it without, so
 // the fog reaches the camera (povc tested the placed copy with its clips: no fog, 0% before).
+// POV-Ray's object { S inverse } is its copy of S inverted, clips as they are (inside: outside the
+// sphere, inside the clip), as S written out with inverse: the difference (right) and intersection
+// (left) show their sides beyond the clip (povc inverted the clipped whole before).
 #version 3.7;
 global_settings { assumed_gamma 1.0 }
 camera { location <0.5, 1, 1.2> look_at <0, 0.2, 8> angle 70 }
@@ -19,7 +22,12 @@ sphere { <1.4, 0.2, 5>, 0.6 pigment { rgb <0.3, 0.5, 1> } }
 difference {
   box { <-1, -1, -1>, <1, 1, 1> pigment { rgb <0.9, 0.9, 0.3> } }
   object { S inverse scale 0.5 }
-  rotate y * 40
+  rotate y * 150
   translate <2.5, 0, 9>
 }
-object { S translate <-3, 0, 9> }
+intersection {
+  box { <-1, -1, -1>, <1, 1, 1> pigment { rgb <0.4, 0.9, 0.9> } }
+  object { S inverse scale 0.6 }
+  rotate y * 140
+  translate <-2.8, 0, 8>
+}

@@ -16,8 +16,10 @@ CLIPPED = "object { sphere { 0, 2 } clipped_by { plane { z, 0 } } }"
     ("merge", [3.0, 6.0]),
     # an intersection keeps the small sphere's front only, and the clipped sphere's front is outside it
     ("intersection", [4.0]),
-    # a difference: the first sphere's back face (z = 0.5) is outside the clipped half
-    ("difference", [2.5, 3.0, 5.5]),
+    # a difference asks the subtracted member inverted, its clips as they are (POV-Ray's Inside_Object
+    # of the inverted member): the first sphere's back face (z = 0.5) is beyond the clip, so it goes
+    # (scenes/179 against POV-Ray: the whole box beyond a subtracted sphere's clip goes)
+    ("difference", [2.5, 3.0]),
 ])
 def test_a_clipped_members_inside_is_its_objects_and_its_clips(kind, crossings):
     body = {"merge": f"merge {{ sphere {{ 0, 1 }} {CLIPPED} }}",

@@ -21,6 +21,7 @@ import numpy as np
 
 from .csg import Union
 from .hit import Hit
+from .instance import Instance
 from .intervals import Intervals, first_crossing
 from .node import Node, transformed_boxes
 from .shapes import Box, Sphere
@@ -94,7 +95,12 @@ def inverted(node: Node) -> Node:
     """``node`` with ``inverse`` applied as POV-Ray applies it: to the object, never to its clipped_by,
     so a clipped object's target is inverted (inside: inside every clip and outside the target); a
     union clipped member by member is clipped whole again, inverted (POV-Ray's inverted union is an
-    intersection of its inverted members, without inner surfaces)."""
+    intersection of its inverted members, without inner surfaces).  ``object { Declared inverse }``
+    is POV-Ray's copy of the declared object inverted, so its clips stay as they are too: the
+    placement's own copy of the declared object is inverted (the declared one may be placed again)."""
+    if isinstance(node, Instance) and _holds_clips(node.target):
+        node.target = inverted(_own_copy(node.target))
+        return node
     if isinstance(node, Clipped):
         node.target = inverted(node.target)
         return node
@@ -106,6 +112,23 @@ def inverted(node: Node) -> Node:
         return Clipped(node, clips, origin=node.origin)
     node.inverse = not node.inverse
     return node
+
+
+def _holds_clips(node: Node) -> bool:
+    """Whether ``node`` (through placements of declared objects) is clipped: inverting it inverts
+    what it clips, not the whole."""
+    while isinstance(node, Instance):
+        node = node.target
+    return isinstance(node, Clipped) or (type(node) is Union and bool(getattr(node, "whole_clips", None)))
+
+
+def _own_copy(node: Node) -> Node:
+    """A copy of ``node`` that ``inverted`` may change without changing ``node``: the chain of
+    placements and clips copied down to the object they clip."""
+    out = node.clone()
+    if isinstance(node, Clipped) or isinstance(node, Instance) and _holds_clips(node):
+        out.target = _own_copy(node.target)
+    return out
 
 
 class Limited(Node):

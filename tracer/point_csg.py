@@ -124,6 +124,14 @@ def outside(node, p: np.ndarray) -> np.ndarray:
     intersection of its members inverted, an intersection the union."""
     if isinstance(node, Plane):
         return plane_inside(node, p, inverted=True)
+    if isinstance(node, (Clipped, Instance)) and not node.inverse and _holds(node, (Parametric, Clipped)):
+        # inverting turns the object over, never its clips (Inside_Object of the inverted member asks
+        # the clips as they are): a subtracted clipped object takes away all beyond its clips
+        q = p if node.transform.is_identity else node.transform.inverse_point(p)
+        result = outside(node.target, q)
+        for clip in getattr(node, "clips", ()):
+            result &= inside(clip, q)
+        return result
     if not _holds(node, Parametric):
         return ~inside(node, p)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
@@ -151,7 +159,7 @@ def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
 
 def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
     """Whether the points at ``t`` along the rays are inside ``node`` inverted (``outside``)."""
-    if not _holds(node, Parametric) and not isinstance(node, Plane):
+    if not _holds(node, (Parametric, Clipped)) and not isinstance(node, Plane):
         return ~_membership(node, iv, o, d, t)
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
@@ -160,6 +168,11 @@ def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
 
 def _starts_inside(node, iv: Intervals, o) -> np.ndarray:
     return inside(node, o) if needs_point_tests(node) else iv.inside_at_start
+
+
+def _starts_outside(node, iv: Intervals, o) -> np.ndarray:
+    """Whether the rays start inside ``node`` inverted (a difference's subtracted member)."""
+    return outside(node, o) if needs_point_tests(node) else ~iv.inside_at_start
 
 
 RESTARTS = 48             # how many times a search is taken up again past its last crossing
@@ -261,7 +274,9 @@ class PointTested:
         order = np.argsort(t, axis=1, kind="stable")
         pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
         joined = lambda name: np.concatenate([getattr(iv, name) for iv, _ in kept], axis=1)
-        starts = [_starts_inside(item, iv, o) for item, iv in zip(items, parts)]
+        # (a difference's subtracted members: not inside them inverted)
+        starts = [~_starts_outside(item, iv, o) if k and isinstance(self, Difference) else _starts_inside(item, iv, o)
+                  for k, (item, iv) in enumerate(zip(items, parts))]
         return Intervals(pick(t), self._combine(starts), pick(joined("normal")), pick(joined("texture")),
                          pick(joined("ppoint")), pick(joined("leaf")))
 
