@@ -1,11 +1,16 @@
 """A clipped object inside an intersection, difference or merge: its inside as POV-Ray's Inside tells
 it (the object's and every clip's), not off its crossings, of which the clips dropped some
 (``tracer/point_csg.py``; advanced/wineglass's merged glass, a stem on a clipped cone's apex)."""
+from pathlib import Path
+
 import numpy as np
 import pytest
 
+from compare.metrics import difference_metrics
 from sdl import parse_text
 from tracer.point_csg import plane_inside
+
+SCENES = Path(__file__).resolve().parent.parent / "scenes"
 
 CAMERA = "camera { location <0, 0, -5> look_at 0 }\n"
 CLIPPED = "object { sphere { 0, 2 } clipped_by { plane { z, 0 } } }"
@@ -47,3 +52,10 @@ def test_a_face_on_a_clip_plane_is_inside_the_clipped_member_of_a_merge():
     iv = node.intervals(np.array([[0.5, 5.0, 0.25]]), np.array([[0.0, -1.0, 0.0]]))
     t = iv.t[0][np.isfinite(iv.t[0])]
     np.testing.assert_allclose(t, [5.0 - np.sqrt(4.0 - 0.3125), 6.0], atol=1e-9)
+
+
+def test_the_subtracted_clipped_members_scene_matches_povray_at_160x120(render_both):
+    """scenes/179: a subtracted clipped sphere takes the box beyond its clip away (85.4% before)."""
+    reference, ours = render_both(SCENES / "179_clipped_members_subtracted.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m

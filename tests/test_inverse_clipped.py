@@ -10,6 +10,7 @@ from sdl import parse_text
 from tracer.clip import Clipped
 from tracer.csg import Union
 from tracer.parser_boxes import parser_box
+from tracer.point_csg import inside as point_inside
 from tracer.solids import contains
 
 SCENES = Path(__file__).resolve().parent.parent / "scenes"
@@ -68,3 +69,14 @@ def test_the_declared_inverse_clipped_scene_matches_povray_at_160x120(render_bot
     reference, ours = render_both(SCENES / "178_inverse_declared_clipped.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_object_declared_inverse_keeps_the_declared_objects_clips_as_they_are():
+    """inside() of object { S inverse } as POV-Ray 3.7 prints it (#debug, 3.7.0.10): S written out with
+    inverse, not the clipped whole turned over; the declared S itself unchanged."""
+    scene = parse_text(CAMERA + "#declare S = sphere { 0, 1 clipped_by { box { -2, <2, 2, 0.3> } } }\n"
+                       "object { S inverse }\nobject { S }", "t.pov", width=4, height=3)
+    inverse, plain = scene.objects
+    points = np.array([[0, 0, 0.5], [0, 0, 2], [0, 2, 0], [0, 0, 0], [0, 0, -3]], float)
+    assert point_inside(inverse, points).tolist() == [False, False, True, False, False]
+    assert point_inside(plain, points).tolist() == [False, False, False, True, False]
