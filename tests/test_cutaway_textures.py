@@ -113,3 +113,10 @@ def test_interior_textures_in_a_cutaway_scene_match_povray_at_160x120(render_bot
     reference, ours = render_both(SCENES / "177_cutaway_interior_texture.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m
+
+
+def test_fog_on_cut_faces_matches_povray_at_160x120(render_both):
+    """scenes/180: a camera in a cut tunnel is in no object; the cut faces are fogged over their distance."""
+    reference, ours = render_both(SCENES / "180_fog_cut_faces.pov", 160, 120)
+    m = difference_metrics(reference, ours)
+    assert m["pct_within_2_255"] >= 99.5, m
