@@ -23,7 +23,6 @@ import math
 from ..jit import kernel
 from ..layout import (CAMERA, CYLINDER_1, CYLINDER_2, CYLINDER_3, CYLINDER_4, FISHEYE, OMNIMAX, ORTHOGRAPHIC,
                       PANORAMIC, SPHERICAL, ULTRA_WIDE_ANGLE)
-from .vector import norm2
 
 BOUND_TAN = 2.0e10              # POV-Ray's BOUND_HUGE: the panoramic camera's tangent at the poles
 OMNIMAX_RATIO = 1.283458        # the omnimax frame's width over its height
@@ -36,7 +35,10 @@ def _vec(camera, field):
 
 @kernel(inline=True)
 def _length(x, y, z):
-    return math.sqrt(norm2(x, y, z))
+    """POV-Ray's VLength: the squares added x, y, then z (not ``vector.norm2``'s order): a camera ray
+    normalised with it is POV-Ray's to the last bit, which decides on which side of a plane a hit
+    of it rounds (advanced/wineglass's quilted floor at y = 0: 99.27% -> 100% of pixels)."""
+    return math.sqrt((x * x + y * y) + z * z)
 
 
 @kernel(inline=True)
