@@ -120,31 +120,32 @@ def inside(node, p: np.ndarray) -> np.ndarray:
 def outside(node, p: np.ndarray) -> np.ndarray:
     """Whether points ``p`` of ``node``'s parent space are inside ``node`` inverted, as POV-Ray's Inside
     of the inverted object (what a difference asks of the members it subtracts): not inside, but
-    never for a parametric, whose inverse is no more solid than itself; a union inverted is the
-    intersection of its members inverted, an intersection the union."""
+    never for a parametric, whose inverse is no more solid than itself; a clipped object inverted is
+    its object turned over inside its clips as they are (Inside_Object asks the clips, which
+    inverting leaves alone: a subtracted clipped object takes away everything beyond its clips); a
+    union inverted is the intersection of its members inverted, an intersection the union, a
+    difference the union of its first member inverted and the others as they are."""
     if isinstance(node, Plane):
         return plane_inside(node, p, inverted=True)
-    if isinstance(node, (Clipped, Instance)) and not node.inverse and _holds(node, (Parametric, Clipped)):
-        # inverting turns the object over, never its clips (Inside_Object of the inverted member asks
-        # the clips as they are): a subtracted clipped object takes away all beyond its clips
-        q = p if node.transform.is_identity else node.transform.inverse_point(p)
-        result = outside(node.target, q)
-        for clip in getattr(node, "clips", ()):
-            result &= inside(clip, q)
-        return result
-    if not _holds(node, Parametric):
+    if not _holds(node, (Parametric, Clipped)):
         return ~inside(node, p)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
     if isinstance(node, Parametric):
         result = np.zeros(len(p), bool)
     elif isinstance(node, Instance):
         result = outside(node.target, q)
+    elif isinstance(node, Clipped):
+        result = outside(node.target, q)
+        for clip in node.clips:
+            result &= inside(clip, q)
     elif isinstance(node, (Union, Merge)) and node.items:
         result = np.logical_and.reduce([outside(item, q) for item in node.items])
-    elif isinstance(node, Intersection) and not isinstance(node, Difference) and node.items:
+    elif isinstance(node, Difference) and node.items:
+        result = np.logical_or.reduce([outside(node.items[0], q)] + [inside(item, q) for item in node.items[1:]])
+    elif isinstance(node, Intersection) and node.items:
         result = np.logical_or.reduce([outside(item, q) for item in node.items])
     else:
-        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric yet")
+        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric or clipped object yet")
     return result if not node.inverse else ~result
 
 
