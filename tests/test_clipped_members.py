@@ -55,7 +55,8 @@ def test_a_face_on_a_clip_plane_is_inside_the_clipped_member_of_a_merge():
 
 
 def test_the_subtracted_clipped_members_scene_matches_povray_at_160x120(render_both):
-    """scenes/179: a subtracted clipped sphere takes the box beyond its clip away (85.4% before)."""
+    """scenes/179: a subtracted clipped sphere takes the box beyond its clip away; CSG holding clipped
+    members turned over member by member (95.3% before)."""
     reference, ours = render_both(SCENES / "179_clipped_members_subtracted.pov", 160, 120)
     m = difference_metrics(reference, ours)
     assert m["pct_within_2_255"] >= 99.5, m

@@ -221,15 +221,31 @@ def successive(node, o, d, keep, all_of_them=False):
     return Intervals(pick(0), first.inside_at_start, pick(1), pick(2), pick(3), pick(4))
 
 
-def member_intervals(item, o, d) -> Intervals:
-    """A CSG member's crossings as POV-Ray's CSG gets them: a julia fractal's every crossing (it
-    marches on in CSG), also in a plain union or a placement (POV-Ray's union lists every member's
-    crossings), anything else's own (a height field's: its first cell's)."""
+def member_intervals(item, o, d, inverted: bool = False) -> Intervals:
+    """A CSG member's crossings as POV-Ray's CSG gets them (of the member ``inverted``: a point-tested
+    CSG member's are its members' turned over, not its own crossings): a julia fractal's every
+    crossing (it marches on in CSG), also in a plain union or a placement (POV-Ray's union lists
+    every member's crossings), anything else's own (a height field's: its first cell's)."""
     if isinstance(item, JuliaFractal):
-        return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+        iv = successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+        return iv.inverted() if inverted else iv
     if type(item) in (Union, Instance) and not item.inverse and _holds(item, (JuliaFractal,)):
-        return _every_members(item, o, d)
-    return csg_member_intervals(item, o, d, False)
+        iv = _every_members(item, o, d)
+        return iv.inverted() if inverted else iv
+    if type(item) is Union and item.items and item.inverse != inverted and needs_point_tests(item):
+        return _turned_union(item, o, d)
+    return csg_member_intervals(item, o, d, inverted)
+
+
+def _turned_union(union, o, d) -> Intervals:
+    """A union holding a clipped member (or a shape only point tests tell the inside of), turned over:
+    POV-Ray's intersection of its members turned over, each crossing kept by point tests (parent space)."""
+    lo, ld = union.to_local(o, d)
+    iv = PointTested.local_intervals_as(union, lo, ld, True)
+    if union.transform is not IDENTITY:
+        iv.normal = union.normal_to_parent(iv.normal)
+    union.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
+    return iv
 
 
 def _every_members(node, o, d) -> Intervals:
@@ -254,67 +270,54 @@ class PointTested:
     """The crossings of a CSG node kept by POV-Ray's rule for its operation (see the module's text)."""
 
     def local_intervals(self, o, d) -> Intervals:
+        return self.local_intervals_as(o, d, False)
+
+    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
+        """The crossings POV-Ray's rule keeps, the node ``inverted`` as POV-Ray inverts CSG: member by
+        member (an intersection or difference turned over is the merge of its members turned over, a
+        merge the intersection), so that a clipped member turns over inside its clips as they are."""
         items = self.items
         if not items:
-            return Intervals.empty(len(o))
+            empty = Intervals.empty(len(o))
+            return empty.inverted() if inverted else empty
         parts = [member_intervals(item, o, d) for item in items]
+        flips = self.members_inverted(inverted)     # (a difference's subtracted members the other way)
+        every = isinstance(self, (Intersection, Difference)) != inverted    # kept inside every other member, or in none
+
+        def held(j, t):
+            """Whether the points at ``t`` are inside member ``j`` as the node has it (turned or not)."""
+            return (_outside_at if flips[j] else _membership)(items[j], parts[j], o, d, t)
+
+        # the crossings of the members turned over (their insides stay asked of ``parts``, as they are)
+        crossings = [member_intervals(item, o, d, True) if flip else iv for item, iv, flip in zip(items, parts, flips)]
         kept = []
-        for i, iv in enumerate(parts):
+        for i, iv in enumerate(crossings):
             keep = np.isfinite(iv.t)
-            for j, other in enumerate(items):
-                if j == i or not keep.any():
-                    continue
-                if self._must_be_inside(i, j):
-                    keep &= _membership(other, parts[j], o, d, iv.t)
-                elif isinstance(self, Difference):     # inside the subtracted member inverted
-                    keep &= _outside_at(other, parts[j], o, d, iv.t)
-                else:
-                    keep &= ~_membership(other, parts[j], o, d, iv.t)
+            for j in range(len(items)):
+                if j != i and keep.any():
+                    keep &= held(j, iv.t) if every else ~held(j, iv.t)
             kept.append((iv, keep))
         t = np.concatenate([np.where(keep, iv.t, np.inf) for iv, keep in kept], axis=1)
         order = np.argsort(t, axis=1, kind="stable")
         pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
         joined = lambda name: np.concatenate([getattr(iv, name) for iv, _ in kept], axis=1)
-        # (a difference's subtracted members: not inside them inverted)
-        starts = [~_starts_outside(item, iv, o) if k and isinstance(self, Difference) else _starts_inside(item, iv, o)
-                  for k, (item, iv) in enumerate(zip(items, parts))]
-        return Intervals(pick(t), self._combine(starts), pick(joined("normal")), pick(joined("texture")),
+        starts = [(_starts_outside if flip else _starts_inside)(item, iv, o)
+                  for item, iv, flip in zip(items, parts, flips)]
+        start = np.logical_and.reduce(starts) if every else np.logical_or.reduce(starts)
+        return Intervals(pick(t), start, pick(joined("normal")), pick(joined("texture")),
                          pick(joined("ppoint")), pick(joined("leaf")))
-
-    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
-        # the crossings the point tests keep, the whole inverted (not member by member, as tracer/csg.py)
-        iv = self.local_intervals(o, d)
-        return iv.inverted() if inverted else iv
-
-    def _must_be_inside(self, i, j) -> bool:
-        raise NotImplementedError
-
-    def _combine(self, starts):
-        raise NotImplementedError
 
 
 class PointTestedIntersection(PointTested, Intersection):
-    def _must_be_inside(self, i, j):
-        return True
-
-    def _combine(self, starts):
-        return np.logical_and.reduce(starts)
+    pass
 
 
 class PointTestedDifference(PointTested, Difference):
-    def _must_be_inside(self, i, j):
-        return j == 0           # inside the first member, in none of the others
-
-    def _combine(self, starts):
-        return starts[0] & ~np.logical_or.reduce([np.zeros_like(starts[0])] + starts[1:])
+    pass
 
 
 class PointTestedMerge(PointTested, Merge):
-    def _must_be_inside(self, i, j):
-        return False
-
-    def _combine(self, starts):
-        return np.logical_or.reduce(starts)
+    pass
 
 
 POINT_TESTED_CSG = {"intersection": PointTestedIntersection, "difference": PointTestedDifference,
