@@ -80,7 +80,8 @@ def test_camera_rays_are_povrays_to_the_bit():
 
 def test_the_wineglass_quilted_floor_matches_povray_at_160x120(render_both, tmp_path):
     """advanced/wineglass's floor alone: where a hit's y on the plane rounds below or above 0, the
-    quilted normal's cell is the one below or above (1.5% of pixels differed in the last bit before)."""
+    quilted normal's cell is the one below or above (99.28% of pixels matched before: the rays normalised
+    with the squares added x, z, y)."""
     scene = tmp_path / "quilted_floor.pov"
     scene.write_text("#version 3.7;\nglobal_settings { assumed_gamma 1.0 }\n" + WINEGLASS_CAMERA + "\n"
                      "light_source { <10.0, 50.0, 35.0> rgb 1 }\nlight_source { <-35.0, 30.0, -150.0> rgb 1 }\n"
