@@ -120,23 +120,32 @@ def inside(node, p: np.ndarray) -> np.ndarray:
 def outside(node, p: np.ndarray) -> np.ndarray:
     """Whether points ``p`` of ``node``'s parent space are inside ``node`` inverted, as POV-Ray's Inside
     of the inverted object (what a difference asks of the members it subtracts): not inside, but
-    never for a parametric, whose inverse is no more solid than itself; a union inverted is the
-    intersection of its members inverted, an intersection the union."""
+    never for a parametric, whose inverse is no more solid than itself; a clipped object inverted is
+    its object turned over inside its clips as they are (Inside_Object asks the clips, which
+    inverting leaves alone: a subtracted clipped object takes away everything beyond its clips); a
+    union inverted is the intersection of its members inverted, an intersection the union, a
+    difference the union of its first member inverted and the others as they are."""
     if isinstance(node, Plane):
         return plane_inside(node, p, inverted=True)
-    if not _holds(node, Parametric):
+    if not _holds(node, (Parametric, Clipped)):
         return ~inside(node, p)
     q = p if node.transform.is_identity else node.transform.inverse_point(p)
     if isinstance(node, Parametric):
         result = np.zeros(len(p), bool)
     elif isinstance(node, Instance):
         result = outside(node.target, q)
+    elif isinstance(node, Clipped):
+        result = outside(node.target, q)
+        for clip in node.clips:
+            result &= inside(clip, q)
     elif isinstance(node, (Union, Merge)) and node.items:
         result = np.logical_and.reduce([outside(item, q) for item in node.items])
-    elif isinstance(node, Intersection) and not isinstance(node, Difference) and node.items:
+    elif isinstance(node, Difference) and node.items:
+        result = np.logical_or.reduce([outside(node.items[0], q)] + [inside(item, q) for item in node.items[1:]])
+    elif isinstance(node, Intersection) and node.items:
         result = np.logical_or.reduce([outside(item, q) for item in node.items])
     else:
-        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric yet")
+        raise ValueError(f"povc cannot subtract a {node.name} holding a parametric or clipped object yet")
     return result if not node.inverse else ~result
 
 
@@ -151,7 +160,7 @@ def _membership(node, iv: Intervals, o, d, t) -> np.ndarray:
 
 def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
     """Whether the points at ``t`` along the rays are inside ``node`` inverted (``outside``)."""
-    if not _holds(node, Parametric) and not isinstance(node, Plane):
+    if not _holds(node, (Parametric, Clipped)) and not isinstance(node, Plane):
         return ~_membership(node, iv, o, d, t)
     finite = np.isfinite(t)
     p = o[:, None, :] + np.where(finite, t, 0.0)[..., None] * d[:, None, :]
@@ -160,6 +169,11 @@ def _outside_at(node, iv: Intervals, o, d, t) -> np.ndarray:
 
 def _starts_inside(node, iv: Intervals, o) -> np.ndarray:
     return inside(node, o) if needs_point_tests(node) else iv.inside_at_start
+
+
+def _starts_outside(node, iv: Intervals, o) -> np.ndarray:
+    """Whether the rays start inside ``node`` inverted (a difference's subtracted member)."""
+    return outside(node, o) if needs_point_tests(node) else ~iv.inside_at_start
 
 
 RESTARTS = 48             # how many times a search is taken up again past its last crossing
@@ -207,15 +221,31 @@ def successive(node, o, d, keep, all_of_them=False):
     return Intervals(pick(0), first.inside_at_start, pick(1), pick(2), pick(3), pick(4))
 
 
-def member_intervals(item, o, d) -> Intervals:
-    """A CSG member's crossings as POV-Ray's CSG gets them: a julia fractal's every crossing (it
-    marches on in CSG), also in a plain union or a placement (POV-Ray's union lists every member's
-    crossings), anything else's own (a height field's: its first cell's)."""
+def member_intervals(item, o, d, inverted: bool = False) -> Intervals:
+    """A CSG member's crossings as POV-Ray's CSG gets them (of the member ``inverted``: a point-tested
+    CSG member's are its members' turned over, not its own crossings): a julia fractal's every
+    crossing (it marches on in CSG), also in a plain union or a placement (POV-Ray's union lists
+    every member's crossings), anything else's own (a height field's: its first cell's)."""
     if isinstance(item, JuliaFractal):
-        return successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+        iv = successive(item, o, d, lambda rows, t: np.ones(t.shape, bool), all_of_them=True)
+        return iv.inverted() if inverted else iv
     if (type(item) is Instance or (type(item) is Union and not item.inverse)) and _holds(item, (JuliaFractal,)):
-        return _every_members(item, o, d)       # (a placement inverted crosses where it crosses)
-    return csg_member_intervals(item, o, d, False)
+        iv = _every_members(item, o, d)       # (a placement inverted crosses where it crosses)
+        return iv.inverted() if inverted else iv
+    if type(item) is Union and item.items and item.inverse != inverted and needs_point_tests(item):
+        return _turned_union(item, o, d)
+    return csg_member_intervals(item, o, d, inverted)
+
+
+def _turned_union(union, o, d) -> Intervals:
+    """A union holding a clipped member (or a shape only point tests tell the inside of), turned over:
+    POV-Ray's intersection of its members turned over, each crossing kept by point tests (parent space)."""
+    lo, ld = union.to_local(o, d)
+    iv = PointTested.local_intervals_as(union, lo, ld, True)
+    if union.transform is not IDENTITY:
+        iv.normal = union.normal_to_parent(iv.normal)
+    union.resolve_texture(iv.texture, iv.ppoint, o, d, iv.t)
+    return iv
 
 
 def _every_members(node, o, d) -> Intervals:
@@ -241,65 +271,54 @@ class PointTested:
     """The crossings of a CSG node kept by POV-Ray's rule for its operation (see the module's text)."""
 
     def local_intervals(self, o, d) -> Intervals:
+        return self.local_intervals_as(o, d, False)
+
+    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
+        """The crossings POV-Ray's rule keeps, the node ``inverted`` as POV-Ray inverts CSG: member by
+        member (an intersection or difference turned over is the merge of its members turned over, a
+        merge the intersection), so that a clipped member turns over inside its clips as they are."""
         items = self.items
         if not items:
-            return Intervals.empty(len(o))
+            empty = Intervals.empty(len(o))
+            return empty.inverted() if inverted else empty
         parts = [member_intervals(item, o, d) for item in items]
+        flips = self.members_inverted(inverted)     # (a difference's subtracted members the other way)
+        every = isinstance(self, (Intersection, Difference)) != inverted    # kept inside every other member, or in none
+
+        def held(j, t):
+            """Whether the points at ``t`` are inside member ``j`` as the node has it (turned or not)."""
+            return (_outside_at if flips[j] else _membership)(items[j], parts[j], o, d, t)
+
+        # the crossings of the members turned over (their insides stay asked of ``parts``, as they are)
+        crossings = [member_intervals(item, o, d, True) if flip else iv for item, iv, flip in zip(items, parts, flips)]
         kept = []
-        for i, iv in enumerate(parts):
+        for i, iv in enumerate(crossings):
             keep = np.isfinite(iv.t)
-            for j, other in enumerate(items):
-                if j == i or not keep.any():
-                    continue
-                if self._must_be_inside(i, j):
-                    keep &= _membership(other, parts[j], o, d, iv.t)
-                elif isinstance(self, Difference):     # inside the subtracted member inverted
-                    keep &= _outside_at(other, parts[j], o, d, iv.t)
-                else:
-                    keep &= ~_membership(other, parts[j], o, d, iv.t)
+            for j in range(len(items)):
+                if j != i and keep.any():
+                    keep &= held(j, iv.t) if every else ~held(j, iv.t)
             kept.append((iv, keep))
         t = np.concatenate([np.where(keep, iv.t, np.inf) for iv, keep in kept], axis=1)
         order = np.argsort(t, axis=1, kind="stable")
         pick = lambda a: np.take_along_axis(a, order if a.ndim == 2 else order[..., None], axis=1)
         joined = lambda name: np.concatenate([getattr(iv, name) for iv, _ in kept], axis=1)
-        starts = [_starts_inside(item, iv, o) for item, iv in zip(items, parts)]
-        return Intervals(pick(t), self._combine(starts), pick(joined("normal")), pick(joined("texture")),
+        starts = [(_starts_outside if flip else _starts_inside)(item, iv, o)
+                  for item, iv, flip in zip(items, parts, flips)]
+        start = np.logical_and.reduce(starts) if every else np.logical_or.reduce(starts)
+        return Intervals(pick(t), start, pick(joined("normal")), pick(joined("texture")),
                          pick(joined("ppoint")), pick(joined("leaf")))
-
-    def local_intervals_as(self, o, d, inverted: bool) -> Intervals:
-        # the crossings the point tests keep, the whole inverted (not member by member, as tracer/csg.py)
-        iv = self.local_intervals(o, d)
-        return iv.inverted() if inverted else iv
-
-    def _must_be_inside(self, i, j) -> bool:
-        raise NotImplementedError
-
-    def _combine(self, starts):
-        raise NotImplementedError
 
 
 class PointTestedIntersection(PointTested, Intersection):
-    def _must_be_inside(self, i, j):
-        return True
-
-    def _combine(self, starts):
-        return np.logical_and.reduce(starts)
+    pass
 
 
 class PointTestedDifference(PointTested, Difference):
-    def _must_be_inside(self, i, j):
-        return j == 0           # inside the first member, in none of the others
-
-    def _combine(self, starts):
-        return starts[0] & ~np.logical_or.reduce([np.zeros_like(starts[0])] + starts[1:])
+    pass
 
 
 class PointTestedMerge(PointTested, Merge):
-    def _must_be_inside(self, i, j):
-        return False
-
-    def _combine(self, starts):
-        return np.logical_or.reduce(starts)
+    pass
 
 
 POINT_TESTED_CSG = {"intersection": PointTestedIntersection, "difference": PointTestedDifference,
