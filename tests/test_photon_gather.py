@@ -22,7 +22,7 @@ def _layout(rng, n):
 
 @pytest.mark.parametrize("flatten", [False, True])
 @pytest.mark.parametrize("size, k", [(0.1, 20), (0.05, 100), (10.0, 5)])
-def test_the_batched_walk_keeps_the_photons_povrays_recursion_keeps(flatten, size, k):
+def test_the_compiled_walk_keeps_the_photons_povrays_recursion_keeps(flatten, size, k):
     """Each point's kept photons and radius equal the recursion's, with and without flattening,
     where the heap fills (and overflows) and where it does not."""
     rng = np.random.default_rng(3)

@@ -55,6 +55,8 @@ EXPORTS = {
     "parametric_hits": f"{F}, i8[:,::1], {V}, {V}, {I}, {F}, {F}, {V}, {I}",
     "parametric_normals": f"{F}, i8[:,::1], {V}, {V}, {I}, {I}, {F}",
     "parametric_precompute": f"{F}, i8[:,::1], {V}, {V}, {I}",
+    # POV-Ray's photon gather through its kd-tree (tracer/photons/kd_search.py)
+    "photon_gather": f"{F}, {I}, {F}, {V}, i8, {F}, i8, i8[:,::1], {F}, {I}, {V}",
     # area lights' rounds, for the numpy stages (tracer/integrator.py)
     "area_tasks": f"{I}, {I}, i8, {F}, {F}, {F}, {I}, {I}, {I}, i8[:,::1], {F}",
     "area_requests": f"i8[:,::1], i8, {I}, {I}, {I}, {I}, {F}, {I}, {F}, {F}, {F}, f8, {F}, {F}, {V}, {I}, {I}, {I}",

@@ -14,6 +14,7 @@
 * ``shading``, ``fog``, ``paths``: local illumination, fog, and whole ray trees; ``finish``: what
   a finish adds (variable reflection, iridescence, crand); ``shadows``: shadow
   rays through transparent blockers; ``area_lights``: the rounds that sample area lights' grids.
+* ``photon_gather``: POV-Ray's walk of its photon kd-tree around each shaded point.
 
 The tracer never calls these Python functions: ``tracer.compiled.build`` compiles the
 ones in :data:`EXPORTS` (and all they call) into an extension, or ``tracer.compiled``
@@ -34,6 +35,7 @@ from .maps import color_map, map_entries
 from .parametric import parametric_hits, parametric_normals, parametric_precompute
 from .noise import dnoise, hetero_multifractal, noise_points, ridged_multifractal, turbulence, turbulence_warp
 from .paths import camera_rays, trace_paths
+from .photon_gather import photon_gather
 from .shading import illuminate
 
 
@@ -45,4 +47,4 @@ EXPORTS = {f.__name__: f for f in (closest, trace_paths, illuminate, iso_advance
                                    color_map, map_entries, build_hierarchy, primitive_crossings, primitive_normals,
                                    round_sphere_hits, lights_reaching, area_tasks, area_requests, area_regions,
                                    reflectivities, layer_opacities, parametric_hits, parametric_normals,
-                                   parametric_precompute)}
+                                   parametric_precompute, photon_gather)}
