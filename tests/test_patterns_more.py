@@ -3,6 +3,7 @@ and aoi: values against POV-Ray's own (``function { pattern { ... } }``) or rend
 the SDL's errors."""
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 import numpy as np
@@ -112,7 +113,7 @@ def test_mandel_has_its_default_colours_only_at_exponent_2():
 ])
 def test_bad_pattern_input_is_reported_where_it_is(block, message):
     from sdl import SceneError, load_scene
-    scene = SCENES / "_bad_pattern_more.pov"
+    scene = SCENES / f"_bad_pattern_more_{os.getpid()}.pov"   # one per xdist worker
     try:
         scene.write_text(f"#version 3.7;\nsphere {{ 0, 1\n  pigment {{ {block} }} }}\n")
         with pytest.raises(SceneError, match=message) as err:

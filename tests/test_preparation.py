@@ -152,11 +152,13 @@ def test_fewer_collections_leaves_the_collector_as_it_was():
 
 
 def test_fewer_collections_keeps_a_callers_frozen_objects_frozen():
+    held = [[] for _ in range(10_000)]       # frozen with the rest: thawing would take them all out
     gc.freeze()
     try:
         frozen = gc.get_freeze_count()
         with fewer_collections():
             pass
-        assert gc.get_freeze_count() >= frozen
+        # (a frozen object another thread drops meanwhile leaves the count: an xdist worker's do)
+        assert gc.get_freeze_count() > frozen - len(held)
     finally:
         gc.unfreeze()

@@ -103,6 +103,9 @@ class _Tokens:
     def check_nesting(self, tok, depth):
         pass
 
+    def read_mesh_list(self, out):
+        pass
+
 
 def test_only_direct_members_of_csg_bodies_are_built():
     built = []
